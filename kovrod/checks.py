@@ -1,0 +1,246 @@
+"""Check records: every verdict the toolkit gives is one of these.
+
+A check decides a claim of the form "these residuals vanish identically".
+The symbolic verdict comes from canonical rational forms (never ``simplify``):
+
+* ``proved``: every residual is zero in canonical form;
+* ``refuted``: a residual is a non-zero rational function, and an exact
+  rational witness point where it does not vanish is attached;
+* ``undecided``: the residuals are not rational functions and the canonical
+  form could not decide (the numeric witness is then the only evidence).
+
+Each symbolic verdict is backed by an independent mpmath evaluation at random
+high-precision points (:class:`Numeric`); ``Numeric.agrees`` says whether
+that evaluation supports the verdict.
+
+>>> import sympy as sp
+>>> x = sp.Symbol("x")
+>>> identity_check("equivalent", ["demo"], "(x+1)^2 = x^2+2x+1", [(x + 1)**2 - x**2 - 2*x - 1]).status
+'proved'
+>>> identity_check("equivalent", ["demo"], "x^2 = x", [x**2 - x]).witness
+{'x': '2'}
+"""
+
+from __future__ import annotations
+
+import itertools
+import random
+import zlib
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any, Literal
+
+import mpmath
+import sympy as sp
+
+from kovrod.system import canonical
+
+Status = Literal["proved", "refuted", "undecided"]
+STATUSES: tuple[Status, ...] = ("proved", "refuted", "undecided")
+
+# Candidate coordinates for exact witness points: small rationals, positive first.
+_CANDIDATES = tuple(
+    sp.Rational(p, q) for p, q in ((1, 1), (2, 1), (1, 2), (3, 1), (1, 3), (3, 2), (5, 3), (-1, 1), (-2, 1), (-1, 2))
+)
+
+
+@dataclass(frozen=True)
+class Numeric:
+    """An mpmath evaluation of the residuals at random points, as a witness."""
+
+    dps: int
+    points: int
+    max_abs: str
+    agrees: bool
+    quantity: str = "max |residual|"
+
+    def as_dict(self) -> dict[str, Any]:
+        return {"dps": self.dps, "points": self.points, "quantity": self.quantity,
+                "max_abs": self.max_abs, "agrees": self.agrees}
+
+
+@dataclass(frozen=True)
+class Check:
+    """One verdict: what was claimed, how it was decided, and the evidence."""
+
+    kind: str
+    subjects: tuple[str, ...]
+    claim: str
+    status: Status
+    method: Literal["symbolic", "numeric"]
+    detail: str
+    witness: Mapping[str, str] | None = None
+    numeric: Numeric | None = None
+    extra: Mapping[str, Any] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if self.status not in STATUSES:
+            raise ValueError(f"status must be one of {STATUSES}, got {self.status!r}")
+        object.__setattr__(self, "subjects", tuple(self.subjects))
+
+    @property
+    def consistent(self) -> bool:
+        """True unless the numeric witness contradicts the symbolic verdict."""
+        return self.numeric is None or self.numeric.agrees
+
+    def as_dict(self) -> dict[str, Any]:
+        """The JSON form: ``kind``, ``subjects``, ``claim``, ``status``, ``method``, ``detail``, ..."""
+        out: dict[str, Any] = {
+            "kind": self.kind,
+            "subjects": list(self.subjects),
+            "claim": self.claim,
+            "status": self.status,
+            "method": self.method,
+            "detail": self.detail,
+        }
+        if self.witness is not None:
+            out["witness"] = dict(self.witness)
+        if self.numeric is not None:
+            out["numeric"] = self.numeric.as_dict()
+        out.update(self.extra)
+        return out
+
+
+def _free(residuals: Iterable[sp.Expr]) -> list[sp.Symbol]:
+    symbols: set[sp.Symbol] = set()
+    for r in residuals:
+        symbols |= r.free_symbols
+    return sorted(symbols, key=lambda x: x.name)
+
+
+def rational_witness(expr: sp.Expr, symbols: Sequence[sp.Symbol], tries: int = 400) -> dict[sp.Symbol, sp.Rational] | None:
+    """An exact rational point where the non-zero rational function ``expr`` is non-zero.
+
+    Points are tried in a fixed order (small rationals, positive ones for
+    positive symbols), so the witness is reproducible.
+
+    >>> import sympy as sp
+    >>> x = sp.Symbol("x")
+    >>> rational_witness(x - 1, [x])
+    {x: 2}
+    """
+    numerator, denominator = sp.fraction(sp.together(expr))
+    choices = []
+    for symbol in symbols:
+        pool = [q for q in _CANDIDATES if q > 0] if symbol.is_positive else list(_CANDIDATES)
+        choices.append(pool)
+    for point in itertools.islice(itertools.product(*choices), tries):
+        values = dict(zip(symbols, point))
+        if denominator.xreplace(values) != 0 and numerator.xreplace(values) != 0:
+            return values
+    return None
+
+
+def _random_point(symbols: Sequence[sp.Symbol], rng: random.Random, dps: int) -> dict[sp.Symbol, mpmath.mpf]:
+    scale = 10**dps
+    point = {}
+    for symbol in symbols:
+        if symbol.is_positive:
+            value = mpmath.mpf(rng.randrange(scale // 10, 2 * scale)) / scale
+        else:
+            value = mpmath.mpf(rng.randrange(-2 * scale, 2 * scale)) / scale
+        point[symbol] = value
+    return point
+
+
+def numeric_witness(
+    residuals: Sequence[sp.Expr],
+    expect_zero: bool,
+    *,
+    dps: int = 50,
+    points: int = 3,
+    seed: str = "",
+    sample: Mapping[sp.Symbol, Any] | None = None,
+) -> Numeric:
+    """Evaluate ``residuals`` with mpmath at ``points`` random points with ``dps`` digits.
+
+    Zero is declared below ``10**(-dps/2)`` times the size of the terms.  The
+    random points are seeded from ``seed``, so reruns give identical output.
+    ``sample`` fixes some symbols (e.g. the parameters) instead of drawing them.
+    """
+    rng = random.Random(zlib.crc32(seed.encode()))
+    fixed = dict(sample or {})
+    symbols = [x for x in _free(residuals) if x not in fixed]
+    worst = mpmath.mpf(0)
+    with mpmath.workdps(dps + 10):
+        functions = [sp.lambdify(symbols, r, modules="mpmath") for r in residuals]
+        sizes = [sp.lambdify(symbols, _term_size(r), modules="mpmath") for r in residuals]
+        tolerance = mpmath.mpf(10) ** (-(dps // 2))
+        relative_worst = mpmath.mpf(0)
+        for _ in range(points):
+            point = _random_point(symbols, rng, dps)
+            args = [point[x] for x in symbols]
+            for f, size in zip(functions, sizes):
+                value = abs(mpmath.mpmathify(f(*args)))
+                magnitude = max(abs(mpmath.mpmathify(size(*args))), mpmath.mpf(1))
+                worst = max(worst, value)
+                relative_worst = max(relative_worst, value / magnitude)
+        small = relative_worst < tolerance
+        text = mpmath.nstr(worst, 3)
+    return Numeric(dps=dps, points=points, max_abs=text, agrees=small if expect_zero else not small)
+
+
+def _term_size(expr: sp.Expr) -> sp.Expr:
+    """Sum of the absolute values of the top-level terms: the scale of cancellation."""
+    expr = sp.sympify(expr)
+    terms = expr.args if isinstance(expr, sp.Add) else (expr,)
+    return sp.Add(*(sp.Abs(t) for t in terms)) if terms else sp.Integer(0)
+
+
+def _render(symbols: Mapping[sp.Symbol, sp.Expr]) -> dict[str, str]:
+    return {str(k): str(v) for k, v in sorted(symbols.items(), key=lambda kv: kv[0].name)}
+
+
+def identity_check(
+    kind: str,
+    subjects: Sequence[str],
+    claim: str,
+    residuals: Sequence[sp.Expr],
+    *,
+    dps: int = 50,
+    points: int = 3,
+    sample: Mapping[sp.Symbol, Any] | None = None,
+) -> Check:
+    """Decide that every residual vanishes identically; attach witnesses.
+
+    ``residuals`` may contain the state variables and symbolic parameters; a
+    claim is proved only if it holds identically in all of them.
+    """
+    forms = [canonical(r) for r in residuals]
+    nonzero = [f for f in forms if f != 0]
+    seed = f"{kind}|{'|'.join(subjects)}|{claim}"
+    if not nonzero:
+        numeric = numeric_witness(residuals, True, dps=dps, points=points, seed=seed, sample=sample)
+        return Check(kind, tuple(subjects), claim, "proved", "symbolic",
+                     "every residual is zero in canonical rational form", numeric=numeric)
+    first = nonzero[0]
+    if all(f.is_rational_function(*_free([f])) for f in nonzero):
+        witness = rational_witness(first, _free([first]))
+        numeric = numeric_witness(residuals, False, dps=dps, points=points, seed=seed, sample=sample)
+        shown = str(sp.factor(first)) if len(str(first)) < 400 else str(first)[:400] + " ..."
+        if witness is None:
+            return Check(kind, tuple(subjects), claim, "refuted", "symbolic",
+                         f"non-zero residual {shown}", numeric=numeric)
+        value = first.xreplace(witness)
+        return Check(kind, tuple(subjects), claim, "refuted", "symbolic",
+                     f"non-zero residual {shown}; it equals {value} at the witness",
+                     witness=_render(witness), numeric=numeric)
+    numeric = numeric_witness(residuals, True, dps=dps, points=points, seed=seed, sample=sample)
+    if numeric.agrees:
+        return Check(kind, tuple(subjects), claim, "undecided", "numeric",
+                     f"not a rational identity; residuals vanish numerically (max {numeric.max_abs})",
+                     numeric=numeric)
+    return Check(kind, tuple(subjects), claim, "refuted", "numeric",
+                 f"residual of size {numeric.max_abs} at {numeric.dps}-digit random points",
+                 numeric=Numeric(numeric.dps, numeric.points, numeric.max_abs, True))
+
+
+def summary(checks: Iterable[Check]) -> dict[str, int]:
+    """Count checks by status, e.g. ``{'proved': 12, 'refuted': 1, 'undecided': 0}``."""
+    counts = {status: 0 for status in STATUSES}
+    for check in checks:
+        counts[check.status] += 1
+    return counts
+
+
+__all__ = ["Check", "Numeric", "Status", "identity_check", "numeric_witness", "rational_witness", "summary"]

@@ -1,0 +1,127 @@
+"""The command line: ``python -m kovrod.derive [TARGET ...] [options]``.
+
+Each target is a function ``report(query) -> Report`` in its own module,
+imported only when the target runs.  With no target, every default target runs.
+
+Exit status: 0 when every check is decided (proved or refuted) and its mpmath
+witness agrees; 1 when a check is undecided or a witness disagrees; 2 for
+bad input (a message on one line, nothing executed).
+
+>>> parse_args(["static", "--a", "1/2"]).a
+'1/2'
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import os
+import sys
+import tempfile
+from collections.abc import Sequence
+from pathlib import Path
+from typing import NoReturn
+
+from kovrod.params import InputError, parse_number
+
+# name -> (module, in the default run).  A module provides ``report(query) -> Report``.
+TARGETS: dict[str, tuple[str, bool]] = {
+    "static": ("kovrod.kirchhoff", True),
+    "integrals": ("kovrod.integrals", True),
+}
+
+SUFFIX = {"text": "txt", "json": "json", "latex": "tex"}
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> NoReturn:
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = _Parser(
+        prog="python -m kovrod.derive",
+        description="Derive and check the Kirchhoff rod systems of Goriely & Nizette.",
+        epilog="targets: " + ", ".join(TARGETS) + " (default: " + ", ".join(n for n, (_, d) in TARGETS.items() if d) + ")",
+    )
+    parser.add_argument("targets", nargs="*", metavar="TARGET", help="what to derive (default: all default targets)")
+    parser.add_argument("--a", help="stiffness ratio a, an exact number such as 1/2 or 0.25 (default: symbolic)")
+    parser.add_argument("--b", help="stiffness ratio b (default: symbolic)")
+    parser.add_argument("--c", help="wave speed c for the waves target (default: symbolic)")
+    parser.add_argument("--weight", type=int, help="weighted degree for the search target")
+    parser.add_argument("--format", choices=sorted(SUFFIX), default="text", help="output format (default: text)")
+    parser.add_argument("--out", help="write the output into this folder instead of standard output")
+    return parser
+
+
+def parse_args(argv: Sequence[str]) -> argparse.Namespace:
+    """Parse the command line (no parameter text is interpreted here)."""
+    return _parser().parse_args(list(argv))
+
+
+def _query(args: argparse.Namespace):
+    from kovrod.report import Query
+
+    values = {}
+    for name in ("a", "b", "c"):
+        text = getattr(args, name)
+        values[name] = None if text is None else _number(name, text)
+    return Query(weight=args.weight, **values)
+
+
+def _number(name: str, text: str):
+    try:
+        return parse_number(text)
+    except InputError as error:
+        raise InputError(f"--{name}: {error}") from None
+
+
+def _write_atomic(path: Path, text: str) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(handle, "w", encoding="utf-8") as stream:
+            stream.write(text)
+        os.replace(temporary, path)
+    except BaseException:
+        os.unlink(temporary)
+        raise
+
+
+def run(argv: Sequence[str]) -> int:
+    """Run the command; return the exit status."""
+    args = parse_args(argv)
+    names = args.targets or [n for n, (_, default) in TARGETS.items() if default]
+    unknown = [n for n in names if n not in TARGETS]
+    if unknown:
+        print(f"python -m kovrod.derive: error: unknown target {unknown[0]!r}; expected one of: "
+              + ", ".join(TARGETS), file=sys.stderr)
+        return 2
+    try:
+        query = _query(args)
+        reports = [importlib.import_module(TARGETS[name][0]).report(query) for name in dict.fromkeys(names)]
+    except InputError as error:
+        print(f"python -m kovrod.derive: error: {error}", file=sys.stderr)
+        return 2
+    from kovrod.export import latex_fragment, render
+
+    output = render(reports, args.format)
+    if args.out:
+        folder = Path(args.out)
+        _write_atomic(folder / f"kovrod.{SUFFIX[args.format]}", output)
+        if args.format == "latex":
+            for report in reports:
+                _write_atomic(folder / f"{report.target}.tex", latex_fragment(report))
+    else:
+        sys.stdout.write(output)
+    checks = [check for report in reports for check in report.checks]
+    return 0 if all(c.status != "undecided" and c.consistent for c in checks) else 1
+
+
+def main() -> None:
+    """Entry point of ``python -m kovrod.derive``."""
+    raise SystemExit(run(sys.argv[1:]))
+
+
+if __name__ == "__main__":
+    main()

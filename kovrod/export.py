@@ -1,0 +1,205 @@
+"""Renderings of reports: text, JSON and LaTeX.  Output is deterministic.
+
+>>> import sympy as sp
+>>> from kovrod.report import Report, Step, Equation
+>>> x = sp.Symbol("x")
+>>> print(to_text([Report("demo", {"a": sp.Integer(1)}, [Step("Step", equations=[Equation("y", x**2)])])]))
+== demo (a = 1) ==
+-- Step
+   y = x**2
+<BLANKLINE>
+0 checks: 0 proved, 0 refuted, 0 undecided
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Iterable, Mapping, Sequence
+from typing import Any
+
+import sympy as sp
+
+from kovrod import __version__
+from kovrod.checks import Check, summary
+from kovrod.report import Report
+
+# ---------------------------------------------------------------- JSON
+
+
+def jsonable(value: Any) -> Any:
+    """Convert sympy objects, checks and containers into JSON-ready values.
+
+    Expressions become sympy ``str`` form (parseable by ``sympy.parse_expr``).
+    """
+    if isinstance(value, Check):
+        return value.as_dict()
+    if isinstance(value, sp.Eq):
+        return {"lhs": str(value.lhs), "rhs": str(value.rhs)}
+    if isinstance(value, sp.Basic):
+        return str(value)
+    if isinstance(value, Mapping):
+        return {str(k): jsonable(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [jsonable(v) for v in value]
+    if isinstance(value, (str, int, bool)) or value is None:
+        return value
+    if isinstance(value, float):
+        return value
+    raise TypeError(f"cannot put a {type(value).__name__} into JSON")
+
+
+def report_dict(report: Report) -> dict[str, Any]:
+    """The JSON object of one target: parameters, the data, and every check."""
+    out = {"parameters": jsonable(report.parameters)}
+    out.update(jsonable(report.data))
+    out["checks"] = [check.as_dict() for check in report.checks]
+    return out
+
+
+def to_json(reports: Sequence[Report]) -> str:
+    """One JSON object with the kovrod version and one key per target."""
+    document: dict[str, Any] = {"kovrod": __version__}
+    for report in reports:
+        document[report.target] = report_dict(report)
+    counts = summary(check for report in reports for check in report.checks)
+    document["summary"] = counts
+    return json.dumps(document, indent=2, sort_keys=False, ensure_ascii=False) + "\n"
+
+
+# ---------------------------------------------------------------- text
+
+
+def _parameters_text(parameters: Mapping[str, Any]) -> str:
+    return ", ".join(f"{k} = {v}" for k, v in parameters.items())
+
+
+def _check_line(check: Check) -> str:
+    subjects = ", ".join(check.subjects)
+    line = f"   [{check.status}] {check.kind} ({subjects}): {check.claim}"
+    evidence = f"      {check.method}: {check.detail}"
+    if check.witness:
+        evidence += "; witness " + ", ".join(f"{k}={v}" for k, v in check.witness.items())
+    if check.numeric is not None:
+        n = check.numeric
+        verdict = "agrees" if n.agrees else "DISAGREES"
+        evidence += f"\n      mpmath, {n.dps} digits, {n.points} random points: {n.quantity} {n.max_abs} ({verdict})"
+    return line + "\n" + evidence
+
+
+def _rhs_text(value: Any) -> str:
+    if isinstance(value, (list, tuple)):
+        return "(" + ", ".join(str(v) for v in value) + ")"
+    return str(value)
+
+
+def to_text(reports: Sequence[Report]) -> str:
+    """A readable derivation per target, then a one-line summary of the verdicts."""
+    lines: list[str] = []
+    for report in reports:
+        header = f"== {report.target}"
+        if report.title:
+            header += f": {report.title}"
+        if report.parameters:
+            header += f" ({_parameters_text(report.parameters)})"
+        lines.append(header + " ==")
+        for step in report.steps:
+            lines.append(f"-- {step.title}")
+            if step.text:
+                lines.extend(f"   {line}" for line in step.text.splitlines())
+            width = max((len(str(e.lhs)) for e in step.equations), default=0)
+            for equation in step.equations:
+                tag = f"   [paper {equation.number}]" if equation.number else ""
+                note = f"   [{equation.note}]" if equation.note else ""
+                lines.append(f"   {str(equation.lhs).rjust(width)} = {_rhs_text(equation.rhs)}{tag}{note}")
+            lines.extend(_check_line(check) for check in step.checks)
+        lines.append("")
+    counts = summary(check for report in reports for check in report.checks)
+    total = sum(counts.values())
+    lines.append(f"{total} checks: " + ", ".join(f"{n} {status}" for status, n in counts.items()))
+    return "\n".join(lines)
+
+
+# ---------------------------------------------------------------- LaTeX
+
+
+def _latex_value(value: Any) -> str:
+    if isinstance(value, (list, tuple)):
+        return r"\left(" + ", ".join(_latex_value(v) for v in value) + r"\right)"
+    if isinstance(value, str):
+        return r"\text{" + value + "}"
+    return sp.latex(value)
+
+
+def _escape(text: str) -> str:
+    out = text
+    for char, repl in (("\\", r"\textbackslash{}"), ("&", r"\&"), ("%", r"\%"), ("$", r"\$"),
+                       ("#", r"\#"), ("_", r"\_"), ("{", r"\{"), ("}", r"\}"), ("~", r"\textasciitilde{}"),
+                       ("^", r"\textasciicircum{}")):
+        out = out.replace(char, repl)
+    return out
+
+
+def latex_fragment(report: Report) -> str:
+    """A LaTeX fragment for one target (for inclusion in a paper)."""
+    lines = [rf"\section{{{_escape(report.target)}{': ' + _escape(report.title) if report.title else ''}}}"]
+    if report.parameters:
+        params = ", ".join(f"{k} = {sp.latex(v) if isinstance(v, sp.Basic) else v}" for k, v in report.parameters.items())
+        lines.append(rf"Parameters: ${params}$.")
+    for step in report.steps:
+        lines.append(rf"\subsection*{{{_escape(step.title)}}}")
+        if step.text:
+            lines.append(_escape(step.text))
+        for equation in step.equations:
+            lhs = equation.lhs if isinstance(equation.lhs, str) else sp.latex(equation.lhs)
+            lhs = _latex_name(lhs) if isinstance(equation.lhs, str) else lhs
+            tag = rf"\tag{{{equation.number}}}" if equation.number else r"\nonumber"
+            lines.append(r"\begin{equation}")
+            lines.append(f"{lhs} = {_latex_value(equation.rhs)} {tag}")
+            lines.append(r"\end{equation}")
+        if step.checks:
+            lines.append(r"\begin{itemize}")
+            for check in step.checks:
+                lines.append(rf"\item \textbf{{{check.status}}} ({_escape(check.kind)}; {_escape(', '.join(check.subjects))}): "
+                             rf"{_escape(check.claim)}. {_escape(check.method)}: {_escape(check.detail)}.")
+            lines.append(r"\end{itemize}")
+    return "\n".join(lines) + "\n"
+
+
+def _latex_name(name: str) -> str:
+    """Typeset a plain name such as ``k1'`` or ``C4``."""
+    prime = "'" * (len(name) - len(name.rstrip("'")))
+    base = name.rstrip("'")
+    if base.replace("_", "").isalnum():
+        return sp.latex(sp.Symbol(base)) + prime
+    return r"\text{" + _escape(base) + "}" + prime
+
+
+def latex_document(reports: Sequence[Report]) -> str:
+    """One standalone LaTeX document with every target."""
+    head = (
+        "\\documentclass[11pt]{article}\n"
+        "\\usepackage{amsmath,amssymb}\n"
+        "\\usepackage[margin=2cm]{geometry}\n"
+        f"\\title{{kovrod {__version__}: derived results}}\n"
+        "\\date{}\n"
+        "\\begin{document}\n\\maketitle\n"
+    )
+    body = "\n".join(latex_fragment(r) for r in reports)
+    counts = summary(check for report in reports for check in report.checks)
+    tail = "\\section*{Summary}\n" + ", ".join(f"{n} {s}" for s, n in counts.items()) + ".\n\\end{document}\n"
+    return head + body + tail
+
+
+def render(reports: Iterable[Report], fmt: str) -> str:
+    """Render reports in ``fmt`` (``text``, ``json`` or ``latex``)."""
+    reports = list(reports)
+    if fmt == "text":
+        return to_text(reports) + "\n"
+    if fmt == "json":
+        return to_json(reports)
+    if fmt == "latex":
+        return latex_document(reports)
+    raise ValueError(f"unknown format {fmt!r}; expected text, json or latex")
+
+
+__all__ = ["jsonable", "latex_document", "latex_fragment", "render", "report_dict", "to_json", "to_text"]

@@ -1,0 +1,190 @@
+"""First integrals: conservation, involution, independence, and where an integral survives.
+
+All verdicts are decided on canonical polynomial forms (:func:`kovrod.system.canonical`)
+and carry an mpmath witness (:mod:`kovrod.checks`).
+
+>>> from kovrod.kirchhoff import static_system
+>>> from kovrod.poisson import hamiltonian
+>>> conservation_check("H", hamiltonian(), static_system()).status
+'proved'
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+
+import mpmath
+import sympy as sp
+
+from kovrod.checks import Check, Numeric, identity_check
+from kovrod.params import Exact, stiffness
+from kovrod.poisson import raw_bracket
+from kovrod.symbols import STATE
+from kovrod.system import System, monomials_of
+
+
+def _raw_lie(function: sp.Expr, system: System) -> sp.Expr:
+    return sp.Add(*(sp.diff(function, v) * f for v, f in zip(system.variables, system.rhs)))
+
+
+def conservation_check(name: str, function: sp.Expr, system: System) -> Check:
+    """Decide whether ``function`` is conserved along ``system`` (its Lie derivative vanishes).
+
+    A refutation carries an exact state (and parameter values, if symbolic)
+    where the derivative is non-zero.
+    """
+    return identity_check("conserved", [name], f"d{name}/ds = 0 along the {system.name or 'flow'}",
+                          [_raw_lie(sp.sympify(function), system)])
+
+
+def involution_check(
+    names: tuple[str, str], f: sp.Expr, h: sp.Expr, a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = None
+) -> Check:
+    """Decide whether ``{f, h} = 0`` for the Lie–Poisson bracket of the rod ``(a, b)``."""
+    a_value, b_value = stiffness(a, b)
+    return identity_check("involution", list(names), f"{{{names[0]}, {names[1]}}} = 0",
+                          [raw_bracket(f, h, a_value, b_value)])
+
+
+def independence_check(functions: Mapping[str, sp.Expr], point: Mapping[sp.Symbol, sp.Rational]) -> Check:
+    """Prove functional independence: the gradients have full rank at an exact rational ``point``.
+
+    Full rank at one point proves independence on an open dense set (the
+    functions are polynomials).  The witness is the smallest singular value
+    of the same Jacobian, computed with mpmath at 50 digits.
+    """
+    names = list(functions)
+    jacobian = sp.Matrix([[sp.diff(f, x) for x in STATE] for f in functions.values()])
+    at_point = jacobian.xreplace(dict(point))
+    if at_point.free_symbols:
+        raise ValueError(f"the point must fix every variable and parameter; free: {sorted(map(str, at_point.free_symbols))}")
+    rank = at_point.rank()
+    full = rank == len(names)
+    with mpmath.workdps(50):
+        matrix = mpmath.matrix([[mpmath.mpf(sp.Rational(x).p) / sp.Rational(x).q for x in row]
+                                for row in at_point.tolist()])
+        smallest = min(mpmath.svd_r(matrix, compute_uv=False))
+        numeric = Numeric(50, 1, mpmath.nstr(smallest, 5), agrees=(smallest > mpmath.mpf(10) ** -25) == full,
+                          quantity="smallest singular value")
+    status = "proved" if full else "refuted"
+    witness = {str(x): str(v) for x, v in sorted(point.items(), key=lambda kv: kv[0].name)}
+    return Check("independent", names, f"{', '.join(names)} are functionally independent",
+                 status, "symbolic", f"the gradients have rank {rank} of {len(names)} at the witness point",
+                 witness=witness, numeric=numeric)
+
+
+def conservation_conditions(
+    candidate: sp.Expr, unknowns: Sequence[sp.Symbol], system: System
+) -> list[dict[sp.Symbol, sp.Expr]]:
+    """All values of ``unknowns`` (coefficients and/or parameters) for which ``candidate`` is conserved.
+
+    The Lie derivative's numerator is a polynomial in the state; each of its
+    coefficients must vanish.  The resulting polynomial system in the unknowns
+    is solved exactly (sympy's Groebner-basis solver).
+
+    >>> from kovrod.kirchhoff import static_system
+    >>> from kovrod.symbols import a, b, k1, k3, g1, g3
+    >>> c4 = (k3**2 - k1**2 - 2*g3)**2 + (2*k1*k3 - 2*g1)**2
+    >>> conservation_conditions(c4, [a, b], static_system())
+    [{a: 1/2, b: 1}]
+    """
+    numerator, _ = sp.fraction(sp.together(system.lie(candidate)))
+    equations = [e for e in monomials_of(numerator, system.variables).values() if e != 0]
+    if not equations:
+        return [{}]
+    solutions = sp.solve(equations, list(unknowns), dict=True)
+    return sorted(solutions, key=lambda sol: sorted((str(k), str(v)) for k, v in sol.items()))
+
+
+__all__ = [
+    "kovalevskaya_candidates",
+    "report",
+    "conservation_check",
+    "conservation_conditions",
+    "independence_check",
+    "involution_check",
+]
+
+
+# An exact state where the gradients of C1-C4 are checked for full rank.
+_GENERIC_STATE = dict(zip(STATE, (sp.Integer(1), sp.Integer(2), sp.Integer(3),
+                                  sp.Rational(1, 2), sp.Rational(1, 3), sp.Integer(2))))
+
+
+def kovalevskaya_candidates() -> dict[str, sp.Expr]:
+    """The paper's printed integrals (3.3 a-d), taken from :mod:`kovrod.paper` as claims to check."""
+    from kovrod.paper import CLAIMS
+
+    return {f"C{i}": CLAIMS[f"3.3{letter}"].expr for i, letter in enumerate("abcd", 1)}
+
+
+def _kovalevskaya_steps(a_value: sp.Expr, b_value: sp.Expr) -> list:
+    from kovrod.kirchhoff import static_system
+    from kovrod.poisson import casimirs, hamiltonian
+    from kovrod.report import Equation, Step
+
+    system = static_system(a_value, b_value)
+    candidates = kovalevskaya_candidates()
+    derived = {"C1": 2 * hamiltonian(a_value, b_value), "C2": casimirs(a_value, b_value)["|g|^2"],
+               "C3": casimirs(a_value, b_value)["m.g"]}
+    printed = Step(
+        f"The paper's integrals (3.3) at (a, b) = ({a_value}, {b_value})",
+        "C1, C2, C3 are compared with 2H and the Casimirs; C4 is the Kovalevskaya integral.",
+        equations=[Equation(name, expr, f"3.3{letter}") for (name, expr), letter in zip(candidates.items(), "abcd")],
+        checks=[identity_check("equivalent", [name, source], f"{name} (printed) = {source} (derived)",
+                               [candidates[name] - derived[name]])
+                for name, source in (("C1", "2H"), ("C2", "|g|^2"), ("C3", "m.g"))],
+    )
+    names = list(candidates)
+    conserved = Step("Conservation along the flow",
+                     checks=[conservation_check(name, expr, system) for name, expr in candidates.items()])
+    involution = Step(
+        "Involution: all six Lie-Poisson brackets",
+        checks=[involution_check((p, q), candidates[p], candidates[q], a_value, b_value)
+                for i, p in enumerate(names) for q in names[i + 1:]],
+    )
+    independence = Step("Functional independence",
+                        checks=[independence_check(candidates, _GENERIC_STATE)])
+    return [printed, conserved, involution, independence]
+
+
+def report(query):
+    """The ``integrals`` target: energy, Casimirs, and the Kovalevskaya integrals C1-C4."""
+    from kovrod.kirchhoff import static_system
+    from kovrod.poisson import casimirs, hamiltonian
+    from kovrod.report import Equation, Report, Step
+
+    a_value, b_value = stiffness(query.a, query.b)
+    system = static_system(a_value, b_value)
+    always = {"H": hamiltonian(a_value, b_value), **casimirs(a_value, b_value)}
+    steps = [Step("Integrals of every rod: the energy and the Casimirs",
+                  equations=[Equation(n, e) for n, e in always.items()],
+                  checks=[conservation_check(n, e, system) for n, e in always.items()])]
+    c4 = kovalevskaya_candidates()["C4"]
+    unknowns = [p for p in (a_value, b_value) if isinstance(p, sp.Symbol)]
+    data: dict = {"always": always}
+    if unknowns:
+        u, v = sp.symbols("u v")
+        family = (STATE[2] ** 2 - STATE[0] ** 2 + u * STATE[5]) ** 2 + (2 * STATE[0] * STATE[2] + v * STATE[3]) ** 2
+        at_c4 = conservation_conditions(c4, unknowns, system)
+        at_family = conservation_conditions(family, unknowns + [u, v], system)
+        steps.append(Step(
+            "Where the quartic integral survives",
+            "Every coefficient of dC4/ds (a polynomial in k, g) must vanish; the polynomial system in the\n"
+            "parameters is solved exactly.  The same for the family with unknown coefficients u, v.",
+            equations=[Equation("C4", c4, "3.3d"), Equation("F(u, v)", family)]
+            + [Equation("C4 conserved at", tuple(sol.items())) for sol in at_c4]
+            + [Equation("F(u, v) conserved at", tuple(sol.items())) for sol in at_family],
+        ))
+        data["conditions"] = {"C4": [dict(s) for s in at_c4], "F(u,v)": [dict(s) for s in at_family],
+                              "F": family}
+        points = [sol for sol in at_c4 if all(sol.get(p) is not None for p in unknowns)]
+        for sol in points:
+            steps.extend(_kovalevskaya_steps(sol.get(a_value, a_value), sol.get(b_value, b_value)))
+    else:
+        check = conservation_check("C4", c4, system)
+        steps.append(Step("The Kovalevskaya integral C4 (3.3 d) at this point", checks=[check]))
+        if check.status == "proved":
+            kovalevskaya = _kovalevskaya_steps(a_value, b_value)
+            steps.extend([kovalevskaya[0], *kovalevskaya[2:]])
+    return Report("integrals", {"a": a_value, "b": b_value}, steps, data, title="first integrals")

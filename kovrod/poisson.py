@@ -1,0 +1,149 @@
+"""The Lie–Poisson structure of the static rod on e(3)*.
+
+In the variables ``(m, g)`` with ``m = B k`` (``B = diag(1, a, b)``) the bracket is
+
+    {F, G} = -m . (F_m x G_m) - g . (F_m x G_g - G_m x F_g),
+
+with Casimirs ``g.g`` and ``m.g``; the Hamiltonian is ``H = 1/2 m.k + g3``.
+Functions of ``(k, g)`` are bracketed through the chain rule ``F_m = B^-1 F_k``.
+
+The Hamiltonian vector field ``x' = {x, H}`` is built here from the bracket
+alone; :func:`hamiltonian_check` proves that it equals the System derived
+from the balance laws in :mod:`kovrod.kirchhoff` -- two independent routes.
+
+>>> from kovrod.symbols import k1, k2, g3
+>>> bracket(k1, k2, 1, 1)
+-k3
+"""
+
+from __future__ import annotations
+
+from functools import cache
+
+import sympy as sp
+
+from kovrod.checks import Check, identity_check
+from kovrod.frame import vec
+from kovrod.kirchhoff import static_system, stiffness_matrix
+from kovrod.params import Exact, Param, stiffness
+from kovrod.symbols import G, K, STATE, g3
+from kovrod.system import System, canonical
+
+
+def _gradients(function: sp.Expr, a: Param, b: Param) -> tuple[sp.Matrix, sp.Matrix]:
+    inverse = stiffness_matrix(a, b).inv()
+    grad_k = vec([sp.diff(function, x) for x in K])
+    grad_g = vec([sp.diff(function, x) for x in G])
+    return inverse * grad_k, grad_g
+
+
+def raw_bracket(f: sp.Expr, h: sp.Expr, a: Param, b: Param) -> sp.Expr:
+    """The bracket as an unexpanded expression (exact ``a``, ``b`` already validated).
+
+    Kept unexpanded so that a numeric witness evaluates it independently of
+    the canonical form used for the symbolic verdict.
+    """
+    f, h = sp.sympify(f), sp.sympify(h)
+    m = stiffness_matrix(a, b) * vec(K)
+    g = vec(G)
+    f_m, f_g = _gradients(f, a, b)
+    h_m, h_g = _gradients(h, a, b)
+    return -m.dot(f_m.cross(h_m)) - g.dot(f_m.cross(h_g) - h_m.cross(f_g))
+
+
+def bracket(f: sp.Expr, h: sp.Expr, a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = None) -> sp.Expr:
+    """The Lie–Poisson bracket ``{f, h}`` of two functions of ``(k, g)``, in canonical form.
+
+    >>> from kovrod.symbols import g1, g2
+    >>> bracket(g1, g2)
+    0
+    """
+    a_value, b_value = stiffness(a, b)
+    return canonical(raw_bracket(f, h, a_value, b_value))
+
+
+def hamiltonian(a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = None) -> sp.Expr:
+    """``H = 1/2 m.k + g3``, the elastic energy density plus the potential of the force.
+
+    >>> hamiltonian(1, 1)
+    g3 + k1**2/2 + k2**2/2 + k3**2/2
+    """
+    a_value, b_value = stiffness(a, b)
+    k = vec(K)
+    return sp.expand((stiffness_matrix(a_value, b_value) * k).dot(k) / 2 + g3)
+
+
+def casimirs(a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = None) -> dict[str, sp.Expr]:
+    """The Casimirs of e(3)*: ``|g|^2`` and ``m.g`` (as functions of ``k, g``).
+
+    >>> casimirs("1/2", 1)["m.g"]
+    g1*k1 + g2*k2/2 + g3*k3
+    """
+    a_value, b_value = stiffness(a, b)
+    g = vec(G)
+    m = stiffness_matrix(a_value, b_value) * vec(K)
+    return {"|g|^2": sp.expand(g.dot(g)), "m.g": sp.expand(m.dot(g))}
+
+
+@cache
+def _hamiltonian_system(a: Param, b: Param) -> System:
+    energy = hamiltonian(a, b)
+    rhs = tuple(canonical(raw_bracket(x, energy, a, b)) for x in STATE)
+    parameters = tuple(p for p in (a, b) if isinstance(p, sp.Symbol))
+    return System(STATE, rhs, parameters, name="Hamiltonian vector field of H")
+
+
+def hamiltonian_system(a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = None) -> System:
+    """The vector field ``x' = {x, H}`` built from the bracket alone."""
+    return _hamiltonian_system(*stiffness(a, b))
+
+
+def hamiltonian_check(a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = None) -> Check:
+    """Prove that the Hamiltonian vector field of ``H`` is the derived static System.
+
+    >>> hamiltonian_check().status
+    'proved'
+    """
+    a_value, b_value = stiffness(a, b)
+    derived = static_system(a_value, b_value)
+    energy = hamiltonian(a_value, b_value)
+    residuals = [raw_bracket(x, energy, a_value, b_value) - f for x, f in zip(STATE, derived.rhs)]
+    return identity_check("equivalent", ["static", "H"],
+                          "x' = {x, H} reproduces the System derived from the balance laws", residuals)
+
+
+def casimir_checks(a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = None) -> list[Check]:
+    """Prove that each Casimir Poisson-commutes with every coordinate function."""
+    a_value, b_value = stiffness(a, b)
+    return [
+        identity_check("casimir", [name], f"{{{name}, x}} = 0 for every coordinate x",
+                       [raw_bracket(function, x, a_value, b_value) for x in STATE])
+        for name, function in casimirs(a_value, b_value).items()
+    ]
+
+
+def jacobi_check(a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = None) -> Check:
+    """Prove the Jacobi identity of the bracket on all triples of coordinate functions."""
+    a_value, b_value = stiffness(a, b)
+    residuals = []
+    for i, x in enumerate(STATE):
+        for j, y in enumerate(STATE[i + 1:], i + 1):
+            for z in STATE[j + 1:]:
+                residuals.append(
+                    raw_bracket(x, raw_bracket(y, z, a_value, b_value), a_value, b_value)
+                    + raw_bracket(y, raw_bracket(z, x, a_value, b_value), a_value, b_value)
+                    + raw_bracket(z, raw_bracket(x, y, a_value, b_value), a_value, b_value)
+                )
+    return identity_check("jacobi", ["bracket"], "{x,{y,z}} + {y,{z,x}} + {z,{x,y}} = 0", residuals)
+
+
+__all__ = [
+    "bracket",
+    "raw_bracket",
+    "casimir_checks",
+    "casimirs",
+    "hamiltonian",
+    "hamiltonian_check",
+    "hamiltonian_system",
+    "jacobi_check",
+]

@@ -1,0 +1,72 @@
+"""Reports: what a target of ``python -m kovrod.derive`` returns.
+
+A :class:`Report` is a short derivation: a list of :class:`Step` (a title, a
+sentence, equations, checks) plus ``data``, the structured payload of the
+JSON output.  Every renderer (text, JSON, LaTeX, notebooks) reads the same
+records, so they cannot disagree.
+
+>>> import sympy as sp
+>>> x = sp.Symbol("x")
+>>> r = Report("demo", {"a": sp.Rational(1, 2)}, [Step("One step", equations=[Equation("y", x + 1)])])
+>>> r.checks
+[]
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import sympy as sp
+
+from kovrod.checks import Check
+from kovrod.params import Exact
+
+
+@dataclass(frozen=True)
+class Query:
+    """What the user asked for: exact parameters (``None`` = symbolic) and target options."""
+
+    a: Exact | None = None
+    b: Exact | None = None
+    c: Exact | None = None
+    weight: int | None = None
+
+
+@dataclass(frozen=True)
+class Equation:
+    """``lhs = rhs``, optionally labelled with the paper's equation number."""
+
+    lhs: sp.Expr | str
+    rhs: Any
+    number: str = ""
+    note: str = ""
+
+
+@dataclass
+class Step:
+    """One step of a derivation: what was done, what came out, what was checked."""
+
+    title: str
+    text: str = ""
+    equations: list[Equation] = field(default_factory=list)
+    checks: list[Check] = field(default_factory=list)
+
+
+@dataclass
+class Report:
+    """The result of one target."""
+
+    target: str
+    parameters: dict[str, Any]
+    steps: list[Step]
+    data: dict[str, Any] = field(default_factory=dict)
+    title: str = ""
+
+    @property
+    def checks(self) -> list[Check]:
+        """Every check of every step, in order."""
+        return [check for step in self.steps for check in step.checks]
+
+
+__all__ = ["Equation", "Query", "Report", "Step"]

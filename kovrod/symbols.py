@@ -1,0 +1,33 @@
+"""The symbols every module shares, so that expressions from different modules meet.
+
+Names follow the paper: the twist vector ``k = (k1, k2, k3)`` and the force
+``g = (g1, g2, g3)`` in the director frame, the stiffness ratios ``a`` and
+``b``, the wave speed ``c`` and the arc length ``s``.
+
+>>> from kovrod.symbols import K, G, STATE
+>>> STATE
+(k1, k2, k3, g1, g2, g3)
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+k1, k2, k3 = sp.symbols("k1 k2 k3", real=True)
+g1, g2, g3 = sp.symbols("g1 g2 g3", real=True)
+a, b = sp.symbols("a b", positive=True)
+c = sp.Symbol("c", real=True)
+s = sp.Symbol("s", real=True)
+
+# Derivatives with respect to arc length, as plain symbols (for balance equations).
+dk1, dk2, dk3 = sp.symbols("dk1 dk2 dk3", real=True)
+dg1, dg2, dg3 = sp.symbols("dg1 dg2 dg3", real=True)
+
+K = (k1, k2, k3)
+G = (g1, g2, g3)
+STATE = K + G
+DK = (dk1, dk2, dk3)
+DG = (dg1, dg2, dg3)
+DSTATE = DK + DG
+
+__all__ = ["DG", "DK", "DSTATE", "G", "K", "STATE", "dg1", "dg2", "dg3", "dk1", "dk2", "dk3", "a", "b", "c", "g1", "g2", "g3", "k1", "k2", "k3", "s"]

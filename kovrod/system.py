@@ -1,0 +1,166 @@
+"""Polynomial vector fields: the one type every symbolic result flows through.
+
+>>> import sympy as sp
+>>> x, y = sp.symbols("x y")
+>>> rot = System((x, y), (-y, x), name="rotation")
+>>> rot.lie(x**2 + y**2)
+0
+>>> rot.divergence()
+0
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+
+def canonical(expr: sp.Expr) -> sp.Expr:
+    """Canonical form of a rational expression: expanded numerator over expanded denominator.
+
+    Zero exactly when ``expr`` is identically zero as a rational function.
+
+    >>> import sympy as sp
+    >>> x = sp.Symbol("x")
+    >>> canonical((x**2 - 1) / (x - 1) - x - 1)
+    0
+    """
+    expr = sp.sympify(expr)
+    if expr.is_polynomial():
+        return sp.expand(expr)
+    return sp.cancel(sp.together(expr))
+
+
+@dataclass(frozen=True)
+class System:
+    """A first-order system ``x' = f(x)`` with explicit variables and parameters.
+
+    ``rhs[i]`` is the derivative of ``variables[i]``; ``parameters`` are the
+    symbols the right-hand sides may still contain.
+    """
+
+    variables: tuple[sp.Symbol, ...]
+    rhs: tuple[sp.Expr, ...]
+    parameters: tuple[sp.Symbol, ...] = ()
+    name: str = ""
+    independent: sp.Symbol = field(default_factory=lambda: sp.Symbol("s", real=True))
+
+    def __post_init__(self) -> None:
+        if len(self.variables) != len(self.rhs):
+            raise ValueError(
+                f"a System needs one right-hand side per variable: {len(self.variables)} "
+                f"variables, {len(self.rhs)} right-hand sides"
+            )
+        object.__setattr__(self, "variables", tuple(self.variables))
+        object.__setattr__(self, "rhs", tuple(sp.sympify(f) for f in self.rhs))
+        object.__setattr__(self, "parameters", tuple(self.parameters))
+
+    @property
+    def field(self) -> dict[sp.Symbol, sp.Expr]:
+        """The vector field as a mapping ``variable -> derivative``."""
+        return dict(zip(self.variables, self.rhs))
+
+    def lie(self, function: sp.Expr) -> sp.Expr:
+        """Lie derivative of ``function`` along the flow, in canonical form.
+
+        >>> import sympy as sp
+        >>> x = sp.Symbol("x")
+        >>> System((x,), (x**2,)).lie(x**3)
+        3*x**4
+        """
+        function = sp.sympify(function)
+        total = sp.Add(*(sp.diff(function, v) * f for v, f in zip(self.variables, self.rhs)))
+        return canonical(total)
+
+    def divergence(self) -> sp.Expr:
+        """The trace of the Jacobian, in canonical form."""
+        return canonical(sp.Add(*(sp.diff(f, v) for v, f in zip(self.variables, self.rhs))))
+
+    def jacobian(self) -> sp.Matrix:
+        """The Jacobian matrix ``df_i/dx_j``."""
+        return sp.Matrix(self.rhs).jacobian(sp.Matrix(self.variables))
+
+    def subs(self, values: Mapping[sp.Symbol, sp.Expr]) -> "System":
+        """Substitute parameter values (exactly, with ``xreplace``); fixed parameters are dropped.
+
+        >>> import sympy as sp
+        >>> x, p = sp.symbols("x p")
+        >>> System((x,), (p * x,), (p,)).subs({p: sp.Rational(1, 2)}).rhs
+        (x/2,)
+        """
+        mapping = {sp.sympify(k): sp.sympify(v) for k, v in values.items()}
+        for value in mapping.values():
+            if value.has(sp.Float):
+                raise TypeError(f"parameter values must be exact, got {value}")
+        rhs = tuple(canonical(f.xreplace(mapping)) for f in self.rhs)
+        free = set().union(*(f.free_symbols for f in rhs)) - set(self.variables)
+        remaining = tuple(p for p in self.parameters if p in free)
+        remaining += tuple(sorted(free - set(remaining), key=str))
+        return System(self.variables, rhs, remaining, self.name, self.independent)
+
+    def evaluate(self, values: Mapping[sp.Symbol, sp.Expr]) -> tuple[sp.Expr, ...]:
+        """The right-hand sides at a state (and, optionally, parameter values)."""
+        return tuple(f.xreplace(dict(values)) for f in self.rhs)
+
+    def equations(self) -> list[sp.Eq]:
+        """The system as a list of ``Eq(variable', rhs)``."""
+        prime = [sp.Symbol(f"{v.name}'") for v in self.variables]
+        return [sp.Eq(p, f) for p, f in zip(prime, self.rhs)]
+
+    def latex(self) -> str:
+        """LaTeX of the system as an aligned block of equations."""
+        rows = [
+            rf"{sp.latex(v)}' &= {sp.latex(f)}" for v, f in zip(self.variables, self.rhs)
+        ]
+        return "\\begin{aligned}\n" + " \\\\\n".join(rows) + "\n\\end{aligned}"
+
+    def as_strings(self) -> dict[str, str]:
+        """The vector field as ``{variable name: str(rhs)}`` (sympy ``str`` form)."""
+        return {v.name: str(f) for v, f in zip(self.variables, self.rhs)}
+
+
+def pushforward_residual(
+    source: System,
+    target: System,
+    change: Sequence[sp.Expr],
+    scale: sp.Expr = sp.Integer(1),
+) -> tuple[sp.Expr, ...]:
+    """Residuals of the claim that ``y = change(x)`` carries ``source`` onto ``target``.
+
+    The claim is ``d/ds change_i(x) = scale * target.rhs_i(change(x))`` along the
+    source flow; every residual is zero in canonical form (:func:`canonical`)
+    exactly when it holds.  The residuals are returned unexpanded.
+    ``scale`` accounts for a rescaling of the independent variable.
+
+    >>> import sympy as sp
+    >>> x, y = sp.symbols("x y")
+    >>> s1 = System((x,), (x,))
+    >>> s2 = System((y,), (2 * y,))
+    >>> pushforward_residual(s1, s2, (x**2,))
+    (0,)
+    >>> [canonical(r) for r in pushforward_residual(s1, s2, (x**3,))]
+    [x**3]
+    """
+    if len(change) != len(target.variables):
+        raise ValueError(
+            f"the change of variables must give one expression per target variable "
+            f"({len(target.variables)}), got {len(change)}"
+        )
+    image = dict(zip(target.variables, change))
+    # Raw (uncanonicalised) residuals: a numeric witness then evaluates them independently.
+    return tuple(
+        sp.Add(*(sp.diff(y_of_x, v) * f for v, f in zip(source.variables, source.rhs)))
+        - scale * f.xreplace(image)
+        for y_of_x, f in zip(change, target.rhs)
+    )
+
+
+def monomials_of(expr: sp.Expr, variables: Iterable[sp.Symbol]) -> dict[tuple[int, ...], sp.Expr]:
+    """Coefficients of ``expr`` as a polynomial in ``variables`` (coefficients may hold parameters)."""
+    variables = tuple(variables)
+    return dict(sp.Poly(sp.expand(expr), *variables).terms())
+
+
+__all__ = ["System", "canonical", "monomials_of", "pushforward_residual"]
