@@ -1,0 +1,133 @@
+"""The paper audit: each printed claim of :mod:`kovrod.paper` against what the code derives.
+
+Each module that derives something the paper prints provides ``audit_rows()
+-> list[Row]``; :func:`audit` collects them and marks every claim no module
+covers as ``not-checked``.  A row's status is one of
+
+* ``agrees``: derived and printed are equal (canonical form) under the stated assumptions;
+* ``differs``: they are not, with the derived form beside the printed one and
+  the smallest description of the difference (a sign, a factor, ...);
+* ``equivalent-up-to``: equal after an explicit, stated renaming or rescaling;
+* ``not-checked``: with the reason.
+
+>>> import sympy as sp
+>>> x = sp.Symbol("x")
+>>> describe_difference(-x, x)
+'sign: printed = -(derived)'
+>>> compare("demo", printed=2 * x, derived=x).status
+'differs'
+"""
+
+from __future__ import annotations
+
+import importlib
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any, Literal
+
+import sympy as sp
+
+from kovrod.checks import Check, identity_check
+from kovrod.system import canonical
+
+RowStatus = Literal["agrees", "differs", "equivalent-up-to", "not-checked"]
+
+# Modules that provide ``audit_rows()``; a module that does not exist yet contributes nothing.
+SOURCES = (
+    "kovrod.kirchhoff",
+    "kovrod.integrals",
+    "kovrod.twistless",
+    "kovrod.waves",
+    "kovrod.rigid",
+    "kovrod.analogy",
+    "kovrod.cases",
+    "kovrod.sections",
+)
+
+
+@dataclass(frozen=True)
+class Row:
+    """One printed claim compared with its derivation."""
+
+    number: str
+    status: RowStatus
+    derived: Any
+    difference: str = ""
+    check: Check | None = None
+
+
+def _sides(value: Any) -> list[sp.Expr]:
+    if isinstance(value, sp.Eq):
+        return [value.lhs - value.rhs]
+    if isinstance(value, sp.MatrixBase):
+        return list(value)
+    if isinstance(value, (list, tuple)):
+        return [e for v in value for e in _sides(v)]
+    return [sp.sympify(value)]
+
+
+def describe_difference(printed: Any, derived: Any) -> str:
+    """The smallest description of how ``printed`` differs from ``derived``.
+
+    Recognises an overall sign, a constant factor, and otherwise gives the
+    difference ``printed - derived`` in canonical form.
+    """
+    p, d = _sides(printed), _sides(derived)
+    if len(p) != len(d):
+        return f"printed has {len(p)} components, derived has {len(d)}"
+    parts = []
+    for i, (x, y) in enumerate(zip(p, d)):
+        delta = canonical(x - y)
+        if delta == 0:
+            continue
+        label = f"component {i + 1}: " if len(p) > 1 else ""
+        if canonical(x + y) == 0:
+            parts.append(f"{label}sign: printed = -(derived)")
+            continue
+        ratio = canonical(x / y) if y != 0 else None
+        if ratio is not None and ratio.is_number:
+            parts.append(f"{label}factor: printed = {ratio} * (derived)")
+            continue
+        parts.append(f"{label}printed - derived = {sp.factor(delta)}")
+    return "; ".join(parts) if parts else "none"
+
+
+def compare(number: str, printed: Any, derived: Any, *, renaming: str = "", residuals: Sequence[sp.Expr] | None = None) -> Row:
+    """Compare a printed claim with a derived expression (both sympy, same shape).
+
+    ``residuals`` overrides the default residuals ``printed - derived`` (e.g.
+    when equality holds only modulo the equations of motion).  A proved
+    equality is ``agrees``, or ``equivalent-up-to`` when a ``renaming`` was
+    needed (say which); otherwise the row ``differs``.
+    """
+    if residuals is None:
+        residuals = [x - y for x, y in zip(_sides(printed), _sides(derived))]
+        if len(_sides(printed)) != len(_sides(derived)):
+            return Row(number, "differs", derived, describe_difference(printed, derived))
+    check = identity_check("equivalent", [f"({number})"], f"printed ({number}) = derived", list(residuals))
+    if check.status == "proved":
+        return Row(number, "equivalent-up-to" if renaming else "agrees", derived, renaming, check)
+    return Row(number, "differs", derived, describe_difference(printed, derived), check)
+
+
+def audit() -> list[Row]:
+    """Every claim of :data:`kovrod.paper.CLAIMS`, compared where a module derives it."""
+    from kovrod.paper import CLAIMS
+
+    rows: dict[str, Row] = {}
+    for name in SOURCES:
+        try:
+            module = importlib.import_module(name)
+        except ModuleNotFoundError as error:
+            if error.name != name:
+                raise
+            continue
+        for row in getattr(module, "audit_rows", lambda: [])():
+            if row.number not in CLAIMS:
+                raise KeyError(f"{name}.audit_rows() names unknown claim {row.number!r}")
+            rows[row.number] = row
+    return [rows.get(number, Row(number, "not-checked", None, "no derivation of this claim yet"))
+            for number in CLAIMS]
+
+
+__all__ = ["Row", "RowStatus", "SOURCES", "audit", "compare", "describe_difference"]
