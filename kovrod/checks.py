@@ -160,7 +160,8 @@ def numeric_witness(
     """
     rng = random.Random(zlib.crc32(seed.encode()))
     fixed = dict(sample or {})
-    symbols = [x for x in _free(residuals) if x not in fixed]
+    symbols = _free(residuals)
+    drawn = [x for x in symbols if x not in fixed]
     worst = mpmath.mpf(0)
     with mpmath.workdps(dps + 10):
         functions = [sp.lambdify(symbols, r, modules="mpmath") for r in residuals]
@@ -168,7 +169,9 @@ def numeric_witness(
         tolerance = mpmath.mpf(10) ** (-(dps // 2))
         relative_worst = mpmath.mpf(0)
         for _ in range(points):
-            point = _random_point(symbols, rng, dps)
+            point = _random_point(drawn, rng, dps)
+            point.update({x: mpmath.mpmathify(sp.Rational(v)) if isinstance(v, (int, sp.Rational)) else v
+                          for x, v in fixed.items()})
             args = [point[x] for x in symbols]
             for f, size in zip(functions, sizes):
                 value = abs(mpmath.mpmathify(f(*args)))

@@ -1,0 +1,71 @@
+"""First integrals: the Kovalevskaya point and its negative controls."""
+
+import sympy as sp
+from hypothesis import given
+from hypothesis import strategies as st
+
+from kovrod.integrals import (conservation_check, conservation_conditions, independence_check,
+                              involution_check, kovalevskaya_candidates)
+from kovrod.kirchhoff import static_system
+from kovrod.poisson import casimirs, hamiltonian
+from kovrod.symbols import STATE, a, b, g1, g3, k1, k3
+
+HALF, ONE = sp.Rational(1, 2), sp.Integer(1)
+
+
+def test_energy_and_casimirs_are_conserved_for_symbolic_a_b():
+    system = static_system()
+    for name, function in {"H": hamiltonian(), **casimirs()}.items():
+        assert conservation_check(name, function, system).status == "proved"
+
+
+def test_kovalevskaya_integrals_are_conserved_and_in_involution():
+    system = static_system(HALF, ONE)
+    candidates = kovalevskaya_candidates()
+    assert all(conservation_check(n, f, system).status == "proved" for n, f in candidates.items())
+    names = list(candidates)
+    for i, p in enumerate(names):
+        for q in names[i + 1:]:
+            check = involution_check((p, q), candidates[p], candidates[q], HALF, ONE)
+            assert check.status == "proved" and check.consistent
+
+
+def test_independence_is_proved_and_a_dependent_set_is_refuted():
+    point = dict(zip(STATE, (1, 2, 3, sp.Rational(1, 2), sp.Rational(1, 3), 2)))
+    candidates = kovalevskaya_candidates()
+    assert independence_check(candidates, point).status == "proved"
+    dependent = dict(candidates, C4=candidates["C1"] ** 2 + 3 * candidates["C2"])
+    check = independence_check(dependent, point)
+    assert check.status == "refuted" and check.numeric.agrees
+
+
+def test_c4_is_refuted_off_the_kovalevskaya_point_with_a_true_witness():
+    system = static_system(sp.Rational(1, 3), ONE)
+    check = conservation_check("C4", kovalevskaya_candidates()["C4"], system)
+    assert check.status == "refuted" and check.numeric.agrees
+    state = {sp.Symbol(k, real=True): sp.Rational(v) for k, v in check.witness.items()}
+    state = {x: state.get(x, 0) for x in STATE}
+    assert system.lie(kovalevskaya_candidates()["C4"]).xreplace(state) != 0
+
+
+def test_perturbed_c4_is_not_conserved_even_at_the_kovalevskaya_point():
+    perturbed = (k3**2 - k1**2 - 3 * g3) ** 2 + (2 * k1 * k3 - 2 * g1) ** 2
+    assert conservation_check("C4'", perturbed, static_system(HALF, ONE)).status == "refuted"
+
+
+def test_conditions_single_out_the_kovalevskaya_point():
+    """dC4/ds has coefficients polynomial in a, b; their only common positive zero is (1/2, 1)."""
+    assert conservation_conditions(kovalevskaya_candidates()["C4"], [a, b], static_system()) == [{a: HALF, b: ONE}]
+    u, v = sp.symbols("u v")
+    family = (k3**2 - k1**2 + u * g3) ** 2 + (2 * k1 * k3 + v * g1) ** 2
+    assert conservation_conditions(family, [a, b, u, v], static_system()) == [{a: HALF, b: ONE, u: -2, v: -2}]
+
+
+@given(st.fractions(min_value="1/10", max_value=3, max_denominator=12),
+       st.fractions(min_value="1/10", max_value=3, max_denominator=12))
+def test_symbolic_verdict_and_mpmath_agree_at_random_rational_points(p, q):
+    system = static_system(p, q)
+    check = conservation_check("C4", kovalevskaya_candidates()["C4"], system)
+    expected = "proved" if (p, q) == (HALF, ONE) else "refuted"
+    assert check.status == expected
+    assert check.consistent

@@ -1,0 +1,64 @@
+"""Strict parsing and validation of parameters."""
+
+from fractions import Fraction
+
+import pytest
+import sympy as sp
+
+from kovrod.params import InputError, exact, fold, parse_number, stiffness
+from kovrod.symbols import a, b
+
+
+@pytest.mark.parametrize(
+    "text, value",
+    [("2", sp.Integer(2)), ("1/2", sp.Rational(1, 2)), ("0.25", sp.Rational(1, 4)), ("-3", sp.Integer(-3)),
+     (" 1e-1 ", sp.Rational(1, 10)), (".5", sp.Rational(1, 2)), ("10/4", sp.Rational(5, 2))],
+)
+def test_parse_number_is_exact(text, value):
+    assert parse_number(text) == value
+    assert isinstance(parse_number(text), sp.Rational)
+
+
+@pytest.mark.parametrize(
+    "text",
+    ["abc", "", "1/0", "nan", "inf", "1/2/3", "2**3", "__import__('os').system('true')", "1_000", "0x10",
+     "sqrt(2)", "1/ 2", "1" * 70],
+)
+def test_parse_number_refuses_everything_else(text):
+    with pytest.raises(InputError, match="expected an exact number"):
+        parse_number(text)
+
+
+def test_exact_refuses_floats_and_accepts_exact_types():
+    with pytest.raises(TypeError, match="floats are not exact"):
+        exact(0.1)
+    with pytest.raises(TypeError, match="floats are not exact"):
+        exact(sp.Float(0.5))
+    with pytest.raises(TypeError, match="bool"):
+        exact(True)
+    assert exact(Fraction(3, 4)) == sp.Rational(3, 4)
+    assert exact(7) == 7
+    assert exact("3/9") == sp.Rational(1, 3)
+
+
+@pytest.mark.parametrize("a_value, message", [(0, "a must be positive, got 0"), ("-1", "a must be positive, got -1")])
+def test_stiffness_must_be_positive(a_value, message):
+    with pytest.raises(InputError, match=message):
+        stiffness(a_value, 1)
+    with pytest.raises(InputError, match=message.replace("a must", "b must")):
+        stiffness(1, a_value)
+
+
+def test_stiffness_keeps_omitted_parameters_symbolic():
+    assert stiffness() == (a, b)
+    assert stiffness(None, "2") == (a, 2)
+    assert stiffness(1 / a, b / a) == (1 / a, b / a)
+    with pytest.raises(TypeError, match="exact"):
+        stiffness(a * sp.Float(0.5), 1)
+
+
+def test_fold_maps_into_the_fundamental_domain():
+    """(a, b) -> (1/a, b/a) when a > 1: (2, 2) -> (1/2, 1), the paper's second Kovalevskaya choice."""
+    assert fold(2, 2) == (sp.Rational(1, 2), 1)
+    assert fold("1/3", 5) == (sp.Rational(1, 3), 5)
+    assert fold(1, 7) == (1, 7)

@@ -1,0 +1,47 @@
+"""The Lie–Poisson structure: bracket, Casimirs, Hamiltonian vector field."""
+
+import sympy as sp
+
+from kovrod.checks import identity_check
+from kovrod.kirchhoff import static_system
+from kovrod.poisson import (bracket, casimir_checks, casimirs, hamiltonian, hamiltonian_check,
+                            hamiltonian_system, jacobi_check, raw_bracket)
+from kovrod.symbols import STATE, a, b, g1, g2, g3, k1, k2, k3
+from kovrod.system import canonical
+
+
+def test_structure_constants_of_e3():
+    """With B = I: {m1, m2} = -m3, {m1, g2} = -g3, {g1, g2} = 0 (the sign convention of this module)."""
+    assert bracket(k1, k2, 1, 1) == -k3
+    assert bracket(k1, g2, 1, 1) == -g3
+    assert bracket(g1, g2, 1, 1) == 0
+    # With stiffnesses, k2 = m2 / a: {k1, k2} = -m3 / a = -b k3 / a.
+    assert canonical(bracket(k1, k2) + b * k3 / a) == 0
+
+
+def test_bracket_is_antisymmetric_on_polynomials():
+    f, h = k1**2 * g2 + k3, g1 * g3 - k2 * k3
+    assert sp.expand(bracket(f, h) + bracket(h, f)) == 0
+
+
+def test_hamiltonian_field_equals_the_derived_system():
+    assert hamiltonian_check().status == "proved"
+    assert hamiltonian_system().parameters == (a, b)
+    assert hamiltonian_check("1/2", 1).status == "proved"
+
+
+def test_a_wrong_hamiltonian_is_refuted():
+    """Negative control: adding g1 to H adds {x, g1} to the field, which the derived System lacks."""
+    energy = hamiltonian() + g1
+    derived = static_system()
+    residuals = [raw_bracket(x, energy, a, b) - f for x, f in zip(STATE, derived.rhs)]
+    assert identity_check("equivalent", ["H+g1"], "wrong H", residuals).status == "refuted"
+
+
+def test_casimirs_and_jacobi():
+    assert set(casimirs()) == {"|g|^2", "m.g"}
+    assert casimirs()["m.g"] == g1 * k1 + a * g2 * k2 + b * g3 * k3
+    assert all(c.status == "proved" for c in casimir_checks())
+    assert jacobi_check().status == "proved"
+    # H is not a Casimir: {H, k1} != 0.
+    assert bracket(hamiltonian(), k1) != 0

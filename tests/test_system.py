@@ -1,0 +1,57 @@
+"""The System type: Lie derivative, divergence, substitution, pushforward."""
+
+import pytest
+import sympy as sp
+
+from kovrod.system import System, canonical, monomials_of, pushforward_residual
+
+x, y, p = sp.symbols("x y p")
+
+
+def test_lie_derivative_and_divergence_of_a_rotation_and_a_saddle():
+    rotation = System((x, y), (-y, x))
+    assert rotation.lie(x**2 + y**2) == 0
+    assert rotation.lie(x * y) == x**2 - y**2
+    assert rotation.divergence() == 0
+    saddle = System((x, y), (x, -2 * y))
+    assert saddle.divergence() == -1
+
+
+def test_subs_is_exact_and_tracks_remaining_parameters():
+    q = sp.Symbol("q")
+    system = System((x,), (p * x + q,), (p, q))
+    fixed = system.subs({p: sp.Rational(1, 3)})
+    assert fixed.rhs == (x / 3 + q,)
+    assert fixed.parameters == (q,)
+    with pytest.raises(TypeError, match="exact"):
+        system.subs({p: sp.Float(0.5)})
+
+
+def test_mismatched_lengths_are_refused():
+    with pytest.raises(ValueError, match="one right-hand side per variable"):
+        System((x, y), (x,))
+
+
+def test_pushforward_detects_a_true_and_a_false_conjugacy():
+    """x' = x is carried by y = x^2 onto y' = 2y, but not onto y' = y."""
+    source = System((x,), (x,))
+    assert [canonical(r) for r in pushforward_residual(source, System((y,), (2 * y,)), (x**2,))] == [0]
+    assert [canonical(r) for r in pushforward_residual(source, System((y,), (y,)), (x**2,))] == [x**2]
+    with pytest.raises(ValueError, match="one expression per target variable"):
+        pushforward_residual(source, System((y,), (y,)), (x, x))
+
+
+def test_canonical_decides_rational_identities():
+    assert canonical((x**2 - 1) / (x - 1) - (x + 1)) == 0
+    assert canonical(1 / x + 1 / y - (x + y) / (x * y)) == 0
+    assert canonical(x / (x + 1)) != 0
+
+
+def test_monomials_of_reads_coefficients():
+    assert monomials_of(3 * x**2 * y + p * y, (x, y)) == {(2, 1): 3, (0, 1): p}
+
+
+def test_latex_and_strings():
+    system = System((x, y), (-y, x))
+    assert system.as_strings() == {"x": "-y", "y": "x"}
+    assert "x' &= - y" in system.latex()
