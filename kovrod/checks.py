@@ -163,31 +163,26 @@ def numeric_witness(
     symbols = _free(residuals)
     drawn = [x for x in symbols if x not in fixed]
     worst = mpmath.mpf(0)
+    terms = [list(r.args) if isinstance(r, sp.Add) else [r] for r in map(sp.sympify, residuals)]
     with mpmath.workdps(dps + 10):
-        functions = [sp.lambdify(symbols, r, modules="mpmath") for r in residuals]
-        sizes = [sp.lambdify(symbols, _term_size(r), modules="mpmath") for r in residuals]
+        # One compiled function returns every top-level term: the residual is their sum
+        # and the sum of their absolute values is the scale of the cancellation.
+        evaluate = sp.lambdify(symbols, terms, modules="mpmath", docstring_limit=0)
         tolerance = mpmath.mpf(10) ** (-(dps // 2))
         relative_worst = mpmath.mpf(0)
         for _ in range(points):
             point = _random_point(drawn, rng, dps)
             point.update({x: mpmath.mpmathify(sp.Rational(v)) if isinstance(v, (int, sp.Rational)) else v
                           for x, v in fixed.items()})
-            args = [point[x] for x in symbols]
-            for f, size in zip(functions, sizes):
-                value = abs(mpmath.mpmathify(f(*args)))
-                magnitude = max(abs(mpmath.mpmathify(size(*args))), mpmath.mpf(1))
+            for row in evaluate(*[point[x] for x in symbols]):
+                values = [mpmath.mpmathify(v) for v in row]
+                value = abs(mpmath.fsum(values))
+                magnitude = max(mpmath.fsum(abs(v) for v in values), mpmath.mpf(1))
                 worst = max(worst, value)
                 relative_worst = max(relative_worst, value / magnitude)
         small = relative_worst < tolerance
         text = mpmath.nstr(worst, 3)
     return Numeric(dps=dps, points=points, max_abs=text, agrees=small if expect_zero else not small)
-
-
-def _term_size(expr: sp.Expr) -> sp.Expr:
-    """Sum of the absolute values of the top-level terms: the scale of cancellation."""
-    expr = sp.sympify(expr)
-    terms = expr.args if isinstance(expr, sp.Add) else (expr,)
-    return sp.Add(*(sp.Abs(t) for t in terms)) if terms else sp.Integer(0)
 
 
 def _render(symbols: Mapping[sp.Symbol, sp.Expr]) -> dict[str, str]:

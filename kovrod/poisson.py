@@ -18,6 +18,7 @@ from the balance laws in :mod:`kovrod.kirchhoff` -- two independent routes.
 
 from __future__ import annotations
 
+import itertools
 from functools import cache
 
 import sympy as sp
@@ -30,25 +31,42 @@ from kovrod.symbols import G, K, STATE, g3
 from kovrod.system import System, canonical
 
 
-def _gradients(function: sp.Expr, a: Param, b: Param) -> tuple[sp.Matrix, sp.Matrix]:
-    inverse = stiffness_matrix(a, b).inv()
-    grad_k = vec([sp.diff(function, x) for x in K])
-    grad_g = vec([sp.diff(function, x) for x in G])
-    return inverse * grad_k, grad_g
+def _defining_bracket(f_m: sp.Matrix, f_g: sp.Matrix, h_m: sp.Matrix, h_g: sp.Matrix, a: Param, b: Param) -> sp.Expr:
+    """``-m.(F_m x G_m) - g.(F_m x G_g - G_m x F_g)`` for given gradients."""
+    m = stiffness_matrix(a, b) * vec(K)
+    g = vec(G)
+    return -m.dot(f_m.cross(h_m)) - g.dot(f_m.cross(h_g) - h_m.cross(f_g))
+
+
+@cache
+def poisson_matrix(a: Param, b: Param) -> sp.Matrix:
+    """The Poisson tensor ``J_ij = {x_i, x_j}`` in the coordinates ``(k, g)``.
+
+    Built from the defining bracket with ``F_m = B^-1 F_k``; every bracket of
+    functions is then ``{F, G} = grad F . J . grad G``.
+
+    >>> poisson_matrix(1, 1)[0, 1]
+    -k3
+    """
+    inverse = sp.diag(1, 1 / a, 1 / b)
+    zero = sp.zeros(3, 1)
+    units = [sp.eye(3)[:, i] for i in range(3)]
+    gradients = [(inverse * e, zero) for e in units] + [(zero, e) for e in units]
+    return sp.Matrix(6, 6, lambda i, j: canonical(_defining_bracket(*gradients[i], *gradients[j], a, b)))
 
 
 def raw_bracket(f: sp.Expr, h: sp.Expr, a: Param, b: Param) -> sp.Expr:
-    """The bracket as an unexpanded expression (exact ``a``, ``b`` already validated).
+    """The bracket ``grad f . J . grad h`` as an unexpanded expression (``a``, ``b`` already validated).
 
     Kept unexpanded so that a numeric witness evaluates it independently of
     the canonical form used for the symbolic verdict.
     """
     f, h = sp.sympify(f), sp.sympify(h)
-    m = stiffness_matrix(a, b) * vec(K)
-    g = vec(G)
-    f_m, f_g = _gradients(f, a, b)
-    h_m, h_g = _gradients(h, a, b)
-    return -m.dot(f_m.cross(h_m)) - g.dot(f_m.cross(h_g) - h_m.cross(f_g))
+    tensor = poisson_matrix(a, b)
+    df = [sp.diff(f, x) for x in STATE]
+    dh = [sp.diff(h, x) for x in STATE]
+    return sp.Add(*(df[i] * tensor[i, j] * dh[j] for i in range(6) for j in range(6)
+                    if df[i] != 0 and dh[j] != 0 and tensor[i, j] != 0))
 
 
 def bracket(f: sp.Expr, h: sp.Expr, a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = None) -> sp.Expr:
@@ -123,22 +141,23 @@ def casimir_checks(a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None =
 
 
 def jacobi_check(a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = None) -> Check:
-    """Prove the Jacobi identity of the bracket on all triples of coordinate functions."""
-    a_value, b_value = stiffness(a, b)
+    """Prove the Jacobi identity: ``{x_i,{x_j,x_k}} + cyclic = 0`` for all coordinate triples.
+
+    >>> jacobi_check("1/2", 1).status
+    'proved'
+    """
+    tensor = poisson_matrix(*stiffness(a, b))
     residuals = []
-    for i, x in enumerate(STATE):
-        for j, y in enumerate(STATE[i + 1:], i + 1):
-            for z in STATE[j + 1:]:
-                residuals.append(
-                    raw_bracket(x, raw_bracket(y, z, a_value, b_value), a_value, b_value)
-                    + raw_bracket(y, raw_bracket(z, x, a_value, b_value), a_value, b_value)
-                    + raw_bracket(z, raw_bracket(x, y, a_value, b_value), a_value, b_value)
-                )
+    for i, j, k in itertools.combinations(range(6), 3):
+        residuals.append(sp.Add(*(tensor[l, i] * sp.diff(tensor[j, k], STATE[l])
+                                  + tensor[l, j] * sp.diff(tensor[k, i], STATE[l])
+                                  + tensor[l, k] * sp.diff(tensor[i, j], STATE[l]) for l in range(6))))
     return identity_check("jacobi", ["bracket"], "{x,{y,z}} + {y,{z,x}} + {z,{x,y}} = 0", residuals)
 
 
 __all__ = [
     "bracket",
+    "poisson_matrix",
     "raw_bracket",
     "casimir_checks",
     "casimirs",
