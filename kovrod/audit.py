@@ -14,6 +14,8 @@ covers as ``not-checked``.  A row's status is one of
 >>> x = sp.Symbol("x")
 >>> describe_difference(-x, x)
 'sign: printed = -(derived)'
+>>> describe_difference(x + 1, x - 1)
+'sign of the term 1: printed +(1), derived -(1)'
 >>> compare("demo", printed=2 * x, derived=x).status
 'differs'
 """
@@ -54,6 +56,7 @@ class Row:
     derived: Any
     difference: str = ""
     check: Check | None = None
+    via: str = ""
 
 
 def _sides(value: Any) -> list[sp.Expr]:
@@ -88,33 +91,43 @@ def describe_difference(printed: Any, derived: Any) -> str:
         if ratio is not None and ratio.is_number:
             parts.append(f"{label}factor: printed = {ratio} * (derived)")
             continue
+        flipped = [t for t in sp.Add.make_args(sp.expand(x)) if canonical(2 * t - delta) == 0]
+        if flipped:
+            parts.append(f"{label}sign of the term {flipped[0]}: printed +({flipped[0]}), derived -({flipped[0]})")
+            continue
         parts.append(f"{label}printed - derived = {sp.factor(delta)}")
     return "; ".join(parts) if parts else "none"
 
 
-def compare(number: str, printed: Any, derived: Any, *, renaming: str = "", residuals: Sequence[sp.Expr] | None = None) -> Row:
+def compare(number: str, printed: Any, derived: Any, *, renaming: str = "",
+            residuals: Sequence[sp.Expr] | None = None, via: str = "") -> Row:
     """Compare a printed claim with a derived expression (both sympy, same shape).
 
     ``residuals`` overrides the default residuals ``printed - derived`` (e.g.
     when equality holds only modulo the equations of motion).  A proved
     equality is ``agrees``, or ``equivalent-up-to`` when a ``renaming`` was
-    needed (say which); otherwise the row ``differs``.
+    needed (say which); otherwise the row ``differs``.  ``via`` names the
+    route of the derivation when a claim is checked more than one way.
     """
     if residuals is None:
         residuals = [x - y for x, y in zip(_sides(printed), _sides(derived))]
         if len(_sides(printed)) != len(_sides(derived)):
-            return Row(number, "differs", derived, describe_difference(printed, derived))
+            return Row(number, "differs", derived, describe_difference(printed, derived), via=via)
     check = identity_check("equivalent", [f"({number})"], f"printed ({number}) = derived", list(residuals))
     if check.status == "proved":
-        return Row(number, "equivalent-up-to" if renaming else "agrees", derived, renaming, check)
-    return Row(number, "differs", derived, describe_difference(printed, derived), check)
+        return Row(number, "equivalent-up-to" if renaming else "agrees", derived, renaming, check, via)
+    return Row(number, "differs", derived, describe_difference(printed, derived), check, via)
 
 
 def audit() -> list[Row]:
-    """Every claim of :data:`kovrod.paper.CLAIMS`, compared where a module derives it."""
+    """Every claim of :data:`kovrod.paper.CLAIMS`, compared wherever a module derives it.
+
+    A claim checked by several routes has several rows (in the order of
+    :data:`SOURCES`); a claim no module covers has one ``not-checked`` row.
+    """
     from kovrod.paper import CLAIMS
 
-    rows: dict[str, Row] = {}
+    rows: dict[str, list[Row]] = {number: [] for number in CLAIMS}
     for name in SOURCES:
         try:
             module = importlib.import_module(name)
@@ -125,9 +138,40 @@ def audit() -> list[Row]:
         for row in getattr(module, "audit_rows", lambda: [])():
             if row.number not in CLAIMS:
                 raise KeyError(f"{name}.audit_rows() names unknown claim {row.number!r}")
-            rows[row.number] = row
-    return [rows.get(number, Row(number, "not-checked", None, "no derivation of this claim yet"))
-            for number in CLAIMS]
+            rows[row.number].append(row)
+    return [row for number, found in rows.items()
+            for row in (found or [Row(number, "not-checked", None, "no derivation of this claim yet")])]
 
 
-__all__ = ["Row", "RowStatus", "SOURCES", "audit", "compare", "describe_difference"]
+def report(query):
+    """The ``audit`` target: the table of printed claims against derivations."""
+    from kovrod.paper import CLAIMS
+    from kovrod.report import Report, Step, Table
+
+    rows = audit()
+    counts = {status: sum(row.status == status for row in rows) for status in RowStatus.__args__}
+    table = [
+        {
+            "number": row.number,
+            "status": row.status,
+            "what": CLAIMS[row.number].what,
+            "assumptions": CLAIMS[row.number].assumptions,
+            "printed": CLAIMS[row.number].printed,
+            "transcribed": CLAIMS[row.number].expr,
+            "derived": row.derived,
+            "difference": row.difference,
+            "via": row.via,
+            **({"check": row.check} if row.check is not None else {}),
+        }
+        for row in rows
+    ]
+    summary = ", ".join(f"{n} {status}" for status, n in counts.items())
+    cells = tuple((row.number, row.status, CLAIMS[row.number].what, row.difference or "-") for row in rows)
+    step = Step("Printed claims against derivations", f"{len(rows)} rows: {summary}.",
+                table=Table(("eq.", "status", "claim", "difference / renaming / reason"), cells))
+    unique = {id(row.check): row.check for row in rows if row.check is not None}
+    checks = Step("The checks behind the rows", checks=list(unique.values()))
+    return Report("audit", {}, [step, checks], {"rows": table, "counts": counts}, title="the paper's equations")
+
+
+__all__ = ["Row", "RowStatus", "SOURCES", "audit", "compare", "describe_difference", "report"]

@@ -27,6 +27,7 @@ from kovrod.params import InputError, parse_number
 # name -> (module, in the default run).  A module provides ``report(query) -> Report``.
 TARGETS: dict[str, tuple[str, bool]] = {
     "static": ("kovrod.kirchhoff", True),
+    "audit": ("kovrod.audit", True),
     "integrals": ("kovrod.integrals", True),
 }
 

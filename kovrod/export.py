@@ -21,7 +21,7 @@ import sympy as sp
 
 from kovrod import __version__
 from kovrod.checks import Check, summary
-from kovrod.report import Report
+from kovrod.report import Report, Table
 
 # ---------------------------------------------------------------- JSON
 
@@ -92,6 +92,14 @@ def _rhs_text(value: Any) -> str:
     return str(value)
 
 
+def _table_text(table: Table) -> list[str]:
+    widths = [max(len(row[i]) for row in (table.header, *table.rows)) for i in range(len(table.header) - 1)]
+    def line(cells: Sequence[str]) -> str:
+        return "   " + "  ".join(c.ljust(w) for c, w in zip(cells, widths)) + "  " + cells[-1]
+    return [line(table.header), line(["-" * w for w in widths] + ["-" * len(table.header[-1])])] + [
+        line(row) for row in table.rows]
+
+
 def to_text(reports: Sequence[Report]) -> str:
     """A readable derivation per target, then a one-line summary of the verdicts."""
     lines: list[str] = []
@@ -111,6 +119,8 @@ def to_text(reports: Sequence[Report]) -> str:
                 tag = f"   [paper {equation.number}]" if equation.number else ""
                 note = f"   [{equation.note}]" if equation.note else ""
                 lines.append(f"   {str(equation.lhs).rjust(width)} = {_rhs_text(equation.rhs)}{tag}{note}")
+            if step.table is not None:
+                lines.extend(_table_text(step.table))
             lines.extend(_check_line(check) for check in step.checks)
         lines.append("")
     counts = summary(check for report in reports for check in report.checks)

@@ -12,6 +12,7 @@ and carry an mpmath witness (:mod:`kovrod.checks`).
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from functools import cache
 
 import mpmath
 import sympy as sp
@@ -88,15 +89,21 @@ def conservation_conditions(
     >>> conservation_conditions(c4, [a, b], static_system())
     [{a: 1/2, b: 1}]
     """
+    return [dict(solution) for solution in _conditions(sp.sympify(candidate), tuple(unknowns), system)]
+
+
+@cache
+def _conditions(candidate: sp.Expr, unknowns: tuple[sp.Symbol, ...], system: System) -> tuple:
     numerator, _ = sp.fraction(sp.together(system.lie(candidate)))
     equations = [e for e in monomials_of(numerator, system.variables).values() if e != 0]
     if not equations:
-        return [{}]
+        return ({},)
     solutions = sp.solve(equations, list(unknowns), dict=True)
-    return sorted(solutions, key=lambda sol: sorted((str(k), str(v)) for k, v in sol.items()))
+    return tuple(sorted(solutions, key=lambda sol: sorted((str(k), str(v)) for k, v in sol.items())))
 
 
 __all__ = [
+    "audit_rows",
     "kovalevskaya_candidates",
     "report",
     "conservation_check",
@@ -188,3 +195,33 @@ def report(query):
             kovalevskaya = _kovalevskaya_steps(a_value, b_value)
             steps.extend([kovalevskaya[0], *kovalevskaya[2:]])
     return Report("integrals", {"a": a_value, "b": b_value}, steps, data, title="first integrals")
+
+
+def audit_rows() -> list:
+    """The paper's (3.2) and (3.3 a-d) against the energy, the Casimirs and the conservation conditions."""
+    from kovrod.audit import Row, compare
+    from kovrod.kirchhoff import static_system
+    from kovrod.paper import CLAIMS
+    from kovrod.poisson import casimirs, hamiltonian
+    from kovrod.symbols import a, b
+
+    half, one = CLAIMS["3.2"].expr
+    candidates = kovalevskaya_candidates()
+    rows = [
+        compare("3.3a", candidates["C1"], 2 * hamiltonian(half, one), via="2H at (1/2, 1)"),
+        compare("3.3b", candidates["C2"], casimirs(half, one)["|g|^2"], via="Casimir |g|^2"),
+        compare("3.3c", candidates["C3"], casimirs(half, one)["m.g"], via="Casimir m.g at (1/2, 1)"),
+    ]
+    points = conservation_conditions(candidates["C4"], [a, b], static_system())
+    derived_points = [(p[a], p[b]) for p in points]
+    check = conservation_check("C4", candidates["C4"], static_system(half, one))
+    if derived_points == [(half, one)] and check.status == "proved":
+        rows.append(Row("3.3d", "agrees", derived_points[0],
+                        "conserved exactly at (a, b) = (1/2, 1) and at no other positive (a, b)", check,
+                        "conservation conditions of the printed C4"))
+        rows.append(Row("3.2", "agrees", derived_points[0], "the only positive (a, b) conserving (3.3 d)", check,
+                        "conservation conditions of the printed C4"))
+    else:
+        rows.append(Row("3.3d", "differs", derived_points, f"the printed C4 is conserved at {derived_points}", check,
+                        "conservation conditions of the printed C4"))
+    return rows

@@ -97,7 +97,7 @@ def swap_check(a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = Non
     )
 
 
-__all__ = ["balance_equations", "report", "static_system", "stiffness_matrix", "swap_change", "swap_check"]
+__all__ = ["audit_rows", "balance_equations", "report", "static_system", "stiffness_matrix", "swap_change", "swap_check"]
 
 
 def report(query):
@@ -147,3 +147,32 @@ def report(query):
     }
     return Report("static", {"a": a_value, "b": b_value}, [vector_model, projected, solved, structure], data,
                   title="the static Kirchhoff rod")
+
+
+
+def audit_rows() -> list:
+    """The paper's (4.1 a-f) against the derived balance laws (symbolic a, b).
+
+    A printed equation that isolates a force component (``g1 = ...``) is
+    compared with the derived row solved for it; one printed as ``... = 0`` is
+    compared after dividing both by the coefficient of the derivative.
+    """
+    from dataclasses import replace
+
+    from kovrod.audit import compare
+    from kovrod.paper import CLAIMS
+
+    rows = []
+    for number, derived in zip(("4.1a", "4.1b", "4.1c", "4.1d", "4.1e", "4.1f"), balance_equations(*stiffness())):
+        printed = CLAIMS[number].expr
+        if printed.lhs in STATE:
+            (solved,) = sp.solve(derived, printed.lhs)
+            printed_side, derived_side = printed.rhs, solved
+            shown = sp.Eq(printed.lhs, sp.expand(solved))
+        else:
+            residual = printed.lhs - printed.rhs
+            (derivative,) = [x for x in DSTATE if residual.has(x)]
+            printed_side, derived_side = residual / residual.coeff(derivative), derived / derived.coeff(derivative)
+            shown = sp.Eq(derived, 0)
+        rows.append(replace(compare(number, printed_side, derived_side, via="projected balance laws"), derived=shown))
+    return rows

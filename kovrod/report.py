@@ -43,6 +43,14 @@ class Equation:
     note: str = ""
 
 
+@dataclass(frozen=True)
+class Table:
+    """A table of plain-text cells (e.g. the audit), rendered aligned in text and as a longtable in LaTeX."""
+
+    header: tuple[str, ...]
+    rows: tuple[tuple[str, ...], ...]
+
+
 @dataclass
 class Step:
     """One step of a derivation: what was done, what came out, what was checked."""
@@ -51,6 +59,7 @@ class Step:
     text: str = ""
     equations: list[Equation] = field(default_factory=list)
     checks: list[Check] = field(default_factory=list)
+    table: Table | None = None
 
 
 @dataclass
@@ -69,4 +78,4 @@ class Report:
         return [check for step in self.steps for check in step.checks]
 
 
-__all__ = ["Equation", "Query", "Report", "Step"]
+__all__ = ["Equation", "Query", "Report", "Step", "Table"]

@@ -1,0 +1,72 @@
+"""The paper audit: rows of the core modules pinned by hand derivations; the audit's own mechanics."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+import sympy as sp
+
+from kovrod.audit import Row, audit, compare, describe_difference
+from kovrod.paper import CLAIMS
+
+x, y = sp.symbols("x y")
+
+
+@pytest.fixture(scope="module")
+def rows():
+    found = {}
+    for row in audit():
+        found.setdefault(row.number, []).append(row)
+    return found
+
+
+def test_every_claim_has_a_row_with_a_valid_status(rows):
+    assert set(rows) == set(CLAIMS)
+    assert all(r.status in {"agrees", "differs", "equivalent-up-to", "not-checked"} for rs in rows.values() for r in rs)
+    assert all(r.difference for rs in rows.values() for r in rs if r.status in {"differs", "not-checked"})
+
+
+def test_force_and_moment_balance_rows(rows):
+    """Hand projection (see tests/test_kirchhoff.py): g' + k x g = 0 gives (4.1 a-c) exactly as printed.
+    The moment balance gives k1' + (b - a) k2 k3 - g2 = 0 (4.1 d as printed), b k3' + (a - 1) k1 k2 = 0
+    (4.1 f as printed), and a k2' + (1 - b) k1 k3 + g1 = 0, i.e. g1 = -a k2' + (b - 1) k1 k3: the print's
+    (4.1 e) has +a k2'. The print's own (4.3 a), g1 = -a k' on the branch k2 = k, confirms the minus sign."""
+    for number in ("4.1a", "4.1b", "4.1c", "4.1d", "4.1f"):
+        assert [r.status for r in rows[number] if r.via == "projected balance laws"] == ["agrees"]
+    (row,) = [r for r in rows["4.1e"] if r.via == "projected balance laws"]
+    assert row.status == "differs"
+    assert "sign of the term a*dk2" in row.difference
+    assert row.check.status == "refuted"
+
+
+def test_kovalevskaya_integral_rows(rows):
+    """At (1/2, 1): 2H = k1^2 + k2^2/2 + k3^2 + 2 g3 = (3.3 a); |g|^2 = (3.3 b); m.g = k1 g1 + k2 g2/2 + k3 g3
+    = (3.3 c). The printed C4 is conserved only at (1/2, 1) (tests/test_integrals.py), which is (3.2)."""
+    for number in ("3.3a", "3.3b", "3.3c", "3.3d", "3.2"):
+        assert "agrees" in [r.status for r in rows[number]]
+
+
+def test_describe_difference_finds_sign_factor_and_term():
+    assert describe_difference(-x, x) == "sign: printed = -(derived)"
+    assert describe_difference(3 * x * y, x * y) == "factor: printed = 3 * (derived)"
+    assert describe_difference(x + y, x - y) == "sign of the term y: printed +(y), derived -(y)"
+    assert describe_difference(x**2, x) == "printed - derived = x*(x - 1)"
+    assert describe_difference((x, y), (x,)) == "printed has 2 components, derived has 1"
+
+
+def test_compare_statuses():
+    assert compare("n", x + y, y + x).status == "agrees"
+    assert compare("n", x, x, renaming="C2 -> lam + tau^2").status == "equivalent-up-to"
+    row = compare("n", x, y)
+    assert isinstance(row, Row) and row.status == "differs" and row.check.status == "refuted"
+
+
+def test_audit_target_json():
+    result = subprocess.run([sys.executable, "-m", "kovrod.derive", "audit", "--format", "json"],
+                            capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stderr
+    table = json.loads(result.stdout)["audit"]["rows"]
+    assert {r["number"] for r in table} == set(CLAIMS)
+    (e,) = [r for r in table if r["number"] == "4.1e" and r["via"] == "projected balance laws"]
+    assert e["status"] == "differs" and e["printed"] == CLAIMS["4.1e"].printed
