@@ -1,0 +1,31 @@
+"""Numerical integration of the toolkit's polynomial systems, in double and arbitrary precision.
+
+:func:`integrate` is the one call (the numerical-integration contract): the
+built-in Taylor method (Cauchy-product recurrence; float64 batches or mpmath at
+any precision) and the optional backends ``dop853`` (scipy), ``heyoka`` and
+``odefun`` (mpmath) return the same :class:`Solution`, with an error estimate and
+the drift of the integrals, or raise :class:`IntegrationError`.
+
+>>> from kovrod.kirchhoff import static_system
+>>> sol = integrate(static_system("1/2", 1), [0, 0, 0, 0, 0, 1], 1.0)  # a straight rod under tension
+>>> sol.final.tolist()
+[0.0, 0.0, 0.0, 0.0, 0.0, 1.0]
+"""
+
+from kovrod.numeric.driver import METHODS, exact_mpf, integrate
+from kovrod.numeric.lambdify import function_of, integral_functions, rhs_function
+from kovrod.numeric.solution import IntegrationError, Solution
+from kovrod.numeric.taylor import compile_system, taylor_coefficients
+
+__all__ = [
+    "METHODS",
+    "IntegrationError",
+    "Solution",
+    "compile_system",
+    "exact_mpf",
+    "function_of",
+    "integral_functions",
+    "integrate",
+    "rhs_function",
+    "taylor_coefficients",
+]

@@ -1,0 +1,57 @@
+"""The result type shared by every integrator, and the error they raise.
+
+>>> sol = Solution(s=[0.0, 1.0], x=[[1.0], [2.0]], error_estimate=0.0, drift={}, steps=1,
+...                evaluations=15, method="taylor")
+>>> sol.final
+[2.0]
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+
+class IntegrationError(RuntimeError):
+    """An integrator could not deliver the requested accuracy; the message says what to change.
+
+    ``reached`` is the arc length where it stopped (``None`` when it never started).
+    """
+
+    def __init__(self, message: str, reached: Any = None) -> None:
+        super().__init__(message)
+        self.reached = reached
+
+
+@dataclass(frozen=True)
+class Solution:
+    """States at the requested arc lengths, with the evidence of their accuracy.
+
+    * ``s``: the output arc lengths (float64 array, or a list of ``mpmath.mpf``);
+    * ``x``: the states, shape ``(len(s), n)``, or ``(batch, len(s), n)`` for a batch
+      (float64), or a list of lists of ``mpmath.mpf``;
+    * ``error_estimate``: the accumulated local-error estimate (per trajectory for a batch);
+    * ``drift``: ``name -> max |I(x(s)) - I(x(0))|`` over the outputs (per trajectory for a batch);
+    * ``steps``, ``evaluations``: work done (per trajectory for a batch); for the Taylor
+      method one evaluation is one order of the coefficient recurrence;
+    * ``method``: which integrator produced it; ``info``: method-specific details (order, ...).
+    """
+
+    s: Any
+    x: Any
+    error_estimate: Any
+    drift: dict[str, Any]
+    steps: Any
+    evaluations: Any
+    method: str
+    info: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def final(self) -> Any:
+        """The state at the last output arc length (for a batch: shape ``(batch, n)``)."""
+        if hasattr(self.x, "ndim") and self.x.ndim == 3:
+            return self.x[:, -1, :]
+        return self.x[-1]
+
+
+__all__ = ["IntegrationError", "Solution"]

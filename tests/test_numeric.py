@@ -1,0 +1,195 @@
+"""The integration contract of kovrod.numeric, against solutions derived by hand.
+
+Every expected value below is a closed-form solution worked out in the test's
+docstring, never an output of the code under test.
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import mpmath
+import numpy as np
+import pytest
+import sympy as sp
+
+from kovrod.kirchhoff import static_system
+from kovrod.numeric import IntegrationError, Solution, compile_system, integrate
+from kovrod.params import InputError
+from kovrod.poisson import casimirs, hamiltonian
+from kovrod.symbols import a, b
+from kovrod.system import System
+
+x, y, p = sp.symbols("x y p", real=True)
+ROTATION = System((x, y), (-y, x), name="rotation")
+RICCATI = System((x,), (x**2,), name="riccati")
+CUBIC = System((x,), (x**3,), name="cubic")
+GROWTH = System((x,), (p * x,), (p,), name="growth")
+
+
+def test_rotation_batch_matches_cos_sin():
+    """x' = -y, y' = x: (x, y)(s) = R(s) (x0, y0) with R the rotation by the angle s.
+
+    From (1, 0): (cos s, sin s); from (0, 2): (-2 sin s, 2 cos s).
+    """
+    s_eval = np.linspace(0.0, 7.0, 15)
+    sol = integrate(ROTATION, [[1.0, 0.0], [0.0, 2.0]], 7.0, s_eval=s_eval)
+    assert isinstance(sol, Solution) and sol.x.shape == (2, 15, 2)
+    np.testing.assert_allclose(sol.s, s_eval)
+    np.testing.assert_allclose(sol.x[0], np.c_[np.cos(s_eval), np.sin(s_eval)], atol=1e-11)
+    np.testing.assert_allclose(sol.x[1], np.c_[-2 * np.sin(s_eval), 2 * np.cos(s_eval)], atol=1e-11)
+    assert sol.error_estimate.shape == (2,) and (sol.error_estimate < 1e-10).all()
+    assert sol.method == "taylor" and (sol.steps > 0).all() and (sol.evaluations >= sol.steps).all()
+
+
+def test_rotation_backwards():
+    """Integrating to s_end = -1 from (1, 0) gives (cos 1, -sin 1)."""
+    sol = integrate(ROTATION, [1.0, 0.0], -1.0)
+    np.testing.assert_allclose(sol.final, [np.cos(1.0), -np.sin(1.0)], atol=1e-12)
+
+
+def test_per_trajectory_params():
+    """x' = p x: x(s) = x0 exp(p s); three rates in one batch, one shared x0."""
+    rates = np.array([[-1.0], [0.5], [2.0]])
+    sol = integrate(GROWTH, [1.0], 1.5, params=rates)
+    np.testing.assert_allclose(sol.final[:, 0], np.exp(1.5 * rates[:, 0]), rtol=1e-11)
+
+
+def test_riccati_dense_output():
+    """x' = x^2, x(0) = 1/2: x(s) = 1/(2 - s) (separation of variables); dense output inside steps."""
+    s_eval = np.linspace(0.0, 1.9, 39)
+    sol = integrate(RICCATI, [0.5], 1.9, s_eval=s_eval, tol=1e-13)
+    np.testing.assert_allclose(sol.x[:, 0], 1 / (2 - s_eval), rtol=1e-10)
+
+
+def test_cubic_uses_chained_products():
+    """x' = x^3, x(0) = 1: x(s) = (1 - 2 s)^(-1/2); the monomial x^3 is the chain (x*x)*x."""
+    program = compile_system(CUBIC)
+    assert program.nodes == ((0, 0), (1, 0)) and program.levels == ((0,), (1,))
+    sol = integrate(CUBIC, [1.0], 0.3)
+    assert abs(sol.final[0] - 0.4 ** -0.5) < 1e-12
+
+
+def test_blow_up_is_detected():
+    """x' = x^2 from x(0) = 1 blows up at s = 1 (x = 1/(1 - s)); asking for s = 2 must raise."""
+    with pytest.raises(IntegrationError, match="blows up|underflow") as info:
+        integrate(RICCATI, [1.0], 2.0)
+    assert abs(info.value.reached - 1.0) < 1e-6
+    with pytest.raises(IntegrationError, match="blows up|underflow"):
+        integrate(RICCATI, [1], 2, dps=20, max_steps=5000)
+
+
+def test_mpmath_40_digits_rotation():
+    """At 40 digits, (x, y)(1) from (1, 0) is (cos 1, sin 1) to about 38 digits (tol = 1e-38)."""
+    sol = integrate(ROTATION, [1, 0], 1, dps=40)
+    with mpmath.workdps(50):
+        assert abs(sol.final[0] - mpmath.cos(1)) < mpmath.mpf(10) ** -37
+        assert abs(sol.final[1] - mpmath.sin(1)) < mpmath.mpf(10) ** -37
+    assert all(isinstance(v, mpmath.mpf) for row in sol.x for v in row)
+
+
+def test_mpmath_exact_conversion_of_x0():
+    """x' = x^2 with x(0) = 1/3 (a string, a Fraction, a Rational): x(1) = 1/(3 - 1) = 1/2 exactly."""
+    for start in ("1/3", Fraction(1, 3), sp.Rational(1, 3)):
+        sol = integrate(RICCATI, [start], 1, dps=30)
+        assert abs(sol.final[0] - mpmath.mpf(1) / 2) < mpmath.mpf(10) ** -27
+
+
+def homoclinic_state(s: mpmath.mpf, a_value, tau, lam=1):
+    """The twistless homoclinic orbit of the rod (a, b = 2a) with k1 = 0, k3 = tau, derived by hand.
+
+    With k1 = 0 and k3 = tau the derived system (kovrod.kirchhoff.static_system) reads
+    k1' = (a - b) k2 tau + g2 = 0      ->  g2 = (b - a) tau k = a tau k   (b = 2a),
+    k2' = ((b - 1) k1 k3 - g1)/a        ->  g1 = -a k',
+    g1' = k3 g2 - k2 g3                 ->  -a k'' = a tau^2 k - k g3, so g3 = a tau^2 + a k''/k,
+    g3' = k2 g1 - k1 g2 = -a k k'       ->  g3 = G - a k^2/2;  together k'' = k (G/a - tau^2) - k^3/2.
+    The Duffing equation k'' = lam k - k^3/2 has k = 2 sqrt(lam) sech(sqrt(lam) s) (u = sech x obeys
+    u'' = u - 2 u^3), and then G = a (tau^2 + lam).  k3' = (1 - a) k1 k2 / b = 0 and
+    g2' = k1 g3 - k3 g1 = a tau k' hold identically.
+    """
+    r = mpmath.sqrt(lam)
+    k = 2 * r * mpmath.sech(r * s)
+    dk = -2 * lam * mpmath.sech(r * s) * mpmath.tanh(r * s)
+    return [0, k, tau, -a_value * dk, a_value * tau * k, a_value * (tau**2 + lam) - a_value * k**2 / 2]
+
+
+@pytest.mark.parametrize("a_value", [sp.Rational(1, 2), sp.Rational(1, 3)])
+def test_homoclinic_double_and_40_digits(a_value):
+    """The sech orbit (see homoclinic_state) at (a, 2a): double precision to 1e-10 over [0, 8],
+    40 digits to 1e-30 over [0, 4]; the start (0, 2, 1/2, 0, a, a (1/4 + 1) - 2 a) is exact."""
+    system = static_system(a_value, 2 * a_value)
+    tau = sp.Rational(1, 2)
+    start = [0, 2, tau, 0, a_value * tau * 2, a_value * (tau**2 + 1) - 2 * a_value]
+    assert [sp.nsimplify(v) for v in homoclinic_state(mpmath.mpf(0), a_value, tau)] == start
+    sol = integrate(system, [float(v) for v in start], 8.0, s_eval=np.linspace(0, 8, 9))
+    with mpmath.workdps(30):
+        exact = np.array([[float(v) for v in homoclinic_state(mpmath.mpf(s), float(a_value), 0.5)] for s in sol.s])
+    assert np.abs(sol.x - exact).max() < 1e-10
+    with mpmath.workdps(40):
+        mp_a = mpmath.mpf(a_value.p) / a_value.q
+        high = integrate(system, start, 4, s_eval=[0, 2, 4], dps=40)
+        for s, state in zip(high.s, high.x):
+            expected = homoclinic_state(s, mp_a, mpmath.mpf(1) / 2)
+            assert max(abs(u - v) for u, v in zip(state, expected)) < mpmath.mpf(10) ** -30
+
+
+def test_kovalevskaya_integrals_drift_small_and_perturbed_one_not():
+    """Along the Kovalevskaya rod (1/2, 1), H, |g|^2, m.g and C4 are conserved (proved in
+    kovrod.integrals), so their drift is at the tolerance level; C4 + k3 is not conserved
+    (k3' = k1 k2 / 2 is not zero at this start), so its 'drift' is of order one (negative control)."""
+    from kovrod.integrals import kovalevskaya_candidates
+
+    system = static_system("1/2", 1)
+    c4 = kovalevskaya_candidates()["C4"]
+    integrals = {"H": hamiltonian("1/2", 1), **casimirs("1/2", 1), "C4": c4, "C4+k3": c4 + system.variables[2]}
+    sol = integrate(system, [1.0, 0.5, 0.2, 0.3, 0.1, 0.9], 20.0, s_eval=np.linspace(0, 20, 41), integrals=integrals)
+    for name in ("H", "|g|^2", "m.g", "C4"):
+        assert sol.drift[name] < 1e-10, name
+    assert sol.drift["C4+k3"] > 0.1
+    with pytest.raises(IntegrationError, match="C4\\+k3 drifted"):
+        integrate(system, [1.0, 0.5, 0.2, 0.3, 0.1, 0.9], 20.0, s_eval=np.linspace(0, 20, 41),
+                  integrals=integrals, drift_tol=1e-8)
+
+
+def test_batched_params_match_separate_runs():
+    """The symbolic system with per-trajectory (a, b) equals separate runs of the exact systems."""
+    system = static_system()
+    assert system.parameters == (a, b)
+    start = np.array([[1.0, 0.5, 0.2, 0.3, 0.1, 0.9], [0.1, -0.4, 1.0, 0.0, 0.2, 1.0]])
+    values = np.array([[0.5, 1.0], [0.25, 1.0]])
+    batch = integrate(system, start, 3.0, params=values)
+    for row, (x0, (pa, pb)) in enumerate(zip(start, [("1/2", 1), ("1/4", 1)])):
+        single = integrate(static_system(pa, pb), x0, 3.0)
+        np.testing.assert_allclose(batch.final[row], single.final, atol=1e-11)
+
+
+def test_budgets_raise():
+    """max_steps and time_budget bound every call; the message says what to change."""
+    system = static_system("1/2", 1)
+    with pytest.raises(IntegrationError, match="max_steps=3"):
+        integrate(system, [1.0, 0.5, 0.2, 0.3, 0.1, 0.9], 50.0, max_steps=3)
+    with pytest.raises(IntegrationError, match="time_budget"):
+        integrate(system, [1, 0, 0, 0, 0, 1], 1000, dps=30, time_budget=0.05)
+
+
+def test_bad_input():
+    """Bad input raises InputError (a ValueError) with one sentence, and floats stay out of mpmath."""
+    system = static_system("1/2", 1)
+    cases = [
+        (dict(x0=[1.0, 0.5, 0.2, 0.3, 0.1, 0.9], dps=30), "exact in arbitrary precision"),
+        (dict(x0=[1.0, 0.5]), "shape"),
+        (dict(x0=[1.0] * 6, tol=1e-20), "cannot be met in double precision"),
+        (dict(x0=[1] * 6, tol="1e-40", dps=30), "cannot be met in 30 digits"),
+        (dict(x0=[1.0] * 6, s_eval=[0.0, 2.0, 1.0]), "sorted"),
+        (dict(x0=[1.0] * 6, method="rk4"), "method must be one of"),
+        (dict(x0=[1.0] * 6, dps=2), "dps must be"),
+    ]
+    for kwargs, message in cases:
+        with pytest.raises(InputError, match=message):
+            integrate(system, s_end=1.0, **kwargs)
+    with pytest.raises(InputError, match="still has the parameters"):
+        integrate(static_system(), [1.0] * 6, 1.0)
+    with pytest.raises(InputError, match="double precision only"):
+        integrate(static_system(), [1] * 6, 1, dps=20, params=[[0.5, 1.0]])
+    with pytest.raises(ValueError, match="polynomial right-hand sides"):
+        integrate(System((x,), (1 / (1 + x**2),)), [0.0], 1.0)
