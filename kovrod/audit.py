@@ -146,7 +146,7 @@ def audit() -> list[Row]:
 def report(query):
     """The ``audit`` target: the table of printed claims against derivations."""
     from kovrod.paper import CLAIMS
-    from kovrod.report import Report, Step, Table
+    from kovrod.report import Equation, Report, Step, Table
 
     rows = audit()
     counts = {status: sum(row.status == status for row in rows) for status in RowStatus.__args__}
@@ -169,9 +169,17 @@ def report(query):
     cells = tuple((row.number, row.status, CLAIMS[row.number].what, row.difference or "-") for row in rows)
     step = Step("Printed claims against derivations", f"{len(rows)} rows: {summary}.",
                 table=Table(("eq.", "status", "claim", "difference / renaming / reason"), cells))
+    beside = [
+        equation
+        for row in rows if row.status in ("differs", "equivalent-up-to") and isinstance(row.derived, sp.Basic)
+        for equation in (Equation(f"({row.number}) printed", CLAIMS[row.number].expr),
+                         Equation(f"({row.number}) derived", row.derived))
+    ]
+    differences = Step("Printed and derived forms side by side", equations=beside)
     unique = {id(row.check): row.check for row in rows if row.check is not None}
     checks = Step("The checks behind the rows", checks=list(unique.values()))
-    return Report("audit", {}, [step, checks], {"rows": table, "counts": counts}, title="the paper's equations")
+    return Report("audit", {}, [step, differences, checks], {"rows": table, "counts": counts},
+                  title="the paper's equations")
 
 
 __all__ = ["Row", "RowStatus", "SOURCES", "audit", "compare", "describe_difference", "report"]

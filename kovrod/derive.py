@@ -104,15 +104,17 @@ def run(argv: Sequence[str]) -> int:
     except InputError as error:
         print(f"python -m kovrod.derive: error: {error}", file=sys.stderr)
         return 2
-    from kovrod.export import latex_fragment, render
+    from kovrod.export import render
 
     output = render(reports, args.format)
     if args.out:
         folder = Path(args.out)
         _write_atomic(folder / f"kovrod.{SUFFIX[args.format]}", output)
         if args.format == "latex":
+            from kovrod.latex import fragment
+
             for report in reports:
-                _write_atomic(folder / f"{report.target}.tex", latex_fragment(report))
+                _write_atomic(folder / f"{report.target}.tex", fragment(report))
     else:
         sys.stdout.write(output)
     checks = [check for report in reports for check in report.checks]

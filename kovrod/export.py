@@ -1,4 +1,4 @@
-"""Renderings of reports: text, JSON and LaTeX.  Output is deterministic.
+"""Renderings of reports: text and JSON (LaTeX in :mod:`kovrod.latex`).  Output is deterministic.
 
 >>> import sympy as sp
 >>> from kovrod.report import Report, Step, Equation
@@ -87,6 +87,8 @@ def _check_line(check: Check) -> str:
 
 
 def _rhs_text(value: Any) -> str:
+    if isinstance(value, sp.Eq):
+        return f"{value.lhs} = {value.rhs}"
     if isinstance(value, (list, tuple)):
         return "(" + ", ".join(str(v) for v in value) + ")"
     return str(value)
@@ -118,7 +120,8 @@ def to_text(reports: Sequence[Report]) -> str:
             for equation in step.equations:
                 tag = f"   [paper {equation.number}]" if equation.number else ""
                 note = f"   [{equation.note}]" if equation.note else ""
-                lines.append(f"   {str(equation.lhs).rjust(width)} = {_rhs_text(equation.rhs)}{tag}{note}")
+                joiner = ":" if isinstance(equation.rhs, sp.Eq) else " ="
+                lines.append(f"   {str(equation.lhs).rjust(width)}{joiner} {_rhs_text(equation.rhs)}{tag}{note}")
             if step.table is not None:
                 lines.extend(_table_text(step.table))
             lines.extend(_check_line(check) for check in step.checks)
@@ -129,87 +132,18 @@ def to_text(reports: Sequence[Report]) -> str:
     return "\n".join(lines)
 
 
-# ---------------------------------------------------------------- LaTeX
-
-
-def _latex_value(value: Any) -> str:
-    if isinstance(value, (list, tuple)):
-        return r"\left(" + ", ".join(_latex_value(v) for v in value) + r"\right)"
-    if isinstance(value, str):
-        return r"\text{" + value + "}"
-    return sp.latex(value)
-
-
-def _escape(text: str) -> str:
-    out = text
-    for char, repl in (("\\", r"\textbackslash{}"), ("&", r"\&"), ("%", r"\%"), ("$", r"\$"),
-                       ("#", r"\#"), ("_", r"\_"), ("{", r"\{"), ("}", r"\}"), ("~", r"\textasciitilde{}"),
-                       ("^", r"\textasciicircum{}")):
-        out = out.replace(char, repl)
-    return out
-
-
-def latex_fragment(report: Report) -> str:
-    """A LaTeX fragment for one target (for inclusion in a paper)."""
-    lines = [rf"\section{{{_escape(report.target)}{': ' + _escape(report.title) if report.title else ''}}}"]
-    if report.parameters:
-        params = ", ".join(f"{k} = {sp.latex(v) if isinstance(v, sp.Basic) else v}" for k, v in report.parameters.items())
-        lines.append(rf"Parameters: ${params}$.")
-    for step in report.steps:
-        lines.append(rf"\subsection*{{{_escape(step.title)}}}")
-        if step.text:
-            lines.append(_escape(step.text))
-        for equation in step.equations:
-            lhs = equation.lhs if isinstance(equation.lhs, str) else sp.latex(equation.lhs)
-            lhs = _latex_name(lhs) if isinstance(equation.lhs, str) else lhs
-            tag = rf"\tag{{{equation.number}}}" if equation.number else r"\nonumber"
-            lines.append(r"\begin{equation}")
-            lines.append(f"{lhs} = {_latex_value(equation.rhs)} {tag}")
-            lines.append(r"\end{equation}")
-        if step.checks:
-            lines.append(r"\begin{itemize}")
-            for check in step.checks:
-                lines.append(rf"\item \textbf{{{check.status}}} ({_escape(check.kind)}; {_escape(', '.join(check.subjects))}): "
-                             rf"{_escape(check.claim)}. {_escape(check.method)}: {_escape(check.detail)}.")
-            lines.append(r"\end{itemize}")
-    return "\n".join(lines) + "\n"
-
-
-def _latex_name(name: str) -> str:
-    """Typeset a plain name such as ``k1'`` or ``C4``."""
-    prime = "'" * (len(name) - len(name.rstrip("'")))
-    base = name.rstrip("'")
-    if base.replace("_", "").isalnum():
-        return sp.latex(sp.Symbol(base)) + prime
-    return r"\text{" + _escape(base) + "}" + prime
-
-
-def latex_document(reports: Sequence[Report]) -> str:
-    """One standalone LaTeX document with every target."""
-    head = (
-        "\\documentclass[11pt]{article}\n"
-        "\\usepackage{amsmath,amssymb}\n"
-        "\\usepackage[margin=2cm]{geometry}\n"
-        f"\\title{{kovrod {__version__}: derived results}}\n"
-        "\\date{}\n"
-        "\\begin{document}\n\\maketitle\n"
-    )
-    body = "\n".join(latex_fragment(r) for r in reports)
-    counts = summary(check for report in reports for check in report.checks)
-    tail = "\\section*{Summary}\n" + ", ".join(f"{n} {s}" for s, n in counts.items()) + ".\n\\end{document}\n"
-    return head + body + tail
-
-
 def render(reports: Iterable[Report], fmt: str) -> str:
-    """Render reports in ``fmt`` (``text``, ``json`` or ``latex``)."""
+    """Render reports in ``fmt`` (``text``, ``json`` or ``latex``: a standalone document)."""
     reports = list(reports)
     if fmt == "text":
         return to_text(reports) + "\n"
     if fmt == "json":
         return to_json(reports)
     if fmt == "latex":
-        return latex_document(reports)
+        from kovrod.latex import document
+
+        return document(reports)
     raise ValueError(f"unknown format {fmt!r}; expected text, json or latex")
 
 
-__all__ = ["jsonable", "latex_document", "latex_fragment", "render", "report_dict", "to_json", "to_text"]
+__all__ = ["jsonable", "render", "report_dict", "to_json", "to_text"]
