@@ -1,0 +1,494 @@
+"""The (a, b) plane as a chaos map: MEGNO over a grid of rods, computed in resumable chunks.
+
+A map is a grid of stiffness ratios ``(a, b)`` in the fundamental domain
+``0 < a <= 1`` (``a`` and ``b`` equally spaced, end points included) times a
+fixed set of initial conditions on one level of the integrals
+(:class:`kovrod.chaos.Levels`; by default ``|g| = 1``, ``m.g = 0``, ``H = 3/2``,
+the same angles :func:`kovrod.chaos.spread_angles` at every grid point).  Each
+orbit gets its mean MEGNO, FLI and integral drift (:func:`kovrod.chaos.chaos_indicators`).
+
+The grid points are cut into chunks (consecutive points in row-major order,
+``chunk_size`` points times ``ics`` orbits, integrated as one batch).  Each
+finished chunk is written atomically to ``<out>.chunks/chunk-NNNNN.npz``, next
+to ``spec.json`` with the parameters; an interrupted run loses only the chunks
+in flight (one per worker) and the same call continues where it stopped.  When
+every chunk is in, the map is written to ``out`` and the chunk folder removed.
+
+Backends: ``local`` (a process pool on this machine, default all cores, with a
+tqdm progress bar) and ``dask`` (``dask.distributed``: a ``LocalCluster`` by
+default, or the scheduler at ``scheduler``; extra ``dask``).  A chunk's result
+does not depend on the backend or on the number of workers.
+
+File format (``numpy.savez_compressed``, format tag ``kovrod.chaosmap/1``):
+
+* ``a`` ``(na,)``, ``b`` ``(nb,)``: the grid values (float64);
+* ``megno``, ``fli``, ``drift`` ``(na, nb, ics)``: mean MEGNO ``<Y>(s_end)``,
+  ``max ln |v|``, and the largest change of ``H``, ``|g|^2``, ``m.g`` (NaN
+  where an orbit could not be integrated to the tolerance);
+* ``angles`` ``(ics, 3)``: ``(theta, phi, psi)`` of the initial conditions;
+* ``spec``: JSON text of every parameter (exact ranges and levels as strings,
+  ``s_end``, ``samples``, ``renormalize``, ``tol``, ``chunk_size``, the initial
+  tangent vector, the format tag and the kovrod version).
+
+Command line::
+
+    python -m kovrod.chaosmap --a-range A0 A1 --b-range B0 B1 --resolution N \\
+        [--ics M] [--s-end S] [--energy H] [--mg MU] [--workers W] \\
+        [--backend local|dask] [--scheduler ADDRESS] --out FILE
+
+>>> spec = MapSpec(("1/2", 1), ("1/2", 2), (2, 3), ics=1, s_end=10, samples=21)
+>>> spec.grid()[1].tolist(), spec.chunk_count()
+([0.5, 1.25, 2.0], 1)
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import shutil
+import sys
+import tempfile
+import time
+from collections.abc import Callable, Iterator, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, NoReturn
+
+import numpy as np
+import sympy as sp
+
+from kovrod.chaos import REGULAR_BELOW, TANGENT0, Levels, chaos_indicators, level_states, spread_angles
+from kovrod.numeric import IntegrationError
+from kovrod.params import Exact, InputError, exact, parse_number
+
+FORMAT = "kovrod.chaosmap/1"
+BACKENDS = ("local", "dask")
+
+
+def _range(values: Sequence[Exact], name: str, upper: sp.Rational | None = None) -> tuple[sp.Rational, sp.Rational]:
+    if len(values) != 2:
+        raise InputError(f"the {name} range needs two numbers, got {len(values)}")
+    low, high = (exact(v) for v in values)
+    if not 0 < low <= high:
+        raise InputError(f"the {name} range must satisfy 0 < {name}0 <= {name}1, got {low} {high}")
+    if upper is not None and high > upper:
+        raise InputError(f"the {name} range must lie in the fundamental domain 0 < {name} <= {upper}, got {high}; "
+                         "fold with (a, b) -> (1/a, b/a)")
+    return low, high
+
+
+def _count(value: Any, name: str, least: int) -> int:
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < least:
+        raise InputError(f"{name} must be an integer of at least {least}, got {value!r}")
+    return int(value)
+
+
+@dataclass(frozen=True)
+class MapSpec:
+    """Everything that determines a map: the grid, the level, the initial conditions, the integration.
+
+    ``resolution`` is ``(na, nb)`` (or one number for a square grid).  Ranges and
+    levels are exact (ints, Fractions, strings such as ``"1/2"``; floats are refused).
+    """
+
+    a_range: tuple[Exact, Exact]
+    b_range: tuple[Exact, Exact]
+    resolution: int | tuple[int, int]
+    ics: int = 4
+    levels: Levels = field(default_factory=Levels)
+    s_end: Exact = 200
+    samples: int = 401
+    renormalize: Exact = 50
+    tol: float = 1e-10
+    chunk_size: int = 16
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "a_range", _range(self.a_range, "a", sp.Integer(1)))
+        object.__setattr__(self, "b_range", _range(self.b_range, "b"))
+        resolution = self.resolution
+        if isinstance(resolution, (int, np.integer)) and not isinstance(resolution, bool):
+            resolution = (resolution, resolution)
+        if not isinstance(resolution, tuple) or len(resolution) != 2:
+            raise InputError(f"the resolution must be an integer or a pair of integers, got {self.resolution!r}")
+        object.__setattr__(self, "resolution", tuple(_count(n, "the resolution", 1) for n in resolution))
+        for name, (low, high), n in zip("ab", (self.a_range, self.b_range), self.resolution):
+            if low == high and n > 1:
+                raise InputError(f"the {name} range is the single value {low}: its resolution must be 1, got {n}")
+        object.__setattr__(self, "ics", _count(self.ics, "the number of initial conditions", 1))
+        object.__setattr__(self, "samples", _count(self.samples, "the number of samples", 3))
+        object.__setattr__(self, "chunk_size", _count(self.chunk_size, "the chunk size", 1))
+        for name in ("s_end", "renormalize"):
+            value = exact(getattr(self, name))
+            if value <= 0:
+                raise InputError(f"{name} must be positive, got {value}")
+            object.__setattr__(self, name, value)
+        if not isinstance(self.tol, float) or not 0 < self.tol < 1:
+            raise InputError(f"tol must be a float between 0 and 1, got {self.tol!r}")
+
+    def grid(self) -> tuple[np.ndarray, np.ndarray]:
+        """The grid values of ``a`` and ``b`` (end points included; one point: the lower end)."""
+        (a0, a1), (b0, b1) = self.a_range, self.b_range
+        na, nb = self.resolution
+        return (np.linspace(float(a0), float(a1), na), np.linspace(float(b0), float(b1), nb))
+
+    @property
+    def points(self) -> int:
+        """The number of grid points."""
+        return self.resolution[0] * self.resolution[1]
+
+    def chunk_count(self) -> int:
+        """The number of chunks."""
+        return -(-self.points // self.chunk_size)
+
+    def chunk_points(self, index: int) -> range:
+        """The flat (row-major, ``a`` major) grid indices of chunk ``index``."""
+        if not 0 <= index < self.chunk_count():
+            raise IndexError(f"chunk {index} out of range 0..{self.chunk_count() - 1}")
+        return range(index * self.chunk_size, min(self.points, (index + 1) * self.chunk_size))
+
+    def as_dict(self) -> dict[str, Any]:
+        """The parameters as JSON-ready data (exact numbers as strings)."""
+        from kovrod import __version__
+
+        return {
+            "format": FORMAT,
+            "a_range": [str(v) for v in self.a_range],
+            "b_range": [str(v) for v in self.b_range],
+            "resolution": list(self.resolution),
+            "ics": self.ics,
+            "levels": self.levels.as_dict(),
+            "s_end": str(self.s_end),
+            "samples": self.samples,
+            "renormalize": str(self.renormalize),
+            "tol": self.tol,
+            "chunk_size": self.chunk_size,
+            "tangent0": TANGENT0.tolist(),
+            "indicator": "mean MEGNO <Y>(s_end); regular below " + str(REGULAR_BELOW),
+            "kovrod": __version__,
+        }
+
+    def to_json(self) -> str:
+        """Deterministic JSON text of :meth:`as_dict`."""
+        return json.dumps(self.as_dict(), sort_keys=True)
+
+
+def compute_chunk(spec: MapSpec, index: int) -> dict[str, np.ndarray]:
+    """Integrate the orbits of chunk ``index``: ``megno``, ``fli``, ``drift`` of shape ``(points, ics)``.
+
+    All orbits of the chunk form one batch.  If the batch cannot be integrated
+    to the tolerance it is split in halves until the failing orbits are
+    isolated; those get NaN.
+
+    >>> spec = MapSpec((1, 1), ("7/10", 1), (1, 2), ics=1, s_end=20, samples=41)
+    >>> chunk = compute_chunk(spec, 0)
+    >>> chunk["megno"].shape, bool((chunk["megno"] < REGULAR_BELOW).all())  # a = 1: Lagrange, regular
+    ((2, 1), True)
+    """
+    a_grid, b_grid = spec.grid()
+    flat = np.array(spec.chunk_points(index))
+    ia, ib = np.divmod(flat, spec.resolution[1])
+    a = np.repeat(a_grid[ia], spec.ics)
+    b = np.repeat(b_grid[ib], spec.ics)
+    angles = np.tile(spread_angles(spec.ics), (len(flat), 1))
+    x0 = level_states(a, b, angles, spec.levels)
+    out = {name: np.full(len(a), np.nan) for name in ("megno", "fli", "drift")}
+
+    def run(rows: np.ndarray) -> None:
+        try:
+            result = chaos_indicators(a[rows], b[rows], x0[rows], s_end=float(spec.s_end), samples=spec.samples,
+                                      renormalize=float(spec.renormalize), tol=spec.tol)
+        except IntegrationError:
+            if len(rows) > 1:
+                run(rows[: len(rows) // 2])
+                run(rows[len(rows) // 2:])
+            return
+        for name in out:
+            out[name][rows] = getattr(result, name)
+
+    run(np.arange(len(a)))
+    return {name: values.reshape(len(flat), spec.ics) for name, values in out.items()}
+
+
+@dataclass(frozen=True)
+class ChaosMap:
+    """A finished map (see the module docstring for the meaning of each array)."""
+
+    a: np.ndarray
+    b: np.ndarray
+    megno: np.ndarray
+    fli: np.ndarray
+    drift: np.ndarray
+    angles: np.ndarray
+    spec: dict[str, Any]
+
+    def regular_fraction(self) -> np.ndarray:
+        """Per grid point, the fraction of integrated orbits with ``<Y>`` below :data:`REGULAR_BELOW`."""
+        finite = np.isfinite(self.megno)
+        regular = np.where(finite, self.megno < REGULAR_BELOW, False)
+        with np.errstate(invalid="ignore"):
+            return regular.sum(axis=2) / finite.sum(axis=2)
+
+    def save(self, path: str | os.PathLike[str]) -> None:
+        """Write the map in the documented ``.npz`` format (atomically)."""
+        arrays = {name: getattr(self, name) for name in ("a", "b", "megno", "fli", "drift", "angles")}
+        _save_atomic(Path(path), spec=np.array(json.dumps(self.spec, sort_keys=True)), **arrays)
+
+    @classmethod
+    def load(cls, path: str | os.PathLike[str]) -> "ChaosMap":
+        """Read a map written by :meth:`save` (refuses other formats)."""
+        with np.load(path, allow_pickle=False) as data:
+            spec = json.loads(str(data["spec"]))
+            if spec.get("format") != FORMAT:
+                raise InputError(f"{path} is not a kovrod chaos map (format {spec.get('format')!r}, expected {FORMAT})")
+            return cls(*(data[name] for name in ("a", "b", "megno", "fli", "drift", "angles")), spec=spec)
+
+
+def _save_atomic(path: Path, **arrays: np.ndarray) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(handle, "wb") as stream:
+            np.savez_compressed(stream, **arrays)
+        os.replace(temporary, path)
+    except BaseException:
+        os.unlink(temporary)
+        raise
+
+
+class _Store:
+    """The chunk folder of a map in progress: ``spec.json`` and one ``.npz`` per finished chunk."""
+
+    def __init__(self, out: Path, spec: MapSpec) -> None:
+        self.folder = out.with_name(out.name + ".chunks")
+        self.spec = spec
+        recorded = self.folder / "spec.json"
+        if recorded.exists():
+            if json.loads(recorded.read_text()) != spec.as_dict():
+                raise InputError(f"{self.folder} holds chunks of a map with other parameters; "
+                                 "remove it or choose another output file")
+        else:
+            self.folder.mkdir(parents=True, exist_ok=True)
+            recorded.write_text(spec.to_json())
+
+    def path(self, index: int) -> Path:
+        return self.folder / f"chunk-{index:05d}.npz"
+
+    def done(self) -> set[int]:
+        found = set()
+        for index in range(self.spec.chunk_count()):
+            if self.path(index).exists():
+                found.add(index)
+        return found
+
+    def write(self, index: int, chunk: dict[str, np.ndarray]) -> None:
+        _save_atomic(self.path(index), **chunk)
+
+    def assemble(self) -> ChaosMap:
+        parts: dict[str, list[np.ndarray]] = {"megno": [], "fli": [], "drift": []}
+        for index in range(self.spec.chunk_count()):
+            with np.load(self.path(index)) as chunk:
+                for name in parts:
+                    parts[name].append(chunk[name])
+        shape = (*self.spec.resolution, self.spec.ics)
+        a, b = self.spec.grid()
+        arrays = {name: np.concatenate(values).reshape(shape) for name, values in parts.items()}
+        return ChaosMap(a, b, angles=spread_angles(self.spec.ics), spec=self.spec.as_dict(), **arrays)
+
+
+def _local(spec: MapSpec, todo: list[int], workers: int) -> Iterator[tuple[int, dict[str, np.ndarray]]]:
+    if workers == 1:
+        for index in todo:
+            yield index, compute_chunk(spec, index)
+        return
+    from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+
+    pool = ProcessPoolExecutor(max_workers=workers)
+    try:
+        pending = {pool.submit(compute_chunk, spec, index): index for index in todo}
+        while pending:
+            finished, _ = wait(pending, return_when=FIRST_COMPLETED)
+            for future in finished:
+                yield pending.pop(future), future.result()
+    finally:
+        pool.shutdown(wait=True, cancel_futures=True)
+
+
+def _dask(spec: MapSpec, todo: list[int], workers: int, scheduler: str | None) -> Iterator[tuple[int, dict[str, np.ndarray]]]:
+    try:
+        from dask.distributed import Client, LocalCluster, as_completed
+    except ImportError:
+        raise InputError("the dask backend needs dask.distributed: pip install 'kovrod[dask]'") from None
+    cluster = None
+    if scheduler is None:
+        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)
+        client = Client(cluster)
+    else:
+        client = Client(scheduler)
+    futures = []
+    try:
+        futures = [client.submit(compute_chunk, spec, index, pure=False) for index in todo]
+        index_of = {future.key: index for future, index in zip(futures, todo)}
+        for future in as_completed(futures):
+            yield index_of[future.key], future.result()
+    finally:
+        client.cancel(futures)
+        client.close()
+        if cluster is not None:
+            cluster.close()
+
+
+def chaos_map(
+    spec: MapSpec,
+    out: str | os.PathLike[str],
+    *,
+    backend: str = "local",
+    workers: int | None = None,
+    scheduler: str | None = None,
+    progress: bool = True,
+    max_chunks: int | None = None,
+) -> ChaosMap | None:
+    """Compute the map ``spec`` into the file ``out``, resuming from any chunks already there.
+
+    ``backend`` is ``"local"`` (a process pool of ``workers`` processes, default
+    all cores; one worker runs in this process) or ``"dask"`` (a ``LocalCluster``
+    of ``workers`` processes, or the scheduler at address ``scheduler``).
+    ``max_chunks`` stops after that many new chunks (returns ``None`` if the map
+    is then still incomplete); rerunning the same call continues.  If ``out``
+    already holds this map, it is read and returned without computing.
+
+    >>> import tempfile, pathlib
+    >>> spec = MapSpec(("1/2", 1), (1, 1), (2, 1), ics=1, s_end=10, samples=21)
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     result = chaos_map(spec, pathlib.Path(folder) / "map.npz", workers=1, progress=False)
+    >>> result.megno.shape
+    (2, 1, 1)
+    """
+    if backend not in BACKENDS:
+        raise InputError(f"backend must be one of {BACKENDS}, got {backend!r}")
+    if scheduler is not None and backend != "dask":
+        raise InputError("a scheduler address needs the dask backend")
+    workers = _count((os.cpu_count() or 1) if workers is None else workers, "the number of workers", 1)
+    out = Path(out)
+    if out.exists():
+        existing = ChaosMap.load(out)
+        if existing.spec != spec.as_dict():
+            raise InputError(f"{out} holds a map with other parameters; choose another output file or remove it")
+        return existing
+    store = _Store(out, spec)
+    done = store.done()
+    todo = [i for i in range(spec.chunk_count()) if i not in done]
+    if max_chunks is not None:
+        todo = todo[:_count(max_chunks, "max_chunks", 0)]
+    bar = _progress(spec.chunk_count(), len(done)) if progress else None
+    results = _local(spec, todo, workers) if backend == "local" else _dask(spec, todo, workers, scheduler)
+    try:
+        for index, chunk in results:
+            store.write(index, chunk)
+            done.add(index)
+            if bar is not None:
+                bar.update(1)
+    finally:
+        results.close()
+        if bar is not None:
+            bar.close()
+    if len(done) < spec.chunk_count():
+        return None
+    result = store.assemble()
+    result.save(out)
+    shutil.rmtree(store.folder)
+    return result
+
+
+def _progress(total: int, initial: int) -> Any:
+    """A tqdm progress bar over chunks, or ``None`` if tqdm is not installed."""
+    try:
+        from tqdm import tqdm
+    except ImportError:
+        return None
+    return tqdm(total=total, initial=initial, unit="chunk", desc="chaos map", file=sys.stderr)
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> NoReturn:
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="python -m kovrod.chaosmap",
+                     description="Map MEGNO over a grid of stiffness ratios (a, b) of the static Kirchhoff rod.")
+    parser.add_argument("--a-range", nargs=2, required=True, metavar=("A0", "A1"), help="0 < A0 <= A1 <= 1")
+    parser.add_argument("--b-range", nargs=2, required=True, metavar=("B0", "B1"), help="0 < B0 <= B1")
+    parser.add_argument("--resolution", required=True, metavar="N", help="grid points per axis")
+    parser.add_argument("--ics", default="4", metavar="M", help="initial conditions per grid point (default 4)")
+    parser.add_argument("--s-end", default="200", metavar="S", help="arc length of each orbit (default 200)")
+    parser.add_argument("--samples", default="401", help="samples of the tangent growth (default 401)")
+    parser.add_argument("--energy", default="3/2", metavar="H", help="level of the energy H (default 3/2)")
+    parser.add_argument("--mg", default="0", metavar="MU", help="level of the Casimir m.g (default 0)")
+    parser.add_argument("--chunk-size", default="16", help="grid points per chunk (default 16)")
+    parser.add_argument("--workers", help="worker processes (default: all cores)")
+    parser.add_argument("--backend", choices=BACKENDS, default="local")
+    parser.add_argument("--scheduler", metavar="ADDRESS", help="a dask scheduler address (implies --backend dask)")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    parser.add_argument("--out", required=True, metavar="FILE", help="the .npz file to write")
+    return parser
+
+
+def _integer(text: str, name: str) -> int:
+    value = _number(text, name)
+    if not value.is_integer:
+        raise InputError(f"{name}: expected an integer, got {text!r}")
+    return int(value)
+
+
+def _number(text: str, name: str) -> sp.Rational:
+    try:
+        return parse_number(text)
+    except InputError as error:
+        raise InputError(f"{name}: {error}") from None
+
+
+def spec_from_args(args: argparse.Namespace) -> MapSpec:
+    """The :class:`MapSpec` of parsed command-line arguments (strict number parsing)."""
+    levels = Levels(mg=_number(args.mg, "--mg"), energy=_number(args.energy, "--energy"))
+    return MapSpec(
+        a_range=tuple(_number(t, "--a-range") for t in args.a_range),
+        b_range=tuple(_number(t, "--b-range") for t in args.b_range),
+        resolution=_integer(args.resolution, "--resolution"),
+        ics=_integer(args.ics, "--ics"),
+        levels=levels,
+        s_end=_number(args.s_end, "--s-end"),
+        samples=_integer(args.samples, "--samples"),
+        chunk_size=_integer(args.chunk_size, "--chunk-size"),
+    )
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the command line; return the exit status (0 done, 1 interrupted, 2 bad input)."""
+    args = _parser().parse_args(sys.argv[1:] if argv is None else list(argv))
+    prog = "python -m kovrod.chaosmap"
+    try:
+        spec = spec_from_args(args)
+        workers = None if args.workers is None else _integer(args.workers, "--workers")
+        backend = "dask" if args.scheduler else args.backend
+        start = time.perf_counter()
+        result = chaos_map(spec, args.out, backend=backend, workers=workers, scheduler=args.scheduler,
+                           progress=not args.no_progress)
+    except InputError as error:
+        print(f"{prog}: error: {error}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print(f"{prog}: interrupted; finished chunks are kept, rerun the same command to continue", file=sys.stderr)
+        return 1
+    regular = float(np.nanmean(result.regular_fraction()))
+    print(f"{args.out}: {spec.resolution[0]} x {spec.resolution[1]} rods x {spec.ics} orbits, "
+          f"mean regular fraction {regular:.3f}, {time.perf_counter() - start:.1f} s")
+    return 0
+
+
+__all__ = ["BACKENDS", "FORMAT", "ChaosMap", "MapSpec", "chaos_map", "compute_chunk", "main", "spec_from_args"]
+
+if __name__ == "__main__":
+    from kovrod.chaosmap import main as _main  # the importable module, so workers can unpickle its functions
+
+    raise SystemExit(_main())
