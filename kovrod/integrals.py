@@ -81,7 +81,8 @@ def conservation_conditions(
 
     The Lie derivative's numerator is a polynomial in the state; each of its
     coefficients must vanish.  The resulting polynomial system in the unknowns
-    is solved exactly (sympy's Groebner-basis solver).
+    is solved exactly (a lex Groebner basis, :func:`sympy.solve_poly_system`);
+    unknowns declared positive (such as ``a``, ``b``) keep only positive values.
 
     >>> from kovrod.kirchhoff import static_system
     >>> from kovrod.symbols import a, b, k1, k3, g1, g3
@@ -98,19 +99,26 @@ def _conditions(candidate: sp.Expr, unknowns: tuple[sp.Symbol, ...], system: Sys
     equations = [e for e in monomials_of(numerator, system.variables).values() if e != 0]
     if not equations:
         return ({},)
-    solutions = sp.solve(equations, list(unknowns), dict=True)
+    unknowns = tuple(unknowns)
+    # Rabinowitsch: t * (product of the positive unknowns) = 1 removes the components where one
+    # of them vanishes, which positivity excludes anyway, and keeps the system zero-dimensional.
+    positive = [x for x in unknowns if x.is_positive]
+    saturate = sp.Dummy("t")
+    extra = [saturate * sp.Mul(*positive) - 1] if positive else []
+    try:
+        points = sp.solve_poly_system(equations + extra, *unknowns, *([saturate] if positive else []))
+    except NotImplementedError:  # a positive-dimensional family: let sympy describe it
+        return _ordered(sp.solve(equations, list(unknowns), dict=True))
+    solutions = []
+    for point in points or []:
+        values = dict(zip(unknowns, point))
+        if all(v.is_real for v in values.values()) and all(values[x] > 0 for x in positive):
+            solutions.append(values)
+    return _ordered(solutions)
+
+
+def _ordered(solutions: list[dict]) -> tuple[dict, ...]:
     return tuple(sorted(solutions, key=lambda sol: sorted((str(k), str(v)) for k, v in sol.items())))
-
-
-__all__ = [
-    "audit_rows",
-    "kovalevskaya_candidates",
-    "report",
-    "conservation_check",
-    "conservation_conditions",
-    "independence_check",
-    "involution_check",
-]
 
 
 # An exact state where the gradients of C1-C4 are checked for full rank.
@@ -225,3 +233,14 @@ def audit_rows() -> list:
         rows.append(Row("3.3d", "differs", derived_points, f"the printed C4 is conserved at {derived_points}", check,
                         "conservation conditions of the printed C4"))
     return rows
+
+
+__all__ = [
+    "audit_rows",
+    "conservation_check",
+    "conservation_conditions",
+    "independence_check",
+    "involution_check",
+    "kovalevskaya_candidates",
+    "report",
+]

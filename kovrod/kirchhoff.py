@@ -166,7 +166,7 @@ def audit_rows() -> list:
     for number, derived in zip(("4.1a", "4.1b", "4.1c", "4.1d", "4.1e", "4.1f"), balance_equations(*stiffness())):
         printed = CLAIMS[number].expr
         if printed.lhs in STATE:
-            (solved,) = sp.solve(derived, printed.lhs)
+            solved = canonical(printed.lhs - derived / sp.diff(derived, printed.lhs))  # linear in it
             printed_side, derived_side = printed.rhs, solved
             shown = sp.Eq(printed.lhs, sp.expand(solved))
         else:
