@@ -1,0 +1,567 @@
+"""Kovalevskaya waves (paper's section 5): travelling waves ``chi = s - c t`` of the dynamic rod.
+
+The ansatz puts every field on ``chi``: the directors ``d_i(s, t) = D_i(s - c t)``,
+the centreline ``R(s, t) = rho(s - c t)`` and every body component.  From the
+dynamic equations of :mod:`kovrod.dynamics` it follows, in code:
+
+* the frame turns in time with ``w = -c k`` and the centreline moves with
+  ``v = R_t = -c d3`` (both solved from the ansatz); the compatibility
+  conditions then hold identically;
+* every time derivative becomes ``-c`` times a ``chi``-derivative, so the
+  inertia terms of (2.8) (``R_tt = d/dt v`` and ``d/dt`` of the angular
+  momentum ``I w``) join the ``chi``-derivatives: the force
+  ``g~ = g + c v = g - c^2 d3`` is conserved (5.1a) and the moment
+  ``m~ = m + c I w = m - c^2 I k`` satisfies the static moment balance (5.2);
+* ``m~`` is linear and diagonal in ``k``: the effective stiffnesses
+  ``(1 - c^2, a (1 - c^2), b - (1 + a) c^2)`` (5.3).  Divided by the d1
+  stiffness ``1 - c^2``, the travelling waves are exactly the static rods with
+  ratios ``(a, b~)``, ``b~ = (b - (1 + a) c^2)/(1 - c^2)``
+  (:func:`equivalence_checks`: both directions of the change of variables).
+
+The conditions for twistless (hence localized, sech-type) waves are the static
+branch conditions of :func:`kovrod.twistless.branch_conditions` at ``(a, b~)``.
+
+>>> effective_stiffness()
+(1 - c**2, -a*c**2 + a, -a*c**2 + b - c**2)
+>>> conditions()["binormal"]
+a*c**2 - 2*a + b - c**2
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from functools import cache
+
+import mpmath
+import sympy as sp
+
+from kovrod.checks import Check, Numeric, identity_check
+from kovrod.dynamics import RATES, V, W, derivative, dynamic_equations, inertia_matrix
+from kovrod.frame import E1, E2, E3, cross, vec
+from kovrod.kirchhoff import static_system, stiffness_matrix
+from kovrod.params import Exact, InputError, Param, exact, stiffness
+from kovrod.symbols import DG, DK, G, K, STATE, a, b, c
+from kovrod.system import System, canonical, pushforward_residual
+
+chi = sp.Symbol("chi", real=True)
+
+
+def speed(value: Exact | sp.Expr | None = None) -> Param:
+    """The wave speed ``c``: the symbol when omitted, else an exact rational with ``c^2 != 1``.
+
+    At ``c^2 = 1`` the effective bending stiffness ``1 - c^2`` vanishes and the
+    travelling-wave equations cannot be solved for ``k'``.
+
+    >>> speed("1/2"), speed(None)
+    (1/2, c)
+    >>> speed(-1)
+    Traceback (most recent call last):
+    ...
+    kovrod.params.InputError: the wave speed must satisfy c^2 != 1 (the bending stiffness 1 - c^2 of the wave vanishes there), got c = -1
+    """
+    if value is None:
+        return c
+    if isinstance(value, sp.Expr) and value.free_symbols:
+        if value.has(sp.Float):
+            raise TypeError(f"the wave speed must be exact, got {value}")
+        return value
+    number = exact(value)
+    if number**2 == 1:
+        raise InputError(f"the wave speed must satisfy c^2 != 1 (the bending stiffness 1 - c^2 of the wave "
+                         f"vanishes there), got c = {number}")
+    return number
+
+
+@cache
+def ansatz(c_value: Param = c) -> dict[sp.Symbol, sp.Expr]:
+    """The travelling-wave substitution for the symbols of :mod:`kovrod.dynamics`.
+
+    ``d_i(s, t) = D_i(s - c t)`` gives ``d_i_t = -c d_i'``: three vector
+    equations ``w x e_i = -c k x e_i``, solved for ``w``.  ``R(s, t) = rho(s - c t)``
+    gives ``v = R_t = -c R' = -c d3`` (up to a uniform translation, which
+    changes no equation).  A body component ``f(chi)`` has ``f_t = -c f'``.
+
+    >>> ansatz()[W[0]], ansatz()[V[2]]
+    (-c*k1, -c)
+    """
+    rows = [x for e in (E1, E2, E3) for x in derivative(e, "t") + c_value * derivative(e, "s")]
+    (spin,) = sp.linsolve(rows, list(W))
+    fields = {**dict(zip(W, spin)), **dict(zip(V, -c_value * E3))}
+    mapping: dict[sp.Symbol, sp.Expr] = {}
+    for symbol, expr in fields.items():
+        along_s = sp.expand(sp.Add(*(sp.diff(expr, x) * rate for x, rate in RATES["s"].items())))
+        mapping[RATES["s"][symbol]] = along_s
+        mapping[RATES["t"][symbol]] = sp.expand(-c_value * along_s)
+    for x in K:
+        mapping[RATES["t"][x]] = -c_value * RATES["s"][x]
+    mapping.update(fields)
+    return mapping
+
+
+def travelling_equations(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> dict[str, sp.Matrix]:
+    """The dynamic equations (2.8) and the compatibility conditions under the ansatz (rows ``= 0``).
+
+    Only ``k, g`` and their ``chi``-derivatives ``dk, dg`` remain.
+    """
+    mapping = ansatz(c_value)
+    return {name: rows.xreplace(mapping).applyfunc(sp.expand)
+            for name, rows in dynamic_equations(a_value, b_value).items()}
+
+
+def shifted_force(c_value: Param = c) -> sp.Matrix:
+    """Body components of ``g~ = g + c v`` (``v`` the velocity), i.e. ``g - c^2 d3`` (paper's (5.1a)).
+
+    >>> shifted_force().T
+    Matrix([[g1, g2, g3 - c**2]])
+    """
+    return (vec(G) + c_value * vec(V)).xreplace(ansatz(c_value))
+
+
+def modified_moment(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> sp.Matrix:
+    """Body components of ``m~ = m + c I w`` (``I w`` the angular momentum density) (paper's (5.1b)).
+
+    >>> modified_moment().T
+    Matrix([[-c**2*k1 + k1, -a*c**2*k2 + a*k2, -a*c**2*k3 + b*k3 - c**2*k3]])
+    """
+    moment = stiffness_matrix(a_value, b_value) * vec(K) + c_value * inertia_matrix(a_value) * vec(W)
+    return moment.xreplace(ansatz(c_value)).applyfunc(sp.expand)
+
+
+def effective_stiffness(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+    """The diagonal of the effective constitutive law ``m~ = B~ k`` (paper's (5.3)).
+
+    Raises ``ArithmeticError`` if ``m~`` were not linear and diagonal in ``k``
+    (it is, for every ``a, b, c``).
+    """
+    moment = modified_moment(a_value, b_value, c_value)
+    law = moment.jacobian(vec(K))
+    if any(canonical(x) != 0 for x in moment - law * vec(K)) or any(law[i, j] != 0 for i in range(3) for j in range(3) if i != j):
+        raise ArithmeticError(f"the modified moment {list(moment)} is not diagonal-linear in k")
+    return tuple(canonical(law[i, i]) for i in range(3))
+
+
+def effective_ratios(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> tuple[sp.Expr, sp.Expr]:
+    """The stiffness ratios ``(a~, b~)`` of the wave, normalised by its d1 stiffness ``1 - c^2``.
+
+    >>> effective_ratios()
+    (a, (a*c**2 - b + c**2)/(c**2 - 1))
+    >>> effective_ratios("1/2", "9/8", "1/2")
+    (1/2, 1)
+    """
+    a_value, b_value = stiffness(a_value, b_value)
+    c_value = speed(c_value)
+    first, second, third = effective_stiffness(a_value, b_value, c_value)
+    return canonical(second / first), canonical(third / first)
+
+
+def _parameters(*values: Param) -> tuple[sp.Symbol, ...]:
+    return tuple(p for p in (a, b, c) if any(sp.sympify(v).has(p) for v in values))
+
+
+@cache
+def travelling_system(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> System:
+    """The travelling-wave equations solved for the ``chi``-derivatives: a System in ``(k, g)``.
+
+    Raises :class:`InputError` where it cannot be solved (a vanishing effective stiffness).
+    """
+    stiffnesses = effective_stiffness(a_value, b_value, c_value)
+    for name, value in zip(("d1", "d2", "d3"), stiffnesses):
+        if value == 0:
+            raise InputError(f"the effective {name} stiffness of the wave vanishes at (a, b, c) = "
+                             f"({a_value}, {b_value}, {c_value}); expected a non-zero stiffness")
+    equations = travelling_equations(a_value, b_value, c_value)
+    rows = list(equations["force"]) + list(equations["moment"])
+    (solution,) = sp.linsolve(rows, list(DK + DG))
+    return System(STATE, tuple(canonical(x) for x in solution), _parameters(a_value, b_value, c_value),
+                  name="travelling-wave Kirchhoff rod", independent=chi)
+
+
+def reduction_checks(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> list[Check]:
+    """Prove the reduction: the compatibility conditions hold and (5.2) is (2.8) under the ansatz."""
+    equations = travelling_equations(a_value, b_value, c_value)
+    force, moment = shifted_force(c_value), modified_moment(a_value, b_value, c_value)
+    return [
+        identity_check("equivalent", ["ansatz"], "w = -c k and v = -c d3 satisfy both compatibility conditions",
+                       list(equations["frame"]) + list(equations["position"])),
+        identity_check("equivalent", ["(5.2a)"], "the force balance (2.8a) is d/dchi g~ = 0 (space vector)",
+                       list(equations["force"] - derivative(force, "s"))),
+        identity_check("equivalent", ["(5.2b)"], "the moment balance (2.8b) is d/dchi m~ + d3 x g~ = 0",
+                       list(equations["moment"] - derivative(moment, "s") - cross(E3, force))),
+    ]
+
+
+def static_change(c_value: Param = c, first: sp.Expr = 1 - c**2) -> tuple[tuple[sp.Expr, ...], tuple[sp.Expr, ...]]:
+    """The change of variables wave -> static rod, ``(k, g~ / B~1)``, and its inverse."""
+    forward = tuple(vec(K)) + tuple(shifted_force(c_value) / first)
+    image = sp.symbols("y1:7")
+    (inverse,) = sp.linsolve([f - y for f, y in zip(forward, image)], list(STATE))
+    back = dict(zip(image, STATE))
+    return tuple(canonical(f) for f in forward), tuple(canonical(x.xreplace(back)) for x in inverse)
+
+
+def equivalence_checks(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> list[Check]:
+    """Prove that travelling waves are exactly the static rods with ratios ``(a~, b~)``.
+
+    The change ``(k, g) -> (k, (g - c^2 e3)/(1 - c^2))`` carries the wave's
+    System onto :func:`kovrod.kirchhoff.static_system` at ``(a~, b~)``, and its
+    inverse carries the static System back: the flows are conjugate.
+    """
+    wave = travelling_system(a_value, b_value, c_value)
+    ratios = effective_ratios(a_value, b_value, c_value)
+    static = static_system(*ratios)
+    forward, inverse = static_change(c_value, effective_stiffness(a_value, b_value, c_value)[0])
+    subject = f"(a, b~) = ({ratios[0]}, {ratios[1]})"
+    return [
+        identity_check("pushforward", ["waves", "static"], f"(k, g~/(1 - c^2)) maps travelling waves onto static rods {subject}",
+                       pushforward_residual(wave, static, forward)),
+        identity_check("pushforward", ["static", "waves"], f"the inverse change maps static rods {subject} onto travelling waves",
+                       pushforward_residual(static, wave, inverse)),
+    ]
+
+
+def _clear(expr: sp.Expr, c_value: Param) -> sp.Expr:
+    """Multiply a condition by the least power of ``1 - c^2`` that makes it a polynomial."""
+    for power in range(4):
+        cleared = canonical(expr * (1 - c_value**2) ** power)
+        if sp.fraction(sp.together(cleared))[1].is_number:
+            return cleared
+    raise ArithmeticError(f"the condition {expr} has a denominator other than a power of 1 - c^2")
+
+
+@cache
+def conditions(a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None,
+               c_value: Exact | sp.Expr | None = None) -> dict[str, sp.Expr]:
+    """Branch name -> the condition in ``(a, b, c)`` (``= 0``) for twistless waves on that branch.
+
+    The static conditions of :func:`kovrod.twistless.branch_conditions` at the
+    effective ratios, times the power of ``1 - c^2`` that clears the
+    denominator (so at ``c = 0`` they are the static conditions themselves).
+
+    >>> conditions()["normal"]
+    -a*c**2 + b + c**2 - 2
+    """
+    from kovrod.twistless import branch_conditions
+
+    a_value, b_value = stiffness(a_value, b_value)
+    c_value = speed(c_value)
+    static = branch_conditions(*effective_ratios(a_value, b_value, c_value))
+    return {name: _clear(expr, c_value) for name, expr in static.items()}
+
+
+def static_limit_checks() -> list[Check]:
+    """Prove that at ``c = 0`` every wave condition is the static branch condition at ``(a, b)``."""
+    from kovrod.twistless import branch_conditions
+
+    static = branch_conditions()
+    return [identity_check("equivalent", [name, "c = 0"], f"the {name} wave condition at c = 0 is the static one",
+                           [expr.xreplace({c: 0}) - static[name]])
+            for name, expr in conditions().items()]
+
+
+def domain_notes(a_value: Param, b_value: Param, c_value: Param) -> list[str]:
+    """Where the reduction leaves the static rod's admissible domain, said explicitly."""
+    notes = []
+    ratio = effective_ratios(a_value, b_value, c_value)[1]
+    if c_value.is_number and c_value**2 > 1:
+        notes.append(f"c^2 = {c_value**2} > 1: the wave is faster than bending waves (speed 1 in these units); "
+                     "the effective bending stiffness 1 - c^2 is negative, so the static rod (a, b~) carries the force "
+                     "g~/(1 - c^2), reversed in direction.")
+    if not c_value.is_number:
+        notes.append("c^2 = 1 is excluded (refused); for c^2 > 1 the effective bending stiffness 1 - c^2 is negative "
+                     "and the static force is g~/(1 - c^2), reversed in direction.")
+    if ratio.is_number and ratio <= 0:
+        notes.append(f"b~ = {ratio} <= 0 leaves the admissible domain b > 0 of the static rod: the reduction to a "
+                     "static rod is not claimed here.")
+    elif not ratio.is_number:
+        notes.append(f"the static rod needs b~ = {ratio} > 0; the conditions below hold only where it is.")
+    if a_value.is_number and a_value > 1:
+        notes.append(f"a = {a_value} > 1 lies outside the paper's domain 0 < a <= 1 (a~ = a: the reduction keeps a).")
+    return notes
+
+
+# ---------------------------------------------------------------- closed-form waves and the witness
+
+#: A rational point on the binormal curve ``b = 2a + c^2 (1 - a)``, and sech constants.
+WITNESS = {"a": sp.Rational(1, 2), "b": sp.Rational(9, 8), "c": sp.Rational(1, 2), "nu": sp.Rational(1, 2),
+           "tau": sp.Rational(1, 3)}
+
+
+def sech_wave(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rational, nu: sp.Rational, tau_value: sp.Rational,
+              branch: str = "binormal") -> dict[str, sp.Matrix]:
+    """The localized twistless wave in closed form, as functions of ``chi``.
+
+    Centreline ``position``: the curve of curvature ``2 nu sech(nu chi)`` and
+    torsion ``tau`` (Hasimoto's soliton filament),
+    ``(chi - A tanh(nu chi), A sech(nu chi) cos(tau chi), A sech(nu chi) sin(tau chi))``
+    with ``A = 2 nu / (nu^2 + tau^2)``; ``tangent`` is ``d3`` and ``bend`` its
+    derivative ``curvature * N``.  The directors are ``d1 = N``, ``d2 = B``
+    (binormal branch) or ``d1 = B``, ``d2 = -N`` (normal branch), with
+    ``B = d3 x N``.  ``twist`` and ``force`` are body components: the
+    twistless branch of :func:`kovrod.twistless.reduction` at ``(a, b~)``, with
+    ``T`` chosen so that the curvature equation is ``k'' = nu^2 k - k^3/2``
+    (solved by the sech), the force mapped back by the inverse change
+    ``g = (1 - c^2) g^ + c^2 e3``.  Nothing here is checked:
+    :func:`dynamic_witness` checks it in (2.8).
+
+    >>> sech_wave(*(WITNESS[x] for x in ("a", "b", "c", "nu", "tau")))["twist"].T
+    Matrix([[0, sech(chi/2), 1/3]])
+    """
+    from kovrod.twistless import BRANCHES, T, reduction
+    from kovrod.twistless import dk as dk_symbol
+    from kovrod.twistless import k as k_symbol
+    from kovrod.twistless import tau as tau_symbol
+
+    rod = reduction(BRANCHES[branch])
+    ratios = effective_ratios(a_value, b_value, c_value)
+    curvature = 2 * nu * sp.sech(nu * chi)
+    amplitude = 2 * nu / (nu**2 + tau_value**2)
+    position = vec([chi - amplitude * sp.tanh(nu * chi), amplitude * sp.sech(nu * chi) * sp.cos(tau_value * chi),
+                    amplitude * sp.sech(nu * chi) * sp.sin(tau_value * chi)])
+    values = {a: ratios[0], b: ratios[1], tau_symbol: tau_value}
+    linear = sp.Poly(rod.curvature.xreplace(values), k_symbol).coeff_monomial(k_symbol)
+    (end_force,) = sp.solve(linear - nu**2, T)
+    values[T] = end_force
+    local = {k_symbol: curvature, dk_symbol: curvature.diff(chi)}
+    static_force = [f.xreplace(values).xreplace(local) for f in rod.forces]
+    _, inverse = static_change(c_value, effective_stiffness(a_value, b_value, c_value)[0])
+    return {
+        "position": position,
+        "tangent": position.diff(chi),
+        "bend": position.diff(chi, 2),
+        "curvature": sp.Matrix([curvature]),
+        "twist": vec([x.xreplace(values).xreplace(local) for x in rod.ansatz]),
+        "force": vec(inverse[3:]).xreplace(dict(zip(G, static_force))),
+    }
+
+
+def dynamic_witness(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rational, nu: sp.Rational,
+                    tau_value: sp.Rational, *, branch: str = "binormal",
+                    points: Sequence[tuple[str, str]] = (("1/3", "1/5"), ("-7/10", "3/4")), dps: int = 40) -> dict:
+    """Residuals of (2.1a) and (2.8) for the closed-form wave, by mpmath differentiation in ``(s, t)``.
+
+    The wave of :func:`sech_wave` is moved with ``R(s, t) = R(s - c t)``; for
+    ``(a, b, c)`` off the branch's curve it fails (negative control).  Returns
+    the largest residual of each equation (``frame``, ``tangent``, ``force``,
+    ``moment``) as ``mpmath.mpf``.
+    """
+    from kovrod.dynamics import dynamic_residual
+
+    wave = sech_wave(a_value, b_value, c_value, nu, tau_value, branch)
+    names = list(wave)
+    closed = sp.lambdify(chi, [list(wave[name]) for name in names], modules="mpmath")
+
+    def state(s, t):
+        parts = dict(zip(names, closed(s - mpmath.mpf(c_value.p) / c_value.q * t)))
+        tangent = parts["tangent"]
+        normal = [x / parts["curvature"][0] for x in parts["bend"]]
+        binormal = [tangent[1] * normal[2] - tangent[2] * normal[1], tangent[2] * normal[0] - tangent[0] * normal[2],
+                    tangent[0] * normal[1] - tangent[1] * normal[0]]
+        d1, d2 = (normal, binormal) if branch == "binormal" else (binormal, [-x for x in normal])
+        directors = (d1, d2, tangent)
+        force = [sum(parts["force"][j] * directors[j][i] for j in range(3)) for i in range(3)]
+        return {"position": parts["position"], "d1": d1, "d2": d2, "d3": tangent, "twist": parts["twist"], "force": force}
+
+    def field(name):
+        return lambda s, t: state(s, t)[name]
+
+    with mpmath.workdps(dps):
+        sample = [tuple(mpmath.mpf(sp.Rational(x).p) / sp.Rational(x).q for x in point) for point in points]
+        return dynamic_residual(field("position"), [field(n) for n in ("d1", "d2", "d3")], field("twist"),
+                                field("force"), a_value, b_value, sample)
+
+
+def witness_checks(a_value: sp.Rational = WITNESS["a"], b_value: sp.Rational = WITNESS["b"],
+                   c_value: sp.Rational = WITNESS["c"], branch: str = "binormal", *,
+                   points: Sequence[tuple[str, str]] = (("1/3", "1/5"), ("-7/10", "3/4")), dps: int = 40) -> list[Check]:
+    """The closed-form wave on a branch's curve solves (2.8) (positive control); at ``c + 1/10`` it does not."""
+    nu, tau_value = WITNESS["nu"], WITNESS["tau"]
+    on = dynamic_witness(a_value, b_value, c_value, nu, tau_value, branch=branch, points=points, dps=dps)
+    off = dynamic_witness(a_value, b_value, c_value + sp.Rational(1, 10), nu, tau_value, branch=branch, points=points, dps=dps)
+    where = f"(a, b, c) = ({a_value}, {b_value}, {c_value}), nu = {nu}, tau = {tau_value}"
+    small, large = mpmath.mpf(10) ** -25, mpmath.mpf(10) ** -8
+    on_max, off_max = max(on.values()), max(off["force"], off["moment"])
+    how = f"mpmath.diff in (s, t) at {len(points)} point(s), {dps} digits; "
+    return [
+        Check("numeric-residual", ["waves", "(2.8)"], f"the closed-form {branch} sech wave at {where} solves (2.8): "
+              "max residual < 1e-25", "proved" if on_max < small else "refuted", "numeric",
+              how + ", ".join(f"{k} {mpmath.nstr(v, 3)}" for k, v in on.items()),
+              numeric=Numeric(dps, len(points), mpmath.nstr(on_max, 3), True, "max |residual of (2.1a), (2.8)|")),
+        Check("numeric-residual", ["waves", "(2.8)", "negative control"],
+              f"off the curve, the {branch} wave built and moved at c + 1/10 violates (2.8): force/moment residual > 1e-8",
+              "proved" if off_max > large else "refuted", "numeric",
+              how + ", ".join(f"{k} {mpmath.nstr(v, 3)}" for k, v in off.items()),
+              numeric=Numeric(dps, len(points), mpmath.nstr(off_max, 3), True, "max |force and moment residual|")),
+    ]
+
+
+def family() -> dict:
+    """The constants of the twistless wave family, counted from :data:`kovrod.twistless.CONSTANTS` plus ``c``."""
+    from kovrod.twistless import CONSTANTS
+
+    static = {name: meaning for name, meaning in CONSTANTS.items() if name != "s0"}
+    constants = {**static, "c": "wave speed, free along the condition surface (for a fixed a it fixes b, and conversely)"}
+    return {
+        "constants": constants,
+        "count": len(constants),
+        "localized": "the sech (homoclinic) members have E = 0: tau, T (with k'' = lam k - k^3/2, lam > 0) and c remain",
+        "note": "static twistless rods: 3 constants (tau, T, E); waves add c: 4, the paper's count; "
+                "the shifts of s and t and rigid motions are not counted",
+    }
+
+
+def _printed_localization():
+    """The printed (5-loc) as a curve ``= 0``, and the curve the printed (5.3) gives with ``b~ = 2 a~``."""
+    from kovrod.paper import CLAIMS
+    from kovrod.twistless import branch_conditions
+
+    printed = CLAIMS["5-loc"].expr
+    law = CLAIMS["5.3"].expr
+    stiffnesses = [canonical(x / y) for x, y in zip(law, K)]
+    from_law = branch_conditions(canonical(stiffnesses[1] / stiffnesses[0]), canonical(stiffnesses[2] / stiffnesses[0]))
+    return printed, _clear(from_law["binormal"], c)
+
+
+def localization_checks() -> list[Check]:
+    """The printed (5.3) with ``b~ = 2 a~`` gives the derived binormal curve; the printed (5-loc) does not."""
+    printed, from_law = _printed_localization()
+    derived = conditions()["binormal"]
+    return [
+        identity_check("equivalent", ["(5.3)", "(5-loc)"], "the printed (5.3) with b~ = 2 a~ gives the derived binormal curve",
+                       [from_law - derived]),
+        identity_check("equivalent", ["(5-loc)"], "the printed curve 2b = a + 2c^2(a + 1) is the derived binormal curve "
+                       "(same coefficient of b)", [(printed.lhs - printed.rhs) - 2 * derived]),
+    ]
+
+
+def audit_rows() -> list:
+    """The paper's (5.1a), (5.1b), (5.2), (5.3) and (5-loc) against the derivation (symbolic a, b, c)."""
+    from kovrod.audit import Row, compare
+    from kovrod.paper import CLAIMS
+
+    via = "travelling-wave ansatz on the dynamic equations (2.8)"
+    force, moment = shifted_force(), modified_moment()
+    equations = travelling_equations()
+    balance = list(equations["force"] - derivative(force, "s")) + list(
+        equations["moment"] - derivative(moment, "s") - cross(E3, force))
+    reduced = identity_check("equivalent", ["(5.2)"], "(2.8) under the ansatz is d/dchi g~ = 0, d/dchi m~ + d3 x g~ = 0",
+                             balance)
+    printed_loc = CLAIMS["5-loc"].expr
+    derived_b = sp.solve(conditions()["binormal"], b)[0]
+    coefficient = sp.Poly(printed_loc.lhs - printed_loc.rhs, b).coeff_monomial(b)
+    shown = sp.Eq(coefficient * b, sp.expand(coefficient * derived_b))
+    location = compare("5-loc", printed_loc, shown, via=via)
+    at_rest = sp.solve((printed_loc.lhs - printed_loc.rhs).xreplace({c: 0}), b)[0]
+    difference = (f"{location.difference}; at c = 0 the printed curve is b = {at_rest}, the derived one "
+                  f"b = {derived_b.xreplace({c: 0})} (the static condition (4.4)); the printed (5.3) with b~ = 2 a~ "
+                  f"itself gives the derived b = {sp.factor(derived_b)}")
+    return [
+        compare("5.1a", CLAIMS["5.1a"].expr, tuple(force), via=via),
+        compare("5.1b", CLAIMS["5.1b"].expr, tuple(moment), via=via),
+        Row("5.2", "agrees" if reduced.status == "proved" else "differs",
+            "d/dchi g~ = 0, d/dchi m~ + d3 x g~ = 0", "", reduced, via),
+        compare("5.3", CLAIMS["5.3"].expr, tuple(moment), via=via),
+        Row("5-loc", location.status, shown, difference, location.check, via),
+    ]
+
+
+def _on_curve(values: dict[str, sp.Expr]) -> str | None:
+    for name, value in values.items():
+        if value == 0:
+            return name
+    return None
+
+
+def report(query):
+    """The ``waves`` target: the travelling-wave reduction, the effective stiffnesses and the conditions."""
+    from kovrod.dynamics import bending_stiffness, euler_check, frame_compatibility, position_compatibility
+    from kovrod.report import Equation, Report, Step
+
+    a_value, b_value = stiffness(query.a, query.b)
+    c_value = speed(query.c)
+    numeric = all(x.is_number for x in (a_value, b_value, c_value))
+    law = sp.Matrix(stiffness_matrix(a_value, b_value))
+    dynamics = Step(
+        "Dynamic equations (2.8), from the vector form",
+        "d_i' = k x d_i, d_i_t = w x d_i; g' = R_tt; m' + d3 x g = a d1 x d1_tt + d2 x d2_tt; m = k1 d1 + a k2 d2 + b k3 d3.\n"
+        "The cross-section (second moments J11, J22 about d1, d2; a = J11/J22) gives the bending law and the\n"
+        "rotational inertia I: the angular momentum density is I w.  Mixed derivatives give the compatibility rows.",
+        equations=[Equation("I", list(inertia_matrix(a_value).diagonal()), note="rotational inertia, scaled by rho J22"),
+                   Equation("0", list(frame_compatibility()), note="(d_i')_t = (d_i_t)': k_t - w_s - k x w"),
+                   Equation("0", list(position_compatibility()), note="(R')_t = (R_t)': v_s + k x v - w x d3")],
+        checks=[euler_check(a_value),
+                identity_check("equivalent", ["section", "(2.8c)"], "the section's bending law is the (2.8c) block diag(1, a)",
+                               list(bending_stiffness(a_value) - law[:2, :2]))],
+    )
+    mapping = ansatz(c_value)
+    checks = reduction_checks(a_value, b_value, c_value)
+    wave_ansatz = Step(
+        "Travelling-wave ansatz chi = s - c t on every field",
+        "d_i(s, t) = D_i(chi) gives d_i_t = -c d_i', solved for w; R(s, t) = rho(chi) gives v = R_t = -c d3.",
+        equations=[Equation("w", [mapping[x] for x in W]), Equation("v", [mapping[x] for x in V])],
+        checks=checks[:1],
+    )
+    force, moment = shifted_force(c_value), modified_moment(a_value, b_value, c_value)
+    shifted = Step(
+        "Conserved shifted force and modified moment",
+        "Time derivatives are -c chi-derivatives, so R_tt = d/dt v and the inertia torque d/dt (I w) join the\n"
+        "chi-derivatives: g~ = g + c v, m~ = m + c I w.",
+        equations=[Equation("g~", list(force), "5.1a"), Equation("m~", list(moment), "5.1b")],
+        checks=checks[1:],
+    )
+    stiffnesses = effective_stiffness(a_value, b_value, c_value)
+    ratios = effective_ratios(a_value, b_value, c_value)
+    law_step = Step(
+        "Effective constitutive law m~ = B~ k",
+        "Normalised by the d1 stiffness 1 - c^2 (c^2 != 1): a~ = B~2/B~1, b~ = B~3/B~1.",
+        equations=[Equation("B~", list(stiffnesses), "5.3"), Equation("(a~, b~)", list(ratios))],
+    )
+    notes = domain_notes(a_value, b_value, c_value)
+    admissible = not (ratios[1].is_number and ratios[1] <= 0)
+    static = Step(
+        "Travelling waves are exactly the static rods (a~, b~)",
+        "\n".join(notes),
+        checks=equivalence_checks(a_value, b_value, c_value) if admissible else [],
+    )
+    found = conditions(a_value, b_value, c_value)
+    symbolic = conditions()
+    solved = {name: sp.solve(expr, b) for name, expr in symbolic.items()}
+    entries = [{"name": name, "condition": found[name], "static": symbolic[name].xreplace({c: 0}),
+                "b": solved[name][0] if len(solved[name]) == 1 else None} for name in found]
+    on = _on_curve(found) if numeric else None
+    printed, _ = _printed_localization()
+    text = ("Twistless waves need the static branch condition at (a~, b~) (kovrod.twistless.branch_conditions), cleared\n"
+            "of the factor 1 - c^2; localized (sech) members exist where the Duffing coefficient lam > 0.\n"
+            f"The printed localization condition {printed.lhs} = {printed.rhs} differs from the derived binormal curve "
+            f"b = {sp.factor(solved['binormal'][0])} (see the audit).")
+    if numeric:
+        text += "\n" + (f"(a, b, c) lies on the {on} curve." if on else "(a, b, c) lies on no twistless curve.")
+    localization = Step(
+        "Conditions for twistless (localized) waves",
+        text,
+        equations=[Equation(f"{e['name']}: 0", e["condition"], "5-loc" if e["name"] == "binormal" else "") for e in entries]
+        + [Equation(f"{e['name']}: b", e["b"]) for e in entries if e["b"] is not None],
+        checks=static_limit_checks() + localization_checks(),
+    )
+    point = ((a_value, b_value, c_value), on) if on else ((WITNESS["a"], WITNESS["b"], WITNESS["c"]), "binormal")
+    (wa, wb, wc), branch = point
+    witness = Step(
+        f"Numerical witness in (2.8): the closed-form {branch} sech wave at (a, b, c) = ({wa}, {wb}, {wc})",
+        "R(s, t), d_i(s, t), g(s, t) from the closed form; (2.1a) and (2.8) evaluated with mpmath.diff at 40 digits.\n"
+        "Negative control: the same construction at c + 1/10 (off the curve).",
+        checks=witness_checks(wa, wb, wc, branch, points=(("1/3", "1/5"),)),
+    )
+    family_data = family()
+    data = {
+        "ansatz": {"w": [mapping[x] for x in W], "v": [mapping[x] for x in V]},
+        "shifted_force": list(force),
+        "modified_moment": list(moment),
+        "effective_stiffness": list(stiffnesses),
+        "effective_ratios": {"a": ratios[0], "b": ratios[1]},
+        "conditions": entries,
+        "on_curve": on,
+        "domain": notes,
+        "family": family_data,
+    }
+    return Report("waves", {"a": a_value, "b": b_value, "c": c_value},
+                  [dynamics, wave_ansatz, shifted, law_step, static, localization, witness], data,
+                  title="Kovalevskaya waves: travelling waves of the dynamic rod")
