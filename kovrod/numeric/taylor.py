@@ -33,6 +33,7 @@ from typing import Any
 import mpmath
 import numpy as np
 import sympy as sp
+from mpmath.libmp import from_man_exp, to_fixed
 
 from kovrod.numeric.solution import IntegrationError
 from kovrod.system import System
@@ -115,21 +116,21 @@ def compile_system(system: System) -> Program:
 class Numbers:
     """The coefficients of a :class:`Program` as arrays of one number type.
 
-    ``constant`` has shape ``(n, 1)`` or ``(n, batch)``; ``linear`` and ``weights``
-    ``(n, n)``/``(n, N)``, or ``(batch, n, n)``/``(batch, n, N)`` for per-trajectory parameters.
+    ``constant`` has shape ``(n, 1)`` (or ``(n, batch)``); ``matrix = [linear | weights]``
+    acts on the extended vector, shape ``(n, terms)`` (or ``(batch, n, terms)`` for
+    per-trajectory parameters); ``gathers`` lists per level the node rows and their operands.
     """
 
     constant: np.ndarray
-    linear: np.ndarray
-    weights: np.ndarray
+    matrix: np.ndarray
     gathers: tuple[tuple[np.ndarray, np.ndarray, np.ndarray], ...]
     n: int
 
     def take(self, rows: np.ndarray) -> "Numbers":
         """The coefficients of a subset of the batch (a no-op for shared parameters)."""
-        if self.linear.ndim == 2:
+        if self.matrix.ndim == 2:
             return self
-        return Numbers(self.constant[:, rows], self.linear[rows], self.weights[rows], self.gathers, self.n)
+        return Numbers(self.constant[:, rows], self.matrix[rows], self.gathers, self.n)
 
 
 def _gathers(program: Program) -> tuple[tuple[np.ndarray, np.ndarray, np.ndarray], ...]:
@@ -141,21 +142,23 @@ def _gathers(program: Program) -> tuple[tuple[np.ndarray, np.ndarray, np.ndarray
     )
 
 
+def _rows(program: Program) -> list[sp.Expr]:
+    return [e for linear, weights in zip(program.linear, program.weights) for e in linear + weights]
+
+
 def float_numbers(program: Program, params: np.ndarray | None = None) -> Numbers:
     """Float64 coefficients; ``params`` of shape ``(batch, len(program.parameters))`` per trajectory."""
-    blocks = (program.constant, sum(program.linear, ()), sum(program.weights, ()))
-    n, count = program.n, len(program.nodes)
+    n, terms = program.n, program.terms
     if params is None:
         if program.parameters:
             raise ValueError("internal: parameters without values")
-        c, lin, w = (np.array([float(e) for e in block], dtype=float) for block in blocks)
-        return Numbers(c.reshape(n, 1), lin.reshape(n, n), w.reshape(n, count), _gathers(program), n)
+        constant = np.array([float(e) for e in program.constant]).reshape(n, 1)
+        matrix = np.array([float(e) for e in _rows(program)]).reshape(n, terms)
+        return Numbers(constant, matrix, _gathers(program), n)
     batch = params.shape[0]
-    functions = [sp.lambdify(program.parameters, list(block) or [0], modules="numpy") for block in blocks]
-    c, lin, w = (np.stack([np.broadcast_to(np.asarray(v, dtype=float), (batch,)) for v in f(*params.T)], axis=-1)
-                 for f in functions)
-    return Numbers(c.T.reshape(n, batch), lin.reshape(batch, n, n), w[:, : n * count].reshape(batch, n, count),
-                   _gathers(program), n)
+    values = sp.lambdify(program.parameters, list(program.constant) + _rows(program), modules="numpy")(*params.T)
+    flat = np.stack([np.broadcast_to(np.asarray(v, dtype=float), (batch,)) for v in values], axis=-1)
+    return Numbers(flat[:, :n].T.copy(), flat[:, n:].reshape(batch, n, terms), _gathers(program), n)
 
 
 def mp_number(value: sp.Expr) -> mpmath.mpf:
@@ -166,17 +169,50 @@ def mp_number(value: sp.Expr) -> mpmath.mpf:
     return mpmath.mpf(sp.N(value, mpmath.mp.dps + 10))
 
 
-def mp_numbers(program: Program) -> Numbers:
-    """Object arrays of ``mpmath.mpf`` at the current working precision (parameters fixed)."""
-    n, count = program.n, len(program.nodes)
+def fixed_numbers(program: Program, bits: int) -> Numbers:
+    """Fixed-point coefficients: Python integers ``round(coef * 2**bits)`` in object arrays (parameters fixed)."""
 
-    def block(rows: Sequence[Sequence[sp.Expr]], shape: tuple[int, int]) -> np.ndarray:
+    def fixed(values: Sequence[sp.Expr], shape: tuple[int, int]) -> np.ndarray:
         out = np.empty(shape, dtype=object)
-        out.ravel()[:] = [mp_number(e) for row in rows for e in row]
+        out.ravel()[:] = [fixed_point(v, bits) for v in values]
         return out
 
-    return Numbers(block([program.constant], (n, 1)), block(program.linear, (n, n)),
-                   block(program.weights, (n, count)), _gathers(program), n)
+    return Numbers(fixed(program.constant, (program.n, 1)), fixed(_rows(program), (program.n, program.terms)),
+                   _gathers(program), program.n)
+
+
+def fixed_point(value: sp.Expr, bits: int) -> int:
+    """An exact sympy number as the integer ``floor(value * 2**bits)``.
+
+    >>> fixed_point(sp.Rational(-1, 3), 4)
+    -6
+    """
+    value = sp.sympify(value)
+    if value.is_Rational:
+        return (int(value.p) << bits) // int(value.q)
+    with mpmath.workprec(bits + 32):
+        return to_fixed(mp_number(value)._mpf_, bits)
+
+
+@dataclass(frozen=True)
+class Arithmetic:
+    """How the recurrence multiplies and divides: float64 (``shift = 0``) or fixed point.
+
+    In fixed point a number ``v`` is the integer ``round(v * 2**shift)``; a product of two
+    is shifted back once, after the sums of the Cauchy product.
+    """
+
+    dtype: Any = float
+    shift: int = 0
+
+    def product(self, values: np.ndarray) -> np.ndarray:
+        return values >> self.shift if self.shift else values
+
+    def divide(self, values: np.ndarray, m: int) -> np.ndarray:
+        return values // m if self.shift else values / m
+
+
+FLOAT = Arithmetic()
 
 
 def _apply(matrix: np.ndarray, vectors: np.ndarray) -> np.ndarray:
@@ -185,10 +221,11 @@ def _apply(matrix: np.ndarray, vectors: np.ndarray) -> np.ndarray:
     return np.einsum("bij,jb->ib", matrix, vectors)
 
 
-def taylor_coefficients(numbers: Numbers, state: np.ndarray, order: int, dtype: Any = float) -> np.ndarray:
+def taylor_coefficients(numbers: Numbers, state: np.ndarray, order: int,
+                        arithmetic: Arithmetic = FLOAT) -> np.ndarray:
     """Taylor coefficients ``C[m, term, trajectory]`` for ``m = 0..order`` at ``state`` of shape ``(n, batch)``.
 
-    The same code runs on float64 and on object arrays of ``mpmath.mpf``.
+    The same code runs on float64 arrays and on fixed-point integers (:class:`Arithmetic`).
 
     >>> import sympy as sp
     >>> from kovrod.system import System
@@ -198,25 +235,30 @@ def taylor_coefficients(numbers: Numbers, state: np.ndarray, order: int, dtype: 
     array([1., 1., 1., 1., 1.])
     """
     n = numbers.n
-    terms = n + numbers.weights.shape[-1]
-    coefficients = np.empty((order + 1, terms, state.shape[1]), dtype=dtype)
+    terms = numbers.matrix.shape[-1]
+    batch = state.shape[1]
+    coefficients = np.empty((order + 1, terms, batch), dtype=arithmetic.dtype)
     coefficients[0, :n] = state
+    # The operands of each level, gathered once per order: the Cauchy sums then read plain views.
+    operands = [(np.empty((order + 1, len(rows), batch), dtype=arithmetic.dtype),
+                 np.empty((order + 1, len(rows), batch), dtype=arithmetic.dtype)) for rows, _, _ in numbers.gathers]
     for m in range(order + 1):
         if m:
-            rate = _apply(numbers.linear, coefficients[m - 1, :n]) + _apply(numbers.weights, coefficients[m - 1, n:])
+            rate = arithmetic.product(_apply(numbers.matrix, coefficients[m - 1]))
             if m == 1:
                 rate = rate + numbers.constant
-            coefficients[m, :n] = rate / m
-        for rows, left, right in numbers.gathers:
-            coefficients[m, rows] = np.einsum("rkb,rkb->kb", coefficients[: m + 1, left], coefficients[m::-1, right])
+            coefficients[m, :n] = arithmetic.divide(rate, m)
+        for (rows, left, right), (lefts, rights) in zip(numbers.gathers, operands):
+            lefts[m], rights[m] = coefficients[m, left], coefficients[m, right]
+            coefficients[m, rows] = arithmetic.product(np.einsum("rkb,rkb->kb", lefts[: m + 1], rights[m::-1]))
     return coefficients
 
 
-def horner(coefficients: np.ndarray, n: int, t: Any) -> np.ndarray:
+def horner(coefficients: np.ndarray, n: int, t: Any, arithmetic: Arithmetic = FLOAT) -> np.ndarray:
     """The state ``sum_m C[m, :n] t^m`` (``t`` a scalar or one value per trajectory)."""
     total = coefficients[-1, :n]
     for m in range(coefficients.shape[0] - 2, -1, -1):
-        total = total * t + coefficients[m, :n]
+        total = arithmetic.product(total * t) + coefficients[m, :n]
     return total
 
 
@@ -245,17 +287,6 @@ def _float_steps(coefficients: np.ndarray, n: int, order: int) -> tuple[np.ndarr
 def _local_error(last: Any, final: Any, h: Any, order: int) -> Any:
     """The local-error estimate ``max(|x[p-1]| h^(p-1), |x[p]| h^p)``."""
     return np.maximum(last * h ** (order - 1), final * h**order)
-
-
-def _mp_step(coefficients: np.ndarray, n: int, order: int) -> tuple[Any, Any, Any]:
-    """Step size (``inf`` for a polynomial solution) and the last two coefficient norms (mpmath)."""
-    scale = max(max(abs(v) for v in coefficients[0, :n, 0]), mpmath.mpf(1))
-    last = max(abs(v) for v in coefficients[order - 1, :n, 0])
-    final = max(abs(v) for v in coefficients[order, :n, 0])
-    radii = [(scale / value) ** (mpmath.mpf(1) / m) for m, value in ((order - 1, last), (order, final)) if value]
-    if not radii:
-        return mpmath.inf, last, final
-    return min(radii) * mpmath.exp(mpmath.mpf(-0.7) / (order - 1) - 2), last, final
 
 
 class Budget:
@@ -342,49 +373,87 @@ def integrate_float(program: Program, x0: np.ndarray, s_eval: np.ndarray, tol: f
             "info": {"order": order}}
 
 
+_GROWTH = 1.5  # the largest step, relative to the scale of the time variable, taken without rescaling
+
+
+def _log_norm(values: np.ndarray) -> float:
+    """``ln max |v|`` of fixed-point integers (``-inf`` when all vanish)."""
+    largest = max(abs(int(v)) for v in values)
+    return math.log(largest) if largest else -math.inf
+
+
 def integrate_mp(program: Program, x0: Sequence[Any], s_eval: Sequence[Any], tol: Any,
                  budget: Budget) -> dict[str, Any]:
-    """Integrate one trajectory with mpmath at the current working precision.
+    """Integrate one trajectory at the current mpmath precision; ``x0``, ``s_eval`` hold ``mpf``.
 
-    ``x0`` and ``s_eval`` hold ``mpf`` numbers; the outputs are lists of ``mpf``.
+    The recurrence runs in fixed point (Python integers, ``2**-bits`` absolute resolution) on the
+    rescaled arc length ``t = (s - s_k) / H``, with ``H`` the predicted step: the Taylor
+    coefficients in ``t`` are then of the size of the state or smaller, and the
+    ``order * log2(1.5)`` guard bits cover a step of up to ``1.5 H``.  Outputs are ``mpf``.
     """
     n = program.n
     order = order_for(tol)
-    numbers = mp_numbers(program)
+    bits = mpmath.mp.prec + 24 + math.ceil(order * math.log2(_GROWTH))
+    arithmetic = Arithmetic(object, bits)
+    base = fixed_numbers(program, bits)
+    unit = math.log(2) * bits
+    prec = mpmath.mp.prec
+
+    def fixed(value: Any) -> int:
+        return to_fixed(mpmath.mpf(value)._mpf_, bits)
+
+    def mpf(value: int) -> Any:
+        return mpmath.mpf(from_man_exp(int(value), -bits, prec, "n"))
+
     s_end = s_eval[-1]
     sign = 1 if s_end >= 0 else -1
     state = np.empty((n, 1), dtype=object)
-    state[:, 0] = list(x0)
+    state[:, 0] = [fixed(v) for v in x0]
     s = mpmath.mpf(0)
-    out: list[list[Any]] = []
-    pointer = 0
-    while pointer < len(s_eval) and sign * s_eval[pointer] <= 0:
-        out.append(list(x0))
-        pointer += 1
+    out = [list(x0) for v in s_eval if sign * v <= 0]
+    pointer = len(out)
     error = mpmath.mpf(0)
-    steps = 0
-    eps = mpmath.eps * 8
+    steps = evaluations = 0
+    scale_h = 1.0 / max(1.0, float(max(abs(v) for v in x0)))
+    safety = _SAFETY * math.exp(-0.7 / (order - 1))
     while sign * s < sign * s_end:
-        coefficients = taylor_coefficients(numbers, state, order, dtype=object)
-        h, last_norm, final_norm = _mp_step(coefficients, n, order)
-        remaining = abs(s_end - s)
-        last = h >= remaining
+        factor = fixed(sign * scale_h)
+        numbers = Numbers(arithmetic.product(base.constant * factor), arithmetic.product(base.matrix * factor),
+                          base.gathers, n)
+        coefficients = taylor_coefficients(numbers, state, order, arithmetic)
+        evaluations += order
+        logs = [_log_norm(coefficients[m, :n, 0]) for m in (0, order - 1, order)]
+        log_scale = max(logs[0], unit)
+        radii = [(log_scale - value) / m for m, value in ((order - 1, logs[1]), (order, logs[2])) if value > -math.inf]
+        t = math.exp(min(radii)) * safety if radii else math.inf
+        remaining = abs(s_end - s) / scale_h
+        last = t >= remaining
+        if min(t, remaining) > _GROWTH:
+            scale_h *= min(t, 1e6)
+            continue
         if last:
-            h = remaining
-        elif h <= eps * max(abs(s), 1):
-            raise _underflow(s, h)
-        new_s = s_end if last else s + sign * h
+            t_fixed = fixed(remaining)
+            new_s = s_end
+        else:
+            if scale_h * t <= 8 * mpmath.eps * max(abs(s), 1):
+                raise _underflow(s, scale_h * t)
+            t_fixed = int(t * (1 << 53)) << (bits - 53)
+            new_s = s + sign * mpmath.mpf(scale_h) * mpf(t_fixed)
         while pointer < len(s_eval) and sign * s_eval[pointer] <= sign * new_s:
-            out.append(list(horner(coefficients, n, s_eval[pointer] - s)[:, 0]))
+            at = fixed(abs(s_eval[pointer] - s) / scale_h)
+            out.append([mpf(v) for v in horner(coefficients, n, at, arithmetic)[:, 0]])
             pointer += 1
-        state = horner(coefficients, n, sign * h)
+        state = horner(coefficients, n, t_fixed, arithmetic)
+        log_t = math.log(max(t_fixed, 1)) - unit
+        local = max(logs[1] + (order - 1) * log_t, logs[2] + order * log_t) - unit
+        error += mpmath.exp(local)
         s = new_s
-        error += max(last_norm * h ** (order - 1), final_norm * h**order)
+        scale_h *= t if not last else 1.0
         steps += 1
         budget.charge(steps, s, s_end)
-    return {"x": out, "error_estimate": error, "steps": steps, "evaluations": steps * order,
-            "info": {"order": order}}
+    return {"x": out, "error_estimate": error, "steps": steps, "evaluations": evaluations,
+            "info": {"order": order, "bits": bits}}
 
 
 __all__ = ["Budget", "Numbers", "Program", "compile_system", "float_numbers", "horner", "integrate_float",
-           "integrate_mp", "mp_number", "mp_numbers", "order_for", "taylor_coefficients"]
+           "integrate_mp", "mp_number", "fixed_numbers", "fixed_point", "Arithmetic", "order_for", "taylor_coefficients"]
