@@ -33,8 +33,9 @@ from functools import cache
 
 import sympy as sp
 
+from kovrod.checks import Check, Numeric, identity_check
 from kovrod.kirchhoff import static_system
-from kovrod.params import Exact, Param, stiffness
+from kovrod.params import Exact, InputError, Param, exact, stiffness
 from kovrod.symbols import G, K, a, b, g1, g2, g3, k1, k2, k3
 from kovrod.system import System, canonical
 
@@ -204,6 +205,553 @@ def branch_conditions(a_value: Exact | sp.Expr | None = None, b_value: Exact | s
         out[name] = canonical(reduction(j).condition.xreplace(values))
     return out
 
+
+
+# ---------------------------------------------------------------- on a branch
+
+#: The arc length and the exponential variable z = exp(mu s) of the closed forms.
+s = sp.Symbol("s", real=True)
+mu = sp.Symbol("mu", positive=True)
+omega, m = sp.symbols("omega m", positive=True)
+_z = sp.Symbol("z", positive=True)
+
+
+def _index(branch: str) -> int:
+    if branch not in BRANCHES:
+        raise InputError(f"branch must be one of {', '.join(BRANCHES)}, got {branch!r}")
+    return BRANCHES[branch]
+
+
+def branch_point(branch: str, a_value: Exact | sp.Expr | None = None,
+                 b_value: Exact | sp.Expr | None = None) -> tuple[Param, Param] | None:
+    """``(a, b)`` on the branch: as given if the condition vanishes, else solved for a symbolic one.
+
+    Returns None when ``(a, b)`` lies on no point of the branch.
+
+    >>> branch_point("binormal"), branch_point("normal", 1), branch_point("normal", 1, 1)
+    ((a, 2*a), (1, 2), None)
+    """
+    a_, b_ = stiffness(a_value, b_value)
+    condition = canonical(reduction(_index(branch)).condition.xreplace({a: a_, b: b_}))
+    if condition == 0:
+        return a_, b_
+    for unknown in (x for x in (b_, a_) if isinstance(x, sp.Symbol)):
+        poly = sp.Poly(sp.fraction(condition)[0], unknown)
+        if poly.degree() == 1:
+            value = canonical(-poly.coeff_monomial(1) / poly.coeff_monomial(unknown))
+            if value.is_number and value <= 0:
+                return None
+            point = {a_: a_, b_: b_, unknown: value}
+            return point[a_], point[b_]
+    return None
+
+
+def _on_branch(branch: str, a_value, b_value) -> tuple[Param, Param]:
+    point = branch_point(branch, a_value, b_value)
+    if point is None:
+        a_, b_ = stiffness(a_value, b_value)
+        raise InputError(f"(a, b) = ({a_}, {b_}) is not on the {branch} branch "
+                         f"(its condition {reduction(_index(branch)).condition} = 0 fails)")
+    return point
+
+
+def curvature_equation(branch: str, a_value: Exact | sp.Expr | None = None,
+                       b_value: Exact | sp.Expr | None = None) -> sp.Expr:
+    """The right-hand side of ``k''`` on the branch (paper's (4.5) and its ``b = 2`` analogue).
+
+    >>> curvature_equation("binormal")
+    (2*T*k - a*k**3 - 2*a*k*tau**2)/(2*a)
+    >>> curvature_equation("normal")
+    T*k - k**3/2 - k*tau**2
+    """
+    a_, b_ = _on_branch(branch, a_value, b_value)
+    return canonical(reduction(_index(branch)).curvature.xreplace({a: a_, b: b_}))
+
+
+def duffing_system(branch: str, a_value: Exact | sp.Expr | None = None,
+                   b_value: Exact | sp.Expr | None = None) -> System:
+    """The curvature equation as a first-order System in ``(k, dk)``."""
+    rhs = curvature_equation(branch, a_value, b_value)
+    parameters = tuple(sorted(rhs.free_symbols - {k}, key=str))
+    return System((k, dk), (dk, rhs), parameters, name=f"Duffing oscillator, {branch} branch")
+
+
+def energy(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None) -> sp.Expr:
+    """The first integral ``k'^2/2 - V``, ``V' = k''``, of the curvature equation.
+
+    >>> energy("normal")
+    -T*k**2/2 + dk**2/2 + k**4/8 + k**2*tau**2/2
+    """
+    potential = sp.Poly(curvature_equation(branch, a_value, b_value), k).integrate().as_expr()
+    return sp.expand(dk**2 / 2 - potential)
+
+
+def lift(branch: str, a_value: Exact | sp.Expr | None = None,
+         b_value: Exact | sp.Expr | None = None) -> dict[sp.Symbol, sp.Expr]:
+    """The six variables ``(k1, k2, k3, g1, g2, g3)`` on the branch, in ``k, dk, tau, T``.
+
+    >>> lift("normal", 1, 2)[g1]
+    k*tau
+    """
+    a_, b_ = _on_branch(branch, a_value, b_value)
+    r = reduction(_index(branch))
+    values = r.ansatz + r.forces
+    return {x: canonical(v.xreplace({a: a_, b: b_})) for x, v in zip(K + G, values)}
+
+
+def _reduced_lift(branch: str, a_: Param, b_: Param) -> dict[sp.Symbol, sp.Expr]:
+    """The lift with the stated (a, b), whether or not on the branch (for negative controls)."""
+    r = reduction(_index(branch))
+    return {x: v.xreplace({a: a_, b: b_}) for x, v in zip(K + G, r.ansatz + r.forces)}
+
+
+def lift_check(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None) -> Check:
+    """Decide that every twistless state solves the System, given ``k'' = `` the curvature equation.
+
+    Along ``(k, dk)' = (dk, F)`` with ``F`` derived at ``(a, b)`` before imposing
+    the condition, the residuals ``d/ds lift - f(lift)`` vanish identically
+    exactly on the branch; off it the compatibility residual is left.
+
+    >>> lift_check("binormal", "1/2", 1).status, lift_check("binormal", 1, 1).status
+    ('proved', 'refuted')
+    """
+    a_, b_ = stiffness(a_value, b_value)
+    r = reduction(_index(branch))
+    curvature = r.curvature.xreplace({a: a_, b: b_})
+    field = static_system(a_, b_).field
+    state = _reduced_lift(branch, a_, b_)
+    residuals = [sp.diff(state[x], k) * dk + sp.diff(state[x], dk) * curvature - field[x].xreplace(state)
+                 for x in K + G]
+    return identity_check("solution", [branch, "static"],
+                          f"the {branch} twistless lift with k'' = {curvature} solves the System at (a, b) = ({a_}, {b_})",
+                          residuals)
+
+
+# ---------------------------------------------------------------- closed forms
+
+#: Jacobi elliptic functions sn, cn, dn of u = omega s with parameter m, as ring variables.
+SN, CN, DN = sp.symbols("SN CN DN", real=True)
+FAMILIES = {"cn": CN, "dn": DN}
+_LAM = sp.Symbol("lam", real=True)
+
+
+def duffing_coefficients(branch: str, a_value: Exact | sp.Expr | None = None,
+                         b_value: Exact | sp.Expr | None = None) -> tuple[sp.Expr, sp.Expr]:
+    """``(lam, beta)`` with ``k'' = lam k + beta k^3`` on the branch (raises if of another form).
+
+    >>> duffing_coefficients("binormal", "1/2", 1)
+    (2*T - tau**2, -1/2)
+    """
+    poly = sp.Poly(curvature_equation(branch, a_value, b_value), k)
+    if {d for (d,) in poly.monoms()} - {1, 3}:
+        raise ArithmeticError(f"k'' = {poly.as_expr()} is not of Duffing form lam k + beta k^3")
+    return poly.coeff_monomial(k), poly.coeff_monomial(k**3)
+
+
+def eigenvalue(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None) -> sp.Expr:
+    """``lam``, the coefficient of ``k`` in ``k''``, in the integration constants.
+
+    >>> eigenvalue("binormal", "1/2", 1)
+    2*T - tau**2
+    """
+    return duffing_coefficients(branch, a_value, b_value)[0]
+
+
+def _jacobi_rate(f: sp.Expr) -> sp.Expr:
+    """d/ds in the ring of sn, cn, dn of omega s: sn' = cn dn, cn' = -sn dn, dn' = -m sn cn (times omega)."""
+    return omega * (sp.diff(f, SN) * CN * DN - sp.diff(f, CN) * SN * DN - sp.diff(f, DN) * m * SN * CN)
+
+
+@cache
+def _jacobi_basis(last: sp.Symbol, modulus: sp.Expr, others: tuple[sp.Symbol, ...]) -> tuple[tuple[sp.Symbol, ...], list[sp.Expr], sp.Domain]:
+    gens = tuple(x for x in (SN, CN, DN) if x != last) + (last,)
+    domain = sp.QQ.frac_field(*others)
+    basis = sp.groebner([SN**2 + CN**2 - 1, DN**2 + modulus * SN**2 - 1], *gens, order="lex", domain=domain)
+    return gens, list(basis.exprs), domain
+
+
+def _jacobi_normal_forms(exprs: list[sp.Expr], last: sp.Symbol, modulus: sp.Expr = m) -> list[sp.Expr]:
+    """Normal forms modulo sn^2 + cn^2 = 1, dn^2 + m sn^2 = 1 (lex Groebner basis, ``last`` smallest)."""
+    free = set().union(modulus.free_symbols, *(e.free_symbols for e in exprs))
+    gens, basis, domain = _jacobi_basis(last, modulus, tuple(sorted(free - {SN, CN, DN}, key=str)))
+    return [sp.expand(sp.reduced(sp.expand(e), basis, *gens, order="lex", domain=domain)[1]) for e in exprs]
+
+
+@cache
+def periodic_family(kind: str, beta: sp.Expr) -> dict[str, sp.Expr]:
+    """The elliptic solutions ``k = A X(omega s | m)`` (``X`` = cn or dn) of ``k'' = lam k + beta k^3``.
+
+    Derived by the ansatz: the residual, reduced modulo the Jacobi relations, is
+    ``A X (c1 + c3 X^2)``; ``c3 = 0`` fixes ``A^2`` and ``c1 = 0`` fixes ``lam``.
+    ``E`` is the energy ``k'^2/2 - lam k^2/2 - beta k^4/4`` (at ``s = 0``: ``X = 1``, ``k' = 0``).
+
+    >>> periodic_family("cn", sp.Rational(-1, 2))
+    {'A': 2*sqrt(m)*omega, 'lam': omega**2*(2*m - 1), 'E': -2*m*omega**4*(m - 1)}
+    >>> periodic_family("dn", sp.Rational(-1, 2))["lam"]
+    -omega**2*(m - 2)
+    """
+    if kind not in FAMILIES:
+        raise InputError(f"kind must be one of {', '.join(FAMILIES)}, got {kind!r}")
+    amplitude = sp.Symbol("A", positive=True)
+    function = FAMILIES[kind]
+    curve = amplitude * function
+    residual = _jacobi_rate(_jacobi_rate(curve)) - _LAM * curve - beta * curve**3
+    (reduced,) = _jacobi_normal_forms([residual], function)
+    poly = sp.Poly(reduced, function)
+    if {d for (d,) in poly.monoms()} - {1, 3} or reduced.has(*(set(FAMILIES.values()) | {SN}) - {function}):
+        raise ArithmeticError(f"the {kind} ansatz leaves the residual {reduced}")
+    cubic = sp.Poly(canonical(poly.coeff_monomial(function**3) / amplitude), amplitude)
+    linear = sp.Poly(canonical(poly.coeff_monomial(function) / amplitude), _LAM)
+    if cubic.degree() != 2 or cubic.coeff_monomial(amplitude) != 0 or linear.degree() != 1 or linear.as_expr().has(amplitude):
+        raise ArithmeticError(f"unexpected coefficient equations {cubic.as_expr()}, {linear.as_expr()}")
+    a_square = canonical(-cubic.coeff_monomial(1) / cubic.coeff_monomial(amplitude**2))
+    value = sp.factor(sp.sqrt(sp.factor(a_square)))
+    lam = sp.factor(-linear.coeff_monomial(1) / linear.coeff_monomial(_LAM))
+    energy_at_0 = sp.factor(-lam * value**2 / 2 - beta * value**4 / 4)
+    return {"A": value, "lam": lam, "E": energy_at_0}
+
+
+def homoclinic(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None) -> sp.Expr:
+    """The homoclinic orbit ``k(s)`` on the branch (paper's (4.6)), for ``lam > 0``.
+
+    The ``m -> 1`` limit of the cn family (``cn(u | 1) = sech u``): ``lam = omega^2``,
+    ``A = 2 omega``; proved by substitution in :func:`homoclinic_check`.
+
+    >>> homoclinic("binormal", "1/2", 1)
+    2*sqrt(2*T - tau**2)*sech(s*sqrt(2*T - tau**2))
+    """
+    lam, beta = duffing_coefficients(branch, a_value, b_value)
+    family = periodic_family("cn", beta)
+    rate = _solve_rate(family["lam"].xreplace({m: 1}), lam)
+    return family["A"].xreplace({m: 1, omega: rate}) * sp.sech(rate * s)
+
+
+def _solve_rate(lam_of_omega: sp.Expr, lam: sp.Expr) -> sp.Expr:
+    """``omega > 0`` from ``lam(omega) = lam`` where ``lam(omega) = c omega^2``."""
+    coefficient = canonical(lam_of_omega / omega**2)
+    if coefficient.has(omega):
+        raise ArithmeticError(f"lam(omega) = {lam_of_omega} is not c omega^2")
+    return sp.sqrt(canonical(lam / coefficient))
+
+
+def _exponential_form(expr: sp.Expr, rate: sp.Expr) -> sp.Expr:
+    """Rewrite sech, tanh, exp of ``q rate s`` through ``z = exp(rate s)``: a rational function of z.
+
+    Only these functions are rewritten (``rewrite(exp)`` would also turn powers into exponentials).
+    """
+    def power(arg: sp.Expr) -> sp.Expr:
+        q = canonical(arg / (rate * s))
+        if not q.is_Rational:
+            raise ArithmeticError(f"{arg} is not a rational multiple of {rate} s")
+        return _z**q
+
+    out = expr.replace(sp.sech, lambda x: 2 / (power(x) + 1 / power(x)))
+    out = out.replace(sp.tanh, lambda x: (power(x) - 1 / power(x)) / (power(x) + 1 / power(x)))
+    out = out.replace(sp.exp, power)
+    if out.has(s):
+        raise ArithmeticError(f"{expr} is not rational in exp({rate} s)")
+    return out
+
+
+def _homoclinic_in_mu(branch: str, a_: Param, b_: Param) -> tuple[sp.Expr, dict[sp.Symbol, sp.Expr]]:
+    """k(s) with sqrt(lam) renamed mu, and T eliminated through lam = mu^2."""
+    lam = eigenvalue(branch, a_, b_)
+    tension = sp.Poly(canonical(lam - mu**2), T)
+    if tension.degree() != 1:
+        raise ArithmeticError(f"lam = {lam} is not linear in T")
+    t_value = canonical(-tension.coeff_monomial(1) / tension.coeff_monomial(T))
+    curve = homoclinic(branch, a_, b_).xreplace({T: t_value})
+    return curve.xreplace({sp.sqrt(canonical(lam.xreplace({T: t_value}))): mu}), {T: t_value}
+
+
+def homoclinic_check(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None,
+                     curve: sp.Expr | None = None) -> Check:
+    """Prove by substitution that the homoclinic (or ``curve``) solves the six-variable System.
+
+    ``sech`` is rewritten through ``exp``; with ``z = exp(mu s)`` (``mu = sqrt(lam)``)
+    the residuals of the lift ``d/ds x - f(x)`` and of the curvature equation are
+    rational functions of ``z, mu, tau, a`` decided in canonical form.
+    ``curve`` replaces the derived ``k(s)`` (a function of ``mu s``), for controls.
+
+    >>> homoclinic_check("normal").status
+    'proved'
+    """
+    a_, b_ = _on_branch(branch, a_value, b_value)
+    derived, elimination = _homoclinic_in_mu(branch, a_, b_)
+    curve = derived if curve is None else curve
+    state = {x: v.xreplace({**elimination, k: curve, dk: sp.diff(curve, s)}) for x, v in lift(branch, a_, b_).items()}
+    field = static_system(a_, b_).field
+    duffing = sp.diff(curve, s, 2) - curvature_equation(branch, a_, b_).xreplace({**elimination, k: curve})
+    residuals = [sp.diff(state[x], s) - field[x].xreplace(state) for x in K + G] + [duffing]
+    return identity_check("solution", [branch, "homoclinic"],
+                          f"k = {curve} (mu = sqrt(lam)) lifted to (k, g) solves the System and k'' = lam k - k^3/2",
+                          [_exponential_form(r, mu) for r in residuals])
+
+
+def integral_values(branch: str, a_value: Exact | sp.Expr | None = None,
+                    b_value: Exact | sp.Expr | None = None) -> dict[str, sp.Expr]:
+    """The values of ``H``, ``|g|^2``, ``m.g`` on the branch, as functions of ``tau, T, E``.
+
+    ``I(lift)`` is reduced modulo ``energy - E`` (division by a quadratic in ``k'``);
+    the remainder must be free of ``k`` and ``k'`` (else ArithmeticError).
+
+    >>> integral_values("normal")
+    {'H': T + tau**2, '|g|^2': 2*E + T**2, 'm.g': 2*T*tau}
+    """
+    from kovrod.poisson import casimirs, hamiltonian
+
+    a_, b_ = _on_branch(branch, a_value, b_value)
+    state = lift(branch, a_, b_)
+    relation = energy(branch, a_, b_) - E
+    out = {}
+    for name, function in {"H": hamiltonian(a_, b_), **casimirs(a_, b_)}.items():
+        value = sp.expand(sp.rem(sp.expand(function.xreplace(state)), relation, dk))
+        if value.has(k, dk):
+            raise ArithmeticError(f"{name} is not a function of the constants on the {branch} branch: {value}")
+        out[name] = sp.factor(value) if value.free_symbols else value
+    return out
+
+
+def _tension(branch: str, a_: Param, b_: Param, lam: sp.Expr) -> sp.Expr:
+    """``T`` such that the branch's ``lam(tau, T)`` equals ``lam``."""
+    poly = sp.Poly(canonical(eigenvalue(branch, a_, b_) - lam), T)
+    if poly.degree() != 1:
+        raise ArithmeticError(f"lam = {eigenvalue(branch, a_, b_)} is not linear in T")
+    return canonical(-poly.coeff_monomial(1) / poly.coeff_monomial(T))
+
+
+def _mp_jacobi(kind: str, u, modulus):
+    import mpmath
+
+    return mpmath.ellipfun(kind, u, m=modulus)
+
+
+def periodic_check(branch: str, kind: str, a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None,
+                   *, sample: tuple[Exact, Exact, Exact] = ("3/4", "4/5", "1/3"), dps: int = 50,
+                   digits: int = 30, points: tuple[Exact, ...] = ("3/10", "17/10", "41/10"),
+                   sample_a: Exact = "3/5") -> Check:
+    """The elliptic family lifted to (k, g) solves the System and carries the derived integral values.
+
+    Symbolic verdict: with ``k = A X(omega s | m)`` the residuals (System, and
+    ``I(state) - I(tau, T, E)`` for H, |g|^2, m.g) reduce to zero modulo the
+    Jacobi relations (``m = n^2`` keeps ``A`` polynomial).  Numeric witness:
+    mpmath's ``ellipfun`` at ``dps`` digits at ``points`` for ``sample = (omega, m, tau)``
+    (and ``a = sample_a`` if ``a`` is symbolic), agreeing when the relative
+    residual is below ``10**-digits``.
+
+    >>> periodic_check("normal", "dn", 1, 2).status
+    'proved'
+    """
+    import mpmath
+
+    from kovrod.poisson import casimirs, hamiltonian
+
+    a_, b_ = _on_branch(branch, a_value, b_value)
+    lam, beta = duffing_coefficients(branch, a_, b_)
+    family = periodic_family(kind, beta)
+    n = sp.Symbol("n", positive=True)
+    root = {m: n**2}
+    tension = _tension(branch, a_, b_, family["lam"])
+    curve = (family["A"] * FAMILIES[kind]).xreplace(root)
+    slope = _jacobi_rate(curve).xreplace(root)
+    state = {x: v.xreplace({T: tension}).xreplace(root).xreplace({k: curve, dk: slope})
+             for x, v in lift(branch, a_, b_).items()}
+    values = {name: v.xreplace({T: tension, E: family["E"]}).xreplace(root)
+              for name, v in integral_values(branch, a_, b_).items()}
+    field = static_system(a_, b_).field
+    functions = {"H": hamiltonian(a_, b_), **casimirs(a_, b_)}
+    residuals = [_jacobi_rate(state[x]).xreplace(root) - field[x].xreplace(state) for x in K + G]
+    residuals += [functions[name].xreplace(state) - values[name] for name in functions]
+    forms = _jacobi_normal_forms(residuals, FAMILIES[kind], n**2)
+    proved = all(f == 0 for f in forms)
+
+    numbers = dict(zip((omega, m, tau), (exact(x) for x in sample)))
+    free_a = {a: exact(sample_a)} if a_.free_symbols else {}
+    numbers[a] = a_.xreplace(free_a)
+    numbers[b] = b_.xreplace(free_a)
+    worst = _periodic_residual(branch, kind, numbers, [exact(x) for x in points], dps)
+    numeric = Numeric(dps, len(points), mpmath.nstr(worst, 3), (worst < mpmath.mpf(10) ** -digits) == proved,
+                      quantity="max relative residual (System and integrals), mpmath ellipfun")
+    detail = ("every residual is zero modulo sn^2 + cn^2 = 1, dn^2 + m sn^2 = 1" if proved
+              else f"non-zero normal form {next(f for f in forms if f != 0)}")
+    return Check("solution", [branch, kind], f"k = {family['A']} {kind}(omega s | m), lam = {family['lam']}, "
+                 f"E = {family['E']}, lifted to (k, g), solves the System with H, |g|^2, m.g as derived",
+                 "proved" if proved else "refuted", "symbolic", detail, numeric=numeric,
+                 extra={"sample": {str(x): str(v) for x, v in numbers.items()}})
+
+
+def _periodic_residual(branch: str, kind: str, numbers: dict[sp.Symbol, sp.Rational], points: list[sp.Rational],
+                       dps: int):
+    """Max relative residual of the lifted elliptic solution at exact parameter values, with mpmath."""
+    import mpmath
+
+    from kovrod.poisson import casimirs, hamiltonian
+
+    a_, b_ = numbers[a], numbers[b]
+    lam, beta = duffing_coefficients(branch, a_, b_)
+    family = {name: v.xreplace(numbers) for name, v in periodic_family(kind, beta).items()}
+    constants = {tau: numbers[tau], T: _tension(branch, a_, b_, family["lam"]).xreplace(numbers), E: family["E"]}
+    state = [v.xreplace(constants) for v in lift(branch, a_, b_).values()]
+    rates = [[sp.diff(v, k), sp.diff(v, dk)] for v in state]
+    functions = [hamiltonian(a_, b_), *casimirs(a_, b_).values()]
+    values = [v.xreplace(constants) for v in integral_values(branch, a_, b_).values()]
+    field = static_system(a_, b_).rhs
+    with mpmath.workdps(dps + 10):
+        lifted = sp.lambdify([k, dk], state, modules="mpmath")
+        gradient = sp.lambdify([k, dk], rates, modules="mpmath")
+        flow = sp.lambdify(K + G, list(field), modules="mpmath")
+        integrals = sp.lambdify(K + G, [f - v for f, v in zip(functions, values)], modules="mpmath")
+        amplitude, rate, modulus = (mpmath.mpmathify(sp.N(x, dps + 10)) for x in (family["A"], numbers[omega], numbers[m]))
+
+        def curvature(u):
+            return amplitude * mpmath.ellipfun(kind, rate * u, m=modulus)
+
+        worst = mpmath.mpf(0)
+        for point in points:
+            u = mpmath.mpf(point.p) / point.q
+            kv, dkv, ddkv = (mpmath.diff(curvature, u, order) for order in (0, 1, 2))
+            x = lifted(kv, dkv)
+            scale = max([mpmath.mpf(1)] + [abs(v) for v in x])
+            left = [g[0] * dkv + g[1] * ddkv for g in gradient(kv, dkv)]
+            worst = max([worst] + [abs(l - r) / scale for l, r in zip(left, flow(*x))]
+                        + [abs(r) / scale**2 for r in integrals(*x)])
+    return worst
+
+
+# ---------------------------------------------------------------- numerical witnesses
+
+
+@dataclass(frozen=True)
+class Orbit:
+    """A homoclinic twistless rod at exact parameters: the System, its state at the peak, the closed form."""
+
+    branch: str
+    system: System
+    initial: tuple[sp.Rational, ...]
+    closed_form: tuple[sp.Expr, ...]
+    rate: sp.Rational
+
+    def exact_state(self, arc_lengths, dps: int):
+        """The closed-form state at ``arc_lengths`` as mpmath numbers (``dps`` digits)."""
+        import mpmath
+
+        with mpmath.workdps(dps):
+            function = sp.lambdify([s], list(self.closed_form), modules="mpmath")
+            return [function(mpmath.mpf(x.p) / x.q if isinstance(x, sp.Rational) else mpmath.mpmathify(x))
+                    for x in arc_lengths]
+
+
+def homoclinic_orbit(branch: str = "binormal", a_value: Exact = "1/2", b_value: Exact = 1, lam: Exact = 1,
+                     torsion: Exact = "1/2") -> Orbit:
+    """The homoclinic rod with ``lam = mu^2`` (``mu`` rational) and torsion ``tau`` at exact ``(a, b)``.
+
+    >>> orbit = homoclinic_orbit()
+    >>> orbit.initial
+    (0, 2, 1/2, 0, 1/2, -3/8)
+    """
+    a_, b_ = stiffness(a_value, b_value)
+    if a_.free_symbols or b_.free_symbols:
+        raise InputError("a numerical orbit needs exact numbers for a and b")
+    a_, b_ = _on_branch(branch, a_, b_)
+    lam_value, tau_value = exact(lam), exact(torsion)
+    rate = sp.sqrt(lam_value)
+    if lam_value <= 0 or not rate.is_Rational:
+        raise InputError(f"lam must be the square of a positive rational, got {lam_value}")
+    constants = {tau: tau_value, T: _tension(branch, a_, b_, lam_value).xreplace({tau: tau_value})}
+    curve = homoclinic(branch, a_, b_).xreplace(constants)
+    state = lift(branch, a_, b_)
+    closed = tuple(v.xreplace(constants).xreplace({k: curve, dk: sp.diff(curve, s)}) for v in state.values())
+    initial = tuple(canonical(v.xreplace({s: 0})) for v in closed)
+    return Orbit(branch, static_system(a_, b_), initial, closed, rate)
+
+
+def _relative_errors(orbit: Orbit, solution, dps: int):
+    """Per output arc length: (max state error / max |state|, relative error of the curvature)."""
+    import mpmath
+
+    component = 1 if orbit.branch == "binormal" else 0
+    exact_states = orbit.exact_state(solution.s, dps)
+    out = []
+    with mpmath.workdps(dps):
+        for numeric, exact_x in zip(solution.x, exact_states):
+            numeric = [mpmath.mpf(v) for v in numeric]
+            scale = max(abs(v) for v in exact_x)
+            state_error = max(abs(u - v) for u, v in zip(numeric, exact_x)) / scale
+            out.append((state_error, abs(numeric[component] - exact_x[component]) / abs(exact_x[component])))
+    return out
+
+
+def witness(dps: int = 40, s_end: Exact = 10, samples: int = 101, **orbit) -> dict[str, object]:
+    """Integrate the six-variable System at ``dps`` digits from the homoclinic peak; compare with the closed form.
+
+    Returns the digits of agreement (``-log10`` of the worst relative error of
+    the state and of the curvature) over ``[0, s_end]``, with the integrator's report.
+    """
+    import mpmath
+
+    from kovrod.numeric import integrate
+
+    path = homoclinic_orbit(**orbit)
+    end = exact(s_end)
+    grid = [end * i / (samples - 1) for i in range(samples)]
+    solution = integrate(path.system, list(path.initial), end, s_eval=grid, dps=dps)
+    errors = _relative_errors(path, solution, dps)
+    worst_state = max(e[0] for e in errors)
+    worst_k = max(e[1] for e in errors)
+    digits = [float(-mpmath.log10(x)) if x > 0 else float(dps) for x in (worst_state, worst_k)]
+    return {"dps": dps, "s_end": str(end), "digits_state": digits[0], "digits_curvature": digits[1],
+            "steps": solution.steps, "method": solution.method, "error_estimate": str(solution.error_estimate)}
+
+
+def departure(dps: int | None = None, *, threshold: float = 1e-3, tol: float | None = None, step: Exact = "1/10",
+              **orbit) -> float:
+    """The arc length where the numerical homoclinic's relative curvature error first exceeds ``threshold``.
+
+    The orbit lies on the unstable manifold of the straight rod: an error
+    ``delta`` grows like ``delta e^(mu s)`` while ``k ~ 4 mu e^(-mu s)``, so the
+    departure is near ``(D ln 10 + ln(4 mu threshold)) / (2 mu)`` for ``D`` digits
+    (:func:`departure_prediction`).  ``dps=None`` integrates in double precision.
+    Log-linear interpolation between output points of spacing ``step``.
+    """
+    import math
+
+    import numpy as np
+
+    from kovrod.numeric import integrate
+
+    path = homoclinic_orbit(**orbit)
+    digits = 16 if dps is None else dps
+    span = departure_prediction(digits + 4, float(path.rate), threshold) + 2
+    spacing = exact(step)
+    count = int(span / spacing) + 1
+    if dps is None:
+        grid = np.arange(count) * float(spacing)
+        solution = integrate(path.system, np.array([float(v) for v in path.initial]), float(grid[-1]), s_eval=grid, tol=tol)
+        dps_eval = 30
+    else:
+        grid = [spacing * i for i in range(count)]
+        solution = integrate(path.system, list(path.initial), grid[-1], s_eval=grid, dps=dps, tol=tol)
+        dps_eval = dps + 10
+    errors = [float(e[1]) for e in _relative_errors(path, solution, dps_eval)]
+    for i, e in enumerate(errors):
+        if e > threshold:
+            if i == 0:
+                return 0.0
+            before, after = math.log(max(errors[i - 1], 1e-300)), math.log(e)
+            fraction = (math.log(threshold) - before) / (after - before)
+            return float(grid[i - 1]) + fraction * float(spacing)
+    raise ArithmeticError(f"the relative error stayed below {threshold} up to s = {float(grid[-1])}")
+
+
+def departure_prediction(digits: float, rate: float, threshold: float = 1e-3) -> float:
+    """``(digits ln 10 + ln(4 mu threshold)) / (2 mu)``: where an error ``10**-digits`` reaches ``threshold``.
+
+    >>> round(departure_prediction(16, 1.0), 2)
+    15.66
+    """
+    import math
+
+    return (digits * math.log(10) + math.log(4 * rate * threshold)) / (2 * rate)
 
 __all__ = [
     "BRANCHES",
