@@ -29,6 +29,8 @@ TARGETS: dict[str, tuple[str, bool]] = {
     "static": ("kovrod.kirchhoff", True),
     "audit": ("kovrod.audit", True),
     "integrals": ("kovrod.integrals", True),
+    "twistless": ("kovrod.twistless", True),
+    "waves": ("kovrod.waves", True),
 }
 
 SUFFIX = {"text": "txt", "json": "json", "latex": "tex"}

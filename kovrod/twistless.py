@@ -753,14 +753,219 @@ def departure_prediction(digits: float, rate: float, threshold: float = 1e-3) ->
 
     return (digits * math.log(10) + math.log(4 * rate * threshold)) / (2 * rate)
 
+
+# ---------------------------------------------------------------- counting constants
+
+
+def constants_check(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None,
+                    sample_a: Exact = "3/5") -> Check:
+    """Count the free constants of the branch's solutions, by exact ranks at a rational point.
+
+    The lift ``(k, k', tau, T) -> (k1, ..., g3)`` has rank 4, so the twistless
+    solutions fill a 4-dimensional invariant set: a 3-parameter family of orbits
+    ``(tau, T, E)`` plus the shift ``s0`` along each.  The map
+    ``(tau, T, E) -> (H, |g|^2, m.g)`` has rank 3: the three constants are the
+    values of the three classical integrals.
+
+    >>> constants_check("binormal").status
+    'proved'
+    """
+    a_, b_ = _on_branch(branch, a_value, b_value)
+    point = {a: exact(sample_a)} if a_.free_symbols else {}
+    point.update({k: sp.Rational(3, 2), dk: sp.Rational(1, 3), tau: sp.Rational(1, 2), T: sp.Integer(2), E: sp.Rational(1, 5)})
+    state = list(lift(branch, a_, b_).values())
+    lift_rank = sp.Matrix([[sp.diff(x, y) for y in (k, dk, tau, T)] for x in state]).xreplace(point).rank()
+    values = list(integral_values(branch, a_, b_).values())
+    value_rank = sp.Matrix([[sp.diff(x, y) for y in (tau, T, E)] for x in values]).xreplace(point).rank()
+    status = "proved" if (lift_rank, value_rank) == (4, 3) else "refuted"
+    return Check("count", [branch], "the twistless solutions form a 3-parameter family of orbits (tau, T, E) plus the "
+                 "shift s0, and (tau, T, E) are equivalent to the values of H, |g|^2, m.g",
+                 status, "symbolic", f"rank of the lift map {lift_rank} (of 4), of the integral values {value_rank} (of 3)",
+                 witness={str(x): str(v) for x, v in sorted(point.items(), key=lambda kv: kv[0].name)},
+                 extra={"free_constants": ["tau", "T", "E"], "shift": "s0"})
+
+
+# ---------------------------------------------------------------- the CLI target
+
+_PHI_TEXT = {"binormal": "0 (mod pi)", "normal": "pi/2 (mod pi)"}
+
+
+def _branch_block(name: str, a_: Param, b_: Param):
+    """One branch: the derivation, and the solutions if (a, b) lies on it."""
+    from kovrod.integrals import conservation_check
+    from kovrod.report import Equation, Step
+
+    r = reduction(BRANCHES[name])
+    ansatz = dict(zip(K, r.ansatz))
+    first = identity_check("conserved", [name, "k3"], "k3' = f_k3 vanishes on the ansatz: k3 = tau is a first integral",
+                           [static_system(a_, b_).field[k3].xreplace(ansatz)])
+    condition_here = branch_conditions(a_, b_)[name]
+    block = {"phi": _PHI_TEXT[name], "j": r.j, "condition": r.condition, "condition_here": condition_here,
+             "ansatz": dict(zip(("k1", "k2", "k3"), r.ansatz)),
+             "forces": dict(zip(("g1", "g2", "g3"), r.forces)),
+             "compatibility": r.compatibility, "compatibility_factors": list(r.factors)}
+    derivation = Step(
+        f"{name} branch: phi = {_PHI_TEXT[name]}",
+        "Moment balance solved for g1, g2; g3' integrated once (T = g3 where k = 0); the force equation\n"
+        "without k'' is the compatibility condition; its factors tau and k' are dropped (non-planar,\n"
+        "non-constant solutions) and the rest is the condition on (a, b).",
+        equations=[Equation(str(x), v) for x, v in ansatz.items()]
+        + [Equation(str(x), v, n) for x, v, n in zip(G, r.forces, ("4.3a", "4.3b", "4.3c") if r.j == 0 else ("", "", ""))]
+        + [Equation("0", r.compatibility, "4.4" if r.j == 0 else "4.4'"),
+           Equation("condition", r.condition, note=f"here: {condition_here}")],
+        checks=[first],
+    )
+    point = branch_point(name, a_, b_)
+    block["applies"] = point is not None
+    if point is None:
+        control = lift_check(name, a_, b_)
+        derivation.text += f"\n(a, b) = ({a_}, {b_}) is not on this branch: the condition is {condition_here} != 0."
+        derivation.checks.append(control)
+        block["checks"] = [first, control]
+        return block, [derivation]
+    a_b, b_b = point
+    block["parameters"] = {"a": a_b, "b": b_b}
+    lam = eigenvalue(name, a_b, b_b)
+    curvature = curvature_equation(name, a_b, b_b)
+    duffing = duffing_system(name, a_b, b_b)
+    beta = duffing_coefficients(name, a_b, b_b)[1]
+    families = {kind: periodic_family(kind, beta) for kind in FAMILIES}
+    block.update({
+        "duffing": curvature, "lam": lam, "energy": energy(name, a_b, b_b), "homoclinic": homoclinic(name, a_b, b_b),
+        "periodic": {kind: {"k": f["A"] * sp.Function(kind)(omega * s, m), "lam": f["lam"], "E": f["E"]}
+                     for kind, f in families.items()},
+        "lift": {str(x): v for x, v in lift(name, a_b, b_b).items()},
+        "integrals": integral_values(name, a_b, b_b),
+        "constants": {**CONSTANTS, "lam": f"lam = {lam}"},
+        "free_constants": 3,
+    })
+    checks = [first, lift_check(name, a_b, b_b), conservation_check("E", block["energy"], duffing),
+              homoclinic_check(name, a_b, b_b), *(periodic_check(name, kind, a_b, b_b) for kind in FAMILIES),
+              constants_check(name, a_b, b_b)]
+    block["checks"] = checks
+    derivation.checks.append(checks[1])
+    solutions = Step(
+        f"{name} branch at (a, b) = ({a_b}, {b_b}): curvature equation, energy, solutions",
+        "cn/dn: k = A X(omega s | m), A and lam from the ansatz modulo the Jacobi relations; the homoclinic is\n"
+        "the m -> 1 limit, proved by substitution (sech via exp, canonical rational form in z = exp(mu s)).\n"
+        "Free constants: tau, T, E (and the shift s0); H, |g|^2, m.g are functions of them.",
+        equations=[Equation("k''", curvature, "4.5" if r.j == 0 else "4.6'"), Equation("lam", lam),
+                   Equation("E", block["energy"]), Equation("k (homoclinic)", block["homoclinic"], "4.6" if r.j == 0 else "")]
+        + [Equation(f"k ({kind})", v["k"], note=f"lam = {v['lam']}, E = {v['E']}") for kind, v in block["periodic"].items()]
+        + [Equation(n, v) for n, v in block["integrals"].items()],
+        checks=checks[2:],
+    )
+    return block, [derivation, solutions]
+
+
+def report(query):
+    """The ``twistless`` target: the two branches, their conditions and solutions (section 4)."""
+    from kovrod.report import Equation, Report, Step
+
+    a_, b_ = stiffness(query.a, query.b)
+    vector = twist_vector()
+    steps = [
+        Step("Twist vector from the Frenet frame (2.2)",
+             "d1 = cos(phi) N + sin(phi) B, d2 = d3 x d1, d3 = t; D' = W D with W_ij = eps_ijl k_l.",
+             equations=[Equation(str(x), v, "2.2") for x, v in zip(K, vector)]),
+        Step("The k3 equation in the twist angle (4.2)",
+             "k1 k2 = k^2 sin(phi) cos(phi) vanishes for phi = j pi/2: then k3 = tau is constant.",
+             equations=[Equation("0", twist_equation(a_, b_), "4.2")]),
+    ]
+    data: dict = {}
+    for name in BRANCHES:
+        block, more = _branch_block(name, a_, b_)
+        data[name] = block
+        steps.extend(more)
+    data["on_branch"] = [name for name in BRANCHES if data[name]["applies"]]
+    if not data["on_branch"]:
+        steps.append(Step("No twistless branch",
+                          f"(a, b) = ({a_}, {b_}) lies on no twistless branch: "
+                          + ", ".join(f"{n} condition = {data[n]['condition_here']}" for n in BRANCHES) + "."))
+    return Report("twistless", {"a": a_, "b": b_}, steps, data, title="twistless rods (section 4)")
+
+
+# ---------------------------------------------------------------- audit
+
+#: How the paper's section-4 integration constants map onto the derivation's.
+RENAMING = "C1 = tau (the constant torsion k3), a*C2 = T (g3 where k = 0); paper's C1, C2 of section 4, not (3.3)"
+
+
+def audit_rows() -> list:
+    """Rows for (2.2), (4.2), (4.3a-c), (4.4), (4.4'), (4.5), (4.6), (4.6')."""
+    from kovrod.audit import Row, compare
+    from kovrod.paper import C1, C2, CLAIMS
+
+    rename = {C1: tau, C2: T / a}
+    binormal, normal = reduction(0), reduction(1)
+    on_k3 = {tau: k3}
+    rows = [compare("2.2", CLAIMS["2.2"].expr, twist_vector())]
+
+    printed = CLAIMS["4.2"].expr
+    derived = sp.Eq(twist_equation(), 0)
+    sine, cosine = sp.symbols("sine cosine")
+    trig = {sp.sin(phi): sine, sp.cos(phi): cosine}
+    residual = (printed.lhs - printed.rhs - derived.lhs).xreplace(trig)
+    row = compare("4.2", printed, derived, residuals=[residual])
+    ratio = canonical((printed.lhs - b * dk3).xreplace(trig) / (derived.lhs - b * dk3).xreplace(trig))
+    rows.append(Row("4.2", row.status, derived, f"the k1 k2 term: printed = ({ratio}) * derived "
+                    "(printed k cos(phi) sin(phi), derived k**2 cos(phi) sin(phi) = k1 k2)", row.check))
+
+    for number, symbol, value in zip(("4.3a", "4.3b", "4.3c"), G, binormal.forces):
+        printed = CLAIMS[number].expr.xreplace(rename)
+        row = compare(number, printed, sp.Eq(symbol, value.xreplace(on_k3)), renaming=RENAMING if number == "4.3c" else "")
+        if row.status == "differs" and number == "4.3c":
+            row = Row(number, "differs", row.derived, f"{row.difference} (after {RENAMING})", row.check)
+        rows.append(row)
+
+    rows.append(compare("4.4", CLAIMS["4.4"].expr, sp.Eq(binormal.compatibility.xreplace(on_k3), 0)))
+    rows.append(compare("4.4'", CLAIMS["4.4'"].expr, sp.Eq(normal.condition, 0)))
+    rows.append(compare("4.5", CLAIMS["4.5"].expr.xreplace(rename), sp.Eq(ddk, curvature_equation("binormal")),
+                        renaming=RENAMING))
+    rows.append(compare("4.6'", CLAIMS["4.6'"].expr.xreplace(rename), sp.Eq(ddk, curvature_equation("normal")),
+                        renaming=RENAMING))
+
+    # (4.6): the printed orbit, renamed, must solve the derived (4.5): substitution in z = exp(mu s).
+    printed = CLAIMS["4.6"].expr.xreplace(rename)
+    derived = sp.Eq(k, homoclinic("binormal"))
+    tension = _tension("binormal", a, 2 * a, mu**2)
+    curve = printed.rhs.xreplace({T: tension})
+    residual = sp.diff(curve, s, 2) - curvature_equation("binormal").xreplace({T: tension, k: curve})
+    rows.append(compare("4.6", printed, derived, renaming=RENAMING + "; checked: the printed orbit solves the derived (4.5)",
+                        residuals=[_exponential_form(residual, mu)]))
+    return rows
+
 __all__ = [
     "BRANCHES",
     "CONSTANTS",
     "E",
+    "FAMILIES",
+    "Orbit",
+    "RENAMING",
     "Reduction",
     "T",
+    "audit_rows",
     "branch_conditions",
+    "branch_point",
+    "constants_check",
+    "curvature_equation",
+    "departure",
+    "departure_prediction",
+    "duffing_coefficients",
+    "duffing_system",
+    "eigenvalue",
+    "energy",
+    "homoclinic",
+    "homoclinic_check",
+    "homoclinic_orbit",
+    "integral_values",
+    "lift",
+    "lift_check",
+    "periodic_check",
+    "periodic_family",
     "reduction",
+    "report",
     "twist_equation",
     "twist_vector",
+    "witness",
 ]
