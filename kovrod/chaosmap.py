@@ -125,6 +125,9 @@ class MapSpec:
             object.__setattr__(self, name, value)
         if not isinstance(self.tol, float) or not 0 < self.tol < 1:
             raise InputError(f"tol must be a float between 0 and 1, got {self.tol!r}")
+        a, b = (values.ravel() for values in np.meshgrid(*self.grid(), indexing="ij"))
+        level_states(np.repeat(a, self.ics), np.repeat(b, self.ics),
+                     np.tile(spread_angles(self.ics), (self.points, 1)), self.levels)  # refuses an empty level
 
     def grid(self) -> tuple[np.ndarray, np.ndarray]:
         """The grid values of ``a`` and ``b`` (end points included; one point: the lower end)."""

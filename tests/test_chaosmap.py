@@ -1,0 +1,244 @@
+"""The chaos map: grid spec, chunks and resumption, local vs Dask backends, file format, CLI."""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+
+import kovrod.chaosmap as chaosmap
+from kovrod.chaos import REGULAR_BELOW, Levels
+from kovrod.chaosmap import FORMAT, ChaosMap, MapSpec, chaos_map, compute_chunk
+from kovrod.numeric import IntegrationError
+from kovrod.params import InputError
+
+# Small and quick: 3 x 3 rods, 2 orbits each, s = 30; chunks of 2 points (5 chunks).
+SMALL = MapSpec(("1/2", 1), ("1/2", 2), 3, ics=2, s_end=30, samples=61, chunk_size=2)
+
+
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory):
+    """The small map computed in one uninterrupted in-process run."""
+    return chaos_map(SMALL, tmp_path_factory.mktemp("ref") / "map.npz", workers=1, progress=False)
+
+
+def test_grid_and_chunks():
+    """linspace with end points: a in {1/2, 3/4, 1}, b in {1/2, 5/4, 2}; 9 points in chunks of 2
+    give 5 chunks, the last holding the single point 8 (row-major: a = 1, b = 2)."""
+    a, b = SMALL.grid()
+    assert a.tolist() == [0.5, 0.75, 1.0] and b.tolist() == [0.5, 1.25, 2.0]
+    assert SMALL.chunk_count() == 5
+    assert list(SMALL.chunk_points(4)) == [8]
+    with pytest.raises(IndexError):
+        SMALL.chunk_points(5)
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    ({"a_range": (1, 2)}, "fundamental domain"),
+    ({"a_range": (0, 1)}, "0 < a0"),
+    ({"b_range": (2, 1)}, "b0 <= b1"),
+    ({"resolution": 0}, "resolution"),
+    ({"a_range": ("1/2", "1/2"), "resolution": 3}, "single value"),
+    ({"ics": 0}, "initial conditions"),
+    ({"s_end": -1}, "s_end must be positive"),
+    ({"tol": 1}, "tol"),
+])
+def test_spec_validation(kwargs, message):
+    base = {"a_range": ("1/2", 1), "b_range": (1, 2), "resolution": 2}
+    with pytest.raises(InputError, match=message):
+        MapSpec(**{**base, **kwargs})
+
+
+def test_spec_refuses_floats():
+    """Floats are not exact: ranges are given as ints, Fractions or strings."""
+    with pytest.raises(TypeError, match="floats are not exact"):
+        MapSpec((0.5, 1), (1, 2), 2)
+
+
+def test_file_format(reference, tmp_path):
+    """The documented keys and shapes; the spec records every parameter exactly."""
+    path = tmp_path / "copy.npz"
+    reference.save(path)
+    with np.load(path) as data:
+        assert sorted(data.files) == ["a", "angles", "b", "drift", "fli", "megno", "spec"]
+        assert data["megno"].shape == data["fli"].shape == data["drift"].shape == (3, 3, 2)
+        assert data["angles"].shape == (2, 3)
+        spec = json.loads(str(data["spec"]))
+    assert spec["format"] == FORMAT
+    assert spec["a_range"] == ["1/2", "1"] and spec["b_range"] == ["1/2", "2"]
+    assert spec["levels"] == {"|g|": "1", "m.g": "0", "H": "3/2"}
+    assert spec["s_end"] == "30" and spec["samples"] == 61 and spec["ics"] == 2
+    loaded = ChaosMap.load(path)
+    assert np.array_equal(loaded.megno, reference.megno, equal_nan=True)
+    assert np.all(reference.drift < 1e-8)
+
+
+def test_load_refuses_other_files(tmp_path):
+    path = tmp_path / "other.npz"
+    np.savez(path, spec=np.array(json.dumps({"format": "something else"})))
+    with pytest.raises(InputError, match="not a kovrod chaos map"):
+        ChaosMap.load(path)
+
+
+def test_lagrange_row_is_regular(reference):
+    """The row a = 1 (Lagrange-Poisson, integrable) is regular for every b and orbit."""
+    assert reference.a[-1] == 1.0
+    assert np.all(reference.megno[-1] < REGULAR_BELOW)
+    assert np.all(reference.regular_fraction()[-1] == 1.0)
+
+
+def test_chunks_are_deterministic(reference):
+    """A chunk's result depends only on the spec: recomputing chunk 1 reproduces the map's entries
+    for its points (flat indices 2, 3 -> (0, 2), (1, 0)) bit for bit."""
+    chunk = compute_chunk(SMALL, 1)
+    assert np.array_equal(chunk["megno"][0], reference.megno[0, 2])
+    assert np.array_equal(chunk["megno"][1], reference.megno[1, 0])
+
+
+def test_resumption_after_an_interrupt(reference, tmp_path, monkeypatch):
+    """An interrupt during the third chunk keeps the two finished chunks; the rerun computes
+    only the three missing ones and gives the same map as an uninterrupted run."""
+    calls = []
+    original = chaosmap.compute_chunk
+
+    def interrupted(spec, index):
+        calls.append(index)
+        if len(calls) == 3:
+            raise KeyboardInterrupt
+        return original(spec, index)
+
+    out = tmp_path / "map.npz"
+    monkeypatch.setattr(chaosmap, "compute_chunk", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        chaos_map(SMALL, out, workers=1, progress=False)
+    folder = tmp_path / "map.npz.chunks"
+    assert sorted(p.name for p in folder.glob("chunk-*.npz")) == ["chunk-00000.npz", "chunk-00001.npz"]
+    assert not out.exists()
+    calls.clear()
+    monkeypatch.setattr(chaosmap, "compute_chunk", lambda spec, index: calls.append(index) or original(spec, index))
+    result = chaos_map(SMALL, out, workers=1, progress=False)
+    assert calls == [2, 3, 4]
+    assert np.array_equal(result.megno, reference.megno) and np.array_equal(result.fli, reference.fli)
+    assert out.exists() and not folder.exists()
+
+
+def test_max_chunks_and_rerun_of_a_finished_map(reference, tmp_path, monkeypatch):
+    """max_chunks stops early (None, chunks kept); a finished file is read back, not recomputed."""
+    out = tmp_path / "map.npz"
+    assert chaos_map(SMALL, out, workers=1, progress=False, max_chunks=4) is None
+    assert len(list((tmp_path / "map.npz.chunks").glob("chunk-*.npz"))) == 4
+    result = chaos_map(SMALL, out, workers=1, progress=False)
+    assert np.array_equal(result.megno, reference.megno)
+    monkeypatch.setattr(chaosmap, "compute_chunk", lambda spec, index: pytest.fail("recomputed"))
+    assert np.array_equal(chaos_map(SMALL, out, workers=1, progress=False).megno, reference.megno)
+
+
+def test_resume_refuses_other_parameters(tmp_path):
+    """Chunks of one map are never mixed into another: other s_end -> refused."""
+    out = tmp_path / "map.npz"
+    chaos_map(SMALL, out, workers=1, progress=False, max_chunks=1)
+    other = MapSpec(("1/2", 1), ("1/2", 2), 3, ics=2, s_end=31, samples=61, chunk_size=2)
+    with pytest.raises(InputError, match="other parameters"):
+        chaos_map(other, out, workers=1, progress=False)
+
+
+def test_failed_orbits_are_isolated(monkeypatch):
+    """If one orbit cannot be integrated, the batch is bisected: only that orbit gets NaN."""
+    original = chaosmap.chaos_indicators
+    spec = MapSpec(("1/2", 1), (1, 1), (4, 1), ics=1, s_end=10, samples=21, chunk_size=4)
+    bad_a = spec.grid()[0][2]
+
+    def failing(a, b, x0, **kwargs):
+        if np.any(np.asarray(a) == bad_a):
+            raise IntegrationError("step size underflow (test)")
+        return original(a, b, x0, **kwargs)
+
+    monkeypatch.setattr(chaosmap, "chaos_indicators", failing)
+    chunk = compute_chunk(spec, 0)
+    assert np.isnan(chunk["megno"][2, 0])
+    assert np.isfinite(np.delete(chunk["megno"][:, 0], 2)).all()
+
+
+@pytest.mark.slow
+def test_local_pool_and_dask_agree_with_the_serial_run(reference, tmp_path):
+    """Two worker processes and a Dask LocalCluster (2 workers) give the serial map bit for bit:
+    each chunk is one batch whatever runs it."""
+    pool = chaos_map(SMALL, tmp_path / "pool.npz", workers=2, progress=False)
+    dask = chaos_map(SMALL, tmp_path / "dask.npz", backend="dask", workers=2, progress=False)
+    for result in (pool, dask):
+        assert np.array_equal(result.megno, reference.megno)
+        assert np.array_equal(result.fli, reference.fli)
+        assert result.spec == reference.spec
+
+
+def test_backend_arguments():
+    with pytest.raises(InputError, match="backend"):
+        chaos_map(SMALL, "unused.npz", backend="mpi")
+    with pytest.raises(InputError, match="scheduler"):
+        chaos_map(SMALL, "unused.npz", scheduler="tcp://127.0.0.1:8786")
+
+
+def _cli(*args, **kwargs):
+    return subprocess.run([sys.executable, "-m", "kovrod.chaosmap", *args], capture_output=True, text=True,
+                          timeout=120, **kwargs)
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--a-range", "1/2", "x"], "--a-range: expected an exact number"),
+    (["--a-range", "1/2", "2"], "fundamental domain"),
+    (["--resolution", "2.5"], "--resolution: expected an integer"),
+    (["--energy", "__import__('os')"], "--energy: expected an exact number"),
+    (["--energy", "0"], "raise the energy"),
+])
+def test_cli_bad_input_is_one_line_and_exit_2(args, message, tmp_path):
+    base = {"--a-range": ["1/2", "1"], "--b-range": ["1", "2"], "--resolution": ["2"],
+            "--out": [str(tmp_path / "m.npz")], "--no-progress": [], "--workers": ["1"], "--s-end": ["5"]}
+    base[args[0]] = args[1:]
+    argv = [x for key, values in base.items() for x in (key, *values)]
+    result = _cli(*argv)
+    assert result.returncode == 2
+    assert message in result.stderr and len(result.stderr.strip().splitlines()) == 1
+
+
+def test_cli_writes_the_map(tmp_path):
+    out = tmp_path / "m.npz"
+    result = _cli("--a-range", "1", "1", "--b-range", "1/2", "2", "--resolution", "1", "--ics", "1",
+                  "--s-end", "20", "--samples", "41", "--workers", "1", "--no-progress", "--out", str(out))
+    assert result.returncode == 0, result.stderr
+    loaded = ChaosMap.load(out)
+    assert loaded.megno.shape == (1, 1, 1) and loaded.spec["s_end"] == "20"
+
+
+@pytest.mark.slow
+def test_cli_sigint_keeps_finished_chunks(tmp_path):
+    """A real Ctrl-C (SIGINT to the process group) mid-run: exit 1, finished chunks on disk;
+    rerunning the same command completes the map from them."""
+    out = tmp_path / "m.npz"
+    argv = [sys.executable, "-m", "kovrod.chaosmap", "--a-range", "1/2", "1", "--b-range", "1/2", "2",
+            "--resolution", "6", "--ics", "1", "--s-end", "40", "--samples", "81", "--chunk-size", "1",
+            "--workers", "1", "--no-progress", "--out", str(out)]
+    process = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                               start_new_session=True)
+    folder = tmp_path / "m.npz.chunks"
+    deadline = time.monotonic() + 90
+    while len(list(folder.glob("chunk-*.npz"))) < 2 and time.monotonic() < deadline and process.poll() is None:
+        time.sleep(0.05)
+    os.killpg(process.pid, signal.SIGINT)
+    _, stderr = process.communicate(timeout=60)
+    kept = sorted(folder.glob("chunk-*.npz"))
+    assert process.returncode == 1 and "rerun the same command" in stderr
+    assert 2 <= len(kept) < 36 and not out.exists()
+    rerun = subprocess.run(argv, capture_output=True, text=True, timeout=300)
+    assert rerun.returncode == 0, rerun.stderr
+    assert ChaosMap.load(out).megno.shape == (6, 6, 1)
+
+
+def test_levels_in_the_cli_reach_the_spec():
+    args = chaosmap._parser().parse_args(["--a-range", "1/4", "1", "--b-range", "1", "2", "--resolution", "3",
+                                          "--mg", "1/2", "--energy", "2", "--out", "x.npz"])
+    spec = chaosmap.spec_from_args(args)
+    assert spec.levels == Levels(mg="1/2", energy=2) and spec.resolution == (3, 3)
