@@ -1,0 +1,227 @@
+"""Optional integrators behind :func:`kovrod.numeric.integrate`: scipy's DOP853, heyoka, mpmath's odefun.
+
+Each is imported lazily; a missing one raises ``ImportError`` naming the extra
+to install.  They take the arrays the driver prepared and return the same
+fields as the built-in Taylor method.  None of them exposes its local-error
+estimates, so ``error_estimate`` is NaN for them (the drift of the integrals and
+the comparison with a reference are the evidence).
+
+>>> from kovrod.kirchhoff import static_system
+>>> from kovrod.numeric import integrate
+>>> sol = integrate(static_system("1/2", 1), [0, 0, 0, 0, 0, 1], 1.0, method="dop853")
+>>> sol.method, sol.final.tolist()
+('dop853', [0.0, 0.0, 0.0, 0.0, 0.0, 1.0])
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from functools import cache
+from importlib import import_module
+from typing import Any
+
+import mpmath
+import numpy as np
+import sympy as sp
+
+from kovrod.numeric.lambdify import rhs_function
+from kovrod.numeric.solution import IntegrationError
+from kovrod.numeric.taylor import Budget
+from kovrod.system import System
+
+_EXTRAS = {"scipy": "scipy", "heyoka": "heyoka"}
+
+
+def require(module: str) -> Any:
+    """Import an optional dependency, or say which extra to install.
+
+    >>> require("math").pi > 3
+    True
+    """
+    try:
+        return import_module(module)
+    except ImportError as error:
+        extra = _EXTRAS.get(module.split(".")[0], module)
+        raise ImportError(f"this method needs {module}: install it with pip install 'kovrod[{extra}]'") from error
+
+
+def _timer(budget: Budget, s_end: Any) -> Callable[[Any], None]:
+    """A check to call inside a foreign integrator's loop: raises when the time budget is spent."""
+
+    def check(reached: Any) -> None:
+        budget.charge(0, reached, s_end)
+
+    return check
+
+
+# -- scipy DOP853 ------------------------------------------------------------------------------
+
+def dop853(system: System, start: np.ndarray, grid: np.ndarray, tol: float, params: np.ndarray | None,
+           budget: Budget) -> dict[str, Any]:
+    """scipy's ``solve_ivp(method="DOP853")`` with ``rtol = atol = tol``, one trajectory at a time."""
+    integrate = require("scipy.integrate")
+    f = rhs_function(system, "math")
+    batch, n = start.shape
+    out = np.empty((batch, len(grid), n))
+    steps = np.zeros(batch, dtype=int)
+    evaluations = np.zeros(batch, dtype=int)
+    check = _timer(budget, grid[-1])
+    for row in range(batch):
+        p = () if params is None else tuple(params[row])
+        calls = [0]
+
+        def rate(s: float, x: np.ndarray) -> list[float]:
+            calls[0] += 1
+            if calls[0] % 1024 == 0:
+                check(s)
+                if calls[0] > 12 * budget.max_steps:
+                    budget.charge(budget.max_steps + 1, s, grid[-1])
+            return f(x, p)
+
+        sol = integrate.solve_ivp(rate, (0.0, float(grid[-1])), start[row], method="DOP853", t_eval=grid,
+                                  rtol=tol, atol=tol)
+        if sol.status != 0:
+            raise IntegrationError(f"DOP853 failed on trajectory {row}: {sol.message}", float(sol.t[-1]))
+        out[row] = sol.y.T
+        evaluations[row] = sol.nfev
+        steps[row] = max(1, (sol.nfev - 1) // 12)
+    return {"x": out, "error_estimate": np.full(batch, np.nan), "steps": steps, "evaluations": evaluations,
+            "info": {"rtol": tol, "atol": tol}}
+
+
+# -- heyoka -------------------------------------------------------------------------------------
+
+def _dyadic(value: sp.Rational) -> bool:
+    q = int(value.q)
+    return q & (q - 1) == 0
+
+
+@cache
+def _heyoka_system(system: System) -> tuple[list[Any], tuple[sp.Rational, ...]]:
+    """The heyoka equations: parameters become ``par[i]``, and so do non-dyadic rationals.
+
+    heyoka refuses to round a rational such as 1/3 (rightly); as a runtime parameter it is
+    set at the integrator's own precision instead.
+    """
+    hy = require("heyoka")
+    variables = hy.make_vars(*[v.name for v in system.variables])
+    variables = variables if isinstance(variables, list) else [variables]
+    rationals = sorted({r for f in system.rhs for r in f.atoms(sp.Rational) if not _dyadic(r)}, key=float)
+    placeholders = sp.symbols(f"_r0:{len(rationals)}")
+    mapping = dict(zip(system.variables, variables))
+    count = len(system.parameters)
+    mapping.update({p: hy.par[i] for i, p in enumerate(system.parameters)})
+    mapping.update({ph: hy.par[count + j] for j, ph in enumerate(placeholders)})
+    rhs = [hy.from_sympy(f.xreplace(dict(zip(rationals, placeholders))), mapping) for f in system.rhs]
+    return list(zip(variables, rhs)), tuple(rationals)
+
+
+@cache
+def _heyoka_integrator(system: System, tol: str, precision: int | None) -> Any:
+    hy = require("heyoka")
+    equations, rationals = _heyoka_system(system)
+    n, count = len(system.variables), len(system.parameters) + len(rationals)
+    if precision is None:
+        return hy.taylor_adaptive(equations, [0.0] * n, tol=float(tol), pars=[0.0] * count)
+    zero = hy.real(0, precision)
+    return hy.taylor_adaptive(equations, [zero] * n, tol=hy.real(tol, precision), pars=[zero] * count,
+                              fp_type=hy.real, prec=precision)
+
+
+def _heyoka_run(ta: Any, grid: Any, budget: Budget) -> tuple[Any, int]:
+    hy = require("heyoka")
+    kwargs: dict[str, Any] = {"max_steps": budget.max_steps}
+    if budget.time_budget is not None:
+        kwargs["callback"] = lambda integrator: time.perf_counter() - budget.start <= budget.time_budget
+    outcome, _, _, steps, _, states = ta.propagate_grid(grid, **kwargs)
+    if outcome != hy.taylor_outcome.time_limit:
+        reason = {hy.taylor_outcome.step_limit: f"exceeded max_steps={budget.max_steps}",
+                  hy.taylor_outcome.cb_stop: f"exceeded time_budget={budget.time_budget} s"}.get(
+            outcome, f"stopped with {outcome} (a non-finite state: the solution blows up)")
+        raise IntegrationError(f"heyoka {reason} at s = {float(ta.time):.8g}; loosen tol, raise the budget "
+                               "or shorten the interval", float(ta.time))
+    return states, int(steps)
+
+
+def heyoka_double(system: System, start: np.ndarray, grid: np.ndarray, tol: float, params: np.ndarray | None,
+                  budget: Budget) -> dict[str, Any]:
+    """heyoka's adaptive Taylor integrator in double precision (scalar mode, compiled once per system)."""
+    ta = _heyoka_integrator(system, repr(tol), None)
+    _, rationals = _heyoka_system(system)
+    batch, n = start.shape
+    out = np.empty((batch, len(grid), n))
+    steps = np.zeros(batch, dtype=int)
+    for row in range(batch):
+        ta.time = 0.0
+        ta.state[:] = start[row]
+        ta.pars[:] = [*(() if params is None else params[row]), *map(float, rationals)]
+        out[row], steps[row] = _heyoka_run(ta, grid, budget)
+    return {"x": out, "error_estimate": np.full(batch, np.nan), "steps": steps, "evaluations": steps * ta.order,
+            "info": {"order": ta.order}}
+
+
+def heyoka_real(system: System, start: list[Any], grid: list[Any], tol: Any, budget: Budget) -> dict[str, Any]:
+    """heyoka with its multiprecision ``real`` type at the working precision of mpmath."""
+    hy = require("heyoka")
+    precision = mpmath.mp.prec
+    ta = _heyoka_integrator(system, mpmath.nstr(tol, 5), precision)
+    _, rationals = _heyoka_system(system)
+
+    def real(value: Any) -> Any:
+        return hy.real(mpmath.nstr(value, mpmath.mp.dps + 5, strip_zeros=False), precision)
+
+    ta.time = hy.real(0, precision)
+    ta.state[:] = [real(v) for v in start]
+    ta.pars[:] = [real(mpmath.mpf(r.p) / r.q) for r in rationals]
+    states, steps = _heyoka_run(ta, [real(s) for s in grid], budget)
+    x = [[mpmath.mpf(str(v)) for v in row] for row in states]
+    return {"x": x, "error_estimate": mpmath.nan, "steps": steps, "evaluations": steps * ta.order,
+            "info": {"order": ta.order, "bits": precision}}
+
+
+# -- mpmath odefun ------------------------------------------------------------------------------
+
+def odefun(system: System, start: list[Any], grid: list[Any], tol: Any, budget: Budget) -> dict[str, Any]:
+    """``mpmath.odefun`` (its own Taylor method, coefficients from repeated evaluations of the field)."""
+    if grid[-1] < 0:
+        raise IntegrationError("mpmath.odefun integrates forwards only; use method='taylor' for s_end < 0", 0)
+    f = rhs_function(system, "mpmath")
+    check = _timer(budget, grid[-1])
+    calls = [0]
+
+    def rate(s: Any, x: list[Any]) -> list[Any]:
+        calls[0] += 1
+        if calls[0] % 64 == 0:
+            check(s)
+        return f(x)
+
+    solution = mpmath.odefun(rate, 0, start, tol=tol)
+    x = [list(solution(s)) for s in grid]
+    return {"x": x, "error_estimate": mpmath.nan, "steps": None, "evaluations": calls[0],
+            "info": {"degree": 3 + int(3 * mpmath.mp.dps / 2)}}
+
+
+_DOUBLE = {"dop853": dop853, "heyoka": heyoka_double}
+_MULTI = {"heyoka": heyoka_real, "odefun": odefun}
+
+
+def double_backend(method: str) -> Callable[..., dict[str, Any]]:
+    """The double-precision implementation of ``method`` (``dop853`` or ``heyoka``)."""
+    if method not in _DOUBLE:
+        from kovrod.params import InputError
+
+        raise InputError(f"method {method!r} has no double-precision version; pass dps for it")
+    return _DOUBLE[method]
+
+
+def multi_backend(method: str) -> Callable[..., dict[str, Any]]:
+    """The arbitrary-precision implementation of ``method`` (``heyoka`` or ``odefun``)."""
+    if method not in _MULTI:
+        from kovrod.params import InputError
+
+        raise InputError(f"method {method!r} has no arbitrary-precision version; use dps=None for it")
+    return _MULTI[method]
+
+
+__all__ = ["double_backend", "dop853", "heyoka_double", "heyoka_real", "multi_backend", "odefun", "require"]

@@ -1,0 +1,94 @@
+"""The optional backends behind integrate(..., method=...): same call, same result type, same answers.
+
+Expected values are the closed forms of test_numeric (rotation, sech homoclinic orbit); the
+missing-dependency message is tested by hiding the module.
+"""
+
+from __future__ import annotations
+
+import mpmath
+import numpy as np
+import pytest
+import sympy as sp
+
+from kovrod.kirchhoff import static_system
+from kovrod.numeric import IntegrationError, integrate
+from kovrod.numeric.backends import require
+from kovrod.params import InputError
+from kovrod.system import System
+
+x, y = sp.symbols("x y", real=True)
+ROTATION = System((x, y), (-y, x))
+RICCATI = System((x,), (x**2,))
+# The sech orbit at (a, b) = (1/3, 2/3), tau = 1/2, lambda = 1 (derivation in test_numeric.homoclinic_state):
+# state(0) = (0, 2, 1/2, 0, 2 a tau, a (tau^2 + 1) - 2a) = (0, 2, 1/2, 0, 1/3, -1/4);
+# at s: k = 2 sech s, g1 = -a k' = (2/3) sech s tanh s, g2 = a tau k, g3 = (5/12) - k^2/6.
+HOMOCLINIC = static_system("1/3", "2/3")
+START = [0, 2, sp.Rational(1, 2), 0, sp.Rational(1, 3), sp.Rational(-1, 4)]
+
+
+def sech_state(s: float) -> list[float]:
+    k = 2 / np.cosh(s)
+    return [0.0, k, 0.5, (2 / 3) * np.tanh(s) / np.cosh(s), k / 6, 5 / 12 - k**2 / 6]
+
+
+@pytest.mark.parametrize("method", ["dop853", "heyoka"])
+def test_double_backends_on_rotation_batch(method):
+    """(cos s, sin s) and (-2 sin s, 2 cos s) at s = 0..5, for a batch of two trajectories."""
+    grid = np.linspace(0, 5, 6)
+    sol = integrate(ROTATION, [[1.0, 0.0], [0.0, 2.0]], 5.0, s_eval=grid, method=method, tol=1e-12)
+    assert sol.method == method and sol.x.shape == (2, 6, 2)
+    np.testing.assert_allclose(sol.x[0], np.c_[np.cos(grid), np.sin(grid)], atol=1e-9)
+    np.testing.assert_allclose(sol.x[1], np.c_[-2 * np.sin(grid), 2 * np.cos(grid)], atol=1e-9)
+    assert np.isnan(sol.error_estimate).all() and (sol.steps > 0).all()
+
+
+@pytest.mark.parametrize("method", ["taylor", "dop853", "heyoka"])
+def test_double_backends_on_the_homoclinic_orbit(method):
+    """The sech orbit at the non-dyadic point (1/3, 2/3) (heyoka gets 1/3 as a runtime parameter)."""
+    grid = np.linspace(0, 6, 7)
+    sol = integrate(HOMOCLINIC, [float(v) for v in START], 6.0, s_eval=grid, method=method, tol=1e-12)
+    assert np.abs(sol.x - np.array([sech_state(s) for s in grid])).max() < 1e-9
+
+
+@pytest.mark.parametrize("method", ["heyoka", "odefun"])
+def test_multiprecision_backends(method):
+    """At 30 digits, (x, y)(1) from (1, 0) is (cos 1, sin 1), and the sech orbit at s = 2 is exact to 1e-25."""
+    sol = integrate(ROTATION, [1, 0], 1, dps=30, method=method)
+    with mpmath.workdps(40):
+        assert abs(sol.final[0] - mpmath.cos(1)) < mpmath.mpf(10) ** -26
+        assert abs(sol.final[1] - mpmath.sin(1)) < mpmath.mpf(10) ** -26
+    sol = integrate(HOMOCLINIC, START, 2, dps=30, method=method)
+    with mpmath.workdps(40):
+        k = 2 * mpmath.sech(2)
+        assert abs(sol.final[1] - k) < mpmath.mpf(10) ** -25
+        assert abs(sol.final[5] - (mpmath.mpf(5) / 12 - k**2 / 6)) < mpmath.mpf(10) ** -25
+    assert all(isinstance(v, mpmath.mpf) for v in sol.final)
+
+
+def test_backend_failures_raise():
+    """Blow-up of x' = x^2 (x = 1/(1 - s)) and the budgets raise IntegrationError in every backend."""
+    for method in ("dop853", "heyoka"):
+        with pytest.raises(IntegrationError):
+            integrate(RICCATI, [1.0], 2.0, method=method)
+    with pytest.raises(IntegrationError, match="max_steps=5"):
+        integrate(ROTATION, [1.0, 0.0], 100.0, method="heyoka", max_steps=5)
+    with pytest.raises(IntegrationError, match="time_budget"):
+        integrate(ROTATION, [1, 0], 1000, dps=30, method="odefun", time_budget=0.2)
+    with pytest.raises(InputError, match="no double-precision version"):
+        integrate(ROTATION, [1.0, 0.0], 1.0, method="odefun")
+    with pytest.raises(InputError, match="no arbitrary-precision version"):
+        integrate(ROTATION, [1, 0], 1, dps=20, method="dop853")
+
+
+def test_missing_dependency_names_the_extra(monkeypatch):
+    """With scipy or heyoka hidden, the call says which extra to install."""
+
+    def hidden(name):
+        raise ImportError(f"No module named {name!r}")
+
+    monkeypatch.setattr("kovrod.numeric.backends.import_module", hidden)
+    with pytest.raises(ImportError, match=r"needs scipy.integrate: install it with pip install 'kovrod\[scipy\]'"):
+        integrate(ROTATION, [1.0, 0.0], 1.0, method="dop853")
+    with pytest.raises(ImportError, match=r"pip install 'kovrod\[heyoka\]'"):
+        require("heyoka")
