@@ -112,7 +112,7 @@ def shifted_force(c_value: Param = c) -> sp.Matrix:
     """Body components of ``g~ = g + c v`` (``v`` the velocity), i.e. ``g - c^2 d3`` (paper's (5.1a)).
 
     >>> shifted_force().T
-    Matrix([[g1, g2, g3 - c**2]])
+    Matrix([[g1, g2, -c**2 + g3]])
     """
     return (vec(G) + c_value * vec(V)).xreplace(ansatz(c_value))
 
@@ -229,23 +229,35 @@ def _clear(expr: sp.Expr, c_value: Param) -> sp.Expr:
 
 
 @cache
+def _symbolic_conditions() -> dict[str, sp.Expr]:
+    from kovrod.twistless import branch_conditions
+
+    return {name: _clear(expr, c) for name, expr in branch_conditions(*effective_ratios()).items()}
+
+
 def conditions(a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None,
                c_value: Exact | sp.Expr | None = None) -> dict[str, sp.Expr]:
     """Branch name -> the condition in ``(a, b, c)`` (``= 0``) for twistless waves on that branch.
 
     The static conditions of :func:`kovrod.twistless.branch_conditions` at the
-    effective ratios, times the power of ``1 - c^2`` that clears the
-    denominator (so at ``c = 0`` they are the static conditions themselves).
+    effective ratios (symbolic ``a, b, c``), times the power of ``1 - c^2``
+    that clears the denominator (so at ``c = 0`` they are the static
+    conditions themselves); given values are substituted afterwards.  Refused
+    where the effective torsional ratio ``b~`` is not positive.
 
     >>> conditions()["normal"]
     -a*c**2 + b + c**2 - 2
+    >>> conditions("1/2", "9/8", "1/2")
+    {'binormal': 0, 'normal': -3/4}
     """
-    from kovrod.twistless import branch_conditions
-
     a_value, b_value = stiffness(a_value, b_value)
     c_value = speed(c_value)
-    static = branch_conditions(*effective_ratios(a_value, b_value, c_value))
-    return {name: _clear(expr, c_value) for name, expr in static.items()}
+    ratio = effective_ratios(a_value, b_value, c_value)[1]
+    if ratio.is_number and ratio <= 0:
+        raise InputError(f"the wave's torsional ratio b~ = {ratio} at (a, b, c) = ({a_value}, {b_value}, {c_value}) "
+                         "is not positive; expected b~ > 0, the domain of the static rod")
+    values = {a: a_value, b: b_value, c: c_value}
+    return {name: canonical(expr.xreplace(values)) for name, expr in _symbolic_conditions().items()}
 
 
 def static_limit_checks() -> list[Check]:
@@ -373,10 +385,19 @@ def dynamic_witness(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rati
 def witness_checks(a_value: sp.Rational = WITNESS["a"], b_value: sp.Rational = WITNESS["b"],
                    c_value: sp.Rational = WITNESS["c"], branch: str = "binormal", *,
                    points: Sequence[tuple[str, str]] = (("1/3", "1/5"), ("-7/10", "3/4")), dps: int = 40) -> list[Check]:
-    """The closed-form wave on a branch's curve solves (2.8) (positive control); at ``c + 1/10`` it does not."""
+    """The closed-form wave on a branch's curve solves (2.8) (positive control); at ``c + 1/10`` it does not.
+
+    Where the branch condition does not involve ``c`` (``a = 1``), the negative
+    control moves ``b`` by ``1/10`` instead.
+    """
     nu, tau_value = WITNESS["nu"], WITNESS["tau"]
     on = dynamic_witness(a_value, b_value, c_value, nu, tau_value, branch=branch, points=points, dps=dps)
-    off = dynamic_witness(a_value, b_value, c_value + sp.Rational(1, 10), nu, tau_value, branch=branch, points=points, dps=dps)
+    step = sp.Rational(1, 10)
+    moved = {a: a_value, b: b_value, c: c_value + step}
+    # The conditions are c-free at a = 1: there the control leaves the curve through b instead.
+    off_point, control = ((a_value, b_value, c_value + step), "c + 1/10") if conditions()[branch].xreplace(moved) != 0 \
+        else ((a_value, b_value + step, c_value), "b + 1/10")
+    off = dynamic_witness(*off_point, nu, tau_value, branch=branch, points=points, dps=dps)
     where = f"(a, b, c) = ({a_value}, {b_value}, {c_value}), nu = {nu}, tau = {tau_value}"
     small, large = mpmath.mpf(10) ** -25, mpmath.mpf(10) ** -8
     on_max, off_max = max(on.values()), max(off["force"], off["moment"])
@@ -387,7 +408,7 @@ def witness_checks(a_value: sp.Rational = WITNESS["a"], b_value: sp.Rational = W
               how + ", ".join(f"{k} {mpmath.nstr(v, 3)}" for k, v in on.items()),
               numeric=Numeric(dps, len(points), mpmath.nstr(on_max, 3), True, "max |residual of (2.1a), (2.8)|")),
         Check("numeric-residual", ["waves", "(2.8)", "negative control"],
-              f"off the curve, the {branch} wave built and moved at c + 1/10 violates (2.8): force/moment residual > 1e-8",
+              f"off the curve, the {branch} wave built at {control} violates (2.8): force/moment residual > 1e-8",
               "proved" if off_max > large else "refuted", "numeric",
               how + ", ".join(f"{k} {mpmath.nstr(v, 3)}" for k, v in off.items()),
               numeric=Numeric(dps, len(points), mpmath.nstr(off_max, 3), True, "max |force and moment residual|")),
@@ -522,8 +543,8 @@ def report(query):
         "\n".join(notes),
         checks=equivalence_checks(a_value, b_value, c_value) if admissible else [],
     )
-    found = conditions(a_value, b_value, c_value)
-    symbolic = conditions()
+    symbolic = _symbolic_conditions()
+    found = {name: canonical(expr.xreplace({a: a_value, b: b_value, c: c_value})) for name, expr in symbolic.items()}
     solved = {name: sp.solve(expr, b) for name, expr in symbolic.items()}
     entries = [{"name": name, "condition": found[name], "static": symbolic[name].xreplace({c: 0}),
                 "b": solved[name][0] if len(solved[name]) == 1 else None} for name in found]
@@ -547,7 +568,7 @@ def report(query):
     witness = Step(
         f"Numerical witness in (2.8): the closed-form {branch} sech wave at (a, b, c) = ({wa}, {wb}, {wc})",
         "R(s, t), d_i(s, t), g(s, t) from the closed form; (2.1a) and (2.8) evaluated with mpmath.diff at 40 digits.\n"
-        "Negative control: the same construction at c + 1/10 (off the curve).",
+        "Negative control: the same construction off the curve (c + 1/10, or b + 1/10 where the condition is c-free).",
         checks=witness_checks(wa, wb, wc, branch, points=(("1/3", "1/5"),)),
     )
     family_data = family()

@@ -1,0 +1,210 @@
+"""Kovalevskaya waves: the travelling-wave reduction of the dynamic rod (paper's section 5)."""
+
+import json
+import subprocess
+import sys
+
+import mpmath
+import pytest
+import sympy as sp
+from hypothesis import given
+from hypothesis import strategies as st
+from sympy.parsing.sympy_parser import parse_expr
+
+from kovrod.checks import identity_check
+from kovrod.dynamics import V, W
+from kovrod.frame import vec
+from kovrod.kirchhoff import static_system
+from kovrod.params import InputError
+from kovrod.symbols import G, K, STATE, a, b, c, g1, g2, g3, k1, k2, k3
+from kovrod.system import canonical, pushforward_residual
+from kovrod.waves import (
+    WITNESS, ansatz, audit_rows, conditions, domain_notes, dynamic_witness, effective_ratios, effective_stiffness,
+    equivalence_checks, family, localization_checks, modified_moment, reduction_checks, shifted_force, speed,
+    static_limit_checks, travelling_system, witness_checks,
+)
+
+R = sp.Rational
+TINY = mpmath.mpf(10) ** -25
+
+
+def zero(values):
+    return all(canonical(x) == 0 for x in values)
+
+
+def test_ansatz_spin_and_velocity_by_hand():
+    """d_i(s, t) = D_i(s - c t): d_i_t = -c d_i', i.e. (w + c k) x e_i = 0 for i = 1, 2, 3, so w = -c k.
+    R(s, t) = rho(s - c t): v = R_t = -c R' = -c d3, body components (0, 0, -c)."""
+    mapping = ansatz()
+    assert [mapping[x] for x in W] == [-c * k1, -c * k2, -c * k3]
+    assert [mapping[x] for x in V] == [0, 0, -c]
+
+
+def test_shifted_force_and_modified_moment_by_hand():
+    """g~ = g + c v = g - c^2 d3.  m~ = m + c I w = m - c^2 I k with I = diag(1, a, 1 + a):
+    ((1 - c^2) k1, a (1 - c^2) k2, (b - (1 + a) c^2) k3).  Paper (5.1b): (1 - c^2) m - (a + 1 - b) c^2 k3 d3 has
+    third component (1 - c^2) b k3 - (a + 1 - b) c^2 k3 = (b - (a + 1) c^2) k3: the same."""
+    assert zero(shifted_force() - vec([g1, g2, g3 - c**2]))
+    assert zero(modified_moment() - vec([(1 - c**2) * k1, a * (1 - c**2) * k2, (b - (1 + a) * c**2) * k3]))
+
+
+def test_effective_stiffness_and_ratios_symbolic_and_at_a_point():
+    """B~ = (1 - c^2, a (1 - c^2), b - (1 + a) c^2); b~ = (b - (1 + a) c^2)/(1 - c^2).
+    At (1/2, 9/8, 1/2): B~ = (3/4, 3/8, 9/8 - 3/8) = (3/4, 3/8, 3/4), ratios (1/2, 1) = (a, 2a): on the binormal curve."""
+    assert zero([x - y for x, y in zip(effective_stiffness(), (1 - c**2, a * (1 - c**2), b - (1 + a) * c**2))])
+    assert effective_ratios()[0] == a
+    assert canonical(effective_ratios()[1] - (b - (1 + a) * c**2) / (1 - c**2)) == 0
+    assert effective_stiffness(R(1, 2), R(9, 8), R(1, 2)) == (R(3, 4), R(3, 8), R(3, 4))
+    assert effective_ratios("1/2", "9/8", "1/2") == (R(1, 2), 1)
+    assert effective_ratios(a, b, 0) == (a, b)  # c = 0: the static rod itself
+
+
+@given(st.fractions(min_value=R(1, 20), max_value=1), st.fractions(min_value=R(-3), max_value=R(3)))
+def test_binormal_curve_gives_b_tilde_2a(a_value, c_value):
+    """On b = 2a + c^2 (1 - a): b - (1 + a) c^2 = 2a - 2a c^2 = 2a (1 - c^2), so b~ = 2a exactly (c^2 != 1)."""
+    a_value, c_value = R(a_value.numerator, a_value.denominator), R(c_value.numerator, c_value.denominator)
+    if c_value**2 == 1:
+        return
+    b_value = 2 * a_value + c_value**2 * (1 - a_value)
+    assert effective_ratios(a_value, b_value, c_value) == (a_value, 2 * a_value)
+
+
+def test_reduction_is_proved_for_symbolic_a_b_c():
+    checks = reduction_checks()
+    assert [ch.status for ch in checks] == ["proved"] * 3
+    assert all(ch.consistent for ch in checks)
+
+
+def test_travelling_waves_are_exactly_static_rods():
+    """Both directions of (k, g) -> (k, (g - c^2 e3)/(1 - c^2)) are proved, symbolic and at a c^2 > 1 point."""
+    assert [ch.status for ch in equivalence_checks()] == ["proved", "proved"]
+    assert [ch.status for ch in equivalence_checks(R(1, 3), R(10, 3), 2)] == ["proved", "proved"]
+
+
+def test_wrong_reductions_are_refuted():
+    """Negative controls: the unshifted force g/(1 - c^2), and the unmodified ratios (a, b), both fail (c != 0)."""
+    wave = travelling_system()
+    ratios = effective_ratios()
+    unshifted = tuple(K) + tuple(x / (1 - c**2) for x in G)
+    assert identity_check("pushforward", ["demo"], "unshifted",
+                          pushforward_residual(wave, static_system(*ratios), unshifted)).status == "refuted"
+    shifted = tuple(K) + (g1 / (1 - c**2), g2 / (1 - c**2), (g3 - c**2) / (1 - c**2))
+    assert identity_check("pushforward", ["demo"], "static ratios",
+                          pushforward_residual(wave, static_system(a, b), shifted)).status == "refuted"
+
+
+def test_conditions_by_hand():
+    """Static branch conditions (twistless): binormal b = 2a, normal b = 2.  At (a, b~):
+    binormal b - (1 + a) c^2 = 2a (1 - c^2), i.e. b - 2a - c^2 (1 - a) = 0;
+    normal b - (1 + a) c^2 = 2 (1 - c^2), i.e. b - 2 - c^2 (a - 1) = 0."""
+    found = conditions()
+    assert canonical(found["binormal"] - (b - 2 * a - c**2 * (1 - a))) == 0
+    assert canonical(found["normal"] - (b - 2 - c**2 * (a - 1))) == 0
+    # At (1/2, 9/8, 1/2): normal 9/8 - 2 - (1/4)(-1/2) = -3/4.
+    assert conditions("1/2", "9/8", "1/2") == {"binormal": 0, "normal": R(-3, 4)}
+    assert conditions("1/2", "15/8", "1/2")["normal"] == 0  # 2 + (1/4)(-1/2) = 15/8
+
+
+def test_conditions_reduce_to_the_static_ones_at_c_zero():
+    assert [ch.status for ch in static_limit_checks()] == ["proved", "proved"]
+    assert conditions(None, None, 0) == {"binormal": b - 2 * a, "normal": b - 2}
+
+
+def test_printed_localization_condition_is_refuted():
+    """Printed: 2b = a + 2c^2 (a + 1).  Derived (times 2): 2b = 4a + 2c^2 (1 - a).  Difference of the right sides:
+    a + 2c^2 a + 2c^2 - 4a - 2c^2 + 2c^2 a = -3a + 4ac^2, i.e. printed - derived (of lhs - rhs) = 3a - 4ac^2 != 0.
+    At c = 0 the print gives b = a/2, not the static b = 2a.  The printed (5.3) itself, with b~ = 2a~, gives the
+    derived curve: b - (a + 1)c^2 = 2a(1 - c^2)."""
+    consistent, printed = localization_checks()
+    assert consistent.status == "proved"
+    assert printed.status == "refuted"
+
+
+def test_audit_rows_are_pinned():
+    """(5.1a), (5.1b), (5.3) agree (hand derivation above), (5.2) agrees (the reduction is proved),
+    (5-loc) differs by 3a - 4ac^2 (hand derivation in the previous test)."""
+    rows = {row.number: row for row in audit_rows()}
+    assert {n: r.status for n, r in rows.items()} == {"5.1a": "agrees", "5.1b": "agrees", "5.2": "agrees",
+                                                     "5.3": "agrees", "5-loc": "differs"}
+    assert "b = a/2" in rows["5-loc"].difference and "b = 2*a" in rows["5-loc"].difference
+    assert canonical(rows["5-loc"].derived.lhs - rows["5-loc"].derived.rhs - 2 * (b - 2 * a - c**2 * (1 - a))) == 0
+
+
+def test_refusals():
+    """c^2 = 1 is refused with one sentence; floats are not exact; a singular torsional stiffness
+    b = (1 + a) c^2 (here 3/8 at a = c = 1/2) and b~ <= 0 are refused where the static machinery is needed."""
+    for bad in (1, -1, "1", "-1.0"):
+        with pytest.raises(InputError, match=r"c\^2 != 1"):
+            speed(bad)
+    with pytest.raises(TypeError):
+        speed(0.5)
+    with pytest.raises(InputError, match="d3 stiffness"):
+        travelling_system(R(1, 2), R(3, 8), R(1, 2))
+    with pytest.raises(InputError, match="b~ = -11/30"):
+        conditions("1/2", "1/10", "1/2")
+
+
+def test_domain_is_stated_explicitly():
+    """c^2 > 1 (here c = 2) and b~ <= 0 (b~ = (1/10 - 3/8)/(3/4) = -11/30) each produce a sentence."""
+    assert any("c^2 = 4 > 1" in note for note in domain_notes(R(1, 3), R(10, 3), R(2)))
+    assert any("b~ = -11/30 <= 0" in note for note in domain_notes(R(1, 2), R(1, 10), R(1, 2)))
+    assert domain_notes(R(1, 2), R(9, 8), R(1, 2)) == []
+
+
+def test_family_count():
+    """tau, T, E from the static twistless family (the paper's three constants) plus c: four."""
+    assert family()["count"] == 4
+    assert set(family()["constants"]) == {"tau", "T", "E", "c"}
+
+
+ONE_POINT = (("1/3", "1/5"),)
+
+
+@pytest.mark.parametrize("a_value, b_value, c_value, branch", [
+    (R(1, 2), R(9, 8), R(1, 2), "binormal"),    # b = 2a + c^2 (1 - a) = 1 + 1/8
+    (R(1, 2), R(15, 8), R(1, 2), "normal"),     # b = 2 + c^2 (a - 1) = 2 - 1/8
+    (R(1, 3), R(10, 3), R(2), "binormal"),      # c^2 > 1: b = 2/3 + 4 (2/3) = 10/3
+])
+def test_closed_form_wave_solves_the_dynamic_equations(a_value, b_value, c_value, branch):
+    result = dynamic_witness(a_value, b_value, c_value, R(1, 2), R(1, 3), branch=branch, points=ONE_POINT)
+    assert max(result.values()) < TINY, result
+
+
+def test_off_the_curve_the_wave_fails():
+    """Negative controls at c = 1/2 + 1/10 (binormal curve needs b = 1 + 9/50 there, not 9/8), and at the
+    printed curve's point b = (a + 2c^2(a + 1))/2 = 5/8: the force balance fails, the frame still fits."""
+    moved = dynamic_witness(R(1, 2), R(9, 8), R(3, 5), R(1, 2), R(1, 3), points=ONE_POINT)
+    printed = dynamic_witness(R(1, 2), R(5, 8), R(1, 2), R(1, 2), R(1, 3), points=ONE_POINT)
+    for result in (moved, printed):
+        assert result["force"] > mpmath.mpf(10) ** -6 and result["frame"] < TINY
+
+
+def test_witness_checks_at_two_points():
+    on, off = witness_checks(points=(("1/3", "1/5"), ("-7/10", "3/4")))
+    assert (on.status, off.status) == ("proved", "proved")
+    assert on.method == off.method == "numeric"
+
+
+def test_witness_control_at_a_equal_one_moves_b():
+    """At a = 1 both conditions are c-free (b = 2): moving c stays on the curve, so the control moves b."""
+    on, off = witness_checks(R(1), R(2), R(1, 3), points=ONE_POINT)
+    assert "b + 1/10" in off.claim and (on.status, off.status) == ("proved", "proved")
+
+
+def derive(*args):
+    return subprocess.run([sys.executable, "-m", "kovrod.derive", "waves", *args], capture_output=True, text=True,
+                          timeout=300)
+
+
+def test_cli_json_and_refusal():
+    result = derive("--a", "1/2", "--b", "9/8", "--c", "1/2", "--format", "json")
+    assert result.returncode == 0, result.stderr
+    waves = json.loads(result.stdout)["waves"]
+    names = {x.name: x for x in (a, b, c)}
+    assert [parse_expr(x, local_dict=names) for x in waves["effective_stiffness"]] == [R(3, 4), R(3, 8), R(3, 4)]
+    assert [(e["name"], parse_expr(e["condition"])) for e in waves["conditions"]] == [("binormal", 0), ("normal", R(-3, 4))]
+    assert waves["on_curve"] == "binormal"
+    assert {ch["status"] for ch in waves["checks"]} <= {"proved", "refuted"}
+    refused = derive("--c", "1")
+    assert refused.returncode == 2 and refused.stdout == ""
+    assert len(refused.stderr.strip().splitlines()) == 1 and "c^2 != 1" in refused.stderr
