@@ -1,0 +1,237 @@
+"""The Kirchhoff analogy: maps from the heavy rigid body (:mod:`kovrod.rigid`) onto the static rod.
+
+A map is fixed by three choices:
+
+* the body axis ``j`` that carries the centre of mass ``X = X_j e_j`` becomes the
+  rod's tangent, ``d3 = s3 e_j`` (``s3 = +1``: d3 points to the centre of mass,
+  as in the paper's Table 1; ``s3 = -1``: away from it, as in (3.1));
+* one of the two other axes ``p`` becomes ``d1 = s1 e_p``; then ``d2 = d3 x d1``
+  (so the frame stays right-handed) lies along the third axis ``q``;
+* a time scale ``alpha``: ``s = alpha t``.
+
+Body components turn with the frame, ``v_rod = R v_body`` (rows of ``R``: d1, d2, d3),
+the twist is the angular velocity per unit arc length, ``k = R kappa / alpha``, and
+the force is ``g = lam R gamma`` with ``lam = -s3 X_j / (alpha^2 I_p)``.  The rod's
+stiffness ratios are the moments normalised by the d1 moment,
+``a = I_q / I_p``, ``b = I_j / I_p``.  :func:`analogy_check` proves, for symbolic
+moments, centre of mass and ``alpha``, that the map carries the Euler–Poisson
+field onto :func:`kovrod.kirchhoff.static_system` ``(a, b)`` with arc length
+``s = alpha t`` (``pushforward_residual`` with ``scale = alpha``).
+
+>>> paper = PAPER_31
+>>> paper.stiffness((I1, I2, I3))
+(I1/I3, I2/I3)
+>>> analogy_check(paper).status
+'proved'
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import cache
+
+import sympy as sp
+
+from kovrod.checks import Check, identity_check
+from kovrod.kirchhoff import static_system
+from kovrod.params import InputError
+from kovrod.rigid import CENTRE, GAMMA, KAPPA, MOMENTS, I1, I2, I3, X1, euler_poisson, moments
+from kovrod.symbols import G, K
+from kovrod.system import canonical, pushforward_residual
+
+alpha = sp.Symbol("alpha", positive=True)
+
+AXES = ("1", "2", "3")
+
+
+@dataclass(frozen=True)
+class Analogy:
+    """One rigid body -> rod map: centre-of-mass axis -> d3, axis ``d1`` -> d1, orientation signs."""
+
+    centre: int
+    d1: int
+    d3_sign: int = -1
+    d1_sign: int = 1
+
+    def __post_init__(self) -> None:
+        if self.centre not in (0, 1, 2) or self.d1 not in (0, 1, 2) or self.d1 == self.centre:
+            raise InputError(f"expected two different body axes 0, 1, 2, got centre={self.centre}, d1={self.d1}")
+        if self.d3_sign not in (1, -1) or self.d1_sign not in (1, -1):
+            raise InputError(f"orientation signs must be +1 or -1, got {self.d3_sign}, {self.d1_sign}")
+
+    @property
+    def d2(self) -> int:
+        """The body axis that becomes d2."""
+        return 3 - self.centre - self.d1
+
+    def frame(self) -> sp.Matrix:
+        """The rotation ``R``: its rows are d1, d2, d3 in body components (``det R = +1``)."""
+        d3 = sp.zeros(3, 1)
+        d3[self.centre] = self.d3_sign
+        d1 = sp.zeros(3, 1)
+        d1[self.d1] = self.d1_sign
+        d2 = d3.cross(d1)
+        return sp.Matrix.hstack(d1, d2, d3).T
+
+    def stiffness(self, I: Sequence[sp.Expr]) -> tuple[sp.Expr, sp.Expr]:
+        """The rod's ``(a, b) = (I_q / I_p, I_j / I_p)``: moments normalised by the d1 moment."""
+        values = moments(I)
+        return values[self.d2] / values[self.d1], values[self.centre] / values[self.d1]
+
+    def force_scale(self, I: Sequence[sp.Expr], Xj: sp.Expr, time_scale: sp.Expr = alpha) -> sp.Expr:
+        """``lam`` in ``g = lam R gamma``: ``-s3 X_j / (alpha^2 I_p)``."""
+        return -self.d3_sign * Xj / (time_scale**2 * moments(I)[self.d1])
+
+    def change(self, I: Sequence[sp.Expr], Xj: sp.Expr, time_scale: sp.Expr = alpha) -> tuple[sp.Expr, ...]:
+        """The rod state ``(k, g)`` as expressions in the body state ``(kappa, gamma)``."""
+        R = self.frame()
+        k = R * sp.Matrix(KAPPA) / time_scale
+        g = self.force_scale(I, Xj, time_scale) * R * sp.Matrix(GAMMA)
+        return tuple(k) + tuple(g)
+
+    def inverse(self, I: Sequence[sp.Expr], Xj: sp.Expr, time_scale: sp.Expr = alpha) -> dict[sp.Symbol, sp.Expr]:
+        """The body state in terms of the rod state (a substitution for ``xreplace``)."""
+        R = self.frame()
+        kappa = time_scale * R.T * sp.Matrix(K)
+        gamma = R.T * sp.Matrix(G) / self.force_scale(I, Xj, time_scale)
+        return dict(zip(KAPPA + tuple(GAMMA), list(kappa) + list(gamma)))
+
+    def centre_of_mass(self, Xj: sp.Expr) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+        """``X`` with only the ``centre`` coordinate non-zero."""
+        return tuple(Xj if i == self.centre else sp.Integer(0) for i in range(3))  # type: ignore[return-value]
+
+    def label(self) -> str:
+        """E.g. ``d3 = -e2, d1 = +e3, d2 = -e1``."""
+        R = self.frame()
+        parts = []
+        for name, row in zip(("d1", "d2", "d3"), (R.row(0), R.row(1), R.row(2))):
+            (axis,) = [i for i in range(3) if row[i] != 0]
+            parts.append(f"{name} = {'+' if row[axis] > 0 else '-'}e{axis + 1}")
+        return ", ".join(parts[2:] + parts[:2])
+
+
+# The paper's (3.1): X = (0, 1, 0), d1 = e3, d2 = -e1, d3 = -e2.
+PAPER_31 = Analogy(centre=1, d1=2, d3_sign=-1, d1_sign=1)
+
+
+def analogies() -> list[Analogy]:
+    """All 24 maps: 3 centre-of-mass axes x 2 choices of d1 x 2 x 2 orientation signs."""
+    return [Analogy(c, p, s3, s1) for c in range(3) for p in range(3) if p != c for s3 in (-1, 1) for s1 in (1, -1)]
+
+
+@cache
+def analogy_check(analogy: Analogy, I: tuple | None = None, Xj: sp.Expr | None = None,
+                  time_scale: sp.Expr = alpha) -> Check:
+    """Prove that ``analogy`` carries the Euler–Poisson field onto the rod ``(a, b)``, ``s = alpha t``.
+
+    Symbolic moments and centre-of-mass coordinate by default.
+    """
+    values = moments(I)
+    Xj = CENTRE[analogy.centre] if Xj is None else sp.sympify(Xj)
+    a_value, b_value = analogy.stiffness(values)
+    source = euler_poisson(values, analogy.centre_of_mass(Xj))
+    residuals = pushforward_residual(source, static_system(a_value, b_value),
+                                     analogy.change(values, Xj, time_scale), scale=time_scale)
+    return identity_check("analogy", ["Euler-Poisson", "static"],
+                          f"{analogy.label()}, s = {time_scale} t maps the top onto the rod "
+                          f"(a, b) = ({a_value}, {b_value})", residuals)
+
+
+def pulled_integral(analogy: Analogy, F: sp.Expr, I: Sequence[sp.Expr], Xj: sp.Expr,
+                    time_scale: sp.Expr = alpha) -> sp.Expr:
+    """A rigid-body function written in the rod's variables through ``analogy``."""
+    return sp.expand(sp.sympify(F).xreplace(analogy.inverse(I, Xj, time_scale)))
+
+
+def rescaling(pulled: sp.Expr, printed: sp.Expr) -> sp.Expr | None:
+    """The constant ``c`` with ``pulled = c * printed`` (state-free), or None when there is none."""
+    ratio = canonical(sp.sympify(pulled) / sp.sympify(printed))
+    return None if ratio.free_symbols & set(K + G) else ratio
+
+
+# The top of (1.6): I = (2 I3, 2 I3, I3), X = (X1, 0, 0); d3 = -e1, d1 = +e2 gives (a, b) = (1/2, 1).
+KOVALEVSKAYA_TOP = ((2 * I3, 2 * I3, I3), X1)
+KOVALEVSKAYA_MAP = Analogy(centre=0, d1=1, d3_sign=-1, d1_sign=1)
+
+
+def kovalevskaya_rows() -> list:
+    """Rows (3.3a-d): the top's integrals (1.2), (1.6) mapped onto the rod at (1/2, 1) against the print."""
+    from kovrod.audit import Row
+    from kovrod.paper import CLAIMS
+    from kovrod.rigid import integrals, kovalevskaya_integral
+
+    I, Xj = KOVALEVSKAYA_TOP
+    top = integrals(I, (Xj, 0, 0))
+    sources = {"3.3a": ("C2", top["C2"]), "3.3b": ("C1", top["C1"]), "3.3c": ("C3", top["C3"]),
+               "3.3d": ("(1.6)", kovalevskaya_integral())}
+    rows = []
+    for number, (name, F) in sources.items():
+        pulled = pulled_integral(KOVALEVSKAYA_MAP, F, I, Xj)
+        printed = sp.expand(CLAIMS[number].expr)
+        factor = rescaling(pulled, printed)
+        if factor is None:
+            check = identity_check("equivalent", [f"({number})"], f"mapped {name} is a multiple of ({number})",
+                                   [pulled - printed])
+            rows.append(Row(number, "differs", pulled, f"the mapped top integral {name} is not a multiple "
+                                                       f"of the print", check))
+            continue
+        check = identity_check("equivalent", [f"({number})", name],
+                               f"{name} of the top = ({factor}) * printed ({number}) under {KOVALEVSKAYA_MAP.label()}",
+                               [pulled - factor * printed])
+        rows.append(Row(number, "equivalent-up-to", pulled,
+                        f"top's {name} = ({sp.factor(factor)}) * ({number}) under {KOVALEVSKAYA_MAP.label()}, "
+                        "s = alpha t", check))
+    return rows
+
+
+def kovalevskaya_points_31() -> list[tuple[sp.Expr, sp.Expr]]:
+    """Kovalevskaya's condition under the map (3.1) (``I = (a, b, 1)``, centre of mass on axis 2).
+
+    Two equal moments, twice the third, with the centre of mass on one of the
+    equal axes: the partner of axis 2 is axis 3 or axis 1.
+
+    >>> kovalevskaya_points_31()
+    [(1/2, 1), (2, 2)]
+    """
+    from kovrod.symbols import a, b
+
+    values = (a, b, sp.Integer(1))
+    centre = PAPER_31.centre
+    points = []
+    for partner in (2, 0):
+        third = 3 - centre - partner
+        solution = sp.solve([values[centre] - values[partner], values[partner] - 2 * values[third]], [a, b], dict=True)
+        points.extend((s[a], s[b]) for s in solution)
+    return points
+
+
+def audit_rows() -> list:
+    """Rows (3.1), (3.2), (3.2'), (3.3a-d): the analogy of section 3.3 derived and compared."""
+    from kovrod.audit import Row, compare
+    from kovrod.paper import CLAIMS
+    from kovrod.symbols import a, b
+
+    printed = CLAIMS["3.1"].expr
+    I = (a, b, sp.Integer(1))
+    derived = PAPER_31.change(I, sp.Integer(1), sp.Integer(1))
+    printed_change = tuple(printed["k"]) + tuple(printed["g"])
+    check = analogy_check(PAPER_31, I, sp.Integer(1), sp.Integer(1))
+    same = compare("3.1", list(printed_change), list(derived))
+    if same.status == "agrees" and check.status == "proved" and tuple(printed["I"]) == I and tuple(printed["X"]) == (0, 1, 0):
+        row_31 = Row("3.1", "agrees", derived, "the printed map is the derived map d3 = -e2, d1 = +e3, "
+                     "d2 = -e1 (alpha = 1), proved to carry (1.1) with I = (a, b, 1), X = (0, 1, 0) onto the rod (a, b)",
+                     check)
+    else:
+        row_31 = Row("3.1", "differs", derived, same.difference or check.detail, check)
+    points = kovalevskaya_points_31()
+    rows = [row_31,
+            compare("3.2", CLAIMS["3.2"].expr, points[0]),
+            compare("3.2'", CLAIMS["3.2'"].expr, points[1])]
+    return rows + kovalevskaya_rows()
+
+
+__all__ = [
+    "AXES", "Analogy", "KOVALEVSKAYA_MAP", "KOVALEVSKAYA_TOP", "PAPER_31", "alpha", "analogies",
+    "analogy_check", "audit_rows", "kovalevskaya_points_31", "kovalevskaya_rows", "pulled_integral", "rescaling",
+]

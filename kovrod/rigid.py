@@ -1,0 +1,297 @@
+"""The heavy rigid body about a fixed point: the Euler–Poisson equations (paper's (1.1)), derived.
+
+Vector model, in the body frame of principal axes (moments ``I = (I1, I2, I3)``,
+centre of mass at ``X``), with the weight ``mg = 1``:
+
+* the angular momentum ``L = I kappa`` obeys ``dL/dt = X x W`` in space, where
+  ``W`` is the weight; in body components (transport theorem,
+  :func:`kovrod.frame.transport`): ``I kappa' + kappa x I kappa = X x W``;
+* ``gamma`` is a unit vector fixed in space: ``gamma' + kappa x gamma = 0``.
+
+The paper does not say which way the axis ``z1`` (whose body components are
+``gamma``) points.  Here ``W = +gamma``: ``z1`` points along gravity.  That is
+the only orientation under which the printed (1.1a) is the balance of angular
+momentum, and with it (3.1) and (1.6) hold as printed; but then the energy is
+``1/2 I kappa.kappa - X.gamma`` (the height of the centre of mass is
+``-X.gamma``), not the printed (1.2b).  With ``z1`` pointing up the signs of
+(1.1a), (1.6) and (3.1) flip instead.  No orientation makes all four printed
+equations consistent: :func:`audit_rows` reports it.
+
+>>> sys = euler_poisson((2, 2, 1), (1, 0, 0))
+>>> sys.field[kappa3]
+gamma2
+>>> sys.lie(integrals((2, 2, 1), (1, 0, 0))["C2"])
+0
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from functools import cache
+
+import sympy as sp
+
+from kovrod.frame import transport, vec
+from kovrod.params import InputError, exact
+from kovrod.system import System, canonical
+
+kappa1, kappa2, kappa3 = sp.symbols("kappa1 kappa2 kappa3", real=True)
+gamma1, gamma2, gamma3 = sp.symbols("gamma1 gamma2 gamma3", real=True)
+dkappa1, dkappa2, dkappa3 = sp.symbols("dkappa1 dkappa2 dkappa3", real=True)
+dgamma1, dgamma2, dgamma3 = sp.symbols("dgamma1 dgamma2 dgamma3", real=True)
+I1, I2, I3 = sp.symbols("I1 I2 I3", positive=True)
+X1, X2, X3 = sp.symbols("X1 X2 X3", real=True)
+
+KAPPA = (kappa1, kappa2, kappa3)
+GAMMA = (gamma1, gamma2, gamma3)
+BODY_STATE = KAPPA + GAMMA
+MOMENTS = (I1, I2, I3)
+CENTRE = (X1, X2, X3)
+
+Spec = Sequence[object] | None
+
+
+def _entry(value: object, name: str, symbol: sp.Symbol, positive: bool) -> sp.Expr:
+    if value is None:
+        return symbol
+    if isinstance(value, sp.Expr) and value.free_symbols:
+        if value.has(sp.Float):
+            raise TypeError(f"{name} must be exact, got {value}")
+        return value
+    number = exact(value)  # type: ignore[arg-type]
+    if positive and number <= 0:
+        raise InputError(f"the moment of inertia {name} must be positive, got {number}")
+    return number
+
+
+def moments(I: Spec = None) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+    """The principal moments ``(I1, I2, I3)``: exact positive numbers, expressions, or symbols (None).
+
+    >>> moments((2, "1/2", None))
+    (2, 1/2, I3)
+    """
+    values = (None, None, None) if I is None else tuple(I)
+    if len(values) != 3:
+        raise InputError(f"expected three principal moments of inertia, got {len(values)}")
+    return tuple(_entry(v, f"I{i + 1}", s, True) for i, (v, s) in enumerate(zip(values, MOMENTS)))  # type: ignore[return-value]
+
+
+def centre(X: Spec = None) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+    """The centre of mass ``(X1, X2, X3)`` in the body frame (exact numbers, expressions or symbols).
+
+    >>> centre((0, 1, 0))
+    (0, 1, 0)
+    """
+    values = (None, None, None) if X is None else tuple(X)
+    if len(values) != 3:
+        raise InputError(f"expected three coordinates of the centre of mass, got {len(values)}")
+    return tuple(_entry(v, f"X{i + 1}", s, False) for i, (v, s) in enumerate(zip(values, CENTRE)))  # type: ignore[return-value]
+
+
+def balance_equations(I: Spec = None, X: Spec = None) -> tuple[sp.Expr, ...]:
+    """The projected balance laws as residuals in ``kappa, gamma`` and their rates ``dkappa, dgamma``.
+
+    Rows 1-3: ``I dkappa + kappa x I kappa - X x gamma`` (the weight is ``+gamma``);
+    rows 4-6: ``dgamma + kappa x gamma``.
+    """
+    inertia = sp.diag(*moments(I))
+    k, g, x = vec(KAPPA), vec(GAMMA), vec(centre(X))
+    momentum = transport(inertia * k, inertia * vec((dkappa1, dkappa2, dkappa3)), k) - x.cross(g)
+    fixed = transport(g, vec((dgamma1, dgamma2, dgamma3)), k)
+    return tuple(sp.expand(e) for e in list(momentum) + list(fixed))
+
+
+@cache
+def _euler_poisson(I: tuple[sp.Expr, ...], X: tuple[sp.Expr, ...]) -> System:
+    equations = balance_equations(I, X)
+    rates = (dkappa1, dkappa2, dkappa3, dgamma1, dgamma2, dgamma3)
+    (solution,) = sp.linsolve(list(equations), list(rates))
+    rhs = tuple(canonical(x) for x in solution)
+    free = set().union(*(e.free_symbols for e in I + X))
+    parameters = tuple(p for p in MOMENTS + CENTRE if p in free)
+    parameters += tuple(sorted(free - set(parameters), key=str))
+    return System(BODY_STATE, rhs, parameters, name="Euler-Poisson heavy top", independent=sp.Symbol("t", real=True))
+
+
+def euler_poisson(I: Spec = None, X: Spec = None) -> System:
+    """The Euler–Poisson System in ``(kappa, gamma)`` (paper's (1.1)), derived from the balance laws.
+
+    ``I`` and ``X`` are triples (exact numbers or sympy expressions); ``None``
+    keeps all three symbolic.  The independent variable is the time ``t``.
+
+    >>> euler_poisson((1, 1, 1), (0, 0, 1)).field[kappa1]
+    -gamma2
+    """
+    return _euler_poisson(moments(I), centre(X))
+
+
+def integrals(I: Spec = None, X: Spec = None) -> dict[str, sp.Expr]:
+    """The three integrals of every heavy top, built from their physical meaning.
+
+    ``C1 = |gamma|^2`` (a vector fixed in space has constant length);
+    ``C2`` the energy: kinetic ``1/2 kappa.I kappa`` plus potential, the height
+    of the centre of mass, ``-X.gamma`` (``gamma`` points down);
+    ``C3 = L.gamma``, the vertical component of the angular momentum.
+
+    >>> integrals((1, 1, 1), (0, 0, 1))["C2"]
+    -gamma3 + kappa1**2/2 + kappa2**2/2 + kappa3**2/2
+    """
+    inertia = sp.diag(*moments(I))
+    k, g, x = vec(KAPPA), vec(GAMMA), vec(centre(X))
+    return {
+        "C1": sp.expand(g.dot(g)),
+        "C2": sp.expand((inertia * k).dot(k) / 2 - x.dot(g)),
+        "C3": sp.expand((inertia * k).dot(g)),
+    }
+
+
+def integral_basis(template: sp.Expr, unknowns: Sequence[sp.Symbol], system: System) -> list[sp.Expr]:
+    """A basis of the conserved members of a linear family ``template`` (linear in ``unknowns``).
+
+    Every coefficient of the Lie derivative must vanish; the linear system in
+    the unknowns is solved exactly and each free unknown gives one basis element.
+
+    >>> basis = integral_basis(sum(c * k for c, k in zip(sp.symbols("c1:4"), KAPPA)), sp.symbols("c1:4"),
+    ...                        euler_poisson((I1, I1, I3), (0, 0, X3)))
+    >>> basis
+    [kappa3]
+    """
+    from kovrod.system import monomials_of
+
+    unknowns = list(unknowns)
+    numerator, _ = sp.fraction(sp.together(system.lie(template)))
+    equations = [e for e in monomials_of(numerator, system.variables).values() if e != 0]
+    solutions = sp.linsolve(equations, unknowns) if equations else sp.FiniteSet(tuple(unknowns))
+    if not solutions:
+        return []
+    (solution,) = solutions
+    general = sp.expand(template.xreplace(dict(zip(unknowns, solution))))
+    free = [u for u in unknowns if general.has(u)]
+    return [sp.expand(sp.diff(general, u)) for u in free]
+
+
+def _linear_family() -> tuple[sp.Expr, tuple[sp.Symbol, ...]]:
+    cs = sp.symbols("c1:7")
+    return sum(c * x for c, x in zip(cs, BODY_STATE)), cs
+
+
+def _kinetic_quadratic_family() -> tuple[sp.Expr, tuple[sp.Symbol, ...]]:
+    monomials = [KAPPA[i] * KAPPA[j] for i in range(3) for j in range(i, 3)]
+    cs = sp.symbols(f"c1:{len(monomials) + 1}")
+    return sum(c * m for c, m in zip(cs, monomials)), cs
+
+
+def linear_integrals(I: Spec = None, X: Spec = None) -> list[sp.Expr]:
+    """The conserved linear functions of ``(kappa, gamma)`` (a basis).
+
+    >>> linear_integrals((1, 1, 1), None)
+    [X1*kappa1 + X2*kappa2 + X3*kappa3]
+    """
+    family, unknowns = _linear_family()
+    basis = integral_basis(family, unknowns, euler_poisson(I, X))
+    return [_primitive(e) for e in basis]
+
+
+def kinetic_integrals(I: Spec = None) -> list[sp.Expr]:
+    """The conserved homogeneous quadratics in ``kappa`` of the free top ``X = 0`` (a basis)."""
+    family, unknowns = _kinetic_quadratic_family()
+    return [_primitive(e) for e in integral_basis(family, unknowns, euler_poisson(I, (0, 0, 0)))]
+
+
+def _primitive(expr: sp.Expr) -> sp.Expr:
+    """Clear the denominators and the numeric content of a polynomial in the state."""
+    numerator, _ = sp.fraction(sp.together(expr))
+    _, primitive = sp.Poly(numerator, *BODY_STATE).primitive()
+    return sp.expand(primitive.as_expr())
+
+
+@cache
+def kovalevskaya_integral() -> sp.Expr:
+    """Kovalevskaya's quartic integral, found by solving for ``u, v`` in an ansatz.
+
+    Ansatz: ``(kappa1^2 - kappa2^2 + u gamma1)^2 + (2 kappa1 kappa2 + v gamma2)^2``
+    along the top ``I = (2 I3, 2 I3, I3)``, ``X = (X1, 0, 0)``; conservation
+    forces ``u = v = X1/I3``.
+
+    >>> sp.factor(kovalevskaya_integral().subs(kappa1, 0).subs(kappa2, 0))
+    X1**2*(gamma1**2 + gamma2**2)/I3**2
+    """
+    u, v = sp.symbols("u v")
+    ansatz = (kappa1**2 - kappa2**2 + u * gamma1) ** 2 + (2 * kappa1 * kappa2 + v * gamma2) ** 2
+    system = euler_poisson((2 * I3, 2 * I3, I3), (X1, 0, 0))
+    numerator, _ = sp.fraction(sp.together(system.lie(ansatz)))
+    from kovrod.system import monomials_of
+
+    equations = [e for e in monomials_of(numerator, BODY_STATE).values() if e != 0]
+    solutions = [s for s in sp.solve(equations, [u, v], dict=True) if s.get(u, 0) != 0]
+    if len(solutions) != 1:
+        raise RuntimeError(f"expected one non-trivial Kovalevskaya ansatz solution, got {solutions}")
+    return sp.expand(ansatz.xreplace(solutions[0]))
+
+
+def _in_span(expr: sp.Expr, basis: Sequence[sp.Expr]) -> bool:
+    lambdas = sp.symbols(f"lam1:{len(basis) + 1}")
+    residual = sp.expand(expr - sum(l * b for l, b in zip(lambdas, basis)))
+    equations = list(sp.Poly(residual, *BODY_STATE).coeffs()) if residual != 0 else []
+    return bool(sp.solve(equations, lambdas, dict=True)) or not equations
+
+
+def audit_rows() -> list:
+    """Rows for (1.1a), (1.1b), (1.2a-c), (1.3)-(1.6): the print against the derivation."""
+    from kovrod.audit import Row, compare
+    from kovrod.integrals import conservation_check
+    from kovrod.paper import CLAIMS
+
+    rows = []
+    equations = balance_equations()
+    printed_1a = CLAIMS["1.1a"].expr
+    printed_1a = list(printed_1a.lhs - printed_1a.rhs)
+    printed_1b = CLAIMS["1.1b"].expr
+    printed_1b = list(printed_1b.lhs - printed_1b.rhs)
+    rows.append(compare("1.1a", printed_1a, list(equations[:3])))
+    rows.append(compare("1.1b", printed_1b, list(equations[3:])))
+    derived = integrals()
+    for number, name in (("1.2a", "C1"), ("1.2b", "C2"), ("1.2c", "C3")):
+        row = compare(number, CLAIMS[number].expr, derived[name])
+        if row.status == "differs":
+            along = conservation_check(f"({number}) printed", CLAIMS[number].expr, euler_poisson())
+            row = Row(number, "differs", derived[name],
+                      f"{row.difference}; the printed form is not conserved along (1.1) as printed "
+                      f"({along.status}: {along.detail}); with z1 pointing up it would be, but then "
+                      "(1.1a), (1.6) and (3.1) change sign", along)
+        rows.append(row)
+    symmetric = linear_integrals((I1, I1, I1), None)
+    rows.append(_span_row("1.3", symmetric, euler_poisson((I1, I1, I1), None),
+                          "linear integrals of the spherical top I1 = I2 = I3"))
+    rows.append(_span_row("1.4", kinetic_integrals(), euler_poisson(None, (0, 0, 0)),
+                          "quadratic integrals in kappa of the free top X = 0"))
+    rows.append(_span_row("1.5", linear_integrals((I1, I1, I3), (0, 0, X3)),
+                          euler_poisson((I1, I1, I3), (0, 0, X3)), "linear integrals of the Lagrange top"))
+    printed = sp.expand(CLAIMS["1.6"].expr)
+    derived_16 = kovalevskaya_integral()
+    row = compare("1.6", printed, derived_16.xreplace({I3: 1}), renaming="I3 = 1 (time unit); derived: X1 -> X1/I3")
+    rows.append(Row("1.6", row.status, derived_16,
+                    "the print takes I3 = 1: the derived integral has X1/I3 where the print has X1; "
+                    "at I3 = 1 they are equal" if row.status == "equivalent-up-to" else row.difference, row.check))
+    return rows
+
+
+def _span_row(number: str, basis: list[sp.Expr], system: System, what: str):
+    from kovrod.audit import Row
+    from kovrod.integrals import conservation_check
+    from kovrod.paper import CLAIMS
+
+    printed = sp.expand(CLAIMS[number].expr)
+    check = conservation_check(f"({number})", printed, system)
+    inside = _in_span(printed, basis)
+    if check.status == "proved" and inside:
+        return Row(number, "agrees", basis, f"the printed integral lies in the span of the derived {what}", check)
+    return Row(number, "differs", basis, f"derived {what}: {basis}; printed conserved: {check.status}", check)
+
+
+__all__ = [
+    "BODY_STATE", "CENTRE", "GAMMA", "KAPPA", "MOMENTS", "I1", "I2", "I3", "X1", "X2", "X3",
+    "audit_rows", "balance_equations", "centre", "euler_poisson", "integral_basis", "integrals",
+    "kinetic_integrals", "kovalevskaya_integral", "linear_integrals", "moments",
+    "gamma1", "gamma2", "gamma3", "kappa1", "kappa2", "kappa3",
+]
