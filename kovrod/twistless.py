@@ -581,8 +581,11 @@ def periodic_check(branch: str, kind: str, a_value: Exact | sp.Expr | None = Non
 
 
 def _periodic_residual(branch: str, kind: str, numbers: dict[sp.Symbol, sp.Rational], points: list[sp.Rational],
-                       dps: int):
-    """Max relative residual of the lifted elliptic solution at exact parameter values, with mpmath."""
+                       dps: int, function: str | None = None):
+    """Max relative residual of the lifted elliptic solution at exact parameter values, with mpmath.
+
+    ``function`` evaluates another Jacobi function than ``kind`` with the same constants (a control).
+    """
     import mpmath
 
     from kovrod.poisson import casimirs, hamiltonian
@@ -604,7 +607,7 @@ def _periodic_residual(branch: str, kind: str, numbers: dict[sp.Symbol, sp.Ratio
         amplitude, rate, modulus = (mpmath.mpmathify(sp.N(x, dps + 10)) for x in (family["A"], numbers[omega], numbers[m]))
 
         def curvature(u):
-            return amplitude * mpmath.ellipfun(kind, rate * u, m=modulus)
+            return amplitude * mpmath.ellipfun(function or kind, rate * u, m=modulus)
 
         worst = mpmath.mpf(0)
         for point in points:
@@ -758,14 +761,15 @@ def departure_prediction(digits: float, rate: float, threshold: float = 1e-3) ->
 
 
 def constants_check(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None,
-                    sample_a: Exact = "3/5") -> Check:
+                    sample_a: Exact = "3/5", at: dict[sp.Symbol, Exact] | None = None) -> Check:
     """Count the free constants of the branch's solutions, by exact ranks at a rational point.
 
     The lift ``(k, k', tau, T) -> (k1, ..., g3)`` has rank 4, so the twistless
     solutions fill a 4-dimensional invariant set: a 3-parameter family of orbits
     ``(tau, T, E)`` plus the shift ``s0`` along each.  The map
     ``(tau, T, E) -> (H, |g|^2, m.g)`` has rank 3: the three constants are the
-    values of the three classical integrals.
+    values of the three classical integrals.  ``at`` overrides coordinates of
+    the rational point ``k = 3/2, k' = 1/3, tau = 1/2, T = 2, E = 1/5``.
 
     >>> constants_check("binormal").status
     'proved'
@@ -773,6 +777,7 @@ def constants_check(branch: str, a_value: Exact | sp.Expr | None = None, b_value
     a_, b_ = _on_branch(branch, a_value, b_value)
     point = {a: exact(sample_a)} if a_.free_symbols else {}
     point.update({k: sp.Rational(3, 2), dk: sp.Rational(1, 3), tau: sp.Rational(1, 2), T: sp.Integer(2), E: sp.Rational(1, 5)})
+    point.update({x: exact(v) for x, v in (at or {}).items()})
     state = list(lift(branch, a_, b_).values())
     lift_rank = sp.Matrix([[sp.diff(x, y) for y in (k, dk, tau, T)] for x in state]).xreplace(point).rank()
     values = list(integral_values(branch, a_, b_).values())

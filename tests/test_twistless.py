@@ -80,3 +80,235 @@ def test_reduction_mod_pi():
         assert canonical(tw.reduction(j).curvature - tw.reduction(j + 2).curvature) == 0
     with pytest.raises(ValueError):
         tw.reduction(4)
+
+
+# ---------------------------------------------------------------- (2.2), (4.2)
+
+
+def test_twist_vector_from_frenet():
+    """d1 = cos N + sin B, d2 = cos B - sin N, d3 = t.  d3' = k N = k2 d1 - k1 d2 with N = cos d1 - sin d2
+    gives k1 = k sin(phi), k2 = k cos(phi); d1' . d2 = phi' + tau gives k3."""
+    k, phi, dphi, tau = tw.k, tw.phi, tw.dphi, tw.tau
+    assert tw.twist_vector() == (k * sp.sin(phi), k * sp.cos(phi), tau + dphi)
+
+
+def test_twist_equation():
+    """b k3' = (1 - a) k1 k2 and k1 k2 = k^2 sin cos: b k3' + (a - 1) k^2 sin(phi) cos(phi) = 0 (the print has k)."""
+    k, phi = tw.k, tw.phi
+    expected = b * tw.dk3 + (a - 1) * k**2 * sp.sin(phi) * sp.cos(phi)
+    assert sp.expand(tw.twist_equation() - expected) == 0
+    assert sp.expand(tw.twist_equation() - (b * tw.dk3 + (a - 1) * k * sp.sin(phi) * sp.cos(phi))) != 0
+
+
+# ---------------------------------------------------------------- curvature equation, energy
+
+
+def test_curvature_equations():
+    """From the module docstring: binormal (b = 2a) k'' = (T/a - tau^2) k - k^3/2; normal (b = 2) (T - tau^2) k - k^3/2."""
+    k, tau, T = tw.k, tw.tau, tw.T
+    assert canonical(tw.curvature_equation("binormal") - ((T / a - tau**2) * k - k**3 / 2)) == 0
+    assert canonical(tw.curvature_equation("normal") - ((T - tau**2) * k - k**3 / 2)) == 0
+    assert tw.duffing_coefficients("normal", "1/3", 2) == (T - tau**2, sp.Rational(-1, 2))
+    with pytest.raises(InputError, match="not on the binormal branch"):
+        tw.curvature_equation("binormal", 1, 1)
+    with pytest.raises(InputError, match="branch must be one of"):
+        tw.curvature_equation("helical")
+
+
+def test_branch_point():
+    """b = 2a: a symbolic -> (a, 2a); b = 1 given -> a = 1/2.  b = 2 fixes nothing about a; b = 1 is off the normal branch."""
+    assert tw.branch_point("binormal") == (a, 2 * a)
+    assert tw.branch_point("binormal", None, 1) == (sp.Rational(1, 2), 1)
+    assert tw.branch_point("normal", "1/3") == (sp.Rational(1, 3), 2)
+    assert tw.branch_point("normal", None, 1) is None
+    assert tw.branch_point("binormal", "1/2", "1/2") is None
+
+
+def test_energy_conserved():
+    """E = k'^2/2 - lam k^2/2 + k^4/8: dE/ds = k'(k'' - lam k + k^3/2) = 0; E + k^2 is not conserved (d/ds = 2 k k')."""
+    from kovrod.integrals import conservation_check
+
+    for branch in tw.BRANCHES:
+        system = tw.duffing_system(branch, *tw.branch_point(branch))
+        energy = tw.energy(branch, *tw.branch_point(branch))
+        lam = tw.eigenvalue(branch, *tw.branch_point(branch))
+        assert canonical(energy - (tw.dk**2 / 2 - lam * tw.k**2 / 2 + tw.k**4 / 8)) == 0
+        assert conservation_check("E", energy, system).status == "proved"
+        assert conservation_check("E + k^2", energy + tw.k**2, system).status == "refuted"
+
+
+# ---------------------------------------------------------------- lift, closed forms
+
+
+@pytest.mark.parametrize("branch", list(tw.BRANCHES))
+def test_lift_on_and_off_branch(branch):
+    """On the branch the lift solves the System; off it the residual is the compatibility (b - 2a) tau k'
+    (binormal) resp. (b - 2) tau k' (normal): at (a, b) = (1, 1) both equal -tau k'."""
+    assert tw.lift_check(branch, *tw.branch_point(branch)).status == "proved"
+    off = tw.lift_check(branch, 1, 1)
+    assert off.status == "refuted" and off.consistent
+    assert "-dk*tau" in off.detail
+
+
+def test_homoclinic():
+    """(4.6): lam = mu^2, k = 2 mu sech(mu s); binormal at (1/2, 1): lam = 2T - tau^2."""
+    lam = 2 * tw.T - tw.tau**2
+    assert tw.homoclinic("binormal", "1/2", 1) == 2 * sp.sqrt(lam) * sp.sech(sp.sqrt(lam) * tw.s)
+    for branch in tw.BRANCHES:
+        check = tw.homoclinic_check(branch, *tw.branch_point(branch))
+        assert check.status == "proved" and check.consistent
+
+
+def test_homoclinic_negative_controls():
+    """3 mu sech(mu s): k'' - mu^2 k + k^3/2 = (27/2 - 6) mu^3 sech^3 != 0; sech(2 mu s) * 2 mu: wrong rate."""
+    mu, s = tw.mu, tw.s
+    for curve in (3 * mu * sp.sech(mu * s), 2 * mu * sp.sech(2 * mu * s)):
+        check = tw.homoclinic_check("binormal", "1/2", 1, curve=curve)
+        assert check.status == "refuted" and check.consistent
+    with pytest.raises(InputError):
+        tw.homoclinic_check("normal", "1/2", 1)
+
+
+def test_periodic_families():
+    """cn'' = -(1 - 2m) cn - 2m cn^3 (in u): A cn(w s) solves k'' = lam k - k^3/2 iff lam = (2m - 1) w^2, A^2 = 4 m w^2;
+    dn'' = (2 - m) dn - 2 dn^3: A = 2 w, lam = (2 - m) w^2.  E at s = 0 (k = A, k' = 0): -lam A^2/2 + A^4/8,
+    i.e. 2 m (1 - m) w^4 (cn) and -2 (1 - m) w^4 (dn).  At m = 1 both are 2 w sech(w s) with lam = w^2."""
+    w, m = tw.omega, tw.m
+    half = sp.Rational(-1, 2)
+    cn, dn = tw.periodic_family("cn", half), tw.periodic_family("dn", half)
+    assert canonical(cn["A"] ** 2 - 4 * m * w**2) == 0 and canonical(cn["lam"] - (2 * m - 1) * w**2) == 0
+    assert canonical(cn["E"] - 2 * m * (1 - m) * w**4) == 0
+    assert canonical(dn["A"] - 2 * w) == 0 and canonical(dn["lam"] - (2 - m) * w**2) == 0
+    assert canonical(dn["E"] + 2 * (1 - m) * w**4) == 0
+    for family in (cn, dn):
+        assert (family["A"].subs(m, 1), family["lam"].subs(m, 1), family["E"].subs(m, 1)) == (2 * w, w**2, 0)
+
+
+@pytest.mark.parametrize("branch", list(tw.BRANCHES))
+@pytest.mark.parametrize("kind", list(tw.FAMILIES))
+def test_periodic_check(branch, kind):
+    """Proved modulo the Jacobi relations; mpmath's ellipfun at 50 digits agrees to better than 30 digits."""
+    check = tw.periodic_check(branch, kind, *tw.branch_point(branch))
+    assert check.status == "proved" and check.consistent
+    assert float(check.numeric.max_abs) < 1e-30
+
+
+def test_periodic_numeric_negative_control():
+    """The cn constants evaluated with dn (not a solution: dn^3 and dn terms do not balance) leave an O(1e-2) residual."""
+    numbers = {tw.omega: sp.Rational(3, 4), tw.m: sp.Rational(4, 5), tw.tau: sp.Rational(1, 3), a: sp.Rational(1, 2), b: 1}
+    assert tw._periodic_residual("binormal", "cn", numbers, [sp.Rational(3, 10)], 50) < 1e-30
+    assert tw._periodic_residual("binormal", "cn", numbers, [sp.Rational(3, 10)], 50, function="dn") > 1e-3
+
+
+def test_integral_values():
+    """Binormal, b = 2a, state (0, k, tau, -a k', a tau k, T - a k^2/2) with k'^2 = 2E + lam k^2 - k^4/4:
+    H = a k^2/2 + a tau^2 + g3 = T + a tau^2;  |g|^2 = a^2 k'^2 + a^2 tau^2 k^2 + (T - a k^2/2)^2 = T^2 + 2 a^2 E;
+    m.g = a k (a tau k) + 2 a tau (T - a k^2/2) = 2 a tau T.  Normal (b = 2): T + tau^2, T^2 + 2E, 2 tau T."""
+    tau, T, E = tw.tau, tw.T, tw.E
+    binormal = tw.integral_values("binormal", *tw.branch_point("binormal"))
+    assert binormal == {"H": T + a * tau**2, "|g|^2": T**2 + 2 * a**2 * E, "m.g": 2 * a * T * tau}
+    assert tw.integral_values("normal", "1/2") == {"H": T + tau**2, "|g|^2": T**2 + 2 * E, "m.g": 2 * T * tau}
+
+
+def test_free_constants():
+    """3 orbit constants (tau, T, E) and the shift: the lift (k, k', tau, T) -> state has rank 4 (k1 = 0, g2 = a tau k
+    cut 6 down to 4).  At tau = T = 0 the integral values (T + a tau^2, T^2 + 2a^2 E, 2 a tau T) have rank 2: refuted."""
+    for branch in tw.BRANCHES:
+        assert tw.constants_check(branch, *tw.branch_point(branch)).status == "proved"
+    assert tw.constants_check("binormal", at={tw.tau: 0, tw.T: 0}).status == "refuted"
+
+
+# ---------------------------------------------------------------- numerical witnesses
+
+
+def test_homoclinic_orbit_initial_state():
+    """a = 1/2, b = 1, lam = 1, tau = 1/2: T = a (lam + tau^2) = 5/8; at the peak k = 2, k' = 0:
+    (k1, k2, k3, g1, g2, g3) = (0, 2, 1/2, 0, (b - a) k tau = 1/2, T - a k^2/2 = -3/8)."""
+    orbit = tw.homoclinic_orbit()
+    assert orbit.initial == (0, 2, sp.Rational(1, 2), 0, sp.Rational(1, 2), sp.Rational(-3, 8))
+    with pytest.raises(InputError, match="square of a positive rational"):
+        tw.homoclinic_orbit(lam=2)
+
+
+def test_witness_40_digits():
+    """40-digit Taylor integration over [0, 10] agrees with the closed form to at least 30 digits (lam = 1)."""
+    result = tw.witness(dps=40, s_end=10)
+    assert result["digits_state"] >= 30 and result["digits_curvature"] >= 30
+    low = tw.witness(dps=20, s_end=10)  # control: 20 digits cannot give 30
+    assert low["digits_curvature"] < 25
+
+
+@pytest.mark.slow
+def test_departure_law():
+    """Error delta grows like delta e^(mu s), k ~ 4 mu e^(-mu s): the relative error reaches 1e-3 at
+    s* = (D ln 10 + ln(4 mu 1e-3)) / (2 mu).  D_eff = (2 mu s* - ln(4 mu 1e-3)) / ln 10 must be close to the
+    working precision (double with tol 1e-15: 16; mpmath: dps, whose Taylor steps may do a little better), and
+    10 more digits must push s* out by 10 ln 10 / (2 mu) (within 10 %)."""
+    import math
+
+    def effective(s_star, rate):
+        return (2 * rate * s_star - math.log(4 * rate * 1e-3)) / math.log(10)
+
+    for lam, rate, torsion in ((1, 1.0, "1/2"), ("1/4", 0.5, "1/2"), (4, 2.0, 1)):
+        double = tw.departure(None, tol=1e-15, lam=lam, torsion=torsion)
+        assert 15 <= effective(double, rate) <= 17.5
+        for dps in (20, 30):
+            assert dps - 1 <= effective(tw.departure(dps, lam=lam, torsion=torsion), rate) <= dps + 4
+    slope = (tw.departure(30) - tw.departure(20)) / 10
+    assert abs(slope / (math.log(10) / 2) - 1) < 0.1
+    assert tw.departure(None) < tw.departure(20) < tw.departure(30)
+
+
+# ---------------------------------------------------------------- audit and CLI
+
+
+def test_audit_rows():
+    """(2.2), (4.3a), (4.3b), (4.4), (4.4') agree (see the hand derivation in the module docstring);
+    (4.2) differs: the print has (a - 1) k sin cos, the System gives (a - 1) k1 k2 = (a - 1) k^2 sin cos;
+    (4.3c) differs: with a C2 = T the print has -k^2/a, the derivation -a k^2/2 (g3' = k2 g1 = -a k k');
+    (4.5), (4.6'), (4.6) equal the derivation after C1 = tau, a C2 = T (binormal lam = T/a - tau^2 = C2 - C1^2,
+    normal lam = T - tau^2 = a C2 - C1^2)."""
+    rows = {row.number: row for row in tw.audit_rows()}
+    expected = {"2.2": "agrees", "4.2": "differs", "4.3a": "agrees", "4.3b": "agrees", "4.3c": "differs",
+                "4.4": "agrees", "4.4'": "agrees", "4.5": "equivalent-up-to", "4.6": "equivalent-up-to",
+                "4.6'": "equivalent-up-to"}
+    assert {n: r.status for n, r in rows.items()} == expected
+    assert "(1/k) * derived" in rows["4.2"].difference
+    assert "k**2*(a**2 - 2)/(2*a)" in rows["4.3c"].difference
+    assert all(r.check.consistent for r in rows.values())
+
+
+def _cli(*args):
+    import json
+    import subprocess
+    import sys
+
+    result = subprocess.run([sys.executable, "-m", "kovrod.derive", "twistless", *args],
+                            capture_output=True, text=True, timeout=120)
+    data = json.loads(result.stdout)["twistless"] if "--format" in args and result.returncode != 2 else None
+    return result, data
+
+
+def test_cli_json_on_branch():
+    """At (1/2, 1) only the binormal branch applies (b - 2a = 0, b - 2 = -1); lam = T/a - tau^2 = 2T - tau^2."""
+    result, data = _cli("--a", "1/2", "--b", "1", "--format", "json")
+    assert result.returncode == 0
+    assert data["on_branch"] == ["binormal"]
+    block = data["binormal"]
+    for key in ("phi", "condition", "duffing", "homoclinic", "constants", "checks"):
+        assert key in block
+    assert sp.sympify(block["condition"], locals={"a": a, "b": b}) == b - 2 * a
+    assert sp.expand(sp.sympify(block["duffing"], locals={"T": tw.T}) - ((2 * tw.T - tw.tau**2) * tw.k - tw.k**3 / 2)) == 0
+    assert all(c["status"] == "proved" for c in block["checks"])
+    assert data["normal"]["applies"] is False and data["normal"]["condition_here"] == "-1"
+
+
+def test_cli_off_branch_and_bad_input():
+    """(1/2, 1/2) is on no branch: b - 2a = -1/2, b - 2 = -3/2; the lift is refuted on both (a decided verdict: exit 0)."""
+    result, data = _cli("--a", "1/2", "--b", "1/2", "--format", "json")
+    assert result.returncode == 0 and data["on_branch"] == []
+    assert [c["status"] for c in data["binormal"]["checks"]] == ["proved", "refuted"]
+    text = _cli("--a", "1/2", "--b", "1/2")[0].stdout
+    assert "lies on no twistless branch" in text
+    bad = _cli("--a", "0")[0]
+    assert bad.returncode == 2 and bad.stderr.count("\n") == 1
