@@ -298,7 +298,7 @@ def test_cli_json_on_branch():
     for key in ("phi", "condition", "duffing", "homoclinic", "constants", "checks"):
         assert key in block
     assert sp.sympify(block["condition"], locals={"a": a, "b": b}) == b - 2 * a
-    assert sp.expand(sp.sympify(block["duffing"], locals={"T": tw.T}) - ((2 * tw.T - tw.tau**2) * tw.k - tw.k**3 / 2)) == 0
+    assert sp.expand(sp.sympify(block["duffing"], locals={"T": tw.T, "k": tw.k, "tau": tw.tau}) - ((2 * tw.T - tw.tau**2) * tw.k - tw.k**3 / 2)) == 0
     assert all(c["status"] == "proved" for c in block["checks"])
     assert data["normal"]["applies"] is False and data["normal"]["condition_here"] == "-1"
 
