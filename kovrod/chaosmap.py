@@ -101,7 +101,7 @@ class MapSpec:
     samples: int = 401
     renormalize: Exact = 50
     tol: float = 1e-10
-    chunk_size: int = 16
+    chunk_size: int = 32
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "a_range", _range(self.a_range, "a", sp.Integer(1)))
@@ -428,7 +428,7 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument("--samples", default="401", help="samples of the tangent growth (default 401)")
     parser.add_argument("--energy", default="3/2", metavar="H", help="level of the energy H (default 3/2)")
     parser.add_argument("--mg", default="0", metavar="MU", help="level of the Casimir m.g (default 0)")
-    parser.add_argument("--chunk-size", default="16", help="grid points per chunk (default 16)")
+    parser.add_argument("--chunk-size", default="32", help="grid points per chunk (default 32)")
     parser.add_argument("--workers", help="worker processes (default: all cores)")
     parser.add_argument("--backend", choices=BACKENDS, default="local")
     parser.add_argument("--scheduler", metavar="ADDRESS", help="a dask scheduler address (implies --backend dask)")
