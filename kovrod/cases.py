@@ -1,0 +1,494 @@
+"""The catalogue of integrable (and partially integrable) heavy tops, converted into (a, b) curves for rods.
+
+Each :class:`Case` states its rigid-body condition as homogeneous relations
+(``= 0``) between the moments ``A`` (about the axis that carries the centre of
+mass, which becomes the rod's tangent d3) and ``B``, ``C`` (the other two).
+The rod's ratios are normalised by the d1 moment (:mod:`kovrod.analogy`):
+
+* ordering 1 (d1 = B-axis): ``a = C/B``, ``b = A/B``;
+* ordering 2 (d1 = C-axis): ``a = B/C``, ``b = A/C``.
+
+By homogeneity the ordering-2 curve is the ordering-1 curve folded by
+``(a, b) -> (1/a, b/a)`` (:func:`kovrod.params.fold`), so the picture in the
+fundamental domain ``0 < a <= 1`` is the union of both, each restricted to it.
+:func:`convert` gives points and irreducible curves as exact expressions,
+:func:`compare_with_print` sets them beside the paper's section 4.1 / Fig. 6.
+
+>>> [str(c) for c in convert(CASES["Steklov-Bobylev"]).curves]
+['-2*a + b', 'b - 2']
+>>> convert(CASES["Kovalevskaya"]).points
+[(1/2, 1)]
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from functools import cache
+from typing import Literal
+
+import sympy as sp
+
+from kovrod.params import fold
+from kovrod.symbols import a, b
+
+A, B, C = sp.symbols("A B C", positive=True)
+
+Integrability = Literal["complete", "on a level set", "particular solutions", "none for rods"]
+
+ORDERINGS: dict[int, dict[sp.Symbol, sp.Expr]] = {
+    1: {B: sp.Integer(1), C: a, A: b},
+    2: {C: sp.Integer(1), B: a, A: b},
+}
+
+PERELOMOV = ("A. M. Perelomov, Kovalevskaya top - an elementary approach, Theor. Math. Phys. "
+             "(arXiv math-ph/0111025; read: J1 = J2 = 2 J3, centre of mass in the equatorial plane)")
+PAPER = "Goriely & Nizette, section 4.1 (after Leimanis 1965, not reachable here)"
+
+
+@dataclass(frozen=True)
+class Case:
+    """A heavy-top case: the condition on A : B : C, where the centre of mass is, restriction, source."""
+
+    name: str
+    rigid_body: str
+    relations: tuple[sp.Expr, ...]
+    centre: str
+    restriction: str
+    integrability: Integrability
+    source: str
+    printed: str | None = None
+    evidence: str = ""
+
+
+CASES: dict[str, Case] = {case.name: case for case in (
+    Case("Euler-Poinsot", "A, B, C arbitrary", (), "at the fixed point (X = 0)",
+         "none (integrable); but X = 0 makes the force scale lam = -s3 X_j/(alpha^2 I_p) of every map vanish: "
+         "the rod counterpart is only the invariant set g = 0 (a free rod, integrable for every (a, b))",
+         "none for rods", "paper (1.4); standard", None,
+         "|B k|^2 is conserved on g = 0 for symbolic (a, b): free_rod_check()"),
+    Case("complete symmetry", "A = B = C", (A - B, B - C), "anywhere (on a principal axis for rods)",
+         "none (integrable)", "complete", "paper (1.3)", None,
+         "kappa.X conserved: kovrod.rigid audit row (1.3)"),
+    Case("Lagrange-Poisson", "B = C (symmetric about the centre-of-mass axis)", (B - C,),
+         "on the symmetry axis", "none (integrable)", "complete", "paper (1.5); standard",
+         "fig6:Lagrange-Poisson", "kappa3 conserved: kovrod.rigid audit row (1.5)"),
+    Case("Kovalevskaya", "two equal moments, each twice the third: A = B = 2 C",
+         (A - B, B - 2 * C), "in the plane of the equal moments (here on one of those axes)",
+         "none (integrable)", "complete",
+         "S. Kowalevski, Acta Math. 12 (1889) 177-232 (cited, not read); " + PERELOMOV,
+         "3.2", "(1.6) maps onto (3.3d): kovrod.analogy audit row (3.3d)"),
+    Case("Goryachev-Chaplygin", "two equal moments, each four times the third: A = B = 4 C",
+         (A - B, B - 4 * C), "in the plane of the equal moments",
+         "integrable only on the level C3 = I kappa.gamma = 0 of the area integral (rod: the Casimir m.g = 0)",
+         "on a level set", "Goryachev (1900), Chaplygin (1901) (cited by the paper and notes, not read)",
+         "4.1-list:Goryachev-Chaplygin", ""),
+    Case("Steklov-Bobylev", "A = 2 C, B arbitrary", (A - 2 * C,), "on the A-axis",
+         "particular solutions: a three-parameter family on an invariant manifold (angular velocity about the "
+         "B-axis zero, about the A-axis constant)", "particular solutions",
+         "V. A. Steklov, D. Bobylev (1896), per the paper's [17, Sect. 8.4] (not read)",
+         "4.4+4.4'", "invariant manifold k_j = 0, k_j' = 0 of the rod on each line: invariant_manifold_check()"),
+    Case("Goryachev II", "A (8 C - 9 B) = 16 C (C - B)", (A * (8 * C - 9 * B) - 16 * C * (C - B),),
+         "on the A-axis", "particular solutions", "particular solutions",
+         "relation from the notes (inverted from the paper's curve); no primary source reachable",
+         "4.1-list:Goryachev II",
+         "polynomial particular solutions q^2 = Q(p) (degree 2), r^2 = R(p) (degree 4) exist on the relation and "
+         "not off it: particular_solution(..., degrees=(2, 4))"),
+    Case("N. Kowalewski", "A (9 C - 10 B) = 18 C (C - B)", (A * (9 * C - 10 * B) - 18 * C * (C - B),),
+         "on the A-axis", "particular solutions", "particular solutions",
+         "N. Kowalewski, Math. Ann. 65 (1908) (cited, not read); relation from the notes (inverted from the print)",
+         "4.1-list:N. Kowalewski",
+         "polynomial particular solutions q^2 = Q(p) (degree 2), r^2 = R(p) (degree 3) exist on the relation and "
+         "not off it: particular_solution(..., degrees=(2, 3))"),
+    Case("Chaplygin II", "9 (2 B - A)(2 C - A) = 4 B C", (9 * (2 * B - A) * (2 * C - A) - 4 * B * C,),
+         "on the A-axis", "particular solutions", "particular solutions",
+         "relation back-computed from the printed curve (notes); no source found; no particular solution verified",
+         "4.1-list:Chaplygin II", "none: the agreement with the print is by construction"),
+    Case("Corlis-Field", "unknown (no source found)", (), "unknown", "particular solutions (per the paper)",
+         "particular solutions", "no source found with the search tool; the paper cites Leimanis (1965)",
+         "4.1-list:Corlis-Field", "none"),
+)}
+
+
+@dataclass(frozen=True)
+class Conversion:
+    """The (a, b) conditions of a case in the fundamental domain 0 < a <= 1."""
+
+    case: str
+    points: list[tuple[sp.Expr, sp.Expr]]
+    curves: list[sp.Expr]
+    branches: list[dict] = field(default_factory=list)
+
+
+def _primitive(expr: sp.Expr) -> sp.Expr:
+    """The numerator of ``expr`` as a primitive integer polynomial in (a, b) with positive leading term."""
+    expr = sp.sympify(expr)
+    numerator = sp.expand(expr) if expr.is_polynomial(a, b) else sp.fraction(sp.cancel(expr))[0]
+    poly = sp.Poly(numerator, b, a)
+    _, primitive = poly.primitive()
+    if primitive.LC() < 0:
+        primitive = -primitive
+    return sp.expand(primitive.as_expr())
+
+
+def rod_relations(relations: Sequence[sp.Expr], ordering: int) -> list[sp.Expr]:
+    """The rigid-body relations in rod ratios for ``ordering`` 1 or 2 (primitive numerators).
+
+    >>> rod_relations([A - 2*C], 2)
+    [b - 2]
+    """
+    return [_primitive(r.xreplace(ORDERINGS[ordering])) for r in relations]
+
+
+def fold_curve(curve: sp.Expr) -> sp.Expr:
+    """The curve folded by ``(a, b) -> (1/a, b/a)`` (primitive numerator).
+
+    >>> fold_curve(b - 2*a)
+    b - 2
+    """
+    return _primitive(sp.sympify(curve).xreplace({a: 1 / a, b: b / a}))
+
+
+def _in_domain(curve: sp.Expr) -> bool:
+    """Whether the curve meets 0 < a <= 1, b > 0 (tested on a grid of exact points)."""
+    for value in (sp.Rational(k, 20) for k in range(1, 21)):
+        for root in sp.Poly(curve.xreplace({a: value}), b).real_roots() if curve.has(b) else []:
+            if root > 0:
+                return True
+    if not curve.has(b):
+        return any(r > 0 and r <= 1 for r in sp.Poly(curve, a).real_roots())
+    return False
+
+
+@cache
+def convert(case: Case) -> Conversion:
+    """Points and curves in the fundamental domain, over both orderings of d1 and d2."""
+    points: list[tuple[sp.Expr, sp.Expr]] = []
+    curves: list[sp.Expr] = []
+    branches = []
+    for ordering in ORDERINGS:
+        relations = rod_relations(case.relations, ordering)
+        if not relations:
+            continue
+        if len(relations) >= 2:
+            for solution in sp.solve(relations, [a, b], dict=True, simplify=False):
+                raw = (solution[a], solution[b])
+                point = fold(*raw)
+                branches.append({"ordering": ordering, "relations": relations, "point": raw, "folded": point})
+                if point not in points:
+                    points.append(point)
+            continue
+        _, factors = sp.factor_list(relations[0], b, a)
+        for factor, _ in factors:
+            curve = _primitive(factor)
+            branches.append({"ordering": ordering, "relations": relations, "curve": curve,
+                             "b": _solved(curve), "in_domain": _in_domain(curve)})
+            if _in_domain(curve) and curve not in curves:
+                curves.append(curve)
+    return Conversion(case.name, points, curves, branches)
+
+
+def same_curve(p: sp.Expr, q: sp.Expr) -> bool:
+    """Whether two curves have proportional primitive numerators (the same zero set).
+
+    >>> same_curve(b - 16*a*(a - 1)/(8*a - 9), 16*a**2 - 16*a - 8*a*b + 9*b)
+    True
+    """
+    return _primitive(p) == _primitive(q)
+
+
+def printed_conditions(case: Case) -> dict[str, list]:
+    """The paper's printed condition for ``case`` (from :mod:`kovrod.paper`), as points and curves."""
+    from kovrod.paper import CLAIMS
+
+    if case.printed is None:
+        return {"points": [], "curves": []}
+    if "+" in case.printed:
+        parts = [printed_conditions(Case(case.name, "", (), "", "", "complete", "", p)) for p in case.printed.split("+")]
+        return {"points": [x for part in parts for x in part["points"]],
+                "curves": [x for part in parts for x in part["curves"]]}
+    number, _, key = case.printed.partition(":")
+    value = CLAIMS[number].expr
+    if key:
+        value = value[key]
+    if isinstance(value, sp.Eq):
+        lhs = value.lhs - value.rhs
+        factors = [f for f, _ in sp.factor_list(lhs)[1] if f.free_symbols <= {a, b}]
+        return {"points": [], "curves": [_primitive(sp.Mul(*factors))]}
+    if all(sp.sympify(v).is_number for v in value):
+        return {"points": [tuple(sp.sympify(v) for v in value)], "curves": []}
+    if len(value) >= 2:
+        (solution,) = sp.solve(list(value), [a, b], dict=True, simplify=False)
+        return {"points": [(solution[a], solution[b])], "curves": []}
+    return {"points": [], "curves": [_primitive(value[0])]}
+
+
+def compare_with_print(case: Case) -> dict:
+    """The catalogue row: derived (a, b) conditions beside the printed ones and whether they agree."""
+    derived = convert(case)
+    printed = printed_conditions(case)
+    printed_curves = printed["curves"]
+    missing = [c for c in derived.curves if not any(same_curve(c, p) for p in printed_curves)]
+    extra = [p for p in printed_curves if not any(same_curve(c, p) for c in derived.curves)]
+    points_match = sorted(map(str, derived.points)) == sorted(map(str, printed["points"]))
+    if case.printed is None:
+        agrees, difference = None, "not printed in section 4.1 / Fig. 6"
+    elif not case.relations:
+        agrees, difference = None, "no rigid-body condition to convert; nothing derived"
+    else:
+        agrees = points_match and not missing and not extra
+        parts = []
+        if missing:
+            parts.append("derived but not printed: " + "; ".join(f"{c} = 0 (b = {_solved(c)})" for c in missing))
+        if extra:
+            parts.append("printed but not derived: " + "; ".join(f"{p} = 0" for p in extra))
+        if not points_match:
+            parts.append(f"points: derived {derived.points}, printed {printed['points']}")
+        difference = "; ".join(parts) if parts else "none"
+    return {
+        "name": case.name,
+        "rigid_body": case.rigid_body,
+        "centre_of_mass": case.centre,
+        "restriction": case.restriction,
+        "integrability": case.integrability,
+        "source": case.source,
+        "evidence": case.evidence,
+        "curves": derived.curves,
+        "points": derived.points,
+        "branches": derived.branches,
+        "printed": {"claim": case.printed, **printed},
+        "agrees": agrees,
+        "difference": difference,
+    }
+
+
+def _solved(curve: sp.Expr) -> sp.Expr | str:
+    """``b`` as a function of ``a`` when the curve is linear in ``b``, else ``"implicit"``."""
+    poly = sp.Poly(curve, b)
+    if poly.degree() != 1:
+        return "implicit"
+    c1, c0 = poly.all_coeffs()
+    return sp.factor(-c0 / c1)
+
+
+def catalogue() -> list[dict]:
+    """Every case of :data:`CASES` converted and compared with the print."""
+    return [compare_with_print(case) for case in CASES.values()]
+
+
+# ---------------------------------------------------------------- verification of the restrictions
+
+
+def invariant_manifold_check(branch: int, a_value: sp.Expr = a, b_value: sp.Expr = b):
+    """Decide that ``{k_j = 0, k_j' = 0}`` (``j = branch``: 1 or 2) is invariant for the rod ``(a, b)``.
+
+    ``k_j' = 0`` is solved for the force component it contains; the residual
+    is the derivative of that constraint restricted to the manifold.  On
+    ``k1 = 0`` it vanishes exactly on ``b = 2a``, on ``k2 = 0`` on ``b = 2``.
+    """
+    from kovrod.checks import identity_check
+    from kovrod.kirchhoff import static_system
+    from kovrod.symbols import g1, g2, k1, k2
+
+    system = static_system(a_value, b_value)
+    kj, force = {1: (k1, g2), 2: (k2, g1)}[branch]
+    (force_value,) = sp.solve(system.field[kj], force)
+    on = {kj: sp.Integer(0), force: force_value}
+    residual = (sp.diff(force - force_value, kj) * system.field[kj] +
+                sum(sp.diff(force - force_value, v) * f for v, f in system.field.items() if v != kj))
+    return identity_check("invariant", [f"k{branch} = 0"],
+                          f"{{k{branch} = 0, {force} = {force_value}}} is invariant for (a, b) = ({a_value}, {b_value})",
+                          [residual.xreplace(on)])
+
+
+def free_rod_check():
+    """Decide that ``|B k|^2`` is conserved by every rod on the invariant set ``g = 0``."""
+    from kovrod.integrals import conservation_check
+    from kovrod.kirchhoff import static_system
+    from kovrod.symbols import G, k1, k2, k3
+    from kovrod.system import System
+
+    system = static_system()
+    free = System(system.variables[:3], tuple(f.xreplace({g: 0 for g in G}) for f in system.rhs[:3]),
+                  system.parameters, "free rod g = 0")
+    return conservation_check("|Bk|^2", k1**2 + a**2 * k2**2 + b**2 * k3**2, free)
+
+
+def body_moments(case: Case, a_value: sp.Rational) -> tuple[sp.Rational, sp.Rational, sp.Rational]:
+    """Moments ``(A, B, C)`` of a body on the case's relation with ``B = 1``, ``C = a_value`` (solved for A)."""
+    (relation,) = case.relations
+    (A_value,) = sp.solve(relation.xreplace({B: 1, C: a_value}), A)
+    return A_value, sp.Integer(1), sp.sympify(a_value)
+
+
+def particular_solution(moments: tuple, degrees: tuple[int, int]) -> dict | None:
+    """A polynomial particular solution of the top with the centre of mass at ``(1, 0, 0)``, or None.
+
+    Ansatz (``p, q, r = kappa1, kappa2, kappa3``): ``q^2 = Q(p)``, ``r^2 = R(p)``
+    with ``deg Q, deg R = degrees`` and the leading coefficient of ``R`` set to 1.
+    The Euler equations for ``q, r`` give ``gamma3 = r G3(p)``, ``gamma2 = q G2(p)``,
+    the Poisson equation for ``gamma2`` gives ``gamma1 = G1(p)``; the remaining
+    Poisson equations must hold identically in ``p``: their coefficients are
+    solved exactly.  The result (``Q, R, G1, G2, G3``) is an invariant set;
+    :func:`particular_solution_check` proves it on the derived System.
+    """
+    from kovrod.rigid import euler_poisson, gamma1, gamma2, gamma3, kappa1 as p, kappa2 as q, kappa3 as r
+
+    system = euler_poisson(moments, (1, 0, 0))
+    f = system.field
+    qc = sp.symbols(f"q0:{degrees[0] + 1}")
+    rc = sp.symbols(f"r0:{degrees[1]}")
+    Q = sum(c * p**i for i, c in enumerate(qc))
+    R = sum(c * p**i for i, c in enumerate(rc)) + p ** degrees[1]
+    dp = f[p]
+    # q' = Q'(p) p' / (2q), r' = R'(p) p' / (2r); p' is proportional to q r.
+    dq = sp.cancel(sp.diff(Q, p) * dp / (2 * q))
+    dr = sp.cancel(sp.diff(R, p) * dp / (2 * r))
+    (g3,) = sp.solve(f[q] - dq, gamma3)
+    (g2,) = sp.solve(f[r] - dr, gamma2)
+    G3, G2 = sp.cancel(g3 / r), sp.cancel(g2 / q)
+    reduce = _reducer(Q, R)
+    dg2 = reduce(sp.diff(q * G2, p) * dp + G2 * dq)
+    (g1,) = sp.solve(reduce(f[gamma2].xreplace({gamma2: q * G2, gamma3: r * G3})) - dg2, gamma1)
+    G1 = sp.expand(g1)
+    if G1.has(q) or G1.has(r):
+        return None
+    on = {gamma1: G1, gamma2: q * G2, gamma3: r * G3}
+    conditions = [reduce(f[gamma1].xreplace(on) - sp.diff(G1, p) * dp),
+                  reduce(f[gamma3].xreplace(on) - (sp.diff(r * G3, p) * dp + G3 * dr))]
+    equations = []
+    for expr in conditions:
+        equations.extend(sp.Poly(sp.expand(expr), p, q, r).coeffs())
+    solutions = sp.solve(equations, list(qc) + list(rc), dict=True)
+    if not solutions:
+        return None
+    values = dict(solutions[0])
+    free = (set(qc) | set(rc)) - set(values)
+    values.update({u: sp.Integer(1) for u in free})  # any value of a free coefficient gives a solution
+    values = {k: sp.sympify(v).xreplace({u: 1 for u in free}) for k, v in values.items()}
+    return {"Q": sp.expand(Q.xreplace(values)), "R": sp.expand(R.xreplace(values)),
+            "G1": sp.expand(G1.xreplace(values)), "G2": sp.expand(G2.xreplace(values)),
+            "G3": sp.expand(G3.xreplace(values)), "moments": moments}
+
+
+def _reducer(Q: sp.Expr, R: sp.Expr):
+    from kovrod.rigid import kappa2 as q, kappa3 as r
+
+    def reduce(expr: sp.Expr) -> sp.Expr:
+        poly = sp.Poly(sp.expand(expr), q, r)
+        return sp.expand(sum(coeff * Q ** (i // 2) * q ** (i % 2) * R ** (j // 2) * r ** (j % 2)
+                             for (i, j), coeff in poly.terms()))
+    return reduce
+
+
+def particular_solution_check(solution: dict):
+    """Prove on the derived Euler–Poisson System that the solution's relations define an invariant set.
+
+    The generators ``gamma1 - G1, gamma2 - q G2, gamma3 - r G3, q^2 - Q, r^2 - R`` have
+    pairwise coprime leading monomials in lex order, so they are a Groebner basis; the
+    Lie derivative of each must reduce to zero modulo them.
+    """
+    from kovrod.checks import identity_check
+    from kovrod.rigid import euler_poisson, gamma1, gamma2, gamma3, kappa1 as p, kappa2 as q, kappa3 as r
+
+    system = euler_poisson(solution["moments"], (1, 0, 0))
+    generators = [gamma1 - solution["G1"], gamma2 - q * solution["G2"], gamma3 - r * solution["G3"],
+                  q**2 - solution["Q"], r**2 - solution["R"]]
+    residuals = []
+    for generator in generators:
+        _, remainder = sp.reduced(system.lie(generator), generators, gamma1, gamma2, gamma3, q, r, p, order="lex")
+        residuals.append(remainder)
+    return identity_check("invariant", ["particular solution"],
+                          f"q^2 = {solution['Q']}, r^2 = {solution['R']}, gamma = (G1, q G2, r G3) is invariant "
+                          f"for (A, B, C) = {solution['moments']}", residuals)
+
+
+# ---------------------------------------------------------------- audit and CLI
+
+
+def audit_rows() -> list:
+    """Rows (4.1-list) and (fig6): the catalogue's conversions against the print."""
+    from kovrod.audit import Row
+    from kovrod.paper import CLAIMS
+
+    rows = []
+    listed = [CASES[name] for name in CLAIMS["4.1-list"].expr if name in CASES]
+    compared = [compare_with_print(case) for case in listed]
+    verdicts = "; ".join(f"{row['name']}: {'agrees' if row['agrees'] else row['difference']}" for row in compared)
+    status = "agrees" if all(row["agrees"] for row in compared) else "differs"
+    derived = {row["name"]: (row["points"], row["curves"]) for row in compared}
+    rows.append(Row("4.1-list", status, derived, verdicts))
+    complete = [case for case in CASES.values() if case.integrability == "complete"]
+    derived_complete = {case.name: (convert(case).points, convert(case).curves) for case in complete}
+    printed = CLAIMS["fig6"].expr
+    kovalevskaya = derived_complete["Kovalevskaya"][0] == [tuple(sp.sympify(v) for v in printed["Kovalevskaya"])]
+    lagrange = derived_complete["Lagrange-Poisson"][1] == [_primitive(printed["Lagrange-Poisson"][0])]
+    symmetric_on_line = all(p[0] == 1 for p in derived_complete["complete symmetry"][0])
+    ok = kovalevskaya and lagrange and symmetric_on_line
+    rows.append(Row("fig6", "agrees" if ok else "differs", derived_complete,
+                    "completely integrable rods: Lagrange-Poisson a = 1 and Kovalevskaya (1/2, 1); the complete "
+                    "symmetry (1, 1) lies on a = 1; Euler-Poinsot has no rod counterpart but g = 0"
+                    if ok else "the completely integrable set differs from the caption"))
+    return rows
+
+
+def steklov_check():
+    """Compare the catalogue's Steklov–Bobylev lines with :func:`kovrod.twistless.branch_conditions`."""
+    from kovrod.checks import Check
+
+    derived = convert(CASES["Steklov-Bobylev"]).curves
+    try:
+        from kovrod.twistless import branch_conditions
+    except ImportError as error:  # the twistless module is built by another engineer
+        return Check("equivalent", ["Steklov-Bobylev", "twistless"], "catalogue lines = twistless branch conditions",
+                     "undecided", "symbolic", f"kovrod.twistless.branch_conditions unavailable: {error}")
+    lines = [_primitive(c) for c in branch_conditions().values()]
+    same = sorted(map(str, lines)) == sorted(map(str, derived))
+    return Check("equivalent", ["Steklov-Bobylev", "twistless"],
+                 "the catalogue's lines (A = 2C, both orderings) = the twistless branch conditions",
+                 "proved" if same else "refuted", "symbolic",
+                 f"catalogue {sorted(map(str, derived))}, twistless {sorted(map(str, lines))}")
+
+
+def steklov_meeting_point() -> dict:
+    """Where b = 2a and b = 2 meet, and what the catalogue says the point is."""
+    (solution,) = sp.solve(convert(CASES["Steklov-Bobylev"]).curves, [a, b], dict=True)
+    point = (solution[a], solution[b])
+    on = [case.name for case in CASES.values() if case.relations
+          and any(c.xreplace({a: point[0], b: point[1]}) == 0 for c in convert(case).curves)]
+    at = [case.name for case in CASES.values() if point in convert(case).points]
+    return {"point": point, "on_curves_of": on, "at_points_of": at,
+            "reading": "I_A : I_B : I_C = 2 : 1 : 1 with the centre of mass on the symmetry axis: a Lagrange top "
+                       "(a = 1). It is not Kovalevskaya's 2 : 2 : 1 (centre of mass in the equatorial plane), "
+                       "which gives (1/2, 1) or, unfolded, (2, 2); the paper calls (1, 2) a Kovalevskaya point."}
+
+
+def report(query):
+    """The ``cases`` target: the catalogue table, the analogy proof of (3.1), the Steklov–Bobylev lines."""
+    from kovrod.analogy import PAPER_31, analogy_check
+    from kovrod.report import Equation, Report, Step
+
+    rows = catalogue()
+    table = Step(
+        "The catalogue (A: moment about the centre-of-mass axis -> d3; ordering 1: a = C/B, b = A/B; "
+        "ordering 2: a = B/C, b = A/C; folded into 0 < a <= 1)",
+        "\n".join(f"{r['name']}: {r['rigid_body']}; {r['restriction']}; source: {r['source']}\n"
+                  f"    derived: points {r['points']}, curves {[str(c) + ' = 0' for c in r['curves']]}\n"
+                  f"    printed: {r['printed']['points'] or ''}{[str(c) + ' = 0' for c in r['printed']['curves']]}"
+                  f"  agrees: {r['agrees']} ({r['difference']})" for r in rows),
+    )
+    meeting = steklov_meeting_point()
+    checks = Step("Checks: the analogy (3.1), the Steklov-Bobylev lines, the restrictions",
+                  equations=[Equation("b = 2a and b = 2 meet at", meeting["point"], note=meeting["reading"])],
+                  checks=[analogy_check(PAPER_31), steklov_check(), invariant_manifold_check(1, a, 2 * a),
+                          invariant_manifold_check(2, a, 2), free_rod_check()])
+    data = {"cases": rows, "steklov_meeting_point": meeting}
+    return Report("cases", {}, [table, checks], data, title="integrable heavy tops as integrable rods")
+
+
+__all__ = [
+    "A", "B", "C", "CASES", "Case", "Conversion", "ORDERINGS", "audit_rows", "body_moments", "catalogue",
+    "compare_with_print", "convert", "fold_curve", "free_rod_check", "invariant_manifold_check",
+    "particular_solution", "particular_solution_check", "printed_conditions", "report", "rod_relations",
+    "same_curve", "steklov_check", "steklov_meeting_point",
+]
