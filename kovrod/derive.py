@@ -31,6 +31,7 @@ TARGETS: dict[str, tuple[str, bool]] = {
     "integrals": ("kovrod.integrals", True),
     "twistless": ("kovrod.twistless", True),
     "waves": ("kovrod.waves", True),
+    "cases": ("kovrod.cases", True),
 }
 
 SUFFIX = {"text": "txt", "json": "json", "latex": "tex"}
