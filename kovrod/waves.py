@@ -190,8 +190,13 @@ def reduction_checks(a_value: Param = a, b_value: Param = b, c_value: Param = c)
     ]
 
 
-def static_change(c_value: Param = c, first: sp.Expr = 1 - c**2) -> tuple[tuple[sp.Expr, ...], tuple[sp.Expr, ...]]:
-    """The change of variables wave -> static rod, ``(k, g~ / B~1)``, and its inverse."""
+def static_change(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> tuple[tuple[sp.Expr, ...], tuple[sp.Expr, ...]]:
+    """The change of variables wave -> static rod, ``(k, g~ / B~1)``, and its inverse (static -> wave).
+
+    >>> static_change()[1][3:]
+    (-c**2*g1 + g1, -c**2*g2 + g2, -c**2*g3 + c**2 + g3)
+    """
+    first = effective_stiffness(a_value, b_value, c_value)[0]
     forward = tuple(vec(K)) + tuple(shifted_force(c_value) / first)
     image = sp.symbols("y1:7")
     (inverse,) = sp.linsolve([f - y for f, y in zip(forward, image)], list(STATE))
@@ -209,7 +214,7 @@ def equivalence_checks(a_value: Param = a, b_value: Param = b, c_value: Param = 
     wave = travelling_system(a_value, b_value, c_value)
     ratios = effective_ratios(a_value, b_value, c_value)
     static = static_system(*ratios)
-    forward, inverse = static_change(c_value, effective_stiffness(a_value, b_value, c_value)[0])
+    forward, inverse = static_change(a_value, b_value, c_value)
     subject = f"(a, b~) = ({ratios[0]}, {ratios[1]})"
     return [
         identity_check("pushforward", ["waves", "static"], f"(k, g~/(1 - c^2)) maps travelling waves onto static rods {subject}",
@@ -226,6 +231,18 @@ def _clear(expr: sp.Expr, c_value: Param) -> sp.Expr:
         if sp.fraction(sp.together(cleared))[1].is_number:
             return cleared
     raise ArithmeticError(f"the condition {expr} has a denominator other than a power of 1 - c^2")
+
+
+def solve_linear(expr: sp.Expr, symbol: sp.Symbol) -> sp.Expr:
+    """The root of ``expr = 0``, which must be a polynomial of degree one in ``symbol``.
+
+    >>> solve_linear(b - 2 * a - c**2 * (1 - a), b)
+    -a*c**2 + 2*a + c**2
+    """
+    poly = sp.Poly(sp.expand(expr), symbol)
+    if poly.degree() != 1:
+        raise ArithmeticError(f"expected an expression linear in {symbol}, got {expr}")
+    return canonical(-poly.coeff_monomial(1) / poly.coeff_monomial(symbol))
 
 
 @cache
@@ -331,11 +348,10 @@ def sech_wave(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rational, 
                     amplitude * sp.sech(nu * chi) * sp.sin(tau_value * chi)])
     values = {a: ratios[0], b: ratios[1], tau_symbol: tau_value}
     linear = sp.Poly(rod.curvature.xreplace(values), k_symbol).coeff_monomial(k_symbol)
-    (end_force,) = sp.solve(linear - nu**2, T)
-    values[T] = end_force
+    values[T] = solve_linear(linear - nu**2, T)
     local = {k_symbol: curvature, dk_symbol: curvature.diff(chi)}
     static_force = [f.xreplace(values).xreplace(local) for f in rod.forces]
-    _, inverse = static_change(c_value, effective_stiffness(a_value, b_value, c_value)[0])
+    _, inverse = static_change(a_value, b_value, c_value)
     return {
         "position": position,
         "tangent": position.diff(chi),
@@ -467,14 +483,14 @@ def audit_rows() -> list:
     reduced = identity_check("equivalent", ["(5.2)"], "(2.8) under the ansatz is d/dchi g~ = 0, d/dchi m~ + d3 x g~ = 0",
                              balance)
     printed_loc = CLAIMS["5-loc"].expr
-    derived_b = sp.solve(conditions()["binormal"], b)[0]
+    derived_b = solve_linear(conditions()["binormal"], b)
     coefficient = sp.Poly(printed_loc.lhs - printed_loc.rhs, b).coeff_monomial(b)
     shown = sp.Eq(coefficient * b, sp.expand(coefficient * derived_b))
     location = compare("5-loc", printed_loc, shown, via=via)
-    at_rest = sp.solve((printed_loc.lhs - printed_loc.rhs).xreplace({c: 0}), b)[0]
+    at_rest = solve_linear((printed_loc.lhs - printed_loc.rhs).xreplace({c: 0}), b)
     difference = (f"{location.difference}; at c = 0 the printed curve is b = {at_rest}, the derived one "
                   f"b = {derived_b.xreplace({c: 0})} (the static condition (4.4)); the printed (5.3) with b~ = 2 a~ "
-                  f"itself gives the derived b = {sp.factor(derived_b)}")
+                  f"itself gives the derived b = {derived_b}")
     return [
         compare("5.1a", CLAIMS["5.1a"].expr, tuple(force), via=via),
         compare("5.1b", CLAIMS["5.1b"].expr, tuple(moment), via=via),
@@ -545,22 +561,22 @@ def report(query):
     )
     symbolic = _symbolic_conditions()
     found = {name: canonical(expr.xreplace({a: a_value, b: b_value, c: c_value})) for name, expr in symbolic.items()}
-    solved = {name: sp.solve(expr, b) for name, expr in symbolic.items()}
-    entries = [{"name": name, "condition": found[name], "static": symbolic[name].xreplace({c: 0}),
-                "b": solved[name][0] if len(solved[name]) == 1 else None} for name in found]
+    solved = {name: solve_linear(expr, b) for name, expr in symbolic.items()}
+    entries = [{"name": name, "condition": found[name], "static": symbolic[name].xreplace({c: 0}), "b": solved[name]}
+               for name in found]
     on = _on_curve(found) if numeric else None
     printed, _ = _printed_localization()
     text = ("Twistless waves need the static branch condition at (a~, b~) (kovrod.twistless.branch_conditions), cleared\n"
             "of the factor 1 - c^2; localized (sech) members exist where the Duffing coefficient lam > 0.\n"
             f"The printed localization condition {printed.lhs} = {printed.rhs} differs from the derived binormal curve "
-            f"b = {sp.factor(solved['binormal'][0])} (see the audit).")
+            f"b = {solved['binormal']} (see the audit).")
     if numeric:
         text += "\n" + (f"(a, b, c) lies on the {on} curve." if on else "(a, b, c) lies on no twistless curve.")
     localization = Step(
         "Conditions for twistless (localized) waves",
         text,
         equations=[Equation(f"{e['name']}: 0", e["condition"], "5-loc" if e["name"] == "binormal" else "") for e in entries]
-        + [Equation(f"{e['name']}: b", e["b"]) for e in entries if e["b"] is not None],
+        + [Equation(f"{e['name']}: b", e["b"]) for e in entries],
         checks=static_limit_checks() + localization_checks(),
     )
     point = ((a_value, b_value, c_value), on) if on else ((WITNESS["a"], WITNESS["b"], WITNESS["c"]), "binormal")
@@ -586,3 +602,11 @@ def report(query):
     return Report("waves", {"a": a_value, "b": b_value, "c": c_value},
                   [dynamics, wave_ansatz, shifted, law_step, static, localization, witness], data,
                   title="Kovalevskaya waves: travelling waves of the dynamic rod")
+
+
+__all__ = [
+    "WITNESS", "ansatz", "audit_rows", "chi", "conditions", "domain_notes", "dynamic_witness", "effective_ratios",
+    "effective_stiffness", "equivalence_checks", "family", "localization_checks", "modified_moment", "reduction_checks",
+    "report", "sech_wave", "shifted_force", "solve_linear", "speed", "static_change", "static_limit_checks",
+    "travelling_equations", "travelling_system", "witness_checks",
+]

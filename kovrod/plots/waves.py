@@ -27,12 +27,12 @@ def condition_curves(speeds: Sequence[sp.Rational], count: int = 200,
 
     ``b`` is solved exactly from the condition (it is linear in ``b``) and then sampled.
     """
-    from kovrod.waves import conditions, speed
+    from kovrod.waves import conditions, solve_linear, speed
 
     a_values = np.linspace(*a_range, count)
     curves = {}
     for name, condition in conditions().items():
-        (solved,) = sp.solve(condition, b)
+        solved = solve_linear(condition, b)
         for value in speeds:
             function = sp.lambdify(a, solved.xreplace({c: speed(value)}), modules="numpy")
             curves[(name, value)] = np.asarray(function(a_values), dtype=float) * np.ones_like(a_values)
@@ -45,6 +45,7 @@ def plot_condition_curves(speeds: Sequence[sp.Rational] = (0, sp.Rational(1, 2),
     import matplotlib.pyplot as plt
 
     from kovrod.paper import CLAIMS
+    from kovrod.waves import solve_linear
 
     if ax is None:
         _, ax = plt.subplots(figsize=(6, 4.5))
@@ -56,7 +57,7 @@ def plot_condition_curves(speeds: Sequence[sp.Rational] = (0, sp.Rational(1, 2),
         ax.plot(a_values, curves[("normal", value)], "--", color=colour, label=f"normal, c = {value}")
         if printed:
             claim = CLAIMS["5-loc"].expr
-            (solved,) = sp.solve((claim.lhs - claim.rhs).xreplace({c: value}), b)
+            solved = solve_linear((claim.lhs - claim.rhs).xreplace({c: value}), b)
             ax.plot(a_values, sp.lambdify(a, solved, modules="numpy")(a_values) * np.ones_like(a_values), ":",
                     color=colour, label=f"(5-loc) as printed, c = {value}")
     ax.set_xlabel("a")
