@@ -32,6 +32,7 @@ TARGETS: dict[str, tuple[str, bool]] = {
     "twistless": ("kovrod.twistless", True),
     "waves": ("kovrod.waves", True),
     "cases": ("kovrod.cases", True),
+    "search": ("kovrod.search", False), "painleve": ("kovrod.painleve", False),
 }
 
 SUFFIX = {"text": "txt", "json": "json", "latex": "tex"}
