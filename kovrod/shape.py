@@ -1,0 +1,193 @@
+"""Rod shapes: the material frame and the centreline from the twist vector ``k(s)``.
+
+The directors obey ``d_i' = k x d_i`` with ``k = k1 d1 + k2 d2 + k3 d3``; with the
+rows of ``Q`` the directors in space, ``Q' = W(s) Q``, ``W_ij = eps_ijl k_l``,
+a linear equation whose coefficient depends on ``s`` only.  It is integrated
+with the fourth-order Magnus method (two Gauss points): each step multiplies
+by the exact rotation ``exp(-[w]x)`` (Rodrigues' formula) with
+
+    w = h/2 (k(a) + k(b)) + sqrt(3)/12 h^2 (k(a) x k(b)),
+
+so the frame stays orthonormal to rounding whatever the step.  The
+material frame never degenerates (the Frenet frame breaks where the
+curvature vanishes).  The centreline ``R' = d3`` follows by Simpson's rule
+with the frame at the midpoint from a half Magnus step.
+
+A circle: ``k = (0, 1, 0)``, so ``d3' = d1`` and ``d1' = -d3``; from ``d1 = e1``,
+``d3 = e3`` the centreline is ``R(s) = (1 - cos s, 0, sin s)``, and ``R(pi) = (2, 0, 0)``.
+
+>>> import numpy as np
+>>> rod = reconstruct(lambda s: np.tile([0.0, 1.0, 0.0], (len(s), 1)), np.linspace(0, np.pi, 65))
+>>> bool(np.allclose(rod.centreline[-1], [2.0, 0.0, 0.0], atol=1e-8)), rod.orthonormality_error < 1e-14
+(True, True)
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from kovrod.params import InputError
+
+Twist = Callable[[np.ndarray], np.ndarray]
+
+
+@dataclass(frozen=True)
+class Rod:
+    """Arc lengths ``s`` (n,), frames (n, 3, 3) with rows ``d1, d2, d3`` in space, centreline (n, 3)."""
+
+    s: np.ndarray
+    frames: np.ndarray
+    centreline: np.ndarray
+
+    @property
+    def orthonormality_error(self) -> float:
+        """``max_s |Q Q^T - I|`` (entrywise): the drift of the frame from a rotation."""
+        gram = np.einsum("nij,nkj->nik", self.frames, self.frames)
+        return float(np.max(np.abs(gram - np.eye(3))))
+
+    def director(self, i: int) -> np.ndarray:
+        """``d_i`` (i = 1, 2, 3) along the rod, shape (n, 3)."""
+        return self.frames[:, i - 1, :]
+
+
+def skew(vectors: np.ndarray) -> np.ndarray:
+    """``[v]x`` for each row ``v``: the matrices with ``[v]x u = v x u``, shape (m, 3, 3)."""
+    x, y, z = vectors[..., 0], vectors[..., 1], vectors[..., 2]
+    zero = np.zeros_like(x)
+    return np.stack([np.stack([zero, -z, y], -1), np.stack([z, zero, -x], -1), np.stack([-y, x, zero], -1)], -2)
+
+
+def rotation(vectors: np.ndarray) -> np.ndarray:
+    """``exp(-[w]x)`` for each row ``w`` by Rodrigues' formula (exact rotations), shape (m, 3, 3).
+
+    >>> bool(np.allclose(rotation(np.array([[0.0, 0.0, np.pi / 2]]))[0] @ [1.0, 0.0, 0.0], [0.0, -1.0, 0.0]))
+    True
+    """
+    angle = np.linalg.norm(vectors, axis=-1)[..., None, None]
+    small = angle < 1e-8
+    safe = np.where(small, 1.0, angle)
+    # sin(t)/t and (1 - cos t)/t^2, with their series where t is tiny.
+    first = np.where(small, 1.0 - angle**2 / 6.0, np.sin(safe) / safe)
+    second = np.where(small, 0.5 - angle**2 / 24.0, (1.0 - np.cos(safe)) / safe**2)
+    generator = skew(-vectors)
+    return np.eye(3) + first * generator + second * (generator @ generator)
+
+
+_GAUSS = np.sqrt(3.0) / 6.0
+
+
+def magnus_step(twist: Twist, start: np.ndarray, step: np.ndarray) -> np.ndarray:
+    """The rotations carrying ``Q(start)`` to ``Q(start + step)`` (fourth order), shape (m, 3, 3)."""
+    left = twist(start + (0.5 - _GAUSS) * step)
+    right = twist(start + (0.5 + _GAUSS) * step)
+    h = step[:, None]
+    vector = h / 2 * (left + right) + np.sqrt(3.0) / 12 * h**2 * np.cross(left, right)
+    return rotation(vector)
+
+
+def reconstruct(twist: Twist, s: np.ndarray, frame0: np.ndarray | None = None,
+                origin: np.ndarray | None = None) -> Rod:
+    """The rod with twist vector ``twist(s)`` (body components, (m,) -> (m, 3)) sampled at ``s``.
+
+    ``frame0`` (rows ``d1, d2, d3`` at ``s[0]``; default the identity) and
+    ``origin`` (default 0) place it in space.
+    """
+    s = np.asarray(s, dtype=float)
+    if s.ndim != 1 or len(s) < 2 or not np.all(np.diff(s) > 0):
+        raise InputError("the arc lengths must be a strictly increasing 1-D array of at least two points")
+    q0 = np.eye(3) if frame0 is None else np.asarray(frame0, dtype=float)
+    if q0.shape != (3, 3) or np.max(np.abs(q0 @ q0.T - np.eye(3))) > 1e-12 or np.linalg.det(q0) < 0:
+        raise InputError("frame0 must be a proper rotation matrix (rows d1, d2, d3)")
+    start, steps = s[:-1], np.diff(s)
+    full = magnus_step(twist, start, steps)
+    half = magnus_step(twist, start, steps / 2)
+    frames = np.empty((len(s), 3, 3))
+    frames[0] = q0
+    for n, step in enumerate(full):
+        frames[n + 1] = step @ frames[n]
+    middle = np.einsum("nij,njk->nik", half, frames[:-1])[:, 2, :]  # d3 at the midpoints
+    tangents = frames[:, 2, :]
+    increments = steps[:, None] / 6 * (tangents[:-1] + 4 * middle + tangents[1:])
+    centreline = np.zeros((len(s), 3)) if origin is None else np.tile(np.asarray(origin, float), (len(s), 1))
+    centreline[1:] += np.cumsum(increments, axis=0)
+    return Rod(s, frames, centreline)
+
+
+def grid(start: float, stop: float, spacing: float) -> np.ndarray:
+    """Uniform arc lengths from ``start`` to ``stop`` with at most ``spacing`` between points.
+
+    >>> grid(0.0, 1.0, 0.3)
+    array([0.  , 0.25, 0.5 , 0.75, 1.  ])
+    """
+    if not stop > start or not spacing > 0:
+        raise InputError(f"expected start < stop and a positive spacing, got {start}, {stop}, {spacing}")
+    return np.linspace(start, stop, int(np.ceil((stop - start) / spacing)) + 1)
+
+
+
+@dataclass(frozen=True)
+class Localized:
+    """A homoclinic twistless rod sampled for plotting, with how its window and spacing were chosen."""
+
+    rod: Rod
+    branch: str
+    window: float
+    spacing: float
+    width: float
+    force: np.ndarray
+
+
+def homoclinic_rod(branch: str = "binormal", a_value="1/2", b_value=1, lam=1, torsion=1, *, eps: float = 1e-3,
+                   angle: float = 0.05, refine: int = 1) -> Localized:
+    """The homoclinic rod of :func:`kovrod.twistless.homoclinic_orbit`, placed with its force along +x.
+
+    Window: ``|s| <= acosh(1/eps)/mu``, where the curvature ``2 mu sech(mu s)`` has
+    dropped to ``eps`` times its peak (outside, the rod is straight to that
+    accuracy).  Spacing: the frame turns by at most ``angle/refine`` radians per
+    sample (``angle / max |k|``, ``|k|^2 = k^2 + tau^2``, largest at the peak).
+    The ribbon's half-width is 0.4 times the radius ``k/(k^2 + tau^2)`` of the central helix.
+    """
+    import sympy as sp
+
+    from kovrod.twistless import homoclinic_orbit
+
+    if not 0 < eps < 1 or not angle > 0 or int(refine) != refine or refine < 1:
+        raise InputError(f"expected 0 < eps < 1, angle > 0 and a positive integer refine, got {eps}, {angle}, {refine}")
+    orbit = homoclinic_orbit(branch, a_value, b_value, lam, torsion)
+    rate = float(orbit.rate)
+    window = float(np.arccosh(1 / eps)) / rate
+    s_symbol = sp.Symbol("s", real=True)
+    components = [sp.lambdify(s_symbol, x, modules="numpy") for x in orbit.closed_form]
+
+    def state(arc: np.ndarray) -> np.ndarray:
+        return np.stack([np.broadcast_to(np.asarray(f(arc), dtype=float), arc.shape) for f in components])
+
+    peak = np.linalg.norm(np.array(orbit.initial[:3], dtype=float))
+    coarse = grid(-window, window, angle / peak)
+    arc = np.linspace(-window, window, (len(coarse) - 1) * int(refine) + 1)
+
+    def twist(arc: np.ndarray) -> np.ndarray:
+        return state(arc)[:3].T
+
+    rod = reconstruct(twist, arc)
+    force_body = state(np.array([-window]))[3:, 0]
+    force = rod.frames[0].T @ force_body
+    turn = _align(force / np.linalg.norm(force))
+    placed = Rod(rod.s, rod.frames @ turn.T, rod.centreline @ turn.T)
+    kappa, twist_rate = float(orbit.initial[0] + orbit.initial[1]), float(orbit.initial[2])
+    width = 0.4 * abs(kappa) / (kappa**2 + twist_rate**2)
+    return Localized(placed, branch, window, float(arc[1] - arc[0]), width, turn @ force)
+
+
+def _align(direction: np.ndarray) -> np.ndarray:
+    """A rotation taking the unit vector ``direction`` to ``e_x``."""
+    axis = np.cross(direction, [1.0, 0.0, 0.0])
+    sine, cosine = np.linalg.norm(axis), float(direction[0])
+    if sine < 1e-15:
+        return np.eye(3) if cosine > 0 else np.diag([-1.0, -1.0, 1.0])
+    return rotation(-axis[None, :] / sine * np.arctan2(sine, cosine))[0]
+
+__all__ = ["Localized", "Rod", "grid", "homoclinic_rod", "magnus_step", "reconstruct", "rotation", "skew"]

@@ -1,0 +1,101 @@
+"""Tests for kovrod.shape (material frame and centreline) and the Fig. 5 ribbons (kovrod.plots.rods)."""
+
+import numpy as np
+import pytest
+
+from kovrod import shape
+from kovrod.params import InputError
+
+
+def _constant(vector):
+    return lambda s: np.tile(np.asarray(vector, float), (len(s), 1))
+
+
+def test_rotation_is_rodrigues():
+    """exp(-[w]x) for w = (0, 0, t) is the rotation by -t about e3: e1 -> (cos t, -sin t, 0); tiny w uses the series."""
+    t = 0.7
+    matrix = shape.rotation(np.array([[0.0, 0.0, t], [1e-10, 0.0, 0.0]]))
+    assert np.allclose(matrix[0] @ [1.0, 0.0, 0.0], [np.cos(t), -np.sin(t), 0.0], atol=1e-15)
+    assert np.allclose(matrix[1], np.eye(3), atol=1e-9)
+
+
+def test_constant_twist_is_a_helix():
+    """Constant k = (0, kappa, tau): a helix of radius kappa/(kappa^2 + tau^2) about the fixed Darboux vector
+    w = k1 d1 + k2 d2 + k3 d3 (in space), advancing tau/|k| per unit arc length along it.  The Magnus step is exact
+    for constant k, so the frame is exp(-s [k]x) Q0 to rounding."""
+    kappa, tau = 0.8, 0.6
+    s = np.linspace(0.0, 20.0, 401)
+    rod = shape.reconstruct(_constant([0.0, kappa, tau]), s)
+    exact = shape.rotation(np.outer(s, [0.0, kappa, tau]))
+    assert np.max(np.abs(rod.frames - exact)) < 1e-12
+    axis = np.array([0.0, kappa, tau]) / np.hypot(kappa, tau)  # Darboux vector in space (Q0 = I)
+    radius = kappa / (kappa**2 + tau**2)
+    # The axis passes at distance radius along the principal normal N(0) = d1(0) = e1 (d3' = k2 d1 - k1 d2).
+    relative = rod.centreline - radius * np.array([1.0, 0.0, 0.0])
+    along = relative @ axis
+    radial = relative - np.outer(along, axis)
+    assert np.allclose(np.linalg.norm(radial, axis=1), radius, atol=1e-9)
+    assert np.allclose(along, s * tau / np.hypot(kappa, tau), atol=1e-9)
+
+
+def test_fourth_order_convergence():
+    """Magnus (Gauss, order 4) with Simpson: halving the step divides the centreline error by about 16."""
+    twist = lambda s: np.stack([np.sin(s), 1 + 0.5 * np.cos(2 * s), 0.3 + 0 * s], axis=1)  # noqa: E731
+    reference = shape.reconstruct(twist, np.linspace(0, 6, 3201)).centreline[-1]
+    errors = [np.linalg.norm(shape.reconstruct(twist, np.linspace(0, 6, n + 1)).centreline[-1] - reference)
+              for n in (50, 100)]
+    assert 12 < errors[0] / errors[1] < 20
+
+
+def test_bad_input():
+    with pytest.raises(InputError, match="strictly increasing"):
+        shape.reconstruct(_constant([0, 1, 0]), np.array([0.0, 1.0, 1.0]))
+    with pytest.raises(InputError, match="proper rotation"):
+        shape.reconstruct(_constant([0, 1, 0]), np.linspace(0, 1, 5), frame0=np.diag([1.0, 1.0, -1.0]))
+    with pytest.raises(InputError):
+        shape.homoclinic_rod(eps=2.0)
+
+
+@pytest.mark.parametrize("branch, a, b", [("binormal", "1/2", 1), ("normal", "1/2", 2)])
+def test_homoclinic_rod(branch, a, b):
+    """Window: sech(mu S) = eps, so S = acosh(1/eps)/mu (lam = 1/4: mu = 1/2, eps = 1e-2: S = 2 acosh(100) = 10.597).
+    Spacing: angle/|k(0)|, |k(0)|^2 = 4 lam + tau^2 = 2.  The frame stays orthonormal below 1e-12; the ends are
+    straight and along the force g = T d3 (k -> 0 there, g1 = -a k' -> 0, g2 -> 0)."""
+    rod = shape.homoclinic_rod(branch, a, b, "1/4", 1, eps=1e-2)
+    assert rod.window == pytest.approx(2 * np.arccosh(100.0), rel=1e-12)
+    assert 0.05 / np.sqrt(2.0) * 0.99 < rod.spacing <= 0.05 / np.sqrt(2.0)
+    assert rod.rod.orthonormality_error < 1e-12
+    for end in (0, -1):
+        assert np.allclose(rod.rod.director(3)[end], [1.0, 0.0, 0.0], atol=2e-2)
+    assert np.allclose(rod.force / np.linalg.norm(rod.force), [1.0, 0.0, 0.0], atol=1e-12)
+
+
+def test_fig5_sampling_tolerance():
+    """Halving the spacing moves no point of the picture by more than 1e-3 of its extent: compare the ribbon edges
+    at the common samples and the coarse polyline's chord midpoints with the fine samples between them
+    (chord sagitta ~ h^2 |k| / 8 with h |k| <= 0.05: below 3e-4 / |k| here)."""
+    from kovrod.plots.rods import FIGURE5, ribbon
+
+    for branch, a, b in FIGURE5:
+        coarse, fine = (shape.homoclinic_rod(branch, a, b, "1/4", 1, eps=1e-2, refine=r) for r in (1, 2))
+        edges_c, edges_f = np.array(ribbon(coarse)), np.array(ribbon(fine))
+        extent = np.ptp(edges_f.reshape(3, -1), axis=1).max()
+        assert np.max(np.abs(edges_f[:, :, ::2] - edges_c)) < 1e-3 * extent
+        chords = (edges_c[:, :, 1:] + edges_c[:, :, :-1]) / 2
+        assert np.max(np.abs(edges_f[:, :, 1::2] - chords)) < 1e-3 * extent
+        # control: with 20 times the angle per sample (1 rad), the chords miss the curve by more than the tolerance
+        rough, rough_fine = (shape.homoclinic_rod(branch, a, b, "1/4", 1, eps=1e-2, angle=1.0, refine=r) for r in (1, 2))
+        edges_r, edges_rf = np.array(ribbon(rough)), np.array(ribbon(rough_fine))
+        chords = (edges_r[:, :, 1:] + edges_r[:, :, :-1]) / 2
+        assert np.max(np.abs(edges_rf[:, :, 1::2] - chords)) > 1e-3 * extent
+
+
+def test_figures_render():
+    """Fig. 5 has two 3-D panels; the departure chart has the predicted line and one series per method."""
+    pytest.importorskip("matplotlib")
+    from kovrod.plots.rods import departure_chart, figure5
+
+    figure = figure5()
+    assert len(figure.axes) == 2 and all(ax.name == "3d" for ax in figure.axes)
+    chart = departure_chart({"double": [(16, 15.7)], "mpmath": [(20, 21.9), (30, 33.2)]})
+    assert len(chart.axes[0].lines) == 3
