@@ -154,6 +154,24 @@ def effective_ratios(a_value: Param = a, b_value: Param = b, c_value: Param = c)
     return canonical(second / first), canonical(third / first)
 
 
+def admissible_ratios(a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None,
+                      c_value: Exact | sp.Expr | None = None) -> tuple[sp.Expr, sp.Expr]:
+    """:func:`effective_ratios`, refused where the static rod is not defined (a number ``b~ <= 0``).
+
+    >>> admissible_ratios("1/2", "1/10", "1/2")
+    Traceback (most recent call last):
+    ...
+    kovrod.params.InputError: the wave's torsional ratio b~ = -11/30 at (a, b, c) = (1/2, 1/10, 1/2) is not positive; expected b~ > 0, the domain of the static rod
+    """
+    a_value, b_value = stiffness(a_value, b_value)
+    c_value = speed(c_value)
+    ratios = effective_ratios(a_value, b_value, c_value)
+    if ratios[1].is_number and ratios[1] <= 0:
+        raise InputError(f"the wave's torsional ratio b~ = {ratios[1]} at (a, b, c) = ({a_value}, {b_value}, {c_value}) "
+                         "is not positive; expected b~ > 0, the domain of the static rod")
+    return ratios
+
+
 def _parameters(*values: Param) -> tuple[sp.Symbol, ...]:
     return tuple(p for p in (a, b, c) if any(sp.sympify(v).has(p) for v in values))
 
@@ -205,14 +223,14 @@ def static_change(a_value: Param = a, b_value: Param = b, c_value: Param = c) ->
 
 
 def equivalence_checks(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> list[Check]:
-    """Prove that travelling waves are exactly the static rods with ratios ``(a~, b~)``.
+    """Prove that travelling waves are exactly the static rods with ratios ``(a~, b~)`` (refused for ``b~ <= 0``).
 
     The change ``(k, g) -> (k, (g - c^2 e3)/(1 - c^2))`` carries the wave's
     System onto :func:`kovrod.kirchhoff.static_system` at ``(a~, b~)``, and its
     inverse carries the static System back: the flows are conjugate.
     """
+    ratios = admissible_ratios(a_value, b_value, c_value)
     wave = travelling_system(a_value, b_value, c_value)
-    ratios = effective_ratios(a_value, b_value, c_value)
     static = static_system(*ratios)
     forward, inverse = static_change(a_value, b_value, c_value)
     subject = f"(a, b~) = ({ratios[0]}, {ratios[1]})"
@@ -267,13 +285,9 @@ def conditions(a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr 
     >>> conditions("1/2", "9/8", "1/2")
     {'binormal': 0, 'normal': -3/4}
     """
+    admissible_ratios(a_value, b_value, c_value)
     a_value, b_value = stiffness(a_value, b_value)
-    c_value = speed(c_value)
-    ratio = effective_ratios(a_value, b_value, c_value)[1]
-    if ratio.is_number and ratio <= 0:
-        raise InputError(f"the wave's torsional ratio b~ = {ratio} at (a, b, c) = ({a_value}, {b_value}, {c_value}) "
-                         "is not positive; expected b~ > 0, the domain of the static rod")
-    values = {a: a_value, b: b_value, c: c_value}
+    values = {a: a_value, b: b_value, c: speed(c_value)}
     return {name: canonical(expr.xreplace(values)) for name, expr in _symbolic_conditions().items()}
 
 
@@ -520,8 +534,12 @@ def report(query):
     dynamics = Step(
         "Dynamic equations (2.8), from the vector form",
         "d_i' = k x d_i, d_i_t = w x d_i; g' = R_tt; m' + d3 x g = a d1 x d1_tt + d2 x d2_tt; m = k1 d1 + a k2 d2 + b k3 d3.\n"
-        "The cross-section (second moments J11, J22 about d1, d2; a = J11/J22) gives the bending law and the\n"
-        "rotational inertia I: the angular momentum density is I w.  Mixed derivatives give the compatibility rows.",
+        "Assumed: centroidal principal axes of the section (second moments J11 = int x1^2, J22 = int x2^2), a rigid\n"
+        "section (no warping), axial strain (k x p).d3 at p = x1 d1 + x2 d2, torsional stiffness b a free parameter;\n"
+        "scaled by the d1 quantities E J22 and rho J22.  Then a = J11/J22 is both the (2.8c) ratio and the factor of\n"
+        "d1 x d1_tt in (2.8b), as printed; in (2.3)'s names a = I2/I1 (the sentence after (2.8) says I1/I2, which\n"
+        "contradicts (2.8c) and 0 < a <= 1).  The rotational inertia I gives the angular momentum density I w.\n"
+        "Mixed derivatives give the compatibility rows: k_t - w' = w x k for the space vectors.",
         equations=[Equation("I", list(inertia_matrix(a_value).diagonal()), note="rotational inertia, scaled by rho J22"),
                    Equation("0", list(frame_compatibility()), note="(d_i')_t = (d_i_t)': k_t - w_s - k x w"),
                    Equation("0", list(position_compatibility()), note="(R')_t = (R_t)': v_s + k x v - w x d3")],
@@ -605,7 +623,7 @@ def report(query):
 
 
 __all__ = [
-    "WITNESS", "ansatz", "audit_rows", "chi", "conditions", "domain_notes", "dynamic_witness", "effective_ratios",
+    "WITNESS", "admissible_ratios", "ansatz", "audit_rows", "chi", "conditions", "domain_notes", "dynamic_witness", "effective_ratios",
     "effective_stiffness", "equivalence_checks", "family", "localization_checks", "modified_moment", "reduction_checks",
     "report", "sech_wave", "shifted_force", "solve_linear", "speed", "static_change", "static_limit_checks",
     "travelling_equations", "travelling_system", "witness_checks",

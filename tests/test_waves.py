@@ -140,8 +140,9 @@ def test_refusals():
         speed(0.5)
     with pytest.raises(InputError, match="d3 stiffness"):
         travelling_system(R(1, 2), R(3, 8), R(1, 2))
-    with pytest.raises(InputError, match="b~ = -11/30"):
-        conditions("1/2", "1/10", "1/2")
+    for refused in (conditions, equivalence_checks):
+        with pytest.raises(InputError, match="b~ = -11/30"):
+            refused(R(1, 2), R(1, 10), R(1, 2))
 
 
 def test_domain_is_stated_explicitly():
