@@ -19,7 +19,7 @@ Each numerical result carries its error estimate and raises :class:`AccuracyErro
 when the estimate exceeds the requested tolerance.
 
 >>> ellipse_ratios()
-(A**2/B**2, 2*A**2/(A**2*sigma + A**2 + B**2*sigma + B**2))
+(A**2/B**2, 2*A**2/((A**2 + B**2)*(sigma + 1)))
 >>> round(rectangle(1.0, 0.0).b, 6)
 0.843462
 """
