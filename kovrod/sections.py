@@ -57,6 +57,10 @@ class Section:
     torsion: float
     b_error: float
 
+    def __post_init__(self) -> None:
+        for name in ("shape", "sigma", "a", "b", "torsion", "b_error"):
+            object.__setattr__(self, name, float(getattr(self, name)))
+
 
 # ---------------------------------------------------------------- ellipse, exact
 
