@@ -242,3 +242,57 @@ def test_kovalevskaya_section_points_keep_c4():
     x0 = level_states(0.3, 0.7, spread_angles(1))
     (points,) = poincare_section("3/10", "7/10", x0, 60.0)
     assert np.ptp(c4(list(points.T))[0]) > 1e-2
+
+
+def test_fig6_curves_from_the_catalogue_and_from_the_paper():
+    """Both sources give the Lagrange line a = 1 and the Kovalevskaya point (1/2, 1) as
+    completely integrable (catalogue) or printed (paper), and the Steklov-Bobylev lines."""
+    from kovrod.plots.chaos import _zero_set_key, fig6_curves
+
+    for source in ("catalogue", "paper"):
+        keys = {_zero_set_key(c) for c in fig6_curves(source)}
+        assert ("a - 1",) in keys and ("a - 1/2", "b - 1") in keys
+        assert ("a - b/2",) in keys and ("b - 2",) in keys
+    complete = {_zero_set_key(c) for c in fig6_curves("catalogue") if c.integrability == "complete"}
+    assert ("a - 1/4", "b - 1") not in complete  # Goryachev-Chaplygin: only on a level set
+    with pytest.raises(ValueError):
+        fig6_curves("elsewhere")
+
+
+def test_curve_branches():
+    """b = 2a on [0, 1] x [0, 3] is one segment from (0, 0) to (1, 2); the printed Chaplygin II
+    curve 4a = 9 (2a - b)(2 - b) is quadratic in b: at a = 1/2 it reads 2 = 9 (1 - b)(2 - b),
+    i.e. 9 b^2 - 27 b + 16 = 0, so b = (27 -+ sqrt(729 - 576))/18 = (27 -+ sqrt(153))/18;
+    a = 1 (no b) is a vertical segment; the Kovalevskaya point is one point."""
+    from kovrod.plots.chaos import Curve, curve_branches
+    from kovrod.symbols import b
+
+    (line,) = curve_branches(Curve("", (b - 2 * a,), "derived"), (0, 1), (0, 3))
+    assert np.allclose(line[[0, -1]], [[0, 0], [1, 2]])
+    branches = curve_branches(Curve("", (4 * a - 9 * (2 * a - b) * (2 - b),), "printed"), (0.01, 1), (0, 3), count=199)
+    at_half = sorted(br[np.argmin(np.abs(br[:, 0] - 0.5)), 1] for br in branches
+                     if np.min(np.abs(br[:, 0] - 0.5)) < 1e-12)
+    assert np.allclose(at_half, [(27 - np.sqrt(153)) / 18, (27 + np.sqrt(153)) / 18])
+    (vertical,) = curve_branches(Curve("", (a - 1,), "printed"), (0, 1), (0, 2))
+    assert np.allclose(vertical, [[1, 0], [1, 2]])
+    (point,) = curve_branches(Curve("", (a - sp.Rational(1, 2), b - 1), "printed"), (0, 1), (0, 2))
+    assert point.tolist() == [[0.5, 1.0]]
+
+
+def test_map_and_section_figures(tmp_path):
+    """The figures render (Agg) from a map file and from orbits, and refuse an unknown quantity."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from kovrod.chaosmap import MapSpec, chaos_map
+    from kovrod.plots.chaos import chaos_map_figure, section_figure
+
+    spec = MapSpec(("1/2", 1), ("1/2", 2), 2, ics=1, s_end=10, samples=21)
+    chaos_map(spec, tmp_path / "m.npz", workers=1, progress=False)
+    for quantity in ("megno", "regular"):
+        chaos_map_figure(tmp_path / "m.npz", quantity=quantity, path=tmp_path / f"{quantity}.png")
+        assert (tmp_path / f"{quantity}.png").stat().st_size > 1000
+    with pytest.raises(ValueError, match="quantity"):
+        chaos_map_figure(tmp_path / "m.npz", quantity="lyapunov")
+    section_figure("1/2", 1, level_states(0.5, 1.0, spread_angles(1)), 20.0, path=tmp_path / "s.png")
+    assert (tmp_path / "s.png").stat().st_size > 1000

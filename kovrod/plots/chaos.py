@@ -1,14 +1,15 @@
 """Figures of the chaos map: MEGNO over the (a, b) plane with the curves of Fig. 6, and Poincaré sections.
 
-The overlaid curves (:func:`fig6_curves`) come from :mod:`kovrod.cases` when
-that catalogue is available; otherwise from the derived twistless branches
-(:func:`kovrod.twistless.branch_conditions`: the Steklov–Bobylev lines) plus
-the paper's Fig. 6 caption and section 4.1 list, labelled "as printed".
+The overlaid curves (:func:`fig6_curves`) come from the catalogue
+:mod:`kovrod.cases` (derived from the rigid-body cases); without it, from the
+derived twistless branches (:func:`kovrod.twistless.branch_conditions`: the
+Steklov–Bobylev lines) plus the paper's Fig. 6 caption and section 4.1 list,
+labelled "as printed".  Completely integrable sets are drawn solid, partial
+cases dashed, printed-only ones dotted.
 matplotlib is imported inside the functions only (extra ``plot``).
 
->>> curves = fig6_curves()
->>> [c.label for c in curves if c.provenance == "derived"]
-['Steklov-Bobylev b = 2a (derived)', 'Steklov-Bobylev b = 2 (derived)']
+>>> sorted({c.integrability for c in fig6_curves("catalogue")})
+['complete', 'on a level set', 'particular solutions']
 """
 
 from __future__ import annotations
@@ -28,51 +29,79 @@ from kovrod.symbols import b as B_SYMBOL
 
 @dataclass(frozen=True)
 class Curve:
-    """A set in the (a, b) plane: the common zeros of ``equations`` (one: a curve; two: points)."""
+    """A set in the (a, b) plane: the common zeros of ``equations`` (one: a curve; two: a point).
+
+    ``provenance`` is ``"catalogue"`` (:mod:`kovrod.cases`), ``"derived"`` (the
+    twistless branches) or ``"printed"`` (the paper's claim, not derived here);
+    ``integrability`` as in the catalogue (``"complete"``, ``"on a level set"``,
+    ``"particular solutions"``) or ``""`` when not known.
+    """
 
     label: str
     equations: tuple[sp.Expr, ...]
-    provenance: str  # "derived", "printed" or "catalogue"
+    provenance: str
+    integrability: str = ""
 
 
-def _from_catalogue() -> list[Curve] | None:
-    """The curves of :mod:`kovrod.cases`, if that module provides them as ``catalogue()`` entries."""
-    if importlib.util.find_spec("kovrod.cases") is None:
-        return None
-    cases = importlib.import_module("kovrod.cases")
-    entries = getattr(cases, "catalogue", None)
-    if entries is None:
-        return None
+def _point(value: Sequence[Any]) -> tuple[sp.Expr, sp.Expr]:
+    return (A_SYMBOL - sp.sympify(value[0]), B_SYMBOL - sp.sympify(value[1]))
+
+
+def _catalogue_curves() -> list[Curve]:
+    """Derived curves and points of :func:`kovrod.cases.catalogue`, plus printed ones it does not derive."""
+    from kovrod.cases import catalogue, same_curve
+
     curves = []
-    for entry in entries():
-        for equations in getattr(entry, "curves", ()):
-            equations = tuple(equations) if isinstance(equations, (tuple, list)) else (equations,)
-            curves.append(Curve(str(entry.name), tuple(sp.sympify(e) for e in equations), "catalogue"))
-    return curves or None
+    for entry in catalogue():
+        name, kind = entry["name"], entry["integrability"]
+        if kind == "none for rods":
+            continue
+        label = f"{name} ({kind})"
+        curves += [Curve(label, (curve,), "catalogue", kind) for curve in entry["curves"]]
+        curves += [Curve(label, _point(point), "catalogue", kind) for point in entry["points"]]
+        printed = entry["printed"]
+        curves += [Curve(f"{name} (as printed, not derived)", (curve,), "printed", kind) for curve in printed["curves"]
+                   if not any(same_curve(curve, derived) for derived in entry["curves"])]
+        curves += [Curve(f"{name} (as printed, not derived)", _point(point), "printed", kind)
+                   for point in printed["points"] if tuple(point) not in [tuple(p) for p in entry["points"]]]
+    return curves
 
 
-def fig6_curves() -> list[Curve]:
-    """The integrable curves and points of the paper's Fig. 6, each with where it comes from.
-
-    From :mod:`kovrod.cases` when available; otherwise the derived twistless
-    lines plus the printed claims ``fig6`` (Lagrange–Poisson a = 1, the
-    Kovalevskaya point) and ``4.1-list`` of :mod:`kovrod.paper`.
-    """
-    catalogue = _from_catalogue()
-    if catalogue is not None:
-        return catalogue
+def _paper_curves() -> list[Curve]:
+    """The derived twistless lines plus the printed claims ``fig6`` and ``4.1-list``."""
     from kovrod.paper import CLAIMS
     from kovrod.twistless import branch_conditions
 
     names = {"binormal": "Steklov-Bobylev b = 2a (derived)", "normal": "Steklov-Bobylev b = 2 (derived)"}
-    curves = [Curve(names.get(branch, f"{branch} (derived)"), (condition,), "derived")
+    curves = [Curve(names.get(branch, f"{branch} (derived)"), (condition,), "derived", "particular solutions")
               for branch, condition in branch_conditions().items()]
     for claim in ("fig6", "4.1-list"):
         for name, equations in CLAIMS[claim].expr.items():
-            if all(not sp.sympify(e).free_symbols for e in equations):  # a point (a, b)
-                equations = (A_SYMBOL - equations[0], B_SYMBOL - equations[1])
+            if all(not sp.sympify(e).free_symbols for e in equations):
+                equations = _point(equations)
             curves.append(Curve(f"{name} (as printed)", tuple(sp.sympify(e) for e in equations), "printed"))
     return curves
+
+
+def fig6_curves(source: str = "auto") -> list[Curve]:
+    """The integrable curves and points of the paper's Fig. 6, each with where it comes from.
+
+    ``source="catalogue"``: :func:`kovrod.cases.catalogue` (derived from the
+    rigid-body cases, plus any printed curve it does not derive, marked so);
+    ``"paper"``: the derived twistless lines plus the printed claims ``fig6``
+    and ``4.1-list`` of :mod:`kovrod.paper`; ``"auto"``: the catalogue when
+    :mod:`kovrod.cases` is installed.
+
+    >>> [c.label for c in fig6_curves("paper") if c.provenance == "derived"]
+    ['Steklov-Bobylev b = 2a (derived)', 'Steklov-Bobylev b = 2 (derived)']
+    """
+    if source == "auto":
+        source = "catalogue" if importlib.util.find_spec("kovrod.cases") is not None else "paper"
+    if source == "catalogue":
+        return _catalogue_curves()
+    if source == "paper":
+        return _paper_curves()
+    raise ValueError(f"source must be 'auto', 'catalogue' or 'paper', got {source!r}")
 
 
 def curve_branches(curve: Curve, a_range: Sequence[float], b_range: Sequence[float],
@@ -161,29 +190,39 @@ def chaos_map_figure(result: Any, *, quantity: str = "megno", curves: bool = Tru
     return figure
 
 
+def _zero_set_key(curve: Curve) -> tuple[str, ...]:
+    """The curve's numerators made monic: equal keys mean the same zero set (up to scalar factors)."""
+    numerators = (sp.fraction(sp.together(e))[0] for e in curve.equations)
+    return tuple(str(sp.Poly(n, A_SYMBOL, B_SYMBOL, domain="QQ").monic().as_expr()) for n in numerators)
+
+
 def _overlay(ax: Any, curves: list[Curve], a_range: tuple[float, float], b_range: tuple[float, float]) -> None:
-    styles = {"derived": "-", "catalogue": "-", "printed": "--"}
-    seen: set[tuple[str, ...]] = set()
-    colours = iter(["#0277bd", "#2e7d32", "#ef6c00", "#c62828", "#6a1b9a", "#00838f", "#9e9d24", "#ad1457",
-                    "#4e342e", "#37474f"])
+    palette = iter(["#0277bd", "#2e7d32", "#ef6c00", "#c62828", "#6a1b9a", "#00838f", "#9e9d24", "#ad1457",
+                    "#4e342e", "#37474f", "#1565c0", "#558b2f"])
+    colours: dict[str, str] = {}
+    drawn: set[tuple[str, ...]] = set()
     for curve in curves:
         branches = curve_branches(curve, a_range, b_range)
         if not branches:
             continue
-        key = tuple(str(sp.expand(sp.fraction(sp.together(e))[0])) for e in curve.equations)
-        colour = next(colours, "#000000")
-        for i, branch in enumerate(branches):
-            label = (curve.label if key not in seen else curve.label + " (same curve)") if i == 0 else None
+        key = _zero_set_key(curve)
+        new_label = curve.label not in colours
+        colour = colours.setdefault(curve.label, next(palette, "#000000"))
+        label = (curve.label + (" (same curve as above)" if key in drawn else "")) if new_label else None
+        for branch in branches:
             if len(branch) == 1:
                 ax.plot(branch[:, 0], branch[:, 1], marker="*", markersize=13, color=colour, markeredgecolor="k",
                         linestyle="none", label=label)
             else:
-                style = ":" if key in seen else styles.get(curve.provenance, "-")
-                ax.plot(branch[:, 0], branch[:, 1], linestyle=style, color=colour, lw=1.6, label=label)
-        seen.add(key)
+                style = ":" if key in drawn or curve.provenance == "printed" else \
+                    "-" if curve.integrability == "complete" else "--"
+                ax.plot(branch[:, 0], branch[:, 1], linestyle=style, color=colour,
+                        lw=2.4 if curve.integrability == "complete" else 1.5, label=label)
+            label = None
+        drawn.add(key)
     ax.set_xlim(*a_range)
     ax.set_ylim(*b_range)
-    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=3, frameon=False)
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=2, frameon=False)
 
 
 def section_figure(a: Any, b: Any, x0: Any, s_end: float, *, ax: Any = None,
