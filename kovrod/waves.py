@@ -127,6 +127,7 @@ def modified_moment(a_value: Param = a, b_value: Param = b, c_value: Param = c) 
     return moment.xreplace(ansatz(c_value)).applyfunc(sp.expand)
 
 
+@cache
 def effective_stiffness(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     """The diagonal of the effective constitutive law ``m~ = B~ k`` (paper's (5.3)).
 
@@ -392,7 +393,8 @@ def dynamic_witness(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rati
     names = list(wave)
     closed = sp.lambdify(chi, [list(wave[name]) for name in names], modules="mpmath")
 
-    def state(s, t):
+    @cache  # mpmath.diff samples the same (s, t) for every component and field; the key includes the precision
+    def evaluate(s, t, precision):
         parts = dict(zip(names, closed(s - mpmath.mpf(c_value.p) / c_value.q * t)))
         tangent = parts["tangent"]
         normal = [x / parts["curvature"][0] for x in parts["bend"]]
@@ -404,7 +406,7 @@ def dynamic_witness(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rati
         return {"position": parts["position"], "d1": d1, "d2": d2, "d3": tangent, "twist": parts["twist"], "force": force}
 
     def field(name):
-        return lambda s, t: state(s, t)[name]
+        return lambda s, t: evaluate(s, t, mpmath.mp.prec)[name]
 
     with mpmath.workdps(dps):
         sample = [tuple(mpmath.mpf(sp.Rational(x).p) / sp.Rational(x).q for x in point) for point in points]
@@ -460,6 +462,7 @@ def family() -> dict:
     }
 
 
+@cache
 def _printed_localization():
     """The printed (5-loc) as a curve ``= 0``, and the curve the printed (5.3) gives with ``b~ = 2 a~``."""
     from kovrod.paper import CLAIMS
@@ -603,7 +606,7 @@ def report(query):
         f"Numerical witness in (2.8): the closed-form {branch} sech wave at (a, b, c) = ({wa}, {wb}, {wc})",
         "R(s, t), d_i(s, t), g(s, t) from the closed form; (2.1a) and (2.8) evaluated with mpmath.diff at 40 digits.\n"
         "Negative control: the same construction off the curve (c + 1/10, or b + 1/10 where the condition is c-free).",
-        checks=witness_checks(wa, wb, wc, branch, points=(("1/3", "1/5"),)),
+        checks=witness_checks(wa, wb, wc, branch),
     )
     family_data = family()
     data = {
