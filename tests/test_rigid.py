@@ -1,0 +1,90 @@
+"""The Euler–Poisson equations (1.1) and their integrals (1.2)-(1.6)."""
+
+import pytest
+import sympy as sp
+
+from kovrod.integrals import conservation_check
+from kovrod.params import InputError
+from kovrod.rigid import (
+    I1, I2, I3, X1, X2, X3, audit_rows, euler_poisson, gamma1, gamma2, gamma3, integrals, kappa1, kappa2,
+    kappa3, kinetic_integrals, kovalevskaya_integral, linear_integrals, moments,
+)
+
+
+def test_field_by_hand():
+    """Components of I kappa' = I kappa x kappa + X x gamma and gamma' = gamma x kappa.
+
+    By hand, (I kappa x kappa)_1 = (I2 - I3) kappa2 kappa3 and (X x gamma)_1 = X2 gamma3 - X3 gamma2,
+    so I1 kappa1' = (I2 - I3) kappa2 kappa3 + X2 gamma3 - X3 gamma2; (gamma x kappa)_1 = gamma2 kappa3 - gamma3 kappa2.
+    """
+    field = euler_poisson().field
+    assert sp.expand(field[kappa1] * I1 - ((I2 - I3) * kappa2 * kappa3 + X2 * gamma3 - X3 * gamma2)) == 0
+    assert sp.expand(field[gamma1] - (gamma2 * kappa3 - gamma3 * kappa2)) == 0
+
+
+@pytest.mark.parametrize("name", ["C1", "C2", "C3"])
+def test_three_integrals_conserved(name):
+    """|gamma|^2, the energy 1/2 I kappa.kappa - X.gamma and L.gamma are conserved for every I, X."""
+    assert conservation_check(name, integrals()[name], euler_poisson()).status == "proved"
+
+
+def test_printed_energy_is_not_conserved():
+    """Negative control: with the printed + X.gamma, dC2/dt = 2 X.(gamma x kappa) (by hand), not zero."""
+    I = sp.diag(I1, I2, I3)
+    k, g, x = sp.Matrix([kappa1, kappa2, kappa3]), sp.Matrix([gamma1, gamma2, gamma3]), sp.Matrix([X1, X2, X3])
+    printed = (I * k).dot(k) / 2 + x.dot(g)
+    system = euler_poisson()
+    assert sp.expand(system.lie(printed) - 2 * x.dot(g.cross(k))) == 0
+    assert conservation_check("C2 printed", printed, system).status == "refuted"
+
+
+def test_lagrange_linear_integral_and_negative_control():
+    """I1 = I2, X on axis 3: I3 kappa3' = (I1 - I2) kappa1 kappa2 = 0, so kappa3; with I1 != I2, none."""
+    assert linear_integrals((I1, I1, I3), (0, 0, X3)) == [kappa3]
+    assert linear_integrals((1, 2, 3), (0, 0, 1)) == []
+
+
+def test_spherical_top_linear_integral():
+    """I1 = I2 = I3 = I: I kappa' = X x gamma, so (kappa.X)' = (X x gamma).X / I = 0 (1.3)."""
+    (only,) = linear_integrals((I1, I1, I1), None)
+    assert sp.expand(only - (X1 * kappa1 + X2 * kappa2 + X3 * kappa3)) == 0
+
+
+def test_free_top_quadratics_contain_printed():
+    """X = 0: both I kappa.kappa and |I kappa|^2 are conserved, so the space of such quadratics is 2-dimensional."""
+    basis = kinetic_integrals()
+    assert len(basis) == 2
+
+
+def test_kovalevskaya_ansatz():
+    """With I = (2 I3, 2 I3, I3), X = (X1, 0, 0), conservation of the ansatz forces u = v = X1/I3.
+
+    At kappa = 0 the integral is (X1/I3)^2 (gamma1^2 + gamma2^2), which shows the coefficient.
+    """
+    k4 = kovalevskaya_integral()
+    assert sp.expand(k4.xreplace({kappa1: 0, kappa2: 0}) - X1**2 * (gamma1**2 + gamma2**2) / I3**2) == 0
+    system = euler_poisson((2 * I3, 2 * I3, I3), (X1, 0, 0))
+    assert conservation_check("K", k4, system).status == "proved"
+    off = euler_poisson((3 * I3, 2 * I3, I3), (X1, 0, 0))
+    assert conservation_check("K off", k4, off).status == "refuted"
+
+
+def test_rows():
+    """Pinned: (1.1a) agrees with W = +gamma; (1.2b) differs by the sign of X.gamma (printed - derived = 2 X.gamma);
+    (1.6) holds as printed only for I3 = 1 (the derived coefficient is X1/I3)."""
+    rows = {r.number: r for r in audit_rows()}
+    assert rows["1.1a"].status == "agrees" and rows["1.1b"].status == "agrees"
+    assert rows["1.2a"].status == "agrees" and rows["1.2c"].status == "agrees"
+    assert rows["1.2b"].status == "differs"
+    assert "2*(X1*gamma1 + X2*gamma2 + X3*gamma3)" in rows["1.2b"].difference
+    assert [rows[n].status for n in ("1.3", "1.4", "1.5")] == ["agrees"] * 3
+    assert rows["1.6"].status == "equivalent-up-to"
+
+
+def test_bad_input():
+    with pytest.raises(InputError, match="must be positive"):
+        moments((1, 0, 1))
+    with pytest.raises(InputError, match="three principal moments"):
+        moments((1, 2))
+    with pytest.raises(TypeError, match="not exact"):
+        euler_poisson((1.5, 1, 1), (0, 0, 1))
