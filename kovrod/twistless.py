@@ -231,7 +231,11 @@ def branch_point(branch: str, a_value: Exact | sp.Expr | None = None,
     >>> branch_point("binormal"), branch_point("normal", 1), branch_point("normal", 1, 1)
     ((a, 2*a), (1, 2), None)
     """
-    a_, b_ = stiffness(a_value, b_value)
+    return _branch_point(branch, *stiffness(a_value, b_value))
+
+
+@cache
+def _branch_point(branch: str, a_: Param, b_: Param) -> tuple[Param, Param] | None:
     condition = canonical(reduction(_index(branch)).condition.xreplace({a: a_, b: b_}))
     if condition == 0:
         return a_, b_
@@ -264,7 +268,11 @@ def curvature_equation(branch: str, a_value: Exact | sp.Expr | None = None,
     >>> curvature_equation("normal")
     T*k - k**3/2 - k*tau**2
     """
-    a_, b_ = _on_branch(branch, a_value, b_value)
+    return _curvature(branch, *_on_branch(branch, a_value, b_value))
+
+
+@cache
+def _curvature(branch: str, a_: Param, b_: Param) -> sp.Expr:
     return canonical(reduction(_index(branch)).curvature.xreplace({a: a_, b: b_}))
 
 
@@ -293,10 +301,13 @@ def lift(branch: str, a_value: Exact | sp.Expr | None = None,
     >>> lift("normal", 1, 2)[g1]
     k*tau
     """
-    a_, b_ = _on_branch(branch, a_value, b_value)
+    return dict(_lift(branch, *_on_branch(branch, a_value, b_value)))
+
+
+@cache
+def _lift(branch: str, a_: Param, b_: Param) -> tuple[tuple[sp.Symbol, sp.Expr], ...]:
     r = reduction(_index(branch))
-    values = r.ansatz + r.forces
-    return {x: canonical(v.xreplace({a: a_, b: b_})) for x, v in zip(K + G, values)}
+    return tuple((x, canonical(v.xreplace({a: a_, b: b_}))) for x, v in zip(K + G, r.ansatz + r.forces))
 
 
 def _reduced_lift(branch: str, a_: Param, b_: Param) -> dict[sp.Symbol, sp.Expr]:
@@ -498,18 +509,22 @@ def integral_values(branch: str, a_value: Exact | sp.Expr | None = None,
     >>> integral_values("normal")
     {'H': T + tau**2, '|g|^2': 2*E + T**2, 'm.g': 2*T*tau}
     """
+    return dict(_integral_values(branch, *_on_branch(branch, a_value, b_value)))
+
+
+@cache
+def _integral_values(branch: str, a_: Param, b_: Param) -> tuple[tuple[str, sp.Expr], ...]:
     from kovrod.poisson import casimirs, hamiltonian
 
-    a_, b_ = _on_branch(branch, a_value, b_value)
     state = lift(branch, a_, b_)
     relation = energy(branch, a_, b_) - E
-    out = {}
+    out = []
     for name, function in {"H": hamiltonian(a_, b_), **casimirs(a_, b_)}.items():
         value = sp.expand(sp.rem(sp.expand(function.xreplace(state)), relation, dk))
         if value.has(k, dk):
             raise ArithmeticError(f"{name} is not a function of the constants on the {branch} branch: {value}")
-        out[name] = sp.factor(value) if value.free_symbols else value
-    return out
+        out.append((name, sp.factor(value) if value.free_symbols else value))
+    return tuple(out)
 
 
 def _tension(branch: str, a_: Param, b_: Param, lam: sp.Expr) -> sp.Expr:
@@ -896,6 +911,15 @@ def report(query):
 RENAMING = "C1 = tau (the constant torsion k3), a*C2 = T (g3 where k = 0); paper's C1, C2 of section 4, not (3.3)"
 
 
+def _equation(lhs: sp.Expr, rhs: sp.Expr) -> sp.Eq:
+    """An unevaluated equation (evaluating Eq would try to decide it, slowly)."""
+    return sp.Eq(lhs, rhs, evaluate=False)
+
+
+def _renamed(claim: sp.Eq, mapping: dict) -> sp.Eq:
+    return _equation(claim.lhs.xreplace(mapping), claim.rhs.xreplace(mapping))
+
+
 def audit_rows() -> list:
     """Rows for (2.2), (4.2), (4.3a-c), (4.4), (4.4'), (4.5), (4.6), (4.6')."""
     from kovrod.audit import Row, compare
@@ -907,7 +931,7 @@ def audit_rows() -> list:
     rows = [compare("2.2", CLAIMS["2.2"].expr, twist_vector())]
 
     printed = CLAIMS["4.2"].expr
-    derived = sp.Eq(twist_equation(), 0)
+    derived = _equation(twist_equation(), 0)
     sine, cosine = sp.symbols("sine cosine")
     trig = {sp.sin(phi): sine, sp.cos(phi): cosine}
     residual = (printed.lhs - printed.rhs - derived.lhs).xreplace(trig)
@@ -918,21 +942,21 @@ def audit_rows() -> list:
 
     for number, symbol, value in zip(("4.3a", "4.3b", "4.3c"), G, binormal.forces):
         printed = CLAIMS[number].expr.xreplace(rename)
-        row = compare(number, printed, sp.Eq(symbol, value.xreplace(on_k3)), renaming=RENAMING if number == "4.3c" else "")
+        row = compare(number, printed, _equation(symbol, value.xreplace(on_k3)), renaming=RENAMING if number == "4.3c" else "")
         if row.status == "differs" and number == "4.3c":
             row = Row(number, "differs", row.derived, f"{row.difference} (after {RENAMING})", row.check)
         rows.append(row)
 
-    rows.append(compare("4.4", CLAIMS["4.4"].expr, sp.Eq(binormal.compatibility.xreplace(on_k3), 0)))
-    rows.append(compare("4.4'", CLAIMS["4.4'"].expr, sp.Eq(normal.condition, 0)))
-    rows.append(compare("4.5", CLAIMS["4.5"].expr.xreplace(rename), sp.Eq(ddk, curvature_equation("binormal")),
+    rows.append(compare("4.4", CLAIMS["4.4"].expr, _equation(binormal.compatibility.xreplace(on_k3), 0)))
+    rows.append(compare("4.4'", CLAIMS["4.4'"].expr, _equation(normal.condition, 0)))
+    rows.append(compare("4.5", _renamed(CLAIMS["4.5"].expr, rename), _equation(ddk, curvature_equation("binormal")),
                         renaming=RENAMING))
-    rows.append(compare("4.6'", CLAIMS["4.6'"].expr.xreplace(rename), sp.Eq(ddk, curvature_equation("normal")),
+    rows.append(compare("4.6'", _renamed(CLAIMS["4.6'"].expr, rename), _equation(ddk, curvature_equation("normal")),
                         renaming=RENAMING))
 
     # (4.6): the printed orbit, renamed, must solve the derived (4.5): substitution in z = exp(mu s).
-    printed = CLAIMS["4.6"].expr.xreplace(rename)
-    derived = sp.Eq(k, homoclinic("binormal"))
+    printed = _renamed(CLAIMS["4.6"].expr, rename)
+    derived = _equation(k, homoclinic("binormal"))
     tension = _tension("binormal", a, 2 * a, mu**2)
     curve = printed.rhs.xreplace({T: tension})
     residual = sp.diff(curve, s, 2) - curvature_equation("binormal").xreplace({T: tension, k: curve})
