@@ -1,0 +1,147 @@
+"""The catalogue: each conversion pinned with its hand derivation; restrictions verified."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+import sympy as sp
+
+from kovrod.cases import (
+    CASES, audit_rows, body_moments, catalogue, compare_with_print, convert, fold_curve,
+    free_rod_check, invariant_manifold_check, particular_solution, particular_solution_check, rod_relations,
+    same_curve, steklov_check, steklov_meeting_point,
+)
+from kovrod.symbols import a, b
+
+half, quarter = sp.Rational(1, 2), sp.Rational(1, 4)
+
+
+def test_lagrange():
+    """B = C: ordering 1 gives a = C/B = 1, ordering 2 a = B/C = 1: the line a = 1 (any b)."""
+    assert convert(CASES["Lagrange-Poisson"]).curves == [a - 1]
+
+
+def test_kovalevskaya():
+    """A = B = 2C. Ordering 1 (B = 1, C = a, A = b): b = 1, a = 1/2. Ordering 2 (C = 1, B = a, A = b):
+    a = 2, b = 2, folded (1/a, b/a) = (1/2, 1).  One point."""
+    conversion = convert(CASES["Kovalevskaya"])
+    assert conversion.points == [(half, 1)]
+    assert {tuple(br["point"]) for br in conversion.branches} == {(half, 1), (2, 2)}
+
+
+def test_goryachev_chaplygin():
+    """A = B = 4C: ordering 1 b = 1, a = 1/4; ordering 2 (4, 4) -> (1/4, 1)."""
+    assert convert(CASES["Goryachev-Chaplygin"]).points == [(quarter, 1)]
+
+
+def test_complete_symmetry():
+    """A = B = C: a = b = 1 in both orderings."""
+    assert convert(CASES["complete symmetry"]).points == [(1, 1)]
+
+
+def test_steklov_bobylev():
+    """A = 2C: ordering 1 b = 2a (A/B = 2 C/B), ordering 2 b = 2 (A/C = 2)."""
+    curves = convert(CASES["Steklov-Bobylev"]).curves
+    assert curves == [b - 2 * a, b - 2]
+
+
+def test_goryachev_ii():
+    """A(8C - 9B) = 16C(C - B). Ordering 1: b(8a - 9) = 16a(a - 1), the print's curve.
+    Ordering 2: b(8 - 9a) = 16(1 - a), i.e. b = 16(1 - a)/(8 - 9a) on 0 < a < 8/9: not printed."""
+    row = compare_with_print(CASES["Goryachev II"])
+    assert same_curve(row["curves"][0], b * (8 * a - 9) - 16 * a * (a - 1))
+    assert same_curve(row["curves"][1], b * (8 - 9 * a) - 16 * (1 - a))
+    assert row["agrees"] is False and "derived but not printed" in row["difference"]
+
+
+def test_n_kowalewski():
+    """A(9C - 10B) = 18C(C - B). Ordering 1: b(9a - 10) = 18a(a - 1) (printed); ordering 2:
+    b(9 - 10a) = 18(1 - a) (not printed)."""
+    row = compare_with_print(CASES["N. Kowalewski"])
+    assert same_curve(row["curves"][0], b * (9 * a - 10) - 18 * a * (a - 1))
+    assert same_curve(row["curves"][1], b * (9 - 10 * a) - 18 * (1 - a))
+    assert row["agrees"] is False
+
+
+def test_chaplygin_ii_symmetric():
+    """9(2B - A)(2C - A) = 4BC is symmetric in B, C: both orderings give 9(2 - b)(2a - b) = 4a, the print."""
+    row = compare_with_print(CASES["Chaplygin II"])
+    assert len(row["curves"]) == 1 and same_curve(row["curves"][0], 9 * (2 - b) * (2 * a - b) - 4 * a)
+    assert row["agrees"] is True
+
+
+def test_corlis_field_duplicate_of_goryachev_ii_in_print():
+    """The print gives Corlis-Field the very curve of Goryachev II; no condition is known, nothing derived."""
+    gor, corlis = compare_with_print(CASES["Goryachev II"]), compare_with_print(CASES["Corlis-Field"])
+    assert corlis["printed"]["curves"] == gor["printed"]["curves"]
+    assert corlis["agrees"] is None and corlis["curves"] == []
+
+
+def test_fold_swaps_orderings():
+    """By homogeneity, P(b, a, 1) is P(b, 1, a) at (1/a, b/a), up to a power of a: folding ordering 1 gives ordering 2."""
+    for case in CASES.values():
+        for r1, r2 in zip(rod_relations(case.relations, 1), rod_relations(case.relations, 2)):
+            assert same_curve(fold_curve(r1), r2)
+
+
+def test_rows():
+    """Pinned: (4.1-list) differs (missing ordering-2 branches, Corlis-Field not derivable); (fig6) agrees."""
+    rows = {r.number: r for r in audit_rows()}
+    assert rows["4.1-list"].status == "differs"
+    assert rows["fig6"].status == "agrees"
+
+
+def test_catalogue_json_fields():
+    for row in catalogue():
+        assert {"name", "rigid_body", "restriction", "source", "curves", "printed", "agrees"} <= set(row)
+
+
+def test_invariant_manifolds_on_and_off():
+    """On k1 = 0 the residual is g1 k3 (b - 2a)/a (zero exactly on b = 2a); on k2 = 0 it is g2 k3 (b - 2)."""
+    assert invariant_manifold_check(1, a, 2 * a).status == "proved"
+    assert invariant_manifold_check(2, a, 2).status == "proved"
+    assert invariant_manifold_check(1, a, 3 * a).status == "refuted"
+    assert invariant_manifold_check(2, a, 3).status == "refuted"
+
+
+def test_free_rod():
+    """g = 0: B k' = B k x k, so (|B k|^2)' = 2 B k . (B k x k) = 0 for every (a, b)."""
+    assert free_rod_check().status == "proved"
+
+
+def test_steklov_lines_match_twistless():
+    assert steklov_check().status == "proved"
+
+
+def test_meeting_point():
+    """b = 2a and b = 2 meet at a = 1: (1, 2) lies on a = 1 (Lagrange), not at the Kovalevskaya point."""
+    meeting = steklov_meeting_point()
+    assert meeting["point"] == (1, 2)
+    assert "Lagrange-Poisson" in meeting["on_curves_of"] and "Kovalevskaya" not in meeting["at_points_of"]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name, degrees", [("Goryachev II", (2, 4)), ("N. Kowalewski", (2, 3))])
+def test_particular_solutions_on_and_off(name, degrees):
+    """On the relation (B = 1, C = 1/3: A = 32/57 resp. 4/7) a polynomial particular solution exists and is
+    an invariant set of the derived System; moving A off the relation by 1/7, none exists."""
+    moments = body_moments(CASES[name], sp.Rational(1, 3))
+    solution = particular_solution(moments, degrees)
+    assert solution is not None
+    assert particular_solution_check(solution).status == "proved"
+    off = (moments[0] + sp.Rational(1, 7), moments[1], moments[2])
+    assert particular_solution(off, degrees) is None
+
+
+def test_moments_on_relation():
+    """Goryachev II with B = 1, C = 1/3: A(8/3 - 9) = 16/3 (1/3 - 1), so A = (-32/9)/(-19/3) = 32/57."""
+    assert body_moments(CASES["Goryachev II"], sp.Rational(1, 3)) == (sp.Rational(32, 57), 1, sp.Rational(1, 3))
+
+
+def test_cli_json():
+    out = subprocess.run([sys.executable, "-m", "kovrod.derive", "cases", "--format", "json"],
+                         capture_output=True, text=True, check=True).stdout
+    cases = {row["name"]: row for row in json.loads(out)["cases"]["cases"]}
+    assert cases["Steklov-Bobylev"]["curves"] == ["-2*a + b", "b - 2"]
+    assert cases["Kovalevskaya"]["agrees"] is True
