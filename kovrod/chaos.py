@@ -414,6 +414,85 @@ def section_coordinates(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return np.arctan2(points[:, 5], points[:, 4]), points[:, 0]
 
 
+def _variational_checks(a_value: sp.Expr, b_value: sp.Expr) -> list:
+    """Exact checks of the rod's variational equations (raw residuals: the witnesses stay independent).
+
+    The linearisations ``dF(x).v`` of ``H``, ``|g|^2`` and ``m.g`` are integrals of
+    the variational equations, and ``v = f(x)`` (the flow direction) solves them.
+    """
+    from kovrod.checks import identity_check
+    from kovrod.kirchhoff import static_system
+    from kovrod.poisson import casimirs, hamiltonian
+
+    base = static_system(a_value, b_value)
+    system = variational_system(base)
+    tangent = system.variables[6:]
+    checks = []
+    for name, function in {"H": hamiltonian(a_value, b_value), **casimirs(a_value, b_value)}.items():
+        linear = sp.Add(*(sp.diff(function, x) * v for x, v in zip(STATE, tangent)))
+        lie = sp.Add(*(sp.diff(linear, x) * f for x, f in zip(system.variables, system.rhs)))
+        checks.append(identity_check("integral", [f"d({name}).v"],
+                                     f"the linearised {name}, d({name})(x).v, is conserved", [lie]))
+    at_flow = dict(zip(tangent, base.rhs))
+    residuals = [f.xreplace(at_flow) - sp.Add(*(sp.diff(g, x) * h for x, h in zip(base.variables, base.rhs)))
+                 for f, g in zip(system.rhs[6:], base.rhs)]
+    checks.append(identity_check("equivalent", ["v = f(x)"], "the flow direction v = f(x) solves v' = J(x) v",
+                                 residuals))
+    return checks
+
+
+def report(query):
+    """The ``chaos`` target: the variational equations, their exact checks, and MEGNO at ``(a, b)``.
+
+    With numeric ``a`` and ``b``, eight orbits of the level ``|g| = 1``,
+    ``m.g = 0``, ``H = 3/2`` are integrated to ``s = 200``; the numeric check
+    says whether all of them are regular (``<Y> <`` :data:`REGULAR_BELOW`).
+    """
+    from kovrod.checks import Check
+    from kovrod.kirchhoff import static_system
+    from kovrod.params import stiffness
+    from kovrod.report import Equation, Report, Step
+
+    a_value, b_value = stiffness(query.a, query.b)
+    system = variational_system(static_system(a_value, b_value))
+    tangent = system.variables[6:]
+    steps = [Step(
+        "Variational equations v' = J(x) v (polynomial, linear in v)",
+        "Integrated with the orbit by kovrod.numeric.integrate; L(s) = ln |v(s)|/|v(0)| gives MEGNO and FLI.",
+        equations=[Equation(f"{v}'", f) for v, f in zip(tangent, system.rhs[6:])],
+        checks=_variational_checks(a_value, b_value),
+    )]
+    data: dict[str, Any] = {"variational": {v.name: str(f) for v, f in zip(tangent, system.rhs[6:])}}
+    if a_value.is_number and b_value.is_number:
+        levels, count, s_end = Levels(), 8, 200.0
+        angles = spread_angles(count)
+        x0 = level_states(float(a_value), float(b_value), angles, levels)
+        result = chaos_indicators(float(a_value), float(b_value), x0, s_end=s_end, samples=401)
+        regular = int(result.regular.sum())
+        verdict = "proved" if regular == count else "refuted"
+        worst = int(np.argmax(result.megno))
+        check = Check("regular", ("MEGNO",), f"all {count} sampled orbits of the level are regular (<Y> < {REGULAR_BELOW})",
+                      verdict, "numeric",
+                      f"{regular}/{count} regular; largest <Y> = {result.megno[worst]:.2f} (orbit {worst}); "
+                      f"largest integral drift {result.drift.max():.1e}",
+                      extra={"megno": [float(v) for v in result.megno]})
+        steps.append(Step(
+            f"MEGNO on the level |g| = {levels.force}, m.g = {levels.mg}, H = {levels.energy}, s = {s_end:g}",
+            "<Y> -> 2 on tori, -> 0 on stable periodic orbits, ~ lambda s / 2 on chaotic orbits.",
+            equations=[Equation(f"<Y>(orbit {i})", f"{m:.3f}", note=f"FLI {f:.1f}")
+                       for i, (m, f) in enumerate(zip(result.megno, result.fli))],
+            checks=[check],
+        ))
+        data.update({
+            "levels": levels.as_dict(),
+            "s_end": s_end,
+            "orbits": [{"angles": [float(x) for x in row], "megno": float(m), "fli": float(f), "drift": float(d)}
+                       for row, m, f, d in zip(angles, result.megno, result.fli, result.drift)],
+            "regular_fraction": regular / count,
+        })
+    return Report("chaos", {"a": a_value, "b": b_value}, steps, data, title="chaos indicators (MEGNO) of the static rod")
+
+
 __all__ = [
     "Indicators",
     "Levels",
@@ -424,6 +503,7 @@ __all__ = [
     "level_states",
     "megno",
     "poincare_section",
+    "report",
     "rod_variational_system",
     "section_coordinates",
     "section_crossings",

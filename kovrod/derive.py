@@ -33,6 +33,7 @@ TARGETS: dict[str, tuple[str, bool]] = {
     "waves": ("kovrod.waves", True),
     "cases": ("kovrod.cases", True),
     "search": ("kovrod.search", False), "painleve": ("kovrod.painleve", False),
+    "chaos": ("kovrod.chaos", False),
 }
 
 SUFFIX = {"text": "txt", "json": "json", "latex": "tex"}

@@ -296,3 +296,37 @@ def test_map_and_section_figures(tmp_path):
         chaos_map_figure(tmp_path / "m.npz", quantity="lyapunov")
     section_figure("1/2", 1, level_states(0.5, 1.0, spread_angles(1)), 20.0, path=tmp_path / "s.png")
     assert (tmp_path / "s.png").stat().st_size > 1000
+
+
+def _derive(*args):
+    import subprocess
+    import sys
+
+    return subprocess.run([sys.executable, "-m", "kovrod.derive", "chaos", *args], capture_output=True, text=True,
+                          timeout=300)
+
+
+def test_derive_chaos_target_at_kovalevskaya_and_at_a_generic_rod():
+    """At (1/2, 1) all 8 orbits are regular (the numeric check is proved); at (3/10, 7/10) most
+    are chaotic (refuted, with the count in the detail).  The exact checks hold in both."""
+    import json
+
+    result = _derive("--a", "1/2", "--b", "1", "--format", "json")
+    assert result.returncode == 0, result.stderr
+    data = json.loads(result.stdout)["chaos"]
+    assert set(data) >= {"variational", "levels", "s_end", "orbits", "regular_fraction", "checks"}
+    assert data["regular_fraction"] == 1.0 and len(data["orbits"]) == 8
+    assert [c["status"] for c in data["checks"]] == ["proved"] * 5
+    generic = json.loads(_derive("--a", "3/10", "--b", "7/10", "--format", "json").stdout)["chaos"]
+    assert [c["status"] for c in generic["checks"]] == ["proved"] * 4 + ["refuted"]
+    assert generic["regular_fraction"] <= 0.5
+
+
+def test_derive_chaos_symbolic_and_bad_input():
+    """Symbolic (a, b): only the exact part (no orbits); a = 0 is refused with exit 2."""
+    import json
+
+    data = json.loads(_derive("--format", "json").stdout)["chaos"]
+    assert "orbits" not in data and len(data["checks"]) == 4
+    bad = _derive("--a", "0")
+    assert bad.returncode == 2 and "a must be positive" in bad.stderr
