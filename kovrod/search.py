@@ -50,9 +50,12 @@ from typing import Any
 import sympy as sp
 from sympy.polys.matrices import DomainMatrix
 
+from kovrod.checks import Check, identity_check
+from kovrod.integrals import conservation_check
 from kovrod.kirchhoff import static_system
-from kovrod.params import Exact, stiffness
-from kovrod.symbols import STATE, a, b, g1, k1
+from kovrod.params import Exact, InputError, stiffness
+from kovrod.report import Equation, Query, Report, Step
+from kovrod.symbols import STATE, a, b
 
 WEIGHTS: tuple[int, ...] = (1, 1, 1, 2, 2, 2)
 """Weights of ``(k1, k2, k3, g1, g2, g3)``: the System is quasi-homogeneous for them."""
@@ -87,6 +90,7 @@ def weighted_monomials(weight: int, level: bool = False) -> tuple[tuple[int, ...
 def weighted_degree(expr: sp.Expr) -> int:
     """The weighted degree of a weighted-homogeneous polynomial in the state.
 
+    >>> from kovrod.symbols import g1, k1
     >>> weighted_degree(k1**2 + g1)
     2
     """
@@ -398,12 +402,15 @@ def generators(place: Place, max_weight: int, level: bool = False) -> list[tuple
     """Generators of the polynomial integrals up to ``max_weight`` at ``place``, weight by weight.
 
     Starts from the known integrals (``H``, ``m.g``, ``|g|^2``; on the level
-    ``m.g = 0`` only ``H`` and ``|g|^2``); at each weight the null space is
-    reduced modulo all products of the generators found so far.  Returns
-    ``(integral, weight)`` pairs, known ones first.
+    ``m.g = 0``: ``H``, ``|g|^2`` and the integrals found on the whole space);
+    at each weight the null space is reduced modulo all products of the
+    generators found so far.  Returns ``(integral, weight)`` pairs, the
+    starting ones first.
     """
     av, bv = place.ab
     known = [(e, weighted_degree(e)) for n, e in known_integrals(av, bv).items() if not (level and n == "m.g")]
+    if level:  # the integrals of the whole space, restricted to the level, are not new there
+        known += generators(place, max_weight)[3:]
     found = list(known)
     for w in range(1, max_weight + 1):
         fresh = new_at(place, w, level, found)
@@ -798,3 +805,143 @@ def search(max_weight: int, level: bool = False, a_value: sp.Expr | None = None,
         for comp in conditions(w, level, a_value, b_value)[0]:
             seen.setdefault(comp.equations, comp)
     return list(seen.values())
+
+
+# ---------------------------------------------------------------- checks and the CLI target
+
+
+def level_check(name: str, function: sp.Expr, a_value: sp.Expr, b_value: sp.Expr) -> Check:
+    """Prove ``dF/ds = q m.g`` (F conserved on the level ``m.g = 0``), with ``q`` from polynomial division."""
+    system = static_system(a_value, b_value)
+    casimir = known_integrals(a_value, b_value)["m.g"]
+    derivative = sp.Add(*(sp.diff(function, v) * f for v, f in zip(system.variables, system.rhs)))
+    numerator, denominator = sp.fraction(sp.together(derivative))
+    quotient, _ = sp.reduced(sp.expand(numerator), [casimir], *STATE)
+    return identity_check("conserved on a level", [name, LEVEL],
+                          f"d{name}/ds = q (m.g) along the {system.name}: conserved on {LEVEL}",
+                          [derivative - quotient[0] * casimir / denominator])
+
+
+def _combination_check(target_name: str, target: sp.Expr, basis: list[sp.Expr], names: list[str]) -> Check:
+    """Prove that ``target`` is an exact linear combination of ``basis`` (coefficients solved over Q)."""
+    unknowns = sp.symbols(f"x0:{len(basis)}")
+    residual = sp.expand(target - sum(u * f for u, f in zip(unknowns, basis)))
+    equations = sp.Poly(residual, *STATE).coeffs()
+    solution = sp.solve(equations, unknowns, dict=True)
+    values = solution[0] if solution else {u: 0 for u in unknowns}
+    values = {u: values.get(u, 0) for u in unknowns}
+    combination = " + ".join(f"({values[u]}) {n}" for u, n in zip(unknowns, names))
+    return identity_check("combination", [target_name, *names], f"{target_name} = {combination}",
+                          [target - sum(values[u] * f for u, f in zip(unknowns, basis))])
+
+
+def _generator_steps(place: Place, max_weight: int, title: str) -> tuple[list[Step], dict[str, Any]]:
+    av, bv = place.ab
+    system = static_system(av, bv)
+    steps, data = [], {}
+    for level in (False, True):
+        found = generators(place, max_weight, level)
+        known_count = len(generators(place, max_weight)) - 1 if level else 3
+        fresh = found[known_count:]
+        label = f" on {LEVEL}" if level else ""
+        names = [f"F{i + 1}" for i in range(len(fresh))] if not level else [f"L{i + 1}" for i in range(len(fresh))]
+        equations = [Equation(n, f, note=f"weight {w}") for n, (f, w) in zip(names, fresh)]
+        if level:
+            checks = [level_check(n, f, av, bv) for n, (f, _) in zip(names, fresh)]
+        else:
+            checks = [conservation_check(n, f, system) for n, (f, _) in zip(names, fresh)]
+        text = (f"Integrals{label} up to weight {max_weight} not generated by "
+                + ("H, |g|^2, the integrals above" if level else "H, m.g, |g|^2")
+                + " and each other (modulo m.g on the level)."
+                if fresh else f"No integral{label} up to weight {max_weight} beyond the products of the known ones.")
+        steps.append(Step(f"{title}: new integrals{label}", text, equations, checks))
+        data["level" if level else "integrals"] = [{"name": n, "weight": w, "polynomial": f}
+                                                    for n, (f, w) in zip(names, fresh)]
+    return steps, data
+
+
+def _kovalevskaya_step(place: Place, max_weight: int) -> Step | None:
+    """At a point where the paper's C4 is conserved: C4 as a combination of the weight-4 integrals found."""
+    from kovrod.integrals import conservation_check, kovalevskaya_candidates
+
+    if max_weight < 4:
+        return None
+    av, bv = place.ab
+    c4 = kovalevskaya_candidates()["C4"]
+    if static_system(av, bv).lie(c4) != 0:
+        return None
+    found = generators(place, 4)
+    products = _products(found, 4)
+    names = [f"P{i + 1}" for i in range(len(products))]
+    return Step("The paper's C4 (3.3 d) among the integrals found",
+                "C4 is written in the basis of all weight-4 products of the generators (P1, ... below);\n"
+                "a non-zero coefficient on a new generator means the search found C4 without a hint.",
+                [Equation(n, p) for n, p in zip(names, products)],
+                [conservation_check("C4", c4, static_system(av, bv)),
+                 _combination_check("C4", c4, products, names)])
+
+
+def report(query: Query) -> Report:
+    """The ``search`` target: polynomial first integrals by weight, and the conditions on ``(a, b)``."""
+    weight = 4 if query.weight is None else query.weight
+    if not 1 <= weight <= 8:
+        raise InputError(f"--weight must be an integer from 1 to 8, got {weight}")
+    av, bv = stiffness(query.a, query.b)
+    intro = Step(
+        "Weighted-homogeneous ansatz",
+        "Weights 1 for k and 2 for g make the System quasi-homogeneous (x_i' has weight w_i + 1), so each\n"
+        "weighted-homogeneous part of a polynomial integral is an integral.  For each weight w the general\n"
+        "polynomial with unknown coefficients is conserved iff its coefficients lie in the null space of the\n"
+        "matrix of F -> a b dF/ds (entries in Z[a, b]); exact linear algebra over Q, Q(t) or Q[a, b].",
+        [Equation("weights", dict(zip((str(x) for x in STATE), WEIGHTS)))]
+        + [Equation(f"size at weight {w}", f"{sum(blk.shape[0] for _, blk in lie_matrix(w).blocks)} x "
+                    f"{len(lie_matrix(w).columns)}") for w in range(1, weight + 1)],
+        [conservation_check(n, e, static_system(av, bv)) for n, e in known_integrals(av, bv).items()],
+    )
+    steps = [intro]
+    data: dict[str, Any] = {"weight": weight, "weights": dict(zip((str(x) for x in STATE), WEIGHTS)),
+                            "always": known_integrals(av, bv)}
+    if av.is_Rational and bv.is_Rational:
+        place = point(av, bv)
+        more, found = _generator_steps(place, weight, f"(a, b) = ({av}, {bv})")
+        steps.extend(more)
+        data.update(found)
+        extra = _kovalevskaya_step(place, weight)
+        if extra is not None:
+            steps.append(extra)
+        return Report("search", {"a": av, "b": bv}, steps, data, title="polynomial first integrals")
+    fixed_a = av if av.is_Rational else None
+    fixed_b = bv if bv.is_Rational else None
+    components = []
+    unresolved: list[str] = []
+    whole = {comp.equations for comp in search(weight, False, fixed_a, fixed_b)}
+    for level in (False, True):
+        label = f" on {LEVEL}" if level else ""
+        found = search(weight, level, fixed_a, fixed_b)
+        if level:  # places with extra integrals on the whole space have them on the level too
+            found = [comp for comp in found if comp.equations not in whole]
+        for w in range(1, weight + 1):
+            unresolved.extend(f"weight {w}{label}: {u}" for u in conditions(w, level, fixed_a, fixed_b)[1])
+        steps.append(Step(
+            f"Conditions on (a, b) for extra integrals{label}, weights 1 to {weight}",
+            "Where the coefficient matrix loses rank (every candidate verified by an exact rank computation);\n"
+            "each condition is an expression equal to zero, with the lowest weight at which it appears."
+            + ("\nPlaces already found for the whole space are not repeated." if level else ""),
+            [Equation(" , ".join(str(e) for e in comp.equations), 0, note=f"{comp.kind}, weight {comp.weight}")
+             for comp in found]))
+        for comp in found:
+            place = comp.place()
+            title = " = 0, ".join(str(e) for e in comp.equations) + " = 0"
+            more, integrals_ = _generator_steps(place, weight, title)
+            steps.extend(more if level is False else more[1:])
+            extra = _kovalevskaya_step(place, weight) if comp.kind == "point" and not level else None
+            if extra is not None:
+                steps.append(extra)
+            components.append({"kind": comp.kind, "equations": list(comp.equations), "weight": comp.weight,
+                               "level": LEVEL if level else None,
+                               "integrals": integrals_["level" if level else "integrals"]})
+    if unresolved:
+        steps.append(Step("Unresolved candidates", "Candidates not settled exactly (irrational or non-rational "
+                          "curves); they are reported, not claimed:\n" + "\n".join(unresolved)))
+    data.update({"conditions": components, "unresolved": unresolved})
+    return Report("search", {"a": av, "b": bv}, steps, data, title="polynomial first integrals")

@@ -1,0 +1,167 @@
+"""Tests of kovrod.search: the polynomial first-integral search and its conditions on (a, b)."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+import sympy as sp
+
+from kovrod.integrals import conservation_check, kovalevskaya_candidates
+from kovrod.kirchhoff import static_system
+from kovrod.params import InputError
+from kovrod.poisson import casimirs, hamiltonian
+from kovrod.report import Query
+from kovrod.search import (
+    SYMMETRIES, Component, conditions, curve, generators, level_check, lie_matrix, new_integrals, nullspace,
+    point, rank_drop_locus, report, search, weighted_degree, weighted_monomials,
+)
+from kovrod.symbols import STATE, a, b, g1, g2, g3, k1, k2, k3
+
+
+def test_monomial_counts():
+    """By hand: weight 2 = k-degree 2 (6 monomials) + one g (3) = 9; weight 4 = k^4 (15) + k^2 g (6*3 = 18)
+    + g^2 (6) = 39; modulo m.g the 3 monomials k1 g1 * (k1, k2, k3) are dropped: 36."""
+    assert len(weighted_monomials(2)) == 9
+    assert len(weighted_monomials(4)) == 39
+    assert len(weighted_monomials(4, level=True)) == 36
+    assert weighted_degree(k1**2 * g1 + g3**2) == 4
+    with pytest.raises(ValueError):
+        weighted_degree(k1 + g1)
+
+
+def test_symmetries_commute_with_the_flow():
+    """By hand for (k1, -k2, -k3, -g1, g2, g3): k1' = (a-b) k2 k3 + g2 is unchanged, k2' = ((b-1) k1 k3 - g1)/a
+    and k3' = (1-a) k1 k2 / b change sign, g1' = g2 k3 - g3 k2 changes sign, g2' = g3 k1 - g1 k3 and
+    g3' = g1 k2 - g2 k1 are unchanged: f(S x) = S f(x).  A sign change that is NOT a symmetry
+    (only k1 -> -k1) must fail."""
+    system = static_system()
+    for signs in SYMMETRIES + ((-1, 1, 1, 1, 1, 1),):
+        flip = {x: s * x for x, s in zip(STATE, signs)}
+        ok = all(sp.expand(f.xreplace(flip) - s * f) == 0 for f, s in zip(system.rhs, signs))
+        assert ok == (signs in SYMMETRIES)
+
+
+def test_matrix_blocks_cover_all_columns():
+    matrix = lie_matrix(3)
+    columns = sorted(j for cols, _ in matrix.blocks for j in cols)
+    assert columns == list(range(len(weighted_monomials(3))))
+
+
+def test_energy_is_the_only_weight_two_integral_at_a_generic_point():
+    """At (2, 3): H = (k1^2 + 2 k2^2 + 3 k3^2)/2 + g3, so the primitive form is k1^2 + 2k2^2 + 3k3^2 + 2 g3."""
+    assert nullspace(2, point(2, 3)) == [k1**2 + 2 * k2**2 + 3 * k3**2 + 2 * g3]
+
+
+def test_lagrange_integral_k3_on_a_equal_one():
+    """By hand: k3' = (1 - a) k1 k2 / b vanishes identically iff a = 1, so k3 is the weight-1 integral there."""
+    assert new_integrals(1, sp.Rational(3, 5), 1) == [k3]
+    assert new_integrals(sp.Rational(3, 5), sp.Rational(3, 5), 1) == []
+
+
+@pytest.mark.parametrize("point_", [(sp.Rational(1, 3), sp.Rational(2, 7)), (sp.Rational(3, 5), sp.Rational(7, 4)),
+                                    (sp.Rational(1, 3), 1)])
+def test_negative_controls_no_new_integral_at_generic_points(point_):
+    """Off a = 1 and the Kovalevskaya point nothing beyond H, m.g, |g|^2 up to weight 4, also on the level
+    m.g = 0 up to weight 3 ((1/3, 1) lies on b = 1 like the Kovalevskaya and Goryachev-Chaplygin points)."""
+    place = point(*point_)
+    assert len(generators(place, 4)) == 3
+    assert len(generators(place, 3, level=True)) == 2
+
+
+def test_kovalevskaya_point_rediscovered_with_c4():
+    """At (1/2, 1) one new weight-4 integral F appears.  The paper's C4 is conserved there and lies in
+    span(F, H^2, |g|^2) with a non-zero coefficient on F: C4 is not in span(H^2, |g|^2), since C4 has the
+    monomial k1^2 k3^2 with coefficient -2 + 4 = 2 (from (k3^2 - k1^2)^2 and (2 k1 k3)^2) while H^2 has
+    k1^2 k3^2 / 2 and k1^4 / 4, so matching k1^4 (C4: 1) forces 4 H^2 whose k1^2 k3^2 is 2, then
+    k1^2 k2^2 (C4: 0, 4 H^2: 1) cannot be cancelled by |g|^2."""
+    fresh = new_integrals(sp.Rational(1, 2), 1, 4)
+    assert len(fresh) == 1
+    system = static_system(sp.Rational(1, 2), 1)
+    assert conservation_check("F", fresh[0], system).status == "proved"
+    c4 = kovalevskaya_candidates()["C4"]
+    h, gg = hamiltonian(sp.Rational(1, 2), 1), casimirs(sp.Rational(1, 2), 1)["|g|^2"]
+    x, y, z = sp.symbols("x y z")
+    residual = sp.Poly(sp.expand(c4 - x * fresh[0] - y * h**2 - z * gg), *STATE).coeffs()
+    (solution,) = sp.solve(residual, [x, y, z], dict=True)
+    assert solution[x] != 0
+    assert sp.solve(sp.Poly(sp.expand(c4 - y * h**2 - z * gg), *STATE).coeffs(), [y, z], dict=True) == []
+
+
+def test_goryachev_chaplygin_conditional_integral():
+    """At (1/4, 1) a weight-3 polynomial L is conserved on m.g = 0 but not on the whole space (a conditional
+    integral): dL/ds is a non-zero multiple of m.g.  Negative control: at (1/3, 1) nothing on the level."""
+    (found,) = new_integrals(sp.Rational(1, 4), 1, 3, level=True)
+    assert weighted_degree(found) == 3
+    assert level_check("L", found, sp.Rational(1, 4), sp.Integer(1)).status == "proved"
+    assert conservation_check("L", found, static_system(sp.Rational(1, 4), 1)).status == "refuted"
+    assert new_integrals(sp.Rational(1, 3), 1, 3, level=True) == []
+
+
+def test_symbolic_search_weight_four_finds_lagrange_and_kovalevskaya():
+    """With no hint: the line a = 1 from weight 1, the point (1/2, 1) and its image (2, 2) under the swap
+    (a, b) -> (1/a, b/a) (proved in kovrod.kirchhoff) at weight 4; nothing else in a, b > 0."""
+    found = {(c.kind, c.equations, c.weight) for c in search(4)}
+    assert found == {("curve", (a - 1,), 1), ("point", (a - sp.Rational(1, 2), b - 1), 4),
+                     ("point", (a - 2, b - 2), 4)}
+    assert all(not conditions(w)[1] for w in range(1, 5))
+
+
+def test_symbolic_level_search_finds_goryachev_chaplygin():
+    """On m.g = 0, weight 3: (1/4, 1) (the paper's Goryachev-Chaplygin point) and its swap image (4, 4)."""
+    found = {c.equations for c in conditions(3, level=True)[0]}
+    assert (a - sp.Rational(1, 4), b - 1) in found and (a - 4, b - 4) in found
+    assert (a - sp.Rational(1, 3), b - 1) not in found
+
+
+def test_line_search_on_b_equal_one():
+    """On b = 1 the weight-4 integrals grow at a = 1 (the Lagrange line) and a = 1/2 (Kovalevskaya) only."""
+    points = {c.equations for c in conditions(4, False, None, 1)[0]}
+    assert points == {(a - 1, b - 1), (a - sp.Rational(1, 2), b - 1)}
+
+
+def test_rank_drop_locus_hand_examples():
+    """diag(a - 1, b - 2) has rank 2 except on the lines a = 1, b = 2; the row (a - 1, b - 1) has rank 1
+    except at the point (1, 1); the row (a, b) never loses rank for a, b > 0 (a unit pivot)."""
+    ring = sp.QQ[a, b].ring
+    A, B = ring.gens
+    locus = rank_drop_locus([[A - 1, ring.zero], [ring.zero, B - 2]], ring)
+    assert locus.rank == 2 and set(locus.curves) == {a - 1, b - 2} and locus.points == ()
+    locus = rank_drop_locus([[A - 1, B - 1]], ring)
+    assert locus.rank == 1 and locus.curves == () and locus.points == ((1, 1),)
+    locus = rank_drop_locus([[A, B]], ring)
+    assert locus.rank == 1 and locus.curves == () and locus.points == ()
+
+
+def test_curve_parametrisation_and_refusal():
+    assert curve(b - 2 * a).ab == (a, 2 * a)
+    with pytest.raises(NotImplementedError):
+        curve(a**2 + b**2 - 1)
+    assert Component("point", (a - sp.Rational(1, 2), b - 1), 4).place().ab == (sp.Rational(1, 2), 1)
+
+
+def test_report_rejects_bad_weight():
+    with pytest.raises(InputError, match="--weight must be an integer from 1 to 8"):
+        report(Query(weight=0))
+
+
+def _cli(*args):
+    return subprocess.run([sys.executable, "-m", "kovrod.derive", *args], capture_output=True, text=True)
+
+
+def test_cli_search_json_at_the_kovalevskaya_point():
+    result = _cli("search", "--a", "1/2", "--b", "1", "--weight", "4", "--format", "json")
+    assert result.returncode == 0, result.stderr
+    data = json.loads(result.stdout)["search"]
+    assert data["weight"] == 4
+    assert [entry["weight"] for entry in data["integrals"]] == [4]
+    polynomial = sp.parse_expr(data["integrals"][0]["polynomial"], {str(x): x for x in STATE})
+    assert static_system(sp.Rational(1, 2), 1).lie(polynomial) == 0
+    assert all(c["status"] == "proved" for c in data["checks"])
+
+
+def test_cli_search_latex_and_bad_weight():
+    result = _cli("search", "--a", "1/4", "--b", "1", "--weight", "3", "--format", "latex")
+    assert result.returncode == 0 and r"\section{search" in result.stdout
+    bad = _cli("search", "--weight", "0")
+    assert bad.returncode == 2 and bad.stderr.count("\n") == 1 and "--weight" in bad.stderr
