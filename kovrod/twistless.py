@@ -143,7 +143,7 @@ def reduction(j: int) -> Reduction:
     >>> r.condition
     -2*a + b
     """
-    if j not in range(4):
+    if not isinstance(j, int) or j not in range(4):
         raise ValueError(f"j must be 0, 1, 2 or 3 (phi = j pi/2), got {j!r}")
     field = static_system().field
     angle = j * sp.pi / 2
@@ -206,7 +206,6 @@ def branch_conditions(a_value: Exact | sp.Expr | None = None, b_value: Exact | s
     return out
 
 
-
 # ---------------------------------------------------------------- on a branch
 
 #: The arc length and the exponential variable z = exp(mu s) of the closed forms.
@@ -245,8 +244,7 @@ def _branch_point(branch: str, a_: Param, b_: Param) -> tuple[Param, Param] | No
             value = canonical(-poly.coeff_monomial(1) / poly.coeff_monomial(unknown))
             if value.is_number and value <= 0:
                 return None
-            point = {a_: a_, b_: b_, unknown: value}
-            return point[a_], point[b_]
+            return (a_, value) if unknown == b_ else (value, b_)
     return None
 
 
@@ -317,7 +315,7 @@ def _reduced_lift(branch: str, a_: Param, b_: Param) -> dict[sp.Symbol, sp.Expr]
 
 
 def lift_check(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None) -> Check:
-    """Decide that every twistless state solves the System, given ``k'' = `` the curvature equation.
+    """Decide that every twistless state solves the System when ``k`` follows the curvature equation.
 
     Along ``(k, dk)' = (dk, F)`` with ``F`` derived at ``(a, b)`` before imposing
     the condition, the residuals ``d/ds lift - f(lift)`` vanish identically
@@ -388,7 +386,6 @@ def _jacobi_normal_forms(exprs: list[sp.Expr], last: sp.Symbol, modulus: sp.Expr
     return [sp.expand(sp.reduced(sp.expand(e), basis, *gens, order="lex", domain=domain)[1]) for e in exprs]
 
 
-@cache
 def periodic_family(kind: str, beta: sp.Expr) -> dict[str, sp.Expr]:
     """The elliptic solutions ``k = A X(omega s | m)`` (``X`` = cn or dn) of ``k'' = lam k + beta k^3``.
 
@@ -403,6 +400,11 @@ def periodic_family(kind: str, beta: sp.Expr) -> dict[str, sp.Expr]:
     """
     if kind not in FAMILIES:
         raise InputError(f"kind must be one of {', '.join(FAMILIES)}, got {kind!r}")
+    return dict(_periodic_family(kind, sp.sympify(beta)))
+
+
+@cache
+def _periodic_family(kind: str, beta: sp.Expr) -> tuple[tuple[str, sp.Expr], ...]:
     amplitude = sp.Symbol("A", positive=True)
     function = FAMILIES[kind]
     curve = amplitude * function
@@ -419,7 +421,7 @@ def periodic_family(kind: str, beta: sp.Expr) -> dict[str, sp.Expr]:
     value = sp.factor(sp.sqrt(sp.factor(a_square)))
     lam = sp.factor(-linear.coeff_monomial(1) / linear.coeff_monomial(_LAM))
     energy_at_0 = sp.factor(-lam * value**2 / 2 - beta * value**4 / 4)
-    return {"A": value, "lam": lam, "E": energy_at_0}
+    return (("A", value), ("lam", lam), ("E", energy_at_0))
 
 
 def homoclinic(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None) -> sp.Expr:
@@ -467,10 +469,7 @@ def _exponential_form(expr: sp.Expr, rate: sp.Expr) -> sp.Expr:
 def _homoclinic_in_mu(branch: str, a_: Param, b_: Param) -> tuple[sp.Expr, dict[sp.Symbol, sp.Expr]]:
     """k(s) with sqrt(lam) renamed mu, and T eliminated through lam = mu^2."""
     lam = eigenvalue(branch, a_, b_)
-    tension = sp.Poly(canonical(lam - mu**2), T)
-    if tension.degree() != 1:
-        raise ArithmeticError(f"lam = {lam} is not linear in T")
-    t_value = canonical(-tension.coeff_monomial(1) / tension.coeff_monomial(T))
+    t_value = _tension(branch, a_, b_, mu**2)
     curve = homoclinic(branch, a_, b_).xreplace({T: t_value})
     return curve.xreplace({sp.sqrt(canonical(lam.xreplace({T: t_value}))): mu}), {T: t_value}
 
@@ -480,13 +479,16 @@ def homoclinic_check(branch: str, a_value: Exact | sp.Expr | None = None, b_valu
     """Prove by substitution that the homoclinic (or ``curve``) solves the six-variable System.
 
     ``sech`` is rewritten through ``exp``; with ``z = exp(mu s)`` (``mu = sqrt(lam)``)
-    the residuals of the lift ``d/ds x - f(x)`` and of the curvature equation are
-    rational functions of ``z, mu, tau, a`` decided in canonical form.
+    the residuals of the lift ``d/ds x - f(x)``, of the curvature equation and of
+    the integrals ``I(x(s)) - I(tau, T, E = 0)`` (H, |g|^2, m.g) are rational
+    functions of ``z, mu, tau, a`` decided in canonical form.
     ``curve`` replaces the derived ``k(s)`` (a function of ``mu s``), for controls.
 
     >>> homoclinic_check("normal").status
     'proved'
     """
+    from kovrod.poisson import casimirs, hamiltonian
+
     a_, b_ = _on_branch(branch, a_value, b_value)
     derived, elimination = _homoclinic_in_mu(branch, a_, b_)
     curve = derived if curve is None else curve
@@ -494,8 +496,12 @@ def homoclinic_check(branch: str, a_value: Exact | sp.Expr | None = None, b_valu
     field = static_system(a_, b_).field
     duffing = sp.diff(curve, s, 2) - curvature_equation(branch, a_, b_).xreplace({**elimination, k: curve})
     residuals = [sp.diff(state[x], s) - field[x].xreplace(state) for x in K + G] + [duffing]
+    values = integral_values(branch, a_, b_)
+    functions = {"H": hamiltonian(a_, b_), **casimirs(a_, b_)}
+    residuals += [functions[n].xreplace(state) - values[n].xreplace({**elimination, E: 0}) for n in functions]
     return identity_check("solution", [branch, "homoclinic"],
-                          f"k = {curve} (mu = sqrt(lam)) lifted to (k, g) solves the System and k'' = lam k - k^3/2",
+                          f"k = {curve} (mu = sqrt(lam)) lifted to (k, g) solves the System and k'' = lam k - k^3/2; "
+                          "H, |g|^2, m.g take their values at E = 0",
                           [_exponential_form(r, mu) for r in residuals])
 
 
@@ -535,12 +541,6 @@ def _tension(branch: str, a_: Param, b_: Param, lam: sp.Expr) -> sp.Expr:
     return canonical(-poly.coeff_monomial(1) / poly.coeff_monomial(T))
 
 
-def _mp_jacobi(kind: str, u, modulus):
-    import mpmath
-
-    return mpmath.ellipfun(kind, u, m=modulus)
-
-
 def periodic_check(branch: str, kind: str, a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None,
                    *, sample: tuple[Exact, Exact, Exact] = ("3/4", "4/5", "1/3"), dps: int = 50,
                    digits: int = 30, points: tuple[Exact, ...] = ("3/10", "17/10", "41/10"),
@@ -562,8 +562,7 @@ def periodic_check(branch: str, kind: str, a_value: Exact | sp.Expr | None = Non
     from kovrod.poisson import casimirs, hamiltonian
 
     a_, b_ = _on_branch(branch, a_value, b_value)
-    lam, beta = duffing_coefficients(branch, a_, b_)
-    family = periodic_family(kind, beta)
+    family = periodic_family(kind, duffing_coefficients(branch, a_, b_)[1])
     n = sp.Symbol("n", positive=True)
     root = {m: n**2}
     tension = _tension(branch, a_, b_, family["lam"])
@@ -606,7 +605,7 @@ def _periodic_residual(branch: str, kind: str, numbers: dict[sp.Symbol, sp.Ratio
     from kovrod.poisson import casimirs, hamiltonian
 
     a_, b_ = numbers[a], numbers[b]
-    lam, beta = duffing_coefficients(branch, a_, b_)
+    beta = duffing_coefficients(branch, a_, b_)[1]
     family = {name: v.xreplace(numbers) for name, v in periodic_family(kind, beta).items()}
     constants = {tau: numbers[tau], T: _tension(branch, a_, b_, family["lam"]).xreplace(numbers), E: family["E"]}
     state = [v.xreplace(constants) for v in lift(branch, a_, b_).values()]
