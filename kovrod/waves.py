@@ -292,6 +292,32 @@ def conditions(a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr 
     return {name: canonical(expr.xreplace(values)) for name, expr in _symbolic_conditions().items()}
 
 
+@cache
+def decay_rates() -> dict[str, sp.Expr]:
+    """Branch name -> ``lam`` of the curvature equation ``k'' = lam k - k^3/2`` on the branch's curve.
+
+    The twistless curvature equation (:func:`kovrod.twistless.reduction`) at
+    ``(a, b~)``, with ``b`` on the curve and the static end force ``T`` written
+    through the wave's own axial force ``T`` at the straight ends (where
+    ``k = 0``): the inverse change gives ``T_static = (T - c^2)/(1 - c^2)``.
+    Sech (localized) waves need ``lam > 0``; their curvature is
+    ``2 sqrt(lam) sech(sqrt(lam) chi)``.
+
+    >>> decay_rates()["normal"]
+    (-T - c**2*tau**2 + c**2 + tau**2)/(c**2 - 1)
+    """
+    from kovrod.twistless import BRANCHES, T, k, reduction
+
+    first = effective_stiffness()[0]
+    rates = {}
+    for name, j in BRANCHES.items():
+        lam = sp.Poly(sp.expand(reduction(j).curvature), k).coeff_monomial(k)
+        on_curve = {b: solve_linear(_symbolic_conditions()[name], b)}
+        ratios = [canonical(x.xreplace(on_curve)) for x in effective_ratios()]
+        rates[name] = canonical(lam.xreplace({a: ratios[0], b: ratios[1], T: (T - c**2) / first}))
+    return rates
+
+
 def static_limit_checks() -> list[Check]:
     """Prove that at ``c = 0`` every wave condition is the static branch condition at ``(a, b)``."""
     from kovrod.twistless import branch_conditions
@@ -583,8 +609,9 @@ def report(query):
     symbolic = _symbolic_conditions()
     found = {name: canonical(expr.xreplace({a: a_value, b: b_value, c: c_value})) for name, expr in symbolic.items()}
     solved = {name: solve_linear(expr, b) for name, expr in symbolic.items()}
-    entries = [{"name": name, "condition": found[name], "static": symbolic[name].xreplace({c: 0}), "b": solved[name]}
-               for name in found]
+    rates = decay_rates()
+    entries = [{"name": name, "condition": found[name], "static": symbolic[name].xreplace({c: 0}), "b": solved[name],
+                "lam": rates[name]} for name in found]
     on = _on_curve(found) if numeric else None
     printed, _ = _printed_localization()
     text = ("Twistless waves need the static branch condition at (a~, b~) (kovrod.twistless.branch_conditions), cleared\n"
@@ -597,7 +624,9 @@ def report(query):
         "Conditions for twistless (localized) waves",
         text,
         equations=[Equation(f"{e['name']}: 0", e["condition"], "5-loc" if e["name"] == "binormal" else "") for e in entries]
-        + [Equation(f"{e['name']}: b", e["b"]) for e in entries],
+        + [Equation(f"{e['name']}: b", e["b"]) for e in entries]
+        + [Equation(f"{e['name']}: lam", e["lam"], note="k'' = lam k - k^3/2; T = g3 at the ends; sech needs lam > 0")
+           for e in entries],
         checks=static_limit_checks() + localization_checks(),
     )
     point = ((a_value, b_value, c_value), on) if on else ((WITNESS["a"], WITNESS["b"], WITNESS["c"]), "binormal")
@@ -626,8 +655,9 @@ def report(query):
 
 
 __all__ = [
-    "WITNESS", "admissible_ratios", "ansatz", "audit_rows", "chi", "conditions", "domain_notes", "dynamic_witness", "effective_ratios",
-    "effective_stiffness", "equivalence_checks", "family", "localization_checks", "modified_moment", "reduction_checks",
-    "report", "sech_wave", "shifted_force", "solve_linear", "speed", "static_change", "static_limit_checks",
-    "travelling_equations", "travelling_system", "witness_checks",
+    "WITNESS", "admissible_ratios", "ansatz", "audit_rows", "chi", "conditions", "decay_rates", "domain_notes",
+    "dynamic_witness", "effective_ratios", "effective_stiffness", "equivalence_checks", "family",
+    "localization_checks", "modified_moment", "reduction_checks", "report", "sech_wave", "shifted_force",
+    "solve_linear", "speed", "static_change", "static_limit_checks", "travelling_equations", "travelling_system",
+    "witness_checks",
 ]

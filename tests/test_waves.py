@@ -19,7 +19,7 @@ from kovrod.params import InputError
 from kovrod.symbols import G, K, STATE, a, b, c, g1, g2, g3, k1, k2, k3
 from kovrod.system import canonical, pushforward_residual
 from kovrod.waves import (
-    WITNESS, ansatz, audit_rows, conditions, domain_notes, dynamic_witness, effective_ratios, effective_stiffness,
+    WITNESS, ansatz, audit_rows, conditions, decay_rates, domain_notes, dynamic_witness, effective_ratios, effective_stiffness,
     equivalence_checks, family, localization_checks, modified_moment, reduction_checks, shifted_force, speed,
     static_limit_checks, travelling_system, witness_checks,
 )
@@ -150,6 +150,19 @@ def test_domain_is_stated_explicitly():
     assert any("c^2 = 4 > 1" in note for note in domain_notes(R(1, 3), R(10, 3), R(2)))
     assert any("b~ = -11/30 <= 0" in note for note in domain_notes(R(1, 2), R(1, 10), R(1, 2)))
     assert domain_notes(R(1, 2), R(9, 8), R(1, 2)) == []
+
+
+def test_decay_rates_by_hand():
+    """Binormal static curvature equation k'' = (T^ - (b - a) tau^2)/a k - k^3/2; on b~ = 2a it is T^/a - tau^2.
+    Normal: k'' = (T^ - (b - 1) tau^2) k - k^3/2, on b~ = 2: T^ - tau^2.  The static end force is
+    T^ = (T - c^2)/(1 - c^2) with T the wave's g3 at the straight ends.  At c = 0: T/a - tau^2 and T - tau^2."""
+    from kovrod.twistless import T, tau
+
+    rates = decay_rates()
+    static_end = (T - c**2) / (1 - c**2)
+    assert canonical(rates["binormal"] - (static_end / a - tau**2)) == 0
+    assert canonical(rates["normal"] - (static_end - tau**2)) == 0
+    assert canonical(rates["binormal"].xreplace({c: 0}) - (T / a - tau**2)) == 0
 
 
 def test_family_count():
