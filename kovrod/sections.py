@@ -120,7 +120,8 @@ def rectangle_torsion(aspect: float, tol: float = 1e-13) -> tuple[float, float]:
     correction, n = 0.0, 1
     ratio = np.exp(-2 * np.pi / aspect)
     while True:
-        term = 2.0 / (n**5 * (np.exp(n * np.pi / aspect) + 1.0))
+        decay = np.exp(-n * np.pi / aspect)
+        term = 2.0 * decay / (n**5 * (1.0 + decay))
         correction += term
         tail = term * ratio / (1 - ratio)
         if tail < tol:

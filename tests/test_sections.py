@@ -1,0 +1,122 @@
+"""Cross-sections: exact ellipse (2.10), Saint-Venant rectangle, numerical triangle and limaçon, against independent limits."""
+
+import math
+
+import mpmath
+import numpy as np
+import pytest
+import sympy as sp
+
+from kovrod.params import InputError
+from kovrod.sections import (
+    AccuracyError, audit_rows, domain, ellipse, limacon, limacon_torsion, limacon_torsion_exact, rectangle,
+    rectangle_torsion, triangle, triangle_moments, triangle_torsion,
+)
+
+
+def test_row_210():
+    """Pinned: I_x = pi A B^3/4, I_y = pi A^3 B/4, J = pi A^3 B^3/(A^2 + B^2) give a = A^2/B^2 and
+    b = (2/(1+sigma)) A^2/(A^2 + B^2) = 2a/((1+sigma)(1+a)): the print."""
+    (row,) = audit_rows()
+    assert row.number == "2.10" and row.status == "agrees"
+
+
+@pytest.mark.parametrize("poisson", [0.0, 0.3, 0.5])
+def test_circle(poisson):
+    """Circle: J = 2 I (polar moment), so b = 2I / (2 (1 + sigma) I) = 1/(1 + sigma), a = 1."""
+    section = ellipse(1.0, poisson)
+    assert section.a == 1.0 and math.isclose(section.b, 1 / (1 + poisson), rel_tol=1e-15)
+
+
+def test_thin_limits_agree():
+    """Thin strips: ellipse b = 2a/((1+sigma)(1+a)) and rectangle b = 2a/(1+sigma) (1 - 0.63 t) both tend to 2a/(1+sigma)."""
+    for t in (1e-2, 1e-3):
+        for family in (ellipse, rectangle):
+            section = family(t, 0.25)
+            assert abs(section.b / (2 * section.a / 1.25) - 1) < 0.7 * t + 1e-12
+
+
+def test_rectangle_thin_asymptote():
+    """beta = J/(w^3 h) = 1/3 - (64/pi^5)(31/32) zeta(5) t + O(exp(-pi/t)): the tanh sum is (31/32) zeta(5) up to e^{-pi/t}."""
+    t = 0.05
+    slope = 64 / math.pi**5 * (31 / 32) * float(mpmath.zeta(5))
+    beta, error = rectangle_torsion(t)
+    assert abs(beta - (1 / 3 - slope * t)) < 1e-15 + 3 * t * math.exp(-math.pi / t)
+    assert error < 1e-12
+
+
+def test_rectangle_series_independent_sum():
+    """The series summed term by term in 40-digit arithmetic (tanh directly, 2000 odd terms) agrees to 1e-12."""
+    for t in (0.3, 1.0):
+        with mpmath.workdps(40):
+            total = mpmath.nsum(lambda k: mpmath.tanh((2 * k + 1) * mpmath.pi / (2 * t)) / (2 * k + 1) ** 5, [0, mpmath.inf])
+            reference = (1 - 192 * t / mpmath.pi**5 * total) / 3
+        assert abs(rectangle_torsion(t)[0] - float(reference)) < 1e-12
+
+
+def test_square_table_value():
+    """Square: beta = 0.1406 (Timoshenko & Goodier's table, 4 digits), so b(sigma=0) = 12 beta / 2 = 0.8435."""
+    assert abs(rectangle(1.0, 0.0).torsion - 0.1406) < 5e-5
+
+
+def test_triangle_moments_by_hand():
+    """Legs 1, 1: I_xx = I_yy = 1/36, I_xy = -1/72: principal 1/36 -+ 1/72 = 1/72, 3/72, so a = 1/3."""
+    I_min, I_max = triangle_moments(1.0)
+    assert math.isclose(I_min, 1 / 72) and math.isclose(I_max, 3 / 72)
+
+
+def test_isosceles_triangle_table_value():
+    """Isosceles right triangle with legs 1: J = 0.0261 (engineering tables, 3 digits)."""
+    J, error = triangle_torsion(1.0)
+    assert abs(J - 0.0261) < 5e-5 and error < 1e-6
+
+
+@pytest.mark.slow
+def test_triangle_error_estimate_is_honest():
+    """The estimate from the grids (8, 16, 32) bounds the change to the default grids (16, 32, 64)."""
+    for t in (1.0, 0.4):
+        coarse, error = triangle_torsion(t, grids=(8, 16, 32))
+        J, _ = triangle_torsion(t)
+        assert abs(J - coarse) < error
+
+
+def test_triangle_tolerance_refused():
+    with pytest.raises(AccuracyError, match="exceeds rtol"):
+        triangle(0.1, 0.0)
+
+
+def test_limacon_exact_circle():
+    """eps = 0 is the unit disk: J = pi R^4 / 2 = pi/2."""
+    eps = sp.Symbol("eps", nonnegative=True)
+    assert limacon_torsion_exact().subs(eps, 0) == sp.pi / 2
+
+
+@pytest.mark.parametrize("value", [0.0, 0.3, 0.7, 1.0])
+def test_limacon_numeric_vs_exact(value):
+    """The numerical solution agrees with the exact polynomial one within its stated error estimate."""
+    eps = sp.Symbol("eps", nonnegative=True)
+    J, error = limacon_torsion(value)
+    exact = float(limacon_torsion_exact().subs(eps, value))
+    assert abs(J - exact) <= error + 1e-13 and error < 1e-6 * exact
+
+
+def test_limacon_circle_section():
+    section = limacon(0.0, 0.0)
+    assert math.isclose(section.a, 1.0) and abs(section.b - 1.0) < 1e-6
+
+
+def test_domain_band():
+    """b is proportional to 1/(1 + sigma): the sigma = 1/2 edge is 2/3 of the sigma = 0 edge."""
+    region = domain("ellipse", np.array([0.5, 1.0]))
+    assert np.allclose(region["b_sigma_half"], region["b_sigma0"] * 2 / 3)
+
+
+def test_bad_input():
+    with pytest.raises(InputError, match=r"must lie in \(0, 1\]"):
+        ellipse(0.0, 0.3)
+    with pytest.raises(InputError, match="Poisson ratio"):
+        rectangle(0.5, 0.7)
+    with pytest.raises(InputError, match="eps must lie"):
+        limacon(1.5, 0.3)
+    with pytest.raises(InputError, match="unknown cross-section family"):
+        domain("hexagon")
