@@ -136,7 +136,8 @@ def effective_stiffness(a_value: Param = a, b_value: Param = b, c_value: Param =
     """
     moment = modified_moment(a_value, b_value, c_value)
     law = moment.jacobian(vec(K))
-    if any(canonical(x) != 0 for x in moment - law * vec(K)) or any(law[i, j] != 0 for i in range(3) for j in range(3) if i != j):
+    off_diagonal = [law[i, j] for i in range(3) for j in range(3) if i != j]
+    if any(canonical(x) != 0 for x in moment - law * vec(K)) or any(x != 0 for x in off_diagonal):
         raise ArithmeticError(f"the modified moment {list(moment)} is not diagonal-linear in k")
     return tuple(canonical(law[i, i]) for i in range(3))
 
@@ -209,7 +210,8 @@ def reduction_checks(a_value: Param = a, b_value: Param = b, c_value: Param = c)
     ]
 
 
-def static_change(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> tuple[tuple[sp.Expr, ...], tuple[sp.Expr, ...]]:
+def static_change(a_value: Param = a, b_value: Param = b,
+                  c_value: Param = c) -> tuple[tuple[sp.Expr, ...], tuple[sp.Expr, ...]]:
     """The change of variables wave -> static rod, ``(k, g~ / B~1)``, and its inverse (static -> wave).
 
     >>> static_change()[1][3:]

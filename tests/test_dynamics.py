@@ -10,7 +10,7 @@ from kovrod.dynamics import (
     euler_check, frame_compatibility, inertia_matrix, inertia_torque, position_compatibility, section_laws,
 )
 from kovrod.frame import vec
-from kovrod.symbols import DG, DK, G, K, a, b
+from kovrod.symbols import DG, DK, K, a, b
 from kovrod.system import canonical
 
 k1, k2, k3 = K

@@ -16,10 +16,10 @@ from kovrod.dynamics import V, W
 from kovrod.frame import vec
 from kovrod.kirchhoff import static_system
 from kovrod.params import InputError
-from kovrod.symbols import G, K, STATE, a, b, c, g1, g2, g3, k1, k2, k3
+from kovrod.symbols import G, K, a, b, c, g1, g2, g3, k1, k2, k3
 from kovrod.system import canonical, pushforward_residual
 from kovrod.waves import (
-    WITNESS, ansatz, audit_rows, conditions, decay_rates, domain_notes, dynamic_witness, effective_ratios, effective_stiffness,
+    ansatz, audit_rows, conditions, decay_rates, domain_notes, dynamic_witness, effective_ratios, effective_stiffness,
     equivalence_checks, family, localization_checks, modified_moment, reduction_checks, shifted_force, speed,
     static_limit_checks, travelling_system, witness_checks,
 )
