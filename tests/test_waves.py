@@ -69,6 +69,11 @@ def test_binormal_curve_gives_b_tilde_2a(a_value, c_value):
     assert effective_ratios(a_value, b_value, c_value) == (a_value, 2 * a_value)
 
 
+def test_at_rest_the_travelling_system_is_the_static_system():
+    """c = 0: w = v = 0, g~ = g, m~ = m, so the chi-flow is the static Kirchhoff flow itself."""
+    assert all(canonical(x - y) == 0 for x, y in zip(travelling_system(a, b, 0).rhs, static_system().rhs))
+
+
 def test_reduction_is_proved_for_symbolic_a_b_c():
     checks = reduction_checks()
     assert [ch.status for ch in checks] == ["proved"] * 3
