@@ -28,6 +28,7 @@ derivatives, ``tau`` the torsion (= ``k3``), ``T`` the integration constant of
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from functools import cache
 
@@ -36,7 +37,7 @@ import sympy as sp
 from kovrod.checks import Check, Numeric, identity_check
 from kovrod.kirchhoff import static_system
 from kovrod.params import Exact, InputError, Param, exact, stiffness
-from kovrod.symbols import G, K, a, b, g1, g2, g3, k1, k2, k3
+from kovrod.symbols import G, K, a, b, g1, g2, g3, k3
 from kovrod.system import System, canonical
 
 # Curvature, its derivatives, torsion, twist angle (the same symbols as kovrod.paper's claims).
@@ -730,8 +731,6 @@ def departure(dps: int | None = None, *, threshold: float = 1e-3, tol: float | N
     (:func:`departure_prediction`).  ``dps=None`` integrates in double precision.
     Log-linear interpolation between output points of spacing ``step``.
     """
-    import math
-
     import numpy as np
 
     from kovrod.numeric import integrate
@@ -766,8 +765,6 @@ def departure_prediction(digits: float, rate: float, threshold: float = 1e-3) ->
     >>> round(departure_prediction(16, 1.0), 2)
     15.66
     """
-    import math
-
     return (digits * math.log(10) + math.log(4 * rate * threshold)) / (2 * rate)
 
 
