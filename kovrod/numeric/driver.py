@@ -159,8 +159,8 @@ def _tolerance(tol: Any, default: Any, floor: Any, what: str) -> Any:
     if not value > 0:
         raise InputError(f"tol must be positive, got {tol!r}")
     if value < floor:
-        raise InputError(f"tol = {mpmath.nstr(value, 3)} cannot be met in {what}: the unit roundoff is "
-                         f"{mpmath.nstr(floor, 3)}; raise dps or loosen tol")
+        raise InputError(f"tol = {mpmath.nstr(value, 3)} cannot be met in {what}: the smallest tolerance is "
+                         f"{mpmath.nstr(floor, 3)} (four units of roundoff); raise dps or loosen tol")
     return value
 
 

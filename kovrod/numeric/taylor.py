@@ -8,11 +8,13 @@ coefficients of ``x(s0 + t) = sum_m x[m] t^m`` then follow order by order:
     x[m+1] = (c [m = 0] + L x[m] + W u[m]) / (m + 1),   u_k[m] = sum_r v_i[r] v_j[m - r].
 
 One recurrence (:func:`taylor_coefficients`) serves numpy float64 arrays of shape
-``(terms, batch)`` and numpy object arrays of ``mpmath.mpf`` (any precision).  The
-order follows from the tolerance and the step from the last two coefficients
-(Jorba & Zou 2005): ``p = ceil(-ln(tol)/2) + 1``, ``h = rho exp(-0.7/(p-1)) / e^2``
-with ``rho = min_m (max(1, |x|) / |x[m]|)^(1/m)`` over ``m = p-1, p``; the local
-error estimate is ``max(|x[p-1]| h^(p-1), |x[p]| h^p)``.
+``(terms, batch)`` (many trajectories, or per-trajectory parameters, at once) and
+fixed-point numbers for arbitrary precision: Python integers ``v * 2**bits`` in object
+arrays, a product shifted back once after each Cauchy sum (:class:`Arithmetic`), which is
+far cheaper than ``mpf`` arithmetic.  The order follows from the tolerance and the step from
+the last two coefficients (Jorba & Zou 2005): ``p = ceil(-ln(tol)/2) + 1``,
+``h = rho exp(-0.7/(p-1)) / e^2`` with ``rho = min_m (max(1, |x|) / |x[m]|)^(1/m)`` over
+``m = p-1, p``; the local error estimate is ``max(|x[p-1]| h^(p-1), |x[p]| h^p)``.
 
 >>> import sympy as sp
 >>> from kovrod.system import System
@@ -297,20 +299,19 @@ class Budget:
         self.start = time.perf_counter()
 
     def charge(self, steps: int, reached: Any, s_end: Any) -> None:
+        where = f"at s = {mpmath.nstr(mpmath.mpf(reached), 8)} of {mpmath.nstr(mpmath.mpf(s_end), 8)}"
         if steps > self.max_steps:
-            raise IntegrationError(
-                f"exceeded max_steps={self.max_steps} at s = {mpmath.nstr(reached, 8)} of {mpmath.nstr(s_end, 8)}; "
-                "increase max_steps, loosen tol or shorten the interval", reached)
+            raise IntegrationError(f"exceeded max_steps={self.max_steps} {where}; increase max_steps, loosen tol "
+                                   "or shorten the interval", reached)
         if self.time_budget is not None and time.perf_counter() - self.start > self.time_budget:
-            raise IntegrationError(
-                f"exceeded time_budget={self.time_budget} s at s = {mpmath.nstr(reached, 8)} of "
-                f"{mpmath.nstr(s_end, 8)}; increase time_budget, loosen tol or shorten the interval", reached)
+            raise IntegrationError(f"exceeded time_budget={self.time_budget} s {where}; increase time_budget, "
+                                   "loosen tol or shorten the interval", reached)
 
 
 def _underflow(reached: Any, h: Any) -> IntegrationError:
     return IntegrationError(
-        f"step size underflow (h = {mpmath.nstr(h, 3)}) at s = {mpmath.nstr(reached, 10)}: the solution is "
-        "near a singularity (it blows up) or tol is too strict for the precision", reached)
+        f"step size underflow (h = {mpmath.nstr(mpmath.mpf(h), 3)}) at s = {mpmath.nstr(mpmath.mpf(reached), 10)}: "
+        "the solution is near a singularity (it blows up) or tol is too strict for the precision", reached)
 
 
 def integrate_float(program: Program, x0: np.ndarray, s_eval: np.ndarray, tol: float,

@@ -1,0 +1,295 @@
+"""Work-precision diagrams of the integrators, all methods side by side in one run.
+
+Problems (all derived systems of :mod:`kovrod.kirchhoff`):
+
+1. ``kovalevskaya``: a generic orbit of the Kovalevskaya rod (a, b) = (1/2, 1) from
+   x0 = (1, 1/2, 1/5, 3/10, 1/10, 9/10) over s in [0, 100]; error = final-state error against
+   a 60-digit reference (kovrod Taylor at dps = 60), and the drift of C1-C4;
+2. ``homoclinic``: the twistless sech orbit at (1/2, 1), tau = 1/2, lambda = 1 over [0, 10]
+   (start (0, 2, 1/2, 0, 1/2, -3/8)); error = max over 21 outputs against the exact
+   k = 2 sech s, g1 = -a k', g2 = a tau k, g3 = a (tau^2 + 1) - a k^2 / 2;
+3. ``generic``: the non-integrable point (1/3, 1), same x0, [0, 100]; drift of H, |g|^2, m.g and
+   the final-state error against a 60-digit reference.
+
+Methods: kovrod Taylor (double at several tol; mpmath at 20, 30, 50 digits), scipy DOP853
+(tol 1e-6 ... 1e-13), heyoka (double; ``real`` at 20, 30, 50 digits) and ``mpmath.odefun``
+(under a time budget; a run over budget is recorded as such).  Times are the best of
+``--repeats`` runs for fast calls; heyoka's JIT compilation is done once beforehand and
+reported separately.
+
+Targets (printed as ratios against the named baseline measured in the same run):
+
+* T1: kovrod's mpmath Taylor at 30 digits against ``mpmath.odefun`` at 30 digits on problem 1
+  over [0, 10]: time ratio odefun / kovrod, with both errors against the reference;
+* T2: kovrod's batched double Taylor on 4096 trajectories at tol 1e-12 over [0, 10] against
+  heyoka's scalar integrator looped over the same trajectories: per-trajectory cost ratio.
+
+Writes ``benchmarks/results/work_precision.csv`` and ``.png``; ``--publish`` also copies them
+to ``benchmarks/work_precision.csv`` / ``.png`` (the README's copy).  ``--quick`` runs a reduced
+version (about 20 s: [0, 10], odefun and target T1 at 20 digits, 256 trajectories), as the
+notebook does when no CSV is present.
+
+    python benchmarks/work_precision.py --publish
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import math
+import shutil
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import mpmath
+import numpy as np
+import sympy as sp
+
+from kovrod.integrals import kovalevskaya_candidates
+from kovrod.kirchhoff import static_system
+from kovrod.numeric import IntegrationError, integrate
+from kovrod.poisson import casimirs, hamiltonian
+from kovrod.system import System
+
+HERE = Path(__file__).resolve().parent
+FIELDS = ["problem", "method", "precision", "tol", "seconds", "evaluations", "steps", "error", "drift", "note"]
+START = [1, sp.Rational(1, 2), sp.Rational(1, 5), sp.Rational(3, 10), sp.Rational(1, 10), sp.Rational(9, 10)]
+
+
+@dataclass(frozen=True)
+class Problem:
+    """A system, an exact start, the output grid, the exact or reference states, and its integrals."""
+
+    name: str
+    system: System
+    start: tuple[sp.Rational, ...]
+    grid: tuple[sp.Rational, ...]
+    integrals: dict[str, sp.Expr]
+    exact: Callable[[Any], list[Any]] | None = None  # s -> state, in mpmath
+
+    @property
+    def s_end(self) -> sp.Rational:
+        return self.grid[-1]
+
+
+def kovalevskaya(s_end: int) -> Problem:
+    return Problem(f"kovalevskaya [0, {s_end}]", static_system("1/2", 1), tuple(START),
+                   (sp.Integer(0), sp.Integer(s_end)), kovalevskaya_candidates())
+
+
+def homoclinic(s_end: int) -> Problem:
+    half = sp.Rational(1, 2)
+
+    def exact(s: Any) -> list[Any]:
+        k = 2 * mpmath.sech(s)
+        dk = -2 * mpmath.sech(s) * mpmath.tanh(s)
+        return [mpmath.mpf(0), k, mpmath.mpf(1) / 2, -dk / 2, k / 4, mpmath.mpf(5) / 8 - k**2 / 4]
+
+    grid = tuple(sp.Rational(s_end * i, 20) for i in range(21))
+    return Problem(f"homoclinic [0, {s_end}]", static_system(half, 1),
+                   (0, 2, half, 0, half, sp.Rational(-3, 8)), grid, {"H": hamiltonian(half, 1)}, exact)
+
+
+def generic(s_end: int) -> Problem:
+    third = sp.Rational(1, 3)
+    return Problem(f"generic (1/3, 1) [0, {s_end}]", static_system(third, 1), tuple(START),
+                   (sp.Integer(0), sp.Integer(s_end)), {"H": hamiltonian(third, 1), **casimirs(third, 1)})
+
+
+def reference(problem: Problem, dps: int = 60) -> list[list[Any]]:
+    """The states at the grid: exact where known, else kovrod's Taylor at ``dps`` digits."""
+    with mpmath.workdps(dps):
+        if problem.exact is not None:
+            return [problem.exact(mpmath.mpf(s.p) / s.q) for s in problem.grid]
+        return integrate(problem.system, list(problem.start), problem.s_end, s_eval=list(problem.grid), dps=dps,
+                         max_steps=10**6).x
+
+
+def _timed(call: Callable[[], Any], repeats: int) -> tuple[float, Any]:
+    best, result = math.inf, None
+    for attempt in range(repeats):
+        start = time.perf_counter()
+        result = call()
+        best = min(best, time.perf_counter() - start)
+        if best > 0.5:
+            break
+    return best, result
+
+
+def measure(problem: Problem, ref: list[list[Any]], method: str, dps: int | None, tol: float | None,
+            repeats: int, budget: float) -> dict[str, Any]:
+    """One row: time, work, error against the reference and the drift of the integrals."""
+    if dps is None:
+        x0, grid, s_end = [float(v) for v in problem.start], [float(s) for s in problem.grid], float(problem.s_end)
+    else:
+        x0, grid, s_end = list(problem.start), list(problem.grid), problem.s_end
+    row = {"problem": problem.name, "method": method, "precision": "double" if dps is None else f"{dps} digits",
+           "tol": "" if tol is None else f"{tol:.0e}", "note": ""}
+    try:
+        seconds, sol = _timed(lambda: integrate(problem.system, x0, s_end, s_eval=grid, dps=dps, tol=tol,
+                                                method=method, integrals=problem.integrals, max_steps=10**6,
+                                                time_budget=budget), repeats)
+    except IntegrationError as error:
+        return {**row, "seconds": budget, "evaluations": "", "steps": "", "error": "", "drift": "",
+                "note": str(error).split(";")[0]}
+    with mpmath.workdps(70):
+        error = max(abs(mpmath.mpf(u) - v) for state, exact in zip(sol.x, ref) for u, v in zip(state, exact))
+    drift = max(float(v) for v in sol.drift.values())
+    return {**row, "seconds": seconds, "evaluations": sol.evaluations, "steps": sol.steps,
+            "error": float(error), "drift": drift}
+
+
+def warm_up() -> dict[str, float]:
+    """Compile heyoka's integrators (double and real at each precision) once, import scipy; return the times."""
+    times = {}
+    start = time.perf_counter()
+    integrate(static_system("1/2", 1), [0.0] * 5 + [1.0], 1e-3, method="dop853")
+    times["scipy import"] = time.perf_counter() - start
+    for dps in (None, 20, 30, 50):
+        for system in (static_system("1/2", 1), static_system("1/3", 1)):
+            start = time.perf_counter()
+            x0 = [0.0] * 5 + [1.0] if dps is None else [0] * 5 + [1]
+            integrate(system, x0, 1e-3 if dps is None else "1/1000", dps=dps, method="heyoka")
+            times[f"heyoka compile ({'double' if dps is None else f'{dps} digits'}, {system.rhs[1]})"] = \
+                time.perf_counter() - start
+    return times
+
+
+def contenders(quick: bool) -> list[tuple[str, int | None, float | None]]:
+    double_tols = (1e-6, 1e-10, 1e-13) if quick else (1e-6, 1e-8, 1e-10, 1e-12, 1e-13)
+    digits = (20, 30) if quick else (20, 30, 50)
+    slow = (20,) if quick else digits
+    rows: list[tuple[str, int | None, float | None]] = []
+    rows += [("taylor", None, t) for t in double_tols]
+    rows += [("taylor", d, None) for d in digits]
+    rows += [("dop853", None, t) for t in double_tols]
+    rows += [("heyoka", None, t) for t in double_tols]
+    rows += [("heyoka", d, None) for d in digits]
+    rows += [("odefun", d, None) for d in slow]
+    return rows
+
+
+def target_odefun(budget: float, digits: int = 30) -> list[dict[str, Any]]:
+    """T1: problem 1 over [0, 10]: mpmath.odefun at 30 digits against kovrod's Taylor at 30 digits and at
+    33 digits (odefun works internally with 40 extra bits and lands about one digit more accurate, so the
+    33-digit run is the one of at least the same accuracy); errors against 60 digits."""
+    problem = kovalevskaya(10)
+    ref = reference(problem)
+    rows = [measure(problem, ref, method, dps, None, 3, budget)
+            for method, dps in (("taylor", digits), ("taylor", digits + 3), ("odefun", digits))]
+    for row in rows:
+        row["problem"] = "T1 " + row["problem"]
+    return rows
+
+
+def random_starts(count: int, seed: int = 7) -> np.ndarray:
+    """Starts near the generic x0 (uniform perturbations of size 0.1): a family of Kovalevskaya orbits."""
+    rng = np.random.default_rng(seed)
+    return np.array([float(v) for v in START]) + 0.1 * rng.uniform(-1, 1, size=(count, 6))
+
+
+def target_batch(count: int) -> list[dict[str, Any]]:
+    """T2: ``count`` trajectories at tol 1e-12 over [0, 10]: kovrod batched vs heyoka scalar per trajectory."""
+    system = static_system("1/2", 1)
+    starts = random_starts(count)
+    integrate(system, starts[:8], 1.0)  # compile the structure once
+    batch_time, batch = _timed(lambda: integrate(system, starts, 10.0, tol=1e-12), 2)
+    heyoka_time, scalar = _timed(lambda: integrate(system, starts, 10.0, tol=1e-12, method="heyoka"), 2)
+    agree = float(np.abs(batch.final - scalar.final).max())
+    rows = []
+    for method, seconds, sol in (("taylor (batched)", batch_time, batch), ("heyoka (scalar loop)", heyoka_time, scalar)):
+        rows.append({"problem": f"T2 {count} trajectories [0, 10]", "method": method, "precision": "double",
+                     "tol": "1e-12", "seconds": seconds, "evaluations": int(np.sum(sol.evaluations)),
+                     "steps": int(np.sum(sol.steps)), "error": agree, "drift": "",
+                     "note": f"{1e6 * seconds / count:.1f} us per trajectory; error = max |taylor - heyoka| at s = 10"})
+    return rows
+
+
+def run(quick: bool = False, out: Path | None = None, repeats: int = 3, budget: float = 30.0,
+        batch: int = 4096) -> list[dict[str, Any]]:
+    """Run the benchmark; write the CSV (and PNG if matplotlib is there) to ``out``; return the rows."""
+    s_long = 10 if quick else 100
+    problems = [kovalevskaya(s_long), homoclinic(10), generic(s_long)]
+    compile_times = warm_up()
+    rows: list[dict[str, Any]] = []
+    for problem in problems:
+        ref = reference(problem)
+        for method, dps, tol in contenders(quick):
+            rows.append(measure(problem, ref, method, dps, tol, repeats, budget))
+            print(_format(rows[-1]), flush=True)
+    rows += target_odefun(budget, 20 if quick else 30)
+    rows += target_batch(256 if quick else batch)
+    for name, seconds in compile_times.items():
+        rows.append({"problem": "setup", "method": name, "precision": "", "tol": "", "seconds": seconds,
+                     "evaluations": "", "steps": "", "error": "", "drift": "", "note": "excluded from the timings"})
+    if out is not None:
+        out.mkdir(parents=True, exist_ok=True)
+        with open(out / "work_precision.csv", "w", newline="") as handle:
+            writer = csv.DictWriter(handle, FIELDS)
+            writer.writeheader()
+            writer.writerows(rows)
+        try:
+            from kovrod.plots.numerics import work_precision_figure
+        except ImportError:  # matplotlib is optional
+            pass
+        else:
+            work_precision_figure(rows, out / "work_precision.png")
+    return rows
+
+
+def _format(row: dict[str, Any]) -> str:
+    error = f"{row['error']:.1e}" if isinstance(row["error"], float) else "-"
+    drift = f"{row['drift']:.1e}" if isinstance(row["drift"], float) else "-"
+    return (f"{row['problem']:<32} {row['method']:<22} {row['precision']:<10} {row['tol']:<6} "
+            f"{row['seconds']:>9.4f} s  error {error:>8}  drift {drift:>8}  {row['note']}")
+
+
+def ratios(rows: Sequence[dict[str, Any]]) -> list[str]:
+    """The targets as ratios against their baselines, whichever way they fall."""
+    lines = []
+    t1 = {(r["method"], r["precision"]): r for r in rows if r["problem"].startswith("T1")}
+    odefun = next((r for (method, _), r in t1.items() if method == "odefun"), None)
+    for key in [k for k in t1 if k[0] == "taylor"]:
+        if odefun is None:
+            break
+        taylor = t1[key]
+        ratio = odefun["seconds"] / taylor["seconds"]
+        over = " (odefun hit the time budget: a lower bound)" if odefun["note"] else ""
+        lines.append(f"T1 time mpmath.odefun ({odefun['precision']}) / kovrod Taylor ({key[1]}), problem 1 on [0, 10]: "
+                     f"{ratio:.1f}x{over}; errors {taylor['error']:.1e} (kovrod) vs "
+                     f"{odefun['error'] or float('nan'):.1e} (odefun); target >= 10x")
+    t2 = {r["method"]: r for r in rows if r["problem"].startswith("T2")}
+    if len(t2) == 2:
+        batch, scalar = t2["taylor (batched)"], t2["heyoka (scalar loop)"]
+        ratio = batch["seconds"] / scalar["seconds"]
+        lines.append(f"T2 per-trajectory cost kovrod batched / heyoka scalar ({batch['problem'][3:]}): {ratio:.2f} "
+                     f"(target <= 1); results agree to {batch['error']:.1e}")
+    return lines
+
+
+def main(argv: Sequence[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="a reduced run (seconds)")
+    parser.add_argument("--publish", action="store_true", help="copy the CSV and PNG next to this script")
+    parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--budget", type=float, default=30.0, help="time budget per call, seconds")
+    parser.add_argument("--batch", type=int, default=4096, help="trajectories of target T2")
+    parser.add_argument("--out", type=Path, default=HERE / "results")
+    args = parser.parse_args(argv)
+    start = time.perf_counter()
+    rows = run(args.quick, args.out, args.repeats, args.budget, args.batch)
+    for line in ratios(rows):
+        print(line)
+    print(f"total {time.perf_counter() - start:.0f} s; wrote {args.out / 'work_precision.csv'}")
+    if args.publish:
+        for suffix in (".csv", ".png"):
+            source = args.out / f"work_precision{suffix}"
+            if source.exists():
+                shutil.copy(source, HERE / f"work_precision{suffix}")
+
+
+if __name__ == "__main__":
+    main()
