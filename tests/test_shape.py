@@ -99,3 +99,15 @@ def test_figures_render():
     assert len(figure.axes) == 2 and all(ax.name == "3d" for ax in figure.axes)
     chart = departure_chart({"double": [(16, 15.7)], "mpmath": [(20, 21.9), (30, 33.2)]})
     assert len(chart.axes[0].lines) == 3
+
+
+def test_ribbon_director():
+    """The strip's edges are R +- w d_i: for d1 and d2 the edge offsets are orthogonal (d1 . d2 = 0) and of length w."""
+    from kovrod.plots.rods import ribbon
+
+    rod = shape.homoclinic_rod("binormal", "1/2", 1, "1/4", 1, eps=1e-2)
+    offsets = [(np.array(ribbon(rod, i))[:, 1] - np.array(ribbon(rod, i))[:, 0]).T / 2 for i in (1, 2)]
+    assert np.allclose(np.linalg.norm(offsets[0], axis=1), rod.width)
+    assert np.max(np.abs(np.sum(offsets[0] * offsets[1], axis=1))) < 1e-12
+    with pytest.raises(ValueError, match="d1 or d2"):
+        ribbon(rod, 3)

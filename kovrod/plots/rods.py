@@ -16,15 +16,23 @@ from kovrod.shape import Localized, homoclinic_rod
 FIGURE5 = (("binormal", "1/2", 1), ("normal", "1/2", 2))
 
 
-def ribbon(localized: Localized) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The strip's surface: the centreline plus and minus the half-width along ``d1``, arrays of shape (2, n)."""
+def ribbon(localized: Localized, director: int = 1) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The strip's surface: the centreline plus and minus the half-width along ``d_director``, arrays (2, n).
+
+    ``director=1`` follows the issue (the width along ``d1`` shows the orientation);
+    a physical strip with ``a < 1`` has its long cross-section axis along ``d2``
+    (the soft bending axis), which ``director=2`` draws.
+    """
+    if director not in (1, 2):
+        raise ValueError(f"the ribbon's width lies along d1 or d2, got director={director!r}")
     rod = localized.rod
-    offset = localized.width * rod.director(1)
+    offset = localized.width * rod.director(director)
     edges = np.stack([rod.centreline - offset, rod.centreline + offset])
     return edges[..., 0], edges[..., 1], edges[..., 2]
 
 
-def figure5(rods: Sequence[Localized] | None = None, *, lam="1/4", torsion=1, eps: float = 1e-2, refine: int = 1):
+def figure5(rods: Sequence[Localized] | None = None, *, lam="1/4", torsion=1, eps: float = 1e-2, refine: int = 1,
+            director: int = 1):
     """Fig. 5: the binormal (``b = 2a``, top) and normal (``b = 2``, bottom) homoclinic rods as ribbons.
 
     The two centrelines coincide up to a rotation (same ``k(s)`` and ``tau``);
@@ -39,7 +47,7 @@ def figure5(rods: Sequence[Localized] | None = None, *, lam="1/4", torsion=1, ep
     figure.subplots_adjust(left=0, right=1, bottom=0, top=0.95, hspace=0.05)
     for row, localized in enumerate(rods):
         axes = figure.add_subplot(len(rods), 1, row + 1, projection="3d")
-        x, y, z = ribbon(localized)
+        x, y, z = ribbon(localized, director)
         shade = np.tile(localized.rod.s, (2, 1))
         colours = _colormap()((shade - shade.min()) / np.ptp(shade))
         axes.plot_surface(x, y, z, facecolors=colours, shade=False, rstride=1, cstride=1, linewidth=0)
@@ -48,7 +56,7 @@ def figure5(rods: Sequence[Localized] | None = None, *, lam="1/4", torsion=1, ep
         axes.set_box_aspect(np.maximum(spans, 0.05 * spans.max()), zoom=1.5)
         axes.set_axis_off()
         axes.set_title(f"{localized.branch} homoclinic rod (force along x; |s| <= {localized.window:.2f}, "
-                       f"{len(localized.rod.s)} samples; strip width along d1)", fontsize=9)
+                       f"{len(localized.rod.s)} samples; strip width along d{director})", fontsize=9)
         axes.view_init(elev=30, azim=-70)
     return figure
 
