@@ -223,11 +223,23 @@ def _apply(matrix: np.ndarray, vectors: np.ndarray) -> np.ndarray:
     return np.einsum("bij,jb->ib", matrix, vectors)
 
 
-def taylor_coefficients(numbers: Numbers, state: np.ndarray, order: int,
-                        arithmetic: Arithmetic = FLOAT) -> np.ndarray:
+def _buffer(workspace: dict[str, np.ndarray] | None, name: str, shape: tuple[int, ...], dtype: Any) -> np.ndarray:
+    """An array of ``shape`` (last axis: the batch), reused from ``workspace`` while the batch fits."""
+    if workspace is None:
+        return np.empty(shape, dtype=dtype)
+    held = workspace.get(name)
+    if held is None or held.shape[:-1] != shape[:-1] or held.shape[-1] < shape[-1] or held.dtype != np.dtype(dtype):
+        held = workspace[name] = np.empty(shape, dtype=dtype)
+    return held[..., : shape[-1]]
+
+
+def taylor_coefficients(numbers: Numbers, state: np.ndarray, order: int, arithmetic: Arithmetic = FLOAT,
+                        workspace: dict[str, np.ndarray] | None = None) -> np.ndarray:
     """Taylor coefficients ``C[m, term, trajectory]`` for ``m = 0..order`` at ``state`` of shape ``(n, batch)``.
 
     The same code runs on float64 arrays and on fixed-point integers (:class:`Arithmetic`).
+    With a ``workspace`` dict the arrays are reused between calls (the result is then a view
+    that the next call overwrites).
 
     >>> import sympy as sp
     >>> from kovrod.system import System
@@ -239,11 +251,13 @@ def taylor_coefficients(numbers: Numbers, state: np.ndarray, order: int,
     n = numbers.n
     terms = numbers.matrix.shape[-1]
     batch = state.shape[1]
-    coefficients = np.empty((order + 1, terms, batch), dtype=arithmetic.dtype)
+    dtype = arithmetic.dtype
+    coefficients = _buffer(workspace, "coefficients", (order + 1, terms, batch), dtype)
     coefficients[0, :n] = state
     # The operands of each level, gathered once per order: the Cauchy sums then read plain views.
-    operands = [(np.empty((order + 1, len(rows), batch), dtype=arithmetic.dtype),
-                 np.empty((order + 1, len(rows), batch), dtype=arithmetic.dtype)) for rows, _, _ in numbers.gathers]
+    operands = [(_buffer(workspace, f"left{i}", (order + 1, len(rows), batch), dtype),
+                 _buffer(workspace, f"right{i}", (order + 1, len(rows), batch), dtype))
+                for i, (rows, _, _) in enumerate(numbers.gathers)]
     for m in range(order + 1):
         if m:
             rate = arithmetic.product(_apply(numbers.matrix, coefficients[m - 1]))
@@ -337,8 +351,9 @@ def integrate_float(program: Program, x0: np.ndarray, s_eval: np.ndarray, tol: f
     out[:, at_start] = x0[:, None, :]
     pointer[:] = int(at_start.sum())
     active = np.flatnonzero(tau < sign * s_end)
+    workspace: dict[str, np.ndarray] = {}
     while active.size:
-        coefficients = taylor_coefficients(numbers.take(active), state[:, active], order)
+        coefficients = taylor_coefficients(numbers.take(active), state[:, active], order, workspace=workspace)
         h, last_norm, final_norm = _float_steps(coefficients, n, order)
         remaining = sign * s_end - tau[active]
         last = h >= remaining
