@@ -133,6 +133,36 @@ def test_homoclinic_double_and_40_digits(a_value):
             assert max(abs(u - v) for u, v in zip(state, expected)) < mpmath.mpf(10) ** -30
 
 
+def test_periodic_cn_orbit_double_and_40_digits():
+    """The periodic (elliptic) twistless orbit at (1/2, 1), tau = 1/2, derived by hand.
+
+    y = cn(x | m) obeys y'' = -(1 - 2m) y - 2m y^3, so k = A cn(w s | m) obeys
+    k'' = w^2 (2m - 1) k - (2 m w^2 / A^2) k^3; the Duffing equation k'' = lam k - k^3/2 of
+    homoclinic_state needs A^2 = 4 m w^2 and lam = w^2 (2m - 1).  With w = 1, m = 1/2: lam = 0 and
+    k = sqrt(2) cn(s | 1/2); the lift is the same as for the sech orbit (g1 = -a k', g2 = a tau k,
+    g3 = a (tau^2 + lam) - a k^2/2), so the start is (0, sqrt 2, 1/2, 0, sqrt(2)/4, -3/8), and
+    k' = -sqrt(2) sn dn.  Checked over two periods (4 K(1/2) = 7.416...).
+    """
+    system = static_system(sp.Rational(1, 2), 1)
+    root2 = sp.sqrt(2)
+    start = [0, root2, sp.Rational(1, 2), 0, root2 / 4, sp.Rational(-3, 8)]
+
+    def exact(s):
+        k = mpmath.sqrt(2) * mpmath.ellipfun("cn", s, m=mpmath.mpf(1) / 2)
+        dk = -mpmath.sqrt(2) * mpmath.ellipfun("sn", s, m=mpmath.mpf(1) / 2) * mpmath.ellipfun("dn", s, m=mpmath.mpf(1) / 2)
+        return [0, k, mpmath.mpf(1) / 2, -dk / 2, k / 4, mpmath.mpf(1) / 8 - k**2 / 4]
+
+    grid = np.linspace(0, 15, 16)
+    sol = integrate(system, [float(v) for v in start], 15.0, s_eval=grid)
+    with mpmath.workdps(30):
+        expected = np.array([[float(v) for v in exact(mpmath.mpf(s))] for s in grid])
+    assert np.abs(sol.x - expected).max() < 1e-10
+    high = integrate(system, start, 15, s_eval=[5, 10, 15], dps=40)
+    with mpmath.workdps(40):
+        for s, state in zip(high.s, high.x):
+            assert max(abs(u - v) for u, v in zip(state, exact(s))) < mpmath.mpf(10) ** -30
+
+
 def test_kovalevskaya_integrals_drift_small_and_perturbed_one_not():
     """Along the Kovalevskaya rod (1/2, 1), H, |g|^2, m.g and C4 are conserved (proved in
     kovrod.integrals), so their drift is at the tolerance level; C4 + k3 is not conserved
@@ -183,6 +213,7 @@ def test_bad_input():
         (dict(x0=[1.0] * 6, s_eval=[0.0, 2.0, 1.0]), "sorted"),
         (dict(x0=[1.0] * 6, method="rk4"), "method must be one of"),
         (dict(x0=[1.0] * 6, dps=2), "dps must be"),
+        (dict(x0=[1.0] * 6, s_eval=[0.0, float("nan")]), "finite number"),
     ]
     for kwargs, message in cases:
         with pytest.raises(InputError, match=message):

@@ -13,6 +13,7 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping, Sequence
 from fractions import Fraction
 from typing import Any
@@ -91,6 +92,16 @@ def _arc_lengths(s_end: Any, s_eval: Any, convert: Any) -> tuple[list[Any], int]
             or sign * (points[-1] - end) > 0:
         raise InputError(f"s_eval must be sorted from 0 towards s_end = {s_end} and lie between them")
     return points + ([end] if points[-1] != end else []), len(points)
+
+
+def _finite_float(value: Any) -> float:
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        number = math.nan
+    if not math.isfinite(number) or isinstance(value, (bool, str)):
+        raise InputError(f"an arc length must be a finite number, got {value!r}")
+    return number
 
 
 def _float_drift(integrals: Mapping[str, sp.Expr], system: System, x0: np.ndarray, x: np.ndarray,
@@ -184,7 +195,7 @@ def _integrate_double(system, x0, s_end, s_eval, tol, params, integrals, budget,
     if not np.isfinite(start).all():
         raise InputError("x0 must be finite")
     tolerance = float(_tolerance(tol, 1e-12, 4 * np.finfo(float).eps, "double precision"))
-    points, outputs = _arc_lengths(s_end, s_eval, lambda v: float(v))
+    points, outputs = _arc_lengths(s_end, s_eval, _finite_float)
     grid = np.array(points, dtype=float)
     if method == "taylor":
         result = integrate_float(compile_system(system), start, grid, tolerance, params, budget)
