@@ -44,12 +44,14 @@ from sympy.polys.matrices import DomainMatrix
 from kovrod.checks import Check, identity_check
 from kovrod.kirchhoff import static_system
 from kovrod.params import Exact, stiffness
+from kovrod.report import Equation, Query, Report, Step
 from kovrod.search import WEIGHTS
 from kovrod.symbols import STATE, a, b
 
 C = sp.symbols("c1:7")
 """Balance coordinates: ``k = (c1, c2, c3)/s``, ``g = (c4, c5, c6)/s^2``."""
 RHO = sp.Symbol("rho")
+REFERENCE_POINTS = ((sp.Rational(1, 3), sp.Rational(2, 7)), (sp.Rational(3, 7), sp.Rational(5, 11)))
 N = sp.Symbol("n", integer=True)
 
 
@@ -113,17 +115,16 @@ class Balance:
         return out
 
     def conditions(self) -> list[sp.Expr]:
-        """For each non-linear factor ``rho^2 - rho + p``: ``numer(p + n(n - 1)) = 0`` (integer roots ``n, 1 - n``)."""
+        """For each factor whose roots depend on the parameters: ``numer(factor(rho = n)) = 0``.
+
+        The exponents are integers exactly when each such condition holds
+        for an integer ``n`` (quadratic factors ``rho^2 - rho + p`` have the
+        roots ``n, 1 - n``, so one integer root suffices).
+        """
         out = []
         for factor, _ in self.factors:
-            poly = sp.Poly(factor, RHO)
-            if poly.degree() == 2 and _integer_factor(factor) is None:
-                monic = poly.monic()
-                p = monic.nth(0)
-                if sp.cancel(monic.nth(1) + 1) == 0:
-                    out.append(sp.factor(sp.fraction(sp.cancel(p + N * (N - 1)))[0]))
-                else:
-                    out.append(sp.factor(sp.fraction(sp.cancel(monic.nth(1)**2 - 4 * p))[0]))
+            if _integer_factor(factor) is None:
+                out.append(sp.factor(sp.fraction(sp.cancel(factor.xreplace({RHO: N})))[0]))
         return out
 
 
@@ -267,3 +268,212 @@ def pairing_checks(a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.E
             "chi(rho) = (rho - 3)(rho - 4) p(rho) with p(1 - rho) = p(rho)",
             [remainder.as_expr(), p - p.xreplace({RHO: 1 - RHO})]))
     return out
+
+
+# ---------------------------------------------------------------- where the exponents are integers
+
+
+def _passes(a_value: sp.Expr, b_value: sp.Expr) -> bool | None:
+    """Exact verdict at a point or on a curve: all exponents of all balances integers."""
+    verdicts = [bal.integer for bal in balances(a_value, b_value)]
+    if all(v is True for v in verdicts):
+        return True
+    if any(v is False for v in verdicts):
+        return False
+    return None
+
+
+def _line_candidates(condition: sp.Expr, max_n: int) -> tuple[list[tuple[sp.Expr, sp.Expr]], list[str]]:
+    """Rational points with ``a, b > 0`` on the line ``condition = 0`` where one condition holds for ``|n| <= max_n``."""
+    from kovrod.search import curve
+
+    place = curve(condition)
+    t = place.parameter
+    av, bv = place.ab
+    points, unresolved = [], []
+    for balance in balances(av, bv):
+        for cond in balance.conditions():
+            for n in range(-max_n, max_n + 1):
+                expr = sp.expand(cond.xreplace({N: n}))
+                if expr == 0 or not expr.has(t):
+                    continue
+                for factor, _ in sp.factor_list(expr, t)[1]:
+                    poly = sp.Poly(factor, t)
+                    if poly.degree() == 1:
+                        t0 = sp.Rational(-poly.nth(0), poly.nth(1))
+                        pt = (av.xreplace({t: t0}), bv.xreplace({t: t0}))
+                        if all(v.is_finite and v.is_positive for v in pt) and pt not in points:
+                            points.append(pt)
+                    elif any(r.is_positive for r in poly.real_roots()):
+                        unresolved.append(f"on {condition} = 0: {factor} = 0")
+    return points, unresolved
+
+
+@cache
+def integer_places(max_n: int = 4) -> tuple[tuple[tuple[sp.Expr, ...], ...], tuple[tuple[sp.Expr, sp.Expr], ...], tuple[str, ...]]:
+    """Where all Kovalevskaya exponents are integers: ``(lines, points, unresolved)``.
+
+    Off the special lines the generic exponents apply: their integrality
+    conditions are solved pairwise for ``1 <= n <= max_n``; on each special
+    line the balances are recomputed on the line, which either passes as a
+    whole or gives candidate points.  Every rational point is verified exactly
+    at the point; irrational candidates are returned in ``unresolved``.
+    """
+    lines, points, unresolved = [], [], []
+    specials = [q for q in special_parameters() if q not in (a, b)]
+    for q in specials:
+        if _passes(*_on(q)):
+            lines.append((q,))
+            continue
+        candidates, more = _line_candidates(q, max_n)
+        unresolved.extend(more)
+        points.extend(p for p in candidates if p not in points)
+    conditions = [c for bal in balances() for c in bal.conditions()]
+    for first, second in zip(conditions, conditions[1:]):
+        for n1 in range(1, max_n + 1):
+            for n2 in range(1, max_n + 1):
+                system = [sp.expand(first.xreplace({N: n1})), sp.expand(second.xreplace({N: n2}))]
+                resultant = sp.Poly(sp.resultant(*system, b), a)
+                for factor, _ in resultant.factor_list()[1] if resultant.degree() > 0 else []:
+                    if factor.degree() != 1:
+                        if any(r.is_positive for r in factor.real_roots()):
+                            unresolved.append(f"n = ({n1}, {n2}): {factor.as_expr()} = 0")
+                        continue
+                    a0 = sp.Rational(-factor.nth(0), factor.nth(1))
+                    common = sp.gcd(sp.Poly(system[0].xreplace({a: a0}), b), sp.Poly(system[1].xreplace({a: a0}), b))
+                    for psi, _ in common.factor_list()[1] if common.degree() > 0 else []:
+                        if psi.degree() == 1:
+                            pt = (a0, sp.Rational(-psi.nth(0), psi.nth(1)))
+                            if pt not in points:
+                                points.append(pt)
+    points = [p for p in points if all(v > 0 for v in p) and not any(
+        q.xreplace({a: p[0], b: p[1]}) == 0 for (q,) in lines)]
+    verified = tuple(sorted(p for p in points if _passes(*p)))
+    return tuple(lines), verified, tuple(dict.fromkeys(unresolved))
+
+
+def _on(condition: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
+    from kovrod.search import curve
+
+    return curve(condition).ab
+
+
+# ---------------------------------------------------------------- the CLI target
+
+
+def _reference_count() -> int:
+    """The number of balances at two unrelated rational points (they agree: the generic number, 12)."""
+    counts = {sum(bal.count for bal in balances(*pt)) for pt in REFERENCE_POINTS}
+    if len(counts) != 1:
+        raise RuntimeError(f"the reference points disagree on the number of balances: {sorted(counts)}")
+    return counts.pop()
+
+
+def _balance_equations(bal: Balance, index: int) -> list[Equation]:
+    exponents = ", ".join(f"({sp.factor(f)})" + (f"^{m}" if m > 1 else "") for f, m in bal.factors)
+    size = f"{bal.count} points" if bal.dimension == 0 else f"a family of dimension {bal.dimension}"
+    return [Equation(f"balance {index}", tuple(sp.Eq(g, 0) for g in bal.basis), note=size),
+            Equation(f"chi_{index}(rho)", sp.Symbol(exponents), note="Kovalevskaya exponents: roots")]
+
+
+def _structure_checks(bal: Balance, index: int) -> list[Check]:
+    """rho = -1 always; rho = 2 from H (Yoshida: the gradient of H is c-dependent, checked via chi(2))."""
+    chi = bal.charpoly
+    return [identity_check("exponent", [f"balance {index}"], "rho = -1 is an exponent (shift of s)",
+                           [chi.xreplace({RHO: -1})]),
+            identity_check("exponent", [f"balance {index}"], "rho = 2 is an exponent (the energy H, weight 2)",
+                           [chi.xreplace({RHO: 2})])]
+
+
+def _paper_rows() -> list[tuple[str, str, bool | None]]:
+    """The cases of the paper's Fig. 6 and section 4.1: does each pass the exponent test?"""
+    from kovrod.paper import CLAIMS
+
+    rows = []
+    cases = dict(CLAIMS["fig6"].expr)
+    cases.update(CLAIMS["4.1-list"].expr)
+    for name, spec in cases.items():
+        if isinstance(spec, tuple) and len(spec) == 2 and all(sp.sympify(x).is_number for x in spec):
+            verdict = _passes(*spec)
+            rows.append((name, f"(a, b) = ({spec[0]}, {spec[1]})", verdict))
+        elif len(spec) == 2:
+            values = {}
+            for e in spec:
+                symbol = e.free_symbols.pop()
+                values[symbol] = sp.solve(e, symbol)[0]
+            rows.append((name, f"(a, b) = ({values[a]}, {values[b]})", _passes(values[a], values[b])))
+        else:
+            condition = sp.fraction(sp.together(spec[0]))[0]
+            verdict = _passes(*_on(condition))
+            rows.append((name, f"{sp.factor(condition)} = 0", verdict))
+    return rows
+
+
+def report(query: Query) -> Report:
+    """The ``painleve`` target: balances, Kovalevskaya exponents, integrality, comparison with the paper."""
+    av, bv = stiffness(query.a, query.b)
+    matrix = kovalevskaya_matrix(av, bv)
+    steps = [Step(
+        "Balances x = c s^-w (weights 1 for k, 2 for g)",
+        "The balance equations f(c) + w c = 0 (numerators); the Kovalevskaya matrix is K(c) = Df(c) + diag(w).\n"
+        "All solutions: a lexicographic Gröbner basis, split where an element factors.",
+        [Equation(sp.Integer(0), e) for e in balance_equations(av, bv)]
+        + [Equation("K(c)", matrix)],
+    )]
+    found = balances(av, bv)
+    data: dict[str, Any] = {"balances": [], "special": special_parameters(av, bv)}
+    for i, bal in enumerate(found, 1):
+        data["balances"].append({"basis": list(bal.basis), "dimension": bal.dimension, "count": bal.count,
+                                 "charpoly": bal.charpoly, "factors": [[f, m] for f, m in bal.factors],
+                                 "force_free": bal.force_free, "all_integer": bal.integer,
+                                 "conditions": bal.conditions()})
+    steps.append(Step(
+        "Balances and Kovalevskaya exponents",
+        "Each balance: its Gröbner basis (= 0), the factors of det(rho - K(c)) reduced on it.",
+        [e for i, bal in enumerate(found, 1) for e in _balance_equations(bal, i)],
+        [c for i, bal in enumerate(found, 1) for c in _structure_checks(bal, i)],
+    ))
+    steps.append(Step(
+        "Pairing from the Poisson structure (self-check)",
+        "Balances with g != 0 lie on symplectic leaves: chi = (rho - 3)(rho - 4) p(rho), p(1 - rho) = p(rho).\n"
+        "Force-free balances (g = 0) lie where the Lie-Poisson tensor has rank 2; the pairing does not apply.",
+        checks=pairing_checks(av, bv)))
+    conditions = [c for bal in found for c in bal.conditions()]
+    special = special_parameters(av, bv)
+    if conditions:
+        steps.append(Step("Integrality conditions (n an integer)", "All exponents are integers iff every "
+                          "condition holds for some integer n.",
+                          [Equation(c, 0) for c in conditions]))
+    warning = ""
+    if special:
+        warning = ("These parameter values make a denominator of the generic Gröbner bases vanish: balances may "
+                   "merge, go to infinity or appear there, so a branch could be missed by the generic result; "
+                   "rerun with exact --a/--b on them.")
+    else:
+        generic = _reference_count() if not (av.free_symbols or bv.free_symbols) else None
+        if generic is not None and (sum(bal.count for bal in found) != generic or any(bal.dimension for bal in found)):
+            warning = (f"At this point the balances differ from those at generic points ({generic} isolated "
+                       "points): the generic exponents do not apply here; the list above is exact for this point.")
+    if warning:
+        steps.append(Step("Warning: special parameter values", warning, [Equation(q, 0) for q in special]))
+    data["warning"] = warning
+    if not (av.is_Rational and bv.is_Rational) and not (av.is_Rational or bv.is_Rational):
+        lines, points, unresolved = integer_places()
+        rows = _paper_rows()
+        steps.append(Step(
+            "Where all exponents are integers (necessary condition for the Painlevé property)",
+            "Special lines that pass as a whole, and the exact points found with |n| <= 4 (each verified at the\n"
+            "point); irrational candidates are listed, not claimed.\n" + "\n".join(unresolved),
+            [Equation(q[0], 0, note="line: all exponents integers") for q in lines]
+            + [Equation("(a, b)", p, note="point: all exponents integers") for p in points]))
+        steps.append(Step(
+            "The paper's Fig. 6 and list of section 4.1 against the exponent test",
+            "passes = all exponents of all balances are integers there (along the whole curve for curves).",
+            [Equation(name, where, note={True: "passes", False: "fails", None: "depends on the point"}[v])
+             for name, where, v in rows]))
+        data.update({"integer_lines": [q[0] for q in lines], "integer_points": [list(p) for p in points],
+                     "unresolved": list(unresolved),
+                     "paper": [{"case": n, "where": w, "passes": v} for n, w, v in rows]})
+    elif av.is_Rational and bv.is_Rational:
+        data["all_integer"] = _passes(av, bv)
+    return Report("painleve", {"a": av, "b": bv}, steps, data, title="Kovalevskaya exponents")

@@ -1,0 +1,127 @@
+"""Tests of kovrod.painleve: balances, Kovalevskaya exponents, integrality, pairing."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+import sympy as sp
+
+from kovrod.painleve import (
+    C, RHO, balance_equations, balances, integer_places, kovalevskaya_matrix, pairing_checks, report,
+    special_parameters,
+)
+from kovrod.report import Query
+from kovrod.symbols import a, b
+
+HALF, QUARTER = sp.Rational(1, 2), sp.Rational(1, 4)
+
+
+def _exponents(a_value, b_value):
+    return sorted(sorted(bal.exponents(), key=sp.default_sort_key) for bal in balances(a_value, b_value))
+
+
+def test_balance_equations_by_hand():
+    """k = c/s, g = c'/s^2: -c3 = (1 - a) c1 c2 / b, so at a = 1 the third equation is c3 = 0; the balance
+    (2i, 0, 0, 0, -2i, 2) solves all six: -c1 = c5, 0 = 0, 0 = 0, -2 c4 = 0, -2 c5 = c6 c1 = 2 c1 (so c5 = -c1),
+    -2 c6 = -c5 c1 = c1^2 = -4."""
+    assert balance_equations(1, 1)[2] == C[2]
+    values = dict(zip(C, (2 * sp.I, 0, 0, 0, -2 * sp.I, 2)))
+    assert all(sp.expand(e.xreplace(values)) == 0 for e in balance_equations(sp.Rational(1, 3), sp.Rational(2, 7)))
+
+
+def test_kovalevskaya_matrix_at_zero():
+    """K(0) = Df(0) + diag(w): the only linear terms of the field are g2 in k1' and -g1/a in k2'."""
+    expected = sp.diag(1, 1, 1, 2, 2, 2)
+    expected[0, 4], expected[1, 3] = 1, -1 / a
+    assert kovalevskaya_matrix().xreplace(dict.fromkeys(C, 0)) == expected
+
+
+@pytest.mark.slow
+def test_generic_balances_and_the_hand_derived_exponents():
+    """Generic (a, b): 12 balances in 4 components (2 + 2 + 4 + 4).  For the balance k = (0, 2i, 0)/s,
+    g = (2i a, 0, 2a)/s^2 the Kovalevskaya matrix splits into the blocks (k2, g1, g3) and (k1, k3, g2); by
+    hand (cofactor expansion):
+      det(block 1 - rho) = -(rho - 4)(rho - 2)(rho + 1),
+      det(block 2 - rho) = (4(1 - a)/b)((a - b)(2 - rho) + a) + (1 - rho)((1 - rho)(2 - rho) - 2a),
+    which vanishes at rho = 3 (4(1 - a) - 4(1 - a) = 0); the remaining quadratic is the factor found."""
+    found = balances()
+    assert [bal.count for bal in found] == [2, 2, 4, 4]
+    block2 = 4 * (1 - a) / b * ((a - b) * (2 - RHO) + a) + (1 - RHO) * ((1 - RHO) * (2 - RHO) - 2 * a)
+    quadratic = sp.cancel(-block2 / (RHO - 3))
+    factors = [f for bal in found for f, _ in bal.factors if sp.Poly(f, RHO).degree() == 2]
+    assert any(sp.cancel(f - quadratic) == 0 for f in factors)
+    force_free = [bal for bal in found if bal.force_free]
+    assert len(force_free) == 1 and force_free[0].integer is True
+    assert set(special_parameters()) >= {a - 1, b - 1}
+
+
+def test_kovalevskaya_point_exponents_are_integers():
+    """(1/2, 1): Kovalevskaya's own result for her top, -1, 0, 1, 2, 3, 4 on the principal (here
+    one-parameter) family of balances; the block formula above at (1/2, 1) gives (1 - rho) rho (rho - 3)."""
+    found = balances(HALF, 1)
+    family = [bal for bal in found if bal.dimension == 1]
+    assert len(family) == 1
+    assert sorted(family[0].exponents()) == [-1, 0, 1, 2, 3, 4]
+    assert all(bal.integer for bal in found)
+
+
+def test_goryachev_chaplygin_point_has_half_integer_exponents():
+    """(1/4, 1): the block formula gives -(rho - 3)(rho + 1/2)(rho - 3/2) (expanded by hand: both sides are
+    -(rho^3 - 4 rho^2 + 9 rho/4 + 9/4)), so the exponents -1/2, 3/2 are not integers: the test fails, as it
+    must for a case that is integrable only on a level set."""
+    exponents = [e for row in _exponents(QUARTER, 1) for e in row]
+    assert HALF * -1 in exponents and sp.Rational(3, 2) in exponents
+    assert any(bal.integer is False for bal in balances(QUARTER, 1))
+
+
+def test_lagrange_line_passes_and_generic_point_fails():
+    """a = 1 (b symbolic): every balance has integer exponents; negative control (1/3, 2/7): not all."""
+    assert all(bal.integer for bal in balances(1, None))
+    assert any(bal.integer is False for bal in balances(sp.Rational(1, 3), sp.Rational(2, 7)))
+
+
+@pytest.mark.parametrize("point_", [(HALF, 1), (sp.Rational(1, 3), sp.Rational(2, 7)), (QUARTER, 1)])
+def test_pairing_holds_at_every_balance_with_force(point_):
+    """rho + rho' = weight(H) - 1 = 1 on symplectic leaves, plus the Casimir weights 3 and 4."""
+    checks = pairing_checks(*point_)
+    assert checks and all(c.status == "proved" for c in checks)
+
+
+@pytest.mark.slow
+def test_exponent_conditions_are_expressions_in_n():
+    """The three generic conditions at (1/2, 1), by hand from their printed forms: the general balance
+    2ab + a n^2 - a n - 4a - b^2 + 2b -> (n^2 - n)/2 (n = 0, 1); the balance k = (2i, 0, 0)/s
+    ab n^2 - ab n - 2ab + 4a + 2b - 4 -> (n^2 - n)/2 - 1 (n = 2, -1); the balance k = (0, 2i, 0)/s
+    -4a^2 + 2ab + 4a + b n^2 - b n - 2b -> n^2 - n (n = 0, 1).  Negative control: n = 3 solves none."""
+    from kovrod.painleve import N
+
+    conditions = [c for bal in balances() for c in bal.conditions()]
+    assert len(conditions) == 3 and all(c.has(N) for c in conditions)
+    at_point = [sp.expand(c.xreplace({a: HALF, b: 1})) for c in conditions]
+    assert sorted(at_point, key=sp.default_sort_key) == sorted(
+        [sp.expand(N**2 / 2 - N / 2), sp.expand(N**2 / 2 - N / 2 - 1), sp.expand(N**2 - N)], key=sp.default_sort_key)
+    assert all(sp.expand(c.xreplace({a: HALF, b: 1, N: 3})) != 0 for c in conditions)
+
+
+@pytest.mark.slow
+def test_integer_places_and_the_paper_list():
+    """Over the plane (|n| <= 4): the line a = 1 and the points (1/2, 1), (2, 2) (its swap image) pass;
+    of the paper's list only Kovalevskaya and Lagrange pass, Goryachev-Chaplygin and the curves fail."""
+    lines, points, _ = integer_places()
+    assert lines == ((a - 1,),)
+    assert points == ((HALF, 1), (2, 2))
+    data = report(Query()).data
+    verdicts = {row["case"]: row["passes"] for row in data["paper"]}
+    assert verdicts["Kovalevskaya"] is True and verdicts["Lagrange-Poisson"] is True
+    assert verdicts["Goryachev-Chaplygin"] is False and verdicts["Goryachev II"] is False
+
+
+def test_cli_painleve_json_at_the_kovalevskaya_point():
+    result = subprocess.run([sys.executable, "-m", "kovrod.derive", "painleve", "--a", "1/2", "--b", "1",
+                             "--format", "json"], capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    data = json.loads(result.stdout)["painleve"]
+    assert data["all_integer"] is True
+    assert "differ from those at generic points" in data["warning"]
+    assert all(c["status"] == "proved" for c in data["checks"])
