@@ -612,8 +612,10 @@ def report(query):
     found = {name: canonical(expr.xreplace({a: a_value, b: b_value, c: c_value})) for name, expr in symbolic.items()}
     solved = {name: solve_linear(expr, b) for name, expr in symbolic.items()}
     rates = decay_rates()
-    entries = [{"name": name, "condition": found[name], "static": symbolic[name].xreplace({c: 0}), "b": solved[name],
-                "lam": rates[name]} for name in found]
+    given = {a: a_value, c: c_value}
+    entries = [{"name": name, "condition": found[name], "static": symbolic[name].xreplace({c: 0}),
+                "b": canonical(solved[name].xreplace(given)), "lam": canonical(rates[name].xreplace(given))}
+               for name in found]
     on = _on_curve(found) if numeric else None
     printed, _ = _printed_localization()
     text = ("Twistless waves need the static branch condition at (a~, b~) (kovrod.twistless.branch_conditions), cleared\n"
