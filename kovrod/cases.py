@@ -403,6 +403,53 @@ def particular_solution_check(solution: dict):
                           f"for (A, B, C) = {solution['moments']}", residuals)
 
 
+# ---------------------------------------------------------------- physical realisability
+
+
+def realisable(case: Case, families: Sequence[str] = ("ellipse", "rectangle", "right triangle", "limaçon"),
+               samples: int = 200) -> dict[str, list[tuple[float, float]]]:
+    """Where the case's curves and points enter the Fig. 2 domains (0 <= sigma <= 1/2).
+
+    For each family, the ranges ``(a_min, a_max)`` of sampled ``a`` at which some branch
+    ``b(a)`` of a curve lies inside the family's band (points: a zero-width range).
+    A curve ``a = const`` is realisable where that ``a`` is in the family's a-range.
+    """
+    import numpy as np
+
+    from kovrod.sections import band
+
+    grid = np.linspace(1.0 / samples, 1.0, samples)
+    conversion = convert(case)
+    out: dict[str, list[tuple[float, float]]] = {}
+    for family in families:
+        low, high = band(family, grid)
+        ranges = []
+        for curve in conversion.curves:
+            if not curve.has(b):
+                roots = [float(r) for r in sp.Poly(curve, a).real_roots() if 0 < r <= 1]
+                for root in roots:
+                    lo, hi = band(family, np.array([root]))
+                    if not np.isnan(lo[0]):
+                        ranges.append((root, root))
+                continue
+            coefficients = [sp.lambdify(a, c, "numpy") for c in sp.Poly(curve, b).all_coeffs()]
+            hits = []
+            for x, lo, hi in zip(grid, low, high):
+                if np.isnan(lo):
+                    continue
+                roots = np.roots([float(np.broadcast_to(f(x), ())) for f in coefficients])
+                if any(abs(r.imag) < 1e-12 and lo <= r.real <= hi for r in roots):
+                    hits.append(float(x))
+            if hits:
+                ranges.append((min(hits), max(hits)))
+        for point in conversion.points:
+            lo, hi = band(family, np.array([float(point[0])]))
+            if not np.isnan(lo[0]) and lo[0] <= float(point[1]) <= hi[0]:
+                ranges.append((float(point[0]), float(point[0])))
+        out[family] = ranges
+    return out
+
+
 # ---------------------------------------------------------------- audit and CLI
 
 
@@ -457,10 +504,13 @@ def steklov_meeting_point() -> dict:
     on = [case.name for case in CASES.values() if case.relations
           and any(c.xreplace({a: point[0], b: point[1]}) == 0 for c in convert(case).curves)]
     at = [case.name for case in CASES.values() if point in convert(case).points]
-    return {"point": point, "on_curves_of": on, "at_points_of": at,
-            "reading": "I_A : I_B : I_C = 2 : 1 : 1 with the centre of mass on the symmetry axis: a Lagrange top "
-                       "(a = 1). It is not Kovalevskaya's 2 : 2 : 1 (centre of mass in the equatorial plane), "
-                       "which gives (1/2, 1) or, unfolded, (2, 2); the paper calls (1, 2) a Kovalevskaya point."}
+    if "Lagrange-Poisson" in on and "Kovalevskaya" not in at:
+        reading = ("I_A : I_B : I_C = 2 : 1 : 1 with the centre of mass on the symmetry axis: a Lagrange top "
+                   "(a = 1). It is not Kovalevskaya's 2 : 2 : 1 (centre of mass in the equatorial plane), which "
+                   "gives (1/2, 1) or, unfolded, (2, 2); the paper calls (1, 2) a Kovalevskaya point.")
+    else:
+        reading = f"on the curves of {on}, at the points of {at}"
+    return {"point": point, "on_curves_of": on, "at_points_of": at, "reading": reading}
 
 
 def report(query):
@@ -489,6 +539,6 @@ def report(query):
 __all__ = [
     "A", "B", "C", "CASES", "Case", "Conversion", "ORDERINGS", "audit_rows", "body_moments", "catalogue",
     "compare_with_print", "convert", "fold_curve", "free_rod_check", "invariant_manifold_check",
-    "particular_solution", "particular_solution_check", "printed_conditions", "report", "rod_relations",
+    "particular_solution", "particular_solution_check", "printed_conditions", "realisable", "report", "rod_relations",
     "same_curve", "steklov_check", "steklov_meeting_point",
 ]

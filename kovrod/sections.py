@@ -350,6 +350,24 @@ def domain(family: str, shapes: np.ndarray | None = None) -> dict[str, np.ndarra
             "b_error": np.array([s.b_error for s in low])}
 
 
+def band(family: str, a_values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The interval of ``b`` covered by ``family`` at each ``a`` (linear interpolation; NaN outside its a-range).
+
+    >>> low, high = band("ellipse", np.array([1.0]))
+    >>> round(float(low[0]), 6), round(float(high[0]), 6)
+    (0.666667, 1.0)
+    """
+    region = domain(family)
+    order = np.argsort(region["a"])
+    a_sorted = region["a"][order]
+    a_values = np.asarray(a_values, dtype=float)
+    outside = (a_values < a_sorted[0] - 1e-12) | (a_values > a_sorted[-1] + 1e-12)
+    low = np.interp(a_values, a_sorted, region["b_sigma_half"][order])
+    high = np.interp(a_values, a_sorted, region["b_sigma0"][order])
+    low[outside], high[outside] = np.nan, np.nan
+    return low, high
+
+
 def _check_shape(value: float, what: str) -> None:
     if not 0 < value <= 1:
         raise InputError(f"{what} must lie in (0, 1], got {value}")
@@ -372,7 +390,7 @@ def audit_rows() -> list:
 
 
 __all__ = [
-    "AccuracyError", "FAMILIES", "SIGMA_RANGE", "Section", "audit_rows", "domain", "ellipse", "ellipse_ratios",
+    "AccuracyError", "FAMILIES", "SIGMA_RANGE", "Section", "audit_rows", "band", "domain", "ellipse", "ellipse_ratios",
     "limacon", "limacon_moments_exact", "limacon_torsion", "limacon_torsion_exact", "rectangle",
     "rectangle_torsion", "semi_A", "semi_B", "sigma", "triangle", "triangle_moments", "triangle_torsion",
 ]

@@ -145,3 +145,16 @@ def test_cli_json():
     cases = {row["name"]: row for row in json.loads(out)["cases"]["cases"]}
     assert cases["Steklov-Bobylev"]["curves"] == ["-2*a + b", "b - 2"]
     assert cases["Kovalevskaya"]["agrees"] is True
+
+
+def test_realisability():
+    """Hand bounds: an ellipse has b <= 2a/(1+a) < 2a and a rectangle b <= 2a/(1+sigma) (1 - 0.63 t) < 2a, so the
+    Steklov-Bobylev lines b = 2a, b = 2 are out of reach for sigma >= 0; circles (a = 1, b = 1/(1+sigma) in [2/3, 1])
+    realise the Lagrange line; near a = 0 Goryachev II has b ~ 16a/9, inside the ellipse band [4a/3, 2a]."""
+    from kovrod.cases import realisable
+
+    families = ("ellipse", "rectangle", "limaçon")
+    assert not any(realisable(CASES["Steklov-Bobylev"], families).values())
+    assert realisable(CASES["Lagrange-Poisson"], families)["ellipse"] == [(1.0, 1.0)]
+    (low, _), = realisable(CASES["Goryachev II"], families=("ellipse",))["ellipse"]
+    assert low < 0.05
