@@ -13,6 +13,8 @@ Normal branch k = (k, 0, tau):  g2 = k',  g1 = (b - 1) k tau,  g3 = T - k^2/2;
 
 import pytest
 import sympy as sp
+from hypothesis import given
+from hypothesis import strategies as st
 
 from kovrod.params import InputError
 from kovrod.symbols import a, b, c
@@ -312,3 +314,19 @@ def test_cli_off_branch_and_bad_input():
     assert "lies on no twistless branch" in text
     bad = _cli("--a", "0")[0]
     assert bad.returncode == 2 and bad.stderr.count("\n") == 1
+
+
+# ---------------------------------------------------------------- property: verdict <-> condition
+
+_RATIONALS = st.fractions(min_value=sp.Rational(1, 8), max_value=3, max_denominator=12)
+
+
+@given(_RATIONALS, _RATIONALS, st.booleans(), st.sampled_from(sorted(tw.BRANCHES)))
+def test_lift_verdict_follows_condition(a_value, b_value, snap, branch):
+    """At random rational (a, b) (snapped onto the branch half of the time: b = 2a resp. b = 2), the lift is
+    proved exactly where the derived condition vanishes, refuted elsewhere, and the mpmath witness agrees."""
+    if snap:
+        b_value = 2 * a_value if branch == "binormal" else 2
+    check = tw.lift_check(branch, a_value, b_value)
+    on = tw.branch_conditions(a_value, b_value)[branch] == 0
+    assert check.status == ("proved" if on else "refuted") and check.consistent
