@@ -156,11 +156,8 @@ def integral_basis(template: sp.Expr, unknowns: Sequence[sp.Symbol], system: Sys
     >>> basis
     [kappa3]
     """
-    from kovrod.system import monomials_of
-
     unknowns = list(unknowns)
-    numerator, _ = sp.fraction(sp.together(system.lie(template)))
-    equations = [e for e in monomials_of(numerator, system.variables).values() if e != 0]
+    equations = _coefficient_equations(template, system)
     solutions = sp.linsolve(equations, unknowns) if equations else sp.FiniteSet(tuple(unknowns))
     if not solutions:
         return []
@@ -168,6 +165,14 @@ def integral_basis(template: sp.Expr, unknowns: Sequence[sp.Symbol], system: Sys
     general = sp.expand(template.xreplace(dict(zip(unknowns, solution))))
     free = [u for u in unknowns if general.has(u)]
     return [sp.expand(sp.diff(general, u)) for u in free]
+
+
+def _coefficient_equations(function: sp.Expr, system: System) -> list[sp.Expr]:
+    """The numerators of the coefficients of ``d function / dt`` as a polynomial in the state (all must vanish)."""
+    raw = sp.Add(*(sp.diff(function, v) * f for v, f in zip(system.variables, system.rhs)))
+    coefficients = sp.Poly(sp.expand(raw), *system.variables).coeffs() if raw != 0 else []
+    equations = [sp.fraction(sp.together(c))[0] for c in coefficients]
+    return [sp.expand(e) for e in equations if e != 0]
 
 
 def _linear_family() -> tuple[sp.Expr, tuple[sp.Symbol, ...]]:
@@ -219,11 +224,8 @@ def kovalevskaya_integral() -> sp.Expr:
     u, v = sp.symbols("u v")
     ansatz = (kappa1**2 - kappa2**2 + u * gamma1) ** 2 + (2 * kappa1 * kappa2 + v * gamma2) ** 2
     system = euler_poisson((2 * I3, 2 * I3, I3), (X1, 0, 0))
-    numerator, _ = sp.fraction(sp.together(system.lie(ansatz)))
-    from kovrod.system import monomials_of
-
-    equations = [e for e in monomials_of(numerator, BODY_STATE).values() if e != 0]
-    solutions = [s for s in sp.solve(equations, [u, v], dict=True) if s.get(u, 0) != 0]
+    equations = _coefficient_equations(ansatz, system)
+    solutions = [s for s in sp.solve(equations, [u, v], dict=True, check=False, simplify=False) if s.get(u, 0) != 0]
     if len(solutions) != 1:
         raise RuntimeError(f"expected one non-trivial Kovalevskaya ansatz solution, got {solutions}")
     return sp.expand(ansatz.xreplace(solutions[0]))
@@ -233,7 +235,7 @@ def _in_span(expr: sp.Expr, basis: Sequence[sp.Expr]) -> bool:
     lambdas = sp.symbols(f"lam1:{len(basis) + 1}")
     residual = sp.expand(expr - sum(l * b for l, b in zip(lambdas, basis)))
     equations = list(sp.Poly(residual, *BODY_STATE).coeffs()) if residual != 0 else []
-    return bool(sp.solve(equations, lambdas, dict=True)) or not equations
+    return not equations or bool(sp.linsolve(equations, lambdas))
 
 
 def audit_rows() -> list:

@@ -66,27 +66,38 @@ class Section:
 # ---------------------------------------------------------------- ellipse, exact
 
 
+def _disk_integral(polynomial: sp.Expr, X: sp.Symbol, Y: sp.Symbol) -> sp.Expr:
+    """The integral of a polynomial over the unit disk, monomial by monomial (exact).
+
+    ``integral X^i Y^j = 2 Gamma((i+1)/2) Gamma((j+1)/2) / ((i+j+2) Gamma((i+j+2)/2))`` for even ``i, j``, else 0.
+    """
+    total = sp.Integer(0)
+    for (i, j), coefficient in sp.Poly(sp.expand(polynomial), X, Y).terms():
+        if i % 2 == 0 and j % 2 == 0:
+            total += coefficient * 2 * sp.gamma(sp.Rational(i + 1, 2)) * sp.gamma(sp.Rational(j + 1, 2)) / (
+                (i + j + 2) * sp.gamma(sp.Rational(i + j + 2, 2)))
+    return total
+
+
 @cache
 def ellipse_ratios() -> tuple[sp.Expr, sp.Expr]:
     """``(a, b)`` of the ellipse with semi-axes ``A < B`` (``A`` along x), derived exactly.
 
-    Second moments and the torsion constant are integrated in the coordinates
-    ``x = A r cos t, y = B r sin t``; the stress function is
+    Integrals over the ellipse become integrals over the unit disk with
+    ``x = A X, y = B Y`` (Jacobian ``A B``); the stress function is
     ``phi = c (1 - x^2/A^2 - y^2/B^2)`` with ``c`` fixed by ``laplacian(phi) = -2``.
     """
-    r, t, c = sp.symbols("r t c", positive=True)
-    x, y = semi_A * r * sp.cos(t), semi_B * r * sp.sin(t)
-    jacobian = semi_A * semi_B * r
+    x, y, c = sp.symbols("x y c", real=True)
+    X, Y = sp.symbols("X Y", real=True)
+    phi = c * (1 - x**2 / semi_A**2 - y**2 / semi_B**2)
+    (c_value,) = sp.solve(sp.diff(phi, x, 2) + sp.diff(phi, y, 2) + 2, c)
 
     def integral(f: sp.Expr) -> sp.Expr:
-        return sp.integrate(sp.integrate(sp.expand(f * jacobian), (t, 0, 2 * sp.pi)), (r, 0, 1))
+        return semi_A * semi_B * _disk_integral(f.xreplace({x: semi_A * X, y: semi_B * Y}), X, Y)
 
-    X, Y = sp.symbols("X Y", real=True)
-    phi = c * (1 - X**2 / semi_A**2 - Y**2 / semi_B**2)
-    (c_value,) = sp.solve(sp.diff(phi, X, 2) + sp.diff(phi, Y, 2) + 2, c)
     I_x = integral(y**2)  # about the x-axis: the larger moment when A < B
     I_y = integral(x**2)
-    J = 2 * integral(phi.xreplace({c: c_value, X: x, Y: y}))
+    J = 2 * integral(phi.xreplace({c: c_value}))
     return sp.factor(I_y / I_x), sp.factor(J / (2 * (1 + sigma) * I_x))
 
 
