@@ -106,8 +106,10 @@ def fig6(folder: str | Path, sections: Sequence[str] = ("ellipse", "rectangle", 
                 axes.plot([], [], color=colour, lw=1.6, label=label)
         for point in conversion.points:
             axes.plot(float(point[0]), float(point[1]), "o", color=colour, ms=7, label=name if not conversion.curves else None)
+            left = float(point[0]) < 0.4
             axes.annotate(f"{name} {tuple(point)}", (float(point[0]), float(point[1])), textcoords="offset points",
-                          xytext=(6, 6), fontsize=7, color=colour)
+                          xytext=(0, -14) if left else (6, 6), ha="center" if left else "left", fontsize=7, color=colour)
+    axes.plot([], [], color="0.3", ls="--", lw=1.2, label="dashed: the d1 = C-axis branch")
     meeting = steklov_meeting_point()
     point = tuple(float(v) for v in meeting["point"])
     axes.plot(*point, "*", color="k", ms=12)
