@@ -43,7 +43,7 @@ from __future__ import annotations
 import itertools
 import random
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from functools import cache
 from typing import Any
 
@@ -199,13 +199,8 @@ def point(a_value: Exact, b_value: Exact) -> Place:
     """
     av, bv = stiffness(a_value, b_value)
     if not (av.is_Rational and bv.is_Rational):
-        raise ValueError("point() needs two exact numbers; use curve() or plane() for symbolic parameters")
+        raise ValueError("point() needs two exact numbers; use curve() or line() for symbolic parameters")
     return Place(sp.QQ, (sp.QQ(av.p, av.q), sp.QQ(bv.p, bv.q)), (a - av, b - bv))
-
-
-def plane() -> Place:
-    """The whole ``(a, b)`` plane: matrices over Q[a, b]."""
-    return Place(_QAB, (_QAB.from_sympy(a), _QAB.from_sympy(b)), ())
 
 
 def curve(condition: sp.Expr) -> Place:
@@ -238,7 +233,7 @@ def line(a_value: Exact | None, b_value: Exact | None) -> Place:
 
 
 def _specialise(matrix: DomainMatrix, place: Place) -> DomainMatrix:
-    """Evaluate a matrix over Q[a, b] at ``place`` (exactly, by Horner-free power tables)."""
+    """Evaluate a matrix over Q[a, b] at ``place`` (exactly, with a table of the powers of a and b)."""
     domain = place.domain
     if domain == _QAB:
         return matrix
@@ -681,15 +676,15 @@ def _points_on(q: sp.Expr, polys: list[sp.Expr], unresolved: list[str]) -> list[
         unresolved.append(f"{sp.factor(q)} = 0 (a common factor with the minors)")
         return []
     out = []
-    for (a0,) in _roots_of(resultant, unresolved, "a"):
+    for (a0,) in _roots_of(resultant, unresolved):
         common = sp.Poly(q.xreplace({a: a0}), b)
         for p in polys:
             common = sp.gcd(common, sp.Poly(p.xreplace({a: a0}), b))
-        out.extend((a0, b0) for (b0,) in _roots_of(common, unresolved, f"a = {a0}, b"))
+        out.extend((a0, b0) for (b0,) in _roots_of(common, unresolved))
     return out
 
 
-def _roots_of(poly: sp.Poly, unresolved: list[str], label: str) -> list[tuple[sp.Expr]]:
+def _roots_of(poly: sp.Poly, unresolved: list[str]) -> list[tuple[sp.Expr]]:
     out = []
     if poly.degree() <= 0:
         return out
