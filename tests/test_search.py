@@ -16,7 +16,7 @@ from kovrod.search import (
     SYMMETRIES, Component, conditions, curve, generators, level_check, lie_matrix, new_integrals, nullspace,
     point, rank_drop_locus, report, search, weighted_degree, weighted_monomials,
 )
-from kovrod.symbols import STATE, a, b, g1, g3, k1, k3
+from kovrod.symbols import STATE, a, b, g1, g3, k1, k2, k3
 
 
 def test_monomial_counts():
