@@ -33,7 +33,7 @@ from typing import Any, Literal
 import mpmath
 import sympy as sp
 
-from kovrod.system import canonical
+from kovrod.system import canonical, numerator
 
 Status = Literal["proved", "refuted", "undecided"]
 STATUSES: tuple[Status, ...] = ("proved", "refuted", "undecided")
@@ -204,14 +204,14 @@ def identity_check(
     ``residuals`` may contain the state variables and symbolic parameters; a
     claim is proved only if it holds identically in all of them.
     """
-    forms = [canonical(r) for r in residuals]
-    nonzero = [f for f in forms if f != 0]
+    residuals = [sp.sympify(r) for r in residuals]
+    nonzero = [r for r in residuals if numerator(r) != 0]
     seed = f"{kind}|{'|'.join(subjects)}|{claim}"
     if not nonzero:
         numeric = numeric_witness(residuals, True, dps=dps, points=points, seed=seed, sample=sample)
         return Check(kind, tuple(subjects), claim, "proved", "symbolic",
                      "every residual is zero in canonical rational form", numeric=numeric)
-    first = nonzero[0]
+    first = canonical(nonzero[0])
     if all(f.is_rational_function(*_free([f])) for f in nonzero):
         witness = rational_witness(first, _free([first]))
         numeric = numeric_witness(residuals, False, dps=dps, points=points, seed=seed, sample=sample)

@@ -33,6 +33,23 @@ def canonical(expr: sp.Expr) -> sp.Expr:
     return sp.cancel(sp.together(expr))
 
 
+def numerator(expr: sp.Expr) -> sp.Expr:
+    """The expanded numerator of ``expr`` over a common denominator (no gcd is taken).
+
+    It is zero exactly when ``expr`` is identically zero as a rational function
+    of its atoms: the cheap zero test of :mod:`kovrod.checks`.
+
+    >>> import sympy as sp
+    >>> x = sp.Symbol("x")
+    >>> numerator(1 / x + 1 / (1 - x) - 1 / (x * (1 - x)))
+    0
+    """
+    expr = sp.sympify(expr)
+    if expr.is_polynomial():
+        return sp.expand(expr)
+    return sp.expand(sp.fraction(sp.together(expr))[0])
+
+
 @dataclass(frozen=True)
 class System:
     """A first-order system ``x' = f(x)`` with explicit variables and parameters.
@@ -163,4 +180,4 @@ def monomials_of(expr: sp.Expr, variables: Iterable[sp.Symbol]) -> dict[tuple[in
     return dict(sp.Poly(sp.expand(expr), *variables).terms())
 
 
-__all__ = ["System", "canonical", "monomials_of", "pushforward_residual"]
+__all__ = ["System", "canonical", "monomials_of", "numerator", "pushforward_residual"]
