@@ -51,11 +51,11 @@ def balance_equations(a: Param, b: Param) -> tuple[sp.Expr, ...]:
 
 @cache
 def _static(a: Param, b: Param) -> System:
-    equations = balance_equations(a, b)
-    (solution,) = sp.linsolve(list(equations), list(DSTATE))
-    rhs = tuple(canonical(x) for x in solution)
-    parameters = tuple(p for p in (a, b) if isinstance(p, sp.Symbol))
-    return System(STATE, rhs, parameters, name="static Kirchhoff rod")
+    symbolic = stiffness()
+    if (a, b) != symbolic:  # derived once for symbolic (a, b), then specialised exactly
+        return _static(*symbolic).subs(dict(zip(symbolic, (a, b))))
+    (solution,) = sp.linsolve(list(balance_equations(a, b)), list(DSTATE))
+    return System(STATE, tuple(canonical(x) for x in solution), (a, b), name="static Kirchhoff rod")
 
 
 def static_system(a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = None) -> System:
