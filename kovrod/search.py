@@ -504,6 +504,7 @@ class Locus:
     curves: tuple[sp.Expr, ...] = ()
     points: tuple[tuple[sp.Expr, ...], ...] = ()
     unresolved: tuple[str, ...] = ()
+    algebraic: tuple[tuple[sp.Expr, ...], ...] = ()  # irrational points, as conditions (= 0), verified
 
 
 def _factors(p: Any) -> list[Any]:
@@ -590,10 +591,12 @@ def rank_drop_locus(rows: list[list[Any]], ring: Any, seed: str = "") -> Locus:
     rank, factors = _pivot_factors(rest, ring)
     unresolved: list[str] = []
     if len(gens) == 1:
-        return Locus(units + rank, (), tuple(_univariate_points(rest, rank, ring, rng, unresolved)),
-                     tuple(unresolved))
+        algebraic: list[sp.Expr] = []
+        found = _univariate_points(rest, rank, ring, rng, algebraic)
+        return Locus(units + rank, (), tuple(found), (), tuple((q,) for q in algebraic))
     curves: list[sp.Expr] = []
     points: list[tuple[sp.Expr, ...]] = []
+    algebraic: list[tuple[sp.Expr, ...]] = []
     dets: list[Any] = []
     for q in factors:
         expr = q.as_expr()
@@ -618,13 +621,26 @@ def rank_drop_locus(rows: list[list[Any]], ring: Any, seed: str = "") -> Locus:
             if all(sp.fraction(sp.together(v))[1].xreplace({place.parameter: t0}) != 0 for v in place.ab):
                 points.append(tuple(v.xreplace({place.parameter: t0}) for v in place.ab))
         unresolved.extend(f"on {sp.factor(expr)} = 0: {u}" for u in sub.unresolved)
+        algebraic.extend((_primitive_condition(expr), _primitive_condition(q)) for (q,) in sub.algebraic
+                         if _has_positive_point(place, q))
     verified = []
     for pt in sorted(set(points)):
         if (all(v.is_positive for v in pt) and not any(c.xreplace(dict(zip(gens, pt))) == 0 for c in curves)
                 and _rank_at(rest, [sp.QQ(v.p, v.q) for v in pt]) < rank):
             verified.append(pt)
     curves = sorted(set(curves), key=sp.default_sort_key)
-    return Locus(units + rank, tuple(curves), tuple(verified), tuple(dict.fromkeys(unresolved)))
+    algebraic = [c for c in dict.fromkeys(algebraic) if c[0] not in curves]
+    return Locus(units + rank, tuple(curves), tuple(verified), tuple(dict.fromkeys(unresolved)), tuple(algebraic))
+
+
+def _has_positive_point(place: Place, q: sp.Expr) -> bool:
+    """Whether some real root ``t0`` of ``q`` gives ``a(t0) > 0`` and ``b(t0) > 0`` on the curve."""
+    t = place.parameter
+    for root in sp.Poly(q, t).real_roots():
+        signs = [v.xreplace({t: root}).is_positive for v in place.ab]
+        if all(sign is not False for sign in signs):  # undecidable signs are kept, not dropped
+            return True
+    return False
 
 
 def _random_det(rows: list[list[Any]], rank: int, ring: Any, rng: random.Random) -> Any:
@@ -649,11 +665,15 @@ def _random_det(rows: list[list[Any]], rank: int, ring: Any, rng: random.Random)
 
 
 def _univariate_points(rows: list[list[Any]], rank: int, ring: Any, rng: random.Random,
-                       unresolved: list[str]) -> list[tuple[sp.Expr]]:
-    """Positive rational ``t`` where a univariate polynomial matrix of generic rank ``rank`` loses rank.
+                       algebraic: list[sp.Expr]) -> list[tuple[sp.Expr]]:
+    """Rational ``t`` where a univariate polynomial matrix of generic rank ``rank`` loses rank.
 
     The gcd of three random projected determinants contains every such root
-    (and, generically, nothing else); each rational root is verified exactly.
+    (and, generically, nothing else).  Each rational root is verified by the
+    exact rank at it; each irreducible factor of higher degree by the exact
+    rank over the number field Q(t0) of one of its roots (the rank is the same
+    at every conjugate root), and kept in ``algebraic`` (as ``factor = 0``) if
+    it drops there.
     """
     (t,) = ring.symbols
     common = _random_det(rows, rank, ring, rng)
@@ -661,9 +681,15 @@ def _univariate_points(rows: list[list[Any]], rank: int, ring: Any, rng: random.
         common = common.gcd(_random_det(rows, rank, ring, rng))
     out = []
     for q in _factors(common):
-        for root in _roots(q.as_expr(), (t,), unresolved):
-            if _rank_at(rows, [sp.QQ(root[0].p, root[0].q)]) < rank:
-                out.append(root)
+        poly = sp.Poly(q.as_expr(), t)
+        if poly.degree() == 1:
+            root = sp.Rational(-poly.nth(0), poly.nth(1))
+            if _rank_at(rows, [sp.QQ(root.p, root.q)]) < rank:
+                out.append((root,))
+            continue
+        field_ = sp.QQ.algebraic_field(sp.CRootOf(poly.as_expr(), 0))
+        if _rank_at(rows, [field_.from_sympy(sp.CRootOf(poly.as_expr(), 0))], field_) < rank:
+            algebraic.append(poly.as_expr())
     return out
 
 
@@ -732,7 +758,10 @@ class Component:
     """A place in the ``(a, b)`` plane where the integrals of weight ``weight`` exceed the generic ones.
 
     ``equations`` are the conditions (expressions equal to zero): one
-    irreducible polynomial for a curve, ``a - a0`` and ``b - b0`` for a point.
+    irreducible polynomial for a curve, ``a - a0`` and ``b - b0`` for a point,
+    the curve and an irreducible polynomial in ``a`` or ``b`` for an
+    ``algebraic point`` (irrational coordinates; the rank drop is verified over
+    the number field, the integrals there are not computed).
     """
 
     kind: str
@@ -744,6 +773,8 @@ class Component:
         """The exact place to compute on (a curve parametrised by ``a`` or ``b``, or a point)."""
         if self.kind == "curve":
             return curve(self.equations[0])
+        if self.kind != "point":
+            raise NotImplementedError(f"no exact place for an {self.kind} (irrational coordinates)")
         values = {e.free_symbols.pop(): sp.solve(e, e.free_symbols.pop())[0] for e in self.equations}
         return point(values[a], values[b])
 
@@ -768,6 +799,7 @@ def conditions(weight: int, level: bool = False, a_value: sp.Expr | None = None,
         fixed = line(a_value, b_value)
     curves: dict[sp.Expr, None] = {}
     points: dict[tuple[sp.Expr, sp.Expr], None] = {}
+    algebraic: dict[tuple[sp.Expr, ...], None] = {}
     unresolved: dict[str, None] = {}
     for k, (_, block) in enumerate(matrix.blocks):
         seed = f"{weight}|{level}|{k}"
@@ -775,16 +807,21 @@ def conditions(weight: int, level: bool = False, a_value: sp.Expr | None = None,
             locus = rank_drop_locus(block.to_list(), _QAB.ring, seed)
             curves.update(dict.fromkeys(locus.curves))
             points.update(dict.fromkeys(locus.points))
+            algebraic.update(dict.fromkeys(locus.algebraic))
         else:
             rows, ring = _on_place(block.to_list(), fixed)
             locus = rank_drop_locus(rows, ring, seed)
             for (t0,) in locus.points:
                 values = tuple(v.xreplace({fixed.parameter: t0}) for v in fixed.ab)
                 points[values] = None
+            for (q,) in locus.algebraic:
+                if _has_positive_point(fixed, q):
+                    algebraic[(fixed.equations[0], _primitive_condition(q))] = None
         unresolved.update(dict.fromkeys(locus.unresolved))
     out = [Component("curve", (c,), weight, level) for c in sorted(curves, key=sp.default_sort_key)]
     out += [Component("point", (a - p[0], b - p[1]), weight, level) for p in sorted(points)
             if not any(c.xreplace({a: p[0], b: p[1]}) == 0 for c in curves)]
+    out += [Component("algebraic point", eqs, weight, level) for eqs in algebraic if eqs[0] not in curves]
     return tuple(out), tuple(unresolved)
 
 
@@ -925,6 +962,10 @@ def report(query: Query) -> Report:
             [Equation(" , ".join(str(e) for e in comp.equations), 0, note=f"{comp.kind}, weight {comp.weight}")
              for comp in found]))
         for comp in found:
+            if comp.kind == "algebraic point":
+                components.append({"kind": comp.kind, "equations": list(comp.equations), "weight": comp.weight,
+                                   "level": LEVEL if level else None, "integrals": []})
+                continue
             place = comp.place()
             title = " = 0, ".join(str(e) for e in comp.equations) + " = 0"
             more, integrals_ = _generator_steps(place, weight, title)
