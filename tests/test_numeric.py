@@ -224,3 +224,38 @@ def test_bad_input():
         integrate(static_system(), [1] * 6, 1, dps=20, params=[[0.5, 1.0]])
     with pytest.raises(ValueError, match="polynomial right-hand sides"):
         integrate(System((x,), (1 / (1 + x**2),)), [0.0], 1.0)
+
+
+from hypothesis import given, strategies as st  # noqa: E402
+
+RATIOS = st.fractions(min_value=Fraction(1, 10), max_value=Fraction(2), max_denominator=12)
+COORDINATES = st.fractions(min_value=-1, max_value=1, max_denominator=8)
+
+
+@given(RATIOS, RATIOS, st.lists(COORDINATES, min_size=6, max_size=6))
+def test_batched_double_agrees_with_20_digits_and_conserves(a_value, b_value, start):
+    """For random rational (a, b) and starts: the double run with per-trajectory params agrees with the
+    20-digit run of the exact system over [0, 2], and H, |g|^2 and m.g (conserved for every rod, proved
+    in kovrod.integrals) drift by less than 1e-10 relative to their size."""
+    exact_system = static_system(a_value, b_value)
+    high = integrate(exact_system, start, 2, dps=20, max_steps=20_000)
+    low = integrate(static_system(), [float(v) for v in start], 2.0, params=[[float(a_value), float(b_value)]],
+                    integrals={"H": hamiltonian(), **casimirs()}, max_steps=20_000)
+    scale = 1 + max(abs(float(v)) for v in high.final)
+    assert low.x.shape == (2, 6)  # one start, one parameter row: not a batch
+    assert np.abs(low.final - np.array([float(v) for v in high.final])).max() < 1e-9 * scale**3
+    assert all(low.drift[name] < 1e-10 * scale**2 for name in ("H", "|g|^2", "m.g"))
+
+
+def test_public_surface():
+    """Every public name of kovrod.numeric is exported once, exists, and the conversions are exact."""
+    import kovrod.numeric as numeric
+
+    assert len(set(numeric.__all__)) == len(numeric.__all__)
+    assert all(hasattr(numeric, name) for name in numeric.__all__)
+    assert set(numeric.METHODS) == {"taylor", "dop853", "heyoka", "odefun"}
+    with mpmath.workdps(30):
+        assert numeric.exact_mpf(Fraction(1, 3), "x") * 3 == 1
+        assert numeric.exact_mpf(sp.sqrt(2), "x") ** 2 - 2 < mpmath.mpf(10) ** -29
+        with pytest.raises(InputError, match="exact real number"):
+            numeric.exact_mpf(sp.Symbol("q"), "x")
