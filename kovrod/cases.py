@@ -93,17 +93,20 @@ CASES: dict[str, Case] = {case.name: case for case in (
          "relation from the notes (inverted from the paper's curve); no primary source reachable",
          "4.1-list:Goryachev II",
          "polynomial particular solutions q^2 = Q(p) (degree 2), r^2 = R(p) (degree 4) exist on the relation and "
-         "not off it: particular_solution(..., degrees=(2, 4))"),
+         "not off it; solving for A too at B = 1, C = 1/3 gives only A = 32/57, on the relation: "
+         "particular_solutions(..., degrees=(2, 4))"),
     Case("N. Kowalewski", "A (9 C - 10 B) = 18 C (C - B)", (A * (9 * C - 10 * B) - 18 * C * (C - B),),
          "on the A-axis", "particular solutions", "particular solutions",
          "N. Kowalewski, Math. Ann. 65 (1908) (cited, not read); relation from the notes (inverted from the print)",
          "4.1-list:N. Kowalewski",
          "polynomial particular solutions q^2 = Q(p) (degree 2), r^2 = R(p) (degree 3) exist on the relation and "
-         "not off it: particular_solution(..., degrees=(2, 3))"),
+         "not off it; solving for A too at B = 1, C = 1/3 gives only A = 4/7, on the relation: "
+         "particular_solutions(..., degrees=(2, 3))"),
     Case("Chaplygin II", "9 (2 B - A)(2 C - A) = 4 B C", (9 * (2 * B - A) * (2 * C - A) - 4 * B * C,),
          "on the A-axis", "particular solutions", "particular solutions",
          "relation back-computed from the printed curve (notes); no source found; no particular solution verified",
-         "4.1-list:Chaplygin II", "none: the agreement with the print is by construction"),
+         "4.1-list:Chaplygin II", "none: the agreement with the print is by construction; at (A, B, C) = (1, 1, 9/14), "
+         "on the relation, the ansatz q^2 = Q(p), r^2 = R(p) has no solution for any degrees (1..4, 1..4) tried"),
     Case("Corlis-Field", "unknown (no source found)", (), "unknown", "particular solutions (per the paper)",
          "particular solutions", "no source found with the search tool; the paper cites Leimanis (1965)",
          "4.1-list:Corlis-Field", "none"),
@@ -322,7 +325,13 @@ def body_moments(case: Case, a_value: sp.Rational) -> tuple[sp.Rational, sp.Rati
 
 
 def particular_solution(moments: tuple, degrees: tuple[int, int]) -> dict | None:
-    """A polynomial particular solution of the top with the centre of mass at ``(1, 0, 0)``, or None.
+    """The first of :func:`particular_solutions`, or None when there is none."""
+    solutions = particular_solutions(moments, degrees)
+    return solutions[0] if solutions else None
+
+
+def particular_solutions(moments: tuple, degrees: tuple[int, int], solve_for: Sequence[sp.Symbol] = ()) -> list[dict]:
+    """Polynomial particular solutions of the top with the centre of mass at ``(1, 0, 0)``.
 
     Ansatz (``p, q, r = kappa1, kappa2, kappa3``): ``q^2 = Q(p)``, ``r^2 = R(p)``
     with ``deg Q, deg R = degrees`` and the leading coefficient of ``R`` set to 1.
@@ -330,7 +339,8 @@ def particular_solution(moments: tuple, degrees: tuple[int, int]) -> dict | None
     the Poisson equation for ``gamma2`` gives ``gamma1 = G1(p)``; the remaining
     Poisson equations must hold identically in ``p``: their coefficients are
     solved exactly.  The result (``Q, R, G1, G2, G3``) is an invariant set;
-    :func:`particular_solution_check` proves it on the derived System.
+    :func:`particular_solution_check` proves it on the derived System.  Symbols in
+    ``moments`` listed in ``solve_for`` are solved for too (a search for the relation).
     """
     from kovrod.rigid import euler_poisson, gamma1, gamma2, gamma3, kappa1 as p, kappa2 as q, kappa3 as r
 
@@ -352,23 +362,24 @@ def particular_solution(moments: tuple, degrees: tuple[int, int]) -> dict | None
     (g1,) = sp.solve(reduce(f[gamma2].xreplace({gamma2: q * G2, gamma3: r * G3})) - dg2, gamma1)
     G1 = sp.expand(g1)
     if G1.has(q) or G1.has(r):
-        return None
+        return []
     on = {gamma1: G1, gamma2: q * G2, gamma3: r * G3}
     conditions = [reduce(f[gamma1].xreplace(on) - sp.diff(G1, p) * dp),
                   reduce(f[gamma3].xreplace(on) - (sp.diff(r * G3, p) * dp + G3 * dr))]
     equations = []
     for expr in conditions:
         equations.extend(sp.Poly(sp.expand(expr), p, q, r).coeffs())
-    solutions = sp.solve(equations, list(qc) + list(rc), dict=True)
-    if not solutions:
-        return None
-    values = dict(solutions[0])
-    free = (set(qc) | set(rc)) - set(values)
-    values.update({u: sp.Integer(1) for u in free})  # any value of a free coefficient gives a solution
-    values = {k: sp.sympify(v).xreplace({u: 1 for u in free}) for k, v in values.items()}
-    return {"Q": sp.expand(Q.xreplace(values)), "R": sp.expand(R.xreplace(values)),
-            "G1": sp.expand(G1.xreplace(values)), "G2": sp.expand(G2.xreplace(values)),
-            "G3": sp.expand(G3.xreplace(values)), "moments": moments}
+    unknowns = list(qc) + list(rc) + list(solve_for)
+    found = []
+    for solution in sp.solve(equations, unknowns, dict=True):
+        free = set(unknowns) - set(solution)
+        values = {k: sp.sympify(v).xreplace({u: 1 for u in free}) for k, v in solution.items()}
+        values.update({u: sp.Integer(1) for u in free})  # any value of a free coefficient gives a solution
+        found.append({"Q": sp.expand(Q.xreplace(values)), "R": sp.expand(R.xreplace(values)),
+                      "G1": sp.expand(G1.xreplace(values)), "G2": sp.expand(G2.xreplace(values)),
+                      "G3": sp.expand(G3.xreplace(values)),
+                      "moments": tuple(sp.sympify(m).xreplace(values) for m in moments)})
+    return found
 
 
 def _reducer(Q: sp.Expr, R: sp.Expr):
@@ -539,6 +550,6 @@ def report(query):
 __all__ = [
     "A", "B", "C", "CASES", "Case", "Conversion", "ORDERINGS", "audit_rows", "body_moments", "catalogue",
     "compare_with_print", "convert", "fold_curve", "free_rod_check", "invariant_manifold_check",
-    "particular_solution", "particular_solution_check", "printed_conditions", "realisable", "report", "rod_relations",
+    "particular_solution", "particular_solution_check", "particular_solutions", "printed_conditions", "realisable", "report", "rod_relations",
     "same_curve", "steklov_check", "steklov_meeting_point",
 ]

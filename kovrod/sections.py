@@ -105,10 +105,13 @@ def ellipse(aspect: float, poisson: float) -> Section:
     """The ellipse with semi-axis ratio ``aspect = A/B`` in (0, 1] (exact formula, evaluated)."""
     _check_shape(aspect, "the semi-axis ratio A/B")
     _check_sigma(poisson)
-    a_expr, b_expr = ellipse_ratios()
-    values = {semi_A: aspect, semi_B: 1.0, sigma: poisson}
-    return Section("ellipse", aspect, poisson, float(a_expr.subs(values)), float(b_expr.subs(values)),
-                   float(np.pi * aspect**3 / (aspect**2 + 1)), 0.0)
+    a_value, b_value = _ellipse_numeric()(aspect, 1.0, poisson)
+    return Section("ellipse", aspect, poisson, a_value, b_value, float(np.pi * aspect**3 / (aspect**2 + 1)), 0.0)
+
+
+@cache
+def _ellipse_numeric():
+    return sp.lambdify((semi_A, semi_B, sigma), ellipse_ratios(), "math")
 
 
 # ---------------------------------------------------------------- rectangle, Saint-Venant series
@@ -326,11 +329,15 @@ def limacon(eps: float, poisson: float, rtol: float = 1e-6) -> Section:
     J, error = limacon_torsion(float(eps))
     if error > rtol * J:
         raise AccuracyError(f"limaçon eps = {eps}: torsion error estimate {error / J:.1e} exceeds rtol = {rtol:.0e}")
-    eps_symbol = sp.Symbol("eps", nonnegative=True)
-    moments = [float(m.subs(eps_symbol, eps)) for m in limacon_moments_exact()]
+    moments = _limacon_moments_numeric()(eps)
     I_min, I_max = min(moments), max(moments)
     scale = 1 / (2 * (1 + poisson) * I_max)
     return Section("limaçon", eps, poisson, I_min / I_max, scale * J, J, scale * error)
+
+
+@cache
+def _limacon_moments_numeric():
+    return sp.lambdify(sp.Symbol("eps", nonnegative=True), limacon_moments_exact(), "math")
 
 
 # ---------------------------------------------------------------- Fig. 2 domains

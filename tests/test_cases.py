@@ -134,6 +134,17 @@ def test_particular_solutions_on_and_off(name, degrees):
     assert particular_solution(off, degrees) is None
 
 
+@pytest.mark.slow
+def test_n_kowalewski_relation_is_the_only_one():
+    """With A unknown as well (B = 1, C = 1/3), the only A admitting the (2, 3) ansatz is 4/7: on the relation
+    A(9C - 10B) = 18C(C - B), i.e. A (3 - 10) = 6 (1/3 - 1), A = -4 / -7 = 4/7 (by hand)."""
+    from kovrod.cases import particular_solutions
+
+    unknown = sp.Symbol("A_unknown", positive=True)
+    found = particular_solutions((unknown, 1, sp.Rational(1, 3)), (2, 3), solve_for=[unknown])
+    assert [s["moments"][0] for s in found] == [sp.Rational(4, 7)]
+
+
 def test_moments_on_relation():
     """Goryachev II with B = 1, C = 1/3: A(8/3 - 9) = 16/3 (1/3 - 1), so A = (-32/9)/(-19/3) = 32/57."""
     assert body_moments(CASES["Goryachev II"], sp.Rational(1, 3)) == (sp.Rational(32, 57), 1, sp.Rational(1, 3))
