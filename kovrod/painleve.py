@@ -385,6 +385,15 @@ def _structure_checks(bal: Balance, index: int) -> list[Check]:
                            [chi.xreplace({RHO: 2})])]
 
 
+def _verdict(where: str, passes: bool | None) -> str:
+    curve_ = not where.startswith("(a, b)")
+    if passes is True:
+        return "passes" + (" along the whole curve" if curve_ else "")
+    if passes is False:
+        return "fails" + (" at the generic point of the curve" if curve_ else "")
+    return "depends on the point"
+
+
 def _paper_rows() -> list[tuple[str, str, bool | None]]:
     """The cases of the paper's Fig. 6 and section 4.1: does each pass the exponent test?"""
     from kovrod.paper import CLAIMS
@@ -468,9 +477,9 @@ def report(query: Query) -> Report:
             + [Equation("(a, b)", p, note="point: all exponents integers") for p in points]))
         steps.append(Step(
             "The paper's Fig. 6 and list of section 4.1 against the exponent test",
-            "passes = all exponents of all balances are integers there (along the whole curve for curves).",
-            [Equation(name, where, note={True: "passes", False: "fails", None: "depends on the point"}[v])
-             for name, where, v in rows]))
+            "passes = all exponents of all balances are integers there (along the whole curve for curves).\n"
+            "Note: the print gives the same formula for the second case of Goryachev and for Corlis and Field.",
+            [Equation(name, where, note=_verdict(where, v)) for name, where, v in rows]))
         data.update({"integer_lines": [q[0] for q in lines], "integer_points": [list(p) for p in points],
                      "unresolved": list(unresolved),
                      "paper": [{"case": n, "where": w, "passes": v} for n, w, v in rows]})
