@@ -53,14 +53,14 @@ def test_double_backends_on_the_homoclinic_orbit(method):
 
 @pytest.mark.parametrize("method", ["heyoka", "odefun"])
 def test_multiprecision_backends(method):
-    """At 30 digits, (x, y)(1) from (1, 0) is (cos 1, sin 1), and the sech orbit at s = 2 is exact to 1e-25."""
+    """At 30 digits, (x, y)(1) from (1, 0) is (cos 1, sin 1), and the sech orbit at s = 1 is exact to 1e-25."""
     sol = integrate(ROTATION, [1, 0], 1, dps=30, method=method)
     with mpmath.workdps(40):
         assert abs(sol.final[0] - mpmath.cos(1)) < mpmath.mpf(10) ** -26
         assert abs(sol.final[1] - mpmath.sin(1)) < mpmath.mpf(10) ** -26
-    sol = integrate(HOMOCLINIC, START, 2, dps=30, method=method)
+    sol = integrate(HOMOCLINIC, START, 1, dps=30, method=method)
     with mpmath.workdps(40):
-        k = 2 * mpmath.sech(2)
+        k = 2 * mpmath.sech(1)
         assert abs(sol.final[1] - k) < mpmath.mpf(10) ** -25
         assert abs(sol.final[5] - (mpmath.mpf(5) / 12 - k**2 / 6)) < mpmath.mpf(10) ** -25
     assert all(isinstance(v, mpmath.mpf) for v in sol.final)

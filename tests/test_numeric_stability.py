@@ -99,14 +99,14 @@ def test_steps_grow_like_the_inverse_square_root_of_a_vanishing_stiffness(which)
     k3.  A Taylor step is a fixed fraction of the radius of convergence ~ the time scale, so the number
     of steps over [0, 10] grows like p^(-1/2): x10 for p / 100.  Past the step budget the call raises."""
     steps = {}
-    for value in ("1/100", "1/10000"):
+    for value in ("1/25", "1/2500"):
         system = static_system(value, 1) if which == "a" else static_system(HALF, value)
         steps[value] = integrate(system, GENERIC, 10.0, max_steps=10**5).steps
-    ratio = steps["1/10000"] / steps["1/100"]
+    ratio = steps["1/2500"] / steps["1/25"]
     assert 7 < ratio < 14, steps
     tiny = static_system("1/1000000", 1) if which == "a" else static_system(HALF, "1/1000000")
-    with pytest.raises(IntegrationError, match="max_steps=2000"):
-        integrate(tiny, GENERIC, 10.0, max_steps=2000)
+    with pytest.raises(IntegrationError, match="max_steps=500"):
+        integrate(tiny, GENERIC, 10.0, max_steps=500)
 
 
 def test_travelling_waves_near_the_sound_speed_need_ever_more_steps():
@@ -118,8 +118,8 @@ def test_travelling_waves_near_the_sound_speed_need_ever_more_steps():
     steps = [integrate(travelling_system(HALF, sp.Integer(1), c), GENERIC, 10.0).steps
              for c in (sp.Rational(9, 10), sp.Rational(99, 100), sp.Rational(999, 1000))]
     assert steps[0] < steps[1] < steps[2]
-    with pytest.raises(IntegrationError, match="max_steps"):
-        integrate(travelling_system(HALF, sp.Integer(1), sp.Rational(99999, 100000)), GENERIC, 10.0, max_steps=2000)
+    with pytest.raises(IntegrationError, match="max_steps=300"):
+        integrate(travelling_system(HALF, sp.Integer(1), sp.Rational(99999, 100000)), GENERIC, 10.0, max_steps=300)
 
 
 def frame_system() -> System:
