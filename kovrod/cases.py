@@ -89,21 +89,24 @@ CASES: dict[str, Case] = {case.name: case for case in (
          "V. A. Steklov, D. Bobylev (1896), per the paper's [17, Sect. 8.4] (not read)",
          "4.4+4.4'", "invariant manifold k_j = 0, k_j' = 0 of the rod on each line: invariant_manifold_check()"),
     Case("Goryachev II", "A (8 C - 9 B) = 16 C (C - B)", (A * (8 * C - 9 * B) - 16 * C * (C - B),),
-         "on the A-axis", "particular solutions", "particular solutions",
+         "on the A-axis", "particular solutions only: invariant relations q^2 = Q(p), r^2 = R(p), gamma polynomial",
+         "particular solutions",
          "relation from the notes (inverted from the paper's curve); no primary source reachable",
          "4.1-list:Goryachev II",
          "polynomial particular solutions q^2 = Q(p) (degree 2), r^2 = R(p) (degree 4) exist on the relation and "
          "not off it; solving for A too at B = 1, C = 1/3 gives only A = 32/57, on the relation: "
          "particular_solutions(..., degrees=(2, 4))"),
     Case("N. Kowalewski", "A (9 C - 10 B) = 18 C (C - B)", (A * (9 * C - 10 * B) - 18 * C * (C - B),),
-         "on the A-axis", "particular solutions", "particular solutions",
+         "on the A-axis", "particular solutions only: invariant relations q^2 = Q(p), r^2 = R(p), gamma polynomial",
+         "particular solutions",
          "N. Kowalewski, Math. Ann. 65 (1908) (cited, not read); relation from the notes (inverted from the print)",
          "4.1-list:N. Kowalewski",
          "polynomial particular solutions q^2 = Q(p) (degree 2), r^2 = R(p) (degree 3) exist on the relation and "
          "not off it; solving for A too at B = 1, C = 1/3 gives only A = 4/7, on the relation: "
          "particular_solutions(..., degrees=(2, 3))"),
     Case("Chaplygin II", "9 (2 B - A)(2 C - A) = 4 B C", (9 * (2 * B - A) * (2 * C - A) - 4 * B * C,),
-         "on the A-axis", "particular solutions", "particular solutions",
+         "on the A-axis", "particular solutions only: invariant relations q^2 = Q(p), r^2 = R(p), gamma polynomial",
+         "particular solutions",
          "relation back-computed from the printed curve (notes); no source found; no particular solution verified",
          "4.1-list:Chaplygin II", "none: the agreement with the print is by construction; at (A, B, C) = (1, 1, 9/14), "
          "on the relation, the ansatz q^2 = Q(p), r^2 = R(p) has no solution for any degrees (1..4, 1..4) tried"),
@@ -524,6 +527,11 @@ def steklov_meeting_point() -> dict:
     return {"point": point, "on_curves_of": on, "at_points_of": at, "reading": reading}
 
 
+def _conditions_text(points: list, curves: list) -> str:
+    parts = [f"(a, b) = ({p[0]}, {p[1]})" for p in points] + [f"{c} = 0" for c in curves]
+    return "; ".join(parts) if parts else "-"
+
+
 def report(query):
     """The ``cases`` target: the catalogue table, the analogy proof of (3.1), the Steklov–Bobylev lines."""
     from kovrod.analogy import PAPER_31, analogy_check
@@ -533,10 +541,11 @@ def report(query):
     table = Step(
         "The catalogue (A: moment about the centre-of-mass axis -> d3; ordering 1: a = C/B, b = A/B; "
         "ordering 2: a = B/C, b = A/C; folded into 0 < a <= 1)",
-        "\n".join(f"{r['name']}: {r['rigid_body']}; {r['restriction']}; source: {r['source']}\n"
-                  f"    derived: points {r['points']}, curves {[str(c) + ' = 0' for c in r['curves']]}\n"
-                  f"    printed: {r['printed']['points'] or ''}{[str(c) + ' = 0' for c in r['printed']['curves']]}"
-                  f"  agrees: {r['agrees']} ({r['difference']})" for r in rows),
+        "\n".join(f"{r['name']}: {r['rigid_body']}; centre of mass {r['centre_of_mass']}; {r['restriction']}\n"
+                  f"    source: {r['source']}\n"
+                  f"    derived: {_conditions_text(r['points'], r['curves'])}\n"
+                  f"    printed: {_conditions_text(r['printed']['points'], r['printed']['curves'])}"
+                  f"  -> agrees: {r['agrees']} ({r['difference']})" for r in rows),
     )
     meeting = steklov_meeting_point()
     checks = Step("Checks: the analogy (3.1), the Steklov-Bobylev lines, the restrictions",
