@@ -105,7 +105,7 @@ CASES: dict[str, Case] = {case.name: case for case in (
          "not off it; solving for A too at B = 1, C = 1/3 gives only A = 4/7, on the relation: "
          "particular_solutions(..., degrees=(2, 3))"),
     Case("Chaplygin II", "9 (2 B - A)(2 C - A) = 4 B C", (9 * (2 * B - A) * (2 * C - A) - 4 * B * C,),
-         "on the A-axis", "particular solutions only: invariant relations q^2 = Q(p), r^2 = R(p), gamma polynomial",
+         "on the A-axis", "particular solutions (per the paper; none verified here)",
          "particular solutions",
          "relation back-computed from the printed curve (notes); no source found; no particular solution verified",
          "4.1-list:Chaplygin II", "none: the agreement with the print is by construction; at (A, B, C) = (1, 1, 9/14), "
