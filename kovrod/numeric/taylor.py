@@ -125,7 +125,7 @@ class Numbers:
 
     constant: np.ndarray
     matrix: np.ndarray
-    gathers: tuple[tuple[np.ndarray, np.ndarray, np.ndarray], ...]
+    gathers: tuple[tuple[Any, np.ndarray], ...]
     n: int
 
     def take(self, rows: np.ndarray) -> "Numbers":
@@ -135,13 +135,15 @@ class Numbers:
         return Numbers(self.constant[:, rows], self.matrix[rows], self.gathers, self.n)
 
 
-def _gathers(program: Program) -> tuple[tuple[np.ndarray, np.ndarray, np.ndarray], ...]:
-    n = program.n
-    return tuple(
-        (np.array([n + k for k in level]), np.array([program.nodes[k][0] for k in level]),
-         np.array([program.nodes[k][1] for k in level]))
-        for level in program.levels
-    )
+def _gathers(program: Program) -> tuple[tuple[Any, np.ndarray], ...]:
+    """Per level: the rows of its nodes (a slice when contiguous) and its operands, left ones first."""
+    n, out = program.n, []
+    for level in program.levels:
+        rows = [n + k for k in level]
+        contiguous = rows == list(range(rows[0], rows[-1] + 1))
+        operands = [program.nodes[k][0] for k in level] + [program.nodes[k][1] for k in level]
+        out.append((slice(rows[0], rows[-1] + 1) if contiguous else np.array(rows), np.array(operands)))
+    return tuple(out)
 
 
 def _rows(program: Program) -> list[sp.Expr]:
@@ -255,18 +257,19 @@ def taylor_coefficients(numbers: Numbers, state: np.ndarray, order: int, arithme
     coefficients = _buffer(workspace, "coefficients", (order + 1, terms, batch), dtype)
     coefficients[0, :n] = state
     # The operands of each level, gathered once per order: the Cauchy sums then read plain views.
-    operands = [(_buffer(workspace, f"left{i}", (order + 1, len(rows), batch), dtype),
-                 _buffer(workspace, f"right{i}", (order + 1, len(rows), batch), dtype))
-                for i, (rows, _, _) in enumerate(numbers.gathers)]
+    operands = [_buffer(workspace, f"operands{i}", (order + 1, len(both), batch), dtype)
+                for i, (_, both) in enumerate(numbers.gathers)]
     for m in range(order + 1):
         if m:
             rate = arithmetic.product(_apply(numbers.matrix, coefficients[m - 1]))
             if m == 1:
                 rate = rate + numbers.constant
             coefficients[m, :n] = arithmetic.divide(rate, m)
-        for (rows, left, right), (lefts, rights) in zip(numbers.gathers, operands):
-            lefts[m], rights[m] = coefficients[m, left], coefficients[m, right]
-            coefficients[m, rows] = arithmetic.product(np.einsum("rkb,rkb->kb", lefts[: m + 1], rights[m::-1]))
+        for (rows, both), gathered in zip(numbers.gathers, operands):
+            gathered[m] = coefficients[m, both]
+            half = len(both) // 2
+            coefficients[m, rows] = arithmetic.product(
+                np.einsum("rkb,rkb->kb", gathered[: m + 1, :half], gathered[m::-1, half:]))
     return coefficients
 
 
@@ -313,13 +316,16 @@ class Budget:
         self.start = time.perf_counter()
 
     def charge(self, steps: int, reached: Any, s_end: Any) -> None:
-        where = f"at s = {mpmath.nstr(mpmath.mpf(reached), 8)} of {mpmath.nstr(mpmath.mpf(s_end), 8)}"
         if steps > self.max_steps:
-            raise IntegrationError(f"exceeded max_steps={self.max_steps} {where}; increase max_steps, loosen tol "
-                                   "or shorten the interval", reached)
+            raise IntegrationError(f"exceeded max_steps={self.max_steps} {_where(reached, s_end)}; increase "
+                                   "max_steps, loosen tol or shorten the interval", reached)
         if self.time_budget is not None and time.perf_counter() - self.start > self.time_budget:
-            raise IntegrationError(f"exceeded time_budget={self.time_budget} s {where}; increase time_budget, "
-                                   "loosen tol or shorten the interval", reached)
+            raise IntegrationError(f"exceeded time_budget={self.time_budget} s {_where(reached, s_end)}; increase "
+                                   "time_budget, loosen tol or shorten the interval", reached)
+
+
+def _where(reached: Any, s_end: Any) -> str:
+    return f"at s = {mpmath.nstr(mpmath.mpf(reached), 8)} of {mpmath.nstr(mpmath.mpf(s_end), 8)}"
 
 
 def _underflow(reached: Any, h: Any) -> IntegrationError:
