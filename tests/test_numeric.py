@@ -220,6 +220,8 @@ def test_bad_input():
             integrate(system, s_end=1.0, **kwargs)
     with pytest.raises(InputError, match="still has the parameters"):
         integrate(static_system(), [1.0] * 6, 1.0)
+    with pytest.raises(InputError, match="params must be finite numbers of shape \\(batch, 2\\)"):
+        integrate(static_system(), [1.0] * 6, 1.0, params=[["a", "b"]])
     with pytest.raises(InputError, match="double precision only"):
         integrate(static_system(), [1] * 6, 1, dps=20, params=[[0.5, 1.0]])
     with pytest.raises(ValueError, match="polynomial right-hand sides"):

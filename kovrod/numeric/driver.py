@@ -73,11 +73,14 @@ def _check_system(system: System, params: Any, dps: int | None) -> np.ndarray | 
     if dps is not None:
         raise InputError("params (per-trajectory parameters) are for double precision only; "
                          "fix the parameters exactly with system.subs({...}) for dps")
-    values = np.asarray(params, dtype=float)
+    try:
+        values = np.asarray(params, dtype=float)
+    except (TypeError, ValueError):
+        values = np.empty((0,))
     values = values.reshape(1, -1) if values.ndim == 1 else values
-    if values.ndim != 2 or values.shape[1] != len(system.parameters):
-        raise InputError(f"params must have shape (batch, {len(system.parameters)}) in the order ({names}), "
-                         f"got shape {np.shape(params)}")
+    if values.ndim != 2 or values.shape[1] != len(system.parameters) or not np.isfinite(values).all():
+        raise InputError(f"params must be finite numbers of shape (batch, {len(system.parameters)}) in the order "
+                         f"({names}), got {np.shape(params)}")
     return values
 
 
