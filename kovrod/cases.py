@@ -327,17 +327,19 @@ def body_moments(case: Case, a_value: sp.Rational) -> tuple[sp.Rational, sp.Rati
     return A_value, sp.Integer(1), sp.sympify(a_value)
 
 
-def particular_solution(moments: tuple, degrees: tuple[int, int]) -> dict | None:
+def particular_solution(moments: tuple, degrees: tuple[int, int], leading: int = 1) -> dict | None:
     """The first of :func:`particular_solutions`, or None when there is none."""
-    solutions = particular_solutions(moments, degrees)
+    solutions = particular_solutions(moments, degrees, leading=leading)
     return solutions[0] if solutions else None
 
 
-def particular_solutions(moments: tuple, degrees: tuple[int, int], solve_for: Sequence[sp.Symbol] = ()) -> list[dict]:
+def particular_solutions(moments: tuple, degrees: tuple[int, int], solve_for: Sequence[sp.Symbol] = (),
+                         leading: int = 1) -> list[dict]:
     """Polynomial particular solutions of the top with the centre of mass at ``(1, 0, 0)``.
 
     Ansatz (``p, q, r = kappa1, kappa2, kappa3``): ``q^2 = Q(p)``, ``r^2 = R(p)``
-    with ``deg Q, deg R = degrees`` and the leading coefficient of ``R`` set to 1.
+    with ``deg Q, deg R = degrees`` and the leading coefficient of ``R`` set to ``leading``
+    (its sign decides whether real motions exist: ``q^2, r^2 >= 0`` somewhere).
     The Euler equations for ``q, r`` give ``gamma3 = r G3(p)``, ``gamma2 = q G2(p)``,
     the Poisson equation for ``gamma2`` gives ``gamma1 = G1(p)``; the remaining
     Poisson equations must hold identically in ``p``: their coefficients are
@@ -352,7 +354,7 @@ def particular_solutions(moments: tuple, degrees: tuple[int, int], solve_for: Se
     qc = sp.symbols(f"q0:{degrees[0] + 1}")
     rc = sp.symbols(f"r0:{degrees[1]}")
     Q = sum(c * p**i for i, c in enumerate(qc))
-    R = sum(c * p**i for i, c in enumerate(rc)) + p ** degrees[1]
+    R = sum(c * p**i for i, c in enumerate(rc)) + leading * p ** degrees[1]
     dp = f[p]
     # q' = Q'(p) p' / (2q), r' = R'(p) p' / (2r); p' is proportional to q r.
     dq = sp.cancel(sp.diff(Q, p) * dp / (2 * q))

@@ -145,6 +145,18 @@ def test_n_kowalewski_relation_is_the_only_one():
     assert [s["moments"][0] for s in found] == [sp.Rational(4, 7)]
 
 
+@pytest.mark.slow
+def test_real_motions_exist():
+    """Reality: Q(0) > 0 and R(0) > 0 give real q, r near p = 0.  Goryachev II needs a negative leading
+    coefficient of R (with +1, Q = -16 p^2/361 - 70400/390963 < 0 everywhere); N. Kowalewski works with +1."""
+    from kovrod.rigid import kappa1
+
+    for name, degrees, leading in (("Goryachev II", (2, 4), -1), ("N. Kowalewski", (2, 3), 1)):
+        solution = particular_solution(body_moments(CASES[name], sp.Rational(1, 3)), degrees, leading)
+        assert solution["Q"].subs(kappa1, 0) > 0 and solution["R"].subs(kappa1, 0) > 0
+        assert particular_solution_check(solution).status == "proved"
+
+
 def test_moments_on_relation():
     """Goryachev II with B = 1, C = 1/3: A(8/3 - 9) = 16/3 (1/3 - 1), so A = (-32/9)/(-19/3) = 32/57."""
     assert body_moments(CASES["Goryachev II"], sp.Rational(1, 3)) == (sp.Rational(32, 57), 1, sp.Rational(1, 3))
