@@ -139,7 +139,9 @@ def _integer_factor(factor: sp.Expr) -> bool | None:
 
 
 def _groebner(polys: Sequence[sp.Expr], domain: Any) -> list[sp.Expr]:
-    return list(sp.groebner(list(polys), *reversed(C), order="lex", domain=domain).exprs)
+    """Reduced lex basis; the input is brought to polynomial coefficients first (fast conversion)."""
+    cleared = [sp.expand(sp.fraction(sp.together(p))[0]) for p in polys]
+    return list(sp.groebner(cleared, *reversed(C), order="lex", domain=domain).exprs)
 
 
 def _count(basis: Sequence[sp.Expr]) -> tuple[int, int]:

@@ -19,13 +19,18 @@ Everything is exact linear algebra over Q, Q(t) (on a curve) or Q[a, b]:
 2. pivots that cannot vanish for ``a, b > 0`` (non-zero constants times
    monomials in ``a, b``) are eliminated fraction-free, which does not change
    the rank anywhere in ``a b != 0``;
-3. on the small remainder ``S`` of generic rank ``r``, the determinants
-   ``D_i = det(U_i S V_i)`` of random integer projections vanish wherever
-   the rank drops (Cauchy-Binet), so the rank-drop locus lies in
-   ``V(gcd D) u V(D_1/gcd, D_2/gcd, ...)``: curve components divide the gcd,
-   isolated points are common roots (resultants).  Each candidate is then
-   *verified* by an exact rank computation on the curve (over Q(t)) or at the
-   point (over Q), so randomness affects only the running time, never a result.
+3. on the small remainder ``S`` a fraction-free elimination with smallest
+   pivots (rows divided by their content) has generic rank ``r``; the rank
+   can drop only on the zero sets of the irreducible factors of its pivots
+   and contents.  Each factor ``q`` is a candidate curve: restricted to
+   ``q = 0`` (parametrised rationally) the rank is computed exactly over
+   Q(t); if it is lower, the curve is a component, otherwise the points of
+   the curve where it drops are the roots of the gcd of a few determinants
+   ``det(U S V)`` of random integer projections (by Cauchy-Binet they vanish
+   wherever the rank drops), each verified by an exact rank at the point (over
+   Q, or over the number field of an irrational root).  Randomness affects
+   only the running time, never a result; a factor that cannot be
+   parametrised is reported as unresolved, not guessed.
 
 A conditional integral on the level ``m.g = 0`` is a polynomial ``F`` with
 ``dF/ds`` in the ideal ``(m.g)``; ``m.g = k1 g1 + a k2 g2 + b k3 g3`` has the
