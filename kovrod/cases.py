@@ -94,16 +94,18 @@ CASES: dict[str, Case] = {case.name: case for case in (
          "relation from the notes (inverted from the paper's curve); no primary source reachable",
          "4.1-list:Goryachev II",
          "polynomial particular solutions q^2 = Q(p) (degree 2), r^2 = R(p) (degree 4) exist on the relation and "
-         "not off it; solving for A too at B = 1, C = 1/3 gives only A = 32/57, on the relation: "
-         "particular_solutions(..., degrees=(2, 4))"),
+         "not off it; solving for A too at B = 1, C = 1/3 gives only A = 32/57, on the relation (tests); "
+         "with C symbolic the same search returns exactly A = 16 C (C - 1)/(8 C - 9), the relation (one-off run, "
+         "about 75 s, not in the test suite): particular_solutions((A, 1, C), (2, 4), solve_for=[A])"),
     Case("N. Kowalewski", "A (9 C - 10 B) = 18 C (C - B)", (A * (9 * C - 10 * B) - 18 * C * (C - B),),
          "on the A-axis", "particular solutions only: invariant relations q^2 = Q(p), r^2 = R(p), gamma polynomial",
          "particular solutions",
          "N. Kowalewski, Math. Ann. 65 (1908) (cited, not read); relation from the notes (inverted from the print)",
          "4.1-list:N. Kowalewski",
          "polynomial particular solutions q^2 = Q(p) (degree 2), r^2 = R(p) (degree 3) exist on the relation and "
-         "not off it; solving for A too at B = 1, C = 1/3 gives only A = 4/7, on the relation: "
-         "particular_solutions(..., degrees=(2, 3))"),
+         "not off it; solving for A too at B = 1, C = 1/3 gives only A = 4/7, on the relation (tests); "
+         "with C symbolic the same search returns exactly A = 18 C (C - 1)/(9 C - 10), the relation (one-off run, "
+         "about 6 min, not in the test suite): particular_solutions((A, 1, C), (2, 3), solve_for=[A])"),
     Case("Chaplygin II", "9 (2 B - A)(2 C - A) = 4 B C", (9 * (2 * B - A) * (2 * C - A) - 4 * B * C,),
          "on the A-axis", "particular solutions (per the paper; none verified here)",
          "particular solutions",
