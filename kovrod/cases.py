@@ -82,7 +82,9 @@ CASES: dict[str, Case] = {case.name: case for case in (
          (A - B, B - 4 * C), "in the plane of the equal moments",
          "integrable only on the level C3 = I kappa.gamma = 0 of the area integral (rod: the Casimir m.g = 0)",
          "on a level set", "Goryachev (1900), Chaplygin (1901) (cited by the paper and notes, not read)",
-         "4.1-list:Goryachev-Chaplygin", ""),
+         "4.1-list:Goryachev-Chaplygin",
+         "the cubic integral F = kappa3 (kappa1^2 + kappa2^2) + kappa1 gamma3 (dF/dt = kappa2 C3 / 4), found by "
+         "ansatz, maps to the rod (1/4, 1) and is conserved there on m.g = 0 only: goryachev_chaplygin_checks()"),
     Case("Steklov-Bobylev", "A = 2 C, B arbitrary", (A - 2 * C,), "on the A-axis",
          "particular solutions: a three-parameter family on an invariant manifold (angular velocity about the "
          "B-axis zero, about the A-axis constant)", "particular solutions",
@@ -322,6 +324,49 @@ def free_rod_check():
     return conservation_check("|Bk|^2", k1**2 + a**2 * k2**2 + b**2 * k3**2, free)
 
 
+@cache
+def goryachev_chaplygin_integral() -> tuple[sp.Expr, sp.Expr]:
+    """The cubic integral of the top ``I = (4, 4, 1)``, ``X = (1, 0, 0)`` on the level ``C3 = 0``, by ansatz.
+
+    Ansatz ``F = kappa3 (kappa1^2 + kappa2^2) + u kappa1 gamma3 + v kappa3 gamma1 + w kappa2 gamma3`` and
+    ``dF/dt = (linear form) * C3``; the coefficients are solved exactly.  Returns ``(F, linear form)``.
+    """
+    from kovrod.rigid import BODY_STATE, euler_poisson, gamma1, gamma3, integrals, kappa1, kappa2, kappa3
+
+    system = euler_poisson((4, 4, 1), (1, 0, 0))
+    area = integrals((4, 4, 1), (1, 0, 0))["C3"]
+    u, v, w = sp.symbols("u v w")
+    cs = sp.symbols("c1:7")
+    ansatz = kappa3 * (kappa1**2 + kappa2**2) + u * kappa1 * gamma3 + v * kappa3 * gamma1 + w * kappa2 * gamma3
+    multiplier = sum(c * x for c, x in zip(cs, BODY_STATE))
+    residual = sp.expand(system.lie(ansatz) - multiplier * area)
+    (solution,) = sp.solve(sp.Poly(residual, *BODY_STATE).coeffs(), [u, v, w, *cs], dict=True)
+    return sp.expand(ansatz.xreplace(solution)), sp.expand(multiplier.xreplace(solution))
+
+
+def goryachev_chaplygin_checks() -> list:
+    """On the rod (1/4, 1): the mapped integral is conserved on ``m.g = 0`` and not off it."""
+    from kovrod.analogy import Analogy, pulled_integral
+    from kovrod.checks import identity_check
+    from kovrod.kirchhoff import static_system
+    from kovrod.poisson import casimirs
+    from kovrod.symbols import g1, k1
+
+    F, _ = goryachev_chaplygin_integral()
+    analogy = Analogy(centre=0, d1=1)
+    F_rod = pulled_integral(analogy, F, (4, 4, 1), sp.Integer(1), sp.Integer(1))
+    a_value, b_value = analogy.stiffness((4, 4, 1))
+    system = static_system(a_value, b_value)
+    raw = sp.Add(*(sp.diff(F_rod, x) * f for x, f in system.field.items()))
+    (on_level,) = sp.solve(casimirs(a_value, b_value)["m.g"], g1)
+    on = identity_check("conserved", ["Goryachev-Chaplygin"],
+                        f"dF/ds = 0 on m.g = 0 for the rod ({a_value}, {b_value}), F = {F_rod}",
+                        [raw.xreplace({g1: on_level})])
+    off = identity_check("conserved", ["Goryachev-Chaplygin"],
+                         f"dF/ds = 0 for the rod ({a_value}, {b_value}) without the restriction", [raw])
+    return [on, off]
+
+
 def body_moments(case: Case, a_value: sp.Rational) -> tuple[sp.Rational, sp.Rational, sp.Rational]:
     """Moments ``(A, B, C)`` of a body on the case's relation with ``B = 1``, ``C = a_value`` (solved for A)."""
     (relation,) = case.relations
@@ -555,14 +600,15 @@ def report(query):
     checks = Step("Checks: the analogy (3.1), the Steklov-Bobylev lines, the restrictions",
                   equations=[Equation("b = 2a and b = 2 meet at", meeting["point"], note=meeting["reading"])],
                   checks=[analogy_check(PAPER_31), steklov_check(), invariant_manifold_check(1, a, 2 * a),
-                          invariant_manifold_check(2, a, 2), free_rod_check()])
+                          invariant_manifold_check(2, a, 2), free_rod_check(), *goryachev_chaplygin_checks()])
     data = {"cases": rows, "steklov_meeting_point": meeting}
     return Report("cases", {}, [table, checks], data, title="integrable heavy tops as integrable rods")
 
 
 __all__ = [
     "A", "B", "C", "CASES", "Case", "Conversion", "ORDERINGS", "audit_rows", "body_moments", "catalogue",
-    "compare_with_print", "convert", "fold_curve", "free_rod_check", "invariant_manifold_check",
+    "compare_with_print", "convert", "fold_curve", "free_rod_check", "goryachev_chaplygin_checks",
+    "goryachev_chaplygin_integral", "invariant_manifold_check",
     "particular_solution", "particular_solution_check", "particular_solutions", "printed_conditions", "realisable", "report", "rod_relations",
     "same_curve", "steklov_check", "steklov_meeting_point",
 ]

@@ -181,3 +181,20 @@ def test_realisability():
     assert realisable(CASES["Lagrange-Poisson"], families)["ellipse"] == [(1.0, 1.0)]
     (low, _), = realisable(CASES["Goryachev II"], families=("ellipse",))["ellipse"]
     assert low < 0.05
+
+
+def test_goryachev_chaplygin_level_integral():
+    """I = (4, 4, 1), X = (1, 0, 0), torque X x gamma = (0, -gamma3, gamma2).  By hand:
+    4 k1' = 3 k2 k3, 4 k2' = -3 k1 k3 - g3, k3' = g2, g3' = g1 k2 - g2 k1 (k = kappa, g = gamma), so for
+    F = k3 (k1^2 + k2^2) + k1 g3:  F' = g2 (k1^2 + k2^2) + 2 k3 (3 k1 k2 k3 - 3 k1 k2 k3 - k2 g3)/4 + 3 k2 k3 g3/4
+    + k1 (g1 k2 - g2 k1) = g2 k2^2 + k2 k3 g3/4 + k1 k2 g1 = (k2/4)(4 k1 g1 + 4 k2 g2 + k3 g3) = (k2/4) C3.
+    On the rod (1/4, 1) the mapped F is conserved on m.g = 0 and refuted off it (positive and negative control)."""
+    from kovrod.cases import goryachev_chaplygin_checks, goryachev_chaplygin_integral
+    from kovrod.rigid import euler_poisson, gamma3, integrals, kappa1, kappa2, kappa3
+
+    F, multiplier = goryachev_chaplygin_integral()
+    assert sp.expand(F - (kappa3 * (kappa1**2 + kappa2**2) + kappa1 * gamma3)) == 0
+    system = euler_poisson((4, 4, 1), (1, 0, 0))
+    assert sp.expand(system.lie(F) - kappa2 / 4 * integrals((4, 4, 1), (1, 0, 0))["C3"]) == 0
+    on, off = goryachev_chaplygin_checks()
+    assert on.status == "proved" and off.status == "refuted"
