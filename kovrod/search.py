@@ -669,6 +669,38 @@ def _random_det(rows: list[list[Any]], rank: int, ring: Any, rng: random.Random)
     raise RuntimeError("20 random projections of a matrix of full generic rank were all singular")
 
 
+def _univariate_det(values: Sequence[DomainMatrix], nodes: Sequence[int], rank: int, ring: Any,
+                    rng: random.Random) -> Any:
+    """``det(U S V)`` for random integer projections of a univariate ``S``, by evaluation and interpolation.
+
+    ``values`` are ``S`` evaluated exactly at the integer ``nodes``, as many as
+    the degree bound of the determinant (``rank`` times the largest entry
+    degree) plus one; one rational determinant per node, then exact
+    interpolation (Newton form).
+    """
+    m, n = values[0].shape
+    for _ in range(20):
+        left = DomainMatrix([[sp.QQ(rng.randint(-3, 3)) for _ in range(m)] for _ in range(rank)], (rank, m), sp.QQ)
+        right = DomainMatrix([[sp.QQ(rng.randint(-3, 3)) for _ in range(rank)] for _ in range(n)], (n, rank), sp.QQ)
+        det = _interpolate(nodes, [(left * at * right).det() for at in values], ring)
+        if det != 0:
+            return det
+    raise RuntimeError("20 random projections of a matrix of full generic rank were all singular")
+
+
+def _interpolate(nodes: Sequence[int], values: Sequence[Any], ring: Any) -> Any:
+    """The polynomial of ``ring`` (one generator) through ``(nodes, values)``, exactly (divided differences)."""
+    coefficients = list(values)
+    for level in range(1, len(nodes)):
+        for i in range(len(nodes) - 1, level - 1, -1):
+            coefficients[i] = (coefficients[i] - coefficients[i - 1]) / (nodes[i] - nodes[i - level])
+    (t,) = ring.gens
+    result = ring.zero
+    for i in range(len(nodes) - 1, -1, -1):
+        result = result * (t - nodes[i]) + coefficients[i]
+    return result
+
+
 def _univariate_points(rows: list[list[Any]], rank: int, ring: Any, rng: random.Random,
                        algebraic: list[sp.Expr]) -> list[tuple[sp.Expr]]:
     """Rational ``t`` where a univariate polynomial matrix of generic rank ``rank`` loses rank.
@@ -681,9 +713,13 @@ def _univariate_points(rows: list[list[Any]], rank: int, ring: Any, rng: random.
     it drops there.
     """
     (t,) = ring.symbols
-    common = _random_det(rows, rank, ring, rng)
+    m, n = len(rows), len(rows[0])
+    nodes = list(range(1, rank * max((x.degree() for row in rows for x in row if x), default=0) + 2))
+    values = [DomainMatrix([[x(sp.QQ(node)) if x else sp.QQ.zero for x in row] for row in rows], (m, n), sp.QQ)
+              for node in nodes]
+    common = _univariate_det(values, nodes, rank, ring, rng)
     for _ in range(2):
-        common = common.gcd(_random_det(rows, rank, ring, rng))
+        common = common.gcd(_univariate_det(values, nodes, rank, ring, rng))
     out = []
     for q in _factors(common):
         poly = sp.Poly(q.as_expr(), t)
