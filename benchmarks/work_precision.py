@@ -208,7 +208,7 @@ def target_batch(count: int) -> list[dict[str, Any]]:
     return rows
 
 
-def run(quick: bool = False, out: Path | None = None, repeats: int = 3, budget: float = 30.0,
+def run(quick: bool = False, out: Path | None = None, repeats: int = 3, budget: float = 15.0,
         batch: int = 4096) -> list[dict[str, Any]]:
     """Run the benchmark; write the CSV (and PNG if matplotlib is there) to ``out``; return the rows."""
     s_long = 10 if quick else 100
@@ -275,7 +275,7 @@ def main(argv: Sequence[str] | None = None) -> None:
     parser.add_argument("--quick", action="store_true", help="a reduced run (seconds)")
     parser.add_argument("--publish", action="store_true", help="copy the CSV and PNG next to this script")
     parser.add_argument("--repeats", type=int, default=3)
-    parser.add_argument("--budget", type=float, default=30.0, help="time budget per call, seconds")
+    parser.add_argument("--budget", type=float, default=15.0, help="time budget per call, seconds")
     parser.add_argument("--batch", type=int, default=4096, help="trajectories of target T2")
     parser.add_argument("--out", type=Path, default=HERE / "results")
     args = parser.parse_args(argv)
