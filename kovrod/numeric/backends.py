@@ -59,7 +59,11 @@ def _timer(budget: Budget, s_end: Any) -> Callable[[Any], None]:
 
 def dop853(system: System, start: np.ndarray, grid: np.ndarray, tol: float, params: np.ndarray | None,
            budget: Budget) -> dict[str, Any]:
-    """scipy's ``solve_ivp(method="DOP853")`` with ``rtol = atol = tol``, one trajectory at a time."""
+    """scipy's ``solve_ivp(method="DOP853")`` with ``rtol = atol = tol``, one trajectory at a time.
+
+    scipy reports evaluations, not steps: ``steps`` is estimated as ``(evaluations - 1) // 12``
+    (DOP853 uses 12 evaluations per step), and ``max_steps`` bounds the evaluations accordingly.
+    """
     integrate = require("scipy.integrate")
     f = rhs_function(system, "math")
     batch, n = start.shape
