@@ -34,6 +34,7 @@ TARGETS: dict[str, tuple[str, bool]] = {
     "cases": ("kovrod.cases", True),
     "search": ("kovrod.search", False), "painleve": ("kovrod.painleve", False),
     "chaos": ("kovrod.chaos", False),
+    "numeric": ("kovrod.numeric.witness", False),
 }
 
 SUFFIX = {"text": "txt", "json": "json", "latex": "tex"}
