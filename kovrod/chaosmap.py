@@ -365,7 +365,9 @@ def chaos_map(
 
     ``backend`` is ``"local"`` (a process pool of ``workers`` processes, default
     all cores; one worker runs in this process) or ``"dask"`` (a ``LocalCluster``
-    of ``workers`` processes, or the scheduler at address ``scheduler``).
+    of ``workers`` processes, or the scheduler at address ``scheduler``, whose
+    workers must be able to import kovrod; results come back to this process,
+    which alone writes the files).
     ``max_chunks`` stops after that many new chunks (returns ``None`` if the map
     is then still incomplete); rerunning the same call continues.  If ``out``
     already holds this map, it is read and returned without computing.
