@@ -92,7 +92,6 @@ def test_fig5_sampling_tolerance():
 
 def test_figures_render():
     """Fig. 5 has two 3-D panels; the departure chart has the predicted line and one series per method."""
-    pytest.importorskip("matplotlib")
     from kovrod.plots.rods import departure_chart, figure5
 
     figure = figure5()
