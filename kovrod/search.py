@@ -613,7 +613,7 @@ def rank_drop_locus(rows: list[list[Any]], ring: Any, seed: str = "") -> Locus:
             if all(d.rem(q) == 0 for d in dets):
                 unresolved.append(f"{sp.factor(expr)} = 0 (a possible curve, not linear in a or b)")
             else:
-                points.extend(_points_on(expr, [d.as_expr() for d in dets], unresolved))
+                points.extend(_points_on(expr, [d.as_expr() for d in dets], rest, rank, unresolved, algebraic))
             continue
         if not _meets_quadrant(place):
             continue
@@ -734,8 +734,16 @@ def _univariate_points(rows: list[list[Any]], rank: int, ring: Any, rng: random.
     return out
 
 
-def _points_on(q: sp.Expr, polys: list[sp.Expr], unresolved: list[str]) -> list[tuple[sp.Expr, sp.Expr]]:
-    """Rational points with ``a, b > 0`` on ``q = 0`` where every polynomial of ``polys`` vanishes."""
+def _points_on(q: sp.Expr, polys: list[sp.Expr], rows: list[list[Any]], rank: int, unresolved: list[str],
+               algebraic: list[tuple[sp.Expr, ...]]) -> list[tuple[sp.Expr, sp.Expr]]:
+    """Points with ``a, b > 0`` on ``q = 0`` where every polynomial of ``polys`` vanishes.
+
+    Rational candidates are returned (the caller verifies them).  For an
+    irrational root ``a0`` of the resultant the common factor in ``b`` is
+    computed over Q(a0): if there is none the candidate is discarded (at every
+    conjugate root alike); a rational-in-Q(a0) ``b0`` is verified by the exact
+    rank over Q(a0) and kept in ``algebraic``; anything else is ``unresolved``.
+    """
     resultant = sp.Poly(0, a)
     for p in polys:
         resultant = sp.gcd(resultant, sp.Poly(sp.resultant(q, p, b), a))
@@ -743,12 +751,39 @@ def _points_on(q: sp.Expr, polys: list[sp.Expr], unresolved: list[str]) -> list[
         unresolved.append(f"{sp.factor(q)} = 0 (a common factor with the minors)")
         return []
     out = []
-    for (a0,) in _roots_of(resultant, unresolved):
-        common = sp.Poly(q.xreplace({a: a0}), b)
-        for p in polys:
-            common = sp.gcd(common, sp.Poly(p.xreplace({a: a0}), b))
-        out.extend((a0, b0) for (b0,) in _roots_of(common, unresolved))
+    for phi, _ in resultant.factor_list()[1] if resultant.degree() > 0 else []:
+        if phi.degree() == 1:
+            a0 = sp.Rational(-phi.nth(0), phi.nth(1))
+            common = sp.Poly(q.xreplace({a: a0}), b)
+            for p in polys:
+                common = sp.gcd(common, sp.Poly(p.xreplace({a: a0}), b))
+            out.extend((a0, b0) for (b0,) in _roots_of(common, unresolved))
+        elif any(r.is_positive for r in phi.real_roots()):
+            _algebraic_point(phi.as_expr(), q, polys, rows, rank, unresolved, algebraic)
     return out
+
+
+def _algebraic_point(phi: sp.Expr, q: sp.Expr, polys: list[sp.Expr], rows: list[list[Any]], rank: int,
+                     unresolved: list[str], algebraic: list[tuple[sp.Expr, ...]]) -> None:
+    root = sp.CRootOf(phi, 0)
+    field_ = sp.QQ.algebraic_field(root)
+    alpha = field_.from_sympy(root)
+
+    def in_b(expr: sp.Expr) -> sp.Poly:
+        coeffs = [_evaluate(sp.QQ[a].from_sympy(c), [alpha], field_) for c in sp.Poly(expr, b).all_coeffs()]
+        return sp.Poly.from_list(coeffs, b, domain=field_)
+
+    common = in_b(q)
+    for p in polys:
+        common = common.gcd(in_b(p))
+    if common.degree() <= 0:
+        return
+    if common.degree() == 1:
+        beta = -common.nth(0) / common.nth(1)
+        if _rank_at(rows, [alpha, field_.convert(beta)], field_) < rank:
+            algebraic.append((_primitive_condition(q), _primitive_condition(phi)))
+        return
+    unresolved.append(f"{sp.factor(q)} = 0 and {phi} = 0 (a point of degree > 1 over Q(a))")
 
 
 def _roots_of(poly: sp.Poly, unresolved: list[str]) -> list[tuple[sp.Expr]]:
