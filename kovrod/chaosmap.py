@@ -96,10 +96,10 @@ class MapSpec:
     a_range: tuple[Exact, Exact]
     b_range: tuple[Exact, Exact]
     resolution: int | tuple[int, int]
-    ics: int = 4
+    ics: int = 2
     levels: Levels = field(default_factory=Levels)
-    s_end: Exact = 200
-    samples: int = 401
+    s_end: Exact = 100
+    samples: int = 201
     renormalize: Exact = 50
     tol: float = 1e-10
     chunk_size: int = 32
@@ -435,9 +435,9 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument("--a-range", nargs=2, required=True, metavar=("A0", "A1"), help="0 < A0 <= A1 <= 1")
     parser.add_argument("--b-range", nargs=2, required=True, metavar=("B0", "B1"), help="0 < B0 <= B1")
     parser.add_argument("--resolution", required=True, metavar="N", help="grid points per axis")
-    parser.add_argument("--ics", default="4", metavar="M", help="initial conditions per grid point (default 4)")
-    parser.add_argument("--s-end", default="200", metavar="S", help="arc length of each orbit (default 200)")
-    parser.add_argument("--samples", default="401", help="samples of the tangent growth (default 401)")
+    parser.add_argument("--ics", default="2", metavar="M", help="initial conditions per grid point (default 2)")
+    parser.add_argument("--s-end", default="100", metavar="S", help="arc length of each orbit (default 100)")
+    parser.add_argument("--samples", default="201", help="samples of the tangent growth (default 201)")
     parser.add_argument("--energy", default="3/2", metavar="H", help="level of the energy H (default 3/2)")
     parser.add_argument("--mg", default="0", metavar="MU", help="level of the Casimir m.g (default 0)")
     parser.add_argument("--chunk-size", default="32", help="grid points per chunk (default 32)")
