@@ -330,3 +330,14 @@ def test_derive_chaos_symbolic_and_bad_input():
     assert "orbits" not in data and len(data["checks"]) == 4
     bad = _derive("--a", "0")
     assert bad.returncode == 2 and "a must be positive" in bad.stderr
+
+
+def test_public_surface():
+    """Every public name of the chaos modules is exported once and exists."""
+    import kovrod.chaos
+    import kovrod.chaosmap
+    import kovrod.plots.chaos
+
+    for module in (kovrod.chaos, kovrod.chaosmap, kovrod.plots.chaos):
+        assert len(set(module.__all__)) == len(module.__all__)
+        assert all(hasattr(module, name) for name in module.__all__)
