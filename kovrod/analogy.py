@@ -36,7 +36,7 @@ import sympy as sp
 from kovrod.checks import Check, identity_check
 from kovrod.kirchhoff import static_system
 from kovrod.params import InputError
-from kovrod.rigid import CENTRE, GAMMA, KAPPA, MOMENTS, I1, I2, I3, X1, euler_poisson, moments
+from kovrod.rigid import CENTRE, GAMMA, KAPPA, I3, X1, euler_poisson, moments
 from kovrod.symbols import G, K
 from kovrod.system import canonical, pushforward_residual
 

@@ -350,7 +350,7 @@ def goryachev_chaplygin_checks() -> list:
     from kovrod.checks import identity_check
     from kovrod.kirchhoff import static_system
     from kovrod.poisson import casimirs
-    from kovrod.symbols import g1, k1
+    from kovrod.symbols import g1
 
     F, _ = goryachev_chaplygin_integral()
     analogy = Analogy(centre=0, d1=1)

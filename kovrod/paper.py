@@ -22,19 +22,15 @@ from typing import Any
 
 import sympy as sp
 
-from kovrod.symbols import a, b, c, dg1, dg2, dg3, dk1, dk2, dk3, g1, g2, g3, k1, k2, k3, s
+from kovrod.symbols import (I1, I2, I3, X1, X2, X3, a, b, c, dg1, dg2, dg3, dgamma1, dgamma2, dgamma3, dk1, dk2,
+                            dk3, dkappa1, dkappa2, dkappa3, g1, g2, g3, gamma1, gamma2, gamma3, k1, k2, k3, kappa1,
+                            kappa2, kappa3, s)
 
 # Symbols of the printed equations that are not state variables.
 k, dk, ddk = sp.symbols("k dk ddk", real=True)
 phi, dphi, tau, sigma = sp.symbols("phi dphi tau sigma", real=True)
 C1, C2, C3, C4 = sp.symbols("C1 C2 C3 C4", real=True)
 semi_A, semi_B = sp.symbols("A B", positive=True)
-kappa1, kappa2, kappa3 = sp.symbols("kappa1 kappa2 kappa3", real=True)
-dkappa1, dkappa2, dkappa3 = sp.symbols("dkappa1 dkappa2 dkappa3", real=True)
-gamma1, gamma2, gamma3 = sp.symbols("gamma1 gamma2 gamma3", real=True)
-dgamma1, dgamma2, dgamma3 = sp.symbols("dgamma1 dgamma2 dgamma3", real=True)
-I1, I2, I3 = sp.symbols("I1 I2 I3", positive=True)
-X1, X2, X3 = sp.symbols("X1 X2 X3", real=True)
 chi = sp.Symbol("chi", real=True)
 # Body components of the travelling-wave quantities of section 5.
 gt1, gt2, gt3, mt1, mt2, mt3 = sp.symbols("gt1 gt2 gt3 mt1 mt2 mt3", real=True)

@@ -83,13 +83,11 @@ def exact(value: Exact | sp.Expr) -> sp.Rational:
     raise TypeError(f"expected an exact number, got {type(value).__name__} {value!r}")
 
 
-def positive(value: Exact | sp.Expr | None, name: str, symbol: sp.Symbol) -> Param:
-    """``symbol`` when ``value`` is None, else ``value`` as an exact positive rational.
+def parameter(value: Exact | sp.Expr | None, name: str, symbol: sp.Symbol) -> Param:
+    """``symbol`` when ``value`` is None, a symbolic expression unchanged, else an exact rational.
 
-    A symbolic expression (such as ``1/a``) is passed through unchanged.
-
-    >>> positive("3", "a", A_SYMBOL), positive(None, "a", A_SYMBOL)
-    (3, a)
+    >>> parameter(None, "c", A_SYMBOL), parameter("-1/2", "c", A_SYMBOL), parameter(1 / A_SYMBOL, "c", A_SYMBOL)
+    (a, -1/2, 1/a)
     """
     if value is None:
         return symbol
@@ -97,8 +95,17 @@ def positive(value: Exact | sp.Expr | None, name: str, symbol: sp.Symbol) -> Par
         if value.has(sp.Float):
             raise TypeError(f"{name} must be exact, got {value}")
         return value
-    number = exact(value)
-    if number <= 0:
+    return exact(value)
+
+
+def positive(value: Exact | sp.Expr | None, name: str, symbol: sp.Symbol) -> Param:
+    """Like :func:`parameter`, and a number must be positive.
+
+    >>> positive("3", "a", A_SYMBOL), positive(None, "a", A_SYMBOL)
+    (3, a)
+    """
+    number = parameter(value, name, symbol)
+    if number.is_number and number <= 0:
         raise InputError(f"{name} must be positive, got {number}")
     return number
 
@@ -131,4 +138,4 @@ def fold(a: Exact, b: Exact) -> tuple[sp.Rational, sp.Rational]:
     return a_value, b_value
 
 
-__all__ = ["InputError", "exact", "fold", "parse_number", "positive", "stiffness"]
+__all__ = ["InputError", "exact", "parameter", "fold", "parse_number", "positive", "stiffness"]

@@ -32,34 +32,19 @@ from functools import cache
 import sympy as sp
 
 from kovrod.frame import transport, vec
-from kovrod.params import InputError, exact
+from kovrod.params import InputError, parameter
+from kovrod.symbols import (CENTRE, GAMMA, KAPPA, MOMENTS, I1, I2, I3, X1, X2, X3, dgamma1, dgamma2,  # noqa: F401
+                            dgamma3, dkappa1, dkappa2, dkappa3, gamma1, gamma2, gamma3, kappa1, kappa2, kappa3)
 from kovrod.system import System, canonical
 
-kappa1, kappa2, kappa3 = sp.symbols("kappa1 kappa2 kappa3", real=True)
-gamma1, gamma2, gamma3 = sp.symbols("gamma1 gamma2 gamma3", real=True)
-dkappa1, dkappa2, dkappa3 = sp.symbols("dkappa1 dkappa2 dkappa3", real=True)
-dgamma1, dgamma2, dgamma3 = sp.symbols("dgamma1 dgamma2 dgamma3", real=True)
-I1, I2, I3 = sp.symbols("I1 I2 I3", positive=True)
-X1, X2, X3 = sp.symbols("X1 X2 X3", real=True)
-
-KAPPA = (kappa1, kappa2, kappa3)
-GAMMA = (gamma1, gamma2, gamma3)
 BODY_STATE = KAPPA + GAMMA
-MOMENTS = (I1, I2, I3)
-CENTRE = (X1, X2, X3)
 
 Spec = Sequence[object] | None
 
 
 def _entry(value: object, name: str, symbol: sp.Symbol, positive: bool) -> sp.Expr:
-    if value is None:
-        return symbol
-    if isinstance(value, sp.Expr) and value.free_symbols:
-        if value.has(sp.Float):
-            raise TypeError(f"{name} must be exact, got {value}")
-        return value
-    number = exact(value)  # type: ignore[arg-type]
-    if positive and number <= 0:
+    number = parameter(value, name, symbol)  # type: ignore[arg-type]
+    if positive and number.is_number and number <= 0:
         raise InputError(f"the moment of inertia {name} must be positive, got {number}")
     return number
 

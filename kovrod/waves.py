@@ -39,7 +39,7 @@ from kovrod.checks import Check, Numeric, identity_check
 from kovrod.dynamics import RATES, V, W, derivative, dynamic_equations, inertia_matrix
 from kovrod.frame import E1, E2, E3, cross, vec
 from kovrod.kirchhoff import static_system, stiffness_matrix
-from kovrod.params import Exact, InputError, Param, exact, stiffness
+from kovrod.params import Exact, InputError, Param, parameter, stiffness
 from kovrod.symbols import DG, DK, G, K, STATE, a, b, c
 from kovrod.system import System, canonical, pushforward_residual
 
@@ -59,14 +59,8 @@ def speed(value: Exact | sp.Expr | None = None) -> Param:
     ...
     kovrod.params.InputError: the wave speed must satisfy c^2 != 1 (the bending stiffness 1 - c^2 of the wave vanishes there), got c = -1
     """
-    if value is None:
-        return c
-    if isinstance(value, sp.Expr) and value.free_symbols:
-        if value.has(sp.Float):
-            raise TypeError(f"the wave speed must be exact, got {value}")
-        return value
-    number = exact(value)
-    if number**2 == 1:
+    number = parameter(value, "the wave speed", c)
+    if number.is_number and number**2 == 1:
         raise InputError(f"the wave speed must satisfy c^2 != 1 (the bending stiffness 1 - c^2 of the wave "
                          f"vanishes there), got c = {number}")
     return number

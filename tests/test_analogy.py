@@ -9,7 +9,7 @@ from kovrod.analogy import (
 from kovrod.checks import identity_check
 from kovrod.kirchhoff import static_system
 from kovrod.params import InputError
-from kovrod.rigid import CENTRE, I1, I2, I3, euler_poisson, moments
+from kovrod.rigid import CENTRE, I3, euler_poisson, moments
 from kovrod.symbols import a, b
 from kovrod.system import pushforward_residual
 

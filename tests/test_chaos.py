@@ -24,7 +24,7 @@ from kovrod.kirchhoff import static_system
 from kovrod.numeric import function_of
 from kovrod.params import InputError
 from kovrod.poisson import casimirs, hamiltonian
-from kovrod.symbols import STATE, a, k3
+from kovrod.symbols import STATE, a
 from kovrod.system import System
 
 
