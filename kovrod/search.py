@@ -765,6 +765,12 @@ def _points_on(q: sp.Expr, polys: list[sp.Expr], rows: list[list[Any]], rank: in
 
 def _algebraic_point(phi: sp.Expr, q: sp.Expr, polys: list[sp.Expr], rows: list[list[Any]], rank: int,
                      unresolved: list[str], algebraic: list[tuple[sp.Expr, ...]]) -> None:
+    """Settle the candidates ``a = a0`` (the roots of the irreducible ``phi``) on ``q = 0`` exactly.
+
+    The common factor in ``b`` is computed once in the abstract field Q[a]/(phi)
+    (the same for every conjugate root); a point is kept only where ``a0 > 0``
+    and ``b0 > 0`` (the rank statements hold for ``a b != 0`` only).
+    """
     root = sp.CRootOf(phi, 0)
     field_ = sp.QQ.algebraic_field(root)
     alpha = field_.from_sympy(root)
@@ -778,12 +784,18 @@ def _algebraic_point(phi: sp.Expr, q: sp.Expr, polys: list[sp.Expr], rows: list[
         common = common.gcd(in_b(p))
     if common.degree() <= 0:
         return
-    if common.degree() == 1:
-        beta = -common.nth(0) / common.nth(1)
-        if _rank_at(rows, [alpha, field_.convert(beta)], field_) < rank:
-            algebraic.append((_primitive_condition(q), _primitive_condition(phi)))
+    if common.degree() > 1:
+        unresolved.append(f"{sp.factor(q)} = 0 and {phi} = 0 (a point of degree > 1 over Q(a))")
         return
-    unresolved.append(f"{sp.factor(q)} = 0 and {phi} = 0 (a point of degree > 1 over Q(a))")
+    beta = field_.convert(-common.rep.to_list()[1] / common.rep.to_list()[0])
+    if beta == field_.zero or _rank_at(rows, [alpha, beta], field_) >= rank:
+        return
+    # beta as a polynomial in a, evaluated at each real root of phi: keep it if some root gives a0, b0 > 0
+    b_of_a = sp.Poly([sp.Rational(int(c.numerator), int(c.denominator)) for c in beta.to_list()] or [0], a)
+    for r in sp.Poly(phi, a).real_roots():
+        if r.is_positive and b_of_a.as_expr().xreplace({a: r}).is_positive is not False:
+            algebraic.append((_primitive_condition(q), _primitive_condition(phi)))
+            return
 
 
 def _roots_of(poly: sp.Poly, unresolved: list[str]) -> list[tuple[sp.Expr]]:

@@ -136,13 +136,17 @@ def test_rank_drop_locus_hand_examples():
 def test_rank_drop_at_an_algebraic_point_on_a_curve_not_linear_in_a_or_b():
     """The row (a^2 + b^2 - 3, a^2 - b^2 + a b - 1) loses rank where both vanish.  By hand: b^2 = 3 - a^2 turns
     the second into a b = 4 - 2a^2, squared a^2 (3 - a^2) = (4 - 2a^2)^2, i.e. 5a^4 - 19a^2 + 16 = 0 (a^2 =
-    (19 +- sqrt(41))/10, irrational).  Negative control: the row (a^2 + b^2 + 1, a b - 1) has no real zero."""
+    (19 +- sqrt(41))/10, irrational); a b = 4 - 2a^2 > 0 for a^2 = (19 - sqrt(41))/10, so one point has
+    a, b > 0.  Negative controls: (a^2 + b^2 + 1, a b - 1) has no real zero; (a^2 + b^2 - 3, a b + 1) has
+    real zeros (a^4 - 3a^2 + 1 = 0), all with a b = -1 < 0."""
     ring = sp.QQ[a, b].ring
     A, B = ring.gens
     locus = rank_drop_locus([[A**2 + B**2 - 3, A**2 - B**2 + A * B - 1]], ring)
     assert locus.algebraic == ((a**2 + b**2 - 3, 5 * a**4 - 19 * a**2 + 16),)
     assert locus.points == () and locus.curves == () and locus.unresolved == ()
     assert rank_drop_locus([[A**2 + B**2 + 1, A * B - 1]], ring).algebraic == ()
+    # a b = -1: every real zero has a b < 0, so none with a > 0 and b > 0
+    assert rank_drop_locus([[A**2 + B**2 - 3, A * B + 1]], ring).algebraic == ()
 
 
 def test_curve_parametrisation_and_refusal():
