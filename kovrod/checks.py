@@ -165,16 +165,16 @@ def numeric_witness(
     worst = mpmath.mpf(0)
     terms = [list(r.args) if isinstance(r, sp.Add) else [r] for r in map(sp.sympify, residuals)]
     with mpmath.workdps(dps + 10):
-        # One compiled function returns every top-level term: the residual is their sum
-        # and the sum of their absolute values is the scale of the cancellation.
-        evaluate = sp.lambdify(symbols, terms, modules="mpmath", docstring_limit=0)
+        # Every top-level term is evaluated: the residual is their sum and the sum of their
+        # absolute values is the scale of the cancellation.
+        evaluate = _evaluator(symbols, terms)
         tolerance = mpmath.mpf(10) ** (-(dps // 2))
         relative_worst = mpmath.mpf(0)
         for _ in range(points):
             point = _random_point(drawn, rng, dps)
             point.update({x: mpmath.mpmathify(sp.Rational(v)) if isinstance(v, (int, sp.Rational)) else v
                           for x, v in fixed.items()})
-            for row in evaluate(*[point[x] for x in symbols]):
+            for row in evaluate([point[x] for x in symbols]):
                 values = [mpmath.mpmathify(v) for v in row]
                 value = abs(mpmath.fsum(values))
                 magnitude = max(mpmath.fsum(abs(v) for v in values), mpmath.mpf(1))
@@ -183,6 +183,66 @@ def numeric_witness(
         small = relative_worst < tolerance
         text = mpmath.nstr(worst, 3)
     return Numeric(dps=dps, points=points, max_abs=text, agrees=small if expect_zero else not small)
+
+
+_MPMATH_FUNCTIONS = {
+    sp.sin: mpmath.sin, sp.cos: mpmath.cos, sp.tan: mpmath.tan, sp.exp: mpmath.exp, sp.log: mpmath.log,
+    sp.sinh: mpmath.sinh, sp.cosh: mpmath.cosh, sp.tanh: mpmath.tanh, sp.sech: mpmath.sech,
+    sp.csch: mpmath.csch, sp.asinh: mpmath.asinh, sp.acosh: mpmath.acosh, sp.atan: mpmath.atan,
+    sp.Abs: abs,
+}
+_MPMATH_CONSTANTS = {sp.pi: lambda: mpmath.pi, sp.E: lambda: mpmath.e, sp.I: lambda: mpmath.mpc(0, 1)}
+
+
+def _supported(node: sp.Basic) -> bool:
+    return (node.is_Symbol or node.is_Rational or node.is_Add or node.is_Mul or node.is_Pow
+            or node in _MPMATH_CONSTANTS or type(node) in _MPMATH_FUNCTIONS)
+
+
+def _mp(expr: sp.Basic, env: dict, memo: dict) -> Any:
+    """Evaluate a sympy tree with mpmath numbers at the current precision (shared subtrees once)."""
+    hit = memo.get(expr)
+    if hit is not None:
+        return hit
+    if expr.is_Symbol:
+        value = env[expr]
+    elif expr.is_Rational:
+        value = mpmath.mpf(expr.p) / expr.q
+    elif expr.is_Add:
+        value = mpmath.fsum(_mp(arg, env, memo) for arg in expr.args)
+    elif expr.is_Mul:
+        value = mpmath.fprod(_mp(arg, env, memo) for arg in expr.args)
+    elif expr.is_Pow:
+        base, exponent = expr.args
+        power = int(exponent) if exponent.is_Integer else _mp(exponent, env, memo)
+        value = _mp(base, env, memo) ** power
+    elif expr in _MPMATH_CONSTANTS:
+        value = _MPMATH_CONSTANTS[expr]()
+    elif type(expr) in _MPMATH_FUNCTIONS:
+        value = _MPMATH_FUNCTIONS[type(expr)](*(_mp(arg, env, memo) for arg in expr.args))
+    else:  # excluded by _evaluator's scan
+        raise TypeError(f"no direct mpmath evaluation of {type(expr).__name__}")
+    memo[expr] = value
+    return value
+
+
+def _evaluator(symbols: Sequence[sp.Symbol], terms: list[list[sp.Expr]]):
+    """A function of the symbol values returning the nested list of evaluated terms.
+
+    Walks the expression trees directly (much cheaper than compiling with
+    lambdify for one-off evaluations); falls back to ``lambdify(modules="mpmath")``
+    for functions it does not know.
+    """
+    nodes = [term for row in terms for term in row]
+
+    def direct(values: Sequence[Any]) -> list[list[Any]]:
+        env, memo = dict(zip(symbols, values)), {}
+        return [[_mp(term, env, memo) for term in row] for row in terms]
+
+    if all(_supported(node) for term in nodes for node in sp.preorder_traversal(term)):
+        return direct
+    compiled = sp.lambdify(symbols, terms, modules="mpmath", docstring_limit=0)
+    return lambda values: compiled(*values)
 
 
 def _render(symbols: Mapping[sp.Symbol, sp.Expr]) -> dict[str, str]:
