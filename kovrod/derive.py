@@ -20,9 +20,14 @@ import sys
 import tempfile
 from collections.abc import Sequence
 from pathlib import Path
-from typing import NoReturn
+from typing import TYPE_CHECKING, NoReturn
 
 from kovrod.params import InputError, parse_number
+
+if TYPE_CHECKING:
+    import sympy as sp
+
+    from kovrod.report import Query
 
 # name -> (module, in the default run).  A module provides ``report(query) -> Report``.
 TARGETS: dict[str, tuple[str, bool]] = {
@@ -32,7 +37,8 @@ TARGETS: dict[str, tuple[str, bool]] = {
     "twistless": ("kovrod.twistless", True),
     "waves": ("kovrod.waves", True),
     "cases": ("kovrod.cases", True),
-    "search": ("kovrod.search", False), "painleve": ("kovrod.painleve", False),
+    "search": ("kovrod.search", False),
+    "painleve": ("kovrod.painleve", False),
     "chaos": ("kovrod.chaos", False),
     "numeric": ("kovrod.numeric.witness", False),
 }
@@ -66,7 +72,7 @@ def parse_args(argv: Sequence[str]) -> argparse.Namespace:
     return _parser().parse_args(list(argv))
 
 
-def _query(args: argparse.Namespace):
+def _query(args: argparse.Namespace) -> "Query":
     from kovrod.report import Query
 
     values = {}
@@ -76,7 +82,7 @@ def _query(args: argparse.Namespace):
     return Query(weight=args.weight, **values)
 
 
-def _number(name: str, text: str):
+def _number(name: str, text: str) -> "sp.Rational":
     try:
         return parse_number(text)
     except InputError as error:
