@@ -78,7 +78,8 @@ def derivative(v: sp.Matrix, direction: Direction) -> sp.Matrix:
     Matrix([[w2, -w1, 0]])
     """
     rates = RATES[direction]
-    components = [sp.Add(*(sp.diff(x, symbol) * rate for symbol, rate in rates.items())) for x in v]
+    components = [sp.Add(*(sp.diff(x, symbol) * rate for symbol, rate in rates.items() if symbol in x.free_symbols))
+                  for x in v]
     return transport(v, vec(components), vec(ROTATION[direction]))
 
 
@@ -132,10 +133,11 @@ def _scaled(v: sp.Matrix, a_value: Param) -> sp.Matrix:
     return v.xreplace({J11: a_value, J22: sp.Integer(1)}).applyfunc(sp.expand)
 
 
-def inertia_matrix(a_value: Param = a) -> sp.Matrix:
+@cache
+def inertia_matrix(a_value: Param = a) -> sp.ImmutableMatrix:
     """The rotational inertia ``I`` of the cross-section, scaled: angular momentum ``= I w``."""
     h = _scaled(section_laws()["angular momentum"], a_value)
-    return h.jacobian(vec(W))
+    return sp.ImmutableMatrix(h.jacobian(vec(W)))
 
 
 def bending_stiffness(a_value: Param = a) -> sp.Matrix:
@@ -150,9 +152,10 @@ def bending_stiffness(a_value: Param = a) -> sp.Matrix:
     return m.jacobian(vec(K))[:2, :2]
 
 
-def inertia_torque(a_value: Param = a) -> sp.Matrix:
+@cache
+def inertia_torque(a_value: Param = a) -> sp.ImmutableMatrix:
     """Body components of the right-hand side of (2.8b), ``a d1 x d1_tt + d2 x d2_tt``, from the section."""
-    return _scaled(section_laws()["inertia torque"], a_value)
+    return sp.ImmutableMatrix(_scaled(section_laws()["inertia torque"], a_value))
 
 
 def euler_check(a_value: Param = a) -> Check:
@@ -175,9 +178,10 @@ def frame_compatibility() -> sp.Matrix:
     return vec([kt - sp.expand(x) for kt, x in zip(K_T, solution)])
 
 
-def position_compatibility() -> sp.Matrix:
+@cache
+def position_compatibility() -> sp.ImmutableMatrix:
     """The compatibility of the velocity ``v = R_t`` with ``R' = d3`` (rows ``= 0``): ``(R')_t = (R_t)'``."""
-    return (derivative(vec(V), "s") - derivative(E3, "t")).applyfunc(sp.expand)
+    return sp.ImmutableMatrix((derivative(vec(V), "s") - derivative(E3, "t")).applyfunc(sp.expand))
 
 
 def dynamic_equations(a_value: Param = a, b_value: Param = b) -> dict[str, sp.Matrix]:

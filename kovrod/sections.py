@@ -27,14 +27,19 @@ when the estimate exceeds the requested tolerance.
 
 from __future__ import annotations
 
+import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cache
+from typing import TYPE_CHECKING
 
 import mpmath
-import numpy as np
 import sympy as sp
 
 from kovrod.params import InputError
+
+if TYPE_CHECKING:  # numpy is imported where the numerical solutions need it, not at import time
+    import numpy as np
 
 semi_A, semi_B = sp.symbols("A B", positive=True)
 sigma = sp.Symbol("sigma", real=True)
@@ -90,7 +95,8 @@ def ellipse_ratios() -> tuple[sp.Expr, sp.Expr]:
     x, y, c = sp.symbols("x y c", real=True)
     X, Y = sp.symbols("X Y", real=True)
     phi = c * (1 - x**2 / semi_A**2 - y**2 / semi_B**2)
-    (c_value,) = sp.solve(sp.diff(phi, x, 2) + sp.diff(phi, y, 2) + 2, c)
+    laplacian = sp.Poly(sp.diff(phi, x, 2) + sp.diff(phi, y, 2) + 2, c)  # linear in c
+    c_value = -laplacian.coeff_monomial(1) / laplacian.coeff_monomial(c)
 
     def integral(f: sp.Expr) -> sp.Expr:
         return semi_A * semi_B * _disk_integral(f.xreplace({x: semi_A * X, y: semi_B * Y}), X, Y)
@@ -106,7 +112,7 @@ def ellipse(aspect: float, poisson: float) -> Section:
     _check_shape(aspect, "the semi-axis ratio A/B")
     _check_sigma(poisson)
     a_value, b_value = _ellipse_numeric()(aspect, 1.0, poisson)
-    return Section("ellipse", aspect, poisson, a_value, b_value, float(np.pi * aspect**3 / (aspect**2 + 1)), 0.0)
+    return Section("ellipse", aspect, poisson, a_value, b_value, float(math.pi * aspect**3 / (aspect**2 + 1)), 0.0)
 
 
 @cache
@@ -130,6 +136,8 @@ def rectangle_torsion(aspect: float, tol: float = 1e-13) -> tuple[float, float]:
     whose terms fall by ``exp(-2 pi / aspect)`` at least; it is summed until the
     tail bound is below ``tol``.
     """
+    import numpy as np
+
     _check_shape(aspect, "the side ratio w/h")
     correction, n = 0.0, 1
     ratio = np.exp(-2 * np.pi / aspect)
@@ -165,6 +173,8 @@ def _triangle_grid_solution(N: int, t: float) -> float:
     ``phi_uu + phi_vv / t^2 = -2``; the grid nodes lie on all three sides.  The
     five-point scheme is solved directly; ``J = 2 t h^2 sum(phi)``.
     """
+    import numpy as np
+
     h = 1.0 / N
     nodes = [(i, j) for i in range(1, N) for j in range(1, N - i)]
     index = {node: k for k, node in enumerate(nodes)}
@@ -198,6 +208,8 @@ def triangle_torsion(t: float, grids: tuple[int, int, int] = (16, 32, 64)) -> tu
 
 def triangle_moments(t: float) -> tuple[float, float]:
     """Principal centroidal second moments ``(I_min, I_max)`` of the right triangle with legs 1 and ``t``."""
+    import numpy as np
+
     Ixx, Iyy, Ixy = t**3 / 36, t / 36, -(t**2) / 72
     mean, radius = (Ixx + Iyy) / 2, np.hypot((Ixx - Iyy) / 2, Ixy)
     return mean - radius, mean + radius
@@ -250,6 +262,8 @@ def limacon_torsion_exact() -> sp.Expr:
 
 def _thomas(lower: np.ndarray, diagonal: np.ndarray, upper: np.ndarray, rhs: np.ndarray) -> np.ndarray:
     """Solve tridiagonal systems along axis 0 (one per column of ``rhs``) by elimination."""
+    import numpy as np
+
     n = diagonal.shape[0]
     c, d = np.zeros_like(rhs), np.zeros_like(rhs)
     c[0], d[0] = upper[0] / diagonal[0], rhs[0] / diagonal[0]
@@ -274,6 +288,8 @@ def _limacon_grid_solution(M: int, eps: float, modes: int = 8) -> float:
     at the centre; ``phi = 0`` at ``rho = 1`` through the ghost value ``-phi_M``).
     ``J = 2 integral phi |z'|^2`` by the midpoint rule in ``rho``, exactly in angle.
     """
+    import numpy as np
+
     m = eps / 2
     h = 1.0 / M
     rho = (np.arange(1, M + 1) - 0.5) * h
@@ -343,11 +359,12 @@ def _limacon_moments_numeric():
 # ---------------------------------------------------------------- Fig. 2 domains
 
 
-FAMILIES = {
-    "ellipse": (ellipse, np.linspace(0.02, 1.0, 40)),
-    "rectangle": (rectangle, np.linspace(0.02, 1.0, 40)),
-    "right triangle": (triangle, np.array([0.15, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0])),
-    "limaçon": (limacon, np.linspace(0.0, 1.0, 11)),
+#: Family -> (its Section function, its default shape parameters: an evenly spaced ``(start, stop, count)`` or a list).
+FAMILIES: dict[str, tuple[Callable[[float, float], Section], tuple[float, float, int] | list[float]]] = {
+    "ellipse": (ellipse, (0.02, 1.0, 40)),
+    "rectangle": (rectangle, (0.02, 1.0, 40)),
+    "right triangle": (triangle, [0.15, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0]),
+    "limaçon": (limacon, (0.0, 1.0, 11)),
 }
 
 
@@ -357,10 +374,14 @@ def domain(family: str, shapes: np.ndarray | None = None) -> dict[str, np.ndarra
     Returns the shape parameters, ``a``, and ``b`` at ``sigma = 0`` and ``sigma = 1/2``;
     ``b`` is proportional to ``1 / (1 + sigma)``, so the region is the band between them.
     """
+    import numpy as np
+
     if family not in FAMILIES:
         raise InputError(f"unknown cross-section family {family!r}; expected one of {', '.join(FAMILIES)}")
     function, default = FAMILIES[family]
-    shapes = default if shapes is None else np.asarray(shapes, dtype=float)
+    if shapes is None:
+        shapes = np.array(default) if isinstance(default, list) else np.linspace(*default)
+    shapes = np.asarray(shapes, dtype=float)
     low = [function(float(x), SIGMA_RANGE[0]) for x in shapes]
     high = [function(float(x), SIGMA_RANGE[1]) for x in shapes]
     return {"shape": shapes, "a": np.array([s.a for s in low]),
@@ -371,10 +392,13 @@ def domain(family: str, shapes: np.ndarray | None = None) -> dict[str, np.ndarra
 def band(family: str, a_values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """The interval of ``b`` covered by ``family`` at each ``a`` (linear interpolation; NaN outside its a-range).
 
+    >>> import numpy as np
     >>> low, high = band("ellipse", np.array([1.0]))
     >>> round(float(low[0]), 6), round(float(high[0]), 6)
     (0.666667, 1.0)
     """
+    import numpy as np
+
     region = domain(family)
     order = np.argsort(region["a"])
     a_sorted = region["a"][order]

@@ -92,33 +92,37 @@ def ansatz(c_value: Param = c) -> dict[sp.Symbol, sp.Expr]:
     return mapping
 
 
-def travelling_equations(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> dict[str, sp.Matrix]:
+@cache
+def travelling_equations(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> dict[str, sp.ImmutableMatrix]:
     """The dynamic equations (2.8) and the compatibility conditions under the ansatz (rows ``= 0``).
 
-    Only ``k, g`` and their ``chi``-derivatives ``dk, dg`` remain.
+    Only ``k, g`` and their ``chi``-derivatives ``dk, dg`` remain.  Cached: the
+    rows are immutable and the dict must not be modified.
     """
     mapping = ansatz(c_value)
-    return {name: rows.xreplace(mapping).applyfunc(sp.expand)
+    return {name: sp.ImmutableMatrix(rows.xreplace(mapping).applyfunc(sp.expand))
             for name, rows in dynamic_equations(a_value, b_value).items()}
 
 
-def shifted_force(c_value: Param = c) -> sp.Matrix:
+@cache
+def shifted_force(c_value: Param = c) -> sp.ImmutableMatrix:
     """Body components of ``g~ = g + c v`` (``v`` the velocity), i.e. ``g - c^2 d3`` (paper's (5.1a)).
 
     >>> shifted_force().T
     Matrix([[g1, g2, -c**2 + g3]])
     """
-    return (vec(G) + c_value * vec(V)).xreplace(ansatz(c_value))
+    return sp.ImmutableMatrix((vec(G) + c_value * vec(V)).xreplace(ansatz(c_value)))
 
 
-def modified_moment(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> sp.Matrix:
+@cache
+def modified_moment(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> sp.ImmutableMatrix:
     """Body components of ``m~ = m + c I w`` (``I w`` the angular momentum density) (paper's (5.1b)).
 
     >>> modified_moment().T
     Matrix([[-c**2*k1 + k1, -a*c**2*k2 + a*k2, -a*c**2*k3 + b*k3 - c**2*k3]])
     """
     moment = stiffness_matrix(a_value, b_value) * vec(K) + c_value * inertia_matrix(a_value) * vec(W)
-    return moment.xreplace(ansatz(c_value)).applyfunc(sp.expand)
+    return sp.ImmutableMatrix(moment.xreplace(ansatz(c_value)).applyfunc(sp.expand))
 
 
 @cache
@@ -136,6 +140,7 @@ def effective_stiffness(a_value: Param = a, b_value: Param = b, c_value: Param =
     return tuple(canonical(law[i, i]) for i in range(3))
 
 
+@cache
 def effective_ratios(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> tuple[sp.Expr, sp.Expr]:
     """The stiffness ratios ``(a~, b~)`` of the wave, normalised by its d1 stiffness ``1 - c^2``.
 
@@ -204,6 +209,7 @@ def reduction_checks(a_value: Param = a, b_value: Param = b, c_value: Param = c)
     ]
 
 
+@cache
 def static_change(a_value: Param = a, b_value: Param = b,
                   c_value: Param = c) -> tuple[tuple[sp.Expr, ...], tuple[sp.Expr, ...]]:
     """The change of variables wave -> static rod, ``(k, g~ / B~1)``, and its inverse (static -> wave).
