@@ -33,6 +33,8 @@ from dataclasses import dataclass
 from functools import cache
 
 import sympy as sp
+from sympy.polys.orderings import lex
+from sympy.polys.rings import PolyElement, PolyRing
 
 from kovrod.checks import Check, Numeric, identity_check
 from kovrod.kirchhoff import static_system
@@ -97,7 +99,11 @@ def twist_equation(a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.E
     >>> twist_equation()
     a*k**2*sin(phi)*cos(phi) + b*dk3 - k**2*sin(phi)*cos(phi)
     """
-    a_, b_ = stiffness(a_value, b_value)
+    return _twist_equation(*stiffness(a_value, b_value))
+
+
+@cache
+def _twist_equation(a_: Param, b_: Param) -> sp.Expr:
     vector = dict(zip(K, twist_vector()))
     rhs = static_system(a_, b_).field[k3].xreplace(vector)
     return canonical(b_ * (dk3 - rhs))
@@ -289,7 +295,12 @@ def energy(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exact |
     >>> energy("normal")
     -T*k**2/2 + dk**2/2 + k**4/8 + k**2*tau**2/2
     """
-    potential = sp.Poly(curvature_equation(branch, a_value, b_value), k).integrate().as_expr()
+    return _energy(branch, *_on_branch(branch, a_value, b_value))
+
+
+@cache
+def _energy(branch: str, a_: Param, b_: Param) -> sp.Expr:
+    potential = sp.Poly(_curvature(branch, a_, b_), k).integrate().as_expr()
     return sp.expand(dk**2 / 2 - potential)
 
 
@@ -352,7 +363,12 @@ def duffing_coefficients(branch: str, a_value: Exact | sp.Expr | None = None,
     >>> duffing_coefficients("binormal", "1/2", 1)
     (2*T - tau**2, -1/2)
     """
-    poly = sp.Poly(curvature_equation(branch, a_value, b_value), k)
+    return _duffing_coefficients(branch, *_on_branch(branch, a_value, b_value))
+
+
+@cache
+def _duffing_coefficients(branch: str, a_: Param, b_: Param) -> tuple[sp.Expr, sp.Expr]:
+    poly = sp.Poly(_curvature(branch, a_, b_), k)
     if {d for (d,) in poly.monoms()} - {1, 3}:
         raise ArithmeticError(f"k'' = {poly.as_expr()} is not of Duffing form lam k + beta k^3")
     return poly.coeff_monomial(k), poly.coeff_monomial(k**3)
@@ -373,18 +389,23 @@ def _jacobi_rate(f: sp.Expr) -> sp.Expr:
 
 
 @cache
-def _jacobi_basis(last: sp.Symbol, modulus: sp.Expr, others: tuple[sp.Symbol, ...]) -> tuple[tuple[sp.Symbol, ...], list[sp.Expr], sp.Domain]:
+def _jacobi_basis(last: sp.Symbol, modulus: sp.Expr, others: tuple[sp.Symbol, ...]) -> tuple[PolyRing, list[PolyElement]]:
+    """The lex Groebner basis of the Jacobi relations over ``QQ(others)``, as elements of the ring in sn, cn, dn."""
     gens = tuple(x for x in (SN, CN, DN) if x != last) + (last,)
     domain = sp.QQ.frac_field(*others)
     basis = sp.groebner([SN**2 + CN**2 - 1, DN**2 + modulus * SN**2 - 1], *gens, order="lex", domain=domain)
-    return gens, list(basis.exprs), domain
+    ring = PolyRing(gens, domain, lex)
+    return ring, [ring.from_expr(g) for g in basis.exprs]
 
 
 def _jacobi_normal_forms(exprs: list[sp.Expr], last: sp.Symbol, modulus: sp.Expr = m) -> list[sp.Expr]:
-    """Normal forms modulo sn^2 + cn^2 = 1, dn^2 + m sn^2 = 1 (lex Groebner basis, ``last`` smallest)."""
+    """Normal forms modulo sn^2 + cn^2 = 1, dn^2 + m sn^2 = 1 (lex Groebner basis, ``last`` smallest).
+
+    The division is done on sparse polynomials over ``QQ(parameters)`` (``from_expr`` expands on the way).
+    """
     free = set().union(modulus.free_symbols, *(e.free_symbols for e in exprs))
-    gens, basis, domain = _jacobi_basis(last, modulus, tuple(sorted(free - {SN, CN, DN}, key=str)))
-    return [sp.expand(sp.reduced(sp.expand(e), basis, *gens, order="lex", domain=domain)[1]) for e in exprs]
+    ring, basis = _jacobi_basis(last, modulus, tuple(sorted(free - {SN, CN, DN}, key=str)))
+    return [sp.expand(ring.from_expr(e).rem(basis).as_expr()) for e in exprs]
 
 
 def periodic_family(kind: str, beta: sp.Expr) -> dict[str, sp.Expr]:
@@ -434,8 +455,13 @@ def homoclinic(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exa
     >>> homoclinic("binormal", "1/2", 1)
     2*sqrt(2*T - tau**2)*sech(s*sqrt(2*T - tau**2))
     """
-    lam, beta = duffing_coefficients(branch, a_value, b_value)
-    family = periodic_family("cn", beta)
+    return _homoclinic(branch, *_on_branch(branch, a_value, b_value))
+
+
+@cache
+def _homoclinic(branch: str, a_: Param, b_: Param) -> sp.Expr:
+    lam, beta = _duffing_coefficients(branch, a_, b_)
+    family = dict(_periodic_family("cn", beta))
     rate = _solve_rate(family["lam"].xreplace({m: 1}), lam)
     return family["A"].xreplace({m: 1, omega: rate}) * sp.sech(rate * s)
 
@@ -534,11 +560,13 @@ def _integral_values(branch: str, a_: Param, b_: Param) -> tuple[tuple[str, sp.E
     return tuple(out)
 
 
+@cache
 def _tension(branch: str, a_: Param, b_: Param, lam: sp.Expr) -> sp.Expr:
     """``T`` such that the branch's ``lam(tau, T)`` equals ``lam``."""
-    poly = sp.Poly(canonical(eigenvalue(branch, a_, b_) - lam), T)
+    eigen = eigenvalue(branch, a_, b_)
+    poly = sp.Poly(canonical(eigen - lam), T)
     if poly.degree() != 1:
-        raise ArithmeticError(f"lam = {eigenvalue(branch, a_, b_)} is not linear in T")
+        raise ArithmeticError(f"lam = {eigen} is not linear in T")
     return canonical(-poly.coeff_monomial(1) / poly.coeff_monomial(T))
 
 
@@ -931,10 +959,12 @@ def audit_rows() -> list:
     sine, cosine = sp.symbols("sine cosine")
     trig = {sp.sin(phi): sine, sp.cos(phi): cosine}
     residual = (printed.lhs - printed.rhs - derived.lhs).xreplace(trig)
-    row = compare("4.2", printed, derived, residuals=[residual])
+    # compare() would also describe the difference generically (slow with sin, cos); the ratio says it better.
+    check = identity_check("equivalent", ["(4.2)"], "printed (4.2) = derived", [residual])
     ratio = canonical((printed.lhs - b * dk3).xreplace(trig) / (derived.lhs - b * dk3).xreplace(trig))
-    rows.append(Row("4.2", row.status, derived, f"the k1 k2 term: printed = ({ratio}) * derived "
-                    "(printed k cos(phi) sin(phi), derived k**2 cos(phi) sin(phi) = k1 k2)", row.check))
+    rows.append(Row("4.2", "agrees" if check.status == "proved" else "differs", derived,
+                    f"the k1 k2 term: printed = ({ratio}) * derived "
+                    "(printed k cos(phi) sin(phi), derived k**2 cos(phi) sin(phi) = k1 k2)", check))
 
     for number, symbol, value in zip(("4.3a", "4.3b", "4.3c"), G, binormal.forces):
         printed = CLAIMS[number].expr.xreplace(rename)
