@@ -18,6 +18,7 @@ moments, centre of mass and ``alpha``, that the map carries the Euler–Poisson
 field onto :func:`kovrod.kirchhoff.static_system` ``(a, b)`` with arc length
 ``s = alpha t`` (``pushforward_residual`` with ``scale = alpha``).
 
+>>> from kovrod.symbols import I1, I2
 >>> paper = PAPER_31
 >>> paper.stiffness((I1, I2, I3))
 (I1/I3, I2/I3)
@@ -145,9 +146,15 @@ def pulled_integral(analogy: Analogy, F: sp.Expr, I: Sequence[sp.Expr], Xj: sp.E
 
 
 def rescaling(pulled: sp.Expr, printed: sp.Expr) -> sp.Expr | None:
-    """The constant ``c`` with ``pulled = c * printed`` (state-free), or None when there is none."""
-    ratio = canonical(sp.sympify(pulled) / sp.sympify(printed))
-    return None if ratio.free_symbols & set(K + G) else ratio
+    """The constant ``c`` with ``pulled = c * printed`` (state-free), or None when there is none.
+
+    Both are polynomials in the rod state: they are proportional exactly when
+    ``pulled * LC(printed) - printed * LC(pulled)`` vanishes (exact Poly arithmetic).
+    """
+    p, q = (sp.Poly(sp.sympify(x), *K, *G) for x in (pulled, printed))
+    if not (p * q.LC() - q * p.LC()).is_zero:
+        return None
+    return canonical(p.LC() / q.LC())
 
 
 # The top of (1.6): I = (2 I3, 2 I3, I3), X = (X1, 0, 0); d3 = -e1, d1 = +e2 gives (a, b) = (1/2, 1).
@@ -201,8 +208,8 @@ def kovalevskaya_points_31() -> list[tuple[sp.Expr, sp.Expr]]:
     points = []
     for partner in (2, 0):
         third = 3 - centre - partner
-        solution = sp.solve([values[centre] - values[partner], values[partner] - 2 * values[third]], [a, b], dict=True)
-        points.extend((s[a], s[b]) for s in solution)
+        equations = [values[centre] - values[partner], values[partner] - 2 * values[third]]
+        points.extend(tuple(point) for point in sp.linsolve(equations, [a, b]))
     return points
 
 

@@ -233,8 +233,12 @@ def printed_conditions(case: Case) -> dict[str, list]:
     return {"points": [], "curves": [_primitive(value[0])]}
 
 
+@cache
 def compare_with_print(case: Case) -> dict:
-    """The catalogue row: derived (a, b) conditions beside the printed ones and whether they agree."""
+    """The catalogue row: derived (a, b) conditions beside the printed ones and whether they agree.
+
+    Cached (the catalogue and the audit both need it): the row must not be modified.
+    """
     derived = convert(case)
     printed = printed_conditions(case)
     printed_curves = printed["curves"]
@@ -302,7 +306,7 @@ def invariant_manifold_check(branch: int, a_value: sp.Expr = a, b_value: sp.Expr
 
     system = static_system(a_value, b_value)
     kj, force = {1: (k1, g2), 2: (k2, g1)}[branch]
-    (force_value,) = sp.solve(system.field[kj], force)
+    ((force_value,),) = sp.linsolve([system.field[kj]], [force])
     on = {kj: sp.Integer(0), force: force_value}
     residual = (sp.diff(force - force_value, kj) * system.field[kj] +
                 sum(sp.diff(force - force_value, v) * f for v, f in system.field.items() if v != kj))
@@ -340,7 +344,9 @@ def goryachev_chaplygin_integral() -> tuple[sp.Expr, sp.Expr]:
     ansatz = kappa3 * (kappa1**2 + kappa2**2) + u * kappa1 * gamma3 + v * kappa3 * gamma1 + w * kappa2 * gamma3
     multiplier = sum(c * x for c, x in zip(cs, BODY_STATE))
     residual = sp.expand(system.lie(ansatz) - multiplier * area)
-    (solution,) = sp.solve(sp.Poly(residual, *BODY_STATE).coeffs(), [u, v, w, *cs], dict=True)
+    unknowns = [u, v, w, *cs]
+    (values,) = sp.linsolve(sp.Poly(residual, *BODY_STATE).coeffs(), unknowns)
+    solution = dict(zip(unknowns, values))
     return sp.expand(ansatz.xreplace(solution)), sp.expand(multiplier.xreplace(solution))
 
 
@@ -358,7 +364,7 @@ def goryachev_chaplygin_checks() -> list:
     a_value, b_value = analogy.stiffness((4, 4, 1))
     system = static_system(a_value, b_value)
     raw = sp.Add(*(sp.diff(F_rod, x) * f for x, f in system.field.items()))
-    (on_level,) = sp.solve(casimirs(a_value, b_value)["m.g"], g1)
+    ((on_level,),) = sp.linsolve([casimirs(a_value, b_value)["m.g"]], [g1])
     on = identity_check("conserved", ["Goryachev-Chaplygin"],
                         f"dF/ds = 0 on m.g = 0 for the rod ({a_value}, {b_value}), F = {F_rod}",
                         [raw.xreplace({g1: on_level})])

@@ -153,11 +153,16 @@ def integral_basis(template: sp.Expr, unknowns: Sequence[sp.Symbol], system: Sys
 
 
 def _coefficient_equations(function: sp.Expr, system: System) -> list[sp.Expr]:
-    """The numerators of the coefficients of ``d function / dt`` as a polynomial in the state (all must vanish)."""
+    """The coefficients of ``d function / dt`` as a polynomial in the state (all must vanish).
+
+    The denominators (monomials in the moments, which are positive) are cleared
+    all at once, so each equation is a polynomial in the parameters and unknowns.
+    """
     raw = sp.Add(*(sp.diff(function, v) * f for v, f in zip(system.variables, system.rhs)))
-    coefficients = sp.Poly(sp.expand(raw), *system.variables).coeffs() if raw != 0 else []
-    equations = [sp.fraction(sp.together(c))[0] for c in coefficients]
-    return [sp.expand(e) for e in equations if e != 0]
+    if raw == 0:
+        return []
+    _, cleared = sp.Poly(raw, *system.variables).clear_denoms(convert=True)
+    return [sp.expand(c) for c in cleared.coeffs()]
 
 
 def _linear_family() -> tuple[sp.Expr, tuple[sp.Symbol, ...]]:
