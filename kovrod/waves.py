@@ -74,10 +74,14 @@ def ansatz(c_value: Param = c) -> dict[sp.Symbol, sp.Expr]:
     equations ``w x e_i = -c k x e_i``, solved for ``w``.  ``R(s, t) = rho(s - c t)``
     gives ``v = R_t = -c R' = -c d3`` (up to a uniform translation, which
     changes no equation).  A body component ``f(chi)`` has ``f_t = -c f'``.
+    Every entry is a polynomial in ``c``: a given speed is substituted into the
+    symbolic solution (the same expanded polynomials as solving at that speed).
 
     >>> ansatz()[W[0]], ansatz()[V[2]]
     (-c*k1, -c)
     """
+    if c_value != c:
+        return {symbol: sp.expand(expr.xreplace({c: c_value})) for symbol, expr in ansatz().items()}
     rows = [x for e in (E1, E2, E3) for x in derivative(e, "t") + c_value * derivative(e, "s")]
     (spin,) = sp.linsolve(rows, list(W))
     fields = {**dict(zip(W, spin)), **dict(zip(V, -c_value * E3))}
@@ -130,8 +134,12 @@ def effective_stiffness(a_value: Param = a, b_value: Param = b, c_value: Param =
     """The diagonal of the effective constitutive law ``m~ = B~ k`` (paper's (5.3)).
 
     Raises ``ArithmeticError`` if ``m~`` were not linear and diagonal in ``k``
-    (it is, for every ``a, b, c``).
+    (it is, for every ``a, b, c``).  The stiffnesses are polynomials in
+    ``a, b, c``: given values are substituted into the symbolic law.
     """
+    if (a_value, b_value, c_value) != (a, b, c):
+        values = {a: a_value, b: b_value, c: c_value}
+        return tuple(canonical(x.xreplace(values)) for x in effective_stiffness())
     moment = modified_moment(a_value, b_value, c_value)
     law = moment.jacobian(vec(K))
     off_diagonal = [law[i, j] for i in range(3) for j in range(3) if i != j]
