@@ -408,6 +408,20 @@ def _jacobi_normal_forms(exprs: list[sp.Expr], last: sp.Symbol, modulus: sp.Expr
     return [sp.expand(ring.from_expr(e).rem(basis).as_expr()) for e in exprs]
 
 
+def _jacobi_vanish(exprs: list[sp.Expr], modulus: sp.Expr = m) -> bool:
+    """True iff every expression is zero modulo sn^2 + cn^2 = 1, dn^2 + m sn^2 = 1.
+
+    The relations have the coprime leading monomials cn^2, dn^2 in the lex order
+    cn > dn > sn > (parameters), so they are a Groebner basis over ``QQ``, also
+    over ``QQ(parameters)``: the test divides in the flat polynomial ring over ``QQ``.
+    """
+    free = set().union(modulus.free_symbols, *(e.free_symbols for e in exprs)) - {SN, CN, DN}
+    ring = PolyRing((CN, DN, SN, *sorted(free, key=str)), sp.QQ, lex)
+    cn, dn, sn = ring.gens[:3]
+    basis = [cn**2 + sn**2 - 1, dn**2 + ring.from_expr(modulus) * sn**2 - 1]
+    return all(ring.from_expr(e).rem(basis) == 0 for e in exprs)
+
+
 def periodic_family(kind: str, beta: sp.Expr) -> dict[str, sp.Expr]:
     """The elliptic solutions ``k = A X(omega s | m)`` (``X`` = cn or dn) of ``k'' = lam k + beta k^3``.
 
@@ -605,8 +619,7 @@ def periodic_check(branch: str, kind: str, a_value: Exact | sp.Expr | None = Non
     functions = {"H": hamiltonian(a_, b_), **casimirs(a_, b_)}
     residuals = [_jacobi_rate(state[x]).xreplace(root) - field[x].xreplace(state) for x in K + G]
     residuals += [functions[name].xreplace(state) - values[name] for name in functions]
-    forms = _jacobi_normal_forms(residuals, FAMILIES[kind], n**2)
-    proved = all(f == 0 for f in forms)
+    proved = _jacobi_vanish(residuals, n**2)
 
     numbers = dict(zip((omega, m, tau), (exact(x) for x in sample)))
     free_a = {a: exact(sample_a)} if a_.free_symbols else {}
@@ -616,7 +629,7 @@ def periodic_check(branch: str, kind: str, a_value: Exact | sp.Expr | None = Non
     numeric = Numeric(dps, len(points), mpmath.nstr(worst, 3), (worst < mpmath.mpf(10) ** -digits) == proved,
                       quantity="max relative residual (System and integrals), mpmath ellipfun")
     detail = ("every residual is zero modulo sn^2 + cn^2 = 1, dn^2 + m sn^2 = 1" if proved
-              else f"non-zero normal form {next(f for f in forms if f != 0)}")
+              else f"non-zero normal form {next(f for f in _jacobi_normal_forms(residuals, FAMILIES[kind], n**2) if f != 0)}")
     return Check("solution", [branch, kind], f"k = {family['A']} {kind}(omega s | m), lam = {family['lam']}, "
                  f"E = {family['E']}, lifted to (k, g), solves the System with H, |g|^2, m.g as derived",
                  "proved" if proved else "refuted", "symbolic", detail, numeric=numeric,
@@ -643,10 +656,10 @@ def _periodic_residual(branch: str, kind: str, numbers: dict[sp.Symbol, sp.Ratio
     values = [v.xreplace(constants) for v in integral_values(branch, a_, b_).values()]
     field = static_system(a_, b_).rhs
     with mpmath.workdps(dps + 10):
-        lifted = sp.lambdify([k, dk], state, modules="mpmath")
-        gradient = sp.lambdify([k, dk], rates, modules="mpmath")
-        flow = sp.lambdify(K + G, list(field), modules="mpmath")
-        integrals = sp.lambdify(K + G, [f - v for f, v in zip(functions, values)], modules="mpmath")
+        # One compiled function per argument list: (state, its gradient) of (k, k'); (flow, integrals) of the state.
+        lifted = sp.lambdify([k, dk], [state, rates], modules="mpmath", docstring_limit=0)
+        balance = sp.lambdify(K + G, [list(field), [f - v for f, v in zip(functions, values)]],
+                              modules="mpmath", docstring_limit=0)
         amplitude, rate, modulus = (mpmath.mpmathify(sp.N(x, dps + 10)) for x in (family["A"], numbers[omega], numbers[m]))
 
         def curvature(u):
@@ -656,11 +669,12 @@ def _periodic_residual(branch: str, kind: str, numbers: dict[sp.Symbol, sp.Ratio
         for point in points:
             u = mpmath.mpf(point.p) / point.q
             kv, dkv, ddkv = (mpmath.diff(curvature, u, order) for order in (0, 1, 2))
-            x = lifted(kv, dkv)
+            x, gradient = lifted(kv, dkv)
             scale = max([mpmath.mpf(1)] + [abs(v) for v in x])
-            left = [g[0] * dkv + g[1] * ddkv for g in gradient(kv, dkv)]
-            worst = max([worst] + [abs(l - r) / scale for l, r in zip(left, flow(*x))]
-                        + [abs(r) / scale**2 for r in integrals(*x)])
+            left = [g[0] * dkv + g[1] * ddkv for g in gradient]
+            flow, integrals = balance(*x)
+            worst = max([worst] + [abs(l - r) / scale for l, r in zip(left, flow)]
+                        + [abs(r) / scale**2 for r in integrals])
     return worst
 
 
@@ -682,7 +696,7 @@ class Orbit:
         import mpmath
 
         with mpmath.workdps(dps):
-            function = sp.lambdify([s], list(self.closed_form), modules="mpmath")
+            function = sp.lambdify([s], list(self.closed_form), modules="mpmath", docstring_limit=0)
             return [function(mpmath.mpf(x.p) / x.q if isinstance(x, sp.Rational) else mpmath.mpmathify(x))
                     for x in arc_lengths]
 
