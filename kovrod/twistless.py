@@ -564,10 +564,15 @@ def _integral_values(branch: str, a_: Param, b_: Param) -> tuple[tuple[str, sp.E
     from kovrod.poisson import casimirs, hamiltonian
 
     state = lift(branch, a_, b_)
-    relation = energy(branch, a_, b_) - E
+    # energy - E = k'^2/2 - (V + E) is monic in k' up to 1/2: the remainder replaces k'^2 by 2 (V + E).
+    square = 2 * (dk**2 / 2 - energy(branch, a_, b_) + E)
     out = []
     for name, function in {"H": hamiltonian(a_, b_), **casimirs(a_, b_)}.items():
-        value = sp.expand(sp.rem(sp.expand(function.xreplace(state)), relation, dk))
+        terms = []
+        for power, coefficient in sp.collect(sp.expand(function.xreplace(state)), dk, evaluate=False).items():
+            j = sp.degree(power, dk)
+            terms.append(coefficient * dk**(j % 2) * square**(j // 2))
+        value = sp.expand(sp.Add(*terms))
         if value.has(k, dk):
             raise ArithmeticError(f"{name} is not a function of the constants on the {branch} branch: {value}")
         out.append((name, sp.factor(value) if value.free_symbols else value))
