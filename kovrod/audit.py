@@ -30,11 +30,12 @@ from typing import Any, Literal
 import sympy as sp
 
 from kovrod.checks import Check, identity_check
+from kovrod.report import Equation, Query, Report, Step, Table
 from kovrod.system import canonical
 
 RowStatus = Literal["agrees", "differs", "equivalent-up-to", "not-checked"]
 
-# Modules that provide ``audit_rows()``; a module that does not exist yet contributes nothing.
+# The modules that derive printed claims; each provides ``audit_rows()``.
 SOURCES = (
     "kovrod.kirchhoff",
     "kovrod.integrals",
@@ -106,7 +107,8 @@ def compare(number: str, printed: Any, derived: Any, *, renaming: str = "",
     ``residuals`` overrides the default residuals ``printed - derived`` (e.g.
     when equality holds only modulo the equations of motion).  A proved
     equality is ``agrees``, or ``equivalent-up-to`` when a ``renaming`` was
-    needed (say which); otherwise the row ``differs``.  ``via`` names the
+    needed (say which); a refuted one ``differs``; an undecided one (not a
+    rational identity, no witness) is ``not-checked`` with the check's detail.  ``via`` names the
     route of the derivation when a claim is checked more than one way.
     """
     if residuals is None:
@@ -116,6 +118,8 @@ def compare(number: str, printed: Any, derived: Any, *, renaming: str = "",
     check = identity_check("equivalent", [f"({number})"], f"printed ({number}) = derived", list(residuals))
     if check.status == "proved":
         return Row(number, "equivalent-up-to" if renaming else "agrees", derived, renaming, check, via)
+    if check.status == "undecided":
+        return Row(number, "not-checked", derived, f"undecided: {check.detail}", check, via)
     return Row(number, "differs", derived, describe_difference(printed, derived), check, via)
 
 
@@ -129,13 +133,7 @@ def audit() -> list[Row]:
 
     rows: dict[str, list[Row]] = {number: [] for number in CLAIMS}
     for name in SOURCES:
-        try:
-            module = importlib.import_module(name)
-        except ModuleNotFoundError as error:
-            if error.name != name:
-                raise
-            continue
-        for row in getattr(module, "audit_rows", lambda: [])():
+        for row in importlib.import_module(name).audit_rows():
             if row.number not in CLAIMS:
                 raise KeyError(f"{name}.audit_rows() names unknown claim {row.number!r}")
             rows[row.number].append(row)
@@ -143,10 +141,9 @@ def audit() -> list[Row]:
             for row in (found or [Row(number, "not-checked", None, "no derivation of this claim yet")])]
 
 
-def report(query):
+def report(query: Query) -> Report:
     """The ``audit`` target: the table of printed claims against derivations."""
     from kovrod.paper import CLAIMS
-    from kovrod.report import Equation, Report, Step, Table
 
     rows = audit()
     counts = {status: sum(row.status == status for row in rows) for status in RowStatus.__args__}

@@ -111,23 +111,36 @@ def _free(residuals: Iterable[sp.Expr]) -> list[sp.Symbol]:
 def rational_witness(expr: sp.Expr, symbols: Sequence[sp.Symbol], tries: int = 400) -> dict[sp.Symbol, sp.Rational] | None:
     """An exact rational point where the non-zero rational function ``expr`` is non-zero.
 
-    Points are tried in a fixed order (small rationals, positive ones for
-    positive symbols), so the witness is reproducible.
+    Small points are tried first (readable witnesses), then points drawn from
+    a fixed-seed generator over rationals p/q with |p| <= 9, q <= 7 (positive
+    for positive symbols): a non-zero polynomial vanishes on a thin set, so a
+    handful of such points finds a non-root (Schwartz–Zippel).  The search is
+    deterministic; ``None`` means none of the ``tries`` points worked.
 
     >>> import sympy as sp
-    >>> x = sp.Symbol("x")
+    >>> x, y = sp.symbols("x y")
     >>> rational_witness(x - 1, [x])
     {x: 2}
+    >>> rational_witness((x - 1) * (y - 1) * (x + y - 3), [x, y]) is not None
+    True
     """
     numerator, denominator = sp.fraction(sp.together(expr))
-    choices = []
-    for symbol in symbols:
-        pool = [q for q in _CANDIDATES if q > 0] if symbol.is_positive else list(_CANDIDATES)
-        choices.append(pool)
-    for point in itertools.islice(itertools.product(*choices), tries):
+
+    def works(point: Sequence[sp.Rational]) -> dict[sp.Symbol, sp.Rational] | None:
         values = dict(zip(symbols, point))
         if denominator.xreplace(values) != 0 and numerator.xreplace(values) != 0:
             return values
+        return None
+
+    pools = [[q for q in _CANDIDATES if q > 0] if x.is_positive else list(_CANDIDATES) for x in symbols]
+    for point in itertools.islice(itertools.product(*pools), tries // 4):
+        if (found := works(point)) is not None:
+            return found
+    rng = random.Random(0)
+    for _ in range(tries - tries // 4):
+        point = [sp.Rational(rng.randint(1 if x.is_positive else -9, 9) or 1, rng.randint(1, 7)) for x in symbols]
+        if (found := works(point)) is not None:
+            return found
     return None
 
 
@@ -158,18 +171,25 @@ def numeric_witness(
     random points are seeded from ``seed``, so reruns give identical output.
     ``sample`` fixes some symbols (e.g. the parameters) instead of drawing them.
     """
+    return _measure(residuals, expect_zero, dps, points, seed, sample)[0]
+
+
+def _measure(residuals: Sequence[sp.Expr], expect_zero: bool, dps: int, points: int, seed: str,
+             sample: Mapping[sp.Symbol, Any] | None) -> tuple[Numeric, dict[str, str]]:
+    """:func:`numeric_witness`, and the random point with the largest relative residual."""
     rng = random.Random(zlib.crc32(seed.encode()))
     fixed = dict(sample or {})
     symbols = _free(residuals)
     drawn = [x for x in symbols if x not in fixed]
     worst = mpmath.mpf(0)
+    worst_point: dict[str, str] = {}
     terms = [list(r.args) if isinstance(r, sp.Add) else [r] for r in map(sp.sympify, residuals)]
     with mpmath.workdps(dps + 10):
         # Every top-level term is evaluated: the residual is their sum and the sum of their
         # absolute values is the scale of the cancellation.
         evaluate = _evaluator(symbols, terms)
         tolerance = mpmath.mpf(10) ** (-(dps // 2))
-        relative_worst = mpmath.mpf(0)
+        relative_worst = mpmath.mpf(-1)
         for _ in range(points):
             point = _random_point(drawn, rng, dps)
             point.update({x: mpmath.mpmathify(sp.Rational(v)) if isinstance(v, (int, sp.Rational)) else v
@@ -179,10 +199,12 @@ def numeric_witness(
                 value = abs(mpmath.fsum(values))
                 magnitude = max(mpmath.fsum(abs(v) for v in values), mpmath.mpf(1))
                 worst = max(worst, value)
-                relative_worst = max(relative_worst, value / magnitude)
+                if value / magnitude > relative_worst:
+                    relative_worst = value / magnitude
+                    worst_point = {x.name: mpmath.nstr(point[x], 25) for x in symbols}
         small = relative_worst < tolerance
         text = mpmath.nstr(worst, 3)
-    return Numeric(dps=dps, points=points, max_abs=text, agrees=small if expect_zero else not small)
+    return Numeric(dps=dps, points=points, max_abs=text, agrees=small if expect_zero else not small), worst_point
 
 
 _MPMATH_FUNCTIONS = {
@@ -277,20 +299,22 @@ def identity_check(
         numeric = numeric_witness(residuals, False, dps=dps, points=points, seed=seed, sample=sample)
         shown = str(sp.factor(first)) if len(str(first)) < 400 else str(first)[:400] + " ..."
         if witness is None:
-            return Check(kind, tuple(subjects), claim, "refuted", "symbolic",
-                         f"non-zero residual {shown}", numeric=numeric)
+            return Check(kind, tuple(subjects), claim, "undecided", "symbolic",
+                         f"non-zero residual {shown}, but no rational witness point was found", numeric=numeric)
         value = first.xreplace(witness)
         return Check(kind, tuple(subjects), claim, "refuted", "symbolic",
                      f"non-zero residual {shown}; it equals {value} at the witness",
                      witness=_render(witness), numeric=numeric)
-    numeric = numeric_witness(residuals, True, dps=dps, points=points, seed=seed, sample=sample)
+    numeric, point = _measure(residuals, True, dps, points, seed, sample)
     if numeric.agrees:
         return Check(kind, tuple(subjects), claim, "undecided", "numeric",
                      f"not a rational identity; residuals vanish numerically (max {numeric.max_abs})",
                      numeric=numeric)
+    # Not a rational identity, and a residual far above the evaluation error at a concrete point:
+    # that point (given to 25 digits, evaluated with dps + 10 digits) is the witness.
     return Check(kind, tuple(subjects), claim, "refuted", "numeric",
-                 f"residual of size {numeric.max_abs} at {numeric.dps}-digit random points",
-                 numeric=Numeric(numeric.dps, numeric.points, numeric.max_abs, True))
+                 f"residual of size {numeric.max_abs} at the witness point ({numeric.dps} + 10 digits)",
+                 witness=point, numeric=Numeric(numeric.dps, numeric.points, numeric.max_abs, True))
 
 
 def summary(checks: Iterable[Check]) -> dict[str, int]:

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from functools import cache
+from typing import TYPE_CHECKING
 
 import mpmath
 import sympy as sp
@@ -20,8 +21,12 @@ import sympy as sp
 from kovrod.checks import Check, Numeric, identity_check
 from kovrod.params import Exact, stiffness
 from kovrod.poisson import raw_bracket
+from kovrod.report import Query, Report
 from kovrod.symbols import STATE
 from kovrod.system import System, monomials_of
+
+if TYPE_CHECKING:
+    from kovrod.audit import Row
 
 
 def _raw_lie(function: sp.Expr, system: System) -> sp.Expr:
@@ -51,8 +56,9 @@ def independence_check(functions: Mapping[str, sp.Expr], point: Mapping[sp.Symbo
     """Prove functional independence: the gradients have full rank at an exact rational ``point``.
 
     Full rank at one point proves independence on an open dense set (the
-    functions are polynomials).  The witness is the smallest singular value
-    of the same Jacobian, computed with mpmath at 50 digits.
+    functions are polynomials); a lower rank there leaves the claim
+    ``undecided``.  The numeric witness is the smallest singular value of the
+    same Jacobian, computed with mpmath at 50 digits.
     """
     names = list(functions)
     jacobian = sp.Matrix([[sp.diff(f, x) for x in STATE] for f in functions.values()])
@@ -67,11 +73,14 @@ def independence_check(functions: Mapping[str, sp.Expr], point: Mapping[sp.Symbo
         smallest = min(mpmath.svd_r(matrix, compute_uv=False))
         numeric = Numeric(50, 1, mpmath.nstr(smallest, 5), agrees=(smallest > mpmath.mpf(10) ** -25) == full,
                           quantity="smallest singular value")
-    status = "proved" if full else "refuted"
     witness = {str(x): str(v) for x, v in sorted(point.items(), key=lambda kv: kv[0].name)}
+    # Full rank at one point proves independence; a rank drop at one point refutes nothing.
+    status = "proved" if full else "undecided"
+    detail = f"the gradients have rank {rank} of {len(names)} at the point"
+    if not full:
+        detail += " (a rank drop at one point does not decide dependence)"
     return Check("independent", names, f"{', '.join(names)} are functionally independent",
-                 status, "symbolic", f"the gradients have rank {rank} of {len(names)} at the witness point",
-                 witness=witness, numeric=numeric)
+                 status, "symbolic", detail, witness=witness, numeric=numeric)
 
 
 def conservation_conditions(
@@ -163,7 +172,7 @@ def _kovalevskaya_steps(a_value: sp.Expr, b_value: sp.Expr) -> list:
     return [printed, conserved, involution, independence]
 
 
-def report(query):
+def report(query: Query) -> Report:
     """The ``integrals`` target: energy, Casimirs, and the Kovalevskaya integrals C1-C4."""
     from kovrod.kirchhoff import static_system
     from kovrod.poisson import casimirs, hamiltonian
@@ -205,7 +214,7 @@ def report(query):
     return Report("integrals", {"a": a_value, "b": b_value}, steps, data, title="first integrals")
 
 
-def audit_rows() -> list:
+def audit_rows() -> list[Row]:
     """The paper's (3.2) and (3.3 a-d) against the energy, the Casimirs and the conservation conditions."""
     from kovrod.audit import Row, compare
     from kovrod.kirchhoff import static_system

@@ -20,14 +20,19 @@ k1*k2/2
 from __future__ import annotations
 
 from functools import cache
+from typing import TYPE_CHECKING
 
 import sympy as sp
 
 from kovrod.checks import Check, identity_check
 from kovrod.frame import E3, cross, transport, vec
 from kovrod.params import Exact, Param, stiffness
+from kovrod.report import Query, Report
 from kovrod.symbols import DG, DK, DSTATE, G, K, STATE, g1, g2, g3, k1, k2, k3  # noqa: F401
 from kovrod.system import System, canonical, pushforward_residual
+
+if TYPE_CHECKING:
+    from kovrod.audit import Row
 
 
 def stiffness_matrix(a: sp.Expr, b: sp.Expr) -> sp.Matrix:
@@ -100,7 +105,7 @@ def swap_check(a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = Non
 __all__ = ["audit_rows", "balance_equations", "report", "static_system", "stiffness_matrix", "swap_change", "swap_check"]
 
 
-def report(query):
+def report(query: Query) -> Report:
     """The ``static`` target: the derivation of the System and its structural checks."""
     from kovrod.poisson import casimir_checks, casimirs, hamiltonian, hamiltonian_check, jacobi_check
     from kovrod.report import Equation, Report, Step
@@ -150,7 +155,7 @@ def report(query):
 
 
 
-def audit_rows() -> list:
+def audit_rows() -> list[Row]:
     """The paper's (4.1 a-f) against the derived balance laws (symbolic a, b).
 
     A printed equation that isolates a force component (``g1 = ...``) is

@@ -30,13 +30,15 @@ def test_kovalevskaya_integrals_are_conserved_and_in_involution():
             assert check.status == "proved" and check.consistent
 
 
-def test_independence_is_proved_and_a_dependent_set_is_refuted():
+def test_independence_is_proved_and_a_dependent_set_is_not():
+    """C4 -> C1^2 + 3 C2 makes the fourth gradient 2 C1 grad C1 + 3 grad C2: rank 3 everywhere.
+    A rank drop at one point cannot prove dependence, so the verdict is undecided, not proved."""
     point = dict(zip(STATE, (1, 2, 3, sp.Rational(1, 2), sp.Rational(1, 3), 2)))
     candidates = kovalevskaya_candidates()
     assert independence_check(candidates, point).status == "proved"
     dependent = dict(candidates, C4=candidates["C1"] ** 2 + 3 * candidates["C2"])
     check = independence_check(dependent, point)
-    assert check.status == "refuted" and check.numeric.agrees
+    assert check.status == "undecided" and "rank 3 of 4" in check.detail and check.numeric.agrees
 
 
 def test_c4_is_refuted_off_the_kovalevskaya_point_with_a_true_witness():
