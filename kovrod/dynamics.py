@@ -184,7 +184,7 @@ def position_compatibility() -> sp.ImmutableMatrix:
     return sp.ImmutableMatrix((derivative(vec(V), "s") - derivative(E3, "t")).applyfunc(sp.expand))
 
 
-def dynamic_equations(a_value: Param = a, b_value: Param = b) -> dict[str, sp.Matrix]:
+def dynamic_equations(a_value: Param = a, b_value: Param = b) -> dict[str, sp.MatrixBase]:
     """The dimensionless dynamic Kirchhoff equations (2.8) in body components, as rows ``= 0``.
 
     ``force``: ``g' - R_tt``; ``moment``: ``m' + d3 x g - (a d1 x d1_tt + d2 x d2_tt)``
