@@ -441,14 +441,37 @@ def _variational_checks(a_value: sp.Expr, b_value: sp.Expr) -> list:
     return checks
 
 
+def _chaotic_check(x0: np.ndarray, result: Indicators) -> Any:
+    """A numeric refutation of "every sampled orbit is regular", or ``None`` when none refutes it.
+
+    The witness is the initial state (``k1..g3``, float64 ``repr``) of the orbit with
+    the largest ``<Y>``; ``<Y>`` of a double-precision orbit is evidence, never a proof,
+    so the regular case is stated as data by :func:`report`, not as a ``proved`` check.
+    """
+    from kovrod.checks import Check
+
+    count, regular = len(result.megno), int(result.regular.sum())
+    if regular == count:
+        return None
+    worst = int(np.argmax(result.megno))
+    return Check("regular", ("MEGNO",), f"all {count} sampled orbits of the level are regular (<Y> < {REGULAR_BELOW})",
+                 "refuted", "numeric",
+                 f"{count - regular}/{count} orbits have <Y> >= {REGULAR_BELOW}; the witness is the initial state of "
+                 f"orbit {worst}, <Y> = {result.megno[worst]:.2f}, integral drift {result.drift[worst]:.1e}",
+                 witness={x.name: repr(float(v)) for x, v in zip(STATE, x0[worst])},
+                 extra={"megno": [float(v) for v in result.megno]})
+
+
 def report(query):
     """The ``chaos`` target: the variational equations, their exact checks, and MEGNO at ``(a, b)``.
 
     With numeric ``a`` and ``b``, eight orbits of the level ``|g| = 1``,
-    ``m.g = 0``, ``H = 3/2`` are integrated to ``s = 200``; the numeric check
-    says whether all of them are regular (``<Y> <`` :data:`REGULAR_BELOW`).
+    ``m.g = 0``, ``H = 3/2`` are integrated to ``s = 200``.  MEGNO is a
+    floating-point observation: the data hold ``regular_fraction``, each orbit's
+    ``<Y>`` and ``observation`` (a sentence); the only numeric check is a
+    refutation of "all orbits are regular", with a chaotic orbit's initial state
+    as witness, made when some ``<Y>`` reaches :data:`REGULAR_BELOW`.
     """
-    from kovrod.checks import Check
     from kovrod.kirchhoff import static_system
     from kovrod.params import stiffness
     from kovrod.report import Equation, Report, Step
@@ -469,19 +492,16 @@ def report(query):
         x0 = level_states(float(a_value), float(b_value), angles, levels)
         result = chaos_indicators(float(a_value), float(b_value), x0, s_end=s_end, samples=401)
         regular = int(result.regular.sum())
-        verdict = "proved" if regular == count else "refuted"
-        worst = int(np.argmax(result.megno))
-        check = Check("regular", ("MEGNO",), f"all {count} sampled orbits of the level are regular (<Y> < {REGULAR_BELOW})",
-                      verdict, "numeric",
-                      f"{regular}/{count} regular; largest <Y> = {result.megno[worst]:.2f} (orbit {worst}); "
-                      f"largest integral drift {result.drift.max():.1e}",
-                      extra={"megno": [float(v) for v in result.megno]})
+        observation = (f"{regular}/{count} sampled orbits have <Y> < {REGULAR_BELOW} (numeric observation in double "
+                       f"precision, not a proof); largest <Y> = {result.megno.max():.2f}, "
+                       f"largest integral drift {result.drift.max():.1e}")
+        chaotic = _chaotic_check(x0, result)
         steps.append(Step(
             f"MEGNO on the level |g| = {levels.force}, m.g = {levels.mg}, H = {levels.energy}, s = {s_end:g}",
-            "<Y> -> 2 on tori, -> 0 on stable periodic orbits, ~ lambda s / 2 on chaotic orbits.",
+            "<Y> -> 2 on tori, -> 0 on stable periodic orbits, ~ lambda s / 2 on chaotic orbits.\n" + observation,
             equations=[Equation(f"<Y>(orbit {i})", f"{m:.3f}", note=f"FLI {f:.1f}")
                        for i, (m, f) in enumerate(zip(result.megno, result.fli))],
-            checks=[check],
+            checks=[] if chaotic is None else [chaotic],
         ))
         data.update({
             "levels": levels.as_dict(),
@@ -489,6 +509,7 @@ def report(query):
             "orbits": [{"angles": [float(x) for x in row], "megno": float(m), "fli": float(f), "drift": float(d)}
                        for row, m, f, d in zip(angles, result.megno, result.fli, result.drift)],
             "regular_fraction": regular / count,
+            "observation": observation,
         })
     return Report("chaos", {"a": a_value, "b": b_value}, steps, data, title="chaos indicators (MEGNO) of the static rod")
 

@@ -307,19 +307,48 @@ def _derive(*args):
 
 
 def test_derive_chaos_target_at_kovalevskaya_and_at_a_generic_rod():
-    """At (1/2, 1) all 8 orbits are regular (the numeric check is proved); at (3/10, 7/10) most
-    are chaotic (refuted, with the count in the detail).  The exact checks hold in both."""
+    """At (1/2, 1) all 8 orbits are regular: a numeric observation, so it is data (regular_fraction 1,
+    the sentence "8/8 ..."), not a proved check; only the 4 exact checks remain.  At (3/10, 7/10) most
+    orbits are chaotic: the numeric check is refuted, with the initial state of the orbit of largest
+    <Y> as witness (a state on the level: |g|^2 = 1, m.g = 0, H = 3/2).  The exit code is 0 in both
+    (everything decided)."""
     import json
 
     result = _derive("--a", "1/2", "--b", "1", "--format", "json")
     assert result.returncode == 0, result.stderr
     data = json.loads(result.stdout)["chaos"]
-    assert set(data) >= {"variational", "levels", "s_end", "orbits", "regular_fraction", "checks"}
+    assert set(data) >= {"variational", "levels", "s_end", "orbits", "regular_fraction", "observation", "checks"}
     assert data["regular_fraction"] == 1.0 and len(data["orbits"]) == 8
-    assert [c["status"] for c in data["checks"]] == ["proved"] * 5
-    generic = json.loads(_derive("--a", "3/10", "--b", "7/10", "--format", "json").stdout)["chaos"]
+    assert data["observation"].startswith("8/8 sampled orbits") and "not a proof" in data["observation"]
+    assert [(c["status"], c["method"]) for c in data["checks"]] == [("proved", "symbolic")] * 4
+    done = _derive("--a", "3/10", "--b", "7/10", "--format", "json")
+    assert done.returncode == 0, done.stderr
+    generic = json.loads(done.stdout)["chaos"]
     assert [c["status"] for c in generic["checks"]] == ["proved"] * 4 + ["refuted"]
     assert generic["regular_fraction"] <= 0.5
+    refutation = generic["checks"][-1]
+    assert refutation["method"] == "numeric"
+    worst = int(np.argmax([orbit["megno"] for orbit in generic["orbits"]]))
+    assert f"orbit {worst}" in refutation["detail"]
+    state = np.array([float(refutation["witness"][name]) for name in ("k1", "k2", "k3", "g1", "g2", "g3")])
+    np.testing.assert_allclose(integral_values(0.3, 0.7, state), [1.5, 1.0, 0.0], atol=1e-12)
+
+
+def test_chaotic_check_needs_a_chaotic_orbit():
+    """Synthetic indicators: <Y> = (2.0, 2.1) (both regular, below 3) gives no check; <Y> = (2.0, 7.5)
+    refutes "all regular" with orbit 1's initial state (the second row) as witness."""
+    from kovrod.chaos import Indicators, _chaotic_check
+
+    x0 = np.array([[1.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.5, 0.25, 0.0, 0.0, 0.6, 0.8]])
+
+    def indicators(values):
+        return Indicators(megno=np.array(values), fli=np.zeros(2), drift=np.zeros(2), s=np.zeros(3),
+                          log_growth=np.zeros((2, 3)))
+
+    assert _chaotic_check(x0, indicators([2.0, 2.1])) is None
+    check = _chaotic_check(x0, indicators([2.0, 7.5]))
+    assert check.status == "refuted" and check.method == "numeric" and "1/2 orbits" in check.detail
+    assert check.witness == {"k1": "0.5", "k2": "0.25", "k3": "0.0", "g1": "0.0", "g2": "0.6", "g3": "0.8"}
 
 
 def test_derive_chaos_symbolic_and_bad_input():
