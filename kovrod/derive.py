@@ -15,19 +15,16 @@ from __future__ import annotations
 
 import argparse
 import importlib
-import os
 import sys
-import tempfile
 from collections.abc import Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING, NoReturn
+from typing import TYPE_CHECKING
 
-from kovrod.params import InputError, parse_number
+from kovrod.cli import Parser, number, write_atomic
+from kovrod.params import InputError
 
 if TYPE_CHECKING:
-    import sympy as sp
-
-    from kovrod.report import Query
+    from kovrod.report import Query, Report
 
 # name -> (module, in the default run).  A module provides ``report(query) -> Report``.
 TARGETS: dict[str, tuple[str, bool]] = {
@@ -46,13 +43,8 @@ TARGETS: dict[str, tuple[str, bool]] = {
 SUFFIX = {"text": "txt", "json": "json", "latex": "tex"}
 
 
-class _Parser(argparse.ArgumentParser):
-    def error(self, message: str) -> NoReturn:
-        self.exit(2, f"{self.prog}: error: {message}\n")
-
-
 def _parser() -> argparse.ArgumentParser:
-    parser = _Parser(
+    parser = Parser(
         prog="python -m kovrod.derive",
         description="Derive and check the Kirchhoff rod systems of Goriely & Nizette.",
         epilog="targets: " + ", ".join(TARGETS) + " (default: " + ", ".join(n for n, (_, d) in TARGETS.items() if d) + ")",
@@ -78,27 +70,19 @@ def _query(args: argparse.Namespace) -> "Query":
     values = {}
     for name in ("a", "b", "c"):
         text = getattr(args, name)
-        values[name] = None if text is None else _number(name, text)
+        values[name] = None if text is None else number(f"--{name}", text)
     return Query(weight=args.weight, **values)
 
 
-def _number(name: str, text: str) -> "sp.Rational":
-    try:
-        return parse_number(text)
-    except InputError as error:
-        raise InputError(f"--{name}: {error}") from None
+def _write(folder: Path, output: str, reports: list[Report], fmt: str) -> None:
+    """``kovrod.<suffix>`` in ``folder``, and with LaTeX one fragment per target."""
+    files = {f"kovrod.{SUFFIX[fmt]}": output}
+    if fmt == "latex":
+        from kovrod.latex import fragment
 
-
-def _write_atomic(path: Path, text: str) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(handle, "w", encoding="utf-8") as stream:
-            stream.write(text)
-        os.replace(temporary, path)
-    except BaseException:
-        os.unlink(temporary)
-        raise
+        files.update({f"{report.target}.tex": fragment(report) for report in reports})
+    for name, text in files.items():
+        write_atomic(folder / name, lambda stream, text=text: stream.write(text.encode("utf-8")))
 
 
 def run(argv: Sequence[str]) -> int:
@@ -120,13 +104,12 @@ def run(argv: Sequence[str]) -> int:
 
     output = render(reports, args.format)
     if args.out:
-        folder = Path(args.out)
-        _write_atomic(folder / f"kovrod.{SUFFIX[args.format]}", output)
-        if args.format == "latex":
-            from kovrod.latex import fragment
-
-            for report in reports:
-                _write_atomic(folder / f"{report.target}.tex", fragment(report))
+        try:
+            _write(Path(args.out), output, reports, args.format)
+        except OSError as error:
+            print(f"python -m kovrod.derive: error: cannot write into {args.out}: {error.strerror or error}",
+                  file=sys.stderr)
+            return 2
     else:
         sys.stdout.write(output)
     checks = [check for report in reports for check in report.checks]

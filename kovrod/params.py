@@ -27,8 +27,9 @@ from kovrod.symbols import b as B_SYMBOL
 Exact = Union[int, Fraction, sp.Rational, str]
 Param = sp.Expr  # an exact Rational, or a symbolic expression such as a or 1/a
 
-# A plain decimal or a ratio of integers: "2", "-3", "0.25", "1/2", "1e-3", ".5".
-_NUMBER = re.compile(r"[+-]?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?(/\d+)?")
+# A plain decimal or a ratio of integers: "2", "-3", "0.25", "1/2", "1e-3", ".5"; exponents of at
+# most three digits (a number like 1e99999999 would take minutes to expand exactly).
+_NUMBER = re.compile(r"[+-]?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d{1,3})?(/\d+)?")
 
 
 class InputError(ValueError):

@@ -1,6 +1,7 @@
 """The command line, run as a user runs it: in a subprocess."""
 
 import json
+import os
 import subprocess
 import sys
 
@@ -79,3 +80,21 @@ def test_out_writes_atomically_and_deterministically(tmp_path):
     second = derive("static", "--a", "1/2", "--b", "1", "--format", "json")
     assert second.stdout.encode() == written
     assert [p.name for p in (tmp_path / "x" / "y").iterdir()] == ["kovrod.json"]
+
+
+def test_out_into_a_file_is_a_one_line_error_and_files_get_plain_permissions(tmp_path):
+    blocker = tmp_path / "afile"
+    blocker.write_text("")
+    result = derive("static", "--out", str(blocker / "sub"))
+    assert result.returncode == 2 and "Traceback" not in result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1 and "cannot write into" in result.stderr
+    written = derive("static", "--out", str(tmp_path / "ok"))
+    assert written.returncode == 0
+    mask = os.umask(0)
+    os.umask(mask)
+    assert (tmp_path / "ok" / "kovrod.txt").stat().st_mode & 0o777 == 0o666 & ~mask  # as a plain open() would
+
+
+def test_huge_exponents_are_refused_quickly():
+    result = derive("static", "--a", "1e99999999")
+    assert result.returncode == 2 and "expected an exact number" in result.stderr
