@@ -21,10 +21,12 @@ def rows():
     return found
 
 
-def test_every_claim_has_a_row_with_a_valid_status(rows):
+def test_every_claim_has_a_decided_row(rows):
+    """Every printed claim is derived somewhere, so no row may be left not-checked."""
     assert set(rows) == set(CLAIMS)
-    assert all(r.status in {"agrees", "differs", "equivalent-up-to", "not-checked"} for rs in rows.values() for r in rs)
-    assert all(r.difference for rs in rows.values() for r in rs if r.status in {"differs", "not-checked"})
+    statuses = [r.status for rs in rows.values() for r in rs]
+    assert set(statuses) <= {"agrees", "differs", "equivalent-up-to"}
+    assert all(r.difference for rs in rows.values() for r in rs if r.status in {"differs", "equivalent-up-to"})
 
 
 def test_force_and_moment_balance_rows(rows):

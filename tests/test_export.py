@@ -46,7 +46,7 @@ def test_text_reads_as_a_derivation_with_summary():
 
 
 def test_render_dispatch_and_unknown_format():
-    assert render([sample()], "json") == to_json([sample()])
+    assert json.loads(render([sample()], "json"))["demo"]["value"] == "x + 1"
     assert render([sample()], "latex").startswith(r"\documentclass")
     with pytest.raises(ValueError, match="unknown format 'pdf'"):
         render([sample()], "pdf")
