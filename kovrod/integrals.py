@@ -29,10 +29,6 @@ if TYPE_CHECKING:
     from kovrod.audit import Row
 
 
-def _raw_lie(function: sp.Expr, system: System) -> sp.Expr:
-    return sp.Add(*(sp.diff(function, v) * f for v, f in zip(system.variables, system.rhs)))
-
-
 def conservation_check(name: str, function: sp.Expr, system: System) -> Check:
     """Decide whether ``function`` is conserved along ``system`` (its Lie derivative vanishes).
 
@@ -40,7 +36,7 @@ def conservation_check(name: str, function: sp.Expr, system: System) -> Check:
     where the derivative is non-zero.
     """
     return identity_check("conserved", [name], f"d{name}/ds = 0 along the {system.name or 'flow'}",
-                          [_raw_lie(sp.sympify(function), system)])
+                          [system.rate(function)])
 
 
 def involution_check(

@@ -934,7 +934,7 @@ def level_check(name: str, function: sp.Expr, a_value: sp.Expr, b_value: sp.Expr
     """Prove ``dF/ds = q m.g`` (F conserved on the level ``m.g = 0``), with ``q`` from polynomial division."""
     system = static_system(a_value, b_value)
     casimir = known_integrals(a_value, b_value)["m.g"]
-    derivative = sp.Add(*(sp.diff(function, v) * f for v, f in zip(system.variables, system.rhs)))
+    derivative = system.rate(function)
     numerator, denominator = sp.fraction(sp.together(derivative))
     quotient, _ = sp.reduced(sp.expand(numerator), [casimir], *STATE)
     return identity_check("conserved on a level", [name, LEVEL],

@@ -79,6 +79,15 @@ class System:
         """The vector field as a mapping ``variable -> derivative``."""
         return dict(zip(self.variables, self.rhs))
 
+    def rate(self, function: sp.Expr) -> sp.Expr:
+        """The derivative of ``function`` along the flow, unexpanded: ``sum_i df/dx_i * f_i``.
+
+        Left as built, so that a numeric witness evaluates it independently of
+        the canonical form (:meth:`lie`) a symbolic verdict uses.
+        """
+        function = sp.sympify(function)
+        return sp.Add(*(sp.diff(function, v) * f for v, f in zip(self.variables, self.rhs)))
+
     def lie(self, function: sp.Expr) -> sp.Expr:
         """Lie derivative of ``function`` along the flow, in canonical form.
 
@@ -87,9 +96,7 @@ class System:
         >>> System((x,), (x**2,)).lie(x**3)
         3*x**4
         """
-        function = sp.sympify(function)
-        total = sp.Add(*(sp.diff(function, v) * f for v, f in zip(self.variables, self.rhs)))
-        return canonical(total)
+        return canonical(self.rate(function))
 
     def divergence(self) -> sp.Expr:
         """The trace of the Jacobian, in canonical form."""
@@ -166,12 +173,7 @@ def pushforward_residual(
             f"({len(target.variables)}), got {len(change)}"
         )
     image = dict(zip(target.variables, change))
-    # Raw (uncanonicalised) residuals: a numeric witness then evaluates them independently.
-    return tuple(
-        sp.Add(*(sp.diff(y_of_x, v) * f for v, f in zip(source.variables, source.rhs)))
-        - scale * f.xreplace(image)
-        for y_of_x, f in zip(change, target.rhs)
-    )
+    return tuple(source.rate(y_of_x) - scale * f.xreplace(image) for y_of_x, f in zip(change, target.rhs))
 
 
 def monomials_of(expr: sp.Expr, variables: Iterable[sp.Symbol]) -> dict[tuple[int, ...], sp.Expr]:
