@@ -158,8 +158,9 @@ def reduction(j: int) -> Reduction:
     ansatz = (shape[0] * k, shape[1] * k, tau)
     rates = (shape[0] * dk, shape[1] * dk, sp.Integer(0))
     on = dict(zip(K, ansatz))
+    # The field is polynomial in the state with monomial denominators in (a, b): expand is canonical.
     # Moment balance: k_i' = f_i(k, g) on the ansatz, linear in g1, g2.
-    moment = [canonical(field[x].xreplace(on) - r) for x, r in zip(K, rates)]
+    moment = [sp.expand(field[x].xreplace(on) - r) for x, r in zip(K, rates)]
     (solution,) = sp.linsolve([e for e in moment if e.has(g1, g2)], [g1, g2])
     g12 = dict(zip((g1, g2), (canonical(x) for x in solution)))
     k3_rate = canonical(field[k3].xreplace(on))
@@ -171,7 +172,7 @@ def reduction(j: int) -> Reduction:
     g3_value = sp.Poly(density, k).integrate().as_expr() + T
     forces = (g12[g1], g12[g2], g3_value)
     state = {**on, g1: forces[0], g2: forces[1], g3: forces[2]}
-    residuals = [canonical(_total_derivative(state[x]) - field[x].xreplace(state)) for x in (g1, g2)]
+    residuals = [sp.expand(_total_derivative(state[x]) - field[x].xreplace(state)) for x in (g1, g2)]
     with_ddk = [r for r in residuals if r.has(ddk)]
     slope = sp.diff(with_ddk[0], ddk)
     if slope.has(ddk):
@@ -978,12 +979,11 @@ def audit_rows() -> list:
     sine, cosine = sp.symbols("sine cosine")
     trig = {sp.sin(phi): sine, sp.cos(phi): cosine}
     residual = (printed.lhs - printed.rhs - derived.lhs).xreplace(trig)
-    # compare() would also describe the difference generically (slow with sin, cos); the ratio says it better.
-    check = identity_check("equivalent", ["(4.2)"], "printed (4.2) = derived", [residual])
+    # Compared in sine, cosine symbols: compare()'s generic description (replaced below) is then cheap.
+    row = compare("4.2", _renamed(printed, trig), _renamed(derived, trig), residuals=[residual])
     ratio = canonical((printed.lhs - b * dk3).xreplace(trig) / (derived.lhs - b * dk3).xreplace(trig))
-    rows.append(Row("4.2", "agrees" if check.status == "proved" else "differs", derived,
-                    f"the k1 k2 term: printed = ({ratio}) * derived "
-                    "(printed k cos(phi) sin(phi), derived k**2 cos(phi) sin(phi) = k1 k2)", check))
+    rows.append(Row("4.2", row.status, derived, f"the k1 k2 term: printed = ({ratio}) * derived "
+                    "(printed k cos(phi) sin(phi), derived k**2 cos(phi) sin(phi) = k1 k2)", row.check))
 
     for number, symbol, value in zip(("4.3a", "4.3b", "4.3c"), G, binormal.forces):
         printed = CLAIMS[number].expr.xreplace(rename)
