@@ -1,4 +1,4 @@
-"""The ``numeric`` CLI target: integrals witnessed along computed orbits, beside the symbolic verdicts."""
+"""The ``numeric`` CLI target: exact verdicts on the integrals, with the drift along computed orbits as evidence."""
 
 from __future__ import annotations
 
@@ -6,43 +6,89 @@ import json
 import subprocess
 import sys
 
-from kovrod.checks import Check
+import pytest
+
+import kovrod.numeric.witness as witness
+from kovrod.numeric import IntegrationError
 from kovrod.numeric.witness import _drift_check, report
+from kovrod.params import InputError
 from kovrod.report import Query
 
 
 def test_kovalevskaya_point_all_conserved():
-    """At (1/2, 1) H, |g|^2, m.g and C4 are conserved (proved symbolically, kovrod.integrals): four double and
-    four 30-digit drift checks, all proved, and the two orbits agree: nine proved checks."""
+    """At (1/2, 1) H, |g|^2, m.g and C4 are conserved (kovrod.integrals proves it exactly): four proved symbolic
+    checks and no numeric check, since every drift stays within its bound (data, not a proof) and the double and
+    30-digit end states agree to 1e-9."""
     result = report(Query(a="1/2", b=1))
-    assert [c.status for c in result.checks] == ["proved"] * 9
+    assert [(c.status, c.method) for c in result.checks] == [("proved", "symbolic")] * 4
     assert result.data["symbolic"]["C4"] == "proved"
+    drift = result.data["drift"]
+    assert set(drift["double"]) == set(drift["30 digits"]) == {"H", "|g|^2", "m.g", "C4"}
+    assert all(row["within_bound"] for rows in drift.values() for row in rows.values())
+    assert float(result.data["agreement"]) <= result.data["agreement_bound"]
 
 
 def test_generic_point_negative_control():
-    """At (1/3, 1) C4 is not conserved (refuted symbolically); its 30-digit drift is of order one, so the
-    numeric check is refuted too, and C4 is not followed in double precision."""
+    """At (1/3, 1) C4 is not conserved (refuted exactly); its 30-digit drift is of order one, so a numeric
+    refutation appears, with the state of the largest drift as witness, and C4 is not followed in double
+    precision.  H, |g|^2, m.g stay exactly conserved and within their bounds (no numeric check)."""
     result = report(Query(a="1/3", b=1))
     c4 = [c for c in result.checks if c.subjects == ("C4",)]
-    assert len(c4) == 1 and c4[0].status == "refuted" and float(c4[0].extra["drift"]) > 1e-3
+    assert [(c.status, c.method) for c in c4] == [("refuted", "symbolic"), ("refuted", "numeric")]
+    assert float(c4[1].extra["drift"]) > 1e-3
+    assert set(c4[1].witness) == {"s", "k1", "k2", "k3", "g1", "g2", "g3"}
+    assert "C4" not in result.data["drift"]["double"]
+    assert not result.data["drift"]["30 digits"]["C4"]["within_bound"]
+    assert all(c.method == "symbolic" for c in result.checks if c.subjects != ("C4",))
 
 
-def test_conflicting_evidence_is_undecided():
-    """A small drift for an integral the symbolic check refuted (or a large one for a proved one) is a conflict:
-    the check is undecided, so the CLI exits 1."""
-    refuted = Check("conserved", ["F"], "dF/ds = 0", "refuted", "symbolic", "")
-    proved = Check("conserved", ["F"], "dF/ds = 0", "proved", "symbolic", "")
-    assert _drift_check("F", "double", 1e-14, refuted).status == "undecided"
-    assert _drift_check("F", "30 digits", 1e-3, proved).status == "undecided"
-    assert _drift_check("F", "double", 1e-14, proved).status == "proved"
+def test_drift_check_is_only_a_witnessed_refutation():
+    """A drift within the bound gives no check (positive control: 1e-14 <= 1e-9); beyond it, a refutation whose
+    witness is the arc length and state of the largest change (negative control: 1e-3 at s = 2, state (3,))."""
+    assert _drift_check("F", "double", [0, 1], [0, 1e-14], [[1.0], [1.0]]) is None
+    check = _drift_check("F", "double", [0, 1, 2], [0, 1e-4, 1e-3], [[1.0], [2.0], [3.0]])
+    assert check.status == "refuted" and check.method == "numeric"
+    assert check.witness == {"s": "2.0", "k1": "3.0"}
+
+
+def test_lost_accuracy_is_refused(monkeypatch):
+    """An exactly conserved integral drifting beyond its bound means the integration lost accuracy: with a bound
+    of 1e-40 in double precision (below roundoff, so H must drift beyond it) the report refuses with InputError."""
+    monkeypatch.setitem(witness.BOUNDS, "double", 1e-40)
+    with pytest.raises(InputError, match="could not be integrated in double precision.*drifted"):
+        report(Query(a="1/2", b=1))
+
+
+def test_integration_failure_is_one_sentence(monkeypatch):
+    """An IntegrationError (here injected) becomes an InputError naming the rod, which the CLI prints on one line."""
+
+    def failing(*args, **kwargs):
+        raise IntegrationError("exceeded time_budget=5.0 s at s = 0.6 of 10.0")
+
+    monkeypatch.setattr(witness, "integrate", failing)
+    with pytest.raises(InputError, match=r"\(a, b\) = \(1000, 1/1000\) could not be integrated"):
+        report(Query(a=1000, b="1/1000"))
+
+
+def _derive(*args):
+    return subprocess.run([sys.executable, "-m", "kovrod.derive", "numeric", *args], capture_output=True, text=True,
+                          timeout=300)
 
 
 def test_cli_json():
     """python -m kovrod.derive numeric --a 1/3 --b 1 --format json: exit 0 (all decided), the documented keys."""
-    done = subprocess.run([sys.executable, "-m", "kovrod.derive", "numeric", "--a", "1/3", "--b", "1",
-                           "--format", "json"], capture_output=True, text=True, timeout=120)
+    done = _derive("--a", "1/3", "--b", "1", "--format", "json")
     assert done.returncode == 0, done.stderr
     payload = json.loads(done.stdout)["numeric"]
-    assert {"start", "s_end", "symbolic", "double", "digits30", "agreement"} <= set(payload)
-    assert set(payload["double"]) == {"final", "steps", "error_estimate", "drift"}
+    assert {"start", "s_end", "symbolic", "double", "digits30", "drift", "agreement", "agreement_bound"} <= set(payload)
+    assert set(payload["double"]) == {"final", "steps", "error_estimate"}
     assert payload["symbolic"]["C4"] == "refuted"
+
+
+@pytest.mark.slow
+def test_cli_refuses_a_stiff_rod():
+    """(a, b) = (1000, 1/1000) is too stiff for the orbit within the time budget (or the step limit): one line
+    on stderr, exit 2, no traceback."""
+    done = _derive("--a", "1000", "--b", "1/1000")
+    assert done.returncode == 2
+    assert "could not be integrated" in done.stderr and len(done.stderr.strip().splitlines()) == 1
