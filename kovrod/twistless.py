@@ -450,8 +450,8 @@ def _periodic_family(kind: str, beta: sp.Expr) -> tuple[tuple[str, sp.Expr], ...
     poly = sp.Poly(reduced, function)
     if {d for (d,) in poly.monoms()} - {1, 3} or reduced.has(*(set(FAMILIES.values()) | {SN}) - {function}):
         raise ArithmeticError(f"the {kind} ansatz leaves the residual {reduced}")
-    cubic = sp.Poly(canonical(poly.coeff_monomial(function**3) / amplitude), amplitude)
-    linear = sp.Poly(canonical(poly.coeff_monomial(function) / amplitude), _LAM)
+    cubic = sp.Poly(sp.expand(poly.coeff_monomial(function**3) / amplitude), amplitude)
+    linear = sp.Poly(sp.expand(poly.coeff_monomial(function) / amplitude), _LAM)
     if cubic.degree() != 2 or cubic.coeff_monomial(amplitude) != 0 or linear.degree() != 1 or linear.as_expr().has(amplitude):
         raise ArithmeticError(f"unexpected coefficient equations {cubic.as_expr()}, {linear.as_expr()}")
     a_square = canonical(-cubic.coeff_monomial(1) / cubic.coeff_monomial(amplitude**2))
@@ -584,7 +584,7 @@ def _integral_values(branch: str, a_: Param, b_: Param) -> tuple[tuple[str, sp.E
 def _tension(branch: str, a_: Param, b_: Param, lam: sp.Expr) -> sp.Expr:
     """``T`` such that the branch's ``lam(tau, T)`` equals ``lam``."""
     eigen = eigenvalue(branch, a_, b_)
-    poly = sp.Poly(canonical(eigen - lam), T)
+    poly = sp.Poly(sp.expand(eigen - lam), T)
     if poly.degree() != 1:
         raise ArithmeticError(f"lam = {eigen} is not linear in T")
     return canonical(-poly.coeff_monomial(1) / poly.coeff_monomial(T))
