@@ -193,13 +193,24 @@ def test_batched_params_match_separate_runs():
         np.testing.assert_allclose(batch.final[row], single.final, atol=1e-11)
 
 
-def test_budgets_raise():
-    """max_steps and time_budget bound every call; the message says what to change."""
+def test_budgets_raise(monkeypatch):
+    """max_steps and time_budget bound every call; the message says what to change.  The budget's clock is
+    replaced by one that advances 1 s per reading, so a 0.05 s budget is spent at the first step's check
+    (deterministic: no dependence on the machine's speed), while a 10^6 s budget is not (positive control:
+    the straight rod k = 0, g = e3 is an equilibrium, so the state stays exactly (0, 0, 0, 0, 0, 1))."""
+    import itertools
+    import types
+
+    import kovrod.numeric.taylor as taylor
+
     system = static_system("1/2", 1)
     with pytest.raises(IntegrationError, match="max_steps=3"):
         integrate(system, [1.0, 0.5, 0.2, 0.3, 0.1, 0.9], 50.0, max_steps=3)
-    with pytest.raises(IntegrationError, match="time_budget"):
-        integrate(system, [1, 0, 0, 0, 0, 1], 1000, dps=30, time_budget=0.05)
+    ticks = itertools.count()
+    monkeypatch.setattr(taylor, "time", types.SimpleNamespace(perf_counter=lambda: float(next(ticks))))
+    with pytest.raises(IntegrationError, match="time_budget=0.05"):
+        integrate(system, [1, 0, 0, 0, 0, 1], 10, dps=30, time_budget=0.05)
+    assert integrate(system, [0, 0, 0, 0, 0, 1], 1, dps=30, time_budget=1e6).final == [0, 0, 0, 0, 0, 1]
 
 
 def test_bad_input():

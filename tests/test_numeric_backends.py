@@ -6,11 +6,15 @@ missing-dependency message is tested by hiding the module.
 
 from __future__ import annotations
 
+import itertools
+import types
+
 import mpmath
 import numpy as np
 import pytest
 import sympy as sp
 
+import kovrod.numeric.taylor as taylor
 from kovrod.kirchhoff import static_system
 from kovrod.numeric import IntegrationError, integrate
 from kovrod.numeric.backends import require
@@ -66,15 +70,18 @@ def test_multiprecision_backends(method):
     assert all(isinstance(v, mpmath.mpf) for v in sol.final)
 
 
-def test_backend_failures_raise():
+def test_backend_failures_raise(monkeypatch):
     """Blow-up of x' = x^2 (x = 1/(1 - s)) and the budgets raise IntegrationError in every backend."""
     for method in ("dop853", "heyoka"):
         with pytest.raises(IntegrationError):
             integrate(RICCATI, [1.0], 2.0, method=method)
     with pytest.raises(IntegrationError, match="max_steps=5"):
         integrate(ROTATION, [1.0, 0.0], 100.0, method="heyoka", max_steps=5)
-    with pytest.raises(IntegrationError, match="time_budget"):
-        integrate(ROTATION, [1, 0], 1000, dps=30, method="odefun", time_budget=0.2)
+    ticks = itertools.count()  # a budget clock advancing 1 s per reading: deterministically over 0.2 s
+    with monkeypatch.context() as patch:
+        patch.setattr(taylor, "time", types.SimpleNamespace(perf_counter=lambda: float(next(ticks))))
+        with pytest.raises(IntegrationError, match="time_budget=0.2"):
+            integrate(ROTATION, [1, 0], 1000, dps=30, method="odefun", time_budget=0.2)
     with pytest.raises(InputError, match="no double-precision version"):
         integrate(ROTATION, [1.0, 0.0], 1.0, method="odefun")
     with pytest.raises(InputError, match="no arbitrary-precision version"):
