@@ -149,7 +149,7 @@ def integral_basis(template: sp.Expr, unknowns: Sequence[sp.Symbol], system: Sys
     (solution,) = solutions
     general = sp.expand(template.xreplace(dict(zip(unknowns, solution))))
     free = [u for u in unknowns if general.has(u)]
-    return [sp.expand(sp.diff(general, u)) for u in free]
+    return [general.coeff(u) for u in free]  # linear in the unknowns: the coefficient of u is d general / du
 
 
 def _coefficient_equations(function: sp.Expr, system: System) -> list[sp.Expr]:
