@@ -51,6 +51,7 @@ import shutil
 import sys
 import tempfile
 import time
+import zipfile
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -65,6 +66,7 @@ from kovrod.params import Exact, InputError, exact, parse_number
 
 FORMAT = "kovrod.chaosmap/1"
 BACKENDS = ("local", "dask")
+MAX_ORBITS = 10**6  # grid points x initial conditions of one map
 
 
 def _range(values: Sequence[Exact], name: str, upper: sp.Rational | None = None) -> tuple[sp.Rational, sp.Rational]:
@@ -117,6 +119,9 @@ class MapSpec:
             if low == high and n > 1:
                 raise InputError(f"the {name} range is the single value {low}: its resolution must be 1, got {n}")
         object.__setattr__(self, "ics", _count(self.ics, "the number of initial conditions", 1))
+        if self.points * self.ics > MAX_ORBITS:
+            raise InputError(f"a map of {self.resolution[0]} x {self.resolution[1]} rods x {self.ics} orbits has "
+                             f"{self.points * self.ics} orbits, more than {MAX_ORBITS}; lower the resolution or ics")
         object.__setattr__(self, "samples", _count(self.samples, "the number of samples", 3))
         object.__setattr__(self, "chunk_size", _count(self.chunk_size, "the chunk size", 1))
         for name in ("s_end", "renormalize"):
@@ -240,12 +245,18 @@ class ChaosMap:
 
     @classmethod
     def load(cls, path: str | os.PathLike[str]) -> "ChaosMap":
-        """Read a map written by :meth:`save` (refuses other formats)."""
-        with np.load(path, allow_pickle=False) as data:
-            spec = json.loads(str(data["spec"]))
-            if spec.get("format") != FORMAT:
-                raise InputError(f"{path} is not a kovrod chaos map (format {spec.get('format')!r}, expected {FORMAT})")
-            return cls(*(data[name] for name in ("a", "b", "megno", "fli", "drift", "angles")), spec=spec)
+        """Read a map written by :meth:`save` (refuses other formats, and files that are not ``.npz``)."""
+        try:
+            with np.load(path, allow_pickle=False) as data:
+                spec = json.loads(str(data["spec"]))
+                if not isinstance(spec, dict) or spec.get("format") != FORMAT:
+                    found = spec.get("format") if isinstance(spec, dict) else None
+                    raise InputError(f"{path} is not a kovrod chaos map (format {found!r}, expected {FORMAT})")
+                return cls(*(data[name] for name in ("a", "b", "megno", "fli", "drift", "angles")), spec=spec)
+        except InputError:
+            raise
+        except (ValueError, KeyError, EOFError, zipfile.BadZipFile) as error:
+            raise InputError(f"{path} is not a kovrod chaos map (unreadable as .npz: {type(error).__name__})") from None
 
 
 def _save_atomic(path: Path, **arrays: np.ndarray) -> None:
@@ -276,7 +287,12 @@ class _Store:
         self.spec = spec
         recorded = self.folder / "spec.json"
         if recorded.exists():
-            if json.loads(recorded.read_text()) != spec.as_dict():
+            try:
+                found = json.loads(recorded.read_text())
+            except json.JSONDecodeError:
+                raise InputError(f"{recorded} is not valid JSON (a damaged chunk folder); remove {self.folder} "
+                                 "to start the map afresh") from None
+            if found != spec.as_dict():
                 raise InputError(f"{self.folder} holds chunks of a map with other parameters; "
                                  "remove it or choose another output file")
         else:
@@ -479,7 +495,7 @@ def spec_from_args(args: argparse.Namespace) -> MapSpec:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the command line; return the exit status (0 done, 1 interrupted, 2 bad input)."""
+    """Run the command line; return the exit status (0 done, 1 interrupted, 2 bad input or unusable files)."""
     args = _parser().parse_args(sys.argv[1:] if argv is None else list(argv))
     prog = "python -m kovrod.chaosmap"
     try:
@@ -492,6 +508,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     except InputError as error:
         print(f"{prog}: error: {error}", file=sys.stderr)
         return 2
+    except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile) as error:
+        # unwritable --out, unreachable --scheduler, damaged chunk files (json.JSONDecodeError is a ValueError)
+        print(f"{prog}: error: {type(error).__name__}: {' '.join(str(error).split())}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         print(f"{prog}: interrupted; finished chunks are kept, rerun the same command to continue", file=sys.stderr)
         return 1
@@ -501,7 +521,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     return 0
 
 
-__all__ = ["BACKENDS", "FORMAT", "ChaosMap", "MapSpec", "chaos_map", "compute_chunk", "main", "spec_from_args"]
+__all__ = ["BACKENDS", "FORMAT", "MAX_ORBITS", "ChaosMap", "MapSpec", "chaos_map", "compute_chunk", "main", "spec_from_args"]
 
 if __name__ == "__main__":
     from kovrod.chaosmap import main as _main  # the importable module, so workers can unpickle its functions

@@ -5,7 +5,6 @@ import os
 import signal
 import subprocess
 import sys
-import time
 
 import numpy as np
 import pytest
@@ -82,6 +81,10 @@ def test_load_refuses_other_files(tmp_path):
     np.savez(path, spec=np.array(json.dumps({"format": "something else"})))
     with pytest.raises(InputError, match="not a kovrod chaos map"):
         ChaosMap.load(path)
+    text = tmp_path / "text.npz"
+    text.write_text("not an npz archive")
+    with pytest.raises(InputError, match="not a kovrod chaos map"):
+        ChaosMap.load(text)
 
 
 def test_lagrange_row_is_regular(reference):
@@ -213,28 +216,80 @@ def test_cli_writes_the_map(tmp_path):
     assert loaded.megno.shape == (1, 1, 1) and loaded.spec["s_end"] == "20"
 
 
-@pytest.mark.slow
+# The CLI with compute_chunk replaced by one that blocks in the third chunk (after announcing it on stdout):
+# the interrupt then always falls after exactly two finished chunks.
+_BLOCK_IN_THIRD_CHUNK = """
+import sys, time
+import kovrod.chaosmap as chaosmap
+original, calls = chaosmap.compute_chunk, []
+def blocking(spec, index):
+    calls.append(index)
+    if len(calls) == 3:
+        print("blocked", flush=True)
+        while True:
+            time.sleep(3600)
+    return original(spec, index)
+chaosmap.compute_chunk = blocking
+raise SystemExit(chaosmap.main(sys.argv[1:]))
+"""
+
+
 def test_cli_sigint_keeps_finished_chunks(tmp_path):
-    """A real Ctrl-C (SIGINT to the process group) mid-run: exit 1, finished chunks on disk;
-    rerunning the same command completes the map from them."""
+    """A real Ctrl-C (SIGINT to the process group) while the third chunk is computed: exit 1, the two finished
+    chunks on disk (exactly chunks 0 and 1), no map; rerunning the same command completes the map from them.
+    The child signals on stdout when it blocks, so there is no wall-clock race."""
     out = tmp_path / "m.npz"
-    argv = [sys.executable, "-m", "kovrod.chaosmap", "--a-range", "1/2", "1", "--b-range", "1/2", "2",
-            "--resolution", "6", "--ics", "1", "--s-end", "40", "--samples", "81", "--chunk-size", "1",
-            "--workers", "1", "--no-progress", "--out", str(out)]
-    process = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                               start_new_session=True)
-    folder = tmp_path / "m.npz.chunks"
-    deadline = time.monotonic() + 90
-    while len(list(folder.glob("chunk-*.npz"))) < 2 and time.monotonic() < deadline and process.poll() is None:
-        time.sleep(0.05)
-    os.killpg(process.pid, signal.SIGINT)
+    args = ["--a-range", "1/2", "1", "--b-range", "1/2", "2", "--resolution", "3", "--ics", "1", "--s-end", "20",
+            "--samples", "41", "--chunk-size", "1", "--workers", "1", "--no-progress", "--out", str(out)]
+    process = subprocess.Popen([sys.executable, "-c", _BLOCK_IN_THIRD_CHUNK, *args], stdout=subprocess.PIPE,
+                               stderr=subprocess.PIPE, text=True, start_new_session=True)
+    try:
+        assert process.stdout.readline() == "blocked\n"
+    finally:
+        os.killpg(process.pid, signal.SIGINT)
     _, stderr = process.communicate(timeout=60)
-    kept = sorted(folder.glob("chunk-*.npz"))
+    folder = tmp_path / "m.npz.chunks"
     assert process.returncode == 1 and "rerun the same command" in stderr
-    assert 2 <= len(kept) < 36 and not out.exists()
-    rerun = subprocess.run(argv, capture_output=True, text=True, timeout=300)
+    assert sorted(p.name for p in folder.glob("chunk-*.npz")) == ["chunk-00000.npz", "chunk-00001.npz"]
+    assert not out.exists()
+    rerun = _cli(*args)
     assert rerun.returncode == 0, rerun.stderr
-    assert ChaosMap.load(out).megno.shape == (6, 6, 1)
+    assert ChaosMap.load(out).megno.shape == (3, 3, 1) and not folder.exists()
+
+
+def _main_error(capsys, *args):
+    """Run the CLI in this process on a tiny map (one Lagrange rod, a = b = 1); return (status, stderr)."""
+    base = ["--a-range", "1", "1", "--b-range", "1", "1", "--resolution", "1", "--ics", "1", "--s-end", "5",
+            "--samples", "11", "--workers", "1", "--no-progress"]
+    status = chaosmap.main([*base, *args])
+    return status, capsys.readouterr().err
+
+
+def test_cli_unusable_files_are_one_line_and_exit_2(tmp_path, capsys):
+    """No traceback for: an --out that is not an .npz map, an --out inside a plain file, a damaged chunk
+    spec.json.  Each gives exit 2 and one line naming the problem; the control (a fresh --out) succeeds."""
+    text = tmp_path / "notes.npz"
+    text.write_text("not a map")
+    plain = tmp_path / "afile"
+    plain.write_text("")
+    damaged = tmp_path / "m.npz"
+    (tmp_path / "m.npz.chunks").mkdir()
+    (tmp_path / "m.npz.chunks" / "spec.json").write_text("{not json")
+    for out, message in [(text, "is not a kovrod chaos map"), (plain / "x.npz", "NotADirectoryError"),
+                         (damaged, "spec.json is not valid JSON")]:
+        status, stderr = _main_error(capsys, "--out", str(out))
+        assert status == 2 and message in stderr and len(stderr.strip().splitlines()) == 1, stderr
+    assert _main_error(capsys, "--out", str(tmp_path / "fresh.npz"))[0] == 0
+
+
+def test_orbit_cap():
+    """10^6 orbits at most: 1000 x 1000 rods x 1 orbit is allowed in the spec, 1000 x 1000 x 2 is refused before
+    anything is allocated (the message gives the count 2000000)."""
+    assert MapSpec(("1/2", 1), (1, 2), (1000, 1000), ics=1).points == 10**6
+    with pytest.raises(InputError, match="2000000 orbits, more than 1000000"):
+        MapSpec(("1/2", 1), (1, 2), (1000, 1000), ics=2)
+    with pytest.raises(InputError, match="more than"):
+        MapSpec(("1/2", 1), (1, 2), (10**9, 10**9), ics=1)
 
 
 def test_levels_in_the_cli_reach_the_spec():
