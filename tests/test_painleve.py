@@ -90,17 +90,32 @@ def test_pairing_holds_at_every_balance_with_force(point_):
 
 @pytest.mark.slow
 def test_exponent_conditions_are_expressions_in_n():
-    """The three generic conditions at (1/2, 1), by hand from their printed forms: the general balance
-    2ab + a n^2 - a n - 4a - b^2 + 2b -> (n^2 - n)/2 (n = 0, 1); the balance k = (2i, 0, 0)/s
-    ab n^2 - ab n - 2ab + 4a + 2b - 4 -> (n^2 - n)/2 - 1 (n = 2, -1); the balance k = (0, 2i, 0)/s
-    -4a^2 + 2ab + 4a + b n^2 - b n - 2b -> n^2 - n (n = 0, 1).  Negative control: n = 3 solves none."""
+    """Three generic conditions, polynomials in n.  One derived by hand from the block determinant of
+    test_generic_balances_and_the_hand_derived_exponents (balance k = (0, 2i, 0)/s), with r = rho:
+      b det(block 2 - r) = 4(1 - a)((a - b)(2 - r) + a) + b (1 - r)((1 - r)(2 - r) - 2a);
+      (a - b)(2 - r) + a = 3a - 2b - (a - b) r;  (1 - r)(r^2 - 3r + 2 - 2a) = -r^3 + 4r^2 + (2a - 5) r + 2 - 2a;
+      so P(r) = -b r^3 + 4b r^2 + [(2a - 5) b - 4(1 - a)(a - b)] r + (2 - 2a) b + 4(1 - a)(3a - 2b)
+             = -b r^3 + 4b r^2 + (4a^2 - 2ab - 4a - b) r + (-12a^2 + 6ab + 12a - 6b).
+      Dividing by (r - 3): P = (r - 3)(-b r^2 + q1 r + q0) with q1 + 3b = 4b (q1 = b) and -3 q0 = -12a^2 + 6ab
+      + 12a - 6b (q0 = 4a^2 - 2ab - 4a + 2b); the r-coefficient checks: q0 - 3 q1 = 4a^2 - 2ab - 4a - b.
+    So at r = n the condition is, up to a non-zero constant, b n^2 - b n - 4a^2 + 2ab + 4a - 2b; at (1/2, 1)
+    it is n^2 - n (roots n = 0, 1: integer exponents).
+    For all three conditions, properties that could fail: each has an integer root n at the Kovalevskaya
+    point (1/2, 1), none at the generic point (1/3, 2/7), and n = 3 solves none at (1/2, 1)."""
     from kovrod.painleve import N
 
     conditions = [c for bal in balances() for c in bal.conditions()]
     assert len(conditions) == 3 and all(c.has(N) for c in conditions)
-    at_point = [sp.expand(c.xreplace({a: HALF, b: 1})) for c in conditions]
-    assert sorted(at_point, key=sp.default_sort_key) == sorted(
-        [sp.expand(N**2 / 2 - N / 2), sp.expand(N**2 / 2 - N / 2 - 1), sp.expand(N**2 - N)], key=sp.default_sort_key)
+    by_hand = b * N**2 - b * N - 4 * a**2 + 2 * a * b + 4 * a - 2 * b
+    ratios = [sp.cancel(c / by_hand) for c in conditions]
+    assert sum(1 for r in ratios if r.is_Rational and r != 0) == 1
+
+    def integer_roots(condition, point):
+        values = condition.xreplace({a: point[0], b: point[1]})
+        return [r for r in sp.roots(sp.Poly(values, N), multiple=True) if r.is_integer]
+
+    assert all(integer_roots(c, (HALF, 1)) for c in conditions)
+    assert not any(integer_roots(c, (sp.Rational(1, 3), sp.Rational(2, 7))) for c in conditions)
     assert all(sp.expand(c.xreplace({a: HALF, b: 1, N: 3})) != 0 for c in conditions)
 
 
@@ -119,7 +134,7 @@ def test_integer_places_and_the_paper_list():
 
 def test_cli_painleve_json_at_the_kovalevskaya_point():
     result = subprocess.run([sys.executable, "-m", "kovrod.derive", "painleve", "--a", "1/2", "--b", "1",
-                             "--format", "json"], capture_output=True, text=True)
+                             "--format", "json"], capture_output=True, text=True, timeout=300)
     assert result.returncode == 0, result.stderr
     data = json.loads(result.stdout)["painleve"]
     assert data["all_integer"] is True

@@ -162,7 +162,8 @@ def test_report_rejects_bad_weight():
 
 
 def _cli(*args):
-    return subprocess.run([sys.executable, "-m", "kovrod.derive", *args], capture_output=True, text=True)
+    return subprocess.run([sys.executable, "-m", "kovrod.derive", *args], capture_output=True, text=True,
+                          timeout=300)
 
 
 def test_cli_search_json_at_the_kovalevskaya_point():
