@@ -414,13 +414,18 @@ def _jacobi_vanish(exprs: list[sp.Expr], modulus: sp.Expr = m) -> bool:
 
     The relations have the coprime leading monomials cn^2, dn^2 in the lex order
     cn > dn > sn > (parameters), so they are a Groebner basis over ``QQ``, also
-    over ``QQ(parameters)``: the test divides in the flat polynomial ring over ``QQ``.
+    over ``QQ(parameters)``: polynomial expressions are divided in the flat
+    polynomial ring over ``QQ`` (cheap); others get :func:`_jacobi_normal_forms`.
     """
     free = set().union(modulus.free_symbols, *(e.free_symbols for e in exprs)) - {SN, CN, DN}
     ring = PolyRing((CN, DN, SN, *sorted(free, key=str)), sp.QQ, lex)
+    try:
+        polys = [ring.from_expr(e) for e in [modulus, *exprs]]
+    except ValueError:  # denominators in the parameters
+        return all(f == 0 for f in _jacobi_normal_forms(exprs, CN, modulus))
     cn, dn, sn = ring.gens[:3]
-    basis = [cn**2 + sn**2 - 1, dn**2 + ring.from_expr(modulus) * sn**2 - 1]
-    return all(ring.from_expr(e).rem(basis) == 0 for e in exprs)
+    basis = [cn**2 + sn**2 - 1, dn**2 + polys[0] * sn**2 - 1]
+    return all(f.rem(basis) == 0 for f in polys[1:])
 
 
 def periodic_family(kind: str, beta: sp.Expr) -> dict[str, sp.Expr]:
@@ -565,7 +570,8 @@ def _integral_values(branch: str, a_: Param, b_: Param) -> tuple[tuple[str, sp.E
     from kovrod.poisson import casimirs, hamiltonian
 
     state = lift(branch, a_, b_)
-    # energy - E = k'^2/2 - (V + E) is monic in k' up to 1/2: the remainder replaces k'^2 by 2 (V + E).
+    # energy - E = k'^2/2 - (V + E) is monic in k' up to 1/2: the remainder replaces k'^2 by 2 (V + E)
+    # (then canonical: the coefficients may be rational in a, b).
     square = 2 * (dk**2 / 2 - energy(branch, a_, b_) + E)
     out = []
     for name, function in {"H": hamiltonian(a_, b_), **casimirs(a_, b_)}.items():
@@ -573,7 +579,7 @@ def _integral_values(branch: str, a_: Param, b_: Param) -> tuple[tuple[str, sp.E
         for power, coefficient in sp.collect(sp.expand(function.xreplace(state)), dk, evaluate=False).items():
             j = sp.degree(power, dk)
             terms.append(coefficient * dk**(j % 2) * square**(j // 2))
-        value = sp.expand(sp.Add(*terms))
+        value = canonical(sp.Add(*terms))
         if value.has(k, dk):
             raise ArithmeticError(f"{name} is not a function of the constants on the {branch} branch: {value}")
         out.append((name, sp.factor(value) if value.free_symbols else value))
