@@ -49,20 +49,20 @@ import logging
 import os
 import shutil
 import sys
-import tempfile
 import time
 import zipfile
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, NoReturn
+from typing import Any
 
 import numpy as np
 import sympy as sp
 
 from kovrod.chaos import REGULAR_BELOW, TANGENT0, Levels, chaos_indicators, level_states, spread_angles
 from kovrod.numeric import IntegrationError
-from kovrod.params import Exact, InputError, exact, parse_number
+from kovrod.cli import Parser, number, write_atomic
+from kovrod.params import Exact, InputError, exact
 
 FORMAT = "kovrod.chaosmap/1"
 BACKENDS = ("local", "dask")
@@ -260,23 +260,8 @@ class ChaosMap:
 
 
 def _save_atomic(path: Path, **arrays: np.ndarray) -> None:
-    """Write ``arrays`` to ``path`` via a temporary file and a rename: never a half-written file."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(handle, "wb") as stream:
-            np.savez_compressed(stream, **arrays)
-        os.chmod(temporary, 0o666 & ~_umask())  # mkstemp creates 0600; give the usual permissions
-        os.replace(temporary, path)
-    except BaseException:
-        os.unlink(temporary)
-        raise
-
-
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
+    """Write ``arrays`` to ``path`` atomically (:func:`kovrod.cli.write_atomic`): never a half-written file."""
+    write_atomic(path, lambda stream: np.savez_compressed(stream, **arrays))
 
 
 class _Store:
@@ -440,13 +425,8 @@ def _progress(total: int, initial: int) -> Any:
     return tqdm(total=total, initial=initial, unit="chunk", desc="chaos map", file=sys.stderr)
 
 
-class _Parser(argparse.ArgumentParser):
-    def error(self, message: str) -> NoReturn:
-        self.exit(2, f"{self.prog}: error: {message}\n")
-
-
 def _parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="python -m kovrod.chaosmap",
+    parser = Parser(prog="python -m kovrod.chaosmap",
                      description="Map MEGNO over a grid of stiffness ratios (a, b) of the static Kirchhoff rod.")
     parser.add_argument("--a-range", nargs=2, required=True, metavar=("A0", "A1"), help="0 < A0 <= A1 <= 1")
     parser.add_argument("--b-range", nargs=2, required=True, metavar=("B0", "B1"), help="0 < B0 <= B1")
@@ -466,29 +446,22 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def _integer(text: str, name: str) -> int:
-    value = _number(text, name)
+    value = number(name, text)
     if not value.is_integer:
         raise InputError(f"{name}: expected an integer, got {text!r}")
     return int(value)
 
 
-def _number(text: str, name: str) -> sp.Rational:
-    try:
-        return parse_number(text)
-    except InputError as error:
-        raise InputError(f"{name}: {error}") from None
-
-
 def spec_from_args(args: argparse.Namespace) -> MapSpec:
     """The :class:`MapSpec` of parsed command-line arguments (strict number parsing)."""
-    levels = Levels(mg=_number(args.mg, "--mg"), energy=_number(args.energy, "--energy"))
+    levels = Levels(mg=number("--mg", args.mg), energy=number("--energy", args.energy))
     return MapSpec(
-        a_range=tuple(_number(t, "--a-range") for t in args.a_range),
-        b_range=tuple(_number(t, "--b-range") for t in args.b_range),
+        a_range=tuple(number("--a-range", t) for t in args.a_range),
+        b_range=tuple(number("--b-range", t) for t in args.b_range),
         resolution=_integer(args.resolution, "--resolution"),
         ics=_integer(args.ics, "--ics"),
         levels=levels,
-        s_end=_number(args.s_end, "--s-end"),
+        s_end=number("--s-end", args.s_end),
         samples=_integer(args.samples, "--samples"),
         chunk_size=_integer(args.chunk_size, "--chunk-size"),
     )
