@@ -31,11 +31,12 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from functools import cache
+from typing import Any
 
 import mpmath
 import sympy as sp
 
-from kovrod.checks import Check, Numeric, identity_check
+from kovrod.checks import Check, identity_check
 from kovrod.dynamics import RATES, V, W, derivative, dynamic_equations, inertia_matrix
 from kovrod.frame import E1, E2, E3, cross, vec
 from kovrod.kirchhoff import static_system, stiffness_matrix
@@ -452,11 +453,18 @@ def dynamic_witness(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rati
 
 def witness_checks(a_value: sp.Rational = WITNESS["a"], b_value: sp.Rational = WITNESS["b"],
                    c_value: sp.Rational = WITNESS["c"], branch: str = "binormal", *,
-                   points: Sequence[tuple[str, str]] = (("1/3", "1/5"), ("-7/10", "3/4")), dps: int = 40) -> list[Check]:
-    """The closed-form wave on a branch's curve solves (2.8) (positive control); at ``c + 1/10`` it does not.
+                   points: Sequence[tuple[str, str]] = (("1/3", "1/5"), ("-7/10", "3/4")),
+                   dps: int = 40) -> tuple[dict[str, Any], list[Check]]:
+    """The closed-form wave in (2.8) on a branch's curve, and off it (at ``c + 1/10``).
 
-    Where the branch condition does not involve ``c`` (``a = 1``), the negative
-    control moves ``b`` by ``1/10`` instead.
+    A residual is a numerical observation, not a proof (the proof is the exact
+    equivalence with the static rod): the residuals are returned as data, and a
+    check is made only of what a residual can decide with its sample points as
+    witness, namely a refutation.  Off the curve the wave must be refuted (the
+    negative control); on the curve a residual above ``1e-25`` refutes the closed
+    form.  An off-curve residual that does not separate leaves the control
+    ``undecided``.  Where the branch condition does not involve ``c`` (``a = 1``),
+    the control moves ``b`` by ``1/10`` instead.
     """
     nu, tau_value = WITNESS["nu"], WITNESS["tau"]
     on = dynamic_witness(a_value, b_value, c_value, nu, tau_value, branch=branch, points=points, dps=dps)
@@ -466,21 +474,34 @@ def witness_checks(a_value: sp.Rational = WITNESS["a"], b_value: sp.Rational = W
     off_point, control = ((a_value, b_value, c_value + step), "c + 1/10") if conditions()[branch].xreplace(moved) != 0 \
         else ((a_value, b_value + step, c_value), "b + 1/10")
     off = dynamic_witness(*off_point, nu, tau_value, branch=branch, points=points, dps=dps)
-    where = f"(a, b, c) = ({a_value}, {b_value}, {c_value}), nu = {nu}, tau = {tau_value}"
     small, large = mpmath.mpf(10) ** -25, mpmath.mpf(10) ** -8
     on_max, off_max = max(on.values()), max(off["force"], off["moment"])
     how = f"mpmath.diff in (s, t) at {len(points)} point(s), {dps} digits; "
-    return [
-        Check("numeric-residual", ["waves", "(2.8)"], f"the closed-form {branch} sech wave at {where} solves (2.8): "
-              "max residual < 1e-25", "proved" if on_max < small else "refuted", "numeric",
-              how + ", ".join(f"{k} {mpmath.nstr(v, 3)}" for k, v in on.items()),
-              numeric=Numeric(dps, len(points), mpmath.nstr(on_max, 3), True, "max |residual of (2.1a), (2.8)|")),
-        Check("numeric-residual", ["waves", "(2.8)", "negative control"],
-              f"off the curve, the {branch} wave built at {control} violates (2.8): force/moment residual > 1e-8",
-              "proved" if off_max > large else "refuted", "numeric",
-              how + ", ".join(f"{k} {mpmath.nstr(v, 3)}" for k, v in off.items()),
-              numeric=Numeric(dps, len(points), mpmath.nstr(off_max, 3), True, "max |force and moment residual|")),
-    ]
+    sample = "; ".join(f"(s, t) = ({s_}, {t_})" for s_, t_ in points)
+    observation = {
+        "point": {"a": a_value, "b": b_value, "c": c_value, "nu": nu, "tau": tau_value},
+        "on_curve": {k: mpmath.nstr(v, 3) for k, v in on.items()},
+        "on_bound": "1e-25", "on_within_bound": bool(on_max < small),
+        "control": control,
+        "off_curve": {k: mpmath.nstr(v, 3) for k, v in off.items()},
+        "off_bound": "1e-8", "off_beyond_bound": bool(off_max > large),
+    }
+    checks = []
+    if on_max >= small:
+        checks.append(Check("solution", ["waves", "(2.8)"], f"the closed-form {branch} sech wave solves (2.8) at {on}",
+                            "refuted", "numeric", how + f"max residual {mpmath.nstr(on_max, 3)} >= 1e-25",
+                            witness={"a": str(a_value), "b": str(b_value), "c": str(c_value), "points": sample}))
+    where = dict(zip("abc", map(str, off_point)))
+    if off_max > large:
+        checks.append(Check("solution", ["waves", "(2.8)", "negative control"],
+                            f"the {branch} wave built at {control}, off the curve, solves (2.8)", "refuted", "numeric",
+                            how + f"force/moment residual {mpmath.nstr(off_max, 3)} > 1e-8 at the witness",
+                            witness={**where, "points": sample}))
+    else:
+        checks.append(Check("solution", ["waves", "(2.8)", "negative control"],
+                            f"the {branch} wave built at {control}, off the curve, violates (2.8)", "undecided",
+                            "numeric", how + f"the residual {mpmath.nstr(off_max, 3)} does not separate from zero"))
+    return observation, checks
 
 
 def family() -> dict:
@@ -647,8 +668,11 @@ def report(query):
         f"Numerical witness in (2.8): the closed-form {branch} sech wave at (a, b, c) = ({wa}, {wb}, {wc})",
         "R(s, t), d_i(s, t), g(s, t) from the closed form; (2.1a) and (2.8) evaluated with mpmath.diff at 40 digits.\n"
         "Negative control: the same construction off the curve (c + 1/10, or b + 1/10 where the condition is c-free).",
-        checks=witness_checks(wa, wb, wc, branch),
     )
+    observation, witness.checks = witness_checks(wa, wb, wc, branch)
+    witness.text += (f"\nOn the curve: max residual {max(observation['on_curve'].values(), key=float)} "
+                     f"(bound 1e-25: {'within' if observation['on_within_bound'] else 'EXCEEDED'}); off the curve "
+                     f"({observation['control']}): {max(observation['off_curve'].values(), key=float)}.")
     family_data = family()
     data = {
         "ansatz": {"w": [mapping[x] for x in W], "v": [mapping[x] for x in V]},
@@ -658,6 +682,7 @@ def report(query):
         "effective_ratios": {"a": ratios[0], "b": ratios[1]},
         "conditions": entries,
         "on_curve": on,
+        "witness": observation,
         "domain": notes,
         "family": family_data,
     }

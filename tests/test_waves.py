@@ -7,7 +7,7 @@ import sys
 import mpmath
 import pytest
 import sympy as sp
-from hypothesis import given
+from hypothesis import assume, given
 from hypothesis import strategies as st
 from sympy.parsing.sympy_parser import parse_expr
 
@@ -20,8 +20,8 @@ from kovrod.symbols import G, K, a, b, c, g1, g2, g3, k1, k2, k3
 from kovrod.system import canonical, pushforward_residual
 from kovrod.waves import (
     ansatz, audit_rows, conditions, decay_rates, domain_notes, dynamic_witness, effective_ratios, effective_stiffness,
-    equivalence_checks, family, localization_checks, modified_moment, reduction_checks, shifted_force, speed,
-    static_limit_checks, travelling_system, witness_checks,
+    WITNESS, equivalence_checks, family, localization_checks, modified_moment, reduction_checks, shifted_force,
+    speed, static_limit_checks, travelling_system, witness_checks,
 )
 
 R = sp.Rational
@@ -63,8 +63,7 @@ def test_effective_stiffness_and_ratios_symbolic_and_at_a_point():
 def test_binormal_curve_gives_b_tilde_2a(a_value, c_value):
     """On b = 2a + c^2 (1 - a): b - (1 + a) c^2 = 2a - 2a c^2 = 2a (1 - c^2), so b~ = 2a exactly (c^2 != 1)."""
     a_value, c_value = R(a_value.numerator, a_value.denominator), R(c_value.numerator, c_value.denominator)
-    if c_value**2 == 1:
-        return
+    assume(c_value**2 != 1)
     b_value = 2 * a_value + c_value**2 * (1 - a_value)
     assert effective_ratios(a_value, b_value, c_value) == (a_value, 2 * a_value)
 
@@ -199,15 +198,19 @@ def test_off_the_curve_the_wave_fails():
 
 
 def test_witness_checks_at_two_points():
-    on, off = witness_checks(points=(("1/3", "1/5"), ("-7/10", "3/4")))
-    assert (on.status, off.status) == ("proved", "proved")
-    assert on.method == off.method == "numeric"
+    """On the curve the residual is an observation within its bound; off it, the wave is refuted with its points."""
+    observation, checks = witness_checks(points=(("1/3", "1/5"), ("-7/10", "3/4")))
+    assert observation["on_within_bound"] and observation["off_beyond_bound"]
+    (off,) = checks
+    assert (off.status, off.method) == ("refuted", "numeric") and "negative control" in off.subjects
+    assert off.witness["c"] == str(WITNESS["c"] + R(1, 10)) and "(s, t) = (1/3, 1/5)" in off.witness["points"]
 
 
 def test_witness_control_at_a_equal_one_moves_b():
     """At a = 1 both conditions are c-free (b = 2): moving c stays on the curve, so the control moves b."""
-    on, off = witness_checks(R(1), R(2), R(1, 3), points=ONE_POINT)
-    assert "b + 1/10" in off.claim and (on.status, off.status) == ("proved", "proved")
+    observation, (off,) = witness_checks(R(1), R(2), R(1, 3), points=ONE_POINT)
+    assert observation["control"] == "b + 1/10" and "b + 1/10" in off.claim
+    assert observation["on_within_bound"] and off.status == "refuted" and off.witness["b"] == "21/10"
 
 
 def derive(*args):
@@ -223,7 +226,10 @@ def test_cli_json_and_refusal():
     assert [parse_expr(x, local_dict=names) for x in waves["effective_stiffness"]] == [R(3, 4), R(3, 8), R(3, 4)]
     assert [(e["name"], parse_expr(e["condition"])) for e in waves["conditions"]] == [("binormal", 0), ("normal", R(-3, 4))]
     assert waves["on_curve"] == "binormal"
-    assert {ch["status"] for ch in waves["checks"]} <= {"proved", "refuted"}
+    statuses = [ch["status"] for ch in waves["checks"]]
+    # Refuted: the printed curve 2b = a + 2c^2(a + 1) (see the audit) and the off-curve control wave.
+    assert "undecided" not in statuses and statuses.count("refuted") == 2
+    assert waves["witness"]["on_within_bound"] and waves["witness"]["off_beyond_bound"]
     refused = derive("--c", "1")
     assert refused.returncode == 2 and refused.stdout == ""
     assert len(refused.stderr.strip().splitlines()) == 1 and "c^2 != 1" in refused.stderr
