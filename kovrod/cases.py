@@ -29,6 +29,7 @@ from typing import Literal
 
 import sympy as sp
 
+from kovrod.checks import Check
 from kovrod.params import fold
 from kovrod.symbols import a, b
 
@@ -43,7 +44,6 @@ ORDERINGS: dict[int, dict[sp.Symbol, sp.Expr]] = {
 
 PERELOMOV = ("A. M. Perelomov, Kovalevskaya top - an elementary approach, Theor. Math. Phys. "
              "(arXiv math-ph/0111025; read: J1 = J2 = 2 J3, centre of mass in the equatorial plane)")
-PAPER = "Goriely & Nizette, section 4.1 (after Leimanis 1965, not reachable here)"
 
 
 @dataclass(frozen=True)
@@ -59,6 +59,7 @@ class Case:
     source: str
     printed: str | None = None
     evidence: str = ""
+    from_print: bool = False  # the relation was inferred from the printed curve: agreement proves nothing
 
 
 CASES: dict[str, Case] = {case.name: case for case in (
@@ -113,7 +114,8 @@ CASES: dict[str, Case] = {case.name: case for case in (
          "particular solutions",
          "relation back-computed from the printed curve (notes); no source found; no particular solution verified",
          "4.1-list:Chaplygin II", "none: the agreement with the print is by construction; at (A, B, C) = (1, 1, 9/14), "
-         "on the relation, the ansatz q^2 = Q(p), r^2 = R(p) has no solution for any degrees (1..4, 1..4) tried"),
+         "on the relation, the ansatz q^2 = Q(p), r^2 = R(p) has no solution for any degrees (1..4, 1..4) tried",
+         from_print=True),
     Case("Corlis-Field", "unknown (no source found)", (), "unknown", "particular solutions (per the paper)",
          "particular solutions", "no source found with the search tool; the paper cites Leimanis (1965)",
          "4.1-list:Corlis-Field", "none"),
@@ -249,6 +251,10 @@ def compare_with_print(case: Case) -> dict:
         agrees, difference = None, "not printed in section 4.1 / Fig. 6"
     elif not case.relations:
         agrees, difference = None, "no rigid-body condition to convert; nothing derived"
+    elif case.from_print:
+        same = points_match and not missing and not extra
+        agrees, difference = None, ("by construction: the rigid-body relation was inferred from the printed curve, "
+                                    f"so the conversion {'returns it' if same else 'does not even return it'}")
     else:
         agrees = points_match and not missing and not extra
         parts = []
@@ -548,22 +554,23 @@ def audit_rows() -> list:
     return rows
 
 
-def steklov_check():
-    """Compare the catalogue's Steklov–Bobylev lines with :func:`kovrod.twistless.branch_conditions`."""
-    from kovrod.checks import Check
+def steklov_check() -> Check:
+    """Compare the catalogue's Steklov–Bobylev lines with :func:`kovrod.twistless.branch_conditions`.
 
-    derived = convert(CASES["Steklov-Bobylev"]).curves
-    try:
-        from kovrod.twistless import branch_conditions
-    except ImportError as error:  # the twistless module is built by another engineer
-        return Check("equivalent", ["Steklov-Bobylev", "twistless"], "catalogue lines = twistless branch conditions",
-                     "undecided", "symbolic", f"kovrod.twistless.branch_conditions unavailable: {error}")
-    lines = [_primitive(c) for c in branch_conditions().values()]
-    same = sorted(map(str, lines)) == sorted(map(str, derived))
-    return Check("equivalent", ["Steklov-Bobylev", "twistless"],
-                 "the catalogue's lines (A = 2C, both orderings) = the twistless branch conditions",
-                 "proved" if same else "refuted", "symbolic",
-                 f"catalogue {sorted(map(str, derived))}, twistless {sorted(map(str, lines))}")
+    Both sides are primitive polynomials in ``a, b`` in expanded form, so set
+    equality is an exact verdict; a refutation names a line found on one side only.
+    """
+    from kovrod.twistless import branch_conditions
+
+    derived = {sp.expand(c) for c in convert(CASES["Steklov-Bobylev"]).curves}
+    lines = {sp.expand(_primitive(c)) for c in branch_conditions().values()}
+    claim = "the catalogue's lines (A = 2C, both orderings) = the twistless branch conditions"
+    detail = f"catalogue {sorted(map(str, derived))}, twistless {sorted(map(str, lines))}"
+    if derived == lines:
+        return Check("equivalent", ["Steklov-Bobylev", "twistless"], claim, "proved", "symbolic", detail)
+    alone = sorted(map(str, derived ^ lines))[0]
+    return Check("equivalent", ["Steklov-Bobylev", "twistless"], claim, "refuted", "symbolic",
+                 f"{detail}; {alone} = 0 is on one side only", witness={"line": alone})
 
 
 def steklov_meeting_point() -> dict:

@@ -65,10 +65,11 @@ def test_n_kowalewski():
 
 
 def test_chaplygin_ii_symmetric():
-    """9(2B - A)(2C - A) = 4BC is symmetric in B, C: both orderings give 9(2 - b)(2a - b) = 4a, the print."""
+    """9(2B - A)(2C - A) = 4BC is symmetric in B, C: both orderings give 9(2 - b)(2a - b) = 4a, the print.
+    The relation itself was inferred from the print, so the agreement is reported as by construction (None)."""
     row = compare_with_print(CASES["Chaplygin II"])
     assert len(row["curves"]) == 1 and same_curve(row["curves"][0], 9 * (2 - b) * (2 * a - b) - 4 * a)
-    assert row["agrees"] is True
+    assert row["agrees"] is None and row["difference"].startswith("by construction")
 
 
 def test_corlis_field_duplicate_of_goryachev_ii_in_print():
