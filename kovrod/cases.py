@@ -25,13 +25,16 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from functools import cache
-from typing import Literal
+from typing import TYPE_CHECKING, Literal
 
 import sympy as sp
 
 from kovrod.checks import Check
 from kovrod.params import fold
 from kovrod.symbols import a, b
+
+if TYPE_CHECKING:
+    from kovrod.report import Query, Report
 
 A, B, C = sp.symbols("A B C", positive=True)
 
@@ -594,7 +597,7 @@ def _conditions_text(points: list, curves: list) -> str:
     return "; ".join(parts) if parts else "-"
 
 
-def report(query):
+def report(query: Query) -> Report:
     """The ``cases`` target: the catalogue table, the analogy proof of (3.1), the Steklov–Bobylev lines."""
     from kovrod.analogy import PAPER_31, analogy_check
     from kovrod.report import Equation, Report, Step

@@ -35,7 +35,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cache
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import sympy as sp
@@ -46,6 +46,9 @@ from kovrod.symbols import STATE
 from kovrod.symbols import a as A_SYMBOL
 from kovrod.symbols import b as B_SYMBOL
 from kovrod.system import System, canonical
+
+if TYPE_CHECKING:
+    from kovrod.report import Query, Report
 
 # Mean MEGNO below this counts as regular: quasi-periodic orbits give 2, chaotic
 # ones lambda * T / 2, which exceeds 3 once lambda > 6 / T (0.03 at T = 200).
@@ -462,7 +465,7 @@ def _chaotic_check(x0: np.ndarray, result: Indicators) -> Any:
                  extra={"megno": [float(v) for v in result.megno]})
 
 
-def report(query):
+def report(query: Query) -> Report:
     """The ``chaos`` target: the variational equations, their exact checks, and MEGNO at ``(a, b)``.
 
     With numeric ``a`` and ``b``, eight orbits of the level ``|g| = 1``,

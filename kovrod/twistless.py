@@ -32,6 +32,8 @@ import math
 from dataclasses import dataclass
 from functools import cache
 
+from typing import TYPE_CHECKING
+
 import sympy as sp
 from sympy.polys.orderings import lex
 from sympy.polys.rings import PolyElement, PolyRing
@@ -41,6 +43,9 @@ from kovrod.kirchhoff import static_system
 from kovrod.params import Exact, InputError, Param, exact, stiffness
 from kovrod.symbols import G, K, a, b, g1, g2, g3, k3
 from kovrod.system import System, canonical
+
+if TYPE_CHECKING:
+    from kovrod.report import Query, Report
 
 # Curvature, its derivatives, torsion, twist angle (the same symbols as kovrod.paper's claims).
 k, dk, ddk = sp.symbols("k dk ddk", real=True)
@@ -645,6 +650,10 @@ def periodic_check(branch: str, kind: str, a_value: Exact | sp.Expr | None = Non
     return Check("solution", [branch, kind], f"k = {family['A']} {kind}(omega s | m), lam = {family['lam']}, "
                  f"E = {family['E']}, lifted to (k, g), solves the System with H, |g|^2, m.g as derived",
                  "proved" if proved else "refuted", "symbolic", detail, numeric=numeric,
+                 # A non-zero normal form is a non-zero function of s (sn, cn, dn satisfy no other relation);
+                 # the sample point, where mpmath evaluates the residual, is the witness of a refutation.
+                 witness=None if proved else {**{str(x): str(v) for x, v in numbers.items()},
+                                              "s": ", ".join(str(x) for x in points)},
                  extra={"sample": {str(x): str(v) for x, v in numbers.items()}})
 
 
@@ -847,7 +856,8 @@ def constants_check(branch: str, a_value: Exact | sp.Expr | None = None, b_value
     lift_rank = sp.Matrix([[sp.diff(x, y) for y in (k, dk, tau, T)] for x in state]).xreplace(point).rank()
     values = list(integral_values(branch, a_, b_).values())
     value_rank = sp.Matrix([[sp.diff(x, y) for y in (tau, T, E)] for x in values]).xreplace(point).rank()
-    status = "proved" if (lift_rank, value_rank) == (4, 3) else "refuted"
+    # Full ranks at one point prove the generic ranks; a drop at one point decides nothing.
+    status = "proved" if (lift_rank, value_rank) == (4, 3) else "undecided"
     return Check("count", [branch], "the twistless solutions form a 3-parameter family of orbits (tau, T, E) plus the "
                  "shift s0, and (tau, T, E) are equivalent to the values of H, |g|^2, m.g",
                  status, "symbolic", f"rank of the lift map {lift_rank} (of 4), of the integral values {value_rank} (of 3)",
@@ -928,7 +938,7 @@ def _branch_block(name: str, a_: Param, b_: Param):
     return block, [derivation, solutions]
 
 
-def report(query):
+def report(query: Query) -> Report:
     """The ``twistless`` target: the two branches, their conditions and solutions (section 4)."""
     from kovrod.report import Equation, Report, Step
 

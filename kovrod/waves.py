@@ -31,7 +31,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from functools import cache
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import mpmath
 import sympy as sp
@@ -43,6 +43,9 @@ from kovrod.kirchhoff import static_system, stiffness_matrix
 from kovrod.params import Exact, InputError, Param, parameter, stiffness
 from kovrod.symbols import DG, DK, G, K, STATE, a, b, c
 from kovrod.system import System, canonical, pushforward_residual
+
+if TYPE_CHECKING:
+    from kovrod.report import Query, Report
 
 chi = sp.Symbol("chi", real=True)
 
@@ -582,7 +585,7 @@ def _on_curve(values: dict[str, sp.Expr]) -> str | None:
     return None
 
 
-def report(query):
+def report(query: Query) -> Report:
     """The ``waves`` target: the travelling-wave reduction, the effective stiffnesses and the conditions."""
     from kovrod.dynamics import bending_stiffness, euler_check, frame_compatibility, position_compatibility
     from kovrod.report import Equation, Report, Step

@@ -217,7 +217,8 @@ def test_free_constants():
     cut 6 down to 4).  At tau = T = 0 the integral values (T + a tau^2, T^2 + 2a^2 E, 2 a tau T) have rank 2: refuted."""
     for branch in tw.BRANCHES:
         assert tw.constants_check(branch, *tw.branch_point(branch)).status == "proved"
-    assert tw.constants_check("binormal", at={tw.tau: 0, tw.T: 0}).status == "refuted"
+    # At tau = T = 0 the integral-value map drops rank; a drop at one point proves nothing either way.
+    assert tw.constants_check("binormal", at={tw.tau: 0, tw.T: 0}).status == "undecided"
 
 
 # ---------------------------------------------------------------- numerical witnesses
@@ -328,5 +329,5 @@ def test_lift_verdict_follows_condition(a_value, b_value, snap, branch):
     if snap:
         b_value = 2 * a_value if branch == "binormal" else 2
     check = tw.lift_check(branch, a_value, b_value)
-    on = tw.branch_conditions(a_value, b_value)[branch] == 0
+    on = b_value == (2 * a_value if branch == "binormal" else 2)  # the paper's lines, independent of the code
     assert check.status == ("proved" if on else "refuted") and check.consistent
