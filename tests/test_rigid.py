@@ -51,9 +51,15 @@ def test_spherical_top_linear_integral():
 
 
 def test_free_top_quadratics_contain_printed():
-    """X = 0: both I kappa.kappa and |I kappa|^2 are conserved, so the space of such quadratics is 2-dimensional."""
+    """X = 0: both I kappa.kappa and |I kappa|^2 are conserved (Euler), so the space of conserved quadratics in
+    kappa is 2-dimensional and contains the printed (1.4) |I kappa|^2 and the energy; kappa1^2 alone is not in it."""
+    from kovrod.rigid import _in_span
+
     basis = kinetic_integrals()
     assert len(basis) == 2
+    energy = I1 * kappa1**2 + I2 * kappa2**2 + I3 * kappa3**2
+    casimir = I1**2 * kappa1**2 + I2**2 * kappa2**2 + I3**2 * kappa3**2
+    assert _in_span(energy, basis) and _in_span(casimir, basis) and not _in_span(kappa1**2, basis)
 
 
 def test_kovalevskaya_ansatz():
