@@ -14,10 +14,13 @@ deterministic (no dates).
 'g_{3} + \\\\frac{1}{2} k_{2}^{2}'
 >>> tex(-dk2 / 3)
 "- \\\\frac{1}{3} k_{2}'"
+>>> tex(sp.Symbol("ddk") + sp.Symbol("dphi"))
+"k'' + \\\\phi'"
 """
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 from typing import Any
 
@@ -27,11 +30,9 @@ from sympy.printing.latex import LatexPrinter
 from kovrod import __version__
 from kovrod.checks import Check, summary
 from kovrod.report import Report, Table
-from kovrod.symbols import DSTATE, STATE
 
 # Sums whose LaTeX is longer than this are broken across lines.
 LINE_LIMIT = 110
-_NAMES = {d: sp.latex(x) + "'" for d, x in zip(DSTATE, STATE)}
 
 
 class _Printer(LatexPrinter):
@@ -49,9 +50,19 @@ class _Printer(LatexPrinter):
         return super()._print_Mul(expr)
 
 
+def _derivative_name(symbol: sp.Symbol) -> str | None:
+    """``dX`` -> ``X'`` and ``ddX`` -> ``X''``: the toolkit's naming of arc-length derivatives."""
+    match = re.fullmatch(r"(d{1,2})([A-Za-z]+\d*)", symbol.name)
+    if match is None or match.group(2) in ("", "d"):
+        return None
+    return sp.latex(sp.Symbol(match.group(2))) + "'" * len(match.group(1))
+
+
 def tex(expr: Any) -> str:
     """LaTeX of a sympy expression (see the module docstring for the conventions)."""
-    return _Printer({"symbol_names": _NAMES}).doprint(sp.sympify(expr))
+    expr = sp.sympify(expr)
+    names = {x: name for x in expr.free_symbols if (name := _derivative_name(x)) is not None}
+    return _Printer({"symbol_names": names}).doprint(expr)
 
 
 def escape(text: str) -> str:
