@@ -149,7 +149,7 @@ def test_n_kowalewski_relation_is_the_only_one():
 @pytest.mark.slow
 def test_real_motions_exist():
     """Reality: Q(0) > 0 and R(0) > 0 give real q, r near p = 0.  Goryachev II needs a negative leading
-    coefficient of R (with +1, Q = -16 p^2/361 - 70400/390963 < 0 everywhere); N. Kowalewski works with +1."""
+    coefficient of R (with +1 its Q is negative everywhere, so q is imaginary); N. Kowalewski works with +1."""
     from kovrod.rigid import kappa1
 
     for name, degrees, leading in (("Goryachev II", (2, 4), -1), ("N. Kowalewski", (2, 3), 1)):
