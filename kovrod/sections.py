@@ -336,7 +336,7 @@ def limacon_moments_exact() -> tuple[sp.Expr, sp.Expr]:
     x_bar = integral(r * sp.cos(t)) / area
     about_x = integral((r * sp.sin(t)) ** 2)
     about_y = integral((r * sp.cos(t)) ** 2) - area * x_bar**2
-    return sp.simplify(about_x), sp.simplify(about_y)
+    return sp.factor(sp.cancel(about_x)), sp.factor(sp.cancel(about_y))  # canonical forms, not simplify
 
 
 def limacon(eps: float, poisson: float, rtol: float = 1e-6) -> Section:
