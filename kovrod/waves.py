@@ -365,9 +365,20 @@ def domain_notes(a_value: Param, b_value: Param, c_value: Param) -> list[str]:
 
 # ---------------------------------------------------------------- closed-form waves and the witness
 
-#: A rational point on the binormal curve ``b = 2a + c^2 (1 - a)``, and sech constants.
-WITNESS = {"a": sp.Rational(1, 2), "b": sp.Rational(9, 8), "c": sp.Rational(1, 2), "nu": sp.Rational(1, 2),
-           "tau": sp.Rational(1, 3)}
+#: The witness's wave speed, ratio ``a`` and sech constants; ``b`` is put on the binormal curve by
+#: :func:`witness_point`.
+WITNESS = {"a": sp.Rational(1, 2), "c": sp.Rational(1, 2), "nu": sp.Rational(1, 2), "tau": sp.Rational(1, 3)}
+
+
+@cache
+def witness_point() -> tuple[sp.Rational, sp.Rational, sp.Rational]:
+    """``(a, b, c)`` of the witness: ``b`` solved from the derived binormal condition at the witness ``a, c``.
+
+    >>> witness_point()
+    (1/2, 9/8, 1/2)
+    """
+    at = {a: WITNESS["a"], c: WITNESS["c"]}
+    return WITNESS["a"], solve_linear(conditions()["binormal"].xreplace(at), b), WITNESS["c"]
 
 
 def sech_wave(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rational, nu: sp.Rational, tau_value: sp.Rational,
@@ -387,7 +398,7 @@ def sech_wave(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rational, 
     ``g = (1 - c^2) g^ + c^2 e3``.  Nothing here is checked:
     :func:`dynamic_witness` checks it in (2.8).
 
-    >>> sech_wave(*(WITNESS[x] for x in ("a", "b", "c", "nu", "tau")))["twist"].T
+    >>> sech_wave(*witness_point(), WITNESS["nu"], WITNESS["tau"])["twist"].T
     Matrix([[0, sech(chi/2), 1/3]])
     """
     from kovrod.twistless import BRANCHES, T, reduction
@@ -454,8 +465,8 @@ def dynamic_witness(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rati
                                 field("force"), a_value, b_value, sample)
 
 
-def witness_checks(a_value: sp.Rational = WITNESS["a"], b_value: sp.Rational = WITNESS["b"],
-                   c_value: sp.Rational = WITNESS["c"], branch: str = "binormal", *,
+def witness_checks(a_value: sp.Rational | None = None, b_value: sp.Rational | None = None,
+                   c_value: sp.Rational | None = None, branch: str = "binormal", *,
                    points: Sequence[tuple[str, str]] = (("1/3", "1/5"), ("-7/10", "3/4")),
                    dps: int = 40) -> tuple[dict[str, Any], list[Check]]:
     """The closed-form wave in (2.8) on a branch's curve, and off it (at ``c + 1/10``).
@@ -467,8 +478,11 @@ def witness_checks(a_value: sp.Rational = WITNESS["a"], b_value: sp.Rational = W
     negative control); on the curve a residual above ``1e-25`` refutes the closed
     form.  An off-curve residual that does not separate leaves the control
     ``undecided``.  Where the branch condition does not involve ``c`` (``a = 1``),
-    the control moves ``b`` by ``1/10`` instead.
+    the control moves ``b`` by ``1/10`` instead.  Without ``a_value`` the point is
+    :func:`witness_point`.
     """
+    if a_value is None:
+        a_value, b_value, c_value = witness_point()
     nu, tau_value = WITNESS["nu"], WITNESS["tau"]
     on = dynamic_witness(a_value, b_value, c_value, nu, tau_value, branch=branch, points=points, dps=dps)
     step = sp.Rational(1, 10)
@@ -665,7 +679,7 @@ def report(query: Query) -> Report:
            for e in entries],
         checks=static_limit_checks() + localization_checks(),
     )
-    point = ((a_value, b_value, c_value), on) if on else ((WITNESS["a"], WITNESS["b"], WITNESS["c"]), "binormal")
+    point = ((a_value, b_value, c_value), on) if on else (witness_point(), "binormal")
     (wa, wb, wc), branch = point
     witness = Step(
         f"Numerical witness in (2.8): the closed-form {branch} sech wave at (a, b, c) = ({wa}, {wb}, {wc})",
@@ -700,4 +714,5 @@ __all__ = [
     "localization_checks", "modified_moment", "reduction_checks", "report", "sech_wave", "shifted_force",
     "solve_linear", "speed", "static_change", "static_limit_checks", "travelling_equations", "travelling_system",
     "witness_checks",
+    "witness_point",
 ]
