@@ -140,7 +140,7 @@ class Localized:
     force: np.ndarray
 
 
-def homoclinic_rod(branch: str = "binormal", a_value="1/2", b_value=1, lam=1, torsion=1, *, eps: float = 1e-3,
+def homoclinic_rod(branch: str = "binormal", a_value="1/2", b_value=None, lam=1, torsion=1, *, eps: float = 1e-3,
                    angle: float = 0.05, refine: int = 1) -> Localized:
     """The homoclinic rod of :func:`kovrod.twistless.homoclinic_orbit`, placed with its force along +x.
 
@@ -149,13 +149,19 @@ def homoclinic_rod(branch: str = "binormal", a_value="1/2", b_value=1, lam=1, to
     accuracy).  Spacing: the frame turns by at most ``angle/refine`` radians per
     sample (``angle / max |k|``, ``|k|^2 = k^2 + tau^2``, largest at the peak).
     The ribbon's half-width is 0.4 times the radius ``k/(k^2 + tau^2)`` of the central helix.
+    ``b_value=None`` puts the rod on the branch (:func:`kovrod.twistless.branch_point`).
     """
     import sympy as sp
 
-    from kovrod.twistless import homoclinic_orbit
+    from kovrod.twistless import branch_point, homoclinic_orbit
 
     if not 0 < eps < 1 or not angle > 0 or int(refine) != refine or refine < 1:
         raise InputError(f"expected 0 < eps < 1, angle > 0 and a positive integer refine, got {eps}, {angle}, {refine}")
+    if b_value is None:
+        on_branch = branch_point(branch, a_value)
+        if on_branch is None:
+            raise InputError(f"no positive b puts a = {a_value} on the {branch} branch")
+        b_value = on_branch[1]
     orbit = homoclinic_orbit(branch, a_value, b_value, lam, torsion)
     rate = float(orbit.rate)
     window = float(np.arccosh(1 / eps)) / rate

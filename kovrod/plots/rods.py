@@ -9,11 +9,14 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 
 import numpy as np
+import sympy as sp
 
 from kovrod.shape import Localized, homoclinic_rod
+from kovrod.twistless import branch_point
 
-#: The two panels of Fig. 5: branch and (a, b) on it (lam = 1/4, tau = 1 on both by default).
-FIGURE5 = (("binormal", "1/2", 1), ("normal", "1/2", 2))
+#: The two panels of Fig. 5: branch and (a, b) on it, b from the derived branch condition at a = 1/2
+#: (lam = 1/4, tau = 1 on both by default).
+FIGURE5 = tuple((branch, sp.Rational(1, 2), branch_point(branch, sp.Rational(1, 2))[1]) for branch in ("binormal", "normal"))
 
 
 def ribbon(localized: Localized, director: int = 1) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
