@@ -83,10 +83,19 @@ def parse_args(argv: Sequence[str]) -> argparse.Namespace:
 def _query(args: argparse.Namespace) -> "Query":
     from kovrod.report import Query
 
+    from kovrod.params import positive
+    from kovrod.symbols import a, b
+    from kovrod.waves import speed
+
+    rules = {"a": lambda v: positive(v, "a", a), "b": lambda v: positive(v, "b", b), "c": speed}
     values = {}
-    for name in ("a", "b", "c"):
+    for name, rule in rules.items():
         text = getattr(args, name)
         values[name] = None if text is None else number(f"--{name}", text)
+        try:
+            rule(values[name])
+        except InputError as error:  # the option named, as for a number that does not parse
+            raise InputError(f"--{name}: {error}") from None
     budget = None if args.budget is None else float(number("--budget", args.budget))
     return Query(weight=args.weight, budget=budget, **values)
 
