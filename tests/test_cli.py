@@ -123,7 +123,7 @@ def test_numerical_failure_has_its_own_exit_status_and_one_line():
     assert "increase time_budget" in lines[0] or "tighten" in lines[0] or "raise" in lines[0]
 
 
-@pytest.mark.parametrize("args, note", [(["static", "--c", "1"], "--c is not used by static"),
+@pytest.mark.parametrize("args, note", [(["static", "--c", "1/2"], "--c is not used by static"),
                                         (["static", "--weight", "4", "--c", "2"], "--c, --weight are not used"),
                                         (["audit", "--a", "1/2"], "--a is not used by audit")])
 def test_unused_options_are_noted_in_one_line(args, note):
