@@ -34,16 +34,20 @@ generic one.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from itertools import combinations
 from dataclasses import dataclass
 from functools import cache
 from typing import Any
 
 import sympy as sp
-from sympy.polys.matrices import DomainMatrix
+from sympy.polys.groebnertools import groebner as ring_groebner
+from sympy.polys.rings import PolyElement
 
 from kovrod.checks import Check, identity_check
+from kovrod.elimination import Field, eliminate, factors, parametric, powers, primitive, substitute
 from kovrod.kirchhoff import static_system
 from kovrod.params import Exact, stiffness
+from kovrod.poly import Poly, to_sympy
 from kovrod.report import Equation, Query, Report, Step
 from kovrod.search import WEIGHTS
 from kovrod.symbols import STATE, a, b
@@ -53,11 +57,6 @@ C = sp.symbols("c1:7")
 RHO = sp.Symbol("rho")
 REFERENCE_POINTS = ((sp.Rational(1, 3), sp.Rational(2, 7)), (sp.Rational(3, 7), sp.Rational(5, 11)))
 N = sp.Symbol("n", integer=True)
-
-
-def _domain(a_value: sp.Expr, b_value: sp.Expr) -> Any:
-    free = sorted((sp.sympify(a_value).free_symbols | sp.sympify(b_value).free_symbols), key=str)
-    return sp.QQ.frac_field(*free) if free else sp.QQ
 
 
 def balance_equations(a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None) -> list[sp.Expr]:
@@ -138,22 +137,80 @@ def _integer_factor(factor: sp.Expr) -> bool | None:
     return all(r.is_integer for r in roots)
 
 
-def _groebner(polys: Sequence[sp.Expr], domain: Any) -> list[sp.Expr]:
-    """Reduced lex basis; the input is brought to polynomial coefficients first (fast conversion)."""
-    cleared = [sp.expand(sp.fraction(sp.together(p))[0]) for p in polys]
-    return list(sp.groebner(cleared, *reversed(C), order="lex", domain=domain).exprs)
+def _field(a_value: sp.Expr, b_value: sp.Expr) -> Field:
+    """The balance coordinates and ``rho`` over ``Q(a, b)``, ``Q(t)`` on a curve or ``Q`` at a point."""
+    free = sorted((sp.sympify(a_value).free_symbols | sp.sympify(b_value).free_symbols), key=str)
+    return Field(C + (RHO,), tuple(free))
 
 
-def _count(basis: Sequence[sp.Expr]) -> tuple[int, int]:
-    """``(dimension, number)`` of the solution set of a lex Gröbner basis.
+RHO_INDEX = len(C)
+TOP_DOWN = tuple(range(len(C) - 1, -1, -1))
+"""The balance coordinates from the highest (``c6``) to the lowest in the lexicographic order of the bases."""
+
+
+def _fractions(a_value: sp.Expr, b_value: sp.Expr, field: Field) -> list[tuple[Poly, Poly]]:
+    """``f_i(c) + w_i c_i = N_i / d_i`` as flint ``(N_i, d_i)``; each ``d_i`` is free of ``c`` (checked)."""
+    system = static_system(a_value, b_value)
+    values = dict(zip(STATE, C))
+    out = [field.fraction(f.xreplace(values) + w * c) for f, w, c in zip(system.rhs, WEIGHTS, C)]
+    if not all(parametric(d, field.nvars) for _, d in out):
+        raise RuntimeError("a denominator of the static system depends on the state")
+    return out
+
+
+def _determinant(rows: list[list[Poly]], one: Poly) -> Poly:
+    """Laplace expansion along the rows, the minors of the lower rows memoised by their columns."""
+    n = len(rows)
+    minors: dict[tuple[int, ...], Poly] = {(): one}
+    for k in range(1, n + 1):
+        row = rows[n - k]
+        minors = {cols: sum((row[j] * minors[cols[:pos] + cols[pos + 1:]] * (-1 if pos % 2 else 1)
+                             for pos, j in enumerate(cols) if row[j] != 0), one * 0)
+                  for cols in combinations(range(n), k)}
+    return minors[tuple(range(n))]
+
+
+def _charpoly(fractions: list[tuple[Poly, Poly]], field: Field) -> tuple[Poly, Poly]:
+    """``det(rho - K(c))`` as ``(numerator, denominator)``: ``K = diag(1/d) DN``, so ``d_1...d_6 chi = det(rho diag(d) - DN)``."""
+    rho = field.ctx.gens()[RHO_INDEX]
+    rows = [[(rho * d if i == j else 0) - numerator.derivative(j) for j in range(len(C))]
+            for i, (numerator, d) in enumerate(fractions)]
+    denominator = field.ctx.constant(1)
+    for _, d in fractions:
+        denominator *= d
+    return _determinant(rows, field.ctx.constant(1)), denominator
+
+
+def _components(polys: list[PolyElement], field: Field, free: tuple[int, ...]) -> list[list[PolyElement]]:
+    """Split the solution set, ``V(I) = V(I + f_1) u V(I + f_2) u ...``, wherever a basis element factors.
+
+    Returns the reduced lex Gröbner bases of the pieces (none of whose elements factor), without repetitions.
+    """
+    ring = polys[0].ring
+    basis = ring_groebner(polys, ring)
+    if basis == [ring.one]:
+        return []
+    for g in basis:
+        found = factors(field.from_ring(g, free)[0], field.nvars)
+        if len(found) > 1 or found[0][1] > 1:
+            out: list[list[PolyElement]] = []
+            for phi, _ in found:
+                for piece in _components(basis + [field.to_ring(phi, ring, free)], field, free):
+                    if piece not in out:
+                        out.append(piece)
+            return out
+    return [basis]
+
+
+def _count(leads: Sequence[tuple[int, ...]]) -> tuple[int, int]:
+    """``(dimension, number)`` of the solution set of a lex Gröbner basis with these leading monomials.
 
     Zero-dimensional: the number of standard monomials (solutions with
     multiplicity).  Otherwise the number of variables with no pure-power
     leading monomial bounds the dimension, and the number is 0 (a family).
     """
-    leads = [sp.Poly(g, *reversed(C)).monoms(order="lex")[0] for g in basis]
     bounds = []
-    for i in range(6):
+    for i in range(len(C)):
         pure = [m[i] for m in leads if all(e == 0 for j, e in enumerate(m) if j != i)]
         bounds.append(min(pure) if pure else None)
     if None in bounds:
@@ -172,59 +229,73 @@ def _box(bounds: Sequence[int]) -> list[tuple[int, ...]]:
     return out
 
 
-def _components(polys: list[sp.Expr], domain: Any) -> list[list[sp.Expr]]:
-    """Split the solution set, ``V(I) = V(I + f_1) u V(I + f_2) u ...``, wherever a basis element factors.
-
-    Returns the lex Gröbner bases of the pieces (none of whose elements factor), without repetitions.
-    """
-    basis = _groebner(polys, domain)
-    if basis == [1]:
-        return []
-    for g in basis:
-        _, factors = sp.factor_list(g, *C, domain=domain)
-        factors = [f for f, _ in factors if f.free_symbols & set(C)]
-        if len(factors) > 1 or sp.factor_list(g, *C, domain=domain)[1][0][1] > 1:
-            out: list[list[sp.Expr]] = []
-            for phi in factors:
-                for piece in _components(basis + [phi], domain):
-                    if piece not in out:
-                        out.append(piece)
-            return out
-    return [basis]
-
-
-def _denominators(basis: Sequence[sp.Expr]) -> set[sp.Expr]:
+def _denominators(basis: Sequence[PolyElement], field: Field) -> set[sp.Expr]:
+    """The irreducible factors of the numerators and denominators of the coefficients (in ``K``) of ``basis``."""
     out = set()
+    if not field.parameters:
+        return out
+    symbols = field.variables + field.parameters
     for g in basis:
-        for coeff in sp.Poly(g, *C).coeffs():
-            for part in sp.fraction(sp.cancel(coeff)):
-                if part.free_symbols:
-                    out.update(f for f, _ in sp.factor_list(part)[1] if f.free_symbols)
+        for coeff in g.coeffs():
+            numer, denom = field.from_ring(g.ring({(0,) * g.ring.ngens: coeff}), ())
+            common = numer.gcd(denom)
+            for part in (numer / common, denom / common):
+                out.update(to_sympy(primitive(f), symbols) for f, _ in part.factor()[1])
     return out
+
+
+def _rho_factors(coefficients: Sequence[PolyElement], field: Field, free: tuple[int, ...]) -> list[tuple[sp.Expr, int]]:
+    """The irreducible factors of positive degree in ``rho`` of ``sum_k coefficients[k] rho^k``, monic in ``rho``."""
+    rho = field.ctx.gens()[RHO_INDEX]
+    parts = [field.from_ring(x, free) for x in coefficients]
+    common = field.ctx.constant(1)
+    for _, d in parts:
+        common = common * d / common.gcd(d)
+    numerator = sum((n * (common / d) * rho**k for k, (n, d) in enumerate(parts)), field.ctx.constant(0))
+    symbols = field.variables + field.parameters
+    return [(sp.Poly(to_sympy(primitive(f), symbols), RHO).monic().as_expr(), m)
+            for f, m in numerator.factor()[1] if f.degrees()[RHO_INDEX] > 0]
 
 
 @cache
 def _balances(a_value: sp.Expr, b_value: sp.Expr) -> tuple[tuple[Balance, ...], tuple[sp.Expr, ...]]:
-    domain = _domain(a_value, b_value)
-    equations = balance_equations(a_value, b_value)
-    matrix = kovalevskaya_matrix(a_value, b_value)
-    ring = domain[C] if domain != sp.QQ else sp.QQ[C]
-    charpoly = DomainMatrix([[ring.from_sympy(sp.expand(x)) for x in row] for row in matrix.tolist()], (6, 6),
-                            ring).charpoly()
+    """The balances by elimination: ``c6, c5, ...`` solved from the equations linear in them (coefficients in
+    ``K*``), the rest by Gröbner bases in the remaining (lowest) coordinates, lifted back.
+
+    The solved coordinates are the highest in the lex order, so the reduced basis of a component is
+    ``c_i - NF(h_i)`` for the solved ``c_i = h_i`` followed by the basis in the remaining coordinates.
+    """
+    field = _field(a_value, b_value)
+    fractions = _fractions(a_value, b_value, field)
+    solved, rest = eliminate([n for n, _ in fractions], field.nvars, TOP_DOWN)
+    free = tuple(i for i in TOP_DOWN if i not in solved)
+    if not free or not rest:
+        raise NotImplementedError("the balance equations left no system in the remaining coordinates")
+    ring, ring6 = field.ring(free), field.ring(TOP_DOWN)
+    chi_numerator, chi_denominator = _charpoly(fractions, field)
+    for i, (h, d) in solved.items():
+        degree = chi_numerator.degrees()[i]
+        chi_numerator = substitute(chi_numerator, i, h, d)
+        chi_denominator *= d**degree
+    scale = 1 / field.scalar(chi_denominator)
+    chi_parts = [field.to_ring(x, ring, free) * scale for x in powers(chi_numerator, RHO_INDEX)]
+    images = {i: field.to_ring(h, ring, free) * (1 / field.scalar(d)) for i, (h, d) in solved.items()}
     out = []
     special: set[sp.Expr] = set()
-    for basis in _components(equations, domain):
+    for piece in _components([field.to_ring(p, ring, free) for p in rest], field, free):
+        normal = {i: h.rem(piece) for i, h in images.items()}
+        x6 = dict(zip(TOP_DOWN, ring6.gens))
+        basis6 = [x6[i] - normal[i].set_ring(ring6) for i in TOP_DOWN if i in solved] + [g.set_ring(ring6) for g in piece]
+        basis = [g.as_expr() for g in basis6]
         if set(basis) == set(C):
             continue  # the trivial solution c = 0 is not a balance
-        special |= _denominators(basis)
-        gb = sp.groebner(basis, *reversed(C), order="lex", domain=domain)
-        coefficients = [gb.reduce(ring.to_sympy(x))[1] for x in charpoly]
-        chi = sp.Add(*(sp.cancel(x) * RHO ** (6 - i) for i, x in enumerate(coefficients)))
-        _, factors = sp.factor_list(sp.together(chi), RHO)
-        factors = tuple(sorted(((sp.Poly(f, RHO).monic().as_expr(), m) for f, m in factors
-                                if sp.Poly(f, RHO).degree() > 0), key=lambda fm: sp.default_sort_key(fm[0])))
-        force_free = all(gb.reduce(c)[1] == 0 for c in C[3:])
-        out.append(Balance(tuple(basis), *_count(basis), sp.expand(chi), factors, force_free))
+        special |= _denominators(basis6, field)
+        coefficients = [x.rem(piece) for x in chi_parts]
+        chi = sp.Add(*(sp.cancel(x.as_expr()) * RHO**k for k, x in enumerate(coefficients)))
+        factors_ = tuple(sorted(_rho_factors(coefficients, field, free), key=lambda fm: sp.default_sort_key(fm[0])))
+        gens = dict(zip(free, ring.gens))
+        force_free = all((normal[i] if i in solved else gens[i].rem(piece)) == 0 for i in (3, 4, 5))
+        out.append(Balance(tuple(basis), *_count([g.LM for g in basis6]), sp.expand(chi), factors_, force_free))
     out.sort(key=lambda bal: (bal.dimension, bal.count, sp.default_sort_key(bal.charpoly)))
     return tuple(out), tuple(sorted(special, key=sp.default_sort_key))
 
