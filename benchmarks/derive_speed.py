@@ -9,6 +9,7 @@ time is steadier than wall time, and the ratio is the figure of merit.
     python benchmarks/derive_speed.py --repeat 5                      # the default targets
     python benchmarks/derive_speed.py --repeat 3 --search             # also search --weight 7, 8 and painleve
     python benchmarks/derive_speed.py --repeat 3 --nonintegrability   # the Morales-Ramis target
+    python benchmarks/derive_speed.py --repeat 5 --painleve           # painleve alone (with the baseline)
 
 Targets (issue 13): the default run <= 3x the baseline; ``search --weight 7``
 <= 15 s and ``--weight 8`` <= 60 s over the whole plane; ``painleve`` <= 5 s.
@@ -47,6 +48,7 @@ HEAVY = {
     "search --weight 8 (plane)": derive("search", "--weight", "8"),
     "painleve (plane)": derive("painleve"),
 }
+PAINLEVE = "painleve (plane)"
 NONINTEGRABILITY = {
     "obstruction(1/3, 1) (anchor)": [sys.executable, "-c",
                                      "from kovrod.nonintegrability import obstruction; obstruction('1/3', 1)"],
@@ -69,11 +71,14 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=5)
     parser.add_argument("--search", action="store_true", help="also time search --weight 7, 8 and painleve")
+    parser.add_argument("--painleve", action="store_true", help="time only painleve over the plane (and the baseline)")
     parser.add_argument("--nonintegrability", action="store_true", help="also time the nonintegrability target")
     parser.add_argument("--out", default=str(Path(__file__).parent / "results" / "derive_speed.csv"))
     args = parser.parse_args()
     commands = {BASELINE[0]: BASELINE[1], **CASES, **(HEAVY if args.search else {}),
                 **(NONINTEGRABILITY if args.nonintegrability else {})}
+    if args.painleve:
+        commands = {BASELINE[0]: BASELINE[1], PAINLEVE: HEAVY[PAINLEVE]}
     times: dict[str, list[float]] = {name: [] for name in commands}
     for _ in range(args.repeat):
         for name, command in commands.items():

@@ -78,8 +78,8 @@ def substitute(p: Poly, index: int, numerator: Poly, denominator: Poly) -> Poly:
 
 
 def parametric(p: Poly, nvars: int) -> bool:
-    """Whether ``p`` is free of the first ``nvars`` variables (an element of ``Q[p]``)."""
-    return not any(p.degrees()[:nvars])
+    """Whether ``p`` is free of the first ``nvars`` variables (an element of ``Q[p]``; flint gives 0 degree -1)."""
+    return all(d <= 0 for d in p.degrees()[:nvars])
 
 
 def eliminate(polys: Sequence[Poly], nvars: int, order: Sequence[int]) -> tuple[dict[int, tuple[Poly, Poly]], list[Poly]]:

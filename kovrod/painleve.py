@@ -18,14 +18,18 @@ So at every balance with ``g != 0`` the characteristic polynomial is
 ``(rho - 3)(rho - 4) p(rho)`` with ``p(1 - rho) = p(rho)``.  This is checked,
 not assumed.
 
-All balances are found exactly: a lexicographic Gröbner basis over Q(a, b)
-(or Q, or Q(t) on a curve) is split recursively by factoring its univariate
-elements, and the characteristic polynomial of ``K(c)`` is reduced modulo each
-component.  A Gröbner basis over Q(a, b) holds for *generic* parameters: the
-denominators met on the way are returned as the parameter curves where
-balances may merge, disappear to infinity or appear; at an exact point the
-computation over Q is exact and its solution count is compared with the
-generic one.
+All balances are found exactly.  The coordinates ``c6, c5, c4, c3`` are
+solved from the equations linear in them with a coefficient in ``K*``
+(``K = Q(a, b)``, ``Q(t)`` on a curve, ``Q`` at a point; :mod:`kovrod.elimination`),
+which leaves two equations in ``(c2, c1)``; their lexicographic Gröbner basis
+over ``K`` is split recursively by factoring its elements (flint), and each
+piece is lifted back to the reduced lex basis in all six coordinates (the
+solved ones are the highest in the order).  The characteristic polynomial of
+``K(c)`` (a determinant on flint) is reduced modulo each component.  A
+Gröbner basis over Q(a, b) holds for *generic* parameters: the denominators
+met on the way are returned as the parameter curves where balances may merge,
+disappear to infinity or appear; at an exact point the computation over Q is
+exact and its solution count is compared with the generic one.
 
 >>> [(b.dimension, b.count) for b in balances("1/2", 1)]
 [(0, 2), (1, 0)]
@@ -257,13 +261,26 @@ def _rho_factors(coefficients: Sequence[PolyElement], field: Field, free: tuple[
             for f, m in numerator.factor()[1] if f.degrees()[RHO_INDEX] > 0]
 
 
-@cache
-def _balances(a_value: sp.Expr, b_value: sp.Expr) -> tuple[tuple[Balance, ...], tuple[sp.Expr, ...]]:
-    """The balances by elimination: ``c6, c5, ...`` solved from the equations linear in them (coefficients in
-    ``K*``), the rest by Gröbner bases in the remaining (lowest) coordinates, lifted back.
+@dataclass(frozen=True)
+class _Reduction:
+    """The balance equations with ``c6, c5, ...`` solved (``c_i = images[i]``) and the system left in ``free``."""
 
-    The solved coordinates are the highest in the lex order, so the reduced basis of a component is
-    ``c_i - NF(h_i)`` for the solved ``c_i = h_i`` followed by the basis in the remaining coordinates.
+    field: Field
+    solved: tuple[int, ...]
+    free: tuple[int, ...]
+    images: dict[int, PolyElement]
+    rest: list[PolyElement]
+    charpoly: list[PolyElement]
+    """``det(rho - K(c))`` with the solved coordinates substituted: its coefficients of ``rho^0, rho^1, ...``."""
+
+
+@cache
+def _reduction(a_value: sp.Expr, b_value: sp.Expr) -> _Reduction:
+    """Solve ``c6, c5, ...`` from the equations linear in them (coefficients in ``K*``), as far as they go.
+
+    The solved coordinates are the highest in the lex order, so the reduced basis of an ideal containing the
+    equations is ``c_i - NF(h_i)`` for the solved ``c_i = h_i`` followed by its basis in the remaining
+    (lowest) coordinates (:func:`_lift`).
     """
     field = _field(a_value, b_value)
     fractions = _fractions(a_value, b_value, field)
@@ -271,30 +288,45 @@ def _balances(a_value: sp.Expr, b_value: sp.Expr) -> tuple[tuple[Balance, ...], 
     free = tuple(i for i in TOP_DOWN if i not in solved)
     if not free or not rest:
         raise NotImplementedError("the balance equations left no system in the remaining coordinates")
-    ring, ring6 = field.ring(free), field.ring(TOP_DOWN)
+    ring = field.ring(free)
     chi_numerator, chi_denominator = _charpoly(fractions, field)
     for i, (h, d) in solved.items():
         degree = chi_numerator.degrees()[i]
         chi_numerator = substitute(chi_numerator, i, h, d)
         chi_denominator *= d**degree
     scale = 1 / field.scalar(chi_denominator)
-    chi_parts = [field.to_ring(x, ring, free) * scale for x in powers(chi_numerator, RHO_INDEX)]
-    images = {i: field.to_ring(h, ring, free) * (1 / field.scalar(d)) for i, (h, d) in solved.items()}
+    return _Reduction(field, tuple(i for i in TOP_DOWN if i in solved), free,
+                      {i: field.to_ring(h, ring, free) * (1 / field.scalar(d)) for i, (h, d) in solved.items()},
+                      [field.to_ring(p, ring, free) for p in rest],
+                      [field.to_ring(x, ring, free) * scale for x in powers(chi_numerator, RHO_INDEX)])
+
+
+def _lift(reduction: _Reduction, piece: list[PolyElement]) -> list[PolyElement]:
+    """The reduced lex basis in all six coordinates of the ideal whose basis in the free coordinates is ``piece``."""
+    ring6 = reduction.field.ring(TOP_DOWN)
+    x6 = dict(zip(TOP_DOWN, ring6.gens))
+    return ([x6[i] - reduction.images[i].rem(piece).set_ring(ring6) for i in reduction.solved]
+            + [g.set_ring(ring6) for g in piece])
+
+
+@cache
+def _balances(a_value: sp.Expr, b_value: sp.Expr) -> tuple[tuple[Balance, ...], tuple[sp.Expr, ...]]:
+    reduction = _reduction(a_value, b_value)
+    field, free = reduction.field, reduction.free
     out = []
     special: set[sp.Expr] = set()
-    for piece in _components([field.to_ring(p, ring, free) for p in rest], field, free):
-        normal = {i: h.rem(piece) for i, h in images.items()}
-        x6 = dict(zip(TOP_DOWN, ring6.gens))
-        basis6 = [x6[i] - normal[i].set_ring(ring6) for i in TOP_DOWN if i in solved] + [g.set_ring(ring6) for g in piece]
+    for piece in _components(reduction.rest, field, free):
+        basis6 = _lift(reduction, piece)
         basis = [g.as_expr() for g in basis6]
         if set(basis) == set(C):
             continue  # the trivial solution c = 0 is not a balance
         special |= _denominators(basis6, field)
-        coefficients = [x.rem(piece) for x in chi_parts]
+        coefficients = [x.rem(piece) for x in reduction.charpoly]
         chi = sp.Add(*(sp.cancel(x.as_expr()) * RHO**k for k, x in enumerate(coefficients)))
         factors_ = tuple(sorted(_rho_factors(coefficients, field, free), key=lambda fm: sp.default_sort_key(fm[0])))
-        gens = dict(zip(free, ring.gens))
-        force_free = all((normal[i] if i in solved else gens[i].rem(piece)) == 0 for i in (3, 4, 5))
+        force = [reduction.images[i] if i in reduction.images else piece[0].ring.gens[free.index(i)]
+                 for i in (3, 4, 5)]
+        force_free = all(g.rem(piece) == 0 for g in force)
         out.append(Balance(tuple(basis), *_count([g.LM for g in basis6]), sp.expand(chi), factors_, force_free))
     out.sort(key=lambda bal: (bal.dimension, bal.count, sp.default_sort_key(bal.charpoly)))
     return tuple(out), tuple(sorted(special, key=sp.default_sort_key))

@@ -140,3 +140,34 @@ def test_cli_painleve_json_at_the_kovalevskaya_point():
     assert data["all_integer"] is True
     assert "differ from those at generic points" in data["warning"]
     assert all(c["status"] == "proved" for c in data["checks"])
+
+
+@pytest.mark.parametrize("point_", [(sp.Rational(1, 3), sp.Rational(2, 7)), (HALF, 1), (2, 2), (1, b)])
+def test_elimination_then_lift_is_sympys_six_variable_basis(point_):
+    """Solving c6, c5, c4, c3 and lifting the basis in (c2, c1) gives the reduced lex basis that sympy computes
+    from the six balance equations directly (one oracle: sympy's Buchberger in all six coordinates)."""
+    from sympy.polys.groebnertools import groebner
+
+    from kovrod.painleve import _lift, _reduction
+    from kovrod.params import stiffness
+
+    av, bv = stiffness(*point_) if point_[1] != b else (sp.Integer(1), b)
+    reduction = _reduction(av, bv)
+    assert reduction.solved == (5, 4, 3, 2)
+    ring = reduction.rest[0].ring
+    ours = [g.as_expr() for g in _lift(reduction, groebner(reduction.rest, ring))]
+    domain = sp.QQ.frac_field(b) if bv == b else sp.QQ
+    theirs = sp.groebner(balance_equations(av, bv), *reversed(C), order="lex", domain=domain).exprs
+    assert ours == list(theirs)
+
+
+def test_characteristic_polynomial_is_sympys_determinant():
+    """det(rho - K(c)) on flint, with c6, c5, c4, c3 substituted, against sympy's charpoly of kovalevskaya_matrix
+    at symbolic (a, b) with the same substitution."""
+    from kovrod.painleve import _reduction
+
+    reduction = _reduction(a, b)
+    ours = sum(x.as_expr() * RHO**k for k, x in enumerate(reduction.charpoly))
+    values = {C[i]: reduction.images[i].as_expr() for i in reduction.solved}
+    theirs = kovalevskaya_matrix().xreplace(values).charpoly(RHO).as_expr()
+    assert sp.cancel(ours - theirs) == 0
