@@ -45,7 +45,7 @@ from typing import Any
 
 import sympy as sp
 from sympy.polys.groebnertools import groebner as ring_groebner
-from sympy.polys.rings import PolyElement
+from sympy.polys.rings import PolyElement, PolyRing
 
 from kovrod.checks import Check, identity_check
 from kovrod.elimination import Field, eliminate, factors, parametric, powers, primitive, substitute
@@ -185,13 +185,12 @@ def _charpoly(fractions: list[tuple[Poly, Poly]], field: Field) -> tuple[Poly, P
     return _determinant(rows, field.ctx.constant(1)), denominator
 
 
-def _components(polys: list[PolyElement], field: Field, free: tuple[int, ...]) -> list[list[PolyElement]]:
+def _components(polys: list[PolyElement], ring: PolyRing, field: Field, free: tuple[int, ...]) -> list[list[PolyElement]]:
     """Split the solution set, ``V(I) = V(I + f_1) u V(I + f_2) u ...``, wherever a basis element factors.
 
     Returns the reduced lex Gröbner bases of the pieces (none of whose elements factor), without repetitions.
     """
-    ring = polys[0].ring
-    basis = ring_groebner(polys, ring)
+    basis = ring_groebner(polys, ring) if polys else []
     if basis == [ring.one]:
         return []
     for g in basis:
@@ -199,7 +198,7 @@ def _components(polys: list[PolyElement], field: Field, free: tuple[int, ...]) -
         if len(found) > 1 or found[0][1] > 1:
             out: list[list[PolyElement]] = []
             for phi, _ in found:
-                for piece in _components(basis + [field.to_ring(phi, ring, free)], field, free):
+                for piece in _components(basis + [field.to_ring(phi, ring, free)], ring, field, free):
                     if piece not in out:
                         out.append(piece)
             return out
@@ -268,6 +267,7 @@ class _Reduction:
     field: Field
     solved: tuple[int, ...]
     free: tuple[int, ...]
+    ring: PolyRing
     images: dict[int, PolyElement]
     rest: list[PolyElement]
     charpoly: list[PolyElement]
@@ -286,8 +286,8 @@ def _reduction(a_value: sp.Expr, b_value: sp.Expr) -> _Reduction:
     fractions = _fractions(a_value, b_value, field)
     solved, rest = eliminate([n for n, _ in fractions], field.nvars, TOP_DOWN)
     free = tuple(i for i in TOP_DOWN if i not in solved)
-    if not free or not rest:
-        raise NotImplementedError("the balance equations left no system in the remaining coordinates")
+    if not free:
+        raise NotImplementedError("every balance coordinate was solved linearly: no system is left to split")
     ring = field.ring(free)
     chi_numerator, chi_denominator = _charpoly(fractions, field)
     for i, (h, d) in solved.items():
@@ -295,7 +295,7 @@ def _reduction(a_value: sp.Expr, b_value: sp.Expr) -> _Reduction:
         chi_numerator = substitute(chi_numerator, i, h, d)
         chi_denominator *= d**degree
     scale = 1 / field.scalar(chi_denominator)
-    return _Reduction(field, tuple(i for i in TOP_DOWN if i in solved), free,
+    return _Reduction(field, tuple(i for i in TOP_DOWN if i in solved), free, ring,
                       {i: field.to_ring(h, ring, free) * (1 / field.scalar(d)) for i, (h, d) in solved.items()},
                       [field.to_ring(p, ring, free) for p in rest],
                       [field.to_ring(x, ring, free) * scale for x in powers(chi_numerator, RHO_INDEX)])
@@ -315,7 +315,7 @@ def _balances(a_value: sp.Expr, b_value: sp.Expr) -> tuple[tuple[Balance, ...], 
     field, free = reduction.field, reduction.free
     out = []
     special: set[sp.Expr] = set()
-    for piece in _components(reduction.rest, field, free):
+    for piece in _components(reduction.rest, reduction.ring, field, free):
         basis6 = _lift(reduction, piece)
         basis = [g.as_expr() for g in basis6]
         if set(basis) == set(C):
@@ -324,7 +324,7 @@ def _balances(a_value: sp.Expr, b_value: sp.Expr) -> tuple[tuple[Balance, ...], 
         coefficients = [x.rem(piece) for x in reduction.charpoly]
         chi = sp.Add(*(sp.cancel(x.as_expr()) * RHO**k for k, x in enumerate(coefficients)))
         factors_ = tuple(sorted(_rho_factors(coefficients, field, free), key=lambda fm: sp.default_sort_key(fm[0])))
-        force = [reduction.images[i] if i in reduction.images else piece[0].ring.gens[free.index(i)]
+        force = [reduction.images[i] if i in reduction.images else reduction.ring.gens[free.index(i)]
                  for i in (3, 4, 5)]
         force_free = all(g.rem(piece) == 0 for g in force)
         out.append(Balance(tuple(basis), *_count([g.LM for g in basis6]), sp.expand(chi), factors_, force_free))

@@ -154,8 +154,7 @@ def test_elimination_then_lift_is_sympys_six_variable_basis(point_):
     av, bv = stiffness(*point_) if point_[1] != b else (sp.Integer(1), b)
     reduction = _reduction(av, bv)
     assert reduction.solved == (5, 4, 3, 2)
-    ring = reduction.rest[0].ring
-    ours = [g.as_expr() for g in _lift(reduction, groebner(reduction.rest, ring))]
+    ours = [g.as_expr() for g in _lift(reduction, groebner(reduction.rest, reduction.ring))]
     domain = sp.QQ.frac_field(b) if bv == b else sp.QQ
     theirs = sp.groebner(balance_equations(av, bv), *reversed(C), order="lex", domain=domain).exprs
     assert ours == list(theirs)
