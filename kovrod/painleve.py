@@ -124,13 +124,16 @@ class Balance:
         for an integer ``n`` (quadratic factors ``rho^2 - rho + p`` have the
         roots ``n, 1 - n``, so one integer root suffices).
         """
-        out = []
-        for factor, _ in self.factors:
-            if _integer_factor(factor) is None:
-                out.append(sp.factor(sp.fraction(sp.cancel(factor.xreplace({RHO: N})))[0]))
-        return out
+        return [_condition(factor) for factor, _ in self.factors if _integer_factor(factor) is None]
 
 
+@cache
+def _condition(factor: sp.Expr) -> sp.Expr:
+    """``numer(factor(rho = n))``, factored (memoised: the same factors recur at many places)."""
+    return sp.factor(sp.fraction(sp.cancel(factor.xreplace({RHO: N})))[0])
+
+
+@cache
 def _integer_factor(factor: sp.Expr) -> bool | None:
     poly = sp.Poly(factor, RHO)
     if any(c.free_symbols for c in poly.coeffs()):
