@@ -110,6 +110,84 @@ def eliminate(polys: Sequence[Poly], nvars: int, order: Sequence[int]) -> tuple[
     return solved, equations
 
 
+def leading(p: Poly, indices: Sequence[int]) -> tuple[tuple[int, ...], Poly]:
+    """The leading monomial of ``p`` in the variables ``indices`` (lex, the first the highest) and its coefficient.
+
+    The coefficient is a polynomial in the other variables.
+
+    >>> ctx = context(("x", "y", "t"))
+    >>> x, y, t = ctx.gens()
+    >>> leading(t * x * y + 2 * y**2 - t, (1, 0))
+    ((2, 0), 2)
+    """
+    top: tuple[int, ...] | None = None
+    terms: dict[tuple[int, ...], Any] = {}
+    for exps, coeff in p.terms():
+        monomial = tuple(exps[i] for i in indices)
+        if top is None or monomial > top:
+            top, terms = monomial, {}
+        if monomial == top:
+            exps = list(exps)
+            for i in indices:
+                exps[i] = 0
+            terms[tuple(exps)] = coeff
+    if top is None:
+        raise ZeroDivisionError("the zero polynomial has no leading monomial")
+    return top, p.context().from_dict(terms)
+
+
+def reduce(p: Poly, basis: Sequence[Poly], indices: Sequence[int]) -> tuple[Poly, Poly]:
+    """Pseudo-reduction of ``p`` modulo ``basis`` in the variables ``indices`` (lex): ``(r, m)`` with ``m p - r`` in
+    the ideal of ``basis`` and no term of ``r`` divisible by a leading monomial of ``basis``.
+
+    ``m`` is a product of the leading coefficients of ``basis``; when these are units of ``K`` (polynomials in the
+    parameters), ``r / m`` is the normal form of ``p`` over ``K``, exact.
+
+    >>> ctx = context(("x", "y", "t"))
+    >>> x, y, t = ctx.gens()
+    >>> reduce(x**3 + y, [t * x**2 - 1], (0, 1))
+    (x + y*t, t)
+    """
+    ctx = p.context()
+    leads = [leading(g, indices) for g in basis]
+    width = len(ctx.names())
+    r, out, m = p, ctx.constant(0), ctx.constant(1)
+    while r != 0:
+        monomial, coeff = leading(r, indices)
+        for g, (lm, lc) in zip(basis, leads):
+            if all(e >= f for e, f in zip(monomial, lm)):
+                exps = [0] * width
+                for i, e, f in zip(indices, monomial, lm):
+                    exps[i] = e - f
+                r = r * lc - coeff * ctx.from_dict({tuple(exps): 1}) * g
+                out, m = out * lc, m * lc
+                break
+        else:
+            exps = [0] * width
+            for i, e in zip(indices, monomial):
+                exps[i] = e
+            term = coeff * ctx.from_dict({tuple(exps): 1})
+            out, r = out + term, r - term
+    return out, m
+
+
+def _rename(p: Poly, ctx: flint.fmpq_mpoly_ctx) -> Poly:
+    """``p`` in the context ``ctx``, variables matched by name (a variable ``p`` has must be in ``ctx``)."""
+    source = p.context().names()
+    target = ctx.names()
+    positions = [target.index(name) if name in target else None for name in source]
+    out = {}
+    for exps, coeff in p.terms():
+        new = [0] * len(target)
+        for position, e in zip(positions, exps):
+            if e:
+                if position is None:
+                    raise ValueError(f"{p} involves a variable outside {target}")
+                new[position] = e
+        out[tuple(new)] = coeff
+    return ctx.from_dict(out)
+
+
 def factors(p: Poly, nvars: int) -> list[tuple[Poly, int]]:
     """The irreducible factors of ``p`` over ``Q(p)`` (positive degree in the first ``nvars`` variables).
 
@@ -164,6 +242,35 @@ class Field:
     def fraction(self, expr: sp.Expr) -> tuple[Poly, Poly]:
         """``(numerator, denominator)`` of a rational function of the variables and parameters (not reduced)."""
         return fraction_to_flint(expr, self.variables + self.parameters)
+
+    def specialise(self, fraction: tuple[Poly, Poly], source: Field, values: dict[sp.Symbol, sp.Expr]) -> tuple[Poly, Poly]:
+        """``N / D`` over ``source`` with its parameters replaced by ``values`` (rational functions of this field's
+        parameters), as ``(numerator, denominator)`` over this field; the same variables, a zero ``D`` refused.
+
+        >>> x, a, t = sp.symbols("x a t")
+        >>> generic, curve = Field((x,), (a,)), Field((x,), (t,))
+        >>> curve.specialise(generic.fraction(x / a + a), generic, {a: 1 / t})
+        (x*t^2 + 1, t)
+        """
+        if source.variables != self.variables:
+            raise ValueError("a specialisation keeps the variables")
+        symbols = list(source.variables + source.parameters) + [p for p in self.parameters
+                                                                if p not in source.parameters]
+        names = [symbol.name for symbol in symbols]
+        combined = context(tuple(names))
+        numerator, denominator = (_rename(q, combined) for q in fraction)
+        for parameter, value in values.items():
+            index = names.index(parameter.name)
+            if sp.sympify(value) == parameter:
+                continue
+            top, bottom = fraction_to_flint(value, symbols)
+            degree = max(numerator.degrees()[index], denominator.degrees()[index])
+            numerator = substitute(numerator, index, top, bottom) * bottom ** (degree - max(numerator.degrees()[index], 0))
+            denominator = (substitute(denominator, index, top, bottom)
+                           * bottom ** (degree - max(denominator.degrees()[index], 0)))
+        if denominator == 0:
+            raise ZeroDivisionError(f"{fraction[1]} vanishes at {values}")
+        return _rename(numerator, self.ctx), _rename(denominator, self.ctx)
 
     def ring(self, indices: Sequence[int]) -> PolyRing:
         """sympy's polynomial ring over ``K`` in the variables ``indices`` (in that order, lex)."""
@@ -221,4 +328,4 @@ class Field:
         return numerator, common
 
 
-__all__ = ["Field", "eliminate", "factors", "parametric", "powers", "primitive", "substitute"]
+__all__ = ["Field", "eliminate", "factors", "leading", "parametric", "powers", "primitive", "reduce", "substitute"]

@@ -48,7 +48,7 @@ from sympy.polys.groebnertools import groebner as ring_groebner
 from sympy.polys.rings import PolyElement, PolyRing
 
 from kovrod.checks import Check, identity_check
-from kovrod.elimination import Field, eliminate, factors, parametric, powers, primitive, substitute
+from kovrod.elimination import Field, eliminate, factors, parametric, powers, primitive, reduce, substitute
 from kovrod.kirchhoff import static_system
 from kovrod.params import Exact, stiffness
 from kovrod.poly import Poly, to_sympy
@@ -155,14 +155,22 @@ TOP_DOWN = tuple(range(len(C) - 1, -1, -1))
 """The balance coordinates from the highest (``c6``) to the lowest in the lexicographic order of the bases."""
 
 
-def _fractions(a_value: sp.Expr, b_value: sp.Expr, field: Field) -> list[tuple[Poly, Poly]]:
-    """``f_i(c) + w_i c_i = N_i / d_i`` as flint ``(N_i, d_i)``; each ``d_i`` is free of ``c`` (checked)."""
-    system = static_system(a_value, b_value)
+@cache
+def _generic_fractions() -> tuple[tuple[Poly, Poly], ...]:
+    """``f_i(c) + w_i c_i = N_i / d_i`` at symbolic ``(a, b)`` as flint ``(N_i, d_i)``; each ``d_i`` is free of ``c``
+    (checked)."""
+    field = _field(a, b)
+    system = static_system(a, b)
     values = dict(zip(STATE, C))
-    out = [field.fraction(f.xreplace(values) + w * c) for f, w, c in zip(system.rhs, WEIGHTS, C)]
+    out = tuple(field.fraction(f.xreplace(values) + w * c) for f, w, c in zip(system.rhs, WEIGHTS, C))
     if not all(parametric(d, field.nvars) for _, d in out):
         raise RuntimeError("a denominator of the static system depends on the state")
     return out
+
+
+def _fractions(a_value: sp.Expr, b_value: sp.Expr, field: Field) -> list[tuple[Poly, Poly]]:
+    """The fractions ``N_i / d_i`` at ``(a, b) = (a_value, b_value)``: the symbolic ones with ``a, b`` substituted."""
+    return [field.specialise(f, _field(a, b), {a: a_value, b: b_value}) for f in _generic_fractions()]
 
 
 def _determinant(rows: list[list[Poly]], one: Poly) -> Poly:
@@ -250,14 +258,14 @@ def _denominators(basis: Sequence[PolyElement], field: Field) -> set[sp.Expr]:
     return out
 
 
-def _rho_factors(coefficients: Sequence[PolyElement], field: Field, free: tuple[int, ...]) -> list[tuple[sp.Expr, int]]:
-    """The irreducible factors of positive degree in ``rho`` of ``sum_k coefficients[k] rho^k``, monic in ``rho``."""
-    rho = field.ctx.gens()[RHO_INDEX]
-    parts = [field.from_ring(x, free) for x in coefficients]
-    common = field.ctx.constant(1)
-    for _, d in parts:
-        common = common * d / common.gcd(d)
-    numerator = sum((n * (common / d) * rho**k for k, (n, d) in enumerate(parts)), field.ctx.constant(0))
+def _quotient(numerator: Poly, denominator: Poly, symbols: Sequence[sp.Symbol]) -> sp.Expr:
+    """``numerator / denominator`` as a sympy expression, their gcd divided out first (in flint)."""
+    common = numerator.gcd(denominator)
+    return to_sympy(numerator / common, symbols) / to_sympy(denominator / common, symbols)
+
+
+def _rho_factors(numerator: Poly, field: Field) -> list[tuple[sp.Expr, int]]:
+    """The irreducible factors of positive degree in ``rho`` of ``numerator``, monic in ``rho``."""
     symbols = field.variables + field.parameters
     return [(sp.Poly(to_sympy(primitive(f), symbols), RHO).monic().as_expr(), m)
             for f, m in numerator.factor()[1] if f.degrees()[RHO_INDEX] > 0]
@@ -273,8 +281,8 @@ class _Reduction:
     ring: PolyRing
     images: dict[int, PolyElement]
     rest: list[PolyElement]
-    charpoly: list[PolyElement]
-    """``det(rho - K(c))`` with the solved coordinates substituted: its coefficients of ``rho^0, rho^1, ...``."""
+    charpoly: tuple[Poly, Poly]
+    """``det(rho - K(c))`` with the solved coordinates substituted, as flint ``(numerator, denominator)``."""
 
 
 @cache
@@ -297,11 +305,10 @@ def _reduction(a_value: sp.Expr, b_value: sp.Expr) -> _Reduction:
         degree = chi_numerator.degrees()[i]
         chi_numerator = substitute(chi_numerator, i, h, d)
         chi_denominator *= d**degree
-    scale = 1 / field.scalar(chi_denominator)
     return _Reduction(field, tuple(i for i in TOP_DOWN if i in solved), free, ring,
                       {i: field.to_ring(h, ring, free) * (1 / field.scalar(d)) for i, (h, d) in solved.items()},
                       [field.to_ring(p, ring, free) for p in rest],
-                      [field.to_ring(x, ring, free) * scale for x in powers(chi_numerator, RHO_INDEX)])
+                      (chi_numerator, chi_denominator))
 
 
 def _lift(reduction: _Reduction, piece: list[PolyElement]) -> list[PolyElement]:
@@ -316,6 +323,7 @@ def _lift(reduction: _Reduction, piece: list[PolyElement]) -> list[PolyElement]:
 def _balances(a_value: sp.Expr, b_value: sp.Expr) -> tuple[tuple[Balance, ...], tuple[sp.Expr, ...]]:
     reduction = _reduction(a_value, b_value)
     field, free = reduction.field, reduction.free
+    symbols = field.variables + field.parameters
     out = []
     special: set[sp.Expr] = set()
     for piece in _components(reduction.rest, reduction.ring, field, free):
@@ -324,9 +332,11 @@ def _balances(a_value: sp.Expr, b_value: sp.Expr) -> tuple[tuple[Balance, ...], 
         if set(basis) == set(C):
             continue  # the trivial solution c = 0 is not a balance
         special |= _denominators(basis6, field)
-        coefficients = [x.rem(piece) for x in reduction.charpoly]
-        chi = sp.Add(*(sp.cancel(x.as_expr()) * RHO**k for k, x in enumerate(coefficients)))
-        factors_ = tuple(sorted(_rho_factors(coefficients, field, free), key=lambda fm: sp.default_sort_key(fm[0])))
+        numerator, multiplier = reduce(reduction.charpoly[0], [field.from_ring(g, free)[0] for g in piece], free)
+        denominator = multiplier * reduction.charpoly[1]
+        chi = sp.Add(*(sp.cancel(_quotient(x, denominator, symbols)) * RHO**k
+                       for k, x in enumerate(powers(numerator, RHO_INDEX))))
+        factors_ = tuple(sorted(_rho_factors(numerator, field), key=lambda fm: sp.default_sort_key(fm[0])))
         force = [reduction.images[i] if i in reduction.images else reduction.ring.gens[free.index(i)]
                  for i in (3, 4, 5)]
         force_free = all(g.rem(piece) == 0 for g in force)

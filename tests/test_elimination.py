@@ -104,3 +104,27 @@ def test_a_field_without_parameters_is_the_rationals():
     element = field.to_ring(to_flint(x / 2 + 3, (x,)), ring, (0,))
     assert element.as_expr() == x / 2 + 3 and field.domain == sp.QQ
     assert field.from_ring(element, (0,))[1] == 1
+
+
+def test_reduce_is_sympys_normal_form_over_the_field():
+    """r / m equals sympy's remainder modulo the same (Gröbner) basis over Q(t, u), lex with y > x."""
+    from kovrod.elimination import reduce
+
+    domain = sp.QQ.frac_field(t, u)
+    basis = sp.groebner([t * x**2 - u, y**2 - t * x * y + u], y, x, order="lex", domain=domain)
+    numerators = [flint_(sp.fraction(sp.together(g))[0]) for g in basis.exprs]
+    p = y**3 * x + t * x**3 - u * y + x * y**2 * u**2
+    r, m = reduce(flint_(p), numerators, (1, 0))
+    expected = basis.reduce(p)[1]
+    assert sp.cancel(to_sympy(r, SYMBOLS) / to_sympy(m, SYMBOLS) - expected) == 0
+
+
+def test_specialise_is_the_substitution():
+    """N/D over Q(t, u) with t = 2 s/(s - 1), u = 3: the same rational function as sympy's substitution."""
+    s = sp.Symbol("s")
+    curve = Field((x, y), (s,))
+    expr = (x * t - y**2 / u) / (t + u)
+    values = {t: 2 * s / (s - 1), u: sp.Integer(3)}
+    numerator, denominator = curve.specialise(FIELD.fraction(expr), FIELD, values)
+    symbols = curve.variables + curve.parameters
+    assert sp.cancel(to_sympy(numerator, symbols) / to_sympy(denominator, symbols) - expr.subs(values)) == 0

@@ -164,9 +164,11 @@ def test_characteristic_polynomial_is_sympys_determinant():
     """det(rho - K(c)) on flint, with c6, c5, c4, c3 substituted, against sympy's charpoly of kovalevskaya_matrix
     at symbolic (a, b) with the same substitution."""
     from kovrod.painleve import _reduction
+    from kovrod.poly import to_sympy
 
     reduction = _reduction(a, b)
-    ours = sum(x.as_expr() * RHO**k for k, x in enumerate(reduction.charpoly))
+    symbols = reduction.field.variables + reduction.field.parameters
+    ours = to_sympy(reduction.charpoly[0], symbols) / to_sympy(reduction.charpoly[1], symbols)
     values = {C[i]: reduction.images[i].as_expr() for i in reduction.solved}
     theirs = kovalevskaya_matrix().xreplace(values).charpoly(RHO).as_expr()
     assert sp.cancel(ours - theirs) == 0
