@@ -15,9 +15,14 @@ nor the zero set.
 * :func:`factors` gives the irreducible factors over ``K`` (Gauss: a
   factorisation of the numerator over ``Q[x, p]``, the pure-``p`` content
   dropped).
+* :func:`reduce` is the normal form modulo a basis over ``K`` by
+  pseudo-division (the multiplier, a product of leading coefficients in
+  ``Q[p]``, is returned: the quotient is exact).
 * :class:`Field` converts to and from sympy's sparse polynomials over ``K``
   (``sympy.polys.rings``), where the Gröbner bases of the small remaining
-  systems are computed.
+  systems are computed, and specialises the parameters
+  (:meth:`Field.specialise`: ``p`` replaced by rational functions of fewer
+  parameters, or numbers).
 
 >>> import sympy as sp
 >>> x, y, t = sp.symbols("x y t")
@@ -82,7 +87,8 @@ def parametric(p: Poly, nvars: int) -> bool:
     return all(d <= 0 for d in p.degrees()[:nvars])
 
 
-def eliminate(polys: Sequence[Poly], nvars: int, order: Sequence[int]) -> tuple[dict[int, tuple[Poly, Poly]], list[Poly]]:
+def eliminate(polys: Sequence[Poly], nvars: int,
+              order: Sequence[int]) -> tuple[dict[int, tuple[Poly, Poly]], list[Poly]]:
     """Solve the variables of ``order``, one after the other, from equations ``u x + r = 0`` with ``u`` in ``Q[p]``.
 
     Stops at the first variable of ``order`` that no equation gives that
@@ -140,8 +146,9 @@ def reduce(p: Poly, basis: Sequence[Poly], indices: Sequence[int]) -> tuple[Poly
     """Pseudo-reduction of ``p`` modulo ``basis`` in the variables ``indices`` (lex): ``(r, m)`` with ``m p - r`` in
     the ideal of ``basis`` and no term of ``r`` divisible by a leading monomial of ``basis``.
 
-    ``m`` is a product of the leading coefficients of ``basis``; when these are units of ``K`` (polynomials in the
-    parameters), ``r / m`` is the normal form of ``p`` over ``K``, exact.
+    ``m`` is a product of factors of the leading coefficients of ``basis`` (each step multiplies by
+    ``lc / gcd(lc, c)``, ``c`` the coefficient being cancelled); when these are units of ``K`` (polynomials in
+    the parameters), ``r / m`` is the normal form of ``p`` over ``K``, exact.
 
     >>> ctx = context(("x", "y", "t"))
     >>> x, y, t = ctx.gens()
@@ -159,8 +166,10 @@ def reduce(p: Poly, basis: Sequence[Poly], indices: Sequence[int]) -> tuple[Poly
                 exps = [0] * width
                 for i, e, f in zip(indices, monomial, lm):
                     exps[i] = e - f
-                r = r * lc - coeff * ctx.from_dict({tuple(exps): 1}) * g
-                out, m = out * lc, m * lc
+                common = lc.gcd(coeff)
+                scale = lc / common
+                r = r * scale - (coeff / common) * ctx.from_dict({tuple(exps): 1}) * g
+                out, m = out * scale, m * scale
                 break
         else:
             exps = [0] * width
@@ -243,7 +252,8 @@ class Field:
         """``(numerator, denominator)`` of a rational function of the variables and parameters (not reduced)."""
         return fraction_to_flint(expr, self.variables + self.parameters)
 
-    def specialise(self, fraction: tuple[Poly, Poly], source: Field, values: dict[sp.Symbol, sp.Expr]) -> tuple[Poly, Poly]:
+    def specialise(self, fraction: tuple[Poly, Poly], source: Field,
+                   values: dict[sp.Symbol, sp.Expr]) -> tuple[Poly, Poly]:
         """``N / D`` over ``source`` with its parameters replaced by ``values`` (rational functions of this field's
         parameters), as ``(numerator, denominator)`` over this field; the same variables, a zero ``D`` refused.
 
@@ -264,10 +274,9 @@ class Field:
             if sp.sympify(value) == parameter:
                 continue
             top, bottom = fraction_to_flint(value, symbols)
-            degree = max(numerator.degrees()[index], denominator.degrees()[index])
-            numerator = substitute(numerator, index, top, bottom) * bottom ** (degree - max(numerator.degrees()[index], 0))
-            denominator = (substitute(denominator, index, top, bottom)
-                           * bottom ** (degree - max(denominator.degrees()[index], 0)))
+            degrees = [max(q.degrees()[index], 0) for q in (numerator, denominator)]
+            numerator, denominator = (substitute(q, index, top, bottom) * bottom ** (max(degrees) - d)
+                                      for q, d in zip((numerator, denominator), degrees))
         if denominator == 0:
             raise ZeroDivisionError(f"{fraction[1]} vanishes at {values}")
         return _rename(numerator, self.ctx), _rename(denominator, self.ctx)

@@ -186,7 +186,10 @@ def _determinant(rows: list[list[Poly]], one: Poly) -> Poly:
 
 
 def _charpoly(fractions: list[tuple[Poly, Poly]], field: Field) -> tuple[Poly, Poly]:
-    """``det(rho - K(c))`` as ``(numerator, denominator)``: ``K = diag(1/d) DN``, so ``d_1...d_6 chi = det(rho diag(d) - DN)``."""
+    """``det(rho - K(c))`` as ``(numerator, denominator)``.
+
+    ``K = diag(1/d) DN``, so ``d_1...d_6 chi = det(rho diag(d) - DN)``.
+    """
     rho = field.ctx.gens()[RHO_INDEX]
     rows = [[(rho * d if i == j else 0) - numerator.derivative(j) for j in range(len(C))]
             for i, (numerator, d) in enumerate(fractions)]
@@ -196,7 +199,8 @@ def _charpoly(fractions: list[tuple[Poly, Poly]], field: Field) -> tuple[Poly, P
     return _determinant(rows, field.ctx.constant(1)), denominator
 
 
-def _components(polys: list[PolyElement], ring: PolyRing, field: Field, free: tuple[int, ...]) -> list[list[PolyElement]]:
+def _components(polys: list[PolyElement], ring: PolyRing, field: Field,
+                free: tuple[int, ...]) -> list[list[PolyElement]]:
     """Split the solution set, ``V(I) = V(I + f_1) u V(I + f_2) u ...``, wherever a basis element factors.
 
     Returns the reduced lex Gröbner bases of the pieces (none of whose elements factor), without repetitions.
