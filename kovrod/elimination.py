@@ -292,7 +292,8 @@ class Field:
             c = p.coefficient(0) if p.terms() else flint.fmpq(0)
             return sp.QQ(int(c.numerator), int(c.denominator))
         inner = self.domain.field.ring
-        numer = inner.from_dict({exps[n:]: sp.QQ(int(c.numerator), int(c.denominator)) for exps, c in p.terms()})
+        numer = inner.from_dict({tuple(int(e) for e in exps[n:]): sp.QQ(int(c.numerator), int(c.denominator))
+                                 for exps, c in p.terms()})
         return self.domain.field.new(numer)
 
     def to_ring(self, p: Poly, ring: PolyRing, indices: Sequence[int]) -> PolyElement:
@@ -302,7 +303,7 @@ class Field:
         for exps, c in p.terms():
             if any(exps[j] for j in range(n) if j not in indices):
                 raise ValueError(f"{p} involves variables outside {[self.variables[i] for i in indices]}")
-            buckets.setdefault(tuple(exps[i] for i in indices), {})[exps[n:]] = c
+            buckets.setdefault(tuple(int(exps[i]) for i in indices), {})[exps[n:]] = c
         out = {}
         for monomial, coefficients in buckets.items():
             out[monomial] = self.scalar(self.ctx.from_dict({(0,) * n + k: c for k, c in coefficients.items()}))

@@ -1,6 +1,7 @@
 """Tests of kovrod.painleve: balances, Kovalevskaya exponents, integrality, pairing."""
 
 import json
+import os
 import subprocess
 import sys
 
@@ -172,3 +173,22 @@ def test_characteristic_polynomial_is_sympys_determinant():
     values = {C[i]: reduction.images[i].as_expr() for i in reduction.solved}
     theirs = kovalevskaya_matrix().xreplace(values).charpoly(RHO).as_expr()
     assert sp.cancel(ours - theirs) == 0
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("ground_types", ["flint", "python"])
+@pytest.mark.parametrize(("reference", "args"), [("reference_painleve.json", []),
+                                                 ("reference_painleve_half.json", ["--a", "1/2", "--b", "1"])])
+def test_output_equals_the_groebner_engine(reference, args, ground_types):
+    """The JSON of ``painleve`` (the plane, and the Kovalevskaya point) against the files written by the previous
+    engine (six-variable lex Gröbner bases over Q(a, b), Q(t) or Q and sympy's factor_list; main at 99fbbc1),
+    under both of sympy's ground types: every balance, exponent, special curve, integer place and check."""
+    from pathlib import Path
+
+    expected = (Path(__file__).parent / "data" / reference).read_text()
+    env = dict(os.environ, SYMPY_GROUND_TYPES=ground_types)
+    result = subprocess.run([sys.executable, "-m", "kovrod.derive", "painleve", *args, "--format", "json"],
+                            capture_output=True, text=True, timeout=600, env=env)
+    assert result.returncode == 0, result.stderr
+    assert json.loads(result.stdout) == json.loads(expected)
+    assert result.stdout == expected  # byte for byte
