@@ -1,6 +1,7 @@
 """Tests of kovrod.painleve: balances, Kovalevskaya exponents, integrality, pairing."""
 
 import json
+import os
 import subprocess
 import sys
 
@@ -140,3 +141,54 @@ def test_cli_painleve_json_at_the_kovalevskaya_point():
     assert data["all_integer"] is True
     assert "differ from those at generic points" in data["warning"]
     assert all(c["status"] == "proved" for c in data["checks"])
+
+
+@pytest.mark.parametrize("point_", [(sp.Rational(1, 3), sp.Rational(2, 7)), (HALF, 1), (2, 2), (1, b)])
+def test_elimination_then_lift_is_sympys_six_variable_basis(point_):
+    """Solving c6, c5, c4, c3 and lifting the basis in (c2, c1) gives the reduced lex basis that sympy computes
+    from the six balance equations directly (one oracle: sympy's Buchberger in all six coordinates)."""
+    from sympy.polys.groebnertools import groebner
+
+    from kovrod.painleve import _lift, _reduction
+    from kovrod.params import stiffness
+
+    av, bv = stiffness(*point_) if point_[1] != b else (sp.Integer(1), b)
+    reduction = _reduction(av, bv)
+    assert reduction.solved == (5, 4, 3, 2)
+    ours = [g.as_expr() for g in _lift(reduction, groebner(reduction.rest, reduction.ring))]
+    domain = sp.QQ.frac_field(b) if bv == b else sp.QQ
+    theirs = sp.groebner(balance_equations(av, bv), *reversed(C), order="lex", domain=domain).exprs
+    assert ours == list(theirs)
+
+
+def test_characteristic_polynomial_is_sympys_determinant():
+    """det(rho - K(c)) on flint, with c6, c5, c4, c3 substituted, against sympy's charpoly of kovalevskaya_matrix
+    at symbolic (a, b) with the same substitution."""
+    from kovrod.painleve import _reduction
+    from kovrod.poly import to_sympy
+
+    reduction = _reduction(a, b)
+    symbols = reduction.field.variables + reduction.field.parameters
+    ours = to_sympy(reduction.charpoly[0], symbols) / to_sympy(reduction.charpoly[1], symbols)
+    values = {C[i]: reduction.images[i].as_expr() for i in reduction.solved}
+    theirs = kovalevskaya_matrix().xreplace(values).charpoly(RHO).as_expr()
+    assert sp.cancel(ours - theirs) == 0
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("ground_types", ["flint", "python"])
+@pytest.mark.parametrize(("reference", "args"), [("reference_painleve.json", []),
+                                                 ("reference_painleve_half.json", ["--a", "1/2", "--b", "1"])])
+def test_output_equals_the_groebner_engine(reference, args, ground_types):
+    """The JSON of ``painleve`` (the plane, and the Kovalevskaya point) against the files written by the previous
+    engine (six-variable lex Gröbner bases over Q(a, b), Q(t) or Q and sympy's factor_list; main at 99fbbc1),
+    under both of sympy's ground types: every balance, exponent, special curve, integer place and check."""
+    from pathlib import Path
+
+    expected = (Path(__file__).parent / "data" / reference).read_text()
+    env = dict(os.environ, SYMPY_GROUND_TYPES=ground_types)
+    result = subprocess.run([sys.executable, "-m", "kovrod.derive", "painleve", *args, "--format", "json"],
+                            capture_output=True, text=True, timeout=600, env=env)
+    assert result.returncode == 0, result.stderr
+    assert json.loads(result.stdout) == json.loads(expected)
+    assert result.stdout == expected  # byte for byte
