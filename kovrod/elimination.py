@@ -28,8 +28,8 @@ nor the zero set.
 >>> x, y, t = sp.symbols("x y t")
 >>> field = Field((x, y), (t,))
 >>> p = field.numerator(t * x - y**2)
->>> [str(f) for f, _ in factors(p * field.numerator(y + 1), 2)]
-['y + 1', 'x*t - y^2']
+>>> tuple(str(f) for f, _ in factors(p * field.numerator(y + 1), 2))
+('y + 1', 'x*t - y^2')
 >>> solved, rest = eliminate([p, field.numerator(x + y - 1)], 2, (0,))
 >>> solved[0], rest
 ((y^2, t), [y^2 + y*t - t])

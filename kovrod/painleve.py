@@ -31,8 +31,8 @@ met on the way are returned as the parameter curves where balances may merge,
 disappear to infinity or appear; at an exact point the computation over Q is
 exact and its solution count is compared with the generic one.
 
->>> [(b.dimension, b.count) for b in balances("1/2", 1)]
-[(0, 2), (1, 0)]
+>>> tuple((b.dimension, b.count) for b in balances("1/2", 1))
+((0, 2), (1, 0))
 """
 
 from __future__ import annotations
@@ -375,8 +375,8 @@ def special_parameters(a_value: Exact | sp.Expr | None = None, b_value: Exact | 
 def pairing_checks(a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None) -> list[Check]:
     """At every balance with ``g != 0``: ``chi = (rho-3)(rho-4) p(rho)`` with ``p(1 - rho) = p(rho)``.
 
-    >>> [c.status for c in pairing_checks("1/2", 1)]
-    ['proved', 'proved']
+    >>> tuple(c.status for c in pairing_checks("1/2", 1))
+    ('proved', 'proved')
     """
     out = []
     for i, balance in enumerate(balances(a_value, b_value)):
