@@ -33,6 +33,7 @@ version (about 20 s: [0, 10], odefun and target T1 at 20 digits, 256 trajectorie
 notebook does when no CSV is present.
 
     python benchmarks/work_precision.py --publish
+    python benchmarks/work_precision.py --targets   # the two T2 ratios only (about a minute)
 """
 
 from __future__ import annotations
@@ -199,15 +200,17 @@ def heyoka_direct(system: System, starts: np.ndarray, s_end: float, tol: float, 
     Scalar mode loops ``taylor_adaptive`` over the trajectories; batch mode loops
     ``taylor_adaptive_batch`` (heyoka's recommended SIMD size) over groups of trajectories.
     Each trajectory is reset and propagated with ``propagate_until``; the integrator is compiled
-    once per (system, tol, mode) and the compilation is not timed.
+    once per (system, tol, mode) and the compilation is not timed.  The equations go from the
+    System's sympy right-hand sides to heyoka by ``heyoka.from_sympy`` here, not through kovrod's
+    wrapper (whose parameter handling the Kovalevskaya system does not need: its rationals are dyadic).
     """
     import heyoka as hy
 
-    from kovrod.numeric.backends import _heyoka_system
-
-    equations, _ = _heyoka_system(system)
     key = (system, tol, batch)
     if key not in _DIRECT:
+        variables = hy.make_vars(*[v.name for v in system.variables])
+        mapping = dict(zip(system.variables, variables))
+        equations = [(v, hy.from_sympy(f, mapping)) for v, f in zip(variables, system.rhs)]
         if batch:
             _DIRECT[key] = hy.taylor_adaptive_batch(equations, np.zeros((6, hy.recommended_simd_size())), tol=tol)
         else:
@@ -286,6 +289,54 @@ def batch_problem(count: int, repeats: int) -> list[dict[str, Any]]:
     return rows
 
 
+TARGET_REPEATS = 7
+
+
+def targets(count: int = 4096, tol: float = 1e-12, repeats: int = TARGET_REPEATS) -> list[str]:
+    """The two per-trajectory targets of T2 alone, at ``count`` trajectories over [0, 10] and ``tol``.
+
+    Four contenders, timed round robin in this one process (CPU time, ``time.process_time``), each
+    ``repeats`` times: kovrod's batched float64 Taylor, heyoka's scalar integrator and its batch mode
+    called directly (:func:`heyoka_direct`: heyoka's own API, the same equations, tolerance and end
+    point, final states only), and ``integrate(method="heyoka")``.  Prints and returns the ratios
+    built-in Taylor / heyoka scalar (target <= 3) and wrapper / heyoka batch direct (target <= 1.10),
+    of the best times and of the median times, and checks that the wrapper's final states equal
+    heyoka's batch mode called directly.
+    """
+    system = static_system("1/2", 1)
+    starts = random_starts(count)
+    calls = {
+        "taylor": lambda: integrate(system, starts, 10.0, tol=tol).final,
+        "heyoka scalar": lambda: heyoka_direct(system, starts, 10.0, tol, batch=False),
+        "heyoka batch": lambda: heyoka_direct(system, starts, 10.0, tol, batch=True),
+        "integrate heyoka": lambda: integrate(system, starts, 10.0, tol=tol, method="heyoka").final,
+    }
+    finals = {name: call() for name, call in calls.items()}  # compile outside the timing
+    times: dict[str, list[float]] = {name: [] for name in calls}
+    for _ in range(repeats):
+        for name, call in calls.items():
+            start = time.process_time()
+            call()
+            times[name].append(time.process_time() - start)
+    best = {name: min(values) for name, values in times.items()}
+    median = {name: float(np.median(values)) for name, values in times.items()}
+    lines = [f"{count} trajectories over [0, 10], tol {tol:.0e}, CPU time per trajectory, {repeats} interleaved "
+             "repeats (best / median):"]
+    lines += [f"  {name:<18} {1e6 * best[name] / count:7.2f} / {1e6 * median[name] / count:7.2f} us"
+              for name in calls]
+    for what, num, den, target in (("built-in Taylor / heyoka scalar (direct)", "taylor", "heyoka scalar", 3.0),
+                                   ("built-in Taylor / heyoka batch (direct)", "taylor", "heyoka batch", None),
+                                   ("integrate(method='heyoka') / heyoka batch (direct)", "integrate heyoka",
+                                    "heyoka batch", 1.10)):
+        goal = "" if target is None else f" (target <= {target:.2f})"
+        lines.append(f"  {what}: best {best[num] / best[den]:.3f}, median {median[num] / median[den]:.3f}{goal}")
+    same = np.array_equal(finals["integrate heyoka"], finals["heyoka batch"])
+    gap = float(np.max(np.abs(finals["taylor"] - finals["heyoka scalar"])))
+    lines.append(f"  wrapper final states identical to heyoka batch direct: {same}; "
+                 f"max |taylor - heyoka scalar| = {gap:.1e}")
+    return lines
+
+
 def run(quick: bool = False, out: Path | None = None, repeats: int = 3, budget: float = 15.0,
         batch: int = 4096) -> list[dict[str, Any]]:
     """Run the benchmark; write the CSV (and PNG if matplotlib is there) to ``out``; return the rows."""
@@ -361,8 +412,14 @@ def main(argv: Sequence[str] | None = None) -> None:
     parser.add_argument("--budget", type=float, default=15.0, help="time budget per call, seconds")
     parser.add_argument("--batch", type=int, default=4096, help="trajectories of target T2")
     parser.add_argument("--out", type=Path, default=HERE / "results")
+    parser.add_argument("--targets", action="store_true",
+                        help="only the two T2 ratios at tol 1e-12 (--batch trajectories, 7 interleaved repeats)")
     args = parser.parse_args(argv)
     start = time.perf_counter()
+    if args.targets:
+        for line in targets(args.batch, repeats=max(TARGET_REPEATS, args.repeats)):
+            print(line, flush=True)
+        return
     rows = run(args.quick, args.out, args.repeats, args.budget, args.batch)
     for line in ratios(rows):
         print(line)

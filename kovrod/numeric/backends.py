@@ -24,6 +24,7 @@ import time
 from collections.abc import Callable
 from functools import cache
 from importlib import import_module
+from operator import itemgetter
 from typing import Any
 
 import mpmath
@@ -216,30 +217,31 @@ def heyoka_batch(system: System, start: np.ndarray, grid: np.ndarray, tol: float
     until = not np.any(grid[:-1])  # outputs at s = 0 and at the end only
     if until:
         out[:, :, :-1] = np.moveaxis(states, 2, 1)[:, :, None]
-    reports, end = [], float(grid[-1])
-    state = ta.state  # a view of the integrator's state
+    end, max_steps, with_pars = float(grid[-1]), budget.max_steps, pars.shape[1] > 0
+    state, final = ta.state, out[:, :, -1]  # views: the integrator's state, the end states of all groups
+    reports: list[Any] = []  # the lanes' (outcome, min h, max h, steps), all groups in a row
 
     def run(group: int) -> None:
         ta.set_time(zero)
         state[:] = states[group]
-        if pars.shape[1]:
+        if with_pars:
             ta.pars[:] = pars[group]
         if until:
-            ta.propagate_until(end, budget.max_steps, *tail)
-            out[group, :, -1] = state.T
+            ta.propagate_until(end, max_steps, *tail)
+            final[group] = state.T
         else:
-            out[group] = np.moveaxis(ta.propagate_grid(lanes, budget.max_steps, *tail)[1], 2, 0)
+            out[group] = np.moveaxis(ta.propagate_grid(lanes, max_steps, *tail)[1], 2, 0)
 
     for group in range(groups):
         run(group)
-        reports.append(ta.propagate_res)
+        reports += ta.propagate_res  # the step counts: 4 tuples per group, read once (about 2 us)
         if stopped:  # the time budget: the callback stopped this group
-            _batch_failure(hy, reports[-1], rows[group], ta.time, budget)
-    steps = np.array([[taken for _, _, _, taken in report] for report in reports], dtype=int)
+            _batch_failure(hy, ta.propagate_res, rows[group], ta.time, budget)
+    steps = np.fromiter(map(itemgetter(3), reports), dtype=int, count=groups * size).reshape(groups, size)
     # The other stops short of the end show without a test per group: a non-finite state leaves NaN or
     # infinity in the lane (heyoka fills the grid points it did not reach with NaN), the step limit leaves
     # max_steps steps.  A group so flagged is integrated again (deterministically) to read where it stopped.
-    suspect = (~np.isfinite(out).all(axis=(2, 3))) | (steps >= budget.max_steps)
+    suspect = (~np.isfinite(out).all(axis=(2, 3))) | (steps >= max_steps)
     for group in np.flatnonzero(suspect.any(axis=1)):
         run(group)
         _batch_failure(hy, ta.propagate_res, rows[group], ta.time, budget)

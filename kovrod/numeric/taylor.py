@@ -248,7 +248,9 @@ def taylor_coefficients(numbers: Numbers, state: np.ndarray, order: int, arithme
 
     The same code runs on float64 arrays and on fixed-point integers (:class:`Arithmetic`).
     With a ``workspace`` dict the arrays are reused between calls (the result is then a view
-    that the next call overwrites).
+    that the next call overwrites).  The product nodes at the last order, ``C[order, n:]``, enter
+    no coefficient and are not computed (NaN, or ``None`` in fixed point): the largest Cauchy sums
+    of all, an eighth of the work at order 15, saved.
 
     >>> import sympy as sp
     >>> from kovrod.system import System
@@ -263,6 +265,7 @@ def taylor_coefficients(numbers: Numbers, state: np.ndarray, order: int, arithme
     dtype = arithmetic.dtype
     coefficients = _buffer(workspace, "coefficients", (order + 1, terms, batch), dtype)
     coefficients[0, :n] = state
+    coefficients[order, n:] = None if arithmetic.shift else math.nan
     if arithmetic.shift == 0 and batch >= VIEW_BATCH:
         return _float_coefficients(numbers, coefficients, order, workspace)
     # The operands of each level, gathered once per order: the Cauchy sums then read plain views.
@@ -274,6 +277,8 @@ def taylor_coefficients(numbers: Numbers, state: np.ndarray, order: int, arithme
             if m == 1:
                 rate = rate + numbers.constant
             coefficients[m, :n] = arithmetic.divide(rate, m)
+        if m == order:
+            break
         for (rows, both), gathered in zip(numbers.gathers, operands):
             gathered[m] = coefficients[m, both]
             half = len(both) // 2
@@ -287,22 +292,23 @@ def _float_coefficients(numbers: Numbers, coefficients: np.ndarray, order: int,
     """The float64 recurrence, one Cauchy sum per product node read straight from ``coefficients``.
 
     The operands ``C[:m+1, i]`` and ``C[m::-1, j]`` are views, so no operand is gathered or copied,
-    and each sum is written in place; with shared coefficients the division by ``m`` is folded into
-    the matrix (``(M/m) x`` instead of ``(M x)/m``: the same value up to one rounding).  The views are
-    made once per buffer and kept in ``workspace`` (the buffer is reused from step to step while the
-    batch keeps its size).
+    and each sum is written in place.  With shared coefficients the division by ``m`` is folded into
+    the matrix (``(M/m) x`` instead of ``(M x)/m``: the same value up to one rounding), and the product
+    reads only the span of columns that are not all zero.  The views and the scaled matrices are made
+    once per buffer and kept in ``workspace`` (the buffer is reused from step to step while the batch
+    keeps its size).
     """
-    key = (coefficients.__array_interface__["data"][0], coefficients.shape, coefficients.strides, numbers.gathers)
+    key = (coefficients.__array_interface__["data"][0], coefficients.shape, coefficients.strides, numbers.gathers,
+           id(numbers.matrix))
     held = None if workspace is None else workspace.get("plan")
     if held is None or held[0] != key:
-        held = (key, _float_plan(numbers, coefficients, order))
+        held = (key, _float_plan(numbers, coefficients, order), numbers.matrix)  # the matrix kept: its id stays
         if workspace is not None:
             workspace["plan"] = held
     matrix, constant = numbers.matrix, numbers.constant
-    shared = matrix.ndim == 2
-    for m, (previous, state, sums) in enumerate(held[1]):
-        if m and shared:  # x[m] = (M / m) x[m - 1] (+ c at m = 1), straight into place
-            np.matmul(matrix / m, previous, out=state)
+    for m, (scaled, previous, state, sums) in enumerate(held[1]):
+        if scaled is not None:  # x[m] = (M / m) x[m - 1] (+ c at m = 1), straight into place
+            np.matmul(scaled, previous, out=state)
             if m == 1:
                 state += constant
         elif m:
@@ -315,16 +321,23 @@ def _float_coefficients(numbers: Numbers, coefficients: np.ndarray, order: int,
     return coefficients
 
 
-def _float_plan(numbers: Numbers, coefficients: np.ndarray, order: int) -> list[tuple[Any, Any, list]]:
-    """Per order ``m``: the views ``C[m-1]``, ``C[m, :n]`` and, per node (level by level, so every
-    operand is computed before it is used), its operands ``C[:m+1, i]``, ``C[m::-1, j]`` and ``C[m, row]``."""
-    n, nodes = numbers.n, []
+def _float_plan(numbers: Numbers, coefficients: np.ndarray, order: int) -> list[tuple[Any, Any, Any, list]]:
+    """Per order ``m``: the matrix ``M / m`` on its columns that are not all zero (shared coefficients;
+    else ``None``), the views ``C[m-1]`` (those columns), ``C[m, :n]`` and, per node (level by level, so
+    every operand is computed before it is used, and none at the last order), its operands
+    ``C[:m+1, i]``, ``C[m::-1, j]`` and ``C[m, row]``."""
+    n, nodes, matrix = numbers.n, [], numbers.matrix
     for where, both in numbers.gathers:
         targets = range(where.start, where.stop) if isinstance(where, slice) else where
         half = len(both) // 2
         nodes += [(int(row), int(i), int(j)) for row, i, j in zip(targets, both[:half], both[half:])]
-    return [(coefficients[m - 1] if m else None, coefficients[m, :n],
-             [(coefficients[: m + 1, i], coefficients[m::-1, j], coefficients[m, row]) for row, i, j in nodes])
+    shared = matrix.ndim == 2
+    used = np.flatnonzero(matrix.any(axis=0)) if shared else np.arange(matrix.shape[-1])
+    columns = slice(int(used[0]), int(used[-1]) + 1) if used.size else slice(0, 0)
+    return [(matrix[:, columns] / m if m and shared else None, coefficients[m - 1, columns if shared else slice(None)]
+             if m else None, coefficients[m, :n],
+             [(coefficients[: m + 1, i], coefficients[m::-1, j], coefficients[m, row]) for row, i, j in nodes]
+             if m < order else [])
             for m in range(order + 1)]
 
 
