@@ -203,7 +203,10 @@ def heyoka_batch(system: System, start: np.ndarray, grid: np.ndarray, tol: float
     lanes = np.ascontiguousarray(np.broadcast_to(grid[:, None], (len(grid), size)))
     out = np.empty((groups, size, len(grid), n))  # the layout of the result: no copy at the end
     # max_steps positionally, the callback (time budget) only when there is one: keyword parsing costs
-    # heyoka's bindings about a microsecond per call, a tenth of a short propagation.
+    # heyoka's bindings about a microsecond per call, a tenth of a short propagation.  Without a callback
+    # propagate_until is called plainly, not with an empty *tail: measured, the two call paths differ in
+    # speed by up to 15% either way from one process to the next (the plain one runs as fast as heyoka
+    # called directly in the same process).
     stopped: list[bool] = []
 
     def within_budget(integrator: Any) -> bool:
@@ -218,33 +221,38 @@ def heyoka_batch(system: System, start: np.ndarray, grid: np.ndarray, tol: float
     if until:
         out[:, :, :-1] = np.moveaxis(states, 2, 1)[:, :, None]
     end, max_steps, with_pars = float(grid[-1]), budget.max_steps, pars.shape[1] > 0
-    state, final = ta.state, out[:, :, -1]  # views: the integrator's state, the end states of all groups
-    reports: list[Any] = []  # the lanes' (outcome, min h, max h, steps), all groups in a row
+    final = out[:, :, -1]  # a view: the end states of all groups
 
-    def run(group: int) -> None:
-        ta.set_time(zero)
-        state[:] = states[group]
-        if with_pars:
-            ta.pars[:] = pars[group]
-        if until:
-            ta.propagate_until(end, max_steps, *tail)
-            final[group] = state.T
-        else:
-            out[group] = np.moveaxis(ta.propagate_grid(lanes, max_steps, *tail)[1], 2, 0)
+    def propagate(which: Any) -> list[Any]:
+        """Integrate the groups ``which`` (pairs of a group and its start); their lanes' (outcome, min h,
+        max h, steps), in a row."""
+        reports: list[Any] = []
+        for group, x0 in which:
+            ta.set_time(zero)
+            ta.state[:] = x0
+            if with_pars:
+                ta.pars[:] = pars[group]
+            if until and tail:
+                ta.propagate_until(end, max_steps, *tail)
+                final[group] = ta.state.T
+            elif until:  # the plain call, as heyoka is called directly (see above)
+                ta.propagate_until(end, max_steps)
+                final[group] = ta.state.T
+            else:
+                out[group] = np.moveaxis(ta.propagate_grid(lanes, max_steps, *tail)[1], 2, 0)
+            reports += ta.propagate_res  # the step counts: a list of tuples per group (about 2 us)
+            if stopped:  # the time budget: the callback stopped this group
+                _batch_failure(hy, ta.propagate_res, rows[group], ta.time, budget)
+        return reports
 
-    for group in range(groups):
-        run(group)
-        reports += ta.propagate_res  # the step counts: 4 tuples per group, read once (about 2 us)
-        if stopped:  # the time budget: the callback stopped this group
-            _batch_failure(hy, ta.propagate_res, rows[group], ta.time, budget)
-    steps = np.fromiter(map(itemgetter(3), reports), dtype=int, count=groups * size).reshape(groups, size)
+    steps = np.fromiter(map(itemgetter(3), propagate(enumerate(states))), dtype=int, count=groups * size)
+    steps = steps.reshape(groups, size)
     # The other stops short of the end show without a test per group: a non-finite state leaves NaN or
     # infinity in the lane (heyoka fills the grid points it did not reach with NaN), the step limit leaves
     # max_steps steps.  A group so flagged is integrated again (deterministically) to read where it stopped.
     suspect = (~np.isfinite(out).all(axis=(2, 3))) | (steps >= max_steps)
     for group in np.flatnonzero(suspect.any(axis=1)):
-        run(group)
-        _batch_failure(hy, ta.propagate_res, rows[group], ta.time, budget)
+        _batch_failure(hy, propagate([(group, states[group])]), rows[group], ta.time, budget)
     x = out.reshape(groups * size, len(grid), n)[:batch]
     steps = steps.reshape(-1)[:batch]
     return {"x": x, "error_estimate": np.full(batch, np.nan), "steps": steps, "evaluations": steps * ta.order,
