@@ -6,6 +6,7 @@ docstring, never an output of the code under test.
 
 from __future__ import annotations
 
+import math
 from fractions import Fraction
 
 import mpmath
@@ -15,6 +16,7 @@ import sympy as sp
 
 from kovrod.kirchhoff import static_system
 from kovrod.numeric import IntegrationError, Solution, compile_system, integrate
+from kovrod.numeric.taylor import VIEW_BATCH, float_numbers, taylor_coefficients
 from kovrod.params import InputError
 from kovrod.poisson import casimirs, hamiltonian
 from kovrod.symbols import a, b
@@ -68,6 +70,25 @@ def test_cubic_uses_chained_products():
     assert program.nodes == ((0, 0), (1, 0)) and program.levels == ((0,), (1,))
     sol = integrate(CUBIC, [1.0], 0.3)
     assert abs(sol.final[0] - 0.4 ** -0.5) < 1e-12
+
+
+@pytest.mark.parametrize("batch", [2, VIEW_BATCH])  # the gathered path and the path on views
+def test_cubic_taylor_coefficients_are_the_binomial_series(batch):
+    """x' = x^3, x(0) = x0: x = x0 (1 - z)^(-1/2), x^2 = x0^2 / (1 - z), x^3 = x0^3 (1 - z)^(-3/2) with
+    z = 2 x0^2 t, and (1 - z)^(-1/2) = sum_m binom(2m, m) (z/4)^m, (1 - z)^(-3/2) = sum_m (2m + 1)
+    binom(2m, m) (z/4)^m: the coefficients of t^m are x0 binom(2m, m) w^m, x0^2 (2 x0^2)^m and
+    x0^3 (2m + 1) binom(2m, m) w^m with w = x0^2 / 2.  The products at the last order enter no
+    coefficient and are left NaN."""
+    order, x0 = 15, 0.5
+    state = np.full((1, batch), x0)
+    coefficients = taylor_coefficients(float_numbers(compile_system(CUBIC)), state, order, workspace={})
+    w = x0**2 / 2
+    for m in range(order + 1):
+        np.testing.assert_allclose(coefficients[m, 0], x0 * math.comb(2 * m, m) * w**m, rtol=1e-14)
+    for m in range(order):
+        np.testing.assert_allclose(coefficients[m, 1], x0**2 * (2 * x0**2) ** m, rtol=1e-14)
+        np.testing.assert_allclose(coefficients[m, 2], x0**3 * (2 * m + 1) * math.comb(2 * m, m) * w**m, rtol=1e-14)
+    assert np.isnan(coefficients[order, 1:]).all()
 
 
 def test_blow_up_is_detected():
