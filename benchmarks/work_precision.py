@@ -33,7 +33,8 @@ version (about 20 s: [0, 10], odefun and target T1 at 20 digits, 256 trajectorie
 notebook does when no CSV is present.
 
     python benchmarks/work_precision.py --publish
-    python benchmarks/work_precision.py --targets   # the two T2 ratios only (about a minute)
+    python benchmarks/work_precision.py --targets                 # the two T2 ratios only (15 s)
+    python benchmarks/work_precision.py --targets --processes 5   # the same in 5 processes, with medians
 """
 
 from __future__ import annotations
@@ -194,8 +195,10 @@ def target_odefun(budget: float, digits: int = 30) -> list[dict[str, Any]]:
     return rows
 
 
-def heyoka_direct(system: System, starts: np.ndarray, s_end: float, tol: float, batch: bool) -> np.ndarray:
-    """heyoka called directly (no kovrod wrapper) on kovrod's derived equations: final states.
+def heyoka_direct(system: System, starts: np.ndarray, s_end: float, tol: float, batch: bool,
+                  steps: bool = False) -> Any:
+    """heyoka called directly (no kovrod wrapper) on kovrod's derived equations: final states (and with
+    ``steps``, the pair of final states and steps per trajectory, as ``integrate`` reports them).
 
     Scalar mode loops ``taylor_adaptive`` over the trajectories; batch mode loops
     ``taylor_adaptive_batch`` (heyoka's recommended SIMD size) over groups of trajectories.
@@ -203,6 +206,8 @@ def heyoka_direct(system: System, starts: np.ndarray, s_end: float, tol: float, 
     once per (system, tol, mode) and the compilation is not timed.  The equations go from the
     System's sympy right-hand sides to heyoka by ``heyoka.from_sympy`` here, not through kovrod's
     wrapper (whose parameter handling the Kovalevskaya system does not need: its rationals are dyadic).
+    The step counts come from ``propagate_until``'s result (scalar) or ``propagate_res`` after each
+    group (batch mode; about 2 us a group).
     """
     import heyoka as hy
 
@@ -217,13 +222,16 @@ def heyoka_direct(system: System, starts: np.ndarray, s_end: float, tol: float, 
             _DIRECT[key] = hy.taylor_adaptive(equations, [0.0] * 6, tol=tol)
     ta = _DIRECT[key]
     out = np.empty_like(starts)
+    counts: list[Any] = []
     if not batch:
         for row, x0 in enumerate(starts):
             ta.time = 0.0
             ta.state[:] = x0
-            ta.propagate_until(s_end)
+            outcome = ta.propagate_until(s_end)
+            if steps:
+                counts.append(outcome[3])
             out[row] = ta.state
-        return out
+        return (out, np.array(counts)) if steps else out
     size = ta.batch_size
     zero = np.zeros(size)
     lanes = starts.T.reshape(6, -1, size).transpose(1, 0, 2).copy()  # (groups, 6, size); count % size == 0
@@ -232,6 +240,10 @@ def heyoka_direct(system: System, starts: np.ndarray, s_end: float, tol: float, 
         ta.state[:] = x0
         ta.propagate_until(s_end)
         out[group * size:(group + 1) * size] = ta.state.T
+        if steps:
+            counts.append(ta.propagate_res)
+    if steps:
+        return out, np.array([taken for report in counts for *_, taken in report])
     return out
 
 
@@ -292,16 +304,26 @@ def batch_problem(count: int, repeats: int) -> list[dict[str, Any]]:
 TARGET_REPEATS = 7
 
 
-def targets(count: int = 4096, tol: float = 1e-12, repeats: int = TARGET_REPEATS) -> list[str]:
+TARGET_RATIOS = (("built-in Taylor / heyoka scalar (direct)", "taylor", "heyoka scalar", 3.0),
+                 ("built-in Taylor / heyoka batch (direct)", "taylor", "heyoka batch", None),
+                 ("integrate(method='heyoka') / heyoka batch (direct)", "integrate heyoka", "heyoka batch", 1.10),
+                 ("integrate(method='heyoka') / heyoka batch (direct, also reading the step counts)",
+                  "integrate heyoka", "heyoka batch+steps", None))
+
+
+def targets(count: int = 4096, tol: float = 1e-12, repeats: int = TARGET_REPEATS
+            ) -> tuple[list[str], dict[str, tuple[float, float]]]:
     """The two per-trajectory targets of T2 alone, at ``count`` trajectories over [0, 10] and ``tol``.
 
-    Four contenders, timed round robin in this one process (CPU time, ``time.process_time``), each
+    Five contenders, timed round robin in this one process (CPU time, ``time.process_time``), each
     ``repeats`` times: kovrod's batched float64 Taylor, heyoka's scalar integrator and its batch mode
     called directly (:func:`heyoka_direct`: heyoka's own API, the same equations, tolerance and end
-    point, final states only), and ``integrate(method="heyoka")``.  Prints and returns the ratios
-    built-in Taylor / heyoka scalar (target <= 3) and wrapper / heyoka batch direct (target <= 1.10),
-    of the best times and of the median times, and checks that the wrapper's final states equal
-    heyoka's batch mode called directly.
+    point, final states only; batch mode once more reading the step counts per group, which
+    ``integrate`` reports), and ``integrate(method="heyoka")``.  Prints and returns the ratios
+    built-in Taylor / heyoka scalar (target <= 3) and wrapper / heyoka batch direct (target <= 1.10,
+    against the states-only call), of the best times and of the median times, and checks that the
+    wrapper's final states and steps equal heyoka's batch mode called directly.  Returns the printed
+    lines and ``ratio name -> (best, median)``.
     """
     system = static_system("1/2", 1)
     starts = random_starts(count)
@@ -309,6 +331,7 @@ def targets(count: int = 4096, tol: float = 1e-12, repeats: int = TARGET_REPEATS
         "taylor": lambda: integrate(system, starts, 10.0, tol=tol).final,
         "heyoka scalar": lambda: heyoka_direct(system, starts, 10.0, tol, batch=False),
         "heyoka batch": lambda: heyoka_direct(system, starts, 10.0, tol, batch=True),
+        "heyoka batch+steps": lambda: heyoka_direct(system, starts, 10.0, tol, batch=True, steps=True)[0],
         "integrate heyoka": lambda: integrate(system, starts, 10.0, tol=tol, method="heyoka").final,
     }
     finals = {name: call() for name, call in calls.items()}  # compile outside the timing
@@ -320,21 +343,50 @@ def targets(count: int = 4096, tol: float = 1e-12, repeats: int = TARGET_REPEATS
             times[name].append(time.process_time() - start)
     best = {name: min(values) for name, values in times.items()}
     median = {name: float(np.median(values)) for name, values in times.items()}
+    import os
+
     lines = [f"{count} trajectories over [0, 10], tol {tol:.0e}, CPU time per trajectory, {repeats} interleaved "
-             "repeats (best / median):"]
+             f"repeats (best / median); load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores:"]
     lines += [f"  {name:<18} {1e6 * best[name] / count:7.2f} / {1e6 * median[name] / count:7.2f} us"
               for name in calls]
-    for what, num, den, target in (("built-in Taylor / heyoka scalar (direct)", "taylor", "heyoka scalar", 3.0),
-                                   ("built-in Taylor / heyoka batch (direct)", "taylor", "heyoka batch", None),
-                                   ("integrate(method='heyoka') / heyoka batch (direct)", "integrate heyoka",
-                                    "heyoka batch", 1.10)):
+    ratios = {what: (best[num] / best[den], median[num] / median[den]) for what, num, den, _ in TARGET_RATIOS}
+    for what, _, _, target in TARGET_RATIOS:
         goal = "" if target is None else f" (target <= {target:.2f})"
-        lines.append(f"  {what}: best {best[num] / best[den]:.3f}, median {median[num] / median[den]:.3f}{goal}")
+        lines.append(f"  {what}: best {ratios[what][0]:.3f}, median {ratios[what][1]:.3f}{goal}")
     same = np.array_equal(finals["integrate heyoka"], finals["heyoka batch"])
+    same_steps = np.array_equal(integrate(system, starts, 10.0, tol=tol, method="heyoka").steps,
+                                heyoka_direct(system, starts, 10.0, tol, batch=True, steps=True)[1])
     gap = float(np.max(np.abs(finals["taylor"] - finals["heyoka scalar"])))
-    lines.append(f"  wrapper final states identical to heyoka batch direct: {same}; "
+    lines.append(f"  wrapper final states and steps identical to heyoka batch direct: {same}, {same_steps}; "
                  f"max |taylor - heyoka scalar| = {gap:.1e}")
-    return lines
+    return lines, ratios
+
+
+def targets_in_processes(processes: int, count: int, repeats: int) -> None:
+    """:func:`targets` in ``processes`` fresh interpreters, one after the other; each prints its lines,
+    then the median over the processes of each ratio.
+
+    The speed of heyoka's propagation shifts by up to 15% from one process to the next, with the
+    memory layout and the call path (measured: byte-identical copies of one function differ in one
+    process, and the faster of two call paths changes between processes), so one process's ratio
+    can be off by as much; the median over several processes is the steadier figure.
+    """
+    import json
+    import subprocess
+    import sys
+
+    runs = []
+    for _ in range(processes):
+        child = subprocess.run([sys.executable, __file__, "--targets", "--processes", "1", "--batch", str(count),
+                                "--repeats", str(repeats)], capture_output=True, text=True, check=True)
+        *shown, last = child.stdout.strip().splitlines()
+        print("\n".join(shown), flush=True)
+        runs.append(json.loads(last.removeprefix("ratios ")))
+    print(f"median over {processes} processes (of the best / of the medians):")
+    for what, _, _, target in TARGET_RATIOS:
+        goal = "" if target is None else f" (target <= {target:.2f})"
+        print(f"  {what}: {np.median([r[what][0] for r in runs]):.3f} / {np.median([r[what][1] for r in runs]):.3f}"
+              f"{goal}")
 
 
 def run(quick: bool = False, out: Path | None = None, repeats: int = 3, budget: float = 15.0,
@@ -414,11 +466,19 @@ def main(argv: Sequence[str] | None = None) -> None:
     parser.add_argument("--out", type=Path, default=HERE / "results")
     parser.add_argument("--targets", action="store_true",
                         help="only the two T2 ratios at tol 1e-12 (--batch trajectories, 7 interleaved repeats)")
+    parser.add_argument("--processes", type=int, default=1,
+                        help="with --targets: repeat in this many fresh processes and print the medians")
     args = parser.parse_args(argv)
     start = time.perf_counter()
+    if args.targets and args.processes > 1:
+        targets_in_processes(args.processes, args.batch, args.repeats)
+        return
     if args.targets:
-        for line in targets(args.batch, repeats=max(TARGET_REPEATS, args.repeats)):
-            print(line, flush=True)
+        import json
+
+        lines, measured = targets(args.batch, repeats=max(TARGET_REPEATS, args.repeats))
+        print("\n".join(lines), flush=True)
+        print("ratios " + json.dumps(measured))
         return
     rows = run(args.quick, args.out, args.repeats, args.budget, args.batch)
     for line in ratios(rows):

@@ -121,6 +121,33 @@ def test_heyoka_batch_mode_pads_and_takes_parameters_per_trajectory():
     assert heyoka_batch_integrator(spinning, 1e-13, simd_size()) is heyoka_batch_integrator(spinning, 1e-13, simd_size())
 
 
+def test_heyoka_batch_mode_returns_what_heyoka_called_directly_returns():
+    """Nine Kovalevskaya trajectories (two SIMD groups of 4 and a padded one) through integrate against
+    heyoka's batch integrator driven here on heyoka's own API, group by group from s = 0 to 10: the
+    same final states bit for bit and the same steps per trajectory (heyoka's propagate_res)."""
+    hy = require("heyoka")
+    from kovrod.numeric.backends import simd_size
+
+    system = static_system("1/2", 1)
+    starts = np.array([1.0, 0.5, 0.2, 0.3, 0.1, 0.9]) + 0.05 * np.arange(9 * 6).reshape(9, 6) % 0.3
+    sol = integrate(system, starts, 10.0, tol=1e-12, method="heyoka")
+    variables = hy.make_vars(*[v.name for v in system.variables])
+    mapping = dict(zip(system.variables, variables))
+    size = simd_size()
+    ta = hy.taylor_adaptive_batch([(v, hy.from_sympy(f, mapping)) for v, f in zip(variables, system.rhs)],
+                                  np.zeros((6, size)), tol=1e-12)
+    padded = np.vstack([starts, np.repeat(starts[-1:], -len(starts) % size, axis=0)])
+    finals, steps = [], []
+    for group in padded.reshape(-1, size, 6):
+        ta.set_time(np.zeros(size))
+        ta.state[:] = group.T
+        ta.propagate_until(10.0)
+        finals.append(ta.state.T.copy())
+        steps += [taken for *_, taken in ta.propagate_res]
+    assert np.array_equal(sol.final, np.vstack(finals)[:9])
+    assert np.array_equal(sol.steps, np.array(steps[:9]))
+
+
 def test_heyoka_batch_mode_failures_name_the_trajectory():
     """A blow-up (x' = x^2 from x = 2 reaches infinity at s = 1/2) in the third trajectory of a batch is
     an IntegrationError naming it; so are the step limit and the time budget."""

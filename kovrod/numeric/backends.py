@@ -227,17 +227,18 @@ def heyoka_batch(system: System, start: np.ndarray, grid: np.ndarray, tol: float
         """Integrate the groups ``which`` (pairs of a group and its start); their lanes' (outcome, min h,
         max h, steps), in a row."""
         reports: list[Any] = []
+        state = ta.state  # a view of the integrator's state, made once (about 0.2 us a time)
         for group, x0 in which:
             ta.set_time(zero)
-            ta.state[:] = x0
+            state[:] = x0
             if with_pars:
                 ta.pars[:] = pars[group]
             if until and tail:
                 ta.propagate_until(end, max_steps, *tail)
-                final[group] = ta.state.T
+                final[group] = state.T
             elif until:  # the plain call, as heyoka is called directly (see above)
                 ta.propagate_until(end, max_steps)
-                final[group] = ta.state.T
+                final[group] = state.T
             else:
                 out[group] = np.moveaxis(ta.propagate_grid(lanes, max_steps, *tail)[1], 2, 0)
             reports += ta.propagate_res  # the step counts: a list of tuples per group (about 2 us)
