@@ -40,6 +40,14 @@ from mpmath.libmp import from_man_exp, to_fixed
 from kovrod.numeric.solution import IntegrationError
 from kovrod.system import System
 
+try:  # einsum's C entry point: np.einsum adds about 1 us of Python dispatch a call, 7% of a 4096-trajectory run
+    from numpy._core.multiarray import c_einsum as _einsum  # numpy >= 2
+except ImportError:  # pragma: no cover - numpy 1.x, or a numpy that moved it
+    try:
+        from numpy.core.multiarray import c_einsum as _einsum
+    except ImportError:
+        _einsum = np.einsum
+
 
 @dataclass(frozen=True)
 class Program:
@@ -317,7 +325,7 @@ def _float_coefficients(numbers: Numbers, coefficients: np.ndarray, order: int,
                 rate += constant
             np.divide(rate, m, out=state)
         for left, right, out in sums:
-            np.einsum("rb,rb->b", left, right, out=out)
+            _einsum("rb,rb->b", left, right, out=out)
     return coefficients
 
 
