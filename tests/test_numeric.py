@@ -91,6 +91,19 @@ def test_cubic_taylor_coefficients_are_the_binomial_series(batch):
     assert np.isnan(coefficients[order, 1:]).all()
 
 
+def test_kovalevskaya_coefficients_agree_between_the_two_recurrence_paths():
+    """The rod's eight products (k x g and two of k) share operands, and the path on views sums pairs of
+    them in one call: its coefficients, at VIEW_BATCH copies of two starts, equal those of the gathered
+    path (two trajectories) to rounding, at every order and for every term (the last order's products
+    excepted: NaN in both)."""
+    numbers = float_numbers(compile_system(static_system("1/2", 1)))
+    starts = np.array([[1.0, 0.5, 0.2, 0.3, 0.1, 0.9], [-0.4, 1.2, 0.7, -0.5, 0.3, 0.2]]).T
+    gathered = taylor_coefficients(numbers, starts, 15).copy()
+    views = taylor_coefficients(numbers, np.tile(starts, VIEW_BATCH // 2), 15, workspace={})
+    np.testing.assert_allclose(views[:, :, :2], gathered, rtol=1e-13, atol=1e-300)
+    np.testing.assert_array_equal(np.isnan(views[:, :, :2]), np.isnan(gathered))
+
+
 def test_blow_up_is_detected():
     """x' = x^2 from x(0) = 1 blows up at s = 1 (x = 1/(1 - s)); asking for s = 2 must raise."""
     with pytest.raises(IntegrationError, match="blows up|underflow") as info:
