@@ -340,7 +340,7 @@ def _float_plan(numbers: Numbers, coefficients: np.ndarray, order: int) -> list[
     for where, both in numbers.gathers:
         targets = range(where.start, where.stop) if isinstance(where, slice) else where
         half = len(both) // 2
-        sums += _paired(list(zip(map(int, targets), map(int, both[:half]), map(int, both[half:]))))
+        sums += _paired(tuple(zip(map(int, targets), map(int, both[:half]), map(int, both[half:]))))
     shared = matrix.ndim == 2
     used = np.flatnonzero(matrix.any(axis=0)) if shared else np.arange(matrix.shape[-1])
     columns = slice(int(used[0]), int(used[-1]) + 1) if used.size else slice(0, 0)
@@ -351,28 +351,35 @@ def _float_plan(numbers: Numbers, coefficients: np.ndarray, order: int) -> list[
             for m in range(order + 1)]
 
 
-def _paired(nodes: list[tuple[int, int, int]]) -> list[tuple[str, int, slice | int, slice | int]]:
+@cache
+def _paired(nodes: tuple[tuple[int, int, int], ...]) -> tuple[tuple[str, int, slice | int, slice | int], ...]:
     """The Cauchy sums of one level's nodes ``(row, i, j)``: nodes that share an operand ``s`` paired
-    greedily into one sum ``sum_r C[r, s] C[m-r, (p, q)]`` (two rows are always a strided slice), the
-    rest one by one.  A pair is one einsum call instead of two and reads ``C[:, s]`` once: 5-15% less
-    time on 4096 trajectories."""
+    into one sum ``sum_r C[r, s] C[m-r, (p, q)]`` (two rows are always a strided slice), the rest one
+    by one.  The node with the fewest partners is paired first, with its partner of fewest partners
+    (the rod's eight products make four pairs).  A pair is one einsum call instead of two and reads
+    ``C[:, s]`` once: 5-15% less time on 4096 trajectories."""
     def pair(first: int, second: int) -> slice:
         step = second - first
         return slice(first, second + step if second + step >= 0 else None, step)
 
+    def partners(node: tuple[int, int, int], pool: list[tuple[int, int, int]]) -> list[tuple[int, int, int]]:
+        return [other for other in pool if other is not node and {node[1], node[2]} & {other[1], other[2]}]
+
     out, left = [], list(nodes)
     while left:
-        row, i, j = left.pop(0)
-        partner = next(((k, node) for k, node in enumerate(left) if {i, j} & {node[1], node[2]}), None)
-        if partner is None:
+        row, i, j = node = min(left, key=lambda candidate: len(partners(candidate, left)))
+        left.remove(node)
+        options = partners(node, left)
+        if not options:
             out.append(("rb,rb->b", i, j, row))
             continue
-        k, (other_row, a, b) = partner
-        del left[k]
+        other = min(options, key=lambda candidate: len(partners(candidate, left)))
+        left.remove(other)
+        other_row, a, b = other
         s = i if i in (a, b) else j
         p, q = (j if s == i else i), (b if s == a else a)
         out.append(("rb,rkb->kb", s, pair(p, q), pair(row, other_row)))
-    return out
+    return tuple(out)
 
 
 def horner(coefficients: np.ndarray, n: int, t: Any, arithmetic: Arithmetic = FLOAT) -> np.ndarray:
