@@ -243,11 +243,13 @@ def _buffer(workspace: dict[str, np.ndarray] | None, name: str, shape: tuple[int
     return held[..., : shape[-1]]
 
 
-# From this many trajectories on, one Cauchy sum per node on views beats gathering the operands of a
-# level and summing them in one call (numpy's per-call cost no longer dominates).  Measured, CPU time
-# over [0, 10]: the rod (8 nodes) at 512 / 1024 / 2048 trajectories 40 / 75 / 166 ms gathered against
-# 45 / 65 / 115 ms on views; its variational equations (27 nodes) 401 / 808 / 1871 against 406 / 754 / 1459.
-VIEW_BATCH = 1024
+# From this many trajectories on, the Cauchy sums on views (one call per node or pair of nodes) beat
+# gathering the operands of a level and summing them in one call (numpy's per-call cost no longer
+# dominates).  Measured, CPU time over [0, 10], with pairs and einsum's C entry point: the rod (8 nodes)
+# at 128 / 512 / 1024 trajectories 16 / 30 / 46 ms on views against 19 / 41 / 74 gathered; its
+# variational equations (27 nodes, parameters per trajectory) at 128 / 384 / 512: 85 / 178 / 243 on
+# views against 72 / 217 / 253 gathered.
+VIEW_BATCH = 512
 
 
 def taylor_coefficients(numbers: Numbers, state: np.ndarray, order: int, arithmetic: Arithmetic = FLOAT,
