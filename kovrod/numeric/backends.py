@@ -223,10 +223,11 @@ def heyoka_batch(system: System, start: np.ndarray, grid: np.ndarray, tol: float
     end, max_steps, with_pars = float(grid[-1]), budget.max_steps, pars.shape[1] > 0
     final = out[:, :, -1]  # a view: the end states of all groups
 
-    def propagate(which: Any) -> list[Any]:
-        """Integrate the groups ``which`` (pairs of a group and its start); their lanes' (outcome, min h,
-        max h, steps), in a row."""
-        reports: list[Any] = []
+    taken = itemgetter(3)  # the steps of a lane's (outcome, min h, max h, steps)
+
+    def propagate(which: Any) -> list[int]:
+        """Integrate the groups ``which`` (pairs of a group and its start); their lanes' steps, in a row."""
+        reports: list[int] = []
         state = ta.state  # a view of the integrator's state, made once (about 0.2 us a time)
         for group, x0 in which:
             ta.set_time(zero)
@@ -241,19 +242,19 @@ def heyoka_batch(system: System, start: np.ndarray, grid: np.ndarray, tol: float
                 final[group] = state.T
             else:
                 out[group] = np.moveaxis(ta.propagate_grid(lanes, max_steps, *tail)[1], 2, 0)
-            reports += ta.propagate_res  # the step counts: a list of tuples per group (about 2 us)
+            reports += map(taken, ta.propagate_res)  # the step counts (about 1 us a group), tuples not kept
             if stopped:  # the time budget: the callback stopped this group
                 _batch_failure(hy, ta.propagate_res, rows[group], ta.time, budget)
         return reports
 
-    steps = np.fromiter(map(itemgetter(3), propagate(enumerate(states))), dtype=int, count=groups * size)
-    steps = steps.reshape(groups, size)
+    steps = np.array(propagate(enumerate(states)), dtype=int).reshape(groups, size)
     # The other stops short of the end show without a test per group: a non-finite state leaves NaN or
     # infinity in the lane (heyoka fills the grid points it did not reach with NaN), the step limit leaves
     # max_steps steps.  A group so flagged is integrated again (deterministically) to read where it stopped.
     suspect = (~np.isfinite(out).all(axis=(2, 3))) | (steps >= max_steps)
     for group in np.flatnonzero(suspect.any(axis=1)):
-        _batch_failure(hy, propagate([(group, states[group])]), rows[group], ta.time, budget)
+        propagate([(group, states[group])])
+        _batch_failure(hy, ta.propagate_res, rows[group], ta.time, budget)
     x = out.reshape(groups * size, len(grid), n)[:batch]
     steps = steps.reshape(-1)[:batch]
     return {"x": x, "error_estimate": np.full(batch, np.nan), "steps": steps, "evaluations": steps * ta.order,
