@@ -299,7 +299,8 @@ def taylor_coefficients(numbers: Numbers, state: np.ndarray, order: int, arithme
 
 def _float_coefficients(numbers: Numbers, coefficients: np.ndarray, order: int,
                         workspace: dict[str, Any] | None) -> np.ndarray:
-    """The float64 recurrence, one Cauchy sum per product node read straight from ``coefficients``.
+    """The float64 recurrence, one Cauchy sum per product node, or per pair of nodes sharing an operand
+    (:func:`_paired`), read straight from ``coefficients``.
 
     The operands ``C[:m+1, i]`` and ``C[m::-1, j]`` are views, so no operand is gathered or copied,
     and each sum is written in place.  With shared coefficients the division by ``m`` is folded into
