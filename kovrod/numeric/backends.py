@@ -24,6 +24,7 @@ import time
 from collections.abc import Callable
 from functools import cache
 from importlib import import_module
+from operator import itemgetter
 from typing import Any
 
 import mpmath
@@ -202,7 +203,10 @@ def heyoka_batch(system: System, start: np.ndarray, grid: np.ndarray, tol: float
     lanes = np.ascontiguousarray(np.broadcast_to(grid[:, None], (len(grid), size)))
     out = np.empty((groups, size, len(grid), n))  # the layout of the result: no copy at the end
     # max_steps positionally, the callback (time budget) only when there is one: keyword parsing costs
-    # heyoka's bindings about a microsecond per call, a tenth of a short propagation.
+    # heyoka's bindings about a microsecond per call, a tenth of a short propagation.  Without a callback
+    # propagate_until is called plainly, not with an empty *tail: measured, the two call paths differ in
+    # speed by up to 15% either way from one process to the next (the plain one runs as fast as heyoka
+    # called directly in the same process).
     stopped: list[bool] = []
 
     def within_budget(integrator: Any) -> bool:
@@ -216,32 +220,40 @@ def heyoka_batch(system: System, start: np.ndarray, grid: np.ndarray, tol: float
     until = not np.any(grid[:-1])  # outputs at s = 0 and at the end only
     if until:
         out[:, :, :-1] = np.moveaxis(states, 2, 1)[:, :, None]
-    reports, end = [], float(grid[-1])
-    state = ta.state  # a view of the integrator's state
+    end, max_steps, with_pars = float(grid[-1]), budget.max_steps, pars.shape[1] > 0
+    final = out[:, :, -1]  # a view: the end states of all groups
 
-    def run(group: int) -> None:
-        ta.set_time(zero)
-        state[:] = states[group]
-        if pars.shape[1]:
-            ta.pars[:] = pars[group]
-        if until:
-            ta.propagate_until(end, budget.max_steps, *tail)
-            out[group, :, -1] = state.T
-        else:
-            out[group] = np.moveaxis(ta.propagate_grid(lanes, budget.max_steps, *tail)[1], 2, 0)
+    taken = itemgetter(3)  # the steps of a lane's (outcome, min h, max h, steps)
 
-    for group in range(groups):
-        run(group)
-        reports.append(ta.propagate_res)
-        if stopped:  # the time budget: the callback stopped this group
-            _batch_failure(hy, reports[-1], rows[group], ta.time, budget)
-    steps = np.array([[taken for _, _, _, taken in report] for report in reports], dtype=int)
+    def propagate(which: Any) -> list[int]:
+        """Integrate the groups ``which`` (pairs of a group and its start); their lanes' steps, in a row."""
+        reports: list[int] = []
+        state = ta.state  # a view of the integrator's state, made once (about 0.2 us a time)
+        for group, x0 in which:
+            ta.set_time(zero)
+            state[:] = x0
+            if with_pars:
+                ta.pars[:] = pars[group]
+            if until and tail:
+                ta.propagate_until(end, max_steps, *tail)
+                final[group] = state.T
+            elif until:  # the plain call, as heyoka is called directly (see above)
+                ta.propagate_until(end, max_steps)
+                final[group] = state.T
+            else:
+                out[group] = np.moveaxis(ta.propagate_grid(lanes, max_steps, *tail)[1], 2, 0)
+            reports += map(taken, ta.propagate_res)  # the step counts (about 1 us a group), tuples not kept
+            if stopped:  # the time budget: the callback stopped this group
+                _batch_failure(hy, ta.propagate_res, rows[group], ta.time, budget)
+        return reports
+
+    steps = np.array(propagate(enumerate(states)), dtype=int).reshape(groups, size)
     # The other stops short of the end show without a test per group: a non-finite state leaves NaN or
     # infinity in the lane (heyoka fills the grid points it did not reach with NaN), the step limit leaves
     # max_steps steps.  A group so flagged is integrated again (deterministically) to read where it stopped.
-    suspect = (~np.isfinite(out).all(axis=(2, 3))) | (steps >= budget.max_steps)
+    suspect = (~np.isfinite(out).all(axis=(2, 3))) | (steps >= max_steps)
     for group in np.flatnonzero(suspect.any(axis=1)):
-        run(group)
+        propagate([(group, states[group])])
         _batch_failure(hy, ta.propagate_res, rows[group], ta.time, budget)
     x = out.reshape(groups * size, len(grid), n)[:batch]
     steps = steps.reshape(-1)[:batch]

@@ -40,6 +40,14 @@ from mpmath.libmp import from_man_exp, to_fixed
 from kovrod.numeric.solution import IntegrationError
 from kovrod.system import System
 
+try:  # einsum's C entry point: np.einsum adds about 1 us of Python dispatch a call, 7% of a 4096-trajectory run
+    from numpy._core.multiarray import c_einsum as _einsum  # numpy >= 2
+except ImportError:  # pragma: no cover - numpy 1.x, or a numpy that moved it
+    try:
+        from numpy.core.multiarray import c_einsum as _einsum
+    except ImportError:
+        _einsum = np.einsum
+
 
 @dataclass(frozen=True)
 class Program:
@@ -235,11 +243,13 @@ def _buffer(workspace: dict[str, np.ndarray] | None, name: str, shape: tuple[int
     return held[..., : shape[-1]]
 
 
-# From this many trajectories on, one Cauchy sum per node on views beats gathering the operands of a
-# level and summing them in one call (numpy's per-call cost no longer dominates).  Measured, CPU time
-# over [0, 10]: the rod (8 nodes) at 512 / 1024 / 2048 trajectories 40 / 75 / 166 ms gathered against
-# 45 / 65 / 115 ms on views; its variational equations (27 nodes) 401 / 808 / 1871 against 406 / 754 / 1459.
-VIEW_BATCH = 1024
+# From this many trajectories on, the Cauchy sums on views (one call per node or pair of nodes) beat
+# gathering the operands of a level and summing them in one call (numpy's per-call cost no longer
+# dominates).  Measured, CPU time over [0, 10], with pairs and einsum's C entry point: the rod (8 nodes)
+# at 128 / 512 / 1024 trajectories 16 / 30 / 46 ms on views against 19 / 41 / 74 gathered; its
+# variational equations (27 nodes, parameters per trajectory) at 128 / 384 / 512: 85 / 178 / 243 on
+# views against 72 / 217 / 253 gathered.
+VIEW_BATCH = 512
 
 
 def taylor_coefficients(numbers: Numbers, state: np.ndarray, order: int, arithmetic: Arithmetic = FLOAT,
@@ -248,7 +258,9 @@ def taylor_coefficients(numbers: Numbers, state: np.ndarray, order: int, arithme
 
     The same code runs on float64 arrays and on fixed-point integers (:class:`Arithmetic`).
     With a ``workspace`` dict the arrays are reused between calls (the result is then a view
-    that the next call overwrites).
+    that the next call overwrites).  The product nodes at the last order, ``C[order, n:]``, enter
+    no coefficient and are not computed (NaN, or ``None`` in fixed point): the largest Cauchy sums
+    of all, an eighth of the work at order 15, saved.
 
     >>> import sympy as sp
     >>> from kovrod.system import System
@@ -263,6 +275,7 @@ def taylor_coefficients(numbers: Numbers, state: np.ndarray, order: int, arithme
     dtype = arithmetic.dtype
     coefficients = _buffer(workspace, "coefficients", (order + 1, terms, batch), dtype)
     coefficients[0, :n] = state
+    coefficients[order, n:] = None if arithmetic.shift else math.nan
     if arithmetic.shift == 0 and batch >= VIEW_BATCH:
         return _float_coefficients(numbers, coefficients, order, workspace)
     # The operands of each level, gathered once per order: the Cauchy sums then read plain views.
@@ -274,6 +287,8 @@ def taylor_coefficients(numbers: Numbers, state: np.ndarray, order: int, arithme
             if m == 1:
                 rate = rate + numbers.constant
             coefficients[m, :n] = arithmetic.divide(rate, m)
+        if m == order:
+            break
         for (rows, both), gathered in zip(numbers.gathers, operands):
             gathered[m] = coefficients[m, both]
             half = len(both) // 2
@@ -284,25 +299,27 @@ def taylor_coefficients(numbers: Numbers, state: np.ndarray, order: int, arithme
 
 def _float_coefficients(numbers: Numbers, coefficients: np.ndarray, order: int,
                         workspace: dict[str, Any] | None) -> np.ndarray:
-    """The float64 recurrence, one Cauchy sum per product node read straight from ``coefficients``.
+    """The float64 recurrence, one Cauchy sum per product node, or per pair of nodes sharing an operand
+    (:func:`_paired`), read straight from ``coefficients``.
 
     The operands ``C[:m+1, i]`` and ``C[m::-1, j]`` are views, so no operand is gathered or copied,
-    and each sum is written in place; with shared coefficients the division by ``m`` is folded into
-    the matrix (``(M/m) x`` instead of ``(M x)/m``: the same value up to one rounding).  The views are
-    made once per buffer and kept in ``workspace`` (the buffer is reused from step to step while the
-    batch keeps its size).
+    and each sum is written in place.  With shared coefficients the division by ``m`` is folded into
+    the matrix (``(M/m) x`` instead of ``(M x)/m``: the same value up to one rounding), and the product
+    reads only the span of columns that are not all zero.  The views and the scaled matrices are made
+    once per buffer and kept in ``workspace`` (the buffer is reused from step to step while the batch
+    keeps its size).
     """
-    key = (coefficients.__array_interface__["data"][0], coefficients.shape, coefficients.strides, numbers.gathers)
+    key = (coefficients.__array_interface__["data"][0], coefficients.shape, coefficients.strides, numbers.gathers,
+           id(numbers.matrix))
     held = None if workspace is None else workspace.get("plan")
     if held is None or held[0] != key:
-        held = (key, _float_plan(numbers, coefficients, order))
+        held = (key, _float_plan(numbers, coefficients, order), numbers.matrix)  # the matrix kept: its id stays
         if workspace is not None:
             workspace["plan"] = held
     matrix, constant = numbers.matrix, numbers.constant
-    shared = matrix.ndim == 2
-    for m, (previous, state, sums) in enumerate(held[1]):
-        if m and shared:  # x[m] = (M / m) x[m - 1] (+ c at m = 1), straight into place
-            np.matmul(matrix / m, previous, out=state)
+    for m, (scaled, previous, state, sums) in enumerate(held[1]):
+        if scaled is not None:  # x[m] = (M / m) x[m - 1] (+ c at m = 1), straight into place
+            np.matmul(scaled, previous, out=state)
             if m == 1:
                 state += constant
         elif m:
@@ -310,22 +327,62 @@ def _float_coefficients(numbers: Numbers, coefficients: np.ndarray, order: int,
             if m == 1:
                 rate += constant
             np.divide(rate, m, out=state)
-        for left, right, out in sums:
-            np.einsum("rb,rb->b", left, right, out=out)
+        for subscripts, left, right, out in sums:
+            _einsum(subscripts, left, right, out=out)
     return coefficients
 
 
-def _float_plan(numbers: Numbers, coefficients: np.ndarray, order: int) -> list[tuple[Any, Any, list]]:
-    """Per order ``m``: the views ``C[m-1]``, ``C[m, :n]`` and, per node (level by level, so every
-    operand is computed before it is used), its operands ``C[:m+1, i]``, ``C[m::-1, j]`` and ``C[m, row]``."""
-    n, nodes = numbers.n, []
+def _float_plan(numbers: Numbers, coefficients: np.ndarray, order: int) -> list[tuple[Any, Any, Any, list]]:
+    """Per order ``m``: the matrix ``M / m`` on its columns that are not all zero (shared coefficients;
+    else ``None``), the views ``C[m-1]`` (those columns), ``C[m, :n]`` and the Cauchy sums (level by
+    level, so every operand is computed before it is used, and none at the last order): per node, or
+    per pair of nodes of a level that share an operand, the subscripts, the operands ``C[:m+1, s]`` and
+    ``C[m::-1, j]`` (both of a pair's other operands in one strided view) and the output ``C[m, rows]``."""
+    n, matrix = numbers.n, numbers.matrix
+    sums: list[tuple[str, int, slice | int, slice | int]] = []
     for where, both in numbers.gathers:
         targets = range(where.start, where.stop) if isinstance(where, slice) else where
         half = len(both) // 2
-        nodes += [(int(row), int(i), int(j)) for row, i, j in zip(targets, both[:half], both[half:])]
-    return [(coefficients[m - 1] if m else None, coefficients[m, :n],
-             [(coefficients[: m + 1, i], coefficients[m::-1, j], coefficients[m, row]) for row, i, j in nodes])
+        sums += _paired(tuple(zip(map(int, targets), map(int, both[:half]), map(int, both[half:]))))
+    shared = matrix.ndim == 2
+    used = np.flatnonzero(matrix.any(axis=0)) if shared else np.arange(matrix.shape[-1])
+    columns = slice(int(used[0]), int(used[-1]) + 1) if used.size else slice(0, 0)
+    return [(matrix[:, columns] / m if m and shared else None, coefficients[m - 1, columns if shared else slice(None)]
+             if m else None, coefficients[m, :n],
+             [(subscripts, coefficients[: m + 1, s], coefficients[m::-1, others], coefficients[m, rows])
+              for subscripts, s, others, rows in sums] if m < order else [])
             for m in range(order + 1)]
+
+
+@cache
+def _paired(nodes: tuple[tuple[int, int, int], ...]) -> tuple[tuple[str, int, slice | int, slice | int], ...]:
+    """The Cauchy sums of one level's nodes ``(row, i, j)``: nodes that share an operand ``s`` paired
+    into one sum ``sum_r C[r, s] C[m-r, (p, q)]`` (two rows are always a strided slice), the rest one
+    by one.  The node with the fewest partners is paired first, with its partner of fewest partners
+    (the rod's eight products make four pairs).  A pair is one einsum call instead of two and reads
+    ``C[:, s]`` once: 5-15% less time on 4096 trajectories."""
+    def pair(first: int, second: int) -> slice:
+        step = second - first
+        return slice(first, second + step if second + step >= 0 else None, step)
+
+    def partners(node: tuple[int, int, int], pool: list[tuple[int, int, int]]) -> list[tuple[int, int, int]]:
+        return [other for other in pool if other is not node and {node[1], node[2]} & {other[1], other[2]}]
+
+    out, left = [], list(nodes)
+    while left:
+        row, i, j = node = min(left, key=lambda candidate: len(partners(candidate, left)))
+        left.remove(node)
+        options = partners(node, left)
+        if not options:
+            out.append(("rb,rb->b", i, j, row))
+            continue
+        other = min(options, key=lambda candidate: len(partners(candidate, left)))
+        left.remove(other)
+        other_row, a, b = other
+        s = i if i in (a, b) else j
+        p, q = (j if s == i else i), (b if s == a else a)
+        out.append(("rb,rkb->kb", s, pair(p, q), pair(row, other_row)))
+    return tuple(out)
 
 
 def horner(coefficients: np.ndarray, n: int, t: Any, arithmetic: Arithmetic = FLOAT) -> np.ndarray:
