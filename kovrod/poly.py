@@ -19,11 +19,13 @@ displayed is built back (:func:`to_sympy`, a direct builder: no ``sp.Poly``).
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from functools import cache
 
 import flint
 import sympy as sp
+from sympy.polys.polyutils import _sort_gens
 
 Poly = flint.fmpq_mpoly
 
@@ -173,6 +175,84 @@ def is_zero(expr: sp.Expr) -> bool | None:
     return not _walk(expr, dict(zip(symbols, ctx.gens())), ctx.constant(1), True)[0]
 
 
+def _plain(expr: sp.Expr) -> tuple[sp.Symbol, ...] | None:
+    """The free symbols of ``expr`` in sympy's generator order, if it is built of symbols, rationals,
+    sums, products and integer powers only (and no two symbols share a name); else ``None``."""
+    for node in sp.preorder_traversal(expr):
+        if not (node.is_Symbol or node.is_Rational or node.is_Add or node.is_Mul
+                or (node.is_Pow and node.exp.is_Integer)):
+            return None
+    symbols = tuple(_sort_gens(expr.free_symbols))
+    return symbols if len({x.name for x in symbols}) == len(symbols) else None
+
+
+def reduced(numerator: Poly, denominator: Poly) -> tuple[Poly, Poly]:
+    """The fraction in lowest terms, normalised as sympy's ``cancel`` normalises it.
+
+    The gcd is divided out; both sides are then scaled to integer coefficients
+    with coprime contents, and the denominator's leading coefficient (in the
+    context's lexicographic order) is made positive.
+
+    >>> x, y = context(("x", "y")).gens()
+    >>> reduced((2*x + 2) * y, 4 * y**2 * (x + 1) / 3)
+    (3, 2*y)
+    """
+    if not denominator:
+        raise ZeroDivisionError("zero denominator")
+    if not numerator:
+        return numerator, denominator.context().constant(1)
+    common = numerator.gcd(denominator)
+    if not common.is_one():
+        numerator, denominator = numerator / common, denominator / common
+    coeffs = numerator.coeffs() + denominator.coeffs()
+    scale = flint.fmpq(math.lcm(*(int(c.denominator) for c in coeffs)),
+                       math.gcd(*(int(c.numerator) for c in coeffs)))
+    if denominator.leading_coefficient() < 0:
+        scale = -scale
+    return numerator * scale, denominator * scale
+
+
+def from_fraction(numerator: Poly, denominator: Poly, symbols: Sequence[sp.Symbol]) -> sp.Expr:
+    """``numerator / denominator`` as sympy builds the result of ``cancel``: the reduced quotient of
+    the two expanded sides (:func:`reduced` first; ``symbols`` in the context's order)."""
+    if denominator.is_constant():  # a polynomial: its expanded form
+        return to_sympy(numerator / denominator, symbols)
+    numerator, denominator = reduced(numerator, denominator)
+    if denominator.is_one():
+        return to_sympy(numerator, symbols)
+    return to_sympy(numerator, symbols) / to_sympy(denominator, symbols)
+
+
+def fraction(expr: sp.Expr) -> tuple[Poly, Poly, tuple[sp.Symbol, ...]] | None:
+    """A rational function of plain symbols as ``(numerator, denominator, symbols)`` over a common
+    denominator (no gcd taken), in a context whose variables are ``symbols`` in sympy's generator
+    order; ``None`` for anything else (functions, floats, fractional powers...)."""
+    symbols = _plain(expr)
+    if symbols is None:
+        return None
+    ctx = context(tuple(f"x{i}" for i in range(len(symbols))))
+    return (*_walk(expr, dict(zip(symbols, ctx.gens())), ctx.constant(1), True), symbols)
+
+
+def cancel(expr: sp.Expr) -> sp.Expr | None:
+    """``sympy.cancel(sympy.together(expr))`` for a rational function of plain symbols, through flint.
+
+    The same expression sympy returns (the reduced quotient, normalised as :func:`reduced` says);
+    ``None`` when ``expr`` is not such a rational function.
+
+    >>> x, y = sp.symbols("x y")
+    >>> cancel((x**2 - y**2) / (2*x - 2*y) + 1 / (x + y))
+    (x**2 + 2*x*y + y**2 + 2)/(2*x + 2*y)
+    >>> cancel(sp.sqrt(x)) is None
+    True
+    """
+    found = fraction(sp.sympify(expr))
+    if found is None:
+        return None
+    numerator, denominator, symbols = found
+    return from_fraction(numerator, denominator, symbols)
+
+
 def to_sympy(p: Poly, symbols: Sequence[sp.Symbol]) -> sp.Expr:
     """The polynomial ``p`` as a sympy expression in ``symbols`` (a direct sum of monomials).
 
@@ -203,5 +283,5 @@ def divides(q: Poly, p: Poly) -> bool:
     return divmod(p, q)[1] == 0
 
 
-__all__ = ["NotRational", "Poly", "context", "divides", "expand", "fmpq", "fraction_to_flint", "is_zero", "rational", "ring",
-           "to_flint", "to_sympy"]
+__all__ = ["NotRational", "Poly", "cancel", "context", "divides", "expand", "fmpq", "fraction", "fraction_to_flint",
+           "from_fraction", "is_zero", "rational", "reduced", "ring", "to_flint", "to_sympy"]

@@ -16,13 +16,16 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
-from kovrod.poly import expand as flint_expand
+from kovrod.poly import fraction, from_fraction, to_sympy
 
 
 def canonical(expr: sp.Expr) -> sp.Expr:
     """Canonical form of a rational expression: expanded numerator over expanded denominator.
 
-    Zero exactly when ``expr`` is identically zero as a rational function.
+    Zero exactly when ``expr`` is identically zero as a rational function.  A
+    rational function of plain symbols is reduced in flint (:func:`kovrod.poly.cancel`,
+    the very expression ``cancel(together(expr))`` gives); anything else goes
+    through sympy (``expand`` for polynomials, else ``cancel(together(expr))``).
 
     >>> import sympy as sp
     >>> x = sp.Symbol("x")
@@ -30,9 +33,9 @@ def canonical(expr: sp.Expr) -> sp.Expr:
     0
     """
     expr = sp.sympify(expr)
-    expanded = flint_expand(expr)  # polynomials in plain symbols: expanded by flint
-    if expanded is not None:
-        return expanded
+    found = fraction(expr)
+    if found is not None:
+        return from_fraction(*found)
     if expr.is_polynomial():
         return sp.expand(expr)
     return sp.cancel(sp.together(expr))
@@ -42,7 +45,9 @@ def numerator(expr: sp.Expr) -> sp.Expr:
     """The expanded numerator of ``expr`` over a common denominator (no gcd is taken).
 
     It is zero exactly when ``expr`` is identically zero as a rational function
-    of its atoms: the cheap zero test of :mod:`kovrod.checks`.
+    of its atoms: the cheap zero test of :mod:`kovrod.checks`.  For a rational
+    function of plain symbols the common denominator is the product of the
+    denominators met (flint); otherwise sympy's ``together``.
 
     >>> import sympy as sp
     >>> x = sp.Symbol("x")
@@ -50,9 +55,9 @@ def numerator(expr: sp.Expr) -> sp.Expr:
     0
     """
     expr = sp.sympify(expr)
-    expanded = flint_expand(expr)
-    if expanded is not None:
-        return expanded
+    found = fraction(expr)
+    if found is not None:
+        return to_sympy(found[0], found[2])
     if expr.is_polynomial():
         return sp.expand(expr)
     return sp.expand(sp.fraction(sp.together(expr))[0])

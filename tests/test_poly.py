@@ -5,7 +5,7 @@ import sympy as sp
 from hypothesis import assume, given
 from hypothesis import strategies as st
 
-from kovrod.poly import NotRational, expand, is_zero, ring, to_flint, to_sympy
+from kovrod.poly import NotRational, cancel, expand, is_zero, reduced, ring, to_flint, to_sympy
 from kovrod.symbols import a, b, k1, k2
 
 SYMBOLS = (k1, k2, a, b)
@@ -40,6 +40,21 @@ def test_zero_test_agrees_with_sympy_cancel(p, q):
         assert is_zero(expr) == (sp.cancel(sp.together(expr)) == 0)
 
 
+@given(polynomials(), polynomials(), polynomials())
+def test_cancel_builds_the_very_expression_of_sympy_cancel(p, q, r):
+    """Not only equal: the same tree (srepr), so that what is displayed does not change."""
+    assume(sp.expand(q) != 0 and sp.expand(r) != 0)
+    for expr in (p / q, p / q + r, (p * r) / (q * r), 1 / q - 1 / r, -p / (2 * q), p / 3):
+        assert sp.srepr(cancel(expr)) == sp.srepr(sp.cancel(sp.together(expr)))
+
+
+def test_reduced_normalises_like_sympy():
+    """Integer sides with coprime contents, and a denominator with a positive leading coefficient."""
+    K1, A = ring((k1, a)).gens()
+    assert reduced(-(2 * K1 + 2) / 3, (4 - 6 * A) * (K1 + 1)) == (1, 9 * A - 6)
+    assert cancel(-(2 * k1 + 2) / 3 / ((4 - 6 * a) * (k1 + 1))) == 1 / (9 * a - 6)
+
+
 def test_refusals_and_fallbacks():
     with pytest.raises(NotRational):
         to_flint(sp.sqrt(a), (a,))
@@ -47,6 +62,7 @@ def test_refusals_and_fallbacks():
         to_flint(k1 + a, (k1,))  # a symbol outside the context
     assert expand(sp.sin(a) * k1) is None and is_zero(sp.sin(a) - sp.sin(a)) is True  # sympy folds it to 0
     assert is_zero(sp.exp(a) * k1) is None and expand(1.5 * k1) is None
+    assert cancel(1 / sp.sqrt(a)) is None and cancel(k1 / (1.5 * a)) is None
 
 
 def test_same_names_different_assumptions_stay_apart():
