@@ -23,7 +23,7 @@ from kovrod.params import Exact, InputError, stiffness
 from kovrod.poisson import raw_bracket
 from kovrod.report import Query, Report
 from kovrod.symbols import STATE
-from kovrod.system import System, monomials_of
+from kovrod.system import System
 
 if TYPE_CHECKING:
     from kovrod.audit import Row
@@ -107,8 +107,7 @@ def conservation_conditions(
 
 @cache
 def _conditions(candidate: sp.Expr, unknowns: tuple[sp.Symbol, ...], system: System) -> tuple:
-    numerator, _ = sp.fraction(sp.together(system.lie(candidate, unknowns)))
-    equations = [e for e in monomials_of(numerator, system.variables).values() if e != 0]
+    equations = system.lie_coefficients(candidate, unknowns)
     if not equations:
         return ({},)
     unknowns = tuple(unknowns)

@@ -234,6 +234,31 @@ def fraction(expr: sp.Expr) -> tuple[Poly, Poly, tuple[sp.Symbol, ...]] | None:
     return (*_walk(expr, dict(zip(symbols, ctx.gens())), ctx.constant(1), True), symbols)
 
 
+def fraction_in(expr: sp.Expr, symbols: Sequence[sp.Symbol]) -> tuple[Poly, Poly]:
+    """``expr`` as ``(numerator, denominator)`` in the context of :func:`fraction` for ``symbols`` (which
+    must hold its free symbols; no gcd taken)."""
+    ctx = context(tuple(f"x{i}" for i in range(len(symbols))))
+    return _walk(expr, dict(zip(symbols, ctx.gens())), ctx.constant(1), True)
+
+
+def coefficients(p: Poly, symbols: Sequence[sp.Symbol], variables: Sequence[sp.Symbol]) -> dict[tuple[int, ...], sp.Expr]:
+    """The coefficients of ``p`` (in ``symbols``) as a polynomial in ``variables``: exponents to sympy
+    expressions in the other symbols, in ``sp.Poly(p, *variables).terms()``'s order (lex, descending).
+
+    >>> x, y, c = sp.symbols("x y c")
+    >>> X, Y, C = context(("x0", "x1", "x2")).gens()
+    >>> coefficients(C * X * Y + 2 * X * Y - Y, (x, y, c), (y, x))
+    {(1, 1): c + 2, (1, 0): -1}
+    """
+    where = [list(symbols).index(v) for v in variables]
+    rest = [i for i in range(len(symbols)) if i not in where]
+    groups: dict[tuple[int, ...], list] = {}
+    for exps, coeff in p.terms():
+        groups.setdefault(tuple(int(exps[i]) for i in where), []).append(
+            sp.Mul(rational(coeff), *(symbols[i] ** int(exps[i]) for i in rest if exps[i])))
+    return {key: sp.Add(*groups[key]) for key in sorted(groups, reverse=True)}
+
+
 def cancel(expr: sp.Expr) -> sp.Expr | None:
     """``sympy.cancel(sympy.together(expr))`` for a rational function of plain symbols, through flint.
 
@@ -283,5 +308,5 @@ def divides(q: Poly, p: Poly) -> bool:
     return divmod(p, q)[1] == 0
 
 
-__all__ = ["NotRational", "Poly", "cancel", "context", "divides", "expand", "fmpq", "fraction", "fraction_to_flint",
+__all__ = ["NotRational", "Poly", "cancel", "coefficients", "context", "divides", "expand", "fmpq", "fraction", "fraction_in", "fraction_to_flint",
            "from_fraction", "is_zero", "rational", "reduced", "ring", "to_flint", "to_sympy"]

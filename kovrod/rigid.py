@@ -155,18 +155,12 @@ def integral_basis(template: sp.Expr, unknowns: Sequence[sp.Symbol], system: Sys
 def _coefficient_equations(function: sp.Expr, system: System) -> list[sp.Expr]:
     """The coefficients of ``d function / dt`` as a polynomial in the state (all must vanish).
 
-    The derivative is formed by Poly arithmetic in the state; the denominators
-    (monomials in the moments, which are positive) are cleared all at once, so
-    each equation is a polynomial in the parameters and unknowns.
+    The derivative is formed on flint (:meth:`kovrod.system.System.lie_coefficients`); its
+    denominator (monomials in the moments, which are positive) is cleared, so each equation is a
+    polynomial in the parameters and the unknowns of ``function``.
     """
-    state = system.variables
-    poly = sp.Poly(function, *state)
-    terms = [poly.diff(x) * sp.Poly(f, *state) for x, f in zip(state, system.rhs)]
-    derivative = sum(terms[1:], terms[0])
-    if derivative.is_zero:
-        return []
-    _, cleared = derivative.clear_denoms(convert=True)
-    return [sp.expand(c) for c in cleared.coeffs()]
+    unknowns = function.free_symbols - set(system.variables) - set(system.parameters)
+    return system.lie_coefficients(function, sorted(unknowns, key=str))
 
 
 def _linear_family() -> tuple[sp.Expr, tuple[sp.Symbol, ...]]:

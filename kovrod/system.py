@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
-from kovrod.poly import fraction, from_fraction, to_sympy
+from kovrod.poly import Poly, coefficients, fraction, fraction_in, from_fraction, reduced, to_sympy
 
 
 def canonical(expr: sp.Expr) -> sp.Expr:
@@ -121,6 +121,10 @@ class System:
     def lie(self, function: sp.Expr | str, constants: Iterable[sp.Symbol] = ()) -> sp.Expr:
         """Lie derivative of ``function`` along the flow, in canonical form (see :meth:`rate`).
 
+        Computed on flint (the field converted once, derivatives of ``fmpq_mpoly``) when the
+        function and the field are rational in plain symbols: the same expression as
+        ``canonical(self.rate(function))``, whose sympy route serves the rest.
+
         >>> import sympy as sp
         >>> x = sp.Symbol("x")
         >>> System((x,), (x**2,)).lie(x**3)
@@ -130,7 +134,73 @@ class System:
         ...
         kovrod.params.InputError: unknown symbol y: the system has the variables x and no symbolic parameters; also allowed: s
         """
-        return canonical(self.rate(function, constants))
+        from kovrod.adopt import adopt
+
+        constants = tuple(constants)
+        found = self.lie_fraction(adopt(function, self, constants + (self.independent,)))
+        return canonical(self.rate(function, constants)) if found is None else from_fraction(*found)
+
+    def lie_fraction(self, function: sp.Expr) -> tuple[Poly, Poly, tuple[sp.Symbol, ...]] | None:
+        """The Lie derivative of an adopted ``function`` as a flint fraction ``(numerator, denominator,
+        symbols)`` over a common denominator (no gcd taken), the context's variables being ``symbols``
+        in sympy's generator order; ``None`` unless the function and the field are rational functions
+        of plain symbols.
+
+        >>> import sympy as sp
+        >>> x, p = sp.symbols("x p")
+        >>> System((x,), (x / p,), (p,)).lie_fraction(x**2)
+        (2*x0^2, x1, (x, p, s))
+        """
+        found = fraction(sp.Add(sp.sympify(function), *self.rhs, *self.variables, self.independent, evaluate=False))
+        if found is None:
+            return None
+        symbols = found[2]
+        field, ctx = self._flint_field(symbols), found[0].context()
+        f_num, f_den = fraction_in(sp.sympify(function), symbols)
+        rates = [(symbols.index(v), n, d) for v, (n, d) in zip(self.variables, field)]
+        rates.append((symbols.index(self.independent), ctx.constant(1), ctx.constant(1)))
+        numerator, denominator = ctx.constant(0), ctx.constant(1)
+        for index, n, d in rates:
+            derivative = f_num.derivative(index)
+            if f_den.is_constant():
+                top, bottom = derivative * n, f_den * d
+            else:
+                top, bottom = (derivative * f_den - f_num * f_den.derivative(index)) * n, f_den * f_den * d
+            if not top:
+                continue
+            if bottom == denominator:
+                numerator += top
+            else:
+                numerator, denominator = numerator * bottom + top * denominator, denominator * bottom
+        return numerator, denominator, symbols
+
+    def _flint_field(self, symbols: tuple[sp.Symbol, ...]) -> tuple[tuple[Poly, Poly], ...]:
+        """The right-hand sides as flint fractions in the context of ``symbols`` (converted once per context)."""
+        cache = self.__dict__.setdefault("_flint_fields", {})
+        key = tuple(x.name for x in symbols)
+        if key not in cache:
+            cache[key] = tuple(fraction_in(f, symbols) for f in self.rhs)
+        return cache[key]
+
+    def lie_coefficients(self, function: sp.Expr, constants: Iterable[sp.Symbol] = ()) -> list[sp.Expr]:
+        """The non-zero coefficients, as a polynomial in the state, of the numerator of the Lie derivative
+        in canonical form (:meth:`lie`), in ``sp.Poly``'s order: every one vanishes exactly when
+        ``function`` is conserved.
+
+        >>> import sympy as sp
+        >>> x, y, c = sp.symbols("x y c")
+        >>> System((x, y), (-y, x)).lie_coefficients(x**2 + c * y**2, (c,))
+        [2*c - 2]
+        """
+        from kovrod.adopt import adopt
+
+        function = adopt(function, self, tuple(constants) + (self.independent,))
+        found = self.lie_fraction(function)
+        if found is None:
+            numerator = sp.fraction(sp.together(canonical(self.rate(function))))[0]
+            return [e for e in monomials_of(numerator, self.variables).values() if e != 0]
+        top, _ = reduced(*found[:2])
+        return list(coefficients(top, found[2], self.variables).values())
 
     def divergence(self) -> sp.Expr:
         """The trace of the Jacobian, in canonical form."""
