@@ -18,10 +18,10 @@ from __future__ import annotations
 import numbers
 import operator
 import re
+import sys
 from fractions import Fraction
 from typing import Union
 
-import numpy as np
 import sympy as sp
 
 from kovrod.symbols import a as A_SYMBOL
@@ -111,6 +111,7 @@ def exact(value: Exact | sp.Expr) -> sp.Rational:
     rationals and strings (parsed by :func:`parse_number`); refuses floats with an
     :class:`InputError` that says what to pass.
 
+    >>> import numpy as np
     >>> exact(Fraction(3, 4)), exact(np.int64(-3))
     (3/4, -3)
     >>> exact(0.5)
@@ -118,7 +119,8 @@ def exact(value: Exact | sp.Expr) -> sp.Rational:
     ...
     kovrod.params.InputError: floats are not exact (0.5); pass an int, a Fraction, a sympy Rational or a string such as '1/2'
     """
-    if isinstance(value, (bool, np.bool_)):
+    np = sys.modules.get("numpy")  # a numpy scalar implies numpy is imported: not imported here (90 ms)
+    if isinstance(value, bool) or (np is not None and isinstance(value, np.bool_)):
         raise InputError("a parameter must be a number, not a bool")
     if isinstance(value, str):
         return parse_number(value)
@@ -128,7 +130,7 @@ def exact(value: Exact | sp.Expr) -> sp.Rational:
         return sp.Rational(value.numerator, value.denominator)
     if isinstance(value, sp.Rational):
         return value
-    if isinstance(value, (float, sp.Float, np.floating)):
+    if isinstance(value, (float, sp.Float)) or (np is not None and isinstance(value, np.floating)):
         raise InputError(
             f"floats are not exact ({value}); pass an int, a Fraction, a sympy "
             "Rational or a string such as '1/2'"
