@@ -26,14 +26,14 @@ from __future__ import annotations
 import itertools
 import random
 import zlib
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from typing import Any, Literal
 
 import mpmath
 import sympy as sp
 
-from kovrod.poly import is_zero
+from kovrod.poly import fmpq, fraction, is_zero, reduced
 from kovrod.system import canonical, numerator
 
 Status = Literal["proved", "refuted", "undecided"]
@@ -170,13 +170,11 @@ def rational_witness(expr: sp.Expr, symbols: Sequence[sp.Symbol], tries: int = 4
     >>> rational_witness(sine * cosine - 1, [cosine, sine])
     {cosine: 3/5, sine: 4/5}
     """
-    numerator, denominator = sp.fraction(sp.together(expr))
+    nonzero = _nonzero_at(expr, symbols)
 
     def works(point: Sequence[sp.Rational]) -> dict[sp.Symbol, sp.Rational] | None:
         values = dict(zip(symbols, point))
-        if denominator.xreplace(values) != 0 and numerator.xreplace(values) != 0:
-            return values
-        return None
+        return values if nonzero(values) else None
 
     def pool(x: sp.Symbol, physical: bool) -> list[sp.Rational]:
         if physical and x.name in _DOMAIN_CANDIDATES:
@@ -197,6 +195,21 @@ def rational_witness(expr: sp.Expr, symbols: Sequence[sp.Symbol], tries: int = 4
             if (found := works(point)) is not None:
                 return found
     return None
+
+
+def _nonzero_at(expr: sp.Expr, symbols: Sequence[sp.Symbol]) -> Callable[[Mapping[sp.Symbol, sp.Rational]], bool]:
+    """A test of "numerator and denominator of ``expr`` are non-zero at this point of ``symbols``".
+
+    The fraction in lowest terms on flint for a rational function of plain symbols, all among
+    ``symbols`` (what ``together`` gives for a canonical form), else sympy's ``together``.
+    """
+    found = fraction(sp.sympify(expr))
+    if found is None or not set(found[2]) <= set(symbols):
+        numerator, denominator = sp.fraction(sp.together(expr))
+        return lambda values: denominator.xreplace(values) != 0 and numerator.xreplace(values) != 0
+    numerator, denominator = reduced(*found[:2])
+    order = found[2]
+    return lambda values: all(p(*(fmpq(values[x]) for x in order)) for p in (denominator, numerator))
 
 
 def _random_point(symbols: Sequence[sp.Symbol], rng: random.Random, dps: int) -> dict[sp.Symbol, mpmath.mpf]:
@@ -369,7 +382,7 @@ def _identity_check(kind: str, subjects: Sequence[str], claim: str, residuals: S
         return Check(kind, tuple(subjects), claim, "proved", "symbolic",
                      "every residual is zero in canonical rational form", numeric=numeric)
     first = canonical(nonzero[0])
-    if all(f.is_rational_function(*_free([f])) for f in nonzero):
+    if all(fraction(f) is not None or f.is_rational_function(*_free([f])) for f in nonzero):
         witness = rational_witness(first, _free([first]))
         numeric = numeric_witness(residuals, False, dps=dps, points=points, seed=seed, sample=sample)
         shown = str(sp.factor(first)) if len(str(first)) < 400 else str(first)[:400] + " ..."
