@@ -33,6 +33,7 @@ from typing import Any, Literal
 import mpmath
 import sympy as sp
 
+from kovrod.poly import factor as flint_factor
 from kovrod.poly import fmpq, fraction, is_zero, reduced
 from kovrod.system import canonical, numerator
 
@@ -385,7 +386,8 @@ def _identity_check(kind: str, subjects: Sequence[str], claim: str, residuals: S
     if all(fraction(f) is not None or f.is_rational_function(*_free([f])) for f in nonzero):
         witness = rational_witness(first, _free([first]))
         numeric = numeric_witness(residuals, False, dps=dps, points=points, seed=seed, sample=sample)
-        shown = str(sp.factor(first)) if len(str(first)) < 400 else str(first)[:400] + " ..."
+        text = str(first)
+        shown = str(flint_factor(first) or sp.factor(first)) if len(text) < 400 else text[:400] + " ..."
         if witness is None:
             return Check(kind, tuple(subjects), claim, "undecided", "symbolic",
                          f"non-zero residual {shown}, but no rational witness point was found", numeric=numeric)

@@ -25,6 +25,7 @@ from functools import cache
 
 import flint
 import sympy as sp
+from sympy.core.mul import _keep_coeff
 from sympy.polys.polyutils import _sort_gens
 
 Poly = flint.fmpq_mpoly
@@ -259,6 +260,46 @@ def coefficients(p: Poly, symbols: Sequence[sp.Symbol], variables: Sequence[sp.S
     return {key: sp.Add(*groups[key]) for key in sorted(groups, reverse=True)}
 
 
+def _primitive(p: Poly) -> tuple[flint.fmpq, Poly]:
+    """``p = content * primitive`` with ``primitive`` integral, of content 1 and positive leading coefficient."""
+    coeffs = p.coeffs()
+    content = flint.fmpq(math.gcd(*(int(c.numerator) for c in coeffs)),
+                         math.lcm(*(int(c.denominator) for c in coeffs)))
+    if p.leading_coefficient() < 0:
+        content = -content
+    return content, p / content
+
+
+def factor(expr: sp.Expr) -> sp.Expr | None:
+    """``sympy.factor(expr)`` for a rational function of plain symbols, factored in flint.
+
+    The same expression sympy returns: the rational content times the irreducible factors over
+    Q, each integral, primitive, with a positive leading coefficient in sympy's generator order,
+    raised to their multiplicities (negative for the denominator); ``None`` for anything else.
+
+    >>> x, y = sp.symbols("x y")
+    >>> factor((2*x**2 - 2) / (3*y - 3*x*y))
+    -2*(x + 1)/(3*y)
+    >>> factor(1 - x), factor(sp.sin(x)) is None
+    (1 - x, True)
+    """
+    found = fraction(sp.sympify(expr))
+    if found is None:
+        return None
+    numerator, denominator, symbols = found
+    if not numerator:
+        return sp.Integer(0)
+    coeff, powers = flint.fmpq(1), []
+    for side, sign in ((numerator, 1), (denominator, -1)):
+        content, factors = side.factor()
+        coeff = coeff * content if sign > 0 else coeff / content
+        for f, k in factors:
+            scale, f = _primitive(f)
+            coeff = coeff * scale**k if sign > 0 else coeff / scale**k
+            powers.append(to_sympy(f, symbols) ** (sign * int(k)))
+    return _keep_coeff(rational(coeff), sp.Mul(*powers))
+
+
 def cancel(expr: sp.Expr) -> sp.Expr | None:
     """``sympy.cancel(sympy.together(expr))`` for a rational function of plain symbols, through flint.
 
@@ -308,5 +349,5 @@ def divides(q: Poly, p: Poly) -> bool:
     return divmod(p, q)[1] == 0
 
 
-__all__ = ["NotRational", "Poly", "cancel", "coefficients", "context", "divides", "expand", "fmpq", "fraction", "fraction_in", "fraction_to_flint",
+__all__ = ["NotRational", "Poly", "cancel", "coefficients", "context", "divides", "expand", "factor", "fmpq", "fraction", "fraction_in", "fraction_to_flint",
            "from_fraction", "is_zero", "rational", "reduced", "ring", "to_flint", "to_sympy"]

@@ -5,7 +5,7 @@ import sympy as sp
 from hypothesis import assume, given
 from hypothesis import strategies as st
 
-from kovrod.poly import NotRational, cancel, expand, is_zero, reduced, ring, to_flint, to_sympy
+from kovrod.poly import NotRational, cancel, expand, factor, is_zero, reduced, ring, to_flint, to_sympy
 from kovrod.symbols import a, b, k1, k2
 
 SYMBOLS = (k1, k2, a, b)
@@ -48,6 +48,13 @@ def test_cancel_builds_the_very_expression_of_sympy_cancel(p, q, r):
         assert sp.srepr(cancel(expr)) == sp.srepr(sp.cancel(sp.together(expr)))
 
 
+@given(polynomials(), polynomials())
+def test_factor_builds_the_very_expression_of_sympy_factor(p, q):
+    assume(sp.expand(q) != 0)
+    for expr in (p, p / q, sp.cancel(sp.together(p / q - 1))):
+        assert sp.srepr(factor(expr)) == sp.srepr(sp.factor(expr))
+
+
 def test_reduced_normalises_like_sympy():
     """Integer sides with coprime contents, and a denominator with a positive leading coefficient."""
     K1, A = ring((k1, a)).gens()
@@ -62,7 +69,7 @@ def test_refusals_and_fallbacks():
         to_flint(k1 + a, (k1,))  # a symbol outside the context
     assert expand(sp.sin(a) * k1) is None and is_zero(sp.sin(a) - sp.sin(a)) is True  # sympy folds it to 0
     assert is_zero(sp.exp(a) * k1) is None and expand(1.5 * k1) is None
-    assert cancel(1 / sp.sqrt(a)) is None and cancel(k1 / (1.5 * a)) is None
+    assert cancel(1 / sp.sqrt(a)) is None and cancel(k1 / (1.5 * a)) is None and factor(sp.exp(a)) is None
 
 
 def test_same_names_different_assumptions_stay_apart():
