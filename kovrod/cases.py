@@ -31,6 +31,7 @@ import sympy as sp
 
 from kovrod.checks import Check
 from kovrod.params import fold
+from kovrod.poly import primitive_numerator
 from kovrod.symbols import a, b
 
 if TYPE_CHECKING:
@@ -138,6 +139,8 @@ class Conversion:
 def _primitive(expr: sp.Expr) -> sp.Expr:
     """The numerator of ``expr`` as a primitive integer polynomial in (a, b) with positive leading term."""
     expr = sp.sympify(expr)
+    if (found := primitive_numerator(expr, (b, a))) is not None:  # on flint
+        return found
     numerator = sp.expand(expr) if expr.is_polynomial(a, b) else sp.fraction(sp.cancel(expr))[0]
     poly = sp.Poly(numerator, b, a)
     _, primitive = poly.primitive()

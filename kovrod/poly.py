@@ -300,6 +300,26 @@ def factor(expr: sp.Expr) -> sp.Expr | None:
     return _keep_coeff(rational(coeff), sp.Mul(*powers))
 
 
+def primitive_numerator(expr: sp.Expr, symbols: Sequence[sp.Symbol]) -> sp.Expr | None:
+    """The numerator of ``expr`` in lowest terms, integral and primitive, with a positive leading
+    coefficient in the lexicographic order of ``symbols``, expanded; ``None`` unless ``expr`` is a
+    rational function of ``symbols`` alone.
+
+    >>> a, b = sp.symbols("a b")
+    >>> primitive_numerator((2*a - 4*b**2) / (6*a + 6), (b, a))
+    -a + 2*b**2
+    """
+    ctx = ring(symbols)
+    try:
+        numerator, denominator = _walk(expr, dict(zip(symbols, ctx.gens())), ctx.constant(1), True)
+    except NotRational:
+        return None
+    common = numerator.gcd(denominator)
+    if numerator and not common.is_one():
+        numerator = numerator / common
+    return to_sympy(_primitive(numerator)[1], symbols) if numerator else sp.Integer(0)
+
+
 def cancel(expr: sp.Expr) -> sp.Expr | None:
     """``sympy.cancel(sympy.together(expr))`` for a rational function of plain symbols, through flint.
 
@@ -350,4 +370,4 @@ def divides(q: Poly, p: Poly) -> bool:
 
 
 __all__ = ["NotRational", "Poly", "cancel", "coefficients", "context", "divides", "expand", "factor", "fmpq", "fraction", "fraction_in", "fraction_to_flint",
-           "from_fraction", "is_zero", "rational", "reduced", "ring", "to_flint", "to_sympy"]
+           "from_fraction", "is_zero", "primitive_numerator", "rational", "reduced", "ring", "to_flint", "to_sympy"]

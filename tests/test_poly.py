@@ -5,7 +5,7 @@ import sympy as sp
 from hypothesis import assume, given
 from hypothesis import strategies as st
 
-from kovrod.poly import NotRational, cancel, expand, factor, is_zero, reduced, ring, to_flint, to_sympy
+from kovrod.poly import NotRational, cancel, expand, factor, is_zero, primitive_numerator, reduced, ring, to_flint, to_sympy
 from kovrod.symbols import a, b, k1, k2
 
 SYMBOLS = (k1, k2, a, b)
@@ -53,6 +53,16 @@ def test_factor_builds_the_very_expression_of_sympy_factor(p, q):
     assume(sp.expand(q) != 0)
     for expr in (p, p / q, sp.cancel(sp.together(p / q - 1))):
         assert sp.srepr(factor(expr)) == sp.srepr(sp.factor(expr))
+
+
+@given(polynomials(), polynomials())
+def test_primitive_numerator_is_sympys(p, q):
+    """Against Poly.primitive of the cancelled numerator in the order (b, a), sign made positive."""
+    p, q = (x.xreplace({k1: 2, k2: sp.Rational(-1, 3)}) for x in (p, q))
+    assume(sp.expand(q) != 0 and sp.expand(p) != 0)
+    _, primitive = sp.Poly(sp.fraction(sp.cancel(p / q))[0], b, a).primitive()
+    expected = sp.expand((-primitive if primitive.LC() < 0 else primitive).as_expr())
+    assert sp.srepr(primitive_numerator(p / q, (b, a))) == sp.srepr(expected)
 
 
 def test_reduced_normalises_like_sympy():
