@@ -27,32 +27,51 @@ from kovrod.checks import Check, identity_check
 from kovrod.frame import vec
 from kovrod.kirchhoff import static_system, stiffness_matrix
 from kovrod.params import Exact, Param, stiffness
+from kovrod.poly import Fraction, fraction
 from kovrod.symbols import G, K, STATE, g3
 from kovrod.system import System, canonical
 
 
-def _defining_bracket(f_m: sp.Matrix, f_g: sp.Matrix, h_m: sp.Matrix, h_g: sp.Matrix, a: Param, b: Param) -> sp.Expr:
-    """``-m.(F_m x G_m) - g.(F_m x G_g - G_m x F_g)`` for given gradients."""
-    m = stiffness_matrix(a, b) * vec(K)
-    g = vec(G)
-    return -m.dot(f_m.cross(h_m)) - g.dot(f_m.cross(h_g) - h_m.cross(f_g))
+def _cross(u: list, v: list) -> list:
+    return [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]]
+
+
+def _dot(u: list, v: list):
+    return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
+
+
+def _defining_bracket(f_m: list, f_g: list, h_m: list, h_g: list, m: list, g: list):
+    """``-m.(F_m x G_m) - g.(F_m x G_g - G_m x F_g)`` for given gradients (components of any ring:
+    sympy expressions or flint fractions)."""
+    return -_dot(m, _cross(f_m, h_m)) - _dot(g, [x - y for x, y in zip(_cross(f_m, h_g), _cross(h_m, f_g))])
 
 
 @cache
 def poisson_matrix(a: Param, b: Param) -> sp.Matrix:
     """The Poisson tensor ``J_ij = {x_i, x_j}`` in the coordinates ``(k, g)``.
 
-    Built from the defining bracket with ``F_m = B^-1 F_k``; every bracket of
-    functions is then ``{F, G} = grad F . J . grad G``.
+    Built from the defining bracket with ``F_m = B^-1 F_k`` (``B = diag(1, a, b)``), on flint
+    fractions when ``a``, ``b`` are rational in plain symbols (else in sympy), each entry in
+    canonical form; every bracket of functions is then ``{F, G} = grad F . J . grad G``.
 
     >>> poisson_matrix(1, 1)[0, 1]
     -k3
     """
-    inverse = sp.diag(1, 1 / a, 1 / b)
-    zero = sp.zeros(3, 1)
-    units = [sp.eye(3)[:, i] for i in range(3)]
-    gradients = [(inverse * e, zero) for e in units] + [(zero, e) for e in units]
-    return sp.Matrix(6, 6, lambda i, j: canonical(_defining_bracket(*gradients[i], *gradients[j], a, b)))
+    found = fraction(sp.Add(*STATE, a, b, evaluate=False))
+    if found is None:
+        element, finish = sp.sympify, canonical
+    else:
+        symbols = found[2]
+        element, finish = (lambda e: Fraction.of(e, symbols)), (lambda f: f.expr(symbols))
+    stiffness = [element(x) for x in stiffness_matrix(a, b).diagonal()]
+    m = [B * element(x) for B, x in zip(stiffness, K)]
+    g = [element(x) for x in G]
+    zero, one = element(0), element(1)
+    units = [[one if i == j else zero for j in range(3)] for i in range(3)]
+    gradients = ([([x / B for x in e], [zero] * 3) for e, B in zip(units, stiffness)]
+                 + [([zero] * 3, e) for e in units])
+    return sp.Matrix([[finish(_defining_bracket(*gradients[i], *gradients[j], m, g)) for j in range(6)]
+                      for i in range(6)])
 
 
 def raw_bracket(f: sp.Expr, h: sp.Expr, a: Param, b: Param) -> sp.Expr:

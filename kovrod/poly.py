@@ -320,6 +320,64 @@ def primitive_numerator(expr: sp.Expr, symbols: Sequence[sp.Symbol]) -> sp.Expr 
     return to_sympy(_primitive(numerator)[1], symbols) if numerator else sp.Integer(0)
 
 
+class Fraction:
+    """A rational function ``num / den`` on flint, for arithmetic written once for sympy and flint
+    elements alike (``+``, ``-``, ``*``, ``/``); no gcd is taken until :meth:`expr` builds the
+    canonical sympy form (:func:`from_fraction`).
+
+    >>> x = sp.Symbol("x")
+    >>> f = Fraction.of(1 / x, (x,))
+    >>> (f * f - f / 2).expr((x,))
+    (2 - x)/(2*x**2)
+    """
+
+    __slots__ = ("num", "den")
+
+    def __init__(self, num: Poly, den: Poly) -> None:
+        self.num, self.den = num, den
+
+    @classmethod
+    def of(cls, expr: sp.Expr, symbols: Sequence[sp.Symbol]) -> "Fraction":
+        """``expr``, a rational function of plain ``symbols``, in the context of :func:`fraction_in`."""
+        return cls(*fraction_in(sp.sympify(expr), symbols))
+
+    def _lift(self, other: "Fraction | int") -> "Fraction":
+        return other if isinstance(other, Fraction) else Fraction(self.den.context().constant(other), self.den.context().constant(1))
+
+    def __add__(self, other: "Fraction | int") -> "Fraction":
+        other = self._lift(other)
+        if self.den == other.den:
+            return Fraction(self.num + other.num, self.den)
+        return Fraction(self.num * other.den + other.num * self.den, self.den * other.den)
+
+    __radd__ = __add__
+
+    def __neg__(self) -> "Fraction":
+        return Fraction(-self.num, self.den)
+
+    def __sub__(self, other: "Fraction | int") -> "Fraction":
+        return self + -self._lift(other)
+
+    def __rsub__(self, other: "Fraction | int") -> "Fraction":
+        return self._lift(other) - self
+
+    def __mul__(self, other: "Fraction | int") -> "Fraction":
+        other = self._lift(other)
+        return Fraction(self.num * other.num, self.den * other.den)
+
+    __rmul__ = __mul__
+
+    def __truediv__(self, other: "Fraction | int") -> "Fraction":
+        other = self._lift(other)
+        if not other.num:
+            raise ZeroDivisionError("division by a zero rational function")
+        return Fraction(self.num * other.den, self.den * other.num)
+
+    def expr(self, symbols: Sequence[sp.Symbol]) -> sp.Expr:
+        """The canonical sympy form (that of :func:`kovrod.system.canonical`)."""
+        return from_fraction(self.num, self.den, symbols)
+
+
 def cancel(expr: sp.Expr) -> sp.Expr | None:
     """``sympy.cancel(sympy.together(expr))`` for a rational function of plain symbols, through flint.
 
@@ -369,5 +427,5 @@ def divides(q: Poly, p: Poly) -> bool:
     return divmod(p, q)[1] == 0
 
 
-__all__ = ["NotRational", "Poly", "cancel", "coefficients", "context", "divides", "expand", "factor", "fmpq", "fraction", "fraction_in", "fraction_to_flint",
+__all__ = ["Fraction", "NotRational", "Poly", "cancel", "coefficients", "context", "divides", "expand", "factor", "fmpq", "fraction", "fraction_in", "fraction_to_flint",
            "from_fraction", "is_zero", "primitive_numerator", "rational", "reduced", "ring", "to_flint", "to_sympy"]
