@@ -39,6 +39,7 @@ from kovrod.kirchhoff import static_system
 from kovrod.params import InputError
 from kovrod.rigid import CENTRE, GAMMA, KAPPA, I3, X1, euler_poisson, moments
 from kovrod.symbols import G, K
+from kovrod.poly import fraction, fraction_in, from_fraction, leading_coefficient
 from kovrod.system import canonical, pushforward_residual
 
 alpha = sp.Symbol("alpha", positive=True)
@@ -151,10 +152,20 @@ def rescaling(pulled: sp.Expr, printed: sp.Expr) -> sp.Expr | None:
     Both are polynomials in the rod state: they are proportional exactly when
     ``pulled * LC(printed) - printed * LC(pulled)`` vanishes (exact Poly arithmetic).
     """
-    p, q = (sp.Poly(sp.sympify(x), *K, *G) for x in (pulled, printed))
-    if not (p * q.LC() - q * p.LC()).is_zero:
+    pulled, printed = sp.sympify(pulled), sp.sympify(printed)
+    found = fraction(sp.Add(pulled, printed, *K, *G, evaluate=False))
+    if found is None:
+        p, q = (sp.Poly(x, *K, *G) for x in (pulled, printed))
+        if not (p * q.LC() - q * p.LC()).is_zero:
+            return None
+        return canonical(p.LC() / q.LC())
+    symbols = found[2]
+    state = [symbols.index(x) for x in (*K, *G)]
+    p, q = (fraction_in(x, symbols) for x in (pulled, printed))
+    p_lead, q_lead = (leading_coefficient(x[0], state) for x in (p, q))
+    if p[0] * q_lead != q[0] * p_lead:  # p LC(q) - q LC(p), over the denominators (free of the state)
         return None
-    return canonical(p.LC() / q.LC())
+    return from_fraction(p_lead * q[1], q_lead * p[1], symbols)
 
 
 # The top of (1.6): I = (2 I3, 2 I3, I3), X = (X1, 0, 0); d3 = -e1, d1 = +e2 gives (a, b) = (1/2, 1).

@@ -378,6 +378,24 @@ class Fraction:
         return from_fraction(self.num, self.den, symbols)
 
 
+def leading_coefficient(p: Poly, variables: Sequence[int]) -> Poly:
+    """The leading coefficient of ``p`` as a polynomial in the context variables numbered ``variables``
+    (lexicographic, in that order): a polynomial in the other variables, as ``sp.Poly(...).LC()``.
+
+    >>> x, y, c = context(("x0", "x1", "x2")).gens()
+    >>> leading_coefficient(c * x * y + 2 * x * y - y**3, (0, 1))
+    x2 + 2
+    """
+    terms = list(p.terms())
+    if not terms:
+        return p
+    key = lambda exps: tuple(int(exps[i]) for i in variables)  # noqa: E731
+    top = max(key(exps) for exps, _ in terms)
+    ctx = p.context()
+    return ctx.from_dict({tuple(0 if i in variables else int(e) for i, e in enumerate(exps)): coeff
+                          for exps, coeff in terms if key(exps) == top})
+
+
 def cancel(expr: sp.Expr) -> sp.Expr | None:
     """``sympy.cancel(sympy.together(expr))`` for a rational function of plain symbols, through flint.
 
@@ -428,4 +446,4 @@ def divides(q: Poly, p: Poly) -> bool:
 
 
 __all__ = ["Fraction", "NotRational", "Poly", "cancel", "coefficients", "context", "divides", "expand", "factor", "fmpq", "fraction", "fraction_in", "fraction_to_flint",
-           "from_fraction", "is_zero", "primitive_numerator", "rational", "reduced", "ring", "to_flint", "to_sympy"]
+           "from_fraction", "is_zero", "leading_coefficient", "primitive_numerator", "rational", "reduced", "ring", "to_flint", "to_sympy"]
