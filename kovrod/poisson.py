@@ -29,7 +29,7 @@ from kovrod.kirchhoff import static_system, stiffness_matrix
 from kovrod.params import Exact, Param, stiffness
 from kovrod.poly import Fraction, fraction
 from kovrod.symbols import G, K, STATE, g3
-from kovrod.system import System, canonical
+from kovrod.system import System, canonical, gradient
 
 
 def _cross(u: list, v: list) -> list:
@@ -85,8 +85,7 @@ def raw_bracket(f: sp.Expr, h: sp.Expr, a: Param, b: Param) -> sp.Expr:
     rod = static_system(a, b)
     f, h = adopt(f, rod), adopt(h, rod)
     tensor = poisson_matrix(a, b)
-    df = [sp.diff(f, x) for x in STATE]
-    dh = [sp.diff(h, x) for x in STATE]
+    df, dh = gradient(f, STATE), gradient(h, STATE)
     return sp.Add(*(df[i] * tensor[i, j] * dh[j] for i in range(6) for j in range(6)
                     if df[i] != 0 and dh[j] != 0 and tensor[i, j] != 0))
 

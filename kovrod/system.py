@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import sympy as sp
 
@@ -61,6 +62,19 @@ def numerator(expr: sp.Expr) -> sp.Expr:
     if expr.is_polynomial():
         return sp.expand(expr)
     return sp.expand(sp.fraction(sp.together(expr))[0])
+
+
+@lru_cache(maxsize=512)
+def gradient(function: sp.Expr, variables: tuple[sp.Symbol, ...]) -> tuple[sp.Expr, ...]:
+    """The partial derivatives ``sp.diff(function, x)`` for ``x`` in ``variables``, remembered: the
+    same function is differentiated by several checks (conservation, brackets) along several flows.
+
+    >>> import sympy as sp
+    >>> x, y = sp.symbols("x y")
+    >>> gradient(x**2 * y, (x, y))
+    (2*x*y, x**2)
+    """
+    return tuple(sp.diff(function, x) for x in variables)
 
 
 @dataclass(frozen=True)
@@ -115,8 +129,8 @@ class System:
         from kovrod.adopt import adopt
 
         function = adopt(function, self, tuple(constants) + (self.independent,))
-        explicit = sp.diff(function, self.independent)
-        return sp.Add(explicit, *(sp.diff(function, v) * f for v, f in zip(self.variables, self.rhs)))
+        explicit, *partials = gradient(function, (self.independent, *self.variables))
+        return sp.Add(explicit, *(d * f for d, f in zip(partials, self.rhs)))
 
     def lie(self, function: sp.Expr | str, constants: Iterable[sp.Symbol] = ()) -> sp.Expr:
         """Lie derivative of ``function`` along the flow, in canonical form (see :meth:`rate`).
@@ -289,4 +303,4 @@ def monomials_of(expr: sp.Expr, variables: Iterable[sp.Symbol]) -> dict[tuple[in
     return dict(sp.Poly(sp.expand(expr), *variables).terms())
 
 
-__all__ = ["System", "canonical", "monomials_of", "numerator", "pushforward_residual"]
+__all__ = ["System", "canonical", "gradient", "monomials_of", "numerator", "pushforward_residual"]
