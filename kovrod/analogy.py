@@ -39,6 +39,7 @@ from kovrod.kirchhoff import static_system
 from kovrod.params import InputError
 from kovrod.rigid import CENTRE, GAMMA, KAPPA, I3, X1, euler_poisson, moments
 from kovrod.symbols import G, K
+from kovrod.poly import factor as flint_factor
 from kovrod.poly import fraction, fraction_in, from_fraction, leading_coefficient
 from kovrod.system import canonical, pushforward_residual
 
@@ -198,7 +199,7 @@ def kovalevskaya_rows() -> list:
                                f"{name} of the top = ({factor}) * printed ({number}) under {KOVALEVSKAYA_MAP.label()}",
                                [pulled - factor * printed])
         rows.append(Row(number, "equivalent-up-to", pulled,
-                        f"top's {name} = ({sp.factor(factor)}) * ({number}) under {KOVALEVSKAYA_MAP.label()}, "
+                        f"top's {name} = ({flint_factor(factor)}) * ({number}) under {KOVALEVSKAYA_MAP.label()}, "
                         "s = alpha t", check))
     return rows
 

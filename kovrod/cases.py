@@ -31,7 +31,7 @@ import sympy as sp
 
 from kovrod.checks import Check
 from kovrod.params import fold
-from kovrod.poly import primitive_numerator
+from kovrod.poly import factor, primitive_numerator
 from kovrod.symbols import a, b
 
 if TYPE_CHECKING:
@@ -197,8 +197,8 @@ def convert(case: Case) -> Conversion:
                     points.append(point)
             continue
         _, factors = sp.factor_list(relations[0], b, a)
-        for factor, _ in factors:
-            curve = _primitive(factor)
+        for part, _ in factors:
+            curve = _primitive(part)
             branches.append({"ordering": ordering, "relations": relations, "curve": curve,
                              "b": _solved(curve), "in_domain": _in_domain(curve)})
             if _in_domain(curve) and curve not in curves:
@@ -294,7 +294,7 @@ def _solved(curve: sp.Expr) -> sp.Expr | str:
     if poly.degree() != 1:
         return "implicit"
     c1, c0 = poly.all_coeffs()
-    return sp.factor(-c0 / c1)
+    return factor(-c0 / c1)
 
 
 def catalogue() -> list[dict]:

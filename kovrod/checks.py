@@ -33,8 +33,7 @@ from typing import Any, Literal
 import mpmath
 import sympy as sp
 
-from kovrod.poly import factor as flint_factor
-from kovrod.poly import fmpq, fraction, is_zero, reduced
+from kovrod.poly import factor, fmpq, fraction, is_zero, reduced
 from kovrod.system import canonical, numerator
 
 Status = Literal["proved", "refuted", "undecided"]
@@ -387,7 +386,7 @@ def _identity_check(kind: str, subjects: Sequence[str], claim: str, residuals: S
         witness = rational_witness(first, _free([first]))
         numeric = numeric_witness(residuals, False, dps=dps, points=points, seed=seed, sample=sample)
         text = str(first)
-        shown = str(flint_factor(first) or sp.factor(first)) if len(text) < 400 else text[:400] + " ..."
+        shown = str(factor(first)) if len(text) < 400 else text[:400] + " ..."
         if witness is None:
             return Check(kind, tuple(subjects), claim, "undecided", "symbolic",
                          f"non-zero residual {shown}, but no rational witness point was found", numeric=numeric)

@@ -270,22 +270,23 @@ def _primitive(p: Poly) -> tuple[flint.fmpq, Poly]:
     return content, p / content
 
 
-def factor(expr: sp.Expr) -> sp.Expr | None:
-    """``sympy.factor(expr)`` for a rational function of plain symbols, factored in flint.
+def factor(expr: sp.Expr) -> sp.Expr:
+    """``sympy.factor(expr)``, factored in flint for a rational function of plain symbols.
 
     The same expression sympy returns: the rational content times the irreducible factors over
     Q, each integral, primitive, with a positive leading coefficient in sympy's generator order,
-    raised to their multiplicities (negative for the denominator); ``None`` for anything else.
+    raised to their multiplicities (negative for the denominator).  Anything else is left to
+    ``sympy.factor``.
 
     >>> x, y = sp.symbols("x y")
     >>> factor((2*x**2 - 2) / (3*y - 3*x*y))
     -2*(x + 1)/(3*y)
-    >>> factor(1 - x), factor(sp.sin(x)) is None
-    (1 - x, True)
+    >>> factor(1 - x), factor(sp.sin(x)**2 - 1)
+    (1 - x, (sin(x) - 1)*(sin(x) + 1))
     """
     found = fraction(sp.sympify(expr))
     if found is None:
-        return None
+        return sp.factor(expr)
     numerator, denominator, symbols = found
     if not numerator:
         return sp.Integer(0)

@@ -37,6 +37,7 @@ import mpmath
 import sympy as sp
 
 from kovrod.params import InputError, echo, exact, parse_number
+from kovrod.poly import factor
 
 if TYPE_CHECKING:  # numpy is imported where the numerical solutions need it, not at import time
     import numpy as np
@@ -151,7 +152,7 @@ def ellipse_ratios() -> tuple[sp.Expr, sp.Expr]:
     I_x = integral(y**2)  # about the x-axis: the larger moment when A < B
     I_y = integral(x**2)
     J = 2 * integral(phi.xreplace({c: c_value}))
-    return sp.factor(I_y / I_x), sp.factor(J / (2 * (1 + sigma) * I_x))
+    return factor(I_y / I_x), factor(J / (2 * (1 + sigma) * I_x))
 
 
 def ellipse(aspect: Any, poisson: Any) -> Section:
@@ -405,7 +406,7 @@ def limacon_moments_exact() -> tuple[sp.Expr, sp.Expr]:
     x_bar = integral(r * sp.cos(t)) / area
     about_x = integral((r * sp.sin(t)) ** 2)
     about_y = integral((r * sp.cos(t)) ** 2) - area * x_bar**2
-    return sp.factor(sp.cancel(about_x)), sp.factor(sp.cancel(about_y))  # canonical forms, not simplify
+    return factor(sp.cancel(about_x)), factor(sp.cancel(about_y))  # canonical forms, not simplify
 
 
 def limacon(eps: float, poisson: float, rtol: float = 1e-6) -> Section:

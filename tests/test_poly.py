@@ -79,7 +79,7 @@ def test_refusals_and_fallbacks():
         to_flint(k1 + a, (k1,))  # a symbol outside the context
     assert expand(sp.sin(a) * k1) is None and is_zero(sp.sin(a) - sp.sin(a)) is True  # sympy folds it to 0
     assert is_zero(sp.exp(a) * k1) is None and expand(1.5 * k1) is None
-    assert cancel(1 / sp.sqrt(a)) is None and cancel(k1 / (1.5 * a)) is None and factor(sp.exp(a)) is None
+    assert cancel(1 / sp.sqrt(a)) is None and cancel(k1 / (1.5 * a)) is None and factor(sp.exp(a)) == sp.exp(a)
 
 
 def test_same_names_different_assumptions_stay_apart():
