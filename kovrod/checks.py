@@ -284,55 +284,84 @@ _MPMATH_FUNCTIONS = {
 _MPMATH_CONSTANTS = {sp.pi: lambda: mpmath.pi, sp.E: lambda: mpmath.e, sp.I: lambda: mpmath.mpc(0, 1)}
 
 
-def _supported(node: sp.Basic) -> bool:
-    return (node.is_Symbol or node.is_Rational or node.is_Add or node.is_Mul or node.is_Pow
-            or node in _MPMATH_CONSTANTS or type(node) in _MPMATH_FUNCTIONS)
+_SYMBOL, _CONSTANT, _ADD, _MUL, _POWER, _FUNCTION = range(6)
 
 
-def _mp(expr: sp.Basic, env: dict, memo: dict) -> Any:
-    """Evaluate a sympy tree with mpmath numbers at the current precision (shared subtrees once)."""
-    hit = memo.get(expr)
-    if hit is not None:
-        return hit
-    if expr.is_Symbol:
-        value = env[expr]
-    elif expr.is_Rational:
-        value = mpmath.mpf(expr.p) / expr.q
-    elif expr.is_Add:
-        value = mpmath.fsum(_mp(arg, env, memo) for arg in expr.args)
-    elif expr.is_Mul:
-        value = mpmath.fprod(_mp(arg, env, memo) for arg in expr.args)
-    elif expr.is_Pow:
-        base, exponent = expr.args
-        power = int(exponent) if exponent.is_Integer else _mp(exponent, env, memo)
-        value = _mp(base, env, memo) ** power
-    elif expr in _MPMATH_CONSTANTS:
-        value = _MPMATH_CONSTANTS[expr]()
-    elif type(expr) in _MPMATH_FUNCTIONS:
-        value = _MPMATH_FUNCTIONS[type(expr)](*(_mp(arg, env, memo) for arg in expr.args))
-    else:  # excluded by _evaluator's scan
-        raise TypeError(f"no direct mpmath evaluation of {type(expr).__name__}")
-    memo[expr] = value
-    return value
+def _compile(terms: list[list[sp.Expr]]) -> tuple[list[tuple], list[list[int]]] | None:
+    """The expression trees as one straight-line program over their distinct subtrees (shared ones
+    once): ``(operation, operand)`` steps in evaluation order and, for each term, the step holding
+    its value.  ``None`` when a node has no direct mpmath evaluation.  Rationals and constants are
+    evaluated here, at the current precision."""
+    index: dict[sp.Basic, int] = {}
+    program: list[tuple] = []
+
+    def visit(node: sp.Basic) -> int:
+        hit = index.get(node)
+        if hit is not None:
+            return hit
+        if node.is_Symbol:
+            step = (_SYMBOL, node)
+        elif node.is_Rational:
+            step = (_CONSTANT, mpmath.mpf(node.p) / node.q)
+        elif node.is_Add or node.is_Mul:
+            step = (_ADD if node.is_Add else _MUL, [visit(arg) for arg in node.args])
+        elif node.is_Pow:
+            base, exponent = node.args
+            step = (_POWER, (visit(base), int(exponent) if exponent.is_Integer else visit(exponent), exponent.is_Integer))
+        elif node in _MPMATH_CONSTANTS:
+            step = (_CONSTANT, _MPMATH_CONSTANTS[node]())
+        elif type(node) in _MPMATH_FUNCTIONS:
+            step = (_FUNCTION, (_MPMATH_FUNCTIONS[type(node)], [visit(arg) for arg in node.args]))
+        else:
+            raise TypeError(type(node).__name__)
+        program.append(step)
+        index[node] = len(program) - 1
+        return index[node]
+
+    try:
+        return program, [[visit(term) for term in row] for row in terms]
+    except TypeError:
+        return None
+
+
+def _run(program: list[tuple], env: Mapping[sp.Symbol, Any]) -> list[Any]:
+    """The value of every step of a :func:`_compile` program at the symbol values ``env``."""
+    values: list[Any] = []
+    for operation, operand in program:
+        if operation == _SYMBOL:
+            values.append(env[operand])
+        elif operation == _CONSTANT:
+            values.append(operand)
+        elif operation == _ADD:
+            values.append(mpmath.fsum([values[i] for i in operand]))
+        elif operation == _MUL:
+            values.append(mpmath.fprod([values[i] for i in operand]))
+        elif operation == _POWER:
+            base, exponent, integer = operand
+            values.append(values[base] ** (exponent if integer else values[exponent]))
+        else:
+            function, arguments = operand
+            values.append(function(*(values[i] for i in arguments)))
+    return values
 
 
 def _evaluator(symbols: Sequence[sp.Symbol], terms: list[list[sp.Expr]]):
     """A function of the symbol values returning the nested list of evaluated terms.
 
-    Walks the expression trees directly (much cheaper than compiling with
-    lambdify for one-off evaluations); falls back to ``lambdify(modules="mpmath")``
-    for functions it does not know.
+    Runs the expression trees as a straight-line program (:func:`_compile`; much cheaper than
+    compiling with lambdify for one-off evaluations); falls back to
+    ``lambdify(modules="mpmath")`` for functions it does not know.
     """
-    nodes = [term for row in terms for term in row]
+    compiled = _compile(terms)
+    if compiled is not None:
+        program, rows = compiled
 
-    def direct(values: Sequence[Any]) -> list[list[Any]]:
-        env, memo = dict(zip(symbols, values)), {}
-        return [[_mp(term, env, memo) for term in row] for row in terms]
-
-    if all(_supported(node) for term in nodes for node in sp.preorder_traversal(term)):
+        def direct(values: Sequence[Any]) -> list[list[Any]]:
+            steps = _run(program, dict(zip(symbols, values)))
+            return [[steps[i] for i in row] for row in rows]
         return direct
-    compiled = sp.lambdify(symbols, terms, modules="mpmath", docstring_limit=0)
-    return lambda values: compiled(*values)
+    function = sp.lambdify(symbols, terms, modules="mpmath", docstring_limit=0)
+    return lambda values: function(*values)
 
 
 def _vanishes(residual: sp.Expr) -> bool:
