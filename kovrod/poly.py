@@ -129,11 +129,10 @@ def to_flint(expr: sp.Expr, symbols: Sequence[sp.Symbol]) -> Poly:
 
 def _anonymous(expr: sp.Expr) -> tuple[tuple[sp.Symbol, ...], flint.fmpq_mpoly_ctx] | None:
     """The free symbols of ``expr`` and a context with one variable each, if ``expr`` has no other atoms."""
-    for node in sp.preorder_traversal(expr):
-        if not (node.is_Symbol or node.is_Rational or node.is_Add or node.is_Mul
-                or (node.is_Pow and node.exp.is_Integer)):
-            return None
-    symbols = tuple(sorted(expr.free_symbols, key=sp.default_sort_key))
+    found = _scan(expr)
+    if found is None:
+        return None
+    symbols = tuple(sorted(found, key=sp.default_sort_key))
     return symbols, context(tuple(f"x{i}" for i in range(len(symbols))))
 
 
@@ -176,14 +175,33 @@ def is_zero(expr: sp.Expr) -> bool | None:
     return not _walk(expr, dict(zip(symbols, ctx.gens())), ctx.constant(1), True)[0]
 
 
+def _scan(expr: sp.Basic) -> set[sp.Symbol] | None:
+    """The symbols of ``expr`` if it is built of symbols, rationals, sums, products and integer powers
+    only, else ``None`` (one visit per distinct subtree)."""
+    symbols: set[sp.Symbol] = set()
+    seen: set[sp.Basic] = set()
+    stack = [expr]
+    while stack:
+        node = stack.pop()
+        if node in seen:
+            continue
+        seen.add(node)
+        if node.is_Symbol:
+            symbols.add(node)
+        elif node.is_Add or node.is_Mul or (node.is_Pow and node.exp.is_Integer):
+            stack.extend(node.args)
+        elif not node.is_Rational:
+            return None
+    return symbols
+
+
 def _plain(expr: sp.Expr) -> tuple[sp.Symbol, ...] | None:
     """The free symbols of ``expr`` in sympy's generator order, if it is built of symbols, rationals,
     sums, products and integer powers only (and no two symbols share a name); else ``None``."""
-    for node in sp.preorder_traversal(expr):
-        if not (node.is_Symbol or node.is_Rational or node.is_Add or node.is_Mul
-                or (node.is_Pow and node.exp.is_Integer)):
-            return None
-    symbols = tuple(_sort_gens(expr.free_symbols))
+    found = _scan(expr)
+    if found is None:
+        return None
+    symbols = tuple(_sort_gens(found))
     return symbols if len({x.name for x in symbols}) == len(symbols) else None
 
 
