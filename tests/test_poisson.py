@@ -45,3 +45,24 @@ def test_casimirs_and_jacobi():
     assert jacobi_check().status == "proved"
     # H is not a Casimir: {H, k1} != 0.
     assert bracket(hamiltonian(), k1) != 0
+
+
+def test_poisson_tensor_on_flint_is_the_sympy_tensor():
+    """Entry for entry the tree sympy's matrix arithmetic gives, in canonical form (symbolic and at points)."""
+    from kovrod.frame import vec
+    from kovrod.kirchhoff import stiffness_matrix
+    from kovrod.params import stiffness
+    from kovrod.poisson import poisson_matrix
+
+    for a_value, b_value in (stiffness(None, None), stiffness("1/2", 1), (a, 2 * a)):
+        m, g = stiffness_matrix(a_value, b_value) * vec(STATE[:3]), vec(STATE[3:])
+        inverse = sp.diag(1, 1 / a_value, 1 / b_value)
+        zero, units = sp.zeros(3, 1), [sp.eye(3)[:, i] for i in range(3)]
+        gradients = [(inverse * e, zero) for e in units] + [(zero, e) for e in units]
+
+        def entry(i, j):
+            (f_m, f_g), (h_m, h_g) = gradients[i], gradients[j]
+            return canonical(-m.dot(f_m.cross(h_m)) - g.dot(f_m.cross(h_g) - h_m.cross(f_g)))
+
+        tensor = poisson_matrix(a_value, b_value)
+        assert all(sp.srepr(tensor[i, j]) == sp.srepr(entry(i, j)) for i in range(6) for j in range(6))

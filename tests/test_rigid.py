@@ -94,3 +94,17 @@ def test_bad_input():
         moments((1, 2))
     with pytest.raises(TypeError, match="not exact"):
         euler_poisson((1.5, 1, 1), (0, 0, 1))
+
+
+@pytest.mark.parametrize("I, X", [(None, None), ((I1, I1, I3), (0, 0, X3)), (("1/2", 3, 2), (1, "2/3", 0))])
+def test_rates_solved_on_flint_are_linsolves(I, X):
+    """The Euler-Poisson rates from the diagonal flint solve equal sympy's linsolve, in canonical form."""
+    from kovrod.rigid import _diagonal_solution, balance_equations
+    from kovrod.symbols import dgamma1, dgamma2, dgamma3, dkappa1, dkappa2, dkappa3
+    from kovrod.system import canonical
+
+    rates = (dkappa1, dkappa2, dkappa3, dgamma1, dgamma2, dgamma3)
+    equations = balance_equations(I, X)
+    (solution,) = sp.linsolve(list(equations), list(rates))
+    assert [sp.srepr(e) for e in _diagonal_solution(equations, rates)] == [sp.srepr(canonical(e)) for e in solution]
+    assert _diagonal_solution([dkappa1 + dkappa2, dkappa2], rates[:2]) is None  # not one rate per law

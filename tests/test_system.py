@@ -79,3 +79,37 @@ def test_right_hand_sides_given_as_text_are_parsed_safely():
     assert system.rhs == (-y, x / 3 + p)
     with pytest.raises(InputError, match="unknown symbol z"):
         System((x,), ("z",))
+
+
+# The flint Lie derivative against the sympy route it replaces: the same expression, tree for tree.
+FIELDS = [
+    System((x, y), (-y, x)),
+    System((x, y), (x * y / p - y, x**2 / (p + 1)), (p,)),
+    System((x, y), (sp.Rational(1, 2) * x - y**2, 3 * x * y - p), (p,)),
+]
+FUNCTIONS = [x**2 + y**2, (x - p * y) ** 3 / 2, x / (y + 1), (x**2 - y) / (p * x + 1) + sp.Symbol("s", real=True) * x]
+
+
+@pytest.mark.parametrize("system", FIELDS)
+@pytest.mark.parametrize("function", FUNCTIONS)
+def test_flint_lie_derivative_is_the_canonical_rate(system, function):
+    constants = (p,) if p not in system.parameters else ()
+    assert system.lie_fraction(function) is not None
+    expected = canonical(system.rate(function, constants))
+    assert sp.srepr(system.lie(function, constants)) == sp.srepr(expected)
+    numerator = sp.fraction(sp.together(expected))[0]
+    assert system.lie_coefficients(function, constants) == [e for e in monomials_of(numerator, (x, y)).values() if e != 0]
+
+
+def test_lie_falls_back_to_sympy_outside_rational_functions():
+    rotation = System((x, y), (-y, x))
+    assert rotation.lie_fraction(sp.sin(x)) is None
+    assert rotation.lie(sp.sin(x) ** 2 + sp.cos(y)) == canonical(rotation.rate(sp.sin(x) ** 2 + sp.cos(y)))
+    assert rotation.lie_coefficients(sp.sin(p) * y, (p,)) == [sp.sin(p)]  # d/ds sin(p) y = sin(p) x
+
+
+def test_gradient_is_sympy_diff():
+    from kovrod.system import gradient
+
+    f = (x - p * y) ** 3 / (y + 1)
+    assert gradient(f, (x, y, p)) == tuple(sp.diff(f, v) for v in (x, y, p))
