@@ -208,10 +208,11 @@ class System:
         """
         from kovrod.adopt import adopt
 
-        function = adopt(function, self, tuple(constants) + (self.independent,))
+        constants = tuple(constants)
+        function = adopt(function, self, constants + (self.independent,))
         found = self.lie_fraction(function)
         if found is None:
-            numerator = sp.fraction(sp.together(canonical(self.rate(function))))[0]
+            numerator = sp.fraction(sp.together(canonical(self.rate(function, constants))))[0]
             return [e for e in monomials_of(numerator, self.variables).values() if e != 0]
         top, _ = reduced(*found[:2])
         return list(coefficients(top, found[2], self.variables).values())
