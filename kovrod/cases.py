@@ -27,11 +27,12 @@ from dataclasses import dataclass, field
 from functools import cache
 from typing import TYPE_CHECKING, Literal
 
+import flint
 import sympy as sp
 
 from kovrod.checks import Check
 from kovrod.params import fold
-from kovrod.poly import factor, primitive_numerator
+from kovrod.poly import factor, factor_list, primitive_numerator, real_roots_between, to_flint
 from kovrod.symbols import a, b
 
 if TYPE_CHECKING:
@@ -168,14 +169,26 @@ def fold_curve(curve: sp.Expr) -> sp.Expr:
 
 
 def _in_domain(curve: sp.Expr) -> bool:
-    """Whether the curve meets 0 < a <= 1, b > 0 (tested on a grid of exact points)."""
-    for value in (sp.Rational(k, 20) for k in range(1, 21)):
-        for root in sp.Poly(curve.xreplace({a: value}), b).real_roots() if curve.has(b) else []:
-            if root > 0:
-                return True
+    """Whether the curve meets 0 < a <= 1, b > 0 (tested on a grid of exact points).
+
+    The real roots are counted exactly (Sturm sequences on flint, :func:`kovrod.poly.real_roots_between`).
+    """
+    p = to_flint(curve, (b, a))
+    zero, one = flint.fmpq(0), flint.fmpq(1)
     if not curve.has(b):
-        return any(r > 0 and r <= 1 for r in sp.Poly(curve, a).real_roots())
+        line = _univariate(p, 1)
+        return line(one) == 0 or real_roots_between(line, zero, one) > 0
+    for k in range(1, 21):
+        section = _univariate(p.subs({p.context().names()[1]: flint.fmpq(k, 20)}), 0)
+        if section != 0 and real_roots_between(section, zero, None) > 0:
+            return True
     return False
+
+
+def _univariate(p: flint.fmpq_mpoly, variable: int) -> flint.fmpq_poly:
+    """``p``, a polynomial in its context's variable number ``variable`` only, as an ``fmpq_poly``."""
+    coefficients: dict[int, flint.fmpq] = {int(exps[variable]): coeff for exps, coeff in p.terms()}
+    return flint.fmpq_poly([coefficients.get(i, 0) for i in range(max(coefficients, default=-1) + 1)])
 
 
 @cache
@@ -196,7 +209,9 @@ def convert(case: Case) -> Conversion:
                 if point not in points:
                     points.append(point)
             continue
-        _, factors = sp.factor_list(relations[0], b, a)
+        factors = factor_list(relations[0], (b, a))  # in sympy's factor_list order
+        if factors is None:
+            factors = sp.factor_list(relations[0], b, a)[1]
         for part, _ in factors:
             curve = _primitive(part)
             branches.append({"ordering": ordering, "relations": relations, "curve": curve,

@@ -415,6 +415,69 @@ def leading_coefficient(p: Poly, variables: Sequence[int]) -> Poly:
                           for exps, coeff in terms if key(exps) == top})
 
 
+def _dense(terms: list[tuple[tuple[int, ...], int]], level: int, count: int) -> list:
+    """sympy's dense recursive representation (``Poly.rep.to_list()``) of integer ``terms``."""
+    if not terms:
+        return []
+    if level == count - 1:
+        degree = max(e[level] for e, _ in terms)
+        row = [0] * (degree + 1)
+        for e, c in terms:
+            row[degree - e[level]] = c
+        return row
+    degree = max(e[level] for e, _ in terms)
+    return [_dense([(e, c) for e, c in terms if e[level] == d], level + 1, count) for d in range(degree, -1, -1)]
+
+
+def factor_list(expr: sp.Expr, symbols: Sequence[sp.Symbol]) -> list[tuple[sp.Expr, int]] | None:
+    """The irreducible factors over Q of a polynomial in ``symbols`` with their multiplicities, each
+    integral, primitive and with a positive leading coefficient (lexicographic in ``symbols``), in
+    the order of ``sympy.factor_list(expr, *symbols)``; ``None`` unless ``expr`` is such a polynomial.
+
+    >>> a, b = sp.symbols("a b")
+    >>> factor_list(4 * b * (a - 2 * b)**2 * (1 - a), (b, a))
+    [(a - 1, 1), (b, 1), (-a + 2*b, 2)]
+    """
+    ctx = ring(symbols)
+    try:
+        p = _walk(expr, dict(zip(symbols, ctx.gens())), ctx.constant(1), False)[0]
+    except NotRational:
+        return None
+    if p.is_constant():
+        return []
+    found = []
+    for f, k in p.factor()[1]:
+        f = _primitive(f)[1]
+        terms = [(tuple(int(e) for e in exps), int(c.numerator)) for exps, c in f.terms()]
+        found.append(((len(_dense(terms, 0, len(symbols))), len(symbols), int(k), "ZZ", _dense(terms, 0, len(symbols))),
+                      to_sympy(f, symbols), int(k)))
+    return [(f, k) for _, f, k in sorted(found, key=lambda item: item[0])]
+
+
+def real_roots_between(p: flint.fmpq_poly, low: flint.fmpq, high: flint.fmpq | None) -> int:
+    """The number of distinct real roots of a non-zero ``p`` in the open interval ``(low, high)``
+    (``high = None``: no upper end), counted exactly with the Sturm sequence of its squarefree part.
+
+    >>> real_roots_between(flint.fmpq_poly([-2, 0, 1]) ** 2, flint.fmpq(0), None)  # (x^2 - 2)^2
+    1
+    >>> real_roots_between(flint.fmpq_poly([0, -1, 1]), flint.fmpq(0), flint.fmpq(1))  # x^2 - x
+    0
+    """
+    p = divmod(p, p.gcd(p.derivative()))[0] if p.degree() > 0 else p
+    chain = [p, p.derivative()]
+    while chain[-1] != 0:
+        chain.append(-(divmod(chain[-2], chain[-1])[1]))
+    chain.pop()
+
+    def changes(values: list[flint.fmpq]) -> int:
+        signs = [value > 0 for value in values if value != 0]
+        return sum(x != y for x, y in zip(signs, signs[1:]))
+
+    # V(low) - V(high) counts the roots in (low, high]: a root at low is not counted, one at high is.
+    above = changes([q.leading_coefficient() for q in chain]) if high is None else changes([q(high) for q in chain])
+    return changes([q(low) for q in chain]) - above - (high is not None and p(high) == 0)
+
+
 def cancel(expr: sp.Expr) -> sp.Expr | None:
     """``sympy.cancel(sympy.together(expr))`` for a rational function of plain symbols, through flint.
 
@@ -464,5 +527,5 @@ def divides(q: Poly, p: Poly) -> bool:
     return divmod(p, q)[1] == 0
 
 
-__all__ = ["Fraction", "NotRational", "Poly", "cancel", "coefficients", "context", "divides", "expand", "factor", "fmpq", "fraction", "fraction_in", "fraction_to_flint",
-           "from_fraction", "is_zero", "leading_coefficient", "primitive_numerator", "rational", "reduced", "ring", "to_flint", "to_sympy"]
+__all__ = ["Fraction", "NotRational", "Poly", "cancel", "coefficients", "context", "divides", "expand", "factor", "factor_list", "fmpq", "fraction", "fraction_in", "fraction_to_flint",
+           "from_fraction", "is_zero", "leading_coefficient", "primitive_numerator", "rational", "real_roots_between", "reduced", "ring", "to_flint", "to_sympy"]

@@ -199,3 +199,18 @@ def test_goryachev_chaplygin_level_integral():
     assert sp.expand(system.lie(F) - kappa2 / 4 * integrals((4, 4, 1), (1, 0, 0))["C3"]) == 0
     on, off = goryachev_chaplygin_checks()
     assert on.status == "proved" and off.status == "refuted"
+
+
+def test_in_domain_counts_roots_as_sympy_finds_them():
+    """The exact Sturm count on flint against sympy's real roots on the same grid of a."""
+    from kovrod.cases import _in_domain
+    from kovrod.symbols import a, b
+
+    def by_sympy(curve):
+        if not curve.has(b):
+            return any(0 < r <= 1 for r in sp.Poly(curve, a).real_roots())
+        return any(r > 0 for k in range(1, 21) for r in sp.Poly(curve.xreplace({a: sp.Rational(k, 20)}), b).real_roots())
+
+    curves = [b - 2 * a, b - 2, b + 1, a - 1, a - 2, 2 * a - 1, b**2 - a, b**2 + a, (b - a) ** 2 - 4, a * b + 1,
+              16 * a**2 - 16 * a - 8 * a * b + 9 * b, (a - 3) * b - 1, 4 * a**2 - 1]
+    assert [_in_domain(c) for c in curves] == [by_sympy(c) for c in curves]

@@ -5,7 +5,7 @@ import sympy as sp
 from hypothesis import assume, given
 from hypothesis import strategies as st
 
-from kovrod.poly import NotRational, cancel, expand, factor, is_zero, primitive_numerator, reduced, ring, to_flint, to_sympy
+from kovrod.poly import NotRational, cancel, expand, factor, factor_list, is_zero, primitive_numerator, reduced, ring, to_flint, to_sympy
 from kovrod.symbols import a, b, k1, k2
 
 SYMBOLS = (k1, k2, a, b)
@@ -63,6 +63,15 @@ def test_primitive_numerator_is_sympys(p, q):
     _, primitive = sp.Poly(sp.fraction(sp.cancel(p / q))[0], b, a).primitive()
     expected = sp.expand((-primitive if primitive.LC() < 0 else primitive).as_expr())
     assert sp.srepr(primitive_numerator(p / q, (b, a))) == sp.srepr(expected)
+
+
+@given(polynomials(), polynomials())
+def test_factor_list_is_sympys_in_its_order(p, q):
+    """Against sympy.factor_list in (b, a): the same factors (made primitive, positive), in the same order."""
+    expr = sp.expand((p * q).xreplace({k1: a + 1, k2: b - a}))
+    assume(expr.free_symbols and not expr.is_number)
+    expected = [(f if sp.Poly(f, b, a).LC() > 0 else -f, k) for f, k in sp.factor_list(expr, b, a)[1]]
+    assert factor_list(expr, (b, a)) == [(sp.expand(f), k) for f, k in expected]
 
 
 def test_reduced_normalises_like_sympy():
