@@ -20,7 +20,7 @@ displayed is built back (:func:`to_sympy`, a direct builder: no ``sp.Poly``).
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from functools import cache
 
 import flint
@@ -129,7 +129,7 @@ def to_flint(expr: sp.Expr, symbols: Sequence[sp.Symbol]) -> Poly:
 
 def _anonymous(expr: sp.Expr) -> tuple[tuple[sp.Symbol, ...], flint.fmpq_mpoly_ctx] | None:
     """The free symbols of ``expr`` and a context with one variable each, if ``expr`` has no other atoms."""
-    found = _scan(expr)
+    found = plain_symbols(expr)
     if found is None:
         return None
     symbols = tuple(sorted(found, key=sp.default_sort_key))
@@ -175,9 +175,14 @@ def is_zero(expr: sp.Expr) -> bool | None:
     return not _walk(expr, dict(zip(symbols, ctx.gens())), ctx.constant(1), True)[0]
 
 
-def _scan(expr: sp.Basic) -> set[sp.Symbol] | None:
+def plain_symbols(expr: sp.Basic) -> set[sp.Symbol] | None:
     """The symbols of ``expr`` if it is built of symbols, rationals, sums, products and integer powers
-    only, else ``None`` (one visit per distinct subtree)."""
+    only, else ``None`` (one visit per distinct subtree).
+
+    >>> x, y = sp.symbols("x y")
+    >>> sorted(plain_symbols(x / (y + 1) ** 2), key=str), plain_symbols(sp.sqrt(x))
+    ([x, y], None)
+    """
     symbols: set[sp.Symbol] = set()
     seen: set[sp.Basic] = set()
     stack = [expr]
@@ -195,14 +200,22 @@ def _scan(expr: sp.Basic) -> set[sp.Symbol] | None:
     return symbols
 
 
+def generator_order(symbols: Iterable[sp.Symbol]) -> tuple[sp.Symbol, ...] | None:
+    """``symbols`` in sympy's generator order (that of ``Poly`` and ``cancel``), or ``None`` when two
+    share a name (a flint context names its variables).
+
+    >>> generator_order(sp.symbols("k1 b a x"))
+    (x, a, b, k1)
+    """
+    ordered = tuple(_sort_gens(set(symbols)))
+    return ordered if len({x.name for x in ordered}) == len(ordered) else None
+
+
 def _plain(expr: sp.Expr) -> tuple[sp.Symbol, ...] | None:
     """The free symbols of ``expr`` in sympy's generator order, if it is built of symbols, rationals,
     sums, products and integer powers only (and no two symbols share a name); else ``None``."""
-    found = _scan(expr)
-    if found is None:
-        return None
-    symbols = tuple(_sort_gens(found))
-    return symbols if len({x.name for x in symbols}) == len(symbols) else None
+    found = plain_symbols(expr)
+    return None if found is None else generator_order(found)
 
 
 def reduced(numerator: Poly, denominator: Poly) -> tuple[Poly, Poly]:
@@ -528,4 +541,4 @@ def divides(q: Poly, p: Poly) -> bool:
 
 
 __all__ = ["Fraction", "NotRational", "Poly", "cancel", "coefficients", "context", "divides", "expand", "factor", "factor_list", "fmpq", "fraction", "fraction_in", "fraction_to_flint",
-           "from_fraction", "is_zero", "leading_coefficient", "primitive_numerator", "rational", "real_roots_between", "reduced", "ring", "to_flint", "to_sympy"]
+           "from_fraction", "generator_order", "is_zero", "leading_coefficient", "plain_symbols", "primitive_numerator", "rational", "real_roots_between", "reduced", "ring", "to_flint", "to_sympy"]

@@ -17,7 +17,8 @@ from functools import lru_cache
 
 import sympy as sp
 
-from kovrod.poly import Poly, coefficients, fraction, fraction_in, from_fraction, reduced, to_sympy
+from kovrod.poly import (Poly, coefficients, context, fraction, fraction_in, from_fraction, generator_order,
+                         plain_symbols, reduced, to_sympy)
 
 
 def canonical(expr: sp.Expr) -> sp.Expr:
@@ -158,20 +159,21 @@ class System:
         """The Lie derivative of an adopted ``function`` as a flint fraction ``(numerator, denominator,
         symbols)`` over a common denominator (no gcd taken), the context's variables being ``symbols``
         in sympy's generator order; ``None`` unless the function and the field are rational functions
-        of plain symbols.
+        of plain symbols.  The field is converted once per context.
 
         >>> import sympy as sp
         >>> x, p = sp.symbols("x p")
         >>> System((x,), (x / p,), (p,)).lie_fraction(x**2)
         (2*x0^2, x1, (x, p, s))
         """
-        found = fraction(sp.Add(sp.sympify(function), *self.rhs, *self.variables, self.independent, evaluate=False))
-        if found is None:
+        function = sp.sympify(function)
+        own, found = _field_symbols(self), plain_symbols(function)
+        symbols = None if own is None or found is None else generator_order(own | found)
+        if symbols is None:
             return None
-        symbols = found[2]
-        field, ctx = self._flint_field(symbols), found[0].context()
-        f_num, f_den = fraction_in(sp.sympify(function), symbols)
-        rates = [(symbols.index(v), n, d) for v, (n, d) in zip(self.variables, field)]
+        ctx = context(tuple(f"x{i}" for i in range(len(symbols))))
+        f_num, f_den = fraction_in(function, symbols)
+        rates = [(symbols.index(v), n, d) for v, (n, d) in zip(self.variables, _field_in(self, symbols))]
         rates.append((symbols.index(self.independent), ctx.constant(1), ctx.constant(1)))
         numerator, denominator = ctx.constant(0), ctx.constant(1)
         for index, n, d in rates:
@@ -187,14 +189,6 @@ class System:
             else:
                 numerator, denominator = numerator * bottom + top * denominator, denominator * bottom
         return numerator, denominator, symbols
-
-    def _flint_field(self, symbols: tuple[sp.Symbol, ...]) -> tuple[tuple[Poly, Poly], ...]:
-        """The right-hand sides as flint fractions in the context of ``symbols`` (converted once per context)."""
-        cache = self.__dict__.setdefault("_flint_fields", {})
-        key = tuple(x.name for x in symbols)
-        if key not in cache:
-            cache[key] = tuple(fraction_in(f, symbols) for f in self.rhs)
-        return cache[key]
 
     def lie_coefficients(self, function: sp.Expr, constants: Iterable[sp.Symbol] = ()) -> list[sp.Expr]:
         """The non-zero coefficients, as a polynomial in the state, of the numerator of the Lie derivative
@@ -262,6 +256,20 @@ class System:
     def as_strings(self) -> dict[str, str]:
         """The vector field as ``{variable name: str(rhs)}`` (sympy ``str`` form)."""
         return {v.name: str(f) for v, f in zip(self.variables, self.rhs)}
+
+
+@lru_cache(maxsize=256)
+def _field_symbols(system: System) -> frozenset[sp.Symbol] | None:
+    """The symbols of the field, its variables and the independent variable, if the field is rational
+    in plain symbols (else ``None``)."""
+    found = plain_symbols(sp.Add(*system.rhs, evaluate=False))
+    return None if found is None else frozenset(found | set(system.variables) | {system.independent})
+
+
+@lru_cache(maxsize=256)
+def _field_in(system: System, symbols: tuple[sp.Symbol, ...]) -> tuple[tuple[Poly, Poly], ...]:
+    """The right-hand sides as flint fractions in the context of ``symbols`` (converted once per context)."""
+    return tuple(fraction_in(f, symbols) for f in system.rhs)
 
 
 def pushforward_residual(
