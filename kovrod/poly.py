@@ -207,7 +207,12 @@ def generator_order(symbols: Iterable[sp.Symbol]) -> tuple[sp.Symbol, ...] | Non
     >>> generator_order(sp.symbols("k1 b a x"))
     (x, a, b, k1)
     """
-    ordered = tuple(_sort_gens(set(symbols)))
+    return _generator_order(frozenset(symbols))
+
+
+@cache
+def _generator_order(symbols: frozenset[sp.Symbol]) -> tuple[sp.Symbol, ...] | None:
+    ordered = tuple(_sort_gens(symbols))
     return ordered if len({x.name for x in ordered}) == len(ordered) else None
 
 
@@ -491,6 +496,32 @@ def real_roots_between(p: flint.fmpq_poly, low: flint.fmpq, high: flint.fmpq | N
     return changes([q(low) for q in chain]) - above - (high is not None and p(high) == 0)
 
 
+def _is_expanded(expr: sp.Expr) -> bool:
+    """Whether ``expr`` is a sum of monomials: rationals times positive integer powers of symbols."""
+    return all(factor.is_Rational or factor.is_Symbol
+               or (factor.is_Pow and factor.base.is_Symbol and factor.exp.is_Integer and factor.exp > 0)
+               for term in sp.Add.make_args(expr) for factor in sp.Mul.make_args(term))
+
+
+def derivatives(expr: sp.Expr, variables: Sequence[sp.Symbol]) -> tuple[sp.Expr, ...] | None:
+    """``sp.diff(expr, x)`` for ``x`` in ``variables``, the same trees, from flint, when ``expr`` is an
+    expanded polynomial (a sum of monomials; its derivatives are sums of monomials too); else ``None``.
+
+    >>> x, y = sp.symbols("x y")
+    >>> derivatives(3 * x**2 * y - y / 2, (x, y))
+    (6*x*y, 3*x**2 - 1/2)
+    >>> derivatives((x + y) ** 2, (x,)) is None
+    True
+    """
+    if not _is_expanded(expr):
+        return None
+    symbols = generator_order(plain_symbols(expr) | set(variables))
+    if symbols is None:
+        return None
+    p = fraction_in(expr, symbols)[0]
+    return tuple(to_sympy(p.derivative(symbols.index(x)), symbols) for x in variables)
+
+
 def cancel(expr: sp.Expr) -> sp.Expr | None:
     """``sympy.cancel(sympy.together(expr))`` for a rational function of plain symbols, through flint.
 
@@ -540,5 +571,5 @@ def divides(q: Poly, p: Poly) -> bool:
     return divmod(p, q)[1] == 0
 
 
-__all__ = ["Fraction", "NotRational", "Poly", "cancel", "coefficients", "context", "divides", "expand", "factor", "factor_list", "fmpq", "fraction", "fraction_in", "fraction_to_flint",
+__all__ = ["Fraction", "NotRational", "Poly", "cancel", "coefficients", "context", "derivatives", "divides", "expand", "factor", "factor_list", "fmpq", "fraction", "fraction_in", "fraction_to_flint",
            "from_fraction", "generator_order", "is_zero", "leading_coefficient", "plain_symbols", "primitive_numerator", "rational", "real_roots_between", "reduced", "ring", "to_flint", "to_sympy"]

@@ -17,7 +17,7 @@ from functools import lru_cache
 
 import sympy as sp
 
-from kovrod.poly import (Poly, coefficients, context, fraction, fraction_in, from_fraction, generator_order,
+from kovrod.poly import (Poly, coefficients, context, derivatives, fraction, fraction_in, from_fraction, generator_order,
                          plain_symbols, reduced, to_sympy)
 
 
@@ -69,13 +69,15 @@ def numerator(expr: sp.Expr) -> sp.Expr:
 def gradient(function: sp.Expr, variables: tuple[sp.Symbol, ...]) -> tuple[sp.Expr, ...]:
     """The partial derivatives ``sp.diff(function, x)`` for ``x`` in ``variables``, remembered: the
     same function is differentiated by several checks (conservation, brackets) along several flows.
+    An expanded polynomial is differentiated on flint (:func:`kovrod.poly.derivatives`).
 
     >>> import sympy as sp
     >>> x, y = sp.symbols("x y")
     >>> gradient(x**2 * y, (x, y))
     (2*x*y, x**2)
     """
-    return tuple(sp.diff(function, x) for x in variables)
+    found = derivatives(function, variables)  # an expanded polynomial: the same trees from flint
+    return found if found is not None else tuple(sp.diff(function, x) for x in variables)
 
 
 @dataclass(frozen=True)

@@ -5,7 +5,7 @@ import sympy as sp
 from hypothesis import assume, given
 from hypothesis import strategies as st
 
-from kovrod.poly import NotRational, cancel, expand, factor, factor_list, is_zero, primitive_numerator, reduced, ring, to_flint, to_sympy
+from kovrod.poly import NotRational, cancel, derivatives, expand, factor, factor_list, is_zero, primitive_numerator, reduced, ring, to_flint, to_sympy
 from kovrod.symbols import a, b, k1, k2
 
 SYMBOLS = (k1, k2, a, b)
@@ -72,6 +72,13 @@ def test_factor_list_is_sympys_in_its_order(p, q):
     assume(expr.free_symbols and not expr.is_number)
     expected = [(f if sp.Poly(f, b, a).LC() > 0 else -f, k) for f, k in sp.factor_list(expr, b, a)[1]]
     assert factor_list(expr, (b, a)) == [(sp.expand(f), k) for f, k in expected]
+
+
+@given(polynomials())
+def test_derivatives_of_expanded_polynomials_are_sympys_trees(p):
+    expanded = sp.expand(p)
+    assert [sp.srepr(d) for d in derivatives(expanded, SYMBOLS)] == [sp.srepr(sp.diff(expanded, x)) for x in SYMBOLS]
+    assert derivatives(sp.sin(a) * k1, (k1,)) is None
 
 
 def test_reduced_normalises_like_sympy():
