@@ -107,9 +107,13 @@ def hamiltonian(a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = No
     >>> hamiltonian(1, 1)
     g3 + k1**2/2 + k2**2/2 + k3**2/2
     """
-    a_value, b_value = stiffness(a, b)
+    return _hamiltonian(*stiffness(a, b))
+
+
+@cache
+def _hamiltonian(a: Param, b: Param) -> sp.Expr:
     k = vec(K)
-    return sp.expand((stiffness_matrix(a_value, b_value) * k).dot(k) / 2 + g3)
+    return sp.expand((stiffness_matrix(a, b) * k).dot(k) / 2 + g3)
 
 
 def casimirs(a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = None) -> dict[str, sp.Expr]:
@@ -118,10 +122,14 @@ def casimirs(a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = None)
     >>> casimirs("1/2", 1)["m.g"]
     g1*k1 + g2*k2/2 + g3*k3
     """
-    a_value, b_value = stiffness(a, b)
+    return dict(_casimirs(*stiffness(a, b)))  # a fresh dict: the caller may change it
+
+
+@cache
+def _casimirs(a: Param, b: Param) -> tuple[tuple[str, sp.Expr], ...]:
     g = vec(G)
-    m = stiffness_matrix(a_value, b_value) * vec(K)
-    return {"|g|^2": sp.expand(g.dot(g)), "m.g": sp.expand(m.dot(g))}
+    m = stiffness_matrix(a, b) * vec(K)
+    return (("|g|^2", sp.expand(g.dot(g))), ("m.g", sp.expand(m.dot(g))))
 
 
 @cache

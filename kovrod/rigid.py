@@ -80,8 +80,13 @@ def balance_equations(I: Spec = None, X: Spec = None) -> tuple[sp.Expr, ...]:
     Rows 1-3: ``I dkappa + kappa x I kappa - X x gamma`` (the weight is ``+gamma``);
     rows 4-6: ``dgamma + kappa x gamma``.
     """
-    inertia = sp.diag(*moments(I))
-    k, g, x = vec(KAPPA), vec(GAMMA), vec(centre(X))
+    return _balance_equations(moments(I), centre(X))
+
+
+@cache
+def _balance_equations(I: tuple[sp.Expr, ...], X: tuple[sp.Expr, ...]) -> tuple[sp.Expr, ...]:
+    inertia = sp.diag(*I)
+    k, g, x = vec(KAPPA), vec(GAMMA), vec(X)
     momentum = transport(inertia * k, inertia * vec((dkappa1, dkappa2, dkappa3)), k) - x.cross(g)
     fixed = transport(g, vec((dgamma1, dgamma2, dgamma3)), k)
     return tuple(sp.expand(e) for e in list(momentum) + list(fixed))
