@@ -384,13 +384,14 @@ def goryachev_chaplygin_checks() -> list:
     from kovrod.kirchhoff import static_system
     from kovrod.poisson import casimirs
     from kovrod.symbols import g1
+    from kovrod.system import gradient
 
     F, _ = goryachev_chaplygin_integral()
     analogy = Analogy(centre=0, d1=1)
     F_rod = pulled_integral(analogy, F, (4, 4, 1), sp.Integer(1), sp.Integer(1))
     a_value, b_value = analogy.stiffness((4, 4, 1))
     system = static_system(a_value, b_value)
-    raw = sp.Add(*(sp.diff(F_rod, x) * f for x, f in system.field.items()))
+    raw = sp.Add(*(d * f for d, f in zip(gradient(F_rod, system.variables), system.rhs)))
     ((on_level,),) = sp.linsolve([casimirs(a_value, b_value)["m.g"]], [g1])
     on = identity_check("conserved", ["Goryachev-Chaplygin"],
                         f"dF/ds = 0 on m.g = 0 for the rod ({a_value}, {b_value}), F = {F_rod}",
