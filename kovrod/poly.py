@@ -19,11 +19,14 @@ displayed is built back (:func:`to_sympy`, a direct builder: no ``sp.Poly``).
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import math
+from collections.abc import Iterable, Sequence
 from functools import cache
 
 import flint
 import sympy as sp
+from sympy.core.mul import _keep_coeff
+from sympy.polys.polyutils import _sort_gens
 
 Poly = flint.fmpq_mpoly
 
@@ -126,11 +129,10 @@ def to_flint(expr: sp.Expr, symbols: Sequence[sp.Symbol]) -> Poly:
 
 def _anonymous(expr: sp.Expr) -> tuple[tuple[sp.Symbol, ...], flint.fmpq_mpoly_ctx] | None:
     """The free symbols of ``expr`` and a context with one variable each, if ``expr`` has no other atoms."""
-    for node in sp.preorder_traversal(expr):
-        if not (node.is_Symbol or node.is_Rational or node.is_Add or node.is_Mul
-                or (node.is_Pow and node.exp.is_Integer)):
-            return None
-    symbols = tuple(sorted(expr.free_symbols, key=sp.default_sort_key))
+    found = plain_symbols(expr)
+    if found is None:
+        return None
+    symbols = tuple(sorted(found, key=sp.default_sort_key))
     return symbols, context(tuple(f"x{i}" for i in range(len(symbols))))
 
 
@@ -173,6 +175,372 @@ def is_zero(expr: sp.Expr) -> bool | None:
     return not _walk(expr, dict(zip(symbols, ctx.gens())), ctx.constant(1), True)[0]
 
 
+def plain_symbols(expr: sp.Basic) -> set[sp.Symbol] | None:
+    """The symbols of ``expr`` if it is built of symbols, rationals, sums, products and integer powers
+    only, else ``None`` (one visit per distinct subtree).
+
+    >>> x, y = sp.symbols("x y")
+    >>> sorted(plain_symbols(x / (y + 1) ** 2), key=str), plain_symbols(sp.sqrt(x))
+    ([x, y], None)
+    """
+    symbols: set[sp.Symbol] = set()
+    seen: set[sp.Basic] = set()
+    stack = [expr]
+    while stack:
+        node = stack.pop()
+        if node in seen:
+            continue
+        seen.add(node)
+        if node.is_Symbol:
+            symbols.add(node)
+        elif node.is_Add or node.is_Mul or (node.is_Pow and node.exp.is_Integer):
+            stack.extend(node.args)
+        elif not node.is_Rational:
+            return None
+    return symbols
+
+
+def generator_order(symbols: Iterable[sp.Symbol]) -> tuple[sp.Symbol, ...] | None:
+    """``symbols`` in sympy's generator order (that of ``Poly`` and ``cancel``), or ``None`` when two
+    share a name (a flint context names its variables).
+
+    >>> generator_order(sp.symbols("k1 b a x"))
+    (x, a, b, k1)
+    """
+    return _generator_order(frozenset(symbols))
+
+
+@cache
+def _generator_order(symbols: frozenset[sp.Symbol]) -> tuple[sp.Symbol, ...] | None:
+    ordered = tuple(_sort_gens(symbols))
+    return ordered if len({x.name for x in ordered}) == len(ordered) else None
+
+
+def _plain(expr: sp.Expr) -> tuple[sp.Symbol, ...] | None:
+    """The free symbols of ``expr`` in sympy's generator order, if it is built of symbols, rationals,
+    sums, products and integer powers only (and no two symbols share a name); else ``None``."""
+    found = plain_symbols(expr)
+    return None if found is None else generator_order(found)
+
+
+def reduced(numerator: Poly, denominator: Poly) -> tuple[Poly, Poly]:
+    """The fraction in lowest terms, normalised as sympy's ``cancel`` normalises it.
+
+    The gcd is divided out; both sides are then scaled to integer coefficients
+    with coprime contents, and the denominator's leading coefficient (in the
+    context's lexicographic order) is made positive.
+
+    >>> x, y = context(("x", "y")).gens()
+    >>> reduced((2*x + 2) * y, 4 * y**2 * (x + 1) / 3)
+    (3, 2*y)
+    """
+    if not denominator:
+        raise ZeroDivisionError("zero denominator")
+    if not numerator:
+        return numerator, denominator.context().constant(1)
+    common = numerator.gcd(denominator)
+    if not common.is_one():
+        numerator, denominator = numerator / common, denominator / common
+    coeffs = numerator.coeffs() + denominator.coeffs()
+    scale = flint.fmpq(math.lcm(*(int(c.denominator) for c in coeffs)),
+                       math.gcd(*(int(c.numerator) for c in coeffs)))
+    if denominator.leading_coefficient() < 0:
+        scale = -scale
+    return numerator * scale, denominator * scale
+
+
+def from_fraction(numerator: Poly, denominator: Poly, symbols: Sequence[sp.Symbol]) -> sp.Expr:
+    """``numerator / denominator`` as sympy builds the result of ``cancel``: the reduced quotient of
+    the two expanded sides (:func:`reduced` first; ``symbols`` in the context's order)."""
+    if denominator.is_constant():  # a polynomial: its expanded form
+        return to_sympy(numerator / denominator, symbols)
+    numerator, denominator = reduced(numerator, denominator)
+    if denominator.is_one():
+        return to_sympy(numerator, symbols)
+    return to_sympy(numerator, symbols) / to_sympy(denominator, symbols)
+
+
+def fraction(expr: sp.Expr) -> tuple[Poly, Poly, tuple[sp.Symbol, ...]] | None:
+    """A rational function of plain symbols as ``(numerator, denominator, symbols)`` over a common
+    denominator (no gcd taken), in a context whose variables are ``symbols`` in sympy's generator
+    order; ``None`` for anything else (functions, floats, fractional powers...)."""
+    symbols = _plain(expr)
+    if symbols is None:
+        return None
+    ctx = context(tuple(f"x{i}" for i in range(len(symbols))))
+    return (*_walk(expr, dict(zip(symbols, ctx.gens())), ctx.constant(1), True), symbols)
+
+
+def fraction_in(expr: sp.Expr, symbols: Sequence[sp.Symbol]) -> tuple[Poly, Poly]:
+    """``expr`` as ``(numerator, denominator)`` in the context of :func:`fraction` for ``symbols`` (which
+    must hold its free symbols; no gcd taken)."""
+    ctx = context(tuple(f"x{i}" for i in range(len(symbols))))
+    return _walk(expr, dict(zip(symbols, ctx.gens())), ctx.constant(1), True)
+
+
+def coefficients(p: Poly, symbols: Sequence[sp.Symbol], variables: Sequence[sp.Symbol]) -> dict[tuple[int, ...], sp.Expr]:
+    """The coefficients of ``p`` (in ``symbols``) as a polynomial in ``variables``: exponents to sympy
+    expressions in the other symbols, in ``sp.Poly(p, *variables).terms()``'s order (lex, descending).
+
+    >>> x, y, c = sp.symbols("x y c")
+    >>> X, Y, C = context(("x0", "x1", "x2")).gens()
+    >>> coefficients(C * X * Y + 2 * X * Y - Y, (x, y, c), (y, x))
+    {(1, 1): c + 2, (1, 0): -1}
+    """
+    where = [list(symbols).index(v) for v in variables]
+    rest = [i for i in range(len(symbols)) if i not in where]
+    groups: dict[tuple[int, ...], list] = {}
+    for exps, coeff in p.terms():
+        groups.setdefault(tuple(int(exps[i]) for i in where), []).append(
+            sp.Mul(rational(coeff), *(symbols[i] ** int(exps[i]) for i in rest if exps[i])))
+    return {key: sp.Add(*groups[key]) for key in sorted(groups, reverse=True)}
+
+
+def _primitive(p: Poly) -> tuple[flint.fmpq, Poly]:
+    """``p = content * primitive`` with ``primitive`` integral, of content 1 and positive leading coefficient."""
+    coeffs = p.coeffs()
+    content = flint.fmpq(math.gcd(*(int(c.numerator) for c in coeffs)),
+                         math.lcm(*(int(c.denominator) for c in coeffs)))
+    if p.leading_coefficient() < 0:
+        content = -content
+    return content, p / content
+
+
+def factor(expr: sp.Expr) -> sp.Expr:
+    """``sympy.factor(expr)``, factored in flint for a rational function of plain symbols.
+
+    The same expression sympy returns: the rational content times the irreducible factors over
+    Q, each integral, primitive, with a positive leading coefficient in sympy's generator order,
+    raised to their multiplicities (negative for the denominator).  Anything else is left to
+    ``sympy.factor``.
+
+    >>> x, y = sp.symbols("x y")
+    >>> factor((2*x**2 - 2) / (3*y - 3*x*y))
+    -2*(x + 1)/(3*y)
+    >>> factor(1 - x), factor(sp.sin(x)**2 - 1)
+    (1 - x, (sin(x) - 1)*(sin(x) + 1))
+    """
+    found = fraction(sp.sympify(expr))
+    if found is None:
+        return sp.factor(expr)
+    numerator, denominator, symbols = found
+    if not numerator:
+        return sp.Integer(0)
+    coeff, powers = flint.fmpq(1), []
+    for side, sign in ((numerator, 1), (denominator, -1)):
+        content, factors = side.factor()
+        coeff = coeff * content if sign > 0 else coeff / content
+        for f, k in factors:
+            scale, f = _primitive(f)
+            coeff = coeff * scale**k if sign > 0 else coeff / scale**k
+            powers.append(to_sympy(f, symbols) ** (sign * int(k)))
+    return _keep_coeff(rational(coeff), sp.Mul(*powers))
+
+
+def primitive_numerator(expr: sp.Expr, symbols: Sequence[sp.Symbol]) -> sp.Expr | None:
+    """The numerator of ``expr`` in lowest terms, integral and primitive, with a positive leading
+    coefficient in the lexicographic order of ``symbols``, expanded; ``None`` unless ``expr`` is a
+    rational function of ``symbols`` alone.
+
+    >>> a, b = sp.symbols("a b")
+    >>> primitive_numerator((2*a - 4*b**2) / (6*a + 6), (b, a))
+    -a + 2*b**2
+    """
+    ctx = ring(symbols)
+    try:
+        numerator, denominator = _walk(expr, dict(zip(symbols, ctx.gens())), ctx.constant(1), True)
+    except NotRational:
+        return None
+    common = numerator.gcd(denominator)
+    if numerator and not common.is_one():
+        numerator = numerator / common
+    return to_sympy(_primitive(numerator)[1], symbols) if numerator else sp.Integer(0)
+
+
+class Fraction:
+    """A rational function ``num / den`` on flint, for arithmetic written once for sympy and flint
+    elements alike (``+``, ``-``, ``*``, ``/``); no gcd is taken until :meth:`expr` builds the
+    canonical sympy form (:func:`from_fraction`).
+
+    >>> x = sp.Symbol("x")
+    >>> f = Fraction.of(1 / x, (x,))
+    >>> (f * f - f / 2).expr((x,))
+    (2 - x)/(2*x**2)
+    """
+
+    __slots__ = ("num", "den")
+
+    def __init__(self, num: Poly, den: Poly) -> None:
+        self.num, self.den = num, den
+
+    @classmethod
+    def of(cls, expr: sp.Expr, symbols: Sequence[sp.Symbol]) -> "Fraction":
+        """``expr``, a rational function of plain ``symbols``, in the context of :func:`fraction_in`."""
+        return cls(*fraction_in(sp.sympify(expr), symbols))
+
+    def _lift(self, other: "Fraction | int") -> "Fraction":
+        return other if isinstance(other, Fraction) else Fraction(self.den.context().constant(other), self.den.context().constant(1))
+
+    def __add__(self, other: "Fraction | int") -> "Fraction":
+        other = self._lift(other)
+        if self.den == other.den:
+            return Fraction(self.num + other.num, self.den)
+        return Fraction(self.num * other.den + other.num * self.den, self.den * other.den)
+
+    __radd__ = __add__
+
+    def __neg__(self) -> "Fraction":
+        return Fraction(-self.num, self.den)
+
+    def __sub__(self, other: "Fraction | int") -> "Fraction":
+        return self + -self._lift(other)
+
+    def __rsub__(self, other: "Fraction | int") -> "Fraction":
+        return self._lift(other) - self
+
+    def __mul__(self, other: "Fraction | int") -> "Fraction":
+        other = self._lift(other)
+        return Fraction(self.num * other.num, self.den * other.den)
+
+    __rmul__ = __mul__
+
+    def __truediv__(self, other: "Fraction | int") -> "Fraction":
+        other = self._lift(other)
+        if not other.num:
+            raise ZeroDivisionError("division by a zero rational function")
+        return Fraction(self.num * other.den, self.den * other.num)
+
+    def expr(self, symbols: Sequence[sp.Symbol]) -> sp.Expr:
+        """The canonical sympy form (that of :func:`kovrod.system.canonical`)."""
+        return from_fraction(self.num, self.den, symbols)
+
+
+def leading_coefficient(p: Poly, variables: Sequence[int]) -> Poly:
+    """The leading coefficient of ``p`` as a polynomial in the context variables numbered ``variables``
+    (lexicographic, in that order): a polynomial in the other variables, as ``sp.Poly(...).LC()``.
+
+    >>> x, y, c = context(("x0", "x1", "x2")).gens()
+    >>> leading_coefficient(c * x * y + 2 * x * y - y**3, (0, 1))
+    x2 + 2
+    """
+    terms = list(p.terms())
+    if not terms:
+        return p
+    key = lambda exps: tuple(int(exps[i]) for i in variables)  # noqa: E731
+    top = max(key(exps) for exps, _ in terms)
+    ctx = p.context()
+    return ctx.from_dict({tuple(0 if i in variables else int(e) for i, e in enumerate(exps)): coeff
+                          for exps, coeff in terms if key(exps) == top})
+
+
+def _dense(terms: list[tuple[tuple[int, ...], int]], level: int, count: int) -> list:
+    """sympy's dense recursive representation (``Poly.rep.to_list()``) of integer ``terms``."""
+    if not terms:
+        return []
+    if level == count - 1:
+        degree = max(e[level] for e, _ in terms)
+        row = [0] * (degree + 1)
+        for e, c in terms:
+            row[degree - e[level]] = c
+        return row
+    degree = max(e[level] for e, _ in terms)
+    return [_dense([(e, c) for e, c in terms if e[level] == d], level + 1, count) for d in range(degree, -1, -1)]
+
+
+def factor_list(expr: sp.Expr, symbols: Sequence[sp.Symbol]) -> list[tuple[sp.Expr, int]] | None:
+    """The irreducible factors over Q of a polynomial in ``symbols`` with their multiplicities, each
+    integral, primitive and with a positive leading coefficient (lexicographic in ``symbols``), in
+    the order of ``sympy.factor_list(expr, *symbols)``; ``None`` unless ``expr`` is such a polynomial.
+
+    >>> a, b = sp.symbols("a b")
+    >>> factor_list(4 * b * (a - 2 * b)**2 * (1 - a), (b, a))
+    [(a - 1, 1), (b, 1), (-a + 2*b, 2)]
+    """
+    ctx = ring(symbols)
+    try:
+        p = _walk(expr, dict(zip(symbols, ctx.gens())), ctx.constant(1), False)[0]
+    except NotRational:
+        return None
+    if p.is_constant():
+        return []
+    found = []
+    for f, k in p.factor()[1]:
+        f = _primitive(f)[1]
+        terms = [(tuple(int(e) for e in exps), int(c.numerator)) for exps, c in f.terms()]
+        found.append(((len(_dense(terms, 0, len(symbols))), len(symbols), int(k), "ZZ", _dense(terms, 0, len(symbols))),
+                      to_sympy(f, symbols), int(k)))
+    return [(f, k) for _, f, k in sorted(found, key=lambda item: item[0])]
+
+
+def real_roots_between(p: flint.fmpq_poly, low: flint.fmpq, high: flint.fmpq | None) -> int:
+    """The number of distinct real roots of a non-zero ``p`` in the open interval ``(low, high)``
+    (``high = None``: no upper end), counted exactly with the Sturm sequence of its squarefree part.
+
+    >>> real_roots_between(flint.fmpq_poly([-2, 0, 1]) ** 2, flint.fmpq(0), None)  # (x^2 - 2)^2
+    1
+    >>> real_roots_between(flint.fmpq_poly([0, -1, 1]), flint.fmpq(0), flint.fmpq(1))  # x^2 - x
+    0
+    """
+    p = divmod(p, p.gcd(p.derivative()))[0] if p.degree() > 0 else p
+    chain = [p, p.derivative()]
+    while chain[-1] != 0:
+        chain.append(-(divmod(chain[-2], chain[-1])[1]))
+    chain.pop()
+
+    def changes(values: list[flint.fmpq]) -> int:
+        signs = [value > 0 for value in values if value != 0]
+        return sum(x != y for x, y in zip(signs, signs[1:]))
+
+    # V(low) - V(high) counts the roots in (low, high]: a root at low is not counted, one at high is.
+    above = changes([q.leading_coefficient() for q in chain]) if high is None else changes([q(high) for q in chain])
+    return changes([q(low) for q in chain]) - above - (high is not None and p(high) == 0)
+
+
+def _is_expanded(expr: sp.Expr) -> bool:
+    """Whether ``expr`` is a sum of monomials: rationals times positive integer powers of symbols."""
+    return all(factor.is_Rational or factor.is_Symbol
+               or (factor.is_Pow and factor.base.is_Symbol and factor.exp.is_Integer and factor.exp > 0)
+               for term in sp.Add.make_args(expr) for factor in sp.Mul.make_args(term))
+
+
+def derivatives(expr: sp.Expr, variables: Sequence[sp.Symbol]) -> tuple[sp.Expr, ...] | None:
+    """``sp.diff(expr, x)`` for ``x`` in ``variables``, the same trees, from flint, when ``expr`` is an
+    expanded polynomial (a sum of monomials; its derivatives are sums of monomials too); else ``None``.
+
+    >>> x, y = sp.symbols("x y")
+    >>> derivatives(3 * x**2 * y - y / 2, (x, y))
+    (6*x*y, 3*x**2 - 1/2)
+    >>> derivatives((x + y) ** 2, (x,)) is None
+    True
+    """
+    if not _is_expanded(expr):
+        return None
+    symbols = generator_order(plain_symbols(expr) | set(variables))
+    if symbols is None:
+        return None
+    p = fraction_in(expr, symbols)[0]
+    return tuple(to_sympy(p.derivative(symbols.index(x)), symbols) for x in variables)
+
+
+def cancel(expr: sp.Expr) -> sp.Expr | None:
+    """``sympy.cancel(sympy.together(expr))`` for a rational function of plain symbols, through flint.
+
+    The same expression sympy returns (the reduced quotient, normalised as :func:`reduced` says);
+    ``None`` when ``expr`` is not such a rational function.
+
+    >>> x, y = sp.symbols("x y")
+    >>> cancel((x**2 - y**2) / (2*x - 2*y) + 1 / (x + y))
+    (x**2 + 2*x*y + y**2 + 2)/(2*x + 2*y)
+    >>> cancel(sp.sqrt(x)) is None
+    True
+    """
+    found = fraction(sp.sympify(expr))
+    if found is None:
+        return None
+    numerator, denominator, symbols = found
+    return from_fraction(numerator, denominator, symbols)
+
+
 def to_sympy(p: Poly, symbols: Sequence[sp.Symbol]) -> sp.Expr:
     """The polynomial ``p`` as a sympy expression in ``symbols`` (a direct sum of monomials).
 
@@ -203,5 +571,5 @@ def divides(q: Poly, p: Poly) -> bool:
     return divmod(p, q)[1] == 0
 
 
-__all__ = ["NotRational", "Poly", "context", "divides", "expand", "fmpq", "fraction_to_flint", "is_zero", "rational", "ring",
-           "to_flint", "to_sympy"]
+__all__ = ["Fraction", "NotRational", "Poly", "cancel", "coefficients", "context", "derivatives", "divides", "expand", "factor", "factor_list", "fmpq", "fraction", "fraction_in", "fraction_to_flint",
+           "from_fraction", "generator_order", "is_zero", "leading_coefficient", "plain_symbols", "primitive_numerator", "rational", "real_roots_between", "reduced", "ring", "to_flint", "to_sympy"]

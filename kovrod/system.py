@@ -13,16 +13,21 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import sympy as sp
 
-from kovrod.poly import expand as flint_expand
+from kovrod.poly import (Poly, coefficients, context, derivatives, fraction, fraction_in, from_fraction, generator_order,
+                         plain_symbols, reduced, to_sympy)
 
 
 def canonical(expr: sp.Expr) -> sp.Expr:
     """Canonical form of a rational expression: expanded numerator over expanded denominator.
 
-    Zero exactly when ``expr`` is identically zero as a rational function.
+    Zero exactly when ``expr`` is identically zero as a rational function.  A
+    rational function of plain symbols is reduced in flint (:func:`kovrod.poly.cancel`,
+    the very expression ``cancel(together(expr))`` gives); anything else goes
+    through sympy (``expand`` for polynomials, else ``cancel(together(expr))``).
 
     >>> import sympy as sp
     >>> x = sp.Symbol("x")
@@ -30,9 +35,9 @@ def canonical(expr: sp.Expr) -> sp.Expr:
     0
     """
     expr = sp.sympify(expr)
-    expanded = flint_expand(expr)  # polynomials in plain symbols: expanded by flint
-    if expanded is not None:
-        return expanded
+    found = fraction(expr)
+    if found is not None:
+        return from_fraction(*found)
     if expr.is_polynomial():
         return sp.expand(expr)
     return sp.cancel(sp.together(expr))
@@ -42,7 +47,9 @@ def numerator(expr: sp.Expr) -> sp.Expr:
     """The expanded numerator of ``expr`` over a common denominator (no gcd is taken).
 
     It is zero exactly when ``expr`` is identically zero as a rational function
-    of its atoms: the cheap zero test of :mod:`kovrod.checks`.
+    of its atoms: the cheap zero test of :mod:`kovrod.checks`.  For a rational
+    function of plain symbols the common denominator is the product of the
+    denominators met (flint); otherwise sympy's ``together``.
 
     >>> import sympy as sp
     >>> x = sp.Symbol("x")
@@ -50,12 +57,27 @@ def numerator(expr: sp.Expr) -> sp.Expr:
     0
     """
     expr = sp.sympify(expr)
-    expanded = flint_expand(expr)
-    if expanded is not None:
-        return expanded
+    found = fraction(expr)
+    if found is not None:
+        return to_sympy(found[0], found[2])
     if expr.is_polynomial():
         return sp.expand(expr)
     return sp.expand(sp.fraction(sp.together(expr))[0])
+
+
+@lru_cache(maxsize=512)
+def gradient(function: sp.Expr, variables: tuple[sp.Symbol, ...]) -> tuple[sp.Expr, ...]:
+    """The partial derivatives ``sp.diff(function, x)`` for ``x`` in ``variables``, remembered: the
+    same function is differentiated by several checks (conservation, brackets) along several flows.
+    An expanded polynomial is differentiated on flint (:func:`kovrod.poly.derivatives`).
+
+    >>> import sympy as sp
+    >>> x, y = sp.symbols("x y")
+    >>> gradient(x**2 * y, (x, y))
+    (2*x*y, x**2)
+    """
+    found = derivatives(function, variables)  # an expanded polynomial: the same trees from flint
+    return found if found is not None else tuple(sp.diff(function, x) for x in variables)
 
 
 @dataclass(frozen=True)
@@ -110,11 +132,15 @@ class System:
         from kovrod.adopt import adopt
 
         function = adopt(function, self, tuple(constants) + (self.independent,))
-        explicit = sp.diff(function, self.independent)
-        return sp.Add(explicit, *(sp.diff(function, v) * f for v, f in zip(self.variables, self.rhs)))
+        explicit, *partials = gradient(function, (self.independent, *self.variables))
+        return sp.Add(explicit, *(d * f for d, f in zip(partials, self.rhs)))
 
     def lie(self, function: sp.Expr | str, constants: Iterable[sp.Symbol] = ()) -> sp.Expr:
         """Lie derivative of ``function`` along the flow, in canonical form (see :meth:`rate`).
+
+        Computed on flint (the field converted once, derivatives of ``fmpq_mpoly``) when the
+        function and the field are rational in plain symbols: the same expression as
+        ``canonical(self.rate(function))``, whose sympy route serves the rest.
 
         >>> import sympy as sp
         >>> x = sp.Symbol("x")
@@ -125,7 +151,67 @@ class System:
         ...
         kovrod.params.InputError: unknown symbol y: the system has the variables x and no symbolic parameters; also allowed: s
         """
-        return canonical(self.rate(function, constants))
+        from kovrod.adopt import adopt
+
+        constants = tuple(constants)
+        found = self.lie_fraction(adopt(function, self, constants + (self.independent,)))
+        return canonical(self.rate(function, constants)) if found is None else from_fraction(*found)
+
+    def lie_fraction(self, function: sp.Expr) -> tuple[Poly, Poly, tuple[sp.Symbol, ...]] | None:
+        """The Lie derivative of an adopted ``function`` as a flint fraction ``(numerator, denominator,
+        symbols)`` over a common denominator (no gcd taken), the context's variables being ``symbols``
+        in sympy's generator order; ``None`` unless the function and the field are rational functions
+        of plain symbols.  The field is converted once per context.
+
+        >>> import sympy as sp
+        >>> x, p = sp.symbols("x p")
+        >>> System((x,), (x / p,), (p,)).lie_fraction(x**2)
+        (2*x0^2, x1, (x, p, s))
+        """
+        function = sp.sympify(function)
+        own, found = _field_symbols(self), plain_symbols(function)
+        symbols = None if own is None or found is None else generator_order(own | found)
+        if symbols is None:
+            return None
+        ctx = context(tuple(f"x{i}" for i in range(len(symbols))))
+        f_num, f_den = fraction_in(function, symbols)
+        rates = [(symbols.index(v), n, d) for v, (n, d) in zip(self.variables, _field_in(self, symbols))]
+        rates.append((symbols.index(self.independent), ctx.constant(1), ctx.constant(1)))
+        numerator, denominator = ctx.constant(0), ctx.constant(1)
+        for index, n, d in rates:
+            derivative = f_num.derivative(index)
+            if f_den.is_constant():
+                top, bottom = derivative * n, f_den * d
+            else:
+                top, bottom = (derivative * f_den - f_num * f_den.derivative(index)) * n, f_den * f_den * d
+            if not top:
+                continue
+            if bottom == denominator:
+                numerator += top
+            else:
+                numerator, denominator = numerator * bottom + top * denominator, denominator * bottom
+        return numerator, denominator, symbols
+
+    def lie_coefficients(self, function: sp.Expr, constants: Iterable[sp.Symbol] = ()) -> list[sp.Expr]:
+        """The non-zero coefficients, as a polynomial in the state, of the numerator of the Lie derivative
+        in canonical form (:meth:`lie`), in ``sp.Poly``'s order: every one vanishes exactly when
+        ``function`` is conserved.
+
+        >>> import sympy as sp
+        >>> x, y, c = sp.symbols("x y c")
+        >>> System((x, y), (-y, x)).lie_coefficients(x**2 + c * y**2, (c,))
+        [2*c - 2]
+        """
+        from kovrod.adopt import adopt
+
+        constants = tuple(constants)
+        function = adopt(function, self, constants + (self.independent,))
+        found = self.lie_fraction(function)
+        if found is None:
+            numerator = sp.fraction(sp.together(canonical(self.rate(function, constants))))[0]
+            return [e for e in monomials_of(numerator, self.variables).values() if e != 0]
+        top, _ = reduced(*found[:2])
+        return list(coefficients(top, found[2], self.variables).values())
 
     def divergence(self) -> sp.Expr:
         """The trace of the Jacobian, in canonical form."""
@@ -174,6 +260,20 @@ class System:
         return {v.name: str(f) for v, f in zip(self.variables, self.rhs)}
 
 
+@lru_cache(maxsize=256)
+def _field_symbols(system: System) -> frozenset[sp.Symbol] | None:
+    """The symbols of the field, its variables and the independent variable, if the field is rational
+    in plain symbols (else ``None``)."""
+    found = plain_symbols(sp.Add(*system.rhs, evaluate=False))
+    return None if found is None else frozenset(found | set(system.variables) | {system.independent})
+
+
+@lru_cache(maxsize=256)
+def _field_in(system: System, symbols: tuple[sp.Symbol, ...]) -> tuple[tuple[Poly, Poly], ...]:
+    """The right-hand sides as flint fractions in the context of ``symbols`` (converted once per context)."""
+    return tuple(fraction_in(f, symbols) for f in system.rhs)
+
+
 def pushforward_residual(
     source: System,
     target: System,
@@ -214,4 +314,4 @@ def monomials_of(expr: sp.Expr, variables: Iterable[sp.Symbol]) -> dict[tuple[in
     return dict(sp.Poly(sp.expand(expr), *variables).terms())
 
 
-__all__ = ["System", "canonical", "monomials_of", "numerator", "pushforward_residual"]
+__all__ = ["System", "canonical", "gradient", "monomials_of", "numerator", "pushforward_residual"]
