@@ -133,6 +133,16 @@ def _progress(names: list[str]):
     return each()
 
 
+def _integration_error(error: Exception) -> bool:
+    """Whether ``error`` is a :class:`kovrod.numeric.solution.IntegrationError`.
+
+    Only a target that integrated numerically can raise one, and it has then loaded the module; the
+    symbolic targets never import the numerical stack (numpy) for it.
+    """
+    solution = sys.modules.get("kovrod.numeric.solution")
+    return solution is not None and isinstance(error, solution.IntegrationError)
+
+
 def run(argv: Sequence[str]) -> int:
     """Run the command; return the exit status."""
     if (problem := shadowed_package()) is not None:
@@ -151,8 +161,6 @@ def run(argv: Sequence[str]) -> int:
         print(f"python -m kovrod.derive: error: {error}", file=sys.stderr)
         return 2
     _note_unused(args, list(dict.fromkeys(names)))
-    from kovrod.numeric.solution import IntegrationError
-
     try:
         reports = []
         for name in _progress(list(dict.fromkeys(names))):
@@ -160,7 +168,9 @@ def run(argv: Sequence[str]) -> int:
     except InputError as error:
         print(f"python -m kovrod.derive: error: {error}", file=sys.stderr)
         return 2
-    except IntegrationError as error:
+    except Exception as error:
+        if not _integration_error(error):
+            raise
         print(numerical_failure("python -m kovrod.derive", f"target {name}", error), file=sys.stderr)
         return NUMERICAL_FAILURE
     from kovrod.export import render

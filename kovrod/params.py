@@ -18,10 +18,10 @@ from __future__ import annotations
 import numbers
 import operator
 import re
+import sys
 from fractions import Fraction
 from typing import Union
 
-import numpy as np
 import sympy as sp
 
 from kovrod.symbols import a as A_SYMBOL
@@ -104,6 +104,12 @@ def parse_number(text: str) -> sp.Rational:
     return -value if sign == "-" else value
 
 
+def _numpy_scalars() -> tuple[tuple[type, ...], tuple[type, ...]]:
+    """numpy's bool and float scalar types, if numpy is loaded (a value cannot be one otherwise)."""
+    np = sys.modules.get("numpy")
+    return ((np.bool_,), (np.floating,)) if np is not None else ((), ())
+
+
 def exact(value: Exact | sp.Expr) -> sp.Rational:
     """Convert ``value`` to a sympy ``Rational`` without rounding.
 
@@ -111,6 +117,7 @@ def exact(value: Exact | sp.Expr) -> sp.Rational:
     rationals and strings (parsed by :func:`parse_number`); refuses floats with an
     :class:`InputError` that says what to pass.
 
+    >>> import numpy as np
     >>> exact(Fraction(3, 4)), exact(np.int64(-3))
     (3/4, -3)
     >>> exact(0.5)
@@ -118,7 +125,8 @@ def exact(value: Exact | sp.Expr) -> sp.Rational:
     ...
     kovrod.params.InputError: floats are not exact (0.5); pass an int, a Fraction, a sympy Rational or a string such as '1/2'
     """
-    if isinstance(value, (bool, np.bool_)):
+    bools, floats = _numpy_scalars()
+    if isinstance(value, (bool, *bools)):
         raise InputError("a parameter must be a number, not a bool")
     if isinstance(value, str):
         return parse_number(value)
@@ -128,7 +136,7 @@ def exact(value: Exact | sp.Expr) -> sp.Rational:
         return sp.Rational(value.numerator, value.denominator)
     if isinstance(value, sp.Rational):
         return value
-    if isinstance(value, (float, sp.Float, np.floating)):
+    if isinstance(value, (float, sp.Float, *floats)):
         raise InputError(
             f"floats are not exact ({value}); pass an int, a Fraction, a sympy "
             "Rational or a string such as '1/2'"
