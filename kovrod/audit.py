@@ -22,6 +22,7 @@ covers as ``not-checked``.  A row's status is one of
 
 from __future__ import annotations
 
+import functools
 import importlib
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -36,18 +37,19 @@ from kovrod.system import canonical
 
 RowStatus = Literal["agrees", "differs", "equivalent-up-to", "not-checked"]
 
-# The modules that derive printed claims; each provides ``audit_rows()``.
-SOURCES = (
-    "kovrod.kirchhoff",
-    "kovrod.integrals",
-    "kovrod.twistless",
-    "kovrod.waves",
-    "kovrod.rigid",
-    "kovrod.analogy",
-    "kovrod.cases",
-    "kovrod.sections",
-    "kovrod.scaling",
-)
+# The modules that derive printed claims, each with the claims its ``audit_rows()`` covers (in its order).
+# A tag lookup (:func:`rows_for`) derives only the modules that cover the claim asked for.
+SOURCES: dict[str, tuple[str, ...]] = {
+    "kovrod.kirchhoff": ("4.1a", "4.1b", "4.1c", "4.1d", "4.1e", "4.1f"),
+    "kovrod.integrals": ("3.3a", "3.3b", "3.3c", "3.3d", "3.2"),
+    "kovrod.twistless": ("2.2", "4.2", "4.3a", "4.3b", "4.3c", "4.4", "4.4'", "4.5", "4.6'", "4.6"),
+    "kovrod.waves": ("5.1a", "5.1b", "5.2", "5.3", "5-loc"),
+    "kovrod.rigid": ("1.1a", "1.1b", "1.2a", "1.2b", "1.2c", "1.3", "1.4", "1.5", "1.6"),
+    "kovrod.analogy": ("3.1", "3.2", "3.2'", "3.3a", "3.3b", "3.3c", "3.3d"),
+    "kovrod.cases": ("4.1-list", "fig6"),
+    "kovrod.sections": ("2.10",),
+    "kovrod.scaling": ("2.6", "2.7", "2.8-a", "2.9", "2.9-circle", "2.8-b", "4-meet", "3-table1"),
+}
 
 
 @dataclass(frozen=True)
@@ -126,22 +128,54 @@ def compare(number: str, printed: Any, derived: Any, *, renaming: str = "",
     return Row(number, "differs", derived, describe_difference(printed, derived), check, via)
 
 
+@functools.cache
+def source_rows(name: str) -> tuple[Row, ...]:
+    """The rows of one module of :data:`SOURCES`, derived once per process (rows are immutable).
+
+    Raises ``KeyError`` for a row of a claim the module does not declare in :data:`SOURCES`.
+
+    >>> [row.number for row in source_rows("kovrod.kirchhoff")][:2]
+    ['4.1a', '4.1b']
+    """
+    from kovrod.paper import CLAIMS
+
+    rows = tuple(importlib.import_module(name).audit_rows())
+    for row in rows:
+        if row.number not in CLAIMS:
+            raise KeyError(f"{name}.audit_rows() names unknown claim {row.number!r}")
+        if row.number not in SOURCES[name]:
+            raise KeyError(f"{name}.audit_rows() gives claim {row.number!r}, which SOURCES does not list for it")
+    return rows
+
+
+def rows_for(number: str) -> list[Row]:
+    """The audit's rows of the claim ``number``: only the modules that cover it are derived.
+
+    In the order of :data:`SOURCES`; a claim no module covers has one ``not-checked`` row, a
+    number that is no claim has none.
+
+    >>> [(row.status, row.via) for row in rows_for("4.1e")]
+    [('differs', 'projected balance laws')]
+    """
+    from kovrod.paper import CLAIMS
+
+    if number not in CLAIMS:
+        return []
+    found = [row for name, numbers in SOURCES.items() if number in numbers
+             for row in source_rows(name) if row.number == number]
+    return found or [Row(number, "not-checked", None, "no derivation of this claim yet")]
+
+
 def audit() -> list[Row]:
     """Every claim of :data:`kovrod.paper.CLAIMS`, compared wherever a module derives it.
 
     A claim checked by several routes has several rows (in the order of
     :data:`SOURCES`); a claim no module covers has one ``not-checked`` row.
+    Each module's rows are derived once per process (:func:`source_rows`).
     """
     from kovrod.paper import CLAIMS
 
-    rows: dict[str, list[Row]] = {number: [] for number in CLAIMS}
-    for name in SOURCES:
-        for row in importlib.import_module(name).audit_rows():
-            if row.number not in CLAIMS:
-                raise KeyError(f"{name}.audit_rows() names unknown claim {row.number!r}")
-            rows[row.number].append(row)
-    return [row for number, found in rows.items()
-            for row in (found or [Row(number, "not-checked", None, "no derivation of this claim yet")])]
+    return [row for number in CLAIMS for row in rows_for(number)]
 
 
 def report(query: Query) -> Report:
@@ -184,4 +218,4 @@ def report(query: Query) -> Report:
                   title="the paper's equations")
 
 
-__all__ = ["Row", "RowStatus", "SOURCES", "audit", "compare", "describe_difference", "report"]
+__all__ = ["Row", "RowStatus", "SOURCES", "audit", "compare", "describe_difference", "report", "rows_for", "source_rows"]

@@ -14,7 +14,6 @@ records, so they cannot disagree.
 
 from __future__ import annotations
 
-import functools
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -94,13 +93,6 @@ def _merge(rows: Iterable[tuple[str, str]]) -> dict[str, str]:
     return statuses
 
 
-@functools.cache
-def _audit_statuses() -> dict[str, str]:
-    from kovrod.audit import audit
-
-    return _merge((row.number, row.status) for row in audit())
-
-
 def paper_status(number: str, reports: Sequence[Report] = ()) -> str:
     """The audit's verdict on the printed equation ``number``, over every route that derives it.
 
@@ -108,7 +100,8 @@ def paper_status(number: str, reports: Sequence[Report] = ()) -> str:
     otherwise the first other status (``differs``, ``not-checked``).  Renderers
     put the paper's number on a derived equation only when this is ``agrees``.
     The rows of an ``audit`` report among ``reports`` are used when there is
-    one; otherwise the audit runs (once per process).
+    one; otherwise only the modules that derive this claim are audited
+    (:func:`kovrod.audit.rows_for`, each module once per process).
 
     >>> paper_status("4.1a"), paper_status("4.1e")
     ('agrees', 'differs')
@@ -116,7 +109,9 @@ def paper_status(number: str, reports: Sequence[Report] = ()) -> str:
     for report in reports:
         if report.target == "audit" and "rows" in report.data:
             return _merge((row["number"], row["status"]) for row in report.data["rows"]).get(number, "not-checked")
-    return _audit_statuses().get(number, "not-checked")
+    from kovrod.audit import rows_for
+
+    return _merge((row.number, row.status) for row in rows_for(number)).get(number, "not-checked")
 
 
 __all__ = ["Equation", "Query", "Report", "Step", "Table", "paper_status"]
