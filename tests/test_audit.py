@@ -72,3 +72,44 @@ def test_audit_target_json():
     assert {r["number"] for r in table} == set(CLAIMS)
     (e,) = [r for r in table if r["number"] == "4.1e" and r["via"] == "projected balance laws"]
     assert e["status"] == "differs" and e["printed"] == CLAIMS["4.1e"].printed
+
+
+def test_sources_list_exactly_the_claims_each_module_derives(rows):
+    """SOURCES says which claims each module's audit_rows() covers, so that a tag lookup derives only those
+    modules: the declared claims must be exactly the ones the rows give, in their order."""
+    from kovrod.audit import SOURCES, source_rows
+
+    for name, numbers in SOURCES.items():
+        assert tuple(dict.fromkeys(row.number for row in source_rows(name))) == numbers, name
+    assert source_rows("kovrod.kirchhoff") is source_rows("kovrod.kirchhoff")  # derived once per process
+
+
+def test_a_tag_lookup_derives_only_the_modules_that_cover_its_claim():
+    """paper_status("4.1e") without an audit report derives the kirchhoff rows only, and builds only the claims
+    those rows read (a fresh interpreter, so no other test has filled the caches)."""
+    program = ("from kovrod.report import paper_status; from kovrod.audit import source_rows; "
+               "from kovrod.paper import CLAIMS; "
+               "print(paper_status('4.1e'), paper_status('4.1a'), paper_status('9.9'), source_rows.cache_info().currsize, "
+               "sorted(CLAIMS._built))")
+    result = subprocess.run([sys.executable, "-c", program], capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.split(" ", 4) == ["differs", "agrees", "not-checked", "1",
+                                           "['4.1a', '4.1b', '4.1c', '4.1d', '4.1e', '4.1f']\n"]
+
+
+def test_claims_are_built_on_first_access():
+    from kovrod.paper import Claims
+
+    built = []
+
+    def expr(value):
+        built.append(value)
+        return sp.Integer(value)
+
+    claims = Claims([("p", "1", "p = 1", lambda: expr(1), "none", "first"),
+                     ("q", "2", "q = 2", lambda: expr(2), "none", "second")])
+    assert list(claims) == ["p", "q"] and len(claims) == 2 and "q" in claims and "r" not in claims
+    assert built == []
+    assert claims["q"].expr == 2 and claims["q"] is claims["q"] and built == [2]
+    with pytest.raises(KeyError):
+        claims["r"]
