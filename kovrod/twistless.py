@@ -487,9 +487,11 @@ def _exponential_form(expr: sp.Expr, rate: sp.Expr) -> sp.Expr:
             raise ArithmeticError(f"{arg} is not a rational multiple of {rate} s")
         return _z**q
 
-    out = expr.replace(sp.sech, lambda x: 2 / (power(x) + 1 / power(x)))
-    out = out.replace(sp.tanh, lambda x: (power(x) - 1 / power(x)) / (power(x) + 1 / power(x)))
-    out = out.replace(sp.exp, power)
+    rewrite = {sp.sech: lambda x: 2 / (power(x) + 1 / power(x)),
+               sp.tanh: lambda x: (power(x) - 1 / power(x)) / (power(x) + 1 / power(x)), sp.exp: power}
+    # One substitution of every such function, as replace() would rebuild the tree (an argument holding one
+    # of them is no rational multiple of rate*s and is refused either way).
+    out = expr.xreplace({f: rewrite[f.func](f.args[0]) for f in expr.atoms(*rewrite)})
     if out.has(s):
         raise ArithmeticError(f"{expr} is not rational in exp({rate} s)")
     return out

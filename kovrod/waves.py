@@ -444,7 +444,7 @@ def dynamic_witness(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rati
 
     wave = sech_wave(a_value, b_value, c_value, nu, tau_value, branch)
     names = list(wave)
-    closed = sp.lambdify(chi, [list(wave[name]) for name in names], modules="mpmath", cse=True)
+    closed = sp.lambdify(chi, [list(wave[name]) for name in names], modules="mpmath", cse=True, docstring_limit=0)
 
     @cache  # mpmath.diff samples the same (s, t) for every component and field; the key includes the precision
     def evaluate(s, t, precision):
