@@ -173,11 +173,11 @@ def audit_rows() -> list[Row]:
         if printed.lhs in STATE:
             solved = canonical(printed.lhs - derived / sp.diff(derived, printed.lhs))  # linear in it
             printed_side, derived_side = printed.rhs, solved
-            shown = sp.Eq(printed.lhs, sp.expand(solved))
+            shown = sp.Eq(printed.lhs, sp.expand(solved), evaluate=False)  # shown, not decided
         else:
             residual = printed.lhs - printed.rhs
             (derivative,) = [x for x in DSTATE if residual.has(x)]
             printed_side, derived_side = residual / residual.coeff(derivative), derived / derived.coeff(derivative)
-            shown = sp.Eq(derived, 0)
+            shown = sp.Eq(derived, 0, evaluate=False)
         rows.append(replace(compare(number, printed_side, derived_side, via="projected balance laws"), derived=shown))
     return rows

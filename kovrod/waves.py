@@ -579,7 +579,7 @@ def audit_rows() -> list:
     printed_loc = CLAIMS["5-loc"].expr
     derived_b = solve_linear(conditions()["binormal"], b)
     coefficient = sp.Poly(printed_loc.lhs - printed_loc.rhs, b).coeff_monomial(b)
-    shown = sp.Eq(coefficient * b, sp.expand(coefficient * derived_b))
+    shown = sp.Eq(coefficient * b, sp.expand(coefficient * derived_b), evaluate=False)
     location = compare("5-loc", printed_loc, shown, via=via)
     at_rest = solve_linear((printed_loc.lhs - printed_loc.rhs).xreplace({c: 0}), b)
     difference = (f"{location.difference}; at c = 0 the printed curve is b = {at_rest}, the derived one "
