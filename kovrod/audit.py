@@ -89,14 +89,18 @@ def describe_difference(printed: Any, derived: Any) -> str:
         if delta == 0:
             continue
         label = f"component {i + 1}: " if len(p) > 1 else ""
-        if canonical(x + y) == 0:
+        total = canonical(x + y)
+        if total == 0:
             parts.append(f"{label}sign: printed = -(derived)")
             continue
-        ratio = canonical(x / y) if y != 0 else None
+        # Canonical forms name only the symbols they depend on: x = r y (r != +-1) makes x - y and x + y
+        # depend on the same ones, and 2 t = x - y needs the term t to hold all of those.
+        ratio = canonical(x / y) if y != 0 and delta.free_symbols == total.free_symbols else None
         if ratio is not None and ratio.is_number:
             parts.append(f"{label}factor: printed = {ratio} * (derived)")
             continue
-        flipped = [t for t in sp.Add.make_args(sp.expand(x)) if canonical(2 * t - delta) == 0]
+        flipped = [t for t in sp.Add.make_args(sp.expand(x))
+                   if delta.free_symbols <= t.free_symbols and canonical(2 * t - delta) == 0]
         if flipped:
             parts.append(f"{label}sign of the term {flipped[0]}: printed +({flipped[0]}), derived -({flipped[0]})")
             continue
@@ -105,7 +109,7 @@ def describe_difference(printed: Any, derived: Any) -> str:
 
 
 def compare(number: str, printed: Any, derived: Any, *, renaming: str = "",
-            residuals: Sequence[sp.Expr] | None = None, via: str = "") -> Row:
+            residuals: Sequence[sp.Expr] | None = None, via: str = "", describe: bool = True) -> Row:
     """Compare a printed claim with a derived expression (both sympy, same shape).
 
     ``residuals`` overrides the default residuals ``printed - derived`` (e.g.
@@ -113,7 +117,8 @@ def compare(number: str, printed: Any, derived: Any, *, renaming: str = "",
     equality is ``agrees``, or ``equivalent-up-to`` when a ``renaming`` was
     needed (say which); a refuted one ``differs``; an undecided one (not a
     rational identity, no witness) is ``not-checked`` with the check's detail.  ``via`` names the
-    route of the derivation when a claim is checked more than one way.
+    route of the derivation when a claim is checked more than one way.  ``describe=False`` leaves
+    the difference of a ``differs`` row empty, for a caller that words it itself.
     """
     if residuals is None:
         residuals = [x - y for x, y in zip(_sides(printed), _sides(derived))]
@@ -125,7 +130,7 @@ def compare(number: str, printed: Any, derived: Any, *, renaming: str = "",
         return Row(number, "equivalent-up-to" if renaming else "agrees", derived, renaming, check, via)
     if check.status == "undecided":
         return Row(number, "not-checked", derived, f"undecided: {check.detail}", check, via)
-    return Row(number, "differs", derived, describe_difference(printed, derived), check, via)
+    return Row(number, "differs", derived, describe_difference(printed, derived) if describe else "", check, via)
 
 
 @functools.cache

@@ -971,8 +971,8 @@ def audit_rows() -> list:
     sine, cosine = sp.symbols("sine cosine")
     trig = {sp.sin(phi): sine, sp.cos(phi): cosine}
     residual = (printed.lhs - printed.rhs - derived.lhs).xreplace(trig)
-    # Compared in sine, cosine symbols: compare()'s generic description (replaced below) is then cheap.
-    row = compare("4.2", _renamed(printed, trig), _renamed(derived, trig), residuals=[residual])
+    # Compared in sine, cosine symbols; the difference is worded below (compare() describes none).
+    row = compare("4.2", _renamed(printed, trig), _renamed(derived, trig), residuals=[residual], describe=False)
     ratio = canonical((printed.lhs - b * dk3).xreplace(trig) / (derived.lhs - b * dk3).xreplace(trig))
     rows.append(Row("4.2", row.status, derived, f"the k1 k2 term: printed = ({ratio}) * derived "
                     "(printed k cos(phi) sin(phi), derived k**2 cos(phi) sin(phi) = k1 k2)", row.check))

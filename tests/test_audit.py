@@ -55,6 +55,9 @@ def test_describe_difference_finds_sign_factor_and_term():
     assert describe_difference(x + y, x - y) == "sign of the term y: printed +(y), derived -(y)"
     assert describe_difference(x**2, x) == "printed - derived = x*(x - 1)"
     assert describe_difference((x, y), (x,)) == "printed has 2 components, derived has 1"
+    # A factor between expressions whose canonical forms name different symbols is no number: x + y vs y.
+    assert describe_difference(x + y, y) == "printed - derived = x"
+    assert describe_difference(-2 * x + y / x, x - y / (2 * x)) == "factor: printed = -2 * (derived)"
 
 
 def test_compare_statuses():
@@ -62,6 +65,9 @@ def test_compare_statuses():
     assert compare("n", x, x, renaming="C2 -> lam + tau^2").status == "equivalent-up-to"
     row = compare("n", x, y)
     assert isinstance(row, Row) and row.status == "differs" and row.check.status == "refuted"
+    assert row.difference == "printed - derived = x - y"
+    quiet = compare("n", x, y, describe=False)  # the caller words the difference itself
+    assert quiet.status == "differs" and quiet.difference == "" and quiet.check.status == "refuted"
 
 
 def test_audit_target_json():
