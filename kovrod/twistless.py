@@ -487,9 +487,11 @@ def _exponential_form(expr: sp.Expr, rate: sp.Expr) -> sp.Expr:
             raise ArithmeticError(f"{arg} is not a rational multiple of {rate} s")
         return _z**q
 
-    out = expr.replace(sp.sech, lambda x: 2 / (power(x) + 1 / power(x)))
-    out = out.replace(sp.tanh, lambda x: (power(x) - 1 / power(x)) / (power(x) + 1 / power(x)))
-    out = out.replace(sp.exp, power)
+    rewrite = {sp.sech: lambda x: 2 / (power(x) + 1 / power(x)),
+               sp.tanh: lambda x: (power(x) - 1 / power(x)) / (power(x) + 1 / power(x)), sp.exp: power}
+    # One substitution of every such function, as replace() would rebuild the tree (an argument holding one
+    # of them is no rational multiple of rate*s and is refused either way).
+    out = expr.xreplace({f: rewrite[f.func](f.args[0]) for f in expr.atoms(*rewrite)})
     if out.has(s):
         raise ArithmeticError(f"{expr} is not rational in exp({rate} s)")
     return out
@@ -969,8 +971,8 @@ def audit_rows() -> list:
     sine, cosine = sp.symbols("sine cosine")
     trig = {sp.sin(phi): sine, sp.cos(phi): cosine}
     residual = (printed.lhs - printed.rhs - derived.lhs).xreplace(trig)
-    # Compared in sine, cosine symbols: compare()'s generic description (replaced below) is then cheap.
-    row = compare("4.2", _renamed(printed, trig), _renamed(derived, trig), residuals=[residual])
+    # Compared in sine, cosine symbols; the difference is worded below (compare() describes none).
+    row = compare("4.2", _renamed(printed, trig), _renamed(derived, trig), residuals=[residual], describe=False)
     ratio = canonical((printed.lhs - b * dk3).xreplace(trig) / (derived.lhs - b * dk3).xreplace(trig))
     rows.append(Row("4.2", row.status, derived, f"the k1 k2 term: printed = ({ratio}) * derived "
                     "(printed k cos(phi) sin(phi), derived k**2 cos(phi) sin(phi) = k1 k2)", row.check))
@@ -994,7 +996,10 @@ def audit_rows() -> list:
     derived = _equation(k, homoclinic("binormal"))
     tension = _tension("binormal", a, 2 * a, mu**2)
     curve = printed.rhs.xreplace({T: tension})
-    residual = sp.diff(curve, s, 2) - curvature_equation("binormal").xreplace({T: tension, k: curve})
+    # k'' from the orbit with its radicands in canonical form (here sqrt(mu^2) = mu): the expression
+    # differentiating the raw form gives too, without sympy's assumption queries on the raw radicand.
+    radicands = {e: sp.sqrt(canonical(e.base)) for e in curve.atoms(sp.Pow) if e.exp == sp.S.Half}
+    residual = sp.diff(curve.xreplace(radicands), s, 2) - curvature_equation("binormal").xreplace({T: tension, k: curve})
     rows.append(compare("4.6", printed, derived, renaming=RENAMING + "; checked: the printed orbit solves the derived (4.5)",
                         residuals=[_exponential_form(residual, mu)]))
     return rows

@@ -444,7 +444,7 @@ def dynamic_witness(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rati
 
     wave = sech_wave(a_value, b_value, c_value, nu, tau_value, branch)
     names = list(wave)
-    closed = sp.lambdify(chi, [list(wave[name]) for name in names], modules="mpmath", cse=True)
+    closed = sp.lambdify(chi, [list(wave[name]) for name in names], modules="mpmath", cse=True, docstring_limit=0)
 
     @cache  # mpmath.diff samples the same (s, t) for every component and field; the key includes the precision
     def evaluate(s, t, precision):
@@ -579,7 +579,7 @@ def audit_rows() -> list:
     printed_loc = CLAIMS["5-loc"].expr
     derived_b = solve_linear(conditions()["binormal"], b)
     coefficient = sp.Poly(printed_loc.lhs - printed_loc.rhs, b).coeff_monomial(b)
-    shown = sp.Eq(coefficient * b, sp.expand(coefficient * derived_b))
+    shown = sp.Eq(coefficient * b, sp.expand(coefficient * derived_b), evaluate=False)
     location = compare("5-loc", printed_loc, shown, via=via)
     at_rest = solve_linear((printed_loc.lhs - printed_loc.rhs).xreplace({c: 0}), b)
     difference = (f"{location.difference}; at c = 0 the printed curve is b = {at_rest}, the derived one "
