@@ -202,7 +202,7 @@ def chaos_map_figure(result: Any, *, quantity: str = "megno", curves: bool = Tru
             bar = figure.colorbar(mesh, ax=ax, ticks=[1, 2, REGULAR_BELOW, 10, 30, 100], fraction=0.05, pad=0.03)
             bar.ax.set_yticklabels(["1", "2", f"{REGULAR_BELOW:g}", "10", "30", "100"])
             bar.ax.axhline(REGULAR_BELOW, color="k", lw=1.5)
-            bar.set_label(f"median <Y>: regular (tori ~2) below {REGULAR_BELOW:g}, chaotic above")
+            bar.set_label(rf"median $\langle Y\rangle$: regular (tori $\approx 2$) below {REGULAR_BELOW:g}, chaotic above")
         else:
             mesh = ax.pcolormesh(result.a, result.b, result.regular_fraction().T, shading="nearest",
                                  cmap="viridis", vmin=0.0, vmax=1.0)
@@ -211,10 +211,12 @@ def chaos_map_figure(result: Any, *, quantity: str = "megno", curves: bool = Tru
         if curves:
             _overlay(ax, fig6_curves(), *window)
         spec = result.spec
-        ax.set_xlabel("a")
-        ax.set_ylabel("b")
-        ax.set_title(f"|g| = {spec['levels']['|g|']}, m.g = {spec['levels']['m.g']}, H = {spec['levels']['H']}; "
-                     f"{spec['ics']} orbits per rod, s = {spec['s_end']} ({spec.get('engine', 'taylor')})")
+        ax.set_xlabel(r"$a$")
+        ax.set_ylabel(r"$b$")
+        orbits = f"{spec['ics']} orbit{'s' if spec['ics'] != 1 else ''} per rod"
+        ax.set_title(f"$|\\mathbf{{g}}|$ = {spec['levels']['|g|']}, $\\mathbf{{m}}\\cdot\\mathbf{{g}}$ = "
+                     f"{spec['levels']['m.g']}, $H$ = {spec['levels']['H']}; {orbits}, $s$ = {spec['s_end']} "
+                     f"({spec.get('engine', 'taylor')})")
         if path is not None:
             figure.savefig(path, dpi=dpi, bbox_inches="tight")
     return figure
@@ -276,9 +278,9 @@ def section_figure(a: Any, b: Any, x0: Any, s_end: float, *, ax: Any = None,
     for points in poincare_section(a, b, x0, s_end):
         alpha, k1 = section_coordinates(points)
         ax.plot(alpha, k1, ".", markersize=1.5)
-    ax.set_xlabel("alpha = atan2(g3, g2)")
-    ax.set_ylabel("k1")
-    ax.set_title(f"(a, b) = ({a}, {b}): section g1 = 0, g1' > 0", fontsize=9)
+    ax.set_xlabel(r"$\alpha = \mathrm{atan2}(g_3, g_2)$")
+    ax.set_ylabel(r"$k_1$")
+    ax.set_title(f"$(a, b)$ = ({a}, {b}): section $g_1 = 0$, $g_1' > 0$", fontsize=9)
     if path is not None:
         figure.savefig(path, dpi=110, bbox_inches="tight")
     return figure
