@@ -52,11 +52,11 @@ class Rod:
         """``d_i`` (i = 1, 2, 3) along the rod, shape (n, 3)."""
         return self.frames[:, i - 1, :]
 
-    def plot3d(self, style: str = "tube", width: float | None = None, director: int = 1):
+    def plot3d(self, style: str = "tube", width: float | None = None, director: int = 1, *, title: str = ""):
         """The rod in 3-D as a ``tube`` or a ``ribbon`` (:func:`kovrod.plots.rods.plot3d`; needs matplotlib)."""
         from kovrod.plots.rods import plot3d
 
-        return plot3d(self, style, width, director)
+        return plot3d(self, style, width, director, title=title)
 
 
 def skew(vectors: np.ndarray) -> np.ndarray:

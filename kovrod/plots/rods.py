@@ -100,6 +100,8 @@ def draw(axes, rod: Rod, style: str = "tube", width: float | None = None, direct
 def plot3d(rod: Rod, style: str = "tube", width: float | None = None, director: int = 1, *, title: str = ""):
     """A figure of one rod in 3-D (tube or ribbon; see :func:`draw`); needs the extra ``plot`` (matplotlib)."""
     try:
+        from matplotlib.cm import ScalarMappable
+        from matplotlib.colors import Normalize
         from matplotlib.figure import Figure
     except ModuleNotFoundError:
         raise ModuleNotFoundError("plot3d draws with matplotlib: pip install -e '.[plot]' (or kovrod[plot])") from None
@@ -107,7 +109,9 @@ def plot3d(rod: Rod, style: str = "tube", width: float | None = None, director: 
     figure = Figure(figsize=(5, 5), layout="constrained")
     axes = figure.add_subplot(projection="3d")
     draw(axes, rod, style, width, director)
-    axes.set_title(title or f"{len(rod.s)} samples, s in [{rod.s[0]:g}, {rod.s[-1]:g}]", fontsize=9)
+    key = ScalarMappable(Normalize(float(rod.s[0]), float(rod.s[-1])), _colormap())
+    figure.colorbar(key, ax=axes, shrink=0.6, pad=0.08, label="arc length $s$")
+    axes.set_title(title or f"{len(rod.s)} samples, $s$ in [{rod.s[0]:g}, {rod.s[-1]:g}]", fontsize=9)
     return figure
 
 
