@@ -133,7 +133,8 @@ def test_plot3d_draws_with_equal_scales():
     matplotlib.use("Agg")
     rod = shape.homoclinic_rod("normal", "1/2", 2, "1/4", 1, eps=1e-2).rod
     for style in ("tube", "ribbon"):
-        (axes,) = rod.plot3d(style).axes
+        axes, key = rod.plot3d(style, title="a rod").axes
+        assert key.get_ylabel() == "arc length $s$" and axes.get_title() == "a rod"
         spans = [np.ptp(limits) for limits in (axes.get_xlim(), axes.get_ylim(), axes.get_zlim())]
         box = axes.get_box_aspect()
         assert np.allclose(np.array(spans) / spans[0], box / box[0]) and axes.get_xlabel() == "x"  # equal units
