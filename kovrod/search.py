@@ -68,6 +68,7 @@ from sympy.polys.matrices import DomainMatrix
 from kovrod.checks import Check, identity_check
 from kovrod.integrals import conservation_check
 from kovrod.kirchhoff import static_system
+from kovrod.modular import common_roots_refuted, full_rank_at_root
 from kovrod.params import Exact, InputError, stiffness
 from kovrod.poly import Poly, divides, fmpq, fraction_to_flint, rational, ring, to_flint, to_sympy
 from kovrod.report import Equation, Query, Report, Step
@@ -518,17 +519,31 @@ def generators(place: Place, max_weight: int, level: bool = False) -> list[tuple
     ``m.g = 0``: ``H``, ``|g|^2`` and the integrals found on the whole space);
     at each weight the null space is reduced modulo all products of the
     generators found so far.  Returns ``(integral, weight)`` pairs, the
-    starting ones first.
+    starting ones first.  Each weight is computed once per place (cached):
+    the generators of weight ``w`` depend only on those of lower weight.
     """
+    found = _starting(place, max_weight, level)
+    for w in range(1, max_weight + 1):
+        found.extend((f, w) for f in _fresh(place, w, level))
+    return found
+
+
+def _starting(place: Place, max_weight: int, level: bool) -> list[tuple[sp.Expr, int]]:
+    """The known integrals at ``place`` (and, on the level, the whole space's generators up to ``max_weight``)."""
     av, bv = place.ab
     known = [(e, weighted_degree(e)) for n, e in known_integrals(av, bv).items() if not (level and n == "m.g")]
     if level:  # the integrals of the whole space, restricted to the level, are not new there
         known += generators(place, max_weight)[3:]
-    found = list(known)
-    for w in range(1, max_weight + 1):
-        fresh = new_at(place, w, level, found)
-        found.extend((f, w) for f in fresh)
-    return found
+    return known
+
+
+@cache
+def _fresh(place: Place, weight: int, level: bool) -> tuple[sp.Expr, ...]:
+    """The generators of weight ``weight`` at ``place``: products of weight ``weight`` involve lower weights only."""
+    lower = _starting(place, weight, level)
+    for w in range(1, weight):
+        lower.extend((f, w) for f in _fresh(place, w, level))
+    return tuple(new_at(place, weight, level, lower))
 
 
 def new_at(place: Place, weight: int, level: bool, generators_: Sequence[tuple[sp.Expr, int]]) -> list[sp.Expr]:
@@ -955,6 +970,8 @@ def _univariate_points(rows: list[list[Poly]], rank: int, rng: random.Random,
             if _rank_at(rows, [root]) < rank:
                 out.append((root,))
             continue
+        if full_rank_at_root(rows, q, rank):  # the full rank modulo a prime: refuted
+            continue
         poly = sp.Poly(to_sympy(q, (t,)), t)
         field_ = sp.QQ.algebraic_field(sp.CRootOf(poly.as_expr(), 0))
         if _rank_at(rows, [field_.from_sympy(sp.CRootOf(poly.as_expr(), 0))], field_) < rank:
@@ -987,7 +1004,8 @@ def _points_on(q: Poly, polys: list[Poly], rows: list[list[Poly]], rank: int, un
             for p in polys:
                 common = common.gcd(p.subs({"a": fmpq(a0)}))
             out.extend(_points_over(a0, common, rows, rank, algebraic))
-        elif any(r.is_positive for r in sp.Poly(to_sympy(phi, _AB), a).real_roots()):
+        elif (any(r.is_positive for r in sp.Poly(to_sympy(phi, _AB), a).real_roots())
+              and not common_roots_refuted(phi, [q, *polys], rows, rank)):  # the full rank modulo a prime
             _algebraic_point(to_sympy(phi, _AB), q, polys, rows, rank, unresolved, algebraic)
     return out
 
