@@ -158,25 +158,41 @@ def common_roots_refuted(phi: Poly, polys: Sequence[Poly], rows: Sequence[Sequen
     return False
 
 
-def full_rank_at_root(rows: Sequence[Sequence[Poly]], phi: Poly, rank: int) -> bool:
-    """Proved: the univariate polynomial matrix ``rows`` has rank ``>= rank`` at every root of ``phi``.
+def unrefuted(rows: Sequence[Sequence[Poly]], factors: Sequence[Poly], rank: int) -> list[Poly]:
+    """The irreducible ``factors`` (in one variable ``t``) at whose roots a drop of the rank of ``rows``
+    below ``rank`` is not refuted modulo a prime.
 
-    Its reduction at ``t0 -> r`` modulo ``p`` has a rank no larger than the
-    rank over Q(t0); reaching ``rank`` there proves it.  False means "not proved".
+    At a root ``t0`` of a factor, the reduction ``t0 -> r`` modulo ``p`` of
+    the matrix has a rank no larger than the rank over Q(t0) (every minor
+    reduces to the minor of the reduction); reaching ``rank`` there proves
+    the full rank at ``t0`` and at every conjugate root.  A factor that is
+    kept is not proved to be a drop: the caller decides it exactly.
 
     >>> from kovrod.poly import context
     >>> (T,) = context(("t",)).gens()
-    >>> full_rank_at_root([[T**2 - 2, T], [T, T**0]], T**2 - 2, 2), full_rank_at_root([[T**2 - 2]], T**2 - 2, 1)
-    (True, False)
+    >>> unrefuted([[T**2 - 2, T], [T, T**0]], [T**2 - 2, T - 1], 2)   # det = -2 never vanishes: no drop
+    []
+    >>> unrefuted([[T**2 - 2]], [T**2 - 2, T - 1], 1)
+    [t^2 - 2]
     """
-    for p, r in _reductions(phi):
-        values = []
+    refuted: set[int] = set()
+    tries = [0] * len(factors)  # primes tried with a root, per factor
+    for p in primes():
+        open_ = [i for i in range(len(factors)) if i not in refuted and tries[i] < _TRIES]
+        if not open_:
+            break
+        reduced = []
         for row in rows:
-            reduced = [_univariate(x, p) if x else flint.nmod_poly([], p) for x in row]
-            if any(x is None for x in reduced):
+            line = [_univariate(x, p) if x else flint.nmod_poly([], p) for x in row]
+            if any(x is None for x in line):
                 break
-            values.append([int(x(r)) for x in reduced])
+            reduced.append(line)
         else:
-            if flint.nmod_mat(values, p).rank() >= rank:
-                return True
-    return False
+            for i in open_:
+                roots = roots_mod(factors[i], p)
+                if roots:
+                    tries[i] += 1
+                    values = [[int(x(roots[0])) for x in line] for line in reduced]
+                    if flint.nmod_mat(values, p).rank() >= rank:
+                        refuted.add(i)
+    return [f for i, f in enumerate(factors) if i not in refuted]

@@ -68,7 +68,7 @@ from sympy.polys.matrices import DomainMatrix
 from kovrod.checks import Check, identity_check
 from kovrod.integrals import conservation_check
 from kovrod.kirchhoff import static_system
-from kovrod.modular import common_roots_refuted, full_rank_at_root
+from kovrod.modular import common_roots_refuted, unrefuted
 from kovrod.params import Exact, InputError, stiffness
 from kovrod.poly import Poly, divides, fmpq, fraction_to_flint, rational, ring, to_flint, to_sympy
 from kovrod.report import Equation, Query, Report, Step
@@ -756,7 +756,7 @@ def rank_drop_locus(rows: list[list[Poly]], seed: str = "") -> Locus:
     unresolved: list[str] = []
     if len(gens) == 1:
         algebraic: list[sp.Expr] = []
-        found = _univariate_points(rest, rank, rng, algebraic)
+        found = _univariate_points(rest, rank, factors, algebraic)
         return Locus(units + rank, (), tuple(found), (), tuple((q,) for q in algebraic))
     curves: list[sp.Expr] = []
     points: list[tuple[sp.Expr, ...]] = []
@@ -907,25 +907,6 @@ def _random_det(rows: list[list[Poly]], rank: int, rng: random.Random) -> Poly:
     raise RuntimeError("20 random projections of a matrix of full generic rank were all singular")
 
 
-def _univariate_det(values: Sequence[flint.fmpq_mat], nodes: Sequence[int], rank: int, zero: Poly,
-                    rng: random.Random) -> Poly:
-    """``det(U S V)`` for random integer projections of a univariate ``S``, by evaluation and interpolation.
-
-    ``values`` are ``S`` evaluated exactly at the integer ``nodes``, as many as
-    the degree bound of the determinant (``rank`` times the largest entry
-    degree) plus one; one rational determinant per node, then exact
-    interpolation (Newton form).
-    """
-    m, n = values[0].nrows(), values[0].ncols()
-    for _ in range(20):
-        left = flint.fmpq_mat([[rng.randint(-3, 3) for _ in range(m)] for _ in range(rank)])
-        right = flint.fmpq_mat([[rng.randint(-3, 3) for _ in range(rank)] for _ in range(n)])
-        det = _interpolate(nodes, [(left * at * right).det() for at in values], zero)
-        if det:
-            return det
-    raise RuntimeError("20 random projections of a matrix of full generic rank were all singular")
-
-
 def _newton(nodes: Sequence[int], values: Sequence[flint.fmpq]) -> flint.fmpq_poly:
     """The dense univariate polynomial through ``(nodes, values)``, exactly (divided differences)."""
     coefficients = [flint.fmpq(v) for v in values]
@@ -938,39 +919,26 @@ def _newton(nodes: Sequence[int], values: Sequence[flint.fmpq]) -> flint.fmpq_po
     return result
 
 
-def _interpolate(nodes: Sequence[int], values: Sequence[Any], zero: Poly) -> Poly:
-    """The univariate polynomial (in the context of ``zero``) through ``(nodes, values)``, exactly."""
-    dense = _newton(nodes, values)
-    return zero.context().from_dict({(k,): c for k, c in enumerate(dense.coeffs()) if c})
-
-
-def _univariate_points(rows: list[list[Poly]], rank: int, rng: random.Random,
+def _univariate_points(rows: list[list[Poly]], rank: int, factors: list[Poly],
                        algebraic: list[sp.Expr]) -> list[tuple[sp.Expr]]:
     """Rational ``t`` where a univariate polynomial matrix of generic rank ``rank`` loses rank.
 
-    The gcd of three random projected determinants contains every such root
-    (and, generically, nothing else).  Each rational root is verified by the
-    exact rank at it; each irreducible factor of higher degree by the exact
-    rank over the number field Q(t0) of one of its roots (the rank is the same
-    at every conjugate root), and kept in ``algebraic`` (as ``factor = 0``) if
-    it drops there.
+    The rank can drop only at the roots of the irreducible ``factors`` of the
+    pivots and contents of :func:`_pivot_factors`.  Each is first tested
+    modulo primes (a full rank there refutes it: :func:`kovrod.modular.unrefuted`);
+    each rational root left is verified by the exact rank at it, each
+    irreducible factor of higher degree by the exact rank over the number
+    field Q(t0) of one of its roots (the rank is the same at every conjugate
+    root), and kept in ``algebraic`` (as ``factor = 0``) if it drops there.
     """
-    zero = rows[0][0] * 0
-    (t,) = _symbols(zero)
-    nodes = list(range(1, rank * max((x.degrees()[0] for row in rows for x in row if x), default=0) + 2))
-    values = [_numbers(rows, [flint.fmpq(node)]) for node in nodes]
-    common = _univariate_det(values, nodes, rank, zero, rng)
-    for _ in range(2):
-        common = common.gcd(_univariate_det(values, nodes, rank, zero, rng))
+    (t,) = _symbols(rows[0][0])
     out = []
-    for q in _factors(common):
+    for q in unrefuted(rows, factors, rank):
         if q.degrees()[0] == 1:
             coefficients = q.to_dict()
             root = -rational(coefficients.get((0,), 0)) / rational(coefficients[(1,)])
             if _rank_at(rows, [root]) < rank:
                 out.append((root,))
-            continue
-        if full_rank_at_root(rows, q, rank):  # the full rank modulo a prime: refuted
             continue
         poly = sp.Poly(to_sympy(q, (t,)), t)
         field_ = sp.QQ.algebraic_field(sp.CRootOf(poly.as_expr(), 0))
