@@ -809,30 +809,23 @@ def _candidate_curve(q: sp.Expr) -> Place | None | bool:
 def _has_positive_point(place: Place, q: sp.Expr) -> bool:
     """Whether some real root ``t0`` of ``q`` gives ``a(t0) > 0`` and ``b(t0) > 0`` on the curve.
 
-    Each real root is isolated in a rational interval, refined until no
-    numerator or denominator of ``a(t)``, ``b(t)`` has a root in it: the signs
-    there are those at any rational point of the interval.  A root where that
-    does not happen within a few refinements is decided on the exact root
-    (``CRootOf``), and an undecidable sign keeps the root, it does not drop it.
+    The roots ``q`` shares with a numerator or denominator of ``a(t)``,
+    ``b(t)`` give a zero or no value: they are removed (exact gcds).  Each
+    remaining real root is isolated in a rational interval, refined until no
+    numerator or denominator has a root in it (this ends: none vanishes at
+    the root); the signs there are those at any rational point of the interval.
     """
     t = place.parameter
-    poly = sp.Poly(q, t)
+    poly = sp.Poly(q, t).sqf_part()
     parts = [sp.Poly(part, t) for v in place.ab for part in sp.fraction(sp.together(v)) if part.has(t)]
+    for part in parts:
+        poly = poly.quo(poly.gcd(part))
     for (lo, hi), _ in poly.intervals():
         lo, hi = sp.Rational(lo), sp.Rational(hi)
-        decided = None
-        for _ in range(8):
-            if lo == hi:
-                break
-            if all(part.count_roots(lo, hi) == 0 for part in parts):
-                middle = (lo + hi) / 2
-                decided = all(v.xreplace({t: middle}) > 0 for v in place.ab)
-                break
+        while lo != hi and any(part.count_roots(lo, hi) for part in parts):
             lo, hi = (sp.Rational(x) for x in poly.refine_root(lo, hi, steps=4))
-        if decided is None:  # an exact rational root, or not separated: decide on the exact root
-            root = lo if lo == hi else next(r for r in poly.real_roots() if lo <= r <= hi)
-            decided = all(v.xreplace({t: root}).is_positive is not False for v in place.ab)  # undecidable: kept
-        if decided:
+        sample = (lo + hi) / 2
+        if all(v.xreplace({t: sample}) > 0 for v in place.ab):
             return True
     return False
 
