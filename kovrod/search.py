@@ -830,23 +830,30 @@ def _has_positive_point(place: Place, q: sp.Expr) -> bool:
     return False
 
 
-def _degree_bound(matrix: list[list[Poly]], variable: int) -> int:
-    """A bound on the degree of the determinant in one variable: by rows or by columns, the smaller."""
+def _degree_bound(matrix: list[list[Poly]], variable: int, size: int) -> int:
+    """A bound on the degree in one variable of every ``size``-minor (Leibniz): the sum of the ``size``
+    largest row degrees or of the ``size`` largest column degrees, the smaller.
+
+    >>> from kovrod.poly import ring
+    >>> A, B = ring((a, b)).gens()
+    >>> _degree_bound([[A**3, A], [A, A**0], [A**0, A**0]], 0, 2), _degree_bound([[A**3, B]], 0, 1)
+    (4, 3)
+    """
     degrees = [[x.degrees()[variable] if x else 0 for x in row] for row in matrix]
-    return min(sum(map(max, degrees)), sum(map(max, zip(*degrees))))
+    rows = sorted(map(max, degrees), reverse=True)
+    columns = sorted(map(max, zip(*degrees)), reverse=True)
+    return min(sum(rows[:size]), sum(columns[:size]))
 
 
-def _bivariate_det(matrix: list[list[Poly]]) -> Poly:
+def _bivariate_det(matrix: list[list[Poly]], bounds: tuple[int, int]) -> Poly:
     """The determinant of a square matrix over Q[a, b], by evaluation in ``a`` and interpolation.
 
     Each row is scaled to integer coefficients (the determinant is divided by
     the scales at the end).  At ``a = 1, 2, ...`` (one node more than the
-    degree bound: the sum over rows of the largest degree in ``a``) the matrix
-    is a matrix over Z[b], evaluated in turn at ``b = 1, 2, ...`` (as many
-    nodes as the degree bound in ``b`` plus one): integer determinants
-    (flint), interpolated in ``b``, then each coefficient in ``b``
-    interpolated in ``a``.  The degree bounds are the smaller of the sums over
-    rows and over columns of the largest degrees (Leibniz).
+    degree bound in ``a``, ``bounds[0]``) the matrix is a matrix over Z[b],
+    evaluated in turn at ``b = 1, 2, ...`` (one node more than ``bounds[1]``):
+    integer determinants (flint), interpolated in ``b``, then each coefficient
+    in ``b`` interpolated in ``a``.
     """
     tables = []
     scale = flint.fmpq(1)
@@ -865,7 +872,7 @@ def _bivariate_det(matrix: list[list[Poly]]) -> Poly:
             line.append([flint.fmpz_poly([by_b.get(j, {}).get(i, 0) for i in range(max(by_b.get(j, {0: 0})) + 1)])
                          for j in range(top + 1)])
         tables.append(line)
-    nodes, b_nodes = ([1 + n for n in range(_degree_bound(matrix, i) + 1)] for i in (0, 1))
+    nodes, b_nodes = ([1 + n for n in range(bound + 1)] for bound in bounds)
     dets = []
     for node in nodes:
         entries = [[flint.fmpz_poly([c(node) for c in entry]) for entry in row] for row in tables]
@@ -883,8 +890,10 @@ def _random_det(rows: list[list[Poly]], rank: int, rng: random.Random) -> Poly:
     """``det(U S V)`` for random small integer ``U`` (rank x rows) and ``V`` (columns x rank), non-zero.
 
     By Cauchy-Binet it is a combination of the ``rank``-minors of ``S``, so it
-    vanishes wherever the rank of ``S`` drops.
+    vanishes wherever the rank of ``S`` drops, and its degrees are bounded by
+    those of the minors (:func:`_degree_bound` on ``S``).
     """
+    bounds = (_degree_bound(rows, 0, rank), _degree_bound(rows, 1, rank))
     m, n = len(rows), len(rows[0])
     zero = rows[0][0] * 0
     for _ in range(20):
@@ -894,7 +903,7 @@ def _random_det(rows: list[list[Poly]], rank: int, rng: random.Random) -> Poly:
                for j in range(rank)] for i in range(m)]
         usv = [[sum((left[i][k] * sv[k][j] for k in range(m) if left[i][k] and sv[k][j]), zero)
                 for j in range(rank)] for i in range(rank)]
-        det = _bivariate_det(usv)
+        det = _bivariate_det(usv, bounds)
         if det:
             return det
     raise RuntimeError("20 random projections of a matrix of full generic rank were all singular")
