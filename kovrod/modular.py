@@ -175,24 +175,26 @@ def unrefuted(rows: Sequence[Sequence[Poly]], factors: Sequence[Poly], rank: int
     >>> unrefuted([[T**2 - 2]], [T**2 - 2, T - 1], 1)
     [t^2 - 2]
     """
+    dense = [[_integral(x) for x in row] for row in rows]
     refuted: set[int] = set()
     tries = [0] * len(factors)  # primes tried with a root, per factor
     for p in primes():
         open_ = [i for i in range(len(factors)) if i not in refuted and tries[i] < _TRIES]
         if not open_:
             break
-        reduced = []
-        for row in rows:
-            line = [_univariate(x, p) if x else flint.nmod_poly([], p) for x in row]
-            if any(x is None for x in line):
-                break
-            reduced.append(line)
-        else:
-            for i in open_:
-                roots = roots_mod(factors[i], p)
-                if roots:
-                    tries[i] += 1
-                    values = [[int(x(roots[0])) for x in line] for line in reduced]
-                    if flint.nmod_mat(values, p).rank() >= rank:
-                        refuted.add(i)
+        roots = {i: found[0] for i in open_ if (found := roots_mod(factors[i], p))}
+        if not roots or any(d % p == 0 for row in dense for _, d in row):
+            continue
+        reduced = [[flint.nmod_poly(n, p) * pow(int(d), -1, p) for n, d in row] for row in dense]
+        for i, r in roots.items():
+            tries[i] += 1
+            if flint.nmod_mat([[int(x(r)) for x in line] for line in reduced], p).rank() >= rank:
+                refuted.add(i)
     return [f for i, f in enumerate(factors) if i not in refuted]
+
+
+def _integral(poly: Poly) -> tuple[flint.fmpz_poly, flint.fmpz]:
+    """A polynomial in one variable as an integer polynomial and a denominator."""
+    coefficients = {int(sum(exps)): c for exps, c in poly.terms()}
+    dense = flint.fmpq_poly([coefficients.get(k, 0) for k in range(max(coefficients, default=-1) + 1)])
+    return dense.numer(), dense.denom()

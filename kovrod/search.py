@@ -400,16 +400,63 @@ def _rational_nullspace(matrix: flint.fmpq_mat) -> list[list[flint.fmpq]]:
 def _polynomial_nullspace(rows: list[list[Poly]], n: int, one: Poly) -> list[list[tuple[Poly, Poly]]]:
     """The null space over Q(t) of a matrix over Q[t], one vector per free column, in order.
 
-    Fraction-free Gauss-Jordan elimination with Bareiss' exact division by
-    the previous pivot (every entry stays a minor, so degrees grow linearly);
-    the pivot columns are those of the reduced row echelon form, so the
-    vectors are those of :func:`_rational_nullspace` over Q(t), as
-    ``(numerator, denominator)`` pairs; ``n`` is the number of columns, ``one``
-    the unit of Q[t].
+    The vectors are those of :func:`_rational_nullspace` over Q(t) (read off
+    the reduced row echelon form), as ``(numerator, denominator)`` pairs; ``n``
+    is the number of columns, ``one`` the unit of Q[t].  At ``t = 5/7`` the
+    exact rank ``r`` bounds the rank over Q(t) from below and gives ``r``
+    independent rows: if ``r = n`` the null space is zero; otherwise the null
+    space of those rows (dimension ``n - r``) is computed and each other row is
+    checked to vanish on it exactly, which proves it is the null space of the
+    whole matrix (same null space, same row space, same echelon form).  If a
+    check fails (``5/7`` is a point where the rank drops) the whole matrix is
+    eliminated.
     """
-    m = [list(r) for r in rows if any(r)]
+    ctx = one.context()
+    dense = [[_dense(x) for x in r] for r in rows if any(r)]
+    basis = None
+    if dense:
+        at = flint.fmpq_mat([[x(flint.fmpq(5, 7)) for x in r] for r in dense])
+        transposed, rank = at.transpose().rref()
+        if rank == n:
+            return []
+        independent = [next(j for j in range(len(dense)) if transposed[i, j] != 0) for i in range(rank)]
+        basis = _echelon_nullspace([dense[i] for i in independent], n)
+        others = [r for i, r in enumerate(dense) if i not in independent]
+        if not all(_annihilates(r, cleared) for cleared in map(_cleared, basis) for r in others):
+            basis = None
+    if basis is None:
+        basis = _echelon_nullspace(dense, n)
+    return [[(_sparse(x, ctx), _sparse(d, ctx)) for x, d in vector] for vector in basis]
+
+
+def _cleared(vector: list[tuple[flint.fmpq_poly, flint.fmpq_poly]]) -> list[flint.fmpq_poly]:
+    """The vector ``numerator_j / denominator_j`` times the lcm of its (few distinct) denominators."""
+    distinct: list[flint.fmpq_poly] = []
+    for _, d in vector:
+        if d not in distinct:
+            distinct.append(d)
+    common = flint.fmpq_poly([1])
+    for d in distinct:
+        common = common * d // common.gcd(d)
+    return [x * (common // d) if x else x for x, d in vector]
+
+
+def _annihilates(row: list[flint.fmpq_poly], cleared: list[flint.fmpq_poly]) -> bool:
+    """Whether the row vanishes on a vector (given with denominators cleared), exactly."""
+    return not sum((x * y for x, y in zip(row, cleared) if x and y), flint.fmpq_poly([]))
+
+
+def _echelon_nullspace(rows: list[list[flint.fmpq_poly]], n: int) -> list[list[tuple[flint.fmpq_poly, flint.fmpq_poly]]]:
+    """The null space of a matrix over Q[t] (dense rows) read off its reduced echelon form over Q(t).
+
+    Fraction-free Gauss-Jordan elimination with Bareiss' exact division by
+    the previous pivot (every entry stays a minor, so degrees grow linearly),
+    on dense ``fmpq_poly`` (the quotient is exact, so ``//`` is the division);
+    the pivot columns are those of the reduced row echelon form.
+    """
+    m = [list(r) for r in rows]
     pivots: list[int] = []
-    previous = one
+    previous = flint.fmpq_poly([1])
     for j in range(n):
         done = len(pivots)
         if done == len(m):
@@ -423,17 +470,29 @@ def _polynomial_nullspace(rows: list[list[Poly]], n: int, one: Poly) -> list[lis
         for k, row in enumerate(m):
             if k != done:
                 e = row[j]
-                m[k] = [(p * x - e * y) / previous if e else (p * x) / previous for x, y in zip(row, top)]
+                m[k] = [(p * x - e * y) // previous if e else (p * x) // previous for x, y in zip(row, top)]
         previous = p
         pivots.append(j)
+    zero, unit = flint.fmpq_poly([]), flint.fmpq_poly([1])
     basis = []
     for f in (j for j in range(n) if j not in pivots):
-        vector = [(one * 0, one)] * n
-        vector[f] = (one, one)
+        vector = [(zero, unit)] * n
+        vector[f] = (unit, unit)
         for i, pc in enumerate(pivots):
             vector[pc] = (-m[i][f], m[i][pc])
         basis.append(vector)
     return basis
+
+
+def _dense(p: Poly) -> flint.fmpq_poly:
+    """A flint polynomial in one variable as a dense ``fmpq_poly`` (fast arithmetic and exact division)."""
+    coefficients = {int(k): c for (k,), c in p.terms()}
+    return flint.fmpq_poly([coefficients.get(k, 0) for k in range(max(coefficients, default=-1) + 1)])
+
+
+def _sparse(p: flint.fmpq_poly, ctx: flint.fmpq_mpoly_ctx) -> Poly:
+    """A dense ``fmpq_poly`` back in the one-variable context ``ctx``."""
+    return ctx.from_dict({(k,): c for k, c in enumerate(p.coeffs()) if c})
 
 
 def nullspace(weight: int, place: Place, level: bool = False) -> list[sp.Expr]:

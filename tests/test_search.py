@@ -243,3 +243,17 @@ def test_null_space_over_q_of_t_specialises_to_the_rational_one():
         expected = _rational_nullspace(flint.fmpq_mat([[x(at) for x in row] for row in rows]))
         found = [[n(at) / d(at) for n, d in v] for v in _polynomial_nullspace(rows, width, T.constant(1))]
         assert found == expected
+
+
+def test_null_space_over_q_of_t_where_the_sample_point_is_a_rank_drop():
+    """By hand: [[7t - 5, 0], [0, 1]] has rank 2 over Q(t) (null space 0) but rank 1 at the sample t = 5/7,
+    so the rows independent there do not give the null space (e1 is refuted by the first row); and
+    [[7t - 5, 7t - 5], [1, 1]] has the null space (1, -1) although its first row vanishes at 5/7."""
+    from kovrod.search import _polynomial_nullspace
+
+    T = ring((b,))
+    (t,) = T.gens()
+    one = T.constant(1)
+    assert _polynomial_nullspace([[7 * t - 5, 0 * t], [0 * t, one]], 2, one) == []
+    ((first, d1), (second, d2)), = _polynomial_nullspace([[7 * t - 5, 7 * t - 5], [one, one]], 2, one)
+    assert (first / d1, second / d2) == (-one, one)
