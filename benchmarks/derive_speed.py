@@ -8,6 +8,7 @@ time is steadier than wall time, and the ratio is the figure of merit.
 
     python benchmarks/derive_speed.py --repeat 5                      # the default targets
     python benchmarks/derive_speed.py --repeat 3 --search             # also search --weight 7, 8 and painleve
+    python benchmarks/derive_speed.py --repeat 3 --search-only        # only search --weight 7 and 8
     python benchmarks/derive_speed.py --repeat 3 --nonintegrability   # the Morales-Ramis target
 
 Targets (issue 13): the default run <= 3x the baseline; ``search --weight 7``
@@ -70,10 +71,13 @@ def main() -> None:
     parser.add_argument("--repeat", type=int, default=5)
     parser.add_argument("--search", action="store_true", help="also time search --weight 7, 8 and painleve")
     parser.add_argument("--nonintegrability", action="store_true", help="also time the nonintegrability target")
+    parser.add_argument("--search-only", action="store_true", help="time only search --weight 7 and 8 (plane)")
     parser.add_argument("--out", default=str(Path(__file__).parent / "results" / "derive_speed.csv"))
     args = parser.parse_args()
     commands = {BASELINE[0]: BASELINE[1], **CASES, **(HEAVY if args.search else {}),
                 **(NONINTEGRABILITY if args.nonintegrability else {})}
+    if args.search_only:
+        commands = {BASELINE[0]: BASELINE[1], **{name: c for name, c in HEAVY.items() if name.startswith("search")}}
     times: dict[str, list[float]] = {name: [] for name in commands}
     for _ in range(args.repeat):
         for name, command in commands.items():

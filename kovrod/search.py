@@ -68,6 +68,7 @@ from sympy.polys.matrices import DomainMatrix
 from kovrod.checks import Check, identity_check
 from kovrod.integrals import conservation_check
 from kovrod.kirchhoff import static_system
+from kovrod.linalg import bivariate_det, degree_bound, polynomial_nullspace, rational_nullspace
 from kovrod.modular import common_roots_refuted, unrefuted
 from kovrod.params import Exact, InputError, stiffness
 from kovrod.poly import Poly, divides, fmpq, fraction_to_flint, rational, ring, to_flint, to_sympy
@@ -380,121 +381,6 @@ def _primitive(vector: Sequence[tuple[Poly, Poly]], columns: Sequence[tuple[int,
     return to_sympy(full.from_dict(terms), STATE + tuple(_NAMES[n] for n in parameter))
 
 
-def _rational_nullspace(matrix: flint.fmpq_mat) -> list[list[flint.fmpq]]:
-    """The null space basis read off the reduced row echelon form: one vector per free column, in order."""
-    reduced, rank = matrix.rref()
-    n = matrix.ncols()
-    pivots = []
-    for i in range(rank):
-        pivots.append(next(j for j in range(n) if reduced[i, j] != 0))
-    basis = []
-    for f in (j for j in range(n) if j not in pivots):
-        vector = [flint.fmpq(0)] * n
-        vector[f] = flint.fmpq(1)
-        for i, p in enumerate(pivots):
-            vector[p] = -reduced[i, f]
-        basis.append(vector)
-    return basis
-
-
-def _polynomial_nullspace(rows: list[list[Poly]], n: int, one: Poly) -> list[list[tuple[Poly, Poly]]]:
-    """The null space over Q(t) of a matrix over Q[t], one vector per free column, in order.
-
-    The vectors are those of :func:`_rational_nullspace` over Q(t) (read off
-    the reduced row echelon form), as ``(numerator, denominator)`` pairs; ``n``
-    is the number of columns, ``one`` the unit of Q[t].  At ``t = 5/7`` the
-    exact rank ``r`` bounds the rank over Q(t) from below and gives ``r``
-    independent rows: if ``r = n`` the null space is zero; otherwise the null
-    space of those rows (dimension ``n - r``) is computed and each other row is
-    checked to vanish on it exactly, which proves it is the null space of the
-    whole matrix (same null space, same row space, same echelon form).  If a
-    check fails (``5/7`` is a point where the rank drops) the whole matrix is
-    eliminated.
-    """
-    ctx = one.context()
-    dense = [[_dense(x) for x in r] for r in rows if any(r)]
-    basis = None
-    if dense:
-        at = flint.fmpq_mat([[x(flint.fmpq(5, 7)) for x in r] for r in dense])
-        transposed, rank = at.transpose().rref()
-        if rank == n:
-            return []
-        independent = [next(j for j in range(len(dense)) if transposed[i, j] != 0) for i in range(rank)]
-        basis = _echelon_nullspace([dense[i] for i in independent], n)
-        others = [r for i, r in enumerate(dense) if i not in independent]
-        if not all(_annihilates(r, cleared) for cleared in map(_cleared, basis) for r in others):
-            basis = None
-    if basis is None:
-        basis = _echelon_nullspace(dense, n)
-    return [[(_sparse(x, ctx), _sparse(d, ctx)) for x, d in vector] for vector in basis]
-
-
-def _cleared(vector: list[tuple[flint.fmpq_poly, flint.fmpq_poly]]) -> list[flint.fmpq_poly]:
-    """The vector ``numerator_j / denominator_j`` times the lcm of its (few distinct) denominators."""
-    distinct: list[flint.fmpq_poly] = []
-    for _, d in vector:
-        if d not in distinct:
-            distinct.append(d)
-    common = flint.fmpq_poly([1])
-    for d in distinct:
-        common = common * d // common.gcd(d)
-    return [x * (common // d) if x else x for x, d in vector]
-
-
-def _annihilates(row: list[flint.fmpq_poly], cleared: list[flint.fmpq_poly]) -> bool:
-    """Whether the row vanishes on a vector (given with denominators cleared), exactly."""
-    return not sum((x * y for x, y in zip(row, cleared) if x and y), flint.fmpq_poly([]))
-
-
-def _echelon_nullspace(rows: list[list[flint.fmpq_poly]], n: int) -> list[list[tuple[flint.fmpq_poly, flint.fmpq_poly]]]:
-    """The null space of a matrix over Q[t] (dense rows) read off its reduced echelon form over Q(t).
-
-    Fraction-free Gauss-Jordan elimination with Bareiss' exact division by
-    the previous pivot (every entry stays a minor, so degrees grow linearly),
-    on dense ``fmpq_poly`` (the quotient is exact, so ``//`` is the division);
-    the pivot columns are those of the reduced row echelon form.
-    """
-    m = [list(r) for r in rows]
-    pivots: list[int] = []
-    previous = flint.fmpq_poly([1])
-    for j in range(n):
-        done = len(pivots)
-        if done == len(m):
-            break
-        i = next((i for i in range(done, len(m)) if m[i][j]), None)
-        if i is None:
-            continue
-        m[done], m[i] = m[i], m[done]
-        top = m[done]
-        p = top[j]
-        for k, row in enumerate(m):
-            if k != done:
-                e = row[j]
-                m[k] = [(p * x - e * y) // previous if e else (p * x) // previous for x, y in zip(row, top)]
-        previous = p
-        pivots.append(j)
-    zero, unit = flint.fmpq_poly([]), flint.fmpq_poly([1])
-    basis = []
-    for f in (j for j in range(n) if j not in pivots):
-        vector = [(zero, unit)] * n
-        vector[f] = (unit, unit)
-        for i, pc in enumerate(pivots):
-            vector[pc] = (-m[i][f], m[i][pc])
-        basis.append(vector)
-    return basis
-
-
-def _dense(p: Poly) -> flint.fmpq_poly:
-    """A flint polynomial in one variable as a dense ``fmpq_poly`` (fast arithmetic and exact division)."""
-    coefficients = {int(k): c for (k,), c in p.terms()}
-    return flint.fmpq_poly([coefficients.get(k, 0) for k in range(max(coefficients, default=-1) + 1)])
-
-
-def _sparse(p: flint.fmpq_poly, ctx: flint.fmpq_mpoly_ctx) -> Poly:
-    """A dense ``fmpq_poly`` back in the one-variable context ``ctx``."""
-    return ctx.from_dict({(k,): c for k, c in enumerate(p.coeffs()) if c})
-
-
 def nullspace(weight: int, place: Place, level: bool = False) -> list[sp.Expr]:
     """A basis of the weight-``weight`` integrals (or conditional integrals on ``m.g = 0``) at ``place``.
 
@@ -511,11 +397,11 @@ def nullspace(weight: int, place: Place, level: bool = False) -> list[sp.Expr]:
         elif place.parameter is None:
             at = [flint.fmpq(*_pair(v)) for v in place.values]
             values = [[x(*at) if x else 0 for x in row] for row in block.rows]
-            basis = [[sp.QQ(*_pair(x)) for x in v] for v in _rational_nullspace(flint.fmpq_mat(values))]
+            basis = [[sp.QQ(*_pair(x)) for x in v] for v in rational_nullspace(flint.fmpq_mat(values))]
             out.extend(_primitive(_pairs(v, place), columns) for v in basis)
         else:
             one = ring((place.parameter,)).constant(1)
-            out.extend(_primitive(v, columns) for v in _polynomial_nullspace(_on_place(block.rows, place), len(cols), one))
+            out.extend(_primitive(v, columns) for v in polynomial_nullspace(_on_place(block.rows, place), len(cols), one))
     return out
 
 
@@ -889,70 +775,14 @@ def _has_positive_point(place: Place, q: sp.Expr) -> bool:
     return False
 
 
-def _degree_bound(matrix: list[list[Poly]], variable: int, size: int) -> int:
-    """A bound on the degree in one variable of every ``size``-minor (Leibniz): the sum of the ``size``
-    largest row degrees or of the ``size`` largest column degrees, the smaller.
-
-    >>> from kovrod.poly import ring
-    >>> A, B = ring((a, b)).gens()
-    >>> _degree_bound([[A**3, A], [A, A**0], [A**0, A**0]], 0, 2), _degree_bound([[A**3, B]], 0, 1)
-    (4, 3)
-    """
-    degrees = [[x.degrees()[variable] if x else 0 for x in row] for row in matrix]
-    rows = sorted(map(max, degrees), reverse=True)
-    columns = sorted(map(max, zip(*degrees)), reverse=True)
-    return min(sum(rows[:size]), sum(columns[:size]))
-
-
-def _bivariate_det(matrix: list[list[Poly]], bounds: tuple[int, int]) -> Poly:
-    """The determinant of a square matrix over Q[a, b], by evaluation in ``a`` and interpolation.
-
-    Each row is scaled to integer coefficients (the determinant is divided by
-    the scales at the end).  At ``a = 1, 2, ...`` (one node more than the
-    degree bound in ``a``, ``bounds[0]``) the matrix is a matrix over Z[b],
-    evaluated in turn at ``b = 1, 2, ...`` (one node more than ``bounds[1]``):
-    integer determinants (flint), interpolated in ``b``, then each coefficient
-    in ``b`` interpolated in ``a``.
-    """
-    tables = []
-    scale = flint.fmpq(1)
-    for row in matrix:
-        common = flint.fmpz(1)
-        for x in row:
-            for c in x.coeffs():
-                common = common.lcm(c.denominator)
-        scale *= common
-        line = []
-        for x in row:
-            by_b: dict[int, dict[int, flint.fmpz]] = {}
-            for (i, j), c in x.terms():
-                by_b.setdefault(int(j), {})[int(i)] = c.numerator * (common // c.denominator)
-            top = max(by_b, default=-1)
-            line.append([flint.fmpz_poly([by_b.get(j, {}).get(i, 0) for i in range(max(by_b.get(j, {0: 0})) + 1)])
-                         for j in range(top + 1)])
-        tables.append(line)
-    nodes, b_nodes = ([1 + n for n in range(bound + 1)] for bound in bounds)
-    dets = []
-    for node in nodes:
-        entries = [[flint.fmpz_poly([c(node) for c in entry]) for entry in row] for row in tables]
-        values = [flint.fmpz_mat([[x(b0) for x in row] for row in entries]).det() for b0 in b_nodes]
-        dets.append(_newton(b_nodes, values))
-    terms = {}
-    for k in range(max(d.degree() for d in dets) + 1):
-        for i, c in enumerate(_newton(nodes, [d[k] for d in dets]).coeffs()):
-            if c:
-                terms[(i, k)] = c / scale
-    return ring(_AB).from_dict(terms)
-
-
 def _random_det(rows: list[list[Poly]], rank: int, rng: random.Random) -> Poly:
     """``det(U S V)`` for random small integer ``U`` (rank x rows) and ``V`` (columns x rank), non-zero.
 
     By Cauchy-Binet it is a combination of the ``rank``-minors of ``S``, so it
     vanishes wherever the rank of ``S`` drops, and its degrees are bounded by
-    those of the minors (:func:`_degree_bound` on ``S``).
+    those of the minors (:func:`degree_bound` on ``S``).
     """
-    bounds = (_degree_bound(rows, 0, rank), _degree_bound(rows, 1, rank))
+    bounds = (degree_bound(rows, 0, rank), degree_bound(rows, 1, rank))
     m, n = len(rows), len(rows[0])
     zero = rows[0][0] * 0
     for _ in range(20):
@@ -962,22 +792,10 @@ def _random_det(rows: list[list[Poly]], rank: int, rng: random.Random) -> Poly:
                for j in range(rank)] for i in range(m)]
         usv = [[sum((left[i][k] * sv[k][j] for k in range(m) if left[i][k] and sv[k][j]), zero)
                 for j in range(rank)] for i in range(rank)]
-        det = _bivariate_det(usv, bounds)
+        det = bivariate_det(usv, bounds)
         if det:
             return det
     raise RuntimeError("20 random projections of a matrix of full generic rank were all singular")
-
-
-def _newton(nodes: Sequence[int], values: Sequence[flint.fmpq]) -> flint.fmpq_poly:
-    """The dense univariate polynomial through ``(nodes, values)``, exactly (divided differences)."""
-    coefficients = [flint.fmpq(v) for v in values]
-    for level in range(1, len(nodes)):
-        for i in range(len(nodes) - 1, level - 1, -1):
-            coefficients[i] = (coefficients[i] - coefficients[i - 1]) / (nodes[i] - nodes[i - level])
-    result = flint.fmpq_poly([])
-    for i in range(len(nodes) - 1, -1, -1):
-        result = result * flint.fmpq_poly([-nodes[i], 1]) + coefficients[i]
-    return result
 
 
 def _univariate_points(rows: list[list[Poly]], rank: int, factors: list[Poly],
