@@ -25,20 +25,24 @@ Everything is exact linear algebra over Q, Q(t) (on a curve) or Q[a, b]:
    and contents.  Each factor ``q`` is a candidate curve: restricted to
    ``q = 0`` (parametrised rationally) the rank is computed exactly over
    Q(t); if it is lower, the curve is a component, otherwise the points of
-   the curve where it drops are the roots of the gcd of a few determinants
+   the curve where it drops are among the roots of the pivot and content
+   factors of the same elimination over Q[t]; each is first tested modulo
+   primes (a full rank at a root modulo ``p`` refutes it, :mod:`kovrod.modular`)
+   and what is left is decided by an exact rank at the point (over Q, or over
+   the number field of an irrational root).  A factor that is not linear in
+   ``a`` or ``b`` is met through the resultants with it of a few determinants
    ``det(U S V)`` of random integer projections (by Cauchy-Binet they vanish
-   wherever the rank drops), each verified by an exact rank at the point (over
-   Q, or over the number field of an irrational root).  A factor that is not
-   linear in ``a`` or ``b`` is met through the resultants of those
-   determinants with it; its candidate points are settled the same way (over
-   Q(a0) for an irrational ``a0``).  Randomness affects only the running
-   time, never a result; what cannot be settled (a possible curve that is not
-   linear in ``a`` or ``b``, a point of degree > 1 over Q(a0)) is reported as
-   unresolved with the reason, not guessed.
+   wherever the rank drops); its candidate points are settled the same way
+   (modulo primes, then over Q(a0) for an irrational ``a0``).  Randomness and
+   the primes affect only the running time, never a result; what cannot be
+   settled (a possible curve that is not linear in ``a`` or ``b``, a point of
+   degree > 1 over Q(a0)) is reported as unresolved with the reason, not
+   guessed.
 
 The polynomial arithmetic is python-flint's (:mod:`kovrod.poly`): ``fmpq_mpoly``
 over Q in ``(a, b)`` (the field ``a b f`` has the denominators ``a b`` cleared),
-dense ``fmpz_poly`` for determinants by evaluation and interpolation, and
+with the linear algebra in :mod:`kovrod.linalg` (null spaces over Q(t) on
+dense ``fmpq_poly``, determinants by evaluation and interpolation) and
 ``fmpq_mat`` for ranks and null spaces at points.
 
 A conditional integral on the level ``m.g = 0`` is a polynomial ``F`` with
