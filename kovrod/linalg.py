@@ -158,34 +158,34 @@ def bivariate_det(matrix: list[list[Poly]], bounds: tuple[int, int]) -> Poly:
     """The determinant of a square matrix over Q[a, b], by evaluation in ``a`` and interpolation.
 
     Each row is scaled to integer coefficients (the determinant is divided by
-    the scales at the end).  At ``a = 1, 2, ...`` (one node more than the
-    degree bound in ``a``, ``bounds[0]``) the matrix is a matrix over Z[b],
-    evaluated in turn at ``b = 1, 2, ...`` (one node more than ``bounds[1]``):
-    integer determinants (flint), interpolated in ``b``, then each coefficient
-    in ``b`` interpolated in ``a``.
+    the scales at the end) and the matrix written as ``sum C_ij a^i b^j`` with
+    integer matrices ``C_ij``.  At ``a = 1, 2, ...`` (one node more than the
+    degree bound in ``a``, ``bounds[0]``) and ``b = 1, 2, ...`` (one node more
+    than ``bounds[1]``) the integer determinants (flint) are interpolated in
+    ``b``, then each coefficient in ``b`` in ``a``.
     """
-    tables = []
+    n = len(matrix)
+    coefficients: dict[tuple[int, int], list[list[int]]] = {}
     scale = flint.fmpq(1)
-    for row in matrix:
+    for r, row in enumerate(matrix):
         common = flint.fmpz(1)
         for x in row:
             for c in x.coeffs():
                 common = common.lcm(c.denominator)
         scale *= common
-        line = []
-        for x in row:
-            by_b: dict[int, dict[int, flint.fmpz]] = {}
+        for col, x in enumerate(row):
             for (i, j), c in x.terms():
-                by_b.setdefault(int(j), {})[int(i)] = c.numerator * (common // c.denominator)
-            top = max(by_b, default=-1)
-            line.append([flint.fmpz_poly([by_b.get(j, {}).get(i, 0) for i in range(max(by_b.get(j, {0: 0})) + 1)])
-                         for j in range(top + 1)])
-        tables.append(line)
-    nodes, b_nodes = ([1 + n for n in range(bound + 1)] for bound in bounds)
+                block = coefficients.setdefault((int(i), int(j)), [[0] * n for _ in range(n)])
+                block[r][col] = int(c.numerator * (common // c.denominator))
+    by_b: dict[int, list[tuple[int, flint.fmpz_mat]]] = {}
+    for (i, j), block in sorted(coefficients.items()):
+        by_b.setdefault(j, []).append((i, flint.fmpz_mat(block)))
+    zero = flint.fmpz_mat(n, n)
+    nodes, b_nodes = ([1 + k for k in range(bound + 1)] for bound in bounds)
     dets = []
     for node in nodes:
-        entries = [[flint.fmpz_poly([c(node) for c in entry]) for entry in row] for row in tables]
-        values = [flint.fmpz_mat([[x(b0) for x in row] for row in entries]).det() for b0 in b_nodes]
+        in_b = {j: sum((c * node**i for i, c in blocks), zero) for j, blocks in by_b.items()}
+        values = [sum((c * b0**j for j, c in in_b.items()), zero).det() for b0 in b_nodes]
         dets.append(newton(b_nodes, values))
     terms = {}
     for k in range(max(d.degree() for d in dets) + 1):
