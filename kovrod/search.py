@@ -713,7 +713,7 @@ def rank_drop_locus(rows: list[list[Poly]], seed: str = "") -> Locus:
     dets: list[Poly] = []
     for q in factors:
         expr = to_sympy(q, gens)
-        place = _candidate_curve(expr)
+        place = _candidate_curve(q, expr) if 1 in q.degrees() else None  # no rational parametrisation here
         if place is None:
             if not dets:
                 dets = [_random_det(rest, rank, rng) for _ in range(2)]
@@ -744,15 +744,31 @@ def rank_drop_locus(rows: list[list[Poly]], seed: str = "") -> Locus:
     return Locus(units + rank, tuple(curves), tuple(verified), tuple(dict.fromkeys(unresolved)), tuple(algebraic))
 
 
-@cache
-def _candidate_curve(q: sp.Expr) -> Place | None | bool:
-    """The place of the candidate curve ``q = 0``; None if it is not linear in a or b, False if it has no
-    point with ``a, b > 0`` (cached: the same factors come back in many blocks and weights)."""
-    try:
-        place = curve(q)
-    except NotImplementedError:
-        return None
-    return place if _meets_quadrant(place) else False
+_CANDIDATE_CURVES: dict[sp.Expr, Place | bool] = {}
+
+
+def _candidate_curve(q: Poly, expr: sp.Expr) -> Place | bool:
+    """The place of the candidate curve ``q = 0`` (``q`` irreducible, of degree 1 in ``b`` or ``a``), or
+    False if it has no point with ``a, b > 0`` (cached by ``expr``, the sympy form of ``q``: the same
+    factors come back in many blocks and weights).
+
+    Solved for ``b`` if it can be (as :func:`curve` does), straight from the flint coefficients:
+    ``q = L b + R`` gives ``b = -R / L``, already in lowest terms (a common factor would divide ``q``).
+    """
+    hit = _CANDIDATE_CURVES.get(expr)
+    if hit is None:
+        index = 1 if q.degrees()[1] == 1 else 0  # the variable solved for
+        parts: tuple[dict, dict] = ({}, {})
+        for exps, c in q.terms():
+            parts[int(exps[index])][tuple(0 if k == index else int(e) for k, e in enumerate(exps))] = c
+        rest, lead = (to_sympy(q.context().from_dict(part), _AB) for part in parts)
+        parameter = _AB[1 - index]
+        domain = sp.QQ.frac_field(parameter)
+        images = [parameter, parameter]
+        images[index] = -rest / lead
+        place = Place(domain, tuple(domain.from_sympy(v) for v in images), (expr,), parameter)
+        hit = _CANDIDATE_CURVES[expr] = place if _meets_quadrant(place) else False
+    return hit
 
 
 def _has_positive_point(place: Place, q: sp.Expr) -> bool:
