@@ -8,6 +8,7 @@ time is steadier than wall time, and the ratio is the figure of merit.
 
     python benchmarks/derive_speed.py --repeat 5                      # the default targets
     python benchmarks/derive_speed.py --repeat 3 --search             # also search --weight 7, 8 and painleve
+    python benchmarks/derive_speed.py --repeat 3 --search-only        # only search --weight 7 and 8
     python benchmarks/derive_speed.py --repeat 3 --nonintegrability   # the Morales-Ramis target
     python benchmarks/derive_speed.py --repeat 5 --painleve           # painleve alone (with the baseline)
 
@@ -22,6 +23,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import os
 import resource
 import statistics
 import subprocess
@@ -59,10 +61,16 @@ NONINTEGRABILITY = {
 }
 
 
+# The children run as an installed package does: with Python's bytecode cache (a session may switch it off
+# with PYTHONDONTWRITEBYTECODE, which makes every run compile kovrod's source again, ~0.05 s).  One untimed
+# warm-up run of each command writes the cache, so neither kovrod nor the baseline pays for compiling.
+ENV = {name: value for name, value in os.environ.items() if name != "PYTHONDONTWRITEBYTECODE"}
+
+
 def cpu(command: list[str]) -> float:
     """CPU seconds (user + system) of one run of ``command`` in a child process."""
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
-    subprocess.run(command, check=False, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    subprocess.run(command, check=False, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=ENV)
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     return (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
 
@@ -73,13 +81,18 @@ def main() -> None:
     parser.add_argument("--search", action="store_true", help="also time search --weight 7, 8 and painleve")
     parser.add_argument("--painleve", action="store_true", help="time only painleve over the plane (and the baseline)")
     parser.add_argument("--nonintegrability", action="store_true", help="also time the nonintegrability target")
+    parser.add_argument("--search-only", action="store_true", help="time only search --weight 7 and 8 (plane)")
     parser.add_argument("--out", default=str(Path(__file__).parent / "results" / "derive_speed.csv"))
     args = parser.parse_args()
     commands = {BASELINE[0]: BASELINE[1], **CASES, **(HEAVY if args.search else {}),
                 **(NONINTEGRABILITY if args.nonintegrability else {})}
-    if args.painleve:
-        commands = {BASELINE[0]: BASELINE[1], PAINLEVE: HEAVY[PAINLEVE]}
+    if args.painleve or args.search_only:  # only the chosen heavy cases, with the baseline
+        commands = {BASELINE[0]: BASELINE[1], **{name: command for name, command in HEAVY.items()
+                                                 if (args.painleve and name == PAINLEVE)
+                                                 or (args.search_only and name.startswith("search"))}}
     times: dict[str, list[float]] = {name: [] for name in commands}
+    for command in commands.values():  # the warm-up: bytecode written, not timed
+        cpu(command)
     for _ in range(args.repeat):
         for name, command in commands.items():
             if name != BASELINE[0]:  # the baseline is measured beside every case, not once per round

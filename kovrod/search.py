@@ -25,20 +25,24 @@ Everything is exact linear algebra over Q, Q(t) (on a curve) or Q[a, b]:
    and contents.  Each factor ``q`` is a candidate curve: restricted to
    ``q = 0`` (parametrised rationally) the rank is computed exactly over
    Q(t); if it is lower, the curve is a component, otherwise the points of
-   the curve where it drops are the roots of the gcd of a few determinants
+   the curve where it drops are among the roots of the pivot and content
+   factors of the same elimination over Q[t]; each is first tested modulo
+   primes (a full rank at a root modulo ``p`` refutes it, :mod:`kovrod.modular`)
+   and what is left is decided by an exact rank at the point (over Q, or over
+   the number field of an irrational root).  A factor that is not linear in
+   ``a`` or ``b`` is met through the resultants with it of a few determinants
    ``det(U S V)`` of random integer projections (by Cauchy-Binet they vanish
-   wherever the rank drops), each verified by an exact rank at the point (over
-   Q, or over the number field of an irrational root).  A factor that is not
-   linear in ``a`` or ``b`` is met through the resultants of those
-   determinants with it; its candidate points are settled the same way (over
-   Q(a0) for an irrational ``a0``).  Randomness affects only the running
-   time, never a result; what cannot be settled (a possible curve that is not
-   linear in ``a`` or ``b``, a point of degree > 1 over Q(a0)) is reported as
-   unresolved with the reason, not guessed.
+   wherever the rank drops); its candidate points are settled the same way
+   (modulo primes, then over Q(a0) for an irrational ``a0``).  Randomness and
+   the primes affect only the running time, never a result; what cannot be
+   settled (a possible curve that is not linear in ``a`` or ``b``, a point of
+   degree > 1 over Q(a0)) is reported as unresolved with the reason, not
+   guessed.
 
 The polynomial arithmetic is python-flint's (:mod:`kovrod.poly`): ``fmpq_mpoly``
 over Q in ``(a, b)`` (the field ``a b f`` has the denominators ``a b`` cleared),
-dense ``fmpz_poly`` for determinants by evaluation and interpolation, and
+with the linear algebra in :mod:`kovrod.linalg` (null spaces over Q(t) on
+dense ``fmpq_poly``, determinants by evaluation and interpolation) and
 ``fmpq_mat`` for ranks and null spaces at points.
 
 A conditional integral on the level ``m.g = 0`` is a polynomial ``F`` with
@@ -68,6 +72,8 @@ from sympy.polys.matrices import DomainMatrix
 from kovrod.checks import Check, identity_check
 from kovrod.integrals import conservation_check
 from kovrod.kirchhoff import static_system
+from kovrod.linalg import bivariate_det, degree_bound, polynomial_nullspace, rational_nullspace
+from kovrod.modular import common_roots_refuted, unrefuted
 from kovrod.params import Exact, InputError, stiffness
 from kovrod.poly import Poly, divides, fmpq, fraction_to_flint, rational, ring, to_flint, to_sympy
 from kovrod.report import Equation, Query, Report, Step
@@ -379,62 +385,6 @@ def _primitive(vector: Sequence[tuple[Poly, Poly]], columns: Sequence[tuple[int,
     return to_sympy(full.from_dict(terms), STATE + tuple(_NAMES[n] for n in parameter))
 
 
-def _rational_nullspace(matrix: flint.fmpq_mat) -> list[list[flint.fmpq]]:
-    """The null space basis read off the reduced row echelon form: one vector per free column, in order."""
-    reduced, rank = matrix.rref()
-    n = matrix.ncols()
-    pivots = []
-    for i in range(rank):
-        pivots.append(next(j for j in range(n) if reduced[i, j] != 0))
-    basis = []
-    for f in (j for j in range(n) if j not in pivots):
-        vector = [flint.fmpq(0)] * n
-        vector[f] = flint.fmpq(1)
-        for i, p in enumerate(pivots):
-            vector[p] = -reduced[i, f]
-        basis.append(vector)
-    return basis
-
-
-def _polynomial_nullspace(rows: list[list[Poly]], n: int, one: Poly) -> list[list[tuple[Poly, Poly]]]:
-    """The null space over Q(t) of a matrix over Q[t], one vector per free column, in order.
-
-    Fraction-free Gauss-Jordan elimination with Bareiss' exact division by
-    the previous pivot (every entry stays a minor, so degrees grow linearly);
-    the pivot columns are those of the reduced row echelon form, so the
-    vectors are those of :func:`_rational_nullspace` over Q(t), as
-    ``(numerator, denominator)`` pairs; ``n`` is the number of columns, ``one``
-    the unit of Q[t].
-    """
-    m = [list(r) for r in rows if any(r)]
-    pivots: list[int] = []
-    previous = one
-    for j in range(n):
-        done = len(pivots)
-        if done == len(m):
-            break
-        i = next((i for i in range(done, len(m)) if m[i][j]), None)
-        if i is None:
-            continue
-        m[done], m[i] = m[i], m[done]
-        top = m[done]
-        p = top[j]
-        for k, row in enumerate(m):
-            if k != done:
-                e = row[j]
-                m[k] = [(p * x - e * y) / previous if e else (p * x) / previous for x, y in zip(row, top)]
-        previous = p
-        pivots.append(j)
-    basis = []
-    for f in (j for j in range(n) if j not in pivots):
-        vector = [(one * 0, one)] * n
-        vector[f] = (one, one)
-        for i, pc in enumerate(pivots):
-            vector[pc] = (-m[i][f], m[i][pc])
-        basis.append(vector)
-    return basis
-
-
 def nullspace(weight: int, place: Place, level: bool = False) -> list[sp.Expr]:
     """A basis of the weight-``weight`` integrals (or conditional integrals on ``m.g = 0``) at ``place``.
 
@@ -451,11 +401,11 @@ def nullspace(weight: int, place: Place, level: bool = False) -> list[sp.Expr]:
         elif place.parameter is None:
             at = [flint.fmpq(*_pair(v)) for v in place.values]
             values = [[x(*at) if x else 0 for x in row] for row in block.rows]
-            basis = [[sp.QQ(*_pair(x)) for x in v] for v in _rational_nullspace(flint.fmpq_mat(values))]
+            basis = [[sp.QQ(*_pair(x)) for x in v] for v in rational_nullspace(flint.fmpq_mat(values))]
             out.extend(_primitive(_pairs(v, place), columns) for v in basis)
         else:
             one = ring((place.parameter,)).constant(1)
-            out.extend(_primitive(v, columns) for v in _polynomial_nullspace(_on_place(block.rows, place), len(cols), one))
+            out.extend(_primitive(v, columns) for v in polynomial_nullspace(_on_place(block.rows, place), len(cols), one))
     return out
 
 
@@ -518,17 +468,31 @@ def generators(place: Place, max_weight: int, level: bool = False) -> list[tuple
     ``m.g = 0``: ``H``, ``|g|^2`` and the integrals found on the whole space);
     at each weight the null space is reduced modulo all products of the
     generators found so far.  Returns ``(integral, weight)`` pairs, the
-    starting ones first.
+    starting ones first.  Each weight is computed once per place (cached):
+    the generators of weight ``w`` depend only on those of lower weight.
     """
+    found = _starting(place, max_weight, level)
+    for w in range(1, max_weight + 1):
+        found.extend((f, w) for f in _fresh(place, w, level))
+    return found
+
+
+def _starting(place: Place, max_weight: int, level: bool) -> list[tuple[sp.Expr, int]]:
+    """The known integrals at ``place`` (and, on the level, the whole space's generators up to ``max_weight``)."""
     av, bv = place.ab
     known = [(e, weighted_degree(e)) for n, e in known_integrals(av, bv).items() if not (level and n == "m.g")]
     if level:  # the integrals of the whole space, restricted to the level, are not new there
         known += generators(place, max_weight)[3:]
-    found = list(known)
-    for w in range(1, max_weight + 1):
-        fresh = new_at(place, w, level, found)
-        found.extend((f, w) for f in fresh)
-    return found
+    return known
+
+
+@cache
+def _fresh(place: Place, weight: int, level: bool) -> tuple[sp.Expr, ...]:
+    """The generators of weight ``weight`` at ``place``: products of weight ``weight`` involve lower weights only."""
+    lower = _starting(place, weight, level)
+    for w in range(1, weight):
+        lower.extend((f, w) for f in _fresh(place, w, level))
+    return tuple(new_at(place, weight, level, lower))
 
 
 def new_at(place: Place, weight: int, level: bool, generators_: Sequence[tuple[sp.Expr, int]]) -> list[sp.Expr]:
@@ -741,7 +705,7 @@ def rank_drop_locus(rows: list[list[Poly]], seed: str = "") -> Locus:
     unresolved: list[str] = []
     if len(gens) == 1:
         algebraic: list[sp.Expr] = []
-        found = _univariate_points(rest, rank, rng, algebraic)
+        found = _univariate_points(rest, rank, factors, algebraic)
         return Locus(units + rank, (), tuple(found), (), tuple((q,) for q in algebraic))
     curves: list[sp.Expr] = []
     points: list[tuple[sp.Expr, ...]] = []
@@ -749,7 +713,7 @@ def rank_drop_locus(rows: list[list[Poly]], seed: str = "") -> Locus:
     dets: list[Poly] = []
     for q in factors:
         expr = to_sympy(q, gens)
-        place = _candidate_curve(expr)
+        place = _candidate_curve(q, expr) if 1 in q.degrees() else None  # no rational parametrisation here
         if place is None:
             if not dets:
                 dets = [_random_det(rest, rank, rng) for _ in range(2)]
@@ -780,103 +744,65 @@ def rank_drop_locus(rows: list[list[Poly]], seed: str = "") -> Locus:
     return Locus(units + rank, tuple(curves), tuple(verified), tuple(dict.fromkeys(unresolved)), tuple(algebraic))
 
 
-@cache
-def _candidate_curve(q: sp.Expr) -> Place | None | bool:
-    """The place of the candidate curve ``q = 0``; None if it is not linear in a or b, False if it has no
-    point with ``a, b > 0`` (cached: the same factors come back in many blocks and weights)."""
-    try:
-        place = curve(q)
-    except NotImplementedError:
-        return None
-    return place if _meets_quadrant(place) else False
+_CANDIDATE_CURVES: dict[sp.Expr, Place | bool] = {}
+
+
+def _candidate_curve(q: Poly, expr: sp.Expr) -> Place | bool:
+    """The place of the candidate curve ``q = 0`` (``q`` irreducible, of degree 1 in ``b`` or ``a``), or
+    False if it has no point with ``a, b > 0`` (cached by ``expr``, the sympy form of ``q``: the same
+    factors come back in many blocks and weights).
+
+    Solved for ``b`` if it can be (as :func:`curve` does), straight from the flint coefficients:
+    ``q = L b + R`` gives ``b = -R / L``, already in lowest terms (a common factor would divide ``q``).
+    """
+    hit = _CANDIDATE_CURVES.get(expr)
+    if hit is None:
+        index = 1 if q.degrees()[1] == 1 else 0  # the variable solved for
+        parts: tuple[dict, dict] = ({}, {})
+        for exps, c in q.terms():
+            parts[int(exps[index])][tuple(0 if k == index else int(e) for k, e in enumerate(exps))] = c
+        rest, lead = (to_sympy(q.context().from_dict(part), _AB) for part in parts)
+        parameter = _AB[1 - index]
+        domain = sp.QQ.frac_field(parameter)
+        images = [parameter, parameter]
+        images[index] = -rest / lead
+        place = Place(domain, tuple(domain.from_sympy(v) for v in images), (expr,), parameter)
+        hit = _CANDIDATE_CURVES[expr] = place if _meets_quadrant(place) else False
+    return hit
 
 
 def _has_positive_point(place: Place, q: sp.Expr) -> bool:
     """Whether some real root ``t0`` of ``q`` gives ``a(t0) > 0`` and ``b(t0) > 0`` on the curve.
 
-    Each real root is isolated in a rational interval, refined until no
-    numerator or denominator of ``a(t)``, ``b(t)`` has a root in it: the signs
-    there are those at any rational point of the interval.  A root where that
-    does not happen within a few refinements is decided on the exact root
-    (``CRootOf``), and an undecidable sign keeps the root, it does not drop it.
+    The roots ``q`` shares with a numerator or denominator of ``a(t)``,
+    ``b(t)`` give a zero or no value: they are removed (exact gcds).  Each
+    remaining real root is isolated in a rational interval, refined until no
+    numerator or denominator has a root in it (this ends: none vanishes at
+    the root); the signs there are those at any rational point of the interval.
     """
     t = place.parameter
-    poly = sp.Poly(q, t)
+    poly = sp.Poly(q, t).sqf_part()
     parts = [sp.Poly(part, t) for v in place.ab for part in sp.fraction(sp.together(v)) if part.has(t)]
+    for part in parts:
+        poly = poly.quo(poly.gcd(part))
     for (lo, hi), _ in poly.intervals():
         lo, hi = sp.Rational(lo), sp.Rational(hi)
-        decided = None
-        for _ in range(8):
-            if lo == hi:
-                break
-            if all(part.count_roots(lo, hi) == 0 for part in parts):
-                middle = (lo + hi) / 2
-                decided = all(v.xreplace({t: middle}) > 0 for v in place.ab)
-                break
+        while lo != hi and any(part.count_roots(lo, hi) for part in parts):
             lo, hi = (sp.Rational(x) for x in poly.refine_root(lo, hi, steps=4))
-        if decided is None:  # an exact rational root, or not separated: decide on the exact root
-            root = lo if lo == hi else next(r for r in poly.real_roots() if lo <= r <= hi)
-            decided = all(v.xreplace({t: root}).is_positive is not False for v in place.ab)  # undecidable: kept
-        if decided:
+        sample = (lo + hi) / 2
+        if all(v.xreplace({t: sample}) > 0 for v in place.ab):
             return True
     return False
-
-
-def _degree_bound(matrix: list[list[Poly]], variable: int) -> int:
-    """A bound on the degree of the determinant in one variable: by rows or by columns, the smaller."""
-    degrees = [[x.degrees()[variable] if x else 0 for x in row] for row in matrix]
-    return min(sum(map(max, degrees)), sum(map(max, zip(*degrees))))
-
-
-def _bivariate_det(matrix: list[list[Poly]]) -> Poly:
-    """The determinant of a square matrix over Q[a, b], by evaluation in ``a`` and interpolation.
-
-    Each row is scaled to integer coefficients (the determinant is divided by
-    the scales at the end).  At ``a = 1, 2, ...`` (one node more than the
-    degree bound: the sum over rows of the largest degree in ``a``) the matrix
-    is a matrix over Z[b], evaluated in turn at ``b = 1, 2, ...`` (as many
-    nodes as the degree bound in ``b`` plus one): integer determinants
-    (flint), interpolated in ``b``, then each coefficient in ``b``
-    interpolated in ``a``.  The degree bounds are the smaller of the sums over
-    rows and over columns of the largest degrees (Leibniz).
-    """
-    tables = []
-    scale = flint.fmpq(1)
-    for row in matrix:
-        common = flint.fmpz(1)
-        for x in row:
-            for c in x.coeffs():
-                common = common.lcm(c.denominator)
-        scale *= common
-        line = []
-        for x in row:
-            by_b: dict[int, dict[int, flint.fmpz]] = {}
-            for (i, j), c in x.terms():
-                by_b.setdefault(int(j), {})[int(i)] = c.numerator * (common // c.denominator)
-            top = max(by_b, default=-1)
-            line.append([flint.fmpz_poly([by_b.get(j, {}).get(i, 0) for i in range(max(by_b.get(j, {0: 0})) + 1)])
-                         for j in range(top + 1)])
-        tables.append(line)
-    nodes, b_nodes = ([1 + n for n in range(_degree_bound(matrix, i) + 1)] for i in (0, 1))
-    dets = []
-    for node in nodes:
-        entries = [[flint.fmpz_poly([c(node) for c in entry]) for entry in row] for row in tables]
-        values = [flint.fmpz_mat([[x(b0) for x in row] for row in entries]).det() for b0 in b_nodes]
-        dets.append(_newton(b_nodes, values))
-    terms = {}
-    for k in range(max(d.degree() for d in dets) + 1):
-        for i, c in enumerate(_newton(nodes, [d[k] for d in dets]).coeffs()):
-            if c:
-                terms[(i, k)] = c / scale
-    return ring(_AB).from_dict(terms)
 
 
 def _random_det(rows: list[list[Poly]], rank: int, rng: random.Random) -> Poly:
     """``det(U S V)`` for random small integer ``U`` (rank x rows) and ``V`` (columns x rank), non-zero.
 
     By Cauchy-Binet it is a combination of the ``rank``-minors of ``S``, so it
-    vanishes wherever the rank of ``S`` drops.
+    vanishes wherever the rank of ``S`` drops, and its degrees are bounded by
+    those of the minors (:func:`degree_bound` on ``S``).
     """
+    bounds = (degree_bound(rows, 0, rank), degree_bound(rows, 1, rank))
     m, n = len(rows), len(rows[0])
     zero = rows[0][0] * 0
     for _ in range(20):
@@ -886,69 +812,27 @@ def _random_det(rows: list[list[Poly]], rank: int, rng: random.Random) -> Poly:
                for j in range(rank)] for i in range(m)]
         usv = [[sum((left[i][k] * sv[k][j] for k in range(m) if left[i][k] and sv[k][j]), zero)
                 for j in range(rank)] for i in range(rank)]
-        det = _bivariate_det(usv)
+        det = bivariate_det(usv, bounds)
         if det:
             return det
     raise RuntimeError("20 random projections of a matrix of full generic rank were all singular")
 
 
-def _univariate_det(values: Sequence[flint.fmpq_mat], nodes: Sequence[int], rank: int, zero: Poly,
-                    rng: random.Random) -> Poly:
-    """``det(U S V)`` for random integer projections of a univariate ``S``, by evaluation and interpolation.
-
-    ``values`` are ``S`` evaluated exactly at the integer ``nodes``, as many as
-    the degree bound of the determinant (``rank`` times the largest entry
-    degree) plus one; one rational determinant per node, then exact
-    interpolation (Newton form).
-    """
-    m, n = values[0].nrows(), values[0].ncols()
-    for _ in range(20):
-        left = flint.fmpq_mat([[rng.randint(-3, 3) for _ in range(m)] for _ in range(rank)])
-        right = flint.fmpq_mat([[rng.randint(-3, 3) for _ in range(rank)] for _ in range(n)])
-        det = _interpolate(nodes, [(left * at * right).det() for at in values], zero)
-        if det:
-            return det
-    raise RuntimeError("20 random projections of a matrix of full generic rank were all singular")
-
-
-def _newton(nodes: Sequence[int], values: Sequence[flint.fmpq]) -> flint.fmpq_poly:
-    """The dense univariate polynomial through ``(nodes, values)``, exactly (divided differences)."""
-    coefficients = [flint.fmpq(v) for v in values]
-    for level in range(1, len(nodes)):
-        for i in range(len(nodes) - 1, level - 1, -1):
-            coefficients[i] = (coefficients[i] - coefficients[i - 1]) / (nodes[i] - nodes[i - level])
-    result = flint.fmpq_poly([])
-    for i in range(len(nodes) - 1, -1, -1):
-        result = result * flint.fmpq_poly([-nodes[i], 1]) + coefficients[i]
-    return result
-
-
-def _interpolate(nodes: Sequence[int], values: Sequence[Any], zero: Poly) -> Poly:
-    """The univariate polynomial (in the context of ``zero``) through ``(nodes, values)``, exactly."""
-    dense = _newton(nodes, values)
-    return zero.context().from_dict({(k,): c for k, c in enumerate(dense.coeffs()) if c})
-
-
-def _univariate_points(rows: list[list[Poly]], rank: int, rng: random.Random,
+def _univariate_points(rows: list[list[Poly]], rank: int, factors: list[Poly],
                        algebraic: list[sp.Expr]) -> list[tuple[sp.Expr]]:
     """Rational ``t`` where a univariate polynomial matrix of generic rank ``rank`` loses rank.
 
-    The gcd of three random projected determinants contains every such root
-    (and, generically, nothing else).  Each rational root is verified by the
-    exact rank at it; each irreducible factor of higher degree by the exact
-    rank over the number field Q(t0) of one of its roots (the rank is the same
-    at every conjugate root), and kept in ``algebraic`` (as ``factor = 0``) if
-    it drops there.
+    The rank can drop only at the roots of the irreducible ``factors`` of the
+    pivots and contents of :func:`_pivot_factors`.  Each is first tested
+    modulo primes (a full rank there refutes it: :func:`kovrod.modular.unrefuted`);
+    each rational root left is verified by the exact rank at it, each
+    irreducible factor of higher degree by the exact rank over the number
+    field Q(t0) of one of its roots (the rank is the same at every conjugate
+    root), and kept in ``algebraic`` (as ``factor = 0``) if it drops there.
     """
-    zero = rows[0][0] * 0
-    (t,) = _symbols(zero)
-    nodes = list(range(1, rank * max((x.degrees()[0] for row in rows for x in row if x), default=0) + 2))
-    values = [_numbers(rows, [flint.fmpq(node)]) for node in nodes]
-    common = _univariate_det(values, nodes, rank, zero, rng)
-    for _ in range(2):
-        common = common.gcd(_univariate_det(values, nodes, rank, zero, rng))
+    (t,) = _symbols(rows[0][0])
     out = []
-    for q in _factors(common):
+    for q in unrefuted(rows, factors, rank):
         if q.degrees()[0] == 1:
             coefficients = q.to_dict()
             root = -rational(coefficients.get((0,), 0)) / rational(coefficients[(1,)])
@@ -987,7 +871,8 @@ def _points_on(q: Poly, polys: list[Poly], rows: list[list[Poly]], rank: int, un
             for p in polys:
                 common = common.gcd(p.subs({"a": fmpq(a0)}))
             out.extend(_points_over(a0, common, rows, rank, algebraic))
-        elif any(r.is_positive for r in sp.Poly(to_sympy(phi, _AB), a).real_roots()):
+        elif (any(r.is_positive for r in sp.Poly(to_sympy(phi, _AB), a).real_roots())
+              and not common_roots_refuted(phi, [q, *polys], rows, rank)):  # the full rank modulo a prime
             _algebraic_point(to_sympy(phi, _AB), q, polys, rows, rank, unresolved, algebraic)
     return out
 
