@@ -50,8 +50,8 @@ A conditional integral on the level ``m.g = 0`` is a polynomial ``F`` with
 leading term ``k1 g1`` with coefficient 1, so the same search runs on
 normal forms modulo ``m.g`` (monomials not divisible by ``k1 g1``).
 
->>> [str(f) for f in new_integrals(1, 3, 1)]
-['k3']
+>>> tuple(str(f) for f in new_integrals(1, 3, 1))
+('k3',)
 >>> new_integrals(2, 3, 1)
 []
 """
@@ -177,8 +177,8 @@ def lie_matrix(weight: int, level: bool = False) -> LieMatrix:
     sides are taken in normal form modulo ``m.g``.
 
     >>> m = lie_matrix(1)
-    >>> [block.shape for _, block in m.blocks]
-    [(2, 1), (2, 1), (1, 1)]
+    >>> tuple(block.shape for _, block in m.blocks)
+    ((2, 1), (2, 1), (1, 1))
     """
     full = ring(STATE + _AB)
     ab = ring(_AB)
@@ -1057,8 +1057,8 @@ def search(max_weight: int, level: bool = False, a_value: sp.Expr | None = None,
            b_value: sp.Expr | None = None) -> list[Component]:
     """Every component up to weight ``max_weight``, each listed once with the lowest weight where it appears.
 
-    >>> [(c.kind, c.equations, c.weight) for c in search(3, level=True)]
-    [('curve', (a - 1,), 1), ('point', (a - 1/4, b - 1), 3), ('point', (a - 4, b - 4), 3)]
+    >>> tuple((c.kind, c.equations, c.weight) for c in search(3, level=True))
+    (('curve', (a - 1,), 1), ('point', (a - 1/4, b - 1), 3), ('point', (a - 4, b - 4), 3))
     """
     seen: dict[tuple[sp.Expr, ...], Component] = {}
     for w in range(1, max_weight + 1):
