@@ -32,7 +32,7 @@ import sympy as sp
 
 from kovrod.checks import Check
 from kovrod.params import fold
-from kovrod.poly import factor, factor_list, primitive_numerator, real_roots_between, to_flint
+from kovrod.poly import affine_solution, factor, factor_list, primitive_numerator, real_roots_between, to_flint
 from kovrod.symbols import a, b
 
 if TYPE_CHECKING:
@@ -362,7 +362,8 @@ def goryachev_chaplygin_integral() -> tuple[sp.Expr, sp.Expr]:
     Ansatz ``F = kappa3 (kappa1^2 + kappa2^2) + u kappa1 gamma3 + v kappa3 gamma1 + w kappa2 gamma3`` and
     ``dF/dt = (linear form) * C3``; the coefficients are solved exactly.  Returns ``(F, linear form)``.
     """
-    from kovrod.rigid import BODY_STATE, euler_poisson, gamma1, gamma3, integrals, kappa1, kappa2, kappa3
+    from kovrod.rigid import (BODY_STATE, euler_poisson, gamma1, gamma3, integrals, kappa1, kappa2, kappa3,
+                              state_coefficients)
 
     system = euler_poisson((4, 4, 1), (1, 0, 0))
     area = integrals((4, 4, 1), (1, 0, 0))["C3"]
@@ -370,9 +371,14 @@ def goryachev_chaplygin_integral() -> tuple[sp.Expr, sp.Expr]:
     cs = sp.symbols("c1:7")
     ansatz = kappa3 * (kappa1**2 + kappa2**2) + u * kappa1 * gamma3 + v * kappa3 * gamma1 + w * kappa2 * gamma3
     multiplier = sum(c * x for c, x in zip(cs, BODY_STATE))
-    residual = sp.expand(system.lie(ansatz, (u, v, w)) - multiplier * area)
+    residual = system.lie(ansatz, (u, v, w)) - multiplier * area
     unknowns = [u, v, w, *cs]
-    (values,) = sp.linsolve(sp.Poly(residual, *BODY_STATE).coeffs(), unknowns)
+    found = state_coefficients(residual, unknowns)
+    values = None if found is None else affine_solution(found[0], [found[1].index(x) for x in unknowns])
+    if values is None:  # not one solution on flint: sympy's linsolve describes the family
+        (values,) = sp.linsolve(sp.Poly(sp.expand(residual), *BODY_STATE).coeffs(), unknowns)
+    else:
+        values = [value.expr(found[1]) for value in values]
     solution = dict(zip(unknowns, values))
     return sp.expand(ansatz.xreplace(solution)), sp.expand(multiplier.xreplace(solution))
 

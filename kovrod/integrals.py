@@ -93,8 +93,10 @@ def conservation_conditions(
 
     The Lie derivative's numerator is a polynomial in the state; each of its
     coefficients must vanish.  The resulting polynomial system in the unknowns
-    is solved exactly (a lex Groebner basis, :func:`sympy.solve_poly_system`);
-    unknowns declared positive (such as ``a``, ``b``) keep only positive values.
+    is solved exactly: by elimination on flint when its solutions are finitely many and rational
+    (:func:`kovrod.poly.rational_points`), else from a lex Groebner basis
+    (:func:`sympy.solve_poly_system`); unknowns declared positive (such as ``a``, ``b``) keep only
+    positive values.
 
     >>> from kovrod.kirchhoff import static_system
     >>> from kovrod.symbols import a, b, k1, k3, g1, g3
@@ -111,9 +113,33 @@ def _conditions(candidate: sp.Expr, unknowns: tuple[sp.Symbol, ...], system: Sys
     if not equations:
         return ({},)
     unknowns = tuple(unknowns)
+    positive = [x for x in unknowns if x.is_positive]
+    points = _rational_conditions(equations, unknowns, positive)
+    return _groebner_conditions(equations, unknowns, positive) if points is None else _ordered(points)
+
+
+def _rational_conditions(equations: list[sp.Expr], unknowns: tuple[sp.Symbol, ...],
+                         positive: list[sp.Symbol]) -> list[dict] | None:
+    """The solutions with the ``positive`` unknowns positive, found on flint by elimination
+    (:func:`kovrod.poly.rational_points`) when they are finitely many and rational; else ``None``."""
+    from kovrod.poly import NotRational, rational, rational_points, to_flint
+
+    try:
+        polys = [to_flint(e, unknowns) for e in equations]
+    except NotRational:
+        return None
+    points = rational_points(polys, [unknowns.index(x) for x in positive])
+    if points is None:
+        return None
+    solutions = [dict(zip(unknowns, map(rational, point))) for point in points]
+    return [values for values in solutions if all(values[x] > 0 for x in positive)]
+
+
+def _groebner_conditions(equations: list[sp.Expr], unknowns: tuple[sp.Symbol, ...],
+                         positive: list[sp.Symbol]) -> tuple:
+    """The solutions with the ``positive`` unknowns positive, from a lex Groebner basis (sympy)."""
     # Rabinowitsch: t * (product of the positive unknowns) = 1 removes the components where one
     # of them vanishes, which positivity excludes anyway, and keeps the system zero-dimensional.
-    positive = [x for x in unknowns if x.is_positive]
     saturate = sp.Dummy("t")
     extra = [saturate * sp.Mul(*positive) - 1] if positive else []
     try:

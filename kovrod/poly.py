@@ -571,5 +571,171 @@ def divides(q: Poly, p: Poly) -> bool:
     return divmod(p, q)[1] == 0
 
 
-__all__ = ["Fraction", "NotRational", "Poly", "cancel", "coefficients", "context", "derivatives", "divides", "expand", "factor", "factor_list", "fmpq", "fraction", "fraction_in", "fraction_to_flint",
-           "from_fraction", "generator_order", "is_zero", "leading_coefficient", "plain_symbols", "primitive_numerator", "rational", "real_roots_between", "reduced", "ring", "to_flint", "to_sympy"]
+def grouped(p: Poly, variables: Sequence[int]) -> list[Poly]:
+    """The coefficients of ``p`` as a polynomial in the context variables numbered ``variables``: one
+    polynomial in the other variables per monomial, in the monomials' lexicographic order (descending).
+
+    >>> x, y, c = context(("x0", "x1", "x2")).gens()
+    >>> grouped(c * x * y + 2 * x * y - y, (0, 1))
+    [x2 + 2, -1]
+    """
+    ctx, groups = p.context(), {}
+    for exps, coeff in p.terms():
+        key = tuple(int(exps[i]) for i in variables)
+        rest = tuple(0 if i in variables else int(e) for i, e in enumerate(exps))
+        groups.setdefault(key, {})[rest] = coeff
+    return [ctx.from_dict(groups[key]) for key in sorted(groups, reverse=True)]
+
+
+def _affine_rows(equations: Sequence[Poly], unknowns: Sequence[int]) -> list[list[Poly]] | None:
+    """Each equation ``sum_j c_j x_j + c_0`` as the row ``[c_1, ..., c_n, c_0]`` (the ``c`` free of the
+    unknowns); ``None`` when an equation is not affine in the unknowns."""
+    rows = []
+    for p in equations:
+        degrees = p.degrees()
+        if any(sum(int(exps[i]) for i in unknowns) > 1 for exps in p.monoms()):
+            return None
+        constant = p.subs({p.context().names()[i]: 0 for i in unknowns if degrees[i]})
+        rows.append([p.derivative(i) if degrees[i] else p * 0 for i in unknowns] + [constant])
+    return rows
+
+
+def _echelon(rows: list[list[Poly]], width: int, one: Poly) -> tuple[list[int], list[list[Poly]]]:
+    """The pivot columns and rows of the reduced row echelon form of ``rows`` over the fraction field
+    of the coefficients (fraction-free Gauss-Jordan elimination with Bareiss' exact division)."""
+    m = [list(r) for r in rows if any(r)]
+    pivots: list[int] = []
+    previous = one
+    for j in range(width):
+        done = len(pivots)
+        if done == len(m):
+            break
+        i = next((i for i in range(done, len(m)) if m[i][j]), None)
+        if i is None:
+            continue
+        m[done], m[i] = m[i], m[done]
+        top = m[done]
+        p = top[j]
+        for k, row in enumerate(m):
+            if k != done:
+                e = row[j]
+                m[k] = [(p * x - e * y) / previous if e else (p * x) / previous for x, y in zip(row, top)]
+        previous = p
+        pivots.append(j)
+    return pivots, m
+
+
+def affine_solution(equations: Sequence[Poly], unknowns: Sequence[int]) -> list[Fraction] | None:
+    """The unique solution for the context variables numbered ``unknowns`` of equations affine in them,
+    over the field of fractions of the other variables (generic values, as ``sympy.linsolve``), as
+    :class:`Fraction` s; ``None`` when an equation is not affine, or the solution is not unique, or
+    there is none.
+
+    >>> x, y, p = context(("x0", "x1", "x2")).gens()
+    >>> [(s.num, s.den) for s in affine_solution([p * x - y, x + y - 1], (0, 1))]
+    [(1, x2 + 1), (x2, x2 + 1)]
+    """
+    rows = _affine_rows(equations, unknowns)
+    if rows is None or not equations:
+        return None
+    n = len(unknowns)
+    pivots, m = _echelon(rows, n + 1, equations[0].context().constant(1))
+    if pivots != list(range(n)):
+        return None
+    return [Fraction(-row[n], row[i]) for i, row in enumerate(m[:n])]
+
+
+def affine_consistent(equations: Sequence[Poly], unknowns: Sequence[int]) -> bool | None:
+    """Whether equations affine in the variables numbered ``unknowns`` have a solution for generic values
+    of the other variables; ``None`` when an equation is not affine.
+
+    >>> x, y, p = context(("x0", "x1", "x2")).gens()
+    >>> affine_consistent([x + y - p, 2 * x + 2 * y], (0, 1)), affine_consistent([p * x - y], (0, 1))
+    (False, True)
+    """
+    rows = _affine_rows(equations, unknowns)
+    if rows is None:
+        return None
+    if not rows:
+        return True
+    n = len(unknowns)
+    return n not in _echelon(rows, n + 1, equations[0].context().constant(1))[0]
+
+
+def rational_points(equations: Sequence[Poly], positive: Sequence[int] = ()) -> list[tuple[flint.fmpq, ...]] | None:
+    """Every common zero of polynomials in all their context's variables, when the set of zeros with
+    the variables numbered ``positive`` non-zero is finite and rational and a Groebner basis is not
+    needed to find it; else ``None``.  Zeros where a ``positive`` variable vanishes may be dropped.
+
+    An equation ``c x + r`` (``c`` a non-zero number, ``r`` free of ``x``) is solved for ``x`` and
+    substituted into the others; the monomial content in the ``positive`` variables is divided out
+    (they are non-zero); once every equation is in one variable, the rational roots of their gcd are
+    tried in turn.  A gcd with an irreducible factor of degree above one, or a variable left free, gives
+    ``None``.
+
+    >>> x, y = context(("x0", "x1")).gens()
+    >>> rational_points([x + y - 2, y**2 - 1])
+    [(1, 1), (3, -1)]
+    >>> rational_points([x * (x + y)], (0,)) is None
+    True
+    """
+    if not equations:
+        return None
+    ctx = equations[0].context()
+    names, gens = ctx.names(), ctx.gens()
+    found: list[tuple[flint.fmpq, ...]] = []
+
+    def value(q: Poly) -> flint.fmpq:
+        return q.leading_coefficient() if q else flint.fmpq(0)
+
+    def settle(eqs: list[Poly], order: list[tuple[int, Poly]]) -> bool:
+        """Collect the zeros of ``eqs`` (in the variables not in ``order``); ``order`` lists the variables
+        solved so far, each as a polynomial in those solved after it.  ``False``: not decidable here."""
+        left = []
+        for p in eqs:
+            if not p:
+                continue
+            shift = tuple(int(e) if i in positive else 0 for i, e in enumerate(p.term_content().degrees()))
+            if any(shift):
+                p = p / ctx.from_dict({shift: 1})
+            if p.is_constant():
+                return True  # a non-zero constant: no zero here
+            left.append(p)
+        free = [i for i in range(len(names)) if i not in dict(order)]
+        if not left:
+            if free:
+                return False  # a variable left free: not a finite set
+            point: dict[str, flint.fmpq] = {}
+            for i, q in reversed(order):  # back-substitution
+                point[names[i]] = value(q.subs(point) if point else q)
+            found.append(tuple(point[name] for name in names))
+            return True
+        for p in left:
+            for i in free:
+                coefficient = p.derivative(i)
+                rest = p - coefficient * gens[i]
+                if coefficient.is_constant() and coefficient and not rest.degrees()[i]:
+                    solved = -rest / coefficient
+                    images = [solved if j == i else g for j, g in enumerate(gens)]
+                    return settle([q.compose(*images) for q in left if q is not p], [*order, (i, solved)])
+        used = {i for p in left for i, d in enumerate(p.degrees()) if d}
+        if len(used) != 1:
+            return False
+        (i,) = used
+        common = left[0]
+        for p in left[1:]:
+            common = common.gcd(p)
+        roots = []
+        for f, _ in common.factor()[1]:
+            if f.degrees()[i] > 1:
+                return False
+            roots.append(value(-f.subs({names[i]: 0}) / f.derivative(i)))
+        return all(settle([q.subs({names[i]: r}) for q in left], [*order, (i, ctx.constant(r))]) for r in roots)
+
+    if not settle(list(equations), []):
+        return None
+    return sorted(set(found))
+
+
+__all__ = ["Fraction", "NotRational", "Poly", "affine_consistent", "affine_solution", "cancel", "coefficients", "context", "derivatives", "divides", "expand", "factor", "factor_list", "fmpq", "fraction", "fraction_in", "fraction_to_flint",
+           "from_fraction", "generator_order", "grouped", "is_zero", "leading_coefficient", "plain_symbols", "primitive_numerator", "rational", "rational_points", "real_roots_between", "reduced", "ring", "to_flint", "to_sympy"]

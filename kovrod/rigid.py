@@ -35,7 +35,7 @@ from kovrod.frame import transport, vec
 from kovrod.params import InputError, parameter
 from kovrod.symbols import (CENTRE, GAMMA, KAPPA, MOMENTS, I1, I2, I3, X1, X2, X3, dgamma1, dgamma2,  # noqa: F401
                             dgamma3, dkappa1, dkappa2, dkappa3, gamma1, gamma2, gamma3, kappa1, kappa2, kappa3)
-from kovrod.poly import fraction, fraction_in, from_fraction
+from kovrod.poly import Fraction, Poly, affine_consistent, affine_solution, context, fraction, fraction_in, from_fraction, grouped
 from kovrod.system import System, canonical
 
 BODY_STATE = KAPPA + GAMMA
@@ -248,14 +248,78 @@ def kovalevskaya_integral() -> sp.Expr:
     ansatz = (kappa1**2 - kappa2**2 + u * gamma1) ** 2 + (2 * kappa1 * kappa2 + v * gamma2) ** 2
     system = euler_poisson((2 * I3, 2 * I3, I3), (X1, 0, 0))
     equations = _coefficient_equations(ansatz, system)
-    solutions = [s for s in sp.solve(equations, [u, v], dict=True, check=False, simplify=False) if s.get(u, 0) != 0]
+    solutions = _determined(equations, [u, v])
+    if solutions is None:
+        solutions = sp.solve(equations, [u, v], dict=True, check=False, simplify=False)
+    solutions = [s for s in solutions if s.get(u, 0) != 0]
     if len(solutions) != 1:
         raise RuntimeError(f"expected one non-trivial Kovalevskaya ansatz solution, got {solutions}")
     return sp.expand(ansatz.xreplace(solutions[0]))
 
 
+def _determined(equations: Sequence[sp.Expr], unknowns: Sequence[sp.Symbol]) -> list[dict] | None:
+    """All solutions of polynomial ``equations`` when those affine in ``unknowns`` fix them: the unique
+    solution of that linear subsystem (on flint, for generic parameters) if it solves every equation
+    (then ``[solution]``, in canonical form), else ``[]``; ``None`` when the linear subsystem does not
+    fix the unknowns (or the equations are not polynomial in plain symbols).
+
+    >>> x, y, p = sp.symbols("x y p")
+    >>> _determined([p * x - 1, x * y - y**2, x - y], [x, y]), _determined([p * x - 1, x * y - y, x - y], [x, y])
+    ([{x: 1/p, y: 1/p}], [])
+    """
+    found = fraction(sp.Add(*equations, *unknowns, evaluate=False))
+    if found is None or not found[1].is_constant():
+        return None
+    symbols = found[2]
+    polys = [fraction_in(e, symbols)[0] for e in equations]
+    where = [symbols.index(x) for x in unknowns]
+    linear = [p for p in polys if all(sum(int(exps[i]) for i in where) <= 1 for exps in p.monoms())]
+    solution = affine_solution(linear, where)
+    if solution is None:
+        return None
+    for p in polys:  # every equation at the solution: its terms as fractions in the other symbols
+        value = Fraction(p * 0, p.context().constant(1))
+        for exps, coeff in p.terms():
+            term = Fraction(p.context().from_dict({tuple(0 if i in where else e for i, e in enumerate(exps)): coeff}),
+                            p.context().constant(1))
+            for i, s in zip(where, solution):
+                for _ in range(int(exps[i])):
+                    term = term * s
+            value = value + term
+        if value.num:
+            return []
+    return [{x: s.expr(symbols) for x, s in zip(unknowns, solution)}]
+
+
+def state_coefficients(expr: sp.Expr, unknowns: Sequence[sp.Symbol]) -> tuple[list[Poly], tuple[sp.Symbol, ...]] | None:
+    """The coefficients of the numerator of ``expr`` as a polynomial in the state ``(kappa, gamma)``, on
+    flint, with the context's symbols (they include ``unknowns``); ``None`` unless ``expr`` is rational in
+    plain symbols with a denominator free of the state and the unknowns.  ``expr`` vanishes exactly when
+    every coefficient does.
+
+    >>> c = sp.Symbol("c")
+    >>> state_coefficients(c * kappa1 - kappa1 + gamma2 / X1, (c,))
+    ([c*X1 - X1, 1], (c, X1, gamma1, gamma2, gamma3, kappa1, kappa2, kappa3))
+    """
+    found = fraction(sp.Add(expr, *BODY_STATE, *unknowns, evaluate=False))
+    if found is None:
+        return None
+    symbols = found[2]
+    numerator, denominator = fraction_in(expr, symbols)
+    fixed = [symbols.index(x) for x in (*BODY_STATE, *unknowns)]
+    if any(denominator.degrees()[i] for i in fixed):
+        return None
+    ctx = context(tuple(str(x) for x in symbols))
+    return [ctx.from_dict(p.to_dict()) for p in grouped(numerator, fixed[:len(BODY_STATE)])], symbols
+
+
 def _in_span(expr: sp.Expr, basis: Sequence[sp.Expr]) -> bool:
     lambdas = sp.symbols(f"lam1:{len(basis) + 1}")
+    found = state_coefficients(expr - sum(l * b for l, b in zip(lambdas, basis)), lambdas)
+    if found is not None:
+        inside = affine_consistent(found[0], [found[1].index(x) for x in lambdas])
+        if inside is not None:
+            return inside
     residual = sp.expand(expr - sum(l * b for l, b in zip(lambdas, basis)))
     equations = list(sp.Poly(residual, *BODY_STATE).coeffs()) if residual != 0 else []
     return not equations or bool(sp.linsolve(equations, lambdas))

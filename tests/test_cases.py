@@ -214,3 +214,20 @@ def test_in_domain_counts_roots_as_sympy_finds_them():
     curves = [b - 2 * a, b - 2, b + 1, a - 1, a - 2, 2 * a - 1, b**2 - a, b**2 + a, (b - a) ** 2 - 4, a * b + 1,
               16 * a**2 - 16 * a - 8 * a * b + 9 * b, (a - 3) * b - 1, 4 * a**2 - 1]
     assert [_in_domain(c) for c in curves] == [by_sympy(c) for c in curves]
+
+
+def test_goryachev_chaplygin_ansatz_solved_as_linsolve_solves_it():
+    """The ansatz's linear system solved on flint gives linsolve's solution: the same F and multiplier trees."""
+    from kovrod.cases import goryachev_chaplygin_integral
+    from kovrod.rigid import BODY_STATE, euler_poisson, gamma1, gamma3, integrals, kappa1, kappa2, kappa3
+
+    system = euler_poisson((4, 4, 1), (1, 0, 0))
+    u, v, w = sp.symbols("u v w")
+    cs = sp.symbols("c1:7")
+    ansatz = kappa3 * (kappa1**2 + kappa2**2) + u * kappa1 * gamma3 + v * kappa3 * gamma1 + w * kappa2 * gamma3
+    multiplier = sum(c * x for c, x in zip(cs, BODY_STATE))
+    residual = sp.expand(system.rate(ansatz, (u, v, w)) - multiplier * integrals((4, 4, 1), (1, 0, 0))["C3"])
+    (values,) = sp.linsolve(sp.Poly(residual, *BODY_STATE).coeffs(), [u, v, w, *cs])
+    solution = dict(zip([u, v, w, *cs], values))
+    expected = (sp.expand(ansatz.xreplace(solution)), sp.expand(multiplier.xreplace(solution)))
+    assert sp.srepr(goryachev_chaplygin_integral()) == sp.srepr(expected)

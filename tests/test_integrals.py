@@ -1,5 +1,6 @@
 """First integrals: the Kovalevskaya point and its negative controls."""
 
+import pytest
 import sympy as sp
 from hypothesis import given
 from hypothesis import strategies as st
@@ -71,3 +72,30 @@ def test_symbolic_verdict_and_mpmath_agree_at_random_rational_points(p, q):
     expected = "proved" if (p, q) == (HALF, ONE) else "refuted"
     assert check.status == expected
     assert check.consistent
+
+
+def _family():
+    u, v = sp.symbols("u v")
+    k1, _, k3, g1, _, g3 = STATE
+    return (k3**2 - k1**2 + u * g3) ** 2 + (2 * k1 * k3 + v * g1) ** 2, [u, v]
+
+
+@pytest.mark.parametrize("where, which", [(w, c) for w in ("plane", "a = 1/2", "b = 1", "a = 1/3") for c in ("C4", "F(u, v)")]
+                         + [("(1/2, 1)", "F(u, v)")])
+def test_conditions_by_elimination_are_the_groebner_ones(where, which):
+    """The flint elimination finds exactly the solutions (same trees) of sympy's lex Groebner basis."""
+    from kovrod.integrals import _groebner_conditions, _ordered, _rational_conditions, kovalevskaya_candidates
+    from kovrod.kirchhoff import static_system
+    from kovrod.symbols import a, b
+
+    values = {"plane": (a, b), "a = 1/2": (sp.Rational(1, 2), b), "b = 1": (a, 1), "(1/2, 1)": (sp.Rational(1, 2), 1),
+              "a = 1/3": (sp.Rational(1, 3), b)}[where]
+    family, coefficients = _family()
+    candidate, extra = (kovalevskaya_candidates()["C4"], []) if which == "C4" else (family, coefficients)
+    unknowns = tuple(x for x in values if isinstance(x, sp.Symbol)) + tuple(extra)
+    equations = static_system(*values).lie_coefficients(candidate, unknowns)
+    positive = [x for x in unknowns if x.is_positive]
+    found = _rational_conditions(equations, unknowns, positive)
+    assert found is not None
+    expected = _groebner_conditions(equations, unknowns, positive)
+    assert [sp.srepr(s) for s in _ordered(found)] == [sp.srepr(s) for s in expected]

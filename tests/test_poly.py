@@ -107,3 +107,70 @@ def test_same_names_different_assumptions_stay_apart():
 def test_context_is_named_after_the_symbols():
     A, B = ring((a, b)).gens()
     assert str(A * B - 1) == "a*b - 1"
+
+
+# ---------------------------------------------------------------- linear systems and rational points
+
+
+def _flint(equations, symbols):
+    return [to_flint(sp.expand(e), symbols) for e in equations]
+
+
+@given(st.lists(st.lists(small, min_size=4, max_size=4), min_size=1, max_size=4))
+def test_affine_solution_matches_linsolve(rows):
+    """Random affine systems in x, y, z with a parameter p in the constants: flint's unique solution is
+    sympy's ``linsolve`` solution (and ``None`` exactly when linsolve finds none or a family)."""
+    from kovrod.poly import affine_consistent, affine_solution
+
+    x, y, z, p = sp.symbols("x y z p")
+    equations = [r[0] * x + r[1] * y + r[2] * z + r[3] * p + 1 for r in rows]
+    solutions = sp.linsolve(equations, [x, y, z])
+    found = affine_solution(_flint(equations, (x, y, z, p)), (0, 1, 2))
+    unique = bool(solutions) and not set().union(*(sp.sympify(v).free_symbols for v in next(iter(solutions)))) & {x, y, z}
+    assert affine_consistent(_flint(equations, (x, y, z, p)), (0, 1, 2)) == bool(solutions)
+    if not unique:
+        assert found is None
+    else:
+        (expected,) = solutions
+        assert [f.expr((x, y, z, p)) for f in found] == [sp.cancel(e) for e in expected]
+
+
+def test_affine_solution_over_a_parameter_field():
+    """Coefficients in Q[p]: the solution is a rational function of p, as linsolve's."""
+    from kovrod.poly import affine_solution
+
+    x, y, p = sp.symbols("x y p")
+    equations = [p * x - y, x + y - 1, (p + 1) * x - 1]
+    found = affine_solution(_flint(equations, (x, y, p)), (0, 1))
+    ((ex, ey),) = sp.linsolve(equations, [x, y])
+    assert [f.expr((x, y, p)) for f in found] == [sp.cancel(ex), sp.cancel(ey)]
+    assert affine_solution(_flint([x * y - 1, x - 1], (x, y, p)), (0, 1)) is None  # not affine
+
+
+@pytest.mark.parametrize("equations, positive, expected", [
+    ("x + y - 2, y**2 - 1", (), {(1, 1), (3, -1)}),
+    ("x*y - y, y*(x + 2*y - 3)", (1,), {(1, 1)}),
+    ("x**2 - 4, x*y - 2, y - x/4 - 1/2", (), {(2, 1)}),
+    ("x - 1, y - 2, x + y", (), set()),
+])
+def test_rational_points_against_groebner(equations, positive, expected):
+    """The zeros found by elimination are those of sympy's lex Groebner basis (saturated by the positive ones)."""
+    from kovrod.poly import rational, rational_points
+
+    x, y, t = sp.symbols("x y t")
+    eqs = list(sp.sympify(f"[{equations}]", locals={"x": x, "y": y}))
+    found = rational_points([to_flint(sp.expand(e * 4), (x, y)) for e in eqs], positive)
+    extra = [t * sp.Mul(*[(x, y)[i] for i in positive]) - 1] if positive else []
+    oracle = sp.solve_poly_system(eqs + extra, x, y, *([t] if positive else [])) or []
+    assert {tuple(map(rational, point)) for point in found} == {tuple(point[:2]) for point in oracle} == \
+        {tuple(map(sp.Integer, point)) for point in expected}
+
+
+@pytest.mark.parametrize("equations", ["x**2 - 2, y - 1", "x*y", "x*y - 1, x**2*y - y"])
+def test_rational_points_declines(equations):
+    """Irrational zeros, a curve of zeros, or no variable to eliminate: left to the Groebner basis (None)."""
+    from kovrod.poly import rational_points
+
+    x, y = sp.symbols("x y")
+    eqs = list(sp.sympify(f"[{equations}]", locals={"x": x, "y": y}))
+    assert rational_points([to_flint(e, (x, y)) for e in eqs]) is None

@@ -108,3 +108,48 @@ def test_rates_solved_on_flint_are_linsolves(I, X):
     (solution,) = sp.linsolve(list(equations), list(rates))
     assert [sp.srepr(e) for e in _diagonal_solution(equations, rates)] == [sp.srepr(canonical(e)) for e in solution]
     assert _diagonal_solution([dkappa1 + dkappa2, dkappa2], rates[:2]) is None  # not one rate per law
+
+
+def _kovalevskaya_equations():
+    from kovrod.rigid import _coefficient_equations
+
+    u, v = sp.symbols("u v")
+    ansatz = (kappa1**2 - kappa2**2 + u * gamma1) ** 2 + (2 * kappa1 * kappa2 + v * gamma2) ** 2
+    return ansatz, _coefficient_equations(ansatz, euler_poisson((2 * I3, 2 * I3, I3), (X1, 0, 0))), [u, v]
+
+
+def test_kovalevskaya_ansatz_solved_as_sympy_solves_it():
+    """The linear subsystem solved on flint gives sympy's ``solve`` solutions, the same trees, and the
+    same integral."""
+    from kovrod.rigid import _determined
+
+    ansatz, equations, unknowns = _kovalevskaya_equations()
+    expected = sp.solve(equations, unknowns, dict=True, check=False, simplify=False)
+    assert sp.srepr(_determined(equations, unknowns)) == sp.srepr(expected)
+    assert sp.srepr(kovalevskaya_integral()) == sp.srepr(sp.expand(ansatz.xreplace(expected[0])))
+
+
+def test_determined_refuses_an_undetermined_or_inconsistent_system():
+    """No unique linear solution: None (sympy decides); a linear solution that fails a quadratic: []."""
+    from kovrod.rigid import _determined
+
+    ansatz, equations, (u, v) = _kovalevskaya_equations()
+    linear = [e for e in equations if sp.Poly(e, u, v).total_degree() <= 1]
+    assert _determined(linear[:1], [u, v]) is None
+    assert _determined(linear + [u**2 - v], [u, v]) == []
+    assert sp.solve(linear + [u**2 - v], [u, v], dict=True) == []
+
+
+@pytest.mark.parametrize("number", ["1.3", "1.4", "1.5"])
+def test_in_span_on_flint_matches_linsolve(number):
+    """The span test on flint agrees with sympy's linsolve on the printed integrals and on a function outside."""
+    from kovrod.paper import CLAIMS
+    from kovrod.rigid import BODY_STATE, _in_span
+
+    basis = {"1.3": linear_integrals((I1, I1, I1), None), "1.4": kinetic_integrals(),
+             "1.5": linear_integrals((I1, I1, I3), (0, 0, X3))}[number]
+    for expr in (sp.expand(CLAIMS[number].expr), kappa1 * gamma2 + X1):
+        lambdas = sp.symbols(f"lam1:{len(basis) + 1}")
+        residual = sp.expand(expr - sum(l * b for l, b in zip(lambdas, basis)))
+        expected = residual == 0 or bool(sp.linsolve(sp.Poly(residual, *BODY_STATE).coeffs(), lambdas))
+        assert _in_span(expr, basis) == expected
