@@ -32,7 +32,8 @@ import sympy as sp
 
 from kovrod.checks import Check
 from kovrod.params import fold
-from kovrod.poly import affine_solution, factor, factor_list, primitive_numerator, real_roots_between, to_flint
+from kovrod.poly import (NotRational, affine_solution, factor, factor_list, primitive_numerator, rational, rational_points,
+                         real_roots_between, to_flint, to_sympy)
 from kovrod.symbols import a, b
 
 if TYPE_CHECKING:
@@ -202,7 +203,7 @@ def convert(case: Case) -> Conversion:
         if not relations:
             continue
         if len(relations) >= 2:
-            for solution in sp.solve(relations, [a, b], dict=True, simplify=False):
+            for solution in _points(relations):
                 raw = (solution[a], solution[b])
                 point = fold(*raw)
                 branches.append({"ordering": ordering, "relations": relations, "point": raw, "folded": point})
@@ -251,7 +252,7 @@ def printed_conditions(case: Case) -> dict[str, list]:
     if all(sp.sympify(v).is_number for v in value):
         return {"points": [tuple(sp.sympify(v) for v in value)], "curves": []}
     if len(value) >= 2:
-        (solution,) = sp.solve(list(value), [a, b], dict=True, simplify=False)
+        (solution,) = _points(list(value))
         return {"points": [(solution[a], solution[b])], "curves": []}
     return {"points": [], "curves": [_primitive(value[0])]}
 
@@ -303,8 +304,34 @@ def compare_with_print(case: Case) -> dict:
     }
 
 
+def _points(relations: Sequence[sp.Expr]) -> list[dict[sp.Symbol, sp.Expr]]:
+    """The solutions ``{a: ..., b: ...}`` of polynomial relations in ``(a, b)``, as ``sympy.solve`` gives them.
+
+    Found on flint by elimination (:func:`kovrod.poly.rational_points`) when there is at most one and
+    it is rational; otherwise (several, irrational, a curve, other symbols) by ``sympy.solve``.
+
+    >>> _points([b - 1, 2*a - b]), _points([b - 1, a - 2, a - b])
+    ([{a: 1/2, b: 1}], [])
+    """
+    try:
+        found = rational_points([to_flint(sp.expand(r), (a, b)) for r in relations])
+    except NotRational:
+        found = None
+    if found is not None and len(found) <= 1:
+        return [{a: rational(p[0]), b: rational(p[1])} for p in found]
+    return sp.solve(list(relations), [a, b], dict=True, simplify=False)
+
+
 def _solved(curve: sp.Expr) -> sp.Expr | str:
     """``b`` as a function of ``a`` when the curve is linear in ``b``, else ``"implicit"``."""
+    try:
+        p = to_flint(curve, (a, b))
+    except NotRational:
+        p = None
+    if p is not None:  # the coefficients on flint; factor's result depends on the value of -c0/c1 only
+        if p.degrees()[1] != 1:
+            return "implicit"
+        return factor(-to_sympy(p.subs({"b": 0}), (a, b)) / to_sympy(p.derivative(1), (a, b)))
     poly = sp.Poly(curve, b)
     if poly.degree() != 1:
         return "implicit"
@@ -604,7 +631,7 @@ def steklov_check() -> Check:
 
 def steklov_meeting_point() -> dict:
     """Where b = 2a and b = 2 meet, and what the catalogue says the point is."""
-    (solution,) = sp.solve(convert(CASES["Steklov-Bobylev"]).curves, [a, b], dict=True)
+    (solution,) = _points(convert(CASES["Steklov-Bobylev"]).curves)
     point = (solution[a], solution[b])
     on = [case.name for case in CASES.values() if case.relations
           and any(c.xreplace({a: point[0], b: point[1]}) == 0 for c in convert(case).curves)]

@@ -231,3 +231,21 @@ def test_goryachev_chaplygin_ansatz_solved_as_linsolve_solves_it():
     solution = dict(zip([u, v, w, *cs], values))
     expected = (sp.expand(ansatz.xreplace(solution)), sp.expand(multiplier.xreplace(solution)))
     assert sp.srepr(goryachev_chaplygin_integral()) == sp.srepr(expected)
+
+
+def test_points_and_solved_curves_on_flint_match_sympy():
+    """Every catalogue relation pair solved on flint as sympy.solve solves it, and b(a) on each curve
+    as factor(-c0/c1) of sympy's Poly in b: the same trees."""
+    from kovrod.cases import CASES, ORDERINGS, _points, _solved, convert, rod_relations
+    from kovrod.poly import factor
+
+    pairs = [rod_relations(case.relations, o) for case in CASES.values() for o in ORDERINGS]
+    pairs = [r for r in pairs if len(r) >= 2] + [[b - 1, a - 2, a - b], [b - 2 * a, b - 2]]
+    assert len(pairs) >= 6
+    for relations in pairs:
+        assert sp.srepr(_points(relations)) == sp.srepr(sp.solve(relations, [a, b], dict=True, simplify=False))
+    curves = [c for case in CASES.values() for c in convert(case).curves] + [a * b**2 - 1]
+    for curve in curves:
+        poly = sp.Poly(curve, b)
+        expected = "implicit" if poly.degree() != 1 else factor(-poly.all_coeffs()[1] / poly.all_coeffs()[0])
+        assert sp.srepr(_solved(curve)) == sp.srepr(expected)
