@@ -645,6 +645,26 @@ def affine_solution(equations: Sequence[Poly], unknowns: Sequence[int]) -> list[
     return [Fraction(-row[n], row[i]) for i, row in enumerate(m[:n])]
 
 
+def nullspace(rows: Sequence[Sequence[Poly]], n: int, one: Poly) -> list[list[Fraction]]:
+    """The null space of a matrix with ``n`` columns over the fraction field of its entries' ring: one
+    vector per non-pivot column of the reduced row echelon form, that column's entry 1 and the others
+    of the free columns 0 (the parametrisation of ``sympy.linsolve``); ``one`` is the ring's unit.
+
+    >>> x, p = context(("x0", "x1")).gens()
+    >>> [[(f.num, f.den) for f in v] for v in nullspace([[p, -1, 0 * p]], 3, p**0)]
+    [[(1, x1), (1, 1), (0, 1)], [(0, x1), (0, 1), (1, 1)]]
+    """
+    pivots, m = _echelon([list(r) for r in rows], n, one)
+    basis = []
+    for f in (j for j in range(n) if j not in pivots):
+        vector = [Fraction(one * 0, one)] * n
+        vector[f] = Fraction(one, one)
+        for i, pc in enumerate(pivots):
+            vector[pc] = Fraction(-m[i][f], m[i][pc])
+        basis.append(vector)
+    return basis
+
+
 def affine_consistent(equations: Sequence[Poly], unknowns: Sequence[int]) -> bool | None:
     """Whether equations affine in the variables numbered ``unknowns`` have a solution for generic values
     of the other variables; ``None`` when an equation is not affine.
@@ -738,4 +758,4 @@ def rational_points(equations: Sequence[Poly], positive: Sequence[int] = ()) -> 
 
 
 __all__ = ["Fraction", "NotRational", "Poly", "affine_consistent", "affine_solution", "cancel", "coefficients", "context", "derivatives", "divides", "expand", "factor", "factor_list", "fmpq", "fraction", "fraction_in", "fraction_to_flint",
-           "from_fraction", "generator_order", "grouped", "is_zero", "leading_coefficient", "plain_symbols", "primitive_numerator", "rational", "rational_points", "real_roots_between", "reduced", "ring", "to_flint", "to_sympy"]
+           "from_fraction", "generator_order", "grouped", "is_zero", "leading_coefficient", "nullspace", "plain_symbols", "primitive_numerator", "rational", "rational_points", "real_roots_between", "reduced", "ring", "to_flint", "to_sympy"]

@@ -26,16 +26,19 @@ gamma2
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from functools import cache
 
+import flint
 import sympy as sp
 
 from kovrod.frame import transport, vec
 from kovrod.params import InputError, parameter
 from kovrod.symbols import (CENTRE, GAMMA, KAPPA, MOMENTS, I1, I2, I3, X1, X2, X3, dgamma1, dgamma2,  # noqa: F401
                             dgamma3, dkappa1, dkappa2, dkappa3, gamma1, gamma2, gamma3, kappa1, kappa2, kappa3)
-from kovrod.poly import Fraction, Poly, affine_consistent, affine_solution, context, fraction, fraction_in, from_fraction, grouped
+from kovrod.poly import (Fraction, Poly, affine_consistent, affine_solution, context, fraction, fraction_in, from_fraction,
+                         grouped, nullspace, to_sympy)
 from kovrod.system import System, canonical
 
 BODY_STATE = KAPPA + GAMMA
@@ -215,15 +218,53 @@ def linear_integrals(I: Spec = None, X: Spec = None) -> list[sp.Expr]:
     >>> linear_integrals((1, 1, 1), None)
     [X1*kappa1 + X2*kappa2 + X3*kappa3]
     """
-    family, unknowns = _linear_family()
-    basis = integral_basis(family, unknowns, euler_poisson(I, X))
-    return [_primitive(e) for e in basis]
+    return _primitive_basis(*_linear_family(), euler_poisson(I, X))
 
 
 def kinetic_integrals(I: Spec = None) -> list[sp.Expr]:
     """The conserved homogeneous quadratics in ``kappa`` of the free top ``X = 0`` (a basis)."""
-    family, unknowns = _kinetic_quadratic_family()
-    return [_primitive(e) for e in integral_basis(family, unknowns, euler_poisson(I, (0, 0, 0)))]
+    return _primitive_basis(*_kinetic_quadratic_family(), euler_poisson(I, (0, 0, 0)))
+
+
+def _primitive_basis(template: sp.Expr, unknowns: Sequence[sp.Symbol], system: System) -> list[sp.Expr]:
+    """``[_primitive(e) for e in integral_basis(template, unknowns, system)]``, the same expressions,
+    computed on flint when the field and the template are rational in plain symbols.
+
+    The null space of the coefficient equations (that of ``linsolve``: one vector per free unknown) is
+    cleared of denominators and of its content in the parameters; the sign is the one ``_primitive``
+    keeps: the free unknown's monomial has a coefficient with a positive leading coefficient (the
+    denominators of ``linsolve``'s fractions and the content of ``Poly.primitive`` have one).
+    """
+    unknowns = list(unknowns)
+    found = system.lie_coefficient_polys(template, sorted(unknowns, key=str))
+    if found is None:
+        return [_primitive(e) for e in integral_basis(template, unknowns, system)]
+    polys, symbols = found
+    ctx, where = context(tuple(f"x{i}" for i in range(len(symbols)))), [symbols.index(u) for u in unknowns]
+    state = [symbols.index(x) for x in system.variables]
+    monomials = [fraction_in(template, symbols)[0].derivative(i) for i in where]
+    basis = []
+    for vector in nullspace([[p.derivative(i) for i in where] for p in polys], len(where), ctx.constant(1)):
+        common = ctx.constant(1)
+        for entry in vector:
+            common = common * (entry.den / common.gcd(entry.den))
+        integral = sum(((entry.num * (common / entry.den)) * m for entry, m in zip(vector, monomials)), ctx.constant(0))
+        content = ctx.constant(0)
+        for part in grouped(integral, state):
+            content = content.gcd(part)
+        integral = integral / content
+        integral = integral * _integral_scale(integral)
+        free = monomials[next(j for j, entry in enumerate(vector) if entry.num.is_one() and entry.den.is_one())]
+        key = tuple(int(free.degrees()[i]) for i in state)
+        sign = next(c for exps, c in integral.terms() if tuple(int(exps[i]) for i in state) == key)
+        basis.append(to_sympy(-integral if sign < 0 else integral, symbols))
+    return basis
+
+
+def _integral_scale(p: Poly) -> flint.fmpq:
+    """The positive rational making ``p``'s coefficients coprime integers."""
+    coeffs = p.coeffs()
+    return flint.fmpq(math.lcm(*(int(c.denominator) for c in coeffs)), math.gcd(*(int(c.numerator) for c in coeffs)))
 
 
 def _primitive(expr: sp.Expr) -> sp.Expr:

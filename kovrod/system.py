@@ -17,7 +17,7 @@ from functools import lru_cache
 
 import sympy as sp
 
-from kovrod.poly import (Poly, coefficients, context, derivatives, fraction, fraction_in, from_fraction, generator_order,
+from kovrod.poly import (Poly, coefficients, context, derivatives, fraction, fraction_in, from_fraction, generator_order, grouped,
                          plain_symbols, reduced, to_sympy)
 
 
@@ -212,6 +212,26 @@ class System:
             return [e for e in monomials_of(numerator, self.variables).values() if e != 0]
         top, _ = reduced(*found[:2])
         return list(coefficients(top, found[2], self.variables).values())
+
+    def lie_coefficient_polys(self, function: sp.Expr, constants: Iterable[sp.Symbol] = ()
+                              ) -> tuple[list[Poly], tuple[sp.Symbol, ...]] | None:
+        """The coefficients of :meth:`lie_coefficients`, left on flint: ``(polynomials, symbols)``, the
+        context's variables being ``symbols`` (those of the field and of ``function``); ``None`` unless the
+        function and the field are rational in plain symbols.
+
+        >>> import sympy as sp
+        >>> x, y, c = sp.symbols("x y c")
+        >>> System((x, y), (-y, x)).lie_coefficient_polys(x**2 + c * y**2, (c,))
+        ([2*x3 - 2], (x, y, s, c))
+        """
+        from kovrod.adopt import adopt
+
+        function = adopt(function, self, tuple(constants) + (self.independent,))
+        found = self.lie_fraction(function)
+        if found is None:
+            return None
+        top, _ = reduced(*found[:2])
+        return grouped(top, [found[2].index(v) for v in self.variables]), found[2]
 
     def divergence(self) -> sp.Expr:
         """The trace of the Jacobian, in canonical form."""

@@ -153,3 +153,18 @@ def test_in_span_on_flint_matches_linsolve(number):
         residual = sp.expand(expr - sum(l * b for l, b in zip(lambdas, basis)))
         expected = residual == 0 or bool(sp.linsolve(sp.Poly(residual, *BODY_STATE).coeffs(), lambdas))
         assert _in_span(expr, basis) == expected
+
+
+@pytest.mark.parametrize("family, I, X", [
+    ("linear", (I1, I1, I1), None), ("linear", (I1, I1, I3), (0, 0, X3)), ("linear", None, None),
+    ("linear", (2, 2, 1), (1, 0, 0)), ("linear", (I1, I1, I3), None), ("kinetic", None, (0, 0, 0)),
+    ("kinetic", (I1, I1, I3), (0, 0, 0)), ("kinetic", (2, 3, 5), (0, 0, 0)), ("kinetic", (I1, I1, I1), (0, 0, 0)),
+])
+def test_primitive_basis_on_flint_is_linsolves(family, I, X):
+    """The flint null space, cleared and signed, gives the very trees of linsolve's basis made primitive."""
+    from kovrod.rigid import _kinetic_quadratic_family, _linear_family, _primitive, _primitive_basis, integral_basis
+
+    template, unknowns = {"linear": _linear_family, "kinetic": _kinetic_quadratic_family}[family]()
+    system = euler_poisson(I, X)
+    expected = [_primitive(e) for e in integral_basis(template, unknowns, system)]
+    assert sp.srepr(_primitive_basis(template, unknowns, system)) == sp.srepr(expected)
