@@ -40,7 +40,7 @@ from kovrod.params import InputError
 from kovrod.rigid import CENTRE, GAMMA, KAPPA, I3, X1, euler_poisson, moments
 from kovrod.symbols import G, K
 from kovrod.poly import factor as flint_factor
-from kovrod.poly import fraction, fraction_in, from_fraction, leading_coefficient
+from kovrod.poly import expanded, fraction, fraction_in, from_fraction, leading_coefficient
 from kovrod.system import canonical, pushforward_residual
 
 alpha = sp.Symbol("alpha", positive=True)
@@ -144,7 +144,7 @@ def analogy_check(analogy: Analogy, I: tuple | None = None, Xj: sp.Expr | None =
 def pulled_integral(analogy: Analogy, F: sp.Expr, I: Sequence[sp.Expr], Xj: sp.Expr,
                     time_scale: sp.Expr = alpha) -> sp.Expr:
     """A rigid-body function written in the rod's variables through ``analogy``."""
-    return sp.expand(sp.sympify(F).xreplace(analogy.inverse(I, Xj, time_scale)))
+    return expanded(sp.sympify(F).xreplace(analogy.inverse(I, Xj, time_scale)))
 
 
 def rescaling(pulled: sp.Expr, printed: sp.Expr) -> sp.Expr | None:
@@ -187,7 +187,7 @@ def kovalevskaya_rows() -> list:
     rows = []
     for number, (name, F) in sources.items():
         pulled = pulled_integral(KOVALEVSKAYA_MAP, F, I, Xj)
-        printed = sp.expand(CLAIMS[number].expr)
+        printed = expanded(CLAIMS[number].expr)
         factor = rescaling(pulled, printed)
         if factor is None:
             check = identity_check("equivalent", [f"({number})"], f"mapped {name} is a multiple of ({number})",

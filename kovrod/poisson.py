@@ -27,7 +27,7 @@ from kovrod.checks import Check, identity_check
 from kovrod.frame import vec
 from kovrod.kirchhoff import static_system, stiffness_matrix
 from kovrod.params import Exact, Param, stiffness
-from kovrod.poly import Fraction, fraction
+from kovrod.poly import Fraction, expanded, fraction
 from kovrod.symbols import G, K, STATE, g3
 from kovrod.system import System, canonical, gradient
 
@@ -113,7 +113,7 @@ def hamiltonian(a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = No
 @cache
 def _hamiltonian(a: Param, b: Param) -> sp.Expr:
     k = vec(K)
-    return sp.expand((stiffness_matrix(a, b) * k).dot(k) / 2 + g3)
+    return expanded((stiffness_matrix(a, b) * k).dot(k) / 2 + g3)
 
 
 def casimirs(a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = None) -> dict[str, sp.Expr]:
@@ -129,7 +129,7 @@ def casimirs(a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = None)
 def _casimirs(a: Param, b: Param) -> tuple[tuple[str, sp.Expr], ...]:
     g = vec(G)
     m = stiffness_matrix(a, b) * vec(K)
-    return (("|g|^2", sp.expand(g.dot(g))), ("m.g", sp.expand(m.dot(g))))
+    return (("|g|^2", expanded(g.dot(g))), ("m.g", expanded(m.dot(g))))
 
 
 @cache

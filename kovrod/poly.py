@@ -158,6 +158,18 @@ def expand(expr: sp.Expr) -> sp.Expr | None:
     return to_sympy(value, symbols)
 
 
+def expanded(expr: sp.Expr) -> sp.Expr:
+    """``sympy.expand(expr)``, the same tree, through flint when ``expr`` is a polynomial in plain symbols
+    with rational coefficients (:func:`expand`), else by sympy.
+
+    >>> x = sp.Symbol("x")
+    >>> expanded((x + 1)**2 / 2), expanded(1 / (x + 1) + x)
+    (x**2/2 + x + 1/2, x + 1/(x + 1))
+    """
+    found = expand(expr)
+    return sp.expand(expr) if found is None else found
+
+
 def is_zero(expr: sp.Expr) -> bool | None:
     """Whether a rational function of plain symbols (rational coefficients) is identically zero.
 
@@ -757,5 +769,5 @@ def rational_points(equations: Sequence[Poly], positive: Sequence[int] = ()) -> 
     return sorted(set(found))
 
 
-__all__ = ["Fraction", "NotRational", "Poly", "affine_consistent", "affine_solution", "cancel", "coefficients", "context", "derivatives", "divides", "expand", "factor", "factor_list", "fmpq", "fraction", "fraction_in", "fraction_to_flint",
+__all__ = ["Fraction", "NotRational", "Poly", "affine_consistent", "affine_solution", "cancel", "coefficients", "context", "derivatives", "divides", "expand", "expanded", "factor", "factor_list", "fmpq", "fraction", "fraction_in", "fraction_to_flint",
            "from_fraction", "generator_order", "grouped", "is_zero", "leading_coefficient", "nullspace", "plain_symbols", "primitive_numerator", "rational", "rational_points", "real_roots_between", "reduced", "ring", "to_flint", "to_sympy"]

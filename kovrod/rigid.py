@@ -38,7 +38,7 @@ from kovrod.params import InputError, parameter
 from kovrod.symbols import (CENTRE, GAMMA, KAPPA, MOMENTS, I1, I2, I3, X1, X2, X3, dgamma1, dgamma2,  # noqa: F401
                             dgamma3, dkappa1, dkappa2, dkappa3, gamma1, gamma2, gamma3, kappa1, kappa2, kappa3)
 from kovrod.poly import (Fraction, Poly, affine_consistent, affine_solution, context, fraction, fraction_in, from_fraction,
-                         grouped, nullspace, to_sympy)
+                         expanded, grouped, nullspace, to_sympy)
 from kovrod.system import System, canonical
 
 BODY_STATE = KAPPA + GAMMA
@@ -92,7 +92,7 @@ def _balance_equations(I: tuple[sp.Expr, ...], X: tuple[sp.Expr, ...]) -> tuple[
     k, g, x = vec(KAPPA), vec(GAMMA), vec(X)
     momentum = transport(inertia * k, inertia * vec((dkappa1, dkappa2, dkappa3)), k) - x.cross(g)
     fixed = transport(g, vec((dgamma1, dgamma2, dgamma3)), k)
-    return tuple(sp.expand(e) for e in list(momentum) + list(fixed))
+    return tuple(expanded(e) for e in list(momentum) + list(fixed))
 
 
 @cache
@@ -162,9 +162,9 @@ def integrals(I: Spec = None, X: Spec = None) -> dict[str, sp.Expr]:
     inertia = sp.diag(*moments(I))
     k, g, x = vec(KAPPA), vec(GAMMA), vec(centre(X))
     return {
-        "C1": sp.expand(g.dot(g)),
-        "C2": sp.expand((inertia * k).dot(k) / 2 - x.dot(g)),
-        "C3": sp.expand((inertia * k).dot(g)),
+        "C1": expanded(g.dot(g)),
+        "C2": expanded((inertia * k).dot(k) / 2 - x.dot(g)),
+        "C3": expanded((inertia * k).dot(g)),
     }
 
 
@@ -397,7 +397,7 @@ def audit_rows() -> list:
                           "quadratic integrals in kappa of the free top X = 0"))
     rows.append(_span_row("1.5", linear_integrals((I1, I1, I3), (0, 0, X3)),
                           euler_poisson((I1, I1, I3), (0, 0, X3)), "linear integrals of the Lagrange top"))
-    printed = sp.expand(CLAIMS["1.6"].expr)
+    printed = expanded(CLAIMS["1.6"].expr)
     derived_16 = kovalevskaya_integral()
     row = compare("1.6", printed, derived_16.xreplace({I3: 1}), renaming="I3 = 1 (time unit); derived: X1 -> X1/I3")
     rows.append(Row("1.6", row.status, derived_16,
@@ -411,7 +411,7 @@ def _span_row(number: str, basis: list[sp.Expr], system: System, what: str):
     from kovrod.integrals import conservation_check
     from kovrod.paper import CLAIMS
 
-    printed = sp.expand(CLAIMS[number].expr)
+    printed = expanded(CLAIMS[number].expr)
     check = conservation_check(f"({number})", printed, system)
     inside = _in_span(printed, basis)
     if check.status == "proved" and inside:

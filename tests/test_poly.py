@@ -174,3 +174,12 @@ def test_rational_points_declines(equations):
     x, y = sp.symbols("x y")
     eqs = list(sp.sympify(f"[{equations}]", locals={"x": x, "y": y}))
     assert rational_points([to_flint(e, (x, y)) for e in eqs]) is None
+
+
+@given(polynomials(), polynomials())
+def test_expanded_is_sympy_expand_tree_for_tree(p, q):
+    """Polynomials through flint, anything else through sympy: the very tree of ``sympy.expand``."""
+    from kovrod.poly import expanded
+
+    for expr in (p, p * q / 3, p + sp.sin(q)):
+        assert sp.srepr(expanded(expr)) == sp.srepr(sp.expand(expr))
