@@ -63,9 +63,11 @@ def independence_check(functions: Mapping[str, sp.Expr], point: Mapping[sp.Symbo
     from kovrod.kirchhoff import static_system
 
     names = list(functions)
-    jacobian = sp.Matrix([[sp.diff(adopt(f, static_system()), x) for x in STATE] for f in functions.values()])
+    adopted = [adopt(f, static_system()) for f in functions.values()]
     point = adopt_point(point, static_system())
-    at_point = jacobian.xreplace(point)
+    at_point = _jacobian_at(adopted, point)
+    if at_point is None:
+        at_point = sp.Matrix([[sp.diff(f, x) for x in STATE] for f in adopted]).xreplace(point)
     if at_point.free_symbols:
         raise InputError(f"the point must fix every variable and parameter; free: {sorted(map(str, at_point.free_symbols))}")
     rank = at_point.rank()
@@ -84,6 +86,34 @@ def independence_check(functions: Mapping[str, sp.Expr], point: Mapping[sp.Symbo
         detail += " (a rank drop at one point does not decide dependence)"
     return Check("independent", names, f"{', '.join(names)} are functionally independent",
                  status, "symbolic", detail, witness=witness, numeric=numeric)
+
+
+def _jacobian_at(functions: Sequence[sp.Expr], point: Mapping[sp.Symbol, sp.Rational]) -> sp.Matrix | None:
+    """The Jacobian of polynomial ``functions`` with respect to the state, at an exact ``point`` fixing all
+    their symbols: derivatives and values on flint; ``None`` otherwise (sympy then differentiates).
+
+    >>> from kovrod.symbols import k1, k2
+    >>> _jacobian_at([k1**2 * k2], {k1: sp.Integer(2), k2: sp.Integer(3)})
+    Matrix([[12, 4, 0, 0, 0, 0]])
+    """
+    from kovrod.poly import NotRational, fmpq, plain_symbols, rational, to_flint
+
+    found = [plain_symbols(f) for f in functions]
+    if (any(s is None or not s <= set(point) for s in found) or len({x.name for x in point}) != len(point)
+            or not all(isinstance(v, sp.Rational) for v in point.values())):
+        return None
+    symbols = tuple(point)
+    try:
+        polys = [to_flint(f, symbols) for f in functions]
+    except NotRational:
+        return None
+    values = {x.name: fmpq(v) for x, v in point.items()}
+
+    def entry(p, x: sp.Symbol) -> sp.Rational:
+        at = p.derivative(symbols.index(x)).subs(values) if x in point else None
+        return rational(at.leading_coefficient()) if at else sp.Integer(0)
+
+    return sp.Matrix([[entry(p, x) for x in STATE] for p in polys])
 
 
 def conservation_conditions(

@@ -99,3 +99,15 @@ def test_conditions_by_elimination_are_the_groebner_ones(where, which):
     assert found is not None
     expected = _groebner_conditions(equations, unknowns, positive)
     assert [sp.srepr(s) for s in _ordered(found)] == [sp.srepr(s) for s in expected]
+
+
+def test_jacobian_on_flint_is_sympys():
+    """The gradients at an exact point, from flint, equal sympy's diff + xreplace entry for entry; a
+    point that leaves a symbol free is left to sympy (None)."""
+    from kovrod.integrals import _GENERIC_STATE, _jacobian_at, kovalevskaya_candidates
+
+    functions = list(kovalevskaya_candidates().values()) + [a * k1**2 * g3 - b * k3 / 7]
+    point = {**_GENERIC_STATE, a: sp.Rational(1, 2), b: sp.Integer(3)}
+    expected = sp.Matrix([[sp.diff(f, x) for x in STATE] for f in functions]).xreplace(point)
+    assert _jacobian_at(functions, point).tolist() == expected.tolist()
+    assert _jacobian_at(functions, _GENERIC_STATE) is None
