@@ -176,11 +176,11 @@ def jacobi_check(a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = N
     'proved'
     """
     tensor = poisson_matrix(*stiffness(a, b))
+    d = {(i, j): gradient(tensor[i, j], STATE) for i in range(6) for j in range(6)}  # sp.diff's trees
     residuals = []
     for i, j, k in itertools.combinations(range(6), 3):
-        residuals.append(sp.Add(*(tensor[l, i] * sp.diff(tensor[j, k], STATE[l])
-                                  + tensor[l, j] * sp.diff(tensor[k, i], STATE[l])
-                                  + tensor[l, k] * sp.diff(tensor[i, j], STATE[l]) for l in range(6))))
+        residuals.append(sp.Add(*(tensor[l, i] * d[j, k][l] + tensor[l, j] * d[k, i][l] + tensor[l, k] * d[i, j][l]
+                                  for l in range(6))))
     return identity_check("jacobi", ["bracket"], "{x,{y,z}} + {y,{z,x}} + {z,{x,y}} = 0", residuals)
 
 

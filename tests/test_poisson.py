@@ -1,5 +1,6 @@
 """The Lie–Poisson structure: bracket, Casimirs, Hamiltonian vector field."""
 
+import pytest
 import sympy as sp
 
 from kovrod.checks import identity_check
@@ -66,3 +67,18 @@ def test_poisson_tensor_on_flint_is_the_sympy_tensor():
 
         tensor = poisson_matrix(a_value, b_value)
         assert all(sp.srepr(tensor[i, j]) == sp.srepr(entry(i, j)) for i in range(6) for j in range(6))
+
+
+@pytest.mark.parametrize("a_value, b_value", [(None, None), ("1/2", 1), ("1/3", 2)])
+def test_jacobi_residuals_use_sympys_derivative_trees(a_value, b_value):
+    """The Jacobi check differentiates the tensor through system.gradient: sympy's diff trees exactly,
+    so its witness evaluates what sympy's diff would have built."""
+    from kovrod.params import stiffness
+    from kovrod.poisson import poisson_matrix
+    from kovrod.system import gradient
+
+    tensor = poisson_matrix(*stiffness(a_value, b_value))
+    for i in range(6):
+        for j in range(6):
+            assert [sp.srepr(d) for d in gradient(tensor[i, j], STATE)] == \
+                [sp.srepr(sp.diff(tensor[i, j], x)) for x in STATE]
