@@ -78,7 +78,7 @@ def _walk(expr: sp.Basic, gens: dict[sp.Basic, Poly], one: Poly, fractions: bool
         if hit is not None:
             return hit
         if node.is_Rational:
-            value = (one * fmpq(node), one)
+            value = (one * flint.fmpq(int(node.p), int(node.q)), one)
         elif node in gens:
             value = (gens[node], one)
         elif node.is_Add:
@@ -562,7 +562,7 @@ def to_sympy(p: Poly, symbols: Sequence[sp.Symbol]) -> sp.Expr:
     """
     terms = []
     for exps, coeff in p.terms():
-        factors = [rational(coeff)] + [x**int(e) for x, e in zip(symbols, exps) if e]
+        factors = [rational(coeff)] + [x if e == 1 else x**int(e) for x, e in zip(symbols, exps) if e]
         terms.append(sp.Mul(*factors))
     return sp.Add(*terms)
 
