@@ -63,9 +63,11 @@ def independence_check(functions: Mapping[str, sp.Expr], point: Mapping[sp.Symbo
     from kovrod.kirchhoff import static_system
 
     names = list(functions)
-    jacobian = sp.Matrix([[sp.diff(adopt(f, static_system()), x) for x in STATE] for f in functions.values()])
+    adopted = [adopt(f, static_system()) for f in functions.values()]
     point = adopt_point(point, static_system())
-    at_point = jacobian.xreplace(point)
+    at_point = _jacobian_at(adopted, point)
+    if at_point is None:
+        at_point = sp.Matrix([[sp.diff(f, x) for x in STATE] for f in adopted]).xreplace(point)
     if at_point.free_symbols:
         raise InputError(f"the point must fix every variable and parameter; free: {sorted(map(str, at_point.free_symbols))}")
     rank = at_point.rank()
@@ -86,6 +88,34 @@ def independence_check(functions: Mapping[str, sp.Expr], point: Mapping[sp.Symbo
                  status, "symbolic", detail, witness=witness, numeric=numeric)
 
 
+def _jacobian_at(functions: Sequence[sp.Expr], point: Mapping[sp.Symbol, sp.Rational]) -> sp.Matrix | None:
+    """The Jacobian of polynomial ``functions`` with respect to the state, at an exact ``point`` fixing all
+    their symbols: derivatives and values on flint; ``None`` otherwise (sympy then differentiates).
+
+    >>> from kovrod.symbols import k1, k2
+    >>> _jacobian_at([k1**2 * k2], {k1: sp.Integer(2), k2: sp.Integer(3)})
+    Matrix([[12, 4, 0, 0, 0, 0]])
+    """
+    from kovrod.poly import NotRational, fmpq, plain_symbols, rational, to_flint
+
+    found = [plain_symbols(f) for f in functions]
+    if (any(s is None or not s <= set(point) for s in found) or len({x.name for x in point}) != len(point)
+            or not all(isinstance(v, sp.Rational) for v in point.values())):
+        return None
+    symbols = tuple(point)
+    try:
+        polys = [to_flint(f, symbols) for f in functions]
+    except NotRational:
+        return None
+    values = {x.name: fmpq(v) for x, v in point.items()}
+
+    def entry(p, x: sp.Symbol) -> sp.Rational:
+        at = p.derivative(symbols.index(x)).subs(values) if x in point else None
+        return rational(at.leading_coefficient()) if at else sp.Integer(0)
+
+    return sp.Matrix([[entry(p, x) for x in STATE] for p in polys])
+
+
 def conservation_conditions(
     candidate: sp.Expr, unknowns: Sequence[sp.Symbol], system: System
 ) -> list[dict[sp.Symbol, sp.Expr]]:
@@ -93,8 +123,10 @@ def conservation_conditions(
 
     The Lie derivative's numerator is a polynomial in the state; each of its
     coefficients must vanish.  The resulting polynomial system in the unknowns
-    is solved exactly (a lex Groebner basis, :func:`sympy.solve_poly_system`);
-    unknowns declared positive (such as ``a``, ``b``) keep only positive values.
+    is solved exactly: by elimination on flint when its solutions are finitely many and rational
+    (:func:`kovrod.poly.rational_points`), else from a lex Groebner basis
+    (:func:`sympy.solve_poly_system`); unknowns declared positive (such as ``a``, ``b``) keep only
+    positive values.
 
     >>> from kovrod.kirchhoff import static_system
     >>> from kovrod.symbols import a, b, k1, k3, g1, g3
@@ -111,9 +143,33 @@ def _conditions(candidate: sp.Expr, unknowns: tuple[sp.Symbol, ...], system: Sys
     if not equations:
         return ({},)
     unknowns = tuple(unknowns)
+    positive = [x for x in unknowns if x.is_positive]
+    points = _rational_conditions(equations, unknowns, positive)
+    return _groebner_conditions(equations, unknowns, positive) if points is None else _ordered(points)
+
+
+def _rational_conditions(equations: list[sp.Expr], unknowns: tuple[sp.Symbol, ...],
+                         positive: list[sp.Symbol]) -> list[dict] | None:
+    """The solutions with the ``positive`` unknowns positive, found on flint by elimination
+    (:func:`kovrod.poly.rational_points`) when they are finitely many and rational; else ``None``."""
+    from kovrod.poly import NotRational, rational, rational_points, to_flint
+
+    try:
+        polys = [to_flint(e, unknowns) for e in equations]
+    except NotRational:
+        return None
+    points = rational_points(polys, [unknowns.index(x) for x in positive])
+    if points is None:
+        return None
+    solutions = [dict(zip(unknowns, map(rational, point))) for point in points]
+    return [values for values in solutions if all(values[x] > 0 for x in positive)]
+
+
+def _groebner_conditions(equations: list[sp.Expr], unknowns: tuple[sp.Symbol, ...],
+                         positive: list[sp.Symbol]) -> tuple:
+    """The solutions with the ``positive`` unknowns positive, from a lex Groebner basis (sympy)."""
     # Rabinowitsch: t * (product of the positive unknowns) = 1 removes the components where one
     # of them vanishes, which positivity excludes anyway, and keeps the system zero-dimensional.
-    positive = [x for x in unknowns if x.is_positive]
     saturate = sp.Dummy("t")
     extra = [saturate * sp.Mul(*positive) - 1] if positive else []
     try:

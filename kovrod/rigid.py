@@ -26,16 +26,19 @@ gamma2
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from functools import cache
 
+import flint
 import sympy as sp
 
 from kovrod.frame import transport, vec
 from kovrod.params import InputError, parameter
 from kovrod.symbols import (CENTRE, GAMMA, KAPPA, MOMENTS, I1, I2, I3, X1, X2, X3, dgamma1, dgamma2,  # noqa: F401
                             dgamma3, dkappa1, dkappa2, dkappa3, gamma1, gamma2, gamma3, kappa1, kappa2, kappa3)
-from kovrod.poly import fraction, fraction_in, from_fraction
+from kovrod.poly import (Fraction, Poly, affine_consistent, affine_solution, context, fraction, fraction_in, from_fraction,
+                         expanded, grouped, nullspace, to_sympy)
 from kovrod.system import System, canonical
 
 BODY_STATE = KAPPA + GAMMA
@@ -89,7 +92,7 @@ def _balance_equations(I: tuple[sp.Expr, ...], X: tuple[sp.Expr, ...]) -> tuple[
     k, g, x = vec(KAPPA), vec(GAMMA), vec(X)
     momentum = transport(inertia * k, inertia * vec((dkappa1, dkappa2, dkappa3)), k) - x.cross(g)
     fixed = transport(g, vec((dgamma1, dgamma2, dgamma3)), k)
-    return tuple(sp.expand(e) for e in list(momentum) + list(fixed))
+    return tuple(expanded(e) for e in list(momentum) + list(fixed))
 
 
 @cache
@@ -159,9 +162,9 @@ def integrals(I: Spec = None, X: Spec = None) -> dict[str, sp.Expr]:
     inertia = sp.diag(*moments(I))
     k, g, x = vec(KAPPA), vec(GAMMA), vec(centre(X))
     return {
-        "C1": sp.expand(g.dot(g)),
-        "C2": sp.expand((inertia * k).dot(k) / 2 - x.dot(g)),
-        "C3": sp.expand((inertia * k).dot(g)),
+        "C1": expanded(g.dot(g)),
+        "C2": expanded((inertia * k).dot(k) / 2 - x.dot(g)),
+        "C3": expanded((inertia * k).dot(g)),
     }
 
 
@@ -215,15 +218,53 @@ def linear_integrals(I: Spec = None, X: Spec = None) -> list[sp.Expr]:
     >>> linear_integrals((1, 1, 1), None)
     [X1*kappa1 + X2*kappa2 + X3*kappa3]
     """
-    family, unknowns = _linear_family()
-    basis = integral_basis(family, unknowns, euler_poisson(I, X))
-    return [_primitive(e) for e in basis]
+    return _primitive_basis(*_linear_family(), euler_poisson(I, X))
 
 
 def kinetic_integrals(I: Spec = None) -> list[sp.Expr]:
     """The conserved homogeneous quadratics in ``kappa`` of the free top ``X = 0`` (a basis)."""
-    family, unknowns = _kinetic_quadratic_family()
-    return [_primitive(e) for e in integral_basis(family, unknowns, euler_poisson(I, (0, 0, 0)))]
+    return _primitive_basis(*_kinetic_quadratic_family(), euler_poisson(I, (0, 0, 0)))
+
+
+def _primitive_basis(template: sp.Expr, unknowns: Sequence[sp.Symbol], system: System) -> list[sp.Expr]:
+    """``[_primitive(e) for e in integral_basis(template, unknowns, system)]``, the same expressions,
+    computed on flint when the field and the template are rational in plain symbols.
+
+    The null space of the coefficient equations (that of ``linsolve``: one vector per free unknown) is
+    cleared of denominators and of its content in the parameters; the sign is the one ``_primitive``
+    keeps: the free unknown's monomial has a coefficient with a positive leading coefficient (the
+    denominators of ``linsolve``'s fractions and the content of ``Poly.primitive`` have one).
+    """
+    unknowns = list(unknowns)
+    found = system.lie_coefficient_polys(template, sorted(unknowns, key=str))
+    if found is None:
+        return [_primitive(e) for e in integral_basis(template, unknowns, system)]
+    polys, symbols = found
+    ctx, where = context(tuple(f"x{i}" for i in range(len(symbols)))), [symbols.index(u) for u in unknowns]
+    state = [symbols.index(x) for x in system.variables]
+    monomials = [fraction_in(template, symbols)[0].derivative(i) for i in where]
+    basis = []
+    for vector in nullspace([[p.derivative(i) for i in where] for p in polys], len(where), ctx.constant(1)):
+        common = ctx.constant(1)
+        for entry in vector:
+            common = common * (entry.den / common.gcd(entry.den))
+        integral = sum(((entry.num * (common / entry.den)) * m for entry, m in zip(vector, monomials)), ctx.constant(0))
+        content = ctx.constant(0)
+        for part in grouped(integral, state):
+            content = content.gcd(part)
+        integral = integral / content
+        integral = integral * _integral_scale(integral)
+        free = monomials[next(j for j, entry in enumerate(vector) if entry.num.is_one() and entry.den.is_one())]
+        key = tuple(int(free.degrees()[i]) for i in state)
+        sign = next(c for exps, c in integral.terms() if tuple(int(exps[i]) for i in state) == key)
+        basis.append(to_sympy(-integral if sign < 0 else integral, symbols))
+    return basis
+
+
+def _integral_scale(p: Poly) -> flint.fmpq:
+    """The positive rational making ``p``'s coefficients coprime integers."""
+    coeffs = p.coeffs()
+    return flint.fmpq(math.lcm(*(int(c.denominator) for c in coeffs)), math.gcd(*(int(c.numerator) for c in coeffs)))
 
 
 def _primitive(expr: sp.Expr) -> sp.Expr:
@@ -248,14 +289,78 @@ def kovalevskaya_integral() -> sp.Expr:
     ansatz = (kappa1**2 - kappa2**2 + u * gamma1) ** 2 + (2 * kappa1 * kappa2 + v * gamma2) ** 2
     system = euler_poisson((2 * I3, 2 * I3, I3), (X1, 0, 0))
     equations = _coefficient_equations(ansatz, system)
-    solutions = [s for s in sp.solve(equations, [u, v], dict=True, check=False, simplify=False) if s.get(u, 0) != 0]
+    solutions = _determined(equations, [u, v])
+    if solutions is None:
+        solutions = sp.solve(equations, [u, v], dict=True, check=False, simplify=False)
+    solutions = [s for s in solutions if s.get(u, 0) != 0]
     if len(solutions) != 1:
         raise RuntimeError(f"expected one non-trivial Kovalevskaya ansatz solution, got {solutions}")
     return sp.expand(ansatz.xreplace(solutions[0]))
 
 
+def _determined(equations: Sequence[sp.Expr], unknowns: Sequence[sp.Symbol]) -> list[dict] | None:
+    """All solutions of polynomial ``equations`` when those affine in ``unknowns`` fix them: the unique
+    solution of that linear subsystem (on flint, for generic parameters) if it solves every equation
+    (then ``[solution]``, in canonical form), else ``[]``; ``None`` when the linear subsystem does not
+    fix the unknowns (or the equations are not polynomial in plain symbols).
+
+    >>> x, y, p = sp.symbols("x y p")
+    >>> _determined([p * x - 1, x * y - y**2, x - y], [x, y]), _determined([p * x - 1, x * y - y, x - y], [x, y])
+    ([{x: 1/p, y: 1/p}], [])
+    """
+    found = fraction(sp.Add(*equations, *unknowns, evaluate=False))
+    if found is None or not found[1].is_constant():
+        return None
+    symbols = found[2]
+    polys = [fraction_in(e, symbols)[0] for e in equations]
+    where = [symbols.index(x) for x in unknowns]
+    linear = [p for p in polys if all(sum(int(exps[i]) for i in where) <= 1 for exps in p.monoms())]
+    solution = affine_solution(linear, where)
+    if solution is None:
+        return None
+    for p in polys:  # every equation at the solution: its terms as fractions in the other symbols
+        value = Fraction(p * 0, p.context().constant(1))
+        for exps, coeff in p.terms():
+            term = Fraction(p.context().from_dict({tuple(0 if i in where else e for i, e in enumerate(exps)): coeff}),
+                            p.context().constant(1))
+            for i, s in zip(where, solution):
+                for _ in range(int(exps[i])):
+                    term = term * s
+            value = value + term
+        if value.num:
+            return []
+    return [{x: s.expr(symbols) for x, s in zip(unknowns, solution)}]
+
+
+def state_coefficients(expr: sp.Expr, unknowns: Sequence[sp.Symbol]) -> tuple[list[Poly], tuple[sp.Symbol, ...]] | None:
+    """The coefficients of the numerator of ``expr`` as a polynomial in the state ``(kappa, gamma)``, on
+    flint, with the context's symbols (they include ``unknowns``); ``None`` unless ``expr`` is rational in
+    plain symbols with a denominator free of the state and the unknowns.  ``expr`` vanishes exactly when
+    every coefficient does.
+
+    >>> c = sp.Symbol("c")
+    >>> state_coefficients(c * kappa1 - kappa1 + gamma2 / X1, (c,))
+    ([c*X1 - X1, 1], (c, X1, gamma1, gamma2, gamma3, kappa1, kappa2, kappa3))
+    """
+    found = fraction(sp.Add(expr, *BODY_STATE, *unknowns, evaluate=False))
+    if found is None:
+        return None
+    symbols = found[2]
+    numerator, denominator = fraction_in(expr, symbols)
+    fixed = [symbols.index(x) for x in (*BODY_STATE, *unknowns)]
+    if any(denominator.degrees()[i] for i in fixed):
+        return None
+    ctx = context(tuple(str(x) for x in symbols))
+    return [ctx.from_dict(p.to_dict()) for p in grouped(numerator, fixed[:len(BODY_STATE)])], symbols
+
+
 def _in_span(expr: sp.Expr, basis: Sequence[sp.Expr]) -> bool:
     lambdas = sp.symbols(f"lam1:{len(basis) + 1}")
+    found = state_coefficients(expr - sum(l * b for l, b in zip(lambdas, basis)), lambdas)
+    if found is not None:
+        inside = affine_consistent(found[0], [found[1].index(x) for x in lambdas])
+        if inside is not None:
+            return inside
     residual = sp.expand(expr - sum(l * b for l, b in zip(lambdas, basis)))
     equations = list(sp.Poly(residual, *BODY_STATE).coeffs()) if residual != 0 else []
     return not equations or bool(sp.linsolve(equations, lambdas))
@@ -292,7 +397,7 @@ def audit_rows() -> list:
                           "quadratic integrals in kappa of the free top X = 0"))
     rows.append(_span_row("1.5", linear_integrals((I1, I1, I3), (0, 0, X3)),
                           euler_poisson((I1, I1, I3), (0, 0, X3)), "linear integrals of the Lagrange top"))
-    printed = sp.expand(CLAIMS["1.6"].expr)
+    printed = expanded(CLAIMS["1.6"].expr)
     derived_16 = kovalevskaya_integral()
     row = compare("1.6", printed, derived_16.xreplace({I3: 1}), renaming="I3 = 1 (time unit); derived: X1 -> X1/I3")
     rows.append(Row("1.6", row.status, derived_16,
@@ -306,7 +411,7 @@ def _span_row(number: str, basis: list[sp.Expr], system: System, what: str):
     from kovrod.integrals import conservation_check
     from kovrod.paper import CLAIMS
 
-    printed = sp.expand(CLAIMS[number].expr)
+    printed = expanded(CLAIMS[number].expr)
     check = conservation_check(f"({number})", printed, system)
     inside = _in_span(printed, basis)
     if check.status == "proved" and inside:

@@ -214,3 +214,38 @@ def test_in_domain_counts_roots_as_sympy_finds_them():
     curves = [b - 2 * a, b - 2, b + 1, a - 1, a - 2, 2 * a - 1, b**2 - a, b**2 + a, (b - a) ** 2 - 4, a * b + 1,
               16 * a**2 - 16 * a - 8 * a * b + 9 * b, (a - 3) * b - 1, 4 * a**2 - 1]
     assert [_in_domain(c) for c in curves] == [by_sympy(c) for c in curves]
+
+
+def test_goryachev_chaplygin_ansatz_solved_as_linsolve_solves_it():
+    """The ansatz's linear system solved on flint gives linsolve's solution: the same F and multiplier trees."""
+    from kovrod.cases import goryachev_chaplygin_integral
+    from kovrod.rigid import BODY_STATE, euler_poisson, gamma1, gamma3, integrals, kappa1, kappa2, kappa3
+
+    system = euler_poisson((4, 4, 1), (1, 0, 0))
+    u, v, w = sp.symbols("u v w")
+    cs = sp.symbols("c1:7")
+    ansatz = kappa3 * (kappa1**2 + kappa2**2) + u * kappa1 * gamma3 + v * kappa3 * gamma1 + w * kappa2 * gamma3
+    multiplier = sum(c * x for c, x in zip(cs, BODY_STATE))
+    residual = sp.expand(system.rate(ansatz, (u, v, w)) - multiplier * integrals((4, 4, 1), (1, 0, 0))["C3"])
+    (values,) = sp.linsolve(sp.Poly(residual, *BODY_STATE).coeffs(), [u, v, w, *cs])
+    solution = dict(zip([u, v, w, *cs], values))
+    expected = (sp.expand(ansatz.xreplace(solution)), sp.expand(multiplier.xreplace(solution)))
+    assert sp.srepr(goryachev_chaplygin_integral()) == sp.srepr(expected)
+
+
+def test_points_and_solved_curves_on_flint_match_sympy():
+    """Every catalogue relation pair solved on flint as sympy.solve solves it, and b(a) on each curve
+    as factor(-c0/c1) of sympy's Poly in b: the same trees."""
+    from kovrod.cases import CASES, ORDERINGS, _points, _solved, convert, rod_relations
+    from kovrod.poly import factor
+
+    pairs = [rod_relations(case.relations, o) for case in CASES.values() for o in ORDERINGS]
+    pairs = [r for r in pairs if len(r) >= 2] + [[b - 1, a - 2, a - b], [b - 2 * a, b - 2]]
+    assert len(pairs) >= 6
+    for relations in pairs:
+        assert sp.srepr(_points(relations)) == sp.srepr(sp.solve(relations, [a, b], dict=True, simplify=False))
+    curves = [c for case in CASES.values() for c in convert(case).curves] + [a * b**2 - 1]
+    for curve in curves:
+        poly = sp.Poly(curve, b)
+        expected = "implicit" if poly.degree() != 1 else factor(-poly.all_coeffs()[1] / poly.all_coeffs()[0])
+        assert sp.srepr(_solved(curve)) == sp.srepr(expected)
