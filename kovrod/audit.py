@@ -33,6 +33,7 @@ import sympy as sp
 
 from kovrod.checks import Check, identity_check
 from kovrod.report import Equation, Query, Report, Step, Table
+from kovrod.poly import factor
 from kovrod.system import canonical
 
 RowStatus = Literal["agrees", "differs", "equivalent-up-to", "not-checked"]
@@ -104,7 +105,7 @@ def describe_difference(printed: Any, derived: Any) -> str:
         if flipped:
             parts.append(f"{label}sign of the term {flipped[0]}: printed +({flipped[0]}), derived -({flipped[0]})")
             continue
-        parts.append(f"{label}printed - derived = {sp.factor(delta)}")
+        parts.append(f"{label}printed - derived = {factor(delta)}")
     return "; ".join(parts) if parts else "none"
 
 

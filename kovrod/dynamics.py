@@ -41,6 +41,7 @@ from kovrod.checks import Check, identity_check
 from kovrod.frame import E1, E2, E3, cross, transport, vec
 from kovrod.kirchhoff import stiffness_matrix
 from kovrod.params import Param
+from kovrod.poly import factor
 from kovrod.symbols import DG, DK, G, K, a, b
 
 Direction = Literal["s", "t"]
@@ -123,7 +124,7 @@ def section_laws() -> dict[str, sp.Matrix]:
     integral = lambda v: v.applyfunc(_section_integral)  # noqa: E731
     return {
         "bending moment": integral(cross(p, strain * E3)),
-        "angular momentum": integral(cross(p, cross(vec(W), p))).applyfunc(sp.factor),
+        "angular momentum": integral(cross(p, cross(vec(W), p))).applyfunc(factor),
         "inertia torque": integral(cross(p, p_tt)),
     }
 

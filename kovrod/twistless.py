@@ -41,6 +41,7 @@ from sympy.polys.rings import PolyElement, PolyRing
 from kovrod.checks import Check, Numeric, identity_check
 from kovrod.kirchhoff import static_system
 from kovrod.params import Exact, InputError, Param, exact, stiffness
+from kovrod.poly import factor
 from kovrod.rod import exact_parameters
 from kovrod.symbols import G, K, a, b, g1, g2, g3, k3
 from kovrod.system import System, canonical
@@ -446,9 +447,9 @@ def _periodic_family(kind: str, beta: sp.Expr) -> tuple[tuple[str, sp.Expr], ...
     if cubic.degree() != 2 or cubic.coeff_monomial(amplitude) != 0 or linear.degree() != 1 or linear.as_expr().has(amplitude):
         raise ArithmeticError(f"unexpected coefficient equations {cubic.as_expr()}, {linear.as_expr()}")
     a_square = canonical(-cubic.coeff_monomial(1) / cubic.coeff_monomial(amplitude**2))
-    value = sp.factor(sp.sqrt(sp.factor(a_square)))
-    lam = sp.factor(-linear.coeff_monomial(1) / linear.coeff_monomial(_LAM))
-    energy_at_0 = sp.factor(-lam * value**2 / 2 - beta * value**4 / 4)
+    value = factor(sp.sqrt(factor(a_square)))
+    lam = factor(-linear.coeff_monomial(1) / linear.coeff_monomial(_LAM))
+    energy_at_0 = factor(-lam * value**2 / 2 - beta * value**4 / 4)
     return (("A", value), ("lam", lam), ("E", energy_at_0))
 
 
@@ -563,7 +564,7 @@ def integral_values(branch: str, a_value: Exact | sp.Expr | None = None,
         value = canonical(sp.Add(*terms))
         if value.has(k, dk):
             raise ArithmeticError(f"{name} is not a function of the constants on the {branch} branch: {value}")
-        out[name] = sp.factor(value) if value.free_symbols else value
+        out[name] = factor(value) if value.free_symbols else value
     return out
 
 

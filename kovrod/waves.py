@@ -383,6 +383,19 @@ def witness_point() -> tuple[sp.Rational, sp.Rational, sp.Rational]:
     return WITNESS["a"], solve_linear(conditions()["binormal"].xreplace(at), b), WITNESS["c"]
 
 
+@cache
+def _filament(nu: sp.Rational, tau_value: sp.Rational) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix]:
+    """Hasimoto's soliton filament of :func:`sech_wave` and its first two ``chi``-derivatives.
+
+    It does not depend on ``(a, b, c)``: derived once for the wave on a branch's curve and its control.
+    The matrices are immutable (the cache cannot be altered); :func:`sech_wave` returns mutable copies.
+    """
+    amplitude = 2 * nu / (nu**2 + tau_value**2)
+    position = sp.ImmutableMatrix([chi - amplitude * sp.tanh(nu * chi), amplitude * sp.sech(nu * chi) * sp.cos(tau_value * chi),
+                                   amplitude * sp.sech(nu * chi) * sp.sin(tau_value * chi)])
+    return position, position.diff(chi), position.diff(chi, 2)
+
+
 def sech_wave(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rational, nu: sp.Rational, tau_value: sp.Rational,
               branch: str = "binormal") -> dict[str, sp.Matrix]:
     """The localized twistless wave in closed form, as functions of ``chi``.
@@ -411,9 +424,7 @@ def sech_wave(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rational, 
     rod = reduction(BRANCHES[branch])
     ratios = effective_ratios(a_value, b_value, c_value)
     curvature = 2 * nu * sp.sech(nu * chi)
-    amplitude = 2 * nu / (nu**2 + tau_value**2)
-    position = vec([chi - amplitude * sp.tanh(nu * chi), amplitude * sp.sech(nu * chi) * sp.cos(tau_value * chi),
-                    amplitude * sp.sech(nu * chi) * sp.sin(tau_value * chi)])
+    position, tangent, bend = (sp.Matrix(x) for x in _filament(nu, tau_value))
     values = {a: ratios[0], b: ratios[1], tau_symbol: tau_value}
     linear = sp.Poly(rod.curvature.xreplace(values), k_symbol).coeff_monomial(k_symbol)
     values[T] = solve_linear(linear - nu**2, T)
@@ -422,8 +433,8 @@ def sech_wave(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rational, 
     _, inverse = static_change(a_value, b_value, c_value)
     return {
         "position": position,
-        "tangent": position.diff(chi),
-        "bend": position.diff(chi, 2),
+        "tangent": tangent,
+        "bend": bend,
         "curvature": sp.Matrix([curvature]),
         "twist": vec([x.xreplace(values).xreplace(local) for x in rod.ansatz]),
         "force": vec(inverse[3:]).xreplace(dict(zip(G, static_force))),
