@@ -40,11 +40,13 @@ def stiffness_matrix(a: sp.Expr, b: sp.Expr) -> sp.Matrix:
     return sp.diag(1, a, b)
 
 
+@cache
 def balance_equations(a: Param, b: Param) -> tuple[sp.Expr, ...]:
     """The six projected balance laws as residuals (``= 0``) in ``k, g`` and ``dk, dg``.
 
     Rows: the force balance ``[g]' + k x g`` (three rows), then the moment
     balance ``[m]' + k x m + e3 x g`` with ``m = B k``.
+    Derived once per ``(a, b)`` (the System, the audit and the report read the same rows).
     """
     k, g = vec(K), vec(G)
     moment = stiffness_matrix(a, b) * k
