@@ -43,6 +43,7 @@ from kovrod.kirchhoff import stiffness_matrix
 from kovrod.params import Param
 from kovrod.poly import factor
 from kovrod.symbols import DG, DK, G, K, a, b
+from kovrod.system import gradient
 
 Direction = Literal["s", "t"]
 
@@ -79,8 +80,11 @@ def derivative(v: sp.Matrix, direction: Direction) -> sp.Matrix:
     Matrix([[w2, -w1, 0]])
     """
     rates = RATES[direction]
-    components = [sp.Add(*(sp.diff(x, symbol) * rate for symbol, rate in rates.items() if symbol in x.free_symbols))
-                  for x in v]
+    components = []
+    for x in v:
+        present = tuple(symbol for symbol in rates if symbol in x.free_symbols)
+        # The partial derivatives sp.diff gives (the same trees), on flint for an expanded polynomial.
+        components.append(sp.Add(*(d * rates[symbol] for symbol, d in zip(present, gradient(x, present)))))
     return transport(v, vec(components), vec(ROTATION[direction]))
 
 

@@ -44,7 +44,7 @@ from kovrod.params import Exact, InputError, Param, exact, stiffness
 from kovrod.poly import factor
 from kovrod.rod import exact_parameters
 from kovrod.symbols import G, K, a, b, g1, g2, g3, k3
-from kovrod.system import System, canonical
+from kovrod.system import System, canonical, gradient
 
 if TYPE_CHECKING:
     from kovrod.report import Query, Report
@@ -140,7 +140,8 @@ class Reduction:
 
 def _total_derivative(expr: sp.Expr) -> sp.Expr:
     """d/ds of an expression in ``k, dk`` (``tau``, ``T`` constant)."""
-    return sp.diff(expr, k) * dk + sp.diff(expr, dk) * ddk
+    by_k, by_dk = gradient(expr, (k, dk))
+    return by_k * dk + by_dk * ddk
 
 
 @cache
@@ -333,8 +334,8 @@ def lift_check(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exa
     curvature = r.curvature.xreplace({a: a_, b: b_})
     field = static_system(a_, b_).field
     state = _reduced_lift(branch, a_, b_)
-    residuals = [sp.diff(state[x], k) * dk + sp.diff(state[x], dk) * curvature - field[x].xreplace(state)
-                 for x in K + G]
+    slopes = {x: gradient(state[x], (k, dk)) for x in K + G}
+    residuals = [slopes[x][0] * dk + slopes[x][1] * curvature - field[x].xreplace(state) for x in K + G]
     return identity_check("solution", [branch, "static"],
                           f"the {branch} twistless lift with k'' = {curvature} solves the System at (a, b) = ({a_}, {b_})",
                           residuals)
@@ -649,7 +650,7 @@ def _periodic_residual(branch: str, kind: str, numbers: dict[sp.Symbol, sp.Ratio
     family = {name: v.xreplace(numbers) for name, v in periodic_family(kind, beta).items()}
     constants = {tau: numbers[tau], T: _tension(branch, a_, b_, family["lam"]).xreplace(numbers), E: family["E"]}
     state = [v.xreplace(constants) for v in lift(branch, a_, b_).values()]
-    rates = [[sp.diff(v, k), sp.diff(v, dk)] for v in state]
+    rates = [list(gradient(v, (k, dk))) for v in state]
     functions = [hamiltonian(a_, b_), *casimirs(a_, b_).values()]
     values = [v.xreplace(constants) for v in integral_values(branch, a_, b_).values()]
     field = static_system(a_, b_).rhs
@@ -667,9 +668,9 @@ def _periodic_residual(branch: str, kind: str, numbers: dict[sp.Symbol, sp.Ratio
         for point in points:
             u = mpmath.mpf(point.p) / point.q
             kv, dkv, ddkv = (mpmath.diff(curvature, u, order) for order in (0, 1, 2))
-            x, gradient = lifted(kv, dkv)
+            x, slopes = lifted(kv, dkv)
             scale = max([mpmath.mpf(1)] + [abs(v) for v in x])
-            left = [g[0] * dkv + g[1] * ddkv for g in gradient]
+            left = [g[0] * dkv + g[1] * ddkv for g in slopes]
             flow, integrals = balance(*x)
             worst = max([worst] + [abs(l - r) / scale for l, r in zip(left, flow)]
                         + [abs(r) / scale**2 for r in integrals])
