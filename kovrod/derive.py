@@ -17,6 +17,7 @@ on standard error in one line.
 from __future__ import annotations
 
 import argparse
+import gc
 import importlib
 import sys
 from collections.abc import Sequence
@@ -201,6 +202,10 @@ def run(argv: Sequence[str]) -> int:
 
 def main() -> None:
     """Entry point of ``python -m kovrod.derive``."""
+    # sympy trees hold almost no reference cycles: the cyclic collector's passes over the growing heap
+    # cost a few % of the default run's CPU and free next to nothing (~5 MB more at peak when they are
+    # rare).  They are made rare, not switched off, so that long runs (search, chaos) stay bounded.
+    gc.set_threshold(100_000, 50, 1000)
     raise SystemExit(run(sys.argv[1:]))
 
 
