@@ -411,7 +411,8 @@ def _filament(nu: sp.Rational, tau_value: sp.Rational) -> tuple[sp.Matrix, sp.Ma
     The matrices are immutable (the cache cannot be altered); :func:`sech_wave` returns mutable copies.
     """
     amplitude = 2 * nu / (nu**2 + tau_value**2)
-    position = sp.ImmutableMatrix([chi - amplitude * sp.tanh(nu * chi), amplitude * sp.sech(nu * chi) * sp.cos(tau_value * chi),
+    position = sp.ImmutableMatrix([chi - amplitude * sp.tanh(nu * chi),
+                                   amplitude * sp.sech(nu * chi) * sp.cos(tau_value * chi),
                                    amplitude * sp.sech(nu * chi) * sp.sin(tau_value * chi)])
     return position, position.diff(chi), position.diff(chi, 2)
 

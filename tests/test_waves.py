@@ -233,3 +233,28 @@ def test_cli_json_and_refusal():
     refused = derive("--c", "1")
     assert refused.returncode == 2 and refused.stdout == ""
     assert len(refused.stderr.strip().splitlines()) == 1 and "c^2 != 1" in refused.stderr
+
+
+def test_derivations_are_shared_between_call_forms():
+    """``f()``, ``f(a, b, c)`` and keyword calls are one cached derivation (the same object)."""
+    from kovrod import waves
+
+    assert waves.travelling_equations() is waves.travelling_equations(a, b, c)
+    assert waves.modified_moment() is waves.modified_moment(a, b_value=b)
+    assert waves.shifted_force() is waves.shifted_force(c_value=c)
+    assert waves.static_change() is not waves.static_change(a, b, sp.Rational(1, 2))
+
+
+def test_sech_wave_returns_fresh_matrices_over_the_shared_filament():
+    """The filament is derived once per (nu, tau); a caller altering a result does not alter the next."""
+    from kovrod.waves import WITNESS, sech_wave, witness_point
+
+    point = witness_point()
+    first = sech_wave(*point, WITNESS["nu"], WITNESS["tau"])
+    expected = first["bend"].copy()
+    first["bend"][0] = sp.Integer(7)
+    first["position"][1] = sp.Integer(7)
+    again = sech_wave(point[0], point[1], point[2] + sp.Rational(1, 10), WITNESS["nu"], WITNESS["tau"])
+    assert again["bend"] == expected
+    assert again["tangent"] == again["position"].diff(sp.Symbol("chi", real=True))
+    assert again["position"][1] != 7
