@@ -41,7 +41,9 @@ from kovrod.checks import Check, identity_check
 from kovrod.frame import E1, E2, E3, cross, transport, vec
 from kovrod.kirchhoff import stiffness_matrix
 from kovrod.params import Param
+from kovrod.poly import factor
 from kovrod.symbols import DG, DK, G, K, a, b
+from kovrod.system import gradient
 
 Direction = Literal["s", "t"]
 
@@ -78,8 +80,11 @@ def derivative(v: sp.Matrix, direction: Direction) -> sp.Matrix:
     Matrix([[w2, -w1, 0]])
     """
     rates = RATES[direction]
-    components = [sp.Add(*(sp.diff(x, symbol) * rate for symbol, rate in rates.items() if symbol in x.free_symbols))
-                  for x in v]
+    components = []
+    for x in v:
+        present = tuple(symbol for symbol in rates if symbol in x.free_symbols)
+        # The partial derivatives sp.diff gives (the same trees), on flint for an expanded polynomial.
+        components.append(sp.Add(*(d * rates[symbol] for symbol, d in zip(present, gradient(x, present)))))
     return transport(v, vec(components), vec(ROTATION[direction]))
 
 
@@ -123,7 +128,7 @@ def section_laws() -> dict[str, sp.Matrix]:
     integral = lambda v: v.applyfunc(_section_integral)  # noqa: E731
     return {
         "bending moment": integral(cross(p, strain * E3)),
-        "angular momentum": integral(cross(p, cross(vec(W), p))).applyfunc(sp.factor),
+        "angular momentum": integral(cross(p, cross(vec(W), p))).applyfunc(factor),
         "inertia torque": integral(cross(p, p_tt)),
     }
 

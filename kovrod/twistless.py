@@ -41,9 +41,10 @@ from sympy.polys.rings import PolyElement, PolyRing
 from kovrod.checks import Check, Numeric, identity_check
 from kovrod.kirchhoff import static_system
 from kovrod.params import Exact, InputError, Param, exact, stiffness
+from kovrod.poly import factor
 from kovrod.rod import exact_parameters
 from kovrod.symbols import G, K, a, b, g1, g2, g3, k3
-from kovrod.system import System, canonical
+from kovrod.system import System, canonical, gradient
 
 if TYPE_CHECKING:
     from kovrod.report import Query, Report
@@ -139,7 +140,8 @@ class Reduction:
 
 def _total_derivative(expr: sp.Expr) -> sp.Expr:
     """d/ds of an expression in ``k, dk`` (``tau``, ``T`` constant)."""
-    return sp.diff(expr, k) * dk + sp.diff(expr, dk) * ddk
+    by_k, by_dk = gradient(expr, (k, dk))
+    return by_k * dk + by_dk * ddk
 
 
 @cache
@@ -332,8 +334,8 @@ def lift_check(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exa
     curvature = r.curvature.xreplace({a: a_, b: b_})
     field = static_system(a_, b_).field
     state = _reduced_lift(branch, a_, b_)
-    residuals = [sp.diff(state[x], k) * dk + sp.diff(state[x], dk) * curvature - field[x].xreplace(state)
-                 for x in K + G]
+    slopes = {x: gradient(state[x], (k, dk)) for x in K + G}
+    residuals = [slopes[x][0] * dk + slopes[x][1] * curvature - field[x].xreplace(state) for x in K + G]
     return identity_check("solution", [branch, "static"],
                           f"the {branch} twistless lift with k'' = {curvature} solves the System at (a, b) = ({a_}, {b_})",
                           residuals)
@@ -446,9 +448,9 @@ def _periodic_family(kind: str, beta: sp.Expr) -> tuple[tuple[str, sp.Expr], ...
     if cubic.degree() != 2 or cubic.coeff_monomial(amplitude) != 0 or linear.degree() != 1 or linear.as_expr().has(amplitude):
         raise ArithmeticError(f"unexpected coefficient equations {cubic.as_expr()}, {linear.as_expr()}")
     a_square = canonical(-cubic.coeff_monomial(1) / cubic.coeff_monomial(amplitude**2))
-    value = sp.factor(sp.sqrt(sp.factor(a_square)))
-    lam = sp.factor(-linear.coeff_monomial(1) / linear.coeff_monomial(_LAM))
-    energy_at_0 = sp.factor(-lam * value**2 / 2 - beta * value**4 / 4)
+    value = factor(sp.sqrt(factor(a_square)))
+    lam = factor(-linear.coeff_monomial(1) / linear.coeff_monomial(_LAM))
+    energy_at_0 = factor(-lam * value**2 / 2 - beta * value**4 / 4)
     return (("A", value), ("lam", lam), ("E", energy_at_0))
 
 
@@ -563,7 +565,7 @@ def integral_values(branch: str, a_value: Exact | sp.Expr | None = None,
         value = canonical(sp.Add(*terms))
         if value.has(k, dk):
             raise ArithmeticError(f"{name} is not a function of the constants on the {branch} branch: {value}")
-        out[name] = sp.factor(value) if value.free_symbols else value
+        out[name] = factor(value) if value.free_symbols else value
     return out
 
 
@@ -648,7 +650,7 @@ def _periodic_residual(branch: str, kind: str, numbers: dict[sp.Symbol, sp.Ratio
     family = {name: v.xreplace(numbers) for name, v in periodic_family(kind, beta).items()}
     constants = {tau: numbers[tau], T: _tension(branch, a_, b_, family["lam"]).xreplace(numbers), E: family["E"]}
     state = [v.xreplace(constants) for v in lift(branch, a_, b_).values()]
-    rates = [[sp.diff(v, k), sp.diff(v, dk)] for v in state]
+    rates = [list(gradient(v, (k, dk))) for v in state]
     functions = [hamiltonian(a_, b_), *casimirs(a_, b_).values()]
     values = [v.xreplace(constants) for v in integral_values(branch, a_, b_).values()]
     field = static_system(a_, b_).rhs
@@ -666,9 +668,9 @@ def _periodic_residual(branch: str, kind: str, numbers: dict[sp.Symbol, sp.Ratio
         for point in points:
             u = mpmath.mpf(point.p) / point.q
             kv, dkv, ddkv = (mpmath.diff(curvature, u, order) for order in (0, 1, 2))
-            x, gradient = lifted(kv, dkv)
+            x, slopes = lifted(kv, dkv)
             scale = max([mpmath.mpf(1)] + [abs(v) for v in x])
-            left = [g[0] * dkv + g[1] * ddkv for g in gradient]
+            left = [g[0] * dkv + g[1] * ddkv for g in slopes]
             flow, integrals = balance(*x)
             worst = max([worst] + [abs(l - r) / scale for l, r in zip(left, flow)]
                         + [abs(r) / scale**2 for r in integrals])
