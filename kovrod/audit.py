@@ -140,8 +140,8 @@ def source_rows(name: str) -> tuple[Row, ...]:
 
     Raises ``KeyError`` for a row of a claim the module does not declare in :data:`SOURCES`.
 
-    >>> [row.number for row in source_rows("kovrod.kirchhoff")][:2]
-    ['4.1a', '4.1b']
+    >>> tuple(row.number for row in source_rows("kovrod.kirchhoff"))[:2]
+    ('4.1a', '4.1b')
     """
     from kovrod.paper import CLAIMS
 
@@ -160,8 +160,8 @@ def rows_for(number: str) -> list[Row]:
     In the order of :data:`SOURCES`; a claim no module covers has one ``not-checked`` row, a
     number that is no claim has none.
 
-    >>> [(row.status, row.via) for row in rows_for("4.1e")]
-    [('differs', 'projected balance laws')]
+    >>> tuple((row.status, row.via) for row in rows_for("4.1e"))
+    (('differs', 'projected balance laws'),)
     """
     from kovrod.paper import CLAIMS
 

@@ -644,8 +644,8 @@ def affine_solution(equations: Sequence[Poly], unknowns: Sequence[int]) -> list[
     there is none.
 
     >>> x, y, p = context(("x0", "x1", "x2")).gens()
-    >>> [(s.num, s.den) for s in affine_solution([p * x - y, x + y - 1], (0, 1))]
-    [(1, x2 + 1), (x2, x2 + 1)]
+    >>> tuple((s.num, s.den) for s in affine_solution([p * x - y, x + y - 1], (0, 1)))
+    ((1, x2 + 1), (x2, x2 + 1))
     """
     rows = _affine_rows(equations, unknowns)
     if rows is None or not equations:
@@ -663,8 +663,8 @@ def nullspace(rows: Sequence[Sequence[Poly]], n: int, one: Poly) -> list[list[Fr
     of the free columns 0 (the parametrisation of ``sympy.linsolve``); ``one`` is the ring's unit.
 
     >>> x, p = context(("x0", "x1")).gens()
-    >>> [[(f.num, f.den) for f in v] for v in nullspace([[p, -1, 0 * p]], 3, p**0)]
-    [[(1, x1), (1, 1), (0, 1)], [(0, x1), (0, 1), (1, 1)]]
+    >>> tuple(tuple((f.num, f.den) for f in v) for v in nullspace([[p, -1, 0 * p]], 3, p**0))
+    (((1, x1), (1, 1), (0, 1)), ((0, x1), (0, 1), (1, 1)))
     """
     pivots, m = _echelon([list(r) for r in rows], n, one)
     basis = []

@@ -313,8 +313,8 @@ def pushforward_residual(
     >>> s2 = System((y,), (2 * y,))
     >>> pushforward_residual(s1, s2, (x**2,))
     (0,)
-    >>> [canonical(r) for r in pushforward_residual(s1, s2, (x**3,))]
-    [x**3]
+    >>> tuple(canonical(r) for r in pushforward_residual(s1, s2, (x**3,)))
+    (x**3,)
     """
     if len(change) != len(target.variables):
         raise ValueError(

@@ -1,6 +1,7 @@
 """The documentation site (notebooks/site): MkDocs Material, the notebooks with their outputs, the API reference."""
 
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -67,3 +68,39 @@ def test_mkdocs_build_strict_with_the_executed_notebooks(repo_root, executed_not
     for page in ("your-own-rod", "reading-a-verdict", "work-precision"):
         assert (site / page / "index.html").is_file()
     assert (site / "work_precision.png").stat().st_size > 10_000
+
+
+def _reference_like(docstring):
+    """Lines of a docstring that Markdown reads as a reference link ``[text][label]``: ``][`` on a line, or a
+    line ending in ``]`` followed by one starting with ``[`` (Markdown joins them); mkdocs-autorefs then
+    fails the strict build on the unknown label.  Doctest outputs written as tuples avoid both."""
+    lines = [line.strip() for line in docstring.splitlines()]
+    return [line for line in lines if "][" in line] + [
+        f"{first} / {second}" for first, second in zip(lines, lines[1:])
+        if first.endswith("]") and second.startswith("[")]
+
+
+def test_no_docstring_reads_as_a_reference_link(repo_root):
+    """The cheap half of the strict build: every docstring of the package, without building the site."""
+    import ast
+
+    found = []
+    for path in sorted((repo_root / "kovrod").rglob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, (ast.Module, ast.ClassDef, ast.FunctionDef, ast.AsyncFunctionDef)):
+                docstring = ast.get_docstring(node, clean=False)
+                found += [f"{path.relative_to(repo_root)}: {line}" for line in _reference_like(docstring or "")]
+    assert found == []
+
+
+def test_the_reference_link_detector_sees_both_forms():
+    assert _reference_like(">>> [x for x in y][:2]\n('a',)") == [">>> [x for x in y][:2]"]
+    assert _reference_like(">>> [f(x) for x in y]\n[('a', 1)]") == [">>> [f(x) for x in y] / [('a', 1)]"]
+    assert _reference_like(">>> tuple(f(x) for x in y)\n(('a', 1),)") == []
+
+
+def test_every_module_is_in_the_api_reference(repo_root):
+    listed = set(re.findall(r"^::: (\S+)$", (repo_root / SITE / "docs" / "api.md").read_text(), re.M))
+    modules = {"kovrod." + ".".join(path.relative_to(repo_root / "kovrod").with_suffix("").parts)
+               for path in (repo_root / "kovrod").glob("*.py") if path.stem not in ("__init__", "__main__")}
+    assert modules - listed == set()

@@ -18,9 +18,10 @@ prints one line and exits 3: the input was valid).
 
 >>> from kovrod.report import Query
 >>> result = report(Query(a="1/3", b=1))
->>> [(c.subjects[0], c.status, c.method) for c in result.checks if c.subjects[0] == "C4"]
-[('C4', 'refuted', 'symbolic'), ('C4', 'refuted', 'numeric')]
->>> result.data["drift"]["digits30"]["H"]["within_bound"]
+>>> tuple((c.subjects[0], c.status, c.method) for c in result.checks if c.subjects[0] == "C4")
+(('C4', 'refuted', 'symbolic'), ('C4', 'refuted', 'numeric'))
+>>> at30 = result.data["drift"].get("digits30")
+>>> at30["H"].get("within_bound")
 True
 """
 

@@ -92,8 +92,8 @@ def fig6_curves(source: str = "auto") -> list[Curve]:
     and ``4.1-list`` of :mod:`kovrod.paper`; ``"auto"``: the catalogue when
     :mod:`kovrod.cases` is installed.
 
-    >>> [c.label for c in fig6_curves("paper") if c.provenance == "derived"]
-    ['Steklov-Bobylev b = 2a (derived)', 'Steklov-Bobylev b = 2 (derived)']
+    >>> tuple(c.label for c in fig6_curves("paper") if c.provenance == "derived")
+    ('Steklov-Bobylev b = 2a (derived)', 'Steklov-Bobylev b = 2 (derived)')
     """
     if source == "auto":
         source = "catalogue" if importlib.util.find_spec("kovrod.cases") is not None else "paper"
@@ -112,8 +112,8 @@ def curve_branches(curve: Curve, a_range: Sequence[float], b_range: Sequence[flo
     ``b`` does not occur) and each real branch is sampled; two equations: the
     exact common solutions.
 
-    >>> [p.tolist() for p in curve_branches(Curve("K", (A_SYMBOL - 1 / sp.Integer(2), B_SYMBOL - 1), ""), (0, 1), (0, 2))]
-    [[[0.5, 1.0]]]
+    >>> tuple(p.tolist() for p in curve_branches(Curve("K", (A_SYMBOL - 1 / sp.Integer(2), B_SYMBOL - 1), ""), (0, 1), (0, 2)))
+    ([[0.5, 1.0]],)
     """
     (a0, a1), (b0, b1) = a_range, b_range
 

@@ -24,7 +24,8 @@ def strip(rod: Rod, width: float, director: int = 1) -> tuple[np.ndarray, np.nda
 
     >>> from kovrod.shape import reconstruct
     >>> rod = reconstruct(lambda s: np.zeros((len(s), 3)), np.linspace(0, 1, 3))  # straight along e3
-    >>> [x.tolist() for x in strip(rod, 0.5)][0]
+    >>> x, y, z = strip(rod, 0.5)
+    >>> x.tolist()
     [[-0.5, -0.5, -0.5], [0.5, 0.5, 0.5]]
     """
     if director not in (1, 2):

@@ -6,8 +6,8 @@ comparison (labelled "as printed").  matplotlib is imported inside the
 functions only (extra ``plot``).
 
 >>> a_values, curves = condition_curves([0, sp.Rational(1, 2)], count=3)
->>> [round(float(x), 3) for x in curves[("binormal", sp.Rational(1, 2))]]
-[0.25, 1.125, 2.0]
+>>> tuple(round(float(x), 3) for x in curves[("binormal", sp.Rational(1, 2))])
+(0.25, 1.125, 2.0)
 """
 
 from __future__ import annotations
