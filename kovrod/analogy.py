@@ -136,8 +136,9 @@ def analogy_check(analogy: Analogy, I: tuple | None = None, Xj: sp.Expr | None =
     source = euler_poisson(values, analogy.centre_of_mass(Xj))
     residuals = pushforward_residual(source, static_system(a_value, b_value),
                                      analogy.change(values, Xj, time_scale), scale=time_scale)
+    scale = "s = t" if time_scale == 1 else f"s = {time_scale} t"
     return identity_check("analogy", ["Euler-Poisson", "static"],
-                          f"{analogy.label()}, s = {time_scale} t maps the top onto the rod "
+                          f"{analogy.label()}, {scale} maps the top I = ({', '.join(map(str, values))}) onto the rod "
                           f"(a, b) = ({a_value}, {b_value})", residuals)
 
 
@@ -190,12 +191,12 @@ def kovalevskaya_rows() -> list:
         printed = expanded(CLAIMS[number].expr)
         factor = rescaling(pulled, printed)
         if factor is None:
-            check = identity_check("equivalent", [f"({number})"], f"mapped {name} is a multiple of ({number})",
+            check = identity_check("equivalent", [number], f"mapped {name} is a multiple of ({number})",
                                    [pulled - printed])
             rows.append(Row(number, "differs", pulled, f"the mapped top integral {name} is not a multiple "
                                                        f"of the print", check))
             continue
-        check = identity_check("equivalent", [f"({number})", name],
+        check = identity_check("equivalent", [number, name],
                                f"{name} of the top = ({factor}) * printed ({number}) under {KOVALEVSKAYA_MAP.label()}",
                                [pulled - factor * printed])
         rows.append(Row(number, "equivalent-up-to", pulled,

@@ -66,8 +66,10 @@ class Row:
 
 
 def _sides(value: Any) -> list[sp.Expr]:
+    """The expressions compared: an equation ``lhs = rhs`` as ``rhs - lhs``, so that for equations solved
+    for the same quantity (``g3 = P`` printed, ``g3 = D`` derived) printed minus derived is ``P - D``."""
     if isinstance(value, sp.Eq):
-        return [value.lhs - value.rhs]
+        return [value.rhs - value.lhs]
     if isinstance(value, sp.MatrixBase):
         return list(value)
     if isinstance(value, (list, tuple)):
@@ -125,7 +127,7 @@ def compare(number: str, printed: Any, derived: Any, *, renaming: str = "",
         residuals = [x - y for x, y in zip(_sides(printed), _sides(derived))]
         if len(_sides(printed)) != len(_sides(derived)):
             return Row(number, "differs", derived, describe_difference(printed, derived), via=via)
-    check = identity_check("equivalent", [f"({number})"], f"printed ({number}) = derived", list(residuals),
+    check = identity_check("equivalent", [number], f"printed ({number}) = derived", list(residuals),
                            role="paper comparison")
     if check.status == "proved":
         return Row(number, "equivalent-up-to" if renaming else "agrees", derived, renaming, check, via)

@@ -673,7 +673,8 @@ def report(query: Query) -> Report:
     )
     meeting = steklov_meeting_point()
     checks = Step("Checks: the analogy (3.1), the Steklov-Bobylev lines, the restrictions",
-                  equations=[Equation("b = 2a and b = 2 meet at", meeting["point"], note=meeting["reading"])],
+                  equations=[Equation(sp.Tuple(a, b), sp.Tuple(*meeting["point"]),
+                                     note="where b = 2a and b = 2 meet: " + meeting["reading"])],
                   checks=[analogy_check(PAPER_31), steklov_check(), invariant_manifold_check(1, a, 2 * a),
                           invariant_manifold_check(2, a, 2), free_rod_check(), *goryachev_chaplygin_checks()])
     data = {"cases": rows, "steklov_meeting_point": meeting}

@@ -213,7 +213,7 @@ def _integral_evidence(rod: Rod, weight: int, level: bool) -> list[Evidence]:
     if not found:
         generated = "H, |g|^2 and the integrals of the whole space" if level else "H, m.g, |g|^2"
         claim = f"no polynomial integral{label} of weight <= {weight} beyond products of {generated}"
-        check = Check("search", ("search",), claim, "proved", "symbolic",
+        check = Check("search", ("polynomial integrals",), claim, "proved", "symbolic",
                       "exact null spaces of the Lie-derivative matrices (kovrod.search)")
         return [Evidence("tried", f"no further polynomial integral{label} up to weight {weight}", (check,))]
     out = []

@@ -166,7 +166,7 @@ def inertia_torque(a_value: Param = a) -> sp.ImmutableMatrix:
 def euler_check(a_value: Param = a) -> Check:
     """Prove that the inertia torque is the time derivative of the angular momentum ``I w``."""
     residuals = inertia_torque(a_value) - derivative(inertia_matrix(a_value) * vec(W), "t")
-    return identity_check("equivalent", ["(2.8b)", "section"],
+    return identity_check("equivalent", ["2.8b", "section"],
                           "a d1 x d1_tt + d2 x d2_tt = d/dt (w1 d1 + a w2 d2 + (1 + a) w3 d3)", list(residuals))
 
 

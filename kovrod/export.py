@@ -210,7 +210,7 @@ _WORDS = {"proved": ("proved", "proved"),
           "negative control refuted as designed": ("negative control refuted as designed",
                                                    "negative controls refuted as designed"),
           "undecided": ("undecided", "undecided"),
-          "refuted claim": ("claim refuted with a witness", "claims refuted with a witness"),
+          "refuted claim": ("claim refuted", "claims refuted"),  # the witness, where there is one, is on the check
           "negative control not refuted": ("negative control not refuted (a defect)",
                                            "negative controls not refuted (a defect)")}
 

@@ -255,8 +255,8 @@ def report(query: Query) -> Report:
             "Every coefficient of dC4/ds (a polynomial in k, g) must vanish; the polynomial system in the\n"
             "parameters is solved exactly.  The same for the family with unknown coefficients u, v.",
             equations=[Equation("C4", c4, "3.3d"), Equation("F(u, v)", family)]
-            + [Equation("C4 conserved at", tuple(sol.items())) for sol in at_c4]
-            + [Equation("F(u, v) conserved at", tuple(sol.items())) for sol in at_family],
+            + [Equation(sp.Tuple(*sol), sp.Tuple(*sol.values()), note=f"{name} is conserved here")
+               for name, found in (("C4", at_c4), ("F(u, v)", at_family)) for sol in found],
         ))
         data["conditions"] = {"C4": [dict(s) for s in at_c4], "F(u,v)": [dict(s) for s in at_family],
                               "F": family}

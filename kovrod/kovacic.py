@@ -343,7 +343,7 @@ def kovacic(r: sp.Expr | str, x: sp.Symbol = X) -> Result:
         tried.append(3)
         if (found := _case3(r, poles, infinity, x)) is not None:
             return found
-    return Result(4, "SL(2, C)", detail=f"cases tried: {tried or 'none (necessary conditions fail)'}")
+    return Result(4, "SL(2, C)", detail=f"cases tried: {', '.join(map(str, tried)) or 'none (necessary conditions fail)'}")
 
 
 def summary(result: Result) -> dict[str, Any]:

@@ -518,10 +518,10 @@ def obstruction(a: Exact | sp.Expr, b: Exact | sp.Expr) -> Check:
                          "differences": [str(d) for d in v.differences], "reason": v.reason} for v in verdicts],
              "scope": SCOPE}
     if obstructed and derivation_ok:
-        return Check("nonintegrable", ["nonintegrability"], claim, "proved", "symbolic",
+        return Check("nonintegrable", ["planar elastica"], claim, "proved", "symbolic",
                      "non-integrable (proved): " + "; ".join(lines), extra=extra)
     why = "" if derivation_ok else " (a derivation step was not proved)"
-    return Check("nonintegrable", ["nonintegrability"], claim, "undecided", "symbolic",
+    return Check("nonintegrable", ["planar elastica"], claim, "undecided", "symbolic",
                  "no obstruction along this solution" + why + ": " + "; ".join(lines), extra=extra)
 
 

@@ -492,10 +492,12 @@ def _reference_count() -> int:
 
 
 def _balance_equations(bal: Balance, index: int) -> list[Equation]:
-    exponents = ", ".join(f"({sp.factor(f)})" + (f"^{m}" if m > 1 else "") for f, m in bal.factors)
+    # the characteristic polynomial as the product of its factors over the parameters' field (unevaluated)
+    exponents = sp.Mul(*(sp.Pow(sp.factor(f), m, evaluate=False) if m > 1 else sp.factor(f) for f, m in bal.factors),
+                       evaluate=False)
     size = f"{bal.count} points" if bal.dimension == 0 else f"a family of dimension {bal.dimension}"
     return [Equation(f"balance {index}", tuple(sp.Eq(g, 0) for g in bal.basis), note=size),
-            Equation(f"chi_{index}(rho)", sp.Symbol(exponents), note="Kovalevskaya exponents: roots")]
+            Equation(f"chi_{index}(rho)", exponents, note="Kovalevskaya exponents: its roots")]
 
 
 def _structure_checks(bal: Balance, index: int) -> list[Check]:

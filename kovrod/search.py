@@ -1090,7 +1090,7 @@ def _combination_check(target_name: str, target: sp.Expr, basis: list[sp.Expr], 
     solution = sp.solve(equations, unknowns, dict=True)
     values = solution[0] if solution else {u: 0 for u in unknowns}
     values = {u: values.get(u, 0) for u in unknowns}
-    combination = " + ".join(f"({values[u]}) {n}" for u, n in zip(unknowns, names))
+    combination = str(sp.Add(*(values[u] * sp.Symbol(n) for u, n in zip(unknowns, names)))).replace("*", " ")
     return identity_check("combination", [target_name, *names], f"{target_name} = {combination}",
                           [target - sum(values[u] * f for u, f in zip(unknowns, basis))])
 
@@ -1189,7 +1189,7 @@ def report(query: Query) -> Report:
             "Where the coefficient matrix loses rank (every candidate verified by an exact rank computation);\n"
             "each condition is an expression equal to zero, with the lowest weight at which it appears."
             + ("\nPlaces already found for the whole space are not repeated." if level else ""),
-            [Equation(" , ".join(str(e) for e in comp.equations), 0, note=f"{comp.kind}, weight {comp.weight}")
+            [Equation(" = 0, ".join(str(e) for e in comp.equations), 0, note=f"{comp.kind}, weight {comp.weight}")
              for comp in found]))
         for comp in found:
             if comp.kind == "algebraic point":

@@ -870,7 +870,8 @@ def _branch_block(name: str, a_: Param, b_: Param):
         equations=[Equation(str(x), v) for x, v in ansatz.items()]
         + [Equation(str(x), v, n) for x, v, n in zip(G, r.forces, ("4.3a", "4.3b", "4.3c") if r.j == 0 else ("", "", ""))]
         + [Equation("0", r.compatibility, "4.4" if r.j == 0 else "4.4'"),
-           Equation("condition", r.condition, note=f"here: {condition_here}")],
+           Equation("condition", r.condition,
+                    note="" if condition_here == r.condition else f"here: {condition_here}")],
         checks=[first],
     )
     point = branch_point(name, a_, b_)

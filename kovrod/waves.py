@@ -234,9 +234,9 @@ def reduction_checks(a_value: Param = a, b_value: Param = b, c_value: Param = c)
     return [
         identity_check("equivalent", ["ansatz"], "w = -c k and v = -c d3 satisfy both compatibility conditions",
                        list(equations["frame"]) + list(equations["position"])),
-        identity_check("equivalent", ["(5.2a)"], "the force balance (2.8a) is d/dchi g~ = 0 (space vector)",
+        identity_check("equivalent", ["5.2a"], "the force balance (2.8a) is d/dchi g~ = 0 (space vector)",
                        list(equations["force"] - derivative(force, "s"))),
-        identity_check("equivalent", ["(5.2b)"], "the moment balance (2.8b) is d/dchi m~ + d3 x g~ = 0",
+        identity_check("equivalent", ["5.2b"], "the moment balance (2.8b) is d/dchi m~ + d3 x g~ = 0",
                        list(equations["moment"] - derivative(moment, "s") - cross(E3, force))),
     ]
 
@@ -589,9 +589,9 @@ def localization_checks() -> list[Check]:
     printed, from_law = _printed_localization()
     derived = conditions()["binormal"]
     return [
-        identity_check("equivalent", ["(5.3)", "(5-loc)"], "the printed (5.3) with b~ = 2 a~ gives the derived binormal curve",
+        identity_check("equivalent", ["5.3", "5-loc"], "the printed (5.3) with b~ = 2 a~ gives the derived binormal curve",
                        [from_law - derived], role="paper comparison"),
-        identity_check("equivalent", ["(5-loc)"], "the printed curve 2b = a + 2c^2(a + 1) is the derived binormal curve "
+        identity_check("equivalent", ["5-loc"], "the printed curve 2b = a + 2c^2(a + 1) is the derived binormal curve "
                        "(same coefficient of b)", [(printed.lhs - printed.rhs) - 2 * derived], role="paper comparison"),
     ]
 
@@ -606,7 +606,7 @@ def audit_rows() -> list:
     equations = travelling_equations()
     balance = list(equations["force"] - derivative(force, "s")) + list(
         equations["moment"] - derivative(moment, "s") - cross(E3, force))
-    reduced = identity_check("equivalent", ["(5.2)"], "(2.8) under the ansatz is d/dchi g~ = 0, d/dchi m~ + d3 x g~ = 0",
+    reduced = identity_check("equivalent", ["5.2"], "(2.8) under the ansatz is d/dchi g~ = 0, d/dchi m~ + d3 x g~ = 0",
                              balance)
     printed_loc = CLAIMS["5-loc"].expr
     derived_b = solve_linear(conditions()["binormal"], b)

@@ -119,3 +119,11 @@ def test_claims_are_built_on_first_access():
     assert claims["q"].expr == 2 and claims["q"] is claims["q"] and built == [2]
     with pytest.raises(KeyError):
         claims["r"]
+
+
+def test_an_equation_differs_by_printed_minus_derived_right_hand_sides():
+    """``g3 = P`` printed against ``g3 = D`` derived: the difference is ``P - D`` (not the residuals' ``D - P``)."""
+    y, x = sp.symbols("y x")
+    assert describe_difference(sp.Eq(y, x + 1), sp.Eq(y, x)) == "printed - derived = 1"
+    # compared as rhs - lhs: x + y printed, x - y derived
+    assert describe_difference(sp.Eq(y, x + 2 * y), sp.Eq(y, x)) == "sign of the term y: printed +(y), derived -(y)"

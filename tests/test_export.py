@@ -48,7 +48,7 @@ def test_text_reads_as_a_derivation_with_summary():
     assert "z: x = 1" in text
     assert "[refuted] equivalent (demo): x = 0" in text
     assert text.splitlines()[-1] == ("2 checks: 1 proved, 0 paper claims that differ, "
-                                     "0 negative controls refuted as designed, 0 undecided, 1 claim refuted with a witness")
+                                     "0 negative controls refuted as designed, 0 undecided, 1 claim refuted")
 
 
 def test_render_dispatch_and_unknown_format():

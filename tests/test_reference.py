@@ -6,7 +6,11 @@ commit 21ad735, before the polynomial layer existed (sympy's own arithmetic deci
 the flint engine reproduced them field by field (branch issue-13, commit c333ece).  The output format
 then changed on purpose (each check stored once with an id, measured numbers as JSON numbers, roles,
 ``local_error``; issues 12 and 16), so the files were rewritten once from the merged code; from then on
-they pin the outputs against any change of engine or ground types.
+they pin the outputs against any change of engine or ground types.  They were rewritten a second time
+after four deliberate changes of wording (an equation's difference as printed minus derived right-hand
+sides, check subjects without parentheses, the analogy's claim naming the top, a linear combination
+written as sympy writes it); the changes of the random witness points that follow from the new subjects
+(the points are seeded by the check's text) were the only other differences, each listed and inspected.
 Both runs are repeated here with sympy's integers on flint (the default when python-flint is
 installed) and on plain Python integers, so neither the engine nor the ground types may change a
 single field.
