@@ -321,7 +321,6 @@ class Field:
 
     def from_ring(self, f: PolyElement, indices: Sequence[int]) -> tuple[Poly, Poly]:
         """An element of ``K[x_indices]`` as ``(numerator, denominator)``: flint numerator and ``Q[p]`` denominator."""
-        n = self.nvars
         terms = []
         for monomial, coeff in f.terms():
             numer, denom = self._from_scalar(coeff)

@@ -21,7 +21,7 @@ from collections.abc import Sequence
 
 import flint
 
-from kovrod.poly import Poly
+from kovrod.poly import Poly, echelon
 
 
 def rational_nullspace(matrix: flint.fmpq_mat) -> list[list[flint.fmpq]]:
@@ -93,30 +93,10 @@ def _annihilates(row: list[flint.fmpq_poly], cleared: list[flint.fmpq_poly]) -> 
 def echelon_nullspace(rows: list[list[flint.fmpq_poly]], n: int) -> list[list[tuple[flint.fmpq_poly, flint.fmpq_poly]]]:
     """The null space of a matrix over Q[t] (dense rows) read off its reduced echelon form over Q(t).
 
-    Fraction-free Gauss-Jordan elimination with Bareiss' exact division by
-    the previous pivot (every entry stays a minor, so degrees grow linearly),
-    on dense ``fmpq_poly`` (the quotient is exact, so ``//`` is the division);
-    the pivot columns are those of the reduced row echelon form.
+    :func:`kovrod.poly.echelon` (fraction-free, Bareiss) on dense ``fmpq_poly``; the pivot columns
+    are those of the reduced row echelon form.
     """
-    m = [list(r) for r in rows]
-    pivots: list[int] = []
-    previous = flint.fmpq_poly([1])
-    for j in range(n):
-        done = len(pivots)
-        if done == len(m):
-            break
-        i = next((i for i in range(done, len(m)) if m[i][j]), None)
-        if i is None:
-            continue
-        m[done], m[i] = m[i], m[done]
-        top = m[done]
-        p = top[j]
-        for k, row in enumerate(m):
-            if k != done:
-                e = row[j]
-                m[k] = [(p * x - e * y) // previous if e else (p * x) // previous for x, y in zip(row, top)]
-        previous = p
-        pivots.append(j)
+    pivots, m = echelon(rows, n, flint.fmpq_poly([1]))
     zero, unit = flint.fmpq_poly([]), flint.fmpq_poly([1])
     basis = []
     for f in (j for j in range(n) if j not in pivots):

@@ -15,12 +15,15 @@ would round must refuse instead.
 
 from __future__ import annotations
 
+import functools
+import inspect
 import numbers
 import operator
 import re
 import sys
+from collections.abc import Callable, MutableMapping
 from fractions import Fraction
-from typing import Union
+from typing import Any, Union
 
 import sympy as sp
 
@@ -197,4 +200,35 @@ def fold(a: Exact, b: Exact) -> tuple[sp.Rational, sp.Rational]:
     return a_value, b_value
 
 
-__all__ = ["MAX_DIGITS", "InputError", "echo", "exact", "parameter", "fold", "parse_number", "positive", "stiffness"]
+def derived_once(function: Callable[..., Any], prepare: Callable[[MutableMapping[str, Any]], None] | None = None
+                 ) -> Callable[..., Any]:
+    """``function`` cached on its bound arguments with the defaults filled in (``prepare`` may first
+    rewrite them in place, e.g. parse user values), so ``f()`` and ``f(a, b)`` are one derivation, not
+    two (``functools.cache`` keys on the arguments as passed).  Dict results are returned as copies, so
+    the cache cannot be mutated.
+
+    >>> calls = []
+    >>> @derived_once
+    ... def square(x=3):
+    ...     calls.append(x)
+    ...     return x * x
+    >>> square(), square(3), square(x=3), calls
+    (9, 9, 9, [3])
+    """
+    signature = inspect.signature(function)
+    body = functools.cache(function)
+
+    @functools.wraps(function)
+    def wrapper(*args: Any, **kwargs: Any) -> Any:
+        bound = signature.bind(*args, **kwargs)
+        bound.apply_defaults()
+        if prepare is not None:
+            prepare(bound.arguments)
+        result = body(*bound.args, **bound.kwargs)
+        return dict(result) if isinstance(result, dict) else result
+
+    return wrapper
+
+
+__all__ = ["MAX_DIGITS", "InputError", "derived_once", "echo", "exact", "parameter", "fold", "parse_number", "positive",
+           "stiffness"]

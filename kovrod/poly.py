@@ -22,6 +22,7 @@ from __future__ import annotations
 import math
 from collections.abc import Iterable, Sequence
 from functools import cache
+from typing import Any
 
 import flint
 import sympy as sp
@@ -612,9 +613,17 @@ def _affine_rows(equations: Sequence[Poly], unknowns: Sequence[int]) -> list[lis
     return rows
 
 
-def _echelon(rows: list[list[Poly]], width: int, one: Poly) -> tuple[list[int], list[list[Poly]]]:
+def echelon(rows: Sequence[Sequence[Any]], width: int, one: Any) -> tuple[list[int], list[list[Any]]]:
     """The pivot columns and rows of the reduced row echelon form of ``rows`` over the fraction field
-    of the coefficients (fraction-free Gauss-Jordan elimination with Bareiss' exact division)."""
+    of the entries' ring (fraction-free Gauss-Jordan elimination with Bareiss' exact division: every
+    entry stays a minor, so degrees grow linearly).  The entries are flint polynomials whose ``/`` is
+    exact division (``fmpq_mpoly``, ``fmpq_poly``); ``one`` is the ring's unit.  Zero rows are dropped.
+
+    >>> import flint
+    >>> t = flint.fmpq_poly([0, 1])
+    >>> echelon([[t, t**2], [t + 1, t]], 2, t**0)[0]
+    [0, 1]
+    """
     m = [list(r) for r in rows if any(r)]
     pivots: list[int] = []
     previous = one
@@ -651,7 +660,7 @@ def affine_solution(equations: Sequence[Poly], unknowns: Sequence[int]) -> list[
     if rows is None or not equations:
         return None
     n = len(unknowns)
-    pivots, m = _echelon(rows, n + 1, equations[0].context().constant(1))
+    pivots, m = echelon(rows, n + 1, equations[0].context().constant(1))
     if pivots != list(range(n)):
         return None
     return [Fraction(-row[n], row[i]) for i, row in enumerate(m[:n])]
@@ -666,7 +675,7 @@ def nullspace(rows: Sequence[Sequence[Poly]], n: int, one: Poly) -> list[list[Fr
     >>> tuple(tuple((f.num, f.den) for f in v) for v in nullspace([[p, -1, 0 * p]], 3, p**0))
     (((1, x1), (1, 1), (0, 1)), ((0, x1), (0, 1), (1, 1)))
     """
-    pivots, m = _echelon([list(r) for r in rows], n, one)
+    pivots, m = echelon([list(r) for r in rows], n, one)
     basis = []
     for f in (j for j in range(n) if j not in pivots):
         vector = [Fraction(one * 0, one)] * n
@@ -691,7 +700,7 @@ def affine_consistent(equations: Sequence[Poly], unknowns: Sequence[int]) -> boo
     if not rows:
         return True
     n = len(unknowns)
-    return n not in _echelon(rows, n + 1, equations[0].context().constant(1))[0]
+    return n not in echelon(rows, n + 1, equations[0].context().constant(1))[0]
 
 
 def rational_points(equations: Sequence[Poly], positive: Sequence[int] = ()) -> list[tuple[flint.fmpq, ...]] | None:

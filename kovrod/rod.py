@@ -17,16 +17,13 @@ True
 
 from __future__ import annotations
 
-import functools
-import inspect
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-from functools import cache
 from typing import TYPE_CHECKING, Any
 
 import sympy as sp
 
-from kovrod.params import Exact, InputError, Param, fold, stiffness
+from kovrod.params import Exact, InputError, Param, derived_once, fold, stiffness
 from kovrod.symbols import a as A_SYMBOL
 from kovrod.symbols import b as B_SYMBOL
 
@@ -67,19 +64,10 @@ def exact_parameters(function: Callable[..., Any]) -> Callable[..., Any]:
     >>> product("1/2", "0.5"), product()
     (1/4, a*b)
     """
-    signature = inspect.signature(function)
-    body = cache(function)
-
-    @functools.wraps(function)
-    def wrapper(*args: Any, **kwargs: Any) -> Any:
-        bound = signature.bind(*args, **kwargs)
-        bound.apply_defaults()
-        values = bound.arguments
+    def parse(values: dict[str, Any]) -> None:
         values["a_value"], values["b_value"] = stiffness(values["a_value"], values["b_value"])
-        result = body(*bound.args, **bound.kwargs)
-        return dict(result) if isinstance(result, dict) else result
 
-    return wrapper
+    return derived_once(function, parse)
 
 
 @dataclass(frozen=True)

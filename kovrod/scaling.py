@@ -24,8 +24,6 @@ from __future__ import annotations
 
 import sympy as sp
 
-from kovrod.checks import identity_check
-
 # Dimensions: mass, length, time.
 M, L, T = sp.symbols("M L T", positive=True)
 # The section's quantities of (2.3)-(2.7): moments of inertia, area, torsion constant, density, moduli.
@@ -67,7 +65,7 @@ def circle_scaled_radius() -> sp.Expr:
 
 def audit_rows() -> list:
     """The prose of section 2.3 and the remarks on special points, against the derivations."""
-    from kovrod.audit import Row, compare
+    from kovrod.audit import compare
     from kovrod.cases import CASES, convert, steklov_meeting_point
     from kovrod.paper import CLAIMS
 

@@ -29,9 +29,7 @@ a*c**2 - 2*a + b - c**2
 
 from __future__ import annotations
 
-import functools
-import inspect
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from functools import cache
 from typing import TYPE_CHECKING, Any
 
@@ -42,7 +40,7 @@ from kovrod.checks import Check, identity_check
 from kovrod.dynamics import RATES, V, W, derivative, dynamic_equations, inertia_matrix
 from kovrod.frame import E1, E2, E3, cross, vec
 from kovrod.kirchhoff import static_system, stiffness_matrix
-from kovrod.params import Exact, InputError, Param, parameter, stiffness
+from kovrod.params import Exact, InputError, Param, derived_once, parameter, stiffness
 from kovrod.symbols import DG, DK, G, K, STATE, a, b, c
 from kovrod.system import System, canonical, pushforward_residual
 
@@ -50,24 +48,6 @@ if TYPE_CHECKING:
     from kovrod.report import Query, Report
 
 chi = sp.Symbol("chi", real=True)
-
-
-def _derived_once(function: Callable) -> Callable:
-    """``functools.cache`` keyed on the bound arguments with defaults filled in.
-
-    ``f()`` and ``f(a, b, c)`` are then one derivation, not two (``cache`` keys on the arguments
-    as passed).
-    """
-    signature = inspect.signature(function)
-    body = cache(function)
-
-    @functools.wraps(function)
-    def wrapper(*args: Any, **kwargs: Any) -> Any:
-        bound = signature.bind(*args, **kwargs)
-        bound.apply_defaults()
-        return body(*bound.args)
-
-    return wrapper
 
 
 def speed(value: Exact | sp.Expr | None = None) -> Param:
@@ -90,7 +70,7 @@ def speed(value: Exact | sp.Expr | None = None) -> Param:
     return number
 
 
-@_derived_once
+@derived_once
 def ansatz(c_value: Param = c) -> dict[sp.Symbol, sp.Expr]:
     """The travelling-wave substitution for the symbols of :mod:`kovrod.dynamics`.
 
@@ -120,7 +100,7 @@ def ansatz(c_value: Param = c) -> dict[sp.Symbol, sp.Expr]:
     return mapping
 
 
-@_derived_once
+@derived_once
 def travelling_equations(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> dict[str, sp.ImmutableMatrix]:
     """The dynamic equations (2.8) and the compatibility conditions under the ansatz (rows ``= 0``).
 
@@ -132,7 +112,7 @@ def travelling_equations(a_value: Param = a, b_value: Param = b, c_value: Param 
             for name, rows in dynamic_equations(a_value, b_value).items()}
 
 
-@_derived_once
+@derived_once
 def shifted_force(c_value: Param = c) -> sp.ImmutableMatrix:
     """Body components of ``g~ = g + c v`` (``v`` the velocity), i.e. ``g - c^2 d3`` (paper's (5.1a)).
 
@@ -142,7 +122,7 @@ def shifted_force(c_value: Param = c) -> sp.ImmutableMatrix:
     return sp.ImmutableMatrix((vec(G) + c_value * vec(V)).xreplace(ansatz(c_value)))
 
 
-@_derived_once
+@derived_once
 def modified_moment(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> sp.ImmutableMatrix:
     """Body components of ``m~ = m + c I w`` (``I w`` the angular momentum density) (paper's (5.1b)).
 
@@ -153,7 +133,7 @@ def modified_moment(a_value: Param = a, b_value: Param = b, c_value: Param = c) 
     return sp.ImmutableMatrix(moment.xreplace(ansatz(c_value)).applyfunc(sp.expand))
 
 
-@_derived_once
+@derived_once
 def effective_stiffness(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     """The diagonal of the effective constitutive law ``m~ = B~ k`` (paper's (5.3)).
 
@@ -172,7 +152,7 @@ def effective_stiffness(a_value: Param = a, b_value: Param = b, c_value: Param =
     return tuple(canonical(law[i, i]) for i in range(3))
 
 
-@_derived_once
+@derived_once
 def effective_ratios(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> tuple[sp.Expr, sp.Expr]:
     """The stiffness ratios ``(a~, b~)`` of the wave, normalised by its d1 stiffness ``1 - c^2``.
 
@@ -209,7 +189,7 @@ def _parameters(*values: Param) -> tuple[sp.Symbol, ...]:
     return tuple(p for p in (a, b, c) if any(sp.sympify(v).has(p) for v in values))
 
 
-@_derived_once
+@derived_once
 def travelling_system(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> System:
     """The travelling-wave equations solved for the ``chi``-derivatives: a System in ``(k, g)``.
 
@@ -241,7 +221,7 @@ def reduction_checks(a_value: Param = a, b_value: Param = b, c_value: Param = c)
     ]
 
 
-@_derived_once
+@derived_once
 def static_change(a_value: Param = a, b_value: Param = b,
                   c_value: Param = c) -> tuple[tuple[sp.Expr, ...], tuple[sp.Expr, ...]]:
     """The change of variables wave -> static rod, ``(k, g~ / B~1)``, and its inverse (static -> wave).

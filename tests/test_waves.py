@@ -236,10 +236,13 @@ def test_cli_json_and_refusal():
 
 
 def test_derivations_are_shared_between_call_forms():
-    """``f()``, ``f(a, b, c)`` and keyword calls are one cached derivation (the same object)."""
+    """``f()``, ``f(a, b, c)`` and keyword calls are one cached derivation (the same objects; a dict is
+    handed out as a fresh copy of the cached one, so its values are the cached objects)."""
     from kovrod import waves
 
-    assert waves.travelling_equations() is waves.travelling_equations(a, b, c)
+    first, second = waves.travelling_equations(), waves.travelling_equations(a, b, c)
+    assert first is not second and list(first) == list(second)
+    assert all(x is y for x, y in zip(first.values(), second.values()))
     assert waves.modified_moment() is waves.modified_moment(a, b_value=b)
     assert waves.shifted_force() is waves.shifted_force(c_value=c)
     assert waves.static_change() is not waves.static_change(a, b, sp.Rational(1, 2))
