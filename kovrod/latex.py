@@ -110,16 +110,32 @@ def escape(text: str) -> str:
     return "".join(replacements.get(char, char) for char in text)
 
 
+def label(text: str) -> str:
+    """An equation label or a number range as text: a prime as in mathematics, a range with an en dash.
+
+    >>> label("3.2'"), label("2.8-a"), label("177-232")
+    ("3.2$'$", '2.8-a', '177--232')
+    """
+    base = text.rstrip("'")
+    primes = len(text) - len(base)
+    base = re.sub(r"(?<=\d)-(?=\d)", "--", base)
+    return escape(base) + (f"${chr(39) * primes}$" if primes else "")
+
+
 # ---------------------------------------------------------------- prose
 
 _TOKEN = re.compile(r"""
   (?P<ws>\s+)
- |(?P<ref>\d+\.\d+[a-z]'?(?![A-Za-z0-9]))
+ |(?P<ref>(?<![\w^*/.])(?:\d+\.\d+[a-z]'?|\d+\.\d+'|\d+\.\d+-[a-z]{1,4}'?|\d+-[a-z]{3,4}'?)(?![A-Za-z0-9']))
+ |(?P<sup>[²³])
+ |(?P<range>(?<![\w^*/.+\-])\d+-\d+(?![\w.]))
+ |(?P<derivative>(?<![A-Za-z])d[A-Za-z]?/d(?:[a-z]|chi|tau|phi)(?![A-Za-z0-9]))
+ |(?P<quoted>(?:(?<=[\[(,])|(?<=[\[(,]\s))'[^'\n]*'(?=[,\])]))
  |(?P<word>[A-Za-zφπλμτχκγρσωαθ][A-Za-z0-9_]*(?:~\d*)?(?:'+(?![A-Za-z]))?(?:\.[A-Za-z][A-Za-z0-9_]*~?)*)
  |(?P<num>\d+(?:\.\d+)?(?:e-?\d+)?)
  |(?P<op>\*\*|<=|>=|!=|->|==|[=+\-*/^<>|])
  |(?P<open>[(\[{])
- |(?P<close>[)\]}])
+ |(?P<close>[)\]}](?:_[A-Za-z0-9]+|'+(?![A-Za-z]))?)
  |(?P<comma>,)
  |(?P<other>.)
 """, re.X | re.S)
@@ -165,6 +181,11 @@ _OPS = {"**": "^", "<=": r"\leq", ">=": r"\geq", "!=": r"\neq", "->": r"\to", "=
         "<": "<", ">": ">", "=": "=", "+": "+", "-": "-", "/": "/", "^": "^"}
 
 
+def _derivative_part(text: str) -> str:
+    """``d`` -> ``d``, ``dchi`` -> ``d\\chi``, ``dF`` -> ``dF``: one side of a written derivative ``dF/ds``."""
+    return "d" + _GREEK.get(text[1:], text[1:])
+
+
 def _math(tokens: list[tuple[str, str]]) -> str:
     """The LaTeX of a run of tokens recognised as mathematics."""
     out: list[str] = []
@@ -181,11 +202,22 @@ def _math(tokens: list[tuple[str, str]]) -> str:
             out.append(_word_tex(text))
         elif kind == "op":
             symbol = _OPS[text]
-            if symbol == " " and before and after and tokens[before[-1]][0] == tokens[after[0]][0] == "num":
+            neighbours = (tokens[before[-1]][0], tokens[after[0]][0]) if before and after else ("", "")
+            factor = neighbours == ("close", "open") and len(after) > 1 and tokens[after[1]][0] == "ref"
+            if symbol == " " and (neighbours == ("num", "num") or factor):
                 symbol = r"\cdot"
             out.append(symbol)
         elif kind in ("open", "close"):
-            out.append({"{": r"\{", "}": r"\}"}.get(text, text))
+            bracket, suffix = text[0], text[1:]
+            suffix = f"_{{{suffix[1:]}}}" if suffix.startswith("_") else suffix
+            out.append({"{": r"\{", "}": r"\}"}.get(bracket, bracket) + suffix)
+        elif kind == "sup":
+            out.append(_UNICODE[text])
+        elif kind == "derivative":
+            top, variable = text.split("/")
+            out.append(rf"\frac{{{_derivative_part(top)}}}{{{_derivative_part(variable)}}}")
+        elif kind == "ref":
+            out.append(r"\text{" + label(text) + "}")
         elif kind == "comma":
             out.append(",")
         else:
@@ -203,7 +235,7 @@ def _math(tokens: list[tuple[str, str]]) -> str:
 
 def _is_math(tokens: list[tuple[str, str]]) -> bool:
     kinds = [(kind, _word_kind(text) if kind == "word" else "") for kind, text in tokens]
-    if any(kind == "word" and strength == "strong" for kind, strength in kinds):
+    if any(kind == "derivative" or kind == "word" and strength == "strong" for kind, strength in kinds):
         return True
     has_atom = any(kind == "word" or kind == "num" for kind, _ in kinds)
     has_word = any(kind == "word" for kind, _ in kinds)
@@ -221,6 +253,11 @@ def _balanced(tokens: list[tuple[str, str]]) -> bool:
         if depth < 0:
             return False
     return depth == 0
+
+
+def _after_product(run: list[tuple[str, str]]) -> bool:
+    """Whether a run of mathematics ends in ``* (``: an equation number there is a factor, e.g. ``C2 = c * (3.3a)``."""
+    return [t for t in run if t[0] != "ws"][-2:] == [("op", "*"), ("open", "(")]
 
 
 def prose(text: str) -> str:
@@ -273,8 +310,13 @@ def prose(text: str) -> str:
             flush()
             out.append(escape(piece))
             continue
-        inside = kind in ("ws", "num", "op", "open", "close") or (kind == "word" and _word_kind(piece) != "text") \
-            or (kind == "comma" and depth > 0)
+        if kind in ("range", "quoted") or kind == "ref" and not _after_product(run):
+            flush()
+            depth = 0
+            out.append(label(piece) if kind != "quoted" else prose(piece[1:-1]))
+            continue
+        inside = kind in ("ws", "num", "op", "open", "close", "derivative", "ref", "sup") \
+            or (kind == "word" and _word_kind(piece) != "text") or (kind == "comma" and depth > 0)
         if inside:
             depth += (kind == "open") - (kind == "close")
             run.append((kind, piece))
@@ -427,7 +469,7 @@ def _align(target: str, equations: Sequence[Equation], numbers: _Numbers) -> lis
         if isinstance(equation.rhs, sp.Eq) and isinstance(equation.lhs, str):
             label = r"\text{" + prose(equation.lhs) + ":}"
             lines = _lines(equation.rhs)
-            rows.append(f"  {label} & {lines[0]}" + (r" \notag" if len(lines) > 1 else f"{remark} {tag}"))
+            rows.append(f"  {label} &\\ {lines[0]}" + (r" \notag" if len(lines) > 1 else f"{remark} {tag}"))
         else:
             lines = _lines(equation.rhs)
             rows.append(f"  {_name(equation.lhs)} &= {lines[0]}" + (r" \notag" if len(lines) > 1 else f"{remark} {tag}"))
@@ -464,14 +506,20 @@ def _check(check: Check) -> str:
     return text
 
 
-def _columns(fractions: Sequence[float]) -> str:
-    return "".join(rf">{{\raggedright\arraybackslash\hspace{{0pt}}}}p{{\dimexpr {f:.3f}\linewidth-2\tabcolsep\relax}}"
-                   for f in fractions)
+def _columns(fractions: Sequence[float], unhyphenated: frozenset[int] = frozenset()) -> str:
+    """Ragged-right paragraph columns; those in ``unhyphenated`` (narrow prose) never hyphenate a word."""
+    return "".join(rf">{{\raggedright\arraybackslash\hspace{{0pt}}{_NO_HYPHENS if i in unhyphenated else ''}}}"
+                   rf"p{{\dimexpr {f:.3f}\linewidth-2\tabcolsep\relax}}" for i, f in enumerate(fractions))
 
 
-def _longtable(header: Sequence[str], rows: Sequence[Sequence[str]], fractions: Sequence[float]) -> list[str]:
+_NO_HYPHENS = r"\hyphenpenalty=10000"
+
+
+def _longtable(header: Sequence[str], rows: Sequence[Sequence[str]], fractions: Sequence[float],
+               unhyphenated: frozenset[int] = frozenset()) -> list[str]:
     head = " & ".join(rf"\textbf{{{h}}}" for h in header) + r" \\ \hline"
-    return [r"{\small\setlength{\tabcolsep}{3pt}", rf"\begin{{longtable}}{{@{{}}{_columns(fractions)}@{{}}}}",
+    return [r"{\small\setlength{\tabcolsep}{3pt}",
+            rf"\begin{{longtable}}{{@{{}}{_columns(fractions, unhyphenated)}@{{}}}}",
             head, r"\endhead", *(" & ".join(row) + r" \\" for row in rows), r"\end{longtable}}"]
 
 
@@ -482,6 +530,32 @@ def _table(table: Table) -> list[str]:
     return _longtable([prose(h) for h in table.header], [[prose(c) for c in row] for row in table.rows], fractions)
 
 
+def _is_cases(value: Any) -> bool:
+    """Whether a derived value is a catalogue of cases: name -> (points (a, b), curves in a and b)."""
+    return isinstance(value, dict) and bool(value) and all(
+        isinstance(v, tuple) and len(v) == 2 and all(isinstance(part, (list, tuple)) for part in v) for v in value.values())
+
+
+def _cases_cell(cases: dict) -> str:
+    """A catalogue of cases readably: ``Goryachev--Chaplygin: points $(\\frac{1}{4}, 1)$; curves: none``.
+
+    >>> import sympy as sp
+    >>> a, b = sp.symbols("a b")
+    >>> print(_cases_cell({"Corlis-Field": ([], []), "X": ([(sp.Rational(1, 2), 1)], [a - b])}))
+    Corlis--Field: points: none; curves: none. X: points $(\\frac{1}{2}, \\allowbreak 1)$; curves $a - b = 0$.
+    """
+    def listed(kind: str, items: Sequence[str]) -> str:
+        return f"{kind}: none" if not items else f"{kind} " + ", ".join(f"${item}$" for item in items)
+
+    entries = []
+    for name, (points, curves) in cases.items():
+        shown_points = [_breakable(_value(tuple(point))) for point in points]
+        shown_curves = [f"{_breakable(tex(curve))} = 0" for curve in curves]
+        entries.append(f"{re.sub(r'(?<=[a-z])-(?=[A-Z])', '--', escape(name))}: "
+                       f"{listed('points', shown_points)}; {listed('curves', shown_curves)}")
+    return ". ".join(entries) + "."
+
+
 def _audit_table(rows: Sequence[dict]) -> list[str]:
     """The audit with the printed and the derived forms as mathematics and the witness of every refutation."""
     cells = []
@@ -490,14 +564,14 @@ def _audit_table(rows: Sequence[dict]) -> list[str]:
         printed = _printed_cell(printed)
         derived = row["derived"]
         derived = "--" if derived is None else prose(derived) if isinstance(derived, str) else \
-            "$" + _breakable(_value(derived, long_frac_ratio=2)) + "$"
+            _cases_cell(derived) if _is_cases(derived) else "$" + _breakable(_value(derived, long_frac_ratio=2)) + "$"
         note = prose(row["difference"]) if row["difference"] else "--"
         check = row.get("check")
         if check is not None and check.status == "refuted" and check.witness:
             note += r"; witness " + _witness(dict(check.witness))
         cells.append([escape(row["number"]), escape(row["status"]), prose(row["what"]), printed, derived, note])
     return _longtable(["eq.", "status", "claim", "printed", "derived", "difference, witness"], cells,
-                      [0.075, 0.115, 0.11, 0.215, 0.225, 0.26])
+                      [0.075, 0.115, 0.14, 0.205, 0.215, 0.25], unhyphenated=frozenset({2}))
 
 
 def fragment(report: Report, numbers: _Numbers | None = None) -> str:
