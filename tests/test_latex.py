@@ -182,3 +182,63 @@ def test_catalogue_and_audit_are_full_width_tables(latex_out):
     for name in ("Kovalevskaya", "Goryachev-Chaplygin", "Steklov-Bobylev", "Corlis-Field"):
         assert f"\n{name} &" in table
     assert "agrees: None" not in catalogue
+
+
+def test_case_catalogues_are_sentences_not_python_containers(latex_out):
+    """4.1-list and fig6 derive name -> (points, curves): each case reads 'points ...; curves ...' in mathematics."""
+    from kovrod.latex import _cases_cell
+    from kovrod.symbols import a, b
+
+    cell = _cases_cell({"Goryachev-Chaplygin": ([(sp.Rational(1, 4), 1)], []), "Corlis-Field": ([], []),
+                        "Lagrange-Poisson": ([], [a - 1])})
+    assert cell == (r"Goryachev--Chaplygin: points $(\frac{1}{4}, \allowbreak 1)$; curves: none. "
+                    r"Corlis--Field: points: none; curves: none. Lagrange--Poisson: points: none; curves $a - 1 = 0$.")
+    audit = (latex_out / "audit.tex").read_text()
+    for number in ("4.1-list", "fig6"):
+        derived = next(line for line in audit.splitlines() if line.startswith(f"{number} &")).split(" & ")[4]
+        assert "((" not in derived and "()" not in derived and "curves" in derived, derived
+    assert "Corlis--Field: points: none; curves: none." in audit
+
+
+def test_labels_ranges_and_primes_are_text():
+    """(2.8-a) is a label, 1-3 and 177-232 are ranges (en dash), (3.2') carries a mathematical prime."""
+    assert prose("(2.8-a) printed") == "(2.8-a) printed"
+    assert prose("[equivalent; (4.1-list)]") == "[equivalent; (4.1-list)]"
+    assert prose("force: rows 1-3, moment: rows 4-6") == "force: rows 1--3, moment: rows 4--6"
+    assert prose("S. Kowalevski, Acta Math. 12 (1889) 177-232, as cited") == \
+        "S. Kowalevski, Acta Math. 12 (1889) 177--232, as cited"
+    assert prose("printed (3.2') = derived") == "printed (3.2$'$) = derived"
+    # Mathematics that looks alike stays mathematics.
+    assert prose("4 a = 9 (2 a - b)(2-b)") == "$4 a = 9 (2 a - b) (2 - b)$"
+
+
+def test_written_derivatives_brackets_and_products_are_mathematics():
+    assert prose("the force balance is d/dchi g~ = 0 (space vector)") == \
+        r"the force balance is $\frac{d}{d\chi} \tilde{g} = 0$ (space vector)"
+    assert prose("dF/ds = 0 on m.g = 0") == r"$\frac{dF}{ds} = 0$ on $m \cdot g = 0$"
+    assert prose("(d_i')_t = (d_i_t)': k_t - w_s") == "$(d_{i}')_{t} = (d_{i, t})'$: $k_{t} - w_{s}$"
+    assert prose("[v]' = [v'] + k x [v]") == r"$[v]' = [v'] + k \times [v]$"
+    assert prose("top's C2 = (I3*alpha**2) * (3.3a) under s = alpha t") == \
+        r"top's $C_{2} = (I_{3} \alpha^{2}) \cdot (\text{3.3a})$ under $s = \alpha t$"
+
+
+def test_quoted_list_items_are_mathematics():
+    assert prose("symbolic: catalogue ['-2*a + b', 'b - 2'], twistless ['b - 2']") == \
+        "symbolic: catalogue [$- 2 a + b$, $b - 2$], twistless [$b - 2$]"
+
+
+def test_a_label_with_a_colon_is_followed_by_a_space(latex_out):
+    audit = (latex_out / "audit.tex").read_text()
+    rows = [line for line in audit.splitlines() if r"printed:}" in line]
+    assert rows and all(r"printed:} &\ " in line for line in rows), rows[:2]
+
+
+def test_the_audit_claim_column_is_ragged_right_and_never_hyphenates(latex_out, compiled):
+    audit = (latex_out / "audit.tex").read_text()
+    spec = re.search(r"\\begin\{longtable\}\{(.*)\}", audit).group(1)
+    columns = re.findall(r">\{(.*?)\}p\{", spec)
+    assert len(columns) == 6 and r"\raggedright" in columns[2] and r"\hyphenpenalty=10000" in columns[2]
+    _require("pdftotext")
+    text = subprocess.run(["pdftotext", "-raw", "kovrod.pdf", "-"], cwd=compiled, capture_output=True, text=True,
+                          timeout=60).stdout
+    assert "Kovalevskaya" in text and not re.search(r"^(.* )?Ko\W$", text, re.M)
