@@ -621,8 +621,9 @@ def echelon(rows: Sequence[Sequence[Any]], width: int, one: Any) -> tuple[list[i
 
     >>> import flint
     >>> t = flint.fmpq_poly([0, 1])
-    >>> echelon([[t, t**2], [t + 1, t]], 2, t**0)[0]
-    [0, 1]
+    >>> pivots, rows = echelon([[t, t**2], [t + 1, t]], 2, t**0)
+    >>> tuple(pivots)
+    (0, 1)
     """
     m = [list(r) for r in rows if any(r)]
     pivots: list[int] = []
