@@ -464,7 +464,7 @@ def _align(target: str, equations: Sequence[Equation], numbers: _Numbers) -> lis
             notes.append(note)
         remark = rf" \quad \text{{({prose(equation.note)})}}" if equation.note and len(equation.note) < 40 else ""
         if equation.note and not remark:
-            notes.append(f"{_name(equation.lhs) if not isinstance(equation.lhs, str) else prose(equation.lhs)}: "
+            notes.append(f"{prose(equation.lhs) if isinstance(equation.lhs, str) else '$' + _name(equation.lhs) + '$'}: "
                          f"{prose(equation.note)}")
         if isinstance(equation.rhs, sp.Eq) and isinstance(equation.lhs, str):
             label = r"\text{" + prose(equation.lhs) + ":}"
