@@ -74,6 +74,12 @@ class Report:
     data: dict[str, Any] = field(default_factory=dict)
     title: str = ""
 
+    def __str__(self) -> str:
+        """The report as ``python -m kovrod.derive`` prints it (``print(rod.classify())``)."""
+        from kovrod.export import to_text
+
+        return to_text([self])
+
     @property
     def checks(self) -> list[Check]:
         """Every check of every step, in order, each once (a check shown in two steps counts once)."""

@@ -202,3 +202,14 @@ def test_explicit_targets_read_without_reprs(target):
     point = {"chaos": ["--a", "1/2", "--b", "1"], "numeric": ["--a", "1/2", "--b", "1"],
              "nonintegrability": ["--a", "1/3", "--b", "1"]}
     _readable(derive_text(target, *point.get(target, [])))
+
+
+def test_a_report_prints_as_the_command_does():
+    """``print(report)`` is the command's text for that target (not the dataclass repr)."""
+    from kovrod.export import to_text
+    from kovrod.kirchhoff import report
+    from kovrod.report import Query
+
+    result = report(Query(a=sp.Rational(1, 2), b=sp.Integer(1)))
+    assert str(result) == to_text([result]) and str(result).startswith("== static")
+    assert str(result).splitlines()[-1].endswith("0 undecided")
