@@ -451,7 +451,7 @@ def integer_places(max_n: int = 4) -> tuple[tuple[tuple[sp.Expr, ...], ...], tup
         unresolved.extend(more)
         points.extend(p for p in candidates if p not in points)
     conditions = [c for bal in balances() for c in bal.conditions()]
-    for first, second in zip(conditions, conditions[1:]):
+    for index, (first, second) in enumerate(zip(conditions, conditions[1:]), 1):
         for n1 in range(1, max_n + 1):
             for n2 in range(1, max_n + 1):
                 system = [sp.expand(first.xreplace({N: n1})), sp.expand(second.xreplace({N: n2}))]
@@ -459,7 +459,8 @@ def integer_places(max_n: int = 4) -> tuple[tuple[tuple[sp.Expr, ...], ...], tup
                 for factor, _ in resultant.factor_list()[1] if resultant.degree() > 0 else []:
                     if factor.degree() != 1:
                         if any(r.is_positive for r in factor.real_roots()):
-                            unresolved.append(f"n = ({n1}, {n2}): {factor.as_expr()} = 0")
+                            unresolved.append(f"conditions {index} and {index + 1} with n = ({n1}, {n2}): "
+                                              f"{factor.as_expr()} = 0")
                         continue
                     a0 = sp.Rational(-factor.nth(0), factor.nth(1))
                     common = sp.gcd(sp.Poly(system[0].xreplace({a: a0}), b), sp.Poly(system[1].xreplace({a: a0}), b))
@@ -595,8 +596,9 @@ def report(query: Query) -> Report:
         rows = _paper_rows()
         steps.append(Step(
             "Where all exponents are integers (necessary condition for the Painlevé property)",
-            "Special lines that pass as a whole, and the exact points found with |n| <= 4 (each verified at the\n"
-            "point); irrational candidates are listed, not claimed.\n" + "\n".join(unresolved),
+            "Irrational candidates first (listed, not claimed; conditions counted in the order listed above), then\n"
+            "the special lines that pass as a whole and the exact points found with |n| <= 4 (each verified at the\n"
+            "point).\n" + "\n".join(unresolved),
             [Equation(q[0], 0, note="line: all exponents integers") for q in lines]
             + [Equation("(a, b)", p, note="point: all exponents integers") for p in points]))
         steps.append(Step(
