@@ -188,7 +188,8 @@ def _check_line(check: Check) -> str:
     if check.numeric is not None:
         n = check.numeric
         verdict = "agrees" if n.agrees else "DISAGREES"
-        evidence += f"\n      mpmath, {n.dps} digits, {n.points} random points: {n.quantity} {n.max_abs} ({verdict})"
+        points = f"{n.points} random point{'s' if n.points != 1 else ''}"
+        evidence += f"\n      mpmath, {n.dps} digits, {points}: {n.quantity} {n.max_abs} ({verdict})"
     return line + "\n" + evidence
 
 
