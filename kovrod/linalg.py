@@ -21,7 +21,7 @@ from collections.abc import Sequence
 
 import flint
 
-from kovrod.poly import Poly, echelon
+from kovrod.poly import Poly, nullspace
 
 
 def rational_nullspace(matrix: flint.fmpq_mat) -> list[list[flint.fmpq]]:
@@ -91,21 +91,9 @@ def _annihilates(row: list[flint.fmpq_poly], cleared: list[flint.fmpq_poly]) -> 
 
 
 def echelon_nullspace(rows: list[list[flint.fmpq_poly]], n: int) -> list[list[tuple[flint.fmpq_poly, flint.fmpq_poly]]]:
-    """The null space of a matrix over Q[t] (dense rows) read off its reduced echelon form over Q(t).
-
-    :func:`kovrod.poly.echelon` (fraction-free, Bareiss) on dense ``fmpq_poly``; the pivot columns
-    are those of the reduced row echelon form.
-    """
-    pivots, m = echelon(rows, n, flint.fmpq_poly([1]))
-    zero, unit = flint.fmpq_poly([]), flint.fmpq_poly([1])
-    basis = []
-    for f in (j for j in range(n) if j not in pivots):
-        vector = [(zero, unit)] * n
-        vector[f] = (unit, unit)
-        for i, pc in enumerate(pivots):
-            vector[pc] = (-m[i][f], m[i][pc])
-        basis.append(vector)
-    return basis
+    """The null space of a matrix over Q[t] (dense rows) read off its reduced echelon form over Q(t):
+    :func:`kovrod.poly.nullspace` on dense ``fmpq_poly``, as ``(numerator, denominator)`` pairs."""
+    return [[(f.num, f.den) for f in vector] for vector in nullspace(rows, n, flint.fmpq_poly([1]))]
 
 
 def _dense(p: Poly) -> flint.fmpq_poly:
