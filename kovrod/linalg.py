@@ -21,7 +21,7 @@ from collections.abc import Sequence
 
 import flint
 
-from kovrod.poly import Poly, nullspace
+from kovrod.poly import Poly, nullspace, univariate
 
 
 def rational_nullspace(matrix: flint.fmpq_mat) -> list[list[flint.fmpq]]:
@@ -56,7 +56,7 @@ def polynomial_nullspace(rows: list[list[Poly]], n: int, one: Poly) -> list[list
     eliminated.
     """
     ctx = one.context()
-    dense = [[_dense(x) for x in r] for r in rows if any(r)]
+    dense = [[univariate(x) for x in r] for r in rows if any(r)]
     basis = None
     if dense:
         at = flint.fmpq_mat([[x(flint.fmpq(5, 7)) for x in r] for r in dense])
@@ -94,12 +94,6 @@ def echelon_nullspace(rows: list[list[flint.fmpq_poly]], n: int) -> list[list[tu
     """The null space of a matrix over Q[t] (dense rows) read off its reduced echelon form over Q(t):
     :func:`kovrod.poly.nullspace` on dense ``fmpq_poly``, as ``(numerator, denominator)`` pairs."""
     return [[(f.num, f.den) for f in vector] for vector in nullspace(rows, n, flint.fmpq_poly([1]))]
-
-
-def _dense(p: Poly) -> flint.fmpq_poly:
-    """A flint polynomial in one variable as a dense ``fmpq_poly`` (fast arithmetic and exact division)."""
-    coefficients = {int(k): c for (k,), c in p.terms()}
-    return flint.fmpq_poly([coefficients.get(k, 0) for k in range(max(coefficients, default=-1) + 1)])
 
 
 def _sparse(p: flint.fmpq_poly, ctx: flint.fmpq_mpoly_ctx) -> Poly:

@@ -26,7 +26,7 @@ from functools import cache
 
 import flint
 
-from kovrod.poly import Poly
+from kovrod.poly import Poly, univariate
 
 _TRIES = 6
 """How many primes with a root of the minimal polynomial are tried before giving up (deciding exactly)."""
@@ -195,6 +195,5 @@ def unrefuted(rows: Sequence[Sequence[Poly]], factors: Sequence[Poly], rank: int
 
 def _integral(poly: Poly) -> tuple[flint.fmpz_poly, flint.fmpz]:
     """A polynomial in one variable as an integer polynomial and a denominator."""
-    coefficients = {int(sum(exps)): c for exps, c in poly.terms()}
-    dense = flint.fmpq_poly([coefficients.get(k, 0) for k in range(max(coefficients, default=-1) + 1)])
+    dense = univariate(poly)
     return dense.numer(), dense.denom()

@@ -568,6 +568,17 @@ def to_sympy(p: Poly, symbols: Sequence[sp.Symbol]) -> sp.Expr:
     return sp.Add(*terms)
 
 
+def univariate(p: Poly) -> flint.fmpq_poly:
+    """``p``, a polynomial in (at most) one of its context's variables, as a dense ``fmpq_poly``.
+
+    >>> x, y = context(("x", "y")).gens()
+    >>> univariate(y**2 / 3 - 1)
+    1/3*x^2 + (-1)
+    """
+    coefficients = {int(sum(exps)): c for exps, c in p.terms()}
+    return flint.fmpq_poly([coefficients.get(k, 0) for k in range(max(coefficients, default=-1) + 1)])
+
+
 def fraction_to_flint(expr: sp.Expr, symbols: Sequence[sp.Symbol]) -> tuple[Poly, Poly]:
     """A rational function of ``symbols`` as ``(numerator, denominator)`` polynomials (not reduced)."""
     numerator, denominator = sp.fraction(sp.together(expr))
@@ -780,4 +791,4 @@ def rational_points(equations: Sequence[Poly], positive: Sequence[int] = ()) -> 
 
 
 __all__ = ["Fraction", "NotRational", "Poly", "affine_consistent", "affine_solution", "cancel", "coefficients", "context", "derivatives", "divides", "expand", "expanded", "factor", "factor_list", "fmpq", "fraction", "fraction_in", "fraction_to_flint",
-           "from_fraction", "generator_order", "grouped", "is_zero", "leading_coefficient", "nullspace", "plain_symbols", "primitive_numerator", "rational", "rational_points", "real_roots_between", "reduced", "ring", "to_flint", "to_sympy"]
+           "from_fraction", "generator_order", "grouped", "is_zero", "leading_coefficient", "nullspace", "plain_symbols", "primitive_numerator", "rational", "rational_points", "real_roots_between", "reduced", "ring", "to_flint", "to_sympy", "univariate"]
