@@ -37,7 +37,6 @@ nor the zero set.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field as dataclass_field
 from typing import Any
@@ -46,7 +45,7 @@ import flint
 import sympy as sp
 from sympy.polys.rings import PolyElement, PolyRing
 
-from kovrod.poly import Poly, context, fraction_to_flint
+from kovrod.poly import Poly, _primitive, context, fraction_to_flint
 
 
 def powers(p: Poly, index: int) -> list[Poly]:
@@ -209,17 +208,13 @@ def factors(p: Poly, nvars: int) -> list[tuple[Poly, int]]:
 
 
 def primitive(p: Poly) -> Poly:
-    """``p`` times a rational: integer coefficients without common factor, the first (lex) one positive.
+    """``p`` times a rational: integer coefficients without common factor, the first (lex) one positive
+    (:func:`kovrod.poly._primitive`'s primitive part; zero stays zero).
 
     >>> primitive(context(("x",)).gens()[0] * flint.fmpq(-2, 3) + 4)
     x - 6
     """
-    denominators = [int(c.denominator) for c in p.coeffs()]
-    numerators = [int(c.numerator) for c in p.coeffs()]
-    scale = math.lcm(*denominators)
-    content = math.gcd(*[n * scale // d for n, d in zip(numerators, denominators)]) or 1
-    sign = -1 if numerators and numerators[0] < 0 else 1
-    return p * flint.fmpq(sign * scale, content)
+    return _primitive(p)[1] if p else p
 
 
 @dataclass(frozen=True)
