@@ -51,7 +51,7 @@ from kovrod.checks import Check, identity_check
 from kovrod.elimination import Field, eliminate, factors, parametric, powers, primitive, reduce, substitute
 from kovrod.kirchhoff import static_system
 from kovrod.params import Exact, stiffness
-from kovrod.poly import Poly, to_sympy
+from kovrod.poly import Poly, from_fraction, to_sympy
 from kovrod.report import Equation, Query, Report, Step
 from kovrod.search import WEIGHTS
 from kovrod.symbols import STATE, a, b
@@ -262,12 +262,6 @@ def _denominators(basis: Sequence[PolyElement], field: Field) -> set[sp.Expr]:
     return out
 
 
-def _quotient(numerator: Poly, denominator: Poly, symbols: Sequence[sp.Symbol]) -> sp.Expr:
-    """``numerator / denominator`` as a sympy expression, their gcd divided out first (in flint)."""
-    common = numerator.gcd(denominator)
-    return to_sympy(numerator / common, symbols) / to_sympy(denominator / common, symbols)
-
-
 def _rho_factors(numerator: Poly, field: Field) -> list[tuple[sp.Expr, int]]:
     """The irreducible factors of positive degree in ``rho`` of ``numerator``, monic in ``rho``."""
     symbols = field.variables + field.parameters
@@ -338,7 +332,7 @@ def _balances(a_value: sp.Expr, b_value: sp.Expr) -> tuple[tuple[Balance, ...], 
         special |= _denominators(basis6, field)
         numerator, multiplier = reduce(reduction.charpoly[0], [field.from_ring(g, free)[0] for g in piece], free)
         denominator = multiplier * reduction.charpoly[1]
-        chi = sp.Add(*(sp.cancel(_quotient(x, denominator, symbols)) * RHO**k
+        chi = sp.Add(*(sp.cancel(from_fraction(x, denominator, symbols)) * RHO**k
                        for k, x in enumerate(powers(numerator, RHO_INDEX))))
         factors_ = tuple(sorted(_rho_factors(numerator, field), key=lambda fm: sp.default_sort_key(fm[0])))
         force = [reduction.images[i] if i in reduction.images else reduction.ring.gens[free.index(i)]
