@@ -81,7 +81,7 @@ def test_right_hand_sides_given_as_text_are_parsed_safely():
         System((x,), ("z",))
 
 
-# The flint Lie derivative against the sympy route it replaces: the same expression, tree for tree.
+# The flint Lie derivative against the sympy route it replaces (sympy alone): the same expression, tree for tree.
 FIELDS = [
     System((x, y), (-y, x)),
     System((x, y), (x * y / p - y, x**2 / (p + 1)), (p,)),
@@ -95,7 +95,10 @@ FUNCTIONS = [x**2 + y**2, (x - p * y) ** 3 / 2, x / (y + 1), (x**2 - y) / (p * x
 def test_flint_lie_derivative_is_the_canonical_rate(system, function):
     constants = (p,) if p not in system.parameters else ()
     assert system.lie_fraction(function) is not None
-    expected = canonical(system.rate(function, constants))
+    # sympy alone (canonical and rate now run on flint themselves): sp.diff, then expand or cancel(together)
+    rate = sp.diff(function, system.independent) + sp.Add(*(sp.diff(function, v) * f
+                                                            for v, f in zip(system.variables, system.rhs)))
+    expected = sp.expand(rate) if rate.is_polynomial() else sp.cancel(sp.together(rate))
     assert sp.srepr(system.lie(function, constants)) == sp.srepr(expected)
     numerator = sp.fraction(sp.together(expected))[0]
     assert system.lie_coefficients(function, constants) == [e for e in monomials_of(numerator, (x, y)).values() if e != 0]
