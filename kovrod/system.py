@@ -202,16 +202,12 @@ class System:
         >>> System((x, y), (-y, x)).lie_coefficients(x**2 + c * y**2, (c,))
         [2*c - 2]
         """
-        from kovrod.adopt import adopt
-
         constants = tuple(constants)
-        function = adopt(function, self, constants + (self.independent,))
-        found = self.lie_fraction(function)
+        function, found = self._reduced_lie(function, constants)
         if found is None:
             numerator = sp.fraction(sp.together(canonical(self.rate(function, constants))))[0]
             return [e for e in monomials_of(numerator, self.variables).values() if e != 0]
-        top, _ = reduced(*found[:2])
-        return list(coefficients(top, found[2], self.variables).values())
+        return list(coefficients(*found, self.variables).values())
 
     def lie_coefficient_polys(self, function: sp.Expr, constants: Iterable[sp.Symbol] = ()
                               ) -> tuple[list[Poly], tuple[sp.Symbol, ...]] | None:
@@ -224,14 +220,21 @@ class System:
         >>> System((x, y), (-y, x)).lie_coefficient_polys(x**2 + c * y**2, (c,))
         ([2*x3 - 2], (x, y, s, c))
         """
-        from kovrod.adopt import adopt
-
-        function = adopt(function, self, tuple(constants) + (self.independent,))
-        found = self.lie_fraction(function)
+        _, found = self._reduced_lie(function, tuple(constants))
         if found is None:
             return None
-        top, _ = reduced(*found[:2])
-        return grouped(top, [found[2].index(v) for v in self.variables]), found[2]
+        top, symbols = found
+        return grouped(top, [symbols.index(v) for v in self.variables]), symbols
+
+    def _reduced_lie(self, function: sp.Expr, constants: tuple[sp.Symbol, ...]
+                     ) -> tuple[sp.Expr, tuple[Poly, tuple[sp.Symbol, ...]] | None]:
+        """The adopted ``function`` and the numerator in lowest terms of its Lie derivative on flint with the
+        context's symbols (:meth:`lie_fraction`, :func:`kovrod.poly.reduced`), or ``None`` in its place."""
+        from kovrod.adopt import adopt
+
+        function = adopt(function, self, constants + (self.independent,))
+        found = self.lie_fraction(function)
+        return function, None if found is None else (reduced(*found[:2])[0], found[2])
 
     def divergence(self) -> sp.Expr:
         """The trace of the Jacobian, in canonical form."""
