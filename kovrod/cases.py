@@ -400,13 +400,9 @@ def goryachev_chaplygin_integral() -> tuple[sp.Expr, sp.Expr]:
     multiplier = sum(c * x for c, x in zip(cs, BODY_STATE))
     residual = system.lie(ansatz, (u, v, w)) - multiplier * area
     unknowns = [u, v, w, *cs]
-    found = state_coefficients(residual, unknowns)
-    values = None if found is None else affine_solution(found[0], [found[1].index(x) for x in unknowns])
-    if values is None:  # not one solution on flint: sympy's linsolve describes the family
-        (values,) = sp.linsolve(sp.Poly(sp.expand(residual), *BODY_STATE).coeffs(), unknowns)
-    else:
-        values = [value.expr(found[1]) for value in values]
-    solution = dict(zip(unknowns, values))
+    polys, symbols = state_coefficients(residual, unknowns)  # the fixed ansatz: rational, one solution
+    values = affine_solution(polys, [symbols.index(x) for x in unknowns])
+    solution = {x: value.expr(symbols) for x, value in zip(unknowns, values)}
     return sp.expand(ansatz.xreplace(solution)), sp.expand(multiplier.xreplace(solution))
 
 

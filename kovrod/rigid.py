@@ -289,10 +289,7 @@ def kovalevskaya_integral() -> sp.Expr:
     ansatz = (kappa1**2 - kappa2**2 + u * gamma1) ** 2 + (2 * kappa1 * kappa2 + v * gamma2) ** 2
     system = euler_poisson((2 * I3, 2 * I3, I3), (X1, 0, 0))
     equations = _coefficient_equations(ansatz, system)
-    solutions = _determined(equations, [u, v])
-    if solutions is None:
-        solutions = sp.solve(equations, [u, v], dict=True, check=False, simplify=False)
-    solutions = [s for s in solutions if s.get(u, 0) != 0]
+    solutions = [s for s in _determined(equations, [u, v]) or [] if s.get(u, 0) != 0]  # the fixed ansatz: determined
     if len(solutions) != 1:
         raise RuntimeError(f"expected one non-trivial Kovalevskaya ansatz solution, got {solutions}")
     return sp.expand(ansatz.xreplace(solutions[0]))
