@@ -104,6 +104,22 @@ def test_kovalevskaya_coefficients_agree_between_the_two_recurrence_paths():
     np.testing.assert_array_equal(np.isnan(views[:, :, :2]), np.isnan(gathered))
 
 
+def test_view_path_with_the_public_einsum_fallback(monkeypatch):
+    """taylor imports numpy's private C entry point ``c_einsum`` and falls back to ``np.einsum`` when numpy
+    moves it: with the fallback in its place the path on views gives the very same coefficients (two-operand
+    ``np.einsum`` without ``optimize`` is that C call), so the private import may go at no cost in values."""
+    from kovrod.numeric import taylor
+
+    numbers = float_numbers(compile_system(static_system("1/2", 1)))
+    state = np.tile(np.array([[1.0, 0.5, 0.2, 0.3, 0.1, 0.9], [-0.4, 1.2, 0.7, -0.5, 0.3, 0.2]]).T, VIEW_BATCH // 2)
+    held: tuple[dict, dict] = ({}, {})  # both workspaces alive: the second call cannot reuse the first's buffers
+    private = taylor_coefficients(numbers, state, 15, workspace=held[0])
+    monkeypatch.setattr(taylor, "_einsum", np.einsum)
+    public = taylor_coefficients(numbers, state, 15, workspace=held[1])
+    assert public is not private and not np.shares_memory(public, private)
+    np.testing.assert_array_equal(public, private)
+
+
 def test_blow_up_is_detected():
     """x' = x^2 from x(0) = 1 blows up at s = 1 (x = 1/(1 - s)); asking for s = 2 must raise."""
     with pytest.raises(IntegrationError, match="blows up|underflow") as info:
