@@ -352,15 +352,12 @@ def state_coefficients(expr: sp.Expr, unknowns: Sequence[sp.Symbol]) -> tuple[li
 
 
 def _in_span(expr: sp.Expr, basis: Sequence[sp.Expr]) -> bool:
+    """Whether ``expr`` is a combination of the ``basis`` with coefficients free of the state (generic
+    parameters), on flint: the printed integrals and bases of :func:`audit_rows` are polynomials, and the
+    residual ``expr - sum lam_i basis_i`` is affine in the ``lam_i``."""
     lambdas = sp.symbols(f"lam1:{len(basis) + 1}")
-    found = state_coefficients(expr - sum(l * b for l, b in zip(lambdas, basis)), lambdas)
-    if found is not None:
-        inside = affine_consistent(found[0], [found[1].index(x) for x in lambdas])
-        if inside is not None:
-            return inside
-    residual = sp.expand(expr - sum(l * b for l, b in zip(lambdas, basis)))
-    equations = list(sp.Poly(residual, *BODY_STATE).coeffs()) if residual != 0 else []
-    return not equations or bool(sp.linsolve(equations, lambdas))
+    polys, symbols = state_coefficients(expr - sum(l * b for l, b in zip(lambdas, basis)), lambdas)
+    return affine_consistent(polys, [symbols.index(x) for x in lambdas])
 
 
 def audit_rows() -> list:
