@@ -168,3 +168,23 @@ def test_primitive_basis_on_flint_is_linsolves(family, I, X):
     system = euler_poisson(I, X)
     expected = [_primitive(e) for e in integral_basis(template, unknowns, system)]
     assert sp.srepr(_primitive_basis(template, unknowns, system)) == sp.srepr(expected)
+
+
+def test_irrational_moments_take_the_sympy_routes():
+    """A moment sqrt(I1) is no rational function of plain symbols: the rates come from linsolve and the
+    linear integrals from integral_basis (the flint routes decline).  Checked independently: the rates
+    solve the balance laws, and the Lagrange top's kappa3 (equal moments sqrt(I1)) is its only linear
+    integral, conserved along the flow."""
+    from kovrod.rigid import _diagonal_solution, balance_equations
+    from kovrod.symbols import dgamma1, dgamma2, dgamma3, dkappa1, dkappa2, dkappa3
+
+    rates = (dkappa1, dkappa2, dkappa3, dgamma1, dgamma2, dgamma3)
+    I, X = (sp.sqrt(I1), sp.sqrt(I1), 1), (0, 0, X3)
+    assert _diagonal_solution(balance_equations(I, X), rates) is None
+    system = euler_poisson(I, X)
+    assert system.lie_coefficient_polys(kappa3, []) is None
+    values = dict(zip(rates, system.rhs))
+    assert all(sp.simplify(e.xreplace(values)) == 0 for e in balance_equations(I, X))
+    (integral,) = linear_integrals(I, X)
+    assert sp.simplify(integral / kappa3).is_number
+    assert conservation_check("kappa3", integral, system).status == "proved"
