@@ -210,10 +210,8 @@ def convert(case: Case) -> Conversion:
                 if point not in points:
                     points.append(point)
             continue
-        factors = factor_list(relations[0], (b, a))  # in sympy's factor_list order
-        if factors is None:
-            factors = sp.factor_list(relations[0], b, a)[1]
-        for part, _ in factors:
+        # In sympy's factor_list order; the relations are primitive integer polynomials in (a, b) (rod_relations)
+        for part, _ in factor_list(relations[0], (b, a)):
             curve = _primitive(part)
             branches.append({"ordering": ordering, "relations": relations, "curve": curve,
                              "b": _solved(curve), "in_domain": _in_domain(curve)})
