@@ -78,3 +78,18 @@ def test_bad_axes():
         Analogy(1, 1)
     with pytest.raises(InputError, match="orientation signs"):
         Analogy(0, 1, d3_sign=2)
+
+
+@pytest.mark.parametrize("irrational", [False, True])  # the flint route, and sympy's Poly route (sqrt(2))
+def test_rescaling_is_the_ratio_of_proportional_polynomials(irrational):
+    """``rescaling(p, q)`` is the constant r with p = r q (independent of the state), and None when p and q
+    are not proportional, on both routes."""
+    from kovrod.analogy import rescaling
+    from kovrod.symbols import g1, k1, k2
+
+    x = sp.Symbol("x")
+    r = sp.sqrt(2) if irrational else 3 / x
+    q = k1**2 + x * g1 - 2 * k2
+    found = rescaling(sp.expand(r * q), q)
+    assert sp.simplify(found - r) == 0 and not found.has(k1, k2, g1)
+    assert rescaling(sp.expand(r * q + k2), q) is None
