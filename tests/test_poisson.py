@@ -49,13 +49,14 @@ def test_casimirs_and_jacobi():
 
 
 def test_poisson_tensor_on_flint_is_the_sympy_tensor():
-    """Entry for entry the tree sympy's matrix arithmetic gives, in canonical form (symbolic and at points)."""
+    """Entry for entry the tree sympy's matrix arithmetic gives, in canonical form (symbolic and at points;
+    sqrt(a) takes poisson_matrix's sympy route)."""
     from kovrod.frame import vec
     from kovrod.kirchhoff import stiffness_matrix
     from kovrod.params import stiffness
     from kovrod.poisson import poisson_matrix
 
-    for a_value, b_value in (stiffness(None, None), stiffness("1/2", 1), (a, 2 * a)):
+    for a_value, b_value in (stiffness(None, None), stiffness("1/2", 1), (a, 2 * a), (sp.sqrt(a), sp.Integer(2))):
         m, g = stiffness_matrix(a_value, b_value) * vec(STATE[:3]), vec(STATE[3:])
         inverse = sp.diag(1, 1 / a_value, 1 / b_value)
         zero, units = sp.zeros(3, 1), [sp.eye(3)[:, i] for i in range(3)]
