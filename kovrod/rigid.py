@@ -289,10 +289,7 @@ def kovalevskaya_integral() -> sp.Expr:
     ansatz = (kappa1**2 - kappa2**2 + u * gamma1) ** 2 + (2 * kappa1 * kappa2 + v * gamma2) ** 2
     system = euler_poisson((2 * I3, 2 * I3, I3), (X1, 0, 0))
     equations = _coefficient_equations(ansatz, system)
-    solutions = _determined(equations, [u, v])
-    if solutions is None:
-        solutions = sp.solve(equations, [u, v], dict=True, check=False, simplify=False)
-    solutions = [s for s in solutions if s.get(u, 0) != 0]
+    solutions = [s for s in _determined(equations, [u, v]) or [] if s.get(u, 0) != 0]  # the fixed ansatz: determined
     if len(solutions) != 1:
         raise RuntimeError(f"expected one non-trivial Kovalevskaya ansatz solution, got {solutions}")
     return sp.expand(ansatz.xreplace(solutions[0]))
@@ -355,15 +352,12 @@ def state_coefficients(expr: sp.Expr, unknowns: Sequence[sp.Symbol]) -> tuple[li
 
 
 def _in_span(expr: sp.Expr, basis: Sequence[sp.Expr]) -> bool:
+    """Whether ``expr`` is a combination of the ``basis`` with coefficients free of the state (generic
+    parameters), on flint: the printed integrals and bases of :func:`audit_rows` are polynomials, and the
+    residual ``expr - sum lam_i basis_i`` is affine in the ``lam_i``."""
     lambdas = sp.symbols(f"lam1:{len(basis) + 1}")
-    found = state_coefficients(expr - sum(l * b for l, b in zip(lambdas, basis)), lambdas)
-    if found is not None:
-        inside = affine_consistent(found[0], [found[1].index(x) for x in lambdas])
-        if inside is not None:
-            return inside
-    residual = sp.expand(expr - sum(l * b for l, b in zip(lambdas, basis)))
-    equations = list(sp.Poly(residual, *BODY_STATE).coeffs()) if residual != 0 else []
-    return not equations or bool(sp.linsolve(equations, lambdas))
+    polys, symbols = state_coefficients(expr - sum(l * b for l, b in zip(lambdas, basis)), lambdas)
+    return affine_consistent(polys, [symbols.index(x) for x in lambdas])
 
 
 def audit_rows() -> list:
