@@ -38,3 +38,17 @@ def executed_notebook(repo_root):
             done[name] = notebook
         return done[name]
     return execute
+
+
+@pytest.fixture
+def fresh_python():
+    """Run ``program`` (``python -c``) in a fresh interpreter, where no other test has loaded modules or
+    filled caches; assert it succeeded and return its standard output."""
+    import subprocess
+    import sys
+
+    def run(program):
+        result = subprocess.run([sys.executable, "-c", program], capture_output=True, text=True, timeout=300)
+        assert result.returncode == 0, result.stderr
+        return result.stdout
+    return run

@@ -90,16 +90,14 @@ def test_sources_list_exactly_the_claims_each_module_derives(rows):
     assert source_rows("kovrod.kirchhoff") is source_rows("kovrod.kirchhoff")  # derived once per process
 
 
-def test_a_tag_lookup_derives_only_the_modules_that_cover_its_claim():
+def test_a_tag_lookup_derives_only_the_modules_that_cover_its_claim(fresh_python):
     """paper_status("4.1e") without an audit report derives the kirchhoff rows only, and builds only the claims
     those rows read (a fresh interpreter, so no other test has filled the caches)."""
     program = ("from kovrod.report import paper_status; from kovrod.audit import source_rows; "
                "from kovrod.paper import CLAIMS; "
                "print(paper_status('4.1e'), paper_status('4.1a'), paper_status('9.9'), source_rows.cache_info().currsize, "
                "sorted(CLAIMS._built))")
-    result = subprocess.run([sys.executable, "-c", program], capture_output=True, text=True, timeout=300)
-    assert result.returncode == 0, result.stderr
-    assert result.stdout.split(" ", 4) == ["differs", "agrees", "not-checked", "1",
+    assert fresh_python(program).split(" ", 4) == ["differs", "agrees", "not-checked", "1",
                                            "['4.1a', '4.1b', '4.1c', '4.1d', '4.1e', '4.1f']\n"]
 
 

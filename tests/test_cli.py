@@ -210,12 +210,10 @@ def test_progress_on_a_terminal_and_nothing_otherwise(monkeypatch, capsys):
     assert "static" in terminal.getvalue() and "/1 [" in terminal.getvalue()
 
 
-def test_symbolic_targets_do_not_import_numpy():
+def test_symbolic_targets_do_not_import_numpy(fresh_python):
     """The default run is symbolic: numpy (about a third of sympy's import time) is loaded only by numerical targets."""
     program = ("import io, contextlib, sys; from kovrod.derive import run; "
                "out = io.StringIO(); contextlib.redirect_stdout(out).__enter__(); "
                "status = run(['static', 'integrals', '--a', '1/2', '--b', '1']); "
                "sys.__stdout__.write(f'{status} {\"numpy\" in sys.modules}')")
-    result = subprocess.run([sys.executable, "-c", program], capture_output=True, text=True, timeout=300)
-    assert result.returncode == 0, result.stderr
-    assert result.stdout == "0 False"
+    assert fresh_python(program) == "0 False"
