@@ -84,9 +84,8 @@ def parse_args(argv: Sequence[str]) -> argparse.Namespace:
 def _query(args: argparse.Namespace) -> "Query":
     from kovrod.report import Query
 
-    from kovrod.params import positive
+    from kovrod.params import positive, speed
     from kovrod.symbols import a, b
-    from kovrod.waves import speed
 
     rules = {"a": lambda v: positive(v, "a", a), "b": lambda v: positive(v, "b", b), "c": speed}
     values = {}

@@ -172,6 +172,27 @@ def positive(value: Exact | sp.Expr | None, name: str, symbol: sp.Symbol) -> Par
     return number
 
 
+def speed(value: Exact | sp.Expr | None = None) -> Param:
+    """The wave speed ``c``: the symbol when omitted, else an exact rational with ``c^2 != 1``.
+
+    At ``c^2 = 1`` the effective bending stiffness ``1 - c^2`` of a travelling wave vanishes
+    (:func:`kovrod.waves.speed`).  Here, with the other parameter rules, so that the command line
+    checks ``--c`` without importing the waves module.
+
+    >>> speed("1/2"), speed(None)
+    (1/2, c)
+    >>> speed(-1)
+    Traceback (most recent call last):
+    ...
+    kovrod.params.InputError: the wave speed must satisfy c^2 != 1 (the bending stiffness 1 - c^2 of the wave vanishes there), got c = -1
+    """
+    number = parameter(value, "the wave speed", C_SYMBOL)
+    if number.is_number and number**2 == 1:
+        raise InputError(f"the wave speed must satisfy c^2 != 1 (the bending stiffness 1 - c^2 of the wave "
+                         f"vanishes there), got c = {number}")
+    return number
+
+
 def stiffness(a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = None) -> tuple[Param, Param]:
     """The stiffness ratios ``(a, b)``: exact positive rationals, or symbols where omitted.
 

@@ -36,11 +36,12 @@ from typing import TYPE_CHECKING, Any
 import mpmath
 import sympy as sp
 
+from kovrod import params
 from kovrod.checks import Check, identity_check
 from kovrod.dynamics import RATES, V, W, derivative, dynamic_equations, inertia_matrix
 from kovrod.frame import E1, E2, E3, cross, vec
 from kovrod.kirchhoff import static_system, stiffness_matrix
-from kovrod.params import Exact, InputError, Param, derived_once, parameter, stiffness
+from kovrod.params import Exact, InputError, Param, derived_once, stiffness
 from kovrod.symbols import DG, DK, G, K, STATE, a, b, c
 from kovrod.system import System, canonical, pushforward_residual
 
@@ -63,11 +64,7 @@ def speed(value: Exact | sp.Expr | None = None) -> Param:
     ...
     kovrod.params.InputError: the wave speed must satisfy c^2 != 1 (the bending stiffness 1 - c^2 of the wave vanishes there), got c = -1
     """
-    number = parameter(value, "the wave speed", c)
-    if number.is_number and number**2 == 1:
-        raise InputError(f"the wave speed must satisfy c^2 != 1 (the bending stiffness 1 - c^2 of the wave "
-                         f"vanishes there), got c = {number}")
-    return number
+    return params.speed(value)
 
 
 @derived_once
