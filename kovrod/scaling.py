@@ -79,10 +79,9 @@ def audit_rows() -> list:
     rows.append(compare("2.7", tuple(units.values()), derived,
                         residuals=[d / u - 1 for d, u in zip(derived, units.values())]))
     law, inertia = scaled_law(), scaled_inertia()
-    ratio = compare("2.8-a", CLAIMS["2.8-a"].expr, law[1])
-    rows.append(ratio if ratio.status != "differs" else
-                type(ratio)("2.8-a", "differs", law[1], f"(2.4) scaled by (2.7) gives a = {law[1]} (the inertia term of "
-                            f"(2.3b) gives the same {inertia[0]}); the sentence says I1/I2", ratio.check, ratio.via))
+    rows.append(_worded(compare("2.8-a", CLAIMS["2.8-a"].expr, law[1], describe=False),
+                        f"(2.4) scaled by (2.7) gives a = {law[1]} (the inertia term of (2.3b) gives the same "
+                        f"{inertia[0]}); the sentence says I1/I2"))
     # With d1 carrying the larger bending stiffness (I1 >= I2), 1 - a = (I1 - I2)/I1 >= 0: (2.9) holds.
     rows.append(compare("2.9", CLAIMS["2.9"].expr, 1 - law[1], residuals=[(1 - law[1]) - (I1 - I2) / I1]))
     rows.append(compare("2.9-circle", CLAIMS["2.9-circle"].expr, circle_scaled_radius()))
@@ -97,19 +96,24 @@ def audit_rows() -> list:
     printed = CLAIMS["4-meet"].expr
     # The printed point is a Kovalevskaya point iff its distance to one of the derived points is zero.
     distance = sp.Mul(*((printed[0] - p[0]) ** 2 + (printed[1] - p[1]) ** 2 for p in kovalevskaya))
-    rows.append(compare("4-meet", printed, meeting["point"], residuals=[distance],
-                        via="the catalogue's Kovalevskaya points " + ", ".join(f"({p[0]}, {p[1]})" for p in kovalevskaya)))
-    if rows[-1].status == "differs":
-        rows[-1] = type(rows[-1])("4-meet", "differs", meeting["point"], meeting["reading"], rows[-1].check, rows[-1].via)
+    rows.append(_worded(compare("4-meet", printed, meeting["point"], residuals=[distance], describe=False,
+                                via="the catalogue's Kovalevskaya points "
+                                + ", ".join(f"({p[0]}, {p[1]})" for p in kovalevskaya)), meeting["reading"]))
     # Table 1 (Kirchhoff's analogy): d3 along the top's symmetry axis, a and b the moments orthogonal to and along
     # d3 scaled by I1 as in the derived (2.8c).  Kovalevskaya's top I1 = I2 = 2 I3.
     top = (2, 2, 1)
     table1 = (sp.Rational(top[1], top[0]), sp.Rational(top[2], top[0]))
-    row = compare("3-table1", CLAIMS["3-table1"].expr, table1)
-    rows.append(row if row.status != "differs" else type(row)(
-        "3-table1", "differs", table1, f"Table 1 with the derived a = I2/I1, b = I3/I1 gives {table1} for "
-        "I1 = I2 = 2 I3; (1, 2) needs b = I1/I3, the inverse convention of the sentence after (2.8)", row.check))
+    rows.append(_worded(compare("3-table1", CLAIMS["3-table1"].expr, table1, describe=False),
+                        f"Table 1 with the derived a = I2/I1, b = I3/I1 gives {table1} for I1 = I2 = 2 I3; (1, 2) "
+                        "needs b = I1/I3, the inverse convention of the sentence after (2.8)"))
     return rows
+
+
+def _worded(row, difference: str):
+    """``row`` with its difference said in the section's words when it ``differs``."""
+    from dataclasses import replace
+
+    return replace(row, difference=difference) if row.status == "differs" else row
 
 
 __all__ = ["DIMENSIONS", "FACTORS", "SCALES", "audit_rows", "circle_scaled_radius", "dimension", "scaled_inertia",
