@@ -24,7 +24,8 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from kovrod.cli import BAD_INPUT, NUMERICAL_FAILURE, Parser, number, numerical_failure, shadowed_package, write_atomic
+from kovrod.cli import (BAD_INPUT, DONE, NUMERICAL_FAILURE, UNDECIDED, Parser, number, numerical_failure, shadowed_package,
+                        write_atomic)
 from kovrod.params import InputError
 
 if TYPE_CHECKING:
@@ -163,12 +164,12 @@ def run(argv: Sequence[str]) -> int:
     if unknown:
         print(f"python -m kovrod.derive: error: unknown target {unknown[0]!r}; expected one of: "
               + ", ".join(TARGETS), file=sys.stderr)
-        return 2
+        return BAD_INPUT
     try:
         query = _query(args)
     except InputError as error:  # refused before anything heavy is imported
         print(f"python -m kovrod.derive: error: {error}", file=sys.stderr)
-        return 2
+        return BAD_INPUT
     _note_unused(args, list(dict.fromkeys(names)))
     try:
         reports = []
@@ -176,7 +177,7 @@ def run(argv: Sequence[str]) -> int:
             reports.append(importlib.import_module(TARGETS[name][0]).report(query))
     except InputError as error:
         print(f"python -m kovrod.derive: error: {error}", file=sys.stderr)
-        return 2
+        return BAD_INPUT
     except Exception as error:
         if not _integration_error(error):
             raise
@@ -191,12 +192,12 @@ def run(argv: Sequence[str]) -> int:
         except OSError as error:
             print(f"python -m kovrod.derive: error: cannot write into {args.out}: {error.strerror or error}",
                   file=sys.stderr)
-            return 2
+            return BAD_INPUT
         sys.stdout.write("".join(f"wrote {path}\n" for path in written))
     else:
         sys.stdout.write(output)
     checks = [check for report in reports for check in report.checks]
-    return 0 if all(c.status != "undecided" and c.consistent for c in checks) else 1
+    return DONE if all(c.status != "undecided" and c.consistent for c in checks) else UNDECIDED
 
 
 def main() -> None:
