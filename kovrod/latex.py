@@ -429,12 +429,11 @@ class _Numbers:
         if not number:
             return r"\notag", ""
         shown, agrees = paper_number(number, self.reports)
-        key = shown
         shown_tex = escape(number) + ("" if agrees else "$'$")
-        if key in self.placed:
-            return rf"\tag*{{cf.~(\ref{{{self.placed[key]}}})}}", ""
+        if shown in self.placed:
+            return rf"\tag*{{cf.~(\ref{{{self.placed[shown]}}})}}", ""
         label = f"eq:{target}:{number}" + ("" if agrees else "-derived")
-        self.placed[key] = label
+        self.placed[shown] = label
         note = ""
         if not agrees and number in CLAIMS:
             printed = CLAIMS[number].printed
