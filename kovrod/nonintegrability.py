@@ -450,9 +450,7 @@ def pendulum_verdict(plane: Plane, a_value: Param, b_value: Param) -> PendulumVe
         return PendulumVerdict(plane, False, squares, None, "not a Riemann P equation at h = 1: Kimura does not apply")
     differences = tuple(sp.sqrt(s) for s in squares)
     verdict = kimura(*differences)
-    if verdict.solvable:
-        return PendulumVerdict(plane, False, differences, verdict, f"Kimura: {verdict.detail}")
-    return PendulumVerdict(plane, True, differences, verdict, f"Kimura: {verdict.detail}")
+    return PendulumVerdict(plane, not verdict.solvable, differences, verdict, f"Kimura: {verdict.detail}")
 
 
 FALLBACK_LEVEL = sp.Integer(3)
