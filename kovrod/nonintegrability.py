@@ -297,8 +297,7 @@ def nve(plane: Plane, a_value: Param = a, b_value: Param = b) -> NVE:
                                "H = h, |g|^2 = 1 (numerator reduced modulo the level ideal)"))
     orbit = homoclinic(plane, a_value, b_value)
     root = _sigma_substitution(inplane_stiffness(plane, a_value, b_value))
-    separatrix = (zdot**2 * V2 + _lie(flow, zdot) * V1 - P1 * zdot * V1 - P0 * V0
-                  - zdot**2 * (V2 + p_z * V1 + q_z * V0).xreplace({z: g3, h: 1}))
+    separatrix = residual.xreplace({h: 1})  # only p_z, q_z depend on the level
     checks.append(identity_check("algebraisation", [plane.name, "homoclinic"],
                                  "on the homoclinic orbit (rational in w) the z-form at h = 1 is the arc-length NVE",
                                  [separatrix.xreplace(orbit).xreplace(root)]))
