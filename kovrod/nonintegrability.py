@@ -883,6 +883,7 @@ def report(query: Query) -> Report:
                           "Schwarz groups.", fam_equations))
         lines = {str(line): line_points(line) for line, _ in SYMMETRIC_LINES[1:]}
         catalogue = catalogue_check(exceptional)
+        places, place_curves = integrable_places()
         steps.append(Step(
             f"The exceptional set (neither plane obstructs), integers up to {exceptional.bound}, 0 < a <= 1",
             "Common curves, rational points (decided exactly), irrational intersections of family curves "
@@ -907,7 +908,7 @@ def report(query: Query) -> Report:
             "algebraic_points": [{"a": float(p["a"]), "b": float(p["b"]), "on": p["on"]}
                                  for p in exceptional.algebraic_points],
             "symmetric_lines": {k: [str(r) for r in v] for k, v in lines.items()},
-            "catalogue": {"points": [list(p) for p in integrable_places()[0]], "curves": integrable_places()[1],
+            "catalogue": {"points": [list(p) for p in places], "curves": place_curves,
                           "status": catalogue.status},
         }
     return Report("nonintegrability", {"a": a_value, "b": b_value}, steps, data,
