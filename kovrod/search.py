@@ -400,8 +400,7 @@ def nullspace(weight: int, place: Place, level: bool = False) -> list[sp.Expr]:
             out.extend(_primitive(_pairs(v, place), columns) for v in basis)
         elif place.parameter is None:
             at = [flint.fmpq(*_pair(v)) for v in place.values]
-            values = [[x(*at) if x else 0 for x in row] for row in block.rows]
-            basis = [[sp.QQ(*_pair(x)) for x in v] for v in rational_nullspace(flint.fmpq_mat(values))]
+            basis = [[sp.QQ(*_pair(x)) for x in v] for v in rational_nullspace(_numbers(block.rows, at))]
             out.extend(_primitive(_pairs(v, place), columns) for v in basis)
         else:
             one = ring((place.parameter,)).constant(1)
