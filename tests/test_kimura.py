@@ -75,7 +75,8 @@ def test_exponent_differences_are_exact_numbers():
 
     from kovrod.params import InputError
 
-    assert kimura("1/2", "sqrt(2)", "3/2").solvable == kimura(sp.Rational(1, 2), sp.sqrt(2), sp.Rational(3, 2)).solvable
+    text = kimura("1/2", "sqrt(2)", "3/2")
+    assert text.differences == (sp.Rational(1, 2), sp.sqrt(2), sp.Rational(3, 2)) and text.family == 1
     for bad in (("a", 1, 1), (0.5, 1, 1), ("__import__('os')", 1, 1)):
         with pytest.raises(InputError):
             kimura(*bad)
