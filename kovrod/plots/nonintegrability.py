@@ -18,8 +18,6 @@ from kovrod.symbols import a, b
 def plane_figure(folder: str | Path, *, bound: int = 2, grid: int = 12, b_max: float = 2.5) -> list[Path]:
     """Draw the figure into ``folder`` (PNG and SVG); returns the paths."""
     import matplotlib
-
-    matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     from kovrod.nonintegrability import PLANES, _solvable_at, exceptional_set, families, integrable_places
@@ -56,7 +54,7 @@ def plane_figure(folder: str | Path, *, bound: int = 2, grid: int = 12, b_max: f
                                                                    for p in exceptional.algebraic_points]
     found = [p for p in found if p[1] <= b_max]
     axes.scatter(*np.array(found).T, marker=".", s=14, color="k", label=f"exceptional points (integers <= {bound})")
-    points, curves = integrable_places()
+    points, _ = integrable_places()
     axes.axvline(1.0, color="#2ca02c", lw=3, label="integrable: Lagrange a = 1")
     inside = [p for p in points if p[0] <= 1]
     axes.scatter(*np.array(inside, dtype=float).T, marker="*", s=160, color="#2ca02c", edgecolor="k",
