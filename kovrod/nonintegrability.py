@@ -504,9 +504,12 @@ def obstruction(a: Exact | sp.Expr, b: Exact | sp.Expr) -> Check:
              "(homoclinic orbit, leaf |g|^2 = 1, m.g = 0)")
     lines = []
     for v, e in zip(verdicts, equations):
-        lines.append(f"{v.plane.name}: " + ("" if e.triangular else
-                     f"NVE at h = 1: V'' + ({e.separatrix()[0]}) V' + ({e.separatrix()[1]}) V = 0; exponent "
-                     f"differences {', '.join(map(str, v.differences))}; ") + v.reason)
+        if e.triangular:
+            lines.append(f"{v.plane.name}: {v.reason}")
+            continue
+        p1, q1 = e.separatrix()
+        lines.append(f"{v.plane.name}: NVE at h = 1: V'' + ({p1}) V' + ({q1}) V = 0; exponent differences "
+                     f"{', '.join(map(str, v.differences))}; {v.reason}")
     lines += [f"{v.plane.name}: {v.reason}" for v in fallback]
     extra = {"verdict": "non-integrable" if obstructed and derivation_ok else "no obstruction",
              "levels": [{"plane": v.plane.name, "level": str(FALLBACK_LEVEL), "obstructed": v.obstructed,
