@@ -436,12 +436,13 @@ def _reduce(candidates: list[sp.Expr], known: list[sp.Expr], weight: int, place:
         return []
     field_place = Place(domain, place.values, place.equations, place.parameter)
     stacked = DomainMatrix(kn + ca, (len(kn) + len(ca), len(columns)), place.domain).to_field()
-    known_rank = DomainMatrix(kn, (len(kn), len(columns)), place.domain).to_field().rank() if kn else 0
+    known_matrix = DomainMatrix(kn, (len(kn), len(columns)), place.domain).to_field() if kn else None
+    known_rank = known_matrix.rank() if kn else 0
     if stacked.rank() == known_rank:
         return []
     # Row-reduce the known vectors, then bring each candidate to normal form against them.
     out_vectors: list[list[Any]] = []
-    basis = DomainMatrix(kn, (len(kn), len(columns)), place.domain).to_field().rref()[0].to_list() if kn else []
+    basis = known_matrix.rref()[0].to_list() if kn else []
     basis = [r for r in basis if any(r)]
     for vec in ca:
         vec = [domain.convert(x) for x in vec]
