@@ -297,8 +297,7 @@ def nve(plane: Plane, a_value: Param = a, b_value: Param = b) -> NVE:
                                "H = h, |g|^2 = 1 (numerator reduced modulo the level ideal)"))
     orbit = homoclinic(plane, a_value, b_value)
     root = _sigma_substitution(inplane_stiffness(plane, a_value, b_value))
-    separatrix = (zdot**2 * V2 + _lie(flow, zdot) * V1 - P1 * zdot * V1 - P0 * V0
-                  - zdot**2 * (V2 + p_z * V1 + q_z * V0).xreplace({z: g3, h: 1}))
+    separatrix = residual.xreplace({h: 1})  # only p_z, q_z depend on the level
     checks.append(identity_check("algebraisation", [plane.name, "homoclinic"],
                                  "on the homoclinic orbit (rational in w) the z-form at h = 1 is the arc-length NVE",
                                  [separatrix.xreplace(orbit).xreplace(root)]))
@@ -450,9 +449,7 @@ def pendulum_verdict(plane: Plane, a_value: Param, b_value: Param) -> PendulumVe
         return PendulumVerdict(plane, False, squares, None, "not a Riemann P equation at h = 1: Kimura does not apply")
     differences = tuple(sp.sqrt(s) for s in squares)
     verdict = kimura(*differences)
-    if verdict.solvable:
-        return PendulumVerdict(plane, False, differences, verdict, f"Kimura: {verdict.detail}")
-    return PendulumVerdict(plane, True, differences, verdict, f"Kimura: {verdict.detail}")
+    return PendulumVerdict(plane, not verdict.solvable, differences, verdict, f"Kimura: {verdict.detail}")
 
 
 FALLBACK_LEVEL = sp.Integer(3)
@@ -507,9 +504,12 @@ def obstruction(a: Exact | sp.Expr, b: Exact | sp.Expr) -> Check:
              "(homoclinic orbit, leaf |g|^2 = 1, m.g = 0)")
     lines = []
     for v, e in zip(verdicts, equations):
-        lines.append(f"{v.plane.name}: " + ("" if e.triangular else
-                     f"NVE at h = 1: V'' + ({e.separatrix()[0]}) V' + ({e.separatrix()[1]}) V = 0; exponent "
-                     f"differences {', '.join(map(str, v.differences))}; ") + v.reason)
+        if e.triangular:
+            lines.append(f"{v.plane.name}: {v.reason}")
+            continue
+        p1, q1 = e.separatrix()
+        lines.append(f"{v.plane.name}: NVE at h = 1: V'' + ({p1}) V' + ({q1}) V = 0; exponent differences "
+                     f"{', '.join(map(str, v.differences))}; {v.reason}")
     lines += [f"{v.plane.name}: {v.reason}" for v in fallback]
     extra = {"verdict": "non-integrable" if obstructed and derivation_ok else "no obstruction",
              "levels": [{"plane": v.plane.name, "level": str(FALLBACK_LEVEL), "obstructed": v.obstructed,
@@ -886,6 +886,7 @@ def report(query: Query) -> Report:
                           "Schwarz groups.", fam_equations))
         lines = {str(line): line_points(line) for line, _ in SYMMETRIC_LINES[1:]}
         catalogue = catalogue_check(exceptional)
+        places, place_curves = integrable_places()
         steps.append(Step(
             f"The exceptional set (neither plane obstructs), integers up to {exceptional.bound}, 0 < a <= 1",
             "Common curves, rational points (decided exactly), irrational intersections of family curves "
@@ -910,7 +911,7 @@ def report(query: Query) -> Report:
             "algebraic_points": [{"a": float(p["a"]), "b": float(p["b"]), "on": p["on"]}
                                  for p in exceptional.algebraic_points],
             "symmetric_lines": {k: [str(r) for r in v] for k, v in lines.items()},
-            "catalogue": {"points": [list(p) for p in integrable_places()[0]], "curves": integrable_places()[1],
+            "catalogue": {"points": [list(p) for p in places], "curves": place_curves,
                           "status": catalogue.status},
         }
     return Report("nonintegrability", {"a": a_value, "b": b_value}, steps, data,

@@ -400,8 +400,7 @@ def nullspace(weight: int, place: Place, level: bool = False) -> list[sp.Expr]:
             out.extend(_primitive(_pairs(v, place), columns) for v in basis)
         elif place.parameter is None:
             at = [flint.fmpq(*_pair(v)) for v in place.values]
-            values = [[x(*at) if x else 0 for x in row] for row in block.rows]
-            basis = [[sp.QQ(*_pair(x)) for x in v] for v in rational_nullspace(flint.fmpq_mat(values))]
+            basis = [[sp.QQ(*_pair(x)) for x in v] for v in rational_nullspace(_numbers(block.rows, at))]
             out.extend(_primitive(_pairs(v, place), columns) for v in basis)
         else:
             one = ring((place.parameter,)).constant(1)
@@ -437,12 +436,13 @@ def _reduce(candidates: list[sp.Expr], known: list[sp.Expr], weight: int, place:
         return []
     field_place = Place(domain, place.values, place.equations, place.parameter)
     stacked = DomainMatrix(kn + ca, (len(kn) + len(ca), len(columns)), place.domain).to_field()
-    known_rank = DomainMatrix(kn, (len(kn), len(columns)), place.domain).to_field().rank() if kn else 0
+    known_matrix = DomainMatrix(kn, (len(kn), len(columns)), place.domain).to_field() if kn else None
+    known_rank = known_matrix.rank() if kn else 0
     if stacked.rank() == known_rank:
         return []
     # Row-reduce the known vectors, then bring each candidate to normal form against them.
     out_vectors: list[list[Any]] = []
-    basis = DomainMatrix(kn, (len(kn), len(columns)), place.domain).to_field().rref()[0].to_list() if kn else []
+    basis = known_matrix.rref()[0].to_list() if kn else []
     basis = [r for r in basis if any(r)]
     for vec in ca:
         vec = [domain.convert(x) for x in vec]
