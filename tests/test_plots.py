@@ -53,10 +53,11 @@ def test_integrability_plane_gives_each_printed_curve_its_own_dashes():
 
 def test_plots_leave_the_backend_alone():
     """A figure function must not switch the backend (a notebook would lose its inline figures)."""
-    import inspect
+    from pathlib import Path
 
-    import kovrod.plots.plane as plane
-    import kovrod.plots.search as search
+    import kovrod.plots
 
-    for module in (plane, search):
-        assert 'matplotlib.use("Agg")' not in inspect.getsource(module)
+    modules = sorted(Path(kovrod.plots.__file__).parent.glob("*.py"))
+    assert len(modules) > 5
+    for path in modules:  # every figure module, present and future
+        assert "matplotlib.use(" not in path.read_text(), path.name

@@ -40,10 +40,6 @@ def work_precision_figure(rows: Sequence[Mapping[str, Any]], path: str | Path | 
     (over their time budget).  Points are joined in row order (the tolerance sweep).  A zero error
     (below the reference's own digits) is drawn at 1e-60.  Returns the matplotlib figure; saves it to ``path``.
     """
-    import matplotlib
-
-    if path is not None:
-        matplotlib.use("Agg", force=False)
     import matplotlib.pyplot as plt
 
     measured = [r for r in rows if not str(r["problem"]).startswith(("T1", "setup"))]
