@@ -33,7 +33,7 @@ import sympy as sp
 from kovrod.checks import Check
 from kovrod.params import fold
 from kovrod.poly import (NotRational, affine_solution, factor, factor_list, primitive_numerator, rational, rational_points,
-                         real_roots_between, to_flint, to_sympy)
+                         real_roots_between, to_flint, to_sympy, univariate)
 from kovrod.symbols import a, b
 
 if TYPE_CHECKING:
@@ -177,19 +177,13 @@ def _in_domain(curve: sp.Expr) -> bool:
     p = to_flint(curve, (b, a))
     zero, one = flint.fmpq(0), flint.fmpq(1)
     if not curve.has(b):
-        line = _univariate(p, 1)
+        line = univariate(p)
         return line(one) == 0 or real_roots_between(line, zero, one) > 0
     for k in range(1, 21):
-        section = _univariate(p.subs({p.context().names()[1]: flint.fmpq(k, 20)}), 0)
+        section = univariate(p.subs({p.context().names()[1]: flint.fmpq(k, 20)}))
         if section != 0 and real_roots_between(section, zero, None) > 0:
             return True
     return False
-
-
-def _univariate(p: flint.fmpq_mpoly, variable: int) -> flint.fmpq_poly:
-    """``p``, a polynomial in its context's variable number ``variable`` only, as an ``fmpq_poly``."""
-    coefficients: dict[int, flint.fmpq] = {int(exps[variable]): coeff for exps, coeff in p.terms()}
-    return flint.fmpq_poly([coefficients.get(i, 0) for i in range(max(coefficients, default=-1) + 1)])
 
 
 @cache
