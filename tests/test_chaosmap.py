@@ -278,8 +278,11 @@ def test_cli_sigint_keeps_finished_chunks(tmp_path):
     out = tmp_path / "m.npz"
     args = ["--a-range", "1/2", "1", "--b-range", "1/2", "2", "--resolution", "3", "--ics", "1", "--s-end", "20",
             "--samples", "41", "--chunk-size", "1", "--workers", "1", "--no-progress", "--out", str(out)]
+    # The child gets SIGINT's default disposition, as a terminal gives it: a caller that ignores SIGINT (a shell's
+    # background job) would pass SIG_IGN on, and Python then installs no KeyboardInterrupt handler.
     process = subprocess.Popen([sys.executable, "-c", _BLOCK_IN_THIRD_CHUNK, *args], stdout=subprocess.PIPE,
-                               stderr=subprocess.PIPE, text=True, start_new_session=True)
+                               stderr=subprocess.PIPE, text=True, start_new_session=True,
+                               preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     try:
         assert process.stdout.readline() == "blocked\n"
     finally:
