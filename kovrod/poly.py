@@ -26,6 +26,7 @@ from typing import Any
 
 import flint
 import sympy as sp
+from sympy.core.basic import _args_sortkey
 from sympy.core.mul import _keep_coeff
 from sympy.polys.polyutils import _sort_gens
 
@@ -557,15 +558,27 @@ def cancel(expr: sp.Expr) -> sp.Expr | None:
 def to_sympy(p: Poly, symbols: Sequence[sp.Symbol]) -> sp.Expr:
     """The polynomial ``p`` as a sympy expression in ``symbols`` (a direct sum of monomials).
 
+    The monomials are distinct products of powers of distinct symbols, so sympy's canonical ``Mul``
+    and ``Add`` are their factors and terms in sympy's argument order (``_args_sortkey``, the number
+    first): built as such (``_from_args``), without the flattening that ``sp.Mul(*factors)`` and
+    ``sp.Add(*terms)`` would do to reach the same trees (about 5x the time).  The trees are equal,
+    argument by argument, to the flattened ones (tests/test_poly.py compares them).
+
     >>> x, y = sp.symbols("x y")
     >>> to_sympy(to_flint(3 * x * y**2 - y / 2, (x, y)), (x, y))
     3*x*y**2 - y/2
     """
     terms = []
     for exps, coeff in p.terms():
-        factors = [rational(coeff)] + [x if e == 1 else x**int(e) for x, e in zip(symbols, exps) if e]
-        terms.append(sp.Mul(*factors))
-    return sp.Add(*terms)
+        factors = sorted((x if e == 1 else sp.Pow(x, int(e)) for x, e in zip(symbols, exps) if e), key=_args_sortkey)
+        number = rational(coeff)
+        if number != 1 or not factors:
+            factors.insert(0, number)
+        terms.append(factors[0] if len(factors) == 1 else sp.Mul._from_args(factors))
+    if len(terms) < 2:
+        return terms[0] if terms else sp.S.Zero
+    terms.sort(key=_args_sortkey)
+    return sp.Add._from_args([t for t in terms if t.is_Number] + [t for t in terms if not t.is_Number])
 
 
 def univariate(p: Poly) -> flint.fmpq_poly:

@@ -33,6 +33,17 @@ def test_round_trip_is_sympy_expand(expr):
     assert expand(expr) == sp.expand(expr)
 
 
+@given(polynomials())
+def test_to_sympy_builds_the_flattened_tree(expr):
+    """The direct builder gives sympy's own Add of Muls, argument by argument (srepr), whatever the
+    symbols' assumptions (a, b are positive) and the signs, constants and single terms."""
+    p = to_flint(expr, SYMBOLS)
+    flattened = sp.Add(*(sp.Mul(sp.Rational(int(c.numerator), int(c.denominator)),
+                                *(x**int(e) for x, e in zip(SYMBOLS, exps))) for exps, c in p.terms()))
+    assert sp.srepr(to_sympy(p, SYMBOLS)) == sp.srepr(flattened)
+    assert sp.srepr(to_sympy(-p + 7, SYMBOLS)) == sp.srepr(sp.expand(7 - flattened))
+
+
 @given(polynomials(), polynomials())
 def test_zero_test_agrees_with_sympy_cancel(p, q):
     assume(sp.expand(q) != 0)
