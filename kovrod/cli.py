@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import re
 import tempfile
 from collections.abc import Callable
 from pathlib import Path
@@ -69,7 +70,22 @@ def shadowed_package() -> str | None:
 
 
 class Parser(argparse.ArgumentParser):
-    """An argument parser whose errors are one line (``prog: error: ...``) and exit 2."""
+    """An argument parser whose errors are one line (``prog: error: ...``) and exit 2.
+
+    A value that starts with a minus sign and a digit (``--a -1/3``, ``--b -.5``) is read as the
+    option's value, not as an unknown option, so that it meets the option's own rule ("a must be
+    positive"); argparse's own pattern knows only ``-2`` and ``-0.5``.  No kovrod option name
+    starts with a digit.
+
+    >>> parser = Parser(prog="demo")
+    >>> _ = parser.add_argument("--a")
+    >>> parser.parse_args(["--a", "-1/3"]).a
+    '-1/3'
+    """
+
+    def __init__(self, *args, **kwargs) -> None:
+        super().__init__(*args, **kwargs)
+        self._negative_number_matcher = re.compile(r"^-\.?\d")
 
     def error(self, message: str) -> NoReturn:
         self.exit(2, f"{self.prog}: error: {message}\n")

@@ -217,6 +217,7 @@ def _cli(*args, **kwargs):
 @pytest.mark.parametrize("args, message", [
     (["--a-range", "1/2", "x"], "--a-range: expected an exact number"),
     (["--a-range", "1/2", "2"], "fundamental domain"),
+    (["--a-range", "-1/2", "1"], "the a range must satisfy 0 < a0 <= a1, got -1/2 1"),
     (["--resolution", "2.5"], "--resolution: expected an integer"),
     (["--energy", "__import__('os')"], "--energy: expected an exact number"),
     (["--energy", "0"], "raise the energy"),

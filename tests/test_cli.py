@@ -59,6 +59,8 @@ def test_refutation_off_the_point_still_exits_zero():
         (["--a", "0"], "--a: a must be positive, got 0"),
         (["--a", "-1"], "--a: a must be positive, got -1"),
         (["--b=-1/2"], "--b: b must be positive, got -1/2"),
+        (["--b", "-1/2"], "--b: b must be positive, got -1/2"),  # a value, not an unknown option "-1/2"
+        (["--a", "-.25"], "--a: a must be positive, got -1/4"),
         (["--c", "-1"], "--c: the wave speed must satisfy c^2 != 1"),
         (["--a", "abc"], "--a: expected an exact number"),
         (["--b", "__import__('os').system('touch PWNED')"], "--b: expected an exact number"),
