@@ -33,12 +33,14 @@ def conservation_check(name: str, function: sp.Expr, system: System) -> Check:
     """Decide whether ``function`` is conserved along ``system`` (its Lie derivative vanishes).
 
     A refutation carries an exact state (and parameter values, if symbolic)
-    where the derivative is non-zero.
+    where the derivative is non-zero.  The claim differentiates in the System's own independent
+    variable (``s`` for a rod, ``t`` for the heavy top).
     """
     from kovrod.adopt import adopt
 
     function = adopt(function, system)  # refuses what is not a System, and unknown symbols, before anything runs
-    return identity_check("conserved", [name], f"d{name}/ds = 0 along the {system.name or 'flow'}",
+    rate = f"d{name}/d{system.independent}" if " " not in name else f"d/d{system.independent} ({name})"
+    return identity_check("conserved", [name], f"{rate} = 0 along the {system.name or 'flow'}",
                           [system.rate(function)])
 
 

@@ -129,7 +129,7 @@ _TOKEN = re.compile(r"""
  |(?P<ref>(?<![\w^*/.])(?:\d+\.\d+[a-z]'?|\d+\.\d+'|\d+\.\d+-[a-z]{1,4}'?|\d+-[a-z]{3,4}'?)(?![A-Za-z0-9']))
  |(?P<sup>[²³])
  |(?P<range>(?<![\w^*/.+\-])\d+-\d+(?![\w.]))
- |(?P<derivative>(?<![A-Za-z])d[A-Za-z]?/d(?:[a-z]|chi|tau|phi)(?![A-Za-z0-9]))
+ |(?P<derivative>(?<![A-Za-z])d(?:[A-Za-z]\d*)?/d(?:[a-z]|chi|tau|phi)(?![A-Za-z0-9]))
  |(?P<quoted>(?:(?<=[\[(,])|(?<=[\[(,]\s))'[^'\n]*'(?=[,\])]))
  |(?P<word>[A-Za-zφπλμτχκγρσωαθ][A-Za-z0-9_]*(?:~\d*)?(?:'+(?![A-Za-z]))?(?:\.[A-Za-z][A-Za-z0-9_]*~?)*)
  |(?P<num>\d+(?:\.\d+)?(?:e-?\d+)?)
@@ -182,8 +182,13 @@ _OPS = {"**": "^", "<=": r"\leq", ">=": r"\geq", "!=": r"\neq", "->": r"\to", "=
 
 
 def _derivative_part(text: str) -> str:
-    """``d`` -> ``d``, ``dchi`` -> ``d\\chi``, ``dF`` -> ``dF``: one side of a written derivative ``dF/ds``."""
-    return "d" + _GREEK.get(text[1:], text[1:])
+    """``d`` -> ``d``, ``dchi`` -> ``d\\chi``, ``dF`` -> ``dF``, ``dC4`` -> ``dC_{4}``: one side of a written
+    derivative ``dF/ds``."""
+    name = text[1:]
+    digits = name.lstrip("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz")
+    if digits and digits != name:
+        return f"d{name[:-len(digits)]}_{{{digits}}}"
+    return "d" + _GREEK.get(name, name)
 
 
 def _math(tokens: list[tuple[str, str]]) -> str:

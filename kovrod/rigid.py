@@ -378,7 +378,7 @@ def audit_rows() -> list:
     for number, name in (("1.2a", "C1"), ("1.2b", "C2"), ("1.2c", "C3")):
         row = compare(number, CLAIMS[number].expr, derived[name])
         if row.status == "differs":
-            along = conservation_check(f"({number}) printed", CLAIMS[number].expr, euler_poisson())
+            along = conservation_check(f"eq. {number} as printed", CLAIMS[number].expr, euler_poisson())
             row = Row(number, "differs", derived[name],
                       f"{row.difference}; the printed form is not conserved along (1.1) as printed "
                       f"({along.status}: {along.detail}); with z1 pointing up it would be, but then "
@@ -406,7 +406,7 @@ def _span_row(number: str, basis: list[sp.Expr], system: System, what: str):
     from kovrod.paper import CLAIMS
 
     printed = expanded(CLAIMS[number].expr)
-    check = conservation_check(f"({number})", printed, system)
+    check = conservation_check(f"eq. {number}", printed, system)
     inside = _in_span(printed, basis)
     if check.status == "proved" and inside:
         return Row(number, "agrees", basis, f"the printed integral lies in the span of the derived {what}", check)

@@ -11,6 +11,9 @@ after four deliberate changes of wording (an equation's difference as printed mi
 sides, check subjects without parentheses, the analogy's claim naming the top, a linear combination
 written as sympy writes it); the changes of the random witness points that follow from the new subjects
 (the points are seeded by the check's text) were the only other differences, each listed and inspected.
+A third rewrite followed deliberate changes: the heavy top's conservation checks differentiate in its
+own time t (they said d/ds) and name the printed equation without doubled parentheses (``eq. 1.3``, was
+``(1.3)``); their subjects, claims and the witness numbers that the new seeds give changed, nothing else.
 Both runs are repeated here with sympy's integers on flint (the default when python-flint is
 installed) and on plain Python integers, so neither the engine nor the ground types may change a
 single field.
