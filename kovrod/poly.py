@@ -20,7 +20,7 @@ displayed is built back (:func:`to_sympy`, a direct builder: no ``sp.Poly``).
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from functools import cache
 from typing import Any
 
@@ -66,11 +66,13 @@ class NotRational(ValueError):
     """The expression is not a rational function (with rational coefficients) of the given symbols."""
 
 
-def _walk(expr: sp.Basic, gens: dict[sp.Basic, Poly], one: Poly, fractions: bool) -> tuple[Poly, Poly]:
+def _walk(expr: sp.Basic, gens: dict[sp.Basic, Poly | tuple[Poly, Poly]], one: Poly,
+          fractions: bool) -> tuple[Poly, Poly]:
     """``expr`` as ``(numerator, denominator)`` in the variables ``gens`` (no gcd is taken).
 
-    Sums, products and integer powers only (negative ones with ``fractions``);
-    anything else raises :class:`NotRational`.
+    ``gens`` maps each symbol to a polynomial, or to a ``(numerator, denominator)`` pair (a
+    substitution, with ``fractions``).  Sums, products and integer powers only (negative ones with
+    ``fractions``); anything else raises :class:`NotRational`.
     """
     memo: dict[sp.Basic, tuple[Poly, Poly]] = {}
 
@@ -81,7 +83,8 @@ def _walk(expr: sp.Basic, gens: dict[sp.Basic, Poly], one: Poly, fractions: bool
         if node.is_Rational:
             value = (one * flint.fmpq(int(node.p), int(node.q)), one)
         elif node in gens:
-            value = (gens[node], one)
+            image = gens[node]
+            value = image if isinstance(image, tuple) else (image, one)
         elif node.is_Add:
             num, den = one * 0, one
             for arg in node.args:
@@ -426,6 +429,19 @@ class Fraction:
     def expr(self, symbols: Sequence[sp.Symbol]) -> sp.Expr:
         """The canonical sympy form (that of :func:`kovrod.system.canonical`)."""
         return from_fraction(self.num, self.den, symbols)
+
+
+def substitute(expr: sp.Expr, images: Mapping[sp.Basic, Fraction], one: Poly) -> Fraction:
+    """``expr``, a rational function of the keys of ``images``, with each key replaced by its image: one
+    walk of the tree in :class:`Fraction` arithmetic (no gcd taken); ``one`` is the unit of the images'
+    context.
+
+    >>> x, y = sp.symbols("x y")
+    >>> f = Fraction.of(y / (y + 1), (y,))
+    >>> substitute(x**2 - 1 / x, {x: f}, f.den.context().constant(1)).expr((y,))
+    (-3*y**2 - 3*y - 1)/(y**3 + 2*y**2 + y)
+    """
+    return Fraction(*_walk(sp.sympify(expr), {x: (f.num, f.den) for x, f in images.items()}, one, True))
 
 
 def leading_coefficient(p: Poly, variables: Sequence[int]) -> Poly:
@@ -791,4 +807,4 @@ def rational_points(equations: Sequence[Poly], positive: Sequence[int] = ()) -> 
 
 
 __all__ = ["Fraction", "NotRational", "Poly", "affine_consistent", "affine_solution", "cancel", "coefficients", "context", "derivatives", "divides", "expand", "expanded", "factor", "factor_list", "fmpq", "fraction", "fraction_in", "fraction_to_flint",
-           "from_fraction", "generator_order", "grouped", "is_zero", "leading_coefficient", "nullspace", "plain_symbols", "primitive_numerator", "rational", "rational_points", "real_roots_between", "reduced", "ring", "to_flint", "to_sympy", "univariate"]
+           "from_fraction", "generator_order", "grouped", "is_zero", "leading_coefficient", "nullspace", "plain_symbols", "primitive_numerator", "rational", "rational_points", "real_roots_between", "reduced", "ring", "substitute", "to_flint", "to_sympy", "univariate"]

@@ -30,18 +30,17 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from functools import cache
+from collections.abc import Iterable, Sequence
+from functools import cache, cached_property
 
 from typing import TYPE_CHECKING
 
 import sympy as sp
-from sympy.polys.orderings import lex
-from sympy.polys.rings import PolyElement, PolyRing
 
 from kovrod.checks import Check, Numeric, identity_check
 from kovrod.kirchhoff import static_system
 from kovrod.params import Exact, InputError, Param, exact, stiffness
-from kovrod.poly import factor
+from kovrod.poly import Fraction, Poly, affine_solution, context, factor, fraction_in, substitute
 from kovrod.rod import exact_parameters
 from kovrod.symbols import G, K, a, b, g1, g2, g3, k3
 from kovrod.system import System, canonical, gradient
@@ -372,48 +371,107 @@ def eigenvalue(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exa
     return duffing_coefficients(branch, a_value, b_value)[0]
 
 
-def _jacobi_rate(f: sp.Expr) -> sp.Expr:
-    """d/ds in the ring of sn, cn, dn of omega s: sn' = cn dn, cn' = -sn dn, dn' = -m sn cn (times omega)."""
-    return omega * (sp.diff(f, SN) * CN * DN - sp.diff(f, CN) * SN * DN - sp.diff(f, DN) * m * SN * CN)
-
-
 @cache
-def _jacobi_basis(last: sp.Symbol, modulus: sp.Expr, others: tuple[sp.Symbol, ...]) -> tuple[PolyRing, list[PolyElement]]:
-    """The lex Groebner basis of the Jacobi relations over ``QQ(others)``, as elements of the ring in sn, cn, dn."""
-    gens = tuple(x for x in (SN, CN, DN) if x != last) + (last,)
-    domain = sp.QQ.frac_field(*others)
-    basis = sp.groebner([SN**2 + CN**2 - 1, DN**2 + modulus * SN**2 - 1], *gens, order="lex", domain=domain)
-    ring = PolyRing(gens, domain, lex)
-    return ring, [ring.from_expr(g) for g in basis.exprs]
+def _squares(last: sp.Symbol, modulus: sp.Expr) -> tuple[tuple[sp.Symbol, sp.Expr], ...]:
+    """The squares of the two Jacobi functions other than ``last``, in ``last**2``: solved (on flint) from the
+    relations sn^2 + cn^2 = 1, dn^2 + m sn^2 = 1 (``m`` = ``modulus``), which are linear in the squares.
 
-
-def _jacobi_normal_forms(exprs: list[sp.Expr], last: sp.Symbol, modulus: sp.Expr = m) -> list[sp.Expr]:
-    """Normal forms modulo sn^2 + cn^2 = 1, dn^2 + m sn^2 = 1 (lex Groebner basis, ``last`` smallest).
-
-    The division is done on sparse polynomials over ``QQ(parameters)`` (``from_expr`` expands on the way).
+    >>> _squares(CN, m)
+    ((SN, 1 - CN**2), (DN, CN**2*m - m + 1))
     """
-    free = set().union(modulus.free_symbols, *(e.free_symbols for e in exprs))
-    ring, basis = _jacobi_basis(last, modulus, tuple(sorted(free - {SN, CN, DN}, key=str)))
-    return [sp.expand(ring.from_expr(e).rem(basis).as_expr()) for e in exprs]
+    functions = (SN, CN, DN)
+    squares = sp.symbols("sn2 cn2 dn2")
+    named = dict(zip((x**2 for x in functions), squares))
+    relations = [r.xreplace(named) for r in (SN**2 + CN**2 - 1, DN**2 + modulus * SN**2 - 1)]
+    symbols = (*squares, *sorted(modulus.free_symbols, key=str))
+    unknowns = [i for i, x in enumerate(functions) if x != last]
+    solution = affine_solution([fraction_in(r, symbols)[0] for r in relations], unknowns)
+    if solution is None:
+        raise ArithmeticError(f"the Jacobi relations do not fix the other squares in terms of {last}**2")
+    back = {squares[functions.index(last)]: last**2}
+    return tuple((functions[i], f.expr(symbols).xreplace(back)) for i, f in zip(unknowns, solution))
 
 
-def _jacobi_vanish(exprs: list[sp.Expr], modulus: sp.Expr = m) -> bool:
-    """True iff every expression is zero modulo sn^2 + cn^2 = 1, dn^2 + m sn^2 = 1.
+@dataclass(frozen=True)
+class _JacobiRing:
+    """Rational functions of sn, cn, dn of ``u = omega s`` and parameters, on flint (:class:`kovrod.poly.Fraction`).
 
-    The relations have the coprime leading monomials cn^2, dn^2 in the lex order
-    cn > dn > sn > (parameters), so they are a Groebner basis over ``QQ``, also
-    over ``QQ(parameters)``: polynomial expressions are divided in the flat
-    polynomial ring over ``QQ`` (cheap); others get :func:`_jacobi_normal_forms`.
+    ``symbols`` are the context's variables, ``sn, cn, dn, omega`` first; ``modulus`` is the parameter ``m``
+    of the functions, an expression in the other variables.
     """
-    free = set().union(modulus.free_symbols, *(e.free_symbols for e in exprs)) - {SN, CN, DN}
-    ring = PolyRing((CN, DN, SN, *sorted(free, key=str)), sp.QQ, lex)
-    try:
-        polys = [ring.from_expr(e) for e in [modulus, *exprs]]
-    except ValueError:  # denominators in the parameters
-        return all(f == 0 for f in _jacobi_normal_forms(exprs, CN, modulus))
-    cn, dn, sn = ring.gens[:3]
-    basis = [cn**2 + sn**2 - 1, dn**2 + polys[0] * sn**2 - 1]
-    return all(f.rem(basis) == 0 for f in polys[1:])
+
+    symbols: tuple[sp.Symbol, ...]
+    modulus: sp.Expr
+
+    @classmethod
+    def over(cls, exprs: Sequence[sp.Expr], modulus: sp.Expr, substituted: Iterable[sp.Symbol] = ()) -> _JacobiRing:
+        """The ring of the free symbols of ``exprs`` and ``modulus``, but those ``substituted`` away."""
+        free = set().union(modulus.free_symbols, *(e.free_symbols for e in exprs)) - set(substituted)
+        return cls((SN, CN, DN, omega, *sorted(free - {SN, CN, DN, omega}, key=str)), modulus)
+
+    @cached_property
+    def one(self) -> Poly:
+        """The unit of the context (variables named as :func:`kovrod.poly.fraction_in` names them)."""
+        return context(tuple(f"x{i}" for i in range(len(self.symbols)))).constant(1)
+
+    @cached_property
+    def variables(self) -> dict[sp.Basic, Fraction]:
+        """Each of ``symbols`` as its own variable."""
+        return {x: Fraction(g, self.one) for x, g in zip(self.symbols, self.one.context().gens())}
+
+    def of(self, expr: sp.Expr, images: dict[sp.Basic, Fraction] | None = None) -> Fraction:
+        """``expr`` with the symbols ``images`` maps replaced (the ring's own variables stand for themselves)."""
+        return substitute(expr, {**self.variables, **(images or {})}, self.one)
+
+    @cached_property
+    def modulus_value(self) -> Fraction:
+        """``modulus`` in the ring."""
+        return self.of(self.modulus)
+
+    def rate(self, f: Fraction) -> Fraction:
+        """d/ds: sn' = cn dn, cn' = -sn dn, dn' = -m sn cn (times omega), and the quotient rule."""
+        one = self.one
+        sn, cn, dn, w = one.context().gens()[:4]
+        modulus = self.modulus_value
+
+        def derivative(p: Poly) -> Fraction:
+            return Fraction(w * (p.derivative(0) * cn * dn - p.derivative(1) * sn * dn), one) \
+                - modulus * Fraction(w * p.derivative(2) * sn * cn, one)
+
+        top, bottom = derivative(f.num), derivative(f.den)
+        if not bottom.num:
+            return top / Fraction(f.den, one)
+        return (top * Fraction(f.den, one) - Fraction(f.num, one) * bottom) / Fraction(f.den**2, one)
+
+    def normal_form(self, f: Fraction, last: sp.Symbol) -> Fraction:
+        """``f`` modulo sn^2 + cn^2 = 1, dn^2 + m sn^2 = 1, the two functions other than ``last`` of degree <= 1.
+
+        The squares of those two are replaced by their values in ``last`` (:func:`_squares`): the relations,
+        solved so, are a lex Groebner basis over the parameters' fraction field (leading monomials the two
+        coprime squares), so the normal form is zero exactly on the ideal.  The denominator must be free
+        of sn, cn, dn (else ArithmeticError).
+        """
+        if any(f.den.degrees()[:3]):
+            raise ArithmeticError("a denominator involves sn, cn or dn")
+        (i, p), (j, q) = ((self.symbols.index(x), self.of(v)) for x, v in _squares(last, self.modulus))
+        groups: dict[tuple[int, int], dict[tuple[int, ...], object]] = {}
+        for exps, coeff in f.num.terms():
+            kept = [int(e) for e in exps]
+            key = (kept[i] // 2, kept[j] // 2)
+            kept[i] %= 2
+            kept[j] %= 2
+            groups.setdefault(key, {})[tuple(kept)] = coeff
+        top_i = max((u for u, _ in groups), default=0)
+        top_j = max((v for _, v in groups), default=0)
+        ctx = f.num.context()
+        total = ctx.constant(0)
+        for (u, v), terms in groups.items():
+            total += ctx.from_dict(terms) * p.num**u * p.den**(top_i - u) * q.num**v * q.den**(top_j - v)
+        return Fraction(total, f.den * p.den**top_i * q.den**top_j)
+
+    def expr(self, f: Fraction) -> sp.Expr:
+        """The canonical sympy form of ``f``."""
+        return f.expr(self.symbols)
 
 
 def periodic_family(kind: str, beta: sp.Expr) -> dict[str, sp.Expr]:
@@ -438,8 +496,9 @@ def _periodic_family(kind: str, beta: sp.Expr) -> tuple[tuple[str, sp.Expr], ...
     amplitude = sp.Symbol("A", positive=True)
     function = FAMILIES[kind]
     curve = amplitude * function
-    residual = _jacobi_rate(_jacobi_rate(curve)) - _LAM * curve - beta * curve**3
-    (reduced,) = _jacobi_normal_forms([residual], function)
+    ring = _JacobiRing.over([curve, _LAM, beta], m)
+    residual = ring.rate(ring.rate(ring.of(curve))) - ring.of(_LAM * curve + beta * curve**3)
+    reduced = ring.expr(ring.normal_form(residual, function))
     poly = sp.Poly(reduced, function)
     if {d for (d,) in poly.monoms()} - {1, 3} or reduced.has(*(set(FAMILIES.values()) | {SN}) - {function}):
         raise ArithmeticError(f"the {kind} ansatz leaves the residual {reduced}")
@@ -603,18 +662,22 @@ def periodic_check(branch: str, kind: str, a_value: Exact | sp.Expr | None = Non
     family = periodic_family(kind, duffing_coefficients(branch, a_, b_)[1])
     n = sp.Symbol("n", positive=True)
     root = {m: n**2}
-    tension = _tension(branch, a_, b_, family["lam"])
+    # On flint: k = A X (m = n^2 keeps A polynomial), k' its rate, T and E the family's, then the lift.
+    constants = {T: _tension(branch, a_, b_, family["lam"]).xreplace(root), E: family["E"].xreplace(root)}
     curve = (family["A"] * FAMILIES[kind]).xreplace(root)
-    slope = _jacobi_rate(curve).xreplace(root)
-    state = {x: v.xreplace({T: tension}).xreplace(root).xreplace({k: curve, dk: slope})
-             for x, v in lift(branch, a_, b_).items()}
-    values = {name: v.xreplace({T: tension, E: family["E"]}).xreplace(root)
-              for name, v in integral_values(branch, a_, b_).items()}
+    state = lift(branch, a_, b_)
+    values = integral_values(branch, a_, b_)
     field = static_system(a_, b_).field
     functions = {"H": hamiltonian(a_, b_), **casimirs(a_, b_)}
-    residuals = [_jacobi_rate(state[x]).xreplace(root) - field[x].xreplace(state) for x in K + G]
-    residuals += [functions[name].xreplace(state) - values[name] for name in functions]
-    proved = _jacobi_vanish(residuals, n**2)
+    inputs = [curve, *constants.values(), *state.values(), *values.values(), *field.values(), *functions.values()]
+    ring = _JacobiRing.over(inputs, n**2, {k, dk, T, E, m, *K, *G})
+    known = {x: ring.of(v) for x, v in constants.items()}
+    k_value = ring.of(curve)
+    lifted = {x: ring.of(v, {**known, k: k_value, dk: ring.rate(k_value)}) for x, v in state.items()}
+    residuals = [ring.rate(lifted[x]) - ring.of(field[x], lifted) for x in K + G]
+    residuals += [ring.of(functions[name], lifted) - ring.of(values[name], known) for name in functions]
+    forms = [ring.normal_form(r, FAMILIES[kind]) for r in residuals]
+    proved = all(not f.num for f in forms)
 
     numbers = dict(zip((omega, m, tau), (exact(x) for x in sample)))
     free_a = {a: exact(sample_a)} if a_.free_symbols else {}
@@ -624,7 +687,7 @@ def periodic_check(branch: str, kind: str, a_value: Exact | sp.Expr | None = Non
     numeric = Numeric(dps, len(points), mpmath.nstr(worst, 3), (worst < mpmath.mpf(10) ** -digits) == proved,
                       quantity="max relative residual (System and integrals), mpmath ellipfun")
     detail = ("every residual is zero modulo sn^2 + cn^2 = 1, dn^2 + m sn^2 = 1" if proved
-              else f"non-zero normal form {next(f for f in _jacobi_normal_forms(residuals, FAMILIES[kind], n**2) if f != 0)}")
+              else f"non-zero normal form {ring.expr(next(f for f in forms if f.num))}")
     return Check("solution", [branch, kind], f"k = {family['A']} {kind}(omega s | m), lam = {family['lam']}, "
                  f"E = {family['E']}, lifted to (k, g), solves the System with H, |g|^2, m.g as derived",
                  "proved" if proved else "refuted", "symbolic", detail, numeric=numeric,
