@@ -724,8 +724,16 @@ def _periodic_residual(branch: str, kind: str, numbers: dict[sp.Symbol, sp.Ratio
                               modules="mpmath", docstring_limit=0)
         amplitude, rate, modulus = (mpmath.mpmathify(sp.N(x, dps + 10)) for x in (family["A"], numbers[omega], numbers[m]))
 
+        nomes: dict[int, mpmath.mpf] = {}  # working precision -> the nome of m, as ellipfun computes it
+
         def curvature(u):
-            return amplitude * mpmath.ellipfun(function or kind, rate * u, m=modulus)
+            # ellipfun(m=...) computes the nome of m at its working precision (10 bits more) on every call;
+            # mpmath.diff evaluates at a few precisions only, so each nome is computed once (the same number).
+            prec = mpmath.mp.prec
+            if prec not in nomes:
+                with mpmath.workprec(prec + 10):
+                    nomes[prec] = mpmath.qfrom(m=modulus)
+            return amplitude * mpmath.ellipfun(function or kind, rate * u, q=nomes[prec])
 
         worst = mpmath.mpf(0)
         for point in points:
