@@ -40,7 +40,8 @@ import sympy as sp
 from kovrod.checks import Check, Numeric, identity_check
 from kovrod.kirchhoff import static_system
 from kovrod.params import Exact, InputError, Param, exact, stiffness
-from kovrod.poly import Fraction, Poly, affine_solution, context, factor, fraction_in, substitute
+from kovrod.poly import (Fraction, Poly, affine_solution, context, factor, fraction, fraction_in, from_fraction,
+                         generator_order, substitute)
 from kovrod.rod import exact_parameters
 from kovrod.symbols import G, K, a, b, g1, g2, g3, k3
 from kovrod.system import System, canonical, gradient
@@ -371,6 +372,41 @@ def eigenvalue(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exa
     return duffing_coefficients(branch, a_value, b_value)[0]
 
 
+def _variables(symbols: Sequence[sp.Symbol]) -> dict[sp.Basic, Fraction]:
+    """Each of ``symbols`` as a variable of the flint context named as :func:`kovrod.poly.fraction_in` names it."""
+    one = context(tuple(f"x{i}" for i in range(len(symbols)))).constant(1)
+    return {x: Fraction(g, one) for x, g in zip(symbols, one.context().gens())}
+
+
+def _replace_squares(f: Fraction, squares: dict[int, Fraction]) -> Fraction:
+    """``f`` with the square of each context variable numbered in ``squares`` replaced by its image (free of
+    those variables), so that they are left of degree <= 1: the numerator's terms are grouped by the halves
+    of their exponents.  The denominator must be free of them (else ArithmeticError).
+    """
+    where = list(squares)
+    if any(f.den.degrees()[i] for i in where):
+        raise ArithmeticError("a denominator involves a variable whose square is replaced")
+    groups: dict[tuple[int, ...], dict[tuple[int, ...], object]] = {}
+    for exps, coeff in f.num.terms():
+        kept = [int(e) for e in exps]
+        key = tuple(kept[i] // 2 for i in where)
+        for i in where:
+            kept[i] %= 2
+        groups.setdefault(key, {})[tuple(kept)] = coeff
+    images = [squares[i] for i in where]
+    tops = [max((key[n] for key in groups), default=0) for n in range(len(where))]
+    ctx = f.num.context()
+    total, den = ctx.constant(0), f.den
+    for key, terms in groups.items():
+        term = ctx.from_dict(terms)
+        for image, u, top in zip(images, key, tops):
+            term *= image.num**u * image.den**(top - u)
+        total += term
+    for image, top in zip(images, tops):
+        den *= image.den**top
+    return Fraction(total, den)
+
+
 @cache
 def _squares(last: sp.Symbol, modulus: sp.Expr) -> tuple[tuple[sp.Symbol, sp.Expr], ...]:
     """The squares of the two Jacobi functions other than ``last``, in ``last**2``: solved (on flint) from the
@@ -410,14 +446,14 @@ class _JacobiRing:
         return cls((SN, CN, DN, omega, *sorted(free - {SN, CN, DN, omega}, key=str)), modulus)
 
     @cached_property
-    def one(self) -> Poly:
-        """The unit of the context (variables named as :func:`kovrod.poly.fraction_in` names them)."""
-        return context(tuple(f"x{i}" for i in range(len(self.symbols)))).constant(1)
-
-    @cached_property
     def variables(self) -> dict[sp.Basic, Fraction]:
         """Each of ``symbols`` as its own variable."""
-        return {x: Fraction(g, self.one) for x, g in zip(self.symbols, self.one.context().gens())}
+        return _variables(self.symbols)
+
+    @property
+    def one(self) -> Poly:
+        """The unit of the context."""
+        return self.variables[SN].den
 
     def of(self, expr: sp.Expr, images: dict[sp.Basic, Fraction] | None = None) -> Fraction:
         """``expr`` with the symbols ``images`` maps replaced (the ring's own variables stand for themselves)."""
@@ -448,26 +484,9 @@ class _JacobiRing:
 
         The squares of those two are replaced by their values in ``last`` (:func:`_squares`): the relations,
         solved so, are a lex Groebner basis over the parameters' fraction field (leading monomials the two
-        coprime squares), so the normal form is zero exactly on the ideal.  The denominator must be free
-        of sn, cn, dn (else ArithmeticError).
+        coprime squares), so the normal form is zero exactly on the ideal (:func:`_replace_squares`).
         """
-        if any(f.den.degrees()[:3]):
-            raise ArithmeticError("a denominator involves sn, cn or dn")
-        (i, p), (j, q) = ((self.symbols.index(x), self.of(v)) for x, v in _squares(last, self.modulus))
-        groups: dict[tuple[int, int], dict[tuple[int, ...], object]] = {}
-        for exps, coeff in f.num.terms():
-            kept = [int(e) for e in exps]
-            key = (kept[i] // 2, kept[j] // 2)
-            kept[i] %= 2
-            kept[j] %= 2
-            groups.setdefault(key, {})[tuple(kept)] = coeff
-        top_i = max((u for u, _ in groups), default=0)
-        top_j = max((v for _, v in groups), default=0)
-        ctx = f.num.context()
-        total = ctx.constant(0)
-        for (u, v), terms in groups.items():
-            total += ctx.from_dict(terms) * p.num**u * p.den**(top_i - u) * q.num**v * q.den**(top_j - v)
-        return Fraction(total, f.den * p.den**top_i * q.den**top_j)
+        return _replace_squares(f, {self.symbols.index(x): self.of(v) for x, v in _squares(last, self.modulus)})
 
     def expr(self, f: Fraction) -> sp.Expr:
         """The canonical sympy form of ``f``."""
@@ -498,17 +517,29 @@ def _periodic_family(kind: str, beta: sp.Expr) -> tuple[tuple[str, sp.Expr], ...
     curve = amplitude * function
     ring = _JacobiRing.over([curve, _LAM, beta], m)
     residual = ring.rate(ring.rate(ring.of(curve))) - ring.of(_LAM * curve + beta * curve**3)
-    reduced = ring.expr(ring.normal_form(residual, function))
-    poly = sp.Poly(reduced, function)
-    if {d for (d,) in poly.monoms()} - {1, 3} or reduced.has(*(set(FAMILIES.values()) | {SN}) - {function}):
-        raise ArithmeticError(f"the {kind} ansatz leaves the residual {reduced}")
-    cubic = sp.Poly(sp.expand(poly.coeff_monomial(function**3) / amplitude), amplitude)
-    linear = sp.Poly(sp.expand(poly.coeff_monomial(function) / amplitude), _LAM)
-    if cubic.degree() != 2 or cubic.coeff_monomial(amplitude) != 0 or linear.degree() != 1 or linear.as_expr().has(amplitude):
-        raise ArithmeticError(f"unexpected coefficient equations {cubic.as_expr()}, {linear.as_expr()}")
-    a_square = canonical(-cubic.coeff_monomial(1) / cubic.coeff_monomial(amplitude**2))
+    form = ring.normal_form(residual, function)
+    # The residual is A X (c1 + c3 X^2): group its terms by the degrees of X, A and lam.
+    x, big_a, small_l = (ring.symbols.index(v) for v in (function, amplitude, _LAM))
+    others = [ring.symbols.index(v) for v in (SN, CN, DN) if v != function]
+    pieces: dict[tuple[int, int, int], dict[tuple[int, ...], object]] = {}
+    for exps, coeff in form.num.terms():
+        rest = [int(e) for e in exps]
+        if any(rest[i] for i in others):
+            raise ArithmeticError(f"the {kind} ansatz leaves the residual {ring.expr(form)}")
+        key = (rest[x], rest[big_a], rest[small_l])
+        rest[x] = rest[big_a] = rest[small_l] = 0
+        pieces.setdefault(key, {})[tuple(rest)] = coeff
+    ctx = form.num.context()
+    cubic = {(d_a, d_l): ctx.from_dict(terms) for (d_x, d_a, d_l), terms in pieces.items() if d_x == 3}
+    linear = {(d_a, d_l): ctx.from_dict(terms) for (d_x, d_a, d_l), terms in pieces.items() if d_x == 1}
+    if ({d_x for d_x, _, _ in pieces} - {1, 3} or set(cubic) - {(1, 0), (3, 0)} or (3, 0) not in cubic
+            or set(linear) - {(1, 0), (1, 1)} or (1, 1) not in linear):
+        raise ArithmeticError(f"the {kind} ansatz leaves the residual {ring.expr(form)}, not A X (c1 + c3 X^2) "
+                              "with c3 = p A^2 + q and c1 linear in lam")
+    zero = ctx.constant(0)
+    a_square = ring.expr(Fraction(-cubic.get((1, 0), zero), cubic[(3, 0)]))
     value = factor(sp.sqrt(factor(a_square)))
-    lam = factor(-linear.coeff_monomial(1) / linear.coeff_monomial(_LAM))
+    lam = factor(ring.expr(Fraction(-linear.get((1, 0), zero), linear[(1, 1)])))
     energy_at_0 = factor(-lam * value**2 / 2 - beta * value**4 / 4)
     return (("A", value), ("lam", lam), ("E", energy_at_0))
 
@@ -612,16 +643,21 @@ def integral_values(branch: str, a_value: Exact | sp.Expr | None = None,
 
     a_, b_ = _on_branch(branch, a_value, b_value)
     state = lift(branch, a_, b_)
+    functions = {"H": hamiltonian(a_, b_), **casimirs(a_, b_)}
     # energy - E = k'^2/2 - (V + E) is monic in k' up to 1/2: the remainder replaces k'^2 by 2 (V + E)
-    # (then canonical: the coefficients may be rational in a, b).
+    # (on flint; then canonical: the coefficients may be rational in a, b).
     square = 2 * (dk**2 / 2 - energy(branch, a_, b_) + E)
+    free = set().union(square.free_symbols, *(v.free_symbols for v in [*state.values(), *functions.values()]))
+    symbols = generator_order((free | {dk}) - set(K + G))
+    variables = _variables(symbols)
+    one, slope = variables[dk].den, symbols.index(dk)
+    lifted = {x: substitute(v, variables, one) for x, v in state.items()}
+    image = substitute(square, variables, one)
+    if image.num.degrees()[slope] or image.den.degrees()[slope]:
+        raise ArithmeticError(f"2 (V + E) = {square} involves k' on the {branch} branch")
     out = {}
-    for name, function in {"H": hamiltonian(a_, b_), **casimirs(a_, b_)}.items():
-        terms = []
-        for power, coefficient in sp.collect(sp.expand(function.xreplace(state)), dk, evaluate=False).items():
-            j = sp.degree(power, dk)
-            terms.append(coefficient * dk**(j % 2) * square**(j // 2))
-        value = canonical(sp.Add(*terms))
+    for name, function in functions.items():
+        value = _replace_squares(substitute(function, {**variables, **lifted}, one), {slope: image}).expr(symbols)
         if value.has(k, dk):
             raise ArithmeticError(f"{name} is not a function of the constants on the {branch} branch: {value}")
         out[name] = factor(value) if value.free_symbols else value
@@ -632,10 +668,15 @@ def integral_values(branch: str, a_value: Exact | sp.Expr | None = None,
 def _tension(branch: str, a_: Param, b_: Param, lam: sp.Expr) -> sp.Expr:
     """``T`` such that the branch's ``lam(tau, T)`` equals ``lam``."""
     eigen = eigenvalue(branch, a_, b_)
-    poly = sp.Poly(sp.expand(eigen - lam), T)
-    if poly.degree() != 1:
+    found = fraction(eigen - lam)
+    if found is None or T not in found[2]:
+        raise ArithmeticError(f"lam = {eigen} is not a rational function linear in T")
+    numerator, denominator, symbols = found
+    i = symbols.index(T)
+    if numerator.degrees()[i] != 1 or denominator.degrees()[i]:
         raise ArithmeticError(f"lam = {eigen} is not linear in T")
-    return canonical(-poly.coeff_monomial(1) / poly.coeff_monomial(T))
+    slope = numerator.derivative(i)
+    return from_fraction(slope * numerator.context().gens()[i] - numerator, slope, symbols)
 
 
 def periodic_check(branch: str, kind: str, a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None,
