@@ -138,10 +138,29 @@ class Reduction:
         return self.j * sp.pi / 2
 
 
-def _total_derivative(expr: sp.Expr) -> sp.Expr:
-    """d/ds of an expression in ``k, dk`` (``tau``, ``T`` constant)."""
-    by_k, by_dk = gradient(expr, (k, dk))
-    return by_k * dk + by_dk * ddk
+def _variables(symbols: Sequence[sp.Symbol]) -> dict[sp.Basic, Fraction]:
+    """Each of ``symbols`` as a variable of the flint context named as :func:`kovrod.poly.fraction_in` names it."""
+    one = context(tuple(f"x{i}" for i in range(len(symbols)))).constant(1)
+    return {x: Fraction(g, one) for x, g in zip(symbols, one.context().gens())}
+
+
+def _rate(f: Fraction, chain: dict[int, Fraction]) -> Fraction:
+    """d/ds of a rational function on flint when the context variable numbered ``i`` has the rate ``chain[i]``
+    (the others are constant): the chain rule on numerator and denominator, then the quotient rule."""
+    one = f.den.context().constant(1)
+
+    def derivative(p: Poly) -> Fraction:
+        total = Fraction(p * 0, one)
+        for i, rate in chain.items():
+            slope = p.derivative(i)
+            if slope:
+                total = total + Fraction(slope, one) * rate
+        return total
+
+    top, bottom = derivative(f.num), derivative(f.den)
+    if not bottom.num:
+        return top / Fraction(f.den, one)
+    return (top * Fraction(f.den, one) - Fraction(f.num, one) * bottom) / Fraction(f.den**2, one)
 
 
 @cache
@@ -161,28 +180,46 @@ def reduction(j: int) -> Reduction:
     shape = (sp.sin(angle), sp.cos(angle))  # exact 0, +-1
     ansatz = (shape[0] * k, shape[1] * k, tau)
     rates = (shape[0] * dk, shape[1] * dk, sp.Integer(0))
-    on = dict(zip(K, ansatz))
-    # The field is polynomial in the state with monomial denominators in (a, b): expand is canonical.
+    # On flint, in sympy's generator order (the canonical forms are those of kovrod.system.canonical).
+    symbols = generator_order(set().union(*(f.free_symbols for f in field.values())) - set(K) | {k, dk, ddk, tau, T})
+    variables = _variables(symbols)
+    one, index = variables[k].den, {x: symbols.index(x) for x in (k, dk, ddk, g1, g2, g3)}
+    on = {x: substitute(v, variables, one) for x, v in zip(K, ansatz)}
+    known = {**variables, **on}
     # Moment balance: k_i' = f_i(k, g) on the ansatz, linear in g1, g2.
-    moment = [sp.expand(field[x].xreplace(on) - r) for x, r in zip(K, rates)]
-    (solution,) = sp.linsolve([e for e in moment if e.has(g1, g2)], [g1, g2])
-    g12 = dict(zip((g1, g2), (canonical(x) for x in solution)))
-    k3_rate = canonical(field[k3].xreplace(on))
+    moment = [substitute(field[x], known, one) - substitute(r, variables, one) for x, r in zip(K, rates)]
+    solution = affine_solution([e.num for e in moment if e.num.degrees()[index[g1]] or e.num.degrees()[index[g2]]],
+                               [index[g1], index[g2]])
+    if solution is None:
+        raise ArithmeticError(f"the moment balance on branch j = {j} does not fix g1, g2")
+    g12 = dict(zip((g1, g2), solution))
+    k3_rate = substitute(field[k3], known, one).expr(symbols)
     # Axial force: g3' = f_g3 is a total derivative p(k) k'; integrate once.
-    axial = canonical(field[g3].xreplace(on).xreplace(g12))
-    density = sp.diff(axial, dk)
-    if canonical(axial - density * dk) != 0 or density.has(dk, g3):
-        raise ArithmeticError(f"g3' = {axial} is not of the form p(k) k' on branch j = {j}")
-    g3_value = sp.Poly(density, k).integrate().as_expr() + T
-    forces = (g12[g1], g12[g2], g3_value)
-    state = {**on, g1: forces[0], g2: forces[1], g3: forces[2]}
-    residuals = [sp.expand(_total_derivative(state[x]) - field[x].xreplace(state)) for x in (g1, g2)]
-    with_ddk = [r for r in residuals if r.has(ddk)]
-    slope = sp.diff(with_ddk[0], ddk)
-    if slope.has(ddk):
-        raise ArithmeticError(f"the force equation {with_ddk[0]} is not linear in k''")
-    curvature = canonical(-with_ddk[0].xreplace({ddk: 0}) / slope)
-    compatibility = canonical(sp.Add(*[r for r in residuals if r is not with_ddk[0]]).xreplace({ddk: curvature}))
+    axial = substitute(field[g3], {**known, **g12}, one)
+    density = Fraction(axial.num.derivative(index[dk]), axial.den)
+    if (axial.num != density.num * variables[dk].num or axial.den.degrees()[index[dk]]
+            or any(density.num.degrees()[index[x]] for x in (dk, g3))):
+        raise ArithmeticError(f"g3' = {axial.expr(symbols)} is not of the form p(k) k' on branch j = {j}")
+    g3_value = sp.Poly(density.expr(symbols), k).integrate().as_expr() + T
+    forces = (g12[g1].expr(symbols), g12[g2].expr(symbols), g3_value)
+    state = {**on, g1: g12[g1], g2: g12[g2], g3: substitute(g3_value, variables, one)}
+    on_state = {**variables, **state}
+
+    def residual(x: sp.Symbol, curvature: Fraction) -> Fraction:
+        """d/ds of the force minus its field, with k' = dk and dk' = ``curvature``."""
+        return _rate(state[x], {index[k]: variables[dk], index[dk]: curvature}) - substitute(field[x], on_state, one)
+
+    residuals = {x: residual(x, variables[ddk]) for x in (g1, g2)}
+    with_ddk = [x for x, r in residuals.items() if r.num.degrees()[index[ddk]]]
+    top = residuals[with_ddk[0]]
+    if top.num.degrees()[index[ddk]] != 1 or top.den.degrees()[index[ddk]]:
+        raise ArithmeticError(f"the force equation {top.expr(symbols)} is not linear in k''")
+    slope = top.num.derivative(index[ddk])
+    rule = Fraction(slope * variables[ddk].num - top.num, slope)
+    curvature = rule.expr(symbols)
+    compatibility = [residual(x, rule) for x in residuals if x != with_ddk[0]][0]
+    compatibility = compatibility.expr(symbols)
+    # sympy's factors of the numerator, in sympy's order (that of the factors of together's product).
     numerator, _ = sp.fraction(sp.together(compatibility))
     _, pairs = sp.factor_list(numerator)
     factors = tuple(f for f, _ in pairs)
@@ -372,12 +409,6 @@ def eigenvalue(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exa
     return duffing_coefficients(branch, a_value, b_value)[0]
 
 
-def _variables(symbols: Sequence[sp.Symbol]) -> dict[sp.Basic, Fraction]:
-    """Each of ``symbols`` as a variable of the flint context named as :func:`kovrod.poly.fraction_in` names it."""
-    one = context(tuple(f"x{i}" for i in range(len(symbols)))).constant(1)
-    return {x: Fraction(g, one) for x, g in zip(symbols, one.context().gens())}
-
-
 def _replace_squares(f: Fraction, squares: dict[int, Fraction]) -> Fraction:
     """``f`` with the square of each context variable numbered in ``squares`` replaced by its image (free of
     those variables), so that they are left of degree <= 1: the numerator's terms are grouped by the halves
@@ -464,20 +495,15 @@ class _JacobiRing:
         """``modulus`` in the ring."""
         return self.of(self.modulus)
 
+    @cached_property
+    def chain(self) -> dict[int, Fraction]:
+        """The rates of sn, cn, dn (variables 0, 1, 2): cn dn, -sn dn, -m sn cn, times omega."""
+        sn, cn, dn, w = (self.variables[x] for x in (SN, CN, DN, omega))
+        return {0: w * cn * dn, 1: -(w * sn * dn), 2: -(w * self.modulus_value * sn * cn)}
+
     def rate(self, f: Fraction) -> Fraction:
-        """d/ds: sn' = cn dn, cn' = -sn dn, dn' = -m sn cn (times omega), and the quotient rule."""
-        one = self.one
-        sn, cn, dn, w = one.context().gens()[:4]
-        modulus = self.modulus_value
-
-        def derivative(p: Poly) -> Fraction:
-            return Fraction(w * (p.derivative(0) * cn * dn - p.derivative(1) * sn * dn), one) \
-                - modulus * Fraction(w * p.derivative(2) * sn * cn, one)
-
-        top, bottom = derivative(f.num), derivative(f.den)
-        if not bottom.num:
-            return top / Fraction(f.den, one)
-        return (top * Fraction(f.den, one) - Fraction(f.num, one) * bottom) / Fraction(f.den**2, one)
+        """d/ds: sn' = cn dn, cn' = -sn dn, dn' = -m sn cn (times omega), by :func:`_rate`."""
+        return _rate(f, self.chain)
 
     def normal_form(self, f: Fraction, last: sp.Symbol) -> Fraction:
         """``f`` modulo sn^2 + cn^2 = 1, dn^2 + m sn^2 = 1, the two functions other than ``last`` of degree <= 1.
