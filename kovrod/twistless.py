@@ -35,12 +35,13 @@ from functools import cache, cached_property
 
 from typing import TYPE_CHECKING
 
+import flint
 import sympy as sp
 
 from kovrod.checks import Check, Numeric, identity_check
 from kovrod.kirchhoff import static_system
 from kovrod.params import Exact, InputError, Param, exact, stiffness
-from kovrod.poly import (Fraction, Poly, affine_solution, context, factor, fraction, fraction_in, from_fraction,
+from kovrod.poly import (Fraction, Poly, affine_solution, context, factor, fmpq, fraction, fraction_in, from_fraction,
                          generator_order, substitute)
 from kovrod.rod import exact_parameters
 from kovrod.symbols import G, K, a, b, g1, g2, g3, k3
@@ -71,11 +72,16 @@ CONSTANTS: dict[str, str] = {
 
 
 def _reduce_trig(expr: sp.Expr) -> sp.Expr:
-    """Canonical form of a polynomial in sin(phi), cos(phi) modulo sin^2 + cos^2 = 1."""
+    """Canonical form of a polynomial in sin(phi), cos(phi) modulo sin^2 + cos^2 = 1: on flint, sin^2
+    replaced by 1 - cos^2 (:func:`_replace_squares`), expanded."""
     sine, cosine = sp.symbols("sine cosine")
-    poly = sp.expand(expr).xreplace({sp.sin(phi): sine, sp.cos(phi): cosine})
-    remainder = sp.rem(poly, sine**2 + cosine**2 - 1, sine)
-    return sp.expand(remainder).xreplace({sine: sp.sin(phi), cosine: sp.cos(phi)})
+    poly = expr.xreplace({sp.sin(phi): sine, sp.cos(phi): cosine})
+    symbols = generator_order(poly.free_symbols | {sine, cosine})
+    variables = _variables(symbols)
+    one = variables[sine].den
+    square = Fraction(one - variables[cosine].num**2, one)
+    remainder = _replace_squares(substitute(poly, variables, one), {symbols.index(sine): square})
+    return remainder.expr(symbols).xreplace({sine: sp.sin(phi), cosine: sp.cos(phi)})
 
 
 @cache
@@ -950,6 +956,20 @@ def departure_prediction(digits: float, rate: float, threshold: float = 1e-3) ->
 # ---------------------------------------------------------------- counting constants
 
 
+def _rank_at(functions: Sequence[sp.Expr], variables: Sequence[sp.Symbol], point: dict[sp.Symbol, sp.Rational]) -> int:
+    """The exact rank of the Jacobian matrix of rational ``functions`` in ``variables`` at a rational ``point``
+    that gives every free symbol (on flint: the quotient rule evaluated at the point)."""
+    symbols = tuple(sorted(point, key=str))
+    at = [fmpq(point[x]) for x in symbols]
+    rows = []
+    for function in functions:
+        num, den = fraction_in(function, symbols)
+        value, scale = num(*at), den(*at)
+        rows.append([(num.derivative(i)(*at) * scale - value * den.derivative(i)(*at)) / scale**2
+                     for i in (symbols.index(x) for x in variables)])
+    return flint.fmpq_mat(rows).rank()
+
+
 def constants_check(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None,
                     sample_a: Exact = "3/5", at: dict[sp.Symbol, Exact] | None = None) -> Check:
     """Count the free constants of the branch's solutions, by exact ranks at a rational point.
@@ -968,10 +988,8 @@ def constants_check(branch: str, a_value: Exact | sp.Expr | None = None, b_value
     point = {a: exact(sample_a)} if a_.free_symbols else {}
     point.update({k: sp.Rational(3, 2), dk: sp.Rational(1, 3), tau: sp.Rational(1, 2), T: sp.Integer(2), E: sp.Rational(1, 5)})
     point.update({x: exact(v) for x, v in (at or {}).items()})
-    state = list(lift(branch, a_, b_).values())
-    lift_rank = sp.Matrix([[sp.diff(x, y) for y in (k, dk, tau, T)] for x in state]).xreplace(point).rank()
-    values = list(integral_values(branch, a_, b_).values())
-    value_rank = sp.Matrix([[sp.diff(x, y) for y in (tau, T, E)] for x in values]).xreplace(point).rank()
+    lift_rank = _rank_at(list(lift(branch, a_, b_).values()), (k, dk, tau, T), point)
+    value_rank = _rank_at(list(integral_values(branch, a_, b_).values()), (tau, T, E), point)
     # Full ranks at one point prove the generic ranks; a drop at one point decides nothing.
     status = "proved" if (lift_rank, value_rank) == (4, 3) else "undecided"
     return Check("count", [branch], "the twistless solutions form a 3-parameter family of orbits (tau, T, E) plus the "
