@@ -647,7 +647,8 @@ def homoclinic_check(branch: str, a_value: Exact | sp.Expr | None = None, b_valu
     a_, b_ = _on_branch(branch, a_value, b_value)
     derived, elimination = _homoclinic_in_mu(branch, a_, b_)
     curve = derived if curve is None else curve
-    state = {x: v.xreplace({**elimination, k: curve, dk: sp.diff(curve, s)}) for x, v in lift(branch, a_, b_).items()}
+    along = {**elimination, k: curve, dk: sp.diff(curve, s)}
+    state = {x: v.xreplace(along) for x, v in lift(branch, a_, b_).items()}
     field = static_system(a_, b_).field
     duffing = sp.diff(curve, s, 2) - curvature_equation(branch, a_, b_).xreplace({**elimination, k: curve})
     residuals = [sp.diff(state[x], s) - field[x].xreplace(state) for x in K + G] + [duffing]
@@ -863,7 +864,8 @@ def homoclinic_orbit(branch: str = "binormal", a_value: Exact = "1/2", b_value: 
     constants = {tau: tau_value, T: _tension(branch, a_, b_, lam_value).xreplace({tau: tau_value})}
     curve = homoclinic(branch, a_, b_).xreplace(constants)
     state = lift(branch, a_, b_)
-    closed = tuple(v.xreplace(constants).xreplace({k: curve, dk: sp.diff(curve, s)}) for v in state.values())
+    along = {k: curve, dk: sp.diff(curve, s)}
+    closed = tuple(v.xreplace(constants).xreplace(along) for v in state.values())
     initial = tuple(canonical(v.xreplace({s: 0})) for v in closed)
     return Orbit(branch, static_system(a_, b_), initial, closed, rate)
 
