@@ -30,18 +30,19 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from functools import cache
+from collections.abc import Iterable, Sequence
+from functools import cache, cached_property
 
 from typing import TYPE_CHECKING
 
+import flint
 import sympy as sp
-from sympy.polys.orderings import lex
-from sympy.polys.rings import PolyElement, PolyRing
 
 from kovrod.checks import Check, Numeric, identity_check
 from kovrod.kirchhoff import static_system
 from kovrod.params import Exact, InputError, Param, exact, stiffness
-from kovrod.poly import factor
+from kovrod.poly import (Fraction, Poly, affine_solution, context, factor, fmpq, fraction, fraction_in, from_fraction,
+                         generator_order, substitute)
 from kovrod.rod import exact_parameters
 from kovrod.symbols import G, K, a, b, g1, g2, g3, k3
 from kovrod.system import System, canonical, gradient
@@ -71,11 +72,16 @@ CONSTANTS: dict[str, str] = {
 
 
 def _reduce_trig(expr: sp.Expr) -> sp.Expr:
-    """Canonical form of a polynomial in sin(phi), cos(phi) modulo sin^2 + cos^2 = 1."""
+    """Canonical form of a polynomial in sin(phi), cos(phi) modulo sin^2 + cos^2 = 1: on flint, sin^2
+    replaced by 1 - cos^2 (:func:`_replace_squares`), expanded."""
     sine, cosine = sp.symbols("sine cosine")
-    poly = sp.expand(expr).xreplace({sp.sin(phi): sine, sp.cos(phi): cosine})
-    remainder = sp.rem(poly, sine**2 + cosine**2 - 1, sine)
-    return sp.expand(remainder).xreplace({sine: sp.sin(phi), cosine: sp.cos(phi)})
+    poly = expr.xreplace({sp.sin(phi): sine, sp.cos(phi): cosine})
+    symbols = generator_order(poly.free_symbols | {sine, cosine})
+    variables = _variables(symbols)
+    one = variables[sine].den
+    square = Fraction(one - variables[cosine].num**2, one)
+    remainder = _replace_squares(substitute(poly, variables, one), {symbols.index(sine): square})
+    return remainder.expr(symbols).xreplace({sine: sp.sin(phi), cosine: sp.cos(phi)})
 
 
 @cache
@@ -138,10 +144,29 @@ class Reduction:
         return self.j * sp.pi / 2
 
 
-def _total_derivative(expr: sp.Expr) -> sp.Expr:
-    """d/ds of an expression in ``k, dk`` (``tau``, ``T`` constant)."""
-    by_k, by_dk = gradient(expr, (k, dk))
-    return by_k * dk + by_dk * ddk
+def _variables(symbols: Sequence[sp.Symbol]) -> dict[sp.Basic, Fraction]:
+    """Each of ``symbols`` as a variable of the flint context named as :func:`kovrod.poly.fraction_in` names it."""
+    one = context(tuple(f"x{i}" for i in range(len(symbols)))).constant(1)
+    return {x: Fraction(g, one) for x, g in zip(symbols, one.context().gens())}
+
+
+def _rate(f: Fraction, chain: dict[int, Fraction]) -> Fraction:
+    """d/ds of a rational function on flint when the context variable numbered ``i`` has the rate ``chain[i]``
+    (the others are constant): the chain rule on numerator and denominator, then the quotient rule."""
+    one = f.den.context().constant(1)
+
+    def derivative(p: Poly) -> Fraction:
+        total = Fraction(p * 0, one)
+        for i, rate in chain.items():
+            slope = p.derivative(i)
+            if slope:
+                total = total + Fraction(slope, one) * rate
+        return total
+
+    top, bottom = derivative(f.num), derivative(f.den)
+    if not bottom.num:
+        return top / Fraction(f.den, one)
+    return (top * Fraction(f.den, one) - Fraction(f.num, one) * bottom) / Fraction(f.den**2, one)
 
 
 @cache
@@ -161,28 +186,46 @@ def reduction(j: int) -> Reduction:
     shape = (sp.sin(angle), sp.cos(angle))  # exact 0, +-1
     ansatz = (shape[0] * k, shape[1] * k, tau)
     rates = (shape[0] * dk, shape[1] * dk, sp.Integer(0))
-    on = dict(zip(K, ansatz))
-    # The field is polynomial in the state with monomial denominators in (a, b): expand is canonical.
+    # On flint, in sympy's generator order (the canonical forms are those of kovrod.system.canonical).
+    symbols = generator_order(set().union(*(f.free_symbols for f in field.values())) - set(K) | {k, dk, ddk, tau, T})
+    variables = _variables(symbols)
+    one, index = variables[k].den, {x: symbols.index(x) for x in (k, dk, ddk, g1, g2, g3)}
+    on = {x: substitute(v, variables, one) for x, v in zip(K, ansatz)}
+    known = {**variables, **on}
     # Moment balance: k_i' = f_i(k, g) on the ansatz, linear in g1, g2.
-    moment = [sp.expand(field[x].xreplace(on) - r) for x, r in zip(K, rates)]
-    (solution,) = sp.linsolve([e for e in moment if e.has(g1, g2)], [g1, g2])
-    g12 = dict(zip((g1, g2), (canonical(x) for x in solution)))
-    k3_rate = canonical(field[k3].xreplace(on))
+    moment = [substitute(field[x], known, one) - substitute(r, variables, one) for x, r in zip(K, rates)]
+    solution = affine_solution([e.num for e in moment if e.num.degrees()[index[g1]] or e.num.degrees()[index[g2]]],
+                               [index[g1], index[g2]])
+    if solution is None:
+        raise ArithmeticError(f"the moment balance on branch j = {j} does not fix g1, g2")
+    g12 = dict(zip((g1, g2), solution))
+    k3_rate = substitute(field[k3], known, one).expr(symbols)
     # Axial force: g3' = f_g3 is a total derivative p(k) k'; integrate once.
-    axial = canonical(field[g3].xreplace(on).xreplace(g12))
-    density = sp.diff(axial, dk)
-    if canonical(axial - density * dk) != 0 or density.has(dk, g3):
-        raise ArithmeticError(f"g3' = {axial} is not of the form p(k) k' on branch j = {j}")
-    g3_value = sp.Poly(density, k).integrate().as_expr() + T
-    forces = (g12[g1], g12[g2], g3_value)
-    state = {**on, g1: forces[0], g2: forces[1], g3: forces[2]}
-    residuals = [sp.expand(_total_derivative(state[x]) - field[x].xreplace(state)) for x in (g1, g2)]
-    with_ddk = [r for r in residuals if r.has(ddk)]
-    slope = sp.diff(with_ddk[0], ddk)
-    if slope.has(ddk):
-        raise ArithmeticError(f"the force equation {with_ddk[0]} is not linear in k''")
-    curvature = canonical(-with_ddk[0].xreplace({ddk: 0}) / slope)
-    compatibility = canonical(sp.Add(*[r for r in residuals if r is not with_ddk[0]]).xreplace({ddk: curvature}))
+    axial = substitute(field[g3], {**known, **g12}, one)
+    density = Fraction(axial.num.derivative(index[dk]), axial.den)
+    if (axial.num != density.num * variables[dk].num or axial.den.degrees()[index[dk]]
+            or any(density.num.degrees()[index[x]] for x in (dk, g3))):
+        raise ArithmeticError(f"g3' = {axial.expr(symbols)} is not of the form p(k) k' on branch j = {j}")
+    g3_value = sp.Poly(density.expr(symbols), k).integrate().as_expr() + T
+    forces = (g12[g1].expr(symbols), g12[g2].expr(symbols), g3_value)
+    state = {**on, g1: g12[g1], g2: g12[g2], g3: substitute(g3_value, variables, one)}
+    on_state = {**variables, **state}
+
+    def residual(x: sp.Symbol, curvature: Fraction) -> Fraction:
+        """d/ds of the force minus its field, with k' = dk and dk' = ``curvature``."""
+        return _rate(state[x], {index[k]: variables[dk], index[dk]: curvature}) - substitute(field[x], on_state, one)
+
+    residuals = {x: residual(x, variables[ddk]) for x in (g1, g2)}
+    with_ddk = [x for x, r in residuals.items() if r.num.degrees()[index[ddk]]]
+    top = residuals[with_ddk[0]]
+    if top.num.degrees()[index[ddk]] != 1 or top.den.degrees()[index[ddk]]:
+        raise ArithmeticError(f"the force equation {top.expr(symbols)} is not linear in k''")
+    slope = top.num.derivative(index[ddk])
+    rule = Fraction(slope * variables[ddk].num - top.num, slope)
+    curvature = rule.expr(symbols)
+    compatibility = [residual(x, rule) for x in residuals if x != with_ddk[0]][0]
+    compatibility = compatibility.expr(symbols)
+    # sympy's factors of the numerator, in sympy's order (that of the factors of together's product).
     numerator, _ = sp.fraction(sp.together(compatibility))
     _, pairs = sp.factor_list(numerator)
     factors = tuple(f for f, _ in pairs)
@@ -372,48 +415,114 @@ def eigenvalue(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exa
     return duffing_coefficients(branch, a_value, b_value)[0]
 
 
-def _jacobi_rate(f: sp.Expr) -> sp.Expr:
-    """d/ds in the ring of sn, cn, dn of omega s: sn' = cn dn, cn' = -sn dn, dn' = -m sn cn (times omega)."""
-    return omega * (sp.diff(f, SN) * CN * DN - sp.diff(f, CN) * SN * DN - sp.diff(f, DN) * m * SN * CN)
+def _replace_squares(f: Fraction, squares: dict[int, Fraction]) -> Fraction:
+    """``f`` with the square of each context variable numbered in ``squares`` replaced by its image (free of
+    those variables), so that they are left of degree <= 1: the numerator's terms are grouped by the halves
+    of their exponents.  The denominator must be free of them (else ArithmeticError).
+    """
+    where = list(squares)
+    if any(f.den.degrees()[i] for i in where):
+        raise ArithmeticError("a denominator involves a variable whose square is replaced")
+    groups: dict[tuple[int, ...], dict[tuple[int, ...], object]] = {}
+    for exps, coeff in f.num.terms():
+        kept = [int(e) for e in exps]
+        key = tuple(kept[i] // 2 for i in where)
+        for i in where:
+            kept[i] %= 2
+        groups.setdefault(key, {})[tuple(kept)] = coeff
+    images = [squares[i] for i in where]
+    tops = [max((key[n] for key in groups), default=0) for n in range(len(where))]
+    ctx = f.num.context()
+    total, den = ctx.constant(0), f.den
+    for key, terms in groups.items():
+        term = ctx.from_dict(terms)
+        for image, u, top in zip(images, key, tops):
+            term *= image.num**u * image.den**(top - u)
+        total += term
+    for image, top in zip(images, tops):
+        den *= image.den**top
+    return Fraction(total, den)
 
 
 @cache
-def _jacobi_basis(last: sp.Symbol, modulus: sp.Expr, others: tuple[sp.Symbol, ...]) -> tuple[PolyRing, list[PolyElement]]:
-    """The lex Groebner basis of the Jacobi relations over ``QQ(others)``, as elements of the ring in sn, cn, dn."""
-    gens = tuple(x for x in (SN, CN, DN) if x != last) + (last,)
-    domain = sp.QQ.frac_field(*others)
-    basis = sp.groebner([SN**2 + CN**2 - 1, DN**2 + modulus * SN**2 - 1], *gens, order="lex", domain=domain)
-    ring = PolyRing(gens, domain, lex)
-    return ring, [ring.from_expr(g) for g in basis.exprs]
+def _squares(last: sp.Symbol, modulus: sp.Expr) -> tuple[tuple[sp.Symbol, sp.Expr], ...]:
+    """The squares of the two Jacobi functions other than ``last``, in ``last**2``: solved (on flint) from the
+    relations sn^2 + cn^2 = 1, dn^2 + m sn^2 = 1 (``m`` = ``modulus``), which are linear in the squares.
 
-
-def _jacobi_normal_forms(exprs: list[sp.Expr], last: sp.Symbol, modulus: sp.Expr = m) -> list[sp.Expr]:
-    """Normal forms modulo sn^2 + cn^2 = 1, dn^2 + m sn^2 = 1 (lex Groebner basis, ``last`` smallest).
-
-    The division is done on sparse polynomials over ``QQ(parameters)`` (``from_expr`` expands on the way).
+    >>> _squares(CN, m)
+    ((SN, 1 - CN**2), (DN, CN**2*m - m + 1))
     """
-    free = set().union(modulus.free_symbols, *(e.free_symbols for e in exprs))
-    ring, basis = _jacobi_basis(last, modulus, tuple(sorted(free - {SN, CN, DN}, key=str)))
-    return [sp.expand(ring.from_expr(e).rem(basis).as_expr()) for e in exprs]
+    functions = (SN, CN, DN)
+    squares = sp.symbols("sn2 cn2 dn2")
+    named = dict(zip((x**2 for x in functions), squares))
+    relations = [r.xreplace(named) for r in (SN**2 + CN**2 - 1, DN**2 + modulus * SN**2 - 1)]
+    symbols = (*squares, *sorted(modulus.free_symbols, key=str))
+    unknowns = [i for i, x in enumerate(functions) if x != last]
+    solution = affine_solution([fraction_in(r, symbols)[0] for r in relations], unknowns)
+    if solution is None:
+        raise ArithmeticError(f"the Jacobi relations do not fix the other squares in terms of {last}**2")
+    back = {squares[functions.index(last)]: last**2}
+    return tuple((functions[i], f.expr(symbols).xreplace(back)) for i, f in zip(unknowns, solution))
 
 
-def _jacobi_vanish(exprs: list[sp.Expr], modulus: sp.Expr = m) -> bool:
-    """True iff every expression is zero modulo sn^2 + cn^2 = 1, dn^2 + m sn^2 = 1.
+@dataclass(frozen=True)
+class _JacobiRing:
+    """Rational functions of sn, cn, dn of ``u = omega s`` and parameters, on flint (:class:`kovrod.poly.Fraction`).
 
-    The relations have the coprime leading monomials cn^2, dn^2 in the lex order
-    cn > dn > sn > (parameters), so they are a Groebner basis over ``QQ``, also
-    over ``QQ(parameters)``: polynomial expressions are divided in the flat
-    polynomial ring over ``QQ`` (cheap); others get :func:`_jacobi_normal_forms`.
+    ``symbols`` are the context's variables, ``sn, cn, dn, omega`` first; ``modulus`` is the parameter ``m``
+    of the functions, an expression in the other variables.
     """
-    free = set().union(modulus.free_symbols, *(e.free_symbols for e in exprs)) - {SN, CN, DN}
-    ring = PolyRing((CN, DN, SN, *sorted(free, key=str)), sp.QQ, lex)
-    try:
-        polys = [ring.from_expr(e) for e in [modulus, *exprs]]
-    except ValueError:  # denominators in the parameters
-        return all(f == 0 for f in _jacobi_normal_forms(exprs, CN, modulus))
-    cn, dn, sn = ring.gens[:3]
-    basis = [cn**2 + sn**2 - 1, dn**2 + polys[0] * sn**2 - 1]
-    return all(f.rem(basis) == 0 for f in polys[1:])
+
+    symbols: tuple[sp.Symbol, ...]
+    modulus: sp.Expr
+
+    @classmethod
+    def over(cls, exprs: Sequence[sp.Expr], modulus: sp.Expr, substituted: Iterable[sp.Symbol] = ()) -> _JacobiRing:
+        """The ring of the free symbols of ``exprs`` and ``modulus``, but those ``substituted`` away."""
+        free = set().union(modulus.free_symbols, *(e.free_symbols for e in exprs)) - set(substituted)
+        return cls((SN, CN, DN, omega, *sorted(free - {SN, CN, DN, omega}, key=str)), modulus)
+
+    @cached_property
+    def variables(self) -> dict[sp.Basic, Fraction]:
+        """Each of ``symbols`` as its own variable."""
+        return _variables(self.symbols)
+
+    @property
+    def one(self) -> Poly:
+        """The unit of the context."""
+        return self.variables[SN].den
+
+    def of(self, expr: sp.Expr, images: dict[sp.Basic, Fraction] | None = None) -> Fraction:
+        """``expr`` with the symbols ``images`` maps replaced (the ring's own variables stand for themselves)."""
+        return substitute(expr, {**self.variables, **(images or {})}, self.one)
+
+    @cached_property
+    def modulus_value(self) -> Fraction:
+        """``modulus`` in the ring."""
+        return self.of(self.modulus)
+
+    @cached_property
+    def chain(self) -> dict[int, Fraction]:
+        """The rates of sn, cn, dn (variables 0, 1, 2): cn dn, -sn dn, -m sn cn, times omega."""
+        sn, cn, dn, w = (self.variables[x] for x in (SN, CN, DN, omega))
+        return {0: w * cn * dn, 1: -(w * sn * dn), 2: -(w * self.modulus_value * sn * cn)}
+
+    def rate(self, f: Fraction) -> Fraction:
+        """d/ds: sn' = cn dn, cn' = -sn dn, dn' = -m sn cn (times omega), by :func:`_rate`."""
+        return _rate(f, self.chain)
+
+    def normal_form(self, f: Fraction, last: sp.Symbol) -> Fraction:
+        """``f`` modulo sn^2 + cn^2 = 1, dn^2 + m sn^2 = 1, the two functions other than ``last`` of degree <= 1.
+
+        The squares of those two are replaced by their values in ``last`` (:func:`_squares`): the relations,
+        solved so, are a lex Groebner basis over the parameters' fraction field (leading monomials the two
+        coprime squares), so the normal form is zero exactly on the ideal (:func:`_replace_squares`).
+        """
+        return _replace_squares(f, {self.symbols.index(x): self.of(v) for x, v in _squares(last, self.modulus)})
+
+    def expr(self, f: Fraction) -> sp.Expr:
+        """The canonical sympy form of ``f``."""
+        return f.expr(self.symbols)
 
 
 def periodic_family(kind: str, beta: sp.Expr) -> dict[str, sp.Expr]:
@@ -438,18 +547,31 @@ def _periodic_family(kind: str, beta: sp.Expr) -> tuple[tuple[str, sp.Expr], ...
     amplitude = sp.Symbol("A", positive=True)
     function = FAMILIES[kind]
     curve = amplitude * function
-    residual = _jacobi_rate(_jacobi_rate(curve)) - _LAM * curve - beta * curve**3
-    (reduced,) = _jacobi_normal_forms([residual], function)
-    poly = sp.Poly(reduced, function)
-    if {d for (d,) in poly.monoms()} - {1, 3} or reduced.has(*(set(FAMILIES.values()) | {SN}) - {function}):
-        raise ArithmeticError(f"the {kind} ansatz leaves the residual {reduced}")
-    cubic = sp.Poly(sp.expand(poly.coeff_monomial(function**3) / amplitude), amplitude)
-    linear = sp.Poly(sp.expand(poly.coeff_monomial(function) / amplitude), _LAM)
-    if cubic.degree() != 2 or cubic.coeff_monomial(amplitude) != 0 or linear.degree() != 1 or linear.as_expr().has(amplitude):
-        raise ArithmeticError(f"unexpected coefficient equations {cubic.as_expr()}, {linear.as_expr()}")
-    a_square = canonical(-cubic.coeff_monomial(1) / cubic.coeff_monomial(amplitude**2))
+    ring = _JacobiRing.over([curve, _LAM, beta], m)
+    residual = ring.rate(ring.rate(ring.of(curve))) - ring.of(_LAM * curve + beta * curve**3)
+    form = ring.normal_form(residual, function)
+    # The residual is A X (c1 + c3 X^2): group its terms by the degrees of X, A and lam.
+    x, big_a, small_l = (ring.symbols.index(v) for v in (function, amplitude, _LAM))
+    others = [ring.symbols.index(v) for v in (SN, CN, DN) if v != function]
+    pieces: dict[tuple[int, int, int], dict[tuple[int, ...], object]] = {}
+    for exps, coeff in form.num.terms():
+        rest = [int(e) for e in exps]
+        if any(rest[i] for i in others):
+            raise ArithmeticError(f"the {kind} ansatz leaves the residual {ring.expr(form)}")
+        key = (rest[x], rest[big_a], rest[small_l])
+        rest[x] = rest[big_a] = rest[small_l] = 0
+        pieces.setdefault(key, {})[tuple(rest)] = coeff
+    ctx = form.num.context()
+    cubic = {(d_a, d_l): ctx.from_dict(terms) for (d_x, d_a, d_l), terms in pieces.items() if d_x == 3}
+    linear = {(d_a, d_l): ctx.from_dict(terms) for (d_x, d_a, d_l), terms in pieces.items() if d_x == 1}
+    if ({d_x for d_x, _, _ in pieces} - {1, 3} or set(cubic) - {(1, 0), (3, 0)} or (3, 0) not in cubic
+            or set(linear) - {(1, 0), (1, 1)} or (1, 1) not in linear):
+        raise ArithmeticError(f"the {kind} ansatz leaves the residual {ring.expr(form)}, not A X (c1 + c3 X^2) "
+                              "with c3 = p A^2 + q and c1 linear in lam")
+    zero = ctx.constant(0)
+    a_square = ring.expr(Fraction(-cubic.get((1, 0), zero), cubic[(3, 0)]))
     value = factor(sp.sqrt(factor(a_square)))
-    lam = factor(-linear.coeff_monomial(1) / linear.coeff_monomial(_LAM))
+    lam = factor(ring.expr(Fraction(-linear.get((1, 0), zero), linear[(1, 1)])))
     energy_at_0 = factor(-lam * value**2 / 2 - beta * value**4 / 4)
     return (("A", value), ("lam", lam), ("E", energy_at_0))
 
@@ -525,7 +647,8 @@ def homoclinic_check(branch: str, a_value: Exact | sp.Expr | None = None, b_valu
     a_, b_ = _on_branch(branch, a_value, b_value)
     derived, elimination = _homoclinic_in_mu(branch, a_, b_)
     curve = derived if curve is None else curve
-    state = {x: v.xreplace({**elimination, k: curve, dk: sp.diff(curve, s)}) for x, v in lift(branch, a_, b_).items()}
+    along = {**elimination, k: curve, dk: sp.diff(curve, s)}
+    state = {x: v.xreplace(along) for x, v in lift(branch, a_, b_).items()}
     field = static_system(a_, b_).field
     duffing = sp.diff(curve, s, 2) - curvature_equation(branch, a_, b_).xreplace({**elimination, k: curve})
     residuals = [sp.diff(state[x], s) - field[x].xreplace(state) for x in K + G] + [duffing]
@@ -553,16 +676,21 @@ def integral_values(branch: str, a_value: Exact | sp.Expr | None = None,
 
     a_, b_ = _on_branch(branch, a_value, b_value)
     state = lift(branch, a_, b_)
+    functions = {"H": hamiltonian(a_, b_), **casimirs(a_, b_)}
     # energy - E = k'^2/2 - (V + E) is monic in k' up to 1/2: the remainder replaces k'^2 by 2 (V + E)
-    # (then canonical: the coefficients may be rational in a, b).
+    # (on flint; then canonical: the coefficients may be rational in a, b).
     square = 2 * (dk**2 / 2 - energy(branch, a_, b_) + E)
+    free = set().union(square.free_symbols, *(v.free_symbols for v in [*state.values(), *functions.values()]))
+    symbols = generator_order((free | {dk}) - set(K + G))
+    variables = _variables(symbols)
+    one, slope = variables[dk].den, symbols.index(dk)
+    lifted = {x: substitute(v, variables, one) for x, v in state.items()}
+    image = substitute(square, variables, one)
+    if image.num.degrees()[slope] or image.den.degrees()[slope]:
+        raise ArithmeticError(f"2 (V + E) = {square} involves k' on the {branch} branch")
     out = {}
-    for name, function in {"H": hamiltonian(a_, b_), **casimirs(a_, b_)}.items():
-        terms = []
-        for power, coefficient in sp.collect(sp.expand(function.xreplace(state)), dk, evaluate=False).items():
-            j = sp.degree(power, dk)
-            terms.append(coefficient * dk**(j % 2) * square**(j // 2))
-        value = canonical(sp.Add(*terms))
+    for name, function in functions.items():
+        value = _replace_squares(substitute(function, {**variables, **lifted}, one), {slope: image}).expr(symbols)
         if value.has(k, dk):
             raise ArithmeticError(f"{name} is not a function of the constants on the {branch} branch: {value}")
         out[name] = factor(value) if value.free_symbols else value
@@ -573,10 +701,15 @@ def integral_values(branch: str, a_value: Exact | sp.Expr | None = None,
 def _tension(branch: str, a_: Param, b_: Param, lam: sp.Expr) -> sp.Expr:
     """``T`` such that the branch's ``lam(tau, T)`` equals ``lam``."""
     eigen = eigenvalue(branch, a_, b_)
-    poly = sp.Poly(sp.expand(eigen - lam), T)
-    if poly.degree() != 1:
+    found = fraction(eigen - lam)
+    if found is None or T not in found[2]:
+        raise ArithmeticError(f"lam = {eigen} is not a rational function linear in T")
+    numerator, denominator, symbols = found
+    i = symbols.index(T)
+    if numerator.degrees()[i] != 1 or denominator.degrees()[i]:
         raise ArithmeticError(f"lam = {eigen} is not linear in T")
-    return canonical(-poly.coeff_monomial(1) / poly.coeff_monomial(T))
+    slope = numerator.derivative(i)
+    return from_fraction(slope * numerator.context().gens()[i] - numerator, slope, symbols)
 
 
 def periodic_check(branch: str, kind: str, a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None,
@@ -603,18 +736,22 @@ def periodic_check(branch: str, kind: str, a_value: Exact | sp.Expr | None = Non
     family = periodic_family(kind, duffing_coefficients(branch, a_, b_)[1])
     n = sp.Symbol("n", positive=True)
     root = {m: n**2}
-    tension = _tension(branch, a_, b_, family["lam"])
+    # On flint: k = A X (m = n^2 keeps A polynomial), k' its rate, T and E the family's, then the lift.
+    constants = {T: _tension(branch, a_, b_, family["lam"]).xreplace(root), E: family["E"].xreplace(root)}
     curve = (family["A"] * FAMILIES[kind]).xreplace(root)
-    slope = _jacobi_rate(curve).xreplace(root)
-    state = {x: v.xreplace({T: tension}).xreplace(root).xreplace({k: curve, dk: slope})
-             for x, v in lift(branch, a_, b_).items()}
-    values = {name: v.xreplace({T: tension, E: family["E"]}).xreplace(root)
-              for name, v in integral_values(branch, a_, b_).items()}
+    state = lift(branch, a_, b_)
+    values = integral_values(branch, a_, b_)
     field = static_system(a_, b_).field
     functions = {"H": hamiltonian(a_, b_), **casimirs(a_, b_)}
-    residuals = [_jacobi_rate(state[x]).xreplace(root) - field[x].xreplace(state) for x in K + G]
-    residuals += [functions[name].xreplace(state) - values[name] for name in functions]
-    proved = _jacobi_vanish(residuals, n**2)
+    inputs = [curve, *constants.values(), *state.values(), *values.values(), *field.values(), *functions.values()]
+    ring = _JacobiRing.over(inputs, n**2, {k, dk, T, E, m, *K, *G})
+    known = {x: ring.of(v) for x, v in constants.items()}
+    k_value = ring.of(curve)
+    lifted = {x: ring.of(v, {**known, k: k_value, dk: ring.rate(k_value)}) for x, v in state.items()}
+    residuals = [ring.rate(lifted[x]) - ring.of(field[x], lifted) for x in K + G]
+    residuals += [ring.of(functions[name], lifted) - ring.of(values[name], known) for name in functions]
+    forms = [ring.normal_form(r, FAMILIES[kind]) for r in residuals]
+    proved = all(not f.num for f in forms)
 
     numbers = dict(zip((omega, m, tau), (exact(x) for x in sample)))
     free_a = {a: exact(sample_a)} if a_.free_symbols else {}
@@ -624,7 +761,7 @@ def periodic_check(branch: str, kind: str, a_value: Exact | sp.Expr | None = Non
     numeric = Numeric(dps, len(points), mpmath.nstr(worst, 3), (worst < mpmath.mpf(10) ** -digits) == proved,
                       quantity="max relative residual (System and integrals), mpmath ellipfun")
     detail = ("every residual is zero modulo sn^2 + cn^2 = 1, dn^2 + m sn^2 = 1" if proved
-              else f"non-zero normal form {next(f for f in _jacobi_normal_forms(residuals, FAMILIES[kind], n**2) if f != 0)}")
+              else f"non-zero normal form {ring.expr(next(f for f in forms if f.num))}")
     return Check("solution", [branch, kind], f"k = {family['A']} {kind}(omega s | m), lam = {family['lam']}, "
                  f"E = {family['E']}, lifted to (k, g), solves the System with H, |g|^2, m.g as derived",
                  "proved" if proved else "refuted", "symbolic", detail, numeric=numeric,
@@ -661,8 +798,16 @@ def _periodic_residual(branch: str, kind: str, numbers: dict[sp.Symbol, sp.Ratio
                               modules="mpmath", docstring_limit=0)
         amplitude, rate, modulus = (mpmath.mpmathify(sp.N(x, dps + 10)) for x in (family["A"], numbers[omega], numbers[m]))
 
+        nomes: dict[int, mpmath.mpf] = {}  # working precision -> the nome of m, as ellipfun computes it
+
         def curvature(u):
-            return amplitude * mpmath.ellipfun(function or kind, rate * u, m=modulus)
+            # ellipfun(m=...) computes the nome of m at its working precision (10 bits more) on every call;
+            # mpmath.diff evaluates at a few precisions only, so each nome is computed once (the same number).
+            prec = mpmath.mp.prec
+            if prec not in nomes:
+                with mpmath.workprec(prec + 10):
+                    nomes[prec] = mpmath.qfrom(m=modulus)
+            return amplitude * mpmath.ellipfun(function or kind, rate * u, q=nomes[prec])
 
         worst = mpmath.mpf(0)
         for point in points:
@@ -719,7 +864,8 @@ def homoclinic_orbit(branch: str = "binormal", a_value: Exact = "1/2", b_value: 
     constants = {tau: tau_value, T: _tension(branch, a_, b_, lam_value).xreplace({tau: tau_value})}
     curve = homoclinic(branch, a_, b_).xreplace(constants)
     state = lift(branch, a_, b_)
-    closed = tuple(v.xreplace(constants).xreplace({k: curve, dk: sp.diff(curve, s)}) for v in state.values())
+    along = {k: curve, dk: sp.diff(curve, s)}
+    closed = tuple(v.xreplace(constants).xreplace(along) for v in state.values())
     initial = tuple(canonical(v.xreplace({s: 0})) for v in closed)
     return Orbit(branch, static_system(a_, b_), initial, closed, rate)
 
@@ -812,6 +958,20 @@ def departure_prediction(digits: float, rate: float, threshold: float = 1e-3) ->
 # ---------------------------------------------------------------- counting constants
 
 
+def _rank_at(functions: Sequence[sp.Expr], variables: Sequence[sp.Symbol], point: dict[sp.Symbol, sp.Rational]) -> int:
+    """The exact rank of the Jacobian matrix of rational ``functions`` in ``variables`` at a rational ``point``
+    that gives every free symbol (on flint: the quotient rule evaluated at the point)."""
+    symbols = tuple(sorted(point, key=str))
+    at = [fmpq(point[x]) for x in symbols]
+    rows = []
+    for function in functions:
+        num, den = fraction_in(function, symbols)
+        value, scale = num(*at), den(*at)
+        rows.append([(num.derivative(i)(*at) * scale - value * den.derivative(i)(*at)) / scale**2
+                     for i in (symbols.index(x) for x in variables)])
+    return flint.fmpq_mat(rows).rank()
+
+
 def constants_check(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None,
                     sample_a: Exact = "3/5", at: dict[sp.Symbol, Exact] | None = None) -> Check:
     """Count the free constants of the branch's solutions, by exact ranks at a rational point.
@@ -830,10 +990,8 @@ def constants_check(branch: str, a_value: Exact | sp.Expr | None = None, b_value
     point = {a: exact(sample_a)} if a_.free_symbols else {}
     point.update({k: sp.Rational(3, 2), dk: sp.Rational(1, 3), tau: sp.Rational(1, 2), T: sp.Integer(2), E: sp.Rational(1, 5)})
     point.update({x: exact(v) for x, v in (at or {}).items()})
-    state = list(lift(branch, a_, b_).values())
-    lift_rank = sp.Matrix([[sp.diff(x, y) for y in (k, dk, tau, T)] for x in state]).xreplace(point).rank()
-    values = list(integral_values(branch, a_, b_).values())
-    value_rank = sp.Matrix([[sp.diff(x, y) for y in (tau, T, E)] for x in values]).xreplace(point).rank()
+    lift_rank = _rank_at(list(lift(branch, a_, b_).values()), (k, dk, tau, T), point)
+    value_rank = _rank_at(list(integral_values(branch, a_, b_).values()), (tau, T, E), point)
     # Full ranks at one point prove the generic ranks; a drop at one point decides nothing.
     status = "proved" if (lift_rank, value_rank) == (4, 3) else "undecided"
     return Check("count", [branch], "the twistless solutions form a 3-parameter family of orbits (tau, T, E) plus the "
