@@ -29,10 +29,12 @@ a*c**2 - 2*a + b - c**2
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from functools import cache
+from itertools import accumulate
 from typing import TYPE_CHECKING, Any
 
+import flint
 import mpmath
 import sympy as sp
 
@@ -42,6 +44,7 @@ from kovrod.dynamics import RATES, V, W, derivative, dynamic_equations, inertia_
 from kovrod.frame import E1, E2, E3, cross, vec
 from kovrod.kirchhoff import static_system, stiffness_matrix
 from kovrod.params import Exact, InputError, Param, derived_once, stiffness
+from kovrod.poly import to_flint, to_sympy
 from kovrod.symbols import DG, DK, G, K, STATE, a, b, c
 from kovrod.system import System, canonical, pushforward_residual
 
@@ -380,6 +383,73 @@ def witness_point() -> tuple[sp.Rational, sp.Rational, sp.Rational]:
     return WITNESS["a"], solve_linear(conditions()["binormal"].xreplace(at), b), WITNESS["c"]
 
 
+class _ChiPolynomials:
+    """Expressions that are polynomials in ``chi`` and in functions of ``chi``, held on flint.
+
+    The functions (``tanh``, ``sech``, ``cos``, ``sin`` of multiples of ``chi``: every function
+    application in the expressions) become variables of a flint context after ``chi``.  Raises
+    :class:`kovrod.poly.NotRational` for an expression that is no such polynomial.
+    """
+
+    def __init__(self, entries: Sequence[sp.Expr]) -> None:
+        self.functions = tuple(sorted(set().union(*(sp.sympify(e).atoms(sp.Function) for e in entries)),
+                                      key=sp.default_sort_key))
+        self.names = sp.symbols(f"f0:{len(self.functions)}")
+        self.gens = (chi, *self.names)
+        self.rename = dict(zip(self.functions, self.names))
+        self.polys = [to_flint(sp.sympify(e).xreplace(self.rename), self.gens) for e in entries]
+
+    def derivatives(self, count: int) -> list[list[sp.Expr]]:
+        """The first ``count`` ``chi``-derivatives of the expressions, expanded (sums of monomials).
+
+        Each function is differentiated once by sympy; its derivative must be a polynomial in the
+        same functions (it is for tanh, sech, cos, sin), and the chain rule then runs on flint.
+        """
+        rates = [to_flint(sp.diff(f, chi).xreplace(self.rename), self.gens) for f in self.functions]
+        back = dict(zip(self.names, self.functions))
+        found, polys = [], self.polys
+        for _ in range(count):
+            polys = [p.derivative(0) + sum((p.derivative(i + 1) * r for i, r in enumerate(rates)), p * 0)
+                     for p in polys]
+            found.append([to_sympy(p, self.gens).xreplace(back) for p in polys])
+        return found
+
+    def evaluator(self) -> Callable[[mpmath.mpf], list[mpmath.mpf]]:
+        """The expressions as a function of a number ``chi``, evaluated by mpmath at the working precision.
+
+        A function application is evaluated by mpmath's function of the same name (``mpmath.tanh``,
+        ``mpmath.sech``, ...) at its argument, itself a polynomial in ``chi``.
+        """
+        inner = [(getattr(mpmath, type(f).__name__), _terms(to_flint(f.args[0], (chi,)))) for f in self.functions]
+        outer = [_terms(p) for p in self.polys]
+
+        def evaluate(x: mpmath.mpf) -> list[mpmath.mpf]:
+            point = [x] + [function(_mp_value(argument, (x,))) for function, argument in inner]
+            return [_mp_value(p, point) for p in outer]
+
+        return evaluate
+
+
+Terms = list[tuple[int, int, tuple[int, ...]]]
+
+
+def _terms(p: flint.fmpq_mpoly) -> Terms:
+    """The terms of ``p`` as (numerator, denominator, exponents) in Python integers."""
+    return [(int(q.numerator), int(q.denominator), tuple(map(int, exps))) for exps, q in p.terms()]
+
+
+def _mp_value(terms: Terms, point: Sequence[mpmath.mpf]) -> mpmath.mpf:
+    """The polynomial with ``terms`` at ``point``, by mpmath at the working precision."""
+    total = mpmath.mpf(0)
+    for numerator, denominator, exps in terms:
+        term = mpmath.mpf(numerator) / denominator
+        for x, e in zip(point, exps):
+            if e:
+                term *= x**e
+        total += term
+    return total
+
+
 @cache
 def _filament(nu: sp.Rational, tau_value: sp.Rational) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix]:
     """Hasimoto's soliton filament of :func:`sech_wave` and its first two ``chi``-derivatives.
@@ -388,10 +458,10 @@ def _filament(nu: sp.Rational, tau_value: sp.Rational) -> tuple[sp.Matrix, sp.Ma
     The matrices are immutable (the cache cannot be altered); :func:`sech_wave` returns mutable copies.
     """
     amplitude = 2 * nu / (nu**2 + tau_value**2)
-    position = sp.ImmutableMatrix([chi - amplitude * sp.tanh(nu * chi),
-                                   amplitude * sp.sech(nu * chi) * sp.cos(tau_value * chi),
-                                   amplitude * sp.sech(nu * chi) * sp.sin(tau_value * chi)])
-    return position, position.diff(chi), position.diff(chi, 2)
+    position = [chi - amplitude * sp.tanh(nu * chi), amplitude * sp.sech(nu * chi) * sp.cos(tau_value * chi),
+                amplitude * sp.sech(nu * chi) * sp.sin(tau_value * chi)]
+    tangent, bend = _ChiPolynomials(position).derivatives(2)
+    return sp.ImmutableMatrix(position), sp.ImmutableMatrix(tangent), sp.ImmutableMatrix(bend)
 
 
 def sech_wave(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rational, nu: sp.Rational, tau_value: sp.Rational,
@@ -453,11 +523,13 @@ def dynamic_witness(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rati
 
     wave = sech_wave(a_value, b_value, c_value, nu, tau_value, branch)
     names = list(wave)
-    closed = sp.lambdify(chi, [list(wave[name]) for name in names], modules="mpmath", cse=True, docstring_limit=0)
+    closed = _ChiPolynomials([x for name in names for x in wave[name]]).evaluator()
+    ends = dict(zip(names, accumulate(len(wave[name]) for name in names)))
 
     @cache  # mpmath.diff samples the same (s, t) for every component and field; the key includes the precision
     def evaluate(s, t, precision):
-        parts = dict(zip(names, closed(s - mpmath.mpf(c_value.p) / c_value.q * t)))
+        values = closed(s - mpmath.mpf(c_value.p) / c_value.q * t)
+        parts = {name: values[end - len(wave[name]):end] for name, end in ends.items()}
         tangent = parts["tangent"]
         normal = [x / parts["curvature"][0] for x in parts["bend"]]
         binormal = [tangent[1] * normal[2] - tangent[2] * normal[1], tangent[2] * normal[0] - tangent[0] * normal[2],
