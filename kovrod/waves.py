@@ -229,7 +229,13 @@ def static_change(a_value: Param = a, b_value: Param = b,
     >>> forward, inverse = static_change()
     >>> inverse[3:]
     (-c**2*g1 + g1, -c**2*g2 + g2, -c**2*g3 + c**2 + g3)
+
+    Rational functions of ``c`` whose denominators are powers of ``1 - c^2``: given values are
+    substituted into the symbolic change.
     """
+    if (a_value, b_value, c_value) != (a, b, c):
+        values = {a: a_value, b: b_value, c: c_value}
+        return tuple(tuple(canonical(x.xreplace(values)) for x in side) for side in static_change())
     first = effective_stiffness(a_value, b_value, c_value)[0]
     forward = tuple(vec(K)) + tuple(shifted_force(c_value) / first)
     image = sp.symbols("y1:7")
@@ -394,6 +400,8 @@ class _ChiPolynomials:
     def __init__(self, entries: Sequence[sp.Expr]) -> None:
         self.functions = tuple(sorted(set().union(*(sp.sympify(e).atoms(sp.Function) for e in entries)),
                                       key=sp.default_sort_key))
+        if any(len(f.args) != 1 for f in self.functions):
+            raise ValueError(f"expected functions of one argument, got {self.functions}")
         self.names = sp.symbols(f"f0:{len(self.functions)}")
         self.gens = (chi, *self.names)
         self.rename = dict(zip(self.functions, self.names))
@@ -402,10 +410,12 @@ class _ChiPolynomials:
     def derivatives(self, count: int) -> list[list[sp.Expr]]:
         """The first ``count`` ``chi``-derivatives of the expressions, expanded (sums of monomials).
 
-        Each function is differentiated once by sympy; its derivative must be a polynomial in the
-        same functions (it is for tanh, sech, cos, sin), and the chain rule then runs on flint.
+        Each function is differentiated once by sympy (``fdiff``, the derivative in its argument); that
+        derivative must be a polynomial in the same functions (it is for tanh, sech, cos, sin), and the
+        chain rule then runs on flint.
         """
-        rates = [to_flint(sp.diff(f, chi).xreplace(self.rename), self.gens) for f in self.functions]
+        rates = [to_flint(f.fdiff().xreplace(self.rename), self.gens) * to_flint(f.args[0], self.gens).derivative(0)
+                 for f in self.functions]
         back = dict(zip(self.names, self.functions))
         found, polys = [], self.polys
         for _ in range(count):
