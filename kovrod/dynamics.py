@@ -41,7 +41,7 @@ from kovrod.checks import Check, identity_check
 from kovrod.frame import E1, E2, E3, cross, transport, vec
 from kovrod.kirchhoff import stiffness_matrix
 from kovrod.params import Param
-from kovrod.poly import factor
+from kovrod.poly import coefficients, factor, to_flint
 from kovrod.symbols import DG, DK, G, K, a, b
 from kovrod.system import gradient
 
@@ -95,10 +95,10 @@ def _section_integral(expr: sp.Expr) -> sp.Expr:
     ``x1**2`` and ``x2**2`` integrate to ``J11`` and ``J22``.
     """
     moments = {(2, 0): J11, (0, 2): J22, (1, 1): 0}
+    symbols = tuple(sorted(sp.sympify(expr).free_symbols | {x1, x2}, key=sp.default_sort_key))
     total = sp.Integer(0)
-    for powers, coefficient in sp.Poly(sp.expand(expr), x1, x2).terms():
-        if coefficient == 0:
-            continue
+    # The coefficients sp.Poly(expr, x1, x2).terms() gives (the same trees), on flint.
+    for powers, coefficient in coefficients(to_flint(expr, symbols), symbols, (x1, x2)).items():
         if powers not in moments:
             raise ValueError(f"expected a quadratic form in x1, x2, got the monomial x1**{powers[0]}*x2**{powers[1]}")
         total += coefficient * moments[powers]
