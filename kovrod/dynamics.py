@@ -41,7 +41,7 @@ from kovrod.checks import Check, identity_check
 from kovrod.frame import E1, E2, E3, cross, transport, vec
 from kovrod.kirchhoff import stiffness_matrix
 from kovrod.params import Param
-from kovrod.poly import coefficients, factor, to_flint
+from kovrod.poly import affine_solution, coefficients, expanded, factor, fraction, fraction_in, to_flint
 from kovrod.symbols import DG, DK, G, K, a, b
 from kovrod.system import gradient
 
@@ -79,13 +79,41 @@ def derivative(v: sp.Matrix, direction: Direction) -> sp.Matrix:
     >>> derivative(E3, "t").T
     Matrix([[w2, -w1, 0]])
     """
+    return transport(v, vec([chain_rule(x, direction) for x in v]), vec(ROTATION[direction]))
+
+
+def chain_rule(x: sp.Expr, direction: Direction) -> sp.Expr:
+    """The s- or t-derivative of a scalar function of the components, by the chain rule through :data:`RATES`.
+
+    >>> chain_rule(K[0] * W[1], "s")
+    dk1*w2 + k1*w2_s
+    """
     rates = RATES[direction]
-    components = []
-    for x in v:
-        present = tuple(symbol for symbol in rates if symbol in x.free_symbols)
-        # The partial derivatives sp.diff gives (the same trees), on flint for an expanded polynomial.
-        components.append(sp.Add(*(d * rates[symbol] for symbol, d in zip(present, gradient(x, present)))))
-    return transport(v, vec(components), vec(ROTATION[direction]))
+    present = tuple(symbol for symbol in rates if symbol in x.free_symbols)
+    # The partial derivatives sp.diff gives (the same trees), on flint for an expanded polynomial.
+    return sp.Add(*(d * rates[symbol] for symbol, d in zip(present, gradient(x, present))))
+
+
+def linear_solution(equations: Sequence[sp.Expr], unknowns: Sequence[sp.Symbol]) -> tuple[sp.Expr, ...]:
+    """The unique solution of ``equations`` (``= 0``), affine in ``unknowns``, for generic values of the
+    other symbols (as ``sympy.linsolve``), in canonical form (:func:`kovrod.system.canonical`).
+
+    Solved on flint (:func:`kovrod.poly.affine_solution`, the numerators of the equations over their
+    common denominators).  Raises ``ArithmeticError`` when the equations are not rational in plain
+    symbols, not affine in ``unknowns``, or do not fix them.
+
+    >>> x, y, p = sp.symbols("x y p")
+    >>> linear_solution([p * x - y, x + y - 1], [x, y])
+    (1/(p + 1), p/(p + 1))
+    """
+    found = fraction(sp.Add(*equations, *unknowns, evaluate=False))
+    solution = None
+    if found is not None:
+        symbols = found[2]
+        solution = affine_solution([fraction_in(e, symbols)[0] for e in equations], [symbols.index(x) for x in unknowns])
+    if solution is None:
+        raise ArithmeticError(f"the equations {list(equations)} do not fix {list(unknowns)} as an affine system")
+    return tuple(x.expr(symbols) for x in solution)
 
 
 def _section_integral(expr: sp.Expr) -> sp.Expr:
@@ -135,7 +163,7 @@ def section_laws() -> dict[str, sp.Matrix]:
 
 def _scaled(v: sp.Matrix, a_value: Param) -> sp.Matrix:
     """Scale by the d1 quantities (``E J22``, ``rho J22``): ``J11/J22 -> a``."""
-    return v.xreplace({J11: a_value, J22: sp.Integer(1)}).applyfunc(sp.expand)
+    return v.xreplace({J11: a_value, J22: sp.Integer(1)}).applyfunc(expanded)
 
 
 @cache
@@ -179,14 +207,14 @@ def frame_compatibility() -> sp.Matrix:
     solution is returned as ``k_t - (w_s + k x w)``.
     """
     mixed = [derivative(derivative(e, "s"), "t") - derivative(derivative(e, "t"), "s") for e in (E1, E2, E3)]
-    (solution,) = sp.linsolve([x for m in mixed for x in m], list(K_T))
-    return vec([kt - sp.expand(x) for kt, x in zip(K_T, solution)])
+    solution = linear_solution([x for m in mixed for x in m], K_T)
+    return vec([kt - x for kt, x in zip(K_T, solution)])
 
 
 @cache
 def position_compatibility() -> sp.ImmutableMatrix:
     """The compatibility of the velocity ``v = R_t`` with ``R' = d3`` (rows ``= 0``): ``(R')_t = (R_t)'``."""
-    return sp.ImmutableMatrix((derivative(vec(V), "s") - derivative(E3, "t")).applyfunc(sp.expand))
+    return sp.ImmutableMatrix((derivative(vec(V), "s") - derivative(E3, "t")).applyfunc(expanded))
 
 
 def dynamic_equations(a_value: Param = a, b_value: Param = b) -> dict[str, sp.MatrixBase]:
@@ -262,6 +290,6 @@ def dynamic_residual(
 
 __all__ = [
     "J11", "J22", "K_T", "RATES", "V", "V_S", "V_T", "W", "W_S", "W_T",
-    "bending_stiffness", "derivative", "dynamic_equations", "dynamic_residual", "euler_check",
-    "frame_compatibility", "inertia_matrix", "inertia_torque", "position_compatibility", "section_laws",
+    "bending_stiffness", "chain_rule", "derivative", "dynamic_equations", "dynamic_residual", "euler_check",
+    "frame_compatibility", "inertia_matrix", "inertia_torque", "linear_solution", "position_compatibility", "section_laws",
 ]

@@ -40,11 +40,11 @@ import sympy as sp
 
 from kovrod import params
 from kovrod.checks import Check, identity_check
-from kovrod.dynamics import RATES, V, W, derivative, dynamic_equations, inertia_matrix
+from kovrod.dynamics import RATES, V, W, chain_rule, derivative, dynamic_equations, inertia_matrix, linear_solution
 from kovrod.frame import E1, E2, E3, cross, vec
 from kovrod.kirchhoff import static_system, stiffness_matrix
 from kovrod.params import Exact, InputError, Param, derived_once, stiffness
-from kovrod.poly import to_flint, to_sympy
+from kovrod.poly import expanded, to_flint, to_sympy
 from kovrod.symbols import DG, DK, G, K, STATE, a, b, c
 from kovrod.system import System, canonical, pushforward_residual
 
@@ -85,15 +85,15 @@ def ansatz(c_value: Param = c) -> dict[sp.Symbol, sp.Expr]:
     (-c*k1, -c)
     """
     if c_value != c:
-        return {symbol: sp.expand(expr.xreplace({c: c_value})) for symbol, expr in ansatz().items()}
+        return {symbol: expanded(expr.xreplace({c: c_value})) for symbol, expr in ansatz().items()}
     rows = [x for e in (E1, E2, E3) for x in derivative(e, "t") + c_value * derivative(e, "s")]
-    (spin,) = sp.linsolve(rows, list(W))
+    spin = linear_solution(rows, W)
     fields = {**dict(zip(W, spin)), **dict(zip(V, -c_value * E3))}
     mapping: dict[sp.Symbol, sp.Expr] = {}
     for symbol, expr in fields.items():
-        along_s = sp.expand(sp.Add(*(sp.diff(expr, x) * rate for x, rate in RATES["s"].items())))
+        along_s = expanded(chain_rule(expr, "s"))
         mapping[RATES["s"][symbol]] = along_s
-        mapping[RATES["t"][symbol]] = sp.expand(-c_value * along_s)
+        mapping[RATES["t"][symbol]] = expanded(-c_value * along_s)
     for x in K:
         mapping[RATES["t"][x]] = -c_value * RATES["s"][x]
     mapping.update(fields)
@@ -108,7 +108,7 @@ def travelling_equations(a_value: Param = a, b_value: Param = b, c_value: Param 
     rows are immutable and the dict must not be modified.
     """
     mapping = ansatz(c_value)
-    return {name: sp.ImmutableMatrix(rows.xreplace(mapping).applyfunc(sp.expand))
+    return {name: sp.ImmutableMatrix(rows.xreplace(mapping).applyfunc(expanded))
             for name, rows in dynamic_equations(a_value, b_value).items()}
 
 
@@ -130,7 +130,7 @@ def modified_moment(a_value: Param = a, b_value: Param = b, c_value: Param = c) 
     Matrix([[-c**2*k1 + k1, -a*c**2*k2 + a*k2, -a*c**2*k3 + b*k3 - c**2*k3]])
     """
     moment = stiffness_matrix(a_value, b_value) * vec(K) + c_value * inertia_matrix(a_value) * vec(W)
-    return sp.ImmutableMatrix(moment.xreplace(ansatz(c_value)).applyfunc(sp.expand))
+    return sp.ImmutableMatrix(moment.xreplace(ansatz(c_value)).applyfunc(expanded))
 
 
 @derived_once
@@ -202,8 +202,7 @@ def travelling_system(a_value: Param = a, b_value: Param = b, c_value: Param = c
                              f"({a_value}, {b_value}, {c_value}); expected a non-zero stiffness")
     equations = travelling_equations(a_value, b_value, c_value)
     rows = list(equations["force"]) + list(equations["moment"])
-    (solution,) = sp.linsolve(rows, list(DK + DG))
-    return System(STATE, tuple(canonical(x) for x in solution), _parameters(a_value, b_value, c_value),
+    return System(STATE, linear_solution(rows, DK + DG), _parameters(a_value, b_value, c_value),
                   name="travelling-wave Kirchhoff rod", independent=chi)
 
 
@@ -239,7 +238,7 @@ def static_change(a_value: Param = a, b_value: Param = b,
     first = effective_stiffness(a_value, b_value, c_value)[0]
     forward = tuple(vec(K)) + tuple(shifted_force(c_value) / first)
     image = sp.symbols("y1:7")
-    (inverse,) = sp.linsolve([f - y for f, y in zip(forward, image)], list(STATE))
+    inverse = linear_solution([f - y for f, y in zip(forward, image)], STATE)
     back = dict(zip(image, STATE))
     return tuple(canonical(f) for f in forward), tuple(canonical(x.xreplace(back)) for x in inverse)
 
