@@ -44,9 +44,9 @@ from kovrod.dynamics import RATES, V, W, chain_rule, derivative, dynamic_equatio
 from kovrod.frame import E1, E2, E3, cross, vec
 from kovrod.kirchhoff import static_system, stiffness_matrix
 from kovrod.params import Exact, InputError, Param, derived_once, stiffness
-from kovrod.poly import expanded, to_flint, to_sympy
+from kovrod.poly import Fraction, expanded, fraction, fraction_in, generator_order, plain_symbols, to_flint, to_sympy
 from kovrod.symbols import DG, DK, G, K, STATE, a, b, c
-from kovrod.system import System, canonical, pushforward_residual
+from kovrod.system import System, canonical, gradient, pushforward_residual
 
 if TYPE_CHECKING:
     from kovrod.report import Query, Report
@@ -145,7 +145,7 @@ def effective_stiffness(a_value: Param = a, b_value: Param = b, c_value: Param =
         values = {a: a_value, b: b_value, c: c_value}
         return tuple(canonical(x.xreplace(values)) for x in effective_stiffness())
     moment = modified_moment(a_value, b_value, c_value)
-    law = moment.jacobian(vec(K))
+    law = sp.Matrix([gradient(x, K) for x in moment])  # the jacobian, on flint
     off_diagonal = [law[i, j] for i in range(3) for j in range(3) if i != j]
     if any(canonical(x) != 0 for x in moment - law * vec(K)) or any(x != 0 for x in off_diagonal):
         raise ArithmeticError(f"the modified moment {list(moment)} is not diagonal-linear in k")
@@ -267,21 +267,50 @@ def _clear(expr: sp.Expr, c_value: Param) -> sp.Expr:
     """Multiply a condition by the least power of ``1 - c^2`` that makes it a polynomial."""
     for power in range(4):
         cleared = canonical(expr * (1 - c_value**2) ** power)
-        if sp.fraction(sp.together(cleared))[1].is_number:
+        found = fraction(cleared)
+        if found is not None and found[1].is_constant():
             return cleared
     raise ArithmeticError(f"the condition {expr} has a denominator other than a power of 1 - c^2")
 
 
+def _at_zero(expr: sp.Expr, symbol: sp.Symbol) -> tuple[Fraction, Fraction, int, tuple[sp.Symbol, ...]]:
+    """``expr``, a polynomial in ``symbol`` over the rational functions of its other symbols, on flint:
+    its value and its slope at ``symbol = 0`` (fractions in the other symbols), its degree in ``symbol``
+    and the context's symbols.  Raises ``ArithmeticError`` for anything else.
+    """
+    found = plain_symbols(expr)
+    symbols = None if found is None else generator_order(found | {symbol})
+    if symbols is None:
+        raise ArithmeticError(f"expected a rational function of plain symbols, got {expr}")
+    numerator, denominator = fraction_in(expr, symbols)
+    i = symbols.index(symbol)
+    if denominator.degrees()[i]:
+        raise ArithmeticError(f"expected a polynomial in {symbol}, got {expr}")
+    at_zero = {numerator.context().names()[i]: 0}
+    return (Fraction(numerator.subs(at_zero), denominator), Fraction(numerator.derivative(i).subs(at_zero), denominator),
+            int(numerator.degrees()[i]), symbols)
+
+
 def solve_linear(expr: sp.Expr, symbol: sp.Symbol) -> sp.Expr:
-    """The root of ``expr = 0``, which must be a polynomial of degree one in ``symbol``.
+    """The root of ``expr = 0``, which must be a polynomial of degree one in ``symbol`` (in canonical form).
 
     >>> solve_linear(b - 2 * a - c**2 * (1 - a), b)
     -a*c**2 + 2*a + c**2
     """
-    poly = sp.Poly(sp.expand(expr), symbol)
-    if poly.degree() != 1:
+    value, slope, degree, symbols = _at_zero(expr, symbol)
+    if degree != 1:
         raise ArithmeticError(f"expected an expression linear in {symbol}, got {expr}")
-    return canonical(-poly.coeff_monomial(1) / poly.coeff_monomial(symbol))
+    return (-value / slope).expr(symbols)
+
+
+def _linear_coefficient(expr: sp.Expr, symbol: sp.Symbol) -> sp.Expr:
+    """The coefficient of ``symbol`` (to the first power) in ``expr``, a polynomial in it (canonical form).
+
+    >>> _linear_coefficient(a * b**3 - b * c / 2 + 1, b)
+    -c/2
+    """
+    _, slope, _, symbols = _at_zero(expr, symbol)
+    return slope.expr(symbols)
 
 
 @cache
@@ -332,7 +361,7 @@ def decay_rates() -> dict[str, sp.Expr]:
     first = effective_stiffness()[0]
     rates = {}
     for name, j in BRANCHES.items():
-        lam = sp.Poly(sp.expand(reduction(j).curvature), k).coeff_monomial(k)
+        lam = _linear_coefficient(reduction(j).curvature, k)
         on_curve = {b: solve_linear(_symbolic_conditions()[name], b)}
         ratios = [canonical(x.xreplace(on_curve)) for x in effective_ratios()]
         rates[name] = canonical(lam.xreplace({a: ratios[0], b: ratios[1], T: (T - c**2) / first}))
@@ -503,7 +532,7 @@ def sech_wave(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rational, 
     curvature = 2 * nu * sp.sech(nu * chi)
     position, tangent, bend = (sp.Matrix(x) for x in _filament(nu, tau_value))
     values = {a: ratios[0], b: ratios[1], tau_symbol: tau_value}
-    linear = sp.Poly(rod.curvature.xreplace(values), k_symbol).coeff_monomial(k_symbol)
+    linear = _linear_coefficient(rod.curvature.xreplace(values), k_symbol)
     values[T] = solve_linear(linear - nu**2, T)
     local = {k_symbol: curvature, dk_symbol: curvature.diff(chi)}
     static_force = [f.xreplace(values).xreplace(local) for f in rod.forces]
@@ -668,7 +697,7 @@ def audit_rows() -> list:
                              balance)
     printed_loc = CLAIMS["5-loc"].expr
     derived_b = solve_linear(conditions()["binormal"], b)
-    coefficient = sp.Poly(printed_loc.lhs - printed_loc.rhs, b).coeff_monomial(b)
+    coefficient = _linear_coefficient(printed_loc.lhs - printed_loc.rhs, b)
     shown = sp.Eq(coefficient * b, sp.expand(coefficient * derived_b), evaluate=False)
     location = compare("5-loc", printed_loc, shown, via=via)
     at_rest = solve_linear((printed_loc.lhs - printed_loc.rhs).xreplace({c: 0}), b)
