@@ -170,7 +170,7 @@ def _scaled(v: sp.Matrix, a_value: Param) -> sp.Matrix:
 def inertia_matrix(a_value: Param = a) -> sp.ImmutableMatrix:
     """The rotational inertia ``I`` of the cross-section, scaled: angular momentum ``= I w``."""
     h = _scaled(section_laws()["angular momentum"], a_value)
-    return sp.ImmutableMatrix(h.jacobian(vec(W)))
+    return sp.ImmutableMatrix([gradient(x, W) for x in h])  # the jacobian, on flint
 
 
 def bending_stiffness(a_value: Param = a) -> sp.Matrix:
@@ -182,7 +182,7 @@ def bending_stiffness(a_value: Param = a) -> sp.Matrix:
     [0, a]])
     """
     m = _scaled(section_laws()["bending moment"], a_value)
-    return m.jacobian(vec(K))[:2, :2]
+    return sp.Matrix([gradient(x, K) for x in m])[:2, :2]  # the jacobian, on flint
 
 
 @cache

@@ -536,14 +536,14 @@ def sech_wave(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rational, 
     values[T] = solve_linear(linear - nu**2, T)
     local = {k_symbol: curvature, dk_symbol: curvature.diff(chi)}
     static_force = [f.xreplace(values).xreplace(local) for f in rod.forces]
-    _, inverse = static_change(a_value, b_value, c_value)
+    _, inverse = static_change()  # symbolic: c is substituted with the static force
     return {
         "position": position,
         "tangent": tangent,
         "bend": bend,
         "curvature": sp.Matrix([curvature]),
         "twist": vec([x.xreplace(values).xreplace(local) for x in rod.ansatz]),
-        "force": vec(inverse[3:]).xreplace(dict(zip(G, static_force))),
+        "force": vec(inverse[3:]).xreplace({c: c_value, **dict(zip(G, static_force))}),
     }
 
 
