@@ -458,34 +458,40 @@ class _ChiPolynomials:
         A function application is evaluated by mpmath's function of the same name (``mpmath.tanh``,
         ``mpmath.sech``, ...) at its argument, itself a polynomial in ``chi``.
         """
-        inner = [(getattr(mpmath, type(f).__name__), _terms(to_flint(f.args[0], (chi,)))) for f in self.functions]
-        outer = [_terms(p) for p in self.polys]
+        inner = [(getattr(mpmath, type(f).__name__), _MpPolynomials([to_flint(f.args[0], (chi,))]))
+                 for f in self.functions]
+        outer = _MpPolynomials(self.polys)
 
         def evaluate(x: mpmath.mpf) -> list[mpmath.mpf]:
-            point = [x] + [function(_mp_value(argument, (x,))) for function, argument in inner]
-            return [_mp_value(p, point) for p in outer]
+            return outer([x] + [function(argument([x])[0]) for function, argument in inner])
 
         return evaluate
 
 
-Terms = list[tuple[int, int, tuple[int, ...]]]
+class _MpPolynomials:
+    """Flint polynomials evaluated by mpmath at the working precision: every monomial once, each
+    polynomial as the dot product of its coefficients (converted once per precision) with them."""
 
+    def __init__(self, polys: Sequence[flint.fmpq_mpoly]) -> None:
+        self.monomials = sorted({tuple(map(int, exps)) for p in polys for exps in p.monoms()})
+        index = {m: i for i, m in enumerate(self.monomials)}
+        self.rows = [[(index[tuple(map(int, exps))], int(q.numerator), int(q.denominator)) for exps, q in p.terms()]
+                     for p in polys]
+        self.coefficients: dict[int, list[list[mpmath.mpf]]] = {}
 
-def _terms(p: flint.fmpq_mpoly) -> Terms:
-    """The terms of ``p`` as (numerator, denominator, exponents) in Python integers."""
-    return [(int(q.numerator), int(q.denominator), tuple(map(int, exps))) for exps, q in p.terms()]
-
-
-def _mp_value(terms: Terms, point: Sequence[mpmath.mpf]) -> mpmath.mpf:
-    """The polynomial with ``terms`` at ``point``, by mpmath at the working precision."""
-    total = mpmath.mpf(0)
-    for numerator, denominator, exps in terms:
-        term = mpmath.mpf(numerator) / denominator
-        for x, e in zip(point, exps):
-            if e:
-                term *= x**e
-        total += term
-    return total
+    def __call__(self, point: Sequence[mpmath.mpf]) -> list[mpmath.mpf]:
+        coefficients = self.coefficients.get(mpmath.mp.prec)
+        if coefficients is None:
+            coefficients = [[mpmath.mpf(n) / d for _, n, d in row] for row in self.rows]
+            self.coefficients[mpmath.mp.prec] = coefficients
+        monomials = []
+        for exps in self.monomials:
+            value = mpmath.mpf(1)
+            for x, e in zip(point, exps):
+                if e:
+                    value *= x if e == 1 else x**e
+            monomials.append(value)
+        return [mpmath.fdot(cs, [monomials[i] for i, _, _ in row]) for cs, row in zip(coefficients, self.rows)]
 
 
 @cache
