@@ -495,8 +495,9 @@ class _MpPolynomials:
 
 
 @cache
-def _filament(nu: sp.Rational, tau_value: sp.Rational) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix]:
-    """Hasimoto's soliton filament of :func:`sech_wave` and its first two ``chi``-derivatives.
+def _filament(nu: sp.Rational, tau_value: sp.Rational) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix, sp.Expr, sp.Expr]:
+    """Hasimoto's soliton filament of :func:`sech_wave`, its first two ``chi``-derivatives, its curvature
+    ``2 nu sech(nu chi)`` and the curvature's ``chi``-derivative.
 
     It does not depend on ``(a, b, c)``: derived once for the wave on a branch's curve and its control.
     The matrices are immutable (the cache cannot be altered); :func:`sech_wave` returns mutable copies.
@@ -504,8 +505,9 @@ def _filament(nu: sp.Rational, tau_value: sp.Rational) -> tuple[sp.Matrix, sp.Ma
     amplitude = 2 * nu / (nu**2 + tau_value**2)
     position = [chi - amplitude * sp.tanh(nu * chi), amplitude * sp.sech(nu * chi) * sp.cos(tau_value * chi),
                 amplitude * sp.sech(nu * chi) * sp.sin(tau_value * chi)]
-    tangent, bend = _ChiPolynomials(position).derivatives(2)
-    return sp.ImmutableMatrix(position), sp.ImmutableMatrix(tangent), sp.ImmutableMatrix(bend)
+    curvature = 2 * nu * sp.sech(nu * chi)
+    (*tangent, slope), (*bend, _) = _ChiPolynomials([*position, curvature]).derivatives(2)
+    return sp.ImmutableMatrix(position), sp.ImmutableMatrix(tangent), sp.ImmutableMatrix(bend), curvature, slope
 
 
 def sech_wave(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rational, nu: sp.Rational, tau_value: sp.Rational,
@@ -535,12 +537,12 @@ def sech_wave(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rational, 
 
     rod = reduction(BRANCHES[branch])
     ratios = effective_ratios(a_value, b_value, c_value)
-    curvature = 2 * nu * sp.sech(nu * chi)
-    position, tangent, bend = (sp.Matrix(x) for x in _filament(nu, tau_value))
+    *filament, curvature, slope = _filament(nu, tau_value)
+    position, tangent, bend = (sp.Matrix(x) for x in filament)
     values = {a: ratios[0], b: ratios[1], tau_symbol: tau_value}
     linear = _linear_coefficient(rod.curvature.xreplace(values), k_symbol)
     values[T] = solve_linear(linear - nu**2, T)
-    local = {k_symbol: curvature, dk_symbol: curvature.diff(chi)}
+    local = {k_symbol: curvature, dk_symbol: slope}
     static_force = [f.xreplace(values).xreplace(local) for f in rod.forces]
     _, inverse = static_change()  # symbolic: c is substituted with the static force
     return {
