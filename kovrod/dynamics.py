@@ -41,7 +41,7 @@ from kovrod.checks import Check, identity_check
 from kovrod.frame import E1, E2, E3, cross, transport, vec
 from kovrod.kirchhoff import stiffness_matrix
 from kovrod.params import Param
-from kovrod.poly import affine_solution, coefficients, expanded, factor, fraction, fraction_in, to_flint
+from kovrod.poly import Poly, affine_solution, coefficients, expanded, factor, fraction, fraction_in, ring, to_flint
 from kovrod.symbols import DG, DK, G, K, a, b
 from kovrod.system import gradient
 
@@ -116,17 +116,22 @@ def linear_solution(equations: Sequence[sp.Expr], unknowns: Sequence[sp.Symbol])
     return tuple(x.expr(symbols) for x in solution)
 
 
-def _section_integral(expr: sp.Expr) -> sp.Expr:
-    """Integrate a quadratic form in the section coordinates over the cross-section.
+def _cross(u: Sequence, v: Sequence) -> list:
+    """The cross product of two 3-vectors with entries of any ring (mpmath numbers, flint polynomials)."""
+    return [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]]
+
+
+def _section_integral(integrand: Poly, symbols: Sequence[sp.Symbol]) -> sp.Expr:
+    """Integrate a quadratic form in the section coordinates (a flint polynomial in ``symbols``) over the
+    cross-section.
 
     Centroidal principal axes: the first moments and the product moment vanish,
     ``x1**2`` and ``x2**2`` integrate to ``J11`` and ``J22``.
     """
     moments = {(2, 0): J11, (0, 2): J22, (1, 1): 0}
-    symbols = tuple(sorted(sp.sympify(expr).free_symbols | {x1, x2}, key=sp.default_sort_key))
     total = sp.Integer(0)
-    # The coefficients sp.Poly(expr, x1, x2).terms() gives (the same trees), on flint.
-    for powers, coefficient in coefficients(to_flint(expr, symbols), symbols, (x1, x2)).items():
+    # The coefficients sp.Poly(integrand, x1, x2).terms() gives (the same trees).
+    for powers, coefficient in coefficients(integrand, symbols, (x1, x2)).items():
         if powers not in moments:
             raise ValueError(f"expected a quadratic form in x1, x2, got the monomial x1**{powers[0]}*x2**{powers[1]}")
         total += coefficient * moments[powers]
@@ -142,22 +147,27 @@ def section_laws() -> dict[str, sp.Matrix]:
     ``d3``, so the bending moment is ``E * integral(p x (strain d3))``; its
     velocity relative to the centreline is ``w x p``, so the angular momentum
     density is ``rho * integral(p x (w x p))``, and its time derivative is
-    ``rho * integral(p x p_tt)``.  Returned per unit ``E`` and ``rho``.
+    ``rho * integral(p x p_tt)``.  Returned per unit ``E`` and ``rho``.  The
+    integrands are polynomials, computed on flint.
 
     >>> section_laws()["bending moment"].T
     Matrix([[J22*k1, J11*k2, 0]])
     >>> section_laws()["angular momentum"].T
     Matrix([[J22*w1, J11*w2, w3*(J11 + J22)]])
     """
-    p = x1 * E1 + x2 * E2
-    strain = cross(vec(K), p).dot(E3)
-    directors_tt = [derivative(derivative(e, "t"), "t") for e in (E1, E2)]
-    p_tt = x1 * directors_tt[0] + x2 * directors_tt[1]
-    integral = lambda v: v.applyfunc(_section_integral)  # noqa: E731
+    symbols = (x1, x2, *K, *W, *W_T)
+    ctx = ring(symbols)
+    lift = lambda v: [to_flint(x, symbols) for x in v]  # noqa: E731
+    zero = ctx.constant(0)
+    p = [ctx.gens()[0], ctx.gens()[1], zero]
+    strain = _cross(lift(K), p)[2]
+    directors_tt = [lift(derivative(derivative(e, "t"), "t")) for e in (E1, E2)]
+    p_tt = [p[0] * u + p[1] * v for u, v in zip(*directors_tt)]
+    integral = lambda v: vec([_section_integral(x, symbols) for x in v])  # noqa: E731
     return {
-        "bending moment": integral(cross(p, strain * E3)),
-        "angular momentum": integral(cross(p, cross(vec(W), p))).applyfunc(factor),
-        "inertia torque": integral(cross(p, p_tt)),
+        "bending moment": integral(_cross(p, [zero, zero, strain])),
+        "angular momentum": integral(_cross(p, _cross(lift(W), p))).applyfunc(factor),
+        "inertia torque": integral(_cross(p, p_tt)),
     }
 
 
@@ -238,10 +248,6 @@ def dynamic_equations(a_value: Param = a, b_value: Param = b) -> dict[str, sp.Ma
 Field = Callable[[mpmath.mpf, mpmath.mpf], Sequence[mpmath.mpf]]
 
 
-def _mp_cross(u: Sequence, v: Sequence) -> list:
-    return [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]]
-
-
 def _partial(field: Field, s: mpmath.mpf, t: mpmath.mpf, orders: tuple[int, int]) -> list:
     return [mpmath.diff(lambda x, y, i=i: field(x, y)[i], (s, t), orders) for i in range(3)]
 
@@ -276,13 +282,13 @@ def dynamic_residual(
         k_space = [sum(k_body[j] * d[j][i] for j in range(3)) for i in range(3)]
         g = force(s, t)
         rows = {
-            "frame": [x - y for f, di in zip(directors, d) for x, y in zip(_partial(f, s, t, (1, 0)), _mp_cross(k_space, di))],
+            "frame": [x - y for f, di in zip(directors, d) for x, y in zip(_partial(f, s, t, (1, 0)), _cross(k_space, di))],
             "tangent": [x - y for x, y in zip(_partial(position, s, t, (1, 0)), d[2])],
             "force": [x - y for x, y in zip(_partial(force, s, t, (1, 0)), _partial(position, s, t, (0, 2)))],
         }
-        inertia = [a_mp * x + y for x, y in zip(_mp_cross(d[0], _partial(directors[0], s, t, (0, 2))),
-                                                  _mp_cross(d[1], _partial(directors[1], s, t, (0, 2))))]
-        rows["moment"] = [x + y - z for x, y, z in zip(_partial(moment, s, t, (1, 0)), _mp_cross(d[2], g), inertia)]
+        inertia = [a_mp * x + y for x, y in zip(_cross(d[0], _partial(directors[0], s, t, (0, 2))),
+                                                  _cross(d[1], _partial(directors[1], s, t, (0, 2))))]
+        rows["moment"] = [x + y - z for x, y, z in zip(_partial(moment, s, t, (1, 0)), _cross(d[2], g), inertia)]
         for name, values in rows.items():
             worst[name] = max(worst[name], max(abs(x) for x in values))
     return worst
