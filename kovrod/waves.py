@@ -544,7 +544,7 @@ def sech_wave(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rational, 
     values[T] = solve_linear(linear - nu**2, T)
     local = {k_symbol: curvature, dk_symbol: slope}
     static_force = [f.xreplace(values).xreplace(local) for f in rod.forces]
-    _, inverse = static_change()  # symbolic: c is substituted with the static force
+    _, inverse = static_change()  # the symbolic inverse: c is substituted together with the static force
     return {
         "position": position,
         "tangent": tangent,
