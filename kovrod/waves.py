@@ -444,12 +444,11 @@ class _ChiPolynomials:
         """
         rates = [to_flint(f.fdiff().xreplace(self.rename), self.gens) * to_flint(f.args[0], self.gens).derivative(0)
                  for f in self.functions]
-        back = dict(zip(self.names, self.functions))
         found, polys = [], self.polys
         for _ in range(count):
             polys = [p.derivative(0) + sum((p.derivative(i + 1) * r for i, r in enumerate(rates)), p * 0)
                      for p in polys]
-            found.append([to_sympy(p, self.gens).xreplace(back) for p in polys])
+            found.append([to_sympy(p, (chi, *self.functions)) for p in polys])  # monomials in the functions
         return found
 
     def evaluator(self) -> Callable[[mpmath.mpf], list[mpmath.mpf]]:
