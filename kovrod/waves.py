@@ -206,17 +206,30 @@ def travelling_system(a_value: Param = a, b_value: Param = b, c_value: Param = c
                   name="travelling-wave Kirchhoff rod", independent=chi)
 
 
+@derived_once
+def balance_residuals(a_value: Param = a, b_value: Param = b,
+                      c_value: Param = c) -> tuple[tuple[sp.Expr, ...], tuple[sp.Expr, ...]]:
+    """The rows of (2.8a) minus ``d/dchi g~`` and of (2.8b) minus ``d/dchi m~ + d3 x g~``, under the ansatz.
+
+    Zero when (5.2) is (2.8) under the ansatz; derived once for the proof and the audit.
+    """
+    equations = travelling_equations(a_value, b_value, c_value)
+    force, moment = shifted_force(c_value), modified_moment(a_value, b_value, c_value)
+    return (tuple(equations["force"] - derivative(force, "s")),
+            tuple(equations["moment"] - derivative(moment, "s") - cross(E3, force)))
+
+
 def reduction_checks(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> list[Check]:
     """Prove the reduction: the compatibility conditions hold and (5.2) is (2.8) under the ansatz."""
     equations = travelling_equations(a_value, b_value, c_value)
-    force, moment = shifted_force(c_value), modified_moment(a_value, b_value, c_value)
+    force_rows, moment_rows = balance_residuals(a_value, b_value, c_value)
     return [
         identity_check("equivalent", ["ansatz"], "w = -c k and v = -c d3 satisfy both compatibility conditions",
                        list(equations["frame"]) + list(equations["position"])),
         identity_check("equivalent", ["5.2a"], "the force balance (2.8a) is d/dchi g~ = 0 (space vector)",
-                       list(equations["force"] - derivative(force, "s"))),
+                       list(force_rows)),
         identity_check("equivalent", ["5.2b"], "the moment balance (2.8b) is d/dchi m~ + d3 x g~ = 0",
-                       list(equations["moment"] - derivative(moment, "s") - cross(E3, force))),
+                       list(moment_rows)),
     ]
 
 
@@ -697,9 +710,7 @@ def audit_rows() -> list:
 
     via = "travelling-wave ansatz on the dynamic equations (2.8)"
     force, moment = shifted_force(), modified_moment()
-    equations = travelling_equations()
-    balance = list(equations["force"] - derivative(force, "s")) + list(
-        equations["moment"] - derivative(moment, "s") - cross(E3, force))
+    balance = [x for rows in balance_residuals() for x in rows]
     reduced = identity_check("equivalent", ["5.2"], "(2.8) under the ansatz is d/dchi g~ = 0, d/dchi m~ + d3 x g~ = 0",
                              balance)
     printed_loc = CLAIMS["5-loc"].expr
@@ -838,8 +849,8 @@ def report(query: Query) -> Report:
 
 
 __all__ = [
-    "WITNESS", "admissible_ratios", "ansatz", "audit_rows", "chi", "conditions", "decay_rates", "domain_notes",
-    "dynamic_witness", "effective_ratios", "effective_stiffness", "equivalence_checks", "family",
+    "WITNESS", "admissible_ratios", "ansatz", "audit_rows", "balance_residuals", "chi", "conditions", "decay_rates",
+    "domain_notes", "dynamic_witness", "effective_ratios", "effective_stiffness", "equivalence_checks", "family",
     "localization_checks", "modified_moment", "reduction_checks", "report", "sech_wave", "shifted_force",
     "solve_linear", "speed", "static_change", "static_limit_checks", "travelling_equations", "travelling_system",
     "witness_checks",
