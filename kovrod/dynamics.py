@@ -41,7 +41,7 @@ from kovrod.checks import Check, identity_check
 from kovrod.frame import E1, E2, E3, cross, transport, vec
 from kovrod.kirchhoff import stiffness_matrix
 from kovrod.params import Param
-from kovrod.poly import factor
+from kovrod.poly import Poly, affine_solution, coefficients, expanded, factor, fraction, fraction_in, ring, to_flint
 from kovrod.symbols import DG, DK, G, K, a, b
 from kovrod.system import gradient
 
@@ -79,26 +79,59 @@ def derivative(v: sp.Matrix, direction: Direction) -> sp.Matrix:
     >>> derivative(E3, "t").T
     Matrix([[w2, -w1, 0]])
     """
+    return transport(v, vec([chain_rule(x, direction) for x in v]), vec(ROTATION[direction]))
+
+
+def chain_rule(x: sp.Expr, direction: Direction) -> sp.Expr:
+    """The s- or t-derivative of a scalar function of the components, by the chain rule through :data:`RATES`.
+
+    >>> chain_rule(K[0] * W[1], "s")
+    dk1*w2 + k1*w2_s
+    """
     rates = RATES[direction]
-    components = []
-    for x in v:
-        present = tuple(symbol for symbol in rates if symbol in x.free_symbols)
-        # The partial derivatives sp.diff gives (the same trees), on flint for an expanded polynomial.
-        components.append(sp.Add(*(d * rates[symbol] for symbol, d in zip(present, gradient(x, present)))))
-    return transport(v, vec(components), vec(ROTATION[direction]))
+    present = tuple(symbol for symbol in rates if symbol in x.free_symbols)
+    # The partial derivatives sp.diff gives (the same trees), on flint for an expanded polynomial.
+    return sp.Add(*(d * rates[symbol] for symbol, d in zip(present, gradient(x, present))))
 
 
-def _section_integral(expr: sp.Expr) -> sp.Expr:
-    """Integrate a quadratic form in the section coordinates over the cross-section.
+def linear_solution(equations: Sequence[sp.Expr], unknowns: Sequence[sp.Symbol]) -> tuple[sp.Expr, ...]:
+    """The unique solution of ``equations`` (``= 0``), affine in ``unknowns``, for generic values of the
+    other symbols (as ``sympy.linsolve``), in canonical form (:func:`kovrod.system.canonical`).
+
+    Solved on flint (:func:`kovrod.poly.affine_solution`, the numerators of the equations over their
+    common denominators).  Raises ``ArithmeticError`` when the equations are not rational in plain
+    symbols, not affine in ``unknowns``, or do not fix them.
+
+    >>> x, y, p = sp.symbols("x y p")
+    >>> linear_solution([p * x - y, x + y - 1], [x, y])
+    (1/(p + 1), p/(p + 1))
+    """
+    found = fraction(sp.Add(*equations, *unknowns, evaluate=False))
+    solution = None
+    if found is not None:
+        symbols = found[2]
+        solution = affine_solution([fraction_in(e, symbols)[0] for e in equations], [symbols.index(x) for x in unknowns])
+    if solution is None:
+        raise ArithmeticError(f"the equations {list(equations)} do not fix {list(unknowns)} as an affine system")
+    return tuple(x.expr(symbols) for x in solution)
+
+
+def _cross(u: Sequence, v: Sequence) -> list:
+    """The cross product of two 3-vectors with entries of any ring (mpmath numbers, flint polynomials)."""
+    return [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]]
+
+
+def _section_integral(integrand: Poly, symbols: Sequence[sp.Symbol]) -> sp.Expr:
+    """Integrate a quadratic form in the section coordinates (a flint polynomial in ``symbols``) over the
+    cross-section.
 
     Centroidal principal axes: the first moments and the product moment vanish,
     ``x1**2`` and ``x2**2`` integrate to ``J11`` and ``J22``.
     """
     moments = {(2, 0): J11, (0, 2): J22, (1, 1): 0}
     total = sp.Integer(0)
-    for powers, coefficient in sp.Poly(sp.expand(expr), x1, x2).terms():
-        if coefficient == 0:
-            continue
+    # The coefficients sp.Poly(integrand, x1, x2).terms() gives (the same trees).
+    for powers, coefficient in coefficients(integrand, symbols, (x1, x2)).items():
         if powers not in moments:
             raise ValueError(f"expected a quadratic form in x1, x2, got the monomial x1**{powers[0]}*x2**{powers[1]}")
         total += coefficient * moments[powers]
@@ -114,35 +147,40 @@ def section_laws() -> dict[str, sp.Matrix]:
     ``d3``, so the bending moment is ``E * integral(p x (strain d3))``; its
     velocity relative to the centreline is ``w x p``, so the angular momentum
     density is ``rho * integral(p x (w x p))``, and its time derivative is
-    ``rho * integral(p x p_tt)``.  Returned per unit ``E`` and ``rho``.
+    ``rho * integral(p x p_tt)``.  Returned per unit ``E`` and ``rho``.  The
+    integrands are polynomials, computed on flint.
 
     >>> section_laws()["bending moment"].T
     Matrix([[J22*k1, J11*k2, 0]])
     >>> section_laws()["angular momentum"].T
     Matrix([[J22*w1, J11*w2, w3*(J11 + J22)]])
     """
-    p = x1 * E1 + x2 * E2
-    strain = cross(vec(K), p).dot(E3)
-    directors_tt = [derivative(derivative(e, "t"), "t") for e in (E1, E2)]
-    p_tt = x1 * directors_tt[0] + x2 * directors_tt[1]
-    integral = lambda v: v.applyfunc(_section_integral)  # noqa: E731
+    symbols = (x1, x2, *K, *W, *W_T)
+    ctx = ring(symbols)
+    lift = lambda v: [to_flint(x, symbols) for x in v]  # noqa: E731
+    zero = ctx.constant(0)
+    p = [ctx.gens()[0], ctx.gens()[1], zero]
+    strain = _cross(lift(K), p)[2]
+    directors_tt = [lift(derivative(derivative(e, "t"), "t")) for e in (E1, E2)]
+    p_tt = [p[0] * u + p[1] * v for u, v in zip(*directors_tt)]
+    integral = lambda v: vec([_section_integral(x, symbols) for x in v])  # noqa: E731
     return {
-        "bending moment": integral(cross(p, strain * E3)),
-        "angular momentum": integral(cross(p, cross(vec(W), p))).applyfunc(factor),
-        "inertia torque": integral(cross(p, p_tt)),
+        "bending moment": integral(_cross(p, [zero, zero, strain])),
+        "angular momentum": integral(_cross(p, _cross(lift(W), p))).applyfunc(factor),
+        "inertia torque": integral(_cross(p, p_tt)),
     }
 
 
 def _scaled(v: sp.Matrix, a_value: Param) -> sp.Matrix:
     """Scale by the d1 quantities (``E J22``, ``rho J22``): ``J11/J22 -> a``."""
-    return v.xreplace({J11: a_value, J22: sp.Integer(1)}).applyfunc(sp.expand)
+    return v.xreplace({J11: a_value, J22: sp.Integer(1)}).applyfunc(expanded)
 
 
 @cache
 def inertia_matrix(a_value: Param = a) -> sp.ImmutableMatrix:
     """The rotational inertia ``I`` of the cross-section, scaled: angular momentum ``= I w``."""
     h = _scaled(section_laws()["angular momentum"], a_value)
-    return sp.ImmutableMatrix(h.jacobian(vec(W)))
+    return sp.ImmutableMatrix([gradient(x, W) for x in h])  # the jacobian, on flint
 
 
 def bending_stiffness(a_value: Param = a) -> sp.Matrix:
@@ -154,7 +192,7 @@ def bending_stiffness(a_value: Param = a) -> sp.Matrix:
     [0, a]])
     """
     m = _scaled(section_laws()["bending moment"], a_value)
-    return m.jacobian(vec(K))[:2, :2]
+    return sp.Matrix([gradient(x, K) for x in m])[:2, :2]  # the jacobian, on flint
 
 
 @cache
@@ -179,14 +217,14 @@ def frame_compatibility() -> sp.Matrix:
     solution is returned as ``k_t - (w_s + k x w)``.
     """
     mixed = [derivative(derivative(e, "s"), "t") - derivative(derivative(e, "t"), "s") for e in (E1, E2, E3)]
-    (solution,) = sp.linsolve([x for m in mixed for x in m], list(K_T))
-    return vec([kt - sp.expand(x) for kt, x in zip(K_T, solution)])
+    solution = linear_solution([x for m in mixed for x in m], K_T)
+    return vec([kt - x for kt, x in zip(K_T, solution)])
 
 
 @cache
 def position_compatibility() -> sp.ImmutableMatrix:
     """The compatibility of the velocity ``v = R_t`` with ``R' = d3`` (rows ``= 0``): ``(R')_t = (R_t)'``."""
-    return sp.ImmutableMatrix((derivative(vec(V), "s") - derivative(E3, "t")).applyfunc(sp.expand))
+    return sp.ImmutableMatrix((derivative(vec(V), "s") - derivative(E3, "t")).applyfunc(expanded))
 
 
 def dynamic_equations(a_value: Param = a, b_value: Param = b) -> dict[str, sp.MatrixBase]:
@@ -208,10 +246,6 @@ def dynamic_equations(a_value: Param = a, b_value: Param = b) -> dict[str, sp.Ma
 # ---------------------------------------------------------------- numerical witness
 
 Field = Callable[[mpmath.mpf, mpmath.mpf], Sequence[mpmath.mpf]]
-
-
-def _mp_cross(u: Sequence, v: Sequence) -> list:
-    return [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]]
 
 
 def _partial(field: Field, s: mpmath.mpf, t: mpmath.mpf, orders: tuple[int, int]) -> list:
@@ -248,13 +282,13 @@ def dynamic_residual(
         k_space = [sum(k_body[j] * d[j][i] for j in range(3)) for i in range(3)]
         g = force(s, t)
         rows = {
-            "frame": [x - y for f, di in zip(directors, d) for x, y in zip(_partial(f, s, t, (1, 0)), _mp_cross(k_space, di))],
+            "frame": [x - y for f, di in zip(directors, d) for x, y in zip(_partial(f, s, t, (1, 0)), _cross(k_space, di))],
             "tangent": [x - y for x, y in zip(_partial(position, s, t, (1, 0)), d[2])],
             "force": [x - y for x, y in zip(_partial(force, s, t, (1, 0)), _partial(position, s, t, (0, 2)))],
         }
-        inertia = [a_mp * x + y for x, y in zip(_mp_cross(d[0], _partial(directors[0], s, t, (0, 2))),
-                                                  _mp_cross(d[1], _partial(directors[1], s, t, (0, 2))))]
-        rows["moment"] = [x + y - z for x, y, z in zip(_partial(moment, s, t, (1, 0)), _mp_cross(d[2], g), inertia)]
+        inertia = [a_mp * x + y for x, y in zip(_cross(d[0], _partial(directors[0], s, t, (0, 2))),
+                                                  _cross(d[1], _partial(directors[1], s, t, (0, 2))))]
+        rows["moment"] = [x + y - z for x, y, z in zip(_partial(moment, s, t, (1, 0)), _cross(d[2], g), inertia)]
         for name, values in rows.items():
             worst[name] = max(worst[name], max(abs(x) for x in values))
     return worst
@@ -262,6 +296,6 @@ def dynamic_residual(
 
 __all__ = [
     "J11", "J22", "K_T", "RATES", "V", "V_S", "V_T", "W", "W_S", "W_T",
-    "bending_stiffness", "derivative", "dynamic_equations", "dynamic_residual", "euler_check",
-    "frame_compatibility", "inertia_matrix", "inertia_torque", "position_compatibility", "section_laws",
+    "bending_stiffness", "chain_rule", "derivative", "dynamic_equations", "dynamic_residual", "euler_check",
+    "frame_compatibility", "inertia_matrix", "inertia_torque", "linear_solution", "position_compatibility", "section_laws",
 ]

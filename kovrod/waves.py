@@ -29,21 +29,24 @@ a*c**2 - 2*a + b - c**2
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from functools import cache
+from itertools import accumulate
 from typing import TYPE_CHECKING, Any
 
+import flint
 import mpmath
 import sympy as sp
 
 from kovrod import params
 from kovrod.checks import Check, identity_check
-from kovrod.dynamics import RATES, V, W, derivative, dynamic_equations, inertia_matrix
+from kovrod.dynamics import RATES, V, W, chain_rule, derivative, dynamic_equations, inertia_matrix, linear_solution
 from kovrod.frame import E1, E2, E3, cross, vec
 from kovrod.kirchhoff import static_system, stiffness_matrix
 from kovrod.params import Exact, InputError, Param, derived_once, stiffness
+from kovrod.poly import Fraction, expanded, fraction, fraction_in, generator_order, plain_symbols, to_flint, to_sympy
 from kovrod.symbols import DG, DK, G, K, STATE, a, b, c
-from kovrod.system import System, canonical, pushforward_residual
+from kovrod.system import System, canonical, gradient, pushforward_residual
 
 if TYPE_CHECKING:
     from kovrod.report import Query, Report
@@ -82,15 +85,15 @@ def ansatz(c_value: Param = c) -> dict[sp.Symbol, sp.Expr]:
     (-c*k1, -c)
     """
     if c_value != c:
-        return {symbol: sp.expand(expr.xreplace({c: c_value})) for symbol, expr in ansatz().items()}
+        return {symbol: expanded(expr.xreplace({c: c_value})) for symbol, expr in ansatz().items()}
     rows = [x for e in (E1, E2, E3) for x in derivative(e, "t") + c_value * derivative(e, "s")]
-    (spin,) = sp.linsolve(rows, list(W))
+    spin = linear_solution(rows, W)
     fields = {**dict(zip(W, spin)), **dict(zip(V, -c_value * E3))}
     mapping: dict[sp.Symbol, sp.Expr] = {}
     for symbol, expr in fields.items():
-        along_s = sp.expand(sp.Add(*(sp.diff(expr, x) * rate for x, rate in RATES["s"].items())))
+        along_s = expanded(chain_rule(expr, "s"))
         mapping[RATES["s"][symbol]] = along_s
-        mapping[RATES["t"][symbol]] = sp.expand(-c_value * along_s)
+        mapping[RATES["t"][symbol]] = expanded(-c_value * along_s)
     for x in K:
         mapping[RATES["t"][x]] = -c_value * RATES["s"][x]
     mapping.update(fields)
@@ -105,7 +108,7 @@ def travelling_equations(a_value: Param = a, b_value: Param = b, c_value: Param 
     rows are immutable and the dict must not be modified.
     """
     mapping = ansatz(c_value)
-    return {name: sp.ImmutableMatrix(rows.xreplace(mapping).applyfunc(sp.expand))
+    return {name: sp.ImmutableMatrix(rows.xreplace(mapping).applyfunc(expanded))
             for name, rows in dynamic_equations(a_value, b_value).items()}
 
 
@@ -127,7 +130,7 @@ def modified_moment(a_value: Param = a, b_value: Param = b, c_value: Param = c) 
     Matrix([[-c**2*k1 + k1, -a*c**2*k2 + a*k2, -a*c**2*k3 + b*k3 - c**2*k3]])
     """
     moment = stiffness_matrix(a_value, b_value) * vec(K) + c_value * inertia_matrix(a_value) * vec(W)
-    return sp.ImmutableMatrix(moment.xreplace(ansatz(c_value)).applyfunc(sp.expand))
+    return sp.ImmutableMatrix(moment.xreplace(ansatz(c_value)).applyfunc(expanded))
 
 
 @derived_once
@@ -142,7 +145,7 @@ def effective_stiffness(a_value: Param = a, b_value: Param = b, c_value: Param =
         values = {a: a_value, b: b_value, c: c_value}
         return tuple(canonical(x.xreplace(values)) for x in effective_stiffness())
     moment = modified_moment(a_value, b_value, c_value)
-    law = moment.jacobian(vec(K))
+    law = sp.Matrix([gradient(x, K) for x in moment])  # the jacobian, on flint
     off_diagonal = [law[i, j] for i in range(3) for j in range(3) if i != j]
     if any(canonical(x) != 0 for x in moment - law * vec(K)) or any(x != 0 for x in off_diagonal):
         raise ArithmeticError(f"the modified moment {list(moment)} is not diagonal-linear in k")
@@ -199,22 +202,34 @@ def travelling_system(a_value: Param = a, b_value: Param = b, c_value: Param = c
                              f"({a_value}, {b_value}, {c_value}); expected a non-zero stiffness")
     equations = travelling_equations(a_value, b_value, c_value)
     rows = list(equations["force"]) + list(equations["moment"])
-    (solution,) = sp.linsolve(rows, list(DK + DG))
-    return System(STATE, tuple(canonical(x) for x in solution), _parameters(a_value, b_value, c_value),
+    return System(STATE, linear_solution(rows, DK + DG), _parameters(a_value, b_value, c_value),
                   name="travelling-wave Kirchhoff rod", independent=chi)
+
+
+@derived_once
+def balance_residuals(a_value: Param = a, b_value: Param = b,
+                      c_value: Param = c) -> tuple[tuple[sp.Expr, ...], tuple[sp.Expr, ...]]:
+    """The rows of (2.8a) minus ``d/dchi g~`` and of (2.8b) minus ``d/dchi m~ + d3 x g~``, under the ansatz.
+
+    Zero when (5.2) is (2.8) under the ansatz; derived once for the proof and the audit.
+    """
+    equations = travelling_equations(a_value, b_value, c_value)
+    force, moment = shifted_force(c_value), modified_moment(a_value, b_value, c_value)
+    return (tuple(equations["force"] - derivative(force, "s")),
+            tuple(equations["moment"] - derivative(moment, "s") - cross(E3, force)))
 
 
 def reduction_checks(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> list[Check]:
     """Prove the reduction: the compatibility conditions hold and (5.2) is (2.8) under the ansatz."""
     equations = travelling_equations(a_value, b_value, c_value)
-    force, moment = shifted_force(c_value), modified_moment(a_value, b_value, c_value)
+    force_rows, moment_rows = balance_residuals(a_value, b_value, c_value)
     return [
         identity_check("equivalent", ["ansatz"], "w = -c k and v = -c d3 satisfy both compatibility conditions",
                        list(equations["frame"]) + list(equations["position"])),
         identity_check("equivalent", ["5.2a"], "the force balance (2.8a) is d/dchi g~ = 0 (space vector)",
-                       list(equations["force"] - derivative(force, "s"))),
+                       list(force_rows)),
         identity_check("equivalent", ["5.2b"], "the moment balance (2.8b) is d/dchi m~ + d3 x g~ = 0",
-                       list(equations["moment"] - derivative(moment, "s") - cross(E3, force))),
+                       list(moment_rows)),
     ]
 
 
@@ -226,11 +241,17 @@ def static_change(a_value: Param = a, b_value: Param = b,
     >>> forward, inverse = static_change()
     >>> inverse[3:]
     (-c**2*g1 + g1, -c**2*g2 + g2, -c**2*g3 + c**2 + g3)
+
+    Rational functions of ``c`` whose denominators are powers of ``1 - c^2``: given values are
+    substituted into the symbolic change.
     """
+    if (a_value, b_value, c_value) != (a, b, c):
+        values = {a: a_value, b: b_value, c: c_value}
+        return tuple(tuple(canonical(x.xreplace(values)) for x in side) for side in static_change())
     first = effective_stiffness(a_value, b_value, c_value)[0]
     forward = tuple(vec(K)) + tuple(shifted_force(c_value) / first)
     image = sp.symbols("y1:7")
-    (inverse,) = sp.linsolve([f - y for f, y in zip(forward, image)], list(STATE))
+    inverse = linear_solution([f - y for f, y in zip(forward, image)], STATE)
     back = dict(zip(image, STATE))
     return tuple(canonical(f) for f in forward), tuple(canonical(x.xreplace(back)) for x in inverse)
 
@@ -259,21 +280,50 @@ def _clear(expr: sp.Expr, c_value: Param) -> sp.Expr:
     """Multiply a condition by the least power of ``1 - c^2`` that makes it a polynomial."""
     for power in range(4):
         cleared = canonical(expr * (1 - c_value**2) ** power)
-        if sp.fraction(sp.together(cleared))[1].is_number:
+        found = fraction(cleared)
+        if found is not None and found[1].is_constant():
             return cleared
     raise ArithmeticError(f"the condition {expr} has a denominator other than a power of 1 - c^2")
 
 
+def _at_zero(expr: sp.Expr, symbol: sp.Symbol) -> tuple[Fraction, Fraction, int, tuple[sp.Symbol, ...]]:
+    """``expr``, a polynomial in ``symbol`` over the rational functions of its other symbols, on flint:
+    its value and its slope at ``symbol = 0`` (fractions in the other symbols), its degree in ``symbol``
+    and the context's symbols.  Raises ``ArithmeticError`` for anything else.
+    """
+    found = plain_symbols(expr)
+    symbols = None if found is None else generator_order(found | {symbol})
+    if symbols is None:
+        raise ArithmeticError(f"expected a rational function of plain symbols, got {expr}")
+    numerator, denominator = fraction_in(expr, symbols)
+    i = symbols.index(symbol)
+    if denominator.degrees()[i]:
+        raise ArithmeticError(f"expected a polynomial in {symbol}, got {expr}")
+    at_zero = {numerator.context().names()[i]: 0}
+    return (Fraction(numerator.subs(at_zero), denominator), Fraction(numerator.derivative(i).subs(at_zero), denominator),
+            int(numerator.degrees()[i]), symbols)
+
+
 def solve_linear(expr: sp.Expr, symbol: sp.Symbol) -> sp.Expr:
-    """The root of ``expr = 0``, which must be a polynomial of degree one in ``symbol``.
+    """The root of ``expr = 0``, which must be a polynomial of degree one in ``symbol`` (in canonical form).
 
     >>> solve_linear(b - 2 * a - c**2 * (1 - a), b)
     -a*c**2 + 2*a + c**2
     """
-    poly = sp.Poly(sp.expand(expr), symbol)
-    if poly.degree() != 1:
+    value, slope, degree, symbols = _at_zero(expr, symbol)
+    if degree != 1:
         raise ArithmeticError(f"expected an expression linear in {symbol}, got {expr}")
-    return canonical(-poly.coeff_monomial(1) / poly.coeff_monomial(symbol))
+    return (-value / slope).expr(symbols)
+
+
+def _linear_coefficient(expr: sp.Expr, symbol: sp.Symbol) -> sp.Expr:
+    """The coefficient of ``symbol`` (to the first power) in ``expr``, a polynomial in it (canonical form).
+
+    >>> _linear_coefficient(a * b**3 - b * c / 2 + 1, b)
+    -c/2
+    """
+    _, slope, _, symbols = _at_zero(expr, symbol)
+    return slope.expr(symbols)
 
 
 @cache
@@ -324,7 +374,7 @@ def decay_rates() -> dict[str, sp.Expr]:
     first = effective_stiffness()[0]
     rates = {}
     for name, j in BRANCHES.items():
-        lam = sp.Poly(sp.expand(reduction(j).curvature), k).coeff_monomial(k)
+        lam = _linear_coefficient(reduction(j).curvature, k)
         on_curve = {b: solve_linear(_symbolic_conditions()[name], b)}
         ratios = [canonical(x.xreplace(on_curve)) for x in effective_ratios()]
         rates[name] = canonical(lam.xreplace({a: ratios[0], b: ratios[1], T: (T - c**2) / first}))
@@ -380,18 +430,96 @@ def witness_point() -> tuple[sp.Rational, sp.Rational, sp.Rational]:
     return WITNESS["a"], solve_linear(conditions()["binormal"].xreplace(at), b), WITNESS["c"]
 
 
+class _ChiPolynomials:
+    """Expressions that are polynomials in ``chi`` and in functions of ``chi``, held on flint.
+
+    The functions (``tanh``, ``sech``, ``cos``, ``sin`` of multiples of ``chi``: every function
+    application in the expressions) become variables of a flint context after ``chi``.  Raises
+    :class:`kovrod.poly.NotRational` for an expression that is no such polynomial.
+    """
+
+    def __init__(self, entries: Sequence[sp.Expr]) -> None:
+        self.functions = tuple(sorted(set().union(*(sp.sympify(e).atoms(sp.Function) for e in entries)),
+                                      key=sp.default_sort_key))
+        if any(len(f.args) != 1 for f in self.functions):
+            raise ValueError(f"expected functions of one argument, got {self.functions}")
+        self.names = sp.symbols(f"f0:{len(self.functions)}")
+        self.gens = (chi, *self.names)
+        self.rename = dict(zip(self.functions, self.names))
+        self.polys = [to_flint(sp.sympify(e).xreplace(self.rename), self.gens) for e in entries]
+
+    def derivatives(self, count: int) -> list[list[sp.Expr]]:
+        """The first ``count`` ``chi``-derivatives of the expressions, expanded (sums of monomials).
+
+        Each function is differentiated once by sympy (``fdiff``, the derivative in its argument); that
+        derivative must be a polynomial in the same functions (it is for tanh, sech, cos, sin), and the
+        chain rule then runs on flint.
+        """
+        rates = [to_flint(f.fdiff().xreplace(self.rename), self.gens) * to_flint(f.args[0], self.gens).derivative(0)
+                 for f in self.functions]
+        found, polys = [], self.polys
+        for _ in range(count):
+            polys = [p.derivative(0) + sum((p.derivative(i + 1) * r for i, r in enumerate(rates)), p * 0)
+                     for p in polys]
+            found.append([to_sympy(p, (chi, *self.functions)) for p in polys])  # monomials in the functions
+        return found
+
+    def evaluator(self) -> Callable[[mpmath.mpf], list[mpmath.mpf]]:
+        """The expressions as a function of a number ``chi``, evaluated by mpmath at the working precision.
+
+        A function application is evaluated by mpmath's function of the same name (``mpmath.tanh``,
+        ``mpmath.sech``, ...) at its argument, itself a polynomial in ``chi``.
+        """
+        inner = [(getattr(mpmath, type(f).__name__), _MpPolynomials([to_flint(f.args[0], (chi,))]))
+                 for f in self.functions]
+        outer = _MpPolynomials(self.polys)
+
+        def evaluate(x: mpmath.mpf) -> list[mpmath.mpf]:
+            return outer([x] + [function(argument([x])[0]) for function, argument in inner])
+
+        return evaluate
+
+
+class _MpPolynomials:
+    """Flint polynomials evaluated by mpmath at the working precision: every monomial once, each
+    polynomial as the dot product of its coefficients (converted once per precision) with them."""
+
+    def __init__(self, polys: Sequence[flint.fmpq_mpoly]) -> None:
+        self.monomials = sorted({tuple(map(int, exps)) for p in polys for exps in p.monoms()})
+        index = {m: i for i, m in enumerate(self.monomials)}
+        self.rows = [[(index[tuple(map(int, exps))], int(q.numerator), int(q.denominator)) for exps, q in p.terms()]
+                     for p in polys]
+        self.coefficients: dict[int, list[list[mpmath.mpf]]] = {}
+
+    def __call__(self, point: Sequence[mpmath.mpf]) -> list[mpmath.mpf]:
+        coefficients = self.coefficients.get(mpmath.mp.prec)
+        if coefficients is None:
+            coefficients = [[mpmath.mpf(n) / d for _, n, d in row] for row in self.rows]
+            self.coefficients[mpmath.mp.prec] = coefficients
+        monomials = []
+        for exps in self.monomials:
+            value = mpmath.mpf(1)
+            for x, e in zip(point, exps):
+                if e:
+                    value *= x if e == 1 else x**e
+            monomials.append(value)
+        return [mpmath.fdot(cs, [monomials[i] for i, _, _ in row]) for cs, row in zip(coefficients, self.rows)]
+
+
 @cache
-def _filament(nu: sp.Rational, tau_value: sp.Rational) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix]:
-    """Hasimoto's soliton filament of :func:`sech_wave` and its first two ``chi``-derivatives.
+def _filament(nu: sp.Rational, tau_value: sp.Rational) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix, sp.Expr, sp.Expr]:
+    """Hasimoto's soliton filament of :func:`sech_wave`, its first two ``chi``-derivatives, its curvature
+    ``2 nu sech(nu chi)`` and the curvature's ``chi``-derivative.
 
     It does not depend on ``(a, b, c)``: derived once for the wave on a branch's curve and its control.
     The matrices are immutable (the cache cannot be altered); :func:`sech_wave` returns mutable copies.
     """
     amplitude = 2 * nu / (nu**2 + tau_value**2)
-    position = sp.ImmutableMatrix([chi - amplitude * sp.tanh(nu * chi),
-                                   amplitude * sp.sech(nu * chi) * sp.cos(tau_value * chi),
-                                   amplitude * sp.sech(nu * chi) * sp.sin(tau_value * chi)])
-    return position, position.diff(chi), position.diff(chi, 2)
+    position = [chi - amplitude * sp.tanh(nu * chi), amplitude * sp.sech(nu * chi) * sp.cos(tau_value * chi),
+                amplitude * sp.sech(nu * chi) * sp.sin(tau_value * chi)]
+    curvature = 2 * nu * sp.sech(nu * chi)
+    (*tangent, slope), (*bend, _) = _ChiPolynomials([*position, curvature]).derivatives(2)
+    return sp.ImmutableMatrix(position), sp.ImmutableMatrix(tangent), sp.ImmutableMatrix(bend), curvature, slope
 
 
 def sech_wave(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rational, nu: sp.Rational, tau_value: sp.Rational,
@@ -421,21 +549,21 @@ def sech_wave(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rational, 
 
     rod = reduction(BRANCHES[branch])
     ratios = effective_ratios(a_value, b_value, c_value)
-    curvature = 2 * nu * sp.sech(nu * chi)
-    position, tangent, bend = (sp.Matrix(x) for x in _filament(nu, tau_value))
+    *filament, curvature, slope = _filament(nu, tau_value)
+    position, tangent, bend = (sp.Matrix(x) for x in filament)
     values = {a: ratios[0], b: ratios[1], tau_symbol: tau_value}
-    linear = sp.Poly(rod.curvature.xreplace(values), k_symbol).coeff_monomial(k_symbol)
+    linear = _linear_coefficient(rod.curvature.xreplace(values), k_symbol)
     values[T] = solve_linear(linear - nu**2, T)
-    local = {k_symbol: curvature, dk_symbol: curvature.diff(chi)}
+    local = {k_symbol: curvature, dk_symbol: slope}
     static_force = [f.xreplace(values).xreplace(local) for f in rod.forces]
-    _, inverse = static_change(a_value, b_value, c_value)
+    _, inverse = static_change()  # the symbolic inverse: c is substituted together with the static force
     return {
         "position": position,
         "tangent": tangent,
         "bend": bend,
         "curvature": sp.Matrix([curvature]),
         "twist": vec([x.xreplace(values).xreplace(local) for x in rod.ansatz]),
-        "force": vec(inverse[3:]).xreplace(dict(zip(G, static_force))),
+        "force": vec(inverse[3:]).xreplace({c: c_value, **dict(zip(G, static_force))}),
     }
 
 
@@ -453,11 +581,13 @@ def dynamic_witness(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rati
 
     wave = sech_wave(a_value, b_value, c_value, nu, tau_value, branch)
     names = list(wave)
-    closed = sp.lambdify(chi, [list(wave[name]) for name in names], modules="mpmath", cse=True, docstring_limit=0)
+    closed = _ChiPolynomials([x for name in names for x in wave[name]]).evaluator()
+    ends = dict(zip(names, accumulate(len(wave[name]) for name in names)))
 
     @cache  # mpmath.diff samples the same (s, t) for every component and field; the key includes the precision
     def evaluate(s, t, precision):
-        parts = dict(zip(names, closed(s - mpmath.mpf(c_value.p) / c_value.q * t)))
+        values = closed(s - mpmath.mpf(c_value.p) / c_value.q * t)
+        parts = {name: values[end - len(wave[name]):end] for name, end in ends.items()}
         tangent = parts["tangent"]
         normal = [x / parts["curvature"][0] for x in parts["bend"]]
         binormal = [tangent[1] * normal[2] - tangent[2] * normal[1], tangent[2] * normal[0] - tangent[0] * normal[2],
@@ -580,14 +710,12 @@ def audit_rows() -> list:
 
     via = "travelling-wave ansatz on the dynamic equations (2.8)"
     force, moment = shifted_force(), modified_moment()
-    equations = travelling_equations()
-    balance = list(equations["force"] - derivative(force, "s")) + list(
-        equations["moment"] - derivative(moment, "s") - cross(E3, force))
+    balance = [x for rows in balance_residuals() for x in rows]
     reduced = identity_check("equivalent", ["5.2"], "(2.8) under the ansatz is d/dchi g~ = 0, d/dchi m~ + d3 x g~ = 0",
                              balance)
     printed_loc = CLAIMS["5-loc"].expr
     derived_b = solve_linear(conditions()["binormal"], b)
-    coefficient = sp.Poly(printed_loc.lhs - printed_loc.rhs, b).coeff_monomial(b)
+    coefficient = _linear_coefficient(printed_loc.lhs - printed_loc.rhs, b)
     shown = sp.Eq(coefficient * b, sp.expand(coefficient * derived_b), evaluate=False)
     location = compare("5-loc", printed_loc, shown, via=via)
     at_rest = solve_linear((printed_loc.lhs - printed_loc.rhs).xreplace({c: 0}), b)
@@ -721,8 +849,8 @@ def report(query: Query) -> Report:
 
 
 __all__ = [
-    "WITNESS", "admissible_ratios", "ansatz", "audit_rows", "chi", "conditions", "decay_rates", "domain_notes",
-    "dynamic_witness", "effective_ratios", "effective_stiffness", "equivalence_checks", "family",
+    "WITNESS", "admissible_ratios", "ansatz", "audit_rows", "balance_residuals", "chi", "conditions", "decay_rates",
+    "domain_notes", "dynamic_witness", "effective_ratios", "effective_stiffness", "equivalence_checks", "family",
     "localization_checks", "modified_moment", "reduction_checks", "report", "sech_wave", "shifted_force",
     "solve_linear", "speed", "static_change", "static_limit_checks", "travelling_equations", "travelling_system",
     "witness_checks",
