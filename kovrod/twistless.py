@@ -38,7 +38,7 @@ from typing import TYPE_CHECKING
 import flint
 import sympy as sp
 
-from kovrod.checks import Check, Numeric, identity_check
+from kovrod.checks import Check, Numeric, _evaluator, identity_check
 from kovrod.kirchhoff import static_system
 from kovrod.params import Exact, InputError, Param, exact, stiffness
 from kovrod.poly import (Fraction, Poly, affine_solution, context, factor, fmpq, fraction, fraction_in, from_fraction,
@@ -772,6 +772,22 @@ def periodic_check(branch: str, kind: str, a_value: Exact | sp.Expr | None = Non
                  extra={"sample": {str(x): str(v) for x, v in numbers.items()}})
 
 
+def _central_differences(f, x, wide: int):
+    """``(f(x), f'(x), f''(x))`` from the three values ``f(x - h), f(x), f(x + h)`` at ``wide`` bits.
+
+    ``h = 2**-(prec + 20)`` at the current precision ``prec``, and ``wide = 3 (prec + 20)``: the second
+    difference loses ``2 (prec + 20)`` bits, the truncation errors are ``O(h^2)`` (mpmath.diff's choice of
+    step and precision for ``n = 2``, with its three values shared by the three orders).
+    """
+    import mpmath
+
+    h = mpmath.ldexp(1, -(mpmath.mp.prec + 20))
+    with mpmath.workprec(wide):
+        below, at, above = (f(x + i * h) for i in (-1, 0, 1))
+        first, second = (above - below) / (2 * h), (above - 2 * at + below) / h**2
+    return +at, +first, +second
+
+
 def _periodic_residual(branch: str, kind: str, numbers: dict[sp.Symbol, sp.Rational], points: list[sp.Rational],
                        dps: int, function: str | None = None):
     """Max relative residual of the lifted elliptic solution at exact parameter values, with mpmath.
@@ -792,31 +808,24 @@ def _periodic_residual(branch: str, kind: str, numbers: dict[sp.Symbol, sp.Ratio
     values = [v.xreplace(constants) for v in integral_values(branch, a_, b_).values()]
     field = static_system(a_, b_).rhs
     with mpmath.workdps(dps + 10):
-        # One compiled function per argument list: (state, its gradient) of (k, k'); (flow, integrals) of the state.
-        lifted = sp.lambdify([k, dk], [state, rates], modules="mpmath", docstring_limit=0)
-        balance = sp.lambdify(K + G, [list(field), [f - v for f, v in zip(functions, values)]],
-                              modules="mpmath", docstring_limit=0)
+        # Straight-line mpmath programs (kovrod.checks): (state, its gradient) of (k, k'); (flow, integrals) of the state.
+        lifted = _evaluator([k, dk], [state, [g for pair in rates for g in pair]])
+        balance = _evaluator(K + G, [list(field), [f - v for f, v in zip(functions, values)]])
         amplitude, rate, modulus = (mpmath.mpmathify(sp.N(x, dps + 10)) for x in (family["A"], numbers[omega], numbers[m]))
-
-        nomes: dict[int, mpmath.mpf] = {}  # working precision -> the nome of m, as ellipfun computes it
+        wide = 3 * (mpmath.mp.prec + 20)  # the central differences' working precision (see _central_differences)
+        with mpmath.workprec(wide + 10):
+            nome = mpmath.qfrom(m=modulus)  # ellipfun(m=...) would compute it on every call
 
         def curvature(u):
-            # ellipfun(m=...) computes the nome of m at its working precision (10 bits more) on every call;
-            # mpmath.diff evaluates at a few precisions only, so each nome is computed once (the same number).
-            prec = mpmath.mp.prec
-            if prec not in nomes:
-                with mpmath.workprec(prec + 10):
-                    nomes[prec] = mpmath.qfrom(m=modulus)
-            return amplitude * mpmath.ellipfun(function or kind, rate * u, q=nomes[prec])
+            return amplitude * mpmath.ellipfun(function or kind, rate * u, q=nome)
 
         worst = mpmath.mpf(0)
         for point in points:
-            u = mpmath.mpf(point.p) / point.q
-            kv, dkv, ddkv = (mpmath.diff(curvature, u, order) for order in (0, 1, 2))
-            x, slopes = lifted(kv, dkv)
+            kv, dkv, ddkv = _central_differences(curvature, mpmath.mpf(point.p) / point.q, wide)
+            x, slopes = lifted([kv, dkv])
             scale = max([mpmath.mpf(1)] + [abs(v) for v in x])
-            left = [g[0] * dkv + g[1] * ddkv for g in slopes]
-            flow, integrals = balance(*x)
+            left = [slopes[2 * i] * dkv + slopes[2 * i + 1] * ddkv for i in range(len(x))]
+            flow, integrals = balance(x)
             worst = max([worst] + [abs(l - r) / scale for l, r in zip(left, flow)]
                         + [abs(r) / scale**2 for r in integrals])
     return worst
