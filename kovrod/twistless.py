@@ -339,7 +339,8 @@ def energy(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exact |
     >>> energy("normal")
     -T*k**2/2 + dk**2/2 + k**4/8 + k**2*tau**2/2
     """
-    potential = sp.Poly(curvature_equation(branch, a_value, b_value), k).integrate().as_expr()
+    powers, denominator, symbols = _powers_of_k(curvature_equation(branch, a_value, b_value))
+    potential = sp.Add(*(from_fraction(p, denominator * (d + 1), symbols) * k**(d + 1) for d, p in powers.items()))
     return sp.expand(dk**2 / 2 - potential)
 
 
@@ -400,10 +401,30 @@ def duffing_coefficients(branch: str, a_value: Exact | sp.Expr | None = None,
     >>> duffing_coefficients("binormal", "1/2", 1)
     (2*T - tau**2, -1/2)
     """
-    poly = sp.Poly(curvature_equation(branch, a_value, b_value), k)
-    if {d for (d,) in poly.monoms()} - {1, 3}:
-        raise ArithmeticError(f"k'' = {poly.as_expr()} is not of Duffing form lam k + beta k^3")
-    return poly.coeff_monomial(k), poly.coeff_monomial(k**3)
+    rhs = curvature_equation(branch, a_value, b_value)
+    powers, denominator, symbols = _powers_of_k(rhs)
+    if set(powers) - {1, 3}:
+        raise ArithmeticError(f"k'' = {rhs} is not of Duffing form lam k + beta k^3")
+    zero = denominator * 0
+    return tuple(from_fraction(powers.get(d, zero), denominator, symbols) for d in (1, 3))
+
+
+def _powers_of_k(expr: sp.Expr) -> tuple[dict[int, Poly], Poly, tuple[sp.Symbol, ...]]:
+    """A rational function polynomial in ``k``, on flint: degree in ``k`` -> the numerator's coefficient
+    (free of ``k``), the denominator, and the context's symbols (:func:`kovrod.poly.fraction`)."""
+    found = fraction(expr)
+    symbols = None if found is None else found[2]
+    if found is None or k not in symbols or found[1].degrees()[symbols.index(k)]:
+        raise ArithmeticError(f"{expr} is not a polynomial in k over rational functions")
+    numerator, denominator, _ = found
+    i = symbols.index(k)
+    groups: dict[int, dict[tuple[int, ...], object]] = {}
+    for exps, coeff in numerator.terms():
+        rest = [int(e) for e in exps]
+        degree, rest[i] = rest[i], 0
+        groups.setdefault(degree, {})[tuple(rest)] = coeff
+    ctx = numerator.context()
+    return {d: ctx.from_dict(terms) for d, terms in groups.items()}, denominator, symbols
 
 
 def eigenvalue(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None) -> sp.Expr:
