@@ -41,7 +41,7 @@ import sympy as sp
 from kovrod.checks import Check, Numeric, _evaluator, identity_check
 from kovrod.kirchhoff import static_system
 from kovrod.params import Exact, InputError, Param, exact, stiffness
-from kovrod.poly import (Fraction, Poly, affine_solution, context, factor, fmpq, fraction, fraction_in, from_fraction,
+from kovrod.poly import (Fraction, NotRational, Poly, affine_solution, context, factor, fmpq, fraction, fraction_in, from_fraction,
                          generator_order, substitute)
 from kovrod.rod import exact_parameters
 from kovrod.symbols import G, K, a, b, g1, g2, g3, k3
@@ -642,6 +642,21 @@ def _exponential_form(expr: sp.Expr, rate: sp.Expr) -> sp.Expr:
     return out
 
 
+def _exponential_rates(curve: sp.Expr, rate: sp.Expr) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+    """``k, k', k''`` of ``k = curve(s)`` through ``z = exp(rate s)`` (:func:`_exponential_form`), where
+    ``d/ds = rate z d/dz``: on flint (:func:`_rate`) for a rational function of z, else by sympy's diff."""
+    value = _exponential_form(curve, rate)
+    symbols = generator_order(value.free_symbols | rate.free_symbols | {_z})
+    try:
+        f = Fraction.of(value, symbols)
+    except NotRational:
+        first = rate * _z * sp.diff(value, _z)
+        return value, first, rate * _z * sp.diff(first, _z)
+    chain = {symbols.index(_z): substitute(rate * _z, _variables(symbols), f.den.context().constant(1))}
+    first = _rate(f, chain)
+    return value, first.expr(symbols), _rate(first, chain).expr(symbols)
+
+
 def _homoclinic_in_mu(branch: str, a_: Param, b_: Param) -> tuple[sp.Expr, dict[sp.Symbol, sp.Expr]]:
     """k(s) with sqrt(lam) renamed mu, and T eliminated through lam = mu^2."""
     lam = eigenvalue(branch, a_, b_)
@@ -668,18 +683,23 @@ def homoclinic_check(branch: str, a_value: Exact | sp.Expr | None = None, b_valu
     a_, b_ = _on_branch(branch, a_value, b_value)
     derived, elimination = _homoclinic_in_mu(branch, a_, b_)
     curve = derived if curve is None else curve
-    along = {**elimination, k: curve, dk: sp.diff(curve, s)}
-    state = {x: v.xreplace(along) for x, v in lift(branch, a_, b_).items()}
+    rates = _exponential_rates(curve, mu)
+    along = {**elimination, k: rates[0], dk: rates[1]}
+    lifted = lift(branch, a_, b_)
+    state = {x: v.xreplace(along) for x, v in lifted.items()}
     field = static_system(a_, b_).field
-    duffing = sp.diff(curve, s, 2) - curvature_equation(branch, a_, b_).xreplace({**elimination, k: curve})
-    residuals = [sp.diff(state[x], s) - field[x].xreplace(state) for x in K + G] + [duffing]
+    # d/ds of the lift by the chain rule in (k, k').
+    slopes = {x: [g.xreplace(along) for g in gradient(v, (k, dk))] for x, v in lifted.items()}
+    duffing = rates[2] - curvature_equation(branch, a_, b_).xreplace({**elimination, k: rates[0]})
+    # Unevaluated sums of products: sympy's flattening would query the signs of the positive z and mu.
+    residuals = [sp.Add(sp.Mul(slopes[x][0], rates[1], evaluate=False), sp.Mul(slopes[x][1], rates[2], evaluate=False),
+                        sp.Mul(-1, field[x].xreplace(state), evaluate=False), evaluate=False) for x in K + G] + [duffing]
     values = integral_values(branch, a_, b_)
     functions = {"H": hamiltonian(a_, b_), **casimirs(a_, b_)}
     residuals += [functions[n].xreplace(state) - values[n].xreplace({**elimination, E: 0}) for n in functions]
     return identity_check("solution", [branch, "homoclinic"],
                           f"k = {curve} (mu = sqrt(lam)) lifted to (k, g) solves the System and k'' = lam k - k^3/2; "
-                          "H, |g|^2, m.g take their values at E = 0",
-                          [_exponential_form(r, mu) for r in residuals])
+                          "H, |g|^2, m.g take their values at E = 0", residuals)
 
 
 @exact_parameters
