@@ -1206,13 +1206,14 @@ def audit_rows() -> list:
     printed = _renamed(CLAIMS["4.6"].expr, rename)
     derived = _equation(k, homoclinic("binormal"))
     tension = _tension("binormal", a, 2 * a, mu**2)
-    curve = printed.rhs.xreplace({T: tension})
-    # k'' from the orbit with its radicands in canonical form (here sqrt(mu^2) = mu): the expression
-    # differentiating the raw form gives too, without sympy's assumption queries on the raw radicand.
-    radicands = {e: sp.sqrt(canonical(e.base)) for e in curve.atoms(sp.Pow) if e.exp == sp.S.Half}
-    residual = sp.diff(curve.xreplace(radicands), s, 2) - curvature_equation("binormal").xreplace({T: tension, k: curve})
+    # The printed orbit at T = tension, each radicand in canonical form (here sqrt(mu^2) = mu, without
+    # sympy's assumption queries on the raw radicand); k, k'' rational in z = exp(mu s).
+    radicands = {e: sp.sqrt(canonical(e.base.xreplace({T: tension})))
+                 for e in printed.rhs.atoms(sp.Pow) if e.exp == sp.S.Half}
+    curve, _, rate = _exponential_rates(printed.rhs.xreplace({T: tension, **radicands}), mu)
+    residual = rate - curvature_equation("binormal").xreplace({T: tension, k: curve})
     rows.append(compare("4.6", printed, derived, renaming=RENAMING + "; checked: the printed orbit solves the derived (4.5)",
-                        residuals=[_exponential_form(residual, mu)]))
+                        residuals=[residual]))
     return rows
 
 __all__ = [
