@@ -642,6 +642,24 @@ def _exponential_form(expr: sp.Expr, rate: sp.Expr) -> sp.Expr:
     return out
 
 
+def _unevaluated(expr: sp.Expr, images: dict[sp.Basic, sp.Expr]) -> sp.Expr:
+    """``expr`` with the symbols in ``images`` replaced, its sums, products and powers rebuilt unevaluated."""
+    def walk(node: sp.Basic) -> sp.Basic:
+        if node in images:
+            return images[node]
+        if not node.args:
+            return node
+        args = [walk(arg) for arg in node.args]
+        return node.func(*args, evaluate=False) if node.is_Add or node.is_Mul or node.is_Pow else node.func(*args)
+
+    return walk(expr)
+
+
+def _difference(left: sp.Expr, right: sp.Expr) -> sp.Expr:
+    """``left - right``, unevaluated."""
+    return sp.Add(left, sp.Mul(-1, right, evaluate=False), evaluate=False)
+
+
 def _exponential_rates(curve: sp.Expr, rate: sp.Expr) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     """``k, k', k''`` of ``k = curve(s)`` through ``z = exp(rate s)`` (:func:`_exponential_form`), where
     ``d/ds = rate z d/dz``: on flint (:func:`_rate`) for a rational function of z, else by sympy's diff."""
@@ -686,17 +704,19 @@ def homoclinic_check(branch: str, a_value: Exact | sp.Expr | None = None, b_valu
     rates = _exponential_rates(curve, mu)
     along = {**elimination, k: rates[0], dk: rates[1]}
     lifted = lift(branch, a_, b_)
-    state = {x: v.xreplace(along) for x, v in lifted.items()}
+    # The residuals as unevaluated trees of the inputs (sympy's evaluation would query the signs of the positive
+    # z and mu at every product): d/ds of the lift by the chain rule in (k, k'), minus the field on the lift.
+    state = {x: _unevaluated(v, along) for x, v in lifted.items()}
     field = static_system(a_, b_).field
-    # d/ds of the lift by the chain rule in (k, k').
-    slopes = {x: [g.xreplace(along) for g in gradient(v, (k, dk))] for x, v in lifted.items()}
-    duffing = rates[2] - curvature_equation(branch, a_, b_).xreplace({**elimination, k: rates[0]})
-    # Unevaluated sums of products: sympy's flattening would query the signs of the positive z and mu.
-    residuals = [sp.Add(sp.Mul(slopes[x][0], rates[1], evaluate=False), sp.Mul(slopes[x][1], rates[2], evaluate=False),
-                        sp.Mul(-1, field[x].xreplace(state), evaluate=False), evaluate=False) for x in K + G] + [duffing]
+    slopes = {x: [_unevaluated(g, along) for g in gradient(v, (k, dk))] for x, v in lifted.items()}
+    residuals = [_difference(sp.Add(sp.Mul(slopes[x][0], rates[1], evaluate=False),
+                                    sp.Mul(slopes[x][1], rates[2], evaluate=False), evaluate=False),
+                             _unevaluated(field[x], state)) for x in K + G]
+    residuals.append(_difference(rates[2], _unevaluated(curvature_equation(branch, a_, b_), {**elimination, k: rates[0]})))
     values = integral_values(branch, a_, b_)
     functions = {"H": hamiltonian(a_, b_), **casimirs(a_, b_)}
-    residuals += [functions[n].xreplace(state) - values[n].xreplace({**elimination, E: 0}) for n in functions]
+    residuals += [_difference(_unevaluated(functions[n], state), _unevaluated(values[n], {**elimination, E: 0}))
+                  for n in functions]
     return identity_check("solution", [branch, "homoclinic"],
                           f"k = {curve} (mu = sqrt(lam)) lifted to (k, g) solves the System and k'' = lam k - k^3/2; "
                           "H, |g|^2, m.g take their values at E = 0", residuals)
