@@ -41,8 +41,8 @@ import sympy as sp
 from kovrod.checks import Check, Numeric, _evaluator, identity_check
 from kovrod.kirchhoff import static_system
 from kovrod.params import Exact, InputError, Param, exact, stiffness
-from kovrod.poly import (Fraction, NotRational, Poly, affine_solution, context, factor, fmpq, fraction, fraction_in, from_fraction,
-                         generator_order, substitute)
+from kovrod.poly import (Fraction, NotRational, Poly, affine_solution, context, factor, fmpq, fraction, fraction_in,
+                         from_fraction, generator_order, substitute)
 from kovrod.rod import exact_parameters
 from kovrod.symbols import G, K, a, b, g1, g2, g3, k3
 from kovrod.system import System, canonical, gradient
@@ -712,7 +712,8 @@ def homoclinic_check(branch: str, a_value: Exact | sp.Expr | None = None, b_valu
     residuals = [_difference(sp.Add(sp.Mul(slopes[x][0], rates[1], evaluate=False),
                                     sp.Mul(slopes[x][1], rates[2], evaluate=False), evaluate=False),
                              _unevaluated(field[x], state)) for x in K + G]
-    residuals.append(_difference(rates[2], _unevaluated(curvature_equation(branch, a_, b_), {**elimination, k: rates[0]})))
+    curvature = _unevaluated(curvature_equation(branch, a_, b_), {**elimination, k: rates[0]})
+    residuals.append(_difference(rates[2], curvature))
     values = integral_values(branch, a_, b_)
     functions = {"H": hamiltonian(a_, b_), **casimirs(a_, b_)}
     residuals += [_difference(_unevaluated(functions[n], state), _unevaluated(values[n], {**elimination, E: 0}))
