@@ -99,7 +99,8 @@ def twist_vector() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     frenet = sp.Matrix([[0, k, 0], [-k, 0, tau], [0, -tau, 0]])
     c, s_ = sp.cos(phi), sp.sin(phi)
     directors = sp.Matrix([[0, c, s_], [0, -s_, c], [1, 0, 0]])  # rows d1, d2, d3 in (t, N, B)
-    rate = sp.diff(directors, phi) * dphi + directors * frenet
+    # Entry by entry: sp.diff of a Matrix goes through sympy's array derivatives (slower, more imports).
+    rate = directors.applyfunc(lambda entry: sp.diff(entry, phi)) * dphi + directors * frenet
     w = rate * directors.T
     return tuple(_reduce_trig(x) for x in (w[1, 2], w[2, 0], w[0, 1]))
 
