@@ -71,17 +71,22 @@ CONSTANTS: dict[str, str] = {
 }
 
 
+#: sin(phi), cos(phi) as the symbols ``sine``, ``cosine`` (for flint, and the witnesses' unit circle), and back.
+_SINE, _COSINE = sp.symbols("sine cosine")
+_TRIG = {sp.sin(phi): _SINE, sp.cos(phi): _COSINE}
+_UNTRIG = {_SINE: sp.sin(phi), _COSINE: sp.cos(phi)}
+
+
 def _reduce_trig(expr: sp.Expr) -> sp.Expr:
     """Canonical form of a polynomial in sin(phi), cos(phi) modulo sin^2 + cos^2 = 1: on flint, sin^2
     replaced by 1 - cos^2 (:func:`_replace_squares`), expanded."""
-    sine, cosine = sp.symbols("sine cosine")
-    poly = expr.xreplace({sp.sin(phi): sine, sp.cos(phi): cosine})
-    symbols = generator_order(poly.free_symbols | {sine, cosine})
+    poly = expr.xreplace(_TRIG)
+    symbols = generator_order(poly.free_symbols | {_SINE, _COSINE})
     variables = _variables(symbols)
-    one = variables[sine].den
-    square = Fraction(one - variables[cosine].num**2, one)
-    remainder = _replace_squares(substitute(poly, variables, one), {symbols.index(sine): square})
-    return remainder.expr(symbols).xreplace({sine: sp.sin(phi), cosine: sp.cos(phi)})
+    one = variables[_SINE].den
+    square = Fraction(one - variables[_COSINE].num**2, one)
+    remainder = _replace_squares(substitute(poly, variables, one), {symbols.index(_SINE): square})
+    return remainder.expr(symbols).xreplace(_UNTRIG)
 
 
 @cache
@@ -116,7 +121,8 @@ def twist_equation(a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.E
     """
     vector = dict(zip(K, twist_vector()))
     rhs = static_system(a_value, b_value).field[k3].xreplace(vector)
-    return canonical(b_value * (dk3 - rhs))
+    # canonical with sin(phi), cos(phi) as symbols: on flint (the same expression sympy's expand gives).
+    return canonical((b_value * (dk3 - rhs)).xreplace(_TRIG)).xreplace(_UNTRIG)
 
 
 @dataclass(frozen=True)
@@ -1201,12 +1207,10 @@ def audit_rows() -> list:
 
     printed = CLAIMS["4.2"].expr
     derived = _equation(twist_equation(), 0)
-    sine, cosine = sp.symbols("sine cosine")
-    trig = {sp.sin(phi): sine, sp.cos(phi): cosine}
-    residual = (printed.lhs - printed.rhs - derived.lhs).xreplace(trig)
+    residual = (printed.lhs - printed.rhs - derived.lhs).xreplace(_TRIG)
     # Compared in sine, cosine symbols; the difference is worded below (compare() describes none).
-    row = compare("4.2", _renamed(printed, trig), _renamed(derived, trig), residuals=[residual], describe=False)
-    ratio = canonical((printed.lhs - b * dk3).xreplace(trig) / (derived.lhs - b * dk3).xreplace(trig))
+    row = compare("4.2", _renamed(printed, _TRIG), _renamed(derived, _TRIG), residuals=[residual], describe=False)
+    ratio = canonical((printed.lhs - b * dk3).xreplace(_TRIG) / (derived.lhs - b * dk3).xreplace(_TRIG))
     rows.append(Row("4.2", row.status, derived, f"the k1 k2 term: printed = ({ratio}) * derived "
                     "(printed k cos(phi) sin(phi), derived k**2 cos(phi) sin(phi) = k1 k2)", row.check))
 
