@@ -30,7 +30,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from functools import cache, cached_property
 
 from typing import TYPE_CHECKING
@@ -48,6 +48,8 @@ from kovrod.symbols import G, K, a, b, g1, g2, g3, k3
 from kovrod.system import System, canonical, gradient
 
 if TYPE_CHECKING:
+    import mpmath
+
     from kovrod.report import Query, Report
 
 # Curvature, its derivatives, torsion, twist angle (the same symbols as kovrod.paper's claims).
@@ -694,7 +696,8 @@ def homoclinic_check(branch: str, a_value: Exact | sp.Expr | None = None, b_valu
                      curve: sp.Expr | None = None) -> Check:
     """Prove by substitution that the homoclinic (or ``curve``) solves the six-variable System.
 
-    ``sech`` is rewritten through ``exp``; with ``z = exp(mu s)`` (``mu = sqrt(lam)``)
+    ``sech`` is rewritten through ``exp``; with ``z = exp(mu s)`` (``mu = sqrt(lam)``, ``d/ds = mu z d/dz``
+    for k' and k'', the chain rule in ``(k, k')`` for the lift)
     the residuals of the lift ``d/ds x - f(x)``, of the curvature equation and of
     the integrals ``I(x(s)) - I(tau, T, E = 0)`` (H, |g|^2, m.g) are rational
     functions of ``z, mu, tau, a`` decided in canonical form.
@@ -841,7 +844,8 @@ def periodic_check(branch: str, kind: str, a_value: Exact | sp.Expr | None = Non
                  extra={"sample": {str(x): str(v) for x, v in numbers.items()}})
 
 
-def _central_differences(f, x, wide: int):
+def _central_differences(f: Callable[[mpmath.mpf], mpmath.mpf], x: mpmath.mpf,
+                         wide: int) -> tuple[mpmath.mpf, mpmath.mpf, mpmath.mpf]:
     """``(f(x), f'(x), f''(x))`` from the three values ``f(x - h), f(x), f(x + h)`` at ``wide`` bits.
 
     ``h = 2**-(prec + 20)`` at the current precision ``prec``, and ``wide = 3 (prec + 20)``: the second
@@ -861,7 +865,9 @@ def _periodic_residual(branch: str, kind: str, numbers: dict[sp.Symbol, sp.Ratio
                        dps: int, function: str | None = None):
     """Max relative residual of the lifted elliptic solution at exact parameter values, with mpmath.
 
-    ``function`` evaluates another Jacobi function than ``kind`` with the same constants (a control).
+    ``k', k''`` are central differences of mpmath's ``ellipfun`` values (:func:`_central_differences`), not the
+    Jacobi rates the symbolic proof uses.  ``function`` evaluates another Jacobi function than ``kind`` with the
+    same constants (a control).
     """
     import mpmath
 
@@ -1236,8 +1242,8 @@ def audit_rows() -> list:
     # sympy's assumption queries on the raw radicand); k, k'' rational in z = exp(mu s).
     radicands = {e: sp.sqrt(canonical(e.base.xreplace({T: tension})))
                  for e in printed.rhs.atoms(sp.Pow) if e.exp == sp.S.Half}
-    curve, _, rate = _exponential_rates(printed.rhs.xreplace({T: tension, **radicands}), mu)
-    residual = rate - curvature_equation("binormal").xreplace({T: tension, k: curve})
+    curve, _, second = _exponential_rates(printed.rhs.xreplace({T: tension, **radicands}), mu)
+    residual = second - curvature_equation("binormal").xreplace({T: tension, k: curve})
     rows.append(compare("4.6", printed, derived, renaming=RENAMING + "; checked: the printed orbit solves the derived (4.5)",
                         residuals=[residual]))
     return rows
