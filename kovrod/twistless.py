@@ -30,7 +30,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from functools import cache, cached_property
 
 from typing import TYPE_CHECKING
@@ -38,16 +38,18 @@ from typing import TYPE_CHECKING
 import flint
 import sympy as sp
 
-from kovrod.checks import Check, Numeric, identity_check
+from kovrod.checks import Check, Numeric, _evaluator, identity_check
 from kovrod.kirchhoff import static_system
 from kovrod.params import Exact, InputError, Param, exact, stiffness
-from kovrod.poly import (Fraction, Poly, affine_solution, context, factor, fmpq, fraction, fraction_in, from_fraction,
-                         generator_order, substitute)
+from kovrod.poly import (Fraction, NotRational, Poly, affine_solution, context, factor, fmpq, fraction, fraction_in,
+                         from_fraction, generator_order, substitute)
 from kovrod.rod import exact_parameters
 from kovrod.symbols import G, K, a, b, g1, g2, g3, k3
 from kovrod.system import System, canonical, gradient
 
 if TYPE_CHECKING:
+    import mpmath
+
     from kovrod.report import Query, Report
 
 # Curvature, its derivatives, torsion, twist angle (the same symbols as kovrod.paper's claims).
@@ -71,17 +73,22 @@ CONSTANTS: dict[str, str] = {
 }
 
 
+#: sin(phi), cos(phi) as the symbols ``sine``, ``cosine`` (for flint, and the witnesses' unit circle), and back.
+_SINE, _COSINE = sp.symbols("sine cosine")
+_TRIG = {sp.sin(phi): _SINE, sp.cos(phi): _COSINE}
+_UNTRIG = {_SINE: sp.sin(phi), _COSINE: sp.cos(phi)}
+
+
 def _reduce_trig(expr: sp.Expr) -> sp.Expr:
     """Canonical form of a polynomial in sin(phi), cos(phi) modulo sin^2 + cos^2 = 1: on flint, sin^2
     replaced by 1 - cos^2 (:func:`_replace_squares`), expanded."""
-    sine, cosine = sp.symbols("sine cosine")
-    poly = expr.xreplace({sp.sin(phi): sine, sp.cos(phi): cosine})
-    symbols = generator_order(poly.free_symbols | {sine, cosine})
+    poly = expr.xreplace(_TRIG)
+    symbols = generator_order(poly.free_symbols | {_SINE, _COSINE})
     variables = _variables(symbols)
-    one = variables[sine].den
-    square = Fraction(one - variables[cosine].num**2, one)
-    remainder = _replace_squares(substitute(poly, variables, one), {symbols.index(sine): square})
-    return remainder.expr(symbols).xreplace({sine: sp.sin(phi), cosine: sp.cos(phi)})
+    one = variables[_SINE].den
+    square = Fraction(one - variables[_COSINE].num**2, one)
+    remainder = _replace_squares(substitute(poly, variables, one), {symbols.index(_SINE): square})
+    return remainder.expr(symbols).xreplace(_UNTRIG)
 
 
 @cache
@@ -99,7 +106,8 @@ def twist_vector() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     frenet = sp.Matrix([[0, k, 0], [-k, 0, tau], [0, -tau, 0]])
     c, s_ = sp.cos(phi), sp.sin(phi)
     directors = sp.Matrix([[0, c, s_], [0, -s_, c], [1, 0, 0]])  # rows d1, d2, d3 in (t, N, B)
-    rate = sp.diff(directors, phi) * dphi + directors * frenet
+    # Entry by entry: sp.diff of a Matrix goes through sympy's array derivatives (slower, more imports).
+    rate = directors.applyfunc(lambda entry: sp.diff(entry, phi)) * dphi + directors * frenet
     w = rate * directors.T
     return tuple(_reduce_trig(x) for x in (w[1, 2], w[2, 0], w[0, 1]))
 
@@ -115,7 +123,8 @@ def twist_equation(a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.E
     """
     vector = dict(zip(K, twist_vector()))
     rhs = static_system(a_value, b_value).field[k3].xreplace(vector)
-    return canonical(b_value * (dk3 - rhs))
+    # canonical with sin(phi), cos(phi) as symbols: on flint (the same expression sympy's expand gives).
+    return canonical((b_value * (dk3 - rhs)).xreplace(_TRIG)).xreplace(_UNTRIG)
 
 
 @dataclass(frozen=True)
@@ -339,7 +348,8 @@ def energy(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exact |
     >>> energy("normal")
     -T*k**2/2 + dk**2/2 + k**4/8 + k**2*tau**2/2
     """
-    potential = sp.Poly(curvature_equation(branch, a_value, b_value), k).integrate().as_expr()
+    powers, denominator, symbols = _powers_of_k(curvature_equation(branch, a_value, b_value))
+    potential = sp.Add(*(from_fraction(p, denominator * (d + 1), symbols) * k**(d + 1) for d, p in powers.items()))
     return sp.expand(dk**2 / 2 - potential)
 
 
@@ -400,10 +410,30 @@ def duffing_coefficients(branch: str, a_value: Exact | sp.Expr | None = None,
     >>> duffing_coefficients("binormal", "1/2", 1)
     (2*T - tau**2, -1/2)
     """
-    poly = sp.Poly(curvature_equation(branch, a_value, b_value), k)
-    if {d for (d,) in poly.monoms()} - {1, 3}:
-        raise ArithmeticError(f"k'' = {poly.as_expr()} is not of Duffing form lam k + beta k^3")
-    return poly.coeff_monomial(k), poly.coeff_monomial(k**3)
+    rhs = curvature_equation(branch, a_value, b_value)
+    powers, denominator, symbols = _powers_of_k(rhs)
+    if set(powers) - {1, 3}:
+        raise ArithmeticError(f"k'' = {rhs} is not of Duffing form lam k + beta k^3")
+    zero = denominator * 0
+    return tuple(from_fraction(powers.get(d, zero), denominator, symbols) for d in (1, 3))
+
+
+def _powers_of_k(expr: sp.Expr) -> tuple[dict[int, Poly], Poly, tuple[sp.Symbol, ...]]:
+    """A rational function polynomial in ``k``, on flint: degree in ``k`` -> the numerator's coefficient
+    (free of ``k``), the denominator, and the context's symbols (:func:`kovrod.poly.fraction`)."""
+    found = fraction(expr)
+    symbols = None if found is None else found[2]
+    if found is None or k not in symbols or found[1].degrees()[symbols.index(k)]:
+        raise ArithmeticError(f"{expr} is not a polynomial in k over rational functions")
+    numerator, denominator, _ = found
+    i = symbols.index(k)
+    groups: dict[int, dict[tuple[int, ...], object]] = {}
+    for exps, coeff in numerator.terms():
+        rest = [int(e) for e in exps]
+        degree, rest[i] = rest[i], 0
+        groups.setdefault(degree, {})[tuple(rest)] = coeff
+    ctx = numerator.context()
+    return {d: ctx.from_dict(terms) for d, terms in groups.items()}, denominator, symbols
 
 
 def eigenvalue(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None) -> sp.Expr:
@@ -621,6 +651,39 @@ def _exponential_form(expr: sp.Expr, rate: sp.Expr) -> sp.Expr:
     return out
 
 
+def _unevaluated(expr: sp.Expr, images: dict[sp.Basic, sp.Expr]) -> sp.Expr:
+    """``expr`` with the symbols in ``images`` replaced, its sums, products and powers rebuilt unevaluated."""
+    def walk(node: sp.Basic) -> sp.Basic:
+        if node in images:
+            return images[node]
+        if not node.args:
+            return node
+        args = [walk(arg) for arg in node.args]
+        return node.func(*args, evaluate=False) if node.is_Add or node.is_Mul or node.is_Pow else node.func(*args)
+
+    return walk(expr)
+
+
+def _difference(left: sp.Expr, right: sp.Expr) -> sp.Expr:
+    """``left - right``, unevaluated."""
+    return sp.Add(left, sp.Mul(-1, right, evaluate=False), evaluate=False)
+
+
+def _exponential_rates(curve: sp.Expr, rate: sp.Expr) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+    """``k, k', k''`` of ``k = curve(s)`` through ``z = exp(rate s)`` (:func:`_exponential_form`), where
+    ``d/ds = rate z d/dz``: on flint (:func:`_rate`) for a rational function of z, else by sympy's diff."""
+    value = _exponential_form(curve, rate)
+    symbols = generator_order(value.free_symbols | rate.free_symbols | {_z})
+    try:
+        f = Fraction.of(value, symbols)
+    except NotRational:
+        first = rate * _z * sp.diff(value, _z)
+        return value, first, rate * _z * sp.diff(first, _z)
+    chain = {symbols.index(_z): substitute(rate * _z, _variables(symbols), f.den.context().constant(1))}
+    first = _rate(f, chain)
+    return value, first.expr(symbols), _rate(first, chain).expr(symbols)
+
+
 def _homoclinic_in_mu(branch: str, a_: Param, b_: Param) -> tuple[sp.Expr, dict[sp.Symbol, sp.Expr]]:
     """k(s) with sqrt(lam) renamed mu, and T eliminated through lam = mu^2."""
     lam = eigenvalue(branch, a_, b_)
@@ -633,7 +696,8 @@ def homoclinic_check(branch: str, a_value: Exact | sp.Expr | None = None, b_valu
                      curve: sp.Expr | None = None) -> Check:
     """Prove by substitution that the homoclinic (or ``curve``) solves the six-variable System.
 
-    ``sech`` is rewritten through ``exp``; with ``z = exp(mu s)`` (``mu = sqrt(lam)``)
+    ``sech`` is rewritten through ``exp``; with ``z = exp(mu s)`` (``mu = sqrt(lam)``, ``d/ds = mu z d/dz``
+    for k' and k'', the chain rule in ``(k, k')`` for the lift)
     the residuals of the lift ``d/ds x - f(x)``, of the curvature equation and of
     the integrals ``I(x(s)) - I(tau, T, E = 0)`` (H, |g|^2, m.g) are rational
     functions of ``z, mu, tau, a`` decided in canonical form.
@@ -647,18 +711,26 @@ def homoclinic_check(branch: str, a_value: Exact | sp.Expr | None = None, b_valu
     a_, b_ = _on_branch(branch, a_value, b_value)
     derived, elimination = _homoclinic_in_mu(branch, a_, b_)
     curve = derived if curve is None else curve
-    along = {**elimination, k: curve, dk: sp.diff(curve, s)}
-    state = {x: v.xreplace(along) for x, v in lift(branch, a_, b_).items()}
+    rates = _exponential_rates(curve, mu)
+    along = {**elimination, k: rates[0], dk: rates[1]}
+    lifted = lift(branch, a_, b_)
+    # The residuals as unevaluated trees of the inputs (sympy's evaluation would query the signs of the positive
+    # z and mu at every product): d/ds of the lift by the chain rule in (k, k'), minus the field on the lift.
+    state = {x: _unevaluated(v, along) for x, v in lifted.items()}
     field = static_system(a_, b_).field
-    duffing = sp.diff(curve, s, 2) - curvature_equation(branch, a_, b_).xreplace({**elimination, k: curve})
-    residuals = [sp.diff(state[x], s) - field[x].xreplace(state) for x in K + G] + [duffing]
+    slopes = {x: [_unevaluated(g, along) for g in gradient(v, (k, dk))] for x, v in lifted.items()}
+    residuals = [_difference(sp.Add(sp.Mul(slopes[x][0], rates[1], evaluate=False),
+                                    sp.Mul(slopes[x][1], rates[2], evaluate=False), evaluate=False),
+                             _unevaluated(field[x], state)) for x in K + G]
+    curvature = _unevaluated(curvature_equation(branch, a_, b_), {**elimination, k: rates[0]})
+    residuals.append(_difference(rates[2], curvature))
     values = integral_values(branch, a_, b_)
     functions = {"H": hamiltonian(a_, b_), **casimirs(a_, b_)}
-    residuals += [functions[n].xreplace(state) - values[n].xreplace({**elimination, E: 0}) for n in functions]
+    residuals += [_difference(_unevaluated(functions[n], state), _unevaluated(values[n], {**elimination, E: 0}))
+                  for n in functions]
     return identity_check("solution", [branch, "homoclinic"],
                           f"k = {curve} (mu = sqrt(lam)) lifted to (k, g) solves the System and k'' = lam k - k^3/2; "
-                          "H, |g|^2, m.g take their values at E = 0",
-                          [_exponential_form(r, mu) for r in residuals])
+                          "H, |g|^2, m.g take their values at E = 0", residuals)
 
 
 @exact_parameters
@@ -772,11 +844,30 @@ def periodic_check(branch: str, kind: str, a_value: Exact | sp.Expr | None = Non
                  extra={"sample": {str(x): str(v) for x, v in numbers.items()}})
 
 
+def _central_differences(f: Callable[[mpmath.mpf], mpmath.mpf], x: mpmath.mpf,
+                         wide: int) -> tuple[mpmath.mpf, mpmath.mpf, mpmath.mpf]:
+    """``(f(x), f'(x), f''(x))`` from the three values ``f(x - h), f(x), f(x + h)`` at ``wide`` bits.
+
+    ``h = 2**-(prec + 20)`` at the current precision ``prec``, and ``wide = 3 (prec + 20)``: the second
+    difference loses ``2 (prec + 20)`` bits, the truncation errors are ``O(h^2)`` (mpmath.diff's choice of
+    step and precision for ``n = 2``, with its three values shared by the three orders).
+    """
+    import mpmath
+
+    h = mpmath.ldexp(1, -(mpmath.mp.prec + 20))
+    with mpmath.workprec(wide):
+        below, at, above = (f(x + i * h) for i in (-1, 0, 1))
+        first, second = (above - below) / (2 * h), (above - 2 * at + below) / h**2
+    return +at, +first, +second
+
+
 def _periodic_residual(branch: str, kind: str, numbers: dict[sp.Symbol, sp.Rational], points: list[sp.Rational],
                        dps: int, function: str | None = None):
     """Max relative residual of the lifted elliptic solution at exact parameter values, with mpmath.
 
-    ``function`` evaluates another Jacobi function than ``kind`` with the same constants (a control).
+    ``k', k''`` are central differences of mpmath's ``ellipfun`` values (:func:`_central_differences`), not the
+    Jacobi rates the symbolic proof uses.  ``function`` evaluates another Jacobi function than ``kind`` with the
+    same constants (a control).
     """
     import mpmath
 
@@ -792,31 +883,24 @@ def _periodic_residual(branch: str, kind: str, numbers: dict[sp.Symbol, sp.Ratio
     values = [v.xreplace(constants) for v in integral_values(branch, a_, b_).values()]
     field = static_system(a_, b_).rhs
     with mpmath.workdps(dps + 10):
-        # One compiled function per argument list: (state, its gradient) of (k, k'); (flow, integrals) of the state.
-        lifted = sp.lambdify([k, dk], [state, rates], modules="mpmath", docstring_limit=0)
-        balance = sp.lambdify(K + G, [list(field), [f - v for f, v in zip(functions, values)]],
-                              modules="mpmath", docstring_limit=0)
+        # Straight-line mpmath programs (kovrod.checks): (state, its gradient) of (k, k'); (flow, integrals) of the state.
+        lifted = _evaluator([k, dk], [state, [g for pair in rates for g in pair]])
+        balance = _evaluator(K + G, [list(field), [f - v for f, v in zip(functions, values)]])
         amplitude, rate, modulus = (mpmath.mpmathify(sp.N(x, dps + 10)) for x in (family["A"], numbers[omega], numbers[m]))
-
-        nomes: dict[int, mpmath.mpf] = {}  # working precision -> the nome of m, as ellipfun computes it
+        wide = 3 * (mpmath.mp.prec + 20)  # the central differences' working precision (see _central_differences)
+        with mpmath.workprec(wide + 10):
+            nome = mpmath.qfrom(m=modulus)  # ellipfun(m=...) would compute it on every call
 
         def curvature(u):
-            # ellipfun(m=...) computes the nome of m at its working precision (10 bits more) on every call;
-            # mpmath.diff evaluates at a few precisions only, so each nome is computed once (the same number).
-            prec = mpmath.mp.prec
-            if prec not in nomes:
-                with mpmath.workprec(prec + 10):
-                    nomes[prec] = mpmath.qfrom(m=modulus)
-            return amplitude * mpmath.ellipfun(function or kind, rate * u, q=nomes[prec])
+            return amplitude * mpmath.ellipfun(function or kind, rate * u, q=nome)
 
         worst = mpmath.mpf(0)
         for point in points:
-            u = mpmath.mpf(point.p) / point.q
-            kv, dkv, ddkv = (mpmath.diff(curvature, u, order) for order in (0, 1, 2))
-            x, slopes = lifted(kv, dkv)
+            kv, dkv, ddkv = _central_differences(curvature, mpmath.mpf(point.p) / point.q, wide)
+            x, slopes = lifted([kv, dkv])
             scale = max([mpmath.mpf(1)] + [abs(v) for v in x])
-            left = [g[0] * dkv + g[1] * ddkv for g in slopes]
-            flow, integrals = balance(*x)
+            left = [slopes[2 * i] * dkv + slopes[2 * i + 1] * ddkv for i in range(len(x))]
+            flow, integrals = balance(x)
             worst = max([worst] + [abs(l - r) / scale for l, r in zip(left, flow)]
                         + [abs(r) / scale**2 for r in integrals])
     return worst
@@ -1129,12 +1213,10 @@ def audit_rows() -> list:
 
     printed = CLAIMS["4.2"].expr
     derived = _equation(twist_equation(), 0)
-    sine, cosine = sp.symbols("sine cosine")
-    trig = {sp.sin(phi): sine, sp.cos(phi): cosine}
-    residual = (printed.lhs - printed.rhs - derived.lhs).xreplace(trig)
+    residual = (printed.lhs - printed.rhs - derived.lhs).xreplace(_TRIG)
     # Compared in sine, cosine symbols; the difference is worded below (compare() describes none).
-    row = compare("4.2", _renamed(printed, trig), _renamed(derived, trig), residuals=[residual], describe=False)
-    ratio = canonical((printed.lhs - b * dk3).xreplace(trig) / (derived.lhs - b * dk3).xreplace(trig))
+    row = compare("4.2", _renamed(printed, _TRIG), _renamed(derived, _TRIG), residuals=[residual], describe=False)
+    ratio = canonical((printed.lhs - b * dk3).xreplace(_TRIG) / (derived.lhs - b * dk3).xreplace(_TRIG))
     rows.append(Row("4.2", row.status, derived, f"the k1 k2 term: printed = ({ratio}) * derived "
                     "(printed k cos(phi) sin(phi), derived k**2 cos(phi) sin(phi) = k1 k2)", row.check))
 
@@ -1156,13 +1238,14 @@ def audit_rows() -> list:
     printed = _renamed(CLAIMS["4.6"].expr, rename)
     derived = _equation(k, homoclinic("binormal"))
     tension = _tension("binormal", a, 2 * a, mu**2)
-    curve = printed.rhs.xreplace({T: tension})
-    # k'' from the orbit with its radicands in canonical form (here sqrt(mu^2) = mu): the expression
-    # differentiating the raw form gives too, without sympy's assumption queries on the raw radicand.
-    radicands = {e: sp.sqrt(canonical(e.base)) for e in curve.atoms(sp.Pow) if e.exp == sp.S.Half}
-    residual = sp.diff(curve.xreplace(radicands), s, 2) - curvature_equation("binormal").xreplace({T: tension, k: curve})
+    # The printed orbit at T = tension, each radicand in canonical form (here sqrt(mu^2) = mu, without
+    # sympy's assumption queries on the raw radicand); k, k'' rational in z = exp(mu s).
+    radicands = {e: sp.sqrt(canonical(e.base.xreplace({T: tension})))
+                 for e in printed.rhs.atoms(sp.Pow) if e.exp == sp.S.Half}
+    curve, _, second = _exponential_rates(printed.rhs.xreplace({T: tension, **radicands}), mu)
+    residual = second - curvature_equation("binormal").xreplace({T: tension, k: curve})
     rows.append(compare("4.6", printed, derived, renaming=RENAMING + "; checked: the printed orbit solves the derived (4.5)",
-                        residuals=[_exponential_form(residual, mu)]))
+                        residuals=[residual]))
     return rows
 
 __all__ = [
