@@ -333,3 +333,16 @@ def test_lift_verdict_follows_condition(a_value, b_value, snap, branch):
     check = tw.lift_check(branch, a_value, b_value)
     on = b_value == (2 * a_value if branch == "binormal" else 2)  # the paper's lines, independent of the code
     assert check.status == ("proved" if on else "refuted") and check.consistent
+
+
+@pytest.mark.parametrize("branch", ["binormal", "normal"])
+def test_the_orbits_flint_derivatives_are_sympys(branch):
+    """homoclinic_check and row (4.6) differentiate the orbit on flint in z = exp(mu s): the same
+    rational functions of z as sympy's diff in s, rewritten in z (an oracle outside the engine)."""
+    from kovrod.twistless import _exponential_form, _exponential_rates, _homoclinic_in_mu, mu, s
+
+    curve, _ = _homoclinic_in_mu(branch, *tw._on_branch(branch, None, None))
+    rates = _exponential_rates(curve, mu)
+    for order, rate in enumerate(rates):
+        oracle = _exponential_form(sp.diff(curve, s, order), mu)
+        assert sp.cancel(sp.together(rate - oracle)) == 0
