@@ -29,7 +29,7 @@ from kovrod.frame import E3, cross, transport, vec
 from kovrod.params import Exact, Param, stiffness
 from kovrod.report import Query, Report
 from kovrod.symbols import DG, DK, DSTATE, G, K, STATE, g1, g2, g3, k1, k2, k3  # noqa: F401
-from kovrod.system import System, canonical, pushforward_residual
+from kovrod.system import System, canonical, diagonal_solution, pushforward_residual
 
 if TYPE_CHECKING:
     from kovrod.audit import Row
@@ -61,8 +61,13 @@ def _static(a: Param, b: Param) -> System:
     symbolic = stiffness()
     if (a, b) != symbolic:  # derived once for symbolic (a, b), then specialised exactly
         return _static(*symbolic).subs(dict(zip(symbolic, (a, b))))
-    (solution,) = sp.linsolve(list(balance_equations(a, b)), list(DSTATE))
-    return System(STATE, tuple(canonical(x) for x in solution), (a, b), name="static Kirchhoff rod")
+    equations = balance_equations(a, b)
+    # Moment rows hold dk (diagonal stiffness), force rows dg: one rate per row, solved on flint.
+    rhs = diagonal_solution(equations[3:] + equations[:3], DSTATE)
+    if rhs is None:
+        (solution,) = sp.linsolve(list(equations), list(DSTATE))
+        rhs = tuple(canonical(x) for x in solution)
+    return System(STATE, rhs, (a, b), name="static Kirchhoff rod")
 
 
 def static_system(a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = None) -> System:

@@ -37,9 +37,9 @@ from kovrod.frame import transport, vec
 from kovrod.params import InputError, parameter
 from kovrod.symbols import (CENTRE, GAMMA, KAPPA, MOMENTS, I1, I2, I3, X1, X2, X3, dgamma1, dgamma2,  # noqa: F401
                             dgamma3, dkappa1, dkappa2, dkappa3, gamma1, gamma2, gamma3, kappa1, kappa2, kappa3)
-from kovrod.poly import (Fraction, Poly, affine_consistent, affine_solution, context, fraction, fraction_in, from_fraction,
+from kovrod.poly import (Fraction, Poly, affine_consistent, affine_solution, context, fraction, fraction_in,
                          expanded, grouped, nullspace, to_sympy)
-from kovrod.system import System, canonical
+from kovrod.system import System, canonical, diagonal_solution
 
 BODY_STATE = KAPPA + GAMMA
 
@@ -99,7 +99,7 @@ def _balance_equations(I: tuple[sp.Expr, ...], X: tuple[sp.Expr, ...]) -> tuple[
 def _euler_poisson(I: tuple[sp.Expr, ...], X: tuple[sp.Expr, ...]) -> System:
     equations = balance_equations(I, X)
     rates = (dkappa1, dkappa2, dkappa3, dgamma1, dgamma2, dgamma3)
-    rhs = _diagonal_solution(equations, rates)
+    rhs = diagonal_solution(equations, rates)
     if rhs is None:
         (solution,) = sp.linsolve(list(equations), list(rates))
         rhs = tuple(canonical(x) for x in solution)
@@ -107,33 +107,6 @@ def _euler_poisson(I: tuple[sp.Expr, ...], X: tuple[sp.Expr, ...]) -> System:
     parameters = tuple(p for p in MOMENTS + CENTRE if p in free)
     parameters += tuple(sorted(free - set(parameters), key=str))
     return System(BODY_STATE, rhs, parameters, name="Euler-Poisson heavy top", independent=sp.Symbol("t", real=True))
-
-
-def _diagonal_solution(equations: Sequence[sp.Expr], rates: Sequence[sp.Symbol]) -> tuple[sp.Expr, ...] | None:
-    """The rates solving the balance laws, in canonical form, solved on flint.
-
-    Equation ``i`` holds rate ``i`` alone, with a coefficient free of the state (a moment, or 1):
-    principal axes make the inertia diagonal.  ``None`` when that is not so, or when the moments
-    or the centre are not rational in plain symbols (sympy's ``linsolve`` then solves).
-
-    >>> _diagonal_solution(balance_equations((2, 2, 1), (1, 0, 0)), (dkappa1, dkappa2, dkappa3, dgamma1, dgamma2, dgamma3))[:3]
-    (kappa2*kappa3/2, -gamma3/2 - kappa1*kappa3/2, gamma2)
-    """
-    found = fraction(sp.Add(*equations, *rates, evaluate=False))
-    if found is None:
-        return None
-    symbols = found[2]
-    gens = found[0].context().gens()
-    solution = []
-    for equation, rate in zip(equations, rates):
-        numerator, _ = fraction_in(equation, symbols)
-        index = symbols.index(rate)
-        coefficient = numerator.derivative(index)
-        rest = numerator - coefficient * gens[index]
-        if not coefficient or any(p.derivative(symbols.index(x)) for p in (coefficient, rest) for x in rates):
-            return None  # not one rate per law with a state-free coefficient: linsolve decides
-        solution.append(from_fraction(-rest, coefficient, symbols))
-    return tuple(solution)
 
 
 def euler_poisson(I: Spec = None, X: Spec = None) -> System:

@@ -297,6 +297,38 @@ def _field_in(system: System, symbols: tuple[sp.Symbol, ...]) -> tuple[tuple[Pol
     return tuple(fraction_in(f, symbols) for f in system.rhs)
 
 
+def diagonal_solution(equations: Sequence[sp.Expr], rates: Sequence[sp.Symbol]) -> tuple[sp.Expr, ...] | None:
+    """The rates solving linear balance laws, in canonical form (that of ``canonical`` applied to
+    ``sympy.linsolve``'s solution), solved on flint.
+
+    Equation ``i`` holds rate ``i`` alone, with a non-zero coefficient free of the rates (a diagonal
+    inertia or stiffness, or 1).  ``None`` when that is not so, or when the equations are not
+    rational in plain symbols (the caller's ``linsolve`` then solves).
+
+    >>> import sympy as sp
+    >>> x, y, dx, dy, p = sp.symbols("x y dx dy p")
+    >>> diagonal_solution([p * dx - x * y, dy + x], (dx, dy))
+    (x*y/p, -x)
+    >>> diagonal_solution([dx + dy, dy], (dx, dy)) is None
+    True
+    """
+    found = fraction(sp.Add(*equations, *rates, evaluate=False))
+    if found is None:
+        return None
+    symbols = found[2]
+    gens = found[0].context().gens()
+    solution = []
+    for equation, rate in zip(equations, rates):
+        numerator, _ = fraction_in(equation, symbols)
+        index = symbols.index(rate)
+        coefficient = numerator.derivative(index)
+        rest = numerator - coefficient * gens[index]
+        if not coefficient or any(p.derivative(symbols.index(x)) for p in (coefficient, rest) for x in rates):
+            return None  # not one rate per law with a coefficient free of the rates: linsolve decides
+        solution.append(from_fraction(-rest, coefficient, symbols))
+    return tuple(solution)
+
+
 def pushforward_residual(
     source: System,
     target: System,
@@ -337,4 +369,4 @@ def monomials_of(expr: sp.Expr, variables: Iterable[sp.Symbol]) -> dict[tuple[in
     return dict(sp.Poly(sp.expand(expr), *variables).terms())
 
 
-__all__ = ["System", "canonical", "gradient", "monomials_of", "numerator", "pushforward_residual"]
+__all__ = ["System", "canonical", "diagonal_solution", "gradient", "monomials_of", "numerator", "pushforward_residual"]

@@ -1,5 +1,6 @@
 """The static Kirchhoff system derived from the vector equations."""
 
+import pytest
 import sympy as sp
 
 from kovrod.checks import identity_check
@@ -61,3 +62,16 @@ def test_swap_without_force_rescaling_is_refuted():
     check = identity_check("symmetry", ["static"], "swap without force rescaling", residuals)
     assert check.status == "refuted"
     assert swap_change(a)[3] == g2 / a
+
+
+@pytest.mark.parametrize("a, b", [(None, None), ("1/2", 1), (2, "3/7")])
+def test_rates_solved_on_flint_are_linsolves(a, b):
+    """The static rates from the diagonal flint solve equal sympy's linsolve, in canonical form."""
+    from kovrod.kirchhoff import balance_equations
+    from kovrod.params import stiffness
+    from kovrod.symbols import DSTATE
+    from kovrod.system import canonical
+
+    a_value, b_value = stiffness(a, b)
+    (solution,) = sp.linsolve(list(balance_equations(a_value, b_value)), list(DSTATE))
+    assert [sp.srepr(e) for e in static_system(a, b).rhs] == [sp.srepr(canonical(e)) for e in solution]

@@ -99,15 +99,16 @@ def test_bad_input():
 @pytest.mark.parametrize("I, X", [(None, None), ((I1, I1, I3), (0, 0, X3)), (("1/2", 3, 2), (1, "2/3", 0))])
 def test_rates_solved_on_flint_are_linsolves(I, X):
     """The Euler-Poisson rates from the diagonal flint solve equal sympy's linsolve, in canonical form."""
-    from kovrod.rigid import _diagonal_solution, balance_equations
+    from kovrod.rigid import balance_equations
+    from kovrod.system import diagonal_solution
     from kovrod.symbols import dgamma1, dgamma2, dgamma3, dkappa1, dkappa2, dkappa3
     from kovrod.system import canonical
 
     rates = (dkappa1, dkappa2, dkappa3, dgamma1, dgamma2, dgamma3)
     equations = balance_equations(I, X)
     (solution,) = sp.linsolve(list(equations), list(rates))
-    assert [sp.srepr(e) for e in _diagonal_solution(equations, rates)] == [sp.srepr(canonical(e)) for e in solution]
-    assert _diagonal_solution([dkappa1 + dkappa2, dkappa2], rates[:2]) is None  # not one rate per law
+    assert [sp.srepr(e) for e in diagonal_solution(equations, rates)] == [sp.srepr(canonical(e)) for e in solution]
+    assert diagonal_solution([dkappa1 + dkappa2, dkappa2], rates[:2]) is None  # not one rate per law
 
 
 def _kovalevskaya_equations():
@@ -175,12 +176,13 @@ def test_irrational_moments_take_the_sympy_routes():
     linear integrals from integral_basis (the flint routes decline).  Checked independently: the rates
     solve the balance laws, and the Lagrange top's kappa3 (equal moments sqrt(I1)) is its only linear
     integral, conserved along the flow."""
-    from kovrod.rigid import _diagonal_solution, balance_equations
+    from kovrod.rigid import balance_equations
+    from kovrod.system import diagonal_solution
     from kovrod.symbols import dgamma1, dgamma2, dgamma3, dkappa1, dkappa2, dkappa3
 
     rates = (dkappa1, dkappa2, dkappa3, dgamma1, dgamma2, dgamma3)
     I, X = (sp.sqrt(I1), sp.sqrt(I1), 1), (0, 0, X3)
-    assert _diagonal_solution(balance_equations(I, X), rates) is None
+    assert diagonal_solution(balance_equations(I, X), rates) is None
     system = euler_poisson(I, X)
     assert system.lie_coefficient_polys(kappa3, []) is None
     values = dict(zip(rates, system.rhs))
