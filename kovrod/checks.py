@@ -247,15 +247,15 @@ def _measure(residuals: Sequence[sp.Expr], expect_zero: bool, dps: int, points: 
     """:func:`numeric_witness`, and the random point with the largest relative residual."""
     rng = random.Random(zlib.crc32(seed.encode()))
     fixed = dict(sample or {})
-    symbols = _free(residuals)
-    drawn = [x for x in symbols if x not in fixed]
     worst = mpmath.mpf(0)
-    worst_point: dict[str, str] = {}
-    terms = [list(r.args) if isinstance(r, sp.Add) else [r] for r in map(sp.sympify, residuals)]
+    worst_point: dict[sp.Symbol, Any] = {}
+    residuals = [sp.sympify(r) for r in residuals]
+    terms = [list(r.args) if isinstance(r, sp.Add) else [r] for r in residuals]
     with mpmath.workdps(dps + 10):
         # Every top-level term is evaluated: the residual is their sum and the sum of their
         # absolute values is the scale of the cancellation.
-        evaluate = _evaluator(symbols, terms)
+        symbols, evaluate = _evaluator(residuals, terms)
+        drawn = [x for x in symbols if x not in fixed]
         tolerance = mpmath.mpf(10) ** (-(dps // 2))
         relative_worst = mpmath.mpf(-1)
         for _ in range(points):
@@ -269,10 +269,11 @@ def _measure(residuals: Sequence[sp.Expr], expect_zero: bool, dps: int, points: 
                 worst = max(worst, value)
                 if value / magnitude > relative_worst:
                     relative_worst = value / magnitude
-                    worst_point = {x.name: mpmath.nstr(point[x], 25) for x in symbols}
+                    worst_point = point
         small = relative_worst < tolerance
         text = mpmath.nstr(worst, 3)
-    return Numeric(dps=dps, points=points, max_abs=text, agrees=small if expect_zero else not small), worst_point
+        said = {x.name: mpmath.nstr(worst_point[x], 25) for x in symbols} if worst_point else {}
+    return Numeric(dps=dps, points=points, max_abs=text, agrees=small if expect_zero else not small), said
 
 
 _MPMATH_FUNCTIONS = {
@@ -334,8 +335,11 @@ def _run(program: list[tuple], env: Mapping[sp.Symbol, Any]) -> list[Any]:
             values.append(operand)
         elif operation == _ADD:
             values.append(mpmath.fsum([values[i] for i in operand]))
-        elif operation == _MUL:
-            values.append(mpmath.fprod([values[i] for i in operand]))
+        elif operation == _MUL:  # mpmath.fprod's product (from one, at the working precision), inline
+            product = mpmath.mp.one
+            for i in operand:
+                product = product * values[i]
+            values.append(product)
         elif operation == _POWER:
             base, exponent, integer = operand
             values.append(values[base] ** (exponent if integer else values[exponent]))
@@ -345,23 +349,29 @@ def _run(program: list[tuple], env: Mapping[sp.Symbol, Any]) -> list[Any]:
     return values
 
 
-def _evaluator(symbols: Sequence[sp.Symbol], terms: list[list[sp.Expr]]):
-    """A function of the symbol values returning the nested list of evaluated terms.
+def _evaluator(residuals: Sequence[sp.Expr], terms: list[list[sp.Expr]]
+               ) -> tuple[list[sp.Symbol], Callable[[Sequence[Any]], list[list[Any]]]]:
+    """The free symbols of ``residuals`` (by name, as :func:`_free` orders them) and a function of their
+    values returning the nested list of evaluated ``terms`` (the residuals' top-level terms).
 
     Runs the expression trees as a straight-line program (:func:`_compile`; much cheaper than
-    compiling with lambdify for one-off evaluations); falls back to
-    ``lambdify(modules="mpmath")`` for functions it does not know.
+    compiling with lambdify for one-off evaluations), whose symbol steps are the free symbols;
+    falls back to ``lambdify(modules="mpmath")`` for functions it does not know.
     """
     compiled = _compile(terms)
     if compiled is not None:
         program, rows = compiled
+        symbols = sorted({operand for operation, operand in program if operation == _SYMBOL}, key=lambda x: x.name)
+        if len({x.name for x in symbols}) != len(symbols):  # two symbols of one name: _free's order
+            symbols = _free(residuals)
 
         def direct(values: Sequence[Any]) -> list[list[Any]]:
             steps = _run(program, dict(zip(symbols, values)))
             return [[steps[i] for i in row] for row in rows]
-        return direct
+        return symbols, direct
+    symbols = _free(residuals)
     function = sp.lambdify(symbols, terms, modules="mpmath", docstring_limit=0)
-    return lambda values: function(*values)
+    return symbols, lambda values: function(*values)
 
 
 def _vanishes(residual: sp.Expr) -> bool:
