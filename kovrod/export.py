@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import json
 from collections.abc import Iterable, Mapping, Sequence
+from functools import lru_cache
 from typing import Any
 
 import mpmath
@@ -32,6 +33,14 @@ import sympy as sp
 from kovrod import __version__
 from kovrod.checks import OUTCOMES, Check, outcome, summary
 from kovrod.report import Report, Table, paper_status
+
+
+@lru_cache(maxsize=4096)
+def _str(expr: sp.Basic) -> str:
+    """``str(expr)``, remembered: reports show the same expressions in several places (a claim's
+    transcription in the audit table and beside its derivation, a System's right-hand sides...).
+    Equal sympy trees are equal argument by argument, so they print alike."""
+    return str(expr)
 
 # ---------------------------------------------------------------- JSON
 
@@ -48,11 +57,11 @@ def jsonable(value: Any, refs: Mapping[int, str] | None = None) -> Any:
             return refs[id(value)]
         return value.as_dict()
     if isinstance(value, sp.Eq):
-        return {"lhs": str(value.lhs), "rhs": str(value.rhs)}
+        return {"lhs": _str(value.lhs), "rhs": _str(value.rhs)}
     if isinstance(value, sp.Float):
         return float(value)
     if isinstance(value, sp.Basic):
-        return str(value)
+        return _str(value)
     if isinstance(value, Mapping):
         return {str(k): jsonable(v, refs) for k, v in value.items()}
     if isinstance(value, (list, tuple)):
@@ -142,7 +151,7 @@ def say(value: Any) -> str:
         return "yes" if value else "no"
     if isinstance(value, (float, mpmath.mpf)):
         return mpmath.nstr(value, 4)
-    return str(value)
+    return _str(value) if isinstance(value, sp.Basic) else str(value)
 
 
 def parameters_text(parameters: Mapping[str, Any]) -> str:
