@@ -37,7 +37,7 @@ import mpmath
 import sympy as sp
 
 from kovrod.params import InputError, echo, exact, parse_number
-from kovrod.poly import factor
+from kovrod.poly import Fraction, factor, fmpq, fraction_in, generator_order, substitute
 
 if TYPE_CHECKING:  # numpy is imported where the numerical solutions need it, not at import time
     import numpy as np
@@ -119,17 +119,30 @@ def _number(value: Any, what: str) -> tuple[float, sp.Rational | None]:
 # ---------------------------------------------------------------- ellipse, exact
 
 
-def _disk_integral(polynomial: sp.Expr, X: sp.Symbol, Y: sp.Symbol) -> sp.Expr:
-    """The integral of a polynomial over the unit disk, monomial by monomial (exact).
+def _disk_weight(i: int, j: int) -> sp.Rational:
+    """``integral X^i Y^j`` over the unit disk, divided by ``pi`` (exact):
+    ``2 Gamma((i+1)/2) Gamma((j+1)/2) / ((i+j+2) Gamma((i+j+2)/2))`` for even ``i, j``, else 0.
 
-    ``integral X^i Y^j = 2 Gamma((i+1)/2) Gamma((j+1)/2) / ((i+j+2) Gamma((i+j+2)/2))`` for even ``i, j``, else 0.
+    >>> _disk_weight(0, 0), _disk_weight(2, 0), _disk_weight(1, 2)
+    (1, 1/4, 0)
     """
-    total = sp.Integer(0)
-    for (i, j), coefficient in sp.Poly(sp.expand(polynomial), X, Y).terms():
-        if i % 2 == 0 and j % 2 == 0:
-            total += coefficient * 2 * sp.gamma(sp.Rational(i + 1, 2)) * sp.gamma(sp.Rational(j + 1, 2)) / (
-                (i + j + 2) * sp.gamma(sp.Rational(i + j + 2, 2)))
-    return total
+    if i % 2 or j % 2:
+        return sp.Integer(0)
+    return 2 * sp.gamma(sp.Rational(i + 1, 2)) * sp.gamma(sp.Rational(j + 1, 2)) / (
+        (i + j + 2) * sp.gamma(sp.Rational(i + j + 2, 2))) / sp.pi
+
+
+def _disk_integral(f: Fraction, X: int, Y: int) -> Fraction:
+    """The integral over the unit disk, divided by ``pi``, of a fraction whose denominator is free of the
+    context variables numbered ``X`` and ``Y``: its numerator monomial by monomial (:func:`_disk_weight`)."""
+    ctx = f.num.context()
+    total = {}
+    for exps, coefficient in f.num.terms():
+        weight = _disk_weight(int(exps[X]), int(exps[Y]))
+        if weight:
+            rest = tuple(0 if k in (X, Y) else int(e) for k, e in enumerate(exps))
+            total[rest] = total.get(rest, 0) + coefficient * fmpq(weight)
+    return Fraction(ctx.from_dict(total) if total else ctx.constant(0), f.den)
 
 
 @cache
@@ -138,21 +151,30 @@ def ellipse_ratios() -> tuple[sp.Expr, sp.Expr]:
 
     Integrals over the ellipse become integrals over the unit disk with
     ``x = A X, y = B Y`` (Jacobian ``A B``); the stress function is
-    ``phi = c (1 - x^2/A^2 - y^2/B^2)`` with ``c`` fixed by ``laplacian(phi) = -2``.
+    ``phi = c (1 - x^2/A^2 - y^2/B^2)`` with ``c`` fixed by ``laplacian(phi) = -2``.  Rational functions
+    on flint (:class:`kovrod.poly.Fraction`); every integral over the disk is ``pi`` times one
+    (:func:`_disk_integral`), and the ratios are free of ``pi``.
     """
     x, y, c = sp.symbols("x y c", real=True)
     X, Y = sp.symbols("X Y", real=True)
     phi = c * (1 - x**2 / semi_A**2 - y**2 / semi_B**2)
-    laplacian = sp.Poly(sp.diff(phi, x, 2) + sp.diff(phi, y, 2) + 2, c)  # linear in c
-    c_value = -laplacian.coeff_monomial(1) / laplacian.coeff_monomial(c)
+    symbols = generator_order({x, y, c, X, Y, semi_A, semi_B, sigma})
+    at = {v: symbols.index(v) for v in symbols}
+    num, den = fraction_in(phi, symbols)  # the denominator is free of x, y
+    laplacian = num.derivative(at[x]).derivative(at[x]) + num.derivative(at[y]).derivative(at[y]) + 2 * den
+    c_value = Fraction(-laplacian.subs({laplacian.context().names()[at[c]]: 0}), laplacian.derivative(at[c]))
+    one = num.context().constant(1)
+    gens = {v: Fraction(g, one) for v, g in zip(symbols, num.context().gens())}
+    images = {x: gens[semi_A] * gens[X], y: gens[semi_B] * gens[Y], c: c_value, semi_A: gens[semi_A],
+              semi_B: gens[semi_B]}
 
-    def integral(f: sp.Expr) -> sp.Expr:
-        return semi_A * semi_B * _disk_integral(f.xreplace({x: semi_A * X, y: semi_B * Y}), X, Y)
+    def integral(f: sp.Expr) -> Fraction:
+        return gens[semi_A] * gens[semi_B] * _disk_integral(substitute(f, images, one), at[X], at[Y])
 
     I_x = integral(y**2)  # about the x-axis: the larger moment when A < B
     I_y = integral(x**2)
-    J = 2 * integral(phi.xreplace({c: c_value}))
-    return factor(I_y / I_x), factor(J / (2 * (1 + sigma) * I_x))
+    J = 2 * integral(phi)
+    return factor((I_y / I_x).expr(symbols)), factor((J / ((1 + gens[sigma]) * 2 * I_x)).expr(symbols))
 
 
 def ellipse(aspect: Any, poisson: Any) -> Section:

@@ -153,3 +153,25 @@ def test_sections_refuse_what_is_not_a_number_with_one_message(value):
     for family in (ellipse, rectangle, triangle, limacon):
         with pytest.raises(InputError):
             family(value, 0.3)
+
+
+def test_ellipse_ratios_on_flint_are_the_sympy_derivation():
+    """The flint derivation of (2.10) gives the very trees of the same derivation in sympy (Poly terms,
+    gamma functions, factor of the ratios)."""
+    from kovrod.sections import ellipse_ratios, semi_A, semi_B, sigma
+
+    x, y, c, X, Y = sp.symbols("x y c X Y", real=True)
+    phi = c * (1 - x**2 / semi_A**2 - y**2 / semi_B**2)
+    (c_value,) = sp.solve(sp.diff(phi, x, 2) + sp.diff(phi, y, 2) + 2, c)
+
+    def integral(f):
+        total = sp.Integer(0)
+        for (i, j), coefficient in sp.Poly(sp.expand(f.xreplace({x: semi_A * X, y: semi_B * Y})), X, Y).terms():
+            if i % 2 == 0 and j % 2 == 0:
+                total += coefficient * 2 * sp.gamma(sp.Rational(i + 1, 2)) * sp.gamma(sp.Rational(j + 1, 2)) / (
+                    (i + j + 2) * sp.gamma(sp.Rational(i + j + 2, 2)))
+        return semi_A * semi_B * total
+
+    I_x, I_y, J = integral(y**2), integral(x**2), 2 * integral(phi.xreplace({c: c_value}))
+    expected = (sp.factor(I_y / I_x), sp.factor(J / (2 * (1 + sigma) * I_x)))
+    assert [sp.srepr(e) for e in ellipse_ratios()] == [sp.srepr(e) for e in expected]
