@@ -203,7 +203,7 @@ _ROWS += [
     _claim("2.8-a", "2.3", r"a = \frac{I_1}{I_2} \text{ measures the asymmetry of the cross-section}", lambda: I1 / I2,
           "the sentence after (2.8); I1, I2 the principal moments of (2.4)", "definition of a"),
     _claim("2.9", "2.3", r"\text{$\mathbf{d}_1$, $\mathbf{d}_2$ oriented so that $I_1$, $I_2$ are the larger and smaller bending stiffnesses: } 0 < a \leq 1",
-          lambda: sp.Le(a, 1), "I1 >= I2 > 0", "which director carries which stiffness"),
+          lambda: sp.Le(a, 1, evaluate=False), "I1 >= I2 > 0", "which director carries which stiffness"),
     _claim("2.9-circle", "2.3", r"\text{the scaled radius of circular cross-sections is then equal to } 2", lambda: sp.Integer(2),
           "circular section (2.5), scales (2.6)", "scaled radius of a circle"),
     _claim("2.8-b", "2.3", r"b \leftrightarrow \mu J \text{ (scaled torsional stiffness, Table 1); (2.10) at } A = B\text{: } b = \frac{1}{1 + \sigma}",
