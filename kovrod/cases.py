@@ -339,6 +339,17 @@ def catalogue() -> list[dict]:
 # ---------------------------------------------------------------- verification of the restrictions
 
 
+def _linear_solution(equations: list[sp.Expr], unknowns: list[sp.Symbol]) -> tuple[sp.Expr, ...]:
+    """The unique solution of linear ``equations``, equation ``i`` solved for unknown ``i`` alone: on flint
+    (:func:`kovrod.system.diagonal_solution`, canonical forms), else by sympy's ``linsolve``."""
+    from kovrod.system import diagonal_solution
+
+    found = diagonal_solution(equations, unknowns)
+    if found is None:
+        (found,) = sp.linsolve(equations, unknowns)
+    return tuple(found)
+
+
 def invariant_manifold_check(branch: int, a_value: sp.Expr = a, b_value: sp.Expr = b):
     """Decide that ``{k_j = 0, k_j' = 0}`` (``j = branch``: 1 or 2) is invariant for the rod ``(a, b)``.
 
@@ -352,7 +363,7 @@ def invariant_manifold_check(branch: int, a_value: sp.Expr = a, b_value: sp.Expr
 
     system = static_system(a_value, b_value)
     kj, force = {1: (k1, g2), 2: (k2, g1)}[branch]
-    ((force_value,),) = sp.linsolve([system.field[kj]], [force])
+    (force_value,) = _linear_solution([system.field[kj]], [force])
     on = {kj: sp.Integer(0), force: force_value}
     residual = (sp.diff(force - force_value, kj) * system.field[kj] +
                 sum(sp.diff(force - force_value, v) * f for v, f in system.field.items() if v != kj))
@@ -413,7 +424,7 @@ def goryachev_chaplygin_checks() -> list:
     a_value, b_value = analogy.stiffness((4, 4, 1))
     system = static_system(a_value, b_value)
     raw = sp.Add(*(d * f for d, f in zip(gradient(F_rod, system.variables), system.rhs)))
-    ((on_level,),) = sp.linsolve([casimirs(a_value, b_value)["m.g"]], [g1])
+    (on_level,) = _linear_solution([casimirs(a_value, b_value)["m.g"]], [g1])
     on = identity_check("conserved", ["Goryachev-Chaplygin"],
                         f"dF/ds = 0 on m.g = 0 for the rod ({a_value}, {b_value}), F = {F_rod}",
                         [raw.xreplace({g1: on_level})])
