@@ -49,8 +49,9 @@ def balance_equations(a: Param, b: Param) -> tuple[sp.Expr, ...]:
     Derived once per ``(a, b)`` (the System, the audit and the report read the same rows).
     """
     k, g = vec(K), vec(G)
-    moment = stiffness_matrix(a, b) * k
-    moment_rate = stiffness_matrix(a, b) * vec(DK)
+    stiffness = stiffness_matrix(a, b).diagonal()  # B k componentwise: B is diagonal
+    moment = vec([B * x for B, x in zip(stiffness, K)])
+    moment_rate = vec([B * x for B, x in zip(stiffness, DK)])
     force = transport(g, vec(DG), k)
     torque = transport(moment, moment_rate, k) + cross(E3, g)
     return tuple(sp.expand(e) for e in list(force) + list(torque))

@@ -86,11 +86,19 @@ def balance_equations(I: Spec = None, X: Spec = None) -> tuple[sp.Expr, ...]:
     return _balance_equations(moments(I), centre(X))
 
 
+def _principal(I: Sequence[sp.Expr], components: Sequence[sp.Expr]) -> sp.Matrix:
+    """``diag(I) v`` for the body components ``v`` (principal axes: the inertia is diagonal).
+
+    >>> _principal((1, 2, 3), KAPPA).T
+    Matrix([[kappa1, 2*kappa2, 3*kappa3]])
+    """
+    return vec([i * v for i, v in zip(I, components)])
+
+
 @cache
 def _balance_equations(I: tuple[sp.Expr, ...], X: tuple[sp.Expr, ...]) -> tuple[sp.Expr, ...]:
-    inertia = sp.diag(*I)
     k, g, x = vec(KAPPA), vec(GAMMA), vec(X)
-    momentum = transport(inertia * k, inertia * vec((dkappa1, dkappa2, dkappa3)), k) - x.cross(g)
+    momentum = transport(_principal(I, KAPPA), _principal(I, (dkappa1, dkappa2, dkappa3)), k) - x.cross(g)
     fixed = transport(g, vec((dgamma1, dgamma2, dgamma3)), k)
     return tuple(expanded(e) for e in list(momentum) + list(fixed))
 
@@ -132,12 +140,12 @@ def integrals(I: Spec = None, X: Spec = None) -> dict[str, sp.Expr]:
     >>> integrals((1, 1, 1), (0, 0, 1))["C2"]
     -gamma3 + kappa1**2/2 + kappa2**2/2 + kappa3**2/2
     """
-    inertia = sp.diag(*moments(I))
+    momentum = _principal(moments(I), KAPPA)
     k, g, x = vec(KAPPA), vec(GAMMA), vec(centre(X))
     return {
         "C1": expanded(g.dot(g)),
-        "C2": expanded((inertia * k).dot(k) / 2 - x.dot(g)),
-        "C3": expanded((inertia * k).dot(g)),
+        "C2": expanded(momentum.dot(k) / 2 - x.dot(g)),
+        "C3": expanded(momentum.dot(g)),
     }
 
 
@@ -261,8 +269,8 @@ def kovalevskaya_integral() -> sp.Expr:
     u, v = sp.symbols("u v")
     ansatz = (kappa1**2 - kappa2**2 + u * gamma1) ** 2 + (2 * kappa1 * kappa2 + v * gamma2) ** 2
     system = euler_poisson((2 * I3, 2 * I3, I3), (X1, 0, 0))
-    equations = _coefficient_equations(ansatz, system)
-    solutions = [s for s in _determined(equations, [u, v]) or [] if s.get(u, 0) != 0]  # the fixed ansatz: determined
+    polys, symbols = system.lie_coefficient_polys(ansatz, [u, v])  # the fixed ansatz: rational in plain symbols
+    solutions = [s for s in _determined_polys(polys, symbols, [u, v]) or [] if s.get(u, 0) != 0]  # and determined
     if len(solutions) != 1:
         raise RuntimeError(f"expected one non-trivial Kovalevskaya ansatz solution, got {solutions}")
     return sp.expand(ansatz.xreplace(solutions[0]))
@@ -282,7 +290,13 @@ def _determined(equations: Sequence[sp.Expr], unknowns: Sequence[sp.Symbol]) -> 
     if found is None or not found[1].is_constant():
         return None
     symbols = found[2]
-    polys = [fraction_in(e, symbols)[0] for e in equations]
+    return _determined_polys([fraction_in(e, symbols)[0] for e in equations], symbols, unknowns)
+
+
+def _determined_polys(polys: Sequence[Poly], symbols: Sequence[sp.Symbol], unknowns: Sequence[sp.Symbol]
+                      ) -> list[dict] | None:
+    """:func:`_determined` of equations given on flint, in a context whose variables are ``symbols`` (in
+    sympy's generator order; they include ``unknowns``)."""
     where = [symbols.index(x) for x in unknowns]
     linear = [p for p in polys if all(sum(int(exps[i]) for i in where) <= 1 for exps in p.monoms())]
     solution = affine_solution(linear, where)
