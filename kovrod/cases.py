@@ -32,7 +32,7 @@ import sympy as sp
 
 from kovrod.checks import Check
 from kovrod.params import fold
-from kovrod.poly import (NotRational, affine_solution, factor, factor_list, primitive_numerator, rational, rational_points,
+from kovrod.poly import (NotRational, affine_solution, expanded, factor, factor_list, primitive_numerator, rational, rational_points,
                          real_roots_between, to_flint, to_sympy, univariate)
 from kovrod.symbols import a, b
 
@@ -306,7 +306,7 @@ def _points(relations: Sequence[sp.Expr]) -> list[dict[sp.Symbol, sp.Expr]]:
     ([{a: 1/2, b: 1}], [])
     """
     try:
-        found = rational_points([to_flint(sp.expand(r), (a, b)) for r in relations])
+        found = rational_points([to_flint(expanded(r), (a, b)) for r in relations])
     except NotRational:
         found = None
     if found is not None and len(found) <= 1:
@@ -406,7 +406,7 @@ def goryachev_chaplygin_integral() -> tuple[sp.Expr, sp.Expr]:
     polys, symbols = state_coefficients(residual, unknowns)  # the fixed ansatz: rational, one solution
     values = affine_solution(polys, [symbols.index(x) for x in unknowns])
     solution = {x: value.expr(symbols) for x, value in zip(unknowns, values)}
-    return sp.expand(ansatz.xreplace(solution)), sp.expand(multiplier.xreplace(solution))
+    return expanded(ansatz.xreplace(solution)), expanded(multiplier.xreplace(solution))
 
 
 def goryachev_chaplygin_checks() -> list:
@@ -617,8 +617,8 @@ def steklov_check() -> Check:
     """
     from kovrod.twistless import branch_conditions
 
-    derived = {sp.expand(c) for c in convert(CASES["Steklov-Bobylev"]).curves}
-    lines = {sp.expand(_primitive(c)) for c in branch_conditions().values()}
+    derived = {expanded(c) for c in convert(CASES["Steklov-Bobylev"]).curves}
+    lines = {expanded(_primitive(c)) for c in branch_conditions().values()}
     claim = "the catalogue's lines (A = 2C, both orderings) = the twistless branch conditions"
     detail = f"catalogue {sorted(map(str, derived))}, twistless {sorted(map(str, lines))}"
     if derived == lines:

@@ -27,6 +27,7 @@ import sympy as sp
 from kovrod.checks import Check, identity_check
 from kovrod.frame import E3, cross, transport, vec
 from kovrod.params import Exact, Param, stiffness
+from kovrod.poly import expanded
 from kovrod.report import Query, Report
 from kovrod.symbols import DG, DK, DSTATE, G, K, STATE, g1, g2, g3, k1, k2, k3  # noqa: F401
 from kovrod.system import System, canonical, diagonal_solution, pushforward_residual
@@ -54,7 +55,7 @@ def balance_equations(a: Param, b: Param) -> tuple[sp.Expr, ...]:
     moment_rate = vec([B * x for B, x in zip(stiffness, DK)])
     force = transport(g, vec(DG), k)
     torque = transport(moment, moment_rate, k) + cross(E3, g)
-    return tuple(sp.expand(e) for e in list(force) + list(torque))
+    return tuple(expanded(e) for e in list(force) + list(torque))
 
 
 @cache
@@ -181,7 +182,7 @@ def audit_rows() -> list[Row]:
         if printed.lhs in STATE:
             solved = canonical(printed.lhs - derived / sp.diff(derived, printed.lhs))  # linear in it
             printed_side, derived_side = printed.rhs, solved
-            shown = sp.Eq(printed.lhs, sp.expand(solved), evaluate=False)  # shown, not decided
+            shown = sp.Eq(printed.lhs, expanded(solved), evaluate=False)  # shown, not decided
         else:
             residual = printed.lhs - printed.rhs
             (derivative,) = [x for x in DSTATE if residual.has(x)]
