@@ -133,7 +133,7 @@ class System:
 
         function = adopt(function, self, tuple(constants) + (self.independent,))
         explicit, *partials = gradient(function, (self.independent, *self.variables))
-        return sp.Add(explicit, *(d * f for d, f in zip(partials, self.rhs)))
+        return sp.Add(explicit, *(d * f for d, f in zip(partials, self.rhs) if d != 0))  # zero terms: the same sum
 
     def lie(self, function: sp.Expr | str, constants: Iterable[sp.Symbol] = ()) -> sp.Expr:
         """Lie derivative of ``function`` along the flow, in canonical form (see :meth:`rate`).
