@@ -86,19 +86,29 @@ class Analogy:
         """``lam`` in ``g = lam R gamma``: ``-s3 X_j / (alpha^2 I_p)``."""
         return -self.d3_sign * Xj / (time_scale**2 * moments(I)[self.d1])
 
+    def axes(self) -> tuple[tuple[int, int], ...]:
+        """The rows of :meth:`frame` as ``(body axis, sign)``: ``d_i = sign e_axis`` (a signed permutation).
+
+        >>> PAPER_31.axes()
+        ((2, 1), (0, -1), (1, -1))
+        """
+        return _axes(self)
+
     def change(self, I: Sequence[sp.Expr], Xj: sp.Expr, time_scale: sp.Expr = alpha) -> tuple[sp.Expr, ...]:
-        """The rod state ``(k, g)`` as expressions in the body state ``(kappa, gamma)``."""
-        R = self.frame()
-        k = R * sp.Matrix(KAPPA) / time_scale
-        g = self.force_scale(I, Xj, time_scale) * R * sp.Matrix(GAMMA)
-        return tuple(k) + tuple(g)
+        """The rod state ``(k, g)`` as expressions in the body state ``(kappa, gamma)``: ``k = R kappa / alpha``,
+        ``g = lam R gamma`` (``R`` a signed permutation: one term per component)."""
+        scale = self.force_scale(I, Xj, time_scale)
+        return (tuple(sign * KAPPA[axis] * (sp.S.One / time_scale) for axis, sign in self.axes())
+                + tuple(scale * sign * GAMMA[axis] for axis, sign in self.axes()))
 
     def inverse(self, I: Sequence[sp.Expr], Xj: sp.Expr, time_scale: sp.Expr = alpha) -> dict[sp.Symbol, sp.Expr]:
-        """The body state in terms of the rod state (a substitution for ``xreplace``)."""
-        R = self.frame()
-        kappa = time_scale * R.T * sp.Matrix(K)
-        gamma = R.T * sp.Matrix(G) / self.force_scale(I, Xj, time_scale)
-        return dict(zip(KAPPA + tuple(GAMMA), list(kappa) + list(gamma)))
+        """The body state in terms of the rod state (a substitution for ``xreplace``): ``kappa = alpha R^T k``,
+        ``gamma = R^T g / lam``."""
+        scale = self.force_scale(I, Xj, time_scale)
+        rows = {axis: (i, sign) for i, (axis, sign) in enumerate(self.axes())}
+        kappa = [time_scale * rows[j][1] * K[rows[j][0]] for j in range(3)]
+        gamma = [rows[j][1] * G[rows[j][0]] * (sp.S.One / scale) for j in range(3)]
+        return dict(zip(KAPPA + tuple(GAMMA), kappa + gamma))
 
     def centre_of_mass(self, Xj: sp.Expr) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
         """``X`` with only the ``centre`` coordinate non-zero."""
@@ -106,12 +116,20 @@ class Analogy:
 
     def label(self) -> str:
         """E.g. ``d3 = -e2, d1 = +e3, d2 = -e1``."""
-        R = self.frame()
-        parts = []
-        for name, row in zip(("d1", "d2", "d3"), (R.row(0), R.row(1), R.row(2))):
-            (axis,) = [i for i in range(3) if row[i] != 0]
-            parts.append(f"{name} = {'+' if row[axis] > 0 else '-'}e{axis + 1}")
+        parts = [f"{name} = {'+' if sign > 0 else '-'}e{axis + 1}"
+                 for name, (axis, sign) in zip(("d1", "d2", "d3"), self.axes())]
         return ", ".join(parts[2:] + parts[:2])
+
+
+@cache
+def _axes(analogy: Analogy) -> tuple[tuple[int, int], ...]:
+    """:meth:`Analogy.axes`, read off the frame once per map."""
+    R = analogy.frame()
+    found = []
+    for i in range(3):
+        (axis,) = [j for j in range(3) if R[i, j] != 0]
+        found.append((axis, int(R[i, axis])))
+    return tuple(found)
 
 
 # The paper's (3.1): X = (0, 1, 0), d1 = e3, d2 = -e1, d3 = -e2.

@@ -93,3 +93,17 @@ def test_rescaling_is_the_ratio_of_proportional_polynomials(irrational):
     found = rescaling(sp.expand(r * q), q)
     assert sp.simplify(found - r) == 0 and not found.has(k1, k2, g1)
     assert rescaling(sp.expand(r * q + k2), q) is None
+
+
+def test_change_and_inverse_are_the_frame_products():
+    """The signed-permutation form of the maps gives the trees of the products with the frame R."""
+    from kovrod.analogy import GAMMA, KAPPA, alpha, analogies
+    from kovrod.symbols import G, I1, I2, I3, K, X2
+
+    for analogy in analogies():
+        R = analogy.frame()
+        scale = analogy.force_scale((I1, I2, I3), X2, alpha)
+        change = tuple(R * sp.Matrix(KAPPA) / alpha) + tuple(scale * R * sp.Matrix(GAMMA))
+        inverse = list(alpha * R.T * sp.Matrix(K)) + list(R.T * sp.Matrix(G) / scale)
+        assert [sp.srepr(e) for e in analogy.change((I1, I2, I3), X2, alpha)] == [sp.srepr(e) for e in change]
+        assert [sp.srepr(e) for e in analogy.inverse((I1, I2, I3), X2, alpha).values()] == [sp.srepr(e) for e in inverse]
