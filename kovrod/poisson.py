@@ -177,10 +177,12 @@ def jacobi_check(a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = N
     """
     tensor = poisson_matrix(*stiffness(a, b))
     d = {(i, j): gradient(tensor[i, j], STATE) for i in range(6) for j in range(6)}  # sp.diff's trees
+    entries = tensor.tolist()
     residuals = []
     for i, j, k in itertools.combinations(range(6), 3):
-        residuals.append(sp.Add(*(tensor[l, i] * d[j, k][l] + tensor[l, j] * d[k, i][l] + tensor[l, k] * d[i, j][l]
-                                  for l in range(6))))
+        # One flat sum of the non-zero products: the tree of the sum over l of the three terms (Add drops zeros).
+        residuals.append(sp.Add(*(entries[l][p] * d[q, r][l] for l in range(6) for p, q, r in ((i, j, k), (j, k, i), (k, i, j))
+                                  if entries[l][p] != 0 and d[q, r][l] != 0)))
     return identity_check("jacobi", ["bracket"], "{x,{y,z}} + {y,{z,x}} + {z,{x,y}} = 0", residuals)
 
 
