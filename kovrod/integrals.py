@@ -72,7 +72,7 @@ def independence_check(functions: Mapping[str, sp.Expr], point: Mapping[sp.Symbo
         at_point = sp.Matrix([[sp.diff(f, x) for x in STATE] for f in adopted]).xreplace(point)
     if at_point.free_symbols:
         raise InputError(f"the point must fix every variable and parameter; free: {sorted(map(str, at_point.free_symbols))}")
-    rank = at_point.rank()
+    rank = _rank(at_point)
     full = rank == len(names)
     with mpmath.workdps(50):
         matrix = mpmath.matrix([[mpmath.mpf(sp.Rational(x).p) / sp.Rational(x).q for x in row]
@@ -88,6 +88,21 @@ def independence_check(functions: Mapping[str, sp.Expr], point: Mapping[sp.Symbo
         detail += " (a rank drop at one point does not decide dependence)"
     return Check("independent", names, f"{', '.join(names)} are functionally independent",
                  status, "symbolic", detail, witness=witness, numeric=numeric)
+
+
+def _rank(matrix: sp.Matrix) -> int:
+    """The rank of a matrix of rationals, on flint (``fmpq_mat``); of anything else, by sympy.
+
+    >>> _rank(sp.Matrix([[1, 2], [2, 4]])), _rank(sp.Matrix([[1, sp.sqrt(2)], [sp.sqrt(2), 2]]))
+    (1, 1)
+    """
+    import flint
+
+    from kovrod.poly import fmpq
+
+    if not all(isinstance(x, sp.Rational) for x in matrix):
+        return matrix.rank()
+    return flint.fmpq_mat(matrix.rows, matrix.cols, [fmpq(x) for x in matrix]).rank()
 
 
 def _jacobian_at(functions: Sequence[sp.Expr], point: Mapping[sp.Symbol, sp.Rational]) -> sp.Matrix | None:
