@@ -378,13 +378,35 @@ def audit_rows() -> list:
                           "quadratic integrals in kappa of the free top X = 0"))
     rows.append(_span_row("1.5", linear_integrals((I1, I1, I3), (0, 0, X3)),
                           euler_poisson((I1, I1, I3), (0, 0, X3)), "linear integrals of the Lagrange top"))
-    printed = expanded(CLAIMS["1.6"].expr)
+    printed = _expanded_real(CLAIMS["1.6"].expr)
     derived_16 = kovalevskaya_integral()
     row = compare("1.6", printed, derived_16.xreplace({I3: 1}), renaming="I3 = 1 (time unit); derived: X1 -> X1/I3")
     rows.append(Row("1.6", row.status, derived_16,
                     "the print takes I3 = 1: the derived integral has X1/I3 where the print has X1; "
                     "at I3 = 1 they are equal" if row.status == "equivalent-up-to" else row.difference, row.check))
     return rows
+
+
+def _expanded_real(expr: sp.Expr) -> sp.Expr:
+    """``sympy.expand(expr)`` for a polynomial with Gaussian rational coefficients whose expansion is real
+    (the print's (1.6), a product of conjugates), on flint: ``I`` as a variable reduced by ``I^2 = -1``;
+    anything else by ``poly.expanded``.
+
+    >>> x, y = sp.symbols("x y")
+    >>> _expanded_real((x + sp.I * y) * (x - sp.I * y)), _expanded_real(sp.I * x)
+    (x**2 + y**2, I*x)
+    """
+    unit = sp.Dummy("I")
+    found = fraction(expr.xreplace({sp.I: unit}))
+    if found is None or unit not in found[2] or not found[1].is_constant():
+        return expanded(expr)
+    numerator, denominator, symbols = found
+    i = symbols.index(unit)
+    square = numerator.context().gens()[i] ** 2 + 1
+    real = divmod(numerator, square)[1] / denominator  # the remainder: linear in I
+    if real.degrees()[i]:
+        return expanded(expr)
+    return to_sympy(real, symbols)
 
 
 def _span_row(number: str, basis: list[sp.Expr], system: System, what: str):

@@ -190,3 +190,12 @@ def test_irrational_moments_take_the_sympy_routes():
     (integral,) = linear_integrals(I, X)
     assert sp.simplify(integral / kappa3).is_number
     assert conservation_check("kappa3", integral, system).status == "proved"
+
+
+def test_real_expansion_on_flint_is_sympys():
+    """The printed (1.6), a product of complex conjugates, expands on flint to sympy's expanded tree."""
+    from kovrod.paper import CLAIMS
+    from kovrod.rigid import _expanded_real
+
+    printed = CLAIMS["1.6"].expr
+    assert sp.srepr(_expanded_real(printed)) == sp.srepr(sp.expand(printed))
