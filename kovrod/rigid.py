@@ -38,7 +38,7 @@ from kovrod.params import InputError, parameter
 from kovrod.symbols import (CENTRE, GAMMA, KAPPA, MOMENTS, I1, I2, I3, X1, X2, X3, dgamma1, dgamma2,  # noqa: F401
                             dgamma3, dkappa1, dkappa2, dkappa3, gamma1, gamma2, gamma3, kappa1, kappa2, kappa3)
 from kovrod.poly import (Fraction, Poly, affine_consistent, affine_solution, context, fraction, fraction_in,
-                         expanded, grouped, nullspace, to_sympy)
+                         expanded, grouped, nullspace, rational, reduced, to_sympy)
 from kovrod.system import System, canonical, diagonal_solution
 
 BODY_STATE = KAPPA + GAMMA
@@ -273,7 +273,29 @@ def kovalevskaya_integral() -> sp.Expr:
     solutions = [s for s in _determined_polys(polys, symbols, [u, v]) or [] if s.get(u, 0) != 0]  # and determined
     if len(solutions) != 1:
         raise RuntimeError(f"expected one non-trivial Kovalevskaya ansatz solution, got {solutions}")
-    return sp.expand(ansatz.xreplace(solutions[0]))
+    return _expanded_laurent(ansatz.xreplace(solutions[0]))
+
+
+def _expanded_laurent(expr: sp.Expr) -> sp.Expr:
+    """``sympy.expand(expr)`` for a rational function of plain symbols whose denominator in lowest terms is
+    a monomial (a polynomial with coefficients such as ``X1/I3``), on flint: the sum of the numerator's
+    terms, each divided by the monomial; anything else by ``sympy.expand``.
+
+    >>> x, y = sp.symbols("x y")
+    >>> _expanded_laurent((x + y / x) ** 2), _expanded_laurent(1 / (x + 1))
+    (x**2 + 2*y + y**2/x**2, 1/(x + 1))
+    """
+    found = fraction(expr)
+    if found is None:
+        return sp.expand(expr)
+    numerator, denominator, symbols = found
+    numerator, denominator = reduced(numerator, denominator)
+    terms = list(denominator.terms())
+    if len(terms) != 1:
+        return sp.expand(expr)
+    ((shift, scale),) = terms
+    return sp.Add(*(sp.Mul(rational(coeff / scale), *(x ** (int(e) - int(d)) for x, e, d in zip(symbols, exps, shift)))
+                    for exps, coeff in numerator.terms()))
 
 
 def _determined(equations: Sequence[sp.Expr], unknowns: Sequence[sp.Symbol]) -> list[dict] | None:

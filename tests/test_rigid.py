@@ -199,3 +199,15 @@ def test_real_expansion_on_flint_is_sympys():
 
     printed = CLAIMS["1.6"].expr
     assert sp.srepr(_expanded_real(printed)) == sp.srepr(sp.expand(printed))
+
+
+def test_laurent_expansion_on_flint_is_sympys():
+    """Kovalevskaya's integral (coefficients X1/I3) and other sums over monomial denominators expand on
+    flint to sympy's expanded trees."""
+    from kovrod.rigid import _expanded_laurent
+
+    x, y = sp.symbols("x y")
+    ratio = X1 / I3
+    ansatz = (kappa1**2 - kappa2**2 + ratio * gamma1) ** 2 + (2 * kappa1 * kappa2 + ratio * gamma2) ** 2
+    for expr in (ansatz, 3 * (x / 2 + y) ** 3 / (4 * x**2 * y), -(x - 1) ** 2 / (2 * x), 1 / (x + 1)):
+        assert sp.srepr(_expanded_laurent(expr)) == sp.srepr(sp.expand(expr))
