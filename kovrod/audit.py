@@ -33,7 +33,7 @@ import sympy as sp
 
 from kovrod.checks import Check, identity_check
 from kovrod.report import Equation, Query, Report, Step, Table
-from kovrod.poly import factor
+from kovrod.poly import expanded, factor
 from kovrod.system import canonical
 
 RowStatus = Literal["agrees", "differs", "equivalent-up-to", "not-checked"]
@@ -102,7 +102,7 @@ def describe_difference(printed: Any, derived: Any) -> str:
         if ratio is not None and ratio.is_number:
             parts.append(f"{label}factor: printed = {ratio} * (derived)")
             continue
-        flipped = [t for t in sp.Add.make_args(sp.expand(x))
+        flipped = [t for t in sp.Add.make_args(expanded(x))
                    if delta.free_symbols <= t.free_symbols and canonical(2 * t - delta) == 0]
         if flipped:
             parts.append(f"{label}sign of the term {flipped[0]}: printed +({flipped[0]}), derived -({flipped[0]})")
