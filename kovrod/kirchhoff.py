@@ -64,11 +64,9 @@ def _static(a: Param, b: Param) -> System:
     if (a, b) != symbolic:  # derived once for symbolic (a, b), then specialised exactly
         return _static(*symbolic).subs(dict(zip(symbolic, (a, b))))
     equations = balance_equations(a, b)
-    # Moment rows hold dk (diagonal stiffness), force rows dg: one rate per row, solved on flint.
+    # Moment rows hold dk (diagonal stiffness), force rows dg: one rate per row, solved on flint (the
+    # canonical forms of linsolve's solution; a and b are symbols here).
     rhs = diagonal_solution(equations[3:] + equations[:3], DSTATE)
-    if rhs is None:
-        (solution,) = sp.linsolve(list(equations), list(DSTATE))
-        rhs = tuple(canonical(x) for x in solution)
     return System(STATE, rhs, (a, b), name="static Kirchhoff rod")
 
 

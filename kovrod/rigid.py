@@ -270,7 +270,7 @@ def kovalevskaya_integral() -> sp.Expr:
     ansatz = (kappa1**2 - kappa2**2 + u * gamma1) ** 2 + (2 * kappa1 * kappa2 + v * gamma2) ** 2
     system = euler_poisson((2 * I3, 2 * I3, I3), (X1, 0, 0))
     polys, symbols = system.lie_coefficient_polys(ansatz, [u, v])  # the fixed ansatz: rational in plain symbols
-    solutions = [s for s in _determined_polys(polys, symbols, [u, v]) or [] if s.get(u, 0) != 0]  # and determined
+    solutions = [s for s in _determined(polys, symbols, [u, v]) or [] if s.get(u, 0) != 0]  # and determined
     if len(solutions) != 1:
         raise RuntimeError(f"expected one non-trivial Kovalevskaya ansatz solution, got {solutions}")
     return _expanded_laurent(ansatz.xreplace(solutions[0]))
@@ -298,27 +298,18 @@ def _expanded_laurent(expr: sp.Expr) -> sp.Expr:
                     for exps, coeff in numerator.terms()))
 
 
-def _determined(equations: Sequence[sp.Expr], unknowns: Sequence[sp.Symbol]) -> list[dict] | None:
-    """All solutions of polynomial ``equations`` when those affine in ``unknowns`` fix them: the unique
+def _determined(polys: Sequence[Poly], symbols: Sequence[sp.Symbol], unknowns: Sequence[sp.Symbol]) -> list[dict] | None:
+    """All solutions of polynomial equations when those affine in ``unknowns`` fix them: the unique
     solution of that linear subsystem (on flint, for generic parameters) if it solves every equation
     (then ``[solution]``, in canonical form), else ``[]``; ``None`` when the linear subsystem does not
-    fix the unknowns (or the equations are not polynomial in plain symbols).
+    fix the unknowns.  The equations are ``polys`` in a context whose variables are ``symbols`` (in sympy's
+    generator order; they include ``unknowns``).
 
     >>> x, y, p = sp.symbols("x y p")
-    >>> _determined([p * x - 1, x * y - y**2, x - y], [x, y]), _determined([p * x - 1, x * y - y, x - y], [x, y])
+    >>> X, Y, P = context(("x0", "x1", "x2")).gens()
+    >>> _determined([P * X - 1, X * Y - Y**2, X - Y], (x, y, p), [x, y]), _determined([P * X - 1, X * Y - Y, X - Y], (x, y, p), [x, y])
     ([{x: 1/p, y: 1/p}], [])
     """
-    found = fraction(sp.Add(*equations, *unknowns, evaluate=False))
-    if found is None or not found[1].is_constant():
-        return None
-    symbols = found[2]
-    return _determined_polys([fraction_in(e, symbols)[0] for e in equations], symbols, unknowns)
-
-
-def _determined_polys(polys: Sequence[Poly], symbols: Sequence[sp.Symbol], unknowns: Sequence[sp.Symbol]
-                      ) -> list[dict] | None:
-    """:func:`_determined` of equations given on flint, in a context whose variables are ``symbols`` (in
-    sympy's generator order; they include ``unknowns``)."""
     where = [symbols.index(x) for x in unknowns]
     linear = [p for p in polys if all(sum(int(exps[i]) for i in where) <= 1 for exps in p.monoms())]
     solution = affine_solution(linear, where)

@@ -119,6 +119,14 @@ def _kovalevskaya_equations():
     return ansatz, _coefficient_equations(ansatz, euler_poisson((2 * I3, 2 * I3, I3), (X1, 0, 0))), [u, v]
 
 
+def _on_flint(equations, unknowns):
+    """The equations as flint polynomials and the context's symbols, as :func:`kovrod.rigid._determined` takes them."""
+    from kovrod.poly import fraction, fraction_in
+
+    symbols = fraction(sp.Add(*equations, *unknowns, evaluate=False))[2]
+    return [fraction_in(e, symbols)[0] for e in equations], symbols
+
+
 def test_kovalevskaya_ansatz_solved_as_sympy_solves_it():
     """The linear subsystem solved on flint gives sympy's ``solve`` solutions, the same trees, and the
     same integral."""
@@ -126,7 +134,7 @@ def test_kovalevskaya_ansatz_solved_as_sympy_solves_it():
 
     ansatz, equations, unknowns = _kovalevskaya_equations()
     expected = sp.solve(equations, unknowns, dict=True, check=False, simplify=False)
-    assert sp.srepr(_determined(equations, unknowns)) == sp.srepr(expected)
+    assert sp.srepr(_determined(*_on_flint(equations, unknowns), unknowns)) == sp.srepr(expected)
     assert sp.srepr(kovalevskaya_integral()) == sp.srepr(sp.expand(ansatz.xreplace(expected[0])))
 
 
@@ -136,8 +144,8 @@ def test_determined_refuses_an_undetermined_or_inconsistent_system():
 
     ansatz, equations, (u, v) = _kovalevskaya_equations()
     linear = [e for e in equations if sp.Poly(e, u, v).total_degree() <= 1]
-    assert _determined(linear[:1], [u, v]) is None
-    assert _determined(linear + [u**2 - v], [u, v]) == []
+    assert _determined(*_on_flint(linear[:1], [u, v]), [u, v]) is None
+    assert _determined(*_on_flint(linear + [u**2 - v], [u, v]), [u, v]) == []
     assert sp.solve(linear + [u**2 - v], [u, v], dict=True) == []
 
 
