@@ -27,9 +27,10 @@ import sympy as sp
 from kovrod.checks import Check, identity_check
 from kovrod.frame import E3, cross, transport, vec
 from kovrod.params import Exact, Param, stiffness
+from kovrod.poly import expanded
 from kovrod.report import Query, Report
 from kovrod.symbols import DG, DK, DSTATE, G, K, STATE, g1, g2, g3, k1, k2, k3  # noqa: F401
-from kovrod.system import System, canonical, pushforward_residual
+from kovrod.system import System, canonical, diagonal_solution, pushforward_residual
 
 if TYPE_CHECKING:
     from kovrod.audit import Row
@@ -49,11 +50,12 @@ def balance_equations(a: Param, b: Param) -> tuple[sp.Expr, ...]:
     Derived once per ``(a, b)`` (the System, the audit and the report read the same rows).
     """
     k, g = vec(K), vec(G)
-    moment = stiffness_matrix(a, b) * k
-    moment_rate = stiffness_matrix(a, b) * vec(DK)
+    stiffness = stiffness_matrix(a, b).diagonal()  # B k componentwise: B is diagonal
+    moment = vec([B * x for B, x in zip(stiffness, K)])
+    moment_rate = vec([B * x for B, x in zip(stiffness, DK)])
     force = transport(g, vec(DG), k)
     torque = transport(moment, moment_rate, k) + cross(E3, g)
-    return tuple(sp.expand(e) for e in list(force) + list(torque))
+    return tuple(expanded(e) for e in list(force) + list(torque))
 
 
 @cache
@@ -61,8 +63,11 @@ def _static(a: Param, b: Param) -> System:
     symbolic = stiffness()
     if (a, b) != symbolic:  # derived once for symbolic (a, b), then specialised exactly
         return _static(*symbolic).subs(dict(zip(symbolic, (a, b))))
-    (solution,) = sp.linsolve(list(balance_equations(a, b)), list(DSTATE))
-    return System(STATE, tuple(canonical(x) for x in solution), (a, b), name="static Kirchhoff rod")
+    equations = balance_equations(a, b)
+    # Moment rows hold dk (diagonal stiffness), force rows dg: one rate per row, solved on flint (the
+    # canonical forms of linsolve's solution; a and b are symbols here).
+    rhs = diagonal_solution(equations[3:] + equations[:3], DSTATE)
+    return System(STATE, rhs, (a, b), name="static Kirchhoff rod")
 
 
 def static_system(a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = None) -> System:
@@ -175,7 +180,7 @@ def audit_rows() -> list[Row]:
         if printed.lhs in STATE:
             solved = canonical(printed.lhs - derived / sp.diff(derived, printed.lhs))  # linear in it
             printed_side, derived_side = printed.rhs, solved
-            shown = sp.Eq(printed.lhs, sp.expand(solved), evaluate=False)  # shown, not decided
+            shown = sp.Eq(printed.lhs, expanded(solved), evaluate=False)  # shown, not decided
         else:
             residual = printed.lhs - printed.rhs
             (derivative,) = [x for x in DSTATE if residual.has(x)]

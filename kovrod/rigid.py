@@ -37,9 +37,9 @@ from kovrod.frame import transport, vec
 from kovrod.params import InputError, parameter
 from kovrod.symbols import (CENTRE, GAMMA, KAPPA, MOMENTS, I1, I2, I3, X1, X2, X3, dgamma1, dgamma2,  # noqa: F401
                             dgamma3, dkappa1, dkappa2, dkappa3, gamma1, gamma2, gamma3, kappa1, kappa2, kappa3)
-from kovrod.poly import (Fraction, Poly, affine_consistent, affine_solution, context, fraction, fraction_in, from_fraction,
-                         expanded, grouped, nullspace, to_sympy)
-from kovrod.system import System, canonical
+from kovrod.poly import (Fraction, Poly, affine_consistent, affine_solution, context, fraction, fraction_in,
+                         expanded, grouped, nullspace, rational, reduced, to_sympy)
+from kovrod.system import System, canonical, diagonal_solution
 
 BODY_STATE = KAPPA + GAMMA
 
@@ -86,11 +86,19 @@ def balance_equations(I: Spec = None, X: Spec = None) -> tuple[sp.Expr, ...]:
     return _balance_equations(moments(I), centre(X))
 
 
+def _principal(I: Sequence[sp.Expr], components: Sequence[sp.Expr]) -> sp.Matrix:
+    """``diag(I) v`` for the body components ``v`` (principal axes: the inertia is diagonal).
+
+    >>> _principal((1, 2, 3), KAPPA).T
+    Matrix([[kappa1, 2*kappa2, 3*kappa3]])
+    """
+    return vec([i * v for i, v in zip(I, components)])
+
+
 @cache
 def _balance_equations(I: tuple[sp.Expr, ...], X: tuple[sp.Expr, ...]) -> tuple[sp.Expr, ...]:
-    inertia = sp.diag(*I)
     k, g, x = vec(KAPPA), vec(GAMMA), vec(X)
-    momentum = transport(inertia * k, inertia * vec((dkappa1, dkappa2, dkappa3)), k) - x.cross(g)
+    momentum = transport(_principal(I, KAPPA), _principal(I, (dkappa1, dkappa2, dkappa3)), k) - x.cross(g)
     fixed = transport(g, vec((dgamma1, dgamma2, dgamma3)), k)
     return tuple(expanded(e) for e in list(momentum) + list(fixed))
 
@@ -99,7 +107,7 @@ def _balance_equations(I: tuple[sp.Expr, ...], X: tuple[sp.Expr, ...]) -> tuple[
 def _euler_poisson(I: tuple[sp.Expr, ...], X: tuple[sp.Expr, ...]) -> System:
     equations = balance_equations(I, X)
     rates = (dkappa1, dkappa2, dkappa3, dgamma1, dgamma2, dgamma3)
-    rhs = _diagonal_solution(equations, rates)
+    rhs = diagonal_solution(equations, rates)
     if rhs is None:
         (solution,) = sp.linsolve(list(equations), list(rates))
         rhs = tuple(canonical(x) for x in solution)
@@ -107,33 +115,6 @@ def _euler_poisson(I: tuple[sp.Expr, ...], X: tuple[sp.Expr, ...]) -> System:
     parameters = tuple(p for p in MOMENTS + CENTRE if p in free)
     parameters += tuple(sorted(free - set(parameters), key=str))
     return System(BODY_STATE, rhs, parameters, name="Euler-Poisson heavy top", independent=sp.Symbol("t", real=True))
-
-
-def _diagonal_solution(equations: Sequence[sp.Expr], rates: Sequence[sp.Symbol]) -> tuple[sp.Expr, ...] | None:
-    """The rates solving the balance laws, in canonical form, solved on flint.
-
-    Equation ``i`` holds rate ``i`` alone, with a coefficient free of the state (a moment, or 1):
-    principal axes make the inertia diagonal.  ``None`` when that is not so, or when the moments
-    or the centre are not rational in plain symbols (sympy's ``linsolve`` then solves).
-
-    >>> _diagonal_solution(balance_equations((2, 2, 1), (1, 0, 0)), (dkappa1, dkappa2, dkappa3, dgamma1, dgamma2, dgamma3))[:3]
-    (kappa2*kappa3/2, -gamma3/2 - kappa1*kappa3/2, gamma2)
-    """
-    found = fraction(sp.Add(*equations, *rates, evaluate=False))
-    if found is None:
-        return None
-    symbols = found[2]
-    gens = found[0].context().gens()
-    solution = []
-    for equation, rate in zip(equations, rates):
-        numerator, _ = fraction_in(equation, symbols)
-        index = symbols.index(rate)
-        coefficient = numerator.derivative(index)
-        rest = numerator - coefficient * gens[index]
-        if not coefficient or any(p.derivative(symbols.index(x)) for p in (coefficient, rest) for x in rates):
-            return None  # not one rate per law with a state-free coefficient: linsolve decides
-        solution.append(from_fraction(-rest, coefficient, symbols))
-    return tuple(solution)
 
 
 def euler_poisson(I: Spec = None, X: Spec = None) -> System:
@@ -159,12 +140,12 @@ def integrals(I: Spec = None, X: Spec = None) -> dict[str, sp.Expr]:
     >>> integrals((1, 1, 1), (0, 0, 1))["C2"]
     -gamma3 + kappa1**2/2 + kappa2**2/2 + kappa3**2/2
     """
-    inertia = sp.diag(*moments(I))
+    momentum = _principal(moments(I), KAPPA)
     k, g, x = vec(KAPPA), vec(GAMMA), vec(centre(X))
     return {
         "C1": expanded(g.dot(g)),
-        "C2": expanded((inertia * k).dot(k) / 2 - x.dot(g)),
-        "C3": expanded((inertia * k).dot(g)),
+        "C2": expanded(momentum.dot(k) / 2 - x.dot(g)),
+        "C3": expanded(momentum.dot(g)),
     }
 
 
@@ -288,28 +269,47 @@ def kovalevskaya_integral() -> sp.Expr:
     u, v = sp.symbols("u v")
     ansatz = (kappa1**2 - kappa2**2 + u * gamma1) ** 2 + (2 * kappa1 * kappa2 + v * gamma2) ** 2
     system = euler_poisson((2 * I3, 2 * I3, I3), (X1, 0, 0))
-    equations = _coefficient_equations(ansatz, system)
-    solutions = [s for s in _determined(equations, [u, v]) or [] if s.get(u, 0) != 0]  # the fixed ansatz: determined
+    polys, symbols = system.lie_coefficient_polys(ansatz, [u, v])  # the fixed ansatz: rational in plain symbols
+    solutions = [s for s in _determined(polys, symbols, [u, v]) or [] if s.get(u, 0) != 0]  # and determined
     if len(solutions) != 1:
         raise RuntimeError(f"expected one non-trivial Kovalevskaya ansatz solution, got {solutions}")
-    return sp.expand(ansatz.xreplace(solutions[0]))
+    return _expanded_laurent(ansatz.xreplace(solutions[0]))
 
 
-def _determined(equations: Sequence[sp.Expr], unknowns: Sequence[sp.Symbol]) -> list[dict] | None:
-    """All solutions of polynomial ``equations`` when those affine in ``unknowns`` fix them: the unique
+def _expanded_laurent(expr: sp.Expr) -> sp.Expr:
+    """``sympy.expand(expr)`` for a rational function of plain symbols whose denominator in lowest terms is
+    a monomial (a polynomial with coefficients such as ``X1/I3``), on flint: the sum of the numerator's
+    terms, each divided by the monomial; anything else by ``sympy.expand``.
+
+    >>> x, y = sp.symbols("x y")
+    >>> _expanded_laurent((x + y / x) ** 2), _expanded_laurent(1 / (x + 1))
+    (x**2 + 2*y + y**2/x**2, 1/(x + 1))
+    """
+    found = fraction(expr)
+    if found is None:
+        return sp.expand(expr)
+    numerator, denominator, symbols = found
+    numerator, denominator = reduced(numerator, denominator)
+    terms = list(denominator.terms())
+    if len(terms) != 1:
+        return sp.expand(expr)
+    ((shift, scale),) = terms
+    return sp.Add(*(sp.Mul(rational(coeff / scale), *(x ** (int(e) - int(d)) for x, e, d in zip(symbols, exps, shift)))
+                    for exps, coeff in numerator.terms()))
+
+
+def _determined(polys: Sequence[Poly], symbols: Sequence[sp.Symbol], unknowns: Sequence[sp.Symbol]) -> list[dict] | None:
+    """All solutions of polynomial equations when those affine in ``unknowns`` fix them: the unique
     solution of that linear subsystem (on flint, for generic parameters) if it solves every equation
     (then ``[solution]``, in canonical form), else ``[]``; ``None`` when the linear subsystem does not
-    fix the unknowns (or the equations are not polynomial in plain symbols).
+    fix the unknowns.  The equations are ``polys`` in a context whose variables are ``symbols`` (in sympy's
+    generator order; they include ``unknowns``).
 
     >>> x, y, p = sp.symbols("x y p")
-    >>> _determined([p * x - 1, x * y - y**2, x - y], [x, y]), _determined([p * x - 1, x * y - y, x - y], [x, y])
+    >>> X, Y, P = context(("x0", "x1", "x2")).gens()
+    >>> _determined([P * X - 1, X * Y - Y**2, X - Y], (x, y, p), [x, y]), _determined([P * X - 1, X * Y - Y, X - Y], (x, y, p), [x, y])
     ([{x: 1/p, y: 1/p}], [])
     """
-    found = fraction(sp.Add(*equations, *unknowns, evaluate=False))
-    if found is None or not found[1].is_constant():
-        return None
-    symbols = found[2]
-    polys = [fraction_in(e, symbols)[0] for e in equations]
     where = [symbols.index(x) for x in unknowns]
     linear = [p for p in polys if all(sum(int(exps[i]) for i in where) <= 1 for exps in p.monoms())]
     solution = affine_solution(linear, where)
@@ -391,13 +391,35 @@ def audit_rows() -> list:
                           "quadratic integrals in kappa of the free top X = 0"))
     rows.append(_span_row("1.5", linear_integrals((I1, I1, I3), (0, 0, X3)),
                           euler_poisson((I1, I1, I3), (0, 0, X3)), "linear integrals of the Lagrange top"))
-    printed = expanded(CLAIMS["1.6"].expr)
+    printed = _expanded_real(CLAIMS["1.6"].expr)
     derived_16 = kovalevskaya_integral()
     row = compare("1.6", printed, derived_16.xreplace({I3: 1}), renaming="I3 = 1 (time unit); derived: X1 -> X1/I3")
     rows.append(Row("1.6", row.status, derived_16,
                     "the print takes I3 = 1: the derived integral has X1/I3 where the print has X1; "
                     "at I3 = 1 they are equal" if row.status == "equivalent-up-to" else row.difference, row.check))
     return rows
+
+
+def _expanded_real(expr: sp.Expr) -> sp.Expr:
+    """``sympy.expand(expr)`` for a polynomial with Gaussian rational coefficients whose expansion is real
+    (the print's (1.6), a product of conjugates), on flint: ``I`` as a variable reduced by ``I^2 = -1``;
+    anything else by ``poly.expanded``.
+
+    >>> x, y = sp.symbols("x y")
+    >>> _expanded_real((x + sp.I * y) * (x - sp.I * y)), _expanded_real(sp.I * x)
+    (x**2 + y**2, I*x)
+    """
+    unit = sp.Dummy("I")
+    found = fraction(expr.xreplace({sp.I: unit}))
+    if found is None or unit not in found[2] or not found[1].is_constant():
+        return expanded(expr)
+    numerator, denominator, symbols = found
+    i = symbols.index(unit)
+    square = numerator.context().gens()[i] ** 2 + 1
+    real = divmod(numerator, square)[1] / denominator  # the remainder: linear in I
+    if real.degrees()[i]:
+        return expanded(expr)
+    return to_sympy(real, symbols)
 
 
 def _span_row(number: str, basis: list[sp.Expr], system: System, what: str):

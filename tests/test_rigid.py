@@ -99,15 +99,16 @@ def test_bad_input():
 @pytest.mark.parametrize("I, X", [(None, None), ((I1, I1, I3), (0, 0, X3)), (("1/2", 3, 2), (1, "2/3", 0))])
 def test_rates_solved_on_flint_are_linsolves(I, X):
     """The Euler-Poisson rates from the diagonal flint solve equal sympy's linsolve, in canonical form."""
-    from kovrod.rigid import _diagonal_solution, balance_equations
+    from kovrod.rigid import balance_equations
+    from kovrod.system import diagonal_solution
     from kovrod.symbols import dgamma1, dgamma2, dgamma3, dkappa1, dkappa2, dkappa3
     from kovrod.system import canonical
 
     rates = (dkappa1, dkappa2, dkappa3, dgamma1, dgamma2, dgamma3)
     equations = balance_equations(I, X)
     (solution,) = sp.linsolve(list(equations), list(rates))
-    assert [sp.srepr(e) for e in _diagonal_solution(equations, rates)] == [sp.srepr(canonical(e)) for e in solution]
-    assert _diagonal_solution([dkappa1 + dkappa2, dkappa2], rates[:2]) is None  # not one rate per law
+    assert [sp.srepr(e) for e in diagonal_solution(equations, rates)] == [sp.srepr(canonical(e)) for e in solution]
+    assert diagonal_solution([dkappa1 + dkappa2, dkappa2], rates[:2]) is None  # not one rate per law
 
 
 def _kovalevskaya_equations():
@@ -118,6 +119,14 @@ def _kovalevskaya_equations():
     return ansatz, _coefficient_equations(ansatz, euler_poisson((2 * I3, 2 * I3, I3), (X1, 0, 0))), [u, v]
 
 
+def _on_flint(equations, unknowns):
+    """The equations as flint polynomials and the context's symbols, as :func:`kovrod.rigid._determined` takes them."""
+    from kovrod.poly import fraction, fraction_in
+
+    symbols = fraction(sp.Add(*equations, *unknowns, evaluate=False))[2]
+    return [fraction_in(e, symbols)[0] for e in equations], symbols
+
+
 def test_kovalevskaya_ansatz_solved_as_sympy_solves_it():
     """The linear subsystem solved on flint gives sympy's ``solve`` solutions, the same trees, and the
     same integral."""
@@ -125,7 +134,7 @@ def test_kovalevskaya_ansatz_solved_as_sympy_solves_it():
 
     ansatz, equations, unknowns = _kovalevskaya_equations()
     expected = sp.solve(equations, unknowns, dict=True, check=False, simplify=False)
-    assert sp.srepr(_determined(equations, unknowns)) == sp.srepr(expected)
+    assert sp.srepr(_determined(*_on_flint(equations, unknowns), unknowns)) == sp.srepr(expected)
     assert sp.srepr(kovalevskaya_integral()) == sp.srepr(sp.expand(ansatz.xreplace(expected[0])))
 
 
@@ -135,8 +144,8 @@ def test_determined_refuses_an_undetermined_or_inconsistent_system():
 
     ansatz, equations, (u, v) = _kovalevskaya_equations()
     linear = [e for e in equations if sp.Poly(e, u, v).total_degree() <= 1]
-    assert _determined(linear[:1], [u, v]) is None
-    assert _determined(linear + [u**2 - v], [u, v]) == []
+    assert _determined(*_on_flint(linear[:1], [u, v]), [u, v]) is None
+    assert _determined(*_on_flint(linear + [u**2 - v], [u, v]), [u, v]) == []
     assert sp.solve(linear + [u**2 - v], [u, v], dict=True) == []
 
 
@@ -175,12 +184,13 @@ def test_irrational_moments_take_the_sympy_routes():
     linear integrals from integral_basis (the flint routes decline).  Checked independently: the rates
     solve the balance laws, and the Lagrange top's kappa3 (equal moments sqrt(I1)) is its only linear
     integral, conserved along the flow."""
-    from kovrod.rigid import _diagonal_solution, balance_equations
+    from kovrod.rigid import balance_equations
+    from kovrod.system import diagonal_solution
     from kovrod.symbols import dgamma1, dgamma2, dgamma3, dkappa1, dkappa2, dkappa3
 
     rates = (dkappa1, dkappa2, dkappa3, dgamma1, dgamma2, dgamma3)
     I, X = (sp.sqrt(I1), sp.sqrt(I1), 1), (0, 0, X3)
-    assert _diagonal_solution(balance_equations(I, X), rates) is None
+    assert diagonal_solution(balance_equations(I, X), rates) is None
     system = euler_poisson(I, X)
     assert system.lie_coefficient_polys(kappa3, []) is None
     values = dict(zip(rates, system.rhs))
@@ -188,3 +198,24 @@ def test_irrational_moments_take_the_sympy_routes():
     (integral,) = linear_integrals(I, X)
     assert sp.simplify(integral / kappa3).is_number
     assert conservation_check("kappa3", integral, system).status == "proved"
+
+
+def test_real_expansion_on_flint_is_sympys():
+    """The printed (1.6), a product of complex conjugates, expands on flint to sympy's expanded tree."""
+    from kovrod.paper import CLAIMS
+    from kovrod.rigid import _expanded_real
+
+    printed = CLAIMS["1.6"].expr
+    assert sp.srepr(_expanded_real(printed)) == sp.srepr(sp.expand(printed))
+
+
+def test_laurent_expansion_on_flint_is_sympys():
+    """Kovalevskaya's integral (coefficients X1/I3) and other sums over monomial denominators expand on
+    flint to sympy's expanded trees."""
+    from kovrod.rigid import _expanded_laurent
+
+    x, y = sp.symbols("x y")
+    ratio = X1 / I3
+    ansatz = (kappa1**2 - kappa2**2 + ratio * gamma1) ** 2 + (2 * kappa1 * kappa2 + ratio * gamma2) ** 2
+    for expr in (ansatz, 3 * (x / 2 + y) ** 3 / (4 * x**2 * y), -(x - 1) ** 2 / (2 * x), 1 / (x + 1)):
+        assert sp.srepr(_expanded_laurent(expr)) == sp.srepr(sp.expand(expr))
