@@ -254,7 +254,7 @@ def _measure(residuals: Sequence[sp.Expr], expect_zero: bool, dps: int, points: 
     with mpmath.workdps(dps + 10):
         # Every top-level term is evaluated: the residual is their sum and the sum of their
         # absolute values is the scale of the cancellation.
-        symbols, evaluate = _evaluator(residuals, terms)
+        symbols, evaluate = _evaluator(terms)
         drawn = [x for x in symbols if x not in fixed]
         tolerance = mpmath.mpf(10) ** (-(dps // 2))
         relative_worst = mpmath.mpf(-1)
@@ -349,29 +349,36 @@ def _run(program: list[tuple], env: Mapping[sp.Symbol, Any]) -> list[Any]:
     return values
 
 
-def _evaluator(residuals: Sequence[sp.Expr], terms: list[list[sp.Expr]]
+def _evaluator(terms: list[list[sp.Expr]], symbols: Sequence[sp.Symbol] | None = None
                ) -> tuple[list[sp.Symbol], Callable[[Sequence[Any]], list[list[Any]]]]:
-    """The free symbols of ``residuals`` (by name, as :func:`_free` orders them) and a function of their
-    values returning the nested list of evaluated ``terms`` (the residuals' top-level terms).
+    """The symbols and a function of their values returning the nested list of evaluated ``terms``.
 
-    Runs the expression trees as a straight-line program (:func:`_compile`; much cheaper than
-    compiling with lambdify for one-off evaluations), whose symbol steps are the free symbols;
-    falls back to ``lambdify(modules="mpmath")`` for functions it does not know.
+    ``symbols`` are the arguments in order; without them, the free symbols of the terms by name (as
+    :func:`_free` orders them), read off the compiled program.  Runs the expression trees as a
+    straight-line program (:func:`_compile`; much cheaper than compiling with lambdify for one-off
+    evaluations); falls back to ``lambdify(modules="mpmath")`` for functions it does not know.
+
+    >>> x, y = sp.symbols("x y")
+    >>> names, evaluate = _evaluator([[x * y, 2 * x], [y]])
+    >>> tuple(names), tuple(float(v) for v in evaluate([3, 5])[0])
+    ((x, y), (15.0, 6.0))
     """
     compiled = _compile(terms)
     if compiled is not None:
         program, rows = compiled
-        symbols = sorted({operand for operation, operand in program if operation == _SYMBOL}, key=lambda x: x.name)
-        if len({x.name for x in symbols}) != len(symbols):  # two symbols of one name: _free's order
-            symbols = _free(residuals)
+        if symbols is None:
+            symbols = sorted({operand for operation, operand in program if operation == _SYMBOL}, key=lambda x: x.name)
+            if len({x.name for x in symbols}) != len(symbols):  # two symbols of one name: _free's order
+                symbols = _free(t for row in terms for t in row)
+        names = list(symbols)
 
         def direct(values: Sequence[Any]) -> list[list[Any]]:
-            steps = _run(program, dict(zip(symbols, values)))
+            steps = _run(program, dict(zip(names, values)))
             return [[steps[i] for i in row] for row in rows]
-        return symbols, direct
-    symbols = _free(residuals)
-    function = sp.lambdify(symbols, terms, modules="mpmath", docstring_limit=0)
-    return symbols, lambda values: function(*values)
+        return names, direct
+    names = _free(t for row in terms for t in row) if symbols is None else list(symbols)
+    function = sp.lambdify(names, terms, modules="mpmath", docstring_limit=0)
+    return names, lambda values: function(*values)
 
 
 def _vanishes(residual: sp.Expr) -> bool:

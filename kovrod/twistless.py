@@ -884,8 +884,8 @@ def _periodic_residual(branch: str, kind: str, numbers: dict[sp.Symbol, sp.Ratio
     field = static_system(a_, b_).rhs
     with mpmath.workdps(dps + 10):
         # Straight-line mpmath programs (kovrod.checks): (state, its gradient) of (k, k'); (flow, integrals) of the state.
-        lifted = _evaluator([k, dk], [state, [g for pair in rates for g in pair]])
-        balance = _evaluator(K + G, [list(field), [f - v for f, v in zip(functions, values)]])
+        _, lifted = _evaluator([state, [g for pair in rates for g in pair]], [k, dk])
+        _, balance = _evaluator([list(field), [f - v for f, v in zip(functions, values)]], K + G)
         amplitude, rate, modulus = (mpmath.mpmathify(sp.N(x, dps + 10)) for x in (family["A"], numbers[omega], numbers[m]))
         wide = 3 * (mpmath.mp.prec + 20)  # the central differences' working precision (see _central_differences)
         with mpmath.workprec(wide + 10):

@@ -14,6 +14,12 @@ written as sympy writes it); the changes of the random witness points that follo
 A third rewrite followed deliberate changes: the heavy top's conservation checks differentiate in its
 own time t (they said d/ds) and name the printed equation without doubled parentheses (``eq. 1.3``, was
 ``(1.3)``); their subjects, claims and the witness numbers that the new seeds give changed, nothing else.
+In the same rewrite, three witnesses were made cheaper on purpose and only their noise digits moved
+(each field listed and inspected; every verdict and ``agrees`` flag is unchanged): the periodic
+twistless solutions (k, k', k'' by central differences of three ``ellipfun`` values, not three
+``mpmath.diff`` calls), the homoclinic checks and row (4.6) (the orbit differentiated in z = exp(mu s)
+on flint, guarded by a test against sympy's diff), and the travelling wave's ``on_curve`` and
+``off_curve`` residuals (the closed form evaluated without lambdify).
 Both runs are repeated here with sympy's integers on flint (the default when python-flint is
 installed) and on plain Python integers, so neither the engine nor the ground types may change a
 single field.
