@@ -2,8 +2,10 @@
 
 import pytest
 import sympy as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
-from kovrod.system import System, canonical, monomials_of, pushforward_residual
+from kovrod.system import System, canonical, diff, monomials_of, pushforward_residual
 
 x, y, p = sp.symbols("x y p")
 
@@ -116,3 +118,39 @@ def test_gradient_is_sympy_diff():
 
     f = (x - p * y) ** 3 / (y + 1)
     assert gradient(f, (x, y, p)) == tuple(sp.diff(f, v) for v in (x, y, p))
+
+
+_X, _Y = sp.Symbol("x"), sp.Symbol("y", positive=True)
+_LEAVES = st.sampled_from([_X, _Y, sp.Integer(2), sp.Rational(-1, 3), sp.Integer(-1)])
+
+
+@st.composite
+def _expressions(draw, depth=3):
+    """Sums, products, powers (integer, rational, symbolic exponents) and functions of x and a positive y."""
+    if depth == 0:
+        return draw(_LEAVES)
+    kind = draw(st.sampled_from(("leaf", "add", "mul", "pow", "function")))
+    if kind == "leaf":
+        return draw(_LEAVES)
+    if kind in ("add", "mul"):
+        parts = draw(st.lists(_expressions(depth=depth - 1), min_size=2, max_size=3))
+        return sp.Add(*parts) if kind == "add" else sp.Mul(*parts)
+    if kind == "pow":
+        exponent = draw(st.sampled_from([sp.Integer(2), sp.Integer(-1), sp.Integer(3), sp.Rational(1, 2), _Y]))
+        return sp.Pow(draw(_expressions(depth=depth - 1)), exponent)
+    return draw(st.sampled_from([sp.sin, sp.exp, sp.sech]))(draw(_expressions(depth=depth - 1)))
+
+
+@settings(max_examples=200, deadline=None)
+@given(_expressions())
+def test_diff_builds_the_very_tree_of_sympy_diff(expr):
+    for x in (_X, _Y):
+        assert sp.srepr(diff(expr, x)) == sp.srepr(sp.diff(expr, x))
+
+
+def test_diff_of_the_unexpanded_kovalevskaya_integral_is_sympys():
+    from kovrod.integrals import kovalevskaya_candidates
+    from kovrod.symbols import STATE
+
+    c4 = kovalevskaya_candidates()["C4"]
+    assert all(sp.srepr(diff(c4, x)) == sp.srepr(sp.diff(c4, x)) for x in STATE)
