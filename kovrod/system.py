@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
-from functools import lru_cache, reduce
+from functools import lru_cache
 
 import sympy as sp
 
@@ -70,9 +70,9 @@ def diff(expr: sp.Expr, x: sp.Symbol) -> sp.Expr:
 
     sympy's power rule is ``b**e * (de * log(b) + db * e / b)``: it builds ``log(b)`` (and asks its
     assumptions about ``b``) even for a constant exponent, where ``de = 0`` makes the term vanish.  Here
-    that zero term is skipped, and every other node is left to ``sp.diff``; the products are formed in
-    sympy's order, so the result is the very tree ``sp.diff`` returns (tests/test_system.py compares
-    them by ``srepr``), about 6x faster on the unexpanded Kovalevskaya integral.
+    that zero term is skipped, and every other node is left to ``sp.diff``; sums and products are
+    formed as sympy forms them, so the result is the very tree ``sp.diff`` returns
+    (tests/test_system.py compares them by ``srepr``), about 6x faster on the unexpanded C4.
 
     >>> x, y = sp.symbols("x y")
     >>> diff((x * y - 1)**2 + sp.sin(x), x)
@@ -84,13 +84,10 @@ def diff(expr: sp.Expr, x: sp.Symbol) -> sp.Expr:
         return sp.S.One
     if expr.is_Add:
         return sp.Add(*(diff(term, x) for term in expr.args))
-    if expr.is_Mul:
-        args, terms = list(expr.args), []
-        for i, arg in enumerate(args):
-            rate = diff(arg, x)
-            if rate:
-                terms.append(reduce(lambda u, v: u * v, args[:i] + [rate] + args[i + 1:], sp.S.One))
-        return sp.Add.fromiter(terms)
+    if expr.is_Mul:  # sympy's Leibniz rule (Mul._eval_derivative_n_times): one product per factor
+        args = list(expr.args)
+        return sp.Add(*(sp.Mul(*args[:i], rate, *args[i + 1:]) for i, rate in enumerate(diff(arg, x) for arg in args)
+                        if rate))
     if expr.is_Pow and x not in expr.exp.free_symbols:
         return expr * (diff(expr.base, x) * expr.exp / expr.base)
     return sp.diff(expr, x)

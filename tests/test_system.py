@@ -141,9 +141,10 @@ def _expressions(draw, depth=3):
     return draw(st.sampled_from([sp.sin, sp.exp, sp.sech]))(draw(_expressions(depth=depth - 1)))
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=500, deadline=None)
 @given(_expressions())
 def test_diff_builds_the_very_tree_of_sympy_diff(expr):
+    """Unflattened products too (sp.Mul of three factors keeps 2*(x + y) undistributed)."""
     for x in (_X, _Y):
         assert sp.srepr(diff(expr, x)) == sp.srepr(sp.diff(expr, x))
 
