@@ -64,6 +64,9 @@ _GREEK = {"phi": r"\varphi", "tau": r"\tau", "lam": r"\lambda", "mu": r"\mu", "c
           "sigma": r"\sigma", "kappa": r"\kappa", "gamma": r"\gamma", "alpha": r"\alpha", "rho": r"\rho",
           "omega": r"\omega", "theta": r"\theta", "lambda": r"\lambda", "nu": r"\nu",
           "epsilon": r"\epsilon", "delta": r"\delta", "psi": r"\psi", "xi": r"\xi", "eta": r"\eta", "beta": r"\beta"}
+# Symbols that stand for a function value in a polynomial comparison (the twist equation (4.2) is
+# compared in sine = sin(phi), cosine = cos(phi)): typeset as the value they stand for.
+_STANDINS = {"sine": r"\sin\varphi\,", "cosine": r"\cos\varphi\,"}  # a thin space: cos(phi) k, not cos(phi k)
 _FUNCTIONS = {"sqrt", "sech", "cosh", "sinh", "tanh", "cos", "sin", "tan", "exp", "ln", "log", "cn", "dn", "sn",
               "Re", "Im", "det", "div", "mod"}
 _UNICODE = {"φ": r"\varphi", "π": r"\pi", "λ": r"\lambda", "μ": r"\mu", "τ": r"\tau", "χ": r"\chi", "κ": r"\kappa",
@@ -82,7 +85,9 @@ def _derivative_name(symbol: sp.Symbol) -> str | None:
 
 
 def _symbol_tex(name: str) -> str:
-    """``k1`` -> ``k_{1}``, ``phi`` -> ``\\varphi``, ``v_k1`` -> ``v_{k1}``."""
+    """``k1`` -> ``k_{1}``, ``phi`` -> ``\\varphi``, ``v_k1`` -> ``v_{k1}``, ``sine`` -> ``\\sin\\varphi``."""
+    if name in _STANDINS:
+        return _STANDINS[name]
     match = re.fullmatch(r"([A-Za-z]+?)(\d*)((?:_[A-Za-z0-9]+)*)", name)
     if match is None:
         return sp.latex(sp.Symbol(name))
@@ -97,7 +102,8 @@ def tex(expr: Any, **settings: Any) -> str:
     """LaTeX of a sympy expression (see the module docstring for the conventions; ``settings`` go to sympy's printer)."""
     expr = sp.sympify(expr)
     names = {x: name for x in expr.free_symbols if (name := _derivative_name(x)) is not None}
-    names.update({x: _symbol_tex(x.name) for x in expr.free_symbols if x not in names and x.name in _GREEK})
+    names.update({x: _symbol_tex(x.name) for x in expr.free_symbols
+                  if x not in names and (x.name in _GREEK or x.name in _STANDINS)})
     return _Printer({"symbol_names": names, **settings}).doprint(expr)
 
 
@@ -150,7 +156,7 @@ def _word_kind(word: str) -> str:
     if base != word or "~" in base:
         return "strong" if re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*~?\d*", base) and len(base.rstrip("~0123456789")) <= 3 \
             else "text"
-    if base in _GREEK or base in _FUNCTIONS or base[0] in _UNICODE:
+    if base in _GREEK or base in _FUNCTIONS or base in _STANDINS or base[0] in _UNICODE:
         return "strong"
     if (greek := re.fullmatch(r"([A-Za-z]+)(\d+|_[A-Za-z0-9]+)", base)) and greek.group(1) in _GREEK:
         return "strong"  # gamma2, kappa3, epsilon_ijl
@@ -166,7 +172,9 @@ def _word_tex(word: str) -> str:
     base = word.rstrip("'")
     tilde = "~" in base
     name, _, index = base.partition("~")
-    if name in _FUNCTIONS:
+    if name in _STANDINS:
+        body = _STANDINS[name]
+    elif name in _FUNCTIONS:
         body = {"sqrt": r"\sqrt"}.get(name, rf"\operatorname{{{name}}}")
     elif name[0] in _UNICODE:
         body = _UNICODE[name[0]] + name[1:]

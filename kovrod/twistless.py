@@ -1061,7 +1061,7 @@ def constants_check(branch: str, a_value: Exact | sp.Expr | None = None, b_value
     """Count the free constants of the branch's solutions, by exact ranks at a rational point.
 
     The lift ``(k, k', tau, T) -> (k1, ..., g3)`` has rank 4, so the twistless
-    solutions fill a 4-dimensional invariant set: a 3-parameter family of orbits
+    solutions fill a 4-dimensional invariant set: a three-parameter family of orbits
     ``(tau, T, E)`` plus the shift ``s0`` along each.  The map
     ``(tau, T, E) -> (H, |g|^2, m.g)`` has rank 3: the three constants are the
     values of the three classical integrals.  ``at`` overrides coordinates of
@@ -1078,7 +1078,7 @@ def constants_check(branch: str, a_value: Exact | sp.Expr | None = None, b_value
     value_rank = _rank_at(list(integral_values(branch, a_, b_).values()), (tau, T, E), point)
     # Full ranks at one point prove the generic ranks; a drop at one point decides nothing.
     status = "proved" if (lift_rank, value_rank) == (4, 3) else "undecided"
-    return Check("count", [branch], "the twistless solutions form a 3-parameter family of orbits (tau, T, E) plus the "
+    return Check("count", [branch], "the twistless solutions form a three-parameter family of orbits (tau, T, E) plus the "
                  "shift s0, and (tau, T, E) are equivalent to the values of H, |g|^2, m.g",
                  status, "symbolic", f"rank of the lift map {lift_rank} (of 4), of the integral values {value_rank} (of 3)",
                  witness={str(x): str(v) for x, v in sorted(point.items(), key=lambda kv: kv[0].name)},

@@ -217,6 +217,9 @@ def test_written_derivatives_brackets_and_products_are_mathematics():
         r"the force balance is $\frac{d}{d\chi} \tilde{g} = 0$ (space vector)"
     assert prose("dF/ds = 0 on m.g = 0") == r"$\frac{dF}{ds} = 0$ on $m \cdot g = 0$"
     assert prose("dC4/ds = 0 along the rod") == r"$\frac{dC_{4}}{ds} = 0$ along the rod"  # an indexed quantity
+    # the stand-ins of (4.2)'s comparison are typeset as the values they stand for
+    assert prose("witness cosine = 20/29, sine = 21/29") == r"witness $\cos\varphi\, = 20 / 29$, $\sin\varphi\, = 21 / 29$"
+    assert tex(sp.Symbol("cosine") * sp.Symbol("k")) == r"\cos\varphi\, k"
     assert prose("(d_i')_t = (d_i_t)': k_t - w_s") == "$(d_{i}')_{t} = (d_{i, t})'$: $k_{t} - w_{s}$"
     assert prose("[v]' = [v'] + k x [v]") == r"$[v]' = [v'] + k \times [v]$"
     assert prose("top's C2 = (I3*alpha**2) * (3.3a) under s = alpha t") == \

@@ -19,7 +19,9 @@ In the same rewrite, three witnesses were made cheaper on purpose and only their
 twistless solutions (k, k', k'' by central differences of three ``ellipfun`` values, not three
 ``mpmath.diff`` calls), the homoclinic checks and row (4.6) (the orbit differentiated in z = exp(mu s)
 on flint, guarded by a test against sympy's diff), and the travelling wave's ``on_curve`` and
-``off_curve`` residuals (the closed form evaluated without lambdify).
+``off_curve`` residuals (the closed form evaluated without lambdify).  One wording changed with them:
+the twistless count check's "a three-parameter family" (it said "3-parameter", which the LaTeX export
+set as mathematics).
 Both runs are repeated here with sympy's integers on flint (the default when python-flint is
 installed) and on plain Python integers, so neither the engine nor the ground types may change a
 single field.
