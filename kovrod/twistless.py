@@ -29,7 +29,7 @@ derivatives, ``tau`` the torsion (= ``k3``), ``T`` the integration constant of
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from collections.abc import Callable, Iterable, Sequence
 from functools import cache, cached_property
 
@@ -1119,7 +1119,7 @@ def _branch_block(name: str, a_: Param, b_: Param):
     point = branch_point(name, a_, b_)
     block["applies"] = point is not None
     if point is None:
-        control = lift_check(name, a_, b_)
+        control = replace(lift_check(name, a_, b_), role="negative control")  # off the branch it must fail
         derivation.text += f"\n(a, b) = ({a_}, {b_}) is not on this branch: the condition is {condition_here} != 0."
         derivation.checks.append(control)
         block["checks"] = [first, control]

@@ -346,3 +346,13 @@ def test_the_orbits_flint_derivatives_are_sympys(branch):
     for order, rate in enumerate(rates):
         oracle = _exponential_form(sp.diff(curve, s, order), mu)
         assert sp.cancel(sp.together(rate - oracle)) == 0
+
+
+def test_off_a_branch_the_lift_is_a_negative_control_refuted_as_designed():
+    from kovrod.checks import outcome
+    from kovrod.report import Query
+
+    report = tw.report(Query(a=sp.Rational(1, 2), b=sp.Integer(1), c=None, weight=None, budget=None))
+    (control,) = [c for c in report.data["normal"]["checks"] if c.subjects == ("normal", "static")]
+    assert outcome(control) == "negative control refuted as designed"
+    assert all(outcome(c) != "refuted claim" for step in report.steps for c in step.checks)
