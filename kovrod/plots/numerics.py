@@ -41,6 +41,7 @@ def work_precision_figure(rows: Sequence[Mapping[str, Any]], path: str | Path | 
     (below the reference's own digits) is drawn at 1e-60.  Returns the matplotlib figure; saves it to ``path``.
     """
     import matplotlib.pyplot as plt
+    from matplotlib.ticker import LogLocator, MaxNLocator, NullFormatter
 
     measured = [r for r in rows if not str(r["problem"]).startswith(("T1", "setup"))]
     problems = list(dict.fromkeys(r["problem"] for r in measured))
@@ -59,7 +60,14 @@ def work_precision_figure(rows: Sequence[Mapping[str, Any]], path: str | Path | 
             ax.set_ylabel("max error")
             ax.set_title(problem, fontsize=10)
             ax.grid(True, which="major", alpha=0.3)
-        axes[line][0].legend(fontsize=7)
+            # An axis within a decade or two gets every tick from 2 to 9 times a decade labelled by
+            # matplotlib, and the labels overlap: labels at 1, 2, 3 and 5 times the decades only.
+            # Within one decade LogLocator falls back to linear ticks, every one labelled: four at most there.
+            low, high = ax.get_xlim()
+            ax.xaxis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 3.0, 5.0)) if high > 10 * low
+                                       else MaxNLocator(4))
+            ax.xaxis.set_minor_formatter(NullFormatter())
+        axes[line][0].legend(fontsize=7, loc="best")
     figure.tight_layout()
     if path is not None:
         figure.savefig(path, dpi=90)
