@@ -456,7 +456,8 @@ def _parser() -> argparse.ArgumentParser:
                         help="heyoka's batch integrator, the built-in Taylor method, or auto: heyoka when installed")
     parser.add_argument("--backend", choices=BACKENDS, default="local")
     parser.add_argument("--scheduler", metavar="ADDRESS", help="a dask scheduler address (implies --backend dask)")
-    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    parser.add_argument("--no-progress", action="store_true",
+                        help="no progress bar (there is none either when standard error is not a terminal)")
     parser.add_argument("--out", required=True, metavar="FILE", help="the .npz file to write")
     return parser
 
@@ -498,7 +499,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         backend = "dask" if args.scheduler else args.backend
         start = time.perf_counter()
         result = chaos_map(spec, args.out, backend=backend, workers=workers, scheduler=args.scheduler,
-                           progress=not args.no_progress)
+                           progress=not args.no_progress and sys.stderr.isatty())  # logs get no bar
     except InputError as error:
         print(f"{prog}: error: {error}", file=sys.stderr)
         return 2
