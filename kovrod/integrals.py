@@ -67,13 +67,13 @@ def independence_check(functions: Mapping[str, sp.Expr], point: Mapping[sp.Symbo
     names = list(functions)
     adopted = [adopt(f, static_system()) for f in functions.values()]
     point = adopt_point(point, static_system())
-    at_point = _jacobian_at(adopted, point)
+    at_point = jacobian_at(adopted, point)
     if at_point is None:
         at_point = sp.Matrix([[sp.diff(f, x) for x in STATE] for f in adopted]).xreplace(point)
     if at_point.free_symbols:
         raise InputError(f"the point must fix every variable and parameter; free: {sorted(map(str, at_point.free_symbols))}")
-    rank = _rank(at_point)
-    full = rank == len(names)
+    found = rank(at_point)
+    full = found == len(names)
     with mpmath.workdps(50):
         matrix = mpmath.matrix([[mpmath.mpf(sp.Rational(x).p) / sp.Rational(x).q for x in row]
                                 for row in at_point.tolist()])
@@ -83,17 +83,17 @@ def independence_check(functions: Mapping[str, sp.Expr], point: Mapping[sp.Symbo
     witness = {str(x): str(v) for x, v in sorted(point.items(), key=lambda kv: kv[0].name)}
     # Full rank at one point proves independence; a rank drop at one point refutes nothing.
     status = "proved" if full else "undecided"
-    detail = f"the gradients have rank {rank} of {len(names)} at the point"
+    detail = f"the gradients have rank {found} of {len(names)} at the point"
     if not full:
         detail += " (a rank drop at one point does not decide dependence)"
     return Check("independent", names, f"{', '.join(names)} are functionally independent",
                  status, "symbolic", detail, witness=witness, numeric=numeric)
 
 
-def _rank(matrix: sp.Matrix) -> int:
+def rank(matrix: sp.Matrix) -> int:
     """The rank of a matrix of rationals, on flint (``fmpq_mat``); of anything else, by sympy.
 
-    >>> _rank(sp.Matrix([[1, 2], [2, 4]])), _rank(sp.Matrix([[1, sp.sqrt(2)], [sp.sqrt(2), 2]]))
+    >>> rank(sp.Matrix([[1, 2], [2, 4]])), rank(sp.Matrix([[1, sp.sqrt(2)], [sp.sqrt(2), 2]]))
     (1, 1)
     """
     import flint
@@ -105,32 +105,38 @@ def _rank(matrix: sp.Matrix) -> int:
     return flint.fmpq_mat(matrix.rows, matrix.cols, [fmpq(x) for x in matrix]).rank()
 
 
-def _jacobian_at(functions: Sequence[sp.Expr], point: Mapping[sp.Symbol, sp.Rational]) -> sp.Matrix | None:
-    """The Jacobian of polynomial ``functions`` with respect to the state, at an exact ``point`` fixing all
-    their symbols: derivatives and values on flint; ``None`` otherwise (sympy then differentiates).
+def jacobian_at(functions: Sequence[sp.Expr], point: Mapping[sp.Symbol, sp.Rational],
+                variables: Sequence[sp.Symbol] = STATE) -> sp.Matrix | None:
+    """The Jacobian of rational ``functions`` with respect to ``variables`` (the state by default), at an
+    exact ``point`` fixing all their symbols: values and derivatives on flint (the quotient rule at the
+    point); ``None`` otherwise (sympy then differentiates).
 
     >>> from kovrod.symbols import k1, k2
-    >>> _jacobian_at([k1**2 * k2], {k1: sp.Integer(2), k2: sp.Integer(3)})
+    >>> jacobian_at([k1**2 * k2], {k1: sp.Integer(2), k2: sp.Integer(3)})
     Matrix([[12, 4, 0, 0, 0, 0]])
+    >>> jacobian_at([k1 / k2], {k1: sp.Integer(2), k2: sp.Integer(4)}, (k1, k2))
+    Matrix([[1/4, -1/8]])
     """
-    from kovrod.poly import NotRational, fmpq, plain_symbols, rational, to_flint
+    from kovrod.poly import NotRational, fmpq, fraction_in, plain_symbols, rational
 
     found = [plain_symbols(f) for f in functions]
     if (any(s is None or not s <= set(point) for s in found) or len({x.name for x in point}) != len(point)
             or not all(isinstance(v, sp.Rational) for v in point.values())):
         return None
     symbols = tuple(point)
+    at = [fmpq(point[x]) for x in symbols]
     try:
-        polys = [to_flint(f, symbols) for f in functions]
-    except NotRational:
+        fractions = [fraction_in(f, symbols) for f in functions]
+    except (NotRational, ZeroDivisionError):
         return None
-    values = {x.name: fmpq(v) for x, v in point.items()}
-
-    def entry(p, x: sp.Symbol) -> sp.Rational:
-        at = p.derivative(symbols.index(x)).subs(values) if x in point else None
-        return rational(at.leading_coefficient()) if at else sp.Integer(0)
-
-    return sp.Matrix([[entry(p, x) for x in STATE] for p in polys])
+    rows = []
+    for num, den in fractions:
+        value, scale = num(*at), den(*at)
+        if scale == 0:
+            return None
+        rows.append([rational((num.derivative(symbols.index(x))(*at) * scale - value * den.derivative(symbols.index(x))(*at))
+                              / scale**2) if x in point else sp.Integer(0) for x in variables])
+    return sp.Matrix(rows)
 
 
 def conservation_conditions(
@@ -325,6 +331,8 @@ __all__ = [
     "conservation_conditions",
     "independence_check",
     "involution_check",
+    "jacobian_at",
     "kovalevskaya_candidates",
+    "rank",
     "report",
 ]

@@ -35,13 +35,12 @@ from functools import cache, cached_property
 
 from typing import TYPE_CHECKING
 
-import flint
 import sympy as sp
 
 from kovrod.checks import Check, Numeric, _evaluator, identity_check
 from kovrod.kirchhoff import static_system
 from kovrod.params import Exact, InputError, Param, exact, stiffness
-from kovrod.poly import (Fraction, NotRational, Poly, affine_solution, context, factor, fmpq, fraction, fraction_in,
+from kovrod.poly import (Fraction, NotRational, Poly, affine_solution, context, factor, fraction, fraction_in,
                          from_fraction, generator_order, substitute)
 from kovrod.rod import exact_parameters
 from kovrod.symbols import G, K, a, b, g1, g2, g3, k3
@@ -1042,20 +1041,6 @@ def departure_prediction(digits: float, rate: float, threshold: float = 1e-3) ->
 # ---------------------------------------------------------------- counting constants
 
 
-def _rank_at(functions: Sequence[sp.Expr], variables: Sequence[sp.Symbol], point: dict[sp.Symbol, sp.Rational]) -> int:
-    """The exact rank of the Jacobian matrix of rational ``functions`` in ``variables`` at a rational ``point``
-    that gives every free symbol (on flint: the quotient rule evaluated at the point)."""
-    symbols = tuple(sorted(point, key=str))
-    at = [fmpq(point[x]) for x in symbols]
-    rows = []
-    for function in functions:
-        num, den = fraction_in(function, symbols)
-        value, scale = num(*at), den(*at)
-        rows.append([(num.derivative(i)(*at) * scale - value * den.derivative(i)(*at)) / scale**2
-                     for i in (symbols.index(x) for x in variables)])
-    return flint.fmpq_mat(rows).rank()
-
-
 def constants_check(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None,
                     sample_a: Exact = "3/5", at: dict[sp.Symbol, Exact] | None = None) -> Check:
     """Count the free constants of the branch's solutions, by exact ranks at a rational point.
@@ -1074,8 +1059,13 @@ def constants_check(branch: str, a_value: Exact | sp.Expr | None = None, b_value
     point = {a: exact(sample_a)} if a_.free_symbols else {}
     point.update({k: sp.Rational(3, 2), dk: sp.Rational(1, 3), tau: sp.Rational(1, 2), T: sp.Integer(2), E: sp.Rational(1, 5)})
     point.update({x: exact(v) for x, v in (at or {}).items()})
-    lift_rank = _rank_at(list(lift(branch, a_, b_).values()), (k, dk, tau, T), point)
-    value_rank = _rank_at(list(integral_values(branch, a_, b_).values()), (tau, T, E), point)
+    from kovrod.integrals import jacobian_at, rank
+
+    jacobians = [jacobian_at(list(lift(branch, a_, b_).values()), point, (k, dk, tau, T)),
+                 jacobian_at(list(integral_values(branch, a_, b_).values()), point, (tau, T, E))]
+    if any(j is None for j in jacobians):
+        raise ArithmeticError(f"the lift or the integral values are not rational functions fixed by {point}")
+    lift_rank, value_rank = map(rank, jacobians)
     # Full ranks at one point prove the generic ranks; a drop at one point decides nothing.
     status = "proved" if (lift_rank, value_rank) == (4, 3) else "undecided"
     return Check("count", [branch], "the twistless solutions form a three-parameter family of orbits (tau, T, E) plus the "

@@ -104,10 +104,22 @@ def test_conditions_by_elimination_are_the_groebner_ones(where, which):
 def test_jacobian_on_flint_is_sympys():
     """The gradients at an exact point, from flint, equal sympy's diff + xreplace entry for entry; a
     point that leaves a symbol free is left to sympy (None)."""
-    from kovrod.integrals import _GENERIC_STATE, _jacobian_at, kovalevskaya_candidates
+    from kovrod.integrals import _GENERIC_STATE, jacobian_at, kovalevskaya_candidates
 
     functions = list(kovalevskaya_candidates().values()) + [a * k1**2 * g3 - b * k3 / 7]
     point = {**_GENERIC_STATE, a: sp.Rational(1, 2), b: sp.Integer(3)}
     expected = sp.Matrix([[sp.diff(f, x) for x in STATE] for f in functions]).xreplace(point)
-    assert _jacobian_at(functions, point).tolist() == expected.tolist()
-    assert _jacobian_at(functions, _GENERIC_STATE) is None
+    assert jacobian_at(functions, point).tolist() == expected.tolist()
+    assert jacobian_at(functions, _GENERIC_STATE) is None
+
+
+def test_jacobian_at_a_point_of_rational_functions_is_sympys():
+    """The quotient rule at the point (twistless counts its constants with it) against sympy's diff."""
+    from kovrod.integrals import jacobian_at
+    from kovrod.symbols import a, g1, k1, k2
+
+    functions = [k1 / (a * k2) + g1**2, (k1 - g1) / (1 + k2**2)]
+    variables = (k1, k2, g1)
+    point = {k1: sp.Rational(3, 2), k2: sp.Rational(-1, 3), g1: sp.Integer(2), a: sp.Rational(5, 7)}
+    expected = sp.Matrix([[sp.diff(f, x) for x in variables] for f in functions]).xreplace(point)
+    assert jacobian_at(functions, point, variables) == expected
