@@ -33,7 +33,7 @@ if TYPE_CHECKING:
     from kovrod.checks import Check
     from kovrod.numeric import Solution
     from kovrod.report import Report
-    from kovrod.shape import Rod as Shape
+    from kovrod.shape import RodShape
     from kovrod.system import System
 
 
@@ -343,42 +343,56 @@ class Orbit:
         precision = "double precision" if self.dps is None else f"{self.dps} digits"
         return f"<Orbit of {self.rod!r} over s in [0, {self.s_end}], {precision}, {self.solution.steps} steps>"
 
-    def twist(self, s: np.ndarray) -> np.ndarray:
-        """``k(s)`` in body components at any arc lengths, from the integrator's own solution (dense output)."""
+    def twist(self, s: Any) -> np.ndarray:
+        """``k(s)`` in body components at any arc lengths, from the integrator's own solution (dense output).
+
+        At the orbit's precision: float64 for a double orbit; for a ``dps``-digit orbit the arc lengths are
+        taken exactly (``mpf``, ints, strings such as ``"1/10"``) and ``k`` is an object array of ``mpf``.
+        """
+        import mpmath
         import numpy as np
 
-        from kovrod.numeric import integrate
+        from kovrod.numeric import exact_mpf, integrate
 
-        s = np.asarray(s, dtype=float)
-        order = np.argsort(s)
         options = {k: v for k, v in self.options.items() if k in ("tol", "method", "max_steps", "time_budget")}
-        start = _doubles(self.x0)
-        solution = integrate(self.rod.system, start, float(s[order][-1]), s_eval=s[order], **options)
-        out = np.empty((len(s), 3))
-        out[order] = np.asarray(solution.x, dtype=float)[:, :3]
+        if self.dps is None:
+            s, start = np.asarray(s, dtype=float), _doubles(self.x0)
+        else:
+            with mpmath.workdps(self.dps):
+                s = np.array([exact_mpf(v, "an arc length") for v in np.ravel(np.asarray(s, dtype=object))],
+                             dtype=object)
+            start = list(self.x0)
+        order = np.argsort(s)
+        solution = integrate(self.rod.system, start, s[order][-1], s_eval=list(s[order]), dps=self.dps, **options)
+        out = np.empty((len(s), 3), dtype=s.dtype)
+        out[order] = np.asarray(solution.x, dtype=s.dtype)[:, :3]
         return out
 
-    def shape(self, spacing: float | None = None) -> Shape:
-        """Centreline and material frame, placed with the (constant) force along ``+z``.
+    def shape(self, spacing: float | None = None) -> RodShape:
+        """Centreline and material frame, placed with the (constant) force along ``+z``, at the orbit's precision.
 
         The frame is integrated by fourth-order Magnus steps whose Gauss-point
         twists come from the orbit's integrator (not an interpolation between
         samples), so the shape converges at the Magnus order 4 in ``spacing``
-        (default: the orbit's output spacing).
+        (default: the orbit's output spacing).  A ``dps``-digit orbit gives a
+        ``dps``-digit shape (mpmath Magnus steps; ``RodShape.dps`` says so), a
+        double orbit a float64 one.
         """
+        import mpmath
         import numpy as np
 
-        from kovrod.shape import Rod as Shape
-        from kovrod.shape import align, grid, reconstruct
+        from kovrod.numeric import exact_mpf
+        from kovrod.params import exact
+        from kovrod.shape import grid, reconstruct
 
-        end = float(self.s_end)
-        arcs = grid(0.0, end, spacing or end / 200)
-        built = reconstruct(self.twist, arcs)
-        force_body = np.asarray(_doubles(self.x0)[3:])
-        force = built.frames[0].T @ force_body
-        size = np.linalg.norm(force)
-        turn = np.eye(3) if size == 0 else align(force / size, np.array([0.0, 0.0, 1.0]))
-        return Shape(built.s, built.frames @ turn.T, built.centreline @ turn.T)
-
+        arcs = grid(0.0, float(self.s_end), spacing or float(self.s_end) / 200)
+        if self.dps is None:
+            force = _doubles(self.x0)[3:]
+        else:
+            end = exact(self.s_end)
+            arcs = [end * i / (len(arcs) - 1) for i in range(len(arcs))]
+            with mpmath.workdps(self.dps):
+                force = np.array([exact_mpf(v, "x0") for v in self.x0[3:]], dtype=object)
+        return reconstruct(self.twist, arcs, dps=self.dps).hung(force, [0.0, 0.0, 1.0])
 
 __all__ = ["Integral", "Orbit", "Rod", "adopt", "exact_parameters"]

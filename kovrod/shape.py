@@ -11,7 +11,9 @@ by the exact rotation ``exp(-[w]x)`` (Rodrigues' formula) with
 so the frame stays orthonormal to rounding whatever the step.  The
 material frame never degenerates (the Frenet frame breaks where the
 curvature vanishes).  The centreline ``R' = d3`` follows by Simpson's rule
-with the frame at the midpoint from a half Magnus step.
+with the frame at the midpoint from a half Magnus step.  The arithmetic is
+float64, or mpmath at ``dps`` digits (arrays of ``mpf``): a shape is kept at
+the precision of the twist it is built from, and says which (``RodShape.dps``).
 
 A circle: ``k = (0, 1, 0)``, so ``d3' = d1`` and ``d1' = -d3``; from ``d1 = e1``,
 ``d3 = e3`` the centreline is ``R(s) = (1 - cos s, 0, sin s)``, and ``R(pi) = (2, 0, 0)``.
@@ -25,8 +27,11 @@ A circle: ``k = (0, 1, 0)``, so ``d3' = d1`` and ``d1' = -d3``; from ``d1 = e1``
 from __future__ import annotations
 
 from collections.abc import Callable
+from contextlib import nullcontext
 from dataclasses import dataclass
+from typing import Any
 
+import mpmath
 import numpy as np
 
 from kovrod.params import InputError, stiffness
@@ -35,28 +40,78 @@ Twist = Callable[[np.ndarray], np.ndarray]
 
 
 @dataclass(frozen=True)
-class Rod:
-    """Arc lengths ``s`` (n,), frames (n, 3, 3) with rows ``d1, d2, d3`` in space, centreline (n, 3)."""
+class RodShape:
+    """A rod's shape: arc lengths ``s`` (n,), frames (n, 3, 3) with rows ``d1, d2, d3`` in space, centreline (n, 3).
+
+    ``dps`` is the precision of the arrays: ``None`` for float64, else the digits of their ``mpmath.mpf``
+    entries (object arrays).
+    """
 
     s: np.ndarray
     frames: np.ndarray
     centreline: np.ndarray
+    dps: int | None = None
 
     @property
     def orthonormality_error(self) -> float:
-        """``max_s |Q Q^T - I|`` (entrywise): the drift of the frame from a rotation."""
-        gram = np.einsum("nij,nkj->nik", self.frames, self.frames)
-        return float(np.max(np.abs(gram - np.eye(3))))
+        """``max_s |Q Q^T - I|`` (entrywise): the drift of the frame from a rotation (computed at the shape's precision)."""
+        with self._precision():
+            gram = np.einsum("nij,nkj->nik", self.frames, self.frames)
+            return float(np.max(np.abs(gram - np.eye(3))))
+
+    def _precision(self) -> Any:
+        """The context for arithmetic on the arrays: mpmath at ``dps`` digits (mpf operations round to the
+        working precision, not to their operands'), nothing for float64."""
+        return mpmath.workdps(self.dps) if self.dps else nullcontext()
 
     def director(self, i: int) -> np.ndarray:
         """``d_i`` (i = 1, 2, 3) along the rod, shape (n, 3)."""
         return self.frames[:, i - 1, :]
 
+    def hung(self, force: Any, axis: Any) -> RodShape:
+        """The shape turned about its start so that ``force`` (body components at ``s[0]``) points along ``axis``.
+
+        ``axis`` is a unit vector; a zero force leaves the shape as it is.  At the shape's precision.
+
+        >>> shape = reconstruct(lambda s: np.zeros((len(s), 3)), [0.0, 1.0])  # straight along e3
+        >>> shape.hung([1.0, 0.0, 0.0], [0.0, 0.0, 1.0]).centreline[-1].round(12).tolist()  # d1 now along z
+        [-1.0, 0.0, 0.0]
+        """
+        with self._precision():
+            in_space = self.frames[0].T @ np.asarray(force, dtype=self.frames.dtype)
+            size = _norm(in_space)
+            turn = np.eye(3) if size == 0 else align(in_space / size, np.asarray(axis, dtype=float))
+            return RodShape(self.s, self.frames @ turn.T, self.centreline @ turn.T, self.dps)
+
+    def as_double(self) -> RodShape:
+        """The same shape rounded to float64 (itself when it is float64 already), e.g. for drawing.
+
+        >>> shape = reconstruct(lambda s: np.zeros((len(s), 3), dtype=object), [0, 1], dps=20)
+        >>> shape.dps, shape.centreline[-1].tolist(), shape.as_double().centreline.dtype
+        (20, [mpf('0.0'), mpf('0.0'), mpf('1.0')], dtype('float64'))
+        """
+        if self.dps is None:
+            return self
+        return RodShape(*(np.asarray(v, dtype=float) for v in (self.s, self.frames, self.centreline)))
+
     def plot3d(self, style: str = "tube", width: float | None = None, director: int = 1, *, title: str = ""):
         """The rod in 3-D as a ``tube`` or a ``ribbon`` (:func:`kovrod.plots.rods.plot3d`; needs matplotlib)."""
         from kovrod.plots.rods import plot3d
 
-        return plot3d(self, style, width, director, title=title)
+        return plot3d(self.as_double(), style, width, director, title=title)
+
+
+# Elementwise mpmath functions on object arrays of mpf (at the working precision when called).
+_MP_NUMBER = np.frompyfunc(mpmath.mpf, 1, 1)
+_MP_SQRT = np.frompyfunc(mpmath.sqrt, 1, 1)
+_MP_SINC = np.frompyfunc(mpmath.sinc, 1, 1)
+
+
+def _norm(vectors: np.ndarray) -> np.ndarray:
+    """Euclidean norms along the last axis, in the arrays' own arithmetic (float64, or mpf objects)."""
+    if vectors.dtype == object:
+        return _MP_SQRT(np.sum(vectors * vectors, axis=-1))
+    return np.linalg.norm(vectors, axis=-1)
 
 
 def skew(vectors: np.ndarray) -> np.ndarray:
@@ -72,54 +127,76 @@ def rotation(vectors: np.ndarray) -> np.ndarray:
     >>> bool(np.allclose(rotation(np.array([[0.0, 0.0, np.pi / 2]]))[0] @ [1.0, 0.0, 0.0], [0.0, -1.0, 0.0]))
     True
     """
-    angle = np.linalg.norm(vectors, axis=-1)[..., None, None]
-    small = angle < 1e-8
-    safe = np.where(small, 1.0, angle)
-    # sin(t)/t and (1 - cos t)/t^2, with their series where t is tiny.
-    first = np.where(small, 1.0 - angle**2 / 6.0, np.sin(safe) / safe)
-    second = np.where(small, 0.5 - angle**2 / 24.0, (1.0 - np.cos(safe)) / safe**2)
+    angle = _norm(vectors)[..., None, None]
+    if vectors.dtype == object:  # sin(t)/t and (1 - cos t)/t^2 = sinc(t/2)^2 / 2, free of cancellation
+        first, second = _MP_SINC(angle), _MP_SINC(angle / 2) ** 2 / 2
+    else:  # sin(t)/t and (1 - cos t)/t^2, with their series where t is tiny
+        small = angle < 1e-8
+        safe = np.where(small, 1.0, angle)
+        first = np.where(small, 1.0 - angle**2 / 6.0, np.sin(safe) / safe)
+        second = np.where(small, 0.5 - angle**2 / 24.0, (1.0 - np.cos(safe)) / safe**2)
     generator = skew(-vectors)
     return np.eye(3) + first * generator + second * (generator @ generator)
 
 
-_GAUSS = np.sqrt(3.0) / 6.0
-
-
 def magnus_step(twist: Twist, start: np.ndarray, step: np.ndarray) -> np.ndarray:
-    """The rotations carrying ``Q(start)`` to ``Q(start + step)`` (fourth order), shape (m, 3, 3)."""
-    left = twist(start + (0.5 - _GAUSS) * step)
-    right = twist(start + (0.5 + _GAUSS) * step)
+    """The rotations carrying ``Q(start)`` to ``Q(start + step)`` (fourth order), shape (m, 3, 3).
+
+    In float64, or in mpmath when ``start`` and ``step`` hold ``mpf`` (the Gauss points then at that precision).
+    """
+    root3 = mpmath.sqrt(3) if step.dtype == object else np.sqrt(3.0)
+    left, right = np.split(twist(np.concatenate([start + (0.5 - root3 / 6) * step, start + (0.5 + root3 / 6) * step])), 2)
     h = step[:, None]
-    vector = h / 2 * (left + right) + np.sqrt(3.0) / 12 * h**2 * np.cross(left, right)
+    vector = h / 2 * (left + right) + root3 / 12 * h**2 * np.cross(left, right)
     return rotation(vector)
 
 
-def reconstruct(twist: Twist, s: np.ndarray, frame0: np.ndarray | None = None,
-                origin: np.ndarray | None = None) -> Rod:
+def reconstruct(twist: Twist, s: Any, frame0: np.ndarray | None = None,
+                origin: np.ndarray | None = None, *, dps: int | None = None) -> RodShape:
     """The rod with twist vector ``twist(s)`` (body components, (m,) -> (m, 3)) sampled at ``s``.
 
     ``frame0`` (rows ``d1, d2, d3`` at ``s[0]``; default the identity) and
-    ``origin`` (default 0) place it in space.
+    ``origin`` (default 0) place it in space.  ``dps=None`` computes in float64; ``dps`` digits
+    compute in mpmath: ``s`` is converted exactly (ints, fractions, strings such as ``"1/10"``, ``mpf``;
+    :func:`kovrod.numeric.exact_mpf`) and ``twist`` receives and returns object arrays of ``mpf``.
     """
-    s = np.asarray(s, dtype=float)
+    if dps is None:
+        s = np.asarray(s, dtype=float)
+    elif isinstance(dps, bool) or not isinstance(dps, int) or dps < 1:
+        raise InputError(f"dps must be a positive integer (or None for float64), got {dps!r}")
+    else:
+        from kovrod.numeric import exact_mpf
+
+        with mpmath.workdps(dps):
+            s = np.array([exact_mpf(v, "an arc length") for v in np.ravel(np.asarray(s, dtype=object))], dtype=object)
     if s.ndim != 1 or len(s) < 2 or not np.all(np.diff(s) > 0):
         raise InputError("the arc lengths must be a strictly increasing 1-D array of at least two points")
-    q0 = np.eye(3) if frame0 is None else np.asarray(frame0, dtype=float)
-    if q0.shape != (3, 3) or np.max(np.abs(q0 @ q0.T - np.eye(3))) > 1e-12 or np.linalg.det(q0) < 0:
+    q0 = np.eye(3) if frame0 is None else np.asarray(frame0, dtype=float if dps is None else object)
+    if q0.shape != (3, 3) or np.max(np.abs(q0 @ q0.T - np.eye(3))) > 1e-12 or np.linalg.det(q0.astype(float)) < 0:
         raise InputError("frame0 must be a proper rotation matrix (rows d1, d2, d3)")
+    if dps is None:
+        return _reconstruct(twist, s, q0, origin)
+    with mpmath.workdps(dps):
+        shape = _reconstruct(twist, s, _MP_NUMBER(q0), None if origin is None else _MP_NUMBER(np.asarray(origin)))
+    return RodShape(shape.s, shape.frames, shape.centreline, dps)
+
+
+def _reconstruct(twist: Twist, s: np.ndarray, q0: np.ndarray, origin: np.ndarray | None) -> RodShape:
+    """:func:`reconstruct` on validated input, in the arithmetic of ``s`` (float64, or mpf at the working precision)."""
     start, steps = s[:-1], np.diff(s)
-    full = magnus_step(twist, start, steps)
-    half = magnus_step(twist, start, steps / 2)
-    frames = np.empty((len(s), 3, 3))
+    # One call of twist for the full steps and the half steps (an orbit's twist integrates once per call).
+    full, half = np.split(magnus_step(twist, np.concatenate([start, start]), np.concatenate([steps, steps / 2])), 2)
+    frames = np.empty((len(s), 3, 3), dtype=s.dtype)
     frames[0] = q0
     for n, step in enumerate(full):
         frames[n + 1] = step @ frames[n]
     middle = np.einsum("nij,njk->nik", half, frames[:-1])[:, 2, :]  # d3 at the midpoints
     tangents = frames[:, 2, :]
     increments = steps[:, None] / 6 * (tangents[:-1] + 4 * middle + tangents[1:])
-    centreline = np.zeros((len(s), 3)) if origin is None else np.tile(np.asarray(origin, float), (len(s), 1))
+    centreline = np.zeros((len(s), 3), dtype=s.dtype)
+    centreline[:] = 0 if origin is None else np.asarray(origin, dtype=s.dtype)
     centreline[1:] += np.cumsum(increments, axis=0)
-    return Rod(s, frames, centreline)
+    return RodShape(s, frames, centreline)
 
 
 def grid(start: float, stop: float, spacing: float) -> np.ndarray:
@@ -138,7 +215,7 @@ def grid(start: float, stop: float, spacing: float) -> np.ndarray:
 class Localized:
     """A homoclinic twistless rod sampled for plotting, with how its window and spacing were chosen."""
 
-    rod: Rod
+    rod: RodShape
     branch: str
     window: float
     spacing: float
@@ -185,32 +262,30 @@ def homoclinic_rod(branch: str = "binormal", a_value="1/2", b_value=None, lam=1,
     def twist(arc: np.ndarray) -> np.ndarray:
         return state(arc)[:3].T
 
-    rod = reconstruct(twist, arc)
     force_body = state(np.array([-window]))[3:, 0]
-    force = rod.frames[0].T @ force_body
-    turn = align(force / np.linalg.norm(force), np.array([1.0, 0.0, 0.0]))
-    placed = Rod(rod.s, rod.frames @ turn.T, rod.centreline @ turn.T)
+    placed = reconstruct(twist, arc).hung(force_body, [1.0, 0.0, 0.0])
     kappa, twist_rate = float(orbit.initial[0] + orbit.initial[1]), float(orbit.initial[2])
     width = 0.4 * abs(kappa) / (kappa**2 + twist_rate**2)
-    return Localized(placed, branch, window, float(arc[1] - arc[0]), width, turn @ force)
+    return Localized(placed, branch, window, float(arc[1] - arc[0]), width, placed.frames[0].T @ force_body)
 
 
 def align(direction: np.ndarray, target: np.ndarray) -> np.ndarray:
-    """A rotation taking the unit vector ``direction`` to the unit vector ``target``.
+    """A rotation taking the unit vector ``direction`` to the unit vector ``target`` (float64, or mpf objects).
 
     >>> bool(np.allclose(align(np.array([0.0, 1.0, 0.0]), np.array([0.0, 0.0, 1.0])) @ [0, 1, 0], [0, 0, 1]))
     True
     """
     axis = np.cross(direction, target)
-    sine, cosine = np.linalg.norm(axis), float(np.dot(direction, target))
+    sine, cosine = _norm(axis), np.dot(direction, target)
     if sine < 1e-15:
         if cosine > 0:
             return np.eye(3)
         other = np.eye(3)[int(np.argmin(np.abs(target)))]  # a half turn about an axis normal to target
         normal = np.cross(target, other)
-        normal /= np.linalg.norm(normal)
+        normal = normal / _norm(normal)
         return 2 * np.outer(normal, normal) - np.eye(3)
-    return rotation(-axis[None, :] / sine * np.arctan2(sine, cosine))[0]
+    angle = mpmath.atan2(sine, cosine) if axis.dtype == object else np.arctan2(sine, cosine)
+    return rotation(-axis[None, :] / sine * angle)[0]
 
 
-__all__ = ["Localized", "Rod", "align", "grid", "homoclinic_rod", "magnus_step", "reconstruct", "rotation", "skew"]
+__all__ = ["Localized", "RodShape", "align", "grid", "homoclinic_rod", "magnus_step", "reconstruct", "rotation", "skew"]

@@ -909,7 +909,7 @@ def _periodic_residual(branch: str, kind: str, numbers: dict[sp.Symbol, sp.Ratio
 
 
 @dataclass(frozen=True)
-class Orbit:
+class HomoclinicOrbit:
     """A homoclinic twistless rod at exact parameters: the System, its state at the peak, the closed form."""
 
     branch: str
@@ -929,7 +929,7 @@ class Orbit:
 
 
 def homoclinic_orbit(branch: str = "binormal", a_value: Exact = "1/2", b_value: Exact = 1, lam: Exact = 1,
-                     torsion: Exact = "1/2") -> Orbit:
+                     torsion: Exact = "1/2") -> HomoclinicOrbit:
     """The homoclinic rod with ``lam = mu^2`` (``mu`` rational) and torsion ``tau`` at exact ``(a, b)``.
 
     >>> orbit = homoclinic_orbit()
@@ -950,10 +950,10 @@ def homoclinic_orbit(branch: str = "binormal", a_value: Exact = "1/2", b_value: 
     along = {k: curve, dk: sp.diff(curve, s)}
     closed = tuple(v.xreplace(constants).xreplace(along) for v in state.values())
     initial = tuple(canonical(v.xreplace({s: 0})) for v in closed)
-    return Orbit(branch, static_system(a_, b_), initial, closed, rate)
+    return HomoclinicOrbit(branch, static_system(a_, b_), initial, closed, rate)
 
 
-def _relative_errors(orbit: Orbit, solution, dps: int):
+def _relative_errors(orbit: HomoclinicOrbit, solution, dps: int):
     """Per output arc length: (max state error / max |state|, relative error of the curvature)."""
     import mpmath
 
@@ -1243,7 +1243,7 @@ __all__ = [
     "CONSTANTS",
     "E",
     "FAMILIES",
-    "Orbit",
+    "HomoclinicOrbit",
     "RENAMING",
     "Reduction",
     "T",

@@ -161,6 +161,28 @@ def test_linear_interpolation_would_lose_the_order():
 
 
 
+def test_shape_of_a_30_digit_orbit_keeps_its_digits():
+    """(3/10, 7/10) over [0, 60]: the double-precision shape is off by about 2e-5 at s = 60 (the orbit's
+    rounding, amplified); the shape of the 30-digit orbit, made in mpmath at 30 digits on the same grid,
+    agrees with the 40-digit one to better than 1e-20 (measured 8e-22: the 30-digit orbit's own error)."""
+    import mpmath
+
+    rod = Rod("3/10", "7/10")
+    shapes = {dps: rod.orbit(X0, 60 if dps else 60.0, dps=dps).shape(0.5) for dps in (None, 30, 40)}
+    assert (shapes[30].dps, shapes[40].dps, shapes[None].dps) == (30, 40, None)
+    with mpmath.workdps(40):
+        def gap(dps):
+            ends = zip(list(shapes[dps].centreline[-1]) + list(shapes[dps].frames[-1].ravel()),
+                       list(shapes[40].centreline[-1]) + list(shapes[40].frames[-1].ravel()))
+            return max(abs(mpmath.mpf(u) - v) for u, v in ends)
+
+        assert gap(30) < 1e-20
+        assert gap(None) > 1e-8
+    assert shapes[30].orthonormality_error < 1e-28
+    with pytest.raises(InputError, match="exact"):  # a 30-digit twist is asked at exact arc lengths
+        Rod("3/10", "7/10").orbit(X0, 1, dps=30, samples=2).twist([0.5])
+
+
 def test_orbit_in_arbitrary_precision_and_symbolic_integrals():
     orbit = Rod("1/2", 1).orbit(X0, "1/2", dps=30, samples=3)
     assert len(orbit.solution.s) == 3 and max(orbit.solution.drift.values()) < 1e-25

@@ -38,6 +38,28 @@ def test_constant_twist_is_a_helix():
     assert np.allclose(along, s * tau / np.hypot(kappa, tau), atol=1e-9)
 
 
+def test_constant_twist_frame_at_30_digits():
+    """The same exactness in mpmath: at dps = 30 the frame of a constant twist is exp(-s [k]x) (mpmath's expm,
+    independent of the code's Rodrigues formula) to 30 digits; the float64 frame only to about 16."""
+    import mpmath
+
+    with mpmath.workdps(30):
+        k = [mpmath.mpf(0), mpmath.mpf(4) / 5, mpmath.mpf(3) / 5]
+
+        def twist(s):
+            return np.array([k] * len(s), dtype=object)
+
+        rod = shape.reconstruct(twist, [mpmath.mpf(i) / 2 for i in range(41)], dps=30)
+        generator = mpmath.matrix([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+        exact = mpmath.expm(-20 * generator)
+        gap = max(abs(rod.frames[-1][i, j] - exact[i, j]) for i in range(3) for j in range(3))
+        double = shape.reconstruct(_constant([0.0, 0.8, 0.6]), np.linspace(0.0, 20.0, 41))
+        gap_double = max(abs(mpmath.mpf(double.frames[-1][i, j]) - exact[i, j]) for i in range(3) for j in range(3))
+    assert rod.dps == 30 and rod.frames.dtype == object and double.dps is None
+    assert gap < 1e-28 < 1e-17 < gap_double
+    assert rod.orthonormality_error < 1e-28 and rod.as_double().frames.dtype == np.float64
+
+
 def test_fourth_order_convergence():
     """Magnus (Gauss, order 4) with Simpson: halving the step divides the centreline error by about 16."""
     twist = lambda s: np.stack([np.sin(s), 1 + 0.5 * np.cos(2 * s), 0.3 + 0 * s], axis=1)  # noqa: E731
@@ -54,6 +76,10 @@ def test_bad_input():
         shape.reconstruct(_constant([0, 1, 0]), np.linspace(0, 1, 5), frame0=np.diag([1.0, 1.0, -1.0]))
     with pytest.raises(InputError):
         shape.homoclinic_rod(eps=2.0)
+    with pytest.raises(InputError, match="must be exact in arbitrary precision"):  # no float into a 30-digit shape
+        shape.reconstruct(_constant([0, 1, 0]), [0, 0.1], dps=30)
+    with pytest.raises(InputError, match="dps must be a positive integer"):
+        shape.reconstruct(_constant([0, 1, 0]), [0, 1], dps=30.0)
 
 
 @pytest.mark.parametrize("branch, a, b", [("binormal", "1/2", 1), ("normal", "1/2", 2)])

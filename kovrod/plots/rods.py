@@ -11,7 +11,7 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 import sympy as sp
 
-from kovrod.shape import Localized, Rod, homoclinic_rod
+from kovrod.shape import Localized, RodShape, homoclinic_rod
 from kovrod.twistless import branch_point
 
 #: The two panels of Fig. 5: branch and (a, b) on it, b from the derived branch condition at a = 1/2
@@ -19,7 +19,7 @@ from kovrod.twistless import branch_point
 FIGURE5 = tuple((branch, sp.Rational(1, 2), branch_point(branch, sp.Rational(1, 2))[1]) for branch in ("binormal", "normal"))
 
 
-def strip(rod: Rod, width: float, director: int = 1) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def strip(rod: RodShape, width: float, director: int = 1) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """A ribbon: the centreline plus and minus ``width`` along ``d_director``, coordinate arrays of shape (2, n).
 
     >>> from kovrod.shape import reconstruct
@@ -35,7 +35,7 @@ def strip(rod: Rod, width: float, director: int = 1) -> tuple[np.ndarray, np.nda
     return edges[..., 0], edges[..., 1], edges[..., 2]
 
 
-def tube(rod: Rod, radius: float, sides: int = 16) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def tube(rod: RodShape, radius: float, sides: int = 16) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """A tube of ``radius`` around the centreline, its circles spanned by ``d1, d2``: arrays (sides + 1, n).
 
     Each circle is ``R + radius (cos t d1 + sin t d2)``, so the tube's seams follow the material frame
@@ -64,7 +64,7 @@ def ribbon(localized: Localized, director: int = 1) -> tuple[np.ndarray, np.ndar
     return strip(localized.rod, localized.width, director)
 
 
-def draw(axes, rod: Rod, style: str = "tube", width: float | None = None, director: int = 1,
+def draw(axes, rod: RodShape, style: str = "tube", width: float | None = None, director: int = 1,
          zoom: float = 1.0) -> None:
     """Draw ``rod`` on 3-D ``axes`` as a ``tube`` or a ``ribbon``, coloured by arc length, with equal scales.
 
@@ -98,7 +98,7 @@ def draw(axes, rod: Rod, style: str = "tube", width: float | None = None, direct
     axes.set_zlabel("z")
 
 
-def plot3d(rod: Rod, style: str = "tube", width: float | None = None, director: int = 1, *, title: str = ""):
+def plot3d(rod: RodShape, style: str = "tube", width: float | None = None, director: int = 1, *, title: str = ""):
     """A figure of one rod in 3-D (tube or ribbon; see :func:`draw`); needs the extra ``plot`` (matplotlib)."""
     try:
         from matplotlib.cm import ScalarMappable
