@@ -210,10 +210,11 @@ def fold(a: Exact, b: Exact) -> tuple[sp.Rational, sp.Rational]:
     """Fold ``(a, b)`` into the fundamental domain ``0 < a <= 1``.
 
     Swapping d1 and d2 maps the rod with ratios ``(a, b)`` onto the rod with
-    ``(1/a, b/a)`` (proved by :func:`kovrod.kirchhoff.swap_check`).
+    ``(1/a, b/a)`` (proved by :func:`kovrod.kirchhoff.swap_check`).  A symbolic ``b`` stays the
+    original one: the folded twisting ratio is the expression ``b/a`` in it.
 
-    >>> fold(4, 1)
-    (1/4, 1/4)
+    >>> fold(4, 1), fold(3, None)
+    ((1/4, 1/4), (1/3, b/3))
     """
     a_value, b_value = stiffness(a, b)
     if a_value > 1:

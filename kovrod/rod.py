@@ -137,14 +137,23 @@ class Rod:
     def folded(self) -> Rod:
         """The same rod in the fundamental domain ``0 < a <= 1`` (swap d1 and d2: ``(a, b) -> (1/a, b/a)``).
 
+        With ``b`` symbolic and ``a > 1`` the folded twisting ratio is ``b/a`` in this rod's ``b``, which a
+        ``Rod`` cannot hold (its ``b`` is a free symbol, and reusing the name would rename silently):
+        that case is refused, and :func:`kovrod.params.fold` gives the folded ratios as expressions.
+
         >>> Rod(4, 1).folded()
         Rod(a=1/4, b=1/4)
+        >>> Rod("1/2").folded()
+        Rod(a=1/2, b=b)
         """
         if not self.a.is_Rational:
             raise InputError("folding into 0 < a <= 1 needs a numeric a")
-        if self.b.is_Rational:
+        if self.b.is_Rational or self.a <= 1:
             return Rod(*fold(self.a, self.b), origin=self.origin)
-        return self if self.a <= 1 else Rod(1 / self.a, None)  # b/a with b symbolic is not a plain Rod
+        folded_a, folded_b = fold(self.a, self.b)
+        raise InputError(f"{self!r} folds to a = {folded_a}, b = {folded_b} (this rod's b divided by {self.a}), "
+                         "which is no Rod with a free b: give b a value, or take the expressions from "
+                         f"kovrod.params.fold({self.a}, None)")
 
     # ------------------------------------------------------------ questions
 

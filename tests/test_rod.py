@@ -51,6 +51,21 @@ def test_folded_is_the_swap_image_and_idempotent():
         Rod().folded()
 
 
+def test_folding_a_symbolic_b_never_renames_it():
+    """Rod(3) (b free): the folded ratios are (1/3, b/3) in the original b -- not a Rod whose b is that b/3
+    under the old name.  The expressions are the swap image: H(3, b) swapped, over 3, is H(1/3, b/3)."""
+    from kovrod.params import fold
+
+    with pytest.raises(InputError, match=r"folds to a = 1/3, b = b/3 .*kovrod\.params\.fold\(3, None\)"):
+        Rod(3).folded()
+    folded_a, folded_b = fold(3, None)
+    assert (folded_a, folded_b) == (sp.Rational(1, 3), b / 3)
+    swap = {k1: k2, k2: k1, k3: -k3}
+    quadratic = (Rod(3).hamiltonian - g3).xreplace(swap)
+    assert sp.expand(quadratic / 3 - (hamiltonian(folded_a, folded_b) - g3)) == 0
+    assert Rod("1/3").folded() == Rod("1/3")  # already in the domain: nothing to rename
+
+
 def test_integrals_known_and_found_each_with_its_proof():
     found = Rod("1/2", 1).integrals()
     assert [f.name for f in found] == ["H", "|g|^2", "m.g", "F1"]
