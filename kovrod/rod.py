@@ -279,19 +279,22 @@ class Rod:
     def from_section(cls, section: tuple[str, Exact], poisson_ratio: Exact) -> Rod:
         """The rod of a cross-section ``(family, shape)`` of :mod:`kovrod.sections` at a Poisson ratio.
 
-        The ratios are the section's own exact rationals (:attr:`kovrod.sections.Section.ratios`): exact
-        for the ellipse (the derived (2.10)) and for the rectangle's ``a = aspect^2``; a numerical
-        ratio is the decimal its stated error warrants, and ``origin`` says so.
+        The shape and the Poisson ratio are exact numbers (floats are refused, as ``Rod`` refuses them;
+        ``"0.3"`` is exactly 3/10).  The ratios are the section's own exact rationals
+        (:attr:`kovrod.sections.Section.ratios`): exact for the ellipse (the derived (2.10)) and for the
+        rectangle's ``a = aspect^2``; a numerical ratio is the decimal its stated error warrants, and
+        ``origin`` says so.
 
         >>> Rod.from_section(("ellipse", "1/2"), "1/4")
         Rod(a=1/4, b=8/25)
         """
+        from kovrod.params import exact
         from kovrod.sections import FAMILIES
 
         family, shape = section
         if family not in FAMILIES:
             raise InputError(f"unknown cross-section {family!r}; expected one of: " + ", ".join(FAMILIES))
-        computed = FAMILIES[family][0](shape, poisson_ratio)
+        computed = FAMILIES[family][0](exact(shape), exact(poisson_ratio))
         how = ("exact" if computed.exact else
                f"b = {computed.b!r} (error <= {computed.b_error:.1e}), as the decimal that error warrants")
         return cls(*computed.ratios, origin=f"{family} {shape}, Poisson ratio {poisson_ratio}: {how}")

@@ -47,6 +47,10 @@ sigma = sp.Symbol("sigma", real=True)
 
 SIGMA_RANGE = (0.0, 0.5)
 
+#: The relative rounding error of the ellipse's ``b`` evaluated in floats: its formula
+#: ``2 A^2 / ((A^2 + B^2)(1 + sigma))`` takes six correctly rounded operations (each ``<= 2^-53``), bounded by eight.
+FLOAT_FORMULA_ERROR = 8 * 2.0**-53
+
 
 class AccuracyError(RuntimeError):
     """A numerical torsion solution could not reach the requested accuracy."""
@@ -181,10 +185,11 @@ def ellipse(aspect: Any, poisson: Any) -> Section:
     """The ellipse with semi-axis ratio ``aspect = A/B`` in (0, 1] (the exact formula (2.10)).
 
     Exact ``aspect`` and ``poisson`` (ints, fractions, strings such as ``"3/10"``) give exact ratios;
-    floats give the formula evaluated in floats.
+    floats give the formula evaluated in floats, with ``b_error`` bounding its rounding (a few correctly
+    rounded operations: :data:`FLOAT_FORMULA_ERROR` times ``b``), never 0.
 
-    >>> ellipse(0.5, 0.3).ratios  # floats: the float result as its shortest decimal
-    (1/4, 3076923076923077/10000000000000000)
+    >>> ellipse(0.5, 0.3).b_error > 0, ellipse("1/2", "3/10").b_error
+    (True, 0.0)
     """
     (aspect, aspect_exact), (poisson, poisson_exact) = _number(aspect, "the semi-axis ratio A/B"), \
         _number(poisson, "the Poisson ratio")
@@ -195,7 +200,7 @@ def ellipse(aspect: Any, poisson: Any) -> Section:
         ratios = tuple(r.xreplace({semi_A: aspect_exact, semi_B: 1, sigma: poisson_exact}) for r in ellipse_ratios())
         return Section("ellipse", aspect, poisson, *ratios, torsion, 0.0, ratios=ratios, exact=True)
     a_value, b_value = _ellipse_numeric()(aspect, 1.0, poisson)
-    return Section("ellipse", aspect, poisson, a_value, b_value, torsion, 0.0)
+    return Section("ellipse", aspect, poisson, a_value, b_value, torsion, FLOAT_FORMULA_ERROR * b_value)
 
 
 @cache
@@ -525,7 +530,7 @@ def audit_rows() -> list:
 
 
 __all__ = [
-    "AccuracyError", "FAMILIES", "SIGMA_RANGE", "Section", "audit_rows", "band", "domain", "ellipse", "ellipse_ratios",
+    "AccuracyError", "FAMILIES", "FLOAT_FORMULA_ERROR", "SIGMA_RANGE", "Section", "audit_rows", "band", "domain", "ellipse", "ellipse_ratios",
     "limacon", "limacon_moments_exact", "limacon_torsion", "limacon_torsion_exact", "rectangle",
     "rectangle_torsion", "semi_A", "semi_B", "sigma", "triangle", "triangle_moments", "triangle_torsion",
 ]

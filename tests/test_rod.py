@@ -99,6 +99,18 @@ def test_from_section_exact_for_the_ellipse():
     assert rod == Rod("1/4", "8/25") and "exact" in rod.origin
     # The circle: a = 1, b = 1/(1 + sigma).
     assert Rod.from_section(("ellipse", 1), "1/3") == Rod(1, "3/4")
+    # "0.3" is exactly 3/10, so the exact path stays exact: b = 2a/((1 + sigma)(1 + a)) = (1/2)/((13/10)(5/4)).
+    rod = Rod.from_section(("ellipse", "1/2"), "0.3")
+    assert rod == Rod("1/4", "4/13") and rod.origin.endswith(": exact")
+
+
+@pytest.mark.parametrize("section, poisson_ratio", [(("ellipse", "1/2"), 0.3), (("ellipse", 0.5), "3/10"),
+                                                    (("rectangle", "1/2"), 0.3)])
+def test_from_section_refuses_floats_as_rod_does(section, poisson_ratio):
+    """A float is not the number meant (0.3 is 0.299999999999999988898...): refused with the sentence Rod uses,
+    instead of an exact ellipse turned into a 16-digit decimal labelled "error <= 0"."""
+    with pytest.raises(InputError, match=r"floats are not exact \(0\.[35]\); pass an int, a Fraction"):
+        Rod.from_section(section, poisson_ratio)
 
 
 def test_from_section_numeric_within_the_stated_error():
@@ -108,6 +120,7 @@ def test_from_section_numeric_within_the_stated_error():
     exact_b = rectangle(1 / 3, 0.3)
     assert rod.a == sp.Rational(1, 9)
     assert abs(rod.b - sp.Rational(exact_b.b)) <= sp.Rational(exact_b.b_error) and "error" in rod.origin
+    assert "error <= 0.0e+00" not in rod.origin and exact_b.b_error > 0
     with pytest.raises(InputError, match="unknown cross-section"):
         Rod.from_section(("hexagon", 1), 0)
     with pytest.raises(InputError, match="Poisson ratio"):

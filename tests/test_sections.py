@@ -132,6 +132,19 @@ def test_exact_ellipse_gives_the_exact_ratios_of_210():
         assert section.a == 0.25 and math.isclose(section.b, 4 / 13, rel_tol=1e-15)
 
 
+@pytest.mark.parametrize(("aspect", "poisson"), [(0.5, 0.3), (0.1, 0.0), (0.7, 0.49), (1.0, 0.3)])
+def test_float_ellipse_states_its_rounding_error(aspect, poisson):
+    """Float input: b is the formula evaluated in floats, and b_error bounds its distance from the exact
+    (2.10) at the floats' exact binary values (computed in rationals): never the claim "error 0"."""
+    from kovrod.sections import ellipse_ratios, semi_A, semi_B, sigma
+
+    section = ellipse(aspect, poisson)
+    exact_b = ellipse_ratios()[1].xreplace({semi_A: sp.Rational(aspect), semi_B: 1, sigma: sp.Rational(poisson)})
+    assert not section.exact and section.b_error > 0
+    assert abs(sp.Rational(section.b) - exact_b) <= sp.Rational(section.b_error)
+    assert abs(section.ratios[1] - exact_b) <= 2 * sp.Rational(section.b_error)  # the decimal it warrants
+
+
 @pytest.mark.parametrize("make", [lambda: ellipse(0.5, 0.3), lambda: ellipse("1/2", "3/10"),
                                   lambda: rectangle(0.5, 0.3), lambda: triangle(0.5, 0.3),
                                   lambda: limacon(0.5, 0.3), lambda: rectangle("1/2", 0)])
