@@ -3,7 +3,9 @@
 Text never shows a Python repr: values are said through :func:`say`.  JSON
 follows one rule for numbers: exact values (sympy numbers and expressions) are
 strings in sympy's ``str`` form, measured values (floats) are JSON numbers,
-counts and settings are JSON integers.  Each check appears once, in its
+a value computed at more than double precision is ``{"value": its decimal
+string, "dps": its digits}`` (:func:`decimal`; a JSON number would round it to
+a double), counts and settings are JSON integers.  Each check appears once, in its
 target's ``checks`` list, with a stable ``id`` (``target:n``); every other
 place that refers to it holds that id.
 
@@ -71,6 +73,19 @@ def jsonable(value: Any, refs: Mapping[int, str] | None = None) -> Any:
     if isinstance(value, (float, mpmath.mpf)):
         return float(value)
     raise TypeError(f"cannot put a {type(value).__name__} into JSON")
+
+
+def decimal(value: mpmath.mpf, dps: int) -> dict[str, Any]:
+    """A number computed at ``dps`` digits, for JSON: its ``dps`` significant digits as a decimal string
+    (``sympy.Rational(value)`` reads it back exactly) and the precision it was computed at.
+
+    >>> with mpmath.workdps(20):
+    ...     third = mpmath.mpf(1) / 3
+    >>> decimal(third, 20), decimal(-mpmath.mpf(2) ** -70, 20)["value"]
+    ({'value': '0.33333333333333333333', 'dps': 20}, '-8.4703294725430033907e-22')
+    """
+    with mpmath.workdps(dps):
+        return {"value": mpmath.nstr(value, dps), "dps": dps}
 
 
 def _nested_checks(value: Any) -> Iterable[Check]:

@@ -95,6 +95,8 @@ def _validate(document):
     ids = {check["id"] for target in targets.values() for check in target["checks"]}
 
     def walk(value, key=""):
+        if isinstance(value, dict) and set(value) == {"value", "dps"}:  # a decimal: its digits as a string, by design
+            return
         if isinstance(value, dict):
             for k, v in value.items():
                 yield from walk(v, k)
@@ -140,6 +142,13 @@ def test_the_schema_rejects_what_the_rules_exclude(default_run):
     broken["static"]["checks"][0]["numeric"]["max_abs"] = "1e-61"
     with pytest.raises(jsonschema.ValidationError):
         jsonschema.validate(broken, schema(), cls=jsonschema.Draft202012Validator)
+    for decimal in ({"value": "1/3", "dps": 30}, {"value": "0.5", "dps": "30"}, {"value": "0.5", "dps": 30, "x": 1}):
+        broken = copy.deepcopy(default_run)
+        broken["static"]["extra"] = decimal  # a decimal that is not one: not a fraction, digits as a count, no extras
+        with pytest.raises(jsonschema.ValidationError):
+            jsonschema.validate(broken, schema(), cls=jsonschema.Draft202012Validator)
+    broken["static"]["extra"] = {"value": "-0.333333333333333333333333333333", "dps": 30}
+    jsonschema.validate(broken, schema(), cls=jsonschema.Draft202012Validator)
 
 
 @pytest.mark.slow

@@ -84,6 +84,30 @@ def test_cli_json():
     assert {"start", "s_end", "symbolic", "double", "digits30", "drift", "agreement", "agreement_bound"} <= set(payload)
     assert set(payload["double"]) == {"final", "steps", "local_error"}
     assert payload["symbolic"]["C4"] == "refuted"
+    _end_states_keep_their_precision(payload)
+
+
+def _end_states_keep_their_precision(payload):
+    """The double end state is JSON numbers; the 30-digit one 30-digit decimals, which agree with a 40-digit run
+    to better than 1e-24, while rounded to doubles (what the JSON held before) they would be off by more than 1e-18."""
+    import mpmath
+    import sympy as sp
+
+    from kovrod.kirchhoff import static_system
+    from kovrod.numeric import integrate
+    from kovrod.params import parse_number
+
+    assert all(isinstance(v, float) for v in payload["double"]["final"])
+    final = payload["digits30"]["final"]
+    assert all(set(v) == {"value", "dps"} and v["dps"] == 30 and len(v["value"].lstrip("-0.")) >= 28 for v in final)
+    a_value, b_value = (sp.Rational(payload["parameters"][k]) for k in ("a", "b"))
+    start = [parse_number(v) for v in payload["start"]]
+    reference = integrate(static_system(a_value, b_value), start, payload["s_end"], dps=40).final
+    with mpmath.workdps(40):
+        values = [sp.Rational(v["value"]) for v in final]  # the decimal, exactly
+        gaps = [abs(mpmath.mpf(v.p) / v.q - r) for v, r in zip(values, reference)]
+        rounded = [abs(mpmath.mpf(float(v)) - r) for v, r in zip(values, reference)]
+    assert max(gaps) < 1e-24 and max(rounded) > 1e-18
 
 
 @pytest.mark.slow

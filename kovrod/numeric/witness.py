@@ -11,6 +11,8 @@ orbit", whose witness is the arc length and state where the drift is largest (at
 (1/3, 1) C4 drifts by order one: a negative control).  Only exactly conserved
 candidates are followed in double precision.  The gap between the double and
 30-digit end states is data too, and a refuted check when it exceeds ``1e-9``.
+Each end state is kept at its precision: the double one as numbers, the 30-digit
+one as 30-digit decimals (:func:`kovrod.export.decimal`), not rounded to doubles.
 An orbit that cannot be integrated within :data:`TIME_BUDGET` seconds or the step
 limit, or along which an exactly conserved integral drifts beyond its bound (lost
 accuracy), raises :class:`~kovrod.numeric.IntegrationError` naming the rod (the CLI
@@ -107,6 +109,7 @@ def _orbit(system: Any, x0: list[Any], grid: list[Any], precision: str, conserve
 
 def report(query: Any) -> Any:
     """The ``numeric`` target (``--a``, ``--b``; default the Kovalevskaya point (1/2, 1))."""
+    from kovrod.export import decimal
     from kovrod.integrals import conservation_check
     from kovrod.kirchhoff import static_system
     from kovrod.report import Equation, Report, Step
@@ -155,12 +158,13 @@ def report(query: Any) -> Any:
              "Only a drift or gap beyond its bound is a (numeric) check.", checks=numeric),
     ]
 
-    def summary(sol: Any) -> dict[str, Any]:
-        return {"final": [float(v) for v in sol.final], "steps": sol.steps,
-                "local_error": float(sol.local_error)}
+    def summary(sol: Any, dps: int | None) -> dict[str, Any]:
+        """The end state at its precision: JSON numbers in double precision, ``dps``-digit decimals else."""
+        final = [float(v) for v in sol.final] if dps is None else [decimal(v, dps) for v in sol.final]
+        return {"final": final, "steps": sol.steps, "local_error": float(sol.local_error)}
 
     data = {"start": [str(v) for v in START], "s_end": S_END, "symbolic": {k: c.status for k, c in symbolic.items()},
-            "double": summary(double), "digits30": summary(multi), "drift": drift,
+            "double": summary(double, None), "digits30": summary(multi, 30), "drift": drift,
             "agreement": float(gap), "agreement_bound": AGREEMENT_BOUND}
     return Report("numeric", {"a": a_value, "b": b_value}, steps, data, title="integrals along computed orbits")
 
