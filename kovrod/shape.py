@@ -102,7 +102,6 @@ class RodShape:
 
 
 # Elementwise mpmath functions on object arrays of mpf (at the working precision when called).
-_MP_NUMBER = np.frompyfunc(mpmath.mpf, 1, 1)
 _MP_SQRT = np.frompyfunc(mpmath.sqrt, 1, 1)
 _MP_SINC = np.frompyfunc(mpmath.sinc, 1, 1)
 
@@ -145,7 +144,8 @@ def magnus_step(twist: Twist, start: np.ndarray, step: np.ndarray) -> np.ndarray
     In float64, or in mpmath when ``start`` and ``step`` hold ``mpf`` (the Gauss points then at that precision).
     """
     root3 = mpmath.sqrt(3) if step.dtype == object else np.sqrt(3.0)
-    left, right = np.split(twist(np.concatenate([start + (0.5 - root3 / 6) * step, start + (0.5 + root3 / 6) * step])), 2)
+    gauss = np.concatenate([start + (0.5 - root3 / 6) * step, start + (0.5 + root3 / 6) * step])
+    left, right = np.split(twist(gauss), 2)  # one call for both Gauss points
     h = step[:, None]
     vector = h / 2 * (left + right) + root3 / 12 * h**2 * np.cross(left, right)
     return rotation(vector)
@@ -158,45 +158,45 @@ def reconstruct(twist: Twist, s: Any, frame0: np.ndarray | None = None,
     ``frame0`` (rows ``d1, d2, d3`` at ``s[0]``; default the identity) and
     ``origin`` (default 0) place it in space.  ``dps=None`` computes in float64; ``dps`` digits
     compute in mpmath: ``s`` is converted exactly (ints, fractions, strings such as ``"1/10"``, ``mpf``;
-    :func:`kovrod.numeric.exact_mpf`) and ``twist`` receives and returns object arrays of ``mpf``.
+    :func:`kovrod.numeric.exact_mpf`), ``frame0`` and ``origin`` too (a float at its binary value), and
+    ``twist`` receives and returns object arrays of ``mpf``.
     """
-    if dps is None:
-        s = np.asarray(s, dtype=float)
-    elif isinstance(dps, bool) or not isinstance(dps, int) or dps < 1:
+    if dps is not None and (isinstance(dps, bool) or not isinstance(dps, int) or dps < 1):
         raise InputError(f"dps must be a positive integer (or None for float64), got {dps!r}")
-    else:
-        from kovrod.numeric import exact_mpf
+    with mpmath.workdps(dps) if dps else nullcontext():
+        if dps is None:
+            s = np.asarray(s, dtype=float)
 
-        with mpmath.workdps(dps):
-            s = np.array([exact_mpf(v, "an arc length") for v in np.ravel(np.asarray(s, dtype=object))], dtype=object)
-    if s.ndim != 1 or len(s) < 2 or not np.all(np.diff(s) > 0):
-        raise InputError("the arc lengths must be a strictly increasing 1-D array of at least two points")
-    q0 = np.eye(3) if frame0 is None else np.asarray(frame0, dtype=float if dps is None else object)
-    if q0.shape != (3, 3) or np.max(np.abs(q0 @ q0.T - np.eye(3))) > 1e-12 or np.linalg.det(q0.astype(float)) < 0:
-        raise InputError("frame0 must be a proper rotation matrix (rows d1, d2, d3)")
-    if dps is None:
-        return _reconstruct(twist, s, q0, origin)
-    with mpmath.workdps(dps):
-        shape = _reconstruct(twist, s, _MP_NUMBER(q0), None if origin is None else _MP_NUMBER(np.asarray(origin)))
-    return RodShape(shape.s, shape.frames, shape.centreline, dps)
+            def number(values: Any) -> np.ndarray:
+                return np.asarray(values, dtype=float)
+        else:
+            from kovrod.numeric import exact_mpf
 
+            s = np.array([exact_mpf(v, "an arc length") for v in np.ravel(np.asarray(s, dtype=object))])
 
-def _reconstruct(twist: Twist, s: np.ndarray, q0: np.ndarray, origin: np.ndarray | None) -> RodShape:
-    """:func:`reconstruct` on validated input, in the arithmetic of ``s`` (float64, or mpf at the working precision)."""
-    start, steps = s[:-1], np.diff(s)
-    # One call of twist for the full steps and the half steps (an orbit's twist integrates once per call).
-    full, half = np.split(magnus_step(twist, np.concatenate([start, start]), np.concatenate([steps, steps / 2])), 2)
-    frames = np.empty((len(s), 3, 3), dtype=s.dtype)
-    frames[0] = q0
-    for n, step in enumerate(full):
-        frames[n + 1] = step @ frames[n]
-    middle = np.einsum("nij,njk->nik", half, frames[:-1])[:, 2, :]  # d3 at the midpoints
-    tangents = frames[:, 2, :]
-    increments = steps[:, None] / 6 * (tangents[:-1] + 4 * middle + tangents[1:])
-    centreline = np.zeros((len(s), 3), dtype=s.dtype)
-    centreline[:] = 0 if origin is None else np.asarray(origin, dtype=s.dtype)
-    centreline[1:] += np.cumsum(increments, axis=0)
-    return RodShape(s, frames, centreline)
+            def number(values: Any) -> np.ndarray:  # frame0, origin: exactly, floats at their binary value
+                values = np.asarray(values, dtype=object)
+                return np.array([exact_mpf(v, "frame0 and origin", allow_float=True) for v in values.ravel()],
+                                dtype=object).reshape(values.shape)
+        if s.ndim != 1 or len(s) < 2 or not np.all(np.diff(s) > 0):
+            raise InputError("the arc lengths must be a strictly increasing 1-D array of at least two points")
+        q0 = number(np.eye(3) if frame0 is None else frame0)
+        if q0.shape != (3, 3) or np.max(np.abs(q0 @ q0.T - np.eye(3))) > 1e-12 or np.linalg.det(q0.astype(float)) < 0:
+            raise InputError("frame0 must be a proper rotation matrix (rows d1, d2, d3)")
+        start, steps = s[:-1], np.diff(s)
+        # One call of twist for the full steps and the half steps (an orbit's twist integrates once per call).
+        both = magnus_step(twist, np.concatenate([start, start]), np.concatenate([steps, steps / 2]))
+        full, half = np.split(both, 2)
+        frames = np.empty((len(s), 3, 3), dtype=s.dtype)
+        frames[0] = q0
+        for n, step in enumerate(full):
+            frames[n + 1] = step @ frames[n]
+        middle = np.einsum("nij,njk->nik", half, frames[:-1])[:, 2, :]  # d3 at the midpoints
+        tangents = frames[:, 2, :]
+        increments = steps[:, None] / 6 * (tangents[:-1] + 4 * middle + tangents[1:])
+        centreline = np.tile(number(np.zeros(3) if origin is None else origin), (len(s), 1))
+        centreline[1:] += np.cumsum(increments, axis=0)
+    return RodShape(s, frames, centreline, dps)
 
 
 def grid(start: float, stop: float, spacing: float) -> np.ndarray:

@@ -56,6 +56,11 @@ def test_constant_twist_frame_at_30_digits():
         double = shape.reconstruct(_constant([0.0, 0.8, 0.6]), np.linspace(0.0, 20.0, 41))
         gap_double = max(abs(mpmath.mpf(double.frames[-1][i, j]) - exact[i, j]) for i in range(3) for j in range(3))
     assert rod.dps == 30 and rod.frames.dtype == object and double.dps is None
+    with mpmath.workdps(30):  # placed in space by frame0 and origin, still at 30 digits
+        turned = shape.reconstruct(twist, [0, 20], frame0=np.diag([1, -1, -1]), origin=["1/3", 0, 0], dps=30)
+        gap_placed = max(abs(turned.frames[-1][i, j] - (exact * mpmath.diag([1, -1, -1]))[i, j])
+                         for i in range(3) for j in range(3))
+        assert gap_placed < 1e-28 and abs(turned.centreline[0][0] - mpmath.mpf(1) / 3) < 1e-29
     assert gap < 1e-28 < 1e-17 < gap_double
     assert rod.orthonormality_error < 1e-28 and rod.as_double().frames.dtype == np.float64
 
