@@ -397,11 +397,11 @@ class Orbit:
         from kovrod.params import exact
         from kovrod.shape import grid, reconstruct
 
-        arcs = grid(0.0, float(self.s_end), spacing or float(self.s_end) / 200)
+        end = float(self.s_end) if self.dps is None else exact(self.s_end)  # a dps orbit's end is exact ("1/2")
+        arcs = grid(0.0, float(end), spacing or float(end) / 200)
         if self.dps is None:
             force = _doubles(self.x0)[3:]
         else:
-            end = exact(self.s_end)
             arcs = [end * i / (len(arcs) - 1) for i in range(len(arcs))]
             with mpmath.workdps(self.dps):
                 force = np.array([exact_mpf(v, "x0") for v in self.x0[3:]], dtype=object)

@@ -214,5 +214,6 @@ def test_shape_of_a_30_digit_orbit_keeps_its_digits():
 def test_orbit_in_arbitrary_precision_and_symbolic_integrals():
     orbit = Rod("1/2", 1).orbit(X0, "1/2", dps=30, samples=3)
     assert len(orbit.solution.s) == 3 and max(orbit.solution.drift.values()) < 1e-25
+    assert orbit.shape(0.25).s[-1] == sp.Rational(1, 2)  # an exact end, read exactly (not by float("1/2"))
     assert [f.name for f in Rod().integrals()] == ["H", "|g|^2", "m.g"]
     assert any("Lagrange-Poisson at the whole line" in text for text in Rod(1, None).known())
