@@ -16,6 +16,24 @@ finished chunk is written atomically to ``<out>.chunks/chunk-NNNNN.npz``, next
 to ``spec.json`` with the parameters; an interrupted run loses only the chunks
 in flight (one per worker) and the same call continues where it stopped.  When
 every chunk is in, the map is written to ``out`` and the chunk folder removed.
+Each chunk file carries a record (format tag ``kovrod.chaosmap-chunk/1``): the
+SHA-256 digest of the spec it was computed for (:meth:`MapSpec.digest`), its
+index and grid points, and a SHA-256 checksum of the record and its values.
+Resuming reads every chunk file first and refuses, naming the file, one that is
+damaged or truncated, computed for another map, copied over another chunk, or
+not a chunk of this grid at all, so a map never mixes chunks whatever happened
+to ``spec.json``.
+
+Bounds: a chunk holds ``chunk orbits x samples`` samples of about
+:data:`BYTES_PER_SAMPLE` bytes each while it is integrated (measured: 190 at most,
+either engine), at most :data:`CHUNK_MEMORY` (1 GiB) per chunk in flight; the local
+pool and a ``LocalCluster`` have at most ``os.cpu_count()`` workers (one chunk
+each at a time).  The workers of the local pool die with the process that runs the
+map, even when it is killed with ``SIGKILL`` (Linux: the kernel's parent-death
+signal, ``prctl(PR_SET_PDEATHSIG)``; elsewhere a thread that polls the parent);
+the workers of a ``LocalCluster`` are Dask's, which exit when their parent's
+pipe closes; the workers of a ``scheduler`` are not children of the map and keep
+serving the cluster (the scheduler drops the client's tasks when it disconnects).
 
 Backends: ``local`` (a process pool on this machine, default all cores, with a
 tqdm progress bar) and ``dask`` (``dask.distributed``: a ``LocalCluster`` by
@@ -48,13 +66,20 @@ Command line::
 from __future__ import annotations
 
 import argparse
+import ctypes
+import hashlib
 import json
 import logging
+import multiprocessing
 import os
+import re
 import shutil
+import signal
 import sys
+import threading
 import time
 import zipfile
+import zlib
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -66,12 +91,17 @@ import sympy as sp
 from kovrod.chaos import REGULAR_BELOW, TANGENT0, Levels, chaos_indicators, level_states, spread_angles
 from kovrod.numeric import IntegrationError
 from kovrod.numeric.backends import ENGINES
-from kovrod.cli import NUMERICAL_FAILURE, Parser, number, numerical_failure, shadowed_package, write_atomic
+from kovrod.cli import (NUMERICAL_FAILURE, Parser, number, numerical_failure, one_line, shadowed_package,
+                        write_atomic)
 from kovrod.params import Exact, InputError, exact
 
 FORMAT = "kovrod.chaosmap/1"
+CHUNK_FORMAT = "kovrod.chaosmap-chunk/1"
 BACKENDS = ("local", "dask")
 MAX_ORBITS = 10**6  # grid points x initial conditions of one map
+BYTES_PER_SAMPLE = 256  # peak memory of one orbit and sample while a chunk is integrated (measured: 190 at most)
+CHUNK_MEMORY = 2**30  # bytes that one chunk in flight may take: chunk orbits x samples x BYTES_PER_SAMPLE
+_VALUES = ("megno", "fli", "drift")  # the arrays of a chunk and of a map, one value per orbit
 
 
 def _range(values: Sequence[Exact], name: str, upper: sp.Rational | None = None) -> tuple[sp.Rational, sp.Rational]:
@@ -137,6 +167,12 @@ class MapSpec:
                              f"{self.points * self.ics} orbits, more than {MAX_ORBITS}; lower the resolution or ics")
         object.__setattr__(self, "samples", _count(self.samples, "the number of samples", 3))
         object.__setattr__(self, "chunk_size", _count(self.chunk_size, "the chunk size", 1))
+        orbits = min(self.chunk_size, self.points) * self.ics
+        if orbits * self.samples * BYTES_PER_SAMPLE > CHUNK_MEMORY:
+            raise InputError(f"{self.samples} samples of the {orbits} orbits of a chunk need about "
+                             f"{orbits * self.samples * BYTES_PER_SAMPLE / 2**30:.1f} GiB ({BYTES_PER_SAMPLE} bytes per "
+                             f"orbit and sample), more than the {CHUNK_MEMORY // 2**30} GiB a chunk may take; pass at "
+                             f"most {CHUNK_MEMORY // (BYTES_PER_SAMPLE * orbits)} samples or a smaller chunk size")
         for name in ("s_end", "renormalize"):
             value = exact(getattr(self, name))
             if value <= 0:
@@ -195,6 +231,14 @@ class MapSpec:
         """Deterministic JSON text of :meth:`as_dict`."""
         return json.dumps(self.as_dict(), sort_keys=True)
 
+    def digest(self) -> str:
+        """The SHA-256 hex digest of :meth:`to_json`: what every chunk of this map records.
+
+        >>> MapSpec((1, 1), (1, 1), 1).digest() == MapSpec((1, 1), (1, 1), 1, s_end=101).digest()
+        False
+        """
+        return hashlib.sha256(self.to_json().encode()).hexdigest()
+
 
 def compute_chunk(spec: MapSpec, index: int) -> dict[str, np.ndarray]:
     """Integrate the orbits of chunk ``index``: ``megno``, ``fli``, ``drift`` of shape ``(points, ics)``.
@@ -215,7 +259,7 @@ def compute_chunk(spec: MapSpec, index: int) -> dict[str, np.ndarray]:
     b = np.repeat(b_grid[ib], spec.ics)
     angles = np.tile(spread_angles(spec.ics), (len(flat), 1))
     x0 = level_states(a, b, angles, spec.levels)
-    out = {name: np.full(len(a), np.nan) for name in ("megno", "fli", "drift")}
+    out = {name: np.full(len(a), np.nan) for name in _VALUES}
 
     def run(rows: np.ndarray) -> None:
         try:
@@ -269,8 +313,12 @@ class ChaosMap:
                 return cls(*(data[name] for name in ("a", "b", "megno", "fli", "drift", "angles")), spec=spec)
         except InputError:
             raise
-        except (ValueError, KeyError, EOFError, zipfile.BadZipFile) as error:
+        except _UNREADABLE as error:
             raise InputError(f"{path} is not a kovrod chaos map (unreadable as .npz: {type(error).__name__})") from None
+
+
+# What reading a damaged or truncated .npz can raise (a flipped bit: zlib.error or a bad CRC; a cut: EOFError).
+_UNREADABLE = (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile, zlib.error)
 
 
 def _save_atomic(path: Path, **arrays: np.ndarray) -> None:
@@ -278,8 +326,22 @@ def _save_atomic(path: Path, **arrays: np.ndarray) -> None:
     write_atomic(path, lambda stream: np.savez_compressed(stream, **arrays))
 
 
+def _chunk_checksum(record: dict[str, Any], values: dict[str, np.ndarray]) -> str:
+    """SHA-256 of a chunk's record (without the checksum) and of its values as little-endian float64."""
+    digest = hashlib.sha256(json.dumps({k: v for k, v in record.items() if k != "sha256"}, sort_keys=True).encode())
+    for name in _VALUES:
+        array = np.ascontiguousarray(values[name], dtype="<f8")
+        digest.update(f"{name} {array.shape}".encode())
+        digest.update(array.tobytes())
+    return digest.hexdigest()
+
+
 class _Store:
-    """The chunk folder of a map in progress: ``spec.json`` and one ``.npz`` per finished chunk."""
+    """The chunk folder of a map in progress: ``spec.json`` and one ``.npz`` per finished chunk.
+
+    Opening it checks ``spec.json`` (if there) and then every chunk file (:meth:`read`), before it writes
+    ``spec.json``: a folder of foreign chunks stays as it was for the map it belongs to.
+    """
 
     def __init__(self, out: Path, spec: MapSpec) -> None:
         self.folder = out.with_name(out.name + ".chunks")
@@ -288,39 +350,109 @@ class _Store:
         if recorded.exists():
             try:
                 found = json.loads(recorded.read_text())
-            except json.JSONDecodeError:
+            except (json.JSONDecodeError, UnicodeDecodeError):
                 raise InputError(f"{recorded} is not valid JSON (a damaged chunk folder); remove {self.folder} "
                                  "to start the map afresh") from None
             if found != spec.as_dict():
                 raise InputError(f"{self.folder} holds chunks of a map with other parameters; "
                                  "remove it or choose another output file")
-        else:
+        self.done = self._check_folder()
+        if not recorded.exists():
             self.folder.mkdir(parents=True, exist_ok=True)
             recorded.write_text(spec.to_json())
 
     def path(self, index: int) -> Path:
         return self.folder / f"chunk-{index:05d}.npz"
 
-    def done(self) -> set[int]:
+    def _check_folder(self) -> set[int]:
+        """The indices of the chunk files in the folder, each read and checked; refuses a file of no chunk."""
+        if not self.folder.is_dir():
+            return set()
         found = set()
-        for index in range(self.spec.chunk_count()):
-            if self.path(index).exists():
-                found.add(index)
+        for path in sorted(self.folder.glob("chunk-*.npz")):
+            match = re.fullmatch(r"chunk-(\d{5,})\.npz", path.name)
+            if match is None or path != self.path(int(match[1])) or int(match[1]) >= self.spec.chunk_count():
+                raise InputError(f"{path} is not a chunk of this map (it has {self.spec.chunk_count()} chunks, "
+                                 f"{self.path(0).name} to {self.path(self.spec.chunk_count() - 1).name}); "
+                                 f"delete it, or the folder {self.folder}, or choose another output file")
+            self.read(int(match[1]))
+            found.add(int(match[1]))
         return found
 
+    def read(self, index: int) -> dict[str, np.ndarray]:
+        """The values of chunk ``index`` from its file, refused (:class:`InputError` naming the file and what to
+        do) if the file is unreadable, damaged (checksum), of another map (spec digest) or of another chunk."""
+        path = self.path(index)
+        again = "delete it and rerun the same command to compute that chunk again"
+        try:
+            with np.load(path, allow_pickle=False) as data:
+                if "record" not in data.files:
+                    raise InputError(f"{path} has no chunk record (written by another kovrod version or not a "
+                                     f"chunk); {again}")
+                record = json.loads(str(data["record"]))
+                values = {name: data[name] for name in _VALUES}
+        except InputError:
+            raise
+        except _UNREADABLE as error:
+            reason = one_line(f"{type(error).__name__}: {error}")
+            raise InputError(f"{path} is damaged or truncated (unreadable as .npz, {reason}); {again}") from None
+        if not isinstance(record, dict) or record.get("format") != CHUNK_FORMAT:
+            raise InputError(f"{path} is not a {CHUNK_FORMAT} chunk file; {again}")
+        if record.get("sha256") != _chunk_checksum(record, values):
+            raise InputError(f"{path} is damaged (its record and values do not match their checksum); {again}")
+        if record.get("spec") != self.spec.digest():
+            raise InputError(f"{path} was computed for another map (spec digest {str(record.get('spec'))[:12]}..., "
+                             f"this map {self.spec.digest()[:12]}...): delete it, or the folder {self.folder}, or "
+                             "choose another output file for this map")
+        points = self.spec.chunk_points(index)
+        if record.get("index") != index or record.get("points") != [points.start, points.stop]:
+            raise InputError(f"{path} holds chunk {record.get('index')} (grid points {record.get('points')}), not "
+                             f"chunk {index} (grid points {[points.start, points.stop]}): a chunk file copied over "
+                             f"another; {again}")
+        return values
+
     def write(self, index: int, chunk: dict[str, np.ndarray]) -> None:
-        _save_atomic(self.path(index), **chunk)
+        points = self.spec.chunk_points(index)
+        record = {"format": CHUNK_FORMAT, "spec": self.spec.digest(), "index": index,
+                  "points": [points.start, points.stop]}
+        record["sha256"] = _chunk_checksum(record, chunk)
+        _save_atomic(self.path(index), record=np.array(json.dumps(record, sort_keys=True)), **chunk)
 
     def assemble(self) -> ChaosMap:
-        parts: dict[str, list[np.ndarray]] = {"megno": [], "fli": [], "drift": []}
-        for index in range(self.spec.chunk_count()):
-            with np.load(self.path(index)) as chunk:
-                for name in parts:
-                    parts[name].append(chunk[name])
+        parts = [self.read(index) for index in range(self.spec.chunk_count())]
         shape = (*self.spec.resolution, self.spec.ics)
         a, b = self.spec.grid()
-        arrays = {name: np.concatenate(values).reshape(shape) for name, values in parts.items()}
+        arrays = {name: np.concatenate([part[name] for part in parts]).reshape(shape) for name in _VALUES}
         return ChaosMap(a, b, angles=spread_angles(self.spec.ics), spec=self.spec.as_dict(), **arrays)
+
+
+_PR_SET_PDEATHSIG = 1  # linux/prctl.h
+
+
+def _die_with_parent(parent: int) -> None:
+    """Initializer of a pool worker: end this process when ``parent`` (the process running the map) dies.
+
+    On Linux the kernel sends SIGKILL to the worker when the thread that forked it ends, even if the parent
+    was killed with SIGKILL (``prctl(PR_SET_PDEATHSIG)``); elsewhere a daemon thread polls ``os.getppid()``
+    once a second.  A parent that died before this ran has already made ``os.getppid()`` differ.
+    """
+    armed = False
+    if sys.platform.startswith("linux"):
+        try:
+            armed = ctypes.CDLL(None, use_errno=True).prctl(_PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0) == 0
+        except (OSError, AttributeError):
+            armed = False
+    if not armed:
+        threading.Thread(target=_watch_parent, args=(parent,), daemon=True, name="kovrod-watch-parent").start()
+    if os.getppid() != parent:
+        os._exit(1)
+
+
+def _watch_parent(parent: int) -> None:
+    """Poll until the parent is gone (this process re-parented), then exit at once."""
+    while os.getppid() == parent:
+        time.sleep(1.0)
+    os._exit(1)
 
 
 def _local(spec: MapSpec, todo: list[int], workers: int) -> Iterator[tuple[int, dict[str, np.ndarray]]]:
@@ -330,7 +462,11 @@ def _local(spec: MapSpec, todo: list[int], workers: int) -> Iterator[tuple[int, 
         return
     from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 
-    pool = ProcessPoolExecutor(max_workers=workers)
+    # Workers forked (Linux) or spawned by this process itself, never by a fork server: _die_with_parent watches
+    # the direct parent.
+    context = multiprocessing.get_context("fork" if sys.platform.startswith("linux") else "spawn")
+    pool = ProcessPoolExecutor(max_workers=workers, mp_context=context, initializer=_die_with_parent,
+                               initargs=(os.getpid(),))
     try:
         pending = {pool.submit(compute_chunk, spec, index): index for index in todo}
         while pending:
@@ -379,10 +515,11 @@ def chaos_map(
     """Compute the map ``spec`` into the file ``out``, resuming from any chunks already there.
 
     ``backend`` is ``"local"`` (a process pool of ``workers`` processes, default
-    all cores; one worker runs in this process) or ``"dask"`` (a ``LocalCluster``
+    all cores, at most ``os.cpu_count()``; one worker runs in this process) or ``"dask"`` (a ``LocalCluster``
     of ``workers`` processes, or the scheduler at address ``scheduler``, whose
     workers must be able to import kovrod; results come back to this process,
-    which alone writes the files).
+    which alone writes the files).  Chunk files already in the folder are checked first: a damaged,
+    foreign or misplaced one is refused with :class:`InputError` naming it.
     ``max_chunks`` stops after that many new chunks (returns ``None`` if the map
     is then still incomplete); rerunning the same call continues.  If ``out``
     already holds this map, it is read and returned without computing.
@@ -398,7 +535,11 @@ def chaos_map(
         raise InputError(f"backend must be one of {BACKENDS}, got {backend!r}")
     if scheduler is not None and backend != "dask":
         raise InputError("a scheduler address needs the dask backend")
-    workers = _count((os.cpu_count() or 1) if workers is None else workers, "the number of workers", 1)
+    cores = os.cpu_count() or 1
+    workers = _count(cores if workers is None else workers, "the number of workers", 1)
+    if workers > cores:
+        raise InputError(f"at most {cores} workers on this machine (os.cpu_count(), one process per core), got "
+                         f"{workers}; the workers of a Dask cluster are set on the cluster")
     out = Path(out)
     if out.exists():
         existing = ChaosMap.load(out)
@@ -406,7 +547,7 @@ def chaos_map(
             raise InputError(f"{out} holds a map with other parameters; choose another output file or remove it")
         return existing
     store = _Store(out, spec)
-    done = store.done()
+    done = store.done
     todo = [i for i in range(spec.chunk_count()) if i not in done]
     if max_chunks is not None:
         todo = todo[:_count(max_chunks, "max_chunks", 0)]
@@ -447,11 +588,15 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument("--resolution", required=True, metavar="N", help="grid points per axis")
     parser.add_argument("--ics", default="2", metavar="M", help="initial conditions per grid point (default 2)")
     parser.add_argument("--s-end", default="100", metavar="S", help="arc length of each orbit (default 100)")
-    parser.add_argument("--samples", default="201", help="samples of the tangent growth (default 201)")
+    parser.add_argument("--samples", default="201",
+                        help=f"samples of the tangent growth (default 201); chunk size x ics x samples x "
+                             f"{BYTES_PER_SAMPLE} bytes must stay within {CHUNK_MEMORY // 2**30} GiB (at most "
+                             f"{CHUNK_MEMORY // (BYTES_PER_SAMPLE * 64)} samples with the default 32 x 2)")
     parser.add_argument("--energy", default="3/2", metavar="H", help="level of the energy H (default 3/2)")
     parser.add_argument("--mg", default="0", metavar="MU", help="level of the Casimir m.g (default 0)")
     parser.add_argument("--chunk-size", default="32", help="grid points per chunk (default 32)")
-    parser.add_argument("--workers", help="worker processes (default: all cores)")
+    parser.add_argument("--workers", help=f"worker processes, at most os.cpu_count() = {os.cpu_count() or 1} "
+                                           "(default: all cores)")
     parser.add_argument("--integrator", choices=ENGINES, default="auto",
                         help="heyoka's batch integrator, the built-in Taylor method, or auto: heyoka when installed")
     parser.add_argument("--backend", choices=BACKENDS, default="local")
@@ -486,8 +631,9 @@ def spec_from_args(args: argparse.Namespace) -> MapSpec:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the command line; return the exit status (0 done, 1 interrupted, 2 bad input or unusable files,
-    3 a numerical failure)."""
+    """Run the command line; return the exit status (0 done, 1 interrupted, 2 bad input or unusable files
+    (damaged, foreign or misplaced chunk files included), 3 a numerical failure: no orbit of the map could be
+    integrated)."""
     args = _parser().parse_args(sys.argv[1:] if argv is None else list(argv))
     prog = "python -m kovrod.chaosmap"
     if (problem := shadowed_package()) is not None:
@@ -513,13 +659,20 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print(f"{prog}: interrupted; finished chunks are kept, rerun the same command to continue", file=sys.stderr)
         return 1
+    failed, orbits = int(np.isnan(result.megno).sum()), result.megno.size
+    if failed == orbits:
+        print(f"{prog}: numerical failure in the chaos map: none of its {orbits} orbits could be integrated to the "
+              f"tolerance {spec.tol} up to s = {spec.s_end} ({args.out} holds only NaN); shorten --s-end, or raise "
+              "--samples for shorter integrations between samples", file=sys.stderr)
+        return NUMERICAL_FAILURE
     regular = float(np.nanmean(result.regular_fraction()))
+    lost = f", {failed} of {orbits} orbits not integrated (NaN)" if failed else ""
     print(f"{args.out}: {spec.resolution[0]} x {spec.resolution[1]} rods x {spec.ics} orbits ({spec.engine}), "
-          f"mean regular fraction {regular:.3f}, {time.perf_counter() - start:.1f} s")
+          f"mean regular fraction {regular:.3f}{lost}, {time.perf_counter() - start:.1f} s")
     return 0
 
 
-__all__ = ["BACKENDS", "FORMAT", "MAX_ORBITS", "ChaosMap", "MapSpec", "chaos_map", "compute_chunk", "main", "spec_from_args"]
+__all__ = ["BACKENDS", "BYTES_PER_SAMPLE", "CHUNK_FORMAT", "CHUNK_MEMORY", "FORMAT", "MAX_ORBITS", "ChaosMap", "MapSpec", "chaos_map", "compute_chunk", "main", "spec_from_args"]
 
 if __name__ == "__main__":
     from kovrod.chaosmap import main as _main  # the importable module, so workers can unpickle its functions
