@@ -317,8 +317,9 @@ class ChaosMap:
             raise InputError(f"{path} is not a kovrod chaos map (unreadable as .npz: {type(error).__name__})") from None
 
 
-# What reading a damaged or truncated .npz can raise (a flipped bit: zlib.error or a bad CRC; a cut: EOFError).
-_UNREADABLE = (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile, zlib.error)
+# What reading a damaged or truncated .npz can raise: a flipped bit gives zlib.error, a bad CRC (BadZipFile), a
+# missing member (KeyError), an "unsupported compression method" or "encrypted member" (RuntimeError); a cut EOFError.
+_UNREADABLE = (OSError, ValueError, KeyError, EOFError, RuntimeError, zipfile.BadZipFile, zlib.error)
 
 
 def _save_atomic(path: Path, **arrays: np.ndarray) -> None:
@@ -387,8 +388,8 @@ class _Store:
         try:
             with np.load(path, allow_pickle=False) as data:
                 if "record" not in data.files:
-                    raise InputError(f"{path} has no chunk record (written by another kovrod version or not a "
-                                     f"chunk); {again}")
+                    raise InputError(f"{path} has no chunk record (damaged, written by another kovrod version, "
+                                     f"or not a chunk); {again}")
                 record = json.loads(str(data["record"]))
                 values = {name: data[name] for name in _VALUES}
         except InputError:

@@ -2,6 +2,7 @@
 
 import json
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -368,3 +369,217 @@ def test_heyoka_compiles_once_per_process_not_per_chunk():
     compute_chunk(spec, 1)
     again = [k for k in backends._BATCH_INTEGRATORS if k[0] == rod_variational_system() and k[1] == repr(spec.tol)]
     assert len(mine) == 1 and again == mine and backends._BATCH_INTEGRATORS[mine[0]] is integrators[0]
+
+
+# Damaged and mixed chunk folders.  TINY: 2 x 2 rods, one orbit each (s = 5), four chunks of one rod.
+TINY_ARGS = ["--a-range", "1/2", "1", "--b-range", "1", "2", "--resolution", "2", "--ics", "1", "--s-end", "5",
+             "--samples", "11", "--chunk-size", "1", "--workers", "1", "--no-progress"]
+TINY = chaosmap.spec_from_args(chaosmap._parser().parse_args([*TINY_ARGS, "--out", "unused.npz"]))
+
+
+@pytest.fixture(scope="module")
+def tiny(tmp_path_factory):
+    """The finished TINY map and the bytes of its four chunk files (each chunk computed and stored as a run does)."""
+    folder = tmp_path_factory.mktemp("tiny")
+    out = folder / "map.npz"
+    store = chaosmap._Store(out, TINY)
+    for index in range(TINY.chunk_count()):
+        store.write(index, compute_chunk(TINY, index))
+    chunks = {path.name: path.read_bytes() for path in sorted((folder / "map.npz.chunks").glob("chunk-*.npz"))}
+    assert sorted(chunks) == [f"chunk-0000{i}.npz" for i in range(4)]
+    return chaos_map(TINY, out, workers=1, progress=False), chunks
+
+
+def _folder(tmp_path, chunks, spec=TINY):
+    """A chunk folder for ``spec`` holding the given files (name -> bytes) and its spec.json."""
+    out = tmp_path / "map.npz"
+    folder = tmp_path / "map.npz.chunks"
+    folder.mkdir()
+    (folder / "spec.json").write_text(spec.to_json())
+    for name, data in chunks.items():
+        (folder / name).write_bytes(data)
+    return out, folder
+
+
+def _refused(out, match, monkeypatch):
+    """Resuming ``out`` is refused with ``match`` before any chunk is computed, and no map is written."""
+    monkeypatch.setattr(chaosmap, "compute_chunk", lambda spec, index: pytest.fail("computed a chunk"))
+    with pytest.raises(InputError, match=match):
+        chaos_map(TINY, out, workers=1, progress=False)
+    assert not out.exists()
+
+
+def test_resume_from_intact_chunks_is_bit_identical(tiny, tmp_path, monkeypatch):
+    """The control for the refusals below: the four chunk files as written assemble, without computing, into
+    the map of the uninterrupted run, bit for bit."""
+    reference, chunks = tiny
+    out, folder = _folder(tmp_path, chunks)
+    monkeypatch.setattr(chaosmap, "compute_chunk", lambda spec, index: pytest.fail("computed a chunk"))
+    result = chaos_map(TINY, out, workers=1, progress=False)
+    assert np.array_equal(result.megno, reference.megno) and np.array_equal(result.fli, reference.fli)
+    assert not folder.exists()
+
+
+def test_swapped_chunk_is_refused(tiny, tmp_path, monkeypatch):
+    """chunk-00000.npz copied over chunk-00001.npz: refused, naming chunk-00001.npz and what it holds."""
+    _, chunks = tiny
+    out, folder = _folder(tmp_path, {**chunks, "chunk-00001.npz": chunks["chunk-00000.npz"]})
+    _refused(out, r"chunk-00001\.npz holds chunk 0 \(grid points \[0, 1\]\), not chunk 1 .* copied over another",
+             monkeypatch)
+
+
+def test_chunk_of_another_spec_is_refused(tiny, tmp_path, monkeypatch):
+    """A chunk of the same grid computed with s_end = 6 dropped into a folder of TINY chunks: refused by its
+    spec digest, naming the file, though its index and shape fit."""
+    _, chunks = tiny
+    other = MapSpec(**{**TINY.__dict__, "s_end": 6})
+    elsewhere = tmp_path / "other"
+    assert chaos_map(other, elsewhere / "m.npz", workers=1, progress=False, max_chunks=1) is None
+    foreign = (elsewhere / "m.npz.chunks" / "chunk-00000.npz").read_bytes()
+    out, _ = _folder(tmp_path, {**chunks, "chunk-00000.npz": foreign})
+    _refused(out, r"chunk-00000\.npz was computed for another map", monkeypatch)
+
+
+def test_missing_spec_json_with_foreign_chunks(tmp_path, monkeypatch):
+    """Chunks of a map with s_end = 6 whose spec.json is gone: the TINY map (s_end = 5) on the same --out refuses
+    them (each chunk carries its spec) and leaves the folder as it was, so the s_end = 6 map still resumes."""
+    other = MapSpec(**{**TINY.__dict__, "s_end": 6})
+    out = tmp_path / "map.npz"
+    assert chaos_map(other, out, workers=1, progress=False, max_chunks=2) is None
+    (tmp_path / "map.npz.chunks" / "spec.json").unlink()
+    _refused(out, r"chunk-00000\.npz was computed for another map.*choose another output file", monkeypatch)
+    assert not (tmp_path / "map.npz.chunks" / "spec.json").exists()
+    monkeypatch.undo()
+    assert chaos_map(other, out, workers=1, progress=False).spec["s_end"] == "6"
+
+
+def test_stray_and_recordless_files_are_refused(tiny, tmp_path, monkeypatch):
+    """A chunk file of a larger grid (index 7 of a 4-chunk map) and a chunk without a record (an older format)."""
+    reference, chunks = tiny
+    out, folder = _folder(tmp_path, {**chunks, "chunk-00007.npz": chunks["chunk-00000.npz"]})
+    _refused(out, r"chunk-00007\.npz is not a chunk of this map \(it has 4 chunks", monkeypatch)
+    (folder / "chunk-00007.npz").unlink()
+    np.savez_compressed(folder / "chunk-00002.npz", megno=reference.megno[1, 0][None], fli=reference.fli[1, 0][None],
+                        drift=reference.drift[1, 0][None])
+    _refused(out, r"chunk-00002\.npz has no chunk record", monkeypatch)
+
+
+def test_flipped_bits_and_truncations_are_refused_or_harmless(tiny, tmp_path):
+    """One bit flipped in every byte of a chunk file (bit i mod 8 of byte i), and the file cut at every fifth
+    length: reading it either refuses it (InputError naming the file, never another exception) or, for bytes
+    the zip format does not check (time stamps, unused fields), gives exactly the values written.  Most are
+    refused."""
+    reference, chunks = tiny
+    out, folder = _folder(tmp_path, {})
+    good = chunks["chunk-00001.npz"]
+    path = folder / "chunk-00001.npz"
+    store = chaosmap._Store(out, TINY)
+    refused = harmless = 0
+    damaged = [good[:i] + bytes([good[i] ^ (1 << i % 8)]) + good[i + 1:] for i in range(len(good))]
+    cut = [good[:n] for n in range(0, len(good), 5)]
+    for data in damaged + cut:
+        path.write_bytes(data)
+        try:
+            values = store.read(1)
+        except InputError as error:
+            assert str(path) in str(error) and "delete it" in str(error)
+            refused += 1
+        else:
+            assert values["megno"][0, 0] == reference.megno[0, 1, 0] and values["fli"][0, 0] == reference.fli[0, 1, 0]
+            harmless += 1
+    assert refused + harmless == len(damaged) + len(cut) and refused > 2 * harmless
+
+
+def test_cli_damaged_chunk_is_one_line_exit_2(tiny, tmp_path, capsys):
+    """Through the command line: a flipped bit in the compressed values (a zlib.error or bad CRC underneath)
+    and a file cut in half are each one line, exit 2, naming the file; no map is written."""
+    _, chunks = tiny
+    good = chunks["chunk-00001.npz"]
+    for data in (good[:200] + bytes([good[200] ^ 4]) + good[201:], good[: len(good) // 2]):
+        out, folder = _folder(tmp_path, {**chunks, "chunk-00001.npz": data})
+        status = chaosmap.main([*TINY_ARGS, "--out", str(out)])
+        err = capsys.readouterr().err
+        assert status == 2 and len(err.strip().splitlines()) == 1, err
+        assert f"{folder / 'chunk-00001.npz'} is damaged" in err and "Traceback" not in err
+        assert not out.exists()
+        shutil.rmtree(folder)
+
+
+# The CLI with compute_chunk replaced by one that announces its worker's pid on stdout and then blocks forever.
+_BLOCK_IN_WORKERS = """
+import os, sys, time
+import kovrod.chaosmap as chaosmap
+def blocking(spec, index):
+    print(os.getpid(), flush=True)
+    while True:
+        time.sleep(3600)
+chaosmap.compute_chunk = blocking
+raise SystemExit(chaosmap.main(sys.argv[1:]))
+"""
+
+
+@pytest.mark.skipif((os.cpu_count() or 1) < 2, reason="a pool of two workers needs two cores (the workers bound)")
+def test_killed_parent_leaves_no_worker(tmp_path):
+    """SIGKILL to the process running a map on a pool of two workers (each blocked in its chunk): both workers
+    are gone within 30 s (they would otherwise block forever, holding the parent's pipes)."""
+    import psutil
+
+    args = [*TINY_ARGS[:-3], "--workers", "2", "--no-progress", "--out", str(tmp_path / "m.npz")]
+    parent = subprocess.Popen([sys.executable, "-c", _BLOCK_IN_WORKERS, *args], stdout=subprocess.PIPE,
+                              stderr=subprocess.DEVNULL, text=True)
+    workers = []
+    try:
+        workers = [psutil.Process(int(parent.stdout.readline())) for _ in range(2)]
+        assert {w.ppid() for w in workers} == {parent.pid}
+        parent.kill()
+        parent.wait(timeout=30)
+        gone, alive = psutil.wait_procs(workers, timeout=30)
+        assert alive == [] and len(gone) == 2
+    finally:
+        parent.kill()
+        for worker in workers:
+            if worker.is_running():
+                worker.kill()
+        parent.stdout.close()
+
+
+def test_worker_bound(tmp_path, capsys):
+    """At most os.cpu_count() workers: one more is refused before any process starts or any file is written,
+    in one line (exit 2) on the command line."""
+    cores = os.cpu_count() or 1
+    with pytest.raises(InputError, match=f"at most {cores} workers on this machine .*got {cores + 1}"):
+        chaos_map(TINY, tmp_path / "m.npz", workers=cores + 1, progress=False)
+    status = chaosmap.main([*TINY_ARGS[:-3], "--workers", str(cores + 1), "--no-progress",
+                            "--out", str(tmp_path / "m.npz")])
+    err = capsys.readouterr().err
+    assert status == 2 and len(err.strip().splitlines()) == 1 and f"at most {cores} workers" in err
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_sample_bound():
+    """Chunk orbits x samples x BYTES_PER_SAMPLE stays within CHUNK_MEMORY: 64 orbits per chunk (32 rods x 2)
+    allow 2**30 / (256 * 64) = 65536 samples and refuse 65537; a map of fewer rods than the chunk size counts
+    only its own orbits; 10**8 samples of one orbit (about 24 GiB) are refused with what to pass."""
+    base = {"a_range": ("1/2", 1), "b_range": (1, 2), "resolution": 8, "ics": 2, "chunk_size": 32}
+    assert chaosmap.BYTES_PER_SAMPLE * 64 * 65536 == chaosmap.CHUNK_MEMORY
+    assert MapSpec(**base, samples=65536).samples == 65536
+    with pytest.raises(InputError, match="65537 samples of the 64 orbits of a chunk need about 1.0 GiB.*at most 65536"):
+        MapSpec(**base, samples=65537)
+    assert MapSpec(**{**base, "resolution": 2}, samples=4 * 65536).samples == 4 * 65536  # 4 rods x 2 orbits
+    with pytest.raises(InputError, match="need about 23.8 GiB"):
+        MapSpec(("1", 1), (1, 1), 1, ics=1, samples=10**8)
+
+
+def test_cli_sample_bound_is_one_line_exit_2(tmp_path):
+    result = _cli(*TINY_ARGS, "--samples", "100000000", "--out", str(tmp_path / "m.npz"))
+    assert result.returncode == 2 and len(result.stderr.strip().splitlines()) == 1, result.stderr
+    assert "more than the 1 GiB a chunk may take" in result.stderr and not (tmp_path / "m.npz.chunks").exists()
+
+
+def test_cli_all_orbits_failed_is_exit_3(tmp_path, capsys):
+    """--s-end 1e9 on one rod: heyoka's step budget runs out between two samples, so no orbit is integrated.
+    That is a numerical failure (exit 3, one line saying what to change), not a map with "mean regular
+    fraction nan" and exit 0."""
+    status, stderr = _main_error(capsys, "--s-end", "1e9", "--out", str(tmp_path / "m.npz"))
+    assert status == 3 and len(stderr.strip().splitlines()) == 1, stderr
+    assert "none of its 1 orbits could be integrated" in stderr and "shorten --s-end" in stderr
