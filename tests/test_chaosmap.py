@@ -520,8 +520,8 @@ raise SystemExit(chaosmap.main(sys.argv[1:]))
 
 @pytest.mark.skipif((os.cpu_count() or 1) < 2, reason="a pool of two workers needs two cores (the workers bound)")
 def test_killed_parent_leaves_no_worker(tmp_path):
-    """SIGKILL to the process running a map on a pool of two workers (each blocked in its chunk): both workers
-    are gone within 30 s (they would otherwise block forever, holding the parent's pipes)."""
+    """SIGKILL to the process running a map on a pool of two workers (each blocked in its chunk): every process
+    it started is gone within 30 s (the workers would otherwise block forever, holding the parent's pipes)."""
     import psutil
 
     args = [*TINY_ARGS[:-3], "--workers", "2", "--no-progress", "--out", str(tmp_path / "m.npz")]
@@ -529,12 +529,13 @@ def test_killed_parent_leaves_no_worker(tmp_path):
                               stderr=subprocess.DEVNULL, text=True)
     workers = []
     try:
-        workers = [psutil.Process(int(parent.stdout.readline())) for _ in range(2)]
-        assert {w.ppid() for w in workers} == {parent.pid}
+        announced = {int(parent.stdout.readline()) for _ in range(2)}
+        workers = psutil.Process(parent.pid).children(recursive=True)
+        assert announced <= {worker.pid for worker in workers}
         parent.kill()
         parent.wait(timeout=30)
         gone, alive = psutil.wait_procs(workers, timeout=30)
-        assert alive == [] and len(gone) == 2
+        assert alive == [] and len(gone) == len(workers)
     finally:
         parent.kill()
         for worker in workers:
