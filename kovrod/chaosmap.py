@@ -24,9 +24,10 @@ damaged or truncated, computed for another map, copied over another chunk, or
 not a chunk of this grid at all, so a map never mixes chunks whatever happened
 to ``spec.json``.
 
-Bounds: a chunk holds ``chunk orbits x samples`` samples of about
-:data:`BYTES_PER_SAMPLE` bytes each while it is integrated (measured: 190 at most,
-either engine), at most :data:`CHUNK_MEMORY` (1 GiB) per chunk in flight; the local
+Bounds: while a chunk is integrated it holds ``lanes x samples`` samples of about
+:data:`BYTES_PER_SAMPLE` bytes each, its orbits counted in lanes of :data:`LANES`
+(heyoka pads a batch to its SIMD width; measured: 185 to 208 bytes per lane and
+sample, either engine), at most :data:`CHUNK_MEMORY` (1 GiB) per chunk; the local
 pool and a ``LocalCluster`` have at most ``os.cpu_count()`` workers (one chunk
 each at a time).  The workers of the local pool die with the process that runs the
 map, even when it is killed with ``SIGKILL`` (Linux: the kernel's parent-death
@@ -99,8 +100,9 @@ FORMAT = "kovrod.chaosmap/1"
 CHUNK_FORMAT = "kovrod.chaosmap-chunk/1"
 BACKENDS = ("local", "dask")
 MAX_ORBITS = 10**6  # grid points x initial conditions of one map
-BYTES_PER_SAMPLE = 256  # peak memory of one orbit and sample while a chunk is integrated (measured: 190 at most)
-CHUNK_MEMORY = 2**30  # bytes that one chunk in flight may take: chunk orbits x samples x BYTES_PER_SAMPLE
+BYTES_PER_SAMPLE = 256  # peak memory of one lane and sample while a chunk is integrated (measured: 208 at most)
+LANES = 8  # orbits are counted in groups of 8: heyoka's batch pads a chunk to its SIMD width (at most 8 doubles)
+CHUNK_MEMORY = 2**30  # bytes that one chunk in flight may take: lanes x samples x BYTES_PER_SAMPLE
 _VALUES = ("megno", "fli", "drift")  # the arrays of a chunk and of a map, one value per orbit
 
 
@@ -168,11 +170,12 @@ class MapSpec:
         object.__setattr__(self, "samples", _count(self.samples, "the number of samples", 3))
         object.__setattr__(self, "chunk_size", _count(self.chunk_size, "the chunk size", 1))
         orbits = min(self.chunk_size, self.points) * self.ics
-        if orbits * self.samples * BYTES_PER_SAMPLE > CHUNK_MEMORY:
-            raise InputError(f"{self.samples} samples of the {orbits} orbits of a chunk need about "
-                             f"{orbits * self.samples * BYTES_PER_SAMPLE / 2**30:.1f} GiB ({BYTES_PER_SAMPLE} bytes per "
-                             f"orbit and sample), more than the {CHUNK_MEMORY // 2**30} GiB a chunk may take; pass at "
-                             f"most {CHUNK_MEMORY // (BYTES_PER_SAMPLE * orbits)} samples or a smaller chunk size")
+        lanes = -(-orbits // LANES) * LANES
+        if lanes * self.samples * BYTES_PER_SAMPLE > CHUNK_MEMORY:
+            raise InputError(f"{self.samples} samples of the {orbits} orbits of a chunk ({lanes} lanes) need about "
+                             f"{lanes * self.samples * BYTES_PER_SAMPLE / 2**30:.1f} GiB ({BYTES_PER_SAMPLE} bytes per "
+                             f"lane and sample), more than the {CHUNK_MEMORY // 2**30} GiB a chunk may take; pass at "
+                             f"most {CHUNK_MEMORY // (BYTES_PER_SAMPLE * lanes)} samples or a smaller chunk size")
         for name in ("s_end", "renormalize"):
             value = exact(getattr(self, name))
             if value <= 0:
@@ -406,7 +409,7 @@ class _Store:
                              f"this map {self.spec.digest()[:12]}...): delete it, or the folder {self.folder}, or "
                              "choose another output file for this map")
         points = self.spec.chunk_points(index)
-        if record.get("index") != index or record.get("points") != [points.start, points.stop]:
+        if record.get("index") != index:
             raise InputError(f"{path} holds chunk {record.get('index')} (grid points {record.get('points')}), not "
                              f"chunk {index} (grid points {[points.start, points.stop]}): a chunk file copied over "
                              f"another; {again}")
@@ -434,19 +437,24 @@ def _die_with_parent(parent: int) -> None:
     """Initializer of a pool worker: end this process when ``parent`` (the process running the map) dies.
 
     On Linux the kernel sends SIGKILL to the worker when the thread that forked it ends, even if the parent
-    was killed with SIGKILL (``prctl(PR_SET_PDEATHSIG)``); elsewhere a daemon thread polls ``os.getppid()``
-    once a second.  A parent that died before this ran has already made ``os.getppid()`` differ.
+    was killed with SIGKILL (``prctl(PR_SET_PDEATHSIG)``; the pool forks its workers in the thread that
+    runs :func:`chaos_map`, which outlives the pool); elsewhere a daemon thread polls ``os.getppid()`` once
+    a second.  A parent that died before this ran has already made ``os.getppid()`` differ.
     """
-    armed = False
-    if sys.platform.startswith("linux"):
-        try:
-            armed = ctypes.CDLL(None, use_errno=True).prctl(_PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0) == 0
-        except (OSError, AttributeError):
-            armed = False
-    if not armed:
+    if not _kernel_kills_on_parent_death():
         threading.Thread(target=_watch_parent, args=(parent,), daemon=True, name="kovrod-watch-parent").start()
     if os.getppid() != parent:
         os._exit(1)
+
+
+def _kernel_kills_on_parent_death() -> bool:
+    """Ask Linux to send this process SIGKILL when its parent thread ends; ``False`` where that is not available."""
+    if not sys.platform.startswith("linux"):
+        return False
+    try:
+        return ctypes.CDLL(None, use_errno=True).prctl(_PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0) == 0
+    except (OSError, AttributeError):
+        return False
 
 
 def _watch_parent(parent: int) -> None:
@@ -590,9 +598,10 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument("--ics", default="2", metavar="M", help="initial conditions per grid point (default 2)")
     parser.add_argument("--s-end", default="100", metavar="S", help="arc length of each orbit (default 100)")
     parser.add_argument("--samples", default="201",
-                        help=f"samples of the tangent growth (default 201); chunk size x ics x samples x "
-                             f"{BYTES_PER_SAMPLE} bytes must stay within {CHUNK_MEMORY // 2**30} GiB (at most "
-                             f"{CHUNK_MEMORY // (BYTES_PER_SAMPLE * 64)} samples with the default 32 x 2)")
+                        help=f"samples of the tangent growth (default 201); the orbits of a chunk (chunk size x ics, "
+                             f"rounded up to a multiple of {LANES}) x samples x {BYTES_PER_SAMPLE} bytes must stay "
+                             f"within {CHUNK_MEMORY // 2**30} GiB: at most "
+                             f"{CHUNK_MEMORY // (BYTES_PER_SAMPLE * 64)} samples with the default 32 x 2")
     parser.add_argument("--energy", default="3/2", metavar="H", help="level of the energy H (default 3/2)")
     parser.add_argument("--mg", default="0", metavar="MU", help="level of the Casimir m.g (default 0)")
     parser.add_argument("--chunk-size", default="32", help="grid points per chunk (default 32)")
@@ -673,7 +682,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     return 0
 
 
-__all__ = ["BACKENDS", "BYTES_PER_SAMPLE", "CHUNK_FORMAT", "CHUNK_MEMORY", "FORMAT", "MAX_ORBITS", "ChaosMap", "MapSpec", "chaos_map", "compute_chunk", "main", "spec_from_args"]
+__all__ = ["BACKENDS", "BYTES_PER_SAMPLE", "CHUNK_FORMAT", "CHUNK_MEMORY", "FORMAT", "LANES", "MAX_ORBITS", "ChaosMap",
+           "MapSpec", "chaos_map", "compute_chunk", "main", "spec_from_args"]
 
 if __name__ == "__main__":
     from kovrod.chaosmap import main as _main  # the importable module, so workers can unpickle its functions

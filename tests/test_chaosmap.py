@@ -558,16 +558,21 @@ def test_worker_bound(tmp_path, capsys):
 
 
 def test_sample_bound():
-    """Chunk orbits x samples x BYTES_PER_SAMPLE stays within CHUNK_MEMORY: 64 orbits per chunk (32 rods x 2)
-    allow 2**30 / (256 * 64) = 65536 samples and refuse 65537; a map of fewer rods than the chunk size counts
-    only its own orbits; 10**8 samples of one orbit (about 24 GiB) are refused with what to pass."""
+    """Lanes x samples x BYTES_PER_SAMPLE stays within CHUNK_MEMORY, the orbits of a chunk counted in lanes of 8:
+    64 orbits per chunk (32 rods x 2) allow 2**30 / (256 * 64) = 65536 samples and refuse 65537; a map of fewer
+    rods than the chunk size counts its own orbits, 4 (2 x 2 rods x 1), padded to 8 lanes: 524288 samples;
+    10**8 samples of one orbit (8 lanes, about 191 GiB) are refused with what to pass."""
     base = {"a_range": ("1/2", 1), "b_range": (1, 2), "resolution": 8, "ics": 2, "chunk_size": 32}
-    assert chaosmap.BYTES_PER_SAMPLE * 64 * 65536 == chaosmap.CHUNK_MEMORY
+    assert chaosmap.BYTES_PER_SAMPLE * 64 * 65536 == chaosmap.CHUNK_MEMORY and chaosmap.LANES == 8
     assert MapSpec(**base, samples=65536).samples == 65536
-    with pytest.raises(InputError, match="65537 samples of the 64 orbits of a chunk need about 1.0 GiB.*at most 65536"):
+    with pytest.raises(InputError, match=r"65537 samples of the 64 orbits of a chunk \(64 lanes\) need about 1.0 GiB"
+                                         ".*at most 65536 samples"):
         MapSpec(**base, samples=65537)
-    assert MapSpec(**{**base, "resolution": 2}, samples=4 * 65536).samples == 4 * 65536  # 4 rods x 2 orbits
-    with pytest.raises(InputError, match="need about 23.8 GiB"):
+    small = {**base, "resolution": 2, "ics": 1}
+    assert MapSpec(**small, samples=524288).samples == 524288
+    with pytest.raises(InputError, match=r"of the 4 orbits of a chunk \(8 lanes\).*at most 524288 samples"):
+        MapSpec(**small, samples=524289)
+    with pytest.raises(InputError, match="need about 190.7 GiB"):
         MapSpec(("1", 1), (1, 1), 1, ics=1, samples=10**8)
 
 
