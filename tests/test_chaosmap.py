@@ -589,3 +589,20 @@ def test_cli_all_orbits_failed_is_exit_3(tmp_path, capsys):
     status, stderr = _main_error(capsys, "--s-end", "1e9", "--out", str(tmp_path / "m.npz"))
     assert status == 3 and len(stderr.strip().splitlines()) == 1, stderr
     assert "none of its 1 orbits could be integrated" in stderr and "shorten --s-end" in stderr
+
+
+def test_cli_some_orbits_failed_is_exit_0_and_counted(tmp_path, monkeypatch, capsys):
+    """One orbit of the 4 of TINY that cannot be integrated (injected at a = 1/2, b = 2) leaves a usable map:
+    exit 0, and the summary line counts the NaN orbit instead of hiding it in the mean."""
+    original = chaosmap.chaos_indicators
+
+    def failing(a, b, x0, **kwargs):
+        if np.any((np.asarray(a) == 0.5) & (np.asarray(b) == 2.0)):
+            raise IntegrationError("step size underflow (test)")
+        return original(a, b, x0, **kwargs)
+
+    monkeypatch.setattr(chaosmap, "chaos_indicators", failing)
+    status = chaosmap.main([*TINY_ARGS, "--out", str(tmp_path / "m.npz")])
+    out = capsys.readouterr().out
+    assert status == 0 and "1 of 4 orbits not integrated (NaN)" in out
+    assert np.isnan(ChaosMap.load(tmp_path / "m.npz").megno[0, 1, 0])
