@@ -82,6 +82,7 @@ import time
 import zipfile
 import zlib
 from collections.abc import Iterator, Sequence
+from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -92,8 +93,8 @@ import sympy as sp
 from kovrod.chaos import REGULAR_BELOW, TANGENT0, Levels, chaos_indicators, level_states, spread_angles
 from kovrod.numeric import IntegrationError
 from kovrod.numeric.backends import ENGINES
-from kovrod.cli import (NUMERICAL_FAILURE, Parser, number, numerical_failure, one_line, shadowed_package,
-                        write_atomic)
+from kovrod.cli import (BAD_INPUT, DONE, NUMERICAL_FAILURE, UNDECIDED, Parser, number, numerical_failure, one_line,
+                        shadowed_package, write_atomic)
 from kovrod.params import Exact, InputError, exact
 
 FORMAT = "kovrod.chaosmap/1"
@@ -641,14 +642,14 @@ def spec_from_args(args: argparse.Namespace) -> MapSpec:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the command line; return the exit status (0 done, 1 interrupted, 2 bad input or unusable files
-    (damaged, foreign or misplaced chunk files included), 3 a numerical failure: no orbit of the map could be
-    integrated)."""
+    """Run the command line; return the exit status (:mod:`kovrod.cli`'s: ``DONE`` 0; ``UNDECIDED`` 1, here
+    interrupted or a pool worker killed, with the finished chunks kept; ``BAD_INPUT`` 2, bad input or unusable files, damaged, foreign
+    or misplaced chunk files included; ``NUMERICAL_FAILURE`` 3, no orbit of the map could be integrated)."""
     args = _parser().parse_args(sys.argv[1:] if argv is None else list(argv))
     prog = "python -m kovrod.chaosmap"
     if (problem := shadowed_package()) is not None:
         print(f"{prog}: error: {problem}", file=sys.stderr)
-        return 2
+        return BAD_INPUT
     try:
         spec = spec_from_args(args)
         workers = None if args.workers is None else _integer(args.workers, "--workers")
@@ -658,17 +659,21 @@ def main(argv: Sequence[str] | None = None) -> int:
                            progress=not args.no_progress and sys.stderr.isatty())  # logs get no bar
     except InputError as error:
         print(f"{prog}: error: {error}", file=sys.stderr)
-        return 2
+        return BAD_INPUT
     except IntegrationError as error:
         print(numerical_failure(prog, "the chaos map", error), file=sys.stderr)
         return NUMERICAL_FAILURE
     except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile) as error:
-        # unwritable --out, unreachable --scheduler, damaged chunk files (json.JSONDecodeError is a ValueError)
+        # unwritable --out or chunk folder, unreachable --scheduler
         print(f"{prog}: error: {type(error).__name__}: {' '.join(str(error).split())}", file=sys.stderr)
-        return 2
+        return BAD_INPUT
     except KeyboardInterrupt:
         print(f"{prog}: interrupted; finished chunks are kept, rerun the same command to continue", file=sys.stderr)
-        return 1
+        return UNDECIDED
+    except BrokenProcessPool:
+        print(f"{prog}: a worker process died (killed by a signal or out of memory); the pool is stopped, finished "
+              "chunks are kept, rerun the same command to continue", file=sys.stderr)
+        return UNDECIDED
     failed, orbits = int(np.isnan(result.megno).sum()), result.megno.size
     if failed == orbits:
         print(f"{prog}: numerical failure in the chaos map: none of its {orbits} orbits could be integrated to the "
@@ -679,7 +684,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     lost = f", {failed} of {orbits} orbits not integrated (NaN)" if failed else ""
     print(f"{args.out}: {spec.resolution[0]} x {spec.resolution[1]} rods x {spec.ics} orbits ({spec.engine}), "
           f"mean regular fraction {regular:.3f}{lost}, {time.perf_counter() - start:.1f} s")
-    return 0
+    return DONE
 
 
 __all__ = ["BACKENDS", "BYTES_PER_SAMPLE", "CHUNK_FORMAT", "CHUNK_MEMORY", "FORMAT", "LANES", "MAX_ORBITS", "ChaosMap",

@@ -544,6 +544,27 @@ def test_killed_parent_leaves_no_worker(tmp_path):
         parent.stdout.close()
 
 
+@pytest.mark.skipif((os.cpu_count() or 1) < 2, reason="a pool of two workers needs two cores (the workers bound)")
+def test_killed_worker_is_one_line_exit_1(tmp_path):
+    """SIGKILL to one of two pool workers (an out-of-memory kill): the map stops with one line and exit 1 (the
+    finished chunks kept, like an interrupt), and the other worker is stopped with the pool."""
+    import psutil
+
+    args = [*TINY_ARGS[:-3], "--workers", "2", "--no-progress", "--out", str(tmp_path / "m.npz")]
+    parent = subprocess.Popen([sys.executable, "-c", _BLOCK_IN_WORKERS, *args], stdout=subprocess.PIPE,
+                              stderr=subprocess.PIPE, text=True)
+    try:
+        first, second = (psutil.Process(int(parent.stdout.readline())) for _ in range(2))
+        first.kill()
+        _, stderr = parent.communicate(timeout=60)
+        assert parent.returncode == 1 and len(stderr.strip().splitlines()) == 1, stderr
+        assert "a worker process died" in stderr and "rerun the same command" in stderr
+        assert psutil.wait_procs([second], timeout=30)[1] == []
+    finally:
+        parent.kill()
+        parent.communicate()
+
+
 def test_worker_bound(tmp_path, capsys):
     """At most os.cpu_count() workers: one more is refused before any process starts or any file is written,
     in one line (exit 2) on the command line."""
@@ -606,3 +627,26 @@ def test_cli_some_orbits_failed_is_exit_0_and_counted(tmp_path, monkeypatch, cap
     out = capsys.readouterr().out
     assert status == 0 and "1 of 4 orbits not integrated (NaN)" in out
     assert np.isnan(ChaosMap.load(tmp_path / "m.npz").megno[0, 1, 0])
+
+
+def test_damaged_map_file_is_refused_or_harmless(tiny, tmp_path):
+    """A finished map with one bit flipped in every third byte (the zip format's CRC-32 guards each array):
+    ChaosMap.load either refuses it (InputError naming the file, never a zlib.error or other traceback) or
+    reads exactly the map written."""
+    reference, _ = tiny
+    path = tmp_path / "map.npz"
+    reference.save(path)
+    good = path.read_bytes()
+    refused = 0
+    for i in range(0, len(good), 3):
+        path.write_bytes(good[:i] + bytes([good[i] ^ (1 << i % 8)]) + good[i + 1:])
+        try:
+            loaded = ChaosMap.load(path)
+        except InputError as error:
+            assert str(error).startswith(f"{path} is not a kovrod chaos map")
+            refused += 1
+        else:
+            assert loaded.spec == reference.spec
+            assert all(np.array_equal(getattr(loaded, name), getattr(reference, name))
+                       for name in ("a", "b", "megno", "fli", "drift", "angles"))
+    assert refused > len(good) // 6
