@@ -519,13 +519,20 @@ raise SystemExit(chaosmap.main(sys.argv[1:]))
 
 
 @pytest.mark.skipif((os.cpu_count() or 1) < 2, reason="a pool of two workers needs two cores (the workers bound)")
-def test_killed_parent_leaves_no_worker(tmp_path):
+@pytest.mark.parametrize("watch", ["kernel", "thread"])
+def test_killed_parent_leaves_no_worker(tmp_path, watch):
     """SIGKILL to the process running a map on a pool of two workers (each blocked in its chunk): every process
-    it started is gone within 30 s (the workers would otherwise block forever, holding the parent's pipes)."""
+    it started is gone within 30 s (the workers would otherwise block forever, holding the parent's pipes).
+    Both ways a worker watches its parent: the kernel's parent-death signal (Linux) and, with that switched
+    off, the thread polling os.getppid() (what other systems get)."""
     import psutil
 
     args = [*TINY_ARGS[:-3], "--workers", "2", "--no-progress", "--out", str(tmp_path / "m.npz")]
-    parent = subprocess.Popen([sys.executable, "-c", _BLOCK_IN_WORKERS, *args], stdout=subprocess.PIPE,
+    script = _BLOCK_IN_WORKERS
+    if watch == "thread":
+        script = script.replace("chaosmap.compute_chunk = blocking",
+                                "chaosmap.compute_chunk = blocking\nchaosmap._kernel_kills_on_parent_death = lambda: False")
+    parent = subprocess.Popen([sys.executable, "-c", script, *args], stdout=subprocess.PIPE,
                               stderr=subprocess.DEVNULL, text=True)
     workers = []
     try:
