@@ -676,8 +676,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         return UNDECIDED
     failed, orbits = int(np.isnan(result.megno).sum()), result.megno.size
     if failed == orbits:
-        print(f"{prog}: numerical failure in the chaos map: none of its {orbits} orbits could be integrated to the "
-              f"tolerance {spec.tol} up to s = {spec.s_end} ({args.out} holds only NaN); shorten --s-end, or raise "
+        print(f"{prog}: numerical failure in the chaos map: no orbit of the map ({orbits} in all) could be integrated "
+              f"to the tolerance {spec.tol} up to s = {spec.s_end} ({args.out} holds only NaN); shorten --s-end, or raise "
               "--samples for shorter integrations between samples", file=sys.stderr)
         return NUMERICAL_FAILURE
     regular = float(np.nanmean(result.regular_fraction()))

@@ -390,12 +390,12 @@ def tiny(tmp_path_factory):
     return chaos_map(TINY, out, workers=1, progress=False), chunks
 
 
-def _folder(tmp_path, chunks, spec=TINY):
-    """A chunk folder for ``spec`` holding the given files (name -> bytes) and its spec.json."""
+def _folder(tmp_path, chunks):
+    """A chunk folder of TINY holding the given files (name -> bytes) and its spec.json."""
     out = tmp_path / "map.npz"
     folder = tmp_path / "map.npz.chunks"
     folder.mkdir()
-    (folder / "spec.json").write_text(spec.to_json())
+    (folder / "spec.json").write_text(TINY.to_json())
     for name, data in chunks.items():
         (folder / name).write_bytes(data)
     return out, folder
@@ -423,7 +423,7 @@ def test_resume_from_intact_chunks_is_bit_identical(tiny, tmp_path, monkeypatch)
 def test_swapped_chunk_is_refused(tiny, tmp_path, monkeypatch):
     """chunk-00000.npz copied over chunk-00001.npz: refused, naming chunk-00001.npz and what it holds."""
     _, chunks = tiny
-    out, folder = _folder(tmp_path, {**chunks, "chunk-00001.npz": chunks["chunk-00000.npz"]})
+    out, _ = _folder(tmp_path, {**chunks, "chunk-00001.npz": chunks["chunk-00000.npz"]})
     _refused(out, r"chunk-00001\.npz holds chunk 0 \(grid points \[0, 1\]\), not chunk 1 .* copied over another",
              monkeypatch)
 
@@ -485,7 +485,8 @@ def test_flipped_bits_and_truncations_are_refused_or_harmless(tiny, tmp_path):
             assert str(path) in str(error) and "delete it" in str(error)
             refused += 1
         else:
-            assert values["megno"][0, 0] == reference.megno[0, 1, 0] and values["fli"][0, 0] == reference.fli[0, 1, 0]
+            assert all(values[name].tolist() == [[getattr(reference, name)[0, 1, 0]]]
+                       for name in ("megno", "fli", "drift"))
             harmless += 1
     assert refused + harmless == len(damaged) + len(cut) and refused > 2 * harmless
 
@@ -530,8 +531,8 @@ def test_killed_parent_leaves_no_worker(tmp_path, watch):
     args = [*TINY_ARGS[:-3], "--workers", "2", "--no-progress", "--out", str(tmp_path / "m.npz")]
     script = _BLOCK_IN_WORKERS
     if watch == "thread":
-        script = script.replace("chaosmap.compute_chunk = blocking",
-                                "chaosmap.compute_chunk = blocking\nchaosmap._kernel_kills_on_parent_death = lambda: False")
+        script = script.replace("chaosmap.compute_chunk = blocking", "chaosmap.compute_chunk = blocking\n"
+                                "chaosmap._kernel_kills_on_parent_death = lambda: False")
     parent = subprocess.Popen([sys.executable, "-c", script, *args], stdout=subprocess.PIPE,
                               stderr=subprocess.DEVNULL, text=True)
     workers = []
@@ -604,10 +605,12 @@ def test_sample_bound():
         MapSpec(("1", 1), (1, 1), 1, ics=1, samples=10**8)
 
 
-def test_cli_sample_bound_is_one_line_exit_2(tmp_path):
-    result = _cli(*TINY_ARGS, "--samples", "100000000", "--out", str(tmp_path / "m.npz"))
-    assert result.returncode == 2 and len(result.stderr.strip().splitlines()) == 1, result.stderr
-    assert "more than the 1 GiB a chunk may take" in result.stderr and not (tmp_path / "m.npz.chunks").exists()
+def test_cli_sample_bound_is_one_line_exit_2(tmp_path, capsys):
+    """--samples 100000000 (6 GB before the bound) is refused in one line before any file is written."""
+    status = chaosmap.main([*TINY_ARGS, "--samples", "100000000", "--out", str(tmp_path / "m.npz")])
+    err = capsys.readouterr().err
+    assert status == 2 and len(err.strip().splitlines()) == 1, err
+    assert "more than the 1 GiB a chunk may take; pass at most" in err and list(tmp_path.iterdir()) == []
 
 
 def test_cli_all_orbits_failed_is_exit_3(tmp_path, capsys):
@@ -616,7 +619,7 @@ def test_cli_all_orbits_failed_is_exit_3(tmp_path, capsys):
     fraction nan" and exit 0."""
     status, stderr = _main_error(capsys, "--s-end", "1e9", "--out", str(tmp_path / "m.npz"))
     assert status == 3 and len(stderr.strip().splitlines()) == 1, stderr
-    assert "none of its 1 orbits could be integrated" in stderr and "shorten --s-end" in stderr
+    assert "no orbit of the map (1 in all) could be integrated" in stderr and "shorten --s-end" in stderr
 
 
 def test_cli_some_orbits_failed_is_exit_0_and_counted(tmp_path, monkeypatch, capsys):
