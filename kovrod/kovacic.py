@@ -18,6 +18,13 @@ when a polynomial ``P`` of the computed degree solves the case's linear equation
 roots of rationals and are decided with minimal polynomials).  Poles must be rational
 numbers (the denominator of ``r`` splits over Q); otherwise :class:`NotSplit` is raised.
 
+The work is bounded: a case whose polynomial would have degree above ``max_degree``
+(:data:`MAX_DEGREE`), or that would try more than ``max_candidates`` (:data:`MAX_CANDIDATES`)
+combinations of local exponents, is not searched, and the answer is *undecided*
+(``case`` ``None``) with the bound named in ``detail`` -- never a guess, never an
+unbounded search.  Cases 2 and 3 (rational data) solve their linear equations on
+python-flint polynomials, one monomial at a time.
+
 >>> x = sp.Symbol("x")
 >>> kovacic(x).case            # Airy: no Liouvillian solution
 4
@@ -28,14 +35,23 @@ numbers (the denominator of ``r`` splits over Q); otherwise :class:`NotSplit` is
 from __future__ import annotations
 
 import itertools
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
+import flint
 import sympy as sp
 
 from kovrod.kimura import integer_part
+from kovrod.linalg import rational_nullspace
+from kovrod.poly import fmpq, rational
 
 X = sp.Symbol("x")
+
+MAX_DEGREE = 60
+"""The largest degree of the polynomial ``P`` searched for in any case (larger: undecided)."""
+
+MAX_CANDIDATES = 20000
+"""The most combinations of local exponents tried in one case (more: undecided)."""
 
 
 class NotSplit(ValueError):
@@ -44,9 +60,10 @@ class NotSplit(ValueError):
 
 @dataclass(frozen=True)
 class Result:
-    """Kovacic's verdict: the case (1-4), the group type, and the Riccati data found."""
+    """Kovacic's verdict: the case (1-4, or ``None`` when a bound stopped the search), the group type, and the
+    Riccati data found."""
 
-    case: int
+    case: int | None
     group: str
     omega: sp.Expr | None = None       # case 1: a solution is exp(int omega)
     polynomial: sp.Expr | None = None  # the polynomial P found (cases 1-3)
@@ -54,8 +71,35 @@ class Result:
     detail: str = ""
 
     @property
-    def liouvillian(self) -> bool:
-        return self.case != 4
+    def liouvillian(self) -> bool | None:
+        """True in cases 1-3, False in case 4, None when undecided."""
+        return None if self.case is None else self.case != 4
+
+
+@dataclass
+class _Limits:
+    """The bounds of one run and what they stopped (one sentence per stopped search)."""
+
+    max_degree: int
+    max_candidates: int
+    stopped: list[str] = field(default_factory=list)
+
+    def candidates(self, case: int, sets: list[list[int]], inf: list[int]):
+        """The combinations ``(e_inf, choice)`` of case ``case``, at most ``max_candidates`` of them."""
+        combos = itertools.product(inf, itertools.product(*sets))
+        for count, combo in enumerate(combos):
+            if count == self.max_candidates:
+                self.stopped.append(f"case {case}: more than {self.max_candidates} combinations of local exponents "
+                                    f"(max_candidates = {self.max_candidates})")
+                return
+            yield combo
+
+    def allows(self, case: int, degree: int) -> bool:
+        """Whether a polynomial of ``degree`` may be searched for; if not, say so."""
+        if degree <= self.max_degree:
+            return True
+        self.stopped.append(f"case {case}: a polynomial of degree {degree} exceeds max_degree = {self.max_degree}")
+        return False
 
 
 def normal_form(p: sp.Expr, q: sp.Expr, x: sp.Symbol = X) -> sp.Expr:
@@ -141,8 +185,69 @@ def _is_nonnegative_integer(value: sp.Expr) -> int | None:
     return found if found is not None and found >= 0 else None
 
 
-def _polynomial_solution(equation, degree: int, x: sp.Symbol) -> sp.Expr | None:
-    """A monic polynomial P of ``degree`` with ``equation(P) = 0`` identically, or None."""
+def _univariate(expr: sp.Expr, x: sp.Symbol) -> flint.fmpq_poly | None:
+    """A polynomial in ``x`` over Q as a flint polynomial, or None if it is not one."""
+    poly = sp.Poly(expr, x)
+    if not poly.domain.is_QQ and not poly.domain.is_ZZ:
+        return None
+    return flint.fmpq_poly([fmpq(c) for c in reversed(poly.all_coeffs())])
+
+
+def _rational_operator(coefficients: list[sp.Expr], x: sp.Symbol):
+    """``P -> sum_j coefficients[j] P^(j)`` times a common denominator, on flint polynomials; None off Q(x)."""
+    fractions = [sp.fraction(sp.cancel(c)) for c in coefficients]
+    common = sp.lcm([den for _, den in fractions]) if fractions else sp.Integer(1)
+    cleared = [_univariate(sp.cancel(num * common / den), x) for num, den in fractions]
+    if any(c is None for c in cleared):
+        return None
+
+    return lambda P: _apply(cleared, P)
+
+
+def _apply(coefficients: list[flint.fmpq_poly], P: flint.fmpq_poly) -> flint.fmpq_poly:
+    """``sum_j coefficients[j] P^(j)``."""
+    total, derivative = flint.fmpq_poly([]), P
+    for c in coefficients:
+        total += c * derivative
+        derivative = derivative.derivative()
+    return total
+
+
+def _flint_solution(apply, degree: int) -> flint.fmpq_poly | None:
+    """A monic polynomial P of ``degree`` with ``apply(P) = 0`` (``apply`` linear on flint polynomials), or None.
+
+    ``apply`` is evaluated on the monomials; a null vector of their images with last entry 1 is ``P``.
+    """
+    images = [apply(flint.fmpq_poly([0] * k + [1])) for k in range(degree + 1)]
+    rows = max(image.degree() for image in images) + 1
+    if rows == 0:
+        return flint.fmpq_poly([0] * degree + [1])
+    matrix = flint.fmpq_mat(rows, degree + 1, [images[k][i] for i in range(rows) for k in range(degree + 1)])
+    for vector in rational_nullspace(matrix):
+        if vector[degree] != 0:
+            found = flint.fmpq_poly([c / vector[degree] for c in vector])
+            return found if apply(found) == 0 else None
+    return None
+
+
+def _from_flint(P: flint.fmpq_poly, x: sp.Symbol) -> sp.Expr:
+    return sum((rational(c) * x**k for k, c in enumerate(P.coeffs())), sp.Integer(0))
+
+
+def _polynomial_solution(coefficients: list[sp.Expr], degree: int, x: sp.Symbol) -> sp.Expr | None:
+    """A monic polynomial P of ``degree`` with ``sum_j coefficients[j] P^(j) = 0`` identically, or None.
+
+    Over Q(x) the linear equations are solved on flint polynomials; otherwise (square roots in the
+    coefficients, case 1) with sympy's ``linsolve``, the candidate checked with minimal polynomials.
+    """
+    operator = _rational_operator(coefficients, x)
+    if operator is not None:
+        found = _flint_solution(operator, degree)
+        return None if found is None else _from_flint(found, x)
+
+    def equation(P: sp.Expr) -> sp.Expr:
+        return sum(c * sp.diff(P, x, j) for j, c in enumerate(coefficients))
+
     cs = sp.symbols(f"c0:{degree}") if degree else ()
     P = x**degree + sum(c * x**i for i, c in enumerate(cs))
     numer = _numerator(equation(P))
@@ -180,7 +285,7 @@ def _zero(expr: sp.Expr) -> bool:
 # ---------------------------------------------------------------- the three cases
 
 
-def _case1(r: sp.Expr, poles: list[_Pole], infinity: _Pole, x: sp.Symbol) -> Result | None:
+def _case1(r: sp.Expr, poles: list[_Pole], infinity: _Pole, x: sp.Symbol, limits: _Limits) -> Result | None:
     options = []
     for pole in poles:
         t = x - pole.where
@@ -206,18 +311,15 @@ def _case1(r: sp.Expr, poles: list[_Pole], infinity: _Pole, x: sp.Symbol) -> Res
         head = sum(v[k] * x ** (nu - k) for k in range(nu + 1))
         b = infinity.coefficients[nu + 1] - sum(v[i] * v[nu + 1 - i] for i in range(1, nu + 1))
         inf_options = [(sign * head, sp.Rational(1, 2) * (sign * b / v[0] - nu)) for sign in (1, -1)]
-    for inf in dict.fromkeys(inf_options):
-        for choice in itertools.product(*options):
-            d = _is_nonnegative_integer(inf[1] - sum(alpha for _, alpha, _ in choice))
-            if d is None:
-                continue
-            omega = sum(head + alpha / t for head, alpha, t in choice) + inf[0]
-            P = _polynomial_solution(
-                lambda P, omega=omega: sp.diff(P, x, 2) + 2 * omega * sp.diff(P, x)
-                + (sp.diff(omega, x) + omega**2 - r) * P, d, x)
-            if P is not None:
-                full = sp.cancel(omega + sp.diff(P, x) / P)
-                return Result(1, "reducible (triangular)", full, P, detail=f"d = {d}")
+    for inf, choice in limits.candidates(1, options, list(dict.fromkeys(inf_options))):
+        d = _is_nonnegative_integer(inf[1] - sum(alpha for _, alpha, _ in choice))
+        if d is None or not limits.allows(1, d):
+            continue
+        omega = sum(head + alpha / t for head, alpha, t in choice) + inf[0]
+        P = _polynomial_solution([sp.diff(omega, x) + omega**2 - r, 2 * omega, sp.Integer(1)], d, x)
+        if P is not None:
+            full = sp.cancel(omega + sp.diff(P, x) / P)
+            return Result(1, "reducible (triangular)", full, P, detail=f"d = {d}")
     return None
 
 
@@ -251,52 +353,63 @@ def _e_sets(poles: list[_Pole], infinity: _Pole, n: int | None) -> tuple[list[li
     return sets, inf
 
 
-def _case2(r: sp.Expr, poles: list[_Pole], infinity: _Pole, x: sp.Symbol) -> Result | None:
+def _pole_polynomials(poles: list[_Pole], x: sp.Symbol) -> tuple[flint.fmpq_poly, list[flint.fmpq_poly]]:
+    """``S = prod (x - c)`` over the finite poles and its cofactors ``S / (x - c)``, on flint."""
+    s_poly = _univariate(sp.expand(sp.Mul(*(x - pole.where for pole in poles))), x)
+    return s_poly, [s_poly // flint.fmpq_poly([-fmpq(pole.where), 1]) for pole in poles]
+
+
+def _case2(r: sp.Expr, poles: list[_Pole], infinity: _Pole, x: sp.Symbol, limits: _Limits) -> Result | None:
     sets, inf = _e_sets(poles, infinity, None)
-    for e_inf in inf:
-        for choice in itertools.product(*sets):
-            twice = e_inf - sum(choice)
-            if twice < 0 or twice % 2:
-                continue
-            d = twice // 2
+    s_poly, cofactors = _pole_polynomials(poles, x)
+    numer, denom = (_univariate(part, x) for part in sp.fraction(r))
+    ds, dn, dd = s_poly.derivative(), numer.derivative(), denom.derivative()
+    for e_inf, choice in limits.candidates(2, sets, inf):
+        twice = e_inf - sum(choice)
+        if twice < 0 or twice % 2 or not limits.allows(2, twice // 2):
+            continue
+        d = twice // 2
+        # theta = T / S; the equation P^(3) + 3 theta P^(2) + (3 theta^2 + 3 theta^(1) - 4 r) P^(1)
+        # + (theta^(2) + 3 theta theta^(1) + theta^3 - 4 r theta - 2 r^(1)) P = 0 times S^3 D^2 (r = N / D)
+        T = sum((fmpq(sp.Rational(e, 2)) * c for e, c in zip(choice, cofactors)), flint.fmpq_poly([]))
+        dT = T.derivative()
+        w = dT * s_poly - T * ds                                       # theta' = w / S^2
+        coefficients = [
+            ((dT.derivative() * s_poly - T * ds.derivative()) * s_poly - 2 * ds * w + 3 * T * w + T**3) * denom**2
+            - 4 * numer * T * s_poly**2 * denom - 2 * (dn * denom - numer * dd) * s_poly**3,
+            (3 * T**2 + 3 * w) * s_poly * denom**2 - 4 * numer * s_poly**3 * denom,
+            3 * T * s_poly**2 * denom**2,
+            s_poly**3 * denom**2]
+        P = _flint_solution(lambda P, coefficients=coefficients: _apply(coefficients, P), d)
+        if P is not None:
             theta = sum(sp.Rational(e, 2) / (x - pole.where) for e, pole in zip(choice, poles))
-
-            def equation(P, theta=theta):
-                return (sp.diff(P, x, 3) + 3 * theta * sp.diff(P, x, 2)
-                        + (3 * theta**2 + 3 * sp.diff(theta, x) - 4 * r) * sp.diff(P, x)
-                        + (sp.diff(theta, x, 2) + 3 * theta * sp.diff(theta, x) + theta**3 - 4 * r * theta
-                           - 2 * sp.diff(r, x)) * P)
-
-            P = _polynomial_solution(equation, d, x)
-            if P is not None:
-                return Result(2, "imprimitive (dihedral)", None, P, detail=f"d = {d}, theta = {theta}")
+            return Result(2, "imprimitive (dihedral)", None, _from_flint(P, x), detail=f"d = {d}, theta = {theta}")
     return None
 
 
-def _case3(r: sp.Expr, poles: list[_Pole], infinity: _Pole, x: sp.Symbol) -> Result | None:
-    S = sp.Mul(*(x - pole.where for pole in poles))
+def _case3(r: sp.Expr, poles: list[_Pole], infinity: _Pole, x: sp.Symbol, limits: _Limits) -> Result | None:
+    # S theta and S^2 r are polynomials over Q (poles of order <= 2): the recursion runs on flint polynomials
+    s_poly, cofactors = _pole_polynomials(poles, x)
+    s2r = _univariate(sp.cancel(_from_flint(s_poly, x) ** 2 * r), x)
+    ds = s_poly.derivative()
     for n, group in ((4, "tetrahedral"), (6, "octahedral"), (12, "icosahedral")):
         sets, inf = _e_sets(poles, infinity, n)
-        for e_inf in inf:
-            for choice in itertools.product(*sets):
-                d = sp.Rational(n, 12) * (e_inf - sum(choice))
-                if not d.is_integer or d < 0:
-                    continue
-                theta = sum(sp.Rational(n * e, 12) / (x - pole.where) for e, pole in zip(choice, poles))
-                # S theta and S^2 r are polynomials (poles of order <= 2): the recursion stays polynomial
-                s_theta, s2r, ds = sp.expand(sp.cancel(S * theta)), sp.expand(sp.cancel(S**2 * r)), sp.diff(S, x)
+        for e_inf, choice in limits.candidates(3, sets, inf):
+            d = sp.Rational(n, 12) * (e_inf - sum(choice))
+            if not d.is_integer or d < 0 or not limits.allows(3, int(d)):
+                continue
+            s_theta = sum((fmpq(sp.Rational(n * e, 12)) * c for e, c in zip(choice, cofactors)), flint.fmpq_poly([]))
 
-                def equation(P, s_theta=s_theta, s2r=s2r, ds=ds, n=n):
-                    current, previous = -P, sp.Integer(0)
-                    for i in range(n, -1, -1):
-                        nxt = (-S * sp.diff(current, x) + ((n - i) * ds - s_theta) * current
-                               - (n - i) * (i + 1) * s2r * previous)
-                        previous, current = current, sp.expand(nxt)
-                    return current
+            def equation(P: flint.fmpq_poly, s_theta=s_theta, n=n) -> flint.fmpq_poly:
+                current, previous = -P, flint.fmpq_poly([])
+                for i in range(n, -1, -1):
+                    previous, current = current, (-s_poly * current.derivative() + ((n - i) * ds - s_theta) * current
+                                                  - (n - i) * (i + 1) * s2r * previous)
+                return current
 
-                P = _polynomial_solution(equation, int(d), x)
-                if P is not None:
-                    return Result(3, f"finite primitive ({group})", None, P, n, detail=f"n = {n}, d = {d}")
+            P = _flint_solution(equation, int(d))
+            if P is not None:
+                return Result(3, f"finite primitive ({group})", None, _from_flint(P, x), n, detail=f"n = {n}, d = {d}")
     return None
 
 
@@ -321,28 +434,41 @@ def _adopt(r: Any, x: sp.Symbol) -> sp.Expr:
     return r
 
 
-def kovacic(r: sp.Expr | str, x: sp.Symbol = X) -> Result:
+def kovacic(r: sp.Expr | str, x: sp.Symbol = X, *, max_degree: int = MAX_DEGREE,
+            max_candidates: int = MAX_CANDIDATES) -> Result:
     """Run Kovacic's algorithm on ``y'' = r y`` (``r`` rational over Q in ``x``, rational poles).
+
+    A case that needs a polynomial of degree above ``max_degree`` or more than ``max_candidates`` combinations of
+    local exponents stops the run: the result is undecided (``case`` ``None``), the bound in ``detail``.
 
     >>> kovacic(1 / X - sp.Rational(3, 16) / X**2).case    # y = x^(1/4) exp(+-2 sqrt(x)): dihedral
     2
+    >>> kovacic(X**2 + 3).polynomial                      # y = x exp(x^2/2)
+    x
+    >>> kovacic(X**2 + 3, max_degree=0).detail
+    'undecided: case 1: a polynomial of degree 1 exceeds max_degree = 0'
     """
+    from kovrod.params import InputError
+
+    for name, value in (("max_degree", max_degree), ("max_candidates", max_candidates)):
+        if not isinstance(value, int) or isinstance(value, bool) or value < 0:
+            raise InputError(f"{name} must be a non-negative integer, got {value!r}")
+    limits = _Limits(max_degree, max_candidates)
     r = sp.cancel(_adopt(r, x))
     poles, infinity = _local(r, x)
     orders = [p.order for p in poles]
     tried = []
-    if all(o == 1 or o % 2 == 0 for o in orders) and (infinity.order % 2 == 0 or infinity.order > 2):
-        tried.append(1)
-        if (found := _case1(r, poles, infinity, x)) is not None:
+    cases = ((1, _case1, all(o == 1 or o % 2 == 0 for o in orders) and (infinity.order % 2 == 0 or infinity.order > 2)),
+             (2, _case2, any(o == 2 or (o % 2 == 1 and o > 2) for o in orders)),
+             (3, _case3, all(o <= 2 for o in orders) and infinity.order >= 2))
+    for number, run, applies in cases:
+        if not applies:
+            continue
+        tried.append(number)
+        if (found := run(r, poles, infinity, x, limits)) is not None:
             return found
-    if any(o == 2 or (o % 2 == 1 and o > 2) for o in orders):
-        tried.append(2)
-        if (found := _case2(r, poles, infinity, x)) is not None:
-            return found
-    if all(o <= 2 for o in orders) and infinity.order >= 2:
-        tried.append(3)
-        if (found := _case3(r, poles, infinity, x)) is not None:
-            return found
+        if limits.stopped:   # a later case found would not be the group: stop here
+            return Result(None, "undecided", detail="undecided: " + "; ".join(dict.fromkeys(limits.stopped)))
     return Result(4, "SL(2, C)", detail=f"cases tried: {', '.join(map(str, tried)) or 'none (necessary conditions fail)'}")
 
 
@@ -353,4 +479,4 @@ def summary(result: Result) -> dict[str, Any]:
             "polynomial": None if result.polynomial is None else str(result.polynomial), "detail": result.detail}
 
 
-__all__ = ["NotSplit", "Result", "X", "kovacic", "normal_form", "normal_form_residual", "summary"]
+__all__ = ["MAX_CANDIDATES", "MAX_DEGREE", "NotSplit", "Result", "X", "kovacic", "normal_form", "normal_form_residual", "summary"]

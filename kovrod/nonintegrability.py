@@ -470,7 +470,7 @@ def level_verdict(plane: Plane, a_value: sp.Rational, b_value: sp.Rational, leve
     p, q = (canonical(c.xreplace({h: level})) for c in equation.z_form)
     result = kovacic(normal_form(p, q, z).xreplace({z: X}))
     reason = f"Kovacic at h = {level}: case {result.case}, {result.group} ({result.detail})"
-    return PendulumVerdict(plane, not result.liouvillian, (), None, reason)
+    return PendulumVerdict(plane, result.liouvillian is False, (), None, reason)
 
 
 def obstruction(a: Exact | sp.Expr, b: Exact | sp.Expr) -> Check:
@@ -534,7 +534,8 @@ def kovacic_check(plane: Plane, a_value: sp.Rational, b_value: sp.Rational) -> C
     """Kovacic's algorithm on the normal form ``w'' = r(z) w`` of the h = 1 NVE agrees with Kimura's verdict.
 
     The normal form is proved first (:func:`kovrod.kovacic.normal_form_residual`); the check is refuted if the
-    two algorithms disagree on whether the identity component is solvable (Liouvillian solutions).
+    two algorithms disagree on whether the identity component is solvable (Liouvillian solutions), undecided if
+    Kovacic's search reached one of its bounds (:data:`kovrod.kovacic.MAX_DEGREE`, ``MAX_CANDIDATES``).
     """
     from kovrod.kovacic import X, kovacic, normal_form, normal_form_residual, summary
 
@@ -548,8 +549,9 @@ def kovacic_check(plane: Plane, a_value: sp.Rational, b_value: sp.Rational) -> C
     claim = f"Kovacic on w'' = ({r}) w agrees with Kimura along {plane.name}"
     detail = (f"Kovacic: case {result.case}, {result.group} ({result.detail}); Kimura: "
               f"{'solvable' if not kimura_verdict.obstructed else 'not solvable'}; normal form {form.status}")
-    return Check("cross-check", [plane.name, "Kovacic", "Kimura"], claim, "proved" if agree else "refuted",
-                 "symbolic", detail, witness=None if agree else {"a": str(a_value), "b": str(b_value)},
+    status = "undecided" if result.liouvillian is None else "proved" if agree else "refuted"
+    return Check("cross-check", [plane.name, "Kovacic", "Kimura"], claim, status,
+                 "symbolic", detail, witness=None if status != "refuted" else {"a": str(a_value), "b": str(b_value)},
                  extra={"plane": plane.name, "r": str(r), "kovacic": summary(result)})
 
 

@@ -98,3 +98,45 @@ def test_user_input_is_adopted_at_the_boundary():
         kovacic("1/y")
     with pytest.raises(InputError, match="not a known function"):
         kovacic("__import__('os')")
+
+
+def test_degree_bound_gives_undecided_with_the_bound_named():
+    """y'' = (x^2 + 3) y has y = x exp(x^2/2) (by hand: a polynomial of degree 1): below that bound, undecided."""
+    assert kovacic(x**2 + 3).case == 1
+    result = kovacic(x**2 + 3, max_degree=0)
+    assert result.case is None and result.liouvillian is None
+    assert "degree 1 exceeds max_degree = 0" in result.detail
+
+
+def test_candidate_bound_gives_undecided_with_the_bound_named():
+    result = kovacic(gauss(R(11, 60), R(-1, 60), R(1, 2)), max_candidates=1)   # icosahedral: many exponents
+    assert result.case is None and "more than 1 combinations" in result.detail
+
+
+def test_huge_degree_is_refused_not_searched():
+    """The (1e-30, 1) rod's NVE asks case 2 for a polynomial of degree ~1e15 (it once took 23 GB): undecided."""
+    from kovrod.nonintegrability import PLANES, nve, z
+
+    a = R(1, 10**30)
+    plane = next(p for p in PLANES if not nve(p, a, 1).triangular)
+    p, q = nve(plane, a, 1).separatrix()
+    result = kovacic(normal_form(p, q, z).xreplace({z: x}))
+    assert result.case is None and "exceeds max_degree = 60" in result.detail
+
+
+def test_riemann_p_with_differences_two_two_two_finishes():
+    """Issue 25: exponent differences (2, 2, 2) (Gauss a = -1/2, b = -5/2, c = -1) ran 8 CPU minutes in case 3.
+    Kimura: no signed sum is odd and (2, 2, 2) is no Schwarz triple, so SL(2, C): case 4 from all three cases."""
+    from kovrod.kimura import kimura
+
+    assert not kimura(2, 2, 2).solvable
+    result = kovacic(gauss(R(-1, 2), R(-5, 2), -1))
+    assert result.case == 4 and result.detail == "cases tried: 1, 2, 3"
+
+
+@pytest.mark.parametrize("bad", [-1, 1.5, "3", True])
+def test_bounds_must_be_non_negative_integers(bad):
+    from kovrod.params import InputError
+
+    with pytest.raises(InputError, match="must be a non-negative integer"):
+        kovacic(x, max_degree=bad)

@@ -189,3 +189,15 @@ def test_dihedral_curves_are_the_kovalevskaya_exponent_conditions():
         (family,) = [f for f in families(plane) if f.kind.startswith("B1 ") and f.meaning.startswith("Y")]
         curve = family.equations[0]
         assert any(sp.expand(c.xreplace({N: n + 1}) - s * curve) == 0 for c in conditions for s in (1, -1))
+
+
+def test_kovacic_cross_check_is_undecided_at_its_bound():
+    """At (1e-30, 1) Kovacic's case 2 would need degree ~1e15: the cross-check says undecided (no refutation),
+    while Kimura still decides the point."""
+    from kovrod.nonintegrability import kovacic_check, obstruction
+
+    a = R(1, 10**30)
+    checks = [kovacic_check(plane, a, 1) for plane in PLANES if not nve(plane, a, 1).triangular]
+    assert "undecided" in {c.status for c in checks} and "refuted" not in {c.status for c in checks}
+    assert any("exceeds max_degree" in c.detail for c in checks)
+    assert obstruction(a, 1).status == "proved"
