@@ -233,9 +233,15 @@ def _integral_evidence(rod: Rod, weight: int, level: bool) -> list[Evidence]:
     return out
 
 
-def _provider_evidence(rod: Rod, providers: Sequence[Provider]) -> list[Evidence]:
+def _provider_evidence(rod: Rod, providers: Sequence[Provider], budget: float) -> list[Evidence]:
+    """Each provider's check, asked while less than ``budget`` CPU seconds have been spent on them."""
+    start = time.process_time()
     out = []
     for provider in providers:
+        if time.process_time() - start >= budget:
+            out.append(Evidence("tried", f"{provider.name}: not asked, budget exhausted ({budget} CPU seconds "
+                                "spent on the providers before it)", ()))
+            continue
         check = provider.ask(rod.a, rod.b)
         role = provider.role if check.status == "proved" else "tried"
         out.append(Evidence(role, f"{provider.name}: {check.claim} ({check.status})", (check,)))
@@ -308,17 +314,22 @@ def classify(rod: Rod, *, weight: int = 4, budget: float = 5.0,
              providers: Sequence[Provider] | None = None) -> Report:
     """The verdict on ``rod`` with its evidence, as the ``classify`` report.
 
-    ``weight`` bounds the exact search; ``budget`` (CPU seconds, checked between
-    batches) bounds the numerical part (MEGNO); ``providers`` default to :data:`PROVIDERS`.
+    ``weight`` bounds the exact search; ``budget`` (CPU seconds) bounds what follows it: the providers
+    (checked before each) and MEGNO (checked between batches, with what the providers left); a question
+    the budget did not reach is reported as not asked, and the verdict stays undecided unless the
+    evidence gathered decides it.  ``providers`` default to :data:`PROVIDERS`.  With standard error a
+    terminal, a progress bar names the question being asked (:func:`kovrod.cli.progress`).
 
     >>> from kovrod.rod import Rod
     >>> classify(Rod(1, "2/7")).data["verdict"]
     'integrable'
     """
-    if not 1 <= weight <= 8:
-        raise InputError(f"the search weight must be an integer from 1 to 8, got {weight}")
-    if not budget >= 0:
-        raise InputError(f"the budget must be a non-negative number of seconds, got {budget}")
+    from kovrod.cli import progress
+    from kovrod.params import seconds
+    from kovrod.params import weight as checked_weight
+
+    weight = checked_weight(weight, rod.exact_point)
+    budget = seconds(budget)
     providers = PROVIDERS if providers is None else tuple(providers)
     parameters = {"a": rod.a, "b": rod.b}
     if not (rod.a.is_Rational or rod.b.is_Rational):
@@ -330,12 +341,21 @@ def classify(rod: Rod, *, weight: int = 4, budget: float = 5.0,
         (f"polynomial integrals on m.g = 0 up to weight {weight}", "level integral",
          lambda: _integral_evidence(rod, weight, True)),
     ]
+    spent = [0.0]   # CPU seconds of the budget used by the providers
+
+    def providers_asked() -> list[Evidence]:
+        start = time.process_time()
+        try:
+            return _provider_evidence(rod, providers, budget)
+        finally:
+            spent[0] = time.process_time() - start
+
     if numeric:
-        questions.append(("extra evidence providers", "obstruction", lambda: _provider_evidence(rod, providers)))
-        questions.append(("MEGNO (numerical)", "chaos", lambda: _chaos_evidence(rod, budget)))
+        questions.append(("extra evidence providers", "obstruction", providers_asked))
+        questions.append(("MEGNO (numerical)", "chaos", lambda: _chaos_evidence(rod, max(budget - spent[0], 0.0))))
     evidence: list[Evidence] = []
     asked, skipped = [], []
-    for title, role, ask in questions:
+    for title, role, ask in progress(questions, "question", lambda question: question[0]):
         current = verdict(evidence)[0]
         if VERDICTS.index(_YIELDS[role]) >= VERDICTS.index(current) or (role == "obstruction" and not providers):
             skipped.append(title)

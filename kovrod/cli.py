@@ -17,10 +17,11 @@ from __future__ import annotations
 import argparse
 import os
 import re
+import sys
 import tempfile
-from collections.abc import Callable
+from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
-from typing import IO, NoReturn
+from typing import IO, NoReturn, TypeVar
 
 import sympy as sp
 
@@ -28,6 +29,31 @@ from kovrod.params import InputError, parse_number
 
 
 DONE, UNDECIDED, BAD_INPUT, NUMERICAL_FAILURE = 0, 1, 2, 3
+
+T = TypeVar("T")
+
+
+def progress(items: Sequence[T], unit: str, label: Callable[[T], str] = str) -> Sequence[T] | Iterator[T]:
+    """``items``, with a progress bar on standard error naming each (``label``) when it is a terminal (tqdm);
+    the items themselves, silently, otherwise (logs and pipes get no carriage returns).
+
+    >>> progress(["static"], "target")     # standard error is not a terminal under doctest
+    ['static']
+    """
+    if not sys.stderr.isatty():
+        return items
+    import shutil
+
+    from tqdm import tqdm
+
+    # get_terminal_size falls back to 80 columns where the terminal reports none (tqdm would draw nothing).
+    bar = tqdm(items, file=sys.stderr, unit=unit, leave=False, ncols=shutil.get_terminal_size().columns)
+
+    def each() -> Iterator[T]:
+        for item in bar:
+            bar.set_description(label(item))
+            yield item
+    return each()
 
 
 def one_line(text: str) -> str:
@@ -120,4 +146,4 @@ def write_atomic(path: Path, write: Callable[[IO[bytes]], None]) -> None:
 
 
 __all__ = ["BAD_INPUT", "DONE", "NUMERICAL_FAILURE", "UNDECIDED", "Parser", "number", "numerical_failure", "one_line",
-           "shadowed_package", "write_atomic"]
+           "progress", "shadowed_package", "write_atomic"]

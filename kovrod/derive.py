@@ -24,8 +24,8 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from kovrod.cli import (BAD_INPUT, DONE, NUMERICAL_FAILURE, UNDECIDED, Parser, number, numerical_failure, shadowed_package,
-                        write_atomic)
+from kovrod.cli import (BAD_INPUT, DONE, NUMERICAL_FAILURE, UNDECIDED, Parser, number, numerical_failure, progress,
+                        shadowed_package, write_atomic)
 from kovrod.params import InputError
 
 if TYPE_CHECKING:
@@ -69,7 +69,8 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument("--a", help="stiffness ratio a, an exact number such as 1/2 or 0.25 (default: symbolic)")
     parser.add_argument("--b", help="stiffness ratio b (default: symbolic)")
     parser.add_argument("--c", help="wave speed c for the waves target (default: symbolic)")
-    parser.add_argument("--weight", type=int, help="weighted degree for the search target")
+    parser.add_argument("--weight", help="weighted degree for the search and classify targets, an integer from 1 "
+                        "to 9 at a point, to 8 over a line or the plane")
     parser.add_argument("--budget", help="CPU seconds for the numerical part of classify, an exact number (default 5)")
     parser.add_argument("--format", choices=sorted(SUFFIX), default="text", help="output format (default: text)")
     parser.add_argument("--out", help="write the output into this folder instead of standard output")
@@ -97,8 +98,12 @@ def _query(args: argparse.Namespace) -> "Query":
             rule(values[name])
         except InputError as error:  # the option named, as for a number that does not parse
             raise InputError(f"--{name}: {error}") from None
-    budget = None if args.budget is None else float(number("--budget", args.budget))
-    return Query(weight=args.weight, budget=budget, **values)
+    from kovrod.params import seconds, weight
+
+    budget = None if args.budget is None else seconds(number("--budget", args.budget), "--budget")
+    at_point = values["a"] is not None and values["b"] is not None
+    degree = None if args.weight is None else weight(args.weight, at_point, "--weight")
+    return Query(weight=degree, budget=budget, **values)
 
 
 def _note_unused(args: argparse.Namespace, names: list[str]) -> None:
@@ -123,24 +128,6 @@ def _write(folder: Path, output: str, reports: list[Report], fmt: str) -> list[P
     for name, text in files.items():
         write_atomic(folder / name, lambda stream, text=text: stream.write(text.encode("utf-8")))
     return [folder / name for name in files]
-
-
-def _progress(names: list[str]):
-    """The targets, with a progress bar on standard error when it is a terminal (tqdm), silently otherwise."""
-    if not sys.stderr.isatty():
-        return names
-    import shutil
-
-    from tqdm import tqdm
-
-    # get_terminal_size falls back to 80 columns where the terminal reports none (tqdm would draw nothing).
-    bar = tqdm(names, file=sys.stderr, unit="target", leave=False, ncols=shutil.get_terminal_size().columns)
-
-    def each():
-        for name in bar:
-            bar.set_description(name)
-            yield name
-    return each()
 
 
 def _integration_error(error: Exception) -> bool:
@@ -173,7 +160,7 @@ def run(argv: Sequence[str]) -> int:
     _note_unused(args, list(dict.fromkeys(names)))
     try:
         reports = []
-        for name in _progress(list(dict.fromkeys(names))):
+        for name in progress(list(dict.fromkeys(names)), "target"):
             reports.append(importlib.import_module(TARGETS[name][0]).report(query))
     except InputError as error:
         print(f"python -m kovrod.derive: error: {error}", file=sys.stderr)

@@ -38,8 +38,14 @@ Param = sp.Expr  # an exact Rational, or a symbolic expression such as a or 1/a
 _NUMBER = re.compile(r"([+-]?)([0-9]*)(?:\.([0-9]*))?(?:[eE]([+-]?[0-9]+))?(?:/([0-9]+))?", re.ASCII)
 
 # The most digits an exact parameter may have, numerator and denominator together as written, decimal
-# exponent included ("1e-3" is 1/1000: 1 + 4 digits).  Beyond it exact arithmetic slows without bound.
+# exponent included ("1e-3" is 1/1000: 1 + 4 digits; "25" has 2: no denominator is written).  Beyond it
+# exact arithmetic slows without bound.
 MAX_DIGITS = 60
+
+MAX_WEIGHT = 8
+"""The largest weight of the polynomial search over a line or the whole ``(a, b)`` plane (API and CLI)."""
+MAX_WEIGHT_AT_A_POINT = 9
+"""The largest weight of the polynomial search at an exact point (API and CLI)."""
 _MAX_TEXT = 10_000
 _ECHO = 40
 
@@ -80,7 +86,7 @@ def parse_number(text: str) -> sp.Rational:
     >>> parse_number("1e999")
     Traceback (most recent call last):
     ...
-    kovrod.params.InputError: an exact number has at most 60 digits (numerator and denominator together, decimal exponent included); this one has 1001: '1e999'
+    kovrod.params.InputError: an exact number has at most 60 digits (numerator and denominator together, decimal exponent included); this one has 1000: '1e999'
     """
     if not isinstance(text, str):
         raise InputError(f"expected an exact number as a string such as '1/2', got {type(text).__name__}")
@@ -95,7 +101,9 @@ def parse_number(text: str) -> sp.Rational:
         size = f"more than {10**18}"
     else:
         shift = shift if mantissa else 0
-        count = max(len(mantissa), 1) + max(shift, 0) + len((denominator or "1").lstrip("0") or "0") + max(-shift, 0)
+        # the denominator counts when written ("/7") or implied by a decimal point or exponent (1/1000)
+        below = len((denominator or "1").lstrip("0") or "0") + max(-shift, 0) if denominator or shift < 0 else 0
+        count = max(len(mantissa), 1) + max(shift, 0) + below
         size = str(count) if count > MAX_DIGITS else ""
     if size:
         raise InputError(f"an exact number has at most {MAX_DIGITS} digits (numerator and denominator together, "
@@ -251,5 +259,52 @@ def derived_once(function: Callable[..., Any], prepare: Callable[[MutableMapping
     return wrapper
 
 
-__all__ = ["MAX_DIGITS", "InputError", "derived_once", "echo", "exact", "parameter", "fold", "parse_number", "positive",
-           "stiffness"]
+def weight(value: object, at_point: bool, name: str = "the weight") -> int:
+    """The weight of the polynomial search: an integer from 1 to :data:`MAX_WEIGHT_AT_A_POINT` at an exact
+    point, to :data:`MAX_WEIGHT` over a line or the plane (the linear algebra grows fast with it); an int or
+    an exact string such as ``"4"`` (ASCII digits).  The one bound for the API and the command line.
+
+    >>> weight("4", True)
+    4
+    >>> weight(10, True)
+    Traceback (most recent call last):
+    ...
+    kovrod.params.InputError: the weight must be an integer from 1 to 9 at a point (a and b numbers), 1 to 8 over a line or the plane; got 10
+    """
+    try:
+        number = exact(value)
+    except InputError as error:
+        raise InputError(f"{name} must be an integer: {error}") from None
+    if not number.is_integer or not 1 <= number <= (MAX_WEIGHT_AT_A_POINT if at_point else MAX_WEIGHT):
+        raise InputError(f"{name} must be an integer from 1 to {MAX_WEIGHT_AT_A_POINT} at a point (a and b "
+                         f"numbers), 1 to {MAX_WEIGHT} over a line or the plane; got {number}")
+    return int(number)
+
+
+def seconds(value: object, name: str = "the budget") -> float:
+    """A budget in CPU seconds: a finite non-negative number (int, float, Fraction, Rational, or an exact
+    string such as ``"5"``).
+
+    >>> seconds("5"), seconds(0.5)
+    (5.0, 0.5)
+    >>> seconds(-1)
+    Traceback (most recent call last):
+    ...
+    kovrod.params.InputError: the budget must be a finite non-negative number of seconds, got -1
+    """
+    import math
+
+    if isinstance(value, float) and not isinstance(value, bool):
+        number = value
+    else:
+        try:
+            number = float(exact(value))
+        except InputError as error:
+            raise InputError(f"{name} must be a number of seconds: {error}") from None
+    if not (math.isfinite(number) and number >= 0):
+        raise InputError(f"{name} must be a finite non-negative number of seconds, got {value}")
+    return number
+
+
+__all__ = ["MAX_DIGITS", "MAX_WEIGHT", "MAX_WEIGHT_AT_A_POINT", "InputError", "derived_once", "echo", "exact", "parameter", "fold", "parse_number", "positive",
+           "seconds", "stiffness", "weight"]

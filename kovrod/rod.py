@@ -157,8 +157,10 @@ class Rod:
         'k3'
         """
         from kovrod.integrals import conservation_check
+        from kovrod.params import weight as checked_weight
         from kovrod.search import known_integrals
 
+        weight = checked_weight(weight, self.exact_point)
         out = [Integral(name, f, _weight(f), conservation_check(name, f, self.system))
                for name, f in known_integrals(self.a, self.b).items()]
         if not (self.a.is_Rational or self.b.is_Rational):
@@ -174,9 +176,11 @@ class Rod:
         {'L1': 'm.g = 0'}
         """
         from kovrod.integrals import conservation_check
+        from kovrod.params import weight as checked_weight
         from kovrod.search import LEVEL, generators, level_check
 
         place = self.place()
+        weight = checked_weight(weight, self.exact_point)
         whole = generators(place, weight)
         level = generators(place, weight, level=True)
         fresh = [Integral(f"F{i + 1}", f, w, conservation_check(f"F{i + 1}", f, self.system))

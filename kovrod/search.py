@@ -75,6 +75,7 @@ from kovrod.kirchhoff import static_system
 from kovrod.linalg import bivariate_det, degree_bound, polynomial_nullspace, rational_nullspace
 from kovrod.modular import common_roots_refuted, unrefuted
 from kovrod.params import Exact, InputError, stiffness
+from kovrod.params import weight as checked_weight
 from kovrod.poly import Poly, divides, fmpq, fraction_to_flint, rational, ring, to_flint, to_sympy
 from kovrod.report import Equation, Query, Report, Step
 from kovrod.symbols import STATE, a, b
@@ -87,10 +88,6 @@ WEIGHTS: tuple[int, ...] = (1, 1, 1, 2, 2, 2)
 SYMMETRIES: tuple[tuple[int, ...], ...] = ((1, -1, -1, -1, 1, 1), (-1, 1, -1, 1, -1, 1))
 
 LEVEL = "m.g = 0"
-MAX_WEIGHT = 8
-"""The largest weight the search accepts over a line or the whole ``(a, b)`` plane."""
-MAX_WEIGHT_AT_A_POINT = 9
-"""The largest weight the search accepts at an exact point."""
 _AB = (a, b)
 _NAMES = {x.name: x for x in (a, b)}
 
@@ -1060,6 +1057,7 @@ def search(max_weight: int, level: bool = False, a_value: sp.Expr | None = None,
     >>> tuple((c.kind, c.equations, c.weight) for c in search(3, level=True))
     (('curve', (a - 1,), 1), ('point', (a - 1/4, b - 1), 3), ('point', (a - 4, b - 4), 3))
     """
+    max_weight = checked_weight(max_weight, False, "max_weight")   # over the plane or a line
     seen: dict[tuple[sp.Expr, ...], Component] = {}
     for w in range(1, max_weight + 1):
         for comp in conditions(w, level, a_value, b_value)[0]:
@@ -1143,12 +1141,8 @@ def _kovalevskaya_step(place: Place, max_weight: int) -> Step | None:
 
 def report(query: Query) -> Report:
     """The ``search`` target: polynomial first integrals by weight, and the conditions on ``(a, b)``."""
-    weight = 4 if query.weight is None else query.weight
     av, bv = stiffness(query.a, query.b)
-    top = MAX_WEIGHT_AT_A_POINT if av.is_Rational and bv.is_Rational else MAX_WEIGHT
-    if not 1 <= weight <= top:
-        raise InputError(f"--weight must be an integer from 1 to {MAX_WEIGHT_AT_A_POINT} at a point (--a and --b "
-                         f"given), 1 to {MAX_WEIGHT} over a line or the plane; got {weight}")
+    weight = checked_weight(4 if query.weight is None else query.weight, av.is_Rational and bv.is_Rational, "--weight")
     intro = Step(
         "Weighted-homogeneous ansatz",
         "Weights 1 for k and 2 for g make the System quasi-homogeneous (x_i' has weight w_i + 1), so each\n"

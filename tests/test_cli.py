@@ -107,7 +107,7 @@ def test_huge_exponents_are_refused_quickly():
 
 def test_parameters_are_bounded_by_digits_and_refused_in_well_under_a_second():
     """--a 1e999 used to hang twistless for minutes: now one line naming the limit, before any derivation."""
-    for text, digits in (("1e999", "1001"), ("1" * 33 + "/" + "1" * 32, "65")):
+    for text, digits in (("1e999", "1000"), ("1" * 33 + "/" + "1" * 32, "65")):
         result = derive("twistless", "--a", text)
         assert result.returncode == 2 and result.stdout == ""
         lines = result.stderr.strip().splitlines()

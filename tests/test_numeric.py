@@ -263,6 +263,22 @@ def test_budgets_raise(monkeypatch):
     assert integrate(system, [0, 0, 0, 0, 0, 1], 1, dps=30, time_budget=1e6).final == [0, 0, 0, 0, 0, 1]
 
 
+def test_time_budget_is_checked_inside_a_high_precision_step(monkeypatch):
+    """At 1000 digits one Taylor step (order ~1150) takes many seconds: the budget is read once per order inside
+    the step, so the call stops before the first step ends (at s = 0), not after it.  Same 1-s-per-reading
+    clock as above: deterministic."""
+    import itertools
+    import types
+
+    import kovrod.numeric.taylor as taylor
+
+    ticks = itertools.count()
+    monkeypatch.setattr(taylor, "time", types.SimpleNamespace(perf_counter=lambda: float(next(ticks))))
+    with pytest.raises(IntegrationError, match="time_budget=60") as error:
+        integrate(static_system("1/2", 1), [1, "1/2", "1/5", "3/10", "1/10", "9/10"], 10, dps=1000, time_budget=60)
+    assert error.value.reached == 0
+
+
 def test_bad_input():
     """Bad input raises InputError (a ValueError) with one sentence, and floats stay out of mpmath."""
     system = static_system("1/2", 1)
@@ -359,8 +375,9 @@ def test_verified_error_is_the_true_error_on_a_kovalevskaya_orbit():
 @pytest.mark.parametrize("kwargs, message", [
     (dict(x0=[1, "1/2", "1/5", "3/10", "1/10", "9/10"]), "in double precision .* not strings; pass floats"),
     (dict(x0=[1.0] * 6, tol=[1e-8]), "tol must be a positive number such as 1e-12"),
-    (dict(x0=[1] * 6, dps=5), "dps must be an integer of at least 16 digits"),
-    (dict(x0=[1] * 6, dps=15), "dps must be an integer of at least 16 digits"),
+    (dict(x0=[1] * 6, dps=5), "dps must be an integer from 16 to 1000 digits"),
+    (dict(x0=[1] * 6, dps=15), "dps must be an integer from 16 to 1000 digits"),
+    (dict(x0=[1] * 6, dps=1001), "dps must be an integer from 16 to 1000 digits"),
     (dict(x0=[1] * 6, dps="30"), "dps must be an integer"),
     (dict(x0=[1.0] * 6, max_steps=10.0), "max_steps must be a positive integer"),
     (dict(x0=[1.0] * 6, time_budget="1"), "time_budget must be a positive number"),

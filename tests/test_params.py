@@ -30,7 +30,7 @@ def test_parse_number_refuses_everything_else(text):
         parse_number(text)
 
 
-@pytest.mark.parametrize("text, digits", [("1e999", 1001), ("1e-999", 1001), ("1" * 70, 71),
+@pytest.mark.parametrize("text, digits", [("1e999", 1000), ("1e-999", 1001), ("1" * 70, 70), ("9" * 61, 61),
                                           ("1" * 32 + "/" + "1" * 32, 64), ("1e99999999999999999999", "more than")])
 def test_parse_number_bounds_digits_and_names_the_limit(text, digits):
     with pytest.raises(InputError, match=rf"at most {MAX_DIGITS} digits .*; this one has {digits}") as error:
@@ -40,6 +40,9 @@ def test_parse_number_bounds_digits_and_names_the_limit(text, digits):
 
 def test_parse_number_accepts_up_to_the_limit():
     assert parse_number("1e-58") == sp.Rational(1, 10**58)  # 1 + 59 digits
+    # as the README states it: digits as written, no implicit denominator for an integer
+    assert parse_number("9" * 60) == 10**60 - 1 and parse_number("1e59") == 10**59   # 60 digits each
+    assert parse_number("1/" + "9" * 58) == sp.Rational(1, 10**58 - 1)                 # 1 + 58 digits
     assert parse_number("0.000") == 0 and parse_number("0e999") == 0
 
 

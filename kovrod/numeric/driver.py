@@ -33,6 +33,9 @@ METHODS: tuple[str, ...] = ("taylor", "dop853", "heyoka", "odefun")
 
 # Below double precision arbitrary precision buys nothing (and the fixed-point Taylor recurrence needs 53 bits).
 MIN_DPS = 16
+# Above it one Taylor step takes tens of seconds (the order grows like the digits, each product like their
+# square): a bound on what a short input can ask for (the verifying rerun works at twice the digits).
+MAX_DPS = 1000
 
 
 def exact_mpf(value: Any, what: str, allow_float: bool = False) -> mpmath.mpf:
@@ -172,9 +175,9 @@ def integrate(system: System, x0: Any, s_end: Any, *, s_eval: Any = None, dps: i
     if not isinstance(method, str) or method not in METHODS:
         raise InputError(f"method must be one of {METHODS} or 'auto', got {method!r}")
     if dps is not None and (isinstance(dps, (bool, np.bool_)) or not isinstance(dps, (int, np.integer))
-                            or dps < MIN_DPS):
-        raise InputError(f"dps must be an integer of at least {MIN_DPS} digits (or None for double precision), "
-                         f"got {dps!r}")
+                            or not MIN_DPS <= dps <= MAX_DPS):
+        raise InputError(f"dps must be an integer from {MIN_DPS} to {MAX_DPS} digits (or None for double "
+                         f"precision), got {dps!r}")
     if isinstance(max_steps, (bool, np.bool_)) or not isinstance(max_steps, (int, np.integer)) or max_steps < 1:
         raise InputError(f"max_steps must be a positive integer, got {max_steps!r}")
     if time_budget is not None and not (_is_real(time_budget) and time_budget > 0):
@@ -345,4 +348,4 @@ def _check_drift(drift: Mapping[str, Any], bound: float | None) -> None:
                                    "tighten tol, raise the precision or shorten the interval")
 
 
-__all__ = ["METHODS", "MIN_DPS", "exact_mpf", "integrate"]
+__all__ = ["MAX_DPS", "METHODS", "MIN_DPS", "exact_mpf", "integrate"]

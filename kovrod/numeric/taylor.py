@@ -27,7 +27,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from functools import cache
 from typing import Any
@@ -253,7 +253,8 @@ VIEW_BATCH = 512
 
 
 def taylor_coefficients(numbers: Numbers, state: np.ndarray, order: int, arithmetic: Arithmetic = FLOAT,
-                        workspace: dict[str, np.ndarray] | None = None) -> np.ndarray:
+                        workspace: dict[str, np.ndarray] | None = None,
+                        tick: Callable[[], None] | None = None) -> np.ndarray:
     """Taylor coefficients ``C[m, term, trajectory]`` for ``m = 0..order`` at ``state`` of shape ``(n, batch)``.
 
     The same code runs on float64 arrays and on fixed-point integers (:class:`Arithmetic`).
@@ -261,6 +262,7 @@ def taylor_coefficients(numbers: Numbers, state: np.ndarray, order: int, arithme
     that the next call overwrites).  The product nodes at the last order, ``C[order, n:]``, enter
     no coefficient and are not computed (NaN, or ``None`` in fixed point): the largest Cauchy sums
     of all, an eighth of the work at order 15, saved.
+    ``tick`` (if given) is called once per order: a budget check inside a long step.
 
     >>> import sympy as sp
     >>> from kovrod.system import System
@@ -282,6 +284,8 @@ def taylor_coefficients(numbers: Numbers, state: np.ndarray, order: int, arithme
     operands = [_buffer(workspace, f"operands{i}", (order + 1, len(both), batch), dtype)
                 for i, (_, both) in enumerate(numbers.gathers)]
     for m in range(order + 1):
+        if tick is not None:
+            tick()
         if m:
             rate = arithmetic.product(_apply(numbers.matrix, coefficients[m - 1]))
             if m == 1:
@@ -437,6 +441,10 @@ class Budget:
         if steps > self.max_steps:
             raise IntegrationError(f"exceeded max_steps={self.max_steps} {_where(reached, s_end)}; increase "
                                    "max_steps, loosen tol or shorten the interval", reached)
+        self.clock(reached, s_end)
+
+    def clock(self, reached: Any, s_end: Any) -> None:
+        """Raise once the wall time exceeds ``time_budget`` (also called inside a long high-precision step)."""
         if self.time_budget is not None and time.perf_counter() - self.start > self.time_budget:
             raise IntegrationError(f"exceeded time_budget={self.time_budget} s {_where(reached, s_end)}; increase "
                                    "time_budget, loosen tol or shorten the interval", reached)
@@ -573,7 +581,8 @@ def integrate_mp(program: Program, x0: Sequence[Any], s_eval: Sequence[Any], tol
         factor = fixed(sign * scale_h)
         numbers = Numbers(arithmetic.product(base.constant * factor), arithmetic.product(base.matrix * factor),
                           base.gathers, n)
-        coefficients = taylor_coefficients(numbers, state, order, arithmetic)
+        coefficients = taylor_coefficients(numbers, state, order, arithmetic,
+                                           tick=lambda: budget.clock(s, s_end))  # a step can take long
         evaluations += order
         logs = [_log_norm(coefficients[m, :n, 0]) for m in (0, order - 1, order)]
         log_scale = max(logs[0], unit)
