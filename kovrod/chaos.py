@@ -309,10 +309,17 @@ def chaos_indicators(
     >>> bool(chaos_indicators(1.0, 0.7, x0, s_end=50.0, samples=101).regular[0])
     True
     """
-    x0 = np.atleast_2d(np.asarray(x0, dtype=float))
-    batch = x0.shape[0]
-    a = np.broadcast_to(np.asarray(a, dtype=float), (batch,)).copy()
-    b = np.broadcast_to(np.asarray(b, dtype=float), (batch,)).copy()
+    try:
+        x0 = np.atleast_2d(np.asarray(x0, dtype=float))
+        batch = x0.shape[0]
+        a = np.broadcast_to(np.asarray(a, dtype=float), (batch,)).copy()
+        b = np.broadcast_to(np.asarray(b, dtype=float), (batch,)).copy()
+    except (TypeError, ValueError):
+        raise InputError("a, b and the states x0 must be numbers (x0 rows k1..g3; a, b one per row or shared)") from None
+    for name, values in (("a", a), ("b", b)):
+        if not (np.isfinite(values).all() and (values > 0).all()):
+            raise InputError(f"the stiffness ratio {name} must be a positive finite number, got "
+                             f"{float(values[~(np.isfinite(values) & (values > 0))][0])}")
     if samples < 3:
         raise InputError(f"need at least 3 samples of the tangent growth, got {samples}")
     if not s_end > 0 or not renormalize > 0:

@@ -259,6 +259,11 @@ class Rod:
         from kovrod.params import exact
 
         self._numbers()
+        try:
+            s_end = exact(s_end) if isinstance(s_end, str) else s_end
+            float(s_end)
+        except (TypeError, ValueError) as error:
+            raise InputError(f"s_end must be a number of arc length such as 10.0 or '10' ({error})") from None
         if dps is None:
             s_eval = np.linspace(0.0, float(s_end), samples)
         else:
@@ -283,6 +288,9 @@ class Rod:
         """
         from kovrod.sections import FAMILIES
 
+        if not (isinstance(section, (tuple, list)) and len(section) == 2):
+            raise InputError(f"section must be a pair (family, shape) such as ('ellipse', '1/2'), got {section!r}; "
+                             "the Poisson ratio is the second argument")
         family, shape = section
         if family not in FAMILIES:
             raise InputError(f"unknown cross-section {family!r}; expected one of: " + ", ".join(FAMILIES))

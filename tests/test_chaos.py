@@ -407,3 +407,15 @@ def test_public_surface():
     for module in (kovrod.chaos, kovrod.chaosmap, kovrod.plots.chaos):
         assert len(set(module.__all__)) == len(module.__all__)
         assert all(hasattr(module, name) for name in module.__all__)
+
+
+@pytest.mark.parametrize("a_value, b_value", [(-0.5, 1.0), (0.5, 0.0), (float("nan"), 1.0), ([0.5, -1.0], 1.0)])
+def test_chaos_indicators_refuse_a_non_positive_stiffness(a_value, b_value):
+    from kovrod.chaos import chaos_indicators, level_states, spread_angles
+    from kovrod.params import InputError
+
+    x0 = np.repeat(level_states(0.5, 1.0, spread_angles(1)), 2, axis=0)
+    with pytest.raises(InputError, match="must be a positive finite number"):
+        chaos_indicators(a_value, b_value, x0, s_end=10.0, samples=11)
+    with pytest.raises(InputError, match="must be numbers"):
+        chaos_indicators("abc", b_value, x0)

@@ -201,3 +201,49 @@ def test_the_verdict_is_invariant_under_the_swap():
         assert classify(rod, budget=0).data["verdict"] == classify(swapped, budget=0).data["verdict"]
 
     check()
+
+
+def test_budget_as_exact_text_and_bad_budgets():
+    from kovrod.params import InputError
+
+    report = classify(Rod(1, "2/7"), budget="5")
+    assert report.data["verdict"] == "integrable"
+    for bad in ("x", "-1", float("inf"), [5]):
+        with pytest.raises(InputError, match="budget"):
+            classify(Rod(1, 1), budget=bad)
+
+
+def test_the_budget_covers_every_provider():
+    """A provider that spends more CPU than the budget: the next one is not asked, so its obstruction does not
+    decide, and the evidence names the budget (no timed assertion: the first provider spins until the budget is spent)."""
+    import time as clock
+
+    def slow(a_value, b_value):
+        start = clock.process_time()
+        while clock.process_time() - start <= 0.2:
+            pass
+        return Check("nonintegrable", (), "a slow provider decided nothing", "undecided", "symbolic", "spun")
+
+    def decisive(a_value, b_value):
+        return Check("nonintegrable", (), "a fake obstruction", "proved", "symbolic", "would decide")
+
+    providers = [Provider("slow", "obstruction", slow), Provider("decisive", "obstruction", decisive)]
+    report = classify(Rod("3/10", "3/5"), budget=0.1, providers=providers)
+    assert report.data["verdict"] != "non-integrable"
+    statements = [e["statement"] for e in report.data["statements"]]
+    assert any(s.startswith("decisive: not asked, budget exhausted (0.1 CPU seconds") for s in statements)
+    decided = classify(Rod("3/10", "3/5"), budget=5, providers=providers[1:])
+    assert decided.data["verdict"] == "non-integrable"
+
+
+def test_progress_bar_names_the_question_on_a_terminal(monkeypatch):
+    import io
+
+    class Terminal(io.StringIO):
+        def isatty(self):
+            return True
+
+    terminal = Terminal()
+    monkeypatch.setattr(sys, "stderr", terminal)
+    classify(Rod(1, "2/7"))
+    assert "Kovalevskaya exponents" in terminal.getvalue() and "question" in terminal.getvalue()

@@ -410,3 +410,16 @@ def test_a_verifying_rerun_that_cannot_finish_says_so(monkeypatch):
     with pytest.raises(IntegrationError, match="the verifying rerun at 32 digits could not be finished") as error:
         integrate(static_system("1/2", 1), [1.0, 0.5, 0.2, 0.3, 0.1, 0.9], 10.0, verify=True)
     assert error.value.reached == 7.5
+
+
+def test_per_trajectory_stiffness_must_be_positive():
+    """The symbols a, b are positive (stiffness ratios): a per-trajectory value <= 0 is refused, not integrated."""
+    from kovrod.symbols import a, b
+
+    system = static_system(a, b)
+    order = [str(p) for p in system.parameters]
+    good = [0.5 if name == "a" else 1.0 for name in order]
+    bad = [-0.5 if name == "a" else 1.0 for name in order]
+    assert integrate(system, [1.0, 0.5, 0.2, 0.3, 0.1, 0.9], 1.0, params=[good, good]).x.shape[0] == 2
+    with pytest.raises(InputError, match="a is positive .*got -0.5"):
+        integrate(system, [1.0, 0.5, 0.2, 0.3, 0.1, 0.9], 1.0, params=[good, bad])

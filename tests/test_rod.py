@@ -166,3 +166,21 @@ def test_orbit_in_arbitrary_precision_and_symbolic_integrals():
     assert len(orbit.solution.s) == 3 and max(orbit.solution.drift.values()) < 1e-25
     assert [f.name for f in Rod().integrals()] == ["H", "|g|^2", "m.g"]
     assert any("Lagrange-Poisson at the whole line" in text for text in Rod(1, None).known())
+
+
+def test_misused_doors_say_what_to_pass():
+    """Issue 22 item 6: each raised a raw TypeError/ValueError or returned [] silently."""
+    rod = Rod("1/2", 1)
+    with pytest.raises(InputError, match=r"section must be a pair \(family, shape\)"):
+        Rod.from_section("ellipse", "1/4")
+    with pytest.raises(InputError, match="s_end must be a number"):
+        rod.orbit([1, 0, 0, 0, 0, 1], "abc")
+    assert rod.orbit([0, 0, 0, 0, 0, 1], "1").solution.s[-1] == 1.0
+    for weight in (0, -1, 10, 1.5, "x", True):
+        with pytest.raises(InputError, match="weight must be an integer"):
+            rod.search(weight)
+    with pytest.raises(InputError, match="from 1 to 9 at a point"):
+        rod.integrals(100)
+    with pytest.raises(InputError, match="1 to 8 over a line or the plane; got 9"):
+        Rod("1/2", None).search(9)
+    assert [f.name for f in rod.search("4")] == [f.name for f in rod.search(4)]

@@ -219,3 +219,24 @@ def test_positive_points_of_irrational_roots_on_a_curve():
     assert _has_positive_point(place, a**2 - 2)
     assert not _has_positive_point(place, 2 * a**2 - 1)
     assert not _has_positive_point(place, a - 1)
+
+
+@pytest.mark.parametrize("weight", [0, -1, 9, "4.5", None])
+def test_search_refuses_weights_outside_the_one_bound(weight):
+    """search(0) and search(-1) returned [] silently and search(10) ran unbounded: one bound (kovrod.params.weight)."""
+    from kovrod.search import search
+
+    with pytest.raises(InputError, match="max_weight must be an integer"):
+        search(weight)
+
+
+def test_search_accepts_an_exact_string_weight():
+    from kovrod.search import search
+
+    assert search("2") == search(2)
+
+
+@pytest.mark.parametrize("text", ["\u0663", "\uff14", "3.5"])
+def test_cli_weight_in_ascii_digits_only(text):
+    bad = _cli("search", "--a", "1/2", "--b", "1", "--weight", text)
+    assert bad.returncode == 2 and bad.stdout == "" and bad.stderr.count("\n") == 1 and "--weight" in bad.stderr

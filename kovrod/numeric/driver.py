@@ -89,6 +89,9 @@ def _check_system(system: System, params: Any, dps: int | None) -> np.ndarray | 
     if values.ndim != 2 or values.shape[1] != len(system.parameters) or not np.isfinite(values).all():
         raise InputError(f"params must be finite numbers of shape (batch, {len(system.parameters)}) in the order "
                          f"({names}), got {np.shape(params)}")
+    for column, symbol in zip(values.T, system.parameters):
+        if symbol.is_positive and not (column > 0).all():   # a stiffness ratio: a, b > 0
+            raise InputError(f"params: {symbol} is positive (a stiffness ratio), got {float(column[column <= 0][0])}")
     return values
 
 
