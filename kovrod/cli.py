@@ -1,8 +1,10 @@
 """What the command lines share: one-line errors, exit statuses, strict numbers, atomic writes.
 
 Exit statuses of every kovrod command: :data:`DONE` (0), :data:`UNDECIDED` (1: a check undecided or a
-witness disagreeing; for ``chaosmap`` an interruption), :data:`BAD_INPUT` (2) and
-:data:`NUMERICAL_FAILURE` (3: valid input, but a computation could not be finished).
+witness disagreeing; for ``chaosmap`` an interruption), :data:`BAD_INPUT` (2),
+:data:`NUMERICAL_FAILURE` (3: valid input, but a computation could not be finished), :data:`OS_ERROR`
+(4: the system refused, e.g. ``--out`` on a full disk or without permission) and :data:`INTERRUPTED`
+(130: ``derive`` stopped by Ctrl-C or SIGTERM).
 
 >>> number("--a", "1/2")
 1/2
@@ -15,8 +17,10 @@ kovrod.params.InputError: --a: expected an exact number such as 2, 1/2 or 0.25, 
 from __future__ import annotations
 
 import argparse
+import glob
 import os
 import re
+import stat
 import sys
 import tempfile
 from collections.abc import Callable, Iterator, Sequence
@@ -28,7 +32,7 @@ import sympy as sp
 from kovrod.params import InputError, parse_number
 
 
-DONE, UNDECIDED, BAD_INPUT, NUMERICAL_FAILURE = 0, 1, 2, 3
+DONE, UNDECIDED, BAD_INPUT, NUMERICAL_FAILURE, OS_ERROR, INTERRUPTED = 0, 1, 2, 3, 4, 130
 
 T = TypeVar("T")
 
@@ -126,24 +130,40 @@ def number(option: str, text: str) -> sp.Rational:
 
 
 def write_atomic(path: Path, write: Callable[[IO[bytes]], None]) -> None:
-    """Write ``path`` through a temporary file and a rename: never a half-written file.
+    """Write ``path`` through a temporary file and a rename: never a half-written file (:func:`write_all`)."""
+    write_all({path: write})
 
-    The folder is created if needed; the file gets the permissions of a plain
-    ``open`` (``0o666`` less the umask), not ``mkstemp``'s private ``0o600``.
+
+def write_all(files: dict[Path, Callable[[IO[bytes]], None]]) -> None:
+    """Write every file to a temporary next to it first, then rename them all: a failure (a full disk, a
+    signal turned into an exception) before the renames replaces none of them, and no temporary is left.
+
+    The folders are created if needed.  A file that exists keeps its permissions; a new one gets those of a
+    plain ``open`` (``0o666`` less the umask), not ``mkstemp``'s private ``0o600``.  Temporaries that a
+    killed run left behind (``.<name>.*.tmp``, for the names written) are removed first.
     """
-    path.parent.mkdir(parents=True, exist_ok=True)
-    handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    mask = os.umask(0)
+    os.umask(mask)
+    temporaries: dict[Path, str] = {}
     try:
-        with os.fdopen(handle, "wb") as stream:
-            write(stream)
-        mask = os.umask(0)
-        os.umask(mask)
-        os.chmod(temporary, 0o666 & ~mask)
-        os.replace(temporary, path)
-    except BaseException:
-        os.unlink(temporary)
-        raise
+        for path, write in files.items():
+            path.parent.mkdir(parents=True, exist_ok=True)
+            for stale in path.parent.glob(f".{glob.escape(path.name)}.*.tmp"):
+                stale.unlink(missing_ok=True)
+            handle, temporaries[path] = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+            with os.fdopen(handle, "wb") as stream:
+                write(stream)
+            try:
+                mode = stat.S_IMODE(path.stat().st_mode)
+            except FileNotFoundError:
+                mode = 0o666 & ~mask
+            os.chmod(temporaries[path], mode)
+        for path in files:
+            os.replace(temporaries.pop(path), path)
+    finally:
+        for temporary in temporaries.values():
+            Path(temporary).unlink(missing_ok=True)
 
 
-__all__ = ["BAD_INPUT", "DONE", "NUMERICAL_FAILURE", "UNDECIDED", "Parser", "number", "numerical_failure", "one_line",
-           "progress", "shadowed_package", "write_atomic"]
+__all__ = ["BAD_INPUT", "DONE", "INTERRUPTED", "NUMERICAL_FAILURE", "OS_ERROR", "UNDECIDED", "Parser", "number",
+           "numerical_failure", "one_line", "progress", "shadowed_package", "write_all", "write_atomic"]

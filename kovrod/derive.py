@@ -7,7 +7,9 @@ Exit status: 0 when every check is decided (proved or refuted) and its mpmath
 witness agrees; 1 when a check is undecided or a witness disagrees; 2 for
 bad input (a message on one line, nothing executed); 3 when valid input meets a
 numerical failure (an integration that could not be finished: one line saying
-what, where and what to change).  Options that no chosen target uses are noted
+what, where and what to change); 4 when the system refuses (``--out`` on a full
+disk or without permission: no file replaced); 130 when interrupted (Ctrl-C or
+SIGTERM: one line).  Options that no chosen target uses are noted
 on standard error in one line.
 
 >>> parse_args(["static", "--a", "1/2"]).a
@@ -19,13 +21,14 @@ from __future__ import annotations
 import argparse
 import gc
 import importlib
+import signal
 import sys
 from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from kovrod.cli import (BAD_INPUT, DONE, NUMERICAL_FAILURE, UNDECIDED, Parser, number, numerical_failure, progress,
-                        shadowed_package, write_atomic)
+from kovrod.cli import (BAD_INPUT, DONE, INTERRUPTED, NUMERICAL_FAILURE, OS_ERROR, UNDECIDED, Parser, number,
+                        numerical_failure, progress, shadowed_package, write_all)
 from kovrod.params import InputError
 
 if TYPE_CHECKING:
@@ -125,8 +128,8 @@ def _write(folder: Path, output: str, reports: list[Report], fmt: str) -> list[P
         from kovrod.latex import fragment
 
         files.update({f"{report.target}.tex": fragment(report) for report in reports})
-    for name, text in files.items():
-        write_atomic(folder / name, lambda stream, text=text: stream.write(text.encode("utf-8")))
+    write_all({folder / name: (lambda stream, text=text: stream.write(text.encode("utf-8")))
+               for name, text in files.items()})
     return [folder / name for name in files]
 
 
@@ -177,9 +180,9 @@ def run(argv: Sequence[str]) -> int:
         try:
             written = _write(Path(args.out), output, reports, args.format)
         except OSError as error:
-            print(f"python -m kovrod.derive: error: cannot write into {args.out}: {error.strerror or error}",
-                  file=sys.stderr)
-            return BAD_INPUT
+            print(f"python -m kovrod.derive: error: cannot write into {args.out} (no file replaced): "
+                  f"{error.strerror or error}", file=sys.stderr)
+            return OS_ERROR
         sys.stdout.write("".join(f"wrote {path}\n" for path in written))
     else:
         sys.stdout.write(output)
@@ -193,7 +196,17 @@ def main() -> None:
     # cost a few % of the default run's CPU and free next to nothing (~5 MB more at peak when they are
     # rare).  They are made rare, not switched off, so that long runs (search, chaos) stay bounded.
     gc.set_threshold(100_000, 50, 1000)
-    raise SystemExit(run(sys.argv[1:]))
+    signal.signal(signal.SIGTERM, _terminated)   # a kill runs the same clean-up as Ctrl-C (no .tmp left)
+    try:
+        status = run(sys.argv[1:])
+    except KeyboardInterrupt:
+        print("python -m kovrod.derive: interrupted; no --out file was replaced in part", file=sys.stderr)
+        status = INTERRUPTED
+    raise SystemExit(status)
+
+
+def _terminated(signum: int, frame: object) -> None:
+    raise KeyboardInterrupt
 
 
 if __name__ == "__main__":

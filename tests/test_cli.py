@@ -91,7 +91,7 @@ def test_out_into_a_file_is_a_one_line_error_and_files_get_plain_permissions(tmp
     blocker = tmp_path / "afile"
     blocker.write_text("")
     result = derive("static", "--out", str(blocker / "sub"))
-    assert result.returncode == 2 and "Traceback" not in result.stderr
+    assert result.returncode == 4 and "Traceback" not in result.stderr  # the system refused: not bad input (2)
     assert len(result.stderr.strip().splitlines()) == 1 and "cannot write into" in result.stderr
     written = derive("static", "--out", str(tmp_path / "ok"))
     assert written.returncode == 0
@@ -219,3 +219,68 @@ def test_symbolic_targets_do_not_import_numpy(fresh_python):
                "status = run(['static', 'integrals', '--a', '1/2', '--b', '1']); "
                "sys.__stdout__.write(f'{status} {\"numpy\" in sys.modules}')")
     assert fresh_python(program) == "0 False"
+
+
+def test_out_on_a_full_disk_replaces_nothing_and_leaves_no_temporary(tmp_path, monkeypatch, capsys):
+    """All files go to temporaries first, then are renamed: ENOSPC while writing the second file (injected)
+    leaves the first one as it was, removes every temporary and exits 4 (an OS error, not bad input).  An
+    existing file keeps its mode; a temporary left by a killed run is removed."""
+    import errno
+
+    import kovrod.cli
+    from kovrod.derive import run
+
+    old = tmp_path / "kovrod.tex"
+    old.write_text("old")
+    old.chmod(0o640)
+    (tmp_path / ".kovrod.tex.killed.tmp").write_text("left by a SIGKILL")
+    real_fdopen, opened = os.fdopen, []
+
+    def filling(handle, mode):
+        stream = real_fdopen(handle, mode)
+        opened.append(stream)
+        if len(opened) == 2:
+            def full(data):
+                raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+            stream.write = full
+        return stream
+
+    monkeypatch.setattr(kovrod.cli.os, "fdopen", filling)
+    assert run(["static", "--a", "1/2", "--b", "1", "--format", "latex", "--out", str(tmp_path)]) == 4
+    assert "No space left on device" in capsys.readouterr().err
+    assert old.read_text() == "old" and sorted(p.name for p in tmp_path.iterdir()) == ["kovrod.tex"]
+    monkeypatch.setattr(kovrod.cli.os, "fdopen", real_fdopen)
+    assert run(["static", "--a", "1/2", "--b", "1", "--format", "latex", "--out", str(tmp_path)]) == 0
+    assert old.read_text() != "old" and old.stat().st_mode & 0o777 == 0o640
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["kovrod.tex", "static.tex"]
+
+
+def test_interrupt_is_one_line_and_exit_130(monkeypatch, capsys):
+    import kovrod.derive
+
+    def interrupted(argv):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(kovrod.derive, "run", interrupted)
+    monkeypatch.setattr(sys, "argv", ["derive", "static"])
+    with pytest.raises(SystemExit) as done:
+        kovrod.derive.main()
+    assert done.value.code == 130
+    assert capsys.readouterr().err == "python -m kovrod.derive: interrupted; no --out file was replaced in part\n"
+
+
+@pytest.mark.parametrize("signal_name", ["SIGINT", "SIGTERM"])
+def test_a_signal_during_a_long_target_is_one_line(signal_name, tmp_path):
+    """A real signal to a running search (weight 8 over the plane takes well over the wait): one line, exit 130,
+    nothing in --out (timeout: a hang guard only)."""
+    import signal
+    import time
+
+    process = subprocess.Popen([sys.executable, "-m", "kovrod.derive", "search", "--weight", "8", "--out",
+                                str(tmp_path)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    time.sleep(6)
+    process.send_signal(getattr(signal, signal_name))
+    out, err = process.communicate(timeout=120)
+    assert process.returncode == 130 and out == "" and "Traceback" not in err
+    assert err.strip().splitlines() == ["python -m kovrod.derive: interrupted; no --out file was replaced in part"]
+    assert list(tmp_path.iterdir()) == []
