@@ -13,12 +13,13 @@ error, or raise :class:`IntegrationError`.
 [0.0, 0.0, 0.0, 0.0, 0.0, 1.0]
 """
 
-from kovrod.numeric.driver import METHODS, exact_mpf, integrate
+from kovrod.numeric.driver import MAX_DPS, METHODS, exact_mpf, integrate
 from kovrod.numeric.lambdify import function_of, integral_functions, rhs_function
 from kovrod.numeric.solution import IntegrationError, Solution
 from kovrod.numeric.taylor import compile_system, taylor_coefficients
 
 __all__ = [
+    "MAX_DPS",
     "METHODS",
     "IntegrationError",
     "Solution",
