@@ -166,8 +166,10 @@ class Rod:
         'k3'
         """
         from kovrod.integrals import conservation_check
+        from kovrod.params import weight as checked_weight
         from kovrod.search import known_integrals
 
+        weight = checked_weight(weight, self.exact_point)
         out = [Integral(name, f, _weight(f), conservation_check(name, f, self.system))
                for name, f in known_integrals(self.a, self.b).items()]
         if not (self.a.is_Rational or self.b.is_Rational):
@@ -183,9 +185,11 @@ class Rod:
         {'L1': 'm.g = 0'}
         """
         from kovrod.integrals import conservation_check
+        from kovrod.params import weight as checked_weight
         from kovrod.search import LEVEL, generators, level_check
 
         place = self.place()
+        weight = checked_weight(weight, self.exact_point)
         whole = generators(place, weight)
         level = generators(place, weight, level=True)
         fresh = [Integral(f"F{i + 1}", f, w, conservation_check(f"F{i + 1}", f, self.system))
@@ -264,6 +268,11 @@ class Rod:
         from kovrod.params import exact
 
         self._numbers()
+        try:
+            s_end = exact(s_end) if isinstance(s_end, str) else s_end
+            float(s_end)
+        except (TypeError, ValueError) as error:
+            raise InputError(f"s_end must be a number of arc length such as 10.0 or '10' ({error})") from None
         if dps is None:
             s_eval = np.linspace(0.0, float(s_end), samples)
         else:
@@ -291,6 +300,9 @@ class Rod:
         from kovrod.params import exact
         from kovrod.sections import FAMILIES
 
+        if not (isinstance(section, (tuple, list)) and len(section) == 2):
+            raise InputError(f"section must be a pair (family, shape) such as ('ellipse', '1/2'), got {section!r}; "
+                             "the Poisson ratio is the second argument")
         family, shape = section
         if family not in FAMILIES:
             raise InputError(f"unknown cross-section {family!r}; expected one of: " + ", ".join(FAMILIES))
