@@ -45,6 +45,7 @@ TARGETS: dict[str, tuple[str, bool]] = {
     "numeric": ("kovrod.numeric.witness", False),
     "classify": ("kovrod.classify", False),
     "nonintegrability": ("kovrod.nonintegrability", False),
+    "stability": ("kovrod.stability", False),
 }
 
 SUFFIX = {"text": "txt", "json": "json", "latex": "tex"}
@@ -54,6 +55,7 @@ OPTIONS: dict[str, tuple[str, ...]] = {
     "static": ("a", "b"), "audit": (), "integrals": ("a", "b"), "twistless": ("a", "b"), "waves": ("a", "b", "c"),
     "cases": (), "search": ("a", "b", "weight"), "painleve": ("a", "b"), "chaos": ("a", "b"), "numeric": ("a", "b"),
     "classify": ("a", "b", "weight", "budget"), "nonintegrability": ("a", "b"),
+    "stability": ("a", "b", "c", "branch", "nu", "tau"),
 }
 
 
@@ -69,6 +71,10 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument("--a", help="stiffness ratio a, an exact number such as 1/2 or 0.25 (default: symbolic)")
     parser.add_argument("--b", help="stiffness ratio b (default: symbolic)")
     parser.add_argument("--c", help="wave speed c for the waves target (default: symbolic)")
+    parser.add_argument("--branch", choices=("binormal", "normal"), help="twistless branch for the stability target "
+                        "(default: normal)")
+    parser.add_argument("--nu", help="decay rate of the sech wave for the stability target (default 1/2)")
+    parser.add_argument("--tau", help="twist of the sech wave for the stability target (default 1/3)")
     parser.add_argument("--weight", type=int, help="weighted degree for the search target")
     parser.add_argument("--budget", help="CPU seconds for the numerical part of classify, an exact number (default 5)")
     parser.add_argument("--format", choices=sorted(SUFFIX), default="text", help="output format (default: text)")
@@ -98,13 +104,14 @@ def _query(args: argparse.Namespace) -> "Query":
         except InputError as error:  # the option named, as for a number that does not parse
             raise InputError(f"--{name}: {error}") from None
     budget = None if args.budget is None else float(number("--budget", args.budget))
-    return Query(weight=args.weight, budget=budget, **values)
+    wave = {name: None if getattr(args, name) is None else number(f"--{name}", getattr(args, name)) for name in ("nu", "tau")}
+    return Query(weight=args.weight, budget=budget, branch=args.branch, **values, **wave)
 
 
 def _note_unused(args: argparse.Namespace, names: list[str]) -> None:
     """One line on standard error naming the given options that none of ``names`` uses."""
     used = {option for name in names for option in OPTIONS.get(name, ())}
-    unused = [f"--{option}" for option in ("a", "b", "c", "weight", "budget") if getattr(args, option) is not None
+    unused = [f"--{option}" for option in ("a", "b", "c", "weight", "budget", "branch", "nu", "tau") if getattr(args, option) is not None
               and option not in used]
     if unused:
         users = [n for n in TARGETS if set(OPTIONS.get(n, ())) & {u[2:] for u in unused}]

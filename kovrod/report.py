@@ -33,6 +33,9 @@ class Query:
     c: Exact | None = None
     weight: int | None = None
     budget: float | None = None
+    branch: str | None = None
+    nu: Exact | None = None
+    tau: Exact | None = None
 
 
 @dataclass(frozen=True)

@@ -504,3 +504,115 @@ def _nearest(values: np.ndarray, target: complex) -> complex:
     import numpy as np
 
     return complex(values[np.argmin(np.abs(values - target))])
+
+
+# ---------------------------------------------------------------- the witness: the linearised PDE in time
+
+@dataclass(frozen=True)
+class Evolution:
+    """A time integration of the linearised PDE: sample times, the norm of the perturbation, the fitted rate."""
+
+    times: np.ndarray = field(repr=False)
+    norms: np.ndarray = field(repr=False)
+    growth_rate: float
+    points: int
+    half_length: float
+    step: float
+
+
+def evolve(wave: Wave, t_end: float = 30.0, step: float = 0.02, points: int = 384, half_length: float = 24.0) -> Evolution:
+    """Integrate ``A1 y_t = y_chi - A0 y`` (the linearised (2.8) in the co-moving frame) from a localized bump.
+
+    Independent of :func:`spectrum` in both directions: fourth-order periodic finite differences in
+    ``chi`` (not Fourier), implicit Euler in ``t`` (not an eigensolver; it damps the algebraic part of
+    this index-2 system, where Crank-Nicolson does not), one sparse LU.  The initial perturbation is
+    ``sech(chi)`` in every field; the growth rate is the least-squares slope of ``log |(k, g, w)|`` over
+    the second half of ``[0, t_end]``, corrected for the step's amplification ``1/(1 - lambda step)``.
+    """
+    import numpy as np
+    import scipy.sparse
+    import scipy.sparse.linalg
+
+    chi_grid = -half_length + 2 * half_length / points * np.arange(points)
+    h = 2 * half_length / points
+    offsets, weights = (-2, -1, 1, 2), (1 / 12, -2 / 3, 2 / 3, -1 / 12)
+    D = scipy.sparse.csr_matrix((points, points))
+    for offset, weight in zip(offsets, weights):
+        D = D + weight / h * scipy.sparse.diags(np.ones(points), 0, format="csr")[np.roll(np.arange(points), -offset)]
+    matrices, _, _ = _coefficients(wave)
+    A0, A1 = matrices(chi_grid)
+    blocks0 = scipy.sparse.bmat([[scipy.sparse.diags(A0[:, i, j]) for j in range(12)] for i in range(12)])
+    blocks1 = scipy.sparse.bmat([[scipy.sparse.diags(A1[:, i, j]) for j in range(12)] for i in range(12)])
+    operator = scipy.sparse.kron(scipy.sparse.eye(12), D) - blocks0
+    implicit = scipy.sparse.linalg.splu((blocks1 - step * operator).tocsc())
+    explicit = blocks1.tocsr()
+    y = np.tile(1 / np.cosh(chi_grid), 12)
+    steps = int(round(t_end / step))
+    times, norms = [0.0], [float(np.linalg.norm(y[:9 * points]))]
+    for n in range(1, steps + 1):
+        y = implicit.solve(explicit @ y)
+        times.append(n * step)
+        norms.append(float(np.linalg.norm(y[:9 * points])))
+    times_array, norms_array = np.array(times), np.array(norms)
+    late = times_array >= t_end / 2
+    slope = float(np.polyfit(times_array[late], np.log(norms_array[late]), 1)[0])
+    # Implicit Euler multiplies exp(lambda t) by 1/(1 - lambda step) per step: undo it.
+    rate = float((1 - np.exp(-slope * step)) / step)
+    return Evolution(times_array, norms_array, rate, points, half_length, step)
+
+
+# ---------------------------------------------------------------- the target
+
+def report(query: Query) -> Report:
+    """The ``stability`` target: the linearisation, its checks, the essential and point spectra, the verdict."""
+    from kovrod.report import Equation, Report, Step
+
+    if query.a is None or query.c is None:
+        raise InputError("the stability target needs numbers for --a and --c (b follows from --branch)")
+    wave = Wave.on_branch(query.a, query.c, query.branch or "normal", query.nu or "1/2", query.tau or "1/3",
+                          b_value=query.b)
+    A = linear_system(wave.a, wave.b, wave.c)
+    tau_inf, tension = wave.far_field()
+    P = dispersion(wave.a, wave.b, wave.c, tau_inf, tension)
+    result = stability(wave)
+    linearisation = Step(
+        "Linearisation of (2.8) about the travelling wave, chi = s - c t, perturbations exp(lambda t)",
+        "Every field X -> X0 + eps X, X_s -> X0' + eps X', X_t -> X0_t + eps (lambda X - c X'); the part linear in eps\n"
+        "of the twelve rows of (2.8) and its compatibility conditions, solved for y' (y = (k, g, w, v), body components):\n"
+        "y' = (A0 + lambda A1) y, rational in the wave's (k0, g0).",
+        equations=[Equation("k'", list(A[0:3, :] * sp.Matrix(Y)), note="y1..y12 = k1..k3, g1..g3, w1..w3, v1..v3")],
+        checks=[translation_check(wave.a, wave.b, wave.c)],
+    )
+    far = Step(
+        "Essential spectrum: the straight rod k = (0, 0, tau), g = (0, 0, T) at both ends",
+        f"tau = {tau_inf}, T = {tension}; exp(Q chi + lambda t) solves the far field iff det(Q - A_inf(lambda)) = 0; "
+        f"on Q = i q the largest Re lambda found (q in [-8, 8]) is {_rounded(result.essential_growth)}.",
+        equations=[Equation("0", sp.factor(P.as_expr()), note="dispersion relation")],
+    )
+    evidence = result.evidence()
+    rows = "\n".join(f"  N = {row['N']:4d}, L = {row['L']:5.1f}: lambda = {row['eigenvalue'][0]} + {row['eigenvalue'][1]} i"
+                     for row in evidence["convergence"])
+    where = evidence.get("eigenfunction")
+    text = (f"{evidence['method']}.\nverdict: {result.verdict}; growth rate {result.growth_rate}"
+            + (f"\nconvergence of the leading eigenvalue:\n{rows}" if rows else "")
+            + (f"\neigenfunction: largest in {where['largest_component']} at chi = {where['at_chi']}" if where else "")
+            + (f"\nfiltered as truncation artefacts: {len(evidence['filtered'])}" if evidence["filtered"] else ""))
+    point = Step("Point spectrum: Fourier collocation, checked in N and L", text)
+    data = {
+        "wave": {k: v for k, v in wave.parameters.items()},
+        "far_field": {"tau": tau_inf, "T": tension},
+        "dispersion": sp.factor(P.as_expr()),
+        "growth_rate": result.growth_rate,
+        "verdict": result.verdict,
+        "evidence": evidence,
+    }
+    return Report("stability", {"a": wave.a, "b": wave.b, "c": wave.c, "nu": wave.nu, "tau": wave.tau},
+                  [linearisation, far, point], data,
+                  title=f"Spectral stability of the {wave.branch} sech wave")
+
+
+__all__ = [
+    "BRANCH_NAMES", "DY", "Evolution", "FIELDS", "LAMBDA", "Mode", "NAMES", "Q", "Spectrum", "Stability", "VERDICTS",
+    "Wave", "Y", "branch_b", "dispersion", "essential_spectrum", "evolve", "linear_system", "refine", "report",
+    "spectrum", "stability", "translation_check", "translation_residuals",
+]
