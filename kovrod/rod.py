@@ -208,7 +208,11 @@ class Rod:
         return report(self.query())
 
     def wave(self, c: Exact | None = None) -> Report:
-        """Travelling waves of speed ``c`` (symbolic when omitted) on this rod (target ``waves``)."""
+        """Travelling waves of speed ``c`` (symbolic when omitted) on this rod (target ``waves``).
+
+        The report's ``stability(nu, tau)`` asks for the spectral stability of the sech wave of the
+        branch ``(a, b, c)`` lies on (:func:`kovrod.stability.stability`).
+        """
         from kovrod.report import Query
         from kovrod.waves import report
 

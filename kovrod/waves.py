@@ -44,12 +44,13 @@ from kovrod.dynamics import RATES, V, W, chain_rule, derivative, dynamic_equatio
 from kovrod.frame import E1, E2, E3, cross, vec
 from kovrod.kirchhoff import static_system, stiffness_matrix
 from kovrod.params import Exact, InputError, Param, derived_once, stiffness
+from kovrod.report import Report
 from kovrod.poly import Fraction, expanded, fraction, fraction_in, generator_order, plain_symbols, to_flint, to_sympy
 from kovrod.symbols import DG, DK, G, K, STATE, a, b, c
 from kovrod.system import System, canonical, gradient, pushforward_residual
 
 if TYPE_CHECKING:
-    from kovrod.report import Query, Report
+    from kovrod.report import Query
 
 chi = sp.Symbol("chi", real=True)
 
@@ -739,10 +740,27 @@ def _on_curve(values: dict[str, sp.Expr]) -> str | None:
     return None
 
 
+class WaveReport(Report):
+    """The ``waves`` report; ``stability(nu, tau)`` asks for the sech wave of the branch its point lies on."""
+
+    def stability(self, nu: Exact = "1/2", tau: Exact = "1/3") -> Any:
+        """:func:`kovrod.stability.stability` of the sech wave at this report's ``(a, b, c)``.
+
+        Refused (:class:`InputError`) where ``(a, b, c)`` lies on no twistless curve.
+        """
+        from kovrod.stability import Wave, stability
+
+        p, branch = self.parameters, self.data.get("on_curve")
+        if branch is None:
+            raise InputError(f"(a, b, c) = ({p['a']}, {p['b']}, {p['c']}) lies on no twistless curve; choose b on a "
+                             "branch (kovrod.stability.branch_b)")
+        return stability(Wave.on_branch(p["a"], p["c"], branch, nu, tau, b_value=p["b"]))
+
+
 def report(query: Query) -> Report:
     """The ``waves`` target: the travelling-wave reduction, the effective stiffnesses and the conditions."""
     from kovrod.dynamics import bending_stiffness, euler_check, frame_compatibility, position_compatibility
-    from kovrod.report import Equation, Report, Step
+    from kovrod.report import Equation, Step
 
     a_value, b_value = stiffness(query.a, query.b)
     c_value = speed(query.c)
@@ -843,13 +861,13 @@ def report(query: Query) -> Report:
         "domain": notes,
         "family": family_data,
     }
-    return Report("waves", {"a": a_value, "b": b_value, "c": c_value},
-                  [dynamics, wave_ansatz, shifted, law_step, static, localization, witness], data,
-                  title="Kovalevskaya waves: travelling waves of the dynamic rod")
+    return WaveReport("waves", {"a": a_value, "b": b_value, "c": c_value},
+                      [dynamics, wave_ansatz, shifted, law_step, static, localization, witness], data,
+                      title="Kovalevskaya waves: travelling waves of the dynamic rod")
 
 
 __all__ = [
-    "WITNESS", "admissible_ratios", "ansatz", "audit_rows", "balance_residuals", "chi", "conditions", "decay_rates",
+    "WITNESS", "WaveReport", "admissible_ratios", "ansatz", "audit_rows", "balance_residuals", "chi", "conditions", "decay_rates",
     "domain_notes", "dynamic_witness", "effective_ratios", "effective_stiffness", "equivalence_checks", "family",
     "localization_checks", "modified_moment", "reduction_checks", "report", "sech_wave", "shifted_force",
     "solve_linear", "speed", "static_change", "static_limit_checks", "travelling_equations", "travelling_system",

@@ -1,0 +1,139 @@
+"""The linearised dynamic rod about travelling waves: derivation, essential spectrum, point spectrum, witness."""
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from kovrod import Rod
+from kovrod.params import InputError
+from kovrod.stability import (LAMBDA, Q, Wave, dispersion, essential_spectrum, evolve, linear_system, refine, spectrum,
+                              stability, translation_check)
+
+
+def test_the_translation_mode_is_a_neutral_mode_for_every_wave():
+    """Proved for symbolic (a, b, c) and at a point; the linearisation at another speed refutes it (negative control)."""
+    from kovrod.symbols import G, K
+    from kovrod.waves import travelling_system
+
+    assert translation_check().status == "proved"
+    assert translation_check("1/2", "15/8", "1/2").status == "proved"
+    half, other, bv = sp.Rational(1, 2), sp.Rational(3, 5), sp.Rational(15, 8)
+    rates = dict(zip(K + G, travelling_system(half, bv, half).rhs))
+    mode = sp.Matrix([rates[x] for x in K + G] + [-half * rates[x] for x in K] + [0, 0, 0])
+    along = [sum(sp.diff(m, x) * rates[x] for x in K + G) for m in mode]
+    for speed_value, vanishes in ((half, True), (other, False)):
+        A0 = linear_system(half, bv, speed_value).xreplace({LAMBDA: 0})
+        residual = [sp.cancel(x - y) for x, y in zip(along, A0 * mode)]
+        assert all(x == 0 for x in residual) is vanishes
+
+
+def test_linearisation_at_rest_by_hand():
+    """At c = 0 about the straight untwisted rod: w' = lambda k (frame), v' = w x e3 (position), g' = lambda v."""
+    A = linear_system(1, 1, 0).xreplace({s: 0 for s in sp.symbols("k1 k2 k3 g1 g2 g3", real=True)})
+    y = sp.Matrix(sp.symbols("y1:13"))
+    rows = A * y
+    k, g, w, v = y[0:3], y[3:6], y[6:9], y[9:12]
+    assert [sp.expand(x) for x in rows[3:6]] == [LAMBDA * x for x in v]
+    assert [sp.expand(x) for x in rows[6:9]] == [LAMBDA * x for x in k]
+    assert [sp.expand(x) for x in rows[9:12]] == [w[1], -w[0], 0]
+
+
+def test_far_field_dispersion_is_the_rayleigh_beam_and_torsion():
+    """At tau = 0 the straight rod under tension T: in the lab frequency Lam = lambda - c Q, two Rayleigh beams
+    Lam^2 (1 - J Q^2) + B Q^4 - T Q^2 (B = J = 1 and a), torsion (1 + a) Lam^2 = b Q^2, and the axial Q^2."""
+    for a_value, b_value, c_value, T in [(sp.Rational(1, 2), sp.Rational(3, 2), sp.Rational(1, 3), sp.Rational(2, 5)),
+                                         (sp.Rational(1, 3), sp.Rational(5, 4), sp.Rational(0), sp.Rational(1, 7))]:
+        P = dispersion(a_value, b_value, c_value, sp.Integer(0), T).as_expr()
+        lam = LAMBDA - c_value * Q
+        expected = (Q**2 * ((1 + a_value) * lam**2 - b_value * Q**2) * (lam**2 * (1 - Q**2) + Q**4 - T * Q**2)
+                    * (lam**2 * (1 - a_value * Q**2) + a_value * Q**4 - T * Q**2))
+        ratio = sp.cancel(P / expected)
+        assert ratio.is_number and ratio != 0
+        # a wrong tension is not a factor (negative control)
+        wrong = lam**2 * (1 - Q**2) + Q**4 - (T + 1) * Q**2
+        assert sp.rem(sp.Poly(P, LAMBDA, Q), sp.Poly(wrong, LAMBDA, Q)) != 0
+
+
+def test_essential_spectrum_of_both_branches_is_on_the_imaginary_axis():
+    """The torsional branch lambda = i q (c +- sqrt(b / (1 + a))) is among the curves (closed form)."""
+    wave = Wave.on_branch("1/2", "1/2", "binormal")
+    q = np.linspace(-3, 3, 13)
+    curves = essential_spectrum(wave, q)
+    assert np.nanmax(np.abs(curves.real)) < 1e-8
+    speed = 0.5 + np.sqrt(float(wave.b) / 1.5)
+    torsion = 1j * q * speed
+    assert all(np.min(np.abs(row - t)) < 1e-8 for row, t in zip(curves, torsion) if abs(t) > 0)
+
+
+def test_branch_b_and_refusals():
+    with pytest.raises(InputError, match="not on the normal branch"):
+        Wave.on_branch("1/2", "1/2", "normal", b_value="9/8")
+    with pytest.raises(InputError, match="branch must be one of"):
+        Wave.on_branch("1/2", "1/2", "planar")
+    with pytest.raises(InputError, match="nu"):
+        Wave.on_branch("1/2", "1/2", "normal", nu=0)
+    with pytest.raises(InputError, match="even"):
+        spectrum(Wave.on_branch("1/2", "1/2", "normal"), 7, 4.0)
+
+
+def test_normal_branch_is_unstable_by_bending_about_the_soft_axis_at_the_centre():
+    """The leading eigenvalue is real, converges in N (same L) and in L, and its mode is k2 near chi = 0."""
+    result = stability(Wave.on_branch("1/2", "1/2", "normal"))
+    assert result.verdict == "unstable"
+    values = [x for _, _, x in result.table]
+    assert all(abs(x.imag) < 1e-8 for x in values)
+    (n1, l1, x1), (n2, l2, x2) = result.table[1], result.table[2]
+    assert l1 == l2 and n2 > n1 and abs(x1 - x2) < 1e-6  # spectral convergence in N
+    longer = refine(result.wave, values[-1], 96, 32.0).eigenvalue
+    assert abs(longer - values[-1]) < abs(values[-1] - values[1])  # the L-differences shrink
+    component, where = result.leading.peak()
+    assert component == "k2" and abs(where) < 1.0
+    assert 0.25 < result.growth_rate < 0.35
+
+
+def test_binormal_branch_has_no_unstable_eigenvalue_and_artefacts_are_filtered():
+    result = stability(Wave.on_branch("1/2", "1/2", "binormal"))
+    assert result.verdict == "no unstable eigenvalue found" and result.growth_rate == 0.0
+    # the coarse normal-branch grid has a second real eigenvalue (~0.04) that moves when L grows: filtered
+    coarse = spectrum(Wave.on_branch("1/2", "1/2", "normal"), 64, 16.0).candidates()
+    assert len(coarse) >= 2
+    moved = refine(Wave.on_branch("1/2", "1/2", "normal"), coarse[1], 96, 24.0).eigenvalue
+    assert abs(moved - coarse[1]) > 0.1 * abs(coarse[1])
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("branch", ["normal", "binormal"])
+def test_time_integration_of_the_linearised_pde_matches_the_spectrum(branch):
+    """Finite differences and implicit Euler in time: the measured growth against the leading eigenvalue."""
+    wave = Wave.on_branch("1/2", "1/2", branch)
+    measured = evolve(wave).growth_rate
+    if branch == "normal":
+        assert abs(measured - stability(wave).growth_rate) < 0.02 * 0.3
+    else:
+        assert measured < 0.05  # polynomial growth of the neutral modes only, no exponential
+
+
+def test_rod_wave_stability_and_refusal_off_the_curves():
+    with pytest.raises(InputError, match="no twistless curve"):
+        Rod("1/2", 1).wave("1/2").stability()
+
+
+@pytest.mark.slow
+def test_command_json_and_bad_b(tmp_path):
+    run = subprocess.run([sys.executable, "-m", "kovrod.derive", "stability", "--a", "1/2", "--c", "1/2", "--branch",
+                          "normal", "--format", "json"], capture_output=True, text=True, check=False)
+    assert run.returncode == 0, run.stderr
+    document = json.loads(run.stdout)["stability"]
+    assert document["verdict"] == "unstable" and document["growth_rate"] > 0.25
+    assert document["evidence"]["eigenfunction"]["largest_component"] == "k2"
+    from kovrod.export import schema
+    import jsonschema
+
+    jsonschema.validate(json.loads(run.stdout), schema())
+    bad = subprocess.run([sys.executable, "-m", "kovrod.derive", "stability", "--a", "1/2", "--c", "1/2", "--branch",
+                          "binormal", "--b", "1"], capture_output=True, text=True, check=False)
+    assert bad.returncode == 2 and bad.stderr.count("\n") == 1 and "give b = 9/8" in bad.stderr
