@@ -237,29 +237,32 @@ class Wave:
 # ---------------------------------------------------------------- the essential spectrum
 
 @cache
-def dispersion(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rational, tau_value: sp.Rational,
-               tension: sp.Rational) -> sp.Poly:
-    """``det(Q - A_inf(lambda))``: the straight rod ``k = (0, 0, tau)``, ``g = (0, 0, T)`` in the co-moving frame.
+def dispersion(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rational, twist: tuple[sp.Rational, ...],
+               force: tuple[sp.Rational, ...]) -> sp.Poly:
+    """``det(Q - A(lambda))`` about a constant state ``k = twist``, ``g = force`` in the co-moving frame.
 
-    ``exp(Q chi + lambda t)`` solves the far-field system exactly when this polynomial in ``(Q, lambda)``
-    vanishes; the essential spectrum is its ``lambda`` at ``Q = i q``, ``q`` real.  Exact (Berkowitz).
+    ``exp(Q chi + lambda t)`` solves the constant-coefficient system exactly when this polynomial in
+    ``(Q, lambda)`` vanishes; the essential spectrum is its ``lambda`` at ``Q = i q``, ``q`` real.  The
+    far field of a sech wave is the straight rod ``k = (0, 0, tau)``, ``g = (0, 0, T)``.  Exact (Berkowitz).
+    The state is not checked to be an equilibrium here.
 
-    >>> dispersion(1, 1, 0, 0, 0).as_expr().factor()
-    Q**2*lambda**2*(Q**2 - 2*lambda**2)*(Q**4 - Q**2*lambda**2 + lambda**2)**2
+    >>> dispersion(1, 1, 0, (0, 0, 0), (0, 0, 0)).as_expr().factor()
+    Q**2*(Q**2 - 2*lambda**2)*(Q**4 - Q**2*lambda**2 + lambda**2)**2
     """
-    A = linear_system(a_value, b_value, c_value).xreplace({K[0]: 0, K[1]: 0, K[2]: tau_value, G[0]: 0, G[1]: 0,
-                                                           G[2]: tension})
+    A = linear_system(a_value, b_value, c_value).xreplace(dict(zip(K + G, map(sp.Rational, twist + force))))
     return sp.Poly((Q * sp.eye(12) - A).det(method="berkowitz"), Q, LAMBDA)
 
 
-def essential_spectrum(wave: Wave, wavenumbers: Sequence[float]) -> np.ndarray:
-    """The ``lambda(q)`` curves: for each real ``q``, the roots in ``lambda`` of the dispersion at ``Q = i q``.
+def dispersion_curves(P: sp.Poly, wavenumbers: Sequence[float]) -> np.ndarray:
+    """For each real ``q``, the roots in ``lambda`` of ``P(i q, lambda)``, sorted by imaginary part (NaN-padded
+    where the degree drops): an array ``(len(wavenumbers), degree in lambda)``.
 
-    Returns an array ``(len(wavenumbers), degree)`` of complex ``lambda``, each row sorted by imaginary part.
+    >>> curves = dispersion_curves(sp.Poly(LAMBDA**2 - Q**2, Q, LAMBDA), [2.0])   # lambda = +- 2 i
+    >>> curves.shape, bool(abs(curves - [[-2j, 2j]]).max() < 1e-12)
+    ((1, 2), True)
     """
     import numpy as np
 
-    P = dispersion(wave.a, wave.b, wave.c, *wave.far_field())
     degree = P.degree(LAMBDA)
     terms = [(int(i), int(j), complex(coefficient)) for (i, j), coefficient in P.terms()]
     rows = []
@@ -271,6 +274,12 @@ def essential_spectrum(wave: Wave, wavenumbers: Sequence[float]) -> np.ndarray:
         roots = np.concatenate([roots, np.full(degree - len(roots), np.nan + 0j)])
         rows.append(roots[np.argsort(roots.imag)])
     return np.array(rows)
+
+
+def essential_spectrum(wave: Wave, wavenumbers: Sequence[float]) -> np.ndarray:
+    """The ``lambda(q)`` curves of the wave's far field: an array ``(len(wavenumbers), degree)`` of complex ``lambda``."""
+    tau_value, tension = wave.far_field()
+    return dispersion_curves(dispersion(wave.a, wave.b, wave.c, (0, 0, tau_value), (0, 0, tension)), wavenumbers)
 
 
 # ---------------------------------------------------------------- the point spectrum: Fourier collocation
@@ -573,7 +582,7 @@ def report(query: Query) -> Report:
                           b_value=query.b)
     A = linear_system(wave.a, wave.b, wave.c)
     tau_inf, tension = wave.far_field()
-    P = dispersion(wave.a, wave.b, wave.c, tau_inf, tension)
+    P = dispersion(wave.a, wave.b, wave.c, (0, 0, tau_inf), (0, 0, tension))
     result = stability(wave)
     linearisation = Step(
         "Linearisation of (2.8) about the travelling wave, chi = s - c t, perturbations exp(lambda t)",
@@ -613,6 +622,6 @@ def report(query: Query) -> Report:
 
 __all__ = [
     "BRANCH_NAMES", "DY", "Evolution", "FIELDS", "LAMBDA", "Mode", "NAMES", "Q", "Spectrum", "Stability", "VERDICTS",
-    "Wave", "Y", "branch_b", "dispersion", "essential_spectrum", "evolve", "linear_system", "refine", "report",
-    "spectrum", "stability", "translation_check", "translation_residuals",
+    "Wave", "Y", "branch_b", "dispersion", "dispersion_curves", "essential_spectrum", "evolve", "linear_system", "refine",
+    "report", "spectrum", "stability", "translation_check", "translation_residuals",
 ]

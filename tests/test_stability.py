@@ -10,8 +10,8 @@ import sympy as sp
 
 from kovrod import Rod
 from kovrod.params import InputError
-from kovrod.stability import (LAMBDA, Q, Wave, dispersion, essential_spectrum, evolve, linear_system, refine, spectrum,
-                              stability, translation_check)
+from kovrod.stability import (LAMBDA, Q, Wave, dispersion, dispersion_curves, essential_spectrum, evolve, linear_system,
+                              refine, spectrum, stability, translation_check)
 
 
 def test_the_translation_mode_is_a_neutral_mode_for_every_wave():
@@ -47,7 +47,7 @@ def test_far_field_dispersion_is_the_rayleigh_beam_and_torsion():
     Lam^2 (1 - J Q^2) + B Q^4 - T Q^2 (B = J = 1 and a), torsion (1 + a) Lam^2 = b Q^2, and the axial Q^2."""
     for a_value, b_value, c_value, T in [(sp.Rational(1, 2), sp.Rational(3, 2), sp.Rational(1, 3), sp.Rational(2, 5)),
                                          (sp.Rational(1, 3), sp.Rational(5, 4), sp.Rational(0), sp.Rational(1, 7))]:
-        P = dispersion(a_value, b_value, c_value, sp.Integer(0), T).as_expr()
+        P = dispersion(a_value, b_value, c_value, (0, 0, 0), (0, 0, T)).as_expr()
         lam = LAMBDA - c_value * Q
         expected = (Q**2 * ((1 + a_value) * lam**2 - b_value * Q**2) * (lam**2 * (1 - Q**2) + Q**4 - T * Q**2)
                     * (lam**2 * (1 - a_value * Q**2) + a_value * Q**4 - T * Q**2))
@@ -56,6 +56,23 @@ def test_far_field_dispersion_is_the_rayleigh_beam_and_torsion():
         # a wrong tension is not a factor (negative control)
         wrong = lam**2 * (1 - Q**2) + Q**4 - (T + 1) * Q**2
         assert sp.rem(sp.Poly(P, LAMBDA, Q), sp.Poly(wrong, LAMBDA, Q)) != 0
+
+
+@pytest.mark.parametrize("b_value, tau_value, T", [("1", "1", "1/5"), ("3/2", "1/2", "1/10"), ("1/2", "1", "1/20"),
+                                                     ("1", "1", "3/10"), ("2", "1/2", "1/2")])
+def test_twisted_straight_rod_is_greenhill(b_value, tau_value, T):
+    """The isotropic (a = 1) straight rod at rest with twist tau under tension T: a circularly polarised bending
+    wave of lab wavenumber q has energy q^2 (q^2 - M q + T), M = b tau the twisting moment, and inertia 1 + q^2
+    (mass and rotary), so lambda^2 = -q^2 (q^2 - M q + T) / (1 + q^2): unstable iff M^2 > 4 T (Greenhill), at
+    the rate below.  The body wavenumbers are the lab ones shifted by tau; the maximum over a wide range is the same."""
+    b_value, tau_value, T = (sp.Rational(x) for x in (b_value, tau_value, T))
+    q = np.linspace(-4, 4, 1601)
+    P = dispersion(sp.Integer(1), b_value, sp.Integer(0), (0, 0, tau_value), (0, 0, T))
+    found = np.nanmax(dispersion_curves(P, q).real)
+    M = float(b_value * tau_value)
+    expected = np.sqrt(max(0.0, np.max(-q**2 * (q**2 - M * q + float(T)) / (1 + q**2))))
+    assert bool(expected > 0) == (M**2 > 4 * float(T))
+    assert abs(found - expected) < 1e-8
 
 
 def test_essential_spectrum_of_both_branches_is_on_the_imaginary_axis():
@@ -115,6 +132,25 @@ def test_time_integration_of_the_linearised_pde_matches_the_spectrum(branch):
         assert abs(measured - stability(wave).growth_rate) < 0.02 * 0.3
     else:
         assert measured < 0.05  # polynomial growth of the neutral modes only, no exponential
+
+
+@pytest.mark.parametrize("branch", ["normal", "binormal"])
+def test_static_localized_rods_are_equilibria_with_a_real_or_imaginary_spectrum(branch):
+    """c = 0: the twistless sech rods at rest solve the dynamic (2.8) (40-digit residual, and not off the branch),
+    translation is a neutral mode (proved), and the spectrum is that of a Lagrangian system at an equilibrium
+    (no base motion, no gyroscopic term): symmetric under lambda -> -lambda and on the real or imaginary axis."""
+    from kovrod.waves import dynamic_witness
+
+    wave = Wave.on_branch("1/2", 0, branch)
+    assert wave.b == {"normal": 2, "binormal": 1}[branch]
+    half, third = sp.Rational(1, 2), sp.Rational(1, 3)
+    assert max(dynamic_witness(wave.a, wave.b, wave.c, half, third, branch=branch).values()) < 1e-30
+    assert max(dynamic_witness(wave.a, wave.b + half, wave.c, half, third, branch=branch).values()) > 1e-3
+    assert translation_check(wave.a, wave.b, wave.c).status == "proved"
+    values = spectrum(wave, 64, 16.0).eigenvalues
+    values = values[np.abs(values) < 2]
+    assert np.max(np.minimum(np.abs(values.real), np.abs(values.imag))) < 1e-6
+    assert max(np.min(np.abs(values + x)) for x in values) < 1e-6
 
 
 def test_rod_wave_stability_and_refusal_off_the_curves():
