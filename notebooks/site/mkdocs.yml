@@ -46,4 +46,5 @@ nav:
       - Chaos map: notebooks/08_chaos_map.ipynb
       - My rod: notebooks/09_my_rod.ipynb
       - Non-integrability: notebooks/10_nonintegrability.ipynb
+      - Stability: notebooks/10_stability.ipynb
   - API reference: api.md
