@@ -23,6 +23,7 @@ from __future__ import annotations
 import contextlib
 import io
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
@@ -64,8 +65,9 @@ class Simulation:
     seconds: float
 
 
-def _closed_form(wave: Wave):
-    """Numerical position, directors ``(d1, d2, d3)`` and twist ``k`` of the wave, as functions of ``chi``."""
+def _closed_form(wave: Wave) -> Callable[[np.ndarray], dict[str, np.ndarray]]:
+    """Numerical position, directors ``(d1, d2, d3)`` and twist ``k`` of the wave, as functions of ``chi``
+    (directors as in :func:`kovrod.waves.sech_wave`: ``d1 = N`` on the binormal branch, ``d1 = B`` on the normal)."""
     import numpy as np
     import sympy as sp
 
