@@ -10,10 +10,11 @@ elements (``d3`` the chord, ``d1`` the closed form's projected off it), velocity
 are applied at both ends, so the straight rod there is an equilibrium of the simulator as well.
 
 The departure from the travelling wave is ``|k(s, t) - k0(s - c t)|`` (max over the central part of the
-rod, ``k`` PyElastica's curvature on its Voronoi points).  Nothing is added to seed it: the rod's own
-discretisation of the initial data (``O(ds^2)``, a few ``1e-3`` after the first transients) is the
-perturbation.  Its growth rate is the least-squares slope of ``log`` of the departure over ``t >= fit_from``
-while it stays below ``window`` (the linear regime).
+rod, ``k`` PyElastica's curvature on its Voronoi points).  Besides the discretisation's own error
+(``O(ds^2)``, a few ``1e-3`` after the first transients), a small spin ``kick sech(s -+ 1)`` about ``d1`` and
+``d2``, off the pulse's centre, breaks the wave's symmetry: the static rods' unstable mode is not excited by a
+symmetric error.  The growth rate is the least-squares slope of ``log`` of the departure over the last
+``span`` time units before it leaves the linear regime (``> window``) or the run ends.
 
 Example (a few seconds): ``simulate(Wave.on_branch("1/2", "1/2", "normal")).growth_rate`` is about 0.3.
 """
@@ -87,8 +88,9 @@ def _closed_form(wave: Wave) -> Callable[[np.ndarray], dict[str, np.ndarray]]:
     return evaluate
 
 
-def simulate(wave: Wave, t_end: float = 20.0, *, length: float = 60.0, elements: int = 600, stiff: float = 1e3,
-             step: float | None = None, fit_from: float = 4.0, window: float = 0.2, samples: int = 80) -> Simulation:
+def simulate(wave: Wave, t_end: float = 24.0, *, length: float = 60.0, elements: int = 600, stiff: float = 1e3,
+             step: float | None = None, kick: float = 1e-4, span: float = 6.0, window: float = 0.2,
+             samples: int = 96) -> Simulation:
     """Run PyElastica from the wave's initial data on ``[-length/2, length/2]`` up to ``t_end``; fit the growth.
 
     ``step`` defaults to a third of the axial CFL limit ``ds / sqrt(stiff)`` (PositionVerlet).  Raises
@@ -140,6 +142,8 @@ def simulate(wave: Wave, t_end: float = 20.0, *, length: float = 60.0, elements:
         rod.shear_matrix[i, i, :] = stiff
     rod.velocity_collection[:] = -c_value * closed(nodes)["d3"]
     rod.omega_collection[:] = -c_value * at_centres["twist"]
+    rod.omega_collection[0] += kick / np.cosh(centres + 1)
+    rod.omega_collection[1] += kick / np.cosh(centres - 1)
 
     class Ends(ea.NoForces):
         """The far field's tension ``T d3`` and twisting moment ``b tau d3`` at both ends."""
@@ -174,9 +178,12 @@ def simulate(wave: Wave, t_end: float = 20.0, *, length: float = 60.0, elements:
         expected = closed(voronoi - c_value * target)["twist"]
         departure.append(float(np.max(np.abs(rod.kappa - expected)[:, central])))
     departure_array = np.array(departure)
-    fit = (times >= fit_from) & (np.cumsum(departure_array >= window) == 0)
+    linear = np.cumsum(departure_array >= window) == 0
+    stop = times[linear][-1] if linear.any() else times[0]
+    fit = linear & (times >= stop - span)
     if fit.sum() < 3:
-        raise InputError(f"the departure left the linear regime (> {window}) before t = {fit_from}: lower fit_from")
+        raise InputError(f"the departure left the linear regime (> {window}) at t = {stop}, too early for a fit: "
+                         "lower the kick")
     slope = float(np.polyfit(times[fit], np.log(departure_array[fit]), 1)[0])
     window_times = (float(times[fit].min()), float(times[fit].max()))
     return Simulation(times, departure_array, slope, window_times, elements, length, dt,
