@@ -48,6 +48,7 @@ TARGETS: dict[str, tuple[str, bool]] = {
     "numeric": ("kovrod.numeric.witness", False),
     "classify": ("kovrod.classify", False),
     "nonintegrability": ("kovrod.nonintegrability", False),
+    "stability": ("kovrod.stability", False),
 }
 
 SUFFIX = {"text": "txt", "json": "json", "latex": "tex"}
@@ -57,6 +58,7 @@ OPTIONS: dict[str, tuple[str, ...]] = {
     "static": ("a", "b"), "audit": (), "integrals": ("a", "b"), "twistless": ("a", "b"), "waves": ("a", "b", "c"),
     "cases": (), "search": ("a", "b", "weight"), "painleve": ("a", "b"), "chaos": ("a", "b"), "numeric": ("a", "b"),
     "classify": ("a", "b", "weight", "budget"), "nonintegrability": ("a", "b"),
+    "stability": ("a", "b", "c", "branch", "nu", "tau"),
 }
 
 
@@ -72,6 +74,10 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument("--a", help="stiffness ratio a, an exact number such as 1/2 or 0.25 (default: symbolic)")
     parser.add_argument("--b", help="stiffness ratio b (default: symbolic)")
     parser.add_argument("--c", help="wave speed c for the waves target (default: symbolic)")
+    parser.add_argument("--branch", choices=("binormal", "normal"), help="twistless branch for the stability target "
+                        "(default: normal)")
+    parser.add_argument("--nu", help="decay rate of the sech wave for the stability target (default 1/2)")
+    parser.add_argument("--tau", help="twist of the sech wave for the stability target (default 1/3)")
     parser.add_argument("--weight", help="weighted degree for the search and classify targets, an integer from 1 "
                         "to 9 at a point, to 8 over a line or the plane")
     parser.add_argument("--budget", help="CPU seconds for the numerical part of classify, an exact number (default 5)")
@@ -89,7 +95,7 @@ def parse_args(argv: Sequence[str]) -> argparse.Namespace:
 def _query(args: argparse.Namespace) -> "Query":
     from kovrod.report import Query
 
-    from kovrod.params import positive, speed
+    from kovrod.params import positive, seconds, speed, weight
     from kovrod.symbols import a, b
 
     rules = {"a": lambda v: positive(v, "a", a), "b": lambda v: positive(v, "b", b), "c": speed}
@@ -101,19 +107,19 @@ def _query(args: argparse.Namespace) -> "Query":
             rule(values[name])
         except InputError as error:  # the option named, as for a number that does not parse
             raise InputError(f"--{name}: {error}") from None
-    from kovrod.params import seconds, weight
-
     budget = None if args.budget is None else seconds(number("--budget", args.budget), "--budget")
     at_point = values["a"] is not None and values["b"] is not None
     degree = None if args.weight is None else weight(args.weight, at_point, "--weight")
-    return Query(weight=degree, budget=budget, **values)
+    wave = {name: None if getattr(args, name) is None else number(f"--{name}", getattr(args, name))
+            for name in ("nu", "tau")}
+    return Query(weight=degree, budget=budget, branch=args.branch, **values, **wave)
 
 
 def _note_unused(args: argparse.Namespace, names: list[str]) -> None:
     """One line on standard error naming the given options that none of ``names`` uses."""
     used = {option for name in names for option in OPTIONS.get(name, ())}
-    unused = [f"--{option}" for option in ("a", "b", "c", "weight", "budget") if getattr(args, option) is not None
-              and option not in used]
+    unused = [f"--{option}" for option in ("a", "b", "c", "weight", "budget", "branch", "nu", "tau")
+              if getattr(args, option) is not None and option not in used]
     if unused:
         users = [n for n in TARGETS if set(OPTIONS.get(n, ())) & {u[2:] for u in unused}]
         verb = "is" if len(unused) == 1 else "are"
