@@ -243,7 +243,28 @@ def _math(tokens: list[tuple[str, str]]) -> str:
     result = re.sub(r"\| ([^|]*?) \|", r"|\1|", result)
     result = re.sub(r" ?([,;]) ?", r"\1 ", result)
     result = result.replace("( ", "(").replace(" )", ")").replace("[ ", "[").replace(" ]", "]")
-    return re.sub(r" {2,}", " ", result).strip()
+    return _root_arguments(re.sub(r" {2,}", " ", result).strip())
+
+
+def _root_arguments(latex: str) -> str:
+    """``\\sqrt (17)`` -> ``\\sqrt{17}``: the bracketed argument of a written root goes under the radical.
+
+    >>> _root_arguments(r"1 + \\sqrt (9 (a + 1)) / 2")
+    '1 + \\\\sqrt{9 (a + 1)} / 2'
+    """
+    out, start = [], 0
+    for match in re.finditer(r"\\sqrt \(", latex):
+        if match.start() < start:
+            continue
+        depth, end = 1, match.end()
+        while end < len(latex) and depth:
+            depth += {"(": 1, ")": -1}.get(latex[end], 0)
+            end += 1
+        if depth:
+            break
+        out.append(latex[start:match.start()] + r"\sqrt{" + _root_arguments(latex[match.end():end - 1]) + "}")
+        start = end
+    return "".join(out) + latex[start:]
 
 
 def _is_math(tokens: list[tuple[str, str]]) -> bool:
@@ -266,6 +287,23 @@ def _balanced(tokens: list[tuple[str, str]]) -> bool:
         if depth < 0:
             return False
     return depth == 0
+
+
+def _unmatched(tokens: list[tuple[str, str]]) -> int:
+    """The position of the first unmatched closing bracket, else of the outermost unmatched opening one.
+
+    >>> _unmatched([("num", "1"), ("open", "("), ("num", "2"), ("close", ")"), ("open", "(")])
+    4
+    """
+    opened: list[int] = []
+    for i, (kind, _) in enumerate(tokens):
+        if kind == "open":
+            opened.append(i)
+        elif kind == "close":
+            if not opened:
+                return i
+            opened.pop()
+    return opened[0]
 
 
 def _after_product(run: list[tuple[str, str]]) -> bool:
@@ -294,17 +332,9 @@ def prose(text: str) -> str:
         if _balanced(run) and _is_math(run):
             out.append("$" + _math(run) + "$")
         elif not _balanced(run) and len(run) > 1:
-            # Split at the unmatched bracket and try the pieces.
-            depth, cut = 0, None
-            for i, (kind, _) in enumerate(run):
-                if kind == "open":
-                    depth += 1
-                elif kind == "close":
-                    depth -= 1
-                if depth < 0 or (kind == "open" and cut is None):
-                    cut = i
-                    if depth < 0:
-                        break
+            # Split at an unmatched bracket (never inside a matched pair, whose mathematics would be cut
+            # across two formulas) and try the pieces: the part before it is balanced.
+            cut = _unmatched(run)
             first, middle, rest = run[:cut], run[cut], run[cut + 1:]
             run.clear()
             run.extend(first)
