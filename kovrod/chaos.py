@@ -476,7 +476,8 @@ def _chaotic_check(x0: np.ndarray, result: Indicators) -> Any:
                  f"{count - regular}/{count} orbits have <Y> >= {REGULAR_BELOW}; the witness is the initial state of "
                  f"orbit {worst}, <Y> = {result.megno[worst]:.2f}, integral drift {result.drift[worst]:.1e}",
                  witness={x.name: repr(float(v)) for x, v in zip(STATE, x0[worst])},
-                 extra={"megno": [float(v) for v in result.megno]})
+                 extra={"megno": [float(v) for v in result.megno], "finding": "chaotic orbits (MEGNO)"},
+                 role="finding")
 
 
 def report(query: Query) -> Report:

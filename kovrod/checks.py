@@ -39,10 +39,12 @@ from kovrod.system import canonical, numerator
 Status = Literal["proved", "refuted", "undecided"]
 STATUSES: tuple[Status, ...] = ("proved", "refuted", "undecided")
 # What a check is for: a claim of the toolkit, a negative control (built to be refuted: a
-# refutation is the expected outcome), or a comparison with the paper's print (a refutation
-# says the print differs from the derivation).
-Role = Literal["claim", "negative control", "paper comparison"]
-ROLES: tuple[Role, ...] = ("claim", "negative control", "paper comparison")
+# refutation is the expected outcome), a comparison with the paper's print (a refutation
+# says the print differs from the derivation), or a test the rod is put to (Painlevé, Yoshida,
+# MEGNO: a refutation is what the test found about the rod, e.g. no Painlevé property, said in
+# ``extra["finding"]``; it is no error of the toolkit and no refuted claim).
+Role = Literal["claim", "negative control", "paper comparison", "finding"]
+ROLES: tuple[Role, ...] = ("claim", "negative control", "paper comparison", "finding")
 
 # Candidate coordinates for exact witness points: small rationals, positive first.
 _CANDIDATES = tuple(
@@ -458,6 +460,8 @@ def outcome(check: Check) -> str:
 
     >>> outcome(Check("demo", ["x"], "x = 0", "refuted", "symbolic", "x is 1", role="negative control"))
     'negative control refuted as designed'
+    >>> outcome(Check("exponents", ["balance 1"], "integer exponents", "refuted", "symbolic", "1/2", role="finding"))
+    'test finding'
     """
     if check.status == "undecided":
         return "undecided"
@@ -465,12 +469,12 @@ def outcome(check: Check) -> str:
         return "negative control refuted as designed" if check.status == "refuted" else "negative control not refuted"
     if check.status == "proved":
         return "proved"
-    return "paper claim that differs" if check.role == "paper comparison" else "refuted claim"
+    return {"paper comparison": "paper claim that differs", "finding": "test finding"}.get(check.role, "refuted claim")
 
 
-# The closing summary's categories, in the order they are said.
+# The closing summary's categories, in the order they are said (the first four always, the others when they occur).
 OUTCOMES = ("proved", "paper claim that differs", "negative control refuted as designed", "undecided",
-            "refuted claim", "negative control not refuted")
+            "test finding", "refuted claim", "negative control not refuted")
 
 
 def summary(checks: Iterable[Check]) -> dict[str, int]:

@@ -157,12 +157,15 @@ def _exponent_evidence(rod: Rod) -> list[Evidence]:
         detail = f"exponents {text} (exact roots of det(rho - K(c)) on the balance)"
         status = {True: "proved", False: "refuted", None: "undecided"}[balance.integer]
         integer.append(Check("exponents", (f"balance {i}",), f"all Kovalevskaya exponents of balance {i} are "
-                             "integers (Painlevé test)", status, "symbolic", detail))
+                             "integers (Painlevé test)", status, "symbolic", detail, role="finding",
+                             extra={"finding": "no Painlevé property"} if status == "refuted" else {}))
         if status == "refuted":
             algebraic = [rho.is_rational for rho in exponents]
             verdict_ = "proved" if all(algebraic) else "refuted" if False in algebraic else "undecided"
             rational.append(Check("exponents", (f"balance {i}",), f"all Kovalevskaya exponents of balance {i} are "
-                                  "rational (Yoshida's condition)", verdict_, "symbolic", detail))
+                                  "rational (Yoshida's condition)", verdict_, "symbolic", detail, role="finding",
+                                  extra={"finding": "irrational or complex Kovalevskaya exponents"}
+                                  if verdict_ == "refuted" else {}))
     if all(c.status == "proved" for c in integer):
         return [Evidence("tried", "Painlevé test passes: every exponent of every balance is an integer",
                          tuple(integer))]
@@ -269,7 +272,8 @@ def _chaos_evidence(rod: Rod, budget: float) -> list[Evidence]:
                           f"(<Y> < {REGULAR_BELOW})", "refuted", "numeric",
                           f"orbit {worst}: <Y> = {result.megno[worst]:.2f} at s = 200 (double precision, a numerical "
                           f"observation); integral drift {result.drift[worst]:.1e}",
-                          witness={x.name: repr(float(v)) for x, v in zip(STATE, x0)})
+                          witness={x.name: repr(float(v)) for x, v in zip(STATE, x0)}, role="finding",
+                          extra={"finding": "chaotic orbits (MEGNO)"})
             return [Evidence("chaos", f"chaotic orbits found: <Y> = {result.megno[worst]:.2f} at s = 200 from the "
                              "state in the witness", (check,))]
     done = "; ".join(_level_text(levels) for levels in tried) or "none (budget exhausted)"

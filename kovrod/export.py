@@ -220,6 +220,7 @@ _WORDS = {"proved": ("proved", "proved"),
           "negative control refuted as designed": ("negative control refuted as designed",
                                                    "negative controls refuted as designed"),
           "undecided": ("undecided", "undecided"),
+          "test finding": ("test finding", "test findings"),
           "refuted claim": ("claim refuted", "claims refuted"),  # the witness, where there is one, is on the check
           "negative control not refuted": ("negative control not refuted (a defect)",
                                            "negative controls not refuted (a defect)")}
@@ -227,11 +228,24 @@ _WORDS = {"proved": ("proved", "proved"),
 
 def summary_line(checks: Iterable[Check]) -> str:
     """``N checks: p proved, d paper claims that differ, c negative controls refuted as designed, u undecided``
-    (and any unexpected refutation or control that held)."""
+    (and what the tests found, any unexpected refutation or control that held).
+
+    >>> from kovrod.checks import Check
+    >>> found = Check("exponents", ["balance 1"], "integer exponents", "refuted", "symbolic", "1/2", role="finding",
+    ...               extra={"finding": "no Painlevé property"})
+    >>> summary_line([found, found])
+    '2 checks: 0 proved, 0 paper claims that differ, 0 negative controls refuted as designed, 0 undecided, 2 test findings (no Painlevé property)'
+    """
+    checks = list(checks)
     outcomes = [outcome(c) for c in checks]
     counts = {name: outcomes.count(name) for name in OUTCOMES}
     parts = [f"{counts[name]} {_WORDS[name][counts[name] != 1]}" for name in OUTCOMES
              if OUTCOMES.index(name) < 4 or counts[name]]
+    found = list(dict.fromkeys(str(c.extra["finding"]) for c, o in zip(checks, outcomes)
+                               if o == "test finding" and "finding" in c.extra))
+    if found:
+        index = [name for name in OUTCOMES if OUTCOMES.index(name) < 4 or counts[name]].index("test finding")
+        parts[index] += " (" + "; ".join(found) + ")"
     return f"{len(outcomes)} checks: " + ", ".join(parts)
 
 

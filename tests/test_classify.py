@@ -48,6 +48,19 @@ def test_goryachev_chaplygin_is_integrable_on_a_level(a, b):
     assert any("3/2" in c.detail for c in report.data["evidence"] if c.kind == "exponents" and c.status == "refuted")
 
 
+def test_a_failed_painleve_test_is_a_finding_not_a_refuted_claim():
+    """Goryachev–Chaplygin fails the Painlevé test: the summary counts a test finding and says which, no claim refuted."""
+    from kovrod.export import summary_counts, summary_line
+
+    report = classify(Rod("1/4", 1))
+    painleve = [c for c in report.checks if "Painlevé test" in c.claim]
+    assert {c.role for c in painleve} == {"finding"} and "refuted" in {c.status for c in painleve}
+    line = summary_line(report.checks)
+    assert line.endswith("0 undecided, 1 test finding (no Painlevé property)") and "claim refuted" not in line
+    counts = summary_counts(report.checks)
+    assert (counts["test_finding"], counts["refuted_claim"], counts["refuted"]) == (1, 0, 1)
+
+
 @pytest.mark.parametrize("a, b", [("3/10", "3/5"), ("3/5", "9/10"), ("1/3", "2/7")])
 def test_generic_points_are_proved_non_integrable_by_morales_ramis(a, b):
     """The default providers ask kovrod.nonintegrability: at generic points the obstruction is proved."""
