@@ -15,6 +15,7 @@ __version__ = "0.1.0"
 from kovrod.checks import Check, identity_check
 from kovrod.kirchhoff import static_system
 from kovrod.params import InputError, exact, fold, parse_number, stiffness
+from kovrod.references import cite
 from kovrod.rod import Rod
 from kovrod.system import System, canonical
 
@@ -25,6 +26,7 @@ __all__ = [
     "System",
     "__version__",
     "canonical",
+    "cite",
     "exact",
     "fold",
     "identity_check",

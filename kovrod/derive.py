@@ -47,6 +47,22 @@ TARGETS: dict[str, tuple[str, bool]] = {
     "nonintegrability": ("kovrod.nonintegrability", False),
 }
 
+# name -> what it derives and checks, in one line (``--help`` lists them).
+DESCRIPTIONS: dict[str, str] = {
+    "static": "the static Kirchhoff rod from its vector form: system, Hamiltonian, Casimirs, swap symmetry",
+    "audit": "every printed equation of the paper against its derivation",
+    "integrals": "energy and Casimirs for every (a, b); where the quartic integral survives",
+    "twistless": "the twistless branches, their conditions on (a, b), the Duffing equation and its solutions",
+    "waves": "travelling waves of the dynamic equations as static rods; localization conditions in (a, b, c)",
+    "cases": "the rigid-body integrable cases converted into conditions on (a, b)",
+    "search": "weighted-homogeneous polynomial first integrals up to --weight, and where in (a, b) they appear",
+    "painleve": "balances and Kovalevskaya exponents over the (a, b) plane (the Painlevé test)",
+    "chaos": "the variational equations and MEGNO of orbits on one level of the integrals",
+    "numeric": "integrals along orbits integrated in double precision and at 30 digits",
+    "classify": "one verdict per rod (integrable, on a level, non-integrable) from the other analyses",
+    "nonintegrability": "the Morales-Ramis test along the planar elastica: NVE, Kimura, Kovacic",
+}
+
 SUFFIX = {"text": "txt", "json": "json", "latex": "tex"}
 
 # The options each target reads from its query (every other given option is noted as unused).
@@ -60,10 +76,14 @@ OPTIONS: dict[str, tuple[str, ...]] = {
 def _parser() -> argparse.ArgumentParser:
     from kovrod import __version__
 
+    width = max(map(len, TARGETS))
+    listed = [f"  {name.ljust(width)}  {DESCRIPTIONS[name]}" + ("" if default else " (explicit)")
+              for name, (_, default) in TARGETS.items()]
     parser = Parser(
         prog="python -m kovrod.derive",
         description="Derive and check the Kirchhoff rod systems of Goriely & Nizette.",
-        epilog="targets: " + ", ".join(TARGETS) + " (default: " + ", ".join(n for n, (_, d) in TARGETS.items() if d) + ")",
+        epilog="targets (with none given, every target not marked explicit runs):\n" + "\n".join(listed),
+        formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     parser.add_argument("targets", nargs="*", metavar="TARGET", help="what to derive (default: all default targets)")
     parser.add_argument("--a", help="stiffness ratio a, an exact number such as 1/2 or 0.25 (default: symbolic)")
@@ -73,6 +93,8 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument("--budget", help="CPU seconds for the numerical part of classify, an exact number (default 5)")
     parser.add_argument("--format", choices=sorted(SUFFIX), default="text", help="output format (default: text)")
     parser.add_argument("--out", help="write the output into this folder instead of standard output")
+    parser.add_argument("--cite", action="store_true",
+                        help="print the BibTeX of the references behind the targets' methods instead of running them")
     parser.add_argument("--version", action="version", version=f"kovrod {__version__}")
     return parser
 
@@ -165,6 +187,11 @@ def run(argv: Sequence[str]) -> int:
         print(f"python -m kovrod.derive: error: unknown target {unknown[0]!r}; expected one of: "
               + ", ".join(TARGETS), file=sys.stderr)
         return BAD_INPUT
+    if args.cite:
+        from kovrod.references import bibtex
+
+        sys.stdout.write(bibtex(dict.fromkeys(names)))
+        return DONE
     try:
         query = _query(args)
     except InputError as error:  # refused before anything heavy is imported
