@@ -63,6 +63,7 @@ class Row:
     difference: str = ""
     check: Check | None = None
     via: str = ""
+    route: str = ""  # the deriving module (``integrals``, ``analogy``...), set by :func:`rows_for`
 
 
 def _sides(value: Any) -> list[sp.Expr]:
@@ -169,7 +170,7 @@ def rows_for(number: str) -> list[Row]:
 
     if number not in CLAIMS:
         return []
-    found = [row for name, numbers in SOURCES.items() if number in numbers
+    found = [dc_replace(row, route=name.rsplit(".", 1)[1]) for name, numbers in SOURCES.items() if number in numbers
              for row in source_rows(name) if row.number == number]
     return found or [Row(number, "not-checked", None, "no derivation of this claim yet")]
 
@@ -186,6 +187,17 @@ def audit() -> list[Row]:
     return [row for number in CLAIMS for row in rows_for(number)]
 
 
+def label(row: Row, rows: Sequence[Row]) -> str:
+    """How a row is named in the table: its claim's number, with the deriving route when the claim has several rows.
+
+    >>> rows = rows_for("3.2")
+    >>> [label(row, rows) for row in rows]
+    ['3.2 (integrals)', '3.2 (analogy)']
+    """
+    several = sum(other.number == row.number for other in rows) > 1
+    return f"{row.number} ({row.route})" if several and row.route else row.number
+
+
 def report(query: Query) -> Report:
     """The ``audit`` target: the table of printed claims against derivations."""
     from kovrod.paper import CLAIMS
@@ -194,9 +206,11 @@ def report(query: Query) -> Report:
     rows = [row if row.check is None else dc_replace(row, check=marked.setdefault(
         id(row.check), dc_replace(row.check, role="paper comparison"))) for row in audit()]
     counts = {status: sum(row.status == status for row in rows) for status in RowStatus.__args__}
+    labels = [label(row, rows) for row in rows]
     table = [
         {
             "number": row.number,
+            "label": shown,
             "status": row.status,
             "what": CLAIMS[row.number].what,
             "assumptions": CLAIMS[row.number].assumptions,
@@ -207,10 +221,10 @@ def report(query: Query) -> Report:
             "via": row.via,
             **({"check": row.check} if row.check is not None else {}),
         }
-        for row in rows
+        for row, shown in zip(rows, labels)
     ]
     summary = ", ".join(f"{n} {status}" for status, n in counts.items())
-    cells = tuple((row.number, row.status, CLAIMS[row.number].what, row.difference or "-") for row in rows)
+    cells = tuple((shown, row.status, CLAIMS[row.number].what, row.difference or "-") for row, shown in zip(rows, labels))
     step = Step("Printed claims against derivations", f"{len(rows)} rows: {summary}.",
                 table=Table(("eq.", "status", "claim", "difference / renaming / reason"), cells))
     beside = [
@@ -226,4 +240,4 @@ def report(query: Query) -> Report:
                   title="the paper's equations")
 
 
-__all__ = ["Row", "RowStatus", "SOURCES", "audit", "compare", "describe_difference", "report", "rows_for", "source_rows"]
+__all__ = ["Row", "RowStatus", "SOURCES", "audit", "compare", "describe_difference", "label", "report", "rows_for", "source_rows"]

@@ -139,9 +139,11 @@ def _write(folder: Path, output: str, reports: list[Report], fmt: str) -> list[P
     """``kovrod.<suffix>`` in ``folder``, and with LaTeX one fragment per target; returns the paths written."""
     files = {f"kovrod.{SUFFIX[fmt]}": output}
     if fmt == "latex":
-        from kovrod.latex import fragment
+        from kovrod.latex import fragment, style
 
-        files.update({f"{report.target}.tex": fragment(report) for report in reports})
+        note = "% A kovrod fragment: \\usepackage{kovrod} in the preamble (kovrod.sty, written beside it).\n"
+        files.update({f"{report.target}.tex": note + fragment(report) for report in reports})
+        files["kovrod.sty"] = style()
     for name, text in files.items():
         write_atomic(folder / name, lambda stream, text=text: stream.write(text.encode("utf-8")))
     return [folder / name for name in files]

@@ -69,6 +69,8 @@ _GREEK = {"phi": r"\varphi", "tau": r"\tau", "lam": r"\lambda", "mu": r"\mu", "c
 _STANDINS = {"sine": r"\sin\varphi\,", "cosine": r"\cos\varphi\,"}  # a thin space: cos(phi) k, not cos(phi k)
 _FUNCTIONS = {"sqrt", "sech", "cosh", "sinh", "tanh", "cos", "sin", "tan", "exp", "ln", "log", "cn", "dn", "sn",
               "Re", "Im", "det", "div", "mod"}
+# Words of sympy's ASCII that name a symbol of their own: oo (infinity), int (an integral sign).
+_CONSTANTS = {"oo": r"\infty", "int": r"\int"}
 _UNICODE = {"φ": r"\varphi", "π": r"\pi", "λ": r"\lambda", "μ": r"\mu", "τ": r"\tau", "χ": r"\chi", "κ": r"\kappa",
             "γ": r"\gamma", "ρ": r"\rho", "σ": r"\sigma", "ω": r"\omega", "α": r"\alpha", "θ": r"\theta",
             "′": "'", "≤": r"\leq", "≥": r"\geq", "≠": r"\neq", "×": r"\times", "·": r"\cdot", "→": r"\to",
@@ -104,6 +106,9 @@ def tex(expr: Any, **settings: Any) -> str:
     names = {x: name for x in expr.free_symbols if (name := _derivative_name(x)) is not None}
     names.update({x: _symbol_tex(x.name) for x in expr.free_symbols
                   if x not in names and (x.name in _GREEK or x.name in _STANDINS)})
+    # A primed name (xi_k3'): the prime after the subscript, not inside it.
+    names.update({x: _symbol_tex(x.name.rstrip("'")) + "'" * (len(x.name) - len(x.name.rstrip("'")))
+                  for x in expr.free_symbols if x not in names and x.name.endswith("'")})
     return _Printer({"symbol_names": names, **settings}).doprint(expr)
 
 
@@ -139,7 +144,7 @@ _TOKEN = re.compile(r"""
  |(?P<quoted>(?:(?<=[\[(,])|(?<=[\[(,]\s))'[^'\n]*'(?=[,\])]))
  |(?P<word>[A-Za-zφπλμτχκγρσωαθ][A-Za-z0-9_]*(?:~\d*)?(?:'+(?![A-Za-z]))?(?:\.[A-Za-z][A-Za-z0-9_]*~?)*)
  |(?P<num>\d+(?:\.\d+)?(?:e-?\d+)?)
- |(?P<op>\*\*|<=|>=|!=|->|==|[=+\-*/^<>|])
+ |(?P<op>\*\*|<=|>=|!=|->|==|\+-|(?<=\))\.(?=[A-Za-z])|[=+\-*/^<>|])
  |(?P<open>[(\[{])
  |(?P<close>[)\]}](?:_[A-Za-z0-9]+|'+(?![A-Za-z]))?)
  |(?P<comma>,)
@@ -153,10 +158,12 @@ def _word_kind(word: str) -> str:
     if len(pieces) > 1:
         return "strong" if all(_word_kind(p) != "text" for p in pieces) and word not in ("e.g", "i.e") else "text"
     base = word.rstrip("'")
+    if base != word and "~" not in base and _word_kind(base) == "strong":
+        return "strong"  # xi_k3''
     if base != word or "~" in base:
         return "strong" if re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*~?\d*", base) and len(base.rstrip("~0123456789")) <= 3 \
             else "text"
-    if base in _GREEK or base in _FUNCTIONS or base in _STANDINS or base[0] in _UNICODE:
+    if base in _GREEK or base in _FUNCTIONS or base in _STANDINS or base in _CONSTANTS or base[0] in _UNICODE:
         return "strong"
     if (greek := re.fullmatch(r"([A-Za-z]+)(\d+|_[A-Za-z0-9]+)", base)) and greek.group(1) in _GREEK:
         return "strong"  # gamma2, kappa3, epsilon_ijl
@@ -174,6 +181,8 @@ def _word_tex(word: str) -> str:
     name, _, index = base.partition("~")
     if name in _STANDINS:
         body = _STANDINS[name]
+    elif name in _CONSTANTS:
+        body = _CONSTANTS[name]
     elif name in _FUNCTIONS:
         body = {"sqrt": r"\sqrt"}.get(name, rf"\operatorname{{{name}}}")
     elif name[0] in _UNICODE:
@@ -186,7 +195,7 @@ def _word_tex(word: str) -> str:
 
 
 _OPS = {"**": "^", "<=": r"\leq", ">=": r"\geq", "!=": r"\neq", "->": r"\to", "==": "=", "*": " ", "|": "|",
-        "<": "<", ">": ">", "=": "=", "+": "+", "-": "-", "/": "/", "^": "^"}
+        "<": "<", ">": ">", "=": "=", "+": "+", "-": "-", "/": "/", "^": "^", "+-": r"\pm", ".": r"\cdot"}
 
 
 def _derivative_part(text: str) -> str:
@@ -276,6 +285,9 @@ def _is_math(tokens: list[tuple[str, str]]) -> bool:
     has_op = any(kind == "op" and text != "-" for kind, text in tokens) or \
         any(kind == "op" for kind, _ in tokens) and has_atom and len(tokens) > 2
     grouped = tokens and tokens[0][0] == "open" and tokens[-1][0] == "close" and has_word
+    significant = [(kind, text) for kind, text in tokens if kind != "ws"]
+    if [kind for kind, _ in significant] == ["op", "num"] and significant[0][1] in "+-":
+        return True  # the sign of a number (-1): not a hyphen
     return has_atom and (has_op or grouped)
 
 
@@ -318,6 +330,10 @@ def prose(text: str) -> str:
     run: list[tuple[str, str]] = []
 
     def flush() -> None:
+        if [kind for kind, _ in run] == ["ws", "op", "ws"] and run[1][1] in ("-", "+"):
+            out.append(f"{run[0][1]}${run[1][1]}${run[2][1]}")  # printed - derived: a minus, not a hyphen
+            run.clear()
+            return
         while run and run[-1][0] == "ws":
             tail = run.pop()
             flush()
@@ -369,6 +385,22 @@ def prose(text: str) -> str:
         out.append(escape(piece))
     flush()
     return "".join(out)
+
+
+def paragraphs(text: str) -> list[str]:
+    """The paragraphs of a report's text: its lines are wrapped for the terminal, so a line that does not end
+    a sentence (``.``, ``:``, ``?``, ``!``) continues in the next one.
+
+    >>> paragraphs("A rigid\\nsection. Then\\nmore.\\nNext: one")
+    ['A rigid section. Then more.', 'Next: one']
+    """
+    out: list[str] = []
+    for line in text.split("\n"):
+        if out and not re.search(r"[.:?!]$", out[-1].rstrip()):
+            out[-1] = out[-1].rstrip() + " " + line.lstrip()
+        else:
+            out.append(line)
+    return out
 
 
 # ---------------------------------------------------------------- equations
@@ -435,12 +467,15 @@ def _lines(rhs: Any) -> list[str]:
     whole = _value(rhs)
     if len(whole) <= LINE_LIMIT:
         return [whole]
-    if isinstance(rhs, (list, tuple)) and not any(isinstance(v, (list, tuple, dict)) for v in rhs):
-        # A long vector: one component per line.
-        parts = [_value(v) for v in rhs]
-        return [r"\bigl(" + parts[0] + ","] + [p + "," for p in parts[1:-1]] + [parts[-1] + r"\bigr)"]
+    if isinstance(rhs, (list, tuple)) and rhs and not any(isinstance(v, (list, tuple, dict)) for v in rhs):
+        # A long vector: each component on lines of its own (a long component broken between its terms).
+        parts = [[*_lines(v)[:-1], _lines(v)[-1] + ","] for v in rhs]
+        parts[-1][-1] = parts[-1][-1][:-1] + r"\bigr)"
+        parts[0][0] = r"\bigl(" + parts[0][0]
+        return [line for part in parts for line in part]
     if isinstance(rhs, sp.Eq):
-        return [tex(rhs.lhs) + " = " + line if i == 0 else line for i, line in enumerate(_lines(rhs.rhs))]
+        left, right = _lines(rhs.lhs), _lines(rhs.rhs)
+        return [*left[:-1], left[-1] + " = " + right[0], *right[1:]]
     if not isinstance(rhs, sp.Add):
         return [whole]
     lines, current = [], ""
@@ -531,7 +566,7 @@ def _witness(witness: dict) -> str:
             parts.append(f"{_symbol_tex(name) if re.fullmatch(r'[A-Za-z][A-Za-z0-9_]*', name) else prose(name)} = {value}")
         else:
             parts.append(rf"\text{{{prose(str(name))}: {prose(str(value))}}}")
-    return "$" + r",\ ".join(parts) + "$"
+    return ", ".join(f"${part}$" for part in parts)  # one formula per coordinate: the line may break between them
 
 
 def _check(check: Check) -> str:
@@ -567,8 +602,19 @@ def _longtable(header: Sequence[str], rows: Sequence[Sequence[str]], fractions: 
 
 def _table(table: Table) -> list[str]:
     n = len(table.header)
-    first = 0.16 if n > 2 else 0.3
-    fractions = [first] + [(1 - first) / (n - 1)] * (n - 1)
+    if n >= 5:
+        # A wide table: columns as wide as the square root of their mean text, and never narrower than
+        # their longest word (about 1 % of the line per character in the table's small type).
+        weights = [max(sum(len(row[i]) for row in table.rows) / max(len(table.rows), 1), 1) ** 0.5
+                   for i in range(n)]
+        longest = [max((len(word) for row in (table.header, *table.rows) for word in re.split(r"[\s\-/]+", row[i])),
+                       default=1) for i in range(n)]
+        fractions = [max(w / sum(weights), 0.07, 0.011 * (chars + 2)) for w, chars in zip(weights, longest)]
+        fractions = [round(f / sum(fractions), 3) for f in fractions]
+        fractions[-1] = round(1 - sum(fractions[:-1]), 3)
+    else:
+        first = 0.16 if n > 2 else 0.3
+        fractions = [first] + [(1 - first) / (n - 1)] * (n - 1)
     return _longtable([prose(h) for h in table.header], [[prose(c) for c in row] for row in table.rows], fractions)
 
 
@@ -611,7 +657,7 @@ def _audit_table(rows: Sequence[dict]) -> list[str]:
         check = row.get("check")
         if check is not None and check.status == "refuted" and check.witness:
             note += r"; witness " + _witness(dict(check.witness))
-        cells.append([escape(row["number"]), escape(row["status"]), prose(row["what"]), printed, derived, note])
+        cells.append([label(row.get("label", row["number"])), escape(row["status"]), prose(row["what"]), printed, derived, note])
     return _longtable(["eq.", "status", "claim", "printed", "derived", "difference, witness"], cells,
                       [0.075, 0.115, 0.14, 0.205, 0.215, 0.25], unhyphenated=frozenset({2}))
 
@@ -628,7 +674,7 @@ def fragment(report: Report, numbers: _Numbers | None = None) -> str:
     for index, step in enumerate(report.steps):
         lines.append(rf"\subsection*{{{prose(step.title)}}}")
         if step.text:
-            lines.append("\n\n".join(prose(paragraph) for paragraph in step.text.split("\n")))
+            lines.append("\n\n".join(prose(paragraph) for paragraph in paragraphs(step.text)))
         if step.equations:
             lines.extend(_align(report.target, step.equations, numbers))
         if step.table is not None:
@@ -641,6 +687,23 @@ def fragment(report: Report, numbers: _Numbers | None = None) -> str:
     return "\n".join(lines) + "\n"
 
 
+def style() -> str:
+    """``kovrod.sty``, the package a fragment needs (shipped in ``kovrod/tex``; ``--out`` writes it beside the fragments).
+
+    >>> [line for line in style().splitlines() if "longtable" in line]
+    ['\\\\RequirePackage{amsmath,amssymb,longtable,array}']
+    """
+    from importlib.resources import files
+
+    return files("kovrod").joinpath("tex/kovrod.sty").read_text(encoding="utf-8")
+
+
+def _preamble() -> list[str]:
+    """The lines of :func:`style` for a document's own preamble (the same packages and settings)."""
+    return [line.replace(r"\RequirePackage", r"\usepackage") for line in style().splitlines()
+            if line and not line.startswith(("%", r"\NeedsTeXFormat", r"\ProvidesPackage"))]
+
+
 def document(reports: Sequence[Report]) -> str:
     """One standalone LaTeX document with every target and a summary of the verdicts."""
     from kovrod.export import summary_line
@@ -649,13 +712,8 @@ def document(reports: Sequence[Report]) -> str:
     verdicts = summary_line(check for report in reports for check in report.checks)
     head = [
         r"\documentclass[10pt]{article}",
-        r"\usepackage[T1]{fontenc}",
-        r"\usepackage[utf8]{inputenc}",
-        r"\usepackage{lmodern}",
-        r"\usepackage{amsmath,amssymb,longtable,array}",
+        *_preamble(),
         r"\usepackage[margin=2cm]{geometry}",
-        r"\allowdisplaybreaks",
-        r"\emergencystretch=3em",
         rf"\title{{kovrod {escape(__version__)}: derived results for Goriely \& Nizette,"
         r" \emph{Kovalevskaya rods and Kovalevskaya waves}}",
         r"\author{}",
@@ -670,4 +728,4 @@ def document(reports: Sequence[Report]) -> str:
     return "\n".join(head) + "\n" + "\n".join(fragment(r, numbers) for r in reports) + "\\end{document}\n"
 
 
-__all__ = ["LINE_LIMIT", "document", "escape", "fragment", "prose", "tex"]
+__all__ = ["LINE_LIMIT", "document", "escape", "fragment", "paragraphs", "prose", "style", "tex"]

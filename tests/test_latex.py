@@ -10,7 +10,7 @@ import sympy as sp
 
 import re
 
-from kovrod.latex import LINE_LIMIT, _lines, escape, prose, tex
+from kovrod.latex import LINE_LIMIT, _lines, escape, paragraphs, prose, style, tex
 from kovrod.report import paper_status
 from kovrod.symbols import dk1, g1, g2, g3, k1, k2, k3
 
@@ -100,22 +100,28 @@ def _require(tool):
         pytest.skip(f"{tool} is not installed on this machine (CI installs it)")
 
 
-def _compile(folder, *targets):
-    """The targets as one document, compiled twice (references settle on the second pass)."""
+def _compile(folder, *args):
+    """The targets as one document (and a fragment per target), compiled twice."""
     _require("pdflatex")
-    result = derive(*targets, "--format", "latex", "--out", str(folder))
+    result = derive(*args, "--format", "latex", "--out", str(folder))
     assert result.returncode in (0, 1), result.stderr
+    return _pdflatex(folder)
+
+
+def _pdflatex(folder, name="kovrod"):
+    """``name.tex`` compiled twice (references settle on the second pass)."""
+    _require("pdflatex")
     for _ in range(2):
-        run = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "kovrod.tex"],
+        run = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", f"{name}.tex"],
                              cwd=folder, capture_output=True, text=True, timeout=300)
         assert run.returncode == 0, run.stdout[-3000:]
     return folder
 
 
-def _assert_clean_log(folder):
+def _assert_clean_log(folder, name="kovrod"):
     """No duplicate labels, no undefined references, no overfull boxes, no LaTeX warning at all."""
-    assert (folder / "kovrod.pdf").stat().st_size > 10_000
-    log = (folder / "kovrod.log").read_text(errors="replace")
+    assert (folder / f"{name}.pdf").stat().st_size > 10_000
+    log = (folder / f"{name}.log").read_text(errors="replace")
     for warning in ("multiply defined", "undefined", "Overfull", "LaTeX Warning", "Missing character"):
         assert warning not in log, [line for line in log.splitlines() if warning in line][:5]
 
@@ -140,9 +146,53 @@ def test_log_check_catches_an_overfull_box(tmp_path):
         _assert_clean_log(tmp_path)
 
 
+# The symbolic point and four generic rational points (classify once split a root across two formulas there).
+POINTS = [(), ("--a", "1/3", "--b", "1"), ("--a", "2/3", "--b", "5/4"), ("--a", "3/10", "--b", "7/10"),
+          ("--a", "3/7", "--b", "5/11")]
+
+
+@pytest.fixture(scope="module", params=POINTS, ids=lambda point: "symbolic" if not point else f"{point[1]},{point[3]}")
+def everything(request, tmp_path_factory):
+    """Every target at one point, derived once (search at weight 4): the document, the fragments, kovrod.sty."""
+    from kovrod.derive import TARGETS
+
+    _require("pdflatex")
+    folder = tmp_path_factory.mktemp("all")
+    result = derive(*TARGETS, *request.param, "--weight", "4", "--format", "latex", "--out", str(folder))
+    assert result.returncode in (0, 1), result.stderr
+    return folder
+
+
 @pytest.mark.slow
-def test_explicit_targets_compile_without_warnings(tmp_path):
-    _assert_clean_log(_compile(tmp_path, "search", "painleve", "chaos", "numeric"))
+def test_every_target_compiles_without_warnings(everything):
+    _assert_clean_log(_pdflatex(everything))
+
+
+@pytest.mark.slow
+def test_every_fragment_compiles_with_the_package_alone(everything):
+    """A paper's preamble needs \\usepackage{kovrod} and nothing else (kovrod.sty is written beside the fragments)."""
+    from kovrod.derive import TARGETS
+
+    assert (everything / "kovrod.sty").read_text() == style()
+    (everything / "paper.tex").write_text("\\documentclass{article}\n\\usepackage{kovrod}\n\\begin{document}\n"
+                                          + "".join(f"\\input{{{name}}}\n" for name in TARGETS) + "\\end{document}\n")
+    _pdflatex(everything, "paper")
+    log = (everything / "paper.log").read_text(errors="replace")
+    assert "Undefined control sequence" not in log and "Environment" not in log
+
+
+@pytest.mark.slow
+def test_no_ascii_mathematics_is_left(everything):
+    """No sympy ASCII in the typeset text: oo, +-, xi_k3, int, a root outside its formula, a line of text cut into
+    paragraphs mid-sentence."""
+    document = (everything / "kovrod.tex").read_text()
+    text = re.sub(r"\$[^$]*\$", " ", document.split(r"\begin{document}", 1)[1])
+    for leftover in (r"\boo\b", r"\+ -", r"\+-", r"xi\\_k", r"\bint\b", r"\bsqrt\b", r"\bd3\b"):
+        assert not re.search(leftover, text), (leftover, re.search(f".{{60}}{leftover}.{{20}}", text))
+    assert r"\sqrt$" not in document and r"\sqrt (" not in document
+    # The waves target's assumptions are wrapped over three lines of text output: one paragraph here.
+    assert re.search(r"J_\{22\} = \\int x_\{2\}\^\{2\}\$\), a rigid section \(no warping\), axial strain "
+                     r"\$\(k \\times p\) \\cdot d_\{3\}\$", document)
 
 
 def test_fonts_are_scalable(compiled):
@@ -246,3 +296,30 @@ def test_the_audit_claim_column_is_ragged_right_and_never_hyphenates(latex_out, 
     text = subprocess.run(["pdftotext", "-raw", "kovrod.pdf", "-"], cwd=compiled, capture_output=True, text=True,
                           timeout=60).stdout
     assert "Kovalevskaya" in text and not re.search(r"^(.* )?Ko\W$", text, re.M)
+
+
+def test_wrapped_lines_are_one_paragraph_and_signs_are_mathematics():
+    assert paragraphs("a rigid\nsection (no warping).\nMixed derivatives give\nrows.") == [
+        "a rigid section (no warping).", "Mixed derivatives give rows."]
+    assert prose("printed - derived = a") == "printed $-$ derived $= a$"
+    assert prose("Euler-Poisson, -1 (regular), oo (regular)") == r"Euler-Poisson, $- 1$ (regular), $\infty$ (regular)"
+    assert prose("sqrt(X) +- sqrt(Y) = +- (2n + 1/2)") == r"$\sqrt{X} \pm \sqrt{Y} = \pm (2 n + 1 / 2)$"
+    assert prose("xi_k3'' = P1 xi_k3'") == r"$\xi_{k3}'' = P_{1} \xi_{k3}'$"
+    assert prose("axial strain (k x p).d3, J11 = int x1^2") == \
+        r"axial strain $(k \times p) \cdot d_{3}$, $J_{11} = \int x_{1}^{2}$"
+
+
+def test_a_root_is_never_cut_across_two_formulas():
+    """classify at (1/3, 1) wrote $1 / 2 + \\sqrt$(17)$/ 2$: a run is split only at an unmatched bracket."""
+    text = prose("exponents 1/2 + sqrt(17)/2 (exact roots of det(rho - K(c)) on the balance)")
+    assert text == r"exponents $1 / 2 + \sqrt{17} / 2$ (exact roots of $\operatorname{det} (\rho - K (c))$ on the balance)"
+    assert prose("x (a + b)) and") == "$x (a + b)$) and"
+
+
+def test_a_long_component_of_a_vector_is_broken_between_its_terms():
+    from kovrod.symbols import a, b
+
+    n = sp.Symbol("n")
+    lines = _lines([sp.Eq(sp.expand((a + b + n + 1) ** 4), 0), sp.Eq(a * n - 1, 0)])
+    assert len(lines) > 2 and all(len(line) <= LINE_LIMIT + 20 for line in lines)
+    assert lines[0].startswith(r"\bigl(") and lines[-1] == r"a n - 1 = 0\bigr)" and lines[-2].endswith("= 0,")
