@@ -105,7 +105,7 @@ def _validate(document):
             yield key, value
 
     for key, value in walk(targets):
-        if isinstance(value, str) and key not in ("number", "claim", "detail", "id", "subjects"):  # names, not values
+        if isinstance(value, str) and key not in ("number", "label", "claim", "detail", "id", "subjects"):  # names
             assert not DECIMAL.fullmatch(value), (key, value)
         if isinstance(value, str) and re.fullmatch(r"[a-z]+:[1-9]\d*", value):
             assert value in ids, f"{key} refers to a check that is not listed: {value}"

@@ -49,7 +49,7 @@ def latex_out(tmp_path_factory):
 
 def test_document_and_fragments_are_written_deterministically(latex_out):
     names = sorted(p.name for p in latex_out.iterdir())
-    assert names == ["audit.tex", "integrals.tex", "kovrod.tex", "static.tex"]
+    assert names == ["audit.tex", "integrals.tex", "kovrod.sty", "kovrod.tex", "static.tex"]
     again = derive("static", "integrals", "audit", "--a", "1/2", "--b", "1", "--format", "latex")
     assert again.stdout == (latex_out / "kovrod.tex").read_text()
     document = (latex_out / "kovrod.tex").read_text()
