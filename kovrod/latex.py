@@ -553,7 +553,8 @@ def _align(target: str, equations: Sequence[Equation], numbers: _Numbers) -> lis
         rows.extend(f"  &\\quad {line}" + (f"{remark} {tag}" if i == len(lines) - 2 else r" \notag")
                     for i, line in enumerate(lines[1:]))
     block = [r"\begin{align}", " \\\\\n".join(rows), r"\end{align}"]
-    return block + [f"\\noindent {note}\n" for note in notes]
+    # Notes and checks are set ragged right: a long formula may start a line without stretching the one before.
+    return block + [f"{{\\raggedright\\noindent {note}\\par}}\n" for note in notes]
 
 
 # ---------------------------------------------------------------- checks and tables
@@ -683,7 +684,7 @@ def fragment(report: Report, numbers: _Numbers | None = None) -> str:
             else:
                 lines.extend(_table(step.table))
         if step.checks:
-            lines.extend([r"\begin{itemize}", *(_check(c) for c in step.checks), r"\end{itemize}"])
+            lines.extend([r"\begin{itemize}\raggedright", *(_check(c) for c in step.checks), r"\end{itemize}"])
     return "\n".join(lines) + "\n"
 
 

@@ -22,6 +22,9 @@ on flint, guarded by a test against sympy's diff), and the travelling wave's ``o
 ``off_curve`` residuals (the closed form evaluated without lambdify).  One wording changed with them:
 the twistless count check's "a three-parameter family" (it said "3-parameter", which the LaTeX export
 set as mathematics).
+A fourth rewrite added two fields and changed nothing else: ``summary.test_finding`` (the count of failed
+tests a rod is put to, role ``finding``; 0 in both runs) and each audit row's ``label`` (its number, with
+the deriving route where a claim has several rows: ``3.2 (integrals)``, ``3.2 (analogy)``).
 Both runs are repeated here with sympy's integers on flint (the default when python-flint is
 installed) and on plain Python integers, so neither the engine nor the ground types may change a
 single field.
