@@ -184,7 +184,7 @@ def test_output_equals_the_groebner_engine(reference, args, ground_types):
     engine (six-variable lex Gröbner bases over Q(a, b), Q(t) or Q and sympy's factor_list; main at 99fbbc1),
     under both of sympy's ground types: every balance, exponent, special curve, integer place and check.
     One deliberate change since: the irrational candidates name the pair of conditions they come from
-    ("conditions 1 and 2 with n = (1, 3): ..."); the plane's file was rewritten for that field only."""
+    ("conditions 1 and 2 with n = (1, 3): ..."); the plane's file was rewritten for that field only; both files then gained ``summary.test_finding`` (0)."""
     from pathlib import Path
 
     expected = (Path(__file__).parent / "data" / reference).read_text()
