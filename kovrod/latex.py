@@ -43,6 +43,8 @@ from kovrod.report import Equation, Report, Table
 
 # Sums whose LaTeX is longer than this are broken across lines.
 LINE_LIMIT = 100
+# The lengths of a line of a report's text wrapped for the terminal (a list item may be shorter or longer).
+WRAPPED = (70, 110)
 
 
 class _Printer(LatexPrinter):
@@ -78,18 +80,21 @@ _UNICODE = {"φ": r"\varphi", "π": r"\pi", "λ": r"\lambda", "μ": r"\mu", "τ"
             "±": r"\pm", "∞": r"\infty", "∈": r"\in", "−": "-"}
 
 
-def _derivative_name(symbol: sp.Symbol) -> str | None:
-    """``dX`` -> ``X'`` and ``ddX`` -> ``X''``: the toolkit's naming of arc-length derivatives."""
-    match = re.fullmatch(r"(d{1,2})([A-Za-z]+\d*)", symbol.name)
-    if match is None or match.group(2) in ("", "d"):
+def _derivative_name(name: str) -> str | None:
+    """``dX`` -> ``X'`` and ``ddX`` -> ``X''``: the toolkit's naming of arc-length derivatives (not ``delta``)."""
+    match = re.fullmatch(r"(d{1,2})([A-Za-z]+\d*)", name)
+    if match is None or match.group(2) in ("", "d") or name in _GREEK or name in _FUNCTIONS:
         return None
     return _symbol_tex(match.group(2)) + "'" * len(match.group(1))
 
 
 def _symbol_tex(name: str) -> str:
-    """``k1`` -> ``k_{1}``, ``phi`` -> ``\\varphi``, ``v_k1`` -> ``v_{k1}``, ``sine`` -> ``\\sin\\varphi``."""
+    """``k1`` -> ``k_{1}``, ``phi`` -> ``\\varphi``, ``v_k1`` -> ``v_{k1}``, ``sine`` -> ``\\sin\\varphi``,
+    ``dk2`` -> ``k_{2}'``."""
     if name in _STANDINS:
         return _STANDINS[name]
+    if (derivative := _derivative_name(name)) is not None:
+        return derivative
     match = re.fullmatch(r"([A-Za-z]+?)(\d*)((?:_[A-Za-z0-9]+)*)", name)
     if match is None:
         return sp.latex(sp.Symbol(name))
@@ -103,7 +108,7 @@ def _symbol_tex(name: str) -> str:
 def tex(expr: Any, **settings: Any) -> str:
     """LaTeX of a sympy expression (see the module docstring for the conventions; ``settings`` go to sympy's printer)."""
     expr = sp.sympify(expr)
-    names = {x: name for x in expr.free_symbols if (name := _derivative_name(x)) is not None}
+    names = {x: name for x in expr.free_symbols if (name := _derivative_name(x.name)) is not None}
     names.update({x: _symbol_tex(x.name) for x in expr.free_symbols
                   if x not in names and (x.name in _GREEK or x.name in _STANDINS)})
     # A primed name (xi_k3'): the prime after the subscript, not inside it.
@@ -137,14 +142,18 @@ def label(text: str) -> str:
 
 _TOKEN = re.compile(r"""
   (?P<ws>\s+)
- |(?P<ref>(?<![\w^*/.])(?:\d+\.\d+[a-z]'?|\d+\.\d+'|\d+\.\d+-[a-z]{1,4}'?|\d+-[a-z]{3,4}'?)(?![A-Za-z0-9']))
+ |(?P<ref>(?<![\w^*/.])(?:\d+\.\d+[a-z]'?|\d+\.\d+'|\d+\.\d+-[a-z]{1,4}'?|\d+-[a-z]{3,4}'?)(?![A-Za-z0-9']|-\d))
+ |(?P<option>(?<![\w-])--[a-z][a-z-]*(?:\s\d+(?:/\d+)?(?![\w/.]))?)
+ |(?P<bars>\|[A-Za-z][a-z]{3,}\|)
+ |(?P<mean><[A-Za-z][A-Za-z0-9_]*>)
  |(?P<sup>[²³])
  |(?P<range>(?<![\w^*/.+\-])\d+-\d+(?![\w.]))
- |(?P<derivative>(?<![A-Za-z])d(?:[A-Za-z]\d*)?/d(?:[a-z]|chi|tau|phi)(?![A-Za-z0-9]))
+ |(?P<derivative>(?<![A-Za-z])d(?:[A-Za-z]\d*(?:\.[A-Za-z]\d*)?|\|[A-Za-z]\w*\|(?:\^\d+)?)?/d(?:[a-z]|chi|tau|phi)
+    (?![A-Za-z0-9]))
  |(?P<quoted>(?:(?<=[\[(,])|(?<=[\[(,]\s))'[^'\n]*'(?=[,\])]))
  |(?P<word>[A-Za-zφπλμτχκγρσωαθ][A-Za-z0-9_]*(?:~\d*)?(?:'+(?![A-Za-z]))?(?:\.[A-Za-z][A-Za-z0-9_]*~?)*)
  |(?P<num>\d+(?:\.\d+)?(?:e-?\d+)?)
- |(?P<op>\*\*|<=|>=|!=|->|==|\+-|(?<=\))\.(?=[A-Za-z])|[=+\-*/^<>|])
+ |(?P<op>\*\*|<=|>=|!=|->|==|\+-|(?<![\w)\]}~])~(?=[\s\d])|(?<=\))\.(?=[A-Za-z])|[=+\-*/^<>|])
  |(?P<open>[(\[{])
  |(?P<close>[)\]}](?:_[A-Za-z0-9]+|'+(?![A-Za-z]))?)
  |(?P<comma>,)
@@ -195,13 +204,16 @@ def _word_tex(word: str) -> str:
 
 
 _OPS = {"**": "^", "<=": r"\leq", ">=": r"\geq", "!=": r"\neq", "->": r"\to", "==": "=", "*": " ", "|": "|",
-        "<": "<", ">": ">", "=": "=", "+": "+", "-": "-", "/": "/", "^": "^", "+-": r"\pm", ".": r"\cdot"}
+        "<": "<", ">": ">", "=": "=", "+": "+", "-": "-", "/": "/", "^": "^", "+-": r"\pm", ".": r"\cdot", "~": r"\sim"}
 
 
 def _derivative_part(text: str) -> str:
-    """``d`` -> ``d``, ``dchi`` -> ``d\\chi``, ``dF`` -> ``dF``, ``dC4`` -> ``dC_{4}``: one side of a written
-    derivative ``dF/ds``."""
+    """``d`` -> ``d``, ``dchi`` -> ``d\\chi``, ``dF`` -> ``dF``, ``dC4`` -> ``dC_{4}``, ``dm.g`` -> ``d(m \\cdot g)``,
+    ``d|Bk|^2`` -> ``d|\\mathrm{Bk}|^{2}``: one side of a written derivative ``dF/ds``."""
     name = text[1:]
+    if name.startswith("|") or "." in name:  # a norm, or a product (bracketed)
+        inner = _math([(m.lastgroup, m.group()) for m in _TOKEN.finditer(name)])
+        return "d" + (inner if name.startswith("|") else f"({inner})")
     digits = name.lstrip("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz")
     if digits and digits != name:
         return f"d{name[:-len(digits)]}_{{{digits}}}"
@@ -235,6 +247,8 @@ def _math(tokens: list[tuple[str, str]]) -> str:
             out.append({"{": r"\{", "}": r"\}"}.get(bracket, bracket) + suffix)
         elif kind == "sup":
             out.append(_UNICODE[text])
+        elif kind == "mean":
+            out.append(rf"\langle {_word_tex(text[1:-1])} \rangle")
         elif kind == "derivative":
             top, variable = text.split("/")
             out.append(rf"\frac{{{_derivative_part(top)}}}{{{_derivative_part(variable)}}}")
@@ -242,6 +256,9 @@ def _math(tokens: list[tuple[str, str]]) -> str:
             out.append(r"\text{" + label(text) + "}")
         elif kind == "comma":
             out.append(",")
+        elif kind == "num" and "e" in text:
+            mantissa, _, exponent = text.partition("e")
+            out.append(rf"{mantissa} \cdot 10^{{{int(exponent)}}}")
         else:
             out.append(text)
     # Exponents take the next atom (a number, a word, or a bracketed group) as one group.
@@ -278,7 +295,8 @@ def _root_arguments(latex: str) -> str:
 
 def _is_math(tokens: list[tuple[str, str]]) -> bool:
     kinds = [(kind, _word_kind(text) if kind == "word" else "") for kind, text in tokens]
-    if any(kind == "derivative" or kind == "word" and strength == "strong" for kind, strength in kinds):
+    if any(kind in ("derivative", "mean") or kind == "word" and strength == "strong" or kind == "num" and "e" in text
+           for (kind, strength), (_, text) in zip(kinds, tokens)):
         return True
     has_atom = any(kind == "word" or kind == "num" for kind, _ in kinds)
     has_word = any(kind == "word" for kind, _ in kinds)
@@ -364,18 +382,20 @@ def prose(text: str) -> str:
 
     depth, previous = 0, ""
     for kind, piece in tokens:
-        after_apostrophe, previous = previous == "'", piece
+        before, after_apostrophe, previous = previous, previous == "'", piece
         if after_apostrophe and kind == "word":  # the s of "paper's"
             flush()
             out.append(escape(piece))
             continue
-        if kind in ("range", "quoted") or kind == "ref" and not _after_product(run):
+        if kind in ("range", "quoted", "bars", "option") or kind == "ref" and not _after_product(run):
             flush()
             depth = 0
-            out.append(label(piece) if kind != "quoted" else prose(piece[1:-1]))
+            out.append(prose(piece[1:-1]) if kind == "quoted" else escape(piece) if kind == "bars"
+                       else r"\texttt{" + escape(piece).replace("--", "-{}-") + "}" if kind == "option" else label(piece))
             continue
-        inside = kind in ("ws", "num", "op", "open", "close", "derivative", "ref", "sup") \
-            or (kind == "word" and _word_kind(piece) != "text") or (kind == "comma" and depth > 0)
+        inside = kind in ("ws", "num", "op", "open", "close", "derivative", "ref", "sup", "mean") \
+            or (kind == "word" and (_word_kind(piece) != "text" or before == "|" and len(piece) <= 3)) \
+            or (kind == "comma" and depth > 0)  # |Bk|: a short word between bars is mathematics
         if inside:
             depth += (kind == "open") - (kind == "close")
             run.append((kind, piece))
@@ -388,18 +408,25 @@ def prose(text: str) -> str:
 
 
 def paragraphs(text: str) -> list[str]:
-    """The paragraphs of a report's text: its lines are wrapped for the terminal, so a line that does not end
-    a sentence (``.``, ``:``, ``?``, ``!``) continues in the next one.
+    """The paragraphs of a report's text.  Its lines are either wrapped for the terminal or items of a list;
+    a line continues in the next one only where it was wrapped: it does not end a sentence (``.``, ``:``,
+    ``?``, ``!``), it is as long as a wrapped line (:data:`WRAPPED` characters), and the next line goes on
+    with a word (not with a formula such as ``b - 1 = 0: ...``).
 
-    >>> paragraphs("A rigid\\nsection. Then\\nmore.\\nNext: one")
-    ['A rigid section. Then more.', 'Next: one']
+    >>> wrapped = "The polynomial system in the parameters is solved exactly; the conditions on (a, b) are"
+    >>> paragraphs(wrapped + "\\nfactored.\\non b - 2 = 0: a**2 - 2*a - 9 = 0\\non b - 2 = 0: a - 5 = 0")
+    ['The polynomial system in the parameters is solved exactly; the conditions on (a, b) are factored.', \
+'on b - 2 = 0: a**2 - 2*a - 9 = 0', 'on b - 2 = 0: a - 5 = 0']
     """
     out: list[str] = []
+    previous = ""
     for line in text.split("\n"):
-        if out and not re.search(r"[.:?!]$", out[-1].rstrip()):
+        if out and not re.search(r"[.:?!]$", previous.rstrip()) and WRAPPED[0] <= len(previous) <= WRAPPED[1] \
+                and re.match(r"[a-z][\w'-]*(?:\s+[A-Za-z(]|[,.;:)]|$)", line.lstrip()):
             out[-1] = out[-1].rstrip() + " " + line.lstrip()
         else:
             out.append(line)
+        previous = line
     return out
 
 
@@ -452,8 +479,9 @@ def _value(value: Any, **settings: Any) -> str:
     return tex(value, **settings)
 
 
-def _lines(rhs: Any) -> list[str]:
-    """The right-hand side as one or more lines, breaking a long sum between its terms."""
+def _lines(rhs: Any, bracketed: bool = True) -> list[str]:
+    """The right-hand side as one or more lines, breaking a long sum between its terms (a vector in brackets
+    unless not ``bracketed``: a system of equations after its label)."""
     if isinstance(rhs, sp.Symbol) and not re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*", rhs.name):
         rhs = rhs.name  # a label written as a symbol (e.g. a list of factors): typeset as prose
     if isinstance(rhs, str) and len(rhs) > LINE_LIMIT // 2:
@@ -464,14 +492,15 @@ def _lines(rhs: Any) -> list[str]:
                 current = ""
             current = f"{current} {piece}" if current else piece
         return [r"\text{" + prose(chunk) + "}" for chunk in chunks + [current]]
-    whole = _value(rhs)
+    vector = isinstance(rhs, (list, tuple))
+    whole = _value(rhs) if bracketed or not vector else ", ".join(_value(v) for v in rhs)
     if len(whole) <= LINE_LIMIT:
         return [whole]
-    if isinstance(rhs, (list, tuple)) and rhs and not any(isinstance(v, (list, tuple, dict)) for v in rhs):
+    if vector and rhs and not any(isinstance(v, (list, tuple, dict)) for v in rhs):
         # A long vector: each component on lines of its own (a long component broken between its terms).
         parts = [[*_lines(v)[:-1], _lines(v)[-1] + ","] for v in rhs]
-        parts[-1][-1] = parts[-1][-1][:-1] + r"\bigr)"
-        parts[0][0] = r"\bigl(" + parts[0][0]
+        parts[-1][-1] = parts[-1][-1][:-1] + (r"\bigr)" if bracketed else "")
+        parts[0][0] = (r"\bigl(" if bracketed else "") + parts[0][0]
         return [line for part in parts for line in part]
     if isinstance(rhs, sp.Eq):
         left, right = _lines(rhs.lhs), _lines(rhs.rhs)
@@ -530,6 +559,15 @@ def _is_latex_math(printed: str) -> bool:
     return not re.search(r"(?<![\\{A-Za-z])[A-Za-z]{4,}", re.sub(r"\\[A-Za-z]+", "", outside_text))
 
 
+def _glyphs(latex: str) -> int:
+    """About how many characters a line of LaTeX shows (commands, braces and scripts' markup not counted).
+
+    >>> _glyphs(r"\\left(a - 4\\right) \\frac{a}{b}")  # (a - 4) ab
+    10
+    """
+    return len(re.sub(r"\s+", " ", re.sub(r"\\(?:left|right)|\\[A-Za-z]+|[{}^_]", "", latex)).strip())
+
+
 def _align(target: str, equations: Sequence[Equation], numbers: _Numbers) -> list[str]:
     """The equations of one step in an ``align`` block, long sums broken after ``&=``; notes below."""
     rows, notes = [], []
@@ -539,17 +577,19 @@ def _align(target: str, equations: Sequence[Equation], numbers: _Numbers) -> lis
         tag, note = numbers.tag(target, equation.number) if equation.number != following else (r"\notag", "")
         if note:
             notes.append(note)
-        remark = rf" \quad \text{{({prose(equation.note)})}}" if equation.note and len(equation.note) < 40 else ""
+        system = isinstance(equation.rhs, (list, tuple)) and equation.rhs \
+            and all(isinstance(e, sp.Eq) for e in equation.rhs)
+        labelled = isinstance(equation.lhs, str) and (isinstance(equation.rhs, sp.Eq) or system)
+        # A label and its equation (or system of equations): "balance 1: c_6 - 2 = 0, c_1 + c_5 = 0, ..."
+        lines = _lines(equation.rhs, bracketed=not labelled)
+        head = r"\text{" + prose(equation.lhs) + r":} &\ " if labelled else f"{_name(equation.lhs)} &= "
+        # A short note goes beside the equation where the line leaves room for it, else below.
+        remark = rf" \quad \text{{({prose(equation.note)})}}" if equation.note and len(equation.note) < 40 \
+            and _glyphs(head) + _glyphs(lines[-1]) + len(equation.note) <= LINE_LIMIT else ""
         if equation.note and not remark:
             notes.append(f"{prose(equation.lhs) if isinstance(equation.lhs, str) else '$' + _name(equation.lhs) + '$'}: "
                          f"{prose(equation.note)}")
-        if isinstance(equation.rhs, sp.Eq) and isinstance(equation.lhs, str):
-            label = r"\text{" + prose(equation.lhs) + ":}"
-            lines = _lines(equation.rhs)
-            rows.append(f"  {label} &\\ {lines[0]}" + (r" \notag" if len(lines) > 1 else f"{remark} {tag}"))
-        else:
-            lines = _lines(equation.rhs)
-            rows.append(f"  {_name(equation.lhs)} &= {lines[0]}" + (r" \notag" if len(lines) > 1 else f"{remark} {tag}"))
+        rows.append(f"  {head}{lines[0]}" + (r" \notag" if len(lines) > 1 else f"{remark} {tag}"))
         rows.extend(f"  &\\quad {line}" + (f"{remark} {tag}" if i == len(lines) - 2 else r" \notag")
                     for i, line in enumerate(lines[1:]))
     block = [r"\begin{align}", " \\\\\n".join(rows), r"\end{align}"]

@@ -101,7 +101,7 @@ def _require(tool):
 
 
 def _compile(folder, *args):
-    """The targets as one document (and a fragment per target), compiled twice."""
+    """The targets as one document (and a fragment per target), compiled."""
     _require("pdflatex")
     result = derive(*args, "--format", "latex", "--out", str(folder))
     assert result.returncode in (0, 1), result.stderr
@@ -109,19 +109,30 @@ def _compile(folder, *args):
 
 
 def _pdflatex(folder, name="kovrod"):
-    """``name.tex`` compiled twice (references settle on the second pass)."""
+    """``name.tex`` compiled once: its references are checked in the source (:func:`_assert_clean_log`), so the
+    second pass that would settle them in the PDF is not needed."""
     _require("pdflatex")
-    for _ in range(2):
-        run = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", f"{name}.tex"],
-                             cwd=folder, capture_output=True, text=True, timeout=300)
-        assert run.returncode == 0, run.stdout[-3000:]
+    run = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", f"{name}.tex"],
+                         cwd=folder, capture_output=True, text=True, timeout=300)
+    assert run.returncode == 0, run.stdout[-3000:]
     return folder
 
 
+# What a first pass says of every reference (the labels are read from the .aux file on the next pass).
+_FIRST_PASS = re.compile(r"LaTeX Warning: (Reference `[^']*' on page \d+ undefined on input line\s*\d+\."
+                         r"|There were undefined references\.|Label\(s\) may have changed\. Rerun to get "
+                         r"cross-references right\.)")
+
+
 def _assert_clean_log(folder, name="kovrod"):
-    """No duplicate labels, no undefined references, no overfull boxes, no LaTeX warning at all."""
+    """Unique labels and every reference to one of them (in the source); in the log of the pass no overfull
+    box, no missing character, no LaTeX warning but a first pass's on references."""
+    source = (folder / f"{name}.tex").read_text()
+    labels = re.findall(r"\\label\{([^}]*)\}", source)
+    assert len(labels) == len(set(labels)), "a label is defined twice"
+    assert set(re.findall(r"\\ref\{([^}]*)\}", source)) <= set(labels), "a reference to no label"
     assert (folder / f"{name}.pdf").stat().st_size > 10_000
-    log = (folder / f"{name}.log").read_text(errors="replace")
+    log = _FIRST_PASS.sub("", (folder / f"{name}.log").read_text(errors="replace"))
     for warning in ("multiply defined", "undefined", "Overfull", "LaTeX Warning", "Missing character"):
         assert warning not in log, [line for line in log.splitlines() if warning in line][:5]
 
@@ -186,9 +197,13 @@ def test_no_ascii_mathematics_is_left(everything):
     """No sympy ASCII in the typeset text: oo, +-, xi_k3, int, a root outside its formula, a line of text cut into
     paragraphs mid-sentence."""
     document = (everything / "kovrod.tex").read_text()
-    text = re.sub(r"\$[^$]*\$", " ", document.split(r"\begin{document}", 1)[1])
-    for leftover in (r"\boo\b", r"\+ -", r"\+-", r"xi\\_k", r"\bint\b", r"\bsqrt\b", r"\bd3\b"):
+    body = re.sub(r"\\begin\{align\}.*?\\end\{align\}", " ", document.split(r"\begin{document}", 1)[1], flags=re.S)
+    text = re.sub(r"\$[^$]*\$", " ", body)
+    for leftover in (r"\boo\b", r"\+ -", r"\+-", r"xi\\_k", r"\bint\b", r"(?<!\\)\bsqrt\b", r"\bd3\b", r"\bdm\.g",
+                     r"\bprinted - derived", r"textasciitilde\{\} "):
         assert not re.search(leftover, text), (leftover, re.search(f".{{60}}{leftover}.{{20}}", text))
+    for leftover in (r"\mathrm{d", "- - a", "< Y >", r"\text{balance 1} &=", "/$ds"):  # dk is k', --a an option
+        assert leftover not in document, leftover
     assert r"\sqrt$" not in document and r"\sqrt (" not in document
     # The waves target's assumptions are wrapped over three lines of text output: one paragraph here.
     assert re.search(r"J_\{22\} = \\int x_\{2\}\^\{2\}\$\), a rigid section \(no warping\), axial strain "
@@ -299,14 +314,61 @@ def test_the_audit_claim_column_is_ragged_right_and_never_hyphenates(latex_out, 
 
 
 def test_wrapped_lines_are_one_paragraph_and_signs_are_mathematics():
-    assert paragraphs("a rigid\nsection (no warping).\nMixed derivatives give\nrows.") == [
-        "a rigid section (no warping).", "Mixed derivatives give rows."]
+    wrapped = "Assumed: centroidal principal axes of the section (second moments J11 = int x1^2), a rigid"
+    assert paragraphs(wrapped + "\nsection (no warping).\nMixed derivatives give\nrows.") == [
+        wrapped + " section (no warping).", "Mixed derivatives give", "rows."]  # a short line is an item
+    # Items of a list are not joined: a line longer than a wrapped one, or followed by a formula.
+    verdict = "Morales-Ramis: the rod (1/3, 1) has no additional first integral meromorphic near the planar elastica (proved)"
+    assert paragraphs(verdict + "\nNot asked (could not change the verdict): MEGNO (numerical)") == [
+        verdict, "Not asked (could not change the verdict): MEGNO (numerical)"]
+    line = "a - 1 = 0: B = C: the centre of mass on the symmetry axis (Lagrange): integrable on the whole line"
+    assert paragraphs(line + "\nb - 1 = 0: A = B") == [line, "b - 1 = 0: A = B"]
     assert prose("printed - derived = a") == "printed $-$ derived $= a$"
     assert prose("Euler-Poisson, -1 (regular), oo (regular)") == r"Euler-Poisson, $- 1$ (regular), $\infty$ (regular)"
     assert prose("sqrt(X) +- sqrt(Y) = +- (2n + 1/2)") == r"$\sqrt{X} \pm \sqrt{Y} = \pm (2 n + 1 / 2)$"
     assert prose("xi_k3'' = P1 xi_k3'") == r"$\xi_{k3}'' = P_{1} \xi_{k3}'$"
     assert prose("axial strain (k x p).d3, J11 = int x1^2") == \
         r"axial strain $(k \times p) \cdot d_{3}$, $J_{11} = \int x_{1}^{2}$"
+
+
+def test_derivatives_norms_options_means_and_small_numbers():
+    """The last ASCII of the outputs: d|Bk|^2/ds, dm.g/ds, dk2 (k2'), |residual|, --a, <Y>, ~, 7.78e-62."""
+    assert prose("d|Bk|^2/ds = 0 along the free rod g = 0") == \
+        r"$\frac{d|\mathrm{Bk}|^{2}}{ds} = 0$ along the free rod $g = 0$"
+    assert prose("dm.g/ds = 0") == r"$\frac{d(m \cdot g)}{ds} = 0$"
+    assert prose("sign of the term a dk2: printed +(a dk2)") == "sign of the term $a k_{2}'$: printed $+ (a k_{2}')$"
+    assert prose("max |residual| 7.78e-62 (agrees)") == r"max \textbar{}residual\textbar{} $7.78 \cdot 10^{-62}$ (agrees)"
+    assert prose("pass --a and --b (for example --a 1/3 --b 1), or exact --a/--b") == \
+        r"pass \texttt{-{}-a} and \texttt{-{}-b} (for example \texttt{-{}-a 1/3} \texttt{-{}-b 1}), or exact " \
+        r"\texttt{-{}-a}/\texttt{-{}-b}"
+    assert prose("<Y> -> 2 on tori, ~ lambda s / 2 on chaotic orbits; b~ = 1") == \
+        r"$\langle Y \rangle \to 2$ on tori, $\sim \lambda s / 2$ on chaotic orbits; $\tilde{b} = 1$"
+    assert prose("the delta and the dn") == r"the $\delta$ and the $\operatorname{dn}$"  # not elta' and n'
+    from kovrod.latex import _witness
+
+    assert _witness({"E": "1/5", "dk": "1/3", "delta": "1/2"}) == r"$E = 1/5$, $k' = 1/3$, $\delta = 1/2$"
+
+
+def test_a_labelled_system_of_equations_is_not_a_vector():
+    """balance 1: c_6 - 2 = 0, c_1 = 0 -- not 'balance 1 = (c_6 - 2 = 0, c_1 = 0)'."""
+    from kovrod.latex import _align, _Numbers
+    from kovrod.report import Equation
+
+    c1, c6 = sp.symbols("c1 c6")
+    block = "\n".join(_align("painleve", [Equation("balance 1", (sp.Eq(c6 - 2, 0), sp.Eq(c1, 0)))], _Numbers()))
+    assert r"\text{balance 1:} &\ c_{6} - 2 = 0, c_{1} = 0 \notag" in block
+    long = tuple(sp.Eq(sp.expand((c1 + c6 + k1 + k2) ** 3) + n, 0) for n in range(2))
+    lines = _lines(long, bracketed=False)
+    assert len(lines) > 2 and not lines[0].startswith(r"\bigl(") and lines[-1].endswith("+ 1 = 0")
+    assert sum(line.endswith("= 0,") for line in lines) == 1  # the first equation ends its line
+    assert _lines(long)[0].startswith(r"\bigl(")
+    # A short note beside a short equation; below a line that leaves no room for it.
+    rho = sp.Symbol("rho")
+    short, wide = Equation("chi", rho - 4, note="its roots"), Equation("chi", sp.Mul(*(k1 - n for n in range(1, 14))),
+                                                                       note="its roots")
+    assert r"\quad \text{(its roots)}" in _align("painleve", [short], _Numbers())[1]
+    block = _align("painleve", [wide], _Numbers())
+    assert r"\text{(its roots)}" not in block[1] and block[-1] == "{\\raggedright\\noindent $\\chi$: its roots\\par}\n"
 
 
 def test_a_root_is_never_cut_across_two_formulas():
