@@ -479,9 +479,9 @@ def _value(value: Any, **settings: Any) -> str:
     return tex(value, **settings)
 
 
-def _lines(rhs: Any, bracketed: bool = True) -> list[str]:
-    """The right-hand side as one or more lines, breaking a long sum between its terms (a vector in brackets
-    unless not ``bracketed``: a system of equations after its label)."""
+def _lines(rhs: Any, bracketed: bool = True, limit: int = LINE_LIMIT) -> list[str]:
+    """The right-hand side as lines of at most about ``limit`` characters of LaTeX, breaking a long sum
+    between its terms (a vector in brackets unless not ``bracketed``: a system of equations after its label)."""
     if isinstance(rhs, sp.Symbol) and not re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*", rhs.name):
         rhs = rhs.name  # a label written as a symbol (e.g. a list of factors): typeset as prose
     if isinstance(rhs, str) and len(rhs) > LINE_LIMIT // 2:
@@ -493,17 +493,17 @@ def _lines(rhs: Any, bracketed: bool = True) -> list[str]:
             current = f"{current} {piece}" if current else piece
         return [r"\text{" + prose(chunk) + "}" for chunk in chunks + [current]]
     vector = isinstance(rhs, (list, tuple))
-    whole = _value(rhs) if bracketed or not vector else ", ".join(_value(v) for v in rhs)
-    if len(whole) <= LINE_LIMIT:
+    whole = _value(rhs) if bracketed or not vector else r",\quad ".join(_value(v) for v in rhs)  # not "= 0,36 a"
+    if len(whole) <= limit:
         return [whole]
     if vector and rhs and not any(isinstance(v, (list, tuple, dict)) for v in rhs):
         # A long vector: each component on lines of its own (a long component broken between its terms).
-        parts = [[*_lines(v)[:-1], _lines(v)[-1] + ","] for v in rhs]
+        parts = [[*_lines(v, limit=limit)[:-1], _lines(v, limit=limit)[-1] + ","] for v in rhs]
         parts[-1][-1] = parts[-1][-1][:-1] + (r"\bigr)" if bracketed else "")
         parts[0][0] = (r"\bigl(" if bracketed else "") + parts[0][0]
         return [line for part in parts for line in part]
     if isinstance(rhs, sp.Eq):
-        left, right = _lines(rhs.lhs), _lines(rhs.rhs)
+        left, right = _lines(rhs.lhs, limit=limit), _lines(rhs.rhs, limit=limit)
         return [*left[:-1], left[-1] + " = " + right[0], *right[1:]]
     if not isinstance(rhs, sp.Add):
         return [whole]
@@ -511,7 +511,7 @@ def _lines(rhs: Any, bracketed: bool = True) -> list[str]:
     for term in rhs.as_ordered_terms():
         piece = tex(term)
         piece = piece if piece.startswith("-") else "+ " + piece
-        if current and len(current) + len(piece) > LINE_LIMIT:
+        if current and len(current) + len(piece) > limit:
             lines.append(current)
             current = ""
         current = f"{current} {piece}" if current else piece
@@ -580,9 +580,10 @@ def _align(target: str, equations: Sequence[Equation], numbers: _Numbers) -> lis
         system = isinstance(equation.rhs, (list, tuple)) and equation.rhs \
             and all(isinstance(e, sp.Eq) for e in equation.rhs)
         labelled = isinstance(equation.lhs, str) and (isinstance(equation.rhs, sp.Eq) or system)
-        # A label and its equation (or system of equations): "balance 1: c_6 - 2 = 0, c_1 + c_5 = 0, ..."
-        lines = _lines(equation.rhs, bracketed=not labelled)
+        # A label and its equation (or system of equations): "balance 1: c_6 - 2 = 0, c_1 + c_5 = 0, ..."; a long
+        # label leaves less of the line to them.
         head = r"\text{" + prose(equation.lhs) + r":} &\ " if labelled else f"{_name(equation.lhs)} &= "
+        lines = _lines(equation.rhs, bracketed=not labelled, limit=LINE_LIMIT - labelled * _glyphs(head))
         # A short note goes beside the equation where the line leaves room for it, else below.
         remark = rf" \quad \text{{({prose(equation.note)})}}" if equation.note and len(equation.note) < 40 \
             and _glyphs(head) + _glyphs(lines[-1]) + len(equation.note) <= LINE_LIMIT else ""

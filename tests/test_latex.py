@@ -356,12 +356,20 @@ def test_a_labelled_system_of_equations_is_not_a_vector():
 
     c1, c6 = sp.symbols("c1 c6")
     block = "\n".join(_align("painleve", [Equation("balance 1", (sp.Eq(c6 - 2, 0), sp.Eq(c1, 0)))], _Numbers()))
-    assert r"\text{balance 1:} &\ c_{6} - 2 = 0, c_{1} = 0 \notag" in block
+    assert r"\text{balance 1:} &\ c_{6} - 2 = 0,\quad c_{1} = 0 \notag" in block
     long = tuple(sp.Eq(sp.expand((c1 + c6 + k1 + k2) ** 3) + n, 0) for n in range(2))
     lines = _lines(long, bracketed=False)
     assert len(lines) > 2 and not lines[0].startswith(r"\bigl(") and lines[-1].endswith("+ 1 = 0")
     assert sum(line.endswith("= 0,") for line in lines) == 1  # the first equation ends its line
     assert _lines(long)[0].startswith(r"\bigl(")
+    # A long label leaves less of the line: the system that fits on one line after no label takes two after it.
+    from kovrod.symbols import a, b
+
+    n, m = sp.symbols("n m")
+    system = (sp.Eq(9 * a - 9 * n**2 - 6 * n - 1, 0), sp.Eq(400 * a**2 - 200 * a * b - 100 * b * m**2 + 209 * b - 1, 0))
+    assert len(_lines(system, bracketed=False)) == 1
+    rows = _align("nonintegrability", [Equation("B14 (icosahedral), n, m integers", system)], _Numbers())[1]
+    assert rows.count(r"\notag") == 2 and rows.split("\n")[0].endswith(r"= 0, \notag \\")
     # A short note beside a short equation; below a line that leaves no room for it.
     rho = sp.Symbol("rho")
     short, wide = Equation("chi", rho - 4, note="its roots"), Equation("chi", sp.Mul(*(k1 - n for n in range(1, 14))),
