@@ -882,7 +882,7 @@ def report(query: Query) -> Report:
         fam_equations = [Equation(f"{f.kind}, {f.integers}", tuple(sp.Eq(e, 0) for e in f.equations),
                                   note=f"{f.plane}: {f.meaning}") for fs in exceptional.families.values() for f in fs]
         steps.append(Step("Where Kimura's criterion holds (no obstruction) along each plane, symbolic (a, b)",
-                          "Exact families with integers n (and m): (A) reducible, (B1) dihedral, (Bk) finite "
+                          "Exact families with integers n (and m): (A) reducible, (B1) dihedral, (B_k) finite "
                           "Schwarz groups.", fam_equations))
         lines = {str(line): line_points(line) for line, _ in SYMMETRIC_LINES[1:]}
         catalogue = catalogue_check(exceptional)

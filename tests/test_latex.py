@@ -202,7 +202,7 @@ def test_no_ascii_mathematics_is_left(everything):
     for leftover in (r"\boo\b", r"\+ -", r"\+-", r"xi\\_k", r"\bint\b", r"(?<!\\)\bsqrt\b", r"\bd3\b", r"\bdm\.g",
                      r"\bprinted - derived", r"textasciitilde\{\} "):
         assert not re.search(leftover, text), (leftover, re.search(f".{{60}}{leftover}.{{20}}", text))
-    for leftover in (r"\mathrm{d", "- - a", "< Y >", r"\text{balance 1} &=", "/$ds"):  # dk is k', --a an option
+    for leftover in (r"\mathrm{d", "- - a", "< Y >", r"\text{balance 1} &=", "/$ds", "(Bk)"):  # dk is k', --a an option
         assert leftover not in document, leftover
     assert r"\sqrt$" not in document and r"\sqrt (" not in document
     # The waves target's assumptions are wrapped over three lines of text output: one paragraph here.
