@@ -43,6 +43,8 @@ from kovrod.report import Equation, Report, Table
 
 # Sums whose LaTeX is longer than this are broken across lines.
 LINE_LIMIT = 100
+# The lengths of a line of a report's text wrapped for the terminal (a list item may be shorter or longer).
+WRAPPED = (70, 110)
 
 
 class _Printer(LatexPrinter):
@@ -69,6 +71,8 @@ _GREEK = {"phi": r"\varphi", "tau": r"\tau", "lam": r"\lambda", "mu": r"\mu", "c
 _STANDINS = {"sine": r"\sin\varphi\,", "cosine": r"\cos\varphi\,"}  # a thin space: cos(phi) k, not cos(phi k)
 _FUNCTIONS = {"sqrt", "sech", "cosh", "sinh", "tanh", "cos", "sin", "tan", "exp", "ln", "log", "cn", "dn", "sn",
               "Re", "Im", "det", "div", "mod"}
+# Words of sympy's ASCII that name a symbol of their own: oo (infinity), int (an integral sign).
+_CONSTANTS = {"oo": r"\infty", "int": r"\int"}
 _UNICODE = {"φ": r"\varphi", "π": r"\pi", "λ": r"\lambda", "μ": r"\mu", "τ": r"\tau", "χ": r"\chi", "κ": r"\kappa",
             "γ": r"\gamma", "ρ": r"\rho", "σ": r"\sigma", "ω": r"\omega", "α": r"\alpha", "θ": r"\theta",
             "′": "'", "≤": r"\leq", "≥": r"\geq", "≠": r"\neq", "×": r"\times", "·": r"\cdot", "→": r"\to",
@@ -76,18 +80,21 @@ _UNICODE = {"φ": r"\varphi", "π": r"\pi", "λ": r"\lambda", "μ": r"\mu", "τ"
             "±": r"\pm", "∞": r"\infty", "∈": r"\in", "−": "-"}
 
 
-def _derivative_name(symbol: sp.Symbol) -> str | None:
-    """``dX`` -> ``X'`` and ``ddX`` -> ``X''``: the toolkit's naming of arc-length derivatives."""
-    match = re.fullmatch(r"(d{1,2})([A-Za-z]+\d*)", symbol.name)
-    if match is None or match.group(2) in ("", "d"):
+def _derivative_name(name: str) -> str | None:
+    """``dX`` -> ``X'`` and ``ddX`` -> ``X''``: the toolkit's naming of arc-length derivatives (not ``delta``)."""
+    match = re.fullmatch(r"(d{1,2})([A-Za-z]+\d*)", name)
+    if match is None or match.group(2) in ("", "d") or name in _GREEK or name in _FUNCTIONS:
         return None
     return _symbol_tex(match.group(2)) + "'" * len(match.group(1))
 
 
 def _symbol_tex(name: str) -> str:
-    """``k1`` -> ``k_{1}``, ``phi`` -> ``\\varphi``, ``v_k1`` -> ``v_{k1}``, ``sine`` -> ``\\sin\\varphi``."""
+    """``k1`` -> ``k_{1}``, ``phi`` -> ``\\varphi``, ``v_k1`` -> ``v_{k1}``, ``sine`` -> ``\\sin\\varphi``,
+    ``dk2`` -> ``k_{2}'``."""
     if name in _STANDINS:
         return _STANDINS[name]
+    if (derivative := _derivative_name(name)) is not None:
+        return derivative
     match = re.fullmatch(r"([A-Za-z]+?)(\d*)((?:_[A-Za-z0-9]+)*)", name)
     if match is None:
         return sp.latex(sp.Symbol(name))
@@ -101,9 +108,12 @@ def _symbol_tex(name: str) -> str:
 def tex(expr: Any, **settings: Any) -> str:
     """LaTeX of a sympy expression (see the module docstring for the conventions; ``settings`` go to sympy's printer)."""
     expr = sp.sympify(expr)
-    names = {x: name for x in expr.free_symbols if (name := _derivative_name(x)) is not None}
+    names = {x: name for x in expr.free_symbols if (name := _derivative_name(x.name)) is not None}
     names.update({x: _symbol_tex(x.name) for x in expr.free_symbols
                   if x not in names and (x.name in _GREEK or x.name in _STANDINS)})
+    # A primed name (xi_k3'): the prime after the subscript, not inside it.
+    names.update({x: _symbol_tex(x.name.rstrip("'")) + "'" * (len(x.name) - len(x.name.rstrip("'")))
+                  for x in expr.free_symbols if x not in names and x.name.endswith("'")})
     return _Printer({"symbol_names": names, **settings}).doprint(expr)
 
 
@@ -132,14 +142,18 @@ def label(text: str) -> str:
 
 _TOKEN = re.compile(r"""
   (?P<ws>\s+)
- |(?P<ref>(?<![\w^*/.])(?:\d+\.\d+[a-z]'?|\d+\.\d+'|\d+\.\d+-[a-z]{1,4}'?|\d+-[a-z]{3,4}'?)(?![A-Za-z0-9']))
+ |(?P<ref>(?<![\w^*/.])(?:\d+\.\d+[a-z]'?|\d+\.\d+'|\d+\.\d+-[a-z]{1,4}'?|\d+-[a-z]{3,4}'?)(?![A-Za-z0-9']|-\d))
+ |(?P<option>(?<![\w-])--[a-z][a-z-]*(?:\s\d+(?:/\d+)?(?![\w/.]))?)
+ |(?P<bars>\|[A-Za-z][a-z]{3,}\|)
+ |(?P<mean><[A-Za-z][A-Za-z0-9_]*>)
  |(?P<sup>[²³])
  |(?P<range>(?<![\w^*/.+\-])\d+-\d+(?![\w.]))
- |(?P<derivative>(?<![A-Za-z])d(?:[A-Za-z]\d*)?/d(?:[a-z]|chi|tau|phi)(?![A-Za-z0-9]))
+ |(?P<derivative>(?<![A-Za-z])d(?:[A-Za-z]\d*(?:\.[A-Za-z]\d*)?|\|[A-Za-z]\w*\|(?:\^\d+)?)?/d(?:[a-z]|chi|tau|phi)
+    (?![A-Za-z0-9]))
  |(?P<quoted>(?:(?<=[\[(,])|(?<=[\[(,]\s))'[^'\n]*'(?=[,\])]))
  |(?P<word>[A-Za-zφπλμτχκγρσωαθ][A-Za-z0-9_]*(?:~\d*)?(?:'+(?![A-Za-z]))?(?:\.[A-Za-z][A-Za-z0-9_]*~?)*)
  |(?P<num>\d+(?:\.\d+)?(?:e-?\d+)?)
- |(?P<op>\*\*|<=|>=|!=|->|==|[=+\-*/^<>|])
+ |(?P<op>\*\*|<=|>=|!=|->|==|\+-|(?<![\w)\]}~])~(?=[\s\d])|(?<=\))\.(?=[A-Za-z])|[=+\-*/^<>|])
  |(?P<open>[(\[{])
  |(?P<close>[)\]}](?:_[A-Za-z0-9]+|'+(?![A-Za-z]))?)
  |(?P<comma>,)
@@ -153,10 +167,12 @@ def _word_kind(word: str) -> str:
     if len(pieces) > 1:
         return "strong" if all(_word_kind(p) != "text" for p in pieces) and word not in ("e.g", "i.e") else "text"
     base = word.rstrip("'")
+    if base != word and "~" not in base and _word_kind(base) == "strong":
+        return "strong"  # xi_k3''
     if base != word or "~" in base:
         return "strong" if re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*~?\d*", base) and len(base.rstrip("~0123456789")) <= 3 \
             else "text"
-    if base in _GREEK or base in _FUNCTIONS or base in _STANDINS or base[0] in _UNICODE:
+    if base in _GREEK or base in _FUNCTIONS or base in _STANDINS or base in _CONSTANTS or base[0] in _UNICODE:
         return "strong"
     if (greek := re.fullmatch(r"([A-Za-z]+)(\d+|_[A-Za-z0-9]+)", base)) and greek.group(1) in _GREEK:
         return "strong"  # gamma2, kappa3, epsilon_ijl
@@ -174,6 +190,8 @@ def _word_tex(word: str) -> str:
     name, _, index = base.partition("~")
     if name in _STANDINS:
         body = _STANDINS[name]
+    elif name in _CONSTANTS:
+        body = _CONSTANTS[name]
     elif name in _FUNCTIONS:
         body = {"sqrt": r"\sqrt"}.get(name, rf"\operatorname{{{name}}}")
     elif name[0] in _UNICODE:
@@ -186,13 +204,16 @@ def _word_tex(word: str) -> str:
 
 
 _OPS = {"**": "^", "<=": r"\leq", ">=": r"\geq", "!=": r"\neq", "->": r"\to", "==": "=", "*": " ", "|": "|",
-        "<": "<", ">": ">", "=": "=", "+": "+", "-": "-", "/": "/", "^": "^"}
+        "<": "<", ">": ">", "=": "=", "+": "+", "-": "-", "/": "/", "^": "^", "+-": r"\pm", ".": r"\cdot", "~": r"\sim"}
 
 
 def _derivative_part(text: str) -> str:
-    """``d`` -> ``d``, ``dchi`` -> ``d\\chi``, ``dF`` -> ``dF``, ``dC4`` -> ``dC_{4}``: one side of a written
-    derivative ``dF/ds``."""
+    """``d`` -> ``d``, ``dchi`` -> ``d\\chi``, ``dF`` -> ``dF``, ``dC4`` -> ``dC_{4}``, ``dm.g`` -> ``d(m \\cdot g)``,
+    ``d|Bk|^2`` -> ``d|\\mathrm{Bk}|^{2}``: one side of a written derivative ``dF/ds``."""
     name = text[1:]
+    if name.startswith("|") or "." in name:  # a norm, or a product (bracketed)
+        inner = _math([(m.lastgroup, m.group()) for m in _TOKEN.finditer(name)])
+        return "d" + (inner if name.startswith("|") else f"({inner})")
     digits = name.lstrip("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz")
     if digits and digits != name:
         return f"d{name[:-len(digits)]}_{{{digits}}}"
@@ -226,6 +247,8 @@ def _math(tokens: list[tuple[str, str]]) -> str:
             out.append({"{": r"\{", "}": r"\}"}.get(bracket, bracket) + suffix)
         elif kind == "sup":
             out.append(_UNICODE[text])
+        elif kind == "mean":
+            out.append(rf"\langle {_word_tex(text[1:-1])} \rangle")
         elif kind == "derivative":
             top, variable = text.split("/")
             out.append(rf"\frac{{{_derivative_part(top)}}}{{{_derivative_part(variable)}}}")
@@ -233,6 +256,9 @@ def _math(tokens: list[tuple[str, str]]) -> str:
             out.append(r"\text{" + label(text) + "}")
         elif kind == "comma":
             out.append(",")
+        elif kind == "num" and "e" in text:
+            mantissa, _, exponent = text.partition("e")
+            out.append(rf"{mantissa} \cdot 10^{{{int(exponent)}}}")
         else:
             out.append(text)
     # Exponents take the next atom (a number, a word, or a bracketed group) as one group.
@@ -243,18 +269,43 @@ def _math(tokens: list[tuple[str, str]]) -> str:
     result = re.sub(r"\| ([^|]*?) \|", r"|\1|", result)
     result = re.sub(r" ?([,;]) ?", r"\1 ", result)
     result = result.replace("( ", "(").replace(" )", ")").replace("[ ", "[").replace(" ]", "]")
-    return re.sub(r" {2,}", " ", result).strip()
+    return _root_arguments(re.sub(r" {2,}", " ", result).strip())
+
+
+def _root_arguments(latex: str) -> str:
+    """``\\sqrt (17)`` -> ``\\sqrt{17}``: the bracketed argument of a written root goes under the radical.
+
+    >>> _root_arguments(r"1 + \\sqrt (9 (a + 1)) / 2")
+    '1 + \\\\sqrt{9 (a + 1)} / 2'
+    """
+    out, start = [], 0
+    for match in re.finditer(r"\\sqrt \(", latex):
+        if match.start() < start:
+            continue
+        depth, end = 1, match.end()
+        while end < len(latex) and depth:
+            depth += {"(": 1, ")": -1}.get(latex[end], 0)
+            end += 1
+        if depth:
+            break
+        out.append(latex[start:match.start()] + r"\sqrt{" + _root_arguments(latex[match.end():end - 1]) + "}")
+        start = end
+    return "".join(out) + latex[start:]
 
 
 def _is_math(tokens: list[tuple[str, str]]) -> bool:
     kinds = [(kind, _word_kind(text) if kind == "word" else "") for kind, text in tokens]
-    if any(kind == "derivative" or kind == "word" and strength == "strong" for kind, strength in kinds):
+    if any(kind in ("derivative", "mean") or kind == "word" and strength == "strong" or kind == "num" and "e" in text
+           for (kind, strength), (_, text) in zip(kinds, tokens)):
         return True
     has_atom = any(kind == "word" or kind == "num" for kind, _ in kinds)
     has_word = any(kind == "word" for kind, _ in kinds)
     has_op = any(kind == "op" and text != "-" for kind, text in tokens) or \
         any(kind == "op" for kind, _ in tokens) and has_atom and len(tokens) > 2
     grouped = tokens and tokens[0][0] == "open" and tokens[-1][0] == "close" and has_word
+    significant = [(kind, text) for kind, text in tokens if kind != "ws"]
+    if [kind for kind, _ in significant] == ["op", "num"] and significant[0][1] in "+-":
+        return True  # the sign of a number (-1): not a hyphen
     return has_atom and (has_op or grouped)
 
 
@@ -266,6 +317,23 @@ def _balanced(tokens: list[tuple[str, str]]) -> bool:
         if depth < 0:
             return False
     return depth == 0
+
+
+def _unmatched(tokens: list[tuple[str, str]]) -> int:
+    """The position of the first unmatched closing bracket, else of the outermost unmatched opening one.
+
+    >>> _unmatched([("num", "1"), ("open", "("), ("num", "2"), ("close", ")"), ("open", "(")])
+    4
+    """
+    opened: list[int] = []
+    for i, (kind, _) in enumerate(tokens):
+        if kind == "open":
+            opened.append(i)
+        elif kind == "close":
+            if not opened:
+                return i
+            opened.pop()
+    return opened[0]
 
 
 def _after_product(run: list[tuple[str, str]]) -> bool:
@@ -280,6 +348,10 @@ def prose(text: str) -> str:
     run: list[tuple[str, str]] = []
 
     def flush() -> None:
+        if [kind for kind, _ in run] == ["ws", "op", "ws"] and run[1][1] in ("-", "+"):
+            out.append(f"{run[0][1]}${run[1][1]}${run[2][1]}")  # printed - derived: a minus, not a hyphen
+            run.clear()
+            return
         while run and run[-1][0] == "ws":
             tail = run.pop()
             flush()
@@ -294,17 +366,9 @@ def prose(text: str) -> str:
         if _balanced(run) and _is_math(run):
             out.append("$" + _math(run) + "$")
         elif not _balanced(run) and len(run) > 1:
-            # Split at the unmatched bracket and try the pieces.
-            depth, cut = 0, None
-            for i, (kind, _) in enumerate(run):
-                if kind == "open":
-                    depth += 1
-                elif kind == "close":
-                    depth -= 1
-                if depth < 0 or (kind == "open" and cut is None):
-                    cut = i
-                    if depth < 0:
-                        break
+            # Split at an unmatched bracket (never inside a matched pair, whose mathematics would be cut
+            # across two formulas) and try the pieces: the part before it is balanced.
+            cut = _unmatched(run)
             first, middle, rest = run[:cut], run[cut], run[cut + 1:]
             run.clear()
             run.extend(first)
@@ -318,18 +382,20 @@ def prose(text: str) -> str:
 
     depth, previous = 0, ""
     for kind, piece in tokens:
-        after_apostrophe, previous = previous == "'", piece
+        before, after_apostrophe, previous = previous, previous == "'", piece
         if after_apostrophe and kind == "word":  # the s of "paper's"
             flush()
             out.append(escape(piece))
             continue
-        if kind in ("range", "quoted") or kind == "ref" and not _after_product(run):
+        if kind in ("range", "quoted", "bars", "option") or kind == "ref" and not _after_product(run):
             flush()
             depth = 0
-            out.append(label(piece) if kind != "quoted" else prose(piece[1:-1]))
+            out.append(prose(piece[1:-1]) if kind == "quoted" else escape(piece) if kind == "bars"
+                       else r"\texttt{" + escape(piece).replace("--", "-{}-") + "}" if kind == "option" else label(piece))
             continue
-        inside = kind in ("ws", "num", "op", "open", "close", "derivative", "ref", "sup") \
-            or (kind == "word" and _word_kind(piece) != "text") or (kind == "comma" and depth > 0)
+        inside = kind in ("ws", "num", "op", "open", "close", "derivative", "ref", "sup", "mean") \
+            or (kind == "word" and (_word_kind(piece) != "text" or before == "|" and len(piece) <= 3)) \
+            or (kind == "comma" and depth > 0)  # |Bk|: a short word between bars is mathematics
         if inside:
             depth += (kind == "open") - (kind == "close")
             run.append((kind, piece))
@@ -339,6 +405,29 @@ def prose(text: str) -> str:
         out.append(escape(piece))
     flush()
     return "".join(out)
+
+
+def paragraphs(text: str) -> list[str]:
+    """The paragraphs of a report's text.  Its lines are either wrapped for the terminal or items of a list;
+    a line continues in the next one only where it was wrapped: it does not end a sentence (``.``, ``:``,
+    ``?``, ``!``), it is as long as a wrapped line (:data:`WRAPPED` characters), and the next line goes on
+    with a word (not with a formula such as ``b - 1 = 0: ...``).
+
+    >>> wrapped = "The polynomial system in the parameters is solved exactly; the conditions on (a, b) are"
+    >>> paragraphs(wrapped + "\\nfactored.\\non b - 2 = 0: a**2 - 2*a - 9 = 0\\non b - 2 = 0: a - 5 = 0")
+    ['The polynomial system in the parameters is solved exactly; the conditions on (a, b) are factored.', \
+'on b - 2 = 0: a**2 - 2*a - 9 = 0', 'on b - 2 = 0: a - 5 = 0']
+    """
+    out: list[str] = []
+    previous = ""
+    for line in text.split("\n"):
+        if out and not re.search(r"[.:?!]$", previous.rstrip()) and WRAPPED[0] <= len(previous) <= WRAPPED[1] \
+                and re.match(r"[a-z][\w'-]*(?:\s+[A-Za-z(]|[,.;:)]|$)", line.lstrip()):
+            out[-1] = out[-1].rstrip() + " " + line.lstrip()
+        else:
+            out.append(line)
+        previous = line
+    return out
 
 
 # ---------------------------------------------------------------- equations
@@ -390,8 +479,9 @@ def _value(value: Any, **settings: Any) -> str:
     return tex(value, **settings)
 
 
-def _lines(rhs: Any) -> list[str]:
-    """The right-hand side as one or more lines, breaking a long sum between its terms."""
+def _lines(rhs: Any, bracketed: bool = True, limit: int = LINE_LIMIT) -> list[str]:
+    """The right-hand side as lines of at most about ``limit`` characters of LaTeX, breaking a long sum
+    between its terms (a vector in brackets unless not ``bracketed``: a system of equations after its label)."""
     if isinstance(rhs, sp.Symbol) and not re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*", rhs.name):
         rhs = rhs.name  # a label written as a symbol (e.g. a list of factors): typeset as prose
     if isinstance(rhs, str) and len(rhs) > LINE_LIMIT // 2:
@@ -402,22 +492,26 @@ def _lines(rhs: Any) -> list[str]:
                 current = ""
             current = f"{current} {piece}" if current else piece
         return [r"\text{" + prose(chunk) + "}" for chunk in chunks + [current]]
-    whole = _value(rhs)
-    if len(whole) <= LINE_LIMIT:
+    vector = isinstance(rhs, (list, tuple))
+    whole = _value(rhs) if bracketed or not vector else r",\quad ".join(_value(v) for v in rhs)  # not "= 0,36 a"
+    if len(whole) <= limit:
         return [whole]
-    if isinstance(rhs, (list, tuple)) and not any(isinstance(v, (list, tuple, dict)) for v in rhs):
-        # A long vector: one component per line.
-        parts = [_value(v) for v in rhs]
-        return [r"\bigl(" + parts[0] + ","] + [p + "," for p in parts[1:-1]] + [parts[-1] + r"\bigr)"]
+    if vector and rhs and not any(isinstance(v, (list, tuple, dict)) for v in rhs):
+        # A long vector: each component on lines of its own (a long component broken between its terms).
+        parts = [[*_lines(v, limit=limit)[:-1], _lines(v, limit=limit)[-1] + ","] for v in rhs]
+        parts[-1][-1] = parts[-1][-1][:-1] + (r"\bigr)" if bracketed else "")
+        parts[0][0] = (r"\bigl(" if bracketed else "") + parts[0][0]
+        return [line for part in parts for line in part]
     if isinstance(rhs, sp.Eq):
-        return [tex(rhs.lhs) + " = " + line if i == 0 else line for i, line in enumerate(_lines(rhs.rhs))]
+        left, right = _lines(rhs.lhs, limit=limit), _lines(rhs.rhs, limit=limit)
+        return [*left[:-1], left[-1] + " = " + right[0], *right[1:]]
     if not isinstance(rhs, sp.Add):
         return [whole]
     lines, current = [], ""
     for term in rhs.as_ordered_terms():
         piece = tex(term)
         piece = piece if piece.startswith("-") else "+ " + piece
-        if current and len(current) + len(piece) > LINE_LIMIT:
+        if current and len(current) + len(piece) > limit:
             lines.append(current)
             current = ""
         current = f"{current} {piece}" if current else piece
@@ -465,6 +559,15 @@ def _is_latex_math(printed: str) -> bool:
     return not re.search(r"(?<![\\{A-Za-z])[A-Za-z]{4,}", re.sub(r"\\[A-Za-z]+", "", outside_text))
 
 
+def _glyphs(latex: str) -> int:
+    """About how many characters a line of LaTeX shows (commands, braces and scripts' markup not counted).
+
+    >>> _glyphs(r"\\left(a - 4\\right) \\frac{a}{b}")  # (a - 4) ab
+    10
+    """
+    return len(re.sub(r"\s+", " ", re.sub(r"\\(?:left|right)|\\[A-Za-z]+|[{}^_]", "", latex)).strip())
+
+
 def _align(target: str, equations: Sequence[Equation], numbers: _Numbers) -> list[str]:
     """The equations of one step in an ``align`` block, long sums broken after ``&=``; notes below."""
     rows, notes = [], []
@@ -474,21 +577,25 @@ def _align(target: str, equations: Sequence[Equation], numbers: _Numbers) -> lis
         tag, note = numbers.tag(target, equation.number) if equation.number != following else (r"\notag", "")
         if note:
             notes.append(note)
-        remark = rf" \quad \text{{({prose(equation.note)})}}" if equation.note and len(equation.note) < 40 else ""
+        system = isinstance(equation.rhs, (list, tuple)) and equation.rhs \
+            and all(isinstance(e, sp.Eq) for e in equation.rhs)
+        labelled = isinstance(equation.lhs, str) and (isinstance(equation.rhs, sp.Eq) or system)
+        # A label and its equation (or system of equations): "balance 1: c_6 - 2 = 0, c_1 + c_5 = 0, ..."; a long
+        # label leaves less of the line to them.
+        head = r"\text{" + prose(equation.lhs) + r":} &\ " if labelled else f"{_name(equation.lhs)} &= "
+        lines = _lines(equation.rhs, bracketed=not labelled, limit=LINE_LIMIT - labelled * _glyphs(head))
+        # A short note goes beside the equation where the line leaves room for it, else below.
+        remark = rf" \quad \text{{({prose(equation.note)})}}" if equation.note and len(equation.note) < 40 \
+            and _glyphs(head) + _glyphs(lines[-1]) + len(equation.note) <= LINE_LIMIT else ""
         if equation.note and not remark:
             notes.append(f"{prose(equation.lhs) if isinstance(equation.lhs, str) else '$' + _name(equation.lhs) + '$'}: "
                          f"{prose(equation.note)}")
-        if isinstance(equation.rhs, sp.Eq) and isinstance(equation.lhs, str):
-            label = r"\text{" + prose(equation.lhs) + ":}"
-            lines = _lines(equation.rhs)
-            rows.append(f"  {label} &\\ {lines[0]}" + (r" \notag" if len(lines) > 1 else f"{remark} {tag}"))
-        else:
-            lines = _lines(equation.rhs)
-            rows.append(f"  {_name(equation.lhs)} &= {lines[0]}" + (r" \notag" if len(lines) > 1 else f"{remark} {tag}"))
+        rows.append(f"  {head}{lines[0]}" + (r" \notag" if len(lines) > 1 else f"{remark} {tag}"))
         rows.extend(f"  &\\quad {line}" + (f"{remark} {tag}" if i == len(lines) - 2 else r" \notag")
                     for i, line in enumerate(lines[1:]))
     block = [r"\begin{align}", " \\\\\n".join(rows), r"\end{align}"]
-    return block + [f"\\noindent {note}\n" for note in notes]
+    # Notes and checks are set ragged right: a long formula may start a line without stretching the one before.
+    return block + [f"{{\\raggedright\\noindent {note}\\par}}\n" for note in notes]
 
 
 # ---------------------------------------------------------------- checks and tables
@@ -501,7 +608,7 @@ def _witness(witness: dict) -> str:
             parts.append(f"{_symbol_tex(name) if re.fullmatch(r'[A-Za-z][A-Za-z0-9_]*', name) else prose(name)} = {value}")
         else:
             parts.append(rf"\text{{{prose(str(name))}: {prose(str(value))}}}")
-    return "$" + r",\ ".join(parts) + "$"
+    return ", ".join(f"${part}$" for part in parts)  # one formula per coordinate: the line may break between them
 
 
 def _check(check: Check) -> str:
@@ -537,8 +644,19 @@ def _longtable(header: Sequence[str], rows: Sequence[Sequence[str]], fractions: 
 
 def _table(table: Table) -> list[str]:
     n = len(table.header)
-    first = 0.16 if n > 2 else 0.3
-    fractions = [first] + [(1 - first) / (n - 1)] * (n - 1)
+    if n >= 5:
+        # A wide table: columns as wide as the square root of their mean text, and never narrower than
+        # their longest word (about 1 % of the line per character in the table's small type).
+        weights = [max(sum(len(row[i]) for row in table.rows) / max(len(table.rows), 1), 1) ** 0.5
+                   for i in range(n)]
+        longest = [max((len(word) for row in (table.header, *table.rows) for word in re.split(r"[\s\-/]+", row[i])),
+                       default=1) for i in range(n)]
+        fractions = [max(w / sum(weights), 0.07, 0.011 * (chars + 2)) for w, chars in zip(weights, longest)]
+        fractions = [round(f / sum(fractions), 3) for f in fractions]
+        fractions[-1] = round(1 - sum(fractions[:-1]), 3)
+    else:
+        first = 0.16 if n > 2 else 0.3
+        fractions = [first] + [(1 - first) / (n - 1)] * (n - 1)
     return _longtable([prose(h) for h in table.header], [[prose(c) for c in row] for row in table.rows], fractions)
 
 
@@ -581,7 +699,7 @@ def _audit_table(rows: Sequence[dict]) -> list[str]:
         check = row.get("check")
         if check is not None and check.status == "refuted" and check.witness:
             note += r"; witness " + _witness(dict(check.witness))
-        cells.append([escape(row["number"]), escape(row["status"]), prose(row["what"]), printed, derived, note])
+        cells.append([label(row.get("label", row["number"])), escape(row["status"]), prose(row["what"]), printed, derived, note])
     return _longtable(["eq.", "status", "claim", "printed", "derived", "difference, witness"], cells,
                       [0.075, 0.115, 0.14, 0.205, 0.215, 0.25], unhyphenated=frozenset({2}))
 
@@ -598,7 +716,7 @@ def fragment(report: Report, numbers: _Numbers | None = None) -> str:
     for index, step in enumerate(report.steps):
         lines.append(rf"\subsection*{{{prose(step.title)}}}")
         if step.text:
-            lines.append("\n\n".join(prose(paragraph) for paragraph in step.text.split("\n")))
+            lines.append("\n\n".join(prose(paragraph) for paragraph in paragraphs(step.text)))
         if step.equations:
             lines.extend(_align(report.target, step.equations, numbers))
         if step.table is not None:
@@ -607,8 +725,25 @@ def fragment(report: Report, numbers: _Numbers | None = None) -> str:
             else:
                 lines.extend(_table(step.table))
         if step.checks:
-            lines.extend([r"\begin{itemize}", *(_check(c) for c in step.checks), r"\end{itemize}"])
+            lines.extend([r"\begin{itemize}\raggedright", *(_check(c) for c in step.checks), r"\end{itemize}"])
     return "\n".join(lines) + "\n"
+
+
+def style() -> str:
+    """``kovrod.sty``, the package a fragment needs (shipped in ``kovrod/tex``; ``--out`` writes it beside the fragments).
+
+    >>> [line for line in style().splitlines() if "longtable" in line]
+    ['\\\\RequirePackage{amsmath,amssymb,longtable,array}']
+    """
+    from importlib.resources import files
+
+    return files("kovrod").joinpath("tex/kovrod.sty").read_text(encoding="utf-8")
+
+
+def _preamble() -> list[str]:
+    """The lines of :func:`style` for a document's own preamble (the same packages and settings)."""
+    return [line.replace(r"\RequirePackage", r"\usepackage") for line in style().splitlines()
+            if line and not line.startswith(("%", r"\NeedsTeXFormat", r"\ProvidesPackage"))]
 
 
 def document(reports: Sequence[Report]) -> str:
@@ -619,13 +754,8 @@ def document(reports: Sequence[Report]) -> str:
     verdicts = summary_line(check for report in reports for check in report.checks)
     head = [
         r"\documentclass[10pt]{article}",
-        r"\usepackage[T1]{fontenc}",
-        r"\usepackage[utf8]{inputenc}",
-        r"\usepackage{lmodern}",
-        r"\usepackage{amsmath,amssymb,longtable,array}",
+        *_preamble(),
         r"\usepackage[margin=2cm]{geometry}",
-        r"\allowdisplaybreaks",
-        r"\emergencystretch=3em",
         rf"\title{{kovrod {escape(__version__)}: derived results for Goriely \& Nizette,"
         r" \emph{Kovalevskaya rods and Kovalevskaya waves}}",
         r"\author{}",
@@ -640,4 +770,4 @@ def document(reports: Sequence[Report]) -> str:
     return "\n".join(head) + "\n" + "\n".join(fragment(r, numbers) for r in reports) + "\\end{document}\n"
 
 
-__all__ = ["LINE_LIMIT", "document", "escape", "fragment", "prose", "tex"]
+__all__ = ["LINE_LIMIT", "document", "escape", "fragment", "paragraphs", "prose", "style", "tex"]
