@@ -75,7 +75,7 @@ from kovrod.kirchhoff import static_system
 from kovrod.linalg import bivariate_det, degree_bound, polynomial_nullspace, rational_nullspace
 from kovrod.modular import common_roots_refuted, unrefuted
 from kovrod.params import Exact, InputError, stiffness
-from kovrod.poly import Poly, divides, fmpq, fraction_to_flint, rational, ring, to_flint, to_sympy
+from kovrod.poly import Poly, divides, fmpq, fraction_in, fraction_to_flint, rational, ring, to_flint, to_sympy
 from kovrod.report import Equation, Query, Report, Step
 from kovrod.symbols import STATE, a, b
 
@@ -103,21 +103,31 @@ def _symbols(p: Poly) -> tuple[sp.Symbol, ...]:
 
 @cache
 def weighted_monomials(weight: int, level: bool = False) -> tuple[tuple[int, ...], ...]:
-    """Exponent vectors of the monomials of weighted degree ``weight`` (lexicographic order).
+    """Exponent vectors of the monomials of weighted degree ``weight`` (lexicographic order, descending).
 
     With ``level=True`` the monomials divisible by ``k1 g1`` are left out: they
-    are the normal-form basis modulo the Casimir ``m.g``.
+    are the normal-form basis modulo the Casimir ``m.g``.  Each exponent is
+    chosen from the largest down within the weight left, so the vectors come
+    out in order.
 
     >>> len(weighted_monomials(4)), len(weighted_monomials(4, level=True))
     (39, 36)
     """
     if weight < 0:
         raise ValueError(f"a weight must be a non-negative integer, got {weight}")
-    out = []
-    for exps in itertools.product(*(range(weight // w + 1) for w in WEIGHTS)):
-        if sum(e * w for e, w in zip(exps, WEIGHTS)) == weight and not (level and exps[0] and exps[3]):
-            out.append(exps)
-    return tuple(sorted(out, reverse=True))
+    out: list[tuple[int, ...]] = []
+
+    def rec(prefix: tuple[int, ...], left: int) -> None:
+        i = len(prefix)
+        if i == len(WEIGHTS) - 1:  # the last exponent is fixed by the weight left, if it divides it
+            if left % WEIGHTS[i] == 0 and not (level and prefix[0] and prefix[3]):
+                out.append((*prefix, left // WEIGHTS[i]))
+            return
+        for e in range(left // WEIGHTS[i], -1, -1):
+            rec((*prefix, e), left - e * WEIGHTS[i])
+
+    rec((), weight)
+    return tuple(out)
 
 
 def weighted_degree(expr: sp.Expr) -> int:
@@ -137,13 +147,33 @@ def weighted_degree(expr: sp.Expr) -> int:
 
 
 def _character(exps: Sequence[int]) -> tuple[int, ...]:
-    return tuple(sp.prod(s**e for s, e in zip(sym, exps)) for sym in SYMMETRIES)
+    """The signs of a monomial under the :data:`SYMMETRIES` (parities of the exponents of the flipped variables)."""
+    return tuple(-1 if sum(e for s, e in zip(sym, exps) if s < 0) % 2 else 1 for sym in SYMMETRIES)
 
 
 @cache
-def _field() -> tuple[Poly, ...]:
-    """``a b f_i`` as flint polynomials in the state and ``(a, b)`` (denominators ``a b`` cleared)."""
-    return tuple(to_flint(sp.expand(sp.cancel(f * a * b)), STATE + _AB) for f in static_system().rhs)
+def _field() -> tuple[tuple[tuple[tuple[int, ...], tuple[int, int], flint.fmpq], ...], ...]:
+    """``a b f_i`` (denominators ``a b`` cleared) as terms ``(state exponents, (a, b) exponents, coefficient)``."""
+    out = []
+    for f in static_system().rhs:
+        p = to_flint(sp.expand(sp.cancel(f * a * b)), STATE + _AB)
+        out.append(tuple((tuple(map(int, e[:6])), (int(e[6]), int(e[7])), c) for e, c in p.terms()))
+    return tuple(out)
+
+
+def _lie_image(exps: tuple[int, ...]) -> dict[tuple[int, ...], dict[tuple[int, int], flint.fmpq]]:
+    """``a b d(x^exps)/ds`` as ``{state exponents: {(a, b) exponents: coefficient}}``: each term of
+    ``e_i x^(exps - 1_i) (a b f_i)`` is an exponent shift of ``exps`` (integer arithmetic only)."""
+    image: dict[tuple[int, ...], dict[tuple[int, int], flint.fmpq]] = {}
+    for i, terms in enumerate(_field()):
+        if not exps[i]:
+            continue
+        base = list(exps)
+        base[i] -= 1
+        for shift, ab_exps, c in terms:
+            inner = image.setdefault(tuple(x + y for x, y in zip(base, shift)), {})
+            inner[ab_exps] = inner.get(ab_exps, 0) + exps[i] * c
+    return {mon: kept for mon, inner in image.items() if (kept := {k: c for k, c in inner.items() if c})}
 
 
 @dataclass(frozen=True)
@@ -180,21 +210,11 @@ def lie_matrix(weight: int, level: bool = False) -> LieMatrix:
     >>> tuple(block.shape for _, block in m.blocks)
     ((2, 1), (2, 1), (1, 1))
     """
-    full = ring(STATE + _AB)
     ab = ring(_AB)
     columns = weighted_monomials(weight, level)
-    field_ = _field()
     images = []
     for exps in columns:
-        monomial = full.from_dict({(*exps, 0, 0): 1})
-        image = full.constant(0)
-        for i, f in enumerate(field_):
-            if exps[i]:
-                image += monomial.derivative(i) * f
-        terms: dict[tuple[int, ...], dict[tuple[int, int], Any]] = {}
-        for exps_, coeff in image.terms():
-            terms.setdefault(exps_[:6], {})[exps_[6:]] = coeff
-        image_ab = {mon: ab.from_dict(c) for mon, c in terms.items()}
+        image_ab = {mon: ab.from_dict(c) for mon, c in _lie_image(exps).items()}
         images.append(_nf_terms(image_ab, *ab.gens()) if level else image_ab)
     groups: dict[tuple[int, ...], list[int]] = {}
     for j, exps in enumerate(columns):
@@ -321,17 +341,41 @@ def _nf_terms(terms: dict[tuple[int, ...], Any], va: Any, vb: Any) -> dict[tuple
     return {m: c for m, c in out.items() if c}
 
 
-def _vector(expr: sp.Expr, columns: Sequence[tuple[int, ...]], place: Place, level: bool) -> list[Any]:
-    """Coefficients of ``expr`` (a polynomial in the state) on ``columns``, in ``place.domain``."""
-    domain = place.domain
-    terms = {m: domain.from_sympy(c) for m, c in sp.Poly(sp.expand(expr), *STATE).terms()}
+def _state_fraction(expr: sp.Expr, place: Place) -> tuple[Poly, Poly]:
+    """A polynomial in the state with coefficients in ``place.domain`` (a sympy expression) as flint
+    ``(numerator, denominator)``: the numerator in the state and the curve parameter (the
+    :func:`kovrod.poly.fraction_in` context), the denominator in the parameter alone."""
+    return fraction_in(expr, STATE + ((place.parameter,) if place.parameter is not None else ()))
+
+
+def _element(terms: dict[tuple[int, ...], flint.fmpq], denominator: Poly, place: Place) -> Any:
+    """``sum c t^k / denominator`` (``terms``: exponents of the parameter to coefficients) in ``place.domain``."""
+    if place.parameter is None:
+        value = terms.get((), flint.fmpq(0)) / denominator.leading_coefficient()
+        return place.domain(int(value.numerator), int(value.denominator))
+    poly_ring = place.domain.field.ring
+
+    def convert(items: Any) -> Any:
+        return poly_ring.from_dict({k: sp.QQ(*_pair(c)) for k, c in items})
+
+    return place.domain.field.new(convert(terms.items()), convert((k[6:], c) for k, c in denominator.terms()))
+
+
+def _vector(fraction_: tuple[Poly, Poly], columns: Sequence[tuple[int, ...]], place: Place, level: bool) -> list[Any]:
+    """Coefficients on ``columns``, in ``place.domain``, of a polynomial in the state given as
+    :func:`_state_fraction` gives it (the terms grouped by their state exponents, on flint)."""
+    numerator, denominator = fraction_
+    grouped_: dict[tuple[int, ...], dict[tuple[int, ...], flint.fmpq]] = {}
+    for exps, c in numerator.terms():
+        grouped_.setdefault(tuple(map(int, exps[:6])), {})[tuple(map(int, exps[6:]))] = c
+    terms = {m: _element(inner, denominator, place) for m, inner in grouped_.items()}
     if level:
         terms = _nf_terms(terms, *place.values)
     index = {m: i for i, m in enumerate(columns)}
-    vector = [domain.zero] * len(columns)
+    vector = [place.domain.zero] * len(columns)
     for mon, coeff in terms.items():
         if mon not in index:
-            raise ValueError(f"{expr} is not of the weight of the columns")
+            raise ValueError(f"{numerator} is not of the weight of the columns")
         vector[index[mon]] = coeff
     return vector
 
@@ -408,26 +452,32 @@ def nullspace(weight: int, place: Place, level: bool = False) -> list[sp.Expr]:
     return out
 
 
-def _products(generators: Sequence[tuple[sp.Expr, int]], weight: int) -> list[sp.Expr]:
-    """All products of the generators (with repetition) of total weight ``weight``."""
-    out = []
+def _products(weights: Sequence[int], weight: int) -> list[tuple[int, ...]]:
+    """Every product of generators (with repetition) of total weight ``weight``, as the non-decreasing
+    tuples of indices into ``weights`` (the generators' weights), in lexicographic order.
 
-    def rec(start: int, remaining: int, factors: list[sp.Expr]) -> None:
+    >>> _products([1, 2], 3)
+    [(0, 0, 0), (0, 1)]
+    """
+    out: list[tuple[int, ...]] = []
+
+    def rec(start: int, remaining: int, factors: tuple[int, ...]) -> None:
         if remaining == 0:
-            out.append(sp.expand(sp.prod(factors)))
+            out.append(factors)
             return
-        for i in range(start, len(generators)):
-            expr, w = generators[i]
-            if w <= remaining:
-                rec(i, remaining - w, factors + [expr])
+        for i in range(start, len(weights)):
+            if weights[i] <= remaining:
+                rec(i, remaining - weights[i], (*factors, i))
 
     if weight > 0:
-        rec(0, weight, [])
+        rec(0, weight, ())
     return out
 
 
-def _reduce(candidates: list[sp.Expr], known: list[sp.Expr], weight: int, place: Place, level: bool) -> list[sp.Expr]:
-    """A basis of ``span(candidates)`` modulo ``span(known)``, in normal form with respect to ``known``."""
+def _reduce(candidates: list[tuple[Poly, Poly]], known: list[tuple[Poly, Poly]], weight: int, place: Place,
+            level: bool) -> list[sp.Expr]:
+    """A basis of ``span(candidates)`` modulo ``span(known)``, in normal form with respect to ``known``
+    (both given as :func:`_state_fraction` gives them)."""
     columns = weighted_monomials(weight, level)
     domain = place.domain.get_field() if hasattr(place.domain, "get_field") else place.domain
     kn = [_vector(k, columns, place, level) for k in known]
@@ -480,10 +530,16 @@ def generators(place: Place, max_weight: int, level: bool = False) -> list[tuple
 def _starting(place: Place, max_weight: int, level: bool) -> list[tuple[sp.Expr, int]]:
     """The known integrals at ``place`` (and, on the level, the whole space's generators up to ``max_weight``)."""
     av, bv = place.ab
-    known = [(e, weighted_degree(e)) for n, e in known_integrals(av, bv).items() if not (level and n == "m.g")]
+    known = [(e, _weight(e, place)) for n, e in known_integrals(av, bv).items() if not (level and n == "m.g")]
     if level:  # the integrals of the whole space, restricted to the level, are not new there
         known += generators(place, max_weight)[3:]
     return known
+
+
+def _weight(expr: sp.Expr, place: Place) -> int:
+    """The weighted degree of a weighted-homogeneous polynomial in the state at ``place`` (read on flint)."""
+    (weight,) = {sum(int(e) * w for e, w in zip(exps, WEIGHTS)) for exps in _state_fraction(expr, place)[0].monoms()}
+    return weight
 
 
 @cache
@@ -497,8 +553,22 @@ def _fresh(place: Place, weight: int, level: bool) -> tuple[sp.Expr, ...]:
 
 def new_at(place: Place, weight: int, level: bool, generators_: Sequence[tuple[sp.Expr, int]]) -> list[sp.Expr]:
     """The weight-``weight`` integrals at ``place`` modulo products of ``generators_``."""
-    candidates = nullspace(weight, place, level)
-    return _reduce(candidates, _products(list(generators_), weight), weight, place, level)
+    candidates = [_state_fraction(f, place) for f in nullspace(weight, place, level)]
+    factors = [_state_fraction(f, place) for f, _ in generators_]
+    prefixes: dict[tuple[int, ...], tuple[Poly, Poly]] = {}
+
+    def product(indices: tuple[int, ...]) -> tuple[Poly, Poly]:
+        """The product of the factors at ``indices``, its prefixes shared (the products come in order)."""
+        if len(indices) == 1:
+            return factors[indices[0]]
+        hit = prefixes.get(indices)
+        if hit is None:
+            (n, d), (fn, fd) = product(indices[:-1]), factors[indices[-1]]
+            hit = prefixes[indices] = (n * fn, d * fd)
+        return hit
+
+    products = [product(indices) for indices in _products([w for _, w in generators_], weight)]
+    return _reduce(candidates, products, weight, place, level)
 
 
 def new_integrals(a_value: Exact, b_value: Exact, weight: int, level: bool = False) -> list[sp.Expr]:
@@ -1131,7 +1201,7 @@ def _kovalevskaya_step(place: Place, max_weight: int) -> Step | None:
     if static_system(av, bv).lie(c4) != 0:
         return None
     found = generators(place, 4)
-    products = _products(found, 4)
+    products = [sp.expand(sp.prod(found[i][0] for i in indices)) for indices in _products([w for _, w in found], 4)]
     names = [f"P{i + 1}" for i in range(len(products))]
     return Step("The paper's C4 (3.3 d) among the integrals found",
                 "C4 is written in the basis of all weight-4 products of the generators (P1, ... below);\n"
