@@ -62,7 +62,7 @@ import itertools
 import random
 from collections.abc import Sequence
 from dataclasses import dataclass
-from functools import cache
+from functools import cache, cached_property
 from typing import Any
 
 import flint
@@ -75,7 +75,7 @@ from kovrod.kirchhoff import static_system
 from kovrod.linalg import bivariate_det, degree_bound, polynomial_nullspace, rational_nullspace
 from kovrod.modular import common_roots_refuted, unrefuted
 from kovrod.params import Exact, InputError, stiffness
-from kovrod.poly import Poly, divides, fmpq, fraction_in, fraction_to_flint, rational, ring, to_flint, to_sympy
+from kovrod.poly import Poly, divides, fmpq, fraction_in, rational, ring, to_flint, to_sympy, univariate
 from kovrod.report import Equation, Query, Report, Step
 from kovrod.symbols import STATE, a, b
 
@@ -253,10 +253,16 @@ class Place:
         """An element of ``domain`` as a sympy expression in ``a, b`` (the curve parameter is ``a`` or ``b``)."""
         return self.domain.to_sympy(element)
 
-    @property
+    @cached_property
     def ab(self) -> tuple[sp.Expr, sp.Expr]:
-        """``(a, b)`` on this place as sympy expressions."""
+        """``(a, b)`` on this place as sympy expressions (computed once per place)."""
         return tuple(self.domain.to_sympy(v) for v in self.values)
+
+    @cached_property
+    def fractions(self) -> tuple[tuple[Poly, Poly], tuple[Poly, Poly]]:
+        """``(a, b)`` on a curve as flint ``(numerator, denominator)`` pairs in the parameter (once per place):
+        the numerator and denominator of each value in the sympy field, read off directly."""
+        return tuple(_pairs(self.values, self))
 
 
 def point(a_value: Exact, b_value: Exact) -> Place:
@@ -633,15 +639,32 @@ def _eliminate_units(rows: list[list[Poly]]) -> tuple[int, list[list[Poly]]]:
     return len(rows[0]) - len(free), [[rows[i][j] for j in free] for i in active if any(rows[i][j] for j in free)]
 
 
-def _evaluate(p: Poly, values: Sequence[Any], domain: Any) -> Any:
-    """``p`` at ``values`` in a sympy domain (a number field, or Q(t))."""
-    total = domain.zero
-    for exps, c in p.terms():
-        term = domain.convert(sp.QQ(int(c.numerator), int(c.denominator)), sp.QQ)
-        for v, e in zip(values, exps):
-            term *= v**int(e)
-        total += term
-    return total
+def _evaluate(rows: list[list[Poly]], values: Sequence[Any], field_: Any) -> list[list[Any]]:
+    """The rows at ``values`` in a sympy number field, computed on flint: each value is a polynomial in
+    the field's generator, each entry reduced modulo its minimal polynomial (powers computed once)."""
+    def dense(element: Any) -> flint.fmpq_poly:
+        return flint.fmpq_poly([flint.fmpq(*_pair(c)) for c in reversed(element.to_list())])
+
+    modulus = dense(field_.mod)
+    images = [dense(v) % modulus for v in values]
+    powers: list[list[flint.fmpq_poly]] = [[flint.fmpq_poly([1])] for _ in values]
+
+    def power(k: int, e: int) -> flint.fmpq_poly:
+        while len(powers[k]) <= e:
+            powers[k].append(powers[k][-1] * images[k] % modulus)
+        return powers[k][e]
+
+    def entry(p: Poly) -> Any:
+        total = flint.fmpq_poly([])
+        for exps, c in p.terms():
+            term = flint.fmpq_poly([c])
+            for k, e in enumerate(exps):
+                if e:
+                    term = term * power(k, int(e)) % modulus
+            total += term
+        return field_.new([sp.QQ(*_pair(c)) for c in reversed(total.coeffs())])
+
+    return [[entry(x) for x in row] for row in rows]
 
 
 def _numbers(rows: list[list[Poly]], values: Sequence[flint.fmpq]) -> flint.fmpq_mat:
@@ -650,12 +673,12 @@ def _numbers(rows: list[list[Poly]], values: Sequence[flint.fmpq]) -> flint.fmpq
 
 
 def _rank_at(rows: list[list[Poly]], values: Sequence[Any], domain: Any = None) -> int:
-    """The exact rank at rational ``values`` (flint), or at values in the sympy field ``domain``."""
+    """The exact rank at rational ``values`` (flint), or at values in the sympy number field ``domain``."""
     if not rows:
         return 0
     if domain is None:
         return _numbers(rows, [fmpq(v) if isinstance(v, sp.Rational) else v for v in values]).rank()
-    dense = [[_evaluate(x, values, domain) for x in row] for row in rows]
+    dense = _evaluate(rows, values, domain)
     return DomainMatrix(dense, (len(dense), len(dense[0])), domain).to_field().rank()
 
 
@@ -728,19 +751,26 @@ def _on_place(rows: list[list[Poly]], place: Place) -> list[list[Poly]]:
     multiplied by ``D = dA^I dB^J`` and divided by the part of ``D`` its entries
     share: each row is multiplied by the lcm of the denominators of its values.
     """
-    (na, da), (nb, db) = (fraction_to_flint(v, (place.parameter,)) for v in place.ab)
+    (na, da), (nb, db) = place.fractions
+    monomials: dict[tuple[int, int, int, int], Poly] = {}  # (i, j, I, J) -> na^i da^(I-i) nb^j db^(J-j)
+
+    def monomial(i: int, j: int, top_a: int, top_b: int) -> Poly:
+        key = (i, j, top_a, top_b)
+        hit = monomials.get(key)
+        if hit is None:
+            hit = monomials[key] = na**i * da**(top_a - i) * nb**j * db**(top_b - j)
+        return hit
+
     out = []
     for row in rows:
         nonzero = [x for x in row if x]
         top_a = max((x.degrees()[0] for x in nonzero), default=0)
         top_b = max((x.degrees()[1] for x in nonzero), default=0)
-        pa = [na**i * da**(top_a - i) for i in range(top_a + 1)]
-        pb = [nb**j * db**(top_b - j) for j in range(top_b + 1)]
         values = []
         for x in row:
             total = na * 0
             for (i, j), c in x.terms():
-                total += c * pa[i] * pb[j]
+                total += c * monomial(int(i), int(j), top_a, top_b)
             values.append(total)
         common = da**top_a * db**top_b
         for v in values:
@@ -1002,20 +1032,28 @@ def _meets_quadrant(place: Place) -> bool:
     """Whether the parametrised curve has points with ``a > 0, b > 0``.
 
     The signs of ``a(t)``, ``b(t)`` are constant between the real roots of
-    their numerators and denominators; rational isolating intervals of those
-    roots give exact sample points in every sign region.
+    their numerators and denominators.  Flint isolates those roots in disjoint
+    balls (certified, in ascending order); a rational point between two
+    consecutive balls, and one beyond each end, is an exact sample of every
+    sign region, where the signs are read exactly.
     """
-    t = place.parameter
-    ends = {sp.Integer(0)}
-    for value in place.ab:
-        for part in sp.fraction(sp.together(value)):
-            if part.has(t):
-                for (lo, hi), _ in sp.Poly(part, t).intervals():
-                    ends.update((sp.Rational(lo), sp.Rational(hi)))
-    ordered = sorted(ends)
-    samples = [ordered[0] - 1, ordered[-1] + 1] + [(x + y) / 2 for x, y in zip(ordered, ordered[1:])]
-    return any(all(v.xreplace({t: x}).is_positive for v in place.ab) for x in samples
-               if all(sp.fraction(sp.together(v))[1].xreplace({t: x}) != 0 for v in place.ab))
+    parts = [univariate(x) for pair in place.fractions for x in pair]
+    critical = flint.fmpq_poly([1])
+    for part in parts:
+        critical *= part
+    balls = sorted((root.real for root, _ in critical.numer().complex_roots() if root.imag == 0),
+                   key=lambda x: _exact(x.lower()))
+    ends = [(_exact(x.lower()), _exact(x.upper())) for x in balls]
+    samples = [flint.fmpq(0)] if not ends else [ends[0][0] - 1, ends[-1][1] + 1]
+    samples += [(high + low) / 2 for (_, high), (low, _) in zip(ends, ends[1:])]
+    na, da, nb, db = parts
+    return any(na(x) * da(x) > 0 and nb(x) * db(x) > 0 for x in samples)
+
+
+def _exact(x: flint.arb) -> flint.fmpq:
+    """An exact ``arb`` (a dyadic number, as its bounds are) as an ``fmpq``."""
+    mantissa, exponent = x.man_exp()
+    return flint.fmpq(mantissa) * flint.fmpq(2) ** int(exponent)
 
 
 def _points_over(a0: sp.Rational, common: Poly, rows: list[list[Poly]], rank: int,
