@@ -11,9 +11,15 @@ time is steadier than wall time, and the ratio is the figure of merit.
     python benchmarks/derive_speed.py --repeat 3 --search-only        # only search --weight 7 and 8
     python benchmarks/derive_speed.py --repeat 3 --nonintegrability   # the Morales-Ramis target
     python benchmarks/derive_speed.py --repeat 5 --painleve           # painleve alone (with the baseline)
+    python benchmarks/derive_speed.py --repeat 3 --search-only --compare /tmp/old   # also each case on the
+                                                                      # kovrod tree in /tmp/old, interleaved
+
+The load average and the machine are printed with the figures (quote them with the ratios).
 
 Targets (issue 13): the default run <= 3x the baseline; ``search --weight 7``
 <= 15 s and ``--weight 8`` <= 60 s over the whole plane; ``painleve`` <= 5 s.
+Targets (issue 28): ``search --a 1/2 --b 1 --weight 9`` <= 2x the baseline; ``--weight 8`` over the plane
+<= 15 s CPU.
 Targets (issue 17): ``nonintegrability`` at a rational point <= 10 s, the symbolic
 exceptional set <= 120 s; the anchor ``obstruction(a, b)`` (what ``classify``
 calls) is timed directly in its own interpreter.
@@ -24,6 +30,7 @@ from __future__ import annotations
 import argparse
 import csv
 import os
+import platform
 import resource
 import statistics
 import subprocess
@@ -48,6 +55,7 @@ CASES = {
 HEAVY = {
     "search --weight 7 (plane)": derive("search", "--weight", "7"),
     "search --weight 8 (plane)": derive("search", "--weight", "8"),
+    "search --weight 9 (1/2, 1)": derive("search", "--a", "1/2", "--b", "1", "--weight", "9"),
     "painleve (plane)": derive("painleve"),
 }
 PAINLEVE = "painleve (plane)"
@@ -67,10 +75,11 @@ NONINTEGRABILITY = {
 ENV = {name: value for name, value in os.environ.items() if name != "PYTHONDONTWRITEBYTECODE"}
 
 
-def cpu(command: list[str]) -> float:
-    """CPU seconds (user + system) of one run of ``command`` in a child process."""
+def cpu(command: list[str], tree: str | None = None) -> float:
+    """CPU seconds (user + system) of one run of ``command`` in a child process (kovrod from ``tree`` if given)."""
+    env = ENV if tree is None else {**ENV, "PYTHONPATH": tree}
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
-    subprocess.run(command, check=False, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=ENV)
+    subprocess.run(command, check=False, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     return (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
 
@@ -82,6 +91,7 @@ def main() -> None:
     parser.add_argument("--painleve", action="store_true", help="time only painleve over the plane (and the baseline)")
     parser.add_argument("--nonintegrability", action="store_true", help="also time the nonintegrability target")
     parser.add_argument("--search-only", action="store_true", help="time only search --weight 7 and 8 (plane)")
+    parser.add_argument("--compare", metavar="DIR", help="also run each case with kovrod from the tree DIR")
     parser.add_argument("--out", default=str(Path(__file__).parent / "results" / "derive_speed.csv"))
     args = parser.parse_args()
     commands = {BASELINE[0]: BASELINE[1], **CASES, **(HEAVY if args.search else {}),
@@ -90,21 +100,28 @@ def main() -> None:
         commands = {BASELINE[0]: BASELINE[1], **{name: command for name, command in HEAVY.items()
                                                  if (args.painleve and name == PAINLEVE)
                                                  or (args.search_only and name.startswith("search"))}}
-    times: dict[str, list[float]] = {name: [] for name in commands}
-    for command in commands.values():  # the warm-up: bytecode written, not timed
-        cpu(command)
+    runs = {name: (command, None) for name, command in commands.items()}
+    if args.compare:
+        runs.update({f"{name} [{args.compare}]": (command, args.compare) for name, command in commands.items()
+                     if name != BASELINE[0]})
+    print(f"{platform.machine()} {platform.processor() or platform.platform()}, {os.cpu_count()} cores, "
+          f"load average {os.getloadavg()[0]:.2f} at the start", flush=True)
+    times: dict[str, list[float]] = {name: [] for name in runs}
+    for command, tree in runs.values():  # the warm-up: bytecode written, not timed
+        cpu(command, tree)
     for _ in range(args.repeat):
-        for name, command in commands.items():
+        for name, (command, tree) in runs.items():
             if name != BASELINE[0]:  # the baseline is measured beside every case, not once per round
                 times[BASELINE[0]].append(cpu(BASELINE[1]))
-            times[name].append(cpu(command))
+            times[name].append(cpu(command, tree))
     base = statistics.median(times[BASELINE[0]])
     rows = []
     for name, values in times.items():
         median = statistics.median(values)
         rows.append({"case": name, "cpu_median_s": f"{median:.3f}", "cpu_min_s": f"{min(values):.3f}",
                      "ratio_to_import_sympy": f"{median / base:.2f}"})
-        print(f"{name:32} CPU median {median:7.3f} s   min {min(values):7.3f} s   ratio {median / base:6.2f}")
+        print(f"{name:40} CPU median {median:7.3f} s   min {min(values):7.3f} s   ratio {median / base:6.2f}")
+    print(f"load average {os.getloadavg()[0]:.2f} at the end")
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     with out.open("w", newline="") as stream:

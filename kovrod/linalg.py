@@ -144,26 +144,26 @@ def bivariate_det(matrix: list[list[Poly]], bounds: tuple[int, int]) -> Poly:
         by_b.setdefault(j, []).append((i, flint.fmpz_mat(block)))
     zero = flint.fmpz_mat(n, n)
     nodes, b_nodes = ([1 + k for k in range(bound + 1)] for bound in bounds)
-    dets = []
+    dets = []  # dets[l][k]: the determinant at (a, b) = (nodes[k], b_nodes[l])
     for node in nodes:
         in_b = {j: sum((c * node**i for i, c in blocks), zero) for j, blocks in by_b.items()}
-        values = [sum((c * b0**j for j, c in in_b.items()), zero).det() for b0 in b_nodes]
-        dets.append(newton(b_nodes, values))
-    terms = {}
-    for k in range(max(d.degree() for d in dets) + 1):
-        for i, c in enumerate(newton(nodes, [d[k] for d in dets]).coeffs()):
-            if c:
-                terms[(i, k)] = c / scale
+        dets.append([sum((c * b0**j for j, c in in_b.items()), zero).det() for b0 in b_nodes])
+    in_b_coefficients = interpolate(b_nodes, flint.fmpq_mat(dets).transpose())  # [j, k]: of b^j at a = nodes[k]
+    coefficients = interpolate(nodes, in_b_coefficients.transpose())  # [i, j]: of a^i b^j
+    terms = {(i, j): coefficients[i, j] / scale for i in range(coefficients.nrows())
+             for j in range(coefficients.ncols()) if coefficients[i, j]}
     return matrix[0][0].context().from_dict(terms)
 
 
-def newton(nodes: Sequence[int], values: Sequence[flint.fmpq]) -> flint.fmpq_poly:
-    """The dense univariate polynomial through ``(nodes, values)``, exactly (divided differences)."""
-    coefficients = [flint.fmpq(v) for v in values]
-    for level in range(1, len(nodes)):
-        for i in range(len(nodes) - 1, level - 1, -1):
-            coefficients[i] = (coefficients[i] - coefficients[i - 1]) / (nodes[i] - nodes[i - level])
-    result = flint.fmpq_poly([])
-    for i in range(len(nodes) - 1, -1, -1):
-        result = result * flint.fmpq_poly([-nodes[i], 1]) + coefficients[i]
-    return result
+def interpolate(nodes: Sequence[int], values: flint.fmpq_mat) -> flint.fmpq_mat:
+    """The coefficients of the polynomials of degree ``< len(nodes)`` through ``(nodes, column)``, one
+    column of ``values`` (rows: the nodes) each, exactly: the Vandermonde system solved on flint at once
+    (row ``i`` of the result: the coefficients of ``x^i``).
+
+    >>> interpolate([1, 2, 3], flint.fmpq_mat([[2], [5], [10]]))  # x^2 + 1
+    [1]
+    [0]
+    [1]
+    """
+    vandermonde = flint.fmpq_mat([[flint.fmpq(x) ** i for i in range(len(nodes))] for x in nodes])
+    return vandermonde.solve(values)
