@@ -52,3 +52,47 @@ def fresh_python():
         assert result.returncode == 0, result.stderr
         return result.stdout
     return run
+
+
+@pytest.fixture(scope="session")
+def derived():
+    """Run ``python -m kovrod.derive *argv`` in this process, once per argument list per session, and return
+    ``(status, standard output, standard error)``.
+
+    Each target's report is computed once per query and rendered in every format asked for (the command
+    imports the target's module and calls its ``report``; here that call is memoised for the session),
+    and the targets share the module caches with the tests that call the same functions directly.  The
+    command itself, in a fresh interpreter, is tested by test_cli and test_reference (byte for byte).
+    """
+    import contextlib
+    import importlib
+    import io
+    import types
+
+    import kovrod.derive as command
+
+    reports = {}
+
+    def memoised(name):
+        module = importlib.import_module(name)
+
+        def report(query):
+            if (name, query) not in reports:
+                reports[name, query] = module.report(query)
+            return reports[name, query]
+        return types.SimpleNamespace(report=report)
+
+    done = {}
+
+    def derive(*argv):
+        if argv not in done:
+            out, err = io.StringIO(), io.StringIO()
+            command.importlib = types.SimpleNamespace(import_module=memoised)
+            try:
+                with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+                    status = command.run(list(argv))
+            finally:
+                command.importlib = importlib
+            done[argv] = (status, out.getvalue(), err.getvalue())
+        return done[argv]
+    return derive

@@ -61,8 +61,6 @@ def test_render_dispatch_and_unknown_format():
 # ---------------------------------------------------------------- every target's JSON against the shipped schema
 
 import re
-import subprocess
-import sys
 
 import jsonschema
 
@@ -76,16 +74,15 @@ EXPLICIT = [name for name, (_, default) in TARGETS.items() if not default]
 DECIMAL = re.compile(r"-?\d+\.\d+(e[-+]?\d+)?|-?\d+e[-+]?\d+")
 
 
-def derive_json(*targets):
-    result = subprocess.run([sys.executable, "-m", "kovrod.derive", *targets, "--format", "json"],
-                            capture_output=True, text=True, timeout=600)
-    assert result.returncode in (0, 1), result.stderr
-    return json.loads(result.stdout)
+def derive_json(derived, *targets):
+    status, out, err = derived(*targets, "--format", "json")
+    assert status in (0, 1), err
+    return json.loads(out)
 
 
 @pytest.fixture(scope="module")
-def default_run():
-    return derive_json()
+def default_run(derived):
+    return derive_json(derived)
 
 
 def _validate(document):
@@ -144,8 +141,8 @@ def test_the_schema_rejects_what_the_rules_exclude(default_run):
 
 @pytest.mark.slow
 @pytest.mark.parametrize("target", EXPLICIT)
-def test_explicit_targets_validate(target):
-    _validate(derive_json(target, *(["--a", "1/2", "--b", "1"] if target in ("chaos", "numeric") else [])))
+def test_explicit_targets_validate(target, derived):
+    _validate(derive_json(derived, target, *(["--a", "1/2", "--b", "1"] if target in ("chaos", "numeric") else [])))
 
 
 # ---------------------------------------------------------------- the text a reader gets
@@ -154,10 +151,10 @@ REPR = re.compile(r"\bNone\b|\bTrue\b|\bFalse\b|Matrix\(|Eq\(|\{'|\[\[|object at
 WORKING_NOTES = re.compile(r"not read|search tool|the notes|\(notes\)")
 
 
-def derive_text(*args):
-    result = subprocess.run([sys.executable, "-m", "kovrod.derive", *args], capture_output=True, text=True, timeout=600)
-    assert result.returncode in (0, 1), result.stderr
-    return result.stdout
+def derive_text(derived, *args):
+    status, out, err = derived(*args)
+    assert status in (0, 1), err
+    return out
 
 
 def _readable(text):
@@ -165,8 +162,8 @@ def _readable(text):
     assert not WORKING_NOTES.search(text), WORKING_NOTES.search(text).group()
 
 
-def test_default_text_has_no_reprs_no_working_notes_and_a_summary_by_role():
-    text = derive_text()
+def test_default_text_has_no_reprs_no_working_notes_and_a_summary_by_role(derived):
+    text = derive_text(derived)
     _readable(text)
     assert "== static: the static Kirchhoff rod (a, b symbolic) ==" in text
     last = text.strip().splitlines()[-1]
@@ -184,9 +181,9 @@ def test_the_readability_checks_catch_reprs():
             _readable(bad)
 
 
-def test_witnesses_lie_in_the_physical_domain():
+def test_witnesses_lie_in_the_physical_domain(derived):
     """(4.2) is refuted at a point of the unit circle; the (5-loc) comparison at a wave speed with c^2 < 1."""
-    document = derive_json("audit", "waves")
+    document = derive_json(derived, "audit", "waves")
     checks = {c["claim"]: c for c in document["audit"]["checks"] + document["waves"]["checks"]}
     twist = checks["printed (4.2) = derived"]["witness"]
     assert sp.Rational(twist["sine"]) ** 2 + sp.Rational(twist["cosine"]) ** 2 == 1
@@ -197,11 +194,11 @@ def test_witnesses_lie_in_the_physical_domain():
 
 @pytest.mark.slow
 @pytest.mark.parametrize("target", EXPLICIT)
-def test_explicit_targets_read_without_reprs(target):
+def test_explicit_targets_read_without_reprs(target, derived):
     # nonintegrability at a point: its symbolic run (the exceptional set, ~30 s) is validated as JSON above.
     point = {"chaos": ["--a", "1/2", "--b", "1"], "numeric": ["--a", "1/2", "--b", "1"],
              "nonintegrability": ["--a", "1/3", "--b", "1"]}
-    _readable(derive_text(target, *point.get(target, [])))
+    _readable(derive_text(derived, target, *point.get(target, [])))
 
 
 def test_a_report_prints_as_the_command_does():

@@ -1,8 +1,6 @@
 """Tests of kovrod.search: the polynomial first-integral search and its conditions on (a, b)."""
 
 import json
-import subprocess
-import sys
 
 import pytest
 import sympy as sp
@@ -164,15 +162,10 @@ def test_report_rejects_bad_weight():
         report(Query(a="1/2", b=1, weight=10))
 
 
-def _cli(*args):
-    return subprocess.run([sys.executable, "-m", "kovrod.derive", *args], capture_output=True, text=True,
-                          timeout=300)
-
-
-def test_cli_search_json_at_the_kovalevskaya_point():
-    result = _cli("search", "--a", "1/2", "--b", "1", "--weight", "4", "--format", "json")
-    assert result.returncode == 0, result.stderr
-    data = json.loads(result.stdout)["search"]
+def test_cli_search_json_at_the_kovalevskaya_point(derived):
+    status, out, err = derived("search", "--a", "1/2", "--b", "1", "--weight", "4", "--format", "json")
+    assert status == 0, err
+    data = json.loads(out)["search"]
     assert data["weight"] == 4
     assert [entry["weight"] for entry in data["integrals"]] == [4]
     polynomial = sp.parse_expr(data["integrals"][0]["polynomial"], {str(x): x for x in STATE})
@@ -180,11 +173,11 @@ def test_cli_search_json_at_the_kovalevskaya_point():
     assert all(c["status"] == "proved" for c in data["checks"])
 
 
-def test_cli_search_latex_and_bad_weight():
-    result = _cli("search", "--a", "1/4", "--b", "1", "--weight", "3", "--format", "latex")
-    assert result.returncode == 0 and r"\section{search" in result.stdout
-    bad = _cli("search", "--weight", "0")
-    assert bad.returncode == 2 and bad.stderr.count("\n") == 1 and "--weight" in bad.stderr
+def test_cli_search_latex_and_bad_weight(derived):
+    status, out, _ = derived("search", "--a", "1/4", "--b", "1", "--weight", "3", "--format", "latex")
+    assert status == 0 and r"\section{search" in out
+    status, out, err = derived("search", "--weight", "0")
+    assert status == 2 and out == "" and err.count("\n") == 1 and "--weight" in err
 
 
 def test_user_expressions_are_adopted():
