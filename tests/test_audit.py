@@ -1,8 +1,6 @@
 """The paper audit: rows of the core modules pinned by hand derivations; the audit's own mechanics."""
 
 import json
-import subprocess
-import sys
 
 import pytest
 import sympy as sp
@@ -70,11 +68,10 @@ def test_compare_statuses():
     assert quiet.status == "differs" and quiet.difference == "" and quiet.check.status == "refuted"
 
 
-def test_audit_target_json():
-    result = subprocess.run([sys.executable, "-m", "kovrod.derive", "audit", "--format", "json"],
-                            capture_output=True, text=True, timeout=300)
-    assert result.returncode == 0, result.stderr
-    table = json.loads(result.stdout)["audit"]["rows"]
+def test_audit_target_json(derived):
+    status, out, err = derived("audit", "--format", "json")
+    assert status == 0, err
+    table = json.loads(out)["audit"]["rows"]
     assert {r["number"] for r in table} == set(CLAIMS)
     (e,) = [r for r in table if r["number"] == "4.1e" and r["via"] == "projected balance laws"]
     assert e["status"] == "differs" and e["printed"] == CLAIMS["4.1e"].printed

@@ -1,8 +1,6 @@
 """The catalogue: each conversion pinned with its hand derivation; restrictions verified."""
 
 import json
-import subprocess
-import sys
 
 import pytest
 import sympy as sp
@@ -163,9 +161,9 @@ def test_moments_on_relation():
     assert body_moments(CASES["Goryachev II"], sp.Rational(1, 3)) == (sp.Rational(32, 57), 1, sp.Rational(1, 3))
 
 
-def test_cli_json():
-    out = subprocess.run([sys.executable, "-m", "kovrod.derive", "cases", "--format", "json"],
-                         capture_output=True, text=True, check=True).stdout
+def test_cli_json(derived):
+    status, out, err = derived("cases", "--format", "json")
+    assert status == 0, err
     cases = {row["name"]: row for row in json.loads(out)["cases"]["cases"]}
     assert cases["Steklov-Bobylev"]["curves"] == ["-2*a + b", "b - 2"]
     assert cases["Kovalevskaya"]["agrees"] is True

@@ -1,8 +1,6 @@
 """kovrod.classify: the verdict rule, its evidence, and the classify target."""
 
 import json
-import subprocess
-import sys
 
 import pytest
 import sympy as sp
@@ -140,15 +138,10 @@ def test_bad_options_are_input_errors():
 # ---------------------------------------------------------------- the command
 
 
-def derive(*args):
-    return subprocess.run([sys.executable, "-m", "kovrod.derive", "classify", *args], capture_output=True,
-                          text=True, timeout=300)
-
-
-def test_cli_json_verdict_and_evidence():
-    result = derive("--a", "1/4", "--b", "1", "--format", "json")
-    assert result.returncode == 0, result.stderr
-    classify_ = json.loads(result.stdout)["classify"]
+def test_cli_json_verdict_and_evidence(derived):
+    status, out, err = derived("classify", "--a", "1/4", "--b", "1", "--format", "json")
+    assert status == 0, err
+    classify_ = json.loads(out)["classify"]
     assert classify_["verdict"] == "integrable on a level"
     # Each check is stored once, under "checks"; the evidence refers to it by its stable id.
     checks = {c["id"]: c for c in classify_["checks"]}
@@ -157,12 +150,12 @@ def test_cli_json_verdict_and_evidence():
     assert classify_["parameters"] == {"a": "1/4", "b": "1"}
 
 
-def test_cli_text_and_bad_budget():
-    result = derive("--a", "3/10", "--b", "3/5")
-    assert result.returncode == 0, result.stderr
-    assert "-- Verdict: non-integrable" in result.stdout
-    bad = derive("--a", "1/2", "--b", "1", "--budget", "-2")
-    assert bad.returncode == 2 and bad.stdout == "" and "budget" in bad.stderr
+def test_cli_text_and_bad_budget(derived):
+    status, out, err = derived("classify", "--a", "3/10", "--b", "3/5")
+    assert status == 0, err
+    assert "-- Verdict: non-integrable" in out
+    status, out, err = derived("classify", "--a", "1/2", "--b", "1", "--budget", "-2")
+    assert status == 2 and out == "" and "budget" in err
 
 
 def test_a_line_lists_the_known_pieces_it_meets():

@@ -3,8 +3,6 @@
 from __future__ import annotations
 
 import json
-import subprocess
-import sys
 
 import pytest
 
@@ -71,25 +69,20 @@ def test_integration_failure_is_one_sentence(monkeypatch):
     assert error.value.reached == 0.6
 
 
-def _derive(*args):
-    return subprocess.run([sys.executable, "-m", "kovrod.derive", "numeric", *args], capture_output=True, text=True,
-                          timeout=300)
-
-
-def test_cli_json():
+def test_cli_json(derived):
     """python -m kovrod.derive numeric --a 1/3 --b 1 --format json: exit 0 (all decided), the documented keys."""
-    done = _derive("--a", "1/3", "--b", "1", "--format", "json")
-    assert done.returncode == 0, done.stderr
-    payload = json.loads(done.stdout)["numeric"]
+    status, out, err = derived("numeric", "--a", "1/3", "--b", "1", "--format", "json")
+    assert status == 0, err
+    payload = json.loads(out)["numeric"]
     assert {"start", "s_end", "symbolic", "double", "digits30", "drift", "agreement", "agreement_bound"} <= set(payload)
     assert set(payload["double"]) == {"final", "steps", "local_error"}
     assert payload["symbolic"]["C4"] == "refuted"
 
 
 @pytest.mark.slow
-def test_cli_refuses_a_stiff_rod():
+def test_cli_refuses_a_stiff_rod(derived):
     """(a, b) = (1000, 1/1000) is too stiff for the orbit within the time budget (or the step limit): one line
     on stderr, exit 3 (a numerical failure: the input is valid), no traceback."""
-    done = _derive("--a", "1000", "--b", "1/1000")
-    assert done.returncode == 3 and "numerical failure in target numeric" in done.stderr
-    assert "could not be integrated" in done.stderr and len(done.stderr.strip().splitlines()) == 1
+    status, _, err = derived("numeric", "--a", "1000", "--b", "1/1000")
+    assert status == 3 and "numerical failure in target numeric" in err
+    assert "could not be integrated" in err and len(err.strip().splitlines()) == 1

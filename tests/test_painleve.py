@@ -133,11 +133,10 @@ def test_integer_places_and_the_paper_list():
     assert verdicts["Goryachev-Chaplygin"] is False and verdicts["Goryachev II"] is False
 
 
-def test_cli_painleve_json_at_the_kovalevskaya_point():
-    result = subprocess.run([sys.executable, "-m", "kovrod.derive", "painleve", "--a", "1/2", "--b", "1",
-                             "--format", "json"], capture_output=True, text=True, timeout=300)
-    assert result.returncode == 0, result.stderr
-    data = json.loads(result.stdout)["painleve"]
+def test_cli_painleve_json_at_the_kovalevskaya_point(derived):
+    status, out, err = derived("painleve", "--a", "1/2", "--b", "1", "--format", "json")
+    assert status == 0, err
+    data = json.loads(out)["painleve"]
     assert data["all_integer"] is True
     assert "differ from those at generic points" in data["warning"]
     assert all(c["status"] == "proved" for c in data["checks"])

@@ -281,21 +281,13 @@ def test_audit_rows():
     assert all(r.check.consistent for r in rows.values())
 
 
-def _cli(*args):
-    import json
-    import subprocess
-    import sys
-
-    result = subprocess.run([sys.executable, "-m", "kovrod.derive", "twistless", *args],
-                            capture_output=True, text=True, timeout=120)
-    data = json.loads(result.stdout)["twistless"] if "--format" in args and result.returncode != 2 else None
-    return result, data
-
-
-def test_cli_json_on_branch():
+def test_cli_json_on_branch(derived):
     """At (1/2, 1) only the binormal branch applies (b - 2a = 0, b - 2 = -1); lam = T/a - tau^2 = 2T - tau^2."""
-    result, data = _cli("--a", "1/2", "--b", "1", "--format", "json")
-    assert result.returncode == 0
+    import json
+
+    status, out, _ = derived("twistless", "--a", "1/2", "--b", "1", "--format", "json")
+    data = json.loads(out)["twistless"]
+    assert status == 0
     assert data["on_branch"] == ["binormal"]
     block = data["binormal"]
     for key in ("phi", "condition", "duffing", "homoclinic", "constants", "checks"):
@@ -307,16 +299,18 @@ def test_cli_json_on_branch():
     assert data["normal"]["applies"] is False and data["normal"]["condition_here"] == "-1"
 
 
-def test_cli_off_branch_and_bad_input():
+def test_cli_off_branch_and_bad_input(derived):
     """(1/2, 1/2) is on no branch: b - 2a = -1/2, b - 2 = -3/2; the lift is refuted on both (a decided verdict: exit 0)."""
-    result, data = _cli("--a", "1/2", "--b", "1/2", "--format", "json")
-    assert result.returncode == 0 and data["on_branch"] == []
+    import json
+
+    status, out, _ = derived("twistless", "--a", "1/2", "--b", "1/2", "--format", "json")
+    data = json.loads(out)["twistless"]
+    assert status == 0 and data["on_branch"] == []
     listed = {c["id"]: c for c in data["checks"]}  # the branch refers to its checks by id
     assert [listed[i]["status"] for i in data["binormal"]["checks"]] == ["proved", "refuted"]
-    text = _cli("--a", "1/2", "--b", "1/2")[0].stdout
-    assert "lies on no twistless branch" in text
-    bad = _cli("--a", "0")[0]
-    assert bad.returncode == 2 and bad.stderr.count("\n") == 1
+    assert "lies on no twistless branch" in derived("twistless", "--a", "1/2", "--b", "1/2")[1]
+    status, out, err = derived("twistless", "--a", "0")
+    assert status == 2 and out == "" and err.count("\n") == 1
 
 
 # ---------------------------------------------------------------- property: verdict <-> condition

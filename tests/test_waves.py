@@ -1,8 +1,6 @@
 """Kovalevskaya waves: the travelling-wave reduction of the dynamic rod (paper's section 5)."""
 
 import json
-import subprocess
-import sys
 
 import mpmath
 import pytest
@@ -213,15 +211,10 @@ def test_witness_control_at_a_equal_one_moves_b():
     assert observation["on_within_bound"] and off.status == "refuted" and off.witness["b"] == "21/10"
 
 
-def derive(*args):
-    return subprocess.run([sys.executable, "-m", "kovrod.derive", "waves", *args], capture_output=True, text=True,
-                          timeout=300)
-
-
-def test_cli_json_and_refusal():
-    result = derive("--a", "1/2", "--b", "9/8", "--c", "1/2", "--format", "json")
-    assert result.returncode == 0, result.stderr
-    waves = json.loads(result.stdout)["waves"]
+def test_cli_json_and_refusal(derived):
+    status, out, err = derived("waves", "--a", "1/2", "--b", "9/8", "--c", "1/2", "--format", "json")
+    assert status == 0, err
+    waves = json.loads(out)["waves"]
     names = {x.name: x for x in (a, b, c)}
     assert [parse_expr(x, local_dict=names) for x in waves["effective_stiffness"]] == [R(3, 4), R(3, 8), R(3, 4)]
     assert [(e["name"], parse_expr(e["condition"])) for e in waves["conditions"]] == [("binormal", 0), ("normal", R(-3, 4))]
@@ -230,9 +223,9 @@ def test_cli_json_and_refusal():
     # Refuted: the printed curve 2b = a + 2c^2(a + 1) (see the audit) and the off-curve control wave.
     assert "undecided" not in statuses and statuses.count("refuted") == 2
     assert waves["witness"]["on_within_bound"] and waves["witness"]["off_beyond_bound"]
-    refused = derive("--c", "1")
-    assert refused.returncode == 2 and refused.stdout == ""
-    assert len(refused.stderr.strip().splitlines()) == 1 and "c^2 != 1" in refused.stderr
+    status, out, err = derived("waves", "--c", "1")
+    assert status == 2 and out == ""
+    assert len(err.strip().splitlines()) == 1 and "c^2 != 1" in err
 
 
 def test_derivations_are_shared_between_call_forms():
