@@ -7,11 +7,12 @@ coefficients of ``x(s0 + t) = sum_m x[m] t^m`` then follow order by order:
 
     x[m+1] = (c [m = 0] + L x[m] + W u[m]) / (m + 1),   u_k[m] = sum_r v_i[r] v_j[m - r].
 
-One recurrence (:func:`taylor_coefficients`) serves numpy float64 arrays of shape
-``(terms, batch)`` (many trajectories, or per-trajectory parameters, at once) and
-fixed-point numbers for arbitrary precision: Python integers ``v * 2**bits`` in object
-arrays, a product shifted back once after each Cauchy sum (:class:`Arithmetic`), which is
-far cheaper than ``mpf`` arithmetic.  The order follows from the tolerance and the step from
+The recurrence runs on numpy float64 arrays of shape ``(terms, batch)`` (many trajectories, or
+per-trajectory parameters, at once: :func:`taylor_coefficients`) and, for arbitrary precision, on
+fixed-point numbers: Python integers ``v * 2**bits`` in plain lists, one series per term, a product
+shifted back once after each Cauchy sum (:func:`fixed_coefficients`), which is far cheaper than
+``mpf`` arithmetic (and than numpy object arrays, whose einsum costs about 0.6 us a product).
+The order follows from the tolerance and the step from
 the last two coefficients (Jorba & Zou 2005): ``p = ceil(-ln(tol)/2) + 1``,
 ``h = rho exp(-0.7/(p-1)) / e^2`` with ``rho = min_m (max(1, |x|) / |x[m]|)^(1/m)`` over
 ``m = p-1, p``; the local error estimate is ``max(|x[p-1]| h^(p-1), |x[p]| h^p)``.
@@ -29,6 +30,7 @@ import math
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass
+from operator import itemgetter, mul
 from functools import cache
 from typing import Any
 
@@ -181,16 +183,68 @@ def mp_number(value: sp.Expr) -> mpmath.mpf:
     return mpmath.mpf(sp.N(value, mpmath.mp.dps + 10))
 
 
-def fixed_numbers(program: Program, bits: int) -> Numbers:
-    """Fixed-point coefficients: Python integers ``round(coef * 2**bits)`` in object arrays (parameters fixed)."""
+@dataclass(frozen=True)
+class FixedNumbers:
+    """The coefficients of a :class:`Program` in fixed point (integers ``round(coef * 2**bits)``), sparse.
 
-    def fixed(values: Sequence[sp.Expr], shape: tuple[int, int]) -> np.ndarray:
-        out = np.empty(shape, dtype=object)
-        out.ravel()[:] = [fixed_point(v, bits) for v in values]
-        return out
+    ``rows[i]`` lists the ``(term, coefficient)`` pairs of ``x_i'`` that are not zero (terms index the
+    extended vector: state, then product nodes); ``nodes`` are the program's products, each after its
+    operands.
+    """
 
-    return Numbers(fixed(program.constant, (program.n, 1)), fixed(_rows(program), (program.n, program.terms)),
-                   _gathers(program), program.n)
+    constant: tuple[int, ...]
+    rows: tuple[tuple[tuple[int, int], ...], ...]
+    nodes: tuple[tuple[int, int], ...]
+
+    def scaled(self, factor: int, bits: int) -> "FixedNumbers":
+        """Every coefficient times the fixed-point number ``factor`` (shifted back by ``bits``)."""
+        return FixedNumbers(tuple((c * factor) >> bits for c in self.constant),
+                            tuple(tuple((j, (c * factor) >> bits) for j, c in row) for row in self.rows), self.nodes)
+
+
+def fixed_numbers(program: Program, bits: int) -> FixedNumbers:
+    """Fixed-point coefficients ``floor(coef * 2**bits)`` of ``program`` (parameters fixed).
+
+    >>> x, y = sp.symbols("x y")
+    >>> fixed_numbers(compile_system(System((x, y), (-y, x * y + 1))), 4).rows
+    (((1, -16),), ((2, 16),))
+    """
+    rows = [[(j, fixed_point(c, bits)) for j, c in enumerate(linear + weights)]
+            for linear, weights in zip(program.linear, program.weights)]
+    return FixedNumbers(tuple(fixed_point(c, bits) for c in program.constant),
+                        tuple(tuple((j, c) for j, c in row if c) for row in rows), program.nodes)
+
+
+def fixed_coefficients(numbers: FixedNumbers, state: Sequence[int], order: int, bits: int) -> list[list[int]]:
+    """Taylor series in fixed point: ``series[term][m]`` for ``m = 0..order`` at the state (integers ``v * 2**bits``).
+
+    The same recurrence as :func:`taylor_coefficients`, on Python integers in lists: a product of two
+    numbers is shifted back once, after the sums (exact integer sums, so the order of summation does
+    not matter), and the division by ``m`` is a floor division.  The product nodes stop at order
+    ``order - 1`` (the last order's products enter no coefficient).
+
+    >>> x = sp.Symbol("x")  # x' = x^2, x(0) = 1: x = 1/(1 - t), x^2 = 1/(1 - t)^2 = sum (m + 1) t^m
+    >>> fixed_coefficients(fixed_numbers(compile_system(System((x,), (x**2,))), 8), [256], 3, 8)
+    [[256, 256, 256, 256], [256, 512, 768]]
+    """
+    n = len(numbers.rows)
+    series = [[v] for v in state] + [[] for _ in numbers.nodes]
+    states = series[:n]
+    products = [(series[n + k], series[i], series[j]) for k, (i, j) in enumerate(numbers.nodes)]
+    # x_i[m] from the entries m - 1 of the terms it reads
+    rows = [(states[i], numbers.constant[i], tuple(c for _, c in row), [series[j] for j, _ in row])
+            for i, row in enumerate(numbers.rows)]
+    for m in range(order + 1):
+        if m:
+            previous = itemgetter(m - 1)
+            for target, constant, coefficients, terms in rows:
+                rate = sum(map(mul, coefficients, map(previous, terms))) >> bits
+                target.append((rate + constant if m == 1 else rate) // m)
+        if m == order:
+            break
+        for target, left, right in products:  # each node after its operands: both hold orders 0..m
+            target.append(sum(map(mul, left, reversed(right))) >> bits)
+    return series
 
 
 def fixed_point(value: sp.Expr, bits: int) -> int:
@@ -204,27 +258,6 @@ def fixed_point(value: sp.Expr, bits: int) -> int:
         return (int(value.p) << bits) // int(value.q)
     with mpmath.workprec(bits + 32):
         return to_fixed(mp_number(value)._mpf_, bits)
-
-
-@dataclass(frozen=True)
-class Arithmetic:
-    """How the recurrence multiplies and divides: float64 (``shift = 0``) or fixed point.
-
-    In fixed point a number ``v`` is the integer ``round(v * 2**shift)``; a product of two
-    is shifted back once, after the sums of the Cauchy product.
-    """
-
-    dtype: Any = float
-    shift: int = 0
-
-    def product(self, values: np.ndarray) -> np.ndarray:
-        return values >> self.shift if self.shift else values
-
-    def divide(self, values: np.ndarray, m: int) -> np.ndarray:
-        return values // m if self.shift else values / m
-
-
-FLOAT = Arithmetic()
 
 
 def _apply(matrix: np.ndarray, vectors: np.ndarray) -> np.ndarray:
@@ -252,15 +285,14 @@ def _buffer(workspace: dict[str, np.ndarray] | None, name: str, shape: tuple[int
 VIEW_BATCH = 512
 
 
-def taylor_coefficients(numbers: Numbers, state: np.ndarray, order: int, arithmetic: Arithmetic = FLOAT,
+def taylor_coefficients(numbers: Numbers, state: np.ndarray, order: int,
                         workspace: dict[str, np.ndarray] | None = None) -> np.ndarray:
     """Taylor coefficients ``C[m, term, trajectory]`` for ``m = 0..order`` at ``state`` of shape ``(n, batch)``.
 
-    The same code runs on float64 arrays and on fixed-point integers (:class:`Arithmetic`).
-    With a ``workspace`` dict the arrays are reused between calls (the result is then a view
-    that the next call overwrites).  The product nodes at the last order, ``C[order, n:]``, enter
-    no coefficient and are not computed (NaN, or ``None`` in fixed point): the largest Cauchy sums
-    of all, an eighth of the work at order 15, saved.
+    Float64 (:func:`fixed_coefficients` is the same recurrence in fixed point).  With a ``workspace``
+    dict the arrays are reused between calls (the result is then a view that the next call
+    overwrites).  The product nodes at the last order, ``C[order, n:]``, enter no coefficient and
+    are not computed (NaN): the largest Cauchy sums of all, an eighth of the work at order 15, saved.
 
     >>> import sympy as sp
     >>> from kovrod.system import System
@@ -272,28 +304,26 @@ def taylor_coefficients(numbers: Numbers, state: np.ndarray, order: int, arithme
     n = numbers.n
     terms = numbers.matrix.shape[-1]
     batch = state.shape[1]
-    dtype = arithmetic.dtype
-    coefficients = _buffer(workspace, "coefficients", (order + 1, terms, batch), dtype)
+    coefficients = _buffer(workspace, "coefficients", (order + 1, terms, batch), float)
     coefficients[0, :n] = state
-    coefficients[order, n:] = None if arithmetic.shift else math.nan
-    if arithmetic.shift == 0 and batch >= VIEW_BATCH:
+    coefficients[order, n:] = math.nan
+    if batch >= VIEW_BATCH:
         return _float_coefficients(numbers, coefficients, order, workspace)
     # The operands of each level, gathered once per order: the Cauchy sums then read plain views.
-    operands = [_buffer(workspace, f"operands{i}", (order + 1, len(both), batch), dtype)
+    operands = [_buffer(workspace, f"operands{i}", (order + 1, len(both), batch), float)
                 for i, (_, both) in enumerate(numbers.gathers)]
     for m in range(order + 1):
         if m:
-            rate = arithmetic.product(_apply(numbers.matrix, coefficients[m - 1]))
+            rate = _apply(numbers.matrix, coefficients[m - 1])
             if m == 1:
                 rate = rate + numbers.constant
-            coefficients[m, :n] = arithmetic.divide(rate, m)
+            coefficients[m, :n] = rate / m
         if m == order:
             break
         for (rows, both), gathered in zip(numbers.gathers, operands):
             gathered[m] = coefficients[m, both]
             half = len(both) // 2
-            coefficients[m, rows] = arithmetic.product(
-                np.einsum("rkb,rkb->kb", gathered[: m + 1, :half], gathered[m::-1, half:]))
+            coefficients[m, rows] = np.einsum("rkb,rkb->kb", gathered[: m + 1, :half], gathered[m::-1, half:])
     return coefficients
 
 
@@ -385,18 +415,28 @@ def _paired(nodes: tuple[tuple[int, int, int], ...]) -> tuple[tuple[str, int, sl
     return tuple(out)
 
 
-def horner(coefficients: np.ndarray, n: int, t: Any, arithmetic: Arithmetic = FLOAT) -> np.ndarray:
-    """The state ``sum_m C[m, :n] t^m`` (``t`` a scalar or one value per trajectory)."""
-    if arithmetic.shift == 0:  # float64: the same operations, in place
-        total = coefficients[-1, :n].copy()
-        for m in range(coefficients.shape[0] - 2, -1, -1):
-            total *= t
-            total += coefficients[m, :n]
-        return total
-    total = coefficients[-1, :n]
+def horner(coefficients: np.ndarray, n: int, t: Any) -> np.ndarray:
+    """The state ``sum_m C[m, :n] t^m`` (float64; ``t`` a scalar or one value per trajectory)."""
+    total = coefficients[-1, :n].copy()
     for m in range(coefficients.shape[0] - 2, -1, -1):
-        total = arithmetic.product(total * t) + coefficients[m, :n]
+        total *= t
+        total += coefficients[m, :n]
     return total
+
+
+def fixed_horner(series: Sequence[list[int]], t: int, bits: int) -> list[int]:
+    """The sums ``sum_m s[m] t^m`` of the given series in fixed point (each product shifted back once).
+
+    >>> fixed_horner([[16, 8, 4]], 8, 4)  # 1 + t/2 + t^2/4 at t = 1/2, with 4 bits
+    [21]
+    """
+    out = []
+    for values in series:
+        total = values[-1]
+        for value in values[-2::-1]:
+            total = ((total * t) >> bits) + value
+        out.append(total)
+    return out
 
 
 def order_for(tol: Any) -> int:
@@ -529,9 +569,9 @@ def _refuse_non_finite(bad: np.ndarray, active: np.ndarray, s: np.ndarray) -> No
 _GROWTH = 1.5  # the largest step, relative to the scale of the time variable, taken without rescaling
 
 
-def _log_norm(values: np.ndarray) -> float:
+def _log_norm(values: Sequence[int]) -> float:
     """``ln max |v|`` of fixed-point integers (``-inf`` when all vanish)."""
-    largest = max(abs(int(v)) for v in values)
+    largest = max(map(abs, values))
     return math.log(largest) if largest else -math.inf
 
 
@@ -547,7 +587,6 @@ def integrate_mp(program: Program, x0: Sequence[Any], s_eval: Sequence[Any], tol
     n = program.n
     order = order_for(tol)
     bits = mpmath.mp.prec + 24 + math.ceil(order * math.log2(_GROWTH))
-    arithmetic = Arithmetic(object, bits)
     base = fixed_numbers(program, bits)
     unit = math.log(2) * bits
     prec = mpmath.mp.prec
@@ -560,8 +599,7 @@ def integrate_mp(program: Program, x0: Sequence[Any], s_eval: Sequence[Any], tol
 
     s_end = s_eval[-1]
     sign = 1 if s_end >= 0 else -1
-    state = np.empty((n, 1), dtype=object)
-    state[:, 0] = [fixed(v) for v in x0]
+    state = [fixed(v) for v in x0]
     s = mpmath.mpf(0)
     out = [list(x0) for v in s_eval if sign * v <= 0]
     pointer = len(out)
@@ -571,11 +609,9 @@ def integrate_mp(program: Program, x0: Sequence[Any], s_eval: Sequence[Any], tol
     safety = _SAFETY * math.exp(-0.7 / (order - 1))
     while sign * s < sign * s_end:
         factor = fixed(sign * scale_h)
-        numbers = Numbers(arithmetic.product(base.constant * factor), arithmetic.product(base.matrix * factor),
-                          base.gathers, n)
-        coefficients = taylor_coefficients(numbers, state, order, arithmetic)
+        series = fixed_coefficients(base.scaled(factor, bits), state, order, bits)[:n]
         evaluations += order
-        logs = [_log_norm(coefficients[m, :n, 0]) for m in (0, order - 1, order)]
+        logs = [_log_norm([values[m] for values in series]) for m in (0, order - 1, order)]
         log_scale = max(logs[0], unit)
         radii = [(log_scale - value) / m for m, value in ((order - 1, logs[1]), (order, logs[2])) if value > -math.inf]
         t = math.exp(min(radii)) * safety if radii else math.inf
@@ -594,9 +630,9 @@ def integrate_mp(program: Program, x0: Sequence[Any], s_eval: Sequence[Any], tol
             new_s = s + sign * mpmath.mpf(scale_h) * mpf(t_fixed)
         while pointer < len(s_eval) and sign * s_eval[pointer] <= sign * new_s:
             at = fixed(abs(s_eval[pointer] - s) / scale_h)
-            out.append([mpf(v) for v in horner(coefficients, n, at, arithmetic)[:, 0]])
+            out.append([mpf(v) for v in fixed_horner(series, at, bits)])
             pointer += 1
-        state = horner(coefficients, n, t_fixed, arithmetic)
+        state = fixed_horner(series, t_fixed, bits)
         log_t = math.log(max(t_fixed, 1)) - unit
         local = max(logs[1] + (order - 1) * log_t, logs[2] + order * log_t) - unit
         error += mpmath.exp(local)
@@ -609,4 +645,5 @@ def integrate_mp(program: Program, x0: Sequence[Any], s_eval: Sequence[Any], tol
 
 
 __all__ = ["Budget", "Numbers", "Program", "compile_system", "float_numbers", "horner", "integrate_float",
-           "integrate_mp", "mp_number", "fixed_numbers", "fixed_point", "Arithmetic", "order_for", "taylor_coefficients"]
+           "integrate_mp", "mp_number", "fixed_coefficients", "fixed_horner", "fixed_numbers", "fixed_point", "FixedNumbers",
+           "order_for", "taylor_coefficients"]
