@@ -160,10 +160,8 @@ def interpolate(nodes: Sequence[int], values: flint.fmpq_mat) -> flint.fmpq_mat:
     column of ``values`` (rows: the nodes) each, exactly: the Vandermonde system solved on flint at once
     (row ``i`` of the result: the coefficients of ``x^i``).
 
-    >>> interpolate([1, 2, 3], flint.fmpq_mat([[2], [5], [10]]))  # x^2 + 1
-    [1]
-    [0]
-    [1]
+    >>> tuple(interpolate([1, 2, 3], flint.fmpq_mat([[2], [5], [10]])).entries())  # x^2 + 1
+    (1, 0, 1)
     """
     vandermonde = flint.fmpq_mat([[flint.fmpq(x) ** i for i in range(len(nodes))] for x in nodes])
     return vandermonde.solve(values)

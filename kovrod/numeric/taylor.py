@@ -216,7 +216,8 @@ def fixed_numbers(program: Program, bits: int) -> FixedNumbers:
 
 
 def fixed_coefficients(numbers: FixedNumbers, state: Sequence[int], order: int, bits: int) -> list[list[int]]:
-    """Taylor series in fixed point: ``series[term][m]`` for ``m = 0..order`` at the state (integers ``v * 2**bits``).
+    """Taylor series in fixed point, one list per term (state, then nodes) of its coefficients ``m = 0..order``
+    at the state (integers ``v * 2**bits``).
 
     The same recurrence as :func:`taylor_coefficients`, on Python integers in lists: a product of two
     numbers is shifted back once, after the sums (exact integer sums, so the order of summation does
@@ -224,8 +225,8 @@ def fixed_coefficients(numbers: FixedNumbers, state: Sequence[int], order: int, 
     ``order - 1`` (the last order's products enter no coefficient).
 
     >>> x = sp.Symbol("x")  # x' = x^2, x(0) = 1: x = 1/(1 - t), x^2 = 1/(1 - t)^2 = sum (m + 1) t^m
-    >>> fixed_coefficients(fixed_numbers(compile_system(System((x,), (x**2,))), 8), [256], 3, 8)
-    [[256, 256, 256, 256], [256, 512, 768]]
+    >>> tuple(map(tuple, fixed_coefficients(fixed_numbers(compile_system(System((x,), (x**2,))), 8), [256], 3, 8)))
+    ((256, 256, 256, 256), (256, 512, 768))
     """
     n = len(numbers.rows)
     series = [[v] for v in state] + [[] for _ in numbers.nodes]
@@ -644,6 +645,6 @@ def integrate_mp(program: Program, x0: Sequence[Any], s_eval: Sequence[Any], tol
             "info": {"order": order, "bits": bits}}
 
 
-__all__ = ["Budget", "Numbers", "Program", "compile_system", "float_numbers", "horner", "integrate_float",
-           "integrate_mp", "mp_number", "fixed_coefficients", "fixed_horner", "fixed_numbers", "fixed_point", "FixedNumbers",
+__all__ = ["Budget", "FixedNumbers", "Numbers", "Program", "compile_system", "fixed_coefficients", "fixed_horner",
+           "fixed_numbers", "fixed_point", "float_numbers", "horner", "integrate_float", "integrate_mp", "mp_number",
            "order_for", "taylor_coefficients"]
