@@ -33,7 +33,7 @@ if TYPE_CHECKING:
     from kovrod.checks import Check
     from kovrod.numeric import Solution
     from kovrod.report import Report
-    from kovrod.shape import Rod as Shape
+    from kovrod.shape import RodShape
     from kovrod.system import System
 
 
@@ -137,14 +137,23 @@ class Rod:
     def folded(self) -> Rod:
         """The same rod in the fundamental domain ``0 < a <= 1`` (swap d1 and d2: ``(a, b) -> (1/a, b/a)``).
 
+        With ``b`` symbolic and ``a > 1`` the folded twisting ratio is ``b/a`` in this rod's ``b``, which a
+        ``Rod`` cannot hold (its ``b`` is a free symbol, and reusing the name would rename silently):
+        that case is refused, and :func:`kovrod.params.fold` gives the folded ratios as expressions.
+
         >>> Rod(4, 1).folded()
         Rod(a=1/4, b=1/4)
+        >>> Rod("1/2").folded()
+        Rod(a=1/2, b=b)
         """
         if not self.a.is_Rational:
             raise InputError("folding into 0 < a <= 1 needs a numeric a")
-        if self.b.is_Rational:
+        if self.b.is_Rational or self.a <= 1:
             return Rod(*fold(self.a, self.b), origin=self.origin)
-        return self if self.a <= 1 else Rod(1 / self.a, None)  # b/a with b symbolic is not a plain Rod
+        folded_a, folded_b = fold(self.a, self.b)
+        raise InputError(f"{self!r} folds to a = {folded_a}, b = {folded_b} (this rod's b divided by {self.a}), "
+                         "which is no Rod with a free b: give b a value, or take the expressions from "
+                         f"kovrod.params.fold({self.a}, None)")
 
     # ------------------------------------------------------------ questions
 
@@ -157,8 +166,10 @@ class Rod:
         'k3'
         """
         from kovrod.integrals import conservation_check
+        from kovrod.params import weight as checked_weight
         from kovrod.search import known_integrals
 
+        weight = checked_weight(weight, self.exact_point)
         out = [Integral(name, f, _weight(f), conservation_check(name, f, self.system))
                for name, f in known_integrals(self.a, self.b).items()]
         if not (self.a.is_Rational or self.b.is_Rational):
@@ -174,9 +185,11 @@ class Rod:
         {'L1': 'm.g = 0'}
         """
         from kovrod.integrals import conservation_check
+        from kovrod.params import weight as checked_weight
         from kovrod.search import LEVEL, generators, level_check
 
         place = self.place()
+        weight = checked_weight(weight, self.exact_point)
         whole = generators(place, weight)
         level = generators(place, weight, level=True)
         fresh = [Integral(f"F{i + 1}", f, w, conservation_check(f"F{i + 1}", f, self.system))
@@ -255,6 +268,11 @@ class Rod:
         from kovrod.params import exact
 
         self._numbers()
+        try:
+            s_end = exact(s_end) if isinstance(s_end, str) else s_end
+            float(s_end)
+        except (TypeError, ValueError) as error:
+            raise InputError(f"s_end must be a number of arc length such as 10.0 or '10' ({error})") from None
         if dps is None:
             s_eval = np.linspace(0.0, float(s_end), samples)
         else:
@@ -270,19 +288,25 @@ class Rod:
     def from_section(cls, section: tuple[str, Exact], poisson_ratio: Exact) -> Rod:
         """The rod of a cross-section ``(family, shape)`` of :mod:`kovrod.sections` at a Poisson ratio.
 
-        The ratios are the section's own exact rationals (:attr:`kovrod.sections.Section.ratios`): exact
-        for the ellipse (the derived (2.10)) and for the rectangle's ``a = aspect^2``; a numerical
-        ratio is the decimal its stated error warrants, and ``origin`` says so.
+        The shape and the Poisson ratio are exact numbers (floats are refused, as ``Rod`` refuses them;
+        ``"0.3"`` is exactly 3/10).  The ratios are the section's own exact rationals
+        (:attr:`kovrod.sections.Section.ratios`): exact for the ellipse (the derived (2.10)) and for the
+        rectangle's ``a = aspect^2``; a numerical ratio is the decimal its stated error warrants, and
+        ``origin`` says so.
 
         >>> Rod.from_section(("ellipse", "1/2"), "1/4")
         Rod(a=1/4, b=8/25)
         """
+        from kovrod.params import exact
         from kovrod.sections import FAMILIES
 
+        if not (isinstance(section, (tuple, list)) and len(section) == 2):
+            raise InputError(f"section must be a pair (family, shape) such as ('ellipse', '1/2'), got {section!r}; "
+                             "the Poisson ratio is the second argument")
         family, shape = section
         if family not in FAMILIES:
             raise InputError(f"unknown cross-section {family!r}; expected one of: " + ", ".join(FAMILIES))
-        computed = FAMILIES[family][0](shape, poisson_ratio)
+        computed = FAMILIES[family][0](exact(shape), exact(poisson_ratio))
         how = ("exact" if computed.exact else
                f"b = {computed.b!r} (error <= {computed.b_error:.1e}), as the decimal that error warrants")
         return cls(*computed.ratios, origin=f"{family} {shape}, Poisson ratio {poisson_ratio}: {how}")
@@ -343,42 +367,56 @@ class Orbit:
         precision = "double precision" if self.dps is None else f"{self.dps} digits"
         return f"<Orbit of {self.rod!r} over s in [0, {self.s_end}], {precision}, {self.solution.steps} steps>"
 
-    def twist(self, s: np.ndarray) -> np.ndarray:
-        """``k(s)`` in body components at any arc lengths, from the integrator's own solution (dense output)."""
+    def twist(self, s: Any) -> np.ndarray:
+        """``k(s)`` in body components at any arc lengths, from the integrator's own solution (dense output).
+
+        At the orbit's precision: float64 for a double orbit; for a ``dps``-digit orbit the arc lengths are
+        taken exactly (``mpf``, ints, strings such as ``"1/10"``) and ``k`` is an object array of ``mpf``.
+        """
+        import mpmath
         import numpy as np
 
-        from kovrod.numeric import integrate
+        from kovrod.numeric import exact_mpf, integrate
 
-        s = np.asarray(s, dtype=float)
-        order = np.argsort(s)
         options = {k: v for k, v in self.options.items() if k in ("tol", "method", "max_steps", "time_budget")}
-        start = _doubles(self.x0)
-        solution = integrate(self.rod.system, start, float(s[order][-1]), s_eval=s[order], **options)
-        out = np.empty((len(s), 3))
-        out[order] = np.asarray(solution.x, dtype=float)[:, :3]
+        if self.dps is None:
+            s, start = np.asarray(s, dtype=float), _doubles(self.x0)
+        else:
+            with mpmath.workdps(self.dps):
+                s = np.array([exact_mpf(v, "an arc length") for v in np.ravel(np.asarray(s, dtype=object))],
+                             dtype=object)
+            start = list(self.x0)
+        order = np.argsort(s)
+        solution = integrate(self.rod.system, start, s[order][-1], s_eval=list(s[order]), dps=self.dps, **options)
+        out = np.empty((len(s), 3), dtype=s.dtype)
+        out[order] = np.asarray(solution.x, dtype=s.dtype)[:, :3]
         return out
 
-    def shape(self, spacing: float | None = None) -> Shape:
-        """Centreline and material frame, placed with the (constant) force along ``+z``.
+    def shape(self, spacing: float | None = None) -> RodShape:
+        """Centreline and material frame, placed with the (constant) force along ``+z``, at the orbit's precision.
 
         The frame is integrated by fourth-order Magnus steps whose Gauss-point
         twists come from the orbit's integrator (not an interpolation between
         samples), so the shape converges at the Magnus order 4 in ``spacing``
-        (default: the orbit's output spacing).
+        (default: the orbit's output spacing).  A ``dps``-digit orbit gives a
+        ``dps``-digit shape (mpmath Magnus steps; ``RodShape.dps`` says so), a
+        double orbit a float64 one.
         """
+        import mpmath
         import numpy as np
 
-        from kovrod.shape import Rod as Shape
-        from kovrod.shape import align, grid, reconstruct
+        from kovrod.numeric import exact_mpf
+        from kovrod.params import exact
+        from kovrod.shape import grid, reconstruct
 
-        end = float(self.s_end)
-        arcs = grid(0.0, end, spacing or end / 200)
-        built = reconstruct(self.twist, arcs)
-        force_body = np.asarray(_doubles(self.x0)[3:])
-        force = built.frames[0].T @ force_body
-        size = np.linalg.norm(force)
-        turn = np.eye(3) if size == 0 else align(force / size, np.array([0.0, 0.0, 1.0]))
-        return Shape(built.s, built.frames @ turn.T, built.centreline @ turn.T)
-
+        end = float(self.s_end) if self.dps is None else exact(self.s_end)  # a dps orbit's end is exact ("1/2")
+        arcs = grid(0.0, float(end), spacing or float(end) / 200)
+        if self.dps is None:
+            force = _doubles(self.x0)[3:]
+        else:
+            arcs = [end * i / (len(arcs) - 1) for i in range(len(arcs))]
+            with mpmath.workdps(self.dps):
+                force = np.array([exact_mpf(v, "x0") for v in self.x0[3:]], dtype=object)
+        return reconstruct(self.twist, arcs, dps=self.dps).hung(force, [0.0, 0.0, 1.0])
 
 __all__ = ["Integral", "Orbit", "Rod", "adopt", "exact_parameters"]

@@ -51,6 +51,21 @@ def test_folded_is_the_swap_image_and_idempotent():
         Rod().folded()
 
 
+def test_folding_a_symbolic_b_never_renames_it():
+    """Rod(3) (b free): the folded ratios are (1/3, b/3) in the original b -- not a Rod whose b is that b/3
+    under the old name.  The expressions are the swap image: H(3, b) swapped, over 3, is H(1/3, b/3)."""
+    from kovrod.params import fold
+
+    with pytest.raises(InputError, match=r"folds to a = 1/3, b = b/3 .*kovrod\.params\.fold\(3, None\)"):
+        Rod(3).folded()
+    folded_a, folded_b = fold(3, None)
+    assert (folded_a, folded_b) == (sp.Rational(1, 3), b / 3)
+    swap = {k1: k2, k2: k1, k3: -k3}
+    quadratic = (Rod(3).hamiltonian - g3).xreplace(swap)
+    assert sp.expand(quadratic / 3 - (hamiltonian(folded_a, folded_b) - g3)) == 0
+    assert Rod("1/3").folded() == Rod("1/3")  # already in the domain: nothing to rename
+
+
 def test_integrals_known_and_found_each_with_its_proof():
     found = Rod("1/2", 1).integrals()
     assert [f.name for f in found] == ["H", "|g|^2", "m.g", "F1"]
@@ -84,6 +99,18 @@ def test_from_section_exact_for_the_ellipse():
     assert rod == Rod("1/4", "8/25") and "exact" in rod.origin
     # The circle: a = 1, b = 1/(1 + sigma).
     assert Rod.from_section(("ellipse", 1), "1/3") == Rod(1, "3/4")
+    # "0.3" is exactly 3/10, so the exact path stays exact: b = 2a/((1 + sigma)(1 + a)) = (1/2)/((13/10)(5/4)).
+    rod = Rod.from_section(("ellipse", "1/2"), "0.3")
+    assert rod == Rod("1/4", "4/13") and rod.origin.endswith(": exact")
+
+
+@pytest.mark.parametrize("section, poisson_ratio", [(("ellipse", "1/2"), 0.3), (("ellipse", 0.5), "3/10"),
+                                                    (("rectangle", "1/2"), 0.3)])
+def test_from_section_refuses_floats_as_rod_does(section, poisson_ratio):
+    """A float is not the number meant (0.3 is 0.299999999999999988898...): refused with the sentence Rod uses,
+    instead of an exact ellipse turned into a 16-digit decimal labelled "error <= 0"."""
+    with pytest.raises(InputError, match=r"floats are not exact \(0\.[35]\); pass an int, a Fraction"):
+        Rod.from_section(section, poisson_ratio)
 
 
 def test_from_section_numeric_within_the_stated_error():
@@ -93,6 +120,7 @@ def test_from_section_numeric_within_the_stated_error():
     exact_b = rectangle(1 / 3, 0.3)
     assert rod.a == sp.Rational(1, 9)
     assert abs(rod.b - sp.Rational(exact_b.b)) <= sp.Rational(exact_b.b_error) and "error" in rod.origin
+    assert "error <= 0.0e+00" not in rod.origin and exact_b.b_error > 0
     with pytest.raises(InputError, match="unknown cross-section"):
         Rod.from_section(("hexagon", 1), 0)
     with pytest.raises(InputError, match="Poisson ratio"):
@@ -161,8 +189,49 @@ def test_linear_interpolation_would_lose_the_order():
 
 
 
+def test_shape_of_a_30_digit_orbit_keeps_its_digits():
+    """(3/10, 7/10) over [0, 60]: the double-precision shape is off by about 2e-5 at s = 60 (the orbit's
+    rounding, amplified); the shape of the 30-digit orbit, made in mpmath at 30 digits on the same grid,
+    agrees with the 40-digit one to better than 1e-20 (measured 8e-22: the 30-digit orbit's own error)."""
+    import mpmath
+
+    rod = Rod("3/10", "7/10")
+    shapes = {dps: rod.orbit(X0, 60 if dps else 60.0, dps=dps).shape(0.5) for dps in (None, 30, 40)}
+    assert (shapes[30].dps, shapes[40].dps, shapes[None].dps) == (30, 40, None)
+    with mpmath.workdps(40):
+        def gap(dps):
+            ends = zip(list(shapes[dps].centreline[-1]) + list(shapes[dps].frames[-1].ravel()),
+                       list(shapes[40].centreline[-1]) + list(shapes[40].frames[-1].ravel()))
+            return max(abs(mpmath.mpf(u) - v) for u, v in ends)
+
+        assert gap(30) < 1e-20
+        assert gap(None) > 1e-8
+    assert shapes[30].orthonormality_error < 1e-28
+    with pytest.raises(InputError, match="exact"):  # a 30-digit twist is asked at exact arc lengths
+        Rod("3/10", "7/10").orbit(X0, 1, dps=30, samples=2).twist([0.5])
+
+
 def test_orbit_in_arbitrary_precision_and_symbolic_integrals():
     orbit = Rod("1/2", 1).orbit(X0, "1/2", dps=30, samples=3)
     assert len(orbit.solution.s) == 3 and max(orbit.solution.drift.values()) < 1e-25
+    assert orbit.shape(0.25).s[-1] == sp.Rational(1, 2)  # an exact end, read exactly (not by float("1/2"))
     assert [f.name for f in Rod().integrals()] == ["H", "|g|^2", "m.g"]
     assert any("Lagrange-Poisson at the whole line" in text for text in Rod(1, None).known())
+
+
+def test_misused_doors_say_what_to_pass():
+    """Issue 22 item 6: each raised a raw TypeError/ValueError or returned [] silently."""
+    rod = Rod("1/2", 1)
+    with pytest.raises(InputError, match=r"section must be a pair \(family, shape\)"):
+        Rod.from_section("ellipse", "1/4")
+    with pytest.raises(InputError, match="s_end must be a number"):
+        rod.orbit([1, 0, 0, 0, 0, 1], "abc")
+    assert rod.orbit([0, 0, 0, 0, 0, 1], "1").solution.s[-1] == 1.0
+    for weight in (0, -1, 10, 1.5, "x", True):
+        with pytest.raises(InputError, match="weight must be an integer"):
+            rod.search(weight)
+    with pytest.raises(InputError, match="from 1 to 9 at a point"):
+        rod.integrals(100)
+    with pytest.raises(InputError, match="1 to 8 over a line or the plane; got 9"):
+        Rod("1/2", None).search(9)
+    assert [f.name for f in rod.search("4")] == [f.name for f in rod.search(4)]

@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from operator import itemgetter, mul
 from functools import cache
@@ -215,14 +215,16 @@ def fixed_numbers(program: Program, bits: int) -> FixedNumbers:
                         tuple(tuple((j, c) for j, c in row if c) for row in rows), program.nodes)
 
 
-def fixed_coefficients(numbers: FixedNumbers, state: Sequence[int], order: int, bits: int) -> list[list[int]]:
+def fixed_coefficients(numbers: FixedNumbers, state: Sequence[int], order: int, bits: int,
+                       tick: Callable[[], None] | None = None) -> list[list[int]]:
     """Taylor series in fixed point, one list per term (state, then nodes) of its coefficients ``m = 0..order``
     at the state (integers ``v * 2**bits``).
 
     The same recurrence as :func:`taylor_coefficients`, on Python integers in lists: a product of two
     numbers is shifted back once, after the sums (exact integer sums, so the order of summation does
     not matter), and the division by ``m`` is a floor division.  The product nodes stop at order
-    ``order - 1`` (the last order's products enter no coefficient).
+    ``order - 1`` (the last order's products enter no coefficient).  ``tick`` (if given) is called once per
+    order: a budget check inside a long step.
 
     >>> x = sp.Symbol("x")  # x' = x^2, x(0) = 1: x = 1/(1 - t), x^2 = 1/(1 - t)^2 = sum (m + 1) t^m
     >>> tuple(map(tuple, fixed_coefficients(fixed_numbers(compile_system(System((x,), (x**2,))), 8), [256], 3, 8)))
@@ -236,6 +238,8 @@ def fixed_coefficients(numbers: FixedNumbers, state: Sequence[int], order: int, 
     rows = [(states[i], numbers.constant[i], tuple(c for _, c in row), [series[j] for j, _ in row])
             for i, row in enumerate(numbers.rows)]
     for m in range(order + 1):
+        if tick is not None:
+            tick()
         if m:
             previous = itemgetter(m - 1)
             for target, constant, coefficients, terms in rows:
@@ -478,6 +482,10 @@ class Budget:
         if steps > self.max_steps:
             raise IntegrationError(f"exceeded max_steps={self.max_steps} {_where(reached, s_end)}; increase "
                                    "max_steps, loosen tol or shorten the interval", reached)
+        self.clock(reached, s_end)
+
+    def clock(self, reached: Any, s_end: Any) -> None:
+        """Raise once the wall time exceeds ``time_budget`` (also called inside a long high-precision step)."""
         if self.time_budget is not None and time.perf_counter() - self.start > self.time_budget:
             raise IntegrationError(f"exceeded time_budget={self.time_budget} s {_where(reached, s_end)}; increase "
                                    "time_budget, loosen tol or shorten the interval", reached)
@@ -610,7 +618,8 @@ def integrate_mp(program: Program, x0: Sequence[Any], s_eval: Sequence[Any], tol
     safety = _SAFETY * math.exp(-0.7 / (order - 1))
     while sign * s < sign * s_end:
         factor = fixed(sign * scale_h)
-        series = fixed_coefficients(base.scaled(factor, bits), state, order, bits)[:n]
+        series = fixed_coefficients(base.scaled(factor, bits), state, order, bits,
+                                    tick=lambda: budget.clock(s, s_end))[:n]  # a step can take long
         evaluations += order
         logs = [_log_norm([values[m] for values in series]) for m in (0, order - 1, order)]
         log_scale = max(logs[0], unit)
