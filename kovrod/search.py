@@ -62,7 +62,7 @@ import itertools
 import random
 from collections.abc import Sequence
 from dataclasses import dataclass
-from functools import cache
+from functools import cache, cached_property
 from typing import Any
 
 import flint
@@ -76,7 +76,7 @@ from kovrod.linalg import bivariate_det, degree_bound, polynomial_nullspace, rat
 from kovrod.modular import common_roots_refuted, unrefuted
 from kovrod.params import Exact, InputError, stiffness
 from kovrod.params import weight as checked_weight
-from kovrod.poly import Poly, divides, fmpq, fraction_to_flint, rational, ring, to_flint, to_sympy
+from kovrod.poly import Poly, divides, fmpq, fraction_in, rational, ring, to_flint, to_sympy, univariate
 from kovrod.report import Equation, Query, Report, Step
 from kovrod.symbols import STATE, a, b
 
@@ -100,21 +100,31 @@ def _symbols(p: Poly) -> tuple[sp.Symbol, ...]:
 
 @cache
 def weighted_monomials(weight: int, level: bool = False) -> tuple[tuple[int, ...], ...]:
-    """Exponent vectors of the monomials of weighted degree ``weight`` (lexicographic order).
+    """Exponent vectors of the monomials of weighted degree ``weight`` (lexicographic order, descending).
 
     With ``level=True`` the monomials divisible by ``k1 g1`` are left out: they
-    are the normal-form basis modulo the Casimir ``m.g``.
+    are the normal-form basis modulo the Casimir ``m.g``.  Each exponent is
+    chosen from the largest down within the weight left, so the vectors come
+    out in order.
 
     >>> len(weighted_monomials(4)), len(weighted_monomials(4, level=True))
     (39, 36)
     """
     if weight < 0:
         raise ValueError(f"a weight must be a non-negative integer, got {weight}")
-    out = []
-    for exps in itertools.product(*(range(weight // w + 1) for w in WEIGHTS)):
-        if sum(e * w for e, w in zip(exps, WEIGHTS)) == weight and not (level and exps[0] and exps[3]):
-            out.append(exps)
-    return tuple(sorted(out, reverse=True))
+    out: list[tuple[int, ...]] = []
+
+    def rec(prefix: tuple[int, ...], left: int) -> None:
+        i = len(prefix)
+        if i == len(WEIGHTS) - 1:  # the last exponent is fixed by the weight left, if it divides it
+            if left % WEIGHTS[i] == 0 and not (level and prefix[0] and prefix[3]):
+                out.append((*prefix, left // WEIGHTS[i]))
+            return
+        for e in range(left // WEIGHTS[i], -1, -1):
+            rec((*prefix, e), left - e * WEIGHTS[i])
+
+    rec((), weight)
+    return tuple(out)
 
 
 def weighted_degree(expr: sp.Expr) -> int:
@@ -134,13 +144,33 @@ def weighted_degree(expr: sp.Expr) -> int:
 
 
 def _character(exps: Sequence[int]) -> tuple[int, ...]:
-    return tuple(sp.prod(s**e for s, e in zip(sym, exps)) for sym in SYMMETRIES)
+    """The signs of a monomial under the :data:`SYMMETRIES` (parities of the exponents of the flipped variables)."""
+    return tuple(-1 if sum(e for s, e in zip(sym, exps) if s < 0) % 2 else 1 for sym in SYMMETRIES)
 
 
 @cache
-def _field() -> tuple[Poly, ...]:
-    """``a b f_i`` as flint polynomials in the state and ``(a, b)`` (denominators ``a b`` cleared)."""
-    return tuple(to_flint(sp.expand(sp.cancel(f * a * b)), STATE + _AB) for f in static_system().rhs)
+def _field() -> tuple[tuple[tuple[tuple[int, ...], tuple[int, int], flint.fmpq], ...], ...]:
+    """``a b f_i`` (denominators ``a b`` cleared) as terms ``(state exponents, (a, b) exponents, coefficient)``."""
+    out = []
+    for f in static_system().rhs:
+        p = to_flint(sp.expand(sp.cancel(f * a * b)), STATE + _AB)
+        out.append(tuple((tuple(map(int, e[:6])), (int(e[6]), int(e[7])), c) for e, c in p.terms()))
+    return tuple(out)
+
+
+def _lie_image(exps: tuple[int, ...]) -> dict[tuple[int, ...], dict[tuple[int, int], flint.fmpq]]:
+    """``a b d(x^exps)/ds`` as ``{state exponents: {(a, b) exponents: coefficient}}``: each term of
+    ``e_i x^(exps - 1_i) (a b f_i)`` is an exponent shift of ``exps`` (integer arithmetic only)."""
+    image: dict[tuple[int, ...], dict[tuple[int, int], flint.fmpq]] = {}
+    for i, terms in enumerate(_field()):
+        if not exps[i]:
+            continue
+        base = list(exps)
+        base[i] -= 1
+        for shift, ab_exps, c in terms:
+            inner = image.setdefault(tuple(x + y for x, y in zip(base, shift)), {})
+            inner[ab_exps] = inner.get(ab_exps, 0) + exps[i] * c
+    return {mon: kept for mon, inner in image.items() if (kept := {k: c for k, c in inner.items() if c})}
 
 
 @dataclass(frozen=True)
@@ -177,21 +207,11 @@ def lie_matrix(weight: int, level: bool = False) -> LieMatrix:
     >>> tuple(block.shape for _, block in m.blocks)
     ((2, 1), (2, 1), (1, 1))
     """
-    full = ring(STATE + _AB)
     ab = ring(_AB)
     columns = weighted_monomials(weight, level)
-    field_ = _field()
     images = []
     for exps in columns:
-        monomial = full.from_dict({(*exps, 0, 0): 1})
-        image = full.constant(0)
-        for i, f in enumerate(field_):
-            if exps[i]:
-                image += monomial.derivative(i) * f
-        terms: dict[tuple[int, ...], dict[tuple[int, int], Any]] = {}
-        for exps_, coeff in image.terms():
-            terms.setdefault(exps_[:6], {})[exps_[6:]] = coeff
-        image_ab = {mon: ab.from_dict(c) for mon, c in terms.items()}
+        image_ab = {mon: ab.from_dict(c) for mon, c in _lie_image(exps).items()}
         images.append(_nf_terms(image_ab, *ab.gens()) if level else image_ab)
     groups: dict[tuple[int, ...], list[int]] = {}
     for j, exps in enumerate(columns):
@@ -230,10 +250,16 @@ class Place:
         """An element of ``domain`` as a sympy expression in ``a, b`` (the curve parameter is ``a`` or ``b``)."""
         return self.domain.to_sympy(element)
 
-    @property
+    @cached_property
     def ab(self) -> tuple[sp.Expr, sp.Expr]:
-        """``(a, b)`` on this place as sympy expressions."""
+        """``(a, b)`` on this place as sympy expressions (computed once per place)."""
         return tuple(self.domain.to_sympy(v) for v in self.values)
+
+    @cached_property
+    def fractions(self) -> tuple[tuple[Poly, Poly], tuple[Poly, Poly]]:
+        """``(a, b)`` on a curve as flint ``(numerator, denominator)`` pairs in the parameter (once per place):
+        the numerator and denominator of each value in the sympy field, read off directly."""
+        return tuple(_pairs(self.values, self))
 
 
 def point(a_value: Exact, b_value: Exact) -> Place:
@@ -318,17 +344,41 @@ def _nf_terms(terms: dict[tuple[int, ...], Any], va: Any, vb: Any) -> dict[tuple
     return {m: c for m, c in out.items() if c}
 
 
-def _vector(expr: sp.Expr, columns: Sequence[tuple[int, ...]], place: Place, level: bool) -> list[Any]:
-    """Coefficients of ``expr`` (a polynomial in the state) on ``columns``, in ``place.domain``."""
-    domain = place.domain
-    terms = {m: domain.from_sympy(c) for m, c in sp.Poly(sp.expand(expr), *STATE).terms()}
+def _state_fraction(expr: sp.Expr, place: Place) -> tuple[Poly, Poly]:
+    """A polynomial in the state with coefficients in ``place.domain`` (a sympy expression) as flint
+    ``(numerator, denominator)``: the numerator in the state and the curve parameter (the
+    :func:`kovrod.poly.fraction_in` context), the denominator in the parameter alone."""
+    return fraction_in(expr, STATE + ((place.parameter,) if place.parameter is not None else ()))
+
+
+def _element(terms: dict[tuple[int, ...], flint.fmpq], denominator: Poly, place: Place) -> Any:
+    """``sum c t^k / denominator`` (``terms``: exponents of the parameter to coefficients) in ``place.domain``."""
+    if place.parameter is None:
+        value = terms.get((), flint.fmpq(0)) / denominator.leading_coefficient()
+        return place.domain(int(value.numerator), int(value.denominator))
+    poly_ring = place.domain.field.ring
+
+    def convert(items: Any) -> Any:
+        return poly_ring.from_dict({k: sp.QQ(*_pair(c)) for k, c in items})
+
+    return place.domain.field.new(convert(terms.items()), convert((k[6:], c) for k, c in denominator.terms()))
+
+
+def _vector(fraction_: tuple[Poly, Poly], columns: Sequence[tuple[int, ...]], place: Place, level: bool) -> list[Any]:
+    """Coefficients on ``columns``, in ``place.domain``, of a polynomial in the state given as
+    :func:`_state_fraction` gives it (the terms grouped by their state exponents, on flint)."""
+    numerator, denominator = fraction_
+    grouped_: dict[tuple[int, ...], dict[tuple[int, ...], flint.fmpq]] = {}
+    for exps, c in numerator.terms():
+        grouped_.setdefault(tuple(map(int, exps[:6])), {})[tuple(map(int, exps[6:]))] = c
+    terms = {m: _element(inner, denominator, place) for m, inner in grouped_.items()}
     if level:
         terms = _nf_terms(terms, *place.values)
     index = {m: i for i, m in enumerate(columns)}
-    vector = [domain.zero] * len(columns)
+    vector = [place.domain.zero] * len(columns)
     for mon, coeff in terms.items():
         if mon not in index:
-            raise ValueError(f"{expr} is not of the weight of the columns")
+            raise ValueError(f"{numerator} is not of the weight of the columns")
         vector[index[mon]] = coeff
     return vector
 
@@ -405,26 +455,32 @@ def nullspace(weight: int, place: Place, level: bool = False) -> list[sp.Expr]:
     return out
 
 
-def _products(generators: Sequence[tuple[sp.Expr, int]], weight: int) -> list[sp.Expr]:
-    """All products of the generators (with repetition) of total weight ``weight``."""
-    out = []
+def _products(weights: Sequence[int], weight: int) -> list[tuple[int, ...]]:
+    """Every product of generators (with repetition) of total weight ``weight``, as the non-decreasing
+    tuples of indices into ``weights`` (the generators' weights), in lexicographic order.
 
-    def rec(start: int, remaining: int, factors: list[sp.Expr]) -> None:
+    >>> _products([1, 2], 3)
+    [(0, 0, 0), (0, 1)]
+    """
+    out: list[tuple[int, ...]] = []
+
+    def rec(start: int, remaining: int, factors: tuple[int, ...]) -> None:
         if remaining == 0:
-            out.append(sp.expand(sp.prod(factors)))
+            out.append(factors)
             return
-        for i in range(start, len(generators)):
-            expr, w = generators[i]
-            if w <= remaining:
-                rec(i, remaining - w, factors + [expr])
+        for i in range(start, len(weights)):
+            if weights[i] <= remaining:
+                rec(i, remaining - weights[i], (*factors, i))
 
     if weight > 0:
-        rec(0, weight, [])
+        rec(0, weight, ())
     return out
 
 
-def _reduce(candidates: list[sp.Expr], known: list[sp.Expr], weight: int, place: Place, level: bool) -> list[sp.Expr]:
-    """A basis of ``span(candidates)`` modulo ``span(known)``, in normal form with respect to ``known``."""
+def _reduce(candidates: list[tuple[Poly, Poly]], known: list[tuple[Poly, Poly]], weight: int, place: Place,
+            level: bool) -> list[sp.Expr]:
+    """A basis of ``span(candidates)`` modulo ``span(known)``, in normal form with respect to ``known``
+    (both given as :func:`_state_fraction` gives them)."""
     columns = weighted_monomials(weight, level)
     domain = place.domain.get_field() if hasattr(place.domain, "get_field") else place.domain
     kn = [_vector(k, columns, place, level) for k in known]
@@ -477,10 +533,16 @@ def generators(place: Place, max_weight: int, level: bool = False) -> list[tuple
 def _starting(place: Place, max_weight: int, level: bool) -> list[tuple[sp.Expr, int]]:
     """The known integrals at ``place`` (and, on the level, the whole space's generators up to ``max_weight``)."""
     av, bv = place.ab
-    known = [(e, weighted_degree(e)) for n, e in known_integrals(av, bv).items() if not (level and n == "m.g")]
+    known = [(e, _weight(e, place)) for n, e in known_integrals(av, bv).items() if not (level and n == "m.g")]
     if level:  # the integrals of the whole space, restricted to the level, are not new there
         known += generators(place, max_weight)[3:]
     return known
+
+
+def _weight(expr: sp.Expr, place: Place) -> int:
+    """The weighted degree of a weighted-homogeneous polynomial in the state at ``place`` (read on flint)."""
+    (weight,) = {sum(int(e) * w for e, w in zip(exps, WEIGHTS)) for exps in _state_fraction(expr, place)[0].monoms()}
+    return weight
 
 
 @cache
@@ -494,8 +556,22 @@ def _fresh(place: Place, weight: int, level: bool) -> tuple[sp.Expr, ...]:
 
 def new_at(place: Place, weight: int, level: bool, generators_: Sequence[tuple[sp.Expr, int]]) -> list[sp.Expr]:
     """The weight-``weight`` integrals at ``place`` modulo products of ``generators_``."""
-    candidates = nullspace(weight, place, level)
-    return _reduce(candidates, _products(list(generators_), weight), weight, place, level)
+    candidates = [_state_fraction(f, place) for f in nullspace(weight, place, level)]
+    factors = [_state_fraction(f, place) for f, _ in generators_]
+    prefixes: dict[tuple[int, ...], tuple[Poly, Poly]] = {}
+
+    def product(indices: tuple[int, ...]) -> tuple[Poly, Poly]:
+        """The product of the factors at ``indices``, its prefixes shared (the products come in order)."""
+        if len(indices) == 1:
+            return factors[indices[0]]
+        hit = prefixes.get(indices)
+        if hit is None:
+            (n, d), (fn, fd) = product(indices[:-1]), factors[indices[-1]]
+            hit = prefixes[indices] = (n * fn, d * fd)
+        return hit
+
+    products = [product(indices) for indices in _products([w for _, w in generators_], weight)]
+    return _reduce(candidates, products, weight, place, level)
 
 
 def new_integrals(a_value: Exact, b_value: Exact, weight: int, level: bool = False) -> list[sp.Expr]:
@@ -560,15 +636,32 @@ def _eliminate_units(rows: list[list[Poly]]) -> tuple[int, list[list[Poly]]]:
     return len(rows[0]) - len(free), [[rows[i][j] for j in free] for i in active if any(rows[i][j] for j in free)]
 
 
-def _evaluate(p: Poly, values: Sequence[Any], domain: Any) -> Any:
-    """``p`` at ``values`` in a sympy domain (a number field, or Q(t))."""
-    total = domain.zero
-    for exps, c in p.terms():
-        term = domain.convert(sp.QQ(int(c.numerator), int(c.denominator)), sp.QQ)
-        for v, e in zip(values, exps):
-            term *= v**int(e)
-        total += term
-    return total
+def _evaluate(rows: list[list[Poly]], values: Sequence[Any], field_: Any) -> list[list[Any]]:
+    """The rows at ``values`` in a sympy number field, computed on flint: each value is a polynomial in
+    the field's generator, each entry reduced modulo its minimal polynomial (powers computed once)."""
+    def dense(element: Any) -> flint.fmpq_poly:
+        return flint.fmpq_poly([flint.fmpq(*_pair(c)) for c in reversed(element.to_list())])
+
+    modulus = dense(field_.mod)
+    images = [dense(v) % modulus for v in values]
+    powers: list[list[flint.fmpq_poly]] = [[flint.fmpq_poly([1])] for _ in values]
+
+    def power(k: int, e: int) -> flint.fmpq_poly:
+        while len(powers[k]) <= e:
+            powers[k].append(powers[k][-1] * images[k] % modulus)
+        return powers[k][e]
+
+    def entry(p: Poly) -> Any:
+        total = flint.fmpq_poly([])
+        for exps, c in p.terms():
+            term = flint.fmpq_poly([c])
+            for k, e in enumerate(exps):
+                if e:
+                    term = term * power(k, int(e)) % modulus
+            total += term
+        return field_.new([sp.QQ(*_pair(c)) for c in reversed(total.coeffs())])
+
+    return [[entry(x) for x in row] for row in rows]
 
 
 def _numbers(rows: list[list[Poly]], values: Sequence[flint.fmpq]) -> flint.fmpq_mat:
@@ -577,12 +670,12 @@ def _numbers(rows: list[list[Poly]], values: Sequence[flint.fmpq]) -> flint.fmpq
 
 
 def _rank_at(rows: list[list[Poly]], values: Sequence[Any], domain: Any = None) -> int:
-    """The exact rank at rational ``values`` (flint), or at values in the sympy field ``domain``."""
+    """The exact rank at rational ``values`` (flint), or at values in the sympy number field ``domain``."""
     if not rows:
         return 0
     if domain is None:
         return _numbers(rows, [fmpq(v) if isinstance(v, sp.Rational) else v for v in values]).rank()
-    dense = [[_evaluate(x, values, domain) for x in row] for row in rows]
+    dense = _evaluate(rows, values, domain)
     return DomainMatrix(dense, (len(dense), len(dense[0])), domain).to_field().rank()
 
 
@@ -655,19 +748,26 @@ def _on_place(rows: list[list[Poly]], place: Place) -> list[list[Poly]]:
     multiplied by ``D = dA^I dB^J`` and divided by the part of ``D`` its entries
     share: each row is multiplied by the lcm of the denominators of its values.
     """
-    (na, da), (nb, db) = (fraction_to_flint(v, (place.parameter,)) for v in place.ab)
+    (na, da), (nb, db) = place.fractions
+    monomials: dict[tuple[int, int, int, int], Poly] = {}  # (i, j, I, J) -> na^i da^(I-i) nb^j db^(J-j)
+
+    def monomial(i: int, j: int, top_a: int, top_b: int) -> Poly:
+        key = (i, j, top_a, top_b)
+        hit = monomials.get(key)
+        if hit is None:
+            hit = monomials[key] = na**i * da**(top_a - i) * nb**j * db**(top_b - j)
+        return hit
+
     out = []
     for row in rows:
         nonzero = [x for x in row if x]
         top_a = max((x.degrees()[0] for x in nonzero), default=0)
         top_b = max((x.degrees()[1] for x in nonzero), default=0)
-        pa = [na**i * da**(top_a - i) for i in range(top_a + 1)]
-        pb = [nb**j * db**(top_b - j) for j in range(top_b + 1)]
         values = []
         for x in row:
             total = na * 0
             for (i, j), c in x.terms():
-                total += c * pa[i] * pb[j]
+                total += c * monomial(int(i), int(j), top_a, top_b)
             values.append(total)
         common = da**top_a * db**top_b
         for v in values:
@@ -929,20 +1029,28 @@ def _meets_quadrant(place: Place) -> bool:
     """Whether the parametrised curve has points with ``a > 0, b > 0``.
 
     The signs of ``a(t)``, ``b(t)`` are constant between the real roots of
-    their numerators and denominators; rational isolating intervals of those
-    roots give exact sample points in every sign region.
+    their numerators and denominators.  Flint isolates those roots in disjoint
+    balls (certified, in ascending order); a rational point between two
+    consecutive balls, and one beyond each end, is an exact sample of every
+    sign region, where the signs are read exactly.
     """
-    t = place.parameter
-    ends = {sp.Integer(0)}
-    for value in place.ab:
-        for part in sp.fraction(sp.together(value)):
-            if part.has(t):
-                for (lo, hi), _ in sp.Poly(part, t).intervals():
-                    ends.update((sp.Rational(lo), sp.Rational(hi)))
-    ordered = sorted(ends)
-    samples = [ordered[0] - 1, ordered[-1] + 1] + [(x + y) / 2 for x, y in zip(ordered, ordered[1:])]
-    return any(all(v.xreplace({t: x}).is_positive for v in place.ab) for x in samples
-               if all(sp.fraction(sp.together(v))[1].xreplace({t: x}) != 0 for v in place.ab))
+    parts = [univariate(x) for pair in place.fractions for x in pair]
+    critical = flint.fmpq_poly([1])
+    for part in parts:
+        critical *= part
+    balls = sorted((root.real for root, _ in critical.numer().complex_roots() if root.imag == 0),
+                   key=lambda x: _exact(x.lower()))
+    ends = [(_exact(x.lower()), _exact(x.upper())) for x in balls]
+    samples = [flint.fmpq(0)] if not ends else [ends[0][0] - 1, ends[-1][1] + 1]
+    samples += [(high + low) / 2 for (_, high), (low, _) in zip(ends, ends[1:])]
+    na, da, nb, db = parts
+    return any(na(x) * da(x) > 0 and nb(x) * db(x) > 0 for x in samples)
+
+
+def _exact(x: flint.arb) -> flint.fmpq:
+    """An exact ``arb`` (a dyadic number, as its bounds are) as an ``fmpq``."""
+    mantissa, exponent = x.man_exp()
+    return flint.fmpq(mantissa) * flint.fmpq(2) ** int(exponent)
 
 
 def _points_over(a0: sp.Rational, common: Poly, rows: list[list[Poly]], rank: int,
@@ -1129,7 +1237,7 @@ def _kovalevskaya_step(place: Place, max_weight: int) -> Step | None:
     if static_system(av, bv).lie(c4) != 0:
         return None
     found = generators(place, 4)
-    products = _products(found, 4)
+    products = [sp.expand(sp.prod(found[i][0] for i in indices)) for indices in _products([w for _, w in found], 4)]
     names = [f"P{i + 1}" for i in range(len(products))]
     return Step("The paper's C4 (3.3 d) among the integrals found",
                 "C4 is written in the basis of all weight-4 products of the generators (P1, ... below);\n"
