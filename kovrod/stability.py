@@ -55,7 +55,7 @@ from kovrod.system import canonical, gradient
 if TYPE_CHECKING:
     import numpy as np
 
-    from kovrod.report import Query, Report
+    from kovrod.report import Equation, Query, Report
 
 #: The spectral parameter: perturbations grow as ``exp(LAMBDA t)``.
 LAMBDA = sp.Symbol("lambda")
@@ -572,6 +572,23 @@ def evolve(wave: Wave, t_end: float = 30.0, step: float = 0.02, points: int = 38
 
 # ---------------------------------------------------------------- the target
 
+def _dispersion_equations(P: sp.Poly) -> list[Equation]:
+    """``0 = c f1 f2 ... P_inf`` with its longest factor named ``P_inf`` and written out as a sum on its own line
+    (a product has no terms to break a long line between).
+
+    >>> from sympy.abc import x
+    >>> [f"{e.lhs} = {e.rhs}" for e in _dispersion_equations(sp.Poly(2*x**2*(x**3 + x + 1), x))]
+    ['0 = 2*P_inf*x**2', 'P_inf = x**3 + x + 1']
+    """
+    from kovrod.report import Equation
+
+    coefficient, factors = sp.factor_list(P.as_expr())
+    longest = max(factors, key=lambda pair: len(sp.Add.make_args(pair[0])))[0]
+    name = sp.Symbol("P_inf")
+    product = coefficient * sp.Mul(*((name if f == longest else f) ** m for f, m in factors))
+    return [Equation("0", product, note="dispersion relation"), Equation(str(name), longest)]
+
+
 def report(query: Query) -> Report:
     """The ``stability`` target: the linearisation, its checks, the essential and point spectra, the verdict."""
     from kovrod.report import Equation, Report, Step
@@ -596,7 +613,7 @@ def report(query: Query) -> Report:
         "Essential spectrum: the straight rod k = (0, 0, tau), g = (0, 0, T) at both ends",
         f"tau = {tau_inf}, T = {tension}; exp(Q chi + lambda t) solves the far field iff det(Q - A_inf(lambda)) = 0; "
         f"on Q = i q the largest Re lambda found (q in [-8, 8]) is {_rounded(result.essential_growth)}.",
-        equations=[Equation("0", sp.factor(P.as_expr()), note="dispersion relation")],
+        equations=_dispersion_equations(P),
     )
     evidence = result.evidence()
     rows = "\n".join(f"  N = {row['N']:4d}, L = {row['L']:5.1f}: lambda = {row['eigenvalue'][0]} + {row['eigenvalue'][1]} i"

@@ -144,7 +144,7 @@ def test_the_option_table_matches_what_each_target_reads(repo_root):
 
     for name, (module, _) in TARGETS.items():
         source = (repo_root / (module.replace(".", "/") + ".py")).read_text()
-        assert set(re.findall(r"query\.(a|b|c|weight|budget)\b", source)) == set(OPTIONS[name]), name
+        assert set(re.findall(r"query\.(a|b|c|weight|budget|branch|nu|tau)\b", source)) == set(OPTIONS[name]), name
 
 
 def test_a_clone_named_kovrod_in_the_current_folder_is_explained(tmp_path, repo_root):
@@ -189,7 +189,8 @@ def test_version():
 def test_out_lists_every_file_it_wrote(tmp_path):
     result = derive("static", "--a", "1/2", "--b", "1", "--format", "latex", "--out", str(tmp_path))
     listed = sorted(line.removeprefix("wrote ") for line in result.stdout.splitlines())
-    assert listed == sorted(str(p) for p in tmp_path.iterdir()) == [str(tmp_path / "kovrod.tex"), str(tmp_path / "static.tex")]
+    assert listed == sorted(str(p) for p in tmp_path.iterdir()) == [
+        str(tmp_path / name) for name in ("kovrod.sty", "kovrod.tex", "static.tex")]
 
 
 def test_progress_on_a_terminal_and_nothing_otherwise(monkeypatch, capsys):
@@ -252,7 +253,7 @@ def test_out_on_a_full_disk_replaces_nothing_and_leaves_no_temporary(tmp_path, m
     monkeypatch.setattr(kovrod.cli.os, "fdopen", real_fdopen)
     assert run(["static", "--a", "1/2", "--b", "1", "--format", "latex", "--out", str(tmp_path)]) == 0
     assert old.read_text() != "old" and old.stat().st_mode & 0o777 == 0o640
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["kovrod.tex", "static.tex"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["kovrod.sty", "kovrod.tex", "static.tex"]
 
 
 def test_interrupt_is_one_line_and_exit_130(monkeypatch, capsys):

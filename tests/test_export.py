@@ -69,6 +69,9 @@ from kovrod.export import schema
 
 DEFAULT = [name for name, (_, default) in TARGETS.items() if default]
 EXPLICIT = [name for name, (_, default) in TARGETS.items() if not default]
+# Explicit targets whose numerics need a point (stability: a wave, b from its branch).
+AT_A_POINT = {"chaos": ["--a", "1/2", "--b", "1"], "numeric": ["--a", "1/2", "--b", "1"],
+              "stability": ["--a", "1/2", "--c", "1/2"]}
 # Strings that are measured decimals (the number rule says: JSON numbers).  Equation numbers such as "2.10" are
 # names, under the key "number".
 DECIMAL = re.compile(r"-?\d+\.\d+(e[-+]?\d+)?|-?\d+e[-+]?\d+")
@@ -151,7 +154,7 @@ def test_the_schema_rejects_what_the_rules_exclude(default_run):
 @pytest.mark.slow
 @pytest.mark.parametrize("target", EXPLICIT)
 def test_explicit_targets_validate(target, derived):
-    _validate(derive_json(derived, target, *(["--a", "1/2", "--b", "1"] if target in ("chaos", "numeric") else [])))
+    _validate(derive_json(derived, target, *AT_A_POINT.get(target, [])))
 
 
 # ---------------------------------------------------------------- the text a reader gets
@@ -205,8 +208,7 @@ def test_witnesses_lie_in_the_physical_domain(derived):
 @pytest.mark.parametrize("target", EXPLICIT)
 def test_explicit_targets_read_without_reprs(target, derived):
     # nonintegrability at a point: its symbolic run (the exceptional set, ~30 s) is validated as JSON above.
-    point = {"chaos": ["--a", "1/2", "--b", "1"], "numeric": ["--a", "1/2", "--b", "1"],
-             "nonintegrability": ["--a", "1/3", "--b", "1"]}
+    point = {**AT_A_POINT, "nonintegrability": ["--a", "1/3", "--b", "1"]}
     _readable(derive_text(derived, target, *point.get(target, [])))
 
 

@@ -162,14 +162,23 @@ POINTS = [(), ("--a", "1/3", "--b", "1"), ("--a", "2/3", "--b", "5/4"), ("--a", 
           ("--a", "3/7", "--b", "5/11")]
 
 
-@pytest.fixture(scope="module", params=POINTS, ids=lambda point: "symbolic" if not point else f"{point[1]},{point[3]}")
-def everything(request, tmp_path_factory):
-    """Every target at one point, derived once (search at weight 4): the document, the fragments, kovrod.sty."""
+# The stability target analyses a wave (a, c and a branch, b following from it), not a point (a, b): it is
+# compiled on its own, on both branches.
+WAVES = [("--a", "1/2", "--c", "1/2", "--branch", "normal"), ("--a", "1/3", "--c", "1/4", "--branch", "binormal")]
+
+
+def _at_a_point():
     from kovrod.derive import TARGETS
 
+    return [name for name in TARGETS if name != "stability"]
+
+
+@pytest.fixture(scope="module", params=POINTS, ids=lambda point: "symbolic" if not point else f"{point[1]},{point[3]}")
+def everything(request, tmp_path_factory):
+    """Every target of a point (a, b), derived once (search at weight 4): the document, the fragments, kovrod.sty."""
     _require("pdflatex")
     folder = tmp_path_factory.mktemp("all")
-    result = derive(*TARGETS, *request.param, "--weight", "4", "--format", "latex", "--out", str(folder))
+    result = derive(*_at_a_point(), *request.param, "--weight", "4", "--format", "latex", "--out", str(folder))
     assert result.returncode in (0, 1), result.stderr
     return folder
 
@@ -180,13 +189,18 @@ def test_every_target_compiles_without_warnings(everything):
 
 
 @pytest.mark.slow
+@pytest.mark.parametrize("wave", WAVES, ids=lambda wave: wave[-1])
+def test_stability_compiles_without_warnings(wave, tmp_path):
+    _assert_clean_log(_compile(tmp_path, "stability", *wave))
+
+
+@pytest.mark.slow
 def test_every_fragment_compiles_with_the_package_alone(everything):
     """A paper's preamble needs \\usepackage{kovrod} and nothing else (kovrod.sty is written beside the fragments)."""
-    from kovrod.derive import TARGETS
-
     assert (everything / "kovrod.sty").read_text() == style()
     (everything / "paper.tex").write_text("\\documentclass{article}\n\\usepackage{kovrod}\n\\begin{document}\n"
-                                          + "".join(f"\\input{{{name}}}\n" for name in TARGETS) + "\\end{document}\n")
+                                          + "".join(f"\\input{{{name}}}\n" for name in _at_a_point())
+                                          + "\\end{document}\n")
     _pdflatex(everything, "paper")
     log = (everything / "paper.log").read_text(errors="replace")
     assert "Undefined control sequence" not in log and "Environment" not in log
