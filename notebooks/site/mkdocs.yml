@@ -37,13 +37,13 @@ nav:
   - How to read a verdict: reading-a-verdict.md
   - Work and precision: work-precision.md
   - Notebooks:
-      - Kirchhoff and Kovalevskaya: notebooks/01_kirchhoff_and_kovalevskaya.ipynb
-      - Twistless rods: notebooks/02_twistless_rods.ipynb
-      - Kovalevskaya waves: notebooks/03_kovalevskaya_waves.ipynb
-      - Integrable cases: notebooks/04_integrable_cases.ipynb
-      - Speed and accuracy: notebooks/06_speed_and_accuracy.ipynb
-      - Integrability search: notebooks/07_integrability_search.ipynb
-      - Chaos map: notebooks/08_chaos_map.ipynb
-      - My rod: notebooks/09_my_rod.ipynb
-      - Non-integrability: notebooks/10_nonintegrability.ipynb
+      - 01 — Kirchhoff and Kovalevskaya: notebooks/01_kirchhoff_and_kovalevskaya.ipynb
+      - 02 — Twistless rods: notebooks/02_twistless_rods.ipynb
+      - 03 — Kovalevskaya waves: notebooks/03_kovalevskaya_waves.ipynb
+      - 04 — Integrable cases: notebooks/04_integrable_cases.ipynb
+      - 05 — Speed and accuracy: notebooks/05_speed_and_accuracy.ipynb
+      - 06 — Integrability search: notebooks/06_integrability_search.ipynb
+      - 07 — Chaos map: notebooks/07_chaos_map.ipynb
+      - 08 — My rod: notebooks/08_my_rod.ipynb
+      - 09 — Non-integrability: notebooks/09_nonintegrability.ipynb
   - API reference: api.md
