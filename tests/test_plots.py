@@ -45,7 +45,7 @@ def test_integrability_plane_gives_each_printed_curve_its_own_dashes():
         dashes = [tuple(handles[f"paper: {name}"].get_dashes() if hasattr(handles[f"paper: {name}"], "get_dashes")
                         else handles[f"paper: {name}"]._dash_pattern[1]) for name in paper]
         assert len(set(dashes)) == len(paper)
-        assert handles["extra integral: a - 1 = 0"].get_linestyle() == "-"
+        assert handles["extra integral: $a - 1 = 0$"].get_linestyle() == "-"
         assert all(handles[f"paper: {name}"].get_linestyle() != "-" for name in paper)
     finally:
         plt.close(figure)
@@ -61,3 +61,89 @@ def test_plots_leave_the_backend_alone():
     assert len(modules) > 5
     for path in modules:  # every figure module, present and future
         assert "matplotlib.use(" not in path.read_text(), path.name
+
+
+# Labels written the ASCII way: an arrow, <= or >=, a spelled-out mu, m.g for the dot product, p^(...), "s in [".
+ASCII = r"->|<=|>=|(?<!\\)\bmu\b|\bm\.g\b|\^\(|\bin \["
+
+
+def _figures():
+    """One figure of each figure function that returns a figure (the slow plane_figure runs in notebook 09)."""
+    import sympy as sp
+
+    from kovrod.plots.numerics import work_precision_figure
+    from kovrod.plots.plane import fig6_figure
+    from kovrod.plots.rods import departure_chart
+    from kovrod.plots.search import integrability_plane
+    from kovrod.plots.waves import plot_condition_curves
+
+    rows = [{"problem": "p1", "method": method, "precision": "double", "seconds": seconds, "evaluations": 100 * seconds,
+             "error": error} for method, seconds, error in (("taylor", 0.1, 1e-10), ("taylor", 0.2, 1e-13),
+                                                            ("dop853", 0.05, 1e-6), ("dop853", 0.3, 1e-12))]
+    return {
+        "fig6": fig6_figure(sections=("ellipse",)),
+        "integrability plane": integrability_plane(curves=[a - 1], points={"K": (sp.Rational(1, 2), 1)},
+                                                   paper_curves={"one": b - 2 * a}),
+        "condition curves": plot_condition_curves((0, sp.Rational(1, 2))).figure,
+        "departure chart": departure_chart({"double": [(16, 15.7)], "mpmath": [(20, 21.9), (30, 33.2)]}),
+        "work-precision": work_precision_figure(rows),
+    }
+
+
+def test_every_figure_keeps_its_legends_outside_the_data_and_its_labels_in_mathtext():
+    """Drawn under another rc (legend font 20 pt): each legend still has the style's 8 pt text, lies outside every
+    axes (its box meets none), and no title, label or legend entry is written the ASCII way."""
+    import re
+
+    import matplotlib.pyplot as plt
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    with plt.rc_context({"legend.fontsize": 20, "legend.frameon": True}):
+        figures = _figures()
+    for name, figure in figures.items():
+        canvas = FigureCanvasAgg(figure)  # the Figure objects of kovrod.plots.rods have no pyplot canvas
+        canvas.draw()
+        renderer = canvas.get_renderer()
+        legends = [ax.get_legend() for ax in figure.axes if ax.get_legend() is not None]
+        assert legends, name
+        for legend in legends:
+            assert {text.get_fontsize() for text in legend.get_texts()} == {8.0}, name
+            assert not legend.get_frame_on(), name
+            box = legend.get_window_extent(renderer)
+            assert not any(box.overlaps(ax.get_window_extent(renderer)) for ax in figure.axes), name
+        texts = [t.get_text() for ax in figure.axes for t in (ax.title, ax.xaxis.label, ax.yaxis.label, *ax.texts)]
+        texts += [t.get_text() for legend in legends for t in legend.get_texts()]
+        assert [t for t in texts if re.search(ASCII, t)] == [], name
+        assert {"$a$", "$b$"} <= set(texts) or name in ("departure chart", "work-precision"), name
+        plt.close(figure)
+
+
+def test_the_ascii_label_pattern_sees_what_it_should():
+    import re
+
+    for label in ("a -> 0 (b = 1)", "1 <= n", "slope ln 10 / mu", "leaf m.g = 0", "p^(-1/2)", "s in [0, 30]"):
+        assert re.search(ASCII, label), label
+    for label in (r"$a \to 0$ ($b = 1$)", r"$\mu$", r"$\mathbf{m}\cdot\mathbf{g} = 0$", "Goryachev II", "normal, $c = 0$"):
+        assert not re.search(ASCII, label), label
+
+
+def test_every_figure_function_runs_under_the_style_file():
+    """The figure functions of every module of kovrod.plots are wrapped by kovrod.plots.styled."""
+    import importlib
+    import inspect
+    from pathlib import Path
+
+    import kovrod.plots
+
+    figure_functions = {"chaos": {"chaos_map_figure", "section_figure"}, "nonintegrability": {"plane_figure"},
+                        "numerics": {"work_precision_figure"}, "plane": {"fig2", "fig6", "fig6_figure"},
+                        "rods": {"departure_chart", "figure5", "plot3d"}, "search": {"integrability_plane"},
+                        "waves": {"plot_condition_curves", "plot_wave"}}
+    assert set(figure_functions) == {p.stem for p in Path(kovrod.plots.__file__).parent.glob("*.py")} - {"__init__"}
+    for module, names in figure_functions.items():
+        module = importlib.import_module(f"kovrod.plots.{module}")
+        for name in module.__all__:
+            function = getattr(module, name)
+            if inspect.isfunction(function):
+                assert hasattr(function, "__wrapped__") == (name in names), (module.__name__, name)
+    assert kovrod.plots.STYLE.is_file()

@@ -137,6 +137,6 @@ def test_plot3d_draws_with_equal_scales():
         assert key.get_ylabel() == "arc length $s$" and axes.get_title() == "a rod"
         spans = [np.ptp(limits) for limits in (axes.get_xlim(), axes.get_ylim(), axes.get_zlim())]
         box = axes.get_box_aspect()
-        assert np.allclose(np.array(spans) / spans[0], box / box[0]) and axes.get_xlabel() == "x"  # equal units
+        assert np.allclose(np.array(spans) / spans[0], box / box[0]) and axes.get_xlabel() == "$x$"  # equal units
     with pytest.raises(ValueError, match="style"):
         rod.plot3d("wire")

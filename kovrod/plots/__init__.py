@@ -1,5 +1,44 @@
-"""Matplotlib figures (optional extra ``plot``); one module per topic.
+"""Matplotlib figures (optional extra ``plot``); one module per topic, one style for all.
 
 matplotlib is imported inside the plotting functions only, so the symbolic
-core never needs it.
+core never needs it.  Every figure function runs under the style file
+:data:`STYLE` (:func:`styled`): the same text sizes, legends without frames
+placed outside the data, reproducible SVG ids.
+
+>>> STYLE.name
+'kovrod.mplstyle'
 """
+
+from __future__ import annotations
+
+import functools
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any, TypeVar
+
+#: The matplotlib style file of every kovrod figure.
+STYLE = Path(__file__).with_name("kovrod.mplstyle")
+
+F = TypeVar("F", bound=Callable[..., Any])
+
+
+def styled(function: F) -> F:
+    """Decorate a figure function: it runs under :data:`STYLE` (``matplotlib.style.context``).
+
+    >>> @styled
+    ... def size():
+    ...     import matplotlib
+    ...     return matplotlib.rcParams["legend.fontsize"]
+    >>> size()
+    8.0
+    """
+    @functools.wraps(function)
+    def run(*args: Any, **kwargs: Any) -> Any:
+        import matplotlib.style
+
+        with matplotlib.style.context(STYLE):
+            return function(*args, **kwargs)
+    return run  # type: ignore[return-value]
+
+
+__all__ = ["STYLE", "styled"]

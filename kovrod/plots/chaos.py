@@ -23,6 +23,7 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
+from kovrod.plots import styled
 from kovrod.symbols import a as A_SYMBOL
 from kovrod.symbols import b as B_SYMBOL
 
@@ -169,6 +170,7 @@ def megno_colours() -> tuple[Any, Any]:
     return ListedColormap(np.vstack([regular, chaotic]), name="megno"), LogNorm(low, high)
 
 
+@styled
 def chaos_map_figure(result: Any, *, quantity: str = "megno", curves: bool = True, ax: Any = None,
                      path: str | os.PathLike[str] | None = None, dpi: int = 110) -> Any:
     """The map of a :class:`kovrod.chaosmap.ChaosMap` (or its ``.npz`` file), with the Fig. 6 curves.
@@ -179,7 +181,7 @@ def chaos_map_figure(result: Any, *, quantity: str = "megno", curves: bool = Tru
     ``quantity="regular"``: the fraction of regular orbits (``<Y> < 3``).
     The catalogue's curves and points (:func:`fig6_curves`) are overlaid, with
     their legend below the axes.  Text is 11 pt on a 7-inch-wide figure, so it
-    stays readable when the figure is printed at column width.
+    stays readable when the figure is printed at column width (larger than :data:`kovrod.plots.STYLE`'s 9 pt).
     Returns the matplotlib figure (saved to ``path`` when given).
     """
     import matplotlib.pyplot as plt
@@ -213,6 +215,7 @@ def chaos_map_figure(result: Any, *, quantity: str = "megno", curves: bool = Tru
         spec = result.spec
         ax.set_xlabel(r"$a$")
         ax.set_ylabel(r"$b$")
+        ax.grid(False)  # a map: no grid over the cells
         orbits = f"{spec['ics']} orbit{'s' if spec['ics'] != 1 else ''} per rod"
         ax.set_title(f"$|\\mathbf{{g}}|$ = {spec['levels']['|g|']}, $\\mathbf{{m}}\\cdot\\mathbf{{g}}$ = "
                      f"{spec['levels']['m.g']}, $H$ = {spec['levels']['H']}; {orbits}, $s$ = {spec['s_end']} "
@@ -264,6 +267,7 @@ def _overlay(ax: Any, curves: list[Curve], a_range: tuple[float, float], b_range
     ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.09), ncol=2, frameon=False)
 
 
+@styled
 def section_figure(a: Any, b: Any, x0: Any, s_end: float, *, ax: Any = None,
                    path: str | os.PathLike[str] | None = None) -> Any:
     """Poincaré section ``g1 = 0`` (upwards) of the orbits ``x0`` at ``(a, b)``, in ``(alpha, k1)``.
@@ -280,7 +284,7 @@ def section_figure(a: Any, b: Any, x0: Any, s_end: float, *, ax: Any = None,
         ax.plot(alpha, k1, ".", markersize=1.5)
     ax.set_xlabel(r"$\alpha = \mathrm{atan2}(g_3, g_2)$")
     ax.set_ylabel(r"$k_1$")
-    ax.set_title(f"$(a, b)$ = ({a}, {b}): section $g_1 = 0$, $g_1' > 0$", fontsize=9)
+    ax.set_title(f"$(a, b)$ = ({a}, {b}): section $g_1 = 0$, $g_1' > 0$")
     if path is not None:
         figure.savefig(path, dpi=110, bbox_inches="tight")
     return figure

@@ -7,23 +7,25 @@ points where neither does, and the catalogue's integrable cases.
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import numpy as np
 import sympy as sp
 
+from kovrod.plots import styled
 from kovrod.symbols import a, b
 
 
+@styled
 def plane_figure(folder: str | Path, *, bound: int = 2, grid: int = 12, b_max: float = 2.5) -> list[Path]:
     """Draw the figure into ``folder`` (PNG and SVG); returns the paths."""
-    import matplotlib
     import matplotlib.pyplot as plt
 
     from kovrod.nonintegrability import PLANES, _solvable_at, exceptional_set, families, integrable_places
     from kovrod.plots.plane import _save
 
-    figure, axes = plt.subplots(figsize=(7, 6))
+    figure, axes = plt.subplots(figsize=(6.5, 5.5))
     av, bv = np.meshgrid(np.linspace(0.01, 1.0, 400), np.linspace(0.01, b_max, 400))
     colours = {PLANES[0].name: "#9ecae1", PLANES[1].name: "#fdae6b"}
     for plane in PLANES:
@@ -35,7 +37,9 @@ def plane_figure(folder: str | Path, *, bound: int = 2, grid: int = 12, b_max: f
                 values = np.broadcast_to(f(av, bv), av.shape)
                 axes.contour(av, bv, values, levels=[0], colors=colours[plane.name], linewidths=0.6)
     for plane in PLANES:
-        axes.plot([], [], color=colours[plane.name], lw=1, label=f"no obstruction along {plane.name.split(' k')[0]}")
+        name, _, zeros = plane.name.partition(" k")
+        zeros = re.sub(r"([kg])(\d)", r"\1_\2", "k" + zeros)
+        axes.plot([], [], color=colours[plane.name], lw=1, label=f"no obstruction along the {name} (${zeros}$)")
     proved, undecided = [], []
     for i in range(1, grid + 1):
         for j in range(1, grid + 1):
@@ -53,20 +57,20 @@ def plane_figure(folder: str | Path, *, bound: int = 2, grid: int = 12, b_max: f
     found = [tuple(map(float, p)) for p in exceptional.points] + [(float(p["a"]), float(p["b"]))
                                                                    for p in exceptional.algebraic_points]
     found = [p for p in found if p[1] <= b_max]
-    axes.scatter(*np.array(found).T, marker=".", s=14, color="k", label=f"exceptional points (integers <= {bound})")
+    axes.scatter(*np.array(found).T, marker=".", s=14, color="k", label=rf"exceptional points (integers $\leq {bound}$)")
     points, _ = integrable_places()
     axes.axvline(1.0, color="#2ca02c", lw=3, label="integrable: Lagrange a = 1")
     inside = [p for p in points if p[0] <= 1]
     axes.scatter(*np.array(inside, dtype=float).T, marker="*", s=160, color="#2ca02c", edgecolor="k",
-                 label="Kovalevskaya (1/2, 1), Goryachev-Chaplygin (1/4, 1)", zorder=5)
+                 label="integrable points of the catalogue: " + ", ".join(f"({p[0]}, {p[1]})" for p in inside),
+                 zorder=5)
     axes.set_xlim(0, 1.02)
     axes.set_ylim(0, b_max)
-    axes.set_xlabel("a")
-    axes.set_ylabel("b")
-    axes.set_title("Morales-Ramis along the planar elastica (leaf m.g = 0, h = 1)")
-    axes.legend(loc="upper left", fontsize=7)
-    with matplotlib.rc_context({"svg.hashsalt": "kovrod"}):  # reproducible SVG ids
-        paths = _save(figure, folder, "nonintegrability_plane")
+    axes.set_xlabel("$a$")
+    axes.set_ylabel("$b$")
+    axes.set_title(r"Morales–Ramis along the planar elastica (leaf $\mathbf{m}\cdot\mathbf{g} = 0$, $h = 1$)")
+    axes.legend(loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=2)
+    paths = _save(figure, folder, "nonintegrability_plane")  # the style's svg.hashsalt: reproducible SVG ids
     plt.close(figure)
     return paths
 

@@ -12,6 +12,8 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
+from kovrod.plots import styled
+
 _STYLE = {"taylor double": ("C0", "o", "-"), "taylor mpmath": ("C0", "s", "--"), "dop853 double": ("C2", "^", "-"),
           "heyoka double": ("C1", "o", "-"), "heyoka real": ("C1", "s", "--"), "odefun mpmath": ("C3", "D", "--"),
           "heyoka batch double": ("C4", "v", "-"), "heyoka batch (kovrod integrate) double": ("C4", "x", ":")}
@@ -32,6 +34,7 @@ def _number(value: Any) -> float | None:
     return number if number > 0 else None
 
 
+@styled
 def work_precision_figure(rows: Sequence[Mapping[str, Any]], path: str | Path | None = None) -> Any:
     """Error against seconds (left) and against right-hand-side evaluations (right), one row per problem.
 
@@ -45,7 +48,8 @@ def work_precision_figure(rows: Sequence[Mapping[str, Any]], path: str | Path | 
 
     measured = [r for r in rows if not str(r["problem"]).startswith(("T1", "setup"))]
     problems = list(dict.fromkeys(r["problem"] for r in measured))
-    figure, axes = plt.subplots(len(problems), 2, figsize=(11, 3.4 * len(problems)), squeeze=False)
+    figure, axes = plt.subplots(len(problems), 2, figsize=(11, 3.4 * len(problems)), squeeze=False,
+                               layout="constrained")
     for line, problem in enumerate(problems):
         for column, key in enumerate(("seconds", "evaluations")):
             ax = axes[line][column]
@@ -58,8 +62,7 @@ def work_precision_figure(rows: Sequence[Mapping[str, Any]], path: str | Path | 
                     ax.loglog(xs, ys, color=colour, marker=marker, linestyle=style, label=name)
             ax.set_xlabel("wall time [s]" if key == "seconds" else "right-hand-side evaluations (Taylor: orders)")
             ax.set_ylabel("max error")
-            ax.set_title(problem, fontsize=10)
-            ax.grid(True, which="major", alpha=0.3)
+            ax.set_title(problem)
             # An axis within a decade or two gets every tick from 2 to 9 times a decade labelled by
             # matplotlib, and the labels overlap: labels at 1, 2, 3 and 5 times the decades only.
             # Within one decade LogLocator falls back to linear ticks, every one labelled: four at most there.
@@ -67,8 +70,8 @@ def work_precision_figure(rows: Sequence[Mapping[str, Any]], path: str | Path | 
             ax.xaxis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 3.0, 5.0)) if high > 10 * low
                                        else MaxNLocator(4))
             ax.xaxis.set_minor_formatter(NullFormatter())
-        axes[line][0].legend(fontsize=7, loc="best")
-    figure.tight_layout()
+        handles, labels = axes[line][0].get_legend_handles_labels()
+        axes[line][1].legend(handles, labels, loc="upper left", bbox_to_anchor=(1.02, 1))  # outside the data
     if path is not None:
         figure.savefig(path, dpi=90)
     return figure

@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 import sympy as sp
 
+from kovrod.plots import styled
 from kovrod.symbols import a, b
 
 STYLES = {"ellipse": "-", "rectangle": "--", "right triangle": ":", "limaçon": "-."}
@@ -40,21 +41,22 @@ def _domains(axes, families: Sequence[str], *, fill: bool, outline: bool) -> Non
         x = np.concatenate([region["a"], region["a"][::-1]])
         y = np.concatenate([region["b_sigma0"], region["b_sigma_half"][::-1]])
         if fill:
-            axes.fill(x, y, color=COLOURS[family], alpha=0.45, lw=0, label=f"{family}s, 0 ≤ σ ≤ 1/2")
+            axes.fill(x, y, color=COLOURS[family], alpha=0.45, lw=0, label=rf"{family}s, $0 \leq \sigma \leq 1/2$")
         if outline:
             axes.plot(np.append(x, x[0]), np.append(y, y[0]), STYLES[family], color="k", lw=1,
                       label=None if fill else f"{family}s")
 
 
+@styled
 def fig2(folder: str | Path, families: Sequence[str] = ("ellipse", "rectangle", "right triangle", "limaçon")) -> list[Path]:
     """Fig. 2: the domains of the (a, b) plane covered by cross-section shapes for 0 <= sigma <= 1/2."""
     import matplotlib.pyplot as plt
 
     figure, axes = plt.subplots(figsize=(5, 4))
     _domains(axes, families, fill=False, outline=True)
-    axes.set(xlim=(0, 1.02), ylim=(0, 1.05), xlabel="a", ylabel="b",
-             title="Fig. 2: cross-sections, 0 ≤ σ ≤ 1/2")
-    axes.legend(fontsize=8, loc="upper left")
+    axes.set(xlim=(0, 1.02), ylim=(0, 1.05), xlabel="$a$", ylabel="$b$",
+             title=r"Fig. 2: cross-sections, $0 \leq \sigma \leq 1/2$")
+    axes.legend(loc="upper left", bbox_to_anchor=(1.02, 1))
     paths = _save(figure, folder, "fig2_sections")
     plt.close(figure)
     return paths
@@ -91,6 +93,7 @@ def _curve(axes, curve: sp.Expr, grid_a: np.ndarray, **style) -> None:
                  linestyles=[{":": "dotted", "-": "solid", "--": "dashed"}[style["ls"]]])
 
 
+@styled
 def fig6(folder: str | Path, sections: Sequence[str] = ("ellipse", "rectangle", "right triangle", "limaçon")) -> list[Path]:
     """Fig. 6 improved: every catalogue curve and point, labelled, over the shaded Fig. 2 domains.
 
@@ -106,13 +109,14 @@ def fig6(folder: str | Path, sections: Sequence[str] = ("ellipse", "rectangle", 
     return paths
 
 
+@styled
 def fig6_figure(sections: Sequence[str] = ("ellipse", "rectangle", "right triangle", "limaçon")):
     """The matplotlib figure of :func:`fig6` (shown inline in a notebook)."""
     import matplotlib.pyplot as plt
 
     from kovrod.cases import CASES, convert, printed_conditions, steklov_meeting_point
 
-    figure, axes = plt.subplots(figsize=(7.5, 6))
+    figure, axes = plt.subplots(figsize=(7.5, 7.5))
     _domains(axes, sections, fill=True, outline=False)
     grid_a = np.linspace(1e-3, 1, 1200)
     colours = plt.get_cmap("tab10")
@@ -135,16 +139,16 @@ def fig6_figure(sections: Sequence[str] = ("ellipse", "rectangle", "right triang
             left = float(point[0]) < 0.4
             axes.annotate(f"{name} {tuple(point)}", (float(point[0]), float(point[1])), textcoords="offset points",
                           xytext=(0, -14) if left else (6, 6), ha="center" if left else "left", fontsize=7, color=colour)
-    axes.plot([], [], color="0.3", ls="--", lw=1.2, label="dashed: the d1 = C-axis branch")
+    axes.plot([], [], color="0.3", ls="--", lw=1.2, label=r"dashed: the $\mathbf{d}_1$ = C-axis branch")
     axes.plot([], [], label="printed in the paper (dotted, +)", **PRINTED_STYLE)
     meeting = steklov_meeting_point()
     point = tuple(float(v) for v in meeting["point"])
     axes.plot(*point, "*", color="k", ms=12)
-    axes.annotate("b = 2a meets b = 2 at (1, 2):\nLagrange top 2:1:1, not Kovalevskaya", point,
+    axes.annotate("$b = 2a$ meets $b = 2$ at $(1, 2)$:\nLagrange top 2:1:1, not Kovalevskaya", point,
                   textcoords="offset points", xytext=(-190, 8), fontsize=7)
-    axes.set(xlim=(0, 1.02), ylim=(0, B_MAX), xlabel="a", ylabel="b",
-             title="Fig. 6: integrable heavy tops as rods (folded into 0 < a ≤ 1)")
-    axes.legend(fontsize=7, loc="upper left", ncol=2)
+    axes.set(xlim=(0, 1.02), ylim=(0, B_MAX), xlabel="$a$", ylabel="$b$",
+             title=r"Fig. 6: integrable heavy tops as rods (folded into $0 < a \leq 1$)")
+    axes.legend(loc="upper center", bbox_to_anchor=(0.5, -0.08), ncol=2)
     return figure
 
 

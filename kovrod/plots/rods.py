@@ -11,6 +11,7 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 import sympy as sp
 
+from kovrod.plots import styled
 from kovrod.shape import Localized, Rod, homoclinic_rod
 from kovrod.twistless import branch_point
 
@@ -72,6 +73,8 @@ def draw(axes, rod: Rod, style: str = "tube", width: float | None = None, direct
     The axes keep their ticks and labels: one unit of length is the same on x, y and z (a range shorter
     than a fifth of the longest is widened to it, so that a straight rod stays visible).
     """
+    from matplotlib.ticker import MaxNLocator
+
     extent = float(np.max(np.ptp(rod.centreline, axis=0))) or 1.0
     width = 0.02 * extent if width is None else width
     if style == "tube":
@@ -93,11 +96,14 @@ def draw(axes, rod: Rod, style: str = "tube", width: float | None = None, direct
     axes.set_ylim(centre[1] - half[1], centre[1] + half[1])
     axes.set_zlim(centre[2] - half[2], centre[2] + half[2])
     axes.set_box_aspect(tuple(half), zoom=zoom)
-    axes.set_xlabel("x")
-    axes.set_ylabel("y")
-    axes.set_zlabel("z")
+    for axis, name, length in zip((axes.xaxis, axes.yaxis, axes.zaxis), "xyz", half):
+        axis.set_label_text(f"${name}$")
+        axis.labelpad = 6  # clear of the tick labels
+        # About one tick per unit of the box's longest side over six: short axes keep two or three ticks.
+        axis.set_major_locator(MaxNLocator(max(2, int(round(6 * length / half.max())))))
 
 
+@styled
 def plot3d(rod: Rod, style: str = "tube", width: float | None = None, director: int = 1, *, title: str = ""):
     """A figure of one rod in 3-D (tube or ribbon; see :func:`draw`); needs the extra ``plot`` (matplotlib)."""
     try:
@@ -112,10 +118,11 @@ def plot3d(rod: Rod, style: str = "tube", width: float | None = None, director: 
     draw(axes, rod, style, width, director)
     key = ScalarMappable(Normalize(float(rod.s[0]), float(rod.s[-1])), _colormap())
     figure.colorbar(key, ax=axes, shrink=0.6, pad=0.08, label="arc length $s$")
-    axes.set_title(title or f"{len(rod.s)} samples, $s$ in [{rod.s[0]:g}, {rod.s[-1]:g}]", fontsize=9)
+    axes.set_title(title or f"{len(rod.s)} samples, $s \\in [{rod.s[0]:g}, {rod.s[-1]:g}]$")
     return figure
 
 
+@styled
 def figure5(rods: Sequence[Localized] | None = None, *, lam="1/4", torsion=1, eps: float = 1e-2, refine: int = 1,
             director: int = 1):
     """Fig. 5: the binormal (``b = 2a``, top) and normal (``b = 2``, bottom) homoclinic rods as 3-D ribbons.
@@ -129,13 +136,13 @@ def figure5(rods: Sequence[Localized] | None = None, *, lam="1/4", torsion=1, ep
 
     if rods is None:
         rods = [homoclinic_rod(branch, a, b, lam, torsion, eps=eps, refine=refine) for branch, a, b in FIGURE5]
-    figure = Figure(figsize=(7, 3 * len(rods)), layout="constrained")
+    figure = Figure(figsize=(8, 3.4 * len(rods)), layout="constrained")
     for row, localized in enumerate(rods):
         axes = figure.add_subplot(len(rods), 1, row + 1, projection="3d")
-        draw(axes, localized.rod, "ribbon", localized.width, director, zoom=1.5)
-        axes.set_title(f"{localized.branch} homoclinic rod: force along x, |s| <= {localized.window:.2f}, "
-                       f"{len(localized.rod.s)} samples, strip width along d{director}", fontsize=9)
-        axes.view_init(elev=25, azim=-60)
+        draw(axes, localized.rod, "ribbon", localized.width, director, zoom=1.35)
+        axes.set_title(f"{localized.branch} homoclinic rod: force along $x$, $|s| \\leq {localized.window:.2f}$, "
+                       f"{len(localized.rod.s)} samples, strip width along $\\mathbf{{d}}_{director}$")
+        axes.view_init(elev=30, azim=-70)
     return figure
 
 
@@ -145,6 +152,7 @@ def _colormap():
     return colormaps["viridis"]
 
 
+@styled
 def departure_chart(measured: Mapping[str, Sequence[tuple[float, float]]], rate: float = 1.0, threshold: float = 1e-3):
     """Departure arc length against digits: measured points per method and the predicted line.
 
@@ -156,15 +164,16 @@ def departure_chart(measured: Mapping[str, Sequence[tuple[float, float]]], rate:
 
     figure = Figure(figsize=(5.5, 3.8), layout="constrained")
     axes = figure.add_subplot()
+    mantissa, exponent = f"{threshold:.1e}".split("e")
+    power = f"10^{{{int(exponent)}}}" if mantissa == "1.0" else rf"{mantissa} \times 10^{{{int(exponent)}}}"
     digits = np.linspace(10, max(d for points in measured.values() for d, _ in points) + 5, 50)
     axes.plot(digits, [departure_prediction(d, rate, threshold) for d in digits], "k--",
-              label=r"$(D \ln 10 + \ln(4\mu\,10^{-3}))/(2\mu)$")
+              label=rf"$(D \ln 10 + \ln(4\mu\,{power}))/(2\mu)$")
     for (label, points), marker in zip(measured.items(), "osd^"):
         axes.plot(*np.array(points).T, marker, label=label)
-    axes.set_xlabel("digits D (working precision)")
-    axes.set_ylabel("arc length s* where the relative error exceeds 1e-3")
-    axes.legend(fontsize=8)
-    axes.grid(alpha=0.3)
+    axes.set_xlabel("digits $D$ (working precision)")
+    axes.set_ylabel(f"arc length $s^*$ where the\nrelative error exceeds ${power}$")
+    axes.legend(loc="upper left", bbox_to_anchor=(1.02, 1))
     return figure
 
 

@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
+from kovrod.plots import styled
 from kovrod.symbols import a, b, c
 
 
@@ -39,6 +40,7 @@ def condition_curves(speeds: Sequence[sp.Rational], count: int = 200,
     return a_values, curves
 
 
+@styled
 def plot_condition_curves(speeds: Sequence[sp.Rational] = (0, sp.Rational(1, 2), sp.Rational(3, 4)),
                           ax: Any = None, printed: bool = True) -> Any:
     """The binormal (solid) and normal (dashed) wave curves for each speed; the printed (5-loc) dotted."""
@@ -48,23 +50,23 @@ def plot_condition_curves(speeds: Sequence[sp.Rational] = (0, sp.Rational(1, 2),
     from kovrod.waves import solve_linear
 
     if ax is None:
-        _, ax = plt.subplots(figsize=(6, 4.5))
+        _, ax = plt.subplots(figsize=(8, 4.5), layout="constrained")
     a_values, curves = condition_curves(speeds)
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     for index, value in enumerate(speeds):
         colour = colours[index % len(colours)]
-        ax.plot(a_values, curves[("binormal", value)], "-", color=colour, label=f"binormal, c = {value}")
-        ax.plot(a_values, curves[("normal", value)], "--", color=colour, label=f"normal, c = {value}")
+        ax.plot(a_values, curves[("binormal", value)], "-", color=colour, label=f"binormal, $c = {value}$")
+        ax.plot(a_values, curves[("normal", value)], "--", color=colour, label=f"normal, $c = {value}$")
         if printed:
             claim = CLAIMS["5-loc"].expr
             solved = solve_linear((claim.lhs - claim.rhs).xreplace({c: value}), b)
             ax.plot(a_values, sp.lambdify(a, solved, modules="numpy")(a_values) * np.ones_like(a_values), ":",
-                    color=colour, label=f"(5-loc) as printed, c = {value}")
-    ax.set_xlabel("a")
-    ax.set_ylabel("b")
+                    color=colour, label=f"(5-loc) as printed, $c = {value}$")
+    ax.set_xlabel("$a$")
+    ax.set_ylabel("$b$")
     ax.set_xlim(0, 1)
     ax.set_title("twistless travelling waves: derived curves")
-    ax.legend(fontsize=7, ncol=2)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1))
     return ax
 
 
@@ -93,6 +95,7 @@ def wave_positions(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Ratio
     return out
 
 
+@styled
 def plot_wave(a_value: sp.Rational = sp.Rational(1, 2), b_value: sp.Rational = sp.Rational(9, 8),
               c_value: sp.Rational = sp.Rational(1, 2), times: Sequence[float] = (0.0, 20.0, 40.0),
               ax: Any = None, **options: Any) -> Any:
@@ -100,15 +103,15 @@ def plot_wave(a_value: sp.Rational = sp.Rational(1, 2), b_value: sp.Rational = s
     import matplotlib.pyplot as plt
 
     if ax is None:
-        figure = plt.figure(figsize=(7, 3.5))
+        figure = plt.figure(figsize=(7, 3.5), layout="constrained")
         ax = figure.add_subplot(projection="3d")
     for t, points in zip(times, wave_positions(a_value, b_value, c_value, times, **options)):
-        ax.plot(points[:, 0], points[:, 1], points[:, 2], label=f"t = {t:g}")
-    ax.set_xlabel("x")
-    ax.set_ylabel("y")
-    ax.set_zlabel("z")
-    ax.set_title(f"travelling wave (a, b, c) = ({a_value}, {b_value}, {c_value})")
-    ax.legend(fontsize=8)
+        ax.plot(points[:, 0], points[:, 1], points[:, 2], label=f"$t = {t:g}$")
+    ax.set_xlabel("$x$")
+    ax.set_ylabel("$y$")
+    ax.set_zlabel("$z$")
+    ax.set_title(f"travelling wave, $(a, b, c) = ({a_value}, {b_value}, {c_value})$")
+    ax.legend(loc="upper left", bbox_to_anchor=(1.05, 1))
     return ax
 
 
