@@ -21,10 +21,16 @@ def repo_root():
 def executed_notebook(repo_root):
     """Execute a notebook of notebooks/ once per session (nbclient, the inline backend) and return it.
 
-    The notebook test and the documentation build share the executed notebooks.
+    The notebook test and the documentation build share the executed notebooks.  A notebook writes
+    figures only into a folder named by ``KOVROD_FIGURES``, which the kernel does not inherit here; that
+    it wrote nothing into the repository (notebooks/, benchmarks/) is asserted after each run.
     """
     import nbclient
     import nbformat
+
+    def files():
+        return {path: path.stat().st_mtime_ns for folder in ("notebooks", "benchmarks")
+                for path in (repo_root / folder).rglob("*") if path.is_file() and "__pycache__" not in path.parts}
 
     done = {}
 
@@ -32,9 +38,15 @@ def executed_notebook(repo_root):
         if name not in done:
             path = repo_root / "notebooks" / name
             notebook = nbformat.read(path, as_version=4)
+            os.environ.pop("KOVROD_FIGURES", None)  # the kernel inherits this process's environment
+            before = files()
             client = nbclient.NotebookClient(notebook, timeout=600, kernel_name="python3",
                                              resources={"metadata": {"path": str(path.parent)}})
             client.execute()
+            after = files()
+            changed = sorted(str(p.relative_to(repo_root)) for p in before.keys() | after.keys()
+                             if before.get(p) != after.get(p))
+            assert changed == [], f"{name} wrote into the repository: {changed}"
             done[name] = notebook
         return done[name]
     return execute

@@ -64,7 +64,7 @@ def test_plots_leave_the_backend_alone():
 
 
 # Labels written the ASCII way: an arrow, <= or >=, a spelled-out mu, m.g for the dot product, p^(...), "s in [".
-ASCII = r"->|<=|>=|(?<!\\)\bmu\b|\bm\.g\b|\^\(|\bin \["
+ASCII = r"->|<=|>=|(?<!\\)\bmu\b|\bm\.g\b|\^\(|(?<!\\)\bin \["
 
 
 def _figures():
@@ -123,7 +123,7 @@ def test_the_ascii_label_pattern_sees_what_it_should():
 
     for label in ("a -> 0 (b = 1)", "1 <= n", "slope ln 10 / mu", "leaf m.g = 0", "p^(-1/2)", "s in [0, 30]"):
         assert re.search(ASCII, label), label
-    for label in (r"$a \to 0$ ($b = 1$)", r"$\mu$", r"$\mathbf{m}\cdot\mathbf{g} = 0$", "Goryachev II", "normal, $c = 0$"):
+    for label in (r"$a \to 0$ ($b = 1$)", r"$\mu$", r"$s \in [0, 30]$", r"$\mathbf{m}\cdot\mathbf{g} = 0$", "Goryachev II", "normal, $c = 0$"):
         assert not re.search(ASCII, label), label
 
 
@@ -147,3 +147,20 @@ def test_every_figure_function_runs_under_the_style_file():
             if inspect.isfunction(function):
                 assert hasattr(function, "__wrapped__") == (name in names), (module.__name__, name)
     assert kovrod.plots.STYLE.is_file()
+
+
+def test_the_notebooks_label_their_own_figures_in_mathtext(repo_root):
+    """The labels, titles and legend entries that the notebooks write themselves: none the ASCII way."""
+    import re
+
+    import nbformat
+
+    literal = re.compile(r"""(?:label|title)\s*=\s*r?f?r?"([^"]*)"|set_[xyz]?(?:label|title)\(\s*r?f?r?"([^"]*)\"""")
+    found = []
+    for path in sorted((repo_root / "notebooks").glob("*.ipynb")):
+        for cell in nbformat.read(path, as_version=4).cells:
+            if cell.cell_type == "code":
+                found += [f"{path.name}: {text}" for match in literal.finditer(cell.source)
+                          for text in match.groups() if text and re.search(ASCII, text)]
+    assert found == []
+    assert literal.search('ax.set_xlabel("1 - c^2")') and literal.search('plot(x, label=r"$a \\to 0$")')
