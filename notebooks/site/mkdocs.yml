@@ -14,8 +14,12 @@ markdown_extensions:
   - pymdownx.arithmatex:
       generic: true
   - pymdownx.superfences
+# MathJax 3, served with the site (hooks.py copies it into assets/mathjax): pages render offline.
 extra_javascript:
-  - https://cdn.jsdelivr.net/npm/mathjax@3/es5/tex-mml-chtml.js
+  - javascripts/mathjax.js
+  - assets/mathjax/tex-mml-chtml.js
+hooks:
+  - hooks.py
 plugins:
   - search
   - mkdocs-jupyter:
@@ -23,12 +27,15 @@ plugins:
       execute: !ENV [KOVROD_DOCS_EXECUTE, true]
       allow_errors: false
       include_source: true
+      cache: false  # its cache would be written into the folder the build runs in
   - mkdocstrings:
       handlers:
         python:
           paths: [../..]
           options:
             docstring_style: null
+            extensions:
+              - docstrings.py:Docstrings  # doctest examples as code blocks, Sphinx roles as code
             show_source: false
             members_order: source
 nav:
