@@ -1,10 +1,17 @@
 """The documentation site (notebooks/site): MkDocs Material, the notebooks with their outputs, the API reference."""
 
+import functools
+import http.server
+import importlib.util
 import os
 import re
 import shutil
 import subprocess
 import sys
+import tempfile
+import threading
+from html.parser import HTMLParser
+from pathlib import Path
 
 import nbformat
 import pytest
@@ -68,6 +75,194 @@ def test_mkdocs_build_strict_with_the_executed_notebooks(repo_root, executed_not
     for page in ("your-own-rod", "reading-a-verdict", "work-precision"):
         assert (site / page / "index.html").is_file()
     assert (site / "work_precision.png").stat().st_size > 10_000
+    assert (site / "assets" / "mathjax" / "tex-mml-chtml.js").is_file()  # served with the site, not from a CDN
+    for page in ("notebooks/03_kovalevskaya_waves", "api"):
+        assert "<!-- Load mathjax -->" not in (site / page / "index.html").read_text()  # nbconvert's MathJax 2 loader
+    if shutil.which("chromium"):  # the headless-browser half (below) runs where chromium is installed: CI installs it
+        _check_typeset(site, tmp_path)
+
+
+class _VisibleText(HTMLParser):
+    """The text a reader sees: outside scripts, styles, code and typeset mathematics."""
+
+    HIDDEN = {"script", "style", "pre", "code", "mjx-container", "noscript", "svg", "head"}
+
+    def __init__(self):
+        super().__init__()
+        self.open, self.text = [], []
+
+    def handle_starttag(self, tag, attrs):
+        if tag not in VOID:
+            self.open.append(tag)
+
+    def handle_endtag(self, tag):
+        if tag in self.open:
+            while self.open.pop() != tag:
+                pass
+
+    def handle_data(self, data):
+        if not self.HIDDEN & set(self.open):
+            self.text.append(data)
+
+
+VOID = {"area", "base", "br", "col", "embed", "hr", "img", "input", "link", "meta", "source", "track", "wbr"}
+
+
+def visible_text(html):
+    parser = _VisibleText()
+    parser.feed(html)
+    return " ".join(parser.text)
+
+
+def _chromium(url, *options):
+    command = ["chromium", "--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+               "--disable-component-update", "--disable-sync", "--no-first-run", "--virtual-time-budget=20000",
+               f"--user-data-dir={tempfile.mkdtemp()}", *options, url]
+    result = subprocess.run(command, capture_output=True, text=True, timeout=180)
+    assert result.returncode == 0, result.stderr[-2000:]
+    return result.stdout
+
+
+def _check_typeset(site, tmp_path):
+    """Serve the built site locally, render pages in headless chromium: typeset mathematics, no raw TeX."""
+    class Quiet(http.server.SimpleHTTPRequestHandler):
+        def log_message(self, *args):
+            pass
+
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), functools.partial(Quiet, directory=str(site)))
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    try:
+        base = f"http://127.0.0.1:{server.server_address[1]}"
+        for page in ("notebooks/03_kovalevskaya_waves/", "notebooks/07_chaos_map/", "api/"):
+            dom = _chromium(f"{base}/{page}", "--dump-dom")
+            assert dom.count("<mjx-container") >= 3, page  # MathJax 3 ran and typeset
+            text = visible_text(dom)
+            assert "$" not in text and "\\left[" not in text and "\\(" not in text, (page, text[text.find("$") - 80:][:200])
+        shot = tmp_path / "notebook.png"
+        _chromium(f"{base}/notebooks/03_kovalevskaya_waves/", f"--screenshot={shot}", "--window-size=1200,1600")
+        assert shot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    finally:
+        server.shutdown()
+
+
+def test_the_visible_text_leaves_out_code_and_typeset_mathematics():
+    html = ("<p>raw $x$ and <code>$y$</code></p><pre>\\left[</pre><mjx-container>z</mjx-container>"
+            "<p>after<br>line</p><script>var a = '$';</script>")
+    assert visible_text(html).split() == ["raw", "$x$", "and", "after", "line"]
+
+
+@pytest.mark.skipif(shutil.which("chromium") is None,
+                    reason="chromium is not installed (.ci/run installs it; Debian: apt-get install chromium)")
+def test_headless_chromium_typesets_a_page_with_the_sites_mathjax(tmp_path, repo_root):
+    """The cheap half of the browser check: the site's MathJax configuration and copy, on one small page."""
+    hooks = _module(repo_root / SITE / "hooks.py")
+    site = tmp_path / "site"
+    shutil.copytree(hooks.mathjax_folder(), site / "assets" / "mathjax")
+    shutil.copy(repo_root / SITE / "docs" / "javascripts" / "mathjax.js", site / "mathjax.js")
+    (site / "index.html").write_text(
+        '<html><body><p>inline $x^2$, <span class="arithmatex">\\(\\mathbf m\\)</span></p><pre>$kept$</pre>'
+        '<div class="jp-RenderedLatex">$\\displaystyle \\left[ a, \\  b\\right]$</div>'
+        '<script src="mathjax.js"></script><script src="assets/mathjax/tex-mml-chtml.js"></script></body></html>')
+    class Quiet(http.server.SimpleHTTPRequestHandler):
+        def log_message(self, *args):
+            pass
+
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), functools.partial(Quiet, directory=str(site)))
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    try:
+        dom = _chromium(f"http://127.0.0.1:{server.server_address[1]}/index.html", "--dump-dom")
+    finally:
+        server.shutdown()
+    assert dom.count("<mjx-container") == 3
+    assert visible_text(dom).split() == ["inline", ","]
+    assert "$kept$" in dom  # code stays as written
+
+
+def _module(path):
+    spec = importlib.util.spec_from_file_location(path.stem, path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_the_site_loads_one_mathjax_of_its_own(repo_root):
+    """No script from a CDN; the MathJax 3 configuration (no MathJax 2 keys); the hook removes exactly what
+    nbconvert's template writes into a notebook page (its mathjax macro, rendered here)."""
+    import jinja2
+    import nbconvert
+
+    config, _ = _nav(repo_root)
+    assert config["hooks"] == ["hooks.py"]
+    assert config["extra_javascript"] == ["javascripts/mathjax.js", "assets/mathjax/tex-mml-chtml.js"]
+    script = (repo_root / SITE / "docs" / "javascripts" / "mathjax.js").read_text()
+    assert "inlineMath" in script and "MathJax.Hub" not in script and "tex2jax" not in script
+    hooks = _module(repo_root / SITE / "hooks.py")
+    templates = Path(nbconvert.__file__).resolve().parents[0] / "templates"
+    search = [str(p) for p in (templates, *(Path(d) / "nbconvert" / "templates" for d in jupyter_data_dirs()))]
+    macro = jinja2.Environment(loader=jinja2.FileSystemLoader(search)).from_string(
+        '{% from "base/mathjax.html.j2" import mathjax %}<p>before</p>{{ mathjax("https://cdn/mathjax.js") }}<p>after</p>')
+    page = macro.render()
+    assert "https://cdn/mathjax.js" in page and "MathJax.Hub.Config" in page
+    assert hooks.on_post_page(page, None, None) == "<p>before</p><p>after</p>"
+
+
+def jupyter_data_dirs():
+    from jupyter_core.paths import jupyter_path
+
+    return jupyter_path()
+
+
+def test_docstrings_read_as_markdown(repo_root):
+    """Every doctest example of the package's docstrings is fenced, every Sphinx role turned into code."""
+    import ast
+
+    docstrings = _module(repo_root / SITE / "docstrings.py")
+    converted = docstrings.markdown("Text :func:`fig6` and :class:`~kovrod.rod.Rod`.\n\n    >>> 1 + 1\n    2\n    >>> x = 3\n\nEnd.")
+    assert converted.splitlines() == ["Text `fig6` and `kovrod.rod.Rod`.", "", "    ```pycon", "    >>> 1 + 1",
+                                      "    2", "    >>> x = 3", "    ```", "", "End."]
+    examples = 0
+    for path in sorted((repo_root / "kovrod").rglob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, (ast.Module, ast.ClassDef, ast.FunctionDef, ast.AsyncFunctionDef)):
+                text = docstrings.markdown(ast.get_docstring(node, clean=True) or "")
+                assert docstrings.ROLE.search(text) is None, path
+                fenced = False
+                for line in text.splitlines():
+                    fenced = not fenced if line.strip() == "```pycon" or (fenced and line.strip() == "```") else fenced
+                    if line.lstrip().startswith(">>>"):
+                        assert fenced, (path, line)
+                        examples += 1
+    assert examples > 100
+
+
+def test_no_notebook_needs_to_run_in_notebooks(repo_root):
+    """The site runs the notebooks in notebooks/site/docs/notebooks: none reads or writes a path relative to the
+    folder it runs in (figures/..., the parent folder) without finding the repository first."""
+    relative = re.compile(r"""Path\.cwd\(\)\.parent\b|(?<!/ )["'](?:\.\./|figures\b)|\bos\.chdir\(""")
+    assert relative.search('Path("figures/chaos_map.png")') and relative.search("plane_figure('figures')")
+    assert not relative.search('ROOT / "notebooks" / "figures"')
+    for path in sorted((repo_root / "notebooks").glob("*.ipynb")):
+        for cell in nbformat.read(path, as_version=4).cells:
+            if cell.cell_type == "code":
+                assert relative.search(cell.source) is None, (path.name, cell.source[:300])
+
+
+@pytest.mark.slow
+def test_the_readme_docs_command_executes_a_notebook_from_the_site_folder(repo_root, tmp_path):
+    """The README's build command, as written (from the repository, the kernel in the site's notebooks folder),
+    executing notebook 05 (it once stopped there on ModuleNotFoundError); the site goes to a temporary folder."""
+    readme = (repo_root / "README.md").read_text()
+    command = "python -m mkdocs build --strict -f notebooks/site/mkdocs.yml"
+    assert command in readme
+    env = {**os.environ, "KOVROD_SITE_DIR": str(tmp_path / "site"), "KOVROD_DOCS_EXECUTE_ONLY": "05_speed_and_accuracy.ipynb",
+           "NO_MKDOCS_2_WARNING": "1"}
+    env.pop("KOVROD_DOCS_EXECUTE", None)
+    result = subprocess.run([sys.executable, *command.split()[1:]], cwd=repo_root, env=env, capture_output=True,
+                            text=True, timeout=600)
+    assert result.returncode == 0, result.stderr[-3000:]
+    assert "execute=True): " in result.stderr and "05_speed_and_accuracy.ipynb" in result.stderr
+    page = (tmp_path / "site" / "notebooks" / "05_speed_and_accuracy" / "index.html").read_text()
+    assert page.count("data:image/png;base64") >= 4 and "ModuleNotFoundError" not in page
 
 
 def _reference_like(docstring):
