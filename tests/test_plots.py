@@ -149,6 +149,27 @@ def test_every_figure_function_runs_under_the_style_file():
     assert kovrod.plots.STYLE.is_file()
 
 
+def test_a_figure_function_keeps_the_interactive_switch_its_backend_turned_on():
+    """A notebook's inline backend loads with the first figure, inside the style's context, and turns
+    ``interactive`` on; the context must not turn it off again (the notebook's later figures would not show)."""
+    import matplotlib
+
+    from kovrod.plots import styled
+
+    @styled
+    def first_figure():
+        matplotlib.interactive(True)  # what loading the inline backend does
+        return matplotlib.rcParams["legend.fontsize"]
+
+    before, size = matplotlib.is_interactive(), matplotlib.rcParams["legend.fontsize"]
+    try:
+        matplotlib.interactive(False)
+        assert first_figure() == 8.0 and matplotlib.is_interactive()
+        assert matplotlib.rcParams["legend.fontsize"] == size  # the style itself is undone
+    finally:
+        matplotlib.interactive(before)
+
+
 def test_the_notebooks_label_their_own_figures_in_mathtext(repo_root):
     """The labels, titles and legend entries that the notebooks write themselves: none the ASCII way."""
     import re

@@ -34,10 +34,16 @@ def styled(function: F) -> F:
     """
     @functools.wraps(function)
     def run(*args: Any, **kwargs: Any) -> Any:
+        import matplotlib
         import matplotlib.style
 
         with matplotlib.style.context(STYLE):
-            return function(*args, **kwargs)
+            result = function(*args, **kwargs)
+            # A notebook's inline backend, loaded with the first figure (here, inside the context), turns
+            # ``interactive`` on; leaving the context would turn it off, and the later figures would not show.
+            interactive = matplotlib.is_interactive()
+        matplotlib.interactive(interactive)
+        return result
     return run  # type: ignore[return-value]
 
 
