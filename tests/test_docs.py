@@ -78,8 +78,29 @@ def test_mkdocs_build_strict_with_the_executed_notebooks(repo_root, executed_not
     assert (site / "assets" / "mathjax" / "tex-mml-chtml.js").is_file()  # served with the site, not from a CDN
     for page in ("notebooks/03_kovalevskaya_waves", "api"):
         assert "<!-- Load mathjax -->" not in (site / page / "index.html").read_text()  # nbconvert's MathJax 2 loader
-    if shutil.which("chromium"):  # the headless-browser half (below) runs where chromium is installed: CI installs it
-        _check_typeset(site, tmp_path)
+    _need_chromium("the site is built; its headless-browser half")
+    _check_typeset(site, tmp_path)
+
+
+def _need_chromium(what):
+    """Skip (with the reason, listed by ``-ra``) where chromium is missing, but fail in CI (``CI`` set), which
+    installs it (.ci/run): there a browser check never passes unnoticed as a skip."""
+    if shutil.which("chromium") is None:
+        message = f"{what} needs chromium (.ci/run installs it; Debian: apt-get install chromium)"
+        if os.environ.get("CI", "").lower() not in ("", "0", "false"):
+            pytest.fail(f"CI={os.environ['CI']}: {message}")
+        pytest.skip(message)
+
+
+def test_a_missing_chromium_fails_in_ci_and_is_a_listed_skip_elsewhere(monkeypatch):
+    monkeypatch.setattr(shutil, "which", lambda name: None)
+    monkeypatch.setenv("CI", "true")
+    with pytest.raises(pytest.fail.Exception, match="CI=true: the check needs chromium"):
+        _need_chromium("the check")
+    for value in ("", "false"):
+        monkeypatch.setenv("CI", value)
+        with pytest.raises(pytest.skip.Exception, match="needs chromium"):
+            _need_chromium("the check")
 
 
 class _VisibleText(HTMLParser):
@@ -151,10 +172,9 @@ def test_the_visible_text_leaves_out_code_and_typeset_mathematics():
     assert visible_text(html).split() == ["raw", "$x$", "and", "after", "line"]
 
 
-@pytest.mark.skipif(shutil.which("chromium") is None,
-                    reason="chromium is not installed (.ci/run installs it; Debian: apt-get install chromium)")
 def test_headless_chromium_typesets_a_page_with_the_sites_mathjax(tmp_path, repo_root):
     """The cheap half of the browser check: the site's MathJax configuration and copy, on one small page."""
+    _need_chromium("the MathJax check")
     hooks = _module(repo_root / SITE / "hooks.py")
     site = tmp_path / "site"
     shutil.copytree(hooks.mathjax_folder(), site / "assets" / "mathjax")
