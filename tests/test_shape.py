@@ -140,3 +140,17 @@ def test_plot3d_draws_with_equal_scales():
         assert np.allclose(np.array(spans) / spans[0], box / box[0]) and axes.get_xlabel() == "$x$"  # equal units
     with pytest.raises(ValueError, match="style"):
         rod.plot3d("wire")
+
+
+def test_plot3d_gives_the_short_axes_of_a_slender_rod_one_tick_inside_their_range():
+    """A rod 16 times longer than wide: y and z are foreshortened into one corner, where two axes' tick labels
+    collided; each now has one tick, inside its range, and x keeps several."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    rod = shape.homoclinic_rod("binormal", "1/2", 1, "1/4", 1, eps=1e-2).rod
+    axes = rod.plot3d("ribbon").axes[0]
+    counts = []
+    for axis, (low, high) in zip((axes.xaxis, axes.yaxis, axes.zaxis), (axes.get_xlim(), axes.get_ylim(), axes.get_zlim())):
+        counts.append(sum(low <= tick <= high for tick in axis.get_majorticklocs()))
+    assert counts[0] >= 4 and counts[1:] == [1, 1], counts

@@ -71,9 +71,11 @@ def draw(axes, rod: Rod, style: str = "tube", width: float | None = None, direct
 
     ``width`` is the tube's radius or the ribbon's half-width (default: 2% of the rod's extent).
     The axes keep their ticks and labels: one unit of length is the same on x, y and z (a range shorter
-    than a fifth of the longest is widened to it, so that a straight rod stays visible).
+    than an eighth of the longest is widened to it, so that a straight rod stays visible).  An axis shorter
+    than a third of the longest is foreshortened into a corner it shares with another: it gets one tick
+    (its centre, rounded to the decade of its half-length), so that no two axes' tick labels collide there.
     """
-    from matplotlib.ticker import MaxNLocator
+    from matplotlib.ticker import FixedLocator, MaxNLocator
 
     extent = float(np.max(np.ptp(rod.centreline, axis=0))) or 1.0
     width = 0.02 * extent if width is None else width
@@ -90,17 +92,19 @@ def draw(axes, rod: Rod, style: str = "tube", width: float | None = None, direct
     axes.plot(*rod.centreline.T, color="k", linewidth=0.4)
     low = np.array([x.min(), y.min(), z.min()])
     high = np.array([x.max(), y.max(), z.max()])
-    # Equal units on the three axes: each range at least a fifth of the largest, boxes in proportion.
-    centre, half = (low + high) / 2, np.maximum((high - low) / 2, 0.2 * max(np.max(high - low) / 2, 1e-9))
+    # Equal units on the three axes: each range at least an eighth of the largest, boxes in proportion.
+    centre, half = (low + high) / 2, np.maximum((high - low) / 2, max(np.max(high - low) / 2, 1e-9) / 8)
     axes.set_xlim(centre[0] - half[0], centre[0] + half[0])
     axes.set_ylim(centre[1] - half[1], centre[1] + half[1])
     axes.set_zlim(centre[2] - half[2], centre[2] + half[2])
     axes.set_box_aspect(tuple(half), zoom=zoom)
-    for axis, name, length in zip((axes.xaxis, axes.yaxis, axes.zaxis), "xyz", half):
+    for axis, name, length, middle in zip((axes.xaxis, axes.yaxis, axes.zaxis), "xyz", half, centre):
         axis.set_label_text(f"${name}$")
         axis.labelpad = 6  # clear of the tick labels
-        # About one tick per unit of the box's longest side over six: short axes keep two or three ticks.
-        axis.set_major_locator(MaxNLocator(max(2, int(round(6 * length / half.max())))))
+        # About six ticks on the box's longest side, in proportion on the others; a short axis one tick.
+        middle = float(np.round(middle, int(np.ceil(-np.log10(length)))))  # within the axis' range
+        axis.set_major_locator(FixedLocator([middle]) if 3 * length < half.max()
+                               else MaxNLocator(max(2, int(round(6 * length / half.max())))))
 
 
 @styled
@@ -136,7 +140,7 @@ def figure5(rods: Sequence[Localized] | None = None, *, lam="1/4", torsion=1, ep
 
     if rods is None:
         rods = [homoclinic_rod(branch, a, b, lam, torsion, eps=eps, refine=refine) for branch, a, b in FIGURE5]
-    figure = Figure(figsize=(8, 3.4 * len(rods)), layout="constrained")
+    figure = Figure(figsize=(8, 2.8 * len(rods)), layout="constrained")
     for row, localized in enumerate(rods):
         axes = figure.add_subplot(len(rods), 1, row + 1, projection="3d")
         draw(axes, localized.rod, "ribbon", localized.width, director, zoom=1.35)
