@@ -193,7 +193,8 @@ def chaos_map_figure(result: Any, *, quantity: str = "megno", curves: bool = Tru
         result = ChaosMap.load(result)
     if quantity not in ("megno", "regular"):
         raise ValueError(f"quantity must be 'megno' or 'regular', got {quantity!r}")
-    with plt.rc_context({"font.size": 11, "axes.titlesize": 11, "axes.labelsize": 12, "legend.fontsize": 9}):
+    with plt.rc_context({"font.size": 11, "axes.titlesize": 11, "axes.labelsize": 12, "legend.fontsize": 9,
+                         "xtick.labelsize": 10, "ytick.labelsize": 10}):
         figure, ax = (plt.subplots(figsize=(7.0, 7.6)) if ax is None else (ax.figure, ax))
         if quantity == "megno":
             with np.errstate(all="ignore"):
@@ -237,6 +238,15 @@ def _zero_set_key(curve: Curve) -> tuple[str, ...]:
     return tuple(str(sp.Poly(n, A_SYMBOL, B_SYMBOL, domain="QQ").monic().as_expr()) for n in numerators)
 
 
+def _same_curve(label: str) -> str:
+    """``label`` saying that its curve was drawn already, inside its closing parenthesis when it has one.
+
+    >>> _same_curve("Corlis-Field (as printed, not derived)"), _same_curve("b = 2")
+    ('Corlis-Field (as printed, not derived; same curve as above)', 'b = 2 (same curve as above)')
+    """
+    return label[:-1] + "; same curve as above)" if label.endswith(")") else label + " (same curve as above)"
+
+
 def _overlay(ax: Any, curves: list[Curve], a_range: tuple[float, float], b_range: tuple[float, float]) -> None:
     # Colours that stand out on both halves of the MEGNO scale (blues and yellow-to-red).
     palette = iter(["#000000", "#00c853", "#ffffff", "#d500f9", "#4a148c", "#00e5ff", "#616161", "#76ff03",
@@ -250,7 +260,7 @@ def _overlay(ax: Any, curves: list[Curve], a_range: tuple[float, float], b_range
         key = _zero_set_key(curve)
         new_label = curve.label not in colours
         colour = colours.setdefault(curve.label, next(palette, "#000000"))
-        label = (curve.label + (" (same curve as above)" if key in drawn else "")) if new_label else None
+        label = (_same_curve(curve.label) if key in drawn else curve.label) if new_label else None
         for branch in branches:
             if len(branch) == 1:
                 ax.plot(branch[:, 0], branch[:, 1], marker="*", markersize=15, color=colour, markeredgecolor="k",

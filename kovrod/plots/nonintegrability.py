@@ -59,7 +59,7 @@ def plane_figure(folder: str | Path, *, bound: int = 2, grid: int = 12, b_max: f
     found = [p for p in found if p[1] <= b_max]
     axes.scatter(*np.array(found).T, marker=".", s=14, color="k", label=rf"exceptional points (integers $\leq {bound}$)")
     points, _ = integrable_places()
-    axes.axvline(1.0, color="#2ca02c", lw=3, label="integrable: Lagrange a = 1")
+    axes.axvline(1.0, color="#2ca02c", lw=3, label="integrable: Lagrange $a = 1$")
     inside = [p for p in points if p[0] <= 1]
     axes.scatter(*np.array(inside, dtype=float).T, marker="*", s=160, color="#2ca02c", edgecolor="k",
                  label="integrable points of the catalogue: " + ", ".join(f"({p[0]}, {p[1]})" for p in inside),

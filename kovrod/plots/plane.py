@@ -136,9 +136,12 @@ def fig6_figure(sections: Sequence[str] = ("ellipse", "rectangle", "right triang
             axes.plot(float(point[0]), float(point[1]), "+", color="k", ms=11, mew=1.2)
         for point in conversion.points:
             axes.plot(float(point[0]), float(point[1]), "o", color=colour, ms=7, label=name if not conversion.curves else None)
-            left = float(point[0]) < 0.4
+            # Clear of the curves through the point: below it on the left, to the right of it on the edge a = 1,
+            # above it to the left in between (where b = 2a, through (1/2, 1), runs below and to the right).
+            where = "left" if float(point[0]) < 0.4 else "edge" if float(point[0]) >= 0.95 else "middle"
+            offset, align = {"left": ((0, -14), "center"), "edge": ((6, 6), "left"), "middle": ((-6, 6), "right")}[where]
             axes.annotate(f"{name} {tuple(point)}", (float(point[0]), float(point[1])), textcoords="offset points",
-                          xytext=(0, -14) if left else (6, 6), ha="center" if left else "left", fontsize=7, color=colour)
+                          xytext=offset, ha=align, fontsize=7, color=colour)
     axes.plot([], [], color="0.3", ls="--", lw=1.2, label=r"dashed: the $\mathbf{d}_1$ = C-axis branch")
     axes.plot([], [], label="printed in the paper (dotted, +)", **PRINTED_STYLE)
     meeting = steklov_meeting_point()

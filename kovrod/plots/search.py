@@ -74,7 +74,7 @@ def integrability_plane(
     ax.set_ylim(0, b_max)
     ax.set_xlabel("$a$")
     ax.set_ylabel("$b$")
-    ax.set_title("Integrability search in the (a, b) plane")
+    ax.set_title("Integrability search in the $(a, b)$ plane")
     ax.legend(loc="center left", bbox_to_anchor=(1.02, 0.5))
     return fig
 
