@@ -60,9 +60,14 @@ def test_mkdocs_build_strict_with_the_executed_notebooks(repo_root, executed_not
     docs = tmp_path / "docs"
     shutil.copytree(repo_root / SITE / "docs", docs)  # symlinks resolved: the copies are real files
     _, pages = _nav(repo_root)
+    mathematics = {}  # page -> the expressions MathJax is to typeset there
     for page in pages:
         if page.endswith(".ipynb"):
-            nbformat.write(executed_notebook(page.split("/")[-1]), docs / page)
+            notebook = executed_notebook(page.split("/")[-1])
+            nbformat.write(notebook, docs / page)
+            mathematics[page.removesuffix(".ipynb") + "/"] = _mathematics(notebook)
+    # Sympy's LaTeX outputs (03) and Markdown $ $ (07): the count is not empty where the pages have mathematics.
+    assert mathematics["notebooks/03_kovalevskaya_waves/"] >= 3 and mathematics["notebooks/07_chaos_map/"] >= 3
     env = {**os.environ, "KOVROD_DOCS_DIR": str(docs), "KOVROD_DOCS_EXECUTE": "false",
            "KOVROD_SITE_DIR": str(tmp_path / "site"), "NO_MKDOCS_2_WARNING": "1"}
     result = subprocess.run([sys.executable, "-m", "mkdocs", "build", "--strict", "-f", str(repo_root / SITE / "mkdocs.yml")],
@@ -71,15 +76,39 @@ def test_mkdocs_build_strict_with_the_executed_notebooks(repo_root, executed_not
     site = tmp_path / "site"
     rendered = (site / "notebooks" / "03_kovalevskaya_waves" / "index.html").read_text()
     assert "data:image/png;base64" in rendered  # outputs rendered, figures inline
-    assert "identity_check" in (site / "api" / "index.html").read_text()  # from the docstrings
+    api = (site / "api" / "index.html").read_text()
+    assert "identity_check" in api  # from the docstrings
+    for module in ("kovrod.search", "kovrod.painleve", "kovrod.system"):
+        assert f'id="{module}"' in api, module
+    # Doctest examples are code blocks, Sphinx roles are gone: neither >>> nor :func: in the text a reader sees.
+    assert api.count('<span class="gp">&gt;&gt;&gt; </span>') > 100
+    assert ">>>" not in visible_text(api) and not re.search(r":(func|class|meth|mod|data|attr|exc):`", api)
     for page in ("your-own-rod", "reading-a-verdict", "work-precision"):
         assert (site / page / "index.html").is_file()
     assert (site / "work_precision.png").stat().st_size > 10_000
     assert (site / "assets" / "mathjax" / "tex-mml-chtml.js").is_file()  # served with the site, not from a CDN
     for page in ("notebooks/03_kovalevskaya_waves", "api"):
         assert "<!-- Load mathjax -->" not in (site / page / "index.html").read_text()  # nbconvert's MathJax 2 loader
+    mathematics["api/"] = api.count('class="arithmatex"')  # the page's \( \), as arithmatex marks them
     _need_chromium("the site is built; its headless-browser half")
-    _check_typeset(site, tmp_path)
+    _check_typeset(site, tmp_path, mathematics)
+
+
+def _mathematics(notebook):
+    """The expressions of a notebook that MathJax typesets: ``$...$`` and ``$$...$$`` in its Markdown cells, and
+    its LaTeX outputs (sympy's, one expression each)."""
+    inline = re.compile(r"\$\$.+?\$\$|(?<!\\)\$[^$\n]+?(?<!\\)\$", re.S)
+    return sum(len(inline.findall(cell.source)) for cell in notebook.cells if cell.cell_type == "markdown") + sum(
+        "text/latex" in output.get("data", {}) for cell in notebook.cells if cell.cell_type == "code"
+        for output in cell.get("outputs", []))
+
+
+def test_the_mathematics_count_sees_markdown_and_latex_outputs():
+    notebook = nbformat.v4.new_notebook(cells=[
+        nbformat.v4.new_markdown_cell("inline $x$ and $$y = 1$$, a price \\$5, and $a$."),
+        nbformat.v4.new_code_cell("x", outputs=[nbformat.v4.new_output("execute_result", {"text/latex": "$x$"}),
+                                                nbformat.v4.new_output("stream", text="$ printed $")])])
+    assert _mathematics(notebook) == 4
 
 
 def _need_chromium(what):
@@ -104,25 +133,27 @@ def test_a_missing_chromium_fails_in_ci_and_is_a_listed_skip_elsewhere(monkeypat
 
 
 class _VisibleText(HTMLParser):
-    """The text a reader sees: outside scripts, styles, code and typeset mathematics."""
+    """The text a reader sees: outside scripts, styles, code, typeset mathematics and the copy buttons' text."""
 
     HIDDEN = {"script", "style", "pre", "code", "mjx-container", "noscript", "svg", "head"}
+    HIDDEN_CLASSES = {"clipboard-copy-txt"}  # mkdocs-jupyter's hidden source of a code cell's copy button
 
     def __init__(self):
         super().__init__()
-        self.open, self.text = [], []
+        self.open, self.text = [], []  # the open elements: (tag, hidden)
 
     def handle_starttag(self, tag, attrs):
         if tag not in VOID:
-            self.open.append(tag)
+            classes = set((dict(attrs).get("class") or "").split())
+            self.open.append((tag, tag in self.HIDDEN or bool(classes & self.HIDDEN_CLASSES)))
 
     def handle_endtag(self, tag):
-        if tag in self.open:
-            while self.open.pop() != tag:
+        if any(name == tag for name, _ in self.open):
+            while self.open.pop()[0] != tag:
                 pass
 
     def handle_data(self, data):
-        if not self.HIDDEN & set(self.open):
+        if not any(hidden for _, hidden in self.open):
             self.text.append(data)
 
 
@@ -144,8 +175,9 @@ def _chromium(url, *options):
     return result.stdout
 
 
-def _check_typeset(site, tmp_path):
-    """Serve the built site locally, render pages in headless chromium: typeset mathematics, no raw TeX."""
+def _check_typeset(site, tmp_path, mathematics):
+    """Serve the built site locally, render each page of ``mathematics`` (page -> expressions to typeset) in
+    headless chromium: every expression typeset by MathJax 3, and no raw TeX left in the text a reader sees."""
     class Quiet(http.server.SimpleHTTPRequestHandler):
         def log_message(self, *args):
             pass
@@ -154,9 +186,12 @@ def _check_typeset(site, tmp_path):
     threading.Thread(target=server.serve_forever, daemon=True).start()
     try:
         base = f"http://127.0.0.1:{server.server_address[1]}"
-        for page in ("notebooks/03_kovalevskaya_waves/", "notebooks/07_chaos_map/", "api/"):
+        for page, expected in sorted(mathematics.items()):
             dom = _chromium(f"{base}/{page}", "--dump-dom")
-            assert dom.count("<mjx-container") >= 3, page  # MathJax 3 ran and typeset
+            assert dom.count("<mjx-container") >= expected, (page, expected)
+            if page.startswith("notebooks/"):  # the copy buttons' code of the notebook's cells, as written
+                copied = re.findall(r'<div class="clipboard-copy-txt"[^>]*>(.*?)</div>', dom, re.S)
+                assert copied and not any("<mjx-container" in code for code in copied), page
             text = visible_text(dom)
             assert "$" not in text and "\\left[" not in text and "\\(" not in text, (page, text[text.find("$") - 80:][:200])
         shot = tmp_path / "notebook.png"
@@ -168,7 +203,7 @@ def _check_typeset(site, tmp_path):
 
 def test_the_visible_text_leaves_out_code_and_typeset_mathematics():
     html = ("<p>raw $x$ and <code>$y$</code></p><pre>\\left[</pre><mjx-container>z</mjx-container>"
-            "<p>after<br>line</p><script>var a = '$';</script>")
+            "<p>after<br>line</p><script>var a = '$';</script><div class=\"x clipboard-copy-txt\">$z$</div>")
     assert visible_text(html).split() == ["raw", "$x$", "and", "after", "line"]
 
 
@@ -182,6 +217,7 @@ def test_headless_chromium_typesets_a_page_with_the_sites_mathjax(tmp_path, repo
     (site / "index.html").write_text(
         '<html><body><p>inline $x^2$, <span class="arithmatex">\\(\\mathbf m\\)</span></p><pre>$kept$</pre>'
         '<div class="jp-RenderedLatex">$\\displaystyle \\left[ a, \\  b\\right]$</div>'
+        '<div class="clipboard-copy-txt" style="display: none">label=r"$copied$"</div>'
         '<script src="mathjax.js"></script><script src="assets/mathjax/tex-mml-chtml.js"></script></body></html>')
     class Quiet(http.server.SimpleHTTPRequestHandler):
         def log_message(self, *args):
@@ -195,7 +231,7 @@ def test_headless_chromium_typesets_a_page_with_the_sites_mathjax(tmp_path, repo
         server.shutdown()
     assert dom.count("<mjx-container") == 3
     assert visible_text(dom).split() == ["inline", ","]
-    assert "$kept$" in dom  # code stays as written
+    assert "$kept$" in dom and 'label=r"$copied$"' in dom  # code, and the copy button's text, stay as written
 
 
 def _module(path):
@@ -319,3 +355,14 @@ def test_every_module_is_in_the_api_reference(repo_root):
     modules = {"kovrod." + ".".join(path.relative_to(repo_root / "kovrod").with_suffix("").parts)
                for path in (repo_root / "kovrod").glob("*.py") if path.stem not in ("__init__", "__main__")}
     assert modules - listed == set()
+
+
+def test_ci_installs_chromium_and_npm_only_when_missing_and_sets_ci(repo_root):
+    """.ci/run: chromium and npm (the browser checks, the site's MathJax) each installed only where missing, in
+    the script's one apt-get run, and CI set, so that a missing chromium fails the browser checks there."""
+    script = (repo_root / ".ci" / "run").read_text()
+    for tool in ("chromium", "npm"):
+        assert f"command -v {tool} >/dev/null 2>&1 || missing+=({tool})" in script
+    assert script.count("apt-get update") == 1 and 'if [ ${#missing[@]} -gt 0 ]; then' in script
+    lines = script.splitlines()
+    assert lines.index('export CI="${CI:-true}"') < len(lines) - 1  # before the test command, the last line
