@@ -25,7 +25,9 @@ kovrod.params.InputError: unknown symbol x: the static Kirchhoff rod has the var
 from __future__ import annotations
 
 import ast
-from collections.abc import Iterable, Mapping
+import math
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 import sympy as sp
@@ -41,6 +43,14 @@ if TYPE_CHECKING:
 MAX_TEXT = 20_000
 MAX_LITERAL_DIGITS = 1000
 MAX_EXPONENT = 100
+# Bounds on what an expression may become, checked on every node before sympy builds it (text) or
+# when it arrives (a sympy tree): the total degree and the number of terms of its expansion, the bit
+# size of the numbers in it (exp(x) counts the size of its value, about 1.44 |x| bits) and the nesting
+# depth (sums and products flattened).  Checks on anything within them end in seconds.
+MAX_DEGREE = 60
+MAX_TERMS = 2000
+MAX_BITS = 4096
+MAX_DEPTH = 40
 
 # The elementary functions a kovrod expression may contain (as in its own JSON output).
 FUNCTIONS: dict[str, Any] = {
@@ -48,9 +58,140 @@ FUNCTIONS: dict[str, Any] = {
     "sinh": sp.sinh, "cosh": sp.cosh, "tanh": sp.tanh, "sech": sp.sech, "atan": sp.atan,
 }
 CONSTANTS: dict[str, sp.Expr] = {"pi": sp.pi, "E": sp.E}
+# The function classes a sympy tree may contain (sqrt is a power); exp-like ones grow like exp.
+_CLASSES = tuple(f for f in FUNCTIONS.values() if isinstance(f, type))
+_GROWING = (sp.exp, sp.sinh, sp.cosh, sp.tanh, sp.sech)
+_NOT_FINITE = (sp.S.NaN, sp.S.ComplexInfinity, sp.S.Infinity, sp.S.NegativeInfinity)
 
-_BINARY = {ast.Add: lambda x, y: x + y, ast.Sub: lambda x, y: x - y, ast.Mult: lambda x, y: x * y,
-           ast.Div: lambda x, y: x / y, ast.Pow: None}
+
+@dataclass(frozen=True)
+class Size:
+    """Upper bounds on an expression once expanded: total degree, terms, bits of a number, depth.
+
+    >>> measure((sp.Symbol("x") + 1)**3 / 2)  # 4 terms; 17 bits bound 3 * (2 + 2) + 2 + 3 (coefficients 1, 3/2)
+    Size(degree=3, terms=4, bits=17, depth=3)
+    """
+
+    degree: int
+    terms: int
+    bits: int
+    depth: int
+
+    def excess(self) -> str:
+        """What exceeds the bounds, in words ("" when nothing does)."""
+        over = [(self.degree, MAX_DEGREE, "total degree"), (self.terms, MAX_TERMS, "terms once expanded"),
+                (self.bits, MAX_BITS, "bits in a number"), (self.depth, MAX_DEPTH, "levels of nesting")]
+        return "; ".join(f"it would have {_said(v)} {what} (at most {m})" for v, m, what in over if v > m)
+
+
+def _said(value: int) -> str:
+    return str(value) if value < 10**12 else f"about 2^{value.bit_length()}"
+
+
+_ATOM = Size(0, 1, 1, 0)
+
+
+def _sum(sizes: Sequence[Size]) -> Size:
+    return Size(max(s.degree for s in sizes), sum(s.terms for s in sizes),
+                max(s.bits for s in sizes) + (len(sizes) - 1).bit_length(), 1 + max(s.depth for s in sizes))
+
+
+def _product(sizes: Sequence[Size]) -> Size:
+    terms = math.prod(min(s.terms, MAX_TERMS + 1) for s in sizes)
+    return Size(sum(s.degree for s in sizes), terms, sum(s.bits for s in sizes) + terms.bit_length(),
+                1 + max(s.depth for s in sizes))
+
+
+def _power(base: Size, exponent: sp.Expr, size: Size, numeric_base: bool) -> Size:
+    """The size of ``base**exponent``: an integer power is expanded (multinomial count); any other
+    power of a number is as large as its value; a non-integer power of a variable stays one term."""
+    depth = 1 + max(base.depth, size.depth)
+    if exponent.is_Integer:
+        n = abs(int(exponent))
+        terms = math.comb(min(base.terms, MAX_TERMS + 1) + n - 1, n) if n else 1
+        return Size(base.degree * n, terms, n * (base.bits + base.terms.bit_length()), depth)
+    if exponent.is_Rational:
+        scale = math.ceil(abs(exponent))
+        return Size(base.degree * scale, base.terms, max(base.bits, 1) * scale + size.bits, depth)
+    growth = 2 ** min(size.bits, 64)
+    return Size(base.degree + size.degree, base.terms + size.terms,
+                (max(base.bits, 1) * growth if numeric_base else base.bits + growth), depth)
+
+
+def _function(kind: Any, argument: Size) -> Size:
+    growth = 2 * 2 ** min(argument.bits, 64) if kind in _GROWING else 1
+    return Size(1 if argument.degree else 0, 1, argument.bits + growth, 1 + argument.depth)
+
+
+def _number(value: sp.Rational) -> Size:
+    return Size(0, 1, max(int(value.p).bit_length(), int(value.q).bit_length()), 0)
+
+
+def measure(expr: sp.Basic) -> Size:
+    """Bounds on ``expr`` expanded (:class:`Size`), or :class:`~kovrod.params.InputError` for what is not
+    a finite expression of numbers, symbols, + * ** and :data:`FUNCTIONS` (``nan``, ``zoo``, sets,
+    booleans, ``Lambda``, other functions) or is nested deeper than :data:`MAX_DEPTH`.
+
+    >>> measure(sp.Symbol("x") / 0)
+    Traceback (most recent call last):
+    ...
+    kovrod.params.InputError: zoo is not a finite number (from a division by zero, log(0), tan(pi/2) ...): pass an expression that is defined
+    """
+    seen: dict[sp.Basic, Size] = {}
+
+    def walk(node: sp.Basic, depth: int) -> Size:
+        if node in seen:
+            return seen[node]
+        if depth > MAX_DEPTH:
+            raise InputError(f"the expression is nested more than {MAX_DEPTH} levels deep: pass a flatter one")
+        if node in _NOT_FINITE:
+            raise InputError(f"{node} is not a finite number (from a division by zero, log(0), tan(pi/2) ...): "
+                             "pass an expression that is defined")
+        if node.is_Rational:
+            size = _number(node)
+        elif node.is_Symbol or node.is_NumberSymbol or node is sp.I:
+            size = Size(1 if node.is_Symbol else 0, 1, 1 if node.is_Symbol else 2, 0)
+        elif node.is_Float:
+            size = Size(0, 1, node._prec, 0)
+        elif node.is_Add or node.is_Mul:
+            size = (_sum if node.is_Add else _product)([walk(x, depth + 1) for x in node.args])
+        elif node.is_Pow:
+            base, exponent = node.args
+            size = _power(walk(base, depth + 1), exponent, walk(exponent, depth + 1), base.is_number)
+        elif isinstance(node, _CLASSES) and len(node.args) == 1:
+            size = _function(node.func, walk(node.args[0], depth + 1))
+        elif isinstance(node, AppliedUndef) or isinstance(node, sp.Function):
+            raise InputError(f"unknown function {node.func}: kovrod expressions may use "
+                             f"{', '.join(FUNCTIONS)}")
+        else:
+            raise InputError(f"a {type(node).__name__} is not an expression kovrod can check: pass an expression "
+                             f"of numbers, variables, + - * / ** and {', '.join(FUNCTIONS)}")
+        seen[node] = size
+        return size
+
+    return walk(expr, 0)
+
+
+def bounded(expr: sp.Basic) -> sp.Expr:
+    """``expr`` itself once it is a finite expression within the bounds (:func:`measure`), else
+    :class:`~kovrod.params.InputError` saying which bound it exceeds.
+
+    >>> bounded(sp.Symbol("x") ** 2)
+    x**2
+    >>> bounded((sp.Symbol("x") + 1) ** 90)
+    Traceback (most recent call last):
+    ...
+    kovrod.params.InputError: the expression is too large: it would have 90 total degree (at most 60); pass a smaller one
+    """
+    if not isinstance(expr, sp.Basic):
+        raise InputError(f"expected a sympy expression, got {type(expr).__name__}")
+    excess = measure(expr).excess()
+    if excess:
+        raise InputError(f"the expression is too large: {excess}; pass a smaller one")
+    return expr
+
+
+_BINARY = (ast.Add, ast.Sub, ast.Mult, ast.Div, ast.Pow)
 
 
 def _source(text: str) -> str:
@@ -68,7 +209,9 @@ def parse_expression(text: str, names: Mapping[str, sp.Expr], where: str = "") -
 
     Decimals are exact (``0.25`` is 1/4), ``^`` means a power, and every name must be in
     ``names`` (or be one of :data:`FUNCTIONS`, ``pi``, ``E``); unknown names are refused together
-    (``where`` describes the accepted names in the message).
+    (``where`` describes the accepted names in the message).  Every node is sized (:class:`Size`)
+    before sympy builds it: beyond :data:`MAX_DEGREE`, :data:`MAX_TERMS`, :data:`MAX_BITS` or
+    :data:`MAX_DEPTH`, and for a value that is not a finite number (``1/0``), the text is refused.
 
     >>> x = sp.Symbol("x")
     >>> parse_expression("x^2/2 + 0.5*x", {"x": x})
@@ -77,6 +220,10 @@ def parse_expression(text: str, names: Mapping[str, sp.Expr], where: str = "") -
     Traceback (most recent call last):
     ...
     kovrod.params.InputError: cannot read the expression "__import__('os')": __import__ is not a known function; write e.g. 'k1**2 + a*k2/2' with numbers, variable names, + - * / ** and parentheses
+    >>> parse_expression("2**(10**9/3)", {})
+    Traceback (most recent call last):
+    ...
+    kovrod.params.InputError: cannot read the expression '2**(10**9/3)': it would have 666666716 bits in a number (at most 4096); write e.g. 'k1**2 + a*k2/2' with numbers, variable names, + - * / ** and parentheses
     """
     if not isinstance(text, str):
         raise InputError(f"expected an expression as a string, got {type(text).__name__}")
@@ -90,27 +237,58 @@ def parse_expression(text: str, names: Mapping[str, sp.Expr], where: str = "") -
         raise _syntax_error(text, "not an expression") from None
     unknown: list[str] = []
     try:
-        value = _node(tree.body, text, names, unknown)
+        value, _ = _node(tree.body, text, names, unknown, 0)
     except RecursionError:
         raise _syntax_error(text, "nested too deeply") from None
     if unknown:
         raise InputError(_unknown_message(sorted(set(unknown)), names, where))
+    if value.has(*_NOT_FINITE):
+        raise _syntax_error(text, "its value is not a finite number (a division by zero, log(0), tan(pi/2) ...)")
     return value
 
 
-def _node(node: ast.AST, text: str, names: Mapping[str, sp.Expr], unknown: list[str]) -> sp.Expr:
-    if isinstance(node, ast.BinOp) and type(node.op) in _BINARY:
-        left, right = _node(node.left, text, names, unknown), _node(node.right, text, names, unknown)
-        if _BINARY[type(node.op)] is not None:
-            return _BINARY[type(node.op)](left, right)
+def _chain(node: ast.AST, operators: tuple[type, type]) -> list[tuple[ast.AST, bool]]:
+    """The operands of a left-nested chain of ``+ -`` (or ``* /``), each with "inverted" (- or /)."""
+    operands: list[tuple[ast.AST, bool]] = []
+    while isinstance(node, ast.BinOp) and type(node.op) in operators:
+        operands.append((node.right, isinstance(node.op, operators[1])))
+        node = node.left
+    operands.append((node, False))
+    return operands[::-1]
+
+
+def _node(node: ast.AST, text: str, names: Mapping[str, sp.Expr], unknown: list[str],
+          depth: int) -> tuple[sp.Expr, Size]:
+    """The value of ``node`` and its :class:`Size`, refused before sympy builds it beyond the bounds."""
+    if depth > MAX_DEPTH:
+        raise _syntax_error(text, f"nested more than {MAX_DEPTH} levels deep")
+
+    def checked(size: Size) -> Size:
+        excess = size.excess()
+        if excess:
+            raise _syntax_error(text, excess)
+        return size
+
+    if isinstance(node, ast.BinOp) and isinstance(node.op, (ast.Add, ast.Sub, ast.Mult, ast.Div)):
+        adding = isinstance(node.op, (ast.Add, ast.Sub))
+        parts = [(_node(n, text, names, unknown, depth + 1), inverted)
+                 for n, inverted in _chain(node, (ast.Add, ast.Sub) if adding else (ast.Mult, ast.Div))]
+        if adding:
+            size = checked(_sum([s for (_, s), _ in parts]))
+            return sp.Add(*(-v if inverted else v for (v, _), inverted in parts)), size
+        size = checked(_product([s for (_, s), _ in parts]))
+        return sp.Mul(*(1 / v if inverted else v for (v, _), inverted in parts)), size
+    if isinstance(node, ast.BinOp) and isinstance(node.op, ast.Pow):
+        (left, base), (right, exponent) = (_node(n, text, names, unknown, depth + 1) for n in (node.left, node.right))
         if right.is_Integer and abs(right) > MAX_EXPONENT:
             raise _syntax_error(text, f"integer exponents are at most {MAX_EXPONENT} in size, got {right}")
         if not right.is_Integer and right.is_number and not right.is_Rational:
             raise _syntax_error(text, "an exponent must be exact")
-        return left**right
+        size = checked(_power(base, right, exponent, left.is_number))
+        return left**right, size
     if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.UAdd, ast.USub)):
-        operand = _node(node.operand, text, names, unknown)
-        return operand if isinstance(node.op, ast.UAdd) else -operand
+        operand, size = _node(node.operand, text, names, unknown, depth + 1)
+        return (operand if isinstance(node.op, ast.UAdd) else -operand), size
     if isinstance(node, ast.Constant) and type(node.value) in (int, float):
         literal = ast.get_source_segment(_source(text), node) or ""
         if type(node.value) is int:
@@ -119,21 +297,29 @@ def _node(node: ast.AST, text: str, names: Mapping[str, sp.Expr], unknown: list[
             digits = len(literal.lstrip("0")) or 1
             if digits > MAX_LITERAL_DIGITS:
                 raise _syntax_error(text, f"an integer has at most {MAX_LITERAL_DIGITS} digits; this one has {digits}")
-            return sp.Integer(node.value)
-        return parse_number(literal)  # a decimal, exactly (its size bounded there)
+            value = sp.Integer(node.value)
+        else:
+            value = parse_number(literal)  # a decimal, exactly (its size bounded there)
+        return value, _number(value)
     if isinstance(node, ast.Name):
         if node.id in names:
-            return names[node.id]
+            value = names[node.id]
+            return value, (measure(value) if isinstance(value, sp.Basic) else _ATOM)
         if node.id in CONSTANTS:
-            return CONSTANTS[node.id]
+            return CONSTANTS[node.id], Size(0, 1, 2, 0)
         unknown.append(node.id)
-        return sp.Integer(0)
+        return sp.Integer(0), _ATOM
     if isinstance(node, ast.Call):
         name = node.func.id if isinstance(node.func, ast.Name) else ast.unparse(node.func)[:40]
         if name not in FUNCTIONS or node.keywords or len(node.args) != 1:
             raise _syntax_error(text, f"{name} is not a known function" if name not in FUNCTIONS
                                 else f"{name} takes one argument")
-        return FUNCTIONS[name](_node(node.args[0], text, names, unknown))
+        argument, size = _node(node.args[0], text, names, unknown, depth + 1)
+        function = FUNCTIONS[name]
+        size = (_power(size, sp.Rational(1, 2), _number(sp.Rational(1, 2)), argument.is_number)
+                if name == "sqrt" else _function(function, size))
+        checked(size)
+        return function(argument), size
     raise _syntax_error(text, f"{type(node).__name__} is not allowed")
 
 
@@ -190,6 +376,7 @@ def adopt(expr: Any, system: "System", constants: Iterable[sp.Symbol] = ()) -> s
     if undefined:
         raise InputError(f"unknown function{'s' if len(undefined) > 1 else ''} {', '.join(undefined)}: "
                          f"{_describe(system, constants)}")
+    bounded(expr)
     own = set(table.values())
     free = expr.free_symbols
     if free <= own:
@@ -197,7 +384,36 @@ def adopt(expr: Any, system: "System", constants: Iterable[sp.Symbol] = ()) -> s
     strangers = sorted({x.name for x in free - own if x.name not in table})
     if strangers:
         raise InputError(_unknown_message(strangers, table, _describe(system, constants)))
-    return expr.xreplace({x: table[x.name] for x in free - own})
+    return expr.xreplace(renaming(free - own, table))
+
+
+def renaming(symbols: Iterable[sp.Symbol], table: Mapping[str, sp.Symbol]) -> dict[sp.Symbol, sp.Symbol]:
+    """Each symbol onto ``table``'s symbol of its name, when every assumption it carries holds for that one.
+
+    A symbol with no assumptions (``sympy.Symbol("k1")``, or ``complex=True``, which kovrod's real ``k1``
+    implies) is kovrod's; one declared ``positive`` or ``integer`` is refused: sympy may already
+    have used what it declares (``sqrt(k1**2)`` became ``k1``), so renaming it would change the claim.
+
+    >>> from kovrod.symbols import k1
+    >>> renaming([sp.Symbol("k1")], {"k1": k1})
+    {k1: k1}
+    >>> renaming([sp.Symbol("k1", positive=True)], {"k1": k1})
+    Traceback (most recent call last):
+    ...
+    kovrod.params.InputError: the symbol k1 is declared positive, which kovrod's k1 (real) is not: pass sympy.Symbol('k1') without assumptions, or kovrod.symbols.k1
+    """
+    out = {}
+    for x in symbols:
+        own = table[x.name]
+        stronger = sorted(k for k, v in x.assumptions0.items() if getattr(own, f"is_{k}") != v)
+        if stronger:
+            given = getattr(x, "_assumptions_orig", None) or {k: x.assumptions0[k] for k in stronger}
+            declared = ", ".join(k if v else f"not {k}" for k, v in sorted(given.items()))
+            held = ", ".join(k for k, v in own.assumptions0.items() if v and k in ("real", "positive", "integer"))
+            raise InputError(f"the symbol {x.name} is declared {declared}, which kovrod's {x.name} ({held or 'no assumptions'})"
+                             f" is not: pass sympy.Symbol({x.name!r}) without assumptions, or kovrod.symbols.{x.name}")
+        out[x] = own
+    return out
 
 
 def kovrod_names() -> dict[str, sp.Symbol]:
@@ -222,7 +438,7 @@ def adopt_residual(expr: Any) -> sp.Expr:
     if isinstance(expr, str):
         return parse_expression(expr, kovrod_names(), "a residual given as text may use the names of kovrod.symbols")
     if isinstance(expr, sp.Basic):
-        return expr
+        return bounded(expr)
     return exact(expr)
 
 
@@ -243,5 +459,6 @@ def adopt_point(point: Mapping[Any, Any], system: "System") -> dict[sp.Symbol, s
     return out
 
 
-__all__ = ["CONSTANTS", "FUNCTIONS", "MAX_EXPONENT", "MAX_LITERAL_DIGITS", "MAX_TEXT", "adopt", "adopt_point",
-           "adopt_residual", "kovrod_names", "parse_expression"]
+__all__ = ["CONSTANTS", "FUNCTIONS", "MAX_BITS", "MAX_DEGREE", "MAX_DEPTH", "MAX_EXPONENT", "MAX_LITERAL_DIGITS",
+           "MAX_TERMS", "MAX_TEXT", "Size", "adopt", "adopt_point", "adopt_residual", "bounded", "kovrod_names",
+           "measure", "parse_expression", "renaming"]

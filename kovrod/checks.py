@@ -388,6 +388,10 @@ def _vanishes(residual: sp.Expr) -> bool:
     return numerator(residual) == 0 if verdict is None else verdict
 
 
+# A non-zero residual of more terms than this is described by its size, not printed.
+_SHOWN_TERMS = 200
+
+
 def _render(symbols: Mapping[sp.Symbol, sp.Expr]) -> dict[str, str]:
     return {str(k): str(v) for k, v in sorted(symbols.items(), key=lambda kv: kv[0].name)}
 
@@ -419,8 +423,9 @@ def identity_check(
     return replace(_identity_check(kind, subjects, claim, residuals, dps, points, sample), role=role)
 
 
-def _identity_check(kind: str, subjects: Sequence[str], claim: str, residuals: Sequence[sp.Expr], dps: int,
-                    points: int, sample: Mapping[sp.Symbol, Any] | None) -> Check:
+def _identity_check(kind: str, subjects: Sequence[str], claim: str, residuals: Sequence[sp.Expr], dps: int = 50,
+                    points: int = 3, sample: Mapping[sp.Symbol, Any] | None = None) -> Check:
+    """:func:`identity_check` of residuals kovrod derived itself from adopted expressions (not adopted again)."""
     nonzero = [r for r in residuals if not _vanishes(r)]
     seed = f"{kind}|{'|'.join(subjects)}|{claim}"
     if not nonzero:
@@ -431,8 +436,11 @@ def _identity_check(kind: str, subjects: Sequence[str], claim: str, residuals: S
     if all(fraction(f) is not None or f.is_rational_function(*_free([f])) for f in nonzero):
         witness = rational_witness(first, _free([first]))
         numeric = numeric_witness(residuals, False, dps=dps, points=points, seed=seed, sample=sample)
-        text = str(first)
-        shown = str(factor(first)) if len(text) < 400 else text[:400] + " ..."
+        # printing thousands of terms costs more than the check
+        top, bottom = sp.fraction(first)
+        count = len(sp.Add.make_args(top)) + (len(sp.Add.make_args(bottom)) if bottom != 1 else 0)
+        text = str(first) if count <= _SHOWN_TERMS else ""
+        shown = (f"of {count} terms" if not text else str(factor(first)) if len(text) < 400 else text[:400] + " ...")
         if witness is None:
             return Check(kind, tuple(subjects), claim, "undecided", "symbolic",
                          f"non-zero residual {shown}, but no rational witness point was found", numeric=numeric)

@@ -18,7 +18,7 @@ from typing import TYPE_CHECKING
 import mpmath
 import sympy as sp
 
-from kovrod.checks import Check, Numeric, identity_check
+from kovrod.checks import Check, Numeric, _identity_check, identity_check
 from kovrod.params import Exact, InputError, stiffness
 from kovrod.poisson import raw_bracket
 from kovrod.report import Query, Report
@@ -38,10 +38,10 @@ def conservation_check(name: str, function: sp.Expr, system: System) -> Check:
     """
     from kovrod.adopt import adopt
 
-    function = adopt(function, system)  # refuses what is not a System, and unknown symbols, before anything runs
+    function = adopt(function, system)  # refuses what is not a System, unknown symbols, what is too large
     rate = f"d{name}/d{system.independent}" if " " not in name else f"d/d{system.independent} ({name})"
-    return identity_check("conserved", [name], f"{rate} = 0 along the {system.name or 'flow'}",
-                          [system.rate(function)])
+    return _identity_check("conserved", [name], f"{rate} = 0 along the {system.name or 'flow'}",
+                           [system.rate(function)])
 
 
 def involution_check(
@@ -49,8 +49,8 @@ def involution_check(
 ) -> Check:
     """Decide whether ``{f, h} = 0`` for the Lie–Poisson bracket of the rod ``(a, b)``."""
     a_value, b_value = stiffness(a, b)
-    return identity_check("involution", list(names), f"{{{names[0]}, {names[1]}}} = 0",
-                          [raw_bracket(f, h, a_value, b_value)])
+    return _identity_check("involution", list(names), f"{{{names[0]}, {names[1]}}} = 0",
+                           [raw_bracket(f, h, a_value, b_value)])  # raw_bracket adopts f and h
 
 
 def independence_check(functions: Mapping[str, sp.Expr], point: Mapping[sp.Symbol, sp.Rational]) -> Check:

@@ -89,8 +89,9 @@ def _walk(expr: sp.Basic, gens: dict[sp.Basic, Poly | tuple[Poly, Poly]], one: P
         elif node.is_Add:
             num, den = one * 0, one
             for arg in node.args:
-                n, d = walk(arg)
-                num, den = (num + n, den) if d == one and den == one else (num * d + n * den, den * d)
+                n, d = walk(arg)  # a shared denominator (the terms of a derivative's quotient rule) is kept once
+                num, den = ((num + n, den) if d == den else (num + n * den, den) if d == one
+                            else (num * d + n, d) if den == one else (num * d + n * den, den * d))
             value = (num, den)
         elif node.is_Mul:
             num, den = one, one

@@ -60,7 +60,7 @@ small = st.integers(-3, 3)
 rationals = st.builds(sp.Rational, st.integers(-5, 5).filter(bool), st.integers(1, 4))
 perturbation = st.dictionaries(st.sampled_from(sorted(MONOMIALS, key=sp.default_sort_key)), rationals, max_size=3)
 spelling = st.sampled_from(["kovrod", "plain", "string", "assumed"])
-ASSUMED = sp.symbols("k1 k2 k3 g1 g2 g3", positive=True)  # other assumptions than kovrod's real=True
+ASSUMED = sp.symbols("k1 k2 k3 g1 g2 g3", complex=True)  # other assumptions than kovrod's real=True, implied by it
 
 
 def spelled(expr, how):
