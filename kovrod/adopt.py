@@ -366,7 +366,7 @@ def adopt(expr: Any, system: "System", constants: Iterable[sp.Symbol] = ()) -> s
     constants = tuple(constants)
     table = _names(system, constants)
     if isinstance(expr, str):
-        return parse_expression(expr, table, _describe(system, constants))
+        return defined(parse_expression(expr, table, _describe(system, constants)))
     if not isinstance(expr, sp.Basic):
         return exact(expr)
     if expr.has(sp.Float):
@@ -376,15 +376,55 @@ def adopt(expr: Any, system: "System", constants: Iterable[sp.Symbol] = ()) -> s
     if undefined:
         raise InputError(f"unknown function{'s' if len(undefined) > 1 else ''} {', '.join(undefined)}: "
                          f"{_describe(system, constants)}")
-    bounded(expr)
     own = set(table.values())
-    free = expr.free_symbols
-    if free <= own:
-        return expr
+    free = expr.free_symbols if isinstance(expr, sp.Expr) else set()
     strangers = sorted({x.name for x in free - own if x.name not in table})
     if strangers:
         raise InputError(_unknown_message(strangers, table, _describe(system, constants)))
-    return expr.xreplace(renaming(free - own, table))
+    mapping = renaming(free - own, table)  # before the size: a positive k1 turned sqrt(k1**2) into Abs(k1)
+    return defined(bounded(expr).xreplace(mapping) if mapping else bounded(expr))
+
+
+def singular_arguments(expr: sp.Basic) -> list[sp.Expr]:
+    """What must not vanish for ``expr`` to be defined: the bases of negative powers, the arguments of
+    ``log`` and the cosines of the arguments of ``tan`` (each once, in the order first met).
+
+    >>> x = sp.Symbol("x")
+    >>> singular_arguments(sp.log(x) / (x + 1) + sp.tan(x))
+    [x + 1, x, cos(x)]
+    """
+    found: dict[sp.Expr, None] = {}
+    for node in sp.preorder_traversal(expr):
+        if node.is_Pow and node.exp.is_negative:
+            found[node.base] = None
+        elif isinstance(node, sp.log):
+            found[node.args[0]] = None
+        elif isinstance(node, sp.tan):
+            found[sp.cos(node.args[0])] = None
+    return list(found)
+
+
+def defined(expr: sp.Expr) -> sp.Expr:
+    """``expr`` itself unless one of its :func:`singular_arguments` is a rational function that is
+    identically zero (decided exactly, on flint): then the expression is defined nowhere and
+    :class:`~kovrod.params.InputError` says so.  (Sympy evaluates ``1/0`` to ``zoo`` itself; this
+    finds the zero it does not see.)
+
+    >>> x = sp.Symbol("x")
+    >>> defined(1 / ((x + 1)**2 - x**2 - 2*x - 1))
+    Traceback (most recent call last):
+    ...
+    kovrod.params.InputError: the expression is not defined anywhere: -x**2 - 2*x + (x + 1)**2 - 1 is identically zero (a division by zero or a log(0)); pass one that is defined
+    """
+    from kovrod.poly import is_zero
+
+    for argument in singular_arguments(expr):
+        if is_zero(argument):
+            shown = str(argument)
+            shown = shown if len(shown) <= 200 else f"a factor of {len(sp.Add.make_args(argument))} terms"
+            raise InputError(f"the expression is not defined anywhere: {shown} is identically zero (a division "
+                             "by zero or a log(0)); pass one that is defined")
+    return expr
 
 
 def renaming(symbols: Iterable[sp.Symbol], table: Mapping[str, sp.Symbol]) -> dict[sp.Symbol, sp.Symbol]:
@@ -414,6 +454,63 @@ def renaming(symbols: Iterable[sp.Symbol], table: Mapping[str, sp.Symbol]) -> di
                              f" is not: pass sympy.Symbol({x.name!r}) without assumptions, or kovrod.symbols.{x.name}")
         out[x] = own
     return out
+
+
+def adopt_polynomial(expr: Any, system: "System") -> sp.Expr:
+    """:func:`adopt`, and refused unless a polynomial in ``system``'s variables (parameters may appear in
+    the coefficients).
+
+    >>> from kovrod.kirchhoff import static_system
+    >>> adopt_polynomial("k1*g1 + a", static_system())
+    a + g1*k1
+    >>> adopt_polynomial("exp(k1)", static_system())
+    Traceback (most recent call last):
+    ...
+    kovrod.params.InputError: expected a polynomial in k1, k2, k3, g1, g2, g3, got 'exp(k1)'
+    """
+    adopted = adopt(expr, system)
+    if not adopted.is_polynomial(*system.variables):
+        raise InputError(f"expected a polynomial in {', '.join(x.name for x in system.variables)}, "
+                         f"got {echo(str(adopted))}")
+    return adopted
+
+
+class _AnyName(dict):
+    """The names of :mod:`kovrod.symbols` as kovrod's symbols; any other identifier as a plain symbol."""
+
+    def __contains__(self, name: object) -> bool:
+        return isinstance(name, str) and name.isidentifier()
+
+    def __missing__(self, name: str) -> sp.Symbol:
+        return sp.Symbol(name)
+
+
+def expression(value: Any) -> sp.Basic:
+    """A sympy object from a value of kovrod's general helpers, never by evaluating text.
+
+    Sympy objects pass as they are; text is read by :func:`parse_expression` (the names of
+    :mod:`kovrod.symbols` are kovrod's symbols, any other name a plain symbol); numbers are converted
+    by ``sympy.sympify(..., strict=True)``.  Anything else raises :class:`~kovrod.params.InputError`.
+
+    >>> expression("k1**2 + y").free_symbols == {kovrod_names()["k1"], sp.Symbol("y")}
+    True
+    >>> expression("__import__('os').system('true')")
+    Traceback (most recent call last):
+    ...
+    kovrod.params.InputError: cannot read the expression "__import__('os').system('true')": __import__('os').system is not a known function; write e.g. 'k1**2 + a*k2/2' with numbers, variable names, + - * / ** and parentheses
+    """
+    if isinstance(value, sp.Basic):
+        return value
+    if isinstance(value, str):
+        return defined(parse_expression(value, _AnyName(kovrod_names())))
+    try:
+        converted = sp.sympify(value, strict=True)
+    except (sp.SympifyError, TypeError, ValueError):
+        converted = None
+    if not isinstance(converted, sp.Basic):
+        raise InputError(f"expected a sympy expression, a number or a string such as 'k1**2 + k2', got "
+                         f"{type(value).__name__}")
+    return converted
 
 
 def kovrod_names() -> dict[str, sp.Symbol]:
@@ -460,5 +557,5 @@ def adopt_point(point: Mapping[Any, Any], system: "System") -> dict[sp.Symbol, s
 
 
 __all__ = ["CONSTANTS", "FUNCTIONS", "MAX_BITS", "MAX_DEGREE", "MAX_DEPTH", "MAX_EXPONENT", "MAX_LITERAL_DIGITS",
-           "MAX_TERMS", "MAX_TEXT", "Size", "adopt", "adopt_point", "adopt_residual", "bounded", "kovrod_names",
-           "measure", "parse_expression", "renaming"]
+           "MAX_TERMS", "MAX_TEXT", "Size", "adopt", "adopt_point", "adopt_polynomial", "adopt_residual", "bounded",
+           "defined", "expression", "kovrod_names", "measure", "parse_expression", "renaming", "singular_arguments"]

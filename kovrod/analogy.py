@@ -34,6 +34,7 @@ from functools import cache
 
 import sympy as sp
 
+from kovrod.adopt import expression
 from kovrod.checks import Check, identity_check
 from kovrod.kirchhoff import static_system
 from kovrod.params import InputError
@@ -149,7 +150,7 @@ def analogy_check(analogy: Analogy, I: tuple | None = None, Xj: sp.Expr | None =
     Symbolic moments and centre-of-mass coordinate by default.
     """
     values = moments(I)
-    Xj = CENTRE[analogy.centre] if Xj is None else sp.sympify(Xj)
+    Xj = CENTRE[analogy.centre] if Xj is None else expression(Xj)
     a_value, b_value = analogy.stiffness(values)
     source = euler_poisson(values, analogy.centre_of_mass(Xj))
     residuals = pushforward_residual(source, static_system(a_value, b_value),
@@ -163,7 +164,7 @@ def analogy_check(analogy: Analogy, I: tuple | None = None, Xj: sp.Expr | None =
 def pulled_integral(analogy: Analogy, F: sp.Expr, I: Sequence[sp.Expr], Xj: sp.Expr,
                     time_scale: sp.Expr = alpha) -> sp.Expr:
     """A rigid-body function written in the rod's variables through ``analogy``."""
-    return expanded(sp.sympify(F).xreplace(analogy.inverse(I, Xj, time_scale)))
+    return expanded(expression(F).xreplace(analogy.inverse(I, Xj, time_scale)))
 
 
 def rescaling(pulled: sp.Expr, printed: sp.Expr) -> sp.Expr | None:
@@ -172,7 +173,7 @@ def rescaling(pulled: sp.Expr, printed: sp.Expr) -> sp.Expr | None:
     Both are polynomials in the rod state: they are proportional exactly when
     ``pulled * LC(printed) - printed * LC(pulled)`` vanishes (exact Poly arithmetic).
     """
-    pulled, printed = sp.sympify(pulled), sp.sympify(printed)
+    pulled, printed = expression(pulled), expression(printed)
     found = fraction(sp.Add(pulled, printed, *K, *G, evaluate=False))
     if found is None:
         p, q = (sp.Poly(x, *K, *G) for x in (pulled, printed))

@@ -31,6 +31,7 @@ from typing import Any, Literal
 
 import sympy as sp
 
+from kovrod.adopt import expression
 from kovrod.checks import Check, identity_check
 from kovrod.report import Equation, Query, Report, Step, Table
 from kovrod.poly import expanded, factor
@@ -74,7 +75,7 @@ def _sides(value: Any) -> list[sp.Expr]:
         return list(value)
     if isinstance(value, (list, tuple)):
         return [e for v in value for e in _sides(v)]
-    return [sp.sympify(value)]
+    return [expression(value)]
 
 
 def describe_difference(printed: Any, derived: Any) -> str:

@@ -30,6 +30,7 @@ from typing import TYPE_CHECKING, Literal
 import flint
 import sympy as sp
 
+from kovrod.adopt import expression
 from kovrod.checks import Check
 from kovrod.params import fold
 from kovrod.poly import (NotRational, affine_solution, expanded, factor, factor_list, primitive_numerator, rational, rational_points,
@@ -140,7 +141,7 @@ class Conversion:
 
 def _primitive(expr: sp.Expr) -> sp.Expr:
     """The numerator of ``expr`` as a primitive integer polynomial in (a, b) with positive leading term."""
-    expr = sp.sympify(expr)
+    expr = expression(expr)
     if (found := primitive_numerator(expr, (b, a))) is not None:  # on flint
         return found
     numerator = sp.expand(expr) if expr.is_polynomial(a, b) else sp.fraction(sp.cancel(expr))[0]
@@ -166,7 +167,7 @@ def fold_curve(curve: sp.Expr) -> sp.Expr:
     >>> fold_curve(b - 2*a)
     b - 2
     """
-    return _primitive(sp.sympify(curve).xreplace({a: 1 / a, b: b / a}))
+    return _primitive(expression(curve).xreplace({a: 1 / a, b: b / a}))
 
 
 def _in_domain(curve: sp.Expr) -> bool:
@@ -241,8 +242,8 @@ def printed_conditions(case: Case) -> dict[str, list]:
         lhs = value.lhs - value.rhs
         factors = [f for f, _ in sp.factor_list(lhs)[1] if f.free_symbols <= {a, b}]
         return {"points": [], "curves": [_primitive(sp.Mul(*factors))]}
-    if all(sp.sympify(v).is_number for v in value):
-        return {"points": [tuple(sp.sympify(v) for v in value)], "curves": []}
+    if all(expression(v).is_number for v in value):
+        return {"points": [tuple(expression(v) for v in value)], "curves": []}
     if len(value) >= 2:
         (solution,) = _points(list(value))
         return {"points": [(solution[a], solution[b])], "curves": []}
@@ -438,7 +439,7 @@ def body_moments(case: Case, a_value: sp.Rational) -> tuple[sp.Rational, sp.Rati
     """Moments ``(A, B, C)`` of a body on the case's relation with ``B = 1``, ``C = a_value`` (solved for A)."""
     (relation,) = case.relations
     (A_value,) = sp.solve(relation.xreplace({B: 1, C: a_value}), A)
-    return A_value, sp.Integer(1), sp.sympify(a_value)
+    return A_value, sp.Integer(1), expression(a_value)
 
 
 def particular_solution(moments: tuple, degrees: tuple[int, int], leading: int = 1) -> dict | None:
@@ -492,12 +493,12 @@ def particular_solutions(moments: tuple, degrees: tuple[int, int], solve_for: Se
     found = []
     for solution in sp.solve(equations, unknowns, dict=True):
         free = set(unknowns) - set(solution)
-        values = {k: sp.sympify(v).xreplace({u: 1 for u in free}) for k, v in solution.items()}
+        values = {k: expression(v).xreplace({u: 1 for u in free}) for k, v in solution.items()}
         values.update({u: sp.Integer(1) for u in free})  # any value of a free coefficient gives a solution
         found.append({"Q": sp.expand(Q.xreplace(values)), "R": sp.expand(R.xreplace(values)),
                       "G1": sp.expand(G1.xreplace(values)), "G2": sp.expand(G2.xreplace(values)),
                       "G3": sp.expand(G3.xreplace(values)),
-                      "moments": tuple(sp.sympify(m).xreplace(values) for m in moments)})
+                      "moments": tuple(expression(m).xreplace(values) for m in moments)})
     return found
 
 
@@ -598,7 +599,7 @@ def audit_rows() -> list:
     complete = [case for case in CASES.values() if case.integrability == "complete"]
     derived_complete = {case.name: (convert(case).points, convert(case).curves) for case in complete}
     printed = CLAIMS["fig6"].expr
-    kovalevskaya = derived_complete["Kovalevskaya"][0] == [tuple(sp.sympify(v) for v in printed["Kovalevskaya"])]
+    kovalevskaya = derived_complete["Kovalevskaya"][0] == [tuple(expression(v) for v in printed["Kovalevskaya"])]
     lagrange = derived_complete["Lagrange-Poisson"][1] == [_primitive(printed["Lagrange-Poisson"][0])]
     symmetric_on_line = all(p[0] == 1 for p in derived_complete["complete symmetry"][0])
     ok = kovalevskaya and lagrange and symmetric_on_line

@@ -33,6 +33,7 @@ from typing import Any, Literal
 import mpmath
 import sympy as sp
 
+from kovrod.adopt import expression
 from kovrod.poly import factor, fmpq, fraction, is_zero, reduced
 from kovrod.system import canonical, numerator
 
@@ -203,7 +204,7 @@ def _nonzero_at(expr: sp.Expr, symbols: Sequence[sp.Symbol]) -> Callable[[Mappin
     The fraction in lowest terms on flint for a rational function of plain symbols, all among
     ``symbols`` (what ``together`` gives for a canonical form), else sympy's ``together``.
     """
-    found = fraction(sp.sympify(expr))
+    found = fraction(expression(expr))
     if found is None or not set(found[2]) <= set(symbols):
         numerator, denominator = sp.fraction(sp.together(expr))
         return lambda values: denominator.xreplace(values) != 0 and numerator.xreplace(values) != 0
@@ -238,18 +239,28 @@ def numeric_witness(
     Zero is declared below ``10**(-dps/2)`` times the size of the terms.  The
     random points are seeded from ``seed``, so reruns give identical output.
     ``sample`` fixes some symbols (e.g. the parameters) instead of drawing them.
+    A value that is not finite (an infinity, NaN, a division by zero) at a point supports no verdict:
+    ``agrees`` is then False and ``max_abs`` says "not finite".
+
+    >>> x = sp.Symbol("x")
+    >>> numeric_witness([sp.log(x**2 - x**2 + x - x, evaluate=False)], True).max_abs
+    'not finite'
     """
     return _measure(residuals, expect_zero, dps, points, seed, sample)[0]
 
 
+NOT_FINITE = "not finite"
+
+
 def _measure(residuals: Sequence[sp.Expr], expect_zero: bool, dps: int, points: int, seed: str,
              sample: Mapping[sp.Symbol, Any] | None) -> tuple[Numeric, dict[str, str]]:
-    """:func:`numeric_witness`, and the random point with the largest relative residual."""
+    """:func:`numeric_witness`, and the random point with the largest relative residual (``{}`` when a
+    value is not finite: then ``max_abs`` is :data:`NOT_FINITE` and nothing agrees)."""
     rng = random.Random(zlib.crc32(seed.encode()))
     fixed = dict(sample or {})
     worst = mpmath.mpf(0)
     worst_point: dict[sp.Symbol, Any] = {}
-    residuals = [sp.sympify(r) for r in residuals]
+    residuals = [expression(r) for r in residuals]
     terms = [list(r.args) if isinstance(r, sp.Add) else [r] for r in residuals]
     with mpmath.workdps(dps + 10):
         # Every top-level term is evaluated: the residual is their sum and the sum of their
@@ -262,8 +273,13 @@ def _measure(residuals: Sequence[sp.Expr], expect_zero: bool, dps: int, points: 
             point = _random_point(drawn, rng, dps)
             point.update({x: mpmath.mpmathify(sp.Rational(v)) if isinstance(v, (int, sp.Rational)) else v
                           for x, v in fixed.items()})
-            for row in evaluate([point[x] for x in symbols]):
-                values = [mpmath.mpmathify(v) for v in row]
+            try:
+                rows = [[mpmath.mpmathify(v) for v in row] for row in evaluate([point[x] for x in symbols])]
+            except (ZeroDivisionError, OverflowError, ValueError):
+                rows = [[mpmath.nan]]
+            for values in rows:
+                if not all(mpmath.isfinite(v) for v in values):
+                    return Numeric(dps=dps, points=points, max_abs=NOT_FINITE, agrees=False), {}
                 value = abs(mpmath.fsum(values))
                 magnitude = max(mpmath.fsum(abs(v) for v in values), mpmath.mpf(1))
                 worst = max(worst, value)
@@ -423,11 +439,33 @@ def identity_check(
     return replace(_identity_check(kind, subjects, claim, residuals, dps, points, sample), role=role)
 
 
+def _undefined(functions: Sequence[sp.Expr], dps: int, points: int, seed: str) -> str:
+    """Why the claim about ``functions`` means nothing at the sample points ("" when it does): one of
+    their :func:`~kovrod.adopt.singular_arguments` that is not a rational function (those are decided
+    exactly by :func:`~kovrod.adopt.defined`) vanishes numerically at every point, e.g.
+    ``log(sin(k1)**2 + cos(k1)**2 - 1)``, which sympy takes for a function."""
+    from kovrod.adopt import singular_arguments
+
+    for function in functions:
+        for argument in singular_arguments(function):
+            if is_zero(argument) is None and _measure([argument], True, dps, points, seed, None)[0].agrees:
+                shown = str(argument) if len(str(argument)) <= 200 else "one of its denominators"
+                return (f"not decided: {shown} vanishes numerically at every sample point, so the function is "
+                        "not defined there (a division by zero or a log(0) that sympy does not see)")
+    return ""
+
+
 def _identity_check(kind: str, subjects: Sequence[str], claim: str, residuals: Sequence[sp.Expr], dps: int = 50,
-                    points: int = 3, sample: Mapping[sp.Symbol, Any] | None = None) -> Check:
-    """:func:`identity_check` of residuals kovrod derived itself from adopted expressions (not adopted again)."""
-    nonzero = [r for r in residuals if not _vanishes(r)]
+                    points: int = 3, sample: Mapping[sp.Symbol, Any] | None = None,
+                    functions: Sequence[sp.Expr] = ()) -> Check:
+    """:func:`identity_check` of residuals kovrod derived itself from adopted expressions (not adopted again).
+
+    ``functions`` are the adopted functions the claim is about: where one is not defined at the sample
+    points (:func:`_undefined`) nothing is proved or refuted."""
     seed = f"{kind}|{'|'.join(subjects)}|{claim}"
+    if why := _undefined(functions, dps, points, seed):
+        return Check(kind, tuple(subjects), claim, "undecided", "numeric", why)
+    nonzero = [r for r in residuals if not _vanishes(r)]
     if not nonzero:
         numeric = numeric_witness(residuals, True, dps=dps, points=points, seed=seed, sample=sample)
         return Check(kind, tuple(subjects), claim, "proved", "symbolic",
@@ -450,6 +488,10 @@ def _identity_check(kind: str, subjects: Sequence[str], claim: str, residuals: S
                      f"non-zero residual {shown}; {said}",
                      witness=_render(witness), numeric=numeric)
     numeric, point = _measure(residuals, True, dps, points, seed, sample)
+    if numeric.max_abs == NOT_FINITE:
+        return Check(kind, tuple(subjects), claim, "undecided", "numeric",
+                     "not a rational identity, and a residual is not finite at a sample point: no verdict",
+                     numeric=numeric)
     if numeric.agrees:
         return Check(kind, tuple(subjects), claim, "undecided", "numeric",
                      f"not a rational identity; residuals vanish numerically (max {numeric.max_abs})",

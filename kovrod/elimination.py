@@ -45,6 +45,7 @@ import flint
 import sympy as sp
 from sympy.polys.rings import PolyElement, PolyRing
 
+from kovrod.adopt import expression
 from kovrod.poly import Poly, _primitive, context, fraction_to_flint
 
 
@@ -266,7 +267,7 @@ class Field:
         numerator, denominator = (_rename(q, combined) for q in fraction)
         for parameter, value in values.items():
             index = names.index(parameter.name)
-            if sp.sympify(value) == parameter:
+            if expression(value) == parameter:
                 continue
             top, bottom = fraction_to_flint(value, symbols)
             degrees = [max(q.degrees()[index], 0) for q in (numerator, denominator)]

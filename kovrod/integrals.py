@@ -18,6 +18,7 @@ from typing import TYPE_CHECKING
 import mpmath
 import sympy as sp
 
+from kovrod.adopt import expression
 from kovrod.checks import Check, Numeric, _identity_check, identity_check
 from kovrod.params import Exact, InputError, stiffness
 from kovrod.poisson import raw_bracket
@@ -41,16 +42,21 @@ def conservation_check(name: str, function: sp.Expr, system: System) -> Check:
     function = adopt(function, system)  # refuses what is not a System, unknown symbols, what is too large
     rate = f"d{name}/d{system.independent}" if " " not in name else f"d/d{system.independent} ({name})"
     return _identity_check("conserved", [name], f"{rate} = 0 along the {system.name or 'flow'}",
-                           [system.rate(function)])
+                           [system.rate(function)], functions=[function])
 
 
 def involution_check(
     names: tuple[str, str], f: sp.Expr, h: sp.Expr, a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = None
 ) -> Check:
     """Decide whether ``{f, h} = 0`` for the Lie–Poisson bracket of the rod ``(a, b)``."""
+    from kovrod.adopt import adopt
+    from kovrod.kirchhoff import static_system
+
     a_value, b_value = stiffness(a, b)
+    rod = static_system(a_value, b_value)
+    f, h = adopt(f, rod), adopt(h, rod)
     return _identity_check("involution", list(names), f"{{{names[0]}, {names[1]}}} = 0",
-                           [raw_bracket(f, h, a_value, b_value)])  # raw_bracket adopts f and h
+                           [raw_bracket(f, h, a_value, b_value)], functions=[f, h])
 
 
 def independence_check(functions: Mapping[str, sp.Expr], point: Mapping[sp.Symbol, sp.Rational]) -> Check:
@@ -72,6 +78,9 @@ def independence_check(functions: Mapping[str, sp.Expr], point: Mapping[sp.Symbo
         at_point = sp.Matrix([[sp.diff(f, x) for x in STATE] for f in adopted]).xreplace(point)
     if at_point.free_symbols:
         raise InputError(f"the point must fix every variable and parameter; free: {sorted(map(str, at_point.free_symbols))}")
+    if not all(x.is_Rational for x in at_point):
+        raise InputError("independence is decided for rational functions defined at the point: pass polynomials "
+                         "(or quotients of them) in k1, k2, k3, g1, g2, g3 and a point where no denominator vanishes")
     found = rank(at_point)
     full = found == len(names)
     with mpmath.workdps(50):
@@ -157,7 +166,14 @@ def conservation_conditions(
     >>> conservation_conditions(c4, [a, b], static_system())
     [{a: 1/2, b: 1}]
     """
-    return [dict(solution) for solution in _conditions(sp.sympify(candidate), tuple(unknowns), system)]
+    from kovrod.adopt import adopt
+
+    unknowns = tuple(unknowns)
+    if not all(isinstance(u, sp.Symbol) for u in unknowns):
+        raise InputError("unknowns must be sympy symbols, e.g. [a, b] from kovrod.symbols or sympy.symbols('x0:3')")
+    candidate = adopt(candidate, system, unknowns)
+    own = tuple(adopt(u, system, unknowns) for u in unknowns)  # a user's plain a is the system's a
+    return [dict(solution) for solution in _conditions(candidate, own, system)]
 
 
 @cache

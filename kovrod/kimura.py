@@ -34,6 +34,8 @@ from functools import lru_cache
 
 import sympy as sp
 
+from kovrod.adopt import expression
+
 _T = sp.Dummy("t")
 R = sp.Rational
 
@@ -67,7 +69,7 @@ def rational_value(x: sp.Expr) -> sp.Rational | None:
     >>> rational_value(sp.sqrt(8) / sp.sqrt(2)), rational_value(sp.sqrt(2) + 1)
     (2, None)
     """
-    x = sp.sympify(x)
+    x = expression(x)
     if x.is_Rational:
         return x
     poly = sp.Poly(sp.minimal_polynomial(x, _T), _T)
@@ -82,7 +84,7 @@ def integer_part(x: sp.Expr, offset: sp.Rational) -> int | None:
     >>> integer_part(sp.Rational(7, 3), sp.Rational(1, 3)), integer_part(sp.sqrt(2), 0)
     (2, None)
     """
-    shifted = sp.sympify(x) - offset
+    shifted = expression(x) - offset
     approx = complex(shifted.evalf(30))  # sympy's evalf bounds its error: far from an integer is decided here
     if abs(approx.imag) > 1e-12 or abs(approx.real - round(approx.real)) > 1e-12:
         return None

@@ -24,6 +24,7 @@ from typing import TYPE_CHECKING
 
 import sympy as sp
 
+from kovrod.adopt import expression
 from kovrod.checks import Check, identity_check
 from kovrod.frame import E3, cross, transport, vec
 from kovrod.params import Exact, Param, stiffness
@@ -38,7 +39,7 @@ if TYPE_CHECKING:
 
 def stiffness_matrix(a: sp.Expr, b: sp.Expr) -> sp.Matrix:
     """The diagonal stiffness ``B = diag(1, a, b)`` of the constitutive law ``m = B k``."""
-    return sp.diag(1, a, b)
+    return sp.diag(1, expression(a), expression(b))
 
 
 @cache

@@ -37,6 +37,7 @@ from typing import Any
 import sympy as sp
 from sympy.printing.latex import LatexPrinter
 
+from kovrod.adopt import expression
 from kovrod import __version__
 from kovrod.checks import Check
 from kovrod.report import Equation, Report, Table
@@ -100,7 +101,7 @@ def _symbol_tex(name: str) -> str:
 
 def tex(expr: Any, **settings: Any) -> str:
     """LaTeX of a sympy expression (see the module docstring for the conventions; ``settings`` go to sympy's printer)."""
-    expr = sp.sympify(expr)
+    expr = expression(expr)
     names = {x: name for x in expr.free_symbols if (name := _derivative_name(x)) is not None}
     names.update({x: _symbol_tex(x.name) for x in expr.free_symbols
                   if x not in names and (x.name in _GREEK or x.name in _STANDINS)})

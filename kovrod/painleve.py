@@ -47,6 +47,7 @@ import sympy as sp
 from sympy.polys.groebnertools import groebner as ring_groebner
 from sympy.polys.rings import PolyElement, PolyRing
 
+from kovrod.adopt import expression
 from kovrod.checks import Check, identity_check
 from kovrod.elimination import Field, eliminate, factors, parametric, powers, primitive, reduce, substitute
 from kovrod.kirchhoff import static_system
@@ -146,7 +147,7 @@ def _integer_factor(factor: sp.Expr) -> bool | None:
 
 def _field(a_value: sp.Expr, b_value: sp.Expr) -> Field:
     """The balance coordinates and ``rho`` over ``Q(a, b)``, ``Q(t)`` on a curve or ``Q`` at a point."""
-    free = sorted((sp.sympify(a_value).free_symbols | sp.sympify(b_value).free_symbols), key=str)
+    free = sorted((expression(a_value).free_symbols | expression(b_value).free_symbols), key=str)
     return Field(C + (RHO,), tuple(free))
 
 
@@ -521,7 +522,7 @@ def _paper_rows() -> list[tuple[str, str, bool | None]]:
     cases = dict(CLAIMS["fig6"].expr)
     cases.update(CLAIMS["4.1-list"].expr)
     for name, spec in cases.items():
-        if isinstance(spec, tuple) and len(spec) == 2 and all(sp.sympify(x).is_number for x in spec):
+        if isinstance(spec, tuple) and len(spec) == 2 and all(expression(x).is_number for x in spec):
             verdict = _passes(*spec)
             rows.append((name, f"(a, b) = ({spec[0]}, {spec[1]})", verdict))
         elif len(spec) == 2:

@@ -23,6 +23,7 @@ from functools import cache
 
 import sympy as sp
 
+from kovrod.adopt import expression
 from kovrod.checks import Check, identity_check
 from kovrod.frame import vec
 from kovrod.kirchhoff import static_system, stiffness_matrix
@@ -59,7 +60,7 @@ def poisson_matrix(a: Param, b: Param) -> sp.Matrix:
     """
     found = fraction(sp.Add(*STATE, a, b, evaluate=False))
     if found is None:
-        element, finish = sp.sympify, canonical
+        element, finish = expression, canonical
     else:
         symbols = found[2]
         element, finish = (lambda e: Fraction.of(e, symbols)), (lambda f: f.expr(symbols))

@@ -30,6 +30,8 @@ from sympy.core.basic import _args_sortkey
 from sympy.core.mul import _keep_coeff
 from sympy.polys.polyutils import _sort_gens
 
+from kovrod.adopt import expression
+
 Poly = flint.fmpq_mpoly
 
 
@@ -111,7 +113,7 @@ def _walk(expr: sp.Basic, gens: dict[sp.Basic, Poly | tuple[Poly, Poly]], one: P
         memo[node] = value
         return value
 
-    return walk(sp.sympify(expr))
+    return walk(expression(expr))
 
 
 def to_flint(expr: sp.Expr, symbols: Sequence[sp.Symbol]) -> Poly:
@@ -338,7 +340,7 @@ def factor(expr: sp.Expr) -> sp.Expr:
     >>> factor(1 - x), factor(sp.sin(x)**2 - 1)
     (1 - x, (sin(x) - 1)*(sin(x) + 1))
     """
-    found = fraction(sp.sympify(expr))
+    found = fraction(expression(expr))
     if found is None:
         return sp.factor(expr)
     numerator, denominator, symbols = found
@@ -394,7 +396,7 @@ class Fraction:
     @classmethod
     def of(cls, expr: sp.Expr, symbols: Sequence[sp.Symbol]) -> "Fraction":
         """``expr``, a rational function of plain ``symbols``, in the context of :func:`fraction_in`."""
-        return cls(*fraction_in(sp.sympify(expr), symbols))
+        return cls(*fraction_in(expression(expr), symbols))
 
     def _lift(self, other: "Fraction | int") -> "Fraction":
         return other if isinstance(other, Fraction) else Fraction(self.den.context().constant(other), self.den.context().constant(1))
@@ -443,7 +445,7 @@ def substitute(expr: sp.Expr, images: Mapping[sp.Basic, Fraction], one: Poly) ->
     >>> substitute(x**2 - 1 / x, {x: f}, f.den.context().constant(1)).expr((y,))
     (-3*y**2 - 3*y - 1)/(y**3 + 2*y**2 + y)
     """
-    return Fraction(*_walk(sp.sympify(expr), {x: (f.num, f.den) for x, f in images.items()}, one, True))
+    return Fraction(*_walk(expression(expr), {x: (f.num, f.den) for x, f in images.items()}, one, True))
 
 
 def leading_coefficient(p: Poly, variables: Sequence[int]) -> Poly:
@@ -544,6 +546,7 @@ def derivatives(expr: sp.Expr, variables: Sequence[sp.Symbol]) -> tuple[sp.Expr,
     >>> derivatives((x + y) ** 2, (x,)) is None
     True
     """
+    expr = expression(expr)
     if not _is_expanded(expr):
         return None
     symbols = generator_order(plain_symbols(expr) | set(variables))
@@ -565,7 +568,7 @@ def cancel(expr: sp.Expr) -> sp.Expr | None:
     >>> cancel(sp.sqrt(x)) is None
     True
     """
-    found = fraction(sp.sympify(expr))
+    found = fraction(expression(expr))
     if found is None:
         return None
     numerator, denominator, symbols = found
@@ -611,7 +614,7 @@ def univariate(p: Poly) -> flint.fmpq_poly:
 
 def fraction_to_flint(expr: sp.Expr, symbols: Sequence[sp.Symbol]) -> tuple[Poly, Poly]:
     """A rational function of ``symbols`` as ``(numerator, denominator)`` polynomials (not reduced)."""
-    numerator, denominator = sp.fraction(sp.together(expr))
+    numerator, denominator = sp.fraction(sp.together(expression(expr)))
     return to_flint(sp.expand(numerator), symbols), to_flint(sp.expand(denominator), symbols)
 
 

@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import sympy as sp
 
+from kovrod.adopt import expression
 from kovrod.system import canonical
 
 # Dimensions: mass, length, time.
@@ -45,7 +46,7 @@ def dimension(expr: sp.Expr) -> sp.Expr:
     >>> dimension(SCALES["[T]"])
     T
     """
-    return sp.powsimp(sp.sympify(expr).xreplace(DIMENSIONS), force=True)
+    return sp.powsimp(expression(expr).xreplace(DIMENSIONS), force=True)
 
 
 def scaled_law() -> tuple[sp.Expr, sp.Expr, sp.Expr]:

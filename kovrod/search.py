@@ -127,12 +127,13 @@ def weighted_degree(expr: sp.Expr) -> int:
     >>> weighted_degree(k1**2 + g1)
     2
     """
-    from kovrod.adopt import adopt
+    from kovrod.adopt import adopt_polynomial
 
-    expr = adopt(expr, static_system())
+    expr = adopt_polynomial(expr, static_system())
     weights = {sum(e * w for e, w in zip(m, WEIGHTS)) for m in sp.Poly(expr, *STATE).monoms()}
     if len(weights) != 1:
-        raise ValueError(f"not weighted-homogeneous (weights {sorted(weights)}): {expr}")
+        raise InputError(f"not weighted-homogeneous (weights {sorted(weights)}): pass a polynomial whose monomials "
+                         f"all have one weighted degree (k1, k2, k3 weigh 1, g1, g2, g3 weigh 2), got {str(expr)[:80]}")
     return weights.pop()
 
 
@@ -1072,14 +1073,18 @@ def search(max_weight: int, level: bool = False, a_value: sp.Expr | None = None,
 
 def level_check(name: str, function: sp.Expr, a_value: sp.Expr, b_value: sp.Expr) -> Check:
     """Prove ``dF/ds = q m.g`` (F conserved on the level ``m.g = 0``), with ``q`` from polynomial division."""
+    from kovrod.adopt import adopt_polynomial
+
     system = static_system(a_value, b_value)
+    function = adopt_polynomial(function, system)
     casimir = known_integrals(a_value, b_value)["m.g"]
     derivative = system.rate(function)
     numerator, denominator = sp.fraction(sp.together(derivative))
     quotient, _ = sp.reduced(sp.expand(numerator), [casimir], *STATE)
+    multiple = quotient[0] * casimir / denominator if quotient else 0  # no quotient: conserved everywhere
     return identity_check("conserved on a level", [name, LEVEL],
                           f"d{name}/ds = q (m.g) along the {system.name}: conserved on {LEVEL}",
-                          [derivative - quotient[0] * casimir / denominator])
+                          [derivative - multiple])
 
 
 def _combination_check(target_name: str, target: sp.Expr, basis: list[sp.Expr], names: list[str]) -> Check:

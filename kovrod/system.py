@@ -17,6 +17,7 @@ from functools import lru_cache
 
 import sympy as sp
 
+from kovrod.adopt import expression
 from kovrod.poly import (Poly, coefficients, context, derivatives, fraction, fraction_in, from_fraction, generator_order, grouped,
                          plain_symbols, reduced, to_sympy)
 
@@ -34,7 +35,7 @@ def canonical(expr: sp.Expr) -> sp.Expr:
     >>> canonical((x**2 - 1) / (x - 1) - x - 1)
     0
     """
-    expr = sp.sympify(expr)
+    expr = expression(expr)
     found = fraction(expr)
     if found is not None:
         return from_fraction(*found)
@@ -56,7 +57,7 @@ def numerator(expr: sp.Expr) -> sp.Expr:
     >>> numerator(1 / x + 1 / (1 - x) - 1 / (x * (1 - x)))
     0
     """
-    expr = sp.sympify(expr)
+    expr = expression(expr)
     found = fraction(expr)
     if found is not None:
         return to_sympy(found[0], found[2])
@@ -135,7 +136,7 @@ class System:
             names = {x.name: x for x in (*self.variables, *self.parameters) if isinstance(x, sp.Symbol)}
             object.__setattr__(self, "rhs", tuple(parse_expression(f, names) if isinstance(f, str) else f
                                                   for f in self.rhs))
-        object.__setattr__(self, "rhs", tuple(sp.sympify(f) for f in self.rhs))
+        object.__setattr__(self, "rhs", tuple(expression(f) for f in self.rhs))
         object.__setattr__(self, "parameters", tuple(self.parameters))
 
     @property
@@ -196,7 +197,7 @@ class System:
         >>> System((x,), (x / p,), (p,)).lie_fraction(x**2)
         (2*x0^2, x1, (x, p, s))
         """
-        function = sp.sympify(function)
+        function = expression(function)
         own, found = _field_symbols(self), plain_symbols(function)
         symbols = None if own is None or found is None else generator_order(own | found)
         if symbols is None:
@@ -280,7 +281,7 @@ class System:
         >>> System((x,), (p * x,), (p,)).subs({p: sp.Rational(1, 2)}).rhs
         (x/2,)
         """
-        mapping = {sp.sympify(k): sp.sympify(v) for k, v in values.items()}
+        mapping = {expression(k): expression(v) for k, v in values.items()}
         for value in mapping.values():
             if value.has(sp.Float):
                 raise TypeError(f"parameter values must be exact, got {value}")
@@ -387,14 +388,14 @@ def pushforward_residual(
     image = dict(zip(target.variables, change))
     # Symbols of the change that are not source variables (by name) are its constants, e.g. a time scale.
     names = {v.name for v in source.variables}
-    constants = {x for y in change for x in sp.sympify(y).free_symbols if x.name not in names}
+    constants = {x for y in change for x in expression(y).free_symbols if x.name not in names}
     return tuple(source.rate(y_of_x, constants) - scale * f.xreplace(image) for y_of_x, f in zip(change, target.rhs))
 
 
 def monomials_of(expr: sp.Expr, variables: Iterable[sp.Symbol]) -> dict[tuple[int, ...], sp.Expr]:
     """Coefficients of ``expr`` as a polynomial in ``variables`` (coefficients may hold parameters)."""
     variables = tuple(variables)
-    return dict(sp.Poly(sp.expand(expr), *variables).terms())
+    return dict(sp.Poly(sp.expand(expression(expr)), *variables).terms())
 
 
 __all__ = ["System", "canonical", "diagonal_solution", "diff", "gradient", "monomials_of", "numerator", "pushforward_residual"]

@@ -37,6 +37,7 @@ from typing import TYPE_CHECKING
 
 import sympy as sp
 
+from kovrod.adopt import expression
 from kovrod.checks import Check, Numeric, _evaluator, identity_check
 from kovrod.kirchhoff import static_system
 from kovrod.params import Exact, InputError, Param, exact, stiffness
@@ -568,7 +569,7 @@ def periodic_family(kind: str, beta: sp.Expr) -> dict[str, sp.Expr]:
     """
     if kind not in FAMILIES:
         raise InputError(f"kind must be one of {', '.join(FAMILIES)}, got {kind!r}")
-    return dict(_periodic_family(kind, sp.sympify(beta)))
+    return dict(_periodic_family(kind, expression(beta)))
 
 
 @cache

@@ -38,6 +38,7 @@ import flint
 import mpmath
 import sympy as sp
 
+from kovrod.adopt import expression
 from kovrod import params
 from kovrod.checks import Check, identity_check
 from kovrod.dynamics import RATES, V, W, chain_rule, derivative, dynamic_equations, inertia_matrix, linear_solution
@@ -186,7 +187,7 @@ def admissible_ratios(a_value: Exact | sp.Expr | None = None, b_value: Exact | s
 
 
 def _parameters(*values: Param) -> tuple[sp.Symbol, ...]:
-    return tuple(p for p in (a, b, c) if any(sp.sympify(v).has(p) for v in values))
+    return tuple(p for p in (a, b, c) if any(expression(v).has(p) for v in values))
 
 
 @derived_once
@@ -439,14 +440,14 @@ class _ChiPolynomials:
     """
 
     def __init__(self, entries: Sequence[sp.Expr]) -> None:
-        self.functions = tuple(sorted(set().union(*(sp.sympify(e).atoms(sp.Function) for e in entries)),
+        self.functions = tuple(sorted(set().union(*(expression(e).atoms(sp.Function) for e in entries)),
                                       key=sp.default_sort_key))
         if any(len(f.args) != 1 for f in self.functions):
             raise ValueError(f"expected functions of one argument, got {self.functions}")
         self.names = sp.symbols(f"f0:{len(self.functions)}")
         self.gens = (chi, *self.names)
         self.rename = dict(zip(self.functions, self.names))
-        self.polys = [to_flint(sp.sympify(e).xreplace(self.rename), self.gens) for e in entries]
+        self.polys = [to_flint(expression(e).xreplace(self.rename), self.gens) for e in entries]
 
     def derivatives(self, count: int) -> list[list[sp.Expr]]:
         """The first ``count`` ``chi``-derivatives of the expressions, expanded (sums of monomials).

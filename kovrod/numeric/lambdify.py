@@ -21,6 +21,7 @@ from typing import Any, Literal
 import numpy as np
 import sympy as sp
 
+from kovrod.adopt import expression
 from kovrod.system import System
 
 Backend = Literal["math", "numpy", "mpmath"]
@@ -46,7 +47,7 @@ def function_of(expressions: Sequence[sp.Expr], variables: Sequence[sp.Symbol],
     >>> function_of([x**2, sp.Integer(1)], [x], backend="numpy")([np.array([1.0, 2.0])])
     [array([1., 4.]), array([1., 1.])]
     """
-    expressions = tuple(sp.sympify(e) for e in expressions)
+    expressions = tuple(expression(e) for e in expressions)
     arguments = tuple(variables) + tuple(parameters)
     compiled = _compiled(expressions, arguments, backend)
     free = set().union(*(e.free_symbols for e in expressions)) - set(arguments)

@@ -37,6 +37,7 @@ import numpy as np
 import sympy as sp
 from mpmath.libmp import from_man_exp, to_fixed
 
+from kovrod.adopt import expression
 from kovrod.numeric.solution import IntegrationError
 from kovrod.system import System
 
@@ -175,7 +176,7 @@ def float_numbers(program: Program, params: np.ndarray | None = None) -> Numbers
 
 def mp_number(value: sp.Expr) -> mpmath.mpf:
     """An exact sympy number as an ``mpf`` at the current working precision."""
-    value = sp.sympify(value)
+    value = expression(value)
     if value.is_Rational:
         return mpmath.mpf(int(value.p)) / int(value.q)
     return mpmath.mpf(sp.N(value, mpmath.mp.dps + 10))
@@ -199,7 +200,7 @@ def fixed_point(value: sp.Expr, bits: int) -> int:
     >>> fixed_point(sp.Rational(-1, 3), 4)
     -6
     """
-    value = sp.sympify(value)
+    value = expression(value)
     if value.is_Rational:
         return (int(value.p) << bits) // int(value.q)
     with mpmath.workprec(bits + 32):

@@ -23,6 +23,7 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
+from kovrod.adopt import expression
 from kovrod.symbols import a as A_SYMBOL
 from kovrod.symbols import b as B_SYMBOL
 
@@ -44,7 +45,7 @@ class Curve:
 
 
 def _point(value: Sequence[Any]) -> tuple[sp.Expr, sp.Expr]:
-    return (A_SYMBOL - sp.sympify(value[0]), B_SYMBOL - sp.sympify(value[1]))
+    return (A_SYMBOL - expression(value[0]), B_SYMBOL - expression(value[1]))
 
 
 def _catalogue_curves() -> list[Curve]:
@@ -77,9 +78,9 @@ def _paper_curves() -> list[Curve]:
               for branch, condition in branch_conditions().items()]
     for claim in ("fig6", "4.1-list"):
         for name, equations in CLAIMS[claim].expr.items():
-            if all(not sp.sympify(e).free_symbols for e in equations):
+            if all(not expression(e).free_symbols for e in equations):
                 equations = _point(equations)
-            curves.append(Curve(f"{name} (as printed)", tuple(sp.sympify(e) for e in equations), "printed"))
+            curves.append(Curve(f"{name} (as printed)", tuple(expression(e) for e in equations), "printed"))
     return curves
 
 

@@ -12,6 +12,7 @@ from typing import Any
 
 import sympy as sp
 
+from kovrod.adopt import expression
 from kovrod.symbols import a, b
 
 
@@ -22,7 +23,7 @@ PRINTED_DASHES = ((6, 3), (2, 2), (8, 2, 2, 2), (1, 3), (4, 2, 1, 2, 1, 2))
 def _implicit(ax: Any, expr: sp.Expr, grid: tuple[Any, Any], **style: Any) -> None:
     import numpy as np
 
-    f = sp.lambdify((a, b), sp.fraction(sp.together(expr))[0], modules="numpy")
+    f = sp.lambdify((a, b), sp.fraction(sp.together(expression(expr)))[0], modules="numpy")
     values = np.asarray(f(*grid), dtype=float) * np.ones_like(grid[0])
     ax.contour(grid[0], grid[1], values, levels=[0.0], **style)
 

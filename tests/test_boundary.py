@@ -1,0 +1,468 @@
+"""The adoption boundary from outside: no public entry point evaluates text, and hostile input ends in
+a verdict or one :class:`~kovrod.params.InputError`, quickly.
+
+The first half enumerates the public API (every module of kovrod, every public function and every
+public method of a public class, found by :mod:`inspect`) and calls each with a canary string in each
+parameter position that can take a string by its type hints: a canary that is evaluated creates a
+file, and no file may appear.  The second half is a hypothesis fuzz suite over the parser and the
+main checks, with hostile and valid expressions as text and as sympy trees.
+"""
+
+from __future__ import annotations
+
+import functools
+import importlib
+import inspect
+import pkgutil
+import signal
+import time
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Any
+
+import pytest
+import sympy as sp
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+import kovrod
+from kovrod.adopt import MAX_BITS, MAX_DEGREE, MAX_DEPTH, MAX_TERMS, adopt, parse_expression
+from kovrod.checks import Check
+from kovrod.integrals import conservation_check, independence_check, involution_check
+from kovrod.kirchhoff import static_system
+from kovrod.latex import tex
+from kovrod.params import InputError
+from kovrod.system import canonical
+from kovrod.search import level_check, weighted_degree
+from kovrod.symbols import STATE, a, b, g1, g2, g3, k1, k2, k3
+
+
+class Timeout(BaseException):
+    """Raised by the alarm: a BaseException, so that no ``except Exception`` in the code swallows it."""
+
+
+@contextmanager
+def time_limit(seconds: float) -> Iterator[None]:
+    def alarm(signum: int, frame: Any) -> None:
+        raise Timeout
+
+    previous = signal.signal(signal.SIGALRM, alarm)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
+
+
+# ---------------------------------------------------------------------------------------------------
+# The public API, enumerated
+
+# Modules whose public functions are not called, and why.
+EXCLUDED_MODULES = {
+    "kovrod.chaosmap": "starts worker processes that a per-call time limit would leave behind; its text "
+                       "options are parsed by parse_number (tests/test_chaosmap.py)",
+}
+# Public callables that are not called, and why (everything else is).
+EXCLUDED = {
+    "kovrod.cli.main": "the command line: argv strings are parsed by argparse and parse_number (tests/test_cli.py)",
+    "kovrod.derive.main": "the command line, as kovrod.cli.main",
+}
+
+
+def _public_modules() -> list[str]:
+    return sorted(m.name for m in pkgutil.walk_packages(kovrod.__path__, "kovrod.") if m.name not in EXCLUDED_MODULES)
+
+
+def _public(module: Any) -> list[str]:
+    names = getattr(module, "__all__", None)
+    return sorted(names if names is not None else (n for n in vars(module) if not n.startswith("_")))
+
+
+def _sample_instances() -> dict[str, Any]:
+    """One instance of each public class whose methods are called (by qualified name)."""
+    from kovrod.analogy import KOVALEVSKAYA_MAP
+    from kovrod.elimination import Field
+    from kovrod.poly import Fraction
+    from kovrod.rod import Rod
+
+    return {
+        "kovrod.system.System": static_system("1/2", 1),
+        "kovrod.rod.Rod": Rod("1/2", 1),
+        "kovrod.analogy.Analogy": KOVALEVSKAYA_MAP,
+        "kovrod.poly.Fraction": Fraction.of(k1 / (k2 + 1), (k1, k2)),
+        "kovrod.elimination.Field": Field((k1, k2), (a,)),
+    }
+
+
+def public_callables() -> list[tuple[str, Callable[..., Any]]]:
+    """(qualified name, callable): every public function of every module, every public class (its
+    constructor) and every public method of a public class, bound to a sample instance when one is known."""
+    found: dict[str, Callable[..., Any]] = {}
+    samples = _sample_instances()
+    for name in _public_modules():
+        module = importlib.import_module(name)
+        for attribute in _public(module):
+            obj = getattr(module, attribute, None)
+            if getattr(obj, "__module__", None) != name:
+                continue  # re-exported: enumerated where it is defined
+            qualified = f"{name}.{attribute}"
+            if inspect.isfunction(obj):
+                found[qualified] = obj
+            elif inspect.isclass(obj):
+                found[qualified] = obj
+                instance = samples.get(qualified)
+                for method, raw in vars(obj).items():
+                    if method.startswith("_"):
+                        continue
+                    if isinstance(raw, (classmethod, staticmethod)):
+                        found[f"{qualified}.{method}"] = getattr(obj, method)
+                    elif inspect.isfunction(raw):
+                        found[f"{qualified}.{method}"] = (getattr(instance, method) if instance is not None
+                                                          else functools.partial(raw, None))
+    return sorted((q, f) for q, f in found.items() if q not in EXCLUDED)
+
+
+# Type hints under which no string can be meant: such a parameter is given its ordinary value only.
+_NO_TEXT = ("int", "float", "bool", "Callable", "Random", "Path", "ndarray", "Axes", "Figure", "Solution")
+
+
+def _takes_text(parameter: inspect.Parameter) -> bool:
+    hint = parameter.annotation
+    if hint is inspect.Parameter.empty:
+        return True
+    hint = hint if isinstance(hint, str) else getattr(hint, "__name__", str(hint))
+    words = hint.replace("|", " ").replace("[", " ").replace("]", " ").replace(",", " ").split()
+    return not words or any(w not in _NO_TEXT and w != "None" for w in words)
+
+
+def _ordinary(parameter: inspect.Parameter) -> Any:
+    """A plausible value for a parameter that is not being fed the canary."""
+    if parameter.default is not inspect.Parameter.empty:
+        return parameter.default
+    hint = str(parameter.annotation)
+    if "System" in hint or parameter.name in ("system", "rod", "flow"):
+        return static_system("1/2", 1)
+    if "int" in hint.split("|")[0]:
+        return 2
+    if "Mapping" in hint or "dict" in hint:
+        return {}
+    if "Sequence" in hint or "Iterable" in hint or "list" in hint or "tuple" in hint:
+        return []
+    if parameter.name in ("a", "b", "c", "a_value", "b_value", "c_value"):
+        return "1/2"
+    return "k1"
+
+
+def _variants(parameter: inspect.Parameter, payload: str) -> list[Any]:
+    """The canary as the parameter may receive text: itself, inside a list, as a mapping's key and value."""
+    hint = str(parameter.annotation)
+    out: list[Any] = [payload]
+    if any(w in hint for w in ("Sequence", "Iterable", "list", "tuple")) or parameter.annotation is inspect.Parameter.empty:
+        out.append([payload])
+    if any(w in hint for w in ("Mapping", "dict")) or parameter.annotation is inspect.Parameter.empty:
+        out += [{"k1": payload}, {payload: 1}]
+    return out
+
+
+def _positions(function: Callable[..., Any]) -> list[inspect.Parameter]:
+    try:
+        signature = inspect.signature(function)
+    except (TypeError, ValueError):
+        return []
+    return [p for p in signature.parameters.values()
+            if p.kind not in (p.VAR_POSITIONAL, p.VAR_KEYWORD) and p.name not in ("self", "cls")]
+
+
+CALL_SECONDS = 1.0
+
+
+def _call_with_canaries(function: Callable[..., Any], where: Path) -> list[str]:
+    """Call ``function`` with a canary in each position; the canary files that appeared."""
+    parameters = _positions(function)
+    for i, parameter in enumerate(parameters):
+        if not _takes_text(parameter):
+            continue
+        for j, variant in enumerate(("os", "pathlib")):
+            canary = where / f"CANARY_{parameter.name}_{variant}"
+            payload = (f"__import__('os').system('touch {canary}') or k1" if variant == "os"
+                       else f"__import__('pathlib').Path('{canary}').touch() or k1")
+            for value in _variants(parameter, payload):
+                arguments = {p.name: (value if k == i else _ordinary(p)) for k, p in enumerate(parameters)
+                             if k == i or p.default is inspect.Parameter.empty}
+                try:
+                    with time_limit(CALL_SECONDS):
+                        function(**arguments)
+                except BaseException:  # noqa: BLE001 - any outcome but a canary file is fine here
+                    pass
+    return sorted(p.name for p in where.glob("CANARY_*"))
+
+
+API = public_callables()
+
+
+def test_the_enumeration_covers_the_public_api():
+    """A regression guard on the enumeration itself: the checks and the functions of issue 22 are in it."""
+    names = {q for q, _ in API}
+    for required in ("kovrod.integrals.conservation_check", "kovrod.integrals.conservation_conditions",
+                     "kovrod.system.canonical", "kovrod.latex.tex", "kovrod.system.System.subs",
+                     "kovrod.system.System.lie_fraction", "kovrod.checks.rational_witness",
+                     "kovrod.checks.numeric_witness", "kovrod.rod.Rod.classify", "kovrod.search.level_check"):
+        assert required in names
+    assert len(API) > 300
+
+
+@pytest.mark.parametrize("qualified, function", API, ids=[q for q, _ in API])
+def test_no_public_callable_evaluates_text(qualified, function, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)  # whatever a call writes lands here
+    monkeypatch.setenv("MPLBACKEND", "Agg")
+    assert _call_with_canaries(function, tmp_path) == [], f"{qualified} evaluated a string"
+
+
+def test_the_canary_detects_evaluation(tmp_path):
+    """The control: a function that hands text to sympy.sympify is caught."""
+    def careless(expr: str) -> sp.Expr:
+        return sp.sympify(expr)
+
+    assert _call_with_canaries(careless, tmp_path) == ["CANARY_expr_os", "CANARY_expr_pathlib"]
+
+
+# ---------------------------------------------------------------------------------------------------
+# Bounds: hostile short texts are refused at once
+
+ROD = static_system("1/4", 1)
+
+HOSTILE = [
+    "2**(10**9/3)", "2**(10**10/3)", "(((10**100)**100)**100)**100", "(10**100)**100*k1",
+    "sin(" * 150 + "k1" + ")" * 150, "exp(10**20)*k1", "(k1+k2+k3+g1+g2+g3)**20", "((k1+1)**100)**100",
+    "exp(exp(exp(exp(10))))", "10**(10**10)", "k1**(10**1000)", "(k1+1)**(2**60)", "sqrt(2)**(10**8)",
+    "1/(k1+k2+k3+g1+g2+g3+1)**30", "(" * 300 + "k1" + ")" * 300, "-" * 5000 + "k1",
+]
+
+
+@pytest.mark.parametrize("text", HOSTILE, ids=range(len(HOSTILE)))
+def test_hostile_texts_are_refused_well_under_a_second(text):
+    with time_limit(5):  # a hang fails here; speed is benchmarks' business
+        with pytest.raises(InputError):
+            conservation_check("X", text, ROD)
+
+
+@pytest.mark.parametrize("tree", [
+    (k1 + k2 + k3 + g1 + g2 + g3) ** 20,
+    sp.Pow(k1 + 1, 100 * 100),
+    sp.Integer(10) ** 2000 * k1,
+    sp.exp(sp.Integer(10) ** 20) * k1,
+], ids=range(4))
+def test_sympy_trees_are_held_to_the_same_bounds(tree):
+    with pytest.raises(InputError, match="too large"):
+        adopt(tree, ROD)
+
+
+def test_the_bounds_are_what_the_readme_states(repo_root):
+    text = (repo_root / "README.md").read_text()
+    for bound in (MAX_DEGREE, MAX_TERMS, MAX_BITS, MAX_DEPTH):
+        assert f"{bound}" in text
+
+
+def test_within_the_bounds_a_large_input_is_decided():
+    """Just inside the bounds: (sum of the six variables)**8 has 1287 terms; its derivative is non-zero."""
+    with time_limit(60):
+        check = conservation_check("X", "(k1+k2+k3+g1+g2+g3)**8", ROD)
+    assert check.status == "refuted"
+
+
+# ---------------------------------------------------------------------------------------------------
+# What is not a function is never "proved"
+
+@pytest.mark.parametrize("value", [
+    "1/0", "0/0", "log(0)", "tan(pi/2)", "(k1-k1)/(k1-k1)", "k1/0",
+    sp.nan, sp.zoo, sp.oo, sp.S.Reals, sp.true, sp.Lambda(sp.Symbol("x"), sp.Symbol("x")), k1 / sp.Integer(0),
+    sp.sign(k1), sp.DiracDelta(k1), sp.Abs(k1),
+], ids=range(16))
+def test_what_is_not_a_finite_expression_is_refused(value):
+    with pytest.raises(InputError):
+        conservation_check("X", value, ROD)
+
+
+@pytest.mark.parametrize("text", ["log(sin(k1)**2 + cos(k1)**2 - 1)", "log(sin(k1)**2 + cos(k1)**2 - 1) + k1",
+                                  "g3/(sin(k2)**2 + cos(k2)**2 - 1)"], ids=range(3))
+def test_a_function_undefined_at_the_sample_points_is_neither_proved_nor_refuted(text):
+    """log(sin^2 + cos^2 - 1) is log(0) everywhere; sympy does not see it, the numeric witness must."""
+    for check in (conservation_check("X", text, ROD), involution_check(("X", "H"), text, "k1", "1/4", 1)):
+        assert check.status == "undecided" and "not defined" in check.detail
+
+
+@pytest.mark.parametrize("text", ["1/((k1+1)**2 - k1**2 - 2*k1 - 1)", "g3/((k1+1)**2 - k1**2 - 2*k1 - 1)",
+                                  "log(k2*((k1+1)**2 - k1**2 - 2*k1 - 1))", "k1 + log(g1**2 - (g1 - 1)*(g1 + 1) - 1)"], ids=range(4))
+def test_a_rational_denominator_that_is_identically_zero_is_refused(text):
+    """Sympy does not expand (k1+1)**2 - k1**2 - 2*k1 - 1; the exact zero test does."""
+    for call in (lambda: conservation_check("X", text, ROD), lambda: canonical(text),
+                 lambda: involution_check(("X", "H"), text, "k1", "1/4", 1)):
+        with pytest.raises(InputError, match="not defined anywhere"):
+            call()
+
+
+def test_a_numeric_witness_that_is_not_finite_agrees_with_nothing():
+    x = sp.Symbol("x")
+    from kovrod.checks import numeric_witness
+    for expect_zero in (True, False):
+        witness = numeric_witness([sp.log(sp.Add(x, -x, evaluate=False), evaluate=False)], expect_zero)
+        assert witness.max_abs == "not finite" and not witness.agrees
+
+
+@pytest.mark.parametrize("assumption", [{"positive": True}, {"integer": True}, {"real": False}, {"nonzero": True}])
+def test_a_symbol_with_stronger_assumptions_than_kovrods_is_refused(assumption):
+    """sympy has already used what such a symbol declares (sqrt(k1**2) is k1 for a positive k1)."""
+    strong = sp.Symbol("k1", **assumption)
+    with pytest.raises(InputError, match="the symbol k1 is declared"):
+        conservation_check("X", sp.sqrt(strong**2) + k2, ROD)
+
+
+@pytest.mark.parametrize("weaker", [sp.Symbol("k1"), sp.Symbol("k1", complex=True), sp.Symbol("k1", real=True),
+                                    sp.Symbol("k1", commutative=True), k1])
+def test_symbols_without_or_with_weaker_assumptions_are_kovrods(weaker):
+    check = conservation_check("X", weaker**2 + k2**2 + g1, ROD)
+    assert check.status == "refuted" and adopt(weaker, ROD) is k1 or adopt(weaker, ROD) == k1
+
+
+def test_a_positive_symbol_a_of_a_symbolic_rod_is_its_own():
+    """kovrod's a is positive: a user's positive a is the same symbol, a real one is weaker."""
+    rod = static_system()
+    assert adopt(sp.Symbol("a", positive=True) * k1, rod) == a * k1
+    assert adopt(sp.Symbol("a", real=True) * k1, rod) == a * k1
+    with pytest.raises(InputError, match="declared integer"):
+        adopt(sp.Symbol("a", integer=True) * k1, rod)
+
+
+# ---------------------------------------------------------------------------------------------------
+# No traceback past the boundary
+
+def test_polynomial_only_entry_points_refuse_other_functions():
+    for call in (lambda: weighted_degree(sp.sin(k1)), lambda: weighted_degree("1/k1"),
+                 lambda: level_check("X", "exp(k1)", sp.Rational(1, 4), 1),
+                 lambda: independence_check({"A": "exp(k1)", "B": "k2"}, {x.name: 1 for x in STATE}),
+                 lambda: independence_check({"A": "1/k1", "B": "k2"}, {x.name: 0 for x in STATE})):
+        with pytest.raises(InputError):
+            call()
+    with pytest.raises(InputError, match="not weighted-homogeneous"):
+        weighted_degree(k1 + g1)
+
+
+@pytest.mark.parametrize("name, function", [
+    ("H", (k1**2 + k2**2 / 4 + k3**2) / 2 + g3), ("|g|^2", g1**2 + g2**2 + g3**2), ("0", sp.Integer(0)),
+])
+def test_a_function_conserved_on_the_whole_space_is_conserved_on_the_level(name, function):
+    check = level_check(name, function, sp.Rational(1, 4), 1)
+    assert check.status == "proved"
+
+
+# ---------------------------------------------------------------------------------------------------
+# Fuzz: every call returns a verdict or raises InputError, never another exception, never hangs
+
+NAMES = ["k1", "k2", "k3", "g1", "g2", "g3"]
+ATOMS = NAMES + ["1", "2", "0", "1/2", "0.25", "pi", "E", "10**100", "a", "x", "1e999", "-3"]
+FUNCTIONS = ["sin", "cos", "exp", "log", "sqrt", "tan", "sech", "atan", "sign", "__import__", "eval", "Abs"]
+OPERATORS = ["+", "-", "*", "/", "**", "^", "//", "%", "@", "&", " if 1 else "]
+
+
+def _text_tree(draw: Any, depth: int) -> str:
+    if depth <= 0 or draw(st.integers(0, 3)) == 0:
+        return draw(st.sampled_from(ATOMS))
+    kind = draw(st.integers(0, 4))
+    if kind == 0:
+        return f"{draw(st.sampled_from(FUNCTIONS))}({_text_tree(draw, depth - 1)})"
+    if kind == 1:
+        return f"({_text_tree(draw, depth - 1)})**{draw(st.sampled_from(['2', '3', '-1', '1/2', '100', '10**9/3', 'k1']))}"
+    return f"({_text_tree(draw, depth - 1)} {draw(st.sampled_from(OPERATORS))} {_text_tree(draw, depth - 1)})"
+
+
+@st.composite
+def texts(draw: Any) -> str:
+    text = _text_tree(draw, draw(st.integers(0, 4)))
+    noise = draw(st.sampled_from(["", "", "", " +", ")", "(", "\u0661", "'", ";", "\n"]))
+    return text + noise
+
+
+TREE_ATOMS = [k1, k2, k3, g1, g2, g3, sp.Integer(0), sp.Integer(2), sp.Rational(1, 3), sp.pi, sp.Symbol("k1"),
+              sp.Symbol("k2", positive=True), sp.Symbol("y"), sp.nan, sp.zoo, sp.Float(0.5), sp.Integer(10) ** 200]
+TREE_FUNCTIONS = [sp.sin, sp.exp, sp.log, sp.sqrt, sp.sign, sp.Abs, sp.tan, sp.Function("f")]
+
+
+def _sympy_tree(draw: Any, depth: int) -> sp.Expr:
+    if depth <= 0 or draw(st.integers(0, 3)) == 0:
+        return draw(st.sampled_from(TREE_ATOMS))
+    kind = draw(st.integers(0, 3))
+    left = _sympy_tree(draw, depth - 1)
+    if kind == 0:
+        return draw(st.sampled_from(TREE_FUNCTIONS))(left)
+    if kind == 1:
+        return left ** draw(st.sampled_from([2, 3, -1, sp.Rational(1, 2), 50, k1]))
+    right = _sympy_tree(draw, depth - 1)
+    return left + right if kind == 2 else left * right
+
+
+@st.composite
+def trees(draw: Any) -> sp.Expr:
+    return _sympy_tree(draw, draw(st.integers(0, 4)))
+
+
+hostile = st.one_of(texts(), trees(), st.sampled_from(HOSTILE))
+
+CHECKS: dict[str, Callable[[Any], Any]] = {
+    "conservation": lambda f: conservation_check("F", f, ROD),
+    "involution": lambda f: involution_check(("F", "H"), f, "k1**2/2 + k2**2/8 + k3**2/2 + g3", "1/4", 1),
+    "independence": lambda f: independence_check({"F": f, "C2": "g1**2+g2**2+g3**2"},
+                                                 dict(zip(NAMES, (1, 2, 3, "1/2", "1/3", 2)))),
+    "level": lambda f: level_check("F", f, sp.Rational(1, 4), 1),
+    "weighted degree": weighted_degree,
+    "canonical": canonical,
+    "tex": tex,
+    "adopt": lambda f: adopt(f, ROD),
+}
+
+
+def _verdict_or_input_error(call: Callable[[Any], Any], value: Any) -> None:
+    start = time.monotonic()
+    try:
+        with time_limit(10):
+            result = call(value)
+    except InputError:
+        return
+    if isinstance(result, Check):
+        assert result.status in ("proved", "refuted", "undecided")
+    assert time.monotonic() - start < 10
+
+
+fuzz_settings = settings(deadline=12_000, max_examples=12, suppress_health_check=[HealthCheck.too_slow],
+                         derandomize=True)
+
+
+@pytest.mark.parametrize("check", list(CHECKS), ids=list(CHECKS))
+@fuzz_settings
+@given(value=hostile)
+def test_fuzz_every_call_returns_a_verdict_or_raises_input_error(check, value):
+    _verdict_or_input_error(CHECKS[check], value)
+
+
+def _independent_rate(expr: sp.Expr) -> sp.Expr:
+    """dF/ds at (1/4, 1) by direct sympy differentiation along the right-hand sides, expanded."""
+    return sp.expand(sum(sp.diff(expr, x) * f for x, f in zip(STATE, ROD.rhs)))
+
+
+polynomials = st.builds(
+    lambda coefficients, exponents: sp.Add(*(c * sp.Mul(*(x**e for x, e in zip(STATE, m)))
+                                             for c, m in zip(coefficients, exponents))),
+    st.lists(st.integers(-3, 3), min_size=1, max_size=4),
+    st.lists(st.tuples(*[st.integers(0, 2)] * 6), min_size=1, max_size=4))
+
+
+@settings(deadline=12_000, max_examples=15, suppress_health_check=[HealthCheck.too_slow], derandomize=True)
+@given(polynomials, st.booleans())
+def test_fuzz_valid_polynomials_agree_with_direct_differentiation(expr, as_text):
+    check = conservation_check("P", str(expr) if as_text else expr, ROD)
+    rate = _independent_rate(expr)
+    assert check.status == ("proved" if rate == 0 else "refuted")
+    if check.status == "refuted":
+        point = {x: sp.Rational(check.witness[x.name]) for x in STATE if x.name in check.witness}
+        assert rate.xreplace(point) != 0
