@@ -124,6 +124,13 @@ class System:
     independent: sp.Symbol = field(default_factory=lambda: sp.Symbol("s", real=True))
 
     def __post_init__(self) -> None:
+        from kovrod.params import InputError
+
+        named = (*self.variables, *self.parameters, self.independent)
+        if not all(isinstance(x, sp.Symbol) for x in named):  # a name as text would reach lambdify's source
+            raise InputError("the variables, parameters and independent variable of a System are sympy symbols "
+                             "(e.g. sympy.symbols('x y')), got "
+                             + ", ".join(sorted({type(x).__name__ for x in named if not isinstance(x, sp.Symbol)})))
         if len(self.variables) != len(self.rhs):
             raise ValueError(
                 f"a System needs one right-hand side per variable: {len(self.variables)} "

@@ -177,26 +177,56 @@ def _positions(function: Callable[..., Any]) -> list[inspect.Parameter]:
 
 CALL_SECONDS = 1.0
 
+# Texts that create ``{file}`` when evaluated as Python, by as many routes as sympify's eval would allow.
+PAYLOADS = {
+    "os": "__import__('os').system('touch {file}') or k1",
+    "pathlib": "__import__('pathlib').Path('{file}').touch() or k1",
+    "eval": "eval(\"__import__('os').system('touch {file}')\") or k1",
+    "exec": "exec(\"open('{file}', 'w').close()\") or k1",
+    "lambda": "(lambda: __import__('os').system('touch {file}'))() or k1",
+    "default": "x=__import__('os').system('touch {file}')",  # a name that code generation would run
+}
+BENIGN = "k1"  # what every payload is worth once evaluated
 
-def _call_with_canaries(function: Callable[..., Any], where: Path) -> list[str]:
-    """Call ``function`` with a canary in each position; the canary files that appeared."""
+
+def _outcome(function: Callable[..., Any], arguments: dict[str, Any]) -> str:
+    """"returned", "InputError", "timeout" or the name of the exception the call raised."""
+    try:
+        with time_limit(CALL_SECONDS):
+            function(**arguments)
+    except InputError:
+        return "InputError"
+    except Timeout:
+        return "timeout"
+    except BaseException as error:  # noqa: BLE001 - the outcome is recorded, judged by the caller
+        return type(error).__name__
+    return "returned"
+
+
+def _call_with_canaries(function: Callable[..., Any], where: Path) -> tuple[list[str], list[str]]:
+    """Call ``function`` with each canary in each position that may take text.
+
+    Returns the canary files that appeared, and the refusals that were not kovrod's: a position that
+    accepts text (the harmless text ``k1`` in the same place returns normally) must answer a canary
+    by returning (it took the text as a label or data, unevaluated) or by one InputError."""
     parameters = _positions(function)
+    wrong: list[str] = []
     for i, parameter in enumerate(parameters):
         if not _takes_text(parameter):
             continue
-        for j, variant in enumerate(("os", "pathlib")):
-            canary = where / f"CANARY_{parameter.name}_{variant}"
-            payload = (f"__import__('os').system('touch {canary}') or k1" if variant == "os"
-                       else f"__import__('pathlib').Path('{canary}').touch() or k1")
-            for value in _variants(parameter, payload):
-                arguments = {p.name: (value if k == i else _ordinary(p)) for k, p in enumerate(parameters)
-                             if k == i or p.default is inspect.Parameter.empty}
-                try:
-                    with time_limit(CALL_SECONDS):
-                        function(**arguments)
-                except BaseException:  # noqa: BLE001 - any outcome but a canary file is fine here
-                    pass
-    return sorted(p.name for p in where.glob("CANARY_*"))
+
+        def arguments(value: Any) -> dict[str, Any]:
+            return {p.name: (value if k == i else _ordinary(p)) for k, p in enumerate(parameters)
+                    if k == i or p.default is inspect.Parameter.empty}
+
+        for shape, benign in enumerate(_variants(parameter, BENIGN)):
+            accepts_text = _outcome(function, arguments(benign)) == "returned"
+            for variant, template in PAYLOADS.items():
+                payload = template.format(file=where / f"CANARY_{parameter.name}_{variant}")
+                outcome = _outcome(function, arguments(_variants(parameter, payload)[shape]))
+                if accepts_text and outcome not in ("returned", "InputError", "timeout"):
+                    wrong.append(f"{parameter.name} ({variant}, {type(benign).__name__}): {outcome}")
+    return sorted(p.name for p in where.glob("CANARY_*")), wrong
 
 
 API = public_callables()
@@ -217,7 +247,9 @@ def test_the_enumeration_covers_the_public_api():
 def test_no_public_callable_evaluates_text(qualified, function, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)  # whatever a call writes lands here
     monkeypatch.setenv("MPLBACKEND", "Agg")
-    assert _call_with_canaries(function, tmp_path) == [], f"{qualified} evaluated a string"
+    files, wrong = _call_with_canaries(function, tmp_path)
+    assert files == [], f"{qualified} evaluated a string"
+    assert wrong == [], f"{qualified} refused a canary without an InputError"
 
 
 def test_the_canary_detects_evaluation(tmp_path):
@@ -225,7 +257,38 @@ def test_the_canary_detects_evaluation(tmp_path):
     def careless(expr: str) -> sp.Expr:
         return sp.sympify(expr)
 
-    assert _call_with_canaries(careless, tmp_path) == ["CANARY_expr_os", "CANARY_expr_pathlib"]
+    def generated(names: str) -> Any:
+        return sp.lambdify([names], sp.Integer(1))
+
+    assert _call_with_canaries(careless, tmp_path)[0] == sorted(f"CANARY_expr_{v}" for v in PAYLOADS if v != "default")
+    (tmp_path / "generated").mkdir()
+    assert _call_with_canaries(generated, tmp_path / "generated")[0] == ["CANARY_names_default"]
+
+
+def test_a_raw_refusal_of_text_is_caught(tmp_path):
+    """The control of the second half: text accepted, a canary refused by a TypeError, is reported."""
+    def strict(expr: str) -> str:
+        if "(" in expr:
+            raise TypeError("no calls")
+        return expr
+
+    files, wrong = _call_with_canaries(strict, tmp_path)
+    assert files == [] and len(wrong) == len(PAYLOADS) and all(w.endswith("TypeError") for w in wrong)
+
+
+@pytest.mark.parametrize("where", ["variables", "parameters", "independent"])
+def test_a_system_whose_names_are_text_is_refused(where, tmp_path):
+    """A name kept as text reached lambdify's generated source (rhs_function ran it): it must not be stored."""
+    from kovrod.numeric.lambdify import rhs_function
+    from kovrod.system import System
+
+    x = sp.Symbol("x")
+    name = PAYLOADS["default"].format(file=tmp_path / "CANARY")
+    arguments = {"variables": (x,), "rhs": (x,), "parameters": (), "independent": sp.Symbol("s")}
+    arguments[where] = name if where == "independent" else (name,)
+    with pytest.raises(InputError, match="sympy symbols"):
+        rhs_function(System(**arguments))
+    assert not (tmp_path / "CANARY").exists()
 
 
 # ---------------------------------------------------------------------------------------------------

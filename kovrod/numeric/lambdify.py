@@ -22,6 +22,7 @@ import numpy as np
 import sympy as sp
 
 from kovrod.adopt import expression
+from kovrod.params import InputError
 from kovrod.system import System
 
 Backend = Literal["math", "numpy", "mpmath"]
@@ -49,6 +50,9 @@ def function_of(expressions: Sequence[sp.Expr], variables: Sequence[sp.Symbol],
     """
     expressions = tuple(expression(e) for e in expressions)
     arguments = tuple(variables) + tuple(parameters)
+    if not all(isinstance(x, sp.Symbol) for x in arguments):  # lambdify writes text arguments into its source
+        raise InputError("variables and parameters are sympy symbols (e.g. sympy.symbols('x y')), got "
+                         + ", ".join(sorted({type(x).__name__ for x in arguments if not isinstance(x, sp.Symbol)})))
     compiled = _compiled(expressions, arguments, backend)
     free = set().union(*(e.free_symbols for e in expressions)) - set(arguments)
     if free:
