@@ -488,7 +488,7 @@ class _AnyName(dict):
 def expression(value: Any) -> sp.Basic:
     """A sympy object from a value of kovrod's general helpers, never by evaluating text.
 
-    Sympy objects pass as they are; text is read by :func:`parse_expression` (the names of
+    Sympy expressions pass as they are (other sympy objects, sets or booleans, are refused); text is read by :func:`parse_expression` (the names of
     :mod:`kovrod.symbols` are kovrod's symbols, any other name a plain symbol); numbers are converted
     by ``sympy.sympify(..., strict=True)``.  Anything else raises :class:`~kovrod.params.InputError`.
 
@@ -499,8 +499,11 @@ def expression(value: Any) -> sp.Basic:
     ...
     kovrod.params.InputError: cannot read the expression "__import__('os').system('true')": __import__('os').system is not a known function; write e.g. 'k1**2 + a*k2/2' with numbers, variable names, + - * / ** and parentheses
     """
-    if isinstance(value, sp.Basic):
+    if isinstance(value, sp.Expr):
         return value
+    if isinstance(value, sp.Basic):
+        raise InputError(f"a {type(value).__name__} is not an expression: pass a sympy expression, a number or "
+                         "a string such as 'k1**2 + k2'")
     if isinstance(value, str):
         return defined(parse_expression(value, _AnyName(kovrod_names())))
     try:

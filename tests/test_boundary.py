@@ -13,47 +13,29 @@ from __future__ import annotations
 import functools
 import importlib
 import inspect
+import os
 import pkgutil
-import signal
-import time
-from collections.abc import Callable, Iterator
-from contextlib import contextmanager
+import tempfile
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
 import pytest
 import sympy as sp
+from boundary_inputs import (CANARY, CHECKS, HOSTILE, NOT_FUNCTIONS, ROD, Timeout, hostile, judge,
+                             time_limit)
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import kovrod
-from kovrod.adopt import MAX_BITS, MAX_DEGREE, MAX_DEPTH, MAX_TERMS, adopt, parse_expression
+from kovrod.adopt import MAX_BITS, MAX_DEGREE, MAX_DEPTH, MAX_TERMS, adopt
 from kovrod.checks import Check
 from kovrod.integrals import conservation_check, independence_check, involution_check
 from kovrod.kirchhoff import static_system
-from kovrod.latex import tex
 from kovrod.params import InputError
 from kovrod.system import canonical
 from kovrod.search import level_check, weighted_degree
-from kovrod.symbols import STATE, a, b, g1, g2, g3, k1, k2, k3
-
-
-class Timeout(BaseException):
-    """Raised by the alarm: a BaseException, so that no ``except Exception`` in the code swallows it."""
-
-
-@contextmanager
-def time_limit(seconds: float) -> Iterator[None]:
-    def alarm(signum: int, frame: Any) -> None:
-        raise Timeout
-
-    previous = signal.signal(signal.SIGALRM, alarm)
-    signal.setitimer(signal.ITIMER_REAL, seconds)
-    try:
-        yield
-    finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, previous)
+from kovrod.symbols import STATE, a, g1, g2, g3, k1, k2, k3
 
 
 # ---------------------------------------------------------------------------------------------------
@@ -294,16 +276,6 @@ def test_a_system_whose_names_are_text_is_refused(where, tmp_path):
 # ---------------------------------------------------------------------------------------------------
 # Bounds: hostile short texts are refused at once
 
-ROD = static_system("1/4", 1)
-
-HOSTILE = [
-    "2**(10**9/3)", "2**(10**10/3)", "(((10**100)**100)**100)**100", "(10**100)**100*k1",
-    "sin(" * 150 + "k1" + ")" * 150, "exp(10**20)*k1", "(k1+k2+k3+g1+g2+g3)**20", "((k1+1)**100)**100",
-    "exp(exp(exp(exp(10))))", "10**(10**10)", "k1**(10**1000)", "(k1+1)**(2**60)", "sqrt(2)**(10**8)",
-    "1/(k1+k2+k3+g1+g2+g3+1)**30", "(" * 300 + "k1" + ")" * 300, "-" * 5000 + "k1",
-]
-
-
 @pytest.mark.parametrize("text", HOSTILE, ids=range(len(HOSTILE)))
 def test_hostile_texts_are_refused_well_under_a_second(text):
     with time_limit(5):  # a hang fails here; speed is benchmarks' business
@@ -421,91 +393,48 @@ def test_a_function_conserved_on_the_whole_space_is_conserved_on_the_level(name,
 
 
 # ---------------------------------------------------------------------------------------------------
-# Fuzz: every call returns a verdict or raises InputError, never another exception, never hangs
+# Fuzz: every call returns a verdict or raises InputError, never another exception, never hangs, and
+# no verdict is contradicted by the independent judge of tests/boundary_inputs.py
 
-NAMES = ["k1", "k2", "k3", "g1", "g2", "g3"]
-ATOMS = NAMES + ["1", "2", "0", "1/2", "0.25", "pi", "E", "10**100", "a", "x", "1e999", "-3"]
-FUNCTIONS = ["sin", "cos", "exp", "log", "sqrt", "tan", "sech", "atan", "sign", "__import__", "eval", "Abs"]
-OPERATORS = ["+", "-", "*", "/", "**", "^", "//", "%", "@", "&", " if 1 else "]
-
-
-def _text_tree(draw: Any, depth: int) -> str:
-    if depth <= 0 or draw(st.integers(0, 3)) == 0:
-        return draw(st.sampled_from(ATOMS))
-    kind = draw(st.integers(0, 4))
-    if kind == 0:
-        return f"{draw(st.sampled_from(FUNCTIONS))}({_text_tree(draw, depth - 1)})"
-    if kind == 1:
-        return f"({_text_tree(draw, depth - 1)})**{draw(st.sampled_from(['2', '3', '-1', '1/2', '100', '10**9/3', 'k1']))}"
-    return f"({_text_tree(draw, depth - 1)} {draw(st.sampled_from(OPERATORS))} {_text_tree(draw, depth - 1)})"
-
-
-@st.composite
-def texts(draw: Any) -> str:
-    text = _text_tree(draw, draw(st.integers(0, 4)))
-    noise = draw(st.sampled_from(["", "", "", " +", ")", "(", "\u0661", "'", ";", "\n"]))
-    return text + noise
-
-
-TREE_ATOMS = [k1, k2, k3, g1, g2, g3, sp.Integer(0), sp.Integer(2), sp.Rational(1, 3), sp.pi, sp.Symbol("k1"),
-              sp.Symbol("k2", positive=True), sp.Symbol("y"), sp.nan, sp.zoo, sp.Float(0.5), sp.Integer(10) ** 200]
-TREE_FUNCTIONS = [sp.sin, sp.exp, sp.log, sp.sqrt, sp.sign, sp.Abs, sp.tan, sp.Function("f")]
-
-
-def _sympy_tree(draw: Any, depth: int) -> sp.Expr:
-    if depth <= 0 or draw(st.integers(0, 3)) == 0:
-        return draw(st.sampled_from(TREE_ATOMS))
-    kind = draw(st.integers(0, 3))
-    left = _sympy_tree(draw, depth - 1)
-    if kind == 0:
-        return draw(st.sampled_from(TREE_FUNCTIONS))(left)
-    if kind == 1:
-        return left ** draw(st.sampled_from([2, 3, -1, sp.Rational(1, 2), 50, k1]))
-    right = _sympy_tree(draw, depth - 1)
-    return left + right if kind == 2 else left * right
-
-
-@st.composite
-def trees(draw: Any) -> sp.Expr:
-    return _sympy_tree(draw, draw(st.integers(0, 4)))
-
-
-hostile = st.one_of(texts(), trees(), st.sampled_from(HOSTILE))
-
-CHECKS: dict[str, Callable[[Any], Any]] = {
-    "conservation": lambda f: conservation_check("F", f, ROD),
-    "involution": lambda f: involution_check(("F", "H"), f, "k1**2/2 + k2**2/8 + k3**2/2 + g3", "1/4", 1),
-    "independence": lambda f: independence_check({"F": f, "C2": "g1**2+g2**2+g3**2"},
-                                                 dict(zip(NAMES, (1, 2, 3, "1/2", "1/3", 2)))),
-    "level": lambda f: level_check("F", f, sp.Rational(1, 4), 1),
-    "weighted degree": weighted_degree,
-    "canonical": canonical,
-    "tex": tex,
-    "adopt": lambda f: adopt(f, ROD),
-}
-
-
-def _verdict_or_input_error(call: Callable[[Any], Any], value: Any) -> None:
-    start = time.monotonic()
-    try:
-        with time_limit(10):
-            result = call(value)
-    except InputError:
-        return
-    if isinstance(result, Check):
-        assert result.status in ("proved", "refuted", "undecided")
-    assert time.monotonic() - start < 10
-
-
-fuzz_settings = settings(deadline=12_000, max_examples=12, suppress_health_check=[HealthCheck.too_slow],
-                         derandomize=True)
+fuzz_settings = settings(deadline=2_000, max_examples=15, suppress_health_check=[HealthCheck.too_slow],
+                         derandomize=True, database=None)
 
 
 @pytest.mark.parametrize("check", list(CHECKS), ids=list(CHECKS))
 @fuzz_settings
 @given(value=hostile)
 def test_fuzz_every_call_returns_a_verdict_or_raises_input_error(check, value):
-    _verdict_or_input_error(CHECKS[check], value)
+    with tempfile.TemporaryDirectory() as where:
+        previous = os.getcwd()
+        os.chdir(where)  # an evaluated canary lands here
+        try:
+            outcome = judge(check, value, seconds=5)
+        finally:
+            os.chdir(previous)
+        assert not (Path(where) / CANARY).exists()
+    assert outcome in ("verdict", "refused")
+
+
+@pytest.mark.parametrize("value", NOT_FUNCTIONS, ids=range(len(NOT_FUNCTIONS)))
+def test_the_judge_sees_every_listed_non_function_refused_or_undecided(value):
+    for check in ("conservation", "involution", "level"):
+        assert judge(check, value) in ("verdict", "refused")
+        try:
+            result = CHECKS[check](value)
+        except InputError:
+            continue
+        assert result.status != "proved"
+
+
+def test_the_judge_catches_a_false_proof(monkeypatch):
+    """The control: a check that proves everything is caught on a non-function and a non-integral."""
+    import boundary_inputs
+
+    proved = Check("conserved", ("F",), "dF/ds = 0", "proved", "symbolic", "forced")
+    monkeypatch.setitem(boundary_inputs.CHECKS, "conservation", lambda f: proved)
+    assert judge("conservation", "k1**2").startswith("false verdict")
+    assert judge("conservation", "log(sin(k1)**2 + cos(k1)**2 - 1)").startswith("false verdict")
+    assert judge("conservation", "g1**2 + g2**2 + g3**2") == "verdict"
 
 
 def _independent_rate(expr: sp.Expr) -> sp.Expr:
@@ -520,12 +449,13 @@ polynomials = st.builds(
     st.lists(st.tuples(*[st.integers(0, 2)] * 6), min_size=1, max_size=4))
 
 
-@settings(deadline=12_000, max_examples=15, suppress_health_check=[HealthCheck.too_slow], derandomize=True)
+@settings(deadline=2_000, max_examples=15, suppress_health_check=[HealthCheck.too_slow], derandomize=True,
+          database=None)
 @given(polynomials, st.booleans())
 def test_fuzz_valid_polynomials_agree_with_direct_differentiation(expr, as_text):
     check = conservation_check("P", str(expr) if as_text else expr, ROD)
     rate = _independent_rate(expr)
     assert check.status == ("proved" if rate == 0 else "refuted")
     if check.status == "refuted":
-        point = {x: sp.Rational(check.witness[x.name]) for x in STATE if x.name in check.witness}
+        point = {x: sp.Rational(check.witness.get(x.name, "7/5")) for x in STATE}  # others: any value
         assert rate.xreplace(point) != 0
