@@ -29,6 +29,17 @@ from boundary_inputs import CANARY, CHECKS, hostile, judge  # noqa: E402
 from hypothesis import HealthCheck, Phase, given, settings  # noqa: E402
 
 
+def _key(value: object) -> str:
+    try:
+        return repr(value)
+    except ValueError:  # an integer too long to print
+        return f"<a {type(value).__name__} too large to print>"
+
+
+def _shown(value: object) -> str:
+    return repr(_key(value)[:100])
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--inputs", type=int, default=3000, help="inputs to draw (each goes to every entry point)")
@@ -49,7 +60,7 @@ def main() -> None:
         @given(value=hostile)
         def run(value: object) -> None:
             counts["inputs"] += 1
-            seen.add(repr(value))
+            seen.add(_key(value))
             for name in CHECKS:
                 outcome = judge(name, value, options.seconds)
                 counts["calls"] += 1
@@ -57,10 +68,10 @@ def main() -> None:
                 counts[kind] += 1
                 if Path(CANARY).exists():
                     counts["code executions"] += 1
-                    failures.append(f"code execution: {name}({value!r})")
+                    failures.append(f"code execution: {name}({_shown(value)})")
                     Path(CANARY).unlink()
                 if kind not in ("verdict", "refused"):
-                    failures.append(f"{outcome}: {name}({str(value)[:100]!r})")
+                    failures.append(f"{outcome}: {name}({_shown(value)})")
 
         run()
 

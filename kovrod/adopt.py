@@ -33,7 +33,7 @@ from typing import TYPE_CHECKING, Any
 import sympy as sp
 from sympy.core.function import AppliedUndef
 
-from kovrod.params import InputError, echo, exact, parse_number
+from kovrod.params import InputError, echo, exact, parse_number, printable
 
 if TYPE_CHECKING:
     from kovrod.system import System
@@ -370,7 +370,7 @@ def adopt(expr: Any, system: "System", constants: Iterable[sp.Symbol] = ()) -> s
     if not isinstance(expr, sp.Basic):
         return exact(expr)
     if expr.has(sp.Float):
-        raise InputError(f"floats are not exact ({echo(str(expr))}): write numbers as integers or fractions "
+        raise InputError(f"floats are not exact ({echo(printable(expr))}): write numbers as integers or fractions "
                          "such as 1/2, or pass a string such as '0.5'")
     undefined = sorted({str(f.func) for f in expr.atoms(AppliedUndef)})
     if undefined:
@@ -488,7 +488,7 @@ class _AnyName(dict):
 def expression(value: Any) -> sp.Basic:
     """A sympy object from a value of kovrod's general helpers, never by evaluating text.
 
-    Sympy expressions pass as they are (other sympy objects, sets or booleans, are refused); text is read by :func:`parse_expression` (the names of
+    Sympy objects pass as they are; text is read by :func:`parse_expression` (the names of
     :mod:`kovrod.symbols` are kovrod's symbols, any other name a plain symbol); numbers are converted
     by ``sympy.sympify(..., strict=True)``.  Anything else raises :class:`~kovrod.params.InputError`.
 
@@ -499,18 +499,15 @@ def expression(value: Any) -> sp.Basic:
     ...
     kovrod.params.InputError: cannot read the expression "__import__('os').system('true')": __import__('os').system is not a known function; write e.g. 'k1**2 + a*k2/2' with numbers, variable names, + - * / ** and parentheses
     """
-    if isinstance(value, sp.Expr):
-        return value
     if isinstance(value, sp.Basic):
-        raise InputError(f"a {type(value).__name__} is not an expression: pass a sympy expression, a number or "
-                         "a string such as 'k1**2 + k2'")
+        return value
     if isinstance(value, str):
         return defined(parse_expression(value, _AnyName(kovrod_names())))
     try:
         converted = sp.sympify(value, strict=True)
     except (sp.SympifyError, TypeError, ValueError):
         converted = None
-    if not isinstance(converted, sp.Basic):
+    if not isinstance(converted, sp.Expr):
         raise InputError(f"expected a sympy expression, a number or a string such as 'k1**2 + k2', got "
                          f"{type(value).__name__}")
     return converted
@@ -554,7 +551,7 @@ def adopt_point(point: Mapping[Any, Any], system: "System") -> dict[sp.Symbol, s
     for key, value in point.items():
         name = key if isinstance(key, str) else getattr(key, "name", None)
         if name not in table:
-            raise InputError(_unknown_message([str(key)], table, _describe(system, ())))
+            raise InputError(_unknown_message([printable(key)], table, _describe(system, ())))
         out[table[name]] = exact(value)
     return out
 

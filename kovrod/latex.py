@@ -38,6 +38,7 @@ import sympy as sp
 from sympy.printing.latex import LatexPrinter
 
 from kovrod.adopt import expression
+from kovrod.params import printable
 from kovrod import __version__
 from kovrod.checks import Check
 from kovrod.report import Equation, Report, Table
@@ -105,7 +106,7 @@ def tex(expr: Any, **settings: Any) -> str:
     names = {x: name for x in expr.free_symbols if (name := _derivative_name(x)) is not None}
     names.update({x: _symbol_tex(x.name) for x in expr.free_symbols
                   if x not in names and (x.name in _GREEK or x.name in _STANDINS)})
-    return _Printer({"symbol_names": names, **settings}).doprint(expr)
+    return printable(expr, _Printer({"symbol_names": names, **settings}).doprint)
 
 
 def escape(text: str) -> str:

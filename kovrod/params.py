@@ -64,6 +64,27 @@ def echo(text: str, limit: int = _ECHO) -> str:
     return f"{text[:limit - 3] + '...'!r} ({len(text)} characters)"
 
 
+def printable(value: Any, render: Callable[[Any], str] = str) -> str:
+    """``render(value)``, or :class:`InputError` when ``value`` holds an integer too long for Python to
+    print (more than ``sys.get_int_max_str_digits()`` digits) instead of a ``ValueError`` from deep inside.
+
+    >>> printable(sp.Rational(1, 3))
+    '1/3'
+    >>> printable(sp.Integer(10) ** 5000)
+    Traceback (most recent call last):
+    ...
+    kovrod.params.InputError: an Integer holds a number of more than 4300 digits, too large to print or check; pass a smaller one
+    """
+    try:
+        return render(value)
+    except ValueError as error:
+        if "integer string conversion" not in str(error):
+            raise
+    article = "an" if type(value).__name__[:1] in "AEIOU" else "a"
+    raise InputError(f"{article} {type(value).__name__} holds a number of more than {sys.get_int_max_str_digits()} "
+                     "digits, too large to print or check; pass a smaller one")
+
+
 def _expected(text: str) -> InputError:
     return InputError(f"expected an exact number such as 2, 1/2 or 0.25, got {echo(text)}")
 
@@ -138,7 +159,7 @@ def exact(value: Exact | sp.Expr) -> sp.Rational:
             f"floats are not exact ({value}); pass an int, a Fraction, a sympy "
             "Rational or a string such as '1/2'"
         )
-    shown = echo(str(value))
+    shown = echo(printable(value))
     raise InputError(f"expected an exact number (an int, a Fraction, a sympy Rational or a string such as '1/2'), "
                      f"got {type(value).__name__} {shown}")
 
@@ -168,7 +189,7 @@ def positive(value: Exact | sp.Expr | None, name: str, symbol: sp.Symbol) -> Par
     """
     number = parameter(value, name, symbol)
     if number.is_number and number <= 0:
-        raise InputError(f"{name} must be positive, got {number}")
+        raise InputError(f"{name} must be positive, got {printable(number)}")
     return number
 
 
@@ -251,5 +272,5 @@ def derived_once(function: Callable[..., Any], prepare: Callable[[MutableMapping
     return wrapper
 
 
-__all__ = ["MAX_DIGITS", "InputError", "derived_once", "echo", "exact", "parameter", "fold", "parse_number", "positive",
+__all__ = ["MAX_DIGITS", "InputError", "derived_once", "echo", "exact", "parameter", "fold", "parse_number", "positive", "printable",
            "stiffness"]

@@ -18,6 +18,7 @@ from functools import lru_cache
 import sympy as sp
 
 from kovrod.adopt import expression
+from kovrod.params import InputError
 from kovrod.poly import (Poly, coefficients, context, derivatives, fraction, fraction_in, from_fraction, generator_order, grouped,
                          plain_symbols, reduced, to_sympy)
 
@@ -36,6 +37,9 @@ def canonical(expr: sp.Expr) -> sp.Expr:
     0
     """
     expr = expression(expr)
+    if not isinstance(expr, sp.Expr):
+        raise InputError(f"a {type(expr).__name__} is not an expression: pass a sympy expression or a string such "
+                         "as 'k1**2 + k2'")
     found = fraction(expr)
     if found is not None:
         return from_fraction(*found)
@@ -58,6 +62,9 @@ def numerator(expr: sp.Expr) -> sp.Expr:
     0
     """
     expr = expression(expr)
+    if not isinstance(expr, sp.Expr):
+        raise InputError(f"a {type(expr).__name__} is not an expression: pass a sympy expression or a string such "
+                         "as 'k1**2 + k2'")
     found = fraction(expr)
     if found is not None:
         return to_sympy(found[0], found[2])
@@ -124,8 +131,6 @@ class System:
     independent: sp.Symbol = field(default_factory=lambda: sp.Symbol("s", real=True))
 
     def __post_init__(self) -> None:
-        from kovrod.params import InputError
-
         named = (*self.variables, *self.parameters, self.independent)
         if not all(isinstance(x, sp.Symbol) for x in named):  # a name as text would reach lambdify's source
             raise InputError("the variables, parameters and independent variable of a System are sympy symbols "

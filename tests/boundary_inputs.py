@@ -69,6 +69,8 @@ NOT_FUNCTIONS = [
     sp.nan, sp.zoo, sp.oo, sp.S.Reals, sp.true, sp.Lambda(sp.Symbol("x"), sp.Symbol("x")), k1 / sp.Integer(0),
     sp.sqrt(sp.Symbol("k1", positive=True) ** 2) - k1, sp.Symbol("k1", integer=True) * g1,
 ]
+NOT_EXPRESSIONS = [{1: 2}, [k1], None, 1.5, sp.Integer(10) ** 5000, sp.sin(sp.Integer(10) ** 5000),
+                   sp.Float(0.5) + sp.Integer(10) ** 5000]  # 10**5000: more digits than Python prints
 
 NAMES = ["k1", "k2", "k3", "g1", "g2", "g3"]
 ATOMS = NAMES + ["1", "2", "0", "1/2", "0.25", "pi", "E", "10**100", "a", "x", "1e999", "-3",
@@ -128,7 +130,7 @@ def trees(draw: Any) -> Any:
     return _sympy_tree(draw, draw(st.integers(0, 4)))
 
 
-hostile = st.one_of(texts(), trees(), st.sampled_from(HOSTILE + NOT_FUNCTIONS))
+hostile = st.one_of(texts(), trees(), st.sampled_from(HOSTILE + NOT_FUNCTIONS + NOT_EXPRESSIONS))
 
 CHECKS: dict[str, Callable[[Any], Any]] = {
     "conservation": lambda f: conservation_check("F", f, ROD),

@@ -28,11 +28,12 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import kovrod
-from kovrod.adopt import MAX_BITS, MAX_DEGREE, MAX_DEPTH, MAX_TERMS, adopt
+from kovrod.adopt import MAX_BITS, MAX_DEGREE, MAX_DEPTH, MAX_TERMS, adopt, adopt_point
 from kovrod.checks import Check
 from kovrod.integrals import conservation_check, independence_check, involution_check
 from kovrod.kirchhoff import static_system
-from kovrod.params import InputError
+from kovrod.latex import tex
+from kovrod.params import InputError, stiffness
 from kovrod.system import canonical
 from kovrod.search import level_check, weighted_degree
 from kovrod.symbols import STATE, a, g1, g2, g3, k1, k2, k3
@@ -372,6 +373,16 @@ def test_a_positive_symbol_a_of_a_symbolic_rod_is_its_own():
 
 # ---------------------------------------------------------------------------------------------------
 # No traceback past the boundary
+
+HUGE = sp.Integer(10) ** 5000  # more digits than Python converts to text
+
+
+@pytest.mark.parametrize("call", [lambda: tex(HUGE * k1), lambda: stiffness(sp.sin(HUGE), 1), lambda: stiffness(-HUGE, 1),
+                                  lambda: adopt_point({HUGE: 1}, ROD), lambda: adopt(sp.Float(0.5) + HUGE, ROD),
+                                  lambda: canonical({1: 2}), lambda: canonical(sp.S.Reals)], ids=range(7))
+def test_what_cannot_be_printed_or_is_not_an_expression_is_one_input_error(call):
+    with pytest.raises(InputError):
+        call()
 
 def test_polynomial_only_entry_points_refuse_other_functions():
     for call in (lambda: weighted_degree(sp.sin(k1)), lambda: weighted_degree("1/k1"),
