@@ -31,8 +31,14 @@ from sympy.core.mul import _keep_coeff
 from sympy.polys.polyutils import _sort_gens
 
 from kovrod.adopt import expression
+from kovrod.params import InputError, echo, printable
 
 Poly = flint.fmpq_mpoly
+
+
+class ZeroDenominator(InputError, ZeroDivisionError):
+    """A denominator that is identically zero: the expression is defined nowhere.  A ``ZeroDivisionError``
+    for kovrod's own arithmetic, and an :class:`~kovrod.params.InputError` when it reaches the user."""
 
 
 @cache
@@ -106,7 +112,8 @@ def _walk(expr: sp.Basic, gens: dict[sp.Basic, Poly | tuple[Poly, Poly]], one: P
             e = int(node.exp)
             value = (n**e, d**e) if e >= 0 else (d**-e, n**-e)
             if not value[1]:
-                raise ZeroDivisionError(f"division by zero in {expr}")
+                raise ZeroDenominator(f"the expression is not defined anywhere: a denominator of "
+                                      f"{echo(printable(expr), 200)} is identically zero; pass one that is defined")
         else:
             raise NotRational(f"not a {'rational function' if fractions else 'polynomial'} in "
                               f"{tuple(gens)}: {expr}")
@@ -824,4 +831,4 @@ def rational_points(equations: Sequence[Poly], positive: Sequence[int] = ()) -> 
 
 
 __all__ = ["Fraction", "NotRational", "Poly", "affine_consistent", "affine_solution", "cancel", "coefficients", "context", "derivatives", "divides", "expand", "expanded", "factor", "factor_list", "fmpq", "fraction", "fraction_in", "fraction_to_flint",
-           "from_fraction", "generator_order", "grouped", "is_zero", "leading_coefficient", "nullspace", "plain_symbols", "primitive_numerator", "rational", "rational_points", "real_roots_between", "reduced", "ring", "substitute", "to_flint", "to_sympy", "univariate"]
+           "from_fraction", "generator_order", "grouped", "is_zero", "leading_coefficient", "nullspace", "plain_symbols", "primitive_numerator", "rational", "rational_points", "real_roots_between", "reduced", "ring", "substitute", "to_flint", "to_sympy", "univariate", "ZeroDenominator"]

@@ -166,7 +166,9 @@ def _points(expr: sp.Expr, count: int, seed: int) -> list[dict[sp.Symbol, sp.Rat
 
 
 def _tiny(value: sp.Expr) -> bool | None:
-    """Whether a number is zero to 30 digits (None: not a finite number)."""
+    """Whether a number is zero: exactly for a rational, else to 30 digits (None: not a finite number)."""
+    if value.is_Rational:
+        return bool(value == 0)
     try:
         number = sp.N(value, 30)
     except (ValueError, TypeError, ZeroDivisionError, OverflowError, RecursionError):

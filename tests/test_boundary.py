@@ -379,7 +379,8 @@ HUGE = sp.Integer(10) ** 5000  # more digits than Python converts to text
 
 @pytest.mark.parametrize("call", [lambda: tex(HUGE * k1), lambda: stiffness(sp.sin(HUGE), 1), lambda: stiffness(-HUGE, 1),
                                   lambda: adopt_point({HUGE: 1}, ROD), lambda: adopt(sp.Float(0.5) + HUGE, ROD),
-                                  lambda: canonical({1: 2}), lambda: canonical(sp.S.Reals)], ids=range(7))
+                                  lambda: canonical({1: 2}), lambda: canonical(sp.S.Reals),
+                                  lambda: canonical(k2**2 / ((k1 + 1)**2 - k1**2 - 2*k1 - 1)**2)], ids=range(8))
 def test_what_cannot_be_printed_or_is_not_an_expression_is_one_input_error(call):
     with pytest.raises(InputError):
         call()
