@@ -69,7 +69,7 @@ import flint
 import sympy as sp
 from sympy.polys.matrices import DomainMatrix
 
-from kovrod.checks import Check, identity_check
+from kovrod.checks import Check, _identity_check, identity_check
 from kovrod.integrals import conservation_check
 from kovrod.kirchhoff import static_system
 from kovrod.linalg import bivariate_det, degree_bound, polynomial_nullspace, rational_nullspace
@@ -1082,9 +1082,9 @@ def level_check(name: str, function: sp.Expr, a_value: sp.Expr, b_value: sp.Expr
     numerator, denominator = sp.fraction(sp.together(derivative))
     quotient, _ = sp.reduced(sp.expand(numerator), [casimir], *STATE)
     multiple = quotient[0] * casimir / denominator if quotient else 0  # no quotient: conserved everywhere
-    return identity_check("conserved on a level", [name, LEVEL],
-                          f"d{name}/ds = q (m.g) along the {system.name}: conserved on {LEVEL}",
-                          [derivative - multiple])
+    return _identity_check("conserved on a level", [name, LEVEL],  # kovrod's own residual: not adopted again
+                           f"d{name}/ds = q (m.g) along the {system.name}: conserved on {LEVEL}",
+                           [derivative - multiple], functions=[function])
 
 
 def _combination_check(target_name: str, target: sp.Expr, basis: list[sp.Expr], names: list[str]) -> Check:
