@@ -396,6 +396,12 @@ def test_polynomial_only_entry_points_refuse_other_functions():
         weighted_degree(k1 + g1)
 
 
+def test_a_level_check_within_the_bounds_is_decided_not_refused_for_its_own_residual():
+    """The derived residual of (g1 + k1)**30 has thousands of terms: kovrod's own, not the user's input."""
+    check = level_check("F", (g1 + k1) ** 30, sp.Rational(1, 4), 1)
+    assert check.status == "refuted" and check.witness
+
+
 @pytest.mark.parametrize("name, function", [
     ("H", (k1**2 + k2**2 / 4 + k3**2) / 2 + g3), ("|g|^2", g1**2 + g2**2 + g3**2), ("0", sp.Integer(0)),
 ])
@@ -408,7 +414,7 @@ def test_a_function_conserved_on_the_whole_space_is_conserved_on_the_level(name,
 # Fuzz: every call returns a verdict or raises InputError, never another exception, never hangs, and
 # no verdict is contradicted by the independent judge of tests/boundary_inputs.py
 
-fuzz_settings = settings(deadline=2_000, max_examples=15, suppress_health_check=[HealthCheck.too_slow],
+fuzz_settings = settings(deadline=2_000, max_examples=40, suppress_health_check=[HealthCheck.too_slow],
                          derandomize=True, database=None)
 
 
