@@ -525,17 +525,22 @@ def kovrod_names() -> dict[str, sp.Symbol]:
 
 
 def adopt_residual(expr: Any) -> sp.Expr:
-    """A residual for :func:`kovrod.checks.identity_check`: sympy objects as given, text parsed safely.
+    """A residual for :func:`kovrod.checks.identity_check`: sympy expressions as given, text parsed safely.
 
-    Text may use the names of :mod:`kovrod.symbols`; numbers must be exact.
+    Text may use the names of :mod:`kovrod.symbols`; numbers must be exact.  A sympy tree is not held to
+    the parser's size bounds: the residuals kovrod derives itself (the NVE's algebraisation, a level
+    check) are larger than any input, and a tree already built costs no parsing.
 
     >>> adopt_residual("(k1 + 1)**2 - k1**2 - 2*k1 - 1").expand()
     0
     """
     if isinstance(expr, str):
         return parse_expression(expr, kovrod_names(), "a residual given as text may use the names of kovrod.symbols")
+    if isinstance(expr, sp.Expr):
+        return expr
     if isinstance(expr, sp.Basic):
-        return bounded(expr)
+        raise InputError(f"a {type(expr).__name__} is not an expression: a residual is a sympy expression or a "
+                         "string such as 'k1**2 - k1*k1'")
     return exact(expr)
 
 
