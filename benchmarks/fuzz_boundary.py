@@ -7,8 +7,8 @@ adopt, params), in a scratch working directory.  Each call is classified by that
 judge; the figures printed are: inputs tried, calls, verdicts, refusals (one InputError), hangs (over
 ``--seconds``), tracebacks (any other exception), false verdicts (a "proved" for what is not a finite
 function, a proof contradicted by sympy's own derivative at random points, a refutation whose witness
-does not refute) and code executions (a canary file created).  The draw is derandomised: reruns print
-the same figures.
+does not refute) and code executions (a canary file created).  The draw is derandomised and the hash
+seed fixed (the script restarts itself with ``PYTHONHASHSEED=0``): reruns print the same figures.
 
     python benchmarks/fuzz_boundary.py --inputs 3000
 """
@@ -41,6 +41,8 @@ def _shown(value: object) -> str:
 
 
 def main() -> None:
+    if os.environ.get("PYTHONHASHSEED") != "0":  # set iteration order is part of what is drawn: fix it
+        os.execve(sys.executable, [sys.executable, *sys.argv], {**os.environ, "PYTHONHASHSEED": "0"})
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--inputs", type=int, default=3000, help="inputs to draw (each goes to every entry point)")
     parser.add_argument("--seconds", type=float, default=10.0, help="a call longer than this is a hang")

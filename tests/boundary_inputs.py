@@ -162,7 +162,8 @@ def _singular(expr: sp.Expr) -> list[sp.Expr]:
 
 def _points(expr: sp.Expr, count: int, seed: int) -> list[dict[sp.Symbol, sp.Rational]]:
     rng = random.Random(seed)
-    return [{x: sp.Rational(rng.randint(-97, 97), rng.randint(1, 89)) for x in expr.free_symbols} for _ in range(count)]
+    return [{x: sp.Rational(rng.choice((-1, 1)) * rng.randint(1, 97), rng.randint(1, 89))  # never 0: 1/sin(g1) at g1 = 0
+             for x in sorted(expr.free_symbols, key=str)} for _ in range(count)]
 
 
 def _tiny(value: sp.Expr) -> bool | None:
@@ -179,11 +180,10 @@ def _tiny(value: sp.Expr) -> bool | None:
 
 
 def is_function(expr: sp.Expr) -> bool:
-    """Whether ``expr`` is a finite function at random rational points, by sympy's evalf alone."""
-    for point in _points(expr, 2, 1):
-        if _tiny(expr.xreplace(point)) is None or any(_tiny(u.xreplace(point)) is not False for u in _singular(expr)):
-            return False
-    return True
+    """Whether ``expr`` is a finite function at one of two random rational points, by sympy's evalf alone
+    (undefined at both: not a function; undefined at one only is a singular point of a function)."""
+    return any(_tiny(expr.xreplace(point)) is not None and all(_tiny(u.xreplace(point)) is False for u in _singular(expr))
+               for point in _points(expr, 2, 1))
 
 
 def _rate(expr: sp.Expr) -> sp.Expr:
