@@ -38,6 +38,8 @@ import sympy as sp
 from sympy.printing.latex import LatexPrinter
 
 from kovrod import __version__
+from kovrod.adopt import expression
+from kovrod.params import printable
 from kovrod.checks import Check
 from kovrod.report import Equation, Report, Table
 
@@ -107,14 +109,14 @@ def _symbol_tex(name: str) -> str:
 
 def tex(expr: Any, **settings: Any) -> str:
     """LaTeX of a sympy expression (see the module docstring for the conventions; ``settings`` go to sympy's printer)."""
-    expr = sp.sympify(expr)
+    expr = expression(expr)
     names = {x: name for x in expr.free_symbols if (name := _derivative_name(x.name)) is not None}
     names.update({x: _symbol_tex(x.name) for x in expr.free_symbols
                   if x not in names and (x.name in _GREEK or x.name in _STANDINS)})
     # A primed name (xi_k3'): the prime after the subscript, not inside it.
     names.update({x: _symbol_tex(x.name.rstrip("'")) + "'" * (len(x.name) - len(x.name.rstrip("'")))
                   for x in expr.free_symbols if x not in names and x.name.endswith("'")})
-    return _Printer({"symbol_names": names, **settings}).doprint(expr)
+    return printable(expr, _Printer({"symbol_names": names, **settings}).doprint)
 
 
 def escape(text: str) -> str:

@@ -30,7 +30,15 @@ from sympy.core.basic import _args_sortkey
 from sympy.core.mul import _keep_coeff
 from sympy.polys.polyutils import _sort_gens
 
+from kovrod.adopt import expression
+from kovrod.params import InputError, echo, printable
+
 Poly = flint.fmpq_mpoly
+
+
+class ZeroDenominator(InputError, ZeroDivisionError):
+    """A denominator that is identically zero: the expression is defined nowhere.  A ``ZeroDivisionError``
+    for kovrod's own arithmetic, and an :class:`~kovrod.params.InputError` when it reaches the user."""
 
 
 @cache
@@ -89,8 +97,9 @@ def _walk(expr: sp.Basic, gens: dict[sp.Basic, Poly | tuple[Poly, Poly]], one: P
         elif node.is_Add:
             num, den = one * 0, one
             for arg in node.args:
-                n, d = walk(arg)
-                num, den = (num + n, den) if d == one and den == one else (num * d + n * den, den * d)
+                n, d = walk(arg)  # a shared denominator (the terms of a derivative's quotient rule) is kept once
+                num, den = ((num + n, den) if d == den else (num + n * den, den) if d == one
+                            else (num * d + n, d) if den == one else (num * d + n * den, den * d))
             value = (num, den)
         elif node.is_Mul:
             num, den = one, one
@@ -103,14 +112,15 @@ def _walk(expr: sp.Basic, gens: dict[sp.Basic, Poly | tuple[Poly, Poly]], one: P
             e = int(node.exp)
             value = (n**e, d**e) if e >= 0 else (d**-e, n**-e)
             if not value[1]:
-                raise ZeroDivisionError(f"division by zero in {expr}")
+                raise ZeroDenominator(f"the expression is not defined anywhere: a denominator of "
+                                      f"{echo(printable(expr), 200)} is identically zero; pass one that is defined")
         else:
             raise NotRational(f"not a {'rational function' if fractions else 'polynomial'} in "
                               f"{tuple(gens)}: {expr}")
         memo[node] = value
         return value
 
-    return walk(sp.sympify(expr))
+    return walk(expression(expr))
 
 
 def to_flint(expr: sp.Expr, symbols: Sequence[sp.Symbol]) -> Poly:
@@ -337,7 +347,7 @@ def factor(expr: sp.Expr) -> sp.Expr:
     >>> factor(1 - x), factor(sp.sin(x)**2 - 1)
     (1 - x, (sin(x) - 1)*(sin(x) + 1))
     """
-    found = fraction(sp.sympify(expr))
+    found = fraction(expression(expr))
     if found is None:
         return sp.factor(expr)
     numerator, denominator, symbols = found
@@ -393,7 +403,7 @@ class Fraction:
     @classmethod
     def of(cls, expr: sp.Expr, symbols: Sequence[sp.Symbol]) -> "Fraction":
         """``expr``, a rational function of plain ``symbols``, in the context of :func:`fraction_in`."""
-        return cls(*fraction_in(sp.sympify(expr), symbols))
+        return cls(*fraction_in(expression(expr), symbols))
 
     def _lift(self, other: "Fraction | int") -> "Fraction":
         return other if isinstance(other, Fraction) else Fraction(self.den.context().constant(other), self.den.context().constant(1))
@@ -442,7 +452,7 @@ def substitute(expr: sp.Expr, images: Mapping[sp.Basic, Fraction], one: Poly) ->
     >>> substitute(x**2 - 1 / x, {x: f}, f.den.context().constant(1)).expr((y,))
     (-3*y**2 - 3*y - 1)/(y**3 + 2*y**2 + y)
     """
-    return Fraction(*_walk(sp.sympify(expr), {x: (f.num, f.den) for x, f in images.items()}, one, True))
+    return Fraction(*_walk(expression(expr), {x: (f.num, f.den) for x, f in images.items()}, one, True))
 
 
 def leading_coefficient(p: Poly, variables: Sequence[int]) -> Poly:
@@ -543,6 +553,7 @@ def derivatives(expr: sp.Expr, variables: Sequence[sp.Symbol]) -> tuple[sp.Expr,
     >>> derivatives((x + y) ** 2, (x,)) is None
     True
     """
+    expr = expression(expr)
     if not _is_expanded(expr):
         return None
     symbols = generator_order(plain_symbols(expr) | set(variables))
@@ -564,7 +575,7 @@ def cancel(expr: sp.Expr) -> sp.Expr | None:
     >>> cancel(sp.sqrt(x)) is None
     True
     """
-    found = fraction(sp.sympify(expr))
+    found = fraction(expression(expr))
     if found is None:
         return None
     numerator, denominator, symbols = found
@@ -610,7 +621,7 @@ def univariate(p: Poly) -> flint.fmpq_poly:
 
 def fraction_to_flint(expr: sp.Expr, symbols: Sequence[sp.Symbol]) -> tuple[Poly, Poly]:
     """A rational function of ``symbols`` as ``(numerator, denominator)`` polynomials (not reduced)."""
-    numerator, denominator = sp.fraction(sp.together(expr))
+    numerator, denominator = sp.fraction(sp.together(expression(expr)))
     return to_flint(sp.expand(numerator), symbols), to_flint(sp.expand(denominator), symbols)
 
 
@@ -820,4 +831,4 @@ def rational_points(equations: Sequence[Poly], positive: Sequence[int] = ()) -> 
 
 
 __all__ = ["Fraction", "NotRational", "Poly", "affine_consistent", "affine_solution", "cancel", "coefficients", "context", "derivatives", "divides", "expand", "expanded", "factor", "factor_list", "fmpq", "fraction", "fraction_in", "fraction_to_flint",
-           "from_fraction", "generator_order", "grouped", "is_zero", "leading_coefficient", "nullspace", "plain_symbols", "primitive_numerator", "rational", "rational_points", "real_roots_between", "reduced", "ring", "substitute", "to_flint", "to_sympy", "univariate"]
+           "from_fraction", "generator_order", "grouped", "is_zero", "leading_coefficient", "nullspace", "plain_symbols", "primitive_numerator", "rational", "rational_points", "real_roots_between", "reduced", "ring", "substitute", "to_flint", "to_sympy", "univariate", "ZeroDenominator"]
