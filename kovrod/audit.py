@@ -192,8 +192,8 @@ def label(row: Row, rows: Sequence[Row]) -> str:
     """How a row is named in the table: its claim's number, with the deriving route when the claim has several rows.
 
     >>> rows = rows_for("3.2")
-    >>> [label(row, rows) for row in rows]
-    ['3.2 (integrals)', '3.2 (analogy)']
+    >>> tuple(label(row, rows) for row in rows)
+    ('3.2 (integrals)', '3.2 (analogy)')
     """
     several = sum(other.number == row.number for other in rows) > 1
     return f"{row.number} ({row.route})" if several and row.route else row.number

@@ -734,8 +734,8 @@ def fragment(report: Report, numbers: _Numbers | None = None) -> str:
 def style() -> str:
     """``kovrod.sty``, the package a fragment needs (shipped in ``kovrod/tex``; ``--out`` writes it beside the fragments).
 
-    >>> [line for line in style().splitlines() if "longtable" in line]
-    ['\\\\RequirePackage{amsmath,amssymb,longtable,array}']
+    >>> tuple(line for line in style().splitlines() if "longtable" in line)
+    ('\\\\RequirePackage{amsmath,amssymb,longtable,array}',)
     """
     from importlib.resources import files
 

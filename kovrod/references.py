@@ -7,8 +7,8 @@ what is certain is given: authors, title, journal or publisher, year (and a
 volume where it is part of how the work is known); no page numbers or DOIs
 from memory.
 
->>> [reference.key for reference in cite("nonintegrability")][:2]
-['goriely2000kovalevskaya', 'moralesruiz1999differential']
+>>> tuple(reference.key for reference in cite("nonintegrability"))[:2]
+('goriely2000kovalevskaya', 'moralesruiz1999differential')
 >>> print(bibtex(["static"]).splitlines()[0])
 @article{goriely2000kovalevskaya,
 """

@@ -577,8 +577,8 @@ def _dispersion_equations(P: sp.Poly) -> list[Equation]:
     (a product has no terms to break a long line between).
 
     >>> from sympy.abc import x
-    >>> [f"{e.lhs} = {e.rhs}" for e in _dispersion_equations(sp.Poly(2*x**2*(x**3 + x + 1), x))]
-    ['0 = 2*P_inf*x**2', 'P_inf = x**3 + x + 1']
+    >>> tuple(f"{e.lhs} = {e.rhs}" for e in _dispersion_equations(sp.Poly(2*x**2*(x**3 + x + 1), x)))
+    ('0 = 2*P_inf*x**2', 'P_inf = x**3 + x + 1')
     """
     from kovrod.report import Equation
 

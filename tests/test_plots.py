@@ -138,7 +138,7 @@ def test_every_figure_function_runs_under_the_style_file():
     figure_functions = {"chaos": {"chaos_map_figure", "section_figure"}, "nonintegrability": {"plane_figure"},
                         "numerics": {"work_precision_figure"}, "plane": {"fig2", "fig6", "fig6_figure"},
                         "rods": {"departure_chart", "figure5", "plot3d"}, "search": {"integrability_plane"},
-                        "waves": {"plot_condition_curves", "plot_wave"}}
+                        "stability": {"stability_chart"}, "waves": {"plot_condition_curves", "plot_wave"}}
     assert set(figure_functions) == {p.stem for p in Path(kovrod.plots.__file__).parent.glob("*.py")} - {"__init__"}
     for module, names in figure_functions.items():
         module = importlib.import_module(f"kovrod.plots.{module}")
@@ -185,3 +185,23 @@ def test_the_notebooks_label_their_own_figures_in_mathtext(repo_root):
                           for text in match.groups() if text and re.search(ASCII, text)]
     assert found == []
     assert literal.search('ax.set_xlabel("1 - c^2")') and literal.search('plot(x, label=r"$a \\to 0$")')
+
+
+def test_the_stability_chart_draws_both_branches_on_one_colour_scale():
+    """Two panels (binormal, normal) and one colour bar; the normal branch's unstable waves (growth rate > 0 at
+    a = 1/2, c = 1/4: the README's table) colour the shared scale; labels in mathtext."""
+    import re
+
+    import matplotlib.pyplot as plt
+    from matplotlib.collections import QuadMesh
+
+    from kovrod.plots.stability import stability_chart
+
+    figure = stability_chart(["1/3", "1/2"], ["1/4"], points=24, half_length=8)
+    panels = [ax for ax in figure.axes if ax.get_title()]
+    assert [ax.get_title() for ax in panels] == ["binormal branch", "normal branch"] and len(figure.axes) == 3
+    meshes = [next(c for c in ax.collections if isinstance(c, QuadMesh)) for ax in panels]
+    assert meshes[0].get_clim() == meshes[1].get_clim() and meshes[1].get_array().max() > 0.1
+    texts = [t.get_text() for ax in figure.axes for t in (ax.xaxis.label, ax.yaxis.label)]
+    assert [t for t in texts if t and re.search(ASCII, t)] == [] and "$a$" in texts
+    plt.close(figure)

@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 
 from kovrod.params import Exact
+from kovrod.plots import styled
 
 
 def growth_grid(a_values: Sequence[Exact], c_values: Sequence[Exact], branch: str, *, points: int = 48,
@@ -37,6 +38,7 @@ def growth_grid(a_values: Sequence[Exact], c_values: Sequence[Exact], branch: st
     return rates
 
 
+@styled
 def stability_chart(a_values: Sequence[Exact], c_values: Sequence[Exact], **options: Any) -> Any:
     """Two panels (binormal, normal): the growth rate over ``(a, c)`` and the branch's curves ``b = const``."""
     import matplotlib.pyplot as plt
@@ -46,16 +48,17 @@ def stability_chart(a_values: Sequence[Exact], c_values: Sequence[Exact], **opti
     fig, axes = plt.subplots(1, 2, figsize=(10, 4), sharey=True, constrained_layout=True)
     a_float, c_float = [float(x) for x in _exact(a_values)], [float(x) for x in _exact(c_values)]
     fine_a, fine_c = np.linspace(min(a_float), max(a_float), 41), np.linspace(min(c_float), max(c_float), 41)
-    for ax, branch in zip(axes, BRANCH_NAMES):
-        rates = growth_grid(a_values, c_values, branch, **options)
-        mesh = ax.pcolormesh(a_float, c_float, rates, shading="nearest", cmap="magma", vmin=0)
+    rates = {branch: growth_grid(a_values, c_values, branch, **options) for branch in BRANCH_NAMES}
+    top = max([float(np.nanmax(r)) for r in rates.values() if np.isfinite(r).any()] + [1e-3])
+    for ax, branch in zip(axes, BRANCH_NAMES):  # one colour scale for both panels
+        mesh = ax.pcolormesh(a_float, c_float, rates[branch], shading="nearest", cmap="magma", vmin=0, vmax=top)
         b_values = np.array([[float(branch_b(str(x), str(y), branch)) for x in np.round(fine_a, 6)]
                              for y in np.round(fine_c, 6)])
         lines = ax.contour(fine_a, fine_c, b_values, colors="white", linewidths=0.8)
-        ax.clabel(lines, fmt="b = %.2g", fontsize=7)
-        ax.set(title=f"{branch} branch", xlabel="a")
-        fig.colorbar(mesh, ax=ax, label="growth rate Re lambda")
-    axes[0].set_ylabel("c")
+        ax.clabel(lines, fmt="$b = %.2g$", fontsize=7)
+        ax.set(title=f"{branch} branch", xlabel="$a$")
+    fig.colorbar(mesh, ax=list(axes), label=r"growth rate $\mathrm{Re}\,\lambda$")
+    axes[0].set_ylabel("$c$")
     return fig
 
 
