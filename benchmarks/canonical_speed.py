@@ -22,9 +22,10 @@ import contextlib
 import io
 import statistics
 import sys
-import time
 
 import sympy as sp
+
+from interleaved import interleaved  # benchmarks/interleaved.py: the script's folder is on sys.path
 
 
 def record() -> list[sp.Expr]:
@@ -74,14 +75,8 @@ def main() -> None:
     outputs = {name: [sp.srepr(route(x)) for x in inputs] for name, route in routes.items()}
     same = all(outputs[name] == outputs["sympy"] for name in routes)
     print(f"{len(inputs)} inputs; identical outputs on every route: {same}")
-    times: dict[str, list[float]] = {name: [] for name in routes}
-    for _ in range(args.repeat):
-        for name, route in routes.items():
-            sp.core.cache.clear_cache()
-            start = time.process_time()
-            for x in inputs:
-                route(x)
-            times[name].append(time.process_time() - start)
+    times = interleaved({name: lambda route=route: [route(x) for x in inputs] for name, route in routes.items()},
+                        args.repeat, before=sp.core.cache.clear_cache)
     for name, values in times.items():
         print(f"{name:9s} best {min(values) * 1e3:8.1f} ms  median {statistics.median(values) * 1e3:8.1f} ms  "
               f"sympy / {name} (best) {min(times['sympy']) / min(values):6.1f}x")

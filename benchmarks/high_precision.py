@@ -24,13 +24,13 @@ import argparse
 import os
 import platform
 import statistics
-import time
 from collections.abc import Callable, Sequence
 from typing import Any
 
 import mpmath
 import sympy as sp
 
+from interleaved import interleaved  # benchmarks/interleaved.py: the script's folder is on sys.path
 from kovrod.kirchhoff import static_system
 from kovrod.numeric import integrate
 
@@ -72,12 +72,7 @@ def measure(digits: int, s_end: int, repeats: int) -> list[str]:
             "heyoka real": heyoka_real(digits, s_end),
         }
         results = {name: call() for name, call in calls.items()}  # compile and warm outside the timing
-        times: dict[str, list[float]] = {name: [] for name in calls}
-        for _ in range(repeats):
-            for name, call in calls.items():
-                start = time.process_time()
-                call()
-                times[name].append(time.process_time() - start)
+        times = interleaved(calls, repeats)
     gap = max(abs(u - v) for u, v in zip(results["taylor"][0], results["heyoka real"][0]))
     best = {name: min(values) for name, values in times.items()}
     median = {name: statistics.median(values) for name, values in times.items()}

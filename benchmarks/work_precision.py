@@ -53,6 +53,7 @@ import mpmath
 import numpy as np
 import sympy as sp
 
+from interleaved import interleaved  # benchmarks/interleaved.py: the script's folder is on sys.path
 from kovrod.integrals import kovalevskaya_candidates
 from kovrod.kirchhoff import static_system
 from kovrod.numeric import IntegrationError, integrate
@@ -335,12 +336,7 @@ def targets(count: int = 4096, tol: float = 1e-12, repeats: int = TARGET_REPEATS
         "integrate heyoka": lambda: integrate(system, starts, 10.0, tol=tol, method="heyoka").final,
     }
     finals = {name: call() for name, call in calls.items()}  # compile outside the timing
-    times: dict[str, list[float]] = {name: [] for name in calls}
-    for _ in range(repeats):
-        for name, call in calls.items():
-            start = time.process_time()
-            call()
-            times[name].append(time.process_time() - start)
+    times = interleaved(calls, repeats)
     best = {name: min(values) for name, values in times.items()}
     median = {name: float(np.median(values)) for name, values in times.items()}
     import os

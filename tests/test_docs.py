@@ -1,5 +1,6 @@
 """The documentation site (notebooks/site): MkDocs Material, the notebooks with their outputs, the API reference."""
 
+import contextlib
 import functools
 import http.server
 import importlib.util
@@ -175,17 +176,25 @@ def _chromium(url, *options):
     return result.stdout
 
 
-def _check_typeset(site, tmp_path, mathematics):
-    """Serve the built site locally, render each page of ``mathematics`` (page -> expressions to typeset) in
-    headless chromium: every expression typeset by MathJax 3, and no raw TeX left in the text a reader sees."""
+@contextlib.contextmanager
+def _served(folder):
+    """A local HTTP server on ``folder`` (quiet, in a thread) for the browser checks; yields its base URL."""
     class Quiet(http.server.SimpleHTTPRequestHandler):
         def log_message(self, *args):
             pass
 
-    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), functools.partial(Quiet, directory=str(site)))
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), functools.partial(Quiet, directory=str(folder)))
     threading.Thread(target=server.serve_forever, daemon=True).start()
     try:
-        base = f"http://127.0.0.1:{server.server_address[1]}"
+        yield f"http://127.0.0.1:{server.server_address[1]}"
+    finally:
+        server.shutdown()
+
+
+def _check_typeset(site, tmp_path, mathematics):
+    """Serve the built site locally, render each page of ``mathematics`` (page -> expressions to typeset) in
+    headless chromium: every expression typeset by MathJax 3, and no raw TeX left in the text a reader sees."""
+    with _served(site) as base:
         for page, expected in sorted(mathematics.items()):
             dom = _chromium(f"{base}/{page}", "--dump-dom")
             assert dom.count("<mjx-container") >= expected, (page, expected)
@@ -197,8 +206,6 @@ def _check_typeset(site, tmp_path, mathematics):
         shot = tmp_path / "notebook.png"
         _chromium(f"{base}/notebooks/03_kovalevskaya_waves/", f"--screenshot={shot}", "--window-size=1200,1600")
         assert shot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    finally:
-        server.shutdown()
 
 
 def test_the_visible_text_leaves_out_code_and_typeset_mathematics():
@@ -219,16 +226,8 @@ def test_headless_chromium_typesets_a_page_with_the_sites_mathjax(tmp_path, repo
         '<div class="jp-RenderedLatex">$\\displaystyle \\left[ a, \\  b\\right]$</div>'
         '<div class="clipboard-copy-txt" style="display: none">label=r"$copied$"</div>'
         '<script src="mathjax.js"></script><script src="assets/mathjax/tex-mml-chtml.js"></script></body></html>')
-    class Quiet(http.server.SimpleHTTPRequestHandler):
-        def log_message(self, *args):
-            pass
-
-    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), functools.partial(Quiet, directory=str(site)))
-    threading.Thread(target=server.serve_forever, daemon=True).start()
-    try:
-        dom = _chromium(f"http://127.0.0.1:{server.server_address[1]}/index.html", "--dump-dom")
-    finally:
-        server.shutdown()
+    with _served(site) as base:
+        dom = _chromium(f"{base}/index.html", "--dump-dom")
     assert dom.count("<mjx-container") == 3
     assert visible_text(dom).split() == ["inline", ","]
     assert "$kept$" in dom and 'label=r"$copied$"' in dom  # code, and the copy button's text, stay as written
