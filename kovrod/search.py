@@ -195,7 +195,6 @@ class LieMatrix:
     blocks: tuple[tuple[tuple[int, ...], PolyMatrix], ...]  # (column indices, matrix over Q[a, b])
 
 
-@cache
 def lie_matrix(weight: int, level: bool = False) -> LieMatrix:
     """The coefficient matrix of the Lie derivative on weight-``weight`` polynomials (cached).
 
@@ -207,6 +206,13 @@ def lie_matrix(weight: int, level: bool = False) -> LieMatrix:
     >>> tuple(block.shape for _, block in m.blocks)
     ((2, 1), (2, 1), (1, 1))
     """
+    return _lie_matrix(weight, bool(level))
+
+
+@cache
+def _lie_matrix(weight: int, level: bool) -> LieMatrix:
+    """:func:`lie_matrix`, cached on ``(weight, level)`` however the caller passed them (``lie_matrix(w)``
+    and ``lie_matrix(w, False)`` are one matrix, built once)."""
     ab = ring(_AB)
     columns = weighted_monomials(weight, level)
     images = []
