@@ -18,6 +18,7 @@ a^2 - b^2
 from __future__ import annotations
 
 from collections.abc import Sequence
+from functools import cache
 
 import flint
 
@@ -102,18 +103,69 @@ def _sparse(p: flint.fmpq_poly, ctx: flint.fmpq_mpoly_ctx) -> Poly:
 
 
 def degree_bound(matrix: list[list[Poly]], variable: int, size: int) -> int:
-    """A bound on the degree in one variable of every ``size``-minor (Leibniz): the sum of the ``size``
-    largest row degrees or of the ``size`` largest column degrees, the smaller.
+    """A bound on the degree in one variable of every ``size``-minor (Leibniz): the largest sum of the
+    degrees of ``size`` non-zero entries in distinct rows and distinct columns, the degree of a term of
+    some minor's expansion (0 if no minor has a non-zero term).
+
+    It is a maximum-weight matching of ``size`` edges between rows and columns, solved exactly as an
+    assignment problem (:func:`_assignment`) on the matrix bordered by ``rows - size`` free columns and
+    ``columns - size`` free rows: each real row not in the matching takes a free column, each real
+    column a free row.  It is never larger than the sum of the ``size`` largest row (or column) degrees.
 
     >>> from kovrod.poly import context
     >>> A, B = context(("a", "b")).gens()
     >>> degree_bound([[A**3, A], [A, A**0], [A**0, A**0]], 0, 2), degree_bound([[A**3, B]], 0, 1)
-    (4, 3)
+    (3, 3)
     """
-    degrees = [[x.degrees()[variable] if x else 0 for x in row] for row in matrix]
-    rows = sorted(map(max, degrees), reverse=True)
-    columns = sorted(map(max, zip(*degrees)), reverse=True)
-    return min(sum(rows[:size]), sum(columns[:size]))
+    m = len(matrix)
+    n = len(matrix[0]) if matrix else 0
+    if not 0 <= size <= min(m, n):
+        raise ValueError(f"no {size}-minors in a {m} x {n} matrix")
+    degrees = [[int(x.degrees()[variable]) if x else None for x in row] for row in matrix]
+    forbidden = 2 * (1 + sum(d for row in degrees for d in row if d is not None))  # dearer than any matching
+    order = m + n - size
+    cost = [[(forbidden if degrees[i][j] is None else -degrees[i][j]) if j < n else 0 for j in range(order)]
+            if i < m else [0] * n + [forbidden] * (m - size) for i in range(order)]
+    total = _assignment(cost)
+    return 0 if total > forbidden // 2 else -total
+
+
+def _assignment(cost: list[list[int]]) -> int:
+    """The least total cost of a perfect matching of rows to columns of a square integer matrix
+    (Kuhn-Munkres, the Hungarian method with potentials, O(n^3)).
+
+    >>> _assignment([[4, 1, 3], [2, 0, 5], [3, 2, 2]])
+    5
+    """
+    n = len(cost)
+    infinity = float("inf")
+    u, v = [0] * (n + 1), [0] * (n + 1)
+    owner, way = [0] * (n + 1), [0] * (n + 1)  # owner[j]: the row matched to column j (1-based, 0 = none)
+    for i in range(1, n + 1):
+        owner[0], column = i, 0
+        least, used = [infinity] * (n + 1), [False] * (n + 1)
+        while owner[column]:
+            used[column] = True
+            row, delta, best = owner[column], infinity, 0
+            for j in range(1, n + 1):
+                if not used[j]:
+                    reduced = cost[row - 1][j - 1] - u[row] - v[j]
+                    if reduced < least[j]:
+                        least[j], way[j] = reduced, column
+                    if least[j] < delta:
+                        delta, best = least[j], j
+            for j in range(n + 1):
+                if used[j]:
+                    u[owner[j]] += delta
+                    v[j] -= delta
+                else:
+                    least[j] -= delta
+            column = best
+        while column:
+            previous = way[column]
+            owner[column] = owner[previous]
+            column = previous
+    return sum(cost[owner[j] - 1][j - 1] for j in range(1, n + 1))
 
 
 def bivariate_det(matrix: list[list[Poly]], bounds: tuple[int, int]) -> Poly:
@@ -157,11 +209,18 @@ def bivariate_det(matrix: list[list[Poly]], bounds: tuple[int, int]) -> Poly:
 
 def interpolate(nodes: Sequence[int], values: flint.fmpq_mat) -> flint.fmpq_mat:
     """The coefficients of the polynomials of degree ``< len(nodes)`` through ``(nodes, column)``, one
-    column of ``values`` (rows: the nodes) each, exactly: the Vandermonde system solved on flint at once
-    (row ``i`` of the result: the coefficients of ``x^i``).
+    column of ``values`` (rows: the nodes) each, exactly: the inverse of the Vandermonde matrix times
+    ``values`` on flint (row ``i`` of the result: the coefficients of ``x^i``).  The inverse depends on
+    the nodes alone and is computed once for each set of nodes; a product by it costs several times less
+    than a solve with the many large right-hand sides of :func:`bivariate_det`.
 
     >>> tuple(interpolate([1, 2, 3], flint.fmpq_mat([[2], [5], [10]])).entries())  # x^2 + 1
     (1, 0, 1)
     """
-    vandermonde = flint.fmpq_mat([[flint.fmpq(x) ** i for i in range(len(nodes))] for x in nodes])
-    return vandermonde.solve(values)
+    return _inverse_vandermonde(tuple(nodes)) * values
+
+
+@cache
+def _inverse_vandermonde(nodes: tuple[int, ...]) -> flint.fmpq_mat:
+    """The inverse of the Vandermonde matrix ``(x^j)`` of distinct integer ``nodes`` (cached)."""
+    return flint.fmpq_mat([[flint.fmpq(x) ** i for i in range(len(nodes))] for x in nodes]).inv()

@@ -1,5 +1,6 @@
 """Tests of kovrod.linalg: null spaces over Q(t) and determinants over Q[a, b]."""
 
+import itertools
 import random
 
 import flint
@@ -49,3 +50,24 @@ def test_determinant_by_interpolation_matches_the_expansion():
     bounds = (degree_bound(m, 0, 3), degree_bound(m, 1, 3))
     assert bivariate_det(m, bounds) == by_hand
     assert not bivariate_det([[A, B], [2 * A, 2 * B]], (2, 2))
+
+
+def test_degree_bound_is_the_largest_degree_of_a_leibniz_term():
+    """On random sparse matrices (up to 4 x 5) the bound equals the largest degree in a of a non-zero term
+    of the expansion of some size-minor, enumerated directly over row and column subsets and permutations
+    (0 where there is none), and never exceeds the row-degree bound it replaced."""
+    A, B = ring((a, b)).gens()
+    rng = random.Random(11)
+    for _ in range(60):
+        m, n = rng.randint(1, 4), rng.randint(1, 5)
+        rows = [[A ** rng.randint(0, 6) * B ** rng.randint(0, 2) if rng.random() < 0.6 else 0 * A
+                 for _ in range(n)] for _ in range(m)]
+        for size in range(min(m, n) + 1):
+            terms = [sum(rows[i][j].degrees()[0] for i, j in zip(chosen, perm))
+                     for chosen in itertools.combinations(range(m), size)
+                     for perm in itertools.permutations(range(n), size)
+                     if all(rows[i][j] for i, j in zip(chosen, perm))]
+            found = degree_bound(rows, 0, size)
+            assert found == max(terms, default=0)
+            assert found <= sum(sorted((max((x.degrees()[0] for x in r if x), default=0) for r in rows),
+                                       reverse=True)[:size])
