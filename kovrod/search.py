@@ -76,7 +76,7 @@ from kovrod.linalg import bivariate_det, degree_bound, polynomial_nullspace, rat
 from kovrod.modular import common_roots_refuted, unrefuted
 from kovrod.params import Exact, InputError, stiffness
 from kovrod.params import weight as checked_weight
-from kovrod.poly import Poly, divides, fmpq, fraction_in, rational, ring, to_flint, to_sympy, univariate
+from kovrod.poly import Poly, context, divides, fmpq, fraction_in, rational, ring, to_flint, to_sympy, univariate
 from kovrod.report import Equation, Query, Report, Step
 from kovrod.symbols import STATE, a, b
 
@@ -607,7 +607,7 @@ def _unit_content(row: list[Poly]) -> list[Poly]:
     if not nonzero:
         return row
     ctx = nonzero[0].context()
-    shifts = tuple(min(m[i] for x in nonzero for m in x.monoms()) for i in range(ctx.nvars()))
+    shifts = tuple(map(min, zip(*(x.term_content().monoms()[0] for x in nonzero))))  # the monomial gcd
     monomial = ctx.from_dict({shifts: nonzero[0].leading_coefficient()})
     return [x / monomial if x else x for x in row]
 
@@ -753,28 +753,19 @@ def _on_place(rows: list[list[Poly]], place: Place) -> list[list[Poly]]:
     With ``(a, b) = (nA/dA, nB/dB)`` a row of degrees ``(I, J)`` in ``(a, b)`` is
     multiplied by ``D = dA^I dB^J`` and divided by the part of ``D`` its entries
     share: each row is multiplied by the lcm of the denominators of its values.
+    Each entry ``x`` is made homogeneous of degrees ``(I, J)`` in ``(a, a')``
+    and ``(b, b')`` (exponents only) and composed with ``(nA, dA, nB, dB)`` by
+    flint: ``D x(nA/dA, nB/dB)`` in one call.
     """
     (na, da), (nb, db) = place.fractions
-    monomials: dict[tuple[int, int, int, int], Poly] = {}  # (i, j, I, J) -> na^i da^(I-i) nb^j db^(J-j)
-
-    def monomial(i: int, j: int, top_a: int, top_b: int) -> Poly:
-        key = (i, j, top_a, top_b)
-        hit = monomials.get(key)
-        if hit is None:
-            hit = monomials[key] = na**i * da**(top_a - i) * nb**j * db**(top_b - j)
-        return hit
-
+    homogeneous = context(("a", "a_", "b", "b_"))
     out = []
     for row in rows:
         nonzero = [x for x in row if x]
         top_a = max((x.degrees()[0] for x in nonzero), default=0)
         top_b = max((x.degrees()[1] for x in nonzero), default=0)
-        values = []
-        for x in row:
-            total = na * 0
-            for (i, j), c in x.terms():
-                total += c * monomial(int(i), int(j), top_a, top_b)
-            values.append(total)
+        values = [homogeneous.from_dict({(i, top_a - i, j, top_b - j): c for (i, j), c in x.terms()})
+                  .compose(na, da, nb, db) if x else na * 0 for x in row]
         common = da**top_a * db**top_b
         for v in values:
             if v:
@@ -832,7 +823,7 @@ def rank_drop_locus(rows: list[list[Poly]], seed: str = "") -> Locus:
             curves.append(_primitive_condition(expr))
             continue
         for (t0,) in sub.points:
-            if all(sp.fraction(sp.together(v))[1].xreplace({place.parameter: t0}) != 0 for v in place.ab):
+            if all(d(fmpq(t0)) != 0 for _, d in place.fractions):  # (a, b) is defined at t0
                 points.append(tuple(v.xreplace({place.parameter: t0}) for v in place.ab))
         unresolved.extend(f"on {sp.factor(expr)} = 0: {u}" for u in sub.unresolved)
         algebraic.extend((_primitive_condition(expr), _primitive_condition(q)) for (q,) in sub.algebraic
@@ -943,10 +934,25 @@ def _univariate_points(rows: list[list[Poly]], rank: int, factors: list[Poly],
                 out.append((root,))
             continue
         poly = sp.Poly(to_sympy(q, (t,)), t)
-        field_ = sp.QQ.algebraic_field(sp.CRootOf(poly.as_expr(), 0))
-        if _rank_at(rows, [field_.from_sympy(sp.CRootOf(poly.as_expr(), 0))], field_) < rank:
+        field_, root = _number_field(poly)
+        if _rank_at(rows, [root], field_) < rank:
             algebraic.append(poly.as_expr())
     return out
+
+
+def _number_field(poly: sp.Poly) -> tuple[Any, Any]:
+    """``Q(t0)`` for the root ``t0 = CRootOf(poly, 0)`` of an irreducible univariate ``poly``, and ``t0`` in it.
+
+    The field is built on ``poly`` itself, which is the minimal polynomial of ``t0`` (irreducible): sympy
+    neither recomputes it nor searches for ``t0`` in the field (``t0`` is the generator, ``[1, 0]``).
+
+    >>> field_, root = _number_field(sp.Poly(a**2 - 2, a))
+    >>> root**2 == field_.convert(2)
+    True
+    """
+    poly = poly.set_domain(sp.QQ)
+    field_ = sp.QQ.algebraic_field((poly, sp.CRootOf(poly, 0)))
+    return field_, field_([field_.dom.one, field_.dom.zero])
 
 
 def _points_on(q: Poly, polys: list[Poly], rows: list[list[Poly]], rank: int, unresolved: list[str],
@@ -991,9 +997,7 @@ def _algebraic_point(phi: sp.Expr, q: Poly, polys: list[Poly], rows: list[list[A
     statements hold for ``a b != 0`` only).  Factors of higher degree are
     reported in ``unresolved``.
     """
-    root = sp.CRootOf(phi, 0)
-    field_ = sp.QQ.algebraic_field(root)
-    alpha = field_.from_sympy(root)
+    field_, alpha = _number_field(sp.Poly(phi, a))
     powers = [field_.one]
 
     def in_b(p: Poly) -> sp.Poly:
@@ -1082,9 +1086,8 @@ def _points_over(a0: sp.Rational, common: Poly, rows: list[list[Poly]], rank: in
             continue
         if not any(r.is_positive for r in poly.real_roots()):
             continue
-        root = sp.CRootOf(expr, 0)
-        field_ = sp.QQ.algebraic_field(root)
-        values = [field_.convert(sp.QQ(a0.p, a0.q), sp.QQ), field_.from_sympy(root)]
+        field_, root = _number_field(poly)
+        values = [field_.convert(sp.QQ(a0.p, a0.q), sp.QQ), root]
         if _rank_at(rows, values, field_) < rank:
             algebraic.append((a - a0, _primitive_condition(expr)))
     return out
