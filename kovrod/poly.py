@@ -681,7 +681,8 @@ def echelon(rows: Sequence[Sequence[Any]], width: int, one: Any) -> tuple[list[i
         for k, row in enumerate(m):
             if k != done:
                 e = row[j]
-                m[k] = [(p * x - e * y) / previous if e else (p * x) / previous for x, y in zip(row, top)]
+                m[k] = [(p * x - e * y) / previous if e and y else (p * x) / previous if x else x  # zeros stay
+                        for x, y in zip(row, top)]
         previous = p
         pivots.append(j)
     return pivots, m

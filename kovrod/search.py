@@ -636,8 +636,9 @@ def _eliminate_units(rows: list[list[Poly]]) -> tuple[int, list[list[Poly]]]:
             free.remove(j)
             for k in active:
                 e = rows[k][j]
-                if e:
-                    rows[k] = _unit_content([pivot * x - e * y for x, y in zip(rows[k], rows[i])])
+                if e:  # a zero of the pivot row (every eliminated column is one) costs one product or none
+                    rows[k] = _unit_content([pivot * x - e * y if y else pivot * x if x else x
+                                             for x, y in zip(rows[k], rows[i])])
             progress = True
     return len(rows[0]) - len(free), [[rows[i][j] for j in free] for i in active if any(rows[i][j] for j in free)]
 
@@ -714,19 +715,27 @@ def _pivot_factors(rows: list[list[Poly]]) -> tuple[int, list[Poly]]:
     """
     rows = [list(r) for r in rows if any(r)]
     found: dict[str, Poly] = {}  # flint polynomials are not hashable: keyed by their (canonical) text
+    factored: set[str] = set()  # the pivots and contents already factored (the same contents recur)
+
+    def add_factors(p: Poly) -> None:
+        key = str(p)
+        if key not in factored:
+            factored.add(key)
+            found.update((str(q), q) for q in _factors(p))
+
     rank = 0
     while rows:
         entries = [(len(x), sum(x.degrees()), i, j) for i, r in enumerate(rows) for j, x in enumerate(r) if x]
         _, _, i, j = min(entries)
         pivot = rows[i][j]
-        found.update((str(q), q) for q in _factors(pivot))
+        add_factors(pivot)
         rank += 1
         reduced = []
         for k, row in enumerate(rows):
             if k == i:
                 continue
             e = row[j]
-            new = [pivot * x - e * y for x, y in zip(row, rows[i])] if e else row
+            new = [pivot * x - e * y if y else pivot * x if x else x for x, y in zip(row, rows[i])] if e else row
             new = [x for jj, x in enumerate(new) if jj != j]
             if not any(new):
                 continue
@@ -734,7 +743,8 @@ def _pivot_factors(rows: list[list[Poly]]) -> tuple[int, list[Poly]]:
             for x in new:
                 if x:
                     content = content.gcd(x)
-            found.update((str(q), q) for q in _factors(content))
+            if not content.is_constant():
+                add_factors(content)
             reduced.append([x / content for x in new])
         rows = reduced
     return rank, list(found.values())
