@@ -76,10 +76,14 @@ ENV = {name: value for name, value in os.environ.items() if name != "PYTHONDONTW
 
 
 def cpu(command: list[str], tree: str | None = None) -> float:
-    """CPU seconds (user + system) of one run of ``command`` in a child process (kovrod from ``tree`` if given)."""
+    """CPU seconds (user + system) of one run of ``command`` in a child process (kovrod from ``tree`` if given).
+
+    A tree's children also run in it: ``python -m`` puts the working directory first on the path, so a
+    child started in a kovrod checkout would import that checkout's kovrod whatever ``PYTHONPATH`` says.
+    """
     env = ENV if tree is None else {**ENV, "PYTHONPATH": tree}
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
-    subprocess.run(command, check=False, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
+    subprocess.run(command, check=False, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env, cwd=tree)
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     return (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
 
