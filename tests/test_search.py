@@ -15,6 +15,7 @@ from kovrod.search import (
     SYMMETRIES, Component, conditions, curve, generators, level_check, lie_matrix, new_integrals, nullspace,
     point, rank_drop_locus, report, search, weighted_degree, weighted_monomials,
 )
+from kovrod.search import _number_field
 from kovrod.symbols import STATE, a, b, g1, g3, k1, k2, k3
 
 
@@ -233,3 +234,23 @@ def test_search_accepts_an_exact_string_weight():
 def test_cli_weight_in_ascii_digits_only(derived, text):
     status, out, err = derived("search", "--a", "1/2", "--b", "1", "--weight", text)
     assert status == 2 and out == "" and err.count("\n") == 1 and "--weight" in err
+
+
+def test_number_field_on_its_minimal_polynomial_is_sympys():
+    """The field built on an irreducible polynomial is sympy's own Q(CRootOf(poly, 0)) (sympy computes the
+    minimal polynomial itself there), with the same element for the root, and the root satisfies poly."""
+    for expr in (3 * a**2 - 2 * a - 7, a**3 - 5 * a + 1, 4 * a**4 - 3 * a + 1):
+        field_, root = _number_field(sp.Poly(expr, a))
+        reference = sp.QQ.algebraic_field(sp.CRootOf(expr, 0))
+        assert field_ == reference
+        assert root.to_list() == reference.from_sympy(sp.CRootOf(expr, 0)).to_list()
+        coefficients = sp.Poly(expr, a).all_coeffs()
+        value = field_.zero
+        for c in coefficients:
+            value = value * root + field_.convert(c)
+        assert value == field_.zero
+
+
+def test_lie_matrix_is_built_once_however_called():
+    """lie_matrix(w) and lie_matrix(w, False) are the same (cached) object."""
+    assert lie_matrix(3) is lie_matrix(3, False) is lie_matrix(3, level=False)
