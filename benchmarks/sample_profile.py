@@ -26,6 +26,7 @@ packages: collections.Counter[str] = collections.Counter()
 
 
 def _package(filename: str) -> str:
+    """The package a source file belongs to: ``kovrod``, a site-packages top-level name, or ``other``."""
     if "/kovrod/" in filename:
         return "kovrod"
     return filename.split("site-packages/")[-1].split("/")[0] if "site-packages/" in filename else "other"
@@ -48,6 +49,7 @@ def _sample(_signal: int, frame: FrameType | None) -> None:
 
 
 def main(argv: list[str]) -> None:
+    """Run ``python -m kovrod.derive *argv`` under the sampling timer and print the shares to stderr."""
     signal.signal(signal.SIGPROF, _sample)
     signal.setitimer(signal.ITIMER_PROF, INTERVAL, INTERVAL)
     sys.argv = ["kovrod.derive", *argv]
