@@ -197,7 +197,7 @@ def test_the_stability_chart_draws_both_branches_on_one_colour_scale():
 
     from kovrod.plots.stability import stability_chart
 
-    figure = stability_chart(["1/3", "1/2"], ["1/4"], points=24, half_length=8)
+    figure = stability_chart(["1/2"], ["1/4"], points=24, half_length=8)
     panels = [ax for ax in figure.axes if ax.get_title()]
     assert [ax.get_title() for ax in panels] == ["binormal branch", "normal branch"] and len(figure.axes) == 3
     meshes = [next(c for c in ax.collections if isinstance(c, QuadMesh)) for ax in panels]

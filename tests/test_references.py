@@ -85,7 +85,8 @@ def test_cite_on_the_command_line_prints_bibtex_without_running():
 def test_help_describes_every_target_in_one_line():
     assert set(DESCRIPTIONS) == set(TARGETS)
     text = derive("--help").stdout
+    listing = text.split("targets (with none given", 1)[1]  # the epilog (an option's help may start with a name)
     for name, description in DESCRIPTIONS.items():
-        line = next(line for line in text.splitlines() if line.split()[:1] == [name])
+        line = next(line for line in listing.splitlines() if line.split()[:1] == [name])
         assert description in line
     assert "--cite" in text and "--budget" in text and "--version" in text
