@@ -174,12 +174,14 @@ def _at_a_point():
 
 
 @pytest.fixture(scope="module", params=POINTS, ids=lambda point: "symbolic" if not point else f"{point[1]},{point[3]}")
-def everything(request, tmp_path_factory):
-    """Every target of a point (a, b), derived once (search at weight 4): the document, the fragments, kovrod.sty."""
+def everything(request, tmp_path_factory, derived):
+    """Every target of a point (a, b), derived once (search at weight 4) in this process, sharing the session's
+    caches with the other tests (the command in a fresh interpreter is tested above): the document, the
+    fragments, kovrod.sty."""
     _require("pdflatex")
     folder = tmp_path_factory.mktemp("all")
-    result = derive(*_at_a_point(), *request.param, "--weight", "4", "--format", "latex", "--out", str(folder))
-    assert result.returncode in (0, 1), result.stderr
+    status, _, err = derived(*_at_a_point(), *request.param, "--weight", "4", "--format", "latex", "--out", str(folder))
+    assert status in (0, 1), err
     return folder
 
 
