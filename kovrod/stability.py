@@ -440,6 +440,7 @@ class Stability:
     filtered: tuple[tuple[complex, complex], ...]
     spectra: tuple[Spectrum, ...] = field(repr=False)
     seconds: float = 0.0
+    reason: str = ""
 
     def evidence(self) -> dict[str, Any]:
         """The JSON form of the evidence: convergence table, filtered candidates, essential spectrum."""
@@ -457,6 +458,8 @@ class Stability:
         if self.leading is not None:
             component, where = self.leading.peak()
             out["eigenfunction"] = {"largest_component": component, "at_chi": round(where, 3)}
+        if self.reason:
+            out["reason"] = self.reason
         return out
 
 
@@ -464,6 +467,11 @@ def _rounded(x: float) -> float:
     """A float to 6 significant digits, zero below ``1e-9`` (rounding error): the last digits of QZ are not
     reproducible across machines, these are."""
     return float(f"{x:.6g}") if abs(x) > 1e-9 else 0.0
+
+
+#: The largest sech(nu L) on the smaller domain for which the truncation is trusted; the smallest real part
+#: of an eigenvalue that counts as growing (the candidates' threshold).
+LOCALIZED, GROWING = 1e-2, 1e-3
 
 
 def stability(wave: Wave, points: int = 64, half_length: float = 16.0, *, tolerance: float = 1e-2) -> Stability:
@@ -474,13 +482,20 @@ def stability(wave: Wave, points: int = 64, half_length: float = 16.0, *, tolera
     ``|lambda| < 0.02`` of translation and of the family's parameters, ``|lambda| <= 3``).  A candidate
     counts as an eigenvalue when inverse iteration from it at ``(3N/2, L)`` and ``(3N/2, 3L/2)`` lands
     within ``tolerance`` (relative) of it; otherwise it is a truncation artefact and is filtered.
-    Verdict: ``unstable`` with a persistent candidate (or an essential spectrum off the imaginary axis),
+    Verdict: ``undecided`` without computing when the wave is not localized on the smaller domain
+    (``sech(nu 3L/4) >`` :data:`LOCALIZED`); ``unstable`` with a persistent candidate whose real part stays above
+    :data:`GROWING` (or an essential spectrum off the imaginary axis),
     ``no unstable eigenvalue found`` without candidates on both grids, ``undecided`` when the
     candidates do not persist on one grid but do appear on the other.
     """
     import numpy as np
 
     start = time.perf_counter()
+    tail = float(mpmath.sech(wave.nu * sp.Rational(3, 4) * sp.nsimplify(half_length)))
+    if tail > LOCALIZED:  # the wave does not decay on the smaller domain: its periodic copies overlap
+        reason = (f"the wave is not localized on the domain: sech(nu L) = {tail:.2g} > {LOCALIZED} at nu = "
+                  f"{wave.nu}, L = {0.75 * half_length:g}; pass a larger nu or a longer half_length")
+        return Stability(wave, "undecided", 0.0, 0.0, None, (), (), (), time.perf_counter() - start, reason)
     essential = essential_spectrum(wave, np.linspace(-8, 8, 321))
     essential_growth = float(np.nanmax(essential.real))
     coarse = spectrum(wave, 3 * points // 4, 0.75 * half_length)
@@ -491,7 +506,8 @@ def stability(wave: Wave, points: int = 64, half_length: float = 16.0, *, tolera
     for candidate in base.candidates():
         modes = [refine(wave, candidate, n, length) for n, length in
                  ((points, half_length), (3 * points // 2, half_length), (3 * points // 2, 1.5 * half_length))]
-        if all(abs(m.eigenvalue - candidate) <= tolerance * abs(candidate) for m in modes):
+        if all(abs(m.eigenvalue - candidate) <= tolerance * abs(candidate) and m.eigenvalue.real > GROWING
+               for m in modes):
             leading = modes[-1]
             table = [(3 * points // 4, 0.75 * half_length, _nearest(coarse.eigenvalues, candidate))]
             table += [(m.points, m.half_length, m.eigenvalue) for m in modes]
@@ -595,15 +611,16 @@ def report(query: Query) -> Report:
 
     if query.a is None or query.c is None:
         raise InputError("the stability target needs numbers for --a and --c (b follows from --branch)")
-    wave = Wave.on_branch(query.a, query.c, query.branch or "normal", query.nu or "1/2", query.tau or "1/3",
-                          b_value=query.b)
+    wave = Wave.on_branch(query.a, query.c, query.branch or "normal", "1/2" if query.nu is None else query.nu,
+                          "1/3" if query.tau is None else query.tau, b_value=query.b)
     A = linear_system(wave.a, wave.b, wave.c)
     tau_inf, tension = wave.far_field()
     P = dispersion(wave.a, wave.b, wave.c, (0, 0, tau_inf), (0, 0, tension))
     result = stability(wave)
     linearisation = Step(
         "Linearisation of (2.8) about the travelling wave, chi = s - c t, perturbations exp(lambda t)",
-        "Every field X -> X0 + eps X, X_s -> X0' + eps X', X_t -> X0_t + eps (lambda X - c X'); the part linear in eps\n"
+        "Every field X -> X0 + epsilon X, X_s -> X0' + epsilon X', X_t -> X0_t + epsilon (lambda X - c X'); the part\n"
+        "linear in epsilon "
         "of the twelve rows of (2.8) and its compatibility conditions, solved for y' (y = (k, g, w, v), body components):\n"
         "y' = (A0 + lambda A1) y, rational in the wave's (k0, g0).",
         equations=[Equation("k'", list(A[0:3, :] * sp.Matrix(Y)), note="y1..y12 = k1..k3, g1..g3, w1..w3, v1..v3")],
@@ -622,7 +639,8 @@ def report(query: Query) -> Report:
     text = (f"{evidence['method']}.\nverdict: {result.verdict}; growth rate {result.growth_rate}"
             + (f"\nconvergence of the leading eigenvalue:\n{rows}" if rows else "")
             + (f"\neigenfunction: largest in {where['largest_component']} at chi = {where['at_chi']}" if where else "")
-            + (f"\nfiltered as truncation artefacts: {len(evidence['filtered'])}" if evidence["filtered"] else ""))
+            + (f"\nfiltered as truncation artefacts: {len(evidence['filtered'])}" if evidence["filtered"] else "")
+            + (f"\n{result.reason}" if result.reason else ""))
     point = Step("Point spectrum: Fourier collocation, checked in N and L", text)
     data = {
         "wave": {k: v for k, v in wave.parameters.items()},

@@ -89,14 +89,12 @@ def test_backend_failures_raise(monkeypatch):
 
 
 def test_missing_dependency_names_the_extra(monkeypatch):
-    """With scipy or heyoka hidden, the call says which extra to install."""
+    """With heyoka hidden, the call says which extra to install (scipy is a dependency of kovrod)."""
 
     def hidden(name):
         raise ImportError(f"No module named {name!r}")
 
     monkeypatch.setattr("kovrod.numeric.backends.import_module", hidden)
-    with pytest.raises(ImportError, match=r"needs scipy.integrate: install it with pip install 'kovrod\[scipy\]'"):
-        integrate(ROTATION, [1.0, 0.0], 1.0, method="dop853")
     with pytest.raises(ImportError, match=r"pip install 'kovrod\[fast\]'"):
         require("heyoka")
 

@@ -173,3 +173,22 @@ def test_command_json_and_bad_b(tmp_path):
     bad = subprocess.run([sys.executable, "-m", "kovrod.derive", "stability", "--a", "1/2", "--c", "1/2", "--branch",
                           "binormal", "--b", "1"], capture_output=True, text=True, check=False)
     assert bad.returncode == 2 and bad.stderr.count("\n") == 1 and "give b = 9/8" in bad.stderr
+
+
+def test_a_zero_twist_is_computed_and_a_zero_decay_refused(derived):
+    """--tau 0 is the untwisted wave (not the default 1/3); --nu 0 is refused as the API refuses it."""
+    status, out, err = derived("stability", "--a", "1/2", "--c", "1/2", "--tau", "0", "--format", "json")
+    assert status == 0, err
+    document = json.loads(out)["stability"]
+    assert document["far_field"]["tau"] == "0" and document["parameters"]["tau"] == "0"
+    status, out, err = derived("stability", "--a", "1/2", "--c", "1/2", "--nu", "0")
+    assert status == 2 and out == "" and "nu (the sech's decay rate) must be positive" in err
+
+
+@pytest.mark.parametrize("nu", ["1/100", "1e-30"])
+def test_a_wave_wider_than_the_domain_is_undecided_with_the_reason(nu):
+    """sech(nu L) near 1 on the domain: periodic copies of the wave overlap; never a verdict (once 'unstable,
+    growth rate 0.0' from a purely imaginary eigenvalue)."""
+    result = stability(Wave.on_branch("1/2", "1/2", "normal", nu))
+    assert result.verdict == "undecided" and "not localized on the domain" in result.reason
+    assert result.evidence()["reason"] == result.reason

@@ -36,7 +36,7 @@ from kovrod.numeric.solution import IntegrationError
 from kovrod.numeric.taylor import Budget
 from kovrod.system import System
 
-_EXTRAS = {"scipy": "scipy", "heyoka": "fast"}
+_EXTRAS = {"heyoka": "fast"}
 
 
 def require(module: str) -> Any:
@@ -70,7 +70,7 @@ def dop853(system: System, start: np.ndarray, grid: np.ndarray, tol: float, para
     scipy reports evaluations, not steps: ``steps`` is estimated as ``(evaluations - 1) // 12``
     (DOP853 uses 12 evaluations per step), and ``max_steps`` bounds the evaluations accordingly.
     """
-    integrate = require("scipy.integrate")
+    from scipy import integrate
     f = rhs_function(system, "math")
     batch, n = start.shape
     out = np.empty((batch, len(grid), n))
