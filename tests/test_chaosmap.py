@@ -511,12 +511,20 @@ _BLOCK_IN_WORKERS = """
 import os, sys, time
 import kovrod.chaosmap as chaosmap
 def blocking(spec, index):
-    print(os.getpid(), flush=True)
+    os.write(1, f"{os.getpid()}{chr(10)}".encode())  # one write: the two workers' lines never interleave
     while True:
         time.sleep(3600)
 chaosmap.compute_chunk = blocking
 raise SystemExit(chaosmap.main(sys.argv[1:]))
 """
+
+
+def _announced(parent, count=2):
+    """The process ids the blocked workers printed (skipping blank lines; at end of file, those read)."""
+    pids = []
+    while len(pids) < count and (line := parent.stdout.readline()):
+        pids += [int(line)] if line.strip() else []
+    return pids
 
 
 @pytest.mark.skipif((os.cpu_count() or 1) < 2, reason="a pool of two workers needs two cores (the workers bound)")
@@ -537,7 +545,7 @@ def test_killed_parent_leaves_no_worker(tmp_path, watch):
                               stderr=subprocess.DEVNULL, text=True)
     workers = []
     try:
-        announced = {int(parent.stdout.readline()) for _ in range(2)}
+        announced = set(_announced(parent))
         workers = psutil.Process(parent.pid).children(recursive=True)
         assert announced <= {worker.pid for worker in workers}
         parent.kill()
@@ -562,7 +570,7 @@ def test_killed_worker_is_one_line_exit_1(tmp_path):
     parent = subprocess.Popen([sys.executable, "-c", _BLOCK_IN_WORKERS, *args], stdout=subprocess.PIPE,
                               stderr=subprocess.PIPE, text=True)
     try:
-        first, second = (psutil.Process(int(parent.stdout.readline())) for _ in range(2))
+        first, second = (psutil.Process(pid) for pid in _announced(parent))
         first.kill()
         _, stderr = parent.communicate(timeout=60)
         assert parent.returncode == 1 and len(stderr.strip().splitlines()) == 1, stderr
