@@ -1,10 +1,10 @@
 """CPU time of :func:`kovrod.system.canonical` on the default run's own inputs, against the sympy route.
 
-The inputs are recorded once from ``python -m kovrod.derive`` (every call of ``canonical``, in
+The inputs are recorded once from ``python -m kovrod.derive`` (every call of ``_canonical``, in
 order).  Three routes then reduce all of them, interleaved over ``--repeat`` rounds, each pass
 after ``sympy.core.cache.clear_cache()`` (so no route reuses another's cached subexpressions):
 
-* ``flint``: :func:`kovrod.system.canonical` (rational functions of plain symbols on flint);
+* ``flint``: ``kovrod.system._canonical`` (rational functions of plain symbols on flint);
 * ``previous``: the previous engine (polynomials in plain symbols expanded by flint, anything
   else through sympy: ``expand`` for polynomials, ``cancel(together(expr))`` otherwise);
 * ``sympy``: sympy alone (``expand`` for polynomials, ``cancel(together(expr))`` otherwise).
@@ -33,7 +33,7 @@ def record() -> list[sp.Expr]:
     import kovrod.derive
     import kovrod.system
 
-    original = kovrod.system.canonical
+    original = kovrod.system._canonical
     inputs: list[sp.Expr] = []
 
     def recording(expr):
@@ -41,15 +41,15 @@ def record() -> list[sp.Expr]:
         return original(expr)
 
     for module in list(sys.modules.values()):
-        if getattr(module, "__name__", "").startswith("kovrod") and getattr(module, "canonical", None) is original:
-            module.canonical = recording
+        if getattr(module, "__name__", "").startswith("kovrod") and getattr(module, "_canonical", None) is original:
+            module._canonical = recording
     try:
         with contextlib.redirect_stdout(io.StringIO()):
             kovrod.derive.run([])
     finally:
         for module in list(sys.modules.values()):
-            if getattr(module, "canonical", None) is recording:
-                module.canonical = original
+            if getattr(module, "_canonical", None) is recording:
+                module._canonical = original
     return inputs
 
 
@@ -68,10 +68,10 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=5)
     args = parser.parse_args()
-    from kovrod.system import canonical
+    from kovrod.system import _canonical
 
     inputs = record()
-    routes = {"flint": canonical, "previous": previous_route, "sympy": sympy_route}
+    routes = {"flint": _canonical, "previous": previous_route, "sympy": sympy_route}
     outputs = {name: [sp.srepr(route(x)) for x in inputs] for name, route in routes.items()}
     same = all(outputs[name] == outputs["sympy"] for name in routes)
     print(f"{len(inputs)} inputs; identical outputs on every route: {same}")

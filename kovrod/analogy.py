@@ -42,7 +42,7 @@ from kovrod.rigid import CENTRE, GAMMA, KAPPA, I3, X1, euler_poisson, moments
 from kovrod.symbols import G, K
 from kovrod.poly import factor as flint_factor
 from kovrod.poly import expanded, fraction, fraction_in, from_fraction, leading_coefficient
-from kovrod.system import canonical, pushforward_residual
+from kovrod.system import _canonical, pushforward_residual
 
 alpha = sp.Symbol("alpha", positive=True)
 
@@ -179,7 +179,7 @@ def rescaling(pulled: sp.Expr, printed: sp.Expr) -> sp.Expr | None:
         p, q = (sp.Poly(x, *K, *G) for x in (pulled, printed))
         if not (p * q.LC() - q * p.LC()).is_zero:
             return None
-        return canonical(p.LC() / q.LC())
+        return _canonical(p.LC() / q.LC())
     symbols = found[2]
     state = [symbols.index(x) for x in (*K, *G)]
     p, q = (fraction_in(x, symbols) for x in (pulled, printed))

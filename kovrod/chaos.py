@@ -52,7 +52,7 @@ from kovrod.params import Exact, InputError, exact
 from kovrod.symbols import STATE
 from kovrod.symbols import a as A_SYMBOL
 from kovrod.symbols import b as B_SYMBOL
-from kovrod.system import System, canonical
+from kovrod.system import System, _canonical
 
 if TYPE_CHECKING:
     from kovrod.report import Query, Report
@@ -80,7 +80,7 @@ def variational_system(system: System) -> System:
     tangent = tuple(sp.Symbol(f"v_{x.name}", real=True) for x in system.variables)
     jacobian = system.jacobian()
     linear = tuple(
-        canonical(sp.Add(*(jacobian[i, j] * tangent[j] for j in range(len(tangent)))))
+        _canonical(sp.Add(*(jacobian[i, j] * tangent[j] for j in range(len(tangent)))))
         for i in range(len(tangent))
     )
     return System(system.variables + tangent, system.rhs + linear, system.parameters,

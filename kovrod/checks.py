@@ -35,7 +35,7 @@ import sympy as sp
 
 from kovrod.adopt import expression
 from kovrod.poly import factor, fmpq, fraction, is_zero, reduced
-from kovrod.system import canonical, numerator
+from kovrod.system import _canonical, numerator
 
 Status = Literal["proved", "refuted", "undecided"]
 STATUSES: tuple[Status, ...] = ("proved", "refuted", "undecided")
@@ -472,7 +472,7 @@ def _identity_check(kind: str, subjects: Sequence[str], claim: str, residuals: S
         numeric = numeric_witness(residuals, True, dps=dps, points=points, seed=seed, sample=sample)
         return Check(kind, tuple(subjects), claim, "proved", "symbolic",
                      "every residual is zero in canonical rational form", numeric=numeric)
-    first = canonical(nonzero[0])
+    first = _canonical(nonzero[0])
     if all(fraction(f) is not None or f.is_rational_function(*_free([f])) for f in nonzero):
         witness = rational_witness(first, _free([first]))
         numeric = numeric_witness(residuals, False, dps=dps, points=points, seed=seed, sample=sample)

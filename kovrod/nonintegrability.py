@@ -43,7 +43,7 @@ from kovrod.kimura import Verdict, kimura
 from kovrod.kirchhoff import static_system
 from kovrod.params import Exact, Param, stiffness
 from kovrod.symbols import a, b, g1, g2, g3, k1, k2, k3
-from kovrod.system import System, canonical
+from kovrod.system import System, _canonical
 
 if TYPE_CHECKING:
     from kovrod.report import Query, Report
@@ -130,7 +130,7 @@ def pendulum(plane: Plane, a_value: Param = a, b_value: Param = b) -> System:
     """The System restricted to the invariant plane (a pendulum in the curvature and the force angle)."""
     system = static_system(a_value, b_value)
     on = _on(plane)
-    return System(plane.inplane, tuple(canonical(system.field[x].xreplace(on)) for x in plane.inplane),
+    return System(plane.inplane, tuple(_canonical(system.field[x].xreplace(on)) for x in plane.inplane),
                   tuple(p for p in (a_value, b_value) if isinstance(p, sp.Symbol)), name=f"pendulum on {plane.name}")
 
 
@@ -214,7 +214,7 @@ class NVE:
 
     def separatrix(self) -> tuple[sp.Expr, sp.Expr]:
         """``(p, q)`` at the separatrix level ``h = 1`` (canonical)."""
-        return tuple(sp.factor(canonical(c.xreplace({h: 1}))) for c in self.z_form)
+        return tuple(sp.factor(_canonical(c.xreplace({h: 1}))) for c in self.z_form)
 
 
 def _lie(flow: System, expr: sp.Expr) -> sp.Expr:
@@ -250,7 +250,7 @@ def nve(plane: Plane, a_value: Param = a, b_value: Param = b) -> NVE:
     checks.append(identity_check("variational", [plane.name],
                                  "the normal variations decouple: d(rates of the zero coordinates)/d(in-plane) = 0 on "
                                  "the plane", [jac[i, j] for i in zi for j in pi]))
-    normal = sp.Matrix(3, 3, lambda r, c: canonical(jac[zi[r], zi[c]]))
+    normal = sp.Matrix(3, 3, lambda r, c: _canonical(jac[zi[r], zi[c]]))
     xis = [_xi(x) for x in plane.zero]
     xi_vec = sp.Matrix(xis)
     mg = casimirs(a_value, b_value)["m.g"]
@@ -266,16 +266,16 @@ def nve(plane: Plane, a_value: Param = a, b_value: Param = b) -> NVE:
     kept = _xi(plane.kept)
     order = [x for x in others if x != kept] + [kept]
     rows = {xi: (normal * xi_vec)[i] for i, xi in enumerate(xis)}
-    leaf = sp.Matrix(2, 2, lambda r, c: canonical(sp.diff(rows[order[r]].xreplace({eliminated: value}), order[c])))
+    leaf = sp.Matrix(2, 2, lambda r, c: _canonical(sp.diff(rows[order[r]].xreplace({eliminated: value}), order[c])))
     m11, m12, m21, m22 = leaf
-    triangular = canonical(m21) == 0
+    triangular = _canonical(m21) == 0
     if triangular:
         s_form = (m22, sp.Integer(0))
         z_form = (sp.nan, sp.nan)
         return NVE(plane, a_value, b_value, normal, casimir, leaf, s_form, z_form, True, tuple(checks))
     ratio = _lie(flow, m21) / m21
-    P1 = canonical(ratio + m11 + m22)
-    P0 = canonical(-(ratio + m11) * m22 + m21 * m12 + _lie(flow, m22))
+    P1 = _canonical(ratio + m11 + m22)
+    P0 = _canonical(-(ratio + m11) * m22 + m21 * m12 + _lie(flow, m22))
     x1, x2 = order
     derivation = {x1: m11 * x1 + m12 * x2, x2: m21 * x1 + m22 * x2}
 
@@ -325,7 +325,7 @@ def _even_reduce(expr: sp.Expr, plane: Plane, ideal: tuple[sp.Expr, sp.Expr]) ->
         parts.append((key, value))
     if parts[0][0] != parts[1][0]:
         raise ValueError(f"z = g3 does not algebraise {plane.name}: odd parts differ")
-    return sp.factor(canonical(parts[0][1] / parts[1][1]))
+    return sp.factor(_canonical(parts[0][1] / parts[1][1]))
 
 
 def _ideal_check(residual: sp.Expr, plane: Plane, ideal: tuple[sp.Expr, sp.Expr], kind: str, claim: str) -> Check:
@@ -360,7 +360,7 @@ def singular_points(p: sp.Expr, q: sp.Expr, variable: sp.Symbol = z) -> list[Sin
     (0, oo)
     """
     rho = sp.Symbol("rho")
-    p, q = canonical(p), canonical(q)
+    p, q = _canonical(p), _canonical(q)
     poles: list[sp.Expr] = []
     for expr in (p, q):
         denominator = sp.fraction(sp.together(expr))[1]
@@ -370,28 +370,28 @@ def singular_points(p: sp.Expr, q: sp.Expr, variable: sp.Symbol = z) -> list[Sin
                 continue
             if poly.degree() != 1:
                 raise ValueError(f"singular points must be rational: {factor} = 0")
-            root = canonical(-poly.nth(0) / poly.nth(1))
+            root = _canonical(-poly.nth(0) / poly.nth(1))
             if root not in poles:
                 poles.append(root)
     out = []
     for c in sorted(poles, key=sp.default_sort_key):
-        p0 = canonical((variable - c) * p)
-        q0 = canonical((variable - c) ** 2 * q)
+        p0 = _canonical((variable - c) * p)
+        q0 = _canonical((variable - c) ** 2 * q)
         regular = not sp.fraction(p0)[1].subs(variable, c) == 0 and not sp.fraction(q0)[1].subs(variable, c) == 0
         if regular:
-            p0, q0 = canonical(p0.subs(variable, c)), canonical(q0.subs(variable, c))
+            p0, q0 = _canonical(p0.subs(variable, c)), _canonical(q0.subs(variable, c))
             roots = tuple(sp.roots(sp.Poly(rho * (rho - 1) + p0 * rho + q0, rho), multiple=True))
-            out.append(SingularPoint(c, True, roots, canonical((1 - p0) ** 2 - 4 * q0)))
+            out.append(SingularPoint(c, True, roots, _canonical((1 - p0) ** 2 - 4 * q0)))
         else:
             out.append(SingularPoint(c, False, (), sp.nan))
     t = sp.Dummy("t")
-    pinf = canonical((variable * p).xreplace({variable: 1 / t}))
-    qinf = canonical((variable**2 * q).xreplace({variable: 1 / t}))
+    pinf = _canonical((variable * p).xreplace({variable: 1 / t}))
+    qinf = _canonical((variable**2 * q).xreplace({variable: 1 / t}))
     regular = sp.fraction(pinf)[1].subs(t, 0) != 0 and sp.fraction(qinf)[1].subs(t, 0) != 0
     if regular:
-        pinf, qinf = canonical(pinf.subs(t, 0)), canonical(qinf.subs(t, 0))
+        pinf, qinf = _canonical(pinf.subs(t, 0)), _canonical(qinf.subs(t, 0))
         roots = tuple(sp.roots(sp.Poly(rho * (rho + 1) - pinf * rho + qinf, rho), multiple=True))
-        out.append(SingularPoint(sp.oo, True, roots, canonical((pinf - 1) ** 2 - 4 * qinf)))
+        out.append(SingularPoint(sp.oo, True, roots, _canonical((pinf - 1) ** 2 - 4 * qinf)))
     else:
         out.append(SingularPoint(sp.oo, False, (), sp.nan))
     return out
@@ -467,7 +467,7 @@ def level_verdict(plane: Plane, a_value: sp.Rational, b_value: sp.Rational, leve
     equation = nve(plane, a_value, b_value)
     if equation.triangular:
         return PendulumVerdict(plane, False, (), None, "triangular leaf NVE")
-    p, q = (canonical(c.xreplace({h: level})) for c in equation.z_form)
+    p, q = (_canonical(c.xreplace({h: level})) for c in equation.z_form)
     result = kovacic(normal_form(p, q, z).xreplace({z: X}))
     reason = f"Kovacic at h = {level}: case {result.case}, {result.group} ({result.detail})"
     return PendulumVerdict(plane, result.liouvillian is False, (), None, reason)
@@ -743,7 +743,7 @@ def exceptional_set(bound: int = 3) -> Exceptional:
 def _solvable_at(plane: Plane, a_value: sp.Rational, b_value: sp.Rational) -> bool:
     """Kimura at a rational point off a = 1, from the symbolic exponent differences (exact)."""
     _, squares = _differences(nve(plane))
-    return kimura(*(sp.sqrt(canonical(x.xreplace({a: a_value, b: b_value}))) for x in squares)).solvable
+    return kimura(*(sp.sqrt(_canonical(x.xreplace({a: a_value, b: b_value}))) for x in squares)).solvable
 
 
 def _algebraic_point(f1: sp.Expr, f2: sp.Expr, a_root: sp.Expr, b_root: sp.Expr) -> dict[str, Any]:

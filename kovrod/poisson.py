@@ -30,7 +30,7 @@ from kovrod.kirchhoff import static_system, stiffness_matrix
 from kovrod.params import Exact, Param, stiffness
 from kovrod.poly import Fraction, expanded, fraction
 from kovrod.symbols import G, K, STATE, g3
-from kovrod.system import System, canonical, gradient
+from kovrod.system import System, _canonical, gradient
 
 
 def _cross(u: list, v: list) -> list:
@@ -60,7 +60,7 @@ def poisson_matrix(a: Param, b: Param) -> sp.Matrix:
     """
     found = fraction(sp.Add(*STATE, a, b, evaluate=False))
     if found is None:
-        element, finish = expression, canonical
+        element, finish = expression, _canonical
     else:
         symbols = found[2]
         element, finish = (lambda e: Fraction.of(e, symbols)), (lambda f: f.expr(symbols))
@@ -99,7 +99,7 @@ def bracket(f: sp.Expr, h: sp.Expr, a: Exact | sp.Expr | None = None, b: Exact |
     0
     """
     a_value, b_value = stiffness(a, b)
-    return canonical(raw_bracket(f, h, a_value, b_value))
+    return _canonical(raw_bracket(f, h, a_value, b_value))
 
 
 def hamiltonian(a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = None) -> sp.Expr:
@@ -136,7 +136,7 @@ def _casimirs(a: Param, b: Param) -> tuple[tuple[str, sp.Expr], ...]:
 @cache
 def _hamiltonian_system(a: Param, b: Param) -> System:
     energy = hamiltonian(a, b)
-    rhs = tuple(canonical(raw_bracket(x, energy, a, b)) for x in STATE)
+    rhs = tuple(_canonical(raw_bracket(x, energy, a, b)) for x in STATE)
     parameters = tuple(p for p in (a, b) if isinstance(p, sp.Symbol))
     return System(STATE, rhs, parameters, name="Hamiltonian vector field of H")
 

@@ -50,7 +50,7 @@ from kovrod.dynamics import K_T, RATES, V, W, dynamic_equations, linear_solution
 from kovrod.params import Exact, InputError, Param, derived_once, exact, speed, stiffness
 from kovrod.poly import expanded
 from kovrod.symbols import DG, DK, G, K, a, b, c
-from kovrod.system import canonical, gradient
+from kovrod.system import _canonical, gradient
 
 if TYPE_CHECKING:
     import numpy as np
@@ -121,7 +121,7 @@ def linear_system(a_value: Param = a, b_value: Param = b, c_value: Param = c) ->
             present = tuple(x for x in symbols if x in row.free_symbols)
             rows.append(sp.Add(*(g * delta[x] for x, g in zip(present, gradient(expanded(row), present)))).xreplace(base))
     solution = linear_solution(rows, DY)
-    return sp.ImmutableMatrix([[canonical(x) for x in gradient(expanded(s), Y)] for s in solution])
+    return sp.ImmutableMatrix([[_canonical(x) for x in gradient(expanded(s), Y)] for s in solution])
 
 
 @_cached
@@ -138,7 +138,7 @@ def translation_residuals(a_value: Param = a, b_value: Param = b, c_value: Param
     mode = [rates[x] for x in K + G] + [-c_value * rates[x] for x in K] + [sp.Integer(0)] * 3
     along = [sp.Add(*(g * rates[x] for x, g in zip(K + G, gradient(expanded(m), K + G)))) for m in mode]
     A0 = linear_system(a_value, b_value, c_value).xreplace({LAMBDA: 0})
-    return [canonical(x - y) for x, y in zip(along, A0 * sp.Matrix(mode))]
+    return [_canonical(x - y) for x, y in zip(along, A0 * sp.Matrix(mode))]
 
 
 def translation_check(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> Check:

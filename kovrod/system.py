@@ -17,29 +17,41 @@ from functools import lru_cache
 
 import sympy as sp
 
-from kovrod.adopt import expression
+from kovrod.adopt import bounded, expression
 from kovrod.params import InputError
 from kovrod.poly import (Poly, coefficients, context, derivatives, fraction, fraction_in, from_fraction, generator_order, grouped,
                          plain_symbols, reduced, to_sympy)
 
 
-def canonical(expr: sp.Expr) -> sp.Expr:
+def canonical(expr: sp.Expr | str) -> sp.Expr:
     """Canonical form of a rational expression: expanded numerator over expanded denominator.
 
     Zero exactly when ``expr`` is identically zero as a rational function.  A
     rational function of plain symbols is reduced in flint (:func:`kovrod.poly.cancel`,
     the very expression ``cancel(together(expr))`` gives); anything else goes
     through sympy (``expand`` for polynomials, else ``cancel(together(expr))``).
+    ``expr`` comes from a user: a sympy tree is held to the parser's size bounds
+    (:func:`kovrod.adopt.bounded`) as text is, so that no input runs for ever.
 
     >>> import sympy as sp
     >>> x = sp.Symbol("x")
     >>> canonical((x**2 - 1) / (x - 1) - x - 1)
     0
+    >>> canonical((x + 1)**61)
+    Traceback (most recent call last):
+    ...
+    kovrod.params.InputError: the expression is too large: it would have 61 total degree (at most 60); pass a smaller one
     """
     expr = expression(expr)
     if not isinstance(expr, sp.Expr):
         raise InputError(f"a {type(expr).__name__} is not an expression: pass a sympy expression or a string such "
                          "as 'k1**2 + k2'")
+    return _canonical(bounded(expr))
+
+
+def _canonical(expr: sp.Expr) -> sp.Expr:
+    """:func:`canonical` of a tree kovrod built itself (a residual, a Lie derivative, a field after a
+    substitution): no size bound, since kovrod's own trees are larger than any input."""
     found = fraction(expr)
     if found is not None:
         return from_fraction(*found)
@@ -196,7 +208,7 @@ class System:
 
         constants = tuple(constants)
         found = self.lie_fraction(adopt(function, self, constants + (self.independent,)))
-        return canonical(self.rate(function, constants)) if found is None else from_fraction(*found)
+        return _canonical(self.rate(function, constants)) if found is None else from_fraction(*found)
 
     def lie_fraction(self, function: sp.Expr) -> tuple[Poly, Poly, tuple[sp.Symbol, ...]] | None:
         """The Lie derivative of an adopted ``function`` as a flint fraction ``(numerator, denominator,
@@ -246,7 +258,7 @@ class System:
         constants = tuple(constants)
         function, found = self._reduced_lie(function, constants)
         if found is None:
-            numerator = sp.fraction(sp.together(canonical(self.rate(function, constants))))[0]
+            numerator = sp.fraction(sp.together(_canonical(self.rate(function, constants))))[0]
             return [e for e in monomials_of(numerator, self.variables).values() if e != 0]
         return list(coefficients(*found, self.variables).values())
 
@@ -279,7 +291,7 @@ class System:
 
     def divergence(self) -> sp.Expr:
         """The trace of the Jacobian, in canonical form."""
-        return canonical(sp.Add(*(sp.diff(f, v) for v, f in zip(self.variables, self.rhs))))
+        return _canonical(sp.Add(*(sp.diff(f, v) for v, f in zip(self.variables, self.rhs))))
 
     def jacobian(self) -> sp.Matrix:
         """The Jacobian matrix ``df_i/dx_j``."""
@@ -297,7 +309,7 @@ class System:
         for value in mapping.values():
             if value.has(sp.Float):
                 raise TypeError(f"parameter values must be exact, got {value}")
-        rhs = tuple(canonical(f.xreplace(mapping)) for f in self.rhs)
+        rhs = tuple(_canonical(f.xreplace(mapping)) for f in self.rhs)
         free = set().union(*(f.free_symbols for f in rhs)) - set(self.variables)
         remaining = tuple(p for p in self.parameters if p in free)
         remaining += tuple(sorted(free - set(remaining), key=str))

@@ -48,7 +48,7 @@ from kovrod.params import Exact, InputError, Param, derived_once, stiffness
 from kovrod.report import Report
 from kovrod.poly import Fraction, expanded, fraction, fraction_in, generator_order, plain_symbols, to_flint, to_sympy
 from kovrod.symbols import DG, DK, G, K, STATE, a, b, c
-from kovrod.system import System, canonical, gradient, pushforward_residual
+from kovrod.system import System, _canonical, gradient, pushforward_residual
 
 if TYPE_CHECKING:
     from kovrod.report import Query
@@ -145,13 +145,13 @@ def effective_stiffness(a_value: Param = a, b_value: Param = b, c_value: Param =
     """
     if (a_value, b_value, c_value) != (a, b, c):
         values = {a: a_value, b: b_value, c: c_value}
-        return tuple(canonical(x.xreplace(values)) for x in effective_stiffness())
+        return tuple(_canonical(x.xreplace(values)) for x in effective_stiffness())
     moment = modified_moment(a_value, b_value, c_value)
     law = sp.Matrix([gradient(x, K) for x in moment])  # the jacobian, on flint
     off_diagonal = [law[i, j] for i in range(3) for j in range(3) if i != j]
-    if any(canonical(x) != 0 for x in moment - law * vec(K)) or any(x != 0 for x in off_diagonal):
+    if any(_canonical(x) != 0 for x in moment - law * vec(K)) or any(x != 0 for x in off_diagonal):
         raise ArithmeticError(f"the modified moment {list(moment)} is not diagonal-linear in k")
-    return tuple(canonical(law[i, i]) for i in range(3))
+    return tuple(_canonical(law[i, i]) for i in range(3))
 
 
 @derived_once
@@ -166,7 +166,7 @@ def effective_ratios(a_value: Param = a, b_value: Param = b, c_value: Param = c)
     a_value, b_value = stiffness(a_value, b_value)
     c_value = speed(c_value)
     first, second, third = effective_stiffness(a_value, b_value, c_value)
-    return canonical(second / first), canonical(third / first)
+    return _canonical(second / first), _canonical(third / first)
 
 
 def admissible_ratios(a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None,
@@ -249,13 +249,13 @@ def static_change(a_value: Param = a, b_value: Param = b,
     """
     if (a_value, b_value, c_value) != (a, b, c):
         values = {a: a_value, b: b_value, c: c_value}
-        return tuple(tuple(canonical(x.xreplace(values)) for x in side) for side in static_change())
+        return tuple(tuple(_canonical(x.xreplace(values)) for x in side) for side in static_change())
     first = effective_stiffness(a_value, b_value, c_value)[0]
     forward = tuple(vec(K)) + tuple(shifted_force(c_value) / first)
     image = sp.symbols("y1:7")
     inverse = linear_solution([f - y for f, y in zip(forward, image)], STATE)
     back = dict(zip(image, STATE))
-    return tuple(canonical(f) for f in forward), tuple(canonical(x.xreplace(back)) for x in inverse)
+    return tuple(_canonical(f) for f in forward), tuple(_canonical(x.xreplace(back)) for x in inverse)
 
 
 def equivalence_checks(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> list[Check]:
@@ -281,7 +281,7 @@ def equivalence_checks(a_value: Param = a, b_value: Param = b, c_value: Param = 
 def _clear(expr: sp.Expr, c_value: Param) -> sp.Expr:
     """Multiply a condition by the least power of ``1 - c^2`` that makes it a polynomial."""
     for power in range(4):
-        cleared = canonical(expr * (1 - c_value**2) ** power)
+        cleared = _canonical(expr * (1 - c_value**2) ** power)
         found = fraction(cleared)
         if found is not None and found[1].is_constant():
             return cleared
@@ -354,7 +354,7 @@ def conditions(a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr 
     c_value = speed(c_value)
     admissible_ratios(a_value, b_value, c_value)
     values = {a: a_value, b: b_value, c: c_value}
-    return {name: canonical(expr.xreplace(values)) for name, expr in _symbolic_conditions().items()}
+    return {name: _canonical(expr.xreplace(values)) for name, expr in _symbolic_conditions().items()}
 
 
 @cache
@@ -378,8 +378,8 @@ def decay_rates() -> dict[str, sp.Expr]:
     for name, j in BRANCHES.items():
         lam = _linear_coefficient(reduction(j).curvature, k)
         on_curve = {b: solve_linear(_symbolic_conditions()[name], b)}
-        ratios = [canonical(x.xreplace(on_curve)) for x in effective_ratios()]
-        rates[name] = canonical(lam.xreplace({a: ratios[0], b: ratios[1], T: (T - c**2) / first}))
+        ratios = [_canonical(x.xreplace(on_curve)) for x in effective_ratios()]
+        rates[name] = _canonical(lam.xreplace({a: ratios[0], b: ratios[1], T: (T - c**2) / first}))
     return rates
 
 
@@ -688,8 +688,8 @@ def _printed_localization():
 
     printed = CLAIMS["5-loc"].expr
     law = CLAIMS["5.3"].expr
-    stiffnesses = [canonical(x / y) for x, y in zip(law, K)]
-    from_law = branch_conditions(canonical(stiffnesses[1] / stiffnesses[0]), canonical(stiffnesses[2] / stiffnesses[0]))
+    stiffnesses = [_canonical(x / y) for x, y in zip(law, K)]
+    from_law = branch_conditions(_canonical(stiffnesses[1] / stiffnesses[0]), _canonical(stiffnesses[2] / stiffnesses[0]))
     return printed, _clear(from_law["binormal"], c)
 
 
@@ -814,12 +814,12 @@ def report(query: Query) -> Report:
         checks=equivalence_checks(a_value, b_value, c_value) if admissible else [],
     )
     symbolic = _symbolic_conditions()
-    found = {name: canonical(expr.xreplace({a: a_value, b: b_value, c: c_value})) for name, expr in symbolic.items()}
+    found = {name: _canonical(expr.xreplace({a: a_value, b: b_value, c: c_value})) for name, expr in symbolic.items()}
     solved = {name: solve_linear(expr, b) for name, expr in symbolic.items()}
     rates = decay_rates()
     given = {a: a_value, c: c_value}
     entries = [{"name": name, "condition": found[name], "static": symbolic[name].xreplace({c: 0}),
-                "b": canonical(solved[name].xreplace(given)), "lam": canonical(rates[name].xreplace(given))}
+                "b": _canonical(solved[name].xreplace(given)), "lam": _canonical(rates[name].xreplace(given))}
                for name in found]
     on = _on_curve(found) if numeric else None
     printed, _ = _printed_localization()

@@ -5,6 +5,8 @@ import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from kovrod.params import InputError
+from kovrod.symbols import k2, k3
 from kovrod.system import System, canonical, diff, monomials_of, pushforward_residual
 
 x, y, p = sp.symbols("x y p")
@@ -155,3 +157,23 @@ def test_diff_of_the_unexpanded_kovalevskaya_integral_is_sympys():
 
     c4 = kovalevskaya_candidates()["C4"]
     assert all(sp.srepr(diff(c4, x)) == sp.srepr(sp.diff(c4, x)) for x in STATE)
+
+
+@pytest.mark.parametrize("tree, limit", [
+    (sp.exp(-(sp.sin(k2)**2 + sp.cos(k2)**2 - 1)**50), "bits in a number"),  # ran for ever in sympy's cancel
+    ((k3 + sp.Rational(1, 2))**61, "total degree"),
+    (sp.Function("f")((k3 + sp.Float(0.5))**2500), "unknown function f"),
+])
+def test_canonical_sizes_a_users_tree_as_text(tree, limit):
+    with pytest.raises(InputError, match=limit):
+        canonical(tree)
+
+
+def test_canonical_does_not_size_kovrods_own_trees():
+    from kovrod.rod import Rod
+    from kovrod.system import _canonical
+
+    # a tree beyond the input bounds (degree 61) that kovrod may build itself is still reduced
+    assert _canonical((x + 1)**61 - (x + 1)**61) == 0
+    # the NVE's own residuals are beyond the input bounds: the classification still proves its five checks
+    assert [c.status for c in Rod("1/2", 1).classify().checks] == ["proved"] * 5
