@@ -1177,8 +1177,21 @@ def search(max_weight: int, level: bool = False, a_value: sp.Expr | None = None,
 # ---------------------------------------------------------------- checks and the CLI target
 
 
-def level_check(name: str, function: sp.Expr, a_value: sp.Expr, b_value: sp.Expr) -> Check:
-    """Prove ``dF/ds = q m.g`` (F conserved on the level ``m.g = 0``), with ``q`` from polynomial division."""
+def level_check(name: str, function: sp.Expr | str, a_value: Exact, b_value: Exact) -> Check:
+    """Prove ``dF/ds = q m.g`` (F conserved on the level ``m.g = 0``), with ``q`` from polynomial division.
+
+    ``m.g`` alone is a Groebner basis of the ideal it generates, so ``F`` is conserved on the level
+    exactly when the remainder of the numerator of ``dF/ds`` divided by ``m.g`` is zero (lexicographic
+    in :data:`~kovrod.symbols.STATE`, divided on flint: the quotient and remainder of
+    ``sympy.reduced``).  Proved: the residual is ``dF/ds - q m.g``; refuted: the residual is that
+    remainder (over the denominator), which is not zero (the quotient may have tens of thousands of
+    terms, ``(g1 + k1)**50`` has 20 800).
+
+    >>> level_check("F", "(k1*g1 + k2*g2/4 + k3*g3) * k2", "1/4", 1).status  # m.g at (1/4, 1), times k2
+    'proved'
+    >>> level_check("F", "k1", "1/4", 1).status
+    'refuted'
+    """
     from kovrod.adopt import adopt_polynomial
 
     system = static_system(a_value, b_value)
@@ -1186,11 +1199,12 @@ def level_check(name: str, function: sp.Expr, a_value: sp.Expr, b_value: sp.Expr
     casimir = known_integrals(a_value, b_value)["m.g"]
     derivative = system.rate(function)
     numerator, denominator = sp.fraction(sp.together(derivative))
-    quotient, _ = sp.reduced(sp.expand(numerator), [casimir], *STATE)
-    multiple = quotient[0] * casimir / denominator if quotient else 0  # no quotient: conserved everywhere
+    quotient, remainder = divmod(to_flint(sp.expand(numerator), STATE), to_flint(casimir, STATE))
+    residual = (derivative - to_sympy(quotient, STATE) * casimir / denominator if remainder == 0
+                else to_sympy(remainder, STATE) / denominator)
     return _identity_check("conserved on a level", [name, LEVEL],  # kovrod's own residual: not adopted again
                            f"d{name}/ds = q (m.g) along the {system.name}: conserved on {LEVEL}",
-                           [derivative - multiple], functions=[function])
+                           [residual], functions=[function])
 
 
 def _combination_check(target_name: str, target: sp.Expr, basis: list[sp.Expr], names: list[str]) -> Check:

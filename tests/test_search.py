@@ -15,7 +15,7 @@ from kovrod.search import (
     SYMMETRIES, Component, conditions, curve, generators, level_check, lie_matrix, new_integrals, nullspace,
     point, rank_drop_locus, report, search, weighted_degree, weighted_monomials,
 )
-from kovrod.symbols import STATE, a, b, g1, g3, k1, k2, k3
+from kovrod.symbols import STATE, a, b, g1, g2, g3, k1, k2, k3
 
 
 def test_monomial_counts():
@@ -233,3 +233,26 @@ def test_search_accepts_an_exact_string_weight():
 def test_cli_weight_in_ascii_digits_only(derived, text):
     status, out, err = derived("search", "--a", "1/2", "--b", "1", "--weight", text)
     assert status == 2 and out == "" and err.count("\n") == 1 and "--weight" in err
+
+
+def test_level_check_of_a_large_power_is_decided_quickly():
+    """(g1 + k1)**50: its quotient by m.g has 20 800 terms (sympy.reduced and the residual built from it
+    took about 27 s).  Refuted, which the test sees by itself: at k = (1, 0, 0), g = (0, 1, 0), on the
+    level m.g = 0, dF/ds is not zero (sympy's own derivative along the rod's right-hand sides)."""
+    from boundary_inputs import time_limit
+
+    function = (g1 + k1) ** 50
+    rod = static_system(sp.Rational(1, 4), 1)
+    at = dict(zip(STATE, (1, 0, 0, 0, 1, 0)))
+    assert sp.Add(*(sp.diff(function, x) * f for x, f in zip(STATE, rod.rhs))).xreplace(at) != 0
+    with time_limit(10):  # a hang fails here; speed is the benchmarks' business
+        check = level_check("F", function, sp.Rational(1, 4), 1)
+    assert check.status == "refuted" and check.method == "symbolic"
+
+
+def test_level_check_proves_a_multiple_of_the_level():
+    """m.g times anything is conserved on m.g = 0 (m.g itself is conserved): m.g = g1 k1 + g2 k2/4 + g3 k3 at
+    (1/4, 1), written here; the quotient is the derivative of the other factor."""
+    mg = g1 * k1 + g2 * k2 / 4 + g3 * k3
+    assert level_check("F", mg * (k1 + g2) ** 3, sp.Rational(1, 4), 1).status == "proved"
+    assert level_check("F", mg * (k1 + g2) ** 3 + k1, sp.Rational(1, 4), 1).status == "refuted"
