@@ -76,7 +76,7 @@ from kovrod.linalg import bivariate_det, degree_bound, polynomial_nullspace, rat
 from kovrod.modular import common_roots_refuted, unrefuted
 from kovrod.params import Exact, InputError, stiffness
 from kovrod.params import weight as checked_weight
-from kovrod.poly import Poly, divides, fmpq, fraction_in, rational, ring, to_flint, to_sympy, univariate
+from kovrod.poly import NotRational, Poly, divides, fmpq, fraction_in, rational, ring, to_flint, to_sympy, univariate
 from kovrod.report import Equation, Query, Report, Step
 from kovrod.symbols import STATE, a, b
 
@@ -1199,12 +1199,27 @@ def level_check(name: str, function: sp.Expr | str, a_value: Exact, b_value: Exa
     casimir = known_integrals(a_value, b_value)["m.g"]
     derivative = system.rate(function)
     numerator, denominator = sp.fraction(sp.together(derivative))
-    quotient, remainder = divmod(to_flint(sp.expand(numerator), STATE), to_flint(casimir, STATE))
-    residual = (derivative - to_sympy(quotient, STATE) * casimir / denominator if remainder == 0
-                else to_sympy(remainder, STATE) / denominator)
+    quotient, remainder = _divided(sp.expand(numerator), casimir)
+    residual = derivative - quotient * casimir / denominator if remainder == 0 else remainder / denominator
     return _identity_check("conserved on a level", [name, LEVEL],  # kovrod's own residual: not adopted again
                            f"d{name}/ds = q (m.g) along the {system.name}: conserved on {LEVEL}",
                            [residual], functions=[function])
+
+
+def _divided(numerator: sp.Expr, casimir: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
+    """The quotient and remainder of ``numerator`` divided by ``casimir`` (lexicographic in ``STATE``): on
+    flint for rational coefficients, by ``sympy.reduced`` for others (``pi``, ``log(2)``: still a polynomial).
+
+    >>> from kovrod.symbols import g1, k1
+    >>> _divided(k1**2 * g1 + k1, k1 * g1), _divided(sp.pi * k1**2 * g1 + k1, k1 * g1)
+    ((k1, k1), (pi*k1, k1))
+    """
+    try:
+        quotient, remainder = divmod(to_flint(numerator, STATE), to_flint(casimir, STATE))
+    except NotRational:
+        (found,), rest = sp.reduced(numerator, [casimir], *STATE)
+        return found, rest
+    return to_sympy(quotient, STATE), to_sympy(remainder, STATE)
 
 
 def _combination_check(target_name: str, target: sp.Expr, basis: list[sp.Expr], names: list[str]) -> Check:

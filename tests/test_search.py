@@ -256,3 +256,12 @@ def test_level_check_proves_a_multiple_of_the_level():
     mg = g1 * k1 + g2 * k2 / 4 + g3 * k3
     assert level_check("F", mg * (k1 + g2) ** 3, sp.Rational(1, 4), 1).status == "proved"
     assert level_check("F", mg * (k1 + g2) ** 3 + k1, sp.Rational(1, 4), 1).status == "refuted"
+
+
+@pytest.mark.parametrize("function", ["pi*k1", "k1*log(512)", "pi**50*(g3 + pi)"])
+def test_level_check_of_a_polynomial_with_irrational_coefficients(function):
+    """Still a polynomial in the variables: decided (by sympy's division), not a NotRational traceback.
+    Each is pi (or log 512) times a polynomial that the rational route refutes."""
+    rational = {"pi*k1": "k1", "k1*log(512)": "k1", "pi**50*(g3 + pi)": "g3"}[function]
+    assert level_check("F", rational, sp.Rational(1, 4), 1).status == "refuted"
+    assert level_check("F", function, sp.Rational(1, 4), 1).status == "refuted"
