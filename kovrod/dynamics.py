@@ -40,7 +40,7 @@ import sympy as sp
 from kovrod.checks import Check, identity_check
 from kovrod.frame import E1, E2, E3, cross, transport, vec
 from kovrod.kirchhoff import stiffness_matrix
-from kovrod.params import Param
+from kovrod.params import Param, reads_numbers
 from kovrod.poly import Poly, affine_solution, coefficients, expanded, factor, fraction, fraction_in, ring, to_flint
 from kovrod.symbols import DG, DK, G, K, a, b
 from kovrod.system import gradient
@@ -183,6 +183,7 @@ def inertia_matrix(a_value: Param = a) -> sp.ImmutableMatrix:
     return sp.ImmutableMatrix([gradient(x, W) for x in h])  # the jacobian, on flint
 
 
+@reads_numbers
 def bending_stiffness(a_value: Param = a) -> sp.Matrix:
     """The bending part of the constitutive law derived from the section (scaled 2x2 block).
 
@@ -201,6 +202,7 @@ def inertia_torque(a_value: Param = a) -> sp.ImmutableMatrix:
     return sp.ImmutableMatrix(_scaled(section_laws()["inertia torque"], a_value))
 
 
+@reads_numbers
 def euler_check(a_value: Param = a) -> Check:
     """Prove that the inertia torque is the time derivative of the angular momentum ``I w``."""
     residuals = inertia_torque(a_value) - derivative(inertia_matrix(a_value) * vec(W), "t")
@@ -227,6 +229,7 @@ def position_compatibility() -> sp.ImmutableMatrix:
     return sp.ImmutableMatrix((derivative(vec(V), "s") - derivative(E3, "t")).applyfunc(expanded))
 
 
+@reads_numbers
 def dynamic_equations(a_value: Param = a, b_value: Param = b) -> dict[str, sp.MatrixBase]:
     """The dimensionless dynamic Kirchhoff equations (2.8) in body components, as rows ``= 0``.
 

@@ -41,7 +41,7 @@ import sympy as sp
 from kovrod.checks import Check, identity_check
 from kovrod.kimura import Verdict, kimura
 from kovrod.kirchhoff import static_system
-from kovrod.params import Exact, Param, stiffness
+from kovrod.params import Exact, Param, reads_numbers, stiffness
 from kovrod.symbols import a, b, g1, g2, g3, k1, k2, k3
 from kovrod.system import System, _canonical
 
@@ -223,6 +223,7 @@ def _lie(flow: System, expr: sp.Expr) -> sp.Expr:
     return flow.rate(expr, constants=expr.free_symbols - known)
 
 
+@reads_numbers
 def poisson_block_check(plane: Plane, a_value: Param = a, b_value: Param = b) -> Check:
     """Brackets between in-plane and normal coordinates vanish on the plane (the plane is symplectically split)."""
     from kovrod.poisson import raw_bracket

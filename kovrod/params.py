@@ -251,12 +251,53 @@ def fold(a: Exact, b: Exact) -> tuple[sp.Rational, sp.Rational]:
     return a_value, b_value
 
 
+# The annotations of the positions that take an exact number, also as text ("1/2").
+_NUMBERS = ("Param", "Exact")
+
+
+def _numbers(signature: inspect.Signature) -> tuple[str, ...]:
+    return tuple(p.name for p in signature.parameters.values() if p.annotation in _NUMBERS)
+
+
+def _read(arguments: MutableMapping[str, Any], names: tuple[str, ...]) -> None:
+    for name in names:
+        if isinstance(arguments.get(name), str):
+            arguments[name] = exact(arguments[name])
+
+
+def reads_numbers(function: Callable[..., Any]) -> Callable[..., Any]:
+    """``function`` with each argument annotated ``Param`` or ``Exact`` that arrives as text read by
+    :func:`exact` (the one parser of numbers) first: ``"1/2"`` is 1/2, ``"k1"`` one InputError saying
+    what to pass, never a raw sympy error from deeper down.
+
+    >>> @reads_numbers
+    ... def double(a_value: Param) -> Param:
+    ...     return 2 * a_value
+    >>> double("1/4"), double(A_SYMBOL)
+    (1/2, 2*a)
+    >>> double("k1")
+    Traceback (most recent call last):
+    ...
+    kovrod.params.InputError: expected an exact number such as 2, 1/2 or 0.25, got 'k1'
+    """
+    signature = inspect.signature(function)
+    names = _numbers(signature)
+
+    @functools.wraps(function)
+    def wrapper(*args: Any, **kwargs: Any) -> Any:
+        bound = signature.bind(*args, **kwargs)
+        _read(bound.arguments, names)
+        return function(*bound.args, **bound.kwargs)
+
+    return wrapper
+
+
 def derived_once(function: Callable[..., Any], prepare: Callable[[MutableMapping[str, Any]], None] | None = None
                  ) -> Callable[..., Any]:
     """``function`` cached on its bound arguments with the defaults filled in (``prepare`` may first
     rewrite them in place, e.g. parse user values), so ``f()`` and ``f(a, b)`` are one derivation, not
     two (``functools.cache`` keys on the arguments as passed).  Dict results are returned as copies, so
-    the cache cannot be mutated.
+    the cache cannot be mutated.  Numbers given as text are read first, as by :func:`reads_numbers`.
 
     >>> calls = []
     >>> @derived_once
@@ -267,12 +308,14 @@ def derived_once(function: Callable[..., Any], prepare: Callable[[MutableMapping
     (9, 9, 9, [3])
     """
     signature = inspect.signature(function)
+    names = _numbers(signature)
     body = functools.cache(function)
 
     @functools.wraps(function)
     def wrapper(*args: Any, **kwargs: Any) -> Any:
         bound = signature.bind(*args, **kwargs)
         bound.apply_defaults()
+        _read(bound.arguments, names)
         if prepare is not None:
             prepare(bound.arguments)
         result = body(*bound.args, **bound.kwargs)
@@ -329,4 +372,4 @@ def seconds(value: object, name: str = "the budget") -> float:
 
 
 __all__ = ["MAX_DIGITS", "MAX_WEIGHT", "MAX_WEIGHT_AT_A_POINT", "InputError", "derived_once", "echo", "exact",
-           "fold", "parameter", "parse_number", "positive", "printable", "seconds", "stiffness", "weight"]
+           "fold", "parameter", "parse_number", "positive", "printable", "reads_numbers", "seconds", "stiffness", "weight"]

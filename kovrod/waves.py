@@ -44,7 +44,7 @@ from kovrod.checks import Check, identity_check
 from kovrod.dynamics import RATES, V, W, chain_rule, derivative, dynamic_equations, inertia_matrix, linear_solution
 from kovrod.frame import E1, E2, E3, cross, vec
 from kovrod.kirchhoff import static_system, stiffness_matrix
-from kovrod.params import Exact, InputError, Param, derived_once, stiffness
+from kovrod.params import Exact, InputError, Param, derived_once, reads_numbers, stiffness
 from kovrod.report import Report
 from kovrod.poly import Fraction, expanded, fraction, fraction_in, generator_order, plain_symbols, to_flint, to_sympy
 from kovrod.symbols import DG, DK, G, K, STATE, a, b, c
@@ -221,6 +221,7 @@ def balance_residuals(a_value: Param = a, b_value: Param = b,
             tuple(equations["moment"] - derivative(moment, "s") - cross(E3, force)))
 
 
+@reads_numbers
 def reduction_checks(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> list[Check]:
     """Prove the reduction: the compatibility conditions hold and (5.2) is (2.8) under the ansatz."""
     equations = travelling_equations(a_value, b_value, c_value)
@@ -258,6 +259,7 @@ def static_change(a_value: Param = a, b_value: Param = b,
     return tuple(_canonical(f) for f in forward), tuple(_canonical(x.xreplace(back)) for x in inverse)
 
 
+@reads_numbers
 def equivalence_checks(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> list[Check]:
     """Prove that travelling waves are exactly the static rods with ratios ``(a~, b~)`` (refused for ``b~ <= 0``).
 
@@ -744,6 +746,7 @@ def _on_curve(values: dict[str, sp.Expr]) -> str | None:
 class WaveReport(Report):
     """The ``waves`` report; ``stability(nu, tau)`` asks for the sech wave of the branch its point lies on."""
 
+    @reads_numbers
     def stability(self, nu: Exact = "1/2", tau: Exact = "1/3") -> Any:
         """:func:`kovrod.stability.stability` of the sech wave at this report's ``(a, b, c)``.
 

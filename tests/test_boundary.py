@@ -33,7 +33,7 @@ from kovrod.checks import Check
 from kovrod.integrals import conservation_check, independence_check, involution_check
 from kovrod.kirchhoff import static_system
 from kovrod.latex import tex
-from kovrod.params import InputError, stiffness
+from kovrod.params import InputError, Param, stiffness
 from kovrod.system import canonical
 from kovrod.search import level_check, weighted_degree
 from kovrod.symbols import STATE, a, g1, g2, g3, k1, k2, k3
@@ -170,6 +170,8 @@ PAYLOADS = {
     "default": "x=__import__('os').system('touch {file}')",  # a name that code generation would run
 }
 BENIGN = "k1"  # what every payload is worth once evaluated
+# Annotations of positions that take an exact number: text there is read ("1/2") or refused in words.
+NUMBERS = ("Param", "Exact")
 
 
 def _outcome(function: Callable[..., Any], arguments: dict[str, Any]) -> str:
@@ -191,7 +193,8 @@ def _call_with_canaries(function: Callable[..., Any], where: Path) -> tuple[list
 
     Returns the canary files that appeared, and the refusals that were not kovrod's: a position that
     accepts text (the harmless text ``k1`` in the same place returns normally) must answer a canary
-    by returning (it took the text as a label or data, unevaluated) or by one InputError."""
+    by returning (it took the text as a label or data, unevaluated) or by one InputError, and a
+    position typed as an exact number (:data:`NUMBERS`) must answer any text so."""
     parameters = _positions(function)
     wrong: list[str] = []
     for i, parameter in enumerate(parameters):
@@ -203,7 +206,10 @@ def _call_with_canaries(function: Callable[..., Any], where: Path) -> tuple[list
                     if k == i or p.default is inspect.Parameter.empty}
 
         for shape, benign in enumerate(_variants(parameter, BENIGN)):
-            accepts_text = _outcome(function, arguments(benign)) == "returned"
+            answer = _outcome(function, arguments(benign))
+            if parameter.annotation in NUMBERS and answer not in ("returned", "InputError", "timeout"):
+                wrong.append(f"{parameter.name} (text {type(benign).__name__}): {answer}")
+            accepts_text = answer == "returned"
             for variant, template in PAYLOADS.items():
                 payload = template.format(file=where / f"CANARY_{parameter.name}_{variant}")
                 outcome = _outcome(function, arguments(_variants(parameter, payload)[shape]))
@@ -477,3 +483,11 @@ def test_fuzz_valid_polynomials_agree_with_direct_differentiation(expr, as_text)
     if check.status == "refuted":
         point = {x: sp.Rational(check.witness.get(x.name, "7/5")) for x in STATE}  # others: any value
         assert rate.xreplace(point) != 0
+
+
+def test_a_raw_error_on_text_in_a_number_position_is_caught(tmp_path):
+    """The control of the tightening: a position typed Param that answers text with a SympifyError is reported."""
+    def careless(a_value: Param) -> sp.Expr:
+        return sp.sympify(a_value, strict=True)
+
+    assert _call_with_canaries(careless, tmp_path)[1][0] == "a_value (text str): SympifyError"

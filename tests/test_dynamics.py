@@ -121,3 +121,13 @@ def test_dynamic_residual_on_a_spinning_rod(wrong):
         assert result["force"] > 0.5 and result["moment"] > 0.5
     else:
         assert result["force"] < mpmath.mpf(10) ** -25 and result["moment"] < mpmath.mpf(10) ** -25
+
+
+def test_the_stiffness_given_as_text_is_read_as_an_exact_number():
+    from kovrod.dynamics import bending_stiffness, euler_check
+    from kovrod.params import InputError
+    from kovrod.symbols import a
+
+    assert bending_stiffness("1/4") == bending_stiffness(a).xreplace({a: sp.Rational(1, 4)})
+    with pytest.raises(InputError, match="exact number"):
+        euler_check("a")

@@ -254,3 +254,15 @@ def test_sech_wave_returns_fresh_matrices_over_the_shared_filament():
     assert again["bend"] == expected
     assert again["tangent"] == again["position"].diff(sp.Symbol("chi", real=True))
     assert again["position"][1] != 7
+
+
+def test_parameters_given_as_text_are_read_as_exact_numbers():
+    """'1/2' is the number 1/2 (the same law as the symbolic one with the values put in by the test);
+    text that is not a number is one InputError, not a SympifyError from inside the derivation."""
+    from kovrod.waves import effective_stiffness, travelling_system
+
+    values = {a: sp.Rational(1, 2), b: sp.Rational(9, 8), c: sp.Rational(1, 3)}
+    assert effective_stiffness("1/2", "9/8", "1/3") == tuple(sp.expand(x.xreplace(values)) for x in effective_stiffness())
+    for bad in ({"a_value": "k1"}, {"c_value": "1/x"}):
+        with pytest.raises(InputError, match="exact number"):
+            travelling_system(**bad)
