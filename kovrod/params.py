@@ -372,4 +372,5 @@ def seconds(value: object, name: str = "the budget") -> float:
 
 
 __all__ = ["MAX_DIGITS", "MAX_WEIGHT", "MAX_WEIGHT_AT_A_POINT", "InputError", "derived_once", "echo", "exact",
-           "fold", "parameter", "parse_number", "positive", "printable", "reads_numbers", "seconds", "stiffness", "weight"]
+           "fold", "parameter", "parse_number", "positive", "printable", "reads_numbers", "seconds", "stiffness",
+           "weight"]

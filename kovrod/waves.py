@@ -691,7 +691,8 @@ def _printed_localization():
     printed = CLAIMS["5-loc"].expr
     law = CLAIMS["5.3"].expr
     stiffnesses = [_canonical(x / y) for x, y in zip(law, K)]
-    from_law = branch_conditions(_canonical(stiffnesses[1] / stiffnesses[0]), _canonical(stiffnesses[2] / stiffnesses[0]))
+    from_law = branch_conditions(_canonical(stiffnesses[1] / stiffnesses[0]),
+                                 _canonical(stiffnesses[2] / stiffnesses[0]))
     return printed, _clear(from_law["binormal"], c)
 
 

@@ -262,7 +262,8 @@ def test_parameters_given_as_text_are_read_as_exact_numbers():
     from kovrod.waves import effective_stiffness, travelling_system
 
     values = {a: sp.Rational(1, 2), b: sp.Rational(9, 8), c: sp.Rational(1, 3)}
-    assert effective_stiffness("1/2", "9/8", "1/3") == tuple(sp.expand(x.xreplace(values)) for x in effective_stiffness())
+    expected = tuple(sp.expand(x.xreplace(values)) for x in effective_stiffness())
+    assert effective_stiffness("1/2", "9/8", "1/3") == expected
     for bad in ({"a_value": "k1"}, {"c_value": "1/x"}):
         with pytest.raises(InputError, match="exact number"):
             travelling_system(**bad)
