@@ -32,7 +32,7 @@ import sympy as sp
 
 from kovrod.adopt import expression
 from kovrod.checks import Check
-from kovrod.params import fold
+from kovrod.params import fold, reads_numbers
 from kovrod.poly import (NotRational, affine_solution, expanded, factor, factor_list, primitive_numerator, rational, rational_points,
                          real_roots_between, to_flint, to_sympy, univariate)
 from kovrod.symbols import a, b
@@ -435,6 +435,7 @@ def goryachev_chaplygin_checks() -> list:
     return [on, off]
 
 
+@reads_numbers
 def body_moments(case: Case, a_value: sp.Rational) -> tuple[sp.Rational, sp.Rational, sp.Rational]:
     """Moments ``(A, B, C)`` of a body on the case's relation with ``B = 1``, ``C = a_value`` (solved for A)."""
     (relation,) = case.relations

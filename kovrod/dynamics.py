@@ -255,6 +255,7 @@ def _partial(field: Field, s: mpmath.mpf, t: mpmath.mpf, orders: tuple[int, int]
     return [mpmath.diff(lambda x, y, i=i: field(x, y)[i], (s, t), orders) for i in range(3)]
 
 
+@reads_numbers
 def dynamic_residual(
     position: Field,
     directors: Sequence[Field],

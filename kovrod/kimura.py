@@ -35,6 +35,7 @@ from functools import lru_cache
 import sympy as sp
 
 from kovrod.adopt import expression
+from kovrod.params import reads_numbers
 
 _T = sp.Dummy("t")
 R = sp.Rational
@@ -78,6 +79,7 @@ def rational_value(x: sp.Expr) -> sp.Rational | None:
     return sp.Rational(-poly.nth(0), poly.nth(1))
 
 
+@reads_numbers
 def integer_part(x: sp.Expr, offset: sp.Rational) -> int | None:
     """The integer ``l`` with ``x = offset + l`` exactly, or ``None``.
 

@@ -458,6 +458,7 @@ FALLBACK_LEVEL = sp.Integer(3)
 Heun form when neither plane obstructs at h = 1."""
 
 
+@reads_numbers
 def level_verdict(plane: Plane, a_value: sp.Rational, b_value: sp.Rational, level: sp.Rational) -> PendulumVerdict:
     """Kovacic on the normal form of the z-equation at a generic level ``h = level`` (a Heun equation).
 

@@ -252,7 +252,7 @@ def fold(a: Exact, b: Exact) -> tuple[sp.Rational, sp.Rational]:
 
 
 # The annotations of the positions that take an exact number, also as text ("1/2").
-_NUMBERS = ("Param", "Exact")
+_NUMBERS = ("Param", "Exact", "sp.Rational")
 
 
 def _numbers(signature: inspect.Signature) -> tuple[str, ...]:
@@ -266,8 +266,8 @@ def _read(arguments: MutableMapping[str, Any], names: tuple[str, ...]) -> None:
 
 
 def reads_numbers(function: Callable[..., Any]) -> Callable[..., Any]:
-    """``function`` with each argument annotated ``Param`` or ``Exact`` that arrives as text read by
-    :func:`exact` (the one parser of numbers) first: ``"1/2"`` is 1/2, ``"k1"`` one InputError saying
+    """``function`` with each argument annotated ``Param``, ``Exact`` or ``sp.Rational`` that arrives as text
+    read by :func:`exact` (the one parser of numbers) first: ``"1/2"`` is 1/2, ``"k1"`` one InputError saying
     what to pass, never a raw sympy error from deeper down.
 
     >>> @reads_numbers

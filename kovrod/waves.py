@@ -526,6 +526,7 @@ def _filament(nu: sp.Rational, tau_value: sp.Rational) -> tuple[sp.Matrix, sp.Ma
     return sp.ImmutableMatrix(position), sp.ImmutableMatrix(tangent), sp.ImmutableMatrix(bend), curvature, slope
 
 
+@reads_numbers
 def sech_wave(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rational, nu: sp.Rational, tau_value: sp.Rational,
               branch: str = "binormal") -> dict[str, sp.Matrix]:
     """The localized twistless wave in closed form, as functions of ``chi``.
@@ -571,6 +572,7 @@ def sech_wave(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rational, 
     }
 
 
+@reads_numbers
 def dynamic_witness(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rational, nu: sp.Rational,
                     tau_value: sp.Rational, *, branch: str = "binormal",
                     points: Sequence[tuple[str, str]] = (("1/3", "1/5"), ("-7/10", "3/4")), dps: int = 40) -> dict:

@@ -171,7 +171,7 @@ PAYLOADS = {
 }
 BENIGN = "k1"  # what every payload is worth once evaluated
 # Annotations of positions that take an exact number: text there is read ("1/2") or refused in words.
-NUMBERS = ("Param", "Exact")
+NUMBERS = ("Param", "Exact", "sp.Rational")
 
 
 def _outcome(function: Callable[..., Any], arguments: dict[str, Any]) -> str:

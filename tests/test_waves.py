@@ -267,3 +267,12 @@ def test_parameters_given_as_text_are_read_as_exact_numbers():
     for bad in ({"a_value": "k1"}, {"c_value": "1/x"}):
         with pytest.raises(InputError, match="exact number"):
             travelling_system(**bad)
+
+
+def test_the_closed_form_wave_reads_its_numbers_given_as_text():
+    from kovrod.waves import sech_wave
+
+    given = sech_wave("1/2", "9/8", "1/2", "1/2", "1/3")["position"]
+    assert given == sech_wave(*(sp.Rational(p, q) for p, q in ((1, 2), (9, 8), (1, 2), (1, 2), (1, 3))))["position"]
+    with pytest.raises(InputError, match="exact number"):
+        sech_wave("1/2", "9/8", "1/2", "nu", "1/3")

@@ -81,12 +81,13 @@ def wave_positions(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Ratio
     straight ends at rest (it changes no equation), so the localized kink
     runs along the rod at speed ``c``.
     """
+    from kovrod.params import exact
     from kovrod.waves import chi, sech_wave
 
-    position = sech_wave(a_value, b_value, c_value, nu, tau_value, branch)["position"]
+    position = sech_wave(a_value, b_value, c_value, nu, tau_value, branch)["position"]  # reads text numbers
     function = sp.lambdify(chi, list(position), modules="numpy")
     s_values = np.linspace(*s_range, count)
-    speed = float(c_value)
+    speed = float(exact(c_value))  # not decorated by reads_numbers: __wrapped__ marks the styled figures
     out = np.empty((len(times), count, 3))
     for i, t in enumerate(times):
         points = np.array([np.asarray(x, dtype=float) * np.ones_like(s_values) for x in function(s_values - speed * t)]).T
