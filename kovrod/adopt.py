@@ -58,6 +58,8 @@ FUNCTIONS: dict[str, Any] = {
     "sinh": sp.sinh, "cosh": sp.cosh, "tanh": sp.tanh, "sech": sp.sech, "atan": sp.atan,
 }
 CONSTANTS: dict[str, sp.Expr] = {"pi": sp.pi, "E": sp.E}
+#: Names sympy gives to what is not a finite real number: refused in text, never read as plain symbols.
+NOT_FINITE = frozenset({"nan", "zoo", "oo", "inf", "infinity", "I"})
 # The function classes a sympy tree may contain (sqrt is a power); exp-like ones grow like exp.
 _CLASSES = tuple(f for f in FUNCTIONS.values() if isinstance(f, type))
 _GROWING = (sp.exp, sp.sinh, sp.cosh, sp.tanh, sp.sech)
@@ -302,6 +304,8 @@ def _node(node: ast.AST, text: str, names: Mapping[str, sp.Expr], unknown: list[
             value = parse_number(literal)  # a decimal, exactly (its size bounded there)
         return value, _number(value)
     if isinstance(node, ast.Name):
+        if node.id in NOT_FINITE:
+            raise _syntax_error(text, f"{node.id} is not a finite real number; pass an expression that is defined")
         if node.id in names:
             value = names[node.id]
             return value, (measure(value) if isinstance(value, sp.Basic) else _ATOM)
@@ -478,8 +482,8 @@ def adopt_polynomial(expr: Any, system: "System") -> sp.Expr:
 class _AnyName(dict):
     """The names of :mod:`kovrod.symbols` as kovrod's symbols; any other identifier as a plain symbol."""
 
-    def __contains__(self, name: object) -> bool:
-        return isinstance(name, str) and name.isidentifier()
+    def __contains__(self, name: object) -> bool:  # pi and E are the constants (CONSTANTS)
+        return isinstance(name, str) and name.isidentifier() and name not in CONSTANTS
 
     def __missing__(self, name: str) -> sp.Symbol:
         return sp.Symbol(name)
@@ -494,6 +498,12 @@ def expression(value: Any) -> sp.Basic:
 
     >>> expression("k1**2 + y").free_symbols == {kovrod_names()["k1"], sp.Symbol("y")}
     True
+    >>> expression("pi*y").has(sp.pi)
+    True
+    >>> expression("nan")
+    Traceback (most recent call last):
+    ...
+    kovrod.params.InputError: cannot read the expression 'nan': nan is not a finite real number; pass an expression that is defined; write e.g. 'k1**2 + a*k2/2' with numbers, variable names, + - * / ** and parentheses
     >>> expression("__import__('os').system('true')")
     Traceback (most recent call last):
     ...
@@ -561,6 +571,6 @@ def adopt_point(point: Mapping[Any, Any], system: "System") -> dict[sp.Symbol, s
     return out
 
 
-__all__ = ["CONSTANTS", "FUNCTIONS", "MAX_BITS", "MAX_DEGREE", "MAX_DEPTH", "MAX_EXPONENT", "MAX_LITERAL_DIGITS",
+__all__ = ["CONSTANTS", "FUNCTIONS", "NOT_FINITE", "MAX_BITS", "MAX_DEGREE", "MAX_DEPTH", "MAX_EXPONENT", "MAX_LITERAL_DIGITS",
            "MAX_TERMS", "MAX_TEXT", "Size", "adopt", "adopt_point", "adopt_polynomial", "adopt_residual", "bounded",
            "defined", "expression", "kovrod_names", "measure", "parse_expression", "renaming", "singular_arguments"]

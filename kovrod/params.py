@@ -336,6 +336,8 @@ def weight(value: object, at_point: bool, name: str = "the weight") -> int:
     ...
     kovrod.params.InputError: the weight must be an integer from 1 to 9 at a point (a and b numbers), 1 to 8 over a line or the plane; got 10
     """
+    if isinstance(value, str) and not (value.strip().isascii() and value.strip().isdigit()):
+        raise InputError(f"{name} must be an integer written in the digits 0-9, got {value!r}")
     try:
         number = exact(value)
     except InputError as error:

@@ -297,19 +297,44 @@ class System:
         """The Jacobian matrix ``df_i/dx_j``."""
         return sp.Matrix(self.rhs).jacobian(sp.Matrix(self.variables))
 
-    def subs(self, values: Mapping[sp.Symbol, sp.Expr]) -> "System":
+    def subs(self, values: Mapping[sp.Symbol | str, sp.Expr | str | int]) -> "System":
         """Substitute parameter values (exactly, with ``xreplace``); fixed parameters are dropped.
+
+        Keys are parameters of the system (symbols or their names); values exact numbers, text such as
+        ``'1/2'``, or expressions in the parameters.  Anything else, and values that leave the system
+        undefined (a zero denominator), raise :class:`~kovrod.params.InputError`.
 
         >>> import sympy as sp
         >>> x, p = sp.symbols("x p")
-        >>> System((x,), (p * x,), (p,)).subs({p: sp.Rational(1, 2)}).rhs
+        >>> System((x,), (p * x,), (p,)).subs({"p": "1/2"}).rhs
         (x/2,)
+        >>> System((x,), (x / p,), (p,)).subs({p: 0})
+        Traceback (most recent call last):
+        ...
+        kovrod.params.InputError: with p = 0 the system is not defined (a denominator vanishes); pass other values
         """
-        mapping = {expression(k): expression(v) for k, v in values.items()}
-        for value in mapping.values():
-            if value.has(sp.Float):
-                raise TypeError(f"parameter values must be exact, got {value}")
+        if not isinstance(values, Mapping):
+            raise InputError(f"subs takes a mapping of parameters to exact values, e.g. {{'a': '1/2'}}; got "
+                             f"{type(values).__name__}")
+        by_name = {p.name: p for p in self.parameters}
+        mapping = {}
+        for key, value in values.items():
+            name = key if isinstance(key, str) else getattr(key, "name", None)
+            if name not in by_name:
+                raise InputError(f"{key!r} is not a parameter of this system; its parameters are "
+                                 f"{', '.join(by_name) or 'none'}")
+            adopted = expression(value)
+            if adopted.has(sp.Float):
+                raise InputError(f"the value of {name} must be exact (e.g. '1/2' or sympy.Rational(1, 2)), got "
+                                 f"{value!r}")
+            if adopted.free_symbols & set(self.variables):
+                raise InputError(f"the value of {name} must not depend on the variables "
+                                 f"{', '.join(map(str, self.variables))}; got {adopted}")
+            mapping[by_name[name]] = adopted
         rhs = tuple(_canonical(f.xreplace(mapping)) for f in self.rhs)
+        if any(f.has(sp.zoo, sp.nan, sp.oo, -sp.oo) for f in rhs):
+            given = ", ".join(f"{p} = {v}" for p, v in mapping.items())
+            raise InputError(f"with {given} the system is not defined (a denominator vanishes); pass other values")
         free = set().union(*(f.free_symbols for f in rhs)) - set(self.variables)
         remaining = tuple(p for p in self.parameters if p in free)
         remaining += tuple(sorted(free - set(remaining), key=str))

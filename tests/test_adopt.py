@@ -229,3 +229,13 @@ def test_api_misuse_says_what_to_pass():
         identity_check("equivalent", ["t"], "text", "k1 - k1")
     with pytest.raises(InputError, match="expected an exact number"):
         adopt([1, 2], static_system())
+
+
+@pytest.mark.parametrize("text", ["nan", "zoo", "oo", "-oo", "I*k1", "k1 + inf"])
+def test_the_names_of_what_is_not_a_finite_real_number_are_refused(text):
+    """canonical read 'nan', 'zoo', 'oo' as plain symbols of those names and 'pi' as a symbol named pi."""
+    from kovrod.system import canonical
+
+    with pytest.raises(InputError, match="is not a finite real number"):
+        canonical(text)
+    assert canonical("pi*k1").has(sp.pi) and canonical("E - E") == 0

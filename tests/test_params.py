@@ -97,3 +97,13 @@ def test_plain_parameter_symbols_are_kovrods():
     plain_a, plain_b = sp.symbols("a b")
     assert stiffness(plain_a, 1 / plain_b) == (a, 1 / b)
     assert stiffness(plain_a)[0].is_positive
+
+
+@pytest.mark.parametrize("text", ["6/2", "1e0", "3.0", "\uff16", " 4x"])
+def test_a_weight_as_text_is_written_in_ascii_digits(text):
+    """'6/2' is 3 and '1e0' is 1 as numbers, but the README's rule for --weight is an integer in ASCII digits."""
+    from kovrod.params import weight
+
+    with pytest.raises(InputError, match="written in the digits 0-9"):
+        weight(text, True)
+    assert weight(" 4 ", True) == 4

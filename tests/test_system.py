@@ -177,3 +177,17 @@ def test_canonical_does_not_size_kovrods_own_trees():
     assert _canonical((x + 1)**61 - (x + 1)**61) == 0
     # the NVE's own residuals are beyond the input bounds: the classification still proves its five checks
     assert [c.status for c in Rod("1/2", 1).classify().checks] == ["proved"] * 5
+
+
+def test_subs_refuses_what_is_not_a_parameter_value():
+    """Keys must be the system's parameters (by symbol or name), values exact and free of the variables; a value
+    that zeroes a denominator leaves the system undefined (it once held zoo); each is one InputError."""
+    from kovrod.kirchhoff import static_system
+
+    rod = static_system(None, None)
+    assert rod.subs({"a": "1/2", "b": 1}).rhs == static_system(sp.Rational(1, 2), 1).rhs
+    for values, message in (({"a": "0"}, "not defined"), ({"a": "k1"}, "must not depend on the variables"),
+                            ({"zz": 1}, "'zz' is not a parameter"), ({"a": 0.5}, "must be exact"),
+                            ("a=1/2", "takes a mapping"), ({"a": "nan"}, "not a finite real number")):
+        with pytest.raises(InputError, match=message):
+            rod.subs(values)
