@@ -523,6 +523,22 @@ def expression(value: Any) -> sp.Basic:
     return converted
 
 
+def expressions(values: Any) -> list[sp.Basic]:
+    """:func:`expression` of each of a list of values; one value alone (a string, an expression) is refused,
+    since its characters or its terms are not the list meant.
+
+    >>> expressions(["k1", 2])
+    [k1, 2]
+    >>> expressions("nan")
+    Traceback (most recent call last):
+    ...
+    kovrod.params.InputError: expected a list of expressions, e.g. ['k1**2 + k2'], got a single str
+    """
+    if isinstance(values, (str, sp.Basic)) or not isinstance(values, Iterable):
+        raise InputError(f"expected a list of expressions, e.g. ['k1**2 + k2'], got a single {type(values).__name__}")
+    return [expression(value) for value in values]
+
+
 def kovrod_names() -> dict[str, sp.Symbol]:
     """Every shared symbol of :mod:`kovrod.symbols` by name (the table for text outside a system).
 
@@ -571,6 +587,7 @@ def adopt_point(point: Mapping[Any, Any], system: "System") -> dict[sp.Symbol, s
     return out
 
 
-__all__ = ["CONSTANTS", "FUNCTIONS", "NOT_FINITE", "MAX_BITS", "MAX_DEGREE", "MAX_DEPTH", "MAX_EXPONENT", "MAX_LITERAL_DIGITS",
-           "MAX_TERMS", "MAX_TEXT", "Size", "adopt", "adopt_point", "adopt_polynomial", "adopt_residual", "bounded",
-           "defined", "expression", "kovrod_names", "measure", "parse_expression", "renaming", "singular_arguments"]
+__all__ = ["CONSTANTS", "FUNCTIONS", "MAX_BITS", "MAX_DEGREE", "MAX_DEPTH", "MAX_EXPONENT", "MAX_LITERAL_DIGITS",
+           "MAX_TERMS", "MAX_TEXT", "NOT_FINITE", "Size", "adopt", "adopt_point", "adopt_polynomial", "adopt_residual",
+           "bounded", "defined", "expression", "expressions", "kovrod_names", "measure", "parse_expression", "renaming",
+           "singular_arguments"]

@@ -33,7 +33,7 @@ from typing import Any, Literal
 import mpmath
 import sympy as sp
 
-from kovrod.adopt import expression
+from kovrod.adopt import expression, expressions
 from kovrod.poly import factor, fmpq, fraction, is_zero, reduced
 from kovrod.system import _canonical, numerator
 
@@ -262,7 +262,7 @@ def _measure(residuals: Sequence[sp.Expr], expect_zero: bool, dps: int, points: 
     fixed = dict(sample or {})
     worst = mpmath.mpf(0)
     worst_point: dict[sp.Symbol, Any] = {}
-    residuals = [expression(r) for r in residuals]
+    residuals = expressions(residuals)
     terms = [list(r.args) if isinstance(r, sp.Add) else [r] for r in residuals]
     with mpmath.workdps(dps + 10):
         # Every top-level term is evaluated: the residual is their sum and the sum of their

@@ -36,6 +36,9 @@ if TYPE_CHECKING:
     from kovrod.shape import RodShape
     from kovrod.system import System
 
+#: The most orbits :meth:`Rod.chaos` integrates in one call (the benchmarks' batch of 4096 trajectories).
+MAX_ORBITS = 4096
+
 
 def adopt(a: Exact | sp.Expr | None, b: Exact | sp.Expr | None) -> tuple[Param, Param]:
     """The one boundary where user values become kovrod parameters (exact positive rationals or ``a``, ``b``).
@@ -252,6 +255,8 @@ class Rod:
         """MEGNO and FLI of ``count`` orbits on one level of the integrals (:func:`kovrod.chaos.chaos_indicators`)."""
         from kovrod.chaos import Levels, chaos_indicators, level_states, spread_angles
 
+        if not isinstance(count, int) or isinstance(count, bool) or not 1 <= count <= MAX_ORBITS:
+            raise InputError(f"count (the number of orbits) must be an integer from 1 to {MAX_ORBITS}, got {count!r}")
         a_value, b_value = self._numbers()
         x0 = level_states(a_value, b_value, spread_angles(count), levels or Levels())
         return chaos_indicators(a_value, b_value, x0, **options)
@@ -423,4 +428,4 @@ class Orbit:
                 force = np.array([exact_mpf(v, "x0") for v in self.x0[3:]], dtype=object)
         return reconstruct(self.twist, arcs, dps=self.dps).hung(force, [0.0, 0.0, 1.0])
 
-__all__ = ["Integral", "Orbit", "Rod", "adopt", "exact_parameters"]
+__all__ = ["MAX_ORBITS", "Integral", "Orbit", "Rod", "adopt", "exact_parameters"]

@@ -58,3 +58,13 @@ def test_check_validates_status_and_counts():
         Check("k", ("s",), "c", "maybe", "symbolic", "")
     checks = [identity_check("e", ["d"], "c", [x - x]), identity_check("e", ["d"], "c", [x])]
     assert summary(checks) == {"proved": 1, "refuted": 1, "undecided": 0}
+
+
+def test_a_witness_of_one_string_is_refused_not_read_character_by_character():
+    """numeric_witness('nan', True) evaluated the symbols n, a, n and answered 'max |residual| 1.34'."""
+    from kovrod.checks import numeric_witness
+    from kovrod.params import InputError
+
+    with pytest.raises(InputError, match="expected a list of expressions"):
+        numeric_witness("nan", True)
+    assert numeric_witness(["k1 - k1"], True).agrees

@@ -235,3 +235,10 @@ def test_misused_doors_say_what_to_pass():
     with pytest.raises(InputError, match="1 to 8 over a line or the plane; got 9"):
         Rod("1/2", None).search(9)
     assert [f.name for f in rod.search("4")] == [f.name for f in rod.search(4)]
+
+
+@pytest.mark.parametrize("count", ["<text>", 0, 4097, True, 2.0])
+def test_chaos_takes_a_bounded_number_of_orbits(count):
+    """Rod.chaos("...") raised a TypeError from inside numpy; a million orbits would run for hours."""
+    with pytest.raises(InputError, match="count .* must be an integer from 1 to 4096"):
+        Rod("1/2", 1).chaos(count)
