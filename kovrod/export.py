@@ -261,7 +261,7 @@ def summary_line(checks: Iterable[Check]) -> str:
     if found:
         index = [name for name in OUTCOMES if OUTCOMES.index(name) < 4 or counts[name]].index("test finding")
         parts[index] += " (" + "; ".join(found) + ")"
-    return f"{len(outcomes)} checks: " + ", ".join(parts)
+    return f"{len(outcomes)} check{'s' * (len(outcomes) != 1)}: " + ", ".join(parts)
 
 
 def to_text(reports: Sequence[Report]) -> str:

@@ -185,10 +185,12 @@ def test_a_zero_twist_is_computed_and_a_zero_decay_refused(derived):
     assert status == 2 and out == "" and "nu (the sech's decay rate) must be positive" in err
 
 
-@pytest.mark.parametrize("nu", ["1/100", "1e-30"])
-def test_a_wave_wider_than_the_domain_is_undecided_with_the_reason(nu):
-    """sech(nu L) near 1 on the domain: periodic copies of the wave overlap; never a verdict (once 'unstable,
-    growth rate 0.0' from a purely imaginary eigenvalue)."""
+@pytest.mark.parametrize("nu, why", [("1/100", "not localized on the domain"), ("1e-30", "not localized on the domain"),
+                                     ("1000", "narrower than the grid resolves")])
+def test_a_wave_wider_than_the_domain_or_narrower_than_the_grid_is_undecided_with_the_reason(nu, why):
+    """sech(nu L) near 1 on the domain: periodic copies of the wave overlap; a pulse of width 1/1000 on a grid of
+    spacing 1/2: never a verdict (nu = 1e-30 once read 'unstable, growth rate 0.0' from a purely imaginary
+    eigenvalue; nu = 1000 printed numpy's overflow warnings and a verdict)."""
     result = stability(Wave.on_branch("1/2", "1/2", "normal", nu))
-    assert result.verdict == "undecided" and "not localized on the domain" in result.reason
+    assert result.verdict == "undecided" and why in result.reason
     assert result.evidence()["reason"] == result.reason
