@@ -21,6 +21,7 @@ from __future__ import annotations
 import argparse
 import gc
 import importlib
+import os
 import signal
 import sys
 from collections.abc import Sequence
@@ -174,6 +175,16 @@ def _integration_error(error: Exception) -> bool:
     return solution is not None and isinstance(error, solution.IntegrationError)
 
 
+def _writable(folder: Path) -> None:
+    """Create ``folder`` if needed and write and remove a temporary file in it (raises ``OSError`` if that fails)."""
+    import tempfile
+
+    folder.mkdir(parents=True, exist_ok=True)
+    handle, name = tempfile.mkstemp(dir=folder, prefix=".kovrod-probe.", suffix=".tmp")
+    os.close(handle)
+    os.unlink(name)
+
+
 def run(argv: Sequence[str]) -> int:
     """Run the command; return the exit status."""
     if (problem := shadowed_package()) is not None:
@@ -196,6 +207,16 @@ def run(argv: Sequence[str]) -> int:
     except InputError as error:  # refused before anything heavy is imported
         print(f"python -m kovrod.derive: error: {error}", file=sys.stderr)
         return BAD_INPUT
+    if args.out is not None:  # before any computation: a folder that cannot be written is said at once
+        if not args.out.strip():
+            print("python -m kovrod.derive: error: --out needs a folder name", file=sys.stderr)
+            return BAD_INPUT
+        try:
+            _writable(Path(args.out))
+        except OSError as error:
+            print(f"python -m kovrod.derive: error: cannot write into {args.out} (no file replaced): "
+                  f"{error.strerror or error}", file=sys.stderr)
+            return OS_ERROR
     _note_unused(args, list(dict.fromkeys(names)))
     try:
         reports = []
@@ -212,7 +233,7 @@ def run(argv: Sequence[str]) -> int:
     from kovrod.export import render
 
     output = render(reports, args.format)
-    if args.out:
+    if args.out is not None:
         try:
             written = _write(Path(args.out), output, reports, args.format)
         except OSError as error:

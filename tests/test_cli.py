@@ -285,3 +285,15 @@ def test_a_signal_during_a_long_target_is_one_line(signal_name, tmp_path):
     assert process.returncode == 130 and out == "" and "Traceback" not in err
     assert err.strip().splitlines() == ["python -m kovrod.derive: interrupted; no --out file was replaced in part"]
     assert list(tmp_path.iterdir()) == []
+
+
+def test_an_unwritable_or_empty_out_is_refused_before_any_target_runs(tmp_path):
+    """--out into a folder that cannot be made fails at once (exit 4; it once ran every default target first),
+    and an empty --out is bad input (it once wrote to standard output)."""
+    blocker = tmp_path / "file"
+    blocker.write_text("not a folder")
+    result = derive("audit", "--out", str(blocker / "sub"))
+    assert result.returncode == 4 and result.stdout == "" and result.stderr.count("\n") == 1
+    assert "cannot write into" in result.stderr and "== audit" not in result.stdout
+    empty = derive("static", "--a", "1/2", "--b", "1", "--out", "")
+    assert empty.returncode == 2 and empty.stdout == "" and "--out needs a folder name" in empty.stderr
