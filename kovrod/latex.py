@@ -92,7 +92,7 @@ def _derivative_name(name: str) -> str | None:
 
 def _symbol_tex(name: str) -> str:
     """``k1`` -> ``k_{1}``, ``phi`` -> ``\\varphi``, ``v_k1`` -> ``v_{k1}``, ``sine`` -> ``\\sin\\varphi``,
-    ``dk2`` -> ``k_{2}'``."""
+    ``dk2`` -> ``k_{2}'``, ``A_inf`` -> ``A_{\\infty}``."""
     if name in _STANDINS:
         return _STANDINS[name]
     if (derivative := _derivative_name(name)) is not None:
@@ -103,16 +103,20 @@ def _symbol_tex(name: str) -> str:
     base, digits, subscripts = match.groups()
     base = _GREEK.get(base, base if len(base) == 1 else rf"\mathrm{{{base}}}")
     parts = [digits] if digits else []
-    parts += [s for s in subscripts.split("_") if s]
+    parts += [_SUBSCRIPTS.get(s, s) for s in subscripts.split("_") if s]
     return base + (f"_{{{','.join(parts)}}}" if parts else "")
+
+
+# Subscripts written as words: A_inf is the far field's A_\infty.
+_SUBSCRIPTS = {"inf": r"\infty"}
 
 
 def tex(expr: Any, **settings: Any) -> str:
     """LaTeX of a sympy expression (see the module docstring for the conventions; ``settings`` go to sympy's printer)."""
     expr = expression(expr)
     names = {x: name for x in expr.free_symbols if (name := _derivative_name(x.name)) is not None}
-    names.update({x: _symbol_tex(x.name) for x in expr.free_symbols
-                  if x not in names and (x.name in _GREEK or x.name in _STANDINS)})
+    names.update({x: _symbol_tex(x.name) for x in expr.free_symbols if x not in names and (
+        x.name in _GREEK or x.name in _STANDINS or set(x.name.split("_")[1:]) & set(_SUBSCRIPTS))})
     # A primed name (xi_k3'): the prime after the subscript, not inside it.
     names.update({x: _symbol_tex(x.name.rstrip("'")) + "'" * (len(x.name) - len(x.name.rstrip("'")))
                   for x in expr.free_symbols if x not in names and x.name.endswith("'")})

@@ -409,3 +409,9 @@ def test_a_long_component_of_a_vector_is_broken_between_its_terms():
     lines = _lines([sp.Eq(sp.expand((a + b + n + 1) ** 4), 0), sp.Eq(a * n - 1, 0)])
     assert len(lines) > 2 and all(len(line) <= LINE_LIMIT + 20 for line in lines)
     assert lines[0].startswith(r"\bigl(") and lines[-1] == r"a n - 1 = 0\bigr)" and lines[-2].endswith("= 0,")
+
+
+def test_a_subscript_inf_is_infinity():
+    """The far field's A_inf and P_inf (the stability target) are A_\\infty, P_\\infty, not an italic 'inf'."""
+    assert tex(sp.Symbol("P_inf") * sp.Symbol("Q")) == r"P_{\infty} Q"
+    assert r"A_{\infty}" in prose("det(Q - A_inf(lambda)) = 0")
