@@ -469,10 +469,10 @@ def _rounded(x: float) -> float:
     return float(f"{x:.6g}") if abs(x) > 1e-9 else 0.0
 
 
-#: The largest sech(nu L) on the smaller domain for which the truncation is trusted; the largest nu h (the
+#: The largest sech(nu L) on the base domain for which the truncation is trusted; the largest nu h (the
 #: pulse's decay rate times the grid's spacing) for which the grid is trusted to resolve it; the smallest real
 #: part of an eigenvalue that counts as growing (the candidates' threshold).
-LOCALIZED, RESOLVED, GROWING = 1e-2, 1.0, 1e-3
+LOCALIZED, RESOLVED, GROWING = 5e-2, 1.0, 1e-3
 
 
 def stability(wave: Wave, points: int = 64, half_length: float = 16.0, *, tolerance: float = 1e-2) -> Stability:
@@ -483,21 +483,21 @@ def stability(wave: Wave, points: int = 64, half_length: float = 16.0, *, tolera
     ``|lambda| < 0.02`` of translation and of the family's parameters, ``|lambda| <= 3``).  A candidate
     counts as an eigenvalue when inverse iteration from it at ``(3N/2, L)`` and ``(3N/2, 3L/2)`` lands
     within ``tolerance`` (relative) of it; otherwise it is a truncation artefact and is filtered.
-    Verdict: ``undecided`` without computing when the wave is not localized on the smaller domain
-    (``sech(nu 3L/4) >`` :data:`LOCALIZED`) or narrower than the grids resolve (``nu 2L/N >`` :data:`RESOLVED`); ``unstable`` with a persistent candidate whose real part stays above
-    :data:`GROWING` (or an essential spectrum off the imaginary axis),
-    ``no unstable eigenvalue found`` without candidates on both grids, ``undecided`` when the
+    Verdict: ``undecided`` without computing when the wave is not localized on the domain
+    (``sech(nu L) >`` :data:`LOCALIZED`) or narrower than the grids resolve (``nu 2L/N >`` :data:`RESOLVED`);
+    ``unstable`` with a persistent candidate whose real part stays above :data:`GROWING` (or an essential
+    spectrum off the imaginary axis), ``no unstable eigenvalue found`` without candidates on both grids, ``undecided`` when the
     candidates do not persist on one grid but do appear on the other.
     """
     import numpy as np
 
     start = time.perf_counter()
-    tail = float(mpmath.sech(wave.nu * sp.Rational(3, 4) * sp.nsimplify(half_length)))
+    tail = float(mpmath.sech(wave.nu * sp.nsimplify(half_length)))
     spacing = 2 * half_length / points  # of both grids the coarse and the base one
     reason = ""
     if tail > LOCALIZED:  # the wave does not decay on the smaller domain: its periodic copies overlap
         reason = (f"the wave is not localized on the domain: sech(nu L) = {tail:.2g} > {LOCALIZED} at nu = "
-                  f"{wave.nu}, L = {0.75 * half_length:g}; pass a larger nu or a longer half_length")
+                  f"{wave.nu}, L = {half_length:g}; pass a larger nu or a longer half_length")
     elif float(wave.nu) * spacing > RESOLVED:  # a pulse of width 1/nu narrower than the grid's spacing
         reason = (f"the wave is narrower than the grid resolves: nu h = {float(wave.nu) * spacing:.3g} > {RESOLVED} "
                   f"(nu = {wave.nu}, spacing h = {spacing:g}); pass a smaller nu or more points")
