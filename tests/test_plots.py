@@ -205,3 +205,26 @@ def test_the_stability_chart_draws_both_branches_on_one_colour_scale():
     texts = [t.get_text() for ax in figure.axes for t in (ax.xaxis.label, ax.yaxis.label)]
     assert [t for t in texts if t and re.search(ASCII, t)] == [] and "$a$" in texts
     plt.close(figure)
+
+
+def test_the_labels_of_a_flattened_rod_box_sit_by_their_axes():
+    """Fig. 5's boxes are ~8 times longer along x than along y and z: the y and z labels and tick labels end within
+    4% of the figure's width of their own axis line (mplot3d alone put them ~13% away, out past the box)."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    from kovrod.plots.rods import figure5
+
+    figure = figure5()
+    canvas = FigureCanvasAgg(figure)
+    canvas.draw()
+    renderer = canvas.get_renderer()
+    width = figure.bbox.width
+    for axes in figure.axes:
+        for axis in (axes.yaxis, axes.zaxis):
+            line = axis.line.get_window_extent(renderer)
+            texts = [axis.label, *(tick.label1 for tick in axis.get_major_ticks() if tick.label1.get_text())]
+            assert len(texts) >= 2
+            for text in texts:
+                box = text.get_window_extent(renderer)
+                gap = max(box.x0 - line.x1, line.x0 - box.x1, 0.0)
+                assert gap < 0.04 * width, (axis.label.get_text(), text.get_text(), gap / width)

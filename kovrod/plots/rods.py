@@ -98,9 +98,15 @@ def draw(axes, rod: RodShape, style: str = "tube", width: float | None = None, d
     axes.set_ylim(centre[1] - half[1], centre[1] + half[1])
     axes.set_zlim(centre[2] - half[2], centre[2] + half[2])
     axes.set_box_aspect(tuple(half), zoom=zoom)
-    for axis, name, length, middle in zip((axes.xaxis, axes.yaxis, axes.zaxis), "xyz", half, centre):
+    for index, (axis, name, length, middle) in enumerate(zip((axes.xaxis, axes.yaxis, axes.zaxis), "xyz", half, centre)):
         axis.set_label_text(f"${name}$")
-        axis.labelpad = 6  # clear of the tick labels
+        # mplot3d moves an axis' label and tick labels off the box along the OTHER axes, by (pad + its default
+        # offset: 21 points for the label, 8 for a tick) times those axes' ranges: by a long axis' range, the labels of
+        # a short one float far from a flattened box.  Scale both pads by (own range / longest other range), within
+        # [1/3, 1] (below a third, the tick labels would touch the axis line and the label).
+        shrink = min(1.0, max(1 / 3, length / max(np.delete(half, index))))
+        axis.labelpad = (6 + _LABEL_OFFSET) * shrink - _LABEL_OFFSET  # 6 points clear of the tick labels on a cube
+        axes.tick_params(axis=name, pad=(_TICK_PAD + _TICK_OFFSET) * shrink - _TICK_OFFSET)
         # About six ticks on the box's longest side, in proportion on the others; a short axis one tick.
         middle = float(np.round(middle, int(np.ceil(-np.log10(length)))))  # within the axis' range
         axis.set_major_locator(FixedLocator([middle]) if 3 * length < half.max()
@@ -148,6 +154,11 @@ def figure5(rods: Sequence[Localized] | None = None, *, lam="1/4", torsion=1, ep
                        f"{len(localized.rod.s)} samples, strip width along $\\mathbf{{d}}_{director}$")
         axes.view_init(elev=30, azim=-70)
     return figure
+
+
+#: mplot3d's own offsets (points) of an axis label and of tick labels beyond their pads (axis3d, matplotlib >= 3.9),
+#: and the style's tick pad.
+_LABEL_OFFSET, _TICK_OFFSET, _TICK_PAD = 21.0, 8.0, 3.5
 
 
 def _colormap():
