@@ -433,8 +433,8 @@ class Stability:
 
     wave: Wave
     verdict: str
-    growth_rate: float
-    essential_growth: float
+    growth_rate: float | None
+    essential_growth: float | None
     leading: Mode | None
     table: tuple[tuple[int, float, complex], ...]
     filtered: tuple[tuple[complex, complex], ...]
@@ -447,7 +447,7 @@ class Stability:
         out: dict[str, Any] = {
             "method": "Fourier collocation on [-L, L) (periodic), scipy.linalg.eigvals (QZ) of (D - A0) y = lambda A1 y; "
                       "candidates refined by shifted inverse iteration at finer N and longer L",
-            "essential_spectrum_max_real": _rounded(self.essential_growth),
+            "essential_spectrum_max_real": None if self.essential_growth is None else _rounded(self.essential_growth),
             "discretisations": [{"N": s.points, "L": s.half_length,
                                  "rightmost_real": _rounded(max(s.eigenvalues.real, default=0.0))} for s in self.spectra],
             "convergence": [{"N": n, "L": length, "eigenvalue": [_rounded(x.real), _rounded(x.imag)]}
@@ -473,6 +473,9 @@ def _rounded(x: float) -> float:
 #: pulse's decay rate times the grid's spacing) for which the grid is trusted to resolve it; the smallest real
 #: part of an eigenvalue that counts as growing (the candidates' threshold).
 LOCALIZED, RESOLVED, GROWING = 5e-2, 1.0, 1e-3
+#: The largest a, b, |tau|, |T| (and inverse) whose spectrum is computed in double precision (a = 1e20 gave an
+#: essential spectrum of rounding noise, tau = 1e58 NaNs).
+SCALE = 1e6
 
 
 def stability(wave: Wave, points: int = 64, half_length: float = 16.0, *, tolerance: float = 1e-2) -> Stability:
@@ -501,8 +504,12 @@ def stability(wave: Wave, points: int = 64, half_length: float = 16.0, *, tolera
     elif float(wave.nu) * spacing > RESOLVED:  # a pulse of width 1/nu narrower than the grid's spacing
         reason = (f"the wave is narrower than the grid resolves: nu h = {float(wave.nu) * spacing:.3g} > {RESOLVED} "
                   f"(nu = {wave.nu}, spacing h = {spacing:g}); pass a smaller nu or more points")
+    elif (scale := max(abs(float(x)) ** sign for x in (wave.a, wave.b, *wave.far_field()) if x != 0
+                       for sign in (1, -1))) > SCALE:
+        reason = (f"the wave's numbers span more than double precision resolves here: a, b, tau or T reaches "
+                  f"{scale:.3g} (or its inverse), beyond {SCALE:g}")
     if reason:
-        return Stability(wave, "undecided", 0.0, 0.0, None, (), (), (), time.perf_counter() - start, reason)
+        return Stability(wave, "undecided", None, None, None, (), (), (), time.perf_counter() - start, reason)
     essential = essential_spectrum(wave, np.linspace(-8, 8, 321))
     essential_growth = float(np.nanmax(essential.real))
     coarse = spectrum(wave, 3 * points // 4, 0.75 * half_length)
@@ -520,7 +527,7 @@ def stability(wave: Wave, points: int = 64, half_length: float = 16.0, *, tolera
             table += [(m.points, m.half_length, m.eigenvalue) for m in modes]
             break
         filtered.append((candidate, modes[-1].eigenvalue))
-    if essential_growth > 1e-6:
+    if essential_growth > GROWING:
         verdict, growth = "unstable", essential_growth
     elif leading is not None:
         verdict, growth = "unstable", leading.eigenvalue.real
@@ -636,19 +643,25 @@ def report(query: Query) -> Report:
     far = Step(
         "Essential spectrum: the straight rod k = (0, 0, tau), g = (0, 0, T) at both ends",
         f"tau = {tau_inf}, T = {tension}; exp(Q chi + lambda t) solves the far field iff det(Q - A_inf(lambda)) = 0; "
-        f"on Q = i q the largest Re lambda found (q in [-8, 8]) is {_rounded(result.essential_growth)}.",
+        + (f"on Q = i q the largest Re lambda found (q in [-8, 8]) is {_rounded(result.essential_growth)}."
+         if result.essential_growth is not None else "not computed (see the point spectrum)."),
         equations=_dispersion_equations(P),
     )
     evidence = result.evidence()
     rows = "\n".join(f"  N = {row['N']:4d}, L = {row['L']:5.1f}: lambda = {row['eigenvalue'][0]} + {row['eigenvalue'][1]} i"
                      for row in evidence["convergence"])
     where = evidence.get("eigenfunction")
-    text = (f"{evidence['method']}.\nverdict: {result.verdict}; growth rate {result.growth_rate}"
+    rate = "not computed" if result.growth_rate is None else result.growth_rate
+    text = (f"{evidence['method']}.\nverdict: {result.verdict}; growth rate {rate}"
             + (f"\nconvergence of the leading eigenvalue:\n{rows}" if rows else "")
             + (f"\neigenfunction: largest in {where['largest_component']} at chi = {where['at_chi']}" if where else "")
             + (f"\nfiltered as truncation artefacts: {len(evidence['filtered'])}" if evidence["filtered"] else "")
             + (f"\n{result.reason}" if result.reason else ""))
-    point = Step("Point spectrum: Fourier collocation, checked in N and L", text)
+    # An undecided verdict is an undecided check (the summary counts it and the command exits 1).
+    undecided = [Check("spectrum", ("stability",), "the discretised spectrum decides the wave's stability",
+                       "undecided", "numeric", result.reason or "the candidates do not persist in N and L")
+                 ] if result.verdict == "undecided" else []
+    point = Step("Point spectrum: Fourier collocation, checked in N and L", text, checks=undecided)
     data = {
         "wave": {k: v for k, v in wave.parameters.items()},
         "far_field": {"tau": tau_inf, "T": tension},
@@ -664,6 +677,6 @@ def report(query: Query) -> Report:
 
 __all__ = [
     "BRANCH_NAMES", "DY", "Evolution", "FIELDS", "GROWING", "LAMBDA", "LOCALIZED", "Mode", "NAMES", "Q", "RESOLVED",
-    "Spectrum", "Stability", "VERDICTS", "Wave", "Y", "branch_b", "dispersion", "dispersion_curves", "essential_spectrum", "evolve", "linear_system", "refine",
+    "SCALE", "Spectrum", "Stability", "VERDICTS", "Wave", "Y", "branch_b", "dispersion", "dispersion_curves", "essential_spectrum", "evolve", "linear_system", "refine",
     "report", "spectrum", "stability", "translation_check", "translation_residuals",
 ]

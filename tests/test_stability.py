@@ -194,3 +194,15 @@ def test_a_wave_wider_than_the_domain_or_narrower_than_the_grid_is_undecided_wit
     result = stability(Wave.on_branch("1/2", "1/2", "normal", nu))
     assert result.verdict == "undecided" and why in result.reason
     assert result.evidence()["reason"] == result.reason
+
+
+@pytest.mark.parametrize("a_value, tau_value", [("100000000000000000000", "1/3"), ("1/2", "1" + "0" * 58)])
+def test_numbers_beyond_double_precision_are_undecided_not_computed(a_value, tau_value, derived):
+    """a = 1e20 once read 'unstable' from an essential spectrum of rounding noise (Re lambda ~ 2e-6); tau = 1e58
+    ended in numpy's LinAlgError. Both are undecided, growth_rate null, an undecided check, exit 1."""
+    status, out, err = derived("stability", "--a", a_value, "--c", "1/2", "--tau", tau_value, "--format", "json")
+    assert status == 1, err
+    document = json.loads(out)["stability"]
+    assert document["verdict"] == "undecided" and document["growth_rate"] is None
+    assert "double precision" in document["evidence"]["reason"]
+    assert [c["status"] for c in document["checks"]].count("undecided") == 1

@@ -34,7 +34,8 @@ def growth_grid(a_values: Sequence[Exact], c_values: Sequence[Exact], branch: st
                 wave = Wave.on_branch(a_value, c_value, branch, nu, tau)
             except InputError:
                 continue
-            rates[i, j] = stability(wave, points, half_length).growth_rate
+            rate = stability(wave, points, half_length).growth_rate
+            rates[i, j] = np.nan if rate is None else rate
     return rates
 
 
