@@ -246,6 +246,8 @@ def parse_expression(text: str, names: Mapping[str, sp.Expr], where: str = "") -
         raise InputError(_unknown_message(sorted(set(unknown)), names, where))
     if value.has(*_NOT_FINITE):
         raise _syntax_error(text, "its value is not a finite number (a division by zero, log(0), tan(pi/2) ...)")
+    if value.has(sp.I):
+        raise _syntax_error(text, "its value is not real (a square root or log of a negative number)")
     return value
 
 

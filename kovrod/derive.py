@@ -197,16 +197,16 @@ def run(argv: Sequence[str]) -> int:
         print(f"python -m kovrod.derive: error: unknown target {unknown[0]!r}; expected one of: "
               + ", ".join(TARGETS), file=sys.stderr)
         return BAD_INPUT
-    if args.cite:
-        from kovrod.references import bibtex
-
-        sys.stdout.write(bibtex(dict.fromkeys(names)))
-        return DONE
     try:
         query = _query(args)
     except InputError as error:  # refused before anything heavy is imported
         print(f"python -m kovrod.derive: error: {error}", file=sys.stderr)
         return BAD_INPUT
+    if args.cite:  # after the options are checked, as for a run
+        from kovrod.references import bibtex
+
+        sys.stdout.write(bibtex(dict.fromkeys(names)))
+        return DONE
     if args.out is not None:  # before any computation: a folder that cannot be written is said at once
         if not args.out.strip():
             print("python -m kovrod.derive: error: --out needs a folder name", file=sys.stderr)

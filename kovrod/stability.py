@@ -147,7 +147,7 @@ def translation_check(a_value: Param = a, b_value: Param = b, c_value: Param = c
     >>> translation_check("1/2", "9/8", "1/2").status
     'proved'
     """
-    return identity_check("solution", ["stability", "(2.8)"], "the wave's chi-derivative (k0', g0', -c k0', 0) solves "
+    return identity_check("solution", ["stability", "(2.8)"], "the wave's derivative in chi, (k0', g0', -c k0', 0), solves "
                           "y' = A(chi, 0) y (the translation mode)", translation_residuals(a_value, b_value, c_value))
 
 
@@ -457,7 +457,7 @@ class Stability:
         }
         if self.leading is not None:
             component, where = self.leading.peak()
-            out["eigenfunction"] = {"largest_component": component, "at_chi": round(where, 3)}
+            out["eigenfunction"] = {"largest_component": component, "at_chi": round(where, 3) + 0.0}  # + 0.0: never -0.0
         if self.reason:
             out["reason"] = self.reason
         return out

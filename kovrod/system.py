@@ -46,7 +46,11 @@ def canonical(expr: sp.Expr | str) -> sp.Expr:
     if not isinstance(expr, sp.Expr):
         raise InputError(f"a {type(expr).__name__} is not an expression: pass a sympy expression or a string such "
                          "as 'k1**2 + k2'")
-    return _canonical(bounded(expr))
+    expr = bounded(expr)
+    if expr.has(sp.Float):
+        raise InputError(f"canonical forms are exact: {expr} holds a float; pass exact numbers ('1/2', "
+                         "sympy.Rational(1, 2))")
+    return _canonical(expr)
 
 
 def _canonical(expr: sp.Expr) -> sp.Expr:

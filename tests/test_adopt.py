@@ -239,3 +239,20 @@ def test_the_names_of_what_is_not_a_finite_real_number_are_refused(text):
     with pytest.raises(InputError, match="is not a finite real number"):
         canonical(text)
     assert canonical("pi*k1").has(sp.pi) and canonical("E - E") == 0
+
+
+@pytest.mark.parametrize("text", ["sqrt(-1)", "log(-1)", "sqrt(k1**2 - k1**2 - 1)"])
+def test_a_value_that_is_not_real_is_refused(text):
+    """sqrt(-1) was read as I (while 'I' itself was refused), so an imaginary constant was 'proved' conserved."""
+    from kovrod.system import canonical
+
+    with pytest.raises(InputError, match="not real"):
+        canonical(text)
+
+
+def test_canonical_refuses_floats_as_the_checks_do():
+    from kovrod.system import canonical
+
+    with pytest.raises(InputError, match="canonical forms are exact"):
+        canonical(sp.Float(0.5) * sp.Symbol("k1"))
+    assert canonical(sp.Rational(1, 2) * sp.Symbol("k1")) == sp.Symbol("k1") / 2

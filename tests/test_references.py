@@ -90,3 +90,9 @@ def test_help_describes_every_target_in_one_line():
         line = next(line for line in listing.splitlines() if line.split()[:1] == [name])
         assert description in line
     assert "--cite" in text and "--budget" in text and "--version" in text
+
+
+def test_cite_checks_the_options_as_a_run_does():
+    """--cite once printed the BibTeX for any --a; the values of the options are still checked."""
+    result = derive("static", "--cite", "--a", "not a number")
+    assert result.returncode == 2 and result.stdout == "" and "--a" in result.stderr
