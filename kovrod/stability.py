@@ -476,6 +476,8 @@ LOCALIZED, RESOLVED, GROWING = 5e-2, 1.0, 1e-3
 #: The largest a, b, |tau|, |T| (and inverse) whose spectrum is computed in double precision (a = 1e20 gave an
 #: essential spectrum of rounding noise, tau = 1e58 NaNs).
 SCALE = 1e6
+#: Bounds on the collocation (the dense QZ is of order 12 N; refinement runs at 3N/2 points).
+MIN_POINTS, MAX_POINTS, MAX_HALF_LENGTH = 16, 512, 400.0
 
 
 def stability(wave: Wave, points: int = 64, half_length: float = 16.0, *, tolerance: float = 1e-2) -> Stability:
@@ -494,6 +496,15 @@ def stability(wave: Wave, points: int = 64, half_length: float = 16.0, *, tolera
     """
     import numpy as np
 
+    if not isinstance(wave, Wave):
+        raise InputError(f"stability takes a Wave (Wave.on_branch(a, c, branch)), got {type(wave).__name__}")
+    if isinstance(points, bool) or not isinstance(points, int) or not MIN_POINTS <= points <= MAX_POINTS:
+        raise InputError(f"points must be an integer from {MIN_POINTS} to {MAX_POINTS} (the dense QZ is of "
+                         f"order 12 N), got {points!r}")
+    if not isinstance(half_length, (int, float)) or not 0 < half_length <= MAX_HALF_LENGTH:
+        raise InputError(f"half_length must be a number in (0, {MAX_HALF_LENGTH}], got {half_length!r}")
+    if not isinstance(tolerance, (int, float)) or not 0 < tolerance < 1:
+        raise InputError(f"tolerance must be a number in (0, 1), got {tolerance!r}")
     start = time.perf_counter()
     tail = float(mpmath.sech(wave.nu * sp.nsimplify(half_length)))
     spacing = 2 * half_length / points  # of both grids the coarse and the base one
@@ -677,6 +688,6 @@ def report(query: Query) -> Report:
 
 __all__ = [
     "BRANCH_NAMES", "DY", "Evolution", "FIELDS", "GROWING", "LAMBDA", "LOCALIZED", "Mode", "NAMES", "Q", "RESOLVED",
-    "SCALE", "Spectrum", "Stability", "VERDICTS", "Wave", "Y", "branch_b", "dispersion", "dispersion_curves", "essential_spectrum", "evolve", "linear_system", "refine",
+    "MAX_HALF_LENGTH", "MAX_POINTS", "MIN_POINTS", "SCALE", "Spectrum", "Stability", "VERDICTS", "Wave", "Y", "branch_b", "dispersion", "dispersion_curves", "essential_spectrum", "evolve", "linear_system", "refine",
     "report", "spectrum", "stability", "translation_check", "translation_residuals",
 ]

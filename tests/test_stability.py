@@ -206,3 +206,15 @@ def test_numbers_beyond_double_precision_are_undecided_not_computed(a_value, tau
     assert document["verdict"] == "undecided" and document["growth_rate"] is None
     assert "double precision" in document["evidence"]["reason"]
     assert [c["status"] for c in document["checks"]].count("undecided") == 1
+
+
+@pytest.mark.parametrize("options, message", [({"points": 10**6}, "points must be"), ({"points": 8}, "points must be"),
+                                              ({"half_length": float("nan")}, "half_length must be"),
+                                              ({"half_length": -1}, "half_length must be"),
+                                              ({"tolerance": -1}, "tolerance must be")])
+def test_the_discretisation_is_bounded(options, message):
+    """points = 10**6 tried to allocate 4 TiB; a negative or NaN half_length and a negative tolerance ran."""
+    with pytest.raises(InputError, match=message):
+        stability(Wave.on_branch("1/2", "1/2", "normal"), **options)
+    with pytest.raises(InputError, match="stability takes a Wave"):
+        stability("x")
