@@ -95,7 +95,7 @@ from kovrod.numeric import IntegrationError
 from kovrod.numeric.backends import ENGINES
 from kovrod.cli import (BAD_INPUT, DONE, NUMERICAL_FAILURE, UNDECIDED, Parser, number, numerical_failure, one_line,
                         shadowed_package, write_atomic)
-from kovrod.params import Exact, InputError, exact
+from kovrod.params import Exact, InputError, count, exact
 
 FORMAT = "kovrod.chaosmap/1"
 CHUNK_FORMAT = "kovrod.chaosmap-chunk/1"
@@ -117,12 +117,6 @@ def _range(values: Sequence[Exact], name: str, upper: sp.Rational | None = None)
         raise InputError(f"the {name} range must lie in the fundamental domain 0 < {name} <= {upper}, got {high}; "
                          "fold with (a, b) -> (1/a, b/a)")
     return low, high
-
-
-def _count(value: Any, name: str, least: int) -> int:
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < least:
-        raise InputError(f"{name} must be an integer of at least {least}, got {value!r}")
-    return int(value)
 
 
 @dataclass(frozen=True)
@@ -160,16 +154,16 @@ class MapSpec:
             resolution = (resolution, resolution)
         if not isinstance(resolution, tuple) or len(resolution) != 2:
             raise InputError(f"the resolution must be an integer or a pair of integers, got {self.resolution!r}")
-        object.__setattr__(self, "resolution", tuple(_count(n, "the resolution", 1) for n in resolution))
+        object.__setattr__(self, "resolution", tuple(count(n, "the resolution", 1) for n in resolution))
         for name, (low, high), n in zip("ab", (self.a_range, self.b_range), self.resolution):
             if low == high and n > 1:
                 raise InputError(f"the {name} range is the single value {low}: its resolution must be 1, got {n}")
-        object.__setattr__(self, "ics", _count(self.ics, "the number of initial conditions", 1))
+        object.__setattr__(self, "ics", count(self.ics, "the number of initial conditions", 1))
         if self.points * self.ics > MAX_ORBITS:
             raise InputError(f"a map of {self.resolution[0]} x {self.resolution[1]} rods x {self.ics} orbits has "
                              f"{self.points * self.ics} orbits, more than {MAX_ORBITS}; lower the resolution or ics")
-        object.__setattr__(self, "samples", _count(self.samples, "the number of samples", 3))
-        object.__setattr__(self, "chunk_size", _count(self.chunk_size, "the chunk size", 1))
+        object.__setattr__(self, "samples", count(self.samples, "the number of samples", 3))
+        object.__setattr__(self, "chunk_size", count(self.chunk_size, "the chunk size", 1))
         orbits = min(self.chunk_size, self.points) * self.ics
         lanes = -(-orbits // LANES) * LANES
         if lanes * self.samples * BYTES_PER_SAMPLE > CHUNK_MEMORY:
@@ -546,7 +540,7 @@ def chaos_map(
     if scheduler is not None and backend != "dask":
         raise InputError("a scheduler address needs the dask backend")
     cores = os.cpu_count() or 1
-    workers = _count(cores if workers is None else workers, "the number of workers", 1)
+    workers = count(cores if workers is None else workers, "the number of workers", 1)
     if workers > cores:
         raise InputError(f"at most {cores} workers on this machine (os.cpu_count(), one process per core), got "
                          f"{workers}; the workers of a Dask cluster are set on the cluster")
@@ -560,7 +554,7 @@ def chaos_map(
     done = store.done
     todo = [i for i in range(spec.chunk_count()) if i not in done]
     if max_chunks is not None:
-        todo = todo[:_count(max_chunks, "max_chunks", 0)]
+        todo = todo[:count(max_chunks, "max_chunks", 0)]
     bar = _progress(spec.chunk_count(), len(done)) if progress else None
     results = _local(spec, todo, workers) if backend == "local" else _dask(spec, todo, workers, scheduler)
     try:

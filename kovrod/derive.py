@@ -142,8 +142,8 @@ def _query(args: argparse.Namespace) -> "Query":
 def _note_unused(args: argparse.Namespace, names: list[str]) -> None:
     """One line on standard error naming the given options that none of ``names`` uses."""
     used = {option for name in names for option in OPTIONS.get(name, ())}
-    unused = [f"--{option}" for option in ("a", "b", "c", "weight", "budget", "branch", "nu", "tau")
-              if getattr(args, option) is not None and option not in used]
+    every = dict.fromkeys(option for options in OPTIONS.values() for option in options)
+    unused = [f"--{option}" for option in every if getattr(args, option) is not None and option not in used]
     if unused:
         users = [n for n in TARGETS if set(OPTIONS.get(n, ())) & {u[2:] for u in unused}]
         verb = "is" if len(unused) == 1 else "are"

@@ -324,6 +324,25 @@ def derived_once(function: Callable[..., Any], prepare: Callable[[MutableMapping
     return wrapper
 
 
+def count(value: object, name: str, least: int, most: int | None = None) -> int:
+    """A whole number (an int or a numpy integer, not a bool) from ``least`` to ``most``.
+
+    >>> count(3, "points", 1)
+    3
+    >>> count(True, "count", 1, 10)
+    Traceback (most recent call last):
+    ...
+    kovrod.params.InputError: count must be an integer from 1 to 10, got True
+    """
+    import numpy as np
+
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < least or (
+            most is not None and value > most):
+        bounds = f"of at least {least}" if most is None else f"from {least} to {most}"
+        raise InputError(f"{name} must be an integer {bounds}, got {value!r}")
+    return int(value)
+
+
 def weight(value: object, at_point: bool, name: str = "the weight") -> int:
     """The weight of the polynomial search: an integer from 1 to :data:`MAX_WEIGHT_AT_A_POINT` at an exact
     point, to :data:`MAX_WEIGHT` over a line or the plane (the linear algebra grows fast with it); an int or
@@ -373,6 +392,6 @@ def seconds(value: object, name: str = "the budget") -> float:
     return number
 
 
-__all__ = ["MAX_DIGITS", "MAX_WEIGHT", "MAX_WEIGHT_AT_A_POINT", "InputError", "derived_once", "echo", "exact",
+__all__ = ["MAX_DIGITS", "MAX_WEIGHT", "MAX_WEIGHT_AT_A_POINT", "InputError", "count", "derived_once", "echo", "exact",
            "fold", "parameter", "parse_number", "positive", "printable", "reads_numbers", "seconds", "stiffness",
            "weight"]

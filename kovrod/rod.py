@@ -24,6 +24,7 @@ from typing import TYPE_CHECKING, Any
 import sympy as sp
 
 from kovrod.params import Exact, InputError, Param, derived_once, fold, stiffness
+from kovrod.params import count as whole_number
 from kovrod.symbols import a as A_SYMBOL
 from kovrod.symbols import b as B_SYMBOL
 
@@ -255,8 +256,7 @@ class Rod:
         """MEGNO and FLI of ``count`` orbits on one level of the integrals (:func:`kovrod.chaos.chaos_indicators`)."""
         from kovrod.chaos import Levels, chaos_indicators, level_states, spread_angles
 
-        if not isinstance(count, int) or isinstance(count, bool) or not 1 <= count <= MAX_ORBITS:
-            raise InputError(f"count (the number of orbits) must be an integer from 1 to {MAX_ORBITS}, got {count!r}")
+        whole_number(count, "count (the number of orbits)", 1, MAX_ORBITS)
         a_value, b_value = self._numbers()
         x0 = level_states(a_value, b_value, spread_angles(count), levels or Levels())
         return chaos_indicators(a_value, b_value, x0, **options)

@@ -23,7 +23,7 @@ is a rational function of the wave's ``(k0, g0)`` (its denominators are the effe
   ``(D - A0) y = lambda A1 y`` solved by ``scipy.linalg.eig``; an eigenvalue counts only if it
   persists when ``N`` and ``L`` are raised (:func:`stability`).
 * **Witness** (:func:`evolve`): the linearised PDE integrated in time by the method of lines (finite
-  differences in ``chi``, Crank-Nicolson in ``t``) from a localized bump: its measured growth rate
+  differences in ``chi``, implicit Euler in ``t``) from a localized bump: its measured growth rate
   against the leading eigenvalue.
 
 "Stable" here is spectral and linear, on the infinite line: no eigenvalue with positive real part
@@ -46,8 +46,8 @@ import mpmath
 import sympy as sp
 
 from kovrod.checks import Check, identity_check
-from kovrod.dynamics import K_T, RATES, V, W, dynamic_equations, linear_solution
-from kovrod.params import Exact, InputError, Param, derived_once, exact, speed, stiffness
+from kovrod.dynamics import RATES, V, W, dynamic_equations, linear_solution
+from kovrod.params import Exact, InputError, Param, count, derived_once, exact, speed, stiffness
 from kovrod.poly import expanded
 from kovrod.symbols import DG, DK, G, K, a, b, c
 from kovrod.system import _canonical, gradient
@@ -131,11 +131,13 @@ def translation_residuals(a_value: Param = a, b_value: Param = b, c_value: Param
     Both sides are rational in the wave's ``(k0, g0)``; the derivative of ``y0'`` along the wave is its
     gradient times the travelling field.  Zero for every travelling wave: translation is a neutral mode.
     """
-    from kovrod.waves import travelling_system
+    from kovrod.waves import ansatz, travelling_system
 
     wave = travelling_system(a_value, b_value, c_value)
     rates = dict(zip(K + G, wave.rhs))
-    mode = [rates[x] for x in K + G] + [-c_value * rates[x] for x in K] + [sp.Integer(0)] * 3
+    # The s-derivatives of (w, v) are the ansatz's own (its s-rates of the spin and velocity fields).
+    drift, field = dict(zip(DK + DG, wave.rhs)), ansatz(c_value)
+    mode = [rates[x] for x in K + G] + [sp.sympify(field[RATES["s"][x]]).xreplace(drift) for x in W + V]
     along = [sp.Add(*(g * rates[x] for x, g in zip(K + G, gradient(expanded(m), K + G)))) for m in mode]
     A0 = linear_system(a_value, b_value, c_value).xreplace({LAMBDA: 0})
     return [_canonical(x - y) for x, y in zip(along, A0 * sp.Matrix(mode))]
@@ -498,9 +500,9 @@ def stability(wave: Wave, points: int = 64, half_length: float = 16.0, *, tolera
 
     if not isinstance(wave, Wave):
         raise InputError(f"stability takes a Wave (Wave.on_branch(a, c, branch)), got {type(wave).__name__}")
-    if isinstance(points, bool) or not isinstance(points, int) or not MIN_POINTS <= points <= MAX_POINTS:
-        raise InputError(f"points must be an integer from {MIN_POINTS} to {MAX_POINTS} (the dense QZ is of "
-                         f"order 12 N), got {points!r}")
+    count(points, "points", MIN_POINTS, MAX_POINTS)
+    if points % 8:  # the coarse grid (3N/4) and the refinement (3N/2) are even too
+        raise InputError(f"points must be a multiple of 8, got {points}")
     if not isinstance(half_length, (int, float)) or not 0 < half_length <= MAX_HALF_LENGTH:
         raise InputError(f"half_length must be a number in (0, {MAX_HALF_LENGTH}], got {half_length!r}")
     if not isinstance(tolerance, (int, float)) or not 0 < tolerance < 1:
@@ -528,7 +530,7 @@ def stability(wave: Wave, points: int = 64, half_length: float = 16.0, *, tolera
     table: list[tuple[int, float, complex]] = []
     filtered: list[tuple[complex, complex]] = []
     leading = None
-    for candidate in base.candidates():
+    for candidate in base.candidates(GROWING):
         modes = [refine(wave, candidate, n, length) for n, length in
                  ((points, half_length), (3 * points // 2, half_length), (3 * points // 2, 1.5 * half_length))]
         if all(abs(m.eigenvalue - candidate) <= tolerance * abs(candidate) and m.eigenvalue.real > GROWING
@@ -542,10 +544,10 @@ def stability(wave: Wave, points: int = 64, half_length: float = 16.0, *, tolera
         verdict, growth = "unstable", essential_growth
     elif leading is not None:
         verdict, growth = "unstable", leading.eigenvalue.real
-    elif not coarse.candidates():
+    elif not coarse.candidates(GROWING):
         verdict, growth = "no unstable eigenvalue found", 0.0
     else:
-        verdict, growth = "undecided", max(x.real for x in coarse.candidates())
+        verdict, growth = "undecided", max(x.real for x in coarse.candidates(GROWING))
     return Stability(wave, verdict, _rounded(growth), essential_growth, leading, tuple(table), tuple(filtered),
                      (coarse, base), time.perf_counter() - start)
 

@@ -302,9 +302,10 @@ def test_sympy_trees_are_held_to_the_same_bounds(tree):
 
 
 def test_the_bounds_are_what_the_readme_states(repo_root):
-    text = (repo_root / "README.md").read_text()
-    for bound in (MAX_DEGREE, MAX_TERMS, MAX_BITS, MAX_DEPTH):
-        assert f"{bound}" in text
+    text = " ".join((repo_root / "README.md").read_text().split())  # the README's lines joined
+    for phrase in (f"a total degree of at most {MAX_DEGREE}", f"at most {MAX_TERMS} terms",
+                   f"numbers of at most {MAX_BITS} bits", f"at most {MAX_DEPTH} levels of nesting"):
+        assert phrase in text, phrase
 
 
 def test_within_the_bounds_a_large_input_is_decided():
@@ -365,7 +366,7 @@ def test_a_symbol_with_stronger_assumptions_than_kovrods_is_refused(assumption):
                                     sp.Symbol("k1", commutative=True), k1])
 def test_symbols_without_or_with_weaker_assumptions_are_kovrods(weaker):
     check = conservation_check("X", weaker**2 + k2**2 + g1, ROD)
-    assert check.status == "refuted" and adopt(weaker, ROD) is k1 or adopt(weaker, ROD) == k1
+    assert check.status == "refuted" and adopt(weaker, ROD) == k1
 
 
 def test_a_positive_symbol_a_of_a_symbolic_rod_is_its_own():

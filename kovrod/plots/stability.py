@@ -23,17 +23,16 @@ from kovrod.plots import styled
 
 def growth_grid(a_values: Sequence[Exact], c_values: Sequence[Exact], branch: str, *, points: int = 48,
                 half_length: float = 12.0, nu: Exact = "1/2", tau: Exact = "1/3") -> np.ndarray:
-    """Growth rates ``(len(c_values), len(a_values))`` of the ``branch`` waves (``nan`` where ``b <= 0``)."""
-    from kovrod.params import InputError
+    """Growth rates ``(len(c_values), len(a_values))`` of the ``branch`` waves (``nan`` where there is no
+    wave: ``b <= 0`` or ``c^2 >= 1``; a bad ``nu`` or ``tau`` is refused)."""
     from kovrod.stability import Wave, stability
 
     rates = np.full((len(c_values), len(a_values)), np.nan)
     for i, c_value in enumerate(c_values):
         for j, a_value in enumerate(a_values):
-            try:
-                wave = Wave.on_branch(a_value, c_value, branch, nu, tau)
-            except InputError:
+            if np.isnan(_b_or_nan(a_value, c_value, branch)):
                 continue
+            wave = Wave.on_branch(a_value, c_value, branch, nu, tau)
             rate = stability(wave, points, half_length).growth_rate
             rates[i, j] = np.nan if rate is None else rate
     return rates
@@ -44,7 +43,7 @@ def stability_chart(a_values: Sequence[Exact], c_values: Sequence[Exact], **opti
     """Two panels (binormal, normal): the growth rate over ``(a, c)`` and the branch's curves ``b = const``."""
     import matplotlib.pyplot as plt
 
-    from kovrod.stability import BRANCH_NAMES, branch_b
+    from kovrod.stability import BRANCH_NAMES
 
     fig, axes = plt.subplots(1, 2, figsize=(10, 4), sharey=True, constrained_layout=True)
     a_float, c_float = [float(x) for x in _exact(a_values)], [float(x) for x in _exact(c_values)]
@@ -53,7 +52,7 @@ def stability_chart(a_values: Sequence[Exact], c_values: Sequence[Exact], **opti
     top = max([float(np.nanmax(r)) for r in rates.values() if np.isfinite(r).any()] + [1e-3])
     for ax, branch in zip(axes, BRANCH_NAMES):  # one colour scale for both panels
         mesh = ax.pcolormesh(a_float, c_float, rates[branch], shading="nearest", cmap="magma", vmin=0, vmax=top)
-        b_values = np.array([[float(branch_b(str(x), str(y), branch)) for x in np.round(fine_a, 6)]
+        b_values = np.array([[_b_or_nan(str(x), str(y), branch) for x in np.round(fine_a, 6)]
                              for y in np.round(fine_c, 6)])
         lines = ax.contour(fine_a, fine_c, b_values, colors="white", linewidths=0.8)
         ax.clabel(lines, fmt="$b = %.2g$", fontsize=7)
@@ -61,6 +60,17 @@ def stability_chart(a_values: Sequence[Exact], c_values: Sequence[Exact], **opti
     fig.colorbar(mesh, ax=list(axes), label=r"growth rate $\mathrm{Re}\,\lambda$")
     axes[0].set_ylabel("$c$")
     return fig
+
+
+def _b_or_nan(a_value: Exact, c_value: Exact, branch: str) -> float:
+    """The branch's ``b`` at ``(a, c)``, or ``nan`` where the branch has no wave (``b <= 0``, ``c^2 >= 1``)."""
+    from kovrod.params import InputError
+    from kovrod.stability import branch_b
+
+    try:
+        return float(branch_b(a_value, c_value, branch))
+    except InputError:
+        return float("nan")
 
 
 def _exact(values: Sequence[Exact]) -> list:
