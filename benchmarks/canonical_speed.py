@@ -1,10 +1,10 @@
-"""CPU time of :func:`kovrod.system.canonical` on the default run's own inputs, against the sympy route.
+"""CPU time of :func:`kovrod.core.system.canonical` on the default run's own inputs, against the sympy route.
 
 The inputs are recorded once from ``python -m kovrod.derive`` (every call of ``_canonical``, in
 order).  Three routes then reduce all of them, interleaved over ``--repeat`` rounds, each pass
 after ``sympy.core.cache.clear_cache()`` (so no route reuses another's cached subexpressions):
 
-* ``flint``: ``kovrod.system._canonical`` (rational functions of plain symbols on flint);
+* ``flint``: ``kovrod.core.system._canonical`` (rational functions of plain symbols on flint);
 * ``previous``: the previous engine (polynomials in plain symbols expanded by flint, anything
   else through sympy: ``expand`` for polynomials, ``cancel(together(expr))`` otherwise);
 * ``sympy``: sympy alone (``expand`` for polynomials, ``cancel(together(expr))`` otherwise).
@@ -31,9 +31,9 @@ from interleaved import interleaved  # benchmarks/interleaved.py: the script's f
 def record() -> list[sp.Expr]:
     """Every input ``canonical`` receives during the default run, in order."""
     import kovrod.derive
-    import kovrod.system
+    import kovrod.core.system
 
-    original = kovrod.system._canonical
+    original = kovrod.core.system._canonical
     inputs: list[sp.Expr] = []
 
     def recording(expr):
@@ -58,7 +58,7 @@ def sympy_route(expr: sp.Expr) -> sp.Expr:
 
 
 def previous_route(expr: sp.Expr) -> sp.Expr:
-    from kovrod.poly import expand
+    from kovrod.core.poly import expand
 
     expanded = expand(expr)
     return expanded if expanded is not None else sympy_route(expr)
@@ -68,7 +68,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=5)
     args = parser.parse_args()
-    from kovrod.system import _canonical
+    from kovrod.core.system import _canonical
 
     inputs = record()
     routes = {"flint": _canonical, "previous": previous_route, "sympy": sympy_route}

@@ -39,7 +39,7 @@ from typing import Any
 
 import numpy as np
 
-from kovrod.chaos import REGULAR_BELOW, chaos_indicators, level_states, spread_angles
+from kovrod.analysis.chaos import REGULAR_BELOW, chaos_indicators, level_states, spread_angles
 from kovrod.chaosmap import MapSpec, chaos_map, compute_chunk
 
 

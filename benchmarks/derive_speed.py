@@ -61,7 +61,7 @@ HEAVY = {
 PAINLEVE = "painleve (plane)"
 NONINTEGRABILITY = {
     "obstruction(1/3, 1) (anchor)": [sys.executable, "-c",
-                                     "from kovrod.nonintegrability import obstruction; obstruction('1/3', 1)"],
+                                     "from kovrod.analysis.nonintegrability import obstruction; obstruction('1/3', 1)"],
     "nonintegrability (1/3, 1), text": derive("nonintegrability", "--a", "1/3", "--b", "1"),
     "nonintegrability (1/2, 1), json": derive("nonintegrability", "--a", "1/2", "--b", "1", "--format", "json"),
     "nonintegrability (3/7, 5/11), latex": derive("nonintegrability", "--a", "3/7", "--b", "5/11", "--format", "latex"),

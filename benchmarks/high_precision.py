@@ -31,7 +31,7 @@ import mpmath
 import sympy as sp
 
 from interleaved import interleaved  # benchmarks/interleaved.py: the script's folder is on sys.path
-from kovrod.kirchhoff import static_system
+from kovrod.models.kirchhoff import static_system
 from kovrod.numeric import integrate
 
 START = (1, sp.Rational(1, 2), sp.Rational(1, 5), sp.Rational(3, 10), sp.Rational(1, 10), sp.Rational(9, 10))

@@ -15,9 +15,9 @@ import subprocess
 import sys
 import time
 
-from kovrod.adopt import adopt
-from kovrod.kirchhoff import static_system
-from kovrod.params import InputError, parse_number
+from kovrod.core.adopt import adopt
+from kovrod.models.kirchhoff import static_system
+from kovrod.core.params import InputError, parse_number
 
 ROD = static_system("1/2", 1)
 IN_PROCESS = {

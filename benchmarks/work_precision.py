@@ -1,6 +1,6 @@
 """Work-precision diagrams of the integrators, all methods side by side in one run.
 
-Problems (all derived systems of :mod:`kovrod.kirchhoff`):
+Problems (all derived systems of :mod:`kovrod.models.kirchhoff`):
 
 1. ``kovalevskaya``: a generic orbit of the Kovalevskaya rod (a, b) = (1/2, 1) from
    x0 = (1, 1/2, 1/5, 3/10, 1/10, 9/10) over s in [0, 100]; error = final-state error against
@@ -54,11 +54,11 @@ import numpy as np
 import sympy as sp
 
 from interleaved import interleaved  # benchmarks/interleaved.py: the script's folder is on sys.path
-from kovrod.integrals import kovalevskaya_candidates
-from kovrod.kirchhoff import static_system
+from kovrod.analysis.integrals import kovalevskaya_candidates
+from kovrod.models.kirchhoff import static_system
 from kovrod.numeric import IntegrationError, integrate
-from kovrod.poisson import casimirs, hamiltonian
-from kovrod.system import System
+from kovrod.models.poisson import casimirs, hamiltonian
+from kovrod.core.system import System
 
 HERE = Path(__file__).resolve().parent
 FIELDS = ["problem", "method", "precision", "tol", "seconds", "evaluations", "steps", "error", "drift", "note"]

@@ -1,23 +1,22 @@
 """kovrod: symbolic integrability analysis of elastic rods (Kirchhoff model, Kovalevskaya rods).
 
 The symbolic core derives the static Kirchhoff system from its vector form
-(:mod:`kovrod.kirchhoff`), its Lie–Poisson structure (:mod:`kovrod.poisson`)
-and decides first integrals (:mod:`kovrod.integrals`); every verdict is a
-:class:`~kovrod.checks.Check` backed by an mpmath witness.
+(:mod:`kovrod.models.kirchhoff`), its Lie–Poisson structure (:mod:`kovrod.models.poisson`)
+and decides first integrals (:mod:`kovrod.analysis.integrals`); every verdict is a
+:class:`~kovrod.core.checks.Check` backed by an mpmath witness.
 
 >>> from kovrod import static_system
 >>> static_system("1/2", 1).divergence()
 0
 """
 
-__version__ = "0.1.0"
-
-from kovrod.checks import Check, identity_check
-from kovrod.kirchhoff import static_system
-from kovrod.params import InputError, exact, fold, parse_number, stiffness
-from kovrod.references import cite
+from kovrod.core.version import __version__
+from kovrod.core.checks import Check, identity_check
+from kovrod.models.kirchhoff import static_system
+from kovrod.core.params import InputError, exact, fold, parse_number, stiffness
+from kovrod.report.references import cite
 from kovrod.rod import Rod
-from kovrod.system import System, canonical
+from kovrod.core.system import System, canonical
 
 __all__ = [
     "Check",

@@ -3,9 +3,9 @@
 A map is a grid of stiffness ratios ``(a, b)`` in the fundamental domain
 ``0 < a <= 1`` (``a`` and ``b`` equally spaced, end points included) times a
 fixed set of initial conditions on one level of the integrals
-(:class:`kovrod.chaos.Levels`; by default ``|g| = 1``, ``m.g = 0``, ``H = 3/2``,
-the same angles :func:`kovrod.chaos.spread_angles` at every grid point).  Each
-orbit gets its mean MEGNO, FLI and integral drift (:func:`kovrod.chaos.chaos_indicators`),
+(:class:`kovrod.analysis.chaos.Levels`; by default ``|g| = 1``, ``m.g = 0``, ``H = 3/2``,
+the same angles :func:`kovrod.analysis.chaos.spread_angles` at every grid point).  Each
+orbit gets its mean MEGNO, FLI and integral drift (:func:`kovrod.analysis.chaos.chaos_indicators`),
 integrated by the engine ``engine`` (``"auto"``: heyoka's batch integrator when
 heyoka imports, else the built-in Taylor method; the spec records the engine
 actually used, so a map and its resumed chunks never mix engines).
@@ -90,12 +90,12 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from kovrod.chaos import REGULAR_BELOW, TANGENT0, Levels, chaos_indicators, level_states, spread_angles
+from kovrod.analysis.chaos import REGULAR_BELOW, TANGENT0, Levels, chaos_indicators, level_states, spread_angles
 from kovrod.numeric import IntegrationError
 from kovrod.numeric.backends import ENGINES
 from kovrod.cli import (BAD_INPUT, DONE, NUMERICAL_FAILURE, UNDECIDED, Parser, number, numerical_failure, one_line,
                         shadowed_package, write_atomic)
-from kovrod.params import Exact, InputError, count, exact
+from kovrod.core.params import Exact, InputError, count, exact
 
 FORMAT = "kovrod.chaosmap/1"
 CHUNK_FORMAT = "kovrod.chaosmap-chunk/1"
@@ -205,7 +205,7 @@ class MapSpec:
 
     def as_dict(self) -> dict[str, Any]:
         """The parameters as JSON-ready data (exact numbers as strings)."""
-        from kovrod import __version__
+        from kovrod.core.version import __version__
 
         return {
             "format": FORMAT,

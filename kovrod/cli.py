@@ -11,7 +11,7 @@ witness disagreeing; for ``chaosmap`` an interruption), :data:`BAD_INPUT` (2),
 >>> number("--a", "x")
 Traceback (most recent call last):
 ...
-kovrod.params.InputError: --a: expected an exact number such as 2, 1/2 or 0.25, got 'x'
+kovrod.core.params.InputError: --a: expected an exact number such as 2, 1/2 or 0.25, got 'x'
 """
 
 from __future__ import annotations
@@ -21,44 +21,17 @@ import glob
 import os
 import re
 import stat
-import sys
 import tempfile
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable
 from pathlib import Path
-from typing import IO, NoReturn, TypeVar
+from typing import IO, NoReturn
 
 import sympy as sp
 
-from kovrod.params import InputError, parse_number
+from kovrod.core.params import InputError, parse_number
 
 
 DONE, UNDECIDED, BAD_INPUT, NUMERICAL_FAILURE, OS_ERROR, INTERRUPTED = 0, 1, 2, 3, 4, 130
-
-T = TypeVar("T")
-
-
-def progress(items: Sequence[T], unit: str, label: Callable[[T], str] = str) -> Sequence[T] | Iterator[T]:
-    """``items``, with a progress bar on standard error naming each (``label``) when it is a terminal (tqdm);
-    the items themselves, silently, otherwise (logs and pipes get no carriage returns).
-
-    >>> progress(["static"], "target")     # standard error is not a terminal under doctest
-    ['static']
-    """
-    if not sys.stderr.isatty():
-        return items
-    import shutil
-
-    from tqdm import tqdm
-
-    # get_terminal_size falls back to 80 columns where the terminal reports none (tqdm would draw nothing).
-    bar = tqdm(items, file=sys.stderr, unit=unit, leave=False, ncols=shutil.get_terminal_size().columns)
-
-    def each() -> Iterator[T]:
-        for item in bar:
-            bar.set_description(label(item))
-            yield item
-    return each()
-
 
 def one_line(text: str) -> str:
     r"""``text`` with its whitespace (newlines included) collapsed: a message on one line.
@@ -122,7 +95,7 @@ class Parser(argparse.ArgumentParser):
 
 
 def number(option: str, text: str) -> sp.Rational:
-    """Parse the value of ``option`` exactly (:func:`kovrod.params.parse_number`), naming the option on error."""
+    """Parse the value of ``option`` exactly (:func:`kovrod.core.params.parse_number`), naming the option on error."""
     try:
         return parse_number(text)
     except InputError as error:
@@ -166,4 +139,4 @@ def write_all(files: dict[Path, Callable[[IO[bytes]], None]]) -> None:
 
 
 __all__ = ["BAD_INPUT", "DONE", "INTERRUPTED", "NUMERICAL_FAILURE", "OS_ERROR", "UNDECIDED", "Parser", "number",
-           "numerical_failure", "one_line", "progress", "shadowed_package", "write_all", "write_atomic"]
+           "numerical_failure", "one_line", "shadowed_package", "write_all", "write_atomic"]

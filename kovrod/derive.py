@@ -28,28 +28,29 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from kovrod.core.progress import progress
 from kovrod.cli import (BAD_INPUT, DONE, INTERRUPTED, NUMERICAL_FAILURE, OS_ERROR, UNDECIDED, Parser, number,
-                        numerical_failure, progress, shadowed_package, write_all)
-from kovrod.params import InputError
+                        numerical_failure, shadowed_package, write_all)
+from kovrod.core.params import InputError
 
 if TYPE_CHECKING:
-    from kovrod.report import Query, Report
+    from kovrod.report.model import Query, Report
 
 # name -> (module, in the default run).  A module provides ``report(query) -> Report``.
 TARGETS: dict[str, tuple[str, bool]] = {
-    "static": ("kovrod.kirchhoff", True),
-    "audit": ("kovrod.audit", True),
-    "integrals": ("kovrod.integrals", True),
-    "twistless": ("kovrod.twistless", True),
-    "waves": ("kovrod.waves", True),
-    "cases": ("kovrod.cases", True),
-    "search": ("kovrod.search", False),
-    "painleve": ("kovrod.painleve", False),
-    "chaos": ("kovrod.chaos", False),
-    "numeric": ("kovrod.numeric.witness", False),
-    "classify": ("kovrod.classify", False),
-    "nonintegrability": ("kovrod.nonintegrability", False),
-    "stability": ("kovrod.stability", False),
+    "static": ("kovrod.models.kirchhoff", True),
+    "audit": ("kovrod.paper.audit", True),
+    "integrals": ("kovrod.analysis.integrals", True),
+    "twistless": ("kovrod.analysis.twistless", True),
+    "waves": ("kovrod.analysis.waves", True),
+    "cases": ("kovrod.analysis.cases", True),
+    "search": ("kovrod.analysis.search", False),
+    "painleve": ("kovrod.analysis.painleve", False),
+    "chaos": ("kovrod.analysis.chaos", False),
+    "numeric": ("kovrod.analysis.witness", False),
+    "classify": ("kovrod.analysis.classify", False),
+    "nonintegrability": ("kovrod.analysis.nonintegrability", False),
+    "stability": ("kovrod.analysis.stability", False),
 }
 
 # name -> what it derives and checks, in one line (``--help`` lists them).
@@ -81,7 +82,7 @@ OPTIONS: dict[str, tuple[str, ...]] = {
 
 
 def _parser() -> argparse.ArgumentParser:
-    from kovrod import __version__
+    from kovrod.core.version import __version__
 
     width = max(map(len, TARGETS))
     listed = [f"  {name.ljust(width)}  {DESCRIPTIONS[name]}" + ("" if default else " (explicit)")
@@ -117,10 +118,10 @@ def parse_args(argv: Sequence[str]) -> argparse.Namespace:
 
 
 def _query(args: argparse.Namespace) -> "Query":
-    from kovrod.report import Query
+    from kovrod.report.model import Query
 
-    from kovrod.params import positive, seconds, speed, weight
-    from kovrod.symbols import a, b
+    from kovrod.core.params import positive, seconds, speed, weight
+    from kovrod.core.symbols import a, b
 
     rules = {"a": lambda v: positive(v, "a", a), "b": lambda v: positive(v, "b", b), "c": speed}
     values = {}
@@ -155,7 +156,7 @@ def _write(folder: Path, output: str, reports: list[Report], fmt: str) -> list[P
     """``kovrod.<suffix>`` in ``folder``, and with LaTeX one fragment per target; returns the paths written."""
     files = {f"kovrod.{SUFFIX[fmt]}": output}
     if fmt == "latex":
-        from kovrod.latex import fragment, style
+        from kovrod.report.latex import fragment, style
 
         note = "% A kovrod fragment: \\usepackage{kovrod} in the preamble (kovrod.sty, written beside it).\n"
         files.update({f"{report.target}.tex": note + fragment(report) for report in reports})
@@ -203,7 +204,7 @@ def run(argv: Sequence[str]) -> int:
         print(f"python -m kovrod.derive: error: {error}", file=sys.stderr)
         return BAD_INPUT
     if args.cite:  # after the options are checked, as for a run
-        from kovrod.references import bibtex
+        from kovrod.report.references import bibtex
 
         sys.stdout.write(bibtex(dict.fromkeys(names)))
         return DONE
@@ -230,7 +231,7 @@ def run(argv: Sequence[str]) -> int:
             raise
         print(numerical_failure("python -m kovrod.derive", f"target {name}", error), file=sys.stderr)
         return NUMERICAL_FAILURE
-    from kovrod.export import render
+    from kovrod.report.export import render
 
     output = render(reports, args.format)
     if args.out is not None:

@@ -23,19 +23,19 @@ from typing import TYPE_CHECKING, Any
 
 import sympy as sp
 
-from kovrod.params import Exact, InputError, Param, derived_once, fold, stiffness
-from kovrod.params import count as whole_number
-from kovrod.symbols import a as A_SYMBOL
-from kovrod.symbols import b as B_SYMBOL
+from kovrod.core.params import Exact, InputError, Param, derived_once, fold, stiffness
+from kovrod.core.params import count as whole_number
+from kovrod.core.symbols import a as A_SYMBOL
+from kovrod.core.symbols import b as B_SYMBOL
 
 if TYPE_CHECKING:
     import numpy as np
 
-    from kovrod.checks import Check
+    from kovrod.core.checks import Check
     from kovrod.numeric import Solution
-    from kovrod.report import Report
-    from kovrod.shape import RodShape
-    from kovrod.system import System
+    from kovrod.report.model import Report
+    from kovrod.analysis.shape import RodShape
+    from kovrod.core.system import System
 
 #: The most orbits :meth:`Rod.chaos` integrates in one call (the benchmarks' batch of 4096 trajectories).
 MAX_ORBITS = 4096
@@ -119,22 +119,22 @@ class Rod:
 
     @property
     def system(self) -> System:
-        """The derived static system in ``(k1, k2, k3, g1, g2, g3)`` (:func:`kovrod.kirchhoff.static_system`)."""
-        from kovrod.kirchhoff import static_system
+        """The derived static system in ``(k1, k2, k3, g1, g2, g3)`` (:func:`kovrod.models.kirchhoff.static_system`)."""
+        from kovrod.models.kirchhoff import static_system
 
         return static_system(self.a, self.b)
 
     @property
     def hamiltonian(self) -> sp.Expr:
-        """``H = m.k / 2 + g3`` on e(3)* (:func:`kovrod.poisson.hamiltonian`)."""
-        from kovrod.poisson import hamiltonian
+        """``H = m.k / 2 + g3`` on e(3)* (:func:`kovrod.models.poisson.hamiltonian`)."""
+        from kovrod.models.poisson import hamiltonian
 
         return hamiltonian(self.a, self.b)
 
     @property
     def casimirs(self) -> dict[str, sp.Expr]:
         """The Casimirs ``|g|^2`` and ``m.g`` of the Lie–Poisson bracket."""
-        from kovrod.poisson import casimirs
+        from kovrod.models.poisson import casimirs
 
         return casimirs(self.a, self.b)
 
@@ -143,7 +143,7 @@ class Rod:
 
         With ``b`` symbolic and ``a > 1`` the folded twisting ratio is ``b/a`` in this rod's ``b``, which a
         ``Rod`` cannot hold (its ``b`` is a free symbol, and reusing the name would rename silently):
-        that case is refused, and :func:`kovrod.params.fold` gives the folded ratios as expressions.
+        that case is refused, and :func:`kovrod.core.params.fold` gives the folded ratios as expressions.
 
         >>> Rod(4, 1).folded()
         Rod(a=1/4, b=1/4)
@@ -157,7 +157,7 @@ class Rod:
         folded_a, folded_b = fold(self.a, self.b)
         raise InputError(f"{self!r} folds to a = {folded_a}, b = {folded_b} (this rod's b divided by {self.a}), "
                          "which is no Rod with a free b: give b a value, or take the expressions from "
-                         f"kovrod.params.fold({self.a}, None)")
+                         f"kovrod.core.params.fold({self.a}, None)")
 
     # ------------------------------------------------------------ questions
 
@@ -169,9 +169,9 @@ class Rod:
         >>> {f.name: str(f.expression) for f in Rod(1, "1/3").integrals(1)}["F1"]
         'k3'
         """
-        from kovrod.integrals import conservation_check
-        from kovrod.params import weight as checked_weight
-        from kovrod.search import known_integrals
+        from kovrod.analysis.integrals import conservation_check
+        from kovrod.core.params import weight as checked_weight
+        from kovrod.analysis.search import known_integrals
 
         weight = checked_weight(weight, self.exact_point)
         out = [Integral(name, f, _weight(f), conservation_check(name, f, self.system))
@@ -188,9 +188,9 @@ class Rod:
         >>> {f.name: f.level for f in Rod("1/4", 1).search(3)}
         {'L1': 'm.g = 0'}
         """
-        from kovrod.integrals import conservation_check
-        from kovrod.params import weight as checked_weight
-        from kovrod.search import LEVEL, generators, level_check
+        from kovrod.analysis.integrals import conservation_check
+        from kovrod.core.params import weight as checked_weight
+        from kovrod.analysis.search import LEVEL, generators, level_check
 
         place = self.place()
         weight = checked_weight(weight, self.exact_point)
@@ -203,8 +203,8 @@ class Rod:
         return fresh
 
     def place(self) -> Any:
-        """The exact place of :mod:`kovrod.search` for this rod: a point, or a line when one ratio is symbolic."""
-        from kovrod.search import line, point
+        """The exact place of :mod:`kovrod.analysis.search` for this rod: a point, or a line when one ratio is symbolic."""
+        from kovrod.analysis.search import line, point
 
         if self.exact_point:
             return point(self.a, self.b)
@@ -213,14 +213,14 @@ class Rod:
         raise InputError("this question needs a numeric point or a line: give a or b")
 
     def exponents(self) -> list[Any]:
-        """The balances and their Kovalevskaya exponents (:func:`kovrod.painleve.balances`)."""
-        from kovrod.painleve import balances
+        """The balances and their Kovalevskaya exponents (:func:`kovrod.analysis.painleve.balances`)."""
+        from kovrod.analysis.painleve import balances
 
         return balances(self.a, self.b)
 
     def twistless(self) -> Report:
         """The twistless branches of this rod, their Duffing reduction and solutions (target ``twistless``)."""
-        from kovrod.twistless import report
+        from kovrod.analysis.twistless import report
 
         return report(self.query())
 
@@ -228,22 +228,22 @@ class Rod:
         """Travelling waves of speed ``c`` (symbolic when omitted) on this rod (target ``waves``).
 
         The report's ``stability(nu, tau)`` asks for the spectral stability of the sech wave of the
-        branch ``(a, b, c)`` lies on (:func:`kovrod.stability.stability`).
+        branch ``(a, b, c)`` lies on (:func:`kovrod.analysis.stability.stability`).
         """
-        from kovrod.report import Query
-        from kovrod.waves import report
+        from kovrod.report.model import Query
+        from kovrod.analysis.waves import report
 
         return report(Query(self.query().a, self.query().b, c))
 
     def classify(self, **options: Any) -> Report:
-        """One verdict with its evidence (:func:`kovrod.classify.classify`)."""
-        from kovrod.classify import classify
+        """One verdict with its evidence (:func:`kovrod.analysis.classify.classify`)."""
+        from kovrod.analysis.classify import classify
 
         return classify(self, **options)
 
     def query(self) -> Any:
-        """The :class:`kovrod.report.Query` of this rod (``None`` where symbolic)."""
-        from kovrod.report import Query
+        """The :class:`kovrod.report.model.Query` of this rod (``None`` where symbolic)."""
+        from kovrod.report.model import Query
 
         return Query(self.a if self.a.is_Rational else None, self.b if self.b.is_Rational else None)
 
@@ -253,8 +253,8 @@ class Rod:
         return float(self.a), float(self.b)
 
     def chaos(self, count: int = 8, *, levels: Any = None, **options: Any) -> Any:
-        """MEGNO and FLI of ``count`` orbits on one level of the integrals (:func:`kovrod.chaos.chaos_indicators`)."""
-        from kovrod.chaos import Levels, chaos_indicators, level_states, spread_angles
+        """MEGNO and FLI of ``count`` orbits on one level of the integrals (:func:`kovrod.analysis.chaos.chaos_indicators`)."""
+        from kovrod.analysis.chaos import Levels, chaos_indicators, level_states, spread_angles
 
         whole_number(count, "count (the number of orbits)", 1, MAX_ORBITS)
         a_value, b_value = self._numbers()
@@ -274,7 +274,7 @@ class Rod:
         import numpy as np
 
         from kovrod.numeric import integrate
-        from kovrod.params import exact
+        from kovrod.core.params import exact
 
         self._numbers()
         try:
@@ -295,19 +295,19 @@ class Rod:
 
     @classmethod
     def from_section(cls, section: tuple[str, Exact], poisson_ratio: Exact) -> Rod:
-        """The rod of a cross-section ``(family, shape)`` of :mod:`kovrod.sections` at a Poisson ratio.
+        """The rod of a cross-section ``(family, shape)`` of :mod:`kovrod.models.sections` at a Poisson ratio.
 
         The shape and the Poisson ratio are exact numbers (floats are refused, as ``Rod`` refuses them;
         ``"0.3"`` is exactly 3/10).  The ratios are the section's own exact rationals
-        (:attr:`kovrod.sections.Section.ratios`): exact for the ellipse (the derived (2.10)) and for the
+        (:attr:`kovrod.models.sections.Section.ratios`): exact for the ellipse (the derived (2.10)) and for the
         rectangle's ``a = aspect^2``; a numerical ratio is the decimal its stated error warrants, and
         ``origin`` says so.
 
         >>> Rod.from_section(("ellipse", "1/2"), "1/4")
         Rod(a=1/4, b=8/25)
         """
-        from kovrod.params import exact
-        from kovrod.sections import FAMILIES
+        from kovrod.core.params import exact
+        from kovrod.models.sections import FAMILIES
 
         if not (isinstance(section, (tuple, list)) and len(section) == 2):
             raise InputError(f"section must be a pair (family, shape) such as ('ellipse', '1/2'), got {section!r}; "
@@ -323,12 +323,12 @@ class Rod:
     # ------------------------------------------------------------ display
 
     def known(self) -> list[str]:
-        """The catalogue's cases (:mod:`kovrod.cases`) through this rod (on its line; in the plane), with sources.
+        """The catalogue's cases (:mod:`kovrod.analysis.cases`) through this rod (on its line; in the plane), with sources.
 
         >>> Rod("1/2", 1).known()[0].startswith("Kovalevskaya")
         True
         """
-        from kovrod.classify import _on_line, known_set
+        from kovrod.analysis.classify import _on_line, known_set
 
         if not self.exact_point:
             pieces = known_set() if not (self.a.is_Rational or self.b.is_Rational) else _on_line(self)
@@ -340,7 +340,7 @@ class Rod:
 
     def _repr_latex_(self) -> str:
         """Jupyter display: the parameters, the derived system, H, and the catalogue's cases through the point."""
-        from kovrod.latex import escape, tex
+        from kovrod.report.latex import escape, tex
 
         rows = " \\\\ ".join(f"{tex(x)}' &= {tex(f)}" for x, f in zip(self.system.variables, self.system.rhs))
         known = escape("; ".join(self.known()) or "no case of the catalogue")
@@ -350,13 +350,13 @@ class Rod:
 
 def _doubles(values: Sequence[Any]) -> list[float]:
     """Start values for double precision: exact text (``"1/5"``) converted exactly, then rounded once."""
-    from kovrod.params import exact
+    from kovrod.core.params import exact
 
     return [float(exact(v)) if isinstance(v, str) else float(v) for v in values]
 
 
 def _weight(expr: sp.Expr) -> int:
-    from kovrod.search import weighted_degree
+    from kovrod.analysis.search import weighted_degree
 
     return weighted_degree(expr)
 
@@ -415,8 +415,8 @@ class Orbit:
         import numpy as np
 
         from kovrod.numeric import exact_mpf
-        from kovrod.params import exact
-        from kovrod.shape import grid, reconstruct
+        from kovrod.core.params import exact
+        from kovrod.analysis.shape import grid, reconstruct
 
         end = float(self.s_end) if self.dps is None else exact(self.s_end)  # a dps orbit's end is exact ("1/2")
         arcs = grid(0.0, float(end), spacing or float(end) / 200)

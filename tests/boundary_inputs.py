@@ -21,16 +21,16 @@ from typing import Any
 import sympy as sp
 from hypothesis import strategies as st
 
-from kovrod.adopt import adopt
-from kovrod.checks import Check
-from kovrod.integrals import conservation_check, independence_check, involution_check
-from kovrod.kirchhoff import static_system
-from kovrod.latex import tex
-from kovrod.params import InputError, parse_number, stiffness
-from kovrod.poisson import bracket
-from kovrod.search import level_check, weighted_degree
-from kovrod.symbols import STATE, g1, g2, g3, k1, k2, k3
-from kovrod.system import canonical
+from kovrod.core.adopt import adopt
+from kovrod.core.checks import Check
+from kovrod.analysis.integrals import conservation_check, independence_check, involution_check
+from kovrod.models.kirchhoff import static_system
+from kovrod.report.latex import tex
+from kovrod.core.params import InputError, parse_number, stiffness
+from kovrod.models.poisson import bracket
+from kovrod.analysis.search import level_check, weighted_degree
+from kovrod.core.symbols import STATE, g1, g2, g3, k1, k2, k3
+from kovrod.core.system import canonical
 
 CANARY = "CANARY_FUZZ"  # created in the working directory by an evaluated canary
 

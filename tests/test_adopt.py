@@ -11,13 +11,13 @@ import sympy as sp
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from kovrod.adopt import adopt, adopt_point, adopt_residual, parse_expression
-from kovrod.checks import identity_check
-from kovrod.integrals import conservation_check, independence_check, involution_check
-from kovrod.kirchhoff import static_system
-from kovrod.params import InputError
-from kovrod.poisson import bracket
-from kovrod.symbols import STATE
+from kovrod.core.adopt import adopt, adopt_point, adopt_residual, parse_expression
+from kovrod.core.checks import identity_check
+from kovrod.analysis.integrals import conservation_check, independence_check, involution_check
+from kovrod.models.kirchhoff import static_system
+from kovrod.core.params import InputError
+from kovrod.models.poisson import bracket
+from kovrod.core.symbols import STATE
 
 # Plain symbols, no assumptions: what sp.Symbol("k1") and sp.parse_expr give a user.
 PLAIN = sp.symbols("k1 k2 k3 g1 g2 g3")
@@ -234,7 +234,7 @@ def test_api_misuse_says_what_to_pass():
 @pytest.mark.parametrize("text", ["nan", "zoo", "oo", "-oo", "I*k1", "k1 + inf"])
 def test_the_names_of_what_is_not_a_finite_real_number_are_refused(text):
     """canonical read 'nan', 'zoo', 'oo' as plain symbols of those names and 'pi' as a symbol named pi."""
-    from kovrod.system import canonical
+    from kovrod.core.system import canonical
 
     with pytest.raises(InputError, match="is not a finite real number"):
         canonical(text)
@@ -244,14 +244,14 @@ def test_the_names_of_what_is_not_a_finite_real_number_are_refused(text):
 @pytest.mark.parametrize("text", ["sqrt(-1)", "log(-1)", "sqrt(k1**2 - k1**2 - 1)"])
 def test_a_value_that_is_not_real_is_refused(text):
     """sqrt(-1) was read as I (while 'I' itself was refused), so an imaginary constant was 'proved' conserved."""
-    from kovrod.system import canonical
+    from kovrod.core.system import canonical
 
     with pytest.raises(InputError, match="not real"):
         canonical(text)
 
 
 def test_canonical_refuses_floats_as_the_checks_do():
-    from kovrod.system import canonical
+    from kovrod.core.system import canonical
 
     with pytest.raises(InputError, match="canonical forms are exact"):
         canonical(sp.Float(0.5) * sp.Symbol("k1"))

@@ -3,15 +3,15 @@
 import pytest
 import sympy as sp
 
-from kovrod.analogy import (
+from kovrod.models.analogy import (
     KOVALEVSKAYA_MAP, PAPER_31, Analogy, alpha, analogies, analogy_check, audit_rows, kovalevskaya_points_31,
 )
-from kovrod.checks import identity_check
-from kovrod.kirchhoff import static_system
-from kovrod.params import InputError
-from kovrod.rigid import CENTRE, I3, euler_poisson, moments
-from kovrod.symbols import a, b
-from kovrod.system import pushforward_residual
+from kovrod.core.checks import identity_check
+from kovrod.models.kirchhoff import static_system
+from kovrod.core.params import InputError
+from kovrod.models.rigid import CENTRE, I3, euler_poisson, moments
+from kovrod.core.symbols import a, b
+from kovrod.core.system import pushforward_residual
 
 
 @pytest.mark.slow
@@ -84,8 +84,8 @@ def test_bad_axes():
 def test_rescaling_is_the_ratio_of_proportional_polynomials(irrational):
     """``rescaling(p, q)`` is the constant r with p = r q (independent of the state), and None when p and q
     are not proportional, on both routes."""
-    from kovrod.analogy import rescaling
-    from kovrod.symbols import g1, k1, k2
+    from kovrod.models.analogy import rescaling
+    from kovrod.core.symbols import g1, k1, k2
 
     x = sp.Symbol("x")
     r = sp.sqrt(2) if irrational else 3 / x
@@ -97,8 +97,8 @@ def test_rescaling_is_the_ratio_of_proportional_polynomials(irrational):
 
 def test_change_and_inverse_are_the_frame_products():
     """The signed-permutation form of the maps gives the trees of the products with the frame R."""
-    from kovrod.analogy import GAMMA, KAPPA, alpha, analogies
-    from kovrod.symbols import G, I1, I2, I3, K, X2
+    from kovrod.models.analogy import GAMMA, KAPPA, alpha, analogies
+    from kovrod.core.symbols import G, I1, I2, I3, K, X2
 
     for analogy in analogies():
         R = analogy.frame()

@@ -5,8 +5,8 @@ import json
 import pytest
 import sympy as sp
 
-from kovrod.audit import Row, audit, compare, describe_difference
-from kovrod.paper import CLAIMS
+from kovrod.paper.audit import Row, audit, compare, describe_difference
+from kovrod.paper.claims import CLAIMS
 
 x, y = sp.symbols("x y")
 
@@ -80,18 +80,18 @@ def test_audit_target_json(derived):
 def test_sources_list_exactly_the_claims_each_module_derives(rows):
     """SOURCES says which claims each module's audit_rows() covers, so that a tag lookup derives only those
     modules: the declared claims must be exactly the ones the rows give, in their order."""
-    from kovrod.audit import SOURCES, source_rows
+    from kovrod.paper.audit import SOURCES, source_rows
 
     for name, numbers in SOURCES.items():
         assert tuple(dict.fromkeys(row.number for row in source_rows(name))) == numbers, name
-    assert source_rows("kovrod.kirchhoff") is source_rows("kovrod.kirchhoff")  # derived once per process
+    assert source_rows("kovrod.models.kirchhoff") is source_rows("kovrod.models.kirchhoff")  # derived once per process
 
 
 def test_a_tag_lookup_derives_only_the_modules_that_cover_its_claim(fresh_python):
     """paper_status("4.1e") without an audit report derives the kirchhoff rows only, and builds only the claims
     those rows read (a fresh interpreter, so no other test has filled the caches)."""
-    program = ("from kovrod.report import paper_status; from kovrod.audit import source_rows; "
-               "from kovrod.paper import CLAIMS; "
+    program = ("from kovrod.report.model import paper_status; from kovrod.paper.audit import source_rows; "
+               "from kovrod.paper.claims import CLAIMS; "
                "print(paper_status('4.1e'), paper_status('4.1a'), paper_status('9.9'), source_rows.cache_info().currsize, "
                "sorted(CLAIMS._built))")
     assert fresh_python(program).split(" ", 4) == ["differs", "agrees", "not-checked", "1",
@@ -99,7 +99,7 @@ def test_a_tag_lookup_derives_only_the_modules_that_cover_its_claim(fresh_python
 
 
 def test_claims_are_built_on_first_access():
-    from kovrod.paper import Claims
+    from kovrod.paper.claims import Claims
 
     built = []
 

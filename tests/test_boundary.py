@@ -1,5 +1,5 @@
 """The adoption boundary from outside: no public entry point evaluates text, and hostile input ends in
-a verdict or one :class:`~kovrod.params.InputError`, quickly.
+a verdict or one :class:`~kovrod.core.params.InputError`, quickly.
 
 The first half enumerates the public API (every module of kovrod, every public function and every
 public method of a public class, found by :mod:`inspect`) and calls each with a canary string in each
@@ -28,15 +28,15 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import kovrod
-from kovrod.adopt import MAX_BITS, MAX_DEGREE, MAX_DEPTH, MAX_TERMS, adopt, adopt_point
-from kovrod.checks import Check
-from kovrod.integrals import conservation_check, independence_check, involution_check
-from kovrod.kirchhoff import static_system
-from kovrod.latex import tex
-from kovrod.params import InputError, Param, stiffness
-from kovrod.system import canonical
-from kovrod.search import level_check, weighted_degree
-from kovrod.symbols import STATE, a, g1, g2, g3, k1, k2, k3
+from kovrod.core.adopt import MAX_BITS, MAX_DEGREE, MAX_DEPTH, MAX_TERMS, adopt, adopt_point
+from kovrod.core.checks import Check
+from kovrod.analysis.integrals import conservation_check, independence_check, involution_check
+from kovrod.models.kirchhoff import static_system
+from kovrod.report.latex import tex
+from kovrod.core.params import InputError, Param, stiffness
+from kovrod.core.system import canonical
+from kovrod.analysis.search import level_check, weighted_degree
+from kovrod.core.symbols import STATE, a, g1, g2, g3, k1, k2, k3
 
 
 # ---------------------------------------------------------------------------------------------------
@@ -65,17 +65,17 @@ def _public(module: Any) -> list[str]:
 
 def _sample_instances() -> dict[str, Any]:
     """One instance of each public class whose methods are called (by qualified name)."""
-    from kovrod.analogy import KOVALEVSKAYA_MAP
-    from kovrod.elimination import Field
-    from kovrod.poly import Fraction
+    from kovrod.models.analogy import KOVALEVSKAYA_MAP
+    from kovrod.algebra.elimination import Field
+    from kovrod.core.poly import Fraction
     from kovrod.rod import Rod
 
     return {
-        "kovrod.system.System": static_system("1/2", 1),
+        "kovrod.core.system.System": static_system("1/2", 1),
         "kovrod.rod.Rod": Rod("1/2", 1),
-        "kovrod.analogy.Analogy": KOVALEVSKAYA_MAP,
-        "kovrod.poly.Fraction": Fraction.of(k1 / (k2 + 1), (k1, k2)),
-        "kovrod.elimination.Field": Field((k1, k2), (a,)),
+        "kovrod.models.analogy.Analogy": KOVALEVSKAYA_MAP,
+        "kovrod.core.poly.Fraction": Fraction.of(k1 / (k2 + 1), (k1, k2)),
+        "kovrod.algebra.elimination.Field": Field((k1, k2), (a,)),
     }
 
 
@@ -224,10 +224,10 @@ API = public_callables()
 def test_the_enumeration_covers_the_public_api():
     """A regression guard on the enumeration itself: the checks and the functions of issue 22 are in it."""
     names = {q for q, _ in API}
-    for required in ("kovrod.integrals.conservation_check", "kovrod.integrals.conservation_conditions",
-                     "kovrod.system.canonical", "kovrod.latex.tex", "kovrod.system.System.subs",
-                     "kovrod.system.System.lie_fraction", "kovrod.checks.rational_witness",
-                     "kovrod.checks.numeric_witness", "kovrod.rod.Rod.classify", "kovrod.search.level_check"):
+    for required in ("kovrod.analysis.integrals.conservation_check", "kovrod.analysis.integrals.conservation_conditions",
+                     "kovrod.core.system.canonical", "kovrod.report.latex.tex", "kovrod.core.system.System.subs",
+                     "kovrod.core.system.System.lie_fraction", "kovrod.core.checks.rational_witness",
+                     "kovrod.core.checks.numeric_witness", "kovrod.rod.Rod.classify", "kovrod.analysis.search.level_check"):
         assert required in names
     assert len(API) > 300
 
@@ -269,7 +269,7 @@ def test_a_raw_refusal_of_text_is_caught(tmp_path):
 def test_a_system_whose_names_are_text_is_refused(where, tmp_path):
     """A name kept as text reached lambdify's generated source (rhs_function ran it): it must not be stored."""
     from kovrod.numeric.lambdify import rhs_function
-    from kovrod.system import System
+    from kovrod.core.system import System
 
     x = sp.Symbol("x")
     name = PAYLOADS["default"].format(file=tmp_path / "CANARY")
@@ -348,7 +348,7 @@ def test_a_rational_denominator_that_is_identically_zero_is_refused(text):
 
 def test_a_numeric_witness_that_is_not_finite_agrees_with_nothing():
     x = sp.Symbol("x")
-    from kovrod.checks import numeric_witness
+    from kovrod.core.checks import numeric_witness
     for expect_zero in (True, False):
         witness = numeric_witness([sp.log(sp.Add(x, -x, evaluate=False), evaluate=False)], expect_zero)
         assert witness.max_abs == "not finite" and not witness.agrees

@@ -5,12 +5,12 @@ import json
 import pytest
 import sympy as sp
 
-from kovrod.cases import (
+from kovrod.analysis.cases import (
     CASES, audit_rows, body_moments, catalogue, compare_with_print, convert, fold_curve,
     free_rod_check, invariant_manifold_check, particular_solution, particular_solution_check, rod_relations,
     same_curve, steklov_check, steklov_meeting_point,
 )
-from kovrod.symbols import a, b
+from kovrod.core.symbols import a, b
 
 half, quarter = sp.Rational(1, 2), sp.Rational(1, 4)
 
@@ -137,7 +137,7 @@ def test_particular_solutions_on_and_off(name, degrees):
 def test_n_kowalewski_relation_is_the_only_one():
     """With A unknown as well (B = 1, C = 1/3), the only A admitting the (2, 3) ansatz is 4/7: on the relation
     A(9C - 10B) = 18C(C - B), i.e. A (3 - 10) = 6 (1/3 - 1), A = -4 / -7 = 4/7 (by hand)."""
-    from kovrod.cases import particular_solutions
+    from kovrod.analysis.cases import particular_solutions
 
     unknown = sp.Symbol("A_unknown", positive=True)
     found = particular_solutions((unknown, 1, sp.Rational(1, 3)), (2, 3), solve_for=[unknown])
@@ -148,7 +148,7 @@ def test_n_kowalewski_relation_is_the_only_one():
 def test_real_motions_exist():
     """Reality: Q(0) > 0 and R(0) > 0 give real q, r near p = 0.  Goryachev II needs a negative leading
     coefficient of R (with +1 its Q is negative everywhere, so q is imaginary); N. Kowalewski works with +1."""
-    from kovrod.rigid import kappa1
+    from kovrod.models.rigid import kappa1
 
     for name, degrees, leading in (("Goryachev II", (2, 4), -1), ("N. Kowalewski", (2, 3), 1)):
         solution = particular_solution(body_moments(CASES[name], sp.Rational(1, 3)), degrees, leading)
@@ -173,7 +173,7 @@ def test_realisability():
     """Hand bounds: an ellipse has b <= 2a/(1+a) < 2a and a rectangle b <= 2a/(1+sigma) (1 - 0.63 t) < 2a, so the
     Steklov-Bobylev lines b = 2a, b = 2 are out of reach for sigma >= 0; circles (a = 1, b = 1/(1+sigma) in [2/3, 1])
     realise the Lagrange line; near a = 0 Goryachev II has b ~ 16a/9, inside the ellipse band [4a/3, 2a]."""
-    from kovrod.cases import realisable
+    from kovrod.analysis.cases import realisable
 
     families = ("ellipse", "rectangle", "limaçon")
     assert not any(realisable(CASES["Steklov-Bobylev"], families).values())
@@ -188,8 +188,8 @@ def test_goryachev_chaplygin_level_integral():
     F = k3 (k1^2 + k2^2) + k1 g3:  F' = g2 (k1^2 + k2^2) + 2 k3 (3 k1 k2 k3 - 3 k1 k2 k3 - k2 g3)/4 + 3 k2 k3 g3/4
     + k1 (g1 k2 - g2 k1) = g2 k2^2 + k2 k3 g3/4 + k1 k2 g1 = (k2/4)(4 k1 g1 + 4 k2 g2 + k3 g3) = (k2/4) C3.
     On the rod (1/4, 1) the mapped F is conserved on m.g = 0 and refuted off it (positive and negative control)."""
-    from kovrod.cases import goryachev_chaplygin_checks, goryachev_chaplygin_integral
-    from kovrod.rigid import euler_poisson, gamma3, integrals, kappa1, kappa2, kappa3
+    from kovrod.analysis.cases import goryachev_chaplygin_checks, goryachev_chaplygin_integral
+    from kovrod.models.rigid import euler_poisson, gamma3, integrals, kappa1, kappa2, kappa3
 
     F, multiplier = goryachev_chaplygin_integral()
     assert sp.expand(F - (kappa3 * (kappa1**2 + kappa2**2) + kappa1 * gamma3)) == 0
@@ -201,8 +201,8 @@ def test_goryachev_chaplygin_level_integral():
 
 def test_in_domain_counts_roots_as_sympy_finds_them():
     """The exact Sturm count on flint against sympy's real roots on the same grid of a."""
-    from kovrod.cases import _in_domain
-    from kovrod.symbols import a, b
+    from kovrod.analysis.cases import _in_domain
+    from kovrod.core.symbols import a, b
 
     def by_sympy(curve):
         if not curve.has(b):
@@ -216,8 +216,8 @@ def test_in_domain_counts_roots_as_sympy_finds_them():
 
 def test_goryachev_chaplygin_ansatz_solved_as_linsolve_solves_it():
     """The ansatz's linear system solved on flint gives linsolve's solution: the same F and multiplier trees."""
-    from kovrod.cases import goryachev_chaplygin_integral
-    from kovrod.rigid import BODY_STATE, euler_poisson, gamma1, gamma3, integrals, kappa1, kappa2, kappa3
+    from kovrod.analysis.cases import goryachev_chaplygin_integral
+    from kovrod.models.rigid import BODY_STATE, euler_poisson, gamma1, gamma3, integrals, kappa1, kappa2, kappa3
 
     system = euler_poisson((4, 4, 1), (1, 0, 0))
     u, v, w = sp.symbols("u v w")
@@ -234,8 +234,8 @@ def test_goryachev_chaplygin_ansatz_solved_as_linsolve_solves_it():
 def test_points_and_solved_curves_on_flint_match_sympy():
     """Every catalogue relation pair solved on flint as sympy.solve solves it, and b(a) on each curve
     as factor(-c0/c1) of sympy's Poly in b: the same trees."""
-    from kovrod.cases import CASES, ORDERINGS, _points, _solved, convert, rod_relations
-    from kovrod.poly import factor
+    from kovrod.analysis.cases import CASES, ORDERINGS, _points, _solved, convert, rod_relations
+    from kovrod.core.poly import factor
 
     pairs = [rod_relations(case.relations, o) for case in CASES.values() for o in ORDERINGS]
     pairs = [r for r in pairs if len(r) >= 2] + [[b - 1, a - 2, a - b], [b - 2 * a, b - 2]]

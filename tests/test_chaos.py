@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from kovrod.chaos import (
+from kovrod.analysis.chaos import (
     REGULAR_BELOW,
     Levels,
     chaos_indicators,
@@ -18,14 +18,14 @@ from kovrod.chaos import (
     spread_angles,
     variational_system,
 )
-from kovrod.checks import identity_check
-from kovrod.integrals import kovalevskaya_candidates
-from kovrod.kirchhoff import static_system
+from kovrod.core.checks import identity_check
+from kovrod.analysis.integrals import kovalevskaya_candidates
+from kovrod.models.kirchhoff import static_system
 from kovrod.numeric import function_of
-from kovrod.params import InputError
-from kovrod.poisson import casimirs, hamiltonian
-from kovrod.symbols import STATE, a
-from kovrod.system import System
+from kovrod.core.params import InputError
+from kovrod.models.poisson import casimirs, hamiltonian
+from kovrod.core.symbols import STATE, a
+from kovrod.core.system import System
 
 
 def _linearised(function, system):
@@ -266,7 +266,7 @@ def test_poincare_section_points_lie_on_the_section_and_the_level():
 
 def test_kovalevskaya_section_points_keep_c4():
     """At (1/2, 1) the Kovalevskaya integral C4 (paper's (3.3d); its conservation there is proved
-    by kovrod.integrals) is constant along each orbit, so the orbit's section points share one
+    by kovrod.analysis.integrals) is constant along each orbit, so the orbit's section points share one
     C4 value; at the generic (3/10, 7/10) the same function spreads."""
     c4 = function_of([kovalevskaya_candidates()["C4"]], STATE, (), "numpy")
     x0 = level_states(0.5, 1.0, spread_angles(1))
@@ -299,7 +299,7 @@ def test_curve_branches():
     i.e. 9 b^2 - 27 b + 16 = 0, so b = (27 -+ sqrt(729 - 576))/18 = (27 -+ sqrt(153))/18;
     a = 1 (no b) is a vertical segment; the Kovalevskaya point is one point."""
     from kovrod.plots.chaos import Curve, curve_branches
-    from kovrod.symbols import b
+    from kovrod.core.symbols import b
 
     (line,) = curve_branches(Curve("", (b - 2 * a,), "derived"), (0, 1), (0, 3))
     assert np.allclose(line[[0, -1]], [[0, 0], [1, 2]])
@@ -371,7 +371,7 @@ def test_derive_chaos_target_at_kovalevskaya_and_at_a_generic_rod():
 def test_chaotic_check_needs_a_chaotic_orbit():
     """Synthetic indicators: <Y> = (2.0, 2.1) (both regular, below 3) gives no check; <Y> = (2.0, 7.5)
     refutes "all regular" with orbit 1's initial state (the second row) as witness."""
-    from kovrod.chaos import Indicators, _chaotic_check
+    from kovrod.analysis.chaos import Indicators, _chaotic_check
 
     x0 = np.array([[1.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.5, 0.25, 0.0, 0.0, 0.6, 0.8]])
 
@@ -400,19 +400,19 @@ def test_derive_chaos_symbolic_and_bad_input():
 
 def test_public_surface():
     """Every public name of the chaos modules is exported once and exists."""
-    import kovrod.chaos
+    import kovrod.analysis.chaos
     import kovrod.chaosmap
     import kovrod.plots.chaos
 
-    for module in (kovrod.chaos, kovrod.chaosmap, kovrod.plots.chaos):
+    for module in (kovrod.analysis.chaos, kovrod.chaosmap, kovrod.plots.chaos):
         assert len(set(module.__all__)) == len(module.__all__)
         assert all(hasattr(module, name) for name in module.__all__)
 
 
 @pytest.mark.parametrize("a_value, b_value", [(-0.5, 1.0), (0.5, 0.0), (float("nan"), 1.0), ([0.5, -1.0], 1.0)])
 def test_chaos_indicators_refuse_a_non_positive_stiffness(a_value, b_value):
-    from kovrod.chaos import chaos_indicators, level_states, spread_angles
-    from kovrod.params import InputError
+    from kovrod.analysis.chaos import chaos_indicators, level_states, spread_angles
+    from kovrod.core.params import InputError
 
     x0 = np.repeat(level_states(0.5, 1.0, spread_angles(1)), 2, axis=0)
     with pytest.raises(InputError, match="must be a positive finite number"):

@@ -11,10 +11,10 @@ import numpy as np
 import pytest
 
 import kovrod.chaosmap as chaosmap
-from kovrod.chaos import REGULAR_BELOW, Levels
+from kovrod.analysis.chaos import REGULAR_BELOW, Levels
 from kovrod.chaosmap import FORMAT, ChaosMap, MapSpec, chaos_map, compute_chunk
 from kovrod.numeric import IntegrationError
-from kovrod.params import InputError
+from kovrod.core.params import InputError
 
 # Small and quick: 3 x 3 rods, 2 orbits each, s = 30; chunks of 2 points (5 chunks).
 SMALL = MapSpec(("1/2", 1), ("1/2", 2), 3, ics=2, s_end=30, samples=61, chunk_size=2)
@@ -360,7 +360,7 @@ def test_heyoka_compiles_once_per_process_not_per_chunk():
     """Two chunks in one process reuse one compiled batch integrator of the rod's variational equations
     (keyed by system, tolerance, SIMD size and thread): the second chunk compiles nothing."""
     import kovrod.numeric.backends as backends
-    from kovrod.chaos import rod_variational_system
+    from kovrod.analysis.chaos import rod_variational_system
 
     spec = MapSpec(("1/2", 1), (1, 1), (4, 1), ics=1, s_end=5, samples=11, chunk_size=2, engine="heyoka")
     compute_chunk(spec, 0)

@@ -3,7 +3,7 @@
 import pytest
 import sympy as sp
 
-from kovrod.checks import Check, identity_check, numeric_witness, rational_witness, summary
+from kovrod.core.checks import Check, identity_check, numeric_witness, rational_witness, summary
 
 x, y = sp.symbols("x y")
 r = sp.Symbol("r", positive=True)
@@ -62,8 +62,8 @@ def test_check_validates_status_and_counts():
 
 def test_a_witness_of_one_string_is_refused_not_read_character_by_character():
     """numeric_witness('nan', True) evaluated the symbols n, a, n and answered 'max |residual| 1.34'."""
-    from kovrod.checks import numeric_witness
-    from kovrod.params import InputError
+    from kovrod.core.checks import numeric_witness
+    from kovrod.core.params import InputError
 
     with pytest.raises(InputError, match="expected a list of expressions"):
         numeric_witness("nan", True)

@@ -1,4 +1,4 @@
-"""kovrod.classify: the verdict rule, its evidence, and the classify target."""
+"""kovrod.analysis.classify: the verdict rule, its evidence, and the classify target."""
 
 import json
 import sys
@@ -6,8 +6,8 @@ import sys
 import pytest
 import sympy as sp
 
-from kovrod.checks import Check
-from kovrod.classify import VERDICTS, Evidence, Provider, classify, known_set, verdict
+from kovrod.core.checks import Check
+from kovrod.analysis.classify import VERDICTS, Evidence, Provider, classify, known_set, verdict
 from kovrod.rod import Rod
 
 
@@ -16,7 +16,7 @@ def fake(status, kind="fake"):
 
 
 def obstruction(status):
-    """A stand-in for kovrod.nonintegrability.obstruction (issue 17): same signature, a fixed verdict."""
+    """A stand-in for kovrod.analysis.nonintegrability.obstruction (issue 17): same signature, a fixed verdict."""
     return Provider("Morales-Ramis (fake)", "obstruction", lambda a, b: fake(status, "Morales-Ramis"))
 
 
@@ -49,7 +49,7 @@ def test_goryachev_chaplygin_is_integrable_on_a_level(a, b):
 
 def test_a_failed_painleve_test_is_a_finding_not_a_refuted_claim():
     """Goryachev–Chaplygin fails the Painlevé test: the summary counts a test finding and says which, no claim refuted."""
-    from kovrod.export import summary_counts, summary_line
+    from kovrod.report.export import summary_counts, summary_line
 
     report = classify(Rod("1/4", 1))
     painleve = [c for c in report.checks if "Painlevé test" in c.claim]
@@ -62,7 +62,7 @@ def test_a_failed_painleve_test_is_a_finding_not_a_refuted_claim():
 
 @pytest.mark.parametrize("a, b", [("3/10", "3/5"), ("3/5", "9/10"), ("1/3", "2/7")])
 def test_generic_points_are_proved_non_integrable_by_morales_ramis(a, b):
-    """The default providers ask kovrod.nonintegrability: at generic points the obstruction is proved."""
+    """The default providers ask kovrod.analysis.nonintegrability: at generic points the obstruction is proved."""
     report = classify(Rod(a, b))
     assert report.data["verdict"] == "non-integrable"
     [mr] = [c for c in report.data["evidence"] if c.kind == "nonintegrable"]
@@ -117,7 +117,7 @@ def test_precedence_of_the_rule():
 
 
 def test_megno_witness_at_a_chaotic_point_and_the_budget():
-    from kovrod.classify import _chaos_evidence
+    from kovrod.analysis.classify import _chaos_evidence
 
     (evidence,) = _chaos_evidence(Rod("3/10", "3/5"), budget=5.0)
     assert evidence.role == "chaos" and evidence.refutes
@@ -141,7 +141,7 @@ def test_symbolic_plane_lists_the_known_integrable_set_with_sources():
 
 
 def test_bad_options_are_input_errors():
-    from kovrod.params import InputError
+    from kovrod.core.params import InputError
 
     with pytest.raises(InputError, match="weight"):
         classify(Rod(1, 1), weight=0)
@@ -211,7 +211,7 @@ def test_the_verdict_is_invariant_under_the_swap():
 
 
 def test_budget_as_exact_text_and_bad_budgets():
-    from kovrod.params import InputError
+    from kovrod.core.params import InputError
 
     report = classify(Rod(1, "2/7"), budget="5")
     assert report.data["verdict"] == "integrable"

@@ -8,8 +8,8 @@ import sys
 import pytest
 from sympy.parsing.sympy_parser import parse_expr
 
-from kovrod.kirchhoff import static_system
-from kovrod.system import canonical
+from kovrod.models.kirchhoff import static_system
+from kovrod.core.system import canonical
 
 
 def derive(*args, cwd=None):
@@ -111,7 +111,7 @@ def test_parameters_are_bounded_by_digits_and_refused_in_well_under_a_second():
         result = derive("twistless", "--a", text)
         assert result.returncode == 2 and result.stdout == ""
         lines = result.stderr.strip().splitlines()
-        assert len(lines) == 1 and f"at most 60 digits" in lines[0] and f"this one has {digits}" in lines[0]
+        assert len(lines) == 1 and "at most 60 digits" in lines[0] and f"this one has {digits}" in lines[0]
         assert len(lines[0]) < 220  # the offending text is echoed cut short
 
 

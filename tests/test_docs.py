@@ -79,7 +79,7 @@ def test_mkdocs_build_strict_with_the_executed_notebooks(repo_root, executed_not
     assert "data:image/png;base64" in rendered  # outputs rendered, figures inline
     api = (site / "api" / "index.html").read_text()
     assert "identity_check" in api  # from the docstrings
-    for module in ("kovrod.search", "kovrod.painleve", "kovrod.system"):
+    for module in ("kovrod.analysis.search", "kovrod.analysis.painleve", "kovrod.core.system"):
         assert f'id="{module}"' in api, module
     # Doctest examples are code blocks, Sphinx roles are gone: neither >>> nor :func: in the text a reader sees.
     assert api.count('<span class="gp">&gt;&gt;&gt; </span>') > 100

@@ -4,14 +4,14 @@ import mpmath
 import pytest
 import sympy as sp
 
-from kovrod.checks import identity_check
-from kovrod.dynamics import (
+from kovrod.core.checks import identity_check
+from kovrod.models.dynamics import (
     J11, J22, K_T, V, V_S, V_T, W, W_S, W_T, bending_stiffness, derivative, dynamic_equations, dynamic_residual,
     euler_check, frame_compatibility, inertia_matrix, inertia_torque, position_compatibility, section_laws,
 )
-from kovrod.frame import vec
-from kovrod.symbols import DG, DK, K, a, b
-from kovrod.system import canonical
+from kovrod.core.frame import vec
+from kovrod.core.symbols import DG, DK, K, a, b
+from kovrod.core.system import canonical
 
 k1, k2, k3 = K
 w1, w2, w3 = W
@@ -80,8 +80,8 @@ def test_position_compatibility_by_hand():
 
 
 def test_static_limit_of_the_dynamic_equations_is_the_static_balance():
-    """With w = v = 0 (and their derivatives), (2.8) is the static balance of kovrod.kirchhoff."""
-    from kovrod.kirchhoff import balance_equations
+    """With w = v = 0 (and their derivatives), (2.8) is the static balance of kovrod.models.kirchhoff."""
+    from kovrod.models.kirchhoff import balance_equations
 
     rest = {x: 0 for x in W + V + W_T + W_S + V_S + V_T}
     equations = dynamic_equations(a, b)
@@ -124,9 +124,9 @@ def test_dynamic_residual_on_a_spinning_rod(wrong):
 
 
 def test_the_stiffness_given_as_text_is_read_as_an_exact_number():
-    from kovrod.dynamics import bending_stiffness, euler_check
-    from kovrod.params import InputError
-    from kovrod.symbols import a
+    from kovrod.models.dynamics import bending_stiffness, euler_check
+    from kovrod.core.params import InputError
+    from kovrod.core.symbols import a
 
     assert bending_stiffness("1/4") == bending_stiffness(a).xreplace({a: sp.Rational(1, 4)})
     with pytest.raises(InputError, match="exact number"):

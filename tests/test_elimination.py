@@ -1,11 +1,11 @@
-"""Tests of kovrod.elimination against sympy's own arithmetic (an independent oracle)."""
+"""Tests of kovrod.algebra.elimination against sympy's own arithmetic (an independent oracle)."""
 
 import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from kovrod.elimination import Field, eliminate, factors, powers, primitive, substitute
-from kovrod.poly import to_flint, to_sympy
+from kovrod.algebra.elimination import Field, eliminate, factors, powers, primitive, substitute
+from kovrod.core.poly import to_flint, to_sympy
 
 x, y, t, u = sp.symbols("x y t u")
 FIELD = Field((x, y), (t, u))
@@ -108,7 +108,7 @@ def test_a_field_without_parameters_is_the_rationals():
 
 def test_reduce_is_sympys_normal_form_over_the_field():
     """r / m equals sympy's remainder modulo the same (Gröbner) basis over Q(t, u), lex with y > x."""
-    from kovrod.elimination import reduce
+    from kovrod.algebra.elimination import reduce
 
     domain = sp.QQ.frac_field(t, u)
     basis = sp.groebner([t * x**2 - u, y**2 - t * x * y + u], y, x, order="lex", domain=domain)

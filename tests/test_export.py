@@ -5,9 +5,9 @@ import json
 import pytest
 import sympy as sp
 
-from kovrod.checks import identity_check
-from kovrod.export import jsonable, render, to_json, to_text
-from kovrod.report import Equation, Report, Step, Table
+from kovrod.core.checks import identity_check
+from kovrod.report.export import jsonable, render, to_json, to_text
+from kovrod.report.model import Equation, Report, Step, Table
 
 x = sp.Symbol("x")
 
@@ -65,7 +65,7 @@ import re
 import jsonschema
 
 from kovrod.derive import TARGETS
-from kovrod.export import schema
+from kovrod.report.export import schema
 
 DEFAULT = [name for name, (_, default) in TARGETS.items() if default]
 EXPLICIT = [name for name, (_, default) in TARGETS.items() if not default]
@@ -214,9 +214,9 @@ def test_explicit_targets_read_without_reprs(target, derived):
 
 def test_a_report_prints_as_the_command_does():
     """``print(report)`` is the command's text for that target (not the dataclass repr)."""
-    from kovrod.export import to_text
-    from kovrod.kirchhoff import report
-    from kovrod.report import Query
+    from kovrod.report.export import to_text
+    from kovrod.models.kirchhoff import report
+    from kovrod.report.model import Query
 
     result = report(Query(a=sp.Rational(1, 2), b=sp.Integer(1)))
     assert str(result) == to_text([result]) and str(result).startswith("== static")

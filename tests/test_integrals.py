@@ -5,11 +5,11 @@ import sympy as sp
 from hypothesis import given
 from hypothesis import strategies as st
 
-from kovrod.integrals import (conservation_check, conservation_conditions, independence_check,
+from kovrod.analysis.integrals import (conservation_check, conservation_conditions, independence_check,
                               involution_check, kovalevskaya_candidates)
-from kovrod.kirchhoff import static_system
-from kovrod.poisson import casimirs, hamiltonian
-from kovrod.symbols import STATE, a, b, g1, g3, k1, k3
+from kovrod.models.kirchhoff import static_system
+from kovrod.models.poisson import casimirs, hamiltonian
+from kovrod.core.symbols import STATE, a, b, g1, g3, k1, k3
 
 HALF, ONE = sp.Rational(1, 2), sp.Integer(1)
 
@@ -84,9 +84,9 @@ def _family():
                          + [("(1/2, 1)", "F(u, v)")])
 def test_conditions_by_elimination_are_the_groebner_ones(where, which):
     """The flint elimination finds exactly the solutions (same trees) of sympy's lex Groebner basis."""
-    from kovrod.integrals import _groebner_conditions, _ordered, _rational_conditions, kovalevskaya_candidates
-    from kovrod.kirchhoff import static_system
-    from kovrod.symbols import a, b
+    from kovrod.analysis.integrals import _groebner_conditions, _ordered, _rational_conditions, kovalevskaya_candidates
+    from kovrod.models.kirchhoff import static_system
+    from kovrod.core.symbols import a, b
 
     values = {"plane": (a, b), "a = 1/2": (sp.Rational(1, 2), b), "b = 1": (a, 1), "(1/2, 1)": (sp.Rational(1, 2), 1),
               "a = 1/3": (sp.Rational(1, 3), b)}[where]
@@ -104,7 +104,7 @@ def test_conditions_by_elimination_are_the_groebner_ones(where, which):
 def test_jacobian_on_flint_is_sympys():
     """The gradients at an exact point, from flint, equal sympy's diff + xreplace entry for entry; a
     point that leaves a symbol free is left to sympy (None)."""
-    from kovrod.integrals import _GENERIC_STATE, jacobian_at, kovalevskaya_candidates
+    from kovrod.analysis.integrals import _GENERIC_STATE, jacobian_at, kovalevskaya_candidates
 
     functions = list(kovalevskaya_candidates().values()) + [a * k1**2 * g3 - b * k3 / 7]
     point = {**_GENERIC_STATE, a: sp.Rational(1, 2), b: sp.Integer(3)}
@@ -115,8 +115,8 @@ def test_jacobian_on_flint_is_sympys():
 
 def test_jacobian_at_a_point_of_rational_functions_is_sympys():
     """The quotient rule at the point (twistless counts its constants with it) against sympy's diff."""
-    from kovrod.integrals import jacobian_at
-    from kovrod.symbols import a, g1, k1, k2
+    from kovrod.analysis.integrals import jacobian_at
+    from kovrod.core.symbols import a, g1, k1, k2
 
     functions = [k1 / (a * k2) + g1**2, (k1 - g1) / (1 + k2**2)]
     variables = (k1, k2, g1)

@@ -1,10 +1,10 @@
-"""Tests of kovrod.kimura: Kimura's theorem on textbook hypergeometric equations, with negative controls."""
+"""Tests of kovrod.galois.kimura: Kimura's theorem on textbook hypergeometric equations, with negative controls."""
 
 import pytest
 import sympy as sp
 
-from kovrod.kimura import SCHWARZ, integer_part, kimura, parity_is_redundant, rational_value
-from kovrod.nonintegrability import singular_points
+from kovrod.galois.kimura import SCHWARZ, integer_part, kimura, parity_is_redundant, rational_value
+from kovrod.analysis.nonintegrability import singular_points
 
 R = sp.Rational
 x = sp.Symbol("z")
@@ -73,7 +73,7 @@ def test_gauss_equation_on_the_schwarz_list():
 def test_exponent_differences_are_exact_numbers():
     import sympy as sp
 
-    from kovrod.params import InputError
+    from kovrod.core.params import InputError
 
     text = kimura("1/2", "sqrt(2)", "3/2")
     assert text.differences == (sp.Rational(1, 2), sp.sqrt(2), sp.Rational(3, 2)) and text.family == 1

@@ -3,10 +3,10 @@
 import pytest
 import sympy as sp
 
-from kovrod.checks import identity_check
-from kovrod.kirchhoff import balance_equations, static_system, swap_change, swap_check
-from kovrod.symbols import STATE, a, b, g1, g2, g3, k1, k2, k3
-from kovrod.system import canonical, pushforward_residual
+from kovrod.core.checks import identity_check
+from kovrod.models.kirchhoff import balance_equations, static_system, swap_change, swap_check
+from kovrod.core.symbols import STATE, a, b, g1, g2, g3, k1, k2, k3
+from kovrod.core.system import canonical, pushforward_residual
 
 
 def test_derived_system_matches_the_hand_projection():
@@ -67,10 +67,10 @@ def test_swap_without_force_rescaling_is_refuted():
 @pytest.mark.parametrize("a, b", [(None, None), ("1/2", 1), (2, "3/7")])
 def test_rates_solved_on_flint_are_linsolves(a, b):
     """The static rates from the diagonal flint solve equal sympy's linsolve, in canonical form."""
-    from kovrod.kirchhoff import balance_equations
-    from kovrod.params import stiffness
-    from kovrod.symbols import DSTATE
-    from kovrod.system import canonical
+    from kovrod.models.kirchhoff import balance_equations
+    from kovrod.core.params import stiffness
+    from kovrod.core.symbols import DSTATE
+    from kovrod.core.system import canonical
 
     a_value, b_value = stiffness(a, b)
     (solution,) = sp.linsolve(list(balance_equations(a_value, b_value)), list(DSTATE))

@@ -1,10 +1,10 @@
-"""Tests of kovrod.kovacic on textbook equations with known Galois groups, including negative controls."""
+"""Tests of kovrod.galois.kovacic on textbook equations with known Galois groups, including negative controls."""
 
 import pytest
 import sympy as sp
 
-from kovrod.kovacic import X as x
-from kovrod.kovacic import NotSplit, kovacic, normal_form, normal_form_residual
+from kovrod.galois.kovacic import X as x
+from kovrod.galois.kovacic import NotSplit, kovacic, normal_form, normal_form_residual
 
 R = sp.Rational
 
@@ -89,8 +89,8 @@ def test_user_input_is_adopted_at_the_boundary():
     """Text is parsed safely and a plain Symbol('x') with other assumptions is the variable; others are refused."""
     import sympy as sp
 
-    from kovrod.kovacic import kovacic
-    from kovrod.params import InputError
+    from kovrod.galois.kovacic import kovacic
+    from kovrod.core.params import InputError
 
     x = sp.Symbol("x", positive=True)
     assert kovacic("1/x - 3/(16*x^2)").case == kovacic(1 / x - sp.Rational(3, 16) / x**2).case == 2
@@ -115,7 +115,7 @@ def test_candidate_bound_gives_undecided_with_the_bound_named():
 
 def test_huge_degree_is_refused_not_searched():
     """The (1e-30, 1) rod's NVE asks case 2 for a polynomial of degree ~1e15 (it once took 23 GB): undecided."""
-    from kovrod.nonintegrability import PLANES, nve, z
+    from kovrod.analysis.nonintegrability import PLANES, nve, z
 
     a = R(1, 10**30)
     plane = next(p for p in PLANES if not nve(p, a, 1).triangular)
@@ -127,7 +127,7 @@ def test_huge_degree_is_refused_not_searched():
 def test_riemann_p_with_differences_two_two_two_finishes():
     """Issue 25: exponent differences (2, 2, 2) (Gauss a = -1/2, b = -5/2, c = -1) ran 8 CPU minutes in case 3.
     Kimura: no signed sum is odd and (2, 2, 2) is no Schwarz triple, so SL(2, C): case 4 from all three cases."""
-    from kovrod.kimura import kimura
+    from kovrod.galois.kimura import kimura
 
     assert not kimura(2, 2, 2).solvable
     result = kovacic(gauss(R(-1, 2), R(-5, 2), -1))
@@ -136,7 +136,7 @@ def test_riemann_p_with_differences_two_two_two_finishes():
 
 @pytest.mark.parametrize("bad", [-1, 1.5, "3", True])
 def test_bounds_must_be_non_negative_integers(bad):
-    from kovrod.params import InputError
+    from kovrod.core.params import InputError
 
     with pytest.raises(InputError, match="must be a non-negative integer"):
         kovacic(x, max_degree=bad)

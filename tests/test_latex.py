@@ -10,9 +10,9 @@ import sympy as sp
 
 import re
 
-from kovrod.latex import LINE_LIMIT, _lines, escape, paragraphs, prose, style, tex
-from kovrod.report import paper_status
-from kovrod.symbols import dk1, g1, g2, g3, k1, k2, k3
+from kovrod.report.latex import LINE_LIMIT, _lines, escape, paragraphs, prose, style, tex
+from kovrod.report.model import paper_status
+from kovrod.core.symbols import dk1, g1, g2, g3, k1, k2, k3
 
 
 def test_rational_coefficients_in_front_and_primes():
@@ -247,9 +247,9 @@ def test_ci_installs_what_the_compile_needs_and_runs_the_readme_command(repo_roo
 
 def test_catalogue_and_audit_are_full_width_tables(latex_out):
     """The audit: printed and derived as mathematics, the witness of every refutation; the catalogue: a longtable."""
-    from kovrod.cases import report as cases_report
-    from kovrod.latex import fragment
-    from kovrod.report import Query
+    from kovrod.analysis.cases import report as cases_report
+    from kovrod.report.latex import fragment
+    from kovrod.report.model import Query
 
     document = (latex_out / "kovrod.tex").read_text()
     audit = document.split(r"\section{audit", 1)[1].split(r"\section{", 1)[0]
@@ -267,8 +267,8 @@ def test_catalogue_and_audit_are_full_width_tables(latex_out):
 
 def test_case_catalogues_are_sentences_not_python_containers(latex_out):
     """4.1-list and fig6 derive name -> (points, curves): each case reads 'points ...; curves ...' in mathematics."""
-    from kovrod.latex import _cases_cell
-    from kovrod.symbols import a, b
+    from kovrod.report.latex import _cases_cell
+    from kovrod.core.symbols import a
 
     cell = _cases_cell({"Goryachev-Chaplygin": ([(sp.Rational(1, 4), 1)], []), "Corlis-Field": ([], []),
                         "Lagrange-Poisson": ([], [a - 1])})
@@ -360,15 +360,15 @@ def test_derivatives_norms_options_means_and_small_numbers():
     assert prose("<Y> -> 2 on tori, ~ lambda s / 2 on chaotic orbits; b~ = 1") == \
         r"$\langle Y \rangle \to 2$ on tori, $\sim \lambda s / 2$ on chaotic orbits; $\tilde{b} = 1$"
     assert prose("the delta and the dn") == r"the $\delta$ and the $\operatorname{dn}$"  # not elta' and n'
-    from kovrod.latex import _witness
+    from kovrod.report.latex import _witness
 
     assert _witness({"E": "1/5", "dk": "1/3", "delta": "1/2"}) == r"$E = 1/5$, $k' = 1/3$, $\delta = 1/2$"
 
 
 def test_a_labelled_system_of_equations_is_not_a_vector():
     """balance 1: c_6 - 2 = 0, c_1 = 0 -- not 'balance 1 = (c_6 - 2 = 0, c_1 = 0)'."""
-    from kovrod.latex import _align, _Numbers
-    from kovrod.report import Equation
+    from kovrod.report.latex import _align, _Numbers
+    from kovrod.report.model import Equation
 
     c1, c6 = sp.symbols("c1 c6")
     block = "\n".join(_align("painleve", [Equation("balance 1", (sp.Eq(c6 - 2, 0), sp.Eq(c1, 0)))], _Numbers()))
@@ -379,7 +379,7 @@ def test_a_labelled_system_of_equations_is_not_a_vector():
     assert sum(line.endswith("= 0,") for line in lines) == 1  # the first equation ends its line
     assert _lines(long)[0].startswith(r"\bigl(")
     # A long label leaves less of the line: the system that fits on one line after no label takes two after it.
-    from kovrod.symbols import a, b
+    from kovrod.core.symbols import a, b
 
     n, m = sp.symbols("n m")
     system = (sp.Eq(9 * a - 9 * n**2 - 6 * n - 1, 0), sp.Eq(400 * a**2 - 200 * a * b - 100 * b * m**2 + 209 * b - 1, 0))
@@ -403,7 +403,7 @@ def test_a_root_is_never_cut_across_two_formulas():
 
 
 def test_a_long_component_of_a_vector_is_broken_between_its_terms():
-    from kovrod.symbols import a, b
+    from kovrod.core.symbols import a, b
 
     n = sp.Symbol("n")
     lines = _lines([sp.Eq(sp.expand((a + b + n + 1) ** 4), 0), sp.Eq(a * n - 1, 0)])

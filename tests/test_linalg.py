@@ -1,13 +1,13 @@
-"""Tests of kovrod.linalg: null spaces over Q(t) and determinants over Q[a, b]."""
+"""Tests of kovrod.algebra.linalg: null spaces over Q(t) and determinants over Q[a, b]."""
 
 import itertools
 import random
 
 import flint
 
-from kovrod.linalg import bivariate_det, degree_bound, polynomial_nullspace, rational_nullspace
-from kovrod.poly import ring
-from kovrod.symbols import a, b
+from kovrod.algebra.linalg import bivariate_det, degree_bound, polynomial_nullspace, rational_nullspace
+from kovrod.core.poly import ring
+from kovrod.core.symbols import a, b
 
 
 def test_null_space_over_q_of_t_specialises_to_the_rational_one():

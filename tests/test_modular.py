@@ -1,9 +1,9 @@
-"""Tests of kovrod.modular: reductions modulo primes only ever refute a candidate, never prove one."""
+"""Tests of kovrod.algebra.modular: reductions modulo primes only ever refute a candidate, never prove one."""
 
 import sympy as sp
 
-from kovrod.modular import common_roots_refuted, primes, residue, unrefuted
-from kovrod.poly import context
+from kovrod.algebra.modular import common_roots_refuted, primes, residue, unrefuted
+from kovrod.core.poly import context
 
 
 def test_primes_are_primes_below_two_to_the_61():

@@ -1,4 +1,4 @@
-"""Tests of kovrod.nonintegrability: the planes, the NVE derived by hand, verdicts against the literature."""
+"""Tests of kovrod.analysis.nonintegrability: the planes, the NVE derived by hand, verdicts against the literature."""
 
 import json
 import subprocess
@@ -7,12 +7,12 @@ import sys
 import pytest
 import sympy as sp
 
-from kovrod.nonintegrability import (
+from kovrod.analysis.nonintegrability import (
     PLANES, Plane, catalogue_check, exceptional_set, families, h, invariance_check, line_points, nve, obstruction,
     pendulum, pendulum_verdict, report, singular_points, z,
 )
-from kovrod.report import Query
-from kovrod.symbols import a, b, g1, g2, g3, k1, k2, k3
+from kovrod.report.model import Query
+from kovrod.core.symbols import a, b, g1, g2, g3, k1, k2, k3
 
 R = sp.Rational
 ELASTICA, SWAPPED = PLANES
@@ -113,7 +113,7 @@ def test_family_member_is_unobstructed_along_its_plane():
 
 
 def test_bad_input():
-    from kovrod.params import InputError
+    from kovrod.core.params import InputError
 
     with pytest.raises(InputError):
         obstruction(0, 1)
@@ -171,7 +171,7 @@ def test_cli_latex():
 
 @pytest.mark.parametrize("point", [(R(1, 3), 1), (R(1, 2), 1), (R(1, 4), 1), (R(3, 7), R(5, 11)), (R(1, 2), 2)])
 def test_kovacic_agrees_with_kimura(point):
-    from kovrod.nonintegrability import kovacic_check
+    from kovrod.analysis.nonintegrability import kovacic_check
 
     for plane in PLANES:
         check = kovacic_check(plane, *point)
@@ -180,9 +180,9 @@ def test_kovacic_agrees_with_kimura(point):
 
 def test_dihedral_curves_are_the_kovalevskaya_exponent_conditions():
     """The note's cross-check between two modules: along each plane, 'the exponent difference at infinity is in
-    1/2 + Z' is exactly 'a Kovalevskaya exponent is the integer N = n + 1' of kovrod.painleve."""
-    from kovrod.nonintegrability import n
-    from kovrod.painleve import N, balances
+    1/2 + Z' is exactly 'a Kovalevskaya exponent is the integer N = n + 1' of kovrod.analysis.painleve."""
+    from kovrod.analysis.nonintegrability import n
+    from kovrod.analysis.painleve import N, balances
 
     conditions = [c for bal in balances() for c in bal.conditions()]
     for plane in PLANES:
@@ -194,7 +194,7 @@ def test_dihedral_curves_are_the_kovalevskaya_exponent_conditions():
 def test_kovacic_cross_check_is_undecided_at_its_bound():
     """At (1e-30, 1) Kovacic's case 2 would need degree ~1e15: the cross-check says undecided (no refutation),
     while Kimura still decides the point."""
-    from kovrod.nonintegrability import kovacic_check, obstruction
+    from kovrod.analysis.nonintegrability import kovacic_check, obstruction
 
     a = R(1, 10**30)
     checks = [kovacic_check(plane, a, 1) for plane in PLANES if not nve(plane, a, 1).triangular]

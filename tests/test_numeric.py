@@ -14,13 +14,13 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from kovrod.kirchhoff import static_system
+from kovrod.models.kirchhoff import static_system
 from kovrod.numeric import IntegrationError, Solution, compile_system, integrate
 from kovrod.numeric.taylor import VIEW_BATCH, float_numbers, taylor_coefficients
-from kovrod.params import InputError
-from kovrod.poisson import casimirs, hamiltonian
-from kovrod.symbols import a, b
-from kovrod.system import System
+from kovrod.core.params import InputError
+from kovrod.models.poisson import casimirs, hamiltonian
+from kovrod.core.symbols import a, b
+from kovrod.core.system import System
 
 x, y, p = sp.symbols("x y p", real=True)
 ROTATION = System((x, y), (-y, x), name="rotation")
@@ -148,7 +148,7 @@ def test_mpmath_exact_conversion_of_x0():
 def homoclinic_state(s: mpmath.mpf, a_value, tau, lam=1):
     """The twistless homoclinic orbit of the rod (a, b = 2a) with k1 = 0, k3 = tau, derived by hand.
 
-    With k1 = 0 and k3 = tau the derived system (kovrod.kirchhoff.static_system) reads
+    With k1 = 0 and k3 = tau the derived system (kovrod.models.kirchhoff.static_system) reads
     k1' = (a - b) k2 tau + g2 = 0      ->  g2 = (b - a) tau k = a tau k   (b = 2a),
     k2' = ((b - 1) k1 k3 - g1)/a        ->  g1 = -a k',
     g1' = k3 g2 - k2 g3                 ->  -a k'' = a tau^2 k - k g3, so g3 = a tau^2 + a k''/k,
@@ -215,9 +215,9 @@ def test_periodic_cn_orbit_double_and_40_digits():
 
 def test_kovalevskaya_integrals_drift_small_and_perturbed_one_not():
     """Along the Kovalevskaya rod (1/2, 1), H, |g|^2, m.g and C4 are conserved (proved in
-    kovrod.integrals), so their drift is at the tolerance level; C4 + k3 is not conserved
+    kovrod.analysis.integrals), so their drift is at the tolerance level; C4 + k3 is not conserved
     (k3' = k1 k2 / 2 is not zero at this start), so its 'drift' is of order one (negative control)."""
-    from kovrod.integrals import kovalevskaya_candidates
+    from kovrod.analysis.integrals import kovalevskaya_candidates
 
     system = static_system("1/2", 1)
     c4 = kovalevskaya_candidates()["C4"]
@@ -315,7 +315,7 @@ COORDINATES = st.fractions(min_value=-1, max_value=1, max_denominator=8)
 def test_batched_double_agrees_with_20_digits_and_conserves(a_value, b_value, start):
     """For random rational (a, b) and starts: the double run with per-trajectory params agrees with the
     20-digit run of the exact system over [0, 2], and H, |g|^2 and m.g (conserved for every rod, proved
-    in kovrod.integrals) drift by less than 1e-10 relative to their size."""
+    in kovrod.analysis.integrals) drift by less than 1e-10 relative to their size."""
     exact_system = static_system(a_value, b_value)
     high = integrate(exact_system, start, 2, dps=20, max_steps=20_000)
     low = integrate(static_system(), [float(v) for v in start], 2.0, params=[[float(a_value), float(b_value)]],
@@ -414,7 +414,7 @@ def test_a_verifying_rerun_that_cannot_finish_says_so(monkeypatch):
 
 def test_per_trajectory_stiffness_must_be_positive():
     """The symbols a, b are positive (stiffness ratios): a per-trajectory value <= 0 is refused, not integrated."""
-    from kovrod.symbols import a, b
+    from kovrod.core.symbols import a, b
 
     system = static_system(a, b)
     order = [str(p) for p in system.parameters]

@@ -15,11 +15,11 @@ import pytest
 import sympy as sp
 
 import kovrod.numeric.taylor as taylor
-from kovrod.kirchhoff import static_system
+from kovrod.models.kirchhoff import static_system
 from kovrod.numeric import IntegrationError, integrate
 from kovrod.numeric.backends import require
-from kovrod.params import InputError
-from kovrod.system import System
+from kovrod.core.params import InputError
+from kovrod.core.system import System
 
 x, y = sp.symbols("x y", real=True)
 ROTATION = System((x, y), (-y, x))

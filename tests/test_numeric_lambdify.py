@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from kovrod.kirchhoff import static_system
+from kovrod.models.kirchhoff import static_system
 from kovrod.numeric import function_of, integral_functions, rhs_function
-from kovrod.poisson import hamiltonian
+from kovrod.models.poisson import hamiltonian
 
 # The static rod (a, b) = (1/3, 1) at k = (1, 2, 3), g = (1/2, 1/3, 2).  By hand from the derived field
 # k1' = (a - b) k2 k3 + g2 = (-2/3)(6) + 1/3 = -11/3,   k2' = ((b - 1) k1 k3 - g1)/a = -(1/2)(3) = -3/2,

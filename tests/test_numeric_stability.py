@@ -12,12 +12,12 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from kovrod.integrals import kovalevskaya_candidates
-from kovrod.kirchhoff import static_system
+from kovrod.analysis.integrals import kovalevskaya_candidates
+from kovrod.models.kirchhoff import static_system
 from kovrod.numeric import IntegrationError, integral_functions, integrate
-from kovrod.poisson import hamiltonian
-from kovrod.symbols import STATE, g3, k3
-from kovrod.system import System
+from kovrod.models.poisson import hamiltonian
+from kovrod.core.symbols import STATE, g3, k3
+from kovrod.core.system import System
 
 GENERIC = [1.0, 0.5, 0.2, 0.3, 0.1, 0.9]
 
@@ -111,9 +111,9 @@ def test_steps_grow_like_the_inverse_square_root_of_a_vanishing_stiffness(which)
 
 def test_travelling_waves_near_the_sound_speed_need_ever_more_steps():
     """Near c^2 = 1 the effective ratio b~ = (b - (1 + a) c^2)/(1 - c^2) of the wave diverges
-    (kovrod.waves), the wave system stiffens, and the step count grows without bound as c -> 1;
+    (kovrod.analysis.waves), the wave system stiffens, and the step count grows without bound as c -> 1;
     the step budget turns that into an IntegrationError instead of an endless run."""
-    from kovrod.waves import travelling_system
+    from kovrod.analysis.waves import travelling_system
 
     steps = [integrate(travelling_system(HALF, sp.Integer(1), c), GENERIC, 10.0).steps
              for c in (sp.Rational(9, 10), sp.Rational(99, 100), sp.Rational(999, 1000))]

@@ -6,14 +6,14 @@ import json
 
 import pytest
 
-import kovrod.numeric.witness as witness
+import kovrod.analysis.witness as witness
 from kovrod.numeric import IntegrationError
-from kovrod.numeric.witness import _drift_check, report
-from kovrod.report import Query
+from kovrod.analysis.witness import _drift_check, report
+from kovrod.report.model import Query
 
 
 def test_kovalevskaya_point_all_conserved():
-    """At (1/2, 1) H, |g|^2, m.g and C4 are conserved (kovrod.integrals proves it exactly): four proved symbolic
+    """At (1/2, 1) H, |g|^2, m.g and C4 are conserved (kovrod.analysis.integrals proves it exactly): four proved symbolic
     checks and no numeric check, since every drift stays within its bound (data, not a proof) and the double and
     30-digit end states agree to 1e-9."""
     result = report(Query(a="1/2", b=1))
@@ -86,9 +86,9 @@ def _end_states_keep_their_precision(payload):
     import mpmath
     import sympy as sp
 
-    from kovrod.kirchhoff import static_system
+    from kovrod.models.kirchhoff import static_system
     from kovrod.numeric import integrate
-    from kovrod.params import parse_number
+    from kovrod.core.params import parse_number
 
     assert all(isinstance(v, float) for v in payload["double"]["final"])
     final = payload["digits30"]["final"]

@@ -1,4 +1,4 @@
-"""Tests of kovrod.painleve: balances, Kovalevskaya exponents, integrality, pairing."""
+"""Tests of kovrod.analysis.painleve: balances, Kovalevskaya exponents, integrality, pairing."""
 
 import json
 import os
@@ -8,12 +8,12 @@ import sys
 import pytest
 import sympy as sp
 
-from kovrod.painleve import (
+from kovrod.analysis.painleve import (
     C, RHO, balance_equations, balances, integer_places, kovalevskaya_matrix, pairing_checks, report,
     special_parameters,
 )
-from kovrod.report import Query
-from kovrod.symbols import a, b
+from kovrod.report.model import Query
+from kovrod.core.symbols import a, b
 
 HALF, QUARTER = sp.Rational(1, 2), sp.Rational(1, 4)
 
@@ -103,7 +103,7 @@ def test_exponent_conditions_are_expressions_in_n():
     it is n^2 - n (roots n = 0, 1: integer exponents).
     For all three conditions, properties that could fail: each has an integer root n at the Kovalevskaya
     point (1/2, 1), none at the generic point (1/3, 2/7), and n = 3 solves none at (1/2, 1)."""
-    from kovrod.painleve import N
+    from kovrod.analysis.painleve import N
 
     conditions = [c for bal in balances() for c in bal.conditions()]
     assert len(conditions) == 3 and all(c.has(N) for c in conditions)
@@ -148,8 +148,8 @@ def test_elimination_then_lift_is_sympys_six_variable_basis(point_):
     from the six balance equations directly (one oracle: sympy's Buchberger in all six coordinates)."""
     from sympy.polys.groebnertools import groebner
 
-    from kovrod.painleve import _lift, _reduction
-    from kovrod.params import stiffness
+    from kovrod.analysis.painleve import _lift, _reduction
+    from kovrod.core.params import stiffness
 
     av, bv = stiffness(*point_) if point_[1] != b else (sp.Integer(1), b)
     reduction = _reduction(av, bv)
@@ -163,8 +163,8 @@ def test_elimination_then_lift_is_sympys_six_variable_basis(point_):
 def test_characteristic_polynomial_is_sympys_determinant():
     """det(rho - K(c)) on flint, with c6, c5, c4, c3 substituted, against sympy's charpoly of kovalevskaya_matrix
     at symbolic (a, b) with the same substitution."""
-    from kovrod.painleve import _reduction
-    from kovrod.poly import to_sympy
+    from kovrod.analysis.painleve import _reduction
+    from kovrod.core.poly import to_sympy
 
     reduction = _reduction(a, b)
     symbols = reduction.field.variables + reduction.field.parameters

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from kovrod.params import MAX_DIGITS, InputError, exact, fold, parse_number, stiffness
-from kovrod.symbols import a, b
+from kovrod.core.params import MAX_DIGITS, InputError, exact, fold, parse_number, stiffness
+from kovrod.core.symbols import a, b
 
 
 @pytest.mark.parametrize(
@@ -102,7 +102,7 @@ def test_plain_parameter_symbols_are_kovrods():
 @pytest.mark.parametrize("text", ["6/2", "1e0", "3.0", "\uff16", " 4x"])
 def test_a_weight_as_text_is_written_in_ascii_digits(text):
     """'6/2' is 3 and '1e0' is 1 as numbers, but the README's rule for --weight is an integer in ASCII digits."""
-    from kovrod.params import weight
+    from kovrod.core.params import weight
 
     with pytest.raises(InputError, match="written in the digits 0-9"):
         weight(text, True)

@@ -3,7 +3,7 @@
 import matplotlib
 import pytest
 
-from kovrod.symbols import a, b
+from kovrod.core.symbols import a, b
 
 pytest.importorskip("matplotlib")
 

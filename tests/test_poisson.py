@@ -3,12 +3,12 @@
 import pytest
 import sympy as sp
 
-from kovrod.checks import identity_check
-from kovrod.kirchhoff import static_system
-from kovrod.poisson import (bracket, casimir_checks, casimirs, hamiltonian, hamiltonian_check,
+from kovrod.core.checks import identity_check
+from kovrod.models.kirchhoff import static_system
+from kovrod.models.poisson import (bracket, casimir_checks, casimirs, hamiltonian, hamiltonian_check,
                             hamiltonian_system, jacobi_check, raw_bracket)
-from kovrod.symbols import STATE, a, b, g1, g2, g3, k1, k2, k3
-from kovrod.system import canonical
+from kovrod.core.symbols import STATE, a, b, g1, g2, g3, k1, k2, k3
+from kovrod.core.system import canonical
 
 
 def test_structure_constants_of_e3():
@@ -51,10 +51,10 @@ def test_casimirs_and_jacobi():
 def test_poisson_tensor_on_flint_is_the_sympy_tensor():
     """Entry for entry the tree sympy's matrix arithmetic gives, in canonical form (symbolic and at points;
     sqrt(a) takes poisson_matrix's sympy route)."""
-    from kovrod.frame import vec
-    from kovrod.kirchhoff import stiffness_matrix
-    from kovrod.params import stiffness
-    from kovrod.poisson import poisson_matrix
+    from kovrod.core.frame import vec
+    from kovrod.models.kirchhoff import stiffness_matrix
+    from kovrod.core.params import stiffness
+    from kovrod.models.poisson import poisson_matrix
 
     for a_value, b_value in (stiffness(None, None), stiffness("1/2", 1), (a, 2 * a), (sp.sqrt(a), sp.Integer(2))):
         m, g = stiffness_matrix(a_value, b_value) * vec(STATE[:3]), vec(STATE[3:])
@@ -74,9 +74,9 @@ def test_poisson_tensor_on_flint_is_the_sympy_tensor():
 def test_jacobi_residuals_use_sympys_derivative_trees(a_value, b_value):
     """The Jacobi check differentiates the tensor through system.gradient: sympy's diff trees exactly,
     so its witness evaluates what sympy's diff would have built."""
-    from kovrod.params import stiffness
-    from kovrod.poisson import poisson_matrix
-    from kovrod.system import gradient
+    from kovrod.core.params import stiffness
+    from kovrod.models.poisson import poisson_matrix
+    from kovrod.core.system import gradient
 
     tensor = poisson_matrix(*stiffness(a_value, b_value))
     for i in range(6):

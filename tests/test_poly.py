@@ -5,8 +5,8 @@ import sympy as sp
 from hypothesis import assume, given
 from hypothesis import strategies as st
 
-from kovrod.poly import NotRational, cancel, derivatives, expand, factor, factor_list, is_zero, primitive_numerator, reduced, ring, to_flint, to_sympy
-from kovrod.symbols import a, b, k1, k2
+from kovrod.core.poly import NotRational, cancel, derivatives, expand, factor, factor_list, is_zero, primitive_numerator, reduced, ring, to_flint, to_sympy
+from kovrod.core.symbols import a, b, k1, k2
 
 SYMBOLS = (k1, k2, a, b)
 small = st.fractions(min_value=-3, max_value=3, max_denominator=4).map(lambda q: sp.Rational(q.numerator,
@@ -131,7 +131,7 @@ def _flint(equations, symbols):
 def test_affine_solution_matches_linsolve(rows):
     """Random affine systems in x, y, z with a parameter p in the constants: flint's unique solution is
     sympy's ``linsolve`` solution (and ``None`` exactly when linsolve finds none or a family)."""
-    from kovrod.poly import affine_consistent, affine_solution
+    from kovrod.core.poly import affine_consistent, affine_solution
 
     x, y, z, p = sp.symbols("x y z p")
     equations = [r[0] * x + r[1] * y + r[2] * z + r[3] * p + 1 for r in rows]
@@ -148,7 +148,7 @@ def test_affine_solution_matches_linsolve(rows):
 
 def test_affine_solution_over_a_parameter_field():
     """Coefficients in Q[p]: the solution is a rational function of p, as linsolve's."""
-    from kovrod.poly import affine_solution
+    from kovrod.core.poly import affine_solution
 
     x, y, p = sp.symbols("x y p")
     equations = [p * x - y, x + y - 1, (p + 1) * x - 1]
@@ -166,7 +166,7 @@ def test_affine_solution_over_a_parameter_field():
 ])
 def test_rational_points_against_groebner(equations, positive, expected):
     """The zeros found by elimination are those of sympy's lex Groebner basis (saturated by the positive ones)."""
-    from kovrod.poly import rational, rational_points
+    from kovrod.core.poly import rational, rational_points
 
     x, y, t = sp.symbols("x y t")
     eqs = list(sp.sympify(f"[{equations}]", locals={"x": x, "y": y}))
@@ -180,7 +180,7 @@ def test_rational_points_against_groebner(equations, positive, expected):
 @pytest.mark.parametrize("equations", ["x**2 - 2, y - 1", "x*y", "x*y - 1, x**2*y - y"])
 def test_rational_points_declines(equations):
     """Irrational zeros, a curve of zeros, or no variable to eliminate: left to the Groebner basis (None)."""
-    from kovrod.poly import rational_points
+    from kovrod.core.poly import rational_points
 
     x, y = sp.symbols("x y")
     eqs = list(sp.sympify(f"[{equations}]", locals={"x": x, "y": y}))
@@ -190,7 +190,7 @@ def test_rational_points_declines(equations):
 @given(polynomials(), polynomials())
 def test_expanded_is_sympy_expand_tree_for_tree(p, q):
     """Polynomials through flint, anything else through sympy: the very tree of ``sympy.expand``."""
-    from kovrod.poly import expanded
+    from kovrod.core.poly import expanded
 
     for expr in (p, p * q / 3, p + sp.sin(q)):
         assert sp.srepr(expanded(expr)) == sp.srepr(sp.expand(expr))

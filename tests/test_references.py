@@ -9,7 +9,7 @@ import yaml
 
 from kovrod import InputError, cite
 from kovrod.derive import DESCRIPTIONS, TARGETS
-from kovrod.references import METHODS, REFERENCES, bibtex
+from kovrod.report.references import METHODS, REFERENCES, bibtex
 
 
 def entries(text):

@@ -3,9 +3,9 @@
 import pytest
 import sympy as sp
 
-from kovrod.integrals import conservation_check
-from kovrod.params import InputError
-from kovrod.rigid import (
+from kovrod.analysis.integrals import conservation_check
+from kovrod.core.params import InputError
+from kovrod.models.rigid import (
     I1, I2, I3, X1, X2, X3, audit_rows, euler_poisson, gamma1, gamma2, gamma3, integrals, kappa1, kappa2,
     kappa3, kinetic_integrals, kovalevskaya_integral, linear_integrals, moments,
 )
@@ -53,7 +53,7 @@ def test_spherical_top_linear_integral():
 def test_free_top_quadratics_contain_printed():
     """X = 0: both I kappa.kappa and |I kappa|^2 are conserved (Euler), so the space of conserved quadratics in
     kappa is 2-dimensional and contains the printed (1.4) |I kappa|^2 and the energy; kappa1^2 alone is not in it."""
-    from kovrod.rigid import _in_span
+    from kovrod.models.rigid import _in_span
 
     basis = kinetic_integrals()
     assert len(basis) == 2
@@ -99,10 +99,10 @@ def test_bad_input():
 @pytest.mark.parametrize("I, X", [(None, None), ((I1, I1, I3), (0, 0, X3)), (("1/2", 3, 2), (1, "2/3", 0))])
 def test_rates_solved_on_flint_are_linsolves(I, X):
     """The Euler-Poisson rates from the diagonal flint solve equal sympy's linsolve, in canonical form."""
-    from kovrod.rigid import balance_equations
-    from kovrod.system import diagonal_solution
-    from kovrod.symbols import dgamma1, dgamma2, dgamma3, dkappa1, dkappa2, dkappa3
-    from kovrod.system import canonical
+    from kovrod.models.rigid import balance_equations
+    from kovrod.core.system import diagonal_solution
+    from kovrod.core.symbols import dgamma1, dgamma2, dgamma3, dkappa1, dkappa2, dkappa3
+    from kovrod.core.system import canonical
 
     rates = (dkappa1, dkappa2, dkappa3, dgamma1, dgamma2, dgamma3)
     equations = balance_equations(I, X)
@@ -112,7 +112,7 @@ def test_rates_solved_on_flint_are_linsolves(I, X):
 
 
 def _kovalevskaya_equations():
-    from kovrod.rigid import _coefficient_equations
+    from kovrod.models.rigid import _coefficient_equations
 
     u, v = sp.symbols("u v")
     ansatz = (kappa1**2 - kappa2**2 + u * gamma1) ** 2 + (2 * kappa1 * kappa2 + v * gamma2) ** 2
@@ -120,8 +120,8 @@ def _kovalevskaya_equations():
 
 
 def _on_flint(equations, unknowns):
-    """The equations as flint polynomials and the context's symbols, as :func:`kovrod.rigid._determined` takes them."""
-    from kovrod.poly import fraction, fraction_in
+    """The equations as flint polynomials and the context's symbols, as :func:`kovrod.models.rigid._determined` takes them."""
+    from kovrod.core.poly import fraction, fraction_in
 
     symbols = fraction(sp.Add(*equations, *unknowns, evaluate=False))[2]
     return [fraction_in(e, symbols)[0] for e in equations], symbols
@@ -130,7 +130,7 @@ def _on_flint(equations, unknowns):
 def test_kovalevskaya_ansatz_solved_as_sympy_solves_it():
     """The linear subsystem solved on flint gives sympy's ``solve`` solutions, the same trees, and the
     same integral."""
-    from kovrod.rigid import _determined
+    from kovrod.models.rigid import _determined
 
     ansatz, equations, unknowns = _kovalevskaya_equations()
     expected = sp.solve(equations, unknowns, dict=True, check=False, simplify=False)
@@ -140,7 +140,7 @@ def test_kovalevskaya_ansatz_solved_as_sympy_solves_it():
 
 def test_determined_refuses_an_undetermined_or_inconsistent_system():
     """No unique linear solution: None (sympy decides); a linear solution that fails a quadratic: []."""
-    from kovrod.rigid import _determined
+    from kovrod.models.rigid import _determined
 
     ansatz, equations, (u, v) = _kovalevskaya_equations()
     linear = [e for e in equations if sp.Poly(e, u, v).total_degree() <= 1]
@@ -152,8 +152,8 @@ def test_determined_refuses_an_undetermined_or_inconsistent_system():
 @pytest.mark.parametrize("number", ["1.3", "1.4", "1.5"])
 def test_in_span_on_flint_matches_linsolve(number):
     """The span test on flint agrees with sympy's linsolve on the printed integrals and on a function outside."""
-    from kovrod.paper import CLAIMS
-    from kovrod.rigid import BODY_STATE, _in_span
+    from kovrod.paper.claims import CLAIMS
+    from kovrod.models.rigid import BODY_STATE, _in_span
 
     basis = {"1.3": linear_integrals((I1, I1, I1), None), "1.4": kinetic_integrals(),
              "1.5": linear_integrals((I1, I1, I3), (0, 0, X3))}[number]
@@ -171,7 +171,7 @@ def test_in_span_on_flint_matches_linsolve(number):
 ])
 def test_primitive_basis_on_flint_is_linsolves(family, I, X):
     """The flint null space, cleared and signed, gives the very trees of linsolve's basis made primitive."""
-    from kovrod.rigid import _kinetic_quadratic_family, _linear_family, _primitive, _primitive_basis, integral_basis
+    from kovrod.models.rigid import _kinetic_quadratic_family, _linear_family, _primitive, _primitive_basis, integral_basis
 
     template, unknowns = {"linear": _linear_family, "kinetic": _kinetic_quadratic_family}[family]()
     system = euler_poisson(I, X)
@@ -184,9 +184,9 @@ def test_irrational_moments_take_the_sympy_routes():
     linear integrals from integral_basis (the flint routes decline).  Checked independently: the rates
     solve the balance laws, and the Lagrange top's kappa3 (equal moments sqrt(I1)) is its only linear
     integral, conserved along the flow."""
-    from kovrod.rigid import balance_equations
-    from kovrod.system import diagonal_solution
-    from kovrod.symbols import dgamma1, dgamma2, dgamma3, dkappa1, dkappa2, dkappa3
+    from kovrod.models.rigid import balance_equations
+    from kovrod.core.system import diagonal_solution
+    from kovrod.core.symbols import dgamma1, dgamma2, dgamma3, dkappa1, dkappa2, dkappa3
 
     rates = (dkappa1, dkappa2, dkappa3, dgamma1, dgamma2, dgamma3)
     I, X = (sp.sqrt(I1), sp.sqrt(I1), 1), (0, 0, X3)
@@ -202,8 +202,8 @@ def test_irrational_moments_take_the_sympy_routes():
 
 def test_real_expansion_on_flint_is_sympys():
     """The printed (1.6), a product of complex conjugates, expands on flint to sympy's expanded tree."""
-    from kovrod.paper import CLAIMS
-    from kovrod.rigid import _expanded_real
+    from kovrod.paper.claims import CLAIMS
+    from kovrod.models.rigid import _expanded_real
 
     printed = CLAIMS["1.6"].expr
     assert sp.srepr(_expanded_real(printed)) == sp.srepr(sp.expand(printed))
@@ -212,7 +212,7 @@ def test_real_expansion_on_flint_is_sympys():
 def test_laurent_expansion_on_flint_is_sympys():
     """Kovalevskaya's integral (coefficients X1/I3) and other sums over monomial denominators expand on
     flint to sympy's expanded trees."""
-    from kovrod.rigid import _expanded_laurent
+    from kovrod.models.rigid import _expanded_laurent
 
     x, y = sp.symbols("x y")
     ratio = X1 / I3

@@ -6,11 +6,11 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from kovrod.kirchhoff import static_system
-from kovrod.params import InputError
-from kovrod.poisson import hamiltonian
+from kovrod.models.kirchhoff import static_system
+from kovrod.core.params import InputError
+from kovrod.models.poisson import hamiltonian
 from kovrod.rod import Rod
-from kovrod.symbols import a, b, g3, k1, k2, k3
+from kovrod.core.symbols import a, b, g3, k1, k2, k3
 
 
 def test_validated_once_exact_immutable_hashable():
@@ -54,7 +54,7 @@ def test_folded_is_the_swap_image_and_idempotent():
 def test_folding_a_symbolic_b_never_renames_it():
     """Rod(3) (b free): the folded ratios are (1/3, b/3) in the original b -- not a Rod whose b is that b/3
     under the old name.  The expressions are the swap image: H(3, b) swapped, over 3, is H(1/3, b/3)."""
-    from kovrod.params import fold
+    from kovrod.core.params import fold
 
     with pytest.raises(InputError, match=r"folds to a = 1/3, b = b/3 .*kovrod\.params\.fold\(3, None\)"):
         Rod(3).folded()
@@ -114,7 +114,7 @@ def test_from_section_refuses_floats_as_rod_does(section, poisson_ratio):
 
 
 def test_from_section_numeric_within_the_stated_error():
-    from kovrod.sections import rectangle
+    from kovrod.models.sections import rectangle
 
     rod = Rod.from_section(("rectangle", "1/3"), "3/10")
     exact_b = rectangle(1 / 3, 0.3)
@@ -173,7 +173,7 @@ def test_dense_output_shape_converges_at_the_magnus_order():
 
 def test_linear_interpolation_would_lose_the_order():
     """Control: the same Magnus steps fed a linear interpolation of the samples converge at order 2 only."""
-    from kovrod.shape import reconstruct
+    from kovrod.analysis.shape import reconstruct
 
     orbit = Rod("1/2", 1).orbit(X0, 4.0, samples=9)
     s, x = orbit.solution.s, np.asarray(orbit.solution.x)

@@ -2,9 +2,9 @@
 
 import sympy as sp
 
-from kovrod import scaling
-from kovrod.audit import compare
-from kovrod.scaling import FACTORS, SCALES, E, I1, I2, J, L, M, T, area, dimension, mu, rho
+from kovrod.models import scaling
+from kovrod.paper.audit import compare
+from kovrod.models.scaling import FACTORS, SCALES, E, I1, I2, J, L, M, T, area, dimension, mu, rho
 
 
 def test_scales_have_the_dimensions_the_prose_gives():

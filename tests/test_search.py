@@ -1,22 +1,22 @@
-"""Tests of kovrod.search: the polynomial first-integral search and its conditions on (a, b)."""
+"""Tests of kovrod.analysis.search: the polynomial first-integral search and its conditions on (a, b)."""
 
 import json
 
 import pytest
 import sympy as sp
 
-from kovrod.integrals import conservation_check, kovalevskaya_candidates
-from kovrod.kirchhoff import static_system
-from kovrod.params import InputError
-from kovrod.poly import ring
-from kovrod.poisson import casimirs, hamiltonian
-from kovrod.report import Query
-from kovrod.search import (
+from kovrod.analysis.integrals import conservation_check, kovalevskaya_candidates
+from kovrod.models.kirchhoff import static_system
+from kovrod.core.params import InputError
+from kovrod.core.poly import ring
+from kovrod.models.poisson import casimirs, hamiltonian
+from kovrod.report.model import Query
+from kovrod.analysis.search import (
     SYMMETRIES, Component, conditions, curve, generators, level_check, lie_matrix, new_integrals, nullspace,
     point, rank_drop_locus, report, search, weighted_degree, weighted_monomials,
 )
-from kovrod.search import _number_field
-from kovrod.symbols import STATE, a, b, g1, g2, g3, k1, k2, k3
+from kovrod.analysis.search import _number_field
+from kovrod.core.symbols import STATE, a, b, g1, g2, g3, k1, k2, k3
 
 
 def test_monomial_counts():
@@ -100,7 +100,7 @@ def test_goryachev_chaplygin_conditional_integral():
 
 def test_symbolic_search_weight_four_finds_lagrange_and_kovalevskaya():
     """With no hint: the line a = 1 from weight 1, the point (1/2, 1) and its image (2, 2) under the swap
-    (a, b) -> (1/a, b/a) (proved in kovrod.kirchhoff) at weight 4; nothing else in a, b > 0."""
+    (a, b) -> (1/a, b/a) (proved in kovrod.models.kirchhoff) at weight 4; nothing else in a, b > 0."""
     found = {(c.kind, c.equations, c.weight) for c in search(4)}
     assert found == {("curve", (a - 1,), 1), ("point", (a - sp.Rational(1, 2), b - 1), 4),
                      ("point", (a - 2, b - 2), 4)}
@@ -207,7 +207,7 @@ def test_rank_drop_at_a_rational_a_and_an_irrational_b_is_settled_exactly():
 def test_positive_points_of_irrational_roots_on_a_curve():
     """On b = a - 1: a = sqrt 2 gives b = sqrt 2 - 1 > 0; a = 1/sqrt 2 gives b < 0 (by hand); a = 1 gives b = 0
     (not in the open quadrant)."""
-    from kovrod.search import _has_positive_point
+    from kovrod.analysis.search import _has_positive_point
 
     place = curve(b - a + 1)
     assert _has_positive_point(place, a**2 - 2)
@@ -217,15 +217,15 @@ def test_positive_points_of_irrational_roots_on_a_curve():
 
 @pytest.mark.parametrize("weight", [0, -1, 9, "4.5", None])
 def test_search_refuses_weights_outside_the_one_bound(weight):
-    """search(0) and search(-1) returned [] silently and search(10) ran unbounded: one bound (kovrod.params.weight)."""
-    from kovrod.search import search
+    """search(0) and search(-1) returned [] silently and search(10) ran unbounded: one bound (kovrod.core.params.weight)."""
+    from kovrod.analysis.search import search
 
     with pytest.raises(InputError, match="max_weight must be an integer"):
         search(weight)
 
 
 def test_search_accepts_an_exact_string_weight():
-    from kovrod.search import search
+    from kovrod.analysis.search import search
 
     assert search("2") == search(2)
 

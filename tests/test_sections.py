@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from kovrod.params import InputError
-from kovrod.sections import (
+from kovrod.core.params import InputError
+from kovrod.models.sections import (
     AccuracyError, audit_rows, domain, ellipse, limacon, limacon_torsion, limacon_torsion_exact, rectangle,
     rectangle_torsion, triangle, triangle_moments, triangle_torsion,
 )
@@ -136,7 +136,7 @@ def test_exact_ellipse_gives_the_exact_ratios_of_210():
 def test_float_ellipse_states_its_rounding_error(aspect, poisson):
     """Float input: b is the formula evaluated in floats, and b_error bounds its distance from the exact
     (2.10) at the floats' exact binary values (computed in rationals): never the claim "error 0"."""
-    from kovrod.sections import ellipse_ratios, semi_A, semi_B, sigma
+    from kovrod.models.sections import ellipse_ratios, semi_A, semi_B, sigma
 
     section = ellipse(aspect, poisson)
     exact_b = ellipse_ratios()[1].xreplace({semi_A: sp.Rational(aspect), semi_B: 1, sigma: sp.Rational(poisson)})
@@ -149,13 +149,13 @@ def test_float_ellipse_states_its_rounding_error(aspect, poisson):
                                   lambda: rectangle(0.5, 0.3), lambda: triangle(0.5, 0.3),
                                   lambda: limacon(0.5, 0.3), lambda: rectangle("1/2", 0)])
 def test_every_section_goes_straight_into_static_system(make):
-    from kovrod.kirchhoff import static_system
+    from kovrod.models.kirchhoff import static_system
 
     section = make()
     a_value, b_value = section
     assert isinstance(a_value, sp.Rational) and isinstance(b_value, sp.Rational)
     assert abs(float(b_value) - section.b) <= max(section.b_error, 1e-16 * section.b)
-    from kovrod.symbols import g2, k1, k2, k3
+    from kovrod.core.symbols import g2, k1, k2, k3
 
     assert static_system(*section).field[k1] == sp.expand((a_value - b_value) * k2 * k3 + g2)  # k1' = (a - b) k2 k3 + g2
     assert not section.exact or section.family == "ellipse"
@@ -171,7 +171,7 @@ def test_sections_refuse_what_is_not_a_number_with_one_message(value):
 def test_ellipse_ratios_on_flint_are_the_sympy_derivation():
     """The flint derivation of (2.10) gives the very trees of the same derivation in sympy (Poly terms,
     gamma functions, factor of the ratios)."""
-    from kovrod.sections import ellipse_ratios, semi_A, semi_B, sigma
+    from kovrod.models.sections import ellipse_ratios, semi_A, semi_B, sigma
 
     x, y, c, X, Y = sp.symbols("x y c X Y", real=True)
     phi = c * (1 - x**2 / semi_A**2 - y**2 / semi_B**2)

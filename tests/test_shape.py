@@ -1,10 +1,10 @@
-"""Tests for kovrod.shape (material frame and centreline) and the Fig. 5 ribbons (kovrod.plots.rods)."""
+"""Tests for kovrod.analysis.shape (material frame and centreline) and the Fig. 5 ribbons (kovrod.plots.rods)."""
 
 import numpy as np
 import pytest
 
-from kovrod import shape
-from kovrod.params import InputError
+from kovrod.analysis import shape
+from kovrod.core.params import InputError
 
 
 def _constant(vector):

@@ -7,9 +7,9 @@ import os
 import numpy as np
 import pytest
 
-from kovrod.params import InputError
-from kovrod.simulation import INSTALL, available, simulate
-from kovrod.stability import Wave, stability
+from kovrod.core.params import InputError
+from kovrod.analysis.simulation import INSTALL, available, simulate
+from kovrod.analysis.stability import Wave, stability
 
 
 @pytest.fixture
@@ -42,8 +42,8 @@ def test_binormal_branch_stays_on_the_wave(simulator):
 
 
 def test_without_pyelastica_one_clear_error(monkeypatch):
-    import kovrod.simulation
+    import kovrod.analysis.simulation
 
-    monkeypatch.setattr(kovrod.simulation, "available", lambda: False)
+    monkeypatch.setattr(kovrod.analysis.simulation, "available", lambda: False)
     with pytest.raises(InputError, match="pip install"):
         simulate(Wave.on_branch("1/2", "1/2", "binormal"))

@@ -9,15 +9,15 @@ import pytest
 import sympy as sp
 
 from kovrod import Rod
-from kovrod.params import InputError
-from kovrod.stability import (LAMBDA, Q, Wave, dispersion, dispersion_curves, essential_spectrum, evolve, linear_system,
+from kovrod.core.params import InputError
+from kovrod.analysis.stability import (LAMBDA, Q, Wave, dispersion, dispersion_curves, essential_spectrum, evolve, linear_system,
                               refine, spectrum, stability, translation_check)
 
 
 def test_the_translation_mode_is_a_neutral_mode_for_every_wave():
     """Proved for symbolic (a, b, c) and at a point; the linearisation at another speed refutes it (negative control)."""
-    from kovrod.symbols import G, K
-    from kovrod.waves import travelling_system
+    from kovrod.core.symbols import G, K
+    from kovrod.analysis.waves import travelling_system
 
     assert translation_check().status == "proved"
     assert translation_check("1/2", "15/8", "1/2").status == "proved"
@@ -36,7 +36,7 @@ def test_linearisation_at_rest_by_hand():
     A = linear_system(1, 1, 0).xreplace({s: 0 for s in sp.symbols("k1 k2 k3 g1 g2 g3", real=True)})
     y = sp.Matrix(sp.symbols("y1:13"))
     rows = A * y
-    k, g, w, v = y[0:3], y[3:6], y[6:9], y[9:12]
+    k, _, w, v = y[0:3], y[3:6], y[6:9], y[9:12]
     assert [sp.expand(x) for x in rows[3:6]] == [LAMBDA * x for x in v]
     assert [sp.expand(x) for x in rows[6:9]] == [LAMBDA * x for x in k]
     assert [sp.expand(x) for x in rows[9:12]] == [w[1], -w[0], 0]
@@ -139,7 +139,7 @@ def test_static_localized_rods_are_equilibria_with_a_real_or_imaginary_spectrum(
     """c = 0: the twistless sech rods at rest solve the dynamic (2.8) (40-digit residual, and not off the branch),
     translation is a neutral mode (proved), and the spectrum is that of a Lagrangian system at an equilibrium
     (no base motion, no gyroscopic term): symmetric under lambda -> -lambda and on the real or imaginary axis."""
-    from kovrod.waves import dynamic_witness
+    from kovrod.analysis.waves import dynamic_witness
 
     wave = Wave.on_branch("1/2", 0, branch)
     assert wave.b == {"normal": 2, "binormal": 1}[branch]
@@ -166,7 +166,7 @@ def test_command_json_and_bad_b(tmp_path):
     document = json.loads(run.stdout)["stability"]
     assert document["verdict"] == "unstable" and document["growth_rate"] > 0.25
     assert document["evidence"]["eigenfunction"]["largest_component"] == "k2"
-    from kovrod.export import schema
+    from kovrod.report.export import schema
     import jsonschema
 
     jsonschema.validate(json.loads(run.stdout), schema())

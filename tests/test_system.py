@@ -5,9 +5,9 @@ import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from kovrod.params import InputError
-from kovrod.symbols import k2, k3
-from kovrod.system import System, canonical, diff, monomials_of, pushforward_residual
+from kovrod.core.params import InputError
+from kovrod.core.symbols import k2, k3
+from kovrod.core.system import System, canonical, diff, monomials_of, pushforward_residual
 
 x, y, p = sp.symbols("x y p")
 
@@ -64,7 +64,7 @@ def test_latex_and_strings():
 def test_rate_adopts_names_refuses_strangers_and_counts_explicit_dependence():
     """A plain Symbol('x') is the system's x; an unknown symbol is refused unless declared a constant; a
     function of s gets its explicit derivative: d/ds (s x) = x + s x' along x' = x."""
-    from kovrod.params import InputError
+    from kovrod.core.params import InputError
 
     xr, s = sp.Symbol("x", real=True), sp.Symbol("s", real=True)
     growth = System((xr,), (xr,))
@@ -77,7 +77,7 @@ def test_rate_adopts_names_refuses_strangers_and_counts_explicit_dependence():
 
 
 def test_right_hand_sides_given_as_text_are_parsed_safely():
-    from kovrod.params import InputError
+    from kovrod.core.params import InputError
 
     system = System((x, y), ("-y", "x/3 + p"), (p,))
     assert system.rhs == (-y, x / 3 + p)
@@ -116,7 +116,7 @@ def test_lie_falls_back_to_sympy_outside_rational_functions():
 
 
 def test_gradient_is_sympy_diff():
-    from kovrod.system import gradient
+    from kovrod.core.system import gradient
 
     f = (x - p * y) ** 3 / (y + 1)
     assert gradient(f, (x, y, p)) == tuple(sp.diff(f, v) for v in (x, y, p))
@@ -152,8 +152,8 @@ def test_diff_builds_the_very_tree_of_sympy_diff(expr):
 
 
 def test_diff_of_the_unexpanded_kovalevskaya_integral_is_sympys():
-    from kovrod.integrals import kovalevskaya_candidates
-    from kovrod.symbols import STATE
+    from kovrod.analysis.integrals import kovalevskaya_candidates
+    from kovrod.core.symbols import STATE
 
     c4 = kovalevskaya_candidates()["C4"]
     assert all(sp.srepr(diff(c4, x)) == sp.srepr(sp.diff(c4, x)) for x in STATE)
@@ -171,7 +171,7 @@ def test_canonical_sizes_a_users_tree_as_text(tree, limit):
 
 def test_canonical_does_not_size_kovrods_own_trees():
     from kovrod.rod import Rod
-    from kovrod.system import _canonical
+    from kovrod.core.system import _canonical
 
     # a tree beyond the input bounds (degree 61) that kovrod may build itself is still reduced
     assert _canonical((x + 1)**61 - (x + 1)**61) == 0
@@ -182,7 +182,7 @@ def test_canonical_does_not_size_kovrods_own_trees():
 def test_subs_refuses_what_is_not_a_parameter_value():
     """Keys must be the system's parameters (by symbol or name), values exact and free of the variables; a value
     that zeroes a denominator leaves the system undefined (it once held zoo); each is one InputError."""
-    from kovrod.kirchhoff import static_system
+    from kovrod.models.kirchhoff import static_system
 
     rod = static_system(None, None)
     assert rod.subs({"a": "1/2", "b": 1}).rhs == static_system(sp.Rational(1, 2), 1).rhs

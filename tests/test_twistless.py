@@ -1,4 +1,4 @@
-"""Tests for kovrod.twistless: the twistless reduction of section 4, derived from the System.
+"""Tests for kovrod.analysis.twistless: the twistless reduction of section 4, derived from the System.
 
 Hand derivation used throughout (static System, m = (k1, a k2, b k3)):
     k1' = g2 + (a - b) k2 k3,  a k2' = -g1 + (b - 1) k1 k3,  b k3' = (1 - a) k1 k2,
@@ -16,10 +16,10 @@ import sympy as sp
 from hypothesis import given
 from hypothesis import strategies as st
 
-from kovrod.params import InputError
-from kovrod.symbols import a, b, c
-from kovrod.system import canonical
-from kovrod import twistless as tw
+from kovrod.core.params import InputError
+from kovrod.core.symbols import a, b, c
+from kovrod.core.system import canonical
+from kovrod.analysis import twistless as tw
 
 
 def test_branch_conditions_symbolic():
@@ -128,7 +128,7 @@ def test_branch_point():
 
 def test_energy_conserved():
     """E = k'^2/2 - lam k^2/2 + k^4/8: dE/ds = k'(k'' - lam k + k^3/2) = 0; E + k^2 is not conserved (d/ds = 2 k k')."""
-    from kovrod.integrals import conservation_check
+    from kovrod.analysis.integrals import conservation_check
 
     for branch in tw.BRANCHES:
         system = tw.duffing_system(branch, *tw.branch_point(branch))
@@ -333,7 +333,7 @@ def test_lift_verdict_follows_condition(a_value, b_value, snap, branch):
 def test_the_orbits_flint_derivatives_are_sympys(branch):
     """homoclinic_check and row (4.6) differentiate the orbit on flint in z = exp(mu s): the same
     rational functions of z as sympy's diff in s, rewritten in z (an oracle outside the engine)."""
-    from kovrod.twistless import _exponential_form, _exponential_rates, _homoclinic_in_mu, mu, s
+    from kovrod.analysis.twistless import _exponential_form, _exponential_rates, _homoclinic_in_mu, mu, s
 
     curve, _ = _homoclinic_in_mu(branch, *tw._on_branch(branch, None, None))
     rates = _exponential_rates(curve, mu)
@@ -343,8 +343,8 @@ def test_the_orbits_flint_derivatives_are_sympys(branch):
 
 
 def test_off_a_branch_the_lift_is_a_negative_control_refuted_as_designed():
-    from kovrod.checks import outcome
-    from kovrod.report import Query
+    from kovrod.core.checks import outcome
+    from kovrod.report.model import Query
 
     report = tw.report(Query(a=sp.Rational(1, 2), b=sp.Integer(1), c=None, weight=None, budget=None))
     (control,) = [c for c in report.data["normal"]["checks"] if c.subjects == ("normal", "static")]

@@ -9,14 +9,14 @@ from hypothesis import assume, given
 from hypothesis import strategies as st
 from sympy.parsing.sympy_parser import parse_expr
 
-from kovrod.checks import identity_check
-from kovrod.dynamics import V, W
-from kovrod.frame import vec
-from kovrod.kirchhoff import static_system
-from kovrod.params import InputError
-from kovrod.symbols import G, K, a, b, c, g1, g2, g3, k1, k2, k3
-from kovrod.system import canonical, pushforward_residual
-from kovrod.waves import (
+from kovrod.core.checks import identity_check
+from kovrod.models.dynamics import V, W
+from kovrod.core.frame import vec
+from kovrod.models.kirchhoff import static_system
+from kovrod.core.params import InputError
+from kovrod.core.symbols import G, K, a, b, c, g1, g2, g3, k1, k2, k3
+from kovrod.core.system import canonical, pushforward_residual
+from kovrod.analysis.waves import (
     ansatz, audit_rows, conditions, decay_rates, domain_notes, dynamic_witness, effective_ratios, effective_stiffness,
     WITNESS, equivalence_checks, family, localization_checks, modified_moment, reduction_checks, shifted_force,
     speed, static_limit_checks, travelling_system, witness_checks,
@@ -158,7 +158,7 @@ def test_decay_rates_by_hand():
     """Binormal static curvature equation k'' = (T^ - (b - a) tau^2)/a k - k^3/2; on b~ = 2a it is T^/a - tau^2.
     Normal: k'' = (T^ - (b - 1) tau^2) k - k^3/2, on b~ = 2: T^ - tau^2.  The static end force is
     T^ = (T - c^2)/(1 - c^2) with T the wave's g3 at the straight ends.  At c = 0: T/a - tau^2 and T - tau^2."""
-    from kovrod.twistless import T, tau
+    from kovrod.analysis.twistless import T, tau
 
     rates = decay_rates()
     static_end = (T - c**2) / (1 - c**2)
@@ -231,7 +231,7 @@ def test_cli_json_and_refusal(derived):
 def test_derivations_are_shared_between_call_forms():
     """``f()``, ``f(a, b, c)`` and keyword calls are one cached derivation (the same objects; a dict is
     handed out as a fresh copy of the cached one, so its values are the cached objects)."""
-    from kovrod import waves
+    from kovrod.analysis import waves
 
     first, second = waves.travelling_equations(), waves.travelling_equations(a, b, c)
     assert first is not second and list(first) == list(second)
@@ -243,7 +243,7 @@ def test_derivations_are_shared_between_call_forms():
 
 def test_sech_wave_returns_fresh_matrices_over_the_shared_filament():
     """The filament is derived once per (nu, tau); a caller altering a result does not alter the next."""
-    from kovrod.waves import WITNESS, sech_wave, witness_point
+    from kovrod.analysis.waves import WITNESS, sech_wave, witness_point
 
     point = witness_point()
     first = sech_wave(*point, WITNESS["nu"], WITNESS["tau"])
@@ -259,7 +259,7 @@ def test_sech_wave_returns_fresh_matrices_over_the_shared_filament():
 def test_parameters_given_as_text_are_read_as_exact_numbers():
     """'1/2' is the number 1/2 (the same law as the symbolic one with the values put in by the test);
     text that is not a number is one InputError, not a SympifyError from inside the derivation."""
-    from kovrod.waves import effective_stiffness, travelling_system
+    from kovrod.analysis.waves import effective_stiffness, travelling_system
 
     values = {a: sp.Rational(1, 2), b: sp.Rational(9, 8), c: sp.Rational(1, 3)}
     expected = tuple(sp.expand(x.xreplace(values)) for x in effective_stiffness())
@@ -270,7 +270,7 @@ def test_parameters_given_as_text_are_read_as_exact_numbers():
 
 
 def test_the_closed_form_wave_reads_its_numbers_given_as_text():
-    from kovrod.waves import sech_wave
+    from kovrod.analysis.waves import sech_wave
 
     given = sech_wave("1/2", "9/8", "1/2", "1/2", "1/3")["position"]
     assert given == sech_wave(*(sp.Rational(p, q) for p, q in ((1, 2), (9, 8), (1, 2), (1, 2), (1, 3))))["position"]

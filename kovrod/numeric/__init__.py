@@ -7,7 +7,7 @@ any precision) and the optional backends ``dop853`` (scipy), ``heyoka`` and
 error estimate, the drift of the integrals and (``verify=True``) the measured global
 error, or raise :class:`IntegrationError`.
 
->>> from kovrod.kirchhoff import static_system
+>>> from kovrod.models.kirchhoff import static_system
 >>> sol = integrate(static_system("1/2", 1), [0, 0, 0, 0, 0, 1], 1.0)  # a straight rod under tension
 >>> sol.final.tolist()
 [0.0, 0.0, 0.0, 0.0, 0.0, 1.0]

@@ -10,7 +10,7 @@ fields as the built-in Taylor method.  None of them exposes its local-error
 estimates, so ``error_estimate`` is NaN for them (the drift of the integrals and
 the comparison with a reference are the evidence).
 
->>> from kovrod.kirchhoff import static_system
+>>> from kovrod.models.kirchhoff import static_system
 >>> from kovrod.numeric import integrate
 >>> sol = integrate(static_system("1/2", 1), [0, 0, 0, 0, 0, 1], 1.0, method="dop853")
 >>> sol.method, sol.final.tolist()
@@ -34,7 +34,7 @@ import sympy as sp
 from kovrod.numeric.lambdify import rhs_function
 from kovrod.numeric.solution import IntegrationError
 from kovrod.numeric.taylor import Budget
-from kovrod.system import System
+from kovrod.core.system import System
 
 _EXTRAS = {"heyoka": "fast"}
 
@@ -357,7 +357,7 @@ def engine(choice: str) -> str:
     'taylor'
     """
     if choice not in ENGINES:
-        from kovrod.params import InputError
+        from kovrod.core.params import InputError
 
         raise InputError(f"the integrator must be one of {ENGINES}, got {choice!r}")
     if choice == "auto":
@@ -378,7 +378,7 @@ _MULTI = {"heyoka": heyoka_real, "odefun": odefun}
 def double_backend(method: str) -> Callable[..., dict[str, Any]]:
     """The double-precision implementation of ``method`` (``dop853`` or ``heyoka``)."""
     if method not in _DOUBLE:
-        from kovrod.params import InputError
+        from kovrod.core.params import InputError
 
         raise InputError(f"method {method!r} has no double-precision version; pass dps for it")
     return _DOUBLE[method]
@@ -387,7 +387,7 @@ def double_backend(method: str) -> Callable[..., dict[str, Any]]:
 def multi_backend(method: str) -> Callable[..., dict[str, Any]]:
     """The arbitrary-precision implementation of ``method`` (``heyoka`` or ``odefun``)."""
     if method not in _MULTI:
-        from kovrod.params import InputError
+        from kovrod.core.params import InputError
 
         raise InputError(f"method {method!r} has no arbitrary-precision version; use dps=None for it")
     return _MULTI[method]

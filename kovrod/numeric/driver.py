@@ -1,7 +1,7 @@
 """The one integration call: validate, convert exactly, dispatch to a method, measure drift.
 
->>> from kovrod.kirchhoff import static_system
->>> from kovrod.poisson import casimirs
+>>> from kovrod.models.kirchhoff import static_system
+>>> from kovrod.models.poisson import casimirs
 >>> sol = integrate(static_system("1/2", 1), [1, 0.5, 0.2, 0.3, 0.1, 0.9], 5.0,
 ...                 integrals={"|g|^2": casimirs("1/2", 1)["|g|^2"]})
 >>> sol.x.shape, bool(sol.drift["|g|^2"] < 1e-12)
@@ -26,8 +26,8 @@ import sympy as sp
 from kovrod.numeric.lambdify import integral_functions
 from kovrod.numeric.solution import IntegrationError, Solution
 from kovrod.numeric.taylor import Budget, compile_system, integrate_float, integrate_mp, mp_number
-from kovrod.params import InputError, parse_number
-from kovrod.system import System
+from kovrod.core.params import InputError, parse_number
+from kovrod.core.system import System
 
 METHODS: tuple[str, ...] = ("taylor", "dop853", "heyoka", "odefun")
 
@@ -41,7 +41,7 @@ MAX_DPS = 1000
 def exact_mpf(value: Any, what: str, allow_float: bool = False) -> mpmath.mpf:
     """``value`` as an ``mpf`` at the working precision, converted without a detour through floats.
 
-    Accepts ``int``, ``Fraction``, ``str`` (:func:`kovrod.params.parse_number`), exact sympy
+    Accepts ``int``, ``Fraction``, ``str`` (:func:`kovrod.core.params.parse_number`), exact sympy
     numbers and ``mpf``; floats only when ``allow_float`` (taken as their exact binary value).
 
     >>> with mpmath.workdps(20):
@@ -70,7 +70,7 @@ def exact_mpf(value: Any, what: str, allow_float: bool = False) -> mpmath.mpf:
 
 def _check_system(system: System, params: Any, dps: int | None) -> np.ndarray | None:
     if not isinstance(system, System):
-        raise InputError(f"expected a kovrod.system.System (e.g. kovrod.static_system('1/2', 1)), got "
+        raise InputError(f"expected a kovrod.core.system.System (e.g. kovrod.static_system('1/2', 1)), got "
                          f"{type(system).__name__}")
     names = ", ".join(map(str, system.parameters))
     if params is None:
@@ -143,7 +143,7 @@ def integrate(system: System, x0: Any, s_end: Any, *, s_eval: Any = None, dps: i
 
     Parameters
     ----------
-    system : a :class:`~kovrod.system.System` with polynomial right-hand sides.
+    system : a :class:`~kovrod.core.system.System` with polynomial right-hand sides.
     x0 : the initial state, shape ``(n,)`` or ``(batch, n)`` (double precision only).
     s_end, s_eval : the end point and the sorted output arc lengths (default ``[0, s_end]``).
     dps : ``None`` for float64 (numpy), else the digits of mpmath arithmetic.

@@ -5,7 +5,7 @@ Three backends: ``math`` (fastest for one state of Python floats), ``numpy``
 precision; rationals become ``mpf(p)/mpf(q)``, exact at that precision).
 
 >>> import sympy as sp
->>> from kovrod.system import System
+>>> from kovrod.core.system import System
 >>> x, y = sp.symbols("x y")
 >>> f = rhs_function(System((x, y), (-y, x / 3)), "math")
 >>> f([1.0, 2.0])
@@ -21,9 +21,9 @@ from typing import Any, Literal
 import numpy as np
 import sympy as sp
 
-from kovrod.adopt import expression
-from kovrod.params import InputError
-from kovrod.system import System
+from kovrod.core.adopt import expression
+from kovrod.core.params import InputError
+from kovrod.core.system import System
 
 Backend = Literal["math", "numpy", "mpmath"]
 BACKENDS: tuple[str, ...] = ("math", "numpy", "mpmath")
@@ -73,7 +73,7 @@ def function_of(expressions: Sequence[sp.Expr], variables: Sequence[sp.Symbol],
 def rhs_function(system: System, backend: Backend = "math") -> Callable[..., list[Any]]:
     """The right-hand sides of ``system`` as ``f(x, p=())``, with ``p`` in the order of ``system.parameters``.
 
-    >>> from kovrod.kirchhoff import static_system
+    >>> from kovrod.models.kirchhoff import static_system
     >>> import mpmath
     >>> f = rhs_function(static_system("1/2", 1), "mpmath")
     >>> with mpmath.workdps(30):

@@ -18,7 +18,7 @@ the last two coefficients (Jorba & Zou 2005): ``p = ceil(-ln(tol)/2) + 1``,
 ``m = p-1, p``; the local error estimate is ``max(|x[p-1]| h^(p-1), |x[p]| h^p)``.
 
 >>> import sympy as sp
->>> from kovrod.system import System
+>>> from kovrod.core.system import System
 >>> x, y = sp.symbols("x y")
 >>> compile_system(System((x, y), (-y, x * y + 1))).nodes
 ((0, 1),)
@@ -39,9 +39,9 @@ import numpy as np
 import sympy as sp
 from mpmath.libmp import from_man_exp, to_fixed
 
-from kovrod.adopt import expression
+from kovrod.core.adopt import expression
 from kovrod.numeric.solution import IntegrationError
-from kovrod.system import System
+from kovrod.core.system import System
 
 try:  # einsum's C entry point: np.einsum adds about 1 us of Python dispatch a call, 7% of a 4096-trajectory run
     from numpy._core.multiarray import c_einsum as _einsum  # numpy >= 2
@@ -301,7 +301,7 @@ def taylor_coefficients(numbers: Numbers, state: np.ndarray, order: int,
     are not computed (NaN): the largest Cauchy sums of all, an eighth of the work at order 15, saved.
 
     >>> import sympy as sp
-    >>> from kovrod.system import System
+    >>> from kovrod.core.system import System
     >>> x = sp.Symbol("x")
     >>> numbers = float_numbers(compile_system(System((x,), (x**2,))))
     >>> taylor_coefficients(numbers, np.array([[1.0]]), 4)[:, 0, 0]  # 1/(1-t) = 1 + t + t^2 + ...

@@ -1,8 +1,8 @@
 """Figures of the chaos map: MEGNO over the (a, b) plane with the curves of Fig. 6, and Poincaré sections.
 
 The overlaid curves (:func:`fig6_curves`) come from the catalogue
-:mod:`kovrod.cases` (derived from the rigid-body cases); without it, from the
-derived twistless branches (:func:`kovrod.twistless.branch_conditions`: the
+:mod:`kovrod.analysis.cases` (derived from the rigid-body cases); without it, from the
+derived twistless branches (:func:`kovrod.analysis.twistless.branch_conditions`: the
 Steklov–Bobylev lines) plus the paper's Fig. 6 caption and section 4.1 list,
 labelled "as printed".  Completely integrable sets are drawn solid, partial
 cases dashed, printed-only ones dotted.
@@ -23,17 +23,17 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from kovrod.adopt import expression
+from kovrod.core.adopt import expression
 from kovrod.plots import styled
-from kovrod.symbols import a as A_SYMBOL
-from kovrod.symbols import b as B_SYMBOL
+from kovrod.core.symbols import a as A_SYMBOL
+from kovrod.core.symbols import b as B_SYMBOL
 
 
 @dataclass(frozen=True)
 class Curve:
     """A set in the (a, b) plane: the common zeros of ``equations`` (one: a curve; two: a point).
 
-    ``provenance`` is ``"catalogue"`` (:mod:`kovrod.cases`), ``"derived"`` (the
+    ``provenance`` is ``"catalogue"`` (:mod:`kovrod.analysis.cases`), ``"derived"`` (the
     twistless branches) or ``"printed"`` (the paper's claim, not derived here);
     ``integrability`` as in the catalogue (``"complete"``, ``"on a level set"``,
     ``"particular solutions"``) or ``""`` when not known.
@@ -50,8 +50,8 @@ def _point(value: Sequence[Any]) -> tuple[sp.Expr, sp.Expr]:
 
 
 def _catalogue_curves() -> list[Curve]:
-    """Derived curves and points of :func:`kovrod.cases.catalogue`, plus printed ones it does not derive."""
-    from kovrod.cases import catalogue, same_curve
+    """Derived curves and points of :func:`kovrod.analysis.cases.catalogue`, plus printed ones it does not derive."""
+    from kovrod.analysis.cases import catalogue, same_curve
 
     curves = []
     for entry in catalogue():
@@ -71,8 +71,8 @@ def _catalogue_curves() -> list[Curve]:
 
 def _paper_curves() -> list[Curve]:
     """The derived twistless lines plus the printed claims ``fig6`` and ``4.1-list``."""
-    from kovrod.paper import CLAIMS
-    from kovrod.twistless import branch_conditions
+    from kovrod.paper.claims import CLAIMS
+    from kovrod.analysis.twistless import branch_conditions
 
     names = {"binormal": "Steklov-Bobylev b = 2a (derived)", "normal": "Steklov-Bobylev b = 2 (derived)"}
     curves = [Curve(names.get(branch, f"{branch} (derived)"), (condition,), "derived", "particular solutions")
@@ -88,17 +88,17 @@ def _paper_curves() -> list[Curve]:
 def fig6_curves(source: str = "auto") -> list[Curve]:
     """The integrable curves and points of the paper's Fig. 6, each with where it comes from.
 
-    ``source="catalogue"``: :func:`kovrod.cases.catalogue` (derived from the
+    ``source="catalogue"``: :func:`kovrod.analysis.cases.catalogue` (derived from the
     rigid-body cases, plus any printed curve it does not derive, marked so);
     ``"paper"``: the derived twistless lines plus the printed claims ``fig6``
-    and ``4.1-list`` of :mod:`kovrod.paper`; ``"auto"``: the catalogue when
-    :mod:`kovrod.cases` is installed.
+    and ``4.1-list`` of :mod:`kovrod.paper.claims`; ``"auto"``: the catalogue when
+    :mod:`kovrod.analysis.cases` is installed.
 
     >>> tuple(c.label for c in fig6_curves("paper") if c.provenance == "derived")
     ('Steklov-Bobylev b = 2a (derived)', 'Steklov-Bobylev b = 2 (derived)')
     """
     if source == "auto":
-        source = "catalogue" if importlib.util.find_spec("kovrod.cases") is not None else "paper"
+        source = "catalogue" if importlib.util.find_spec("kovrod.analysis.cases") is not None else "paper"
     if source == "catalogue":
         return _catalogue_curves()
     if source == "paper":
@@ -162,7 +162,7 @@ def megno_colours() -> tuple[Any, Any]:
     import matplotlib.pyplot as plt
     from matplotlib.colors import ListedColormap, LogNorm
 
-    from kovrod.chaos import REGULAR_BELOW
+    from kovrod.analysis.chaos import REGULAR_BELOW
 
     low, high = 1.0, 100.0
     split = int(round(256 * np.log(REGULAR_BELOW / low) / np.log(high / low)))
@@ -178,7 +178,7 @@ def chaos_map_figure(result: Any, *, quantity: str = "megno", curves: bool = Tru
 
     ``quantity="megno"``: the median over the orbits of each rod of the mean
     MEGNO ``<Y>`` on :func:`megno_colours` (blues: regular, ``<Y>`` about 2;
-    yellow to red: chaotic, split at :data:`kovrod.chaos.REGULAR_BELOW`);
+    yellow to red: chaotic, split at :data:`kovrod.analysis.chaos.REGULAR_BELOW`);
     ``quantity="regular"``: the fraction of regular orbits (``<Y> < 3``).
     The catalogue's curves and points (:func:`fig6_curves`) are overlaid, with
     their legend below the axes.  Text is 11 pt on a 7-inch-wide figure, so it
@@ -187,7 +187,7 @@ def chaos_map_figure(result: Any, *, quantity: str = "megno", curves: bool = Tru
     """
     import matplotlib.pyplot as plt
 
-    from kovrod.chaos import REGULAR_BELOW
+    from kovrod.analysis.chaos import REGULAR_BELOW
     from kovrod.chaosmap import ChaosMap
 
     if not isinstance(result, ChaosMap):
@@ -283,11 +283,11 @@ def section_figure(a: Any, b: Any, x0: Any, s_end: float, *, ax: Any = None,
                    path: str | os.PathLike[str] | None = None) -> Any:
     """Poincaré section ``g1 = 0`` (upwards) of the orbits ``x0`` at ``(a, b)``, in ``(alpha, k1)``.
 
-    One colour per orbit; see :func:`kovrod.chaos.poincare_section`.
+    One colour per orbit; see :func:`kovrod.analysis.chaos.poincare_section`.
     """
     import matplotlib.pyplot as plt
 
-    from kovrod.chaos import poincare_section, section_coordinates
+    from kovrod.analysis.chaos import poincare_section, section_coordinates
 
     figure, ax = (plt.subplots(figsize=(5.5, 4.5)) if ax is None else (ax.figure, ax))
     for points in poincare_section(a, b, x0, s_end):

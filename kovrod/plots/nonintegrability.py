@@ -14,7 +14,7 @@ import numpy as np
 import sympy as sp
 
 from kovrod.plots import styled
-from kovrod.symbols import a, b
+from kovrod.core.symbols import a, b
 
 
 @styled
@@ -22,7 +22,7 @@ def plane_figure(folder: str | Path, *, bound: int = 2, grid: int = 12, b_max: f
     """Draw the figure into ``folder`` (PNG and SVG); returns the paths."""
     import matplotlib.pyplot as plt
 
-    from kovrod.nonintegrability import PLANES, _solvable_at, exceptional_set, families, integrable_places
+    from kovrod.analysis.nonintegrability import PLANES, _solvable_at, exceptional_set, families, integrable_places
     from kovrod.plots.plane import _save
 
     figure, axes = plt.subplots(figsize=(6.5, 5.5))

@@ -17,7 +17,7 @@ import numpy as np
 import sympy as sp
 
 from kovrod.plots import styled
-from kovrod.symbols import a, b
+from kovrod.core.symbols import a, b
 
 STYLES = {"ellipse": "-", "rectangle": "--", "right triangle": ":", "limaçon": "-."}
 COLOURS = {"ellipse": "0.55", "rectangle": "#9ecae1", "right triangle": "#fdae6b", "limaçon": "#a1d99b"}
@@ -34,7 +34,7 @@ def _save(figure, folder: str | Path, name: str) -> list[Path]:
 
 
 def _domains(axes, families: Sequence[str], *, fill: bool, outline: bool) -> None:
-    from kovrod.sections import domain
+    from kovrod.models.sections import domain
 
     for family in families:
         region = domain(family)
@@ -114,7 +114,7 @@ def fig6_figure(sections: Sequence[str] = ("ellipse", "rectangle", "right triang
     """The matplotlib figure of :func:`fig6` (shown inline in a notebook)."""
     import matplotlib.pyplot as plt
 
-    from kovrod.cases import CASES, convert, printed_conditions, steklov_meeting_point
+    from kovrod.analysis.cases import CASES, convert, printed_conditions, steklov_meeting_point
 
     figure, axes = plt.subplots(figsize=(7.5, 7.5))
     _domains(axes, sections, fill=True, outline=False)

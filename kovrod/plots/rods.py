@@ -12,8 +12,8 @@ import numpy as np
 import sympy as sp
 
 from kovrod.plots import styled
-from kovrod.shape import Localized, RodShape, homoclinic_rod
-from kovrod.twistless import branch_point
+from kovrod.analysis.shape import Localized, RodShape, homoclinic_rod
+from kovrod.analysis.twistless import branch_point
 
 #: The two panels of Fig. 5: branch and (a, b) on it, b from the derived branch condition at a = 1/2
 #: (lam = 1/4, tau = 1 on both by default).
@@ -23,7 +23,7 @@ FIGURE5 = tuple((branch, sp.Rational(1, 2), branch_point(branch, sp.Rational(1, 
 def strip(rod: RodShape, width: float, director: int = 1) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """A ribbon: the centreline plus and minus ``width`` along ``d_director``, coordinate arrays of shape (2, n).
 
-    >>> from kovrod.shape import reconstruct
+    >>> from kovrod.analysis.shape import reconstruct
     >>> rod = reconstruct(lambda s: np.zeros((len(s), 3)), np.linspace(0, 1, 3))  # straight along e3
     >>> x, y, z = strip(rod, 0.5)
     >>> x.tolist()
@@ -42,7 +42,7 @@ def tube(rod: RodShape, radius: float, sides: int = 16) -> tuple[np.ndarray, np.
     Each circle is ``R + radius (cos t d1 + sin t d2)``, so the tube's seams follow the material frame
     (the twist of the rod shows as twisted seams).
 
-    >>> from kovrod.shape import reconstruct
+    >>> from kovrod.analysis.shape import reconstruct
     >>> rod = reconstruct(lambda s: np.zeros((len(s), 3)), np.linspace(0, 1, 3))  # straight along e3
     >>> x, y, z = tube(rod, 0.5, sides=4)
     >>> x[:, 0].round(12).tolist(), z[0].tolist()
@@ -175,7 +175,7 @@ def departure_chart(measured: Mapping[str, Sequence[tuple[float, float]]], rate:
     """
     from matplotlib.figure import Figure
 
-    from kovrod.twistless import departure_prediction
+    from kovrod.analysis.twistless import departure_prediction
 
     figure = Figure(figsize=(5.5, 3.8), layout="constrained")
     axes = figure.add_subplot()

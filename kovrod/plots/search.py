@@ -12,9 +12,9 @@ from typing import Any
 
 import sympy as sp
 
-from kovrod.adopt import expression
+from kovrod.core.adopt import expression
 from kovrod.plots import styled
-from kovrod.symbols import a, b
+from kovrod.core.symbols import a, b
 
 
 # One dash pattern per printed curve, none of them solid.
@@ -44,14 +44,14 @@ def integrability_plane(
     ``curves``: conditions (= 0) where the search found extra integrals;
     ``points``: named exact points; ``exponent_conditions``: a balance's name
     (``"balance 4"``, as the printout numbers it) to its expressions in ``a, b, n``
-    (from :meth:`kovrod.painleve.Balance.conditions`), drawn for ``n = 1 .. max_n``
+    (from :meth:`kovrod.analysis.painleve.Balance.conditions`), drawn for ``n = 1 .. max_n``
     as thin lines, one colour per balance; ``paper_curves``: the paper's curves
     (= 0), dashed.  Returns the matplotlib figure.
     """
     import matplotlib.pyplot as plt
     import numpy as np
 
-    from kovrod.painleve import N
+    from kovrod.analysis.painleve import N
 
     grid = np.meshgrid(np.linspace(1e-3, a_max, 400), np.linspace(1e-3, b_max, 400))
     fig, ax = plt.subplots(figsize=(9.0, 5.2), layout="constrained")

@@ -1,7 +1,7 @@
 """The stability chart: the growth rate of the twistless sech waves over ``(a, c)``, one panel per branch.
 
-Each grid point is a wave on the branch (``b`` from :func:`kovrod.stability.branch_b`); its growth rate is
-:func:`kovrod.stability.stability` (a coarse discretisation by default: the chart is a map, the verdict at
+Each grid point is a wave on the branch (``b`` from :func:`kovrod.analysis.stability.branch_b`); its growth rate is
+:func:`kovrod.analysis.stability.stability` (a coarse discretisation by default: the chart is a map, the verdict at
 a point is the ``stability`` target).  The branch curves are drawn as contours of the branch's ``b(a, c)``.
 matplotlib is imported inside the function only (extra ``plot``).
 
@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from kovrod.params import Exact
+from kovrod.core.params import Exact
 from kovrod.plots import styled
 
 
@@ -25,7 +25,7 @@ def growth_grid(a_values: Sequence[Exact], c_values: Sequence[Exact], branch: st
                 half_length: float = 12.0, nu: Exact = "1/2", tau: Exact = "1/3") -> np.ndarray:
     """Growth rates ``(len(c_values), len(a_values))`` of the ``branch`` waves (``nan`` where there is no
     wave: ``b <= 0`` or ``c^2 >= 1``; a bad ``nu`` or ``tau`` is refused)."""
-    from kovrod.stability import Wave, stability
+    from kovrod.analysis.stability import Wave, stability
 
     rates = np.full((len(c_values), len(a_values)), np.nan)
     for i, c_value in enumerate(c_values):
@@ -43,7 +43,7 @@ def stability_chart(a_values: Sequence[Exact], c_values: Sequence[Exact], **opti
     """Two panels (binormal, normal): the growth rate over ``(a, c)`` and the branch's curves ``b = const``."""
     import matplotlib.pyplot as plt
 
-    from kovrod.stability import BRANCH_NAMES
+    from kovrod.analysis.stability import BRANCH_NAMES
 
     fig, axes = plt.subplots(1, 2, figsize=(10, 4), sharey=True, constrained_layout=True)
     a_float, c_float = [float(x) for x in _exact(a_values)], [float(x) for x in _exact(c_values)]
@@ -64,8 +64,8 @@ def stability_chart(a_values: Sequence[Exact], c_values: Sequence[Exact], **opti
 
 def _b_or_nan(a_value: Exact, c_value: Exact, branch: str) -> float:
     """The branch's ``b`` at ``(a, c)``, or ``nan`` where the branch has no wave (``b <= 0``, ``c^2 >= 1``)."""
-    from kovrod.params import InputError
-    from kovrod.stability import branch_b
+    from kovrod.core.params import InputError
+    from kovrod.analysis.stability import branch_b
 
     try:
         return float(branch_b(a_value, c_value, branch))
@@ -74,7 +74,7 @@ def _b_or_nan(a_value: Exact, c_value: Exact, branch: str) -> float:
 
 
 def _exact(values: Sequence[Exact]) -> list:
-    from kovrod.params import exact
+    from kovrod.core.params import exact
 
     return [exact(x) for x in values]
 

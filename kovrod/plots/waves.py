@@ -1,6 +1,6 @@
 """Figures of the Kovalevskaya waves: the condition curves in the (a, b) plane and a wave at a few times.
 
-The curves are the derived conditions of :func:`kovrod.waves.conditions`
+The curves are the derived conditions of :func:`kovrod.analysis.waves.conditions`
 solved for ``b``; the printed (5-loc) curve can be drawn beside them for
 comparison (labelled "as printed").  matplotlib is imported inside the
 functions only (extra ``plot``).
@@ -19,7 +19,7 @@ import numpy as np
 import sympy as sp
 
 from kovrod.plots import styled
-from kovrod.symbols import a, b, c
+from kovrod.core.symbols import a, b, c
 
 
 def condition_curves(speeds: Sequence[sp.Rational], count: int = 200,
@@ -28,7 +28,7 @@ def condition_curves(speeds: Sequence[sp.Rational], count: int = 200,
 
     ``b`` is solved exactly from the condition (it is linear in ``b``) and then sampled.
     """
-    from kovrod.waves import conditions, solve_linear, speed
+    from kovrod.analysis.waves import conditions, solve_linear, speed
 
     a_values = np.linspace(*a_range, count)
     curves = {}
@@ -46,8 +46,8 @@ def plot_condition_curves(speeds: Sequence[sp.Rational] = (0, sp.Rational(1, 2),
     """The binormal (solid) and normal (dashed) wave curves for each speed; the printed (5-loc) dotted."""
     import matplotlib.pyplot as plt
 
-    from kovrod.paper import CLAIMS
-    from kovrod.waves import solve_linear
+    from kovrod.paper.claims import CLAIMS
+    from kovrod.analysis.waves import solve_linear
 
     if ax is None:
         _, ax = plt.subplots(figsize=(8, 4.5), layout="constrained")
@@ -77,12 +77,12 @@ def wave_positions(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Ratio
     """Centreline points ``(len(times), count, 3)`` of material points ``s`` at the given times.
 
     ``R(s, t) = rho(s - c t) + c t e1``: the closed form of
-    :func:`kovrod.waves.sech_wave` plus the uniform translation that keeps the
+    :func:`kovrod.analysis.waves.sech_wave` plus the uniform translation that keeps the
     straight ends at rest (it changes no equation), so the localized kink
     runs along the rod at speed ``c``.
     """
-    from kovrod.params import exact
-    from kovrod.waves import chi, sech_wave
+    from kovrod.core.params import exact
+    from kovrod.analysis.waves import chi, sech_wave
 
     position = sech_wave(a_value, b_value, c_value, nu, tau_value, branch)["position"]  # reads text numbers
     function = sp.lambdify(chi, list(position), modules="numpy")

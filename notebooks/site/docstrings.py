@@ -17,9 +17,9 @@ ROLE = re.compile(r":(?:func|class|meth|data|mod|attr|exc|obj):`~?([^`]+)`")
 def markdown(text: str) -> str:
     """``text`` with its doctest examples fenced and its roles turned into code.
 
-    >>> text = markdown("See :func:`kovrod.cases.catalogue`.\\n\\n" + ">" * 3 + " 1 + 1\\n2\\n\\nAfter.")
+    >>> text = markdown("See :func:`kovrod.analysis.cases.catalogue`.\\n\\n" + ">" * 3 + " 1 + 1\\n2\\n\\nAfter.")
     >>> tuple(text.splitlines())[:3], tuple(text.splitlines())[5:]
-    (('See `kovrod.cases.catalogue`.', '', '```pycon'), ('```', '', 'After.'))
+    (('See `kovrod.analysis.cases.catalogue`.', '', '```pycon'), ('```', '', 'After.'))
     """
     out: list[str] = []
     lines = ROLE.sub(r"`\1`", text).splitlines()

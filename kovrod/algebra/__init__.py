@@ -1,0 +1,1 @@
+"""Exact algebra on python-flint: linear algebra over polynomial rings, modular filters, elimination."""

@@ -1,0 +1,1 @@
+"""The analyses: each takes a model (or its parameters) and returns results."""

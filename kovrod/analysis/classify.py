@@ -1,0 +1,422 @@
+"""One verdict per rod, from the other analyses' Check records: the rule, written in one place.
+
+``classify`` adds no mathematics of its own.  It asks questions of the other
+modules (each answer is an :class:`Evidence`: a role and the :class:`Check`
+records behind it) and :func:`verdict` turns the evidence into one verdict:
+
+==========================  =============================================================
+verdict                     when (first that applies, in this order of precedence)
+==========================  =============================================================
+integrable                  an extra integral proved conserved, in involution with H and
+                            independent of H and the Casimirs (Liouville on the leaves)
+integrable on a level       an integral proved conserved on a level (``m.g = 0``) and
+                            independent there
+non-integrable              an obstruction proved (e.g. Morales–Ramis along a solution)
+not integrable (evidence)   an irrational or complex Kovalevskaya exponent (the Painlevé
+                            test fails beyond its weak form) or a chaotic orbit found
+                            (MEGNO, a numerical observation)
+undecided                   none of these; the evidence says what was tried
+==========================  =============================================================
+
+A proved integral together with a proved obstruction is a contradiction and
+raises.  A search that finds nothing up to weight ``W`` is exact evidence but
+decides nothing by itself (integrals may have higher weight).
+
+Questions are asked cheapest first (exponents, the low-weight search on the
+whole space and on the level, extra providers, then MEGNO within ``budget``
+seconds), and a question is skipped when no answer it can give would change the
+verdict under the precedence above: e.g. once an integral is proved nothing
+else runs, and a failed Painlevé test is not followed by MEGNO.
+
+Extra evidence enters through :data:`PROVIDERS`, a tuple of :class:`Provider`:
+the Morales–Ramis obstruction along the planar elastica
+(:func:`kovrod.analysis.nonintegrability.obstruction`).
+
+>>> verdict([Evidence("obstruction", "a fake obstruction", (Check("x", (), "c", "proved", "symbolic", "d"),))])[0]
+'non-integrable'
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from functools import cache
+from typing import TYPE_CHECKING, Any, Literal
+
+import sympy as sp
+
+from kovrod.core.checks import Check
+from kovrod.report.model import Equation, Query, Report, Step
+from kovrod.core.symbols import STATE
+
+if TYPE_CHECKING:
+    from kovrod.analysis.chaos import Levels
+    from kovrod.rod import Rod
+
+Verdict = Literal["integrable", "integrable on a level", "non-integrable", "not integrable (evidence)", "undecided"]
+VERDICTS: tuple[Verdict, ...] = ("integrable", "integrable on a level", "non-integrable",
+                                 "not integrable (evidence)", "undecided")
+Role = Literal["integral", "level integral", "obstruction", "exponents", "chaos", "tried"]
+"""How the rule reads an Evidence; ``tried`` is evidence that decides nothing by itself."""
+
+
+@dataclass(frozen=True)
+class Evidence:
+    """One answer: its role in the rule, a sentence, and the Check records behind it."""
+
+    role: Role
+    statement: str
+    checks: tuple[Check, ...]
+
+    @property
+    def proved(self) -> bool:
+        """Every check proved, and no numeric witness disagrees."""
+        return bool(self.checks) and all(c.status == "proved" and c.consistent for c in self.checks)
+
+    @property
+    def refutes(self) -> bool:
+        """Some check refuted (consistently): the claim tested fails (an exponent, regularity)."""
+        return any(c.status == "refuted" and c.consistent for c in self.checks)
+
+
+def verdict(evidence: Sequence[Evidence]) -> tuple[Verdict, str]:
+    """The rule: one verdict and the sentence behind it, from the evidence (see the module's table).
+
+    >>> fail = Check("exponents", ("balance 1",), "all integers", "refuted", "symbolic", "1/2")
+    >>> verdict([Evidence("exponents", "Painlevé test fails", (fail,))])
+    ('not integrable (evidence)', 'Painlevé test fails')
+    >>> verdict([])
+    ('undecided', 'nothing was tried')
+    """
+    integrals = [e for e in evidence if e.role == "integral" and e.proved]
+    levels = [e for e in evidence if e.role == "level integral" and e.proved]
+    obstructions = [e for e in evidence if e.role == "obstruction" and e.proved]
+    against = [e for e in evidence if e.role in ("exponents", "chaos") and e.refutes]
+    if integrals and obstructions:
+        raise ValueError(f"conflicting evidence: {integrals[0].statement}; {obstructions[0].statement}")
+    if integrals:
+        return "integrable", "; ".join(e.statement for e in integrals)
+    if levels:
+        return "integrable on a level", "; ".join(e.statement for e in levels)
+    if obstructions:
+        return "non-integrable", "; ".join(e.statement for e in obstructions)
+    if against:
+        return "not integrable (evidence)", "; ".join(e.statement for e in against)
+    tried = "; ".join(e.statement for e in evidence) or "nothing was tried"
+    return "undecided", tried
+
+
+# What each role can make of the verdict: a question is asked only if it could improve it.
+_YIELDS: dict[Role, Verdict] = {"integral": "integrable", "level integral": "integrable on a level",
+                                "obstruction": "non-integrable", "exponents": "not integrable (evidence)",
+                                "chaos": "not integrable (evidence)", "tried": "undecided"}
+
+
+_LABELS: dict[Role, str] = {"integral": "integral", "level integral": "integral on a level",
+                            "obstruction": "obstruction", "exponents": "against", "chaos": "numerical", "tried": "tried"}
+
+
+@dataclass(frozen=True)
+class Provider:
+    """A source of extra evidence: ``ask(a, b) -> Check`` at an exact point, with its role in the rule."""
+
+    name: str
+    role: Role
+    ask: Callable[[sp.Rational, sp.Rational], Check]
+
+
+def _morales_ramis(a_value: sp.Rational, b_value: sp.Rational) -> Check:
+    """:func:`kovrod.analysis.nonintegrability.obstruction`, imported when the question is asked."""
+    from kovrod.analysis.nonintegrability import obstruction
+
+    return obstruction(a_value, b_value)
+
+
+PROVIDERS: tuple[Provider, ...] = (Provider("Morales-Ramis", "obstruction", _morales_ramis),)
+
+
+# ---------------------------------------------------------------- the questions
+
+
+def _exponent_evidence(rod: Rod) -> list[Evidence]:
+    """Painlevé test, one check per balance: all exponents integers; and whether they are at least rational.
+
+    A rational non-integer exponent (Goryachev–Chaplygin: -1/2, 3/2) fails the
+    Painlevé test but is compatible with algebraic integrals (the weak Painlevé
+    property), so only an irrational or complex exponent counts against
+    integrability (Yoshida 1983, cited, not read: a complete set of algebraic
+    integrals forces rational exponents).
+    """
+    integer, rational, shown = [], [], []
+    for i, balance in enumerate(rod.exponents(), 1):
+        exponents = balance.exponents()
+        text = ", ".join(str(rho) for rho in exponents)
+        shown.append(f"balance {i}: {text}")
+        detail = f"exponents {text} (exact roots of det(rho - K(c)) on the balance)"
+        status = {True: "proved", False: "refuted", None: "undecided"}[balance.integer]
+        integer.append(Check("exponents", (f"balance {i}",), f"all Kovalevskaya exponents of balance {i} are "
+                             "integers (Painlevé test)", status, "symbolic", detail, role="finding",
+                             extra={"finding": "no Painlevé property"} if status == "refuted" else {}))
+        if status == "refuted":
+            algebraic = [rho.is_rational for rho in exponents]
+            verdict_ = "proved" if all(algebraic) else "refuted" if False in algebraic else "undecided"
+            rational.append(Check("exponents", (f"balance {i}",), f"all Kovalevskaya exponents of balance {i} are "
+                                  "rational (Yoshida's condition)", verdict_, "symbolic", detail, role="finding",
+                                  extra={"finding": "irrational or complex Kovalevskaya exponents"}
+                                  if verdict_ == "refuted" else {}))
+    if all(c.status == "proved" for c in integer):
+        return [Evidence("tried", "Painlevé test passes: every exponent of every balance is an integer",
+                         tuple(integer))]
+    failing = "; ".join(s for s, c in zip(shown, integer) if c.status == "refuted")
+    statement = "Painlevé test fails: " + failing if failing else "Painlevé test: integrality depends on the parameter"
+    out = [Evidence("tried", statement, tuple(integer))]
+    irrational = [c for c in rational if c.status == "refuted"]
+    if irrational:
+        out.append(Evidence("exponents", "irrational or complex Kovalevskaya exponents ("
+                            + "; ".join(c.subjects[0] for c in irrational) + ")", tuple(irrational)))
+    elif rational:
+        out.append(Evidence("tried", "every non-integer exponent is rational (weak Painlevé; compatible with "
+                            "algebraic integrals)", tuple(rational)))
+    return out
+
+
+def _independence(rod: Rod, functions: dict[str, sp.Expr], level: bool) -> Check:
+    """Independence at the first exact test point where the gradients have full rank (else the last one tried).
+
+    For an integral on the level ``m.g = 0`` the point lies on the level (``g1`` solved from ``m.g = 0``):
+    there, full rank of ``(H, |g|^2, m.g, L)`` makes ``H, |g|^2, L`` independent on the level.
+    """
+    from kovrod.analysis.integrals import independence_check
+    from kovrod.core.symbols import g1
+
+    fixed = {} if rod.b.is_Rational else {rod.b: sp.Rational(3, 7)}
+    fixed.update({} if rod.a.is_Rational else {rod.a: sp.Rational(5, 9)})
+    check = None
+    for values in (("1", "2", "1/2", "3", "1/3", "3/2"), ("2", "-1", "3", "1/2", "2", "-2/3"), ("1", "1", "2", "3", "5", "8")):
+        point = {**dict(zip(STATE, map(sp.Rational, values))), **fixed}
+        if level:
+            mg = rod.casimirs["m.g"]
+            point[g1] = sp.solve(mg.xreplace({x: v for x, v in point.items() if x != g1}), g1)[0]
+        check = independence_check(functions, point)
+        if check.status == "proved":
+            break
+    return check
+
+
+def _integral_evidence(rod: Rod, weight: int, level: bool) -> list[Evidence]:
+    """The exact search at weight <= ``weight``: each new integral with its Liouville (or level) checks."""
+    from kovrod.analysis.integrals import involution_check
+    from kovrod.analysis.search import LEVEL
+
+    known = {"H": rod.hamiltonian, **rod.casimirs}
+    found = [f for f in rod.search(weight) if (f.level is not None) == level]
+    label = (f" on {LEVEL}" if level else "") + ("" if rod.exact_point else " at a generic point of the line")
+    if not found:
+        generated = "H, |g|^2 and the integrals of the whole space" if level else "H, m.g, |g|^2"
+        claim = f"no polynomial integral{label} of weight <= {weight} beyond products of {generated}"
+        check = Check("search", ("polynomial integrals",), claim, "proved", "symbolic",
+                      "exact null spaces of the Lie-derivative matrices (kovrod.analysis.search)")
+        return [Evidence("tried", f"no further polynomial integral{label} up to weight {weight}", (check,))]
+    out = []
+    for f in found:
+        independence = _independence(rod, {**known, f.name: f.expression}, level)
+        if level:
+            checks = (f.proof, independence)
+            role: Role = "level integral"
+            statement = f"{f.name} = {f.expression} (weight {f.weight}) conserved on {LEVEL} and independent"
+        else:
+            involution = involution_check((f.name, "H"), f.expression, rod.hamiltonian, rod.a, rod.b)
+            checks = (f.proof, involution, independence)
+            role = "integral"
+            statement = (f"{f.name} = {f.expression} (weight {f.weight}) conserved, in involution with H, "
+                         "independent of H, |g|^2, m.g")
+        out.append(Evidence(role, statement, checks))
+    return out
+
+
+def _provider_evidence(rod: Rod, providers: Sequence[Provider], budget: float) -> list[Evidence]:
+    """Each provider's check, asked while less than ``budget`` CPU seconds have been spent on them."""
+    start = time.process_time()
+    out = []
+    for provider in providers:
+        if time.process_time() - start >= budget:
+            out.append(Evidence("tried", f"{provider.name}: not asked, budget exhausted ({budget} CPU seconds "
+                                "spent on the providers before it)", ()))
+            continue
+        check = provider.ask(rod.a, rod.b)
+        role = provider.role if check.status == "proved" else "tried"
+        out.append(Evidence(role, f"{provider.name}: {check.claim} ({check.status})", (check,)))
+    return out
+
+
+def _level_text(levels: Levels) -> str:
+    """``|g|^2 = 1, m.g = 0, H = 3/2``: a level of the integrals as a reader writes it."""
+    return ", ".join(f"{name} = {value}" for name, value in levels.as_dict().items())
+
+
+def _chaos_evidence(rod: Rod, budget: float) -> list[Evidence]:
+    """MEGNO of 8 orbits per level (|g| = 1, H = 3/2; m.g = 0, then 1/2), batch by batch within ``budget`` seconds."""
+    import numpy as np
+
+    from kovrod.analysis.chaos import REGULAR_BELOW, Levels
+
+    start = time.process_time()
+    tried = []
+    for levels in (Levels(), Levels(mg=sp.Rational(1, 2))):
+        if time.process_time() - start >= budget:
+            break
+        result = rod.chaos(8, levels=levels, s_end=200.0, samples=401)
+        tried.append(levels)
+        worst = int(np.argmax(result.megno))
+        if result.megno[worst] >= REGULAR_BELOW:
+            from kovrod.analysis.chaos import level_states, spread_angles
+
+            x0 = level_states(float(rod.a), float(rod.b), spread_angles(8), levels)[worst]
+            check = Check("regular", ("MEGNO",), f"all 8 sampled orbits of the level {_level_text(levels)} are regular "
+                          f"(<Y> < {REGULAR_BELOW})", "refuted", "numeric",
+                          f"orbit {worst}: <Y> = {result.megno[worst]:.2f} at s = 200 (double precision, a numerical "
+                          f"observation); integral drift {result.drift[worst]:.1e}",
+                          witness={x.name: repr(float(v)) for x, v in zip(STATE, x0)}, role="finding",
+                          extra={"finding": "chaotic orbits (MEGNO)"})
+            return [Evidence("chaos", f"chaotic orbits found: <Y> = {result.megno[worst]:.2f} at s = 200 from the "
+                             "state in the witness", (check,))]
+    done = "; ".join(_level_text(levels) for levels in tried) or "none (budget exhausted)"
+    return [Evidence("chaos", f"MEGNO: every sampled orbit regular on the levels tried: {done}", ())]
+
+
+# ---------------------------------------------------------------- the known integrable set (symbolic input)
+
+
+@cache
+def known_set() -> tuple[dict[str, Any], ...]:
+    """The known integrable set of the ``(a, b)`` plane (``0 < a <= 1``) from :mod:`kovrod.analysis.cases`, with sources.
+
+    >>> {p["case"]: str(p["condition"]) for p in known_set()}["Lagrange-Poisson"]
+    'a - 1'
+    """
+    from kovrod.analysis.cases import CASES, convert
+    from kovrod.core.symbols import a, b
+
+    out = []
+    for case in CASES.values():
+        if case.integrability not in ("complete", "on a level set"):
+            continue
+        conversion = convert(case)
+        pieces = [(a - p[0]) ** 2 + (b - p[1]) ** 2 for p in conversion.points] + list(conversion.curves)
+        for condition in pieces:
+            out.append({"case": case.name, "condition": condition, "integrability": case.integrability,
+                        "restriction": case.restriction, "source": case.source})
+    return tuple(out)
+
+
+# ---------------------------------------------------------------- classify and the CLI target
+
+
+def classify(rod: Rod, *, weight: int = 4, budget: float = 5.0,
+             providers: Sequence[Provider] | None = None) -> Report:
+    """The verdict on ``rod`` with its evidence, as the ``classify`` report.
+
+    ``weight`` bounds the exact search; ``budget`` (CPU seconds) bounds what follows it: the providers
+    (checked before each) and MEGNO (checked between batches, with what the providers left); a question
+    the budget did not reach is reported as not asked, and the verdict stays undecided unless the
+    evidence gathered decides it.  ``providers`` default to :data:`PROVIDERS`.  With standard error a
+    terminal, a progress bar names the question being asked (:func:`kovrod.core.progress.progress`).
+
+    >>> from kovrod.rod import Rod
+    >>> classify(Rod(1, "2/7")).data["verdict"]
+    'integrable'
+    """
+    from kovrod.core.progress import progress
+    from kovrod.core.params import seconds
+    from kovrod.core.params import weight as checked_weight
+
+    weight = checked_weight(weight, rod.exact_point)
+    budget = seconds(budget)
+    providers = PROVIDERS if providers is None else tuple(providers)
+    parameters = {"a": rod.a, "b": rod.b}
+    if not (rod.a.is_Rational or rod.b.is_Rational):
+        return _plane_report(parameters)
+    numeric = rod.exact_point
+    questions: list[tuple[str, Role, Callable[[], list[Evidence]]]] = [
+        ("Kovalevskaya exponents (Painlevé test)", "exponents", lambda: _exponent_evidence(rod)),
+        (f"polynomial integrals up to weight {weight}", "integral", lambda: _integral_evidence(rod, weight, False)),
+        (f"polynomial integrals on m.g = 0 up to weight {weight}", "level integral",
+         lambda: _integral_evidence(rod, weight, True)),
+    ]
+    spent = [0.0]   # CPU seconds of the budget used by the providers
+
+    def providers_asked() -> list[Evidence]:
+        start = time.process_time()
+        try:
+            return _provider_evidence(rod, providers, budget)
+        finally:
+            spent[0] = time.process_time() - start
+
+    if numeric:
+        questions.append(("extra evidence providers", "obstruction", providers_asked))
+        questions.append(("MEGNO (numerical)", "chaos", lambda: _chaos_evidence(rod, max(budget - spent[0], 0.0))))
+    evidence: list[Evidence] = []
+    asked, skipped = [], []
+    for title, role, ask in progress(questions, "question", lambda question: question[0]):
+        current = verdict(evidence)[0]
+        if VERDICTS.index(_YIELDS[role]) >= VERDICTS.index(current) or (role == "obstruction" and not providers):
+            skipped.append(title)
+            continue
+        asked.append(title)
+        evidence.extend(ask())
+    decided, reason = verdict(evidence)
+    known = [] if numeric else _on_line(rod)
+    steps = [Step(f"{_LABELS[e.role]}: {e.statement}", checks=list(e.checks)) for e in evidence]
+    steps.append(Step(f"Verdict: {decided}", reason + ("\nNot asked (could not change the verdict): "
+                                                       + "; ".join(skipped) if skipped else "")))
+    data = {"verdict": decided, "reason": reason, "asked": asked, "skipped": skipped,
+            "evidence": [check for e in evidence for check in e.checks],
+            "statements": [{"role": e.role, "statement": e.statement} for e in evidence]}
+    if known:
+        steps.append(Step("The known integrable set on this line (0 < a <= 1, from kovrod.analysis.cases)",
+                          "\n".join(f"{p['where']}: {p['case']} ({p['integrability']}; {p['source']})" for p in known)))
+        data["known"] = known
+    return Report("classify", parameters, steps, data, title="classification")
+
+
+def _on_line(rod: Rod) -> list[dict[str, Any]]:
+    """The pieces of :func:`known_set` met by the line of ``rod`` (one ratio symbolic): the whole line or points."""
+    from kovrod.core.symbols import a, b
+
+    fixed, free = ({a: rod.a}, b) if rod.a.is_Rational else ({b: rod.b}, a)
+    out = []
+    for piece in known_set():
+        condition = sp.expand(piece["condition"].xreplace(fixed))
+        if condition == 0:
+            where = "the whole line"
+        else:
+            roots = [r for r in sp.Poly(condition, free).real_roots() if r > 0] if condition.is_polynomial(free) else []
+            roots = [r for r in roots if sp.Poly(condition, free).eval(r) == 0]
+            if not roots:
+                continue
+            where = ", ".join(f"{free} = {r}" for r in dict.fromkeys(roots))
+        out.append({**piece, "where": where})
+    return out
+
+
+def _plane_report(parameters: dict[str, Any]) -> Report:
+    pieces = known_set()
+    step = Step("The known integrable set of the (a, b) plane (0 < a <= 1, from kovrod.analysis.cases)",
+                "The verdict depends on (a, b); each piece with its integrability and source (points as sums of "
+                "squares = 0).",
+                [Equation(p["condition"], 0, note=f"{p['case']}: {p['integrability']}; {p['source']}") for p in pieces])
+    data = {"verdict": "undecided", "reason": "symbolic (a, b): the verdict depends on the point",
+            "known": [{k: v for k, v in p.items()} for p in pieces], "evidence": []}
+    return Report("classify", parameters, [step], data, title="classification")
+
+
+def report(query: Query) -> Report:
+    """The ``classify`` target: one verdict with its evidence (``--weight``, ``--budget``)."""
+    from kovrod.rod import Rod
+
+    return classify(Rod(query.a, query.b), weight=4 if query.weight is None else query.weight,
+                    budget=5.0 if query.budget is None else query.budget)
+
+
+__all__ = ["Evidence", "PROVIDERS", "Provider", "VERDICTS", "Verdict", "classify", "known_set", "report", "verdict"]

@@ -1,0 +1,353 @@
+"""First integrals: conservation, involution, independence, and where an integral survives.
+
+All verdicts are decided on canonical polynomial forms (:func:`kovrod.core.system.canonical`)
+and carry an mpmath witness (:mod:`kovrod.core.checks`).
+
+>>> from kovrod.models.kirchhoff import static_system
+>>> from kovrod.models.poisson import hamiltonian
+>>> conservation_check("H", hamiltonian(), static_system()).status
+'proved'
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from functools import cache
+from typing import TYPE_CHECKING
+
+import mpmath
+import sympy as sp
+
+from kovrod.core.checks import Check, Numeric, _identity_check, identity_check
+from kovrod.core.params import Exact, InputError, stiffness
+from kovrod.models.poisson import raw_bracket
+from kovrod.report.model import Query, Report
+from kovrod.core.symbols import STATE
+from kovrod.core.system import System
+
+if TYPE_CHECKING:
+    from kovrod.paper.audit import Row
+
+
+def conservation_check(name: str, function: sp.Expr, system: System) -> Check:
+    """Decide whether ``function`` is conserved along ``system`` (its Lie derivative vanishes).
+
+    A refutation carries an exact state (and parameter values, if symbolic)
+    where the derivative is non-zero.  The claim differentiates in the System's own independent
+    variable (``s`` for a rod, ``t`` for the heavy top).
+    """
+    from kovrod.core.adopt import adopt
+
+    function = adopt(function, system)  # refuses what is not a System, unknown symbols, what is too large
+    rate = f"d{name}/d{system.independent}" if " " not in name else f"d/d{system.independent} ({name})"
+    return _identity_check("conserved", [name], f"{rate} = 0 along the {system.name or 'flow'}",
+                           [system.rate(function)], functions=[function])
+
+
+def involution_check(
+    names: tuple[str, str], f: sp.Expr, h: sp.Expr, a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = None
+) -> Check:
+    """Decide whether ``{f, h} = 0`` for the Lie–Poisson bracket of the rod ``(a, b)``."""
+    from kovrod.core.adopt import adopt
+    from kovrod.models.kirchhoff import static_system
+
+    a_value, b_value = stiffness(a, b)
+    rod = static_system(a_value, b_value)
+    f, h = adopt(f, rod), adopt(h, rod)
+    return _identity_check("involution", list(names), f"{{{names[0]}, {names[1]}}} = 0",
+                           [raw_bracket(f, h, a_value, b_value)], functions=[f, h])
+
+
+def independence_check(functions: Mapping[str, sp.Expr], point: Mapping[sp.Symbol, sp.Rational]) -> Check:
+    """Prove functional independence: the gradients have full rank at an exact rational ``point``.
+
+    Full rank at one point proves independence on an open dense set (the
+    functions are polynomials); a lower rank there leaves the claim
+    ``undecided``.  The numeric witness is the smallest singular value of the
+    same Jacobian, computed with mpmath at 50 digits.
+    """
+    from kovrod.core.adopt import adopt, adopt_point
+    from kovrod.models.kirchhoff import static_system
+
+    names = list(functions)
+    adopted = [adopt(f, static_system()) for f in functions.values()]
+    point = adopt_point(point, static_system())
+    at_point = jacobian_at(adopted, point)
+    if at_point is None:
+        at_point = sp.Matrix([[sp.diff(f, x) for x in STATE] for f in adopted]).xreplace(point)
+    if at_point.free_symbols:
+        raise InputError(f"the point must fix every variable and parameter; free: {sorted(map(str, at_point.free_symbols))}")
+    if not all(x.is_Rational for x in at_point):
+        raise InputError("independence is decided for rational functions defined at the point: pass polynomials "
+                         "(or quotients of them) in k1, k2, k3, g1, g2, g3 and a point where no denominator vanishes")
+    found = rank(at_point)
+    full = found == len(names)
+    with mpmath.workdps(50):
+        matrix = mpmath.matrix([[mpmath.mpf(sp.Rational(x).p) / sp.Rational(x).q for x in row]
+                                for row in at_point.tolist()])
+        smallest = min(mpmath.svd_r(matrix, compute_uv=False))
+        numeric = Numeric(50, 1, mpmath.nstr(smallest, 5), agrees=(smallest > mpmath.mpf(10) ** -25) == full,
+                          quantity="smallest singular value")
+    witness = {str(x): str(v) for x, v in sorted(point.items(), key=lambda kv: kv[0].name)}
+    # Full rank at one point proves independence; a rank drop at one point refutes nothing.
+    status = "proved" if full else "undecided"
+    detail = f"the gradients have rank {found} of {len(names)} at the point"
+    if not full:
+        detail += " (a rank drop at one point does not decide dependence)"
+    return Check("independent", names, f"{', '.join(names)} are functionally independent",
+                 status, "symbolic", detail, witness=witness, numeric=numeric)
+
+
+def rank(matrix: sp.Matrix) -> int:
+    """The rank of a matrix of rationals, on flint (``fmpq_mat``); of anything else, by sympy.
+
+    >>> rank(sp.Matrix([[1, 2], [2, 4]])), rank(sp.Matrix([[1, sp.sqrt(2)], [sp.sqrt(2), 2]]))
+    (1, 1)
+    """
+    import flint
+
+    from kovrod.core.poly import fmpq
+
+    if not all(isinstance(x, sp.Rational) for x in matrix):
+        return matrix.rank()
+    return flint.fmpq_mat(matrix.rows, matrix.cols, [fmpq(x) for x in matrix]).rank()
+
+
+def jacobian_at(functions: Sequence[sp.Expr], point: Mapping[sp.Symbol, sp.Rational],
+                variables: Sequence[sp.Symbol] = STATE) -> sp.Matrix | None:
+    """The Jacobian of rational ``functions`` with respect to ``variables`` (the state by default), at an
+    exact ``point`` fixing all their symbols: values and derivatives on flint (the quotient rule at the
+    point); ``None`` otherwise (sympy then differentiates).
+
+    >>> from kovrod.core.symbols import k1, k2
+    >>> jacobian_at([k1**2 * k2], {k1: sp.Integer(2), k2: sp.Integer(3)})
+    Matrix([[12, 4, 0, 0, 0, 0]])
+    >>> jacobian_at([k1 / k2], {k1: sp.Integer(2), k2: sp.Integer(4)}, (k1, k2))
+    Matrix([[1/4, -1/8]])
+    """
+    from kovrod.core.poly import NotRational, fmpq, fraction_in, plain_symbols, rational
+
+    found = [plain_symbols(f) for f in functions]
+    if (any(s is None or not s <= set(point) for s in found) or len({x.name for x in point}) != len(point)
+            or not all(isinstance(v, sp.Rational) for v in point.values())):
+        return None
+    symbols = tuple(point)
+    at = [fmpq(point[x]) for x in symbols]
+    try:
+        fractions = [fraction_in(f, symbols) for f in functions]
+    except (NotRational, ZeroDivisionError):
+        return None
+    rows = []
+    for num, den in fractions:
+        value, scale = num(*at), den(*at)
+        if scale == 0:
+            return None
+        rows.append([rational((num.derivative(symbols.index(x))(*at) * scale - value * den.derivative(symbols.index(x))(*at))
+                              / scale**2) if x in point else sp.Integer(0) for x in variables])
+    return sp.Matrix(rows)
+
+
+def conservation_conditions(
+    candidate: sp.Expr, unknowns: Sequence[sp.Symbol], system: System
+) -> list[dict[sp.Symbol, sp.Expr]]:
+    """All values of ``unknowns`` (coefficients and/or parameters) for which ``candidate`` is conserved.
+
+    The Lie derivative's numerator is a polynomial in the state; each of its
+    coefficients must vanish.  The resulting polynomial system in the unknowns
+    is solved exactly: by elimination on flint when its solutions are finitely many and rational
+    (:func:`kovrod.core.poly.rational_points`), else from a lex Groebner basis
+    (:func:`sympy.solve_poly_system`); unknowns declared positive (such as ``a``, ``b``) keep only
+    positive values.
+
+    >>> from kovrod.models.kirchhoff import static_system
+    >>> from kovrod.core.symbols import a, b, k1, k3, g1, g3
+    >>> c4 = (k3**2 - k1**2 - 2*g3)**2 + (2*k1*k3 - 2*g1)**2
+    >>> conservation_conditions(c4, [a, b], static_system())
+    [{a: 1/2, b: 1}]
+    """
+    from kovrod.core.adopt import adopt
+
+    unknowns = tuple(unknowns)
+    if not all(isinstance(u, sp.Symbol) for u in unknowns):
+        raise InputError("unknowns must be sympy symbols, e.g. [a, b] from kovrod.core.symbols or sympy.symbols('x0:3')")
+    candidate = adopt(candidate, system, unknowns)
+    own = tuple(adopt(u, system, unknowns) for u in unknowns)  # a user's plain a is the system's a
+    return [dict(solution) for solution in _conditions(candidate, own, system)]
+
+
+@cache
+def _conditions(candidate: sp.Expr, unknowns: tuple[sp.Symbol, ...], system: System) -> tuple:
+    equations = system.lie_coefficients(candidate, unknowns)
+    if not equations:
+        return ({},)
+    unknowns = tuple(unknowns)
+    positive = [x for x in unknowns if x.is_positive]
+    points = _rational_conditions(equations, unknowns, positive)
+    return _groebner_conditions(equations, unknowns, positive) if points is None else _ordered(points)
+
+
+def _rational_conditions(equations: list[sp.Expr], unknowns: tuple[sp.Symbol, ...],
+                         positive: list[sp.Symbol]) -> list[dict] | None:
+    """The solutions with the ``positive`` unknowns positive, found on flint by elimination
+    (:func:`kovrod.core.poly.rational_points`) when they are finitely many and rational; else ``None``."""
+    from kovrod.core.poly import NotRational, rational, rational_points, to_flint
+
+    try:
+        polys = [to_flint(e, unknowns) for e in equations]
+    except NotRational:
+        return None
+    points = rational_points(polys, [unknowns.index(x) for x in positive])
+    if points is None:
+        return None
+    solutions = [dict(zip(unknowns, map(rational, point))) for point in points]
+    return [values for values in solutions if all(values[x] > 0 for x in positive)]
+
+
+def _groebner_conditions(equations: list[sp.Expr], unknowns: tuple[sp.Symbol, ...],
+                         positive: list[sp.Symbol]) -> tuple:
+    """The solutions with the ``positive`` unknowns positive, from a lex Groebner basis (sympy)."""
+    # Rabinowitsch: t * (product of the positive unknowns) = 1 removes the components where one
+    # of them vanishes, which positivity excludes anyway, and keeps the system zero-dimensional.
+    saturate = sp.Dummy("t")
+    extra = [saturate * sp.Mul(*positive) - 1] if positive else []
+    try:
+        points = sp.solve_poly_system(equations + extra, *unknowns, *([saturate] if positive else []))
+    except NotImplementedError:  # a positive-dimensional family: let sympy describe it
+        return _ordered(sp.solve(equations, list(unknowns), dict=True))
+    solutions = []
+    for point in points or []:
+        values = dict(zip(unknowns, point))
+        if all(v.is_real for v in values.values()) and all(values[x] > 0 for x in positive):
+            solutions.append(values)
+    return _ordered(solutions)
+
+
+def _ordered(solutions: list[dict]) -> tuple[dict, ...]:
+    return tuple(sorted(solutions, key=lambda sol: sorted((str(k), str(v)) for k, v in sol.items())))
+
+
+# An exact state where the gradients of C1-C4 are checked for full rank.
+_GENERIC_STATE = dict(zip(STATE, (sp.Integer(1), sp.Integer(2), sp.Integer(3),
+                                  sp.Rational(1, 2), sp.Rational(1, 3), sp.Integer(2))))
+
+
+def kovalevskaya_candidates() -> dict[str, sp.Expr]:
+    """The paper's printed integrals (3.3 a-d), taken from :mod:`kovrod.paper.claims` as claims to check."""
+    from kovrod.paper.claims import CLAIMS
+
+    return {f"C{i}": CLAIMS[f"3.3{letter}"].expr for i, letter in enumerate("abcd", 1)}
+
+
+def _kovalevskaya_steps(a_value: sp.Expr, b_value: sp.Expr) -> list:
+    from kovrod.models.kirchhoff import static_system
+    from kovrod.models.poisson import casimirs, hamiltonian
+    from kovrod.report.model import Equation, Step
+
+    system = static_system(a_value, b_value)
+    candidates = kovalevskaya_candidates()
+    derived = {"C1": 2 * hamiltonian(a_value, b_value), "C2": casimirs(a_value, b_value)["|g|^2"],
+               "C3": casimirs(a_value, b_value)["m.g"]}
+    printed = Step(
+        f"The paper's integrals (3.3) at (a, b) = ({a_value}, {b_value})",
+        "C1, C2, C3 are compared with 2H and the Casimirs; C4 is the Kovalevskaya integral.",
+        equations=[Equation(name, expr, f"3.3{letter}") for (name, expr), letter in zip(candidates.items(), "abcd")],
+        checks=[identity_check("equivalent", [name, source], f"{name} (printed) = {source} (derived)",
+                               [candidates[name] - derived[name]])
+                for name, source in (("C1", "2H"), ("C2", "|g|^2"), ("C3", "m.g"))],
+    )
+    names = list(candidates)
+    conserved = Step("Conservation along the flow",
+                     checks=[conservation_check(name, expr, system) for name, expr in candidates.items()])
+    involution = Step(
+        "Involution: all six Lie-Poisson brackets",
+        checks=[involution_check((p, q), candidates[p], candidates[q], a_value, b_value)
+                for i, p in enumerate(names) for q in names[i + 1:]],
+    )
+    independence = Step("Functional independence",
+                        checks=[independence_check(candidates, _GENERIC_STATE)])
+    return [printed, conserved, involution, independence]
+
+
+def report(query: Query) -> Report:
+    """The ``integrals`` target: energy, Casimirs, and the Kovalevskaya integrals C1-C4."""
+    from kovrod.models.kirchhoff import static_system
+    from kovrod.models.poisson import casimirs, hamiltonian
+    from kovrod.report.model import Equation, Report, Step
+
+    a_value, b_value = stiffness(query.a, query.b)
+    system = static_system(a_value, b_value)
+    always = {"H": hamiltonian(a_value, b_value), **casimirs(a_value, b_value)}
+    steps = [Step("Integrals of every rod: the energy and the Casimirs",
+                  equations=[Equation(n, e) for n, e in always.items()],
+                  checks=[conservation_check(n, e, system) for n, e in always.items()])]
+    c4 = kovalevskaya_candidates()["C4"]
+    unknowns = [p for p in (a_value, b_value) if isinstance(p, sp.Symbol)]
+    data: dict = {"always": always}
+    if unknowns:
+        u, v = sp.symbols("u v")
+        family = (STATE[2] ** 2 - STATE[0] ** 2 + u * STATE[5]) ** 2 + (2 * STATE[0] * STATE[2] + v * STATE[3]) ** 2
+        at_c4 = conservation_conditions(c4, unknowns, system)
+        at_family = conservation_conditions(family, unknowns + [u, v], system)
+        steps.append(Step(
+            "Where the quartic integral survives",
+            "Every coefficient of dC4/ds (a polynomial in k, g) must vanish; the polynomial system in the\n"
+            "parameters is solved exactly.  The same for the family with unknown coefficients u, v.",
+            equations=[Equation("C4", c4, "3.3d"), Equation("F(u, v)", family)]
+            + [Equation(sp.Tuple(*sol), sp.Tuple(*sol.values()), note=f"{name} is conserved here")
+               for name, found in (("C4", at_c4), ("F(u, v)", at_family)) for sol in found],
+        ))
+        data["conditions"] = {"C4": [dict(s) for s in at_c4], "F(u,v)": [dict(s) for s in at_family],
+                              "F": family}
+        points = [sol for sol in at_c4 if all(sol.get(p) is not None for p in unknowns)]
+        for sol in points:
+            steps.extend(_kovalevskaya_steps(sol.get(a_value, a_value), sol.get(b_value, b_value)))
+    else:
+        check = conservation_check("C4", c4, system)
+        steps.append(Step("The Kovalevskaya integral C4 (3.3 d) at this point", checks=[check]))
+        if check.status == "proved":
+            kovalevskaya = _kovalevskaya_steps(a_value, b_value)
+            steps.extend([kovalevskaya[0], *kovalevskaya[2:]])
+    return Report("integrals", {"a": a_value, "b": b_value}, steps, data, title="first integrals")
+
+
+def audit_rows() -> list[Row]:
+    """The paper's (3.2) and (3.3 a-d) against the energy, the Casimirs and the conservation conditions."""
+    from kovrod.paper.audit import Row, compare
+    from kovrod.models.kirchhoff import static_system
+    from kovrod.paper.claims import CLAIMS
+    from kovrod.models.poisson import casimirs, hamiltonian
+    from kovrod.core.symbols import a, b
+
+    half, one = CLAIMS["3.2"].expr
+    candidates = kovalevskaya_candidates()
+    rows = [
+        compare("3.3a", candidates["C1"], 2 * hamiltonian(half, one), via="2H at (1/2, 1)"),
+        compare("3.3b", candidates["C2"], casimirs(half, one)["|g|^2"], via="Casimir |g|^2"),
+        compare("3.3c", candidates["C3"], casimirs(half, one)["m.g"], via="Casimir m.g at (1/2, 1)"),
+    ]
+    points = conservation_conditions(candidates["C4"], [a, b], static_system())
+    derived_points = [(p[a], p[b]) for p in points]
+    check = conservation_check("C4", candidates["C4"], static_system(half, one))
+    if derived_points == [(half, one)] and check.status == "proved":
+        rows.append(Row("3.3d", "agrees", derived_points[0],
+                        "conserved exactly at (a, b) = (1/2, 1) and at no other positive (a, b)", check,
+                        "conservation conditions of the printed C4"))
+        rows.append(Row("3.2", "agrees", derived_points[0], "the only positive (a, b) conserving (3.3 d)", check,
+                        "conservation conditions of the printed C4"))
+    else:
+        rows.append(Row("3.3d", "differs", derived_points, f"the printed C4 is conserved at {derived_points}", check,
+                        "conservation conditions of the printed C4"))
+    return rows
+
+
+__all__ = [
+    "audit_rows",
+    "conservation_check",
+    "conservation_conditions",
+    "independence_check",
+    "involution_check",
+    "jacobian_at",
+    "kovalevskaya_candidates",
+    "rank",
+    "report",
+]

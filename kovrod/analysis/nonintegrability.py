@@ -1,0 +1,901 @@
+"""Non-integrability proofs: the Morales–Ramis test along the planar elastica.
+
+Morales–Ramis: if a Hamiltonian system has a complete set of first integrals
+meromorphic near a particular solution Γ, the identity component of the
+differential Galois group of the normal variational equation (NVE) along Γ is
+abelian.  kovrod derives everything from the System:
+
+1. the invariant planes ``k2 = k3 = g1 = 0`` (the planar elastica) and its swap
+   image ``k1 = k3 = g2 = 0``; on each the rod is a pendulum;
+2. the variational equations along a plane, their normal block, the linearised
+   Casimir ``m.g`` (a first integral of the normal block), and on the leaf
+   ``m.g = 0`` the second-order NVE;
+3. the algebraisation ``z = g3`` on the level ``|g|^2 = 1``, ``H = h``: the NVE
+   becomes an equation with coefficients rational in ``z`` (a Heun equation);
+4. at the separatrix level ``h = 1`` (the homoclinic pendulum orbit) it is a
+   Riemann P equation: Fuchsian with three singular points; Kimura's theorem
+   (:mod:`kovrod.galois.kimura`) decides its Galois group from the exponent
+   differences, Kovacic's algorithm (:mod:`kovrod.galois.kovacic`) cross-checks;
+5. where h = 1 gives no obstruction along either plane, Kovacic's algorithm on the Heun form at the
+   generic level h = 3 (:data:`FALLBACK_LEVEL`).
+
+What a proof here means: on the symplectic leaf ``|g|^2 = 1, m.g = 0`` the rod
+has no first integral meromorphic in a neighbourhood of the homoclinic orbit
+and independent of ``H``.  The chain of theorems is stated in :data:`THEOREMS`.
+
+>>> obstruction(sp.Rational(1, 3), 1).status
+'proved'
+>>> obstruction(sp.Rational(1, 2), 1).status   # Kovalevskaya
+'undecided'
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from functools import cache
+from typing import TYPE_CHECKING, Any
+
+import sympy as sp
+
+from kovrod.core.checks import Check, identity_check
+from kovrod.galois.kimura import Verdict, kimura
+from kovrod.models.kirchhoff import static_system
+from kovrod.models.static import PLANES, Plane
+from kovrod.core.params import Exact, Param, reads_numbers, stiffness
+from kovrod.core.symbols import a, b, g3
+from kovrod.core.system import System, _canonical
+
+if TYPE_CHECKING:
+    from kovrod.report.model import Query, Report
+
+z = sp.Symbol("z")
+h = sp.Symbol("h")
+w = sp.Symbol("w", positive=True)
+sigma = sp.Symbol("sigma", positive=True)  # sqrt of the in-plane stiffness, for the time parametrisation
+n = sp.Symbol("n", integer=True, nonnegative=True)
+V0, V1, V2 = sp.symbols("V0 V1 V2")
+
+THEOREMS = (
+    "Morales-Ruiz & Ramis (1999/2001), Morales-Ruiz's book (1999) Thm 4.1: a Hamiltonian system with n first "
+    "integrals in involution, independent and meromorphic in a neighbourhood of a particular solution Gamma, has "
+    "an NVE along Gamma whose Galois group (over the meromorphic functions on Gamma) has an abelian identity "
+    "component; Gamma need not be algebraic.",
+    "Along the homoclinic orbit Gamma = C* \\ {+-i} (w = e^(s/sqrt(I))) the NVE is Fuchsian and Gamma misses "
+    "exactly its singular points, so the monodromy along loops in Gamma is the whole monodromy; by Schlesinger's "
+    "theorem its Zariski closure is the Galois group over C(w), which therefore equals the group over the "
+    "meromorphic functions on Gamma.",
+    "At a generic level h (here h = 3, a rotating pendulum) Gamma is an elliptic curve minus the points over "
+    "z = oo; the leaf NVE's poles on Gamma (k = 0) are apparent (the normal block is polynomial), so the same "
+    "argument applies to the Heun form, decided there by Kovacic's algorithm.",
+    "z = g3 maps Gamma to the z-sphere with finite degree, so C(w) is a finite extension of C(z): the identity "
+    "components of the Galois groups over C(w) and C(z) coincide (Morales-Ruiz's book, Thm 2.5).",
+    "Kimura (1969): for a Riemann P equation, the identity component is solvable iff (A) or (B) holds; otherwise "
+    "it is SL(2, C) (not abelian).",
+    "The plane meets the leaf |g|^2 = 1, m.g = 0 in a symplectic surface (the Poisson tensor has no plane-normal "
+    "block on the plane, checked), so the Morales-Ramis NVE of the leaf is the normal block restricted to the "
+    "linearised Casimir m.g = 0, as used here.",
+)
+
+SCOPE = ("The obstruction proves the absence of an additional first integral meromorphic in a neighbourhood of the "
+         "particular solution (the homoclinic pendulum orbit), on the symplectic leaf |g|^2 = 1, m.g = 0; it says "
+         "nothing about other leaves (m.g != 0) and nothing where it vanishes.")
+
+
+def _xi(symbol: sp.Symbol) -> sp.Symbol:
+    return sp.Symbol(f"xi_{symbol.name}")
+
+
+def _on(plane: Plane) -> dict[sp.Symbol, sp.Expr]:
+    return {x: sp.Integer(0) for x in plane.zero}
+
+
+# ---------------------------------------------------------------- the particular solutions
+
+
+def invariance_check(plane: Plane, a_value: Param = a, b_value: Param = b) -> Check:
+    """Prove from the System that the plane is invariant: the rates of its zero coordinates vanish on it.
+
+    >>> invariance_check(PLANES[0]).status
+    'proved'
+    """
+    system = static_system(a_value, b_value)
+    on = _on(plane)
+    return identity_check("invariant", [plane.name], f"{plane.name} is invariant for the rod ({a_value}, {b_value})",
+                          [system.field[x].xreplace(on) for x in plane.zero])
+
+
+def pendulum(plane: Plane, a_value: Param = a, b_value: Param = b) -> System:
+    """The System restricted to the invariant plane (a pendulum in the curvature and the force angle)."""
+    system = static_system(a_value, b_value)
+    on = _on(plane)
+    return System(plane.inplane, tuple(_canonical(system.field[x].xreplace(on)) for x in plane.inplane),
+                  tuple(p for p in (a_value, b_value) if isinstance(p, sp.Symbol)), name=f"pendulum on {plane.name}")
+
+
+def inplane_stiffness(plane: Plane, a_value: Param = a, b_value: Param = b) -> sp.Expr:
+    """``I`` with ``H = I kappa^2 / 2 + g3`` on the plane (read off the derived Hamiltonian)."""
+    from kovrod.models.poisson import hamiltonian
+
+    energy = hamiltonian(a_value, b_value).xreplace(_on(plane))
+    return sp.expand(2 * energy.coeff(plane.curvature, 2))
+
+
+def level_ideal(plane: Plane, a_value: Param = a, b_value: Param = b, level: sp.Expr = h) -> tuple[sp.Expr, sp.Expr]:
+    """The pendulum's level ``H = level``, ``|g|^2 = 1`` as ``kappa^2 - 2 (level - z)/I``, ``f^2 - (1 - z^2)``.
+
+    The leading monomials ``kappa^2``, ``f^2`` are coprime, so the pair is a Gröbner basis (lex, kappa > f > z).
+    """
+    stiff = inplane_stiffness(plane, a_value, b_value)
+    return (sp.expand(plane.curvature**2 - 2 * (level - z) / stiff), sp.expand(plane.force**2 - (1 - z**2)))
+
+
+def homoclinic(plane: Plane, a_value: Param = a, b_value: Param = b) -> dict[sp.Symbol, sp.Expr]:
+    """The separatrix orbit (``h = 1``) as rational functions of ``w = exp(s / sqrt(I))``.
+
+    The ansatz ``kappa = (2/sqrt(I)) sech(s/sqrt(I))``, ``g3 = 1 - 2 sech^2``, with the force fixed by the sign
+    of ``g3'``, is proved by :func:`homoclinic_check` (``sqrt(I)`` is the symbol ``sigma``).
+    """
+    sech = 2 * w / (1 + w**2)
+    tanh = (w**2 - 1) / (w**2 + 1)
+    flow = pendulum(plane, a_value, b_value).field
+    sign = sp.sign(sp.expand(flow[g3]).coeff(plane.curvature * plane.force))  # g3' = sign * kappa * f
+    # g3' = 4 sech^2 tanh / sigma must equal sign * kappa * f, kappa = 2 sech / sigma
+    return {plane.curvature: 2 * sech / sigma, plane.force: sign * 2 * sech * tanh, g3: 1 - 2 * sech**2}
+
+
+def homoclinic_check(plane: Plane, a_value: Param = a, b_value: Param = b) -> Check:
+    """Prove that :func:`homoclinic` solves the pendulum (``d/ds = (w/sigma) d/dw``, ``sigma^2 = I``) on ``H = 1``.
+
+    >>> homoclinic_check(PLANES[1]).status
+    'proved'
+    """
+    from kovrod.models.poisson import hamiltonian
+
+    stiff = inplane_stiffness(plane, a_value, b_value)
+    orbit = homoclinic(plane, a_value, b_value)
+    flow = pendulum(plane, a_value, b_value)
+    root = _sigma_substitution(stiff)
+    residuals = [(w / sigma * sp.diff(orbit[x], w) - f.xreplace(orbit)).xreplace(root) for x, f in flow.field.items()]
+    energy = hamiltonian(a_value, b_value).xreplace(_on(plane)).xreplace(orbit).xreplace(root)
+    residuals += [energy - 1, (orbit[plane.force]**2 + orbit[g3]**2 - 1)]
+    return identity_check("solution", [plane.name, "homoclinic"],
+                          "the separatrix orbit in w = exp(s/sqrt(I)) solves the pendulum, with H = 1, |g| = 1",
+                          residuals)
+
+
+def _sigma_substitution(stiff: sp.Expr) -> dict[sp.Symbol, sp.Expr]:
+    """Express the in-plane stiffness through ``sigma = sqrt(I)``: ``{a: sigma^2}``, or nothing if ``I`` is a number."""
+    if stiff.is_number:
+        return {sigma: sp.sqrt(stiff)}
+    if stiff == a:
+        return {a: sigma**2}
+    raise ValueError(f"unexpected in-plane stiffness {stiff}")
+
+
+# ---------------------------------------------------------------- the normal variational equation
+
+
+@dataclass(frozen=True)
+class NVE:
+    """The normal variational equation along a plane, from the variational equations to the z-form."""
+
+    plane: Plane
+    a: Param
+    b: Param
+    normal: sp.Matrix                 # 3 x 3 normal block of the Jacobian on the plane
+    casimir: sp.Expr                  # linearised m.g, a linear form in the normal variations
+    leaf: sp.Matrix                   # 2 x 2 system on m.g = 0, for (xi_other, xi_kept)
+    s_form: tuple[sp.Expr, sp.Expr]   # (P1, P0): v'' = P1 v' + P0 v in arc length
+    z_form: tuple[sp.Expr, sp.Expr]   # (p, q): V'' + p V' + q V = 0 in z = g3 (level h)
+    triangular: bool                  # the leaf system decouples (kept variation is constant)
+    checks: tuple[Check, ...] = field(default_factory=tuple)
+
+    def separatrix(self) -> tuple[sp.Expr, sp.Expr]:
+        """``(p, q)`` at the separatrix level ``h = 1`` (canonical)."""
+        return tuple(sp.factor(_canonical(c.xreplace({h: 1}))) for c in self.z_form)
+
+
+def _lie(flow: System, expr: sp.Expr) -> sp.Expr:
+    """The rate of ``expr`` along ``flow``; its other symbols (variations, the level) are constants of the flow."""
+    known = set(flow.variables) | set(flow.parameters) | {flow.independent}
+    return flow.rate(expr, constants=expr.free_symbols - known)
+
+
+@reads_numbers
+def poisson_block_check(plane: Plane, a_value: Param = a, b_value: Param = b) -> Check:
+    """Brackets between in-plane and normal coordinates vanish on the plane (the plane is symplectically split)."""
+    from kovrod.models.poisson import raw_bracket
+
+    on = _on(plane)
+    residuals = [raw_bracket(x, y, a_value, b_value).xreplace(on) for x in plane.inplane for y in plane.zero]
+    return identity_check("poisson", [plane.name], "{x, y} = 0 on the plane for x in the plane, y normal to it",
+                          residuals)
+
+
+@cache
+def nve(plane: Plane, a_value: Param = a, b_value: Param = b) -> NVE:
+    """Derive the NVE along ``plane`` for the rod ``(a, b)`` (symbolic or exact), every step checked."""
+    from kovrod.models.poisson import casimirs
+
+    system = static_system(a_value, b_value)
+    flow = pendulum(plane, a_value, b_value)
+    on = _on(plane)
+    checks = [invariance_check(plane, a_value, b_value), homoclinic_check(plane, a_value, b_value),
+              poisson_block_check(plane, a_value, b_value)]
+    jac = system.jacobian().xreplace(on)
+    index = {x: i for i, x in enumerate(system.variables)}
+    zi = [index[x] for x in plane.zero]
+    pi = [index[x] for x in plane.inplane]
+    checks.append(identity_check("variational", [plane.name],
+                                 "the normal variations decouple: d(rates of the zero coordinates)/d(in-plane) = 0 on "
+                                 "the plane", [jac[i, j] for i in zi for j in pi]))
+    normal = sp.Matrix(3, 3, lambda r, c: _canonical(jac[zi[r], zi[c]]))
+    xis = [_xi(x) for x in plane.zero]
+    xi_vec = sp.Matrix(xis)
+    mg = casimirs(a_value, b_value)["m.g"]
+    casimir = sp.expand(sum(sp.diff(mg, x).xreplace(on) * xi for x, xi in zip(plane.zero, xis)))
+    tangent = [sp.diff(mg, x).xreplace(on) for x in plane.inplane]
+    rate = _lie(flow, casimir) + sum(sp.diff(casimir, xi) * r for xi, r in zip(xis, normal * xi_vec))
+    checks.append(identity_check("integral", [plane.name, "m.g"],
+                                 f"the linearised Casimir {casimir} is a first integral of the normal block and "
+                                 "d(m.g) vanishes on the plane's tangent directions", [rate, *tangent]))
+    eliminated = _xi(plane.eliminated)
+    (value,) = sp.solve(casimir, eliminated)
+    others = [xi for xi in xis if xi != eliminated]
+    kept = _xi(plane.kept)
+    order = [x for x in others if x != kept] + [kept]
+    rows = {xi: (normal * xi_vec)[i] for i, xi in enumerate(xis)}
+    leaf = sp.Matrix(2, 2, lambda r, c: _canonical(sp.diff(rows[order[r]].xreplace({eliminated: value}), order[c])))
+    m11, m12, m21, m22 = leaf
+    triangular = _canonical(m21) == 0
+    if triangular:
+        s_form = (m22, sp.Integer(0))
+        z_form = (sp.nan, sp.nan)
+        return NVE(plane, a_value, b_value, normal, casimir, leaf, s_form, z_form, True, tuple(checks))
+    ratio = _lie(flow, m21) / m21
+    P1 = _canonical(ratio + m11 + m22)
+    P0 = _canonical(-(ratio + m11) * m22 + m21 * m12 + _lie(flow, m22))
+    x1, x2 = order
+    derivation = {x1: m11 * x1 + m12 * x2, x2: m21 * x1 + m22 * x2}
+
+    def D(expr: sp.Expr) -> sp.Expr:
+        return _lie(flow, expr) + sum(sp.diff(expr, x) * r for x, r in derivation.items())
+
+    checks.append(identity_check("reduction", [plane.name],
+                                 f"{kept}'' = P1 {kept}' + P0 {kept} for every solution of the leaf system",
+                                 [D(D(x2)) - P1 * D(x2) - P0 * x2]))
+    zdot = _lie(flow, g3)
+    p_raw = (_lie(flow, zdot) - P1 * zdot) / zdot**2
+    q_raw = -P0 / zdot**2
+    ideal = level_ideal(plane, a_value, b_value)
+    p_z, q_z = (_even_reduce(c.xreplace({g3: z}), plane, ideal) for c in (p_raw, q_raw))
+    residual = (zdot**2 * V2 + _lie(flow, zdot) * V1 - P1 * zdot * V1 - P0 * V0
+                - zdot**2 * (V2 + p_z * V1 + q_z * V0).xreplace({z: g3}))
+    checks.append(_ideal_check(residual, plane, ideal, "algebraisation",
+                               "v(s) = V(g3(s)) turns the arc-length NVE into V'' + p(z) V' + q(z) V = 0 on the level "
+                               "H = h, |g|^2 = 1 (numerator reduced modulo the level ideal)"))
+    orbit = homoclinic(plane, a_value, b_value)
+    root = _sigma_substitution(inplane_stiffness(plane, a_value, b_value))
+    separatrix = residual.xreplace({h: 1})  # only p_z, q_z depend on the level
+    checks.append(identity_check("algebraisation", [plane.name, "homoclinic"],
+                                 "on the homoclinic orbit (rational in w) the z-form at h = 1 is the arc-length NVE",
+                                 [separatrix.xreplace(orbit).xreplace(root)]))
+    return NVE(plane, a_value, b_value, normal, casimir, leaf, (P1, P0), (p_z, q_z), False, tuple(checks))
+
+
+def _even_reduce(expr: sp.Expr, plane: Plane, ideal: tuple[sp.Expr, sp.Expr]) -> sp.Expr:
+    """Rewrite a rational function of (kappa, f, z) on the level as a rational function of z alone.
+
+    Even powers are replaced by ``kappa^2 = 2 (h - z)/I``, ``f^2 = 1 - z^2``; the odd parts of numerator and
+    denominator must agree (they cancel), otherwise z alone does not algebraise the equation.
+    """
+    kappa, force = plane.curvature, plane.force
+    kk, ff = sp.expand(kappa**2 - ideal[0]), sp.expand(force**2 - ideal[1])
+    parts = []
+    for piece in sp.fraction(sp.cancel(sp.together(expr))):
+        poly = sp.Poly(sp.expand(piece), kappa, force)
+        classes: dict[tuple[int, int], sp.Expr] = {}
+        for (i, j), coeff in poly.terms():
+            key = (i % 2, j % 2)
+            classes[key] = classes.get(key, 0) + coeff * kk ** (i // 2) * ff ** (j // 2)
+        if len(classes) != 1:
+            raise ValueError(f"z = g3 does not algebraise {plane.name}: mixed parities {sorted(classes)}")
+        ((key, value),) = classes.items()
+        parts.append((key, value))
+    if parts[0][0] != parts[1][0]:
+        raise ValueError(f"z = g3 does not algebraise {plane.name}: odd parts differ")
+    return sp.factor(_canonical(parts[0][1] / parts[1][1]))
+
+
+def _ideal_check(residual: sp.Expr, plane: Plane, ideal: tuple[sp.Expr, sp.Expr], kind: str, claim: str) -> Check:
+    numerator = sp.expand(sp.fraction(sp.together(residual))[0]).xreplace({z: g3})
+    ideal_g3 = [g.xreplace({z: g3}) for g in ideal]
+    gens = [plane.curvature, plane.force, g3, V0, V1, V2, h]
+    _, remainder = sp.reduced(numerator, ideal_g3, *gens, order="lex")
+    return identity_check(kind, [plane.name], claim, [remainder])
+
+
+# ---------------------------------------------------------------- Riemann P at the separatrix level
+
+
+@dataclass(frozen=True)
+class SingularPoint:
+    """A singular point of ``V'' + p V' + q V = 0``: where, its type, exponents and exponent difference squared."""
+
+    where: sp.Expr           # a number, or sp.oo
+    regular: bool
+    exponents: tuple[sp.Expr, sp.Expr]
+    difference_squared: sp.Expr
+
+
+def singular_points(p: sp.Expr, q: sp.Expr, variable: sp.Symbol = z) -> list[SingularPoint]:
+    """Singular points (poles of p, q, and infinity) with their indicial data.
+
+    Finite point c: regular iff (z - c) p and (z - c)^2 q are finite at c; exponents solve
+    rho (rho - 1) + p0 rho + q0 = 0.  Infinity: regular iff z p and z^2 q are finite; the exponents rho
+    (V ~ z^-rho) solve rho (rho + 1) - p_inf rho + q_inf = 0.  Poles must be rational numbers.
+
+    >>> tuple(s.where for s in singular_points(1 / z, -1 / (4 * z**2)))
+    (0, oo)
+    """
+    rho = sp.Symbol("rho")
+    p, q = _canonical(p), _canonical(q)
+    poles: list[sp.Expr] = []
+    for expr in (p, q):
+        denominator = sp.fraction(sp.together(expr))[1]
+        for factor, _ in sp.factor_list(denominator, variable)[1]:
+            poly = sp.Poly(factor, variable)
+            if poly.degree() == 0:
+                continue
+            if poly.degree() != 1:
+                raise ValueError(f"singular points must be rational: {factor} = 0")
+            root = _canonical(-poly.nth(0) / poly.nth(1))
+            if root not in poles:
+                poles.append(root)
+    out = []
+    for c in sorted(poles, key=sp.default_sort_key):
+        p0 = _canonical((variable - c) * p)
+        q0 = _canonical((variable - c) ** 2 * q)
+        regular = not sp.fraction(p0)[1].subs(variable, c) == 0 and not sp.fraction(q0)[1].subs(variable, c) == 0
+        if regular:
+            p0, q0 = _canonical(p0.subs(variable, c)), _canonical(q0.subs(variable, c))
+            roots = tuple(sp.roots(sp.Poly(rho * (rho - 1) + p0 * rho + q0, rho), multiple=True))
+            out.append(SingularPoint(c, True, roots, _canonical((1 - p0) ** 2 - 4 * q0)))
+        else:
+            out.append(SingularPoint(c, False, (), sp.nan))
+    t = sp.Dummy("t")
+    pinf = _canonical((variable * p).xreplace({variable: 1 / t}))
+    qinf = _canonical((variable**2 * q).xreplace({variable: 1 / t}))
+    regular = sp.fraction(pinf)[1].subs(t, 0) != 0 and sp.fraction(qinf)[1].subs(t, 0) != 0
+    if regular:
+        pinf, qinf = _canonical(pinf.subs(t, 0)), _canonical(qinf.subs(t, 0))
+        roots = tuple(sp.roots(sp.Poly(rho * (rho + 1) - pinf * rho + qinf, rho), multiple=True))
+        out.append(SingularPoint(sp.oo, True, roots, _canonical((pinf - 1) ** 2 - 4 * qinf)))
+    else:
+        out.append(SingularPoint(sp.oo, False, (), sp.nan))
+    return out
+
+
+def riemann_checks(points: Sequence[SingularPoint], where: str) -> list[Check]:
+    """The z-equation is a Riemann P equation: three singular points, all regular, Fuchs' relation."""
+    regular = all(pt.regular for pt in points)
+    three = len(points) == 3
+    claim = "the z-equation is Fuchsian with exactly three singular points (a Riemann P equation)"
+    detail = "singular points " + ", ".join(f"{pt.where} ({'regular' if pt.regular else 'irregular'})" for pt in points)
+    status = "proved" if regular and three else "refuted"
+    out = [Check("riemann", [where], claim, status, "symbolic", detail,
+                 witness=None if status == "proved" else {"singular points": str(len(points))})]
+    if regular:
+        total = sp.Add(*(e for pt in points for e in pt.exponents))
+        out.append(identity_check("fuchs", [where], "Fuchs' relation: the exponents add up to (number of singular "
+                                  "points) - 2", [total - (len(points) - 2)]))
+    return out
+
+
+# ---------------------------------------------------------------- verdicts
+
+
+@dataclass(frozen=True)
+class PendulumVerdict:
+    """What one plane says at one rod."""
+
+    plane: Plane
+    obstructed: bool
+    differences: tuple[sp.Expr, ...]
+    kimura: Verdict | None
+    reason: str
+
+
+def _differences(equation: NVE) -> tuple[list[SingularPoint], tuple[sp.Expr, ...]]:
+    return _riemann_data(equation.plane, equation.a, equation.b)
+
+
+@cache
+def _riemann_data(plane: Plane, a_value: Param, b_value: Param) -> tuple[list[SingularPoint], tuple[sp.Expr, ...]]:
+    p, q = nve(plane, a_value, b_value).separatrix()
+    points = singular_points(p, q)
+    return points, tuple(pt.difference_squared for pt in points)
+
+
+def pendulum_verdict(plane: Plane, a_value: Param, b_value: Param) -> PendulumVerdict:
+    """Kimura at the separatrix level along ``plane`` for an exact rod."""
+    equation = nve(plane, a_value, b_value)
+    if equation.triangular:
+        return PendulumVerdict(plane, False, (), None,
+                               f"the leaf NVE is triangular ({_xi(plane.kept)}' = 0): solvable, no obstruction")
+    points, squares = _differences(equation)
+    if len(points) != 3 or not all(pt.regular for pt in points):
+        return PendulumVerdict(plane, False, squares, None, "not a Riemann P equation at h = 1: Kimura does not apply")
+    differences = tuple(sp.sqrt(s) for s in squares)
+    verdict = kimura(*differences)
+    return PendulumVerdict(plane, not verdict.solvable, differences, verdict, f"Kimura: {verdict.detail}")
+
+
+FALLBACK_LEVEL = sp.Integer(3)
+"""A generic energy level (a rotating pendulum, an elliptic curve Gamma) tried with Kovacic's algorithm on the
+Heun form when neither plane obstructs at h = 1."""
+
+
+@reads_numbers
+def level_verdict(plane: Plane, a_value: sp.Rational, b_value: sp.Rational, level: sp.Rational) -> PendulumVerdict:
+    """Kovacic on the normal form of the z-equation at a generic level ``h = level`` (a Heun equation).
+
+    Case 4 (SL(2, C)) is an obstruction; cases 1-3 (solvable identity component) are not claimed as one.
+    """
+    from kovrod.galois.kovacic import X, kovacic, normal_form
+
+    equation = nve(plane, a_value, b_value)
+    if equation.triangular:
+        return PendulumVerdict(plane, False, (), None, "triangular leaf NVE")
+    p, q = (_canonical(c.xreplace({h: level})) for c in equation.z_form)
+    result = kovacic(normal_form(p, q, z).xreplace({z: X}))
+    reason = f"Kovacic at h = {level}: case {result.case}, {result.group} ({result.detail})"
+    return PendulumVerdict(plane, result.liouvillian is False, (), None, reason)
+
+
+def obstruction(a: Exact | sp.Expr, b: Exact | sp.Expr) -> Check:
+    """The Morales–Ramis obstruction at an exact rod ``(a, b)``: Kimura at h = 1 along both planes, then (only if
+    neither obstructs) Kovacic at the generic level :data:`FALLBACK_LEVEL`.
+
+    ``proved``: no additional first integral meromorphic near the elastica (on the leaf ``m.g = 0``) -- the rod is
+    non-integrable there, with the NVE, its reduction and Kimura's verdict in ``detail``/``extra``;
+    ``undecided``: no obstruction along these solutions.
+
+    >>> obstruction(1, 1).status
+    'undecided'
+    """
+    from kovrod.core.params import InputError
+
+    a_value, b_value = stiffness(a, b)
+    if not (a_value.is_Rational and b_value.is_Rational):
+        raise InputError("obstruction needs exact numbers a and b")
+    verdicts = [pendulum_verdict(plane, a_value, b_value) for plane in PLANES]
+    equations = [nve(plane, a_value, b_value) for plane in PLANES]
+    fallback: list[PendulumVerdict] = []
+    if not any(v.obstructed for v in verdicts):
+        for plane in PLANES:
+            fallback.append(level_verdict(plane, a_value, b_value, FALLBACK_LEVEL))
+            if fallback[-1].obstructed:
+                break
+    chain = [c for e in equations for c in e.checks]
+    derivation_ok = all(c.status == "proved" and c.consistent for c in chain)
+    obstructed = [v for v in verdicts + fallback if v.obstructed]
+    claim = (f"the rod ({a_value}, {b_value}) has no additional first integral meromorphic near the planar elastica "
+             "(homoclinic orbit, leaf |g|^2 = 1, m.g = 0)")
+    lines = []
+    for v, e in zip(verdicts, equations):
+        if e.triangular:
+            lines.append(f"{v.plane.name}: {v.reason}")
+            continue
+        p1, q1 = e.separatrix()
+        lines.append(f"{v.plane.name}: NVE at h = 1: V'' + ({p1}) V' + ({q1}) V = 0; exponent differences "
+                     f"{', '.join(map(str, v.differences))}; {v.reason}")
+    lines += [f"{v.plane.name}: {v.reason}" for v in fallback]
+    extra = {"verdict": "non-integrable" if obstructed and derivation_ok else "no obstruction",
+             "levels": [{"plane": v.plane.name, "level": str(FALLBACK_LEVEL), "obstructed": v.obstructed,
+                         "reason": v.reason} for v in fallback],
+             "planes": [{"plane": v.plane.name, "obstructed": v.obstructed,
+                         "differences": [str(d) for d in v.differences], "reason": v.reason} for v in verdicts],
+             "scope": SCOPE}
+    if obstructed and derivation_ok:
+        return Check("nonintegrable", ["planar elastica"], claim, "proved", "symbolic",
+                     "non-integrable (proved): " + "; ".join(lines), extra=extra)
+    why = "" if derivation_ok else " (a derivation step was not proved)"
+    return Check("nonintegrable", ["planar elastica"], claim, "undecided", "symbolic",
+                 "no obstruction along this solution" + why + ": " + "; ".join(lines), extra=extra)
+
+
+__all__ = ["Exceptional", "Family", "NVE", "PLANES", "SYMMETRIC_LINES", "FALLBACK_LEVEL", "catalogue_check", "exceptional_set", "kovacic_check", "level_verdict", "families", "integrable_places", "line_points", "report", "Plane", "PendulumVerdict", "SCOPE", "THEOREMS", "SingularPoint", "homoclinic",
+           "homoclinic_check", "invariance_check", "level_ideal", "nve", "obstruction", "pendulum",
+           "pendulum_verdict", "poisson_block_check", "riemann_checks", "singular_points"]
+
+
+def kovacic_check(plane: Plane, a_value: sp.Rational, b_value: sp.Rational) -> Check:
+    """Kovacic's algorithm on the normal form ``w'' = r(z) w`` of the h = 1 NVE agrees with Kimura's verdict.
+
+    The normal form is proved first (:func:`kovrod.galois.kovacic.normal_form_residual`); the check is refuted if the
+    two algorithms disagree on whether the identity component is solvable (Liouvillian solutions), undecided if
+    Kovacic's search reached one of its bounds (:data:`kovrod.galois.kovacic.MAX_DEGREE`, ``MAX_CANDIDATES``).
+    """
+    from kovrod.galois.kovacic import X, kovacic, normal_form, normal_form_residual, summary
+
+    p, q = nve(plane, a_value, b_value).separatrix()
+    form = identity_check("normal form", [plane.name], "w'' = r w with r = p^2/4 + p'/2 - q",
+                          [normal_form_residual(p, q, z)])
+    r = normal_form(p, q, z)
+    result = kovacic(r.xreplace({z: X}))
+    kimura_verdict = pendulum_verdict(plane, a_value, b_value)
+    agree = result.liouvillian == (not kimura_verdict.obstructed) and form.status == "proved"
+    claim = f"Kovacic on w'' = ({r}) w agrees with Kimura along {plane.name}"
+    detail = (f"Kovacic: case {result.case}, {result.group} ({result.detail}); Kimura: "
+              f"{'solvable' if not kimura_verdict.obstructed else 'not solvable'}; normal form {form.status}")
+    status = "undecided" if result.liouvillian is None else "proved" if agree else "refuted"
+    return Check("cross-check", [plane.name, "Kovacic", "Kimura"], claim, status,
+                 "symbolic", detail, witness=None if status != "refuted" else {"a": str(a_value), "b": str(b_value)},
+                 extra={"plane": plane.name, "r": str(r), "kovacic": summary(result)})
+
+
+# ---------------------------------------------------------------- the exceptional set (symbolic a, b)
+
+m = sp.Symbol("m", integer=True)
+
+
+@dataclass(frozen=True)
+class Family:
+    """A family of places where Kimura's criterion holds along one plane (so the plane gives no obstruction).
+
+    ``equations`` (``= 0``, numerators in ``a, b`` and the integers ``n``, ``m``) cut out a curve (one
+    equation) or points (two); ``integers`` says over which integers they run.
+    """
+
+    plane: str
+    kind: str
+    equations: tuple[sp.Expr, ...]
+    integers: str
+    meaning: str
+
+    @property
+    def is_curve(self) -> bool:
+        return len(self.equations) == 1
+
+    def members(self, bound: int) -> list[tuple[sp.Expr, ...]]:
+        """The equations for every choice of the integers with ``|n|, |m| <= bound`` (``n >= 0`` for curves)."""
+        import itertools
+
+        free = sorted(set().union(*(e.free_symbols for e in self.equations)) & {n, m}, key=str)
+        ranges = [range(0, bound + 1) if self.is_curve else range(-bound, bound + 1) for _ in free]
+        return [tuple(sp.expand(e.xreplace(dict(zip(free, choice)))) for e in self.equations)
+                for choice in itertools.product(*ranges)]
+
+
+def _numerator(expr: sp.Expr) -> sp.Expr:
+    """The primitive integer numerator of ``expr`` (a polynomial in a, b, n, m), positive leading coefficient."""
+    numer = sp.fraction(sp.cancel(sp.together(expr)))[0]
+    gens = [x for x in (a, b, n, m) if numer.has(x)]
+    _, primitive = sp.Poly(numer, *gens).primitive()
+    if primitive.LC() < 0:
+        primitive = -primitive
+    return primitive.as_expr()
+
+
+@cache
+def families(plane: Plane) -> tuple[Family, ...]:
+    """Kimura's conditions along ``plane`` at ``h = 1`` for symbolic ``(a, b)``, as exact families.
+
+    One exponent difference is a rational constant ``delta`` (1/2 at z = -1, derived); with ``X, Y`` the
+    squares of the other two, (A) reads ``F_c = c^4 - 2 c^2 (X + Y) + (X - Y)^2 = 0`` (the product of the four
+    ``c +- sqrt X +- sqrt Y``) for ``c`` in ``(+-delta + odd)``, ``c >= 0``; (B) asks ``sqrt X``, ``sqrt Y`` to lie
+    in ``+-slot + Z`` for the two Schwarz slots left beside ``delta``: ``X = (slot + n)^2`` with ``n`` any integer
+    (family 1: one such condition, the other difference arbitrary, a curve; the others: two, points).
+    """
+    from kovrod.galois.kimura import SCHWARZ
+
+    _, squares = _differences(nve(plane))
+    constants = [s for s in squares if not s.free_symbols]
+    if len(constants) != 1 or not constants[0].is_Rational:
+        raise ValueError(f"expected exactly one constant exponent difference along {plane.name}, got {squares}")
+    delta = sp.sqrt(constants[0])
+    X, Y = [s for s in squares if s.free_symbols]
+    out = []
+    # c runs over (+-delta + odd) intersected with [0, oo): the residues r in [0, 2), then c = r + 2n
+    for offset in sorted({(delta + 1) % 2, (1 - delta) % 2}):
+        c = offset + 2 * n
+        F = c**4 - 2 * c**2 * (X + Y) + (X - Y) ** 2
+        out.append(Family(plane.name, "A (reducible)", (_numerator(F),), "n >= 0",
+                          f"sqrt(X) +- sqrt(Y) = +-({c}) with X = {X}, Y = {Y}"))
+    for number, slots, _, group in SCHWARZ:
+        matching = [v for v in slots if v is not None and integer_part_ok(delta, v)]
+        if not matching:
+            continue
+        rest = list(slots)
+        rest.remove(matching[0])
+        if None in rest:  # dihedral: one more difference in 1/2 + Z, the other arbitrary
+            (v,) = [x for x in rest if x is not None]
+            for square, name in ((X, "X"), (Y, "Y")):
+                out.append(Family(plane.name, f"B{number} ({group})", (_numerator(square - (v + n) ** 2),),
+                                  "n >= 0", f"{name} = {square} = ({v} + n)^2"))
+            continue
+        v1, v2 = rest
+        for first, second in dict.fromkeys(((v1, v2), (v2, v1))):
+            out.append(Family(plane.name, f"B{number} ({group})",
+                              (_numerator(X - (first + n) ** 2), _numerator(Y - (second + m) ** 2)),
+                              "n, m integers", f"X = ({first} + n)^2, Y = ({second} + m)^2"))
+    return tuple(out)
+
+
+def integer_part_ok(value: sp.Expr, slot: sp.Rational) -> bool:
+    """Whether ``+-value`` lies in ``slot + Z``."""
+    from kovrod.galois.kimura import integer_part
+
+    return integer_part(value, slot) is not None or integer_part(-value, slot) is not None
+
+
+@dataclass(frozen=True)
+class Exceptional:
+    """Where neither plane obstructs (symbolic a, b), within integer parameters ``|n|, |m| <= bound``.
+
+    The exceptional set is exactly the intersection of the union of the families of the two planes (all
+    integers); ``common_curves`` are curves in both, ``points`` the rational points in both (decided exactly
+    at the point), ``algebraic_points`` the irrational intersections of two family curves (exact as the common
+    zeros of the two named polynomials; coordinates shown to 12 digits).  Only ``0 < a <= 1`` is listed: the
+    swap ``(a, b) -> (1/a, b/a)`` exchanges the planes, so the set is symmetric.
+    """
+
+    bound: int
+    families: dict[str, tuple[Family, ...]]
+    common_curves: list[sp.Expr]
+    points: list[tuple[sp.Rational, sp.Rational]]
+    algebraic_points: list[dict[str, Any]]
+
+
+def _curve_factors(plane: Plane, bound: int) -> list[sp.Expr]:
+    out: list[sp.Expr] = []
+    for family in families(plane):
+        if not family.is_curve:
+            continue
+        for (poly,) in family.members(bound):
+            for factor, _ in sp.factor_list(poly, a, b)[1]:
+                f = _numerator(factor)
+                if f.free_symbols and f not in (a, b) and f not in out:
+                    out.append(f)
+    return out
+
+
+def _family_points(plane: Plane, bound: int) -> list[tuple[sp.Rational, sp.Rational]]:
+    out = []
+    for family in families(plane):
+        if family.is_curve:
+            continue
+        for equations in family.members(bound):
+            for solution in sp.solve(list(equations), [a, b], dict=True):
+                point = (solution.get(a), solution.get(b))
+                if all(v is not None and v.is_Rational and v > 0 for v in point) and point not in out:
+                    out.append(point)
+    return out
+
+
+def _positive_real_roots(poly: sp.Poly) -> list[sp.Expr]:
+    return [r for r in poly.real_roots() if r > 0] if poly.degree() > 0 else []
+
+
+@cache
+def exceptional_set(bound: int = 3) -> Exceptional:
+    """The exceptional set of the (a, b) plane for both planes at h = 1, integers up to ``bound``."""
+    first, second = PLANES
+    curves = {plane.name: _curve_factors(plane, bound) for plane in PLANES}
+    common = [f for f in curves[first.name] if f in curves[second.name]]
+    candidates: list[tuple[sp.Rational, sp.Rational]] = []
+    algebraic: list[dict[str, Any]] = []
+    for f1 in curves[first.name]:
+        for f2 in curves[second.name]:
+            if f1 in common or f2 in common:
+                continue
+            resultant = sp.Poly(sp.resultant(f1, f2, b), a) if f1.has(b) or f2.has(b) else None
+            if resultant is None or resultant.is_zero:
+                continue
+            for root in _positive_real_roots(resultant):
+                if root > 1:
+                    continue
+                g = sp.gcd(sp.Poly(f1.xreplace({a: root}), b), sp.Poly(f2.xreplace({a: root}), b)) if root.is_Rational else None
+                if g is not None:
+                    for b_root in _positive_real_roots(g):
+                        if b_root.is_Rational:
+                            candidates.append((root, b_root))
+                        else:
+                            algebraic.append(_algebraic_point(f1, f2, root, b_root))
+                    continue
+                a_num = sp.Float(root.evalf(30), 30)
+                for b_root in sp.Poly(f1.xreplace({a: a_num}), b).nroots(n=30) if f1.has(b) else []:
+                    if abs(sp.im(b_root)) < 1e-20 and sp.re(b_root) > 0 and (not f2.has(b) or abs(
+                            f2.xreplace({a: a_num, b: sp.re(b_root)})) < 1e-15):
+                        algebraic.append(_algebraic_point(f1, f2, root, sp.re(b_root)))
+    for point in _family_points(first, bound) + _family_points(second, bound):
+        if point[0] <= 1:
+            candidates.append(point)
+    for f in common:  # a curve in both: its points need no listing
+        candidates = [p for p in candidates if f.xreplace({a: p[0], b: p[1]}) != 0]
+    points = sorted({p for p in candidates if all(_solvable_at(plane, *p) for plane in PLANES)})
+    unique = {(round(float(p["a"]), 12), round(float(p["b"]), 12)): p for p in algebraic}
+    return Exceptional(bound, {plane.name: families(plane) for plane in PLANES}, common, points,
+                       [unique[k] for k in sorted(unique)])
+
+
+def _solvable_at(plane: Plane, a_value: sp.Rational, b_value: sp.Rational) -> bool:
+    """Kimura at a rational point off a = 1, from the symbolic exponent differences (exact)."""
+    _, squares = _differences(nve(plane))
+    return kimura(*(sp.sqrt(_canonical(x.xreplace({a: a_value, b: b_value}))) for x in squares)).solvable
+
+
+def _algebraic_point(f1: sp.Expr, f2: sp.Expr, a_root: sp.Expr, b_root: sp.Expr) -> dict[str, Any]:
+    return {"a": sp.Float(a_root.evalf(12), 12), "b": sp.Float(sp.N(b_root, 12), 12), "on": [f1, f2]}
+
+
+# ---------------------------------------------------------------- the catalogue and the literature
+
+SYMMETRIC_LINES: tuple[tuple[sp.Expr, str], ...] = (
+    (a - 1, "B = C: the centre of mass on the symmetry axis (Lagrange): integrable on the whole line"),
+    (b - 1, "A = B: centre of mass on an axis of the two equal moments (Maciejewski-Przybylska 2005): integrable "
+              "only at a = 1/2 (Kovalevskaya) and a = 1 (A = B = C); Goryachev-Chaplygin a = 1/4 on m.g = 0 only"),
+    (b - a, "A = C, the swap image of b = 1: integrable only at a = 2 (Kovalevskaya) and a = 1; "
+              "Goryachev-Chaplygin a = 4 on m.g = 0 only"),
+)
+"""The lines of two equal stiffnesses and what the symmetric heavy top gives there (rod (1, a, b) = top
+(B, C, A) with the centre of mass on the A axis, :mod:`kovrod.analysis.cases` ordering 1)."""
+
+
+def integrable_places() -> tuple[list[tuple[sp.Expr, sp.Expr]], list[sp.Expr]]:
+    """Points and curves of :data:`kovrod.analysis.cases.CASES` that are integrable on the leaf m.g = 0 (complete or on
+    the level set), unfolded over both orderings (so (2, 2) and (4, 4) appear beside (1/2, 1) and (1/4, 1))."""
+    from kovrod.analysis.cases import CASES, convert
+
+    points: list[tuple[sp.Expr, sp.Expr]] = []
+    curves: list[sp.Expr] = []
+    for case in CASES.values():
+        if case.integrability not in ("complete", "on a level set"):
+            continue
+        conversion = convert(case)
+        for point in conversion.points:
+            for p in (point, (1 / point[0], point[1] / point[0])):
+                if p not in points:
+                    points.append(p)
+        curves.extend(c for c in conversion.curves if c not in curves)
+    return points, curves
+
+
+def catalogue_check(exceptional: Exceptional) -> Check:
+    """Every integrable place of the catalogue is in the exceptional set (the test never contradicts them)."""
+    points, curves = integrable_places()
+    missing = [str(c) for c in curves if c not in exceptional.common_curves]
+    missing += [str(p) for p in points if not all(_solvable_at(plane, *p) for plane in PLANES)
+                and not any(c.xreplace({a: p[0], b: p[1]}) == 0 for c in exceptional.common_curves)]
+    claim = "every integrable case of the catalogue (on m.g = 0) lies in the exceptional set"
+    detail = f"points {points}, curves {curves}"
+    if missing:
+        return Check("catalogue", ["nonintegrability", "cases"], claim, "refuted", "symbolic",
+                     f"{detail}; obstructed at {missing}", witness={"case": missing[0]})
+    return Check("catalogue", ["nonintegrability", "cases"], claim, "proved", "symbolic", detail)
+
+
+def line_points(line: sp.Expr, bound: int = 3) -> list[sp.Expr]:
+    """Values of ``a`` on a line ``b = b(a)`` (``b - 1``, ``b - a``) where neither plane obstructs, for families
+    with integers up to ``bound`` (exact: roots of the restricted family polynomials common to both planes;
+    a rational root is confirmed by Kimura at the point)."""
+    (b_of_a,) = sp.solve(line, b) if line.has(b) else (None,)
+    per_plane = []
+    for plane in PLANES:
+        factors = set()
+        for family in families(plane):
+            for equations in family.members(bound):
+                restricted = [sp.expand(e.xreplace({b: b_of_a})) for e in equations] if b_of_a is not None else None
+                if restricted is None:
+                    continue
+                common = sp.Integer(0)
+                for e in restricted:
+                    common = sp.gcd(common, e)
+                if common.has(a):
+                    factors.update(_numerator(f) for f, _ in sp.factor_list(common, a)[1] if f.has(a))
+        per_plane.append(factors)
+    both = per_plane[0] & per_plane[1]
+    roots = sorted({r for f in both for r in sp.Poly(f, a).real_roots() if r > 0}, key=float)
+    return [r for r in roots if not r.is_Rational or all(_solvable_at(p, r, b_of_a.xreplace({a: r})) for p in PLANES)
+            or r == 1]
+
+
+def report(query: Query) -> Report:
+    """The ``nonintegrability`` target: the NVE along both planes, Kimura at h = 1, verdicts or the exceptional set."""
+    from kovrod.report.model import Equation, Report, Step
+
+    a_value, b_value = stiffness(query.a, query.b)
+    steps: list[Step] = []
+    data: dict[str, Any] = {"theorems": list(THEOREMS), "scope": SCOPE, "planes": []}
+    point = a_value.is_Rational and b_value.is_Rational
+    for plane in PLANES:
+        equation = nve(plane, a_value, b_value)
+        flow = pendulum(plane, a_value, b_value)
+        orbit = homoclinic(plane, a_value, b_value)
+        xis = [_xi(x) for x in plane.zero]
+        steps.append(Step(
+            f"Particular solution: {plane.name}",
+            "The plane is invariant (from the System); on it the rod is a pendulum. The separatrix level H = 1, "
+            "|g| = 1 is the homoclinic orbit, rational in w = exp(s/sigma), sigma^2 = I (in-plane stiffness).",
+            [Equation(f"{v}'", f) for v, f in flow.field.items()]
+            + [Equation(v, e, note="homoclinic, w = exp(s/sigma)") for v, e in orbit.items()],
+            list(equation.checks[:3])))
+        nve_equations = [Equation(f"{xi}'", (equation.normal * sp.Matrix(xis))[i]) for i, xi in enumerate(xis)]
+        nve_equations.append(Equation("linearised m.g", equation.casimir, note="= 0 on the leaf m.g = 0"))
+        if equation.triangular:
+            text = (f"On m.g = 0 the leaf NVE is triangular: {_xi(plane.kept)}' = 0 (a = 1: the Lagrange integral "
+                    "k3); it is solvable, no obstruction.")
+            steps.append(Step(f"Normal variational equation along {plane.name}", text, nve_equations,
+                              list(equation.checks[3:])))
+            data["planes"].append({"plane": plane.name, "triangular": True})
+            continue
+        P1, P0 = equation.s_form
+        p_z, q_z = equation.z_form
+        kept = _xi(plane.kept)
+        nve_equations += [Equation(f"{kept}''", P1 * sp.Symbol(f"{kept}'") + P0 * kept, note="arc length"),
+                          Equation("p(z)", p_z, note="V'' + p V' + q V = 0, z = g3, level H = h (Heun)"),
+                          Equation("q(z)", q_z)]
+        p1, q1 = equation.separatrix()
+        points, squares = _differences(equation)
+        nve_equations += [Equation("p(z) at h = 1", p1), Equation("q(z) at h = 1", q1)]
+        nve_equations += [Equation(f"exponent difference^2 at z = {pt.where}", pt.difference_squared,
+                                   note=f"exponents {', '.join(map(str, pt.exponents))}") for pt in points]
+        steps.append(Step(
+            f"Normal variational equation along {plane.name}",
+            "The normal block of the variational equations, the linearised Casimir m.g (a first integral of it) "
+            "eliminating the force variation on the leaf m.g = 0, the second-order NVE, its algebraisation by "
+            "z = g3 (rational coefficients: a Heun equation with singular points z = +-1, h, oo), and at h = 1 "
+            "a Riemann P equation.",
+            nve_equations, list(equation.checks[3:]) + riemann_checks(points, plane.name)))
+        data["planes"].append({"plane": plane.name, "triangular": False, "nve_s": [P1, P0], "nve_z": [p_z, q_z],
+                               "separatrix": [p1, q1], "difference_squares": list(squares),
+                               "singular_points": [str(pt.where) for pt in points]})
+    if point:
+        verdict = obstruction(a_value, b_value)
+        cross = [kovacic_check(plane, a_value, b_value) for plane in PLANES if not nve(plane, a_value, b_value).triangular]
+        steps.append(Step("Galois group (Kimura at h = 1, Kovacic as cross-check) and verdict", SCOPE,
+                          checks=[*cross, verdict]))
+        data["kovacic"] = [c.extra for c in cross]
+        data["verdict"] = verdict.extra["verdict"]
+        data["per_plane"] = verdict.extra["planes"]
+    else:
+        exceptional = exceptional_set()
+        fam_equations = [Equation(f"{f.kind}, {f.integers}", tuple(sp.Eq(e, 0) for e in f.equations),
+                                  note=f"{f.plane}: {f.meaning}") for fs in exceptional.families.values() for f in fs]
+        steps.append(Step("Where Kimura's criterion holds (no obstruction) along each plane, symbolic (a, b)",
+                          "Exact families with integers n (and m): (A) reducible, (B1) dihedral, (B_k) finite "
+                          "Schwarz groups.", fam_equations))
+        lines = {str(line): line_points(line) for line, _ in SYMMETRIC_LINES[1:]}
+        catalogue = catalogue_check(exceptional)
+        places, place_curves = integrable_places()
+        steps.append(Step(
+            f"The exceptional set (neither plane obstructs), integers up to {exceptional.bound}, 0 < a <= 1",
+            "Common curves, rational points (decided exactly), irrational intersections of family curves "
+            "(exact as common zeros; shown to 12 digits). The whole exceptional set is the intersection of the two "
+            "planes' families over all integers; outside it the rod is non-integrable (proved) on m.g = 0. " + SCOPE,
+            [Equation("common curve", c, note="= 0") for c in exceptional.common_curves]
+            + [Equation("(a, b)", p, note="rational exceptional point") for p in exceptional.points]
+            + [Equation("(a, b)", (p["a"], p["b"]), note=f"on {p['on'][0]} = 0 and {p['on'][1]} = 0")
+               for p in exceptional.algebraic_points],
+            [catalogue]))
+        steps.append(Step(
+            "The symmetric lines against Maciejewski & Przybylska (2005)",
+            "\n".join(f"{line} = 0: {text}" for line, text in SYMMETRIC_LINES)
+            + "\nExceptional a on these lines (integers up to 3): "
+            + "; ".join(f"{k} = 0: {[str(r) for r in v]}" for k, v in lines.items())))
+        data["exceptional"] = {
+            "bound": exceptional.bound,
+            "families": {k: [{"kind": f.kind, "equations": list(f.equations), "integers": f.integers,
+                              "meaning": f.meaning} for f in v] for k, v in exceptional.families.items()},
+            "common_curves": exceptional.common_curves,
+            "points": [list(p) for p in exceptional.points],
+            "algebraic_points": [{"a": float(p["a"]), "b": float(p["b"]), "on": p["on"]}
+                                 for p in exceptional.algebraic_points],
+            "symmetric_lines": {k: [str(r) for r in v] for k, v in lines.items()},
+            "catalogue": {"points": [list(p) for p in places], "curves": place_curves,
+                          "status": catalogue.status},
+        }
+    return Report("nonintegrability", {"a": a_value, "b": b_value}, steps, data,
+                  title="non-integrability along the planar elastica (Morales-Ramis)")

@@ -1,0 +1,1275 @@
+"""Twistless rods (section 4 of the paper): the ansatz phi = j pi/2, derived from the System.
+
+Writing the twist vector as ``(k sin phi, k cos phi, tau + phi')`` (paper's
+(2.2), derived here from the Frenet frame), a constant twist angle
+``phi = j pi/2`` makes ``k1 k2 = 0``, so ``k3 = tau`` is constant.  The
+branches are
+
+* ``"binormal"``: ``phi = 0 (mod pi)``, i.e. ``k = (0, k, tau)``;
+* ``"normal"``: ``phi = pi/2 (mod pi)``, i.e. ``k = (k, 0, tau)``.
+
+On each branch the static System (:func:`kovrod.models.kirchhoff.static_system`) is
+solved for the forces ``g1, g2`` (from the moment balance) and ``g3`` (one
+integration: ``T`` is the value of ``g3`` where ``k = 0``); of the two force
+equations left, one is the curvature equation ``k'' = lam k - k^3/2`` and the
+other a compatibility condition whose factors, after removing ``tau`` and
+``k'`` (non-planar, non-constant solutions), are a condition on ``(a, b)``.
+Nothing of the paper's section 4 is typed in.
+
+Symbols: ``k, dk, ddk`` are the Frenet curvature and its arc-length
+derivatives, ``tau`` the torsion (= ``k3``), ``T`` the integration constant of
+``g3``, ``E`` the energy of the Duffing oscillator.
+
+>>> branch_conditions()
+{'binormal': -2*a + b, 'normal': b - 2}
+>>> branch_conditions("1/2", 1)
+{'binormal': 0, 'normal': -1}
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+from collections.abc import Callable, Iterable, Sequence
+from functools import cache, cached_property
+
+from typing import TYPE_CHECKING
+
+import sympy as sp
+
+from kovrod.core.adopt import expression
+from kovrod.core.checks import Check, Numeric, _evaluator, identity_check
+from kovrod.models.kirchhoff import static_system
+from kovrod.core.params import Exact, InputError, Param, exact, stiffness
+from kovrod.core.poly import (Fraction, NotRational, Poly, affine_solution, context, factor, fraction, fraction_in,
+                         from_fraction, generator_order, substitute)
+from kovrod.rod import exact_parameters
+from kovrod.core.symbols import G, K, a, b, g1, g2, g3, k3
+from kovrod.core.system import System, _canonical, gradient
+
+if TYPE_CHECKING:
+    import mpmath
+
+    from kovrod.report.model import Query, Report
+
+# Curvature, its derivatives, torsion, twist angle (the same symbols as kovrod.paper.claims's claims).
+k, dk, ddk = sp.symbols("k dk ddk", real=True)
+phi, dphi, tau = sp.symbols("phi dphi tau", real=True)
+dk3 = sp.Symbol("dk3", real=True)
+#: ``T``: the value of ``g3`` where ``k = 0`` (on a homoclinic, the axial force of the straight ends).
+T = sp.Symbol("T", real=True)
+#: ``E``: the energy of the Duffing oscillator, ``k'^2/2 - lam k^2/2 + k^4/8``.
+E = sp.Symbol("E", real=True)
+
+#: Branch name -> j in phi = j pi/2 (j and j + 2 give the same branch, see :func:`reduction`).
+BRANCHES: dict[str, int] = {"binormal": 0, "normal": 1}
+
+#: What the constants of the reduced problem mean.
+CONSTANTS: dict[str, str] = {
+    "tau": "torsion = twist density k3, a first integral on the branch",
+    "T": "g3 where k = 0: the integration constant of the axial force (the end tension of a homoclinic)",
+    "E": "energy of the Duffing oscillator, k'^2/2 - lam*k^2/2 + k^4/8 (0 on the homoclinic)",
+    "s0": "shift of arc length (the flow is autonomous)",
+}
+
+
+#: sin(phi), cos(phi) as the symbols ``sine``, ``cosine`` (for flint, and the witnesses' unit circle), and back.
+_SINE, _COSINE = sp.symbols("sine cosine")
+_TRIG = {sp.sin(phi): _SINE, sp.cos(phi): _COSINE}
+_UNTRIG = {_SINE: sp.sin(phi), _COSINE: sp.cos(phi)}
+
+
+def _reduce_trig(expr: sp.Expr) -> sp.Expr:
+    """Canonical form of a polynomial in sin(phi), cos(phi) modulo sin^2 + cos^2 = 1: on flint, sin^2
+    replaced by 1 - cos^2 (:func:`_replace_squares`), expanded."""
+    poly = expr.xreplace(_TRIG)
+    symbols = generator_order(poly.free_symbols | {_SINE, _COSINE})
+    variables = _variables(symbols)
+    one = variables[_SINE].den
+    square = Fraction(one - variables[_COSINE].num**2, one)
+    remainder = _replace_squares(substitute(poly, variables, one), {symbols.index(_SINE): square})
+    return remainder.expr(symbols).xreplace(_UNTRIG)
+
+
+@cache
+def twist_vector() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+    """The body components of the twist vector in terms of curvature, torsion and twist angle.
+
+    The Frenet frame ``(t, N, B)`` turns by ``F' = A F`` (curvature ``k``, torsion
+    ``tau``); the directors are ``d1 = cos(phi) N + sin(phi) B``, ``d2 = d3 x d1``,
+    ``d3 = t`` (``phi`` measured from ``N`` towards ``B``).  Then ``D' = W D`` with
+    ``W = (P' + P A) P^T`` and ``W_ij = eps_ijl k_l`` (paper's (2.2)).
+
+    >>> twist_vector()
+    (k*sin(phi), k*cos(phi), dphi + tau)
+    """
+    frenet = sp.Matrix([[0, k, 0], [-k, 0, tau], [0, -tau, 0]])
+    c, s_ = sp.cos(phi), sp.sin(phi)
+    directors = sp.Matrix([[0, c, s_], [0, -s_, c], [1, 0, 0]])  # rows d1, d2, d3 in (t, N, B)
+    # Entry by entry: sp.diff of a Matrix goes through sympy's array derivatives (slower, more imports).
+    rate = directors.applyfunc(lambda entry: sp.diff(entry, phi)) * dphi + directors * frenet
+    w = rate * directors.T
+    return tuple(_reduce_trig(x) for x in (w[1, 2], w[2, 0], w[0, 1]))
+
+
+@exact_parameters
+def twist_equation(a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None) -> sp.Expr:
+    """The k3 equation of the System in terms of the twist angle (paper's (4.2)), as ``lhs = 0``.
+
+    ``dk3`` is ``k3'``; the equation is ``b (k3' - f_k3) = 0`` on the twist vector (2.2).
+
+    >>> twist_equation()
+    a*k**2*sin(phi)*cos(phi) + b*dk3 - k**2*sin(phi)*cos(phi)
+    """
+    vector = dict(zip(K, twist_vector()))
+    rhs = static_system(a_value, b_value).field[k3].xreplace(vector)
+    # canonical with sin(phi), cos(phi) as symbols: on flint (the same expression sympy's expand gives).
+    return _canonical((b_value * (dk3 - rhs)).xreplace(_TRIG)).xreplace(_UNTRIG)
+
+
+@dataclass(frozen=True)
+class Reduction:
+    """The System restricted to one twistless branch (symbolic ``a``, ``b``).
+
+    ``forces`` are ``(g1, g2, g3)`` in ``k, dk, tau, T``; ``curvature`` is the
+    right-hand side of ``k''`` (in ``k, tau, T, a, b``); ``compatibility`` the
+    remaining force equation (``= 0``), ``factors`` its factors and
+    ``condition`` the product of those that involve only ``a`` and ``b``.
+    """
+
+    branch: str
+    j: int
+    ansatz: tuple[sp.Expr, sp.Expr, sp.Expr]
+    forces: tuple[sp.Expr, sp.Expr, sp.Expr]
+    curvature: sp.Expr
+    compatibility: sp.Expr
+    factors: tuple[sp.Expr, ...]
+    condition: sp.Expr
+    k3_rate: sp.Expr
+
+    @property
+    def phi(self) -> sp.Expr:
+        """The twist angle ``j pi/2``."""
+        return self.j * sp.pi / 2
+
+
+def _variables(symbols: Sequence[sp.Symbol]) -> dict[sp.Basic, Fraction]:
+    """Each of ``symbols`` as a variable of the flint context named as :func:`kovrod.core.poly.fraction_in` names it."""
+    one = context(tuple(f"x{i}" for i in range(len(symbols)))).constant(1)
+    return {x: Fraction(g, one) for x, g in zip(symbols, one.context().gens())}
+
+
+def _rate(f: Fraction, chain: dict[int, Fraction]) -> Fraction:
+    """d/ds of a rational function on flint when the context variable numbered ``i`` has the rate ``chain[i]``
+    (the others are constant): the chain rule on numerator and denominator, then the quotient rule."""
+    one = f.den.context().constant(1)
+
+    def derivative(p: Poly) -> Fraction:
+        total = Fraction(p * 0, one)
+        for i, rate in chain.items():
+            slope = p.derivative(i)
+            if slope:
+                total = total + Fraction(slope, one) * rate
+        return total
+
+    top, bottom = derivative(f.num), derivative(f.den)
+    if not bottom.num:
+        return top / Fraction(f.den, one)
+    return (top * Fraction(f.den, one) - Fraction(f.num, one) * bottom) / Fraction(f.den**2, one)
+
+
+@cache
+def reduction(j: int) -> Reduction:
+    """Derive the twistless reduction for ``phi = j pi/2`` from the symbolic System.
+
+    >>> r = reduction(0)
+    >>> r.forces
+    (-a*dk, -a*k*tau + b*k*tau, T - a*k**2/2)
+    >>> r.condition
+    -2*a + b
+    """
+    if not isinstance(j, int) or j not in range(4):
+        raise ValueError(f"j must be 0, 1, 2 or 3 (phi = j pi/2), got {j!r}")
+    field = static_system().field
+    angle = j * sp.pi / 2
+    shape = (sp.sin(angle), sp.cos(angle))  # exact 0, +-1
+    ansatz = (shape[0] * k, shape[1] * k, tau)
+    rates = (shape[0] * dk, shape[1] * dk, sp.Integer(0))
+    # On flint, in sympy's generator order (the canonical forms are those of kovrod.core.system.canonical).
+    symbols = generator_order(set().union(*(f.free_symbols for f in field.values())) - set(K) | {k, dk, ddk, tau, T})
+    variables = _variables(symbols)
+    one, index = variables[k].den, {x: symbols.index(x) for x in (k, dk, ddk, g1, g2, g3)}
+    on = {x: substitute(v, variables, one) for x, v in zip(K, ansatz)}
+    known = {**variables, **on}
+    # Moment balance: k_i' = f_i(k, g) on the ansatz, linear in g1, g2.
+    moment = [substitute(field[x], known, one) - substitute(r, variables, one) for x, r in zip(K, rates)]
+    solution = affine_solution([e.num for e in moment if e.num.degrees()[index[g1]] or e.num.degrees()[index[g2]]],
+                               [index[g1], index[g2]])
+    if solution is None:
+        raise ArithmeticError(f"the moment balance on branch j = {j} does not fix g1, g2")
+    g12 = dict(zip((g1, g2), solution))
+    k3_rate = substitute(field[k3], known, one).expr(symbols)
+    # Axial force: g3' = f_g3 is a total derivative p(k) k'; integrate once.
+    axial = substitute(field[g3], {**known, **g12}, one)
+    density = Fraction(axial.num.derivative(index[dk]), axial.den)
+    if (axial.num != density.num * variables[dk].num or axial.den.degrees()[index[dk]]
+            or any(density.num.degrees()[index[x]] for x in (dk, g3))):
+        raise ArithmeticError(f"g3' = {axial.expr(symbols)} is not of the form p(k) k' on branch j = {j}")
+    g3_value = sp.Poly(density.expr(symbols), k).integrate().as_expr() + T
+    forces = (g12[g1].expr(symbols), g12[g2].expr(symbols), g3_value)
+    state = {**on, g1: g12[g1], g2: g12[g2], g3: substitute(g3_value, variables, one)}
+    on_state = {**variables, **state}
+
+    def residual(x: sp.Symbol, curvature: Fraction) -> Fraction:
+        """d/ds of the force minus its field, with k' = dk and dk' = ``curvature``."""
+        return _rate(state[x], {index[k]: variables[dk], index[dk]: curvature}) - substitute(field[x], on_state, one)
+
+    residuals = {x: residual(x, variables[ddk]) for x in (g1, g2)}
+    with_ddk = [x for x, r in residuals.items() if r.num.degrees()[index[ddk]]]
+    top = residuals[with_ddk[0]]
+    if top.num.degrees()[index[ddk]] != 1 or top.den.degrees()[index[ddk]]:
+        raise ArithmeticError(f"the force equation {top.expr(symbols)} is not linear in k''")
+    slope = top.num.derivative(index[ddk])
+    rule = Fraction(slope * variables[ddk].num - top.num, slope)
+    curvature = rule.expr(symbols)
+    compatibility = [residual(x, rule) for x in residuals if x != with_ddk[0]][0]
+    compatibility = compatibility.expr(symbols)
+    # sympy's factors of the numerator, in sympy's order (that of the factors of together's product).
+    numerator, _ = sp.fraction(sp.together(compatibility))
+    _, pairs = sp.factor_list(numerator)
+    factors = tuple(f for f, _ in pairs)
+    # Non-planar (tau != 0) and non-constant (k' != 0): drop those factors; the rest must be in a, b.
+    kept = [f for f in factors if f.free_symbols - {tau, dk}]
+    for f in kept:
+        if f.free_symbols - {a, b}:
+            raise ArithmeticError(f"compatibility factor {f} on branch j = {j} is not a condition on (a, b)")
+    condition = sp.Mul(*kept)
+    if condition.free_symbols:
+        leading = sp.Poly(condition, b, a).LC()
+        condition = sp.expand(condition / leading) if leading.is_number else condition
+    branch = "binormal" if j % 2 == 0 else "normal"
+    return Reduction(branch, j, ansatz, forces, curvature, compatibility, factors, condition, k3_rate)
+
+
+def branch_conditions(a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None) -> dict[str, sp.Expr]:
+    """Branch name -> the derived compatibility condition on ``(a, b)`` (zero on the branch).
+
+    ``a``, ``b`` may be numbers or symbolic expressions (e.g. the effective
+    stiffnesses of travelling waves); the symbolic derivation is done once and
+    the parameters are substituted with ``xreplace``.
+
+    >>> from kovrod.core.symbols import c
+    >>> branch_conditions(None, (b - (a + 1) * c**2) / (1 - c**2))["binormal"]
+    (-a*c**2 + 2*a - b + c**2)/(c**2 - 1)
+    """
+    a_, b_ = stiffness(a_value, b_value)
+    values = {a: a_, b: b_}
+    out = {}
+    for name, j in BRANCHES.items():
+        out[name] = _canonical(reduction(j).condition.xreplace(values))
+    return out
+
+
+# ---------------------------------------------------------------- on a branch
+
+#: The arc length and the exponential variable z = exp(mu s) of the closed forms.
+s = sp.Symbol("s", real=True)
+mu = sp.Symbol("mu", positive=True)
+omega, m = sp.symbols("omega m", positive=True)
+_z = sp.Symbol("z", positive=True)
+
+
+def _index(branch: str) -> int:
+    if branch not in BRANCHES:
+        raise InputError(f"branch must be one of {', '.join(BRANCHES)}, got {branch!r}")
+    return BRANCHES[branch]
+
+
+@exact_parameters
+def branch_point(branch: str, a_value: Exact | sp.Expr | None = None,
+                 b_value: Exact | sp.Expr | None = None) -> tuple[Param, Param] | None:
+    """``(a, b)`` on the branch: as given if the condition vanishes, else solved for a symbolic one.
+
+    Returns None when ``(a, b)`` lies on no point of the branch.
+
+    >>> branch_point("binormal"), branch_point("normal", 1), branch_point("normal", 1, 1)
+    ((a, 2*a), (1, 2), None)
+    """
+    a_, b_ = a_value, b_value
+    condition = _canonical(reduction(_index(branch)).condition.xreplace({a: a_, b: b_}))
+    if condition == 0:
+        return a_, b_
+    for unknown in (x for x in (b_, a_) if isinstance(x, sp.Symbol)):
+        poly = sp.Poly(sp.fraction(condition)[0], unknown)
+        if poly.degree() == 1:
+            value = _canonical(-poly.coeff_monomial(1) / poly.coeff_monomial(unknown))
+            if value.is_number and value <= 0:
+                return None
+            return (a_, value) if unknown == b_ else (value, b_)
+    return None
+
+
+def _on_branch(branch: str, a_value: Exact | sp.Expr | None, b_value: Exact | sp.Expr | None) -> tuple[Param, Param]:
+    """``(a, b)`` on the branch (parsed by :func:`branch_point`), or a clear InputError."""
+    point = branch_point(branch, a_value, b_value)
+    if point is None:
+        a_, b_ = stiffness(a_value, b_value)
+        raise InputError(f"(a, b) = ({a_}, {b_}) is not on the {branch} branch "
+                         f"(its condition {reduction(_index(branch)).condition} = 0 fails)")
+    return point
+
+
+@exact_parameters
+def curvature_equation(branch: str, a_value: Exact | sp.Expr | None = None,
+                       b_value: Exact | sp.Expr | None = None) -> sp.Expr:
+    """The right-hand side of ``k''`` on the branch (paper's (4.5) and its ``b = 2`` analogue).
+
+    >>> curvature_equation("binormal")
+    (2*T*k - a*k**3 - 2*a*k*tau**2)/(2*a)
+    >>> curvature_equation("normal")
+    T*k - k**3/2 - k*tau**2
+    """
+    a_, b_ = _on_branch(branch, a_value, b_value)
+    return _canonical(reduction(_index(branch)).curvature.xreplace({a: a_, b: b_}))
+
+
+def duffing_system(branch: str, a_value: Exact | sp.Expr | None = None,
+                   b_value: Exact | sp.Expr | None = None) -> System:
+    """The curvature equation as a first-order System in ``(k, dk)``."""
+    rhs = curvature_equation(branch, a_value, b_value)
+    parameters = tuple(sorted(rhs.free_symbols - {k}, key=str))
+    return System((k, dk), (dk, rhs), parameters, name=f"Duffing oscillator, {branch} branch")
+
+
+@exact_parameters
+def energy(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None) -> sp.Expr:
+    """The first integral ``k'^2/2 - V``, ``V' = k''``, of the curvature equation.
+
+    >>> energy("normal")
+    -T*k**2/2 + dk**2/2 + k**4/8 + k**2*tau**2/2
+    """
+    powers, denominator, symbols = _powers_of_k(curvature_equation(branch, a_value, b_value))
+    potential = sp.Add(*(from_fraction(p, denominator * (d + 1), symbols) * k**(d + 1) for d, p in powers.items()))
+    return sp.expand(dk**2 / 2 - potential)
+
+
+@exact_parameters
+def lift(branch: str, a_value: Exact | sp.Expr | None = None,
+         b_value: Exact | sp.Expr | None = None) -> dict[sp.Symbol, sp.Expr]:
+    """The six variables ``(k1, k2, k3, g1, g2, g3)`` on the branch, in ``k, dk, tau, T``.
+
+    >>> lift("normal", 1, 2)[g1]
+    k*tau
+    """
+    a_, b_ = _on_branch(branch, a_value, b_value)
+    r = reduction(_index(branch))
+    return {x: _canonical(v.xreplace({a: a_, b: b_})) for x, v in zip(K + G, r.ansatz + r.forces)}
+
+
+def _reduced_lift(branch: str, a_: Param, b_: Param) -> dict[sp.Symbol, sp.Expr]:
+    """The lift with the stated (a, b), whether or not on the branch (for negative controls)."""
+    r = reduction(_index(branch))
+    return {x: v.xreplace({a: a_, b: b_}) for x, v in zip(K + G, r.ansatz + r.forces)}
+
+
+def lift_check(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None) -> Check:
+    """Decide that every twistless state solves the System when ``k`` follows the curvature equation.
+
+    Along ``(k, dk)' = (dk, F)`` with ``F`` derived at ``(a, b)`` before imposing
+    the condition, the residuals ``d/ds lift - f(lift)`` vanish identically
+    exactly on the branch; off it the compatibility residual is left.
+
+    >>> lift_check("binormal", "1/2", 1).status, lift_check("binormal", 1, 1).status
+    ('proved', 'refuted')
+    """
+    a_, b_ = stiffness(a_value, b_value)
+    r = reduction(_index(branch))
+    curvature = r.curvature.xreplace({a: a_, b: b_})
+    field = static_system(a_, b_).field
+    state = _reduced_lift(branch, a_, b_)
+    slopes = {x: gradient(state[x], (k, dk)) for x in K + G}
+    residuals = [slopes[x][0] * dk + slopes[x][1] * curvature - field[x].xreplace(state) for x in K + G]
+    return identity_check("solution", [branch, "static"],
+                          f"the {branch} twistless lift with k'' = {curvature} solves the System at (a, b) = ({a_}, {b_})",
+                          residuals)
+
+
+# ---------------------------------------------------------------- closed forms
+
+#: Jacobi elliptic functions sn, cn, dn of u = omega s with parameter m, as ring variables.
+SN, CN, DN = sp.symbols("SN CN DN", real=True)
+FAMILIES = {"cn": CN, "dn": DN}
+_LAM = sp.Symbol("lam", real=True)
+
+
+@exact_parameters
+def duffing_coefficients(branch: str, a_value: Exact | sp.Expr | None = None,
+                         b_value: Exact | sp.Expr | None = None) -> tuple[sp.Expr, sp.Expr]:
+    """``(lam, beta)`` with ``k'' = lam k + beta k^3`` on the branch (raises if of another form).
+
+    >>> duffing_coefficients("binormal", "1/2", 1)
+    (2*T - tau**2, -1/2)
+    """
+    rhs = curvature_equation(branch, a_value, b_value)
+    powers, denominator, symbols = _powers_of_k(rhs)
+    if set(powers) - {1, 3}:
+        raise ArithmeticError(f"k'' = {rhs} is not of Duffing form lam k + beta k^3")
+    zero = denominator * 0
+    return tuple(from_fraction(powers.get(d, zero), denominator, symbols) for d in (1, 3))
+
+
+def _powers_of_k(expr: sp.Expr) -> tuple[dict[int, Poly], Poly, tuple[sp.Symbol, ...]]:
+    """A rational function polynomial in ``k``, on flint: degree in ``k`` -> the numerator's coefficient
+    (free of ``k``), the denominator, and the context's symbols (:func:`kovrod.core.poly.fraction`)."""
+    found = fraction(expr)
+    symbols = None if found is None else found[2]
+    if found is None or k not in symbols or found[1].degrees()[symbols.index(k)]:
+        raise ArithmeticError(f"{expr} is not a polynomial in k over rational functions")
+    numerator, denominator, _ = found
+    i = symbols.index(k)
+    groups: dict[int, dict[tuple[int, ...], object]] = {}
+    for exps, coeff in numerator.terms():
+        rest = [int(e) for e in exps]
+        degree, rest[i] = rest[i], 0
+        groups.setdefault(degree, {})[tuple(rest)] = coeff
+    ctx = numerator.context()
+    return {d: ctx.from_dict(terms) for d, terms in groups.items()}, denominator, symbols
+
+
+def eigenvalue(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None) -> sp.Expr:
+    """``lam``, the coefficient of ``k`` in ``k''``, in the integration constants.
+
+    >>> eigenvalue("binormal", "1/2", 1)
+    2*T - tau**2
+    """
+    return duffing_coefficients(branch, a_value, b_value)[0]
+
+
+def _replace_squares(f: Fraction, squares: dict[int, Fraction]) -> Fraction:
+    """``f`` with the square of each context variable numbered in ``squares`` replaced by its image (free of
+    those variables), so that they are left of degree <= 1: the numerator's terms are grouped by the halves
+    of their exponents.  The denominator must be free of them (else ArithmeticError).
+    """
+    where = list(squares)
+    if any(f.den.degrees()[i] for i in where):
+        raise ArithmeticError("a denominator involves a variable whose square is replaced")
+    groups: dict[tuple[int, ...], dict[tuple[int, ...], object]] = {}
+    for exps, coeff in f.num.terms():
+        kept = [int(e) for e in exps]
+        key = tuple(kept[i] // 2 for i in where)
+        for i in where:
+            kept[i] %= 2
+        groups.setdefault(key, {})[tuple(kept)] = coeff
+    images = [squares[i] for i in where]
+    tops = [max((key[n] for key in groups), default=0) for n in range(len(where))]
+    ctx = f.num.context()
+    total, den = ctx.constant(0), f.den
+    for key, terms in groups.items():
+        term = ctx.from_dict(terms)
+        for image, u, top in zip(images, key, tops):
+            term *= image.num**u * image.den**(top - u)
+        total += term
+    for image, top in zip(images, tops):
+        den *= image.den**top
+    return Fraction(total, den)
+
+
+@cache
+def _squares(last: sp.Symbol, modulus: sp.Expr) -> tuple[tuple[sp.Symbol, sp.Expr], ...]:
+    """The squares of the two Jacobi functions other than ``last``, in ``last**2``: solved (on flint) from the
+    relations sn^2 + cn^2 = 1, dn^2 + m sn^2 = 1 (``m`` = ``modulus``), which are linear in the squares.
+
+    >>> _squares(CN, m)
+    ((SN, 1 - CN**2), (DN, CN**2*m - m + 1))
+    """
+    functions = (SN, CN, DN)
+    squares = sp.symbols("sn2 cn2 dn2")
+    named = dict(zip((x**2 for x in functions), squares))
+    relations = [r.xreplace(named) for r in (SN**2 + CN**2 - 1, DN**2 + modulus * SN**2 - 1)]
+    symbols = (*squares, *sorted(modulus.free_symbols, key=str))
+    unknowns = [i for i, x in enumerate(functions) if x != last]
+    solution = affine_solution([fraction_in(r, symbols)[0] for r in relations], unknowns)
+    if solution is None:
+        raise ArithmeticError(f"the Jacobi relations do not fix the other squares in terms of {last}**2")
+    back = {squares[functions.index(last)]: last**2}
+    return tuple((functions[i], f.expr(symbols).xreplace(back)) for i, f in zip(unknowns, solution))
+
+
+@dataclass(frozen=True)
+class _JacobiRing:
+    """Rational functions of sn, cn, dn of ``u = omega s`` and parameters, on flint (:class:`kovrod.core.poly.Fraction`).
+
+    ``symbols`` are the context's variables, ``sn, cn, dn, omega`` first; ``modulus`` is the parameter ``m``
+    of the functions, an expression in the other variables.
+    """
+
+    symbols: tuple[sp.Symbol, ...]
+    modulus: sp.Expr
+
+    @classmethod
+    def over(cls, exprs: Sequence[sp.Expr], modulus: sp.Expr, substituted: Iterable[sp.Symbol] = ()) -> _JacobiRing:
+        """The ring of the free symbols of ``exprs`` and ``modulus``, but those ``substituted`` away."""
+        free = set().union(modulus.free_symbols, *(e.free_symbols for e in exprs)) - set(substituted)
+        return cls((SN, CN, DN, omega, *sorted(free - {SN, CN, DN, omega}, key=str)), modulus)
+
+    @cached_property
+    def variables(self) -> dict[sp.Basic, Fraction]:
+        """Each of ``symbols`` as its own variable."""
+        return _variables(self.symbols)
+
+    @property
+    def one(self) -> Poly:
+        """The unit of the context."""
+        return self.variables[SN].den
+
+    def of(self, expr: sp.Expr, images: dict[sp.Basic, Fraction] | None = None) -> Fraction:
+        """``expr`` with the symbols ``images`` maps replaced (the ring's own variables stand for themselves)."""
+        return substitute(expr, {**self.variables, **(images or {})}, self.one)
+
+    @cached_property
+    def modulus_value(self) -> Fraction:
+        """``modulus`` in the ring."""
+        return self.of(self.modulus)
+
+    @cached_property
+    def chain(self) -> dict[int, Fraction]:
+        """The rates of sn, cn, dn (variables 0, 1, 2): cn dn, -sn dn, -m sn cn, times omega."""
+        sn, cn, dn, w = (self.variables[x] for x in (SN, CN, DN, omega))
+        return {0: w * cn * dn, 1: -(w * sn * dn), 2: -(w * self.modulus_value * sn * cn)}
+
+    def rate(self, f: Fraction) -> Fraction:
+        """d/ds: sn' = cn dn, cn' = -sn dn, dn' = -m sn cn (times omega), by :func:`_rate`."""
+        return _rate(f, self.chain)
+
+    def normal_form(self, f: Fraction, last: sp.Symbol) -> Fraction:
+        """``f`` modulo sn^2 + cn^2 = 1, dn^2 + m sn^2 = 1, the two functions other than ``last`` of degree <= 1.
+
+        The squares of those two are replaced by their values in ``last`` (:func:`_squares`): the relations,
+        solved so, are a lex Groebner basis over the parameters' fraction field (leading monomials the two
+        coprime squares), so the normal form is zero exactly on the ideal (:func:`_replace_squares`).
+        """
+        return _replace_squares(f, {self.symbols.index(x): self.of(v) for x, v in _squares(last, self.modulus)})
+
+    def expr(self, f: Fraction) -> sp.Expr:
+        """The canonical sympy form of ``f``."""
+        return f.expr(self.symbols)
+
+
+def periodic_family(kind: str, beta: sp.Expr) -> dict[str, sp.Expr]:
+    """The elliptic solutions ``k = A X(omega s | m)`` (``X`` = cn or dn) of ``k'' = lam k + beta k^3``.
+
+    Derived by the ansatz: the residual, reduced modulo the Jacobi relations, is
+    ``A X (c1 + c3 X^2)``; ``c3 = 0`` fixes ``A^2`` and ``c1 = 0`` fixes ``lam``.
+    ``E`` is the energy ``k'^2/2 - lam k^2/2 - beta k^4/4`` (at ``s = 0``: ``X = 1``, ``k' = 0``).
+
+    >>> periodic_family("cn", sp.Rational(-1, 2))
+    {'A': 2*sqrt(m)*omega, 'lam': omega**2*(2*m - 1), 'E': -2*m*omega**4*(m - 1)}
+    >>> periodic_family("dn", sp.Rational(-1, 2))["lam"]
+    -omega**2*(m - 2)
+    """
+    if kind not in FAMILIES:
+        raise InputError(f"kind must be one of {', '.join(FAMILIES)}, got {kind!r}")
+    return dict(_periodic_family(kind, expression(beta)))
+
+
+@cache
+def _periodic_family(kind: str, beta: sp.Expr) -> tuple[tuple[str, sp.Expr], ...]:
+    amplitude = sp.Symbol("A", positive=True)
+    function = FAMILIES[kind]
+    curve = amplitude * function
+    ring = _JacobiRing.over([curve, _LAM, beta], m)
+    residual = ring.rate(ring.rate(ring.of(curve))) - ring.of(_LAM * curve + beta * curve**3)
+    form = ring.normal_form(residual, function)
+    # The residual is A X (c1 + c3 X^2): group its terms by the degrees of X, A and lam.
+    x, big_a, small_l = (ring.symbols.index(v) for v in (function, amplitude, _LAM))
+    others = [ring.symbols.index(v) for v in (SN, CN, DN) if v != function]
+    pieces: dict[tuple[int, int, int], dict[tuple[int, ...], object]] = {}
+    for exps, coeff in form.num.terms():
+        rest = [int(e) for e in exps]
+        if any(rest[i] for i in others):
+            raise ArithmeticError(f"the {kind} ansatz leaves the residual {ring.expr(form)}")
+        key = (rest[x], rest[big_a], rest[small_l])
+        rest[x] = rest[big_a] = rest[small_l] = 0
+        pieces.setdefault(key, {})[tuple(rest)] = coeff
+    ctx = form.num.context()
+    cubic = {(d_a, d_l): ctx.from_dict(terms) for (d_x, d_a, d_l), terms in pieces.items() if d_x == 3}
+    linear = {(d_a, d_l): ctx.from_dict(terms) for (d_x, d_a, d_l), terms in pieces.items() if d_x == 1}
+    if ({d_x for d_x, _, _ in pieces} - {1, 3} or set(cubic) - {(1, 0), (3, 0)} or (3, 0) not in cubic
+            or set(linear) - {(1, 0), (1, 1)} or (1, 1) not in linear):
+        raise ArithmeticError(f"the {kind} ansatz leaves the residual {ring.expr(form)}, not A X (c1 + c3 X^2) "
+                              "with c3 = p A^2 + q and c1 linear in lam")
+    zero = ctx.constant(0)
+    a_square = ring.expr(Fraction(-cubic.get((1, 0), zero), cubic[(3, 0)]))
+    value = factor(sp.sqrt(factor(a_square)))
+    lam = factor(ring.expr(Fraction(-linear.get((1, 0), zero), linear[(1, 1)])))
+    energy_at_0 = factor(-lam * value**2 / 2 - beta * value**4 / 4)
+    return (("A", value), ("lam", lam), ("E", energy_at_0))
+
+
+@exact_parameters
+def homoclinic(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None) -> sp.Expr:
+    """The homoclinic orbit ``k(s)`` on the branch (paper's (4.6)), for ``lam > 0``.
+
+    The ``m -> 1`` limit of the cn family (``cn(u | 1) = sech u``): ``lam = omega^2``,
+    ``A = 2 omega``; proved by substitution in :func:`homoclinic_check`.
+
+    >>> homoclinic("binormal", "1/2", 1)
+    2*sqrt(2*T - tau**2)*sech(s*sqrt(2*T - tau**2))
+    """
+    lam, beta = duffing_coefficients(branch, a_value, b_value)
+    family = dict(_periodic_family("cn", beta))
+    rate = _solve_rate(family["lam"].xreplace({m: 1}), lam)
+    return family["A"].xreplace({m: 1, omega: rate}) * sp.sech(rate * s)
+
+
+def _solve_rate(lam_of_omega: sp.Expr, lam: sp.Expr) -> sp.Expr:
+    """``omega > 0`` from ``lam(omega) = lam`` where ``lam(omega) = c omega^2``."""
+    coefficient = _canonical(lam_of_omega / omega**2)
+    if coefficient.has(omega):
+        raise ArithmeticError(f"lam(omega) = {lam_of_omega} is not c omega^2")
+    return sp.sqrt(_canonical(lam / coefficient))
+
+
+def _exponential_form(expr: sp.Expr, rate: sp.Expr) -> sp.Expr:
+    """Rewrite sech, tanh, exp of ``q rate s`` through ``z = exp(rate s)``: a rational function of z.
+
+    Only these functions are rewritten (``rewrite(exp)`` would also turn powers into exponentials).
+    """
+    def power(arg: sp.Expr) -> sp.Expr:
+        q = _canonical(arg / (rate * s))
+        if not q.is_Rational:
+            raise ArithmeticError(f"{arg} is not a rational multiple of {rate} s")
+        return _z**q
+
+    rewrite = {sp.sech: lambda x: 2 / (power(x) + 1 / power(x)),
+               sp.tanh: lambda x: (power(x) - 1 / power(x)) / (power(x) + 1 / power(x)), sp.exp: power}
+    # One substitution of every such function, as replace() would rebuild the tree (an argument holding one
+    # of them is no rational multiple of rate*s and is refused either way).
+    out = expr.xreplace({f: rewrite[f.func](f.args[0]) for f in expr.atoms(*rewrite)})
+    if out.has(s):
+        raise ArithmeticError(f"{expr} is not rational in exp({rate} s)")
+    return out
+
+
+def _unevaluated(expr: sp.Expr, images: dict[sp.Basic, sp.Expr]) -> sp.Expr:
+    """``expr`` with the symbols in ``images`` replaced, its sums, products and powers rebuilt unevaluated."""
+    def walk(node: sp.Basic) -> sp.Basic:
+        if node in images:
+            return images[node]
+        if not node.args:
+            return node
+        args = [walk(arg) for arg in node.args]
+        return node.func(*args, evaluate=False) if node.is_Add or node.is_Mul or node.is_Pow else node.func(*args)
+
+    return walk(expr)
+
+
+def _difference(left: sp.Expr, right: sp.Expr) -> sp.Expr:
+    """``left - right``, unevaluated."""
+    return sp.Add(left, sp.Mul(-1, right, evaluate=False), evaluate=False)
+
+
+def _exponential_rates(curve: sp.Expr, rate: sp.Expr) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+    """``k, k', k''`` of ``k = curve(s)`` through ``z = exp(rate s)`` (:func:`_exponential_form`), where
+    ``d/ds = rate z d/dz``: on flint (:func:`_rate`) for a rational function of z, else by sympy's diff."""
+    value = _exponential_form(curve, rate)
+    symbols = generator_order(value.free_symbols | rate.free_symbols | {_z})
+    try:
+        f = Fraction.of(value, symbols)
+    except NotRational:
+        first = rate * _z * sp.diff(value, _z)
+        return value, first, rate * _z * sp.diff(first, _z)
+    chain = {symbols.index(_z): substitute(rate * _z, _variables(symbols), f.den.context().constant(1))}
+    first = _rate(f, chain)
+    return value, first.expr(symbols), _rate(first, chain).expr(symbols)
+
+
+def _homoclinic_in_mu(branch: str, a_: Param, b_: Param) -> tuple[sp.Expr, dict[sp.Symbol, sp.Expr]]:
+    """k(s) with sqrt(lam) renamed mu, and T eliminated through lam = mu^2."""
+    lam = eigenvalue(branch, a_, b_)
+    t_value = _tension(branch, a_, b_, mu**2)
+    curve = homoclinic(branch, a_, b_).xreplace({T: t_value})
+    return curve.xreplace({sp.sqrt(_canonical(lam.xreplace({T: t_value}))): mu}), {T: t_value}
+
+
+def homoclinic_check(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None,
+                     curve: sp.Expr | None = None) -> Check:
+    """Prove by substitution that the homoclinic (or ``curve``) solves the six-variable System.
+
+    ``sech`` is rewritten through ``exp``; with ``z = exp(mu s)`` (``mu = sqrt(lam)``, ``d/ds = mu z d/dz``
+    for k' and k'', the chain rule in ``(k, k')`` for the lift)
+    the residuals of the lift ``d/ds x - f(x)``, of the curvature equation and of
+    the integrals ``I(x(s)) - I(tau, T, E = 0)`` (H, |g|^2, m.g) are rational
+    functions of ``z, mu, tau, a`` decided in canonical form.
+    ``curve`` replaces the derived ``k(s)`` (a function of ``mu s``), for controls.
+
+    >>> homoclinic_check("normal").status
+    'proved'
+    """
+    from kovrod.models.poisson import casimirs, hamiltonian
+
+    a_, b_ = _on_branch(branch, a_value, b_value)
+    derived, elimination = _homoclinic_in_mu(branch, a_, b_)
+    curve = derived if curve is None else curve
+    rates = _exponential_rates(curve, mu)
+    along = {**elimination, k: rates[0], dk: rates[1]}
+    lifted = lift(branch, a_, b_)
+    # The residuals as unevaluated trees of the inputs (sympy's evaluation would query the signs of the positive
+    # z and mu at every product): d/ds of the lift by the chain rule in (k, k'), minus the field on the lift.
+    state = {x: _unevaluated(v, along) for x, v in lifted.items()}
+    field = static_system(a_, b_).field
+    slopes = {x: [_unevaluated(g, along) for g in gradient(v, (k, dk))] for x, v in lifted.items()}
+    residuals = [_difference(sp.Add(sp.Mul(slopes[x][0], rates[1], evaluate=False),
+                                    sp.Mul(slopes[x][1], rates[2], evaluate=False), evaluate=False),
+                             _unevaluated(field[x], state)) for x in K + G]
+    curvature = _unevaluated(curvature_equation(branch, a_, b_), {**elimination, k: rates[0]})
+    residuals.append(_difference(rates[2], curvature))
+    values = integral_values(branch, a_, b_)
+    functions = {"H": hamiltonian(a_, b_), **casimirs(a_, b_)}
+    residuals += [_difference(_unevaluated(functions[n], state), _unevaluated(values[n], {**elimination, E: 0}))
+                  for n in functions]
+    return identity_check("solution", [branch, "homoclinic"],
+                          f"k = {curve} (mu = sqrt(lam)) lifted to (k, g) solves the System and k'' = lam k - k^3/2; "
+                          "H, |g|^2, m.g take their values at E = 0", residuals)
+
+
+@exact_parameters
+def integral_values(branch: str, a_value: Exact | sp.Expr | None = None,
+                    b_value: Exact | sp.Expr | None = None) -> dict[str, sp.Expr]:
+    """The values of ``H``, ``|g|^2``, ``m.g`` on the branch, as functions of ``tau, T, E``.
+
+    ``I(lift)`` is reduced modulo ``energy - E`` (division by a quadratic in ``k'``);
+    the remainder must be free of ``k`` and ``k'`` (else ArithmeticError).
+
+    >>> integral_values("normal")
+    {'H': T + tau**2, '|g|^2': 2*E + T**2, 'm.g': 2*T*tau}
+    """
+    from kovrod.models.poisson import casimirs, hamiltonian
+
+    a_, b_ = _on_branch(branch, a_value, b_value)
+    state = lift(branch, a_, b_)
+    functions = {"H": hamiltonian(a_, b_), **casimirs(a_, b_)}
+    # energy - E = k'^2/2 - (V + E) is monic in k' up to 1/2: the remainder replaces k'^2 by 2 (V + E)
+    # (on flint; then canonical: the coefficients may be rational in a, b).
+    square = 2 * (dk**2 / 2 - energy(branch, a_, b_) + E)
+    free = set().union(square.free_symbols, *(v.free_symbols for v in [*state.values(), *functions.values()]))
+    symbols = generator_order((free | {dk}) - set(K + G))
+    variables = _variables(symbols)
+    one, slope = variables[dk].den, symbols.index(dk)
+    lifted = {x: substitute(v, variables, one) for x, v in state.items()}
+    image = substitute(square, variables, one)
+    if image.num.degrees()[slope] or image.den.degrees()[slope]:
+        raise ArithmeticError(f"2 (V + E) = {square} involves k' on the {branch} branch")
+    out = {}
+    for name, function in functions.items():
+        value = _replace_squares(substitute(function, {**variables, **lifted}, one), {slope: image}).expr(symbols)
+        if value.has(k, dk):
+            raise ArithmeticError(f"{name} is not a function of the constants on the {branch} branch: {value}")
+        out[name] = factor(value) if value.free_symbols else value
+    return out
+
+
+@cache
+def _tension(branch: str, a_: Param, b_: Param, lam: sp.Expr) -> sp.Expr:
+    """``T`` such that the branch's ``lam(tau, T)`` equals ``lam``."""
+    eigen = eigenvalue(branch, a_, b_)
+    found = fraction(eigen - lam)
+    if found is None or T not in found[2]:
+        raise ArithmeticError(f"lam = {eigen} is not a rational function linear in T")
+    numerator, denominator, symbols = found
+    i = symbols.index(T)
+    if numerator.degrees()[i] != 1 or denominator.degrees()[i]:
+        raise ArithmeticError(f"lam = {eigen} is not linear in T")
+    slope = numerator.derivative(i)
+    return from_fraction(slope * numerator.context().gens()[i] - numerator, slope, symbols)
+
+
+def periodic_check(branch: str, kind: str, a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None,
+                   *, sample: tuple[Exact, Exact, Exact] = ("3/4", "4/5", "1/3"), dps: int = 50,
+                   digits: int = 30, points: tuple[Exact, ...] = ("3/10", "17/10", "41/10"),
+                   sample_a: Exact = "3/5") -> Check:
+    """The elliptic family lifted to (k, g) solves the System and carries the derived integral values.
+
+    Symbolic verdict: with ``k = A X(omega s | m)`` the residuals (System, and
+    ``I(state) - I(tau, T, E)`` for H, |g|^2, m.g) reduce to zero modulo the
+    Jacobi relations (``m = n^2`` keeps ``A`` polynomial).  Numeric witness:
+    mpmath's ``ellipfun`` at ``dps`` digits at ``points`` for ``sample = (omega, m, tau)``
+    (and ``a = sample_a`` if ``a`` is symbolic), agreeing when the relative
+    residual is below ``10**-digits``.
+
+    >>> periodic_check("normal", "dn", 1, 2).status
+    'proved'
+    """
+    import mpmath
+
+    from kovrod.models.poisson import casimirs, hamiltonian
+
+    a_, b_ = _on_branch(branch, a_value, b_value)
+    family = periodic_family(kind, duffing_coefficients(branch, a_, b_)[1])
+    n = sp.Symbol("n", positive=True)
+    root = {m: n**2}
+    # On flint: k = A X (m = n^2 keeps A polynomial), k' its rate, T and E the family's, then the lift.
+    constants = {T: _tension(branch, a_, b_, family["lam"]).xreplace(root), E: family["E"].xreplace(root)}
+    curve = (family["A"] * FAMILIES[kind]).xreplace(root)
+    state = lift(branch, a_, b_)
+    values = integral_values(branch, a_, b_)
+    field = static_system(a_, b_).field
+    functions = {"H": hamiltonian(a_, b_), **casimirs(a_, b_)}
+    inputs = [curve, *constants.values(), *state.values(), *values.values(), *field.values(), *functions.values()]
+    ring = _JacobiRing.over(inputs, n**2, {k, dk, T, E, m, *K, *G})
+    known = {x: ring.of(v) for x, v in constants.items()}
+    k_value = ring.of(curve)
+    lifted = {x: ring.of(v, {**known, k: k_value, dk: ring.rate(k_value)}) for x, v in state.items()}
+    residuals = [ring.rate(lifted[x]) - ring.of(field[x], lifted) for x in K + G]
+    residuals += [ring.of(functions[name], lifted) - ring.of(values[name], known) for name in functions]
+    forms = [ring.normal_form(r, FAMILIES[kind]) for r in residuals]
+    proved = all(not f.num for f in forms)
+
+    numbers = dict(zip((omega, m, tau), (exact(x) for x in sample)))
+    free_a = {a: exact(sample_a)} if a_.free_symbols else {}
+    numbers[a] = a_.xreplace(free_a)
+    numbers[b] = b_.xreplace(free_a)
+    worst = _periodic_residual(branch, kind, numbers, [exact(x) for x in points], dps)
+    numeric = Numeric(dps, len(points), mpmath.nstr(worst, 3), (worst < mpmath.mpf(10) ** -digits) == proved,
+                      quantity="max relative residual (System and integrals), mpmath ellipfun")
+    detail = ("every residual is zero modulo sn^2 + cn^2 = 1, dn^2 + m sn^2 = 1" if proved
+              else f"non-zero normal form {ring.expr(next(f for f in forms if f.num))}")
+    return Check("solution", [branch, kind], f"k = {family['A']} {kind}(omega s | m), lam = {family['lam']}, "
+                 f"E = {family['E']}, lifted to (k, g), solves the System with H, |g|^2, m.g as derived",
+                 "proved" if proved else "refuted", "symbolic", detail, numeric=numeric,
+                 # A non-zero normal form is a non-zero function of s (sn, cn, dn satisfy no other relation);
+                 # the sample point, where mpmath evaluates the residual, is the witness of a refutation.
+                 witness=None if proved else {**{str(x): str(v) for x, v in numbers.items()},
+                                              "s": ", ".join(str(x) for x in points)},
+                 extra={"sample": {str(x): str(v) for x, v in numbers.items()}})
+
+
+def _central_differences(f: Callable[[mpmath.mpf], mpmath.mpf], x: mpmath.mpf,
+                         wide: int) -> tuple[mpmath.mpf, mpmath.mpf, mpmath.mpf]:
+    """``(f(x), f'(x), f''(x))`` from the three values ``f(x - h), f(x), f(x + h)`` at ``wide`` bits.
+
+    ``h = 2**-(prec + 20)`` at the current precision ``prec``, and ``wide = 3 (prec + 20)``: the second
+    difference loses ``2 (prec + 20)`` bits, the truncation errors are ``O(h^2)`` (mpmath.diff's choice of
+    step and precision for ``n = 2``, with its three values shared by the three orders).
+    """
+    import mpmath
+
+    h = mpmath.ldexp(1, -(mpmath.mp.prec + 20))
+    with mpmath.workprec(wide):
+        below, at, above = (f(x + i * h) for i in (-1, 0, 1))
+        first, second = (above - below) / (2 * h), (above - 2 * at + below) / h**2
+    return +at, +first, +second
+
+
+def _periodic_residual(branch: str, kind: str, numbers: dict[sp.Symbol, sp.Rational], points: list[sp.Rational],
+                       dps: int, function: str | None = None):
+    """Max relative residual of the lifted elliptic solution at exact parameter values, with mpmath.
+
+    ``k', k''`` are central differences of mpmath's ``ellipfun`` values (:func:`_central_differences`), not the
+    Jacobi rates the symbolic proof uses.  ``function`` evaluates another Jacobi function than ``kind`` with the
+    same constants (a control).
+    """
+    import mpmath
+
+    from kovrod.models.poisson import casimirs, hamiltonian
+
+    a_, b_ = numbers[a], numbers[b]
+    beta = duffing_coefficients(branch, a_, b_)[1]
+    family = {name: v.xreplace(numbers) for name, v in periodic_family(kind, beta).items()}
+    constants = {tau: numbers[tau], T: _tension(branch, a_, b_, family["lam"]).xreplace(numbers), E: family["E"]}
+    state = [v.xreplace(constants) for v in lift(branch, a_, b_).values()]
+    rates = [list(gradient(v, (k, dk))) for v in state]
+    functions = [hamiltonian(a_, b_), *casimirs(a_, b_).values()]
+    values = [v.xreplace(constants) for v in integral_values(branch, a_, b_).values()]
+    field = static_system(a_, b_).rhs
+    with mpmath.workdps(dps + 10):
+        # Straight-line mpmath programs (kovrod.core.checks): (state, its gradient) of (k, k'); (flow, integrals) of the state.
+        _, lifted = _evaluator([state, [g for pair in rates for g in pair]], [k, dk])
+        _, balance = _evaluator([list(field), [f - v for f, v in zip(functions, values)]], K + G)
+        amplitude, rate, modulus = (mpmath.mpmathify(sp.N(x, dps + 10)) for x in (family["A"], numbers[omega], numbers[m]))
+        wide = 3 * (mpmath.mp.prec + 20)  # the central differences' working precision (see _central_differences)
+        with mpmath.workprec(wide + 10):
+            nome = mpmath.qfrom(m=modulus)  # ellipfun(m=...) would compute it on every call
+
+        def curvature(u):
+            return amplitude * mpmath.ellipfun(function or kind, rate * u, q=nome)
+
+        worst = mpmath.mpf(0)
+        for point in points:
+            kv, dkv, ddkv = _central_differences(curvature, mpmath.mpf(point.p) / point.q, wide)
+            x, slopes = lifted([kv, dkv])
+            scale = max([mpmath.mpf(1)] + [abs(v) for v in x])
+            left = [slopes[2 * i] * dkv + slopes[2 * i + 1] * ddkv for i in range(len(x))]
+            flow, integrals = balance(x)
+            worst = max([worst] + [abs(l - r) / scale for l, r in zip(left, flow)]
+                        + [abs(r) / scale**2 for r in integrals])
+    return worst
+
+
+# ---------------------------------------------------------------- numerical witnesses
+
+
+@dataclass(frozen=True)
+class HomoclinicOrbit:
+    """A homoclinic twistless rod at exact parameters: the System, its state at the peak, the closed form."""
+
+    branch: str
+    system: System
+    initial: tuple[sp.Rational, ...]
+    closed_form: tuple[sp.Expr, ...]
+    rate: sp.Rational
+
+    def exact_state(self, arc_lengths, dps: int):
+        """The closed-form state at ``arc_lengths`` as mpmath numbers (``dps`` digits)."""
+        import mpmath
+
+        with mpmath.workdps(dps):
+            function = sp.lambdify([s], list(self.closed_form), modules="mpmath", docstring_limit=0)
+            return [function(mpmath.mpf(x.p) / x.q if isinstance(x, sp.Rational) else mpmath.mpmathify(x))
+                    for x in arc_lengths]
+
+
+def homoclinic_orbit(branch: str = "binormal", a_value: Exact = "1/2", b_value: Exact = 1, lam: Exact = 1,
+                     torsion: Exact = "1/2") -> HomoclinicOrbit:
+    """The homoclinic rod with ``lam = mu^2`` (``mu`` rational) and torsion ``tau`` at exact ``(a, b)``.
+
+    >>> orbit = homoclinic_orbit()
+    >>> orbit.initial
+    (0, 2, 1/2, 0, 1/2, -3/8)
+    """
+    a_, b_ = stiffness(a_value, b_value)
+    if a_.free_symbols or b_.free_symbols:
+        raise InputError("a numerical orbit needs exact numbers for a and b")
+    a_, b_ = _on_branch(branch, a_, b_)
+    lam_value, tau_value = exact(lam), exact(torsion)
+    rate = sp.sqrt(lam_value)
+    if lam_value <= 0 or not rate.is_Rational:
+        raise InputError(f"lam must be the square of a positive rational, got {lam_value}")
+    constants = {tau: tau_value, T: _tension(branch, a_, b_, lam_value).xreplace({tau: tau_value})}
+    curve = homoclinic(branch, a_, b_).xreplace(constants)
+    state = lift(branch, a_, b_)
+    along = {k: curve, dk: sp.diff(curve, s)}
+    closed = tuple(v.xreplace(constants).xreplace(along) for v in state.values())
+    initial = tuple(_canonical(v.xreplace({s: 0})) for v in closed)
+    return HomoclinicOrbit(branch, static_system(a_, b_), initial, closed, rate)
+
+
+def _relative_errors(orbit: HomoclinicOrbit, solution, dps: int):
+    """Per output arc length: (max state error / max |state|, relative error of the curvature)."""
+    import mpmath
+
+    component = 1 if orbit.branch == "binormal" else 0
+    exact_states = orbit.exact_state(solution.s, dps)
+    out = []
+    with mpmath.workdps(dps):
+        for numeric, exact_x in zip(solution.x, exact_states):
+            numeric = [mpmath.mpf(v) for v in numeric]
+            scale = max(abs(v) for v in exact_x)
+            state_error = max(abs(u - v) for u, v in zip(numeric, exact_x)) / scale
+            out.append((state_error, abs(numeric[component] - exact_x[component]) / abs(exact_x[component])))
+    return out
+
+
+def witness(dps: int = 40, s_end: Exact = 10, samples: int = 101, **orbit) -> dict[str, object]:
+    """Integrate the six-variable System at ``dps`` digits from the homoclinic peak; compare with the closed form.
+
+    Returns the digits of agreement (``-log10`` of the worst relative error of
+    the state and of the curvature) over ``[0, s_end]``, with the integrator's report.
+    """
+    import mpmath
+
+    from kovrod.numeric import integrate
+
+    path = homoclinic_orbit(**orbit)
+    end = exact(s_end)
+    grid = [end * i / (samples - 1) for i in range(samples)]
+    solution = integrate(path.system, list(path.initial), end, s_eval=grid, dps=dps)
+    errors = _relative_errors(path, solution, dps)
+    worst_state = max(e[0] for e in errors)
+    worst_k = max(e[1] for e in errors)
+    digits = [float(-mpmath.log10(x)) if x > 0 else float(dps) for x in (worst_state, worst_k)]
+    return {"dps": dps, "s_end": str(end), "digits_state": digits[0], "digits_curvature": digits[1],
+            "steps": solution.steps, "method": solution.method, "local_error": str(solution.local_error)}
+
+
+def departure(dps: int | None = None, *, threshold: float = 1e-3, tol: float | None = None, step: Exact = "1/10",
+              **orbit) -> float:
+    """The arc length where the numerical homoclinic's relative curvature error first exceeds ``threshold``.
+
+    The orbit lies on the unstable manifold of the straight rod: an error
+    ``delta`` grows like ``delta e^(mu s)`` while ``k ~ 4 mu e^(-mu s)``, so the
+    departure is near ``(D ln 10 + ln(4 mu threshold)) / (2 mu)`` for ``D`` digits
+    (:func:`departure_prediction`).  ``dps=None`` integrates in double precision.
+    Log-linear interpolation between output points of spacing ``step``.
+    """
+    import numpy as np
+
+    from kovrod.numeric import integrate
+
+    path = homoclinic_orbit(**orbit)
+    digits = 16 if dps is None else dps
+    span = departure_prediction(digits + 4, float(path.rate), threshold) + 2
+    spacing = exact(step)
+    count = int(span / spacing) + 1
+    if dps is None:
+        grid = np.arange(count) * float(spacing)
+        solution = integrate(path.system, np.array([float(v) for v in path.initial]), float(grid[-1]), s_eval=grid, tol=tol)
+        dps_eval = 30
+    else:
+        grid = [spacing * i for i in range(count)]
+        solution = integrate(path.system, list(path.initial), grid[-1], s_eval=grid, dps=dps, tol=tol)
+        dps_eval = dps + 10
+    errors = [float(e[1]) for e in _relative_errors(path, solution, dps_eval)]
+    for i, e in enumerate(errors):
+        if e > threshold:
+            if i == 0:
+                return 0.0
+            before, after = math.log(max(errors[i - 1], 1e-300)), math.log(e)
+            fraction = (math.log(threshold) - before) / (after - before)
+            return float(grid[i - 1]) + fraction * float(spacing)
+    raise ArithmeticError(f"the relative error stayed below {threshold} up to s = {float(grid[-1])}")
+
+
+def departure_prediction(digits: float, rate: float, threshold: float = 1e-3) -> float:
+    """``(digits ln 10 + ln(4 mu threshold)) / (2 mu)``: where an error ``10**-digits`` reaches ``threshold``.
+
+    >>> round(departure_prediction(16, 1.0), 2)
+    15.66
+    """
+    return (digits * math.log(10) + math.log(4 * rate * threshold)) / (2 * rate)
+
+
+# ---------------------------------------------------------------- counting constants
+
+
+def constants_check(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None,
+                    sample_a: Exact = "3/5", at: dict[sp.Symbol, Exact] | None = None) -> Check:
+    """Count the free constants of the branch's solutions, by exact ranks at a rational point.
+
+    The lift ``(k, k', tau, T) -> (k1, ..., g3)`` has rank 4, so the twistless
+    solutions fill a 4-dimensional invariant set: a three-parameter family of orbits
+    ``(tau, T, E)`` plus the shift ``s0`` along each.  The map
+    ``(tau, T, E) -> (H, |g|^2, m.g)`` has rank 3: the three constants are the
+    values of the three classical integrals.  ``at`` overrides coordinates of
+    the rational point ``k = 3/2, k' = 1/3, tau = 1/2, T = 2, E = 1/5``.
+
+    >>> constants_check("binormal").status
+    'proved'
+    """
+    a_, b_ = _on_branch(branch, a_value, b_value)
+    point = {a: exact(sample_a)} if a_.free_symbols else {}
+    point.update({k: sp.Rational(3, 2), dk: sp.Rational(1, 3), tau: sp.Rational(1, 2), T: sp.Integer(2), E: sp.Rational(1, 5)})
+    point.update({x: exact(v) for x, v in (at or {}).items()})
+    from kovrod.analysis.integrals import jacobian_at, rank
+
+    jacobians = [jacobian_at(list(lift(branch, a_, b_).values()), point, (k, dk, tau, T)),
+                 jacobian_at(list(integral_values(branch, a_, b_).values()), point, (tau, T, E))]
+    if any(j is None for j in jacobians):
+        raise ArithmeticError(f"the lift or the integral values are not rational functions fixed by {point}")
+    lift_rank, value_rank = map(rank, jacobians)
+    # Full ranks at one point prove the generic ranks; a drop at one point decides nothing.
+    status = "proved" if (lift_rank, value_rank) == (4, 3) else "undecided"
+    return Check("count", [branch], "the twistless solutions form a three-parameter family of orbits (tau, T, E) plus the "
+                 "shift s0, and (tau, T, E) are equivalent to the values of H, |g|^2, m.g",
+                 status, "symbolic", f"rank of the lift map {lift_rank} (of 4), of the integral values {value_rank} (of 3)",
+                 witness={str(x): str(v) for x, v in sorted(point.items(), key=lambda kv: kv[0].name)},
+                 extra={"free_constants": ["tau", "T", "E"], "shift": "s0"})
+
+
+# ---------------------------------------------------------------- the CLI target
+
+_PHI_TEXT = {"binormal": "0 (mod pi)", "normal": "pi/2 (mod pi)"}
+
+
+def _branch_block(name: str, a_: Param, b_: Param):
+    """One branch: the derivation, and the solutions if (a, b) lies on it."""
+    from kovrod.analysis.integrals import conservation_check
+    from kovrod.report.model import Equation, Step
+
+    r = reduction(BRANCHES[name])
+    ansatz = dict(zip(K, r.ansatz))
+    first = identity_check("conserved", [name, "k3"], "k3' = f_k3 vanishes on the ansatz: k3 = tau is a first integral",
+                           [static_system(a_, b_).field[k3].xreplace(ansatz)])
+    condition_here = branch_conditions(a_, b_)[name]
+    block = {"phi": _PHI_TEXT[name], "j": r.j, "condition": r.condition, "condition_here": condition_here,
+             "ansatz": dict(zip(("k1", "k2", "k3"), r.ansatz)),
+             "forces": dict(zip(("g1", "g2", "g3"), r.forces)),
+             "compatibility": r.compatibility, "compatibility_factors": list(r.factors)}
+    derivation = Step(
+        f"{name} branch: phi = {_PHI_TEXT[name]}",
+        "Moment balance solved for g1, g2; g3' integrated once (T = g3 where k = 0); the force equation\n"
+        "without k'' is the compatibility condition; its factors tau and k' are dropped (non-planar,\n"
+        "non-constant solutions) and the rest is the condition on (a, b).",
+        equations=[Equation(str(x), v) for x, v in ansatz.items()]
+        + [Equation(str(x), v, n) for x, v, n in zip(G, r.forces, ("4.3a", "4.3b", "4.3c") if r.j == 0 else ("", "", ""))]
+        + [Equation("0", r.compatibility, "4.4" if r.j == 0 else "4.4'"),
+           Equation("condition", r.condition,
+                    note="" if condition_here == r.condition else f"here: {condition_here}")],
+        checks=[first],
+    )
+    point = branch_point(name, a_, b_)
+    block["applies"] = point is not None
+    if point is None:
+        control = replace(lift_check(name, a_, b_), role="negative control")  # off the branch it must fail
+        derivation.text += f"\n(a, b) = ({a_}, {b_}) is not on this branch: the condition is {condition_here} != 0."
+        derivation.checks.append(control)
+        block["checks"] = [first, control]
+        return block, [derivation]
+    a_b, b_b = point
+    block["parameters"] = {"a": a_b, "b": b_b}
+    lam = eigenvalue(name, a_b, b_b)
+    curvature = curvature_equation(name, a_b, b_b)
+    duffing = duffing_system(name, a_b, b_b)
+    beta = duffing_coefficients(name, a_b, b_b)[1]
+    families = {kind: periodic_family(kind, beta) for kind in FAMILIES}
+    block.update({
+        "duffing": curvature, "lam": lam, "energy": energy(name, a_b, b_b), "homoclinic": homoclinic(name, a_b, b_b),
+        "periodic": {kind: {"k": f["A"] * sp.Function(kind)(omega * s, m), "lam": f["lam"], "E": f["E"]}
+                     for kind, f in families.items()},
+        "lift": {str(x): v for x, v in lift(name, a_b, b_b).items()},
+        "integrals": integral_values(name, a_b, b_b),
+        "constants": {**CONSTANTS, "lam": f"lam = {lam}"},
+        "free_constants": 3,
+    })
+    checks = [first, lift_check(name, a_b, b_b), conservation_check("E", block["energy"], duffing),
+              homoclinic_check(name, a_b, b_b), *(periodic_check(name, kind, a_b, b_b) for kind in FAMILIES),
+              constants_check(name, a_b, b_b)]
+    block["checks"] = checks
+    derivation.checks.append(checks[1])
+    solutions = Step(
+        f"{name} branch at (a, b) = ({a_b}, {b_b}): curvature equation, energy, solutions",
+        "cn/dn: k = A X(omega s | m), A and lam from the ansatz modulo the Jacobi relations; the homoclinic is\n"
+        "the m -> 1 limit, proved by substitution (sech via exp, canonical rational form in z = exp(mu s)).\n"
+        "Free constants: tau, T, E (and the shift s0); H, |g|^2, m.g are functions of them.",
+        equations=[Equation("k''", curvature, "4.5" if r.j == 0 else "4.6'"), Equation("lam", lam),
+                   Equation("E", block["energy"]), Equation("k (homoclinic)", block["homoclinic"], "4.6" if r.j == 0 else "")]
+        + [Equation(f"k ({kind})", v["k"], note=f"lam = {v['lam']}, E = {v['E']}") for kind, v in block["periodic"].items()]
+        + [Equation(n, v) for n, v in block["integrals"].items()],
+        checks=checks[2:],
+    )
+    return block, [derivation, solutions]
+
+
+def report(query: Query) -> Report:
+    """The ``twistless`` target: the two branches, their conditions and solutions (section 4)."""
+    from kovrod.report.model import Equation, Report, Step
+
+    a_, b_ = stiffness(query.a, query.b)
+    vector = twist_vector()
+    steps = [
+        Step("Twist vector from the Frenet frame (2.2)",
+             "d1 = cos(phi) N + sin(phi) B, d2 = d3 x d1, d3 = t; D' = W D with W_ij = epsilon_ijl k_l.",
+             equations=[Equation(str(x), v, "2.2") for x, v in zip(K, vector)]),
+        Step("The k3 equation in the twist angle (4.2)",
+             "k1 k2 = k^2 sin(phi) cos(phi) vanishes for phi = j pi/2: then k3 = tau is constant.",
+             equations=[Equation("0", twist_equation(a_, b_), "4.2")]),
+    ]
+    data: dict = {}
+    for name in BRANCHES:
+        block, more = _branch_block(name, a_, b_)
+        data[name] = block
+        steps.extend(more)
+    data["on_branch"] = [name for name in BRANCHES if data[name]["applies"]]
+    if not data["on_branch"]:
+        steps.append(Step("No twistless branch",
+                          f"(a, b) = ({a_}, {b_}) lies on no twistless branch: "
+                          + ", ".join(f"{n} condition = {data[n]['condition_here']}" for n in BRANCHES) + "."))
+    return Report("twistless", {"a": a_, "b": b_}, steps, data, title="twistless rods (section 4)")
+
+
+# ---------------------------------------------------------------- audit
+
+#: How the paper's section-4 integration constants map onto the derivation's.
+RENAMING = "C1 = tau (the constant torsion k3), a*C2 = T (g3 where k = 0); paper's C1, C2 of section 4, not (3.3)"
+
+
+def _equation(lhs: sp.Expr, rhs: sp.Expr) -> sp.Eq:
+    """An unevaluated equation (evaluating Eq would try to decide it, slowly)."""
+    return sp.Eq(lhs, rhs, evaluate=False)
+
+
+def _renamed(claim: sp.Eq, mapping: dict) -> sp.Eq:
+    return _equation(claim.lhs.xreplace(mapping), claim.rhs.xreplace(mapping))
+
+
+def audit_rows() -> list:
+    """Rows for (2.2), (4.2), (4.3a-c), (4.4), (4.4'), (4.5), (4.6), (4.6')."""
+    from kovrod.paper.audit import Row, compare
+    from kovrod.paper.claims import C1, C2, CLAIMS
+
+    rename = {C1: tau, C2: T / a}
+    binormal, normal = reduction(0), reduction(1)
+    on_k3 = {tau: k3}
+    rows = [compare("2.2", CLAIMS["2.2"].expr, twist_vector())]
+
+    printed = CLAIMS["4.2"].expr
+    derived = _equation(twist_equation(), 0)
+    residual = (printed.lhs - printed.rhs - derived.lhs).xreplace(_TRIG)
+    # Compared in sine, cosine symbols; the difference is worded below (compare() describes none).
+    row = compare("4.2", _renamed(printed, _TRIG), _renamed(derived, _TRIG), residuals=[residual], describe=False)
+    ratio = _canonical((printed.lhs - b * dk3).xreplace(_TRIG) / (derived.lhs - b * dk3).xreplace(_TRIG))
+    rows.append(Row("4.2", row.status, derived, f"the k1 k2 term: printed = ({ratio}) * derived "
+                    "(printed k cos(phi) sin(phi), derived k**2 cos(phi) sin(phi) = k1 k2)", row.check))
+
+    for number, symbol, value in zip(("4.3a", "4.3b", "4.3c"), G, binormal.forces):
+        printed = CLAIMS[number].expr.xreplace(rename)
+        row = compare(number, printed, _equation(symbol, value.xreplace(on_k3)), renaming=RENAMING if number == "4.3c" else "")
+        if row.status == "differs" and number == "4.3c":
+            row = Row(number, "differs", row.derived, f"{row.difference} (after {RENAMING})", row.check)
+        rows.append(row)
+
+    rows.append(compare("4.4", CLAIMS["4.4"].expr, _equation(binormal.compatibility.xreplace(on_k3), 0)))
+    rows.append(compare("4.4'", CLAIMS["4.4'"].expr, _equation(normal.condition, 0)))
+    rows.append(compare("4.5", _renamed(CLAIMS["4.5"].expr, rename), _equation(ddk, curvature_equation("binormal")),
+                        renaming=RENAMING))
+    rows.append(compare("4.6'", _renamed(CLAIMS["4.6'"].expr, rename), _equation(ddk, curvature_equation("normal")),
+                        renaming=RENAMING))
+
+    # (4.6): the printed orbit, renamed, must solve the derived (4.5): substitution in z = exp(mu s).
+    printed = _renamed(CLAIMS["4.6"].expr, rename)
+    derived = _equation(k, homoclinic("binormal"))
+    tension = _tension("binormal", a, 2 * a, mu**2)
+    # The printed orbit at T = tension, each radicand in canonical form (here sqrt(mu^2) = mu, without
+    # sympy's assumption queries on the raw radicand); k, k'' rational in z = exp(mu s).
+    radicands = {e: sp.sqrt(_canonical(e.base.xreplace({T: tension})))
+                 for e in printed.rhs.atoms(sp.Pow) if e.exp == sp.S.Half}
+    curve, _, second = _exponential_rates(printed.rhs.xreplace({T: tension, **radicands}), mu)
+    residual = second - curvature_equation("binormal").xreplace({T: tension, k: curve})
+    rows.append(compare("4.6", printed, derived, renaming=RENAMING + "; checked: the printed orbit solves the derived (4.5)",
+                        residuals=[residual]))
+    return rows
+
+__all__ = [
+    "BRANCHES",
+    "CONSTANTS",
+    "E",
+    "FAMILIES",
+    "HomoclinicOrbit",
+    "RENAMING",
+    "Reduction",
+    "T",
+    "audit_rows",
+    "branch_conditions",
+    "branch_point",
+    "constants_check",
+    "curvature_equation",
+    "departure",
+    "departure_prediction",
+    "duffing_coefficients",
+    "duffing_system",
+    "eigenvalue",
+    "energy",
+    "homoclinic",
+    "homoclinic_check",
+    "homoclinic_orbit",
+    "integral_values",
+    "lift",
+    "lift_check",
+    "periodic_check",
+    "periodic_family",
+    "reduction",
+    "report",
+    "twist_equation",
+    "twist_vector",
+    "witness",
+]

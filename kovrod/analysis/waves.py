@@ -1,0 +1,884 @@
+"""Kovalevskaya waves (paper's section 5): travelling waves ``chi = s - c t`` of the dynamic rod.
+
+The ansatz puts every field on ``chi``: the directors ``d_i(s, t) = D_i(s - c t)``,
+the centreline ``R(s, t) = rho(s - c t)`` and every body component.  From the
+dynamic equations of :mod:`kovrod.models.dynamics` it follows, in code:
+
+* the frame turns in time with ``w = -c k`` and the centreline moves with
+  ``v = R_t = -c d3`` (both solved from the ansatz); the compatibility
+  conditions then hold identically;
+* every time derivative becomes ``-c`` times a ``chi``-derivative, so the
+  inertia terms of (2.8) (``R_tt = d/dt v`` and ``d/dt`` of the angular
+  momentum ``I w``) join the ``chi``-derivatives: the force
+  ``g~ = g + c v = g - c^2 d3`` is conserved (5.1a) and the moment
+  ``m~ = m + c I w = m - c^2 I k`` satisfies the static moment balance (5.2);
+* ``m~`` is linear and diagonal in ``k``: the effective stiffnesses
+  ``(1 - c^2, a (1 - c^2), b - (1 + a) c^2)`` (5.3).  Divided by the d1
+  stiffness ``1 - c^2``, the travelling waves are exactly the static rods with
+  ratios ``(a, b~)``, ``b~ = (b - (1 + a) c^2)/(1 - c^2)``
+  (:func:`equivalence_checks`: both directions of the change of variables).
+
+The conditions for twistless (hence localized, sech-type) waves are the static
+branch conditions of :func:`kovrod.analysis.twistless.branch_conditions` at ``(a, b~)``.
+
+>>> effective_stiffness()
+(1 - c**2, -a*c**2 + a, -a*c**2 + b - c**2)
+>>> conditions()["binormal"]
+a*c**2 - 2*a + b - c**2
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from functools import cache
+from itertools import accumulate
+from typing import TYPE_CHECKING, Any
+
+import flint
+import mpmath
+import sympy as sp
+
+from kovrod.core.adopt import expression
+from kovrod.core import params
+from kovrod.core.checks import Check, identity_check
+from kovrod.models.dynamics import RATES, V, W, chain_rule, derivative, dynamic_equations, inertia_matrix, linear_solution
+from kovrod.core.frame import E1, E2, E3, cross, vec
+from kovrod.models.kirchhoff import static_system, stiffness_matrix
+from kovrod.core.params import Exact, InputError, Param, derived_once, reads_numbers, stiffness
+from kovrod.report.model import Report
+from kovrod.core.poly import Fraction, expanded, fraction, fraction_in, generator_order, plain_symbols, to_flint, to_sympy
+from kovrod.core.symbols import DG, DK, G, K, STATE, a, b, c
+from kovrod.core.system import System, _canonical, gradient, pushforward_residual
+
+if TYPE_CHECKING:
+    from kovrod.report.model import Query
+
+chi = sp.Symbol("chi", real=True)
+
+
+def speed(value: Exact | sp.Expr | None = None) -> Param:
+    """The wave speed ``c``: the symbol when omitted, else an exact rational with ``c^2 != 1``.
+
+    At ``c^2 = 1`` the effective bending stiffness ``1 - c^2`` vanishes and the
+    travelling-wave equations cannot be solved for ``k'``.
+
+    >>> speed("1/2"), speed(None)
+    (1/2, c)
+    >>> speed(-1)
+    Traceback (most recent call last):
+    ...
+    kovrod.core.params.InputError: the wave speed must satisfy c^2 != 1 (the bending stiffness 1 - c^2 of the wave vanishes there), got c = -1
+    """
+    return params.speed(value)
+
+
+@derived_once
+def ansatz(c_value: Param = c) -> dict[sp.Symbol, sp.Expr]:
+    """The travelling-wave substitution for the symbols of :mod:`kovrod.models.dynamics`.
+
+    ``d_i(s, t) = D_i(s - c t)`` gives ``d_i_t = -c d_i'``: three vector
+    equations ``w x e_i = -c k x e_i``, solved for ``w``.  ``R(s, t) = rho(s - c t)``
+    gives ``v = R_t = -c R' = -c d3`` (up to a uniform translation, which
+    changes no equation).  A body component ``f(chi)`` has ``f_t = -c f'``.
+    Every entry is a polynomial in ``c``: a given speed is substituted into the
+    symbolic solution (the same expanded polynomials as solving at that speed).
+
+    >>> ansatz()[W[0]], ansatz()[V[2]]
+    (-c*k1, -c)
+    """
+    if c_value != c:
+        return {symbol: expanded(expr.xreplace({c: c_value})) for symbol, expr in ansatz().items()}
+    rows = [x for e in (E1, E2, E3) for x in derivative(e, "t") + c_value * derivative(e, "s")]
+    spin = linear_solution(rows, W)
+    fields = {**dict(zip(W, spin)), **dict(zip(V, -c_value * E3))}
+    mapping: dict[sp.Symbol, sp.Expr] = {}
+    for symbol, expr in fields.items():
+        along_s = expanded(chain_rule(expr, "s"))
+        mapping[RATES["s"][symbol]] = along_s
+        mapping[RATES["t"][symbol]] = expanded(-c_value * along_s)
+    for x in K:
+        mapping[RATES["t"][x]] = -c_value * RATES["s"][x]
+    mapping.update(fields)
+    return mapping
+
+
+@derived_once
+def travelling_equations(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> dict[str, sp.ImmutableMatrix]:
+    """The dynamic equations (2.8) and the compatibility conditions under the ansatz (rows ``= 0``).
+
+    Only ``k, g`` and their ``chi``-derivatives ``dk, dg`` remain.  Cached: the
+    rows are immutable and the dict must not be modified.
+    """
+    mapping = ansatz(c_value)
+    return {name: sp.ImmutableMatrix(rows.xreplace(mapping).applyfunc(expanded))
+            for name, rows in dynamic_equations(a_value, b_value).items()}
+
+
+@derived_once
+def shifted_force(c_value: Param = c) -> sp.ImmutableMatrix:
+    """Body components of ``g~ = g + c v`` (``v`` the velocity), i.e. ``g - c^2 d3`` (paper's (5.1a)).
+
+    >>> shifted_force().T
+    Matrix([[g1, g2, -c**2 + g3]])
+    """
+    return sp.ImmutableMatrix((vec(G) + c_value * vec(V)).xreplace(ansatz(c_value)))
+
+
+@derived_once
+def modified_moment(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> sp.ImmutableMatrix:
+    """Body components of ``m~ = m + c I w`` (``I w`` the angular momentum density) (paper's (5.1b)).
+
+    >>> modified_moment().T
+    Matrix([[-c**2*k1 + k1, -a*c**2*k2 + a*k2, -a*c**2*k3 + b*k3 - c**2*k3]])
+    """
+    moment = stiffness_matrix(a_value, b_value) * vec(K) + c_value * inertia_matrix(a_value) * vec(W)
+    return sp.ImmutableMatrix(moment.xreplace(ansatz(c_value)).applyfunc(expanded))
+
+
+@derived_once
+def effective_stiffness(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+    """The diagonal of the effective constitutive law ``m~ = B~ k`` (paper's (5.3)).
+
+    Raises ``ArithmeticError`` if ``m~`` were not linear and diagonal in ``k``
+    (it is, for every ``a, b, c``).  The stiffnesses are polynomials in
+    ``a, b, c``: given values are substituted into the symbolic law.
+    """
+    if (a_value, b_value, c_value) != (a, b, c):
+        values = {a: a_value, b: b_value, c: c_value}
+        return tuple(_canonical(x.xreplace(values)) for x in effective_stiffness())
+    moment = modified_moment(a_value, b_value, c_value)
+    law = sp.Matrix([gradient(x, K) for x in moment])  # the jacobian, on flint
+    off_diagonal = [law[i, j] for i in range(3) for j in range(3) if i != j]
+    if any(_canonical(x) != 0 for x in moment - law * vec(K)) or any(x != 0 for x in off_diagonal):
+        raise ArithmeticError(f"the modified moment {list(moment)} is not diagonal-linear in k")
+    return tuple(_canonical(law[i, i]) for i in range(3))
+
+
+@derived_once
+def effective_ratios(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> tuple[sp.Expr, sp.Expr]:
+    """The stiffness ratios ``(a~, b~)`` of the wave, normalised by its d1 stiffness ``1 - c^2``.
+
+    >>> effective_ratios()
+    (a, (a*c**2 - b + c**2)/(c**2 - 1))
+    >>> effective_ratios("1/2", "9/8", "1/2")
+    (1/2, 1)
+    """
+    a_value, b_value = stiffness(a_value, b_value)
+    c_value = speed(c_value)
+    first, second, third = effective_stiffness(a_value, b_value, c_value)
+    return _canonical(second / first), _canonical(third / first)
+
+
+def admissible_ratios(a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None,
+                      c_value: Exact | sp.Expr | None = None) -> tuple[sp.Expr, sp.Expr]:
+    """:func:`effective_ratios`, refused where the static rod is not defined (a number ``b~ <= 0``).
+
+    >>> admissible_ratios("1/2", "1/10", "1/2")
+    Traceback (most recent call last):
+    ...
+    kovrod.core.params.InputError: the wave's torsional ratio b~ = -11/30 at (a, b, c) = (1/2, 1/10, 1/2) is not positive; expected b~ > 0, the domain of the static rod
+    """
+    a_value, b_value = stiffness(a_value, b_value)
+    c_value = speed(c_value)
+    ratios = effective_ratios(a_value, b_value, c_value)
+    if ratios[1].is_number and ratios[1] <= 0:
+        raise InputError(f"the wave's torsional ratio b~ = {ratios[1]} at (a, b, c) = ({a_value}, {b_value}, {c_value}) "
+                         "is not positive; expected b~ > 0, the domain of the static rod")
+    return ratios
+
+
+def _parameters(*values: Param) -> tuple[sp.Symbol, ...]:
+    return tuple(p for p in (a, b, c) if any(expression(v).has(p) for v in values))
+
+
+@derived_once
+def travelling_system(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> System:
+    """The travelling-wave equations solved for the ``chi``-derivatives: a System in ``(k, g)``.
+
+    Raises :class:`InputError` where it cannot be solved (a vanishing effective stiffness).
+    """
+    stiffnesses = effective_stiffness(a_value, b_value, c_value)
+    for name, value in zip(("d1", "d2", "d3"), stiffnesses):
+        if value == 0:
+            raise InputError(f"the effective {name} stiffness of the wave vanishes at (a, b, c) = "
+                             f"({a_value}, {b_value}, {c_value}); expected a non-zero stiffness")
+    equations = travelling_equations(a_value, b_value, c_value)
+    rows = list(equations["force"]) + list(equations["moment"])
+    return System(STATE, linear_solution(rows, DK + DG), _parameters(a_value, b_value, c_value),
+                  name="travelling-wave Kirchhoff rod", independent=chi)
+
+
+@derived_once
+def balance_residuals(a_value: Param = a, b_value: Param = b,
+                      c_value: Param = c) -> tuple[tuple[sp.Expr, ...], tuple[sp.Expr, ...]]:
+    """The rows of (2.8a) minus ``d/dchi g~`` and of (2.8b) minus ``d/dchi m~ + d3 x g~``, under the ansatz.
+
+    Zero when (5.2) is (2.8) under the ansatz; derived once for the proof and the audit.
+    """
+    equations = travelling_equations(a_value, b_value, c_value)
+    force, moment = shifted_force(c_value), modified_moment(a_value, b_value, c_value)
+    return (tuple(equations["force"] - derivative(force, "s")),
+            tuple(equations["moment"] - derivative(moment, "s") - cross(E3, force)))
+
+
+@reads_numbers
+def reduction_checks(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> list[Check]:
+    """Prove the reduction: the compatibility conditions hold and (5.2) is (2.8) under the ansatz."""
+    equations = travelling_equations(a_value, b_value, c_value)
+    force_rows, moment_rows = balance_residuals(a_value, b_value, c_value)
+    return [
+        identity_check("equivalent", ["ansatz"], "w = -c k and v = -c d3 satisfy both compatibility conditions",
+                       list(equations["frame"]) + list(equations["position"])),
+        identity_check("equivalent", ["5.2a"], "the force balance (2.8a) is d/dchi g~ = 0 (space vector)",
+                       list(force_rows)),
+        identity_check("equivalent", ["5.2b"], "the moment balance (2.8b) is d/dchi m~ + d3 x g~ = 0",
+                       list(moment_rows)),
+    ]
+
+
+@derived_once
+def static_change(a_value: Param = a, b_value: Param = b,
+                  c_value: Param = c) -> tuple[tuple[sp.Expr, ...], tuple[sp.Expr, ...]]:
+    """The change of variables wave -> static rod, ``(k, g~ / B~1)``, and its inverse (static -> wave).
+
+    >>> forward, inverse = static_change()
+    >>> inverse[3:]
+    (-c**2*g1 + g1, -c**2*g2 + g2, -c**2*g3 + c**2 + g3)
+
+    Rational functions of ``c`` whose denominators are powers of ``1 - c^2``: given values are
+    substituted into the symbolic change.
+    """
+    if (a_value, b_value, c_value) != (a, b, c):
+        values = {a: a_value, b: b_value, c: c_value}
+        return tuple(tuple(_canonical(x.xreplace(values)) for x in side) for side in static_change())
+    first = effective_stiffness(a_value, b_value, c_value)[0]
+    forward = tuple(vec(K)) + tuple(shifted_force(c_value) / first)
+    image = sp.symbols("y1:7")
+    inverse = linear_solution([f - y for f, y in zip(forward, image)], STATE)
+    back = dict(zip(image, STATE))
+    return tuple(_canonical(f) for f in forward), tuple(_canonical(x.xreplace(back)) for x in inverse)
+
+
+@reads_numbers
+def equivalence_checks(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> list[Check]:
+    """Prove that travelling waves are exactly the static rods with ratios ``(a~, b~)`` (refused for ``b~ <= 0``).
+
+    The change ``(k, g) -> (k, (g - c^2 e3)/(1 - c^2))`` carries the wave's
+    System onto :func:`kovrod.models.kirchhoff.static_system` at ``(a~, b~)``, and its
+    inverse carries the static System back: the flows are conjugate.
+    """
+    ratios = admissible_ratios(a_value, b_value, c_value)
+    wave = travelling_system(a_value, b_value, c_value)
+    static = static_system(*ratios)
+    forward, inverse = static_change(a_value, b_value, c_value)
+    subject = f"(a, b~) = ({ratios[0]}, {ratios[1]})"
+    return [
+        identity_check("pushforward", ["waves", "static"], f"(k, g~/(1 - c^2)) maps travelling waves onto static rods {subject}",
+                       pushforward_residual(wave, static, forward)),
+        identity_check("pushforward", ["static", "waves"], f"the inverse change maps static rods {subject} onto travelling waves",
+                       pushforward_residual(static, wave, inverse)),
+    ]
+
+
+def _clear(expr: sp.Expr, c_value: Param) -> sp.Expr:
+    """Multiply a condition by the least power of ``1 - c^2`` that makes it a polynomial."""
+    for power in range(4):
+        cleared = _canonical(expr * (1 - c_value**2) ** power)
+        found = fraction(cleared)
+        if found is not None and found[1].is_constant():
+            return cleared
+    raise ArithmeticError(f"the condition {expr} has a denominator other than a power of 1 - c^2")
+
+
+def _at_zero(expr: sp.Expr, symbol: sp.Symbol) -> tuple[Fraction, Fraction, int, tuple[sp.Symbol, ...]]:
+    """``expr``, a polynomial in ``symbol`` over the rational functions of its other symbols, on flint:
+    its value and its slope at ``symbol = 0`` (fractions in the other symbols), its degree in ``symbol``
+    and the context's symbols.  Raises ``ArithmeticError`` for anything else.
+    """
+    found = plain_symbols(expr)
+    symbols = None if found is None else generator_order(found | {symbol})
+    if symbols is None:
+        raise ArithmeticError(f"expected a rational function of plain symbols, got {expr}")
+    numerator, denominator = fraction_in(expr, symbols)
+    i = symbols.index(symbol)
+    if denominator.degrees()[i]:
+        raise ArithmeticError(f"expected a polynomial in {symbol}, got {expr}")
+    at_zero = {numerator.context().names()[i]: 0}
+    return (Fraction(numerator.subs(at_zero), denominator), Fraction(numerator.derivative(i).subs(at_zero), denominator),
+            int(numerator.degrees()[i]), symbols)
+
+
+def solve_linear(expr: sp.Expr, symbol: sp.Symbol) -> sp.Expr:
+    """The root of ``expr = 0``, which must be a polynomial of degree one in ``symbol`` (in canonical form).
+
+    >>> solve_linear(b - 2 * a - c**2 * (1 - a), b)
+    -a*c**2 + 2*a + c**2
+    """
+    value, slope, degree, symbols = _at_zero(expr, symbol)
+    if degree != 1:
+        raise ArithmeticError(f"expected an expression linear in {symbol}, got {expr}")
+    return (-value / slope).expr(symbols)
+
+
+def _linear_coefficient(expr: sp.Expr, symbol: sp.Symbol) -> sp.Expr:
+    """The coefficient of ``symbol`` (to the first power) in ``expr``, a polynomial in it (canonical form).
+
+    >>> _linear_coefficient(a * b**3 - b * c / 2 + 1, b)
+    -c/2
+    """
+    _, slope, _, symbols = _at_zero(expr, symbol)
+    return slope.expr(symbols)
+
+
+@cache
+def _symbolic_conditions() -> dict[str, sp.Expr]:
+    from kovrod.analysis.twistless import branch_conditions
+
+    return {name: _clear(expr, c) for name, expr in branch_conditions(*effective_ratios()).items()}
+
+
+def conditions(a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None,
+               c_value: Exact | sp.Expr | None = None) -> dict[str, sp.Expr]:
+    """Branch name -> the condition in ``(a, b, c)`` (``= 0``) for twistless waves on that branch.
+
+    The static conditions of :func:`kovrod.analysis.twistless.branch_conditions` at the
+    effective ratios (symbolic ``a, b, c``), times the power of ``1 - c^2``
+    that clears the denominator (so at ``c = 0`` they are the static
+    conditions themselves); given values are substituted afterwards.  Refused
+    where the effective torsional ratio ``b~`` is not positive.
+
+    >>> conditions()["normal"]
+    -a*c**2 + b + c**2 - 2
+    >>> conditions("1/2", "9/8", "1/2")
+    {'binormal': 0, 'normal': -3/4}
+    """
+    a_value, b_value = stiffness(a_value, b_value)
+    c_value = speed(c_value)
+    admissible_ratios(a_value, b_value, c_value)
+    values = {a: a_value, b: b_value, c: c_value}
+    return {name: _canonical(expr.xreplace(values)) for name, expr in _symbolic_conditions().items()}
+
+
+@cache
+def decay_rates() -> dict[str, sp.Expr]:
+    """Branch name -> ``lam`` of the curvature equation ``k'' = lam k - k^3/2`` on the branch's curve.
+
+    The twistless curvature equation (:func:`kovrod.analysis.twistless.reduction`) at
+    ``(a, b~)``, with ``b`` on the curve and the static end force ``T`` written
+    through the wave's own axial force ``T`` at the straight ends (where
+    ``k = 0``): the inverse change gives ``T_static = (T - c^2)/(1 - c^2)``.
+    Sech (localized) waves need ``lam > 0``; their curvature is
+    ``2 sqrt(lam) sech(sqrt(lam) chi)``.
+
+    >>> decay_rates()["normal"]
+    (-T - c**2*tau**2 + c**2 + tau**2)/(c**2 - 1)
+    """
+    from kovrod.analysis.twistless import BRANCHES, T, k, reduction
+
+    first = effective_stiffness()[0]
+    rates = {}
+    for name, j in BRANCHES.items():
+        lam = _linear_coefficient(reduction(j).curvature, k)
+        on_curve = {b: solve_linear(_symbolic_conditions()[name], b)}
+        ratios = [_canonical(x.xreplace(on_curve)) for x in effective_ratios()]
+        rates[name] = _canonical(lam.xreplace({a: ratios[0], b: ratios[1], T: (T - c**2) / first}))
+    return rates
+
+
+def static_limit_checks() -> list[Check]:
+    """Prove that at ``c = 0`` every wave condition is the static branch condition at ``(a, b)``."""
+    from kovrod.analysis.twistless import branch_conditions
+
+    static = branch_conditions()
+    return [identity_check("equivalent", [name, "c = 0"], f"the {name} wave condition at c = 0 is the static one",
+                           [expr.xreplace({c: 0}) - static[name]])
+            for name, expr in conditions().items()]
+
+
+def domain_notes(a_value: Param, b_value: Param, c_value: Param) -> list[str]:
+    """Where the reduction leaves the static rod's admissible domain, said explicitly."""
+    notes = []
+    ratio = effective_ratios(a_value, b_value, c_value)[1]
+    if c_value.is_number and c_value**2 > 1:
+        notes.append(f"c^2 = {c_value**2} > 1: the wave is faster than bending waves (speed 1 in these units); "
+                     "the effective bending stiffness 1 - c^2 is negative, so the static rod (a, b~) carries the force "
+                     "g~/(1 - c^2), reversed in direction.")
+    if not c_value.is_number:
+        notes.append("c^2 = 1 is excluded (refused); for c^2 > 1 the effective bending stiffness 1 - c^2 is negative "
+                     "and the static force is g~/(1 - c^2), reversed in direction.")
+    if ratio.is_number and ratio <= 0:
+        notes.append(f"b~ = {ratio} <= 0 leaves the admissible domain b > 0 of the static rod: the reduction to a "
+                     "static rod is not claimed here.")
+    elif not ratio.is_number:
+        notes.append(f"the static rod needs b~ = {ratio} > 0; the conditions below hold only where it is.")
+    if a_value.is_number and a_value > 1:
+        notes.append(f"a = {a_value} > 1 lies outside the paper's domain 0 < a <= 1 (a~ = a: the reduction keeps a).")
+    return notes
+
+
+# ---------------------------------------------------------------- closed-form waves and the witness
+
+#: The witness's wave speed, ratio ``a`` and sech constants; ``b`` is put on the binormal curve by
+#: :func:`witness_point`.
+WITNESS = {"a": sp.Rational(1, 2), "c": sp.Rational(1, 2), "nu": sp.Rational(1, 2), "tau": sp.Rational(1, 3)}
+
+
+@cache
+def witness_point() -> tuple[sp.Rational, sp.Rational, sp.Rational]:
+    """``(a, b, c)`` of the witness: ``b`` solved from the derived binormal condition at the witness ``a, c``.
+
+    >>> witness_point()
+    (1/2, 9/8, 1/2)
+    """
+    at = {a: WITNESS["a"], c: WITNESS["c"]}
+    return WITNESS["a"], solve_linear(conditions()["binormal"].xreplace(at), b), WITNESS["c"]
+
+
+class _ChiPolynomials:
+    """Expressions that are polynomials in ``chi`` and in functions of ``chi``, held on flint.
+
+    The functions (``tanh``, ``sech``, ``cos``, ``sin`` of multiples of ``chi``: every function
+    application in the expressions) become variables of a flint context after ``chi``.  Raises
+    :class:`kovrod.core.poly.NotRational` for an expression that is no such polynomial.
+    """
+
+    def __init__(self, entries: Sequence[sp.Expr]) -> None:
+        self.functions = tuple(sorted(set().union(*(expression(e).atoms(sp.Function) for e in entries)),
+                                      key=sp.default_sort_key))
+        if any(len(f.args) != 1 for f in self.functions):
+            raise ValueError(f"expected functions of one argument, got {self.functions}")
+        self.names = sp.symbols(f"f0:{len(self.functions)}")
+        self.gens = (chi, *self.names)
+        self.rename = dict(zip(self.functions, self.names))
+        self.polys = [to_flint(expression(e).xreplace(self.rename), self.gens) for e in entries]
+
+    def derivatives(self, count: int) -> list[list[sp.Expr]]:
+        """The first ``count`` ``chi``-derivatives of the expressions, expanded (sums of monomials).
+
+        Each function is differentiated once by sympy (``fdiff``, the derivative in its argument); that
+        derivative must be a polynomial in the same functions (it is for tanh, sech, cos, sin), and the
+        chain rule then runs on flint.
+        """
+        rates = [to_flint(f.fdiff().xreplace(self.rename), self.gens) * to_flint(f.args[0], self.gens).derivative(0)
+                 for f in self.functions]
+        found, polys = [], self.polys
+        for _ in range(count):
+            polys = [p.derivative(0) + sum((p.derivative(i + 1) * r for i, r in enumerate(rates)), p * 0)
+                     for p in polys]
+            found.append([to_sympy(p, (chi, *self.functions)) for p in polys])  # monomials in the functions
+        return found
+
+    def evaluator(self) -> Callable[[mpmath.mpf], list[mpmath.mpf]]:
+        """The expressions as a function of a number ``chi``, evaluated by mpmath at the working precision.
+
+        A function application is evaluated by mpmath's function of the same name (``mpmath.tanh``,
+        ``mpmath.sech``, ...) at its argument, itself a polynomial in ``chi``.
+        """
+        inner = [(getattr(mpmath, type(f).__name__), _MpPolynomials([to_flint(f.args[0], (chi,))]))
+                 for f in self.functions]
+        outer = _MpPolynomials(self.polys)
+
+        def evaluate(x: mpmath.mpf) -> list[mpmath.mpf]:
+            return outer([x] + [function(argument([x])[0]) for function, argument in inner])
+
+        return evaluate
+
+
+class _MpPolynomials:
+    """Flint polynomials evaluated by mpmath at the working precision: every monomial once, each
+    polynomial as the dot product of its coefficients (converted once per precision) with them."""
+
+    def __init__(self, polys: Sequence[flint.fmpq_mpoly]) -> None:
+        self.monomials = sorted({tuple(map(int, exps)) for p in polys for exps in p.monoms()})
+        index = {m: i for i, m in enumerate(self.monomials)}
+        self.rows = [[(index[tuple(map(int, exps))], int(q.numerator), int(q.denominator)) for exps, q in p.terms()]
+                     for p in polys]
+        self.coefficients: dict[int, list[list[mpmath.mpf]]] = {}
+
+    def __call__(self, point: Sequence[mpmath.mpf]) -> list[mpmath.mpf]:
+        coefficients = self.coefficients.get(mpmath.mp.prec)
+        if coefficients is None:
+            coefficients = [[mpmath.mpf(n) / d for _, n, d in row] for row in self.rows]
+            self.coefficients[mpmath.mp.prec] = coefficients
+        monomials = []
+        for exps in self.monomials:
+            value = mpmath.mpf(1)
+            for x, e in zip(point, exps):
+                if e:
+                    value *= x if e == 1 else x**e
+            monomials.append(value)
+        return [mpmath.fdot(cs, [monomials[i] for i, _, _ in row]) for cs, row in zip(coefficients, self.rows)]
+
+
+@cache
+def _filament(nu: sp.Rational, tau_value: sp.Rational) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix, sp.Expr, sp.Expr]:
+    """Hasimoto's soliton filament of :func:`sech_wave`, its first two ``chi``-derivatives, its curvature
+    ``2 nu sech(nu chi)`` and the curvature's ``chi``-derivative.
+
+    It does not depend on ``(a, b, c)``: derived once for the wave on a branch's curve and its control.
+    The matrices are immutable (the cache cannot be altered); :func:`sech_wave` returns mutable copies.
+    """
+    amplitude = 2 * nu / (nu**2 + tau_value**2)
+    position = [chi - amplitude * sp.tanh(nu * chi), amplitude * sp.sech(nu * chi) * sp.cos(tau_value * chi),
+                amplitude * sp.sech(nu * chi) * sp.sin(tau_value * chi)]
+    curvature = 2 * nu * sp.sech(nu * chi)
+    (*tangent, slope), (*bend, _) = _ChiPolynomials([*position, curvature]).derivatives(2)
+    return sp.ImmutableMatrix(position), sp.ImmutableMatrix(tangent), sp.ImmutableMatrix(bend), curvature, slope
+
+
+@reads_numbers
+def sech_wave(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rational, nu: sp.Rational, tau_value: sp.Rational,
+              branch: str = "binormal") -> dict[str, sp.Matrix]:
+    """The localized twistless wave in closed form, as functions of ``chi``.
+
+    Centreline ``position``: the curve of curvature ``2 nu sech(nu chi)`` and
+    torsion ``tau`` (Hasimoto's soliton filament),
+    ``(chi - A tanh(nu chi), A sech(nu chi) cos(tau chi), A sech(nu chi) sin(tau chi))``
+    with ``A = 2 nu / (nu^2 + tau^2)``; ``tangent`` is ``d3`` and ``bend`` its
+    derivative ``curvature * N``.  The directors are ``d1 = N``, ``d2 = B``
+    (binormal branch) or ``d1 = B``, ``d2 = -N`` (normal branch), with
+    ``B = d3 x N``.  ``twist`` and ``force`` are body components: the
+    twistless branch of :func:`kovrod.analysis.twistless.reduction` at ``(a, b~)``, with
+    ``T`` chosen so that the curvature equation is ``k'' = nu^2 k - k^3/2``
+    (solved by the sech), the force mapped back by the inverse change
+    ``g = (1 - c^2) g^ + c^2 e3``.  Nothing here is checked:
+    :func:`dynamic_witness` checks it in (2.8).
+
+    >>> sech_wave(*witness_point(), WITNESS["nu"], WITNESS["tau"])["twist"].T
+    Matrix([[0, sech(chi/2), 1/3]])
+    """
+    from kovrod.analysis.twistless import BRANCHES, T, reduction
+    from kovrod.analysis.twistless import dk as dk_symbol
+    from kovrod.analysis.twistless import k as k_symbol
+    from kovrod.analysis.twistless import tau as tau_symbol
+
+    rod = reduction(BRANCHES[branch])
+    ratios = effective_ratios(a_value, b_value, c_value)
+    *filament, curvature, slope = _filament(nu, tau_value)
+    position, tangent, bend = (sp.Matrix(x) for x in filament)
+    values = {a: ratios[0], b: ratios[1], tau_symbol: tau_value}
+    linear = _linear_coefficient(rod.curvature.xreplace(values), k_symbol)
+    values[T] = solve_linear(linear - nu**2, T)
+    local = {k_symbol: curvature, dk_symbol: slope}
+    static_force = [f.xreplace(values).xreplace(local) for f in rod.forces]
+    _, inverse = static_change()  # the symbolic inverse: c is substituted together with the static force
+    return {
+        "position": position,
+        "tangent": tangent,
+        "bend": bend,
+        "curvature": sp.Matrix([curvature]),
+        "twist": vec([x.xreplace(values).xreplace(local) for x in rod.ansatz]),
+        "force": vec(inverse[3:]).xreplace({c: c_value, **dict(zip(G, static_force))}),
+    }
+
+
+@reads_numbers
+def dynamic_witness(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rational, nu: sp.Rational,
+                    tau_value: sp.Rational, *, branch: str = "binormal",
+                    points: Sequence[tuple[str, str]] = (("1/3", "1/5"), ("-7/10", "3/4")), dps: int = 40) -> dict:
+    """Residuals of (2.1a) and (2.8) for the closed-form wave, by mpmath differentiation in ``(s, t)``.
+
+    The wave of :func:`sech_wave` is moved with ``R(s, t) = R(s - c t)``; for
+    ``(a, b, c)`` off the branch's curve it fails (negative control).  Returns
+    the largest residual of each equation (``frame``, ``tangent``, ``force``,
+    ``moment``) as ``mpmath.mpf``.
+    """
+    from kovrod.models.dynamics import dynamic_residual
+
+    wave = sech_wave(a_value, b_value, c_value, nu, tau_value, branch)
+    names = list(wave)
+    closed = _ChiPolynomials([x for name in names for x in wave[name]]).evaluator()
+    ends = dict(zip(names, accumulate(len(wave[name]) for name in names)))
+
+    @cache  # mpmath.diff samples the same (s, t) for every component and field; the key includes the precision
+    def evaluate(s, t, precision):
+        values = closed(s - mpmath.mpf(c_value.p) / c_value.q * t)
+        parts = {name: values[end - len(wave[name]):end] for name, end in ends.items()}
+        tangent = parts["tangent"]
+        normal = [x / parts["curvature"][0] for x in parts["bend"]]
+        binormal = [tangent[1] * normal[2] - tangent[2] * normal[1], tangent[2] * normal[0] - tangent[0] * normal[2],
+                    tangent[0] * normal[1] - tangent[1] * normal[0]]
+        d1, d2 = (normal, binormal) if branch == "binormal" else (binormal, [-x for x in normal])
+        directors = (d1, d2, tangent)
+        force = [sum(parts["force"][j] * directors[j][i] for j in range(3)) for i in range(3)]
+        return {"position": parts["position"], "d1": d1, "d2": d2, "d3": tangent, "twist": parts["twist"], "force": force}
+
+    def field(name):
+        return lambda s, t: evaluate(s, t, mpmath.mp.prec)[name]
+
+    with mpmath.workdps(dps):
+        sample = [tuple(mpmath.mpf(sp.Rational(x).p) / sp.Rational(x).q for x in point) for point in points]
+        return dynamic_residual(field("position"), [field(n) for n in ("d1", "d2", "d3")], field("twist"),
+                                field("force"), a_value, b_value, sample)
+
+
+def witness_checks(a_value: sp.Rational | None = None, b_value: sp.Rational | None = None,
+                   c_value: sp.Rational | None = None, branch: str = "binormal", *,
+                   points: Sequence[tuple[str, str]] = (("1/3", "1/5"), ("-7/10", "3/4")),
+                   dps: int = 40) -> tuple[dict[str, Any], list[Check]]:
+    """The closed-form wave in (2.8) on a branch's curve, and off it (at ``c + 1/10``).
+
+    A residual is a numerical observation, not a proof (the proof is the exact
+    equivalence with the static rod): the residuals are returned as data, and a
+    check is made only of what a residual can decide with its sample points as
+    witness, namely a refutation.  Off the curve the wave must be refuted (the
+    negative control); on the curve a residual above ``1e-25`` refutes the closed
+    form.  An off-curve residual that does not separate leaves the control
+    ``undecided``.  Where the branch condition does not involve ``c`` (``a = 1``),
+    the control moves ``b`` by ``1/10`` instead.  Without ``a_value`` the point is
+    :func:`witness_point`.
+    """
+    if a_value is None:
+        a_value, b_value, c_value = witness_point()
+    nu, tau_value = WITNESS["nu"], WITNESS["tau"]
+    on = dynamic_witness(a_value, b_value, c_value, nu, tau_value, branch=branch, points=points, dps=dps)
+    step = sp.Rational(1, 10)
+    moved = {a: a_value, b: b_value, c: c_value + step}
+    # The conditions are c-free at a = 1: there the control leaves the curve through b instead.
+    off_point, control = ((a_value, b_value, c_value + step), "c + 1/10") if conditions()[branch].xreplace(moved) != 0 \
+        else ((a_value, b_value + step, c_value), "b + 1/10")
+    off = dynamic_witness(*off_point, nu, tau_value, branch=branch, points=points, dps=dps)
+    small, large = mpmath.mpf(10) ** -25, mpmath.mpf(10) ** -8
+    on_max, off_max = max(on.values()), max(off["force"], off["moment"])
+    how = f"mpmath.diff in (s, t) at {len(points)} point(s), {dps} digits; "
+    sample = "; ".join(f"(s, t) = ({s_}, {t_})" for s_, t_ in points)
+    observation = {
+        "point": {"a": a_value, "b": b_value, "c": c_value, "nu": nu, "tau": tau_value},
+        "on_curve": {k: float(v) for k, v in on.items()},
+        "on_bound": 1e-25, "on_within_bound": bool(on_max < small),
+        "control": control,
+        "off_curve": {k: float(v) for k, v in off.items()},
+        "off_bound": 1e-8, "off_beyond_bound": bool(off_max > large),
+    }
+    checks = []
+    if on_max >= small:
+        checks.append(Check("solution", ["waves", "(2.8)"], f"the closed-form {branch} sech wave solves (2.8) at {on}",
+                            "refuted", "numeric", how + f"max residual {mpmath.nstr(on_max, 3)} >= 1e-25",
+                            witness={"a": str(a_value), "b": str(b_value), "c": str(c_value), "points": sample}))
+    where = dict(zip("abc", map(str, off_point)))
+    if off_max > large:
+        checks.append(Check("solution", ["waves", "(2.8)", "negative control"],
+                            f"the {branch} wave built at {control}, off the curve, solves (2.8)", "refuted", "numeric",
+                            how + f"force/moment residual {mpmath.nstr(off_max, 3)} > 1e-8 at the witness",
+                            witness={**where, "points": sample}, role="negative control"))
+    else:
+        checks.append(Check("solution", ["waves", "(2.8)", "negative control"],
+                            f"the {branch} wave built at {control}, off the curve, violates (2.8)", "undecided",
+                            "numeric", how + f"the residual {mpmath.nstr(off_max, 3)} does not separate from zero",
+                            role="negative control"))
+    return observation, checks
+
+
+def family() -> dict:
+    """The constants of the twistless wave family, counted from :data:`kovrod.analysis.twistless.CONSTANTS` plus ``c``."""
+    from kovrod.analysis.twistless import CONSTANTS
+
+    static = {name: meaning for name, meaning in CONSTANTS.items() if name != "s0"}
+    constants = {**static, "c": "wave speed, free along the condition surface (for a fixed a it fixes b, and conversely)"}
+    return {
+        "constants": constants,
+        "count": len(constants),
+        "localized": "the sech (homoclinic) members have E = 0: tau, T (with k'' = lam k - k^3/2, lam > 0) and c remain",
+        "note": "static twistless rods: 3 constants (tau, T, E); waves add c: 4, the paper's count; "
+                "the shifts of s and t and rigid motions are not counted",
+    }
+
+
+@cache
+def _printed_localization():
+    """The printed (5-loc) as a curve ``= 0``, and the curve the printed (5.3) gives with ``b~ = 2 a~``."""
+    from kovrod.paper.claims import CLAIMS
+    from kovrod.analysis.twistless import branch_conditions
+
+    printed = CLAIMS["5-loc"].expr
+    law = CLAIMS["5.3"].expr
+    stiffnesses = [_canonical(x / y) for x, y in zip(law, K)]
+    from_law = branch_conditions(_canonical(stiffnesses[1] / stiffnesses[0]),
+                                 _canonical(stiffnesses[2] / stiffnesses[0]))
+    return printed, _clear(from_law["binormal"], c)
+
+
+def localization_checks() -> list[Check]:
+    """The printed (5.3) with ``b~ = 2 a~`` gives the derived binormal curve; the printed (5-loc) does not."""
+    printed, from_law = _printed_localization()
+    derived = conditions()["binormal"]
+    return [
+        identity_check("equivalent", ["5.3", "5-loc"], "the printed (5.3) with b~ = 2 a~ gives the derived binormal curve",
+                       [from_law - derived], role="paper comparison"),
+        identity_check("equivalent", ["5-loc"], "the printed curve 2b = a + 2c^2(a + 1) is the derived binormal curve "
+                       "(same coefficient of b)", [(printed.lhs - printed.rhs) - 2 * derived], role="paper comparison"),
+    ]
+
+
+def audit_rows() -> list:
+    """The paper's (5.1a), (5.1b), (5.2), (5.3) and (5-loc) against the derivation (symbolic a, b, c)."""
+    from kovrod.paper.audit import Row, compare
+    from kovrod.paper.claims import CLAIMS
+
+    via = "travelling-wave ansatz on the dynamic equations (2.8)"
+    force, moment = shifted_force(), modified_moment()
+    balance = [x for rows in balance_residuals() for x in rows]
+    reduced = identity_check("equivalent", ["5.2"], "(2.8) under the ansatz is d/dchi g~ = 0, d/dchi m~ + d3 x g~ = 0",
+                             balance)
+    printed_loc = CLAIMS["5-loc"].expr
+    derived_b = solve_linear(conditions()["binormal"], b)
+    coefficient = _linear_coefficient(printed_loc.lhs - printed_loc.rhs, b)
+    shown = sp.Eq(coefficient * b, sp.expand(coefficient * derived_b), evaluate=False)
+    location = compare("5-loc", printed_loc, shown, via=via)
+    at_rest = solve_linear((printed_loc.lhs - printed_loc.rhs).xreplace({c: 0}), b)
+    difference = (f"{location.difference}; at c = 0 the printed curve is b = {at_rest}, the derived one "
+                  f"b = {derived_b.xreplace({c: 0})} (the static condition (4.4)); the printed (5.3) with b~ = 2 a~ "
+                  f"itself gives the derived b = {derived_b}")
+    return [
+        compare("5.1a", CLAIMS["5.1a"].expr, tuple(force), via=via),
+        compare("5.1b", CLAIMS["5.1b"].expr, tuple(moment), via=via),
+        Row("5.2", "agrees" if reduced.status == "proved" else "differs",
+            "d/dchi g~ = 0, d/dchi m~ + d3 x g~ = 0", "", reduced, via),
+        compare("5.3", CLAIMS["5.3"].expr, tuple(moment), via=via),
+        Row("5-loc", location.status, shown, difference, location.check, via),
+    ]
+
+
+def _on_curve(values: dict[str, sp.Expr]) -> str | None:
+    for name, value in values.items():
+        if value == 0:
+            return name
+    return None
+
+
+class WaveReport(Report):
+    """The ``waves`` report; ``stability(nu, tau)`` asks for the sech wave of the branch its point lies on."""
+
+    @reads_numbers
+    def stability(self, nu: Exact = "1/2", tau: Exact = "1/3") -> Any:
+        """:func:`kovrod.analysis.stability.stability` of the sech wave at this report's ``(a, b, c)``.
+
+        Refused (:class:`InputError`) where ``(a, b, c)`` lies on no twistless curve.
+        """
+        from kovrod.analysis.stability import Wave, stability
+
+        p, branch = self.parameters, self.data.get("on_curve")
+        if branch is None:
+            raise InputError(f"(a, b, c) = ({p['a']}, {p['b']}, {p['c']}) lies on no twistless curve; choose b on a "
+                             "branch (kovrod.analysis.stability.branch_b)")
+        return stability(Wave.on_branch(p["a"], p["c"], branch, nu, tau, b_value=p["b"]))
+
+
+def report(query: Query) -> Report:
+    """The ``waves`` target: the travelling-wave reduction, the effective stiffnesses and the conditions."""
+    from kovrod.models.dynamics import bending_stiffness, euler_check, frame_compatibility, position_compatibility
+    from kovrod.report.model import Equation, Step
+
+    a_value, b_value = stiffness(query.a, query.b)
+    c_value = speed(query.c)
+    numeric = all(x.is_number for x in (a_value, b_value, c_value))
+    law = sp.Matrix(stiffness_matrix(a_value, b_value))
+    dynamics = Step(
+        "Dynamic equations (2.8), from the vector form",
+        "d_i' = k x d_i, d_i_t = w x d_i; g' = R_tt; m' + d3 x g = a d1 x d1_tt + d2 x d2_tt; m = k1 d1 + a k2 d2 + b k3 d3.\n"
+        "Assumed: centroidal principal axes of the section (second moments J11 = int x1^2, J22 = int x2^2), a rigid\n"
+        "section (no warping), axial strain (k x p).d3 at p = x1 d1 + x2 d2, torsional stiffness b a free parameter;\n"
+        "scaled by the d1 quantities E J22 and rho J22.  Then a = J11/J22 is both the (2.8c) ratio and the factor of\n"
+        "d1 x d1_tt in (2.8b), as printed; in (2.3)'s names a = I2/I1 (the sentence after (2.8) says I1/I2, which\n"
+        "contradicts (2.8c) and 0 < a <= 1).  The rotational inertia I gives the angular momentum density I w.\n"
+        "Mixed derivatives give the compatibility rows: k_t - w' = w x k for the space vectors.",
+        equations=[Equation("I", list(inertia_matrix(a_value).diagonal()), note="rotational inertia, scaled by rho J22"),
+                   Equation("0", list(frame_compatibility()), note="(d_i')_t = (d_i_t)': k_t - w_s - k x w"),
+                   Equation("0", list(position_compatibility()), note="(R')_t = (R_t)': v_s + k x v - w x d3")],
+        checks=[euler_check(a_value),
+                identity_check("equivalent", ["section", "(2.8c)"], "the section's bending law is the (2.8c) block diag(1, a)",
+                               list(bending_stiffness(a_value) - law[:2, :2]))],
+    )
+    mapping = ansatz(c_value)
+    checks = reduction_checks(a_value, b_value, c_value)
+    wave_ansatz = Step(
+        "Travelling-wave ansatz chi = s - c t on every field",
+        "d_i(s, t) = D_i(chi) gives d_i_t = -c d_i', solved for w; R(s, t) = rho(chi) gives v = R_t = -c d3.",
+        equations=[Equation("w", [mapping[x] for x in W]), Equation("v", [mapping[x] for x in V])],
+        checks=checks[:1],
+    )
+    force, moment = shifted_force(c_value), modified_moment(a_value, b_value, c_value)
+    shifted = Step(
+        "Conserved shifted force and modified moment",
+        "Time derivatives are -c chi-derivatives, so R_tt = d/dt v and the inertia torque d/dt (I w) join the\n"
+        "chi-derivatives: g~ = g + c v, m~ = m + c I w.",
+        equations=[Equation("g~", list(force), "5.1a"), Equation("m~", list(moment), "5.1b")],
+        checks=checks[1:],
+    )
+    stiffnesses = effective_stiffness(a_value, b_value, c_value)
+    ratios = effective_ratios(a_value, b_value, c_value)
+    law_step = Step(
+        "Effective constitutive law m~ = B~ k",
+        "Normalised by the d1 stiffness 1 - c^2 (c^2 != 1): a~ = B~2/B~1, b~ = B~3/B~1.",
+        equations=[Equation("B~", list(stiffnesses), "5.3"), Equation("(a~, b~)", list(ratios))],
+    )
+    notes = domain_notes(a_value, b_value, c_value)
+    admissible = not (ratios[1].is_number and ratios[1] <= 0)
+    static = Step(
+        "Travelling waves are exactly the static rods (a~, b~)",
+        "\n".join(notes),
+        checks=equivalence_checks(a_value, b_value, c_value) if admissible else [],
+    )
+    symbolic = _symbolic_conditions()
+    found = {name: _canonical(expr.xreplace({a: a_value, b: b_value, c: c_value})) for name, expr in symbolic.items()}
+    solved = {name: solve_linear(expr, b) for name, expr in symbolic.items()}
+    rates = decay_rates()
+    given = {a: a_value, c: c_value}
+    entries = [{"name": name, "condition": found[name], "static": symbolic[name].xreplace({c: 0}),
+                "b": _canonical(solved[name].xreplace(given)), "lam": _canonical(rates[name].xreplace(given))}
+               for name in found]
+    on = _on_curve(found) if numeric else None
+    printed, _ = _printed_localization()
+    text = ("Twistless waves need the static branch condition at (a~, b~), cleared of the factor 1 - c^2\n"
+            "in kovrod.analysis.twistless.branch_conditions; localized (sech) members exist where the Duffing\n"
+            "coefficient lam > 0.\n"
+            f"The printed localization condition {printed.lhs} = {printed.rhs} differs from the derived binormal curve "
+            f"b = {solved['binormal']} (see the audit).")
+    if numeric:
+        text += "\n" + (f"(a, b, c) lies on the {on} curve." if on else "(a, b, c) lies on no twistless curve.")
+    localization = Step(
+        "Conditions for twistless (localized) waves",
+        text,
+        equations=[Equation(f"{e['name']}: 0", e["condition"], "5-loc" if e["name"] == "binormal" else "") for e in entries]
+        + [Equation(f"{e['name']}: b", e["b"]) for e in entries]
+        + [Equation(f"{e['name']}: lam", e["lam"], note="k'' = lam k - k^3/2; T = g3 at the ends; sech needs lam > 0")
+           for e in entries],
+        checks=static_limit_checks() + localization_checks(),
+    )
+    point = ((a_value, b_value, c_value), on) if on else (witness_point(), "binormal")
+    (wa, wb, wc), branch = point
+    witness = Step(
+        f"Numerical witness in (2.8): the closed-form {branch} sech wave at (a, b, c) = ({wa}, {wb}, {wc})",
+        "R(s, t), d_i(s, t), g(s, t) from the closed form; (2.1a) and (2.8) evaluated with mpmath.diff at 40 digits.\n"
+        "Negative control: the same construction off the curve (c + 1/10, or b + 1/10 where the condition is c-free).",
+    )
+    observation, witness.checks = witness_checks(wa, wb, wc, branch)
+    witness.text += (f"\nOn the curve: max residual {max(observation['on_curve'].values()):.3g} "
+                     f"(bound 1e-25: {'within' if observation['on_within_bound'] else 'EXCEEDED'}); off the curve "
+                     f"({observation['control']}): {max(observation['off_curve'].values()):.3g}.")
+    family_data = family()
+    data = {
+        "ansatz": {"w": [mapping[x] for x in W], "v": [mapping[x] for x in V]},
+        "shifted_force": list(force),
+        "modified_moment": list(moment),
+        "effective_stiffness": list(stiffnesses),
+        "effective_ratios": {"a": ratios[0], "b": ratios[1]},
+        "conditions": entries,
+        "on_curve": on,
+        "witness": observation,
+        "domain": notes,
+        "family": family_data,
+    }
+    return WaveReport("waves", {"a": a_value, "b": b_value, "c": c_value},
+                      [dynamics, wave_ansatz, shifted, law_step, static, localization, witness], data,
+                      title="Kovalevskaya waves: travelling waves of the dynamic rod")
+
+
+__all__ = [
+    "WITNESS", "WaveReport", "admissible_ratios", "ansatz", "audit_rows", "balance_residuals", "chi", "conditions", "decay_rates",
+    "domain_notes", "dynamic_witness", "effective_ratios", "effective_stiffness", "equivalence_checks", "family",
+    "localization_checks", "modified_moment", "reduction_checks", "report", "sech_wave", "shifted_force",
+    "solve_linear", "speed", "static_change", "static_limit_checks", "travelling_equations", "travelling_system",
+    "witness_checks",
+    "witness_point",
+]

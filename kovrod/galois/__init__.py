@@ -1,0 +1,1 @@
+"""Differential Galois tools: Kimura's theorem and Kovacic's algorithm."""

@@ -1,0 +1,123 @@
+"""Section 2.3: the scales (2.6), the replacements (2.7), and what they make of the constitutive law (2.4).
+
+The paper states in prose what ``a`` and ``b`` are, which director carries
+which stiffness and what a circular section becomes after scaling.  These
+statements are claims like the numbered equations (kept in :mod:`kovrod.paper.claims`);
+here they are derived from the equations the paper prints:
+
+* dimensions are exponent vectors in mass M, length L and time T (positive
+  symbols, so powers and roots combine exactly);
+* the scaled constitutive law is (2.4) with (2.7) substituted: with
+  ``k -> sqrt(A/I1) k`` and ``m -> E sqrt(A I1) m`` it reads
+  ``m = k1 d1 + (I2/I1) k2 d2 + (mu J/(E I1)) k3 d3``, so (2.8c) has
+  ``a = I2/I1`` and ``b = mu J/(E I1)``;
+* the inertia term of (2.3b), ``rho (I2 d1 x d1_tt + I1 d2 x d2_tt)``, under
+  (2.7) becomes ``(I2/I1) d1 x d1_tt + d2 x d2_tt``: the same ``a``, as (2.8b) prints it.
+
+>>> scaled_law()
+(1, I2/I1, J*mu/(E*I1))
+>>> circle_scaled_radius()
+2
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from kovrod.core.adopt import expression
+from kovrod.core.system import _canonical
+
+# Dimensions: mass, length, time.
+M, L, T = sp.symbols("M L T", positive=True)
+# The section's quantities of (2.3)-(2.7): moments of inertia, area, torsion constant, density, moduli.
+I1, I2, J, area, rho, E, mu, R, sigma = sp.symbols("I1 I2 J A rho E mu R sigma", positive=True)
+DIMENSIONS = {I1: L**4, I2: L**4, J: L**4, area: L**2, rho: M / L**3, E: M / (L * T**2), mu: M / (L * T**2)}
+FORCE, MOMENT = M * L / T**2, M * L**2 / T**2
+
+# The scales (2.6) and the factors of the replacements (2.7), as printed.
+SCALES = {"[L]": sp.sqrt(I1 / area), "[T]": sp.sqrt(rho * I1 / (E * area)), "[m]": rho * sp.sqrt(area * I1)}
+FACTORS = {"d/ds": sp.sqrt(area / I1), "k": sp.sqrt(area / I1), "d2/dt2": E * area / (rho * I1),
+           "g": E * area, "m": E * sp.sqrt(area * I1)}
+
+
+def dimension(expr: sp.Expr) -> sp.Expr:
+    """The dimension of ``expr`` as a monomial in M, L, T.
+
+    >>> dimension(SCALES["[T]"])
+    T
+    """
+    return sp.powsimp(expression(expr).xreplace(DIMENSIONS), force=True)
+
+
+def scaled_law() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+    """The coefficients of k1 d1, k2 d2, k3 d3 in the scaled (2.4): ``(1, a, b)`` of (2.8c)."""
+    stiffnesses = (E * I1, E * I2, mu * J)  # (2.4)
+    return tuple(_canonical(s * FACTORS["k"] / FACTORS["m"]) for s in stiffnesses)
+
+
+def scaled_inertia() -> tuple[sp.Expr, sp.Expr]:
+    """The coefficients of d1 x d1_tt and d2 x d2_tt in the scaled (2.3b) (divided by the scale of m')."""
+    moment_rate = FACTORS["m"] * FACTORS["d/ds"]  # m' -> E A m'
+    return tuple(_canonical(rho * i * FACTORS["d2/dt2"] / moment_rate) for i in (I2, I1))
+
+
+def circle_scaled_radius() -> sp.Expr:
+    """R / [L] for the circular section (2.5): I1 = pi R^4 / 4, A = pi R^2."""
+    return _canonical(R / SCALES["[L]"].xreplace({I1: sp.pi * R**4 / 4, area: sp.pi * R**2}))
+
+
+def audit_rows() -> list:
+    """The prose of section 2.3 and the remarks on special points, against the derivations."""
+    from kovrod.paper.audit import compare
+    from kovrod.analysis.cases import CASES, convert, steklov_meeting_point
+    from kovrod.paper.claims import CLAIMS
+
+    rows = []
+    targets = {"[L]": L, "[T]": T, "[m]": M}
+    residuals = [dimension(SCALES[name]) / unit - 1 for name, unit in targets.items()]
+    rows.append(compare("2.6", tuple(targets.values()), tuple(dimension(SCALES[n]) for n in targets),
+                        residuals=residuals))
+    units = {"d/ds": 1 / L, "k": 1 / L, "d2/dt2": 1 / T**2, "g": FORCE, "m": MOMENT}
+    derived = tuple(dimension(FACTORS[n]) for n in units)
+    rows.append(compare("2.7", tuple(units.values()), derived,
+                        residuals=[d / u - 1 for d, u in zip(derived, units.values())]))
+    law, inertia = scaled_law(), scaled_inertia()
+    rows.append(_worded(compare("2.8-a", CLAIMS["2.8-a"].expr, law[1], describe=False),
+                        f"(2.4) scaled by (2.7) gives a = {law[1]} (the inertia term of (2.3b) gives the same "
+                        f"{inertia[0]}); the sentence says I1/I2"))
+    # With d1 carrying the larger bending stiffness (I1 >= I2), 1 - a = (I1 - I2)/I1 >= 0: (2.9) holds.
+    rows.append(compare("2.9", CLAIMS["2.9"].expr, 1 - law[1], residuals=[(1 - law[1]) - (I1 - I2) / I1]))
+    rows.append(compare("2.9-circle", CLAIMS["2.9-circle"].expr, circle_scaled_radius()))
+    # (2.10) at A = B against b = mu J/(E I1) for the circle (2.5), J = 2 I1, with mu = E/(2(1 + sigma)).
+    from kovrod.paper.claims import sigma as poisson
+
+    circle_b = law[2].xreplace({J: 2 * I1, mu: E / (2 * (1 + poisson))})
+    rows.append(compare("2.8-b", CLAIMS["2.8-b"].expr, circle_b,
+                        via="b = mu J/(E I1) from (2.4) and (2.7), at J = 2 I1 (2.5)"))
+    kovalevskaya = [tuple(p) for p in convert(CASES["Kovalevskaya"]).points]
+    meeting = steklov_meeting_point()
+    printed = CLAIMS["4-meet"].expr
+    # The printed point is a Kovalevskaya point iff its distance to one of the derived points is zero.
+    distance = sp.Mul(*((printed[0] - p[0]) ** 2 + (printed[1] - p[1]) ** 2 for p in kovalevskaya))
+    rows.append(_worded(compare("4-meet", printed, meeting["point"], residuals=[distance], describe=False,
+                                via="the catalogue's Kovalevskaya points "
+                                + ", ".join(f"({p[0]}, {p[1]})" for p in kovalevskaya)), meeting["reading"]))
+    # Table 1 (Kirchhoff's analogy): d3 along the top's symmetry axis, a and b the moments orthogonal to and along
+    # d3 scaled by I1 as in the derived (2.8c).  Kovalevskaya's top I1 = I2 = 2 I3.
+    top = (2, 2, 1)
+    table1 = (sp.Rational(top[1], top[0]), sp.Rational(top[2], top[0]))
+    rows.append(_worded(compare("3-table1", CLAIMS["3-table1"].expr, table1, describe=False),
+                        f"Table 1 with the derived a = I2/I1, b = I3/I1 gives {table1} for I1 = I2 = 2 I3; (1, 2) "
+                        "needs b = I1/I3, the inverse convention of the sentence after (2.8)"))
+    return rows
+
+
+def _worded(row, difference: str):
+    """``row`` with its difference said in the section's words when it ``differs``."""
+    from dataclasses import replace
+
+    return replace(row, difference=difference) if row.status == "differs" else row
+
+
+__all__ = ["DIMENSIONS", "FACTORS", "SCALES", "audit_rows", "circle_scaled_radius", "dimension", "scaled_inertia",
+           "scaled_law"]

@@ -1,0 +1,1 @@
+"""The paper's printed claims and the audit of each against its derivation."""

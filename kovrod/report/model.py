@@ -1,0 +1,126 @@
+"""Reports: what a target of ``python -m kovrod.derive`` returns.
+
+A :class:`Report` is a short derivation: a list of :class:`Step` (a title, a
+sentence, equations, checks) plus ``data``, the structured payload of the
+JSON output.  Every renderer (text, JSON, LaTeX, notebooks) reads the same
+records, so they cannot disagree.
+
+>>> import sympy as sp
+>>> x = sp.Symbol("x")
+>>> r = Report("demo", {"a": sp.Rational(1, 2)}, [Step("One step", equations=[Equation("y", x + 1)])])
+>>> r.checks
+[]
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import sympy as sp
+
+from kovrod.core.checks import Check
+from kovrod.core.params import Exact
+
+
+@dataclass(frozen=True)
+class Query:
+    """What the user asked for: exact parameters (``None`` = symbolic) and target options."""
+
+    a: Exact | None = None
+    b: Exact | None = None
+    c: Exact | None = None
+    weight: int | None = None
+    budget: float | None = None
+    branch: str | None = None
+    nu: Exact | None = None
+    tau: Exact | None = None
+
+
+@dataclass(frozen=True)
+class Equation:
+    """``lhs = rhs``, optionally labelled with the paper's equation number."""
+
+    lhs: sp.Expr | str
+    rhs: Any
+    number: str = ""
+    note: str = ""
+
+
+@dataclass(frozen=True)
+class Table:
+    """A table of plain-text cells (e.g. the audit), rendered aligned in text and as a longtable in LaTeX."""
+
+    header: tuple[str, ...]
+    rows: tuple[tuple[str, ...], ...]
+
+
+@dataclass
+class Step:
+    """One step of a derivation: what was done, what came out, what was checked."""
+
+    title: str
+    text: str = ""
+    equations: list[Equation] = field(default_factory=list)
+    checks: list[Check] = field(default_factory=list)
+    table: Table | None = None
+
+
+@dataclass
+class Report:
+    """The result of one target."""
+
+    target: str
+    parameters: dict[str, Any]
+    steps: list[Step]
+    data: dict[str, Any] = field(default_factory=dict)
+    title: str = ""
+
+    def __str__(self) -> str:
+        """The report as ``python -m kovrod.derive`` prints it (``print(rod.classify())``)."""
+        from kovrod.report.export import to_text
+
+        return to_text([self])
+
+    @property
+    def checks(self) -> list[Check]:
+        """Every check of every step, in order, each once (a check shown in two steps counts once)."""
+        seen: dict[int, Check] = {}
+        for step in self.steps:
+            for check in step.checks:
+                seen.setdefault(id(check), check)
+        return list(seen.values())
+
+
+def _merge(rows: Iterable[tuple[str, str]]) -> dict[str, str]:
+    statuses: dict[str, str] = {}
+    for number, status in rows:
+        statuses.setdefault(number, "agrees")
+        if status not in ("agrees", "equivalent-up-to"):
+            statuses[number] = status
+    return statuses
+
+
+def paper_status(number: str, reports: Sequence[Report] = ()) -> str:
+    """The audit's verdict on the printed equation ``number``, over every route that derives it.
+
+    ``agrees`` when every route agrees or is equivalent up to a stated renaming;
+    otherwise the first other status (``differs``, ``not-checked``).  Renderers
+    put the paper's number on a derived equation only when this is ``agrees``.
+    The rows of an ``audit`` report among ``reports`` are used when there is
+    one; otherwise only the modules that derive this claim are audited
+    (:func:`kovrod.paper.audit.rows_for`, each module once per process).
+
+    >>> paper_status("4.1a"), paper_status("4.1e")
+    ('agrees', 'differs')
+    """
+    for report in reports:
+        if report.target == "audit" and "rows" in report.data:
+            return _merge((row["number"], row["status"]) for row in report.data["rows"]).get(number, "not-checked")
+    from kovrod.paper.audit import rows_for
+
+    return _merge((row.number, row.status) for row in rows_for(number)).get(number, "not-checked")
+
+
+__all__ = ["Equation", "Query", "Report", "Step", "Table", "paper_status"]
