@@ -829,9 +829,8 @@ def report(query: Query) -> Report:
                for name in found]
     on = _on_curve(found) if numeric else None
     printed, _ = _printed_localization()
-    text = ("Twistless waves need the static branch condition at (a~, b~), cleared of the factor 1 - c^2\n"
-            "in kovrod.analysis.twistless.branch_conditions; localized (sech) members exist where the Duffing\n"
-            "coefficient lam > 0.\n"
+    text = ("Twistless waves need the static branch condition at (a~, b~) (twistless.branch_conditions), cleared\n"
+            "of the factor 1 - c^2; localized (sech) members exist where the Duffing coefficient lam > 0.\n"
             f"The printed localization condition {printed.lhs} = {printed.rhs} differs from the derived binormal curve "
             f"b = {solved['binormal']} (see the audit).")
     if numeric:

@@ -14,8 +14,8 @@ rationals, the symbols ``a``, ``b``, or expressions in them (a line such as
 (StaticRod(a=1/2, b=1), 0, True)
 >>> StaticRod(b=2 * A).parameters
 (a,)
->>> [plane.name for plane in rod.planes]
-['elastica k2 = k3 = g1 = 0', 'swapped elastica k1 = k3 = g2 = 0']
+>>> tuple(plane.name for plane in rod.planes)
+('elastica k2 = k3 = g1 = 0', 'swapped elastica k1 = k3 = g2 = 0')
 >>> StaticRod.of(rod) is rod
 True
 """

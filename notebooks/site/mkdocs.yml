@@ -43,6 +43,7 @@ nav:
   - Your own rod: your-own-rod.md
   - How to read a verdict: reading-a-verdict.md
   - Work and precision: work-precision.md
+  - Architecture: architecture.md
   - Notebooks:
       - 01 — Kirchhoff and Kovalevskaya: notebooks/01_kirchhoff_and_kovalevskaya.ipynb
       - 02 — Twistless rods: notebooks/02_twistless_rods.ipynb
