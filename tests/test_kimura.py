@@ -4,7 +4,6 @@ import pytest
 import sympy as sp
 
 from kovrod.galois.kimura import SCHWARZ, integer_part, kimura, parity_is_redundant, rational_value
-from kovrod.analysis.nonintegrability import singular_points
 
 R = sp.Rational
 x = sp.Symbol("z")
@@ -49,18 +48,6 @@ def test_exact_integer_tests():
     assert rational_value(sp.sqrt(8) / sp.sqrt(2)) == 2
     assert integer_part(R(1, 2) + sp.sqrt(2) - sp.sqrt(2), R(1, 2)) == 0
     assert integer_part(1 + sp.sqrt(2) * R(1, 10**30), 0) is None
-
-
-@pytest.mark.parametrize("abc", [(R(1, 3), R(2, 3), R(3, 2)), (R(1, 4), R(3, 4), R(2, 3)), (R(-1, 5), R(1, 7), R(1, 2))])
-def test_indicial_data_of_the_gauss_equation(abc):
-    """z(1 - z) y'' + (c - (a + b + 1) z) y' - a b y = 0 has exponent differences 1 - c (at 0), c - a - b (at 1)
-    and a - b (at oo), textbook values; singular_points must find exactly these (squared)."""
-    a, b, c = abc
-    p = (c - (a + b + 1) * x) / (x * (1 - x))
-    q = -a * b / (x * (1 - x))
-    points = singular_points(p, q, x)
-    assert [pt.where for pt in points] == [0, 1, sp.oo] and all(pt.regular for pt in points)
-    assert [pt.difference_squared for pt in points] == [(1 - c) ** 2, (c - a - b) ** 2, (a - b) ** 2]
 
 
 def test_gauss_equation_on_the_schwarz_list():

@@ -31,7 +31,6 @@ and independent of ``H``.  The chain of theorems is stated in :data:`THEOREMS`.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from dataclasses import dataclass, field
 from functools import cache
 from typing import TYPE_CHECKING, Any
@@ -39,7 +38,8 @@ from typing import TYPE_CHECKING, Any
 import sympy as sp
 
 from kovrod.core.checks import Check, identity_check
-from kovrod.galois.kimura import Verdict, kimura
+from kovrod.galois.fuchsian import SingularPoint, riemann_checks, singular_points, z
+from kovrod.galois.kimura import Verdict, integer_part_ok, kimura
 from kovrod.models.kirchhoff import static_system
 from kovrod.models.static import PLANES, Plane
 from kovrod.core.params import Exact, Param, reads_numbers, stiffness
@@ -49,7 +49,6 @@ from kovrod.core.system import System, _canonical
 if TYPE_CHECKING:
     from kovrod.report.model import Query, Report
 
-z = sp.Symbol("z")
 h = sp.Symbol("h")
 w = sp.Symbol("w", positive=True)
 sigma = sp.Symbol("sigma", positive=True)  # sqrt of the in-plane stiffness, for the time parametrisation
@@ -316,83 +315,6 @@ def _ideal_check(residual: sp.Expr, plane: Plane, ideal: tuple[sp.Expr, sp.Expr]
     return identity_check(kind, [plane.name], claim, [remainder])
 
 
-# ---------------------------------------------------------------- Riemann P at the separatrix level
-
-
-@dataclass(frozen=True)
-class SingularPoint:
-    """A singular point of ``V'' + p V' + q V = 0``: where, its type, exponents and exponent difference squared."""
-
-    where: sp.Expr           # a number, or sp.oo
-    regular: bool
-    exponents: tuple[sp.Expr, sp.Expr]
-    difference_squared: sp.Expr
-
-
-def singular_points(p: sp.Expr, q: sp.Expr, variable: sp.Symbol = z) -> list[SingularPoint]:
-    """Singular points (poles of p, q, and infinity) with their indicial data.
-
-    Finite point c: regular iff (z - c) p and (z - c)^2 q are finite at c; exponents solve
-    rho (rho - 1) + p0 rho + q0 = 0.  Infinity: regular iff z p and z^2 q are finite; the exponents rho
-    (V ~ z^-rho) solve rho (rho + 1) - p_inf rho + q_inf = 0.  Poles must be rational numbers.
-
-    >>> tuple(s.where for s in singular_points(1 / z, -1 / (4 * z**2)))
-    (0, oo)
-    """
-    rho = sp.Symbol("rho")
-    p, q = _canonical(p), _canonical(q)
-    poles: list[sp.Expr] = []
-    for expr in (p, q):
-        denominator = sp.fraction(sp.together(expr))[1]
-        for factor, _ in sp.factor_list(denominator, variable)[1]:
-            poly = sp.Poly(factor, variable)
-            if poly.degree() == 0:
-                continue
-            if poly.degree() != 1:
-                raise ValueError(f"singular points must be rational: {factor} = 0")
-            root = _canonical(-poly.nth(0) / poly.nth(1))
-            if root not in poles:
-                poles.append(root)
-    out = []
-    for c in sorted(poles, key=sp.default_sort_key):
-        p0 = _canonical((variable - c) * p)
-        q0 = _canonical((variable - c) ** 2 * q)
-        regular = not sp.fraction(p0)[1].subs(variable, c) == 0 and not sp.fraction(q0)[1].subs(variable, c) == 0
-        if regular:
-            p0, q0 = _canonical(p0.subs(variable, c)), _canonical(q0.subs(variable, c))
-            roots = tuple(sp.roots(sp.Poly(rho * (rho - 1) + p0 * rho + q0, rho), multiple=True))
-            out.append(SingularPoint(c, True, roots, _canonical((1 - p0) ** 2 - 4 * q0)))
-        else:
-            out.append(SingularPoint(c, False, (), sp.nan))
-    t = sp.Dummy("t")
-    pinf = _canonical((variable * p).xreplace({variable: 1 / t}))
-    qinf = _canonical((variable**2 * q).xreplace({variable: 1 / t}))
-    regular = sp.fraction(pinf)[1].subs(t, 0) != 0 and sp.fraction(qinf)[1].subs(t, 0) != 0
-    if regular:
-        pinf, qinf = _canonical(pinf.subs(t, 0)), _canonical(qinf.subs(t, 0))
-        roots = tuple(sp.roots(sp.Poly(rho * (rho + 1) - pinf * rho + qinf, rho), multiple=True))
-        out.append(SingularPoint(sp.oo, True, roots, _canonical((pinf - 1) ** 2 - 4 * qinf)))
-    else:
-        out.append(SingularPoint(sp.oo, False, (), sp.nan))
-    return out
-
-
-def riemann_checks(points: Sequence[SingularPoint], where: str) -> list[Check]:
-    """The z-equation is a Riemann P equation: three singular points, all regular, Fuchs' relation."""
-    regular = all(pt.regular for pt in points)
-    three = len(points) == 3
-    claim = "the z-equation is Fuchsian with exactly three singular points (a Riemann P equation)"
-    detail = "singular points " + ", ".join(f"{pt.where} ({'regular' if pt.regular else 'irregular'})" for pt in points)
-    status = "proved" if regular and three else "refuted"
-    out = [Check("riemann", [where], claim, status, "symbolic", detail,
-                 witness=None if status == "proved" else {"singular points": str(len(points))})]
-    if regular:
-        total = sp.Add(*(e for pt in points for e in pt.exponents))
-        out.append(identity_check("fuchs", [where], "Fuchs' relation: the exponents add up to (number of singular "
-                                  "points) - 2", [total - (len(points) - 2)]))
-    return out
-
-
 # ---------------------------------------------------------------- verdicts
 
 
@@ -506,9 +428,9 @@ def obstruction(a: Exact | sp.Expr, b: Exact | sp.Expr) -> Check:
                  "no obstruction along this solution" + why + ": " + "; ".join(lines), extra=extra)
 
 
-__all__ = ["Exceptional", "Family", "NVE", "PLANES", "SYMMETRIC_LINES", "FALLBACK_LEVEL", "catalogue_check", "exceptional_set", "kovacic_check", "level_verdict", "families", "integrable_places", "line_points", "report", "Plane", "PendulumVerdict", "SCOPE", "THEOREMS", "SingularPoint", "homoclinic",
+__all__ = ["Exceptional", "Family", "NVE", "PLANES", "SYMMETRIC_LINES", "FALLBACK_LEVEL", "catalogue_check", "exceptional_set", "kovacic_check", "level_verdict", "families", "integrable_places", "line_points", "report", "Plane", "PendulumVerdict", "SCOPE", "THEOREMS", "homoclinic",
            "homoclinic_check", "invariance_check", "level_ideal", "nve", "obstruction", "pendulum",
-           "pendulum_verdict", "poisson_block_check", "riemann_checks", "singular_points"]
+           "pendulum_verdict", "poisson_block_check"]
 
 
 def kovacic_check(plane: Plane, a_value: sp.Rational, b_value: sp.Rational) -> Check:
@@ -622,13 +544,6 @@ def families(plane: Plane) -> tuple[Family, ...]:
                               (_numerator(X - (first + n) ** 2), _numerator(Y - (second + m) ** 2)),
                               "n, m integers", f"X = ({first} + n)^2, Y = ({second} + m)^2"))
     return tuple(out)
-
-
-def integer_part_ok(value: sp.Expr, slot: sp.Rational) -> bool:
-    """Whether ``+-value`` lies in ``slot + Z``."""
-    from kovrod.galois.kimura import integer_part
-
-    return integer_part(value, slot) is not None or integer_part(-value, slot) is not None
 
 
 @dataclass(frozen=True)

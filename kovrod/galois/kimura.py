@@ -96,6 +96,15 @@ def integer_part(x: sp.Expr, offset: sp.Rational) -> int | None:
     return int(value)
 
 
+def integer_part_ok(value: sp.Expr, slot: sp.Rational) -> bool:
+    """Whether ``+-value`` lies in ``slot + Z``.
+
+    >>> integer_part_ok(sp.Rational(-5, 3), sp.Rational(2, 3)), integer_part_ok(sp.Rational(1, 2), sp.Rational(1, 3))
+    (True, False)
+    """
+    return integer_part(value, slot) is not None or integer_part(-value, slot) is not None
+
+
 @dataclass(frozen=True)
 class Verdict:
     """Kimura's verdict on exponent differences: solvable or not, and which condition says so."""
