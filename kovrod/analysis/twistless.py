@@ -30,18 +30,19 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
-from collections.abc import Callable, Iterable, Sequence
-from functools import cache, cached_property
+from collections.abc import Callable
+from functools import cache
 
 from typing import TYPE_CHECKING
 
 import sympy as sp
 
+from kovrod.algebra.jacobi import CN, DN, SN, JacobiRing, chain_rate, fraction_variables, m, omega, replace_squares
 from kovrod.core.adopt import expression
 from kovrod.core.checks import Check, Numeric, _evaluator, identity_check
 from kovrod.models.kirchhoff import static_system
 from kovrod.core.params import Exact, InputError, Param, exact, stiffness
-from kovrod.core.poly import (Fraction, NotRational, Poly, affine_solution, context, factor, fraction, fraction_in,
+from kovrod.core.poly import (Fraction, NotRational, Poly, affine_solution, factor, fraction,
                          from_fraction, generator_order, substitute)
 from kovrod.rod import exact_parameters
 from kovrod.core.symbols import G, K, a, b, g1, g2, g3, k3
@@ -81,13 +82,13 @@ _UNTRIG = {_SINE: sp.sin(phi), _COSINE: sp.cos(phi)}
 
 def _reduce_trig(expr: sp.Expr) -> sp.Expr:
     """Canonical form of a polynomial in sin(phi), cos(phi) modulo sin^2 + cos^2 = 1: on flint, sin^2
-    replaced by 1 - cos^2 (:func:`_replace_squares`), expanded."""
+    replaced by 1 - cos^2 (:func:`replace_squares`), expanded."""
     poly = expr.xreplace(_TRIG)
     symbols = generator_order(poly.free_symbols | {_SINE, _COSINE})
-    variables = _variables(symbols)
+    variables = fraction_variables(symbols)
     one = variables[_SINE].den
     square = Fraction(one - variables[_COSINE].num**2, one)
-    remainder = _replace_squares(substitute(poly, variables, one), {symbols.index(_SINE): square})
+    remainder = replace_squares(substitute(poly, variables, one), {symbols.index(_SINE): square})
     return remainder.expr(symbols).xreplace(_UNTRIG)
 
 
@@ -153,31 +154,6 @@ class Reduction:
         return self.j * sp.pi / 2
 
 
-def _variables(symbols: Sequence[sp.Symbol]) -> dict[sp.Basic, Fraction]:
-    """Each of ``symbols`` as a variable of the flint context named as :func:`kovrod.core.poly.fraction_in` names it."""
-    one = context(tuple(f"x{i}" for i in range(len(symbols)))).constant(1)
-    return {x: Fraction(g, one) for x, g in zip(symbols, one.context().gens())}
-
-
-def _rate(f: Fraction, chain: dict[int, Fraction]) -> Fraction:
-    """d/ds of a rational function on flint when the context variable numbered ``i`` has the rate ``chain[i]``
-    (the others are constant): the chain rule on numerator and denominator, then the quotient rule."""
-    one = f.den.context().constant(1)
-
-    def derivative(p: Poly) -> Fraction:
-        total = Fraction(p * 0, one)
-        for i, rate in chain.items():
-            slope = p.derivative(i)
-            if slope:
-                total = total + Fraction(slope, one) * rate
-        return total
-
-    top, bottom = derivative(f.num), derivative(f.den)
-    if not bottom.num:
-        return top / Fraction(f.den, one)
-    return (top * Fraction(f.den, one) - Fraction(f.num, one) * bottom) / Fraction(f.den**2, one)
-
-
 @cache
 def reduction(j: int) -> Reduction:
     """Derive the twistless reduction for ``phi = j pi/2`` from the symbolic System.
@@ -197,7 +173,7 @@ def reduction(j: int) -> Reduction:
     rates = (shape[0] * dk, shape[1] * dk, sp.Integer(0))
     # On flint, in sympy's generator order (the canonical forms are those of kovrod.core.system.canonical).
     symbols = generator_order(set().union(*(f.free_symbols for f in field.values())) - set(K) | {k, dk, ddk, tau, T})
-    variables = _variables(symbols)
+    variables = fraction_variables(symbols)
     one, index = variables[k].den, {x: symbols.index(x) for x in (k, dk, ddk, g1, g2, g3)}
     on = {x: substitute(v, variables, one) for x, v in zip(K, ansatz)}
     known = {**variables, **on}
@@ -222,7 +198,7 @@ def reduction(j: int) -> Reduction:
 
     def residual(x: sp.Symbol, curvature: Fraction) -> Fraction:
         """d/ds of the force minus its field, with k' = dk and dk' = ``curvature``."""
-        return _rate(state[x], {index[k]: variables[dk], index[dk]: curvature}) - substitute(field[x], on_state, one)
+        return chain_rate(state[x], {index[k]: variables[dk], index[dk]: curvature}) - substitute(field[x], on_state, one)
 
     residuals = {x: residual(x, variables[ddk]) for x in (g1, g2)}
     with_ddk = [x for x, r in residuals.items() if r.num.degrees()[index[ddk]]]
@@ -275,7 +251,6 @@ def branch_conditions(a_value: Exact | sp.Expr | None = None, b_value: Exact | s
 #: The arc length and the exponential variable z = exp(mu s) of the closed forms.
 s = sp.Symbol("s", real=True)
 mu = sp.Symbol("mu", positive=True)
-omega, m = sp.symbols("omega m", positive=True)
 _z = sp.Symbol("z", positive=True)
 
 
@@ -396,8 +371,6 @@ def lift_check(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exa
 
 # ---------------------------------------------------------------- closed forms
 
-#: Jacobi elliptic functions sn, cn, dn of u = omega s with parameter m, as ring variables.
-SN, CN, DN = sp.symbols("SN CN DN", real=True)
 FAMILIES = {"cn": CN, "dn": DN}
 _LAM = sp.Symbol("lam", real=True)
 
@@ -445,116 +418,6 @@ def eigenvalue(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exa
     return duffing_coefficients(branch, a_value, b_value)[0]
 
 
-def _replace_squares(f: Fraction, squares: dict[int, Fraction]) -> Fraction:
-    """``f`` with the square of each context variable numbered in ``squares`` replaced by its image (free of
-    those variables), so that they are left of degree <= 1: the numerator's terms are grouped by the halves
-    of their exponents.  The denominator must be free of them (else ArithmeticError).
-    """
-    where = list(squares)
-    if any(f.den.degrees()[i] for i in where):
-        raise ArithmeticError("a denominator involves a variable whose square is replaced")
-    groups: dict[tuple[int, ...], dict[tuple[int, ...], object]] = {}
-    for exps, coeff in f.num.terms():
-        kept = [int(e) for e in exps]
-        key = tuple(kept[i] // 2 for i in where)
-        for i in where:
-            kept[i] %= 2
-        groups.setdefault(key, {})[tuple(kept)] = coeff
-    images = [squares[i] for i in where]
-    tops = [max((key[n] for key in groups), default=0) for n in range(len(where))]
-    ctx = f.num.context()
-    total, den = ctx.constant(0), f.den
-    for key, terms in groups.items():
-        term = ctx.from_dict(terms)
-        for image, u, top in zip(images, key, tops):
-            term *= image.num**u * image.den**(top - u)
-        total += term
-    for image, top in zip(images, tops):
-        den *= image.den**top
-    return Fraction(total, den)
-
-
-@cache
-def _squares(last: sp.Symbol, modulus: sp.Expr) -> tuple[tuple[sp.Symbol, sp.Expr], ...]:
-    """The squares of the two Jacobi functions other than ``last``, in ``last**2``: solved (on flint) from the
-    relations sn^2 + cn^2 = 1, dn^2 + m sn^2 = 1 (``m`` = ``modulus``), which are linear in the squares.
-
-    >>> _squares(CN, m)
-    ((SN, 1 - CN**2), (DN, CN**2*m - m + 1))
-    """
-    functions = (SN, CN, DN)
-    squares = sp.symbols("sn2 cn2 dn2")
-    named = dict(zip((x**2 for x in functions), squares))
-    relations = [r.xreplace(named) for r in (SN**2 + CN**2 - 1, DN**2 + modulus * SN**2 - 1)]
-    symbols = (*squares, *sorted(modulus.free_symbols, key=str))
-    unknowns = [i for i, x in enumerate(functions) if x != last]
-    solution = affine_solution([fraction_in(r, symbols)[0] for r in relations], unknowns)
-    if solution is None:
-        raise ArithmeticError(f"the Jacobi relations do not fix the other squares in terms of {last}**2")
-    back = {squares[functions.index(last)]: last**2}
-    return tuple((functions[i], f.expr(symbols).xreplace(back)) for i, f in zip(unknowns, solution))
-
-
-@dataclass(frozen=True)
-class _JacobiRing:
-    """Rational functions of sn, cn, dn of ``u = omega s`` and parameters, on flint (:class:`kovrod.core.poly.Fraction`).
-
-    ``symbols`` are the context's variables, ``sn, cn, dn, omega`` first; ``modulus`` is the parameter ``m``
-    of the functions, an expression in the other variables.
-    """
-
-    symbols: tuple[sp.Symbol, ...]
-    modulus: sp.Expr
-
-    @classmethod
-    def over(cls, exprs: Sequence[sp.Expr], modulus: sp.Expr, substituted: Iterable[sp.Symbol] = ()) -> _JacobiRing:
-        """The ring of the free symbols of ``exprs`` and ``modulus``, but those ``substituted`` away."""
-        free = set().union(modulus.free_symbols, *(e.free_symbols for e in exprs)) - set(substituted)
-        return cls((SN, CN, DN, omega, *sorted(free - {SN, CN, DN, omega}, key=str)), modulus)
-
-    @cached_property
-    def variables(self) -> dict[sp.Basic, Fraction]:
-        """Each of ``symbols`` as its own variable."""
-        return _variables(self.symbols)
-
-    @property
-    def one(self) -> Poly:
-        """The unit of the context."""
-        return self.variables[SN].den
-
-    def of(self, expr: sp.Expr, images: dict[sp.Basic, Fraction] | None = None) -> Fraction:
-        """``expr`` with the symbols ``images`` maps replaced (the ring's own variables stand for themselves)."""
-        return substitute(expr, {**self.variables, **(images or {})}, self.one)
-
-    @cached_property
-    def modulus_value(self) -> Fraction:
-        """``modulus`` in the ring."""
-        return self.of(self.modulus)
-
-    @cached_property
-    def chain(self) -> dict[int, Fraction]:
-        """The rates of sn, cn, dn (variables 0, 1, 2): cn dn, -sn dn, -m sn cn, times omega."""
-        sn, cn, dn, w = (self.variables[x] for x in (SN, CN, DN, omega))
-        return {0: w * cn * dn, 1: -(w * sn * dn), 2: -(w * self.modulus_value * sn * cn)}
-
-    def rate(self, f: Fraction) -> Fraction:
-        """d/ds: sn' = cn dn, cn' = -sn dn, dn' = -m sn cn (times omega), by :func:`_rate`."""
-        return _rate(f, self.chain)
-
-    def normal_form(self, f: Fraction, last: sp.Symbol) -> Fraction:
-        """``f`` modulo sn^2 + cn^2 = 1, dn^2 + m sn^2 = 1, the two functions other than ``last`` of degree <= 1.
-
-        The squares of those two are replaced by their values in ``last`` (:func:`_squares`): the relations,
-        solved so, are a lex Groebner basis over the parameters' fraction field (leading monomials the two
-        coprime squares), so the normal form is zero exactly on the ideal (:func:`_replace_squares`).
-        """
-        return _replace_squares(f, {self.symbols.index(x): self.of(v) for x, v in _squares(last, self.modulus)})
-
-    def expr(self, f: Fraction) -> sp.Expr:
-        """The canonical sympy form of ``f``."""
-        return f.expr(self.symbols)
-
-
 def periodic_family(kind: str, beta: sp.Expr) -> dict[str, sp.Expr]:
     """The elliptic solutions ``k = A X(omega s | m)`` (``X`` = cn or dn) of ``k'' = lam k + beta k^3``.
 
@@ -577,7 +440,7 @@ def _periodic_family(kind: str, beta: sp.Expr) -> tuple[tuple[str, sp.Expr], ...
     amplitude = sp.Symbol("A", positive=True)
     function = FAMILIES[kind]
     curve = amplitude * function
-    ring = _JacobiRing.over([curve, _LAM, beta], m)
+    ring = JacobiRing.over([curve, _LAM, beta], m)
     residual = ring.rate(ring.rate(ring.of(curve))) - ring.of(_LAM * curve + beta * curve**3)
     form = ring.normal_form(residual, function)
     # The residual is A X (c1 + c3 X^2): group its terms by the degrees of X, A and lam.
@@ -671,7 +534,7 @@ def _difference(left: sp.Expr, right: sp.Expr) -> sp.Expr:
 
 def _exponential_rates(curve: sp.Expr, rate: sp.Expr) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     """``k, k', k''`` of ``k = curve(s)`` through ``z = exp(rate s)`` (:func:`_exponential_form`), where
-    ``d/ds = rate z d/dz``: on flint (:func:`_rate`) for a rational function of z, else by sympy's diff."""
+    ``d/ds = rate z d/dz``: on flint (:func:`chain_rate`) for a rational function of z, else by sympy's diff."""
     value = _exponential_form(curve, rate)
     symbols = generator_order(value.free_symbols | rate.free_symbols | {_z})
     try:
@@ -679,9 +542,9 @@ def _exponential_rates(curve: sp.Expr, rate: sp.Expr) -> tuple[sp.Expr, sp.Expr,
     except NotRational:
         first = rate * _z * sp.diff(value, _z)
         return value, first, rate * _z * sp.diff(first, _z)
-    chain = {symbols.index(_z): substitute(rate * _z, _variables(symbols), f.den.context().constant(1))}
-    first = _rate(f, chain)
-    return value, first.expr(symbols), _rate(first, chain).expr(symbols)
+    chain = {symbols.index(_z): substitute(rate * _z, fraction_variables(symbols), f.den.context().constant(1))}
+    first = chain_rate(f, chain)
+    return value, first.expr(symbols), chain_rate(first, chain).expr(symbols)
 
 
 def _homoclinic_in_mu(branch: str, a_: Param, b_: Param) -> tuple[sp.Expr, dict[sp.Symbol, sp.Expr]]:
@@ -754,7 +617,7 @@ def integral_values(branch: str, a_value: Exact | sp.Expr | None = None,
     square = 2 * (dk**2 / 2 - energy(branch, a_, b_) + E)
     free = set().union(square.free_symbols, *(v.free_symbols for v in [*state.values(), *functions.values()]))
     symbols = generator_order((free | {dk}) - set(K + G))
-    variables = _variables(symbols)
+    variables = fraction_variables(symbols)
     one, slope = variables[dk].den, symbols.index(dk)
     lifted = {x: substitute(v, variables, one) for x, v in state.items()}
     image = substitute(square, variables, one)
@@ -762,7 +625,7 @@ def integral_values(branch: str, a_value: Exact | sp.Expr | None = None,
         raise ArithmeticError(f"2 (V + E) = {square} involves k' on the {branch} branch")
     out = {}
     for name, function in functions.items():
-        value = _replace_squares(substitute(function, {**variables, **lifted}, one), {slope: image}).expr(symbols)
+        value = replace_squares(substitute(function, {**variables, **lifted}, one), {slope: image}).expr(symbols)
         if value.has(k, dk):
             raise ArithmeticError(f"{name} is not a function of the constants on the {branch} branch: {value}")
         out[name] = factor(value) if value.free_symbols else value
@@ -816,7 +679,7 @@ def periodic_check(branch: str, kind: str, a_value: Exact | sp.Expr | None = Non
     field = static_system(a_, b_).field
     functions = {"H": hamiltonian(a_, b_), **casimirs(a_, b_)}
     inputs = [curve, *constants.values(), *state.values(), *values.values(), *field.values(), *functions.values()]
-    ring = _JacobiRing.over(inputs, n**2, {k, dk, T, E, m, *K, *G})
+    ring = JacobiRing.over(inputs, n**2, {k, dk, T, E, m, *K, *G})
     known = {x: ring.of(v) for x, v in constants.items()}
     k_value = ring.of(curve)
     lifted = {x: ring.of(v, {**known, k: k_value, dk: ring.rate(k_value)}) for x, v in state.items()}
