@@ -1,4 +1,4 @@
-"""Lambdified right-hand sides (cse first): each backend on its own, against hand-evaluated values."""
+"""Lambdified right-hand sides (cse first): each arithmetic on its own, against hand-evaluated values."""
 
 from __future__ import annotations
 
@@ -21,7 +21,7 @@ STATE = (1, 2, 3, sp.Rational(1, 2), sp.Rational(1, 3), 2)
 EXPECTED = (sp.Rational(-11, 3), sp.Rational(-3, 2), sp.Rational(4, 3), -3, sp.Rational(1, 2), sp.Rational(2, 3))
 
 
-def test_math_backend():
+def test_math_arithmetic():
     """Python floats in, Python floats out, within rounding of the hand values."""
     f = rhs_function(static_system("1/3", 1), "math")
     values = f([float(v) for v in STATE])
@@ -29,7 +29,7 @@ def test_math_backend():
     assert all(math.isclose(v, float(e), rel_tol=1e-14) for v, e in zip(values, EXPECTED))
 
 
-def test_numpy_backend_is_vectorised_with_parameters():
+def test_numpy_arithmetic_is_vectorised_with_parameters():
     """With the symbolic system and per-trajectory (a, b), one call evaluates a batch; at (1/3, 1) it gives
     the hand values, and at (1/2, 1) k1' = -(1/2)(6) + 1/3 = -8/3 (the other entries by the same rule)."""
     f = rhs_function(static_system(), "numpy")
@@ -40,7 +40,7 @@ def test_numpy_backend_is_vectorised_with_parameters():
     assert math.isclose(values[0][1], -8 / 3, rel_tol=1e-14)
 
 
-def test_mpmath_backend_keeps_rationals_exact_at_the_working_precision():
+def test_mpmath_arithmetic_keeps_rationals_exact_at_the_working_precision():
     """At 50 digits k1' = -11/3 to 50 digits: the coefficient 1/3 is not rounded to a double."""
     f = rhs_function(static_system("1/3", 1), "mpmath")
     with mpmath.workdps(50):
@@ -53,16 +53,16 @@ def test_constants_broadcast_and_integrals():
     """A constant entry is broadcast to the batch; H = (k1^2 + a k2^2 + b k3^2)/2 + g3 at the state above
     with (a, b) = (1/3, 1) is (1 + 4/3 + 9)/2 + 2 = 23/3."""
     x = sp.Symbol("x")
-    f = function_of([x, sp.Integer(2)], [x], backend="numpy")
+    f = function_of([x, sp.Integer(2)], [x], arithmetic="numpy")
     assert f([np.zeros(3)])[1].tolist() == [2.0, 2.0, 2.0]
     h = integral_functions({"H": hamiltonian("1/3", 1)}, static_system("1/3", 1), "math")
     assert math.isclose(h([float(v) for v in STATE])[0], 23 / 3, rel_tol=1e-14)
 
 
 def test_refusals():
-    """An unknown backend and stray symbols are refused with a sentence."""
+    """An unknown arithmetic and stray symbols are refused with a sentence."""
     x, y = sp.symbols("x y")
-    with pytest.raises(ValueError, match="backend must be one of"):
-        function_of([x], [x], backend="fortran")
+    with pytest.raises(ValueError, match="arithmetic must be one of"):
+        function_of([x], [x], arithmetic="fortran")
     with pytest.raises(ValueError, match="neither variables nor parameters: \\['y'\\]"):
         function_of([x * y], [x])

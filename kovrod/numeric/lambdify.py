@@ -1,6 +1,7 @@
 """Numerical functions from sympy expressions: common subexpressions first, then lambdify.
 
-Three backends: ``math`` (fastest for one state of Python floats), ``numpy``
+Three arithmetics (sympy's lambdify ``modules``; not integrators, those are the engines of
+:data:`kovrod.numeric.ENGINES`): ``math`` (fastest for one state of Python floats), ``numpy``
 (arrays: one value per trajectory) and ``mpmath`` (the current working
 precision; rationals become ``mpf(p)/mpf(q)``, exact at that precision).
 
@@ -25,27 +26,27 @@ from kovrod.core.adopt import expression
 from kovrod.core.params import InputError
 from kovrod.core.system import System
 
-Backend = Literal["math", "numpy", "mpmath"]
-BACKENDS: tuple[str, ...] = ("math", "numpy", "mpmath")
+Arithmetic = Literal["math", "numpy", "mpmath"]
+ARITHMETICS: tuple[str, ...] = ("math", "numpy", "mpmath")
 
 
 @cache
-def _compiled(expressions: tuple[sp.Expr, ...], arguments: tuple[sp.Symbol, ...], backend: str) -> Callable[..., Any]:
-    if backend not in BACKENDS:
-        raise ValueError(f"backend must be one of {BACKENDS}, got {backend!r}")
-    return sp.lambdify(arguments, list(expressions), modules=backend, cse=True)
+def _compiled(expressions: tuple[sp.Expr, ...], arguments: tuple[sp.Symbol, ...], arithmetic: str) -> Callable[..., Any]:
+    if arithmetic not in ARITHMETICS:
+        raise ValueError(f"arithmetic must be one of {ARITHMETICS}, got {arithmetic!r}")
+    return sp.lambdify(arguments, list(expressions), modules=arithmetic, cse=True)
 
 
 def function_of(expressions: Sequence[sp.Expr], variables: Sequence[sp.Symbol],
-                parameters: Sequence[sp.Symbol] = (), backend: Backend = "math") -> Callable[..., list[Any]]:
+                parameters: Sequence[sp.Symbol] = (), arithmetic: Arithmetic = "math") -> Callable[..., list[Any]]:
     """``f(x, p=()) -> [e(x, p) for e in expressions]``, compiled once (cached) after ``cse``.
 
-    With the ``numpy`` backend ``x[i]`` may be an array (one value per trajectory);
+    With the ``numpy`` arithmetic ``x[i]`` may be an array (one value per trajectory);
     constant expressions are broadcast to the common shape.
 
     >>> import sympy as sp
     >>> x = sp.Symbol("x")
-    >>> function_of([x**2, sp.Integer(1)], [x], backend="numpy")([np.array([1.0, 2.0])])
+    >>> function_of([x**2, sp.Integer(1)], [x], arithmetic="numpy")([np.array([1.0, 2.0])])
     [array([1., 4.]), array([1., 1.])]
     """
     expressions = tuple(expression(e) for e in expressions)
@@ -53,13 +54,13 @@ def function_of(expressions: Sequence[sp.Expr], variables: Sequence[sp.Symbol],
     if not all(isinstance(x, sp.Symbol) for x in arguments):  # lambdify writes text arguments into its source
         raise InputError("variables and parameters are sympy symbols (e.g. sympy.symbols('x y')), got "
                          + ", ".join(sorted({type(x).__name__ for x in arguments if not isinstance(x, sp.Symbol)})))
-    compiled = _compiled(expressions, arguments, backend)
+    compiled = _compiled(expressions, arguments, arithmetic)
     free = set().union(*(e.free_symbols for e in expressions)) - set(arguments)
     if free:
         raise ValueError(f"the expressions contain symbols that are neither variables nor parameters: "
                          f"{sorted(map(str, free))}")
 
-    if backend != "numpy":
+    if arithmetic != "numpy":
         return lambda x, p=(): list(compiled(*x, *p))
 
     def vectorised(x: Sequence[Any], p: Sequence[Any] = ()) -> list[np.ndarray]:
@@ -70,7 +71,7 @@ def function_of(expressions: Sequence[sp.Expr], variables: Sequence[sp.Symbol],
     return vectorised
 
 
-def rhs_function(system: System, backend: Backend = "math") -> Callable[..., list[Any]]:
+def rhs_function(system: System, arithmetic: Arithmetic = "math") -> Callable[..., list[Any]]:
     """The right-hand sides of ``system`` as ``f(x, p=())``, with ``p`` in the order of ``system.parameters``.
 
     >>> from kovrod.models.kirchhoff import static_system
@@ -80,13 +81,13 @@ def rhs_function(system: System, backend: Backend = "math") -> Callable[..., lis
     ...     f([1, 1, 1, 0, 0, 0])[2]
     mpf('0.5')
     """
-    return function_of(system.rhs, system.variables, system.parameters, backend)
+    return function_of(system.rhs, system.variables, system.parameters, arithmetic)
 
 
 def integral_functions(integrals: Mapping[str, sp.Expr], system: System,
-                       backend: Backend = "math") -> Callable[..., list[Any]]:
+                       arithmetic: Arithmetic = "math") -> Callable[..., list[Any]]:
     """The functions ``integrals`` of the state (and of ``system.parameters``) as one ``f(x, p=())``."""
-    return function_of(list(integrals.values()), system.variables, system.parameters, backend)
+    return function_of(list(integrals.values()), system.variables, system.parameters, arithmetic)
 
 
-__all__ = ["BACKENDS", "Backend", "function_of", "integral_functions", "rhs_function"]
+__all__ = ["ARITHMETICS", "Arithmetic", "function_of", "integral_functions", "rhs_function"]
