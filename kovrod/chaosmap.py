@@ -92,7 +92,7 @@ import sympy as sp
 
 from kovrod.analysis.chaos import REGULAR_BELOW, TANGENT0, Levels, chaos_indicators, level_states, spread_angles
 from kovrod.numeric import IntegrationError
-from kovrod.numeric.backends import ENGINES
+from kovrod.numeric.backends import BATCH_CHOICES
 from kovrod.cli import (BAD_INPUT, DONE, NUMERICAL_FAILURE, UNDECIDED, Parser, number, numerical_failure, one_line,
                         shadowed_package, write_atomic)
 from kovrod.core.params import Exact, InputError, count, exact
@@ -602,7 +602,7 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument("--chunk-size", default="32", help="grid points per chunk (default 32)")
     parser.add_argument("--workers", help=f"worker processes, at most os.cpu_count() = {os.cpu_count() or 1} "
                                            "(default: all cores)")
-    parser.add_argument("--integrator", choices=ENGINES, default="auto",
+    parser.add_argument("--integrator", choices=BATCH_CHOICES, default="auto",
                         help="heyoka's batch integrator, the built-in Taylor method, or auto: heyoka when installed")
     parser.add_argument("--backend", choices=BACKENDS, default="local")
     parser.add_argument("--scheduler", metavar="ADDRESS", help="a dask scheduler address (implies --backend dask)")

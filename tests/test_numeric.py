@@ -332,7 +332,7 @@ def test_public_surface():
 
     assert len(set(numeric.__all__)) == len(numeric.__all__)
     assert all(hasattr(numeric, name) for name in numeric.__all__)
-    assert set(numeric.METHODS) == {"taylor", "dop853", "heyoka", "odefun"}
+    assert set(numeric.ENGINES) == {"taylor", "dop853", "heyoka", "odefun"}
     with mpmath.workdps(30):
         assert numeric.exact_mpf(Fraction(1, 3), "x") * 3 == 1
         assert numeric.exact_mpf(sp.sqrt(2), "x") ** 2 - 2 < mpmath.mpf(10) ** -29
@@ -345,7 +345,7 @@ def test_verify_flags_a_chaotic_orbit_that_the_local_estimate_calls_accurate():
     the state has left the true orbit; the verifying 32-digit rerun measures a global error of O(1)."""
     system = static_system("3/10", "7/10")
     sol = integrate(system, [1.0, 0.5, 0.2, 0.3, 0.1, 0.9], 200.0, tol=1e-14, verify=True)
-    assert sol.local_error < 1e-10 and sol.error_estimate == sol.local_error
+    assert sol.local_error < 1e-10
     assert sol.global_error > 1e-2
     assert sol.info["verify"]["dps"] == 32 and sol.info["verify"]["s_of_largest_difference"] == 200.0
     # A bound turns the measurement into a refusal (over [0, 50] the orbit has already lost 1e-8).

@@ -44,7 +44,7 @@ def test_double_backends_on_rotation_batch(method):
     assert sol.method == method and sol.x.shape == (2, 6, 2)
     np.testing.assert_allclose(sol.x[0], np.c_[np.cos(grid), np.sin(grid)], atol=1e-9)
     np.testing.assert_allclose(sol.x[1], np.c_[-2 * np.sin(grid), 2 * np.cos(grid)], atol=1e-9)
-    assert np.isnan(sol.error_estimate).all() and (sol.steps > 0).all()
+    assert np.isnan(sol.local_error).all() and (sol.steps > 0).all()
 
 
 @pytest.mark.parametrize("method", ["taylor", "dop853", "heyoka"])
@@ -175,3 +175,26 @@ def test_taylor_overflow_in_a_low_order_is_refused():
         with pytest.raises(IntegrationError, match="trajectory 1 became non-finite near s = 0"), \
                 np.errstate(over="ignore", invalid="ignore"):  # numpy's warnings on the way to the error
             integrate(System((x, y), (y**2, sp.Integer(0))), x0, 1.0)
+
+
+def test_one_engine_registry_with_its_capabilities(monkeypatch):
+    """The registry says what each engine can do (by hand from the implementations: DOP853 is scipy's
+    float64 method, odefun mpmath's arbitrary-precision one, heyoka and the Taylor method do both and
+    integrate a batch at once); every engine returns the one typed result, a Solution named after it;
+    with heyoka and scipy hidden, engines() lists only kovrod's own."""
+    from kovrod.numeric import ENGINES, Solution, engines
+    from kovrod.numeric.backends import BATCH_CHOICES
+
+    assert {name: e.precisions for name, e in ENGINES.items()} == {
+        "taylor": ("double", "arbitrary"), "dop853": ("double",), "heyoka": ("double", "arbitrary"),
+        "odefun": ("arbitrary",)}
+    assert [name for name, e in ENGINES.items() if e.batch] == ["taylor", "heyoka"]
+    assert BATCH_CHOICES == ("auto", "taylor", "heyoka")
+    assert {name: e.requires for name, e in ENGINES.items()} == {"taylor": None, "dop853": "scipy",
+                                                               "heyoka": "heyoka", "odefun": None}
+    for e in engines():
+        sol = integrate(ROTATION, [1, 0], 1, dps=20, method=e.name) if e.double is None else \
+            integrate(ROTATION, [1.0, 0.0], 1.0, method=e.name)
+        assert isinstance(sol, Solution) and sol.method == e.name
+    monkeypatch.setattr("kovrod.numeric.backends.find_spec", lambda name: None)
+    assert [e.name for e in engines()] == ["taylor", "odefun"]

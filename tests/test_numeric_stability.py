@@ -72,7 +72,7 @@ def test_departure_is_invisible_to_the_integrals():
     sol = integrate(system, [float(v) for v in HOMOCLINIC_START], 40.0, s_eval=grid, integrals=integrals)
     assert np.abs(sol.x[:, 1] - 2 / np.cosh(grid)).max() > 0.5
     assert sol.drift["H"] < 1e-10 and sol.drift["C4"] < 1e-9
-    assert sol.error_estimate < 1e-9
+    assert sol.local_error < 1e-9
 
 
 def test_drift_scales_with_tolerance_and_at_most_linearly_with_arc_length():

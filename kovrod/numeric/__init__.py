@@ -1,11 +1,12 @@
 """Numerical integration of the toolkit's polynomial systems, in double and arbitrary precision.
 
-:func:`integrate` is the one call (the numerical-integration contract): the
-built-in Taylor method (Cauchy-product recurrence; float64 batches or mpmath at
-any precision) and the optional backends ``dop853`` (scipy), ``heyoka`` and
-``odefun`` (mpmath) return the same :class:`Solution`, with the accumulated local
-error estimate, the drift of the integrals and (``verify=True``) the measured global
-error, or raise :class:`IntegrationError`.
+:func:`integrate` is the one call (the numerical-integration contract): every
+engine of the one registry :data:`ENGINES` (the built-in Taylor method, a
+Cauchy-product recurrence in float64 batches or mpmath at any precision, and the
+optional ``dop853`` (scipy), ``heyoka`` and ``odefun`` (mpmath)) returns the same
+:class:`Solution`, with the accumulated local error estimate, the drift of the
+integrals and (``verify=True``) the measured global error, or raises
+:class:`IntegrationError`.  :func:`engines` lists those installed here.
 
 >>> from kovrod.models.kirchhoff import static_system
 >>> sol = integrate(static_system("1/2", 1), [0, 0, 0, 0, 0, 1], 1.0)  # a straight rod under tension
@@ -13,17 +14,20 @@ error, or raise :class:`IntegrationError`.
 [0.0, 0.0, 0.0, 0.0, 0.0, 1.0]
 """
 
-from kovrod.numeric.driver import MAX_DPS, METHODS, exact_mpf, integrate
+from kovrod.numeric.backends import ENGINES, Engine, engines
+from kovrod.numeric.driver import MAX_DPS, exact_mpf, integrate
 from kovrod.numeric.lambdify import function_of, integral_functions, rhs_function
 from kovrod.numeric.solution import IntegrationError, Solution
 from kovrod.numeric.taylor import compile_system, taylor_coefficients
 
 __all__ = [
+    "ENGINES",
     "MAX_DPS",
-    "METHODS",
+    "Engine",
     "IntegrationError",
     "Solution",
     "compile_system",
+    "engines",
     "exact_mpf",
     "function_of",
     "integral_functions",

@@ -1,14 +1,20 @@
-"""Optional integrators behind :func:`kovrod.numeric.integrate`: scipy's DOP853, heyoka, mpmath's odefun.
+"""The engine registry behind :func:`kovrod.numeric.integrate`: the built-in Taylor method, scipy's DOP853,
+heyoka and mpmath's odefun, each an :class:`Engine` with its capabilities in :data:`ENGINES`.
 
 heyoka in double precision runs a batch of trajectories in its batch mode (SIMD groups of
 :func:`simd_size`, compiled once per system, tolerance and thread); :func:`engine` resolves the
-engine choice ``auto`` / ``heyoka`` / ``taylor`` of the chaos indicators and maps.
+engine choice of the chaos indicators and maps (:data:`BATCH_CHOICES`: ``auto`` or an engine
+that integrates a batch at once).
 
-Each is imported lazily; a missing one raises ``ImportError`` naming the extra
-to install.  They take the arrays the driver prepared and return the same
-fields as the built-in Taylor method.  None of them exposes its local-error
-estimates, so ``error_estimate`` is NaN for them (the drift of the integrals and
-the comparison with a reference are the evidence).
+Each optional dependency is imported lazily; a missing one raises ``ImportError`` naming the extra
+to install.  The engines take the arrays the driver prepared and return a
+:class:`~kovrod.numeric.solution.Solution` over the whole grid (the driver trims it to the
+outputs and adds the drift).  None of the optional ones exposes its local-error estimates, so
+``local_error`` is NaN for them (the drift of the integrals and the comparison with a reference
+are the evidence).
+
+>>> [e.name for e in engines()][:2], ENGINES["heyoka"].precisions
+(['taylor', 'dop853'], ('double', 'arbitrary'))
 
 >>> from kovrod.models.kirchhoff import static_system
 >>> from kovrod.numeric import integrate
@@ -22,8 +28,10 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable
+from dataclasses import dataclass
 from functools import cache
 from importlib import import_module
+from importlib.util import find_spec
 from operator import itemgetter
 from typing import Any
 
@@ -31,10 +39,11 @@ import mpmath
 import numpy as np
 import sympy as sp
 
-from kovrod.numeric.lambdify import rhs_function
-from kovrod.numeric.solution import IntegrationError
-from kovrod.numeric.taylor import Budget
+from kovrod.core.params import InputError
 from kovrod.core.system import System
+from kovrod.numeric.lambdify import rhs_function
+from kovrod.numeric.solution import IntegrationError, Solution
+from kovrod.numeric.taylor import Budget, compile_system, integrate_float, integrate_mp
 
 _EXTRAS = {"heyoka": "fast"}
 
@@ -64,7 +73,7 @@ def _timer(budget: Budget, s_end: Any) -> Callable[[Any], None]:
 # -- scipy DOP853 ------------------------------------------------------------------------------
 
 def dop853(system: System, start: np.ndarray, grid: np.ndarray, tol: float, params: np.ndarray | None,
-           budget: Budget) -> dict[str, Any]:
+           budget: Budget) -> Solution:
     """scipy's ``solve_ivp(method="DOP853")`` with ``rtol = atol = tol``, one trajectory at a time.
 
     scipy reports evaluations, not steps: ``steps`` is estimated as ``(evaluations - 1) // 12``
@@ -96,8 +105,7 @@ def dop853(system: System, start: np.ndarray, grid: np.ndarray, tol: float, para
         out[row] = sol.y.T
         evaluations[row] = sol.nfev
         steps[row] = max(1, (sol.nfev - 1) // 12)
-    return {"x": out, "error_estimate": np.full(batch, np.nan), "steps": steps, "evaluations": evaluations,
-            "info": {"rtol": tol, "atol": tol}}
+    return Solution(grid, out, np.full(batch, np.nan), {}, steps, evaluations, "dop853", {"rtol": tol, "atol": tol})
 
 
 # -- heyoka -------------------------------------------------------------------------------------
@@ -183,7 +191,7 @@ def heyoka_batch_integrator(system: System, tol: float, size: int) -> Any:
 
 
 def heyoka_batch(system: System, start: np.ndarray, grid: np.ndarray, tol: float, params: np.ndarray | None,
-                 budget: Budget) -> dict[str, Any]:
+                 budget: Budget) -> Solution:
     """heyoka's batch mode: the trajectories in groups of :func:`simd_size` (the last group padded).
 
     One ``propagate_grid`` per group (dense output at the grid), or ``propagate_until`` when the
@@ -257,8 +265,8 @@ def heyoka_batch(system: System, start: np.ndarray, grid: np.ndarray, tol: float
         _batch_failure(hy, ta.propagate_res, rows[group], ta.time, budget)
     x = out.reshape(groups * size, len(grid), n)[:batch]
     steps = steps.reshape(-1)[:batch]
-    return {"x": x, "error_estimate": np.full(batch, np.nan), "steps": steps, "evaluations": steps * ta.order,
-            "info": {"order": ta.order, "batch_size": size}}
+    return Solution(grid, x, np.full(batch, np.nan), {}, steps, steps * ta.order, "heyoka",
+                    {"order": ta.order, "batch_size": size})
 
 
 def _batch_failure(hy: Any, report: list[Any], rows: np.ndarray, times: np.ndarray, budget: Budget) -> None:
@@ -276,7 +284,7 @@ def _batch_failure(hy: Any, report: list[Any], rows: np.ndarray, times: np.ndarr
 
 
 def heyoka_double(system: System, start: np.ndarray, grid: np.ndarray, tol: float, params: np.ndarray | None,
-                  budget: Budget) -> dict[str, Any]:
+                  budget: Budget) -> Solution:
     """heyoka in double precision: one trajectory in scalar mode, a batch in batch mode (:func:`heyoka_batch`).
 
     Both integrators are compiled once per system and tolerance.
@@ -287,7 +295,7 @@ def heyoka_double(system: System, start: np.ndarray, grid: np.ndarray, tol: floa
 
 
 def heyoka_scalar(system: System, start: np.ndarray, grid: np.ndarray, tol: float, params: np.ndarray | None,
-                  budget: Budget) -> dict[str, Any]:
+                  budget: Budget) -> Solution:
     """heyoka's scalar integrator, looped over the trajectories (compiled once per system and tolerance)."""
     ta = _heyoka_integrator(system, repr(tol), None)
     _, rationals = _heyoka_system(system)
@@ -299,11 +307,10 @@ def heyoka_scalar(system: System, start: np.ndarray, grid: np.ndarray, tol: floa
         ta.state[:] = start[row]
         ta.pars[:] = [*(() if params is None else params[row]), *map(float, rationals)]
         out[row], steps[row] = _heyoka_run(ta, grid, budget)
-    return {"x": out, "error_estimate": np.full(batch, np.nan), "steps": steps, "evaluations": steps * ta.order,
-            "info": {"order": ta.order}}
+    return Solution(grid, out, np.full(batch, np.nan), {}, steps, steps * ta.order, "heyoka", {"order": ta.order})
 
 
-def heyoka_real(system: System, start: list[Any], grid: list[Any], tol: Any, budget: Budget) -> dict[str, Any]:
+def heyoka_real(system: System, start: list[Any], grid: list[Any], tol: Any, budget: Budget) -> Solution:
     """heyoka with its multiprecision ``real`` type at the working precision of mpmath."""
     hy = require("heyoka")
     precision = mpmath.mp.prec
@@ -318,13 +325,12 @@ def heyoka_real(system: System, start: list[Any], grid: list[Any], tol: Any, bud
     ta.pars[:] = [real(mpmath.mpf(r.p) / r.q) for r in rationals]
     states, steps = _heyoka_run(ta, [real(s) for s in grid], budget)
     x = [[mpmath.mpf(str(v)) for v in row] for row in states]
-    return {"x": x, "error_estimate": mpmath.nan, "steps": steps, "evaluations": steps * ta.order,
-            "info": {"order": ta.order, "bits": precision}}
+    return Solution(grid, x, mpmath.nan, {}, steps, steps * ta.order, "heyoka", {"order": ta.order, "bits": precision})
 
 
 # -- mpmath odefun ------------------------------------------------------------------------------
 
-def odefun(system: System, start: list[Any], grid: list[Any], tol: Any, budget: Budget) -> dict[str, Any]:
+def odefun(system: System, start: list[Any], grid: list[Any], tol: Any, budget: Budget) -> Solution:
     """``mpmath.odefun`` (its own Taylor method, coefficients from repeated evaluations of the field)."""
     if grid[-1] < 0:
         raise IntegrationError("mpmath.odefun integrates forwards only; use method='taylor' for s_end < 0", 0)
@@ -340,15 +346,89 @@ def odefun(system: System, start: list[Any], grid: list[Any], tol: Any, budget: 
 
     solution = mpmath.odefun(rate, 0, start, tol=tol)
     x = [list(solution(s)) for s in grid]
-    return {"x": x, "error_estimate": mpmath.nan, "steps": None, "evaluations": calls[0],
-            "info": {"degree": 3 + int(3 * mpmath.mp.dps / 2)}}
+    return Solution(grid, x, mpmath.nan, {}, None, calls[0], "odefun", {"degree": 3 + int(3 * mpmath.mp.dps / 2)})
 
 
-ENGINES: tuple[str, ...] = ("auto", "heyoka", "taylor")
+# -- the built-in Taylor method ----------------------------------------------------------------
+
+def taylor_double(system: System, start: np.ndarray, grid: np.ndarray, tol: float, params: np.ndarray | None,
+                  budget: Budget) -> Solution:
+    """The built-in Taylor method in float64 on the compiled system (:func:`kovrod.numeric.taylor.integrate_float`)."""
+    return integrate_float(compile_system(system), start, grid, tol, params, budget)
+
+
+def taylor_real(system: System, start: list[Any], grid: list[Any], tol: Any, budget: Budget) -> Solution:
+    """The built-in Taylor method at mpmath's working precision (:func:`kovrod.numeric.taylor.integrate_mp`)."""
+    return integrate_mp(compile_system(system), start, grid, tol, budget)
+
+
+# -- the registry -------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Engine:
+    """An integrator and what it can do.
+
+    ``double`` integrates a batch ``start`` of shape ``(batch, n)`` in float64, ``real`` one
+    trajectory at mpmath's working precision (``None``: not in that precision); ``batch`` says
+    whether it integrates a batch at once (vectorised or in SIMD lanes) rather than one trajectory
+    after another; ``requires`` names its optional dependency (``None``: kovrod's own).
+
+    >>> ENGINES["dop853"].precisions, ENGINES["dop853"].batch, ENGINES["dop853"].requires
+    (('double',), False, 'scipy')
+    """
+
+    name: str
+    double: Callable[..., Solution] | None
+    real: Callable[..., Solution] | None
+    batch: bool
+    requires: str | None = None
+
+    @property
+    def precisions(self) -> tuple[str, ...]:
+        """``"double"`` and/or ``"arbitrary"``: the precisions it integrates in."""
+        return tuple(name for name, run in (("double", self.double), ("arbitrary", self.real)) if run is not None)
+
+    @property
+    def installed(self) -> bool:
+        """Whether its optional dependency can be imported (looked up, not imported)."""
+        return self.requires is None or find_spec(self.requires) is not None
+
+    def implementation(self, double: bool) -> Callable[..., Solution]:
+        """The call in double precision (``double=True``) or in arbitrary precision; InputError if it has none.
+
+        >>> ENGINES["taylor"].implementation(True).__name__
+        'taylor_double'
+        """
+        run = self.double if double else self.real
+        if run is None:
+            raise InputError(f"method {self.name!r} has no double-precision version; pass dps for it" if double else
+                             f"method {self.name!r} has no arbitrary-precision version; use dps=None for it")
+        return run
+
+
+ENGINES: dict[str, Engine] = {engine.name: engine for engine in (
+    Engine("taylor", taylor_double, taylor_real, batch=True),
+    Engine("dop853", dop853, None, batch=False, requires="scipy"),
+    Engine("heyoka", heyoka_double, heyoka_real, batch=True, requires="heyoka"),
+    Engine("odefun", None, odefun, batch=False),
+)}
+"""Every integrator of :func:`kovrod.numeric.integrate` (``method=``), by name."""
+
+BATCH_CHOICES: tuple[str, ...] = ("auto", *(name for name, e in ENGINES.items() if e.batch))
+"""The engine choices of the batch consumers (chaos indicators and maps): ``auto`` or a batch engine."""
+
+
+def engines() -> tuple[Engine, ...]:
+    """The engines that can run here (their optional dependency installed).
+
+    >>> engines()[0].name
+    'taylor'
+    """
+    return tuple(e for e in ENGINES.values() if e.installed)
 
 
 def engine(choice: str) -> str:
-    """The Taylor engine that ``choice`` names: ``"auto"`` is heyoka when it imports, else the built-in method.
+    """The batch engine that ``choice`` names: ``"auto"`` is heyoka when it imports, else the built-in method.
 
     ``"heyoka"`` and ``"taylor"`` name themselves (``"heyoka"`` raises ``ImportError``, naming the extra
     ``kovrod[fast]``, when heyoka is missing).
@@ -356,10 +436,8 @@ def engine(choice: str) -> str:
     >>> engine("taylor")
     'taylor'
     """
-    if choice not in ENGINES:
-        from kovrod.core.params import InputError
-
-        raise InputError(f"the integrator must be one of {ENGINES}, got {choice!r}")
+    if choice not in BATCH_CHOICES:
+        raise InputError(f"the integrator must be one of {BATCH_CHOICES}, got {choice!r}")
     if choice == "auto":
         try:
             require("heyoka")
@@ -371,27 +449,6 @@ def engine(choice: str) -> str:
     return choice
 
 
-_DOUBLE = {"dop853": dop853, "heyoka": heyoka_double}
-_MULTI = {"heyoka": heyoka_real, "odefun": odefun}
-
-
-def double_backend(method: str) -> Callable[..., dict[str, Any]]:
-    """The double-precision implementation of ``method`` (``dop853`` or ``heyoka``)."""
-    if method not in _DOUBLE:
-        from kovrod.core.params import InputError
-
-        raise InputError(f"method {method!r} has no double-precision version; pass dps for it")
-    return _DOUBLE[method]
-
-
-def multi_backend(method: str) -> Callable[..., dict[str, Any]]:
-    """The arbitrary-precision implementation of ``method`` (``heyoka`` or ``odefun``)."""
-    if method not in _MULTI:
-        from kovrod.core.params import InputError
-
-        raise InputError(f"method {method!r} has no arbitrary-precision version; use dps=None for it")
-    return _MULTI[method]
-
-
-__all__ = ["ENGINES", "double_backend", "dop853", "engine", "heyoka_batch", "heyoka_batch_integrator", "heyoka_double",
-           "heyoka_real", "heyoka_scalar", "multi_backend", "odefun", "require", "simd_size"]
+__all__ = ["BATCH_CHOICES", "ENGINES", "Engine", "dop853", "engine", "engines", "heyoka_batch", "heyoka_batch_integrator",
+           "heyoka_double", "heyoka_real", "heyoka_scalar", "odefun", "require", "simd_size", "taylor_double",
+           "taylor_real"]

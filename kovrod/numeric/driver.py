@@ -23,13 +23,12 @@ import mpmath
 import numpy as np
 import sympy as sp
 
+from kovrod.numeric.backends import ENGINES, engine
 from kovrod.numeric.lambdify import integral_functions
 from kovrod.numeric.solution import IntegrationError, Solution
-from kovrod.numeric.taylor import Budget, compile_system, integrate_float, integrate_mp, mp_number
+from kovrod.numeric.taylor import Budget, compile_system, integrate_mp, mp_number
 from kovrod.core.params import InputError, parse_number
 from kovrod.core.system import System
-
-METHODS: tuple[str, ...] = ("taylor", "dop853", "heyoka", "odefun")
 
 # Below double precision arbitrary precision buys nothing (and the fixed-point Taylor recurrence needs 53 bits).
 MIN_DPS = 16
@@ -152,8 +151,9 @@ def integrate(system: System, x0: Any, s_end: Any, *, s_eval: Any = None, dps: i
     params : per-trajectory parameter values, shape ``(batch, len(system.parameters))``.
     integrals : ``name -> expression``; the solution reports their drift.
     max_steps, time_budget : limits per call; exceeding them raises :class:`IntegrationError`.
-    method : ``"taylor"`` (built in), ``"dop853"`` (scipy), ``"heyoka"`` (a batch in heyoka's batch mode),
-        ``"odefun"`` (mpmath), ``"auto"`` (heyoka when it imports, else ``"taylor"``).
+    method : an engine of :data:`kovrod.numeric.ENGINES`: ``"taylor"`` (built in), ``"dop853"`` (scipy),
+        ``"heyoka"`` (a batch in heyoka's batch mode), ``"odefun"`` (mpmath); or ``"auto"`` (heyoka when
+        it imports, else ``"taylor"``).
     drift_tol : if given, a drift of any integral beyond it raises :class:`IntegrationError`.
     verify : ``True`` reruns with the built-in Taylor method at 32 digits (a double run) or twice
         ``dps`` digits, with the tolerance ``10**-(digits - 2)``, and stores the largest difference over
@@ -172,11 +172,9 @@ def integrate(system: System, x0: Any, s_end: Any, *, s_eval: Any = None, dps: i
     True
     """
     if method == "auto":  # heyoka when it imports, else the built-in Taylor method
-        from kovrod.numeric.backends import engine
-
         method = engine(method)
-    if not isinstance(method, str) or method not in METHODS:
-        raise InputError(f"method must be one of {METHODS} or 'auto', got {method!r}")
+    if not isinstance(method, str) or method not in ENGINES:
+        raise InputError(f"method must be one of {tuple(ENGINES)} or 'auto', got {method!r}")
     if dps is not None and (isinstance(dps, (bool, np.bool_)) or not isinstance(dps, (int, np.integer))
                             or not MIN_DPS <= dps <= MAX_DPS):
         raise InputError(f"dps must be an integer from {MIN_DPS} to {MAX_DPS} digits (or None for double "
@@ -237,7 +235,7 @@ def _verified(system: System, x0: Any, solution: Solution, dps: int | None, para
                 {p: sp.Rational(float(v)) for p, v in zip(system.parameters, row)})
             try:
                 reference = integrate_mp(compile_system(exact_system), start, grid,
-                                         mpmath.mpf(10) ** (-(digits - 2)), Budget(max_steps * 4, time_budget))["x"]
+                                         mpmath.mpf(10) ** (-(digits - 2)), Budget(max_steps * 4, time_budget)).x
             except IntegrationError as error:
                 raise IntegrationError(f"the verifying rerun at {digits} digits could not be finished ({error}); "
                                        "pass verify=False to skip it", reached=error.reached) from None
@@ -302,21 +300,18 @@ def _integrate_double(system, x0, s_end, s_eval, tol, params, integrals, budget,
                                  4 * np.finfo(float).eps, "double precision"))
     points, outputs = _arc_lengths(s_end, s_eval, _finite_float)
     grid = np.array(points, dtype=float)
-    if method == "taylor":
-        result = integrate_float(compile_system(system), start, grid, tolerance, params, budget)
-    else:
-        from kovrod.numeric.backends import double_backend
-
-        result = double_backend(method)(system, start, grid, tolerance, params, budget)
-    x, grid = result["x"][:, :outputs], grid[:outputs]
+    result = ENGINES[method].implementation(double=True)(system, start, grid, tolerance, params, budget)
+    x, grid = result.x[:, :outputs], grid[:outputs]
     drift = _float_drift(integrals, system, start, x, params) if integrals else {}
     _check_drift(drift, drift_tol)
+    work = (result.local_error, result.steps, result.evaluations)
     if not batched:
         x = x[0]
         drift = {k: float(v[0]) for k, v in drift.items()}
-        result = {k: (v[0].item() if isinstance(v, np.ndarray) else v) for k, v in result.items() if k != "x"}
-    return Solution(grid, x, result["error_estimate"], drift, result["steps"], result["evaluations"], method,
-                    result.get("info", {}))
+        work = tuple(v[0].item() if isinstance(v, np.ndarray) else v for v in work)
+    local_error, steps, evaluations = work
+    return dataclasses.replace(result, s=grid, x=x, local_error=local_error, drift=drift, steps=steps,
+                               evaluations=evaluations)
 
 
 def _integrate_multi(system, x0, s_end, s_eval, dps, tol, integrals, budget, method, drift_tol, n) -> Solution:
@@ -328,17 +323,11 @@ def _integrate_multi(system, x0, s_end, s_eval, dps, tol, integrals, budget, met
     tolerance = _tolerance(None if tol is None else exact_mpf(tol, "tol", allow_float=True), default,
                            mpmath.eps * 4, f"{dps} digits")
     grid, outputs = _arc_lengths(s_end, s_eval, lambda v: exact_mpf(v, "an arc length", allow_float=True))
-    if method == "taylor":
-        result = integrate_mp(compile_system(system), start, grid, tolerance, budget)
-    else:
-        from kovrod.numeric.backends import multi_backend
-
-        result = multi_backend(method)(system, start, grid, tolerance, budget)
-    x, grid = result["x"][:outputs], grid[:outputs]
+    result = ENGINES[method].implementation(double=False)(system, start, grid, tolerance, budget)
+    x, grid = result.x[:outputs], grid[:outputs]
     drift = _mp_drift(integrals, system, start, x) if integrals else {}
     _check_drift(drift, drift_tol)
-    return Solution(grid, x, result["error_estimate"], drift, result["steps"], result["evaluations"], method,
-                    result.get("info", {}))
+    return dataclasses.replace(result, s=grid, x=x, drift=drift)
 
 
 def _check_drift(drift: Mapping[str, Any], bound: float | None) -> None:
@@ -351,4 +340,4 @@ def _check_drift(drift: Mapping[str, Any], bound: float | None) -> None:
                                    "tighten tol, raise the precision or shorten the interval")
 
 
-__all__ = ["MAX_DPS", "METHODS", "MIN_DPS", "exact_mpf", "integrate"]
+__all__ = ["MAX_DPS", "MIN_DPS", "exact_mpf", "integrate"]

@@ -1,4 +1,5 @@
-"""The result type shared by every integrator, and the error they raise.
+"""The one typed result of every integrator (each engine and :func:`kovrod.numeric.integrate`), and the
+error they raise.
 
 >>> sol = Solution(s=[0.0, 1.0], x=[[1.0], [2.0]], local_error=0.0, drift={}, steps=1,
 ...                evaluations=15, method="taylor")
@@ -50,11 +51,6 @@ class Solution:
     method: str
     info: dict[str, Any] = field(default_factory=dict)
     global_error: Any = None
-
-    @property
-    def error_estimate(self) -> Any:
-        """The former name of :attr:`local_error` (the accumulated local estimate, not a global error)."""
-        return self.local_error
 
     @property
     def final(self) -> Any:

@@ -40,7 +40,7 @@ import sympy as sp
 from mpmath.libmp import from_man_exp, to_fixed
 
 from kovrod.core.adopt import expression
-from kovrod.numeric.solution import IntegrationError
+from kovrod.numeric.solution import IntegrationError, Solution
 from kovrod.core.system import System
 
 try:  # einsum's C entry point: np.einsum adds about 1 us of Python dispatch a call, 7% of a 4096-trajectory run
@@ -503,11 +503,11 @@ def _underflow(reached: Any, h: Any) -> IntegrationError:
 
 
 def integrate_float(program: Program, x0: np.ndarray, s_eval: np.ndarray, tol: float,
-                    params: np.ndarray | None, budget: Budget) -> dict[str, Any]:
+                    params: np.ndarray | None, budget: Budget) -> Solution:
     """Integrate a batch ``x0`` of shape ``(batch, n)`` in float64; outputs at the sorted ``s_eval``.
 
     ``s_eval[0]`` must be 0 or beyond it in the direction of ``s_eval[-1]`` (the end point).
-    Returns the arrays of :class:`~kovrod.numeric.solution.Solution` (without drift).
+    Returns the :class:`~kovrod.numeric.solution.Solution` at every point of ``s_eval`` (without drift).
     """
     batch, n = x0.shape
     order = order_for(tol)
@@ -564,8 +564,7 @@ def integrate_float(program: Program, x0: np.ndarray, s_eval: np.ndarray, tol: f
         steps[active] += 1
         budget.charge(int(steps.max()), sign * float(tau[active].min()), s_end)
         active = active[~last]
-    return {"x": out, "error_estimate": error, "steps": steps, "evaluations": steps * order,
-            "info": {"order": order}}
+    return Solution(s_eval, out, error, {}, steps, steps * order, "taylor", {"order": order})
 
 
 def _refuse_non_finite(bad: np.ndarray, active: np.ndarray, s: np.ndarray) -> None:
@@ -586,7 +585,7 @@ def _log_norm(values: Sequence[int]) -> float:
 
 
 def integrate_mp(program: Program, x0: Sequence[Any], s_eval: Sequence[Any], tol: Any,
-                 budget: Budget) -> dict[str, Any]:
+                 budget: Budget) -> Solution:
     """Integrate one trajectory at the current mpmath precision; ``x0``, ``s_eval`` hold ``mpf``.
 
     The recurrence runs in fixed point (Python integers, ``2**-bits`` absolute resolution) on the
@@ -651,8 +650,7 @@ def integrate_mp(program: Program, x0: Sequence[Any], s_eval: Sequence[Any], tol
         scale_h *= t if not last else 1.0
         steps += 1
         budget.charge(steps, s, s_end)
-    return {"x": out, "error_estimate": error, "steps": steps, "evaluations": evaluations,
-            "info": {"order": order, "bits": bits}}
+    return Solution(s_eval, out, error, {}, steps, evaluations, "taylor", {"order": order, "bits": bits})
 
 
 __all__ = ["Budget", "FixedNumbers", "Numbers", "Program", "compile_system", "fixed_coefficients", "fixed_horner",
