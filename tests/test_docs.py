@@ -50,7 +50,7 @@ def test_every_notebook_and_page_is_in_the_site(repo_root):
         assert f"notebooks/{notebook.name}" in pages, notebook.name
     for page in pages:
         assert (docs / page).resolve().is_file(), page  # symlinks to the notebooks and the chart resolve
-    for page in ("your-own-rod.md", "reading-a-verdict.md", "work-precision.md", "api.md"):
+    for page in ("your-own-rod.md", "reading-a-verdict.md", "work-precision.md", "architecture.md", "api.md"):
         assert page in pages
     assert (docs / "work_precision.png").resolve() == (repo_root / "benchmarks" / "work_precision.png").resolve()
 
@@ -352,7 +352,7 @@ def test_the_reference_link_detector_sees_both_forms():
 def test_every_module_is_in_the_api_reference(repo_root):
     listed = set(re.findall(r"^::: (\S+)$", (repo_root / SITE / "docs" / "api.md").read_text(), re.M))
     modules = {"kovrod." + ".".join(path.relative_to(repo_root / "kovrod").with_suffix("").parts)
-               for path in (repo_root / "kovrod").glob("*.py") if path.stem not in ("__init__", "__main__")}
+               for path in (repo_root / "kovrod").rglob("*.py") if path.stem not in ("__init__", "__main__")}
     assert modules - listed == set()
 
 
