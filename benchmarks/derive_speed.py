@@ -21,7 +21,7 @@ Targets (issue 13): the default run <= 3x the baseline; ``search --weight 7``
 Targets (issue 28): ``search --a 1/2 --b 1 --weight 9`` <= 2x the baseline; ``--weight 8`` over the plane
 <= 15 s CPU.
 Targets (issue 17): ``nonintegrability`` at a rational point <= 10 s, the symbolic
-exceptional set <= 120 s; the anchor ``obstruction(a, b)`` (what ``classify``
+exceptional set <= 120 s; the anchor ``obstruction(model)`` (what ``classify``
 calls) is timed directly in its own interpreter.
 """
 
@@ -61,7 +61,8 @@ HEAVY = {
 PAINLEVE = "painleve (plane)"
 NONINTEGRABILITY = {
     "obstruction(1/3, 1) (anchor)": [sys.executable, "-c",
-                                     "from kovrod.analysis.nonintegrability import obstruction; obstruction('1/3', 1)"],
+                                     "from kovrod.analysis.nonintegrability import obstruction; from kovrod.models.static import StaticRod; "
+                                     "obstruction(StaticRod('1/3', 1))"],
     "nonintegrability (1/3, 1), text": derive("nonintegrability", "--a", "1/3", "--b", "1"),
     "nonintegrability (1/2, 1), json": derive("nonintegrability", "--a", "1/2", "--b", "1", "--format", "json"),
     "nonintegrability (3/7, 5/11), latex": derive("nonintegrability", "--a", "3/7", "--b", "5/11", "--format", "latex"),

@@ -115,11 +115,12 @@ def test_candidate_bound_gives_undecided_with_the_bound_named():
 
 def test_huge_degree_is_refused_not_searched():
     """The (1e-30, 1) rod's NVE asks case 2 for a polynomial of degree ~1e15 (it once took 23 GB): undecided."""
-    from kovrod.analysis.nonintegrability import PLANES, nve, z
+    from kovrod.analysis.nonintegrability import nve, z
+    from kovrod.models.static import StaticRod
 
-    a = R(1, 10**30)
-    plane = next(p for p in PLANES if not nve(p, a, 1).triangular)
-    p, q = nve(plane, a, 1).separatrix()
+    rod = StaticRod(R(1, 10**30), 1)
+    plane = next(p for p in rod.planes if not nve(rod, p).triangular)
+    p, q = nve(rod, plane).separatrix()
     result = kovacic(normal_form(p, q, z).xreplace({z: x}))
     assert result.case is None and "exceeds max_degree = 60" in result.detail
 

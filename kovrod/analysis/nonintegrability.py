@@ -23,9 +23,9 @@ What a proof here means: on the symplectic leaf ``|g|^2 = 1, m.g = 0`` the rod
 has no first integral meromorphic in a neighbourhood of the homoclinic orbit
 and independent of ``H``.  The chain of theorems is stated in :data:`THEOREMS`.
 
->>> obstruction(sp.Rational(1, 3), 1).status
+>>> obstruction(StaticRod("1/3", 1)).status
 'proved'
->>> obstruction(sp.Rational(1, 2), 1).status   # Kovalevskaya
+>>> obstruction(StaticRod("1/2", 1)).status   # Kovalevskaya
 'undecided'
 """
 
@@ -40,10 +40,9 @@ import sympy as sp
 
 from kovrod.core.checks import Check, identity_check
 from kovrod.galois.kimura import Verdict, kimura
-from kovrod.models.kirchhoff import static_system
-from kovrod.models.static import PLANES, Plane
-from kovrod.core.params import Exact, Param, reads_numbers, stiffness
-from kovrod.core.symbols import a, b, g3
+from kovrod.models.static import PLANES, Plane, StaticRod
+from kovrod.core.params import reads_numbers
+from kovrod.core.symbols import a, b
 from kovrod.core.system import System, _canonical
 
 if TYPE_CHECKING:
@@ -93,44 +92,53 @@ def _on(plane: Plane) -> dict[sp.Symbol, sp.Expr]:
 # ---------------------------------------------------------------- the particular solutions
 
 
-def invariance_check(plane: Plane, a_value: Param = a, b_value: Param = b) -> Check:
+def invariance_check(model: StaticRod, plane: Plane) -> Check:
     """Prove from the System that the plane is invariant: the rates of its zero coordinates vanish on it.
 
-    >>> invariance_check(PLANES[0]).status
+    >>> rod = StaticRod()
+    >>> invariance_check(rod, rod.planes[0]).status
     'proved'
     """
-    system = static_system(a_value, b_value)
+    system = model.system
     on = _on(plane)
-    return identity_check("invariant", [plane.name], f"{plane.name} is invariant for the rod ({a_value}, {b_value})",
+    return identity_check("invariant", [plane.name], f"{plane.name} is invariant for the rod ({model.a}, {model.b})",
                           [system.field[x].xreplace(on) for x in plane.zero])
 
 
-def pendulum(plane: Plane, a_value: Param = a, b_value: Param = b) -> System:
-    """The System restricted to the invariant plane (a pendulum in the curvature and the force angle)."""
-    system = static_system(a_value, b_value)
+def pendulum(model: StaticRod, plane: Plane) -> System:
+    """The System restricted to the invariant plane (a pendulum in the curvature and the force angle).
+
+    >>> rod = StaticRod(1, 1)
+    >>> pendulum(rod, rod.planes[0]).field[rod.planes[0].height]
+    -g2*k1
+    """
+    system = model.system
     on = _on(plane)
     return System(plane.inplane, tuple(_canonical(system.field[x].xreplace(on)) for x in plane.inplane),
-                  tuple(p for p in (a_value, b_value) if isinstance(p, sp.Symbol)), name=f"pendulum on {plane.name}")
+                  model.parameters, name=f"pendulum on {plane.name}")
 
 
-def inplane_stiffness(plane: Plane, a_value: Param = a, b_value: Param = b) -> sp.Expr:
-    """``I`` with ``H = I kappa^2 / 2 + g3`` on the plane (read off the derived Hamiltonian)."""
-    from kovrod.models.poisson import hamiltonian
+def inplane_stiffness(model: StaticRod, plane: Plane) -> sp.Expr:
+    """``I`` with ``H = I kappa^2 / 2 + g3`` on the plane (read off the derived Hamiltonian).
 
-    energy = hamiltonian(a_value, b_value).xreplace(_on(plane))
+    >>> rod = StaticRod()
+    >>> inplane_stiffness(rod, rod.planes[1])
+    a
+    """
+    energy = model.hamiltonian.xreplace(_on(plane))
     return sp.expand(2 * energy.coeff(plane.curvature, 2))
 
 
-def level_ideal(plane: Plane, a_value: Param = a, b_value: Param = b, level: sp.Expr = h) -> tuple[sp.Expr, sp.Expr]:
+def level_ideal(model: StaticRod, plane: Plane, level: sp.Expr = h) -> tuple[sp.Expr, sp.Expr]:
     """The pendulum's level ``H = level``, ``|g|^2 = 1`` as ``kappa^2 - 2 (level - z)/I``, ``f^2 - (1 - z^2)``.
 
     The leading monomials ``kappa^2``, ``f^2`` are coprime, so the pair is a Gröbner basis (lex, kappa > f > z).
     """
-    stiff = inplane_stiffness(plane, a_value, b_value)
+    stiff = inplane_stiffness(model, plane)
     return (sp.expand(plane.curvature**2 - 2 * (level - z) / stiff), sp.expand(plane.force**2 - (1 - z**2)))
 
 
-def homoclinic(plane: Plane, a_value: Param = a, b_value: Param = b) -> dict[sp.Symbol, sp.Expr]:
+def homoclinic(model: StaticRod, plane: Plane) -> dict[sp.Symbol, sp.Expr]:
     """The separatrix orbit (``h = 1``) as rational functions of ``w = exp(s / sqrt(I))``.
 
     The ansatz ``kappa = (2/sqrt(I)) sech(s/sqrt(I))``, ``g3 = 1 - 2 sech^2``, with the force fixed by the sign
@@ -138,27 +146,26 @@ def homoclinic(plane: Plane, a_value: Param = a, b_value: Param = b) -> dict[sp.
     """
     sech = 2 * w / (1 + w**2)
     tanh = (w**2 - 1) / (w**2 + 1)
-    flow = pendulum(plane, a_value, b_value).field
-    sign = sp.sign(sp.expand(flow[g3]).coeff(plane.curvature * plane.force))  # g3' = sign * kappa * f
+    flow = pendulum(model, plane).field
+    sign = sp.sign(sp.expand(flow[plane.height]).coeff(plane.curvature * plane.force))  # g3' = sign * kappa * f
     # g3' = 4 sech^2 tanh / sigma must equal sign * kappa * f, kappa = 2 sech / sigma
-    return {plane.curvature: 2 * sech / sigma, plane.force: sign * 2 * sech * tanh, g3: 1 - 2 * sech**2}
+    return {plane.curvature: 2 * sech / sigma, plane.force: sign * 2 * sech * tanh, plane.height: 1 - 2 * sech**2}
 
 
-def homoclinic_check(plane: Plane, a_value: Param = a, b_value: Param = b) -> Check:
+def homoclinic_check(model: StaticRod, plane: Plane) -> Check:
     """Prove that :func:`homoclinic` solves the pendulum (``d/ds = (w/sigma) d/dw``, ``sigma^2 = I``) on ``H = 1``.
 
-    >>> homoclinic_check(PLANES[1]).status
+    >>> rod = StaticRod()
+    >>> homoclinic_check(rod, rod.planes[1]).status
     'proved'
     """
-    from kovrod.models.poisson import hamiltonian
-
-    stiff = inplane_stiffness(plane, a_value, b_value)
-    orbit = homoclinic(plane, a_value, b_value)
-    flow = pendulum(plane, a_value, b_value)
+    stiff = inplane_stiffness(model, plane)
+    orbit = homoclinic(model, plane)
+    flow = pendulum(model, plane)
     root = _sigma_substitution(stiff)
     residuals = [(w / sigma * sp.diff(orbit[x], w) - f.xreplace(orbit)).xreplace(root) for x, f in flow.field.items()]
-    energy = hamiltonian(a_value, b_value).xreplace(_on(plane)).xreplace(orbit).xreplace(root)
-    residuals += [energy - 1, (orbit[plane.force]**2 + orbit[g3]**2 - 1)]
+    energy = model.hamiltonian.xreplace(_on(plane)).xreplace(orbit).xreplace(root)
+    residuals += [energy - 1, (orbit[plane.force]**2 + orbit[plane.height]**2 - 1)]
     return identity_check("solution", [plane.name, "homoclinic"],
                           "the separatrix orbit in w = exp(s/sqrt(I)) solves the pendulum, with H = 1, |g| = 1",
                           residuals)
@@ -180,9 +187,8 @@ def _sigma_substitution(stiff: sp.Expr) -> dict[sp.Symbol, sp.Expr]:
 class NVE:
     """The normal variational equation along a plane, from the variational equations to the z-form."""
 
+    model: StaticRod
     plane: Plane
-    a: Param
-    b: Param
     normal: sp.Matrix                 # 3 x 3 normal block of the Jacobian on the plane
     casimir: sp.Expr                  # linearised m.g, a linear form in the normal variations
     leaf: sp.Matrix                   # 2 x 2 system on m.g = 0, for (xi_other, xi_kept)
@@ -202,27 +208,28 @@ def _lie(flow: System, expr: sp.Expr) -> sp.Expr:
     return flow.rate(expr, constants=expr.free_symbols - known)
 
 
-@reads_numbers
-def poisson_block_check(plane: Plane, a_value: Param = a, b_value: Param = b) -> Check:
+def poisson_block_check(model: StaticRod, plane: Plane) -> Check:
     """Brackets between in-plane and normal coordinates vanish on the plane (the plane is symplectically split)."""
     from kovrod.models.poisson import raw_bracket
 
     on = _on(plane)
-    residuals = [raw_bracket(x, y, a_value, b_value).xreplace(on) for x in plane.inplane for y in plane.zero]
+    residuals = [raw_bracket(x, y, model.a, model.b).xreplace(on) for x in plane.inplane for y in plane.zero]
     return identity_check("poisson", [plane.name], "{x, y} = 0 on the plane for x in the plane, y normal to it",
                           residuals)
 
 
 @cache
-def nve(plane: Plane, a_value: Param = a, b_value: Param = b) -> NVE:
-    """Derive the NVE along ``plane`` for the rod ``(a, b)`` (symbolic or exact), every step checked."""
-    from kovrod.models.poisson import casimirs
+def nve(model: StaticRod, plane: Plane) -> NVE:
+    """Derive the NVE along ``plane`` for the rod ``model`` (symbolic or exact), every step checked.
 
-    system = static_system(a_value, b_value)
-    flow = pendulum(plane, a_value, b_value)
+    >>> rod = StaticRod(1, 1)
+    >>> nve(rod, rod.planes[0]).triangular
+    True
+    """
+    system = model.system
+    flow = pendulum(model, plane)
     on = _on(plane)
-    checks = [invariance_check(plane, a_value, b_value), homoclinic_check(plane, a_value, b_value),
-              poisson_block_check(plane, a_value, b_value)]
+    checks = [invariance_check(model, plane), homoclinic_check(model, plane), poisson_block_check(model, plane)]
     jac = system.jacobian().xreplace(on)
     index = {x: i for i, x in enumerate(system.variables)}
     zi = [index[x] for x in plane.zero]
@@ -233,7 +240,7 @@ def nve(plane: Plane, a_value: Param = a, b_value: Param = b) -> NVE:
     normal = sp.Matrix(3, 3, lambda r, c: _canonical(jac[zi[r], zi[c]]))
     xis = [_xi(x) for x in plane.zero]
     xi_vec = sp.Matrix(xis)
-    mg = casimirs(a_value, b_value)["m.g"]
+    mg = model.casimirs["m.g"]
     casimir = sp.expand(sum(sp.diff(mg, x).xreplace(on) * xi for x, xi in zip(plane.zero, xis)))
     tangent = [sp.diff(mg, x).xreplace(on) for x in plane.inplane]
     rate = _lie(flow, casimir) + sum(sp.diff(casimir, xi) * r for xi, r in zip(xis, normal * xi_vec))
@@ -252,7 +259,7 @@ def nve(plane: Plane, a_value: Param = a, b_value: Param = b) -> NVE:
     if triangular:
         s_form = (m22, sp.Integer(0))
         z_form = (sp.nan, sp.nan)
-        return NVE(plane, a_value, b_value, normal, casimir, leaf, s_form, z_form, True, tuple(checks))
+        return NVE(model, plane, normal, casimir, leaf, s_form, z_form, True, tuple(checks))
     ratio = _lie(flow, m21) / m21
     P1 = _canonical(ratio + m11 + m22)
     P0 = _canonical(-(ratio + m11) * m22 + m21 * m12 + _lie(flow, m22))
@@ -265,23 +272,23 @@ def nve(plane: Plane, a_value: Param = a, b_value: Param = b) -> NVE:
     checks.append(identity_check("reduction", [plane.name],
                                  f"{kept}'' = P1 {kept}' + P0 {kept} for every solution of the leaf system",
                                  [D(D(x2)) - P1 * D(x2) - P0 * x2]))
-    zdot = _lie(flow, g3)
+    zdot = _lie(flow, plane.height)
     p_raw = (_lie(flow, zdot) - P1 * zdot) / zdot**2
     q_raw = -P0 / zdot**2
-    ideal = level_ideal(plane, a_value, b_value)
-    p_z, q_z = (_even_reduce(c.xreplace({g3: z}), plane, ideal) for c in (p_raw, q_raw))
+    ideal = level_ideal(model, plane)
+    p_z, q_z = (_even_reduce(c.xreplace({plane.height: z}), plane, ideal) for c in (p_raw, q_raw))
     residual = (zdot**2 * V2 + _lie(flow, zdot) * V1 - P1 * zdot * V1 - P0 * V0
-                - zdot**2 * (V2 + p_z * V1 + q_z * V0).xreplace({z: g3}))
+                - zdot**2 * (V2 + p_z * V1 + q_z * V0).xreplace({z: plane.height}))
     checks.append(_ideal_check(residual, plane, ideal, "algebraisation",
                                "v(s) = V(g3(s)) turns the arc-length NVE into V'' + p(z) V' + q(z) V = 0 on the level "
                                "H = h, |g|^2 = 1 (numerator reduced modulo the level ideal)"))
-    orbit = homoclinic(plane, a_value, b_value)
-    root = _sigma_substitution(inplane_stiffness(plane, a_value, b_value))
+    orbit = homoclinic(model, plane)
+    root = _sigma_substitution(inplane_stiffness(model, plane))
     separatrix = residual.xreplace({h: 1})  # only p_z, q_z depend on the level
     checks.append(identity_check("algebraisation", [plane.name, "homoclinic"],
                                  "on the homoclinic orbit (rational in w) the z-form at h = 1 is the arc-length NVE",
                                  [separatrix.xreplace(orbit).xreplace(root)]))
-    return NVE(plane, a_value, b_value, normal, casimir, leaf, (P1, P0), (p_z, q_z), False, tuple(checks))
+    return NVE(model, plane, normal, casimir, leaf, (P1, P0), (p_z, q_z), False, tuple(checks))
 
 
 def _even_reduce(expr: sp.Expr, plane: Plane, ideal: tuple[sp.Expr, sp.Expr]) -> sp.Expr:
@@ -309,10 +316,10 @@ def _even_reduce(expr: sp.Expr, plane: Plane, ideal: tuple[sp.Expr, sp.Expr]) ->
 
 
 def _ideal_check(residual: sp.Expr, plane: Plane, ideal: tuple[sp.Expr, sp.Expr], kind: str, claim: str) -> Check:
-    numerator = sp.expand(sp.fraction(sp.together(residual))[0]).xreplace({z: g3})
-    ideal_g3 = [g.xreplace({z: g3}) for g in ideal]
-    gens = [plane.curvature, plane.force, g3, V0, V1, V2, h]
-    _, remainder = sp.reduced(numerator, ideal_g3, *gens, order="lex")
+    numerator = sp.expand(sp.fraction(sp.together(residual))[0]).xreplace({z: plane.height})
+    ideal_height = [g.xreplace({z: plane.height}) for g in ideal]
+    gens = [plane.curvature, plane.force, plane.height, V0, V1, V2, h]
+    _, remainder = sp.reduced(numerator, ideal_height, *gens, order="lex")
     return identity_check(kind, [plane.name], claim, [remainder])
 
 
@@ -408,19 +415,24 @@ class PendulumVerdict:
 
 
 def _differences(equation: NVE) -> tuple[list[SingularPoint], tuple[sp.Expr, ...]]:
-    return _riemann_data(equation.plane, equation.a, equation.b)
+    return _riemann_data(equation.model, equation.plane)
 
 
 @cache
-def _riemann_data(plane: Plane, a_value: Param, b_value: Param) -> tuple[list[SingularPoint], tuple[sp.Expr, ...]]:
-    p, q = nve(plane, a_value, b_value).separatrix()
+def _riemann_data(model: StaticRod, plane: Plane) -> tuple[list[SingularPoint], tuple[sp.Expr, ...]]:
+    p, q = nve(model, plane).separatrix()
     points = singular_points(p, q)
     return points, tuple(pt.difference_squared for pt in points)
 
 
-def pendulum_verdict(plane: Plane, a_value: Param, b_value: Param) -> PendulumVerdict:
-    """Kimura at the separatrix level along ``plane`` for an exact rod."""
-    equation = nve(plane, a_value, b_value)
+def pendulum_verdict(model: StaticRod, plane: Plane) -> PendulumVerdict:
+    """Kimura at the separatrix level along ``plane`` for an exact rod.
+
+    >>> rod = StaticRod("1/3", 1)
+    >>> pendulum_verdict(rod, rod.planes[0]).obstructed
+    True
+    """
+    equation = nve(model, plane)
     if equation.triangular:
         return PendulumVerdict(plane, False, (), None,
                                f"the leaf NVE is triangular ({_xi(plane.kept)}' = 0): solvable, no obstruction")
@@ -438,14 +450,14 @@ Heun form when neither plane obstructs at h = 1."""
 
 
 @reads_numbers
-def level_verdict(plane: Plane, a_value: sp.Rational, b_value: sp.Rational, level: sp.Rational) -> PendulumVerdict:
+def level_verdict(model: StaticRod, plane: Plane, level: sp.Rational) -> PendulumVerdict:
     """Kovacic on the normal form of the z-equation at a generic level ``h = level`` (a Heun equation).
 
     Case 4 (SL(2, C)) is an obstruction; cases 1-3 (solvable identity component) are not claimed as one.
     """
     from kovrod.galois.kovacic import X, kovacic, normal_form
 
-    equation = nve(plane, a_value, b_value)
+    equation = nve(model, plane)
     if equation.triangular:
         return PendulumVerdict(plane, False, (), None, "triangular leaf NVE")
     p, q = (_canonical(c.xreplace({h: level})) for c in equation.z_form)
@@ -454,34 +466,33 @@ def level_verdict(plane: Plane, a_value: sp.Rational, b_value: sp.Rational, leve
     return PendulumVerdict(plane, result.liouvillian is False, (), None, reason)
 
 
-def obstruction(a: Exact | sp.Expr, b: Exact | sp.Expr) -> Check:
-    """The Morales–Ramis obstruction at an exact rod ``(a, b)``: Kimura at h = 1 along both planes, then (only if
-    neither obstructs) Kovacic at the generic level :data:`FALLBACK_LEVEL`.
+def obstruction(model: StaticRod) -> Check:
+    """The Morales–Ramis obstruction at an exact rod ``model``: Kimura at h = 1 along its planes, then (only if
+    none obstructs) Kovacic at the generic level :data:`FALLBACK_LEVEL`.
 
     ``proved``: no additional first integral meromorphic near the elastica (on the leaf ``m.g = 0``) -- the rod is
     non-integrable there, with the NVE, its reduction and Kimura's verdict in ``detail``/``extra``;
     ``undecided``: no obstruction along these solutions.
 
-    >>> obstruction(1, 1).status
+    >>> obstruction(StaticRod(1, 1)).status
     'undecided'
     """
     from kovrod.core.params import InputError
 
-    a_value, b_value = stiffness(a, b)
-    if not (a_value.is_Rational and b_value.is_Rational):
+    if not model.exact_point:
         raise InputError("obstruction needs exact numbers a and b")
-    verdicts = [pendulum_verdict(plane, a_value, b_value) for plane in PLANES]
-    equations = [nve(plane, a_value, b_value) for plane in PLANES]
+    verdicts = [pendulum_verdict(model, plane) for plane in model.planes]
+    equations = [nve(model, plane) for plane in model.planes]
     fallback: list[PendulumVerdict] = []
     if not any(v.obstructed for v in verdicts):
-        for plane in PLANES:
-            fallback.append(level_verdict(plane, a_value, b_value, FALLBACK_LEVEL))
+        for plane in model.planes:
+            fallback.append(level_verdict(model, plane, FALLBACK_LEVEL))
             if fallback[-1].obstructed:
                 break
     chain = [c for e in equations for c in e.checks]
     derivation_ok = all(c.status == "proved" and c.consistent for c in chain)
     obstructed = [v for v in verdicts + fallback if v.obstructed]
-    claim = (f"the rod ({a_value}, {b_value}) has no additional first integral meromorphic near the planar elastica "
+    claim = (f"the rod ({model.a}, {model.b}) has no additional first integral meromorphic near the planar elastica "
              "(homoclinic orbit, leaf |g|^2 = 1, m.g = 0)")
     lines = []
     for v, e in zip(verdicts, equations):
@@ -511,7 +522,7 @@ __all__ = ["Exceptional", "Family", "NVE", "PLANES", "SYMMETRIC_LINES", "FALLBAC
            "pendulum_verdict", "poisson_block_check", "riemann_checks", "singular_points"]
 
 
-def kovacic_check(plane: Plane, a_value: sp.Rational, b_value: sp.Rational) -> Check:
+def kovacic_check(model: StaticRod, plane: Plane) -> Check:
     """Kovacic's algorithm on the normal form ``w'' = r(z) w`` of the h = 1 NVE agrees with Kimura's verdict.
 
     The normal form is proved first (:func:`kovrod.galois.kovacic.normal_form_residual`); the check is refuted if the
@@ -520,19 +531,19 @@ def kovacic_check(plane: Plane, a_value: sp.Rational, b_value: sp.Rational) -> C
     """
     from kovrod.galois.kovacic import X, kovacic, normal_form, normal_form_residual, summary
 
-    p, q = nve(plane, a_value, b_value).separatrix()
+    p, q = nve(model, plane).separatrix()
     form = identity_check("normal form", [plane.name], "w'' = r w with r = p^2/4 + p'/2 - q",
                           [normal_form_residual(p, q, z)])
     r = normal_form(p, q, z)
     result = kovacic(r.xreplace({z: X}))
-    kimura_verdict = pendulum_verdict(plane, a_value, b_value)
+    kimura_verdict = pendulum_verdict(model, plane)
     agree = result.liouvillian == (not kimura_verdict.obstructed) and form.status == "proved"
     claim = f"Kovacic on w'' = ({r}) w agrees with Kimura along {plane.name}"
     detail = (f"Kovacic: case {result.case}, {result.group} ({result.detail}); Kimura: "
               f"{'solvable' if not kimura_verdict.obstructed else 'not solvable'}; normal form {form.status}")
     status = "undecided" if result.liouvillian is None else "proved" if agree else "refuted"
     return Check("cross-check", [plane.name, "Kovacic", "Kimura"], claim, status,
-                 "symbolic", detail, witness=None if status != "refuted" else {"a": str(a_value), "b": str(b_value)},
+                 "symbolic", detail, witness=None if status != "refuted" else {"a": str(model.a), "b": str(model.b)},
                  extra={"plane": plane.name, "r": str(r), "kovacic": summary(result)})
 
 
@@ -580,18 +591,22 @@ def _numerator(expr: sp.Expr) -> sp.Expr:
 
 
 @cache
-def families(plane: Plane) -> tuple[Family, ...]:
-    """Kimura's conditions along ``plane`` at ``h = 1`` for symbolic ``(a, b)``, as exact families.
+def families(model: StaticRod, plane: Plane) -> tuple[Family, ...]:
+    """Kimura's conditions along ``plane`` at ``h = 1`` for the rod ``model`` with symbolic ``(a, b)``, as exact families.
 
     One exponent difference is a rational constant ``delta`` (1/2 at z = -1, derived); with ``X, Y`` the
     squares of the other two, (A) reads ``F_c = c^4 - 2 c^2 (X + Y) + (X - Y)^2 = 0`` (the product of the four
     ``c +- sqrt X +- sqrt Y``) for ``c`` in ``(+-delta + odd)``, ``c >= 0``; (B) asks ``sqrt X``, ``sqrt Y`` to lie
     in ``+-slot + Z`` for the two Schwarz slots left beside ``delta``: ``X = (slot + n)^2`` with ``n`` any integer
     (family 1: one such condition, the other difference arbitrary, a curve; the others: two, points).
+
+    >>> rod = StaticRod()
+    >>> len(families(rod, rod.planes[0])) > 0
+    True
     """
     from kovrod.galois.kimura import SCHWARZ
 
-    _, squares = _differences(nve(plane))
+    _, squares = _differences(nve(model, plane))
     constants = [s for s in squares if not s.free_symbols]
     if len(constants) != 1 or not constants[0].is_Rational:
         raise ValueError(f"expected exactly one constant exponent difference along {plane.name}, got {squares}")
@@ -642,6 +657,7 @@ class Exceptional:
     swap ``(a, b) -> (1/a, b/a)`` exchanges the planes, so the set is symmetric.
     """
 
+    model: StaticRod
     bound: int
     families: dict[str, tuple[Family, ...]]
     common_curves: list[sp.Expr]
@@ -649,9 +665,9 @@ class Exceptional:
     algebraic_points: list[dict[str, Any]]
 
 
-def _curve_factors(plane: Plane, bound: int) -> list[sp.Expr]:
+def _curve_factors(model: StaticRod, plane: Plane, bound: int) -> list[sp.Expr]:
     out: list[sp.Expr] = []
-    for family in families(plane):
+    for family in families(model, plane):
         if not family.is_curve:
             continue
         for (poly,) in family.members(bound):
@@ -662,9 +678,9 @@ def _curve_factors(plane: Plane, bound: int) -> list[sp.Expr]:
     return out
 
 
-def _family_points(plane: Plane, bound: int) -> list[tuple[sp.Rational, sp.Rational]]:
+def _family_points(model: StaticRod, plane: Plane, bound: int) -> list[tuple[sp.Rational, sp.Rational]]:
     out = []
-    for family in families(plane):
+    for family in families(model, plane):
         if family.is_curve:
             continue
         for equations in family.members(bound):
@@ -680,51 +696,51 @@ def _positive_real_roots(poly: sp.Poly) -> list[sp.Expr]:
 
 
 @cache
-def exceptional_set(bound: int = 3) -> Exceptional:
-    """The exceptional set of the (a, b) plane for both planes at h = 1, integers up to ``bound``."""
-    first, second = PLANES
-    curves = {plane.name: _curve_factors(plane, bound) for plane in PLANES}
-    common = [f for f in curves[first.name] if f in curves[second.name]]
+def exceptional_set(model: StaticRod, bound: int = 3) -> Exceptional:
+    """The exceptional set of the (a, b) plane of the rod ``model`` (symbolic ``a``, ``b``) for its planes at h = 1,
+    integers up to ``bound``: the first plane's family curves intersected with each other plane's."""
+    planes = model.planes
+    curves = {plane.name: _curve_factors(model, plane, bound) for plane in planes}
+    common = [f for f in curves[planes[0].name] if all(f in curves[plane.name] for plane in planes[1:])]
     candidates: list[tuple[sp.Rational, sp.Rational]] = []
     algebraic: list[dict[str, Any]] = []
-    for f1 in curves[first.name]:
-        for f2 in curves[second.name]:
-            if f1 in common or f2 in common:
+    for f1, f2 in ((f1, f2) for other in planes[1:] for f1 in curves[planes[0].name] for f2 in curves[other.name]):
+        if f1 in common or f2 in common:
+            continue
+        resultant = sp.Poly(sp.resultant(f1, f2, b), a) if f1.has(b) or f2.has(b) else None
+        if resultant is None or resultant.is_zero:
+            continue
+        for root in _positive_real_roots(resultant):
+            if root > 1:
                 continue
-            resultant = sp.Poly(sp.resultant(f1, f2, b), a) if f1.has(b) or f2.has(b) else None
-            if resultant is None or resultant.is_zero:
+            g = sp.gcd(sp.Poly(f1.xreplace({a: root}), b), sp.Poly(f2.xreplace({a: root}), b)) if root.is_Rational else None
+            if g is not None:
+                for b_root in _positive_real_roots(g):
+                    if b_root.is_Rational:
+                        candidates.append((root, b_root))
+                    else:
+                        algebraic.append(_algebraic_point(f1, f2, root, b_root))
                 continue
-            for root in _positive_real_roots(resultant):
-                if root > 1:
-                    continue
-                g = sp.gcd(sp.Poly(f1.xreplace({a: root}), b), sp.Poly(f2.xreplace({a: root}), b)) if root.is_Rational else None
-                if g is not None:
-                    for b_root in _positive_real_roots(g):
-                        if b_root.is_Rational:
-                            candidates.append((root, b_root))
-                        else:
-                            algebraic.append(_algebraic_point(f1, f2, root, b_root))
-                    continue
-                a_num = sp.Float(root.evalf(30), 30)
-                for b_root in sp.Poly(f1.xreplace({a: a_num}), b).nroots(n=30) if f1.has(b) else []:
-                    if abs(sp.im(b_root)) < 1e-20 and sp.re(b_root) > 0 and (not f2.has(b) or abs(
-                            f2.xreplace({a: a_num, b: sp.re(b_root)})) < 1e-15):
-                        algebraic.append(_algebraic_point(f1, f2, root, sp.re(b_root)))
-    for point in _family_points(first, bound) + _family_points(second, bound):
+            a_num = sp.Float(root.evalf(30), 30)
+            for b_root in sp.Poly(f1.xreplace({a: a_num}), b).nroots(n=30) if f1.has(b) else []:
+                if abs(sp.im(b_root)) < 1e-20 and sp.re(b_root) > 0 and (not f2.has(b) or abs(
+                        f2.xreplace({a: a_num, b: sp.re(b_root)})) < 1e-15):
+                    algebraic.append(_algebraic_point(f1, f2, root, sp.re(b_root)))
+    for point in (p for plane in planes for p in _family_points(model, plane, bound)):
         if point[0] <= 1:
             candidates.append(point)
-    for f in common:  # a curve in both: its points need no listing
+    for f in common:  # a curve of every plane: its points need no listing
         candidates = [p for p in candidates if f.xreplace({a: p[0], b: p[1]}) != 0]
-    points = sorted({p for p in candidates if all(_solvable_at(plane, *p) for plane in PLANES)})
+    points = sorted({p for p in candidates if all(_solvable_at(model, plane, p) for plane in planes)})
     unique = {(round(float(p["a"]), 12), round(float(p["b"]), 12)): p for p in algebraic}
-    return Exceptional(bound, {plane.name: families(plane) for plane in PLANES}, common, points,
+    return Exceptional(model, bound, {plane.name: families(model, plane) for plane in planes}, common, points,
                        [unique[k] for k in sorted(unique)])
 
 
-def _solvable_at(plane: Plane, a_value: sp.Rational, b_value: sp.Rational) -> bool:
-    """Kimura at a rational point off a = 1, from the symbolic exponent differences (exact)."""
-    _, squares = _differences(nve(plane))
-    return kimura(*(sp.sqrt(_canonical(x.xreplace({a: a_value, b: b_value}))) for x in squares)).solvable
+def _solvable_at(model: StaticRod, plane: Plane, point: tuple[sp.Rational, sp.Rational]) -> bool:
+    """Kimura at a rational point ``(a, b)`` off a = 1, from the symbolic exponent differences of ``model`` (exact)."""
+    _, squares = _differences(nve(model, plane))
+    return kimura(*(sp.sqrt(_canonical(x.xreplace(dict(zip((a, b), point))))) for x in squares)).solvable
 
 
 def _algebraic_point(f1: sp.Expr, f2: sp.Expr, a_root: sp.Expr, b_root: sp.Expr) -> dict[str, Any]:
@@ -767,7 +783,8 @@ def catalogue_check(exceptional: Exceptional) -> Check:
     """Every integrable place of the catalogue is in the exceptional set (the test never contradicts them)."""
     points, curves = integrable_places()
     missing = [str(c) for c in curves if c not in exceptional.common_curves]
-    missing += [str(p) for p in points if not all(_solvable_at(plane, *p) for plane in PLANES)
+    missing += [str(p) for p in points if not all(_solvable_at(exceptional.model, plane, p)
+                                                  for plane in exceptional.model.planes)
                 and not any(c.xreplace({a: p[0], b: p[1]}) == 0 for c in exceptional.common_curves)]
     claim = "every integrable case of the catalogue (on m.g = 0) lies in the exceptional set"
     detail = f"points {points}, curves {curves}"
@@ -777,15 +794,15 @@ def catalogue_check(exceptional: Exceptional) -> Check:
     return Check("catalogue", ["nonintegrability", "cases"], claim, "proved", "symbolic", detail)
 
 
-def line_points(line: sp.Expr, bound: int = 3) -> list[sp.Expr]:
-    """Values of ``a`` on a line ``b = b(a)`` (``b - 1``, ``b - a``) where neither plane obstructs, for families
-    with integers up to ``bound`` (exact: roots of the restricted family polynomials common to both planes;
-    a rational root is confirmed by Kimura at the point)."""
+def line_points(model: StaticRod, line: sp.Expr, bound: int = 3) -> list[sp.Expr]:
+    """Values of ``a`` on a line ``b = b(a)`` (``b - 1``, ``b - a``) where no plane of ``model`` (symbolic ``a``,
+    ``b``) obstructs, for families with integers up to ``bound`` (exact: roots of the restricted family
+    polynomials common to all planes; a rational root is confirmed by Kimura at the point)."""
     (b_of_a,) = sp.solve(line, b) if line.has(b) else (None,)
     per_plane = []
-    for plane in PLANES:
+    for plane in model.planes:
         factors = set()
-        for family in families(plane):
+        for family in families(model, plane):
             for equations in family.members(bound):
                 restricted = [sp.expand(e.xreplace({b: b_of_a})) for e in equations] if b_of_a is not None else None
                 if restricted is None:
@@ -796,9 +813,10 @@ def line_points(line: sp.Expr, bound: int = 3) -> list[sp.Expr]:
                 if common.has(a):
                     factors.update(_numerator(f) for f, _ in sp.factor_list(common, a)[1] if f.has(a))
         per_plane.append(factors)
-    both = per_plane[0] & per_plane[1]
+    both = set.intersection(*per_plane)
     roots = sorted({r for f in both for r in sp.Poly(f, a).real_roots() if r > 0}, key=float)
-    return [r for r in roots if not r.is_Rational or all(_solvable_at(p, r, b_of_a.xreplace({a: r})) for p in PLANES)
+    return [r for r in roots if not r.is_Rational
+            or all(_solvable_at(model, p, (r, b_of_a.xreplace({a: r}))) for p in model.planes)
             or r == 1]
 
 
@@ -806,14 +824,14 @@ def report(query: Query) -> Report:
     """The ``nonintegrability`` target: the NVE along both planes, Kimura at h = 1, verdicts or the exceptional set."""
     from kovrod.report.model import Equation, Report, Step
 
-    a_value, b_value = stiffness(query.a, query.b)
+    model = StaticRod(query.a, query.b)
     steps: list[Step] = []
     data: dict[str, Any] = {"theorems": list(THEOREMS), "scope": SCOPE, "planes": []}
-    point = a_value.is_Rational and b_value.is_Rational
-    for plane in PLANES:
-        equation = nve(plane, a_value, b_value)
-        flow = pendulum(plane, a_value, b_value)
-        orbit = homoclinic(plane, a_value, b_value)
+    point = model.exact_point
+    for plane in model.planes:
+        equation = nve(model, plane)
+        flow = pendulum(model, plane)
+        orbit = homoclinic(model, plane)
         xis = [_xi(x) for x in plane.zero]
         steps.append(Step(
             f"Particular solution: {plane.name}",
@@ -853,21 +871,22 @@ def report(query: Query) -> Report:
                                "separatrix": [p1, q1], "difference_squares": list(squares),
                                "singular_points": [str(pt.where) for pt in points]})
     if point:
-        verdict = obstruction(a_value, b_value)
-        cross = [kovacic_check(plane, a_value, b_value) for plane in PLANES if not nve(plane, a_value, b_value).triangular]
+        verdict = obstruction(model)
+        cross = [kovacic_check(model, plane) for plane in model.planes if not nve(model, plane).triangular]
         steps.append(Step("Galois group (Kimura at h = 1, Kovacic as cross-check) and verdict", SCOPE,
                           checks=[*cross, verdict]))
         data["kovacic"] = [c.extra for c in cross]
         data["verdict"] = verdict.extra["verdict"]
         data["per_plane"] = verdict.extra["planes"]
     else:
-        exceptional = exceptional_set()
+        symbolic = StaticRod()
+        exceptional = exceptional_set(symbolic)
         fam_equations = [Equation(f"{f.kind}, {f.integers}", tuple(sp.Eq(e, 0) for e in f.equations),
                                   note=f"{f.plane}: {f.meaning}") for fs in exceptional.families.values() for f in fs]
         steps.append(Step("Where Kimura's criterion holds (no obstruction) along each plane, symbolic (a, b)",
                           "Exact families with integers n (and m): (A) reducible, (B1) dihedral, (B_k) finite "
                           "Schwarz groups.", fam_equations))
-        lines = {str(line): line_points(line) for line, _ in SYMMETRIC_LINES[1:]}
+        lines = {str(line): line_points(symbolic, line) for line, _ in SYMMETRIC_LINES[1:]}
         catalogue = catalogue_check(exceptional)
         places, place_curves = integrable_places()
         steps.append(Step(
@@ -897,5 +916,5 @@ def report(query: Query) -> Report:
             "catalogue": {"points": [list(p) for p in places], "curves": place_curves,
                           "status": catalogue.status},
         }
-    return Report("nonintegrability", {"a": a_value, "b": b_value}, steps, data,
+    return Report("nonintegrability", {"a": model.a, "b": model.b}, steps, data,
                   title="non-integrability along the planar elastica (Morales-Ramis)")

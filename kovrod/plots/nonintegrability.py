@@ -22,21 +22,23 @@ def plane_figure(folder: str | Path, *, bound: int = 2, grid: int = 12, b_max: f
     """Draw the figure into ``folder`` (PNG and SVG); returns the paths."""
     import matplotlib.pyplot as plt
 
-    from kovrod.analysis.nonintegrability import PLANES, _solvable_at, exceptional_set, families, integrable_places
+    from kovrod.analysis.nonintegrability import _solvable_at, exceptional_set, families, integrable_places
+    from kovrod.models.static import StaticRod
     from kovrod.plots.plane import _save
 
+    rod = StaticRod()
     figure, axes = plt.subplots(figsize=(6.5, 5.5))
     av, bv = np.meshgrid(np.linspace(0.01, 1.0, 400), np.linspace(0.01, b_max, 400))
-    colours = {PLANES[0].name: "#9ecae1", PLANES[1].name: "#fdae6b"}
-    for plane in PLANES:
-        for family in families(plane):
+    colours = {plane.name: colour for plane, colour in zip(rod.planes, ("#9ecae1", "#fdae6b", "#c7e9c0"))}
+    for plane in rod.planes:
+        for family in families(rod, plane):
             if not family.is_curve:
                 continue
             for (poly,) in family.members(bound):
                 f = sp.lambdify((a, b), poly, "numpy")
                 values = np.broadcast_to(f(av, bv), av.shape)
                 axes.contour(av, bv, values, levels=[0], colors=colours[plane.name], linewidths=0.6)
-    for plane in PLANES:
+    for plane in rod.planes:
         name, _, zeros = plane.name.partition(" k")
         zeros = re.sub(r"([kg])(\d)", r"\1_\2", "k" + zeros)
         axes.plot([], [], color=colours[plane.name], lw=1, label=f"no obstruction along the {name} (${zeros}$)")
@@ -46,14 +48,14 @@ def plane_figure(folder: str | Path, *, bound: int = 2, grid: int = 12, b_max: f
             point = (sp.Rational(i, grid), sp.Rational(j, grid) * sp.Rational(b_max).limit_denominator(100))
             if point[0] == 1:
                 continue
-            free = all(_solvable_at(plane, *point) for plane in PLANES)
+            free = all(_solvable_at(rod, plane, point) for plane in rod.planes)
             (undecided if free else proved).append(point)
     if proved:
         axes.scatter(*np.array(proved, dtype=float).T, marker="x", s=12, color="#d62728", lw=0.8,
                      label="non-integrable (proved), grid")
     if undecided:
         axes.scatter(*np.array(undecided, dtype=float).T, marker="o", s=18, color="k", label="undecided, grid")
-    exceptional = exceptional_set(bound)
+    exceptional = exceptional_set(rod, bound)
     found = [tuple(map(float, p)) for p in exceptional.points] + [(float(p["a"]), float(p["b"]))
                                                                    for p in exceptional.algebraic_points]
     found = [p for p in found if p[1] <= b_max]
