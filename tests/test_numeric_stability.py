@@ -14,6 +14,7 @@ import sympy as sp
 
 from kovrod.analysis.integrals import kovalevskaya_candidates
 from kovrod.models.kirchhoff import static_system
+from kovrod.models.static import StaticRod
 from kovrod.numeric import IntegrationError, integral_functions, integrate
 from kovrod.models.poisson import hamiltonian
 from kovrod.core.symbols import STATE, g3, k3
@@ -115,11 +116,11 @@ def test_travelling_waves_near_the_sound_speed_need_ever_more_steps():
     the step budget turns that into an IntegrationError instead of an endless run."""
     from kovrod.analysis.waves import travelling_system
 
-    steps = [integrate(travelling_system(HALF, sp.Integer(1), c), GENERIC, 10.0).steps
+    steps = [integrate(travelling_system(StaticRod(HALF, 1), c), GENERIC, 10.0).steps
              for c in (sp.Rational(9, 10), sp.Rational(99, 100), sp.Rational(999, 1000))]
     assert steps[0] < steps[1] < steps[2]
     with pytest.raises(IntegrationError, match="max_steps=300"):
-        integrate(travelling_system(HALF, sp.Integer(1), sp.Rational(99999, 100000)), GENERIC, 10.0, max_steps=300)
+        integrate(travelling_system(StaticRod(HALF, 1), sp.Rational(99999, 100000)), GENERIC, 10.0, max_steps=300)
 
 
 def frame_system() -> System:

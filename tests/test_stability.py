@@ -10,6 +10,7 @@ import sympy as sp
 
 from kovrod import Rod
 from kovrod.core.params import InputError
+from kovrod.models.static import StaticRod
 from kovrod.analysis.stability import (LAMBDA, Q, Wave, dispersion, dispersion_curves, essential_spectrum, evolve, linear_system,
                               refine, spectrum, stability, translation_check)
 
@@ -19,21 +20,22 @@ def test_the_translation_mode_is_a_neutral_mode_for_every_wave():
     from kovrod.core.symbols import G, K
     from kovrod.analysis.waves import travelling_system
 
-    assert translation_check().status == "proved"
-    assert translation_check("1/2", "15/8", "1/2").status == "proved"
-    half, other, bv = sp.Rational(1, 2), sp.Rational(3, 5), sp.Rational(15, 8)
-    rates = dict(zip(K + G, travelling_system(half, bv, half).rhs))
+    assert translation_check(StaticRod()).status == "proved"
+    assert translation_check(StaticRod("1/2", "15/8"), "1/2").status == "proved"
+    half, other = sp.Rational(1, 2), sp.Rational(3, 5)
+    rod = StaticRod(half, sp.Rational(15, 8))
+    rates = dict(zip(K + G, travelling_system(rod, half).rhs))
     mode = sp.Matrix([rates[x] for x in K + G] + [-half * rates[x] for x in K] + [0, 0, 0])
     along = [sum(sp.diff(m, x) * rates[x] for x in K + G) for m in mode]
     for speed_value, vanishes in ((half, True), (other, False)):
-        A0 = linear_system(half, bv, speed_value).xreplace({LAMBDA: 0})
+        A0 = linear_system(rod, speed_value).xreplace({LAMBDA: 0})
         residual = [sp.cancel(x - y) for x, y in zip(along, A0 * mode)]
         assert all(x == 0 for x in residual) is vanishes
 
 
 def test_linearisation_at_rest_by_hand():
     """At c = 0 about the straight untwisted rod: w' = lambda k (frame), v' = w x e3 (position), g' = lambda v."""
-    A = linear_system(1, 1, 0).xreplace({s: 0 for s in sp.symbols("k1 k2 k3 g1 g2 g3", real=True)})
+    A = linear_system(StaticRod(1, 1), 0).xreplace({s: 0 for s in sp.symbols("k1 k2 k3 g1 g2 g3", real=True)})
     y = sp.Matrix(sp.symbols("y1:13"))
     rows = A * y
     k, _, w, v = y[0:3], y[3:6], y[6:9], y[9:12]
@@ -47,7 +49,7 @@ def test_far_field_dispersion_is_the_rayleigh_beam_and_torsion():
     Lam^2 (1 - J Q^2) + B Q^4 - T Q^2 (B = J = 1 and a), torsion (1 + a) Lam^2 = b Q^2, and the axial Q^2."""
     for a_value, b_value, c_value, T in [(sp.Rational(1, 2), sp.Rational(3, 2), sp.Rational(1, 3), sp.Rational(2, 5)),
                                          (sp.Rational(1, 3), sp.Rational(5, 4), sp.Rational(0), sp.Rational(1, 7))]:
-        P = dispersion(a_value, b_value, c_value, (0, 0, 0), (0, 0, T)).as_expr()
+        P = dispersion(StaticRod(a_value, b_value), c_value, (0, 0, 0), (0, 0, T)).as_expr()
         lam = LAMBDA - c_value * Q
         expected = (Q**2 * ((1 + a_value) * lam**2 - b_value * Q**2) * (lam**2 * (1 - Q**2) + Q**4 - T * Q**2)
                     * (lam**2 * (1 - a_value * Q**2) + a_value * Q**4 - T * Q**2))
@@ -67,7 +69,7 @@ def test_twisted_straight_rod_is_greenhill(b_value, tau_value, T):
     the rate below.  The body wavenumbers are the lab ones shifted by tau; the maximum over a wide range is the same."""
     b_value, tau_value, T = (sp.Rational(x) for x in (b_value, tau_value, T))
     q = np.linspace(-4, 4, 1601)
-    P = dispersion(sp.Integer(1), b_value, sp.Integer(0), (0, 0, tau_value), (0, 0, T))
+    P = dispersion(StaticRod(1, b_value), sp.Integer(0), (0, 0, tau_value), (0, 0, T))
     found = np.nanmax(dispersion_curves(P, q).real)
     M = float(b_value * tau_value)
     expected = np.sqrt(max(0.0, np.max(-q**2 * (q**2 - M * q + float(T)) / (1 + q**2))))
@@ -81,14 +83,14 @@ def test_essential_spectrum_of_both_branches_is_on_the_imaginary_axis():
     q = np.linspace(-3, 3, 13)
     curves = essential_spectrum(wave, q)
     assert np.nanmax(np.abs(curves.real)) < 1e-8
-    speed = 0.5 + np.sqrt(float(wave.b) / 1.5)
+    speed = 0.5 + np.sqrt(float(wave.model.b) / 1.5)
     torsion = 1j * q * speed
     assert all(np.min(np.abs(row - t)) < 1e-8 for row, t in zip(curves, torsion) if abs(t) > 0)
 
 
 def test_branch_b_and_refusals():
     with pytest.raises(InputError, match="not on the normal branch"):
-        Wave.on_branch("1/2", "1/2", "normal", b_value="9/8")
+        Wave.on_branch("1/2", "1/2", "normal", b="9/8")
     with pytest.raises(InputError, match="branch must be one of"):
         Wave.on_branch("1/2", "1/2", "planar")
     with pytest.raises(InputError, match="nu"):
@@ -142,11 +144,12 @@ def test_static_localized_rods_are_equilibria_with_a_real_or_imaginary_spectrum(
     from kovrod.analysis.waves import dynamic_witness
 
     wave = Wave.on_branch("1/2", 0, branch)
-    assert wave.b == {"normal": 2, "binormal": 1}[branch]
+    assert wave.model.b == {"normal": 2, "binormal": 1}[branch]
     half, third = sp.Rational(1, 2), sp.Rational(1, 3)
-    assert max(dynamic_witness(wave.a, wave.b, wave.c, half, third, branch=branch).values()) < 1e-30
-    assert max(dynamic_witness(wave.a, wave.b + half, wave.c, half, third, branch=branch).values()) > 1e-3
-    assert translation_check(wave.a, wave.b, wave.c).status == "proved"
+    moved = StaticRod(wave.model.a, wave.model.b + half)
+    assert max(dynamic_witness(wave.model, wave.c, half, third, branch=branch).values()) < 1e-30
+    assert max(dynamic_witness(moved, wave.c, half, third, branch=branch).values()) > 1e-3
+    assert translation_check(wave.model, wave.c).status == "proved"
     values = spectrum(wave, 64, 16.0).eigenvalues
     values = values[np.abs(values) < 2]
     assert np.max(np.minimum(np.abs(values.real), np.abs(values.imag))) < 1e-6

@@ -13,6 +13,7 @@ from kovrod.core.checks import identity_check
 from kovrod.models.dynamics import V, W
 from kovrod.core.frame import vec
 from kovrod.models.kirchhoff import static_system
+from kovrod.models.static import StaticRod
 from kovrod.core.params import InputError
 from kovrod.core.symbols import G, K, a, b, c, g1, g2, g3, k1, k2, k3
 from kovrod.core.system import canonical, pushforward_residual
@@ -23,6 +24,7 @@ from kovrod.analysis.waves import (
 )
 
 R = sp.Rational
+ROD = StaticRod()
 TINY = mpmath.mpf(10) ** -25
 
 
@@ -43,18 +45,18 @@ def test_shifted_force_and_modified_moment_by_hand():
     ((1 - c^2) k1, a (1 - c^2) k2, (b - (1 + a) c^2) k3).  Paper (5.1b): (1 - c^2) m - (a + 1 - b) c^2 k3 d3 has
     third component (1 - c^2) b k3 - (a + 1 - b) c^2 k3 = (b - (a + 1) c^2) k3: the same."""
     assert zero(shifted_force() - vec([g1, g2, g3 - c**2]))
-    assert zero(modified_moment() - vec([(1 - c**2) * k1, a * (1 - c**2) * k2, (b - (1 + a) * c**2) * k3]))
+    assert zero(modified_moment(ROD) - vec([(1 - c**2) * k1, a * (1 - c**2) * k2, (b - (1 + a) * c**2) * k3]))
 
 
 def test_effective_stiffness_and_ratios_symbolic_and_at_a_point():
     """B~ = (1 - c^2, a (1 - c^2), b - (1 + a) c^2); b~ = (b - (1 + a) c^2)/(1 - c^2).
     At (1/2, 9/8, 1/2): B~ = (3/4, 3/8, 9/8 - 3/8) = (3/4, 3/8, 3/4), ratios (1/2, 1) = (a, 2a): on the binormal curve."""
-    assert zero([x - y for x, y in zip(effective_stiffness(), (1 - c**2, a * (1 - c**2), b - (1 + a) * c**2))])
-    assert effective_ratios()[0] == a
-    assert canonical(effective_ratios()[1] - (b - (1 + a) * c**2) / (1 - c**2)) == 0
-    assert effective_stiffness(R(1, 2), R(9, 8), R(1, 2)) == (R(3, 4), R(3, 8), R(3, 4))
-    assert effective_ratios("1/2", "9/8", "1/2") == (R(1, 2), 1)
-    assert effective_ratios(a, b, 0) == (a, b)  # c = 0: the static rod itself
+    assert zero([x - y for x, y in zip(effective_stiffness(ROD), (1 - c**2, a * (1 - c**2), b - (1 + a) * c**2))])
+    assert effective_ratios(ROD)[0] == a
+    assert canonical(effective_ratios(ROD)[1] - (b - (1 + a) * c**2) / (1 - c**2)) == 0
+    assert effective_stiffness(StaticRod(R(1, 2), R(9, 8)), R(1, 2)) == (R(3, 4), R(3, 8), R(3, 4))
+    assert effective_ratios(StaticRod("1/2", "9/8"), "1/2") == (R(1, 2), 1)
+    assert effective_ratios(ROD, 0) == (a, b)  # c = 0: the static rod itself
 
 
 @given(st.fractions(min_value=R(1, 20), max_value=1), st.fractions(min_value=R(-3), max_value=R(3)))
@@ -63,30 +65,30 @@ def test_binormal_curve_gives_b_tilde_2a(a_value, c_value):
     a_value, c_value = R(a_value.numerator, a_value.denominator), R(c_value.numerator, c_value.denominator)
     assume(c_value**2 != 1)
     b_value = 2 * a_value + c_value**2 * (1 - a_value)
-    assert effective_ratios(a_value, b_value, c_value) == (a_value, 2 * a_value)
+    assert effective_ratios(StaticRod(a_value, b_value), c_value) == (a_value, 2 * a_value)
 
 
 def test_at_rest_the_travelling_system_is_the_static_system():
     """c = 0: w = v = 0, g~ = g, m~ = m, so the chi-flow is the static Kirchhoff flow itself."""
-    assert all(canonical(x - y) == 0 for x, y in zip(travelling_system(a, b, 0).rhs, static_system().rhs))
+    assert all(canonical(x - y) == 0 for x, y in zip(travelling_system(ROD, 0).rhs, static_system().rhs))
 
 
 def test_reduction_is_proved_for_symbolic_a_b_c():
-    checks = reduction_checks()
+    checks = reduction_checks(ROD)
     assert [ch.status for ch in checks] == ["proved"] * 3
     assert all(ch.consistent for ch in checks)
 
 
 def test_travelling_waves_are_exactly_static_rods():
     """Both directions of (k, g) -> (k, (g - c^2 e3)/(1 - c^2)) are proved, symbolic and at a c^2 > 1 point."""
-    assert [ch.status for ch in equivalence_checks()] == ["proved", "proved"]
-    assert [ch.status for ch in equivalence_checks(R(1, 3), R(10, 3), 2)] == ["proved", "proved"]
+    assert [ch.status for ch in equivalence_checks(ROD)] == ["proved", "proved"]
+    assert [ch.status for ch in equivalence_checks(StaticRod(R(1, 3), R(10, 3)), 2)] == ["proved", "proved"]
 
 
 def test_wrong_reductions_are_refuted():
     """Negative controls: the unshifted force g/(1 - c^2), and the unmodified ratios (a, b), both fail (c != 0)."""
-    wave = travelling_system()
-    ratios = effective_ratios()
+    wave = travelling_system(ROD)
+    ratios = effective_ratios(ROD)
     unshifted = tuple(K) + tuple(x / (1 - c**2) for x in G)
     assert identity_check("pushforward", ["demo"], "unshifted",
                           pushforward_residual(wave, static_system(*ratios), unshifted)).status == "refuted"
@@ -99,17 +101,17 @@ def test_conditions_by_hand():
     """Static branch conditions (twistless): binormal b = 2a, normal b = 2.  At (a, b~):
     binormal b - (1 + a) c^2 = 2a (1 - c^2), i.e. b - 2a - c^2 (1 - a) = 0;
     normal b - (1 + a) c^2 = 2 (1 - c^2), i.e. b - 2 - c^2 (a - 1) = 0."""
-    found = conditions()
+    found = conditions(ROD)
     assert canonical(found["binormal"] - (b - 2 * a - c**2 * (1 - a))) == 0
     assert canonical(found["normal"] - (b - 2 - c**2 * (a - 1))) == 0
     # At (1/2, 9/8, 1/2): normal 9/8 - 2 - (1/4)(-1/2) = -3/4.
-    assert conditions("1/2", "9/8", "1/2") == {"binormal": 0, "normal": R(-3, 4)}
-    assert conditions("1/2", "15/8", "1/2")["normal"] == 0  # 2 + (1/4)(-1/2) = 15/8
+    assert conditions(StaticRod("1/2", "9/8"), "1/2") == {"binormal": 0, "normal": R(-3, 4)}
+    assert conditions(StaticRod("1/2", "15/8"), "1/2")["normal"] == 0  # 2 + (1/4)(-1/2) = 15/8
 
 
 def test_conditions_reduce_to_the_static_ones_at_c_zero():
     assert [ch.status for ch in static_limit_checks()] == ["proved", "proved"]
-    assert conditions(None, None, 0) == {"binormal": b - 2 * a, "normal": b - 2}
+    assert conditions(ROD, 0) == {"binormal": b - 2 * a, "normal": b - 2}
 
 
 def test_printed_localization_condition_is_refuted():
@@ -141,17 +143,17 @@ def test_refusals():
     with pytest.raises(TypeError):
         speed(0.5)
     with pytest.raises(InputError, match="d3 stiffness"):
-        travelling_system(R(1, 2), R(3, 8), R(1, 2))
+        travelling_system(StaticRod(R(1, 2), R(3, 8)), R(1, 2))
     for refused in (conditions, equivalence_checks):
         with pytest.raises(InputError, match="b~ = -11/30"):
-            refused(R(1, 2), R(1, 10), R(1, 2))
+            refused(StaticRod(R(1, 2), R(1, 10)), R(1, 2))
 
 
 def test_domain_is_stated_explicitly():
     """c^2 > 1 (here c = 2) and b~ <= 0 (b~ = (1/10 - 3/8)/(3/4) = -11/30) each produce a sentence."""
-    assert any("c^2 = 4 > 1" in note for note in domain_notes(R(1, 3), R(10, 3), R(2)))
-    assert any("b~ = -11/30 <= 0" in note for note in domain_notes(R(1, 2), R(1, 10), R(1, 2)))
-    assert domain_notes(R(1, 2), R(9, 8), R(1, 2)) == []
+    assert any("c^2 = 4 > 1" in note for note in domain_notes(StaticRod(R(1, 3), R(10, 3)), R(2)))
+    assert any("b~ = -11/30 <= 0" in note for note in domain_notes(StaticRod(R(1, 2), R(1, 10)), R(1, 2)))
+    assert domain_notes(StaticRod(R(1, 2), R(9, 8)), R(1, 2)) == []
 
 
 def test_decay_rates_by_hand():
@@ -182,15 +184,15 @@ ONE_POINT = (("1/3", "1/5"),)
     (R(1, 3), R(10, 3), R(2), "binormal"),      # c^2 > 1: b = 2/3 + 4 (2/3) = 10/3
 ])
 def test_closed_form_wave_solves_the_dynamic_equations(a_value, b_value, c_value, branch):
-    result = dynamic_witness(a_value, b_value, c_value, R(1, 2), R(1, 3), branch=branch, points=ONE_POINT)
+    result = dynamic_witness(StaticRod(a_value, b_value), c_value, R(1, 2), R(1, 3), branch=branch, points=ONE_POINT)
     assert max(result.values()) < TINY, result
 
 
 def test_off_the_curve_the_wave_fails():
     """Negative controls at c = 1/2 + 1/10 (binormal curve needs b = 1 + 9/50 there, not 9/8), and at the
     printed curve's point b = (a + 2c^2(a + 1))/2 = 5/8: the force balance fails, the frame still fits."""
-    moved = dynamic_witness(R(1, 2), R(9, 8), R(3, 5), R(1, 2), R(1, 3), points=ONE_POINT)
-    printed = dynamic_witness(R(1, 2), R(5, 8), R(1, 2), R(1, 2), R(1, 3), points=ONE_POINT)
+    moved = dynamic_witness(StaticRod(R(1, 2), R(9, 8)), R(3, 5), R(1, 2), R(1, 3), points=ONE_POINT)
+    printed = dynamic_witness(StaticRod(R(1, 2), R(5, 8)), R(1, 2), R(1, 2), R(1, 3), points=ONE_POINT)
     for result in (moved, printed):
         assert result["force"] > mpmath.mpf(10) ** -6 and result["frame"] < TINY
 
@@ -206,7 +208,7 @@ def test_witness_checks_at_two_points():
 
 def test_witness_control_at_a_equal_one_moves_b():
     """At a = 1 both conditions are c-free (b = 2): moving c stays on the curve, so the control moves b."""
-    observation, (off,) = witness_checks(R(1), R(2), R(1, 3), points=ONE_POINT)
+    observation, (off,) = witness_checks(StaticRod(R(1), R(2)), R(1, 3), points=ONE_POINT)
     assert observation["control"] == "b + 1/10" and "b + 1/10" in off.claim
     assert observation["on_within_bound"] and off.status == "refuted" and off.witness["b"] == "21/10"
 
@@ -229,16 +231,16 @@ def test_cli_json_and_refusal(derived):
 
 
 def test_derivations_are_shared_between_call_forms():
-    """``f()``, ``f(a, b, c)`` and keyword calls are one cached derivation (the same objects; a dict is
-    handed out as a fresh copy of the cached one, so its values are the cached objects)."""
+    """``f(model)``, ``f(model, c)`` and keyword calls are one cached derivation (the same objects; a dict is
+    handed out as a fresh copy of the cached one, so its values are the cached objects), also for equal models."""
     from kovrod.analysis import waves
 
-    first, second = waves.travelling_equations(), waves.travelling_equations(a, b, c)
+    first, second = waves.travelling_equations(ROD), waves.travelling_equations(StaticRod(), c)
     assert first is not second and list(first) == list(second)
     assert all(x is y for x, y in zip(first.values(), second.values()))
-    assert waves.modified_moment() is waves.modified_moment(a, b_value=b)
+    assert waves.modified_moment(ROD) is waves.modified_moment(model=StaticRod(a, b))
     assert waves.shifted_force() is waves.shifted_force(c_value=c)
-    assert waves.static_change() is not waves.static_change(a, b, sp.Rational(1, 2))
+    assert waves.static_change(ROD) is not waves.static_change(ROD, sp.Rational(1, 2))
 
 
 def test_sech_wave_returns_fresh_matrices_over_the_shared_filament():
@@ -250,7 +252,7 @@ def test_sech_wave_returns_fresh_matrices_over_the_shared_filament():
     expected = first["bend"].copy()
     first["bend"][0] = sp.Integer(7)
     first["position"][1] = sp.Integer(7)
-    again = sech_wave(point[0], point[1], point[2] + sp.Rational(1, 10), WITNESS["nu"], WITNESS["tau"])
+    again = sech_wave(point[0], point[1] + sp.Rational(1, 10), WITNESS["nu"], WITNESS["tau"])
     assert again["bend"] == expected
     assert again["tangent"] == again["position"].diff(sp.Symbol("chi", real=True))
     assert again["position"][1] != 7
@@ -262,17 +264,19 @@ def test_parameters_given_as_text_are_read_as_exact_numbers():
     from kovrod.analysis.waves import effective_stiffness, travelling_system
 
     values = {a: sp.Rational(1, 2), b: sp.Rational(9, 8), c: sp.Rational(1, 3)}
-    expected = tuple(sp.expand(x.xreplace(values)) for x in effective_stiffness())
-    assert effective_stiffness("1/2", "9/8", "1/3") == expected
-    for bad in ({"a_value": "k1"}, {"c_value": "1/x"}):
-        with pytest.raises(InputError, match="exact number"):
-            travelling_system(**bad)
+    expected = tuple(sp.expand(x.xreplace(values)) for x in effective_stiffness(ROD))
+    assert effective_stiffness(StaticRod("1/2", "9/8"), "1/3") == expected
+    with pytest.raises(InputError, match="exact number"):
+        StaticRod("k1")
+    with pytest.raises(InputError, match="exact number"):
+        travelling_system(ROD, c_value="1/x")
 
 
 def test_the_closed_form_wave_reads_its_numbers_given_as_text():
     from kovrod.analysis.waves import sech_wave
 
-    given = sech_wave("1/2", "9/8", "1/2", "1/2", "1/3")["position"]
-    assert given == sech_wave(*(sp.Rational(p, q) for p, q in ((1, 2), (9, 8), (1, 2), (1, 2), (1, 3))))["position"]
+    rod = StaticRod("1/2", "9/8")
+    given = sech_wave(rod, "1/2", "1/2", "1/3")["position"]
+    assert given == sech_wave(rod, *(sp.Rational(p, q) for p, q in ((1, 2), (1, 2), (1, 3))))["position"]
     with pytest.raises(InputError, match="exact number"):
-        sech_wave("1/2", "9/8", "1/2", "nu", "1/3")
+        sech_wave(rod, "1/2", "nu", "1/3")

@@ -113,7 +113,7 @@ def simulate(wave: Wave, t_end: float = 24.0, *, length: float = 60.0, elements:
     import elastica as ea
 
     start = time.process_time()
-    a_value, b_value, c_value = (float(x) for x in (wave.a, wave.b, wave.c))
+    a_float, b_float, c_float = (float(x) for x in (*wave.model.stiffness, wave.c))
     tau_inf, tension = (float(x) for x in wave.far_field())
     ds = length / elements
     nodes = -length / 2 + ds * np.arange(elements + 1)
@@ -133,15 +133,15 @@ def simulate(wave: Wave, t_end: float = 24.0, *, length: float = 60.0, elements:
                                       1 / (np.pi * radius**2), youngs_modulus=1.0, shear_modulus=1.0,
                                       position=position, directors=directors)
     lengths = rod.rest_lengths
-    for i, value in enumerate((1.0, a_value, 1 + a_value)):
+    for i, value in enumerate((1.0, a_float, 1 + a_float)):
         rod.mass_second_moment_of_inertia[i, i, :] = value * lengths
         rod.inv_mass_second_moment_of_inertia[i, i, :] = 1 / (value * lengths)
-    for i, value in enumerate((1.0, a_value, b_value)):
+    for i, value in enumerate((1.0, a_float, b_float)):
         rod.bend_matrix[i, i, :] = value
     for i in range(3):
         rod.shear_matrix[i, i, :] = stiff
-    rod.velocity_collection[:] = -c_value * closed(nodes)["d3"]
-    rod.omega_collection[:] = -c_value * at_centres["twist"]
+    rod.velocity_collection[:] = -c_float * closed(nodes)["d3"]
+    rod.omega_collection[:] = -c_float * at_centres["twist"]
     rod.omega_collection[0] += kick / np.cosh(centres + 1)
     rod.omega_collection[1] += kick / np.cosh(centres - 1)
 
@@ -153,8 +153,8 @@ def simulate(wave: Wave, t_end: float = 24.0, *, length: float = 60.0, elements:
             system.external_forces[:, -1] += tension * system.director_collection[2, :, -1]
 
         def apply_torques(self, system, time=0.0):
-            system.external_torques[2, 0] -= b_value * tau_inf
-            system.external_torques[2, -1] += b_value * tau_inf
+            system.external_torques[2, 0] -= b_float * tau_inf
+            system.external_torques[2, -1] += b_float * tau_inf
 
     class Rod(ea.BaseSystemCollection, ea.Forcing):
         pass
@@ -175,7 +175,7 @@ def simulate(wave: Wave, t_end: float = 24.0, *, length: float = 60.0, elements:
             with contextlib.redirect_stdout(io.StringIO()):  # integrate prints its final time
                 now = ea.integrate(stepper, simulator, target - now, max(1, int(round((target - now) / dt))),
                                    restart_time=now, progress_bar=False)
-        expected = closed(voronoi - c_value * target)["twist"]
+        expected = closed(voronoi - c_float * target)["twist"]
         departure.append(float(np.max(np.abs(rod.kappa - expected)[:, central])))
     departure_array = np.array(departure)
     linear = np.cumsum(departure_array >= window) == 0

@@ -29,7 +29,7 @@ is a rational function of the wave's ``(k0, g0)`` (its denominators are the effe
 "Stable" here is spectral and linear, on the infinite line: no eigenvalue with positive real part
 was found for perturbations that are bounded (the essential spectrum) or decay (the point spectrum).
 
->>> A = linear_system("1/2", "9/8", "1/2")
+>>> A = linear_system(StaticRod("1/2", "9/8"), "1/2")
 >>> A.shape, A[0, :].free_symbols >= {LAMBDA}
 ((12, 12), True)
 """
@@ -47,6 +47,7 @@ import sympy as sp
 
 from kovrod.core.checks import Check, identity_check
 from kovrod.models.dynamics import RATES, V, W, dynamic_equations, linear_solution
+from kovrod.models.static import StaticRod
 from kovrod.core.params import Exact, InputError, Param, count, derived_once, exact, speed, stiffness
 from kovrod.core.poly import expanded
 from kovrod.core.symbols import DG, DK, G, K, a, b, c
@@ -81,18 +82,17 @@ def _variation(c_value: Param) -> dict[sp.Symbol, sp.Expr]:
 
 
 def _parse(values: dict[str, Any]) -> None:
-    """Parse ``a_value``, ``b_value``, ``c_value`` in place (exact rationals or the symbols)."""
-    values["a_value"], values["b_value"] = stiffness(values["a_value"], values["b_value"])
+    """Parse the speed ``c_value`` in place (an exact rational with ``c^2 != 1``, or the symbol)."""
     values["c_value"] = speed(values["c_value"])
 
 
 def _cached(function: Any) -> Any:
-    """``function`` of ``(a_value, b_value, c_value, ...)``, parsed once and cached on the parsed values."""
+    """``function`` of ``(model, c_value, ...)``, the speed parsed once, cached on the model and the speed."""
     return derived_once(function, _parse)
 
 
 @_cached
-def linear_system(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> sp.ImmutableMatrix:
+def linear_system(model: StaticRod, c_value: Param = c) -> sp.ImmutableMatrix:
     """The matrix ``A`` of ``y' = A y``: (2.8) linearised about a travelling wave of speed ``c``.
 
     Entries are rational in the wave's ``(k1, k2, k3, g1, g2, g3)``, in ``lambda`` (affine) and in the
@@ -100,7 +100,7 @@ def linear_system(a_value: Param = a, b_value: Param = b, c_value: Param = c) ->
     :func:`kovrod.analysis.waves.travelling_system`; the variation of each row is its gradient (on flint) times
     :func:`_variation`.  Raises :class:`InputError` where an effective stiffness vanishes.
 
-    >>> linear_system(1, 1, 0)[6:9, 0:3]   # at rest the spin perturbation is the frame's rate: w' = lambda k
+    >>> linear_system(StaticRod(1, 1), 0)[6:9, 0:3]   # at rest the spin perturbation is the frame's rate: w' = lambda k
     Matrix([
     [lambda,      0,      0],
     [     0, lambda,      0],
@@ -108,7 +108,7 @@ def linear_system(a_value: Param = a, b_value: Param = b, c_value: Param = c) ->
     """
     from kovrod.analysis.waves import ansatz, travelling_system
 
-    wave = travelling_system(a_value, b_value, c_value)
+    wave = travelling_system(model, c_value)
     base = {**ansatz(c_value)}
     rates = dict(zip(DK + DG, wave.rhs))
     base = {x: expanded(e.xreplace(rates)) for x, e in base.items()}
@@ -116,7 +116,7 @@ def linear_system(a_value: Param = a, b_value: Param = b, c_value: Param = c) ->
     delta = _variation(c_value)
     symbols = tuple(delta)
     rows = []
-    for equation in dynamic_equations(a_value, b_value).values():
+    for equation in dynamic_equations(model.a, model.b).values():
         for row in equation:
             present = tuple(x for x in symbols if x in row.free_symbols)
             rows.append(sp.Add(*(g * delta[x] for x, g in zip(present, gradient(expanded(row), present)))).xreplace(base))
@@ -125,7 +125,7 @@ def linear_system(a_value: Param = a, b_value: Param = b, c_value: Param = c) ->
 
 
 @_cached
-def translation_residuals(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> list[sp.Expr]:
+def translation_residuals(model: StaticRod, c_value: Param = c) -> list[sp.Expr]:
     """``(y0')' - A(lambda = 0) y0'`` for the wave's own ``chi``-derivative ``y0' = (k0', g0', -c k0', 0)``.
 
     Both sides are rational in the wave's ``(k0, g0)``; the derivative of ``y0'`` along the wave is its
@@ -133,24 +133,24 @@ def translation_residuals(a_value: Param = a, b_value: Param = b, c_value: Param
     """
     from kovrod.analysis.waves import ansatz, travelling_system
 
-    wave = travelling_system(a_value, b_value, c_value)
+    wave = travelling_system(model, c_value)
     rates = dict(zip(K + G, wave.rhs))
     # The s-derivatives of (w, v) are the ansatz's own (its s-rates of the spin and velocity fields).
     drift, field = dict(zip(DK + DG, wave.rhs)), ansatz(c_value)
     mode = [rates[x] for x in K + G] + [sp.sympify(field[RATES["s"][x]]).xreplace(drift) for x in W + V]
     along = [sp.Add(*(g * rates[x] for x, g in zip(K + G, gradient(expanded(m), K + G)))) for m in mode]
-    A0 = linear_system(a_value, b_value, c_value).xreplace({LAMBDA: 0})
+    A0 = linear_system(model, c_value).xreplace({LAMBDA: 0})
     return [_canonical(x - y) for x, y in zip(along, A0 * sp.Matrix(mode))]
 
 
-def translation_check(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> Check:
+def translation_check(model: StaticRod, c_value: Param = c) -> Check:
     """Prove that the wave's ``chi``-derivative solves the linearised system at ``lambda = 0``.
 
-    >>> translation_check("1/2", "9/8", "1/2").status
+    >>> translation_check(StaticRod("1/2", "9/8"), "1/2").status
     'proved'
     """
     return identity_check("solution", ["stability", "(2.8)"], "the wave's derivative in chi, (k0', g0', -c k0', 0), solves "
-                          "y' = A(chi, 0) y (the translation mode)", translation_residuals(a_value, b_value, c_value))
+                          "y' = A(chi, 0) y (the translation mode)", translation_residuals(model, c_value))
 
 
 # ---------------------------------------------------------------- the wave and its far field
@@ -161,7 +161,7 @@ def _branch(branch: str) -> str:
     return branch
 
 
-def branch_b(a_value: Exact, c_value: Exact, branch: str) -> sp.Rational:
+def branch_b(a_ratio: Exact, c_value: Exact, branch: str) -> sp.Rational:
     """The ``b`` of the twistless wave of speed ``c`` on ``branch`` (:func:`kovrod.analysis.waves.conditions`).
 
     >>> branch_b("1/2", "1/2", "binormal"), branch_b("1/2", "1/2", "normal")
@@ -169,12 +169,12 @@ def branch_b(a_value: Exact, c_value: Exact, branch: str) -> sp.Rational:
     """
     from kovrod.analysis.waves import conditions, solve_linear
 
-    a_value, c_value = stiffness(a_value, None)[0], speed(c_value)
-    if not (a_value.is_Rational and c_value.is_Rational):
-        raise InputError(f"the stability of a wave needs numbers for a and c, got a = {a_value}, c = {c_value}")
-    value = solve_linear(conditions()[_branch(branch)].xreplace({a: a_value, c: c_value}), b)
+    a_ratio, c_value = stiffness(a_ratio, None)[0], speed(c_value)
+    if not (a_ratio.is_Rational and c_value.is_Rational):
+        raise InputError(f"the stability of a wave needs numbers for a and c, got a = {a_ratio}, c = {c_value}")
+    value = solve_linear(conditions(StaticRod())[_branch(branch)].xreplace({a: a_ratio, c: c_value}), b)
     if value <= 0:
-        raise InputError(f"the {branch} branch at (a, c) = ({a_value}, {c_value}) has b = {value} <= 0; "
+        raise InputError(f"the {branch} branch at (a, c) = ({a_ratio}, {c_value}) has b = {value} <= 0; "
                          "choose a smaller speed c")
     return value
 
@@ -183,43 +183,42 @@ def branch_b(a_value: Exact, c_value: Exact, branch: str) -> sp.Rational:
 class Wave:
     """A twistless sech wave (:func:`kovrod.analysis.waves.sech_wave`): exact parameters, branch and closed form."""
 
-    a: sp.Rational
-    b: sp.Rational
+    model: StaticRod
     c: sp.Rational
     nu: sp.Rational
     tau: sp.Rational
     branch: str
 
     @classmethod
-    def on_branch(cls, a_value: Exact, c_value: Exact, branch: str = "normal", nu: Exact = "1/2",
-                  tau_value: Exact = "1/3", b_value: Exact | None = None) -> Wave:
+    def on_branch(cls, a_ratio: Exact, c_value: Exact, branch: str = "normal", nu: Exact = "1/2",
+                  tau_value: Exact = "1/3", b: Exact | None = None) -> Wave:
         """The wave at ``(a, c)`` on ``branch``; a given ``b`` must be the branch's (:func:`branch_b`).
 
-        >>> Wave.on_branch("1/2", "1/2", "binormal").b
-        9/8
-        >>> Wave.on_branch("1/2", "1/2", "binormal", b_value=1)
+        >>> Wave.on_branch("1/2", "1/2", "binormal").model
+        StaticRod(a=1/2, b=9/8)
+        >>> Wave.on_branch("1/2", "1/2", "binormal", b=1)
         Traceback (most recent call last):
         ...
         kovrod.core.params.InputError: b = 1 is not on the binormal branch at (a, c) = (1/2, 1/2); omit b or give b = 9/8
         """
-        value = branch_b(a_value, c_value, branch)
-        if b_value is not None and stiffness(None, b_value)[1] != value:
-            raise InputError(f"b = {stiffness(None, b_value)[1]} is not on the {branch} branch at (a, c) = "
-                             f"({exact(a_value)}, {exact(c_value)}); omit b or give b = {value}")
+        value = branch_b(a_ratio, c_value, branch)
+        if b is not None and stiffness(None, b)[1] != value:
+            raise InputError(f"b = {stiffness(None, b)[1]} is not on the {branch} branch at (a, c) = "
+                             f"({exact(a_ratio)}, {exact(c_value)}); omit b or give b = {value}")
         nu_value = exact(nu)
         if nu_value <= 0:
             raise InputError(f"nu (the sech's decay rate) must be positive, got {nu_value}")
-        return cls(exact(a_value), value, exact(c_value), nu_value, exact(tau_value), branch)
+        return cls(StaticRod(exact(a_ratio), value), exact(c_value), nu_value, exact(tau_value), branch)
 
     @property
     def parameters(self) -> dict[str, sp.Rational | str]:
-        return {"a": self.a, "b": self.b, "c": self.c, "nu": self.nu, "tau": self.tau, "branch": self.branch}
+        return {"a": self.model.a, "b": self.model.b, "c": self.c, "nu": self.nu, "tau": self.tau, "branch": self.branch}
 
     def closed_form(self) -> dict[str, sp.Matrix]:
         """:func:`kovrod.analysis.waves.sech_wave` of this wave."""
         from kovrod.analysis.waves import sech_wave
 
-        return sech_wave(self.a, self.b, self.c, self.nu, self.tau, self.branch)
+        return sech_wave(self.model, self.c, self.nu, self.tau, self.branch)
 
     def far_field(self) -> tuple[sp.Rational, sp.Rational]:
         """``(tau, T)``: the straight rod ``k = (0, 0, tau)``, ``g = (0, 0, T)`` at both ends (``sech -> 0``).
@@ -239,7 +238,7 @@ class Wave:
 # ---------------------------------------------------------------- the essential spectrum
 
 @cache
-def dispersion(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rational, twist: tuple[sp.Rational, ...],
+def dispersion(model: StaticRod, c_value: sp.Rational, twist: tuple[sp.Rational, ...],
                force: tuple[sp.Rational, ...]) -> sp.Poly:
     """``det(Q - A(lambda))`` about a constant state ``k = twist``, ``g = force`` in the co-moving frame.
 
@@ -248,10 +247,10 @@ def dispersion(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rational,
     far field of a sech wave is the straight rod ``k = (0, 0, tau)``, ``g = (0, 0, T)``.  Exact (Berkowitz).
     The state is not checked to be an equilibrium here.
 
-    >>> dispersion(1, 1, 0, (0, 0, 0), (0, 0, 0)).as_expr().factor()
+    >>> dispersion(StaticRod(1, 1), 0, (0, 0, 0), (0, 0, 0)).as_expr().factor()
     Q**2*(Q**2 - 2*lambda**2)*(Q**4 - Q**2*lambda**2 + lambda**2)**2
     """
-    A = linear_system(a_value, b_value, c_value).xreplace(dict(zip(K + G, map(sp.Rational, twist + force))))
+    A = linear_system(model, c_value).xreplace(dict(zip(K + G, map(sp.Rational, twist + force))))
     return sp.Poly((Q * sp.eye(12) - A).det(method="berkowitz"), Q, LAMBDA)
 
 
@@ -281,7 +280,7 @@ def dispersion_curves(P: sp.Poly, wavenumbers: Sequence[float]) -> np.ndarray:
 def essential_spectrum(wave: Wave, wavenumbers: Sequence[float]) -> np.ndarray:
     """The ``lambda(q)`` curves of the wave's far field: an array ``(len(wavenumbers), degree)`` of complex ``lambda``."""
     tau_value, tension = wave.far_field()
-    return dispersion_curves(dispersion(wave.a, wave.b, wave.c, (0, 0, tau_value), (0, 0, tension)), wavenumbers)
+    return dispersion_curves(dispersion(wave.model, wave.c, (0, 0, tau_value), (0, 0, tension)), wavenumbers)
 
 
 # ---------------------------------------------------------------- the point spectrum: Fourier collocation
@@ -305,7 +304,7 @@ def _coefficients(wave: Wave) -> tuple[Any, Any, Any]:
     """Numerical ``A0(chi)``, ``A1(chi)`` (lambdified on the wave's closed form) and the base state ``y0(chi)``."""
     import numpy as np
 
-    A = linear_system(wave.a, wave.b, wave.c)
+    A = linear_system(wave.model, wave.c)
     form = wave.closed_form()
     from kovrod.analysis.waves import chi
 
@@ -517,7 +516,7 @@ def stability(wave: Wave, points: int = 64, half_length: float = 16.0, *, tolera
     elif float(wave.nu) * spacing > RESOLVED:  # a pulse of width 1/nu narrower than the grid's spacing
         reason = (f"the wave is narrower than the grid resolves: nu h = {float(wave.nu) * spacing:.3g} > {RESOLVED} "
                   f"(nu = {wave.nu}, spacing h = {spacing:g}); pass a smaller nu or more points")
-    elif (scale := max(abs(float(x)) ** sign for x in (wave.a, wave.b, *wave.far_field()) if x != 0
+    elif (scale := max(abs(float(x)) ** sign for x in (*wave.model.stiffness, *wave.far_field()) if x != 0
                        for sign in (1, -1))) > SCALE:
         reason = (f"the wave's numbers span more than double precision resolves here: a, b, tau or T reaches "
                   f"{scale:.3g} (or its inverse), beyond {SCALE:g}")
@@ -639,10 +638,10 @@ def report(query: Query) -> Report:
     if query.a is None or query.c is None:
         raise InputError("the stability target needs numbers for --a and --c (b follows from --branch)")
     wave = Wave.on_branch(query.a, query.c, query.branch or "normal", "1/2" if query.nu is None else query.nu,
-                          "1/3" if query.tau is None else query.tau, b_value=query.b)
-    A = linear_system(wave.a, wave.b, wave.c)
+                          "1/3" if query.tau is None else query.tau, b=query.b)
+    A = linear_system(wave.model, wave.c)
     tau_inf, tension = wave.far_field()
-    P = dispersion(wave.a, wave.b, wave.c, (0, 0, tau_inf), (0, 0, tension))
+    P = dispersion(wave.model, wave.c, (0, 0, tau_inf), (0, 0, tension))
     result = stability(wave)
     linearisation = Step(
         "Linearisation of (2.8) about the travelling wave, chi = s - c t, perturbations exp(lambda t)",
@@ -651,7 +650,7 @@ def report(query: Query) -> Report:
         "of the twelve rows of (2.8) and its compatibility conditions, solved for y' (y = (k, g, w, v), body components):\n"
         "y' = (A0 + lambda A1) y, rational in the wave's (k0, g0).",
         equations=[Equation("k'", list(A[0:3, :] * sp.Matrix(Y)), note="y1..y12 = k1..k3, g1..g3, w1..w3, v1..v3")],
-        checks=[translation_check(wave.a, wave.b, wave.c)],
+        checks=[translation_check(wave.model, wave.c)],
     )
     far = Step(
         "Essential spectrum: the straight rod k = (0, 0, tau), g = (0, 0, T) at both ends",
@@ -683,7 +682,7 @@ def report(query: Query) -> Report:
         "verdict": result.verdict,
         "evidence": evidence,
     }
-    return Report("stability", {"a": wave.a, "b": wave.b, "c": wave.c, "nu": wave.nu, "tau": wave.tau},
+    return Report("stability", {"a": wave.model.a, "b": wave.model.b, "c": wave.c, "nu": wave.nu, "tau": wave.tau},
                   [linearisation, far, point], data,
                   title=f"Spectral stability of the {wave.branch} sech wave")
 

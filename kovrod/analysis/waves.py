@@ -21,9 +21,9 @@ dynamic equations of :mod:`kovrod.models.dynamics` it follows, in code:
 The conditions for twistless (hence localized, sech-type) waves are the static
 branch conditions of :func:`kovrod.analysis.twistless.branch_conditions` at ``(a, b~)``.
 
->>> effective_stiffness()
+>>> effective_stiffness(StaticRod())
 (1 - c**2, -a*c**2 + a, -a*c**2 + b - c**2)
->>> conditions()["binormal"]
+>>> conditions(StaticRod())["binormal"]
 a*c**2 - 2*a + b - c**2
 """
 
@@ -44,7 +44,8 @@ from kovrod.core.checks import Check, identity_check
 from kovrod.models.dynamics import RATES, V, W, chain_rule, derivative, dynamic_equations, inertia_matrix, linear_solution
 from kovrod.core.frame import E1, E2, E3, cross, vec
 from kovrod.models.kirchhoff import static_system, stiffness_matrix
-from kovrod.core.params import Exact, InputError, Param, derived_once, reads_numbers, stiffness
+from kovrod.models.static import StaticRod
+from kovrod.core.params import Exact, InputError, Param, derived_once, reads_numbers
 from kovrod.report.model import Report
 from kovrod.core.poly import Fraction, expanded, fraction, fraction_in, generator_order, plain_symbols, to_flint, to_sympy
 from kovrod.core.symbols import DG, DK, G, K, STATE, a, b, c
@@ -103,7 +104,7 @@ def ansatz(c_value: Param = c) -> dict[sp.Symbol, sp.Expr]:
 
 
 @derived_once
-def travelling_equations(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> dict[str, sp.ImmutableMatrix]:
+def travelling_equations(model: StaticRod, c_value: Param = c) -> dict[str, sp.ImmutableMatrix]:
     """The dynamic equations (2.8) and the compatibility conditions under the ansatz (rows ``= 0``).
 
     Only ``k, g`` and their ``chi``-derivatives ``dk, dg`` remain.  Cached: the
@@ -111,7 +112,7 @@ def travelling_equations(a_value: Param = a, b_value: Param = b, c_value: Param 
     """
     mapping = ansatz(c_value)
     return {name: sp.ImmutableMatrix(rows.xreplace(mapping).applyfunc(expanded))
-            for name, rows in dynamic_equations(a_value, b_value).items()}
+            for name, rows in dynamic_equations(model.a, model.b).items()}
 
 
 @derived_once
@@ -125,28 +126,28 @@ def shifted_force(c_value: Param = c) -> sp.ImmutableMatrix:
 
 
 @derived_once
-def modified_moment(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> sp.ImmutableMatrix:
+def modified_moment(model: StaticRod, c_value: Param = c) -> sp.ImmutableMatrix:
     """Body components of ``m~ = m + c I w`` (``I w`` the angular momentum density) (paper's (5.1b)).
 
-    >>> modified_moment().T
+    >>> modified_moment(StaticRod()).T
     Matrix([[-c**2*k1 + k1, -a*c**2*k2 + a*k2, -a*c**2*k3 + b*k3 - c**2*k3]])
     """
-    moment = stiffness_matrix(a_value, b_value) * vec(K) + c_value * inertia_matrix(a_value) * vec(W)
+    moment = stiffness_matrix(model.a, model.b) * vec(K) + c_value * inertia_matrix(model.a) * vec(W)
     return sp.ImmutableMatrix(moment.xreplace(ansatz(c_value)).applyfunc(expanded))
 
 
 @derived_once
-def effective_stiffness(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+def effective_stiffness(model: StaticRod, c_value: Param = c) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     """The diagonal of the effective constitutive law ``m~ = B~ k`` (paper's (5.3)).
 
     Raises ``ArithmeticError`` if ``m~`` were not linear and diagonal in ``k``
     (it is, for every ``a, b, c``).  The stiffnesses are polynomials in
     ``a, b, c``: given values are substituted into the symbolic law.
     """
-    if (a_value, b_value, c_value) != (a, b, c):
-        values = {a: a_value, b: b_value, c: c_value}
-        return tuple(_canonical(x.xreplace(values)) for x in effective_stiffness())
-    moment = modified_moment(a_value, b_value, c_value)
+    if (model.a, model.b, c_value) != (a, b, c):
+        values = {a: model.a, b: model.b, c: c_value}
+        return tuple(_canonical(x.xreplace(values)) for x in effective_stiffness(StaticRod()))
+    moment = modified_moment(model, c_value)
     law = sp.Matrix([gradient(x, K) for x in moment])  # the jacobian, on flint
     off_diagonal = [law[i, j] for i in range(3) for j in range(3) if i != j]
     if any(_canonical(x) != 0 for x in moment - law * vec(K)) or any(x != 0 for x in off_diagonal):
@@ -155,34 +156,31 @@ def effective_stiffness(a_value: Param = a, b_value: Param = b, c_value: Param =
 
 
 @derived_once
-def effective_ratios(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> tuple[sp.Expr, sp.Expr]:
+def effective_ratios(model: StaticRod, c_value: Param = c) -> tuple[sp.Expr, sp.Expr]:
     """The stiffness ratios ``(a~, b~)`` of the wave, normalised by its d1 stiffness ``1 - c^2``.
 
-    >>> effective_ratios()
+    >>> effective_ratios(StaticRod())
     (a, (a*c**2 - b + c**2)/(c**2 - 1))
-    >>> effective_ratios("1/2", "9/8", "1/2")
+    >>> effective_ratios(StaticRod("1/2", "9/8"), "1/2")
     (1/2, 1)
     """
-    a_value, b_value = stiffness(a_value, b_value)
     c_value = speed(c_value)
-    first, second, third = effective_stiffness(a_value, b_value, c_value)
+    first, second, third = effective_stiffness(model, c_value)
     return _canonical(second / first), _canonical(third / first)
 
 
-def admissible_ratios(a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None,
-                      c_value: Exact | sp.Expr | None = None) -> tuple[sp.Expr, sp.Expr]:
+def admissible_ratios(model: StaticRod, c_value: Exact | sp.Expr | None = None) -> tuple[sp.Expr, sp.Expr]:
     """:func:`effective_ratios`, refused where the static rod is not defined (a number ``b~ <= 0``).
 
-    >>> admissible_ratios("1/2", "1/10", "1/2")
+    >>> admissible_ratios(StaticRod("1/2", "1/10"), "1/2")
     Traceback (most recent call last):
     ...
     kovrod.core.params.InputError: the wave's torsional ratio b~ = -11/30 at (a, b, c) = (1/2, 1/10, 1/2) is not positive; expected b~ > 0, the domain of the static rod
     """
-    a_value, b_value = stiffness(a_value, b_value)
     c_value = speed(c_value)
-    ratios = effective_ratios(a_value, b_value, c_value)
+    ratios = effective_ratios(model, c_value)
     if ratios[1].is_number and ratios[1] <= 0:
-        raise InputError(f"the wave's torsional ratio b~ = {ratios[1]} at (a, b, c) = ({a_value}, {b_value}, {c_value}) "
+        raise InputError(f"the wave's torsional ratio b~ = {ratios[1]} at (a, b, c) = ({model.a}, {model.b}, {c_value}) "
                          "is not positive; expected b~ > 0, the domain of the static rod")
     return ratios
 
@@ -192,40 +190,39 @@ def _parameters(*values: Param) -> tuple[sp.Symbol, ...]:
 
 
 @derived_once
-def travelling_system(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> System:
+def travelling_system(model: StaticRod, c_value: Param = c) -> System:
     """The travelling-wave equations solved for the ``chi``-derivatives: a System in ``(k, g)``.
 
     Raises :class:`InputError` where it cannot be solved (a vanishing effective stiffness).
     """
-    stiffnesses = effective_stiffness(a_value, b_value, c_value)
+    stiffnesses = effective_stiffness(model, c_value)
     for name, value in zip(("d1", "d2", "d3"), stiffnesses):
         if value == 0:
             raise InputError(f"the effective {name} stiffness of the wave vanishes at (a, b, c) = "
-                             f"({a_value}, {b_value}, {c_value}); expected a non-zero stiffness")
-    equations = travelling_equations(a_value, b_value, c_value)
+                             f"({model.a}, {model.b}, {c_value}); expected a non-zero stiffness")
+    equations = travelling_equations(model, c_value)
     rows = list(equations["force"]) + list(equations["moment"])
-    return System(STATE, linear_solution(rows, DK + DG), _parameters(a_value, b_value, c_value),
+    return System(STATE, linear_solution(rows, DK + DG), _parameters(*model.stiffness, c_value),
                   name="travelling-wave Kirchhoff rod", independent=chi)
 
 
 @derived_once
-def balance_residuals(a_value: Param = a, b_value: Param = b,
-                      c_value: Param = c) -> tuple[tuple[sp.Expr, ...], tuple[sp.Expr, ...]]:
+def balance_residuals(model: StaticRod, c_value: Param = c) -> tuple[tuple[sp.Expr, ...], tuple[sp.Expr, ...]]:
     """The rows of (2.8a) minus ``d/dchi g~`` and of (2.8b) minus ``d/dchi m~ + d3 x g~``, under the ansatz.
 
     Zero when (5.2) is (2.8) under the ansatz; derived once for the proof and the audit.
     """
-    equations = travelling_equations(a_value, b_value, c_value)
-    force, moment = shifted_force(c_value), modified_moment(a_value, b_value, c_value)
+    equations = travelling_equations(model, c_value)
+    force, moment = shifted_force(c_value), modified_moment(model, c_value)
     return (tuple(equations["force"] - derivative(force, "s")),
             tuple(equations["moment"] - derivative(moment, "s") - cross(E3, force)))
 
 
 @reads_numbers
-def reduction_checks(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> list[Check]:
+def reduction_checks(model: StaticRod, c_value: Param = c) -> list[Check]:
     """Prove the reduction: the compatibility conditions hold and (5.2) is (2.8) under the ansatz."""
-    equations = travelling_equations(a_value, b_value, c_value)
-    force_rows, moment_rows = balance_residuals(a_value, b_value, c_value)
+    equations = travelling_equations(model, c_value)
+    force_rows, moment_rows = balance_residuals(model, c_value)
     return [
         identity_check("equivalent", ["ansatz"], "w = -c k and v = -c d3 satisfy both compatibility conditions",
                        list(equations["frame"]) + list(equations["position"])),
@@ -237,21 +234,20 @@ def reduction_checks(a_value: Param = a, b_value: Param = b, c_value: Param = c)
 
 
 @derived_once
-def static_change(a_value: Param = a, b_value: Param = b,
-                  c_value: Param = c) -> tuple[tuple[sp.Expr, ...], tuple[sp.Expr, ...]]:
+def static_change(model: StaticRod, c_value: Param = c) -> tuple[tuple[sp.Expr, ...], tuple[sp.Expr, ...]]:
     """The change of variables wave -> static rod, ``(k, g~ / B~1)``, and its inverse (static -> wave).
 
-    >>> forward, inverse = static_change()
+    >>> forward, inverse = static_change(StaticRod())
     >>> inverse[3:]
     (-c**2*g1 + g1, -c**2*g2 + g2, -c**2*g3 + c**2 + g3)
 
     Rational functions of ``c`` whose denominators are powers of ``1 - c^2``: given values are
     substituted into the symbolic change.
     """
-    if (a_value, b_value, c_value) != (a, b, c):
-        values = {a: a_value, b: b_value, c: c_value}
-        return tuple(tuple(_canonical(x.xreplace(values)) for x in side) for side in static_change())
-    first = effective_stiffness(a_value, b_value, c_value)[0]
+    if (model.a, model.b, c_value) != (a, b, c):
+        values = {a: model.a, b: model.b, c: c_value}
+        return tuple(tuple(_canonical(x.xreplace(values)) for x in side) for side in static_change(StaticRod()))
+    first = effective_stiffness(model, c_value)[0]
     forward = tuple(vec(K)) + tuple(shifted_force(c_value) / first)
     image = sp.symbols("y1:7")
     inverse = linear_solution([f - y for f, y in zip(forward, image)], STATE)
@@ -260,17 +256,17 @@ def static_change(a_value: Param = a, b_value: Param = b,
 
 
 @reads_numbers
-def equivalence_checks(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> list[Check]:
+def equivalence_checks(model: StaticRod, c_value: Param = c) -> list[Check]:
     """Prove that travelling waves are exactly the static rods with ratios ``(a~, b~)`` (refused for ``b~ <= 0``).
 
     The change ``(k, g) -> (k, (g - c^2 e3)/(1 - c^2))`` carries the wave's
     System onto :func:`kovrod.models.kirchhoff.static_system` at ``(a~, b~)``, and its
     inverse carries the static System back: the flows are conjugate.
     """
-    ratios = admissible_ratios(a_value, b_value, c_value)
-    wave = travelling_system(a_value, b_value, c_value)
+    ratios = admissible_ratios(model, c_value)
+    wave = travelling_system(model, c_value)
     static = static_system(*ratios)
-    forward, inverse = static_change(a_value, b_value, c_value)
+    forward, inverse = static_change(model, c_value)
     subject = f"(a, b~) = ({ratios[0]}, {ratios[1]})"
     return [
         identity_check("pushforward", ["waves", "static"], f"(k, g~/(1 - c^2)) maps travelling waves onto static rods {subject}",
@@ -334,11 +330,10 @@ def _linear_coefficient(expr: sp.Expr, symbol: sp.Symbol) -> sp.Expr:
 def _symbolic_conditions() -> dict[str, sp.Expr]:
     from kovrod.analysis.twistless import branch_conditions
 
-    return {name: _clear(expr, c) for name, expr in branch_conditions(*effective_ratios()).items()}
+    return {name: _clear(expr, c) for name, expr in branch_conditions(*effective_ratios(StaticRod())).items()}
 
 
-def conditions(a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None,
-               c_value: Exact | sp.Expr | None = None) -> dict[str, sp.Expr]:
+def conditions(model: StaticRod, c_value: Exact | sp.Expr | None = None) -> dict[str, sp.Expr]:
     """Branch name -> the condition in ``(a, b, c)`` (``= 0``) for twistless waves on that branch.
 
     The static conditions of :func:`kovrod.analysis.twistless.branch_conditions` at the
@@ -347,15 +342,14 @@ def conditions(a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr 
     conditions themselves); given values are substituted afterwards.  Refused
     where the effective torsional ratio ``b~`` is not positive.
 
-    >>> conditions()["normal"]
+    >>> conditions(StaticRod())["normal"]
     -a*c**2 + b + c**2 - 2
-    >>> conditions("1/2", "9/8", "1/2")
+    >>> conditions(StaticRod("1/2", "9/8"), "1/2")
     {'binormal': 0, 'normal': -3/4}
     """
-    a_value, b_value = stiffness(a_value, b_value)
     c_value = speed(c_value)
-    admissible_ratios(a_value, b_value, c_value)
-    values = {a: a_value, b: b_value, c: c_value}
+    admissible_ratios(model, c_value)
+    values = {a: model.a, b: model.b, c: c_value}
     return {name: _canonical(expr.xreplace(values)) for name, expr in _symbolic_conditions().items()}
 
 
@@ -375,12 +369,12 @@ def decay_rates() -> dict[str, sp.Expr]:
     """
     from kovrod.analysis.twistless import BRANCHES, T, k, reduction
 
-    first = effective_stiffness()[0]
+    first = effective_stiffness(StaticRod())[0]
     rates = {}
     for name, j in BRANCHES.items():
         lam = _linear_coefficient(reduction(j).curvature, k)
         on_curve = {b: solve_linear(_symbolic_conditions()[name], b)}
-        ratios = [_canonical(x.xreplace(on_curve)) for x in effective_ratios()]
+        ratios = [_canonical(x.xreplace(on_curve)) for x in effective_ratios(StaticRod())]
         rates[name] = _canonical(lam.xreplace({a: ratios[0], b: ratios[1], T: (T - c**2) / first}))
     return rates
 
@@ -392,13 +386,13 @@ def static_limit_checks() -> list[Check]:
     static = branch_conditions()
     return [identity_check("equivalent", [name, "c = 0"], f"the {name} wave condition at c = 0 is the static one",
                            [expr.xreplace({c: 0}) - static[name]])
-            for name, expr in conditions().items()]
+            for name, expr in conditions(StaticRod()).items()]
 
 
-def domain_notes(a_value: Param, b_value: Param, c_value: Param) -> list[str]:
+def domain_notes(model: StaticRod, c_value: Param) -> list[str]:
     """Where the reduction leaves the static rod's admissible domain, said explicitly."""
     notes = []
-    ratio = effective_ratios(a_value, b_value, c_value)[1]
+    ratio = effective_ratios(model, c_value)[1]
     if c_value.is_number and c_value**2 > 1:
         notes.append(f"c^2 = {c_value**2} > 1: the wave is faster than bending waves (speed 1 in these units); "
                      "the effective bending stiffness 1 - c^2 is negative, so the static rod (a, b~) carries the force "
@@ -411,8 +405,8 @@ def domain_notes(a_value: Param, b_value: Param, c_value: Param) -> list[str]:
                      "static rod is not claimed here.")
     elif not ratio.is_number:
         notes.append(f"the static rod needs b~ = {ratio} > 0; the conditions below hold only where it is.")
-    if a_value.is_number and a_value > 1:
-        notes.append(f"a = {a_value} > 1 lies outside the paper's domain 0 < a <= 1 (a~ = a: the reduction keeps a).")
+    if model.a.is_number and model.a > 1:
+        notes.append(f"a = {model.a} > 1 lies outside the paper's domain 0 < a <= 1 (a~ = a: the reduction keeps a).")
     return notes
 
 
@@ -424,14 +418,14 @@ WITNESS = {"a": sp.Rational(1, 2), "c": sp.Rational(1, 2), "nu": sp.Rational(1, 
 
 
 @cache
-def witness_point() -> tuple[sp.Rational, sp.Rational, sp.Rational]:
-    """``(a, b, c)`` of the witness: ``b`` solved from the derived binormal condition at the witness ``a, c``.
+def witness_point() -> tuple[StaticRod, sp.Rational]:
+    """The rod and speed ``c`` of the witness: ``b`` solved from the derived binormal condition at the witness ``a, c``.
 
     >>> witness_point()
-    (1/2, 9/8, 1/2)
+    (StaticRod(a=1/2, b=9/8), 1/2)
     """
     at = {a: WITNESS["a"], c: WITNESS["c"]}
-    return WITNESS["a"], solve_linear(conditions()["binormal"].xreplace(at), b), WITNESS["c"]
+    return StaticRod(WITNESS["a"], solve_linear(conditions(StaticRod())["binormal"].xreplace(at), b)), WITNESS["c"]
 
 
 class _ChiPolynomials:
@@ -527,8 +521,7 @@ def _filament(nu: sp.Rational, tau_value: sp.Rational) -> tuple[sp.Matrix, sp.Ma
 
 
 @reads_numbers
-def sech_wave(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rational, nu: sp.Rational, tau_value: sp.Rational,
-              branch: str = "binormal") -> dict[str, sp.Matrix]:
+def sech_wave(model: StaticRod, c_value: sp.Rational, nu: sp.Rational, tau_value: sp.Rational, branch: str = "binormal") -> dict[str, sp.Matrix]:
     """The localized twistless wave in closed form, as functions of ``chi``.
 
     Centreline ``position``: the curve of curvature ``2 nu sech(nu chi)`` and
@@ -553,7 +546,7 @@ def sech_wave(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rational, 
     from kovrod.analysis.twistless import tau as tau_symbol
 
     rod = reduction(BRANCHES[branch])
-    ratios = effective_ratios(a_value, b_value, c_value)
+    ratios = effective_ratios(model, c_value)
     *filament, curvature, slope = _filament(nu, tau_value)
     position, tangent, bend = (sp.Matrix(x) for x in filament)
     values = {a: ratios[0], b: ratios[1], tau_symbol: tau_value}
@@ -561,7 +554,7 @@ def sech_wave(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rational, 
     values[T] = solve_linear(linear - nu**2, T)
     local = {k_symbol: curvature, dk_symbol: slope}
     static_force = [f.xreplace(values).xreplace(local) for f in rod.forces]
-    _, inverse = static_change()  # the symbolic inverse: c is substituted together with the static force
+    _, inverse = static_change(StaticRod())  # the symbolic inverse: c is substituted together with the static force
     return {
         "position": position,
         "tangent": tangent,
@@ -573,8 +566,7 @@ def sech_wave(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rational, 
 
 
 @reads_numbers
-def dynamic_witness(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rational, nu: sp.Rational,
-                    tau_value: sp.Rational, *, branch: str = "binormal",
+def dynamic_witness(model: StaticRod, c_value: sp.Rational, nu: sp.Rational, tau_value: sp.Rational, *, branch: str = "binormal",
                     points: Sequence[tuple[str, str]] = (("1/3", "1/5"), ("-7/10", "3/4")), dps: int = 40) -> dict:
     """Residuals of (2.1a) and (2.8) for the closed-form wave, by mpmath differentiation in ``(s, t)``.
 
@@ -585,7 +577,7 @@ def dynamic_witness(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rati
     """
     from kovrod.models.dynamics import dynamic_residual
 
-    wave = sech_wave(a_value, b_value, c_value, nu, tau_value, branch)
+    wave = sech_wave(model, c_value, nu, tau_value, branch)
     names = list(wave)
     closed = _ChiPolynomials([x for name in names for x in wave[name]]).evaluator()
     ends = dict(zip(names, accumulate(len(wave[name]) for name in names)))
@@ -609,11 +601,10 @@ def dynamic_witness(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Rati
     with mpmath.workdps(dps):
         sample = [tuple(mpmath.mpf(sp.Rational(x).p) / sp.Rational(x).q for x in point) for point in points]
         return dynamic_residual(field("position"), [field(n) for n in ("d1", "d2", "d3")], field("twist"),
-                                field("force"), a_value, b_value, sample)
+                                field("force"), model.a, model.b, sample)
 
 
-def witness_checks(a_value: sp.Rational | None = None, b_value: sp.Rational | None = None,
-                   c_value: sp.Rational | None = None, branch: str = "binormal", *,
+def witness_checks(model: StaticRod | None = None, c_value: sp.Rational | None = None, branch: str = "binormal", *,
                    points: Sequence[tuple[str, str]] = (("1/3", "1/5"), ("-7/10", "3/4")),
                    dps: int = 40) -> tuple[dict[str, Any], list[Check]]:
     """The closed-form wave in (2.8) on a branch's curve, and off it (at ``c + 1/10``).
@@ -625,25 +616,25 @@ def witness_checks(a_value: sp.Rational | None = None, b_value: sp.Rational | No
     negative control); on the curve a residual above ``1e-25`` refutes the closed
     form.  An off-curve residual that does not separate leaves the control
     ``undecided``.  Where the branch condition does not involve ``c`` (``a = 1``),
-    the control moves ``b`` by ``1/10`` instead.  Without ``a_value`` the point is
+    the control moves ``b`` by ``1/10`` instead.  Without ``model`` the point is
     :func:`witness_point`.
     """
-    if a_value is None:
-        a_value, b_value, c_value = witness_point()
+    if model is None:
+        model, c_value = witness_point()
     nu, tau_value = WITNESS["nu"], WITNESS["tau"]
-    on = dynamic_witness(a_value, b_value, c_value, nu, tau_value, branch=branch, points=points, dps=dps)
+    on = dynamic_witness(model, c_value, nu, tau_value, branch=branch, points=points, dps=dps)
     step = sp.Rational(1, 10)
-    moved = {a: a_value, b: b_value, c: c_value + step}
+    moved = {a: model.a, b: model.b, c: c_value + step}
     # The conditions are c-free at a = 1: there the control leaves the curve through b instead.
-    off_point, control = ((a_value, b_value, c_value + step), "c + 1/10") if conditions()[branch].xreplace(moved) != 0 \
-        else ((a_value, b_value + step, c_value), "b + 1/10")
+    off_point, control = ((model, c_value + step), "c + 1/10") if conditions(StaticRod())[branch].xreplace(moved) != 0 \
+        else ((StaticRod(model.a, model.b + step), c_value), "b + 1/10")
     off = dynamic_witness(*off_point, nu, tau_value, branch=branch, points=points, dps=dps)
     small, large = mpmath.mpf(10) ** -25, mpmath.mpf(10) ** -8
     on_max, off_max = max(on.values()), max(off["force"], off["moment"])
     how = f"mpmath.diff in (s, t) at {len(points)} point(s), {dps} digits; "
     sample = "; ".join(f"(s, t) = ({s_}, {t_})" for s_, t_ in points)
     observation = {
-        "point": {"a": a_value, "b": b_value, "c": c_value, "nu": nu, "tau": tau_value},
+        "point": {"a": model.a, "b": model.b, "c": c_value, "nu": nu, "tau": tau_value},
         "on_curve": {k: float(v) for k, v in on.items()},
         "on_bound": 1e-25, "on_within_bound": bool(on_max < small),
         "control": control,
@@ -654,8 +645,8 @@ def witness_checks(a_value: sp.Rational | None = None, b_value: sp.Rational | No
     if on_max >= small:
         checks.append(Check("solution", ["waves", "(2.8)"], f"the closed-form {branch} sech wave solves (2.8) at {on}",
                             "refuted", "numeric", how + f"max residual {mpmath.nstr(on_max, 3)} >= 1e-25",
-                            witness={"a": str(a_value), "b": str(b_value), "c": str(c_value), "points": sample}))
-    where = dict(zip("abc", map(str, off_point)))
+                            witness={"a": str(model.a), "b": str(model.b), "c": str(c_value), "points": sample}))
+    where = dict(zip("abc", map(str, (*off_point[0].stiffness, off_point[1]))))
     if off_max > large:
         checks.append(Check("solution", ["waves", "(2.8)", "negative control"],
                             f"the {branch} wave built at {control}, off the curve, solves (2.8)", "refuted", "numeric",
@@ -701,7 +692,7 @@ def _printed_localization():
 def localization_checks() -> list[Check]:
     """The printed (5.3) with ``b~ = 2 a~`` gives the derived binormal curve; the printed (5-loc) does not."""
     printed, from_law = _printed_localization()
-    derived = conditions()["binormal"]
+    derived = conditions(StaticRod())["binormal"]
     return [
         identity_check("equivalent", ["5.3", "5-loc"], "the printed (5.3) with b~ = 2 a~ gives the derived binormal curve",
                        [from_law - derived], role="paper comparison"),
@@ -716,12 +707,13 @@ def audit_rows() -> list:
     from kovrod.paper.claims import CLAIMS
 
     via = "travelling-wave ansatz on the dynamic equations (2.8)"
-    force, moment = shifted_force(), modified_moment()
-    balance = [x for rows in balance_residuals() for x in rows]
+    symbolic = StaticRod()
+    force, moment = shifted_force(), modified_moment(symbolic)
+    balance = [x for rows in balance_residuals(symbolic) for x in rows]
     reduced = identity_check("equivalent", ["5.2"], "(2.8) under the ansatz is d/dchi g~ = 0, d/dchi m~ + d3 x g~ = 0",
                              balance)
     printed_loc = CLAIMS["5-loc"].expr
-    derived_b = solve_linear(conditions()["binormal"], b)
+    derived_b = solve_linear(conditions(symbolic)["binormal"], b)
     coefficient = _linear_coefficient(printed_loc.lhs - printed_loc.rhs, b)
     shown = sp.Eq(coefficient * b, sp.expand(coefficient * derived_b), evaluate=False)
     location = compare("5-loc", printed_loc, shown, via=via)
@@ -761,7 +753,7 @@ class WaveReport(Report):
         if branch is None:
             raise InputError(f"(a, b, c) = ({p['a']}, {p['b']}, {p['c']}) lies on no twistless curve; choose b on a "
                              "branch (kovrod.analysis.stability.branch_b)")
-        return stability(Wave.on_branch(p["a"], p["c"], branch, nu, tau, b_value=p["b"]))
+        return stability(Wave.on_branch(p["a"], p["c"], branch, nu, tau, b=p["b"]))
 
 
 def report(query: Query) -> Report:
@@ -769,10 +761,10 @@ def report(query: Query) -> Report:
     from kovrod.models.dynamics import bending_stiffness, euler_check, frame_compatibility, position_compatibility
     from kovrod.report.model import Equation, Step
 
-    a_value, b_value = stiffness(query.a, query.b)
+    model = StaticRod(query.a, query.b)
     c_value = speed(query.c)
-    numeric = all(x.is_number for x in (a_value, b_value, c_value))
-    law = sp.Matrix(stiffness_matrix(a_value, b_value))
+    numeric = all(x.is_number for x in (*model.stiffness, c_value))
+    law = sp.Matrix(stiffness_matrix(model.a, model.b))
     dynamics = Step(
         "Dynamic equations (2.8), from the vector form",
         "d_i' = k x d_i, d_i_t = w x d_i; g' = R_tt; m' + d3 x g = a d1 x d1_tt + d2 x d2_tt; m = k1 d1 + a k2 d2 + b k3 d3.\n"
@@ -782,22 +774,22 @@ def report(query: Query) -> Report:
         "d1 x d1_tt in (2.8b), as printed; in (2.3)'s names a = I2/I1 (the sentence after (2.8) says I1/I2, which\n"
         "contradicts (2.8c) and 0 < a <= 1).  The rotational inertia I gives the angular momentum density I w.\n"
         "Mixed derivatives give the compatibility rows: k_t - w' = w x k for the space vectors.",
-        equations=[Equation("I", list(inertia_matrix(a_value).diagonal()), note="rotational inertia, scaled by rho J22"),
+        equations=[Equation("I", list(inertia_matrix(model.a).diagonal()), note="rotational inertia, scaled by rho J22"),
                    Equation("0", list(frame_compatibility()), note="(d_i')_t = (d_i_t)': k_t - w_s - k x w"),
                    Equation("0", list(position_compatibility()), note="(R')_t = (R_t)': v_s + k x v - w x d3")],
-        checks=[euler_check(a_value),
+        checks=[euler_check(model.a),
                 identity_check("equivalent", ["section", "(2.8c)"], "the section's bending law is the (2.8c) block diag(1, a)",
-                               list(bending_stiffness(a_value) - law[:2, :2]))],
+                               list(bending_stiffness(model.a) - law[:2, :2]))],
     )
     mapping = ansatz(c_value)
-    checks = reduction_checks(a_value, b_value, c_value)
+    checks = reduction_checks(model, c_value)
     wave_ansatz = Step(
         "Travelling-wave ansatz chi = s - c t on every field",
         "d_i(s, t) = D_i(chi) gives d_i_t = -c d_i', solved for w; R(s, t) = rho(chi) gives v = R_t = -c d3.",
         equations=[Equation("w", [mapping[x] for x in W]), Equation("v", [mapping[x] for x in V])],
         checks=checks[:1],
     )
-    force, moment = shifted_force(c_value), modified_moment(a_value, b_value, c_value)
+    force, moment = shifted_force(c_value), modified_moment(model, c_value)
     shifted = Step(
         "Conserved shifted force and modified moment",
         "Time derivatives are -c chi-derivatives, so R_tt = d/dt v and the inertia torque d/dt (I w) join the\n"
@@ -805,25 +797,25 @@ def report(query: Query) -> Report:
         equations=[Equation("g~", list(force), "5.1a"), Equation("m~", list(moment), "5.1b")],
         checks=checks[1:],
     )
-    stiffnesses = effective_stiffness(a_value, b_value, c_value)
-    ratios = effective_ratios(a_value, b_value, c_value)
+    stiffnesses = effective_stiffness(model, c_value)
+    ratios = effective_ratios(model, c_value)
     law_step = Step(
         "Effective constitutive law m~ = B~ k",
         "Normalised by the d1 stiffness 1 - c^2 (c^2 != 1): a~ = B~2/B~1, b~ = B~3/B~1.",
         equations=[Equation("B~", list(stiffnesses), "5.3"), Equation("(a~, b~)", list(ratios))],
     )
-    notes = domain_notes(a_value, b_value, c_value)
+    notes = domain_notes(model, c_value)
     admissible = not (ratios[1].is_number and ratios[1] <= 0)
     static = Step(
         "Travelling waves are exactly the static rods (a~, b~)",
         "\n".join(notes),
-        checks=equivalence_checks(a_value, b_value, c_value) if admissible else [],
+        checks=equivalence_checks(model, c_value) if admissible else [],
     )
     symbolic = _symbolic_conditions()
-    found = {name: _canonical(expr.xreplace({a: a_value, b: b_value, c: c_value})) for name, expr in symbolic.items()}
+    found = {name: _canonical(expr.xreplace({a: model.a, b: model.b, c: c_value})) for name, expr in symbolic.items()}
     solved = {name: solve_linear(expr, b) for name, expr in symbolic.items()}
     rates = decay_rates()
-    given = {a: a_value, c: c_value}
+    given = {a: model.a, c: c_value}
     entries = [{"name": name, "condition": found[name], "static": symbolic[name].xreplace({c: 0}),
                 "b": _canonical(solved[name].xreplace(given)), "lam": _canonical(rates[name].xreplace(given))}
                for name in found]
@@ -845,14 +837,15 @@ def report(query: Query) -> Report:
            for e in entries],
         checks=static_limit_checks() + localization_checks(),
     )
-    point = ((a_value, b_value, c_value), on) if on else (witness_point(), "binormal")
-    (wa, wb, wc), branch = point
+    point = ((model, c_value), on) if on else (witness_point(), "binormal")
+    (wave_model, wc), branch = point
+    wa, wb = wave_model.stiffness
     witness = Step(
         f"Numerical witness in (2.8): the closed-form {branch} sech wave at (a, b, c) = ({wa}, {wb}, {wc})",
         "R(s, t), d_i(s, t), g(s, t) from the closed form; (2.1a) and (2.8) evaluated with mpmath.diff at 40 digits.\n"
         "Negative control: the same construction off the curve (c + 1/10, or b + 1/10 where the condition is c-free).",
     )
-    observation, witness.checks = witness_checks(wa, wb, wc, branch)
+    observation, witness.checks = witness_checks(wave_model, wc, branch)
     witness.text += (f"\nOn the curve: max residual {max(observation['on_curve'].values()):.3g} "
                      f"(bound 1e-25: {'within' if observation['on_within_bound'] else 'EXCEEDED'}); off the curve "
                      f"({observation['control']}): {max(observation['off_curve'].values()):.3g}.")
@@ -869,7 +862,7 @@ def report(query: Query) -> Report:
         "domain": notes,
         "family": family_data,
     }
-    return WaveReport("waves", {"a": a_value, "b": b_value, "c": c_value},
+    return WaveReport("waves", {"a": model.a, "b": model.b, "c": c_value},
                       [dynamics, wave_ansatz, shifted, law_step, static, localization, witness], data,
                       title="Kovalevskaya waves: travelling waves of the dynamic rod")
 

@@ -29,10 +29,11 @@ def condition_curves(speeds: Sequence[sp.Rational], count: int = 200,
     ``b`` is solved exactly from the condition (it is linear in ``b``) and then sampled.
     """
     from kovrod.analysis.waves import conditions, solve_linear, speed
+    from kovrod.models.static import StaticRod
 
     a_values = np.linspace(*a_range, count)
     curves = {}
-    for name, condition in conditions().items():
+    for name, condition in conditions(StaticRod()).items():
         solved = solve_linear(condition, b)
         for value in speeds:
             function = sp.lambdify(a, solved.xreplace({c: speed(value)}), modules="numpy")
@@ -83,8 +84,9 @@ def wave_positions(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Ratio
     """
     from kovrod.core.params import exact
     from kovrod.analysis.waves import chi, sech_wave
+    from kovrod.models.static import StaticRod
 
-    position = sech_wave(a_value, b_value, c_value, nu, tau_value, branch)["position"]  # reads text numbers
+    position = sech_wave(StaticRod(a_value, b_value), c_value, nu, tau_value, branch)["position"]  # reads text numbers
     function = sp.lambdify(chi, list(position), modules="numpy")
     s_values = np.linspace(*s_range, count)
     speed = float(exact(c_value))  # not decorated by reads_numbers: __wrapped__ marks the styled figures
