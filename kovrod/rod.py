@@ -1,8 +1,9 @@
 """A rod you can ask questions: ``Rod(a, b)``, validated once, exact, immutable and hashable.
 
 ``Rod`` is the user's door into the toolkit: it parses its stiffness ratios
-once (exact rationals, or the symbols ``a``, ``b`` where omitted) and hands the
-parsed values to the deriving modules, so caches keyed on the parameters hit.
+once (exact rationals, or the symbols ``a``, ``b`` where omitted) into its model
+(:class:`kovrod.models.static.StaticRod`, ``Rod.model``) and hands that model to
+the analyses, so caches keyed on the model hit.
 
 >>> rod = Rod("1/2", 1)
 >>> rod, rod.system.divergence()
@@ -27,11 +28,12 @@ from kovrod.core.params import Exact, InputError, Param, derived_once, fold, sti
 from kovrod.core.params import count as whole_number
 from kovrod.core.symbols import a as A_SYMBOL
 from kovrod.core.symbols import b as B_SYMBOL
+from kovrod.models.static import StaticRod
 
 if TYPE_CHECKING:
     import numpy as np
 
-    from kovrod.core.checks import Check
+    from kovrod.analysis.proved import Integral
     from kovrod.numeric import Solution
     from kovrod.report.model import Report
     from kovrod.analysis.shape import RodShape
@@ -39,19 +41,6 @@ if TYPE_CHECKING:
 
 #: The most orbits :meth:`Rod.chaos` integrates in one call (the benchmarks' batch of 4096 trajectories).
 MAX_ORBITS = 4096
-
-
-def adopt(a: Exact | sp.Expr | None, b: Exact | sp.Expr | None) -> tuple[Param, Param]:
-    """The one boundary where user values become kovrod parameters (exact positive rationals or ``a``, ``b``).
-
-    >>> adopt("0.25", None)
-    (1/4, b)
-    """
-    a_value, b_value = stiffness(a, b)
-    for name, value, symbol in (("a", a_value, A_SYMBOL), ("b", b_value, B_SYMBOL)):
-        if not (value.is_Rational or value == symbol):
-            raise InputError(f"{name} must be an exact number or omitted (symbolic), got {value}")
-    return a_value, b_value
 
 
 def exact_parameters(function: Callable[..., Any]) -> Callable[..., Any]:
@@ -74,38 +63,33 @@ def exact_parameters(function: Callable[..., Any]) -> Callable[..., Any]:
     return derived_once(function, parse)
 
 
-@dataclass(frozen=True)
-class Integral:
-    """A first integral of the rod with its proof: ``level`` is ``None`` or the level it is conserved on."""
-
-    name: str
-    expression: sp.Expr
-    weight: int
-    proof: Check
-    level: str | None = None
-
-    def __repr__(self) -> str:
-        where = f"conserved on {self.level}" if self.level else "conserved"
-        return f"<Integral {self.name} = {self.expression}, weight {self.weight}, {where}: {self.proof.status}>"
-
-
 @dataclass(frozen=True, init=False)
 class Rod:
     """The static Kirchhoff rod with stiffness ratios ``(a, b)`` (bending ``1, a``, twisting ``b``).
 
     ``origin`` says where the numbers came from (e.g. a cross-section); it
-    does not enter equality or the hash.
+    does not enter equality or the hash.  ``model`` is the parsed
+    :class:`~kovrod.models.static.StaticRod` every question is asked of; a ``Rod``
+    holds exact numbers or the symbols themselves (no expressions such as ``2 a``).
+
+    >>> Rod("0.25").model
+    StaticRod(a=1/4, b=b)
     """
 
     a: Param
     b: Param
     origin: str = field(default="", compare=False)
+    model: StaticRod = field(default=None, compare=False, repr=False)  # type: ignore[assignment]
 
     def __init__(self, a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = None, *, origin: str = "") -> None:
-        a_value, b_value = adopt(a, b)
-        object.__setattr__(self, "a", a_value)
-        object.__setattr__(self, "b", b_value)
+        model = StaticRod(a, b)
+        for name, value, symbol in (("a", model.a, A_SYMBOL), ("b", model.b, B_SYMBOL)):
+            if not (value.is_Rational or value == symbol):
+                raise InputError(f"{name} must be an exact number or omitted (symbolic), got {value}")
+        object.__setattr__(self, "a", model.a)
+        object.__setattr__(self, "b", model.b)
         object.__setattr__(self, "origin", origin)
+        object.__setattr__(self, "model", model)
 
     def __repr__(self) -> str:
         return f"Rod(a={self.a}, b={self.b})"
@@ -115,28 +99,22 @@ class Rod:
     @property
     def exact_point(self) -> bool:
         """True when both ratios are numbers (not symbolic)."""
-        return self.a.is_Rational and self.b.is_Rational
+        return self.model.exact_point
 
     @property
     def system(self) -> System:
         """The derived static system in ``(k1, k2, k3, g1, g2, g3)`` (:func:`kovrod.models.kirchhoff.static_system`)."""
-        from kovrod.models.kirchhoff import static_system
-
-        return static_system(self.a, self.b)
+        return self.model.system
 
     @property
     def hamiltonian(self) -> sp.Expr:
         """``H = m.k / 2 + g3`` on e(3)* (:func:`kovrod.models.poisson.hamiltonian`)."""
-        from kovrod.models.poisson import hamiltonian
-
-        return hamiltonian(self.a, self.b)
+        return self.model.hamiltonian
 
     @property
     def casimirs(self) -> dict[str, sp.Expr]:
         """The Casimirs ``|g|^2`` and ``m.g`` of the Lie–Poisson bracket."""
-        from kovrod.models.poisson import casimirs
-
-        return casimirs(self.a, self.b)
+        return self.model.casimirs
 
     def folded(self) -> Rod:
         """The same rod in the fundamental domain ``0 < a <= 1`` (swap d1 and d2: ``(a, b) -> (1/a, b/a)``).
@@ -169,13 +147,11 @@ class Rod:
         >>> {f.name: str(f.expression) for f in Rod(1, "1/3").integrals(1)}["F1"]
         'k3'
         """
-        from kovrod.analysis.integrals import conservation_check
+        from kovrod.analysis.proved import known
         from kovrod.core.params import weight as checked_weight
-        from kovrod.analysis.search import known_integrals
 
         weight = checked_weight(weight, self.exact_point)
-        out = [Integral(name, f, _weight(f), conservation_check(name, f, self.system))
-               for name, f in known_integrals(self.a, self.b).items()]
+        out = known(self.model)
         if not (self.a.is_Rational or self.b.is_Rational):
             return out  # over the whole plane the extra integrals are conditions: see search.search or classify
         return out + self.search(weight)
@@ -188,29 +164,15 @@ class Rod:
         >>> {f.name: f.level for f in Rod("1/4", 1).search(3)}
         {'L1': 'm.g = 0'}
         """
-        from kovrod.analysis.integrals import conservation_check
-        from kovrod.core.params import weight as checked_weight
-        from kovrod.analysis.search import LEVEL, generators, level_check
+        from kovrod.analysis.proved import found
 
-        place = self.place()
-        weight = checked_weight(weight, self.exact_point)
-        whole = generators(place, weight)
-        level = generators(place, weight, level=True)
-        fresh = [Integral(f"F{i + 1}", f, w, conservation_check(f"F{i + 1}", f, self.system))
-                 for i, (f, w) in enumerate(whole[3:])]
-        fresh += [Integral(f"L{i + 1}", f, w, level_check(f"L{i + 1}", f, self.a, self.b), LEVEL)
-                  for i, (f, w) in enumerate(level[len(whole) - 1:])]
-        return fresh
+        return found(self.model, weight)
 
     def place(self) -> Any:
         """The exact place of :mod:`kovrod.analysis.search` for this rod: a point, or a line when one ratio is symbolic."""
-        from kovrod.analysis.search import line, point
+        from kovrod.analysis.proved import place
 
-        if self.exact_point:
-            return point(self.a, self.b)
-        if self.a.is_Rational or self.b.is_Rational:
-            return line(self.a if self.a.is_Rational else None, self.b if self.b.is_Rational else None)
-        raise InputError("this question needs a numeric point or a line: give a or b")
+        return place(self.model)
 
     def exponents(self) -> list[Any]:
         """The balances and their Kovalevskaya exponents (:func:`kovrod.analysis.painleve.balances`)."""
@@ -239,7 +201,7 @@ class Rod:
         """One verdict with its evidence (:func:`kovrod.analysis.classify.classify`)."""
         from kovrod.analysis.classify import classify
 
-        return classify(self, **options)
+        return classify(self.model, **options)
 
     def query(self) -> Any:
         """The :class:`kovrod.report.model.Query` of this rod (``None`` where symbolic)."""
@@ -254,12 +216,10 @@ class Rod:
 
     def chaos(self, count: int = 8, *, levels: Any = None, **options: Any) -> Any:
         """MEGNO and FLI of ``count`` orbits on one level of the integrals (:func:`kovrod.analysis.chaos.chaos_indicators`)."""
-        from kovrod.analysis.chaos import Levels, chaos_indicators, level_states, spread_angles
+        from kovrod.analysis.chaos import Levels, sampled_orbits
 
         whole_number(count, "count (the number of orbits)", 1, MAX_ORBITS)
-        a_value, b_value = self._numbers()
-        x0 = level_states(a_value, b_value, spread_angles(count), levels or Levels())
-        return chaos_indicators(a_value, b_value, x0, **options)
+        return sampled_orbits(self.model, count, levels or Levels(), **options)[1]
 
     def orbit(self, x0: Any, s_end: Any, dps: int | None = None, samples: int = 201, **options: Any) -> Orbit:
         """Integrate from ``x0`` (``k1..g3``) over ``[0, s_end]``; ``samples`` equally spaced outputs.
@@ -331,7 +291,7 @@ class Rod:
         from kovrod.analysis.classify import _on_line, known_set
 
         if not self.exact_point:
-            pieces = known_set() if not (self.a.is_Rational or self.b.is_Rational) else _on_line(self)
+            pieces = known_set() if not (self.a.is_Rational or self.b.is_Rational) else _on_line(self.model)
             return [f"{p['case']} at {p.get('where', str(p['condition']) + ' = 0')} ({p['integrability']}; "
                     f"{p['source']})" for p in pieces]
         here = self.folded()
@@ -353,12 +313,6 @@ def _doubles(values: Sequence[Any]) -> list[float]:
     from kovrod.core.params import exact
 
     return [float(exact(v)) if isinstance(v, str) else float(v) for v in values]
-
-
-def _weight(expr: sp.Expr) -> int:
-    from kovrod.analysis.search import weighted_degree
-
-    return weighted_degree(expr)
 
 
 @dataclass(frozen=True)
@@ -428,4 +382,4 @@ class Orbit:
                 force = np.array([exact_mpf(v, "x0") for v in self.x0[3:]], dtype=object)
         return reconstruct(self.twist, arcs, dps=self.dps).hung(force, [0.0, 0.0, 1.0])
 
-__all__ = ["MAX_ORBITS", "Integral", "Orbit", "Rod", "adopt", "exact_parameters"]
+__all__ = ["MAX_ORBITS", "Orbit", "Rod", "exact_parameters"]

@@ -8,7 +8,7 @@ import sympy as sp
 
 from kovrod.core.checks import Check
 from kovrod.analysis.classify import VERDICTS, Evidence, Provider, classify, known_set, verdict
-from kovrod.rod import Rod
+from kovrod.models.static import StaticRod
 
 
 def fake(status, kind="fake"):
@@ -17,7 +17,7 @@ def fake(status, kind="fake"):
 
 def obstruction(status):
     """A stand-in for kovrod.analysis.nonintegrability.obstruction (issue 17): same signature, a fixed verdict."""
-    return Provider("Morales-Ramis (fake)", "obstruction", lambda a, b: fake(status, "Morales-Ramis"))
+    return Provider("Morales-Ramis (fake)", "obstruction", lambda model: fake(status, "Morales-Ramis"))
 
 
 # ---------------------------------------------------------------- the catalogue's points
@@ -25,7 +25,7 @@ def obstruction(status):
 
 @pytest.mark.parametrize("a, b", [("1/2", 1), (2, 2), (1, "2/7"), (1, 3), (1, None)])
 def test_integrable_at_kovalevskaya_and_on_the_lagrange_line(a, b):
-    report = classify(Rod(a, b))
+    report = classify(StaticRod(a, b))
     assert report.data["verdict"] == "integrable"
     liouville = [c.kind for c in report.data["evidence"] if c.status == "proved"]
     assert {"conserved", "involution", "independent"} <= set(liouville)
@@ -34,14 +34,14 @@ def test_integrable_at_kovalevskaya_and_on_the_lagrange_line(a, b):
 
 @pytest.mark.parametrize("a, b", [("1/4", 1), (4, 4)])
 def test_goryachev_chaplygin_is_integrable_on_a_level(a, b):
-    report = classify(Rod(a, b))
+    report = classify(StaticRod(a, b))
     assert report.data["verdict"] == "integrable on a level"
     assert "m.g = 0" in report.data["reason"]
     kinds = {c.kind: c for c in report.data["evidence"]}
     assert kinds["conserved on a level"].status == "proved" and kinds["independent"].status == "proved"
     # Independence is tested at a point of the level itself: m.g = k1 g1 + a k2 g2 + b k3 g3 = 0 there.
     w = {name: sp.Rational(v) for name, v in kinds["independent"].witness.items()}
-    rod = Rod(a, b)
+    rod = StaticRod(a, b)
     assert w["k1"] * w["g1"] + rod.a * w["k2"] * w["g2"] + rod.b * w["k3"] * w["g3"] == 0
     # The Painlevé test fails there, with rational exponents only (-1/2, 3/2): not counted against it.
     assert any("3/2" in c.detail for c in report.data["evidence"] if c.kind == "exponents" and c.status == "refuted")
@@ -51,7 +51,7 @@ def test_a_failed_painleve_test_is_a_finding_not_a_refuted_claim():
     """Goryachev–Chaplygin fails the Painlevé test: the summary counts a test finding and says which, no claim refuted."""
     from kovrod.report.export import summary_counts, summary_line
 
-    report = classify(Rod("1/4", 1))
+    report = classify(StaticRod("1/4", 1))
     painleve = [c for c in report.checks if "Painlevé test" in c.claim]
     assert {c.role for c in painleve} == {"finding"} and "refuted" in {c.status for c in painleve}
     line = summary_line(report.checks)
@@ -63,7 +63,7 @@ def test_a_failed_painleve_test_is_a_finding_not_a_refuted_claim():
 @pytest.mark.parametrize("a, b", [("3/10", "3/5"), ("3/5", "9/10"), ("1/3", "2/7")])
 def test_generic_points_are_proved_non_integrable_by_morales_ramis(a, b):
     """The default providers ask kovrod.analysis.nonintegrability: at generic points the obstruction is proved."""
-    report = classify(Rod(a, b))
+    report = classify(StaticRod(a, b))
     assert report.data["verdict"] == "non-integrable"
     [mr] = [c for c in report.data["evidence"] if c.kind == "nonintegrable"]
     assert mr.status == "proved" and mr.extra["verdict"] == "non-integrable"
@@ -71,7 +71,7 @@ def test_generic_points_are_proved_non_integrable_by_morales_ramis(a, b):
 
 @pytest.mark.parametrize("a, b", [("3/10", "3/5"), ("3/5", "9/10"), ("1/3", "2/7")])
 def test_generic_points_have_evidence_against_integrability(a, b):
-    report = classify(Rod(a, b), providers=[])
+    report = classify(StaticRod(a, b), providers=[])
     assert report.data["verdict"] == "not integrable (evidence)"
     assert "irrational or complex" in report.data["reason"]
     searched = [c for c in report.data["evidence"] if c.kind == "search"]
@@ -83,18 +83,18 @@ def test_generic_points_have_evidence_against_integrability(a, b):
 
 
 def test_an_obstruction_record_makes_a_generic_rod_non_integrable():
-    report = classify(Rod("3/10", "3/5"), providers=[obstruction("proved")])
+    report = classify(StaticRod("3/10", "3/5"), providers=[obstruction("proved")])
     assert report.data["verdict"] == "non-integrable"
     assert "Morales-Ramis" in [c.kind for c in report.data["evidence"]]
 
 
 def test_an_undecided_obstruction_changes_nothing():
-    report = classify(Rod("3/10", "3/5"), providers=[obstruction("undecided")])
+    report = classify(StaticRod("3/10", "3/5"), providers=[obstruction("undecided")])
     assert report.data["verdict"] == "not integrable (evidence)"
 
 
 def test_a_proved_integral_is_not_asked_about_obstructions_and_a_conflict_raises():
-    report = classify(Rod("1/2", 1), providers=[obstruction("proved")])
+    report = classify(StaticRod("1/2", 1), providers=[obstruction("proved")])
     assert report.data["verdict"] == "integrable"
     assert "extra evidence providers" in report.data["skipped"]
     integral = Evidence("integral", "F", (fake("proved"),))
@@ -119,17 +119,17 @@ def test_precedence_of_the_rule():
 def test_megno_witness_at_a_chaotic_point_and_the_budget():
     from kovrod.analysis.classify import _chaos_evidence
 
-    (evidence,) = _chaos_evidence(Rod("3/10", "3/5"), budget=5.0)
+    (evidence,) = _chaos_evidence(StaticRod("3/10", "3/5"), budget=5.0)
     assert evidence.role == "chaos" and evidence.refutes
     (check,) = evidence.checks
     assert check.method == "numeric" and set(check.witness) == {"k1", "k2", "k3", "g1", "g2", "g3"}
-    (nothing,) = _chaos_evidence(Rod("3/10", "3/5"), budget=0.0)
+    (nothing,) = _chaos_evidence(StaticRod("3/10", "3/5"), budget=0.0)
     assert not nothing.checks and "budget exhausted" in nothing.statement
     assert verdict([nothing])[0] == "undecided"
 
 
 def test_symbolic_plane_lists_the_known_integrable_set_with_sources():
-    report = classify(Rod())
+    report = classify(StaticRod())
     assert report.data["verdict"] == "undecided"
     pieces = {p["case"]: p for p in report.data["known"]}
     assert set(pieces) == {"complete symmetry", "Lagrange-Poisson", "Kovalevskaya", "Goryachev-Chaplygin"}
@@ -144,9 +144,9 @@ def test_bad_options_are_input_errors():
     from kovrod.core.params import InputError
 
     with pytest.raises(InputError, match="weight"):
-        classify(Rod(1, 1), weight=0)
+        classify(StaticRod(1, 1), weight=0)
     with pytest.raises(InputError, match="budget"):
-        classify(Rod(1, 1), budget=-1)
+        classify(StaticRod(1, 1), budget=-1)
 
 
 # ---------------------------------------------------------------- the command
@@ -173,22 +173,24 @@ def test_cli_text_and_bad_budget(derived):
 
 
 def test_a_line_lists_the_known_pieces_it_meets():
-    report = classify(Rod(None, 1))
+    report = classify(StaticRod(None, 1))
     assert report.data["verdict"] == "undecided"  # generic points of b = 1: nothing found, exponents depend on a
     where = {p["case"]: p["where"] for p in report.data["known"]}
     assert where == {"complete symmetry": "a = 1", "Lagrange-Poisson": "a = 1", "Kovalevskaya": "a = 1/2",
                      "Goryachev-Chaplygin": "a = 1/4"}
-    assert {p["case"]: p["where"] for p in classify(Rod(1, None)).data["known"]}["Lagrange-Poisson"] == "the whole line"
+    assert {p["case"]: p["where"] for p in classify(StaticRod(1, None)).data["known"]}["Lagrange-Poisson"] == "the whole line"
 
 
 def test_megno_is_asked_when_the_exact_questions_leave_the_verdict_open(monkeypatch):
     """With the exponent question silenced (no balances) and no obstruction asked, nothing exact decides at a
     generic point: MEGNO runs."""
-    monkeypatch.setattr(Rod, "exponents", lambda self: [])
-    report = classify(Rod("3/10", "3/5"), budget=5.0, providers=[])
+    from kovrod.analysis import painleve
+
+    monkeypatch.setattr(painleve, "balances", lambda *stiffness: [])
+    report = classify(StaticRod("3/10", "3/5"), budget=5.0, providers=[])
     assert "MEGNO (numerical)" in report.data["asked"]
     assert report.data["verdict"] == "not integrable (evidence)" and "chaotic orbits found" in report.data["reason"]
-    silent = classify(Rod("3/10", "3/5"), budget=0.0, providers=[])
+    silent = classify(StaticRod("3/10", "3/5"), budget=0.0, providers=[])
     assert silent.data["verdict"] == "undecided" and "budget exhausted" in silent.data["reason"]
 
 
@@ -203,8 +205,8 @@ def test_the_verdict_is_invariant_under_the_swap():
     @settings(max_examples=4, deadline=None)
     @given(ratios, ratios)
     def check(a, b):
-        rod = Rod(a, b)
-        swapped = Rod(1 / rod.a, rod.b / rod.a)
+        rod = StaticRod(a, b)
+        swapped = StaticRod(1 / rod.a, rod.b / rod.a)
         assert classify(rod, budget=0).data["verdict"] == classify(swapped, budget=0).data["verdict"]
 
     check()
@@ -213,11 +215,11 @@ def test_the_verdict_is_invariant_under_the_swap():
 def test_budget_as_exact_text_and_bad_budgets():
     from kovrod.core.params import InputError
 
-    report = classify(Rod(1, "2/7"), budget="5")
+    report = classify(StaticRod(1, "2/7"), budget="5")
     assert report.data["verdict"] == "integrable"
     for bad in ("x", "-1", float("inf"), [5]):
         with pytest.raises(InputError, match="budget"):
-            classify(Rod(1, 1), budget=bad)
+            classify(StaticRod(1, 1), budget=bad)
 
 
 def test_the_budget_covers_every_provider():
@@ -225,21 +227,21 @@ def test_the_budget_covers_every_provider():
     decide, and the evidence names the budget (no timed assertion: the first provider spins until the budget is spent)."""
     import time as clock
 
-    def slow(a_value, b_value):
+    def slow(model):
         start = clock.process_time()
         while clock.process_time() - start <= 0.2:
             pass
         return Check("nonintegrable", (), "a slow provider decided nothing", "undecided", "symbolic", "spun")
 
-    def decisive(a_value, b_value):
+    def decisive(model):
         return Check("nonintegrable", (), "a fake obstruction", "proved", "symbolic", "would decide")
 
     providers = [Provider("slow", "obstruction", slow), Provider("decisive", "obstruction", decisive)]
-    report = classify(Rod("3/10", "3/5"), budget=0.1, providers=providers)
+    report = classify(StaticRod("3/10", "3/5"), budget=0.1, providers=providers)
     assert report.data["verdict"] != "non-integrable"
     statements = [e["statement"] for e in report.data["statements"]]
     assert any(s.startswith("decisive: not asked, budget exhausted (0.1 CPU seconds") for s in statements)
-    decided = classify(Rod("3/10", "3/5"), budget=5, providers=providers[1:])
+    decided = classify(StaticRod("3/10", "3/5"), budget=5, providers=providers[1:])
     assert decided.data["verdict"] == "non-integrable"
 
 
@@ -252,5 +254,5 @@ def test_progress_bar_names_the_question_on_a_terminal(monkeypatch):
 
     terminal = Terminal()
     monkeypatch.setattr(sys, "stderr", terminal)
-    classify(Rod(1, "2/7"))
+    classify(StaticRod(1, "2/7"))
     assert "Kovalevskaya exponents" in terminal.getvalue() and "question" in terminal.getvalue()

@@ -56,7 +56,7 @@ def test_folding_a_symbolic_b_never_renames_it():
     under the old name.  The expressions are the swap image: H(3, b) swapped, over 3, is H(1/3, b/3)."""
     from kovrod.core.params import fold
 
-    with pytest.raises(InputError, match=r"folds to a = 1/3, b = b/3 .*kovrod\.params\.fold\(3, None\)"):
+    with pytest.raises(InputError, match=r"folds to a = 1/3, b = b/3 .*kovrod\.core\.params\.fold\(3, None\)"):
         Rod(3).folded()
     folded_a, folded_b = fold(3, None)
     assert (folded_a, folded_b) == (sp.Rational(1, 3), b / 3)

@@ -55,6 +55,7 @@ from kovrod.core.symbols import b as B_SYMBOL
 from kovrod.core.system import System, _canonical
 
 if TYPE_CHECKING:
+    from kovrod.models.static import StaticRod
     from kovrod.report.model import Query, Report
 
 # Mean MEGNO below this counts as regular: quasi-periodic orbits give 2, chaotic
@@ -354,6 +355,23 @@ def chaos_indicators(
     return Indicators(megno=mean, fli=growth.max(axis=1), drift=drift, s=s, log_growth=growth, engine=method)
 
 
+def sampled_orbits(model: StaticRod, count: int = 8, levels: Levels = Levels(),
+                   **options: Any) -> tuple[np.ndarray, Indicators]:
+    """The states of ``count`` orbits spread over one level (:func:`spread_angles`, :func:`level_states`) of the
+    rod ``model`` (numeric ``a``, ``b``) and their :func:`chaos_indicators` (``options`` passed on).
+
+    >>> from kovrod.models.static import StaticRod
+    >>> x0, result = sampled_orbits(StaticRod(1, "7/10"), 1, s_end=50.0, samples=101)
+    >>> x0.shape, bool(result.regular[0])
+    ((1, 6), True)
+    """
+    if not model.exact_point:
+        raise InputError("a numerical integration needs numbers for a and b")
+    a_float, b_float = float(model.a), float(model.b)
+    x0 = level_states(a_float, b_float, spread_angles(count), levels)
+    return x0, chaos_indicators(a_float, b_float, x0, **options)
+
+
 def section_crossings(s: np.ndarray, path: np.ndarray, rates: np.ndarray) -> np.ndarray:
     """States where ``g1`` crosses 0 upwards along sampled paths, by cubic Hermite interpolation.
 
@@ -438,21 +456,19 @@ def section_coordinates(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return np.arctan2(points[:, 5], points[:, 4]), points[:, 0]
 
 
-def _variational_checks(a_value: sp.Expr, b_value: sp.Expr) -> list:
+def _variational_checks(model: StaticRod) -> list:
     """Exact checks of the rod's variational equations (raw residuals: the witnesses stay independent).
 
     The linearisations ``dF(x).v`` of ``H``, ``|g|^2`` and ``m.g`` are integrals of
     the variational equations, and ``v = f(x)`` (the flow direction) solves them.
     """
     from kovrod.core.checks import identity_check
-    from kovrod.models.kirchhoff import static_system
-    from kovrod.models.poisson import casimirs, hamiltonian
 
-    base = static_system(a_value, b_value)
+    base = model.system
     system = variational_system(base)
     tangent = system.variables[6:]
     checks = []
-    for name, function in {"H": hamiltonian(a_value, b_value), **casimirs(a_value, b_value)}.items():
+    for name, function in {"H": model.hamiltonian, **model.casimirs}.items():
         linear = sp.Add(*(sp.diff(function, x) * v for x, v in zip(STATE, tangent)))
         lie = sp.Add(*(sp.diff(linear, x) * f for x, f in zip(system.variables, system.rhs)))
         checks.append(identity_check("integral", [f"d({name}).v"],
@@ -498,25 +514,23 @@ def report(query: Query) -> Report:
     as witness, made when some ``<Y>`` reaches :data:`REGULAR_BELOW`.  Without numeric
     ``a`` and ``b`` the report says which options to pass instead of computing MEGNO.
     """
-    from kovrod.models.kirchhoff import static_system
-    from kovrod.core.params import stiffness
+    from kovrod.models.static import StaticRod
     from kovrod.report.model import Equation, Report, Step
 
-    a_value, b_value = stiffness(query.a, query.b)
-    system = variational_system(static_system(a_value, b_value))
+    model = StaticRod(query.a, query.b)
+    system = variational_system(model.system)
     tangent = system.variables[6:]
     steps = [Step(
         "Variational equations v' = J(x) v (polynomial, linear in v)",
         "Integrated with the orbit by kovrod.numeric.integrate; L(s) = ln |v(s)|/|v(0)| gives MEGNO and FLI.",
         equations=[Equation(f"{v}'", f) for v, f in zip(tangent, system.rhs[6:])],
-        checks=_variational_checks(a_value, b_value),
+        checks=_variational_checks(model),
     )]
     data: dict[str, Any] = {"variational": {v.name: str(f) for v, f in zip(tangent, system.rhs[6:])}}
-    if a_value.is_number and b_value.is_number:
+    if model.a.is_number and model.b.is_number:
         levels, count, s_end = Levels(), 8, 200.0
         angles = spread_angles(count)
-        x0 = level_states(float(a_value), float(b_value), angles, levels)
-        result = chaos_indicators(float(a_value), float(b_value), x0, s_end=s_end, samples=401)
+        x0, result = sampled_orbits(model, count, levels, s_end=s_end, samples=401)
         regular = int(result.regular.sum())
         observation = (f"{regular}/{count} sampled orbits have <Y> < {REGULAR_BELOW} (numeric observation in double "
                        f"precision with the {result.engine} engine, not a proof); "
@@ -540,12 +554,12 @@ def report(query: Query) -> Report:
             "engine": result.engine,
         })
     else:
-        missing = " and ".join(f"--{name}" for name, value in (("a", a_value), ("b", b_value)) if not value.is_number)
+        missing = " and ".join(f"--{name}" for name, value in (("a", model.a), ("b", model.b)) if not value.is_number)
         observation = (f"MEGNO not computed: it needs numeric stiffness ratios; pass {missing} "
                        "(for example --a 1/3 --b 1, a generic rod, or --a 1/2 --b 1, the Kovalevskaya rod)")
         steps.append(Step("MEGNO of sampled orbits", observation))
         data["observation"] = observation
-    return Report("chaos", {"a": a_value, "b": b_value}, steps, data, title="chaos indicators (MEGNO) of the static rod")
+    return Report("chaos", {"a": model.a, "b": model.b}, steps, data, title="chaos indicators (MEGNO) of the static rod")
 
 
 __all__ = [
@@ -560,6 +574,7 @@ __all__ = [
     "poincare_section",
     "report",
     "rod_variational_system",
+    "sampled_orbits",
     "section_coordinates",
     "section_crossings",
     "spread_angles",

@@ -52,7 +52,7 @@ from kovrod.core.symbols import STATE
 
 if TYPE_CHECKING:
     from kovrod.analysis.chaos import Levels
-    from kovrod.rod import Rod
+    from kovrod.models.static import StaticRod
 
 Verdict = Literal["integrable", "integrable on a level", "non-integrable", "not integrable (evidence)", "undecided"]
 VERDICTS: tuple[Verdict, ...] = ("integrable", "integrable on a level", "non-integrable",
@@ -119,18 +119,18 @@ _LABELS: dict[Role, str] = {"integral": "integral", "level integral": "integral 
 
 @dataclass(frozen=True)
 class Provider:
-    """A source of extra evidence: ``ask(a, b) -> Check`` at an exact point, with its role in the rule."""
+    """A source of extra evidence: ``ask(model) -> Check`` at an exact rod, with its role in the rule."""
 
     name: str
     role: Role
-    ask: Callable[[sp.Rational, sp.Rational], Check]
+    ask: Callable[[StaticRod], Check]
 
 
-def _morales_ramis(a_value: sp.Rational, b_value: sp.Rational) -> Check:
+def _morales_ramis(model: StaticRod) -> Check:
     """:func:`kovrod.analysis.nonintegrability.obstruction`, imported when the question is asked."""
     from kovrod.analysis.nonintegrability import obstruction
 
-    return obstruction(a_value, b_value)
+    return obstruction(model)
 
 
 PROVIDERS: tuple[Provider, ...] = (Provider("Morales-Ramis", "obstruction", _morales_ramis),)
@@ -139,7 +139,7 @@ PROVIDERS: tuple[Provider, ...] = (Provider("Morales-Ramis", "obstruction", _mor
 # ---------------------------------------------------------------- the questions
 
 
-def _exponent_evidence(rod: Rod) -> list[Evidence]:
+def _exponent_evidence(model: StaticRod) -> list[Evidence]:
     """Painlevé test, one check per balance: all exponents integers; and whether they are at least rational.
 
     A rational non-integer exponent (Goryachev–Chaplygin: -1/2, 3/2) fails the
@@ -148,8 +148,10 @@ def _exponent_evidence(rod: Rod) -> list[Evidence]:
     integrability (Yoshida 1983, cited, not read: a complete set of algebraic
     integrals forces rational exponents).
     """
+    from kovrod.analysis.painleve import balances
+
     integer, rational, shown = [], [], []
-    for i, balance in enumerate(rod.exponents(), 1):
+    for i, balance in enumerate(balances(model.a, model.b), 1):
         exponents = balance.exponents()
         text = ", ".join(str(rho) for rho in exponents)
         shown.append(f"balance {i}: {text}")
@@ -181,7 +183,7 @@ def _exponent_evidence(rod: Rod) -> list[Evidence]:
     return out
 
 
-def _independence(rod: Rod, functions: dict[str, sp.Expr], level: bool) -> Check:
+def _independence(model: StaticRod, functions: dict[str, sp.Expr], level: bool) -> Check:
     """Independence at the first exact test point where the gradients have full rank (else the last one tried).
 
     For an integral on the level ``m.g = 0`` the point lies on the level (``g1`` solved from ``m.g = 0``):
@@ -190,13 +192,13 @@ def _independence(rod: Rod, functions: dict[str, sp.Expr], level: bool) -> Check
     from kovrod.analysis.integrals import independence_check
     from kovrod.core.symbols import g1
 
-    fixed = {} if rod.b.is_Rational else {rod.b: sp.Rational(3, 7)}
-    fixed.update({} if rod.a.is_Rational else {rod.a: sp.Rational(5, 9)})
+    fixed = {} if model.b.is_Rational else {model.b: sp.Rational(3, 7)}
+    fixed.update({} if model.a.is_Rational else {model.a: sp.Rational(5, 9)})
     check = None
     for values in (("1", "2", "1/2", "3", "1/3", "3/2"), ("2", "-1", "3", "1/2", "2", "-2/3"), ("1", "1", "2", "3", "5", "8")):
         point = {**dict(zip(STATE, map(sp.Rational, values))), **fixed}
         if level:
-            mg = rod.casimirs["m.g"]
+            mg = model.casimirs["m.g"]
             point[g1] = sp.solve(mg.xreplace({x: v for x, v in point.items() if x != g1}), g1)[0]
         check = independence_check(functions, point)
         if check.status == "proved":
@@ -204,14 +206,15 @@ def _independence(rod: Rod, functions: dict[str, sp.Expr], level: bool) -> Check
     return check
 
 
-def _integral_evidence(rod: Rod, weight: int, level: bool) -> list[Evidence]:
+def _integral_evidence(model: StaticRod, weight: int, level: bool) -> list[Evidence]:
     """The exact search at weight <= ``weight``: each new integral with its Liouville (or level) checks."""
     from kovrod.analysis.integrals import involution_check
+    from kovrod.analysis.proved import found as found_integrals
     from kovrod.analysis.search import LEVEL
 
-    known = {"H": rod.hamiltonian, **rod.casimirs}
-    found = [f for f in rod.search(weight) if (f.level is not None) == level]
-    label = (f" on {LEVEL}" if level else "") + ("" if rod.exact_point else " at a generic point of the line")
+    known = {"H": model.hamiltonian, **model.casimirs}
+    found = [f for f in found_integrals(model, weight) if (f.level is not None) == level]
+    label = (f" on {LEVEL}" if level else "") + ("" if model.exact_point else " at a generic point of the line")
     if not found:
         generated = "H, |g|^2 and the integrals of the whole space" if level else "H, m.g, |g|^2"
         claim = f"no polynomial integral{label} of weight <= {weight} beyond products of {generated}"
@@ -220,13 +223,13 @@ def _integral_evidence(rod: Rod, weight: int, level: bool) -> list[Evidence]:
         return [Evidence("tried", f"no further polynomial integral{label} up to weight {weight}", (check,))]
     out = []
     for f in found:
-        independence = _independence(rod, {**known, f.name: f.expression}, level)
+        independence = _independence(model, {**known, f.name: f.expression}, level)
         if level:
             checks = (f.proof, independence)
             role: Role = "level integral"
             statement = f"{f.name} = {f.expression} (weight {f.weight}) conserved on {LEVEL} and independent"
         else:
-            involution = involution_check((f.name, "H"), f.expression, rod.hamiltonian, rod.a, rod.b)
+            involution = involution_check((f.name, "H"), f.expression, model.hamiltonian, model.a, model.b)
             checks = (f.proof, involution, independence)
             role = "integral"
             statement = (f"{f.name} = {f.expression} (weight {f.weight}) conserved, in involution with H, "
@@ -235,7 +238,7 @@ def _integral_evidence(rod: Rod, weight: int, level: bool) -> list[Evidence]:
     return out
 
 
-def _provider_evidence(rod: Rod, providers: Sequence[Provider], budget: float) -> list[Evidence]:
+def _provider_evidence(model: StaticRod, providers: Sequence[Provider], budget: float) -> list[Evidence]:
     """Each provider's check, asked while less than ``budget`` CPU seconds have been spent on them."""
     start = time.process_time()
     out = []
@@ -244,7 +247,7 @@ def _provider_evidence(rod: Rod, providers: Sequence[Provider], budget: float) -
             out.append(Evidence("tried", f"{provider.name}: not asked, budget exhausted ({budget} CPU seconds "
                                 "spent on the providers before it)", ()))
             continue
-        check = provider.ask(rod.a, rod.b)
+        check = provider.ask(model)
         role = provider.role if check.status == "proved" else "tried"
         out.append(Evidence(role, f"{provider.name}: {check.claim} ({check.status})", (check,)))
     return out
@@ -255,24 +258,22 @@ def _level_text(levels: Levels) -> str:
     return ", ".join(f"{name} = {value}" for name, value in levels.as_dict().items())
 
 
-def _chaos_evidence(rod: Rod, budget: float) -> list[Evidence]:
+def _chaos_evidence(model: StaticRod, budget: float) -> list[Evidence]:
     """MEGNO of 8 orbits per level (|g| = 1, H = 3/2; m.g = 0, then 1/2), batch by batch within ``budget`` seconds."""
     import numpy as np
 
-    from kovrod.analysis.chaos import REGULAR_BELOW, Levels
+    from kovrod.analysis.chaos import REGULAR_BELOW, Levels, sampled_orbits
 
     start = time.process_time()
     tried = []
     for levels in (Levels(), Levels(mg=sp.Rational(1, 2))):
         if time.process_time() - start >= budget:
             break
-        result = rod.chaos(8, levels=levels, s_end=200.0, samples=401)
+        states, result = sampled_orbits(model, 8, levels, s_end=200.0, samples=401)
         tried.append(levels)
         worst = int(np.argmax(result.megno))
         if result.megno[worst] >= REGULAR_BELOW:
-            from kovrod.analysis.chaos import level_states, spread_angles
-
-            x0 = level_states(float(rod.a), float(rod.b), spread_angles(8), levels)[worst]
+            x0 = states[worst]
             check = Check("regular", ("MEGNO",), f"all 8 sampled orbits of the level {_level_text(levels)} are regular "
                           f"(<Y> < {REGULAR_BELOW})", "refuted", "numeric",
                           f"orbit {worst}: <Y> = {result.megno[worst]:.2f} at s = 200 (double precision, a numerical "
@@ -313,9 +314,9 @@ def known_set() -> tuple[dict[str, Any], ...]:
 # ---------------------------------------------------------------- classify and the CLI target
 
 
-def classify(rod: Rod, *, weight: int = 4, budget: float = 5.0,
+def classify(model: StaticRod, *, weight: int = 4, budget: float = 5.0,
              providers: Sequence[Provider] | None = None) -> Report:
-    """The verdict on ``rod`` with its evidence, as the ``classify`` report.
+    """The verdict on the rod ``model`` with its evidence, as the ``classify`` report.
 
     ``weight`` bounds the exact search; ``budget`` (CPU seconds) bounds what follows it: the providers
     (checked before each) and MEGNO (checked between batches, with what the providers left); a question
@@ -323,39 +324,39 @@ def classify(rod: Rod, *, weight: int = 4, budget: float = 5.0,
     evidence gathered decides it.  ``providers`` default to :data:`PROVIDERS`.  With standard error a
     terminal, a progress bar names the question being asked (:func:`kovrod.core.progress.progress`).
 
-    >>> from kovrod.rod import Rod
-    >>> classify(Rod(1, "2/7")).data["verdict"]
+    >>> from kovrod.models.static import StaticRod
+    >>> classify(StaticRod(1, "2/7")).data["verdict"]
     'integrable'
     """
     from kovrod.core.progress import progress
     from kovrod.core.params import seconds
     from kovrod.core.params import weight as checked_weight
 
-    weight = checked_weight(weight, rod.exact_point)
+    weight = checked_weight(weight, model.exact_point)
     budget = seconds(budget)
     providers = PROVIDERS if providers is None else tuple(providers)
-    parameters = {"a": rod.a, "b": rod.b}
-    if not (rod.a.is_Rational or rod.b.is_Rational):
+    parameters = {"a": model.a, "b": model.b}
+    if not (model.a.is_Rational or model.b.is_Rational):
         return _plane_report(parameters)
-    numeric = rod.exact_point
+    numeric = model.exact_point
     questions: list[tuple[str, Role, Callable[[], list[Evidence]]]] = [
-        ("Kovalevskaya exponents (Painlevé test)", "exponents", lambda: _exponent_evidence(rod)),
-        (f"polynomial integrals up to weight {weight}", "integral", lambda: _integral_evidence(rod, weight, False)),
+        ("Kovalevskaya exponents (Painlevé test)", "exponents", lambda: _exponent_evidence(model)),
+        (f"polynomial integrals up to weight {weight}", "integral", lambda: _integral_evidence(model, weight, False)),
         (f"polynomial integrals on m.g = 0 up to weight {weight}", "level integral",
-         lambda: _integral_evidence(rod, weight, True)),
+         lambda: _integral_evidence(model, weight, True)),
     ]
     spent = [0.0]   # CPU seconds of the budget used by the providers
 
     def providers_asked() -> list[Evidence]:
         start = time.process_time()
         try:
-            return _provider_evidence(rod, providers, budget)
+            return _provider_evidence(model, providers, budget)
         finally:
             spent[0] = time.process_time() - start
 
     if numeric:
         questions.append(("extra evidence providers", "obstruction", providers_asked))
-        questions.append(("MEGNO (numerical)", "chaos", lambda: _chaos_evidence(rod, max(budget - spent[0], 0.0))))
+        questions.append(("MEGNO (numerical)", "chaos", lambda: _chaos_evidence(model, max(budget - spent[0], 0.0))))
     evidence: list[Evidence] = []
     asked, skipped = [], []
     for title, role, ask in progress(questions, "question", lambda question: question[0]):
@@ -366,7 +367,7 @@ def classify(rod: Rod, *, weight: int = 4, budget: float = 5.0,
         asked.append(title)
         evidence.extend(ask())
     decided, reason = verdict(evidence)
-    known = [] if numeric else _on_line(rod)
+    known = [] if numeric else _on_line(model)
     steps = [Step(f"{_LABELS[e.role]}: {e.statement}", checks=list(e.checks)) for e in evidence]
     steps.append(Step(f"Verdict: {decided}", reason + ("\nNot asked (could not change the verdict): "
                                                        + "; ".join(skipped) if skipped else "")))
@@ -380,11 +381,11 @@ def classify(rod: Rod, *, weight: int = 4, budget: float = 5.0,
     return Report("classify", parameters, steps, data, title="classification")
 
 
-def _on_line(rod: Rod) -> list[dict[str, Any]]:
-    """The pieces of :func:`known_set` met by the line of ``rod`` (one ratio symbolic): the whole line or points."""
+def _on_line(model: StaticRod) -> list[dict[str, Any]]:
+    """The pieces of :func:`known_set` met by the line of ``model`` (one ratio symbolic): the whole line or points."""
     from kovrod.core.symbols import a, b
 
-    fixed, free = ({a: rod.a}, b) if rod.a.is_Rational else ({b: rod.b}, a)
+    fixed, free = ({a: model.a}, b) if model.a.is_Rational else ({b: model.b}, a)
     out = []
     for piece in known_set():
         condition = sp.expand(piece["condition"].xreplace(fixed))
@@ -413,9 +414,9 @@ def _plane_report(parameters: dict[str, Any]) -> Report:
 
 def report(query: Query) -> Report:
     """The ``classify`` target: one verdict with its evidence (``--weight``, ``--budget``)."""
-    from kovrod.rod import Rod
+    from kovrod.models.static import StaticRod
 
-    return classify(Rod(query.a, query.b), weight=4 if query.weight is None else query.weight,
+    return classify(StaticRod(query.a, query.b), weight=4 if query.weight is None else query.weight,
                     budget=5.0 if query.budget is None else query.budget)
 
 

@@ -39,7 +39,7 @@ from kovrod.core.checks import Check
 from kovrod.numeric.driver import integrate
 from kovrod.numeric.lambdify import integral_functions
 from kovrod.numeric.solution import IntegrationError, Solution
-from kovrod.core.params import stiffness
+from kovrod.models.static import StaticRod
 from kovrod.core.symbols import STATE
 
 START = (1, sp.Rational(1, 2), sp.Rational(1, 5), sp.Rational(3, 10), sp.Rational(1, 10), sp.Rational(9, 10))
@@ -51,11 +51,10 @@ AGREEMENT_BOUND = 1e-9
 TIME_BUDGET = 5.0  # seconds per integration
 
 
-def _candidates(a_value: sp.Expr, b_value: sp.Expr) -> dict[str, sp.Expr]:
+def _candidates(model: StaticRod) -> dict[str, sp.Expr]:
     from kovrod.analysis.integrals import kovalevskaya_candidates
-    from kovrod.models.poisson import casimirs, hamiltonian
 
-    return {"H": hamiltonian(a_value, b_value), **casimirs(a_value, b_value), "C4": kovalevskaya_candidates()["C4"]}
+    return {"H": model.hamiltonian, **model.casimirs, "C4": kovalevskaya_candidates()["C4"]}
 
 
 def _drift_check(name: str, precision: str, s: list[Any], changes: list[Any], states: list[list[Any]]) -> Check | None:
@@ -89,8 +88,8 @@ def _changes(solution: Solution, integrals: Mapping[str, sp.Expr], system: Any) 
     return {name: [abs(row[i] - values[0][i]) for row in values] for i, name in enumerate(integrals)}
 
 
-def _orbit(system: Any, x0: list[Any], grid: list[Any], precision: str, conserved: Mapping[str, sp.Expr],
-           a_value: sp.Expr, b_value: sp.Expr) -> Solution:
+def _orbit(model: StaticRod, x0: list[Any], grid: list[Any], precision: str,
+           conserved: Mapping[str, sp.Expr]) -> Solution:
     """The orbit from ``x0`` along which the exactly ``conserved`` integrals stay within ``BOUNDS[precision]``.
 
     An integration failure (time budget, step limit, lost accuracy) is raised again as an
@@ -98,11 +97,11 @@ def _orbit(system: Any, x0: list[Any], grid: list[Any], precision: str, conserve
     """
     dps = None if precision == "double" else 30
     try:
-        return integrate(system, x0, grid[-1], s_eval=grid, dps=dps, integrals=conserved,
+        return integrate(model.system, x0, grid[-1], s_eval=grid, dps=dps, integrals=conserved,
                          drift_tol=BOUNDS[precision], time_budget=TIME_BUDGET)
     except IntegrationError as error:
         precision = "double precision" if dps is None else f"{dps} digits"
-        raise IntegrationError(f"the orbit of the rod (a, b) = ({a_value}, {b_value}) could not be integrated in "
+        raise IntegrationError(f"the orbit of the rod (a, b) = ({model.a}, {model.b}) could not be integrated in "
                                f"{precision} ({error}); stiffness ratios far from 1 make the rod stiff",
                                reached=error.reached) from None
 
@@ -111,18 +110,17 @@ def report(query: Any) -> Any:
     """The ``numeric`` target (``--a``, ``--b``; default the Kovalevskaya point (1/2, 1))."""
     from kovrod.report.export import decimal
     from kovrod.analysis.integrals import conservation_check
-    from kovrod.models.kirchhoff import static_system
     from kovrod.report.model import Equation, Report, Step
 
     defaulted = query.a is None or query.b is None
-    a_value, b_value = stiffness(query.a if query.a is not None else "1/2", query.b if query.b is not None else 1)
-    system = static_system(a_value, b_value)
-    candidates = _candidates(a_value, b_value)
+    model = StaticRod(query.a if query.a is not None else "1/2", query.b if query.b is not None else 1)
+    system = model.system
+    candidates = _candidates(model)
     symbolic = {name: conservation_check(name, expr, system) for name, expr in candidates.items()}
     grid = [sp.Integer(i) for i in range(S_END + 1)]
     conserved = {n: e for n, e in candidates.items() if symbolic[n].status == "proved"}
-    double = _orbit(system, [float(v) for v in START], [float(s) for s in grid], "double", conserved, a_value, b_value)
-    multi = _orbit(system, list(START), grid, "30 digits", conserved, a_value, b_value)
+    double = _orbit(model, [float(v) for v in START], [float(s) for s in grid], "double", conserved)
+    multi = _orbit(model, list(START), grid, "30 digits", conserved)
     followed = {"double": conserved, "30 digits": candidates}
     numeric, drift = [], {}
     for precision, solution in (("double", double), ("30 digits", multi)):
@@ -166,7 +164,7 @@ def report(query: Any) -> Any:
     data = {"start": [str(v) for v in START], "s_end": S_END, "symbolic": {k: c.status for k, c in symbolic.items()},
             "double": summary(double, None), "digits30": summary(multi, 30), "drift": drift,
             "agreement": float(gap), "agreement_bound": AGREEMENT_BOUND}
-    return Report("numeric", {"a": a_value, "b": b_value}, steps, data, title="integrals along computed orbits")
+    return Report("numeric", {"a": model.a, "b": model.b}, steps, data, title="integrals along computed orbits")
 
 
 __all__ = ["AGREEMENT_BOUND", "BOUNDS", "START", "TIME_BUDGET", "report"]
