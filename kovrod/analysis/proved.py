@@ -60,8 +60,8 @@ def known(model: StaticRod) -> list[Integral]:
     """The known integrals (H and the Casimirs), each proved conserved by the model's System.
 
     >>> from kovrod.models.static import StaticRod
-    >>> [f.name for f in known(StaticRod())]
-    ['H', '|g|^2', 'm.g']
+    >>> ", ".join(f.name for f in known(StaticRod()))
+    'H, |g|^2, m.g'
     """
     from kovrod.analysis.integrals import conservation_check
     from kovrod.analysis.search import known_integrals, weighted_degree
