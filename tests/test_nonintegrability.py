@@ -8,20 +8,20 @@ import pytest
 import sympy as sp
 
 from kovrod.analysis.nonintegrability import (
-    PLANES, Plane, catalogue_check, exceptional_set, families, h, invariance_check, line_points, nve, obstruction,
+    catalogue_check, exceptional_set, families, h, invariance_check, line_points, nve, obstruction,
     pendulum, pendulum_verdict, report, singular_points, z,
 )
-from kovrod.models.static import StaticRod
+from kovrod.models.static import Plane, StaticRod
 from kovrod.report.model import Query
 from kovrod.core.symbols import a, b, g1, g2, g3, k1, k2, k3
 
 R = sp.Rational
 ROD = StaticRod()
-ELASTICA, SWAPPED = PLANES
+ELASTICA, SWAPPED = ROD.planes
 
 
 def test_planes_are_invariant_and_a_wrong_plane_is_not():
-    assert all(invariance_check(ROD, plane).status == "proved" for plane in PLANES)
+    assert all(invariance_check(ROD, plane).status == "proved" for plane in ROD.planes)
     wrong = Plane("k1 = k2 = g1 = 0", (k1, k2, g1), k3, g2, g1, k2)
     check = invariance_check(ROD, wrong)
     assert check.status == "refuted" and check.witness
@@ -34,7 +34,7 @@ def test_the_pendulum():
 
 
 def test_every_derivation_step_is_proved():
-    for plane in PLANES:
+    for plane in ROD.planes:
         checks = nve(ROD, plane).checks
         assert len(checks) == 8 and all(c.status == "proved" and c.consistent for c in checks)
 
@@ -177,7 +177,7 @@ def test_cli_latex():
 def test_kovacic_agrees_with_kimura(point):
     from kovrod.analysis.nonintegrability import kovacic_check
 
-    for plane in PLANES:
+    for plane in ROD.planes:
         check = kovacic_check(StaticRod(*point), plane)
         assert check.status == "proved", check.detail
 
@@ -189,7 +189,7 @@ def test_dihedral_curves_are_the_kovalevskaya_exponent_conditions():
     from kovrod.analysis.painleve import N, balances
 
     conditions = [c for bal in balances() for c in bal.conditions()]
-    for plane in PLANES:
+    for plane in ROD.planes:
         (family,) = [f for f in families(ROD, plane) if f.kind.startswith("B1 ") and f.meaning.startswith("Y")]
         curve = family.equations[0]
         assert any(sp.expand(c.xreplace({N: n + 1}) - s * curve) == 0 for c in conditions for s in (1, -1))

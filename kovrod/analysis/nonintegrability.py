@@ -40,7 +40,7 @@ import sympy as sp
 
 from kovrod.core.checks import Check, identity_check
 from kovrod.galois.kimura import Verdict, kimura
-from kovrod.models.static import PLANES, Plane, StaticRod
+from kovrod.models.static import Plane, StaticRod
 from kovrod.core.params import reads_numbers
 from kovrod.core.symbols import a, b
 from kovrod.core.system import System, _canonical
@@ -517,7 +517,7 @@ def obstruction(model: StaticRod) -> Check:
                  "no obstruction along this solution" + why + ": " + "; ".join(lines), extra=extra)
 
 
-__all__ = ["Exceptional", "Family", "NVE", "PLANES", "SYMMETRIC_LINES", "FALLBACK_LEVEL", "catalogue_check", "exceptional_set", "kovacic_check", "level_verdict", "families", "integrable_places", "line_points", "report", "Plane", "PendulumVerdict", "SCOPE", "THEOREMS", "SingularPoint", "homoclinic",
+__all__ = ["Exceptional", "Family", "NVE", "SYMMETRIC_LINES", "FALLBACK_LEVEL", "catalogue_check", "exceptional_set", "kovacic_check", "level_verdict", "families", "integrable_places", "line_points", "report", "PendulumVerdict", "SCOPE", "THEOREMS", "SingularPoint", "homoclinic",
            "homoclinic_check", "invariance_check", "level_ideal", "nve", "obstruction", "pendulum",
            "pendulum_verdict", "poisson_block_check", "riemann_checks", "singular_points"]
 
