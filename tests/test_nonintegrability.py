@@ -205,3 +205,12 @@ def test_kovacic_cross_check_is_undecided_at_its_bound():
     assert "undecided" in {c.status for c in checks} and "refuted" not in {c.status for c in checks}
     assert any("exceeds max_degree" in c.detail for c in checks)
     assert obstruction(rod).status == "proved"
+
+
+def test_equal_models_share_one_derivation():
+    """nve is cached on (model, plane): two StaticRods with the same ratios, given as text and as numbers, are one key;
+    another rod is another derivation."""
+    plane = ROD.planes[0]
+    first = nve(StaticRod("1/3", 1), plane)
+    assert nve(StaticRod(R(1, 3), sp.Integer(1)), plane) is first
+    assert nve(StaticRod("1/3", 2), plane) is not first

@@ -242,3 +242,15 @@ def test_chaos_takes_a_bounded_number_of_orbits(count):
     """Rod.chaos("...") raised a TypeError from inside numpy; a million orbits would run for hours."""
     with pytest.raises(InputError, match="count .* must be an integer from 1 to 4096"):
         Rod("1/2", 1).chaos(count)
+
+
+def test_the_rod_hands_its_model_to_the_analyses():
+    """Rod.model is the parsed StaticRod; equal rods hold equal models, so the analyses' caches keyed on it hit."""
+    from kovrod.analysis.nonintegrability import nve
+    from kovrod.models.static import StaticRod
+
+    rod = Rod("1/3", 1)
+    assert rod.model == StaticRod("1/3", 1) and rod.model.stiffness == (rod.a, rod.b)
+    assert nve(rod.model, rod.model.planes[0]) is nve(Rod(sp.Rational(1, 3), 1).model, rod.model.planes[0])
+    with pytest.raises(InputError, match="exact number or omitted"):
+        Rod(2 * a)
