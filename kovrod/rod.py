@@ -172,10 +172,11 @@ class Rod:
         from kovrod.analysis.integrals import conservation_check
         from kovrod.core.params import weight as checked_weight
         from kovrod.analysis.search import known_integrals
+        from kovrod.models.static import StaticRod
 
         weight = checked_weight(weight, self.exact_point)
         out = [Integral(name, f, _weight(f), conservation_check(name, f, self.system))
-               for name, f in known_integrals(self.a, self.b).items()]
+               for name, f in known_integrals(StaticRod(self.a, self.b)).items()]
         if not (self.a.is_Rational or self.b.is_Rational):
             return out  # over the whole plane the extra integrals are conditions: see search.search or classify
         return out + self.search(weight)
@@ -191,6 +192,7 @@ class Rod:
         from kovrod.analysis.integrals import conservation_check
         from kovrod.core.params import weight as checked_weight
         from kovrod.analysis.search import LEVEL, generators, level_check
+        from kovrod.models.static import StaticRod
 
         place = self.place()
         weight = checked_weight(weight, self.exact_point)
@@ -198,25 +200,27 @@ class Rod:
         level = generators(place, weight, level=True)
         fresh = [Integral(f"F{i + 1}", f, w, conservation_check(f"F{i + 1}", f, self.system))
                  for i, (f, w) in enumerate(whole[3:])]
-        fresh += [Integral(f"L{i + 1}", f, w, level_check(f"L{i + 1}", f, self.a, self.b), LEVEL)
+        fresh += [Integral(f"L{i + 1}", f, w, level_check(StaticRod(self.a, self.b), f"L{i + 1}", f), LEVEL)
                   for i, (f, w) in enumerate(level[len(whole) - 1:])]
         return fresh
 
     def place(self) -> Any:
         """The exact place of :mod:`kovrod.analysis.search` for this rod: a point, or a line when one ratio is symbolic."""
         from kovrod.analysis.search import line, point
+        from kovrod.models.static import StaticRod
 
         if self.exact_point:
-            return point(self.a, self.b)
+            return point(StaticRod(self.a, self.b))
         if self.a.is_Rational or self.b.is_Rational:
-            return line(self.a if self.a.is_Rational else None, self.b if self.b.is_Rational else None)
+            return line(StaticRod(self.a, self.b))
         raise InputError("this question needs a numeric point or a line: give a or b")
 
     def exponents(self) -> list[Any]:
         """The balances and their Kovalevskaya exponents (:func:`kovrod.analysis.painleve.balances`)."""
         from kovrod.analysis.painleve import balances
+        from kovrod.models.static import StaticRod
 
-        return balances(self.a, self.b)
+        return balances(StaticRod(self.a, self.b))
 
     def twistless(self) -> Report:
         """The twistless branches of this rod, their Duffing reduction and solutions (target ``twistless``)."""

@@ -25,6 +25,7 @@ from kovrod.core.adopt import adopt
 from kovrod.core.checks import Check
 from kovrod.analysis.integrals import conservation_check, independence_check, involution_check
 from kovrod.models.kirchhoff import static_system
+from kovrod.models.static import StaticRod
 from kovrod.report.latex import tex
 from kovrod.core.params import InputError, parse_number, stiffness
 from kovrod.models.poisson import bracket
@@ -134,11 +135,11 @@ hostile = st.one_of(texts(), trees(), st.sampled_from(HOSTILE + NOT_FUNCTIONS + 
 
 CHECKS: dict[str, Callable[[Any], Any]] = {
     "conservation": lambda f: conservation_check("F", f, ROD),
-    "involution": lambda f: involution_check(("F", "H"), f, "k1**2/2 + k2**2/8 + k3**2/2 + g3", "1/4", 1),
+    "involution": lambda f: involution_check(StaticRod("1/4", 1), ("F", "H"), f, "k1**2/2 + k2**2/8 + k3**2/2 + g3"),
     "bracket": lambda f: bracket(f, "g1", "1/4", 1),
     "independence": lambda f: independence_check({"F": f, "C2": "g1**2+g2**2+g3**2"},
                                                  dict(zip(NAMES, (1, 2, 3, "1/2", "1/3", 2)))),
-    "level": lambda f: level_check("F", f, sp.Rational(1, 4), 1),
+    "level": lambda f: level_check(StaticRod(sp.Rational(1, 4), 1), "F", f),
     "weighted degree": weighted_degree,
     "canonical": canonical,
     "tex": tex,

@@ -15,6 +15,7 @@ from kovrod.core.adopt import adopt, adopt_point, adopt_residual, parse_expressi
 from kovrod.core.checks import identity_check
 from kovrod.analysis.integrals import conservation_check, independence_check, involution_check
 from kovrod.models.kirchhoff import static_system
+from kovrod.models.static import StaticRod
 from kovrod.core.params import InputError
 from kovrod.models.poisson import bracket
 from kovrod.core.symbols import STATE
@@ -124,7 +125,7 @@ def test_c4_plus_a_monomial_is_refuted_with_a_witness(monomial, coefficient, how
 def test_bracket_with_the_energy_vanishes_exactly_on_the_span(weights, extra, how, how_h):
     """{P, H} = -dP/ds, so the oracle of conservation decides involution with H."""
     expr = polynomial(KOVALEVSKAYA, weights, extra)
-    check = involution_check(("P", "H"), spelled(expr, how), spelled(KOVALEVSKAYA[1], how_h), "1/2", 1)
+    check = involution_check(StaticRod("1/2", 1), ("P", "H"), spelled(expr, how), spelled(KOVALEVSKAYA[1], how_h))
     assert check.status == ("proved" if in_span(expr, KOVALEVSKAYA) else "refuted")
 
 
@@ -144,7 +145,7 @@ def test_true_integrals_in_any_spelling_are_proved_and_independent(how):
     names = ["C1", "C2", "C3", "C4"]
     integrals = dict(zip(names, (spelled(f, how) for f in KOVALEVSKAYA[1:4] + KOVALEVSKAYA[-1:])))
     assert all(conservation_check(n, f, rod).status == "proved" for n, f in integrals.items())
-    assert involution_check(("C1", "C4"), integrals["C1"], integrals["C4"], "1/2", 1).status == "proved"
+    assert involution_check(StaticRod("1/2", 1), ("C1", "C4"), integrals["C1"], integrals["C4"]).status == "proved"
     point = dict(zip(PLAIN, (1, 2, 3, sp.Rational(1, 2), sp.Rational(1, 3), 2)))
     assert independence_check(integrals, point).status == "proved"
 

@@ -32,6 +32,7 @@ from kovrod.core.adopt import MAX_BITS, MAX_DEGREE, MAX_DEPTH, MAX_TERMS, adopt,
 from kovrod.core.checks import Check
 from kovrod.analysis.integrals import conservation_check, independence_check, involution_check
 from kovrod.models.kirchhoff import static_system
+from kovrod.models.static import StaticRod
 from kovrod.report.latex import tex
 from kovrod.core.params import InputError, Param, stiffness
 from kovrod.core.system import canonical
@@ -108,7 +109,7 @@ def public_callables() -> list[tuple[str, Callable[..., Any]]]:
 
 
 # Type hints under which no string can be meant: such a parameter is given its ordinary value only.
-_NO_TEXT = ("int", "float", "bool", "Callable", "Random", "Path", "ndarray", "Axes", "Figure", "Solution")
+_NO_TEXT = ("int", "float", "bool", "Callable", "Random", "Path", "ndarray", "Axes", "Figure", "Solution", "StaticRod")
 
 
 def _takes_text(parameter: inspect.Parameter) -> bool:
@@ -125,6 +126,8 @@ def _ordinary(parameter: inspect.Parameter) -> Any:
     if parameter.default is not inspect.Parameter.empty:
         return parameter.default
     hint = str(parameter.annotation)
+    if "StaticRod" in hint:
+        return StaticRod("1/2", 1)
     if "System" in hint or parameter.name in ("system", "rod", "flow"):
         return static_system("1/2", 1)
     if "int" in hint.split("|")[0]:
@@ -332,7 +335,7 @@ def test_what_is_not_a_finite_expression_is_refused(value):
                                   "g3/(sin(k2)**2 + cos(k2)**2 - 1)"], ids=range(3))
 def test_a_function_undefined_at_the_sample_points_is_neither_proved_nor_refuted(text):
     """log(sin^2 + cos^2 - 1) is log(0) everywhere; sympy does not see it, the numeric witness must."""
-    for check in (conservation_check("X", text, ROD), involution_check(("X", "H"), text, "k1", "1/4", 1)):
+    for check in (conservation_check("X", text, ROD), involution_check(StaticRod("1/4", 1), ("X", "H"), text, "k1")):
         assert check.status == "undecided" and "not defined" in check.detail
 
 
@@ -341,7 +344,7 @@ def test_a_function_undefined_at_the_sample_points_is_neither_proved_nor_refuted
 def test_a_rational_denominator_that_is_identically_zero_is_refused(text):
     """Sympy does not expand (k1+1)**2 - k1**2 - 2*k1 - 1; the exact zero test does."""
     for call in (lambda: conservation_check("X", text, ROD), lambda: canonical(text),
-                 lambda: involution_check(("X", "H"), text, "k1", "1/4", 1)):
+                 lambda: involution_check(StaticRod("1/4", 1), ("X", "H"), text, "k1")):
         with pytest.raises(InputError, match="not defined anywhere"):
             call()
 
@@ -394,7 +397,7 @@ def test_what_cannot_be_printed_or_is_not_an_expression_is_one_input_error(call)
 
 def test_polynomial_only_entry_points_refuse_other_functions():
     for call in (lambda: weighted_degree(sp.sin(k1)), lambda: weighted_degree("1/k1"),
-                 lambda: level_check("X", "exp(k1)", sp.Rational(1, 4), 1),
+                 lambda: level_check(StaticRod(sp.Rational(1, 4), 1), "X", "exp(k1)"),
                  lambda: independence_check({"A": "exp(k1)", "B": "k2"}, {x.name: 1 for x in STATE}),
                  lambda: independence_check({"A": "1/k1", "B": "k2"}, {x.name: 0 for x in STATE})):
         with pytest.raises(InputError):
@@ -405,7 +408,7 @@ def test_polynomial_only_entry_points_refuse_other_functions():
 
 def test_a_level_check_within_the_bounds_is_decided_not_refused_for_its_own_residual():
     """The derived residual of (g1 + k1)**30 has thousands of terms: kovrod's own, not the user's input."""
-    check = level_check("F", (g1 + k1) ** 30, sp.Rational(1, 4), 1)
+    check = level_check(StaticRod(sp.Rational(1, 4), 1), "F", (g1 + k1) ** 30)
     assert check.status == "refuted" and check.witness
 
 
@@ -413,7 +416,7 @@ def test_a_level_check_within_the_bounds_is_decided_not_refused_for_its_own_resi
     ("H", (k1**2 + k2**2 / 4 + k3**2) / 2 + g3), ("|g|^2", g1**2 + g2**2 + g3**2), ("0", sp.Integer(0)),
 ])
 def test_a_function_conserved_on_the_whole_space_is_conserved_on_the_level(name, function):
-    check = level_check(name, function, sp.Rational(1, 4), 1)
+    check = level_check(StaticRod(sp.Rational(1, 4), 1), name, function)
     assert check.status == "proved"
 
 

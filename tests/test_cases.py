@@ -11,6 +11,7 @@ from kovrod.analysis.cases import (
     same_curve, steklov_check, steklov_meeting_point,
 )
 from kovrod.core.symbols import a, b
+from kovrod.models.static import StaticRod
 
 half, quarter = sp.Rational(1, 2), sp.Rational(1, 4)
 
@@ -98,10 +99,10 @@ def test_catalogue_json_fields():
 
 def test_invariant_manifolds_on_and_off():
     """On k1 = 0 the residual is g1 k3 (b - 2a)/a (zero exactly on b = 2a); on k2 = 0 it is g2 k3 (b - 2)."""
-    assert invariant_manifold_check(1, a, 2 * a).status == "proved"
-    assert invariant_manifold_check(2, a, 2).status == "proved"
-    assert invariant_manifold_check(1, a, 3 * a).status == "refuted"
-    assert invariant_manifold_check(2, a, 3).status == "refuted"
+    assert invariant_manifold_check(StaticRod(a, 2 * a), 1).status == "proved"
+    assert invariant_manifold_check(StaticRod(a, 2), 2).status == "proved"
+    assert invariant_manifold_check(StaticRod(a, 3 * a), 1).status == "refuted"
+    assert invariant_manifold_check(StaticRod(a, 3), 2).status == "refuted"
 
 
 def test_free_rod():

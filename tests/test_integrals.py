@@ -8,6 +8,7 @@ from hypothesis import strategies as st
 from kovrod.analysis.integrals import (conservation_check, conservation_conditions, independence_check,
                               involution_check, kovalevskaya_candidates)
 from kovrod.models.kirchhoff import static_system
+from kovrod.models.static import StaticRod
 from kovrod.models.poisson import casimirs, hamiltonian
 from kovrod.core.symbols import STATE, a, b, g1, g3, k1, k3
 
@@ -27,7 +28,7 @@ def test_kovalevskaya_integrals_are_conserved_and_in_involution():
     names = list(candidates)
     for i, p in enumerate(names):
         for q in names[i + 1:]:
-            check = involution_check((p, q), candidates[p], candidates[q], HALF, ONE)
+            check = involution_check(StaticRod(HALF, ONE), (p, q), candidates[p], candidates[q])
             assert check.status == "proved" and check.consistent
 
 

@@ -183,8 +183,9 @@ def test_dihedral_curves_are_the_kovalevskaya_exponent_conditions():
     1/2 + Z' is exactly 'a Kovalevskaya exponent is the integer N = n + 1' of kovrod.analysis.painleve."""
     from kovrod.analysis.nonintegrability import n
     from kovrod.analysis.painleve import N, balances
+    from kovrod.models.static import StaticRod
 
-    conditions = [c for bal in balances() for c in bal.conditions()]
+    conditions = [c for bal in balances(StaticRod()) for c in bal.conditions()]
     for plane in PLANES:
         (family,) = [f for f in families(plane) if f.kind.startswith("B1 ") and f.meaning.startswith("Y")]
         curve = family.equations[0]

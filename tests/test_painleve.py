@@ -13,29 +13,30 @@ from kovrod.analysis.painleve import (
     special_parameters,
 )
 from kovrod.report.model import Query
+from kovrod.models.static import StaticRod
 from kovrod.core.symbols import a, b
 
 HALF, QUARTER = sp.Rational(1, 2), sp.Rational(1, 4)
 
 
 def _exponents(a_value, b_value):
-    return sorted(sorted(bal.exponents(), key=sp.default_sort_key) for bal in balances(a_value, b_value))
+    return sorted(sorted(bal.exponents(), key=sp.default_sort_key) for bal in balances(StaticRod(a_value, b_value)))
 
 
 def test_balance_equations_by_hand():
     """k = c/s, g = c'/s^2: -c3 = (1 - a) c1 c2 / b, so at a = 1 the third equation is c3 = 0; the balance
     (2i, 0, 0, 0, -2i, 2) solves all six: -c1 = c5, 0 = 0, 0 = 0, -2 c4 = 0, -2 c5 = c6 c1 = 2 c1 (so c5 = -c1),
     -2 c6 = -c5 c1 = c1^2 = -4."""
-    assert balance_equations(1, 1)[2] == C[2]
+    assert balance_equations(StaticRod(1, 1))[2] == C[2]
     values = dict(zip(C, (2 * sp.I, 0, 0, 0, -2 * sp.I, 2)))
-    assert all(sp.expand(e.xreplace(values)) == 0 for e in balance_equations(sp.Rational(1, 3), sp.Rational(2, 7)))
+    assert all(sp.expand(e.xreplace(values)) == 0 for e in balance_equations(StaticRod(sp.Rational(1, 3), sp.Rational(2, 7))))
 
 
 def test_kovalevskaya_matrix_at_zero():
     """K(0) = Df(0) + diag(w): the only linear terms of the field are g2 in k1' and -g1/a in k2'."""
     expected = sp.diag(1, 1, 1, 2, 2, 2)
     expected[0, 4], expected[1, 3] = 1, -1 / a
-    assert kovalevskaya_matrix().xreplace(dict.fromkeys(C, 0)) == expected
+    assert kovalevskaya_matrix(StaticRod()).xreplace(dict.fromkeys(C, 0)) == expected
 
 
 @pytest.mark.slow
@@ -46,7 +47,7 @@ def test_generic_balances_and_the_hand_derived_exponents():
       det(block 1 - rho) = -(rho - 4)(rho - 2)(rho + 1),
       det(block 2 - rho) = (4(1 - a)/b)((a - b)(2 - rho) + a) + (1 - rho)((1 - rho)(2 - rho) - 2a),
     which vanishes at rho = 3 (4(1 - a) - 4(1 - a) = 0); the remaining quadratic is the factor found."""
-    found = balances()
+    found = balances(StaticRod())
     assert [bal.count for bal in found] == [2, 2, 4, 4]
     block2 = 4 * (1 - a) / b * ((a - b) * (2 - RHO) + a) + (1 - RHO) * ((1 - RHO) * (2 - RHO) - 2 * a)
     quadratic = sp.cancel(-block2 / (RHO - 3))
@@ -54,13 +55,13 @@ def test_generic_balances_and_the_hand_derived_exponents():
     assert any(sp.cancel(f - quadratic) == 0 for f in factors)
     force_free = [bal for bal in found if bal.force_free]
     assert len(force_free) == 1 and force_free[0].integer is True
-    assert set(special_parameters()) >= {a - 1, b - 1}
+    assert set(special_parameters(StaticRod())) >= {a - 1, b - 1}
 
 
 def test_kovalevskaya_point_exponents_are_integers():
     """(1/2, 1): Kovalevskaya's own result for her top, -1, 0, 1, 2, 3, 4 on the principal (here
     one-parameter) family of balances; the block formula above at (1/2, 1) gives (1 - rho) rho (rho - 3)."""
-    found = balances(HALF, 1)
+    found = balances(StaticRod(HALF, 1))
     family = [bal for bal in found if bal.dimension == 1]
     assert len(family) == 1
     assert sorted(family[0].exponents()) == [-1, 0, 1, 2, 3, 4]
@@ -73,19 +74,19 @@ def test_goryachev_chaplygin_point_has_half_integer_exponents():
     must for a case that is integrable only on a level set."""
     exponents = [e for row in _exponents(QUARTER, 1) for e in row]
     assert HALF * -1 in exponents and sp.Rational(3, 2) in exponents
-    assert any(bal.integer is False for bal in balances(QUARTER, 1))
+    assert any(bal.integer is False for bal in balances(StaticRod(QUARTER, 1)))
 
 
 def test_lagrange_line_passes_and_generic_point_fails():
     """a = 1 (b symbolic): every balance has integer exponents; negative control (1/3, 2/7): not all."""
-    assert all(bal.integer for bal in balances(1, None))
-    assert any(bal.integer is False for bal in balances(sp.Rational(1, 3), sp.Rational(2, 7)))
+    assert all(bal.integer for bal in balances(StaticRod(1)))
+    assert any(bal.integer is False for bal in balances(StaticRod(sp.Rational(1, 3), sp.Rational(2, 7))))
 
 
 @pytest.mark.parametrize("point_", [(HALF, 1), (sp.Rational(1, 3), sp.Rational(2, 7)), (QUARTER, 1)])
 def test_pairing_holds_at_every_balance_with_force(point_):
     """rho + rho' = weight(H) - 1 = 1 on symplectic leaves, plus the Casimir weights 3 and 4."""
-    checks = pairing_checks(*point_)
+    checks = pairing_checks(StaticRod(*point_))
     assert checks and all(c.status == "proved" for c in checks)
 
 
@@ -105,7 +106,7 @@ def test_exponent_conditions_are_expressions_in_n():
     point (1/2, 1), none at the generic point (1/3, 2/7), and n = 3 solves none at (1/2, 1)."""
     from kovrod.analysis.painleve import N
 
-    conditions = [c for bal in balances() for c in bal.conditions()]
+    conditions = [c for bal in balances(StaticRod()) for c in bal.conditions()]
     assert len(conditions) == 3 and all(c.has(N) for c in conditions)
     by_hand = b * N**2 - b * N - 4 * a**2 + 2 * a * b + 4 * a - 2 * b
     ratios = [sp.cancel(c / by_hand) for c in conditions]
@@ -152,11 +153,11 @@ def test_elimination_then_lift_is_sympys_six_variable_basis(point_):
     from kovrod.core.params import stiffness
 
     av, bv = stiffness(*point_) if point_[1] != b else (sp.Integer(1), b)
-    reduction = _reduction(av, bv)
+    reduction = _reduction(StaticRod(av, bv))
     assert reduction.solved == (5, 4, 3, 2)
     ours = [g.as_expr() for g in _lift(reduction, groebner(reduction.rest, reduction.ring))]
     domain = sp.QQ.frac_field(b) if bv == b else sp.QQ
-    theirs = sp.groebner(balance_equations(av, bv), *reversed(C), order="lex", domain=domain).exprs
+    theirs = sp.groebner(balance_equations(StaticRod(av, bv)), *reversed(C), order="lex", domain=domain).exprs
     assert ours == list(theirs)
 
 
@@ -166,11 +167,11 @@ def test_characteristic_polynomial_is_sympys_determinant():
     from kovrod.analysis.painleve import _reduction
     from kovrod.core.poly import to_sympy
 
-    reduction = _reduction(a, b)
+    reduction = _reduction(StaticRod())
     symbols = reduction.field.variables + reduction.field.parameters
     ours = to_sympy(reduction.charpoly[0], symbols) / to_sympy(reduction.charpoly[1], symbols)
     values = {C[i]: reduction.images[i].as_expr() for i in reduction.solved}
-    theirs = kovalevskaya_matrix().xreplace(values).charpoly(RHO).as_expr()
+    theirs = kovalevskaya_matrix(StaticRod()).xreplace(values).charpoly(RHO).as_expr()
     assert sp.cancel(ours - theirs) == 0
 
 

@@ -10,6 +10,7 @@ from kovrod.models.kirchhoff import static_system
 from kovrod.core.params import InputError
 from kovrod.core.poly import ring
 from kovrod.models.poisson import casimirs, hamiltonian
+from kovrod.models.static import StaticRod
 from kovrod.report.model import Query
 from kovrod.analysis.search import (
     SYMMETRIES, Component, conditions, curve, generators, level_check, lie_matrix, new_integrals, nullspace,
@@ -50,13 +51,13 @@ def test_matrix_blocks_cover_all_columns():
 
 def test_energy_is_the_only_weight_two_integral_at_a_generic_point():
     """At (2, 3): H = (k1^2 + 2 k2^2 + 3 k3^2)/2 + g3, so the primitive form is k1^2 + 2k2^2 + 3k3^2 + 2 g3."""
-    assert nullspace(2, point(2, 3)) == [k1**2 + 2 * k2**2 + 3 * k3**2 + 2 * g3]
+    assert nullspace(2, point(StaticRod(2, 3))) == [k1**2 + 2 * k2**2 + 3 * k3**2 + 2 * g3]
 
 
 def test_lagrange_integral_k3_on_a_equal_one():
     """By hand: k3' = (1 - a) k1 k2 / b vanishes identically iff a = 1, so k3 is the weight-1 integral there."""
-    assert new_integrals(1, sp.Rational(3, 5), 1) == [k3]
-    assert new_integrals(sp.Rational(3, 5), sp.Rational(3, 5), 1) == []
+    assert new_integrals(StaticRod(1, sp.Rational(3, 5)), 1) == [k3]
+    assert new_integrals(StaticRod(sp.Rational(3, 5), sp.Rational(3, 5)), 1) == []
 
 
 @pytest.mark.parametrize("point_", [(sp.Rational(1, 3), sp.Rational(2, 7)), (sp.Rational(3, 5), sp.Rational(7, 4)),
@@ -64,7 +65,7 @@ def test_lagrange_integral_k3_on_a_equal_one():
 def test_negative_controls_no_new_integral_at_generic_points(point_):
     """Off a = 1 and the Kovalevskaya point nothing beyond H, m.g, |g|^2 up to weight 4, also on the level
     m.g = 0 up to weight 3 ((1/3, 1) lies on b = 1 like the Kovalevskaya and Goryachev-Chaplygin points)."""
-    place = point(*point_)
+    place = point(StaticRod(*point_))
     assert len(generators(place, 4)) == 3
     assert len(generators(place, 3, level=True)) == 2
 
@@ -75,7 +76,7 @@ def test_kovalevskaya_point_rediscovered_with_c4():
     monomial k1^2 k3^2 with coefficient -2 + 4 = 2 (from (k3^2 - k1^2)^2 and (2 k1 k3)^2) while H^2 has
     k1^2 k3^2 / 2 and k1^4 / 4, so matching k1^4 (C4: 1) forces 4 H^2 whose k1^2 k3^2 is 2, then
     k1^2 k2^2 (C4: 0, 4 H^2: 1) cannot be cancelled by |g|^2."""
-    fresh = new_integrals(sp.Rational(1, 2), 1, 4)
+    fresh = new_integrals(StaticRod(sp.Rational(1, 2), 1), 4)
     assert len(fresh) == 1
     system = static_system(sp.Rational(1, 2), 1)
     assert conservation_check("F", fresh[0], system).status == "proved"
@@ -91,32 +92,32 @@ def test_kovalevskaya_point_rediscovered_with_c4():
 def test_goryachev_chaplygin_conditional_integral():
     """At (1/4, 1) a weight-3 polynomial L is conserved on m.g = 0 but not on the whole space (a conditional
     integral): dL/ds is a non-zero multiple of m.g.  Negative control: at (1/3, 1) nothing on the level."""
-    (found,) = new_integrals(sp.Rational(1, 4), 1, 3, level=True)
+    (found,) = new_integrals(StaticRod(sp.Rational(1, 4), 1), 3, level=True)
     assert weighted_degree(found) == 3
-    assert level_check("L", found, sp.Rational(1, 4), sp.Integer(1)).status == "proved"
+    assert level_check(StaticRod(sp.Rational(1, 4), sp.Integer(1)), "L", found).status == "proved"
     assert conservation_check("L", found, static_system(sp.Rational(1, 4), 1)).status == "refuted"
-    assert new_integrals(sp.Rational(1, 3), 1, 3, level=True) == []
+    assert new_integrals(StaticRod(sp.Rational(1, 3), 1), 3, level=True) == []
 
 
 def test_symbolic_search_weight_four_finds_lagrange_and_kovalevskaya():
     """With no hint: the line a = 1 from weight 1, the point (1/2, 1) and its image (2, 2) under the swap
     (a, b) -> (1/a, b/a) (proved in kovrod.models.kirchhoff) at weight 4; nothing else in a, b > 0."""
-    found = {(c.kind, c.equations, c.weight) for c in search(4)}
+    found = {(c.kind, c.equations, c.weight) for c in search(StaticRod(), 4)}
     assert found == {("curve", (a - 1,), 1), ("point", (a - sp.Rational(1, 2), b - 1), 4),
                      ("point", (a - 2, b - 2), 4)}
-    assert all(not conditions(w)[1] for w in range(1, 5))
+    assert all(not conditions(StaticRod(), w)[1] for w in range(1, 5))
 
 
 def test_symbolic_level_search_finds_goryachev_chaplygin():
     """On m.g = 0, weight 3: (1/4, 1) (the paper's Goryachev-Chaplygin point) and its swap image (4, 4)."""
-    found = {c.equations for c in conditions(3, level=True)[0]}
+    found = {c.equations for c in conditions(StaticRod(), 3, level=True)[0]}
     assert (a - sp.Rational(1, 4), b - 1) in found and (a - 4, b - 4) in found
     assert (a - sp.Rational(1, 3), b - 1) not in found
 
 
 def test_line_search_on_b_equal_one():
     """On b = 1 the weight-4 integrals grow at a = 1 (the Lagrange line) and a = 1/2 (Kovalevskaya) only."""
-    points = {c.equations for c in conditions(4, False, None, 1)[0]}
+    points = {c.equations for c in conditions(StaticRod(None, 1), 4, False)[0]}
     assert points == {(a - 1, b - 1), (a - sp.Rational(1, 2), b - 1)}
 
 
@@ -221,13 +222,13 @@ def test_search_refuses_weights_outside_the_one_bound(weight):
     from kovrod.analysis.search import search
 
     with pytest.raises(InputError, match="max_weight must be an integer"):
-        search(weight)
+        search(StaticRod(), weight)
 
 
 def test_search_accepts_an_exact_string_weight():
     from kovrod.analysis.search import search
 
-    assert search("2") == search(2)
+    assert search(StaticRod(), "2") == search(StaticRod(), 2)
 
 
 @pytest.mark.parametrize("text", ["\u0663", "\uff14", "3.5"])
@@ -267,7 +268,7 @@ def test_level_check_of_a_large_power_is_decided_quickly():
     at = dict(zip(STATE, (1, 0, 0, 0, 1, 0)))
     assert sp.Add(*(sp.diff(function, x) * f for x, f in zip(STATE, rod.rhs))).xreplace(at) != 0
     with time_limit(10):  # a hang fails here; speed is the benchmarks' business
-        check = level_check("F", function, sp.Rational(1, 4), 1)
+        check = level_check(StaticRod(sp.Rational(1, 4), 1), "F", function)
     assert check.status == "refuted" and check.method == "symbolic"
 
 
@@ -275,8 +276,8 @@ def test_level_check_proves_a_multiple_of_the_level():
     """m.g times anything is conserved on m.g = 0 (m.g itself is conserved): m.g = g1 k1 + g2 k2/4 + g3 k3 at
     (1/4, 1), written here; the quotient is the derivative of the other factor."""
     mg = g1 * k1 + g2 * k2 / 4 + g3 * k3
-    assert level_check("F", mg * (k1 + g2) ** 3, sp.Rational(1, 4), 1).status == "proved"
-    assert level_check("F", mg * (k1 + g2) ** 3 + k1, sp.Rational(1, 4), 1).status == "refuted"
+    assert level_check(StaticRod(sp.Rational(1, 4), 1), "F", mg * (k1 + g2) ** 3).status == "proved"
+    assert level_check(StaticRod(sp.Rational(1, 4), 1), "F", mg * (k1 + g2) ** 3 + k1).status == "refuted"
 
 
 @pytest.mark.parametrize("function", ["pi*k1", "k1*log(512)", "pi**50*(g3 + pi)"])
@@ -284,5 +285,5 @@ def test_level_check_of_a_polynomial_with_irrational_coefficients(function):
     """Still a polynomial in the variables: decided (by sympy's division), not a NotRational traceback.
     Each is pi (or log 512) times a polynomial that the rational route refutes."""
     rational = {"pi*k1": "k1", "k1*log(512)": "k1", "pi**50*(g3 + pi)": "g3"}[function]
-    assert level_check("F", rational, sp.Rational(1, 4), 1).status == "refuted"
-    assert level_check("F", function, sp.Rational(1, 4), 1).status == "refuted"
+    assert level_check(StaticRod(sp.Rational(1, 4), 1), "F", rational).status == "refuted"
+    assert level_check(StaticRod(sp.Rational(1, 4), 1), "F", function).status == "refuted"

@@ -5,6 +5,7 @@ import pytest
 
 from kovrod.analysis import shape
 from kovrod.core.params import InputError
+from kovrod.models.static import StaticRod
 
 
 def _constant(vector):
@@ -92,7 +93,7 @@ def test_homoclinic_rod(branch, a, b):
     """Window: sech(mu S) = eps, so S = acosh(1/eps)/mu (lam = 1/4: mu = 1/2, eps = 1e-2: S = 2 acosh(100) = 10.597).
     Spacing: angle/|k(0)|, |k(0)|^2 = 4 lam + tau^2 = 2.  The frame stays orthonormal below 1e-12; the ends are
     straight and along the force g = T d3 (k -> 0 there, g1 = -a k' -> 0, g2 -> 0)."""
-    rod = shape.homoclinic_rod(branch, a, b, "1/4", 1, eps=1e-2)
+    rod = shape.homoclinic_rod(StaticRod(a, b), branch, "1/4", 1, eps=1e-2)
     assert rod.window == pytest.approx(2 * np.arccosh(100.0), rel=1e-12)
     assert 0.05 / np.sqrt(2.0) * 0.99 < rod.spacing <= 0.05 / np.sqrt(2.0)
     assert rod.rod.orthonormality_error < 1e-12
@@ -107,15 +108,15 @@ def test_fig5_sampling_tolerance():
     (chord sagitta ~ h^2 |k| / 8 with h |k| <= 0.05: below 3e-4 / |k| here)."""
     from kovrod.plots.rods import FIGURE5, ribbon
 
-    for branch, a, b in FIGURE5:
-        coarse, fine = (shape.homoclinic_rod(branch, a, b, "1/4", 1, eps=1e-2, refine=r) for r in (1, 2))
+    for branch, model in FIGURE5:
+        coarse, fine = (shape.homoclinic_rod(model, branch, "1/4", 1, eps=1e-2, refine=r) for r in (1, 2))
         edges_c, edges_f = np.array(ribbon(coarse)), np.array(ribbon(fine))
         extent = np.ptp(edges_f.reshape(3, -1), axis=1).max()
         assert np.max(np.abs(edges_f[:, :, ::2] - edges_c)) < 1e-3 * extent
         chords = (edges_c[:, :, 1:] + edges_c[:, :, :-1]) / 2
         assert np.max(np.abs(edges_f[:, :, 1::2] - chords)) < 1e-3 * extent
         # control: with 20 times the angle per sample (1 rad), the chords miss the curve by more than the tolerance
-        rough, rough_fine = (shape.homoclinic_rod(branch, a, b, "1/4", 1, eps=1e-2, angle=1.0, refine=r) for r in (1, 2))
+        rough, rough_fine = (shape.homoclinic_rod(model, branch, "1/4", 1, eps=1e-2, angle=1.0, refine=r) for r in (1, 2))
         edges_r, edges_rf = np.array(ribbon(rough)), np.array(ribbon(rough_fine))
         chords = (edges_r[:, :, 1:] + edges_r[:, :, :-1]) / 2
         assert np.max(np.abs(edges_rf[:, :, 1::2] - chords)) > 1e-3 * extent
@@ -135,7 +136,7 @@ def test_ribbon_director():
     """The strip's edges are R +- w d_i: for d1 and d2 the edge offsets are orthogonal (d1 . d2 = 0) and of length w."""
     from kovrod.plots.rods import ribbon
 
-    rod = shape.homoclinic_rod("binormal", "1/2", 1, "1/4", 1, eps=1e-2)
+    rod = shape.homoclinic_rod(StaticRod("1/2", 1), "binormal", "1/4", 1, eps=1e-2)
     offsets = [(np.array(ribbon(rod, i))[:, 1] - np.array(ribbon(rod, i))[:, 0]).T / 2 for i in (1, 2)]
     assert np.allclose(np.linalg.norm(offsets[0], axis=1), rod.width)
     assert np.max(np.abs(np.sum(offsets[0] * offsets[1], axis=1))) < 1e-12
@@ -147,7 +148,7 @@ def test_tube_and_strip_geometry():
     """Tube circles lie at the radius from the centreline, normal to d3; the strip's edges at the half-width."""
     from kovrod.plots.rods import strip, tube
 
-    rod = shape.homoclinic_rod("binormal", "1/2", 1, "1/4", 1, eps=1e-2).rod
+    rod = shape.homoclinic_rod(StaticRod("1/2", 1), "binormal", "1/4", 1, eps=1e-2).rod
     points = np.stack(tube(rod, 0.1, sides=8), axis=-1)  # (sides + 1, n, 3)
     offsets = points - rod.centreline
     assert np.allclose(np.linalg.norm(offsets, axis=-1), 0.1)
@@ -162,7 +163,7 @@ def test_plot3d_draws_with_equal_scales():
     import matplotlib
 
     matplotlib.use("Agg")
-    rod = shape.homoclinic_rod("normal", "1/2", 2, "1/4", 1, eps=1e-2).rod
+    rod = shape.homoclinic_rod(StaticRod("1/2", 2), "normal", "1/4", 1, eps=1e-2).rod
     for style in ("tube", "ribbon"):
         axes, key = rod.plot3d(style, title="a rod").axes
         assert key.get_ylabel() == "arc length $s$" and axes.get_title() == "a rod"
@@ -179,7 +180,7 @@ def test_plot3d_gives_the_short_axes_of_a_slender_rod_one_tick_inside_their_rang
     import matplotlib
 
     matplotlib.use("Agg")
-    rod = shape.homoclinic_rod("binormal", "1/2", 1, "1/4", 1, eps=1e-2).rod
+    rod = shape.homoclinic_rod(StaticRod("1/2", 1), "binormal", "1/4", 1, eps=1e-2).rod
     axes = rod.plot3d("ribbon").axes[0]
     counts = []
     for axis, (low, high) in zip((axes.xaxis, axes.yaxis, axes.zaxis), (axes.get_xlim(), axes.get_ylim(), axes.get_zlim())):

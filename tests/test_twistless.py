@@ -20,11 +20,12 @@ from kovrod.core.params import InputError
 from kovrod.core.symbols import a, b, c
 from kovrod.core.system import canonical
 from kovrod.analysis import twistless as tw
+from kovrod.models.static import StaticRod
 
 
 def test_branch_conditions_symbolic():
     """By the hand derivation above: b - 2a on the binormal branch, b - 2 on the normal one."""
-    conditions = tw.branch_conditions()
+    conditions = tw.branch_conditions(StaticRod())
     assert canonical(conditions["binormal"] - (b - 2 * a)) == 0
     assert canonical(conditions["normal"] - (b - 2)) == 0
 
@@ -41,23 +42,23 @@ def test_branch_conditions_symbolic():
 )
 def test_branch_conditions_at_points(point, on):
     """A branch holds exactly where its condition vanishes (b = 2a resp. b = 2, by hand)."""
-    conditions = tw.branch_conditions(*point)
+    conditions = tw.branch_conditions(StaticRod(*point))
     assert {name for name, value in conditions.items() if value == 0} == on
 
 
 def test_branch_conditions_effective_stiffness():
     """Travelling waves: a~ = a, b~ = (b - (a+1) c^2)/(1 - c^2); b~ - 2a~ = (b - 2a - c^2 + a c^2)/(1 - c^2)."""
     b_eff = (b - (a + 1) * c**2) / (1 - c**2)
-    conditions = tw.branch_conditions(a, b_eff)
+    conditions = tw.branch_conditions(StaticRod(a, b_eff))
     assert canonical(conditions["binormal"] * (1 - c**2) - (b - 2 * a - c**2 + a * c**2)) == 0
     assert canonical(conditions["normal"] * (1 - c**2) - (b - (a + 1) * c**2 - 2 * (1 - c**2))) == 0
 
 
 def test_branch_conditions_bad_input():
     with pytest.raises(InputError, match="a must be positive"):
-        tw.branch_conditions(0, 1)
+        tw.branch_conditions(StaticRod(0, 1))
     with pytest.raises(TypeError, match="floats are not exact"):
-        tw.branch_conditions(0.5, 1)
+        tw.branch_conditions(StaticRod(0.5, 1))
 
 
 @pytest.mark.parametrize("j", range(4))
@@ -98,8 +99,8 @@ def test_twist_equation():
     """b k3' = (1 - a) k1 k2 and k1 k2 = k^2 sin cos: b k3' + (a - 1) k^2 sin(phi) cos(phi) = 0 (the print has k)."""
     k, phi = tw.k, tw.phi
     expected = b * tw.dk3 + (a - 1) * k**2 * sp.sin(phi) * sp.cos(phi)
-    assert sp.expand(tw.twist_equation() - expected) == 0
-    assert sp.expand(tw.twist_equation() - (b * tw.dk3 + (a - 1) * k * sp.sin(phi) * sp.cos(phi))) != 0
+    assert sp.expand(tw.twist_equation(StaticRod()) - expected) == 0
+    assert sp.expand(tw.twist_equation(StaticRod()) - (b * tw.dk3 + (a - 1) * k * sp.sin(phi) * sp.cos(phi))) != 0
 
 
 # ---------------------------------------------------------------- curvature equation, energy
@@ -108,22 +109,22 @@ def test_twist_equation():
 def test_curvature_equations():
     """From the module docstring: binormal (b = 2a) k'' = (T/a - tau^2) k - k^3/2; normal (b = 2) (T - tau^2) k - k^3/2."""
     k, tau, T = tw.k, tw.tau, tw.T
-    assert canonical(tw.curvature_equation("binormal") - ((T / a - tau**2) * k - k**3 / 2)) == 0
-    assert canonical(tw.curvature_equation("normal") - ((T - tau**2) * k - k**3 / 2)) == 0
-    assert tw.duffing_coefficients("normal", "1/3", 2) == (T - tau**2, sp.Rational(-1, 2))
+    assert canonical(tw.curvature_equation(StaticRod(), "binormal") - ((T / a - tau**2) * k - k**3 / 2)) == 0
+    assert canonical(tw.curvature_equation(StaticRod(), "normal") - ((T - tau**2) * k - k**3 / 2)) == 0
+    assert tw.duffing_coefficients(StaticRod("1/3", 2), "normal") == (T - tau**2, sp.Rational(-1, 2))
     with pytest.raises(InputError, match="not on the binormal branch"):
-        tw.curvature_equation("binormal", 1, 1)
+        tw.curvature_equation(StaticRod(1, 1), "binormal")
     with pytest.raises(InputError, match="branch must be one of"):
-        tw.curvature_equation("helical")
+        tw.curvature_equation(StaticRod(), "helical")
 
 
 def test_branch_point():
     """b = 2a: a symbolic -> (a, 2a); b = 1 given -> a = 1/2.  b = 2 fixes nothing about a; b = 1 is off the normal branch."""
-    assert tw.branch_point("binormal") == (a, 2 * a)
-    assert tw.branch_point("binormal", None, 1) == (sp.Rational(1, 2), 1)
-    assert tw.branch_point("normal", "1/3") == (sp.Rational(1, 3), 2)
-    assert tw.branch_point("normal", None, 1) is None
-    assert tw.branch_point("binormal", "1/2", "1/2") is None
+    assert tw.branch_point(StaticRod(), "binormal") == StaticRod(b=2 * a)
+    assert tw.branch_point(StaticRod(None, 1), "binormal") == StaticRod("1/2", 1)
+    assert tw.branch_point(StaticRod("1/3"), "normal") == StaticRod("1/3", 2)
+    assert tw.branch_point(StaticRod(None, 1), "normal") is None
+    assert tw.branch_point(StaticRod("1/2", "1/2"), "binormal") is None
 
 
 def test_energy_conserved():
@@ -131,9 +132,9 @@ def test_energy_conserved():
     from kovrod.analysis.integrals import conservation_check
 
     for branch in tw.BRANCHES:
-        system = tw.duffing_system(branch, *tw.branch_point(branch))
-        energy = tw.energy(branch, *tw.branch_point(branch))
-        lam = tw.eigenvalue(branch, *tw.branch_point(branch))
+        system = tw.duffing_system(tw.branch_point(StaticRod(), branch), branch)
+        energy = tw.energy(tw.branch_point(StaticRod(), branch), branch)
+        lam = tw.eigenvalue(tw.branch_point(StaticRod(), branch), branch)
         assert canonical(energy - (tw.dk**2 / 2 - lam * tw.k**2 / 2 + tw.k**4 / 8)) == 0
         assert conservation_check("E", energy, system).status == "proved"
         assert conservation_check("E + k^2", energy + tw.k**2, system).status == "refuted"
@@ -146,8 +147,8 @@ def test_energy_conserved():
 def test_lift_on_and_off_branch(branch):
     """On the branch the lift solves the System; off it the residual is the compatibility (b - 2a) tau k'
     (binormal) resp. (b - 2) tau k' (normal): at (a, b) = (1, 1) both equal -tau k'."""
-    assert tw.lift_check(branch, *tw.branch_point(branch)).status == "proved"
-    off = tw.lift_check(branch, 1, 1)
+    assert tw.lift_check(tw.branch_point(StaticRod(), branch), branch).status == "proved"
+    off = tw.lift_check(StaticRod(1, 1), branch)
     assert off.status == "refuted" and off.consistent
     assert "-dk*tau" in off.detail
 
@@ -155,9 +156,9 @@ def test_lift_on_and_off_branch(branch):
 def test_homoclinic():
     """(4.6): lam = mu^2, k = 2 mu sech(mu s); binormal at (1/2, 1): lam = 2T - tau^2."""
     lam = 2 * tw.T - tw.tau**2
-    assert tw.homoclinic("binormal", "1/2", 1) == 2 * sp.sqrt(lam) * sp.sech(sp.sqrt(lam) * tw.s)
+    assert tw.homoclinic(StaticRod("1/2", 1), "binormal") == 2 * sp.sqrt(lam) * sp.sech(sp.sqrt(lam) * tw.s)
     for branch in tw.BRANCHES:
-        check = tw.homoclinic_check(branch, *tw.branch_point(branch))
+        check = tw.homoclinic_check(tw.branch_point(StaticRod(), branch), branch)
         assert check.status == "proved" and check.consistent
 
 
@@ -165,10 +166,10 @@ def test_homoclinic_negative_controls():
     """3 mu sech(mu s): k'' - mu^2 k + k^3/2 = (27/2 - 6) mu^3 sech^3 != 0; sech(2 mu s) * 2 mu: wrong rate."""
     mu, s = tw.mu, tw.s
     for curve in (3 * mu * sp.sech(mu * s), 2 * mu * sp.sech(2 * mu * s)):
-        check = tw.homoclinic_check("binormal", "1/2", 1, curve=curve)
+        check = tw.homoclinic_check(StaticRod("1/2", 1), "binormal", curve=curve)
         assert check.status == "refuted" and check.consistent
     with pytest.raises(InputError):
-        tw.homoclinic_check("normal", "1/2", 1)
+        tw.homoclinic_check(StaticRod("1/2", 1), "normal")
 
 
 def test_periodic_families():
@@ -190,7 +191,7 @@ def test_periodic_families():
 @pytest.mark.parametrize("kind", list(tw.FAMILIES))
 def test_periodic_check(branch, kind):
     """Proved modulo the Jacobi relations; mpmath's ellipfun at 50 digits agrees to better than 30 digits."""
-    check = tw.periodic_check(branch, kind, *tw.branch_point(branch))
+    check = tw.periodic_check(tw.branch_point(StaticRod(), branch), branch, kind)
     assert check.status == "proved" and check.consistent
     assert float(check.numeric.max_abs) < 1e-30
 
@@ -207,18 +208,18 @@ def test_integral_values():
     H = a k^2/2 + a tau^2 + g3 = T + a tau^2;  |g|^2 = a^2 k'^2 + a^2 tau^2 k^2 + (T - a k^2/2)^2 = T^2 + 2 a^2 E;
     m.g = a k (a tau k) + 2 a tau (T - a k^2/2) = 2 a tau T.  Normal (b = 2): T + tau^2, T^2 + 2E, 2 tau T."""
     tau, T, E = tw.tau, tw.T, tw.E
-    binormal = tw.integral_values("binormal", *tw.branch_point("binormal"))
+    binormal = tw.integral_values(tw.branch_point(StaticRod(), "binormal"), "binormal")
     assert binormal == {"H": T + a * tau**2, "|g|^2": T**2 + 2 * a**2 * E, "m.g": 2 * a * T * tau}
-    assert tw.integral_values("normal", "1/2") == {"H": T + tau**2, "|g|^2": T**2 + 2 * E, "m.g": 2 * T * tau}
+    assert tw.integral_values(StaticRod("1/2"), "normal") == {"H": T + tau**2, "|g|^2": T**2 + 2 * E, "m.g": 2 * T * tau}
 
 
 def test_free_constants():
     """3 orbit constants (tau, T, E) and the shift: the lift (k, k', tau, T) -> state has rank 4 (k1 = 0, g2 = a tau k
     cut 6 down to 4).  At tau = T = 0 the integral values (T + a tau^2, T^2 + 2a^2 E, 2 a tau T) have rank 2: refuted."""
     for branch in tw.BRANCHES:
-        assert tw.constants_check(branch, *tw.branch_point(branch)).status == "proved"
+        assert tw.constants_check(tw.branch_point(StaticRod(), branch), branch).status == "proved"
     # At tau = T = 0 the integral-value map drops rank; a drop at one point proves nothing either way.
-    assert tw.constants_check("binormal", at={tw.tau: 0, tw.T: 0}).status == "undecided"
+    assert tw.constants_check(StaticRod(), "binormal", at={tw.tau: 0, tw.T: 0}).status == "undecided"
 
 
 # ---------------------------------------------------------------- numerical witnesses
@@ -324,7 +325,7 @@ def test_lift_verdict_follows_condition(a_value, b_value, snap, branch):
     proved exactly where the derived condition vanishes, refuted elsewhere, and the mpmath witness agrees."""
     if snap:
         b_value = 2 * a_value if branch == "binormal" else 2
-    check = tw.lift_check(branch, a_value, b_value)
+    check = tw.lift_check(StaticRod(a_value, b_value), branch)
     on = b_value == (2 * a_value if branch == "binormal" else 2)  # the paper's lines, independent of the code
     assert check.status == ("proved" if on else "refuted") and check.consistent
 
@@ -335,7 +336,7 @@ def test_the_orbits_flint_derivatives_are_sympys(branch):
     rational functions of z as sympy's diff in s, rewritten in z (an oracle outside the engine)."""
     from kovrod.analysis.twistless import _exponential_form, _exponential_rates, _homoclinic_in_mu, mu, s
 
-    curve, _ = _homoclinic_in_mu(branch, *tw._on_branch(branch, None, None))
+    curve, _ = _homoclinic_in_mu(tw._on_branch(StaticRod(), branch), branch)
     rates = _exponential_rates(curve, mu)
     for order, rate in enumerate(rates):
         oracle = _exponential_form(sp.diff(curve, s, order), mu)

@@ -36,6 +36,7 @@ from kovrod.core.params import fold, reads_numbers
 from kovrod.core.poly import (NotRational, affine_solution, expanded, factor, factor_list, primitive_numerator, rational, rational_points,
                          real_roots_between, to_flint, to_sympy, univariate)
 from kovrod.core.symbols import a, b
+from kovrod.models.static import StaticRod
 
 if TYPE_CHECKING:
     from kovrod.report.model import Query, Report
@@ -351,25 +352,27 @@ def _linear_solution(equations: list[sp.Expr], unknowns: list[sp.Symbol]) -> tup
     return tuple(found)
 
 
-def invariant_manifold_check(branch: int, a_value: sp.Expr = a, b_value: sp.Expr = b):
-    """Decide that ``{k_j = 0, k_j' = 0}`` (``j = branch``: 1 or 2) is invariant for the rod ``(a, b)``.
+def invariant_manifold_check(model: StaticRod, branch: int) -> Check:
+    """Decide that ``{k_j = 0, k_j' = 0}`` (``j = branch``: 1 or 2) is invariant for the rod ``model``.
 
     ``k_j' = 0`` is solved for the force component it contains; the residual
     is the derivative of that constraint restricted to the manifold.  On
     ``k1 = 0`` it vanishes exactly on ``b = 2a``, on ``k2 = 0`` on ``b = 2``.
+
+    >>> invariant_manifold_check(StaticRod(b=2 * a), 1).status, invariant_manifold_check(StaticRod(b=3), 2).status
+    ('proved', 'refuted')
     """
     from kovrod.core.checks import identity_check
-    from kovrod.models.kirchhoff import static_system
     from kovrod.core.symbols import g1, g2, k1, k2
 
-    system = static_system(a_value, b_value)
+    system = model.system
     kj, force = {1: (k1, g2), 2: (k2, g1)}[branch]
     (force_value,) = _linear_solution([system.field[kj]], [force])
     on = {kj: sp.Integer(0), force: force_value}
     residual = (sp.diff(force - force_value, kj) * system.field[kj] +
                 sum(sp.diff(force - force_value, v) * f for v, f in system.field.items() if v != kj))
     return identity_check("invariant", [f"k{branch} = 0"],
-                          f"{{k{branch} = 0, {force} = {force_value}}} is invariant for (a, b) = ({a_value}, {b_value})",
+                          f"{{k{branch} = 0, {force} = {force_value}}} is invariant for (a, b) = ({model.a}, {model.b})",
                           [residual.xreplace(on)])
 
 
@@ -414,23 +417,21 @@ def goryachev_chaplygin_checks() -> list:
     """On the rod (1/4, 1): the mapped integral is conserved on ``m.g = 0`` and not off it."""
     from kovrod.models.analogy import Analogy, pulled_integral
     from kovrod.core.checks import identity_check
-    from kovrod.models.kirchhoff import static_system
-    from kovrod.models.poisson import casimirs
     from kovrod.core.symbols import g1
     from kovrod.core.system import gradient
 
     F, _ = goryachev_chaplygin_integral()
     analogy = Analogy(centre=0, d1=1)
     F_rod = pulled_integral(analogy, F, (4, 4, 1), sp.Integer(1), sp.Integer(1))
-    a_value, b_value = analogy.stiffness((4, 4, 1))
-    system = static_system(a_value, b_value)
+    rod = StaticRod(*analogy.stiffness((4, 4, 1)))
+    system = rod.system
     raw = sp.Add(*(d * f for d, f in zip(gradient(F_rod, system.variables), system.rhs)))
-    (on_level,) = _linear_solution([casimirs(a_value, b_value)["m.g"]], [g1])
+    (on_level,) = _linear_solution([rod.casimirs["m.g"]], [g1])
     on = identity_check("conserved", ["Goryachev-Chaplygin"],
-                        f"dF/ds = 0 on m.g = 0 for the rod ({a_value}, {b_value}), F = {F_rod}",
+                        f"dF/ds = 0 on m.g = 0 for the rod ({rod.a}, {rod.b}), F = {F_rod}",
                         [raw.xreplace({g1: on_level})])
     off = identity_check("conserved", ["Goryachev-Chaplygin"],
-                         f"dF/ds = 0 for the rod ({a_value}, {b_value}) without the restriction", [raw],
+                         f"dF/ds = 0 for the rod ({rod.a}, {rod.b}) without the restriction", [raw],
                          role="negative control")
     return [on, off]
 
@@ -620,7 +621,7 @@ def steklov_check() -> Check:
     from kovrod.analysis.twistless import branch_conditions
 
     derived = {expanded(c) for c in convert(CASES["Steklov-Bobylev"]).curves}
-    lines = {expanded(_primitive(c)) for c in branch_conditions().values()}
+    lines = {expanded(_primitive(c)) for c in branch_conditions(StaticRod()).values()}
     claim = "the catalogue's lines (A = 2C, both orderings) = the twistless branch conditions"
     detail = f"catalogue {sorted(map(str, derived))}, twistless {sorted(map(str, lines))}"
     if derived == lines:
@@ -676,8 +677,8 @@ def report(query: Query) -> Report:
     checks = Step("Checks: the analogy (3.1), the Steklov-Bobylev lines, the restrictions",
                   equations=[Equation(sp.Tuple(a, b), sp.Tuple(*meeting["point"]),
                                      note="where b = 2a and b = 2 meet: " + meeting["reading"])],
-                  checks=[analogy_check(PAPER_31), steklov_check(), invariant_manifold_check(1, a, 2 * a),
-                          invariant_manifold_check(2, a, 2), free_rod_check(), *goryachev_chaplygin_checks()])
+                  checks=[analogy_check(PAPER_31), steklov_check(), invariant_manifold_check(StaticRod(b=2 * a), 1),
+                          invariant_manifold_check(StaticRod(b=2), 2), free_rod_check(), *goryachev_chaplygin_checks()])
     data = {"cases": rows, "steklov_meeting_point": meeting}
     return Report("cases", {}, [table, checks], data, title="integrable heavy tops as integrable rods")
 

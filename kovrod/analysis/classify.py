@@ -208,6 +208,7 @@ def _integral_evidence(rod: Rod, weight: int, level: bool) -> list[Evidence]:
     """The exact search at weight <= ``weight``: each new integral with its Liouville (or level) checks."""
     from kovrod.analysis.integrals import involution_check
     from kovrod.analysis.search import LEVEL
+    from kovrod.models.static import StaticRod
 
     known = {"H": rod.hamiltonian, **rod.casimirs}
     found = [f for f in rod.search(weight) if (f.level is not None) == level]
@@ -226,7 +227,7 @@ def _integral_evidence(rod: Rod, weight: int, level: bool) -> list[Evidence]:
             role: Role = "level integral"
             statement = f"{f.name} = {f.expression} (weight {f.weight}) conserved on {LEVEL} and independent"
         else:
-            involution = involution_check((f.name, "H"), f.expression, rod.hamiltonian, rod.a, rod.b)
+            involution = involution_check(StaticRod(rod.a, rod.b), (f.name, "H"), f.expression, rod.hamiltonian)
             checks = (f.proof, involution, independence)
             role = "integral"
             statement = (f"{f.name} = {f.expression} (weight {f.weight}) conserved, in involution with H, "

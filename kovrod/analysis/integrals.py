@@ -19,8 +19,9 @@ import mpmath
 import sympy as sp
 
 from kovrod.core.checks import Check, Numeric, _identity_check, identity_check
-from kovrod.core.params import Exact, InputError, stiffness
+from kovrod.core.params import InputError, stiffness
 from kovrod.models.poisson import raw_bracket
+from kovrod.models.static import StaticRod
 from kovrod.report.model import Query, Report
 from kovrod.core.symbols import STATE
 from kovrod.core.system import System
@@ -44,18 +45,18 @@ def conservation_check(name: str, function: sp.Expr, system: System) -> Check:
                            [system.rate(function)], functions=[function])
 
 
-def involution_check(
-    names: tuple[str, str], f: sp.Expr, h: sp.Expr, a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = None
-) -> Check:
-    """Decide whether ``{f, h} = 0`` for the Lie–Poisson bracket of the rod ``(a, b)``."""
-    from kovrod.core.adopt import adopt
-    from kovrod.models.kirchhoff import static_system
+def involution_check(model: StaticRod, names: tuple[str, str], f: sp.Expr, h: sp.Expr) -> Check:
+    """Decide whether ``{f, h} = 0`` for the Lie–Poisson bracket of the rod ``model``.
 
-    a_value, b_value = stiffness(a, b)
-    rod = static_system(a_value, b_value)
-    f, h = adopt(f, rod), adopt(h, rod)
+    >>> involution_check(StaticRod(1, 1), ("k3", "H"), "k3", "(k1**2 + k2**2 + k3**2)/2 + g3").status
+    'proved'
+    """
+    from kovrod.core.adopt import adopt
+
+    system = model.system
+    f, h = adopt(f, system), adopt(h, system)
     return _identity_check("involution", list(names), f"{{{names[0]}, {names[1]}}} = 0",
-                           [raw_bracket(f, h, a_value, b_value)], functions=[f, h])
+                           [raw_bracket(f, h, model.a, model.b)], functions=[f, h])
 
 
 def independence_check(functions: Mapping[str, sp.Expr], point: Mapping[sp.Symbol, sp.Rational]) -> Check:
@@ -238,17 +239,14 @@ def kovalevskaya_candidates() -> dict[str, sp.Expr]:
     return {f"C{i}": CLAIMS[f"3.3{letter}"].expr for i, letter in enumerate("abcd", 1)}
 
 
-def _kovalevskaya_steps(a_value: sp.Expr, b_value: sp.Expr) -> list:
-    from kovrod.models.kirchhoff import static_system
-    from kovrod.models.poisson import casimirs, hamiltonian
+def _kovalevskaya_steps(model: StaticRod) -> list:
     from kovrod.report.model import Equation, Step
 
-    system = static_system(a_value, b_value)
+    system = model.system
     candidates = kovalevskaya_candidates()
-    derived = {"C1": 2 * hamiltonian(a_value, b_value), "C2": casimirs(a_value, b_value)["|g|^2"],
-               "C3": casimirs(a_value, b_value)["m.g"]}
+    derived = {"C1": 2 * model.hamiltonian, "C2": model.casimirs["|g|^2"], "C3": model.casimirs["m.g"]}
     printed = Step(
-        f"The paper's integrals (3.3) at (a, b) = ({a_value}, {b_value})",
+        f"The paper's integrals (3.3) at (a, b) = ({model.a}, {model.b})",
         "C1, C2, C3 are compared with 2H and the Casimirs; C4 is the Kovalevskaya integral.",
         equations=[Equation(name, expr, f"3.3{letter}") for (name, expr), letter in zip(candidates.items(), "abcd")],
         checks=[identity_check("equivalent", [name, source], f"{name} (printed) = {source} (derived)",
@@ -260,7 +258,7 @@ def _kovalevskaya_steps(a_value: sp.Expr, b_value: sp.Expr) -> list:
                      checks=[conservation_check(name, expr, system) for name, expr in candidates.items()])
     involution = Step(
         "Involution: all six Lie-Poisson brackets",
-        checks=[involution_check((p, q), candidates[p], candidates[q], a_value, b_value)
+        checks=[involution_check(model, (p, q), candidates[p], candidates[q])
                 for i, p in enumerate(names) for q in names[i + 1:]],
     )
     independence = Step("Functional independence",
@@ -300,12 +298,12 @@ def report(query: Query) -> Report:
                               "F": family}
         points = [sol for sol in at_c4 if all(sol.get(p) is not None for p in unknowns)]
         for sol in points:
-            steps.extend(_kovalevskaya_steps(sol.get(a_value, a_value), sol.get(b_value, b_value)))
+            steps.extend(_kovalevskaya_steps(StaticRod(sol.get(a_value, a_value), sol.get(b_value, b_value))))
     else:
         check = conservation_check("C4", c4, system)
         steps.append(Step("The Kovalevskaya integral C4 (3.3 d) at this point", checks=[check]))
         if check.status == "proved":
-            kovalevskaya = _kovalevskaya_steps(a_value, b_value)
+            kovalevskaya = _kovalevskaya_steps(StaticRod(a_value, b_value))
             steps.extend([kovalevskaya[0], *kovalevskaya[2:]])
     return Report("integrals", {"a": a_value, "b": b_value}, steps, data, title="first integrals")
 

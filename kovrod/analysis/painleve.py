@@ -31,7 +31,7 @@ met on the way are returned as the parameter curves where balances may merge,
 disappear to infinity or appear; at an exact point the computation over Q is
 exact and its solution count is compared with the generic one.
 
->>> tuple((b.dimension, b.count) for b in balances("1/2", 1))
+>>> tuple((b.dimension, b.count) for b in balances(StaticRod("1/2", 1)))
 ((0, 2), (1, 0))
 """
 
@@ -51,7 +51,8 @@ from kovrod.core.adopt import expression
 from kovrod.core.checks import Check, identity_check
 from kovrod.algebra.elimination import Field, eliminate, factors, parametric, powers, primitive, reduce, substitute
 from kovrod.models.kirchhoff import static_system
-from kovrod.core.params import Exact, stiffness
+from kovrod.models.static import StaticRod
+from kovrod.core.params import stiffness
 from kovrod.core.poly import Poly, from_fraction, to_sympy
 from kovrod.report.model import Equation, Query, Report, Step
 from kovrod.analysis.search import WEIGHTS
@@ -64,14 +65,13 @@ REFERENCE_POINTS = ((sp.Rational(1, 3), sp.Rational(2, 7)), (sp.Rational(3, 7), 
 N = sp.Symbol("n", integer=True)
 
 
-def balance_equations(a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None) -> list[sp.Expr]:
-    """The balance equations ``f(c) + w c = 0`` (numerators, polynomials in ``c``).
+def balance_equations(model: StaticRod) -> list[sp.Expr]:
+    """The balance equations ``f(c) + w c = 0`` of the rod ``model`` (numerators, polynomials in ``c``).
 
-    >>> balance_equations(1, 1)[2]
+    >>> balance_equations(StaticRod(1, 1))[2]
     c3
     """
-    av, bv = stiffness(a_value, b_value)
-    system = static_system(av, bv)
+    system = model.system
     values = dict(zip(STATE, C))
     out = []
     for f, w, c in zip(system.rhs, WEIGHTS, C):
@@ -79,14 +79,13 @@ def balance_equations(a_value: Exact | sp.Expr | None = None, b_value: Exact | s
     return out
 
 
-def kovalevskaya_matrix(a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None) -> sp.Matrix:
-    """``K(c) = Df(c) + diag(w)`` as a matrix in the balance coordinates ``c``.
+def kovalevskaya_matrix(model: StaticRod) -> sp.Matrix:
+    """``K(c) = Df(c) + diag(w)`` of the rod ``model`` as a matrix in the balance coordinates ``c``.
 
-    >>> kovalevskaya_matrix(1, 1)[2, 2]
+    >>> kovalevskaya_matrix(StaticRod(1, 1))[2, 2]
     1
     """
-    av, bv = stiffness(a_value, b_value)
-    system = static_system(av, bv)
+    system = model.system
     return system.jacobian().xreplace(dict(zip(STATE, C))) + sp.diag(*WEIGHTS)
 
 
@@ -145,9 +144,9 @@ def _integer_factor(factor: sp.Expr) -> bool | None:
     return all(r.is_integer for r in roots)
 
 
-def _field(a_value: sp.Expr, b_value: sp.Expr) -> Field:
+def _field(model: StaticRod) -> Field:
     """The balance coordinates and ``rho`` over ``Q(a, b)``, ``Q(t)`` on a curve or ``Q`` at a point."""
-    free = sorted((expression(a_value).free_symbols | expression(b_value).free_symbols), key=str)
+    free = sorted((expression(model.a).free_symbols | expression(model.b).free_symbols), key=str)
     return Field(C + (RHO,), tuple(free))
 
 
@@ -160,7 +159,7 @@ TOP_DOWN = tuple(range(len(C) - 1, -1, -1))
 def _generic_fractions() -> tuple[tuple[Poly, Poly], ...]:
     """``f_i(c) + w_i c_i = N_i / d_i`` at symbolic ``(a, b)`` as flint ``(N_i, d_i)``; each ``d_i`` is free of ``c``
     (checked)."""
-    field = _field(a, b)
+    field = _field(StaticRod())
     system = static_system(a, b)
     values = dict(zip(STATE, C))
     out = tuple(field.fraction(f.xreplace(values) + w * c) for f, w, c in zip(system.rhs, WEIGHTS, C))
@@ -169,9 +168,9 @@ def _generic_fractions() -> tuple[tuple[Poly, Poly], ...]:
     return out
 
 
-def _fractions(a_value: sp.Expr, b_value: sp.Expr, field: Field) -> list[tuple[Poly, Poly]]:
-    """The fractions ``N_i / d_i`` at ``(a, b) = (a_value, b_value)``: the symbolic ones with ``a, b`` substituted."""
-    return [field.specialise(f, _field(a, b), {a: a_value, b: b_value}) for f in _generic_fractions()]
+def _fractions(model: StaticRod, field: Field) -> list[tuple[Poly, Poly]]:
+    """The fractions ``N_i / d_i`` of the rod ``model``: the symbolic ones with ``a, b`` substituted."""
+    return [field.specialise(f, _field(StaticRod()), {a: model.a, b: model.b}) for f in _generic_fractions()]
 
 
 def _determinant(rows: list[list[Poly]], one: Poly) -> Poly:
@@ -285,15 +284,15 @@ class _Reduction:
 
 
 @cache
-def _reduction(a_value: sp.Expr, b_value: sp.Expr) -> _Reduction:
+def _reduction(model: StaticRod) -> _Reduction:
     """Solve ``c6, c5, ...`` from the equations linear in them (coefficients in ``K*``), as far as they go.
 
     The solved coordinates are the highest in the lex order, so the reduced basis of an ideal containing the
     equations is ``c_i - NF(h_i)`` for the solved ``c_i = h_i`` followed by its basis in the remaining
     (lowest) coordinates (:func:`_lift`).
     """
-    field = _field(a_value, b_value)
-    fractions = _fractions(a_value, b_value, field)
+    field = _field(model)
+    fractions = _fractions(model, field)
     solved, rest = eliminate([n for n, _ in fractions], field.nvars, TOP_DOWN)
     free = tuple(i for i in TOP_DOWN if i not in solved)
     if not free:
@@ -319,8 +318,8 @@ def _lift(reduction: _Reduction, piece: list[PolyElement]) -> list[PolyElement]:
 
 
 @cache
-def _balances(a_value: sp.Expr, b_value: sp.Expr) -> tuple[tuple[Balance, ...], tuple[sp.Expr, ...]]:
-    reduction = _reduction(a_value, b_value)
+def _balances(model: StaticRod) -> tuple[tuple[Balance, ...], tuple[sp.Expr, ...]]:
+    reduction = _reduction(model)
     field, free = reduction.field, reduction.free
     symbols = field.variables + field.parameters
     out = []
@@ -344,37 +343,35 @@ def _balances(a_value: sp.Expr, b_value: sp.Expr) -> tuple[tuple[Balance, ...], 
     return tuple(out), tuple(sorted(special, key=sp.default_sort_key))
 
 
-def balances(a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None) -> list[Balance]:
-    """All balances (non-zero), grouped in components, with their Kovalevskaya exponents.
+def balances(model: StaticRod) -> list[Balance]:
+    """All balances (non-zero) of the rod ``model``, grouped in components, with their Kovalevskaya exponents.
 
-    ``a``, ``b``: exact numbers, ``None`` (symbolic) or expressions in one
+    The model's ``a``, ``b``: exact numbers, the symbols, or expressions in one
     parameter (a curve, e.g. ``a=1``, ``b=2*a``).  Results are cached.
 
-    >>> sorted(str(f) for f, _ in balances("1/2", 1)[1].factors)
+    >>> sorted(str(f) for f, _ in balances(StaticRod("1/2", 1))[1].factors)
     ['rho', 'rho + 1', 'rho - 1', 'rho - 2', 'rho - 3', 'rho - 4']
     """
-    av, bv = stiffness(a_value, b_value)
-    return list(_balances(av, bv)[0])
+    return list(_balances(model)[0])
 
 
-def special_parameters(a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None) -> list[sp.Expr]:
-    """Factors (``= 0``) of the denominators of the generic Gröbner bases: where a branch may change.
+def special_parameters(model: StaticRod) -> list[sp.Expr]:
+    """Factors (``= 0``) of the denominators of the generic Gröbner bases of ``model``: where a branch may change.
 
-    >>> special_parameters(None, 2)
+    >>> special_parameters(StaticRod(None, 2))
     [a, a - 2, a - 1]
     """
-    av, bv = stiffness(a_value, b_value)
-    return list(_balances(av, bv)[1])
+    return list(_balances(model)[1])
 
 
-def pairing_checks(a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None) -> list[Check]:
-    """At every balance with ``g != 0``: ``chi = (rho-3)(rho-4) p(rho)`` with ``p(1 - rho) = p(rho)``.
+def pairing_checks(model: StaticRod) -> list[Check]:
+    """At every balance of ``model`` with ``g != 0``: ``chi = (rho-3)(rho-4) p(rho)`` with ``p(1 - rho) = p(rho)``.
 
-    >>> tuple(c.status for c in pairing_checks("1/2", 1))
+    >>> tuple(c.status for c in pairing_checks(StaticRod("1/2", 1)))
     ('proved', 'proved')
     """
     out = []
-    for i, balance in enumerate(balances(a_value, b_value)):
+    for i, balance in enumerate(balances(model)):
         if balance.force_free:
             continue
         chi = sp.Poly(balance.charpoly, RHO)
@@ -390,9 +387,9 @@ def pairing_checks(a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.E
 # ---------------------------------------------------------------- where the exponents are integers
 
 
-def _passes(a_value: sp.Expr, b_value: sp.Expr) -> bool | None:
+def _passes(model: StaticRod) -> bool | None:
     """Exact verdict at a point or on a curve: all exponents of all balances integers."""
-    verdicts = [bal.integer for bal in balances(a_value, b_value)]
+    verdicts = [bal.integer for bal in balances(model)]
     if all(v is True for v in verdicts):
         return True
     if any(v is False for v in verdicts):
@@ -408,7 +405,7 @@ def _line_candidates(condition: sp.Expr, max_n: int) -> tuple[list[tuple[sp.Expr
     t = place.parameter
     av, bv = place.ab
     points, unresolved = [], []
-    for balance in balances(av, bv):
+    for balance in balances(StaticRod(av, bv)):
         for cond in balance.conditions():
             for n in range(-max_n, max_n + 1):
                 expr = sp.expand(cond.xreplace({N: n}))
@@ -437,15 +434,15 @@ def integer_places(max_n: int = 4) -> tuple[tuple[tuple[sp.Expr, ...], ...], tup
     at the point; irrational candidates are returned in ``unresolved``.
     """
     lines, points, unresolved = [], [], []
-    specials = [q for q in special_parameters() if q not in (a, b)]
+    specials = [q for q in special_parameters(StaticRod()) if q not in (a, b)]
     for q in specials:
-        if _passes(*_on(q)):
+        if _passes(_on(q)):
             lines.append((q,))
             continue
         candidates, more = _line_candidates(q, max_n)
         unresolved.extend(more)
         points.extend(p for p in candidates if p not in points)
-    conditions = [c for bal in balances() for c in bal.conditions()]
+    conditions = [c for bal in balances(StaticRod()) for c in bal.conditions()]
     for index, (first, second) in enumerate(zip(conditions, conditions[1:]), 1):
         for n1 in range(1, max_n + 1):
             for n2 in range(1, max_n + 1):
@@ -466,14 +463,15 @@ def integer_places(max_n: int = 4) -> tuple[tuple[tuple[sp.Expr, ...], ...], tup
                                 points.append(pt)
     points = [p for p in points if all(v > 0 for v in p) and not any(
         q.xreplace({a: p[0], b: p[1]}) == 0 for (q,) in lines)]
-    verified = tuple(sorted(p for p in points if _passes(*p)))
+    verified = tuple(sorted(p for p in points if _passes(StaticRod(*p))))
     return tuple(lines), verified, tuple(dict.fromkeys(unresolved))
 
 
-def _on(condition: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
+def _on(condition: sp.Expr) -> StaticRod:
+    """The rod on the curve ``condition = 0`` (:func:`kovrod.analysis.search.curve`)."""
     from kovrod.analysis.search import curve
 
-    return curve(condition).ab
+    return StaticRod(*curve(condition).ab)
 
 
 # ---------------------------------------------------------------- the CLI target
@@ -481,7 +479,7 @@ def _on(condition: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
 
 def _reference_count() -> int:
     """The number of balances at two unrelated rational points (they agree: the generic number, 12)."""
-    counts = {sum(bal.count for bal in balances(*pt)) for pt in REFERENCE_POINTS}
+    counts = {sum(bal.count for bal in balances(StaticRod(*pt))) for pt in REFERENCE_POINTS}
     if len(counts) != 1:
         raise RuntimeError(f"the reference points disagree on the number of balances: {sorted(counts)}")
     return counts.pop()
@@ -523,17 +521,17 @@ def _paper_rows() -> list[tuple[str, str, bool | None]]:
     cases.update(CLAIMS["4.1-list"].expr)
     for name, spec in cases.items():
         if isinstance(spec, tuple) and len(spec) == 2 and all(expression(x).is_number for x in spec):
-            verdict = _passes(*spec)
+            verdict = _passes(StaticRod(*spec))
             rows.append((name, f"(a, b) = ({spec[0]}, {spec[1]})", verdict))
         elif len(spec) == 2:
             values = {}
             for e in spec:
                 symbol = e.free_symbols.pop()
                 values[symbol] = sp.solve(e, symbol)[0]
-            rows.append((name, f"(a, b) = ({values[a]}, {values[b]})", _passes(values[a], values[b])))
+            rows.append((name, f"(a, b) = ({values[a]}, {values[b]})", _passes(StaticRod(values[a], values[b]))))
         else:
             condition = sp.fraction(sp.together(spec[0]))[0]
-            verdict = _passes(*_on(condition))
+            verdict = _passes(_on(condition))
             rows.append((name, f"{sp.factor(condition)} = 0", verdict))
     return rows
 
@@ -541,16 +539,16 @@ def _paper_rows() -> list[tuple[str, str, bool | None]]:
 def report(query: Query) -> Report:
     """The ``painleve`` target: balances, Kovalevskaya exponents, integrality, comparison with the paper."""
     av, bv = stiffness(query.a, query.b)
-    matrix = kovalevskaya_matrix(av, bv)
+    matrix = kovalevskaya_matrix(StaticRod(av, bv))
     steps = [Step(
         "Balances x = c s^-w (weights 1 for k, 2 for g)",
         "The balance equations f(c) + w c = 0 (numerators); the Kovalevskaya matrix is K(c) = Df(c) + diag(w).\n"
         "All solutions: a lexicographic Gröbner basis, split where an element factors.",
-        [Equation(sp.Integer(0), e) for e in balance_equations(av, bv)]
+        [Equation(sp.Integer(0), e) for e in balance_equations(StaticRod(av, bv))]
         + [Equation("K(c)", matrix)],
     )]
-    found = balances(av, bv)
-    data: dict[str, Any] = {"balances": [], "special": special_parameters(av, bv)}
+    found = balances(StaticRod(av, bv))
+    data: dict[str, Any] = {"balances": [], "special": special_parameters(StaticRod(av, bv))}
     for i, bal in enumerate(found, 1):
         data["balances"].append({"basis": list(bal.basis), "dimension": bal.dimension, "count": bal.count,
                                  "charpoly": bal.charpoly, "factors": [[f, m] for f, m in bal.factors],
@@ -566,9 +564,9 @@ def report(query: Query) -> Report:
         "Pairing from the Poisson structure (self-check)",
         "Balances with g != 0 lie on symplectic leaves: chi = (rho - 3)(rho - 4) p(rho), p(1 - rho) = p(rho).\n"
         "Force-free balances (g = 0) lie where the Lie-Poisson tensor has rank 2; the pairing does not apply.",
-        checks=pairing_checks(av, bv)))
+        checks=pairing_checks(StaticRod(av, bv))))
     conditions = [c for bal in found for c in bal.conditions()]
-    special = special_parameters(av, bv)
+    special = special_parameters(StaticRod(av, bv))
     if conditions:
         steps.append(Step("Integrality conditions (n an integer)", "All exponents are integers iff every "
                           "condition holds for some integer n.",
@@ -605,5 +603,5 @@ def report(query: Query) -> Report:
                      "unresolved": list(unresolved),
                      "paper": [{"case": n, "where": w, "passes": v} for n, w, v in rows]})
     elif av.is_Rational and bv.is_Rational:
-        data["all_integer"] = _passes(av, bv)
+        data["all_integer"] = _passes(StaticRod(av, bv))
     return Report("painleve", {"a": av, "b": bv}, steps, data, title="Kovalevskaya exponents")

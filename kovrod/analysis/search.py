@@ -50,9 +50,9 @@ A conditional integral on the level ``m.g = 0`` is a polynomial ``F`` with
 leading term ``k1 g1`` with coefficient 1, so the same search runs on
 normal forms modulo ``m.g`` (monomials not divisible by ``k1 g1``).
 
->>> tuple(str(f) for f in new_integrals(1, 3, 1))
+>>> tuple(str(f) for f in new_integrals(StaticRod(1, 3), 1))
 ('k3',)
->>> new_integrals(2, 3, 1)
+>>> new_integrals(StaticRod(2, 3), 1)
 []
 """
 
@@ -73,10 +73,11 @@ from kovrod.analysis.integrals import conservation_check
 from kovrod.models.kirchhoff import static_system
 from kovrod.algebra.linalg import bivariate_det, degree_bound, polynomial_nullspace, rational_nullspace
 from kovrod.algebra.modular import common_roots_refuted, unrefuted
-from kovrod.core.params import Exact, InputError, stiffness
+from kovrod.core.params import InputError, stiffness
 from kovrod.core.params import weight as checked_weight
 from kovrod.core.poly import (NotRational, Poly, context, divides, fmpq, fraction_in, rational, ring, to_flint, to_sympy,
                          univariate)
+from kovrod.models.static import StaticRod
 from kovrod.report.model import Equation, Query, Report, Step
 from kovrod.core.symbols import STATE, a, b
 
@@ -269,14 +270,14 @@ class Place:
         return tuple(_pairs(self.values, self))
 
 
-def point(a_value: Exact, b_value: Exact) -> Place:
-    """The place of an exact rational point (validated: ``a, b > 0``).
+def point(model: StaticRod) -> Place:
+    """The place of the rod ``model`` at an exact rational point.
 
-    >>> point("1/2", 1).equations
+    >>> point(StaticRod("1/2", 1)).equations
     (a - 1/2, b - 1)
     """
-    av, bv = stiffness(a_value, b_value)
-    if not (av.is_Rational and bv.is_Rational):
+    av, bv = model.stiffness
+    if not model.exact_point:
         raise ValueError("point() needs two exact numbers; use curve() or line() for symbolic parameters")
     return Place(sp.QQ, (sp.QQ(av.p, av.q), sp.QQ(bv.p, bv.q)), (a - av, b - bv))
 
@@ -309,10 +310,13 @@ def curve(condition: sp.Expr) -> Place:
     )
 
 
-def line(a_value: Exact | None, b_value: Exact | None) -> Place:
-    """One parameter fixed, the other symbolic: a line of the plane."""
-    av, bv = stiffness(a_value, b_value)
-    return curve(a - av) if b_value is None else curve(b - bv)
+def line(model: StaticRod) -> Place:
+    """The line of the plane the rod ``model`` stands for: ``b`` symbolic gives ``a = model.a``, else ``b = model.b``.
+
+    >>> line(StaticRod("1/2")).ab, line(StaticRod(b=2 * a)).ab
+    ((1/2, b), (a, 2*a))
+    """
+    return curve(a - model.a) if model.b == b else curve(b - model.b)
 
 
 def _pair(q: flint.fmpq) -> tuple[int, int]:
@@ -322,15 +326,13 @@ def _pair(q: flint.fmpq) -> tuple[int, int]:
 # ---------------------------------------------------------------- null spaces and known integrals
 
 
-def known_integrals(a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None) -> dict[str, sp.Expr]:
+def known_integrals(model: StaticRod) -> dict[str, sp.Expr]:
     """The integrals every rod has: ``H`` (weight 2), ``m.g`` (3) and ``|g|^2`` (4).
 
-    >>> sorted(known_integrals(1, 1))
+    >>> sorted(known_integrals(StaticRod(1, 1)))
     ['H', 'm.g', '|g|^2']
     """
-    from kovrod.models.poisson import casimirs, hamiltonian
-
-    return {"H": hamiltonian(a_value, b_value), **casimirs(a_value, b_value)}
+    return {"H": model.hamiltonian, **model.casimirs}
 
 
 def _nf_terms(terms: dict[tuple[int, ...], Any], va: Any, vb: Any) -> dict[tuple[int, ...], Any]:
@@ -442,7 +444,7 @@ def _primitive(vector: Sequence[tuple[Poly, Poly]], columns: Sequence[tuple[int,
 def nullspace(weight: int, place: Place, level: bool = False) -> list[sp.Expr]:
     """A basis of the weight-``weight`` integrals (or conditional integrals on ``m.g = 0``) at ``place``.
 
-    >>> nullspace(2, point(2, 3))
+    >>> nullspace(2, point(StaticRod(2, 3)))
     [2*g3 + k1**2 + 2*k2**2 + 3*k3**2]
     """
     matrix = lie_matrix(weight, level)
@@ -539,8 +541,7 @@ def generators(place: Place, max_weight: int, level: bool = False) -> list[tuple
 
 def _starting(place: Place, max_weight: int, level: bool) -> list[tuple[sp.Expr, int]]:
     """The known integrals at ``place`` (and, on the level, the whole space's generators up to ``max_weight``)."""
-    av, bv = place.ab
-    known = [(e, _weight(e, place)) for n, e in known_integrals(av, bv).items() if not (level and n == "m.g")]
+    known = [(e, _weight(e, place)) for n, e in known_integrals(StaticRod(*place.ab)).items() if not (level and n == "m.g")]
     if level:  # the integrals of the whole space, restricted to the level, are not new there
         known += generators(place, max_weight)[3:]
     return known
@@ -581,13 +582,13 @@ def new_at(place: Place, weight: int, level: bool, generators_: Sequence[tuple[s
     return _reduce(candidates, products, weight, place, level)
 
 
-def new_integrals(a_value: Exact, b_value: Exact, weight: int, level: bool = False) -> list[sp.Expr]:
-    """Integrals of weight ``weight`` at the rational point ``(a, b)`` not generated by lower ones.
+def new_integrals(model: StaticRod, weight: int, level: bool = False) -> list[sp.Expr]:
+    """Integrals of weight ``weight`` of the rod ``model`` at a rational point not generated by lower ones.
 
-    >>> new_integrals("1/2", 1, 4)
+    >>> new_integrals(StaticRod("1/2", 1), 4)
     [32*g1*k1*k3 + 16*g2**2 + 16*g3**2 + 8*g3*k2**2 + 32*g3*k3**2 + 4*k1**2*k2**2 + k2**4 + 4*k2**2*k3**2]
     """
-    place = point(a_value, b_value)
+    place = point(model)
     lower = generators(place, weight - 1, level)
     return new_at(place, weight, level, lower)
 
@@ -1130,27 +1131,23 @@ class Component:
         if self.kind != "point":
             raise NotImplementedError(f"no exact place for an {self.kind} (irrational coordinates)")
         values = {e.free_symbols.pop(): sp.solve(e, e.free_symbols.pop())[0] for e in self.equations}
-        return point(values[a], values[b])
+        return point(StaticRod(values[a], values[b]))
 
 
 @cache
-def conditions(weight: int, level: bool = False, a_value: sp.Expr | None = None,
-               b_value: sp.Expr | None = None) -> tuple[tuple[Component, ...], tuple[str, ...]]:
+def conditions(model: StaticRod, weight: int, level: bool = False) -> tuple[tuple[Component, ...], tuple[str, ...]]:
     """Where the weight-``weight`` integrals (conditional on ``m.g = 0`` if ``level``) exceed the generic ones.
 
-    Over the whole plane (``a``, ``b`` both None) or along a line (one of
-    them fixed).  Returns the components (curves first) and the candidates
-    that could not be settled exactly (``unresolved``).
+    Over the whole plane (``model`` the symbolic rod) or along its line (:func:`line`: one ratio
+    fixed).  Returns the components (curves first) and the candidates that could not be settled
+    exactly (``unresolved``).
 
-    >>> comps, unresolved = conditions(1)
+    >>> comps, unresolved = conditions(StaticRod(), 1)
     >>> [c.equations for c in comps], unresolved
     ([(a - 1,)], ())
     """
     matrix = lie_matrix(weight, level)
-    if a_value is None and b_value is None:
-        fixed: Place | None = None
-    else:
-        fixed = line(a_value, b_value)
+    fixed = None if model.stiffness == (a, b) else line(model)
     curves: dict[sp.Expr, None] = {}
     points: dict[tuple[sp.Expr, sp.Expr], None] = {}
     algebraic: dict[tuple[sp.Expr, ...], None] = {}
@@ -1178,17 +1175,17 @@ def conditions(weight: int, level: bool = False, a_value: sp.Expr | None = None,
     return tuple(out), tuple(unresolved)
 
 
-def search(max_weight: int, level: bool = False, a_value: sp.Expr | None = None,
-           b_value: sp.Expr | None = None) -> list[Component]:
-    """Every component up to weight ``max_weight``, each listed once with the lowest weight where it appears.
+def search(model: StaticRod, max_weight: int, level: bool = False) -> list[Component]:
+    """Every component up to weight ``max_weight`` over the plane or the line of ``model`` (:func:`conditions`),
+    each listed once with the lowest weight where it appears.
 
-    >>> tuple((c.kind, c.equations, c.weight) for c in search(3, level=True))
+    >>> tuple((c.kind, c.equations, c.weight) for c in search(StaticRod(), 3, level=True))
     (('curve', (a - 1,), 1), ('point', (a - 1/4, b - 1), 3), ('point', (a - 4, b - 4), 3))
     """
     max_weight = checked_weight(max_weight, False, "max_weight")   # over the plane or a line
     seen: dict[tuple[sp.Expr, ...], Component] = {}
     for w in range(1, max_weight + 1):
-        for comp in conditions(w, level, a_value, b_value)[0]:
+        for comp in conditions(model, w, level)[0]:
             seen.setdefault(comp.equations, comp)
     return list(seen.values())
 
@@ -1196,7 +1193,7 @@ def search(max_weight: int, level: bool = False, a_value: sp.Expr | None = None,
 # ---------------------------------------------------------------- checks and the CLI target
 
 
-def level_check(name: str, function: sp.Expr | str, a_value: Exact, b_value: Exact) -> Check:
+def level_check(model: StaticRod, name: str, function: sp.Expr | str) -> Check:
     """Prove ``dF/ds = q m.g`` (F conserved on the level ``m.g = 0``), with ``q`` from polynomial division.
 
     ``m.g`` alone is a Groebner basis of the ideal it generates, so ``F`` is conserved on the level
@@ -1206,16 +1203,17 @@ def level_check(name: str, function: sp.Expr | str, a_value: Exact, b_value: Exa
     remainder (over the denominator), which is not zero (the quotient may have tens of thousands of
     terms, ``(g1 + k1)**50`` has 20 800).
 
-    >>> level_check("F", "(k1*g1 + k2*g2/4 + k3*g3) * k2", "1/4", 1).status  # m.g at (1/4, 1), times k2
+    >>> rod = StaticRod("1/4", 1)
+    >>> level_check(rod, "F", "(k1*g1 + k2*g2/4 + k3*g3) * k2").status  # m.g at (1/4, 1), times k2
     'proved'
-    >>> level_check("F", "k1", "1/4", 1).status
+    >>> level_check(rod, "F", "k1").status
     'refuted'
     """
     from kovrod.core.adopt import adopt_polynomial
 
-    system = static_system(a_value, b_value)
+    system = model.system
     function = adopt_polynomial(function, system)
-    casimir = known_integrals(a_value, b_value)["m.g"]
+    casimir = model.casimirs["m.g"]
     derivative = system.rate(function)
     numerator, denominator = sp.fraction(sp.together(derivative))
     quotient, remainder = _divided(sp.expand(numerator), casimir)
@@ -1255,8 +1253,8 @@ def _combination_check(target_name: str, target: sp.Expr, basis: list[sp.Expr], 
 
 
 def _generator_steps(place: Place, max_weight: int, title: str) -> tuple[list[Step], dict[str, Any]]:
-    av, bv = place.ab
-    system = static_system(av, bv)
+    model = StaticRod(*place.ab)
+    system = model.system
     steps, data = [], {}
     for level in (False, True):
         found = generators(place, max_weight, level)
@@ -1266,7 +1264,7 @@ def _generator_steps(place: Place, max_weight: int, title: str) -> tuple[list[St
         names = [f"F{i + 1}" for i in range(len(fresh))] if not level else [f"L{i + 1}" for i in range(len(fresh))]
         equations = [Equation(n, f, note=f"weight {w}") for n, (f, w) in zip(names, fresh)]
         if level:
-            checks = [level_check(n, f, av, bv) for n, (f, _) in zip(names, fresh)]
+            checks = [level_check(model, n, f) for n, (f, _) in zip(names, fresh)]
         else:
             checks = [conservation_check(n, f, system) for n, (f, _) in zip(names, fresh)]
         text = (f"Integrals{label} up to weight {max_weight} not generated by "
@@ -1313,13 +1311,13 @@ def report(query: Query) -> Report:
         [Equation("weights", dict(zip((str(x) for x in STATE), WEIGHTS)))]
         + [Equation(f"size at weight {w}", f"{sum(blk.shape[0] for _, blk in lie_matrix(w).blocks)} x "
                     f"{len(lie_matrix(w).columns)}") for w in range(1, weight + 1)],
-        [conservation_check(n, e, static_system(av, bv)) for n, e in known_integrals(av, bv).items()],
+        [conservation_check(n, e, static_system(av, bv)) for n, e in known_integrals(StaticRod(av, bv)).items()],
     )
     steps = [intro]
     data: dict[str, Any] = {"weight": weight, "weights": dict(zip((str(x) for x in STATE), WEIGHTS)),
-                            "always": known_integrals(av, bv)}
+                            "always": known_integrals(StaticRod(av, bv))}
     if av.is_Rational and bv.is_Rational:
-        place = point(av, bv)
+        place = point(StaticRod(av, bv))
         more, found = _generator_steps(place, weight, f"(a, b) = ({av}, {bv})")
         steps.extend(more)
         data.update(found)
@@ -1331,14 +1329,14 @@ def report(query: Query) -> Report:
     fixed_b = bv if bv.is_Rational else None
     components = []
     unresolved: list[str] = []
-    whole = {comp.equations for comp in search(weight, False, fixed_a, fixed_b)}
+    whole = {comp.equations for comp in search(StaticRod(fixed_a, fixed_b), weight, False)}
     for level in (False, True):
         label = f" on {LEVEL}" if level else ""
-        found = search(weight, level, fixed_a, fixed_b)
+        found = search(StaticRod(fixed_a, fixed_b), weight, level)
         if level:  # places with extra integrals on the whole space have them on the level too
             found = [comp for comp in found if comp.equations not in whole]
         for w in range(1, weight + 1):
-            unresolved.extend(f"weight {w}{label}: {u}" for u in conditions(w, level, fixed_a, fixed_b)[1])
+            unresolved.extend(f"weight {w}{label}: {u}" for u in conditions(StaticRod(fixed_a, fixed_b), w, level)[1])
         steps.append(Step(
             f"Conditions on (a, b) for extra integrals{label}, weights 1 to {weight}",
             "Where the coefficient matrix loses rank (every candidate verified by an exact rank computation);\n"

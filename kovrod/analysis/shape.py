@@ -34,7 +34,8 @@ from typing import Any
 import mpmath
 import numpy as np
 
-from kovrod.core.params import InputError, stiffness
+from kovrod.core.params import Exact, InputError
+from kovrod.models.static import StaticRod
 
 Twist = Callable[[np.ndarray], np.ndarray]
 
@@ -223,8 +224,8 @@ class Localized:
     force: np.ndarray
 
 
-def homoclinic_rod(branch: str = "binormal", a_value="1/2", b_value=None, lam=1, torsion=1, *, eps: float = 1e-3,
-                   angle: float = 0.05, refine: int = 1) -> Localized:
+def homoclinic_rod(model: StaticRod = StaticRod("1/2"), branch: str = "binormal", lam: Exact = 1, torsion: Exact = 1, *,
+                   eps: float = 1e-3, angle: float = 0.05, refine: int = 1) -> Localized:
     """The homoclinic rod of :func:`kovrod.analysis.twistless.homoclinic_orbit`, placed with its force along +x.
 
     Window: ``|s| <= acosh(1/eps)/mu``, where the curvature ``2 mu sech(mu s)`` has
@@ -232,7 +233,10 @@ def homoclinic_rod(branch: str = "binormal", a_value="1/2", b_value=None, lam=1,
     accuracy).  Spacing: the frame turns by at most ``angle/refine`` radians per
     sample (``angle / max |k|``, ``|k|^2 = k^2 + tau^2``, largest at the peak).
     The ribbon's half-width is 0.4 times the radius ``k/(k^2 + tau^2)`` of the central helix.
-    ``b_value=None`` puts the rod on the branch (:func:`kovrod.analysis.twistless.branch_point`).
+    A symbolic ``b`` puts the rod on the branch (:func:`kovrod.analysis.twistless.branch_point`).
+
+    >>> round(homoclinic_rod(eps=1e-2).window, 6)  # acosh(100), mu = 1
+    5.298292
     """
     import sympy as sp
 
@@ -240,13 +244,12 @@ def homoclinic_rod(branch: str = "binormal", a_value="1/2", b_value=None, lam=1,
 
     if not 0 < eps < 1 or not angle > 0 or int(refine) != refine or refine < 1:
         raise InputError(f"expected 0 < eps < 1, angle > 0 and a positive integer refine, got {eps}, {angle}, {refine}")
-    a_value, b_value = stiffness(a_value, b_value)  # parsed once; the layers below take the parsed values
-    if b_value.free_symbols:
-        on_branch = branch_point(branch, a_value, b_value)
+    if model.b.free_symbols:
+        on_branch = branch_point(model, branch)
         if on_branch is None:
-            raise InputError(f"no positive b puts a = {a_value} on the {branch} branch")
-        b_value = on_branch[1]
-    orbit = homoclinic_orbit(branch, a_value, b_value, lam, torsion)
+            raise InputError(f"no positive b puts a = {model.a} on the {branch} branch")
+        model = on_branch
+    orbit = homoclinic_orbit(model, branch, lam, torsion)
     rate = float(orbit.rate)
     window = float(np.arccosh(1 / eps)) / rate
     s_symbol = sp.Symbol("s", real=True)

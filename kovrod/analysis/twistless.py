@@ -20,9 +20,9 @@ Symbols: ``k, dk, ddk`` are the Frenet curvature and its arc-length
 derivatives, ``tau`` the torsion (= ``k3``), ``T`` the integration constant of
 ``g3``, ``E`` the energy of the Duffing oscillator.
 
->>> branch_conditions()
+>>> branch_conditions(StaticRod())
 {'binormal': -2*a + b, 'normal': b - 2}
->>> branch_conditions("1/2", 1)
+>>> branch_conditions(StaticRod("1/2", 1))
 {'binormal': 0, 'normal': -1}
 """
 
@@ -40,12 +40,12 @@ import sympy as sp
 from kovrod.core.adopt import expression
 from kovrod.core.checks import Check, Numeric, _evaluator, identity_check
 from kovrod.models.kirchhoff import static_system
-from kovrod.core.params import Exact, InputError, Param, exact, stiffness
+from kovrod.core.params import Exact, InputError, derived_once, exact, stiffness
 from kovrod.core.poly import (Fraction, NotRational, Poly, affine_solution, context, factor, fraction, fraction_in,
                          from_fraction, generator_order, substitute)
-from kovrod.rod import exact_parameters
 from kovrod.core.symbols import G, K, a, b, g1, g2, g3, k3
 from kovrod.core.system import System, _canonical, gradient
+from kovrod.models.static import StaticRod
 
 if TYPE_CHECKING:
     import mpmath
@@ -112,19 +112,19 @@ def twist_vector() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     return tuple(_reduce_trig(x) for x in (w[1, 2], w[2, 0], w[0, 1]))
 
 
-@exact_parameters
-def twist_equation(a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None) -> sp.Expr:
-    """The k3 equation of the System in terms of the twist angle (paper's (4.2)), as ``lhs = 0``.
+@derived_once
+def twist_equation(model: StaticRod) -> sp.Expr:
+    """The k3 equation of the rod's System in terms of the twist angle (paper's (4.2)), as ``lhs = 0``.
 
     ``dk3`` is ``k3'``; the equation is ``b (k3' - f_k3) = 0`` on the twist vector (2.2).
 
-    >>> twist_equation()
+    >>> twist_equation(StaticRod())
     a*k**2*sin(phi)*cos(phi) + b*dk3 - k**2*sin(phi)*cos(phi)
     """
     vector = dict(zip(K, twist_vector()))
-    rhs = static_system(a_value, b_value).field[k3].xreplace(vector)
+    rhs = model.system.field[k3].xreplace(vector)
     # canonical with sin(phi), cos(phi) as symbols: on flint (the same expression sympy's expand gives).
-    return _canonical((b_value * (dk3 - rhs)).xreplace(_TRIG)).xreplace(_UNTRIG)
+    return _canonical((model.b * (dk3 - rhs)).xreplace(_TRIG)).xreplace(_UNTRIG)
 
 
 @dataclass(frozen=True)
@@ -251,19 +251,18 @@ def reduction(j: int) -> Reduction:
     return Reduction(branch, j, ansatz, forces, curvature, compatibility, factors, condition, k3_rate)
 
 
-def branch_conditions(a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None) -> dict[str, sp.Expr]:
-    """Branch name -> the derived compatibility condition on ``(a, b)`` (zero on the branch).
+def branch_conditions(model: StaticRod) -> dict[str, sp.Expr]:
+    """Branch name -> the derived compatibility condition on the rod's ``(a, b)`` (zero on the branch).
 
-    ``a``, ``b`` may be numbers or symbolic expressions (e.g. the effective
+    The model's ``a``, ``b`` may be numbers or symbolic expressions (e.g. the effective
     stiffnesses of travelling waves); the symbolic derivation is done once and
     the parameters are substituted with ``xreplace``.
 
     >>> from kovrod.core.symbols import c
-    >>> branch_conditions(None, (b - (a + 1) * c**2) / (1 - c**2))["binormal"]
+    >>> branch_conditions(StaticRod(b=(b - (a + 1) * c**2) / (1 - c**2)))["binormal"]
     (-a*c**2 + 2*a - b + c**2)/(c**2 - 1)
     """
-    a_, b_ = stiffness(a_value, b_value)
-    values = {a: a_, b: b_}
+    values = {a: model.a, b: model.b}
     out = {}
     for name, j in BRANCHES.items():
         out[name] = _canonical(reduction(j).condition.xreplace(values))
@@ -285,108 +284,107 @@ def _index(branch: str) -> int:
     return BRANCHES[branch]
 
 
-@exact_parameters
-def branch_point(branch: str, a_value: Exact | sp.Expr | None = None,
-                 b_value: Exact | sp.Expr | None = None) -> tuple[Param, Param] | None:
-    """``(a, b)`` on the branch: as given if the condition vanishes, else solved for a symbolic one.
+@derived_once
+def branch_point(model: StaticRod, branch: str) -> StaticRod | None:
+    """The rod on the branch: ``model`` if the condition vanishes, else the condition solved for a symbolic ratio.
 
-    Returns None when ``(a, b)`` lies on no point of the branch.
+    Returns None when ``model`` lies on no point of the branch.
 
-    >>> branch_point("binormal"), branch_point("normal", 1), branch_point("normal", 1, 1)
-    ((a, 2*a), (1, 2), None)
+    >>> branch_point(StaticRod(), "binormal"), branch_point(StaticRod(1), "normal"), branch_point(StaticRod(1, 1), "normal")
+    (StaticRod(a=a, b=2*a), StaticRod(a=1, b=2), None)
     """
-    a_, b_ = a_value, b_value
+    a_, b_ = model.stiffness
     condition = _canonical(reduction(_index(branch)).condition.xreplace({a: a_, b: b_}))
     if condition == 0:
-        return a_, b_
+        return model
     for unknown in (x for x in (b_, a_) if isinstance(x, sp.Symbol)):
         poly = sp.Poly(sp.fraction(condition)[0], unknown)
         if poly.degree() == 1:
             value = _canonical(-poly.coeff_monomial(1) / poly.coeff_monomial(unknown))
             if value.is_number and value <= 0:
                 return None
-            return (a_, value) if unknown == b_ else (value, b_)
+            return StaticRod(a_, value) if unknown == b_ else StaticRod(value, b_)
     return None
 
 
-def _on_branch(branch: str, a_value: Exact | sp.Expr | None, b_value: Exact | sp.Expr | None) -> tuple[Param, Param]:
-    """``(a, b)`` on the branch (parsed by :func:`branch_point`), or a clear InputError."""
-    point = branch_point(branch, a_value, b_value)
+def _on_branch(model: StaticRod, branch: str) -> StaticRod:
+    """The rod on the branch (:func:`branch_point`), or a clear InputError."""
+    point = branch_point(model, branch)
     if point is None:
-        a_, b_ = stiffness(a_value, b_value)
-        raise InputError(f"(a, b) = ({a_}, {b_}) is not on the {branch} branch "
+        raise InputError(f"(a, b) = ({model.a}, {model.b}) is not on the {branch} branch "
                          f"(its condition {reduction(_index(branch)).condition} = 0 fails)")
     return point
 
 
-@exact_parameters
-def curvature_equation(branch: str, a_value: Exact | sp.Expr | None = None,
-                       b_value: Exact | sp.Expr | None = None) -> sp.Expr:
+@derived_once
+def curvature_equation(model: StaticRod, branch: str) -> sp.Expr:
     """The right-hand side of ``k''`` on the branch (paper's (4.5) and its ``b = 2`` analogue).
 
-    >>> curvature_equation("binormal")
+    >>> curvature_equation(StaticRod(), "binormal")
     (2*T*k - a*k**3 - 2*a*k*tau**2)/(2*a)
-    >>> curvature_equation("normal")
+    >>> curvature_equation(StaticRod(), "normal")
     T*k - k**3/2 - k*tau**2
     """
-    a_, b_ = _on_branch(branch, a_value, b_value)
-    return _canonical(reduction(_index(branch)).curvature.xreplace({a: a_, b: b_}))
+    rod = _on_branch(model, branch)
+    return _canonical(reduction(_index(branch)).curvature.xreplace({a: rod.a, b: rod.b}))
 
 
-def duffing_system(branch: str, a_value: Exact | sp.Expr | None = None,
-                   b_value: Exact | sp.Expr | None = None) -> System:
-    """The curvature equation as a first-order System in ``(k, dk)``."""
-    rhs = curvature_equation(branch, a_value, b_value)
+def duffing_system(model: StaticRod, branch: str) -> System:
+    """The curvature equation as a first-order System in ``(k, dk)``.
+
+    >>> duffing_system(StaticRod(), "normal").variables
+    (k, dk)
+    """
+    rhs = curvature_equation(model, branch)
     parameters = tuple(sorted(rhs.free_symbols - {k}, key=str))
     return System((k, dk), (dk, rhs), parameters, name=f"Duffing oscillator, {branch} branch")
 
 
-@exact_parameters
-def energy(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None) -> sp.Expr:
+@derived_once
+def energy(model: StaticRod, branch: str) -> sp.Expr:
     """The first integral ``k'^2/2 - V``, ``V' = k''``, of the curvature equation.
 
-    >>> energy("normal")
+    >>> energy(StaticRod(), "normal")
     -T*k**2/2 + dk**2/2 + k**4/8 + k**2*tau**2/2
     """
-    powers, denominator, symbols = _powers_of_k(curvature_equation(branch, a_value, b_value))
+    powers, denominator, symbols = _powers_of_k(curvature_equation(model, branch))
     potential = sp.Add(*(from_fraction(p, denominator * (d + 1), symbols) * k**(d + 1) for d, p in powers.items()))
     return sp.expand(dk**2 / 2 - potential)
 
 
-@exact_parameters
-def lift(branch: str, a_value: Exact | sp.Expr | None = None,
-         b_value: Exact | sp.Expr | None = None) -> dict[sp.Symbol, sp.Expr]:
+@derived_once
+def lift(model: StaticRod, branch: str) -> dict[sp.Symbol, sp.Expr]:
     """The six variables ``(k1, k2, k3, g1, g2, g3)`` on the branch, in ``k, dk, tau, T``.
 
-    >>> lift("normal", 1, 2)[g1]
+    >>> lift(StaticRod(1, 2), "normal")[g1]
     k*tau
     """
-    a_, b_ = _on_branch(branch, a_value, b_value)
+    rod = _on_branch(model, branch)
     r = reduction(_index(branch))
-    return {x: _canonical(v.xreplace({a: a_, b: b_})) for x, v in zip(K + G, r.ansatz + r.forces)}
+    return {x: _canonical(v.xreplace({a: rod.a, b: rod.b})) for x, v in zip(K + G, r.ansatz + r.forces)}
 
 
-def _reduced_lift(branch: str, a_: Param, b_: Param) -> dict[sp.Symbol, sp.Expr]:
-    """The lift with the stated (a, b), whether or not on the branch (for negative controls)."""
+def _reduced_lift(model: StaticRod, branch: str) -> dict[sp.Symbol, sp.Expr]:
+    """The lift with the model's (a, b), whether or not on the branch (for negative controls)."""
     r = reduction(_index(branch))
-    return {x: v.xreplace({a: a_, b: b_}) for x, v in zip(K + G, r.ansatz + r.forces)}
+    return {x: v.xreplace({a: model.a, b: model.b}) for x, v in zip(K + G, r.ansatz + r.forces)}
 
 
-def lift_check(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None) -> Check:
+def lift_check(model: StaticRod, branch: str) -> Check:
     """Decide that every twistless state solves the System when ``k`` follows the curvature equation.
 
     Along ``(k, dk)' = (dk, F)`` with ``F`` derived at ``(a, b)`` before imposing
     the condition, the residuals ``d/ds lift - f(lift)`` vanish identically
     exactly on the branch; off it the compatibility residual is left.
 
-    >>> lift_check("binormal", "1/2", 1).status, lift_check("binormal", 1, 1).status
+    >>> lift_check(StaticRod("1/2", 1), "binormal").status, lift_check(StaticRod(1, 1), "binormal").status
     ('proved', 'refuted')
     """
-    a_, b_ = stiffness(a_value, b_value)
+    a_, b_ = model.stiffness
     r = reduction(_index(branch))
     curvature = r.curvature.xreplace({a: a_, b: b_})
-    field = static_system(a_, b_).field
-    state = _reduced_lift(branch, a_, b_)
+    field = model.system.field
+    state = _reduced_lift(model, branch)
     slopes = {x: gradient(state[x], (k, dk)) for x in K + G}
     residuals = [slopes[x][0] * dk + slopes[x][1] * curvature - field[x].xreplace(state) for x in K + G]
     return identity_check("solution", [branch, "static"],
@@ -402,15 +400,14 @@ FAMILIES = {"cn": CN, "dn": DN}
 _LAM = sp.Symbol("lam", real=True)
 
 
-@exact_parameters
-def duffing_coefficients(branch: str, a_value: Exact | sp.Expr | None = None,
-                         b_value: Exact | sp.Expr | None = None) -> tuple[sp.Expr, sp.Expr]:
+@derived_once
+def duffing_coefficients(model: StaticRod, branch: str) -> tuple[sp.Expr, sp.Expr]:
     """``(lam, beta)`` with ``k'' = lam k + beta k^3`` on the branch (raises if of another form).
 
-    >>> duffing_coefficients("binormal", "1/2", 1)
+    >>> duffing_coefficients(StaticRod("1/2", 1), "binormal")
     (2*T - tau**2, -1/2)
     """
-    rhs = curvature_equation(branch, a_value, b_value)
+    rhs = curvature_equation(model, branch)
     powers, denominator, symbols = _powers_of_k(rhs)
     if set(powers) - {1, 3}:
         raise ArithmeticError(f"k'' = {rhs} is not of Duffing form lam k + beta k^3")
@@ -436,13 +433,13 @@ def _powers_of_k(expr: sp.Expr) -> tuple[dict[int, Poly], Poly, tuple[sp.Symbol,
     return {d: ctx.from_dict(terms) for d, terms in groups.items()}, denominator, symbols
 
 
-def eigenvalue(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None) -> sp.Expr:
+def eigenvalue(model: StaticRod, branch: str) -> sp.Expr:
     """``lam``, the coefficient of ``k`` in ``k''``, in the integration constants.
 
-    >>> eigenvalue("binormal", "1/2", 1)
+    >>> eigenvalue(StaticRod("1/2", 1), "binormal")
     2*T - tau**2
     """
-    return duffing_coefficients(branch, a_value, b_value)[0]
+    return duffing_coefficients(model, branch)[0]
 
 
 def _replace_squares(f: Fraction, squares: dict[int, Fraction]) -> Fraction:
@@ -606,17 +603,17 @@ def _periodic_family(kind: str, beta: sp.Expr) -> tuple[tuple[str, sp.Expr], ...
     return (("A", value), ("lam", lam), ("E", energy_at_0))
 
 
-@exact_parameters
-def homoclinic(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None) -> sp.Expr:
+@derived_once
+def homoclinic(model: StaticRod, branch: str) -> sp.Expr:
     """The homoclinic orbit ``k(s)`` on the branch (paper's (4.6)), for ``lam > 0``.
 
     The ``m -> 1`` limit of the cn family (``cn(u | 1) = sech u``): ``lam = omega^2``,
     ``A = 2 omega``; proved by substitution in :func:`homoclinic_check`.
 
-    >>> homoclinic("binormal", "1/2", 1)
+    >>> homoclinic(StaticRod("1/2", 1), "binormal")
     2*sqrt(2*T - tau**2)*sech(s*sqrt(2*T - tau**2))
     """
-    lam, beta = duffing_coefficients(branch, a_value, b_value)
+    lam, beta = duffing_coefficients(model, branch)
     family = dict(_periodic_family("cn", beta))
     rate = _solve_rate(family["lam"].xreplace({m: 1}), lam)
     return family["A"].xreplace({m: 1, omega: rate}) * sp.sech(rate * s)
@@ -684,16 +681,15 @@ def _exponential_rates(curve: sp.Expr, rate: sp.Expr) -> tuple[sp.Expr, sp.Expr,
     return value, first.expr(symbols), _rate(first, chain).expr(symbols)
 
 
-def _homoclinic_in_mu(branch: str, a_: Param, b_: Param) -> tuple[sp.Expr, dict[sp.Symbol, sp.Expr]]:
+def _homoclinic_in_mu(model: StaticRod, branch: str) -> tuple[sp.Expr, dict[sp.Symbol, sp.Expr]]:
     """k(s) with sqrt(lam) renamed mu, and T eliminated through lam = mu^2."""
-    lam = eigenvalue(branch, a_, b_)
-    t_value = _tension(branch, a_, b_, mu**2)
-    curve = homoclinic(branch, a_, b_).xreplace({T: t_value})
+    lam = eigenvalue(model, branch)
+    t_value = _tension(model, branch, mu**2)
+    curve = homoclinic(model, branch).xreplace({T: t_value})
     return curve.xreplace({sp.sqrt(_canonical(lam.xreplace({T: t_value}))): mu}), {T: t_value}
 
 
-def homoclinic_check(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None,
-                     curve: sp.Expr | None = None) -> Check:
+def homoclinic_check(model: StaticRod, branch: str, curve: sp.Expr | None = None) -> Check:
     """Prove by substitution that the homoclinic (or ``curve``) solves the six-variable System.
 
     ``sech`` is rewritten through ``exp``; with ``z = exp(mu s)`` (``mu = sqrt(lam)``, ``d/ds = mu z d/dz``
@@ -703,29 +699,27 @@ def homoclinic_check(branch: str, a_value: Exact | sp.Expr | None = None, b_valu
     functions of ``z, mu, tau, a`` decided in canonical form.
     ``curve`` replaces the derived ``k(s)`` (a function of ``mu s``), for controls.
 
-    >>> homoclinic_check("normal").status
+    >>> homoclinic_check(StaticRod(), "normal").status
     'proved'
     """
-    from kovrod.models.poisson import casimirs, hamiltonian
-
-    a_, b_ = _on_branch(branch, a_value, b_value)
-    derived, elimination = _homoclinic_in_mu(branch, a_, b_)
+    rod = _on_branch(model, branch)
+    derived, elimination = _homoclinic_in_mu(rod, branch)
     curve = derived if curve is None else curve
     rates = _exponential_rates(curve, mu)
     along = {**elimination, k: rates[0], dk: rates[1]}
-    lifted = lift(branch, a_, b_)
+    lifted = lift(rod, branch)
     # The residuals as unevaluated trees of the inputs (sympy's evaluation would query the signs of the positive
     # z and mu at every product): d/ds of the lift by the chain rule in (k, k'), minus the field on the lift.
     state = {x: _unevaluated(v, along) for x, v in lifted.items()}
-    field = static_system(a_, b_).field
+    field = rod.system.field
     slopes = {x: [_unevaluated(g, along) for g in gradient(v, (k, dk))] for x, v in lifted.items()}
     residuals = [_difference(sp.Add(sp.Mul(slopes[x][0], rates[1], evaluate=False),
                                     sp.Mul(slopes[x][1], rates[2], evaluate=False), evaluate=False),
                              _unevaluated(field[x], state)) for x in K + G]
-    curvature = _unevaluated(curvature_equation(branch, a_, b_), {**elimination, k: rates[0]})
+    curvature = _unevaluated(curvature_equation(rod, branch), {**elimination, k: rates[0]})
     residuals.append(_difference(rates[2], curvature))
-    values = integral_values(branch, a_, b_)
-    functions = {"H": hamiltonian(a_, b_), **casimirs(a_, b_)}
+    values = integral_values(rod, branch)
+    functions = {"H": rod.hamiltonian, **rod.casimirs}
     residuals += [_difference(_unevaluated(functions[n], state), _unevaluated(values[n], {**elimination, E: 0}))
                   for n in functions]
     return identity_check("solution", [branch, "homoclinic"],
@@ -733,25 +727,22 @@ def homoclinic_check(branch: str, a_value: Exact | sp.Expr | None = None, b_valu
                           "H, |g|^2, m.g take their values at E = 0", residuals)
 
 
-@exact_parameters
-def integral_values(branch: str, a_value: Exact | sp.Expr | None = None,
-                    b_value: Exact | sp.Expr | None = None) -> dict[str, sp.Expr]:
+@derived_once
+def integral_values(model: StaticRod, branch: str) -> dict[str, sp.Expr]:
     """The values of ``H``, ``|g|^2``, ``m.g`` on the branch, as functions of ``tau, T, E``.
 
     ``I(lift)`` is reduced modulo ``energy - E`` (division by a quadratic in ``k'``);
     the remainder must be free of ``k`` and ``k'`` (else ArithmeticError).
 
-    >>> integral_values("normal")
+    >>> integral_values(StaticRod(), "normal")
     {'H': T + tau**2, '|g|^2': 2*E + T**2, 'm.g': 2*T*tau}
     """
-    from kovrod.models.poisson import casimirs, hamiltonian
-
-    a_, b_ = _on_branch(branch, a_value, b_value)
-    state = lift(branch, a_, b_)
-    functions = {"H": hamiltonian(a_, b_), **casimirs(a_, b_)}
+    rod = _on_branch(model, branch)
+    state = lift(rod, branch)
+    functions = {"H": rod.hamiltonian, **rod.casimirs}
     # energy - E = k'^2/2 - (V + E) is monic in k' up to 1/2: the remainder replaces k'^2 by 2 (V + E)
     # (on flint; then canonical: the coefficients may be rational in a, b).
-    square = 2 * (dk**2 / 2 - energy(branch, a_, b_) + E)
+    square = 2 * (dk**2 / 2 - energy(rod, branch) + E)
     free = set().union(square.free_symbols, *(v.free_symbols for v in [*state.values(), *functions.values()]))
     symbols = generator_order((free | {dk}) - set(K + G))
     variables = _variables(symbols)
@@ -770,9 +761,9 @@ def integral_values(branch: str, a_value: Exact | sp.Expr | None = None,
 
 
 @cache
-def _tension(branch: str, a_: Param, b_: Param, lam: sp.Expr) -> sp.Expr:
+def _tension(model: StaticRod, branch: str, lam: sp.Expr) -> sp.Expr:
     """``T`` such that the branch's ``lam(tau, T)`` equals ``lam``."""
-    eigen = eigenvalue(branch, a_, b_)
+    eigen = eigenvalue(model, branch)
     found = fraction(eigen - lam)
     if found is None or T not in found[2]:
         raise ArithmeticError(f"lam = {eigen} is not a rational function linear in T")
@@ -784,8 +775,7 @@ def _tension(branch: str, a_: Param, b_: Param, lam: sp.Expr) -> sp.Expr:
     return from_fraction(slope * numerator.context().gens()[i] - numerator, slope, symbols)
 
 
-def periodic_check(branch: str, kind: str, a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None,
-                   *, sample: tuple[Exact, Exact, Exact] = ("3/4", "4/5", "1/3"), dps: int = 50,
+def periodic_check(model: StaticRod, branch: str, kind: str, *, sample: tuple[Exact, Exact, Exact] = ("3/4", "4/5", "1/3"), dps: int = 50,
                    digits: int = 30, points: tuple[Exact, ...] = ("3/10", "17/10", "41/10"),
                    sample_a: Exact = "3/5") -> Check:
     """The elliptic family lifted to (k, g) solves the System and carries the derived integral values.
@@ -797,24 +787,23 @@ def periodic_check(branch: str, kind: str, a_value: Exact | sp.Expr | None = Non
     (and ``a = sample_a`` if ``a`` is symbolic), agreeing when the relative
     residual is below ``10**-digits``.
 
-    >>> periodic_check("normal", "dn", 1, 2).status
+    >>> periodic_check(StaticRod(1, 2), "normal", "dn").status
     'proved'
     """
     import mpmath
 
-    from kovrod.models.poisson import casimirs, hamiltonian
-
-    a_, b_ = _on_branch(branch, a_value, b_value)
-    family = periodic_family(kind, duffing_coefficients(branch, a_, b_)[1])
+    rod = _on_branch(model, branch)
+    a_, b_ = rod.stiffness
+    family = periodic_family(kind, duffing_coefficients(rod, branch)[1])
     n = sp.Symbol("n", positive=True)
     root = {m: n**2}
     # On flint: k = A X (m = n^2 keeps A polynomial), k' its rate, T and E the family's, then the lift.
-    constants = {T: _tension(branch, a_, b_, family["lam"]).xreplace(root), E: family["E"].xreplace(root)}
+    constants = {T: _tension(rod, branch, family["lam"]).xreplace(root), E: family["E"].xreplace(root)}
     curve = (family["A"] * FAMILIES[kind]).xreplace(root)
-    state = lift(branch, a_, b_)
-    values = integral_values(branch, a_, b_)
-    field = static_system(a_, b_).field
-    functions = {"H": hamiltonian(a_, b_), **casimirs(a_, b_)}
+    state = lift(rod, branch)
+    values = integral_values(rod, branch)
+    field = rod.system.field
+    functions = {"H": rod.hamiltonian, **rod.casimirs}
     inputs = [curve, *constants.values(), *state.values(), *values.values(), *field.values(), *functions.values()]
     ring = _JacobiRing.over(inputs, n**2, {k, dk, T, E, m, *K, *G})
     known = {x: ring.of(v) for x, v in constants.items()}
@@ -871,17 +860,15 @@ def _periodic_residual(branch: str, kind: str, numbers: dict[sp.Symbol, sp.Ratio
     """
     import mpmath
 
-    from kovrod.models.poisson import casimirs, hamiltonian
-
-    a_, b_ = numbers[a], numbers[b]
-    beta = duffing_coefficients(branch, a_, b_)[1]
+    rod = StaticRod(numbers[a], numbers[b])
+    beta = duffing_coefficients(rod, branch)[1]
     family = {name: v.xreplace(numbers) for name, v in periodic_family(kind, beta).items()}
-    constants = {tau: numbers[tau], T: _tension(branch, a_, b_, family["lam"]).xreplace(numbers), E: family["E"]}
-    state = [v.xreplace(constants) for v in lift(branch, a_, b_).values()]
+    constants = {tau: numbers[tau], T: _tension(rod, branch, family["lam"]).xreplace(numbers), E: family["E"]}
+    state = [v.xreplace(constants) for v in lift(rod, branch).values()]
     rates = [list(gradient(v, (k, dk))) for v in state]
-    functions = [hamiltonian(a_, b_), *casimirs(a_, b_).values()]
-    values = [v.xreplace(constants) for v in integral_values(branch, a_, b_).values()]
-    field = static_system(a_, b_).rhs
+    functions = [rod.hamiltonian, *rod.casimirs.values()]
+    values = [v.xreplace(constants) for v in integral_values(rod, branch).values()]
+    field = rod.system.rhs
     with mpmath.workdps(dps + 10):
         # Straight-line mpmath programs (kovrod.core.checks): (state, its gradient) of (k, k'); (flow, integrals) of the state.
         _, lifted = _evaluator([state, [g for pair in rates for g in pair]], [k, dk])
@@ -929,29 +916,28 @@ class HomoclinicOrbit:
                     for x in arc_lengths]
 
 
-def homoclinic_orbit(branch: str = "binormal", a_value: Exact = "1/2", b_value: Exact = 1, lam: Exact = 1,
+def homoclinic_orbit(model: StaticRod = StaticRod("1/2", 1), branch: str = "binormal", lam: Exact = 1,
                      torsion: Exact = "1/2") -> HomoclinicOrbit:
-    """The homoclinic rod with ``lam = mu^2`` (``mu`` rational) and torsion ``tau`` at exact ``(a, b)``.
+    """The homoclinic rod with ``lam = mu^2`` (``mu`` rational) and torsion ``tau`` for the rod ``model`` at an exact point.
 
     >>> orbit = homoclinic_orbit()
     >>> orbit.initial
     (0, 2, 1/2, 0, 1/2, -3/8)
     """
-    a_, b_ = stiffness(a_value, b_value)
-    if a_.free_symbols or b_.free_symbols:
+    if not model.exact_point:
         raise InputError("a numerical orbit needs exact numbers for a and b")
-    a_, b_ = _on_branch(branch, a_, b_)
+    rod = _on_branch(model, branch)
     lam_value, tau_value = exact(lam), exact(torsion)
     rate = sp.sqrt(lam_value)
     if lam_value <= 0 or not rate.is_Rational:
         raise InputError(f"lam must be the square of a positive rational, got {lam_value}")
-    constants = {tau: tau_value, T: _tension(branch, a_, b_, lam_value).xreplace({tau: tau_value})}
-    curve = homoclinic(branch, a_, b_).xreplace(constants)
-    state = lift(branch, a_, b_)
+    constants = {tau: tau_value, T: _tension(rod, branch, lam_value).xreplace({tau: tau_value})}
+    curve = homoclinic(rod, branch).xreplace(constants)
+    state = lift(rod, branch)
     along = {k: curve, dk: sp.diff(curve, s)}
     closed = tuple(v.xreplace(constants).xreplace(along) for v in state.values())
     initial = tuple(_canonical(v.xreplace({s: 0})) for v in closed)
-    return HomoclinicOrbit(branch, static_system(a_, b_), initial, closed, rate)
+    return HomoclinicOrbit(branch, rod.system, initial, closed, rate)
 
 
 def _relative_errors(orbit: HomoclinicOrbit, solution, dps: int):
@@ -1042,8 +1028,7 @@ def departure_prediction(digits: float, rate: float, threshold: float = 1e-3) ->
 # ---------------------------------------------------------------- counting constants
 
 
-def constants_check(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None,
-                    sample_a: Exact = "3/5", at: dict[sp.Symbol, Exact] | None = None) -> Check:
+def constants_check(model: StaticRod, branch: str, sample_a: Exact = "3/5", at: dict[sp.Symbol, Exact] | None = None) -> Check:
     """Count the free constants of the branch's solutions, by exact ranks at a rational point.
 
     The lift ``(k, k', tau, T) -> (k1, ..., g3)`` has rank 4, so the twistless
@@ -1053,17 +1038,17 @@ def constants_check(branch: str, a_value: Exact | sp.Expr | None = None, b_value
     values of the three classical integrals.  ``at`` overrides coordinates of
     the rational point ``k = 3/2, k' = 1/3, tau = 1/2, T = 2, E = 1/5``.
 
-    >>> constants_check("binormal").status
+    >>> constants_check(StaticRod(), "binormal").status
     'proved'
     """
-    a_, b_ = _on_branch(branch, a_value, b_value)
-    point = {a: exact(sample_a)} if a_.free_symbols else {}
+    rod = _on_branch(model, branch)
+    point = {a: exact(sample_a)} if rod.a.free_symbols else {}
     point.update({k: sp.Rational(3, 2), dk: sp.Rational(1, 3), tau: sp.Rational(1, 2), T: sp.Integer(2), E: sp.Rational(1, 5)})
     point.update({x: exact(v) for x, v in (at or {}).items()})
     from kovrod.analysis.integrals import jacobian_at, rank
 
-    jacobians = [jacobian_at(list(lift(branch, a_, b_).values()), point, (k, dk, tau, T)),
-                 jacobian_at(list(integral_values(branch, a_, b_).values()), point, (tau, T, E))]
+    jacobians = [jacobian_at(list(lift(rod, branch).values()), point, (k, dk, tau, T)),
+                 jacobian_at(list(integral_values(rod, branch).values()), point, (tau, T, E))]
     if any(j is None for j in jacobians):
         raise ArithmeticError(f"the lift or the integral values are not rational functions fixed by {point}")
     lift_rank, value_rank = map(rank, jacobians)
@@ -1081,7 +1066,7 @@ def constants_check(branch: str, a_value: Exact | sp.Expr | None = None, b_value
 _PHI_TEXT = {"binormal": "0 (mod pi)", "normal": "pi/2 (mod pi)"}
 
 
-def _branch_block(name: str, a_: Param, b_: Param):
+def _branch_block(model: StaticRod, name: str):
     """One branch: the derivation, and the solutions if (a, b) lies on it."""
     from kovrod.analysis.integrals import conservation_check
     from kovrod.report.model import Equation, Step
@@ -1089,8 +1074,8 @@ def _branch_block(name: str, a_: Param, b_: Param):
     r = reduction(BRANCHES[name])
     ansatz = dict(zip(K, r.ansatz))
     first = identity_check("conserved", [name, "k3"], "k3' = f_k3 vanishes on the ansatz: k3 = tau is a first integral",
-                           [static_system(a_, b_).field[k3].xreplace(ansatz)])
-    condition_here = branch_conditions(a_, b_)[name]
+                           [model.system.field[k3].xreplace(ansatz)])
+    condition_here = branch_conditions(model)[name]
     block = {"phi": _PHI_TEXT[name], "j": r.j, "condition": r.condition, "condition_here": condition_here,
              "ansatz": dict(zip(("k1", "k2", "k3"), r.ansatz)),
              "forces": dict(zip(("g1", "g2", "g3"), r.forces)),
@@ -1107,37 +1092,36 @@ def _branch_block(name: str, a_: Param, b_: Param):
                     note="" if condition_here == r.condition else f"here: {condition_here}")],
         checks=[first],
     )
-    point = branch_point(name, a_, b_)
+    point = branch_point(model, name)
     block["applies"] = point is not None
     if point is None:
-        control = replace(lift_check(name, a_, b_), role="negative control")  # off the branch it must fail
-        derivation.text += f"\n(a, b) = ({a_}, {b_}) is not on this branch: the condition is {condition_here} != 0."
+        control = replace(lift_check(model, name), role="negative control")  # off the branch it must fail
+        derivation.text += f"\n(a, b) = ({model.a}, {model.b}) is not on this branch: the condition is {condition_here} != 0."
         derivation.checks.append(control)
         block["checks"] = [first, control]
         return block, [derivation]
-    a_b, b_b = point
-    block["parameters"] = {"a": a_b, "b": b_b}
-    lam = eigenvalue(name, a_b, b_b)
-    curvature = curvature_equation(name, a_b, b_b)
-    duffing = duffing_system(name, a_b, b_b)
-    beta = duffing_coefficients(name, a_b, b_b)[1]
+    block["parameters"] = {"a": point.a, "b": point.b}
+    lam = eigenvalue(point, name)
+    curvature = curvature_equation(point, name)
+    duffing = duffing_system(point, name)
+    beta = duffing_coefficients(point, name)[1]
     families = {kind: periodic_family(kind, beta) for kind in FAMILIES}
     block.update({
-        "duffing": curvature, "lam": lam, "energy": energy(name, a_b, b_b), "homoclinic": homoclinic(name, a_b, b_b),
+        "duffing": curvature, "lam": lam, "energy": energy(point, name), "homoclinic": homoclinic(point, name),
         "periodic": {kind: {"k": f["A"] * sp.Function(kind)(omega * s, m), "lam": f["lam"], "E": f["E"]}
                      for kind, f in families.items()},
-        "lift": {str(x): v for x, v in lift(name, a_b, b_b).items()},
-        "integrals": integral_values(name, a_b, b_b),
+        "lift": {str(x): v for x, v in lift(point, name).items()},
+        "integrals": integral_values(point, name),
         "constants": {**CONSTANTS, "lam": f"lam = {lam}"},
         "free_constants": 3,
     })
-    checks = [first, lift_check(name, a_b, b_b), conservation_check("E", block["energy"], duffing),
-              homoclinic_check(name, a_b, b_b), *(periodic_check(name, kind, a_b, b_b) for kind in FAMILIES),
-              constants_check(name, a_b, b_b)]
+    checks = [first, lift_check(point, name), conservation_check("E", block["energy"], duffing),
+              homoclinic_check(point, name), *(periodic_check(point, name, kind) for kind in FAMILIES),
+              constants_check(point, name)]
     block["checks"] = checks
     derivation.checks.append(checks[1])
     solutions = Step(
-        f"{name} branch at (a, b) = ({a_b}, {b_b}): curvature equation, energy, solutions",
+        f"{name} branch at (a, b) = ({point.a}, {point.b}): curvature equation, energy, solutions",
         "cn/dn: k = A X(omega s | m), A and lam from the ansatz modulo the Jacobi relations; the homoclinic is\n"
         "the m -> 1 limit, proved by substitution (sech via exp, canonical rational form in z = exp(mu s)).\n"
         "Free constants: tau, T, E (and the shift s0); H, |g|^2, m.g are functions of them.",
@@ -1162,11 +1146,11 @@ def report(query: Query) -> Report:
              equations=[Equation(str(x), v, "2.2") for x, v in zip(K, vector)]),
         Step("The k3 equation in the twist angle (4.2)",
              "k1 k2 = k^2 sin(phi) cos(phi) vanishes for phi = j pi/2: then k3 = tau is constant.",
-             equations=[Equation("0", twist_equation(a_, b_), "4.2")]),
+             equations=[Equation("0", twist_equation(StaticRod(a_, b_)), "4.2")]),
     ]
     data: dict = {}
     for name in BRANCHES:
-        block, more = _branch_block(name, a_, b_)
+        block, more = _branch_block(StaticRod(a_, b_), name)
         data[name] = block
         steps.extend(more)
     data["on_branch"] = [name for name in BRANCHES if data[name]["applies"]]
@@ -1203,7 +1187,7 @@ def audit_rows() -> list:
     rows = [compare("2.2", CLAIMS["2.2"].expr, twist_vector())]
 
     printed = CLAIMS["4.2"].expr
-    derived = _equation(twist_equation(), 0)
+    derived = _equation(twist_equation(StaticRod()), 0)
     residual = (printed.lhs - printed.rhs - derived.lhs).xreplace(_TRIG)
     # Compared in sine, cosine symbols; the difference is worded below (compare() describes none).
     row = compare("4.2", _renamed(printed, _TRIG), _renamed(derived, _TRIG), residuals=[residual], describe=False)
@@ -1220,21 +1204,21 @@ def audit_rows() -> list:
 
     rows.append(compare("4.4", CLAIMS["4.4"].expr, _equation(binormal.compatibility.xreplace(on_k3), 0)))
     rows.append(compare("4.4'", CLAIMS["4.4'"].expr, _equation(normal.condition, 0)))
-    rows.append(compare("4.5", _renamed(CLAIMS["4.5"].expr, rename), _equation(ddk, curvature_equation("binormal")),
+    rows.append(compare("4.5", _renamed(CLAIMS["4.5"].expr, rename), _equation(ddk, curvature_equation(StaticRod(), "binormal")),
                         renaming=RENAMING))
-    rows.append(compare("4.6'", _renamed(CLAIMS["4.6'"].expr, rename), _equation(ddk, curvature_equation("normal")),
+    rows.append(compare("4.6'", _renamed(CLAIMS["4.6'"].expr, rename), _equation(ddk, curvature_equation(StaticRod(), "normal")),
                         renaming=RENAMING))
 
     # (4.6): the printed orbit, renamed, must solve the derived (4.5): substitution in z = exp(mu s).
     printed = _renamed(CLAIMS["4.6"].expr, rename)
-    derived = _equation(k, homoclinic("binormal"))
-    tension = _tension("binormal", a, 2 * a, mu**2)
+    derived = _equation(k, homoclinic(StaticRod(), "binormal"))
+    tension = _tension(StaticRod(b=2 * a), "binormal", mu**2)
     # The printed orbit at T = tension, each radicand in canonical form (here sqrt(mu^2) = mu, without
     # sympy's assumption queries on the raw radicand); k, k'' rational in z = exp(mu s).
     radicands = {e: sp.sqrt(_canonical(e.base.xreplace({T: tension})))
                  for e in printed.rhs.atoms(sp.Pow) if e.exp == sp.S.Half}
     curve, _, second = _exponential_rates(printed.rhs.xreplace({T: tension, **radicands}), mu)
-    residual = second - curvature_equation("binormal").xreplace({T: tension, k: curve})
+    residual = second - curvature_equation(StaticRod(), "binormal").xreplace({T: tension, k: curve})
     rows.append(compare("4.6", printed, derived, renaming=RENAMING + "; checked: the printed orbit solves the derived (4.5)",
                         residuals=[residual]))
     return rows

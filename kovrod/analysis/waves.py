@@ -333,8 +333,9 @@ def _linear_coefficient(expr: sp.Expr, symbol: sp.Symbol) -> sp.Expr:
 @cache
 def _symbolic_conditions() -> dict[str, sp.Expr]:
     from kovrod.analysis.twistless import branch_conditions
+    from kovrod.models.static import StaticRod
 
-    return {name: _clear(expr, c) for name, expr in branch_conditions(*effective_ratios()).items()}
+    return {name: _clear(expr, c) for name, expr in branch_conditions(StaticRod(*effective_ratios())).items()}
 
 
 def conditions(a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None,
@@ -388,8 +389,9 @@ def decay_rates() -> dict[str, sp.Expr]:
 def static_limit_checks() -> list[Check]:
     """Prove that at ``c = 0`` every wave condition is the static branch condition at ``(a, b)``."""
     from kovrod.analysis.twistless import branch_conditions
+    from kovrod.models.static import StaticRod
 
-    static = branch_conditions()
+    static = branch_conditions(StaticRod())
     return [identity_check("equivalent", [name, "c = 0"], f"the {name} wave condition at c = 0 is the static one",
                            [expr.xreplace({c: 0}) - static[name]])
             for name, expr in conditions().items()]
@@ -689,12 +691,13 @@ def _printed_localization():
     """The printed (5-loc) as a curve ``= 0``, and the curve the printed (5.3) gives with ``b~ = 2 a~``."""
     from kovrod.paper.claims import CLAIMS
     from kovrod.analysis.twistless import branch_conditions
+    from kovrod.models.static import StaticRod
 
     printed = CLAIMS["5-loc"].expr
     law = CLAIMS["5.3"].expr
     stiffnesses = [_canonical(x / y) for x, y in zip(law, K)]
-    from_law = branch_conditions(_canonical(stiffnesses[1] / stiffnesses[0]),
-                                 _canonical(stiffnesses[2] / stiffnesses[0]))
+    from_law = branch_conditions(StaticRod(_canonical(stiffnesses[1] / stiffnesses[0]),
+                                           _canonical(stiffnesses[2] / stiffnesses[0])))
     return printed, _clear(from_law["binormal"], c)
 
 

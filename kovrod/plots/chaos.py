@@ -73,10 +73,11 @@ def _paper_curves() -> list[Curve]:
     """The derived twistless lines plus the printed claims ``fig6`` and ``4.1-list``."""
     from kovrod.paper.claims import CLAIMS
     from kovrod.analysis.twistless import branch_conditions
+    from kovrod.models.static import StaticRod
 
     names = {"binormal": "Steklov-Bobylev b = 2a (derived)", "normal": "Steklov-Bobylev b = 2 (derived)"}
     curves = [Curve(names.get(branch, f"{branch} (derived)"), (condition,), "derived", "particular solutions")
-              for branch, condition in branch_conditions().items()]
+              for branch, condition in branch_conditions(StaticRod()).items()]
     for claim in ("fig6", "4.1-list"):
         for name, equations in CLAIMS[claim].expr.items():
             if all(not expression(e).free_symbols for e in equations):

@@ -14,10 +14,11 @@ import sympy as sp
 from kovrod.plots import styled
 from kovrod.analysis.shape import Localized, RodShape, homoclinic_rod
 from kovrod.analysis.twistless import branch_point
+from kovrod.models.static import StaticRod
 
-#: The two panels of Fig. 5: branch and (a, b) on it, b from the derived branch condition at a = 1/2
+#: The two panels of Fig. 5: branch and the rod on it, b from the derived branch condition at a = 1/2
 #: (lam = 1/4, tau = 1 on both by default).
-FIGURE5 = tuple((branch, sp.Rational(1, 2), branch_point(branch, sp.Rational(1, 2))[1]) for branch in ("binormal", "normal"))
+FIGURE5 = tuple((branch, branch_point(StaticRod(sp.Rational(1, 2)), branch)) for branch in ("binormal", "normal"))
 
 
 def strip(rod: RodShape, width: float, director: int = 1) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -145,7 +146,7 @@ def figure5(rods: Sequence[Localized] | None = None, *, lam="1/4", torsion=1, ep
     from matplotlib.figure import Figure
 
     if rods is None:
-        rods = [homoclinic_rod(branch, a, b, lam, torsion, eps=eps, refine=refine) for branch, a, b in FIGURE5]
+        rods = [homoclinic_rod(model, branch, lam, torsion, eps=eps, refine=refine) for branch, model in FIGURE5]
     figure = Figure(figsize=(8, 2.8 * len(rods)), layout="constrained")
     for row, localized in enumerate(rods):
         axes = figure.add_subplot(len(rods), 1, row + 1, projection="3d")
