@@ -162,16 +162,18 @@ def test_tube_and_strip_geometry():
 def test_plot3d_draws_with_equal_scales():
     import matplotlib
 
+    from kovrod.plots.rods import plot3d
+
     matplotlib.use("Agg")
     rod = shape.homoclinic_rod(StaticRod("1/2", 2), "normal", "1/4", 1, eps=1e-2).rod
     for style in ("tube", "ribbon"):
-        axes, key = rod.plot3d(style, title="a rod").axes
+        axes, key = plot3d(rod, style, title="a rod").axes
         assert key.get_ylabel() == "arc length $s$" and axes.get_title() == "a rod"
         spans = [np.ptp(limits) for limits in (axes.get_xlim(), axes.get_ylim(), axes.get_zlim())]
         box = axes.get_box_aspect()
         assert np.allclose(np.array(spans) / spans[0], box / box[0]) and axes.get_xlabel() == "$x$"  # equal units
     with pytest.raises(ValueError, match="style"):
-        rod.plot3d("wire")
+        plot3d(rod, "wire")
 
 
 def test_plot3d_gives_the_short_axes_of_a_slender_rod_one_tick_inside_their_range():
@@ -179,9 +181,11 @@ def test_plot3d_gives_the_short_axes_of_a_slender_rod_one_tick_inside_their_rang
     collided; each now has one tick, inside its range, and x keeps several."""
     import matplotlib
 
+    from kovrod.plots.rods import plot3d
+
     matplotlib.use("Agg")
     rod = shape.homoclinic_rod(StaticRod("1/2", 1), "binormal", "1/4", 1, eps=1e-2).rod
-    axes = rod.plot3d("ribbon").axes[0]
+    axes = plot3d(rod, "ribbon").axes[0]
     counts = []
     for axis, (low, high) in zip((axes.xaxis, axes.yaxis, axes.zaxis), (axes.get_xlim(), axes.get_ylim(), axes.get_zlim())):
         counts.append(sum(low <= tick <= high for tick in axis.get_majorticklocs()))

@@ -95,12 +95,6 @@ class RodShape:
             return self
         return RodShape(*(np.asarray(v, dtype=float) for v in (self.s, self.frames, self.centreline)))
 
-    def plot3d(self, style: str = "tube", width: float | None = None, director: int = 1, *, title: str = ""):
-        """The rod in 3-D as a ``tube`` or a ``ribbon`` (:func:`kovrod.plots.rods.plot3d`; needs matplotlib)."""
-        from kovrod.plots.rods import plot3d
-
-        return plot3d(self.as_double(), style, width, director, title=title)
-
 
 # Elementwise mpmath functions on object arrays of mpf (at the working precision when called).
 _MP_SQRT = np.frompyfunc(mpmath.sqrt, 1, 1)

@@ -116,7 +116,8 @@ def draw(axes, rod: RodShape, style: str = "tube", width: float | None = None, d
 
 @styled
 def plot3d(rod: RodShape, style: str = "tube", width: float | None = None, director: int = 1, *, title: str = ""):
-    """A figure of one rod in 3-D (tube or ribbon; see :func:`draw`); needs the extra ``plot`` (matplotlib)."""
+    """A figure of one rod in 3-D (tube or ribbon; see :func:`draw`), drawn in double precision
+    (:meth:`~kovrod.analysis.shape.RodShape.as_double`); needs the extra ``plot`` (matplotlib)."""
     try:
         from matplotlib.cm import ScalarMappable
         from matplotlib.colors import Normalize
@@ -124,6 +125,7 @@ def plot3d(rod: RodShape, style: str = "tube", width: float | None = None, direc
     except ModuleNotFoundError:
         raise ModuleNotFoundError("plot3d draws with matplotlib: pip install -e '.[plot]' (or kovrod[plot])") from None
 
+    rod = rod.as_double()
     figure = Figure(figsize=(5, 5), layout="constrained")
     axes = figure.add_subplot(projection="3d")
     draw(axes, rod, style, width, director)
