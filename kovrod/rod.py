@@ -18,13 +18,13 @@ True
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 import sympy as sp
 
-from kovrod.core.params import Exact, InputError, Param, derived_once, fold, stiffness
+from kovrod.core.params import Exact, InputError, Param, fold
 from kovrod.core.params import count as whole_number
 from kovrod.core.symbols import a as A_SYMBOL
 from kovrod.core.symbols import b as B_SYMBOL
@@ -41,26 +41,6 @@ if TYPE_CHECKING:
 
 #: The most orbits :meth:`Rod.chaos` integrates in one call (the benchmarks' batch of 4096 trajectories).
 MAX_ORBITS = 4096
-
-
-def exact_parameters(function: Callable[..., Any]) -> Callable[..., Any]:
-    """Parse the stiffness arguments ``a_value``, ``b_value`` once, and cache ``function`` on the parsed values.
-
-    The one wrapper the deriving modules use instead of a public function and a
-    cached private twin: callers pass user values or parsed ones (parsing a parsed
-    value is the identity), the body sees exact rationals or symbolic expressions.
-    Dict results are returned as copies, so the cache cannot be mutated.
-
-    >>> @exact_parameters
-    ... def product(a_value=None, b_value=None):
-    ...     return a_value * b_value
-    >>> product("1/2", "0.5"), product()
-    (1/4, a*b)
-    """
-    def parse(values: dict[str, Any]) -> None:
-        values["a_value"], values["b_value"] = stiffness(values["a_value"], values["b_value"])
-
-    return derived_once(function, parse)
 
 
 @dataclass(frozen=True, init=False)
@@ -178,7 +158,7 @@ class Rod:
         """The balances and their Kovalevskaya exponents (:func:`kovrod.analysis.painleve.balances`)."""
         from kovrod.analysis.painleve import balances
 
-        return balances(self.a, self.b)
+        return balances(self.model)
 
     def twistless(self) -> Report:
         """The twistless branches of this rod, their Duffing reduction and solutions (target ``twistless``)."""
@@ -382,4 +362,4 @@ class Orbit:
                 force = np.array([exact_mpf(v, "x0") for v in self.x0[3:]], dtype=object)
         return reconstruct(self.twist, arcs, dps=self.dps).hung(force, [0.0, 0.0, 1.0])
 
-__all__ = ["MAX_ORBITS", "Orbit", "Rod", "exact_parameters"]
+__all__ = ["MAX_ORBITS", "Orbit", "Rod"]

@@ -189,7 +189,7 @@ def test_dihedral_curves_are_the_kovalevskaya_exponent_conditions():
     from kovrod.analysis.nonintegrability import n
     from kovrod.analysis.painleve import N, balances
 
-    conditions = [c for bal in balances() for c in bal.conditions()]
+    conditions = [c for bal in balances(ROD) for c in bal.conditions()]
     for plane in ROD.planes:
         (family,) = [f for f in families(ROD, plane) if f.kind.startswith("B1 ") and f.meaning.startswith("Y")]
         curve = family.equations[0]

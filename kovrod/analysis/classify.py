@@ -151,7 +151,7 @@ def _exponent_evidence(model: StaticRod) -> list[Evidence]:
     from kovrod.analysis.painleve import balances
 
     integer, rational, shown = [], [], []
-    for i, balance in enumerate(balances(model.a, model.b), 1):
+    for i, balance in enumerate(balances(model), 1):
         exponents = balance.exponents()
         text = ", ".join(str(rho) for rho in exponents)
         shown.append(f"balance {i}: {text}")
@@ -229,7 +229,7 @@ def _integral_evidence(model: StaticRod, weight: int, level: bool) -> list[Evide
             role: Role = "level integral"
             statement = f"{f.name} = {f.expression} (weight {f.weight}) conserved on {LEVEL} and independent"
         else:
-            involution = involution_check((f.name, "H"), f.expression, model.hamiltonian, model.a, model.b)
+            involution = involution_check(model, (f.name, "H"), f.expression, model.hamiltonian)
             checks = (f.proof, involution, independence)
             role = "integral"
             statement = (f"{f.name} = {f.expression} (weight {f.weight}) conserved, in involution with H, "

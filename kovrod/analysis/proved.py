@@ -50,9 +50,9 @@ def place(model: StaticRod) -> Any:
     from kovrod.analysis.search import line, point
 
     if model.exact_point:
-        return point(model.a, model.b)
+        return point(model)
     if model.a.is_Rational or model.b.is_Rational:
-        return line(model.a if model.a.is_Rational else None, model.b if model.b.is_Rational else None)
+        return line(model)
     raise InputError("this question needs a numeric point or a line: give a or b")
 
 
@@ -67,7 +67,7 @@ def known(model: StaticRod) -> list[Integral]:
     from kovrod.analysis.search import known_integrals, weighted_degree
 
     return [Integral(name, f, weighted_degree(f), conservation_check(name, f, model.system))
-            for name, f in known_integrals(model.a, model.b).items()]
+            for name, f in known_integrals(model).items()]
 
 
 def found(model: StaticRod, weight: int = 4) -> list[Integral]:
@@ -85,7 +85,7 @@ def found(model: StaticRod, weight: int = 4) -> list[Integral]:
     level = generators(where, weight, level=True)
     fresh = [Integral(f"F{i + 1}", f, w, conservation_check(f"F{i + 1}", f, model.system))
              for i, (f, w) in enumerate(whole[3:])]
-    fresh += [Integral(f"L{i + 1}", f, w, level_check(f"L{i + 1}", f, model.a, model.b), LEVEL)
+    fresh += [Integral(f"L{i + 1}", f, w, level_check(model, f"L{i + 1}", f), LEVEL)
               for i, (f, w) in enumerate(level[len(whole) - 1:])]
     return fresh
 
