@@ -30,6 +30,7 @@ import sympy as sp
 from kovrod.core.symbols import a as A_SYMBOL
 from kovrod.core.symbols import b as B_SYMBOL
 from kovrod.core.symbols import c as C_SYMBOL
+from kovrod.core.symbols import K0 as K0_SYMBOLS
 
 Exact = Union[int, Fraction, sp.Rational, str]
 Param = sp.Expr  # an exact Rational, or a symbolic expression such as a or 1/a
@@ -183,8 +184,8 @@ def parameter(value: Exact | sp.Expr | None, name: str, symbol: sp.Symbol) -> Pa
     if isinstance(value, sp.Expr) and value.free_symbols:
         if value.has(sp.Float):
             raise InputError(f"{name} must be exact, got {echo(str(value))}")
-        # a plain Symbol("a") is kovrod's a (positive): match the shared parameters by name
-        own = {x.name: x for x in (A_SYMBOL, B_SYMBOL, C_SYMBOL)}
+        # a plain Symbol("a") is kovrod's a (positive), Symbol("k01") its k01: match the shared parameters by name
+        own = {x.name: x for x in (A_SYMBOL, B_SYMBOL, C_SYMBOL, *K0_SYMBOLS)}
         return value.xreplace({x: own[x.name] for x in value.free_symbols if x.name in own and x != own[x.name]})
     return exact(value)
 

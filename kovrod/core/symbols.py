@@ -2,7 +2,10 @@
 
 Names follow the paper: the twist vector ``k = (k1, k2, k3)`` and the force
 ``g = (g1, g2, g3)`` in the director frame, the stiffness ratios ``a`` and
-``b``, the wave speed ``c`` and the arc length ``s``.
+``b``, the wave speed ``c`` and the arc length ``s``.  A pre-curved rod's intrinsic
+curvature and twist ``k0 = (k01, k02, k03)`` (the issue's ``(kappa1, kappa2, tau0)``;
+``kappa`` names the rigid body's angular velocity here) are components of ``k``
+in the unstressed rod, so they have ``k``'s names with a 0.
 
 >>> from kovrod.core.symbols import K, G, STATE
 >>> STATE
@@ -17,6 +20,7 @@ k1, k2, k3 = sp.symbols("k1 k2 k3", real=True)
 g1, g2, g3 = sp.symbols("g1 g2 g3", real=True)
 a, b = sp.symbols("a b", positive=True)
 c = sp.Symbol("c", real=True)
+k01, k02, k03 = sp.symbols("k01 k02 k03", real=True)
 s = sp.Symbol("s", real=True)
 
 # Derivatives with respect to arc length, as plain symbols (for balance equations).
@@ -32,6 +36,7 @@ I1, I2, I3 = sp.symbols("I1 I2 I3", positive=True)
 X1, X2, X3 = sp.symbols("X1 X2 X3", real=True)
 
 K = (k1, k2, k3)
+K0 = (k01, k02, k03)
 G = (g1, g2, g3)
 STATE = K + G
 DK = (dk1, dk2, dk3)
@@ -42,6 +47,6 @@ GAMMA = (gamma1, gamma2, gamma3)
 MOMENTS = (I1, I2, I3)
 CENTRE = (X1, X2, X3)
 
-__all__ = ["CENTRE", "DG", "DK", "DSTATE", "G", "GAMMA", "I1", "I2", "I3", "K", "KAPPA", "MOMENTS", "STATE",
+__all__ = ["CENTRE", "DG", "DK", "DSTATE", "G", "GAMMA", "I1", "I2", "I3", "K", "K0", "KAPPA", "MOMENTS", "STATE",
            "X1", "X2", "X3", "dgamma1", "dgamma2", "dgamma3", "dkappa1", "dkappa2", "dkappa3",
-           "gamma1", "gamma2", "gamma3", "kappa1", "kappa2", "kappa3", "dg1", "dg2", "dg3", "dk1", "dk2", "dk3", "a", "b", "c", "g1", "g2", "g3", "k1", "k2", "k3", "s"]
+           "gamma1", "gamma2", "gamma3", "kappa1", "kappa2", "kappa3", "dg1", "dg2", "dg3", "dk1", "dk2", "dk3", "a", "b", "c", "g1", "g2", "g3", "k01", "k02", "k03", "k1", "k2", "k3", "s"]
