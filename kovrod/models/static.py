@@ -1,4 +1,5 @@
-"""The model object: the static Kirchhoff rod with stiffness ratios ``(a, b)``, parsed once.
+"""The model object: the static Kirchhoff rod with stiffness ratios ``(a, b)`` and intrinsic curvature and
+twist ``k0``, parsed once.
 
 Every analysis takes a :class:`StaticRod` instead of a pair of stiffness
 values.  It carries what the analyses read off the model: the System derived
@@ -7,7 +8,14 @@ Poisson matrix and the Casimirs (:mod:`kovrod.models.poisson`), the weights
 of the quasi-homogeneous scaling and the invariant planes.  It is frozen and
 hashable, so caches keyed on it hit; its stiffness values are exact positive
 rationals, the symbols ``a``, ``b``, or expressions in them (a line such as
-``b = 2 a``).
+``b = 2 a``).  A pre-curved, pre-twisted rod carries ``k0 = (k01, k02, k03)``
+(``m = B (k - k0)``, :func:`kovrod.models.kirchhoff.intrinsic_curvature`): exact
+numbers of any sign or the symbols; the default is straight, ``k0 = 0``.  Such a rod
+is not weighted-homogeneous (:attr:`StaticRod.weights` is None; its leading part is
+:attr:`StaticRod.leading`), and it keeps only the invariant planes that persist for
+its ``k0`` (:attr:`StaticRod.planes`, :func:`persistence`): the planar elastica
+``k2 = k3 = g1 = 0`` exactly when ``k0`` lies along d1, its swap image exactly when
+``k0`` lies along d2, none for a twist ``k03 != 0``.
 
 >>> rod = StaticRod("1/2", 1)
 >>> rod, rod.system.divergence(), rod.exact_point
@@ -18,20 +26,29 @@ rationals, the symbols ``a``, ``b``, or expressions in them (a line such as
 ('elastica k2 = k3 = g1 = 0', 'swapped elastica k1 = k3 = g2 = 0')
 >>> StaticRod.of(rod) is rod
 True
+>>> curved = StaticRod("1/2", 1, intrinsic=(1, 0, 0))
+>>> curved, curved.weights, tuple(plane.name for plane in curved.planes)
+(StaticRod(a=1/2, b=1, intrinsic=(1, 0, 0)), None, ('elastica k2 = k3 = g1 = 0',))
+>>> StaticRod(1, 1, intrinsic=(0, 0, 0)) == StaticRod(1, 1)
+True
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import cache
 from typing import TYPE_CHECKING
 
 import sympy as sp
 
+from kovrod.core.checks import Check, identity_check
 from kovrod.core.params import Exact, Param, stiffness
-from kovrod.core.symbols import STATE, g1, g2, g3, k1, k2, k3
+from kovrod.core.poly import expanded
+from kovrod.core.symbols import K0, STATE, g1, g2, g3, k1, k2, k3
 from kovrod.core.symbols import a as A
 from kovrod.core.symbols import b as B
-from kovrod.models.kirchhoff import static_system
+from kovrod.models.kirchhoff import STRAIGHT, Intrinsic, intrinsic_curvature, static_system, swapped_intrinsic
 from kovrod.models.poisson import casimirs, hamiltonian, poisson_matrix
 
 if TYPE_CHECKING:
@@ -55,6 +72,20 @@ class Plane:
         """The coordinates that live on the plane: curvature, force and height."""
         return (self.curvature, self.force, self.height)
 
+    def residuals(self, system: System) -> list[sp.Expr]:
+        """The rates of the zero coordinates on the plane: all vanish exactly when the plane is invariant."""
+        on = {x: sp.Integer(0) for x in self.zero}
+        return [system.field[x].xreplace(on) for x in self.zero]
+
+    def invariance(self, system: System) -> Check:
+        """Decide from ``system`` that the plane is invariant (proved) or not (refuted).
+
+        >>> PLANES[0].invariance(static_system(intrinsic=(0, 0, 1))).status
+        'refuted'
+        """
+        return identity_check("invariant", [self.name], f"{self.name} is invariant for the {system.name}",
+                              self.residuals(system))
+
 
 #: The planar elastica and its image under the swap d1 <-> d2 (invariant for every (a, b); proved by
 #: :func:`kovrod.analysis.nonintegrability.invariance_check`).
@@ -63,28 +94,71 @@ PLANES: tuple[Plane, ...] = (
     Plane("swapped elastica k1 = k3 = g2 = 0", (k1, k3, g2), k2, g1, g2, k3),
 )
 
-#: Weights of ``(k1, k2, k3, g1, g2, g3)``: the static System is quasi-homogeneous for them.
+#: Weights of ``(k1, k2, k3, g1, g2, g3)``: the straight rod's static System is quasi-homogeneous for them.
 WEIGHTS: tuple[int, ...] = (1, 1, 1, 2, 2, 2)
 
 
-@dataclass(frozen=True, init=False)
+def persistence(plane: Plane, a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = None) -> tuple[sp.Expr, ...]:
+    """The conditions on ``k0`` under which ``plane`` stays invariant: the plane is invariant for the rod
+    ``(a, b, k0)`` exactly when every returned polynomial in ``k01, k02, k03`` vanishes.
+
+    Derived from the System with symbolic ``k0``: the coefficients of :meth:`Plane.residuals` as
+    polynomials in the state, stripped of factors free of ``k0`` (the stiffness, non-zero).
+
+    >>> [persistence(plane) for plane in PLANES]
+    [(k02, k03), (k01, k03)]
+    """
+    a_value, b_value = stiffness(a, b)
+    conditions: set[sp.Expr] = set()
+    for residual in plane.residuals(static_system(a_value, b_value, K0)):
+        numerator = sp.fraction(sp.together(residual))[0]
+        for coefficient in sp.Poly(expanded(numerator), *STATE).coeffs():
+            _, factors = sp.factor_list(coefficient)
+            conditions.update(f for f, _ in factors if f.free_symbols & set(K0))
+    return tuple(sorted(conditions, key=sp.default_sort_key))
+
+
+@cache
+def _planes(system: System) -> tuple[Plane, ...]:
+    return tuple(plane for plane in PLANES if plane.invariance(system).status == "proved")
+
+
+@dataclass(frozen=True, init=False, eq=False)
 class StaticRod:
-    """The static Kirchhoff rod with bending stiffnesses ``1, a`` and twisting stiffness ``b``.
+    """The static Kirchhoff rod with bending stiffnesses ``1, a``, twisting stiffness ``b`` and intrinsic
+    curvature and twist ``intrinsic = k0`` (``m = B (k - k0)``; straight where omitted).
 
     ``a`` and ``b`` go through :func:`kovrod.core.params.stiffness` once: exact
-    positive rationals, the symbols where omitted, or expressions in ``a``.
+    positive rationals, the symbols where omitted, or expressions in ``a``; ``k0``
+    through :func:`kovrod.models.kirchhoff.intrinsic_curvature` (three exact numbers of
+    any sign, expressions in the symbols ``k01, k02, k03``, or None for a symbol).
+    The straight rod (``k0 = 0``) compares, hashes and prints as before ``k0`` existed.
 
     >>> StaticRod(1, "0.5").hamiltonian
     g3 + k1**2/2 + k2**2/2 + k3**2/4
+    >>> StaticRod(1, 1, intrinsic=(None, 0, "1/2")).parameters
+    (k01,)
     """
 
     a: Param
     b: Param
+    intrinsic: Intrinsic
 
-    def __init__(self, a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = None) -> None:
+    def __init__(self, a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = None,
+                 intrinsic: Sequence[Exact | sp.Expr | None] | None = None) -> None:
         a_parsed, b_parsed = stiffness(a, b)
         object.__setattr__(self, "a", a_parsed)
         object.__setattr__(self, "b", b_parsed)
+        object.__setattr__(self, "intrinsic", intrinsic_curvature(intrinsic))
+
+    def __eq__(self, other: object) -> bool:
+        if other.__class__ is not self.__class__:
+            return NotImplemented
+        return (self.a, self.b, self.intrinsic) == (other.a, other.b, other.intrinsic)  # type: ignore[attr-defined]
+
+    def __hash__(self) -> int:
+        # the straight rod hashes as the pair (a, b), as before k0 existed
+        return hash((self.a, self.b) if self.straight else (self.a, self.b, self.intrinsic))
 
     @classmethod
     def of(cls, model: StaticRod | None = None) -> StaticRod:
@@ -96,7 +170,24 @@ class StaticRod:
         return cls() if model is None else model
 
     def __repr__(self) -> str:
-        return f"StaticRod(a={self.a}, b={self.b})"
+        if self.straight:
+            return f"StaticRod(a={self.a}, b={self.b})"
+        return f"StaticRod(a={self.a}, b={self.b}, intrinsic=({', '.join(map(str, self.intrinsic))}))"
+
+    @property
+    def straight(self) -> bool:
+        """True when ``k0 = 0``."""
+        return self.intrinsic == STRAIGHT
+
+    @property
+    def leading(self) -> StaticRod:
+        """The straight rod ``(a, b)``: its System is the part of this one's of top weight under :data:`WEIGHTS`
+        (the ``k0`` terms have one weight less).
+
+        >>> StaticRod(1, 2, intrinsic=(1, 0, 0)).leading
+        StaticRod(a=1, b=2)
+        """
+        return self if self.straight else StaticRod(self.a, self.b)
 
     @property
     def stiffness(self) -> tuple[Param, Param]:
@@ -105,14 +196,14 @@ class StaticRod:
 
     @property
     def exact_point(self) -> bool:
-        """True when both ratios are numbers (not symbolic)."""
-        return bool(self.a.is_Rational and self.b.is_Rational)
+        """True when both ratios and the three components of ``k0`` are numbers (not symbolic)."""
+        return bool(self.a.is_Rational and self.b.is_Rational and all(x.is_Rational for x in self.intrinsic))
 
     @property
     def parameters(self) -> tuple[sp.Symbol, ...]:
-        """The symbols the stiffness values still contain (``a`` before ``b``)."""
-        free = set().union(*(sp.sympify(value).free_symbols for value in self.stiffness))
-        return tuple(symbol for symbol in (A, B) if symbol in free)
+        """The symbols the stiffness values and ``k0`` still contain (``a``, ``b``, ``k01``, ``k02``, ``k03``)."""
+        free = set().union(*(sp.sympify(value).free_symbols for value in (*self.stiffness, *self.intrinsic)))
+        return tuple(symbol for symbol in (A, B, *K0) if symbol in free)
 
     @property
     def state(self) -> tuple[sp.Symbol, ...]:
@@ -120,44 +211,48 @@ class StaticRod:
         return STATE
 
     @property
-    def weights(self) -> tuple[int, ...]:
-        """:data:`WEIGHTS`, the weights of the state under the quasi-homogeneous scaling."""
-        return WEIGHTS
+    def weights(self) -> tuple[int, ...] | None:
+        """:data:`WEIGHTS`, the weights of the state under the quasi-homogeneous scaling; None for a pre-curved
+        rod, which has none (the ``k0`` terms have a lower weight: :attr:`leading` is the top-weight part)."""
+        return WEIGHTS if self.straight else None
 
     @property
     def planes(self) -> tuple[Plane, ...]:
-        """:data:`PLANES`, the invariant planes the Morales-Ramis test runs along."""
-        return PLANES
+        """The invariant planes the Morales-Ramis test runs along: those of :data:`PLANES` proved invariant for
+        this rod's System (:meth:`Plane.invariance`; all of them for the straight rod; for symbolic ``k0`` those
+        invariant for every value, see :func:`persistence`)."""
+        return _planes(self.system)
 
     @property
     def system(self) -> System:
         """The System derived from the vector form (:func:`kovrod.models.kirchhoff.static_system`)."""
-        return static_system(self.a, self.b)
+        return static_system(self.a, self.b, self.intrinsic)
 
     @property
     def hamiltonian(self) -> sp.Expr:
-        """``H = 1/2 m.k + g3`` (:func:`kovrod.models.poisson.hamiltonian`)."""
-        return hamiltonian(self.a, self.b)
+        """``H = m.k - W + g3``, ``1/2 m.k + g3`` when straight (:func:`kovrod.models.poisson.hamiltonian`)."""
+        return hamiltonian(self.a, self.b, self.intrinsic)
 
     @property
     def casimirs(self) -> dict[str, sp.Expr]:
-        """The Casimirs ``|g|^2`` and ``m.g`` of the Lie-Poisson structure."""
-        return casimirs(self.a, self.b)
+        """The Casimirs ``|g|^2`` and ``m.g`` (``m = B (k - k0)``) of the Lie-Poisson structure."""
+        return casimirs(self.a, self.b, self.intrinsic)
 
     @property
     def poisson_matrix(self) -> sp.Matrix:
         """The Lie-Poisson matrix on e(3)* in the coordinates ``(k, g)``."""
-        return poisson_matrix(self.a, self.b)
+        return poisson_matrix(self.a, self.b, self.intrinsic)
 
     def folded(self) -> StaticRod:
-        """The same rod in the fundamental domain ``0 < a <= 1`` (the swap d1 <-> d2 maps ``(a, b)`` to ``(1/a, b/a)``).
+        """The same rod in the fundamental domain ``0 < a <= 1`` (the swap d1 <-> d2 maps ``(a, b)`` to ``(1/a, b/a)``
+        and ``k0`` to :func:`kovrod.models.kirchhoff.swapped_intrinsic`).
 
-        >>> StaticRod(2, 2).folded()
-        StaticRod(a=1/2, b=1)
+        >>> StaticRod(2, 2).folded(), StaticRod(2, 2, intrinsic=(1, 0, 0)).folded()
+        (StaticRod(a=1/2, b=1), StaticRod(a=1/2, b=1, intrinsic=(0, -1, 0)))
         """
         if self.a.is_Rational and self.a > 1:
-            return StaticRod(1 / self.a, self.b / self.a)
+            return StaticRod(1 / self.a, self.b / self.a, swapped_intrinsic(self.intrinsic))
         return self
 
 
-__all__ = ["PLANES", "Plane", "StaticRod", "WEIGHTS"]
+__all__ = ["PLANES", "Plane", "StaticRod", "WEIGHTS", "persistence"]
