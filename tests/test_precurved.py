@@ -199,3 +199,16 @@ def test_gyrostat_with_the_wrong_rotor_is_refuted():
                                      static_system(*PAPER_31.stiffness(I), K0_POINT),
                                      PAPER_31.change(I, Xj, 1), scale=1)
     assert identity_check("analogy", ["gyrostat"], "wrong rotor", residuals, role="negative control").status == "refuted"
+
+
+def test_inclined_elastica_persists_for_the_isotropic_rod():
+    from kovrod.models.static import inclined_elastica, linear_invariance_check
+
+    for k0, isotropic, other in [((1, 2, 0), "proved", "refuted"), ((k01, k02, 0), "proved", "refuted"),
+                                 ((1, 0, 0), "proved", "proved"), ((0, 1, 0), "proved", "proved"),
+                                 ((1, 1, 1), "refuted", "refuted"), ((1, 0, "1/2"), "refuted", "refuted")]:
+        forms = inclined_elastica(k0)  # k03 is not read: the plane of (k01, k02, 0)
+        assert linear_invariance_check(static_system(1, b, k0), forms, "inclined").status == isotropic
+        assert linear_invariance_check(static_system("1/2", b, k0), forms, "inclined").status == other
+    assert linear_invariance_check(static_system(), (k2, k3, g1), "elastica").status == "proved"
+    assert linear_invariance_check(static_system(), (k1, k2, g1), "wrong").status == "refuted"

@@ -15,7 +15,9 @@ is not weighted-homogeneous (:attr:`StaticRod.weights` is None; its leading part
 :attr:`StaticRod.leading`), and it keeps only the invariant planes that persist for
 its ``k0`` (:attr:`StaticRod.planes`, :func:`persistence`): the planar elastica
 ``k2 = k3 = g1 = 0`` exactly when ``k0`` lies along d1, its swap image exactly when
-``k0`` lies along d2, none for a twist ``k03 != 0``.
+``k0`` lies along d2, none for a twist ``k03 != 0``.  A bending-isotropic rod (``a = 1``)
+keeps, for every ``k0`` normal to d3, the elastica in the plane of ``k0``, a plane that is not
+a coordinate plane (:func:`inclined_elastica`).
 
 >>> rod = StaticRod("1/2", 1)
 >>> rod, rod.system.divergence(), rod.exact_point
@@ -116,6 +118,37 @@ def persistence(plane: Plane, a: Exact | sp.Expr | None = None, b: Exact | sp.Ex
             _, factors = sp.factor_list(coefficient)
             conditions.update(f for f, _ in factors if f.free_symbols & set(K0))
     return tuple(sorted(conditions, key=sp.default_sort_key))
+
+
+def linear_invariance_check(system: System, forms: Sequence[sp.Expr], name: str) -> Check:
+    """Decide whether the linear subspace ``forms = 0`` (linear forms in the state) is invariant under ``system``:
+    the rate ``grad(form) . f`` of every form vanishes at the general point of the subspace (a nullspace basis).
+
+    >>> linear_invariance_check(static_system(), (k2, k3, g1), "elastica").status
+    'proved'
+    """
+    rows = sp.Matrix([[sp.diff(form, x) for x in STATE] for form in forms])
+    basis = rows.nullspace()
+    coordinates = sp.symbols(f"t1:{len(basis) + 1}")
+    point = sum((t * v for t, v in zip(coordinates, basis)), sp.zeros(len(STATE), 1))
+    on = dict(zip(STATE, point))
+    rates = [sum(rows[i, j] * system.rhs[j].xreplace(on) for j in range(len(STATE))) for i in range(len(forms))]
+    return identity_check("invariant", [name], f"{name} is invariant for the {system.name}", rates)
+
+
+def inclined_elastica(intrinsic: Sequence[Exact | sp.Expr | None] | None = None) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+    """The linear forms whose zero set is the planar elastica bent in the plane of ``k0 = (k01, k02, 0)``:
+    ``k`` along ``k0``, ``k3 = 0``, ``g`` normal to ``k0`` in the cross-section.  Along d1 it is the elastica
+    ``k2 = k3 = g1 = 0``.  Invariant for ``a = 1`` at every such ``k0`` (the bending-isotropic rod is symmetric
+    under rotations about d3), for ``a != 1`` only along d1 or d2 (:func:`linear_invariance_check`); not a
+    coordinate plane, so not one of :data:`PLANES`.  The twist ``k03`` is not read (with ``k03 != 0`` the
+    plane is not invariant).
+
+    >>> inclined_elastica((1, 2, 0))
+    (2*k1 - k2, k3, g1 + 2*g2)
+    """
+    k01_value, k02_value, _ = intrinsic_curvature(intrinsic)
+    return (k02_value * k1 - k01_value * k2, k3, k01_value * g1 + k02_value * g2)
 
 
 @cache
@@ -255,4 +288,4 @@ class StaticRod:
         return self
 
 
-__all__ = ["PLANES", "Plane", "StaticRod", "WEIGHTS", "persistence"]
+__all__ = ["PLANES", "Plane", "StaticRod", "WEIGHTS", "inclined_elastica", "linear_invariance_check", "persistence"]
