@@ -75,7 +75,11 @@ class Plane:
         return (self.curvature, self.force, self.height)
 
     def residuals(self, system: System) -> list[sp.Expr]:
-        """The rates of the zero coordinates on the plane: all vanish exactly when the plane is invariant."""
+        """The rates of the zero coordinates on the plane: all vanish exactly when the plane is invariant.
+
+        >>> PLANES[0].residuals(static_system(1, 1, (0, 1, 0)))
+        [0, k1, 0]
+        """
         on = {x: sp.Integer(0) for x in self.zero}
         return [system.field[x].xreplace(on) for x in self.zero]
 
