@@ -1,10 +1,10 @@
 """CPU time of :func:`kovrod.core.system.canonical` on the default run's own inputs, against the sympy route.
 
-The inputs are recorded once from ``python -m kovrod.derive`` (every call of ``_canonical``, in
+The inputs are recorded once from ``python -m kovrod.derive`` (every call of ``canonical_form``, in
 order).  Three routes then reduce all of them, interleaved over ``--repeat`` rounds, each pass
 after ``sympy.core.cache.clear_cache()`` (so no route reuses another's cached subexpressions):
 
-* ``flint``: ``kovrod.core.system._canonical`` (rational functions of plain symbols on flint);
+* ``flint``: ``kovrod.core.system.canonical_form`` (rational functions of plain symbols on flint);
 * ``previous``: the previous engine (polynomials in plain symbols expanded by flint, anything
   else through sympy: ``expand`` for polynomials, ``cancel(together(expr))`` otherwise);
 * ``sympy``: sympy alone (``expand`` for polynomials, ``cancel(together(expr))`` otherwise).
@@ -33,7 +33,7 @@ def record() -> list[sp.Expr]:
     import kovrod.derive
     import kovrod.core.system
 
-    original = kovrod.core.system._canonical
+    original = kovrod.core.system.canonical_form
     inputs: list[sp.Expr] = []
 
     def recording(expr):
@@ -41,15 +41,15 @@ def record() -> list[sp.Expr]:
         return original(expr)
 
     for module in list(sys.modules.values()):
-        if getattr(module, "__name__", "").startswith("kovrod") and getattr(module, "_canonical", None) is original:
-            module._canonical = recording
+        if getattr(module, "__name__", "").startswith("kovrod") and getattr(module, "canonical_form", None) is original:
+            module.canonical_form = recording
     try:
         with contextlib.redirect_stdout(io.StringIO()):
             kovrod.derive.run([])
     finally:
         for module in list(sys.modules.values()):
-            if getattr(module, "_canonical", None) is recording:
-                module._canonical = original
+            if getattr(module, "canonical_form", None) is recording:
+                module.canonical_form = original
     return inputs
 
 
@@ -68,10 +68,10 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=5)
     args = parser.parse_args()
-    from kovrod.core.system import _canonical
+    from kovrod.core.system import canonical_form
 
     inputs = record()
-    routes = {"flint": _canonical, "previous": previous_route, "sympy": sympy_route}
+    routes = {"flint": canonical_form, "previous": previous_route, "sympy": sympy_route}
     outputs = {name: [sp.srepr(route(x)) for x in inputs] for name, route in routes.items()}
     same = all(outputs[name] == outputs["sympy"] for name in routes)
     print(f"{len(inputs)} inputs; identical outputs on every route: {same}")

@@ -15,7 +15,7 @@ import subprocess
 import sys
 import time
 
-from kovrod.core.adopt import adopt
+from kovrod.core.system import adopt
 from kovrod.models.kirchhoff import static_system
 from kovrod.core.params import InputError, parse_number
 

@@ -21,7 +21,7 @@ from typing import Any
 import sympy as sp
 from hypothesis import strategies as st
 
-from kovrod.core.adopt import adopt
+from kovrod.core.system import adopt
 from kovrod.core.checks import Check
 from kovrod.analysis.integrals import conservation_check, independence_check, involution_check
 from kovrod.models.kirchhoff import static_system

@@ -11,7 +11,8 @@ import sympy as sp
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from kovrod.core.adopt import adopt, adopt_point, adopt_residual, parse_expression
+from kovrod.core.parse import adopt_residual, parse_expression
+from kovrod.core.system import adopt, adopt_point
 from kovrod.core.checks import identity_check
 from kovrod.analysis.integrals import conservation_check, independence_check, involution_check
 from kovrod.models.kirchhoff import static_system

@@ -28,7 +28,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import kovrod
-from kovrod.core.adopt import MAX_BITS, MAX_DEGREE, MAX_DEPTH, MAX_TERMS, adopt, adopt_point
+from kovrod.core.parse import MAX_BITS, MAX_DEGREE, MAX_DEPTH, MAX_TERMS
+from kovrod.core.system import adopt, adopt_point
 from kovrod.core.checks import Check
 from kovrod.analysis.integrals import conservation_check, independence_check, involution_check
 from kovrod.models.kirchhoff import static_system

@@ -171,10 +171,10 @@ def test_canonical_sizes_a_users_tree_as_text(tree, limit):
 
 def test_canonical_does_not_size_kovrods_own_trees():
     from kovrod.rod import Rod
-    from kovrod.core.system import _canonical
+    from kovrod.core.system import canonical_form
 
     # a tree beyond the input bounds (degree 61) that kovrod may build itself is still reduced
-    assert _canonical((x + 1)**61 - (x + 1)**61) == 0
+    assert canonical_form((x + 1)**61 - (x + 1)**61) == 0
     # the NVE's own residuals are beyond the input bounds: the classification still proves its five checks
     assert [c.status for c in Rod("1/2", 1).classify().checks] == ["proved"] * 5
 

@@ -45,8 +45,8 @@ import flint
 import sympy as sp
 from sympy.polys.rings import PolyElement, PolyRing
 
-from kovrod.core.adopt import expression
-from kovrod.core.poly import Poly, _primitive, context, fraction_to_flint
+from kovrod.core.parse import expression
+from kovrod.core.poly import Poly, content_primitive, context, fraction_to_flint
 
 
 def powers(p: Poly, index: int) -> list[Poly]:
@@ -210,12 +210,12 @@ def factors(p: Poly, nvars: int) -> list[tuple[Poly, int]]:
 
 def primitive(p: Poly) -> Poly:
     """``p`` times a rational: integer coefficients without common factor, the first (lex) one positive
-    (:func:`kovrod.core.poly._primitive`'s primitive part; zero stays zero).
+    (:func:`kovrod.core.poly.content_primitive`'s primitive part; zero stays zero).
 
     >>> primitive(context(("x",)).gens()[0] * flint.fmpq(-2, 3) + 4)
     x - 6
     """
-    return _primitive(p)[1] if p else p
+    return content_primitive(p)[1] if p else p
 
 
 @dataclass(frozen=True)

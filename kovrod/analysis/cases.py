@@ -30,7 +30,7 @@ from typing import TYPE_CHECKING, Literal
 import flint
 import sympy as sp
 
-from kovrod.core.adopt import expression
+from kovrod.core.parse import expression
 from kovrod.core.checks import Check
 from kovrod.core.params import fold, reads_numbers
 from kovrod.core.poly import (NotRational, affine_solution, expanded, factor, factor_list, primitive_numerator, rational, rational_points,

@@ -52,7 +52,7 @@ from kovrod.core.params import Exact, InputError, exact
 from kovrod.core.symbols import STATE
 from kovrod.core.symbols import a as A_SYMBOL
 from kovrod.core.symbols import b as B_SYMBOL
-from kovrod.core.system import System, _canonical
+from kovrod.core.system import System, canonical_form
 
 if TYPE_CHECKING:
     from kovrod.report.model import Query, Report
@@ -80,7 +80,7 @@ def variational_system(system: System) -> System:
     tangent = tuple(sp.Symbol(f"v_{x.name}", real=True) for x in system.variables)
     jacobian = system.jacobian()
     linear = tuple(
-        _canonical(sp.Add(*(jacobian[i, j] * tangent[j] for j in range(len(tangent)))))
+        canonical_form(sp.Add(*(jacobian[i, j] * tangent[j] for j in range(len(tangent)))))
         for i in range(len(tangent))
     )
     return System(system.variables + tangent, system.rhs + linear, system.parameters,

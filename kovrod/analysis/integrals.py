@@ -18,7 +18,7 @@ from typing import TYPE_CHECKING
 import mpmath
 import sympy as sp
 
-from kovrod.core.checks import Check, Numeric, _identity_check, identity_check
+from kovrod.core.checks import Check, Numeric, derived_identity_check, identity_check
 from kovrod.core.params import Exact, InputError, stiffness
 from kovrod.models.poisson import raw_bracket
 from kovrod.report.model import Query, Report
@@ -36,11 +36,11 @@ def conservation_check(name: str, function: sp.Expr, system: System) -> Check:
     where the derivative is non-zero.  The claim differentiates in the System's own independent
     variable (``s`` for a rod, ``t`` for the heavy top).
     """
-    from kovrod.core.adopt import adopt
+    from kovrod.core.system import adopt
 
     function = adopt(function, system)  # refuses what is not a System, unknown symbols, what is too large
     rate = f"d{name}/d{system.independent}" if " " not in name else f"d/d{system.independent} ({name})"
-    return _identity_check("conserved", [name], f"{rate} = 0 along the {system.name or 'flow'}",
+    return derived_identity_check("conserved", [name], f"{rate} = 0 along the {system.name or 'flow'}",
                            [system.rate(function)], functions=[function])
 
 
@@ -48,13 +48,13 @@ def involution_check(
     names: tuple[str, str], f: sp.Expr, h: sp.Expr, a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = None
 ) -> Check:
     """Decide whether ``{f, h} = 0`` for the Lie–Poisson bracket of the rod ``(a, b)``."""
-    from kovrod.core.adopt import adopt
+    from kovrod.core.system import adopt
     from kovrod.models.kirchhoff import static_system
 
     a_value, b_value = stiffness(a, b)
     rod = static_system(a_value, b_value)
     f, h = adopt(f, rod), adopt(h, rod)
-    return _identity_check("involution", list(names), f"{{{names[0]}, {names[1]}}} = 0",
+    return derived_identity_check("involution", list(names), f"{{{names[0]}, {names[1]}}} = 0",
                            [raw_bracket(f, h, a_value, b_value)], functions=[f, h])
 
 
@@ -66,7 +66,7 @@ def independence_check(functions: Mapping[str, sp.Expr], point: Mapping[sp.Symbo
     ``undecided``.  The numeric witness is the smallest singular value of the
     same Jacobian, computed with mpmath at 50 digits.
     """
-    from kovrod.core.adopt import adopt, adopt_point
+    from kovrod.core.system import adopt, adopt_point
     from kovrod.models.kirchhoff import static_system
 
     names = list(functions)
@@ -165,7 +165,7 @@ def conservation_conditions(
     >>> conservation_conditions(c4, [a, b], static_system())
     [{a: 1/2, b: 1}]
     """
-    from kovrod.core.adopt import adopt
+    from kovrod.core.system import adopt
 
     unknowns = tuple(unknowns)
     if not all(isinstance(u, sp.Symbol) for u in unknowns):

@@ -44,7 +44,7 @@ from kovrod.models.kirchhoff import static_system
 from kovrod.models.static import PLANES, Plane
 from kovrod.core.params import Exact, Param, reads_numbers, stiffness
 from kovrod.core.symbols import a, b, g3
-from kovrod.core.system import System, _canonical
+from kovrod.core.system import System, canonical_form
 
 if TYPE_CHECKING:
     from kovrod.report.model import Query, Report
@@ -109,7 +109,7 @@ def pendulum(plane: Plane, a_value: Param = a, b_value: Param = b) -> System:
     """The System restricted to the invariant plane (a pendulum in the curvature and the force angle)."""
     system = static_system(a_value, b_value)
     on = _on(plane)
-    return System(plane.inplane, tuple(_canonical(system.field[x].xreplace(on)) for x in plane.inplane),
+    return System(plane.inplane, tuple(canonical_form(system.field[x].xreplace(on)) for x in plane.inplane),
                   tuple(p for p in (a_value, b_value) if isinstance(p, sp.Symbol)), name=f"pendulum on {plane.name}")
 
 
@@ -193,7 +193,7 @@ class NVE:
 
     def separatrix(self) -> tuple[sp.Expr, sp.Expr]:
         """``(p, q)`` at the separatrix level ``h = 1`` (canonical)."""
-        return tuple(sp.factor(_canonical(c.xreplace({h: 1}))) for c in self.z_form)
+        return tuple(sp.factor(canonical_form(c.xreplace({h: 1}))) for c in self.z_form)
 
 
 def _lie(flow: System, expr: sp.Expr) -> sp.Expr:
@@ -230,7 +230,7 @@ def nve(plane: Plane, a_value: Param = a, b_value: Param = b) -> NVE:
     checks.append(identity_check("variational", [plane.name],
                                  "the normal variations decouple: d(rates of the zero coordinates)/d(in-plane) = 0 on "
                                  "the plane", [jac[i, j] for i in zi for j in pi]))
-    normal = sp.Matrix(3, 3, lambda r, c: _canonical(jac[zi[r], zi[c]]))
+    normal = sp.Matrix(3, 3, lambda r, c: canonical_form(jac[zi[r], zi[c]]))
     xis = [_xi(x) for x in plane.zero]
     xi_vec = sp.Matrix(xis)
     mg = casimirs(a_value, b_value)["m.g"]
@@ -246,16 +246,16 @@ def nve(plane: Plane, a_value: Param = a, b_value: Param = b) -> NVE:
     kept = _xi(plane.kept)
     order = [x for x in others if x != kept] + [kept]
     rows = {xi: (normal * xi_vec)[i] for i, xi in enumerate(xis)}
-    leaf = sp.Matrix(2, 2, lambda r, c: _canonical(sp.diff(rows[order[r]].xreplace({eliminated: value}), order[c])))
+    leaf = sp.Matrix(2, 2, lambda r, c: canonical_form(sp.diff(rows[order[r]].xreplace({eliminated: value}), order[c])))
     m11, m12, m21, m22 = leaf
-    triangular = _canonical(m21) == 0
+    triangular = canonical_form(m21) == 0
     if triangular:
         s_form = (m22, sp.Integer(0))
         z_form = (sp.nan, sp.nan)
         return NVE(plane, a_value, b_value, normal, casimir, leaf, s_form, z_form, True, tuple(checks))
     ratio = _lie(flow, m21) / m21
-    P1 = _canonical(ratio + m11 + m22)
-    P0 = _canonical(-(ratio + m11) * m22 + m21 * m12 + _lie(flow, m22))
+    P1 = canonical_form(ratio + m11 + m22)
+    P0 = canonical_form(-(ratio + m11) * m22 + m21 * m12 + _lie(flow, m22))
     x1, x2 = order
     derivation = {x1: m11 * x1 + m12 * x2, x2: m21 * x1 + m22 * x2}
 
@@ -305,7 +305,7 @@ def _even_reduce(expr: sp.Expr, plane: Plane, ideal: tuple[sp.Expr, sp.Expr]) ->
         parts.append((key, value))
     if parts[0][0] != parts[1][0]:
         raise ValueError(f"z = g3 does not algebraise {plane.name}: odd parts differ")
-    return sp.factor(_canonical(parts[0][1] / parts[1][1]))
+    return sp.factor(canonical_form(parts[0][1] / parts[1][1]))
 
 
 def _ideal_check(residual: sp.Expr, plane: Plane, ideal: tuple[sp.Expr, sp.Expr], kind: str, claim: str) -> Check:
@@ -340,7 +340,7 @@ def singular_points(p: sp.Expr, q: sp.Expr, variable: sp.Symbol = z) -> list[Sin
     (0, oo)
     """
     rho = sp.Symbol("rho")
-    p, q = _canonical(p), _canonical(q)
+    p, q = canonical_form(p), canonical_form(q)
     poles: list[sp.Expr] = []
     for expr in (p, q):
         denominator = sp.fraction(sp.together(expr))[1]
@@ -350,28 +350,28 @@ def singular_points(p: sp.Expr, q: sp.Expr, variable: sp.Symbol = z) -> list[Sin
                 continue
             if poly.degree() != 1:
                 raise ValueError(f"singular points must be rational: {factor} = 0")
-            root = _canonical(-poly.nth(0) / poly.nth(1))
+            root = canonical_form(-poly.nth(0) / poly.nth(1))
             if root not in poles:
                 poles.append(root)
     out = []
     for c in sorted(poles, key=sp.default_sort_key):
-        p0 = _canonical((variable - c) * p)
-        q0 = _canonical((variable - c) ** 2 * q)
+        p0 = canonical_form((variable - c) * p)
+        q0 = canonical_form((variable - c) ** 2 * q)
         regular = not sp.fraction(p0)[1].subs(variable, c) == 0 and not sp.fraction(q0)[1].subs(variable, c) == 0
         if regular:
-            p0, q0 = _canonical(p0.subs(variable, c)), _canonical(q0.subs(variable, c))
+            p0, q0 = canonical_form(p0.subs(variable, c)), canonical_form(q0.subs(variable, c))
             roots = tuple(sp.roots(sp.Poly(rho * (rho - 1) + p0 * rho + q0, rho), multiple=True))
-            out.append(SingularPoint(c, True, roots, _canonical((1 - p0) ** 2 - 4 * q0)))
+            out.append(SingularPoint(c, True, roots, canonical_form((1 - p0) ** 2 - 4 * q0)))
         else:
             out.append(SingularPoint(c, False, (), sp.nan))
     t = sp.Dummy("t")
-    pinf = _canonical((variable * p).xreplace({variable: 1 / t}))
-    qinf = _canonical((variable**2 * q).xreplace({variable: 1 / t}))
+    pinf = canonical_form((variable * p).xreplace({variable: 1 / t}))
+    qinf = canonical_form((variable**2 * q).xreplace({variable: 1 / t}))
     regular = sp.fraction(pinf)[1].subs(t, 0) != 0 and sp.fraction(qinf)[1].subs(t, 0) != 0
     if regular:
-        pinf, qinf = _canonical(pinf.subs(t, 0)), _canonical(qinf.subs(t, 0))
+        pinf, qinf = canonical_form(pinf.subs(t, 0)), canonical_form(qinf.subs(t, 0))
         roots = tuple(sp.roots(sp.Poly(rho * (rho + 1) - pinf * rho + qinf, rho), multiple=True))
-        out.append(SingularPoint(sp.oo, True, roots, _canonical((pinf - 1) ** 2 - 4 * qinf)))
+        out.append(SingularPoint(sp.oo, True, roots, canonical_form((pinf - 1) ** 2 - 4 * qinf)))
     else:
         out.append(SingularPoint(sp.oo, False, (), sp.nan))
     return out
@@ -448,7 +448,7 @@ def level_verdict(plane: Plane, a_value: sp.Rational, b_value: sp.Rational, leve
     equation = nve(plane, a_value, b_value)
     if equation.triangular:
         return PendulumVerdict(plane, False, (), None, "triangular leaf NVE")
-    p, q = (_canonical(c.xreplace({h: level})) for c in equation.z_form)
+    p, q = (canonical_form(c.xreplace({h: level})) for c in equation.z_form)
     result = kovacic(normal_form(p, q, z).xreplace({z: X}))
     reason = f"Kovacic at h = {level}: case {result.case}, {result.group} ({result.detail})"
     return PendulumVerdict(plane, result.liouvillian is False, (), None, reason)
@@ -724,7 +724,7 @@ def exceptional_set(bound: int = 3) -> Exceptional:
 def _solvable_at(plane: Plane, a_value: sp.Rational, b_value: sp.Rational) -> bool:
     """Kimura at a rational point off a = 1, from the symbolic exponent differences (exact)."""
     _, squares = _differences(nve(plane))
-    return kimura(*(sp.sqrt(_canonical(x.xreplace({a: a_value, b: b_value}))) for x in squares)).solvable
+    return kimura(*(sp.sqrt(canonical_form(x.xreplace({a: a_value, b: b_value}))) for x in squares)).solvable
 
 
 def _algebraic_point(f1: sp.Expr, f2: sp.Expr, a_root: sp.Expr, b_root: sp.Expr) -> dict[str, Any]:

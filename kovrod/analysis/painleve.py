@@ -47,7 +47,7 @@ import sympy as sp
 from sympy.polys.groebnertools import groebner as ring_groebner
 from sympy.polys.rings import PolyElement, PolyRing
 
-from kovrod.core.adopt import expression
+from kovrod.core.parse import expression
 from kovrod.core.checks import Check, identity_check
 from kovrod.algebra.elimination import Field, eliminate, factors, parametric, powers, primitive, reduce, substitute
 from kovrod.models.kirchhoff import static_system

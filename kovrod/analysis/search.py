@@ -68,7 +68,7 @@ import flint
 import sympy as sp
 from sympy.polys.matrices import DomainMatrix
 
-from kovrod.core.checks import Check, _identity_check, identity_check
+from kovrod.core.checks import Check, derived_identity_check, identity_check
 from kovrod.analysis.integrals import conservation_check
 from kovrod.models.kirchhoff import static_system
 from kovrod.algebra.linalg import bivariate_det, degree_bound, polynomial_nullspace, rational_nullspace
@@ -134,7 +134,7 @@ def weighted_degree(expr: sp.Expr) -> int:
     >>> weighted_degree(k1**2 + g1)
     2
     """
-    from kovrod.core.adopt import adopt_polynomial
+    from kovrod.core.system import adopt_polynomial
 
     expr = adopt_polynomial(expr, static_system())
     weights = {sum(e * w for e, w in zip(m, WEIGHTS)) for m in sp.Poly(expr, *STATE).monoms()}
@@ -289,7 +289,7 @@ def curve(condition: sp.Expr) -> Place:
     >>> curve(b - 2*a).ab
     (a, 2*a)
     """
-    from kovrod.core.adopt import adopt
+    from kovrod.core.system import adopt
 
     condition = adopt(condition, static_system())
     if condition.free_symbols - {a, b}:
@@ -1211,7 +1211,7 @@ def level_check(name: str, function: sp.Expr | str, a_value: Exact, b_value: Exa
     >>> level_check("F", "k1", "1/4", 1).status
     'refuted'
     """
-    from kovrod.core.adopt import adopt_polynomial
+    from kovrod.core.system import adopt_polynomial
 
     system = static_system(a_value, b_value)
     function = adopt_polynomial(function, system)
@@ -1220,7 +1220,7 @@ def level_check(name: str, function: sp.Expr | str, a_value: Exact, b_value: Exa
     numerator, denominator = sp.fraction(sp.together(derivative))
     quotient, remainder = _divided(sp.expand(numerator), casimir)
     residual = derivative - quotient * casimir / denominator if remainder == 0 else remainder / denominator
-    return _identity_check("conserved on a level", [name, LEVEL],  # kovrod's own residual: not adopted again
+    return derived_identity_check("conserved on a level", [name, LEVEL],  # kovrod's own residual: not adopted again
                            f"d{name}/ds = q (m.g) along the {system.name}: conserved on {LEVEL}",
                            [residual], functions=[function])
 

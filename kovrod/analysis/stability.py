@@ -50,7 +50,7 @@ from kovrod.models.dynamics import RATES, V, W, dynamic_equations, linear_soluti
 from kovrod.core.params import Exact, InputError, Param, count, derived_once, exact, speed, stiffness
 from kovrod.core.poly import expanded
 from kovrod.core.symbols import DG, DK, G, K, a, b, c
-from kovrod.core.system import _canonical, gradient
+from kovrod.core.system import canonical_form, gradient
 
 if TYPE_CHECKING:
     import numpy as np
@@ -121,7 +121,7 @@ def linear_system(a_value: Param = a, b_value: Param = b, c_value: Param = c) ->
             present = tuple(x for x in symbols if x in row.free_symbols)
             rows.append(sp.Add(*(g * delta[x] for x, g in zip(present, gradient(expanded(row), present)))).xreplace(base))
     solution = linear_solution(rows, DY)
-    return sp.ImmutableMatrix([[_canonical(x) for x in gradient(expanded(s), Y)] for s in solution])
+    return sp.ImmutableMatrix([[canonical_form(x) for x in gradient(expanded(s), Y)] for s in solution])
 
 
 @_cached
@@ -140,7 +140,7 @@ def translation_residuals(a_value: Param = a, b_value: Param = b, c_value: Param
     mode = [rates[x] for x in K + G] + [sp.sympify(field[RATES["s"][x]]).xreplace(drift) for x in W + V]
     along = [sp.Add(*(g * rates[x] for x, g in zip(K + G, gradient(expanded(m), K + G)))) for m in mode]
     A0 = linear_system(a_value, b_value, c_value).xreplace({LAMBDA: 0})
-    return [_canonical(x - y) for x, y in zip(along, A0 * sp.Matrix(mode))]
+    return [canonical_form(x - y) for x, y in zip(along, A0 * sp.Matrix(mode))]
 
 
 def translation_check(a_value: Param = a, b_value: Param = b, c_value: Param = c) -> Check:

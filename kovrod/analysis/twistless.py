@@ -37,15 +37,15 @@ from typing import TYPE_CHECKING
 
 import sympy as sp
 
-from kovrod.core.adopt import expression
-from kovrod.core.checks import Check, Numeric, _evaluator, identity_check
+from kovrod.core.parse import expression
+from kovrod.core.checks import Check, Numeric, mpmath_evaluator, identity_check
 from kovrod.models.kirchhoff import static_system
 from kovrod.core.params import Exact, InputError, Param, exact, stiffness
 from kovrod.core.poly import (Fraction, NotRational, Poly, affine_solution, context, factor, fraction, fraction_in,
                          from_fraction, generator_order, substitute)
 from kovrod.rod import exact_parameters
 from kovrod.core.symbols import G, K, a, b, g1, g2, g3, k3
-from kovrod.core.system import System, _canonical, gradient
+from kovrod.core.system import System, canonical_form, gradient
 
 if TYPE_CHECKING:
     import mpmath
@@ -124,7 +124,7 @@ def twist_equation(a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.E
     vector = dict(zip(K, twist_vector()))
     rhs = static_system(a_value, b_value).field[k3].xreplace(vector)
     # canonical with sin(phi), cos(phi) as symbols: on flint (the same expression sympy's expand gives).
-    return _canonical((b_value * (dk3 - rhs)).xreplace(_TRIG)).xreplace(_UNTRIG)
+    return canonical_form((b_value * (dk3 - rhs)).xreplace(_TRIG)).xreplace(_UNTRIG)
 
 
 @dataclass(frozen=True)
@@ -266,7 +266,7 @@ def branch_conditions(a_value: Exact | sp.Expr | None = None, b_value: Exact | s
     values = {a: a_, b: b_}
     out = {}
     for name, j in BRANCHES.items():
-        out[name] = _canonical(reduction(j).condition.xreplace(values))
+        out[name] = canonical_form(reduction(j).condition.xreplace(values))
     return out
 
 
@@ -296,13 +296,13 @@ def branch_point(branch: str, a_value: Exact | sp.Expr | None = None,
     ((a, 2*a), (1, 2), None)
     """
     a_, b_ = a_value, b_value
-    condition = _canonical(reduction(_index(branch)).condition.xreplace({a: a_, b: b_}))
+    condition = canonical_form(reduction(_index(branch)).condition.xreplace({a: a_, b: b_}))
     if condition == 0:
         return a_, b_
     for unknown in (x for x in (b_, a_) if isinstance(x, sp.Symbol)):
         poly = sp.Poly(sp.fraction(condition)[0], unknown)
         if poly.degree() == 1:
-            value = _canonical(-poly.coeff_monomial(1) / poly.coeff_monomial(unknown))
+            value = canonical_form(-poly.coeff_monomial(1) / poly.coeff_monomial(unknown))
             if value.is_number and value <= 0:
                 return None
             return (a_, value) if unknown == b_ else (value, b_)
@@ -330,7 +330,7 @@ def curvature_equation(branch: str, a_value: Exact | sp.Expr | None = None,
     T*k - k**3/2 - k*tau**2
     """
     a_, b_ = _on_branch(branch, a_value, b_value)
-    return _canonical(reduction(_index(branch)).curvature.xreplace({a: a_, b: b_}))
+    return canonical_form(reduction(_index(branch)).curvature.xreplace({a: a_, b: b_}))
 
 
 def duffing_system(branch: str, a_value: Exact | sp.Expr | None = None,
@@ -363,7 +363,7 @@ def lift(branch: str, a_value: Exact | sp.Expr | None = None,
     """
     a_, b_ = _on_branch(branch, a_value, b_value)
     r = reduction(_index(branch))
-    return {x: _canonical(v.xreplace({a: a_, b: b_})) for x, v in zip(K + G, r.ansatz + r.forces)}
+    return {x: canonical_form(v.xreplace({a: a_, b: b_})) for x, v in zip(K + G, r.ansatz + r.forces)}
 
 
 def _reduced_lift(branch: str, a_: Param, b_: Param) -> dict[sp.Symbol, sp.Expr]:
@@ -624,10 +624,10 @@ def homoclinic(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exa
 
 def _solve_rate(lam_of_omega: sp.Expr, lam: sp.Expr) -> sp.Expr:
     """``omega > 0`` from ``lam(omega) = lam`` where ``lam(omega) = c omega^2``."""
-    coefficient = _canonical(lam_of_omega / omega**2)
+    coefficient = canonical_form(lam_of_omega / omega**2)
     if coefficient.has(omega):
         raise ArithmeticError(f"lam(omega) = {lam_of_omega} is not c omega^2")
-    return sp.sqrt(_canonical(lam / coefficient))
+    return sp.sqrt(canonical_form(lam / coefficient))
 
 
 def _exponential_form(expr: sp.Expr, rate: sp.Expr) -> sp.Expr:
@@ -636,7 +636,7 @@ def _exponential_form(expr: sp.Expr, rate: sp.Expr) -> sp.Expr:
     Only these functions are rewritten (``rewrite(exp)`` would also turn powers into exponentials).
     """
     def power(arg: sp.Expr) -> sp.Expr:
-        q = _canonical(arg / (rate * s))
+        q = canonical_form(arg / (rate * s))
         if not q.is_Rational:
             raise ArithmeticError(f"{arg} is not a rational multiple of {rate} s")
         return _z**q
@@ -689,7 +689,7 @@ def _homoclinic_in_mu(branch: str, a_: Param, b_: Param) -> tuple[sp.Expr, dict[
     lam = eigenvalue(branch, a_, b_)
     t_value = _tension(branch, a_, b_, mu**2)
     curve = homoclinic(branch, a_, b_).xreplace({T: t_value})
-    return curve.xreplace({sp.sqrt(_canonical(lam.xreplace({T: t_value}))): mu}), {T: t_value}
+    return curve.xreplace({sp.sqrt(canonical_form(lam.xreplace({T: t_value}))): mu}), {T: t_value}
 
 
 def homoclinic_check(branch: str, a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None,
@@ -884,8 +884,8 @@ def _periodic_residual(branch: str, kind: str, numbers: dict[sp.Symbol, sp.Ratio
     field = static_system(a_, b_).rhs
     with mpmath.workdps(dps + 10):
         # Straight-line mpmath programs (kovrod.core.checks): (state, its gradient) of (k, k'); (flow, integrals) of the state.
-        _, lifted = _evaluator([state, [g for pair in rates for g in pair]], [k, dk])
-        _, balance = _evaluator([list(field), [f - v for f, v in zip(functions, values)]], K + G)
+        _, lifted = mpmath_evaluator([state, [g for pair in rates for g in pair]], [k, dk])
+        _, balance = mpmath_evaluator([list(field), [f - v for f, v in zip(functions, values)]], K + G)
         amplitude, rate, modulus = (mpmath.mpmathify(sp.N(x, dps + 10)) for x in (family["A"], numbers[omega], numbers[m]))
         wide = 3 * (mpmath.mp.prec + 20)  # the central differences' working precision (see _central_differences)
         with mpmath.workprec(wide + 10):
@@ -950,7 +950,7 @@ def homoclinic_orbit(branch: str = "binormal", a_value: Exact = "1/2", b_value: 
     state = lift(branch, a_, b_)
     along = {k: curve, dk: sp.diff(curve, s)}
     closed = tuple(v.xreplace(constants).xreplace(along) for v in state.values())
-    initial = tuple(_canonical(v.xreplace({s: 0})) for v in closed)
+    initial = tuple(canonical_form(v.xreplace({s: 0})) for v in closed)
     return HomoclinicOrbit(branch, static_system(a_, b_), initial, closed, rate)
 
 
@@ -1207,7 +1207,7 @@ def audit_rows() -> list:
     residual = (printed.lhs - printed.rhs - derived.lhs).xreplace(_TRIG)
     # Compared in sine, cosine symbols; the difference is worded below (compare() describes none).
     row = compare("4.2", _renamed(printed, _TRIG), _renamed(derived, _TRIG), residuals=[residual], describe=False)
-    ratio = _canonical((printed.lhs - b * dk3).xreplace(_TRIG) / (derived.lhs - b * dk3).xreplace(_TRIG))
+    ratio = canonical_form((printed.lhs - b * dk3).xreplace(_TRIG) / (derived.lhs - b * dk3).xreplace(_TRIG))
     rows.append(Row("4.2", row.status, derived, f"the k1 k2 term: printed = ({ratio}) * derived "
                     "(printed k cos(phi) sin(phi), derived k**2 cos(phi) sin(phi) = k1 k2)", row.check))
 
@@ -1231,7 +1231,7 @@ def audit_rows() -> list:
     tension = _tension("binormal", a, 2 * a, mu**2)
     # The printed orbit at T = tension, each radicand in canonical form (here sqrt(mu^2) = mu, without
     # sympy's assumption queries on the raw radicand); k, k'' rational in z = exp(mu s).
-    radicands = {e: sp.sqrt(_canonical(e.base.xreplace({T: tension})))
+    radicands = {e: sp.sqrt(canonical_form(e.base.xreplace({T: tension})))
                  for e in printed.rhs.atoms(sp.Pow) if e.exp == sp.S.Half}
     curve, _, second = _exponential_rates(printed.rhs.xreplace({T: tension, **radicands}), mu)
     residual = second - curvature_equation("binormal").xreplace({T: tension, k: curve})

@@ -38,7 +38,7 @@ import flint
 import mpmath
 import sympy as sp
 
-from kovrod.core.adopt import expression
+from kovrod.core.parse import expression
 from kovrod.core import params
 from kovrod.core.checks import Check, identity_check
 from kovrod.models.dynamics import RATES, V, W, chain_rule, derivative, dynamic_equations, inertia_matrix, linear_solution
@@ -48,7 +48,7 @@ from kovrod.core.params import Exact, InputError, Param, derived_once, reads_num
 from kovrod.report.model import Report
 from kovrod.core.poly import Fraction, expanded, fraction, fraction_in, generator_order, plain_symbols, to_flint, to_sympy
 from kovrod.core.symbols import DG, DK, G, K, STATE, a, b, c
-from kovrod.core.system import System, _canonical, gradient, pushforward_residual
+from kovrod.core.system import System, canonical_form, gradient, pushforward_residual
 
 if TYPE_CHECKING:
     from kovrod.report.model import Query
@@ -145,13 +145,13 @@ def effective_stiffness(a_value: Param = a, b_value: Param = b, c_value: Param =
     """
     if (a_value, b_value, c_value) != (a, b, c):
         values = {a: a_value, b: b_value, c: c_value}
-        return tuple(_canonical(x.xreplace(values)) for x in effective_stiffness())
+        return tuple(canonical_form(x.xreplace(values)) for x in effective_stiffness())
     moment = modified_moment(a_value, b_value, c_value)
     law = sp.Matrix([gradient(x, K) for x in moment])  # the jacobian, on flint
     off_diagonal = [law[i, j] for i in range(3) for j in range(3) if i != j]
-    if any(_canonical(x) != 0 for x in moment - law * vec(K)) or any(x != 0 for x in off_diagonal):
+    if any(canonical_form(x) != 0 for x in moment - law * vec(K)) or any(x != 0 for x in off_diagonal):
         raise ArithmeticError(f"the modified moment {list(moment)} is not diagonal-linear in k")
-    return tuple(_canonical(law[i, i]) for i in range(3))
+    return tuple(canonical_form(law[i, i]) for i in range(3))
 
 
 @derived_once
@@ -166,7 +166,7 @@ def effective_ratios(a_value: Param = a, b_value: Param = b, c_value: Param = c)
     a_value, b_value = stiffness(a_value, b_value)
     c_value = speed(c_value)
     first, second, third = effective_stiffness(a_value, b_value, c_value)
-    return _canonical(second / first), _canonical(third / first)
+    return canonical_form(second / first), canonical_form(third / first)
 
 
 def admissible_ratios(a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None,
@@ -250,13 +250,13 @@ def static_change(a_value: Param = a, b_value: Param = b,
     """
     if (a_value, b_value, c_value) != (a, b, c):
         values = {a: a_value, b: b_value, c: c_value}
-        return tuple(tuple(_canonical(x.xreplace(values)) for x in side) for side in static_change())
+        return tuple(tuple(canonical_form(x.xreplace(values)) for x in side) for side in static_change())
     first = effective_stiffness(a_value, b_value, c_value)[0]
     forward = tuple(vec(K)) + tuple(shifted_force(c_value) / first)
     image = sp.symbols("y1:7")
     inverse = linear_solution([f - y for f, y in zip(forward, image)], STATE)
     back = dict(zip(image, STATE))
-    return tuple(_canonical(f) for f in forward), tuple(_canonical(x.xreplace(back)) for x in inverse)
+    return tuple(canonical_form(f) for f in forward), tuple(canonical_form(x.xreplace(back)) for x in inverse)
 
 
 @reads_numbers
@@ -283,7 +283,7 @@ def equivalence_checks(a_value: Param = a, b_value: Param = b, c_value: Param = 
 def _clear(expr: sp.Expr, c_value: Param) -> sp.Expr:
     """Multiply a condition by the least power of ``1 - c^2`` that makes it a polynomial."""
     for power in range(4):
-        cleared = _canonical(expr * (1 - c_value**2) ** power)
+        cleared = canonical_form(expr * (1 - c_value**2) ** power)
         found = fraction(cleared)
         if found is not None and found[1].is_constant():
             return cleared
@@ -356,7 +356,7 @@ def conditions(a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr 
     c_value = speed(c_value)
     admissible_ratios(a_value, b_value, c_value)
     values = {a: a_value, b: b_value, c: c_value}
-    return {name: _canonical(expr.xreplace(values)) for name, expr in _symbolic_conditions().items()}
+    return {name: canonical_form(expr.xreplace(values)) for name, expr in _symbolic_conditions().items()}
 
 
 @cache
@@ -380,8 +380,8 @@ def decay_rates() -> dict[str, sp.Expr]:
     for name, j in BRANCHES.items():
         lam = _linear_coefficient(reduction(j).curvature, k)
         on_curve = {b: solve_linear(_symbolic_conditions()[name], b)}
-        ratios = [_canonical(x.xreplace(on_curve)) for x in effective_ratios()]
-        rates[name] = _canonical(lam.xreplace({a: ratios[0], b: ratios[1], T: (T - c**2) / first}))
+        ratios = [canonical_form(x.xreplace(on_curve)) for x in effective_ratios()]
+        rates[name] = canonical_form(lam.xreplace({a: ratios[0], b: ratios[1], T: (T - c**2) / first}))
     return rates
 
 
@@ -692,9 +692,9 @@ def _printed_localization():
 
     printed = CLAIMS["5-loc"].expr
     law = CLAIMS["5.3"].expr
-    stiffnesses = [_canonical(x / y) for x, y in zip(law, K)]
-    from_law = branch_conditions(_canonical(stiffnesses[1] / stiffnesses[0]),
-                                 _canonical(stiffnesses[2] / stiffnesses[0]))
+    stiffnesses = [canonical_form(x / y) for x, y in zip(law, K)]
+    from_law = branch_conditions(canonical_form(stiffnesses[1] / stiffnesses[0]),
+                                 canonical_form(stiffnesses[2] / stiffnesses[0]))
     return printed, _clear(from_law["binormal"], c)
 
 
@@ -820,12 +820,12 @@ def report(query: Query) -> Report:
         checks=equivalence_checks(a_value, b_value, c_value) if admissible else [],
     )
     symbolic = _symbolic_conditions()
-    found = {name: _canonical(expr.xreplace({a: a_value, b: b_value, c: c_value})) for name, expr in symbolic.items()}
+    found = {name: canonical_form(expr.xreplace({a: a_value, b: b_value, c: c_value})) for name, expr in symbolic.items()}
     solved = {name: solve_linear(expr, b) for name, expr in symbolic.items()}
     rates = decay_rates()
     given = {a: a_value, c: c_value}
     entries = [{"name": name, "condition": found[name], "static": symbolic[name].xreplace({c: 0}),
-                "b": _canonical(solved[name].xreplace(given)), "lam": _canonical(rates[name].xreplace(given))}
+                "b": canonical_form(solved[name].xreplace(given)), "lam": canonical_form(rates[name].xreplace(given))}
                for name in found]
     on = _on_curve(found) if numeric else None
     printed, _ = _printed_localization()

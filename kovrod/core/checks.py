@@ -33,9 +33,10 @@ from typing import Any, Literal
 import mpmath
 import sympy as sp
 
-from kovrod.core.adopt import expression, expressions
+from kovrod.core.params import InputError
+from kovrod.core.parse import adopt_residual, expression, expressions, singular_arguments
 from kovrod.core.poly import factor, fmpq, fraction, is_zero, reduced
-from kovrod.core.system import _canonical, numerator
+from kovrod.core.system import canonical_form, numerator
 
 Status = Literal["proved", "refuted", "undecided"]
 STATUSES: tuple[Status, ...] = ("proved", "refuted", "undecided")
@@ -267,7 +268,7 @@ def _measure(residuals: Sequence[sp.Expr], expect_zero: bool, dps: int, points: 
     with mpmath.workdps(dps + 10):
         # Every top-level term is evaluated: the residual is their sum and the sum of their
         # absolute values is the scale of the cancellation.
-        symbols, evaluate = _evaluator(terms)
+        symbols, evaluate = mpmath_evaluator(terms)
         drawn = [x for x in symbols if x not in fixed]
         tolerance = mpmath.mpf(10) ** (-(dps // 2))
         relative_worst = mpmath.mpf(-1)
@@ -367,8 +368,8 @@ def _run(program: list[tuple], env: Mapping[sp.Symbol, Any]) -> list[Any]:
     return values
 
 
-def _evaluator(terms: list[list[sp.Expr]], symbols: Sequence[sp.Symbol] | None = None
-               ) -> tuple[list[sp.Symbol], Callable[[Sequence[Any]], list[list[Any]]]]:
+def mpmath_evaluator(terms: list[list[sp.Expr]], symbols: Sequence[sp.Symbol] | None = None
+                     ) -> tuple[list[sp.Symbol], Callable[[Sequence[Any]], list[list[Any]]]]:
     """The symbols and a function of their values returning the nested list of evaluated ``terms``.
 
     ``symbols`` are the arguments in order; without them, the free symbols of the terms by name (as
@@ -377,7 +378,7 @@ def _evaluator(terms: list[list[sp.Expr]], symbols: Sequence[sp.Symbol] | None =
     evaluations); falls back to ``lambdify(modules="mpmath")`` for functions it does not know.
 
     >>> x, y = sp.symbols("x y")
-    >>> names, evaluate = _evaluator([[x * y, 2 * x], [y]])
+    >>> names, evaluate = mpmath_evaluator([[x * y, 2 * x], [y]])
     >>> tuple(names), tuple(float(v) for v in evaluate([3, 5])[0])
     ((x, y), (15.0, 6.0))
     """
@@ -429,25 +430,20 @@ def identity_check(
 
     ``residuals`` may contain the state variables and symbolic parameters; a
     claim is proved only if it holds identically in all of them.  Text is parsed
-    safely over the names of :mod:`kovrod.core.symbols` (:func:`kovrod.core.adopt.adopt_residual`).  ``role``
+    safely over the names of :mod:`kovrod.core.symbols` (:func:`kovrod.core.parse.adopt_residual`).  ``role``
     marks a negative control or a comparison with the paper's print.
     """
-    from kovrod.core.adopt import adopt_residual
-    from kovrod.core.params import InputError
-
     if isinstance(residuals, (str, sp.Basic)):
         raise InputError("residuals must be a list of expressions, e.g. [x**2 - x]")
     residuals = [adopt_residual(r) for r in residuals]
-    return replace(_identity_check(kind, subjects, claim, residuals, dps, points, sample), role=role)
+    return replace(derived_identity_check(kind, subjects, claim, residuals, dps, points, sample), role=role)
 
 
 def _undefined(functions: Sequence[sp.Expr], dps: int, points: int, seed: str) -> str:
     """Why the claim about ``functions`` means nothing at the sample points ("" when it does): one of
-    their :func:`~kovrod.core.adopt.singular_arguments` that is not a rational function (those are decided
-    exactly by :func:`~kovrod.core.adopt.defined`) vanishes numerically at every point, e.g.
+    their :func:`~kovrod.core.parse.singular_arguments` that is not a rational function (those are decided
+    exactly by :func:`~kovrod.core.parse.defined`) vanishes numerically at every point, e.g.
     ``log(sin(k1)**2 + cos(k1)**2 - 1)``, which sympy takes for a function."""
-    from kovrod.core.adopt import singular_arguments
-
     for function in functions:
         for argument in singular_arguments(function):
             if is_zero(argument) is None and _measure([argument], True, dps, points, seed, None)[0].agrees:
@@ -457,13 +453,19 @@ def _undefined(functions: Sequence[sp.Expr], dps: int, points: int, seed: str) -
     return ""
 
 
-def _identity_check(kind: str, subjects: Sequence[str], claim: str, residuals: Sequence[sp.Expr], dps: int = 50,
-                    points: int = 3, sample: Mapping[sp.Symbol, Any] | None = None,
-                    functions: Sequence[sp.Expr] = ()) -> Check:
-    """:func:`identity_check` of residuals kovrod derived itself from adopted expressions (not adopted again).
+def derived_identity_check(kind: str, subjects: Sequence[str], claim: str, residuals: Sequence[sp.Expr], dps: int = 50,
+                           points: int = 3, sample: Mapping[sp.Symbol, Any] | None = None,
+                           functions: Sequence[sp.Expr] = ()) -> Check:
+    """:func:`identity_check` of residuals kovrod derived itself from adopted expressions (not adopted again,
+    and not held to the parser's bounds: kovrod's own residuals are larger than any input).
 
     ``functions`` are the adopted functions the claim is about: where one is not defined at the sample
-    points (:func:`_undefined`) nothing is proved or refuted."""
+    points (:func:`_undefined`) nothing is proved or refuted.
+
+    >>> x = sp.Symbol("x")
+    >>> derived_identity_check("identity", ["x"], "(x + 1)**2 = x**2 + 2*x + 1", [(x + 1)**2 - x**2 - 2*x - 1]).status
+    'proved'
+    """
     seed = f"{kind}|{'|'.join(subjects)}|{claim}"
     if why := _undefined(functions, dps, points, seed):
         return Check(kind, tuple(subjects), claim, "undecided", "numeric", why)
@@ -472,7 +474,7 @@ def _identity_check(kind: str, subjects: Sequence[str], claim: str, residuals: S
         numeric = numeric_witness(residuals, True, dps=dps, points=points, seed=seed, sample=sample)
         return Check(kind, tuple(subjects), claim, "proved", "symbolic",
                      "every residual is zero in canonical rational form", numeric=numeric)
-    first = _canonical(nonzero[0])
+    first = canonical_form(nonzero[0])
     if all(fraction(f) is not None or f.is_rational_function(*_free([f])) for f in nonzero):
         witness = rational_witness(first, _free([first]))
         numeric = numeric_witness(residuals, False, dps=dps, points=points, seed=seed, sample=sample)
@@ -535,4 +537,4 @@ def summary(checks: Iterable[Check]) -> dict[str, int]:
     return counts
 
 
-__all__ = ["OUTCOMES", "ROLES", "Check", "Numeric", "Role", "Status", "identity_check", "outcome", "numeric_witness", "rational_witness", "summary"]
+__all__ = ["OUTCOMES", "ROLES", "Check", "Numeric", "Role", "Status", "derived_identity_check", "identity_check", "mpmath_evaluator", "outcome", "numeric_witness", "rational_witness", "summary"]

@@ -30,10 +30,15 @@ from sympy.core.basic import _args_sortkey
 from sympy.core.mul import _keep_coeff
 from sympy.polys.polyutils import _sort_gens
 
-from kovrod.core.adopt import expression
 from kovrod.core.params import InputError, echo, printable
 
 Poly = flint.fmpq_mpoly
+
+
+def _tree(value: Any) -> sp.Basic:
+    """A sympy tree from one of kovrod's own values (a tree or an exact number): text is read above this module,
+    by :func:`kovrod.core.parse.expression`."""
+    return sp.sympify(value, strict=True)
 
 
 class ZeroDenominator(InputError, ZeroDivisionError):
@@ -120,7 +125,7 @@ def _walk(expr: sp.Basic, gens: dict[sp.Basic, Poly | tuple[Poly, Poly]], one: P
         memo[node] = value
         return value
 
-    return walk(expression(expr))
+    return walk(_tree(expr))
 
 
 def to_flint(expr: sp.Expr, symbols: Sequence[sp.Symbol]) -> Poly:
@@ -323,8 +328,14 @@ def coefficients(p: Poly, symbols: Sequence[sp.Symbol], variables: Sequence[sp.S
     return {key: sp.Add(*groups[key]) for key in sorted(groups, reverse=True)}
 
 
-def _primitive(p: Poly) -> tuple[flint.fmpq, Poly]:
-    """``p = content * primitive`` with ``primitive`` integral, of content 1 and positive leading coefficient."""
+def content_primitive(p: Poly) -> tuple[flint.fmpq, Poly]:
+    """``(content, primitive)`` with ``p = content * primitive``, ``primitive`` integral, of content 1 and with a
+    positive leading coefficient.
+
+    >>> x, = context(("x",)).gens()
+    >>> content_primitive(-x / 2 - 3)
+    (-1/2, x + 6)
+    """
     coeffs = p.coeffs()
     content = flint.fmpq(math.gcd(*(int(c.numerator) for c in coeffs)),
                          math.lcm(*(int(c.denominator) for c in coeffs)))
@@ -347,7 +358,7 @@ def factor(expr: sp.Expr) -> sp.Expr:
     >>> factor(1 - x), factor(sp.sin(x)**2 - 1)
     (1 - x, (sin(x) - 1)*(sin(x) + 1))
     """
-    found = fraction(expression(expr))
+    found = fraction(_tree(expr))
     if found is None:
         return sp.factor(expr)
     numerator, denominator, symbols = found
@@ -358,7 +369,7 @@ def factor(expr: sp.Expr) -> sp.Expr:
         content, factors = side.factor()
         coeff = coeff * content if sign > 0 else coeff / content
         for f, k in factors:
-            scale, f = _primitive(f)
+            scale, f = content_primitive(f)
             coeff = coeff * scale**k if sign > 0 else coeff / scale**k
             powers.append(to_sympy(f, symbols) ** (sign * int(k)))
     return _keep_coeff(rational(coeff), sp.Mul(*powers))
@@ -381,7 +392,7 @@ def primitive_numerator(expr: sp.Expr, symbols: Sequence[sp.Symbol]) -> sp.Expr 
     common = numerator.gcd(denominator)
     if numerator and not common.is_one():
         numerator = numerator / common
-    return to_sympy(_primitive(numerator)[1], symbols) if numerator else sp.Integer(0)
+    return to_sympy(content_primitive(numerator)[1], symbols) if numerator else sp.Integer(0)
 
 
 class Fraction:
@@ -403,7 +414,7 @@ class Fraction:
     @classmethod
     def of(cls, expr: sp.Expr, symbols: Sequence[sp.Symbol]) -> "Fraction":
         """``expr``, a rational function of plain ``symbols``, in the context of :func:`fraction_in`."""
-        return cls(*fraction_in(expression(expr), symbols))
+        return cls(*fraction_in(_tree(expr), symbols))
 
     def _lift(self, other: "Fraction | int") -> "Fraction":
         return other if isinstance(other, Fraction) else Fraction(self.den.context().constant(other), self.den.context().constant(1))
@@ -452,7 +463,7 @@ def substitute(expr: sp.Expr, images: Mapping[sp.Basic, Fraction], one: Poly) ->
     >>> substitute(x**2 - 1 / x, {x: f}, f.den.context().constant(1)).expr((y,))
     (-3*y**2 - 3*y - 1)/(y**3 + 2*y**2 + y)
     """
-    return Fraction(*_walk(expression(expr), {x: (f.num, f.den) for x, f in images.items()}, one, True))
+    return Fraction(*_walk(_tree(expr), {x: (f.num, f.den) for x, f in images.items()}, one, True))
 
 
 def leading_coefficient(p: Poly, variables: Sequence[int]) -> Poly:
@@ -505,7 +516,7 @@ def factor_list(expr: sp.Expr, symbols: Sequence[sp.Symbol]) -> list[tuple[sp.Ex
         return []
     found = []
     for f, k in p.factor()[1]:
-        f = _primitive(f)[1]
+        f = content_primitive(f)[1]
         terms = [(tuple(int(e) for e in exps), int(c.numerator)) for exps, c in f.terms()]
         found.append(((len(_dense(terms, 0, len(symbols))), len(symbols), int(k), "ZZ", _dense(terms, 0, len(symbols))),
                       to_sympy(f, symbols), int(k)))
@@ -553,7 +564,7 @@ def derivatives(expr: sp.Expr, variables: Sequence[sp.Symbol]) -> tuple[sp.Expr,
     >>> derivatives((x + y) ** 2, (x,)) is None
     True
     """
-    expr = expression(expr)
+    expr = _tree(expr)
     if not _is_expanded(expr):
         return None
     symbols = generator_order(plain_symbols(expr) | set(variables))
@@ -575,7 +586,7 @@ def cancel(expr: sp.Expr) -> sp.Expr | None:
     >>> cancel(sp.sqrt(x)) is None
     True
     """
-    found = fraction(expression(expr))
+    found = fraction(_tree(expr))
     if found is None:
         return None
     numerator, denominator, symbols = found
@@ -621,7 +632,7 @@ def univariate(p: Poly) -> flint.fmpq_poly:
 
 def fraction_to_flint(expr: sp.Expr, symbols: Sequence[sp.Symbol]) -> tuple[Poly, Poly]:
     """A rational function of ``symbols`` as ``(numerator, denominator)`` polynomials (not reduced)."""
-    numerator, denominator = sp.fraction(sp.together(expression(expr)))
+    numerator, denominator = sp.fraction(sp.together(_tree(expr)))
     return to_flint(sp.expand(numerator), symbols), to_flint(sp.expand(denominator), symbols)
 
 
@@ -831,5 +842,5 @@ def rational_points(equations: Sequence[Poly], positive: Sequence[int] = ()) -> 
     return sorted(set(found))
 
 
-__all__ = ["Fraction", "NotRational", "Poly", "affine_consistent", "affine_solution", "cancel", "coefficients", "context", "derivatives", "divides", "expand", "expanded", "factor", "factor_list", "fmpq", "fraction", "fraction_in", "fraction_to_flint",
+__all__ = ["Fraction", "NotRational", "Poly", "affine_consistent", "affine_solution", "cancel", "coefficients", "content_primitive", "context", "derivatives", "divides", "expand", "expanded", "factor", "factor_list", "fmpq", "fraction", "fraction_in", "fraction_to_flint",
            "from_fraction", "generator_order", "grouped", "is_zero", "leading_coefficient", "nullspace", "plain_symbols", "primitive_numerator", "rational", "rational_points", "real_roots_between", "reduced", "ring", "substitute", "to_flint", "to_sympy", "univariate", "ZeroDenominator"]

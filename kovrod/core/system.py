@@ -14,11 +14,13 @@ from __future__ import annotations
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import lru_cache
+from typing import Any
 
 import sympy as sp
+from sympy.core.function import AppliedUndef
 
-from kovrod.core.adopt import bounded, expression
-from kovrod.core.params import InputError
+from kovrod.core.params import InputError, echo, exact, printable
+from kovrod.core.parse import bounded, defined, expression, parse_expression, renaming, unknown_message
 from kovrod.core.poly import (Poly, coefficients, context, derivatives, fraction, fraction_in, from_fraction, generator_order, grouped,
                          plain_symbols, reduced, to_sympy)
 
@@ -31,7 +33,7 @@ def canonical(expr: sp.Expr | str) -> sp.Expr:
     the very expression ``cancel(together(expr))`` gives); anything else goes
     through sympy (``expand`` for polynomials, else ``cancel(together(expr))``).
     ``expr`` comes from a user: a sympy tree is held to the parser's size bounds
-    (:func:`kovrod.core.adopt.bounded`) as text is, so that no input runs for ever.
+    (:func:`kovrod.core.parse.bounded`) as text is, so that no input runs for ever.
 
     >>> import sympy as sp
     >>> x = sp.Symbol("x")
@@ -50,12 +52,18 @@ def canonical(expr: sp.Expr | str) -> sp.Expr:
     if expr.has(sp.Float):
         raise InputError(f"canonical forms are exact: {expr} holds a float; pass exact numbers ('1/2', "
                          "sympy.Rational(1, 2))")
-    return _canonical(expr)
+    return canonical_form(expr)
 
 
-def _canonical(expr: sp.Expr) -> sp.Expr:
+def canonical_form(expr: sp.Expr) -> sp.Expr:
     """:func:`canonical` of a tree kovrod built itself (a residual, a Lie derivative, a field after a
-    substitution): no size bound, since kovrod's own trees are larger than any input."""
+    substitution): no size bound and no refusal, since kovrod's own trees are larger than any input
+    (the bounds belong to :func:`canonical`, the entry of a user's expression).
+
+    >>> x = sp.Symbol("x")
+    >>> canonical_form((x + 1)**61 - (x + 1)**61)
+    0
+    """
     found = fraction(expr)
     if found is not None:
         return from_fraction(*found)
@@ -159,8 +167,6 @@ class System:
             )
         object.__setattr__(self, "variables", tuple(self.variables))
         if any(isinstance(f, str) for f in self.rhs):
-            from kovrod.core.adopt import parse_expression
-
             names = {x.name: x for x in (*self.variables, *self.parameters) if isinstance(x, sp.Symbol)}
             object.__setattr__(self, "rhs", tuple(parse_expression(f, names) if isinstance(f, str) else f
                                                   for f in self.rhs))
@@ -175,7 +181,7 @@ class System:
     def rate(self, function: sp.Expr | str, constants: Iterable[sp.Symbol] = ()) -> sp.Expr:
         """The derivative of ``function`` along the flow, unexpanded: ``sum_i df/dx_i * f_i``.
 
-        ``function`` is adopted first (:func:`kovrod.core.adopt.adopt`): its symbols are matched to
+        ``function`` is adopted first (:func:`kovrod.core.system.adopt`): its symbols are matched to
         the variables and symbolic parameters by name, strings are parsed safely, and any other
         symbol is refused unless declared in ``constants``.  An explicit dependence on the
         independent variable adds ``df/ds``.  Left as built, so that a numeric witness evaluates
@@ -186,8 +192,6 @@ class System:
         >>> System((x,), (x,)).rate(sp.Symbol("x") ** 2)
         2*x**2
         """
-        from kovrod.core.adopt import adopt
-
         function = adopt(function, self, tuple(constants) + (self.independent,))
         explicit, *partials = gradient(function, (self.independent, *self.variables))
         return sp.Add(explicit, *(d * f for d, f in zip(partials, self.rhs) if d != 0))  # zero terms: the same sum
@@ -208,11 +212,9 @@ class System:
         ...
         kovrod.core.params.InputError: unknown symbol y: the system has the variables x and no symbolic parameters; also allowed: s
         """
-        from kovrod.core.adopt import adopt
-
         constants = tuple(constants)
         found = self.lie_fraction(adopt(function, self, constants + (self.independent,)))
-        return _canonical(self.rate(function, constants)) if found is None else from_fraction(*found)
+        return canonical_form(self.rate(function, constants)) if found is None else from_fraction(*found)
 
     def lie_fraction(self, function: sp.Expr) -> tuple[Poly, Poly, tuple[sp.Symbol, ...]] | None:
         """The Lie derivative of an adopted ``function`` as a flint fraction ``(numerator, denominator,
@@ -262,7 +264,7 @@ class System:
         constants = tuple(constants)
         function, found = self._reduced_lie(function, constants)
         if found is None:
-            numerator = sp.fraction(sp.together(_canonical(self.rate(function, constants))))[0]
+            numerator = sp.fraction(sp.together(canonical_form(self.rate(function, constants))))[0]
             return [e for e in monomials_of(numerator, self.variables).values() if e != 0]
         return list(coefficients(*found, self.variables).values())
 
@@ -287,15 +289,13 @@ class System:
                      ) -> tuple[sp.Expr, tuple[Poly, tuple[sp.Symbol, ...]] | None]:
         """The adopted ``function`` and the numerator in lowest terms of its Lie derivative on flint with the
         context's symbols (:meth:`lie_fraction`, :func:`kovrod.core.poly.reduced`), or ``None`` in its place."""
-        from kovrod.core.adopt import adopt
-
         function = adopt(function, self, constants + (self.independent,))
         found = self.lie_fraction(function)
         return function, None if found is None else (reduced(*found[:2])[0], found[2])
 
     def divergence(self) -> sp.Expr:
         """The trace of the Jacobian, in canonical form."""
-        return _canonical(sp.Add(*(sp.diff(f, v) for v, f in zip(self.variables, self.rhs))))
+        return canonical_form(sp.Add(*(sp.diff(f, v) for v, f in zip(self.variables, self.rhs))))
 
     def jacobian(self) -> sp.Matrix:
         """The Jacobian matrix ``df_i/dx_j``."""
@@ -335,7 +335,7 @@ class System:
                 raise InputError(f"the value of {name} must not depend on the variables "
                                  f"{', '.join(map(str, self.variables))}; got {adopted}")
             mapping[by_name[name]] = adopted
-        rhs = tuple(_canonical(f.xreplace(mapping)) for f in self.rhs)
+        rhs = tuple(canonical_form(f.xreplace(mapping)) for f in self.rhs)
         if any(f.has(sp.zoo, sp.nan, sp.oo, -sp.oo) for f in rhs):
             given = ", ".join(f"{p} = {v}" for p, v in mapping.items())
             raise InputError(f"with {given} the system is not defined (a denominator vanishes); pass other values")
@@ -366,6 +366,113 @@ class System:
 
 
 @lru_cache(maxsize=256)
+def _names(system: System, constants: Iterable[sp.Symbol]) -> dict[str, sp.Symbol]:
+    table = {v.name: v for v in system.variables}
+    table.update({p.name: p for p in system.parameters if isinstance(p, sp.Symbol)})
+    table.update({c.name: c for c in constants})
+    return table
+
+
+def _describe(system: System, constants: Iterable[sp.Symbol]) -> str:
+    variables = ", ".join(v.name for v in system.variables)
+    parameters = [p.name for p in system.parameters if isinstance(p, sp.Symbol)]
+    tail = f"the parameters {', '.join(parameters)}" if parameters else "no symbolic parameters"
+    extra = [c.name for c in constants if c not in system.variables and c not in system.parameters]
+    return (f"the {system.name or 'system'} has the variables {variables} and {tail}"
+            + (f"; also allowed: {', '.join(extra)}" if extra else ""))
+
+
+def adopt(expr: Any, system: System, constants: Iterable[sp.Symbol] = ()) -> sp.Expr:
+    """``expr`` in ``system``'s own symbols: the single entry of user expressions into kovrod.
+
+    kovrod's state symbols carry assumptions (``k1`` is ``real=True``, ``a`` is ``positive=True``), so a
+    plain ``sympy.Symbol("k1")`` or the ``k1`` of ``sympy.parse_expr`` is a *different* symbol: its
+    derivative along the flow would be zero and a check would "prove" anything.  Every symbol is mapped
+    onto the system's own symbol of the same name, whatever its assumptions; the symbols that are neither
+    a variable nor a parameter of the system are refused, named.
+
+    ``expr`` may be a sympy expression (its symbols are matched to the system's variables and
+    symbolic parameters by name, whatever their assumptions), a string (parsed by
+    :func:`parse_expression`, never evaluated) or an exact number.  ``constants`` declares extra
+    symbols that may stay (unknown coefficients of an ansatz).  Any other symbol, an undefined
+    function or a float raises :class:`~kovrod.core.params.InputError` naming it.
+
+    >>> from kovrod.models.kirchhoff import static_system
+    >>> adopt("a*k2**2", static_system())
+    a*k2**2
+    >>> rod = static_system("1/2", 1)
+    >>> adopt(sp.Symbol("k1")**2, rod).free_symbols == {rod.variables[0]}
+    True
+    >>> adopt("k1 + x", rod)
+    Traceback (most recent call last):
+    ...
+    kovrod.core.params.InputError: unknown symbol x: the static Kirchhoff rod has the variables k1, k2, k3, g1, g2, g3 and no symbolic parameters
+    """
+    if not isinstance(system, System):
+        raise InputError(f"expected a kovrod System (e.g. kovrod.static_system('1/2', 1)), got "
+                         f"{type(system).__name__}")
+    constants = tuple(constants)
+    table = _names(system, constants)
+    if isinstance(expr, str):
+        return defined(parse_expression(expr, table, _describe(system, constants)))
+    if not isinstance(expr, sp.Basic):
+        return exact(expr)
+    if expr.has(sp.Float):
+        raise InputError(f"floats are not exact ({echo(printable(expr))}): write numbers as integers or fractions "
+                         "such as 1/2, or pass a string such as '0.5'")
+    undefined = sorted({str(f.func) for f in expr.atoms(AppliedUndef)})
+    if undefined:
+        raise InputError(f"unknown function{'s' if len(undefined) > 1 else ''} {', '.join(undefined)}: "
+                         f"{_describe(system, constants)}")
+    own = set(table.values())
+    free = expr.free_symbols if isinstance(expr, sp.Expr) else set()
+    strangers = sorted({x.name for x in free - own if x.name not in table})
+    if strangers:
+        raise InputError(unknown_message(strangers, table, _describe(system, constants)))
+    mapping = renaming(free - own, table)  # before the size: a positive k1 turned sqrt(k1**2) into Abs(k1)
+    return defined(bounded(expr).xreplace(mapping) if mapping else bounded(expr))
+
+
+
+
+def adopt_polynomial(expr: Any, system: System) -> sp.Expr:
+    """:func:`adopt`, and refused unless a polynomial in ``system``'s variables (parameters may appear in
+    the coefficients).
+
+    >>> from kovrod.models.kirchhoff import static_system
+    >>> adopt_polynomial("k1*g1 + a", static_system())
+    a + g1*k1
+    >>> adopt_polynomial("exp(k1)", static_system())
+    Traceback (most recent call last):
+    ...
+    kovrod.core.params.InputError: expected a polynomial in k1, k2, k3, g1, g2, g3, got 'exp(k1)'
+    """
+    adopted = adopt(expr, system)
+    if not adopted.is_polynomial(*system.variables):
+        raise InputError(f"expected a polynomial in {', '.join(x.name for x in system.variables)}, "
+                         f"got {echo(str(adopted))}")
+    return adopted
+
+
+
+
+def adopt_point(point: Mapping[Any, Any], system: System) -> dict[sp.Symbol, sp.Rational]:
+    """A point ``{name or symbol: exact value}`` keyed by ``system``'s own symbols.
+
+    >>> from kovrod.models.kirchhoff import static_system
+    >>> adopt_point({"k1": "1/2", sp.Symbol("g3"): 2}, static_system("1/2", 1))
+    {k1: 1/2, g3: 2}
+    """
+    table = _names(system, ())
+    out = {}
+    for key, value in point.items():
+        name = key if isinstance(key, str) else getattr(key, "name", None)
+        if name not in table:
+            raise InputError(unknown_message([printable(key)], table, _describe(system, ())))
+        out[table[name]] = exact(value)
+    return out
+
+
 def _field_symbols(system: System) -> frozenset[sp.Symbol] | None:
     """The symbols of the field, its variables and the independent variable, if the field is rational
     in plain symbols (else ``None``)."""
@@ -451,4 +558,5 @@ def monomials_of(expr: sp.Expr, variables: Iterable[sp.Symbol]) -> dict[tuple[in
     return dict(sp.Poly(sp.expand(expression(expr)), *variables).terms())
 
 
-__all__ = ["System", "canonical", "diagonal_solution", "diff", "gradient", "monomials_of", "numerator", "pushforward_residual"]
+__all__ = ["System", "adopt", "adopt_point", "adopt_polynomial", "canonical", "canonical_form", "diagonal_solution", "diff", "gradient",
+           "monomials_of", "numerator", "pushforward_residual"]

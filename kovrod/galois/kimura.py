@@ -34,7 +34,7 @@ from functools import lru_cache
 
 import sympy as sp
 
-from kovrod.core.adopt import expression
+from kovrod.core.parse import expression
 from kovrod.core.params import reads_numbers
 
 _T = sp.Dummy("t")
@@ -146,7 +146,7 @@ def _exact(value: object) -> sp.Expr:
     >>> _exact("sqrt(2)/2")
     sqrt(2)/2
     """
-    from kovrod.core.adopt import parse_expression
+    from kovrod.core.parse import parse_expression
     from kovrod.core.params import InputError
 
     try:

@@ -419,7 +419,7 @@ def _adopt(r: Any, x: sp.Symbol) -> sp.Expr:
     >>> _adopt("1/x - 3/(16*x^2)", X) == 1 / X - sp.Rational(3, 16) / X**2
     True
     """
-    from kovrod.core.adopt import parse_expression
+    from kovrod.core.parse import parse_expression
     from kovrod.core.params import InputError
 
     if isinstance(r, str):

@@ -34,7 +34,7 @@ from functools import cache
 
 import sympy as sp
 
-from kovrod.core.adopt import expression
+from kovrod.core.parse import expression
 from kovrod.core.checks import Check, identity_check
 from kovrod.models.kirchhoff import static_system
 from kovrod.core.params import InputError
@@ -42,7 +42,7 @@ from kovrod.models.rigid import CENTRE, GAMMA, KAPPA, I3, X1, euler_poisson, mom
 from kovrod.core.symbols import G, K
 from kovrod.core.poly import factor as flint_factor
 from kovrod.core.poly import expanded, fraction, fraction_in, from_fraction, leading_coefficient
-from kovrod.core.system import _canonical, pushforward_residual
+from kovrod.core.system import canonical_form, pushforward_residual
 
 alpha = sp.Symbol("alpha", positive=True)
 
@@ -179,7 +179,7 @@ def rescaling(pulled: sp.Expr, printed: sp.Expr) -> sp.Expr | None:
         p, q = (sp.Poly(x, *K, *G) for x in (pulled, printed))
         if not (p * q.LC() - q * p.LC()).is_zero:
             return None
-        return _canonical(p.LC() / q.LC())
+        return canonical_form(p.LC() / q.LC())
     symbols = found[2]
     state = [symbols.index(x) for x in (*K, *G)]
     p, q = (fraction_in(x, symbols) for x in (pulled, printed))

@@ -24,14 +24,14 @@ from typing import TYPE_CHECKING
 
 import sympy as sp
 
-from kovrod.core.adopt import expression
+from kovrod.core.parse import expression
 from kovrod.core.checks import Check, identity_check
 from kovrod.core.frame import E3, cross, transport, vec
 from kovrod.core.params import Exact, Param, stiffness
 from kovrod.core.poly import expanded
 from kovrod.report.model import Query, Report
 from kovrod.core.symbols import DG, DK, DSTATE, G, K, STATE, g1, g2, g3, k1, k2, k3  # noqa: F401
-from kovrod.core.system import System, _canonical, diagonal_solution, pushforward_residual
+from kovrod.core.system import System, canonical_form, diagonal_solution, pushforward_residual
 
 if TYPE_CHECKING:
     from kovrod.paper.audit import Row
@@ -179,7 +179,7 @@ def audit_rows() -> list[Row]:
     for number, derived in zip(("4.1a", "4.1b", "4.1c", "4.1d", "4.1e", "4.1f"), balance_equations(*stiffness())):
         printed = CLAIMS[number].expr
         if printed.lhs in STATE:
-            solved = _canonical(printed.lhs - derived / sp.diff(derived, printed.lhs))  # linear in it
+            solved = canonical_form(printed.lhs - derived / sp.diff(derived, printed.lhs))  # linear in it
             printed_side, derived_side = printed.rhs, solved
             shown = sp.Eq(printed.lhs, expanded(solved), evaluate=False)  # shown, not decided
         else:

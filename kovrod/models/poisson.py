@@ -23,14 +23,14 @@ from functools import cache
 
 import sympy as sp
 
-from kovrod.core.adopt import expression
+from kovrod.core.parse import expression
 from kovrod.core.checks import Check, identity_check
 from kovrod.core.frame import vec
 from kovrod.models.kirchhoff import static_system, stiffness_matrix
 from kovrod.core.params import Exact, Param, stiffness
 from kovrod.core.poly import Fraction, expanded, fraction
 from kovrod.core.symbols import G, K, STATE, g3
-from kovrod.core.system import System, _canonical, gradient
+from kovrod.core.system import System, canonical_form, gradient
 
 
 def _cross(u: list, v: list) -> list:
@@ -60,7 +60,7 @@ def poisson_matrix(a: Param, b: Param) -> sp.Matrix:
     """
     found = fraction(sp.Add(*STATE, a, b, evaluate=False))
     if found is None:
-        element, finish = expression, _canonical
+        element, finish = expression, canonical_form
     else:
         symbols = found[2]
         element, finish = (lambda e: Fraction.of(e, symbols)), (lambda f: f.expr(symbols))
@@ -81,7 +81,7 @@ def raw_bracket(f: sp.Expr, h: sp.Expr, a: Param, b: Param) -> sp.Expr:
     Kept unexpanded so that a numeric witness evaluates it independently of
     the canonical form used for the symbolic verdict.
     """
-    from kovrod.core.adopt import adopt
+    from kovrod.core.system import adopt
 
     rod = static_system(a, b)
     f, h = adopt(f, rod), adopt(h, rod)
@@ -99,7 +99,7 @@ def bracket(f: sp.Expr, h: sp.Expr, a: Exact | sp.Expr | None = None, b: Exact |
     0
     """
     a_value, b_value = stiffness(a, b)
-    return _canonical(raw_bracket(f, h, a_value, b_value))
+    return canonical_form(raw_bracket(f, h, a_value, b_value))
 
 
 def hamiltonian(a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = None) -> sp.Expr:
@@ -136,7 +136,7 @@ def _casimirs(a: Param, b: Param) -> tuple[tuple[str, sp.Expr], ...]:
 @cache
 def _hamiltonian_system(a: Param, b: Param) -> System:
     energy = hamiltonian(a, b)
-    rhs = tuple(_canonical(raw_bracket(x, energy, a, b)) for x in STATE)
+    rhs = tuple(canonical_form(raw_bracket(x, energy, a, b)) for x in STATE)
     parameters = tuple(p for p in (a, b) if isinstance(p, sp.Symbol))
     return System(STATE, rhs, parameters, name="Hamiltonian vector field of H")
 

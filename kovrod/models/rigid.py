@@ -39,7 +39,7 @@ from kovrod.core.symbols import (CENTRE, GAMMA, KAPPA, MOMENTS, I1, I2, I3, X1, 
                             dgamma3, dkappa1, dkappa2, dkappa3, gamma1, gamma2, gamma3, kappa1, kappa2, kappa3)
 from kovrod.core.poly import (Fraction, Poly, affine_consistent, affine_solution, context, fraction, fraction_in,
                          expanded, grouped, nullspace, rational, reduced, to_sympy)
-from kovrod.core.system import System, _canonical, diagonal_solution
+from kovrod.core.system import System, canonical_form, diagonal_solution
 
 BODY_STATE = KAPPA + GAMMA
 
@@ -110,7 +110,7 @@ def _euler_poisson(I: tuple[sp.Expr, ...], X: tuple[sp.Expr, ...]) -> System:
     rhs = diagonal_solution(equations, rates)
     if rhs is None:
         (solution,) = sp.linsolve(list(equations), list(rates))
-        rhs = tuple(_canonical(x) for x in solution)
+        rhs = tuple(canonical_form(x) for x in solution)
     free = set().union(*(e.free_symbols for e in I + X))
     parameters = tuple(p for p in MOMENTS + CENTRE if p in free)
     parameters += tuple(sorted(free - set(parameters), key=str))

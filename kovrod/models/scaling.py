@@ -24,8 +24,8 @@ from __future__ import annotations
 
 import sympy as sp
 
-from kovrod.core.adopt import expression
-from kovrod.core.system import _canonical
+from kovrod.core.parse import expression
+from kovrod.core.system import canonical_form
 
 # Dimensions: mass, length, time.
 M, L, T = sp.symbols("M L T", positive=True)
@@ -52,18 +52,18 @@ def dimension(expr: sp.Expr) -> sp.Expr:
 def scaled_law() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     """The coefficients of k1 d1, k2 d2, k3 d3 in the scaled (2.4): ``(1, a, b)`` of (2.8c)."""
     stiffnesses = (E * I1, E * I2, mu * J)  # (2.4)
-    return tuple(_canonical(s * FACTORS["k"] / FACTORS["m"]) for s in stiffnesses)
+    return tuple(canonical_form(s * FACTORS["k"] / FACTORS["m"]) for s in stiffnesses)
 
 
 def scaled_inertia() -> tuple[sp.Expr, sp.Expr]:
     """The coefficients of d1 x d1_tt and d2 x d2_tt in the scaled (2.3b) (divided by the scale of m')."""
     moment_rate = FACTORS["m"] * FACTORS["d/ds"]  # m' -> E A m'
-    return tuple(_canonical(rho * i * FACTORS["d2/dt2"] / moment_rate) for i in (I2, I1))
+    return tuple(canonical_form(rho * i * FACTORS["d2/dt2"] / moment_rate) for i in (I2, I1))
 
 
 def circle_scaled_radius() -> sp.Expr:
     """R / [L] for the circular section (2.5): I1 = pi R^4 / 4, A = pi R^2."""
-    return _canonical(R / SCALES["[L]"].xreplace({I1: sp.pi * R**4 / 4, area: sp.pi * R**2}))
+    return canonical_form(R / SCALES["[L]"].xreplace({I1: sp.pi * R**4 / 4, area: sp.pi * R**2}))
 
 
 def audit_rows() -> list:

@@ -21,7 +21,7 @@ from typing import Any, Literal
 import numpy as np
 import sympy as sp
 
-from kovrod.core.adopt import expression
+from kovrod.core.parse import expression
 from kovrod.core.params import InputError
 from kovrod.core.system import System
 

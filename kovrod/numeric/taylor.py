@@ -39,7 +39,7 @@ import numpy as np
 import sympy as sp
 from mpmath.libmp import from_man_exp, to_fixed
 
-from kovrod.core.adopt import expression
+from kovrod.core.parse import expression
 from kovrod.numeric.solution import IntegrationError
 from kovrod.core.system import System
 

@@ -31,11 +31,11 @@ from typing import Any, Literal
 
 import sympy as sp
 
-from kovrod.core.adopt import expression
+from kovrod.core.parse import expression
 from kovrod.core.checks import Check, identity_check
 from kovrod.report.model import Equation, Query, Report, Step, Table
 from kovrod.core.poly import expanded, factor
-from kovrod.core.system import _canonical
+from kovrod.core.system import canonical_form
 
 RowStatus = Literal["agrees", "differs", "equivalent-up-to", "not-checked"]
 
@@ -90,22 +90,22 @@ def describe_difference(printed: Any, derived: Any) -> str:
         return f"printed has {len(p)} components, derived has {len(d)}"
     parts = []
     for i, (x, y) in enumerate(zip(p, d)):
-        delta = _canonical(x - y)
+        delta = canonical_form(x - y)
         if delta == 0:
             continue
         label = f"component {i + 1}: " if len(p) > 1 else ""
-        total = _canonical(x + y)
+        total = canonical_form(x + y)
         if total == 0:
             parts.append(f"{label}sign: printed = -(derived)")
             continue
         # Canonical forms name only the symbols they depend on: x = r y (r != +-1) makes x - y and x + y
         # depend on the same ones, and 2 t = x - y needs the term t to hold all of those.
-        ratio = _canonical(x / y) if y != 0 and delta.free_symbols == total.free_symbols else None
+        ratio = canonical_form(x / y) if y != 0 and delta.free_symbols == total.free_symbols else None
         if ratio is not None and ratio.is_number:
             parts.append(f"{label}factor: printed = {ratio} * (derived)")
             continue
         flipped = [t for t in sp.Add.make_args(expanded(x))
-                   if delta.free_symbols <= t.free_symbols and _canonical(2 * t - delta) == 0]
+                   if delta.free_symbols <= t.free_symbols and canonical_form(2 * t - delta) == 0]
         if flipped:
             parts.append(f"{label}sign of the term {flipped[0]}: printed +({flipped[0]}), derived -({flipped[0]})")
             continue

@@ -23,7 +23,7 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from kovrod.core.adopt import expression
+from kovrod.core.parse import expression
 from kovrod.plots import styled
 from kovrod.core.symbols import a as A_SYMBOL
 from kovrod.core.symbols import b as B_SYMBOL

@@ -12,7 +12,7 @@ from typing import Any
 
 import sympy as sp
 
-from kovrod.core.adopt import expression
+from kovrod.core.parse import expression
 from kovrod.plots import styled
 from kovrod.core.symbols import a, b
 

@@ -38,7 +38,7 @@ import sympy as sp
 from sympy.printing.latex import LatexPrinter
 
 from kovrod.core.version import __version__
-from kovrod.core.adopt import expression
+from kovrod.core.parse import expression
 from kovrod.core.params import printable
 from kovrod.core.checks import Check
 from kovrod.report.model import Equation, Report, Table

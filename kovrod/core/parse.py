@@ -1,25 +1,17 @@
-"""The one boundary where user expressions enter kovrod: names onto kovrod's symbols, strings parsed safely.
+"""The one parser of user expressions: text read safely onto sympy, sympy trees sized, names onto kovrod's symbols.
 
-kovrod's state symbols carry assumptions (``k1`` is ``real=True``, ``a`` is ``positive=True``), so a
-plain ``sympy.Symbol("k1")`` or the ``k1`` of ``sympy.parse_expr`` is a *different* symbol: its
-derivative along the flow would be zero and a check would "prove" anything.  :func:`adopt` maps
-every symbol onto the system's own symbol of the same name, whatever its assumptions, and refuses
-with :class:`~kovrod.core.params.InputError`, naming them, the symbols that are neither a variable nor a
-parameter of the system.  Strings are parsed by :func:`parse_expression`, which walks the Python
-syntax tree of the text (nothing is evaluated) and accepts numbers, the given names, ``+ - * / **
-^``, parentheses and a few elementary functions.
+Strings are parsed by :func:`parse_expression`, which walks the Python syntax tree of the text (nothing
+is evaluated) and accepts numbers, the given names, ``+ - * / ** ^``, parentheses and a few elementary
+functions; a sympy tree from a user is held to the same bounds (:func:`bounded`).  :func:`expression`
+reads a value of kovrod's general helpers (the names of :mod:`kovrod.core.symbols` are kovrod's symbols);
+adoption onto a system's own symbols is :func:`kovrod.core.system.adopt`.
 
->>> import sympy as sp
->>> from kovrod.models.kirchhoff import static_system
->>> rod = static_system("1/2", 1)
->>> adopt(sp.Symbol("k1")**2, rod).free_symbols == {rod.variables[0]}
-True
->>> adopt("k1**2 + k2/2", rod)
-k1**2 + k2/2
->>> adopt("k1 + x", rod)
+>>> parse_expression("k1^2 + 0.5", kovrod_names())
+k1**2 + 1/2
+>>> expression("1/(k1 - k1)")
 Traceback (most recent call last):
 ...
-kovrod.core.params.InputError: unknown symbol x: the static Kirchhoff rod has the variables k1, k2, k3, g1, g2, g3 and no symbolic parameters
+kovrod.core.params.InputError: cannot read the expression '1/(k1 - k1)': its value is not a finite number (a division by zero, log(0), tan(pi/2) ...); write e.g. 'k1**2 + a*k2/2' with numbers, variable names, + - * / ** and parentheses
 """
 
 from __future__ import annotations
@@ -28,15 +20,14 @@ import ast
 import math
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import sympy as sp
 from sympy.core.function import AppliedUndef
 
-from kovrod.core.params import InputError, echo, exact, parse_number, printable
-
-if TYPE_CHECKING:
-    from kovrod.core.system import System
+from kovrod.core import symbols
+from kovrod.core.params import InputError, echo, exact, parse_number
+from kovrod.core.poly import is_zero
 
 # Bounds that keep parsing well under a second: text length, digits of an integer literal, the size
 # of an integer exponent (k1**10**9 would expand for ever).
@@ -243,7 +234,7 @@ def parse_expression(text: str, names: Mapping[str, sp.Expr], where: str = "") -
     except RecursionError:
         raise _syntax_error(text, "nested too deeply") from None
     if unknown:
-        raise InputError(_unknown_message(sorted(set(unknown)), names, where))
+        raise InputError(unknown_message(sorted(set(unknown)), names, where))
     if value.has(*_NOT_FINITE):
         raise _syntax_error(text, "its value is not a finite number (a division by zero, log(0), tan(pi/2) ...)")
     if value.has(sp.I):
@@ -329,66 +320,17 @@ def _node(node: ast.AST, text: str, names: Mapping[str, sp.Expr], unknown: list[
     raise _syntax_error(text, f"{type(node).__name__} is not allowed")
 
 
-def _unknown_message(unknown: list[str], names: Mapping[str, sp.Expr], where: str = "") -> str:
+def unknown_message(unknown: list[str], names: Mapping[str, sp.Expr], where: str = "") -> str:
+    """The refusal of ``unknown`` names: they are listed, then ``where`` (what is accepted) or else ``names``.
+
+    >>> unknown_message(["y"], {"x": sp.Symbol("x")})
+    'unknown symbol y: expected one of x'
+    """
     plural = "s" if len(unknown) > 1 else ""
     return f"unknown symbol{plural} {', '.join(unknown)}" + (f": {where}" if where else
                                                             f": expected one of {', '.join(names)}")
 
 
-def _names(system: "System", constants: Iterable[sp.Symbol]) -> dict[str, sp.Symbol]:
-    table = {v.name: v for v in system.variables}
-    table.update({p.name: p for p in system.parameters if isinstance(p, sp.Symbol)})
-    table.update({c.name: c for c in constants})
-    return table
-
-
-def _describe(system: "System", constants: Iterable[sp.Symbol]) -> str:
-    variables = ", ".join(v.name for v in system.variables)
-    parameters = [p.name for p in system.parameters if isinstance(p, sp.Symbol)]
-    tail = f"the parameters {', '.join(parameters)}" if parameters else "no symbolic parameters"
-    extra = [c.name for c in constants if c not in system.variables and c not in system.parameters]
-    return (f"the {system.name or 'system'} has the variables {variables} and {tail}"
-            + (f"; also allowed: {', '.join(extra)}" if extra else ""))
-
-
-def adopt(expr: Any, system: "System", constants: Iterable[sp.Symbol] = ()) -> sp.Expr:
-    """``expr`` in ``system``'s own symbols: the single entry of user expressions into kovrod.
-
-    ``expr`` may be a sympy expression (its symbols are matched to the system's variables and
-    symbolic parameters by name, whatever their assumptions), a string (parsed by
-    :func:`parse_expression`, never evaluated) or an exact number.  ``constants`` declares extra
-    symbols that may stay (unknown coefficients of an ansatz).  Any other symbol, an undefined
-    function or a float raises :class:`~kovrod.core.params.InputError` naming it.
-
-    >>> from kovrod.models.kirchhoff import static_system
-    >>> adopt("a*k2**2", static_system())
-    a*k2**2
-    """
-    from kovrod.core.system import System
-
-    if not isinstance(system, System):
-        raise InputError(f"expected a kovrod System (e.g. kovrod.static_system('1/2', 1)), got "
-                         f"{type(system).__name__}")
-    constants = tuple(constants)
-    table = _names(system, constants)
-    if isinstance(expr, str):
-        return defined(parse_expression(expr, table, _describe(system, constants)))
-    if not isinstance(expr, sp.Basic):
-        return exact(expr)
-    if expr.has(sp.Float):
-        raise InputError(f"floats are not exact ({echo(printable(expr))}): write numbers as integers or fractions "
-                         "such as 1/2, or pass a string such as '0.5'")
-    undefined = sorted({str(f.func) for f in expr.atoms(AppliedUndef)})
-    if undefined:
-        raise InputError(f"unknown function{'s' if len(undefined) > 1 else ''} {', '.join(undefined)}: "
-                         f"{_describe(system, constants)}")
-    own = set(table.values())
-    free = expr.free_symbols if isinstance(expr, sp.Expr) else set()
-    strangers = sorted({x.name for x in free - own if x.name not in table})
-    if strangers:
-        raise InputError(_unknown_message(strangers, table, _describe(system, constants)))
-    mapping = renaming(free - own, table)  # before the size: a positive k1 turned sqrt(k1**2) into Abs(k1)
-    return defined(bounded(expr).xreplace(mapping) if mapping else bounded(expr))
 
 
 def singular_arguments(expr: sp.Basic) -> list[sp.Expr]:
@@ -422,8 +364,6 @@ def defined(expr: sp.Expr) -> sp.Expr:
     ...
     kovrod.core.params.InputError: the expression is not defined anywhere: -x**2 - 2*x + (x + 1)**2 - 1 is identically zero (a division by zero or a log(0)); pass one that is defined
     """
-    from kovrod.core.poly import is_zero
-
     for argument in singular_arguments(expr):
         if is_zero(argument):
             shown = str(argument)
@@ -462,23 +402,6 @@ def renaming(symbols: Iterable[sp.Symbol], table: Mapping[str, sp.Symbol]) -> di
     return out
 
 
-def adopt_polynomial(expr: Any, system: "System") -> sp.Expr:
-    """:func:`adopt`, and refused unless a polynomial in ``system``'s variables (parameters may appear in
-    the coefficients).
-
-    >>> from kovrod.models.kirchhoff import static_system
-    >>> adopt_polynomial("k1*g1 + a", static_system())
-    a + g1*k1
-    >>> adopt_polynomial("exp(k1)", static_system())
-    Traceback (most recent call last):
-    ...
-    kovrod.core.params.InputError: expected a polynomial in k1, k2, k3, g1, g2, g3, got 'exp(k1)'
-    """
-    adopted = adopt(expr, system)
-    if not adopted.is_polynomial(*system.variables):
-        raise InputError(f"expected a polynomial in {', '.join(x.name for x in system.variables)}, "
-                         f"got {echo(str(adopted))}")
-    return adopted
 
 
 class _AnyName(dict):
@@ -547,8 +470,6 @@ def kovrod_names() -> dict[str, sp.Symbol]:
     >>> kovrod_names()["k1"].is_real
     True
     """
-    from kovrod.core import symbols
-
     return {x.name: x for x in vars(symbols).values() if isinstance(x, sp.Symbol)}
 
 
@@ -572,24 +493,6 @@ def adopt_residual(expr: Any) -> sp.Expr:
     return exact(expr)
 
 
-def adopt_point(point: Mapping[Any, Any], system: "System") -> dict[sp.Symbol, sp.Rational]:
-    """A point ``{name or symbol: exact value}`` keyed by ``system``'s own symbols.
-
-    >>> from kovrod.models.kirchhoff import static_system
-    >>> adopt_point({"k1": "1/2", sp.Symbol("g3"): 2}, static_system("1/2", 1))
-    {k1: 1/2, g3: 2}
-    """
-    table = _names(system, ())
-    out = {}
-    for key, value in point.items():
-        name = key if isinstance(key, str) else getattr(key, "name", None)
-        if name not in table:
-            raise InputError(_unknown_message([printable(key)], table, _describe(system, ())))
-        out[table[name]] = exact(value)
-    return out
 
 
-__all__ = ["CONSTANTS", "FUNCTIONS", "MAX_BITS", "MAX_DEGREE", "MAX_DEPTH", "MAX_EXPONENT", "MAX_LITERAL_DIGITS",
-           "MAX_TERMS", "MAX_TEXT", "NOT_FINITE", "Size", "adopt", "adopt_point", "adopt_polynomial", "adopt_residual",
-           "bounded", "defined", "expression", "expressions", "kovrod_names", "measure", "parse_expression", "renaming",
-           "singular_arguments"]
+__all__ = ["CONSTANTS", "FUNCTIONS", "MAX_BITS", "MAX_DEGREE", "MAX_DEPTH", "MAX_EXPONENT", "MAX_LITERAL_DIGITS", "MAX_TERMS", "MAX_TEXT", "NOT_FINITE", "Size", "adopt_residual", "bounded", "defined", "expression", "expressions", "kovrod_names", "measure", "parse_expression", "renaming", "singular_arguments", "unknown_message"]
