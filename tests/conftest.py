@@ -1,13 +1,28 @@
 """Shared test configuration."""
 
 import os
+from typing import NoReturn
 
 import pytest
 from hypothesis import settings
 
+
+def in_ci() -> bool:
+    """Whether the tests run in CI: ``CI`` set to anything but ``""``, ``0`` or ``false`` (.ci/run sets ``CI=true``)."""
+    return os.environ.get("CI", "").lower() not in ("", "0", "false")
+
+
+def missing(ci_message: str, message: str) -> NoReturn:
+    """A tool or package a test needs is missing: fail in CI with ``ci_message`` (CI installs everything, so a
+    skip there would pass unnoticed), skip elsewhere with ``message`` as the reason (listed by ``pytest -ra``)."""
+    if in_ci():
+        pytest.fail(ci_message)
+    pytest.skip(message)
+
+
 settings.register_profile("ci", max_examples=25, deadline=None)
 settings.register_profile("dev", max_examples=10, deadline=None)
-settings.load_profile("ci" if os.environ.get("CI") else "dev")
+settings.load_profile("ci" if in_ci() else "dev")
 
 
 @pytest.fixture(scope="session")

@@ -17,6 +17,7 @@ from pathlib import Path
 import nbformat
 import pytest
 import yaml
+from conftest import missing
 
 SITE = "notebooks/site"
 
@@ -117,9 +118,7 @@ def _need_chromium(what):
     installs it (.ci/run): there a browser check never passes unnoticed as a skip."""
     if shutil.which("chromium") is None:
         message = f"{what} needs chromium (.ci/run installs it; Debian: apt-get install chromium)"
-        if os.environ.get("CI", "").lower() not in ("", "0", "false"):
-            pytest.fail(f"CI={os.environ['CI']}: {message}")
-        pytest.skip(message)
+        missing(f"CI={os.environ.get('CI')}: {message}", message)
 
 
 def test_a_missing_chromium_fails_in_ci_and_is_a_listed_skip_elsewhere(monkeypatch):

@@ -1,12 +1,12 @@
 """LaTeX export: conventions, line breaking, determinism, and a real pdflatex compile."""
 
-import os
 import shutil
 import subprocess
 import sys
 
 import pytest
 import sympy as sp
+from conftest import missing
 
 import re
 
@@ -95,9 +95,7 @@ def test_refutations_show_their_witness(latex_out):
 def _require(tool):
     """CI installs texlive-latex-base, lmodern and poppler-utils (see .ci/run): there the tools are mandatory."""
     if shutil.which(tool) is None:
-        if os.environ.get("CI"):
-            pytest.fail(f"{tool} is missing in CI: .ci/run must install it")
-        pytest.skip(f"{tool} is not installed on this machine (CI installs it)")
+        missing(f"{tool} is missing in CI: .ci/run must install it", f"{tool} is not installed on this machine (CI installs it)")
 
 
 def _compile(folder, *args):

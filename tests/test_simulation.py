@@ -1,13 +1,12 @@
 """The independent witness: PyElastica's nonlinear Cosserat rod from the sech wave's initial data (kovrod[sim]).
 
-Skipped with a reason where PyElastica is missing, except under CI=true, where a missing simulator fails."""
-
-import os
+Skipped with a reason where PyElastica is missing, except in CI (conftest.in_ci), where a missing simulator fails."""
 
 import numpy as np
 import pytest
+from conftest import missing
 
-from kovrod.core.params import InputError
+from kovrod.core.errors import InputError
 from kovrod.analysis.simulation import INSTALL, available, simulate
 from kovrod.analysis.stability import Wave, stability
 
@@ -15,9 +14,7 @@ from kovrod.analysis.stability import Wave, stability
 @pytest.fixture
 def simulator():
     if not available():
-        if os.environ.get("CI") == "true":
-            pytest.fail(f"CI=true but PyElastica is missing: {INSTALL}")
-        pytest.skip(f"PyElastica is not installed ({INSTALL})")
+        missing(f"CI is set but PyElastica is missing: {INSTALL}", f"PyElastica is not installed ({INSTALL})")
 
 
 @pytest.mark.parametrize("c_value", ["1/2", "0"])
