@@ -17,7 +17,8 @@ import time
 
 from kovrod.core.system import adopt
 from kovrod.models.kirchhoff import static_system
-from kovrod.core.params import InputError, parse_number
+from kovrod.core.params import parse_number
+from kovrod.core.errors import InputError
 
 ROD = static_system("1/2", 1)
 IN_PROCESS = {

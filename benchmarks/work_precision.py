@@ -56,7 +56,8 @@ import sympy as sp
 from interleaved import interleaved  # benchmarks/interleaved.py: the script's folder is on sys.path
 from kovrod.analysis.integrals import kovalevskaya_candidates
 from kovrod.models.kirchhoff import static_system
-from kovrod.numeric import IntegrationError, integrate
+from kovrod.numeric import integrate
+from kovrod.core.errors import NumericalError
 from kovrod.models.poisson import casimirs, hamiltonian
 from kovrod.core.system import System
 
@@ -143,7 +144,7 @@ def measure(problem: Problem, ref: list[list[Any]], method: str, dps: int | None
         seconds, sol = _timed(lambda: integrate(problem.system, x0, s_end, s_eval=grid, dps=dps, tol=tol,
                                                 method=method, integrals=problem.integrals, max_steps=10**6,
                                                 time_budget=budget), repeats)
-    except IntegrationError as error:
+    except NumericalError as error:
         return {**row, "seconds": budget, "evaluations": "", "steps": "", "error": "", "drift": "",
                 "note": str(error).split(";")[0]}
     with mpmath.workdps(70):

@@ -13,7 +13,8 @@ and decides first integrals (:mod:`kovrod.analysis.integrals`); every verdict is
 from kovrod.core.version import __version__
 from kovrod.core.checks import Check, identity_check
 from kovrod.models.kirchhoff import static_system
-from kovrod.core.params import InputError, exact, fold, parse_number, stiffness
+from kovrod.core.params import exact, fold, parse_number, stiffness
+from kovrod.core.errors import InputError
 from kovrod.report.references import cite
 from kovrod.rod import Rod
 from kovrod.core.system import System, canonical

@@ -91,11 +91,12 @@ import numpy as np
 import sympy as sp
 
 from kovrod.analysis.chaos import REGULAR_BELOW, TANGENT0, Levels, chaos_indicators, level_states, spread_angles
-from kovrod.numeric import IntegrationError
+from kovrod.core.errors import NumericalError
 from kovrod.numeric.backends import ENGINES
 from kovrod.cli import (BAD_INPUT, DONE, NUMERICAL_FAILURE, UNDECIDED, Parser, number, numerical_failure, one_line,
                         shadowed_package, write_atomic)
-from kovrod.core.params import Exact, InputError, count, exact
+from kovrod.core.params import Exact, count, exact
+from kovrod.core.errors import InputError
 
 FORMAT = "kovrod.chaosmap/1"
 CHUNK_FORMAT = "kovrod.chaosmap-chunk/1"
@@ -263,7 +264,7 @@ def compute_chunk(spec: MapSpec, index: int) -> dict[str, np.ndarray]:
         try:
             result = chaos_indicators(a[rows], b[rows], x0[rows], s_end=float(spec.s_end), samples=spec.samples,
                                       renormalize=float(spec.renormalize), tol=spec.tol, engine=spec.engine)
-        except IntegrationError:
+        except NumericalError:
             if len(rows) > 1:
                 run(rows[: len(rows) // 2])
                 run(rows[len(rows) // 2:])
@@ -654,7 +655,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     except InputError as error:
         print(f"{prog}: error: {error}", file=sys.stderr)
         return BAD_INPUT
-    except IntegrationError as error:
+    except NumericalError as error:
         print(numerical_failure(prog, "the chaos map", error), file=sys.stderr)
         return NUMERICAL_FAILURE
     except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile) as error:

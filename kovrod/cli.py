@@ -11,7 +11,7 @@ witness disagreeing; for ``chaosmap`` an interruption), :data:`BAD_INPUT` (2),
 >>> number("--a", "x")
 Traceback (most recent call last):
 ...
-kovrod.core.params.InputError: --a: expected an exact number such as 2, 1/2 or 0.25, got 'x'
+kovrod.core.errors.InputError: --a: expected an exact number such as 2, 1/2 or 0.25, got 'x'
 """
 
 from __future__ import annotations
@@ -28,7 +28,8 @@ from typing import IO, NoReturn
 
 import sympy as sp
 
-from kovrod.core.params import InputError, parse_number
+from kovrod.core.params import parse_number
+from kovrod.core.errors import InputError
 
 
 DONE, UNDECIDED, BAD_INPUT, NUMERICAL_FAILURE, OS_ERROR, INTERRUPTED = 0, 1, 2, 3, 4, 130
@@ -45,8 +46,8 @@ def one_line(text: str) -> str:
 def numerical_failure(prog: str, where: str, error: BaseException) -> str:
     """The one line for a computation that could not be finished: what, where (``s`` reached), what to change.
 
-    >>> from kovrod.numeric.solution import IntegrationError
-    >>> numerical_failure("derive", "target chaos", IntegrationError("step size underflow; raise dps", reached=2.5))
+    >>> from kovrod.core.errors import NumericalError
+    >>> numerical_failure("derive", "target chaos", NumericalError("step size underflow; raise dps", reached=2.5))
     'derive: numerical failure in target chaos (stopped at s = 2.5): step size underflow; raise dps'
     """
     reached = getattr(error, "reached", None)

@@ -31,7 +31,7 @@ from typing import TYPE_CHECKING
 from kovrod.core.progress import progress
 from kovrod.cli import (BAD_INPUT, DONE, INTERRUPTED, NUMERICAL_FAILURE, OS_ERROR, UNDECIDED, Parser, number,
                         numerical_failure, shadowed_package, write_all)
-from kovrod.core.params import InputError
+from kovrod.core.errors import InputError, NumericalError
 
 if TYPE_CHECKING:
     from kovrod.report.model import Query, Report
@@ -166,16 +166,6 @@ def _write(folder: Path, output: str, reports: list[Report], fmt: str) -> list[P
     return [folder / name for name in files]
 
 
-def _integration_error(error: Exception) -> bool:
-    """Whether ``error`` is a :class:`kovrod.numeric.solution.IntegrationError`.
-
-    Only a target that integrated numerically can raise one, and it has then loaded the module; the
-    symbolic targets never import the numerical stack (numpy) for it.
-    """
-    solution = sys.modules.get("kovrod.numeric.solution")
-    return solution is not None and isinstance(error, solution.IntegrationError)
-
-
 def _writable(folder: Path) -> None:
     """Create ``folder`` if needed and write and remove a temporary file in it (raises ``OSError`` if that fails)."""
     import tempfile
@@ -226,9 +216,7 @@ def run(argv: Sequence[str]) -> int:
     except InputError as error:
         print(f"python -m kovrod.derive: error: {error}", file=sys.stderr)
         return BAD_INPUT
-    except Exception as error:
-        if not _integration_error(error):
-            raise
+    except NumericalError as error:
         print(numerical_failure("python -m kovrod.derive", f"target {name}", error), file=sys.stderr)
         return NUMERICAL_FAILURE
     from kovrod.report.export import render

@@ -23,7 +23,8 @@ from typing import TYPE_CHECKING, Any
 
 import sympy as sp
 
-from kovrod.core.params import Exact, InputError, Param, derived_once, fold, stiffness
+from kovrod.core.params import Exact, Param, derived_once, fold, stiffness
+from kovrod.core.errors import InputError
 from kovrod.core.params import count as whole_number
 from kovrod.core.symbols import a as A_SYMBOL
 from kovrod.core.symbols import b as B_SYMBOL

@@ -26,7 +26,8 @@ from kovrod.core.checks import Check
 from kovrod.analysis.integrals import conservation_check, independence_check, involution_check
 from kovrod.models.kirchhoff import static_system
 from kovrod.report.latex import tex
-from kovrod.core.params import InputError, parse_number, stiffness
+from kovrod.core.params import parse_number, stiffness
+from kovrod.core.errors import InputError
 from kovrod.models.poisson import bracket
 from kovrod.analysis.search import level_check, weighted_degree
 from kovrod.core.symbols import STATE, g1, g2, g3, k1, k2, k3

@@ -16,7 +16,7 @@ from kovrod.core.system import adopt, adopt_point
 from kovrod.core.checks import identity_check
 from kovrod.analysis.integrals import conservation_check, independence_check, involution_check
 from kovrod.models.kirchhoff import static_system
-from kovrod.core.params import InputError
+from kovrod.core.errors import InputError
 from kovrod.models.poisson import bracket
 from kovrod.core.symbols import STATE
 

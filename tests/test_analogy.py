@@ -8,7 +8,7 @@ from kovrod.models.analogy import (
 )
 from kovrod.core.checks import identity_check
 from kovrod.models.kirchhoff import static_system
-from kovrod.core.params import InputError
+from kovrod.core.errors import InputError
 from kovrod.models.rigid import CENTRE, I3, euler_poisson, moments
 from kovrod.core.symbols import a, b
 from kovrod.core.system import pushforward_residual

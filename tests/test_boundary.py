@@ -1,5 +1,5 @@
 """The adoption boundary from outside: no public entry point evaluates text, and hostile input ends in
-a verdict or one :class:`~kovrod.core.params.InputError`, quickly.
+a verdict or one :class:`~kovrod.core.errors.InputError`, quickly.
 
 The first half enumerates the public API (every module of kovrod, every public function and every
 public method of a public class, found by :mod:`inspect`) and calls each with a canary string in each
@@ -34,7 +34,8 @@ from kovrod.core.checks import Check
 from kovrod.analysis.integrals import conservation_check, independence_check, involution_check
 from kovrod.models.kirchhoff import static_system
 from kovrod.report.latex import tex
-from kovrod.core.params import InputError, Param, stiffness
+from kovrod.core.params import Param, stiffness
+from kovrod.core.errors import InputError
 from kovrod.core.system import canonical
 from kovrod.analysis.search import level_check, weighted_degree
 from kovrod.core.symbols import STATE, a, g1, g2, g3, k1, k2, k3

@@ -22,7 +22,7 @@ from kovrod.core.checks import identity_check
 from kovrod.analysis.integrals import kovalevskaya_candidates
 from kovrod.models.kirchhoff import static_system
 from kovrod.numeric import function_of
-from kovrod.core.params import InputError
+from kovrod.core.errors import InputError
 from kovrod.models.poisson import casimirs, hamiltonian
 from kovrod.core.symbols import STATE, a
 from kovrod.core.system import System
@@ -412,7 +412,7 @@ def test_public_surface():
 @pytest.mark.parametrize("a_value, b_value", [(-0.5, 1.0), (0.5, 0.0), (float("nan"), 1.0), ([0.5, -1.0], 1.0)])
 def test_chaos_indicators_refuse_a_non_positive_stiffness(a_value, b_value):
     from kovrod.analysis.chaos import chaos_indicators, level_states, spread_angles
-    from kovrod.core.params import InputError
+    from kovrod.core.errors import InputError
 
     x0 = np.repeat(level_states(0.5, 1.0, spread_angles(1)), 2, axis=0)
     with pytest.raises(InputError, match="must be a positive finite number"):

@@ -13,8 +13,8 @@ import pytest
 import kovrod.chaosmap as chaosmap
 from kovrod.analysis.chaos import REGULAR_BELOW, Levels
 from kovrod.chaosmap import FORMAT, ChaosMap, MapSpec, chaos_map, compute_chunk
-from kovrod.numeric import IntegrationError
-from kovrod.core.params import InputError
+from kovrod.core.errors import NumericalError
+from kovrod.core.errors import InputError
 
 # Small and quick: 3 x 3 rods, 2 orbits each, s = 30; chunks of 2 points (5 chunks).
 SMALL = MapSpec(("1/2", 1), ("1/2", 2), 3, ics=2, s_end=30, samples=61, chunk_size=2)
@@ -158,7 +158,7 @@ def test_failed_orbits_are_isolated(monkeypatch):
 
     def failing(a, b, x0, **kwargs):
         if np.any(np.asarray(a) == bad_a):
-            raise IntegrationError("step size underflow (test)")
+            raise NumericalError("step size underflow (test)")
         return original(a, b, x0, **kwargs)
 
     monkeypatch.setattr(chaosmap, "chaos_indicators", failing)
@@ -342,11 +342,11 @@ def test_levels_in_the_cli_reach_the_spec():
 
 
 def test_cli_numerical_failure_is_one_line_and_exit_3(tmp_path, monkeypatch, capsys):
-    """An IntegrationError escaping the map (here injected) is a numerical failure, not bad input: exit 3, one
+    """An NumericalError escaping the map (here injected) is a numerical failure, not bad input: exit 3, one
     line naming where it stopped, no traceback."""
 
     def failing(*args, **kwargs):
-        raise IntegrationError("step size underflow; raise the precision", reached=12.5)
+        raise NumericalError("step size underflow; raise the precision", reached=12.5)
 
     monkeypatch.setattr(chaosmap, "chaos_map", failing)
     status = chaosmap.main(["--a-range", "1/2", "1", "--b-range", "1", "2", "--resolution", "2", "--no-progress",
@@ -637,7 +637,7 @@ def test_cli_some_orbits_failed_is_exit_0_and_counted(tmp_path, monkeypatch, cap
 
     def failing(a, b, x0, **kwargs):
         if np.any((np.asarray(a) == 0.5) & (np.asarray(b) == 2.0)):
-            raise IntegrationError("step size underflow (test)")
+            raise NumericalError("step size underflow (test)")
         return original(a, b, x0, **kwargs)
 
     monkeypatch.setattr(chaosmap, "chaos_indicators", failing)

@@ -63,7 +63,7 @@ def test_check_validates_status_and_counts():
 def test_a_witness_of_one_string_is_refused_not_read_character_by_character():
     """numeric_witness('nan', True) evaluated the symbols n, a, n and answered 'max |residual| 1.34'."""
     from kovrod.core.checks import numeric_witness
-    from kovrod.core.params import InputError
+    from kovrod.core.errors import InputError
 
     with pytest.raises(InputError, match="expected a list of expressions"):
         numeric_witness("nan", True)

@@ -172,7 +172,7 @@ runpy.run_module("kovrod.derive", run_name="__main__")
 
 @pytest.mark.slow
 def test_chaos_on_a_stiff_rod_is_a_numerical_failure_not_a_traceback():
-    """derive chaos --a 1e-6 --b 1 used to end in an IntegrationError traceback (about a minute of work)."""
+    """derive chaos --a 1e-6 --b 1 used to end in an NumericalError traceback (about a minute of work)."""
     result = derive("chaos", "--a", "1e-6", "--b", "1")
     assert result.returncode == 3 and "Traceback" not in result.stderr
     lines = result.stderr.strip().splitlines()

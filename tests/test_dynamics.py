@@ -125,7 +125,7 @@ def test_dynamic_residual_on_a_spinning_rod(wrong):
 
 def test_the_stiffness_given_as_text_is_read_as_an_exact_number():
     from kovrod.models.dynamics import bending_stiffness, euler_check
-    from kovrod.core.params import InputError
+    from kovrod.core.errors import InputError
     from kovrod.core.symbols import a
 
     assert bending_stiffness("1/4") == bending_stiffness(a).xreplace({a: sp.Rational(1, 4)})

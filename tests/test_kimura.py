@@ -73,7 +73,7 @@ def test_gauss_equation_on_the_schwarz_list():
 def test_exponent_differences_are_exact_numbers():
     import sympy as sp
 
-    from kovrod.core.params import InputError
+    from kovrod.core.errors import InputError
 
     text = kimura("1/2", "sqrt(2)", "3/2")
     assert text.differences == (sp.Rational(1, 2), sp.sqrt(2), sp.Rational(3, 2)) and text.family == 1

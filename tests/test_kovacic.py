@@ -4,7 +4,8 @@ import pytest
 import sympy as sp
 
 from kovrod.galois.kovacic import X as x
-from kovrod.galois.kovacic import NotSplit, kovacic, normal_form, normal_form_residual
+from kovrod.galois.kovacic import kovacic, normal_form, normal_form_residual
+from kovrod.core.errors import NotSplit
 
 R = sp.Rational
 
@@ -90,7 +91,7 @@ def test_user_input_is_adopted_at_the_boundary():
     import sympy as sp
 
     from kovrod.galois.kovacic import kovacic
-    from kovrod.core.params import InputError
+    from kovrod.core.errors import InputError
 
     x = sp.Symbol("x", positive=True)
     assert kovacic("1/x - 3/(16*x^2)").case == kovacic(1 / x - sp.Rational(3, 16) / x**2).case == 2
@@ -136,7 +137,7 @@ def test_riemann_p_with_differences_two_two_two_finishes():
 
 @pytest.mark.parametrize("bad", [-1, 1.5, "3", True])
 def test_bounds_must_be_non_negative_integers(bad):
-    from kovrod.core.params import InputError
+    from kovrod.core.errors import InputError
 
     with pytest.raises(InputError, match="must be a non-negative integer"):
         kovacic(x, max_degree=bad)

@@ -113,7 +113,7 @@ def test_family_member_is_unobstructed_along_its_plane():
 
 
 def test_bad_input():
-    from kovrod.core.params import InputError
+    from kovrod.core.errors import InputError
 
     with pytest.raises(InputError):
         obstruction(0, 1)

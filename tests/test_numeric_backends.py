@@ -16,9 +16,10 @@ import sympy as sp
 
 import kovrod.numeric.taylor as taylor
 from kovrod.models.kirchhoff import static_system
-from kovrod.numeric import IntegrationError, integrate
+from kovrod.numeric import integrate
+from kovrod.core.errors import NumericalError
 from kovrod.numeric.backends import require
-from kovrod.core.params import InputError
+from kovrod.core.errors import InputError
 from kovrod.core.system import System
 
 x, y = sp.symbols("x y", real=True)
@@ -71,16 +72,16 @@ def test_multiprecision_backends(method):
 
 
 def test_backend_failures_raise(monkeypatch):
-    """Blow-up of x' = x^2 (x = 1/(1 - s)) and the budgets raise IntegrationError in every backend."""
+    """Blow-up of x' = x^2 (x = 1/(1 - s)) and the budgets raise NumericalError in every backend."""
     for method in ("dop853", "heyoka"):
-        with pytest.raises(IntegrationError):
+        with pytest.raises(NumericalError):
             integrate(RICCATI, [1.0], 2.0, method=method)
-    with pytest.raises(IntegrationError, match="max_steps=5"):
+    with pytest.raises(NumericalError, match="max_steps=5"):
         integrate(ROTATION, [1.0, 0.0], 100.0, method="heyoka", max_steps=5)
     ticks = itertools.count()  # a budget clock advancing 1 s per reading: deterministically over 0.2 s
     with monkeypatch.context() as patch:
         patch.setattr(taylor, "time", types.SimpleNamespace(perf_counter=lambda: float(next(ticks))))
-        with pytest.raises(IntegrationError, match="time_budget=0.2"):
+        with pytest.raises(NumericalError, match="time_budget=0.2"):
             integrate(ROTATION, [1, 0], 1000, dps=30, method="odefun", time_budget=0.2)
     with pytest.raises(InputError, match="no double-precision version"):
         integrate(ROTATION, [1.0, 0.0], 1.0, method="odefun")
@@ -148,12 +149,12 @@ def test_heyoka_batch_mode_returns_what_heyoka_called_directly_returns():
 
 def test_heyoka_batch_mode_failures_name_the_trajectory():
     """A blow-up (x' = x^2 from x = 2 reaches infinity at s = 1/2) in the third trajectory of a batch is
-    an IntegrationError naming it; so are the step limit and the time budget."""
-    with pytest.raises(IntegrationError, match="trajectory 2"):
+    an NumericalError naming it; so are the step limit and the time budget."""
+    with pytest.raises(NumericalError, match="trajectory 2"):
         integrate(RICCATI, [[0.1], [0.2], [2.0]], 1.0, method="heyoka")
-    with pytest.raises(IntegrationError, match="max_steps=5"):
+    with pytest.raises(NumericalError, match="max_steps=5"):
         integrate(ROTATION, [[1.0, 0.0], [0.0, 1.0]], 100.0, method="heyoka", max_steps=5)
-    with pytest.raises(IntegrationError, match="time_budget=0.01"):
+    with pytest.raises(NumericalError, match="time_budget=0.01"):
         integrate(ROTATION, [[1.0, 0.0], [0.0, 1.0]], 1e7, method="heyoka", max_steps=10**9, time_budget=0.01)
 
 
@@ -172,6 +173,6 @@ def test_taylor_overflow_in_a_low_order_is_refused():
         x0 = np.zeros((batch, 2))
         x0[:, 1] = 1.0
         x0[1, 1] = 1e200
-        with pytest.raises(IntegrationError, match="trajectory 1 became non-finite near s = 0"), \
+        with pytest.raises(NumericalError, match="trajectory 1 became non-finite near s = 0"), \
                 np.errstate(over="ignore", invalid="ignore"):  # numpy's warnings on the way to the error
             integrate(System((x, y), (y**2, sp.Integer(0))), x0, 1.0)

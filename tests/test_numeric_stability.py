@@ -14,7 +14,8 @@ import sympy as sp
 
 from kovrod.analysis.integrals import kovalevskaya_candidates
 from kovrod.models.kirchhoff import static_system
-from kovrod.numeric import IntegrationError, integral_functions, integrate
+from kovrod.numeric import integral_functions, integrate
+from kovrod.core.errors import NumericalError
 from kovrod.models.poisson import hamiltonian
 from kovrod.core.symbols import STATE, g3, k3
 from kovrod.core.system import System
@@ -105,20 +106,20 @@ def test_steps_grow_like_the_inverse_square_root_of_a_vanishing_stiffness(which)
     ratio = steps["1/2500"] / steps["1/25"]
     assert 7 < ratio < 14, steps
     tiny = static_system("1/1000000", 1) if which == "a" else static_system(HALF, "1/1000000")
-    with pytest.raises(IntegrationError, match="max_steps=500"):
+    with pytest.raises(NumericalError, match="max_steps=500"):
         integrate(tiny, GENERIC, 10.0, max_steps=500)
 
 
 def test_travelling_waves_near_the_sound_speed_need_ever_more_steps():
     """Near c^2 = 1 the effective ratio b~ = (b - (1 + a) c^2)/(1 - c^2) of the wave diverges
     (kovrod.analysis.waves), the wave system stiffens, and the step count grows without bound as c -> 1;
-    the step budget turns that into an IntegrationError instead of an endless run."""
+    the step budget turns that into an NumericalError instead of an endless run."""
     from kovrod.analysis.waves import travelling_system
 
     steps = [integrate(travelling_system(HALF, sp.Integer(1), c), GENERIC, 10.0).steps
              for c in (sp.Rational(9, 10), sp.Rational(99, 100), sp.Rational(999, 1000))]
     assert steps[0] < steps[1] < steps[2]
-    with pytest.raises(IntegrationError, match="max_steps=300"):
+    with pytest.raises(NumericalError, match="max_steps=300"):
         integrate(travelling_system(HALF, sp.Integer(1), sp.Rational(99999, 100000)), GENERIC, 10.0, max_steps=300)
 
 
@@ -151,7 +152,7 @@ def test_frame_orthonormality_is_kept_to_tolerance_and_lost_when_loosened():
     assert max(tight.drift.values()) < 1e-10
     loose = integrate(system, start, 50.0, s_eval=np.linspace(0, 50, 101), integrals=gram, tol=1e-5)
     assert max(loose.drift.values()) > 1e-8
-    with pytest.raises(IntegrationError, match="drifted"):
+    with pytest.raises(NumericalError, match="drifted"):
         integrate(system, start, 50.0, s_eval=np.linspace(0, 50, 101), integrals=gram, tol=1e-5, drift_tol=1e-8)
 
 

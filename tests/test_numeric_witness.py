@@ -7,7 +7,7 @@ import json
 import pytest
 
 import kovrod.analysis.witness as witness
-from kovrod.numeric import IntegrationError
+from kovrod.core.errors import NumericalError
 from kovrod.analysis.witness import _drift_check, report
 from kovrod.report.model import Query
 
@@ -50,21 +50,21 @@ def test_drift_check_is_only_a_witnessed_refutation():
 
 def test_lost_accuracy_is_refused(monkeypatch):
     """An exactly conserved integral drifting beyond its bound means the integration lost accuracy: with a bound
-    of 1e-40 in double precision (below roundoff, so H must drift beyond it) the report raises IntegrationError
+    of 1e-40 in double precision (below roundoff, so H must drift beyond it) the report raises NumericalError
     (a numerical failure, not bad input)."""
     monkeypatch.setitem(witness.BOUNDS, "double", 1e-40)
-    with pytest.raises(IntegrationError, match="could not be integrated in double precision.*drifted"):
+    with pytest.raises(NumericalError, match="could not be integrated in double precision.*drifted"):
         report(Query(a="1/2", b=1))
 
 
 def test_integration_failure_is_one_sentence(monkeypatch):
-    """An IntegrationError (here injected) is raised again naming the rod, which the CLI prints on one line."""
+    """An NumericalError (here injected) is raised again naming the rod, which the CLI prints on one line."""
 
     def failing(*args, **kwargs):
-        raise IntegrationError("exceeded time_budget=5.0 s at s = 0.6 of 10.0", reached=0.6)
+        raise NumericalError("exceeded time_budget=5.0 s at s = 0.6 of 10.0", reached=0.6)
 
     monkeypatch.setattr(witness, "integrate", failing)
-    with pytest.raises(IntegrationError, match=r"\(a, b\) = \(1000, 1/1000\) could not be integrated") as error:
+    with pytest.raises(NumericalError, match=r"\(a, b\) = \(1000, 1/1000\) could not be integrated") as error:
         report(Query(a=1000, b="1/1000"))
     assert error.value.reached == 0.6
 

@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from kovrod.core.params import MAX_DIGITS, InputError, exact, fold, parse_number, stiffness
+from kovrod.core.params import MAX_DIGITS, exact, fold, parse_number, stiffness
+from kovrod.core.errors import InputError
 from kovrod.core.symbols import a, b
 
 

@@ -5,7 +5,8 @@ import sympy as sp
 from hypothesis import assume, given
 from hypothesis import strategies as st
 
-from kovrod.core.poly import NotRational, cancel, derivatives, expand, factor, factor_list, is_zero, primitive_numerator, reduced, ring, to_flint, to_sympy
+from kovrod.core.poly import cancel, derivatives, expand, factor, factor_list, is_zero, primitive_numerator, reduced, ring, to_flint, to_sympy
+from kovrod.core.errors import NotRational
 from kovrod.core.symbols import a, b, k1, k2
 
 SYMBOLS = (k1, k2, a, b)

@@ -4,7 +4,7 @@ import pytest
 import sympy as sp
 
 from kovrod.analysis.integrals import conservation_check
-from kovrod.core.params import InputError
+from kovrod.core.errors import InputError
 from kovrod.models.rigid import (
     I1, I2, I3, X1, X2, X3, audit_rows, euler_poisson, gamma1, gamma2, gamma3, integrals, kappa1, kappa2,
     kappa3, kinetic_integrals, kovalevskaya_integral, linear_integrals, moments,

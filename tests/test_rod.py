@@ -7,7 +7,7 @@ import pytest
 import sympy as sp
 
 from kovrod.models.kirchhoff import static_system
-from kovrod.core.params import InputError
+from kovrod.core.errors import InputError
 from kovrod.models.poisson import hamiltonian
 from kovrod.rod import Rod
 from kovrod.core.symbols import a, b, g3, k1, k2, k3

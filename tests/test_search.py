@@ -7,7 +7,7 @@ import sympy as sp
 
 from kovrod.analysis.integrals import conservation_check, kovalevskaya_candidates
 from kovrod.models.kirchhoff import static_system
-from kovrod.core.params import InputError
+from kovrod.core.errors import InputError
 from kovrod.core.poly import ring
 from kovrod.models.poisson import casimirs, hamiltonian
 from kovrod.report.model import Query

@@ -7,11 +7,11 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from kovrod.core.params import InputError
+from kovrod.core.errors import InputError
 from kovrod.models.sections import (
-    AccuracyError, audit_rows, domain, ellipse, limacon, limacon_torsion, limacon_torsion_exact, rectangle,
-    rectangle_torsion, triangle, triangle_moments, triangle_torsion,
-)
+    audit_rows, domain, ellipse, limacon, limacon_torsion, limacon_torsion_exact, rectangle,
+    rectangle_torsion, triangle, triangle_moments, triangle_torsion)
+from kovrod.core.errors import NumericalError
 
 
 def test_row_210():
@@ -81,7 +81,7 @@ def test_triangle_error_estimate_is_honest():
 
 
 def test_triangle_tolerance_refused():
-    with pytest.raises(AccuracyError, match="exceeds rtol"):
+    with pytest.raises(NumericalError, match="exceeds rtol"):
         triangle(0.1, 0.0)
 
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from kovrod.analysis import shape
-from kovrod.core.params import InputError
+from kovrod.core.errors import InputError
 
 
 def _constant(vector):

@@ -9,7 +9,7 @@ import pytest
 import sympy as sp
 
 from kovrod import Rod
-from kovrod.core.params import InputError
+from kovrod.core.errors import InputError
 from kovrod.analysis.stability import (LAMBDA, Q, Wave, dispersion, dispersion_curves, essential_spectrum, evolve, linear_system,
                               refine, spectrum, stability, translation_check)
 

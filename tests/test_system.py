@@ -5,7 +5,7 @@ import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from kovrod.core.params import InputError
+from kovrod.core.errors import InputError
 from kovrod.core.symbols import k2, k3
 from kovrod.core.system import System, canonical, diff, monomials_of, pushforward_residual
 
@@ -64,7 +64,7 @@ def test_latex_and_strings():
 def test_rate_adopts_names_refuses_strangers_and_counts_explicit_dependence():
     """A plain Symbol('x') is the system's x; an unknown symbol is refused unless declared a constant; a
     function of s gets its explicit derivative: d/ds (s x) = x + s x' along x' = x."""
-    from kovrod.core.params import InputError
+    from kovrod.core.errors import InputError
 
     xr, s = sp.Symbol("x", real=True), sp.Symbol("s", real=True)
     growth = System((xr,), (xr,))
@@ -77,7 +77,7 @@ def test_rate_adopts_names_refuses_strangers_and_counts_explicit_dependence():
 
 
 def test_right_hand_sides_given_as_text_are_parsed_safely():
-    from kovrod.core.params import InputError
+    from kovrod.core.errors import InputError
 
     system = System((x, y), ("-y", "x/3 + p"), (p,))
     assert system.rhs == (-y, x / 3 + p)

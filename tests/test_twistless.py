@@ -16,7 +16,7 @@ import sympy as sp
 from hypothesis import given
 from hypothesis import strategies as st
 
-from kovrod.core.params import InputError
+from kovrod.core.errors import InputError
 from kovrod.core.symbols import a, b, c
 from kovrod.core.system import canonical
 from kovrod.analysis import twistless as tw

@@ -13,7 +13,7 @@ from kovrod.core.checks import identity_check
 from kovrod.models.dynamics import V, W
 from kovrod.core.frame import vec
 from kovrod.models.kirchhoff import static_system
-from kovrod.core.params import InputError
+from kovrod.core.errors import InputError
 from kovrod.core.symbols import G, K, a, b, c, g1, g2, g3, k1, k2, k3
 from kovrod.core.system import canonical, pushforward_residual
 from kovrod.analysis.waves import (

@@ -45,6 +45,7 @@ import flint
 import sympy as sp
 from sympy.polys.rings import PolyElement, PolyRing
 
+from kovrod.core.errors import InternalError
 from kovrod.core.parse import expression
 from kovrod.core.poly import Poly, content_primitive, context, fraction_to_flint
 
@@ -191,7 +192,7 @@ def _rename(p: Poly, ctx: flint.fmpq_mpoly_ctx) -> Poly:
         for position, e in zip(positions, exps):
             if e:
                 if position is None:
-                    raise ValueError(f"{p} involves a variable outside {target}")
+                    raise InternalError(f"{p} involves a variable outside {target}")
                 new[position] = e
         out[tuple(new)] = coeff
     return ctx.from_dict(out)
@@ -259,7 +260,7 @@ class Field:
         (x*t^2 + 1, t)
         """
         if source.variables != self.variables:
-            raise ValueError("a specialisation keeps the variables")
+            raise InternalError("a specialisation keeps the variables")
         symbols = list(source.variables + source.parameters) + [p for p in self.parameters
                                                                 if p not in source.parameters]
         names = [symbol.name for symbol in symbols]
@@ -298,7 +299,7 @@ class Field:
         buckets: dict[tuple[int, ...], dict[tuple[int, ...], Any]] = {}
         for exps, c in p.terms():
             if any(exps[j] for j in range(n) if j not in indices):
-                raise ValueError(f"{p} involves variables outside {[self.variables[i] for i in indices]}")
+                raise InternalError(f"{p} involves variables outside {[self.variables[i] for i in indices]}")
             buckets.setdefault(tuple(int(exps[i]) for i in indices), {})[exps[n:]] = c
         out = {}
         for monomial, coefficients in buckets.items():

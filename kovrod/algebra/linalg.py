@@ -22,6 +22,7 @@ from functools import cache
 
 import flint
 
+from kovrod.core.errors import InternalError
 from kovrod.core.poly import Poly, nullspace, univariate
 
 
@@ -120,7 +121,7 @@ def degree_bound(matrix: list[list[Poly]], variable: int, size: int) -> int:
     m = len(matrix)
     n = len(matrix[0]) if matrix else 0
     if not 0 <= size <= min(m, n):
-        raise ValueError(f"no {size}-minors in a {m} x {n} matrix")
+        raise InternalError(f"no {size}-minors in a {m} x {n} matrix")
     degrees = [[int(x.degrees()[variable]) if x else None for x in row] for row in matrix]
     forbidden = 2 * (1 + sum(d for row in degrees for d in row if d is not None))  # dearer than any matching
     order = m + n - size

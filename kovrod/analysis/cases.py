@@ -33,8 +33,9 @@ import sympy as sp
 from kovrod.core.parse import expression
 from kovrod.core.checks import Check
 from kovrod.core.params import fold, reads_numbers
-from kovrod.core.poly import (NotRational, affine_solution, expanded, factor, factor_list, primitive_numerator, rational, rational_points,
+from kovrod.core.poly import (affine_solution, expanded, factor, factor_list, primitive_numerator, rational, rational_points,
                          real_roots_between, to_flint, to_sympy, univariate)
+from kovrod.core.errors import NotRational
 from kovrod.core.symbols import a, b
 
 if TYPE_CHECKING:

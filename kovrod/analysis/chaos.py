@@ -48,7 +48,8 @@ import numpy as np
 import sympy as sp
 
 from kovrod.numeric import function_of, integrate, rhs_function
-from kovrod.core.params import Exact, InputError, exact
+from kovrod.core.params import Exact, exact
+from kovrod.core.errors import InputError
 from kovrod.core.symbols import STATE
 from kovrod.core.symbols import a as A_SYMBOL
 from kovrod.core.symbols import b as B_SYMBOL
@@ -234,10 +235,10 @@ def megno(s: Sequence[float] | np.ndarray, log_growth: Any) -> tuple[np.ndarray,
     s = np.asarray(s, dtype=float)
     growth = np.asarray(log_growth, dtype=float)
     if s.ndim != 1 or s.shape[0] != growth.shape[-1] or s[0] != 0.0:
-        raise ValueError("megno needs arc lengths s starting at 0, one per sample of log_growth")
+        raise InputError("megno needs arc lengths s starting at 0, one per sample of log_growth")
     steps = np.diff(s)
     if np.any(steps <= 0):
-        raise ValueError("the arc lengths must increase")
+        raise InputError("the arc lengths must increase")
     t = s[1:]
 
     def running_mean(values: np.ndarray) -> np.ndarray:
@@ -301,7 +302,7 @@ def chaos_indicators(
     :data:`TANGENT0` renormalised every ``renormalize`` units of arc length;
     ``samples`` equally spaced samples of ``ln |v|`` on ``[0, s_end]`` feed
     :func:`megno`.  ``a`` and ``b`` broadcast against the rows of ``x0``.
-    Raises :class:`kovrod.numeric.IntegrationError` when an orbit cannot be
+    Raises :class:`kovrod.core.errors.NumericalError` when an orbit cannot be
     integrated to the tolerance.
 
     >>> from kovrod.analysis.chaos import level_states, spread_angles

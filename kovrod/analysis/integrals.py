@@ -19,7 +19,8 @@ import mpmath
 import sympy as sp
 
 from kovrod.core.checks import Check, Numeric, derived_identity_check, identity_check
-from kovrod.core.params import Exact, InputError, stiffness
+from kovrod.core.params import Exact, stiffness
+from kovrod.core.errors import InputError
 from kovrod.models.poisson import raw_bracket
 from kovrod.report.model import Query, Report
 from kovrod.core.symbols import STATE
@@ -125,7 +126,8 @@ def jacobian_at(functions: Sequence[sp.Expr], point: Mapping[sp.Symbol, sp.Ratio
     >>> jacobian_at([k1 / k2], {k1: sp.Integer(2), k2: sp.Integer(4)}, (k1, k2))
     Matrix([[1/4, -1/8]])
     """
-    from kovrod.core.poly import NotRational, fmpq, fraction_in, plain_symbols, rational
+    from kovrod.core.poly import fmpq, fraction_in, plain_symbols, rational
+    from kovrod.core.errors import NotRational
 
     found = [plain_symbols(f) for f in functions]
     if (any(s is None or not s <= set(point) for s in found) or len({x.name for x in point}) != len(point)
@@ -190,7 +192,8 @@ def _rational_conditions(equations: list[sp.Expr], unknowns: tuple[sp.Symbol, ..
                          positive: list[sp.Symbol]) -> list[dict] | None:
     """The solutions with the ``positive`` unknowns positive, found on flint by elimination
     (:func:`kovrod.core.poly.rational_points`) when they are finitely many and rational; else ``None``."""
-    from kovrod.core.poly import NotRational, rational, rational_points, to_flint
+    from kovrod.core.poly import rational, rational_points, to_flint
+    from kovrod.core.errors import NotRational
 
     try:
         polys = [to_flint(e, unknowns) for e in equations]

@@ -73,10 +73,12 @@ from kovrod.analysis.integrals import conservation_check
 from kovrod.models.kirchhoff import static_system
 from kovrod.algebra.linalg import bivariate_det, degree_bound, polynomial_nullspace, rational_nullspace
 from kovrod.algebra.modular import common_roots_refuted, unrefuted
-from kovrod.core.params import Exact, InputError, stiffness
+from kovrod.core.params import Exact, stiffness
+from kovrod.core.errors import InputError, InternalError
 from kovrod.core.params import weight as checked_weight
-from kovrod.core.poly import (NotRational, Poly, context, divides, fmpq, fraction_in, rational, ring, to_flint, to_sympy,
+from kovrod.core.poly import (Poly, context, divides, fmpq, fraction_in, rational, ring, to_flint, to_sympy,
                          univariate)
+from kovrod.core.errors import NotRational
 from kovrod.report.model import Equation, Query, Report, Step
 from kovrod.core.symbols import STATE, a, b
 
@@ -111,7 +113,7 @@ def weighted_monomials(weight: int, level: bool = False) -> tuple[tuple[int, ...
     (39, 36)
     """
     if weight < 0:
-        raise ValueError(f"a weight must be a non-negative integer, got {weight}")
+        raise InputError(f"a weight must be a non-negative integer, got {weight}")
     out: list[tuple[int, ...]] = []
 
     def rec(prefix: tuple[int, ...], left: int) -> None:
@@ -277,7 +279,7 @@ def point(a_value: Exact, b_value: Exact) -> Place:
     """
     av, bv = stiffness(a_value, b_value)
     if not (av.is_Rational and bv.is_Rational):
-        raise ValueError("point() needs two exact numbers; use curve() or line() for symbolic parameters")
+        raise InputError("point() needs two exact numbers; use curve() or line() for symbolic parameters")
     return Place(sp.QQ, (sp.QQ(av.p, av.q), sp.QQ(bv.p, bv.q)), (a - av, b - bv))
 
 
@@ -385,7 +387,7 @@ def _vector(fraction_: tuple[Poly, Poly], columns: Sequence[tuple[int, ...]], pl
     vector = [place.domain.zero] * len(columns)
     for mon, coeff in terms.items():
         if mon not in index:
-            raise ValueError(f"{numerator} is not of the weight of the columns")
+            raise InternalError(f"{numerator} is not of the weight of the columns")
         vector[index[mon]] = coeff
     return vector
 
@@ -920,7 +922,7 @@ def _random_det(rows: list[list[Poly]], rank: int, rng: random.Random) -> Poly:
         det = bivariate_det(usv, bounds)
         if det:
             return det
-    raise RuntimeError("20 random projections of a matrix of full generic rank were all singular")
+    raise InternalError("20 random projections of a matrix of full generic rank were all singular")
 
 
 def _univariate_points(rows: list[list[Poly]], rank: int, factors: list[Poly],

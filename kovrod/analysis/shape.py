@@ -34,7 +34,8 @@ from typing import Any
 import mpmath
 import numpy as np
 
-from kovrod.core.params import InputError, stiffness
+from kovrod.core.params import stiffness
+from kovrod.core.errors import InputError
 
 Twist = Callable[[np.ndarray], np.ndarray]
 

@@ -28,7 +28,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
-from kovrod.core.params import InputError
+from kovrod.core.errors import InputError
 
 if TYPE_CHECKING:
     import numpy as np
@@ -100,7 +100,7 @@ def simulate(wave: Wave, t_end: float = 24.0, *, length: float = 60.0, elements:
     >>> simulate(Wave.on_branch("1/2", "1/2", "binormal"), t_end=30, length=20)  # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    kovrod.core.params.InputError: the pulse travels c t_end = 15.0 ...
+    kovrod.core.errors.InputError: the pulse travels c t_end = 15.0 ...
     """
     import numpy as np
 

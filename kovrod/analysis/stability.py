@@ -47,7 +47,8 @@ import sympy as sp
 
 from kovrod.core.checks import Check, identity_check
 from kovrod.models.dynamics import RATES, V, W, dynamic_equations, linear_solution
-from kovrod.core.params import Exact, InputError, Param, count, derived_once, exact, speed, stiffness
+from kovrod.core.params import Exact, Param, count, derived_once, exact, speed, stiffness
+from kovrod.core.errors import InputError, InternalError
 from kovrod.core.poly import expanded
 from kovrod.core.symbols import DG, DK, G, K, a, b, c
 from kovrod.core.system import canonical_form, gradient
@@ -200,7 +201,7 @@ class Wave:
         >>> Wave.on_branch("1/2", "1/2", "binormal", b_value=1)
         Traceback (most recent call last):
         ...
-        kovrod.core.params.InputError: b = 1 is not on the binormal branch at (a, c) = (1/2, 1/2); omit b or give b = 9/8
+        kovrod.core.errors.InputError: b = 1 is not on the binormal branch at (a, c) = (1/2, 1/2); omit b or give b = 9/8
         """
         value = branch_b(a_value, c_value, branch)
         if b_value is not None and stiffness(None, b_value)[1] != value:
@@ -232,7 +233,7 @@ class Wave:
         ends = [[sp.sympify(x).xreplace({f: 0 if isinstance(f, sp.sech) else side for f in atoms})
                  for x in (*form["twist"], *form["force"])] for side in (1, -1)]
         if ends[0] != ends[1] or any(x != 0 for x in ends[0][:2] + ends[0][3:5]):
-            raise ArithmeticError(f"the wave does not reach one straight rod at both ends: {ends}")
+            raise InternalError(f"the wave does not reach one straight rod at both ends: {ends}")
         return ends[0][2], ends[0][5]
 
 

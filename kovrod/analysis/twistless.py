@@ -40,9 +40,11 @@ import sympy as sp
 from kovrod.core.parse import expression
 from kovrod.core.checks import Check, Numeric, mpmath_evaluator, identity_check
 from kovrod.models.kirchhoff import static_system
-from kovrod.core.params import Exact, InputError, Param, exact, stiffness
-from kovrod.core.poly import (Fraction, NotRational, Poly, affine_solution, context, factor, fraction, fraction_in,
+from kovrod.core.params import Exact, Param, exact, stiffness
+from kovrod.core.errors import InputError, InternalError, NumericalError
+from kovrod.core.poly import (Fraction, Poly, affine_solution, context, factor, fraction, fraction_in,
                          from_fraction, generator_order, substitute)
+from kovrod.core.errors import NotRational
 from kovrod.rod import exact_parameters
 from kovrod.core.symbols import G, K, a, b, g1, g2, g3, k3
 from kovrod.core.system import System, canonical_form, gradient
@@ -189,7 +191,7 @@ def reduction(j: int) -> Reduction:
     -2*a + b
     """
     if not isinstance(j, int) or j not in range(4):
-        raise ValueError(f"j must be 0, 1, 2 or 3 (phi = j pi/2), got {j!r}")
+        raise InputError(f"j must be 0, 1, 2 or 3 (phi = j pi/2), got {j!r}")
     field = static_system().field
     angle = j * sp.pi / 2
     shape = (sp.sin(angle), sp.cos(angle))  # exact 0, +-1
@@ -206,7 +208,7 @@ def reduction(j: int) -> Reduction:
     solution = affine_solution([e.num for e in moment if e.num.degrees()[index[g1]] or e.num.degrees()[index[g2]]],
                                [index[g1], index[g2]])
     if solution is None:
-        raise ArithmeticError(f"the moment balance on branch j = {j} does not fix g1, g2")
+        raise InternalError(f"the moment balance on branch j = {j} does not fix g1, g2")
     g12 = dict(zip((g1, g2), solution))
     k3_rate = substitute(field[k3], known, one).expr(symbols)
     # Axial force: g3' = f_g3 is a total derivative p(k) k'; integrate once.
@@ -214,7 +216,7 @@ def reduction(j: int) -> Reduction:
     density = Fraction(axial.num.derivative(index[dk]), axial.den)
     if (axial.num != density.num * variables[dk].num or axial.den.degrees()[index[dk]]
             or any(density.num.degrees()[index[x]] for x in (dk, g3))):
-        raise ArithmeticError(f"g3' = {axial.expr(symbols)} is not of the form p(k) k' on branch j = {j}")
+        raise InternalError(f"g3' = {axial.expr(symbols)} is not of the form p(k) k' on branch j = {j}")
     g3_value = sp.Poly(density.expr(symbols), k).integrate().as_expr() + T
     forces = (g12[g1].expr(symbols), g12[g2].expr(symbols), g3_value)
     state = {**on, g1: g12[g1], g2: g12[g2], g3: substitute(g3_value, variables, one)}
@@ -228,7 +230,7 @@ def reduction(j: int) -> Reduction:
     with_ddk = [x for x, r in residuals.items() if r.num.degrees()[index[ddk]]]
     top = residuals[with_ddk[0]]
     if top.num.degrees()[index[ddk]] != 1 or top.den.degrees()[index[ddk]]:
-        raise ArithmeticError(f"the force equation {top.expr(symbols)} is not linear in k''")
+        raise InternalError(f"the force equation {top.expr(symbols)} is not linear in k''")
     slope = top.num.derivative(index[ddk])
     rule = Fraction(slope * variables[ddk].num - top.num, slope)
     curvature = rule.expr(symbols)
@@ -242,7 +244,7 @@ def reduction(j: int) -> Reduction:
     kept = [f for f in factors if f.free_symbols - {tau, dk}]
     for f in kept:
         if f.free_symbols - {a, b}:
-            raise ArithmeticError(f"compatibility factor {f} on branch j = {j} is not a condition on (a, b)")
+            raise InternalError(f"compatibility factor {f} on branch j = {j} is not a condition on (a, b)")
     condition = sp.Mul(*kept)
     if condition.free_symbols:
         leading = sp.Poly(condition, b, a).LC()
@@ -413,7 +415,7 @@ def duffing_coefficients(branch: str, a_value: Exact | sp.Expr | None = None,
     rhs = curvature_equation(branch, a_value, b_value)
     powers, denominator, symbols = _powers_of_k(rhs)
     if set(powers) - {1, 3}:
-        raise ArithmeticError(f"k'' = {rhs} is not of Duffing form lam k + beta k^3")
+        raise InternalError(f"k'' = {rhs} is not of Duffing form lam k + beta k^3")
     zero = denominator * 0
     return tuple(from_fraction(powers.get(d, zero), denominator, symbols) for d in (1, 3))
 
@@ -424,7 +426,7 @@ def _powers_of_k(expr: sp.Expr) -> tuple[dict[int, Poly], Poly, tuple[sp.Symbol,
     found = fraction(expr)
     symbols = None if found is None else found[2]
     if found is None or k not in symbols or found[1].degrees()[symbols.index(k)]:
-        raise ArithmeticError(f"{expr} is not a polynomial in k over rational functions")
+        raise InternalError(f"{expr} is not a polynomial in k over rational functions")
     numerator, denominator, _ = found
     i = symbols.index(k)
     groups: dict[int, dict[tuple[int, ...], object]] = {}
@@ -452,7 +454,7 @@ def _replace_squares(f: Fraction, squares: dict[int, Fraction]) -> Fraction:
     """
     where = list(squares)
     if any(f.den.degrees()[i] for i in where):
-        raise ArithmeticError("a denominator involves a variable whose square is replaced")
+        raise InternalError("a denominator involves a variable whose square is replaced")
     groups: dict[tuple[int, ...], dict[tuple[int, ...], object]] = {}
     for exps, coeff in f.num.terms():
         kept = [int(e) for e in exps]
@@ -490,7 +492,7 @@ def _squares(last: sp.Symbol, modulus: sp.Expr) -> tuple[tuple[sp.Symbol, sp.Exp
     unknowns = [i for i, x in enumerate(functions) if x != last]
     solution = affine_solution([fraction_in(r, symbols)[0] for r in relations], unknowns)
     if solution is None:
-        raise ArithmeticError(f"the Jacobi relations do not fix the other squares in terms of {last}**2")
+        raise InternalError(f"the Jacobi relations do not fix the other squares in terms of {last}**2")
     back = {squares[functions.index(last)]: last**2}
     return tuple((functions[i], f.expr(symbols).xreplace(back)) for i, f in zip(unknowns, solution))
 
@@ -587,7 +589,7 @@ def _periodic_family(kind: str, beta: sp.Expr) -> tuple[tuple[str, sp.Expr], ...
     for exps, coeff in form.num.terms():
         rest = [int(e) for e in exps]
         if any(rest[i] for i in others):
-            raise ArithmeticError(f"the {kind} ansatz leaves the residual {ring.expr(form)}")
+            raise InternalError(f"the {kind} ansatz leaves the residual {ring.expr(form)}")
         key = (rest[x], rest[big_a], rest[small_l])
         rest[x] = rest[big_a] = rest[small_l] = 0
         pieces.setdefault(key, {})[tuple(rest)] = coeff
@@ -596,7 +598,7 @@ def _periodic_family(kind: str, beta: sp.Expr) -> tuple[tuple[str, sp.Expr], ...
     linear = {(d_a, d_l): ctx.from_dict(terms) for (d_x, d_a, d_l), terms in pieces.items() if d_x == 1}
     if ({d_x for d_x, _, _ in pieces} - {1, 3} or set(cubic) - {(1, 0), (3, 0)} or (3, 0) not in cubic
             or set(linear) - {(1, 0), (1, 1)} or (1, 1) not in linear):
-        raise ArithmeticError(f"the {kind} ansatz leaves the residual {ring.expr(form)}, not A X (c1 + c3 X^2) "
+        raise InternalError(f"the {kind} ansatz leaves the residual {ring.expr(form)}, not A X (c1 + c3 X^2) "
                               "with c3 = p A^2 + q and c1 linear in lam")
     zero = ctx.constant(0)
     a_square = ring.expr(Fraction(-cubic.get((1, 0), zero), cubic[(3, 0)]))
@@ -626,7 +628,7 @@ def _solve_rate(lam_of_omega: sp.Expr, lam: sp.Expr) -> sp.Expr:
     """``omega > 0`` from ``lam(omega) = lam`` where ``lam(omega) = c omega^2``."""
     coefficient = canonical_form(lam_of_omega / omega**2)
     if coefficient.has(omega):
-        raise ArithmeticError(f"lam(omega) = {lam_of_omega} is not c omega^2")
+        raise InternalError(f"lam(omega) = {lam_of_omega} is not c omega^2")
     return sp.sqrt(canonical_form(lam / coefficient))
 
 
@@ -638,7 +640,7 @@ def _exponential_form(expr: sp.Expr, rate: sp.Expr) -> sp.Expr:
     def power(arg: sp.Expr) -> sp.Expr:
         q = canonical_form(arg / (rate * s))
         if not q.is_Rational:
-            raise ArithmeticError(f"{arg} is not a rational multiple of {rate} s")
+            raise InternalError(f"{arg} is not a rational multiple of {rate} s")
         return _z**q
 
     rewrite = {sp.sech: lambda x: 2 / (power(x) + 1 / power(x)),
@@ -647,7 +649,7 @@ def _exponential_form(expr: sp.Expr, rate: sp.Expr) -> sp.Expr:
     # of them is no rational multiple of rate*s and is refused either way).
     out = expr.xreplace({f: rewrite[f.func](f.args[0]) for f in expr.atoms(*rewrite)})
     if out.has(s):
-        raise ArithmeticError(f"{expr} is not rational in exp({rate} s)")
+        raise InternalError(f"{expr} is not rational in exp({rate} s)")
     return out
 
 
@@ -759,12 +761,12 @@ def integral_values(branch: str, a_value: Exact | sp.Expr | None = None,
     lifted = {x: substitute(v, variables, one) for x, v in state.items()}
     image = substitute(square, variables, one)
     if image.num.degrees()[slope] or image.den.degrees()[slope]:
-        raise ArithmeticError(f"2 (V + E) = {square} involves k' on the {branch} branch")
+        raise InternalError(f"2 (V + E) = {square} involves k' on the {branch} branch")
     out = {}
     for name, function in functions.items():
         value = _replace_squares(substitute(function, {**variables, **lifted}, one), {slope: image}).expr(symbols)
         if value.has(k, dk):
-            raise ArithmeticError(f"{name} is not a function of the constants on the {branch} branch: {value}")
+            raise InternalError(f"{name} is not a function of the constants on the {branch} branch: {value}")
         out[name] = factor(value) if value.free_symbols else value
     return out
 
@@ -775,11 +777,11 @@ def _tension(branch: str, a_: Param, b_: Param, lam: sp.Expr) -> sp.Expr:
     eigen = eigenvalue(branch, a_, b_)
     found = fraction(eigen - lam)
     if found is None or T not in found[2]:
-        raise ArithmeticError(f"lam = {eigen} is not a rational function linear in T")
+        raise InternalError(f"lam = {eigen} is not a rational function linear in T")
     numerator, denominator, symbols = found
     i = symbols.index(T)
     if numerator.degrees()[i] != 1 or denominator.degrees()[i]:
-        raise ArithmeticError(f"lam = {eigen} is not linear in T")
+        raise InternalError(f"lam = {eigen} is not linear in T")
     slope = numerator.derivative(i)
     return from_fraction(slope * numerator.context().gens()[i] - numerator, slope, symbols)
 
@@ -1027,7 +1029,7 @@ def departure(dps: int | None = None, *, threshold: float = 1e-3, tol: float | N
             before, after = math.log(max(errors[i - 1], 1e-300)), math.log(e)
             fraction = (math.log(threshold) - before) / (after - before)
             return float(grid[i - 1]) + fraction * float(spacing)
-    raise ArithmeticError(f"the relative error stayed below {threshold} up to s = {float(grid[-1])}")
+    raise NumericalError(f"the relative error stayed below {threshold} up to s = {float(grid[-1])}", reached=float(grid[-1]))
 
 
 def departure_prediction(digits: float, rate: float, threshold: float = 1e-3) -> float:
@@ -1065,7 +1067,7 @@ def constants_check(branch: str, a_value: Exact | sp.Expr | None = None, b_value
     jacobians = [jacobian_at(list(lift(branch, a_, b_).values()), point, (k, dk, tau, T)),
                  jacobian_at(list(integral_values(branch, a_, b_).values()), point, (tau, T, E))]
     if any(j is None for j in jacobians):
-        raise ArithmeticError(f"the lift or the integral values are not rational functions fixed by {point}")
+        raise InternalError(f"the lift or the integral values are not rational functions fixed by {point}")
     lift_rank, value_rank = map(rank, jacobians)
     # Full ranks at one point prove the generic ranks; a drop at one point decides nothing.
     status = "proved" if (lift_rank, value_rank) == (4, 3) else "undecided"

@@ -44,7 +44,8 @@ from kovrod.core.checks import Check, identity_check
 from kovrod.models.dynamics import RATES, V, W, chain_rule, derivative, dynamic_equations, inertia_matrix, linear_solution
 from kovrod.core.frame import E1, E2, E3, cross, vec
 from kovrod.models.kirchhoff import static_system, stiffness_matrix
-from kovrod.core.params import Exact, InputError, Param, derived_once, reads_numbers, stiffness
+from kovrod.core.params import Exact, Param, derived_once, reads_numbers, stiffness
+from kovrod.core.errors import InputError, InternalError
 from kovrod.report.model import Report
 from kovrod.core.poly import Fraction, expanded, fraction, fraction_in, generator_order, plain_symbols, to_flint, to_sympy
 from kovrod.core.symbols import DG, DK, G, K, STATE, a, b, c
@@ -67,7 +68,7 @@ def speed(value: Exact | sp.Expr | None = None) -> Param:
     >>> speed(-1)
     Traceback (most recent call last):
     ...
-    kovrod.core.params.InputError: the wave speed must satisfy c^2 != 1 (the bending stiffness 1 - c^2 of the wave vanishes there), got c = -1
+    kovrod.core.errors.InputError: the wave speed must satisfy c^2 != 1 (the bending stiffness 1 - c^2 of the wave vanishes there), got c = -1
     """
     return params.speed(value)
 
@@ -150,7 +151,7 @@ def effective_stiffness(a_value: Param = a, b_value: Param = b, c_value: Param =
     law = sp.Matrix([gradient(x, K) for x in moment])  # the jacobian, on flint
     off_diagonal = [law[i, j] for i in range(3) for j in range(3) if i != j]
     if any(canonical_form(x) != 0 for x in moment - law * vec(K)) or any(x != 0 for x in off_diagonal):
-        raise ArithmeticError(f"the modified moment {list(moment)} is not diagonal-linear in k")
+        raise InternalError(f"the modified moment {list(moment)} is not diagonal-linear in k")
     return tuple(canonical_form(law[i, i]) for i in range(3))
 
 
@@ -176,7 +177,7 @@ def admissible_ratios(a_value: Exact | sp.Expr | None = None, b_value: Exact | s
     >>> admissible_ratios("1/2", "1/10", "1/2")
     Traceback (most recent call last):
     ...
-    kovrod.core.params.InputError: the wave's torsional ratio b~ = -11/30 at (a, b, c) = (1/2, 1/10, 1/2) is not positive; expected b~ > 0, the domain of the static rod
+    kovrod.core.errors.InputError: the wave's torsional ratio b~ = -11/30 at (a, b, c) = (1/2, 1/10, 1/2) is not positive; expected b~ > 0, the domain of the static rod
     """
     a_value, b_value = stiffness(a_value, b_value)
     c_value = speed(c_value)
@@ -287,7 +288,7 @@ def _clear(expr: sp.Expr, c_value: Param) -> sp.Expr:
         found = fraction(cleared)
         if found is not None and found[1].is_constant():
             return cleared
-    raise ArithmeticError(f"the condition {expr} has a denominator other than a power of 1 - c^2")
+    raise InternalError(f"the condition {expr} has a denominator other than a power of 1 - c^2")
 
 
 def _at_zero(expr: sp.Expr, symbol: sp.Symbol) -> tuple[Fraction, Fraction, int, tuple[sp.Symbol, ...]]:
@@ -298,11 +299,11 @@ def _at_zero(expr: sp.Expr, symbol: sp.Symbol) -> tuple[Fraction, Fraction, int,
     found = plain_symbols(expr)
     symbols = None if found is None else generator_order(found | {symbol})
     if symbols is None:
-        raise ArithmeticError(f"expected a rational function of plain symbols, got {expr}")
+        raise InternalError(f"expected a rational function of plain symbols, got {expr}")
     numerator, denominator = fraction_in(expr, symbols)
     i = symbols.index(symbol)
     if denominator.degrees()[i]:
-        raise ArithmeticError(f"expected a polynomial in {symbol}, got {expr}")
+        raise InternalError(f"expected a polynomial in {symbol}, got {expr}")
     at_zero = {numerator.context().names()[i]: 0}
     return (Fraction(numerator.subs(at_zero), denominator), Fraction(numerator.derivative(i).subs(at_zero), denominator),
             int(numerator.degrees()[i]), symbols)
@@ -316,7 +317,7 @@ def solve_linear(expr: sp.Expr, symbol: sp.Symbol) -> sp.Expr:
     """
     value, slope, degree, symbols = _at_zero(expr, symbol)
     if degree != 1:
-        raise ArithmeticError(f"expected an expression linear in {symbol}, got {expr}")
+        raise InternalError(f"expected an expression linear in {symbol}, got {expr}")
     return (-value / slope).expr(symbols)
 
 
@@ -439,14 +440,14 @@ class _ChiPolynomials:
 
     The functions (``tanh``, ``sech``, ``cos``, ``sin`` of multiples of ``chi``: every function
     application in the expressions) become variables of a flint context after ``chi``.  Raises
-    :class:`kovrod.core.poly.NotRational` for an expression that is no such polynomial.
+    :class:`kovrod.core.errors.NotRational` for an expression that is no such polynomial.
     """
 
     def __init__(self, entries: Sequence[sp.Expr]) -> None:
         self.functions = tuple(sorted(set().union(*(expression(e).atoms(sp.Function) for e in entries)),
                                       key=sp.default_sort_key))
         if any(len(f.args) != 1 for f in self.functions):
-            raise ValueError(f"expected functions of one argument, got {self.functions}")
+            raise InternalError(f"expected functions of one argument, got {self.functions}")
         self.names = sp.symbols(f"f0:{len(self.functions)}")
         self.gens = (chi, *self.names)
         self.rename = dict(zip(self.functions, self.names))

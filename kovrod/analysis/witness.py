@@ -15,7 +15,7 @@ Each end state is kept at its precision: the double one as numbers, the 30-digit
 one as 30-digit decimals (:func:`kovrod.report.export.decimal`), not rounded to doubles.
 An orbit that cannot be integrated within :data:`TIME_BUDGET` seconds or the step
 limit, or along which an exactly conserved integral drifts beyond its bound (lost
-accuracy), raises :class:`~kovrod.numeric.IntegrationError` naming the rod (the CLI
+accuracy), raises :class:`~kovrod.core.errors.NumericalError` naming the rod (the CLI
 prints one line and exits 3: the input was valid).
 
 >>> from kovrod.report.model import Query
@@ -38,7 +38,8 @@ import sympy as sp
 from kovrod.core.checks import Check
 from kovrod.numeric.driver import integrate
 from kovrod.numeric.lambdify import integral_functions
-from kovrod.numeric.solution import IntegrationError, Solution
+from kovrod.numeric.solution import Solution
+from kovrod.core.errors import NumericalError
 from kovrod.core.params import stiffness
 from kovrod.core.symbols import STATE
 
@@ -94,15 +95,15 @@ def _orbit(system: Any, x0: list[Any], grid: list[Any], precision: str, conserve
     """The orbit from ``x0`` along which the exactly ``conserved`` integrals stay within ``BOUNDS[precision]``.
 
     An integration failure (time budget, step limit, lost accuracy) is raised again as an
-    :class:`IntegrationError` naming the rod (one sentence; the CLI exits 3).
+    :class:`NumericalError` naming the rod (one sentence; the CLI exits 3).
     """
     dps = None if precision == "double" else 30
     try:
         return integrate(system, x0, grid[-1], s_eval=grid, dps=dps, integrals=conserved,
                          drift_tol=BOUNDS[precision], time_budget=TIME_BUDGET)
-    except IntegrationError as error:
+    except NumericalError as error:
         precision = "double precision" if dps is None else f"{dps} digits"
-        raise IntegrationError(f"the orbit of the rod (a, b) = ({a_value}, {b_value}) could not be integrated in "
+        raise NumericalError(f"the orbit of the rod (a, b) = ({a_value}, {b_value}) could not be integrated in "
                                f"{precision} ({error}); stiffness ratios far from 1 make the rod stiff",
                                reached=error.reached) from None
 

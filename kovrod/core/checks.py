@@ -33,7 +33,7 @@ from typing import Any, Literal
 import mpmath
 import sympy as sp
 
-from kovrod.core.params import InputError
+from kovrod.core.errors import InputError
 from kovrod.core.parse import adopt_residual, expression, expressions, singular_arguments
 from kovrod.core.poly import factor, fmpq, fraction, is_zero, reduced
 from kovrod.core.system import canonical_form, numerator
@@ -86,9 +86,9 @@ class Check:
 
     def __post_init__(self) -> None:
         if self.status not in STATUSES:
-            raise ValueError(f"status must be one of {STATUSES}, got {self.status!r}")
+            raise InputError(f"status must be one of {STATUSES}, got {self.status!r}")
         if self.role not in ROLES:
-            raise ValueError(f"role must be one of {ROLES}, got {self.role!r}")
+            raise InputError(f"role must be one of {ROLES}, got {self.role!r}")
         object.__setattr__(self, "subjects", tuple(self.subjects))
 
     @property

@@ -16,13 +16,15 @@ from collections.abc import Sequence
 
 import sympy as sp
 
+from kovrod.core.errors import InternalError
+
 E1, E2, E3 = (sp.Matrix([1, 0, 0]), sp.Matrix([0, 1, 0]), sp.Matrix([0, 0, 1]))
 
 
 def vec(components: Sequence[sp.Expr]) -> sp.Matrix:
     """A column vector of three components."""
     if len(components) != 3:
-        raise ValueError(f"a frame vector has 3 components, got {len(components)}")
+        raise InternalError(f"a frame vector has 3 components, got {len(components)}")
     return sp.Matrix(list(components))
 
 

@@ -27,6 +27,7 @@ from typing import Any, Union
 
 import sympy as sp
 
+from kovrod.core.errors import InputError
 from kovrod.core.symbols import a as A_SYMBOL
 from kovrod.core.symbols import b as B_SYMBOL
 from kovrod.core.symbols import c as C_SYMBOL
@@ -48,13 +49,6 @@ MAX_WEIGHT_AT_A_POINT = 9
 """The largest weight of the polynomial search at an exact point (API and CLI)."""
 _MAX_TEXT = 10_000
 _ECHO = 40
-
-
-class InputError(ValueError, TypeError):
-    """A user-supplied value is not acceptable; the message says what was expected.
-
-    A ``ValueError`` and a ``TypeError``: the wrong kind of value is refused like a wrong value.
-    """
 
 
 def echo(text: str, limit: int = _ECHO) -> str:
@@ -79,7 +73,7 @@ def printable(value: Any, render: Callable[[Any], str] = str) -> str:
     >>> printable(sp.Integer(10) ** 5000)
     Traceback (most recent call last):
     ...
-    kovrod.core.params.InputError: an Integer holds a number of more than 4300 digits, too large to print or check; pass a smaller one
+    kovrod.core.errors.InputError: an Integer holds a number of more than 4300 digits, too large to print or check; pass a smaller one
     """
     try:
         return render(value)
@@ -107,7 +101,7 @@ def parse_number(text: str) -> sp.Rational:
     >>> parse_number("1e999")
     Traceback (most recent call last):
     ...
-    kovrod.core.params.InputError: an exact number has at most 60 digits (numerator and denominator together, decimal exponent included); this one has 1000: '1e999'
+    kovrod.core.errors.InputError: an exact number has at most 60 digits (numerator and denominator together, decimal exponent included); this one has 1000: '1e999'
     """
     if not isinstance(text, str):
         raise InputError(f"expected an exact number as a string such as '1/2', got {type(text).__name__}")
@@ -149,7 +143,7 @@ def exact(value: Exact | sp.Expr) -> sp.Rational:
     >>> exact(0.5)
     Traceback (most recent call last):
     ...
-    kovrod.core.params.InputError: floats are not exact (0.5); pass an int, a Fraction, a sympy Rational or a string such as '1/2'
+    kovrod.core.errors.InputError: floats are not exact (0.5); pass an int, a Fraction, a sympy Rational or a string such as '1/2'
     """
     np = sys.modules.get("numpy")  # a numpy scalar implies numpy is imported: not imported here (90 ms)
     if isinstance(value, bool) or (np is not None and isinstance(value, np.bool_)):
@@ -213,7 +207,7 @@ def speed(value: Exact | sp.Expr | None = None) -> Param:
     >>> speed(-1)
     Traceback (most recent call last):
     ...
-    kovrod.core.params.InputError: the wave speed must satisfy c^2 != 1 (the bending stiffness 1 - c^2 of the wave vanishes there), got c = -1
+    kovrod.core.errors.InputError: the wave speed must satisfy c^2 != 1 (the bending stiffness 1 - c^2 of the wave vanishes there), got c = -1
     """
     number = parameter(value, "the wave speed", C_SYMBOL)
     if number.is_number and number**2 == 1:
@@ -230,7 +224,7 @@ def stiffness(a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = None
     >>> stiffness(0, 1)
     Traceback (most recent call last):
     ...
-    kovrod.core.params.InputError: a must be positive, got 0
+    kovrod.core.errors.InputError: a must be positive, got 0
     """
     return positive(a, "a", A_SYMBOL), positive(b, "b", B_SYMBOL)
 
@@ -278,7 +272,7 @@ def reads_numbers(function: Callable[..., Any]) -> Callable[..., Any]:
     >>> double("k1")
     Traceback (most recent call last):
     ...
-    kovrod.core.params.InputError: expected an exact number such as 2, 1/2 or 0.25, got 'k1'
+    kovrod.core.errors.InputError: expected an exact number such as 2, 1/2 or 0.25, got 'k1'
     """
     signature = inspect.signature(function)
     names = _numbers(signature)
@@ -332,7 +326,7 @@ def count(value: object, name: str, least: int, most: int | None = None) -> int:
     >>> count(True, "count", 1, 10)
     Traceback (most recent call last):
     ...
-    kovrod.core.params.InputError: count must be an integer from 1 to 10, got True
+    kovrod.core.errors.InputError: count must be an integer from 1 to 10, got True
     """
     import numpy as np
 
@@ -353,7 +347,7 @@ def weight(value: object, at_point: bool, name: str = "the weight") -> int:
     >>> weight(10, True)
     Traceback (most recent call last):
     ...
-    kovrod.core.params.InputError: the weight must be an integer from 1 to 9 at a point (a and b numbers), 1 to 8 over a line or the plane; got 10
+    kovrod.core.errors.InputError: the weight must be an integer from 1 to 9 at a point (a and b numbers), 1 to 8 over a line or the plane; got 10
     """
     if isinstance(value, str) and not (value.strip().isascii() and value.strip().isdigit()):
         raise InputError(f"{name} must be an integer written in the digits 0-9, got {value!r}")
@@ -376,7 +370,7 @@ def seconds(value: object, name: str = "the budget") -> float:
     >>> seconds(-1)
     Traceback (most recent call last):
     ...
-    kovrod.core.params.InputError: the budget must be a finite non-negative number of seconds, got -1
+    kovrod.core.errors.InputError: the budget must be a finite non-negative number of seconds, got -1
     """
     import math
 
@@ -392,6 +386,6 @@ def seconds(value: object, name: str = "the budget") -> float:
     return number
 
 
-__all__ = ["MAX_DIGITS", "MAX_WEIGHT", "MAX_WEIGHT_AT_A_POINT", "InputError", "count", "derived_once", "echo", "exact",
+__all__ = ["MAX_DIGITS", "MAX_WEIGHT", "MAX_WEIGHT_AT_A_POINT", "count", "derived_once", "echo", "exact",
            "fold", "parameter", "parse_number", "positive", "printable", "reads_numbers", "seconds", "stiffness",
            "weight"]

@@ -11,7 +11,7 @@ k1**2 + 1/2
 >>> expression("1/(k1 - k1)")
 Traceback (most recent call last):
 ...
-kovrod.core.params.InputError: cannot read the expression '1/(k1 - k1)': its value is not a finite number (a division by zero, log(0), tan(pi/2) ...); write e.g. 'k1**2 + a*k2/2' with numbers, variable names, + - * / ** and parentheses
+kovrod.core.errors.InputError: cannot read the expression '1/(k1 - k1)': its value is not a finite number (a division by zero, log(0), tan(pi/2) ...); write e.g. 'k1**2 + a*k2/2' with numbers, variable names, + - * / ** and parentheses
 """
 
 from __future__ import annotations
@@ -26,7 +26,8 @@ import sympy as sp
 from sympy.core.function import AppliedUndef
 
 from kovrod.core import symbols
-from kovrod.core.params import InputError, echo, exact, parse_number
+from kovrod.core.params import echo, exact, parse_number
+from kovrod.core.errors import InputError
 from kovrod.core.poly import is_zero
 
 # Bounds that keep parsing well under a second: text length, digits of an integer literal, the size
@@ -121,14 +122,14 @@ def _number(value: sp.Rational) -> Size:
 
 
 def measure(expr: sp.Basic) -> Size:
-    """Bounds on ``expr`` expanded (:class:`Size`), or :class:`~kovrod.core.params.InputError` for what is not
+    """Bounds on ``expr`` expanded (:class:`Size`), or :class:`~kovrod.core.errors.InputError` for what is not
     a finite expression of numbers, symbols, + * ** and :data:`FUNCTIONS` (``nan``, ``zoo``, sets,
     booleans, ``Lambda``, other functions) or is nested deeper than :data:`MAX_DEPTH`.
 
     >>> measure(sp.Symbol("x") / 0)
     Traceback (most recent call last):
     ...
-    kovrod.core.params.InputError: zoo is not a finite number (from a division by zero, log(0), tan(pi/2) ...): pass an expression that is defined
+    kovrod.core.errors.InputError: zoo is not a finite number (from a division by zero, log(0), tan(pi/2) ...): pass an expression that is defined
     """
     seen: dict[sp.Basic, Size] = {}
 
@@ -167,14 +168,14 @@ def measure(expr: sp.Basic) -> Size:
 
 def bounded(expr: sp.Basic) -> sp.Expr:
     """``expr`` itself once it is a finite expression within the bounds (:func:`measure`), else
-    :class:`~kovrod.core.params.InputError` saying which bound it exceeds.
+    :class:`~kovrod.core.errors.InputError` saying which bound it exceeds.
 
     >>> bounded(sp.Symbol("x") ** 2)
     x**2
     >>> bounded((sp.Symbol("x") + 1) ** 90)
     Traceback (most recent call last):
     ...
-    kovrod.core.params.InputError: the expression is too large: it would have 90 total degree (at most 60); pass a smaller one
+    kovrod.core.errors.InputError: the expression is too large: it would have 90 total degree (at most 60); pass a smaller one
     """
     if not isinstance(expr, sp.Basic):
         raise InputError(f"expected a sympy expression, got {type(expr).__name__}")
@@ -212,11 +213,11 @@ def parse_expression(text: str, names: Mapping[str, sp.Expr], where: str = "") -
     >>> parse_expression("__import__('os')", {"x": x})
     Traceback (most recent call last):
     ...
-    kovrod.core.params.InputError: cannot read the expression "__import__('os')": __import__ is not a known function; write e.g. 'k1**2 + a*k2/2' with numbers, variable names, + - * / ** and parentheses
+    kovrod.core.errors.InputError: cannot read the expression "__import__('os')": __import__ is not a known function; write e.g. 'k1**2 + a*k2/2' with numbers, variable names, + - * / ** and parentheses
     >>> parse_expression("2**(10**9/3)", {})
     Traceback (most recent call last):
     ...
-    kovrod.core.params.InputError: cannot read the expression '2**(10**9/3)': it would have 666666716 bits in a number (at most 4096); write e.g. 'k1**2 + a*k2/2' with numbers, variable names, + - * / ** and parentheses
+    kovrod.core.errors.InputError: cannot read the expression '2**(10**9/3)': it would have 666666716 bits in a number (at most 4096); write e.g. 'k1**2 + a*k2/2' with numbers, variable names, + - * / ** and parentheses
     """
     if not isinstance(text, str):
         raise InputError(f"expected an expression as a string, got {type(text).__name__}")
@@ -355,14 +356,14 @@ def singular_arguments(expr: sp.Basic) -> list[sp.Expr]:
 def defined(expr: sp.Expr) -> sp.Expr:
     """``expr`` itself unless one of its :func:`singular_arguments` is a rational function that is
     identically zero (decided exactly, on flint): then the expression is defined nowhere and
-    :class:`~kovrod.core.params.InputError` says so.  (Sympy evaluates ``1/0`` to ``zoo`` itself; this
+    :class:`~kovrod.core.errors.InputError` says so.  (Sympy evaluates ``1/0`` to ``zoo`` itself; this
     finds the zero it does not see.)
 
     >>> x = sp.Symbol("x")
     >>> defined(1 / ((x + 1)**2 - x**2 - 2*x - 1))
     Traceback (most recent call last):
     ...
-    kovrod.core.params.InputError: the expression is not defined anywhere: -x**2 - 2*x + (x + 1)**2 - 1 is identically zero (a division by zero or a log(0)); pass one that is defined
+    kovrod.core.errors.InputError: the expression is not defined anywhere: -x**2 - 2*x + (x + 1)**2 - 1 is identically zero (a division by zero or a log(0)); pass one that is defined
     """
     for argument in singular_arguments(expr):
         if is_zero(argument):
@@ -386,7 +387,7 @@ def renaming(symbols: Iterable[sp.Symbol], table: Mapping[str, sp.Symbol]) -> di
     >>> renaming([sp.Symbol("k1", positive=True)], {"k1": k1})
     Traceback (most recent call last):
     ...
-    kovrod.core.params.InputError: the symbol k1 is declared positive, which kovrod's k1 (real) is not: pass sympy.Symbol('k1') without assumptions, or kovrod.core.symbols.k1
+    kovrod.core.errors.InputError: the symbol k1 is declared positive, which kovrod's k1 (real) is not: pass sympy.Symbol('k1') without assumptions, or kovrod.core.symbols.k1
     """
     out = {}
     for x in symbols:
@@ -419,7 +420,7 @@ def expression(value: Any) -> sp.Basic:
 
     Sympy objects pass as they are; text is read by :func:`parse_expression` (the names of
     :mod:`kovrod.core.symbols` are kovrod's symbols, any other name a plain symbol); numbers are converted
-    by ``sympy.sympify(..., strict=True)``.  Anything else raises :class:`~kovrod.core.params.InputError`.
+    by ``sympy.sympify(..., strict=True)``.  Anything else raises :class:`~kovrod.core.errors.InputError`.
 
     >>> expression("k1**2 + y").free_symbols == {kovrod_names()["k1"], sp.Symbol("y")}
     True
@@ -428,11 +429,11 @@ def expression(value: Any) -> sp.Basic:
     >>> expression("nan")
     Traceback (most recent call last):
     ...
-    kovrod.core.params.InputError: cannot read the expression 'nan': nan is not a finite real number; pass an expression that is defined; write e.g. 'k1**2 + a*k2/2' with numbers, variable names, + - * / ** and parentheses
+    kovrod.core.errors.InputError: cannot read the expression 'nan': nan is not a finite real number; pass an expression that is defined; write e.g. 'k1**2 + a*k2/2' with numbers, variable names, + - * / ** and parentheses
     >>> expression("__import__('os').system('true')")
     Traceback (most recent call last):
     ...
-    kovrod.core.params.InputError: cannot read the expression "__import__('os').system('true')": __import__('os').system is not a known function; write e.g. 'k1**2 + a*k2/2' with numbers, variable names, + - * / ** and parentheses
+    kovrod.core.errors.InputError: cannot read the expression "__import__('os').system('true')": __import__('os').system is not a known function; write e.g. 'k1**2 + a*k2/2' with numbers, variable names, + - * / ** and parentheses
     """
     if isinstance(value, sp.Basic):
         return value
@@ -457,7 +458,7 @@ def expressions(values: Any) -> list[sp.Basic]:
     >>> expressions("nan")
     Traceback (most recent call last):
     ...
-    kovrod.core.params.InputError: expected a list of expressions, e.g. ['k1**2 + k2'], got a single str
+    kovrod.core.errors.InputError: expected a list of expressions, e.g. ['k1**2 + k2'], got a single str
     """
     if isinstance(values, (str, sp.Basic)) or not isinstance(values, Iterable):
         raise InputError(f"expected a list of expressions, e.g. ['k1**2 + k2'], got a single {type(values).__name__}")

@@ -19,7 +19,8 @@ from typing import Any
 import sympy as sp
 from sympy.core.function import AppliedUndef
 
-from kovrod.core.params import InputError, echo, exact, printable
+from kovrod.core.params import echo, exact, printable
+from kovrod.core.errors import InputError
 from kovrod.core.parse import bounded, defined, expression, parse_expression, renaming, unknown_message
 from kovrod.core.poly import (Poly, coefficients, context, derivatives, fraction, fraction_in, from_fraction, generator_order, grouped,
                          plain_symbols, reduced, to_sympy)
@@ -42,7 +43,7 @@ def canonical(expr: sp.Expr | str) -> sp.Expr:
     >>> canonical((x + 1)**61)
     Traceback (most recent call last):
     ...
-    kovrod.core.params.InputError: the expression is too large: it would have 61 total degree (at most 60); pass a smaller one
+    kovrod.core.errors.InputError: the expression is too large: it would have 61 total degree (at most 60); pass a smaller one
     """
     expr = expression(expr)
     if not isinstance(expr, sp.Expr):
@@ -161,7 +162,7 @@ class System:
                              "(e.g. sympy.symbols('x y')), got "
                              + ", ".join(sorted({type(x).__name__ for x in named if not isinstance(x, sp.Symbol)})))
         if len(self.variables) != len(self.rhs):
-            raise ValueError(
+            raise InputError(
                 f"a System needs one right-hand side per variable: {len(self.variables)} "
                 f"variables, {len(self.rhs)} right-hand sides"
             )
@@ -210,7 +211,7 @@ class System:
         >>> System((x,), (x**2,)).lie("x**3 + y")
         Traceback (most recent call last):
         ...
-        kovrod.core.params.InputError: unknown symbol y: the system has the variables x and no symbolic parameters; also allowed: s
+        kovrod.core.errors.InputError: unknown symbol y: the system has the variables x and no symbolic parameters; also allowed: s
         """
         constants = tuple(constants)
         found = self.lie_fraction(adopt(function, self, constants + (self.independent,)))
@@ -306,7 +307,7 @@ class System:
 
         Keys are parameters of the system (symbols or their names); values exact numbers, text such as
         ``'1/2'``, or expressions in the parameters.  Anything else, and values that leave the system
-        undefined (a zero denominator), raise :class:`~kovrod.core.params.InputError`.
+        undefined (a zero denominator), raise :class:`~kovrod.core.errors.InputError`.
 
         >>> import sympy as sp
         >>> x, p = sp.symbols("x p")
@@ -315,7 +316,7 @@ class System:
         >>> System((x,), (x / p,), (p,)).subs({p: 0})
         Traceback (most recent call last):
         ...
-        kovrod.core.params.InputError: with p = 0 the system is not defined (a denominator vanishes); pass other values
+        kovrod.core.errors.InputError: with p = 0 the system is not defined (a denominator vanishes); pass other values
         """
         if not isinstance(values, Mapping):
             raise InputError(f"subs takes a mapping of parameters to exact values, e.g. {{'a': '1/2'}}; got "
@@ -395,7 +396,7 @@ def adopt(expr: Any, system: System, constants: Iterable[sp.Symbol] = ()) -> sp.
     symbolic parameters by name, whatever their assumptions), a string (parsed by
     :func:`parse_expression`, never evaluated) or an exact number.  ``constants`` declares extra
     symbols that may stay (unknown coefficients of an ansatz).  Any other symbol, an undefined
-    function or a float raises :class:`~kovrod.core.params.InputError` naming it.
+    function or a float raises :class:`~kovrod.core.errors.InputError` naming it.
 
     >>> from kovrod.models.kirchhoff import static_system
     >>> adopt("a*k2**2", static_system())
@@ -406,7 +407,7 @@ def adopt(expr: Any, system: System, constants: Iterable[sp.Symbol] = ()) -> sp.
     >>> adopt("k1 + x", rod)
     Traceback (most recent call last):
     ...
-    kovrod.core.params.InputError: unknown symbol x: the static Kirchhoff rod has the variables k1, k2, k3, g1, g2, g3 and no symbolic parameters
+    kovrod.core.errors.InputError: unknown symbol x: the static Kirchhoff rod has the variables k1, k2, k3, g1, g2, g3 and no symbolic parameters
     """
     if not isinstance(system, System):
         raise InputError(f"expected a kovrod System (e.g. kovrod.static_system('1/2', 1)), got "
@@ -445,7 +446,7 @@ def adopt_polynomial(expr: Any, system: System) -> sp.Expr:
     >>> adopt_polynomial("exp(k1)", static_system())
     Traceback (most recent call last):
     ...
-    kovrod.core.params.InputError: expected a polynomial in k1, k2, k3, g1, g2, g3, got 'exp(k1)'
+    kovrod.core.errors.InputError: expected a polynomial in k1, k2, k3, g1, g2, g3, got 'exp(k1)'
     """
     adopted = adopt(expr, system)
     if not adopted.is_polynomial(*system.variables):
@@ -541,7 +542,7 @@ def pushforward_residual(
     (x**3,)
     """
     if len(change) != len(target.variables):
-        raise ValueError(
+        raise InputError(
             f"the change of variables must give one expression per target variable "
             f"({len(target.variables)}), got {len(change)}"
         )

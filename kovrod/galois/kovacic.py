@@ -16,7 +16,7 @@ case is tried in turn, after its necessary conditions on the pole orders; a case
 when a polynomial ``P`` of the computed degree solves the case's linear equation exactly
 (its coefficients are found by exact linear algebra; algebraic numbers appear as square
 roots of rationals and are decided with minimal polynomials).  Poles must be rational
-numbers (the denominator of ``r`` splits over Q); otherwise :class:`NotSplit` is raised.
+numbers (the denominator of ``r`` splits over Q); otherwise :class:`~kovrod.core.errors.NotSplit` is raised.
 
 The work is bounded: a case whose polynomial would have degree above ``max_degree``
 (:data:`MAX_DEGREE`), or that would try more than ``max_candidates`` (:data:`MAX_CANDIDATES`)
@@ -43,6 +43,7 @@ import sympy as sp
 
 from kovrod.galois.kimura import integer_part
 from kovrod.algebra.linalg import rational_nullspace
+from kovrod.core.errors import NotSplit
 from kovrod.core.poly import fmpq, rational
 
 X = sp.Symbol("x")
@@ -52,10 +53,6 @@ MAX_DEGREE = 60
 
 MAX_CANDIDATES = 20000
 """The most combinations of local exponents tried in one case (more: undecided)."""
-
-
-class NotSplit(ValueError):
-    """The poles of ``r`` are not all rational: this implementation does not apply."""
 
 
 @dataclass(frozen=True)
@@ -420,7 +417,7 @@ def _adopt(r: Any, x: sp.Symbol) -> sp.Expr:
     True
     """
     from kovrod.core.parse import parse_expression
-    from kovrod.core.params import InputError
+    from kovrod.core.errors import InputError
 
     if isinstance(r, str):
         return parse_expression(r, {x.name: x}, where=f"r is a rational function of {x}")
@@ -448,7 +445,7 @@ def kovacic(r: sp.Expr | str, x: sp.Symbol = X, *, max_degree: int = MAX_DEGREE,
     >>> kovacic(X**2 + 3, max_degree=0).detail
     'undecided: case 1: a polynomial of degree 1 exceeds max_degree = 0'
     """
-    from kovrod.core.params import InputError
+    from kovrod.core.errors import InputError
 
     for name, value in (("max_degree", max_degree), ("max_candidates", max_candidates)):
         if not isinstance(value, int) or isinstance(value, bool) or value < 0:
@@ -479,4 +476,4 @@ def summary(result: Result) -> dict[str, Any]:
             "polynomial": None if result.polynomial is None else str(result.polynomial), "detail": result.detail}
 
 
-__all__ = ["MAX_CANDIDATES", "MAX_DEGREE", "NotSplit", "Result", "X", "kovacic", "normal_form", "normal_form_residual", "summary"]
+__all__ = ["MAX_CANDIDATES", "MAX_DEGREE", "Result", "X", "kovacic", "normal_form", "normal_form_residual", "summary"]

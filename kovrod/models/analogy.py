@@ -37,7 +37,7 @@ import sympy as sp
 from kovrod.core.parse import expression
 from kovrod.core.checks import Check, identity_check
 from kovrod.models.kirchhoff import static_system
-from kovrod.core.params import InputError
+from kovrod.core.errors import InputError
 from kovrod.models.rigid import CENTRE, GAMMA, KAPPA, I3, X1, euler_poisson, moments
 from kovrod.core.symbols import G, K
 from kovrod.core.poly import factor as flint_factor

@@ -37,6 +37,7 @@ from typing import Literal
 import mpmath
 import sympy as sp
 
+from kovrod.core.errors import InternalError
 from kovrod.core.checks import Check, identity_check
 from kovrod.core.frame import E1, E2, E3, cross, transport, vec
 from kovrod.models.kirchhoff import stiffness_matrix
@@ -112,7 +113,7 @@ def linear_solution(equations: Sequence[sp.Expr], unknowns: Sequence[sp.Symbol])
         symbols = found[2]
         solution = affine_solution([fraction_in(e, symbols)[0] for e in equations], [symbols.index(x) for x in unknowns])
     if solution is None:
-        raise ArithmeticError(f"the equations {list(equations)} do not fix {list(unknowns)} as an affine system")
+        raise InternalError(f"the equations {list(equations)} do not fix {list(unknowns)} as an affine system")
     return tuple(x.expr(symbols) for x in solution)
 
 
@@ -133,7 +134,7 @@ def _section_integral(integrand: Poly, symbols: Sequence[sp.Symbol]) -> sp.Expr:
     # The coefficients sp.Poly(integrand, x1, x2).terms() gives (the same trees).
     for powers, coefficient in coefficients(integrand, symbols, (x1, x2)).items():
         if powers not in moments:
-            raise ValueError(f"expected a quadratic form in x1, x2, got the monomial x1**{powers[0]}*x2**{powers[1]}")
+            raise InternalError(f"expected a quadratic form in x1, x2, got the monomial x1**{powers[0]}*x2**{powers[1]}")
         total += coefficient * moments[powers]
     return total
 

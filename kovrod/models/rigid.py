@@ -34,7 +34,8 @@ import flint
 import sympy as sp
 
 from kovrod.core.frame import transport, vec
-from kovrod.core.params import InputError, parameter
+from kovrod.core.params import parameter
+from kovrod.core.errors import InputError, InternalError
 from kovrod.core.symbols import (CENTRE, GAMMA, KAPPA, MOMENTS, I1, I2, I3, X1, X2, X3, dgamma1, dgamma2,  # noqa: F401
                             dgamma3, dkappa1, dkappa2, dkappa3, gamma1, gamma2, gamma3, kappa1, kappa2, kappa3)
 from kovrod.core.poly import (Fraction, Poly, affine_consistent, affine_solution, context, fraction, fraction_in,
@@ -272,7 +273,7 @@ def kovalevskaya_integral() -> sp.Expr:
     polys, symbols = system.lie_coefficient_polys(ansatz, [u, v])  # the fixed ansatz: rational in plain symbols
     solutions = [s for s in _determined(polys, symbols, [u, v]) or [] if s.get(u, 0) != 0]  # and determined
     if len(solutions) != 1:
-        raise RuntimeError(f"expected one non-trivial Kovalevskaya ansatz solution, got {solutions}")
+        raise InternalError(f"expected one non-trivial Kovalevskaya ansatz solution, got {solutions}")
     return _expanded_laurent(ansatz.xreplace(solutions[0]))
 
 

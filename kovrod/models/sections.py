@@ -16,7 +16,7 @@ its centroid and torsion constant ``J`` (Prandtl: ``J = 2 * integral of phi`` wi
   finite differences in radius, Richardson extrapolation, :func:`limacon`); the exact
   polynomial solution (:func:`limacon_torsion_exact`) is the independent check.
 
-Each numerical result carries its error estimate and raises :class:`AccuracyError`
+Each numerical result carries its error estimate and raises :class:`~kovrod.core.errors.NumericalError`
 when the estimate exceeds the requested tolerance.
 
 >>> ellipse_ratios()
@@ -36,7 +36,8 @@ from typing import TYPE_CHECKING, Any
 import mpmath
 import sympy as sp
 
-from kovrod.core.params import InputError, echo, exact, parse_number
+from kovrod.core.params import echo, exact, parse_number
+from kovrod.core.errors import InputError, NumericalError
 from kovrod.core.poly import Fraction, factor, fmpq, fraction_in, generator_order, substitute
 
 if TYPE_CHECKING:  # numpy is imported where the numerical solutions need it, not at import time
@@ -50,10 +51,6 @@ SIGMA_RANGE = (0.0, 0.5)
 #: The relative rounding error of the ellipse's ``b`` evaluated in floats: its formula
 #: ``2 A^2 / ((A^2 + B^2)(1 + sigma))`` takes six correctly rounded operations (each ``<= 2^-53``), bounded by eight.
 FLOAT_FORMULA_ERROR = 8 * 2.0**-53
-
-
-class AccuracyError(RuntimeError):
-    """A numerical torsion solution could not reach the requested accuracy."""
 
 
 @dataclass(frozen=True)
@@ -312,7 +309,7 @@ def triangle_moments(t: float) -> tuple[float, float]:
 
 
 def triangle(t: float, poisson: float, rtol: float = 1e-4) -> Section:
-    """The right triangle with legs 1 and ``t`` in (0, 1]; raises AccuracyError above ``rtol``.
+    """The right triangle with legs 1 and ``t`` in (0, 1]; raises NumericalError above ``rtol``.
 
     With the default grids the relative error estimate of ``J`` is 3e-6 at ``t = 1``,
     3e-5 at ``t = 0.2`` and 2e-4 at ``t = 0.1`` (thin triangles need ``h << t``), so the
@@ -322,7 +319,7 @@ def triangle(t: float, poisson: float, rtol: float = 1e-4) -> Section:
     _check_sigma(poisson)
     J, error = triangle_torsion(t)
     if error > rtol * J:
-        raise AccuracyError(f"right triangle t = {t}: torsion error estimate {error / J:.1e} exceeds rtol = {rtol:.0e}; "
+        raise NumericalError(f"right triangle t = {t}: torsion error estimate {error / J:.1e} exceeds rtol = {rtol:.0e}; "
                             "use finer grids")
     I_min, I_max = triangle_moments(t)
     scale = 1 / (2 * (1 + poisson) * I_max)
@@ -442,7 +439,7 @@ def limacon(eps: float, poisson: float, rtol: float = 1e-6) -> Section:
     _check_sigma(poisson)
     J, error = limacon_torsion(eps)
     if error > rtol * J:
-        raise AccuracyError(f"limaçon eps = {eps}: torsion error estimate {error / J:.1e} exceeds rtol = {rtol:.0e}")
+        raise NumericalError(f"limaçon eps = {eps}: torsion error estimate {error / J:.1e} exceeds rtol = {rtol:.0e}")
     moments = _limacon_moments_numeric()(eps)
     I_min, I_max = min(moments), max(moments)
     scale = 1 / (2 * (1 + poisson) * I_max)
@@ -530,7 +527,7 @@ def audit_rows() -> list:
 
 
 __all__ = [
-    "AccuracyError", "FAMILIES", "FLOAT_FORMULA_ERROR", "SIGMA_RANGE", "Section", "audit_rows", "band", "domain", "ellipse", "ellipse_ratios",
+    "FAMILIES", "FLOAT_FORMULA_ERROR", "SIGMA_RANGE", "Section", "audit_rows", "band", "domain", "ellipse", "ellipse_ratios",
     "limacon", "limacon_moments_exact", "limacon_torsion", "limacon_torsion_exact", "rectangle",
     "rectangle_torsion", "semi_A", "semi_B", "sigma", "triangle", "triangle_moments", "triangle_torsion",
 ]

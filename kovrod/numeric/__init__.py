@@ -5,7 +5,7 @@ built-in Taylor method (Cauchy-product recurrence; float64 batches or mpmath at
 any precision) and the optional backends ``dop853`` (scipy), ``heyoka`` and
 ``odefun`` (mpmath) return the same :class:`Solution`, with the accumulated local
 error estimate, the drift of the integrals and (``verify=True``) the measured global
-error, or raise :class:`IntegrationError`.
+error, or raise :class:`kovrod.core.errors.NumericalError`.
 
 >>> from kovrod.models.kirchhoff import static_system
 >>> sol = integrate(static_system("1/2", 1), [0, 0, 0, 0, 0, 1], 1.0)  # a straight rod under tension
@@ -15,13 +15,12 @@ error, or raise :class:`IntegrationError`.
 
 from kovrod.numeric.driver import MAX_DPS, METHODS, exact_mpf, integrate
 from kovrod.numeric.lambdify import function_of, integral_functions, rhs_function
-from kovrod.numeric.solution import IntegrationError, Solution
+from kovrod.numeric.solution import Solution
 from kovrod.numeric.taylor import compile_system, taylor_coefficients
 
 __all__ = [
     "MAX_DPS",
     "METHODS",
-    "IntegrationError",
     "Solution",
     "compile_system",
     "exact_mpf",

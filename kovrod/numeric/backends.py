@@ -32,7 +32,7 @@ import numpy as np
 import sympy as sp
 
 from kovrod.numeric.lambdify import rhs_function
-from kovrod.numeric.solution import IntegrationError
+from kovrod.core.errors import NumericalError
 from kovrod.numeric.taylor import Budget
 from kovrod.core.system import System
 
@@ -92,7 +92,7 @@ def dop853(system: System, start: np.ndarray, grid: np.ndarray, tol: float, para
         sol = integrate.solve_ivp(rate, (0.0, float(grid[-1])), start[row], method="DOP853", t_eval=grid,
                                   rtol=tol, atol=tol)
         if sol.status != 0:
-            raise IntegrationError(f"DOP853 failed on trajectory {row}: {sol.message}", float(sol.t[-1]))
+            raise NumericalError(f"DOP853 failed on trajectory {row}: {sol.message}", float(sol.t[-1]))
         out[row] = sol.y.T
         evaluations[row] = sol.nfev
         steps[row] = max(1, (sol.nfev - 1) // 12)
@@ -149,7 +149,7 @@ def _heyoka_run(ta: Any, grid: Any, budget: Budget) -> tuple[Any, int]:
         reason = {hy.taylor_outcome.step_limit: f"exceeded max_steps={budget.max_steps}",
                   hy.taylor_outcome.cb_stop: f"exceeded time_budget={budget.time_budget} s"}.get(
             outcome, f"stopped with {outcome} (a non-finite state: the solution blows up)")
-        raise IntegrationError(f"heyoka {reason} at s = {float(ta.time):.8g}; loosen tol, raise the budget "
+        raise NumericalError(f"heyoka {reason} at s = {float(ta.time):.8g}; loosen tol, raise the budget "
                                "or shorten the interval", float(ta.time))
     return states, int(steps)
 
@@ -262,7 +262,7 @@ def heyoka_batch(system: System, start: np.ndarray, grid: np.ndarray, tol: float
 
 
 def _batch_failure(hy: Any, report: list[Any], rows: np.ndarray, times: np.ndarray, budget: Budget) -> None:
-    """Raise :class:`IntegrationError` for the first lane of a batch group that did not reach the end.
+    """Raise :class:`NumericalError` for the first lane of a batch group that did not reach the end.
 
     Returns only when every lane did (its outcome is ``time_limit``).
     """
@@ -271,7 +271,7 @@ def _batch_failure(hy: Any, report: list[Any], rows: np.ndarray, times: np.ndarr
             reason = {hy.taylor_outcome.step_limit: f"exceeded max_steps={budget.max_steps}",
                       hy.taylor_outcome.cb_stop: f"exceeded time_budget={budget.time_budget} s"}.get(
                 outcome, f"stopped with {outcome} (a non-finite state: the solution blows up)")
-            raise IntegrationError(f"heyoka {reason} on trajectory {int(rows[lane])} at s = {float(times[lane]):.8g}; "
+            raise NumericalError(f"heyoka {reason} on trajectory {int(rows[lane])} at s = {float(times[lane]):.8g}; "
                                    "loosen tol, raise the budget or shorten the interval", float(times[lane]))
 
 
@@ -327,7 +327,7 @@ def heyoka_real(system: System, start: list[Any], grid: list[Any], tol: Any, bud
 def odefun(system: System, start: list[Any], grid: list[Any], tol: Any, budget: Budget) -> dict[str, Any]:
     """``mpmath.odefun`` (its own Taylor method, coefficients from repeated evaluations of the field)."""
     if grid[-1] < 0:
-        raise IntegrationError("mpmath.odefun integrates forwards only; use method='taylor' for s_end < 0", 0)
+        raise NumericalError("mpmath.odefun integrates forwards only; use method='taylor' for s_end < 0", 0)
     f = rhs_function(system, "mpmath")
     check = _timer(budget, grid[-1])
     calls = [0]
@@ -357,7 +357,7 @@ def engine(choice: str) -> str:
     'taylor'
     """
     if choice not in ENGINES:
-        from kovrod.core.params import InputError
+        from kovrod.core.errors import InputError
 
         raise InputError(f"the integrator must be one of {ENGINES}, got {choice!r}")
     if choice == "auto":
@@ -378,7 +378,7 @@ _MULTI = {"heyoka": heyoka_real, "odefun": odefun}
 def double_backend(method: str) -> Callable[..., dict[str, Any]]:
     """The double-precision implementation of ``method`` (``dop853`` or ``heyoka``)."""
     if method not in _DOUBLE:
-        from kovrod.core.params import InputError
+        from kovrod.core.errors import InputError
 
         raise InputError(f"method {method!r} has no double-precision version; pass dps for it")
     return _DOUBLE[method]
@@ -387,7 +387,7 @@ def double_backend(method: str) -> Callable[..., dict[str, Any]]:
 def multi_backend(method: str) -> Callable[..., dict[str, Any]]:
     """The arbitrary-precision implementation of ``method`` (``heyoka`` or ``odefun``)."""
     if method not in _MULTI:
-        from kovrod.core.params import InputError
+        from kovrod.core.errors import InputError
 
         raise InputError(f"method {method!r} has no arbitrary-precision version; use dps=None for it")
     return _MULTI[method]

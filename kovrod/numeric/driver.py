@@ -24,9 +24,11 @@ import numpy as np
 import sympy as sp
 
 from kovrod.numeric.lambdify import integral_functions
-from kovrod.numeric.solution import IntegrationError, Solution
+from kovrod.numeric.solution import Solution
+from kovrod.core.errors import NumericalError
 from kovrod.numeric.taylor import Budget, compile_system, integrate_float, integrate_mp, mp_number
-from kovrod.core.params import InputError, parse_number
+from kovrod.core.params import parse_number
+from kovrod.core.errors import InputError
 from kovrod.core.system import System
 
 METHODS: tuple[str, ...] = ("taylor", "dop853", "heyoka", "odefun")
@@ -151,14 +153,14 @@ def integrate(system: System, x0: Any, s_end: Any, *, s_eval: Any = None, dps: i
         string such as ``"1e-8"``.
     params : per-trajectory parameter values, shape ``(batch, len(system.parameters))``.
     integrals : ``name -> expression``; the solution reports their drift.
-    max_steps, time_budget : limits per call; exceeding them raises :class:`IntegrationError`.
+    max_steps, time_budget : limits per call; exceeding them raises :class:`NumericalError`.
     method : ``"taylor"`` (built in), ``"dop853"`` (scipy), ``"heyoka"`` (a batch in heyoka's batch mode),
         ``"odefun"`` (mpmath), ``"auto"`` (heyoka when it imports, else ``"taylor"``).
-    drift_tol : if given, a drift of any integral beyond it raises :class:`IntegrationError`.
+    drift_tol : if given, a drift of any integral beyond it raises :class:`NumericalError`.
     verify : ``True`` reruns with the built-in Taylor method at 32 digits (a double run) or twice
         ``dps`` digits, with the tolerance ``10**-(digits - 2)``, and stores the largest difference over
         the outputs as ``Solution.global_error`` (per trajectory for a batch; ``info["verify"]`` says
-        how and where it is largest); a number also raises :class:`IntegrationError` when the global
+        how and where it is largest); a number also raises :class:`NumericalError` when the global
         error exceeds it.  ``Solution.local_error`` is only the accumulated *local* error estimate: on
         a chaotic orbit it can be 1e-12 while the state is wrong by O(1).
 
@@ -238,8 +240,8 @@ def _verified(system: System, x0: Any, solution: Solution, dps: int | None, para
             try:
                 reference = integrate_mp(compile_system(exact_system), start, grid,
                                          mpmath.mpf(10) ** (-(digits - 2)), Budget(max_steps * 4, time_budget))["x"]
-            except IntegrationError as error:
-                raise IntegrationError(f"the verifying rerun at {digits} digits could not be finished ({error}); "
+            except NumericalError as error:
+                raise NumericalError(f"the verifying rerun at {digits} digits could not be finished ({error}); "
                                        "pass verify=False to skip it", reached=error.reached) from None
             states = solution.x[len(errors)] if batch else solution.x
             gaps = [max(abs(mpmath.mpf(u) - w) for u, w in zip(state, ref)) for state, ref in zip(states, reference)]
@@ -256,7 +258,7 @@ def _verified(system: System, x0: Any, solution: Solution, dps: int | None, para
     worst = float(np.max(errors)) if batch else float(errors)
     if bound is not None and worst > bound:
         at = worst_s[int(np.argmax(errors))] if batch else worst_s[0]
-        raise IntegrationError(
+        raise NumericalError(
             f"the global error is {worst:.2g} > verify = {bound} (largest at s = {float(at):.6g}, against a "
             f"{digits}-digit rerun; the local error estimate was {float(np.max(solution.local_error)):.2g}): "
             "tighten tol, raise dps or shorten the interval", reached=at)
@@ -347,7 +349,7 @@ def _check_drift(drift: Mapping[str, Any], bound: float | None) -> None:
     for name, value in drift.items():
         worst = float(np.max(value)) if isinstance(value, np.ndarray) else value
         if worst > bound:
-            raise IntegrationError(f"the integral {name} drifted by {mpmath.nstr(worst, 3)} > drift_tol = {bound}: "
+            raise NumericalError(f"the integral {name} drifted by {mpmath.nstr(worst, 3)} > drift_tol = {bound}: "
                                    "tighten tol, raise the precision or shorten the interval")
 
 

@@ -22,7 +22,7 @@ import numpy as np
 import sympy as sp
 
 from kovrod.core.parse import expression
-from kovrod.core.params import InputError
+from kovrod.core.errors import InputError
 from kovrod.core.system import System
 
 Backend = Literal["math", "numpy", "mpmath"]
@@ -32,7 +32,7 @@ BACKENDS: tuple[str, ...] = ("math", "numpy", "mpmath")
 @cache
 def _compiled(expressions: tuple[sp.Expr, ...], arguments: tuple[sp.Symbol, ...], backend: str) -> Callable[..., Any]:
     if backend not in BACKENDS:
-        raise ValueError(f"backend must be one of {BACKENDS}, got {backend!r}")
+        raise InputError(f"backend must be one of {BACKENDS}, got {backend!r}")
     return sp.lambdify(arguments, list(expressions), modules=backend, cse=True)
 
 
@@ -56,7 +56,7 @@ def function_of(expressions: Sequence[sp.Expr], variables: Sequence[sp.Symbol],
     compiled = _compiled(expressions, arguments, backend)
     free = set().union(*(e.free_symbols for e in expressions)) - set(arguments)
     if free:
-        raise ValueError(f"the expressions contain symbols that are neither variables nor parameters: "
+        raise InputError(f"the expressions contain symbols that are neither variables nor parameters: "
                          f"{sorted(map(str, free))}")
 
     if backend != "numpy":

@@ -1,4 +1,4 @@
-"""The result type shared by every integrator, and the error they raise.
+"""The result type shared by every integrator (their error is :class:`kovrod.core.errors.NumericalError`).
 
 >>> sol = Solution(s=[0.0, 1.0], x=[[1.0], [2.0]], local_error=0.0, drift={}, steps=1,
 ...                evaluations=15, method="taylor")
@@ -10,17 +10,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from typing import Any
-
-
-class IntegrationError(RuntimeError):
-    """An integrator could not deliver the requested accuracy; the message says what to change.
-
-    ``reached`` is the arc length where it stopped (``None`` when it never started).
-    """
-
-    def __init__(self, message: str, reached: Any = None) -> None:
-        super().__init__(message)
-        self.reached = reached
 
 
 @dataclass(frozen=True)
@@ -64,4 +53,4 @@ class Solution:
         return self.x[-1]
 
 
-__all__ = ["IntegrationError", "Solution"]
+__all__ = ["Solution"]

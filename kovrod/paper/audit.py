@@ -31,6 +31,7 @@ from typing import Any, Literal
 
 import sympy as sp
 
+from kovrod.core.errors import InternalError
 from kovrod.core.parse import expression
 from kovrod.core.checks import Check, identity_check
 from kovrod.report.model import Equation, Query, Report, Step, Table
@@ -152,9 +153,9 @@ def source_rows(name: str) -> tuple[Row, ...]:
     rows = tuple(importlib.import_module(name).audit_rows())
     for row in rows:
         if row.number not in CLAIMS:
-            raise KeyError(f"{name}.audit_rows() names unknown claim {row.number!r}")
+            raise InternalError(f"{name}.audit_rows() names unknown claim {row.number!r}")
         if row.number not in SOURCES[name]:
-            raise KeyError(f"{name}.audit_rows() gives claim {row.number!r}, which SOURCES does not list for it")
+            raise InternalError(f"{name}.audit_rows() gives claim {row.number!r}, which SOURCES does not list for it")
     return rows
 
 

@@ -23,6 +23,7 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
+from kovrod.core.errors import InputError
 from kovrod.core.parse import expression
 from kovrod.plots import styled
 from kovrod.core.symbols import a as A_SYMBOL
@@ -103,7 +104,7 @@ def fig6_curves(source: str = "auto") -> list[Curve]:
         return _catalogue_curves()
     if source == "paper":
         return _paper_curves()
-    raise ValueError(f"source must be 'auto', 'catalogue' or 'paper', got {source!r}")
+    raise InputError(f"source must be 'auto', 'catalogue' or 'paper', got {source!r}")
 
 
 def curve_branches(curve: Curve, a_range: Sequence[float], b_range: Sequence[float],
@@ -193,7 +194,7 @@ def chaos_map_figure(result: Any, *, quantity: str = "megno", curves: bool = Tru
     if not isinstance(result, ChaosMap):
         result = ChaosMap.load(result)
     if quantity not in ("megno", "regular"):
-        raise ValueError(f"quantity must be 'megno' or 'regular', got {quantity!r}")
+        raise InputError(f"quantity must be 'megno' or 'regular', got {quantity!r}")
     with plt.rc_context({"font.size": 11, "axes.titlesize": 11, "axes.labelsize": 12, "legend.fontsize": 9,
                          "xtick.labelsize": 10, "ytick.labelsize": 10}):
         figure, ax = (plt.subplots(figsize=(7.0, 7.6)) if ax is None else (ax.figure, ax))

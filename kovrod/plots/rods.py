@@ -11,6 +11,7 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 import sympy as sp
 
+from kovrod.core.errors import InputError
 from kovrod.plots import styled
 from kovrod.analysis.shape import Localized, RodShape, homoclinic_rod
 from kovrod.analysis.twistless import branch_point
@@ -30,7 +31,7 @@ def strip(rod: RodShape, width: float, director: int = 1) -> tuple[np.ndarray, n
     [[-0.5, -0.5, -0.5], [0.5, 0.5, 0.5]]
     """
     if director not in (1, 2):
-        raise ValueError(f"the ribbon's width lies along d1 or d2, got director={director!r}")
+        raise InputError(f"the ribbon's width lies along d1 or d2, got director={director!r}")
     offset = width * rod.director(director)
     edges = np.stack([rod.centreline - offset, rod.centreline + offset])
     return edges[..., 0], edges[..., 1], edges[..., 2]
@@ -49,7 +50,7 @@ def tube(rod: RodShape, radius: float, sides: int = 16) -> tuple[np.ndarray, np.
     ([0.5, 0.0, -0.5, -0.0, 0.5], [0.0, 0.5, 1.0])
     """
     if not radius > 0 or sides < 3:
-        raise ValueError(f"expected a positive radius and at least 3 sides, got {radius}, {sides}")
+        raise InputError(f"expected a positive radius and at least 3 sides, got {radius}, {sides}")
     angle = np.linspace(0.0, 2 * np.pi, sides + 1)[:, None, None]
     points = rod.centreline + radius * (np.cos(angle) * rod.director(1) + np.sin(angle) * rod.director(2))
     return points[..., 0], points[..., 1], points[..., 2]
@@ -84,7 +85,7 @@ def draw(axes, rod: RodShape, style: str = "tube", width: float | None = None, d
     elif style == "ribbon":
         x, y, z = strip(rod, width, director)
     else:
-        raise ValueError(f"style must be 'tube' or 'ribbon', got {style!r}")
+        raise InputError(f"style must be 'tube' or 'ribbon', got {style!r}")
     shade = np.broadcast_to(rod.s, x.shape)
     span = np.ptp(rod.s) or 1.0
     colours = _colormap()((shade - rod.s.min()) / span)

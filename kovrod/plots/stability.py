@@ -64,7 +64,7 @@ def stability_chart(a_values: Sequence[Exact], c_values: Sequence[Exact], **opti
 
 def _b_or_nan(a_value: Exact, c_value: Exact, branch: str) -> float:
     """The branch's ``b`` at ``(a, c)``, or ``nan`` where the branch has no wave (``b <= 0``, ``c^2 >= 1``)."""
-    from kovrod.core.params import InputError
+    from kovrod.core.errors import InputError
     from kovrod.analysis.stability import branch_b
 
     try:

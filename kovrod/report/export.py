@@ -32,6 +32,7 @@ from typing import Any
 import mpmath
 import sympy as sp
 
+from kovrod.core.errors import InputError
 from kovrod.core.version import __version__
 from kovrod.core.checks import OUTCOMES, Check, outcome, summary
 from kovrod.report.model import Report, Table, paper_status
@@ -303,7 +304,7 @@ def render(reports: Iterable[Report], fmt: str) -> str:
         from kovrod.report.latex import document
 
         return document(reports)
-    raise ValueError(f"unknown format {fmt!r}; expected text, json or latex")
+    raise InputError(f"unknown format {fmt!r}; expected text, json or latex")
 
 
 __all__ = ["all_checks", "jsonable", "schema", "paper_number", "parameters_text", "render", "report_dict", "say",

@@ -18,7 +18,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 from dataclasses import dataclass
 
-from kovrod.core.params import InputError
+from kovrod.core.errors import InputError
 
 
 @dataclass(frozen=True)
