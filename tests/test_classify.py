@@ -7,6 +7,7 @@ import pytest
 import sympy as sp
 
 from kovrod.core.checks import Check
+from kovrod.core.errors import InternalError
 from kovrod.analysis.classify import VERDICTS, Evidence, Provider, classify, known_set, verdict
 from kovrod.rod import Rod
 
@@ -98,7 +99,7 @@ def test_a_proved_integral_is_not_asked_about_obstructions_and_a_conflict_raises
     assert report.data["verdict"] == "integrable"
     assert "extra evidence providers" in report.data["skipped"]
     integral = Evidence("integral", "F", (fake("proved"),))
-    with pytest.raises(ValueError, match="conflicting evidence"):
+    with pytest.raises(InternalError, match="conflicting evidence"):
         verdict([integral, Evidence("obstruction", "O", (fake("proved"),))])
 
 
@@ -120,7 +121,7 @@ def test_megno_witness_at_a_chaotic_point_and_the_budget():
     from kovrod.analysis.classify import _chaos_evidence
 
     (evidence,) = _chaos_evidence(Rod("3/10", "3/5"), budget=5.0)
-    assert evidence.role == "chaos" and evidence.refutes
+    assert evidence.bearing == "chaos" and evidence.refutes
     (check,) = evidence.checks
     assert check.method == "numeric" and set(check.witness) == {"k1", "k2", "k3", "g1", "g2", "g3"}
     (nothing,) = _chaos_evidence(Rod("3/10", "3/5"), budget=0.0)
@@ -141,7 +142,7 @@ def test_symbolic_plane_lists_the_known_integrable_set_with_sources():
 
 
 def test_bad_options_are_input_errors():
-    from kovrod.core.params import InputError
+    from kovrod.core.errors import InputError
 
     with pytest.raises(InputError, match="weight"):
         classify(Rod(1, 1), weight=0)
@@ -211,7 +212,7 @@ def test_the_verdict_is_invariant_under_the_swap():
 
 
 def test_budget_as_exact_text_and_bad_budgets():
-    from kovrod.core.params import InputError
+    from kovrod.core.errors import InputError
 
     report = classify(Rod(1, "2/7"), budget="5")
     assert report.data["verdict"] == "integrable"

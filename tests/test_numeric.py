@@ -15,9 +15,10 @@ import pytest
 import sympy as sp
 
 from kovrod.models.kirchhoff import static_system
-from kovrod.numeric import IntegrationError, Solution, compile_system, integrate
+from kovrod.numeric import Solution, compile_system, integrate
+from kovrod.core.errors import NumericalError
 from kovrod.numeric.taylor import VIEW_BATCH, float_numbers, taylor_coefficients
-from kovrod.core.params import InputError
+from kovrod.core.errors import InputError
 from kovrod.models.poisson import casimirs, hamiltonian
 from kovrod.core.symbols import a, b
 from kovrod.core.system import System
@@ -67,7 +68,7 @@ def test_riccati_dense_output():
 def test_cubic_uses_chained_products():
     """x' = x^3, x(0) = 1: x(s) = (1 - 2 s)^(-1/2); the monomial x^3 is the chain (x*x)*x."""
     program = compile_system(CUBIC)
-    assert program.nodes == ((0, 0), (1, 0)) and program.levels == ((0,), (1,))
+    assert program.nodes == ((0, 0), (1, 0)) and program.stages == ((0,), (1,))
     sol = integrate(CUBIC, [1.0], 0.3)
     assert abs(sol.final[0] - 0.4 ** -0.5) < 1e-12
 
@@ -122,10 +123,10 @@ def test_view_path_with_the_public_einsum_fallback(monkeypatch):
 
 def test_blow_up_is_detected():
     """x' = x^2 from x(0) = 1 blows up at s = 1 (x = 1/(1 - s)); asking for s = 2 must raise."""
-    with pytest.raises(IntegrationError, match="blows up|underflow") as info:
+    with pytest.raises(NumericalError, match="blows up|underflow") as info:
         integrate(RICCATI, [1.0], 2.0)
     assert abs(info.value.reached - 1.0) < 1e-6
-    with pytest.raises(IntegrationError, match="blows up|underflow"):
+    with pytest.raises(NumericalError, match="blows up|underflow"):
         integrate(RICCATI, [1], 2, dps=20, max_steps=5000)
 
 
@@ -226,7 +227,7 @@ def test_kovalevskaya_integrals_drift_small_and_perturbed_one_not():
     for name in ("H", "|g|^2", "m.g", "C4"):
         assert sol.drift[name] < 1e-10, name
     assert sol.drift["C4+k3"] > 0.1
-    with pytest.raises(IntegrationError, match="C4\\+k3 drifted"):
+    with pytest.raises(NumericalError, match="C4\\+k3 drifted"):
         integrate(system, [1.0, 0.5, 0.2, 0.3, 0.1, 0.9], 20.0, s_eval=np.linspace(0, 20, 41),
                   integrals=integrals, drift_tol=1e-8)
 
@@ -254,11 +255,11 @@ def test_budgets_raise(monkeypatch):
     import kovrod.numeric.taylor as taylor
 
     system = static_system("1/2", 1)
-    with pytest.raises(IntegrationError, match="max_steps=3"):
+    with pytest.raises(NumericalError, match="max_steps=3"):
         integrate(system, [1.0, 0.5, 0.2, 0.3, 0.1, 0.9], 50.0, max_steps=3)
     ticks = itertools.count()
     monkeypatch.setattr(taylor, "time", types.SimpleNamespace(perf_counter=lambda: float(next(ticks))))
-    with pytest.raises(IntegrationError, match="time_budget=0.05"):
+    with pytest.raises(NumericalError, match="time_budget=0.05"):
         integrate(system, [1, 0, 0, 0, 0, 1], 10, dps=30, time_budget=0.05)
     assert integrate(system, [0, 0, 0, 0, 0, 1], 1, dps=30, time_budget=1e6).final == [0, 0, 0, 0, 0, 1]
 
@@ -274,7 +275,7 @@ def test_time_budget_is_checked_inside_a_high_precision_step(monkeypatch):
 
     ticks = itertools.count()
     monkeypatch.setattr(taylor, "time", types.SimpleNamespace(perf_counter=lambda: float(next(ticks))))
-    with pytest.raises(IntegrationError, match="time_budget=60") as error:
+    with pytest.raises(NumericalError, match="time_budget=60") as error:
         integrate(static_system("1/2", 1), [1, "1/2", "1/5", "3/10", "1/10", "9/10"], 10, dps=1000, time_budget=60)
     assert error.value.reached == 0
 
@@ -349,7 +350,7 @@ def test_verify_flags_a_chaotic_orbit_that_the_local_estimate_calls_accurate():
     assert sol.global_error > 1e-2
     assert sol.info["verify"]["dps"] == 32 and sol.info["verify"]["s_of_largest_difference"] == 200.0
     # A bound turns the measurement into a refusal (over [0, 50] the orbit has already lost 1e-8).
-    with pytest.raises(IntegrationError, match=r"global error is .* > verify = 1e-10 \(largest at s = 50"):
+    with pytest.raises(NumericalError, match=r"global error is .* > verify = 1e-10 \(largest at s = 50"):
         integrate(system, [1.0, 0.5, 0.2, 0.3, 0.1, 0.9], 50.0, tol=1e-14, verify=1e-10)
 
 
@@ -404,10 +405,10 @@ def test_a_verifying_rerun_that_cannot_finish_says_so(monkeypatch):
     import kovrod.numeric.driver as driver
 
     def failing(*args, **kwargs):
-        raise IntegrationError("exceeded max_steps=240 at s = 7.5 of 10.0", reached=7.5)
+        raise NumericalError("exceeded max_steps=240 at s = 7.5 of 10.0", reached=7.5)
 
     monkeypatch.setattr(driver, "integrate_mp", failing)
-    with pytest.raises(IntegrationError, match="the verifying rerun at 32 digits could not be finished") as error:
+    with pytest.raises(NumericalError, match="the verifying rerun at 32 digits could not be finished") as error:
         integrate(static_system("1/2", 1), [1.0, 0.5, 0.2, 0.3, 0.1, 0.9], 10.0, verify=True)
     assert error.value.reached == 7.5
 

@@ -9,7 +9,7 @@ import pytest
 import sympy as sp
 
 from kovrod.analysis.painleve import (
-    C, RHO, balance_equations, balances, integer_places, kovalevskaya_matrix, pairing_checks, report,
+    C, RHO, leading_order_equations, balances, integer_places, kovalevskaya_matrix, pairing_checks, report,
     special_parameters,
 )
 from kovrod.report.model import Query
@@ -26,9 +26,9 @@ def test_balance_equations_by_hand():
     """k = c/s, g = c'/s^2: -c3 = (1 - a) c1 c2 / b, so at a = 1 the third equation is c3 = 0; the balance
     (2i, 0, 0, 0, -2i, 2) solves all six: -c1 = c5, 0 = 0, 0 = 0, -2 c4 = 0, -2 c5 = c6 c1 = 2 c1 (so c5 = -c1),
     -2 c6 = -c5 c1 = c1^2 = -4."""
-    assert balance_equations(1, 1)[2] == C[2]
+    assert leading_order_equations(1, 1)[2] == C[2]
     values = dict(zip(C, (2 * sp.I, 0, 0, 0, -2 * sp.I, 2)))
-    assert all(sp.expand(e.xreplace(values)) == 0 for e in balance_equations(sp.Rational(1, 3), sp.Rational(2, 7)))
+    assert all(sp.expand(e.xreplace(values)) == 0 for e in leading_order_equations(sp.Rational(1, 3), sp.Rational(2, 7)))
 
 
 def test_kovalevskaya_matrix_at_zero():
@@ -156,7 +156,7 @@ def test_elimination_then_lift_is_sympys_six_variable_basis(point_):
     assert reduction.solved == (5, 4, 3, 2)
     ours = [g.as_expr() for g in _lift(reduction, groebner(reduction.rest, reduction.ring))]
     domain = sp.QQ.frac_field(b) if bv == b else sp.QQ
-    theirs = sp.groebner(balance_equations(av, bv), *reversed(C), order="lex", domain=domain).exprs
+    theirs = sp.groebner(leading_order_equations(av, bv), *reversed(C), order="lex", domain=domain).exprs
     assert ours == list(theirs)
 
 

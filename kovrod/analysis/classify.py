@@ -1,7 +1,7 @@
 """One verdict per rod, from the other analyses' Check records: the rule, written in one place.
 
 ``classify`` adds no mathematics of its own.  It asks questions of the other
-modules (each answer is an :class:`Evidence`: a role and the :class:`Check`
+modules (each answer is an :class:`Evidence`: a bearing and the :class:`Check`
 records behind it) and :func:`verdict` turns the evidence into one verdict:
 
 ==========================  =============================================================
@@ -46,6 +46,7 @@ from typing import TYPE_CHECKING, Any, Literal
 
 import sympy as sp
 
+from kovrod.core.errors import InternalError
 from kovrod.core.checks import Check
 from kovrod.report.model import Equation, Query, Report, Step
 from kovrod.core.symbols import STATE
@@ -57,15 +58,15 @@ if TYPE_CHECKING:
 Verdict = Literal["integrable", "integrable on a level", "non-integrable", "not integrable (evidence)", "undecided"]
 VERDICTS: tuple[Verdict, ...] = ("integrable", "integrable on a level", "non-integrable",
                                  "not integrable (evidence)", "undecided")
-Role = Literal["integral", "level integral", "obstruction", "exponents", "chaos", "tried"]
+Bearing = Literal["integral", "level integral", "obstruction", "exponents", "chaos", "tried"]
 """How the rule reads an Evidence; ``tried`` is evidence that decides nothing by itself."""
 
 
 @dataclass(frozen=True)
 class Evidence:
-    """One answer: its role in the rule, a sentence, and the Check records behind it."""
+    """One answer: its bearing on the rule (:data:`Bearing`), a sentence, and the Check records behind it."""
 
-    role: Role
+    bearing: Bearing
     statement: str
     checks: tuple[Check, ...]
 
@@ -89,12 +90,12 @@ def verdict(evidence: Sequence[Evidence]) -> tuple[Verdict, str]:
     >>> verdict([])
     ('undecided', 'nothing was tried')
     """
-    integrals = [e for e in evidence if e.role == "integral" and e.proved]
-    levels = [e for e in evidence if e.role == "level integral" and e.proved]
-    obstructions = [e for e in evidence if e.role == "obstruction" and e.proved]
-    against = [e for e in evidence if e.role in ("exponents", "chaos") and e.refutes]
+    integrals = [e for e in evidence if e.bearing == "integral" and e.proved]
+    levels = [e for e in evidence if e.bearing == "level integral" and e.proved]
+    obstructions = [e for e in evidence if e.bearing == "obstruction" and e.proved]
+    against = [e for e in evidence if e.bearing in ("exponents", "chaos") and e.refutes]
     if integrals and obstructions:
-        raise ValueError(f"conflicting evidence: {integrals[0].statement}; {obstructions[0].statement}")
+        raise InternalError(f"conflicting evidence: {integrals[0].statement}; {obstructions[0].statement}")
     if integrals:
         return "integrable", "; ".join(e.statement for e in integrals)
     if levels:
@@ -107,22 +108,22 @@ def verdict(evidence: Sequence[Evidence]) -> tuple[Verdict, str]:
     return "undecided", tried
 
 
-# What each role can make of the verdict: a question is asked only if it could improve it.
-_YIELDS: dict[Role, Verdict] = {"integral": "integrable", "level integral": "integrable on a level",
+# What each bearing can make of the verdict: a question is asked only if it could improve it.
+_YIELDS: dict[Bearing, Verdict] = {"integral": "integrable", "level integral": "integrable on a level",
                                 "obstruction": "non-integrable", "exponents": "not integrable (evidence)",
                                 "chaos": "not integrable (evidence)", "tried": "undecided"}
 
 
-_LABELS: dict[Role, str] = {"integral": "integral", "level integral": "integral on a level",
+_LABELS: dict[Bearing, str] = {"integral": "integral", "level integral": "integral on a level",
                             "obstruction": "obstruction", "exponents": "against", "chaos": "numerical", "tried": "tried"}
 
 
 @dataclass(frozen=True)
 class Provider:
-    """A source of extra evidence: ``ask(a, b) -> Check`` at an exact point, with its role in the rule."""
+    """A source of extra evidence: ``ask(a, b) -> Check`` at an exact point, with its bearing on the rule."""
 
     name: str
-    role: Role
+    bearing: Bearing
     ask: Callable[[sp.Rational, sp.Rational], Check]
 
 
@@ -223,15 +224,15 @@ def _integral_evidence(rod: Rod, weight: int, level: bool) -> list[Evidence]:
         independence = _independence(rod, {**known, f.name: f.expression}, level)
         if level:
             checks = (f.proof, independence)
-            role: Role = "level integral"
+            bearing: Bearing = "level integral"
             statement = f"{f.name} = {f.expression} (weight {f.weight}) conserved on {LEVEL} and independent"
         else:
             involution = involution_check((f.name, "H"), f.expression, rod.hamiltonian, rod.a, rod.b)
             checks = (f.proof, involution, independence)
-            role = "integral"
+            bearing = "integral"
             statement = (f"{f.name} = {f.expression} (weight {f.weight}) conserved, in involution with H, "
                          "independent of H, |g|^2, m.g")
-        out.append(Evidence(role, statement, checks))
+        out.append(Evidence(bearing, statement, checks))
     return out
 
 
@@ -245,8 +246,8 @@ def _provider_evidence(rod: Rod, providers: Sequence[Provider], budget: float) -
                                 "spent on the providers before it)", ()))
             continue
         check = provider.ask(rod.a, rod.b)
-        role = provider.role if check.status == "proved" else "tried"
-        out.append(Evidence(role, f"{provider.name}: {check.claim} ({check.status})", (check,)))
+        bearing = provider.bearing if check.status == "proved" else "tried"
+        out.append(Evidence(bearing, f"{provider.name}: {check.claim} ({check.status})", (check,)))
     return out
 
 
@@ -338,7 +339,7 @@ def classify(rod: Rod, *, weight: int = 4, budget: float = 5.0,
     if not (rod.a.is_Rational or rod.b.is_Rational):
         return _plane_report(parameters)
     numeric = rod.exact_point
-    questions: list[tuple[str, Role, Callable[[], list[Evidence]]]] = [
+    questions: list[tuple[str, Bearing, Callable[[], list[Evidence]]]] = [
         ("Kovalevskaya exponents (Painlevé test)", "exponents", lambda: _exponent_evidence(rod)),
         (f"polynomial integrals up to weight {weight}", "integral", lambda: _integral_evidence(rod, weight, False)),
         (f"polynomial integrals on m.g = 0 up to weight {weight}", "level integral",
@@ -358,21 +359,21 @@ def classify(rod: Rod, *, weight: int = 4, budget: float = 5.0,
         questions.append(("MEGNO (numerical)", "chaos", lambda: _chaos_evidence(rod, max(budget - spent[0], 0.0))))
     evidence: list[Evidence] = []
     asked, skipped = [], []
-    for title, role, ask in progress(questions, "question", lambda question: question[0]):
+    for title, bearing, ask in progress(questions, "question", lambda question: question[0]):
         current = verdict(evidence)[0]
-        if VERDICTS.index(_YIELDS[role]) >= VERDICTS.index(current) or (role == "obstruction" and not providers):
+        if VERDICTS.index(_YIELDS[bearing]) >= VERDICTS.index(current) or (bearing == "obstruction" and not providers):
             skipped.append(title)
             continue
         asked.append(title)
         evidence.extend(ask())
     decided, reason = verdict(evidence)
     known = [] if numeric else _on_line(rod)
-    steps = [Step(f"{_LABELS[e.role]}: {e.statement}", checks=list(e.checks)) for e in evidence]
+    steps = [Step(f"{_LABELS[e.bearing]}: {e.statement}", checks=list(e.checks)) for e in evidence]
     steps.append(Step(f"Verdict: {decided}", reason + ("\nNot asked (could not change the verdict): "
                                                        + "; ".join(skipped) if skipped else "")))
     data = {"verdict": decided, "reason": reason, "asked": asked, "skipped": skipped,
             "evidence": [check for e in evidence for check in e.checks],
-            "statements": [{"role": e.role, "statement": e.statement} for e in evidence]}
+            "statements": [{"role": e.bearing, "statement": e.statement} for e in evidence]}
     if known:
         steps.append(Step("The known integrable set on this line (0 < a <= 1, from kovrod.analysis.cases)",
                           "\n".join(f"{p['where']}: {p['case']} ({p['integrability']}; {p['source']})" for p in known)))
@@ -419,4 +420,4 @@ def report(query: Query) -> Report:
                     budget=5.0 if query.budget is None else query.budget)
 
 
-__all__ = ["Evidence", "PROVIDERS", "Provider", "VERDICTS", "Verdict", "classify", "known_set", "report", "verdict"]
+__all__ = ["Bearing", "Evidence", "PROVIDERS", "Provider", "VERDICTS", "Verdict", "classify", "known_set", "report", "verdict"]

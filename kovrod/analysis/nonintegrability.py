@@ -38,8 +38,9 @@ from typing import TYPE_CHECKING, Any
 
 import sympy as sp
 
+from kovrod.core.errors import InternalError
 from kovrod.core.checks import Check, identity_check
-from kovrod.galois.kimura import Verdict, kimura
+from kovrod.galois.kimura import Solvability, kimura
 from kovrod.models.kirchhoff import static_system
 from kovrod.models.static import PLANES, Plane
 from kovrod.core.params import Exact, Param, reads_numbers, stiffness
@@ -130,11 +131,11 @@ def level_ideal(plane: Plane, a_value: Param = a, b_value: Param = b, level: sp.
     return (sp.expand(plane.curvature**2 - 2 * (level - z) / stiff), sp.expand(plane.force**2 - (1 - z**2)))
 
 
-def homoclinic(plane: Plane, a_value: Param = a, b_value: Param = b) -> dict[sp.Symbol, sp.Expr]:
+def separatrix(plane: Plane, a_value: Param = a, b_value: Param = b) -> dict[sp.Symbol, sp.Expr]:
     """The separatrix orbit (``h = 1``) as rational functions of ``w = exp(s / sqrt(I))``.
 
     The ansatz ``kappa = (2/sqrt(I)) sech(s/sqrt(I))``, ``g3 = 1 - 2 sech^2``, with the force fixed by the sign
-    of ``g3'``, is proved by :func:`homoclinic_check` (``sqrt(I)`` is the symbol ``sigma``).
+    of ``g3'``, is proved by :func:`separatrix_check` (``sqrt(I)`` is the symbol ``sigma``).
     """
     sech = 2 * w / (1 + w**2)
     tanh = (w**2 - 1) / (w**2 + 1)
@@ -144,16 +145,16 @@ def homoclinic(plane: Plane, a_value: Param = a, b_value: Param = b) -> dict[sp.
     return {plane.curvature: 2 * sech / sigma, plane.force: sign * 2 * sech * tanh, g3: 1 - 2 * sech**2}
 
 
-def homoclinic_check(plane: Plane, a_value: Param = a, b_value: Param = b) -> Check:
-    """Prove that :func:`homoclinic` solves the pendulum (``d/ds = (w/sigma) d/dw``, ``sigma^2 = I``) on ``H = 1``.
+def separatrix_check(plane: Plane, a_value: Param = a, b_value: Param = b) -> Check:
+    """Prove that :func:`separatrix` solves the pendulum (``d/ds = (w/sigma) d/dw``, ``sigma^2 = I``) on ``H = 1``.
 
-    >>> homoclinic_check(PLANES[1]).status
+    >>> separatrix_check(PLANES[1]).status
     'proved'
     """
     from kovrod.models.poisson import hamiltonian
 
     stiff = inplane_stiffness(plane, a_value, b_value)
-    orbit = homoclinic(plane, a_value, b_value)
+    orbit = separatrix(plane, a_value, b_value)
     flow = pendulum(plane, a_value, b_value)
     root = _sigma_substitution(stiff)
     residuals = [(w / sigma * sp.diff(orbit[x], w) - f.xreplace(orbit)).xreplace(root) for x, f in flow.field.items()]
@@ -170,7 +171,7 @@ def _sigma_substitution(stiff: sp.Expr) -> dict[sp.Symbol, sp.Expr]:
         return {sigma: sp.sqrt(stiff)}
     if stiff == a:
         return {a: sigma**2}
-    raise ValueError(f"unexpected in-plane stiffness {stiff}")
+    raise InternalError(f"unexpected in-plane stiffness {stiff}")
 
 
 # ---------------------------------------------------------------- the normal variational equation
@@ -221,7 +222,7 @@ def nve(plane: Plane, a_value: Param = a, b_value: Param = b) -> NVE:
     system = static_system(a_value, b_value)
     flow = pendulum(plane, a_value, b_value)
     on = _on(plane)
-    checks = [invariance_check(plane, a_value, b_value), homoclinic_check(plane, a_value, b_value),
+    checks = [invariance_check(plane, a_value, b_value), separatrix_check(plane, a_value, b_value),
               poisson_block_check(plane, a_value, b_value)]
     jac = system.jacobian().xreplace(on)
     index = {x: i for i, x in enumerate(system.variables)}
@@ -275,12 +276,12 @@ def nve(plane: Plane, a_value: Param = a, b_value: Param = b) -> NVE:
     checks.append(_ideal_check(residual, plane, ideal, "algebraisation",
                                "v(s) = V(g3(s)) turns the arc-length NVE into V'' + p(z) V' + q(z) V = 0 on the level "
                                "H = h, |g|^2 = 1 (numerator reduced modulo the level ideal)"))
-    orbit = homoclinic(plane, a_value, b_value)
+    orbit = separatrix(plane, a_value, b_value)
     root = _sigma_substitution(inplane_stiffness(plane, a_value, b_value))
-    separatrix = residual.xreplace({h: 1})  # only p_z, q_z depend on the level
+    at_separatrix = residual.xreplace({h: 1})  # only p_z, q_z depend on the level
     checks.append(identity_check("algebraisation", [plane.name, "homoclinic"],
                                  "on the homoclinic orbit (rational in w) the z-form at h = 1 is the arc-length NVE",
-                                 [separatrix.xreplace(orbit).xreplace(root)]))
+                                 [at_separatrix.xreplace(orbit).xreplace(root)]))
     return NVE(plane, a_value, b_value, normal, casimir, leaf, (P1, P0), (p_z, q_z), False, tuple(checks))
 
 
@@ -300,11 +301,11 @@ def _even_reduce(expr: sp.Expr, plane: Plane, ideal: tuple[sp.Expr, sp.Expr]) ->
             key = (i % 2, j % 2)
             classes[key] = classes.get(key, 0) + coeff * kk ** (i // 2) * ff ** (j // 2)
         if len(classes) != 1:
-            raise ValueError(f"z = g3 does not algebraise {plane.name}: mixed parities {sorted(classes)}")
+            raise InternalError(f"z = g3 does not algebraise {plane.name}: mixed parities {sorted(classes)}")
         ((key, value),) = classes.items()
         parts.append((key, value))
     if parts[0][0] != parts[1][0]:
-        raise ValueError(f"z = g3 does not algebraise {plane.name}: odd parts differ")
+        raise InternalError(f"z = g3 does not algebraise {plane.name}: odd parts differ")
     return sp.factor(canonical_form(parts[0][1] / parts[1][1]))
 
 
@@ -349,7 +350,7 @@ def singular_points(p: sp.Expr, q: sp.Expr, variable: sp.Symbol = z) -> list[Sin
             if poly.degree() == 0:
                 continue
             if poly.degree() != 1:
-                raise ValueError(f"singular points must be rational: {factor} = 0")
+                raise InternalError(f"singular points must be rational: {factor} = 0")
             root = canonical_form(-poly.nth(0) / poly.nth(1))
             if root not in poles:
                 poles.append(root)
@@ -403,7 +404,7 @@ class PendulumVerdict:
     plane: Plane
     obstructed: bool
     differences: tuple[sp.Expr, ...]
-    kimura: Verdict | None
+    kimura: Solvability | None
     reason: str
 
 
@@ -465,7 +466,7 @@ def obstruction(a: Exact | sp.Expr, b: Exact | sp.Expr) -> Check:
     >>> obstruction(1, 1).status
     'undecided'
     """
-    from kovrod.core.params import InputError
+    from kovrod.core.errors import InputError
 
     a_value, b_value = stiffness(a, b)
     if not (a_value.is_Rational and b_value.is_Rational):
@@ -506,8 +507,8 @@ def obstruction(a: Exact | sp.Expr, b: Exact | sp.Expr) -> Check:
                  "no obstruction along this solution" + why + ": " + "; ".join(lines), extra=extra)
 
 
-__all__ = ["Exceptional", "Family", "NVE", "PLANES", "SYMMETRIC_LINES", "FALLBACK_LEVEL", "catalogue_check", "exceptional_set", "kovacic_check", "level_verdict", "families", "integrable_places", "line_points", "report", "Plane", "PendulumVerdict", "SCOPE", "THEOREMS", "SingularPoint", "homoclinic",
-           "homoclinic_check", "invariance_check", "level_ideal", "nve", "obstruction", "pendulum",
+__all__ = ["Exceptional", "Family", "NVE", "PLANES", "SYMMETRIC_LINES", "FALLBACK_LEVEL", "catalogue_check", "exceptional_set", "kovacic_check", "level_verdict", "families", "integrable_places", "line_points", "report", "Plane", "PendulumVerdict", "SCOPE", "THEOREMS", "SingularPoint", "separatrix",
+           "separatrix_check", "invariance_check", "level_ideal", "nve", "obstruction", "pendulum",
            "pendulum_verdict", "poisson_block_check", "riemann_checks", "singular_points"]
 
 
@@ -594,7 +595,7 @@ def families(plane: Plane) -> tuple[Family, ...]:
     _, squares = _differences(nve(plane))
     constants = [s for s in squares if not s.free_symbols]
     if len(constants) != 1 or not constants[0].is_Rational:
-        raise ValueError(f"expected exactly one constant exponent difference along {plane.name}, got {squares}")
+        raise InternalError(f"expected exactly one constant exponent difference along {plane.name}, got {squares}")
     delta = sp.sqrt(constants[0])
     X, Y = [s for s in squares if s.free_symbols]
     out = []
@@ -813,7 +814,7 @@ def report(query: Query) -> Report:
     for plane in PLANES:
         equation = nve(plane, a_value, b_value)
         flow = pendulum(plane, a_value, b_value)
-        orbit = homoclinic(plane, a_value, b_value)
+        orbit = separatrix(plane, a_value, b_value)
         xis = [_xi(x) for x in plane.zero]
         steps.append(Step(
             f"Particular solution: {plane.name}",

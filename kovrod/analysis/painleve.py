@@ -47,6 +47,7 @@ import sympy as sp
 from sympy.polys.groebnertools import groebner as ring_groebner
 from sympy.polys.rings import PolyElement, PolyRing
 
+from kovrod.core.errors import InternalError
 from kovrod.core.parse import expression
 from kovrod.core.checks import Check, identity_check
 from kovrod.algebra.elimination import Field, eliminate, factors, parametric, powers, primitive, reduce, substitute
@@ -64,10 +65,10 @@ REFERENCE_POINTS = ((sp.Rational(1, 3), sp.Rational(2, 7)), (sp.Rational(3, 7), 
 N = sp.Symbol("n", integer=True)
 
 
-def balance_equations(a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None) -> list[sp.Expr]:
+def leading_order_equations(a_value: Exact | sp.Expr | None = None, b_value: Exact | sp.Expr | None = None) -> list[sp.Expr]:
     """The balance equations ``f(c) + w c = 0`` (numerators, polynomials in ``c``).
 
-    >>> balance_equations(1, 1)[2]
+    >>> leading_order_equations(1, 1)[2]
     c3
     """
     av, bv = stiffness(a_value, b_value)
@@ -165,7 +166,7 @@ def _generic_fractions() -> tuple[tuple[Poly, Poly], ...]:
     values = dict(zip(STATE, C))
     out = tuple(field.fraction(f.xreplace(values) + w * c) for f, w, c in zip(system.rhs, WEIGHTS, C))
     if not all(parametric(d, field.nvars) for _, d in out):
-        raise RuntimeError("a denominator of the static system depends on the state")
+        raise InternalError("a denominator of the static system depends on the state")
     return out
 
 
@@ -483,7 +484,7 @@ def _reference_count() -> int:
     """The number of balances at two unrelated rational points (they agree: the generic number, 12)."""
     counts = {sum(bal.count for bal in balances(*pt)) for pt in REFERENCE_POINTS}
     if len(counts) != 1:
-        raise RuntimeError(f"the reference points disagree on the number of balances: {sorted(counts)}")
+        raise InternalError(f"the reference points disagree on the number of balances: {sorted(counts)}")
     return counts.pop()
 
 
@@ -546,7 +547,7 @@ def report(query: Query) -> Report:
         "Balances x = c s^-w (weights 1 for k, 2 for g)",
         "The balance equations f(c) + w c = 0 (numerators); the Kovalevskaya matrix is K(c) = Df(c) + diag(w).\n"
         "All solutions: a lexicographic Gröbner basis, split where an element factors.",
-        [Equation(sp.Integer(0), e) for e in balance_equations(av, bv)]
+        [Equation(sp.Integer(0), e) for e in leading_order_equations(av, bv)]
         + [Equation("K(c)", matrix)],
     )]
     found = balances(av, bv)

@@ -30,7 +30,8 @@ from sympy.core.basic import _args_sortkey
 from sympy.core.mul import _keep_coeff
 from sympy.polys.polyutils import _sort_gens
 
-from kovrod.core.params import InputError, echo, printable
+from kovrod.core.params import echo, printable
+from kovrod.core.errors import NotRational, ZeroDenominator
 
 Poly = flint.fmpq_mpoly
 
@@ -39,11 +40,6 @@ def _tree(value: Any) -> sp.Basic:
     """A sympy tree from one of kovrod's own values (a tree or an exact number): text is read above this module,
     by :func:`kovrod.core.parse.expression`."""
     return sp.sympify(value, strict=True)
-
-
-class ZeroDenominator(InputError, ZeroDivisionError):
-    """A denominator that is identically zero: the expression is defined nowhere.  A ``ZeroDivisionError``
-    for kovrod's own arithmetic, and an :class:`~kovrod.core.params.InputError` when it reaches the user."""
 
 
 @cache
@@ -74,10 +70,6 @@ def fmpq(value: sp.Rational | int) -> flint.fmpq:
     """A sympy rational as a flint ``fmpq``."""
     value = sp.Rational(value)
     return flint.fmpq(int(value.p), int(value.q))
-
-
-class NotRational(ValueError):
-    """The expression is not a rational function (with rational coefficients) of the given symbols."""
 
 
 def _walk(expr: sp.Basic, gens: dict[sp.Basic, Poly | tuple[Poly, Poly]], one: Poly,
@@ -141,7 +133,7 @@ def to_flint(expr: sp.Expr, symbols: Sequence[sp.Symbol]) -> Poly:
     >>> to_flint(1 / x, (x,))
     Traceback (most recent call last):
     ...
-    kovrod.core.poly.NotRational: not a polynomial in (x,): 1/x
+    kovrod.core.errors.NotRational: not a polynomial in (x,): 1/x
     """
     ctx = ring(symbols)
     return _walk(expr, dict(zip(symbols, ctx.gens())), ctx.constant(1), False)[0]
@@ -484,18 +476,18 @@ def leading_coefficient(p: Poly, variables: Sequence[int]) -> Poly:
                           for exps, coeff in terms if key(exps) == top})
 
 
-def _dense(terms: list[tuple[tuple[int, ...], int]], level: int, count: int) -> list:
+def _dense(terms: list[tuple[tuple[int, ...], int]], position: int, count: int) -> list:
     """sympy's dense recursive representation (``Poly.rep.to_list()``) of integer ``terms``."""
     if not terms:
         return []
-    if level == count - 1:
-        degree = max(e[level] for e, _ in terms)
+    if position == count - 1:
+        degree = max(e[position] for e, _ in terms)
         row = [0] * (degree + 1)
         for e, c in terms:
-            row[degree - e[level]] = c
+            row[degree - e[position]] = c
         return row
-    degree = max(e[level] for e, _ in terms)
-    return [_dense([(e, c) for e, c in terms if e[level] == d], level + 1, count) for d in range(degree, -1, -1)]
+    degree = max(e[position] for e, _ in terms)
+    return [_dense([(e, c) for e, c in terms if e[position] == d], position + 1, count) for d in range(degree, -1, -1)]
 
 
 def factor_list(expr: sp.Expr, symbols: Sequence[sp.Symbol]) -> list[tuple[sp.Expr, int]] | None:
@@ -842,5 +834,5 @@ def rational_points(equations: Sequence[Poly], positive: Sequence[int] = ()) -> 
     return sorted(set(found))
 
 
-__all__ = ["Fraction", "NotRational", "Poly", "affine_consistent", "affine_solution", "cancel", "coefficients", "content_primitive", "context", "derivatives", "divides", "expand", "expanded", "factor", "factor_list", "fmpq", "fraction", "fraction_in", "fraction_to_flint",
-           "from_fraction", "generator_order", "grouped", "is_zero", "leading_coefficient", "nullspace", "plain_symbols", "primitive_numerator", "rational", "rational_points", "real_roots_between", "reduced", "ring", "substitute", "to_flint", "to_sympy", "univariate", "ZeroDenominator"]
+__all__ = ["Fraction", "Poly", "affine_consistent", "affine_solution", "cancel", "coefficients", "content_primitive", "context", "derivatives", "divides", "expand", "expanded", "factor", "factor_list", "fmpq", "fraction", "fraction_in", "fraction_to_flint",
+           "from_fraction", "generator_order", "grouped", "is_zero", "leading_coefficient", "nullspace", "plain_symbols", "primitive_numerator", "rational", "rational_points", "real_roots_between", "reduced", "ring", "substitute", "to_flint", "to_sympy", "univariate"]

@@ -97,7 +97,7 @@ def integer_part(x: sp.Expr, offset: sp.Rational) -> int | None:
 
 
 @dataclass(frozen=True)
-class Verdict:
+class Solvability:
     """Kimura's verdict on exponent differences: solvable or not, and which condition says so."""
 
     differences: tuple[sp.Expr, sp.Expr, sp.Expr]
@@ -147,7 +147,7 @@ def _exact(value: object) -> sp.Expr:
     sqrt(2)/2
     """
     from kovrod.core.parse import parse_expression
-    from kovrod.core.params import InputError
+    from kovrod.core.errors import InputError
 
     try:
         number = (parse_expression(value, {}, where="an exponent difference is a number such as 1/2 or sqrt(2)")
@@ -159,7 +159,7 @@ def _exact(value: object) -> sp.Expr:
     return number
 
 
-def kimura(lam: sp.Expr | str, mu: sp.Expr | str, nu: sp.Expr | str) -> Verdict:
+def kimura(lam: sp.Expr | str, mu: sp.Expr | str, nu: sp.Expr | str) -> Solvability:
     """Kimura's criterion for the exponent differences ``lam, mu, nu`` (exact algebraic numbers).
 
     >>> v = kimura(sp.Rational(1, 2), sp.sqrt(2), sp.Rational(3, 2))
@@ -169,13 +169,13 @@ def kimura(lam: sp.Expr | str, mu: sp.Expr | str, nu: sp.Expr | str) -> Verdict:
     differences = tuple(_exact(d) for d in (lam, mu, nu))
     reducible = _condition_a(differences)
     if reducible is not None:
-        return Verdict(differences, True, "A", f"condition (A): {reducible}", group="reducible")
+        return Solvability(differences, True, "A", f"condition (A): {reducible}", group="reducible")
     for number, slots, parity, group in SCHWARZ:
         match = _schwarz_match(differences, slots, parity)
         if match is not None:
-            return Verdict(differences, True, "B", f"condition (B): Schwarz family {number} ({group}): {match}",
+            return Solvability(differences, True, "B", f"condition (B): Schwarz family {number} ({group}): {match}",
                            family=number, group=group)
-    return Verdict(differences, False, "",
+    return Solvability(differences, False, "",
                    "neither (A) (no signed sum is an odd integer) nor (B) (no Schwarz family matches): "
                    "the identity component of the Galois group is SL(2, C)")
 
@@ -193,4 +193,4 @@ def parity_is_redundant(number: int) -> bool:
     return True
 
 
-__all__ = ["SCHWARZ", "Verdict", "integer_part", "kimura", "parity_is_redundant", "rational_value"]
+__all__ = ["SCHWARZ", "Solvability", "integer_part", "kimura", "parity_is_redundant", "rational_value"]

@@ -40,7 +40,7 @@ import sympy as sp
 from mpmath.libmp import from_man_exp, to_fixed
 
 from kovrod.core.parse import expression
-from kovrod.numeric.solution import IntegrationError
+from kovrod.core.errors import InputError, InternalError, NumericalError
 from kovrod.core.system import System
 
 try:  # einsum's C entry point: np.einsum adds about 1 us of Python dispatch a call, 7% of a 4096-trajectory run
@@ -57,7 +57,7 @@ class Program:
     """The polynomial structure of a System: ``x' = constant + linear x + weights u``.
 
     ``nodes[k] = (i, j)`` means ``u_k = v_i v_j`` where ``v`` is the state followed by
-    the nodes; ``levels`` groups node indices so that each group only uses earlier
+    the nodes; ``stages`` groups node indices so that each group only uses earlier
     groups.  Coefficients are sympy expressions in ``parameters``.
     """
 
@@ -66,7 +66,7 @@ class Program:
     constant: tuple[sp.Expr, ...]
     linear: tuple[tuple[sp.Expr, ...], ...]
     nodes: tuple[tuple[int, int], ...]
-    levels: tuple[tuple[int, ...], ...]
+    stages: tuple[tuple[int, ...], ...]
     weights: tuple[tuple[sp.Expr, ...], ...]
 
     @property
@@ -107,7 +107,7 @@ def compile_system(system: System) -> Program:
             poly = None
         if poly is None or any(sp.Poly(coef, *variables).total_degree() > 0
                                for coef in poly.coeffs() if coef.free_symbols & set(variables)):
-            raise ValueError(f"the Taylor method needs polynomial right-hand sides; {variables[row]}' = {rhs} "
+            raise InputError(f"the Taylor method needs polynomial right-hand sides; {variables[row]}' = {rhs} "
                              "is not one (use method='dop853')")
         for powers, coef in poly.terms():
             factors = tuple(i for i, power in enumerate(powers) for _ in range(power))
@@ -120,9 +120,9 @@ def compile_system(system: System) -> Program:
                 weighted[row][position] = weighted[row].get(position, 0) + coef
     count = len(pairs)
     weights = tuple(tuple(weighted[row].get(n + k, sp.Integer(0)) for k in range(count)) for row in range(n))
-    levels = tuple(tuple(k for k in range(count) if depth[k] == d) for d in sorted(set(depth)))
+    stages = tuple(tuple(k for k in range(count) if depth[k] == d) for d in sorted(set(depth)))
     return Program(n, tuple(system.parameters), tuple(constant), tuple(map(tuple, linear)),
-                   tuple(pairs), levels, weights)
+                   tuple(pairs), stages, weights)
 
 
 @dataclass(frozen=True)
@@ -131,7 +131,7 @@ class Numbers:
 
     ``constant`` has shape ``(n, 1)`` (or ``(n, batch)``); ``matrix = [linear | weights]``
     acts on the extended vector, shape ``(n, terms)`` (or ``(batch, n, terms)`` for
-    per-trajectory parameters); ``gathers`` lists per level the node rows and their operands.
+    per-trajectory parameters); ``gathers`` lists per stage the node rows and their operands.
     """
 
     constant: np.ndarray
@@ -147,12 +147,12 @@ class Numbers:
 
 
 def _gathers(program: Program) -> tuple[tuple[Any, np.ndarray], ...]:
-    """Per level: the rows of its nodes (a slice when contiguous) and its operands, left ones first."""
+    """Per stage: the rows of its nodes (a slice when contiguous) and its operands, left ones first."""
     n, out = program.n, []
-    for level in program.levels:
-        rows = [n + k for k in level]
+    for stage in program.stages:
+        rows = [n + k for k in stage]
         contiguous = rows == list(range(rows[0], rows[-1] + 1))
-        operands = [program.nodes[k][0] for k in level] + [program.nodes[k][1] for k in level]
+        operands = [program.nodes[k][0] for k in stage] + [program.nodes[k][1] for k in stage]
         out.append((slice(rows[0], rows[-1] + 1) if contiguous else np.array(rows), np.array(operands)))
     return tuple(out)
 
@@ -166,7 +166,7 @@ def float_numbers(program: Program, params: np.ndarray | None = None) -> Numbers
     n, terms = program.n, program.terms
     if params is None:
         if program.parameters:
-            raise ValueError("internal: parameters without values")
+            raise InternalError("internal: parameters without values")
         constant = np.array([float(e) for e in program.constant]).reshape(n, 1)
         matrix = np.array([float(e) for e in _rows(program)]).reshape(n, terms)
         return Numbers(constant, matrix, _gathers(program), n)
@@ -370,9 +370,9 @@ def _float_coefficients(numbers: Numbers, coefficients: np.ndarray, order: int,
 
 def _float_plan(numbers: Numbers, coefficients: np.ndarray, order: int) -> list[tuple[Any, Any, Any, list]]:
     """Per order ``m``: the matrix ``M / m`` on its columns that are not all zero (shared coefficients;
-    else ``None``), the views ``C[m-1]`` (those columns), ``C[m, :n]`` and the Cauchy sums (level by
-    level, so every operand is computed before it is used, and none at the last order): per node, or
-    per pair of nodes of a level that share an operand, the subscripts, the operands ``C[:m+1, s]`` and
+    else ``None``), the views ``C[m-1]`` (those columns), ``C[m, :n]`` and the Cauchy sums (stage by
+    stage, so every operand is computed before it is used, and none at the last order): per node, or
+    per pair of nodes of a stage that share an operand, the subscripts, the operands ``C[:m+1, s]`` and
     ``C[m::-1, j]`` (both of a pair's other operands in one strided view) and the output ``C[m, rows]``."""
     n, matrix = numbers.n, numbers.matrix
     sums: list[tuple[str, int, slice | int, slice | int]] = []
@@ -392,7 +392,7 @@ def _float_plan(numbers: Numbers, coefficients: np.ndarray, order: int) -> list[
 
 @cache
 def _paired(nodes: tuple[tuple[int, int, int], ...]) -> tuple[tuple[str, int, slice | int, slice | int], ...]:
-    """The Cauchy sums of one level's nodes ``(row, i, j)``: nodes that share an operand ``s`` paired
+    """The Cauchy sums of one stage's nodes ``(row, i, j)``: nodes that share an operand ``s`` paired
     into one sum ``sum_r C[r, s] C[m-r, (p, q)]`` (two rows are always a strided slice), the rest one
     by one.  The node with the fewest partners is paired first, with its partner of fewest partners
     (the rod's eight products make four pairs).  A pair is one einsum call instead of two and reads
@@ -473,7 +473,7 @@ def _local_error(last: Any, final: Any, h: Any, order: int) -> Any:
 
 
 class Budget:
-    """Step and wall-time limits of one call; :meth:`charge` raises :class:`IntegrationError`."""
+    """Step and wall-time limits of one call; :meth:`charge` raises :class:`NumericalError`."""
 
     def __init__(self, max_steps: int, time_budget: float | None) -> None:
         self.max_steps, self.time_budget = max_steps, time_budget
@@ -481,14 +481,14 @@ class Budget:
 
     def charge(self, steps: int, reached: Any, s_end: Any) -> None:
         if steps > self.max_steps:
-            raise IntegrationError(f"exceeded max_steps={self.max_steps} {_where(reached, s_end)}; increase "
+            raise NumericalError(f"exceeded max_steps={self.max_steps} {_where(reached, s_end)}; increase "
                                    "max_steps, loosen tol or shorten the interval", reached)
         self.clock(reached, s_end)
 
     def clock(self, reached: Any, s_end: Any) -> None:
         """Raise once the wall time exceeds ``time_budget`` (also called inside a long high-precision step)."""
         if self.time_budget is not None and time.perf_counter() - self.start > self.time_budget:
-            raise IntegrationError(f"exceeded time_budget={self.time_budget} s {_where(reached, s_end)}; increase "
+            raise NumericalError(f"exceeded time_budget={self.time_budget} s {_where(reached, s_end)}; increase "
                                    "time_budget, loosen tol or shorten the interval", reached)
 
 
@@ -496,8 +496,8 @@ def _where(reached: Any, s_end: Any) -> str:
     return f"at s = {mpmath.nstr(mpmath.mpf(reached), 8)} of {mpmath.nstr(mpmath.mpf(s_end), 8)}"
 
 
-def _underflow(reached: Any, h: Any) -> IntegrationError:
-    return IntegrationError(
+def _underflow(reached: Any, h: Any) -> NumericalError:
+    return NumericalError(
         f"step size underflow (h = {mpmath.nstr(mpmath.mpf(h), 3)}) at s = {mpmath.nstr(mpmath.mpf(reached), 10)}: "
         "the solution is near a singularity (it blows up) or tol is too strict for the precision", reached)
 
@@ -569,10 +569,10 @@ def integrate_float(program: Program, x0: np.ndarray, s_eval: np.ndarray, tol: f
 
 
 def _refuse_non_finite(bad: np.ndarray, active: np.ndarray, s: np.ndarray) -> None:
-    """Raise :class:`IntegrationError` for the first trajectory flagged in ``bad`` (indexed like ``active``)."""
+    """Raise :class:`NumericalError` for the first trajectory flagged in ``bad`` (indexed like ``active``)."""
     if bad.any():
         where = active[np.flatnonzero(bad)[0]]
-        raise IntegrationError(f"the state of trajectory {where} became non-finite near s = {s[where]:.8g}: "
+        raise NumericalError(f"the state of trajectory {where} became non-finite near s = {s[where]:.8g}: "
                                "the solution blows up", s[where])
 
 
