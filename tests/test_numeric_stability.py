@@ -14,6 +14,7 @@ import sympy as sp
 
 from kovrod.analysis.integrals import kovalevskaya_candidates
 from kovrod.models.kirchhoff import static_system
+from kovrod.models.static import StaticRod
 from kovrod.numeric import integral_functions, integrate
 from kovrod.core.errors import NumericalError
 from kovrod.models.poisson import hamiltonian
@@ -73,7 +74,7 @@ def test_departure_is_invisible_to_the_integrals():
     sol = integrate(system, [float(v) for v in HOMOCLINIC_START], 40.0, s_eval=grid, integrals=integrals)
     assert np.abs(sol.x[:, 1] - 2 / np.cosh(grid)).max() > 0.5
     assert sol.drift["H"] < 1e-10 and sol.drift["C4"] < 1e-9
-    assert sol.error_estimate < 1e-9
+    assert sol.local_error < 1e-9
 
 
 def test_drift_scales_with_tolerance_and_at_most_linearly_with_arc_length():
@@ -116,11 +117,11 @@ def test_travelling_waves_near_the_sound_speed_need_ever_more_steps():
     the step budget turns that into an NumericalError instead of an endless run."""
     from kovrod.analysis.waves import travelling_system
 
-    steps = [integrate(travelling_system(HALF, sp.Integer(1), c), GENERIC, 10.0).steps
+    steps = [integrate(travelling_system(StaticRod(HALF, 1), c), GENERIC, 10.0).steps
              for c in (sp.Rational(9, 10), sp.Rational(99, 100), sp.Rational(999, 1000))]
     assert steps[0] < steps[1] < steps[2]
     with pytest.raises(NumericalError, match="max_steps=300"):
-        integrate(travelling_system(HALF, sp.Integer(1), sp.Rational(99999, 100000)), GENERIC, 10.0, max_steps=300)
+        integrate(travelling_system(StaticRod(HALF, 1), sp.Rational(99999, 100000)), GENERIC, 10.0, max_steps=300)
 
 
 def frame_system() -> System:

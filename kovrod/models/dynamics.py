@@ -100,7 +100,7 @@ def linear_solution(equations: Sequence[sp.Expr], unknowns: Sequence[sp.Symbol])
     other symbols (as ``sympy.linsolve``), in canonical form (:func:`kovrod.core.system.canonical`).
 
     Solved on flint (:func:`kovrod.core.poly.affine_solution`, the numerators of the equations over their
-    common denominators).  Raises ``ArithmeticError`` when the equations are not rational in plain
+    common denominators).  Raises ``InternalError`` when the equations are not rational in plain
     symbols, not affine in ``unknowns``, or do not fix them.
 
     >>> x, y, p = sp.symbols("x y p")
