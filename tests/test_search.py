@@ -189,19 +189,24 @@ def test_lie_matrix_is_built_once_however_called():
     assert lie_matrix(3) is lie_matrix(3, False) is lie_matrix(3, level=False)
 
 
-def test_level_check_of_a_large_power_is_decided_quickly():
+def test_level_check_of_a_large_power_is_divided_on_flint(monkeypatch):
     """(g1 + k1)**50: its quotient by m.g has 20 800 terms (sympy.reduced and the residual built from it
-    took about 27 s).  Refuted, which the test sees by itself: at k = (1, 0, 0), g = (0, 1, 0), on the
-    level m.g = 0, dF/ds is not zero (sympy's own derivative along the rod's right-hand sides)."""
-    from boundary_inputs import time_limit
+    took about 27 s).  The work is bounded by what runs, not by a clock: a polynomial with rational
+    coefficients is divided by one flint divmod and never reaches sympy.reduced (made to fail here).
+    Refuted, which the test sees by itself: at k = (1, 0, 0), g = (0, 1, 0), on the level m.g = 0, dF/ds
+    is not zero (sympy's own derivative along the rod's right-hand sides)."""
+    def sympy_division(*args, **kwargs):
+        raise AssertionError("sympy.reduced was called")
 
     function = (g1 + k1) ** 50
     rod = static_system(sp.Rational(1, 4), 1)
     at = dict(zip(STATE, (1, 0, 0, 0, 1, 0)))
     assert sp.Add(*(sp.diff(function, x) * f for x, f in zip(STATE, rod.rhs))).xreplace(at) != 0
-    with time_limit(10):  # a hang fails here; speed is the benchmarks' business
-        check = level_check(StaticRod(sp.Rational(1, 4), 1), "F", function)
+    monkeypatch.setattr(sp, "reduced", sympy_division)
+    check = level_check(StaticRod(sp.Rational(1, 4), 1), "F", function)
     assert check.status == "refuted" and check.method == "symbolic"
+    with pytest.raises(AssertionError, match="sympy.reduced"):  # the control: the patch is live
+        level_check(StaticRod(sp.Rational(1, 4), 1), "F", sp.pi * k1)
 
 
 def test_level_check_proves_a_multiple_of_the_level():
