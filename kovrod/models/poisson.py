@@ -36,7 +36,7 @@ from kovrod.core.frame import vec
 from collections.abc import Sequence
 
 from kovrod.models.kirchhoff import Intrinsic, intrinsic_curvature, static_system, stiffness_matrix
-from kovrod.core.params import Exact, Param, stiffness
+from kovrod.core.params import Exact, Param, reads_numbers, stiffness
 from kovrod.core.poly import Fraction, expanded, fraction
 from kovrod.core.symbols import G, K, K0, STATE, g3  # noqa: F401  (K0: the doctests)
 from kovrod.core.system import System, canonical_form, gradient
@@ -59,6 +59,7 @@ def _defining_bracket(f_m: list, f_g: list, h_m: list, h_g: list, m: list, g: li
 KZero = Sequence[Exact | sp.Expr | None] | None  # the intrinsic curvature as given (None: straight)
 
 
+@reads_numbers
 def poisson_matrix(a: Param, b: Param, intrinsic: KZero = None) -> sp.Matrix:
     """The Poisson tensor ``J_ij = {x_i, x_j}`` in the coordinates ``(k, g)``.
 

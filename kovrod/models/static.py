@@ -131,6 +131,9 @@ def linear_invariance_check(system: System, forms: Sequence[sp.Expr], name: str)
     >>> linear_invariance_check(static_system(), (k2, k3, g1), "elastica").status
     'proved'
     """
+    from kovrod.core.system import adopt
+
+    forms = [adopt(form, system) for form in forms]  # text parsed, never evaluated; the system's own symbols
     rows = sp.Matrix([[sp.diff(form, x) for x in STATE] for form in forms])
     basis = rows.nullspace()
     coordinates = sp.symbols(f"t1:{len(basis) + 1}")
