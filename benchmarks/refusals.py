@@ -15,9 +15,10 @@ import subprocess
 import sys
 import time
 
-from kovrod.core.adopt import adopt
+from kovrod.core.system import adopt
 from kovrod.models.kirchhoff import static_system
-from kovrod.core.params import InputError, parse_number
+from kovrod.core.params import parse_number
+from kovrod.core.errors import InputError
 
 ROD = static_system("1/2", 1)
 IN_PROCESS = {

@@ -24,7 +24,8 @@ from typing import TYPE_CHECKING, Any
 
 import sympy as sp
 
-from kovrod.core.params import Exact, InputError, Param, fold
+from kovrod.core.params import Exact, Param, fold
+from kovrod.core.errors import InputError
 from kovrod.core.params import count as whole_number
 from kovrod.core.symbols import a as A_SYMBOL
 from kovrod.core.symbols import b as B_SYMBOL

@@ -11,12 +11,13 @@ import sympy as sp
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from kovrod.core.adopt import adopt, adopt_point, adopt_residual, parse_expression
+from kovrod.core.parse import adopt_residual, parse_expression
+from kovrod.core.system import adopt, adopt_point
 from kovrod.core.checks import identity_check
 from kovrod.analysis.integrals import conservation_check, independence_check, involution_check
 from kovrod.models.kirchhoff import static_system
 from kovrod.models.static import StaticRod
-from kovrod.core.params import InputError
+from kovrod.core.errors import InputError
 from kovrod.models.poisson import bracket
 from kovrod.core.symbols import STATE
 

@@ -5,7 +5,7 @@ import itertools
 import pytest
 import sympy as sp
 
-from kovrod.core.params import InputError
+from kovrod.core.errors import InputError
 from kovrod.core.symbols import G, K, K0, STATE, a, b, g1, g2, g3, k01, k02, k03, k1, k2, k3
 from kovrod.models.analogy import PAPER_31, alpha, analogies
 from kovrod.models.gyrostat import ROTOR, gyrostat, gyrostat_check, rotor_momentum

@@ -26,6 +26,7 @@ from functools import cache, cached_property
 
 import sympy as sp
 
+from kovrod.core.errors import InternalError
 from kovrod.core.poly import Fraction, Poly, affine_solution, context, fraction_in, substitute
 
 #: Jacobi elliptic functions sn, cn, dn of u = omega s with parameter m, as ring variables.
@@ -73,7 +74,7 @@ def chain_rate(f: Fraction, chain: dict[int, Fraction]) -> Fraction:
 def replace_squares(f: Fraction, squares: dict[int, Fraction]) -> Fraction:
     """``f`` with the square of each context variable numbered in ``squares`` replaced by its image (free of
     those variables), so that they are left of degree <= 1: the numerator's terms are grouped by the halves
-    of their exponents.  The denominator must be free of them (else ArithmeticError).
+    of their exponents.  The denominator must be free of them (else InternalError).
 
     >>> x, y = sp.symbols("x y")
     >>> v = fraction_variables((x, y))
@@ -83,7 +84,7 @@ def replace_squares(f: Fraction, squares: dict[int, Fraction]) -> Fraction:
     """
     where = list(squares)
     if any(f.den.degrees()[i] for i in where):
-        raise ArithmeticError("a denominator involves a variable whose square is replaced")
+        raise InternalError("a denominator involves a variable whose square is replaced")
     groups: dict[tuple[int, ...], dict[tuple[int, ...], object]] = {}
     for exps, coeff in f.num.terms():
         kept = [int(e) for e in exps]
@@ -121,7 +122,7 @@ def _squares(last: sp.Symbol, modulus: sp.Expr) -> tuple[tuple[sp.Symbol, sp.Exp
     unknowns = [i for i, x in enumerate(functions) if x != last]
     solution = affine_solution([fraction_in(r, symbols)[0] for r in relations], unknowns)
     if solution is None:
-        raise ArithmeticError(f"the Jacobi relations do not fix the other squares in terms of {last}**2")
+        raise InternalError(f"the Jacobi relations do not fix the other squares in terms of {last}**2")
     back = {squares[functions.index(last)]: last**2}
     return tuple((functions[i], f.expr(symbols).xreplace(back)) for i, f in zip(unknowns, solution))
 

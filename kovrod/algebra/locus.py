@@ -45,6 +45,7 @@ from sympy.polys.matrices import DomainMatrix
 from kovrod.algebra.linalg import bivariate_det, degree_bound
 from kovrod.algebra.modular import common_roots_refuted, unrefuted
 from kovrod.core.poly import Poly, context, divides, fmpq, rational, ring, to_sympy, univariate
+from kovrod.core.errors import InternalError
 from kovrod.core.symbols import a, b
 
 _AB = (a, b)
@@ -468,7 +469,7 @@ def _random_det(rows: list[list[Poly]], rank: int, rng: random.Random) -> Poly:
         det = bivariate_det(usv, bounds)
         if det:
             return det
-    raise RuntimeError("20 random projections of a matrix of full generic rank were all singular")
+    raise InternalError("20 random projections of a matrix of full generic rank were all singular")
 
 
 def _univariate_points(rows: list[list[Poly]], rank: int, factors: list[Poly],

@@ -18,8 +18,9 @@ from typing import TYPE_CHECKING
 import mpmath
 import sympy as sp
 
-from kovrod.core.checks import Check, Numeric, _identity_check, identity_check
-from kovrod.core.params import InputError, stiffness
+from kovrod.core.checks import Check, Numeric, derived_identity_check, identity_check
+from kovrod.core.params import stiffness
+from kovrod.core.errors import InputError
 from kovrod.models.poisson import raw_bracket
 from kovrod.models.static import StaticRod
 from kovrod.report.model import Query, Report
@@ -37,11 +38,11 @@ def conservation_check(name: str, function: sp.Expr, system: System) -> Check:
     where the derivative is non-zero.  The claim differentiates in the System's own independent
     variable (``s`` for a rod, ``t`` for the heavy top).
     """
-    from kovrod.core.adopt import adopt
+    from kovrod.core.system import adopt
 
     function = adopt(function, system)  # refuses what is not a System, unknown symbols, what is too large
     rate = f"d{name}/d{system.independent}" if " " not in name else f"d/d{system.independent} ({name})"
-    return _identity_check("conserved", [name], f"{rate} = 0 along the {system.name or 'flow'}",
+    return derived_identity_check("conserved", [name], f"{rate} = 0 along the {system.name or 'flow'}",
                            [system.rate(function)], functions=[function])
 
 
@@ -51,11 +52,11 @@ def involution_check(model: StaticRod, names: tuple[str, str], f: sp.Expr, h: sp
     >>> involution_check(StaticRod(1, 1), ("k3", "H"), "k3", "(k1**2 + k2**2 + k3**2)/2 + g3").status
     'proved'
     """
-    from kovrod.core.adopt import adopt
+    from kovrod.core.system import adopt
 
     system = model.system
     f, h = adopt(f, system), adopt(h, system)
-    return _identity_check("involution", list(names), f"{{{names[0]}, {names[1]}}} = 0",
+    return derived_identity_check("involution", list(names), f"{{{names[0]}, {names[1]}}} = 0",
                            [raw_bracket(f, h, model.a, model.b)], functions=[f, h])
 
 
@@ -67,7 +68,7 @@ def independence_check(functions: Mapping[str, sp.Expr], point: Mapping[sp.Symbo
     ``undecided``.  The numeric witness is the smallest singular value of the
     same Jacobian, computed with mpmath at 50 digits.
     """
-    from kovrod.core.adopt import adopt, adopt_point
+    from kovrod.core.system import adopt, adopt_point
     from kovrod.models.kirchhoff import static_system
 
     names = list(functions)
@@ -126,7 +127,8 @@ def jacobian_at(functions: Sequence[sp.Expr], point: Mapping[sp.Symbol, sp.Ratio
     >>> jacobian_at([k1 / k2], {k1: sp.Integer(2), k2: sp.Integer(4)}, (k1, k2))
     Matrix([[1/4, -1/8]])
     """
-    from kovrod.core.poly import NotRational, fmpq, fraction_in, plain_symbols, rational
+    from kovrod.core.poly import fmpq, fraction_in, plain_symbols, rational
+    from kovrod.core.errors import NotRational
 
     found = [plain_symbols(f) for f in functions]
     if (any(s is None or not s <= set(point) for s in found) or len({x.name for x in point}) != len(point)
@@ -166,7 +168,7 @@ def conservation_conditions(
     >>> conservation_conditions(c4, [a, b], static_system())
     [{a: 1/2, b: 1}]
     """
-    from kovrod.core.adopt import adopt
+    from kovrod.core.system import adopt
 
     unknowns = tuple(unknowns)
     if not all(isinstance(u, sp.Symbol) for u in unknowns):
@@ -191,7 +193,8 @@ def _rational_conditions(equations: list[sp.Expr], unknowns: tuple[sp.Symbol, ..
                          positive: list[sp.Symbol]) -> list[dict] | None:
     """The solutions with the ``positive`` unknowns positive, found on flint by elimination
     (:func:`kovrod.core.poly.rational_points`) when they are finitely many and rational; else ``None``."""
-    from kovrod.core.poly import NotRational, rational, rational_points, to_flint
+    from kovrod.core.poly import rational, rational_points, to_flint
+    from kovrod.core.errors import NotRational
 
     try:
         polys = [to_flint(e, unknowns) for e in equations]

@@ -37,13 +37,14 @@ from typing import TYPE_CHECKING, Any
 
 import sympy as sp
 
+from kovrod.core.errors import InternalError
 from kovrod.core.checks import Check, identity_check
 from kovrod.galois.fuchsian import SingularPoint, riemann_checks, singular_points, z
-from kovrod.galois.kimura import Verdict, integer_part_ok, kimura
+from kovrod.galois.kimura import Solvability, integer_part_ok, kimura
 from kovrod.models.static import Plane, StaticRod
 from kovrod.core.params import reads_numbers
 from kovrod.core.symbols import a, b
-from kovrod.core.system import System, _canonical
+from kovrod.core.system import System, canonical_form
 
 if TYPE_CHECKING:
     from kovrod.report.model import Query, Report
@@ -113,7 +114,7 @@ def pendulum(model: StaticRod, plane: Plane) -> System:
     """
     system = model.system
     on = _on(plane)
-    return System(plane.inplane, tuple(_canonical(system.field[x].xreplace(on)) for x in plane.inplane),
+    return System(plane.inplane, tuple(canonical_form(system.field[x].xreplace(on)) for x in plane.inplane),
                   model.parameters, name=f"pendulum on {plane.name}")
 
 
@@ -137,11 +138,11 @@ def level_ideal(model: StaticRod, plane: Plane, level: sp.Expr = h) -> tuple[sp.
     return (sp.expand(plane.curvature**2 - 2 * (level - z) / stiff), sp.expand(plane.force**2 - (1 - z**2)))
 
 
-def homoclinic(model: StaticRod, plane: Plane) -> dict[sp.Symbol, sp.Expr]:
+def separatrix(model: StaticRod, plane: Plane) -> dict[sp.Symbol, sp.Expr]:
     """The separatrix orbit (``h = 1``) as rational functions of ``w = exp(s / sqrt(I))``.
 
     The ansatz ``kappa = (2/sqrt(I)) sech(s/sqrt(I))``, ``g3 = 1 - 2 sech^2``, with the force fixed by the sign
-    of ``g3'``, is proved by :func:`homoclinic_check` (``sqrt(I)`` is the symbol ``sigma``).
+    of ``g3'``, is proved by :func:`separatrix_check` (``sqrt(I)`` is the symbol ``sigma``).
     """
     sech = 2 * w / (1 + w**2)
     tanh = (w**2 - 1) / (w**2 + 1)
@@ -151,15 +152,15 @@ def homoclinic(model: StaticRod, plane: Plane) -> dict[sp.Symbol, sp.Expr]:
     return {plane.curvature: 2 * sech / sigma, plane.force: sign * 2 * sech * tanh, plane.height: 1 - 2 * sech**2}
 
 
-def homoclinic_check(model: StaticRod, plane: Plane) -> Check:
-    """Prove that :func:`homoclinic` solves the pendulum (``d/ds = (w/sigma) d/dw``, ``sigma^2 = I``) on ``H = 1``.
+def separatrix_check(model: StaticRod, plane: Plane) -> Check:
+    """Prove that :func:`separatrix` solves the pendulum (``d/ds = (w/sigma) d/dw``, ``sigma^2 = I``) on ``H = 1``.
 
     >>> rod = StaticRod()
-    >>> homoclinic_check(rod, rod.planes[1]).status
+    >>> separatrix_check(rod, rod.planes[1]).status
     'proved'
     """
     stiff = inplane_stiffness(model, plane)
-    orbit = homoclinic(model, plane)
+    orbit = separatrix(model, plane)
     flow = pendulum(model, plane)
     root = _sigma_substitution(stiff)
     residuals = [(w / sigma * sp.diff(orbit[x], w) - f.xreplace(orbit)).xreplace(root) for x, f in flow.field.items()]
@@ -176,7 +177,7 @@ def _sigma_substitution(stiff: sp.Expr) -> dict[sp.Symbol, sp.Expr]:
         return {sigma: sp.sqrt(stiff)}
     if stiff == a:
         return {a: sigma**2}
-    raise ValueError(f"unexpected in-plane stiffness {stiff}")
+    raise InternalError(f"unexpected in-plane stiffness {stiff}")
 
 
 # ---------------------------------------------------------------- the normal variational equation
@@ -198,7 +199,7 @@ class NVE:
 
     def separatrix(self) -> tuple[sp.Expr, sp.Expr]:
         """``(p, q)`` at the separatrix level ``h = 1`` (canonical)."""
-        return tuple(sp.factor(_canonical(c.xreplace({h: 1}))) for c in self.z_form)
+        return tuple(sp.factor(canonical_form(c.xreplace({h: 1}))) for c in self.z_form)
 
 
 def _lie(flow: System, expr: sp.Expr) -> sp.Expr:
@@ -228,7 +229,7 @@ def nve(model: StaticRod, plane: Plane) -> NVE:
     system = model.system
     flow = pendulum(model, plane)
     on = _on(plane)
-    checks = [invariance_check(model, plane), homoclinic_check(model, plane), poisson_block_check(model, plane)]
+    checks = [invariance_check(model, plane), separatrix_check(model, plane), poisson_block_check(model, plane)]
     jac = system.jacobian().xreplace(on)
     index = {x: i for i, x in enumerate(system.variables)}
     zi = [index[x] for x in plane.zero]
@@ -236,7 +237,7 @@ def nve(model: StaticRod, plane: Plane) -> NVE:
     checks.append(identity_check("variational", [plane.name],
                                  "the normal variations decouple: d(rates of the zero coordinates)/d(in-plane) = 0 on "
                                  "the plane", [jac[i, j] for i in zi for j in pi]))
-    normal = sp.Matrix(3, 3, lambda r, c: _canonical(jac[zi[r], zi[c]]))
+    normal = sp.Matrix(3, 3, lambda r, c: canonical_form(jac[zi[r], zi[c]]))
     xis = [_xi(x) for x in plane.zero]
     xi_vec = sp.Matrix(xis)
     mg = model.casimirs["m.g"]
@@ -252,16 +253,16 @@ def nve(model: StaticRod, plane: Plane) -> NVE:
     kept = _xi(plane.kept)
     order = [x for x in others if x != kept] + [kept]
     rows = {xi: (normal * xi_vec)[i] for i, xi in enumerate(xis)}
-    leaf = sp.Matrix(2, 2, lambda r, c: _canonical(sp.diff(rows[order[r]].xreplace({eliminated: value}), order[c])))
+    leaf = sp.Matrix(2, 2, lambda r, c: canonical_form(sp.diff(rows[order[r]].xreplace({eliminated: value}), order[c])))
     m11, m12, m21, m22 = leaf
-    triangular = _canonical(m21) == 0
+    triangular = canonical_form(m21) == 0
     if triangular:
         s_form = (m22, sp.Integer(0))
         z_form = (sp.nan, sp.nan)
         return NVE(model, plane, normal, casimir, leaf, s_form, z_form, True, tuple(checks))
     ratio = _lie(flow, m21) / m21
-    P1 = _canonical(ratio + m11 + m22)
-    P0 = _canonical(-(ratio + m11) * m22 + m21 * m12 + _lie(flow, m22))
+    P1 = canonical_form(ratio + m11 + m22)
+    P0 = canonical_form(-(ratio + m11) * m22 + m21 * m12 + _lie(flow, m22))
     x1, x2 = order
     derivation = {x1: m11 * x1 + m12 * x2, x2: m21 * x1 + m22 * x2}
 
@@ -281,12 +282,12 @@ def nve(model: StaticRod, plane: Plane) -> NVE:
     checks.append(_ideal_check(residual, plane, ideal, "algebraisation",
                                "v(s) = V(g3(s)) turns the arc-length NVE into V'' + p(z) V' + q(z) V = 0 on the level "
                                "H = h, |g|^2 = 1 (numerator reduced modulo the level ideal)"))
-    orbit = homoclinic(model, plane)
+    orbit = separatrix(model, plane)
     root = _sigma_substitution(inplane_stiffness(model, plane))
-    separatrix = residual.xreplace({h: 1})  # only p_z, q_z depend on the level
+    at_separatrix = residual.xreplace({h: 1})  # only p_z, q_z depend on the level
     checks.append(identity_check("algebraisation", [plane.name, "homoclinic"],
                                  "on the homoclinic orbit (rational in w) the z-form at h = 1 is the arc-length NVE",
-                                 [separatrix.xreplace(orbit).xreplace(root)]))
+                                 [at_separatrix.xreplace(orbit).xreplace(root)]))
     return NVE(model, plane, normal, casimir, leaf, (P1, P0), (p_z, q_z), False, tuple(checks))
 
 
@@ -306,12 +307,12 @@ def _even_reduce(expr: sp.Expr, plane: Plane, ideal: tuple[sp.Expr, sp.Expr]) ->
             key = (i % 2, j % 2)
             classes[key] = classes.get(key, 0) + coeff * kk ** (i // 2) * ff ** (j // 2)
         if len(classes) != 1:
-            raise ValueError(f"z = g3 does not algebraise {plane.name}: mixed parities {sorted(classes)}")
+            raise InternalError(f"z = g3 does not algebraise {plane.name}: mixed parities {sorted(classes)}")
         ((key, value),) = classes.items()
         parts.append((key, value))
     if parts[0][0] != parts[1][0]:
-        raise ValueError(f"z = g3 does not algebraise {plane.name}: odd parts differ")
-    return sp.factor(_canonical(parts[0][1] / parts[1][1]))
+        raise InternalError(f"z = g3 does not algebraise {plane.name}: odd parts differ")
+    return sp.factor(canonical_form(parts[0][1] / parts[1][1]))
 
 
 def _ideal_check(residual: sp.Expr, plane: Plane, ideal: tuple[sp.Expr, sp.Expr], kind: str, claim: str) -> Check:
@@ -332,7 +333,7 @@ class PendulumVerdict:
     plane: Plane
     obstructed: bool
     differences: tuple[sp.Expr, ...]
-    kimura: Verdict | None
+    kimura: Solvability | None
     reason: str
 
 
@@ -382,7 +383,7 @@ def level_verdict(model: StaticRod, plane: Plane, level: sp.Rational) -> Pendulu
     equation = nve(model, plane)
     if equation.triangular:
         return PendulumVerdict(plane, False, (), None, "triangular leaf NVE")
-    p, q = (_canonical(c.xreplace({h: level})) for c in equation.z_form)
+    p, q = (canonical_form(c.xreplace({h: level})) for c in equation.z_form)
     result = kovacic(normal_form(p, q, z).xreplace({z: X}))
     reason = f"Kovacic at h = {level}: case {result.case}, {result.group} ({result.detail})"
     return PendulumVerdict(plane, result.liouvillian is False, (), None, reason)
@@ -399,7 +400,7 @@ def obstruction(model: StaticRod) -> Check:
     >>> obstruction(StaticRod(1, 1)).status
     'undecided'
     """
-    from kovrod.core.params import InputError
+    from kovrod.core.errors import InputError
 
     if not model.exact_point:
         raise InputError("obstruction needs exact numbers a and b")
@@ -439,8 +440,8 @@ def obstruction(model: StaticRod) -> Check:
                  "no obstruction along this solution" + why + ": " + "; ".join(lines), extra=extra)
 
 
-__all__ = ["Exceptional", "Family", "NVE", "SYMMETRIC_LINES", "FALLBACK_LEVEL", "catalogue_check", "exceptional_set", "kovacic_check", "level_verdict", "families", "integrable_places", "line_points", "report", "PendulumVerdict", "SCOPE", "THEOREMS", "homoclinic",
-           "homoclinic_check", "invariance_check", "level_ideal", "nve", "obstruction", "pendulum",
+__all__ = ["Exceptional", "Family", "NVE", "SYMMETRIC_LINES", "FALLBACK_LEVEL", "catalogue_check", "exceptional_set", "kovacic_check", "level_verdict", "families", "integrable_places", "line_points", "report", "PendulumVerdict", "SCOPE", "THEOREMS", "separatrix",
+           "separatrix_check", "invariance_check", "level_ideal", "nve", "obstruction", "pendulum",
            "pendulum_verdict", "poisson_block_check"]
 
 
@@ -531,7 +532,7 @@ def families(model: StaticRod, plane: Plane) -> tuple[Family, ...]:
     _, squares = _differences(nve(model, plane))
     constants = [s for s in squares if not s.free_symbols]
     if len(constants) != 1 or not constants[0].is_Rational:
-        raise ValueError(f"expected exactly one constant exponent difference along {plane.name}, got {squares}")
+        raise InternalError(f"expected exactly one constant exponent difference along {plane.name}, got {squares}")
     delta = sp.sqrt(constants[0])
     X, Y = [s for s in squares if s.free_symbols]
     out = []
@@ -655,7 +656,7 @@ def exceptional_set(model: StaticRod, bound: int = 3) -> Exceptional:
 def _solvable_at(model: StaticRod, plane: Plane, point: tuple[sp.Rational, sp.Rational]) -> bool:
     """Kimura at a rational point ``(a, b)`` off a = 1, from the symbolic exponent differences of ``model`` (exact)."""
     _, squares = _differences(nve(model, plane))
-    return kimura(*(sp.sqrt(_canonical(x.xreplace(dict(zip((a, b), point))))) for x in squares)).solvable
+    return kimura(*(sp.sqrt(canonical_form(x.xreplace(dict(zip((a, b), point))))) for x in squares)).solvable
 
 
 def _algebraic_point(f1: sp.Expr, f2: sp.Expr, a_root: sp.Expr, b_root: sp.Expr) -> dict[str, Any]:
@@ -746,7 +747,7 @@ def report(query: Query) -> Report:
     for plane in model.planes:
         equation = nve(model, plane)
         flow = pendulum(model, plane)
-        orbit = homoclinic(model, plane)
+        orbit = separatrix(model, plane)
         xis = [_xi(x) for x in plane.zero]
         steps.append(Step(
             f"Particular solution: {plane.name}",

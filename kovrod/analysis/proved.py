@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING, Any
 import sympy as sp
 
 from kovrod.core.checks import Check
-from kovrod.core.params import InputError
+from kovrod.core.errors import InputError
 
 if TYPE_CHECKING:
     from kovrod.models.static import StaticRod
@@ -45,7 +45,7 @@ def place(model: StaticRod) -> Any:
     >>> place(StaticRod()) # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    kovrod.core.params.InputError: this question needs a numeric point or a line: give a or b
+    kovrod.core.errors.InputError: this question needs a numeric point or a line: give a or b
     """
     from kovrod.analysis.search import line, point
 

@@ -68,15 +68,17 @@ import flint
 import sympy as sp
 from sympy.polys.matrices import DomainMatrix
 
-from kovrod.core.checks import Check, _identity_check, identity_check
+from kovrod.core.checks import Check, derived_identity_check, identity_check
 from kovrod.analysis.integrals import conservation_check
 from kovrod.models.kirchhoff import static_system
 from kovrod.algebra.linalg import polynomial_nullspace, rational_nullspace
 from kovrod.algebra.locus import (Place, fraction_pairs, has_positive_point, integer_pair, on_place, primitive_condition,
                                  rank_drop_locus, rational_matrix, symbols_of)
-from kovrod.core.params import InputError, derived_once, stiffness
+from kovrod.core.params import derived_once, stiffness
+from kovrod.core.errors import InputError, InternalError
 from kovrod.core.params import weight as checked_weight
-from kovrod.core.poly import NotRational, Poly, fraction_in, ring, to_flint, to_sympy
+from kovrod.core.poly import Poly, fraction_in, ring, to_flint, to_sympy
+from kovrod.core.errors import NotRational
 from kovrod.models.static import StaticRod
 from kovrod.report.model import Equation, Query, Report, Step
 from kovrod.core.symbols import STATE, a, b
@@ -105,7 +107,7 @@ def weighted_monomials(weight: int, level: bool = False) -> tuple[tuple[int, ...
     (39, 36)
     """
     if weight < 0:
-        raise ValueError(f"a weight must be a non-negative integer, got {weight}")
+        raise InputError(f"a weight must be a non-negative integer, got {weight}")
     out: list[tuple[int, ...]] = []
 
     def rec(prefix: tuple[int, ...], left: int) -> None:
@@ -128,7 +130,7 @@ def weighted_degree(expr: sp.Expr) -> int:
     >>> weighted_degree(k1**2 + g1)
     2
     """
-    from kovrod.core.adopt import adopt_polynomial
+    from kovrod.core.system import adopt_polynomial
 
     expr = adopt_polynomial(expr, static_system())
     weights = {sum(e * w for e, w in zip(m, WEIGHTS)) for m in sp.Poly(expr, *STATE).monoms()}
@@ -236,7 +238,7 @@ def point(model: StaticRod) -> Place:
     """
     av, bv = model.stiffness
     if not model.exact_point:
-        raise ValueError("point() needs two exact numbers; use curve() or line() for symbolic parameters")
+        raise InputError("point() needs two exact numbers; use curve() or line() for symbolic parameters")
     return Place(sp.QQ, (sp.QQ(av.p, av.q), sp.QQ(bv.p, bv.q)), (a - av, b - bv))
 
 
@@ -248,7 +250,7 @@ def curve(condition: sp.Expr) -> Place:
     >>> curve(b - 2*a).ab
     (a, 2*a)
     """
-    from kovrod.core.adopt import adopt
+    from kovrod.core.system import adopt
 
     condition = adopt(condition, static_system())
     if condition.free_symbols - {a, b}:
@@ -341,7 +343,7 @@ def _vector(fraction_: tuple[Poly, Poly], columns: Sequence[tuple[int, ...]], pl
     vector = [place.domain.zero] * len(columns)
     for mon, coeff in terms.items():
         if mon not in index:
-            raise ValueError(f"{numerator} is not of the weight of the columns")
+            raise InternalError(f"{numerator} is not of the weight of the columns")
         vector[index[mon]] = coeff
     return vector
 
@@ -633,7 +635,7 @@ def level_check(model: StaticRod, name: str, function: sp.Expr | str) -> Check:
     >>> level_check(rod, "F", "k1").status
     'refuted'
     """
-    from kovrod.core.adopt import adopt_polynomial
+    from kovrod.core.system import adopt_polynomial
 
     system = model.system
     function = adopt_polynomial(function, system)
@@ -642,7 +644,7 @@ def level_check(model: StaticRod, name: str, function: sp.Expr | str) -> Check:
     numerator, denominator = sp.fraction(sp.together(derivative))
     quotient, remainder = _divided(sp.expand(numerator), casimir)
     residual = derivative - quotient * casimir / denominator if remainder == 0 else remainder / denominator
-    return _identity_check("conserved on a level", [name, LEVEL],  # kovrod's own residual: not adopted again
+    return derived_identity_check("conserved on a level", [name, LEVEL],  # kovrod's own residual: not adopted again
                            f"d{name}/ds = q (m.g) along the {system.name}: conserved on {LEVEL}",
                            [residual], functions=[function])
 

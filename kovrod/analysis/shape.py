@@ -34,7 +34,8 @@ from typing import Any
 import mpmath
 import numpy as np
 
-from kovrod.core.params import Exact, InputError
+from kovrod.core.params import Exact
+from kovrod.core.errors import InputError
 from kovrod.models.static import StaticRod
 
 Twist = Callable[[np.ndarray], np.ndarray]

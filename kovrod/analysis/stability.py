@@ -48,10 +48,11 @@ import sympy as sp
 from kovrod.core.checks import Check, identity_check
 from kovrod.models.dynamics import RATES, V, W, dynamic_equations, linear_solution
 from kovrod.models.static import StaticRod
-from kovrod.core.params import Exact, InputError, Param, count, derived_once, exact, speed, stiffness
+from kovrod.core.params import Exact, Param, count, derived_once, exact, speed, stiffness
+from kovrod.core.errors import InputError, InternalError
 from kovrod.core.poly import expanded
 from kovrod.core.symbols import DG, DK, G, K, a, b, c
-from kovrod.core.system import _canonical, gradient
+from kovrod.core.system import canonical_form, gradient
 
 if TYPE_CHECKING:
     import numpy as np
@@ -121,7 +122,7 @@ def linear_system(model: StaticRod, c_value: Param = c) -> sp.ImmutableMatrix:
             present = tuple(x for x in symbols if x in row.free_symbols)
             rows.append(sp.Add(*(g * delta[x] for x, g in zip(present, gradient(expanded(row), present)))).xreplace(base))
     solution = linear_solution(rows, DY)
-    return sp.ImmutableMatrix([[_canonical(x) for x in gradient(expanded(s), Y)] for s in solution])
+    return sp.ImmutableMatrix([[canonical_form(x) for x in gradient(expanded(s), Y)] for s in solution])
 
 
 @_cached
@@ -140,7 +141,7 @@ def translation_residuals(model: StaticRod, c_value: Param = c) -> list[sp.Expr]
     mode = [rates[x] for x in K + G] + [sp.sympify(field[RATES["s"][x]]).xreplace(drift) for x in W + V]
     along = [sp.Add(*(g * rates[x] for x, g in zip(K + G, gradient(expanded(m), K + G)))) for m in mode]
     A0 = linear_system(model, c_value).xreplace({LAMBDA: 0})
-    return [_canonical(x - y) for x, y in zip(along, A0 * sp.Matrix(mode))]
+    return [canonical_form(x - y) for x, y in zip(along, A0 * sp.Matrix(mode))]
 
 
 def translation_check(model: StaticRod, c_value: Param = c) -> Check:
@@ -199,7 +200,7 @@ class Wave:
         >>> Wave.on_branch("1/2", "1/2", "binormal", b=1)
         Traceback (most recent call last):
         ...
-        kovrod.core.params.InputError: b = 1 is not on the binormal branch at (a, c) = (1/2, 1/2); omit b or give b = 9/8
+        kovrod.core.errors.InputError: b = 1 is not on the binormal branch at (a, c) = (1/2, 1/2); omit b or give b = 9/8
         """
         value = branch_b(a_ratio, c_value, branch)
         if b is not None and stiffness(None, b)[1] != value:
@@ -231,7 +232,7 @@ class Wave:
         ends = [[sp.sympify(x).xreplace({f: 0 if isinstance(f, sp.sech) else side for f in atoms})
                  for x in (*form["twist"], *form["force"])] for side in (1, -1)]
         if ends[0] != ends[1] or any(x != 0 for x in ends[0][:2] + ends[0][3:5]):
-            raise ArithmeticError(f"the wave does not reach one straight rod at both ends: {ends}")
+            raise InternalError(f"the wave does not reach one straight rod at both ends: {ends}")
         return ends[0][2], ends[0][5]
 
 

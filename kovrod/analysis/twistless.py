@@ -38,14 +38,16 @@ from typing import TYPE_CHECKING
 import sympy as sp
 
 from kovrod.algebra.jacobi import CN, DN, SN, JacobiRing, chain_rate, fraction_variables, m, omega, replace_squares
-from kovrod.core.adopt import expression
-from kovrod.core.checks import Check, Numeric, _evaluator, identity_check
+from kovrod.core.parse import expression
+from kovrod.core.checks import Check, Numeric, mpmath_evaluator, identity_check
 from kovrod.models.kirchhoff import static_system
-from kovrod.core.params import Exact, InputError, derived_once, exact, stiffness
-from kovrod.core.poly import (Fraction, NotRational, Poly, affine_solution, factor, fraction,
+from kovrod.core.params import Exact, derived_once, exact, stiffness
+from kovrod.core.errors import InputError, InternalError, NumericalError
+from kovrod.core.poly import (Fraction, Poly, affine_solution, factor, fraction,
                          from_fraction, generator_order, substitute)
+from kovrod.core.errors import NotRational
 from kovrod.core.symbols import G, K, a, b, g1, g2, g3, k3
-from kovrod.core.system import System, _canonical, gradient
+from kovrod.core.system import System, canonical_form, gradient
 from kovrod.models.static import StaticRod
 
 if TYPE_CHECKING:
@@ -125,7 +127,7 @@ def twist_equation(model: StaticRod) -> sp.Expr:
     vector = dict(zip(K, twist_vector()))
     rhs = model.system.field[k3].xreplace(vector)
     # canonical with sin(phi), cos(phi) as symbols: on flint (the same expression sympy's expand gives).
-    return _canonical((model.b * (dk3 - rhs)).xreplace(_TRIG)).xreplace(_UNTRIG)
+    return canonical_form((model.b * (dk3 - rhs)).xreplace(_TRIG)).xreplace(_UNTRIG)
 
 
 @dataclass(frozen=True)
@@ -165,7 +167,7 @@ def reduction(j: int) -> Reduction:
     -2*a + b
     """
     if not isinstance(j, int) or j not in range(4):
-        raise ValueError(f"j must be 0, 1, 2 or 3 (phi = j pi/2), got {j!r}")
+        raise InputError(f"j must be 0, 1, 2 or 3 (phi = j pi/2), got {j!r}")
     field = static_system().field
     angle = j * sp.pi / 2
     shape = (sp.sin(angle), sp.cos(angle))  # exact 0, +-1
@@ -182,7 +184,7 @@ def reduction(j: int) -> Reduction:
     solution = affine_solution([e.num for e in moment if e.num.degrees()[index[g1]] or e.num.degrees()[index[g2]]],
                                [index[g1], index[g2]])
     if solution is None:
-        raise ArithmeticError(f"the moment balance on branch j = {j} does not fix g1, g2")
+        raise InternalError(f"the moment balance on branch j = {j} does not fix g1, g2")
     g12 = dict(zip((g1, g2), solution))
     k3_rate = substitute(field[k3], known, one).expr(symbols)
     # Axial force: g3' = f_g3 is a total derivative p(k) k'; integrate once.
@@ -190,7 +192,7 @@ def reduction(j: int) -> Reduction:
     density = Fraction(axial.num.derivative(index[dk]), axial.den)
     if (axial.num != density.num * variables[dk].num or axial.den.degrees()[index[dk]]
             or any(density.num.degrees()[index[x]] for x in (dk, g3))):
-        raise ArithmeticError(f"g3' = {axial.expr(symbols)} is not of the form p(k) k' on branch j = {j}")
+        raise InternalError(f"g3' = {axial.expr(symbols)} is not of the form p(k) k' on branch j = {j}")
     g3_value = sp.Poly(density.expr(symbols), k).integrate().as_expr() + T
     forces = (g12[g1].expr(symbols), g12[g2].expr(symbols), g3_value)
     state = {**on, g1: g12[g1], g2: g12[g2], g3: substitute(g3_value, variables, one)}
@@ -204,7 +206,7 @@ def reduction(j: int) -> Reduction:
     with_ddk = [x for x, r in residuals.items() if r.num.degrees()[index[ddk]]]
     top = residuals[with_ddk[0]]
     if top.num.degrees()[index[ddk]] != 1 or top.den.degrees()[index[ddk]]:
-        raise ArithmeticError(f"the force equation {top.expr(symbols)} is not linear in k''")
+        raise InternalError(f"the force equation {top.expr(symbols)} is not linear in k''")
     slope = top.num.derivative(index[ddk])
     rule = Fraction(slope * variables[ddk].num - top.num, slope)
     curvature = rule.expr(symbols)
@@ -218,7 +220,7 @@ def reduction(j: int) -> Reduction:
     kept = [f for f in factors if f.free_symbols - {tau, dk}]
     for f in kept:
         if f.free_symbols - {a, b}:
-            raise ArithmeticError(f"compatibility factor {f} on branch j = {j} is not a condition on (a, b)")
+            raise InternalError(f"compatibility factor {f} on branch j = {j} is not a condition on (a, b)")
     condition = sp.Mul(*kept)
     if condition.free_symbols:
         leading = sp.Poly(condition, b, a).LC()
@@ -241,7 +243,7 @@ def branch_conditions(model: StaticRod) -> dict[str, sp.Expr]:
     values = {a: model.a, b: model.b}
     out = {}
     for name, j in BRANCHES.items():
-        out[name] = _canonical(reduction(j).condition.xreplace(values))
+        out[name] = canonical_form(reduction(j).condition.xreplace(values))
     return out
 
 
@@ -269,13 +271,13 @@ def branch_point(model: StaticRod, branch: str) -> StaticRod | None:
     (StaticRod(a=a, b=2*a), StaticRod(a=1, b=2), None)
     """
     a_, b_ = model.stiffness
-    condition = _canonical(reduction(_index(branch)).condition.xreplace({a: a_, b: b_}))
+    condition = canonical_form(reduction(_index(branch)).condition.xreplace({a: a_, b: b_}))
     if condition == 0:
         return model
     for unknown in (x for x in (b_, a_) if isinstance(x, sp.Symbol)):
         poly = sp.Poly(sp.fraction(condition)[0], unknown)
         if poly.degree() == 1:
-            value = _canonical(-poly.coeff_monomial(1) / poly.coeff_monomial(unknown))
+            value = canonical_form(-poly.coeff_monomial(1) / poly.coeff_monomial(unknown))
             if value.is_number and value <= 0:
                 return None
             return StaticRod(a_, value) if unknown == b_ else StaticRod(value, b_)
@@ -301,7 +303,7 @@ def curvature_equation(model: StaticRod, branch: str) -> sp.Expr:
     T*k - k**3/2 - k*tau**2
     """
     rod = _on_branch(model, branch)
-    return _canonical(reduction(_index(branch)).curvature.xreplace({a: rod.a, b: rod.b}))
+    return canonical_form(reduction(_index(branch)).curvature.xreplace({a: rod.a, b: rod.b}))
 
 
 def duffing_system(model: StaticRod, branch: str) -> System:
@@ -336,7 +338,7 @@ def lift(model: StaticRod, branch: str) -> dict[sp.Symbol, sp.Expr]:
     """
     rod = _on_branch(model, branch)
     r = reduction(_index(branch))
-    return {x: _canonical(v.xreplace({a: rod.a, b: rod.b})) for x, v in zip(K + G, r.ansatz + r.forces)}
+    return {x: canonical_form(v.xreplace({a: rod.a, b: rod.b})) for x, v in zip(K + G, r.ansatz + r.forces)}
 
 
 def _reduced_lift(model: StaticRod, branch: str) -> dict[sp.Symbol, sp.Expr]:
@@ -383,7 +385,7 @@ def duffing_coefficients(model: StaticRod, branch: str) -> tuple[sp.Expr, sp.Exp
     rhs = curvature_equation(model, branch)
     powers, denominator, symbols = _powers_of_k(rhs)
     if set(powers) - {1, 3}:
-        raise ArithmeticError(f"k'' = {rhs} is not of Duffing form lam k + beta k^3")
+        raise InternalError(f"k'' = {rhs} is not of Duffing form lam k + beta k^3")
     zero = denominator * 0
     return tuple(from_fraction(powers.get(d, zero), denominator, symbols) for d in (1, 3))
 
@@ -394,7 +396,7 @@ def _powers_of_k(expr: sp.Expr) -> tuple[dict[int, Poly], Poly, tuple[sp.Symbol,
     found = fraction(expr)
     symbols = None if found is None else found[2]
     if found is None or k not in symbols or found[1].degrees()[symbols.index(k)]:
-        raise ArithmeticError(f"{expr} is not a polynomial in k over rational functions")
+        raise InternalError(f"{expr} is not a polynomial in k over rational functions")
     numerator, denominator, _ = found
     i = symbols.index(k)
     groups: dict[int, dict[tuple[int, ...], object]] = {}
@@ -447,7 +449,7 @@ def _periodic_family(kind: str, beta: sp.Expr) -> tuple[tuple[str, sp.Expr], ...
     for exps, coeff in form.num.terms():
         rest = [int(e) for e in exps]
         if any(rest[i] for i in others):
-            raise ArithmeticError(f"the {kind} ansatz leaves the residual {ring.expr(form)}")
+            raise InternalError(f"the {kind} ansatz leaves the residual {ring.expr(form)}")
         key = (rest[x], rest[big_a], rest[small_l])
         rest[x] = rest[big_a] = rest[small_l] = 0
         pieces.setdefault(key, {})[tuple(rest)] = coeff
@@ -456,7 +458,7 @@ def _periodic_family(kind: str, beta: sp.Expr) -> tuple[tuple[str, sp.Expr], ...
     linear = {(d_a, d_l): ctx.from_dict(terms) for (d_x, d_a, d_l), terms in pieces.items() if d_x == 1}
     if ({d_x for d_x, _, _ in pieces} - {1, 3} or set(cubic) - {(1, 0), (3, 0)} or (3, 0) not in cubic
             or set(linear) - {(1, 0), (1, 1)} or (1, 1) not in linear):
-        raise ArithmeticError(f"the {kind} ansatz leaves the residual {ring.expr(form)}, not A X (c1 + c3 X^2) "
+        raise InternalError(f"the {kind} ansatz leaves the residual {ring.expr(form)}, not A X (c1 + c3 X^2) "
                               "with c3 = p A^2 + q and c1 linear in lam")
     zero = ctx.constant(0)
     a_square = ring.expr(Fraction(-cubic.get((1, 0), zero), cubic[(3, 0)]))
@@ -484,10 +486,10 @@ def homoclinic(model: StaticRod, branch: str) -> sp.Expr:
 
 def _solve_rate(lam_of_omega: sp.Expr, lam: sp.Expr) -> sp.Expr:
     """``omega > 0`` from ``lam(omega) = lam`` where ``lam(omega) = c omega^2``."""
-    coefficient = _canonical(lam_of_omega / omega**2)
+    coefficient = canonical_form(lam_of_omega / omega**2)
     if coefficient.has(omega):
-        raise ArithmeticError(f"lam(omega) = {lam_of_omega} is not c omega^2")
-    return sp.sqrt(_canonical(lam / coefficient))
+        raise InternalError(f"lam(omega) = {lam_of_omega} is not c omega^2")
+    return sp.sqrt(canonical_form(lam / coefficient))
 
 
 def _exponential_form(expr: sp.Expr, rate: sp.Expr) -> sp.Expr:
@@ -496,9 +498,9 @@ def _exponential_form(expr: sp.Expr, rate: sp.Expr) -> sp.Expr:
     Only these functions are rewritten (``rewrite(exp)`` would also turn powers into exponentials).
     """
     def power(arg: sp.Expr) -> sp.Expr:
-        q = _canonical(arg / (rate * s))
+        q = canonical_form(arg / (rate * s))
         if not q.is_Rational:
-            raise ArithmeticError(f"{arg} is not a rational multiple of {rate} s")
+            raise InternalError(f"{arg} is not a rational multiple of {rate} s")
         return _z**q
 
     rewrite = {sp.sech: lambda x: 2 / (power(x) + 1 / power(x)),
@@ -507,7 +509,7 @@ def _exponential_form(expr: sp.Expr, rate: sp.Expr) -> sp.Expr:
     # of them is no rational multiple of rate*s and is refused either way).
     out = expr.xreplace({f: rewrite[f.func](f.args[0]) for f in expr.atoms(*rewrite)})
     if out.has(s):
-        raise ArithmeticError(f"{expr} is not rational in exp({rate} s)")
+        raise InternalError(f"{expr} is not rational in exp({rate} s)")
     return out
 
 
@@ -549,7 +551,7 @@ def _homoclinic_in_mu(model: StaticRod, branch: str) -> tuple[sp.Expr, dict[sp.S
     lam = eigenvalue(model, branch)
     t_value = _tension(model, branch, mu**2)
     curve = homoclinic(model, branch).xreplace({T: t_value})
-    return curve.xreplace({sp.sqrt(_canonical(lam.xreplace({T: t_value}))): mu}), {T: t_value}
+    return curve.xreplace({sp.sqrt(canonical_form(lam.xreplace({T: t_value}))): mu}), {T: t_value}
 
 
 def homoclinic_check(model: StaticRod, branch: str, curve: sp.Expr | None = None) -> Check:
@@ -595,7 +597,7 @@ def integral_values(model: StaticRod, branch: str) -> dict[str, sp.Expr]:
     """The values of ``H``, ``|g|^2``, ``m.g`` on the branch, as functions of ``tau, T, E``.
 
     ``I(lift)`` is reduced modulo ``energy - E`` (division by a quadratic in ``k'``);
-    the remainder must be free of ``k`` and ``k'`` (else ArithmeticError).
+    the remainder must be free of ``k`` and ``k'`` (else InternalError).
 
     >>> integral_values(StaticRod(), "normal")
     {'H': T + tau**2, '|g|^2': 2*E + T**2, 'm.g': 2*T*tau}
@@ -613,12 +615,12 @@ def integral_values(model: StaticRod, branch: str) -> dict[str, sp.Expr]:
     lifted = {x: substitute(v, variables, one) for x, v in state.items()}
     image = substitute(square, variables, one)
     if image.num.degrees()[slope] or image.den.degrees()[slope]:
-        raise ArithmeticError(f"2 (V + E) = {square} involves k' on the {branch} branch")
+        raise InternalError(f"2 (V + E) = {square} involves k' on the {branch} branch")
     out = {}
     for name, function in functions.items():
         value = replace_squares(substitute(function, {**variables, **lifted}, one), {slope: image}).expr(symbols)
         if value.has(k, dk):
-            raise ArithmeticError(f"{name} is not a function of the constants on the {branch} branch: {value}")
+            raise InternalError(f"{name} is not a function of the constants on the {branch} branch: {value}")
         out[name] = factor(value) if value.free_symbols else value
     return out
 
@@ -629,11 +631,11 @@ def _tension(model: StaticRod, branch: str, lam: sp.Expr) -> sp.Expr:
     eigen = eigenvalue(model, branch)
     found = fraction(eigen - lam)
     if found is None or T not in found[2]:
-        raise ArithmeticError(f"lam = {eigen} is not a rational function linear in T")
+        raise InternalError(f"lam = {eigen} is not a rational function linear in T")
     numerator, denominator, symbols = found
     i = symbols.index(T)
     if numerator.degrees()[i] != 1 or denominator.degrees()[i]:
-        raise ArithmeticError(f"lam = {eigen} is not linear in T")
+        raise InternalError(f"lam = {eigen} is not linear in T")
     slope = numerator.derivative(i)
     return from_fraction(slope * numerator.context().gens()[i] - numerator, slope, symbols)
 
@@ -734,8 +736,8 @@ def _periodic_residual(branch: str, kind: str, numbers: dict[sp.Symbol, sp.Ratio
     field = rod.system.rhs
     with mpmath.workdps(dps + 10):
         # Straight-line mpmath programs (kovrod.core.checks): (state, its gradient) of (k, k'); (flow, integrals) of the state.
-        _, lifted = _evaluator([state, [g for pair in rates for g in pair]], [k, dk])
-        _, balance = _evaluator([list(field), [f - v for f, v in zip(functions, values)]], K + G)
+        _, lifted = mpmath_evaluator([state, [g for pair in rates for g in pair]], [k, dk])
+        _, balance = mpmath_evaluator([list(field), [f - v for f, v in zip(functions, values)]], K + G)
         amplitude, rate, modulus = (mpmath.mpmathify(sp.N(x, dps + 10)) for x in (family["A"], numbers[omega], numbers[m]))
         wide = 3 * (mpmath.mp.prec + 20)  # the central differences' working precision (see _central_differences)
         with mpmath.workprec(wide + 10):
@@ -799,7 +801,7 @@ def homoclinic_orbit(model: StaticRod = StaticRod("1/2", 1), branch: str = "bino
     state = lift(rod, branch)
     along = {k: curve, dk: sp.diff(curve, s)}
     closed = tuple(v.xreplace(constants).xreplace(along) for v in state.values())
-    initial = tuple(_canonical(v.xreplace({s: 0})) for v in closed)
+    initial = tuple(canonical_form(v.xreplace({s: 0})) for v in closed)
     return HomoclinicOrbit(branch, rod.system, initial, closed, rate)
 
 
@@ -876,7 +878,7 @@ def departure(dps: int | None = None, *, threshold: float = 1e-3, tol: float | N
             before, after = math.log(max(errors[i - 1], 1e-300)), math.log(e)
             fraction = (math.log(threshold) - before) / (after - before)
             return float(grid[i - 1]) + fraction * float(spacing)
-    raise ArithmeticError(f"the relative error stayed below {threshold} up to s = {float(grid[-1])}")
+    raise NumericalError(f"the relative error stayed below {threshold} up to s = {float(grid[-1])}", reached=float(grid[-1]))
 
 
 def departure_prediction(digits: float, rate: float, threshold: float = 1e-3) -> float:
@@ -913,7 +915,7 @@ def constants_check(model: StaticRod, branch: str, sample_a: Exact = "3/5", at: 
     jacobians = [jacobian_at(list(lift(rod, branch).values()), point, (k, dk, tau, T)),
                  jacobian_at(list(integral_values(rod, branch).values()), point, (tau, T, E))]
     if any(j is None for j in jacobians):
-        raise ArithmeticError(f"the lift or the integral values are not rational functions fixed by {point}")
+        raise InternalError(f"the lift or the integral values are not rational functions fixed by {point}")
     lift_rank, value_rank = map(rank, jacobians)
     # Full ranks at one point prove the generic ranks; a drop at one point decides nothing.
     status = "proved" if (lift_rank, value_rank) == (4, 3) else "undecided"
@@ -1054,7 +1056,7 @@ def audit_rows() -> list:
     residual = (printed.lhs - printed.rhs - derived.lhs).xreplace(_TRIG)
     # Compared in sine, cosine symbols; the difference is worded below (compare() describes none).
     row = compare("4.2", _renamed(printed, _TRIG), _renamed(derived, _TRIG), residuals=[residual], describe=False)
-    ratio = _canonical((printed.lhs - b * dk3).xreplace(_TRIG) / (derived.lhs - b * dk3).xreplace(_TRIG))
+    ratio = canonical_form((printed.lhs - b * dk3).xreplace(_TRIG) / (derived.lhs - b * dk3).xreplace(_TRIG))
     rows.append(Row("4.2", row.status, derived, f"the k1 k2 term: printed = ({ratio}) * derived "
                     "(printed k cos(phi) sin(phi), derived k**2 cos(phi) sin(phi) = k1 k2)", row.check))
 
@@ -1078,7 +1080,7 @@ def audit_rows() -> list:
     tension = _tension(StaticRod(b=2 * a), "binormal", mu**2)
     # The printed orbit at T = tension, each radicand in canonical form (here sqrt(mu^2) = mu, without
     # sympy's assumption queries on the raw radicand); k, k'' rational in z = exp(mu s).
-    radicands = {e: sp.sqrt(_canonical(e.base.xreplace({T: tension})))
+    radicands = {e: sp.sqrt(canonical_form(e.base.xreplace({T: tension})))
                  for e in printed.rhs.atoms(sp.Pow) if e.exp == sp.S.Half}
     curve, _, second = _exponential_rates(printed.rhs.xreplace({T: tension, **radicands}), mu)
     residual = second - curvature_equation(StaticRod(), "binormal").xreplace({T: tension, k: curve})

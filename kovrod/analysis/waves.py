@@ -38,18 +38,19 @@ import flint
 import mpmath
 import sympy as sp
 
-from kovrod.core.adopt import expression
+from kovrod.core.parse import expression
 from kovrod.core import params
 from kovrod.core.checks import Check, identity_check
 from kovrod.models.dynamics import RATES, V, W, chain_rule, derivative, dynamic_equations, inertia_matrix, linear_solution
 from kovrod.core.frame import E1, E2, E3, cross, vec
 from kovrod.models.kirchhoff import static_system, stiffness_matrix
 from kovrod.models.static import StaticRod
-from kovrod.core.params import Exact, InputError, Param, derived_once, reads_numbers
+from kovrod.core.params import Exact, Param, derived_once, reads_numbers
+from kovrod.core.errors import InputError, InternalError
 from kovrod.report.model import Report
 from kovrod.core.poly import Fraction, expanded, fraction, fraction_in, generator_order, plain_symbols, to_flint, to_sympy
 from kovrod.core.symbols import DG, DK, G, K, STATE, a, b, c
-from kovrod.core.system import System, _canonical, gradient, pushforward_residual
+from kovrod.core.system import System, canonical_form, gradient, pushforward_residual
 
 if TYPE_CHECKING:
     from kovrod.report.model import Query
@@ -68,7 +69,7 @@ def speed(value: Exact | sp.Expr | None = None) -> Param:
     >>> speed(-1)
     Traceback (most recent call last):
     ...
-    kovrod.core.params.InputError: the wave speed must satisfy c^2 != 1 (the bending stiffness 1 - c^2 of the wave vanishes there), got c = -1
+    kovrod.core.errors.InputError: the wave speed must satisfy c^2 != 1 (the bending stiffness 1 - c^2 of the wave vanishes there), got c = -1
     """
     return params.speed(value)
 
@@ -140,19 +141,19 @@ def modified_moment(model: StaticRod, c_value: Param = c) -> sp.ImmutableMatrix:
 def effective_stiffness(model: StaticRod, c_value: Param = c) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     """The diagonal of the effective constitutive law ``m~ = B~ k`` (paper's (5.3)).
 
-    Raises ``ArithmeticError`` if ``m~`` were not linear and diagonal in ``k``
+    Raises ``InternalError`` if ``m~`` were not linear and diagonal in ``k``
     (it is, for every ``a, b, c``).  The stiffnesses are polynomials in
     ``a, b, c``: given values are substituted into the symbolic law.
     """
     if (model.a, model.b, c_value) != (a, b, c):
         values = {a: model.a, b: model.b, c: c_value}
-        return tuple(_canonical(x.xreplace(values)) for x in effective_stiffness(StaticRod()))
+        return tuple(canonical_form(x.xreplace(values)) for x in effective_stiffness(StaticRod()))
     moment = modified_moment(model, c_value)
     law = sp.Matrix([gradient(x, K) for x in moment])  # the jacobian, on flint
     off_diagonal = [law[i, j] for i in range(3) for j in range(3) if i != j]
-    if any(_canonical(x) != 0 for x in moment - law * vec(K)) or any(x != 0 for x in off_diagonal):
-        raise ArithmeticError(f"the modified moment {list(moment)} is not diagonal-linear in k")
-    return tuple(_canonical(law[i, i]) for i in range(3))
+    if any(canonical_form(x) != 0 for x in moment - law * vec(K)) or any(x != 0 for x in off_diagonal):
+        raise InternalError(f"the modified moment {list(moment)} is not diagonal-linear in k")
+    return tuple(canonical_form(law[i, i]) for i in range(3))
 
 
 @derived_once
@@ -166,7 +167,7 @@ def effective_ratios(model: StaticRod, c_value: Param = c) -> tuple[sp.Expr, sp.
     """
     c_value = speed(c_value)
     first, second, third = effective_stiffness(model, c_value)
-    return _canonical(second / first), _canonical(third / first)
+    return canonical_form(second / first), canonical_form(third / first)
 
 
 def admissible_ratios(model: StaticRod, c_value: Exact | sp.Expr | None = None) -> tuple[sp.Expr, sp.Expr]:
@@ -175,7 +176,7 @@ def admissible_ratios(model: StaticRod, c_value: Exact | sp.Expr | None = None) 
     >>> admissible_ratios(StaticRod("1/2", "1/10"), "1/2")
     Traceback (most recent call last):
     ...
-    kovrod.core.params.InputError: the wave's torsional ratio b~ = -11/30 at (a, b, c) = (1/2, 1/10, 1/2) is not positive; expected b~ > 0, the domain of the static rod
+    kovrod.core.errors.InputError: the wave's torsional ratio b~ = -11/30 at (a, b, c) = (1/2, 1/10, 1/2) is not positive; expected b~ > 0, the domain of the static rod
     """
     c_value = speed(c_value)
     ratios = effective_ratios(model, c_value)
@@ -246,13 +247,13 @@ def static_change(model: StaticRod, c_value: Param = c) -> tuple[tuple[sp.Expr, 
     """
     if (model.a, model.b, c_value) != (a, b, c):
         values = {a: model.a, b: model.b, c: c_value}
-        return tuple(tuple(_canonical(x.xreplace(values)) for x in side) for side in static_change(StaticRod()))
+        return tuple(tuple(canonical_form(x.xreplace(values)) for x in side) for side in static_change(StaticRod()))
     first = effective_stiffness(model, c_value)[0]
     forward = tuple(vec(K)) + tuple(shifted_force(c_value) / first)
     image = sp.symbols("y1:7")
     inverse = linear_solution([f - y for f, y in zip(forward, image)], STATE)
     back = dict(zip(image, STATE))
-    return tuple(_canonical(f) for f in forward), tuple(_canonical(x.xreplace(back)) for x in inverse)
+    return tuple(canonical_form(f) for f in forward), tuple(canonical_form(x.xreplace(back)) for x in inverse)
 
 
 @reads_numbers
@@ -279,26 +280,26 @@ def equivalence_checks(model: StaticRod, c_value: Param = c) -> list[Check]:
 def _clear(expr: sp.Expr, c_value: Param) -> sp.Expr:
     """Multiply a condition by the least power of ``1 - c^2`` that makes it a polynomial."""
     for power in range(4):
-        cleared = _canonical(expr * (1 - c_value**2) ** power)
+        cleared = canonical_form(expr * (1 - c_value**2) ** power)
         found = fraction(cleared)
         if found is not None and found[1].is_constant():
             return cleared
-    raise ArithmeticError(f"the condition {expr} has a denominator other than a power of 1 - c^2")
+    raise InternalError(f"the condition {expr} has a denominator other than a power of 1 - c^2")
 
 
 def _at_zero(expr: sp.Expr, symbol: sp.Symbol) -> tuple[Fraction, Fraction, int, tuple[sp.Symbol, ...]]:
     """``expr``, a polynomial in ``symbol`` over the rational functions of its other symbols, on flint:
     its value and its slope at ``symbol = 0`` (fractions in the other symbols), its degree in ``symbol``
-    and the context's symbols.  Raises ``ArithmeticError`` for anything else.
+    and the context's symbols.  Raises ``InternalError`` for anything else.
     """
     found = plain_symbols(expr)
     symbols = None if found is None else generator_order(found | {symbol})
     if symbols is None:
-        raise ArithmeticError(f"expected a rational function of plain symbols, got {expr}")
+        raise InternalError(f"expected a rational function of plain symbols, got {expr}")
     numerator, denominator = fraction_in(expr, symbols)
     i = symbols.index(symbol)
     if denominator.degrees()[i]:
-        raise ArithmeticError(f"expected a polynomial in {symbol}, got {expr}")
+        raise InternalError(f"expected a polynomial in {symbol}, got {expr}")
     at_zero = {numerator.context().names()[i]: 0}
     return (Fraction(numerator.subs(at_zero), denominator), Fraction(numerator.derivative(i).subs(at_zero), denominator),
             int(numerator.degrees()[i]), symbols)
@@ -312,7 +313,7 @@ def solve_linear(expr: sp.Expr, symbol: sp.Symbol) -> sp.Expr:
     """
     value, slope, degree, symbols = _at_zero(expr, symbol)
     if degree != 1:
-        raise ArithmeticError(f"expected an expression linear in {symbol}, got {expr}")
+        raise InternalError(f"expected an expression linear in {symbol}, got {expr}")
     return (-value / slope).expr(symbols)
 
 
@@ -351,7 +352,7 @@ def conditions(model: StaticRod, c_value: Exact | sp.Expr | None = None) -> dict
     c_value = speed(c_value)
     admissible_ratios(model, c_value)
     values = {a: model.a, b: model.b, c: c_value}
-    return {name: _canonical(expr.xreplace(values)) for name, expr in _symbolic_conditions().items()}
+    return {name: canonical_form(expr.xreplace(values)) for name, expr in _symbolic_conditions().items()}
 
 
 @cache
@@ -375,8 +376,8 @@ def decay_rates() -> dict[str, sp.Expr]:
     for name, j in BRANCHES.items():
         lam = _linear_coefficient(reduction(j).curvature, k)
         on_curve = {b: solve_linear(_symbolic_conditions()[name], b)}
-        ratios = [_canonical(x.xreplace(on_curve)) for x in effective_ratios(StaticRod())]
-        rates[name] = _canonical(lam.xreplace({a: ratios[0], b: ratios[1], T: (T - c**2) / first}))
+        ratios = [canonical_form(x.xreplace(on_curve)) for x in effective_ratios(StaticRod())]
+        rates[name] = canonical_form(lam.xreplace({a: ratios[0], b: ratios[1], T: (T - c**2) / first}))
     return rates
 
 
@@ -435,14 +436,14 @@ class _ChiPolynomials:
 
     The functions (``tanh``, ``sech``, ``cos``, ``sin`` of multiples of ``chi``: every function
     application in the expressions) become variables of a flint context after ``chi``.  Raises
-    :class:`kovrod.core.poly.NotRational` for an expression that is no such polynomial.
+    :class:`kovrod.core.errors.NotRational` for an expression that is no such polynomial.
     """
 
     def __init__(self, entries: Sequence[sp.Expr]) -> None:
         self.functions = tuple(sorted(set().union(*(expression(e).atoms(sp.Function) for e in entries)),
                                       key=sp.default_sort_key))
         if any(len(f.args) != 1 for f in self.functions):
-            raise ValueError(f"expected functions of one argument, got {self.functions}")
+            raise InternalError(f"expected functions of one argument, got {self.functions}")
         self.names = sp.symbols(f"f0:{len(self.functions)}")
         self.gens = (chi, *self.names)
         self.rename = dict(zip(self.functions, self.names))
@@ -686,9 +687,9 @@ def _printed_localization():
 
     printed = CLAIMS["5-loc"].expr
     law = CLAIMS["5.3"].expr
-    stiffnesses = [_canonical(x / y) for x, y in zip(law, K)]
-    from_law = branch_conditions(StaticRod(_canonical(stiffnesses[1] / stiffnesses[0]),
-                                           _canonical(stiffnesses[2] / stiffnesses[0])))
+    stiffnesses = [canonical_form(x / y) for x, y in zip(law, K)]
+    from_law = branch_conditions(StaticRod(canonical_form(stiffnesses[1] / stiffnesses[0]),
+                                           canonical_form(stiffnesses[2] / stiffnesses[0])))
     return printed, _clear(from_law["binormal"], c)
 
 
@@ -815,12 +816,12 @@ def report(query: Query) -> Report:
         checks=equivalence_checks(model, c_value) if admissible else [],
     )
     symbolic = _symbolic_conditions()
-    found = {name: _canonical(expr.xreplace({a: model.a, b: model.b, c: c_value})) for name, expr in symbolic.items()}
+    found = {name: canonical_form(expr.xreplace({a: model.a, b: model.b, c: c_value})) for name, expr in symbolic.items()}
     solved = {name: solve_linear(expr, b) for name, expr in symbolic.items()}
     rates = decay_rates()
     given = {a: model.a, c: c_value}
     entries = [{"name": name, "condition": found[name], "static": symbolic[name].xreplace({c: 0}),
-                "b": _canonical(solved[name].xreplace(given)), "lam": _canonical(rates[name].xreplace(given))}
+                "b": canonical_form(solved[name].xreplace(given)), "lam": canonical_form(rates[name].xreplace(given))}
                for name in found]
     on = _on_curve(found) if numeric else None
     printed, _ = _printed_localization()

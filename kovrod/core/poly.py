@@ -30,15 +30,16 @@ from sympy.core.basic import _args_sortkey
 from sympy.core.mul import _keep_coeff
 from sympy.polys.polyutils import _sort_gens
 
-from kovrod.core.adopt import expression
-from kovrod.core.params import InputError, echo, printable
+from kovrod.core.params import echo, printable
+from kovrod.core.errors import NotRational, ZeroDenominator
 
 Poly = flint.fmpq_mpoly
 
 
-class ZeroDenominator(InputError, ZeroDivisionError):
-    """A denominator that is identically zero: the expression is defined nowhere.  A ``ZeroDivisionError``
-    for kovrod's own arithmetic, and an :class:`~kovrod.core.params.InputError` when it reaches the user."""
+def _tree(value: Any) -> sp.Basic:
+    """A sympy tree from one of kovrod's own values (a tree or an exact number): text is read above this module,
+    by :func:`kovrod.core.parse.expression`."""
+    return sp.sympify(value, strict=True)
 
 
 @cache
@@ -69,10 +70,6 @@ def fmpq(value: sp.Rational | int) -> flint.fmpq:
     """A sympy rational as a flint ``fmpq``."""
     value = sp.Rational(value)
     return flint.fmpq(int(value.p), int(value.q))
-
-
-class NotRational(ValueError):
-    """The expression is not a rational function (with rational coefficients) of the given symbols."""
 
 
 def _walk(expr: sp.Basic, gens: dict[sp.Basic, Poly | tuple[Poly, Poly]], one: Poly,
@@ -120,7 +117,7 @@ def _walk(expr: sp.Basic, gens: dict[sp.Basic, Poly | tuple[Poly, Poly]], one: P
         memo[node] = value
         return value
 
-    return walk(expression(expr))
+    return walk(_tree(expr))
 
 
 def to_flint(expr: sp.Expr, symbols: Sequence[sp.Symbol]) -> Poly:
@@ -136,7 +133,7 @@ def to_flint(expr: sp.Expr, symbols: Sequence[sp.Symbol]) -> Poly:
     >>> to_flint(1 / x, (x,))
     Traceback (most recent call last):
     ...
-    kovrod.core.poly.NotRational: not a polynomial in (x,): 1/x
+    kovrod.core.errors.NotRational: not a polynomial in (x,): 1/x
     """
     ctx = ring(symbols)
     return _walk(expr, dict(zip(symbols, ctx.gens())), ctx.constant(1), False)[0]
@@ -323,8 +320,14 @@ def coefficients(p: Poly, symbols: Sequence[sp.Symbol], variables: Sequence[sp.S
     return {key: sp.Add(*groups[key]) for key in sorted(groups, reverse=True)}
 
 
-def _primitive(p: Poly) -> tuple[flint.fmpq, Poly]:
-    """``p = content * primitive`` with ``primitive`` integral, of content 1 and positive leading coefficient."""
+def content_primitive(p: Poly) -> tuple[flint.fmpq, Poly]:
+    """``(content, primitive)`` with ``p = content * primitive``, ``primitive`` integral, of content 1 and with a
+    positive leading coefficient.
+
+    >>> x, = context(("x",)).gens()
+    >>> content_primitive(-x / 2 - 3)
+    (-1/2, x + 6)
+    """
     coeffs = p.coeffs()
     content = flint.fmpq(math.gcd(*(int(c.numerator) for c in coeffs)),
                          math.lcm(*(int(c.denominator) for c in coeffs)))
@@ -347,7 +350,7 @@ def factor(expr: sp.Expr) -> sp.Expr:
     >>> factor(1 - x), factor(sp.sin(x)**2 - 1)
     (1 - x, (sin(x) - 1)*(sin(x) + 1))
     """
-    found = fraction(expression(expr))
+    found = fraction(_tree(expr))
     if found is None:
         return sp.factor(expr)
     numerator, denominator, symbols = found
@@ -358,7 +361,7 @@ def factor(expr: sp.Expr) -> sp.Expr:
         content, factors = side.factor()
         coeff = coeff * content if sign > 0 else coeff / content
         for f, k in factors:
-            scale, f = _primitive(f)
+            scale, f = content_primitive(f)
             coeff = coeff * scale**k if sign > 0 else coeff / scale**k
             powers.append(to_sympy(f, symbols) ** (sign * int(k)))
     return _keep_coeff(rational(coeff), sp.Mul(*powers))
@@ -381,7 +384,7 @@ def primitive_numerator(expr: sp.Expr, symbols: Sequence[sp.Symbol]) -> sp.Expr 
     common = numerator.gcd(denominator)
     if numerator and not common.is_one():
         numerator = numerator / common
-    return to_sympy(_primitive(numerator)[1], symbols) if numerator else sp.Integer(0)
+    return to_sympy(content_primitive(numerator)[1], symbols) if numerator else sp.Integer(0)
 
 
 class Fraction:
@@ -403,7 +406,7 @@ class Fraction:
     @classmethod
     def of(cls, expr: sp.Expr, symbols: Sequence[sp.Symbol]) -> "Fraction":
         """``expr``, a rational function of plain ``symbols``, in the context of :func:`fraction_in`."""
-        return cls(*fraction_in(expression(expr), symbols))
+        return cls(*fraction_in(_tree(expr), symbols))
 
     def _lift(self, other: "Fraction | int") -> "Fraction":
         return other if isinstance(other, Fraction) else Fraction(self.den.context().constant(other), self.den.context().constant(1))
@@ -452,7 +455,7 @@ def substitute(expr: sp.Expr, images: Mapping[sp.Basic, Fraction], one: Poly) ->
     >>> substitute(x**2 - 1 / x, {x: f}, f.den.context().constant(1)).expr((y,))
     (-3*y**2 - 3*y - 1)/(y**3 + 2*y**2 + y)
     """
-    return Fraction(*_walk(expression(expr), {x: (f.num, f.den) for x, f in images.items()}, one, True))
+    return Fraction(*_walk(_tree(expr), {x: (f.num, f.den) for x, f in images.items()}, one, True))
 
 
 def leading_coefficient(p: Poly, variables: Sequence[int]) -> Poly:
@@ -473,18 +476,18 @@ def leading_coefficient(p: Poly, variables: Sequence[int]) -> Poly:
                           for exps, coeff in terms if key(exps) == top})
 
 
-def _dense(terms: list[tuple[tuple[int, ...], int]], level: int, count: int) -> list:
+def _dense(terms: list[tuple[tuple[int, ...], int]], position: int, count: int) -> list:
     """sympy's dense recursive representation (``Poly.rep.to_list()``) of integer ``terms``."""
     if not terms:
         return []
-    if level == count - 1:
-        degree = max(e[level] for e, _ in terms)
+    if position == count - 1:
+        degree = max(e[position] for e, _ in terms)
         row = [0] * (degree + 1)
         for e, c in terms:
-            row[degree - e[level]] = c
+            row[degree - e[position]] = c
         return row
-    degree = max(e[level] for e, _ in terms)
-    return [_dense([(e, c) for e, c in terms if e[level] == d], level + 1, count) for d in range(degree, -1, -1)]
+    degree = max(e[position] for e, _ in terms)
+    return [_dense([(e, c) for e, c in terms if e[position] == d], position + 1, count) for d in range(degree, -1, -1)]
 
 
 def factor_list(expr: sp.Expr, symbols: Sequence[sp.Symbol]) -> list[tuple[sp.Expr, int]] | None:
@@ -505,7 +508,7 @@ def factor_list(expr: sp.Expr, symbols: Sequence[sp.Symbol]) -> list[tuple[sp.Ex
         return []
     found = []
     for f, k in p.factor()[1]:
-        f = _primitive(f)[1]
+        f = content_primitive(f)[1]
         terms = [(tuple(int(e) for e in exps), int(c.numerator)) for exps, c in f.terms()]
         found.append(((len(_dense(terms, 0, len(symbols))), len(symbols), int(k), "ZZ", _dense(terms, 0, len(symbols))),
                       to_sympy(f, symbols), int(k)))
@@ -553,7 +556,7 @@ def derivatives(expr: sp.Expr, variables: Sequence[sp.Symbol]) -> tuple[sp.Expr,
     >>> derivatives((x + y) ** 2, (x,)) is None
     True
     """
-    expr = expression(expr)
+    expr = _tree(expr)
     if not _is_expanded(expr):
         return None
     symbols = generator_order(plain_symbols(expr) | set(variables))
@@ -575,7 +578,7 @@ def cancel(expr: sp.Expr) -> sp.Expr | None:
     >>> cancel(sp.sqrt(x)) is None
     True
     """
-    found = fraction(expression(expr))
+    found = fraction(_tree(expr))
     if found is None:
         return None
     numerator, denominator, symbols = found
@@ -621,7 +624,7 @@ def univariate(p: Poly) -> flint.fmpq_poly:
 
 def fraction_to_flint(expr: sp.Expr, symbols: Sequence[sp.Symbol]) -> tuple[Poly, Poly]:
     """A rational function of ``symbols`` as ``(numerator, denominator)`` polynomials (not reduced)."""
-    numerator, denominator = sp.fraction(sp.together(expression(expr)))
+    numerator, denominator = sp.fraction(sp.together(_tree(expr)))
     return to_flint(sp.expand(numerator), symbols), to_flint(sp.expand(denominator), symbols)
 
 
@@ -831,5 +834,5 @@ def rational_points(equations: Sequence[Poly], positive: Sequence[int] = ()) -> 
     return sorted(set(found))
 
 
-__all__ = ["Fraction", "NotRational", "Poly", "affine_consistent", "affine_solution", "cancel", "coefficients", "context", "derivatives", "divides", "expand", "expanded", "factor", "factor_list", "fmpq", "fraction", "fraction_in", "fraction_to_flint",
-           "from_fraction", "generator_order", "grouped", "is_zero", "leading_coefficient", "nullspace", "plain_symbols", "primitive_numerator", "rational", "rational_points", "real_roots_between", "reduced", "ring", "substitute", "to_flint", "to_sympy", "univariate", "ZeroDenominator"]
+__all__ = ["Fraction", "Poly", "affine_consistent", "affine_solution", "cancel", "coefficients", "content_primitive", "context", "derivatives", "divides", "expand", "expanded", "factor", "factor_list", "fmpq", "fraction", "fraction_in", "fraction_to_flint",
+           "from_fraction", "generator_order", "grouped", "is_zero", "leading_coefficient", "nullspace", "plain_symbols", "primitive_numerator", "rational", "rational_points", "real_roots_between", "reduced", "ring", "substitute", "to_flint", "to_sympy", "univariate"]

@@ -20,7 +20,8 @@ from dataclasses import dataclass
 import sympy as sp
 
 from kovrod.core.checks import Check, identity_check
-from kovrod.core.system import _canonical
+from kovrod.core.errors import InternalError
+from kovrod.core.system import canonical_form
 
 z = sp.Symbol("z")
 """The default independent variable of :func:`singular_points`."""
@@ -47,7 +48,7 @@ def singular_points(p: sp.Expr, q: sp.Expr, variable: sp.Symbol = z) -> list[Sin
     (0, oo)
     """
     rho = sp.Symbol("rho")
-    p, q = _canonical(p), _canonical(q)
+    p, q = canonical_form(p), canonical_form(q)
     poles: list[sp.Expr] = []
     for expr in (p, q):
         denominator = sp.fraction(sp.together(expr))[1]
@@ -56,29 +57,29 @@ def singular_points(p: sp.Expr, q: sp.Expr, variable: sp.Symbol = z) -> list[Sin
             if poly.degree() == 0:
                 continue
             if poly.degree() != 1:
-                raise ValueError(f"singular points must be rational: {factor} = 0")
-            root = _canonical(-poly.nth(0) / poly.nth(1))
+                raise InternalError(f"singular points must be rational: {factor} = 0")
+            root = canonical_form(-poly.nth(0) / poly.nth(1))
             if root not in poles:
                 poles.append(root)
     out = []
     for c in sorted(poles, key=sp.default_sort_key):
-        p0 = _canonical((variable - c) * p)
-        q0 = _canonical((variable - c) ** 2 * q)
+        p0 = canonical_form((variable - c) * p)
+        q0 = canonical_form((variable - c) ** 2 * q)
         regular = not sp.fraction(p0)[1].subs(variable, c) == 0 and not sp.fraction(q0)[1].subs(variable, c) == 0
         if regular:
-            p0, q0 = _canonical(p0.subs(variable, c)), _canonical(q0.subs(variable, c))
+            p0, q0 = canonical_form(p0.subs(variable, c)), canonical_form(q0.subs(variable, c))
             roots = tuple(sp.roots(sp.Poly(rho * (rho - 1) + p0 * rho + q0, rho), multiple=True))
-            out.append(SingularPoint(c, True, roots, _canonical((1 - p0) ** 2 - 4 * q0)))
+            out.append(SingularPoint(c, True, roots, canonical_form((1 - p0) ** 2 - 4 * q0)))
         else:
             out.append(SingularPoint(c, False, (), sp.nan))
     t = sp.Dummy("t")
-    pinf = _canonical((variable * p).xreplace({variable: 1 / t}))
-    qinf = _canonical((variable**2 * q).xreplace({variable: 1 / t}))
+    pinf = canonical_form((variable * p).xreplace({variable: 1 / t}))
+    qinf = canonical_form((variable**2 * q).xreplace({variable: 1 / t}))
     regular = sp.fraction(pinf)[1].subs(t, 0) != 0 and sp.fraction(qinf)[1].subs(t, 0) != 0
     if regular:
-        pinf, qinf = _canonical(pinf.subs(t, 0)), _canonical(qinf.subs(t, 0))
+        pinf, qinf = canonical_form(pinf.subs(t, 0)), canonical_form(qinf.subs(t, 0))
         roots = tuple(sp.roots(sp.Poly(rho * (rho + 1) - pinf * rho + qinf, rho), multiple=True))
-        out.append(SingularPoint(sp.oo, True, roots, _canonical((pinf - 1) ** 2 - 4 * qinf)))
+        out.append(SingularPoint(sp.oo, True, roots, canonical_form((pinf - 1) ** 2 - 4 * qinf)))
     else:
         out.append(SingularPoint(sp.oo, False, (), sp.nan))
     return out

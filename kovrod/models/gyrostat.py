@@ -33,7 +33,8 @@ import sympy as sp
 
 from kovrod.core.checks import Check, identity_check
 from kovrod.core.frame import transport, vec
-from kovrod.core.params import Exact, InputError, parameter
+from kovrod.core.errors import InputError, InternalError
+from kovrod.core.params import Exact, parameter
 from kovrod.core.poly import expanded
 from kovrod.core.symbols import CENTRE, GAMMA, KAPPA, K0, MOMENTS, dgamma1, dgamma2, dgamma3, dkappa1, dkappa2, dkappa3
 from kovrod.core.system import System, diagonal_solution, pushforward_residual
@@ -105,7 +106,7 @@ def rotor_momentum(analogy: Analogy, I: Spec = None, intrinsic: Sequence[Exact |
         equations.extend(sp.Poly(sp.expand(numerator), *BODY_STATE).coeffs())
     solutions = sp.linsolve(equations, list(ROTOR))
     if not solutions:
-        raise ArithmeticError(f"no rotor momentum maps the gyrostat onto the rod with k0 = {k0} under {analogy.label()}")
+        raise InternalError(f"no rotor momentum maps the gyrostat onto the rod with k0 = {k0} under {analogy.label()}")
     (solution,) = solutions
     return tuple(sp.factor(x) for x in solution)  # type: ignore[return-value]
 

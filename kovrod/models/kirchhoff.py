@@ -30,16 +30,17 @@ from typing import TYPE_CHECKING
 
 import sympy as sp
 
-from kovrod.core.adopt import expression
+from kovrod.core.parse import expression
 from kovrod.core.checks import Check, identity_check
 from kovrod.core.frame import E3, cross, transport, vec
-from kovrod.core.params import Exact, InputError, Param, parameter, stiffness
+from kovrod.core.errors import InputError
+from kovrod.core.params import Exact, Param, parameter, stiffness
 from kovrod.core.poly import expanded
 from kovrod.report.model import Query, Report
 from kovrod.core.symbols import DG, DK, DSTATE, G, K, K0, STATE, g1, g2, g3, k1, k2, k3  # noqa: F401
 from kovrod.core.symbols import a as A
 from kovrod.core.symbols import b as B
-from kovrod.core.system import System, _canonical, diagonal_solution, pushforward_residual
+from kovrod.core.system import System, canonical_form, diagonal_solution, pushforward_residual
 
 if TYPE_CHECKING:
     from kovrod.paper.audit import Row
@@ -68,7 +69,7 @@ def intrinsic_curvature(value: Sequence[Exact | sp.Expr | None] | None = None) -
     >>> intrinsic_curvature((1, 0))
     Traceback (most recent call last):
     ...
-    kovrod.core.params.InputError: the intrinsic curvature and twist k0 = (k01, k02, k03) has 3 components, got 2
+    kovrod.core.errors.InputError: the intrinsic curvature and twist k0 = (k01, k02, k03) has 3 components, got 2
     """
     if value is None:
         return STRAIGHT
@@ -258,7 +259,7 @@ def audit_rows() -> list[Row]:
     for number, derived in zip(("4.1a", "4.1b", "4.1c", "4.1d", "4.1e", "4.1f"), balance_equations(*stiffness())):
         printed = CLAIMS[number].expr
         if printed.lhs in STATE:
-            solved = _canonical(printed.lhs - derived / sp.diff(derived, printed.lhs))  # linear in it
+            solved = canonical_form(printed.lhs - derived / sp.diff(derived, printed.lhs))  # linear in it
             printed_side, derived_side = printed.rhs, solved
             shown = sp.Eq(printed.lhs, expanded(solved), evaluate=False)  # shown, not decided
         else:

@@ -30,16 +30,16 @@ from functools import cache
 
 import sympy as sp
 
-from kovrod.core.adopt import expression
+from kovrod.core.parse import expression
 from kovrod.core.checks import Check, identity_check
 from kovrod.core.frame import vec
 from collections.abc import Sequence
 
 from kovrod.models.kirchhoff import Intrinsic, intrinsic_curvature, static_system, stiffness_matrix
-from kovrod.core.params import Exact, Param, stiffness
+from kovrod.core.params import Exact, Param, reads_numbers, stiffness
 from kovrod.core.poly import Fraction, expanded, fraction
 from kovrod.core.symbols import G, K, K0, STATE, g3  # noqa: F401  (K0: the doctests)
-from kovrod.core.system import System, _canonical, gradient
+from kovrod.core.system import System, canonical_form, gradient
 
 
 def _cross(u: list, v: list) -> list:
@@ -59,6 +59,7 @@ def _defining_bracket(f_m: list, f_g: list, h_m: list, h_g: list, m: list, g: li
 KZero = Sequence[Exact | sp.Expr | None] | None  # the intrinsic curvature as given (None: straight)
 
 
+@reads_numbers
 def poisson_matrix(a: Param, b: Param, intrinsic: KZero = None) -> sp.Matrix:
     """The Poisson tensor ``J_ij = {x_i, x_j}`` in the coordinates ``(k, g)``.
 
@@ -79,7 +80,7 @@ def poisson_matrix(a: Param, b: Param, intrinsic: KZero = None) -> sp.Matrix:
 def _poisson_matrix(a: Param, b: Param, intrinsic: Intrinsic) -> sp.Matrix:
     found = fraction(sp.Add(*STATE, a, b, *intrinsic, evaluate=False))
     if found is None:
-        element, finish = expression, _canonical
+        element, finish = expression, canonical_form
     else:
         symbols = found[2]
         element, finish = (lambda e: Fraction.of(e, symbols)), (lambda f: f.expr(symbols))
@@ -101,7 +102,7 @@ def raw_bracket(f: sp.Expr, h: sp.Expr, a: Param, b: Param, intrinsic: KZero = N
     Kept unexpanded so that a numeric witness evaluates it independently of
     the canonical form used for the symbolic verdict.
     """
-    from kovrod.core.adopt import adopt
+    from kovrod.core.system import adopt
 
     rod = static_system(a, b, intrinsic)
     f, h = adopt(f, rod), adopt(h, rod)
@@ -120,7 +121,7 @@ def bracket(f: sp.Expr, h: sp.Expr, a: Exact | sp.Expr | None = None, b: Exact |
     (0, -k3)
     """
     a_value, b_value = stiffness(a, b)
-    return _canonical(raw_bracket(f, h, a_value, b_value, intrinsic))
+    return canonical_form(raw_bracket(f, h, a_value, b_value, intrinsic))
 
 
 def hamiltonian(a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = None,
@@ -170,7 +171,7 @@ def _casimirs(a: Param, b: Param, intrinsic: Intrinsic) -> tuple[tuple[str, sp.E
 @cache
 def _hamiltonian_system(a: Param, b: Param, intrinsic: Intrinsic) -> System:
     energy = hamiltonian(a, b, intrinsic)
-    rhs = tuple(_canonical(raw_bracket(x, energy, a, b, intrinsic)) for x in STATE)
+    rhs = tuple(canonical_form(raw_bracket(x, energy, a, b, intrinsic)) for x in STATE)
     parameters = tuple(p for p in (a, b, *intrinsic) if isinstance(p, sp.Symbol))
     return System(STATE, rhs, parameters, name="Hamiltonian vector field of H")
 

@@ -6,7 +6,7 @@ Cauchy-product recurrence in float64 batches or mpmath at any precision, and the
 optional ``dop853`` (scipy), ``heyoka`` and ``odefun`` (mpmath)) returns the same
 :class:`Solution`, with the accumulated local error estimate, the drift of the
 integrals and (``verify=True``) the measured global error, or raises
-:class:`IntegrationError`.  :func:`engines` lists those installed here.
+:class:`kovrod.core.errors.NumericalError`.  :func:`engines` lists those installed here.
 
 >>> from kovrod.models.kirchhoff import static_system
 >>> sol = integrate(static_system("1/2", 1), [0, 0, 0, 0, 0, 1], 1.0)  # a straight rod under tension
@@ -17,14 +17,13 @@ integrals and (``verify=True``) the measured global error, or raises
 from kovrod.numeric.backends import ENGINES, Engine, engines
 from kovrod.numeric.driver import MAX_DPS, exact_mpf, integrate
 from kovrod.numeric.lambdify import function_of, integral_functions, rhs_function
-from kovrod.numeric.solution import IntegrationError, Solution
+from kovrod.numeric.solution import Solution
 from kovrod.numeric.taylor import compile_system, taylor_coefficients
 
 __all__ = [
     "ENGINES",
     "MAX_DPS",
     "Engine",
-    "IntegrationError",
     "Solution",
     "compile_system",
     "engines",

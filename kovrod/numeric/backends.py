@@ -39,10 +39,10 @@ import mpmath
 import numpy as np
 import sympy as sp
 
-from kovrod.core.params import InputError
+from kovrod.core.errors import InputError, NumericalError
 from kovrod.core.system import System
 from kovrod.numeric.lambdify import rhs_function
-from kovrod.numeric.solution import IntegrationError, Solution
+from kovrod.numeric.solution import Solution
 from kovrod.numeric.taylor import Budget, compile_system, integrate_float, integrate_mp
 
 _EXTRAS = {"heyoka": "fast"}
@@ -101,7 +101,7 @@ def dop853(system: System, start: np.ndarray, grid: np.ndarray, tol: float, para
         sol = integrate.solve_ivp(rate, (0.0, float(grid[-1])), start[row], method="DOP853", t_eval=grid,
                                   rtol=tol, atol=tol)
         if sol.status != 0:
-            raise IntegrationError(f"DOP853 failed on trajectory {row}: {sol.message}", float(sol.t[-1]))
+            raise NumericalError(f"DOP853 failed on trajectory {row}: {sol.message}", float(sol.t[-1]))
         out[row] = sol.y.T
         evaluations[row] = sol.nfev
         steps[row] = max(1, (sol.nfev - 1) // 12)
@@ -157,7 +157,7 @@ def _heyoka_run(ta: Any, grid: Any, budget: Budget) -> tuple[Any, int]:
         reason = {hy.taylor_outcome.step_limit: f"exceeded max_steps={budget.max_steps}",
                   hy.taylor_outcome.cb_stop: f"exceeded time_budget={budget.time_budget} s"}.get(
             outcome, f"stopped with {outcome} (a non-finite state: the solution blows up)")
-        raise IntegrationError(f"heyoka {reason} at s = {float(ta.time):.8g}; loosen tol, raise the budget "
+        raise NumericalError(f"heyoka {reason} at s = {float(ta.time):.8g}; loosen tol, raise the budget "
                                "or shorten the interval", float(ta.time))
     return states, int(steps)
 
@@ -270,7 +270,7 @@ def heyoka_batch(system: System, start: np.ndarray, grid: np.ndarray, tol: float
 
 
 def _batch_failure(hy: Any, report: list[Any], rows: np.ndarray, times: np.ndarray, budget: Budget) -> None:
-    """Raise :class:`IntegrationError` for the first lane of a batch group that did not reach the end.
+    """Raise :class:`NumericalError` for the first lane of a batch group that did not reach the end.
 
     Returns only when every lane did (its outcome is ``time_limit``).
     """
@@ -279,7 +279,7 @@ def _batch_failure(hy: Any, report: list[Any], rows: np.ndarray, times: np.ndarr
             reason = {hy.taylor_outcome.step_limit: f"exceeded max_steps={budget.max_steps}",
                       hy.taylor_outcome.cb_stop: f"exceeded time_budget={budget.time_budget} s"}.get(
                 outcome, f"stopped with {outcome} (a non-finite state: the solution blows up)")
-            raise IntegrationError(f"heyoka {reason} on trajectory {int(rows[lane])} at s = {float(times[lane]):.8g}; "
+            raise NumericalError(f"heyoka {reason} on trajectory {int(rows[lane])} at s = {float(times[lane]):.8g}; "
                                    "loosen tol, raise the budget or shorten the interval", float(times[lane]))
 
 
@@ -333,7 +333,7 @@ def heyoka_real(system: System, start: list[Any], grid: list[Any], tol: Any, bud
 def odefun(system: System, start: list[Any], grid: list[Any], tol: Any, budget: Budget) -> Solution:
     """``mpmath.odefun`` (its own Taylor method, coefficients from repeated evaluations of the field)."""
     if grid[-1] < 0:
-        raise IntegrationError("mpmath.odefun integrates forwards only; use method='taylor' for s_end < 0", 0)
+        raise NumericalError("mpmath.odefun integrates forwards only; use method='taylor' for s_end < 0", 0)
     f = rhs_function(system, "mpmath")
     check = _timer(budget, grid[-1])
     calls = [0]

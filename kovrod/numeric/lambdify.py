@@ -22,8 +22,8 @@ from typing import Any, Literal
 import numpy as np
 import sympy as sp
 
-from kovrod.core.adopt import expression
-from kovrod.core.params import InputError
+from kovrod.core.parse import expression
+from kovrod.core.errors import InputError
 from kovrod.core.system import System
 
 Arithmetic = Literal["math", "numpy", "mpmath"]
@@ -33,7 +33,7 @@ ARITHMETICS: tuple[str, ...] = ("math", "numpy", "mpmath")
 @cache
 def _compiled(expressions: tuple[sp.Expr, ...], arguments: tuple[sp.Symbol, ...], arithmetic: str) -> Callable[..., Any]:
     if arithmetic not in ARITHMETICS:
-        raise ValueError(f"arithmetic must be one of {ARITHMETICS}, got {arithmetic!r}")
+        raise InputError(f"arithmetic must be one of {ARITHMETICS}, got {arithmetic!r}")
     return sp.lambdify(arguments, list(expressions), modules=arithmetic, cse=True)
 
 
@@ -57,7 +57,7 @@ def function_of(expressions: Sequence[sp.Expr], variables: Sequence[sp.Symbol],
     compiled = _compiled(expressions, arguments, arithmetic)
     free = set().union(*(e.free_symbols for e in expressions)) - set(arguments)
     if free:
-        raise ValueError(f"the expressions contain symbols that are neither variables nor parameters: "
+        raise InputError(f"the expressions contain symbols that are neither variables nor parameters: "
                          f"{sorted(map(str, free))}")
 
     if arithmetic != "numpy":

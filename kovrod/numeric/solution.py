@@ -1,5 +1,5 @@
-"""The one typed result of every integrator (each engine and :func:`kovrod.numeric.integrate`), and the
-error they raise.
+"""The one typed result of every integrator (each engine and :func:`kovrod.numeric.integrate`); their error
+is :class:`kovrod.core.errors.NumericalError`.
 
 >>> sol = Solution(s=[0.0, 1.0], x=[[1.0], [2.0]], local_error=0.0, drift={}, steps=1,
 ...                evaluations=15, method="taylor")
@@ -11,17 +11,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from typing import Any
-
-
-class IntegrationError(RuntimeError):
-    """An integrator could not deliver the requested accuracy; the message says what to change.
-
-    ``reached`` is the arc length where it stopped (``None`` when it never started).
-    """
-
-    def __init__(self, message: str, reached: Any = None) -> None:
-        super().__init__(message)
-        self.reached = reached
 
 
 @dataclass(frozen=True)
@@ -60,4 +49,4 @@ class Solution:
         return self.x[-1]
 
 
-__all__ = ["IntegrationError", "Solution"]
+__all__ = ["Solution"]
