@@ -1,7 +1,7 @@
 """The command line: ``python -m kovrod.derive [TARGET ...] [options]``.
 
-Each target is a function ``report(query) -> Report`` in its own module,
-imported only when the target runs.  With no target, every default target runs.
+Each target is a function ``report(query) -> Report`` in its own module of
+:mod:`kovrod.targets`, imported only when the target runs.  With no target, every default target runs.
 
 Exit status: 0 when every check is decided (proved or refuted) and its mpmath
 witness agrees; 1 when a check is undecided or a witness disagrees; 2 for
@@ -32,54 +32,12 @@ from kovrod.core.progress import progress
 from kovrod.cli import (BAD_INPUT, DONE, INTERRUPTED, NUMERICAL_FAILURE, OS_ERROR, UNDECIDED, Parser, number,
                         numerical_failure, shadowed_package, write_all)
 from kovrod.core.params import InputError
+from kovrod.targets import DESCRIPTIONS, OPTIONS, TARGETS, tagged
 
 if TYPE_CHECKING:
     from kovrod.report.model import Query, Report
 
-# name -> (module, in the default run).  A module provides ``report(query) -> Report``.
-TARGETS: dict[str, tuple[str, bool]] = {
-    "static": ("kovrod.models.kirchhoff", True),
-    "audit": ("kovrod.paper.audit", True),
-    "integrals": ("kovrod.analysis.integrals", True),
-    "twistless": ("kovrod.analysis.twistless", True),
-    "waves": ("kovrod.analysis.waves", True),
-    "cases": ("kovrod.analysis.cases", True),
-    "search": ("kovrod.analysis.search", False),
-    "painleve": ("kovrod.analysis.painleve", False),
-    "chaos": ("kovrod.analysis.chaos", False),
-    "numeric": ("kovrod.analysis.witness", False),
-    "classify": ("kovrod.analysis.classify", False),
-    "nonintegrability": ("kovrod.analysis.nonintegrability", False),
-    "stability": ("kovrod.analysis.stability", False),
-}
-
-# name -> what it derives and checks, in one line (``--help`` lists them).
-DESCRIPTIONS: dict[str, str] = {
-    "static": "the static Kirchhoff rod from its vector form: system, Hamiltonian, Casimirs, swap symmetry",
-    "audit": "every printed equation of the paper against its derivation",
-    "integrals": "energy and Casimirs for every (a, b); where the quartic integral survives",
-    "twistless": "the twistless branches, their conditions on (a, b), the Duffing equation and its solutions",
-    "waves": "travelling waves of the dynamic equations as static rods; localization conditions in (a, b, c)",
-    "cases": "the rigid-body integrable cases converted into conditions on (a, b)",
-    "search": "weighted-homogeneous polynomial first integrals up to --weight, and where in (a, b) they appear",
-    "painleve": "balances and Kovalevskaya exponents over the (a, b) plane (the Painlevé test)",
-    "chaos": "the variational equations and MEGNO of orbits on one level of the integrals",
-    "numeric": "integrals along orbits integrated in double precision and at 30 digits",
-    "classify": "one verdict per rod (integrable, on a level, non-integrable) from the other analyses",
-    "nonintegrability": "the Morales-Ramis test along the planar elastica: NVE, Kimura, Kovacic",
-    "stability": "spectral stability of a twistless sech wave: linearised dynamic rod, far field, point spectrum",
-}
-
 SUFFIX = {"text": "txt", "json": "json", "latex": "tex"}
-
-# The options each target reads from its query (every other given option is noted as unused).
-OPTIONS: dict[str, tuple[str, ...]] = {
-    "static": ("a", "b"), "audit": (), "integrals": ("a", "b"), "twistless": ("a", "b"), "waves": ("a", "b", "c"),
-    "cases": (), "search": ("a", "b", "weight"), "painleve": ("a", "b"), "chaos": ("a", "b"), "numeric": ("a", "b"),
-    "classify": ("a", "b", "weight", "budget"), "nonintegrability": ("a", "b"),
-    "stability": ("a", "b", "c", "branch", "nu", "tau"),
-}
-
 
 def _parser() -> argparse.ArgumentParser:
     from kovrod.core.version import __version__
@@ -222,7 +180,7 @@ def run(argv: Sequence[str]) -> int:
     try:
         reports = []
         for name in progress(list(dict.fromkeys(names)), "target"):
-            reports.append(importlib.import_module(TARGETS[name][0]).report(query))
+            reports.append(tagged(importlib.import_module(TARGETS[name][0]).report(query)))
     except InputError as error:
         print(f"python -m kovrod.derive: error: {error}", file=sys.stderr)
         return BAD_INPUT

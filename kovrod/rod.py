@@ -220,9 +220,10 @@ class Rod:
 
     def twistless(self) -> Report:
         """The twistless branches of this rod, their Duffing reduction and solutions (target ``twistless``)."""
-        from kovrod.analysis.twistless import report
+        from kovrod.targets import tagged
+        from kovrod.targets.twistless import report
 
-        return report(self.query())
+        return tagged(report(self.query()))
 
     def wave(self, c: Exact | None = None) -> Report:
         """Travelling waves of speed ``c`` (symbolic when omitted) on this rod (target ``waves``).
@@ -231,15 +232,17 @@ class Rod:
         branch ``(a, b, c)`` lies on (:func:`kovrod.analysis.stability.stability`).
         """
         from kovrod.report.model import Query
-        from kovrod.analysis.waves import report
+        from kovrod.targets import tagged
+        from kovrod.targets.waves import report
 
-        return report(Query(self.query().a, self.query().b, c))
+        return tagged(report(Query(self.query().a, self.query().b, c)))
 
     def classify(self, **options: Any) -> Report:
-        """One verdict with its evidence (:func:`kovrod.analysis.classify.classify`)."""
-        from kovrod.analysis.classify import classify
+        """One verdict with its evidence (:func:`kovrod.targets.classify.classify`)."""
+        from kovrod.targets import tagged
+        from kovrod.targets.classify import classify
 
-        return classify(self, **options)
+        return tagged(classify(self, **options))
 
     def query(self) -> Any:
         """The :class:`kovrod.report.model.Query` of this rod (``None`` where symbolic)."""

@@ -3,9 +3,9 @@
 import pytest
 import sympy as sp
 
-from kovrod.models.analogy import (
-    KOVALEVSKAYA_MAP, PAPER_31, Analogy, alpha, analogies, analogy_check, audit_rows, kovalevskaya_points_31,
-)
+from kovrod.models.analogy import (KOVALEVSKAYA_MAP, PAPER_31, Analogy, alpha, analogies, analogy_check,
+                                   kovalevskaya_points_31)
+from kovrod.paper.routes.analogy import audit_rows
 from kovrod.core.checks import identity_check
 from kovrod.models.kirchhoff import static_system
 from kovrod.core.params import InputError

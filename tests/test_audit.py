@@ -84,13 +84,13 @@ def test_sources_list_exactly_the_claims_each_module_derives(rows):
 
     for name, numbers in SOURCES.items():
         assert tuple(dict.fromkeys(row.number for row in source_rows(name))) == numbers, name
-    assert source_rows("kovrod.models.kirchhoff") is source_rows("kovrod.models.kirchhoff")  # derived once per process
+    assert source_rows("kovrod.paper.routes.kirchhoff") is source_rows("kovrod.paper.routes.kirchhoff")  # derived once per process
 
 
 def test_a_tag_lookup_derives_only_the_modules_that_cover_its_claim(fresh_python):
-    """paper_status("4.1e") without an audit report derives the kirchhoff rows only, and builds only the claims
+    """paper_status("4.1e") derives the kirchhoff rows only, and builds only the claims
     those rows read (a fresh interpreter, so no other test has filled the caches)."""
-    program = ("from kovrod.report.model import paper_status; from kovrod.paper.audit import source_rows; "
+    program = ("from kovrod.paper.audit import paper_status, source_rows; "
                "from kovrod.paper.claims import CLAIMS; "
                "print(paper_status('4.1e'), paper_status('4.1a'), paper_status('9.9'), source_rows.cache_info().currsize, "
                "sorted(CLAIMS._built))")

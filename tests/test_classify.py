@@ -7,7 +7,8 @@ import pytest
 import sympy as sp
 
 from kovrod.core.checks import Check
-from kovrod.analysis.classify import VERDICTS, Evidence, Provider, classify, known_set, verdict
+from kovrod.analysis.classify import VERDICTS, Evidence, Provider, known_set, verdict
+from kovrod.targets.classify import classify
 from kovrod.rod import Rod
 
 

@@ -137,10 +137,10 @@ def test_unused_options_are_noted_in_one_line(args, note):
 
 
 def test_the_option_table_matches_what_each_target_reads(repo_root):
-    """derive.OPTIONS must name exactly the query fields each target module reads."""
+    """kovrod.targets.OPTIONS must name exactly the query fields each target module reads."""
     import re
 
-    from kovrod.derive import OPTIONS, TARGETS
+    from kovrod.targets import OPTIONS, TARGETS
 
     for name, (module, _) in TARGETS.items():
         source = (repo_root / (module.replace(".", "/") + ".py")).read_text()

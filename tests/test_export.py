@@ -8,6 +8,7 @@ import sympy as sp
 from kovrod.core.checks import identity_check
 from kovrod.report.export import jsonable, render, to_json, to_text
 from kovrod.report.model import Equation, Report, Step, Table
+from kovrod.targets import tagged
 
 x = sp.Symbol("x")
 
@@ -18,7 +19,15 @@ def sample():
     step = Step("A step", "Some text.", [Equation("y", x**2, "9.9"), Equation("z", sp.Eq(x, 1)), Equation("u", x, "4.1a"),
                               Equation("v", x, "4.1e")], checks,
                 Table(("col", "last"), (("a", "long text"),)))
-    return Report("demo", {"a": sp.Rational(1, 2)}, [step], {"value": x + 1, "nested": {"list": (x, 2)}})
+    return tagged(Report("demo", {"a": sp.Rational(1, 2)}, [step], {"value": x + 1, "nested": {"list": (x, 2)}}))
+
+
+def test_renderers_read_tags_not_the_paper():
+    """A report the paper layer has not tagged shows its numbers primed, as not audited: the renderers
+    never consult the audit themselves."""
+    untagged = Report("demo", {}, [Step("A step", equations=[Equation("u", x, "4.1a")])])
+    assert "u = x   [(4.1a′): not audited in this report]" in to_text([untagged])
+    assert "u = x   [paper (4.1a)]" in to_text([tagged(untagged)])
 
 
 def test_jsonable_converts_sympy_and_refuses_unknown_objects():
@@ -64,7 +73,7 @@ import re
 
 import jsonschema
 
-from kovrod.derive import TARGETS
+from kovrod.targets import TARGETS
 from kovrod.report.export import schema
 
 DEFAULT = [name for name, (_, default) in TARGETS.items() if default]
@@ -215,7 +224,7 @@ def test_explicit_targets_read_without_reprs(target, derived):
 def test_a_report_prints_as_the_command_does():
     """``print(report)`` is the command's text for that target (not the dataclass repr)."""
     from kovrod.report.export import to_text
-    from kovrod.models.kirchhoff import report
+    from kovrod.targets.static import report
     from kovrod.report.model import Query
 
     result = report(Query(a=sp.Rational(1, 2), b=sp.Integer(1)))

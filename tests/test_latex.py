@@ -11,7 +11,7 @@ import sympy as sp
 import re
 
 from kovrod.report.latex import LINE_LIMIT, _lines, escape, paragraphs, prose, style, tex
-from kovrod.report.model import paper_status
+from kovrod.paper.audit import paper_status
 from kovrod.core.symbols import dk1, g1, g2, g3, k1, k2, k3
 
 
@@ -168,7 +168,7 @@ WAVES = [("--a", "1/2", "--c", "1/2", "--branch", "normal"), ("--a", "1/3", "--c
 
 
 def _at_a_point():
-    from kovrod.derive import TARGETS
+    from kovrod.targets import TARGETS
 
     return [name for name in TARGETS if name != "stability"]
 
@@ -247,7 +247,7 @@ def test_ci_installs_what_the_compile_needs_and_runs_the_readme_command(repo_roo
 
 def test_catalogue_and_audit_are_full_width_tables(latex_out):
     """The audit: printed and derived as mathematics, the witness of every refutation; the catalogue: a longtable."""
-    from kovrod.analysis.cases import report as cases_report
+    from kovrod.targets.cases import report as cases_report
     from kovrod.report.latex import fragment
     from kovrod.report.model import Query
 

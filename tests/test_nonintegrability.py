@@ -7,10 +7,10 @@ import sys
 import pytest
 import sympy as sp
 
-from kovrod.analysis.nonintegrability import (
-    PLANES, Plane, catalogue_check, exceptional_set, families, h, invariance_check, line_points, nve, obstruction,
-    pendulum, pendulum_verdict, report, singular_points, z,
-)
+from kovrod.analysis.nonintegrability import (PLANES, Plane, catalogue_check, exceptional_set, families, h,
+                                              invariance_check, line_points, nve, obstruction, pendulum,
+                                              pendulum_verdict, singular_points, z)
+from kovrod.targets.nonintegrability import report
 from kovrod.report.model import Query
 from kovrod.core.symbols import a, b, g1, g2, g3, k1, k2, k3
 

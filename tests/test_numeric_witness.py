@@ -8,7 +8,8 @@ import pytest
 
 import kovrod.analysis.witness as witness
 from kovrod.numeric import IntegrationError
-from kovrod.analysis.witness import _drift_check, report
+from kovrod.analysis.witness import _drift_check
+from kovrod.targets.numeric import report
 from kovrod.report.model import Query
 
 

@@ -8,10 +8,9 @@ import sys
 import pytest
 import sympy as sp
 
-from kovrod.analysis.painleve import (
-    C, RHO, balance_equations, balances, integer_places, kovalevskaya_matrix, pairing_checks, report,
-    special_parameters,
-)
+from kovrod.analysis.painleve import (C, RHO, balance_equations, balances, integer_places, kovalevskaya_matrix,
+                                      pairing_checks, special_parameters)
+from kovrod.targets.painleve import report
 from kovrod.report.model import Query
 from kovrod.core.symbols import a, b
 

@@ -8,7 +8,7 @@ import pytest
 import yaml
 
 from kovrod import InputError, cite
-from kovrod.derive import DESCRIPTIONS, TARGETS
+from kovrod.targets import DESCRIPTIONS, TARGETS
 from kovrod.report.references import METHODS, REFERENCES, bibtex
 
 

@@ -5,10 +5,9 @@ import sympy as sp
 
 from kovrod.analysis.integrals import conservation_check
 from kovrod.core.params import InputError
-from kovrod.models.rigid import (
-    I1, I2, I3, X1, X2, X3, audit_rows, euler_poisson, gamma1, gamma2, gamma3, integrals, kappa1, kappa2,
-    kappa3, kinetic_integrals, kovalevskaya_integral, linear_integrals, moments,
-)
+from kovrod.models.rigid import (I1, I2, I3, X1, X2, X3, euler_poisson, gamma1, gamma2, gamma3, integrals, kappa1,
+                                 kappa2, kappa3, kinetic_integrals, kovalevskaya_integral, linear_integrals, moments)
+from kovrod.paper.routes.rigid import audit_rows
 
 
 def test_field_by_hand():

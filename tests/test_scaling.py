@@ -4,6 +4,7 @@ import sympy as sp
 
 from kovrod.models import scaling
 from kovrod.paper.audit import compare
+from kovrod.paper.routes.scaling import audit_rows as scaling_rows
 from kovrod.models.scaling import FACTORS, SCALES, E, I1, I2, J, L, M, T, area, dimension, mu, rho
 
 
@@ -24,7 +25,7 @@ def test_scaled_constitutive_law_and_inertia_give_a_equal_I2_over_I1():
 
 
 def test_prose_claims_in_the_audit():
-    rows = {row.number: row for row in scaling.audit_rows()}
+    rows = {row.number: row for row in scaling_rows()}
     assert rows["2.6"].status == rows["2.7"].status == "agrees"
     assert rows["2.8-a"].status == "differs" and "I2/I1" in rows["2.8-a"].difference
     assert rows["2.9"].status == "agrees" and rows["2.9-circle"].status == "agrees"

@@ -11,10 +11,10 @@ from kovrod.core.params import InputError
 from kovrod.core.poly import ring
 from kovrod.models.poisson import casimirs, hamiltonian
 from kovrod.report.model import Query
-from kovrod.analysis.search import (
-    SYMMETRIES, Component, conditions, curve, generators, level_check, lie_matrix, new_integrals, nullspace,
-    point, rank_drop_locus, report, search, weighted_degree, weighted_monomials,
-)
+from kovrod.analysis.search import (SYMMETRIES, Component, conditions, curve, generators, level_check, lie_matrix,
+                                    new_integrals, nullspace, point, rank_drop_locus, search, weighted_degree,
+                                    weighted_monomials)
+from kovrod.targets.search import report
 from kovrod.analysis.search import _number_field
 from kovrod.core.symbols import STATE, a, b, g1, g2, g3, k1, k2, k3
 

@@ -8,10 +8,9 @@ import pytest
 import sympy as sp
 
 from kovrod.core.params import InputError
-from kovrod.models.sections import (
-    AccuracyError, audit_rows, domain, ellipse, limacon, limacon_torsion, limacon_torsion_exact, rectangle,
-    rectangle_torsion, triangle, triangle_moments, triangle_torsion,
-)
+from kovrod.models.sections import (AccuracyError, domain, ellipse, limacon, limacon_torsion, limacon_torsion_exact,
+                                    rectangle, rectangle_torsion, triangle, triangle_moments, triangle_torsion)
+from kovrod.paper.routes.sections import audit_rows
 
 
 def test_row_210():

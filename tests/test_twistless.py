@@ -20,6 +20,8 @@ from kovrod.core.params import InputError
 from kovrod.core.symbols import a, b, c
 from kovrod.core.system import canonical
 from kovrod.analysis import twistless as tw
+from kovrod.paper.routes.twistless import audit_rows as twistless_rows
+from kovrod.targets.twistless import report as twistless_report
 
 
 def test_branch_conditions_symbolic():
@@ -271,7 +273,7 @@ def test_audit_rows():
     (4.3c) differs: with a C2 = T the print has -k^2/a, the derivation -a k^2/2 (g3' = k2 g1 = -a k k');
     (4.5), (4.6'), (4.6) equal the derivation after C1 = tau, a C2 = T (binormal lam = T/a - tau^2 = C2 - C1^2,
     normal lam = T - tau^2 = a C2 - C1^2)."""
-    rows = {row.number: row for row in tw.audit_rows()}
+    rows = {row.number: row for row in twistless_rows()}
     expected = {"2.2": "agrees", "4.2": "differs", "4.3a": "agrees", "4.3b": "agrees", "4.3c": "differs",
                 "4.4": "agrees", "4.4'": "agrees", "4.5": "equivalent-up-to", "4.6": "equivalent-up-to",
                 "4.6'": "equivalent-up-to"}
@@ -346,7 +348,7 @@ def test_off_a_branch_the_lift_is_a_negative_control_refuted_as_designed():
     from kovrod.core.checks import outcome
     from kovrod.report.model import Query
 
-    report = tw.report(Query(a=sp.Rational(1, 2), b=sp.Integer(1), c=None, weight=None, budget=None))
+    report = twistless_report(Query(a=sp.Rational(1, 2), b=sp.Integer(1), c=None, weight=None, budget=None))
     (control,) = [c for c in report.data["normal"]["checks"] if c.subjects == ("normal", "static")]
     assert outcome(control) == "negative control refuted as designed"
     assert all(outcome(c) != "refuted claim" for step in report.steps for c in step.checks)

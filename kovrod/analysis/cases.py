@@ -25,7 +25,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from functools import cache
-from typing import TYPE_CHECKING, Literal
+from typing import Literal
 
 import flint
 import sympy as sp
@@ -37,8 +37,6 @@ from kovrod.core.poly import (NotRational, affine_solution, expanded, factor, fa
                          real_roots_between, to_flint, to_sympy, univariate)
 from kovrod.core.symbols import a, b
 
-if TYPE_CHECKING:
-    from kovrod.report.model import Query, Report
 
 A, B, C = sp.symbols("A B C", positive=True)
 
@@ -585,32 +583,6 @@ def realisable(case: Case, families: Sequence[str] = ("ellipse", "rectangle", "r
 # ---------------------------------------------------------------- audit and CLI
 
 
-def audit_rows() -> list:
-    """Rows (4.1-list) and (fig6): the catalogue's conversions against the print."""
-    from kovrod.paper.audit import Row
-    from kovrod.paper.claims import CLAIMS
-
-    rows = []
-    listed = [CASES[name] for name in CLAIMS["4.1-list"].expr if name in CASES]
-    compared = [compare_with_print(case) for case in listed]
-    verdicts = "; ".join(f"{row['name']}: {'agrees' if row['agrees'] else row['difference']}" for row in compared)
-    status = "agrees" if all(row["agrees"] for row in compared) else "differs"
-    derived = {row["name"]: (row["points"], row["curves"]) for row in compared}
-    rows.append(Row("4.1-list", status, derived, verdicts))
-    complete = [case for case in CASES.values() if case.integrability == "complete"]
-    derived_complete = {case.name: (convert(case).points, convert(case).curves) for case in complete}
-    printed = CLAIMS["fig6"].expr
-    kovalevskaya = derived_complete["Kovalevskaya"][0] == [tuple(expression(v) for v in printed["Kovalevskaya"])]
-    lagrange = derived_complete["Lagrange-Poisson"][1] == [_primitive(printed["Lagrange-Poisson"][0])]
-    symmetric_on_line = all(p[0] == 1 for p in derived_complete["complete symmetry"][0])
-    ok = kovalevskaya and lagrange and symmetric_on_line
-    rows.append(Row("fig6", "agrees" if ok else "differs", derived_complete,
-                    "completely integrable rods: Lagrange-Poisson a = 1 and Kovalevskaya (1/2, 1); the complete "
-                    "symmetry (1, 1) lies on a = 1; Euler-Poinsot has no rod counterpart but g = 0"
-                    if ok else "the completely integrable set differs from the caption"))
-    return rows
-
-
 def steklov_check() -> Check:
     """Compare the catalogue's Steklov–Bobylev lines with :func:`kovrod.analysis.twistless.branch_conditions`.
 
@@ -646,46 +618,7 @@ def steklov_meeting_point() -> dict:
     return {"point": point, "on_curves_of": on, "at_points_of": at, "reading": reading}
 
 
-def _conditions_text(points: list, curves: list) -> str:
-    parts = [f"(a, b) = ({p[0]}, {p[1]})" for p in points] + [f"{c} = 0" for c in curves]
-    return "; ".join(parts) if parts else "-"
-
-
-def _comparison_text(agrees: bool | None, difference: str) -> str:
-    """The comparison with the print in words (``agrees`` is ``None`` where there is nothing to compare)."""
-    verdict = {True: "agrees", False: "differs", None: "not compared"}[agrees]
-    return f"{verdict} ({difference})" if difference and difference != "none" else verdict
-
-
-def report(query: Query) -> Report:
-    """The ``cases`` target: the catalogue table, the analogy proof of (3.1), the Steklov–Bobylev lines."""
-    from kovrod.models.analogy import PAPER_31, analogy_check
-    from kovrod.report.model import Equation, Report, Step, Table
-
-    rows = catalogue()
-    table = Step(
-        "The catalogue (A: moment about the centre-of-mass axis -> d3; ordering 1: a = C/B, b = A/B; "
-        "ordering 2: a = B/C, b = A/C; folded into 0 < a <= 1)",
-        table=Table(("case", "rigid body", "restriction", "source", "derived", "printed", "comparison"),
-                    tuple((r["name"], f"{r['rigid_body']}; centre of mass {r['centre_of_mass']}", r["restriction"],
-                           r["source"], _conditions_text(r["points"], r["curves"]),
-                           _conditions_text(r["printed"]["points"], r["printed"]["curves"]),
-                           _comparison_text(r["agrees"], r["difference"])) for r in rows)),
-    )
-    meeting = steklov_meeting_point()
-    checks = Step("Checks: the analogy (3.1), the Steklov-Bobylev lines, the restrictions",
-                  equations=[Equation(sp.Tuple(a, b), sp.Tuple(*meeting["point"]),
-                                     note="where b = 2a and b = 2 meet: " + meeting["reading"])],
-                  checks=[analogy_check(PAPER_31), steklov_check(), invariant_manifold_check(1, a, 2 * a),
-                          invariant_manifold_check(2, a, 2), free_rod_check(), *goryachev_chaplygin_checks()])
-    data = {"cases": rows, "steklov_meeting_point": meeting}
-    return Report("cases", {}, [table, checks], data, title="integrable heavy tops as integrable rods")
-
-
-__all__ = [
-    "A", "B", "C", "CASES", "Case", "Conversion", "ORDERINGS", "audit_rows", "body_moments", "catalogue",
-    "compare_with_print", "convert", "fold_curve", "free_rod_check", "goryachev_chaplygin_checks",
-    "goryachev_chaplygin_integral", "invariant_manifold_check",
-    "particular_solution", "particular_solution_check", "particular_solutions", "printed_conditions", "realisable", "report", "rod_relations",
-    "same_curve", "steklov_check", "steklov_meeting_point",
-]
+__all__ = ["A", "B", "C", "CASES", "Case", "Conversion", "ORDERINGS", "body_moments", "catalogue", "compare_with_print",
+           "convert", "fold_curve", "free_rod_check", "goryachev_chaplygin_checks", "goryachev_chaplygin_integral",
+           "invariant_manifold_check", "particular_solution", "particular_solution_check", "particular_solutions",
+           "printed_conditions", "realisable", "rod_relations", "same_curve", "steklov_check", "steklov_meeting_point"]

@@ -13,20 +13,15 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from functools import cache
-from typing import TYPE_CHECKING
 
 import mpmath
 import sympy as sp
 
-from kovrod.core.checks import Check, Numeric, _identity_check, identity_check
+from kovrod.core.checks import Check, Numeric, _identity_check
 from kovrod.core.params import Exact, InputError, stiffness
 from kovrod.models.poisson import raw_bracket
-from kovrod.report.model import Query, Report
 from kovrod.core.symbols import STATE
 from kovrod.core.system import System
-
-if TYPE_CHECKING:
-    from kovrod.paper.audit import Row
 
 
 def conservation_check(name: str, function: sp.Expr, system: System) -> Check:
@@ -238,116 +233,5 @@ def kovalevskaya_candidates() -> dict[str, sp.Expr]:
     return {f"C{i}": CLAIMS[f"3.3{letter}"].expr for i, letter in enumerate("abcd", 1)}
 
 
-def _kovalevskaya_steps(a_value: sp.Expr, b_value: sp.Expr) -> list:
-    from kovrod.models.kirchhoff import static_system
-    from kovrod.models.poisson import casimirs, hamiltonian
-    from kovrod.report.model import Equation, Step
-
-    system = static_system(a_value, b_value)
-    candidates = kovalevskaya_candidates()
-    derived = {"C1": 2 * hamiltonian(a_value, b_value), "C2": casimirs(a_value, b_value)["|g|^2"],
-               "C3": casimirs(a_value, b_value)["m.g"]}
-    printed = Step(
-        f"The paper's integrals (3.3) at (a, b) = ({a_value}, {b_value})",
-        "C1, C2, C3 are compared with 2H and the Casimirs; C4 is the Kovalevskaya integral.",
-        equations=[Equation(name, expr, f"3.3{letter}") for (name, expr), letter in zip(candidates.items(), "abcd")],
-        checks=[identity_check("equivalent", [name, source], f"{name} (printed) = {source} (derived)",
-                               [candidates[name] - derived[name]])
-                for name, source in (("C1", "2H"), ("C2", "|g|^2"), ("C3", "m.g"))],
-    )
-    names = list(candidates)
-    conserved = Step("Conservation along the flow",
-                     checks=[conservation_check(name, expr, system) for name, expr in candidates.items()])
-    involution = Step(
-        "Involution: all six Lie-Poisson brackets",
-        checks=[involution_check((p, q), candidates[p], candidates[q], a_value, b_value)
-                for i, p in enumerate(names) for q in names[i + 1:]],
-    )
-    independence = Step("Functional independence",
-                        checks=[independence_check(candidates, _GENERIC_STATE)])
-    return [printed, conserved, involution, independence]
-
-
-def report(query: Query) -> Report:
-    """The ``integrals`` target: energy, Casimirs, and the Kovalevskaya integrals C1-C4."""
-    from kovrod.models.kirchhoff import static_system
-    from kovrod.models.poisson import casimirs, hamiltonian
-    from kovrod.report.model import Equation, Report, Step
-
-    a_value, b_value = stiffness(query.a, query.b)
-    system = static_system(a_value, b_value)
-    always = {"H": hamiltonian(a_value, b_value), **casimirs(a_value, b_value)}
-    steps = [Step("Integrals of every rod: the energy and the Casimirs",
-                  equations=[Equation(n, e) for n, e in always.items()],
-                  checks=[conservation_check(n, e, system) for n, e in always.items()])]
-    c4 = kovalevskaya_candidates()["C4"]
-    unknowns = [p for p in (a_value, b_value) if isinstance(p, sp.Symbol)]
-    data: dict = {"always": always}
-    if unknowns:
-        u, v = sp.symbols("u v")
-        family = (STATE[2] ** 2 - STATE[0] ** 2 + u * STATE[5]) ** 2 + (2 * STATE[0] * STATE[2] + v * STATE[3]) ** 2
-        at_c4 = conservation_conditions(c4, unknowns, system)
-        at_family = conservation_conditions(family, unknowns + [u, v], system)
-        steps.append(Step(
-            "Where the quartic integral survives",
-            "Every coefficient of dC4/ds (a polynomial in k, g) must vanish; the polynomial system in the\n"
-            "parameters is solved exactly.  The same for the family with unknown coefficients u, v.",
-            equations=[Equation("C4", c4, "3.3d"), Equation("F(u, v)", family)]
-            + [Equation(sp.Tuple(*sol), sp.Tuple(*sol.values()), note=f"{name} is conserved here")
-               for name, found in (("C4", at_c4), ("F(u, v)", at_family)) for sol in found],
-        ))
-        data["conditions"] = {"C4": [dict(s) for s in at_c4], "F(u,v)": [dict(s) for s in at_family],
-                              "F": family}
-        points = [sol for sol in at_c4 if all(sol.get(p) is not None for p in unknowns)]
-        for sol in points:
-            steps.extend(_kovalevskaya_steps(sol.get(a_value, a_value), sol.get(b_value, b_value)))
-    else:
-        check = conservation_check("C4", c4, system)
-        steps.append(Step("The Kovalevskaya integral C4 (3.3 d) at this point", checks=[check]))
-        if check.status == "proved":
-            kovalevskaya = _kovalevskaya_steps(a_value, b_value)
-            steps.extend([kovalevskaya[0], *kovalevskaya[2:]])
-    return Report("integrals", {"a": a_value, "b": b_value}, steps, data, title="first integrals")
-
-
-def audit_rows() -> list[Row]:
-    """The paper's (3.2) and (3.3 a-d) against the energy, the Casimirs and the conservation conditions."""
-    from kovrod.paper.audit import Row, compare
-    from kovrod.models.kirchhoff import static_system
-    from kovrod.paper.claims import CLAIMS
-    from kovrod.models.poisson import casimirs, hamiltonian
-    from kovrod.core.symbols import a, b
-
-    half, one = CLAIMS["3.2"].expr
-    candidates = kovalevskaya_candidates()
-    rows = [
-        compare("3.3a", candidates["C1"], 2 * hamiltonian(half, one), via="2H at (1/2, 1)"),
-        compare("3.3b", candidates["C2"], casimirs(half, one)["|g|^2"], via="Casimir |g|^2"),
-        compare("3.3c", candidates["C3"], casimirs(half, one)["m.g"], via="Casimir m.g at (1/2, 1)"),
-    ]
-    points = conservation_conditions(candidates["C4"], [a, b], static_system())
-    derived_points = [(p[a], p[b]) for p in points]
-    check = conservation_check("C4", candidates["C4"], static_system(half, one))
-    if derived_points == [(half, one)] and check.status == "proved":
-        rows.append(Row("3.3d", "agrees", derived_points[0],
-                        "conserved exactly at (a, b) = (1/2, 1) and at no other positive (a, b)", check,
-                        "conservation conditions of the printed C4"))
-        rows.append(Row("3.2", "agrees", derived_points[0], "the only positive (a, b) conserving (3.3 d)", check,
-                        "conservation conditions of the printed C4"))
-    else:
-        rows.append(Row("3.3d", "differs", derived_points, f"the printed C4 is conserved at {derived_points}", check,
-                        "conservation conditions of the printed C4"))
-    return rows
-
-
-__all__ = [
-    "audit_rows",
-    "conservation_check",
-    "conservation_conditions",
-    "independence_check",
-    "involution_check",
-    "jacobian_at",
-    "kovalevskaya_candidates",
-    "rank",
-    "report",
-]
+__all__ = ["conservation_check", "conservation_conditions", "independence_check", "involution_check", "jacobian_at",
+           "kovalevskaya_candidates", "rank"]

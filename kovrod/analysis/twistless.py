@@ -29,7 +29,7 @@ derivatives, ``tau`` the torsion (= ``k3``), ``T`` the integration constant of
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from collections.abc import Callable, Iterable, Sequence
 from functools import cache, cached_property
 
@@ -50,7 +50,6 @@ from kovrod.core.system import System, _canonical, gradient
 if TYPE_CHECKING:
     import mpmath
 
-    from kovrod.report.model import Query, Report
 
 # Curvature, its derivatives, torsion, twist angle (the same symbols as kovrod.paper.claims's claims).
 k, dk, ddk = sp.symbols("k dk ddk", real=True)
@@ -1081,195 +1080,14 @@ def constants_check(branch: str, a_value: Exact | sp.Expr | None = None, b_value
 _PHI_TEXT = {"binormal": "0 (mod pi)", "normal": "pi/2 (mod pi)"}
 
 
-def _branch_block(name: str, a_: Param, b_: Param):
-    """One branch: the derivation, and the solutions if (a, b) lies on it."""
-    from kovrod.analysis.integrals import conservation_check
-    from kovrod.report.model import Equation, Step
-
-    r = reduction(BRANCHES[name])
-    ansatz = dict(zip(K, r.ansatz))
-    first = identity_check("conserved", [name, "k3"], "k3' = f_k3 vanishes on the ansatz: k3 = tau is a first integral",
-                           [static_system(a_, b_).field[k3].xreplace(ansatz)])
-    condition_here = branch_conditions(a_, b_)[name]
-    block = {"phi": _PHI_TEXT[name], "j": r.j, "condition": r.condition, "condition_here": condition_here,
-             "ansatz": dict(zip(("k1", "k2", "k3"), r.ansatz)),
-             "forces": dict(zip(("g1", "g2", "g3"), r.forces)),
-             "compatibility": r.compatibility, "compatibility_factors": list(r.factors)}
-    derivation = Step(
-        f"{name} branch: phi = {_PHI_TEXT[name]}",
-        "Moment balance solved for g1, g2; g3' integrated once (T = g3 where k = 0); the force equation\n"
-        "without k'' is the compatibility condition; its factors tau and k' are dropped (non-planar,\n"
-        "non-constant solutions) and the rest is the condition on (a, b).",
-        equations=[Equation(str(x), v) for x, v in ansatz.items()]
-        + [Equation(str(x), v, n) for x, v, n in zip(G, r.forces, ("4.3a", "4.3b", "4.3c") if r.j == 0 else ("", "", ""))]
-        + [Equation("0", r.compatibility, "4.4" if r.j == 0 else "4.4'"),
-           Equation("condition", r.condition,
-                    note="" if condition_here == r.condition else f"here: {condition_here}")],
-        checks=[first],
-    )
-    point = branch_point(name, a_, b_)
-    block["applies"] = point is not None
-    if point is None:
-        control = replace(lift_check(name, a_, b_), role="negative control")  # off the branch it must fail
-        derivation.text += f"\n(a, b) = ({a_}, {b_}) is not on this branch: the condition is {condition_here} != 0."
-        derivation.checks.append(control)
-        block["checks"] = [first, control]
-        return block, [derivation]
-    a_b, b_b = point
-    block["parameters"] = {"a": a_b, "b": b_b}
-    lam = eigenvalue(name, a_b, b_b)
-    curvature = curvature_equation(name, a_b, b_b)
-    duffing = duffing_system(name, a_b, b_b)
-    beta = duffing_coefficients(name, a_b, b_b)[1]
-    families = {kind: periodic_family(kind, beta) for kind in FAMILIES}
-    block.update({
-        "duffing": curvature, "lam": lam, "energy": energy(name, a_b, b_b), "homoclinic": homoclinic(name, a_b, b_b),
-        "periodic": {kind: {"k": f["A"] * sp.Function(kind)(omega * s, m), "lam": f["lam"], "E": f["E"]}
-                     for kind, f in families.items()},
-        "lift": {str(x): v for x, v in lift(name, a_b, b_b).items()},
-        "integrals": integral_values(name, a_b, b_b),
-        "constants": {**CONSTANTS, "lam": f"lam = {lam}"},
-        "free_constants": 3,
-    })
-    checks = [first, lift_check(name, a_b, b_b), conservation_check("E", block["energy"], duffing),
-              homoclinic_check(name, a_b, b_b), *(periodic_check(name, kind, a_b, b_b) for kind in FAMILIES),
-              constants_check(name, a_b, b_b)]
-    block["checks"] = checks
-    derivation.checks.append(checks[1])
-    solutions = Step(
-        f"{name} branch at (a, b) = ({a_b}, {b_b}): curvature equation, energy, solutions",
-        "cn/dn: k = A X(omega s | m), A and lam from the ansatz modulo the Jacobi relations; the homoclinic is\n"
-        "the m -> 1 limit, proved by substitution (sech via exp, canonical rational form in z = exp(mu s)).\n"
-        "Free constants: tau, T, E (and the shift s0); H, |g|^2, m.g are functions of them.",
-        equations=[Equation("k''", curvature, "4.5" if r.j == 0 else "4.6'"), Equation("lam", lam),
-                   Equation("E", block["energy"]), Equation("k (homoclinic)", block["homoclinic"], "4.6" if r.j == 0 else "")]
-        + [Equation(f"k ({kind})", v["k"], note=f"lam = {v['lam']}, E = {v['E']}") for kind, v in block["periodic"].items()]
-        + [Equation(n, v) for n, v in block["integrals"].items()],
-        checks=checks[2:],
-    )
-    return block, [derivation, solutions]
-
-
-def report(query: Query) -> Report:
-    """The ``twistless`` target: the two branches, their conditions and solutions (section 4)."""
-    from kovrod.report.model import Equation, Report, Step
-
-    a_, b_ = stiffness(query.a, query.b)
-    vector = twist_vector()
-    steps = [
-        Step("Twist vector from the Frenet frame (2.2)",
-             "d1 = cos(phi) N + sin(phi) B, d2 = d3 x d1, d3 = t; D' = W D with W_ij = epsilon_ijl k_l.",
-             equations=[Equation(str(x), v, "2.2") for x, v in zip(K, vector)]),
-        Step("The k3 equation in the twist angle (4.2)",
-             "k1 k2 = k^2 sin(phi) cos(phi) vanishes for phi = j pi/2: then k3 = tau is constant.",
-             equations=[Equation("0", twist_equation(a_, b_), "4.2")]),
-    ]
-    data: dict = {}
-    for name in BRANCHES:
-        block, more = _branch_block(name, a_, b_)
-        data[name] = block
-        steps.extend(more)
-    data["on_branch"] = [name for name in BRANCHES if data[name]["applies"]]
-    if not data["on_branch"]:
-        steps.append(Step("No twistless branch",
-                          f"(a, b) = ({a_}, {b_}) lies on no twistless branch: "
-                          + ", ".join(f"{n} condition = {data[n]['condition_here']}" for n in BRANCHES) + "."))
-    return Report("twistless", {"a": a_, "b": b_}, steps, data, title="twistless rods (section 4)")
-
-
 # ---------------------------------------------------------------- audit
 
 #: How the paper's section-4 integration constants map onto the derivation's.
 RENAMING = "C1 = tau (the constant torsion k3), a*C2 = T (g3 where k = 0); paper's C1, C2 of section 4, not (3.3)"
 
 
-def _equation(lhs: sp.Expr, rhs: sp.Expr) -> sp.Eq:
-    """An unevaluated equation (evaluating Eq would try to decide it, slowly)."""
-    return sp.Eq(lhs, rhs, evaluate=False)
-
-
-def _renamed(claim: sp.Eq, mapping: dict) -> sp.Eq:
-    return _equation(claim.lhs.xreplace(mapping), claim.rhs.xreplace(mapping))
-
-
-def audit_rows() -> list:
-    """Rows for (2.2), (4.2), (4.3a-c), (4.4), (4.4'), (4.5), (4.6), (4.6')."""
-    from kovrod.paper.audit import Row, compare
-    from kovrod.paper.claims import C1, C2, CLAIMS
-
-    rename = {C1: tau, C2: T / a}
-    binormal, normal = reduction(0), reduction(1)
-    on_k3 = {tau: k3}
-    rows = [compare("2.2", CLAIMS["2.2"].expr, twist_vector())]
-
-    printed = CLAIMS["4.2"].expr
-    derived = _equation(twist_equation(), 0)
-    residual = (printed.lhs - printed.rhs - derived.lhs).xreplace(_TRIG)
-    # Compared in sine, cosine symbols; the difference is worded below (compare() describes none).
-    row = compare("4.2", _renamed(printed, _TRIG), _renamed(derived, _TRIG), residuals=[residual], describe=False)
-    ratio = _canonical((printed.lhs - b * dk3).xreplace(_TRIG) / (derived.lhs - b * dk3).xreplace(_TRIG))
-    rows.append(Row("4.2", row.status, derived, f"the k1 k2 term: printed = ({ratio}) * derived "
-                    "(printed k cos(phi) sin(phi), derived k**2 cos(phi) sin(phi) = k1 k2)", row.check))
-
-    for number, symbol, value in zip(("4.3a", "4.3b", "4.3c"), G, binormal.forces):
-        printed = CLAIMS[number].expr.xreplace(rename)
-        row = compare(number, printed, _equation(symbol, value.xreplace(on_k3)), renaming=RENAMING if number == "4.3c" else "")
-        if row.status == "differs" and number == "4.3c":
-            row = Row(number, "differs", row.derived, f"{row.difference} (after {RENAMING})", row.check)
-        rows.append(row)
-
-    rows.append(compare("4.4", CLAIMS["4.4"].expr, _equation(binormal.compatibility.xreplace(on_k3), 0)))
-    rows.append(compare("4.4'", CLAIMS["4.4'"].expr, _equation(normal.condition, 0)))
-    rows.append(compare("4.5", _renamed(CLAIMS["4.5"].expr, rename), _equation(ddk, curvature_equation("binormal")),
-                        renaming=RENAMING))
-    rows.append(compare("4.6'", _renamed(CLAIMS["4.6'"].expr, rename), _equation(ddk, curvature_equation("normal")),
-                        renaming=RENAMING))
-
-    # (4.6): the printed orbit, renamed, must solve the derived (4.5): substitution in z = exp(mu s).
-    printed = _renamed(CLAIMS["4.6"].expr, rename)
-    derived = _equation(k, homoclinic("binormal"))
-    tension = _tension("binormal", a, 2 * a, mu**2)
-    # The printed orbit at T = tension, each radicand in canonical form (here sqrt(mu^2) = mu, without
-    # sympy's assumption queries on the raw radicand); k, k'' rational in z = exp(mu s).
-    radicands = {e: sp.sqrt(_canonical(e.base.xreplace({T: tension})))
-                 for e in printed.rhs.atoms(sp.Pow) if e.exp == sp.S.Half}
-    curve, _, second = _exponential_rates(printed.rhs.xreplace({T: tension, **radicands}), mu)
-    residual = second - curvature_equation("binormal").xreplace({T: tension, k: curve})
-    rows.append(compare("4.6", printed, derived, renaming=RENAMING + "; checked: the printed orbit solves the derived (4.5)",
-                        residuals=[residual]))
-    return rows
-
-__all__ = [
-    "BRANCHES",
-    "CONSTANTS",
-    "E",
-    "FAMILIES",
-    "HomoclinicOrbit",
-    "RENAMING",
-    "Reduction",
-    "T",
-    "audit_rows",
-    "branch_conditions",
-    "branch_point",
-    "constants_check",
-    "curvature_equation",
-    "departure",
-    "departure_prediction",
-    "duffing_coefficients",
-    "duffing_system",
-    "eigenvalue",
-    "energy",
-    "homoclinic",
-    "homoclinic_check",
-    "homoclinic_orbit",
-    "integral_values",
-    "lift",
-    "lift_check",
-    "periodic_check",
-    "periodic_family",
-    "reduction",
-    "report",
-    "twist_equation",
-    "twist_vector",
-    "witness",
-]
+__all__ = ["BRANCHES", "CONSTANTS", "E", "FAMILIES", "HomoclinicOrbit", "RENAMING", "Reduction", "T",
+           "branch_conditions", "branch_point", "constants_check", "curvature_equation", "departure",
+           "departure_prediction", "duffing_coefficients", "duffing_system", "eigenvalue", "energy", "homoclinic",
+           "homoclinic_check", "homoclinic_orbit", "integral_values", "lift", "lift_check", "periodic_check",
+           "periodic_family", "reduction", "twist_equation", "twist_vector", "witness"]

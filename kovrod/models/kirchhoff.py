@@ -20,7 +20,6 @@ k1*k2/2
 from __future__ import annotations
 
 from functools import cache
-from typing import TYPE_CHECKING
 
 import sympy as sp
 
@@ -29,12 +28,8 @@ from kovrod.core.checks import Check, identity_check
 from kovrod.core.frame import E3, cross, transport, vec
 from kovrod.core.params import Exact, Param, stiffness
 from kovrod.core.poly import expanded
-from kovrod.report.model import Query, Report
 from kovrod.core.symbols import DG, DK, DSTATE, G, K, STATE, g1, g2, g3, k1, k2, k3  # noqa: F401
-from kovrod.core.system import System, _canonical, diagonal_solution, pushforward_residual
-
-if TYPE_CHECKING:
-    from kovrod.paper.audit import Row
+from kovrod.core.system import System, diagonal_solution, pushforward_residual
 
 
 def stiffness_matrix(a: sp.Expr, b: sp.Expr) -> sp.Matrix:
@@ -110,82 +105,4 @@ def swap_check(a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None = Non
     )
 
 
-__all__ = ["audit_rows", "balance_equations", "report", "static_system", "stiffness_matrix", "swap_change", "swap_check"]
-
-
-def report(query: Query) -> Report:
-    """The ``static`` target: the derivation of the System and its structural checks."""
-    from kovrod.models.poisson import casimir_checks, casimirs, hamiltonian, hamiltonian_check, jacobi_check
-    from kovrod.report.model import Equation, Report, Step
-
-    a_value, b_value = stiffness(query.a, query.b)
-    system = static_system(a_value, b_value)
-    numbers = ("4.1a", "4.1b", "4.1c", "4.1d", "4.1e", "4.1f")
-    vector_model = Step(
-        "Vector model (paper's (2.1), (2.8), static)",
-        "d_i' = k x d_i;  g' = 0;  m' + d3 x g = 0;  m = k1 d1 + a k2 d2 + b k3 d3.\n"
-        "Body components by the transport theorem: [v]' = [v'] + k x [v].",
-    )
-    projected = Step(
-        "Projected balance laws (force: rows 1-3, moment: rows 4-6; dX is X')",
-        equations=[Equation(sp.Integer(0), row, number) for row, number in zip(balance_equations(a_value, b_value), numbers)],
-    )
-    solved = Step("Solved for the derivatives",
-                  equations=[Equation(f"{v}'", f) for v, f in zip(system.variables, system.rhs)])
-    raw_divergence = sp.Add(*(sp.diff(f, v) for v, f in zip(system.variables, system.rhs)))
-    structure = Step(
-        "Structure: volume, symmetry, Hamiltonian form",
-        equations=[Equation("H", hamiltonian(a_value, b_value))]
-        + [Equation(name, expr) for name, expr in casimirs(a_value, b_value).items()],
-        checks=[
-            identity_check("divergence", ["static"], "div f = 0: the unit density is invariant", [raw_divergence]),
-            swap_check(a_value, b_value),
-            hamiltonian_check(a_value, b_value),
-            *casimir_checks(a_value, b_value),
-            jacobi_check(a_value, b_value),
-        ],
-    )
-    text = ""
-    if a_value.is_number and a_value > 1:
-        folded = (1 / a_value, b_value / a_value)
-        text = f"a > 1 lies outside the paper's domain 0 < a <= 1; the swap of d1 and d2 maps it to (a, b) = {folded}."
-    if text:
-        vector_model.text += "\n" + text
-    data = {
-        "variables": [v.name for v in system.variables],
-        "rhs": system.as_strings(),
-        "divergence": system.divergence(),
-        "hamiltonian": hamiltonian(a_value, b_value),
-        "casimirs": casimirs(a_value, b_value),
-    }
-    return Report("static", {"a": a_value, "b": b_value}, [vector_model, projected, solved, structure], data,
-                  title="the static Kirchhoff rod")
-
-
-
-def audit_rows() -> list[Row]:
-    """The paper's (4.1 a-f) against the derived balance laws (symbolic a, b).
-
-    A printed equation that isolates a force component (``g1 = ...``) is
-    compared with the derived row solved for it; one printed as ``... = 0`` is
-    compared after dividing both by the coefficient of the derivative.
-    """
-    from dataclasses import replace
-
-    from kovrod.paper.audit import compare
-    from kovrod.paper.claims import CLAIMS
-
-    rows = []
-    for number, derived in zip(("4.1a", "4.1b", "4.1c", "4.1d", "4.1e", "4.1f"), balance_equations(*stiffness())):
-        printed = CLAIMS[number].expr
-        if printed.lhs in STATE:
-            solved = _canonical(printed.lhs - derived / sp.diff(derived, printed.lhs))  # linear in it
-            printed_side, derived_side = printed.rhs, solved
-            shown = sp.Eq(printed.lhs, expanded(solved), evaluate=False)  # shown, not decided
-        else:
-            residual = printed.lhs - printed.rhs
-            (derivative,) = [x for x in DSTATE if residual.has(x)]
-            printed_side, derived_side = residual / residual.coeff(derivative), derived / derived.coeff(derivative)
-            shown = sp.Eq(derived, 0, evaluate=False)
-        rows.append(replace(compare(number, printed_side, derived_side, via="projected balance laws"), derived=shown))
-    return rows
+__all__ = ["balance_equations", "static_system", "stiffness_matrix", "swap_change", "swap_check"]

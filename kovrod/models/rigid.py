@@ -360,46 +360,6 @@ def _in_span(expr: sp.Expr, basis: Sequence[sp.Expr]) -> bool:
     return affine_consistent(polys, [symbols.index(x) for x in lambdas])
 
 
-def audit_rows() -> list:
-    """Rows for (1.1a), (1.1b), (1.2a-c), (1.3)-(1.6): the print against the derivation."""
-    from kovrod.paper.audit import Row, compare
-    from kovrod.analysis.integrals import conservation_check
-    from kovrod.paper.claims import CLAIMS
-
-    rows = []
-    equations = balance_equations()
-    printed_1a = CLAIMS["1.1a"].expr
-    printed_1a = list(printed_1a.lhs - printed_1a.rhs)
-    printed_1b = CLAIMS["1.1b"].expr
-    printed_1b = list(printed_1b.lhs - printed_1b.rhs)
-    rows.append(compare("1.1a", printed_1a, list(equations[:3])))
-    rows.append(compare("1.1b", printed_1b, list(equations[3:])))
-    derived = integrals()
-    for number, name in (("1.2a", "C1"), ("1.2b", "C2"), ("1.2c", "C3")):
-        row = compare(number, CLAIMS[number].expr, derived[name])
-        if row.status == "differs":
-            along = conservation_check(f"eq. {number} as printed", CLAIMS[number].expr, euler_poisson())
-            row = Row(number, "differs", derived[name],
-                      f"{row.difference}; the printed form is not conserved along (1.1) as printed "
-                      f"({along.status}: {along.detail}); with z1 pointing up it would be, but then "
-                      "(1.1a), (1.6) and (3.1) change sign", along)
-        rows.append(row)
-    symmetric = linear_integrals((I1, I1, I1), None)
-    rows.append(_span_row("1.3", symmetric, euler_poisson((I1, I1, I1), None),
-                          "linear integrals of the spherical top I1 = I2 = I3"))
-    rows.append(_span_row("1.4", kinetic_integrals(), euler_poisson(None, (0, 0, 0)),
-                          "quadratic integrals in kappa of the free top X = 0"))
-    rows.append(_span_row("1.5", linear_integrals((I1, I1, I3), (0, 0, X3)),
-                          euler_poisson((I1, I1, I3), (0, 0, X3)), "linear integrals of the Lagrange top"))
-    printed = _expanded_real(CLAIMS["1.6"].expr)
-    derived_16 = kovalevskaya_integral()
-    row = compare("1.6", printed, derived_16.xreplace({I3: 1}), renaming="I3 = 1 (time unit); derived: X1 -> X1/I3")
-    rows.append(Row("1.6", row.status, derived_16,
-                    "the print takes I3 = 1: the derived integral has X1/I3 where the print has X1; "
-                    "at I3 = 1 they are equal" if row.status == "equivalent-up-to" else row.difference, row.check))
-    return rows
-
-
 def _expanded_real(expr: sp.Expr) -> sp.Expr:
     """``sympy.expand(expr)`` for a polynomial with Gaussian rational coefficients whose expansion is real
     (the print's (1.6), a product of conjugates), on flint: ``I`` as a variable reduced by ``I^2 = -1``;
@@ -422,22 +382,6 @@ def _expanded_real(expr: sp.Expr) -> sp.Expr:
     return to_sympy(real, symbols)
 
 
-def _span_row(number: str, basis: list[sp.Expr], system: System, what: str):
-    from kovrod.paper.audit import Row
-    from kovrod.analysis.integrals import conservation_check
-    from kovrod.paper.claims import CLAIMS
-
-    printed = expanded(CLAIMS[number].expr)
-    check = conservation_check(f"eq. {number}", printed, system)
-    inside = _in_span(printed, basis)
-    if check.status == "proved" and inside:
-        return Row(number, "agrees", basis, f"the printed integral lies in the span of the derived {what}", check)
-    return Row(number, "differs", basis, f"derived {what}: {basis}; printed conserved: {check.status}", check)
-
-
-__all__ = [
-    "BODY_STATE", "CENTRE", "GAMMA", "KAPPA", "MOMENTS", "I1", "I2", "I3", "X1", "X2", "X3",
-    "audit_rows", "balance_equations", "centre", "euler_poisson", "integral_basis", "integrals",
-    "kinetic_integrals", "kovalevskaya_integral", "linear_integrals", "moments",
-    "gamma1", "gamma2", "gamma3", "kappa1", "kappa2", "kappa3",
-]
+__all__ = ["BODY_STATE", "CENTRE", "GAMMA", "KAPPA", "MOMENTS", "I1", "I2", "I3", "X1", "X2", "X3", "balance_equations",
+           "centre", "euler_poisson", "integral_basis", "integrals", "kinetic_integrals", "kovalevskaya_integral",
+           "linear_integrals", "moments", "gamma1", "gamma2", "gamma3", "kappa1", "kappa2", "kappa3"]

@@ -518,19 +518,7 @@ def _check_sigma(value: float) -> None:
         raise InputError(f"the Poisson ratio must lie in (-1, 1/2], got {value}")
 
 
-def audit_rows() -> list:
-    """Row (2.10): the ellipse's (a, b) derived from its moments and Prandtl function, against the print."""
-    from kovrod.paper.audit import compare
-    from kovrod.paper.claims import CLAIMS
-    from kovrod.core.symbols import a
-
-    printed_a, printed_b = CLAIMS["2.10"].expr
-    derived_a, derived_b = ellipse_ratios()
-    return [compare("2.10", [printed_a, printed_b.xreplace({a: printed_a})], [derived_a, derived_b])]
-
-
-__all__ = [
-    "AccuracyError", "FAMILIES", "FLOAT_FORMULA_ERROR", "SIGMA_RANGE", "Section", "audit_rows", "band", "domain", "ellipse", "ellipse_ratios",
-    "limacon", "limacon_moments_exact", "limacon_torsion", "limacon_torsion_exact", "rectangle",
-    "rectangle_torsion", "semi_A", "semi_B", "sigma", "triangle", "triangle_moments", "triangle_torsion",
-]
+__all__ = ["AccuracyError", "FAMILIES", "FLOAT_FORMULA_ERROR", "SIGMA_RANGE", "Section", "band", "domain", "ellipse",
+           "ellipse_ratios", "limacon", "limacon_moments_exact", "limacon_torsion", "limacon_torsion_exact",
+           "rectangle", "rectangle_torsion", "semi_A", "semi_B", "sigma", "triangle", "triangle_moments",
+           "triangle_torsion"]

@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import functools
 import importlib
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from dataclasses import replace as dc_replace
 from typing import Any, Literal
@@ -33,24 +33,24 @@ import sympy as sp
 
 from kovrod.core.adopt import expression
 from kovrod.core.checks import Check, identity_check
-from kovrod.report.model import Equation, Query, Report, Step, Table
+from kovrod.report.model import Tag
 from kovrod.core.poly import expanded, factor
 from kovrod.core.system import _canonical
 
 RowStatus = Literal["agrees", "differs", "equivalent-up-to", "not-checked"]
 
-# The modules that derive printed claims, each with the claims its ``audit_rows()`` covers (in its order).
+# The route modules (kovrod.paper.routes.<deriving module>), each with the claims its ``audit_rows()`` covers (in its order).
 # A tag lookup (:func:`rows_for`) derives only the modules that cover the claim asked for.
 SOURCES: dict[str, tuple[str, ...]] = {
-    "kovrod.models.kirchhoff": ("4.1a", "4.1b", "4.1c", "4.1d", "4.1e", "4.1f"),
-    "kovrod.analysis.integrals": ("3.3a", "3.3b", "3.3c", "3.3d", "3.2"),
-    "kovrod.analysis.twistless": ("2.2", "4.2", "4.3a", "4.3b", "4.3c", "4.4", "4.4'", "4.5", "4.6'", "4.6"),
-    "kovrod.analysis.waves": ("5.1a", "5.1b", "5.2", "5.3", "5-loc"),
-    "kovrod.models.rigid": ("1.1a", "1.1b", "1.2a", "1.2b", "1.2c", "1.3", "1.4", "1.5", "1.6"),
-    "kovrod.models.analogy": ("3.1", "3.2", "3.2'", "3.3a", "3.3b", "3.3c", "3.3d"),
-    "kovrod.analysis.cases": ("4.1-list", "fig6"),
-    "kovrod.models.sections": ("2.10",),
-    "kovrod.models.scaling": ("2.6", "2.7", "2.8-a", "2.9", "2.9-circle", "2.8-b", "4-meet", "3-table1"),
+    "kovrod.paper.routes.kirchhoff": ("4.1a", "4.1b", "4.1c", "4.1d", "4.1e", "4.1f"),
+    "kovrod.paper.routes.integrals": ("3.3a", "3.3b", "3.3c", "3.3d", "3.2"),
+    "kovrod.paper.routes.twistless": ("2.2", "4.2", "4.3a", "4.3b", "4.3c", "4.4", "4.4'", "4.5", "4.6'", "4.6"),
+    "kovrod.paper.routes.waves": ("5.1a", "5.1b", "5.2", "5.3", "5-loc"),
+    "kovrod.paper.routes.rigid": ("1.1a", "1.1b", "1.2a", "1.2b", "1.2c", "1.3", "1.4", "1.5", "1.6"),
+    "kovrod.paper.routes.analogy": ("3.1", "3.2", "3.2'", "3.3a", "3.3b", "3.3c", "3.3d"),
+    "kovrod.paper.routes.cases": ("4.1-list", "fig6"),
+    "kovrod.paper.routes.sections": ("2.10",),
+    "kovrod.paper.routes.scaling": ("2.6", "2.7", "2.8-a", "2.9", "2.9-circle", "2.8-b", "4-meet", "3-table1"),
 }
 
 
@@ -144,7 +144,7 @@ def source_rows(name: str) -> tuple[Row, ...]:
 
     Raises ``KeyError`` for a row of a claim the module does not declare in :data:`SOURCES`.
 
-    >>> tuple(row.number for row in source_rows("kovrod.models.kirchhoff"))[:2]
+    >>> tuple(row.number for row in source_rows("kovrod.paper.routes.kirchhoff"))[:2]
     ('4.1a', '4.1b')
     """
     from kovrod.paper.claims import CLAIMS
@@ -199,46 +199,36 @@ def label(row: Row, rows: Sequence[Row]) -> str:
     return f"{row.number} ({row.route})" if several and row.route else row.number
 
 
-def report(query: Query) -> Report:
-    """The ``audit`` target: the table of printed claims against derivations."""
+def paper_status(number: str) -> str:
+    """The audit's verdict on the printed equation ``number``, over every route that derives it.
+
+    ``agrees`` when every route agrees or is equivalent up to a stated renaming; otherwise the first
+    status of the last route that does not (``differs``, ``not-checked``).  Only the modules deriving it are audited
+    (:func:`rows_for`, each module once per process).
+
+    >>> paper_status("4.1a"), paper_status("4.1e")
+    ('agrees', 'differs')
+    """
+    rows = rows_for(number)
+    status = "agrees" if rows else "not-checked"
+    for row in rows:
+        if row.status not in ("agrees", "equivalent-up-to"):
+            status = row.status
+    return status
+
+
+def tags(numbers: Iterable[str]) -> dict[str, Tag]:
+    """The tags of derived equations labelled with the paper's ``numbers``: what the renderers show.
+
+    >>> tags(["4.1a"])["4.1a"].agrees, tags(["4.1e"])["4.1e"].claim
+    (True, True)
+    """
     from kovrod.paper.claims import CLAIMS
 
-    marked: dict[int, Check] = {}
-    rows = [row if row.check is None else dc_replace(row, check=marked.setdefault(
-        id(row.check), dc_replace(row.check, role="paper comparison"))) for row in audit()]
-    counts = {status: sum(row.status == status for row in rows) for status in RowStatus.__args__}
-    labels = [label(row, rows) for row in rows]
-    table = [
-        {
-            "number": row.number,
-            "label": shown,
-            "status": row.status,
-            "what": CLAIMS[row.number].what,
-            "assumptions": CLAIMS[row.number].assumptions,
-            "printed": CLAIMS[row.number].printed,
-            "transcribed": CLAIMS[row.number].expr,
-            "derived": row.derived,
-            "difference": row.difference,
-            "via": row.via,
-            **({"check": row.check} if row.check is not None else {}),
-        }
-        for row, shown in zip(rows, labels)
-    ]
-    summary = ", ".join(f"{n} {status}" for status, n in counts.items())
-    cells = tuple((shown, row.status, CLAIMS[row.number].what, row.difference or "-") for row, shown in zip(rows, labels))
-    step = Step("Printed claims against derivations", f"{len(rows)} rows: {summary}.",
-                table=Table(("eq.", "status", "claim", "difference / renaming / reason"), cells))
-    beside = [
-        equation
-        for row in rows if row.status in ("differs", "equivalent-up-to") and isinstance(row.derived, sp.Basic)
-        for equation in (Equation(f"({row.number}) printed", CLAIMS[row.number].expr),
-                         Equation(f"({row.number}) derived", row.derived))
-    ]
-    differences = Step("Printed and derived forms side by side", equations=beside)
-    unique = {id(row.check): row.check for row in rows if row.check is not None}
-    checks = Step("The checks behind the rows", checks=list(unique.values()))
-    return Report("audit", {}, [step, differences, checks], {"rows": table, "counts": counts},
-                  title="the paper's equations")
+    return {number: Tag(paper_status(number) == "agrees", number in CLAIMS,
+                        CLAIMS[number].expr if number in CLAIMS else None,
+                        CLAIMS[number].printed if number in CLAIMS else "")
+            for number in dict.fromkeys(numbers) if number}
 
 
-__all__ = ["Row", "RowStatus", "SOURCES", "audit", "compare", "describe_difference", "label", "report", "rows_for", "source_rows"]
+__all__ = ["Row", "RowStatus", "SOURCES", "audit", "compare", "describe_difference", "label", "paper_status", "rows_for", "source_rows", "tags"]

@@ -34,7 +34,7 @@ import sympy as sp
 
 from kovrod.core.version import __version__
 from kovrod.core.checks import OUTCOMES, Check, outcome, summary
-from kovrod.report.model import Report, Table, paper_status
+from kovrod.report.model import Report, Table, Tag
 
 
 @lru_cache(maxsize=4096)
@@ -182,24 +182,36 @@ def _symbolic(name: str, value: Any) -> bool:
     return isinstance(value, sp.Symbol) and value.name == name
 
 
+def paper_tag(number: str, reports: Sequence[Report] = ()) -> Tag | None:
+    """The tag of the paper's ``number`` carried by ``reports`` (:attr:`Report.tags`, set by the paper layer
+    through :func:`kovrod.targets.tagged`); ``None`` when no report carries one (not audited).
+
+    >>> paper_tag("4.1a") is None
+    True
+    """
+    return next((report.tags[number] for report in reports if number in report.tags), None)
+
+
 def paper_number(number: str, reports: Sequence[Report] = ()) -> tuple[str, bool]:
     """The tag of a derived equation corresponding to the printed ``number``: the paper's number
-    when the audit says it agrees, otherwise the number with a prime (and ``False``)."""
-    agrees = paper_status(number, reports) == "agrees"
+    when the audit says it agrees, otherwise (or when no report carries its tag) the number with a prime
+    (and ``False``)."""
+    tag = paper_tag(number, reports)
+    agrees = tag is not None and tag.agrees
     return (number if agrees else number + "′"), agrees
 
 
 def _equation_tag(number: str, reports: Sequence[Report]) -> str:
-    from kovrod.paper.claims import CLAIMS
-
     if not number:
         return ""
-    shown, agrees = paper_number(number, reports)
-    if agrees:
+    tag = paper_tag(number, reports)
+    if tag is None:
+        return f"   [({number}′): not audited in this report]"
+    if tag.agrees:
         return f"   [paper ({number})]"
-    if number not in CLAIMS:
-        return f"   [({shown}): the paper has no audited equation ({number})]"
-    return f"   [({shown}): the paper prints ({number}) as {say(CLAIMS[number].expr)}]"
+    if not tag.claim:
+        return f"   [({number}′): the paper has no audited equation ({number})]"
+    return f"   [({number}′): the paper prints ({number}) as {say(tag.printed)}]"
 
 
 def _check_line(check: Check) -> str:
@@ -306,5 +318,5 @@ def render(reports: Iterable[Report], fmt: str) -> str:
     raise ValueError(f"unknown format {fmt!r}; expected text, json or latex")
 
 
-__all__ = ["all_checks", "jsonable", "schema", "paper_number", "parameters_text", "render", "report_dict", "say",
+__all__ = ["all_checks", "jsonable", "schema", "paper_number", "paper_tag", "parameters_text", "render", "report_dict", "say",
            "summary_counts", "summary_line", "to_json", "to_text"]

@@ -9,7 +9,7 @@ the toolkit's ASCII mathematics (``k1``, ``c^2``, ``b~``, ``d3 x g``) becomes
 inline mathematics, the rest escaped text.
 
 A derived equation that corresponds to a printed one carries the paper's
-number only when the audit says the two agree (:func:`kovrod.report.model.paper_status`);
+number only when the audit says the two agree (the report's :class:`kovrod.report.model.Tag`);
 otherwise it gets the number with a prime, e.g. (4.1e′), and the note
 "printed as ... in the paper".  Labels are ``eq:<target>:<number>`` and unique
 in a document: a number shown again refers back to its first place.  The
@@ -536,8 +536,7 @@ class _Numbers:
 
     def tag(self, target: str, number: str) -> tuple[str, str]:
         """The ``\\tag``/``\\label`` of an equation and the note that goes with it."""
-        from kovrod.report.export import paper_number
-        from kovrod.paper.claims import CLAIMS
+        from kovrod.report.export import paper_number, paper_tag
 
         if not number:
             return r"\notag", ""
@@ -548,8 +547,8 @@ class _Numbers:
         label = f"eq:{target}:{number}" + ("" if agrees else "-derived")
         self.placed[shown] = label
         note = ""
-        if not agrees and number in CLAIMS:
-            printed = CLAIMS[number].printed
+        if not agrees and (tag := paper_tag(number, self.reports)) is not None and tag.claim:
+            printed = tag.latex
             shown_printed = f"${printed}$" if _is_latex_math(printed) else prose(printed)
             note = f"({shown_tex}) differs from the paper: printed as {shown_printed} ({escape(number)}) in the paper."
         return rf"\tag{{{shown_tex}}}\label{{{label}}}", note

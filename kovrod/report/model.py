@@ -10,11 +10,12 @@ records, so they cannot disagree.
 >>> r = Report("demo", {"a": sp.Rational(1, 2)}, [Step("One step", equations=[Equation("y", x + 1)])])
 >>> r.checks
 []
+>>> r.tags  # the paper's tags of numbered equations come from the paper layer (kovrod.targets.tagged)
+{}
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -56,6 +57,21 @@ class Table:
     rows: tuple[tuple[str, ...], ...]
 
 
+@dataclass(frozen=True)
+class Tag:
+    """How an equation labelled with the paper's ``number`` is tagged, as the paper layer decided it.
+
+    ``agrees``: the audit says every route agrees (the paper's number is shown); otherwise the number
+    gets a prime, and ``claim`` says whether the paper prints an audited equation of that number
+    (``printed``: its transcription, ``latex``: the paper's LaTeX).  Renderers read tags, never the paper.
+    """
+
+    agrees: bool
+    claim: bool = False
+    printed: Any = None
+    latex: str = ""
+
+
 @dataclass
 class Step:
     """One step of a derivation: what was done, what came out, what was checked."""
@@ -76,6 +92,7 @@ class Report:
     steps: list[Step]
     data: dict[str, Any] = field(default_factory=dict)
     title: str = ""
+    tags: dict[str, Tag] = field(default_factory=dict)  # number -> tag, set by kovrod.targets.tagged
 
     def __str__(self) -> str:
         """The report as ``python -m kovrod.derive`` prints it (``print(rod.classify())``)."""
@@ -93,34 +110,4 @@ class Report:
         return list(seen.values())
 
 
-def _merge(rows: Iterable[tuple[str, str]]) -> dict[str, str]:
-    statuses: dict[str, str] = {}
-    for number, status in rows:
-        statuses.setdefault(number, "agrees")
-        if status not in ("agrees", "equivalent-up-to"):
-            statuses[number] = status
-    return statuses
-
-
-def paper_status(number: str, reports: Sequence[Report] = ()) -> str:
-    """The audit's verdict on the printed equation ``number``, over every route that derives it.
-
-    ``agrees`` when every route agrees or is equivalent up to a stated renaming;
-    otherwise the first other status (``differs``, ``not-checked``).  Renderers
-    put the paper's number on a derived equation only when this is ``agrees``.
-    The rows of an ``audit`` report among ``reports`` are used when there is
-    one; otherwise only the modules that derive this claim are audited
-    (:func:`kovrod.paper.audit.rows_for`, each module once per process).
-
-    >>> paper_status("4.1a"), paper_status("4.1e")
-    ('agrees', 'differs')
-    """
-    for report in reports:
-        if report.target == "audit" and "rows" in report.data:
-            return _merge((row["number"], row["status"]) for row in report.data["rows"]).get(number, "not-checked")
-    from kovrod.paper.audit import rows_for
-
-    return _merge((row.number, row.status) for row in rows_for(number)).get(number, "not-checked")
-
-
-__all__ = ["Equation", "Query", "Report", "Step", "Table", "paper_status"]
+__all__ = ["Equation", "Query", "Report", "Step", "Table", "Tag"]
