@@ -54,7 +54,7 @@ import numpy as np
 import sympy as sp
 
 from interleaved import interleaved  # benchmarks/interleaved.py: the script's folder is on sys.path
-from kovrod.analysis.integrals import kovalevskaya_candidates
+from kovrod.paper.routes.integrals import kovalevskaya_candidates
 from kovrod.models.kirchhoff import static_system
 from kovrod.numeric import IntegrationError, integrate
 from kovrod.models.poisson import casimirs, hamiltonian

@@ -189,7 +189,7 @@ def run(argv: Sequence[str]) -> int:
             raise
         print(numerical_failure("python -m kovrod.derive", f"target {name}", error), file=sys.stderr)
         return NUMERICAL_FAILURE
-    from kovrod.report.export import render
+    from kovrod.report.formats import render
 
     output = render(reports, args.format)
     if args.out is not None:

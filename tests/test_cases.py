@@ -5,11 +5,10 @@ import json
 import pytest
 import sympy as sp
 
-from kovrod.analysis.cases import (CASES, body_moments, catalogue, compare_with_print, convert, fold_curve,
-                                   free_rod_check, invariant_manifold_check, particular_solution,
-                                   particular_solution_check, rod_relations, same_curve, steklov_check,
-                                   steklov_meeting_point)
-from kovrod.paper.routes.cases import audit_rows
+from kovrod.analysis.cases import (CASES, body_moments, convert, fold_curve, free_rod_check, invariant_manifold_check,
+                                   particular_solution, particular_solution_check, rod_relations, same_curve,
+                                   steklov_check, steklov_meeting_point)
+from kovrod.paper.routes.cases import audit_rows, catalogue, compare_with_print
 from kovrod.core.symbols import a, b
 
 half, quarter = sp.Rational(1, 2), sp.Rational(1, 4)

@@ -19,7 +19,7 @@ from kovrod.analysis.chaos import (
     variational_system,
 )
 from kovrod.core.checks import identity_check
-from kovrod.analysis.integrals import kovalevskaya_candidates
+from kovrod.paper.routes.integrals import kovalevskaya_candidates
 from kovrod.models.kirchhoff import static_system
 from kovrod.numeric import function_of
 from kovrod.core.params import InputError

@@ -6,7 +6,8 @@ import pytest
 import sympy as sp
 
 from kovrod.core.checks import identity_check
-from kovrod.report.export import jsonable, render, to_json, to_text
+from kovrod.report.export import jsonable, to_json, to_text
+from kovrod.report.formats import render
 from kovrod.report.model import Equation, Report, Step, Table
 from kovrod.targets import tagged
 

@@ -5,8 +5,8 @@ import sympy as sp
 from hypothesis import given
 from hypothesis import strategies as st
 
-from kovrod.analysis.integrals import (conservation_check, conservation_conditions, independence_check,
-                              involution_check, kovalevskaya_candidates)
+from kovrod.analysis.integrals import conservation_check, conservation_conditions, independence_check, involution_check
+from kovrod.paper.routes.integrals import kovalevskaya_candidates
 from kovrod.models.kirchhoff import static_system
 from kovrod.models.poisson import casimirs, hamiltonian
 from kovrod.core.symbols import STATE, a, b, g1, g3, k1, k3
@@ -84,7 +84,8 @@ def _family():
                          + [("(1/2, 1)", "F(u, v)")])
 def test_conditions_by_elimination_are_the_groebner_ones(where, which):
     """The flint elimination finds exactly the solutions (same trees) of sympy's lex Groebner basis."""
-    from kovrod.analysis.integrals import _groebner_conditions, _ordered, _rational_conditions, kovalevskaya_candidates
+    from kovrod.analysis.integrals import _groebner_conditions, _ordered, _rational_conditions
+    from kovrod.paper.routes.integrals import kovalevskaya_candidates
     from kovrod.models.kirchhoff import static_system
     from kovrod.core.symbols import a, b
 
@@ -104,7 +105,8 @@ def test_conditions_by_elimination_are_the_groebner_ones(where, which):
 def test_jacobian_on_flint_is_sympys():
     """The gradients at an exact point, from flint, equal sympy's diff + xreplace entry for entry; a
     point that leaves a symbol free is left to sympy (None)."""
-    from kovrod.analysis.integrals import _GENERIC_STATE, jacobian_at, kovalevskaya_candidates
+    from kovrod.analysis.integrals import _GENERIC_STATE, jacobian_at
+    from kovrod.paper.routes.integrals import kovalevskaya_candidates
 
     functions = list(kovalevskaya_candidates().values()) + [a * k1**2 * g3 - b * k3 / 7]
     point = {**_GENERIC_STATE, a: sp.Rational(1, 2), b: sp.Integer(3)}

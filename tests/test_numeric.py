@@ -217,7 +217,7 @@ def test_kovalevskaya_integrals_drift_small_and_perturbed_one_not():
     """Along the Kovalevskaya rod (1/2, 1), H, |g|^2, m.g and C4 are conserved (proved in
     kovrod.analysis.integrals), so their drift is at the tolerance level; C4 + k3 is not conserved
     (k3' = k1 k2 / 2 is not zero at this start), so its 'drift' is of order one (negative control)."""
-    from kovrod.analysis.integrals import kovalevskaya_candidates
+    from kovrod.paper.routes.integrals import kovalevskaya_candidates
 
     system = static_system("1/2", 1)
     c4 = kovalevskaya_candidates()["C4"]

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from kovrod.analysis.integrals import kovalevskaya_candidates
+from kovrod.paper.routes.integrals import kovalevskaya_candidates
 from kovrod.models.kirchhoff import static_system
 from kovrod.numeric import IntegrationError, integral_functions, integrate
 from kovrod.models.poisson import hamiltonian

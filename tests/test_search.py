@@ -5,7 +5,8 @@ import json
 import pytest
 import sympy as sp
 
-from kovrod.analysis.integrals import conservation_check, kovalevskaya_candidates
+from kovrod.analysis.integrals import conservation_check
+from kovrod.paper.routes.integrals import kovalevskaya_candidates
 from kovrod.models.kirchhoff import static_system
 from kovrod.core.params import InputError
 from kovrod.core.poly import ring

@@ -152,7 +152,7 @@ def test_diff_builds_the_very_tree_of_sympy_diff(expr):
 
 
 def test_diff_of_the_unexpanded_kovalevskaya_integral_is_sympys():
-    from kovrod.analysis.integrals import kovalevskaya_candidates
+    from kovrod.paper.routes.integrals import kovalevskaya_candidates
     from kovrod.core.symbols import STATE
 
     c4 = kovalevskaya_candidates()["C4"]

@@ -17,10 +17,10 @@ from kovrod.core.params import InputError
 from kovrod.core.symbols import G, K, a, b, c, g1, g2, g3, k1, k2, k3
 from kovrod.core.system import canonical, pushforward_residual
 from kovrod.analysis.waves import (ansatz, conditions, decay_rates, domain_notes, dynamic_witness, effective_ratios,
-                                   effective_stiffness, WITNESS, equivalence_checks, family, localization_checks,
-                                   modified_moment, reduction_checks, shifted_force, speed, static_limit_checks,
-                                   travelling_system, witness_checks)
-from kovrod.paper.routes.waves import audit_rows
+                                   effective_stiffness, WITNESS, equivalence_checks, family, modified_moment,
+                                   reduction_checks, shifted_force, speed, static_limit_checks, travelling_system,
+                                   witness_checks)
+from kovrod.paper.routes.waves import audit_rows, localization_checks
 
 R = sp.Rational
 TINY = mpmath.mpf(10) ** -25

@@ -222,79 +222,6 @@ def same_curve(p: sp.Expr, q: sp.Expr) -> bool:
     return _primitive(p) == _primitive(q)
 
 
-def printed_conditions(case: Case) -> dict[str, list]:
-    """The paper's printed condition for ``case`` (from :mod:`kovrod.paper.claims`), as points and curves."""
-    from kovrod.paper.claims import CLAIMS
-
-    if case.printed is None:
-        return {"points": [], "curves": []}
-    if "+" in case.printed:
-        parts = [printed_conditions(Case(case.name, "", (), "", "", "complete", "", p)) for p in case.printed.split("+")]
-        return {"points": [x for part in parts for x in part["points"]],
-                "curves": [x for part in parts for x in part["curves"]]}
-    number, _, key = case.printed.partition(":")
-    value = CLAIMS[number].expr
-    if key:
-        value = value[key]
-    if isinstance(value, sp.Eq):
-        lhs = value.lhs - value.rhs
-        factors = [f for f, _ in sp.factor_list(lhs)[1] if f.free_symbols <= {a, b}]
-        return {"points": [], "curves": [_primitive(sp.Mul(*factors))]}
-    if all(expression(v).is_number for v in value):
-        return {"points": [tuple(expression(v) for v in value)], "curves": []}
-    if len(value) >= 2:
-        (solution,) = _points(list(value))
-        return {"points": [(solution[a], solution[b])], "curves": []}
-    return {"points": [], "curves": [_primitive(value[0])]}
-
-
-@cache
-def compare_with_print(case: Case) -> dict:
-    """The catalogue row: derived (a, b) conditions beside the printed ones and whether they agree.
-
-    Cached (the catalogue and the audit both need it): the row must not be modified.
-    """
-    derived = convert(case)
-    printed = printed_conditions(case)
-    printed_curves = printed["curves"]
-    missing = [c for c in derived.curves if not any(same_curve(c, p) for p in printed_curves)]
-    extra = [p for p in printed_curves if not any(same_curve(c, p) for c in derived.curves)]
-    points_match = sorted(map(str, derived.points)) == sorted(map(str, printed["points"]))
-    if case.printed is None:
-        agrees, difference = None, "not printed in section 4.1 / Fig. 6"
-    elif not case.relations:
-        agrees, difference = None, "no rigid-body condition to convert; nothing derived"
-    elif case.from_print:
-        same = points_match and not missing and not extra
-        agrees, difference = None, ("by construction: the rigid-body relation was inferred from the printed curve, "
-                                    f"so the conversion {'returns it' if same else 'does not even return it'}")
-    else:
-        agrees = points_match and not missing and not extra
-        parts = []
-        if missing:
-            parts.append("derived but not printed: " + "; ".join(f"{c} = 0 (b = {_solved(c)})" for c in missing))
-        if extra:
-            parts.append("printed but not derived: " + "; ".join(f"{p} = 0" for p in extra))
-        if not points_match:
-            parts.append(f"points: derived {derived.points}, printed {printed['points']}")
-        difference = "; ".join(parts) if parts else "none"
-    return {
-        "name": case.name,
-        "rigid_body": case.rigid_body,
-        "centre_of_mass": case.centre,
-        "restriction": case.restriction,
-        "integrability": case.integrability,
-        "source": case.source,
-        "evidence": case.evidence,
-        "curves": derived.curves,
-        "points": derived.points,
-        "branches": derived.branches,
-        "printed": {"claim": case.printed, **printed},
-        "agrees": agrees,
-        "difference": difference,
-    }
-
-
 def _points(relations: Sequence[sp.Expr]) -> list[dict[sp.Symbol, sp.Expr]]:
     """The solutions ``{a: ..., b: ...}`` of polynomial relations in ``(a, b)``, as ``sympy.solve`` gives them.
 
@@ -328,11 +255,6 @@ def _solved(curve: sp.Expr) -> sp.Expr | str:
         return "implicit"
     c1, c0 = poly.all_coeffs()
     return factor(-c0 / c1)
-
-
-def catalogue() -> list[dict]:
-    """Every case of :data:`CASES` converted and compared with the print."""
-    return [compare_with_print(case) for case in CASES.values()]
 
 
 # ---------------------------------------------------------------- verification of the restrictions
@@ -618,7 +540,7 @@ def steklov_meeting_point() -> dict:
     return {"point": point, "on_curves_of": on, "at_points_of": at, "reading": reading}
 
 
-__all__ = ["A", "B", "C", "CASES", "Case", "Conversion", "ORDERINGS", "body_moments", "catalogue", "compare_with_print",
-           "convert", "fold_curve", "free_rod_check", "goryachev_chaplygin_checks", "goryachev_chaplygin_integral",
-           "invariant_manifold_check", "particular_solution", "particular_solution_check", "particular_solutions",
-           "printed_conditions", "realisable", "rod_relations", "same_curve", "steklov_check", "steklov_meeting_point"]
+__all__ = ["A", "B", "C", "CASES", "Case", "Conversion", "ORDERINGS", "body_moments", "convert", "fold_curve",
+           "free_rod_check", "goryachev_chaplygin_checks", "goryachev_chaplygin_integral", "invariant_manifold_check",
+           "particular_solution", "particular_solution_check", "particular_solutions", "realisable", "rod_relations",
+           "same_curve", "steklov_check", "steklov_meeting_point"]

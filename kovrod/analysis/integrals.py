@@ -226,12 +226,5 @@ _GENERIC_STATE = dict(zip(STATE, (sp.Integer(1), sp.Integer(2), sp.Integer(3),
                                   sp.Rational(1, 2), sp.Rational(1, 3), sp.Integer(2))))
 
 
-def kovalevskaya_candidates() -> dict[str, sp.Expr]:
-    """The paper's printed integrals (3.3 a-d), taken from :mod:`kovrod.paper.claims` as claims to check."""
-    from kovrod.paper.claims import CLAIMS
-
-    return {f"C{i}": CLAIMS[f"3.3{letter}"].expr for i, letter in enumerate("abcd", 1)}
-
-
 __all__ = ["conservation_check", "conservation_conditions", "independence_check", "involution_check", "jacobian_at",
-           "kovalevskaya_candidates", "rank"]
+           "rank"]

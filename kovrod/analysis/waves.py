@@ -681,34 +681,8 @@ def family() -> dict:
     }
 
 
-@cache
-def _printed_localization():
-    """The printed (5-loc) as a curve ``= 0``, and the curve the printed (5.3) gives with ``b~ = 2 a~``."""
-    from kovrod.paper.claims import CLAIMS
-    from kovrod.analysis.twistless import branch_conditions
-
-    printed = CLAIMS["5-loc"].expr
-    law = CLAIMS["5.3"].expr
-    stiffnesses = [_canonical(x / y) for x, y in zip(law, K)]
-    from_law = branch_conditions(_canonical(stiffnesses[1] / stiffnesses[0]),
-                                 _canonical(stiffnesses[2] / stiffnesses[0]))
-    return printed, _clear(from_law["binormal"], c)
-
-
-def localization_checks() -> list[Check]:
-    """The printed (5.3) with ``b~ = 2 a~`` gives the derived binormal curve; the printed (5-loc) does not."""
-    printed, from_law = _printed_localization()
-    derived = conditions()["binormal"]
-    return [
-        identity_check("equivalent", ["5.3", "5-loc"], "the printed (5.3) with b~ = 2 a~ gives the derived binormal curve",
-                       [from_law - derived], role="paper comparison"),
-        identity_check("equivalent", ["5-loc"], "the printed curve 2b = a + 2c^2(a + 1) is the derived binormal curve "
-                       "(same coefficient of b)", [(printed.lhs - printed.rhs) - 2 * derived], role="paper comparison"),
-    ]
-
-
 __all__ = ["WITNESS", "admissible_ratios", "ansatz", "balance_residuals", "chi", "conditions", "decay_rates",
            "domain_notes", "dynamic_witness", "effective_ratios", "effective_stiffness", "equivalence_checks", "family",
-           "localization_checks", "modified_moment", "reduction_checks", "sech_wave", "shifted_force", "solve_linear",
-           "speed", "static_change", "static_limit_checks", "travelling_equations", "travelling_system",
-           "witness_checks", "witness_point"]
+           "modified_moment", "reduction_checks", "sech_wave", "shifted_force", "solve_linear", "speed",
+           "static_change", "static_limit_checks", "travelling_equations", "travelling_system", "witness_checks",
+           "witness_point"]

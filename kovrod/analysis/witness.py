@@ -42,13 +42,6 @@ AGREEMENT_BOUND = 1e-9
 TIME_BUDGET = 5.0  # seconds per integration
 
 
-def _candidates(a_value: sp.Expr, b_value: sp.Expr) -> dict[str, sp.Expr]:
-    from kovrod.analysis.integrals import kovalevskaya_candidates
-    from kovrod.models.poisson import casimirs, hamiltonian
-
-    return {"H": hamiltonian(a_value, b_value), **casimirs(a_value, b_value), "C4": kovalevskaya_candidates()["C4"]}
-
-
 def _drift_check(name: str, precision: str, s: list[Any], changes: list[Any], states: list[list[Any]]) -> Check | None:
     """A numeric refutation of "``name`` keeps its value along the computed orbit", or ``None``.
 

@@ -51,7 +51,8 @@ def _point(value: Sequence[Any]) -> tuple[sp.Expr, sp.Expr]:
 
 def _catalogue_curves() -> list[Curve]:
     """Derived curves and points of :func:`kovrod.analysis.cases.catalogue`, plus printed ones it does not derive."""
-    from kovrod.analysis.cases import catalogue, same_curve
+    from kovrod.analysis.cases import same_curve
+    from kovrod.paper.routes.cases import catalogue
 
     curves = []
     for entry in catalogue():

@@ -114,7 +114,8 @@ def fig6_figure(sections: Sequence[str] = ("ellipse", "rectangle", "right triang
     """The matplotlib figure of :func:`fig6` (shown inline in a notebook)."""
     import matplotlib.pyplot as plt
 
-    from kovrod.analysis.cases import CASES, convert, printed_conditions, steklov_meeting_point
+    from kovrod.analysis.cases import CASES, convert, steklov_meeting_point
+    from kovrod.paper.routes.cases import printed_conditions
 
     figure, axes = plt.subplots(figsize=(7.5, 7.5))
     _domains(axes, sections, fill=True, outline=False)

@@ -1,4 +1,5 @@
-"""Renderings of reports: text and JSON (LaTeX in :mod:`kovrod.report.latex`).  Output is deterministic.
+"""Renderings of reports: text and JSON (LaTeX in :mod:`kovrod.report.latex`, the choice of one in
+:mod:`kovrod.report.formats`).  Output is deterministic.
 
 Text never shows a Python repr: values are said through :func:`say`.  JSON
 follows one rule for numbers: exact values (sympy numbers and expressions) are
@@ -304,19 +305,5 @@ def to_text(reports: Sequence[Report]) -> str:
     return "\n".join(lines)
 
 
-def render(reports: Iterable[Report], fmt: str) -> str:
-    """Render reports in ``fmt`` (``text``, ``json`` or ``latex``: a standalone document)."""
-    reports = list(reports)
-    if fmt == "text":
-        return to_text(reports) + "\n"
-    if fmt == "json":
-        return to_json(reports)
-    if fmt == "latex":
-        from kovrod.report.latex import document
-
-        return document(reports)
-    raise ValueError(f"unknown format {fmt!r}; expected text, json or latex")
-
-
-__all__ = ["all_checks", "jsonable", "schema", "paper_number", "paper_tag", "parameters_text", "render", "report_dict", "say",
+__all__ = ["all_checks", "jsonable", "schema", "paper_number", "paper_tag", "parameters_text", "report_dict", "say",
            "summary_counts", "summary_line", "to_json", "to_text"]

@@ -5,9 +5,10 @@ from __future__ import annotations
 import sympy as sp
 from typing import TYPE_CHECKING
 
-from kovrod.analysis.cases import (catalogue, free_rod_check, goryachev_chaplygin_checks, invariant_manifold_check,
-                                   steklov_check, steklov_meeting_point)
+from kovrod.analysis.cases import (free_rod_check, goryachev_chaplygin_checks, invariant_manifold_check, steklov_check,
+                                   steklov_meeting_point)
 from kovrod.core.symbols import a, b
+from kovrod.paper.routes.cases import catalogue
 
 if TYPE_CHECKING:
     from kovrod.report.model import Query, Report

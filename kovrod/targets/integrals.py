@@ -5,10 +5,11 @@ from __future__ import annotations
 import sympy as sp
 
 from kovrod.analysis.integrals import (_GENERIC_STATE, conservation_check, conservation_conditions, independence_check,
-                                       involution_check, kovalevskaya_candidates)
+                                       involution_check)
 from kovrod.core.checks import identity_check
 from kovrod.core.params import stiffness
 from kovrod.core.symbols import STATE
+from kovrod.paper.routes.integrals import kovalevskaya_candidates
 from kovrod.report.model import Query, Report
 
 

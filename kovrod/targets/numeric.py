@@ -16,11 +16,17 @@ import mpmath
 import sympy as sp
 from typing import Any
 
-from kovrod.analysis.witness import (_candidates, _changes, _drift_check, _KEY, _orbit, AGREEMENT_BOUND, BOUNDS, S_END,
-                                     START)
+from kovrod.analysis.witness import _changes, _drift_check, _KEY, _orbit, AGREEMENT_BOUND, BOUNDS, S_END, START
 from kovrod.core.checks import Check
 from kovrod.core.params import stiffness
 from kovrod.core.symbols import STATE
+
+
+def _candidates(a_value: sp.Expr, b_value: sp.Expr) -> dict[str, sp.Expr]:
+    from kovrod.paper.routes.integrals import kovalevskaya_candidates
+    from kovrod.models.poisson import casimirs, hamiltonian
+
+    return {"H": hamiltonian(a_value, b_value), **casimirs(a_value, b_value), "C4": kovalevskaya_candidates()["C4"]}
 
 
 def report(query: Any) -> Any:

@@ -5,16 +5,17 @@ from __future__ import annotations
 import sympy as sp
 from typing import Any, TYPE_CHECKING
 
-from kovrod.analysis.waves import (_printed_localization, _symbolic_conditions, ansatz, decay_rates, domain_notes,
-                                   effective_ratios, effective_stiffness, equivalence_checks, family,
-                                   localization_checks, modified_moment, reduction_checks, shifted_force, solve_linear,
-                                   speed, static_limit_checks, witness_checks, witness_point)
+from kovrod.analysis.waves import (_symbolic_conditions, ansatz, decay_rates, domain_notes, effective_ratios,
+                                   effective_stiffness, equivalence_checks, family, modified_moment, reduction_checks,
+                                   shifted_force, solve_linear, speed, static_limit_checks, witness_checks,
+                                   witness_point)
 from kovrod.core.checks import identity_check
 from kovrod.core.params import Exact, InputError, reads_numbers, stiffness
 from kovrod.core.symbols import a, b, c
 from kovrod.core.system import _canonical
 from kovrod.models.dynamics import inertia_matrix, V, W
 from kovrod.models.kirchhoff import stiffness_matrix
+from kovrod.paper.routes.waves import _printed_localization, localization_checks
 from kovrod.report.model import Report
 
 if TYPE_CHECKING:

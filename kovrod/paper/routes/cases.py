@@ -2,8 +2,12 @@
 
 from __future__ import annotations
 
-from kovrod.analysis.cases import _primitive, CASES, compare_with_print, convert
+import sympy as sp
+from functools import cache
+
+from kovrod.analysis.cases import _points, _primitive, _solved, Case, CASES, convert, same_curve
 from kovrod.core.adopt import expression
+from kovrod.core.symbols import a, b
 
 
 def audit_rows() -> list:
@@ -30,3 +34,81 @@ def audit_rows() -> list:
                     "symmetry (1, 1) lies on a = 1; Euler-Poinsot has no rod counterpart but g = 0"
                     if ok else "the completely integrable set differs from the caption"))
     return rows
+
+
+def printed_conditions(case: Case) -> dict[str, list]:
+    """The paper's printed condition for ``case`` (from :mod:`kovrod.paper.claims`), as points and curves."""
+    from kovrod.paper.claims import CLAIMS
+
+    if case.printed is None:
+        return {"points": [], "curves": []}
+    if "+" in case.printed:
+        parts = [printed_conditions(Case(case.name, "", (), "", "", "complete", "", p)) for p in case.printed.split("+")]
+        return {"points": [x for part in parts for x in part["points"]],
+                "curves": [x for part in parts for x in part["curves"]]}
+    number, _, key = case.printed.partition(":")
+    value = CLAIMS[number].expr
+    if key:
+        value = value[key]
+    if isinstance(value, sp.Eq):
+        lhs = value.lhs - value.rhs
+        factors = [f for f, _ in sp.factor_list(lhs)[1] if f.free_symbols <= {a, b}]
+        return {"points": [], "curves": [_primitive(sp.Mul(*factors))]}
+    if all(expression(v).is_number for v in value):
+        return {"points": [tuple(expression(v) for v in value)], "curves": []}
+    if len(value) >= 2:
+        (solution,) = _points(list(value))
+        return {"points": [(solution[a], solution[b])], "curves": []}
+    return {"points": [], "curves": [_primitive(value[0])]}
+
+
+@cache
+def compare_with_print(case: Case) -> dict:
+    """The catalogue row: derived (a, b) conditions beside the printed ones and whether they agree.
+
+    Cached (the catalogue and the audit both need it): the row must not be modified.
+    """
+    derived = convert(case)
+    printed = printed_conditions(case)
+    printed_curves = printed["curves"]
+    missing = [c for c in derived.curves if not any(same_curve(c, p) for p in printed_curves)]
+    extra = [p for p in printed_curves if not any(same_curve(c, p) for c in derived.curves)]
+    points_match = sorted(map(str, derived.points)) == sorted(map(str, printed["points"]))
+    if case.printed is None:
+        agrees, difference = None, "not printed in section 4.1 / Fig. 6"
+    elif not case.relations:
+        agrees, difference = None, "no rigid-body condition to convert; nothing derived"
+    elif case.from_print:
+        same = points_match and not missing and not extra
+        agrees, difference = None, ("by construction: the rigid-body relation was inferred from the printed curve, "
+                                    f"so the conversion {'returns it' if same else 'does not even return it'}")
+    else:
+        agrees = points_match and not missing and not extra
+        parts = []
+        if missing:
+            parts.append("derived but not printed: " + "; ".join(f"{c} = 0 (b = {_solved(c)})" for c in missing))
+        if extra:
+            parts.append("printed but not derived: " + "; ".join(f"{p} = 0" for p in extra))
+        if not points_match:
+            parts.append(f"points: derived {derived.points}, printed {printed['points']}")
+        difference = "; ".join(parts) if parts else "none"
+    return {
+        "name": case.name,
+        "rigid_body": case.rigid_body,
+        "centre_of_mass": case.centre,
+        "restriction": case.restriction,
+        "integrability": case.integrability,
+        "source": case.source,
+        "evidence": case.evidence,
+        "curves": derived.curves,
+        "points": derived.points,
+        "branches": derived.branches,
+        "printed": {"claim": case.printed, **printed},
+        "agrees": agrees,
+        "difference": difference,
+    }
+
+
+def catalogue() -> list[dict]:
+    """Every case of :data:`CASES` converted and compared with the print."""
+    return [compare_with_print(case) for case in CASES.values()]

@@ -2,9 +2,10 @@
 
 from __future__ import annotations
 
+import sympy as sp
 from typing import TYPE_CHECKING
 
-from kovrod.analysis.integrals import conservation_check, conservation_conditions, kovalevskaya_candidates
+from kovrod.analysis.integrals import conservation_check, conservation_conditions
 
 if TYPE_CHECKING:
     from kovrod.paper.audit import Row
@@ -38,3 +39,10 @@ def audit_rows() -> list[Row]:
         rows.append(Row("3.3d", "differs", derived_points, f"the printed C4 is conserved at {derived_points}", check,
                         "conservation conditions of the printed C4"))
     return rows
+
+
+def kovalevskaya_candidates() -> dict[str, sp.Expr]:
+    """The paper's printed integrals (3.3 a-d), taken from :mod:`kovrod.paper.claims` as claims to check."""
+    from kovrod.paper.claims import CLAIMS
+
+    return {f"C{i}": CLAIMS[f"3.3{letter}"].expr for i, letter in enumerate("abcd", 1)}

@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 import sympy as sp
+from functools import cache
 
-from kovrod.analysis.waves import (_linear_coefficient, balance_residuals, conditions, modified_moment, shifted_force,
-                                   solve_linear)
-from kovrod.core.checks import identity_check
-from kovrod.core.symbols import b, c
+from kovrod.analysis.waves import (_clear, _linear_coefficient, balance_residuals, conditions, modified_moment,
+                                   shifted_force, solve_linear)
+from kovrod.core.checks import Check, identity_check
+from kovrod.core.symbols import b, c, K
+from kovrod.core.system import _canonical
 
 
 def audit_rows() -> list:
@@ -36,4 +38,30 @@ def audit_rows() -> list:
             "d/dchi g~ = 0, d/dchi m~ + d3 x g~ = 0", "", reduced, via),
         compare("5.3", CLAIMS["5.3"].expr, tuple(moment), via=via),
         Row("5-loc", location.status, shown, difference, location.check, via),
+    ]
+
+
+@cache
+def _printed_localization():
+    """The printed (5-loc) as a curve ``= 0``, and the curve the printed (5.3) gives with ``b~ = 2 a~``."""
+    from kovrod.paper.claims import CLAIMS
+    from kovrod.analysis.twistless import branch_conditions
+
+    printed = CLAIMS["5-loc"].expr
+    law = CLAIMS["5.3"].expr
+    stiffnesses = [_canonical(x / y) for x, y in zip(law, K)]
+    from_law = branch_conditions(_canonical(stiffnesses[1] / stiffnesses[0]),
+                                 _canonical(stiffnesses[2] / stiffnesses[0]))
+    return printed, _clear(from_law["binormal"], c)
+
+
+def localization_checks() -> list[Check]:
+    """The printed (5.3) with ``b~ = 2 a~`` gives the derived binormal curve; the printed (5-loc) does not."""
+    printed, from_law = _printed_localization()
+    derived = conditions()["binormal"]
+    return [
+        identity_check("equivalent", ["5.3", "5-loc"], "the printed (5.3) with b~ = 2 a~ gives the derived binormal curve",
+                       [from_law - derived], role="paper comparison"),
+        identity_check("equivalent", ["5-loc"], "the printed curve 2b = a + 2c^2(a + 1) is the derived binormal curve "
+                       "(same coefficient of b)", [(printed.lhs - printed.rhs) - 2 * derived], role="paper comparison"),
     ]

@@ -1,0 +1,32 @@
+"""The output formats of ``python -m kovrod.derive``: one rendering of a list of reports, by name.
+
+Text and JSON come from :mod:`kovrod.report.export`, LaTeX from :mod:`kovrod.report.latex` (which reads
+the text helpers of ``export``): the choice of one lives above both, so neither imports the other back.
+
+>>> from kovrod.report.model import Report, Step
+>>> render([Report("demo", {}, [Step("Step")])], "text").splitlines()[:2]
+['== demo ==', '-- Step']
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+from kovrod.report.export import to_json, to_text
+from kovrod.report.latex import document
+from kovrod.report.model import Report
+
+
+def render(reports: Iterable[Report], fmt: str) -> str:
+    """Render reports in ``fmt`` (``text``, ``json`` or ``latex``: a standalone document)."""
+    reports = list(reports)
+    if fmt == "text":
+        return to_text(reports) + "\n"
+    if fmt == "json":
+        return to_json(reports)
+    if fmt == "latex":
+        return document(reports)
+    raise ValueError(f"unknown format {fmt!r}; expected text, json or latex")
+
+
+__all__ = ["render"]
