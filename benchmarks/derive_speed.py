@@ -7,6 +7,7 @@ written to ``benchmarks/results/derive_speed.csv``.  On a shared machine CPU
 time is steadier than wall time, and the ratio is the figure of merit.
 
     python benchmarks/derive_speed.py --repeat 5                      # the default targets
+    python benchmarks/derive_speed.py --repeat 5 --default-only       # only the default run (symbolic)
     python benchmarks/derive_speed.py --repeat 3 --search             # also search --weight 7, 8 and painleve
     python benchmarks/derive_speed.py --repeat 3 --search-only        # only search --weight 7 and 8
     python benchmarks/derive_speed.py --repeat 3 --nonintegrability   # the Morales-Ramis target
@@ -44,9 +45,10 @@ def derive(*argv: str) -> list[str]:
     return [sys.executable, "-m", "kovrod.derive", *argv]
 
 
+DEFAULT = "default targets (symbolic)"
 CASES = {
     "static integrals (1/2, 1)": derive("static", "integrals", "--a", "1/2", "--b", "1"),
-    "default targets (symbolic)": derive(),
+    DEFAULT: derive(),
     "default targets (1/2, 1)": derive("--a", "1/2", "--b", "1"),
     "classify (3/10, 3/5)": derive("classify", "--a", "3/10", "--b", "3/5"),
     "classify (1/4, 1)": derive("classify", "--a", "1/4", "--b", "1"),
@@ -95,6 +97,7 @@ def main() -> None:
     parser.add_argument("--painleve", action="store_true", help="time only painleve over the plane (and the baseline)")
     parser.add_argument("--nonintegrability", action="store_true", help="also time the nonintegrability target")
     parser.add_argument("--search-only", action="store_true", help="time only search --weight 7 and 8 (plane)")
+    parser.add_argument("--default-only", action="store_true", help="time only the default run (and the baseline)")
     parser.add_argument("--compare", metavar="DIR", help="also run each case with kovrod from the tree DIR")
     parser.add_argument("--out", default=str(Path(__file__).parent / "results" / "derive_speed.csv"))
     args = parser.parse_args()
@@ -104,6 +107,8 @@ def main() -> None:
         commands = {BASELINE[0]: BASELINE[1], **{name: command for name, command in HEAVY.items()
                                                  if (args.painleve and name == PAINLEVE)
                                                  or (args.search_only and name.startswith("search"))}}
+    if args.default_only:
+        commands = {BASELINE[0]: BASELINE[1], DEFAULT: CASES[DEFAULT]}
     runs = {name: (command, None) for name, command in commands.items()}
     if args.compare:
         runs.update({f"{name} [{args.compare}]": (command, args.compare) for name, command in commands.items()
