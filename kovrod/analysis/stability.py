@@ -612,9 +612,6 @@ def evolve(wave: Wave, t_end: float = 30.0, step: float = 0.02, points: int = 38
     return Evolution(times_array, norms_array, rate, points, half_length, step)
 
 
-# ---------------------------------------------------------------- the target
-
-
 __all__ = ["BRANCH_NAMES", "DY", "Evolution", "FIELDS", "GROWING", "LAMBDA", "LOCALIZED", "Mode", "NAMES", "Q",
            "RESOLVED", "MAX_HALF_LENGTH", "MAX_POINTS", "MIN_POINTS", "SCALE", "Spectrum", "Stability", "VERDICTS",
            "Wave", "Y", "branch_b", "dispersion", "dispersion_curves", "essential_spectrum", "evolve", "linear_system",
