@@ -50,7 +50,8 @@ def test_goryachev_chaplygin_is_integrable_on_a_level(a, b):
 
 def test_a_failed_painleve_test_is_a_finding_not_a_refuted_claim():
     """Goryachev–Chaplygin fails the Painlevé test: the summary counts a test finding and says which, no claim refuted."""
-    from kovrod.report.export import summary_counts, summary_line
+    from kovrod.report.export import summary_counts
+    from kovrod.report.model import summary_line
 
     report = classify(Rod("1/4", 1))
     painleve = [c for c in report.checks if "Painlevé test" in c.claim]

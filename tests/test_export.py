@@ -6,7 +6,8 @@ import pytest
 import sympy as sp
 
 from kovrod.core.checks import identity_check
-from kovrod.report.export import jsonable, to_json, to_text
+from kovrod.report.export import jsonable, to_json
+from kovrod.report.model import to_text
 from kovrod.report.formats import render
 from kovrod.report.model import Equation, Report, Step, Table
 from kovrod.targets import tagged
@@ -224,7 +225,7 @@ def test_explicit_targets_read_without_reprs(target, derived):
 
 def test_a_report_prints_as_the_command_does():
     """``print(report)`` is the command's text for that target (not the dataclass repr)."""
-    from kovrod.report.export import to_text
+    from kovrod.report.model import to_text
     from kovrod.targets.static import report
     from kovrod.report.model import Query
 

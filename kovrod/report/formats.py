@@ -12,9 +12,8 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
-from kovrod.report.export import to_json, to_text
-from kovrod.report.latex import document
-from kovrod.report.model import Report
+from kovrod.report.export import to_json
+from kovrod.report.model import Report, to_text
 
 
 def render(reports: Iterable[Report], fmt: str) -> str:
@@ -24,7 +23,9 @@ def render(reports: Iterable[Report], fmt: str) -> str:
         return to_text(reports) + "\n"
     if fmt == "json":
         return to_json(reports)
-    if fmt == "latex":
+    if fmt == "latex":  # LaTeX is loaded only when asked for
+        from kovrod.report.latex import document
+
         return document(reports)
     raise ValueError(f"unknown format {fmt!r}; expected text, json or latex")
 

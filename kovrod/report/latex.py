@@ -536,7 +536,7 @@ class _Numbers:
 
     def tag(self, target: str, number: str) -> tuple[str, str]:
         """The ``\\tag``/``\\label`` of an equation and the note that goes with it."""
-        from kovrod.report.export import paper_number, paper_tag
+        from kovrod.report.model import paper_number, paper_tag
 
         if not number:
             return r"\notag", ""
@@ -711,7 +711,7 @@ def _audit_table(rows: Sequence[dict]) -> list[str]:
 
 def fragment(report: Report, numbers: _Numbers | None = None) -> str:
     """A LaTeX fragment for one target (for inclusion in a paper)."""
-    from kovrod.report.export import parameters_text
+    from kovrod.report.model import parameters_text
 
     numbers = numbers or _Numbers()
     title = escape(report.target) + (": " + prose(report.title) if report.title else "")
@@ -753,7 +753,7 @@ def _preamble() -> list[str]:
 
 def document(reports: Sequence[Report]) -> str:
     """One standalone LaTeX document with every target and a summary of the verdicts."""
-    from kovrod.report.export import summary_line
+    from kovrod.report.model import summary_line
 
     numbers = _Numbers(reports)
     verdicts = summary_line(check for report in reports for check in report.checks)
