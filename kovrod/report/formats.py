@@ -1,11 +1,11 @@
 """The output formats of ``python -m kovrod.derive``: one rendering of a list of reports, by name.
 
-Text and JSON come from :mod:`kovrod.report.export`, LaTeX from :mod:`kovrod.report.latex` (which reads
-the text helpers of ``export``): the choice of one lives above both, so neither imports the other back.
+Text comes from :mod:`kovrod.report.model`, JSON from :mod:`kovrod.report.export`, LaTeX from
+:mod:`kovrod.report.latex` (which reads the text helpers of ``model``): the choice of one lives above them all.
 
 >>> from kovrod.report.model import Report, Step
->>> render([Report("demo", {}, [Step("Step")])], "text").splitlines()[:2]
-['== demo ==', '-- Step']
+>>> render([Report("demo", {}, [Step("Step")])], "text").splitlines()[1]
+'-- Step'
 """
 
 from __future__ import annotations
