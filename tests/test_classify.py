@@ -8,7 +8,8 @@ import sympy as sp
 
 from kovrod.core.checks import Check
 from kovrod.core.errors import InternalError
-from kovrod.analysis.classify import VERDICTS, Evidence, Provider, classify, known_set, verdict
+from kovrod.analysis.classify import VERDICTS, Evidence, Provider, known_set, verdict
+from kovrod.targets.classify import classify
 from kovrod.models.static import StaticRod
 
 
@@ -50,7 +51,8 @@ def test_goryachev_chaplygin_is_integrable_on_a_level(a, b):
 
 def test_a_failed_painleve_test_is_a_finding_not_a_refuted_claim():
     """Goryachev–Chaplygin fails the Painlevé test: the summary counts a test finding and says which, no claim refuted."""
-    from kovrod.report.export import summary_counts, summary_line
+    from kovrod.report.export import summary_counts
+    from kovrod.report.model import summary_line
 
     report = classify(StaticRod("1/4", 1))
     painleve = [c for c in report.checks if "Painlevé test" in c.claim]

@@ -7,10 +7,9 @@ import sys
 import pytest
 import sympy as sp
 
-from kovrod.analysis.nonintegrability import (
-    catalogue_check, exceptional_set, families, h, invariance_check, line_points, nve, obstruction,
-    pendulum, pendulum_verdict, report, z,
-)
+from kovrod.analysis.nonintegrability import (catalogue_check, exceptional_set, families, h, invariance_check,
+                                              line_points, nve, obstruction, pendulum, pendulum_verdict, z)
+from kovrod.targets.nonintegrability import report
 from kovrod.models.static import Plane, StaticRod
 from kovrod.galois.fuchsian import singular_points
 from kovrod.report.model import Query

@@ -5,16 +5,16 @@ import json
 import pytest
 import sympy as sp
 
-from kovrod.analysis.integrals import conservation_check, kovalevskaya_candidates
+from kovrod.analysis.integrals import conservation_check
+from kovrod.paper.routes.integrals import kovalevskaya_candidates
 from kovrod.models.kirchhoff import static_system
 from kovrod.core.errors import InputError
 from kovrod.models.poisson import casimirs, hamiltonian
 from kovrod.models.static import StaticRod
 from kovrod.report.model import Query
-from kovrod.analysis.search import (
-    SYMMETRIES, Component, conditions, curve, generators, level_check, lie_matrix, new_integrals, nullspace,
-    point, report, search, weighted_degree, weighted_monomials,
-)
+from kovrod.analysis.search import (SYMMETRIES, Component, conditions, curve, generators, level_check, lie_matrix,
+                                    new_integrals, nullspace, point, search, weighted_degree, weighted_monomials)
+from kovrod.targets.search import report
 from kovrod.core.symbols import STATE, a, b, g1, g2, g3, k1, k2, k3
 
 

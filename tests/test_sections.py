@@ -8,9 +8,9 @@ import pytest
 import sympy as sp
 
 from kovrod.core.errors import InputError
-from kovrod.models.sections import (
-    audit_rows, domain, ellipse, limacon, limacon_torsion, limacon_torsion_exact, rectangle,
-    rectangle_torsion, triangle, triangle_moments, triangle_torsion)
+from kovrod.models.sections import (domain, ellipse, limacon, limacon_torsion, limacon_torsion_exact, rectangle,
+                                    rectangle_torsion, triangle, triangle_moments, triangle_torsion)
+from kovrod.paper.routes.sections import audit_rows
 from kovrod.core.errors import NumericalError
 
 
