@@ -8,8 +8,8 @@ the input of Kimura's theorem (:mod:`kovrod.galois.kimura`).
 
 >>> x = sp.Symbol("x")
 >>> c = sp.Rational(1, 3)   # the Gauss equation x (1 - x) V'' + (c - 2 x) V' - V/4 = 0 (a = b = 1/2)
->>> [(s.where, s.difference_squared) for s in singular_points((c - 2 * x) / (x * (1 - x)), -1 / (4 * x * (1 - x)), x)]
-[(0, 4/9), (1, 4/9), (oo, 0)]
+>>> tuple((s.where, s.difference_squared) for s in singular_points((c - 2 * x) / (x * (1 - x)), -1 / (4 * x * (1 - x)), x))
+((0, 4/9), (1, 4/9), (oo, 0))
 """
 
 from __future__ import annotations

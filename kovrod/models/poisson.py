@@ -207,8 +207,8 @@ def casimir_checks(a: Exact | sp.Expr | None = None, b: Exact | sp.Expr | None =
                    intrinsic: KZero = None) -> list[Check]:
     """Prove that each Casimir Poisson-commutes with every coordinate function.
 
-    >>> [check.status for check in casimir_checks(intrinsic=K0)]
-    ['proved', 'proved']
+    >>> tuple(check.status for check in casimir_checks(intrinsic=K0))
+    ('proved', 'proved')
     """
     a_value, b_value = stiffness(a, b)
     k0 = intrinsic_curvature(intrinsic)

@@ -111,8 +111,8 @@ def persistence(plane: Plane, a: Exact | sp.Expr | None = None, b: Exact | sp.Ex
     Derived from the System with symbolic ``k0``: the coefficients of :meth:`Plane.residuals` as
     polynomials in the state, stripped of factors free of ``k0`` (the stiffness, non-zero).
 
-    >>> [persistence(plane) for plane in PLANES]
-    [(k02, k03), (k01, k03)]
+    >>> tuple(persistence(plane) for plane in PLANES)
+    ((k02, k03), (k01, k03))
     """
     a_value, b_value = stiffness(a, b)
     conditions: set[sp.Expr] = set()

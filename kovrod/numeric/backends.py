@@ -13,8 +13,8 @@ outputs and adds the drift).  None of the optional ones exposes its local-error 
 ``local_error`` is NaN for them (the drift of the integrals and the comparison with a reference
 are the evidence).
 
->>> [e.name for e in engines()][:2], ENGINES["heyoka"].precisions
-(['taylor', 'dop853'], ('double', 'arbitrary'))
+>>> tuple(e.name for e in engines())[:2], ENGINES["heyoka"].precisions
+(('taylor', 'dop853'), ('double', 'arbitrary'))
 
 >>> from kovrod.models.kirchhoff import static_system
 >>> from kovrod.numeric import integrate

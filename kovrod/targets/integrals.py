@@ -7,7 +7,6 @@ import sympy as sp
 from kovrod.analysis.integrals import (_GENERIC_STATE, conservation_check, conservation_conditions, independence_check,
                                        involution_check)
 from kovrod.core.checks import identity_check
-from kovrod.core.params import stiffness
 from kovrod.core.symbols import STATE
 from kovrod.paper.routes.integrals import kovalevskaya_candidates
 from kovrod.report.model import Query, Report
@@ -44,13 +43,12 @@ def _kovalevskaya_steps(model: StaticRod) -> list:
 
 def report(query: Query) -> Report:
     """The ``integrals`` target: energy, Casimirs, and the Kovalevskaya integrals C1-C4."""
-    from kovrod.models.kirchhoff import static_system
-    from kovrod.models.poisson import casimirs, hamiltonian
     from kovrod.report.model import Equation, Report, Step
 
-    a_value, b_value = stiffness(query.a, query.b)
-    system = static_system(a_value, b_value)
-    always = {"H": hamiltonian(a_value, b_value), **casimirs(a_value, b_value)}
+    model = StaticRod(query.a, query.b)
+    a_value, b_value = model.stiffness
+    system = model.system
+    always = {"H": model.hamiltonian, **model.casimirs}
     steps = [Step("Integrals of every rod: the energy and the Casimirs",
                   equations=[Equation(n, e) for n, e in always.items()],
                   checks=[conservation_check(n, e, system) for n, e in always.items()])]
@@ -79,6 +77,6 @@ def report(query: Query) -> Report:
         check = conservation_check("C4", c4, system)
         steps.append(Step("The Kovalevskaya integral C4 (3.3 d) at this point", checks=[check]))
         if check.status == "proved":
-            kovalevskaya = _kovalevskaya_steps(StaticRod(a_value, b_value))
+            kovalevskaya = _kovalevskaya_steps(model)
             steps.extend([kovalevskaya[0], *kovalevskaya[2:]])
     return Report("integrals", {"a": a_value, "b": b_value}, steps, data, title="first integrals")

@@ -5,18 +5,19 @@ from __future__ import annotations
 import sympy as sp
 
 from kovrod.core.checks import identity_check
-from kovrod.core.params import stiffness
-from kovrod.models.kirchhoff import balance_equations, static_system, swap_check
+from kovrod.models.kirchhoff import balance_equations, swap_check
+from kovrod.models.static import StaticRod
 from kovrod.report.model import Query, Report
 
 
 def report(query: Query) -> Report:
     """The ``static`` target: the derivation of the System and its structural checks."""
-    from kovrod.models.poisson import casimir_checks, casimirs, hamiltonian, hamiltonian_check, jacobi_check
+    from kovrod.models.poisson import casimir_checks, hamiltonian_check, jacobi_check
     from kovrod.report.model import Equation, Report, Step
 
-    a_value, b_value = stiffness(query.a, query.b)
-    system = static_system(a_value, b_value)
+    model = StaticRod(query.a, query.b)
+    a_value, b_value = model.stiffness
+    system = model.system
     numbers = ("4.1a", "4.1b", "4.1c", "4.1d", "4.1e", "4.1f")
     vector_model = Step(
         "Vector model (paper's (2.1), (2.8), static)",
@@ -25,21 +26,21 @@ def report(query: Query) -> Report:
     )
     projected = Step(
         "Projected balance laws (force: rows 1-3, moment: rows 4-6; dX is X')",
-        equations=[Equation(sp.Integer(0), row, number) for row, number in zip(balance_equations(a_value, b_value), numbers)],
+        equations=[Equation(sp.Integer(0), row, number) for row, number in zip(balance_equations(*model.stiffness), numbers)],
     )
     solved = Step("Solved for the derivatives",
                   equations=[Equation(f"{v}'", f) for v, f in zip(system.variables, system.rhs)])
     raw_divergence = sp.Add(*(sp.diff(f, v) for v, f in zip(system.variables, system.rhs)))
     structure = Step(
         "Structure: volume, symmetry, Hamiltonian form",
-        equations=[Equation("H", hamiltonian(a_value, b_value))]
-        + [Equation(name, expr) for name, expr in casimirs(a_value, b_value).items()],
+        equations=[Equation("H", model.hamiltonian)]
+        + [Equation(name, expr) for name, expr in model.casimirs.items()],
         checks=[
             identity_check("divergence", ["static"], "div f = 0: the unit density is invariant", [raw_divergence]),
-            swap_check(a_value, b_value),
-            hamiltonian_check(a_value, b_value),
-            *casimir_checks(a_value, b_value),
-            jacobi_check(a_value, b_value),
+            swap_check(*model.stiffness),
+            hamiltonian_check(*model.stiffness),
+            *casimir_checks(*model.stiffness),
+            jacobi_check(*model.stiffness),
         ],
     )
     text = ""
@@ -52,8 +53,8 @@ def report(query: Query) -> Report:
         "variables": [v.name for v in system.variables],
         "rhs": system.as_strings(),
         "divergence": system.divergence(),
-        "hamiltonian": hamiltonian(a_value, b_value),
-        "casimirs": casimirs(a_value, b_value),
+        "hamiltonian": model.hamiltonian,
+        "casimirs": model.casimirs,
     }
     return Report("static", {"a": a_value, "b": b_value}, [vector_model, projected, solved, structure], data,
                   title="the static Kirchhoff rod")
