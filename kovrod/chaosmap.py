@@ -92,11 +92,12 @@ import sympy as sp
 
 from kovrod.analysis.chaos import REGULAR_BELOW, TANGENT0, Levels, chaos_indicators, level_states, spread_angles
 from kovrod.core.errors import NumericalError
-from kovrod.numeric.backends import BATCH_CHOICES
+from kovrod.numeric.backends import BATCH_CHOICES, engine
 from kovrod.cli import (BAD_INPUT, DONE, NUMERICAL_FAILURE, UNDECIDED, Parser, number, numerical_failure, one_line,
                         shadowed_package, write_atomic)
 from kovrod.core.params import Exact, count, exact
 from kovrod.core.errors import InputError
+from kovrod.core.version import __version__
 
 FORMAT = "kovrod.chaosmap/1"
 CHUNK_FORMAT = "kovrod.chaosmap-chunk/1"
@@ -142,7 +143,6 @@ class MapSpec:
     engine: str = "auto"
 
     def __post_init__(self) -> None:
-        from kovrod.numeric.backends import engine
 
         try:
             object.__setattr__(self, "engine", engine(self.engine))
@@ -206,7 +206,6 @@ class MapSpec:
 
     def as_dict(self) -> dict[str, Any]:
         """The parameters as JSON-ready data (exact numbers as strings)."""
-        from kovrod.core.version import __version__
 
         return {
             "format": FORMAT,

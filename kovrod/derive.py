@@ -33,6 +33,11 @@ from kovrod.cli import (BAD_INPUT, DONE, INTERRUPTED, NUMERICAL_FAILURE, OS_ERRO
                         numerical_failure, shadowed_package, write_all)
 from kovrod.core.errors import InputError, NumericalError
 from kovrod.targets import DESCRIPTIONS, OPTIONS, TARGETS, tagged
+from kovrod.core.version import __version__
+from kovrod.report.model import Query
+from kovrod.core.params import positive, seconds, speed, weight
+from kovrod.core.symbols import a, b
+from kovrod.report.references import bibtex
 
 if TYPE_CHECKING:
     from kovrod.report.model import Query, Report
@@ -40,7 +45,6 @@ if TYPE_CHECKING:
 SUFFIX = {"text": "txt", "json": "json", "latex": "tex"}
 
 def _parser() -> argparse.ArgumentParser:
-    from kovrod.core.version import __version__
 
     width = max(map(len, TARGETS))
     listed = [f"  {name.ljust(width)}  {DESCRIPTIONS[name]}" + ("" if default else " (explicit)")
@@ -76,10 +80,6 @@ def parse_args(argv: Sequence[str]) -> argparse.Namespace:
 
 
 def _query(args: argparse.Namespace) -> "Query":
-    from kovrod.report.model import Query
-
-    from kovrod.core.params import positive, seconds, speed, weight
-    from kovrod.core.symbols import a, b
 
     rules = {"a": lambda v: positive(v, "a", a), "b": lambda v: positive(v, "b", b), "c": speed}
     values = {}
@@ -152,7 +152,6 @@ def run(argv: Sequence[str]) -> int:
         print(f"python -m kovrod.derive: error: {error}", file=sys.stderr)
         return BAD_INPUT
     if args.cite:  # after the options are checked, as for a run
-        from kovrod.report.references import bibtex
 
         sys.stdout.write(bibtex(dict.fromkeys(names)))
         return DONE

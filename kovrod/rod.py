@@ -26,10 +26,11 @@ import sympy as sp
 
 from kovrod.core.params import Exact, Param, fold
 from kovrod.core.errors import InputError
-from kovrod.core.params import count as whole_number
+from kovrod.core.params import count as whole_number, exact, weight as checked_weight
 from kovrod.core.symbols import a as A_SYMBOL
 from kovrod.core.symbols import b as B_SYMBOL
 from kovrod.models.static import StaticRod
+from kovrod.report.model import Query
 
 if TYPE_CHECKING:
     import numpy as np
@@ -129,7 +130,6 @@ class Rod:
         'k3'
         """
         from kovrod.analysis.proved import known
-        from kovrod.core.params import weight as checked_weight
 
         weight = checked_weight(weight, self.exact_point)
         out = known(self.model)
@@ -174,7 +174,6 @@ class Rod:
         The report's ``stability(nu, tau)`` asks for the spectral stability of the sech wave of the
         branch ``(a, b, c)`` lies on (:func:`kovrod.analysis.stability.stability`).
         """
-        from kovrod.report.model import Query
         from kovrod.targets import tagged
         from kovrod.targets.waves import report
 
@@ -189,7 +188,6 @@ class Rod:
 
     def query(self) -> Any:
         """The :class:`kovrod.report.model.Query` of this rod (``None`` where symbolic)."""
-        from kovrod.report.model import Query
 
         return Query(self.a if self.a.is_Rational else None, self.b if self.b.is_Rational else None)
 
@@ -218,7 +216,6 @@ class Rod:
         import numpy as np
 
         from kovrod.numeric import integrate
-        from kovrod.core.params import exact
 
         self._numbers()
         try:
@@ -250,7 +247,6 @@ class Rod:
         >>> Rod.from_section(("ellipse", "1/2"), "1/4")
         Rod(a=1/4, b=8/25)
         """
-        from kovrod.core.params import exact
         from kovrod.models.sections import FAMILIES
 
         if not (isinstance(section, (tuple, list)) and len(section) == 2):
@@ -294,7 +290,6 @@ class Rod:
 
 def _doubles(values: Sequence[Any]) -> list[float]:
     """Start values for double precision: exact text (``"1/5"``) converted exactly, then rounded once."""
-    from kovrod.core.params import exact
 
     return [float(exact(v)) if isinstance(v, str) else float(v) for v in values]
 
@@ -353,7 +348,6 @@ class Orbit:
         import numpy as np
 
         from kovrod.numeric import exact_mpf
-        from kovrod.core.params import exact
         from kovrod.analysis.shape import grid, reconstruct
 
         end = float(self.s_end) if self.dps is None else exact(self.s_end)  # a dps orbit's end is exact ("1/2")

@@ -31,13 +31,15 @@ import flint
 import sympy as sp
 
 from kovrod.core.parse import expression
-from kovrod.core.checks import Check
+from kovrod.core.checks import Check, identity_check
 from kovrod.core.params import fold, reads_numbers
 from kovrod.core.poly import (affine_solution, expanded, factor, factor_list, primitive_numerator, rational, rational_points,
                          real_roots_between, to_flint, to_sympy, univariate)
 from kovrod.core.errors import NotRational
-from kovrod.core.symbols import a, b
+from kovrod.core.symbols import G, a, b, g1, g2, k1, k2, k3
 from kovrod.models.static import StaticRod
+from kovrod.core.system import System, diagonal_solution, gradient
+from kovrod.models.kirchhoff import static_system
 
 
 A, B, C = sp.symbols("A B C", positive=True)
@@ -265,7 +267,6 @@ def _solved(curve: sp.Expr) -> sp.Expr | str:
 def _linear_solution(equations: list[sp.Expr], unknowns: list[sp.Symbol]) -> tuple[sp.Expr, ...]:
     """The unique solution of linear ``equations``, equation ``i`` solved for unknown ``i`` alone: on flint
     (:func:`kovrod.core.system.diagonal_solution`, canonical forms), else by sympy's ``linsolve``."""
-    from kovrod.core.system import diagonal_solution
 
     found = diagonal_solution(equations, unknowns)
     if found is None:
@@ -283,8 +284,6 @@ def invariant_manifold_check(model: StaticRod, branch: int) -> Check:
     >>> invariant_manifold_check(StaticRod(b=2 * a), 1).status, invariant_manifold_check(StaticRod(b=3), 2).status
     ('proved', 'refuted')
     """
-    from kovrod.core.checks import identity_check
-    from kovrod.core.symbols import g1, g2, k1, k2
 
     system = model.system
     kj, force = {1: (k1, g2), 2: (k2, g1)}[branch]
@@ -300,9 +299,6 @@ def invariant_manifold_check(model: StaticRod, branch: int) -> Check:
 def free_rod_check():
     """Decide that ``|B k|^2`` is conserved by every rod on the invariant set ``g = 0``."""
     from kovrod.analysis.integrals import conservation_check
-    from kovrod.models.kirchhoff import static_system
-    from kovrod.core.symbols import G, k1, k2, k3
-    from kovrod.core.system import System
 
     system = static_system()
     free = System(system.variables[:3], tuple(f.xreplace({g: 0 for g in G}) for f in system.rhs[:3]),
@@ -337,9 +333,6 @@ def goryachev_chaplygin_integral() -> tuple[sp.Expr, sp.Expr]:
 def goryachev_chaplygin_checks() -> list:
     """On the rod (1/4, 1): the mapped integral is conserved on ``m.g = 0`` and not off it."""
     from kovrod.models.analogy import Analogy, pulled_integral
-    from kovrod.core.checks import identity_check
-    from kovrod.core.symbols import g1
-    from kovrod.core.system import gradient
 
     F, _ = goryachev_chaplygin_integral()
     analogy = Analogy(centre=0, d1=1)
@@ -442,7 +435,6 @@ def particular_solution_check(solution: dict):
     pairwise coprime leading monomials in lex order, so they are a Groebner basis; the
     Lie derivative of each must reduce to zero modulo them.
     """
-    from kovrod.core.checks import identity_check
     from kovrod.models.rigid import euler_poisson, gamma1, gamma2, gamma3, kappa1 as p, kappa2 as q, kappa3 as r
 
     system = euler_poisson(solution["moments"], (1, 0, 0))

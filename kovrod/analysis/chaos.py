@@ -54,6 +54,10 @@ from kovrod.core.symbols import STATE
 from kovrod.core.symbols import a as A_SYMBOL
 from kovrod.core.symbols import b as B_SYMBOL
 from kovrod.core.system import System, canonical_form
+from kovrod.models.kirchhoff import static_system
+from kovrod.models.poisson import casimirs, hamiltonian
+from kovrod.numeric.backends import engine as resolve
+from kovrod.core.checks import Check, identity_check
 
 if TYPE_CHECKING:
     from kovrod.models.static import StaticRod
@@ -94,7 +98,6 @@ def rod_variational_system() -> System:
     >>> rod_variational_system().parameters
     (a, b)
     """
-    from kovrod.models.kirchhoff import static_system
 
     return variational_system(static_system())
 
@@ -200,7 +203,6 @@ def spread_angles(count: int) -> np.ndarray:
 
 @cache
 def _integrals() -> tuple[sp.Expr, ...]:
-    from kovrod.models.poisson import casimirs, hamiltonian
 
     return (hamiltonian(), *casimirs().values())
 
@@ -325,7 +327,6 @@ def chaos_indicators(
         raise InputError(f"need at least 3 samples of the tangent growth, got {samples}")
     if not s_end > 0 or not renormalize > 0:
         raise InputError("the arc length s_end and the renormalisation length must be positive")
-    from kovrod.numeric.backends import engine as resolve
 
     method = resolve(engine)
     system = rod_variational_system()
@@ -430,7 +431,6 @@ def poincare_section(
     >>> bool(np.allclose(points[:, 2], x0[0, 2]))  # a = 1: k3 is an integral
     True
     """
-    from kovrod.models.kirchhoff import static_system
 
     system = static_system(a, b)
     x0 = np.atleast_2d(np.asarray(x0, dtype=float))
@@ -462,7 +462,6 @@ def _variational_checks(model: StaticRod) -> list:
     The linearisations ``dF(x).v`` of ``H``, ``|g|^2`` and ``m.g`` are integrals of
     the variational equations, and ``v = f(x)`` (the flow direction) solves them.
     """
-    from kovrod.core.checks import identity_check
 
     base = model.system
     system = variational_system(base)
@@ -488,7 +487,6 @@ def _chaotic_check(x0: np.ndarray, result: Indicators) -> Any:
     the largest ``<Y>``; ``<Y>`` of a double-precision orbit is evidence, never a proof,
     so the regular case is stated as data by :func:`report`, not as a ``proved`` check.
     """
-    from kovrod.core.checks import Check
 
     count, regular = len(result.megno), int(result.regular.sum())
     if regular == count:

@@ -48,7 +48,7 @@ import sympy as sp
 
 from kovrod.core.errors import InternalError
 from kovrod.core.checks import Check
-from kovrod.core.symbols import STATE
+from kovrod.core.symbols import STATE, a, b, g1
 
 if TYPE_CHECKING:
     from kovrod.analysis.chaos import Levels
@@ -190,7 +190,6 @@ def _independence(model: StaticRod, functions: dict[str, sp.Expr], level: bool) 
     there, full rank of ``(H, |g|^2, m.g, L)`` makes ``H, |g|^2, L`` independent on the level.
     """
     from kovrod.analysis.integrals import independence_check
-    from kovrod.core.symbols import g1
 
     fixed = {} if model.b.is_Rational else {model.b: sp.Rational(3, 7)}
     fixed.update({} if model.a.is_Rational else {model.a: sp.Rational(5, 9)})
@@ -297,7 +296,6 @@ def known_set() -> tuple[dict[str, Any], ...]:
     'a - 1'
     """
     from kovrod.analysis.cases import CASES, convert
-    from kovrod.core.symbols import a, b
 
     out = []
     for case in CASES.values():
@@ -316,7 +314,6 @@ def known_set() -> tuple[dict[str, Any], ...]:
 
 def _on_line(model: StaticRod) -> list[dict[str, Any]]:
     """The pieces of :func:`known_set` met by the line of ``model`` (one ratio symbolic): the whole line or points."""
-    from kovrod.core.symbols import a, b
 
     fixed, free = ({a: model.a}, b) if model.a.is_Rational else ({b: model.b}, a)
     out = []

@@ -18,11 +18,13 @@ import mpmath
 import sympy as sp
 
 from kovrod.core.checks import Check, Numeric, derived_identity_check
-from kovrod.core.errors import InputError
+from kovrod.core.errors import InputError, NotRational
 from kovrod.models.poisson import raw_bracket
 from kovrod.models.static import StaticRod
 from kovrod.core.symbols import STATE
-from kovrod.core.system import System
+from kovrod.core.system import System, adopt, adopt_point
+from kovrod.models.kirchhoff import static_system
+from kovrod.core.poly import fmpq, fraction_in, plain_symbols, rational, rational_points, to_flint
 
 
 def conservation_check(name: str, function: sp.Expr, system: System) -> Check:
@@ -32,7 +34,6 @@ def conservation_check(name: str, function: sp.Expr, system: System) -> Check:
     where the derivative is non-zero.  The claim differentiates in the System's own independent
     variable (``s`` for a rod, ``t`` for the heavy top).
     """
-    from kovrod.core.system import adopt
 
     function = adopt(function, system)  # refuses what is not a System, unknown symbols, what is too large
     rate = f"d{name}/d{system.independent}" if " " not in name else f"d/d{system.independent} ({name})"
@@ -46,7 +47,6 @@ def involution_check(model: StaticRod, names: tuple[str, str], f: sp.Expr, h: sp
     >>> involution_check(StaticRod(1, 1), ("k3", "H"), "k3", "(k1**2 + k2**2 + k3**2)/2 + g3").status
     'proved'
     """
-    from kovrod.core.system import adopt
 
     system = model.system
     f, h = adopt(f, system), adopt(h, system)
@@ -62,8 +62,6 @@ def independence_check(functions: Mapping[str, sp.Expr], point: Mapping[sp.Symbo
     ``undecided``.  The numeric witness is the smallest singular value of the
     same Jacobian, computed with mpmath at 50 digits.
     """
-    from kovrod.core.system import adopt, adopt_point
-    from kovrod.models.kirchhoff import static_system
 
     names = list(functions)
     adopted = [adopt(f, static_system()) for f in functions.values()]
@@ -102,8 +100,6 @@ def rank(matrix: sp.Matrix) -> int:
     """
     import flint
 
-    from kovrod.core.poly import fmpq
-
     if not all(isinstance(x, sp.Rational) for x in matrix):
         return matrix.rank()
     return flint.fmpq_mat(matrix.rows, matrix.cols, [fmpq(x) for x in matrix]).rank()
@@ -121,8 +117,6 @@ def jacobian_at(functions: Sequence[sp.Expr], point: Mapping[sp.Symbol, sp.Ratio
     >>> jacobian_at([k1 / k2], {k1: sp.Integer(2), k2: sp.Integer(4)}, (k1, k2))
     Matrix([[1/4, -1/8]])
     """
-    from kovrod.core.poly import fmpq, fraction_in, plain_symbols, rational
-    from kovrod.core.errors import NotRational
 
     found = [plain_symbols(f) for f in functions]
     if (any(s is None or not s <= set(point) for s in found) or len({x.name for x in point}) != len(point)
@@ -162,7 +156,6 @@ def conservation_conditions(
     >>> conservation_conditions(c4, [a, b], static_system())
     [{a: 1/2, b: 1}]
     """
-    from kovrod.core.system import adopt
 
     unknowns = tuple(unknowns)
     if not all(isinstance(u, sp.Symbol) for u in unknowns):
@@ -187,8 +180,6 @@ def _rational_conditions(equations: list[sp.Expr], unknowns: tuple[sp.Symbol, ..
                          positive: list[sp.Symbol]) -> list[dict] | None:
     """The solutions with the ``positive`` unknowns positive, found on flint by elimination
     (:func:`kovrod.core.poly.rational_points`) when they are finitely many and rational; else ``None``."""
-    from kovrod.core.poly import rational, rational_points, to_flint
-    from kovrod.core.errors import NotRational
 
     try:
         polys = [to_flint(e, unknowns) for e in equations]

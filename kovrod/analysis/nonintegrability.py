@@ -37,14 +37,15 @@ from typing import Any
 
 import sympy as sp
 
-from kovrod.core.errors import InternalError
+from kovrod.core.errors import InputError, InternalError
 from kovrod.core.checks import Check, identity_check
 from kovrod.galois.fuchsian import SingularPoint, singular_points, z
-from kovrod.galois.kimura import Solvability, integer_part_ok, kimura
+from kovrod.galois.kimura import SCHWARZ, Solvability, integer_part_ok, kimura
 from kovrod.models.static import Plane, StaticRod
 from kovrod.core.params import reads_numbers
 from kovrod.core.symbols import a, b
 from kovrod.core.system import System, canonical_form
+from kovrod.models.poisson import raw_bracket
 
 
 h = sp.Symbol("h")
@@ -208,7 +209,6 @@ def _lie(flow: System, expr: sp.Expr) -> sp.Expr:
 
 def poisson_block_check(model: StaticRod, plane: Plane) -> Check:
     """Brackets between in-plane and normal coordinates vanish on the plane (the plane is symplectically split)."""
-    from kovrod.models.poisson import raw_bracket
 
     on = _on(plane)
     residuals = [raw_bracket(x, y, model.a, model.b).xreplace(on) for x in plane.inplane for y in plane.zero]
@@ -398,7 +398,6 @@ def obstruction(model: StaticRod) -> Check:
     >>> obstruction(StaticRod(1, 1)).status
     'undecided'
     """
-    from kovrod.core.errors import InputError
 
     if not model.exact_point:
         raise InputError("obstruction needs exact numbers a and b")
@@ -526,7 +525,6 @@ def families(model: StaticRod, plane: Plane) -> tuple[Family, ...]:
     >>> len(families(rod, rod.planes[0])) > 0
     True
     """
-    from kovrod.galois.kimura import SCHWARZ
 
     _, squares = _differences(nve(model, plane))
     constants = [s for s in squares if not s.free_symbols]

@@ -53,7 +53,7 @@ from kovrod.algebra.elimination import Field, eliminate, factors, parametric, po
 from kovrod.models.kirchhoff import static_system
 from kovrod.models.static import StaticRod
 from kovrod.core.poly import Poly, from_fraction, to_sympy
-from kovrod.analysis.search import WEIGHTS
+from kovrod.analysis.search import WEIGHTS, curve
 from kovrod.core.symbols import STATE, a, b
 
 C = sp.symbols("c1:7")
@@ -397,7 +397,6 @@ def _passes(model: StaticRod) -> bool | None:
 
 def _line_candidates(condition: sp.Expr, max_n: int) -> tuple[list[tuple[sp.Expr, sp.Expr]], list[str]]:
     """Rational points with ``a, b > 0`` on the line ``condition = 0`` where one condition holds for ``|n| <= max_n``."""
-    from kovrod.analysis.search import curve
 
     place = curve(condition)
     t = place.parameter
@@ -467,7 +466,6 @@ def integer_places(max_n: int = 4) -> tuple[tuple[tuple[sp.Expr, ...], ...], tup
 
 def _on(condition: sp.Expr) -> StaticRod:
     """The rod on the curve ``condition = 0`` (:func:`kovrod.analysis.search.curve`)."""
-    from kovrod.analysis.search import curve
 
     return StaticRod(*curve(condition).ab)
 

@@ -18,6 +18,7 @@ import sympy as sp
 
 from kovrod.core.checks import Check
 from kovrod.core.errors import InputError
+from kovrod.core.params import weight as checked_weight
 
 if TYPE_CHECKING:
     from kovrod.models.static import StaticRod
@@ -77,7 +78,6 @@ def found(model: StaticRod, weight: int = 4) -> list[Integral]:
     """
     from kovrod.analysis.integrals import conservation_check
     from kovrod.analysis.search import LEVEL, generators, level_check
-    from kovrod.core.params import weight as checked_weight
 
     where = place(model)
     weight = checked_weight(weight, model.exact_point)

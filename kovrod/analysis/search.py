@@ -80,6 +80,7 @@ from kovrod.core.poly import Poly, fraction_in, ring, to_flint, to_sympy
 from kovrod.core.errors import NotRational
 from kovrod.models.static import StaticRod
 from kovrod.core.symbols import STATE, a, b
+from kovrod.core.system import adopt, adopt_polynomial
 
 WEIGHTS: tuple[int, ...] = (1, 1, 1, 2, 2, 2)
 """Weights of ``(k1, k2, k3, g1, g2, g3)``: the System is quasi-homogeneous for them."""
@@ -128,7 +129,6 @@ def weighted_degree(expr: sp.Expr) -> int:
     >>> weighted_degree(k1**2 + g1)
     2
     """
-    from kovrod.core.system import adopt_polynomial
 
     expr = adopt_polynomial(expr, static_system())
     weights = {sum(e * w for e, w in zip(m, WEIGHTS)) for m in sp.Poly(expr, *STATE).monoms()}
@@ -248,7 +248,6 @@ def curve(condition: sp.Expr) -> Place:
     >>> curve(b - 2*a).ab
     (a, 2*a)
     """
-    from kovrod.core.system import adopt
 
     condition = adopt(condition, static_system())
     if condition.free_symbols - {a, b}:
@@ -633,7 +632,6 @@ def level_check(model: StaticRod, name: str, function: sp.Expr | str) -> Check:
     >>> level_check(rod, "F", "k1").status
     'refuted'
     """
-    from kovrod.core.system import adopt_polynomial
 
     system = model.system
     function = adopt_polynomial(function, system)

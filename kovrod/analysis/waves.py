@@ -41,13 +41,15 @@ import sympy as sp
 from kovrod.core.parse import expression
 from kovrod.core import params
 from kovrod.core.checks import Check, identity_check
-from kovrod.models.dynamics import RATES, V, W, chain_rule, derivative, dynamic_equations, inertia_matrix, linear_solution
+from kovrod.models.dynamics import (RATES, V, W, chain_rule, derivative, dynamic_equations, dynamic_residual,
+                                    inertia_matrix, linear_solution)
 from kovrod.core.frame import E1, E2, E3, cross, vec
 from kovrod.models.kirchhoff import static_system, stiffness_matrix
 from kovrod.models.static import StaticRod
 from kovrod.core.params import Exact, Param, derived_once, reads_numbers
 from kovrod.core.errors import InputError, InternalError
-from kovrod.core.poly import Fraction, expanded, fraction, fraction_in, generator_order, plain_symbols, to_flint, to_sympy
+from kovrod.core.poly import (Fraction, expanded, fraction, fraction_in, generator_order, plain_symbols, to_flint,
+                              to_sympy)
 from kovrod.core.symbols import DG, DK, G, K, STATE, a, b, c
 from kovrod.core.system import System, canonical_form, gradient, pushforward_residual
 
@@ -327,7 +329,6 @@ def _linear_coefficient(expr: sp.Expr, symbol: sp.Symbol) -> sp.Expr:
 @cache
 def _symbolic_conditions() -> dict[str, sp.Expr]:
     from kovrod.analysis.twistless import branch_conditions
-    from kovrod.models.static import StaticRod
 
     return {name: _clear(expr, c) for name, expr in branch_conditions(StaticRod(*effective_ratios(StaticRod()))).items()}
 
@@ -381,7 +382,6 @@ def decay_rates() -> dict[str, sp.Expr]:
 def static_limit_checks() -> list[Check]:
     """Prove that at ``c = 0`` every wave condition is the static branch condition at ``(a, b)``."""
     from kovrod.analysis.twistless import branch_conditions
-    from kovrod.models.static import StaticRod
 
     static = branch_conditions(StaticRod())
     return [identity_check("equivalent", [name, "c = 0"], f"the {name} wave condition at c = 0 is the static one",
@@ -575,7 +575,6 @@ def dynamic_witness(model: StaticRod, c_value: sp.Rational, nu: sp.Rational, tau
     the largest residual of each equation (``frame``, ``tangent``, ``force``,
     ``moment``) as ``mpmath.mpf``.
     """
-    from kovrod.models.dynamics import dynamic_residual
 
     wave = sech_wave(model, c_value, nu, tau_value, branch)
     names = list(wave)

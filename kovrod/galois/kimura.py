@@ -34,8 +34,9 @@ from functools import lru_cache
 
 import sympy as sp
 
-from kovrod.core.parse import expression
+from kovrod.core.parse import expression, parse_expression
 from kovrod.core.params import reads_numbers
+from kovrod.core.errors import InputError
 
 _T = sp.Dummy("t")
 R = sp.Rational
@@ -155,8 +156,6 @@ def _exact(value: object) -> sp.Expr:
     >>> _exact("sqrt(2)/2")
     sqrt(2)/2
     """
-    from kovrod.core.parse import parse_expression
-    from kovrod.core.errors import InputError
 
     try:
         number = (parse_expression(value, {}, where="an exponent difference is a number such as 1/2 or sqrt(2)")

@@ -43,8 +43,9 @@ import sympy as sp
 
 from kovrod.galois.kimura import integer_part
 from kovrod.algebra.linalg import rational_nullspace
-from kovrod.core.errors import NotSplit
+from kovrod.core.errors import InputError, NotSplit
 from kovrod.core.poly import fmpq, rational
+from kovrod.core.parse import parse_expression
 
 X = sp.Symbol("x")
 
@@ -416,8 +417,6 @@ def _adopt(r: Any, x: sp.Symbol) -> sp.Expr:
     >>> _adopt("1/x - 3/(16*x^2)", X) == 1 / X - sp.Rational(3, 16) / X**2
     True
     """
-    from kovrod.core.parse import parse_expression
-    from kovrod.core.errors import InputError
 
     if isinstance(r, str):
         return parse_expression(r, {x.name: x}, where=f"r is a rational function of {x}")
@@ -445,7 +444,6 @@ def kovacic(r: sp.Expr | str, x: sp.Symbol = X, *, max_degree: int = MAX_DEGREE,
     >>> kovacic(X**2 + 3, max_degree=0).detail
     'undecided: case 1: a polynomial of degree 1 exceeds max_degree = 0'
     """
-    from kovrod.core.errors import InputError
 
     for name, value in (("max_degree", max_degree), ("max_candidates", max_candidates)):
         if not isinstance(value, int) or isinstance(value, bool) or value < 0:

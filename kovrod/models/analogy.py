@@ -39,7 +39,7 @@ from kovrod.core.checks import Check, identity_check
 from kovrod.models.kirchhoff import static_system
 from kovrod.core.errors import InputError
 from kovrod.models.rigid import CENTRE, GAMMA, KAPPA, I3, X1, euler_poisson, moments
-from kovrod.core.symbols import G, K
+from kovrod.core.symbols import G, K, a, b
 from kovrod.core.poly import expanded, fraction, fraction_in, from_fraction, leading_coefficient
 from kovrod.core.system import canonical_form, pushforward_residual
 
@@ -202,7 +202,6 @@ def kovalevskaya_points_31() -> list[tuple[sp.Expr, sp.Expr]]:
     >>> kovalevskaya_points_31()
     [(1/2, 1), (2, 2)]
     """
-    from kovrod.core.symbols import a, b
 
     values = (a, b, sp.Integer(1))
     centre = PAPER_31.centre

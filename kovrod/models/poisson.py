@@ -39,7 +39,7 @@ from kovrod.models.kirchhoff import Intrinsic, intrinsic_curvature, static_syste
 from kovrod.core.params import Exact, Param, reads_numbers, stiffness
 from kovrod.core.poly import Fraction, expanded, fraction
 from kovrod.core.symbols import G, K, K0, STATE, g3  # noqa: F401  (K0: the doctests)
-from kovrod.core.system import System, canonical_form, gradient
+from kovrod.core.system import System, adopt, canonical_form, gradient
 
 
 def _cross(u: list, v: list) -> list:
@@ -102,7 +102,6 @@ def raw_bracket(f: sp.Expr, h: sp.Expr, a: Param, b: Param, intrinsic: KZero = N
     Kept unexpanded so that a numeric witness evaluates it independently of
     the canonical form used for the symbolic verdict.
     """
-    from kovrod.core.system import adopt
 
     rod = static_system(a, b, intrinsic)
     f, h = adopt(f, rod), adopt(h, rod)

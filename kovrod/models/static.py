@@ -52,6 +52,7 @@ from kovrod.core.symbols import a as A
 from kovrod.core.symbols import b as B
 from kovrod.models.kirchhoff import STRAIGHT, Intrinsic, intrinsic_curvature, static_system, swapped_intrinsic
 from kovrod.models.poisson import casimirs, hamiltonian, poisson_matrix
+from kovrod.core.system import adopt
 
 if TYPE_CHECKING:
     from kovrod.core.system import System
@@ -131,7 +132,6 @@ def linear_invariance_check(system: System, forms: Sequence[sp.Expr], name: str)
     >>> linear_invariance_check(static_system(), (k2, k3, g1), "elastica").status
     'proved'
     """
-    from kovrod.core.system import adopt
 
     forms = [adopt(form, system) for form in forms]  # text parsed, never evaluated; the system's own symbols
     rows = sp.Matrix([[sp.diff(form, x) for x in STATE] for form in forms])

@@ -28,6 +28,7 @@ from kovrod.core.parse import expression
 from kovrod.plots import styled
 from kovrod.core.symbols import a as A_SYMBOL
 from kovrod.core.symbols import b as B_SYMBOL
+from kovrod.models.static import StaticRod
 
 
 @dataclass(frozen=True)
@@ -75,7 +76,6 @@ def _paper_curves() -> list[Curve]:
     """The derived twistless lines plus the printed claims ``fig6`` and ``4.1-list``."""
     from kovrod.paper.claims import CLAIMS
     from kovrod.analysis.twistless import branch_conditions
-    from kovrod.models.static import StaticRod
 
     names = {"binormal": "Steklov-Bobylev b = 2a (derived)", "normal": "Steklov-Bobylev b = 2 (derived)"}
     curves = [Curve(names.get(branch, f"{branch} (derived)"), (condition,), "derived", "particular solutions")

@@ -15,6 +15,7 @@ import sympy as sp
 
 from kovrod.plots import styled
 from kovrod.core.symbols import a, b
+from kovrod.models.static import StaticRod
 
 
 @styled
@@ -23,7 +24,6 @@ def plane_figure(folder: str | Path, *, bound: int = 2, grid: int = 12, b_max: f
     import matplotlib.pyplot as plt
 
     from kovrod.analysis.nonintegrability import _solvable_at, exceptional_set, families, integrable_places
-    from kovrod.models.static import StaticRod
     from kovrod.plots.plane import _save
 
     rod = StaticRod()

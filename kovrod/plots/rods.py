@@ -14,7 +14,7 @@ import sympy as sp
 from kovrod.core.errors import InputError
 from kovrod.plots import styled
 from kovrod.analysis.shape import Localized, RodShape, homoclinic_rod
-from kovrod.analysis.twistless import branch_point
+from kovrod.analysis.twistless import branch_point, departure_prediction
 from kovrod.models.static import StaticRod
 
 #: The two panels of Fig. 5: branch and the rod on it, b from the derived branch condition at a = 1/2
@@ -178,8 +178,6 @@ def departure_chart(measured: Mapping[str, Sequence[tuple[float, float]]], rate:
     ``measured`` maps a label (e.g. ``"mpmath"``) to ``(digits, s*)`` pairs.
     """
     from matplotlib.figure import Figure
-
-    from kovrod.analysis.twistless import departure_prediction
 
     figure = Figure(figsize=(5.5, 3.8), layout="constrained")
     axes = figure.add_subplot()

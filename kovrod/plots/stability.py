@@ -17,8 +17,9 @@ from typing import Any
 
 import numpy as np
 
-from kovrod.core.params import Exact
+from kovrod.core.params import Exact, exact
 from kovrod.plots import styled
+from kovrod.core.errors import InputError
 
 
 def growth_grid(a_values: Sequence[Exact], c_values: Sequence[Exact], branch: str, *, points: int = 48,
@@ -64,7 +65,6 @@ def stability_chart(a_values: Sequence[Exact], c_values: Sequence[Exact], **opti
 
 def _b_or_nan(a_value: Exact, c_value: Exact, branch: str) -> float:
     """The branch's ``b`` at ``(a, c)``, or ``nan`` where the branch has no wave (``b <= 0``, ``c^2 >= 1``)."""
-    from kovrod.core.errors import InputError
     from kovrod.analysis.stability import branch_b
 
     try:
@@ -74,7 +74,6 @@ def _b_or_nan(a_value: Exact, c_value: Exact, branch: str) -> float:
 
 
 def _exact(values: Sequence[Exact]) -> list:
-    from kovrod.core.params import exact
 
     return [exact(x) for x in values]
 

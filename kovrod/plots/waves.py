@@ -20,6 +20,8 @@ import sympy as sp
 
 from kovrod.plots import styled
 from kovrod.core.symbols import a, b, c
+from kovrod.models.static import StaticRod
+from kovrod.core.params import exact
 
 
 def condition_curves(speeds: Sequence[sp.Rational], count: int = 200,
@@ -29,7 +31,6 @@ def condition_curves(speeds: Sequence[sp.Rational], count: int = 200,
     ``b`` is solved exactly from the condition (it is linear in ``b``) and then sampled.
     """
     from kovrod.analysis.waves import conditions, solve_linear, speed
-    from kovrod.models.static import StaticRod
 
     a_values = np.linspace(*a_range, count)
     curves = {}
@@ -82,9 +83,7 @@ def wave_positions(a_value: sp.Rational, b_value: sp.Rational, c_value: sp.Ratio
     straight ends at rest (it changes no equation), so the localized kink
     runs along the rod at speed ``c``.
     """
-    from kovrod.core.params import exact
     from kovrod.analysis.waves import chi, sech_wave
-    from kovrod.models.static import StaticRod
 
     position = sech_wave(StaticRod(a_value, b_value), c_value, nu, tau_value, branch)["position"]  # reads text numbers
     function = sp.lambdify(chi, list(position), modules="numpy")

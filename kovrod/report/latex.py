@@ -41,7 +41,7 @@ from kovrod.core.version import __version__
 from kovrod.core.parse import expression
 from kovrod.core.params import printable
 from kovrod.core.checks import Check
-from kovrod.report.model import Equation, Report, Table
+from kovrod.report.model import Equation, Report, Table, paper_number, paper_tag, parameters_text, summary_line
 
 # Sums whose LaTeX is longer than this are broken across lines.
 LINE_LIMIT = 100
@@ -536,7 +536,6 @@ class _Numbers:
 
     def tag(self, target: str, number: str) -> tuple[str, str]:
         """The ``\\tag``/``\\label`` of an equation and the note that goes with it."""
-        from kovrod.report.model import paper_number, paper_tag
 
         if not number:
             return r"\notag", ""
@@ -711,7 +710,6 @@ def _audit_table(rows: Sequence[dict]) -> list[str]:
 
 def fragment(report: Report, numbers: _Numbers | None = None) -> str:
     """A LaTeX fragment for one target (for inclusion in a paper)."""
-    from kovrod.report.model import parameters_text
 
     numbers = numbers or _Numbers()
     title = escape(report.target) + (": " + prose(report.title) if report.title else "")
@@ -753,7 +751,6 @@ def _preamble() -> list[str]:
 
 def document(reports: Sequence[Report]) -> str:
     """One standalone LaTeX document with every target and a summary of the verdicts."""
-    from kovrod.report.model import summary_line
 
     numbers = _Numbers(reports)
     verdicts = summary_line(check for report in reports for check in report.checks)

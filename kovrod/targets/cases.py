@@ -11,6 +11,7 @@ from kovrod.core.symbols import a, b
 from kovrod.paper.routes.cases import catalogue
 
 from kovrod.models.static import StaticRod
+from kovrod.report.model import Equation, Report, Step, Table
 
 if TYPE_CHECKING:
     from kovrod.report.model import Query, Report
@@ -30,7 +31,6 @@ def _comparison_text(agrees: bool | None, difference: str) -> str:
 def report(query: Query) -> Report:
     """The ``cases`` target: the catalogue table, the analogy proof of (3.1), the Steklov–Bobylev lines."""
     from kovrod.models.analogy import PAPER_31, analogy_check
-    from kovrod.report.model import Equation, Report, Step, Table
 
     rows = catalogue()
     table = Step(

@@ -6,6 +6,8 @@ from typing import Any, TYPE_CHECKING
 
 from kovrod.analysis.chaos import (_chaotic_check, _variational_checks, Levels, REGULAR_BELOW, spread_angles,
                                    variational_system, sampled_orbits)
+from kovrod.models.static import StaticRod
+from kovrod.report.model import Equation, Report, Step
 
 if TYPE_CHECKING:
     from kovrod.report.model import Query, Report
@@ -22,8 +24,6 @@ def report(query: Query) -> Report:
     as witness, made when some ``<Y>`` reaches :data:`REGULAR_BELOW`.  Without numeric
     ``a`` and ``b`` the report says which options to pass instead of computing MEGNO.
     """
-    from kovrod.models.static import StaticRod
-    from kovrod.report.model import Equation, Report, Step
 
     model = StaticRod(query.a, query.b)
     system = variational_system(model.system)

@@ -10,6 +10,8 @@ from kovrod.analysis.classify import (_chaos_evidence, _exponent_evidence, _inte
                                       _provider_evidence, _YIELDS, Evidence, known_set, Provider, PROVIDERS, verdict,
                                       VERDICTS, Bearing)
 from kovrod.report.model import Equation, Query, Report, Step
+from kovrod.core.params import seconds, weight as checked_weight
+from kovrod.models.static import StaticRod
 
 if TYPE_CHECKING:
     from kovrod.models.static import StaticRod
@@ -41,8 +43,6 @@ def classify(model: StaticRod, *, weight: int = 4, budget: float = 5.0,
     'integrable'
     """
     from kovrod.core.progress import progress
-    from kovrod.core.params import seconds
-    from kovrod.core.params import weight as checked_weight
 
     weight = checked_weight(weight, model.exact_point)
     budget = seconds(budget)
@@ -95,7 +95,6 @@ def classify(model: StaticRod, *, weight: int = 4, budget: float = 5.0,
 
 def report(query: Query) -> Report:
     """The ``classify`` target: one verdict with its evidence (``--weight``, ``--budget``)."""
-    from kovrod.models.static import StaticRod
 
     return classify(StaticRod(query.a, query.b), weight=4 if query.weight is None else query.weight,
                     budget=5.0 if query.budget is None else query.budget)

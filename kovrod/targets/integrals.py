@@ -9,13 +9,12 @@ from kovrod.analysis.integrals import (_GENERIC_STATE, conservation_check, conse
 from kovrod.core.checks import identity_check
 from kovrod.core.symbols import STATE
 from kovrod.paper.routes.integrals import kovalevskaya_candidates
-from kovrod.report.model import Query, Report
+from kovrod.report.model import Equation, Query, Report, Step
 
 from kovrod.models.static import StaticRod
 
 
 def _kovalevskaya_steps(model: StaticRod) -> list:
-    from kovrod.report.model import Equation, Step
 
     system = model.system
     candidates = kovalevskaya_candidates()
@@ -43,7 +42,6 @@ def _kovalevskaya_steps(model: StaticRod) -> list:
 
 def report(query: Query) -> Report:
     """The ``integrals`` target: energy, Casimirs, and the Kovalevskaya integrals C1-C4."""
-    from kovrod.report.model import Equation, Report, Step
 
     model = StaticRod(query.a, query.b)
     a_value, b_value = model.stiffness

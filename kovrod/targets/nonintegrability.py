@@ -10,6 +10,7 @@ from kovrod.analysis.nonintegrability import (_differences, _xi, catalogue_check
 from kovrod.models.static import StaticRod
 
 from kovrod.galois.fuchsian import riemann_checks
+from kovrod.report.model import Equation, Report, Step
 
 if TYPE_CHECKING:
     from kovrod.report.model import Query, Report
@@ -17,7 +18,6 @@ if TYPE_CHECKING:
 
 def report(query: Query) -> Report:
     """The ``nonintegrability`` target: the NVE along both planes, Kimura at h = 1, verdicts or the exceptional set."""
-    from kovrod.report.model import Equation, Report, Step
 
     model = StaticRod(query.a, query.b)
     steps: list[Step] = []

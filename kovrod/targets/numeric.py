@@ -21,6 +21,7 @@ from kovrod.core.checks import Check
 from kovrod.core.symbols import STATE
 
 from kovrod.models.static import StaticRod
+from kovrod.report.model import Equation, Report, Step
 
 
 def _candidates(model: StaticRod) -> dict[str, sp.Expr]:
@@ -33,7 +34,6 @@ def report(query: Any) -> Any:
     """The ``numeric`` target (``--a``, ``--b``; default the Kovalevskaya point (1/2, 1))."""
     from kovrod.report.export import decimal
     from kovrod.analysis.integrals import conservation_check
-    from kovrod.report.model import Equation, Report, Step
 
     defaulted = query.a is None or query.b is None
     model = StaticRod(query.a if query.a is not None else "1/2", query.b if query.b is not None else 1)

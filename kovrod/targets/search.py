@@ -44,7 +44,6 @@ def _generator_steps(place: Place, max_weight: int, title: str) -> tuple[list[St
 
 def _kovalevskaya_step(place: Place, max_weight: int) -> Step | None:
     """At a point where the paper's C4 is conserved: C4 as a combination of the weight-4 integrals found."""
-    from kovrod.analysis.integrals import conservation_check
     from kovrod.paper.routes.integrals import kovalevskaya_candidates
 
     if max_weight < 4:

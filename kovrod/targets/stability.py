@@ -9,6 +9,7 @@ from kovrod.analysis.stability import _rounded, dispersion, linear_system, stabi
 from kovrod.core.checks import Check
 
 from kovrod.core.errors import InputError
+from kovrod.report.model import Equation, Report, Step
 
 if TYPE_CHECKING:
     from kovrod.report.model import Equation, Query, Report
@@ -22,7 +23,6 @@ def _dispersion_equations(P: sp.Poly) -> list[Equation]:
     >>> tuple(f"{e.lhs} = {e.rhs}" for e in _dispersion_equations(sp.Poly(2*x**2*(x**3 + x + 1), x)))
     ('0 = 2*P_inf*x**2', 'P_inf = x**3 + x + 1')
     """
-    from kovrod.report.model import Equation
 
     coefficient, factors = sp.factor_list(P.as_expr())
     longest = max(factors, key=lambda pair: len(sp.Add.make_args(pair[0])))[0]
@@ -33,7 +33,6 @@ def _dispersion_equations(P: sp.Poly) -> list[Equation]:
 
 def report(query: Query) -> Report:
     """The ``stability`` target: the linearisation, its checks, the essential and point spectra, the verdict."""
-    from kovrod.report.model import Equation, Report, Step
 
     if query.a is None or query.c is None:
         raise InputError("the stability target needs numbers for --a and --c (b follows from --branch)")

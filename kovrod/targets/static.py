@@ -7,13 +7,12 @@ import sympy as sp
 from kovrod.core.checks import identity_check
 from kovrod.models.kirchhoff import balance_equations, swap_check
 from kovrod.models.static import StaticRod
-from kovrod.report.model import Query, Report
+from kovrod.report.model import Equation, Query, Report, Step
+from kovrod.models.poisson import casimir_checks, hamiltonian_check, jacobi_check
 
 
 def report(query: Query) -> Report:
     """The ``static`` target: the derivation of the System and its structural checks."""
-    from kovrod.models.poisson import casimir_checks, hamiltonian_check, jacobi_check
-    from kovrod.report.model import Equation, Report, Step
 
     model = StaticRod(query.a, query.b)
     a_value, b_value = model.stiffness

@@ -16,6 +16,7 @@ from kovrod.core.symbols import G, K, k3
 
 from kovrod.algebra.jacobi import m, omega
 from kovrod.models.static import StaticRod
+from kovrod.report.model import Equation, Report, Step
 
 if TYPE_CHECKING:
     from kovrod.report.model import Query, Report
@@ -24,7 +25,6 @@ if TYPE_CHECKING:
 def _branch_block(model: StaticRod, name: str):
     """One branch: the derivation, and the solutions if (a, b) lies on it."""
     from kovrod.analysis.integrals import conservation_check
-    from kovrod.report.model import Equation, Step
 
     r = reduction(BRANCHES[name])
     ansatz = dict(zip(K, r.ansatz))
@@ -91,7 +91,6 @@ def _branch_block(model: StaticRod, name: str):
 
 def report(query: Query) -> Report:
     """The ``twistless`` target: the two branches, their conditions and solutions (section 4)."""
-    from kovrod.report.model import Equation, Report, Step
 
     a_, b_ = stiffness(query.a, query.b)
     vector = twist_vector()

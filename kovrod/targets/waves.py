@@ -13,10 +13,11 @@ from kovrod.core.checks import identity_check
 from kovrod.core.params import Exact, reads_numbers
 from kovrod.core.symbols import a, b, c
 from kovrod.core.system import canonical_form
-from kovrod.models.dynamics import inertia_matrix, V, W
+from kovrod.models.dynamics import (V, W, bending_stiffness, euler_check, frame_compatibility, inertia_matrix,
+                                    position_compatibility)
 from kovrod.models.kirchhoff import stiffness_matrix
 from kovrod.paper.routes.waves import _printed_localization, localization_checks
-from kovrod.report.model import Report
+from kovrod.report.model import Equation, Report, Step
 
 from kovrod.core.errors import InputError
 from kovrod.models.static import StaticRod
@@ -52,8 +53,6 @@ class WaveReport(Report):
 
 def report(query: Query) -> Report:
     """The ``waves`` target: the travelling-wave reduction, the effective stiffnesses and the conditions."""
-    from kovrod.models.dynamics import bending_stiffness, euler_check, frame_compatibility, position_compatibility
-    from kovrod.report.model import Equation, Step
 
     model = StaticRod(query.a, query.b)
     c_value = speed(query.c)

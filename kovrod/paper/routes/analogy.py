@@ -8,13 +8,14 @@ from kovrod.core.checks import identity_check
 from kovrod.core.poly import expanded, factor as flint_factor
 from kovrod.models.analogy import (analogy_check, KOVALEVSKAYA_MAP, kovalevskaya_points_31, KOVALEVSKAYA_TOP, PAPER_31,
                                    pulled_integral, rescaling)
+from kovrod.models.rigid import integrals, kovalevskaya_integral
+from kovrod.core.symbols import a, b
 
 
 def kovalevskaya_rows() -> list:
     """Rows (3.3a-d): the top's integrals (1.2), (1.6) mapped onto the rod at (1/2, 1) against the print."""
     from kovrod.paper.audit import Row
     from kovrod.paper.claims import CLAIMS
-    from kovrod.models.rigid import integrals, kovalevskaya_integral
 
     I, Xj = KOVALEVSKAYA_TOP
     top = integrals(I, (Xj, 0, 0))
@@ -44,7 +45,6 @@ def audit_rows() -> list:
     """Rows (3.1), (3.2), (3.2'), (3.3a-d): the analogy of section 3.3 derived and compared."""
     from kovrod.paper.audit import Row, compare
     from kovrod.paper.claims import CLAIMS
-    from kovrod.core.symbols import a, b
 
     printed = CLAIMS["3.1"].expr
     I = (a, b, sp.Integer(1))

@@ -6,6 +6,9 @@ import sympy as sp
 from typing import TYPE_CHECKING
 
 from kovrod.analysis.integrals import conservation_check, conservation_conditions
+from kovrod.models.kirchhoff import static_system
+from kovrod.models.poisson import casimirs, hamiltonian
+from kovrod.core.symbols import a, b
 
 if TYPE_CHECKING:
     from kovrod.paper.audit import Row
@@ -14,10 +17,7 @@ if TYPE_CHECKING:
 def audit_rows() -> list[Row]:
     """The paper's (3.2) and (3.3 a-d) against the energy, the Casimirs and the conservation conditions."""
     from kovrod.paper.audit import Row, compare
-    from kovrod.models.kirchhoff import static_system
     from kovrod.paper.claims import CLAIMS
-    from kovrod.models.poisson import casimirs, hamiltonian
-    from kovrod.core.symbols import a, b
 
     half, one = CLAIMS["3.2"].expr
     candidates = kovalevskaya_candidates()

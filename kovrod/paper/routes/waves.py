@@ -49,7 +49,6 @@ def _printed_localization():
     """The printed (5-loc) as a curve ``= 0``, and the curve the printed (5.3) gives with ``b~ = 2 a~``."""
     from kovrod.paper.claims import CLAIMS
     from kovrod.analysis.twistless import branch_conditions
-    from kovrod.models.static import StaticRod
 
     printed = CLAIMS["5-loc"].expr
     law = CLAIMS["5.3"].expr
