@@ -25,6 +25,9 @@ set as mathematics).
 A fourth rewrite added two fields and changed nothing else: ``summary.test_finding`` (the count of failed
 tests a rod is put to, role ``finding``; 0 in both runs) and each audit row's ``label`` (its number, with
 the deriving route where a claim has several rows: ``3.2 (integrals)``, ``3.2 (analogy)``).
+A fifth rewrite followed the layer move (issue 23): three evidence strings of the catalogue name the module
+that holds the audit row by its new path (``kovrod.paper.routes.rigid audit row (1.3)``, was
+``kovrod.rigid``); nothing else changed.
 Both runs are repeated here with sympy's integers on flint (the default when python-flint is
 installed) and on plain Python integers, so neither the engine nor the ground types may change a
 single field.
