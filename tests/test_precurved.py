@@ -212,3 +212,24 @@ def test_inclined_elastica_persists_for_the_isotropic_rod():
         assert linear_invariance_check(static_system("1/2", b, k0), forms, "inclined").status == other
     assert linear_invariance_check(static_system(), (k2, k3, g1), "elastica").status == "proved"
     assert linear_invariance_check(static_system(), (k1, k2, g1), "wrong").status == "refuted"
+
+
+@pytest.mark.parametrize("call", [
+    lambda rod: __import__("kovrod.analysis.twistless", fromlist=["x"]).branch_conditions(rod),
+    lambda rod: __import__("kovrod.analysis.twistless", fromlist=["x"]).duffing_coefficients(rod, "binormal"),
+    lambda rod: __import__("kovrod.analysis.nonintegrability", fromlist=["x"]).obstruction(rod),
+    lambda rod: __import__("kovrod.analysis.search", fromlist=["x"]).point(rod),
+    lambda rod: __import__("kovrod.analysis.painleve", fromlist=["x"]).balances(rod),
+    lambda rod: __import__("kovrod.analysis.waves", fromlist=["x"]).effective_ratios(rod),
+])
+def test_the_analyses_of_the_straight_rod_refuse_a_curved_one(call):
+    """An analysis derived for k0 = 0 gives one InputError for a pre-curved rod, never the straight rod's answer."""
+    with pytest.raises(InputError, match="derived for straight rods"):
+        call(StaticRod("1/2", 1, intrinsic=(1, 0, 0)))
+    call(StaticRod("1/2", 1))  # the straight rod is answered
+
+
+def test_intrinsic_components_are_held_to_the_parser_bounds():
+    for component in (sp.Pow(K0[0], 10**6), sp.exp(K0[0])):
+        with pytest.raises(InputError):
+            StaticRod("1/2", 1, intrinsic=(component, 0, 0))

@@ -37,7 +37,7 @@ from kovrod.core.poly import (affine_solution, expanded, factor, factor_list, pr
                          real_roots_between, to_flint, to_sympy, univariate)
 from kovrod.core.errors import NotRational
 from kovrod.core.symbols import G, a, b, g1, g2, k1, k2, k3
-from kovrod.models.static import StaticRod
+from kovrod.models.static import StaticRod, straight_only
 from kovrod.core.system import System, diagonal_solution, gradient
 from kovrod.models.kirchhoff import static_system
 
@@ -274,6 +274,7 @@ def _linear_solution(equations: list[sp.Expr], unknowns: list[sp.Symbol]) -> tup
     return tuple(found)
 
 
+@straight_only
 def invariant_manifold_check(model: StaticRod, branch: int) -> Check:
     """Decide that ``{k_j = 0, k_j' = 0}`` (``j = branch``: 1 or 2) is invariant for the rod ``model``.
 

@@ -42,7 +42,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cache
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 import sympy as sp
@@ -58,9 +58,7 @@ from kovrod.models.kirchhoff import static_system
 from kovrod.models.poisson import casimirs, hamiltonian
 from kovrod.numeric.backends import engine as resolve
 from kovrod.core.checks import Check, identity_check
-
-if TYPE_CHECKING:
-    from kovrod.models.static import StaticRod
+from kovrod.models.static import StaticRod, straight_only
 
 # Mean MEGNO below this counts as regular: quasi-periodic orbits give 2, chaotic
 # ones lambda * T / 2, which exceeds 3 once lambda > 6 / T (0.03 at T = 200).
@@ -356,6 +354,7 @@ def chaos_indicators(
     return Indicators(megno=mean, fli=growth.max(axis=1), drift=drift, s=s, log_growth=growth, engine=method)
 
 
+@straight_only
 def sampled_orbits(model: StaticRod, count: int = 8, levels: Levels = Levels(),
                    **options: Any) -> tuple[np.ndarray, Indicators]:
     """The states of ``count`` orbits spread over one level (:func:`spread_angles`, :func:`level_states`) of the

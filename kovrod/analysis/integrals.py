@@ -20,7 +20,7 @@ import sympy as sp
 from kovrod.core.checks import Check, Numeric, derived_identity_check
 from kovrod.core.errors import InputError, NotRational
 from kovrod.models.poisson import raw_bracket
-from kovrod.models.static import StaticRod
+from kovrod.models.static import StaticRod, straight_only
 from kovrod.core.symbols import STATE
 from kovrod.core.system import System, adopt, adopt_point
 from kovrod.models.kirchhoff import static_system
@@ -41,6 +41,7 @@ def conservation_check(name: str, function: sp.Expr, system: System) -> Check:
                            [system.rate(function)], functions=[function])
 
 
+@straight_only
 def involution_check(model: StaticRod, names: tuple[str, str], f: sp.Expr, h: sp.Expr) -> Check:
     """Decide whether ``{f, h} = 0`` for the Lie–Poisson bracket of the rod ``model``.
 

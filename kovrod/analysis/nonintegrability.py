@@ -41,7 +41,7 @@ from kovrod.core.errors import InputError, InternalError
 from kovrod.core.checks import Check, identity_check
 from kovrod.galois.fuchsian import SingularPoint, singular_points, z
 from kovrod.galois.kimura import SCHWARZ, Solvability, integer_part_ok, kimura
-from kovrod.models.static import Plane, StaticRod
+from kovrod.models.static import Plane, StaticRod, straight_only
 from kovrod.core.params import reads_numbers
 from kovrod.core.symbols import a, b
 from kovrod.core.system import System, canonical_form
@@ -91,6 +91,7 @@ def _on(plane: Plane) -> dict[sp.Symbol, sp.Expr]:
 # ---------------------------------------------------------------- the particular solutions
 
 
+@straight_only
 def invariance_check(model: StaticRod, plane: Plane) -> Check:
     """Prove from the System that the plane is invariant: the rates of its zero coordinates vanish on it.
 
@@ -104,6 +105,7 @@ def invariance_check(model: StaticRod, plane: Plane) -> Check:
                           [system.field[x].xreplace(on) for x in plane.zero])
 
 
+@straight_only
 def pendulum(model: StaticRod, plane: Plane) -> System:
     """The System restricted to the invariant plane (a pendulum in the curvature and the force angle).
 
@@ -117,6 +119,7 @@ def pendulum(model: StaticRod, plane: Plane) -> System:
                   model.parameters, name=f"pendulum on {plane.name}")
 
 
+@straight_only
 def inplane_stiffness(model: StaticRod, plane: Plane) -> sp.Expr:
     """``I`` with ``H = I kappa^2 / 2 + g3`` on the plane (read off the derived Hamiltonian).
 
@@ -128,6 +131,7 @@ def inplane_stiffness(model: StaticRod, plane: Plane) -> sp.Expr:
     return sp.expand(2 * energy.coeff(plane.curvature, 2))
 
 
+@straight_only
 def level_ideal(model: StaticRod, plane: Plane, level: sp.Expr = h) -> tuple[sp.Expr, sp.Expr]:
     """The pendulum's level ``H = level``, ``|g|^2 = 1`` as ``kappa^2 - 2 (level - z)/I``, ``f^2 - (1 - z^2)``.
 
@@ -137,6 +141,7 @@ def level_ideal(model: StaticRod, plane: Plane, level: sp.Expr = h) -> tuple[sp.
     return (sp.expand(plane.curvature**2 - 2 * (level - z) / stiff), sp.expand(plane.force**2 - (1 - z**2)))
 
 
+@straight_only
 def separatrix(model: StaticRod, plane: Plane) -> dict[sp.Symbol, sp.Expr]:
     """The separatrix orbit (``h = 1``) as rational functions of ``w = exp(s / sqrt(I))``.
 
@@ -151,6 +156,7 @@ def separatrix(model: StaticRod, plane: Plane) -> dict[sp.Symbol, sp.Expr]:
     return {plane.curvature: 2 * sech / sigma, plane.force: sign * 2 * sech * tanh, plane.height: 1 - 2 * sech**2}
 
 
+@straight_only
 def separatrix_check(model: StaticRod, plane: Plane) -> Check:
     """Prove that :func:`separatrix` solves the pendulum (``d/ds = (w/sigma) d/dw``, ``sigma^2 = I``) on ``H = 1``.
 
@@ -207,6 +213,7 @@ def _lie(flow: System, expr: sp.Expr) -> sp.Expr:
     return flow.rate(expr, constants=expr.free_symbols - known)
 
 
+@straight_only
 def poisson_block_check(model: StaticRod, plane: Plane) -> Check:
     """Brackets between in-plane and normal coordinates vanish on the plane (the plane is symplectically split)."""
 
@@ -217,6 +224,7 @@ def poisson_block_check(model: StaticRod, plane: Plane) -> Check:
 
 
 @cache
+@straight_only
 def nve(model: StaticRod, plane: Plane) -> NVE:
     """Derive the NVE along ``plane`` for the rod ``model`` (symbolic or exact), every step checked.
 
@@ -346,6 +354,7 @@ def _riemann_data(model: StaticRod, plane: Plane) -> tuple[list[SingularPoint], 
     return points, tuple(pt.difference_squared for pt in points)
 
 
+@straight_only
 def pendulum_verdict(model: StaticRod, plane: Plane) -> PendulumVerdict:
     """Kimura at the separatrix level along ``plane`` for an exact rod.
 
@@ -371,6 +380,7 @@ Heun form when neither plane obstructs at h = 1."""
 
 
 @reads_numbers
+@straight_only
 def level_verdict(model: StaticRod, plane: Plane, level: sp.Rational) -> PendulumVerdict:
     """Kovacic on the normal form of the z-equation at a generic level ``h = level`` (a Heun equation).
 
@@ -387,6 +397,7 @@ def level_verdict(model: StaticRod, plane: Plane, level: sp.Rational) -> Pendulu
     return PendulumVerdict(plane, result.liouvillian is False, (), None, reason)
 
 
+@straight_only
 def obstruction(model: StaticRod) -> Check:
     """The Morales–Ramis obstruction at an exact rod ``model``: Kimura at h = 1 along its planes, then (only if
     none obstructs) Kovacic at the generic level :data:`FALLBACK_LEVEL`.
@@ -443,6 +454,7 @@ __all__ = ["Exceptional", "Family", "NVE", "SYMMETRIC_LINES", "FALLBACK_LEVEL", 
            "pendulum", "pendulum_verdict", "poisson_block_check"]
 
 
+@straight_only
 def kovacic_check(model: StaticRod, plane: Plane) -> Check:
     """Kovacic's algorithm on the normal form ``w'' = r(z) w`` of the h = 1 NVE agrees with Kimura's verdict.
 
@@ -512,6 +524,7 @@ def _numerator(expr: sp.Expr) -> sp.Expr:
 
 
 @cache
+@straight_only
 def families(model: StaticRod, plane: Plane) -> tuple[Family, ...]:
     """Kimura's conditions along ``plane`` at ``h = 1`` for the rod ``model`` with symbolic ``(a, b)``, as exact families.
 
@@ -609,6 +622,7 @@ def _positive_real_roots(poly: sp.Poly) -> list[sp.Expr]:
 
 
 @cache
+@straight_only
 def exceptional_set(model: StaticRod, bound: int = 3) -> Exceptional:
     """The exceptional set of the (a, b) plane of the rod ``model`` (symbolic ``a``, ``b``) for its planes at h = 1,
     integers up to ``bound``: the first plane's family curves intersected with each other plane's."""
@@ -707,6 +721,7 @@ def catalogue_check(exceptional: Exceptional) -> Check:
     return Check("catalogue", ["nonintegrability", "cases"], claim, "proved", "symbolic", detail)
 
 
+@straight_only
 def line_points(model: StaticRod, line: sp.Expr, bound: int = 3) -> list[sp.Expr]:
     """Values of ``a`` on a line ``b = b(a)`` (``b - 1``, ``b - a``) where no plane of ``model`` (symbolic ``a``,
     ``b``) obstructs, for families with integers up to ``bound`` (exact: roots of the restricted family

@@ -51,7 +51,7 @@ from kovrod.core.parse import expression
 from kovrod.core.checks import Check, identity_check
 from kovrod.algebra.elimination import Field, eliminate, factors, parametric, powers, primitive, reduce, substitute
 from kovrod.models.kirchhoff import static_system
-from kovrod.models.static import StaticRod
+from kovrod.models.static import StaticRod, straight_only
 from kovrod.core.poly import Poly, from_fraction, to_sympy
 from kovrod.analysis.search import WEIGHTS, curve
 from kovrod.core.symbols import STATE, a, b
@@ -63,6 +63,7 @@ REFERENCE_POINTS = ((sp.Rational(1, 3), sp.Rational(2, 7)), (sp.Rational(3, 7), 
 N = sp.Symbol("n", integer=True)
 
 
+@straight_only
 def leading_order_equations(model: StaticRod) -> list[sp.Expr]:
     """The balance equations ``f(c) + w c = 0`` of the rod ``model`` (numerators, polynomials in ``c``).
 
@@ -77,6 +78,7 @@ def leading_order_equations(model: StaticRod) -> list[sp.Expr]:
     return out
 
 
+@straight_only
 def kovalevskaya_matrix(model: StaticRod) -> sp.Matrix:
     """``K(c) = Df(c) + diag(w)`` of the rod ``model`` as a matrix in the balance coordinates ``c``.
 
@@ -341,6 +343,7 @@ def _balances(model: StaticRod) -> tuple[tuple[Balance, ...], tuple[sp.Expr, ...
     return tuple(out), tuple(sorted(special, key=sp.default_sort_key))
 
 
+@straight_only
 def balances(model: StaticRod) -> list[Balance]:
     """All balances (non-zero) of the rod ``model``, grouped in components, with their Kovalevskaya exponents.
 
@@ -353,6 +356,7 @@ def balances(model: StaticRod) -> list[Balance]:
     return list(_balances(model)[0])
 
 
+@straight_only
 def special_parameters(model: StaticRod) -> list[sp.Expr]:
     """Factors (``= 0``) of the denominators of the generic Gröbner bases of ``model``: where a branch may change.
 
@@ -362,6 +366,7 @@ def special_parameters(model: StaticRod) -> list[sp.Expr]:
     return list(_balances(model)[1])
 
 
+@straight_only
 def pairing_checks(model: StaticRod) -> list[Check]:
     """At every balance of ``model`` with ``g != 0``: ``chi = (rho-3)(rho-4) p(rho)`` with ``p(1 - rho) = p(rho)``.
 

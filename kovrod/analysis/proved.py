@@ -1,7 +1,7 @@
 """The first integrals of a rod, each with its proof: the known ones (H and the Casimirs) and the exact search's.
 
 What :class:`kovrod.Rod` answers for ``integrals()`` and ``search()``, and what
-:func:`kovrod.analysis.classify.classify` weighs as evidence, computed from the
+:func:`kovrod.targets.classify.classify` weighs as evidence, computed from the
 model (:class:`kovrod.models.static.StaticRod`), not from the door.
 
 >>> from kovrod.models.static import StaticRod
@@ -12,16 +12,14 @@ model (:class:`kovrod.models.static.StaticRod`), not from the door.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import sympy as sp
 
 from kovrod.core.checks import Check
 from kovrod.core.errors import InputError
 from kovrod.core.params import weight as checked_weight
-
-if TYPE_CHECKING:
-    from kovrod.models.static import StaticRod
+from kovrod.models.static import StaticRod, straight_only
 
 
 @dataclass(frozen=True)
@@ -39,6 +37,7 @@ class Integral:
         return f"<Integral {self.name} = {self.expression}, weight {self.weight}, {where}: {self.proof.status}>"
 
 
+@straight_only
 def place(model: StaticRod) -> Any:
     """The exact place of :mod:`kovrod.analysis.search` for ``model``: a point, or a line when one ratio is symbolic.
 
@@ -57,6 +56,7 @@ def place(model: StaticRod) -> Any:
     raise InputError("this question needs a numeric point or a line: give a or b")
 
 
+@straight_only
 def known(model: StaticRod) -> list[Integral]:
     """The known integrals (H and the Casimirs), each proved conserved by the model's System.
 
@@ -71,6 +71,7 @@ def known(model: StaticRod) -> list[Integral]:
             for name, f in known_integrals(model).items()]
 
 
+@straight_only
 def found(model: StaticRod, weight: int = 4) -> list[Integral]:
     """Integrals up to ``weight`` beyond the products of the known ones (whole space, then on ``m.g = 0``).
 

@@ -36,7 +36,7 @@ import numpy as np
 
 from kovrod.core.params import Exact
 from kovrod.core.errors import InputError
-from kovrod.models.static import StaticRod
+from kovrod.models.static import StaticRod, straight_only
 
 Twist = Callable[[np.ndarray], np.ndarray]
 
@@ -219,6 +219,7 @@ class Localized:
     force: np.ndarray
 
 
+@straight_only
 def homoclinic_rod(model: StaticRod = StaticRod("1/2"), branch: str = "binormal", lam: Exact = 1, torsion: Exact = 1, *,
                    eps: float = 1e-3, angle: float = 0.05, refine: int = 1) -> Localized:
     """The homoclinic rod of :func:`kovrod.analysis.twistless.homoclinic_orbit`, placed with its force along +x.

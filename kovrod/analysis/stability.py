@@ -47,7 +47,7 @@ import sympy as sp
 
 from kovrod.core.checks import Check, identity_check
 from kovrod.models.dynamics import RATES, V, W, dynamic_equations, linear_solution
-from kovrod.models.static import StaticRod
+from kovrod.models.static import StaticRod, straight_only
 from kovrod.core.params import Exact, Param, count, derived_once, exact, speed, stiffness
 from kovrod.core.errors import InputError, InternalError
 from kovrod.core.poly import expanded
@@ -92,6 +92,7 @@ def _cached(function: Any) -> Any:
 
 
 @_cached
+@straight_only
 def linear_system(model: StaticRod, c_value: Param = c) -> sp.ImmutableMatrix:
     """The matrix ``A`` of ``y' = A y``: (2.8) linearised about a travelling wave of speed ``c``.
 
@@ -125,6 +126,7 @@ def linear_system(model: StaticRod, c_value: Param = c) -> sp.ImmutableMatrix:
 
 
 @_cached
+@straight_only
 def translation_residuals(model: StaticRod, c_value: Param = c) -> list[sp.Expr]:
     """``(y0')' - A(lambda = 0) y0'`` for the wave's own ``chi``-derivative ``y0' = (k0', g0', -c k0', 0)``.
 
@@ -143,6 +145,7 @@ def translation_residuals(model: StaticRod, c_value: Param = c) -> list[sp.Expr]
     return [canonical_form(x - y) for x, y in zip(along, A0 * sp.Matrix(mode))]
 
 
+@straight_only
 def translation_check(model: StaticRod, c_value: Param = c) -> Check:
     """Prove that the wave's ``chi``-derivative solves the linearised system at ``lambda = 0``.
 
@@ -238,6 +241,7 @@ class Wave:
 # ---------------------------------------------------------------- the essential spectrum
 
 @cache
+@straight_only
 def dispersion(model: StaticRod, c_value: sp.Rational, twist: tuple[sp.Rational, ...],
                force: tuple[sp.Rational, ...]) -> sp.Poly:
     """``det(Q - A(lambda))`` about a constant state ``k = twist``, ``g = force`` in the co-moving frame.

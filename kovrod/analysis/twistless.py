@@ -48,7 +48,7 @@ from kovrod.core.poly import (Fraction, Poly, affine_solution, factor, fraction,
 from kovrod.core.errors import NotRational
 from kovrod.core.symbols import G, K, a, b, g1, g2, g3, k3
 from kovrod.core.system import System, canonical_form, gradient
-from kovrod.models.static import StaticRod
+from kovrod.models.static import StaticRod, straight_only
 
 if TYPE_CHECKING:
     import mpmath
@@ -115,6 +115,7 @@ def twist_vector() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
 
 
 @derived_once
+@straight_only
 def twist_equation(model: StaticRod) -> sp.Expr:
     """The k3 equation of the rod's System in terms of the twist angle (paper's (4.2)), as ``lhs = 0``.
 
@@ -228,6 +229,7 @@ def reduction(j: int) -> Reduction:
     return Reduction(branch, j, ansatz, forces, curvature, compatibility, factors, condition, k3_rate)
 
 
+@straight_only
 def branch_conditions(model: StaticRod) -> dict[str, sp.Expr]:
     """Branch name -> the derived compatibility condition on the rod's ``(a, b)`` (zero on the branch).
 
@@ -261,6 +263,7 @@ def _index(branch: str) -> int:
 
 
 @derived_once
+@straight_only
 def branch_point(model: StaticRod, branch: str) -> StaticRod | None:
     """The rod on the branch: ``model`` if the condition vanishes, else the condition solved for a symbolic ratio.
 
@@ -293,6 +296,7 @@ def _on_branch(model: StaticRod, branch: str) -> StaticRod:
 
 
 @derived_once
+@straight_only
 def curvature_equation(model: StaticRod, branch: str) -> sp.Expr:
     """The right-hand side of ``k''`` on the branch (paper's (4.5) and its ``b = 2`` analogue).
 
@@ -305,6 +309,7 @@ def curvature_equation(model: StaticRod, branch: str) -> sp.Expr:
     return canonical_form(reduction(_index(branch)).curvature.xreplace({a: rod.a, b: rod.b}))
 
 
+@straight_only
 def duffing_system(model: StaticRod, branch: str) -> System:
     """The curvature equation as a first-order System in ``(k, dk)``.
 
@@ -317,6 +322,7 @@ def duffing_system(model: StaticRod, branch: str) -> System:
 
 
 @derived_once
+@straight_only
 def energy(model: StaticRod, branch: str) -> sp.Expr:
     """The first integral ``k'^2/2 - V``, ``V' = k''``, of the curvature equation.
 
@@ -329,6 +335,7 @@ def energy(model: StaticRod, branch: str) -> sp.Expr:
 
 
 @derived_once
+@straight_only
 def lift(model: StaticRod, branch: str) -> dict[sp.Symbol, sp.Expr]:
     """The six variables ``(k1, k2, k3, g1, g2, g3)`` on the branch, in ``k, dk, tau, T``.
 
@@ -346,6 +353,7 @@ def _reduced_lift(model: StaticRod, branch: str) -> dict[sp.Symbol, sp.Expr]:
     return {x: v.xreplace({a: model.a, b: model.b}) for x, v in zip(K + G, r.ansatz + r.forces)}
 
 
+@straight_only
 def lift_check(model: StaticRod, branch: str) -> Check:
     """Decide that every twistless state solves the System when ``k`` follows the curvature equation.
 
@@ -375,6 +383,7 @@ _LAM = sp.Symbol("lam", real=True)
 
 
 @derived_once
+@straight_only
 def duffing_coefficients(model: StaticRod, branch: str) -> tuple[sp.Expr, sp.Expr]:
     """``(lam, beta)`` with ``k'' = lam k + beta k^3`` on the branch (raises if of another form).
 
@@ -407,6 +416,7 @@ def _powers_of_k(expr: sp.Expr) -> tuple[dict[int, Poly], Poly, tuple[sp.Symbol,
     return {d: ctx.from_dict(terms) for d, terms in groups.items()}, denominator, symbols
 
 
+@straight_only
 def eigenvalue(model: StaticRod, branch: str) -> sp.Expr:
     """``lam``, the coefficient of ``k`` in ``k''``, in the integration constants.
 
@@ -468,6 +478,7 @@ def _periodic_family(kind: str, beta: sp.Expr) -> tuple[tuple[str, sp.Expr], ...
 
 
 @derived_once
+@straight_only
 def homoclinic(model: StaticRod, branch: str) -> sp.Expr:
     """The homoclinic orbit ``k(s)`` on the branch (paper's (4.6)), for ``lam > 0``.
 
@@ -553,6 +564,7 @@ def _homoclinic_in_mu(model: StaticRod, branch: str) -> tuple[sp.Expr, dict[sp.S
     return curve.xreplace({sp.sqrt(canonical_form(lam.xreplace({T: t_value}))): mu}), {T: t_value}
 
 
+@straight_only
 def homoclinic_check(model: StaticRod, branch: str, curve: sp.Expr | None = None) -> Check:
     """Prove by substitution that the homoclinic (or ``curve``) solves the six-variable System.
 
@@ -592,6 +604,7 @@ def homoclinic_check(model: StaticRod, branch: str, curve: sp.Expr | None = None
 
 
 @derived_once
+@straight_only
 def integral_values(model: StaticRod, branch: str) -> dict[str, sp.Expr]:
     """The values of ``H``, ``|g|^2``, ``m.g`` on the branch, as functions of ``tau, T, E``.
 
@@ -639,6 +652,7 @@ def _tension(model: StaticRod, branch: str, lam: sp.Expr) -> sp.Expr:
     return from_fraction(slope * numerator.context().gens()[i] - numerator, slope, symbols)
 
 
+@straight_only
 def periodic_check(model: StaticRod, branch: str, kind: str, *, sample: tuple[Exact, Exact, Exact] = ("3/4", "4/5", "1/3"), dps: int = 50,
                    digits: int = 30, points: tuple[Exact, ...] = ("3/10", "17/10", "41/10"),
                    sample_a: Exact = "3/5") -> Check:
@@ -780,6 +794,7 @@ class HomoclinicOrbit:
                     for x in arc_lengths]
 
 
+@straight_only
 def homoclinic_orbit(model: StaticRod = StaticRod("1/2", 1), branch: str = "binormal", lam: Exact = 1,
                      torsion: Exact = "1/2") -> HomoclinicOrbit:
     """The homoclinic rod with ``lam = mu^2`` (``mu`` rational) and torsion ``tau`` for the rod ``model`` at an exact point.
@@ -892,6 +907,7 @@ def departure_prediction(digits: float, rate: float, threshold: float = 1e-3) ->
 # ---------------------------------------------------------------- counting constants
 
 
+@straight_only
 def constants_check(model: StaticRod, branch: str, sample_a: Exact = "3/5", at: dict[sp.Symbol, Exact] | None = None) -> Check:
     """Count the free constants of the branch's solutions, by exact ranks at a rational point.
 

@@ -45,7 +45,7 @@ from kovrod.models.dynamics import (RATES, V, W, chain_rule, derivative, dynamic
                                     inertia_matrix, linear_solution)
 from kovrod.core.frame import E1, E2, E3, cross, vec
 from kovrod.models.kirchhoff import static_system, stiffness_matrix
-from kovrod.models.static import StaticRod
+from kovrod.models.static import StaticRod, straight_only
 from kovrod.core.params import Exact, Param, derived_once, reads_numbers
 from kovrod.core.errors import InputError, InternalError
 from kovrod.core.poly import (Fraction, expanded, fraction, fraction_in, generator_order, plain_symbols, to_flint,
@@ -104,6 +104,7 @@ def ansatz(c_value: Param = c) -> dict[sp.Symbol, sp.Expr]:
 
 
 @derived_once
+@straight_only
 def travelling_equations(model: StaticRod, c_value: Param = c) -> dict[str, sp.ImmutableMatrix]:
     """The dynamic equations (2.8) and the compatibility conditions under the ansatz (rows ``= 0``).
 
@@ -126,6 +127,7 @@ def shifted_force(c_value: Param = c) -> sp.ImmutableMatrix:
 
 
 @derived_once
+@straight_only
 def modified_moment(model: StaticRod, c_value: Param = c) -> sp.ImmutableMatrix:
     """Body components of ``m~ = m + c I w`` (``I w`` the angular momentum density) (paper's (5.1b)).
 
@@ -137,6 +139,7 @@ def modified_moment(model: StaticRod, c_value: Param = c) -> sp.ImmutableMatrix:
 
 
 @derived_once
+@straight_only
 def effective_stiffness(model: StaticRod, c_value: Param = c) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     """The diagonal of the effective constitutive law ``m~ = B~ k`` (paper's (5.3)).
 
@@ -156,6 +159,7 @@ def effective_stiffness(model: StaticRod, c_value: Param = c) -> tuple[sp.Expr, 
 
 
 @derived_once
+@straight_only
 def effective_ratios(model: StaticRod, c_value: Param = c) -> tuple[sp.Expr, sp.Expr]:
     """The stiffness ratios ``(a~, b~)`` of the wave, normalised by its d1 stiffness ``1 - c^2``.
 
@@ -169,6 +173,7 @@ def effective_ratios(model: StaticRod, c_value: Param = c) -> tuple[sp.Expr, sp.
     return canonical_form(second / first), canonical_form(third / first)
 
 
+@straight_only
 def admissible_ratios(model: StaticRod, c_value: Exact | sp.Expr | None = None) -> tuple[sp.Expr, sp.Expr]:
     """:func:`effective_ratios`, refused where the static rod is not defined (a number ``b~ <= 0``).
 
@@ -190,6 +195,7 @@ def _parameters(*values: Param) -> tuple[sp.Symbol, ...]:
 
 
 @derived_once
+@straight_only
 def travelling_system(model: StaticRod, c_value: Param = c) -> System:
     """The travelling-wave equations solved for the ``chi``-derivatives: a System in ``(k, g)``.
 
@@ -207,6 +213,7 @@ def travelling_system(model: StaticRod, c_value: Param = c) -> System:
 
 
 @derived_once
+@straight_only
 def balance_residuals(model: StaticRod, c_value: Param = c) -> tuple[tuple[sp.Expr, ...], tuple[sp.Expr, ...]]:
     """The rows of (2.8a) minus ``d/dchi g~`` and of (2.8b) minus ``d/dchi m~ + d3 x g~``, under the ansatz.
 
@@ -219,6 +226,7 @@ def balance_residuals(model: StaticRod, c_value: Param = c) -> tuple[tuple[sp.Ex
 
 
 @reads_numbers
+@straight_only
 def reduction_checks(model: StaticRod, c_value: Param = c) -> list[Check]:
     """Prove the reduction: the compatibility conditions hold and (5.2) is (2.8) under the ansatz."""
     equations = travelling_equations(model, c_value)
@@ -234,6 +242,7 @@ def reduction_checks(model: StaticRod, c_value: Param = c) -> list[Check]:
 
 
 @derived_once
+@straight_only
 def static_change(model: StaticRod, c_value: Param = c) -> tuple[tuple[sp.Expr, ...], tuple[sp.Expr, ...]]:
     """The change of variables wave -> static rod, ``(k, g~ / B~1)``, and its inverse (static -> wave).
 
@@ -256,6 +265,7 @@ def static_change(model: StaticRod, c_value: Param = c) -> tuple[tuple[sp.Expr, 
 
 
 @reads_numbers
+@straight_only
 def equivalence_checks(model: StaticRod, c_value: Param = c) -> list[Check]:
     """Prove that travelling waves are exactly the static rods with ratios ``(a~, b~)`` (refused for ``b~ <= 0``).
 
@@ -333,6 +343,7 @@ def _symbolic_conditions() -> dict[str, sp.Expr]:
     return {name: _clear(expr, c) for name, expr in branch_conditions(StaticRod(*effective_ratios(StaticRod()))).items()}
 
 
+@straight_only
 def conditions(model: StaticRod, c_value: Exact | sp.Expr | None = None) -> dict[str, sp.Expr]:
     """Branch name -> the condition in ``(a, b, c)`` (``= 0``) for twistless waves on that branch.
 
@@ -389,6 +400,7 @@ def static_limit_checks() -> list[Check]:
             for name, expr in conditions(StaticRod()).items()]
 
 
+@straight_only
 def domain_notes(model: StaticRod, c_value: Param) -> list[str]:
     """Where the reduction leaves the static rod's admissible domain, said explicitly."""
     notes = []
@@ -521,6 +533,7 @@ def _filament(nu: sp.Rational, tau_value: sp.Rational) -> tuple[sp.Matrix, sp.Ma
 
 
 @reads_numbers
+@straight_only
 def sech_wave(model: StaticRod, c_value: sp.Rational, nu: sp.Rational, tau_value: sp.Rational, branch: str = "binormal") -> dict[str, sp.Matrix]:
     """The localized twistless wave in closed form, as functions of ``chi``.
 
@@ -566,6 +579,7 @@ def sech_wave(model: StaticRod, c_value: sp.Rational, nu: sp.Rational, tau_value
 
 
 @reads_numbers
+@straight_only
 def dynamic_witness(model: StaticRod, c_value: sp.Rational, nu: sp.Rational, tau_value: sp.Rational, *, branch: str = "binormal",
                     points: Sequence[tuple[str, str]] = (("1/3", "1/5"), ("-7/10", "3/4")), dps: int = 40) -> dict:
     """Residuals of (2.1a) and (2.8) for the closed-form wave, by mpmath differentiation in ``(s, t)``.

@@ -29,7 +29,7 @@ from functools import cache
 
 import sympy as sp
 
-from kovrod.core.parse import expression
+from kovrod.core.parse import bounded, expression
 from kovrod.core.checks import Check, identity_check
 from kovrod.core.frame import E3, cross, transport, vec
 from kovrod.core.errors import InputError
@@ -76,8 +76,12 @@ def intrinsic_curvature(value: Sequence[Exact | sp.Expr | None] | None = None) -
     components = tuple(parameter(x, symbol.name, symbol) for x, symbol in zip(value, K0))
     allowed = {A, B, *K0}
     for symbol, component in zip(K0, components):
+        bounded(component)  # a sympy tree is held to the parser's bounds, as text is
         if not component.free_symbols <= allowed:
             raise InputError(f"{symbol} may hold only the parameters a, b, k01, k02, k03, got {component}")
+        if not component.is_rational_function(*allowed):
+            raise InputError(f"{symbol} must be a rational function of a, b, k01, k02, k03 (the System stays "
+                             f"polynomial in the state), got {component}")
     return components  # type: ignore[return-value]
 
 

@@ -37,14 +37,15 @@ True
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from functools import cache
-from typing import TYPE_CHECKING
+from functools import cache, wraps
+from typing import TYPE_CHECKING, Any, TypeVar
 
 import sympy as sp
 
 from kovrod.core.checks import Check, identity_check
+from kovrod.core.errors import InputError
 from kovrod.core.params import Exact, Param, stiffness
 from kovrod.core.poly import expanded
 from kovrod.core.symbols import K0, STATE, g1, g2, g3, k1, k2, k3
@@ -295,4 +296,36 @@ class StaticRod:
         return self
 
 
-__all__ = ["PLANES", "Plane", "StaticRod", "WEIGHTS", "inclined_elastica", "linear_invariance_check", "persistence"]
+F = TypeVar("F", bound=Callable[..., Any])
+
+
+def straight_only(function: F) -> F:
+    """Refuse a pre-curved rod where ``function``'s derivation assumes a straight one (``k0 = 0``).
+
+    The analyses of the straight rod take a :class:`StaticRod` first; until an analysis is derived for
+    intrinsic curvature, a curved model gets one :class:`~kovrod.core.errors.InputError` instead of the
+    straight rod's answer.
+
+    >>> @straight_only
+    ... def ratio(model):
+    ...     return model.b / model.a
+    >>> ratio(StaticRod(1, 2))
+    2
+    >>> ratio(StaticRod(1, 2, intrinsic=(1, 0, 0)))
+    Traceback (most recent call last):
+    ...
+    kovrod.core.errors.InputError: ratio is derived for straight rods (intrinsic = (0, 0, 0)); this rod has k0 = (1, 0, 0): pre-curved rods are so far a model (system, Hamiltonian, Casimirs, planes), not yet an analysis
+    """
+    @wraps(function)
+    def checked(*args: Any, **kwargs: Any) -> Any:
+        model = args[0] if args else kwargs.get("model")
+        if isinstance(model, StaticRod) and not model.straight:
+            raise InputError(f"{function.__name__} is derived for straight rods (intrinsic = (0, 0, 0)); this rod has "
+                             f"k0 = ({', '.join(map(str, model.intrinsic))}): pre-curved rods are so far a model "
+                             "(system, Hamiltonian, Casimirs, planes), not yet an analysis")
+        return function(*args, **kwargs)
+    return checked  # type: ignore[return-value]
+
+
+__all__ = ["PLANES", "Plane", "StaticRod", "WEIGHTS", "inclined_elastica", "linear_invariance_check", "persistence",
+           "straight_only"]

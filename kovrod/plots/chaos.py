@@ -52,7 +52,7 @@ def _point(value: Sequence[Any]) -> tuple[sp.Expr, sp.Expr]:
 
 
 def _catalogue_curves() -> list[Curve]:
-    """Derived curves and points of :func:`kovrod.analysis.cases.catalogue`, plus printed ones it does not derive."""
+    """Derived curves and points of :func:`kovrod.paper.routes.cases.catalogue`, plus printed ones it does not derive."""
     from kovrod.analysis.cases import same_curve
     from kovrod.paper.routes.cases import catalogue
 
@@ -91,7 +91,7 @@ def _paper_curves() -> list[Curve]:
 def fig6_curves(source: str = "auto") -> list[Curve]:
     """The integrable curves and points of the paper's Fig. 6, each with where it comes from.
 
-    ``source="catalogue"``: :func:`kovrod.analysis.cases.catalogue` (derived from the
+    ``source="catalogue"``: :func:`kovrod.paper.routes.cases.catalogue` (derived from the
     rigid-body cases, plus any printed curve it does not derive, marked so);
     ``"paper"``: the derived twistless lines plus the printed claims ``fig6``
     and ``4.1-list`` of :mod:`kovrod.paper.claims`; ``"auto"``: the catalogue when
