@@ -12,33 +12,15 @@ matrix ``M(a, b)`` of the linear map ``F -> a b dF/ds`` (entries in
 on ``(a, b)`` under which the null space is larger are the parameters where
 ``M`` loses rank: the common zeros of its minors of the generic rank.
 
-Everything is exact linear algebra over Q, Q(t) (on a curve) or Q[a, b] (steps 2 and 3 are the general
-rank-drop locus of :mod:`kovrod.algebra.locus`):
+Everything is exact linear algebra over Q, Q(t) (on a curve) or Q[a, b] (step 2 is the general rank-drop
+locus of :mod:`kovrod.algebra.locus`):
 
 1. the columns are split by the characters of the Z2 x Z2 symmetry group of
    sign changes that commute with the flow (the Lie derivative preserves them);
-2. pivots that cannot vanish for ``a, b > 0`` (non-zero constants times
-   monomials in ``a, b``) are eliminated fraction-free, which does not change
-   the rank anywhere in ``a b != 0``;
-3. on the small remainder ``S`` a fraction-free elimination with smallest
-   pivots (rows divided by their content) has generic rank ``r``; the rank
-   can drop only on the zero sets of the irreducible factors of its pivots
-   and contents.  Each factor ``q`` is a candidate curve: restricted to
-   ``q = 0`` (parametrised rationally) the rank is computed exactly over
-   Q(t); if it is lower, the curve is a component, otherwise the points of
-   the curve where it drops are among the roots of the pivot and content
-   factors of the same elimination over Q[t]; each is first tested modulo
-   primes (a full rank at a root modulo ``p`` refutes it, :mod:`kovrod.algebra.modular`)
-   and what is left is decided by an exact rank at the point (over Q, or over
-   the number field of an irrational root).  A factor that is not linear in
-   ``a`` or ``b`` is met through the resultants with it of a few determinants
-   ``det(U S V)`` of random integer projections (by Cauchy-Binet they vanish
-   wherever the rank drops); its candidate points are settled the same way
-   (modulo primes, then over Q(a0) for an irrational ``a0``).  Randomness and
-   the primes affect only the running time, never a result; what cannot be
-   settled (a possible curve that is not linear in ``a`` or ``b``, a point of
-   degree > 1 over Q(a0)) is reported as unresolved with the reason, not
-   guessed.
+2. the rank-drop locus of the rest, :func:`kovrod.algebra.locus.rank_drop_locus`: candidate curves
+   from the pivot factors of a fraction-free elimination, each decided by an exact rank on it, and the
+   points where the rank drops, tested modulo primes and then decided exactly; what cannot be settled
+   is reported as unresolved with the reason, not guessed.
 
 The polynomial arithmetic is python-flint's (:mod:`kovrod.core.poly`): ``fmpq_mpoly``
 over Q in ``(a, b)`` (the field ``a b f`` has the denominators ``a b`` cleared),
