@@ -39,14 +39,13 @@ import mpmath
 import sympy as sp
 
 from kovrod.core.parse import expression
-from kovrod.core import params
 from kovrod.core.checks import Check, identity_check
 from kovrod.models.dynamics import (RATES, V, W, chain_rule, derivative, dynamic_equations, dynamic_residual,
                                     inertia_matrix, linear_solution)
 from kovrod.core.frame import E1, E2, E3, cross, vec
 from kovrod.models.kirchhoff import static_system, stiffness_matrix
 from kovrod.models.static import StaticRod, straight_only
-from kovrod.core.params import Exact, Param, derived_once, reads_numbers
+from kovrod.core.params import Exact, Param, derived_once, reads_numbers, speed
 from kovrod.core.errors import InputError, InternalError
 from kovrod.core.poly import (Fraction, expanded, fraction, fraction_in, generator_order, plain_symbols, to_flint,
                               to_sympy)
@@ -55,22 +54,6 @@ from kovrod.core.system import System, canonical_form, gradient, pushforward_res
 
 
 chi = sp.Symbol("chi", real=True)
-
-
-def speed(value: Exact | sp.Expr | None = None) -> Param:
-    """The wave speed ``c``: the symbol when omitted, else an exact rational with ``c^2 != 1``.
-
-    At ``c^2 = 1`` the effective bending stiffness ``1 - c^2`` vanishes and the
-    travelling-wave equations cannot be solved for ``k'``.
-
-    >>> speed("1/2"), speed(None)
-    (1/2, c)
-    >>> speed(-1)
-    Traceback (most recent call last):
-    ...
-    kovrod.core.errors.InputError: the wave speed must satisfy c^2 != 1 (the bending stiffness 1 - c^2 of the wave vanishes there), got c = -1
-    """
-    return params.speed(value)
 
 
 @derived_once
@@ -690,6 +673,6 @@ def family() -> dict:
 
 __all__ = ["WITNESS", "admissible_ratios", "ansatz", "balance_residuals", "chi", "conditions", "decay_rates",
            "domain_notes", "dynamic_witness", "effective_ratios", "effective_stiffness", "equivalence_checks", "family",
-           "modified_moment", "reduction_checks", "sech_wave", "shifted_force", "solve_linear", "speed",
+           "modified_moment", "reduction_checks", "sech_wave", "shifted_force", "solve_linear", 
            "static_change", "static_limit_checks", "travelling_equations", "travelling_system", "witness_checks",
            "witness_point"]

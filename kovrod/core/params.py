@@ -200,8 +200,7 @@ def speed(value: Exact | sp.Expr | None = None) -> Param:
     """The wave speed ``c``: the symbol when omitted, else an exact rational with ``c^2 != 1``.
 
     At ``c^2 = 1`` the effective bending stiffness ``1 - c^2`` of a travelling wave vanishes
-    (:func:`kovrod.analysis.waves.speed`).  Here, with the other parameter rules, so that the command line
-    checks ``--c`` without importing the waves module.
+    and the travelling-wave equations cannot be solved for ``k'``.
 
     >>> speed("1/2"), speed(None)
     (1/2, c)

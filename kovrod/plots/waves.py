@@ -30,7 +30,8 @@ def condition_curves(speeds: Sequence[sp.Rational], count: int = 200,
 
     ``b`` is solved exactly from the condition (it is linear in ``b``) and then sampled.
     """
-    from kovrod.analysis.waves import conditions, solve_linear, speed
+    from kovrod.analysis.waves import conditions, solve_linear
+    from kovrod.core.params import speed
 
     a_values = np.linspace(*a_range, count)
     curves = {}

@@ -7,10 +7,10 @@ from typing import Any, TYPE_CHECKING
 
 from kovrod.analysis.waves import (_symbolic_conditions, ansatz, decay_rates, domain_notes, effective_ratios,
                                    effective_stiffness, equivalence_checks, family, modified_moment, reduction_checks,
-                                   shifted_force, solve_linear, speed, static_limit_checks, witness_checks,
+                                   shifted_force, solve_linear, static_limit_checks, witness_checks,
                                    witness_point)
 from kovrod.core.checks import identity_check
-from kovrod.core.params import Exact, reads_numbers
+from kovrod.core.params import Exact, reads_numbers, speed
 from kovrod.core.symbols import a, b, c
 from kovrod.core.system import canonical_form
 from kovrod.models.dynamics import (V, W, bending_stiffness, euler_check, frame_compatibility, inertia_matrix,
