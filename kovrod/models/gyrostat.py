@@ -33,14 +33,14 @@ import sympy as sp
 
 from kovrod.core.checks import Check, identity_check
 from kovrod.core.frame import transport, vec
-from kovrod.core.errors import InputError, InternalError
-from kovrod.core.params import Exact, parameter
+from kovrod.core.errors import InternalError
+from kovrod.core.params import Exact
 from kovrod.core.poly import expanded
 from kovrod.core.symbols import CENTRE, GAMMA, KAPPA, K0, MOMENTS, dgamma1, dgamma2, dgamma3, dkappa1, dkappa2, dkappa3
 from kovrod.core.system import System, diagonal_solution, pushforward_residual
 from kovrod.models.analogy import Analogy, alpha
 from kovrod.models.kirchhoff import intrinsic_curvature, static_system
-from kovrod.models.rigid import BODY_STATE, Spec, centre, moments
+from kovrod.models.rigid import BODY_STATE, Spec, centre, components, moments
 
 #: The rotor momentum ``l = (l1, l2, l3)`` in body components.
 l1, l2, l3 = sp.symbols("l1 l2 l3", real=True)
@@ -53,10 +53,7 @@ def rotor(value: Spec = None) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     >>> rotor((0, "1/2", None))
     (0, 1/2, l3)
     """
-    values = (None, None, None) if value is None else tuple(value)
-    if len(values) != 3:
-        raise InputError(f"expected three components of the rotor momentum, got {len(values)}")
-    return tuple(parameter(v, symbol.name, symbol) for v, symbol in zip(values, ROTOR))  # type: ignore[return-value]
+    return components(value, ROTOR, "components of the rotor momentum")
 
 
 @cache

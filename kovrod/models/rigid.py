@@ -47,11 +47,23 @@ BODY_STATE = KAPPA + GAMMA
 Spec = Sequence[object] | None
 
 
-def _entry(value: object, name: str, symbol: sp.Symbol, positive: bool) -> sp.Expr:
-    number = parameter(value, name, symbol)  # type: ignore[arg-type]
-    if positive and number.is_number and number <= 0:
-        raise InputError(f"the moment of inertia {name} must be positive, got {number}")
-    return number
+def components(value: Spec, symbols: tuple[sp.Symbol, sp.Symbol, sp.Symbol], what: str,
+               positive: bool = False) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+    """Three body components, each read by :func:`kovrod.core.params.parameter` (``None`` for its symbol).
+
+    ``what`` names them in the errors; ``positive`` refuses a number that is not positive.
+
+    >>> components((2, "1/2", None), MOMENTS, "principal moments of inertia", positive=True)
+    (2, 1/2, I3)
+    """
+    values = (None, None, None) if value is None else tuple(value)
+    if len(values) != 3:
+        raise InputError(f"expected three {what}, got {len(values)}")
+    out = tuple(parameter(v, s.name, s) for v, s in zip(values, symbols))  # type: ignore[arg-type]
+    for symbol, number in zip(symbols, out):
+        if positive and number.is_number and number <= 0:
+            raise InputError(f"the moment of inertia {symbol.name} must be positive, got {number}")
+    return out  # type: ignore[return-value]
 
 
 def moments(I: Spec = None) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
@@ -60,10 +72,7 @@ def moments(I: Spec = None) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     >>> moments((2, "1/2", None))
     (2, 1/2, I3)
     """
-    values = (None, None, None) if I is None else tuple(I)
-    if len(values) != 3:
-        raise InputError(f"expected three principal moments of inertia, got {len(values)}")
-    return tuple(_entry(v, f"I{i + 1}", s, True) for i, (v, s) in enumerate(zip(values, MOMENTS)))  # type: ignore[return-value]
+    return components(I, MOMENTS, "principal moments of inertia", positive=True)
 
 
 def centre(X: Spec = None) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
@@ -72,10 +81,7 @@ def centre(X: Spec = None) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     >>> centre((0, 1, 0))
     (0, 1, 0)
     """
-    values = (None, None, None) if X is None else tuple(X)
-    if len(values) != 3:
-        raise InputError(f"expected three coordinates of the centre of mass, got {len(values)}")
-    return tuple(_entry(v, f"X{i + 1}", s, False) for i, (v, s) in enumerate(zip(values, CENTRE)))  # type: ignore[return-value]
+    return components(X, CENTRE, "coordinates of the centre of mass")
 
 
 def balance_equations(I: Spec = None, X: Spec = None) -> tuple[sp.Expr, ...]:
@@ -383,6 +389,6 @@ def _expanded_real(expr: sp.Expr) -> sp.Expr:
     return to_sympy(real, symbols)
 
 
-__all__ = ["BODY_STATE", "CENTRE", "GAMMA", "KAPPA", "MOMENTS", "I1", "I2", "I3", "X1", "X2", "X3", "balance_equations",
+__all__ = ["BODY_STATE", "CENTRE", "GAMMA", "KAPPA", "MOMENTS", "I1", "I2", "I3", "X1", "X2", "X3", "balance_equations", "components",
            "centre", "euler_poisson", "integral_basis", "integrals", "kinetic_integrals", "kovalevskaya_integral",
            "linear_integrals", "moments", "gamma1", "gamma2", "gamma3", "kappa1", "kappa2", "kappa3"]

@@ -26,8 +26,6 @@ a coordinate plane (:func:`inclined_elastica`).
 (a,)
 >>> tuple(plane.name for plane in rod.planes)
 ('elastica k2 = k3 = g1 = 0', 'swapped elastica k1 = k3 = g2 = 0')
->>> StaticRod.of(rod) is rod
-True
 >>> curved = StaticRod("1/2", 1, intrinsic=(1, 0, 0))
 >>> curved, curved.weights, tuple(plane.name for plane in curved.planes)
 (StaticRod(a=1/2, b=1, intrinsic=(1, 0, 0)), None, ('elastica k2 = k3 = g1 = 0',))
@@ -201,15 +199,6 @@ class StaticRod:
         # the straight rod hashes as the pair (a, b), as before k0 existed
         return hash((self.a, self.b) if self.straight else (self.a, self.b, self.intrinsic))
 
-    @classmethod
-    def of(cls, model: StaticRod | None = None) -> StaticRod:
-        """``model`` itself, or the symbolic rod where it is ``None``.
-
-        >>> StaticRod.of()
-        StaticRod(a=a, b=b)
-        """
-        return cls() if model is None else model
-
     def __repr__(self) -> str:
         if self.straight:
             return f"StaticRod(a={self.a}, b={self.b})"
@@ -245,11 +234,6 @@ class StaticRod:
         """The symbols the stiffness values and ``k0`` still contain (``a``, ``b``, ``k01``, ``k02``, ``k03``)."""
         free = set().union(*(sp.sympify(value).free_symbols for value in (*self.stiffness, *self.intrinsic)))
         return tuple(symbol for symbol in (A, B, *K0) if symbol in free)
-
-    @property
-    def state(self) -> tuple[sp.Symbol, ...]:
-        """The state ``(k1, k2, k3, g1, g2, g3)``."""
-        return STATE
 
     @property
     def weights(self) -> tuple[int, ...] | None:
